@@ -1,0 +1,60 @@
+cmake_minimum_required(VERSION 3.20)
+project(anygeo VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+# The seed's float32 results are part of the meaning: no contraction into FMA, no fast-math.
+# -fno-math-errno only lets sqrtf become one vector instruction; it changes no result.
+add_compile_options(-Wall -Wextra -Wpedantic -ffp-contract=off -fno-fast-math -fno-math-errno)
+set(ANYGEO_ARCH "native" CACHE STRING "value for -march (empty for the compiler's default)")
+if(ANYGEO_ARCH)
+  add_compile_options(-march=${ANYGEO_ARCH})
+endif()
+
+find_package(PkgConfig REQUIRED)
+find_package(pegtl REQUIRED)
+find_package(fmt REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(Threads REQUIRED)
+
+add_library(anygeo_core STATIC
+  compiler/source.cpp
+  compiler/diagnostics.cpp
+  compiler/parser.cpp
+  compiler/constant_folding.cpp
+  compiler/checker.cpp
+  compiler/lowering.cpp
+  compiler/disassembler.cpp
+  compiler/compiler.cpp
+  runtime/batch.cpp
+  runtime/vm.cpp
+  runtime/scheduler.cpp
+  runtime/face_measures.cpp
+  runtime/stats.cpp
+  runtime/face_counts.cpp
+  io/atomic_file.cpp
+  io/mesh.cpp
+  io/obj_writer.cpp
+  io/ply_writer.cpp
+)
+target_include_directories(anygeo_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(anygeo_core PUBLIC taocpp::pegtl fmt::fmt)
+
+add_executable(anygeo-run cli/main.cpp cli/options.cpp)
+target_link_libraries(anygeo-run PRIVATE anygeo_core CLI11::CLI11)
+
+option(ANYGEO_BUILD_TESTS "build the test suite" ON)
+if(ANYGEO_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+option(ANYGEO_BUILD_BENCH "build the benchmarks" ON)
+if(ANYGEO_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

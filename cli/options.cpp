@@ -1,0 +1,56 @@
+#include "cli/options.hpp"
+
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+
+namespace anygeo::cli {
+
+static std::string parse_define(const std::string& text, std::vector<ParamOverride>& defines) {
+  const std::size_t eq = text.find('=');
+  if (eq == std::string::npos || eq == 0) return "expected NAME=VALUE, got '" + text + "'";
+  const std::string name = text.substr(0, eq), value = text.substr(eq + 1);
+  char* end = nullptr;
+  errno = 0;
+  const float v = std::strtof(value.c_str(), &end);
+  if (value.empty() || *end != '\0' || errno == ERANGE || !std::isfinite(v))
+    return "the value of " + name + " must be a finite float32 number, got '" + value + "'";
+  defines.push_back({name, v});
+  return "";
+}
+
+std::optional<Options> parse_options(int argc, char** argv, int& exit_code) {
+  Options o;
+  CLI::App app{"anygeo-run: compiles a rule file and runs its subdivision for N generations"};
+  app.add_option("FILE", o.rule_file, "rule file (.rules)")->required();
+  app.add_option("-g,--generations", o.generations, "generations to run (0 is the start shape)")
+      ->check(CLI::Range(0, kMaxGenerations));
+  app.add_option("-o,--output", o.output, "write the last generation: .obj or .ply");
+  app.add_flag("--stats", o.stats, "per generation: faces by size, corners, allNodes, area, perimeter, jaggedness");
+  app.add_flag("--dump", o.dump, "print each rule's bytecode");
+  std::vector<std::string> defines;
+  app.add_option("-D,--define", defines, "override a parameter: -D NAME=VALUE")->take_all();
+  bool drop = false;
+  app.add_flag("--drop-unmatched", drop, "drop faces whose size has no rule (the seed's behaviour); default: keep them");
+  app.add_option("--max-faces", o.max_faces, "refuse to write an output of more faces than this")
+      ->capture_default_str();
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    exit_code = app.exit(e);
+    return std::nullopt;
+  }
+  for (const std::string& d : defines) {
+    if (std::string error = parse_define(d, o.defines); !error.empty()) {
+      fmt::print(stderr, "anygeo-run: -D {}: {}\n", d, error);
+      exit_code = 2;
+      return std::nullopt;
+    }
+  }
+  o.unmatched = drop ? Unmatched::drop : Unmatched::keep;
+  return o;
+}
+
+}  // namespace anygeo::cli

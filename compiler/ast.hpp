@@ -1,0 +1,96 @@
+// The abstract syntax tree of a rule file, every piece carrying where it was written.
+#pragma once
+
+#include <array>
+#include <memory>
+#include <optional>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "compiler/source.hpp"
+
+namespace anygeo::ast {
+
+struct Name {
+  std::string text;
+  SourcePos pos;
+};
+
+// Scalar expressions: the shift, the weights, parameter values.
+struct Expr {
+  enum class Kind {
+    number,     // 0.66
+    name,       // a parameter, a `let`, or (as a call argument) a node
+    component,  // A.x
+    negate,     // -e
+    binary,     // a + b, a - b, a * b, a / b
+    call,       // sqrt(e), length(N), length_xy(N), distance(N, M), distance_xy(N, M)
+  };
+  Kind kind;
+  SourcePos pos;
+  float number = 0;
+  std::string text;  // the number as written, the name, or the function
+  char op = 0;       // the binary operator, or the component letter
+  std::vector<std::unique_ptr<Expr>> operands;
+};
+using ExprPtr = std::unique_ptr<Expr>;
+
+// How a node is built from earlier nodes.
+struct Construction {
+  enum class Kind {
+    copy,      // node a = A
+    edge,      // edge(A, B, w): w*A + (1-w)*B
+    centroid,  // centroid(A, B, ...): (A + B + ...)/n
+    mid,       // mid(A, B): (A + B)/2
+    point,     // point(x, y, z)
+  };
+  Kind kind;
+  SourcePos pos;
+  std::vector<Name> nodes;
+  std::vector<ExprPtr> scalars;  // the weight of edge, the coordinates of point
+};
+
+struct NodeDecl {
+  bool auxiliary = false;  // `aux`: only builds other nodes, never a face corner
+  Name name;
+  Construction value;
+  ExprPtr shift;  // `+ s`: added to z after the point is formed; may be null
+};
+
+struct LetDecl {
+  Name name;
+  ExprPtr value;
+};
+
+struct FaceDecl {
+  SourcePos pos;
+  std::vector<Name> corners;
+};
+
+using Statement = std::variant<LetDecl, NodeDecl, FaceDecl>;
+
+struct Rule {
+  Name name;
+  std::vector<Name> corners;
+  std::vector<Statement> body;
+};
+
+struct Param {
+  Name name;
+  ExprPtr value;
+};
+
+struct StartFace {
+  SourcePos pos;
+  std::vector<std::array<ExprPtr, 3>> points;
+};
+
+struct Module {
+  std::vector<Param> params;
+  std::vector<Rule> rules;
+  std::vector<StartFace> start;  // empty: the seed's unit quad
+  std::optional<SourcePos> start_pos;
+};
+
+}  // namespace anygeo::ast

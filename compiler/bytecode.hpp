@@ -1,0 +1,46 @@
+// A compiled subdivision: one register program per rule, plus what the scheduler needs to know
+// about each rule without running it (its children by size, the nodes it creates).
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "compiler/limits.hpp"
+#include "compiler/opcodes.hpp"
+#include "compiler/source.hpp"
+
+namespace anygeo {
+
+struct RuleProgram {
+  std::string name;
+  int size = 0;  // corners of the faces it applies to
+  SourcePos pos;
+  std::vector<std::uint32_t> code;
+  std::vector<float> constants;
+  int register_count = 0;
+  std::vector<std::string> register_names;  // "A.x", "ab1.z", "s", "t3": for the disassembler
+  std::vector<std::size_t> instruction_lines;  // source line of each instruction, in code order
+  std::array<int, kMaxFaceSize + 1> children_by_size{};
+  int children = 0;
+  // The seed's allNodes grows by this much per application: a copy of every corner, plus every
+  // node the rule constructs (auxiliary ones included).
+  int nodes_per_application = 0;
+};
+
+using Face = std::vector<std::array<float, 3>>;
+
+struct Subdivision {
+  std::string source_name;
+  std::vector<RuleProgram> rules;
+  std::array<int, kMaxFaceSize + 1> rule_for_size;  // index into rules, or -1
+  std::vector<Face> start;
+
+  Subdivision() { rule_for_size.fill(-1); }
+  const RuleProgram* rule(int size) const {
+    return size >= 0 && size <= kMaxFaceSize && rule_for_size[size] >= 0 ? &rules[rule_for_size[size]] : nullptr;
+  }
+};
+
+}  // namespace anygeo

@@ -1,0 +1,266 @@
+#include "compiler/checker.hpp"
+
+#include <algorithm>
+
+#include <fmt/format.h>
+
+#include "compiler/constant_folding.hpp"
+#include "compiler/functions.hpp"
+#include "compiler/limits.hpp"
+
+namespace anygeo {
+
+const char* describe(Symbol::Kind kind) {
+  switch (kind) {
+    case Symbol::Kind::param: return "parameter";
+    case Symbol::Kind::corner: return "corner";
+    case Symbol::Kind::node: return "node";
+    case Symbol::Kind::aux: return "auxiliary node";
+    case Symbol::Kind::let: return "scalar";
+  }
+  return "name";
+}
+
+namespace {
+
+class Checker {
+ public:
+  Checker(Diagnostics& d) : diag_(d) {}
+
+  // Defines a name unless it is taken, in this scope or (for rule names) at file level.
+  bool define(Scope& scope, const ast::Name& name, Symbol symbol) {
+    if (const Symbol* old = scope.find(name.text)) {
+      diag_.error(name.pos, fmt::format("'{}' is already defined as a {}", name.text, describe(old->kind)));
+      diag_.note(old->pos, fmt::format("'{}' was defined here", name.text));
+      return false;
+    }
+    scope.define(name.text, symbol);
+    return true;
+  }
+
+  // Checks a scalar expression; marks the names it uses.
+  void scalar(const ast::Expr& e, Scope& scope) {
+    using Kind = ast::Expr::Kind;
+    switch (e.kind) {
+      case Kind::number: return;
+      case Kind::name: {
+        Symbol* s = resolve(scope, e.text, e.pos);
+        if (s && s->is_node())
+          diag_.error(e.pos, fmt::format("'{}' is a {}, not a number; use {}.x, {}.y or {}.z", e.text,
+                                         describe(s->kind), e.text, e.text, e.text));
+        return;
+      }
+      case Kind::component: node(e.text, e.pos, scope); return;
+      case Kind::negate: scalar(*e.operands[0], scope); return;
+      case Kind::binary: {
+        scalar(*e.operands[0], scope);
+        scalar(*e.operands[1], scope);
+        if (e.op == '/') {
+          auto divisor = fold_constant(*e.operands[1], scope);
+          if (divisor && *divisor == 0.0f) diag_.error(e.pos, "division by zero: the divisor is always 0");
+        }
+        return;
+      }
+      case Kind::call: call(e, scope); return;
+    }
+  }
+
+  void call(const ast::Expr& e, Scope& scope) {
+    const FunctionInfo* f = find_function(e.text);
+    if (!f) {
+      std::string known;
+      for (const FunctionInfo& k : kFunctions) known += fmt::format("{}{}", known.empty() ? "" : ", ", k.signature);
+      diag_.error(e.pos, fmt::format("unknown function '{}'; the functions are {}", e.text, known));
+      return;
+    }
+    if (static_cast<int>(e.operands.size()) != f->arguments) {
+      diag_.error(e.pos, fmt::format("{} takes {} argument{}, not {}: {}", f->name, f->arguments,
+                                     f->arguments == 1 ? "" : "s", e.operands.size(), f->signature));
+      return;
+    }
+    for (const ast::ExprPtr& arg : e.operands) {
+      if (!f->takes_nodes) {
+        scalar(*arg, scope);
+      } else if (arg->kind != ast::Expr::Kind::name) {
+        diag_.error(arg->pos, fmt::format("{} takes node names: {}", f->name, f->signature));
+      } else {
+        node(arg->text, arg->pos, scope);
+      }
+    }
+  }
+
+  // Resolves a name that must be a node (or corner); faces may not use auxiliary nodes.
+  Symbol* node(const std::string& name, SourcePos pos, Scope& scope, bool as_face_corner = false) {
+    Symbol* s = resolve(scope, name, pos);
+    if (!s) return nullptr;
+    if (!s->is_node()) {
+      diag_.error(pos, fmt::format("'{}' is a {}, not a node", name, describe(s->kind)));
+      return nullptr;
+    }
+    if (as_face_corner && s->kind == Symbol::Kind::aux) {
+      diag_.error(pos, fmt::format("'{}' is an auxiliary node and cannot be a face corner; declare it with 'node'", name));
+      return nullptr;
+    }
+    return s;
+  }
+
+  Symbol* resolve(Scope& scope, const std::string& name, SourcePos pos) {
+    Symbol* s = scope.find_local(name);
+    if (!s) s = const_cast<Symbol*>(scope.find(name));
+    if (!s) {
+      diag_.error(pos, fmt::format("unknown name '{}'", name));
+      return nullptr;
+    }
+    s->used = true;
+    return s;
+  }
+
+  void params(const ast::Module& module, const std::vector<ParamOverride>& overrides, Scope& globals) {
+    for (const ast::Param& p : module.params) {
+      scalar(*p.value, globals);
+      auto value = fold_constant(*p.value, globals);
+      if (!value && !diag_.has_errors())
+        diag_.error(p.value->pos, fmt::format("parameter '{}' must be a constant: numbers, other parameters, "
+                                              "+ - * / and sqrt", p.name.text));
+      define(globals, p.name, Symbol{Symbol::Kind::param, p.name.pos, 0, value.value_or(0.0f)});
+    }
+    for (const ParamOverride& o : overrides) {
+      Symbol* s = globals.find_local(o.name);
+      if (!s) {
+        std::string known;
+        for (const ast::Param& p : module.params) known += fmt::format("{}{}", known.empty() ? "" : ", ", p.name.text);
+        diag_.error_without_position(fmt::format("-D {}: the file has no parameter '{}'{}", o.name, o.name,
+                                                 known.empty() ? std::string(" (it declares none)")
+                                                               : fmt::format(" (its parameters: {})", known)));
+        continue;
+      }
+      s->constant = o.value;
+    }
+    // Parameters that depend on overridden ones take the new values: fold again in order.
+    if (!overrides.empty()) {
+      for (const ast::Param& p : module.params) {
+        bool overridden = false;
+        for (const ParamOverride& o : overrides) overridden |= o.name == p.name.text;
+        if (!overridden)
+          if (auto v = fold_constant(*p.value, globals)) globals.find_local(p.name.text)->constant = v;
+      }
+    }
+  }
+
+  void rule(const ast::Rule& r, Scope& scope) {
+    const int size = static_cast<int>(r.corners.size());
+    if (size < kMinFaceSize)
+      diag_.error(r.name.pos, fmt::format("rule {} has {} corner{}; a polygon has at least {}", r.name.text, size,
+                                          size == 1 ? "" : "s", kMinFaceSize));
+    if (size > kMaxFaceSize)
+      diag_.error(r.name.pos, fmt::format("rule {} has {} corners; the most a face may have is {}", r.name.text,
+                                          size, kMaxFaceSize));
+    for (int i = 0; i < size; ++i) define(scope, r.corners[i], Symbol{Symbol::Kind::corner, r.corners[i].pos, i});
+
+    int faces = 0;
+    for (const ast::Statement& st : r.body) {
+      if (const auto* let = std::get_if<ast::LetDecl>(&st)) {
+        scalar(*let->value, scope);
+        define(scope, let->name, Symbol{Symbol::Kind::let, let->name.pos, 0, fold_constant(*let->value, scope)});
+      } else if (const auto* n = std::get_if<ast::NodeDecl>(&st)) {
+        for (const ast::Name& arg : n->value.nodes) node(arg.text, arg.pos, scope);
+        for (const ast::ExprPtr& e : n->value.scalars) scalar(*e, scope);
+        if (n->shift) scalar(*n->shift, scope);
+        define(scope, n->name, Symbol{n->auxiliary ? Symbol::Kind::aux : Symbol::Kind::node, n->name.pos});
+      } else {
+        face(std::get<ast::FaceDecl>(st), scope);
+        ++faces;
+      }
+    }
+    std::vector<std::pair<const std::string*, const Symbol*>> unused;
+    for (const auto& [name, s] : scope.locals())
+      if (!s.used && s.kind != Symbol::Kind::corner) unused.emplace_back(&name, &s);
+    std::sort(unused.begin(), unused.end(), [](auto& a, auto& b) { return a.second->pos.byte < b.second->pos.byte; });
+    for (auto [name, s] : unused) diag_.warning(s->pos, fmt::format("{} '{}' is never used", describe(s->kind), *name));
+    if (faces == 0)
+      diag_.warning(r.name.pos, fmt::format("rule {} makes no faces: its {}-gons vanish in the next generation",
+                                            r.name.text, size));
+  }
+
+  void face(const ast::FaceDecl& f, Scope& scope) {
+    const int size = static_cast<int>(f.corners.size());
+    if (size < kMinFaceSize)
+      diag_.error(f.pos, fmt::format("a face needs at least {} corners, this one has {}", kMinFaceSize, size));
+    if (size > kMaxFaceSize)
+      diag_.error(f.pos, fmt::format("a face has at most {} corners, this one has {}", kMaxFaceSize, size));
+    for (int i = 0; i < size; ++i) {
+      node(f.corners[i].text, f.corners[i].pos, scope, true);
+      for (int j = 0; j < i; ++j)
+        if (f.corners[j].text == f.corners[i].text) {
+          diag_.error(f.corners[i].pos, fmt::format("'{}' is already a corner of this face", f.corners[i].text));
+          break;
+        }
+    }
+  }
+
+  void one_rule_per_size(const ast::Module& module) {
+    for (std::size_t i = 0; i < module.rules.size(); ++i)
+      for (std::size_t j = 0; j < i; ++j) {
+        const ast::Rule& a = module.rules[j];
+        const ast::Rule& b = module.rules[i];
+        if (a.name.text == b.name.text) {
+          diag_.error(b.name.pos, fmt::format("rule {} is already defined", b.name.text));
+          diag_.note(a.name.pos, fmt::format("rule {} was defined here", a.name.text));
+          break;
+        }
+        if (a.corners.size() == b.corners.size()) {
+          diag_.error(b.name.pos, fmt::format("rule {} has {} corners, like rule {}: a subdivision has one rule "
+                                              "per polygon size", b.name.text, b.corners.size(), a.name.text));
+          diag_.note(a.name.pos, fmt::format("rule {} was defined here", a.name.text));
+          break;
+        }
+      }
+  }
+
+  std::vector<std::vector<std::array<float, 3>>> start(const ast::Module& module, Scope& globals) {
+    std::vector<std::vector<std::array<float, 3>>> faces;
+    if (module.start.empty() && !module.start_pos) {
+      faces.push_back({{-0.5f, -0.5f, 0.0f}, {0.5f, -0.5f, 0.0f}, {0.5f, 0.5f, 0.0f}, {-0.5f, 0.5f, 0.0f}});
+      return faces;
+    }
+    if (module.start.empty()) diag_.error(*module.start_pos, "the start shape has no faces");
+    for (const ast::StartFace& f : module.start) {
+      const int size = static_cast<int>(f.points.size());
+      if (size < kMinFaceSize || size > kMaxFaceSize)
+        diag_.error(f.pos, fmt::format("a start face has {} to {} corners, this one has {}", kMinFaceSize,
+                                       kMaxFaceSize, size));
+      auto& face = faces.emplace_back();
+      for (const auto& point : f.points) {
+        auto& p = face.emplace_back();
+        for (int k = 0; k < 3; ++k) {
+          scalar(*point[k], globals);
+          auto v = fold_constant(*point[k], globals);
+          if (!v && !diag_.has_errors())
+            diag_.error(point[k]->pos, "a start point's coordinates must be constants (numbers and parameters)");
+          p[k] = v.value_or(0.0f);
+        }
+      }
+    }
+    return faces;
+  }
+
+ private:
+  Diagnostics& diag_;
+};
+
+}  // namespace
+
+CheckedModule check(const ast::Module& module, const std::vector<ParamOverride>& overrides, Diagnostics& diagnostics) {
+  CheckedModule out;
+  Checker checker(diagnostics);
+  checker.params(module, overrides, *out.globals);
+  checker.one_rule_per_size(module);
+  for (const ast::Rule& r : module.rules) {
+    out.rule_scopes.push_back(std::make_unique<Scope>(out.globals.get()));
+    checker.rule(r, *out.rule_scopes.back());
+  }
+  out.start = checker.start(module, *out.globals);
+  return out;
+}
+
+}  // namespace anygeo

@@ -1,0 +1,18 @@
+// The front end in one call: parse, check, lower. Returns nothing when any error was reported;
+// warnings are left in the diagnostics either way.
+#pragma once
+
+#include <optional>
+#include <vector>
+
+#include "compiler/bytecode.hpp"
+#include "compiler/checker.hpp"
+#include "compiler/diagnostics.hpp"
+#include "compiler/source.hpp"
+
+namespace anygeo {
+
+std::optional<Subdivision> compile(const Source& source, const std::vector<ParamOverride>& overrides,
+                                   Diagnostics& diagnostics);
+
+}  // namespace anygeo

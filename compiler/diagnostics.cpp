@@ -1,0 +1,54 @@
+#include "compiler/diagnostics.hpp"
+
+#include <fmt/format.h>
+
+namespace anygeo {
+
+void Diagnostics::error(SourcePos pos, std::string message) {
+  list_.push_back({Severity::error, pos, std::move(message)});
+  ++error_count_;
+}
+
+void Diagnostics::warning(SourcePos pos, std::string message) {
+  list_.push_back({Severity::warning, pos, std::move(message)});
+}
+
+void Diagnostics::note(SourcePos pos, std::string message) {
+  list_.push_back({Severity::note, pos, std::move(message)});
+}
+
+void Diagnostics::error_without_position(std::string message) { error(SourcePos{}, std::move(message)); }
+
+static const char* severity_name(Severity s) {
+  switch (s) {
+    case Severity::error: return "error";
+    case Severity::warning: return "warning";
+    case Severity::note: return "note";
+  }
+  return "error";
+}
+
+// Tabs in the quoted line stay tabs under the caret so the caret lines up in any terminal.
+static std::string caret_line(std::string_view line, std::size_t column) {
+  std::string out;
+  for (std::size_t i = 0; i + 1 < column && i < line.size(); ++i) out += line[i] == '\t' ? '\t' : ' ';
+  out += '^';
+  return out;
+}
+
+std::string Diagnostics::format() const {
+  std::string out;
+  for (const Diagnostic& d : list_) {
+    if (d.pos.line == 0) {
+      out += fmt::format("{}: {}: {}\n", source_ ? source_->name() : "anygeo", severity_name(d.severity), d.message);
+      continue;
+    }
+    std::string_view line = source_->line(d.pos.line);
+    out += fmt::format("{}:{}:{}: {}: {}\n", source_->name(), d.pos.line, d.pos.column, severity_name(d.severity),
+                       d.message);
+    out += fmt::format("  {}\n  {}\n", line, caret_line(line, d.pos.column));
+  }
+  return out;
+}
+
+}  // namespace anygeo

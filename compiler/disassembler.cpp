@@ -1,0 +1,57 @@
+#include "compiler/disassembler.hpp"
+
+#include <fmt/format.h>
+
+namespace anygeo {
+
+static std::string node_name(const RuleProgram& p, std::uint32_t reg) {
+  const std::string& x = p.register_names[reg];
+  return x.substr(0, x.size() - 2);
+}
+
+std::string disassemble(const RuleProgram& p) {
+  std::string children;
+  for (int size = 0; size <= kMaxFaceSize; ++size)
+    if (p.children_by_size[size])
+      children += fmt::format("{}{} of size {}", children.empty() ? "" : ", ", p.children_by_size[size], size);
+  std::string out = fmt::format(
+      "rule {} ({} corners) at line {}: {} instructions, {} registers, {} constants\n"
+      "  children: {}; nodes per application: {}\n",
+      p.name, p.size, p.pos.line, p.instruction_lines.size(), p.register_count, p.constants.size(),
+      children.empty() ? "none" : children, p.nodes_per_application);
+  std::size_t index = 0;
+  for (std::size_t pc = 0; pc < p.code.size(); ++index) {
+    const Op op = static_cast<Op>(p.code[pc]);
+    const std::uint32_t* operands = &p.code[pc + 1];
+    std::string raw, names;
+    std::size_t i = 0;
+    auto add = [&](std::string r, std::string n) {
+      raw += (raw.empty() ? "" : " ") + r;
+      names += (names.empty() ? "" : " ") + n;
+    };
+    for (char f : info(op).operands) {
+      if (f == '*') {
+        const std::uint32_t count = operands[i++];
+        add(fmt::format("#{}", count), fmt::format("#{}", count));
+        for (std::uint32_t j = 0; j < count; ++j, ++i) add(fmt::format("n{}", operands[i]), node_name(p, operands[i]));
+        break;
+      }
+      const std::uint32_t v = operands[i++];
+      if (f == 'r') add(fmt::format("r{}", v), p.register_names[v]);
+      if (f == 'n') add(fmt::format("n{}", v), node_name(p, v));
+      if (f == 'k') add(fmt::format("k{}", v), fmt::format("{}", p.constants[v]));
+    }
+    out += fmt::format("  {:>4}  [{}]  {:<12} {:<24} ; {}\n", index + 1, p.instruction_lines[index], info(op).name,
+                       raw, names);
+    pc += instruction_length(op, operands);
+  }
+  return out;
+}
+
+std::string disassemble(const Subdivision& s) {
+  std::string out;
+  for (const RuleProgram& p : s.rules) out += disassemble(p) + "\n";
+  return out;
+}
+
+}  // namespace anygeo

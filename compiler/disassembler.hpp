@@ -1,0 +1,13 @@
+// `anygeo-run FILE --dump`: each rule's bytecode, one instruction a line, as `luac -l` prints Lua's.
+#pragma once
+
+#include <string>
+
+#include "compiler/bytecode.hpp"
+
+namespace anygeo {
+
+std::string disassemble(const RuleProgram& program);
+std::string disassemble(const Subdivision& subdivision);
+
+}  // namespace anygeo

@@ -1,0 +1,13 @@
+// Limits of the language, each with the reason it exists.
+#pragma once
+
+namespace anygeo {
+
+// The runtime keeps one face batch per polygon size in every generation, indexed by size; 64
+// corners is far beyond any rule in the seed's catalog (octagons at most) and keeps that table small.
+inline constexpr int kMaxFaceSize = 64;
+
+// Faces are polygons: fewer than three corners enclose nothing.
+inline constexpr int kMinFaceSize = 3;
+
+}  // namespace anygeo

@@ -1,0 +1,77 @@
+// The bytecode's instruction set, declared once: this table feeds the opcode enum, the names and
+// operand formats used by the disassembler, and the interpreter's dispatch (runtime/vm.cpp).
+//
+// Every register holds one float per lane of the batch being run. A node occupies three
+// consecutive registers (x, y, z); the first 3*n registers of a rule with n corners are its
+// corners, read in place from the input batch.
+//
+// Operand format letters: r a register, n a node (its first register), k a constant's index,
+// '*' a count followed by that many nodes.
+#pragma once
+
+#include <cstdint>
+#include <string_view>
+
+namespace anygeo {
+
+// X(name, operands, meaning)
+#define ANYGEO_OPCODES(X)                                                            \
+  X(LOADK, "rk", "r = k")                                                            \
+  X(MOVE, "rr", "r = a")                                                             \
+  X(NEG, "rr", "r = -a")                                                             \
+  X(SQRT, "rr", "r = sqrt(a)")                                                       \
+  X(ADD, "rrr", "r = a + b")                                                         \
+  X(SUB, "rrr", "r = a - b")                                                         \
+  X(MUL, "rrr", "r = a * b")                                                         \
+  X(DIV, "rrr", "r = a / b")                                                         \
+  X(ADDK, "rrk", "r = a + k")                                                        \
+  X(SUBK, "rrk", "r = a - k")                                                        \
+  X(MULK, "rrk", "r = a * k")                                                        \
+  X(DIVK, "rrk", "r = a / k")                                                        \
+  X(KSUB, "rkr", "r = k - a")                                                        \
+  X(KDIV, "rkr", "r = k / a")                                                        \
+  X(LENGTH, "rn", "r = sqrt(N.x*N.x + N.y*N.y + N.z*N.z)")                           \
+  X(LENGTH_XY, "rn", "r = sqrt(N.x*N.x + N.y*N.y)")                                  \
+  X(DISTANCE, "rnn", "r = sqrt((M.x-N.x)^2 + (M.y-N.y)^2 + (M.z-N.z)^2)")            \
+  X(DISTANCE_XY, "rnn", "r = sqrt((M.x-N.x)^2 + (M.y-N.y)^2)")                       \
+  X(COPY, "nn", "N = M")                                                             \
+  X(EDGE, "nnnr", "N = w*A + (1-w)*B, per coordinate, w a register")                 \
+  X(EDGEK, "nnnk", "N = w*A + (1-w)*B, per coordinate, w a constant")                \
+  X(CENTROID, "n*", "N = (A + B + ...)/count, per coordinate, summed left to right") \
+  X(SHIFTZ, "nr", "N.z = N.z + s")                                                   \
+  X(SHIFTZK, "nk", "N.z = N.z + k")                                                  \
+  X(EMIT, "*", "append the face (A B ...) to the next generation's batch of its size")
+
+enum class Op : std::uint8_t {
+#define ANYGEO_OPCODE_ENUM(name, operands, meaning) name,
+  ANYGEO_OPCODES(ANYGEO_OPCODE_ENUM)
+#undef ANYGEO_OPCODE_ENUM
+};
+
+struct OpInfo {
+  std::string_view name;
+  std::string_view operands;
+  std::string_view meaning;
+};
+
+inline constexpr OpInfo kOpInfo[] = {
+#define ANYGEO_OPCODE_INFO(name, operands, meaning) {#name, operands, meaning},
+    ANYGEO_OPCODES(ANYGEO_OPCODE_INFO)
+#undef ANYGEO_OPCODE_INFO
+};
+
+inline constexpr const OpInfo& info(Op op) { return kOpInfo[static_cast<int>(op)]; }
+
+// Words an instruction occupies in the code stream: the opcode, its fixed operands, and for
+// variadic ones the count and that many operands.
+inline constexpr std::size_t instruction_length(Op op, const std::uint32_t* operands) {
+  std::string_view format = info(op).operands;
+  std::size_t fixed = 0;
+  for (char c : format) {
+    if (c == '*') return 1 + fixed + 1 + operands[fixed];
+    ++fixed;
+  }
+  return 1 + fixed;
+}
+
+}  // namespace anygeo

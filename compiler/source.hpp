@@ -1,0 +1,36 @@
+// A rule file held in memory, and positions inside it.
+#pragma once
+
+#include <cstddef>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace anygeo {
+
+// 1-based line and column, the way editors and compilers print them; byte is 0-based.
+struct SourcePos {
+  std::size_t byte = 0;
+  std::size_t line = 0;
+  std::size_t column = 0;
+};
+
+class Source {
+ public:
+  Source(std::string name, std::string text);
+
+  // Reads a whole file; throws std::runtime_error with the OS's reason when it cannot.
+  static Source read_file(const std::string& path);
+
+  const std::string& name() const { return name_; }
+  const std::string& text() const { return text_; }
+  // The text of one 1-based line, without its line break.
+  std::string_view line(std::size_t number) const;
+
+ private:
+  std::string name_;
+  std::string text_;
+  std::vector<std::size_t> line_starts_;
+};
+
+}  // namespace anygeo

@@ -1,0 +1,35 @@
+// The message for each grammar rule that a `must` may require; the parser's control class raises
+// it at the position where the rule was expected.
+#pragma once
+
+#include "grammar/grammar.hpp"
+
+namespace anygeo::grammar {
+
+template <typename Rule> inline constexpr const char* error_message = "syntax error";
+
+template <> inline constexpr const char* error_message<item> = "expected 'param', 'start' or 'rule'";
+template <> inline constexpr const char* error_message<statement> = "expected a statement: 'let', 'node', 'aux' or 'face' (or '}' to close the rule)";
+template <> inline constexpr const char* error_message<declared_name> = "expected a name (letters, digits and '_', not starting with a digit, not a keyword)";
+template <> inline constexpr const char* error_message<rule_name> = "expected the rule's name, e.g. 'rule Q12 <A B C D> { ... }'";
+template <> inline constexpr const char* error_message<corner_list> = "expected the corner list in angle brackets, e.g. <A B C D>";
+template <> inline constexpr const char* error_message<corner_name> = "expected a corner name";
+template <> inline constexpr const char* error_message<close_angle> = "expected '>' closing the corner list (corner names are separated by spaces)";
+template <> inline constexpr const char* error_message<rule_body> = "expected '{' opening the rule's body";
+template <> inline constexpr const char* error_message<start_body> = "expected '{' opening the start shape";
+template <> inline constexpr const char* error_message<close_brace> = "expected '}'";
+template <> inline constexpr const char* error_message<equals> = "expected '='";
+template <> inline constexpr const char* error_message<expr> = "expected an expression";
+template <> inline constexpr const char* error_message<unary> = "expected an operand";
+template <> inline constexpr const char* error_message<product> = "expected an operand";
+template <> inline constexpr const char* error_message<close_paren> = "expected ')'";
+template <> inline constexpr const char* error_message<comma> = "expected ','";
+template <> inline constexpr const char* error_message<component_letter> = "expected a coordinate after '.': x, y or z";
+template <> inline constexpr const char* error_message<call_args> = "expected the function's arguments";
+template <> inline constexpr const char* error_message<construction> = "expected a node construction: edge(A, B, w), centroid(A, B, ...), mid(A, B), point(x, y, z) or a node's name";
+template <> inline constexpr const char* error_message<node_argument> = "expected a node's name";
+template <> inline constexpr const char* error_message<face_corner> = "expected the face's corners: three or more node names";
+template <> inline constexpr const char* error_message<start_point> = "expected a point '(x, y, z)'";
+template <> inline constexpr const char* error_message<eof> = "expected 'param', 'start' or 'rule'";
+
+}  // namespace anygeo::grammar

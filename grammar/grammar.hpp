@@ -1,0 +1,105 @@
+// The grammar of anygeo rule files, as PEGTL rules (actions live in compiler/parser.cpp,
+// error messages in grammar/errors.hpp). A file is a list of top-level items:
+//
+//   param w1 = 0.66
+//   start { face (-0.5, -0.5, 0) (0.5, -0.5, 0) (0.5, 0.5, 0) (-0.5, 0.5, 0) }
+//   rule Q12 <A B C D> { let s = length_xy(A) / 10  node ab1 = edge(A, B, w1) + s ...  face A ab1 da2 }
+//
+// Statements begin with a keyword, so no separators are needed; a syntax error skips to the next
+// statement (inside a rule) or the next top-level item, so that one run reports every error.
+#pragma once
+
+#include <tao/pegtl.hpp>
+
+namespace anygeo::grammar {
+
+using namespace tao::pegtl;
+
+// Lexical: blanks and comments (# or //, to the end of the line).
+struct line_comment : seq<sor<one<'#'>, two<'/'>>, until<eolf>> {};
+struct blank : sor<space, line_comment> {};
+struct _ : star<blank> {};
+
+template <typename Word> struct key : seq<Word, not_at<identifier_other>> {};
+struct kw_param : key<TAO_PEGTL_STRING("param")> {};
+struct kw_start : key<TAO_PEGTL_STRING("start")> {};
+struct kw_rule : key<TAO_PEGTL_STRING("rule")> {};
+struct kw_let : key<TAO_PEGTL_STRING("let")> {};
+struct kw_node : key<TAO_PEGTL_STRING("node")> {};
+struct kw_aux : key<TAO_PEGTL_STRING("aux")> {};
+struct kw_face : key<TAO_PEGTL_STRING("face")> {};
+struct top_keyword : sor<kw_param, kw_start, kw_rule> {};
+struct keyword : sor<top_keyword, kw_let, kw_node, kw_aux, kw_face> {};
+struct name : seq<not_at<keyword>, identifier> {};
+
+// Numbers: 0.66, .33, 10, 1e-3, and the seed's Java spelling .66f.
+struct digits : plus<digit> {};
+struct exponent : seq<one<'e', 'E'>, opt<one<'+', '-'>>, digits> {};
+struct number : seq<sor<seq<digits, opt<one<'.'>, star<digit>>>, seq<one<'.'>, digits>>, opt<exponent>, opt<one<'f', 'F'>>, not_at<identifier_other>> {};
+
+// Scalar expressions, float32, evaluated left to right as written.
+struct expr;
+struct unary;
+struct open_paren : one<'('> {};
+struct close_paren : one<')'> {};
+struct paren : if_must<one<'('>, _, expr, _, close_paren> {};
+struct component_letter : one<'x', 'y', 'z'> {};
+struct component : seq<name, one<'.'>, must<component_letter>> {};
+struct call_open : seq<name, _, one<'('>> {};
+struct call_args : opt<expr, star<_, one<','>, _, expr>> {};
+struct function_call : if_must<call_open, _, call_args, _, close_paren> {};
+struct number_literal : number {};
+struct name_reference : name {};
+struct primary : sor<number_literal, paren, function_call, component, name_reference> {};
+struct negation : if_must<one<'-'>, _, unary> {};
+struct unary : sor<negation, primary> {};
+struct mul_op : one<'*', '/'> {};
+struct add_op : one<'+', '-'> {};
+struct product_tail : if_must<seq<_, mul_op>, _, unary> {};
+struct product : seq<unary, star<product_tail>> {};
+struct sum_tail : if_must<seq<_, add_op>, _, product> {};
+struct expr : seq<product, star<sum_tail>> {};
+
+// Node constructions.
+struct node_argument : name {};
+struct comma : one<','> {};
+struct edge_call : if_must<seq<key<TAO_PEGTL_STRING("edge")>, _, one<'('>>, _, node_argument, _, comma, _, node_argument, _, comma, _, expr, _, close_paren> {};
+struct centroid_call : if_must<seq<key<TAO_PEGTL_STRING("centroid")>, _, one<'('>>, _, node_argument, star<_, comma, _, node_argument>, _, close_paren> {};
+struct mid_call : if_must<seq<key<TAO_PEGTL_STRING("mid")>, _, one<'('>>, _, node_argument, _, comma, _, node_argument, _, close_paren> {};
+struct point_call : if_must<seq<key<TAO_PEGTL_STRING("point")>, _, one<'('>>, _, expr, _, comma, _, expr, _, comma, _, expr, _, close_paren> {};
+struct copy_of : name {};
+struct construction : sor<edge_call, centroid_call, mid_call, point_call, copy_of> {};
+struct shift : if_must<seq<_, one<'+'>>, _, expr> {};
+
+// Statements inside a rule.
+struct declared_name : name {};
+struct equals : one<'='> {};
+struct let_decl : if_must<kw_let, _, declared_name, _, equals, _, expr> {};
+struct node_decl : if_must<sor<kw_node, kw_aux>, _, declared_name, _, equals, _, construction, opt<shift>> {};
+struct face_corner : name {};
+struct face_decl : if_must<kw_face, _, face_corner, star<_, face_corner>> {};
+struct statement : sor<let_decl, node_decl, face_decl> {};
+struct skip_statement : seq<star<not_one<'\n', '}'>>, opt<eol>> {};
+struct statement_or_skip : sor<try_catch<must<statement>>, skip_statement> {};
+struct close_brace : one<'}'> {};
+struct open_brace : one<'{'> {};
+struct rule_body : if_must<open_brace, _, star<not_at<close_brace>, not_at<top_keyword>, not_at<eof>, statement_or_skip, _>, close_brace> {};
+
+// Top-level items.
+struct rule_name : name {};
+struct corner_name : name {};
+struct open_angle : one<'<'> {};
+struct close_angle : one<'>'> {};
+struct corner_list : if_must<open_angle, _, corner_name, star<_, corner_name>, _, close_angle> {};
+struct rule_decl : if_must<kw_rule, _, rule_name, _, corner_list, _, rule_body> {};
+struct param_decl : if_must<kw_param, _, declared_name, _, equals, _, expr> {};
+struct start_point : if_must<open_paren, _, expr, _, comma, _, expr, _, comma, _, expr, _, close_paren> {};
+struct start_face : if_must<kw_face, _, start_point, star<_, start_point>> {};
+struct start_body : if_must<open_brace, _, star<start_face, _>, close_brace> {};
+struct start_decl : if_must<kw_start, _, start_body> {};
+struct item : sor<param_decl, start_decl, rule_decl> {};
+struct skip_item : seq<until<eolf>, star<not_at<_, top_keyword>, not_at<eof>, until<eolf>>> {};
+struct item_or_skip : sor<try_catch<must<item>>, skip_item> {};
+struct file : seq<_, star<not_at<eof>, item_or_skip, _>, eof> {};
+
+}  // namespace anygeo::grammar

@@ -1,0 +1,74 @@
+#include "io/atomic_file.hpp"
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <stdexcept>
+#include <vector>
+
+namespace anygeo {
+
+AtomicFile::AtomicFile(std::string target) : target_(std::move(target)) {
+  const std::size_t slash = target_.rfind('/');
+  const std::string dir = slash == std::string::npos ? "" : target_.substr(0, slash + 1);
+  const std::string base = slash == std::string::npos ? target_ : target_.substr(slash + 1);
+  temporary_ = dir + "." + base + ".tmp-XXXXXX";
+  std::vector<char> name(temporary_.begin(), temporary_.end());
+  name.push_back('\0');
+  fd_ = mkstemp(name.data());
+  if (fd_ < 0) throw std::runtime_error(target_ + ": cannot create: " + std::strerror(errno));
+  temporary_ = name.data();
+  // mkstemp makes the file private; an output file should have the usual permissions.
+  const mode_t mask = umask(0);
+  umask(mask);
+  fchmod(fd_, 0666 & ~mask);
+}
+
+AtomicFile::~AtomicFile() {
+  if (fd_ >= 0) {
+    close(fd_);
+    unlink(temporary_.c_str());
+  }
+}
+
+void AtomicFile::fail(const char* what) {
+  const int error = errno;
+  close(fd_);
+  unlink(temporary_.c_str());
+  fd_ = -1;
+  throw std::runtime_error(target_ + ": " + what + ": " + std::strerror(error));
+}
+
+void AtomicFile::write(const void* data, std::size_t size) {
+  const char* p = static_cast<const char*>(data);
+  while (size > 0) {
+    const ssize_t n = ::write(fd_, p, size);
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      fail("cannot write");
+    }
+    p += n;
+    size -= static_cast<std::size_t>(n);
+  }
+}
+
+void AtomicFile::commit() {
+  if (close(fd_) != 0) {
+    const int error = errno;
+    unlink(temporary_.c_str());
+    fd_ = -1;
+    throw std::runtime_error(target_ + ": cannot write: " + std::strerror(error));
+  }
+  fd_ = -1;
+  if (std::rename(temporary_.c_str(), target_.c_str()) != 0) {
+    const int error = errno;
+    unlink(temporary_.c_str());
+    throw std::runtime_error(target_ + ": cannot rename the finished file into place: " + std::strerror(error));
+  }
+}
+
+}  // namespace anygeo

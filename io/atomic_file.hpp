@@ -1,0 +1,29 @@
+// An output file that appears whole or not at all: written to a temporary file beside the
+// target, then renamed over it. If anything fails before commit(), the temporary is removed.
+#pragma once
+
+#include <cstddef>
+#include <string>
+#include <string_view>
+
+namespace anygeo {
+
+class AtomicFile {
+ public:
+  explicit AtomicFile(std::string target);  // throws std::runtime_error naming the path and the reason
+  ~AtomicFile();
+  AtomicFile(const AtomicFile&) = delete;
+  AtomicFile& operator=(const AtomicFile&) = delete;
+
+  void write(const void* data, std::size_t size);
+  void write(std::string_view text) { write(text.data(), text.size()); }
+  void commit();
+
+ private:
+  [[noreturn]] void fail(const char* what);
+  std::string target_;
+  std::string temporary_;
+  int fd_ = -1;
+};
+
+}  // namespace anygeo

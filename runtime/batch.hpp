@@ -1,0 +1,60 @@
+// Faces as struct-of-arrays: a batch holds faces of one size, one lane per face, one plane of
+// floats per (corner, axis), so that a rule's instruction is a loop over contiguous lanes.
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <memory>
+
+#include "compiler/bytecode.hpp"
+#include "compiler/limits.hpp"
+
+namespace anygeo {
+
+// Lanes one instruction runs over. A power of two, as DuckDB's vectors are: large enough that
+// dispatch costs little per face, small enough that a rule's registers (O10 needs about 90) stay
+// in the core's L2 cache between instructions.
+inline constexpr std::size_t kVectorLanes = 512;
+
+class FaceBatch {
+ public:
+  explicit FaceBatch(int size = 0) : size_(size) {}
+
+  int size() const { return size_; }
+  std::size_t count() const { return count_; }
+  std::size_t capacity() const { return capacity_; }
+  int planes() const { return size_ * 3; }
+  // Plane p = corner*3 + axis holds that coordinate of every face in the batch.
+  float* plane(int p) { return data_.get() + static_cast<std::size_t>(p) * capacity_; }
+  const float* plane(int p) const { return data_.get() + static_cast<std::size_t>(p) * capacity_; }
+
+  // Keeps the faces; grows geometrically and never shrinks, since fresh pages are slow to touch.
+  void reserve(std::size_t faces);
+  void append(const Face& face);
+  // Copies faces [begin, begin+count) of another batch of the same size onto the end.
+  void append(const FaceBatch& from, std::size_t begin, std::size_t count);
+  // Marks `count` more lanes as filled, after a writer put them at count()..count()+count-1.
+  void grow(std::size_t count) { count_ += count; }
+  void drop_front(std::size_t count);
+  void clear() { count_ = 0; }
+
+ private:
+  int size_;
+  std::size_t count_ = 0;
+  std::size_t capacity_ = 0;
+  std::unique_ptr<float[]> data_;
+};
+
+// The faces of one generation, one batch per size.
+class Level {
+ public:
+  Level();
+  FaceBatch& operator[](int size) { return batches_[size]; }
+  const FaceBatch& operator[](int size) const { return batches_[size]; }
+  std::size_t face_count() const;
+
+ private:
+  std::array<FaceBatch, kMaxFaceSize + 1> batches_;
+};
+
+}  // namespace anygeo

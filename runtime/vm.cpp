@@ -1,0 +1,212 @@
+#include "runtime/vm.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+
+namespace anygeo {
+namespace {
+
+// One instruction's view of the machine: a pointer per register (corners point into the input
+// batch, the rest into scratch), the constants, the lane count, the next generation.
+struct Frame {
+  float* const* r;
+  const float* k;
+  std::size_t n;
+  Level* out;
+};
+
+using Operands = const std::uint32_t*;
+
+// The loops below are the whole runtime: each is written so that GCC vectorises it, with the
+// float32 operations exactly in the seed's order (the build forbids contraction into FMA).
+
+void exec_LOADK(const Frame& f, Operands o) { std::fill_n(f.r[o[0]], f.n, f.k[o[1]]); }
+void exec_MOVE(const Frame& f, Operands o) { std::memcpy(f.r[o[0]], f.r[o[1]], f.n * sizeof(float)); }
+
+void exec_NEG(const Frame& f, Operands o) {
+  float* __restrict d = f.r[o[0]];
+  const float* __restrict a = f.r[o[1]];
+  for (std::size_t i = 0; i < f.n; ++i) d[i] = -a[i];
+}
+
+void exec_SQRT(const Frame& f, Operands o) {
+  float* __restrict d = f.r[o[0]];
+  const float* __restrict a = f.r[o[1]];
+  for (std::size_t i = 0; i < f.n; ++i) d[i] = std::sqrt(a[i]);
+}
+
+template <typename Fn>
+void binary_rr(const Frame& f, Operands o, Fn fn) {
+  float* __restrict d = f.r[o[0]];
+  const float* __restrict a = f.r[o[1]];
+  const float* __restrict b = f.r[o[2]];
+  for (std::size_t i = 0; i < f.n; ++i) d[i] = fn(a[i], b[i]);
+}
+template <typename Fn>
+void binary_rk(const Frame& f, Operands o, Fn fn) {
+  float* __restrict d = f.r[o[0]];
+  const float* __restrict a = f.r[o[1]];
+  const float k = f.k[o[2]];
+  for (std::size_t i = 0; i < f.n; ++i) d[i] = fn(a[i], k);
+}
+template <typename Fn>
+void binary_kr(const Frame& f, Operands o, Fn fn) {
+  float* __restrict d = f.r[o[0]];
+  const float k = f.k[o[1]];
+  const float* __restrict a = f.r[o[2]];
+  for (std::size_t i = 0; i < f.n; ++i) d[i] = fn(k, a[i]);
+}
+
+constexpr auto add = [](float a, float b) { return a + b; };
+constexpr auto sub = [](float a, float b) { return a - b; };
+constexpr auto mul = [](float a, float b) { return a * b; };
+constexpr auto div = [](float a, float b) { return a / b; };
+
+void exec_ADD(const Frame& f, Operands o) { binary_rr(f, o, add); }
+void exec_SUB(const Frame& f, Operands o) { binary_rr(f, o, sub); }
+void exec_MUL(const Frame& f, Operands o) { binary_rr(f, o, mul); }
+void exec_DIV(const Frame& f, Operands o) { binary_rr(f, o, div); }
+void exec_ADDK(const Frame& f, Operands o) { binary_rk(f, o, add); }
+void exec_SUBK(const Frame& f, Operands o) { binary_rk(f, o, sub); }
+void exec_MULK(const Frame& f, Operands o) { binary_rk(f, o, mul); }
+void exec_DIVK(const Frame& f, Operands o) { binary_rk(f, o, div); }
+void exec_KSUB(const Frame& f, Operands o) { binary_kr(f, o, sub); }
+void exec_KDIV(const Frame& f, Operands o) { binary_kr(f, o, div); }
+
+void exec_LENGTH(const Frame& f, Operands o) {
+  float* __restrict d = f.r[o[0]];
+  const float *__restrict x = f.r[o[1]], *__restrict y = f.r[o[1] + 1], *__restrict z = f.r[o[1] + 2];
+  for (std::size_t i = 0; i < f.n; ++i) d[i] = std::sqrt(x[i] * x[i] + y[i] * y[i] + z[i] * z[i]);
+}
+
+void exec_LENGTH_XY(const Frame& f, Operands o) {
+  float* __restrict d = f.r[o[0]];
+  const float *__restrict x = f.r[o[1]], *__restrict y = f.r[o[1] + 1];
+  for (std::size_t i = 0; i < f.n; ++i) d[i] = std::sqrt(x[i] * x[i] + y[i] * y[i]);
+}
+
+// Processing's dist(a, b) squares b - a; the square of a - b is the same float.
+void exec_DISTANCE(const Frame& f, Operands o) {
+  float* __restrict d = f.r[o[0]];
+  const float *__restrict ax = f.r[o[1]], *__restrict ay = f.r[o[1] + 1], *__restrict az = f.r[o[1] + 2];
+  const float *__restrict bx = f.r[o[2]], *__restrict by = f.r[o[2] + 1], *__restrict bz = f.r[o[2] + 2];
+  for (std::size_t i = 0; i < f.n; ++i) {
+    const float dx = bx[i] - ax[i], dy = by[i] - ay[i], dz = bz[i] - az[i];
+    d[i] = std::sqrt(dx * dx + dy * dy + dz * dz);
+  }
+}
+
+void exec_DISTANCE_XY(const Frame& f, Operands o) {
+  float* __restrict d = f.r[o[0]];
+  const float *__restrict ax = f.r[o[1]], *__restrict ay = f.r[o[1] + 1];
+  const float *__restrict bx = f.r[o[2]], *__restrict by = f.r[o[2] + 1];
+  for (std::size_t i = 0; i < f.n; ++i) {
+    const float dx = bx[i] - ax[i], dy = by[i] - ay[i];
+    d[i] = std::sqrt(dx * dx + dy * dy);
+  }
+}
+
+void exec_COPY(const Frame& f, Operands o) {
+  for (std::uint32_t axis = 0; axis < 3; ++axis)
+    std::memcpy(f.r[o[0] + axis], f.r[o[1] + axis], f.n * sizeof(float));
+}
+
+// The seed's `w * A.x + (1 - w) * B.x`.
+void lerp(float* __restrict d, const float* __restrict a, const float* __restrict b, float w, std::size_t n) {
+  const float v = 1 - w;
+  for (std::size_t i = 0; i < n; ++i) d[i] = w * a[i] + v * b[i];
+}
+
+void exec_EDGEK(const Frame& f, Operands o) {
+  for (std::uint32_t axis = 0; axis < 3; ++axis)
+    lerp(f.r[o[0] + axis], f.r[o[1] + axis], f.r[o[2] + axis], f.k[o[3]], f.n);
+}
+
+void exec_EDGE(const Frame& f, Operands o) {
+  const float* __restrict w = f.r[o[3]];
+  for (std::uint32_t axis = 0; axis < 3; ++axis) {
+    float* __restrict d = f.r[o[0] + axis];
+    const float *__restrict a = f.r[o[1] + axis], *__restrict b = f.r[o[2] + axis];
+    for (std::size_t i = 0; i < f.n; ++i) d[i] = w[i] * a[i] + (1 - w[i]) * b[i];
+  }
+}
+
+// (A + B + ...) / count, summed left to right as the seed writes it.
+void exec_CENTROID(const Frame& f, Operands o) {
+  const std::uint32_t count = o[1];
+  const float divisor = static_cast<float>(count);
+  for (std::uint32_t axis = 0; axis < 3; ++axis) {
+    float* __restrict d = f.r[o[0] + axis];
+    const float* __restrict first = f.r[o[2] + axis];
+    if (count == 1) {
+      for (std::size_t i = 0; i < f.n; ++i) d[i] = first[i] / divisor;
+      continue;
+    }
+    const float* __restrict second = f.r[o[3] + axis];
+    for (std::size_t i = 0; i < f.n; ++i) d[i] = first[i] + second[i];
+    for (std::uint32_t j = 2; j < count; ++j) {
+      const float* __restrict next = f.r[o[2 + j] + axis];
+      for (std::size_t i = 0; i < f.n; ++i) d[i] += next[i];
+    }
+    for (std::size_t i = 0; i < f.n; ++i) d[i] /= divisor;
+  }
+}
+
+void exec_SHIFTZ(const Frame& f, Operands o) {
+  float* __restrict z = f.r[o[0] + 2];
+  const float* __restrict s = f.r[o[1]];
+  for (std::size_t i = 0; i < f.n; ++i) z[i] += s[i];
+}
+
+void exec_SHIFTZK(const Frame& f, Operands o) {
+  float* __restrict z = f.r[o[0] + 2];
+  const float s = f.k[o[1]];
+  for (std::size_t i = 0; i < f.n; ++i) z[i] += s;
+}
+
+void exec_EMIT(const Frame& f, Operands o) {
+  const std::uint32_t size = o[0];
+  FaceBatch& batch = (*f.out)[static_cast<int>(size)];
+  const std::size_t at = batch.count();
+  for (std::uint32_t c = 0; c < size; ++c)
+    for (std::uint32_t axis = 0; axis < 3; ++axis)
+      std::memcpy(batch.plane(static_cast<int>(c * 3 + axis)) + at, f.r[o[1 + c] + axis], f.n * sizeof(float));
+  batch.grow(f.n);
+}
+
+}  // namespace
+
+Vm::Vm(const Subdivision& subdivision) : subdivision_(subdivision) {
+  std::size_t temporaries = 0, registers = 0;
+  for (const RuleProgram& p : subdivision.rules) {
+    temporaries = std::max<std::size_t>(temporaries, p.register_count - 3 * p.size);
+    registers = std::max<std::size_t>(registers, p.register_count);
+  }
+  scratch_.reset(new float[std::max<std::size_t>(temporaries, 1) * kVectorLanes]);
+  registers_.resize(registers);
+}
+
+void Vm::expand(const FaceBatch& in, std::size_t begin, std::size_t count, Level& out) {
+  const RuleProgram& p = *subdivision_.rule(in.size());
+  const int corners = 3 * p.size;
+  for (int r = 0; r < corners; ++r) registers_[r] = const_cast<float*>(in.plane(r)) + begin;
+  for (int r = corners; r < p.register_count; ++r) registers_[r] = scratch_.get() + (r - corners) * kVectorLanes;
+
+  const Frame frame{registers_.data(), p.constants.data(), count, &out};
+  const std::uint32_t* pc = p.code.data();
+  const std::uint32_t* end = pc + p.code.size();
+  while (pc < end) {
+    const Op op = static_cast<Op>(*pc);
+    const std::uint32_t* operands = pc + 1;
+    switch (op) {
+#define ANYGEO_OPCODE_CASE(name, format, meaning) \
+  case Op::name: exec_##name(frame, operands); break;
+      ANYGEO_OPCODES(ANYGEO_OPCODE_CASE)
+#undef ANYGEO_OPCODE_CASE
+    }
+    pc += instruction_length(op, operands);
+  }
+}
+
+}  // namespace anygeo
