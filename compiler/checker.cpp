@@ -254,6 +254,8 @@ CheckedModule check(const ast::Module& module, const std::vector<ParamOverride>&
   CheckedModule out;
   Checker checker(diagnostics);
   checker.params(module, overrides, *out.globals);
+  if (module.rules.empty())
+    diagnostics.error(SourcePos{0, 1, 1}, "the file has no rules; a subdivision needs at least one: rule NAME <A B C> { ... }");
   checker.one_rule_per_size(module);
   for (const ast::Rule& r : module.rules) {
     out.rule_scopes.push_back(std::make_unique<Scope>(out.globals.get()));

@@ -4,6 +4,9 @@
 
 namespace anygeo {
 
+// Source lines longer than this are quoted in part.
+constexpr std::size_t kMaxQuotedLine = 120;
+
 void Diagnostics::error(SourcePos pos, std::string message) {
   list_.push_back({Severity::error, pos, std::move(message)});
   ++error_count_;
@@ -46,7 +49,17 @@ std::string Diagnostics::format() const {
     std::string_view line = source_->line(d.pos.line);
     out += fmt::format("{}:{}:{}: {}: {}\n", source_->name(), d.pos.line, d.pos.column, severity_name(d.severity),
                        d.message);
-    out += fmt::format("  {}\n  {}\n", line, caret_line(line, d.pos.column));
+    // A very long line is quoted as a window around the caret, so one diagnostic stays readable.
+    std::size_t column = d.pos.column;
+    std::string prefix, suffix;
+    if (line.size() > kMaxQuotedLine) {
+      const std::size_t from = column > kMaxQuotedLine / 2 ? column - kMaxQuotedLine / 2 : 0;
+      if (from > 0) prefix = "...";
+      if (from + kMaxQuotedLine < line.size()) suffix = "...";
+      line = line.substr(from, kMaxQuotedLine);
+      column = column - from + prefix.size();
+    }
+    out += fmt::format("  {}{}{}\n  {}\n", prefix, line, suffix, caret_line(std::string(prefix) + std::string(line), column));
   }
   return out;
 }

@@ -18,6 +18,7 @@ template <> inline constexpr const char* error_message<close_angle> = "expected 
 template <> inline constexpr const char* error_message<rule_body> = "expected '{' opening the rule's body";
 template <> inline constexpr const char* error_message<start_body> = "expected '{' opening the start shape";
 template <> inline constexpr const char* error_message<close_brace> = "expected '}'";
+template <> inline constexpr const char* error_message<close_rule> = "expected '}' closing the rule's body";
 template <> inline constexpr const char* error_message<equals> = "expected '='";
 template <> inline constexpr const char* error_message<expr> = "expected an expression";
 template <> inline constexpr const char* error_message<unary> = "expected an operand";

@@ -79,11 +79,12 @@ struct node_decl : if_must<sor<kw_node, kw_aux>, _, declared_name, _, equals, _,
 struct face_corner : name {};
 struct face_decl : if_must<kw_face, _, face_corner, star<_, face_corner>> {};
 struct statement : sor<let_decl, node_decl, face_decl> {};
-struct skip_statement : seq<star<not_one<'\n', '}'>>, opt<eol>> {};
+struct skip_statement : sor<seq<plus<not_one<'\n', '}'>>, opt<eol>>, eol> {};
 struct statement_or_skip : sor<try_catch<must<statement>>, skip_statement> {};
 struct close_brace : one<'}'> {};
 struct open_brace : one<'{'> {};
-struct rule_body : if_must<open_brace, _, star<not_at<close_brace>, not_at<top_keyword>, not_at<eof>, statement_or_skip, _>, close_brace> {};
+struct close_rule : one<'}'> {};
+struct rule_body : if_must<open_brace, _, star<not_at<close_brace>, not_at<top_keyword>, not_at<eof>, statement_or_skip, _>, close_rule> {};
 
 // Top-level items.
 struct rule_name : name {};
@@ -98,7 +99,8 @@ struct start_face : if_must<kw_face, _, start_point, star<_, start_point>> {};
 struct start_body : if_must<open_brace, _, star<start_face, _>, close_brace> {};
 struct start_decl : if_must<kw_start, _, start_body> {};
 struct item : sor<param_decl, start_decl, rule_decl> {};
-struct skip_item : seq<until<eolf>, star<not_at<_, top_keyword>, not_at<eof>, until<eolf>>> {};
+struct skip_line : sor<seq<plus<not_one<'\n'>>, opt<eol>>, eol> {};
+struct skip_item : seq<skip_line, star<not_at<_, top_keyword>, skip_line>> {};
 struct item_or_skip : sor<try_catch<must<item>>, skip_item> {};
 struct file : seq<_, star<not_at<eof>, item_or_skip, _>, eof> {};
 

@@ -1,1 +1,21 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
 
+add_executable(anygeo_tests
+  seed_transcription.cpp
+  support.cpp
+  grammar_test.cpp
+  counts_test.cpp
+  exactness_test.cpp
+  bytecode_test.cpp
+  diagnostics_test.cpp
+  runtime_test.cpp
+  writers_test.cpp
+  cli_test.cpp
+)
+target_link_libraries(anygeo_tests PRIVATE anygeo_core GTest::gtest_main)
+target_compile_definitions(anygeo_tests PRIVATE
+  ANYGEO_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  ANYGEO_RUN="$<TARGET_FILE:anygeo-run>")
+add_dependencies(anygeo_tests anygeo-run)
+gtest_discover_tests(anygeo_tests DISCOVERY_TIMEOUT 60)

@@ -1,0 +1,101 @@
+// anygeo-run as a user runs it.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <sstream>
+
+#include "tests/support.hpp"
+
+namespace anygeo {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string run(const std::string& arguments, int& status) {
+  std::string output;
+  status = test::run_command(std::string(ANYGEO_RUN) + " " + arguments, output);
+  return output;
+}
+
+class Cli : public testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("anygeo-cli-" + std::to_string(::getpid()));
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  std::string path(const std::string& name) const { return (dir_ / name).string(); }
+  std::string rules() const { return test::source_path("rules/q12_t9_p2_o10.rules"); }
+  fs::path dir_;
+};
+
+TEST_F(Cli, GenerationSevenAsObjHasTheSeedsFacesBySize) {
+  int status;
+  const std::string out = run(rules() + " -g 7 -o " + path("g7.obj"), status);
+  ASSERT_EQ(status, 0) << out;
+  std::istringstream obj(test::read_text(path("g7.obj")));
+  std::map<int, int> by_size;
+  std::string line;
+  while (std::getline(obj, line))
+    if (line.starts_with("f ")) ++by_size[static_cast<int>(std::count(line.begin(), line.end(), ' '))];
+  EXPECT_EQ(by_size, (std::map<int, int>{{3, 111384}, {4, 60408}, {5, 6624}, {8, 12280}}));
+}
+
+TEST_F(Cli, StatsReportTheSeedsNodeCount) {
+  int status;
+  const std::string out = run(rules() + " -g 7 --stats", status);
+  ASSERT_EQ(status, 0) << out;
+  EXPECT_NE(out.find(" 450161 "), std::string::npos) << out;
+  EXPECT_NE(out.find("generation 7: 190696 faces (111384 triangles, 60408 quads, 6624 pentagons, 12280 octagons)"),
+            std::string::npos)
+      << out;
+}
+
+TEST_F(Cli, ABadRuleFileGivesLocatedErrorsAndExitCodeOne) {
+  int status;
+  const std::string out = run(test::source_path("tests/diagnostics/syntax_errors.rules"), status);
+  EXPECT_EQ(status, 1);
+  EXPECT_NE(out.find("syntax_errors.rules:2:23: error: expected ','"), std::string::npos) << out;
+  EXPECT_NE(out.find("errors in"), std::string::npos) << out;
+}
+
+TEST_F(Cli, AnUnknownOutputFormatIsRefusedAndWritesNothing) {
+  int status;
+  const std::string out = run(rules() + " -g 2 -o " + path("g2.xyz"), status);
+  EXPECT_EQ(status, 1);
+  EXPECT_NE(out.find("unknown output format"), std::string::npos) << out;
+  EXPECT_TRUE(fs::is_empty(dir_));
+}
+
+TEST_F(Cli, AnOutputLargerThanMaxFacesIsRefusedBeforeAnyWork) {
+  int status;
+  const std::string out = run(rules() + " -g 6 --max-faces 1000 -o " + path("g6.obj"), status);
+  EXPECT_EQ(status, 1);
+  EXPECT_NE(out.find("generation 6 has 33560 faces, more than --max-faces 1000"), std::string::npos) << out;
+  EXPECT_TRUE(fs::is_empty(dir_));
+}
+
+TEST_F(Cli, AnUnknownDefineAndAMissingFileAreErrors) {
+  int status;
+  std::string out = run(rules() + " -D nope=1", status);
+  EXPECT_EQ(status, 1);
+  EXPECT_NE(out.find("-D nope: the file has no parameter 'nope' (its parameters: w1, w2, half)"), std::string::npos)
+      << out;
+  out = run(path("absent.rules"), status);
+  EXPECT_EQ(status, 1);
+  EXPECT_NE(out.find("absent.rules: cannot open: No such file or directory"), std::string::npos) << out;
+  out = run(rules() + " -D w1=abc", status);
+  EXPECT_EQ(status, 2);
+  EXPECT_NE(out.find("must be a finite float32 number"), std::string::npos) << out;
+}
+
+TEST_F(Cli, DumpPrintsEachRulesBytecode) {
+  int status;
+  const std::string out = run(rules() + " --dump", status);
+  ASSERT_EQ(status, 0) << out;
+  for (const char* rule : {"rule Q12 (4 corners)", "rule T9 (3 corners)", "rule P2 (5 corners)", "rule O10 (8 corners)"})
+    EXPECT_NE(out.find(rule), std::string::npos) << out;
+}
+
+}  // namespace
+}  // namespace anygeo

@@ -1,0 +1,86 @@
+// The scheduler and VM on small rules: unmatched faces, per-face weights, slices of every length.
+#include <gtest/gtest.h>
+
+#include <bit>
+
+#include "runtime/stats.hpp"
+#include "runtime/vm.hpp"
+#include "tests/support.hpp"
+
+namespace anygeo {
+namespace {
+
+float value(std::uint32_t bits) { return std::bit_cast<float>(bits); }
+
+// A triangle rule whose children are a triangle and a quad, and no quad rule.
+const char* kTriangleOnly =
+    "start { face (0, 0, 0) (1, 0, 0) (0, 1, 0) }\n"
+    "rule T <A B C> { node m = mid(A, B)  face A m C  face m B C A }\n";
+
+TEST(Runtime, FacesOfASizeWithoutARuleAreCarriedUnchangedByDefault) {
+  const Subdivision s = test::compile_text(kTriangleOnly);
+  const auto g1 = test::run_generation(s, 1);
+  const auto g3 = test::run_generation(s, 3);
+  // g1: 1 triangle + 1 quad; each later generation splits the triangle again and keeps the quads.
+  ASSERT_EQ(g1.size(), 2u);
+  ASSERT_EQ(g3.size(), 4u);
+  std::size_t quads = 0;
+  for (const auto& f : g3) quads += f[0] == 4;
+  EXPECT_EQ(quads, 3u);
+  // The first quad of generation 1 is still there, bit for bit, in generation 3.
+  for (const auto& f : g1)
+    if (f[0] == 4) EXPECT_NE(std::find(g3.begin(), g3.end(), f), g3.end());
+}
+
+TEST(Runtime, FacesOfASizeWithoutARuleAreDroppedWhenAsked) {
+  const Subdivision s = test::compile_text(kTriangleOnly);
+  const auto g3 = test::run_generation(s, 3, Unmatched::drop);
+  ASSERT_EQ(g3.size(), 2u);  // g1 keeps its quad, g2 drops it; each triangle makes one of each
+}
+
+TEST(Runtime, APerFaceWeightIsComputedForEachFaceSeparately) {
+  const Subdivision s = test::compile_text(
+      "start { face (0, 0, 0) (1, 0, 0) (0, 1, 0)  face (0, 0, 0) (2, 0, 0) (0, 1, 0) }\n"
+      "rule T <A B C> { let w = B.x / 4  node p = edge(A, B, w)  face p B C }\n");
+  const auto g1 = test::sorted(test::run_generation(s, 1));
+  ASSERT_EQ(g1.size(), 2u);
+  // p.x = w*A.x + (1-w)*B.x with A.x = 0: (1 - 0.25) * 1 and (1 - 0.5) * 2.
+  EXPECT_EQ(value(g1[0][1]), 0.75f);
+  EXPECT_EQ(value(g1[1][1]), 1.0f);
+}
+
+TEST(Runtime, EverySliceLengthGivesTheSameFacesAsOneFaceAtATime) {
+  // 1 + 3 + 9 + ... triangles: generation 7 has 2187 faces, several vectors and a ragged tail.
+  const char* rules =
+      "start { face (0.1, 0.2, 0) (1, 0, 0) (0, 1, 0.5) }\n"
+      "rule T <A B C> { let s = length_xy(A) / 10  node c = centroid(A, B, C) + s\n"
+      "  face A B c  face B C c  face C A c }\n";
+  const Subdivision s = test::compile_text(rules);
+  const auto all = test::sorted(test::run_generation(s, 7));
+  ASSERT_EQ(all.size(), 2187u);
+  // The same generation reached from each face of generation 1 separately.
+  std::vector<test::FaceRecord> pieces;
+  for (const auto& f : test::run_generation(s, 1)) {
+    Subdivision one = test::compile_text(rules);
+    one.start = {Face{}};
+    for (int c = 0; c < 3; ++c) one.start[0].push_back({value(f[1 + 3 * c]), value(f[2 + 3 * c]), value(f[3 + 3 * c])});
+    for (auto& r : test::run_generation(one, 6)) pieces.push_back(std::move(r));
+  }
+  EXPECT_TRUE(test::sorted(pieces) == all);
+}
+
+TEST(Runtime, StatsFollowTheSeedsAreaFormulaForTheUnitQuad) {
+  const Subdivision s = test::compile_file("rules/q12_t9_p2_o10.rules");
+  Vm vm(s);
+  Scheduler scheduler(s, vm, RunOptions{1});
+  StatsSink stats(s, 1, Unmatched::keep);
+  scheduler.run(stats);
+  const auto& g = stats.finish(scheduler.seconds_per_generation());
+  EXPECT_EQ(g[0].min_area, 1.0f);
+  EXPECT_EQ(g[0].max_perimeter, 4.0f);
+  EXPECT_EQ(g[0].min_jaggedness, 4.0f);
+  EXPECT_GT(g[1].max_area, g[1].min_area);
+}
+
+}  // namespace
+}  // namespace anygeo

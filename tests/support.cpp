@@ -1,0 +1,92 @@
+#include "tests/support.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <bit>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <sys/wait.h>
+
+#include "runtime/vm.hpp"
+
+namespace anygeo::test {
+
+std::string source_path(const std::string& relative) { return std::string(ANYGEO_SOURCE_DIR) + "/" + relative; }
+
+std::string read_text(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return std::move(s).str();
+}
+
+Subdivision compile_text(const std::string& text, const std::vector<ParamOverride>& overrides) {
+  Source source("test.rules", text);
+  Diagnostics diagnostics(&source);
+  auto sub = compile(source, overrides, diagnostics);
+  EXPECT_TRUE(sub.has_value()) << diagnostics.format();
+  return sub ? std::move(*sub) : Subdivision{};
+}
+
+Subdivision compile_file(const std::string& relative_path) {
+  Source source = Source::read_file(source_path(relative_path));
+  Diagnostics diagnostics(&source);
+  auto sub = compile(source, {}, diagnostics);
+  EXPECT_TRUE(sub.has_value()) << diagnostics.format();
+  return sub ? std::move(*sub) : Subdivision{};
+}
+
+std::string diagnostics_of(const std::string& name, const std::string& text,
+                           const std::vector<ParamOverride>& overrides) {
+  Source source(name, text);
+  Diagnostics diagnostics(&source);
+  compile(source, overrides, diagnostics);
+  return diagnostics.format();
+}
+
+namespace {
+class CollectSink final : public FaceSink {
+ public:
+  CollectSink(int generation, std::vector<FaceRecord>& out) : generation_(generation), out_(out) {}
+  void consume(int generation, const FaceBatch& batch, std::size_t begin, std::size_t count) override {
+    if (generation != generation_) return;
+    for (std::size_t i = begin; i < begin + count; ++i) {
+      FaceRecord r{static_cast<std::uint32_t>(batch.size())};
+      for (int p = 0; p < batch.planes(); ++p) r.push_back(std::bit_cast<std::uint32_t>(batch.plane(p)[i]));
+      out_.push_back(std::move(r));
+    }
+  }
+
+ private:
+  int generation_;
+  std::vector<FaceRecord>& out_;
+};
+}  // namespace
+
+std::vector<FaceRecord> run_generation(const Subdivision& subdivision, int generation, Unmatched unmatched) {
+  std::vector<FaceRecord> faces;
+  CollectSink sink(generation, faces);
+  Vm vm(subdivision);
+  Scheduler scheduler(subdivision, vm, RunOptions{generation, unmatched});
+  scheduler.run(sink);
+  return faces;
+}
+
+std::vector<FaceRecord> sorted(std::vector<FaceRecord> faces) {
+  std::sort(faces.begin(), faces.end());
+  return faces;
+}
+
+int run_command(const std::string& command, std::string& output) {
+  output.clear();
+  FILE* pipe = popen((command + " 2>&1").c_str(), "r");
+  if (!pipe) return -1;
+  char buffer[4096];
+  while (std::size_t n = std::fread(buffer, 1, sizeof buffer, pipe)) output.append(buffer, n);
+  const int status = pclose(pipe);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+}  // namespace anygeo::test

@@ -1,0 +1,33 @@
+// Helpers shared by the tests: compiling rule text, running it, and faces as comparable records.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "compiler/compiler.hpp"
+#include "runtime/scheduler.hpp"
+
+namespace anygeo::test {
+
+std::string source_path(const std::string& relative);  // inside the repository
+std::string read_text(const std::string& path);
+
+// Compiles, failing the test (with the diagnostics) on any error.
+Subdivision compile_text(const std::string& text, const std::vector<ParamOverride>& overrides = {});
+Subdivision compile_file(const std::string& relative_path);
+// The diagnostics of compiling `text`, as printed, under the file name `name`.
+std::string diagnostics_of(const std::string& name, const std::string& text,
+                           const std::vector<ParamOverride>& overrides = {});
+
+// A face as its raw float32 bits: size, then x y z per corner. Sorted vectors of these compare
+// two runs as multisets, whatever order each produced its faces in.
+using FaceRecord = std::vector<std::uint32_t>;
+std::vector<FaceRecord> run_generation(const Subdivision& subdivision, int generation,
+                                       Unmatched unmatched = Unmatched::keep);
+std::vector<FaceRecord> sorted(std::vector<FaceRecord> faces);
+
+// Runs a command, returning its exit status and what it printed on stdout and stderr together.
+int run_command(const std::string& command, std::string& output);
+
+}  // namespace anygeo::test

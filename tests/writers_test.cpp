@@ -1,0 +1,152 @@
+// OBJ and PLY read back by readers written here from the formats' specifications (independent
+// of the writers), and output files that appear whole or not at all.
+#include <gtest/gtest.h>
+
+#include <bit>
+#include <charconv>
+#include <cstring>
+#include <filesystem>
+#include <sstream>
+
+#include "io/mesh_writers.hpp"
+#include "runtime/vm.hpp"
+#include "tests/support.hpp"
+
+namespace anygeo {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct ReadMesh {
+  std::vector<std::array<float, 3>> vertices;
+  std::vector<std::vector<std::uint32_t>> faces;  // 0-based
+};
+
+ReadMesh read_obj(const std::string& path) {
+  ReadMesh m;
+  std::istringstream in(test::read_text(path));
+  std::string line;
+  while (std::getline(in, line)) {
+    std::istringstream words(line);
+    std::string tag;
+    words >> tag;
+    if (tag == "v") {
+      std::array<float, 3> v;
+      for (float& c : v) {
+        std::string word;
+        words >> word;
+        std::from_chars(word.data(), word.data() + word.size(), c);
+      }
+      m.vertices.push_back(v);
+    } else if (tag == "f") {
+      auto& f = m.faces.emplace_back();
+      std::uint32_t i;
+      while (words >> i) f.push_back(i - 1);
+    }
+  }
+  return m;
+}
+
+ReadMesh read_ply(const std::string& path) {
+  const std::string bytes = test::read_text(path);
+  const std::size_t end = bytes.find("end_header\n");
+  EXPECT_NE(end, std::string::npos);
+  std::istringstream header(bytes.substr(0, end));
+  std::string line;
+  std::size_t vertices = 0, faces = 0;
+  while (std::getline(header, line)) {
+    std::istringstream w(line);
+    std::string a, b;
+    w >> a >> b;
+    if (a == "format") EXPECT_EQ(b, "binary_little_endian");
+    if (a == "element" && b == "vertex") w >> vertices;
+    if (a == "element" && b == "face") w >> faces;
+  }
+  ReadMesh m;
+  const char* p = bytes.data() + end + std::strlen("end_header\n");
+  m.vertices.resize(vertices);
+  std::memcpy(m.vertices.data(), p, vertices * 12);
+  p += vertices * 12;
+  for (std::size_t f = 0; f < faces; ++f) {
+    const auto n = static_cast<unsigned char>(*p++);
+    auto& face = m.faces.emplace_back(n);
+    std::memcpy(face.data(), p, n * 4);
+    p += n * 4;
+  }
+  EXPECT_EQ(p, bytes.data() + bytes.size());
+  return m;
+}
+
+// The faces of a read mesh as records, to compare with what the runtime made.
+std::vector<test::FaceRecord> records(const ReadMesh& m) {
+  std::vector<test::FaceRecord> out;
+  for (const auto& f : m.faces) {
+    test::FaceRecord r{static_cast<std::uint32_t>(f.size())};
+    for (std::uint32_t i : f)
+      for (float c : m.vertices.at(i)) r.push_back(std::bit_cast<std::uint32_t>(c));
+    out.push_back(std::move(r));
+  }
+  return out;
+}
+
+Mesh mesh_of_generation(const Subdivision& s, int g) {
+  MeshSink sink(g);
+  Vm vm(s);
+  Scheduler(s, vm, RunOptions{g}).run(sink);
+  return sink.mesh();
+}
+
+class Writers : public testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("anygeo-writers-" + std::to_string(::getpid()));
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  std::string path(const std::string& name) const { return (dir_ / name).string(); }
+  fs::path dir_;
+};
+
+TEST_F(Writers, AnObjFileReadsBackToTheSameFacesBitForBitWithSharedCornersWelded) {
+  const Subdivision s = test::compile_file("rules/q12_t9_p2_o10.rules");
+  const Mesh mesh = mesh_of_generation(s, 4);
+  AtomicFile file(path("g4.obj"));
+  write_obj(mesh, file, "test");
+  const ReadMesh read = read_obj(path("g4.obj"));
+  EXPECT_EQ(read.faces.size(), 1028u);
+  EXPECT_LT(read.vertices.size(), 3816u);  // corners shared by neighbours are written once
+  EXPECT_EQ(test::sorted(records(read)), test::sorted(test::run_generation(s, 4)));
+}
+
+TEST_F(Writers, APlyFileReadsBackToTheSameFacesBitForBit) {
+  const Subdivision s = test::compile_file("rules/q12_t9_p2_o10.rules");
+  const Mesh mesh = mesh_of_generation(s, 3);
+  AtomicFile file(path("g3.ply"));
+  write_ply(mesh, file, "test");
+  const ReadMesh read = read_ply(path("g3.ply"));
+  EXPECT_EQ(read.faces.size(), 172u);
+  EXPECT_EQ(test::sorted(records(read)), test::sorted(test::run_generation(s, 3)));
+}
+
+TEST_F(Writers, AFileThatIsNotCommittedLeavesNothingBehind) {
+  {
+    AtomicFile file(path("never.obj"));
+    file.write("v 0 0 0\n");
+  }
+  EXPECT_TRUE(fs::is_empty(dir_));
+}
+
+TEST_F(Writers, AnUnwritablePathFailsWithTheReasonBeforeAnythingIsWritten) {
+  try {
+    AtomicFile file(path("missing/dir/out.obj"));
+    FAIL() << "expected an error";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("missing/dir/out.obj: cannot create: No such file or directory"),
+              std::string::npos)
+        << e.what();
+  }
+  EXPECT_TRUE(fs::is_empty(dir_));
+}
+
+}  // namespace
+}  // namespace anygeo
