@@ -1,1 +1,6 @@
+add_library(anygeo_hand_kernel STATIC hand_kernel.cpp)
+target_link_libraries(anygeo_hand_kernel PUBLIC anygeo_core)
 
+add_executable(bench_sub43 bench_sub43.cpp)
+target_link_libraries(bench_sub43 PRIVATE anygeo_hand_kernel)
+target_compile_definitions(bench_sub43 PRIVATE ANYGEO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -13,6 +13,16 @@
 
 namespace anygeo {
 
+// Where a node lives while its rule runs: a node that is a corner of some child face is computed
+// straight into that child's slot in the next generation's batch (its "home"), so emitting that
+// face copies nothing for it. Child k of size s lands at lanes count + k*n of batch s.
+struct NodeHome {
+  std::uint32_t reg;    // the node's first register
+  std::uint32_t size;   // the child face's size
+  std::uint32_t child;  // which child of that size, in statement order
+  std::uint32_t corner;
+};
+
 struct RuleProgram {
   std::string name;
   int size = 0;  // corners of the faces it applies to
@@ -22,6 +32,7 @@ struct RuleProgram {
   int register_count = 0;
   std::vector<std::string> register_names;  // "A.x", "ab1.z", "s", "t3": for the disassembler
   std::vector<std::size_t> instruction_lines;  // source line of each instruction, in code order
+  std::vector<NodeHome> homes;
   std::array<int, kMaxFaceSize + 1> children_by_size{};
   int children = 0;
   // The seed's allNodes grows by this much per application: a copy of every corner, plus every

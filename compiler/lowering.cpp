@@ -1,7 +1,9 @@
 #include "compiler/lowering.hpp"
 
 #include <bit>
+#include <optional>
 #include <unordered_map>
+#include <unordered_set>
 
 #include <fmt/format.h>
 
@@ -149,20 +151,36 @@ class RuleLowering {
   void lower(const ast::NodeDecl& n) {
     const ast::Construction& c = n.value;
     const std::uint32_t dst = allocate_node(n.name.text);
+    // The shift is evaluated first (it cannot depend on the node being built), so that the common
+    // `edge(...) + s` and `centroid(...) + s` fuse into one instruction.
+    std::optional<Value> shift;
+    if (n.shift) shift = value(*n.shift);
+    const bool fuse = shift && !shift->is_constant;
     using Kind = ast::Construction::Kind;
     switch (c.kind) {
       case Kind::copy: emit(Op::COPY, {dst, node_.at(c.nodes[0].text)}, c.pos); break;
       case Kind::edge: {
         Value w = value(*c.scalars[0]);
         const std::uint32_t a = node_.at(c.nodes[0].text), b = node_.at(c.nodes[1].text);
-        if (w.is_constant)
+        if (w.is_constant && fuse) {
+          emit(Op::EDGEKS, {dst, a, b, constant(w.constant), shift->reg}, c.pos);
+          shift.reset();
+        } else if (w.is_constant) {
           emit(Op::EDGEK, {dst, a, b, constant(w.constant)}, c.pos);
-        else
+        } else {
           emit(Op::EDGE, {dst, a, b, w.reg}, c.pos);
+        }
         break;
       }
       case Kind::centroid:
-      case Kind::mid: emit_variadic(Op::CENTROID, {dst}, c.nodes, c.pos); break;
+      case Kind::mid:
+        if (fuse) {
+          emit_variadic(Op::CENTROIDS, {dst, shift->reg}, c.nodes, c.pos);
+          shift.reset();
+        } else {
+          emit_variadic(Op::CENTROID, {dst}, c.nodes, c.pos);
+        }
+        break;
       case Kind::point:
         for (std::uint32_t axis = 0; axis < 3; ++axis) {
           Value v = value(*c.scalars[axis]);
@@ -173,18 +191,23 @@ class RuleLowering {
         }
         break;
     }
-    if (n.shift) {
-      Value s = value(*n.shift);
-      if (s.is_constant)
-        emit(Op::SHIFTZK, {dst, constant(s.constant)}, n.shift->pos);
+    if (shift) {
+      if (shift->is_constant)
+        emit(Op::SHIFTZK, {dst, constant(shift->constant)}, n.shift->pos);
       else
-        emit(Op::SHIFTZ, {dst, s.reg}, n.shift->pos);
+        emit(Op::SHIFTZ, {dst, shift->reg}, n.shift->pos);
     }
     node_[n.name.text] = dst;
     ++p_.nodes_per_application;
   }
 
   void lower(const ast::FaceDecl& f) {
+    const auto size = static_cast<std::uint32_t>(f.corners.size());
+    for (std::uint32_t c = 0; c < size; ++c) {
+      const std::uint32_t reg = node_.at(f.corners[c].text);
+      if (reg >= static_cast<std::uint32_t>(3 * p_.size) && homed_.insert(reg).second)
+        p_.homes.push_back({reg, size, static_cast<std::uint32_t>(p_.children_by_size[size]), c});
+    }
     emit_variadic(Op::EMIT, {}, f.corners, f.pos);
     ++p_.children_by_size[f.corners.size()];
     ++p_.children;
@@ -196,6 +219,7 @@ class RuleLowering {
   std::unordered_map<std::string, std::uint32_t> node_;    // first register of each node
   std::unordered_map<std::string, std::uint32_t> scalar_;  // register of each run-time let
   std::unordered_map<std::uint32_t, std::uint32_t> constant_index_;
+  std::unordered_set<std::uint32_t> homed_;
 };
 
 }  // namespace

@@ -37,7 +37,9 @@ namespace anygeo {
   X(COPY, "nn", "N = M")                                                             \
   X(EDGE, "nnnr", "N = w*A + (1-w)*B, per coordinate, w a register")                 \
   X(EDGEK, "nnnk", "N = w*A + (1-w)*B, per coordinate, w a constant")                \
+  X(EDGEKS, "nnnkr", "EDGEK, then N.z = N.z + s, in one pass")                       \
   X(CENTROID, "n*", "N = (A + B + ...)/count, per coordinate, summed left to right") \
+  X(CENTROIDS, "nr*", "CENTROID, then N.z = N.z + s, in one pass")                   \
   X(SHIFTZ, "nr", "N.z = N.z + s")                                                   \
   X(SHIFTZK, "nk", "N.z = N.z + k")                                                  \
   X(EMIT, "*", "append the face (A B ...) to the next generation's batch of its size")

@@ -8,11 +8,13 @@ namespace anygeo {
 void FaceBatch::reserve(std::size_t faces) {
   if (faces <= capacity_) return;
   const std::size_t capacity = std::max({faces, capacity_ * 2, kVectorLanes});
-  std::unique_ptr<float[]> data(new float[capacity * static_cast<std::size_t>(planes())]);
+  const std::size_t stride = (capacity + kPlanePadding - 1) / kPlanePadding * kPlanePadding + kPlanePadding;
+  std::unique_ptr<float[]> data(new float[stride * static_cast<std::size_t>(planes())]);
   for (int p = 0; p < planes(); ++p)
-    std::memcpy(data.get() + p * capacity, data_.get() + p * capacity_, count_ * sizeof(float));
+    std::memcpy(data.get() + p * stride, data_.get() + p * stride_, count_ * sizeof(float));
   data_ = std::move(data);
   capacity_ = capacity;
+  stride_ = stride;
 }
 
 void FaceBatch::append(const Face& face) {

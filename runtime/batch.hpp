@@ -14,7 +14,12 @@ namespace anygeo {
 // Lanes one instruction runs over. A power of two, as DuckDB's vectors are: large enough that
 // dispatch costs little per face, small enough that a rule's registers (O10 needs about 90) stay
 // in the core's L2 cache between instructions.
-inline constexpr std::size_t kVectorLanes = 512;
+inline constexpr std::size_t kVectorLanes = 1024;
+
+// Planes are this many floats (one cache line) further apart than their capacity needs: with a
+// power-of-two stride, the 24 planes of an octagon would all fall into the same cache sets, and a
+// loop touching every corner at once (a hand-written rule, the face measures) would evict itself.
+inline constexpr std::size_t kPlanePadding = 16;
 
 class FaceBatch {
  public:
@@ -25,8 +30,8 @@ class FaceBatch {
   std::size_t capacity() const { return capacity_; }
   int planes() const { return size_ * 3; }
   // Plane p = corner*3 + axis holds that coordinate of every face in the batch.
-  float* plane(int p) { return data_.get() + static_cast<std::size_t>(p) * capacity_; }
-  const float* plane(int p) const { return data_.get() + static_cast<std::size_t>(p) * capacity_; }
+  float* plane(int p) { return data_.get() + static_cast<std::size_t>(p) * stride_; }
+  const float* plane(int p) const { return data_.get() + static_cast<std::size_t>(p) * stride_; }
 
   // Keeps the faces; grows geometrically and never shrinks, since fresh pages are slow to touch.
   void reserve(std::size_t faces);
@@ -42,6 +47,7 @@ class FaceBatch {
   int size_;
   std::size_t count_ = 0;
   std::size_t capacity_ = 0;
+  std::size_t stride_ = 0;  // floats from one plane to the next
   std::unique_ptr<float[]> data_;
 };
 

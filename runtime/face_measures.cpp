@@ -13,9 +13,9 @@ inline float determinant(float a, float b, float c, float d, float e, float f) {
 }
 
 struct Corner {
-  const float* __restrict x;
-  const float* __restrict y;
-  const float* __restrict z;
+  const float* x;
+  const float* y;
+  const float* z;
 };
 
 Corner corner(const FaceBatch& batch, std::size_t begin, int c) {
@@ -24,14 +24,21 @@ Corner corner(const FaceBatch& batch, std::size_t begin, int c) {
 
 // Adds (or stores, for the first triangle) the area of triangle (a b c) to every lane: the seed
 // sums its triangles left to right, and 0 + t is t exactly.
-void add_triangle_area(Corner a, Corner b, Corner c, std::size_t n, float* __restrict out, bool first) {
+template <bool First>
+void triangle_area(Corner a, Corner b, Corner c, std::size_t n, float* __restrict out) {
+  const float *__restrict ax = a.x, *__restrict ay = a.y, *__restrict az = a.z;
+  const float *__restrict bx = b.x, *__restrict by = b.y, *__restrict bz = b.z;
+  const float *__restrict cx = c.x, *__restrict cy = c.y, *__restrict cz = c.z;
   for (std::size_t i = 0; i < n; ++i) {
-    const float dxy = determinant(a.x[i], b.x[i], c.x[i], a.y[i], b.y[i], c.y[i]);
-    const float dyz = determinant(a.y[i], b.y[i], c.y[i], a.z[i], b.z[i], c.z[i]);
-    const float dzx = determinant(a.z[i], b.z[i], c.z[i], a.x[i], b.x[i], c.x[i]);
+    const float dxy = determinant(ax[i], bx[i], cx[i], ay[i], by[i], cy[i]);
+    const float dyz = determinant(ay[i], by[i], cy[i], az[i], bz[i], cz[i]);
+    const float dzx = determinant(az[i], bz[i], cz[i], ax[i], bx[i], cx[i]);
     const float t = .5f * std::sqrt(dxy * dxy + dyz * dyz + dzx * dzx);
-    out[i] = first ? t : out[i] + t;
+    out[i] = First ? t : out[i] + t;
   }
+}
+void add_triangle_area(Corner a, Corner b, Corner c, std::size_t n, float* out, bool first) {
+  first ? triangle_area<true>(a, b, c, n, out) : triangle_area<false>(a, b, c, n, out);
 }
 
 }  // namespace
@@ -56,8 +63,10 @@ void face_areas(const FaceBatch& batch, std::size_t begin, std::size_t n, float*
 void face_perimeters(const FaceBatch& batch, std::size_t begin, std::size_t n, float* __restrict out) {
   for (int k = 0; k < batch.size(); ++k) {
     const Corner a = corner(batch, begin, k), b = corner(batch, begin, (k + 1) % batch.size());
+    const float *__restrict ax = a.x, *__restrict ay = a.y, *__restrict az = a.z;
+    const float *__restrict bx = b.x, *__restrict by = b.y, *__restrict bz = b.z;
     for (std::size_t i = 0; i < n; ++i) {
-      const float dx = b.x[i] - a.x[i], dy = b.y[i] - a.y[i], dz = b.z[i] - a.z[i];
+      const float dx = bx[i] - ax[i], dy = by[i] - ay[i], dz = bz[i] - az[i];
       const float d = std::sqrt(dx * dx + dy * dy + dz * dz);
       out[i] = k == 0 ? d : out[i] + d;
     }

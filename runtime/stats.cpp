@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+
 #include "runtime/face_measures.hpp"
 
 namespace anygeo {
@@ -18,11 +20,42 @@ StatsSink::StatsSink(const Subdivision& subdivision, int generations, Unmatched 
       measure_geometry_(measure_geometry),
       stats_(generations + 1),
       area_(kVectorLanes),
-      perimeter_(kVectorLanes) {}
+      perimeter_(kVectorLanes),
+      jaggedness_(kVectorLanes) {}
 
-// Processing's min(a, b) is (a < b) ? a : b and max(a, b) is (a > b) ? a : b; kept for NaN's sake.
+// Processing's min(a, b) is (a < b) ? a : b and max(a, b) is (a > b) ? a : b, folded left to
+// right over the faces. Where a block holds no NaN the fold does not depend on the order: the
+// measures are never -0 (square roots, sums and quotients of non-negative floats), so equal
+// values are equal bits. Such blocks are folded in parallel lanes; a block with a NaN is folded
+// one value at a time, exactly as the seed would.
 static float seed_min(float a, float b) { return a < b ? a : b; }
 static float seed_max(float a, float b) { return a > b ? a : b; }
+
+static void fold_extremes(const float* __restrict v, std::size_t n, float& lo, float& hi) {
+  constexpr std::size_t kLanes = 16;
+  std::size_t i = 0;
+  int nans = 0;
+  for (std::size_t k = 0; k < n; ++k) nans += v[k] != v[k];
+  if (nans == 0) {
+    float lanes_lo[kLanes], lanes_hi[kLanes];
+    for (std::size_t j = 0; j < kLanes; ++j) lanes_lo[j] = lo, lanes_hi[j] = hi;
+    for (; i + kLanes <= n; i += kLanes) {
+      const float* __restrict block = v + i;
+      for (std::size_t j = 0; j < kLanes; ++j) {
+        lanes_lo[j] = block[j] < lanes_lo[j] ? block[j] : lanes_lo[j];
+        lanes_hi[j] = block[j] > lanes_hi[j] ? block[j] : lanes_hi[j];
+      }
+    }
+    for (std::size_t j = 0; j < kLanes; ++j) {
+      lo = seed_min(lo, lanes_lo[j]);
+      hi = seed_max(hi, lanes_hi[j]);
+    }
+  }
+  for (; i < n; ++i) {
+    lo = seed_min(lo, v[i]);
+    hi = seed_max(hi, v[i]);
+  }
+}
 
 void StatsSink::consume(int generation, const FaceBatch& batch, std::size_t begin, std::size_t count) {
   GenerationStats& s = stats_[generation];
@@ -34,15 +67,10 @@ void StatsSink::consume(int generation, const FaceBatch& batch, std::size_t begi
     const std::size_t n = std::min(kVectorLanes, begin + count - at);
     face_areas(batch, at, n, area_.data());
     face_perimeters(batch, at, n, perimeter_.data());
-    for (std::size_t i = 0; i < n; ++i) {
-      const float area = area_[i], perimeter = perimeter_[i], jaggedness = perimeter / area;
-      s.min_area = seed_min(s.min_area, area);
-      s.max_area = seed_max(s.max_area, area);
-      s.min_perimeter = seed_min(s.min_perimeter, perimeter);
-      s.max_perimeter = seed_max(s.max_perimeter, perimeter);
-      s.min_jaggedness = seed_min(s.min_jaggedness, jaggedness);
-      s.max_jaggedness = seed_max(s.max_jaggedness, jaggedness);
-    }
+    for (std::size_t i = 0; i < n; ++i) jaggedness_[i] = perimeter_[i] / area_[i];
+    fold_extremes(area_.data(), n, s.min_area, s.max_area);
+    fold_extremes(perimeter_.data(), n, s.min_perimeter, s.max_perimeter);
+    fold_extremes(jaggedness_.data(), n, s.min_jaggedness, s.max_jaggedness);
   }
 }
 

@@ -39,7 +39,7 @@ class StatsSink final : public FaceSink {
   Unmatched unmatched_;
   bool measure_geometry_;
   std::vector<GenerationStats> stats_;
-  std::vector<float> area_, perimeter_;
+  std::vector<float> area_, perimeter_, jaggedness_;
 };
 
 // The seed's allNodes grows by this much when a face of `size` corners is replaced.

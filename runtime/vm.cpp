@@ -112,15 +112,26 @@ void exec_COPY(const Frame& f, Operands o) {
     std::memcpy(f.r[o[0] + axis], f.r[o[1] + axis], f.n * sizeof(float));
 }
 
-// The seed's `w * A.x + (1 - w) * B.x`.
+// The seed's `w * A.x + (1 - w) * B.x`, and for z optionally `... + shift` in the same pass.
 void lerp(float* __restrict d, const float* __restrict a, const float* __restrict b, float w, std::size_t n) {
   const float v = 1 - w;
   for (std::size_t i = 0; i < n; ++i) d[i] = w * a[i] + v * b[i];
+}
+void lerp_shift(float* __restrict d, const float* __restrict a, const float* __restrict b, float w,
+                const float* __restrict s, std::size_t n) {
+  const float v = 1 - w;
+  for (std::size_t i = 0; i < n; ++i) d[i] = w * a[i] + v * b[i] + s[i];
 }
 
 void exec_EDGEK(const Frame& f, Operands o) {
   for (std::uint32_t axis = 0; axis < 3; ++axis)
     lerp(f.r[o[0] + axis], f.r[o[1] + axis], f.r[o[2] + axis], f.k[o[3]], f.n);
+}
+
+void exec_EDGEKS(const Frame& f, Operands o) {
+  for (std::uint32_t axis = 0; axis < 2; ++axis)
+    lerp(f.r[o[0] + axis], f.r[o[1] + axis], f.r[o[2] + axis], f.k[o[3]], f.n);
+  lerp_shift(f.r[o[0] + 2], f.r[o[1] + 2], f.r[o[2] + 2], f.k[o[3]], f.r[o[4]], f.n);
 }
 
 void exec_EDGE(const Frame& f, Operands o) {
@@ -132,26 +143,51 @@ void exec_EDGE(const Frame& f, Operands o) {
   }
 }
 
-// (A + B + ...) / count, summed left to right as the seed writes it.
-void exec_CENTROID(const Frame& f, Operands o) {
-  const std::uint32_t count = o[1];
-  const float divisor = static_cast<float>(count);
-  for (std::uint32_t axis = 0; axis < 3; ++axis) {
-    float* __restrict d = f.r[o[0] + axis];
-    const float* __restrict first = f.r[o[2] + axis];
-    if (count == 1) {
-      for (std::size_t i = 0; i < f.n; ++i) d[i] = first[i] / divisor;
-      continue;
-    }
-    const float* __restrict second = f.r[o[3] + axis];
-    for (std::size_t i = 0; i < f.n; ++i) d[i] = first[i] + second[i];
-    for (std::uint32_t j = 2; j < count; ++j) {
-      const float* __restrict next = f.r[o[2 + j] + axis];
-      for (std::size_t i = 0; i < f.n; ++i) d[i] += next[i];
-    }
-    for (std::size_t i = 0; i < f.n; ++i) d[i] /= divisor;
+// (A + B + ...) / count, summed left to right as the seed writes it, then + shift if given.
+// The seed's counts (2, 3, 5, 8) get one pass each; larger ones accumulate pass by pass.
+template <int Count>
+void centroid_fixed(float* __restrict d, const float* const* src, const float* __restrict s, std::size_t n) {
+  const float divisor = Count;
+  const float* __restrict p[Count];
+  for (int j = 0; j < Count; ++j) p[j] = src[j];
+  for (std::size_t i = 0; i < n; ++i) {
+    float sum = p[0][i];
+    for (int j = 1; j < Count; ++j) sum += p[j][i];
+    d[i] = s ? sum / divisor + s[i] : sum / divisor;
   }
 }
+
+void centroid(float* __restrict d, const float* const* src, std::uint32_t count, const float* __restrict s,
+              std::size_t n) {
+  switch (count) {
+    case 1: return centroid_fixed<1>(d, src, s, n);
+    case 2: return centroid_fixed<2>(d, src, s, n);
+    case 3: return centroid_fixed<3>(d, src, s, n);
+    case 4: return centroid_fixed<4>(d, src, s, n);
+    case 5: return centroid_fixed<5>(d, src, s, n);
+    case 6: return centroid_fixed<6>(d, src, s, n);
+    case 7: return centroid_fixed<7>(d, src, s, n);
+    case 8: return centroid_fixed<8>(d, src, s, n);
+  }
+  const float divisor = static_cast<float>(count);
+  for (std::size_t i = 0; i < n; ++i) d[i] = src[0][i] + src[1][i];
+  for (std::uint32_t j = 2; j < count; ++j)
+    for (std::size_t i = 0; i < n; ++i) d[i] += src[j][i];
+  for (std::size_t i = 0; i < n; ++i) d[i] = s ? d[i] / divisor + s[i] : d[i] / divisor;
+}
+
+// Operands: destination, [shift], count, nodes.
+void centroid_op(const Frame& f, std::uint32_t dst, const float* shift, Operands list) {
+  const std::uint32_t count = list[0];
+  const float* src[kMaxFaceSize];
+  for (std::uint32_t axis = 0; axis < 3; ++axis) {
+    for (std::uint32_t j = 0; j < count; ++j) src[j] = f.r[list[1 + j] + axis];
+    centroid(f.r[dst + axis], src, count, axis == 2 ? shift : nullptr, f.n);
+  }
+}
+
+void exec_CENTROID(const Frame& f, Operands o) { centroid_op(f, o[0], nullptr, o + 1); }
+void exec_CENTROIDS(const Frame& f, Operands o) { centroid_op(f, o[0], f.r[o[1]], o + 2); }
 
 void exec_SHIFTZ(const Frame& f, Operands o) {
   float* __restrict z = f.r[o[0] + 2];
@@ -170,8 +206,11 @@ void exec_EMIT(const Frame& f, Operands o) {
   FaceBatch& batch = (*f.out)[static_cast<int>(size)];
   const std::size_t at = batch.count();
   for (std::uint32_t c = 0; c < size; ++c)
-    for (std::uint32_t axis = 0; axis < 3; ++axis)
-      std::memcpy(batch.plane(static_cast<int>(c * 3 + axis)) + at, f.r[o[1 + c] + axis], f.n * sizeof(float));
+    for (std::uint32_t axis = 0; axis < 3; ++axis) {
+      float* to = batch.plane(static_cast<int>(c * 3 + axis)) + at;
+      const float* from = f.r[o[1 + c] + axis];
+      if (from != to) std::memcpy(to, from, f.n * sizeof(float));  // equal: the node was built in place
+    }
   batch.grow(f.n);
 }
 
@@ -192,6 +231,11 @@ void Vm::expand(const FaceBatch& in, std::size_t begin, std::size_t count, Level
   const int corners = 3 * p.size;
   for (int r = 0; r < corners; ++r) registers_[r] = const_cast<float*>(in.plane(r)) + begin;
   for (int r = corners; r < p.register_count; ++r) registers_[r] = scratch_.get() + (r - corners) * kVectorLanes;
+  for (const NodeHome& h : p.homes) {
+    FaceBatch& child = out[static_cast<int>(h.size)];
+    for (std::uint32_t axis = 0; axis < 3; ++axis)
+      registers_[h.reg + axis] = child.plane(static_cast<int>(h.corner * 3 + axis)) + child.count() + h.child * count;
+  }
 
   const Frame frame{registers_.data(), p.constants.data(), count, &out};
   const std::uint32_t* pc = p.code.data();

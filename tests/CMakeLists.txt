@@ -12,8 +12,9 @@ add_executable(anygeo_tests
   runtime_test.cpp
   writers_test.cpp
   cli_test.cpp
+  hand_kernel_test.cpp
 )
-target_link_libraries(anygeo_tests PRIVATE anygeo_core GTest::gtest_main)
+target_link_libraries(anygeo_tests PRIVATE anygeo_core anygeo_hand_kernel GTest::gtest_main)
 target_compile_definitions(anygeo_tests PRIVATE
   ANYGEO_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   ANYGEO_RUN="$<TARGET_FILE:anygeo-run>")

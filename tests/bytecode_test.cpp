@@ -26,9 +26,9 @@ TEST(Bytecode, AnEdgePointWithAConstantWeightAndShiftIsOneEdgeAndOneShift) {
   EXPECT_EQ(only_rule(s).constants, (std::vector<float>{0.25f, 0.5f}));
 }
 
-TEST(Bytecode, TheSeedsShiftIsALengthThenADivisionByAConstant) {
+TEST(Bytecode, TheSeedsShiftIsALengthThenADivisionAndFusesIntoTheCentroid) {
   auto s = test::compile_text("rule T <A B C> { let s = length_xy(A) / 10  node c = centroid(A, B, C) + s  face A B c }");
-  EXPECT_EQ(opcodes(only_rule(s)), (std::vector<Op>{Op::LENGTH_XY, Op::DIVK, Op::CENTROID, Op::SHIFTZ, Op::EMIT}));
+  EXPECT_EQ(opcodes(only_rule(s)), (std::vector<Op>{Op::LENGTH_XY, Op::DIVK, Op::CENTROIDS, Op::EMIT}));
 }
 
 TEST(Bytecode, ParameterArithmeticIsFoldedInFloat32AndEmitsNoCode) {
@@ -50,6 +50,17 @@ TEST(Bytecode, AWeightKnownOnlyPerFaceUsesTheRegisterFormOfEdge) {
   EXPECT_EQ(opcodes(only_rule(s)), (std::vector<Op>{Op::MULK, Op::EDGE, Op::EMIT}));
 }
 
+TEST(Bytecode, ANodeThatIsAFaceCornerIsBuiltInItsFirstChildsSlot) {
+  auto s = test::compile_text("rule T <A B C> { node m = mid(A, B)  aux n = mid(B, C)  node p = mid(n, C)\n"
+                              "  face A m C  face m B p  face p C A }");
+  const auto& homes = only_rule(s).homes;
+  ASSERT_EQ(homes.size(), 2u);  // m and p; n is auxiliary, the corners are read in place
+  EXPECT_EQ(homes[0].child, 0u);
+  EXPECT_EQ(homes[0].corner, 1u);
+  EXPECT_EQ(homes[1].child, 1u);
+  EXPECT_EQ(homes[1].corner, 2u);
+}
+
 TEST(Bytecode, MidpointsAndCopiesAreCentroidAndCopy) {
   auto s = test::compile_text("rule T <A B C> { node m = mid(A, B)  node c = C + 1  face A m c }");
   EXPECT_EQ(opcodes(only_rule(s)), (std::vector<Op>{Op::CENTROID, Op::COPY, Op::SHIFTZK, Op::EMIT}));
@@ -67,7 +78,7 @@ TEST(Bytecode, TheDisassemblyNamesEveryOperand) {
   auto s = test::compile_text("rule T <A B C> { let s = length_xy(A) / 10  node ab = edge(A, B, 0.66) + s  face A ab C }");
   const std::string text = disassemble(s);
   EXPECT_NE(text.find("rule T (3 corners)"), std::string::npos) << text;
-  EXPECT_NE(text.find("EDGEK        n11 n0 n3 k1             ; ab A B 0.66"), std::string::npos) << text;
+  EXPECT_NE(text.find("EDGEKS       n11 n0 n3 k1 r10         ; ab A B 0.66 s"), std::string::npos) << text;
   EXPECT_NE(text.find("EMIT         #3 n0 n11 n6             ; #3 A ab C"), std::string::npos) << text;
 }
 

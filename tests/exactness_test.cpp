@@ -5,6 +5,8 @@
 #include <bit>
 #include <cstring>
 
+#include "runtime/stats.hpp"
+#include "runtime/vm.hpp"
 #include "tests/seed_transcription.hpp"
 #include "tests/support.hpp"
 
@@ -55,6 +57,40 @@ TEST(Exactness, GenerationsOneToSevenEqualTheScalarTranscriptionOfTheSeedBitForB
     const auto actual = test::sorted(test::run_generation(sub, g));
     ASSERT_EQ(actual.size(), expected.size());
     EXPECT_TRUE(actual == test::sorted(expected));
+  }
+}
+
+TEST(Exactness, StatsEqualTheSeedsGetMinMaxValuesAtGenerationsZeroToSix) {
+  const Subdivision sub = test::compile_file("rules/q12_t9_p2_o10.rules");
+  Vm vm(sub);
+  Scheduler scheduler(sub, vm, RunOptions{6});
+  StatsSink stats(sub, 6, Unmatched::keep);
+  scheduler.run(stats);
+  const auto& gens = stats.finish(scheduler.seconds_per_generation());
+  seed::Subdivision43 seed;
+  for (int g = 0; g <= 6; ++g) {
+    if (g > 0) seed.subdivide(g - 1);
+    float minArea = 100000, minPerimeter = 100000, minJaggedness = 100000;
+    float maxArea = -100000, maxPerimeter = -100000, maxJaggedness = -100000;
+    auto min = [](float a, float b) { return (a < b) ? a : b; };
+    auto max = [](float a, float b) { return (a > b) ? a : b; };
+    for (const seed::Face& f : seed.faces()) {
+      if (f.g != g) continue;
+      const float area = seed::area(f), perimeter = seed::perimeter(f), jaggedness = seed::perimeter(f) / seed::area(f);
+      minArea = min(minArea, area);
+      maxArea = max(maxArea, area);
+      minPerimeter = min(minPerimeter, perimeter);
+      maxPerimeter = max(maxPerimeter, perimeter);
+      minJaggedness = min(minJaggedness, jaggedness);
+      maxJaggedness = max(maxJaggedness, jaggedness);
+    }
+    SCOPED_TRACE("generation " + std::to_string(g));
+    EXPECT_EQ(std::bit_cast<std::uint32_t>(gens[g].min_area), std::bit_cast<std::uint32_t>(minArea));
+    EXPECT_EQ(std::bit_cast<std::uint32_t>(gens[g].max_area), std::bit_cast<std::uint32_t>(maxArea));
+    EXPECT_EQ(std::bit_cast<std::uint32_t>(gens[g].min_perimeter), std::bit_cast<std::uint32_t>(minPerimeter));
+    EXPECT_EQ(std::bit_cast<std::uint32_t>(gens[g].max_perimeter), std::bit_cast<std::uint32_t>(maxPerimeter));
+    EXPECT_EQ(std::bit_cast<std::uint32_t>(gens[g].min_jaggedness), std::bit_cast<std::uint32_t>(minJaggedness));
+    EXPECT_EQ(std::bit_cast<std::uint32_t>(gens[g].max_jaggedness), std::bit_cast<std::uint32_t>(maxJaggedness));
   }
 }
 

@@ -127,3 +127,50 @@ void Subdivision43::subdivide(int g) {
 }
 
 }  // namespace anygeo::seed
+
+namespace anygeo::seed {
+
+static float determinant(float a, float b, float c, float d, float e, float f, float g, float h, float i) {
+  return (a * e * i - a * f * h - b * d * i + b * f * g + c * d * h - c * e * g);
+}
+
+// Processing's pow(x, 2) is (float) Math.pow(x, 2): the double square of a float is exact, so
+// rounding it to float gives x * x.
+static float pow2(float x) { return static_cast<float>(static_cast<double>(x) * static_cast<double>(x)); }
+
+static float triangleArea(float xa, float ya, float za, float xb, float yb, float zb, float xc, float yc, float zc) {
+  return .5f * static_cast<float>(std::sqrt(static_cast<double>(
+                   pow2(determinant(xa, xb, xc, ya, yb, yc, 1, 1, 1)) + pow2(determinant(ya, yb, yc, za, zb, zc, 1, 1, 1)) +
+                   pow2(determinant(za, zb, zc, xa, xb, xc, 1, 1, 1)))));
+}
+
+static float tri(const Node* a, const Node* b, const Node* c) {
+  return triangleArea(a->x, a->y, a->z, b->x, b->y, b->z, c->x, c->y, c->z);
+}
+
+float area(const Face& f) {
+  const auto& n = f.nodes;
+  float area = 0;
+  if (n.size() == 3) area = tri(n[0], n[1], n[2]);
+  if (n.size() == 4) area = tri(n[0], n[1], n[2]) + tri(n[2], n[3], n[0]);
+  if (n.size() == 5) area = tri(n[0], n[1], n[2]) + tri(n[2], n[4], n[0]) + tri(n[2], n[3], n[4]);
+  if (n.size() == 8)
+    area = tri(n[0], n[1], n[2]) + tri(n[0], n[2], n[3]) + tri(n[0], n[3], n[4]) + tri(n[0], n[4], n[5]) +
+           tri(n[0], n[5], n[6]) + tri(n[0], n[6], n[7]);
+  return area;
+}
+
+float perimeter(const Face& f) {
+  float perimeter = 0;
+  for (std::size_t c = 0; c < f.nodes.size(); ++c) {
+    const Node* n1 = f.nodes[c];
+    std::size_t cplus = c + 1;
+    if (cplus == f.nodes.size()) cplus = 0;
+    const Node* n2 = f.nodes[cplus];
+    const float dx = n2->x - n1->x, dy = n2->y - n1->y, dz = n2->z - n1->z;
+    perimeter = perimeter + static_cast<float>(std::sqrt(static_cast<double>(dx * dx + dy * dy + dz * dz)));
+  }
+  return perimeter;
+}
+
+}  // namespace anygeo::seed

@@ -35,3 +35,11 @@ class Subdivision43 {
 };
 
 }  // namespace anygeo::seed
+
+namespace anygeo::seed {
+
+// The seed's Face.getArea() and getPerimeter(), one face at a time.
+float area(const Face& f);
+float perimeter(const Face& f);
+
+}  // namespace anygeo::seed

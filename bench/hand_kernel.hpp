@@ -1,0 +1,16 @@
+// Subdivision 43's four rules written by hand as one loop per rule over the lanes of a batch,
+// computing every node in registers and storing it straight into its children's planes: the
+// yardstick the bytecode runtime is measured against. Same batches, same child layout, same
+// float32 operations, so its output is the VM's bit for bit (tests/hand_kernel_test.cpp).
+#pragma once
+
+#include "runtime/expander.hpp"
+
+namespace anygeo::bench {
+
+class HandKernel final : public Expander {
+ public:
+  void expand(const FaceBatch& in, std::size_t begin, std::size_t count, Level& out) override;
+};
+
+}  // namespace anygeo::bench
