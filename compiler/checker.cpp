@@ -164,6 +164,9 @@ class Checker {
         define(scope, let->name, Symbol{Symbol::Kind::let, let->name.pos, 0, fold_constant(*let->value, scope)});
       } else if (const auto* n = std::get_if<ast::NodeDecl>(&st)) {
         for (const ast::Name& arg : n->value.nodes) node(arg.text, arg.pos, scope);
+        if (n->value.nodes.size() > static_cast<std::size_t>(kMaxFaceSize))
+          diag_.error(n->value.pos, fmt::format("a centroid takes at most {} nodes, this one has {}", kMaxFaceSize,
+                                                n->value.nodes.size()));
         for (const ast::ExprPtr& e : n->value.scalars) scalar(*e, scope);
         if (n->shift) scalar(*n->shift, scope);
         define(scope, n->name, Symbol{n->auxiliary ? Symbol::Kind::aux : Symbol::Kind::node, n->name.pos});

@@ -19,14 +19,9 @@ std::string run(const std::string& arguments, int& status) {
 
 class Cli : public testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("anygeo-cli-" + std::to_string(::getpid()));
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  std::string path(const std::string& name) const { return (dir_ / name).string(); }
+  std::string path(const std::string& name) const { return dir_.path(name); }
   std::string rules() const { return test::source_path("rules/q12_t9_p2_o10.rules"); }
-  fs::path dir_;
+  test::TempDir dir_{"cli"};
 };
 
 TEST_F(Cli, GenerationSevenAsObjHasTheSeedsFacesBySize) {
@@ -64,7 +59,7 @@ TEST_F(Cli, AnUnknownOutputFormatIsRefusedAndWritesNothing) {
   const std::string out = run(rules() + " -g 2 -o " + path("g2.xyz"), status);
   EXPECT_EQ(status, 1);
   EXPECT_NE(out.find("unknown output format"), std::string::npos) << out;
-  EXPECT_TRUE(fs::is_empty(dir_));
+  EXPECT_TRUE(dir_.empty());
 }
 
 TEST_F(Cli, AnOutputLargerThanMaxFacesIsRefusedBeforeAnyWork) {
@@ -72,7 +67,7 @@ TEST_F(Cli, AnOutputLargerThanMaxFacesIsRefusedBeforeAnyWork) {
   const std::string out = run(rules() + " -g 6 --max-faces 1000 -o " + path("g6.obj"), status);
   EXPECT_EQ(status, 1);
   EXPECT_NE(out.find("generation 6 has 33560 faces, more than --max-faces 1000"), std::string::npos) << out;
-  EXPECT_TRUE(fs::is_empty(dir_));
+  EXPECT_TRUE(dir_.empty());
 }
 
 TEST_F(Cli, AnUnknownDefineAndAMissingFileAreErrors) {

@@ -29,11 +29,7 @@ constexpr Row kSeedTable[] = {
 
 TEST(Subdivision43, ProducesTheSeedsFacesBySizeAndNodeCountsAtGenerationsZeroToNine) {
   const Subdivision sub = test::compile_file("rules/q12_t9_p2_o10.rules");
-  Vm vm(sub);
-  Scheduler scheduler(sub, vm, RunOptions{9});
-  StatsSink stats(sub, 9, Unmatched::keep, false);
-  scheduler.run(stats);
-  const auto& gens = stats.finish(scheduler.seconds_per_generation());
+  const auto gens = test::run_stats(sub, 9, false);
   ASSERT_EQ(gens.size(), 10u);
   for (const Row& row : kSeedTable) {
     SCOPED_TRACE("generation " + std::to_string(row.g));

@@ -62,11 +62,7 @@ TEST(Exactness, GenerationsOneToSevenEqualTheScalarTranscriptionOfTheSeedBitForB
 
 TEST(Exactness, StatsEqualTheSeedsGetMinMaxValuesAtGenerationsZeroToSix) {
   const Subdivision sub = test::compile_file("rules/q12_t9_p2_o10.rules");
-  Vm vm(sub);
-  Scheduler scheduler(sub, vm, RunOptions{6});
-  StatsSink stats(sub, 6, Unmatched::keep);
-  scheduler.run(stats);
-  const auto& gens = stats.finish(scheduler.seconds_per_generation());
+  const auto gens = test::run_stats(sub, 6);
   seed::Subdivision43 seed;
   for (int g = 0; g <= 6; ++g) {
     if (g > 0) seed.subdivide(g - 1);

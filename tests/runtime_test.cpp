@@ -49,8 +49,8 @@ TEST(Runtime, APerFaceWeightIsComputedForEachFaceSeparately) {
   EXPECT_EQ(value(g1[1][1]), 1.0f);
 }
 
-TEST(Runtime, EverySliceLengthGivesTheSameFacesAsOneFaceAtATime) {
-  // 1 + 3 + 9 + ... triangles: generation 7 has 2187 faces, several vectors and a ragged tail.
+TEST(Runtime, FacesExpandedTogetherOrEachFromItsOwnStartGiveTheSameFaces) {
+  // 3^7 = 2187 triangles: several full vectors and a ragged tail, against runs of 729 faces.
   const char* rules =
       "start { face (0.1, 0.2, 0) (1, 0, 0) (0, 1, 0.5) }\n"
       "rule T <A B C> { let s = length_xy(A) / 10  node c = centroid(A, B, C) + s\n"
@@ -71,11 +71,7 @@ TEST(Runtime, EverySliceLengthGivesTheSameFacesAsOneFaceAtATime) {
 
 TEST(Runtime, StatsFollowTheSeedsAreaFormulaForTheUnitQuad) {
   const Subdivision s = test::compile_file("rules/q12_t9_p2_o10.rules");
-  Vm vm(s);
-  Scheduler scheduler(s, vm, RunOptions{1});
-  StatsSink stats(s, 1, Unmatched::keep);
-  scheduler.run(stats);
-  const auto& g = stats.finish(scheduler.seconds_per_generation());
+  const auto g = test::run_stats(s, 1);
   EXPECT_EQ(g[0].min_area, 1.0f);
   EXPECT_EQ(g[0].max_perimeter, 4.0f);
   EXPECT_EQ(g[0].min_jaggedness, 4.0f);

@@ -8,6 +8,7 @@
 #include <fstream>
 #include <sstream>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include "runtime/vm.hpp"
 
@@ -73,6 +74,22 @@ std::vector<FaceRecord> run_generation(const Subdivision& subdivision, int gener
   scheduler.run(sink);
   return faces;
 }
+
+std::vector<GenerationStats> run_stats(const Subdivision& subdivision, int generations, bool measure_geometry) {
+  Vm vm(subdivision);
+  Scheduler scheduler(subdivision, vm, RunOptions{generations});
+  StatsSink stats(subdivision, generations, Unmatched::keep, measure_geometry);
+  scheduler.run(stats);
+  return stats.finish(scheduler.seconds_per_generation());
+}
+
+TempDir::TempDir(const std::string& purpose)
+    : dir_(std::filesystem::temp_directory_path() / ("anygeo-" + purpose + "-" + std::to_string(::getpid()))) {
+  std::filesystem::remove_all(dir_);
+  std::filesystem::create_directories(dir_);
+}
+
+TempDir::~TempDir() { std::filesystem::remove_all(dir_); }
 
 std::vector<FaceRecord> sorted(std::vector<FaceRecord> faces) {
   std::sort(faces.begin(), faces.end());

@@ -7,6 +7,9 @@
 
 #include "compiler/compiler.hpp"
 #include "runtime/scheduler.hpp"
+#include "runtime/stats.hpp"
+
+#include <filesystem>
 
 namespace anygeo::test {
 
@@ -26,6 +29,21 @@ using FaceRecord = std::vector<std::uint32_t>;
 std::vector<FaceRecord> run_generation(const Subdivision& subdivision, int generation,
                                        Unmatched unmatched = Unmatched::keep);
 std::vector<FaceRecord> sorted(std::vector<FaceRecord> faces);
+
+// The statistics of a run of `generations` generations through the VM.
+std::vector<GenerationStats> run_stats(const Subdivision& subdivision, int generations, bool measure_geometry = true);
+
+// A fresh directory for one test's files, removed with everything in it afterwards.
+class TempDir {
+ public:
+  explicit TempDir(const std::string& purpose);
+  ~TempDir();
+  std::string path(const std::string& name) const { return (dir_ / name).string(); }
+  bool empty() const { return std::filesystem::is_empty(dir_); }
+
+ private:
+  std::filesystem::path dir_;
+};
 
 // Runs a command, returning its exit status and what it printed on stdout and stderr together.
 int run_command(const std::string& command, std::string& output);

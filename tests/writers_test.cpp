@@ -98,13 +98,8 @@ Mesh mesh_of_generation(const Subdivision& s, int g) {
 
 class Writers : public testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("anygeo-writers-" + std::to_string(::getpid()));
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  std::string path(const std::string& name) const { return (dir_ / name).string(); }
-  fs::path dir_;
+  std::string path(const std::string& name) const { return dir_.path(name); }
+  test::TempDir dir_{"writers"};
 };
 
 TEST_F(Writers, AnObjFileReadsBackToTheSameFacesBitForBitWithSharedCornersWelded) {
@@ -133,7 +128,7 @@ TEST_F(Writers, AFileThatIsNotCommittedLeavesNothingBehind) {
     AtomicFile file(path("never.obj"));
     file.write("v 0 0 0\n");
   }
-  EXPECT_TRUE(fs::is_empty(dir_));
+  EXPECT_TRUE(dir_.empty());
 }
 
 TEST_F(Writers, AnUnwritablePathFailsWithTheReasonBeforeAnythingIsWritten) {
@@ -145,7 +140,7 @@ TEST_F(Writers, AnUnwritablePathFailsWithTheReasonBeforeAnythingIsWritten) {
               std::string::npos)
         << e.what();
   }
-  EXPECT_TRUE(fs::is_empty(dir_));
+  EXPECT_TRUE(dir_.empty());
 }
 
 }  // namespace
