@@ -22,6 +22,7 @@ find_package(pegtl REQUIRED)
 find_package(fmt REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
+find_package(TBB REQUIRED)
 
 add_library(anygeo_core STATIC
   compiler/source.cpp
@@ -34,19 +35,20 @@ add_library(anygeo_core STATIC
   compiler/compiler.cpp
   runtime/batch.cpp
   runtime/vm.cpp
+  runtime/stage_runner.cpp
   runtime/scheduler.cpp
   runtime/face_measures.cpp
   runtime/stats.cpp
   runtime/face_counts.cpp
   io/atomic_file.cpp
-  io/mesh.cpp
-  io/obj_writer.cpp
-  io/ply_writer.cpp
+  io/mesh_sink.cpp
+  io/obj_sink.cpp
+  io/ply_sink.cpp
 )
 target_include_directories(anygeo_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(anygeo_core PUBLIC taocpp::pegtl fmt::fmt)
+target_link_libraries(anygeo_core PUBLIC taocpp::pegtl fmt::fmt TBB::tbb)
 
-add_executable(anygeo-run cli/main.cpp cli/options.cpp)
+add_executable(anygeo-run cli/main.cpp cli/options.cpp cli/progress.cpp)
 target_link_libraries(anygeo-run PRIVATE anygeo_core CLI11::CLI11)
 
 # The benchmarks' hand-written kernel is also checked by the tests, so bench/ comes first.

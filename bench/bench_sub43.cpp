@@ -1,18 +1,23 @@
-// Subdivision 43 at generations 8 and 9: the bytecode runtime against the hand-written kernel,
-// under the same scheduler, counting faces as they stream past (the work of `anygeo-run -g N`).
-// Runs alternate so both see the same machine noise; the medians and their ratio are printed.
+// Subdivision 43 through the bytecode runtime against the hand-written kernel, under the same
+// scheduler, on one thread and on all cores; then the file writers' throughput.
+// Runs alternate so both see the same machine noise; medians are printed.
 //
 //   build/bench/bench_sub43 [repetitions]
 #include <fmt/format.h>
+#include <sys/resource.h>
 
 #include <algorithm>
 #include <chrono>
 #include <cstdlib>
-#include <functional>
+#include <filesystem>
+#include <thread>
 #include <vector>
 
 #include "bench/hand_kernel.hpp"
 #include "compiler/compiler.hpp"
+#include "io/atomic_file.hpp"
+#include "io/mesh_sink.hpp"
+#include "runtime/scheduler.hpp"
 #include "runtime/stats.hpp"
 #include "runtime/vm.hpp"
 
@@ -25,18 +30,45 @@ double median(std::vector<double> v) {
   return v[v.size() / 2];
 }
 
-struct Result {
-  double seconds;
-  std::uint64_t faces;
-};
+double seconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
 
-// The scheduler is reused across runs, as its buffers are: fresh pages are slow on these machines.
-Result time_run(const Subdivision& sub, Scheduler& scheduler, int generations, bool geometry) {
+// Schedulers are made once and reused, as their buffers are: fresh pages are slow here.
+double time_run(const Subdivision& sub, Scheduler& scheduler, int generations, bool geometry) {
   StatsSink stats(sub, generations, Unmatched::keep, geometry);
   const auto start = std::chrono::steady_clock::now();
   scheduler.run(stats);
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  return {seconds, stats.generations().back().faces};
+  return seconds_since(start);
+}
+
+void compare(const Subdivision& sub, int threads, int repetitions) {
+  for (int g : {8, 9}) {
+    Scheduler vm(sub, [&] { return std::make_unique<Vm>(sub); }, RunOptions{g, Unmatched::keep, threads});
+    Scheduler hand(sub, [] { return std::make_unique<bench::HandKernel>(); }, RunOptions{g, Unmatched::keep, threads});
+    std::vector<double> a, b;
+    for (int r = 0; r <= repetitions; ++r) {
+      const double ta = time_run(sub, vm, g, false), tb = time_run(sub, hand, g, false);
+      if (r == 0) continue;  // the first run warms the buffers
+      a.push_back(ta);
+      b.push_back(tb);
+    }
+    fmt::print("{:>8} {:>4} {:>12.2f} {:>12.2f} {:>8.3f}\n", threads, g, median(a) * 1e3, median(b) * 1e3,
+               median(a) / median(b));
+  }
+}
+
+// Writes generation g to `path` with all cores and returns (seconds, bytes).
+std::pair<double, std::size_t> time_write(const Subdivision& sub, int g, bool obj, int threads, const std::string& path) {
+  Scheduler scheduler(sub, [&] { return std::make_unique<Vm>(sub); }, RunOptions{g, Unmatched::keep, threads});
+  const auto start = std::chrono::steady_clock::now();
+  AtomicFile file(path);
+  auto sink = obj ? make_obj_sink(file, g, Weld::unit, "bench") : make_ply_sink(file, g, Weld::unit, "bench");
+  scheduler.run(*sink);
+  sink->close();
+  const std::size_t bytes = file.size();
+  file.commit();
+  return {seconds_since(start), bytes};
 }
 
 }  // namespace
@@ -50,33 +82,38 @@ int main(int argc, char** argv) {
     fmt::print(stderr, "{}", diagnostics.format());
     return 1;
   }
-  Vm vm(*sub);
-  bench::HandKernel hand;
-  fmt::print("Subdivision 43, one thread, {} alternating repetitions, medians\n", repetitions);
-  fmt::print("{:>4} {:>10} {:>12} {:>12} {:>8}\n", "g", "faces", "vm ms", "hand ms", "vm/hand");
-  for (int g : {8, 9}) {
-    Scheduler vm_scheduler(*sub, vm, RunOptions{g}), hand_scheduler(*sub, hand, RunOptions{g});
-    std::vector<double> vm_times, hand_times;
-    std::uint64_t faces = 0;
-    for (int r = 0; r < repetitions + 1; ++r) {
-      const Result a = time_run(*sub, vm_scheduler, g, false);
-      const Result b = time_run(*sub, hand_scheduler, g, false);
-      if (a.faces != b.faces) {
-        fmt::print(stderr, "face counts differ: vm {} hand {}\n", a.faces, b.faces);
-        return 1;
-      }
-      faces = a.faces;
-      if (r == 0) continue;  // the first run warms the buffers
-      vm_times.push_back(a.seconds);
-      hand_times.push_back(b.seconds);
-    }
-    fmt::print("{:>4} {:>10} {:>12.2f} {:>12.2f} {:>8.3f}\n", g, faces, median(vm_times) * 1e3,
-               median(hand_times) * 1e3, median(vm_times) / median(hand_times));
+  const int cores = static_cast<int>(std::thread::hardware_concurrency());
+  fmt::print("Subdivision 43, bytecode VM against the hand-written kernel, {} alternating repetitions, medians\n",
+             repetitions);
+  fmt::print("{:>8} {:>4} {:>12} {:>12} {:>8}\n", "threads", "g", "vm ms", "hand ms", "vm/hand");
+  compare(*sub, 1, repetitions);
+  if (cores > 1) compare(*sub, cores, repetitions);
+
+  for (int threads : {1, cores}) {
+    Scheduler stats(*sub, [&] { return std::make_unique<Vm>(*sub); }, RunOptions{9, Unmatched::keep, threads});
+    std::vector<double> t;
+    for (int r = 0; r <= repetitions; ++r) t.push_back(time_run(*sub, stats, 9, true));
+    t.erase(t.begin());
+    fmt::print("generation 9 with --stats, {} thread{}: {:.1f} ms\n", threads, threads == 1 ? "" : "s",
+               median(t) * 1e3);
   }
-  Scheduler stats_scheduler(*sub, vm, RunOptions{9});
-  std::vector<double> stats_times;
-  for (int r = 0; r < repetitions + 1; ++r) stats_times.push_back(time_run(*sub, stats_scheduler, 9, true).seconds);
-  stats_times.erase(stats_times.begin());
-  fmt::print("generation 9 with --stats (area, perimeter, jaggedness of every face): {:.1f} ms\n",
-             median(stats_times) * 1e3);
+
+  // Files go to the page cache (the build directory); each is written three times, median kept.
+  const std::string dir = std::filesystem::temp_directory_path().string();
+  for (auto [g, obj, threads] : {std::tuple{10, false, cores}, std::tuple{9, true, 1}, std::tuple{9, true, cores}}) {
+    std::vector<double> t;
+    std::size_t bytes = 0;
+    const std::string path = dir + (obj ? "/anygeo-bench.obj" : "/anygeo-bench.ply");
+    for (int r = 0; r < 3; ++r) {
+      auto [s, b] = time_write(*sub, g, obj, threads, path);
+      t.push_back(s);
+      bytes = b;
+      std::filesystem::remove(path);
+    }
+    fmt::print("generation {} {} with {} thread{}: {:.0f} MB in {:.2f} s, {:.2f} GB/s\n", g, obj ? "OBJ" : "PLY",
+               threads, threads == 1 ? "" : "s", bytes / 1e6, median(t), bytes / median(t) / 1e9);
+  }
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  fmt::print("peak memory: {} MB\n", usage.ru_maxrss / 1024);
 }

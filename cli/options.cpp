@@ -26,7 +26,7 @@ std::optional<Options> parse_options(int argc, char** argv, int& exit_code) {
   CLI::App app{"anygeo-run: compiles a rule file and runs its subdivision for N generations"};
   app.add_option("FILE", o.rule_file, "rule file (.rules)")->required();
   app.add_option("-g,--generations", o.generations, "generations to run (0 is the start shape)")
-      ->check(CLI::Range(0, kMaxGenerations));
+      ->check(CLI::Range(0, kMaxCountGenerations));
   app.add_option("-o,--output", o.output, "write the last generation: .obj or .ply");
   app.add_flag("--stats", o.stats, "per generation: faces by size, corners, allNodes, area, perimeter, jaggedness");
   app.add_flag("--dump", o.dump, "print each rule's bytecode");
@@ -35,6 +35,15 @@ std::optional<Options> parse_options(int argc, char** argv, int& exit_code) {
   bool drop = false;
   app.add_flag("--drop-unmatched", drop, "drop faces whose size has no rule (the seed's behaviour); default: keep them");
   app.add_option("--max-faces", o.max_faces, "refuse to write an output of more faces than this")
+      ->capture_default_str();
+  app.add_flag("--count", o.count, "print the exact face counts of every generation, without running");
+  app.add_option("-j,--threads", o.threads, "threads (default: all cores)")->check(CLI::Range(1, 1024));
+  app.add_option("--units-per-task", o.units_per_task, "units of work per parallel task (output is the same for any)")
+      ->check(CLI::Range(1, 1 << 20))
+      ->capture_default_str();
+  std::string weld = "unit";
+  app.add_option("--weld", weld, "unit: weld vertices within each unit of work (parallel); global: across the mesh")
+      ->check(CLI::IsMember({"unit", "global"}))
       ->capture_default_str();
   try {
     app.parse(argc, argv);
@@ -50,6 +59,7 @@ std::optional<Options> parse_options(int argc, char** argv, int& exit_code) {
     }
   }
   o.unmatched = drop ? Unmatched::drop : Unmatched::keep;
+  o.weld = weld == "global" ? Weld::global : Weld::unit;
   return o;
 }
 

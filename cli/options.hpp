@@ -7,16 +7,19 @@
 #include <vector>
 
 #include "compiler/checker.hpp"
+#include "io/mesh_sink.hpp"
 #include "runtime/scheduler.hpp"
 
 namespace anygeo::cli {
 
-// Faces an output file may hold unless --max-faces says otherwise: generation 8 of Subdivision 43
-// (1.1 million faces, about 60 MB of OBJ) passes, generation 9 must be asked for.
-inline constexpr std::uint64_t kDefaultMaxOutputFaces = 5'000'000;
+// Faces an output file may hold unless --max-faces says otherwise: generation 9 of Subdivision 43
+// (6.3 million faces, about 0.5 GB of OBJ) passes, generation 10 (3 GB) must be asked for.
+inline constexpr std::uint64_t kDefaultMaxOutputFaces = 10'000'000;
 
-// Past this, counts of the seed's own subdivisions overflow 64 bits.
-inline constexpr int kMaxGenerations = 24;
+// Runs count faces in 64 bits; Subdivision 43 passes 2^64 at generation 26.
+inline constexpr int kMaxRunGenerations = 24;
+// --count computes in 128 bits and says when even that overflows; this only bounds its table.
+inline constexpr int kMaxCountGenerations = 1000;
 
 struct Options {
   std::string rule_file;
@@ -27,6 +30,10 @@ struct Options {
   std::vector<ParamOverride> defines;
   Unmatched unmatched = Unmatched::keep;
   std::uint64_t max_faces = kDefaultMaxOutputFaces;
+  bool count = false;
+  int threads = 0;  // all cores
+  int units_per_task = 8;
+  Weld weld = Weld::unit;
 };
 
 // Returns the options, or the exit code when the command line was wrong or only asked for help.

@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <cstring>
 #include <stdexcept>
+#include <algorithm>
 #include <vector>
 
 namespace anygeo {
@@ -53,6 +54,43 @@ void AtomicFile::write(const void* data, std::size_t size) {
     }
     p += n;
     size -= static_cast<std::size_t>(n);
+    size_ += static_cast<std::size_t>(n);
+  }
+}
+
+void AtomicFile::write_at(std::size_t offset, std::string_view bytes) {
+  std::size_t done = 0;
+  while (done < bytes.size()) {
+    const ssize_t n = ::pwrite(fd_, bytes.data() + done, bytes.size() - done, static_cast<off_t>(offset + done));
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      fail("cannot write");
+    }
+    done += static_cast<std::size_t>(n);
+  }
+}
+
+void AtomicFile::append_contents_of(AtomicFile& other) {
+  loff_t from = 0;
+  std::vector<char> buffer;
+  while (static_cast<std::size_t>(from) < other.size_) {
+    ssize_t n = ::copy_file_range(other.fd_, &from, fd_, nullptr, other.size_ - from, 0);
+    if (n < 0 && (errno == EXDEV || errno == ENOSYS || errno == EINVAL)) {
+      // No in-kernel copy between these files: read and write through a buffer.
+      buffer.resize(1 << 20);
+      n = ::pread(other.fd_, buffer.data(), std::min<std::size_t>(buffer.size(), other.size_ - from), from);
+      if (n > 0) {
+        write(buffer.data(), static_cast<std::size_t>(n));
+        from += n;
+        continue;
+      }
+    }
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      fail("cannot write");
+    }
+    if (n == 0) fail("cannot copy: source ended early");
+    size_ += static_cast<std::size_t>(n);
   }
 }
 

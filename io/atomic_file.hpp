@@ -17,6 +17,12 @@ class AtomicFile {
 
   void write(const void* data, std::size_t size);
   void write(std::string_view text) { write(text.data(), text.size()); }
+  // Overwrites bytes already written (a header whose counts are known only at the end).
+  void write_at(std::size_t offset, std::string_view bytes);
+  // Appends everything written to `other` so far (copied by the kernel, not through memory).
+  void append_contents_of(AtomicFile& other);
+  std::size_t size() const { return size_; }
+  const std::string& target() const { return target_; }
   void commit();
 
  private:
@@ -24,6 +30,7 @@ class AtomicFile {
   std::string target_;
   std::string temporary_;
   int fd_ = -1;
+  std::size_t size_ = 0;
 };
 
 }  // namespace anygeo

@@ -41,6 +41,10 @@ Level::Level() {
   for (int size = 0; size <= kMaxFaceSize; ++size) batches_[size] = FaceBatch(size);
 }
 
+void Level::clear() {
+  for (FaceBatch& b : batches_) b.clear();
+}
+
 std::size_t Level::face_count() const {
   std::size_t n = 0;
   for (const FaceBatch& b : batches_) n += b.count();

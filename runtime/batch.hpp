@@ -58,6 +58,7 @@ class Level {
   FaceBatch& operator[](int size) { return batches_[size]; }
   const FaceBatch& operator[](int size) const { return batches_[size]; }
   std::size_t face_count() const;
+  void clear();
 
  private:
   std::array<FaceBatch, kMaxFaceSize + 1> batches_;

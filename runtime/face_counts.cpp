@@ -2,8 +2,8 @@
 
 namespace anygeo {
 
-static bool add_product(std::uint64_t& sum, std::uint64_t a, std::uint64_t b) {
-  std::uint64_t product;
+static bool add_product(Count& sum, Count a, Count b) {
+  Count product;
   return __builtin_mul_overflow(a, b, &product) || __builtin_add_overflow(sum, product, &sum);
 }
 
@@ -19,7 +19,8 @@ std::vector<PredictedCounts> predict_counts(const Subdivision& subdivision, int 
         if (!before.by_size[t]) continue;
         if (const RuleProgram* rule = subdivision.rule(t)) {
           for (int s = 0; s <= kMaxFaceSize; ++s)
-            if (rule->children_by_size[s]) now.overflow |= add_product(now.by_size[s], before.by_size[t], rule->children_by_size[s]);
+            if (rule->children_by_size[s])
+              now.overflow |= add_product(now.by_size[s], before.by_size[t], static_cast<Count>(rule->children_by_size[s]));
         } else if (unmatched == Unmatched::keep) {
           now.overflow |= add_product(now.by_size[t], before.by_size[t], 1);
         }
@@ -27,10 +28,25 @@ std::vector<PredictedCounts> predict_counts(const Subdivision& subdivision, int 
     }
     for (int s = 0; s <= kMaxFaceSize; ++s) {
       now.overflow |= add_product(now.faces, now.by_size[s], 1);
-      now.overflow |= add_product(now.corners, now.by_size[s], s);
+      now.overflow |= add_product(now.corners, now.by_size[s], static_cast<Count>(s));
     }
   }
   return out;
+}
+
+std::string to_string(Count n, bool grouped) {
+  std::string digits;
+  int in_group = 0;
+  do {
+    if (grouped && in_group == 3) {
+      digits += ',';
+      in_group = 0;
+    }
+    digits += static_cast<char>('0' + static_cast<int>(n % 10));
+    n /= 10;
+    ++in_group;
+  } while (n);
+  return std::string(digits.rbegin(), digits.rend());
 }
 
 }  // namespace anygeo

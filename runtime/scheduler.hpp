@@ -1,50 +1,73 @@
-// Runs a subdivision for N generations depth-first over slices: a slice of faces is expanded
-// into the next generation, and that generation is drained as soon as it holds full vectors, so
-// memory stays bounded by (generations x slice x children) whatever N is, and the buffers stay
-// hot in cache. Every generation's faces pass through the sink exactly once.
+// Runs a subdivision for N generations in bounded memory, on as many threads as asked, with
+// output that does not depend on the thread count or the task size.
+//
+// The generations are cut into stages of `stage_depth` generations, counted back from the last.
+// A face at the start of the last stage is a unit of work: its subtree is expanded breadth first
+// on its own, in a few hundred kilobytes that stay in cache. A serial generator walks the stages
+// above depth-first (so memory stays bounded by stages x stage size whatever N is) and hands out
+// units, a task's worth at a time, to a oneTBB pipeline; the tasks run in parallel and their
+// results are joined in unit order. Every generation's faces thus reach the sink in one order,
+// fixed by the rules alone.
 #pragma once
 
+#include <cstdint>
+#include <functional>
+#include <mutex>
+#include <memory>
 #include <vector>
 
 #include "compiler/bytecode.hpp"
-#include "runtime/batch.hpp"
 #include "runtime/expander.hpp"
+#include "runtime/sink.hpp"
+#include "runtime/stage_runner.hpp"
 
 namespace anygeo {
 
-// Faces of a size that has no rule: carried into the next generation unchanged (the default),
-// or dropped, as the seed's sketch does.
-enum class Unmatched { keep, drop };
-
-class FaceSink {
- public:
-  virtual ~FaceSink() = default;
-  // Faces [begin, begin+count) of `batch` belong to `generation`; they stay valid only during the call.
-  virtual void consume(int generation, const FaceBatch& batch, std::size_t begin, std::size_t count) = 0;
-};
+// Units whose last stage makes about this many faces: big enough that vectors are mostly
+// full, small enough that a stage's levels stay in the L2 cache.
+inline constexpr std::uint64_t kUnitFaces = 8192;
+// Rules that barely grow would otherwise ask for very deep stages.
+inline constexpr int kMaxStageDepth = 16;
 
 struct RunOptions {
   int generations = 0;
   Unmatched unmatched = Unmatched::keep;
+  int threads = 1;         // 0: all cores
+  int units_per_task = 8;  // how many units one pipeline task expands
 };
+
+using ExpanderFactory = std::function<std::unique_ptr<Expander>()>;
 
 class Scheduler {
  public:
-  Scheduler(const Subdivision& subdivision, Expander& expander, RunOptions options);
-  void run(FaceSink& sink);
-  // Seconds spent making each generation (index g: expanding generation g-1 into g).
-  const std::vector<double>& seconds_per_generation() const { return seconds_; }
+  Scheduler(const Subdivision& subdivision, ExpanderFactory make_expander, RunOptions options);
+  ~Scheduler();
+
+  // `progress`, if given, is called from the joining thread with the faces of the last
+  // generation delivered so far.
+  void run(Sink& sink, const std::function<void(std::uint64_t)>& progress = {});
+
+  int stage_depth() const { return stage_depth_; }
+  // Seconds of work (summed over threads) spent making each generation.
+  std::vector<double> seconds_per_generation() const;
 
  private:
-  void drain(int generation, bool final);
-  void advance(const FaceBatch& batch, std::size_t begin, std::size_t count, Level& next);
+  struct Frame;
+  struct Task;
+  bool next_unit(Face& unit, Sink& prefix);
+  int next_boundary(int generation) const;
 
   const Subdivision& subdivision_;
-  Expander& expander_;
+  ExpanderFactory make_expander_;
   RunOptions options_;
-  std::vector<Level> levels_;
-  std::vector<double> seconds_;
-  FaceSink* sink_ = nullptr;
+  int stage_depth_ = 1;
+  int unit_generation_ = 0;
+  std::unique_ptr<StageRunner> generator_;
+  std::vector<std::unique_ptr<Frame>> frames_;
+  std::size_t depth_ = 0;  // frames in use
+  std::mutex workers_mutex_;
+  std::vector<std::unique_ptr<StageRunner>> workers_;       // every worker made, for the timings
+  std::vector<StageRunner*> idle_workers_;                   // those free for the next run
 };
 
 }  // namespace anygeo

@@ -18,75 +18,78 @@ StatsSink::StatsSink(const Subdivision& subdivision, int generations, Unmatched 
     : subdivision_(subdivision),
       unmatched_(unmatched),
       measure_geometry_(measure_geometry),
-      stats_(generations + 1),
+      generations_(generations + 1),
       area_(kVectorLanes),
       perimeter_(kVectorLanes),
       jaggedness_(kVectorLanes) {}
 
-// Processing's min(a, b) is (a < b) ? a : b and max(a, b) is (a > b) ? a : b, folded left to
-// right over the faces. Where a block holds no NaN the fold does not depend on the order: the
-// measures are never -0 (square roots, sums and quotients of non-negative floats), so equal
-// values are equal bits. Such blocks are folded in parallel lanes; a block with a NaN is folded
-// one value at a time, exactly as the seed would.
-static float seed_min(float a, float b) { return a < b ? a : b; }
-static float seed_max(float a, float b) { return a > b ? a : b; }
-
-static void fold_extremes(const float* __restrict v, std::size_t n, float& lo, float& hi) {
-  constexpr std::size_t kLanes = 16;
-  std::size_t i = 0;
-  int nans = 0;
-  for (std::size_t k = 0; k < n; ++k) nans += v[k] != v[k];
-  if (nans == 0) {
-    float lanes_lo[kLanes], lanes_hi[kLanes];
-    for (std::size_t j = 0; j < kLanes; ++j) lanes_lo[j] = lo, lanes_hi[j] = hi;
-    for (; i + kLanes <= n; i += kLanes) {
-      const float* __restrict block = v + i;
-      for (std::size_t j = 0; j < kLanes; ++j) {
-        lanes_lo[j] = block[j] < lanes_lo[j] ? block[j] : lanes_lo[j];
-        lanes_hi[j] = block[j] > lanes_hi[j] ? block[j] : lanes_hi[j];
-      }
-    }
-    for (std::size_t j = 0; j < kLanes; ++j) {
-      lo = seed_min(lo, lanes_lo[j]);
-      hi = seed_max(hi, lanes_hi[j]);
-    }
-  }
-  for (; i < n; ++i) {
-    lo = seed_min(lo, v[i]);
-    hi = seed_max(hi, v[i]);
-  }
-}
-
 void StatsSink::consume(int generation, const FaceBatch& batch, std::size_t begin, std::size_t count) {
-  GenerationStats& s = stats_[generation];
-  s.faces_by_size[batch.size()] += count;
-  s.faces += count;
-  s.corners += count * batch.size();
+  Reduction& r = generations_[generation];
+  r.faces_by_size[batch.size()] += count;
   if (!measure_geometry_) return;
   for (std::size_t at = begin; at < begin + count; at += kVectorLanes) {
     const std::size_t n = std::min(kVectorLanes, begin + count - at);
     face_areas(batch, at, n, area_.data());
     face_perimeters(batch, at, n, perimeter_.data());
     for (std::size_t i = 0; i < n; ++i) jaggedness_[i] = perimeter_[i] / area_[i];
-    fold_extremes(area_.data(), n, s.min_area, s.max_area);
-    fold_extremes(perimeter_.data(), n, s.min_perimeter, s.max_perimeter);
-    fold_extremes(jaggedness_.data(), n, s.min_jaggedness, s.max_jaggedness);
+    r.min_area.add(area_.data(), n);
+    r.max_area.add(area_.data(), n);
+    r.min_perimeter.add(perimeter_.data(), n);
+    r.max_perimeter.add(perimeter_.data(), n);
+    r.min_jaggedness.add(jaggedness_.data(), n);
+    r.max_jaggedness.add(jaggedness_.data(), n);
   }
 }
 
-const std::vector<GenerationStats>& StatsSink::finish(const std::vector<double>& seconds_per_generation) {
+std::unique_ptr<Sink> StatsSink::fork() {
+  return std::make_unique<StatsSink>(subdivision_, static_cast<int>(generations_.size()) - 1, unmatched_,
+                                     measure_geometry_);
+}
+
+void StatsSink::join(Sink& sink) {
+  auto& part = static_cast<StatsSink&>(sink);
+  for (std::size_t g = 0; g < generations_.size(); ++g) {
+    Reduction& r = generations_[g];
+    Reduction& p = part.generations_[g];
+    for (int size = 0; size <= kMaxFaceSize; ++size) r.faces_by_size[size] += p.faces_by_size[size];
+    r.min_area.append(p.min_area);
+    r.max_area.append(p.max_area);
+    r.min_perimeter.append(p.min_perimeter);
+    r.max_perimeter.append(p.max_perimeter);
+    r.min_jaggedness.append(p.min_jaggedness);
+    r.max_jaggedness.append(p.max_jaggedness);
+    p = Reduction{};
+  }
+}
+
+std::vector<GenerationStats> StatsSink::finish(const std::vector<double>& seconds_per_generation) const {
+  std::vector<GenerationStats> out(generations_.size());
   std::uint64_t nodes = 0;
-  for (std::size_t g = 0; g < stats_.size(); ++g) {
+  for (std::size_t g = 0; g < out.size(); ++g) {
+    const Reduction& r = generations_[g];
+    GenerationStats& s = out[g];
+    s.faces_by_size = r.faces_by_size;
+    for (int size = 0; size <= kMaxFaceSize; ++size) {
+      s.faces += r.faces_by_size[size];
+      s.corners += r.faces_by_size[size] * size;
+    }
     if (g == 0) {
-      nodes = stats_[0].corners;
+      nodes = s.corners;
     } else {
       for (int size = 0; size <= kMaxFaceSize; ++size)
-        nodes += stats_[g - 1].faces_by_size[size] * nodes_created(subdivision_, size, unmatched_);
+        nodes += out[g - 1].faces_by_size[size] * nodes_created(subdivision_, size, unmatched_);
     }
-    stats_[g].all_nodes = nodes;
-    stats_[g].seconds = g < seconds_per_generation.size() ? seconds_per_generation[g] : 0.0;
+    s.all_nodes = nodes;
+    // The seed starts its minima at 100000 and its maxima at -100000.
+    s.min_area = r.min_area.result(100000);
+    s.max_area = r.max_area.result(-100000);
+    s.min_perimeter = r.min_perimeter.result(100000);
+    s.max_perimeter = r.max_perimeter.result(-100000);
+    s.min_jaggedness = r.min_jaggedness.result(100000);
+    s.max_jaggedness = r.max_jaggedness.result(-100000);
+    s.seconds = g < seconds_per_generation.size() ? seconds_per_generation[g] : 0.0;
   }
-  return stats_;
+  return out;
 }
 
 std::string format_stats(const std::vector<GenerationStats>& stats) {

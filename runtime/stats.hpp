@@ -1,6 +1,6 @@
 // `--stats`: per generation, faces by size, corners, the seed's cumulative node count (allNodes)
 // and the seed's getMinMaxValues (area, perimeter, jaggedness = perimeter / area), reduced as
-// the faces stream past.
+// the faces stream past, in parts that combine exactly (runtime/seed_fold.hpp).
 #pragma once
 
 #include <array>
@@ -9,7 +9,9 @@
 #include <vector>
 
 #include "compiler/bytecode.hpp"
-#include "runtime/scheduler.hpp"
+#include "runtime/seed_fold.hpp"
+#include "runtime/sink.hpp"
+#include "runtime/stage_runner.hpp"
 
 namespace anygeo {
 
@@ -18,27 +20,32 @@ struct GenerationStats {
   std::uint64_t faces = 0;
   std::uint64_t corners = 0;
   std::uint64_t all_nodes = 0;
-  // The seed starts its minima at 100000 and maxima at -100000.
-  float min_area = 100000, max_area = -100000;
-  float min_perimeter = 100000, max_perimeter = -100000;
-  float min_jaggedness = 100000, max_jaggedness = -100000;
+  float min_area = 0, max_area = 0;
+  float min_perimeter = 0, max_perimeter = 0;
+  float min_jaggedness = 0, max_jaggedness = 0;
   double seconds = 0;
 };
 
-class StatsSink final : public FaceSink {
+class StatsSink final : public Sink {
  public:
   StatsSink(const Subdivision& subdivision, int generations, Unmatched unmatched, bool measure_geometry = true);
   void consume(int generation, const FaceBatch& batch, std::size_t begin, std::size_t count) override;
+  std::unique_ptr<Sink> fork() override;
+  void join(Sink& part) override;
 
-  // Fills in allNodes and the times, once the run is over.
-  const std::vector<GenerationStats>& finish(const std::vector<double>& seconds_per_generation);
-  const std::vector<GenerationStats>& generations() const { return stats_; }
+  // The statistics of everything joined, with allNodes and the given times filled in.
+  std::vector<GenerationStats> finish(const std::vector<double>& seconds_per_generation) const;
 
  private:
+  struct Reduction {
+    std::array<std::uint64_t, kMaxFaceSize + 1> faces_by_size{};
+    SeedFold<false> min_area, min_perimeter, min_jaggedness;
+    SeedFold<true> max_area, max_perimeter, max_jaggedness;
+  };
   const Subdivision& subdivision_;
   Unmatched unmatched_;
   bool measure_geometry_;
-  std::vector<GenerationStats> stats_;
+  std::vector<Reduction> generations_;
   std::vector<float> area_, perimeter_, jaggedness_;
 };
 

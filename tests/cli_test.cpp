@@ -66,7 +66,7 @@ TEST_F(Cli, AnOutputLargerThanMaxFacesIsRefusedBeforeAnyWork) {
   int status;
   const std::string out = run(rules() + " -g 6 --max-faces 1000 -o " + path("g6.obj"), status);
   EXPECT_EQ(status, 1);
-  EXPECT_NE(out.find("generation 6 has 33560 faces, more than --max-faces 1000"), std::string::npos) << out;
+  EXPECT_NE(out.find("generation 6 has 33,560 faces, more than --max-faces 1000"), std::string::npos) << out;
   EXPECT_TRUE(dir_.empty());
 }
 
@@ -82,6 +82,38 @@ TEST_F(Cli, AnUnknownDefineAndAMissingFileAreErrors) {
   out = run(rules() + " -D w1=abc", status);
   EXPECT_EQ(status, 2);
   EXPECT_NE(out.find("must be a finite float32 number"), std::string::npos) << out;
+}
+
+TEST_F(Cli, CountAnswersForGenerationThirtyWithoutRunning) {
+  int status;
+  const std::string out = run(rules() + " --count -g 30", status);
+  ASSERT_EQ(status, 0) << out;
+  EXPECT_NE(out.find("generation 12: 1,193,728,904 faces"), std::string::npos) << out;
+  EXPECT_NE(out.find("generation 30: "), std::string::npos) << out;
+  const std::string deep = run(rules() + " --count -g 80", status);
+  EXPECT_NE(deep.find("more than 2^128 faces"), std::string::npos) << deep;
+}
+
+TEST_F(Cli, ABigRunStatesItsSizeFirstAndDrawsNoProgressBarWhenStderrIsNoTerminal) {
+  int status;
+  const std::string out = run(rules() + " -g 11 -j 2", status);
+  ASSERT_EQ(status, 0) << out;
+  EXPECT_EQ(out.find("generation 11: 207,745,048 faces, 9.2 GB of positions"), 0u) << out;
+  EXPECT_EQ(out.find('\r'), std::string::npos) << out;
+  EXPECT_EQ(out.find("faces/s"), std::string::npos) << out;
+  // Memory stays bounded by the stages, whatever the generation.
+  const std::size_t at = out.find("peak memory ");
+  ASSERT_NE(at, std::string::npos) << out;
+  EXPECT_LT(std::stoi(out.substr(at + 12)), 256) << out;
+}
+
+TEST_F(Cli, OutputIsTheSameForAnyThreadCount) {
+  int status;
+  run(rules() + " -g 6 -j 1 -o " + path("a.obj"), status);
+  ASSERT_EQ(status, 0);
+  run(rules() + " -g 6 -j 2 --units-per-task 1 -o " + path("b.obj"), status);
+  ASSERT_EQ(status, 0);
+  EXPECT_TRUE(test::read_text(path("a.obj")) == test::read_text(path("b.obj")));
 }
 
 TEST_F(Cli, DumpPrintsEachRulesBytecode) {

@@ -48,39 +48,48 @@ std::string diagnostics_of(const std::string& name, const std::string& text,
 }
 
 namespace {
-class CollectSink final : public FaceSink {
+class CollectSink final : public Sink {
  public:
-  CollectSink(int generation, std::vector<FaceRecord>& out) : generation_(generation), out_(out) {}
+  explicit CollectSink(int generation) : generation_(generation) {}
   void consume(int generation, const FaceBatch& batch, std::size_t begin, std::size_t count) override {
     if (generation != generation_) return;
     for (std::size_t i = begin; i < begin + count; ++i) {
       FaceRecord r{static_cast<std::uint32_t>(batch.size())};
       for (int p = 0; p < batch.planes(); ++p) r.push_back(std::bit_cast<std::uint32_t>(batch.plane(p)[i]));
-      out_.push_back(std::move(r));
+      faces.push_back(std::move(r));
     }
   }
+  std::unique_ptr<Sink> fork() override { return std::make_unique<CollectSink>(generation_); }
+  void join(Sink& part) override {
+    auto& p = static_cast<CollectSink&>(part);
+    for (auto& f : p.faces) faces.push_back(std::move(f));
+    p.faces.clear();
+  }
+  std::vector<FaceRecord> faces;
 
  private:
   int generation_;
-  std::vector<FaceRecord>& out_;
 };
 }  // namespace
 
-std::vector<FaceRecord> run_generation(const Subdivision& subdivision, int generation, Unmatched unmatched) {
-  std::vector<FaceRecord> faces;
-  CollectSink sink(generation, faces);
-  Vm vm(subdivision);
-  Scheduler scheduler(subdivision, vm, RunOptions{generation, unmatched});
-  scheduler.run(sink);
-  return faces;
+std::unique_ptr<Scheduler> vm_scheduler(const Subdivision& subdivision, RunOptions options) {
+  return std::make_unique<Scheduler>(subdivision, [&subdivision] { return std::make_unique<Vm>(subdivision); },
+                                     options);
 }
 
-std::vector<GenerationStats> run_stats(const Subdivision& subdivision, int generations, bool measure_geometry) {
-  Vm vm(subdivision);
-  Scheduler scheduler(subdivision, vm, RunOptions{generations});
+std::vector<FaceRecord> run_generation(const Subdivision& subdivision, int generation, Unmatched unmatched,
+                                       int threads, int units_per_task) {
+  CollectSink sink(generation);
+  vm_scheduler(subdivision, RunOptions{generation, unmatched, threads, units_per_task})->run(sink);
+  return std::move(sink.faces);
+}
+
+std::vector<GenerationStats> run_stats(const Subdivision& subdivision, int generations, bool measure_geometry,
+                                       int threads, int units_per_task) {
+  auto scheduler = vm_scheduler(subdivision, RunOptions{generations, Unmatched::keep, threads, units_per_task});
   StatsSink stats(subdivision, generations, Unmatched::keep, measure_geometry);
-  scheduler.run(stats);
-  return stats.finish(scheduler.seconds_per_generation());
+  scheduler->run(stats);
+  return stats.finish(scheduler->seconds_per_generation());
 }
 
 TempDir::TempDir(const std::string& purpose)

@@ -7,6 +7,7 @@
 
 #include "compiler/compiler.hpp"
 #include "runtime/scheduler.hpp"
+#include "runtime/sink.hpp"
 #include "runtime/stats.hpp"
 
 #include <filesystem>
@@ -26,12 +27,17 @@ std::string diagnostics_of(const std::string& name, const std::string& text,
 // A face as its raw float32 bits: size, then x y z per corner. Sorted vectors of these compare
 // two runs as multisets, whatever order each produced its faces in.
 using FaceRecord = std::vector<std::uint32_t>;
+// The faces of `generation`, in the order the run delivers them.
 std::vector<FaceRecord> run_generation(const Subdivision& subdivision, int generation,
-                                       Unmatched unmatched = Unmatched::keep);
+                                       Unmatched unmatched = Unmatched::keep, int threads = 1,
+                                       int units_per_task = 8);
 std::vector<FaceRecord> sorted(std::vector<FaceRecord> faces);
 
 // The statistics of a run of `generations` generations through the VM.
-std::vector<GenerationStats> run_stats(const Subdivision& subdivision, int generations, bool measure_geometry = true);
+std::vector<GenerationStats> run_stats(const Subdivision& subdivision, int generations, bool measure_geometry = true,
+                                       int threads = 1, int units_per_task = 8);
+// A scheduler running the VM.
+std::unique_ptr<Scheduler> vm_scheduler(const Subdivision& subdivision, RunOptions options);
 
 // A fresh directory for one test's files, removed with everything in it afterwards.
 class TempDir {

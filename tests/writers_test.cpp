@@ -6,9 +6,11 @@
 #include <charconv>
 #include <cstring>
 #include <filesystem>
+#include <set>
 #include <sstream>
 
-#include "io/mesh_writers.hpp"
+#include "io/atomic_file.hpp"
+#include "io/mesh_sink.hpp"
 #include "runtime/vm.hpp"
 #include "tests/support.hpp"
 
@@ -58,7 +60,9 @@ ReadMesh read_ply(const std::string& path) {
     std::istringstream w(line);
     std::string a, b;
     w >> a >> b;
-    if (a == "format") EXPECT_EQ(b, "binary_little_endian");
+    if (a == "format") {
+      EXPECT_EQ(b, "binary_little_endian");
+    }
     if (a == "element" && b == "vertex") w >> vertices;
     if (a == "element" && b == "face") w >> faces;
   }
@@ -89,11 +93,23 @@ std::vector<test::FaceRecord> records(const ReadMesh& m) {
   return out;
 }
 
-Mesh mesh_of_generation(const Subdivision& s, int g) {
-  MeshSink sink(g);
-  Vm vm(s);
-  Scheduler(s, vm, RunOptions{g}).run(sink);
-  return sink.mesh();
+enum class Format { obj, ply };
+
+// Writes generation g as the CLI does: a streaming sink over a parallel run, then close, commit.
+void write_mesh(const Subdivision& s, int g, Format format, Weld weld, const std::string& path, int threads = 1,
+                int units_per_task = 8) {
+  AtomicFile file(path);
+  auto sink = format == Format::obj ? make_obj_sink(file, g, weld, "test") : make_ply_sink(file, g, weld, "test");
+  test::vm_scheduler(s, RunOptions{g, Unmatched::keep, threads, units_per_task})->run(*sink);
+  sink->close();
+  file.commit();
+}
+
+std::size_t distinct_corners(const std::vector<test::FaceRecord>& faces) {
+  std::set<std::array<std::uint32_t, 3>> corners;
+  for (const auto& f : faces)
+    for (std::uint32_t c = 0; c < f[0]; ++c) corners.insert({f[1 + 3 * c], f[2 + 3 * c], f[3 + 3 * c]});
+  return corners.size();
 }
 
 class Writers : public testing::Test {
@@ -102,25 +118,50 @@ class Writers : public testing::Test {
   test::TempDir dir_{"writers"};
 };
 
-TEST_F(Writers, AnObjFileReadsBackToTheSameFacesBitForBitWithSharedCornersWelded) {
+TEST_F(Writers, AnObjFileReadsBackToTheSameFacesBitForBit) {
   const Subdivision s = test::compile_file("rules/q12_t9_p2_o10.rules");
-  const Mesh mesh = mesh_of_generation(s, 4);
-  AtomicFile file(path("g4.obj"));
-  write_obj(mesh, file, "test");
-  const ReadMesh read = read_obj(path("g4.obj"));
-  EXPECT_EQ(read.faces.size(), 1028u);
-  EXPECT_LT(read.vertices.size(), 3816u);  // corners shared by neighbours are written once
-  EXPECT_EQ(test::sorted(records(read)), test::sorted(test::run_generation(s, 4)));
+  for (Weld weld : {Weld::unit, Weld::global}) {
+    write_mesh(s, 4, Format::obj, weld, path("g4.obj"));
+    const ReadMesh read = read_obj(path("g4.obj"));
+    EXPECT_EQ(read.faces.size(), 1028u);
+    EXPECT_EQ(test::sorted(records(read)), test::sorted(test::run_generation(s, 4)));
+  }
 }
 
 TEST_F(Writers, APlyFileReadsBackToTheSameFacesBitForBit) {
   const Subdivision s = test::compile_file("rules/q12_t9_p2_o10.rules");
-  const Mesh mesh = mesh_of_generation(s, 3);
-  AtomicFile file(path("g3.ply"));
-  write_ply(mesh, file, "test");
-  const ReadMesh read = read_ply(path("g3.ply"));
-  EXPECT_EQ(read.faces.size(), 172u);
-  EXPECT_EQ(test::sorted(records(read)), test::sorted(test::run_generation(s, 3)));
+  for (Weld weld : {Weld::unit, Weld::global}) {
+    write_mesh(s, 7, Format::ply, weld, path("g7.ply"), 2);
+    const ReadMesh read = read_ply(path("g7.ply"));
+    EXPECT_EQ(read.faces.size(), 190696u);
+    EXPECT_EQ(test::sorted(records(read)), test::sorted(test::run_generation(s, 7)));
+  }
+}
+
+TEST_F(Writers, GlobalWeldingWritesEachDistinctCornerOnceAndUnitWeldingAtLeastOnce) {
+  const Subdivision s = test::compile_file("rules/q12_t9_p2_o10.rules");
+  const std::size_t distinct = distinct_corners(test::run_generation(s, 7));
+  write_mesh(s, 7, Format::ply, Weld::global, path("global.ply"));
+  write_mesh(s, 7, Format::ply, Weld::unit, path("unit.ply"));
+  EXPECT_EQ(read_ply(path("global.ply")).vertices.size(), distinct);
+  const std::size_t unit = read_ply(path("unit.ply")).vertices.size();
+  EXPECT_GT(unit, distinct);
+  EXPECT_LT(unit, 707144u);  // fewer than one vertex per corner
+}
+
+TEST_F(Writers, FilesAreByteIdenticalForEveryThreadCountAndTaskSize) {
+  const Subdivision s = test::compile_file("rules/q12_t9_p2_o10.rules");
+  for (Format format : {Format::obj, Format::ply})
+    for (Weld weld : {Weld::unit, Weld::global}) {
+      write_mesh(s, 6, format, weld, path("reference"), 1, 8);
+      const std::string reference = test::read_text(path("reference"));
+      for (int threads : {2, 3})
+        for (int units : {1, 3, 16}) {
+          write_mesh(s, 6, format, weld, path("other"), threads, units);
+          EXPECT_TRUE(test::read_text(path("other")) == reference)
+              << "threads " << threads << ", units per task " << units;
+        }
+    }
 }
 
 TEST_F(Writers, AFileThatIsNotCommittedLeavesNothingBehind) {

@@ -1,0 +1,29 @@
+// A progress bar on stderr for long runs: faces of the last generation done, of the exactly
+// predicted total, with the rate and the time left. Drawn only when stderr is a terminal.
+#pragma once
+
+#include <chrono>
+#include <cstdint>
+
+#include "runtime/face_counts.hpp"
+
+namespace anygeo::cli {
+
+class Progress {
+ public:
+  Progress(Count total, bool enabled);
+  void update(std::uint64_t done);
+  void finish();
+
+ private:
+  void draw(std::uint64_t done);
+  Count total_;
+  bool enabled_;
+  bool drawn_ = false;
+  std::chrono::steady_clock::time_point start_, last_draw_;
+};
+
+// Whether stderr is a terminal, where a progress bar belongs.
+bool stderr_is_terminal();
+
+}  // namespace anygeo::cli

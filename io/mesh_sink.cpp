@@ -1,0 +1,89 @@
+#include "io/mesh_sink.hpp"
+
+#include <stdexcept>
+
+
+namespace anygeo {
+
+void MeshSink::consume(int generation, const FaceBatch& batch, std::size_t begin, std::size_t count) {
+  if (generation != generation_) return;
+  const bool weld = weld_ == Weld::unit;
+  for (std::size_t i = begin; i < begin + count; ++i) {
+    for (int c = 0; c < batch.size(); ++c) {
+      const std::array<float, 3> p{batch.plane(c * 3)[i], batch.plane(c * 3 + 1)[i], batch.plane(c * 3 + 2)[i]};
+      const auto next = static_cast<std::uint32_t>(vertices_.size());
+      if (weld) {
+        bool inserted;
+        const std::uint32_t number = unit_vertices_.number(p, next, inserted);
+        if (inserted) vertices_.push_back(p);
+        indices_.push_back(number);
+      } else {
+        vertices_.push_back(p);
+        indices_.push_back(next);
+      }
+    }
+    sizes_.push_back(static_cast<std::uint8_t>(batch.size()));
+  }
+}
+
+void MeshSink::unit_done() {
+  unit_vertices_.clear();
+  if (unit_ends_.empty() || unit_ends_.back().faces != sizes_.size())
+    unit_ends_.push_back({vertices_.size(), sizes_.size(), indices_.size()});
+}
+
+std::unique_ptr<Sink> MeshSink::fork() { return make_part(); }
+
+void MeshSink::sequence(Sink& sink) {
+  auto& part = static_cast<MeshSink&>(sink);
+  part.unit_done();  // faces after the last unit_done (there are none from the scheduler) end a unit too
+  if (weld_ != Weld::unit) return;
+  part.index_offset_ = vertices_written_;
+  vertices_written_ += part.vertices_.size();
+  faces_written_ += part.sizes_.size();
+}
+
+void MeshSink::finish(Sink& sink) {
+  if (weld_ == Weld::unit) static_cast<MeshSink&>(sink).encode();
+}
+
+// Keeps only the part's vertices not seen before, unit by unit, and renumbers its faces globally.
+void MeshSink::weld_globally(MeshSink& part) {
+  std::vector<std::uint64_t> global(part.vertices_.size());
+  std::vector<std::array<float, 3>> fresh;
+  std::size_t first = 0;
+  for (UnitEnd& unit : part.unit_ends_) {
+    for (std::size_t v = first; v < unit.vertices; ++v) {
+      bool inserted;
+      const std::uint64_t next = vertices_written_ + fresh.size();
+      if (next > 0xFFFFFFFFull) throw std::runtime_error("more than 2^32 distinct vertices: weld per unit instead (--weld unit)");
+      global[v] = global_vertices_.number(part.vertices_[v], static_cast<std::uint32_t>(next), inserted);
+      if (inserted) fresh.push_back(part.vertices_[v]);
+    }
+    first = unit.vertices;
+    unit.vertices = fresh.size();
+  }
+  // Indices are written as offset + local number; with a zero offset they are global numbers.
+  for (std::uint32_t& i : part.indices_) i = static_cast<std::uint32_t>(global[i]);
+  part.vertices_ = std::move(fresh);
+  part.index_offset_ = 0;
+  vertices_written_ += part.vertices_.size();
+  faces_written_ += part.sizes_.size();
+}
+
+void MeshSink::join(Sink& sink) {
+  auto& part = static_cast<MeshSink&>(sink);
+  if (weld_ == Weld::global) {
+    weld_globally(part);
+    part.encode();
+  }
+  write(part);
+  part.vertices_.clear();
+  part.sizes_.clear();
+  part.indices_.clear();
+  part.unit_ends_.clear();
+  part.bytes_.clear();
+  part.unit_vertices_.clear();
+}
+
+}  // namespace anygeo

@@ -1,0 +1,77 @@
+// The last generation as an indexed mesh file, streamed: OBJ and PLY writers share this.
+//
+// Welding (making bit-identical corners one vertex) is a choice of cost:
+//   Weld::unit   (the default) welds within each unit of work, the subtree of one face a stage
+//                above the last generation (a few thousand faces). Parts weld and encode in
+//                parallel; a vertex on the border between two units is written once for each.
+//   Weld::global welds across the whole mesh, every shared corner written once. It keeps a hash
+//                table of every vertex (48 bytes each) and welds and encodes on one thread.
+// Either way the file is the same for every thread count and task size.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "io/vertex_welder.hpp"
+#include "runtime/sink.hpp"
+
+namespace anygeo {
+
+enum class Weld { unit, global };
+
+class MeshSink : public Sink {
+ public:
+  MeshSink(int generation, Weld weld) : generation_(generation), weld_(weld) {}
+  void consume(int generation, const FaceBatch& batch, std::size_t begin, std::size_t count) override;
+  void unit_done() override;
+  std::unique_ptr<Sink> fork() override;
+  void sequence(Sink& part) override;
+  void finish(Sink& part) override;
+  void join(Sink& part) override;
+
+  // Writes what only the end knows (headers, counts) and closes the mesh; commit the file after.
+  virtual void close() = 0;
+  std::uint64_t vertex_count() const { return vertices_written_; }
+  std::uint64_t face_count() const { return faces_written_; }
+
+ protected:
+  // One part's faces: vertices, then each face's size and vertex numbers. Vertex numbers are
+  // local (add index_offset) until joined globally. Files lay out each unit's vertices and faces
+  // together, so that the bytes do not depend on how units were grouped into parts.
+  std::vector<std::array<float, 3>> vertices_;
+  std::vector<std::uint8_t> sizes_;
+  std::vector<std::uint32_t> indices_;
+  struct UnitEnd {
+    std::size_t vertices, faces, indices;
+  };
+  std::vector<UnitEnd> unit_ends_;
+  std::uint64_t index_offset_ = 0;
+  std::string bytes_;  // the part encoded for the file
+
+  virtual std::unique_ptr<MeshSink> make_part() const = 0;
+  // Encodes vertices_, sizes_ and indices_ (+ index_offset_) into bytes_.
+  virtual void encode() = 0;
+  // Writes a part's encoded bytes to the file.
+  virtual void write(MeshSink& part) = 0;
+
+ private:
+  void weld_globally(MeshSink& part);
+
+  int generation_;
+  Weld weld_;
+  VertexWelder unit_vertices_;
+  VertexWelder global_vertices_;
+  std::uint64_t vertices_written_ = 0;
+  std::uint64_t faces_written_ = 0;
+};
+
+// OBJ: `v x y z` with each coordinate the shortest text that reads back to the same float32,
+// then `f a b c ...` (1-based), each part's vertices before its faces.
+std::unique_ptr<MeshSink> make_obj_sink(class AtomicFile& file, int generation, Weld weld, const std::string& comment);
+// PLY: binary little-endian, float32 vertices, faces as uchar count + int32 indices.
+std::unique_ptr<MeshSink> make_ply_sink(class AtomicFile& file, int generation, Weld weld, const std::string& comment);
+
+}  // namespace anygeo

@@ -1,0 +1,88 @@
+// The seed's running minimum and maximum (getMinMaxValues: m = min(m, x) face after face, with
+// Processing's min(a, b) = (a < b) ? a : b), kept in a form that parts of a run can compute
+// separately and combine in order with the very result the one sequential fold gives.
+//
+// Folding a sequence X into m is, as a function of m: the identity (X empty); seed_min(m, min X)
+// (X has no NaN); or a constant (X has a NaN: the value after it restarts the fold, and a NaN
+// last leaves NaN). Such functions compose, so folds of consecutive parts combine exactly.
+#pragma once
+
+#include <cmath>
+#include <cstddef>
+#include <limits>
+
+namespace anygeo {
+
+inline float seed_min(float a, float b) { return a < b ? a : b; }
+inline float seed_max(float a, float b) { return a > b ? a : b; }
+
+template <bool Max>
+class SeedFold {
+ public:
+  // Folds n values; where the block has no NaN, its extreme is taken in parallel lanes (the
+  // values are never -0, so equal values are equal bits and the order cannot matter).
+  void add(const float* __restrict v, std::size_t n) {
+    if (n == 0) return;
+    int nans = 0;
+    for (std::size_t i = 0; i < n; ++i) nans += v[i] != v[i];
+    if (nans == 0) {
+      then(extreme(v, n));
+      return;
+    }
+    std::size_t last_nan = n - 1;
+    while (v[last_nan] == v[last_nan]) --last_nan;
+    kind_ = Kind::constant;
+    value_ = last_nan + 1 < n ? extreme(v + last_nan + 1, n - last_nan - 1) : std::numeric_limits<float>::quiet_NaN();
+  }
+  // This fold followed by `later`.
+  void append(const SeedFold& later) {
+    if (later.kind_ == Kind::identity) return;
+    if (later.kind_ == Kind::constant) {
+      *this = later;
+      return;
+    }
+    then(later.value_);
+  }
+  float result(float initial) const {
+    switch (kind_) {
+      case Kind::identity: return initial;
+      case Kind::monotone: return pick(initial, value_);
+      case Kind::constant: return value_;
+    }
+    return value_;
+  }
+
+ private:
+  enum class Kind { identity, monotone, constant };
+  static float pick(float a, float b) { return Max ? seed_max(a, b) : seed_min(a, b); }
+  // The extreme of NaN-free values.
+  static float extreme(const float* __restrict v, std::size_t n) {
+    constexpr std::size_t kLanes = 16;
+    std::size_t i = 0;
+    float e = v[0];
+    if (n >= kLanes) {
+      float lanes[kLanes];
+      for (std::size_t j = 0; j < kLanes; ++j) lanes[j] = v[j];
+      for (i = kLanes; i + kLanes <= n; i += kLanes)
+        for (std::size_t j = 0; j < kLanes; ++j) lanes[j] = Max ? (v[i + j] > lanes[j] ? v[i + j] : lanes[j])
+                                                                : (v[i + j] < lanes[j] ? v[i + j] : lanes[j]);
+      e = lanes[0];
+      for (std::size_t j = 1; j < kLanes; ++j) e = pick(e, lanes[j]);
+    }
+    for (; i < n; ++i) e = pick(e, v[i]);
+    return e;
+  }
+  // Composes with seed_min(., x) for a NaN-free x.
+  void then(float x) {
+    if (kind_ == Kind::identity) {
+      kind_ = Kind::monotone;
+      value_ = x;
+    } else {
+      value_ = pick(value_, x);
+    }
+  }
+  Kind kind_ = Kind::identity;
+  float value_ = 0;
+};
+
+}  // namespace anygeo

@@ -1,0 +1,29 @@
+// Where faces go: statistics, mesh files. A parallel run splits a sink into parts, one per task:
+//   part = sink.fork()            -- empty, filled by one task with consume() and unit_done()
+//   sink.sequence(part)           -- serially, in the run's order (e.g. assign vertex numbers)
+//   sink.finish(part)             -- in parallel (e.g. format text)
+//   sink.join(part)               -- serially, in order (e.g. write it out)
+// so that the result is the same whatever the number of threads and the size of the tasks.
+#pragma once
+
+#include <cstddef>
+#include <memory>
+
+#include "runtime/batch.hpp"
+
+namespace anygeo {
+
+class Sink {
+ public:
+  virtual ~Sink() = default;
+  // Faces [begin, begin+count) of `batch` belong to `generation`; valid only during the call.
+  virtual void consume(int generation, const FaceBatch& batch, std::size_t begin, std::size_t count) = 0;
+  // The faces consumed since the last call all descend from one face: the run's unit of work.
+  virtual void unit_done() {}
+  virtual std::unique_ptr<Sink> fork() = 0;
+  virtual void sequence(Sink&) {}
+  virtual void finish(Sink&) {}
+  virtual void join(Sink& part) = 0;
+};
+
+}  // namespace anygeo

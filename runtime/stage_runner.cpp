@@ -1,0 +1,49 @@
+#include "runtime/stage_runner.hpp"
+
+#include <algorithm>
+#include <chrono>
+
+namespace anygeo {
+
+StageRunner::StageRunner(const Subdivision& subdivision, std::unique_ptr<Expander> expander, Unmatched unmatched,
+                         int generations)
+    : subdivision_(subdivision), expander_(std::move(expander)), unmatched_(unmatched), seconds_(generations + 1) {}
+
+void consume_level(int generation, const Level& level, Sink& sink) {
+  for (int size = kMinFaceSize; size <= kMaxFaceSize; ++size)
+    if (level[size].count()) sink.consume(generation, level[size], 0, level[size].count());
+}
+
+void StageRunner::advance(const FaceBatch& batch, std::size_t begin, std::size_t count, Level& next) {
+  const RuleProgram* rule = subdivision_.rule(batch.size());
+  if (!rule) {
+    if (unmatched_ == Unmatched::keep) next[batch.size()].append(batch, begin, count);
+    return;
+  }
+  for (int size = kMinFaceSize; size <= kMaxFaceSize; ++size)
+    if (rule->children_by_size[size]) next[size].reserve(next[size].count() + count * rule->children_by_size[size]);
+  expander_->expand(batch, begin, count, next);
+}
+
+void StageRunner::run(const Face& root, int from, int to, Sink& sink, bool consume_last) {
+  Level* current = &a_;
+  Level* next = &b_;
+  current->clear();
+  (*current)[static_cast<int>(root.size())].append(root);
+  for (int g = from; g < to; ++g) {
+    consume_level(g, *current, sink);
+    next->clear();
+    const auto start = std::chrono::steady_clock::now();
+    for (int size = kMinFaceSize; size <= kMaxFaceSize; ++size) {
+      const FaceBatch& batch = (*current)[size];
+      for (std::size_t begin = 0; begin < batch.count(); begin += kVectorLanes)
+        advance(batch, begin, std::min(kVectorLanes, batch.count() - begin), *next);
+    }
+    seconds_[g + 1] += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    std::swap(current, next);
+  }
+  if (consume_last) consume_level(to, *current, sink);
+  current_ = current;
+}
+
+}  // namespace anygeo

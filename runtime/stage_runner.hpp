@@ -1,0 +1,46 @@
+// Expands the subtree of one face for a few generations, breadth first: the step that both the
+// serial part of a run and its parallel tasks are made of. Its levels are reused from face to
+// face, so after the first few faces it touches no fresh memory.
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include "compiler/bytecode.hpp"
+#include "runtime/batch.hpp"
+#include "runtime/expander.hpp"
+#include "runtime/sink.hpp"
+
+namespace anygeo {
+
+// Faces of a size that has no rule: carried into the next generation unchanged (the default),
+// or dropped, as the seed's sketch does.
+enum class Unmatched { keep, drop };
+
+class StageRunner {
+ public:
+  StageRunner(const Subdivision& subdivision, std::unique_ptr<Expander> expander, Unmatched unmatched,
+              int generations);
+
+  // Puts `root` (a face of generation `from`) through generations from+1 .. to. Passes generations
+  // from .. to-1 to the sink, and generation `to` too when `consume_last`; leaves generation `to`
+  // in last(). Within a generation, faces come in batch order: by size, then as made.
+  void run(const Face& root, int from, int to, Sink& sink, bool consume_last);
+  const Level& last() const { return *current_; }
+  // Seconds spent making each generation, summed over every run of this runner.
+  const std::vector<double>& seconds() const { return seconds_; }
+
+ private:
+  void advance(const FaceBatch& batch, std::size_t begin, std::size_t count, Level& next);
+
+  const Subdivision& subdivision_;
+  std::unique_ptr<Expander> expander_;
+  Unmatched unmatched_;
+  Level a_, b_;
+  Level* current_ = &a_;
+  std::vector<double> seconds_;
+};
+
+void consume_level(int generation, const Level& level, Sink& sink);
+
+}  // namespace anygeo

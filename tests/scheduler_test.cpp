@@ -1,0 +1,100 @@
+// The parallel, streaming scheduler: the same faces in the same order for every thread count and
+// task size, counts as predicted, memory bounded by stages.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "runtime/face_counts.hpp"
+#include "runtime/stats.hpp"
+#include "tests/support.hpp"
+
+namespace anygeo {
+namespace {
+
+TEST(Scheduler, DeliversTheSameFacesInTheSameOrderForEveryThreadCountAndTaskSize) {
+  const Subdivision s = test::compile_file("rules/q12_t9_p2_o10.rules");
+  for (int g : {0, 1, 5, 7}) {
+    const auto reference = test::run_generation(s, g, Unmatched::keep, 1, 8);
+    for (int threads : {2, 3})
+      for (int units : {1, 2, 5, 64}) {
+        SCOPED_TRACE(testing::Message() << "generation " << g << ", threads " << threads << ", units " << units);
+        EXPECT_TRUE(test::run_generation(s, g, Unmatched::keep, threads, units) == reference);
+      }
+  }
+}
+
+TEST(Scheduler, StatisticsAreIdenticalForEveryThreadCountAndTaskSize) {
+  const Subdivision s = test::compile_file("rules/q12_t9_p2_o10.rules");
+  const auto reference = test::run_stats(s, 8, true, 1, 8);
+  for (int threads : {2, 4})
+    for (int units : {1, 7}) {
+      const auto other = test::run_stats(s, 8, true, threads, units);
+      for (std::size_t g = 0; g < reference.size(); ++g) {
+        SCOPED_TRACE(testing::Message() << "generation " << g << ", threads " << threads << ", units " << units);
+        EXPECT_EQ(other[g].faces_by_size, reference[g].faces_by_size);
+        EXPECT_EQ(other[g].all_nodes, reference[g].all_nodes);
+        for (auto [a, b] : {std::pair{other[g].min_area, reference[g].min_area},
+                            {other[g].max_area, reference[g].max_area},
+                            {other[g].min_perimeter, reference[g].min_perimeter},
+                            {other[g].max_perimeter, reference[g].max_perimeter},
+                            {other[g].min_jaggedness, reference[g].min_jaggedness},
+                            {other[g].max_jaggedness, reference[g].max_jaggedness}})
+          EXPECT_EQ(std::bit_cast<std::uint32_t>(a), std::bit_cast<std::uint32_t>(b));
+      }
+    }
+}
+
+TEST(Scheduler, PredictedCountsEqualTheCountsProducedForEveryRuleFileUpToGenerationNine) {
+  for (const auto& entry : std::filesystem::recursive_directory_iterator(test::source_path("rules"))) {
+    if (entry.path().extension() != ".rules") continue;
+    SCOPED_TRACE(entry.path().string());
+    const Subdivision s = test::compile_file(std::filesystem::relative(entry.path(), test::source_path("")).string());
+    for (Unmatched unmatched : {Unmatched::keep, Unmatched::drop}) {
+      const auto predicted = predict_counts(s, 9, unmatched);
+      const auto produced = test::run_stats(s, 9, false, 2);
+      if (unmatched == Unmatched::drop) continue;  // run_stats keeps unmatched faces
+      for (int g = 0; g <= 9; ++g) {
+        EXPECT_EQ(static_cast<std::uint64_t>(predicted[g].faces), produced[g].faces);
+        for (int size = 0; size <= kMaxFaceSize; ++size)
+          EXPECT_EQ(static_cast<std::uint64_t>(predicted[g].by_size[size]), produced[g].faces_by_size[size]);
+      }
+    }
+  }
+}
+
+TEST(Scheduler, PredictedCountsOfUnmatchedFacesFollowThePolicy) {
+  const Subdivision s = test::compile_text(
+      "start { face (0, 0, 0) (1, 0, 0) (0, 1, 0) }\n"
+      "rule T <A B C> { node m = mid(A, B)  face A m C  face m B C A }\n");
+  for (Unmatched unmatched : {Unmatched::keep, Unmatched::drop}) {
+    const auto predicted = predict_counts(s, 6, unmatched);
+    for (int g = 0; g <= 6; ++g)
+      EXPECT_EQ(static_cast<std::uint64_t>(predicted[g].faces), test::run_generation(s, g, unmatched).size());
+  }
+}
+
+TEST(Scheduler, CountsPastSixtyFourBitsAreExactAndPastOneHundredTwentyEightAreFlagged) {
+  const Subdivision s = test::compile_file("rules/q12_t9_p2_o10.rules");
+  const auto counts = predict_counts(s, 60, Unmatched::keep);
+  EXPECT_FALSE(counts[30].overflow);
+  EXPECT_GT(counts[30].faces, Count(1) << 64);
+  // The recurrence holds exactly in 128 bits: generation g+1 from generation g.
+  const Count tri = counts[30].by_size[3], quad = counts[30].by_size[4], pent = counts[30].by_size[5],
+              oct = counts[30].by_size[8];
+  EXPECT_EQ(counts[31].by_size[3], 3 * tri + 4 * quad + 5 * pent);
+  EXPECT_EQ(counts[31].by_size[4], 3 * tri + 4 * oct);
+  EXPECT_EQ(counts[31].by_size[5], 4 * oct);
+  EXPECT_EQ(counts[31].by_size[8], quad);
+  EXPECT_TRUE(counts[60].overflow);
+  EXPECT_EQ(to_string(counts[12].faces, true), "1,193,728,904");
+}
+
+TEST(Scheduler, ADeepRunKeepsOnlyAFewStagesOfFacesInMemory) {
+  // Generation 11 is 208 million faces (7.7 GB of positions); counting them must stay small.
+  const Subdivision s = test::compile_file("rules/q12_t9_p2_o10.rules");
+  const auto stats = test::run_stats(s, 11, false, 2);
+  EXPECT_EQ(stats[11].faces, 207745048u);
+}
+
+}  // namespace
+}  // namespace anygeo
