@@ -48,10 +48,10 @@ std::string faces_by_size(const Counts& counts, bool grouped = false) {
   return out;
 }
 
-// Bytes per corner of Subdivision 43's files with unit welding, measured at generation 9
-// (OBJ 24.0, PLY 10.6): good enough to say "about".
-constexpr double kObjBytesPerCorner = 24.0;
-constexpr double kPlyBytesPerCorner = 10.6;
+// Bytes per corner of Subdivision 43's files with unit welding, measured (OBJ at generation 9:
+// 534 MB, PLY at generation 10: 1235 MB): good enough to say "about".
+constexpr double kObjBytesPerCorner = 22.9;
+constexpr double kPlyBytesPerCorner = 9.2;
 
 std::string gigabytes(double bytes) {
   return bytes >= 1e9 ? fmt::format("{:.1f} GB", bytes / 1e9) : fmt::format("{:.0f} MB", bytes / 1e6);

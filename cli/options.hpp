@@ -32,7 +32,7 @@ struct Options {
   std::uint64_t max_faces = kDefaultMaxOutputFaces;
   bool count = false;
   int threads = 0;  // all cores
-  int units_per_task = 8;
+  int units_per_task = 1;
   Weld weld = Weld::unit;
 };
 

@@ -161,7 +161,7 @@ void Scheduler::run(Sink& sink, const std::function<void(std::uint64_t)>& progre
   tbb::task_arena arena(threads);
   arena.execute([&] {
     tbb::parallel_pipeline(
-        static_cast<std::size_t>(threads) * 4,
+        static_cast<std::size_t>(threads) * 2,
         tbb::make_filter<void, Task*>(tbb::filter_mode::serial_in_order, take_units) &
             tbb::make_filter<Task*, Task*>(tbb::filter_mode::parallel, expand_units) &
             tbb::make_filter<Task*, Task*>(tbb::filter_mode::serial_in_order,

@@ -33,7 +33,7 @@ struct RunOptions {
   int generations = 0;
   Unmatched unmatched = Unmatched::keep;
   int threads = 1;         // 0: all cores
-  int units_per_task = 8;  // how many units one pipeline task expands
+  int units_per_task = 1;  // how many units one pipeline task expands
 };
 
 using ExpanderFactory = std::function<std::unique_ptr<Expander>()>;
