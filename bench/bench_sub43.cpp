@@ -45,7 +45,7 @@ double time_run(const Subdivision& sub, Scheduler& scheduler, int generations, b
 void compare(const Subdivision& sub, int threads, int repetitions) {
   for (int g : {8, 9}) {
     Scheduler vm(sub, [&] { return std::make_unique<Vm>(sub); }, RunOptions{g, Unmatched::keep, threads});
-    Scheduler hand(sub, [] { return std::make_unique<bench::HandKernel>(); }, RunOptions{g, Unmatched::keep, threads});
+    Scheduler hand(sub, [&] { return std::make_unique<bench::HandKernel>(sub); }, RunOptions{g, Unmatched::keep, threads});
     std::vector<double> a, b;
     for (int r = 0; r <= repetitions; ++r) {
       const double ta = time_run(sub, vm, g, false), tb = time_run(sub, hand, g, false);

@@ -1,6 +1,8 @@
 #include "bench/hand_kernel.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <cstring>
 
 namespace anygeo::bench {
 namespace {
@@ -40,24 +42,29 @@ inline float shift(P a) { return std::sqrt(a.x * a.x + a.y * a.y) / 10; }
 template <int Size, int Children>
 struct Out {
   Target t[Children][Size];
-  Out(FaceBatch& batch, std::size_t n) {
+  Out(FaceBatch& batch, std::size_t n, const FaceBatch& in, std::size_t begin, std::uint32_t maker) {
     const std::size_t at = batch.count();
+    for (int child = 0; child < Children; ++child) {
+      std::fill_n(batch.maker() + at + child * n, n, maker);
+      std::memcpy(batch.root() + at + child * n, in.root() + begin, n * sizeof(std::uint32_t));
+    }
     for (int child = 0; child < Children; ++child)
       for (int c = 0; c < Size; ++c)
         t[child][c] = {batch.plane(c * 3) + at + child * n, batch.plane(c * 3 + 1) + at + child * n,
                        batch.plane(c * 3 + 2) + at + child * n};
     batch.grow(Children * n);
   }
-  template <typename... Ps>
-  void put(int child, std::size_t i, Ps... corners) const {
+  template <int Child, typename... Ps>
+  void put(std::size_t i, Ps... corners) const {
+    static_assert(Child < Children && sizeof...(Ps) == Size);
     int c = 0;
-    (t[child][c++].put(i, corners), ...);
+    (t[Child][c++].put(i, corners), ...);
   }
 };
 
-void q12(const FaceBatch& in, std::size_t begin, std::size_t n, Level& out) {
-  const Out<3, 4> tri(out[3], n);
-  const Out<8, 1> oct(out[8], n);
+void q12(const FaceBatch& in, std::size_t begin, std::size_t n, Level& out, std::uint32_t maker) {
+  const Out<3, 4> tri(out[3], n, in, begin, maker);
+  const Out<8, 1> oct(out[8], n, in, begin, maker);
   const Planes pa = corner(in, 0, begin), pb = corner(in, 1, begin), pc = corner(in, 2, begin), pd = corner(in, 3, begin);
   const float w1 = 0.66f, w2 = 0.33f;
 #pragma GCC ivdep
@@ -66,18 +73,18 @@ void q12(const FaceBatch& in, std::size_t begin, std::size_t n, Level& out) {
     const float s = shift(A);
     const P ab1 = edge(A, B, w1, s), ab2 = edge(A, B, w2, s), bc1 = edge(B, C, w1, s), bc2 = edge(B, C, w2, s);
     const P cd1 = edge(C, D, w1, s), cd2 = edge(C, D, w2, s), da1 = edge(D, A, w1, s), da2 = edge(D, A, w2, s);
-    tri.put(0, i, A, ab1, da2);
-    tri.put(1, i, B, bc1, ab2);
-    tri.put(2, i, C, cd1, bc2);
-    tri.put(3, i, D, da1, cd2);
-    oct.put(0, i, ab1, ab2, bc1, bc2, cd1, cd2, da1, da2);
+    tri.put<0>(i, A, ab1, da2);
+    tri.put<1>(i, B, bc1, ab2);
+    tri.put<2>(i, C, cd1, bc2);
+    tri.put<3>(i, D, da1, cd2);
+    oct.put<0>(i, ab1, ab2, bc1, bc2, cd1, cd2, da1, da2);
   }
 }
 
-void t9(const FaceBatch& in, std::size_t begin, std::size_t n, Level& out) {
+void t9(const FaceBatch& in, std::size_t begin, std::size_t n, Level& out, std::uint32_t maker) {
   // The VM emits in statement order: three quads, then three triangles.
-  const Out<4, 3> quad(out[4], n);
-  const Out<3, 3> tri(out[3], n);
+  const Out<4, 3> quad(out[4], n, in, begin, maker);
+  const Out<3, 3> tri(out[3], n, in, begin, maker);
   const Planes pa = corner(in, 0, begin), pb = corner(in, 1, begin), pc = corner(in, 2, begin);
   const float w1 = 0.66f, w2 = 0.33f;
 #pragma GCC ivdep
@@ -87,17 +94,17 @@ void t9(const FaceBatch& in, std::size_t begin, std::size_t n, Level& out) {
     const P ab1 = edge(A, B, w1, s), ab2 = edge(A, B, w2, s), bc1 = edge(B, C, w1, s), bc2 = edge(B, C, w2, s);
     const P ca1 = edge(C, A, w1, s), ca2 = edge(C, A, w2, s);
     const P cen{(A.x + B.x + C.x) / 3, (A.y + B.y + C.y) / 3, (A.z + B.z + C.z) / 3 + s};
-    quad.put(0, i, A, ab1, cen, ca2);
-    quad.put(1, i, B, bc1, cen, ab2);
-    quad.put(2, i, C, ca1, cen, bc2);
-    tri.put(0, i, ab1, ab2, cen);
-    tri.put(1, i, bc1, bc2, cen);
-    tri.put(2, i, ca1, ca2, cen);
+    quad.put<0>(i, A, ab1, cen, ca2);
+    quad.put<1>(i, B, bc1, cen, ab2);
+    quad.put<2>(i, C, ca1, cen, bc2);
+    tri.put<0>(i, ab1, ab2, cen);
+    tri.put<1>(i, bc1, bc2, cen);
+    tri.put<2>(i, ca1, ca2, cen);
   }
 }
 
-void p2(const FaceBatch& in, std::size_t begin, std::size_t n, Level& out) {
-  const Out<3, 5> tri(out[3], n);
+void p2(const FaceBatch& in, std::size_t begin, std::size_t n, Level& out, std::uint32_t maker) {
+  const Out<3, 5> tri(out[3], n, in, begin, maker);
   Planes p[5];
   for (int k = 0; k < 5; ++k) p[k] = corner(in, k, begin);
 #pragma GCC ivdep
@@ -106,18 +113,18 @@ void p2(const FaceBatch& in, std::size_t begin, std::size_t n, Level& out) {
     const float s = shift(A);
     const P cen{(A.x + B.x + C.x + D.x + E.x) / 5, (A.y + B.y + C.y + D.y + E.y) / 5,
                 (A.z + B.z + C.z + D.z + E.z) / 5 + s};
-    tri.put(0, i, A, B, cen);
-    tri.put(1, i, B, C, cen);
-    tri.put(2, i, C, D, cen);
-    tri.put(3, i, D, E, cen);
-    tri.put(4, i, E, A, cen);
+    tri.put<0>(i, A, B, cen);
+    tri.put<1>(i, B, C, cen);
+    tri.put<2>(i, C, D, cen);
+    tri.put<3>(i, D, E, cen);
+    tri.put<4>(i, E, A, cen);
   }
 }
 
-void o10(const FaceBatch& in, std::size_t begin, std::size_t n, Level& out) {
+void o10(const FaceBatch& in, std::size_t begin, std::size_t n, Level& out, std::uint32_t maker) {
   // Statement order: pentagon, quad, pentagon, quad, ...; each size keeps its own child index.
-  const Out<5, 4> pent(out[5], n);
-  const Out<4, 4> quad(out[4], n);
+  const Out<5, 4> pent(out[5], n, in, begin, maker);
+  const Out<4, 4> quad(out[4], n, in, begin, maker);
   Planes p[8];
   for (int k = 0; k < 8; ++k) p[k] = corner(in, k, begin);
   const float h = .5f;
@@ -132,25 +139,29 @@ void o10(const FaceBatch& in, std::size_t begin, std::size_t n, Level& out) {
                 (A.z + B.z + C.z + D.z + E.z + F.z + G.z + H.z) / 8 + s};
     auto mid = [&](P a) { return P{(a.x + cen.x) / 2, (a.y + cen.y) / 2, (a.z + cen.z) / 2 + s}; };
     const P a1 = mid(ab), c1 = mid(cd), e1 = mid(ef), g1 = mid(gh);
-    pent.put(0, i, A, B, bc, a1, ha);
-    quad.put(0, i, bc, c1, cen, a1);
-    pent.put(1, i, C, D, de, c1, bc);
-    quad.put(1, i, de, e1, cen, c1);
-    pent.put(2, i, E, F, fg, e1, de);
-    quad.put(2, i, fg, g1, cen, e1);
-    pent.put(3, i, G, H, ha, g1, fg);
-    quad.put(3, i, ha, a1, cen, g1);
+    pent.put<0>(i, A, B, bc, a1, ha);
+    quad.put<0>(i, bc, c1, cen, a1);
+    pent.put<1>(i, C, D, de, c1, bc);
+    quad.put<1>(i, de, e1, cen, c1);
+    pent.put<2>(i, E, F, fg, e1, de);
+    quad.put<2>(i, fg, g1, cen, e1);
+    pent.put<3>(i, G, H, ha, g1, fg);
+    quad.put<3>(i, ha, a1, cen, g1);
   }
 }
 
 }  // namespace
 
+HandKernel::HandKernel(const Subdivision& subdivision) {
+  for (int size : {3, 4, 5, 8}) makers_[size] = subdivision.rule(size)->id;
+}
+
 void HandKernel::expand(const FaceBatch& in, std::size_t begin, std::size_t count, Level& out) {
   switch (in.size()) {
-    case 3: t9(in, begin, count, out); break;
-    case 4: q12(in, begin, count, out); break;
-    case 5: p2(in, begin, count, out); break;
-    case 8: o10(in, begin, count, out); break;
+    case 3: t9(in, begin, count, out, makers_[3]); break;
+    case 4: q12(in, begin, count, out, makers_[4]); break;
+    case 5: p2(in, begin, count, out, makers_[5]); break;
+    case 8: o10(in, begin, count, out, makers_[8]); break;
   }
 }
 

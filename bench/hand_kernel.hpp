@@ -4,13 +4,19 @@
 // float32 operations, so its output is the VM's bit for bit (tests/hand_kernel_test.cpp).
 #pragma once
 
+#include "compiler/bytecode.hpp"
 #include "runtime/expander.hpp"
 
 namespace anygeo::bench {
 
 class HandKernel final : public Expander {
  public:
+  // The subdivision supplies the rule numbers its children record as their maker.
+  explicit HandKernel(const Subdivision& subdivision);
   void expand(const FaceBatch& in, std::size_t begin, std::size_t count, Level& out) override;
+
+ private:
+  std::uint32_t makers_[9] = {};
 };
 
 }  // namespace anygeo::bench

@@ -25,6 +25,7 @@ struct NodeHome {
 
 struct RuleProgram {
   std::string name;
+  std::uint32_t id = 0;  // its index in Subdivision::rules, recorded as the maker of its children
   int size = 0;  // corners of the faces it applies to
   SourcePos pos;
   std::vector<std::uint32_t> code;

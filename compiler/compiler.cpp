@@ -18,6 +18,7 @@ std::optional<Subdivision> compile(const Source& source, const std::vector<Param
   for (std::size_t i = 0; i < module.rules.size(); ++i) {
     out.rule_for_size[module.rules[i].corners.size()] = static_cast<int>(out.rules.size());
     out.rules.push_back(lower_rule(module.rules[i], *checked.rule_scopes[i]));
+    out.rules.back().id = static_cast<std::uint32_t>(i);
   }
   out.start = checked.start;
   return out;

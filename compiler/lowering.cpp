@@ -116,7 +116,7 @@ class RuleLowering {
 
   Value call(const ast::Expr& e) {
     const FunctionInfo* f = find_function(e.text);
-    std::uint32_t r;
+    std::uint32_t r = 0;
     switch (f->function) {
       case Function::sqrt: {
         std::uint32_t a = in_register(value(*e.operands[0]), e.pos);

@@ -4,6 +4,7 @@
 
 #include <array>
 #include <cstddef>
+#include <cstdint>
 #include <memory>
 
 #include "compiler/bytecode.hpp"
@@ -21,6 +22,9 @@ inline constexpr std::size_t kVectorLanes = 1024;
 // loop touching every corner at once (a hand-written rule, the face measures) would evict itself.
 inline constexpr std::size_t kPlanePadding = 16;
 
+// The maker of a start face: no rule made it.
+inline constexpr std::uint32_t kStartShape = 0xFFFFFFFF;
+
 class FaceBatch {
  public:
   explicit FaceBatch(int size = 0) : size_(size) {}
@@ -33,14 +37,20 @@ class FaceBatch {
   float* plane(int p) { return data_.get() + static_cast<std::size_t>(p) * stride_; }
   const float* plane(int p) const { return data_.get() + static_cast<std::size_t>(p) * stride_; }
 
+  // Per face: which rule made it (an index into Subdivision::rules, or kStartShape), and which
+  // face of the start shape it descends from.
+  std::uint32_t* maker() { return attributes_.get(); }
+  const std::uint32_t* maker() const { return attributes_.get(); }
+  std::uint32_t* root() { return attributes_.get() + stride_; }
+  const std::uint32_t* root() const { return attributes_.get() + stride_; }
+
   // Keeps the faces; grows geometrically and never shrinks, since fresh pages are slow to touch.
   void reserve(std::size_t faces);
-  void append(const Face& face);
+  void append(const Face& face, std::uint32_t maker, std::uint32_t root);
   // Copies faces [begin, begin+count) of another batch of the same size onto the end.
   void append(const FaceBatch& from, std::size_t begin, std::size_t count);
   // Marks `count` more lanes as filled, after a writer put them at count()..count()+count-1.
   void grow(std::size_t count) { count_ += count; }
-  void drop_front(std::size_t count);
   void clear() { count_ = 0; }
 
  private:
@@ -49,6 +59,14 @@ class FaceBatch {
   std::size_t capacity_ = 0;
   std::size_t stride_ = 0;  // floats from one plane to the next
   std::unique_ptr<float[]> data_;
+  std::unique_ptr<std::uint32_t[]> attributes_;  // maker plane, then root plane, stride_ apart
+};
+
+// One face outside a batch, with its attributes: a unit of work handed between stages.
+struct LooseFace {
+  Face corners;
+  std::uint32_t maker = kStartShape;
+  std::uint32_t root = 0;
 };
 
 // The faces of one generation, one batch per size.

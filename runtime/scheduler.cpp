@@ -24,7 +24,7 @@ struct Scheduler::Frame {
 // the previous task (upper generations), and the task's output. Tasks are recycled with their
 // buffers, since fresh memory is slow.
 struct Scheduler::Task {
-  std::vector<Face> units;
+  std::vector<LooseFace> units;
   std::unique_ptr<Sink> prefix;
   std::unique_ptr<Sink> part;
   std::uint64_t last_generation_faces = 0;
@@ -52,16 +52,16 @@ int Scheduler::next_boundary(int generation) const {
   return unit_generation_ - (unit_generation_ - generation - 1) / stage_depth_ * stage_depth_;
 }
 
-static Face face_at(const FaceBatch& batch, std::size_t lane) {
-  Face face(batch.size());
+static LooseFace face_at(const FaceBatch& batch, std::size_t lane) {
+  LooseFace face{Face(batch.size()), batch.maker()[lane], batch.root()[lane]};
   for (int c = 0; c < batch.size(); ++c)
-    for (int axis = 0; axis < 3; ++axis) face[c][axis] = batch.plane(c * 3 + axis)[lane];
+    for (int axis = 0; axis < 3; ++axis) face.corners[c][axis] = batch.plane(c * 3 + axis)[lane];
   return face;
 }
 
 // Walks the stages above the unit generation depth-first, expanding each face into the next
 // boundary's level, until it reaches a face of the unit generation.
-bool Scheduler::next_unit(Face& unit, Sink& prefix) {
+bool Scheduler::next_unit(LooseFace& unit, Sink& prefix) {
   while (depth_ > 0) {
     Frame& top = *frames_[depth_ - 1];
     while (top.size <= kMaxFaceSize && top.lane >= top.level[top.size].count()) {
@@ -72,7 +72,7 @@ bool Scheduler::next_unit(Face& unit, Sink& prefix) {
       --depth_;
       continue;
     }
-    Face face = face_at(top.level[top.size], top.lane++);
+    LooseFace face = face_at(top.level[top.size], top.lane++);
     if (top.generation == unit_generation_) {
       unit = std::move(face);
       return true;
@@ -95,7 +95,10 @@ void Scheduler::run(Sink& sink, const std::function<void(std::uint64_t)>& progre
   if (frames_.empty()) frames_.push_back(std::make_unique<Frame>());
   Frame& root = *frames_[0];
   root.level.clear();
-  for (const Face& face : subdivision_.start) root.level[static_cast<int>(face.size())].append(face);
+  for (std::size_t i = 0; i < subdivision_.start.size(); ++i) {
+    const Face& face = subdivision_.start[i];
+    root.level[static_cast<int>(face.size())].append(face, kStartShape, static_cast<std::uint32_t>(i));
+  }
   root.generation = 0;
   root.size = kMinFaceSize;
   root.lane = 0;
@@ -133,7 +136,7 @@ void Scheduler::run(Sink& sink, const std::function<void(std::uint64_t)>& progre
       task->part = sink.fork();
     }
     task->units.clear();
-    Face unit;
+    LooseFace unit;
     while (task->units.size() < units_per_task && next_unit(unit, *task->prefix)) task->units.push_back(std::move(unit));
     if (task->units.size() < units_per_task) exhausted = true;
     return task;
@@ -141,7 +144,7 @@ void Scheduler::run(Sink& sink, const std::function<void(std::uint64_t)>& progre
   auto expand_units = [&](Task* task) -> Task* {
     StageRunner& worker = *worker_of_thread.local();
     task->last_generation_faces = 0;
-    for (const Face& unit : task->units) {
+    for (const LooseFace& unit : task->units) {
       worker.run(unit, unit_generation_, options_.generations, *task->part, true);
       task->part->unit_done();
       task->last_generation_faces += worker.last().face_count();

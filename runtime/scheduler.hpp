@@ -54,7 +54,7 @@ class Scheduler {
  private:
   struct Frame;
   struct Task;
-  bool next_unit(Face& unit, Sink& prefix);
+  bool next_unit(LooseFace& unit, Sink& prefix);
   int next_boundary(int generation) const;
 
   const Subdivision& subdivision_;

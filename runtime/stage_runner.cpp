@@ -25,11 +25,11 @@ void StageRunner::advance(const FaceBatch& batch, std::size_t begin, std::size_t
   expander_->expand(batch, begin, count, next);
 }
 
-void StageRunner::run(const Face& root, int from, int to, Sink& sink, bool consume_last) {
+void StageRunner::run(const LooseFace& root, int from, int to, Sink& sink, bool consume_last) {
   Level* current = &a_;
   Level* next = &b_;
   current->clear();
-  (*current)[static_cast<int>(root.size())].append(root);
+  (*current)[static_cast<int>(root.corners.size())].append(root.corners, root.maker, root.root);
   for (int g = from; g < to; ++g) {
     consume_level(g, *current, sink);
     next->clear();

@@ -25,7 +25,7 @@ class StageRunner {
   // Puts `root` (a face of generation `from`) through generations from+1 .. to. Passes generations
   // from .. to-1 to the sink, and generation `to` too when `consume_last`; leaves generation `to`
   // in last(). Within a generation, faces come in batch order: by size, then as made.
-  void run(const Face& root, int from, int to, Sink& sink, bool consume_last);
+  void run(const LooseFace& root, int from, int to, Sink& sink, bool consume_last);
   const Level& last() const { return *current_; }
   // Seconds spent making each generation, summed over every run of this runner.
   const std::vector<double>& seconds() const { return seconds_; }

@@ -14,6 +14,8 @@ struct Frame {
   const float* k;
   std::size_t n;
   Level* out;
+  std::uint32_t maker;
+  const std::uint32_t* root;  // of the input faces
 };
 
 using Operands = const std::uint32_t*;
@@ -211,6 +213,8 @@ void exec_EMIT(const Frame& f, Operands o) {
       const float* from = f.r[o[1 + c] + axis];
       if (from != to) std::memcpy(to, from, f.n * sizeof(float));  // equal: the node was built in place
     }
+  std::fill_n(batch.maker() + at, f.n, f.maker);
+  std::memcpy(batch.root() + at, f.root, f.n * sizeof(std::uint32_t));
   batch.grow(f.n);
 }
 
@@ -237,7 +241,7 @@ void Vm::expand(const FaceBatch& in, std::size_t begin, std::size_t count, Level
       registers_[h.reg + axis] = child.plane(static_cast<int>(h.corner * 3 + axis)) + child.count() + h.child * count;
   }
 
-  const Frame frame{registers_.data(), p.constants.data(), count, &out};
+  const Frame frame{registers_.data(), p.constants.data(), count, &out, p.id, in.root() + begin};
   const std::uint32_t* pc = p.code.data();
   const std::uint32_t* end = pc + p.code.size();
   while (pc < end) {

@@ -29,7 +29,7 @@ TEST(HandKernel, ProducesTheVmsFacesInTheVmsOrderBitForBit) {
   const Subdivision sub = test::compile_file("rules/q12_t9_p2_o10.rules");
   Collect a, b;
   test::vm_scheduler(sub, RunOptions{6})->run(a);
-  Scheduler(sub, [] { return std::make_unique<bench::HandKernel>(); }, RunOptions{6}).run(b);
+  Scheduler(sub, [&] { return std::make_unique<bench::HandKernel>(sub); }, RunOptions{6}).run(b);
   ASSERT_GT(a.bits.size(), 100000u);
   EXPECT_TRUE(a.bits == b.bits);
 }
