@@ -29,7 +29,9 @@ TEST(Runtime, FacesOfASizeWithoutARuleAreCarriedUnchangedByDefault) {
   EXPECT_EQ(quads, 3u);
   // The first quad of generation 1 is still there, bit for bit, in generation 3.
   for (const auto& f : g1)
-    if (f[0] == 4) EXPECT_NE(std::find(g3.begin(), g3.end(), f), g3.end());
+    if (f[0] == 4) {
+      EXPECT_NE(std::find(g3.begin(), g3.end(), f), g3.end());
+    }
 }
 
 TEST(Runtime, FacesOfASizeWithoutARuleAreDroppedWhenAsked) {
@@ -117,7 +119,9 @@ TEST(Runtime, EveryFaceKnowsTheRuleThatMadeItAndTheStartFaceItDescendsFrom) {
       continue;
     }
     // Triangles come from both rules, quads only from T (rule 0).
-    if (f.size == 4) EXPECT_EQ(f.maker, 0u);
+    if (f.size == 4) {
+      EXPECT_EQ(f.maker, 0u);
+    }
     EXPECT_LT(f.maker, 2u);
     (f.root == 0 ? from_quad_root : from_triangle_root) += f.generation == 3;
     EXPECT_LT(f.root, 2u);
