@@ -44,11 +44,20 @@ add_library(anygeo_core STATIC
   io/mesh_sink.cpp
   io/obj_sink.cpp
   io/ply_sink.cpp
+  io/scene.cpp
+  io/colors.cpp
+  io/projection.cpp
+  io/picture.cpp
+  io/svg_writer.cpp
+  io/gltf_writer.cpp
+  io/dxf_sink.cpp
 )
 target_include_directories(anygeo_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(anygeo_core PUBLIC taocpp::pegtl fmt::fmt TBB::tbb)
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
+find_library(DXFLIB dxflib REQUIRED)
+target_link_libraries(anygeo_core PUBLIC taocpp::pegtl fmt::fmt TBB::tbb PkgConfig::CAIRO ${DXFLIB})
 
-add_executable(anygeo-run cli/main.cpp cli/options.cpp cli/progress.cpp)
+add_executable(anygeo-run cli/main.cpp cli/options.cpp cli/progress.cpp cli/formats.cpp)
 target_link_libraries(anygeo-run PRIVATE anygeo_core CLI11::CLI11)
 
 # The benchmarks' hand-written kernel is also checked by the tests, so bench/ comes first.

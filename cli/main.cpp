@@ -7,12 +7,19 @@
 #include <memory>
 #include <stdexcept>
 
+#include "cli/formats.hpp"
 #include "cli/options.hpp"
 #include "cli/progress.hpp"
 #include "compiler/compiler.hpp"
 #include "compiler/disassembler.hpp"
 #include "io/atomic_file.hpp"
+#include "io/colors.hpp"
+#include "io/dxf_sink.hpp"
+#include "io/gltf_writer.hpp"
 #include "io/mesh_sink.hpp"
+#include "io/picture.hpp"
+#include "io/scene.hpp"
+#include "io/svg_writer.hpp"
 #include "runtime/face_counts.hpp"
 #include "runtime/scheduler.hpp"
 #include "runtime/sink_pair.hpp"
@@ -21,16 +28,6 @@
 
 namespace anygeo::cli {
 namespace {
-
-enum class Format { none, obj, ply };
-
-Format format_of(const std::string& path) {
-  auto ends_with = [&](const char* ext) { return path.size() > 4 && path.ends_with(ext); };
-  if (path.empty()) return Format::none;
-  if (ends_with(".obj")) return Format::obj;
-  if (ends_with(".ply")) return Format::ply;
-  throw std::runtime_error(path + ": unknown output format; the formats are .obj and .ply");
-}
 
 const char* size_name(int size) {
   static const char* const names[] = {"", "", "", "triangles", "quads", "pentagons", "hexagons", "heptagons", "octagons"};
@@ -48,11 +45,6 @@ std::string faces_by_size(const Counts& counts, bool grouped = false) {
   return out;
 }
 
-// Bytes per corner of Subdivision 43's files with unit welding, measured (OBJ at generation 9:
-// 534 MB, PLY at generation 10: 1235 MB): good enough to say "about".
-constexpr double kObjBytesPerCorner = 22.9;
-constexpr double kPlyBytesPerCorner = 9.2;
-
 std::string gigabytes(double bytes) {
   return bytes >= 1e9 ? fmt::format("{:.1f} GB", bytes / 1e9) : fmt::format("{:.0f} MB", bytes / 1e6);
 }
@@ -67,6 +59,52 @@ int print_counts(const Subdivision& subdivision, const Options& o) {
     fmt::print("generation {}: {} faces ({}), {} corners\n", g, to_string(counts[g].faces, true),
                faces_by_size(counts[g].by_size, true), to_string(counts[g].corners, true));
   }
+  return 0;
+}
+
+std::string picture_title(const Options& o, int generation, std::size_t faces) {
+  return fmt::format("{}, generation {}, {} faces", o.rule_file, generation, to_string(faces, true));
+}
+
+void write_scene(const Scene& scene, const Subdivision& subdivision, const Options& o, Format format, AtomicFile& file) {
+  const Coloring coloring(parse_color_by(o.color_by), scene, subdivision);
+  PictureStyle style = o.picture;
+  style.title = picture_title(o, scene.generation, scene.face_count());
+  if (format == Format::png) write_png(scene, coloring, o.view, style, file);
+  if (format == Format::svg) write_svg(scene, coloring, style, file);
+  if (format == Format::glb) write_glb(scene, coloring, subdivision, file);
+}
+
+// --sheet A-B: each generation run on its own, drawn side by side.
+int contact_sheet(const Subdivision& subdivision, const Options& o, Format format) {
+  if (format != Format::png) {
+    fmt::print(stderr, "anygeo-run: --sheet draws a PNG: give -o SHEET.png\n");
+    return 2;
+  }
+  const auto counts = predict_counts(subdivision, o.sheet_last, o.unmatched);
+  for (int g = o.sheet_first; g <= o.sheet_last; ++g)
+    if (counts[g].faces > o.max_faces) {
+      fmt::print(stderr, "anygeo-run: generation {} has {} faces, more than --max-faces {}; raise it to draw them\n", g,
+                 to_string(counts[g].faces, true), o.max_faces);
+      return 1;
+    }
+  AtomicFile file(o.output);
+  std::vector<std::unique_ptr<SceneSink>> scenes;
+  std::vector<std::unique_ptr<Coloring>> colorings;
+  std::vector<SheetTile> tiles;
+  for (int g = o.sheet_first; g <= o.sheet_last; ++g) {
+    scenes.push_back(std::make_unique<SceneSink>(g));
+    Scheduler(subdivision, [&] { return std::make_unique<Vm>(subdivision); },
+              RunOptions{g, o.unmatched, o.threads, o.units_per_task})
+        .run(*scenes.back());
+    colorings.push_back(std::make_unique<Coloring>(parse_color_by(o.color_by), scenes.back()->scene(), subdivision));
+    tiles.push_back({&scenes.back()->scene(), colorings.back().get()});
+  }
+  PictureStyle style = o.picture;
+  style.title = fmt::format("{}: generations {} to {}", o.rule_file, o.sheet_first, o.sheet_last);
+  write_contact_sheet(tiles, o.view, style, file);
+  file.commit();
+  fmt::print("wrote {}: generations {} to {}\n", o.output, o.sheet_first, o.sheet_last);
   return 0;
 }
 
@@ -89,53 +127,63 @@ int run(const Options& o) {
   }
 
   const Format format = format_of(o.output);
+  if (o.sheet_first >= 0) return contact_sheet(*subdivision, o, format);
   const PredictedCounts predicted = predict_counts(*subdivision, o.generations, o.unmatched).back();
   if (predicted.overflow || predicted.faces > (Count(1) << 63)) {
     fmt::print(stderr, "anygeo-run: generation {} has more than 2^63 faces; no run can count them\n", o.generations);
     return 1;
   }
   const std::string total = to_string(predicted.faces, true);
+  const double file_bytes = static_cast<double>(predicted.corners) * bytes_per_corner(format);
   if (format != Format::none && predicted.faces > o.max_faces) {
     fmt::print(stderr,
-               "anygeo-run: generation {} has {} faces, more than --max-faces {} allows in an output file "
-               "(about {}); raise --max-faces to write it\n",
+               "anygeo-run: generation {} has {} faces, more than --max-faces {} allows in an output file{}; "
+               "raise --max-faces to write it\n",
                o.generations, total, o.max_faces,
-               gigabytes(static_cast<double>(predicted.corners) *
-                         (format == Format::obj ? kObjBytesPerCorner : kPlyBytesPerCorner)));
+               file_bytes > 0 ? fmt::format(" (about {})", gigabytes(file_bytes)) : std::string());
     return 1;
   }
-  const bool big = predicted.faces >= 10'000'000;
-  if (big || format != Format::none) {
-    std::string file;
-    if (format == Format::obj) file = fmt::format(", about {} of OBJ", gigabytes(predicted.corners * kObjBytesPerCorner));
-    if (format == Format::ply) file = fmt::format(", about {} of PLY", gigabytes(predicted.corners * kPlyBytesPerCorner));
+  if (predicted.faces >= 10'000'000 || format != Format::none) {
     fmt::print(stderr, "generation {}: {} faces, {} of positions{}\n", o.generations, total,
-               gigabytes(static_cast<double>(predicted.corners) * 12), file);
+               gigabytes(static_cast<double>(predicted.corners) * 12),
+               file_bytes > 0 ? fmt::format(", about {} of {}", gigabytes(file_bytes), format_name(format)) : std::string());
   }
 
   // Opened before the run, so that an unwritable path fails at once, not after the work.
   std::unique_ptr<AtomicFile> file;
   std::unique_ptr<MeshSink> mesh;
+  std::unique_ptr<DxfSink> dxf;
+  std::unique_ptr<SceneSink> scene;
   const std::string comment = fmt::format("anygeo {} generation {}", o.rule_file, o.generations);
+  Sink* output = nullptr;
   if (format != Format::none) {
     file = std::make_unique<AtomicFile>(o.output);
-    mesh = format == Format::obj ? make_obj_sink(*file, o.generations, o.weld, comment)
-                                 : make_ply_sink(*file, o.generations, o.weld, comment);
+    if (format == Format::obj || format == Format::ply) {
+      mesh = format == Format::obj ? make_obj_sink(*file, o.generations, o.weld, comment)
+                                   : make_ply_sink(*file, o.generations, o.weld, comment);
+      output = mesh.get();
+    } else if (format == Format::dxf) {
+      dxf = std::make_unique<DxfSink>(*file, *subdivision, o.generations, o.outlines);
+      output = dxf.get();
+    } else {
+      scene = std::make_unique<SceneSink>(o.generations);
+      output = scene.get();
+    }
   }
 
   Scheduler scheduler(
       *subdivision, [&] { return std::make_unique<Vm>(*subdivision); },
       RunOptions{o.generations, o.unmatched, o.threads, o.units_per_task});
   StatsSink stats(*subdivision, o.generations, o.unmatched, o.stats);
-  SinkPair sinks(stats, mesh.get());
+  SinkPair sinks(stats, output);
   Progress progress(predicted.faces, stderr_is_terminal());
   const auto start = std::chrono::steady_clock::now();
   scheduler.run(sinks, [&](std::uint64_t done) { progress.update(done); });
   progress.finish();
-  if (mesh) {
-    mesh->close();
-    file->commit();
-  }
+  if (mesh) mesh->close();
+  if (dxf) dxf->close();
+  if (scene) write_scene(scene->scene(), *subdivision, o, format, *file);
+  if (file) file->commit();
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const auto generations = stats.finish(scheduler.seconds_per_generation());
 
@@ -147,6 +195,8 @@ int run(const Options& o) {
              last.faces, faces_by_size(last.faces_by_size), last.corners, last.all_nodes, seconds,
              usage.ru_maxrss / 1024);
   if (mesh) fmt::print("wrote {}: {} faces, {} vertices\n", o.output, mesh->face_count(), mesh->vertex_count());
+  if (dxf) fmt::print("wrote {}: {} 3DFACE and {} LINE entities\n", o.output, dxf->face_entities(), dxf->line_entities());
+  if (scene) fmt::print("wrote {}: {} faces\n", o.output, scene->scene().face_count());
   return 0;
 }
 

@@ -3,6 +3,7 @@
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 #include <cerrno>
+#include <cstdio>
 #include <cmath>
 #include <cstdlib>
 
@@ -45,6 +46,18 @@ std::optional<Options> parse_options(int argc, char** argv, int& exit_code) {
   app.add_option("--weld", weld, "unit: weld vertices within each unit of work (parallel); global: across the mesh")
       ->check(CLI::IsMember({"unit", "global"}))
       ->capture_default_str();
+  std::string view, size, sheet;
+  app.add_option("--view", view, "PNG view angles in degrees, AZIMUTH,ELEVATION (0,0 is the front elevation)")
+      ->default_str("25,30");
+  app.add_flag("--perspective", o.view.perspective, "PNG in perspective instead of orthographic");
+  app.add_option("--color-by", o.color_by, "PNG, SVG and glTF colours: size, generation, rule, area or jaggedness")
+      ->check(CLI::IsMember({"size", "generation", "rule", "area", "jaggedness"}))
+      ->capture_default_str();
+  app.add_option("--size", size, "PNG and SVG size in pixels, WIDTHxHEIGHT")->default_str("1600x1200");
+  app.add_flag("--night", o.picture.night, "PNG and SVG in the seed's night view: dark, with glowing joints");
+  bool no_outlines = false;
+  app.add_flag("--no-outlines", no_outlines, "leave out DXF's LINE entities and the pictures' face outlines");
+  app.add_option("--sheet", sheet, "a contact sheet of generations A to B (e.g. 1-6), written to the -o .png");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -58,6 +71,21 @@ std::optional<Options> parse_options(int argc, char** argv, int& exit_code) {
       return std::nullopt;
     }
   }
+  auto fail = [&](const std::string& message) {
+    fmt::print(stderr, "anygeo-run: {}\n", message);
+    exit_code = 2;
+    return std::nullopt;
+  };
+  if (!view.empty() && std::sscanf(view.c_str(), "%f,%f", &o.view.azimuth, &o.view.elevation) != 2)
+    return fail("--view " + view + ": expected AZIMUTH,ELEVATION in degrees, e.g. 25,30");
+  if (!size.empty() && std::sscanf(size.c_str(), "%dx%d", &o.picture.width, &o.picture.height) != 2)
+    return fail("--size " + size + ": expected WIDTHxHEIGHT in pixels, e.g. 1600x1200");
+  if (!sheet.empty()) {
+    if (std::sscanf(sheet.c_str(), "%d-%d", &o.sheet_first, &o.sheet_last) != 2 || o.sheet_first < 0 ||
+        o.sheet_last < o.sheet_first || o.sheet_last > kMaxRunGenerations || o.sheet_last - o.sheet_first > 11)
+      return fail("--sheet " + sheet + ": expected A-B, generations 0 to 24, at most 12 of them, e.g. 1-6");
+  }
+  o.outlines = o.picture.outlines = !no_outlines;
   o.unmatched = drop ? Unmatched::drop : Unmatched::keep;
   o.weld = weld == "global" ? Weld::global : Weld::unit;
   return o;

@@ -8,6 +8,8 @@
 
 #include "compiler/checker.hpp"
 #include "io/mesh_sink.hpp"
+#include "io/picture.hpp"
+#include "io/projection.hpp"
 #include "runtime/scheduler.hpp"
 
 namespace anygeo::cli {
@@ -34,6 +36,12 @@ struct Options {
   int threads = 0;  // all cores
   int units_per_task = 1;
   Weld weld = Weld::unit;
+  // Pictures and exports.
+  std::string color_by = "size";
+  View view{25, 30, false};
+  PictureStyle picture;
+  bool outlines = true;
+  int sheet_first = -1, sheet_last = -1;  // --sheet A-B
 };
 
 // Returns the options, or the exit code when the command line was wrong or only asked for help.

@@ -155,7 +155,7 @@ class Checker {
     if (size > kMaxFaceSize)
       diag_.error(r.name.pos, fmt::format("rule {} has {} corners; the most a face may have is {}", r.name.text,
                                           size, kMaxFaceSize));
-    for (int i = 0; i < size; ++i) define(scope, r.corners[i], Symbol{Symbol::Kind::corner, r.corners[i].pos, i});
+    for (int i = 0; i < size; ++i) define(scope, r.corners[i], Symbol{Symbol::Kind::corner, r.corners[i].pos, i, std::nullopt});
 
     int faces = 0;
     for (const ast::Statement& st : r.body) {
@@ -169,7 +169,7 @@ class Checker {
                                                 n->value.nodes.size()));
         for (const ast::ExprPtr& e : n->value.scalars) scalar(*e, scope);
         if (n->shift) scalar(*n->shift, scope);
-        define(scope, n->name, Symbol{n->auxiliary ? Symbol::Kind::aux : Symbol::Kind::node, n->name.pos});
+        define(scope, n->name, Symbol{n->auxiliary ? Symbol::Kind::aux : Symbol::Kind::node, n->name.pos, 0, std::nullopt});
       } else {
         face(std::get<ast::FaceDecl>(st), scope);
         ++faces;

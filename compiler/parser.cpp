@@ -25,6 +25,7 @@ SourcePos position_of(const Input& in) {
 // being parsed; the keyword that begins a statement clears them, so a statement abandoned by
 // error recovery leaves nothing behind.
 struct ParseState {
+  ParseState(Diagnostics& d, ast::Module& m) : diagnostics(d), module(m) {}
   Diagnostics& diagnostics;
   ast::Module& module;
   int depth = 0;

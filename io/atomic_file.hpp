@@ -23,6 +23,9 @@ class AtomicFile {
   void append_contents_of(AtomicFile& other);
   std::size_t size() const { return size_; }
   const std::string& target() const { return target_; }
+  // For libraries that insist on writing by name (dxflib): they write the temporary file, and
+  // commit() still renames it into place.
+  const std::string& temporary_path() const { return temporary_; }
   void commit();
 
  private:

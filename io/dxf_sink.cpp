@@ -1,0 +1,109 @@
+#include "io/dxf_sink.hpp"
+
+#include <dxflib/dl_dxf.h>
+#include <fmt/format.h>
+
+#include <stdexcept>
+
+namespace anygeo {
+
+std::string DxfSink::layer(std::uint32_t maker) const {
+  return fmt::format("g{}_{}", generation_, maker == kStartShape ? std::string("start") : subdivision_.rules[maker].name);
+}
+
+DxfSink::DxfSink(const Subdivision& subdivision, int generation) : subdivision_(subdivision), generation_(generation) {}
+
+DxfSink::DxfSink(AtomicFile& file, const Subdivision& subdivision, int generation, bool outlines)
+    : subdivision_(subdivision), generation_(generation), outlines_(outlines), dxf_(std::make_unique<DL_Dxf>()) {
+  writer_.reset(dxf_->out(file.temporary_path().c_str(), DL_Codes::AC1015));
+  if (!writer_) throw std::runtime_error(file.target() + ": cannot write");
+  DL_WriterA& dw = *writer_;
+  dxf_->writeHeader(dw);
+  dw.sectionEnd();
+  dw.sectionTables();
+  dxf_->writeVPort(dw);
+  dw.tableLinetypes(3);
+  dxf_->writeLinetype(dw, DL_LinetypeData("BYBLOCK", "BYBLOCK", 0, 0, 0.0));
+  dxf_->writeLinetype(dw, DL_LinetypeData("BYLAYER", "BYLAYER", 0, 0, 0.0));
+  dxf_->writeLinetype(dw, DL_LinetypeData("CONTINUOUS", "Continuous", 0, 0, 0.0));
+  dw.tableEnd();
+  // Layer 0, one for the start shape's faces, one per rule; AutoCAD colours 1 to 6 in turn.
+  dw.tableLayers(static_cast<int>(subdivision.rules.size()) + 2);
+  dxf_->writeLayer(dw, DL_LayerData("0", 0), DL_Attributes("", DL_Codes::black, 100, "CONTINUOUS", 1.0));
+  dxf_->writeLayer(dw, DL_LayerData(layer(kStartShape), 0), DL_Attributes("", 8, 100, "CONTINUOUS", 1.0));
+  for (const RuleProgram& r : subdivision.rules)
+    dxf_->writeLayer(dw, DL_LayerData(layer(r.id), 0),
+                     DL_Attributes("", 1 + static_cast<int>(r.id % 6), 100, "CONTINUOUS", 1.0));
+  dw.tableEnd();
+  dw.tableStyle(1);
+  dxf_->writeStyle(dw, DL_StyleData("standard", 0, 2.5, 1.0, 0.0, 0, 2.5, "txt", ""));
+  dw.tableEnd();
+  dxf_->writeView(dw);
+  dxf_->writeUcs(dw);
+  dw.tableAppid(1);
+  dxf_->writeAppid(dw, "ACAD");
+  dw.tableEnd();
+  dxf_->writeDimStyle(dw, 1, 1, 1, 1, 1);
+  dxf_->writeBlockRecord(dw);
+  dw.tableEnd();
+  dw.sectionEnd();
+  dw.sectionBlocks();
+  for (const char* block : {"*Model_Space", "*Paper_Space", "*Paper_Space0"}) {
+    dxf_->writeBlock(dw, DL_BlockData(block, 0, 0.0, 0.0, 0.0));
+    dxf_->writeEndBlock(dw, block);
+  }
+  dw.sectionEnd();
+  dw.sectionEntities();
+}
+
+DxfSink::~DxfSink() = default;
+
+void DxfSink::consume(int generation, const FaceBatch& batch, std::size_t begin, std::size_t count) {
+  if (generation != generation_) return;
+  for (std::size_t i = begin; i < begin + count; ++i) {
+    for (int c = 0; c < batch.size(); ++c)
+      corners_.push_back({batch.plane(c * 3)[i], batch.plane(c * 3 + 1)[i], batch.plane(c * 3 + 2)[i]});
+    sizes_.push_back(static_cast<std::uint32_t>(batch.size()));
+    makers_.push_back(batch.maker()[i]);
+  }
+}
+
+std::unique_ptr<Sink> DxfSink::fork() { return std::unique_ptr<Sink>(new DxfSink(subdivision_, generation_)); }
+
+void DxfSink::join(Sink& sink) {
+  auto& part = static_cast<DxfSink&>(sink);
+  DL_WriterA& dw = *writer_;
+  std::size_t at = 0;
+  for (std::size_t f = 0; f < part.sizes_.size(); ++f) {
+    const DL_Attributes attributes(layer(part.makers_[f]), 256, -1, "BYLAYER", 1.0);
+    const auto* p = &part.corners_[at];
+    const std::uint32_t size = part.sizes_[f];
+    for (std::uint32_t k = 1; k + 1 < size; ++k) {
+      const auto &a = p[0], &b = p[k], &c = p[k + 1];
+      dxf_->write3dFace(dw, DL_3dFaceData(a[0], a[1], a[2], b[0], b[1], b[2], c[0], c[1], c[2], c[0], c[1], c[2], 0.0),
+                        attributes);
+      ++faces_;
+    }
+    if (outlines_)
+      for (std::uint32_t k = 0; k < size; ++k) {
+        const auto &a = p[k], &b = p[(k + 1) % size];
+        dxf_->writeLine(dw, DL_LineData(a[0], a[1], a[2], b[0], b[1], b[2]), attributes);
+        ++lines_;
+      }
+    at += size;
+  }
+  part.corners_.clear();
+  part.sizes_.clear();
+  part.makers_.clear();
+}
+
+void DxfSink::close() {
+  DL_WriterA& dw = *writer_;
+  dw.sectionEnd();
+  dxf_->writeObjects(dw);
+  dxf_->writeObjectsEnd(dw);
+  dw.dxfEOF();
+  dw.close();
+}
+
+}  // namespace anygeo

@@ -1,0 +1,48 @@
+// DXF, as the seed's Processing export wrote it (dxflib, AutoCAD 2000 format): every face
+// fan-triangulated into 3DFACE entities (four points each, the fourth repeating the third, as
+// Processing writes triangles), and every face's outline as LINE entities, one per edge, unless
+// asked not to. Entities go on a layer per generation and rule ("g5_Q12"), so a designer can
+// switch rules on and off in Rhino or AutoCAD. Streamed: parts are written as they are joined.
+#pragma once
+
+#include <array>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "compiler/bytecode.hpp"
+#include "io/atomic_file.hpp"
+#include "runtime/sink.hpp"
+
+class DL_Dxf;
+class DL_WriterA;
+
+namespace anygeo {
+
+class DxfSink final : public Sink {
+ public:
+  // Writes to the file's temporary path; commit the file after close().
+  DxfSink(AtomicFile& file, const Subdivision& subdivision, int generation, bool outlines);
+  ~DxfSink() override;
+  void consume(int generation, const FaceBatch& batch, std::size_t begin, std::size_t count) override;
+  std::unique_ptr<Sink> fork() override;
+  void join(Sink& part) override;
+  void close();
+  std::size_t face_entities() const { return faces_; }
+  std::size_t line_entities() const { return lines_; }
+
+ private:
+  DxfSink(const Subdivision& subdivision, int generation);
+  std::string layer(std::uint32_t maker) const;
+
+  const Subdivision& subdivision_;
+  int generation_;
+  bool outlines_ = true;
+  std::unique_ptr<DL_Dxf> dxf_;
+  std::unique_ptr<DL_WriterA> writer_;
+  std::vector<std::array<float, 3>> corners_;
+  std::vector<std::uint32_t> sizes_, makers_;
+  std::size_t faces_ = 0, lines_ = 0;
+};
+
+}  // namespace anygeo

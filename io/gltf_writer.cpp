@@ -1,0 +1,132 @@
+#define TINYGLTF_IMPLEMENTATION
+#define TINYGLTF_NO_STB_IMAGE
+#define TINYGLTF_NO_STB_IMAGE_WRITE
+#define TINYGLTF_NO_EXTERNAL_IMAGE
+#include "io/gltf_writer.hpp"
+
+#include <fmt/format.h>
+#include <tiny_gltf.h>
+
+#include <cmath>
+#include <cstring>
+#include <sstream>
+#include <stdexcept>
+
+#include "runtime/batch.hpp"
+
+namespace anygeo {
+namespace {
+
+// Appends a vertex attribute (or the indices) to the one buffer, as its own view and accessor.
+int add_accessor(tinygltf::Model& model, const void* data, std::size_t bytes, std::size_t count, int type,
+                 int component, int target, std::vector<double> min = {}, std::vector<double> max = {}) {
+  auto& buffer = model.buffers[0].data;
+  while (buffer.size() % 4) buffer.push_back(0);
+  tinygltf::BufferView view;
+  view.buffer = 0;
+  view.byteOffset = buffer.size();
+  view.byteLength = bytes;
+  view.target = target;
+  buffer.insert(buffer.end(), static_cast<const unsigned char*>(data), static_cast<const unsigned char*>(data) + bytes);
+  model.bufferViews.push_back(view);
+  tinygltf::Accessor accessor;
+  accessor.bufferView = static_cast<int>(model.bufferViews.size() - 1);
+  accessor.componentType = component;
+  accessor.count = count;
+  accessor.type = type;
+  accessor.minValues = std::move(min);
+  accessor.maxValues = std::move(max);
+  model.accessors.push_back(accessor);
+  return static_cast<int>(model.accessors.size() - 1);
+}
+
+std::array<float, 3> unit_normal(const Scene& scene, std::size_t f) {
+  double n[3] = {0, 0, 0};
+  const std::uint32_t first = scene.starts[f], size = scene.size(f);
+  for (std::uint32_t i = 0; i < size; ++i) {
+    const auto& a = scene.corners[first + i];
+    const auto& b = scene.corners[first + (i + 1) % size];
+    n[0] += (double(a[1]) - b[1]) * (double(a[2]) + b[2]);
+    n[1] += (double(a[2]) - b[2]) * (double(a[0]) + b[0]);
+    n[2] += (double(a[0]) - b[0]) * (double(a[1]) + b[1]);
+  }
+  const double len = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+  if (!(len > 1e-30)) return {0, 0, 1};  // a degenerate face still needs a unit normal
+  return {static_cast<float>(n[0] / len), static_cast<float>(n[1] / len), static_cast<float>(n[2] / len)};
+}
+
+}  // namespace
+
+void write_glb(const Scene& scene, const Coloring& coloring, const Subdivision& subdivision, AtomicFile& file) {
+  const std::size_t vertices = scene.corners.size();
+  std::vector<float> normals, colors, rules, roots;
+  normals.reserve(vertices * 3);
+  colors.reserve(vertices * 3);
+  std::vector<std::uint32_t> indices;
+  std::vector<double> lo{INFINITY, INFINITY, INFINITY}, hi{-INFINITY, -INFINITY, -INFINITY};
+  for (const auto& p : scene.corners)
+    for (int a = 0; a < 3; ++a) lo[a] = std::min<double>(lo[a], p[a]), hi[a] = std::max<double>(hi[a], p[a]);
+  for (std::size_t f = 0; f < scene.face_count(); ++f) {
+    const auto n = unit_normal(scene, f);
+    const Rgb c = coloring.of(f);
+    const float rule = scene.maker[f] == kStartShape ? -1.0f : static_cast<float>(scene.maker[f]);
+    for (std::uint32_t v = scene.starts[f]; v < scene.starts[f + 1]; ++v) {
+      normals.insert(normals.end(), n.begin(), n.end());
+      colors.insert(colors.end(), {c.r, c.g, c.b});
+      rules.push_back(rule);
+      roots.push_back(static_cast<float>(scene.root[f]));
+    }
+    for (std::uint32_t k = 1; k + 1 < scene.size(f); ++k)
+      indices.insert(indices.end(), {scene.starts[f], scene.starts[f] + k, scene.starts[f] + k + 1});
+  }
+  if (scene.face_count() == 0) throw std::runtime_error("nothing to write: the generation has no faces");
+
+  tinygltf::Model model;
+  model.asset.version = "2.0";
+  model.asset.generator = "anygeo";
+  model.buffers.resize(1);
+  tinygltf::Primitive primitive;
+  primitive.mode = TINYGLTF_MODE_TRIANGLES;
+  constexpr int kArray = TINYGLTF_TARGET_ARRAY_BUFFER, kFloat = TINYGLTF_COMPONENT_TYPE_FLOAT;
+  primitive.attributes["POSITION"] = add_accessor(model, scene.corners.data(), vertices * 12, vertices,
+                                                  TINYGLTF_TYPE_VEC3, kFloat, kArray, lo, hi);
+  primitive.attributes["NORMAL"] = add_accessor(model, normals.data(), normals.size() * 4, vertices, TINYGLTF_TYPE_VEC3, kFloat, kArray);
+  primitive.attributes["COLOR_0"] = add_accessor(model, colors.data(), colors.size() * 4, vertices, TINYGLTF_TYPE_VEC3, kFloat, kArray);
+  primitive.attributes["_RULE"] = add_accessor(model, rules.data(), rules.size() * 4, vertices, TINYGLTF_TYPE_SCALAR, kFloat, kArray);
+  primitive.attributes["_ROOT"] = add_accessor(model, roots.data(), roots.size() * 4, vertices, TINYGLTF_TYPE_SCALAR, kFloat, kArray);
+  primitive.indices = add_accessor(model, indices.data(), indices.size() * 4, indices.size(), TINYGLTF_TYPE_SCALAR,
+                                   TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT, TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER);
+  tinygltf::Material material;
+  material.name = "faces";
+  material.doubleSided = true;
+  material.pbrMetallicRoughness.metallicFactor = 0;
+  material.pbrMetallicRoughness.roughnessFactor = 0.8;
+  model.materials.push_back(material);
+  primitive.material = 0;
+
+  tinygltf::Mesh mesh;
+  mesh.name = fmt::format("generation {}", scene.generation);
+  mesh.primitives.push_back(primitive);
+  tinygltf::Value::Array names;
+  for (const RuleProgram& r : subdivision.rules) names.emplace_back(r.name);
+  tinygltf::Value::Object extras;
+  extras["generation"] = tinygltf::Value(scene.generation);
+  extras["rules"] = tinygltf::Value(names);
+  extras["faces"] = tinygltf::Value(static_cast<int>(scene.face_count()));
+  mesh.extras = tinygltf::Value(extras);
+  model.meshes.push_back(mesh);
+  tinygltf::Node node;
+  node.mesh = 0;
+  model.nodes.push_back(node);
+  tinygltf::Scene gltf_scene;
+  gltf_scene.nodes.push_back(0);
+  model.scenes.push_back(gltf_scene);
+  model.defaultScene = 0;
+
+  std::ostringstream out;
+  tinygltf::TinyGLTF writer;
+  if (!writer.WriteGltfSceneToStream(&model, out, false, true)) throw std::runtime_error(file.target() + ": cannot encode the glTF");
+  file.write(out.str());
+}
+
+}  // namespace anygeo

@@ -1,0 +1,16 @@
+// glTF 2.0 binary (.glb) through tinygltf, for Blender, three.js and the web: each face as its own
+// vertices (flat normals, a colour per face from the chosen colouring) fanned into triangles,
+// with the face attributes as vertex attributes _RULE (index of the rule that made the face,
+// -1 for start faces) and _ROOT (the start face it descends from), and the rule names in extras.
+#pragma once
+
+#include "compiler/bytecode.hpp"
+#include "io/atomic_file.hpp"
+#include "io/colors.hpp"
+#include "io/scene.hpp"
+
+namespace anygeo {
+
+void write_glb(const Scene& scene, const Coloring& coloring, const Subdivision& subdivision, AtomicFile& file);
+
+}  // namespace anygeo

@@ -1,0 +1,159 @@
+#include "io/picture.hpp"
+
+#include <cairo.h>
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+#include <stdexcept>
+
+#include "runtime/face_counts.hpp"
+
+namespace anygeo {
+namespace {
+
+struct Palette {
+  Rgb background, ink, outline;
+  double outline_alpha, fill_light, fill_ambient;
+};
+// Day: the seed's white page, faces lit from the upper left, dark joints. Night: a dark sky,
+// faces dim, their joints glowing warm.
+constexpr Palette kDay{{1, 1, 1}, {0.1f, 0.1f, 0.12f}, {0.05f, 0.05f, 0.08f}, 0.45, 0.55, 0.45};
+constexpr Palette kNight{{0.035f, 0.045f, 0.07f}, {0.92f, 0.9f, 0.85f}, {1.0f, 0.82f, 0.5f}, 0.75, 0.25, 0.12};
+
+using Surface = std::unique_ptr<cairo_surface_t, decltype(&cairo_surface_destroy)>;
+using Context = std::unique_ptr<cairo_t, decltype(&cairo_destroy)>;
+
+void set(cairo_t* cr, Rgb c, double alpha = 1) { cairo_set_source_rgba(cr, c.r, c.g, c.b, alpha); }
+
+void text(cairo_t* cr, double x, double y, double size, const std::string& s, Rgb color) {
+  cairo_select_font_face(cr, "DejaVu Sans", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
+  cairo_set_font_size(cr, size);
+  set(cr, color);
+  cairo_move_to(cr, x, y);
+  cairo_show_text(cr, s.c_str());
+}
+
+// The scene fitted into the box (x, y, w, h).
+void draw_scene(cairo_t* cr, double x, double y, double w, double h, const Scene& scene, const Coloring& coloring,
+                const View& view, const PictureStyle& style) {
+  const Palette& p = style.night ? kNight : kDay;
+  const Projection projection(scene, view, w, h, std::min(w, h) * 0.04);
+  const std::vector<std::uint32_t> order = projection.painter_order();
+  // Outlines thin enough not to drown faces of a few pixels, never thinner than a hairline.
+  const double faces_across = std::sqrt(static_cast<double>(std::max<std::size_t>(scene.face_count(), 1)));
+  const double line = std::clamp(std::min(w, h) / faces_across / 12, 0.2, 1.2);
+  cairo_save(cr);
+  cairo_translate(cr, x, y);
+  cairo_set_line_width(cr, line);
+  cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
+  for (std::uint32_t f : order) {
+    for (std::uint32_t c = scene.starts[f]; c < scene.starts[f + 1]; ++c) {
+      const auto s = projection.screen(scene.corners[c]);
+      c == scene.starts[f] ? cairo_move_to(cr, s[0], s[1]) : cairo_line_to(cr, s[0], s[1]);
+    }
+    cairo_close_path(cr);
+    const Rgb base = coloring.of(f);
+    const double k = p.fill_ambient + p.fill_light * projection.light(f);
+    cairo_set_source_rgb(cr, base.r * k, base.g * k, base.b * k);
+    if (style.outlines) {
+      cairo_fill_preserve(cr);
+      set(cr, p.outline, p.outline_alpha);
+      cairo_stroke(cr);
+    } else {
+      cairo_fill(cr);
+    }
+  }
+  cairo_restore(cr);
+}
+
+void draw_legend(cairo_t* cr, const Legend& legend, const PictureStyle& style, double x, double y, double em) {
+  const Palette& p = style.night ? kNight : kDay;
+  text(cr, x, y + em, em, legend.title, p.ink);
+  y += 1.6 * em;
+  if (legend.ramp) {
+    const double width = 10 * em;
+    for (int i = 0; i < 100; ++i) {
+      set(cr, Coloring::ramp(i / 99.0f));
+      cairo_rectangle(cr, x + width * i / 100, y, width / 100 + 0.5, em);
+      cairo_fill(cr);
+    }
+    text(cr, x, y + 2.2 * em, 0.8 * em, legend.entries[0].first, p.ink);
+    text(cr, x + width - 3 * em, y + 2.2 * em, 0.8 * em, legend.entries[1].first, p.ink);
+    return;
+  }
+  for (const auto& [label, color] : legend.entries) {
+    set(cr, color);
+    cairo_rectangle(cr, x, y, em, em);
+    cairo_fill(cr);
+    text(cr, x + 1.5 * em, y + 0.85 * em, 0.9 * em, label, p.ink);
+    y += 1.4 * em;
+  }
+}
+
+cairo_status_t write_to_file(void* closure, const unsigned char* data, unsigned int length) {
+  try {
+    static_cast<AtomicFile*>(closure)->write(data, length);
+    return CAIRO_STATUS_SUCCESS;
+  } catch (const std::exception&) {
+    return CAIRO_STATUS_WRITE_ERROR;
+  }
+}
+
+Surface make_surface(const PictureStyle& style) {
+  if (style.width < 16 || style.height < 16 || style.width > 20000 || style.height > 20000)
+    throw std::runtime_error(fmt::format("--size {}x{}: a picture is 16 to 20000 pixels a side", style.width, style.height));
+  Surface surface(cairo_image_surface_create(CAIRO_FORMAT_RGB24, style.width, style.height), cairo_surface_destroy);
+  if (cairo_surface_status(surface.get()) != CAIRO_STATUS_SUCCESS) throw std::runtime_error("cannot make the picture");
+  return surface;
+}
+
+void finish(cairo_surface_t* surface, AtomicFile& file) {
+  cairo_surface_flush(surface);
+  if (cairo_surface_write_to_png_stream(surface, write_to_file, &file) != CAIRO_STATUS_SUCCESS)
+    throw std::runtime_error(file.target() + ": cannot write the PNG");
+}
+
+}  // namespace
+
+void write_png(const Scene& scene, const Coloring& coloring, const View& view, const PictureStyle& style,
+               AtomicFile& file) {
+  Surface surface = make_surface(style);
+  Context cr(cairo_create(surface.get()), cairo_destroy);
+  const Palette& p = style.night ? kNight : kDay;
+  set(cr.get(), p.background);
+  cairo_paint(cr.get());
+  const double em = std::max(11.0, std::min(style.width, style.height) / 60.0);
+  draw_scene(cr.get(), 0, 0, style.width, style.height - 2 * em, scene, coloring, view, style);
+  draw_legend(cr.get(), coloring.legend(), style, em, em, em);
+  text(cr.get(), em, style.height - 0.8 * em, 0.9 * em, style.title, p.ink);
+  finish(surface.get(), file);
+}
+
+void write_contact_sheet(const std::vector<SheetTile>& tiles, const View& view, const PictureStyle& style,
+                         AtomicFile& file) {
+  Surface surface = make_surface(style);
+  Context cr(cairo_create(surface.get()), cairo_destroy);
+  const Palette& p = style.night ? kNight : kDay;
+  set(cr.get(), p.background);
+  cairo_paint(cr.get());
+  const int n = static_cast<int>(tiles.size());
+  const int columns = n <= 3 ? n : (n + 1) / 2 <= 3 ? (n + 1) / 2 : static_cast<int>(std::ceil(std::sqrt(n)));
+  const int rows = (n + columns - 1) / columns;
+  const double em = std::max(11.0, std::min(style.width, style.height) / 60.0);
+  const double top = 2.5 * em, label = 2 * em;
+  const double w = static_cast<double>(style.width) / columns, h = (style.height - top) / rows;
+  text(cr.get(), em, 1.6 * em, 1.1 * em, style.title, p.ink);
+  for (int i = 0; i < n; ++i) {
+    const double x = (i % columns) * w, y = top + (i / columns) * h;
+    const Scene& scene = *tiles[i].scene;
+    draw_scene(cr.get(), x, y, w, h - label, scene, *tiles[i].coloring, view, style);
+    text(cr.get(), x + em, y + h - 0.7 * em, 0.9 * em,
+         fmt::format("generation {}: {} faces", scene.generation, to_string(scene.face_count(), true)), p.ink);
+  }
+  if (!tiles.empty()) draw_legend(cr.get(), tiles.back().coloring->legend(), style, style.width - 12 * em, 0.2 * em, 0.8 * em);
+  finish(surface.get(), file);
+}
+
+}  // namespace anygeo

@@ -1,0 +1,34 @@
+// Pictures of a generation, drawn with Cairo: PNG renders (shaded, depth-sorted, outlined, with
+// a legend; white as in the seed, or its dark night view) and contact sheets of several
+// generations side by side, as the seed's category pages show them.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "io/atomic_file.hpp"
+#include "io/colors.hpp"
+#include "io/projection.hpp"
+#include "io/scene.hpp"
+
+namespace anygeo {
+
+struct PictureStyle {
+  int width = 1600, height = 1200;
+  bool night = false;
+  bool outlines = true;
+  std::string title;  // written under the picture
+};
+
+struct SheetTile {
+  const Scene* scene;
+  const Coloring* coloring;
+};
+
+void write_png(const Scene& scene, const Coloring& coloring, const View& view, const PictureStyle& style,
+               AtomicFile& file);
+// Tiles in a grid (three across for six), each labelled with its generation and face count.
+void write_contact_sheet(const std::vector<SheetTile>& tiles, const View& view, const PictureStyle& style,
+                         AtomicFile& file);
+
+}  // namespace anygeo

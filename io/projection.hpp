@@ -1,0 +1,42 @@
+// How a scene is seen: rotated by azimuth (about the vertical axis) and elevation (about the
+// horizontal), projected orthographically or in perspective, fitted to a picture, faces ordered
+// far to near (the painter's algorithm) and shaded by their normals. Azimuth 0, elevation 0 is
+// the front elevation: the facade's xy plane, its relief (z) towards the viewer.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "io/scene.hpp"
+
+namespace anygeo {
+
+struct View {
+  float azimuth = 0, elevation = 0;  // degrees
+  bool perspective = false;
+};
+
+class Projection {
+ public:
+  Projection(const Scene& scene, const View& view, double width, double height, double margin);
+  // Picture coordinates: x to the right, y down, in the fitted box.
+  std::array<double, 2> screen(const std::array<float, 3>& p) const;
+  // Faces from the farthest to the nearest, by the depth of their centroid.
+  std::vector<std::uint32_t> painter_order() const;
+  // 0 (edge-on or unlit) to 1 (facing the light), whichever side faces the viewer.
+  float light(std::size_t face) const;
+  double scale() const { return scale_; }
+
+ private:
+  std::array<double, 3> rotate(const std::array<float, 3>& p) const;
+  std::array<double, 2> project(const std::array<double, 3>& r) const;
+  const Scene& scene_;
+  View view_;
+  double m_[3][3];
+  std::array<double, 3> center_{};
+  double eye_distance_ = 0;
+  double scale_ = 1, offset_x_ = 0, offset_y_ = 0;
+};
+
+}  // namespace anygeo

@@ -1,0 +1,43 @@
+#include "io/scene.hpp"
+
+#include <algorithm>
+
+#include "runtime/face_measures.hpp"
+
+namespace anygeo {
+
+void SceneSink::consume(int generation, const FaceBatch& batch, std::size_t begin, std::size_t count) {
+  if (generation != scene_.generation) return;
+  area_.resize(kVectorLanes);
+  perimeter_.resize(kVectorLanes);
+  for (std::size_t at = begin; at < begin + count; at += kVectorLanes) {
+    const std::size_t n = std::min(kVectorLanes, begin + count - at);
+    face_areas(batch, at, n, area_.data());
+    face_perimeters(batch, at, n, perimeter_.data());
+    for (std::size_t i = 0; i < n; ++i) {
+      for (int c = 0; c < batch.size(); ++c)
+        scene_.corners.push_back({batch.plane(c * 3)[at + i], batch.plane(c * 3 + 1)[at + i], batch.plane(c * 3 + 2)[at + i]});
+      scene_.starts.push_back(static_cast<std::uint32_t>(scene_.corners.size()));
+      scene_.maker.push_back(batch.maker()[at + i]);
+      scene_.root.push_back(batch.root()[at + i]);
+      scene_.area.push_back(area_[i]);
+      scene_.jaggedness.push_back(perimeter_[i] / area_[i]);
+    }
+  }
+}
+
+void SceneSink::join(Sink& sink) {
+  Scene& part = static_cast<SceneSink&>(sink).scene_;
+  const auto base = static_cast<std::uint32_t>(scene_.corners.size());
+  scene_.corners.insert(scene_.corners.end(), part.corners.begin(), part.corners.end());
+  for (std::size_t f = 1; f < part.starts.size(); ++f) scene_.starts.push_back(base + part.starts[f]);
+  scene_.maker.insert(scene_.maker.end(), part.maker.begin(), part.maker.end());
+  scene_.root.insert(scene_.root.end(), part.root.begin(), part.root.end());
+  scene_.area.insert(scene_.area.end(), part.area.begin(), part.area.end());
+  scene_.jaggedness.insert(scene_.jaggedness.end(), part.jaggedness.begin(), part.jaggedness.end());
+  const int generation = part.generation;
+  part = Scene{};
+  part.generation = generation;
+}
+
+}  // namespace anygeo

@@ -1,0 +1,37 @@
+// The last generation held whole, with each face's attributes and the seed's measures: what the
+// pictures (PNG, SVG) and glTF need, since they sort, scale or index the whole mesh at once.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "runtime/sink.hpp"
+
+namespace anygeo {
+
+struct Scene {
+  int generation = 0;
+  std::vector<std::array<float, 3>> corners;  // face after face
+  std::vector<std::uint32_t> starts{0};       // face f owns corners[starts[f] .. starts[f+1])
+  std::vector<std::uint32_t> maker, root;
+  std::vector<float> area, jaggedness;        // the seed's getArea and getJaggedness
+
+  std::size_t face_count() const { return starts.size() - 1; }
+  std::uint32_t size(std::size_t f) const { return starts[f + 1] - starts[f]; }
+};
+
+class SceneSink final : public Sink {
+ public:
+  explicit SceneSink(int generation) { scene_.generation = generation; }
+  void consume(int generation, const FaceBatch& batch, std::size_t begin, std::size_t count) override;
+  std::unique_ptr<Sink> fork() override { return std::make_unique<SceneSink>(scene_.generation); }
+  void join(Sink& part) override;
+  const Scene& scene() const { return scene_; }
+
+ private:
+  Scene scene_;
+  std::vector<float> area_, perimeter_;
+};
+
+}  // namespace anygeo
