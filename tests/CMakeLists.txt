@@ -14,6 +14,7 @@ add_executable(anygeo_tests
   cli_test.cpp
   hand_kernel_test.cpp
   scheduler_test.cpp
+  exporters_test.cpp
 )
 target_link_libraries(anygeo_tests PRIVATE anygeo_core anygeo_hand_kernel GTest::gtest_main)
 target_compile_definitions(anygeo_tests PRIVATE
