@@ -63,7 +63,9 @@ std::pair<double, std::size_t> time_write(const Subdivision& sub, int g, bool ob
   Scheduler scheduler(sub, [&] { return std::make_unique<Vm>(sub); }, RunOptions{g, Unmatched::keep, threads});
   const auto start = std::chrono::steady_clock::now();
   AtomicFile file(path);
-  auto sink = obj ? make_obj_sink(file, g, Weld::unit, "bench") : make_ply_sink(file, g, Weld::unit, "bench");
+  MeshInfo info{g, Weld::unit, "bench", {}};
+  for (const RuleProgram& r : sub.rules) info.rule_names.push_back(r.name);
+  auto sink = obj ? make_obj_sink(file, info) : make_ply_sink(file, info);
   scheduler.run(*sink);
   sink->close();
   const std::size_t bytes = file.size();

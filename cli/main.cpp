@@ -159,8 +159,9 @@ int run(const Options& o) {
   if (format != Format::none) {
     file = std::make_unique<AtomicFile>(o.output);
     if (format == Format::obj || format == Format::ply) {
-      mesh = format == Format::obj ? make_obj_sink(*file, o.generations, o.weld, comment)
-                                   : make_ply_sink(*file, o.generations, o.weld, comment);
+      MeshInfo info{o.generations, o.weld, comment, {}};
+      for (const RuleProgram& r : subdivision->rules) info.rule_names.push_back(r.name);
+      mesh = format == Format::obj ? make_obj_sink(*file, info) : make_ply_sink(*file, info);
       output = mesh.get();
     } else if (format == Format::dxf) {
       dxf = std::make_unique<DxfSink>(*file, *subdivision, o.generations, o.outlines);

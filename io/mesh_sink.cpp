@@ -23,6 +23,8 @@ void MeshSink::consume(int generation, const FaceBatch& batch, std::size_t begin
       }
     }
     sizes_.push_back(static_cast<std::uint8_t>(batch.size()));
+    makers_.push_back(batch.maker()[i]);
+    roots_.push_back(batch.root()[i]);
   }
 }
 
@@ -80,6 +82,8 @@ void MeshSink::join(Sink& sink) {
   write(part);
   part.vertices_.clear();
   part.sizes_.clear();
+  part.makers_.clear();
+  part.roots_.clear();
   part.indices_.clear();
   part.unit_ends_.clear();
   part.bytes_.clear();

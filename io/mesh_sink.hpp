@@ -22,6 +22,14 @@ namespace anygeo {
 
 enum class Weld { unit, global };
 
+// What a mesh file says besides its faces.
+struct MeshInfo {
+  int generation = 0;
+  Weld weld = Weld::unit;
+  std::string comment;
+  std::vector<std::string> rule_names;  // by rule index: each face records the rule that made it
+};
+
 class MeshSink : public Sink {
  public:
   MeshSink(int generation, Weld weld) : generation_(generation), weld_(weld) {}
@@ -43,6 +51,7 @@ class MeshSink : public Sink {
   // together, so that the bytes do not depend on how units were grouped into parts.
   std::vector<std::array<float, 3>> vertices_;
   std::vector<std::uint8_t> sizes_;
+  std::vector<std::uint32_t> makers_, roots_;
   std::vector<std::uint32_t> indices_;
   struct UnitEnd {
     std::size_t vertices, faces, indices;
@@ -69,9 +78,12 @@ class MeshSink : public Sink {
 };
 
 // OBJ: `v x y z` with each coordinate the shortest text that reads back to the same float32,
-// then `f a b c ...` (1-based), each part's vertices before its faces.
-std::unique_ptr<MeshSink> make_obj_sink(class AtomicFile& file, int generation, Weld weld, const std::string& comment);
-// PLY: binary little-endian, float32 vertices, faces as uchar count + int32 indices.
-std::unique_ptr<MeshSink> make_ply_sink(class AtomicFile& file, int generation, Weld weld, const std::string& comment);
+// then `f a b c ...` (1-based), each unit's vertices before its faces; faces are grouped by the
+// rule that made them (`g g5_Q12`).
+std::unique_ptr<MeshSink> make_obj_sink(class AtomicFile& file, const MeshInfo& info);
+// PLY: binary little-endian, float32 vertices; faces as uchar count + int32 indices, then
+// uchar rule (the index of the rule that made the face, 255 for start faces; the header's
+// comments name them) and uint root (the start face it descends from).
+std::unique_ptr<MeshSink> make_ply_sink(class AtomicFile& file, const MeshInfo& info);
 
 }  // namespace anygeo

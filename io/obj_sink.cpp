@@ -1,3 +1,6 @@
+#include <fmt/format.h>
+
+#include <algorithm>
 #include <charconv>
 
 #include "io/atomic_file.hpp"
@@ -8,15 +11,20 @@ namespace {
 
 class ObjSink final : public MeshSink {
  public:
-  ObjSink(AtomicFile* file, int generation, Weld weld) : MeshSink(generation, weld), file_(file), generation_(generation), weld_(weld) {}
+  ObjSink(AtomicFile* file, const MeshInfo& info) : MeshSink(info.generation, info.weld), file_(file), info_(info) {
+    for (const std::string& name : info.rule_names) groups_.push_back(fmt::format("g g{}_{}\n", info.generation, name));
+    groups_.push_back(fmt::format("g g{}_start\n", info.generation));
+  }
   void close() override {}
 
  protected:
-  std::unique_ptr<MeshSink> make_part() const override { return std::make_unique<ObjSink>(nullptr, generation_, weld_); }
+  std::unique_ptr<MeshSink> make_part() const override { return std::make_unique<ObjSink>(nullptr, info_); }
 
   void encode() override {
-    // Worst cases: "v " + 3 x (15 + 1) + "\n"; "f" + per corner " " + 20 digits, + "\n".
-    bytes_.resize(vertices_.size() * 51 + sizes_.size() * 2 + indices_.size() * 21);
+    // Worst cases: "v " + 3 x (15 + 1) + "\n"; "f" + per corner " " + 20 digits, + "\n"; a group line.
+    std::size_t longest_group = 0;
+    for (const std::string& g : groups_) longest_group = std::max(longest_group, g.size());
+    bytes_.resize(vertices_.size() * 51 + sizes_.size() * (2 + longest_group) + indices_.size() * 21);
     char* out = bytes_.data();
     std::size_t vertex = 0, face = 0, at = 0;
     for (const UnitEnd& unit : unit_ends_) {
@@ -28,7 +36,13 @@ class ObjSink final : public MeshSink {
         }
         *out++ = '\n';
       }
+      std::uint32_t group = kNoGroup;  // every unit opens with its group, whatever came before
       for (; face < unit.faces; ++face) {
+        const std::uint32_t g = makers_[face] == kStartShape ? static_cast<std::uint32_t>(groups_.size() - 1) : makers_[face];
+        if (g != group) {
+          group = g;
+          out = std::copy(groups_[g].begin(), groups_[g].end(), out);
+        }
         *out++ = 'f';
         for (std::uint8_t c = 0; c < sizes_[face]; ++c) {
           *out++ = ' ';
@@ -43,16 +57,17 @@ class ObjSink final : public MeshSink {
   void write(MeshSink& part) override { file_->write(static_cast<ObjSink&>(part).bytes_); }
 
  private:
+  static constexpr std::uint32_t kNoGroup = 0xFFFFFFFF;
   AtomicFile* file_;
-  int generation_;
-  Weld weld_;
+  MeshInfo info_;
+  std::vector<std::string> groups_;  // "g g5_Q12\n" by rule index, the start shape's last
 };
 
 }  // namespace
 
-std::unique_ptr<MeshSink> make_obj_sink(AtomicFile& file, int generation, Weld weld, const std::string& comment) {
-  file.write("# " + comment + "\n");
-  return std::make_unique<ObjSink>(&file, generation, weld);
+std::unique_ptr<MeshSink> make_obj_sink(AtomicFile& file, const MeshInfo& info) {
+  file.write("# " + info.comment + "\n");
+  return std::make_unique<ObjSink>(&file, info);
 }
 
 }  // namespace anygeo

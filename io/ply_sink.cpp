@@ -13,57 +13,66 @@ namespace {
 
 static_assert(std::endian::native == std::endian::little, "the PLY writer writes memory as little-endian");
 
-// The header is written first with room for any counts and rewritten, same length, at the end;
-// a comment line absorbs the difference.
-constexpr std::size_t kHeaderBytes = 512;
+// The rule number of start faces in the face element's `rule` property.
+constexpr std::uint8_t kStartRule = 255;
 
-std::string header(const std::string& comment, std::uint64_t vertices, std::uint64_t faces) {
-  // One line, short enough to leave room for the counts.
-  std::string line = comment.substr(0, 200);
+std::string one_line(const std::string& text) {
+  std::string line = text.substr(0, 200);
   for (char& c : line)
     if (c == '\n' || c == '\r') c = ' ';
-  const std::string head = fmt::format("ply\nformat binary_little_endian 1.0\ncomment {}\n", line);
+  return line;
+}
+
+// The header is written first with room for any counts and rewritten, same length, at the
+// end; a padding comment absorbs the difference.
+std::string header(const MeshInfo& info, std::uint64_t vertices, std::uint64_t faces) {
+  std::string head = fmt::format("ply\nformat binary_little_endian 1.0\ncomment {}\n", one_line(info.comment));
+  for (std::size_t r = 0; r < info.rule_names.size(); ++r)
+    head += fmt::format("comment rule {} = {}\n", r, one_line(info.rule_names[r]));
+  head += fmt::format("comment rule {} = start shape\n", kStartRule);
   const std::string tail = fmt::format(
       "element vertex {}\nproperty float x\nproperty float y\nproperty float z\nelement face {}\n"
-      "property list uchar int vertex_indices\nend_header\n",
+      "property list uchar int vertex_indices\nproperty uchar rule\nproperty uint root\nend_header\n",
       vertices, faces);
+  // Room for two 20-digit counts, whatever they turn out to be.
+  const std::size_t room = head.size() + tail.size() + 64;
   const std::size_t used = head.size() + tail.size() + std::strlen("comment \n");
-  return head + "comment " + std::string(kHeaderBytes - used, ' ') + "\n" + tail;
+  return head + "comment " + std::string(room - used - fmt::formatted_size("{}{}", vertices, faces) + 2, ' ') + "\n" + tail;
 }
 
 class PlySink final : public MeshSink {
  public:
-  PlySink(AtomicFile* file, std::unique_ptr<AtomicFile> faces, int generation, Weld weld, std::string comment)
-      : MeshSink(generation, weld), file_(file), faces_(std::move(faces)), generation_(generation), weld_(weld),
-        comment_(std::move(comment)) {}
+  PlySink(AtomicFile* file, std::unique_ptr<AtomicFile> faces, const MeshInfo& info)
+      : MeshSink(info.generation, info.weld), file_(file), faces_(std::move(faces)), info_(info) {}
 
   void close() override {
     if (vertex_count() > static_cast<std::uint64_t>(std::numeric_limits<std::int32_t>::max()))
       throw std::runtime_error(fmt::format("{} vertices are more than a PLY file's int32 indices can number",
                                            vertex_count()));
-    file_->write_at(0, header(comment_, vertex_count(), face_count()));
+    file_->write_at(0, header(info_, vertex_count(), face_count()));
     file_->append_contents_of(*faces_);
   }
 
  protected:
-  std::unique_ptr<MeshSink> make_part() const override {
-    return std::make_unique<PlySink>(nullptr, nullptr, generation_, weld_, comment_);
-  }
+  std::unique_ptr<MeshSink> make_part() const override { return std::make_unique<PlySink>(nullptr, nullptr, info_); }
 
   // bytes_ holds the vertex block, then the face block; split_ marks where.
   void encode() override {
     const std::size_t vertex_bytes = vertices_.size() * 12;
-    bytes_.resize(vertex_bytes + sizes_.size() + indices_.size() * 4);
+    bytes_.resize(vertex_bytes + sizes_.size() * 6 + indices_.size() * 4);
     std::memcpy(bytes_.data(), vertices_.data(), vertex_bytes);
     char* out = bytes_.data() + vertex_bytes;
     std::size_t at = 0;
-    for (std::uint8_t size : sizes_) {
-      *out++ = static_cast<char>(size);
-      for (std::uint8_t c = 0; c < size; ++c) {
+    for (std::size_t f = 0; f < sizes_.size(); ++f) {
+      *out++ = static_cast<char>(sizes_[f]);
+      for (std::uint8_t c = 0; c < sizes_[f]; ++c) {
         const auto index = static_cast<std::int32_t>(indices_[at++] + index_offset_);
         std::memcpy(out, &index, 4);
         out += 4;
       }
+      *out++ = static_cast<char>(makers_[f] == kStartShape ? kStartRule : static_cast<std::uint8_t>(makers_[f]));
+      std::memcpy(out, &roots_[f], 4);
+      out += 4;
     }
     split_ = vertex_bytes;
   }
@@ -77,19 +86,17 @@ class PlySink final : public MeshSink {
  private:
   AtomicFile* file_;
   std::unique_ptr<AtomicFile> faces_;  // the face block, appended after the vertices at the end
-  int generation_;
-  Weld weld_;
-  std::string comment_;
+  MeshInfo info_;
   std::size_t split_ = 0;
 };
 
 }  // namespace
 
-std::unique_ptr<MeshSink> make_ply_sink(AtomicFile& file, int generation, Weld weld, const std::string& comment) {
-  file.write(header(comment, 0, 0));
+std::unique_ptr<MeshSink> make_ply_sink(AtomicFile& file, const MeshInfo& info) {
+  file.write(header(info, 0, 0));
   // Never committed: removed when the sink goes.
   auto faces = std::make_unique<AtomicFile>(file.target() + ".faces");
-  return std::make_unique<PlySink>(&file, std::move(faces), generation, weld, comment);
+  return std::make_unique<PlySink>(&file, std::move(faces), info);
 }
 
 }  // namespace anygeo

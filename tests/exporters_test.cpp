@@ -63,7 +63,10 @@ TEST_F(Exporters, AssimpReadsObjPlyAndGlbWithTheFacesTriangulated) {
     std::string info;
     ASSERT_EQ(test::run_command("assimp info " + path(name), info), 0) << info;
     EXPECT_EQ(number_after(info, "Faces:"), kTriangles) << name << "\n" << info;
-    if (std::string(name) != "g5.glb") {
+    if (std::string(name) == "g5.obj") {
+      EXPECT_EQ(number_after(info, "Meshes:"), 4) << info;  // one group, so one mesh, per rule
+    }
+    if (std::string(name) == "g5.ply") {
       std::smatch m;
       ASSERT_TRUE(std::regex_search(wrote, m, std::regex(R"((\d+) vertices)"))) << wrote;
       EXPECT_EQ(number_after(info, "Vertices:"), std::stol(m[1])) << info;

@@ -6,6 +6,7 @@
 #include <charconv>
 #include <cstring>
 #include <filesystem>
+#include <map>
 #include <set>
 #include <sstream>
 
@@ -22,12 +23,14 @@ namespace fs = std::filesystem;
 struct ReadMesh {
   std::vector<std::array<float, 3>> vertices;
   std::vector<std::vector<std::uint32_t>> faces;  // 0-based
+  std::vector<std::string> groups;                // OBJ: each face's group
+  std::vector<unsigned> rules, roots;             // PLY: each face's properties
 };
 
 ReadMesh read_obj(const std::string& path) {
   ReadMesh m;
   std::istringstream in(test::read_text(path));
-  std::string line;
+  std::string line, group;
   while (std::getline(in, line)) {
     std::istringstream words(line);
     std::string tag;
@@ -40,7 +43,10 @@ ReadMesh read_obj(const std::string& path) {
         std::from_chars(word.data(), word.data() + word.size(), c);
       }
       m.vertices.push_back(v);
+    } else if (tag == "g") {
+      words >> group;
     } else if (tag == "f") {
+      m.groups.push_back(group);
       auto& f = m.faces.emplace_back();
       std::uint32_t i;
       while (words >> i) f.push_back(i - 1);
@@ -56,15 +62,19 @@ ReadMesh read_ply(const std::string& path) {
   std::istringstream header(bytes.substr(0, end));
   std::string line;
   std::size_t vertices = 0, faces = 0;
+  std::vector<std::pair<std::string, std::string>> face_scalars;  // (type, name) after the index list
+  std::string element;
   while (std::getline(header, line)) {
     std::istringstream w(line);
-    std::string a, b;
-    w >> a >> b;
+    std::string a, b, c;
+    w >> a >> b >> c;
     if (a == "format") {
       EXPECT_EQ(b, "binary_little_endian");
     }
-    if (a == "element" && b == "vertex") w >> vertices;
-    if (a == "element" && b == "face") w >> faces;
+    if (a == "element") element = b;
+    if (a == "element" && b == "vertex") std::istringstream(c) >> vertices;
+    if (a == "element" && b == "face") std::istringstream(c) >> faces;
+    if (a == "property" && element == "face" && b != "list") face_scalars.emplace_back(b, c);
   }
   ReadMesh m;
   const char* p = bytes.data() + end + std::strlen("end_header\n");
@@ -76,6 +86,13 @@ ReadMesh read_ply(const std::string& path) {
     auto& face = m.faces.emplace_back(n);
     std::memcpy(face.data(), p, n * 4);
     p += n * 4;
+    for (const auto& [type, name] : face_scalars) {
+      unsigned value = 0;
+      const std::size_t bytes = type == "uchar" ? 1 : 4;
+      std::memcpy(&value, p, bytes);
+      p += bytes;
+      (name == "rule" ? m.rules : m.roots).push_back(value);
+    }
   }
   EXPECT_EQ(p, bytes.data() + bytes.size());
   return m;
@@ -99,7 +116,9 @@ enum class Format { obj, ply };
 void write_mesh(const Subdivision& s, int g, Format format, Weld weld, const std::string& path, int threads = 1,
                 int units_per_task = 8) {
   AtomicFile file(path);
-  auto sink = format == Format::obj ? make_obj_sink(file, g, weld, "test") : make_ply_sink(file, g, weld, "test");
+  MeshInfo info{g, weld, "test", {}};
+  for (const RuleProgram& r : s.rules) info.rule_names.push_back(r.name);
+  auto sink = format == Format::obj ? make_obj_sink(file, info) : make_ply_sink(file, info);
   test::vm_scheduler(s, RunOptions{g, Unmatched::keep, threads, units_per_task})->run(*sink);
   sink->close();
   file.commit();
@@ -135,6 +154,24 @@ TEST_F(Writers, APlyFileReadsBackToTheSameFacesBitForBit) {
     const ReadMesh read = read_ply(path("g7.ply"));
     EXPECT_EQ(read.faces.size(), 190696u);
     EXPECT_EQ(test::sorted(records(read)), test::sorted(test::run_generation(s, 7)));
+  }
+}
+
+TEST_F(Writers, ObjGroupsAndPlyPropertiesNameTheRuleThatMadeEachFace) {
+  const Subdivision s = test::compile_file("rules/q12_t9_p2_o10.rules");
+  write_mesh(s, 4, Format::obj, Weld::unit, path("g4.obj"), 2);
+  write_mesh(s, 4, Format::ply, Weld::unit, path("g4.ply"), 2);
+  const ReadMesh obj = read_obj(path("g4.obj")), ply = read_ply(path("g4.ply"));
+  ASSERT_EQ(obj.groups.size(), 1028u);
+  ASSERT_EQ(ply.rules.size(), 1028u);
+  const std::map<std::size_t, std::string> only_maker{{8, "Q12"}, {5, "O10"}};  // octagons and pentagons
+  for (std::size_t f = 0; f < 1028; ++f) {
+    const std::string rule = s.rules.at(ply.rules[f]).name;
+    EXPECT_EQ(obj.groups[f], "g4_" + rule);
+    EXPECT_EQ(ply.roots[f], 0u);
+    if (auto it = only_maker.find(ply.faces[f].size()); it != only_maker.end()) {
+      EXPECT_EQ(rule, it->second);
+    }
   }
 }
 
