@@ -46,24 +46,40 @@ void draw_scene(cairo_t* cr, double x, double y, double w, double h, const Scene
   const double line = std::clamp(std::min(w, h) / faces_across / 12, 0.2, 1.2);
   cairo_save(cr);
   cairo_translate(cr, x, y);
-  cairo_set_line_width(cr, line);
-  cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
-  for (std::uint32_t f : order) {
-    for (std::uint32_t c = scene.starts[f]; c < scene.starts[f + 1]; ++c) {
-      const auto s = projection.screen(scene.corners[c]);
-      c == scene.starts[f] ? cairo_move_to(cr, s[0], s[1]) : cairo_line_to(cr, s[0], s[1]);
+  // Outlines are drawn as fills, not strokes (stroking costs Cairo three times as much): the face
+  // in the joint colour, then the face itself shrunk towards its centre by the joint's width.
+  std::vector<std::array<double, 2>> points;
+  auto fill_polygon = [&](double shrink) {
+    double cx = 0, cy = 0;
+    for (const auto& q : points) cx += q[0], cy += q[1];
+    cx /= points.size();
+    cy /= points.size();
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      double px = points[i][0], py = points[i][1];
+      if (shrink > 0) {
+        const double dx = px - cx, dy = py - cy, d = std::sqrt(dx * dx + dy * dy);
+        const double k = d > shrink ? (d - shrink) / d : 0;
+        px = cx + dx * k, py = cy + dy * k;
+      }
+      i == 0 ? cairo_move_to(cr, px, py) : cairo_line_to(cr, px, py);
     }
     cairo_close_path(cr);
+    cairo_fill(cr);
+  };
+  for (std::uint32_t f : order) {
+    points.clear();
+    for (std::uint32_t c = scene.starts[f]; c < scene.starts[f + 1]; ++c) points.push_back(projection.screen(scene.corners[c]));
     const Rgb base = coloring.of(f);
     const double k = p.fill_ambient + p.fill_light * projection.light(f);
-    cairo_set_source_rgb(cr, base.r * k, base.g * k, base.b * k);
+    const Rgb fill{static_cast<float>(base.r * k), static_cast<float>(base.g * k), static_cast<float>(base.b * k)};
     if (style.outlines) {
-      cairo_fill_preserve(cr);
-      set(cr, p.outline, p.outline_alpha);
-      cairo_stroke(cr);
-    } else {
-      cairo_fill(cr);
+      const double a = p.outline_alpha;
+      cairo_set_source_rgb(cr, fill.r * (1 - a) + p.outline.r * a, fill.g * (1 - a) + p.outline.g * a,
+                           fill.b * (1 - a) + p.outline.b * a);
+      fill_polygon(0);
     }
+    set(cr, fill);
+    fill_polygon(style.outlines ? line : 0);
   }
   cairo_restore(cr);
 }

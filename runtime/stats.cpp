@@ -105,7 +105,7 @@ std::string format_stats(const std::vector<GenerationStats>& stats) {
   for (int size : sizes)
     out += size < 9 ? fmt::format(" {:>11}", names[size]) : fmt::format(" {:>11}", fmt::format("{}-gon", size));
   out += fmt::format(" {:>13} {:>13} {:>11} {:>11} {:>11} {:>11} {:>11} {:>11} {:>9}\n", "corners", "allNodes",
-                     "area.min", "area.max", "perim.min", "perim.max", "jagged.min", "jagged.max", "expand ms");
+                     "area.min", "area.max", "perim.min", "perim.max", "jagged.min", "jagged.max", "cpu ms");
   for (std::size_t g = 0; g < stats.size(); ++g) {
     const GenerationStats& s = stats[g];
     out += fmt::format("{:>3} {:>12}", g, s.faces);
