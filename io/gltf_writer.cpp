@@ -12,6 +12,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "io/face_normal.hpp"
 #include "runtime/batch.hpp"
 
 namespace anygeo {
@@ -41,15 +42,7 @@ int add_accessor(tinygltf::Model& model, const void* data, std::size_t bytes, st
 }
 
 std::array<float, 3> unit_normal(const Scene& scene, std::size_t f) {
-  double n[3] = {0, 0, 0};
-  const std::uint32_t first = scene.starts[f], size = scene.size(f);
-  for (std::uint32_t i = 0; i < size; ++i) {
-    const auto& a = scene.corners[first + i];
-    const auto& b = scene.corners[first + (i + 1) % size];
-    n[0] += (double(a[1]) - b[1]) * (double(a[2]) + b[2]);
-    n[1] += (double(a[2]) - b[2]) * (double(a[0]) + b[0]);
-    n[2] += (double(a[0]) - b[0]) * (double(a[1]) + b[1]);
-  }
+  const auto n = newell_normal(scene, f);
   const double len = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
   if (!(len > 1e-30)) return {0, 0, 1};  // a degenerate face still needs a unit normal
   return {static_cast<float>(n[0] / len), static_cast<float>(n[1] / len), static_cast<float>(n[2] / len)};

@@ -117,12 +117,24 @@ cairo_status_t write_to_file(void* closure, const unsigned char* data, unsigned 
   }
 }
 
-Surface make_surface(const PictureStyle& style) {
+// A blank picture of the style's size and background, with its text size (em).
+struct Canvas {
+  Surface surface;
+  Context cr;
+  const Palette& palette;
+  double em;
+};
+
+Canvas make_canvas(const PictureStyle& style) {
   if (style.width < 16 || style.height < 16 || style.width > 20000 || style.height > 20000)
     throw std::runtime_error(fmt::format("--size {}x{}: a picture is 16 to 20000 pixels a side", style.width, style.height));
   Surface surface(cairo_image_surface_create(CAIRO_FORMAT_RGB24, style.width, style.height), cairo_surface_destroy);
   if (cairo_surface_status(surface.get()) != CAIRO_STATUS_SUCCESS) throw std::runtime_error("cannot make the picture");
-  return surface;
+  Context cr(cairo_create(surface.get()), cairo_destroy);
+  const Palette& palette = style.night ? kNight : kDay;
+  set(cr.get(), palette.background);
+  cairo_paint(cr.get());
+  return {std::move(surface), std::move(cr), palette, std::max(11.0, std::min(style.width, style.height) / 60.0)};
 }
 
 void finish(cairo_surface_t* surface, AtomicFile& file) {
@@ -135,41 +147,36 @@ void finish(cairo_surface_t* surface, AtomicFile& file) {
 
 void write_png(const Scene& scene, const Coloring& coloring, const View& view, const PictureStyle& style,
                AtomicFile& file) {
-  Surface surface = make_surface(style);
-  Context cr(cairo_create(surface.get()), cairo_destroy);
-  const Palette& p = style.night ? kNight : kDay;
-  set(cr.get(), p.background);
-  cairo_paint(cr.get());
-  const double em = std::max(11.0, std::min(style.width, style.height) / 60.0);
-  draw_scene(cr.get(), 0, 0, style.width, style.height - 2 * em, scene, coloring, view, style);
-  draw_legend(cr.get(), coloring.legend(), style, em, em, em);
-  text(cr.get(), em, style.height - 0.8 * em, 0.9 * em, style.title, p.ink);
-  finish(surface.get(), file);
+  Canvas canvas = make_canvas(style);
+  cairo_t* cr = canvas.cr.get();
+  const double em = canvas.em;
+  draw_scene(cr, 0, 0, style.width, style.height - 2 * em, scene, coloring, view, style);
+  draw_legend(cr, coloring.legend(), style, em, em, em);
+  text(cr, em, style.height - 0.8 * em, 0.9 * em, style.title, canvas.palette.ink);
+  finish(canvas.surface.get(), file);
 }
 
 void write_contact_sheet(const std::vector<SheetTile>& tiles, const View& view, const PictureStyle& style,
                          AtomicFile& file) {
-  Surface surface = make_surface(style);
-  Context cr(cairo_create(surface.get()), cairo_destroy);
-  const Palette& p = style.night ? kNight : kDay;
-  set(cr.get(), p.background);
-  cairo_paint(cr.get());
+  Canvas canvas = make_canvas(style);
+  cairo_t* cr = canvas.cr.get();
+  const Palette& p = canvas.palette;
+  const double em = canvas.em;
   const int n = static_cast<int>(tiles.size());
   const int columns = n <= 3 ? n : (n + 1) / 2 <= 3 ? (n + 1) / 2 : static_cast<int>(std::ceil(std::sqrt(n)));
   const int rows = (n + columns - 1) / columns;
-  const double em = std::max(11.0, std::min(style.width, style.height) / 60.0);
   const double top = 2.5 * em, label = 2 * em;
   const double w = static_cast<double>(style.width) / columns, h = (style.height - top) / rows;
-  text(cr.get(), em, 1.6 * em, 1.1 * em, style.title, p.ink);
+  text(cr, em, 1.6 * em, 1.1 * em, style.title, p.ink);
   for (int i = 0; i < n; ++i) {
     const double x = (i % columns) * w, y = top + (i / columns) * h;
     const Scene& scene = *tiles[i].scene;
-    draw_scene(cr.get(), x, y, w, h - label, scene, *tiles[i].coloring, view, style);
-    text(cr.get(), x + em, y + h - 0.7 * em, 0.9 * em,
+    draw_scene(cr, x, y, w, h - label, scene, *tiles[i].coloring, view, style);
+    text(cr, x + em, y + h - 0.7 * em, 0.9 * em,
          fmt::format("generation {}: {} faces", scene.generation, to_string(scene.face_count(), true)), p.ink);
   }
-  if (!tiles.empty()) draw_legend(cr.get(), tiles.back().coloring->legend(), style, style.width - 12 * em, 0.2 * em, 0.8 * em);
-  finish(surface.get(), file);
+  if (!tiles.empty()) draw_legend(cr, tiles.back().coloring->legend(), style, style.width - 12 * em, 0.2 * em, 0.8 * em);
+  finish(canvas.surface.get(), file);
 }
 
 }  // namespace anygeo

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <numeric>
 
+#include "io/face_normal.hpp"
+
 namespace anygeo {
 
 Projection::Projection(const Scene& scene, const View& view, double width, double height, double margin)
@@ -68,16 +70,7 @@ std::vector<std::uint32_t> Projection::painter_order() const {
 }
 
 float Projection::light(std::size_t f) const {
-  // Newell's normal, robust for non-planar polygons, rotated into the view.
-  double n[3] = {0, 0, 0};
-  const std::uint32_t first = scene_.starts[f], size = scene_.size(f);
-  for (std::uint32_t i = 0; i < size; ++i) {
-    const auto& a = scene_.corners[first + i];
-    const auto& b = scene_.corners[first + (i + 1) % size];
-    n[0] += (double(a[1]) - b[1]) * (double(a[2]) + b[2]);
-    n[1] += (double(a[2]) - b[2]) * (double(a[0]) + b[0]);
-    n[2] += (double(a[0]) - b[0]) * (double(a[1]) + b[1]);
-  }
+  const auto n = newell_normal(scene_, f);  // rotated into the view below
   double v[3];
   for (int r = 0; r < 3; ++r) v[r] = m_[r][0] * n[0] + m_[r][1] * n[1] + m_[r][2] * n[2];
   const double len = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
