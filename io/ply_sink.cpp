@@ -60,7 +60,7 @@ class PlySink final : public MeshSink {
   void encode() override {
     const std::size_t vertex_bytes = vertices_.size() * 12;
     bytes_.resize(vertex_bytes + sizes_.size() * 6 + indices_.size() * 4);
-    std::memcpy(bytes_.data(), vertices_.data(), vertex_bytes);
+    if (vertex_bytes) std::memcpy(bytes_.data(), vertices_.data(), vertex_bytes);
     char* out = bytes_.data() + vertex_bytes;
     std::size_t at = 0;
     for (std::size_t f = 0; f < sizes_.size(); ++f) {

@@ -11,10 +11,12 @@ void FaceBatch::reserve(std::size_t faces) {
   const std::size_t stride = (capacity + kPlanePadding - 1) / kPlanePadding * kPlanePadding + kPlanePadding;
   std::unique_ptr<float[]> data(new float[stride * static_cast<std::size_t>(planes())]);
   std::unique_ptr<std::uint32_t[]> attributes(new std::uint32_t[stride * 2]);
-  for (int p = 0; p < planes(); ++p)
-    std::memcpy(data.get() + p * stride, data_.get() + p * stride_, count_ * sizeof(float));
-  for (int a = 0; a < 2; ++a)
-    std::memcpy(attributes.get() + a * stride, attributes_.get() + a * stride_, count_ * sizeof(std::uint32_t));
+  if (count_ > 0) {
+    for (int p = 0; p < planes(); ++p)
+      std::memcpy(data.get() + p * stride, data_.get() + p * stride_, count_ * sizeof(float));
+    for (int a = 0; a < 2; ++a)
+      std::memcpy(attributes.get() + a * stride, attributes_.get() + a * stride_, count_ * sizeof(std::uint32_t));
+  }
   data_ = std::move(data);
   attributes_ = std::move(attributes);
   capacity_ = capacity;
