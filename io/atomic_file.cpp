@@ -4,7 +4,9 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <cerrno>
+#include <csignal>
 #include <cstdio>
 #include <cstring>
 #include <stdexcept>
@@ -12,6 +14,43 @@
 #include <vector>
 
 namespace anygeo {
+namespace {
+
+// Temporary files open now, for the signal handler: fixed storage and lock-free flags, since a
+// handler may not allocate or lock. More files than this at once just go unprotected.
+constexpr int kMaxOpenTemporaries = 16;
+constexpr std::size_t kMaxPath = 4096;
+char temporary_paths[kMaxOpenTemporaries][kMaxPath];
+std::atomic<bool> slot_used[kMaxOpenTemporaries];
+
+int claim_slot(const std::string& path) {
+  if (path.size() >= kMaxPath) return -1;
+  for (int i = 0; i < kMaxOpenTemporaries; ++i) {
+    bool expected = false;
+    if (slot_used[i].compare_exchange_strong(expected, true)) {
+      std::memcpy(temporary_paths[i], path.c_str(), path.size() + 1);
+      return i;
+    }
+  }
+  return -1;
+}
+
+void release_slot(int slot) {
+  if (slot >= 0) slot_used[slot].store(false);
+}
+
+extern "C" void remove_temporaries_and_die(int signal) {
+  for (int i = 0; i < kMaxOpenTemporaries; ++i)
+    if (slot_used[i].load()) ::unlink(temporary_paths[i]);
+  std::signal(signal, SIG_DFL);
+  std::raise(signal);
+}
+
+}  // namespace
+
+void AtomicFile::remove_temporaries_on_signals() {
+  for (int s : {SIGINT, SIGTERM, SIGHUP}) std::signal(s, remove_temporaries_and_die);
+}
 
 AtomicFile::AtomicFile(std::string target) : target_(std::move(target)) {
   const std::size_t slash = target_.rfind('/');
@@ -23,6 +62,7 @@ AtomicFile::AtomicFile(std::string target) : target_(std::move(target)) {
   fd_ = mkstemp(name.data());
   if (fd_ < 0) throw std::runtime_error(target_ + ": cannot create: " + std::strerror(errno));
   temporary_ = name.data();
+  slot_ = claim_slot(temporary_);
   // mkstemp makes the file private; an output file should have the usual permissions.
   const mode_t mask = umask(0);
   umask(mask);
@@ -34,6 +74,7 @@ AtomicFile::~AtomicFile() {
     close(fd_);
     unlink(temporary_.c_str());
   }
+  release_slot(slot_);
 }
 
 void AtomicFile::fail(const char* what) {

@@ -11,6 +11,10 @@ namespace anygeo {
 class AtomicFile {
  public:
   explicit AtomicFile(std::string target);  // throws std::runtime_error naming the path and the reason
+
+  // Makes SIGINT, SIGTERM and SIGHUP remove every temporary file still open before the process
+  // ends, so an interrupted run leaves nothing behind. Call once, early in main().
+  static void remove_temporaries_on_signals();
   ~AtomicFile();
   AtomicFile(const AtomicFile&) = delete;
   AtomicFile& operator=(const AtomicFile&) = delete;
@@ -32,6 +36,7 @@ class AtomicFile {
   [[noreturn]] void fail(const char* what);
   std::string target_;
   std::string temporary_;
+  int slot_ = -1;  // in the table the signal handler reads
   int fd_ = -1;
   std::size_t size_ = 0;
 };

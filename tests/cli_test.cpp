@@ -126,3 +126,24 @@ TEST_F(Cli, DumpPrintsEachRulesBytecode) {
 
 }  // namespace
 }  // namespace anygeo
+
+namespace anygeo {
+namespace {
+
+TEST(CliSignals, AnInterruptedExportLeavesNoFileBehind) {
+  test::TempDir dir("signals");
+  for (const char* signal : {"INT", "TERM"}) {
+    std::string out;
+    // Generation 9 takes about a second to write; the signal comes a third of the way in.
+    const std::string command = std::string(ANYGEO_RUN) + " " + test::source_path("rules/q12_t9_p2_o10.rules") +
+                                " -g 9 -j 1 -o " + dir.path("g9.ply") + " & pid=$!; sleep 0.3; kill -" + signal +
+                                " $pid; wait $pid; echo status=$?";
+    test::run_command("bash -c '" + command + "'", out);
+    EXPECT_NE(out.find(std::string("status=") + (std::string(signal) == "INT" ? "130" : "143")), std::string::npos)
+        << out;
+    EXPECT_TRUE(dir.empty()) << signal;
+  }
+}
+
+}  // namespace
+}  // namespace anygeo
