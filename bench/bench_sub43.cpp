@@ -16,7 +16,10 @@
 #include "bench/hand_kernel.hpp"
 #include "compiler/compiler.hpp"
 #include "io/atomic_file.hpp"
+#include "io/colors.hpp"
 #include "io/mesh_sink.hpp"
+#include "io/picture.hpp"
+#include "io/scene.hpp"
 #include "runtime/scheduler.hpp"
 #include "runtime/stats.hpp"
 #include "runtime/vm.hpp"
@@ -114,6 +117,23 @@ int main(int argc, char** argv) {
     }
     fmt::print("generation {} {} with {} thread{}: {:.0f} MB in {:.2f} s, {:.2f} GB/s\n", g, obj ? "OBJ" : "PLY",
                threads, threads == 1 ? "" : "s", bytes / 1e6, median(t), bytes / median(t) / 1e9);
+  }
+  // Generation 7 rendered to a 2000-pixel PNG, as the README's pictures are made.
+  {
+    Scheduler scheduler(*sub, [&] { return std::make_unique<Vm>(*sub); }, RunOptions{7, Unmatched::keep, cores});
+    std::vector<double> t;
+    for (int r = 0; r < 3; ++r) {
+      const auto start = std::chrono::steady_clock::now();
+      SceneSink scene(7);
+      scheduler.run(scene);
+      const Coloring coloring(ColorBy::size, scene.scene(), *sub);
+      AtomicFile file(dir + "/anygeo-bench.png");
+      write_png(scene.scene(), coloring, View{25, 30, false}, PictureStyle{2000, 1500, false, true, "bench"}, file);
+      file.commit();
+      t.push_back(seconds_since(start));
+      std::filesystem::remove(dir + "/anygeo-bench.png");
+    }
+    fmt::print("generation 7 (190,696 faces) to a 2000x1500 PNG: {:.2f} s\n", median(t));
   }
   rusage usage{};
   getrusage(RUSAGE_SELF, &usage);
