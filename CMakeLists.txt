@@ -17,6 +17,12 @@ if(ANYGEO_ARCH)
   add_compile_options(-march=${ANYGEO_ARCH})
 endif()
 
+option(ANYGEO_FUZZ "build the libFuzzer targets (clang only; every file gets -fsanitize=fuzzer-no-link)" OFF)
+if(ANYGEO_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 find_package(PkgConfig REQUIRED)
 find_package(pegtl REQUIRED)
 find_package(fmt REQUIRED)
@@ -60,8 +66,10 @@ target_link_libraries(anygeo_core PUBLIC taocpp::pegtl fmt::fmt TBB::tbb PkgConf
 add_executable(anygeo-run cli/main.cpp cli/options.cpp cli/progress.cpp cli/formats.cpp)
 target_link_libraries(anygeo-run PRIVATE anygeo_core CLI11::CLI11)
 
-# The benchmarks' hand-written kernel is also checked by the tests, so bench/ comes first.
+# The benchmarks' hand-written kernel and the fuzz targets are also exercised by the tests,
+# so bench/ and fuzz/ come first.
 add_subdirectory(bench)
+add_subdirectory(fuzz)
 option(ANYGEO_BUILD_TESTS "build the test suite" ON)
 if(ANYGEO_BUILD_TESTS)
   enable_testing()
