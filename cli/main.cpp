@@ -189,6 +189,7 @@ int run(const Options& o) {
   const auto generations = stats.finish(scheduler.seconds_per_generation());
 
   if (o.stats) std::fputs(format_stats(generations).c_str(), stdout);
+  std::fputs(non_finite_warnings(generations, *subdivision).c_str(), stderr);
   const GenerationStats& last = generations.back();
   rusage usage{};
   getrusage(RUSAGE_SELF, &usage);

@@ -82,7 +82,7 @@ template <typename Rule>
 struct control : pegtl::normal<Rule> {
   template <typename Input, typename... States>
   static void start(const Input& in, ParseState& st) {
-    if constexpr (std::is_same_v<Rule, g::expr>) {
+    if constexpr (std::is_same_v<Rule, g::unary>) {
       if (++st.depth > kMaxExpressionDepth) {
         --st.depth;
         raise_message(in, st, fmt::format("expression nested too deeply (the limit is {} levels)", kMaxExpressionDepth));
@@ -91,11 +91,11 @@ struct control : pegtl::normal<Rule> {
   }
   template <typename Input>
   static void success(const Input&, ParseState& st) {
-    if constexpr (std::is_same_v<Rule, g::expr>) --st.depth;
+    if constexpr (std::is_same_v<Rule, g::unary>) --st.depth;
   }
   template <typename Input>
   static void failure(const Input&, ParseState& st) {
-    if constexpr (std::is_same_v<Rule, g::expr>) --st.depth;
+    if constexpr (std::is_same_v<Rule, g::unary>) --st.depth;
   }
   template <typename Input>
   [[noreturn]] static void raise(const Input& in, ParseState& st) {

@@ -3,6 +3,8 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 
 #include "runtime/face_measures.hpp"
 
@@ -21,14 +23,33 @@ StatsSink::StatsSink(const Subdivision& subdivision, int generations, Unmatched 
       generations_(generations + 1),
       area_(kVectorLanes),
       perimeter_(kVectorLanes),
-      jaggedness_(kVectorLanes) {}
+      jaggedness_(kVectorLanes),
+      bad_(kVectorLanes) {}
+
+// Marks the faces with a coordinate that is NaN or infinite; a loop the compiler vectorises.
+static std::size_t mark_non_finite(const FaceBatch& batch, std::size_t at, std::size_t n, std::uint8_t* __restrict bad) {
+  std::fill_n(bad, n, 0);
+  for (int p = 0; p < batch.planes(); ++p) {
+    const float* __restrict v = batch.plane(p) + at;
+    for (std::size_t i = 0; i < n; ++i) bad[i] |= !(std::fabs(v[i]) <= std::numeric_limits<float>::max());
+  }
+  std::size_t count = 0;
+  for (std::size_t i = 0; i < n; ++i) count += bad[i];
+  return count;
+}
 
 void StatsSink::consume(int generation, const FaceBatch& batch, std::size_t begin, std::size_t count) {
   Reduction& r = generations_[generation];
   r.faces_by_size[batch.size()] += count;
-  if (!measure_geometry_) return;
   for (std::size_t at = begin; at < begin + count; at += kVectorLanes) {
     const std::size_t n = std::min(kVectorLanes, begin + count - at);
+    if (mark_non_finite(batch, at, n, bad_.data()))
+      for (std::size_t i = 0; i < n; ++i)
+        if (bad_[i]) {
+          const std::uint32_t maker = batch.maker()[at + i];
+          ++r.non_finite_by_maker[maker == kStartShape ? kMaxFaceSize + 1 : maker];
+        }
+    if (!measure_geometry_) continue;
     face_areas(batch, at, n, area_.data());
     face_perimeters(batch, at, n, perimeter_.data());
     for (std::size_t i = 0; i < n; ++i) jaggedness_[i] = perimeter_[i] / area_[i];
@@ -52,6 +73,7 @@ void StatsSink::join(Sink& sink) {
     Reduction& r = generations_[g];
     Reduction& p = part.generations_[g];
     for (int size = 0; size <= kMaxFaceSize; ++size) r.faces_by_size[size] += p.faces_by_size[size];
+    for (std::size_t m = 0; m < r.non_finite_by_maker.size(); ++m) r.non_finite_by_maker[m] += p.non_finite_by_maker[m];
     r.min_area.append(p.min_area);
     r.max_area.append(p.max_area);
     r.min_perimeter.append(p.min_perimeter);
@@ -80,6 +102,8 @@ std::vector<GenerationStats> StatsSink::finish(const std::vector<double>& second
         nodes += out[g - 1].faces_by_size[size] * nodes_created(subdivision_, size, unmatched_);
     }
     s.all_nodes = nodes;
+    s.non_finite_by_maker = r.non_finite_by_maker;
+    for (std::uint64_t n : r.non_finite_by_maker) s.non_finite += n;
     // The seed starts its minima at 100000 and its maxima at -100000.
     s.min_area = r.min_area.result(100000);
     s.max_area = r.max_area.result(-100000);
@@ -88,6 +112,22 @@ std::vector<GenerationStats> StatsSink::finish(const std::vector<double>& second
     s.min_jaggedness = r.min_jaggedness.result(100000);
     s.max_jaggedness = r.max_jaggedness.result(-100000);
     s.seconds = g < seconds_per_generation.size() ? seconds_per_generation[g] : 0.0;
+  }
+  return out;
+}
+
+std::string non_finite_warnings(const std::vector<GenerationStats>& stats, const Subdivision& subdivision) {
+  std::string out;
+  for (std::size_t g = 0; g < stats.size(); ++g) {
+    if (!stats[g].non_finite) continue;
+    std::string makers;
+    for (std::size_t m = 0; m < stats[g].non_finite_by_maker.size(); ++m) {
+      if (!stats[g].non_finite_by_maker[m]) continue;
+      const std::string name = m == kMaxFaceSize + 1 ? "the start shape" : "rule " + subdivision.rules[m].name;
+      makers += fmt::format("{}{} ({})", makers.empty() ? "" : ", ", name, stats[g].non_finite_by_maker[m]);
+    }
+    out += fmt::format("warning: generation {}: {} face{} with NaN or infinite coordinates, made by {}\n", g,
+                       stats[g].non_finite, stats[g].non_finite == 1 ? "" : "s", makers);
   }
   return out;
 }

@@ -24,7 +24,15 @@ struct GenerationStats {
   float min_perimeter = 0, max_perimeter = 0;
   float min_jaggedness = 0, max_jaggedness = 0;
   double seconds = 0;
+  // Faces with a NaN or infinite coordinate (a rule dividing by zero on a degenerate face, say):
+  // kept, with IEEE arithmetic's results, and counted here, by the rule that made them.
+  std::uint64_t non_finite = 0;
+  std::array<std::uint64_t, kMaxFaceSize + 2> non_finite_by_maker{};  // rule index, or the last: start
 };
+
+// "generation 5: 12 faces with NaN or infinite coordinates, made by R1", one line per generation
+// that has any; empty when none do.
+std::string non_finite_warnings(const std::vector<GenerationStats>& stats, const Subdivision& subdivision);
 
 class StatsSink final : public Sink {
  public:
@@ -41,12 +49,14 @@ class StatsSink final : public Sink {
     std::array<std::uint64_t, kMaxFaceSize + 1> faces_by_size{};
     SeedFold<false> min_area, min_perimeter, min_jaggedness;
     SeedFold<true> max_area, max_perimeter, max_jaggedness;
+    std::array<std::uint64_t, kMaxFaceSize + 2> non_finite_by_maker{};
   };
   const Subdivision& subdivision_;
   Unmatched unmatched_;
   bool measure_geometry_;
   std::vector<Reduction> generations_;
   std::vector<float> area_, perimeter_, jaggedness_;
+  std::vector<std::uint8_t> bad_;
 };
 
 // The seed's allNodes grows by this much when a face of `size` corners is replaced.

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
 #include <sstream>
 
 #include "tests/support.hpp"
@@ -52,6 +53,16 @@ TEST_F(Cli, ABadRuleFileGivesLocatedErrorsAndExitCodeOne) {
   EXPECT_EQ(status, 1);
   EXPECT_NE(out.find("syntax_errors.rules:2:23: error: expected ','"), std::string::npos) << out;
   EXPECT_NE(out.find("errors in"), std::string::npos) << out;
+}
+
+TEST_F(Cli, DeepNestingIsALocatedErrorNotACrash) {
+  for (const std::string& nest : {std::string(200000, '-') + "1", std::string(100000, '(') + "1"}) {
+    std::ofstream(path("deep.rules")) << "param w = " << nest << "\nrule T <A B C> { face A B C }\n";
+    int status;
+    const std::string out = run(path("deep.rules"), status);
+    EXPECT_EQ(status, 1) << out.substr(0, 300);
+    EXPECT_NE(out.find("expression nested too deeply (the limit is 200 levels)"), std::string::npos);
+  }
 }
 
 TEST_F(Cli, AnUnknownOutputFormatIsRefusedAndWritesNothing) {

@@ -38,3 +38,39 @@ TEST(Diagnostics, AnUnknownCommandLineParameterIsAnErrorListingTheKnownOnes) {
 
 }  // namespace
 }  // namespace anygeo
+
+namespace anygeo {
+namespace {
+
+TEST(HostileInput, ANulByteIsASyntaxErrorAtItsPlace) {
+  const std::string text = test::diagnostics_of("nul.rules", std::string("rule T <A B C> {\n  face A B C\0\n}\n", 30));
+  EXPECT_EQ(text.find("nul.rules:2:13: error: "), 0u) << text;
+}
+
+TEST(HostileInput, BytesThatAreNotUtf8AreASyntaxErrorAtTheirPlace) {
+  const std::string text = test::diagnostics_of("latin1.rules", "rule T <A B C> {\n  node \xE9t\xE9 = mid(A, B)\n}\n");
+  EXPECT_EQ(text.find("latin1.rules:2:8: error: expected a name"), 0u) << text;
+}
+
+TEST(HostileInput, ATenMegabyteLineIsQuotedAsAWindowAroundTheError) {
+  std::string text = "param w = " + std::string(10'000'000, '1') + "x\nrule T <A B C> { face A B C }\n";
+  const std::string out = test::diagnostics_of("long.rules", text);
+  EXPECT_NE(out.find("long.rules:1:"), std::string::npos) << out.substr(0, 300);
+  EXPECT_LT(out.size(), 1000u);  // not ten megabytes of diagnostics
+}
+
+TEST(HostileInput, ThousandsOfErrorsAreAllReportedWithoutCrashing) {
+  std::string text;
+  for (int i = 0; i < 5000; ++i) text += "rule T" + std::to_string(i) + " <A B> { face A B }\n";
+  const std::string out = test::diagnostics_of("many.rules", text);
+  EXPECT_NE(out.find("many.rules:5000:6: error: rule T4999 has 2 corners"), std::string::npos);
+}
+
+TEST(HostileInput, DeeplyNestedUnaryMinusesHitTheDepthLimitInsteadOfTheStack) {
+  const std::string text = "param w = " + std::string(100000, '-') + "1\nrule T <A B C> { face A B C }\n";
+  const std::string out = test::diagnostics_of("minus.rules", text);
+  EXPECT_NE(out.find("nested too deeply"), std::string::npos) << out.substr(0, 300);
+}
+
+}  // namespace
+}  // namespace anygeo

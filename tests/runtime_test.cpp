@@ -134,3 +134,24 @@ TEST(Runtime, EveryFaceKnowsTheRuleThatMadeItAndTheStartFaceItDescendsFrom) {
 
 }  // namespace
 }  // namespace anygeo
+
+namespace anygeo {
+namespace {
+
+TEST(Runtime, FacesWithNonFiniteCoordinatesAreKeptAndCountedByTheRuleThatMadeThem) {
+  // A degenerate start face (two equal corners) makes the rule divide by zero.
+  const Subdivision s = test::compile_text(
+      "start { face (0, 0, 0) (0, 0, 0) (1, 1, 0) }\n"
+      "rule T <A B C> { let s = 1 / (B.x - A.x)  node m = mid(A, C) + s  face A m C }\n");
+  const auto stats = test::run_stats(s, 2);
+  EXPECT_EQ(stats[1].faces, 1u);
+  EXPECT_EQ(stats[1].non_finite, 1u);
+  EXPECT_EQ(stats[1].non_finite_by_maker[0], 1u);
+  // Generation 2 is finite again: its face drops the infinite corner (A m C with a new m).
+  EXPECT_EQ(stats[2].non_finite, 0u);
+  EXPECT_EQ(non_finite_warnings(stats, s),
+            "warning: generation 1: 1 face with NaN or infinite coordinates, made by rule T (1)\n");
+}
+
+}  // namespace
+}  // namespace anygeo
