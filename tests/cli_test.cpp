@@ -127,6 +127,24 @@ TEST_F(Cli, OutputIsTheSameForAnyThreadCount) {
   EXPECT_TRUE(test::read_text(path("a.obj")) == test::read_text(path("b.obj")));
 }
 
+TEST_F(Cli, AnUnknownFlagADirectoryAndAFailedWriteAreErrorsThatLeaveNothingBehind) {
+  int status;
+  std::string out = run(rules() + " --frobnicate", status);
+  EXPECT_NE(status, 0);
+  EXPECT_NE(out.find("The following argument was not expected: --frobnicate"), std::string::npos) << out;
+  out = run(dir_.path(""), status);
+  EXPECT_EQ(status, 1);
+  EXPECT_NE(out.find("cannot read: it is a directory"), std::string::npos) << out;
+  // A file-size limit fails the write as a full disk would (SIGXFSZ ignored, so write() says EFBIG).
+  std::string limited;
+  status = test::run_command("bash -c \"ulimit -f 64; trap '' XFSZ; " + std::string(ANYGEO_RUN) + " " + rules() +
+                                 " -g 7 -o " + path("g7.obj") + "\"",
+                             limited);
+  EXPECT_EQ(status, 1) << limited;
+  EXPECT_NE(limited.find("g7.obj: cannot write: File too large"), std::string::npos) << limited;
+  EXPECT_TRUE(dir_.empty());
+}
+
 TEST_F(Cli, DumpPrintsEachRulesBytecode) {
   int status;
   const std::string out = run(rules() + " --dump", status);
