@@ -11,6 +11,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <thread>
+#include <utility>
 #include <vector>
 
 #include "bench/hand_kernel.hpp"
@@ -37,11 +38,22 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
+// Counts faces and nothing else, so that the comparison measures the rules, not a sink.
+class CountingSink final : public Sink {
+ public:
+  void consume(int, const FaceBatch&, std::size_t, std::size_t count) override { faces += count; }
+  std::unique_ptr<Sink> fork() override { return std::make_unique<CountingSink>(); }
+  void join(Sink& part) override { faces += std::exchange(static_cast<CountingSink&>(part).faces, 0); }
+  std::uint64_t faces = 0;
+};
+
 // Schedulers are made once and reused, as their buffers are: fresh pages are slow here.
-double time_run(const Subdivision& sub, Scheduler& scheduler, int generations, bool geometry) {
-  StatsSink stats(sub, generations, Unmatched::keep, geometry);
+double time_run(const Subdivision& sub, Scheduler& scheduler, int generations, bool stats) {
+  StatsSink statistics(sub, generations, Unmatched::keep, true);
+  CountingSink counting;
+  Sink& sink = stats ? static_cast<Sink&>(statistics) : counting;
   const auto start = std::chrono::steady_clock::now();
-  scheduler.run(stats);
+  scheduler.run(sink);
   return seconds_since(start);
 }
 
