@@ -2,6 +2,7 @@
 #include <fmt/format.h>
 #include <sys/resource.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <memory>
@@ -46,7 +47,9 @@ std::string faces_by_size(const Counts& counts, bool grouped = false) {
 }
 
 std::string gigabytes(double bytes) {
-  return bytes >= 1e9 ? fmt::format("{:.1f} GB", bytes / 1e9) : fmt::format("{:.0f} MB", bytes / 1e6);
+  if (bytes >= 1e9) return fmt::format("{:.1f} GB", bytes / 1e9);
+  if (bytes >= 1e6) return fmt::format("{:.0f} MB", bytes / 1e6);
+  return fmt::format("{:.0f} kB", std::max(1.0, bytes / 1e3));
 }
 
 int print_counts(const Subdivision& subdivision, const Options& o) {
@@ -193,8 +196,8 @@ int run(const Options& o) {
   const GenerationStats& last = generations.back();
   rusage usage{};
   getrusage(RUSAGE_SELF, &usage);
-  fmt::print("generation {}: {} faces ({}), {} corners, {} nodes, in {:.3f} s, peak memory {} MB\n", o.generations,
-             last.faces, faces_by_size(last.faces_by_size), last.corners, last.all_nodes, seconds,
+  fmt::print("generation {}: {} face{} ({}), {} corners, {} nodes, in {:.3f} s, peak memory {} MB\n", o.generations,
+             last.faces, last.faces == 1 ? "" : "s", faces_by_size(last.faces_by_size), last.corners, last.all_nodes, seconds,
              usage.ru_maxrss / 1024);
   if (mesh) fmt::print("wrote {}: {} faces, {} vertices\n", o.output, mesh->face_count(), mesh->vertex_count());
   if (dxf) fmt::print("wrote {}: {} 3DFACE and {} LINE entities\n", o.output, dxf->face_entities(), dxf->line_entities());

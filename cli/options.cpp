@@ -28,7 +28,7 @@ std::optional<Options> parse_options(int argc, char** argv, int& exit_code) {
   app.add_option("FILE", o.rule_file, "rule file (.rules)")->required();
   app.add_option("-g,--generations", o.generations, "generations to run (0 is the start shape)")
       ->check(CLI::Range(0, kMaxCountGenerations));
-  app.add_option("-o,--output", o.output, "write the last generation: .obj or .ply");
+  app.add_option("-o,--output", o.output, "write the last generation: .obj .ply .dxf .glb .svg .png");
   app.add_flag("--stats", o.stats, "per generation: faces by size, corners, allNodes, area, perimeter, jaggedness");
   app.add_flag("--dump", o.dump, "print each rule's bytecode");
   std::vector<std::string> defines;
