@@ -24,6 +24,7 @@ std::vector<Input> inputs() {
   }
   for (const auto& e : fs::directory_iterator(test::source_path("fuzz/regressions"))) {
     const std::string name = e.path().filename().string();
+    if (name == "README.md") continue;
     out.push_back({name.substr(0, name.find('-')), e.path().string()});
   }
   return out;
