@@ -189,7 +189,7 @@ int run(const Options& o) {
   if (scene) write_scene(scene->scene(), *subdivision, o, format, *file);
   if (file) file->commit();
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  const auto generations = stats.finish(scheduler.seconds_per_generation());
+  const auto generations = stats.results(scheduler.seconds_per_generation());
 
   if (o.stats) std::fputs(format_stats(generations).c_str(), stdout);
   std::fputs(non_finite_warnings(generations, *subdivision).c_str(), stderr);

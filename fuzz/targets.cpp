@@ -38,7 +38,7 @@ void compile_run(const std::uint8_t* data, std::size_t size) {
   Scheduler scheduler(*sub, [&] { return std::make_unique<Vm>(*sub); }, RunOptions{generations, Unmatched::keep, 2});
   StatsSink stats(*sub, generations, Unmatched::keep);
   scheduler.run(stats);
-  const auto result = stats.finish(scheduler.seconds_per_generation());
+  const auto result = stats.results(scheduler.seconds_per_generation());
   if (result.back().faces != counts[generations].faces) __builtin_trap();  // the prediction is exact
 }
 

@@ -84,7 +84,7 @@ void StatsSink::join(Sink& sink) {
   }
 }
 
-std::vector<GenerationStats> StatsSink::finish(const std::vector<double>& seconds_per_generation) const {
+std::vector<GenerationStats> StatsSink::results(const std::vector<double>& seconds_per_generation) const {
   std::vector<GenerationStats> out(generations_.size());
   std::uint64_t nodes = 0;
   for (std::size_t g = 0; g < out.size(); ++g) {

@@ -42,7 +42,7 @@ class StatsSink final : public Sink {
   void join(Sink& part) override;
 
   // The statistics of everything joined, with allNodes and the given times filled in.
-  std::vector<GenerationStats> finish(const std::vector<double>& seconds_per_generation) const;
+  std::vector<GenerationStats> results(const std::vector<double>& seconds_per_generation) const;
 
  private:
   struct Reduction {

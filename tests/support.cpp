@@ -89,7 +89,7 @@ std::vector<GenerationStats> run_stats(const Subdivision& subdivision, int gener
   auto scheduler = vm_scheduler(subdivision, RunOptions{generations, Unmatched::keep, threads, units_per_task});
   StatsSink stats(subdivision, generations, Unmatched::keep, measure_geometry);
   scheduler->run(stats);
-  return stats.finish(scheduler->seconds_per_generation());
+  return stats.results(scheduler->seconds_per_generation());
 }
 
 TempDir::TempDir(const std::string& purpose)
