@@ -159,6 +159,15 @@ void Scheduler::run(Sink& sink, const std::function<void(std::uint64_t)>& progre
     idle.push(task);
   };
 
+  // A pipeline stage applying one of the sink's steps to both of a task's parts.
+  auto step = [&](void (Sink::*apply)(Sink&)) {
+    return [&sink, apply](Task* t) {
+      (sink.*apply)(*t->prefix);
+      (sink.*apply)(*t->part);
+      return t;
+    };
+  };
+
   // Asked for more threads than cores (tests of determinism do), TBB needs leave to oversubscribe.
   tbb::global_control parallelism(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(threads));
   tbb::task_arena arena(threads);
@@ -167,18 +176,8 @@ void Scheduler::run(Sink& sink, const std::function<void(std::uint64_t)>& progre
         static_cast<std::size_t>(threads) * 2,
         tbb::make_filter<void, Task*>(tbb::filter_mode::serial_in_order, take_units) &
             tbb::make_filter<Task*, Task*>(tbb::filter_mode::parallel, expand_units) &
-            tbb::make_filter<Task*, Task*>(tbb::filter_mode::serial_in_order,
-                                           [&](Task* t) {
-                                             sink.sequence(*t->prefix);
-                                             sink.sequence(*t->part);
-                                             return t;
-                                           }) &
-            tbb::make_filter<Task*, Task*>(tbb::filter_mode::parallel,
-                                           [&](Task* t) {
-                                             sink.finish(*t->prefix);
-                                             sink.finish(*t->part);
-                                             return t;
-                                           }) &
+            tbb::make_filter<Task*, Task*>(tbb::filter_mode::serial_in_order, step(&Sink::sequence)) &
+            tbb::make_filter<Task*, Task*>(tbb::filter_mode::parallel, step(&Sink::finish)) &
             tbb::make_filter<Task*, void>(tbb::filter_mode::serial_in_order, join));
   });
   for (StageRunner* w : worker_of_thread) idle_workers_.push_back(w);
