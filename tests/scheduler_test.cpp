@@ -44,11 +44,16 @@ TEST(Scheduler, StatisticsAreIdenticalForEveryThreadCountAndTaskSize) {
     }
 }
 
-TEST(Scheduler, PredictedCountsEqualTheCountsProducedForEveryRuleFileUpToGenerationNine) {
-  for (const auto& entry : std::filesystem::recursive_directory_iterator(test::source_path("rules"))) {
-    if (entry.path().extension() != ".rules") continue;
-    SCOPED_TRACE(entry.path().string());
-    const Subdivision s = test::compile_file(std::filesystem::relative(entry.path(), test::source_path("")).string());
+TEST(Scheduler, PredictedCountsEqualTheCountsProducedForEveryRuleFileAndExampleUpToGenerationNine) {
+  std::vector<std::filesystem::path> files;
+  for (const char* dir : {"rules", "examples"})
+    for (const auto& entry : std::filesystem::recursive_directory_iterator(test::source_path(dir)))
+      if (entry.path().extension() == ".rules") files.push_back(entry.path());
+  ASSERT_GE(files.size(), 3u);
+  for (const auto& path : files) {
+    const auto& entry = path;
+    SCOPED_TRACE(entry.string());
+    const Subdivision s = test::compile_file(std::filesystem::relative(entry, test::source_path("")).string());
     for (Unmatched unmatched : {Unmatched::keep, Unmatched::drop}) {
       const auto predicted = predict_counts(s, 9, unmatched);
       const auto produced = test::run_stats(s, 9, false, 2);
