@@ -84,11 +84,22 @@ void draw_scene(cairo_t* cr, double x, double y, double w, double h, const Scene
   cairo_restore(cr);
 }
 
-void draw_legend(cairo_t* cr, const Legend& legend, const PictureStyle& style, double x, double y, double em) {
+double text_width(cairo_t* cr, double size, const std::string& s) {
+  cairo_select_font_face(cr, "DejaVu Sans", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
+  cairo_set_font_size(cr, size);
+  cairo_text_extents_t extents;
+  cairo_text_extents(cr, s.c_str(), &extents);
+  return extents.x_advance;
+}
+
+// The legend's title, then its categories listed down from (x, y), or along the same line when
+// `in_a_row` (a contact sheet's title band); a ramp is drawn under its title either way.
+void draw_legend(cairo_t* cr, const Legend& legend, const PictureStyle& style, double x, double y, double em,
+                 bool in_a_row = false) {
   const Palette& p = style.night ? kNight : kDay;
   text(cr, x, y + em, em, legend.title, p.ink);
-  y += 1.6 * em;
   if (legend.ramp) {
+    y += 1.6 * em;
     const double width = 10 * em;
     for (int i = 0; i < 100; ++i) {
       set(cr, Coloring::ramp(i / 99.0f));
@@ -99,12 +110,21 @@ void draw_legend(cairo_t* cr, const Legend& legend, const PictureStyle& style, d
     text(cr, x + width - 3 * em, y + 2.2 * em, 0.8 * em, legend.entries[1].first, p.ink);
     return;
   }
+  if (in_a_row) {
+    x += text_width(cr, em, legend.title) + 1.5 * em;
+  } else {
+    y += 1.6 * em;
+  }
   for (const auto& [label, color] : legend.entries) {
     set(cr, color);
-    cairo_rectangle(cr, x, y, em, em);
+    cairo_rectangle(cr, x, y + (in_a_row ? 0.1 * em : 0), em, em);
     cairo_fill(cr);
-    text(cr, x + 1.5 * em, y + 0.85 * em, 0.9 * em, label, p.ink);
-    y += 1.4 * em;
+    text(cr, x + 1.5 * em, y + 0.85 * em + (in_a_row ? 0.1 * em : 0), 0.9 * em, label, p.ink);
+    if (in_a_row) {
+      x += 1.5 * em + text_width(cr, 0.9 * em, label) + 1.5 * em;
+    } else {
+      y += 1.4 * em;
+    }
   }
 }
 
@@ -175,7 +195,7 @@ void write_contact_sheet(const std::vector<SheetTile>& tiles, const View& view, 
     text(cr, x + em, y + h - 0.7 * em, 0.9 * em,
          fmt::format("generation {}: {} faces", scene.generation, to_string(scene.face_count(), true)), p.ink);
   }
-  if (!tiles.empty()) draw_legend(cr, tiles.back().coloring->legend(), style, style.width - 12 * em, 0.2 * em, 0.8 * em);
+  if (!tiles.empty()) draw_legend(cr, tiles.back().coloring->legend(), style, style.width * 0.45, 0.6 * em, 0.9 * em, true);
   finish(canvas.surface.get(), file);
 }
 
