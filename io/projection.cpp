@@ -1,5 +1,7 @@
 #include "io/projection.hpp"
 
+#include <glm/gtc/matrix_transform.hpp>
+
 #include <algorithm>
 #include <cmath>
 #include <numeric>
@@ -8,59 +10,50 @@
 
 namespace anygeo {
 
+static glm::dvec3 vec(const std::array<float, 3>& p) { return {p[0], p[1], p[2]}; }
+
 Projection::Projection(const Scene& scene, const View& view, double width, double height, double margin)
     : scene_(scene), view_(view) {
-  const double az = view.azimuth * M_PI / 180, el = view.elevation * M_PI / 180;
-  // Ry(az) then Rx(el), applied to (p - centre).
-  const double ca = std::cos(az), sa = std::sin(az), ce = std::cos(el), se = std::sin(el);
-  const double m[3][3] = {{ca, 0, sa}, {-se * -sa, ce, -se * ca}, {ce * -sa, se, ce * ca}};
-  std::copy(&m[0][0], &m[0][0] + 9, &m_[0][0]);
+  // Turn about the vertical (y) axis by the azimuth, then tilt about x by the elevation, so that
+  // a positive elevation looks down on the facade from above.
+  const glm::dmat4 turn = glm::rotate(glm::dmat4(1), glm::radians(double(view.azimuth)), glm::dvec3(0, 1, 0));
+  const glm::dmat4 tilt = glm::rotate(glm::dmat4(1), glm::radians(double(view.elevation)), glm::dvec3(1, 0, 0));
+  rotation_ = glm::dmat3(tilt * turn);
 
-  std::array<double, 3> lo{INFINITY, INFINITY, INFINITY}, hi{-INFINITY, -INFINITY, -INFINITY};
-  for (const auto& p : scene.corners)
-    for (int a = 0; a < 3; ++a) lo[a] = std::min<double>(lo[a], p[a]), hi[a] = std::max<double>(hi[a], p[a]);
-  if (scene.corners.empty()) lo = hi = {0, 0, 0};
-  double radius = 0;
-  for (int a = 0; a < 3; ++a) {
-    center_[a] = (lo[a] + hi[a]) / 2;
-    radius += (hi[a] - lo[a]) * (hi[a] - lo[a]) / 4;
-  }
-  radius = std::max(std::sqrt(radius), 1e-9);
-  eye_distance_ = 3 * radius;
+  glm::dvec3 lo(INFINITY), hi(-INFINITY);
+  for (const auto& p : scene.corners) lo = glm::min(lo, vec(p)), hi = glm::max(hi, vec(p));
+  if (scene.corners.empty()) lo = hi = glm::dvec3(0);
+  center_ = (lo + hi) / 2.0;
+  eye_distance_ = 3 * std::max(glm::length(hi - lo) / 2, 1e-9);
 
-  double ulo = INFINITY, uhi = -INFINITY, vlo = INFINITY, vhi = -INFINITY;
+  glm::dvec2 plo(INFINITY), phi(-INFINITY);
   for (const auto& p : scene.corners) {
-    const auto s = project(rotate(p));
-    ulo = std::min(ulo, s[0]), uhi = std::max(uhi, s[0]), vlo = std::min(vlo, s[1]), vhi = std::max(vhi, s[1]);
+    const glm::dvec2 s = project(rotate(p));
+    plo = glm::min(plo, s), phi = glm::max(phi, s);
   }
-  if (scene.corners.empty()) ulo = uhi = vlo = vhi = 0;
-  const double w = std::max(uhi - ulo, 1e-12), h = std::max(vhi - vlo, 1e-12);
-  scale_ = std::min((width - 2 * margin) / w, (height - 2 * margin) / h);
-  offset_x_ = (width - w * scale_) / 2 - ulo * scale_;
-  offset_y_ = (height - h * scale_) / 2 - vlo * scale_;
+  if (scene.corners.empty()) plo = phi = glm::dvec2(0);
+  const glm::dvec2 size = glm::max(phi - plo, glm::dvec2(1e-12));
+  scale_ = std::min((width - 2 * margin) / size.x, (height - 2 * margin) / size.y);
+  offset_ = (glm::dvec2(width, height) - size * scale_) / 2.0 - plo * scale_;
 }
 
-std::array<double, 3> Projection::rotate(const std::array<float, 3>& p) const {
-  const double d[3] = {p[0] - center_[0], p[1] - center_[1], p[2] - center_[2]};
-  return {m_[0][0] * d[0] + m_[0][1] * d[1] + m_[0][2] * d[2], m_[1][0] * d[0] + m_[1][1] * d[1] + m_[1][2] * d[2],
-          m_[2][0] * d[0] + m_[2][1] * d[1] + m_[2][2] * d[2]};
-}
+glm::dvec3 Projection::rotate(const std::array<float, 3>& p) const { return rotation_ * (vec(p) - center_); }
 
-std::array<double, 2> Projection::project(const std::array<double, 3>& r) const {
-  const double f = view_.perspective ? eye_distance_ / std::max(eye_distance_ - r[2], 1e-9) : 1.0;
-  return {r[0] * f, -r[1] * f};
+glm::dvec2 Projection::project(const glm::dvec3& r) const {
+  const double f = view_.perspective ? eye_distance_ / std::max(eye_distance_ - r.z, 1e-9) : 1.0;
+  return {r.x * f, -r.y * f};
 }
 
 std::array<double, 2> Projection::screen(const std::array<float, 3>& p) const {
-  const auto s = project(rotate(p));
-  return {s[0] * scale_ + offset_x_, s[1] * scale_ + offset_y_};
+  const glm::dvec2 s = project(rotate(p)) * scale_ + offset_;
+  return {s.x, s.y};
 }
 
 std::vector<std::uint32_t> Projection::painter_order() const {
   std::vector<double> depth(scene_.face_count());
   for (std::size_t f = 0; f < depth.size(); ++f) {
     double sum = 0;
-    for (std::uint32_t c = scene_.starts[f]; c < scene_.starts[f + 1]; ++c) sum += rotate(scene_.corners[c])[2];
+    for (std::uint32_t c = scene_.starts[f]; c < scene_.starts[f + 1]; ++c) sum += rotate(scene_.corners[c]).z;
     depth[f] = sum / scene_.size(f);
   }
   std::vector<std::uint32_t> order(depth.size());
@@ -70,14 +63,13 @@ std::vector<std::uint32_t> Projection::painter_order() const {
 }
 
 float Projection::light(std::size_t f) const {
-  const auto n = newell_normal(scene_, f);  // rotated into the view below
-  double v[3];
-  for (int r = 0; r < 3; ++r) v[r] = m_[r][0] * n[0] + m_[r][1] * n[1] + m_[r][2] * n[2];
-  const double len = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+  const auto n = newell_normal(scene_, f);
+  const glm::dvec3 v = rotation_ * glm::dvec3(n[0], n[1], n[2]);
+  const double len = glm::length(v);
   if (len == 0) return 0.5f;
   // Light from the upper left, in front of the picture.
-  const double l[3] = {-0.45, 0.55, 0.70};
-  return static_cast<float>(std::abs(v[0] * l[0] + v[1] * l[1] + v[2] * l[2]) / (len * std::sqrt(0.45 * 0.45 + 0.55 * 0.55 + 0.49)));
+  const glm::dvec3 light = glm::normalize(glm::dvec3(-0.45, 0.55, 0.70));
+  return static_cast<float>(std::abs(glm::dot(v / len, light)));
 }
 
 }  // namespace anygeo

@@ -6,6 +6,7 @@
 
 #include <array>
 #include <cstdint>
+#include <glm/glm.hpp>
 #include <vector>
 
 #include "io/scene.hpp"
@@ -29,14 +30,15 @@ class Projection {
   double scale() const { return scale_; }
 
  private:
-  std::array<double, 3> rotate(const std::array<float, 3>& p) const;
-  std::array<double, 2> project(const std::array<double, 3>& r) const;
+  glm::dvec3 rotate(const std::array<float, 3>& p) const;  // into view space, depth along +z
+  glm::dvec2 project(const glm::dvec3& r) const;
   const Scene& scene_;
   View view_;
-  double m_[3][3];
-  std::array<double, 3> center_{};
+  glm::dmat3 rotation_;
+  glm::dvec3 center_{0};
   double eye_distance_ = 0;
-  double scale_ = 1, offset_x_ = 0, offset_y_ = 0;
+  double scale_ = 1;
+  glm::dvec2 offset_{0};
 };
 
 }  // namespace anygeo
