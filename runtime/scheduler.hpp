@@ -25,7 +25,7 @@ namespace anygeo {
 
 // Units whose last stage makes at least this many faces (33,560 for Subdivision 43): big enough
 // that most vectors are full and a task outweighs its scheduling, small enough that a stage's
-// levels (about 1.5 MB) stay in cache. 2,048 (5,752 faces) was measured 10-20% slower here.
+// levels (about 1.5 MB) stay in cache. 2,048 (5,752 faces) ran about a quarter slower here.
 inline constexpr std::uint64_t kUnitFaces = 8192;
 // Rules that barely grow would otherwise ask for very deep stages.
 inline constexpr int kMaxStageDepth = 16;
