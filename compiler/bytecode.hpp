@@ -35,7 +35,6 @@ struct RuleProgram {
   std::vector<std::size_t> instruction_lines;  // source line of each instruction, in code order
   std::vector<NodeHome> homes;
   std::array<int, kMaxFaceSize + 1> children_by_size{};
-  int children = 0;
   // The seed's allNodes grows by this much per application: a copy of every corner, plus every
   // node the rule constructs (auxiliary ones included).
   int nodes_per_application = 0;

@@ -31,7 +31,6 @@ class Diagnostics {
 
   bool has_errors() const { return error_count_ > 0; }
   std::size_t error_count() const { return error_count_; }
-  const std::vector<Diagnostic>& all() const { return list_; }
 
   // Everything reported so far, in the order reported, each with its source line and caret.
   std::string format() const;

@@ -210,7 +210,6 @@ class RuleLowering {
     }
     emit_variadic(Op::EMIT, {}, f.corners, f.pos);
     ++p_.children_by_size[f.corners.size()];
-    ++p_.children;
   }
 
   const ast::Rule& rule_;

@@ -27,7 +27,6 @@ class Projection {
   std::vector<std::uint32_t> painter_order() const;
   // 0 (edge-on or unlit) to 1 (facing the light), whichever side faces the viewer.
   float light(std::size_t face) const;
-  double scale() const { return scale_; }
 
  private:
   glm::dvec3 rotate(const std::array<float, 3>& p) const;  // into view space, depth along +z

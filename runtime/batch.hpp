@@ -31,7 +31,6 @@ class FaceBatch {
 
   int size() const { return size_; }
   std::size_t count() const { return count_; }
-  std::size_t capacity() const { return capacity_; }
   int planes() const { return size_ * 3; }
   // Plane p = corner*3 + axis holds that coordinate of every face in the batch.
   float* plane(int p) { return data_.get() + static_cast<std::size_t>(p) * stride_; }
