@@ -38,6 +38,8 @@ add_library(anygeo_core STATIC
   compiler/checker.cpp
   compiler/lowering.cpp
   compiler/disassembler.cpp
+  compiler/expectations.cpp
+  compiler/linker.cpp
   compiler/compiler.cpp
   runtime/batch.cpp
   runtime/vm.cpp

@@ -86,8 +86,42 @@ struct StartFace {
   std::vector<std::array<ExprPtr, 3>> points;
 };
 
+// import Q10 from "lib/q10.rules" (u = 0.25): the named rules of another file, with its
+// parameters set (in this file's terms) for this use.
+struct ImportArgument {
+  Name name;
+  ExprPtr value;
+};
+
+struct Import {
+  SourcePos pos;
+  std::vector<Name> rules;
+  std::string path;
+  SourcePos path_pos;
+  std::vector<ImportArgument> arguments;
+};
+
+// expect rule Q12 { 4 triangles, 1 octagon, 12 nodes, tiles } or expect generation 3 { ... }.
+struct ExpectedCount {
+  SourcePos pos;
+  std::string value;  // the digits as written: checked for range by the compiler
+  std::string unit;   // the word as written
+};
+
+struct Expectation {
+  SourcePos pos;
+  bool of_rule = false;  // otherwise of a generation
+  Name rule;
+  std::string generation;  // digits as written
+  SourcePos generation_pos;
+  std::vector<ExpectedCount> counts;
+  std::optional<SourcePos> tiles;
+};
+
 struct Module {
   std::vector<Param> params;
+  std::vector<Import> imports;
+  std::vector<Expectation> expectations;
   std::vector<Rule> rules;
   std::vector<StartFace> start;  // empty: the seed's unit quad
   std::optional<SourcePos> start_pos;

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "compiler/expectations.hpp"
 #include "compiler/limits.hpp"
 #include "compiler/opcodes.hpp"
 #include "compiler/source.hpp"
@@ -25,6 +26,7 @@ struct NodeHome {
 
 struct RuleProgram {
   std::string name;
+  std::string source_name;  // the file the rule is written in (an imported one, perhaps)
   std::uint32_t id = 0;  // its index in Subdivision::rules, recorded as the maker of its children
   int size = 0;  // corners of the faces it applies to
   SourcePos pos;
@@ -47,6 +49,7 @@ struct Subdivision {
   std::vector<RuleProgram> rules;
   std::array<int, kMaxFaceSize + 1> rule_for_size;  // index into rules, or -1
   std::vector<Face> start;
+  std::vector<Expectation> expectations;  // what `anygeo-run --check` verifies
 
   Subdivision() { rule_for_size.fill(-1); }
   const RuleProgram* rule(int size) const {

@@ -201,25 +201,6 @@ class Checker {
     }
   }
 
-  void one_rule_per_size(const ast::Module& module) {
-    for (std::size_t i = 0; i < module.rules.size(); ++i)
-      for (std::size_t j = 0; j < i; ++j) {
-        const ast::Rule& a = module.rules[j];
-        const ast::Rule& b = module.rules[i];
-        if (a.name.text == b.name.text) {
-          diag_.error(b.name.pos, fmt::format("rule {} is already defined", b.name.text));
-          diag_.note(a.name.pos, fmt::format("rule {} was defined here", a.name.text));
-          break;
-        }
-        if (a.corners.size() == b.corners.size()) {
-          diag_.error(b.name.pos, fmt::format("rule {} has {} corners, like rule {}: a subdivision has one rule "
-                                              "per polygon size", b.name.text, b.corners.size(), a.name.text));
-          diag_.note(a.name.pos, fmt::format("rule {} was defined here", a.name.text));
-          break;
-        }
-      }
-  }
-
   std::vector<std::vector<std::array<float, 3>>> start(const ast::Module& module, Scope& globals) {
     std::vector<std::vector<std::array<float, 3>>> faces;
     if (module.start.empty() && !module.start_pos) {
@@ -253,13 +234,15 @@ class Checker {
 
 }  // namespace
 
+std::optional<float> check_constant(const ast::Expr& e, Scope& scope, Diagnostics& diagnostics) {
+  Checker(diagnostics).scalar(e, scope);
+  return fold_constant(e, scope);
+}
+
 CheckedModule check(const ast::Module& module, const std::vector<ParamOverride>& overrides, Diagnostics& diagnostics) {
   CheckedModule out;
   Checker checker(diagnostics);
   checker.params(module, overrides, *out.globals);
-  if (module.rules.empty())
-    diagnostics.error(SourcePos{0, 1, 1}, "the file has no rules; a subdivision needs at least one: rule NAME <A B C> { ... }");
-  checker.one_rule_per_size(module);
   for (const ast::Rule& r : module.rules) {
     out.rule_scopes.push_back(std::make_unique<Scope>(out.globals.get()));
     checker.rule(r, *out.rule_scopes.back());

@@ -1,9 +1,11 @@
-// Name resolution and the semantic checks: unknown and duplicate names, node and scalar kinds,
-// face sizes, repeated corners, one rule per polygon size, constant division by zero, unused nodes.
+// Name resolution and the semantic checks of one file: unknown and duplicate names, node and
+// scalar kinds, face sizes, repeated corners, constant division by zero, unused nodes. What spans
+// files (one rule per polygon size, imports) is the linker's.
 #pragma once
 
 #include <array>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -25,5 +27,9 @@ struct CheckedModule {
 };
 
 CheckedModule check(const ast::Module& module, const std::vector<ParamOverride>& overrides, Diagnostics& diagnostics);
+
+// A value needed before the run (an import's argument): its names checked in `scope`, then folded;
+// nothing when it is not constant.
+std::optional<float> check_constant(const ast::Expr& e, Scope& scope, Diagnostics& diagnostics);
 
 }  // namespace anygeo

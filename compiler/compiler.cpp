@@ -1,26 +1,26 @@
 #include "compiler/compiler.hpp"
 
 #include "compiler/lowering.hpp"
-#include "compiler/parser.hpp"
 
 namespace anygeo {
 
 std::optional<Subdivision> compile(const Source& source, const std::vector<ParamOverride>& overrides,
-                                   Diagnostics& diagnostics) {
-  const ast::Module module = parse(source, diagnostics);
-  // Semantic checks on a tree that syntax errors cut short would mostly report their echoes.
-  if (diagnostics.has_errors()) return std::nullopt;
-  const CheckedModule checked = check(module, overrides, diagnostics);
-  if (diagnostics.has_errors()) return std::nullopt;
+                                   Diagnostics& diagnostics, const SourceReader& read) {
+  Linker linker(diagnostics, read);
+  const std::optional<LinkedSubdivision> linked = linker.link(source, overrides);
+  diagnostics.set_source(&source);
+  if (!linked) return std::nullopt;
 
   Subdivision out;
   out.source_name = source.name();
-  for (std::size_t i = 0; i < module.rules.size(); ++i) {
-    out.rule_for_size[module.rules[i].corners.size()] = static_cast<int>(out.rules.size());
-    out.rules.push_back(lower_rule(module.rules[i], *checked.rule_scopes[i]));
-    out.rules.back().id = static_cast<std::uint32_t>(i);
+  for (const LinkedRule& r : linked->rules) {
+    out.rule_for_size[r.rule->corners.size()] = static_cast<int>(out.rules.size());
+    out.rules.push_back(lower_rule(*r.rule, *r.scope));
+    out.rules.back().id = static_cast<std::uint32_t>(out.rules.size() - 1);
+    out.rules.back().source_name = r.source->name();
   }
-  out.start = checked.start;
+  out.expectations = linked->expectations;
+  out.start = linked->start;
   return out;
 }
 

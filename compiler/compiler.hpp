@@ -1,5 +1,5 @@
-// The front end in one call: parse, check, lower. Returns nothing when any error was reported;
-// warnings are left in the diagnostics either way.
+// The front end in one call: parse, check, link imports, lower. Returns nothing when any error
+// was reported; warnings are left in the diagnostics either way.
 #pragma once
 
 #include <optional>
@@ -8,11 +8,12 @@
 #include "compiler/bytecode.hpp"
 #include "compiler/checker.hpp"
 #include "compiler/diagnostics.hpp"
+#include "compiler/linker.hpp"
 #include "compiler/source.hpp"
 
 namespace anygeo {
 
 std::optional<Subdivision> compile(const Source& source, const std::vector<ParamOverride>& overrides,
-                                   Diagnostics& diagnostics);
+                                   Diagnostics& diagnostics, const SourceReader& read = Source::read_file);
 
 }  // namespace anygeo

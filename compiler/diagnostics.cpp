@@ -8,16 +8,16 @@ namespace anygeo {
 constexpr std::size_t kMaxQuotedLine = 120;
 
 void Diagnostics::error(SourcePos pos, std::string message) {
-  list_.push_back({Severity::error, pos, std::move(message)});
+  list_.push_back({Severity::error, source_, pos, std::move(message)});
   ++error_count_;
 }
 
 void Diagnostics::warning(SourcePos pos, std::string message) {
-  list_.push_back({Severity::warning, pos, std::move(message)});
+  list_.push_back({Severity::warning, source_, pos, std::move(message)});
 }
 
 void Diagnostics::note(SourcePos pos, std::string message) {
-  list_.push_back({Severity::note, pos, std::move(message)});
+  list_.push_back({Severity::note, source_, pos, std::move(message)});
 }
 
 void Diagnostics::error_without_position(std::string message) { error(SourcePos{}, std::move(message)); }
@@ -39,15 +39,27 @@ static std::string caret_line(std::string_view line, std::size_t column) {
   return out;
 }
 
+// "In file imported from a.rules:3:1:", innermost first, for a file that an import brought in.
+static std::string import_chain(const Source& source) {
+  std::string out;
+  for (const Source* s = &source; s->importer(); s = s->importer())
+    out += fmt::format("In file imported from {}:{}:{}:\n", s->importer()->name(), s->import_pos().line,
+                       s->import_pos().column);
+  return out;
+}
+
 std::string Diagnostics::format() const {
   std::string out;
+  const Source* previous = nullptr;
   for (const Diagnostic& d : list_) {
-    if (d.pos.line == 0) {
-      out += fmt::format("{}: {}: {}\n", source_ ? source_->name() : "anygeo", severity_name(d.severity), d.message);
+    if (d.pos.line == 0 || !d.source) {
+      out += fmt::format("{}: {}: {}\n", d.source ? d.source->name() : "anygeo", severity_name(d.severity), d.message);
       continue;
     }
-    std::string_view line = source_->line(d.pos.line);
-    out += fmt::format("{}:{}:{}: {}: {}\n", source_->name(), d.pos.line, d.pos.column, severity_name(d.severity),
+    if (d.source != previous) out += import_chain(*d.source);
+    previous = d.source;
+    std::string_view line = d.source->line(d.pos.line);
+    out += fmt::format("{}:{}:{}: {}: {}\n", d.source->name(), d.pos.line, d.pos.column, severity_name(d.severity),
                        d.message);
     // A very long line is quoted as a window around the caret, so one diagnostic stays readable.
     std::size_t column = d.pos.column;

@@ -2,8 +2,11 @@
 //   file:line:col: error: message
 //     the source line
 //         ^
+// An error in an imported file is preceded by the chain of imports that led to it, as C
+// compilers print the chain of #includes.
 #pragma once
 
+#include <deque>
 #include <string>
 #include <vector>
 
@@ -15,6 +18,7 @@ enum class Severity { error, warning, note };
 
 struct Diagnostic {
   Severity severity;
+  const Source* source;
   SourcePos pos;
   std::string message;
 };
@@ -22,6 +26,12 @@ struct Diagnostic {
 class Diagnostics {
  public:
   explicit Diagnostics(const Source* source) : source_(source) {}
+
+  // The file that the positions reported from now on are in.
+  void set_source(const Source* source) { source_ = source; }
+  const Source* source() const { return source_; }
+  // Keeps a file read while compiling (an import) for as long as its diagnostics may be printed.
+  Source& keep(Source source) { return kept_.emplace_back(std::move(source)); }
 
   void error(SourcePos pos, std::string message);
   void warning(SourcePos pos, std::string message);
@@ -37,6 +47,7 @@ class Diagnostics {
 
  private:
   const Source* source_;
+  std::deque<Source> kept_;
   std::vector<Diagnostic> list_;
   std::size_t error_count_ = 0;
 };

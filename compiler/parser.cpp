@@ -48,6 +48,10 @@ struct ParseState {
   ast::Rule rule;
   std::vector<std::array<ast::ExprPtr, 3>> points;
   std::vector<ast::StartFace> start_faces;
+  ast::Import import;
+  ast::Name argument;
+  ast::Expectation expectation;
+  ast::ExpectedCount count;
 
   void begin_statement(SourcePos pos) {
     exprs.clear();
@@ -350,6 +354,110 @@ template <> struct action<g::start_decl> {
       st.module.start_pos = position_of(in);
     for (auto& f : st.start_faces) st.module.start.push_back(std::move(f));
     st.start_faces.clear();
+  }
+};
+
+template <> struct action<g::kw_import> {
+  template <typename Input>
+  static void apply(const Input& in, ParseState& st) {
+    st.begin_statement(position_of(in));
+    st.import = ast::Import{};
+    st.import.pos = position_of(in);
+  }
+};
+
+template <> struct action<g::imported_rule> {
+  template <typename Input>
+  static void apply(const Input& in, ParseState& st) {
+    st.import.rules.push_back(name_of(in));
+  }
+};
+
+template <> struct action<g::import_path> {
+  template <typename Input>
+  static void apply(const Input& in, ParseState& st) {
+    const std::string quoted = in.string();
+    st.import.path = quoted.substr(1, quoted.size() - 2);
+    st.import.path_pos = position_of(in);
+  }
+};
+
+template <> struct action<g::argument_name> {
+  template <typename Input>
+  static void apply(const Input& in, ParseState& st) {
+    st.argument = name_of(in);
+  }
+};
+
+template <> struct action<g::import_argument> {
+  template <typename Input>
+  static void apply(const Input&, ParseState& st) {
+    st.import.arguments.push_back(ast::ImportArgument{st.argument, st.pop_expr()});
+  }
+};
+
+template <> struct action<g::import_decl> {
+  template <typename Input>
+  static void apply(const Input&, ParseState& st) {
+    st.module.imports.push_back(std::move(st.import));
+    st.import = ast::Import{};
+  }
+};
+
+template <> struct action<g::kw_expect> {
+  template <typename Input>
+  static void apply(const Input& in, ParseState& st) {
+    st.begin_statement(position_of(in));
+    st.expectation = ast::Expectation{};
+    st.expectation.pos = position_of(in);
+  }
+};
+
+template <> struct action<g::expected_rule> {
+  template <typename Input>
+  static void apply(const Input& in, ParseState& st) {
+    st.expectation.of_rule = true;
+    st.expectation.rule = name_of(in);
+  }
+};
+
+template <> struct action<g::expected_generation> {
+  template <typename Input>
+  static void apply(const Input& in, ParseState& st) {
+    st.expectation.generation = in.string();
+    st.expectation.generation_pos = position_of(in);
+  }
+};
+
+template <> struct action<g::count_value> {
+  template <typename Input>
+  static void apply(const Input& in, ParseState& st) {
+    st.count = ast::ExpectedCount{position_of(in), in.string(), {}};
+  }
+};
+
+template <> struct action<g::count_unit> {
+  template <typename Input>
+  static void apply(const Input& in, ParseState& st) {
+    st.count.unit = in.string();
+    st.expectation.counts.push_back(std::move(st.count));
+  }
+};
+
+template <> struct action<g::expected_tiling> {
+  template <typename Input>
+  static void apply(const Input& in, ParseState& st) {
+    if (st.expectation.tiles)
+      st.diagnostics.error(position_of(in), "'tiles' is already expected in this block");
+    st.expectation.tiles = position_of(in);
+  }
+};
+
+template <> struct action<g::expect_decl> {
+  template <typename Input>
+  static void apply(const Input&, ParseState& st) {
+    st.module.expectations.push_back(std::move(st.expectation));
+    st.expectation = ast::Expectation{};
   }
 };
 

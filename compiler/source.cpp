@@ -4,8 +4,9 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 #include <stdexcept>
+
+#include <fmt/format.h>
 
 namespace anygeo {
 
@@ -20,10 +21,16 @@ Source Source::read_file(const std::string& path) {
   if (std::filesystem::is_directory(path, error)) throw std::runtime_error(path + ": cannot read: it is a directory");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw std::runtime_error(path + ": cannot open: " + std::strerror(errno));
-  std::ostringstream text;
-  text << in.rdbuf();
+  // Read in pieces, not by size: a pipe or a device has none, and may never end.
+  std::string text;
+  char piece[1 << 16];
+  while (in.read(piece, sizeof piece) || in.gcount() > 0) {
+    text.append(piece, static_cast<std::size_t>(in.gcount()));
+    if (text.size() > kMaxSourceBytes)
+      throw std::runtime_error(fmt::format("{}: larger than {} MiB: not a rule file", path, kMaxSourceBytes >> 20));
+  }
   if (in.bad()) throw std::runtime_error(path + ": cannot read: " + std::strerror(errno));
-  return Source(path, std::move(text).str());
+  return Source(path, std::move(text));
 }
 
 std::string_view Source::line(std::size_t number) const {

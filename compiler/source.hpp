@@ -15,6 +15,10 @@ struct SourcePos {
   std::size_t column = 0;
 };
 
+// A rule file is text that people write: anything larger is not one, and reading it whole (from
+// /dev/zero, say, or a mistyped path to a mesh) would only exhaust memory.
+inline constexpr std::size_t kMaxSourceBytes = std::size_t(64) << 20;
+
 class Source {
  public:
   Source(std::string name, std::string text);
@@ -27,10 +31,20 @@ class Source {
   // The text of one 1-based line, without its line break.
   std::string_view line(std::size_t number) const;
 
+  // The import statement that brought this file in, if any: diagnostics print the chain.
+  const Source* importer() const { return importer_; }
+  SourcePos import_pos() const { return import_pos_; }
+  void set_importer(const Source* importer, SourcePos pos) {
+    importer_ = importer;
+    import_pos_ = pos;
+  }
+
  private:
   std::string name_;
   std::string text_;
   std::vector<std::size_t> line_starts_;
+  const Source* importer_ = nullptr;
+  SourcePos import_pos_;
 };
 
 }  // namespace anygeo

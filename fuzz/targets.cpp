@@ -1,5 +1,6 @@
 #include "fuzz/targets.hpp"
 
+#include <stdexcept>
 #include <string>
 
 #include "compiler/compiler.hpp"
@@ -16,10 +17,26 @@ namespace anygeo::fuzz {
 constexpr std::uint64_t kMaxFaces = 20000;
 constexpr int kMaxGenerations = 4;
 
+// Imports read no files while fuzzing: "lib.rules" is a small library held here, and
+// "fuzz.rules" is the input itself (so that the fuzzer can find import cycles).
+constexpr const char* kLibrary = R"(param w = 0.5
+rule T <A B C> { node m = edge(B, C, w) + w  face m A B  face m C A }
+expect rule T { 2 triangles, 4 nodes, tiles }
+)";
+
+SourceReader reader_for(const std::string& input) {
+  return [input](const std::string& path) {
+    if (path == "lib.rules") return Source(path, kLibrary);
+    if (path == "fuzz.rules") return Source(path, input);
+    throw std::runtime_error(path + ": cannot open: no files are read while fuzzing");
+  };
+}
+
 void parse_compile(const std::uint8_t* data, std::size_t size) {
-  Source source("fuzz.rules", std::string(reinterpret_cast<const char*>(data), size));
+  const std::string text(reinterpret_cast<const char*>(data), size);
+  Source source("fuzz.rules", text);
   Diagnostics diagnostics(&source);
-  if (auto sub = compile(source, {}, diagnostics)) (void)disassemble(*sub);
+  if (auto sub = compile(source, {}, diagnostics, reader_for(text))) (void)disassemble(*sub);
   (void)diagnostics.format();
 }
 
@@ -27,7 +44,7 @@ void compile_run(const std::uint8_t* data, std::size_t size) {
   ByteSource in(data, size);
   Source source("fuzz.rules", generate_rules(in));
   Diagnostics diagnostics(&source);
-  auto sub = compile(source, {}, diagnostics);
+  auto sub = compile(source, {}, diagnostics, reader_for(source.text()));
   (void)diagnostics.format();
   if (!sub) return;
   const auto counts = predict_counts(*sub, kMaxGenerations, Unmatched::keep);

@@ -8,7 +8,7 @@ namespace anygeo::grammar {
 
 template <typename Rule> inline constexpr const char* error_message = "syntax error";
 
-template <> inline constexpr const char* error_message<item> = "expected 'param', 'start' or 'rule'";
+template <> inline constexpr const char* error_message<item> = "expected 'param', 'import', 'start', 'rule' or 'expect'";
 template <> inline constexpr const char* error_message<statement> = "expected a statement: 'let', 'node', 'aux' or 'face' (or '}' to close the rule)";
 template <> inline constexpr const char* error_message<declared_name> = "expected a name (letters, digits and '_', not starting with a digit, not a keyword)";
 template <> inline constexpr const char* error_message<rule_name> = "expected the rule's name, e.g. 'rule Q12 <A B C D> { ... }'";
@@ -31,6 +31,18 @@ template <> inline constexpr const char* error_message<construction> = "expected
 template <> inline constexpr const char* error_message<node_argument> = "expected a node's name";
 template <> inline constexpr const char* error_message<face_corner> = "expected the face's corners: three or more node names";
 template <> inline constexpr const char* error_message<start_point> = "expected a point '(x, y, z)'";
-template <> inline constexpr const char* error_message<eof> = "expected 'param', 'start' or 'rule'";
+template <> inline constexpr const char* error_message<eof> = "expected 'param', 'import', 'start', 'rule' or 'expect'";
+template <> inline constexpr const char* error_message<imported_rule> = "expected the name of a rule to import, e.g. 'import Q12 from \"lib/q12.rules\"'";
+template <> inline constexpr const char* error_message<from_clause> = "expected 'from' and the file to import from, e.g. 'import Q12 from \"lib/q12.rules\"' (rule names are separated by commas)";
+template <> inline constexpr const char* error_message<import_path> = "expected the file to import from, in double quotes";
+template <> inline constexpr const char* error_message<close_quote> = "expected '\"' closing the file name (it must end on the same line)";
+template <> inline constexpr const char* error_message<import_argument> = "expected a parameter of the imported file, e.g. (w1 = 0.5)";
+template <> inline constexpr const char* error_message<argument_name> = "expected the name of a parameter of the imported file";
+template <> inline constexpr const char* error_message<expect_target> = "expected 'rule NAME' or 'generation N' after 'expect'";
+template <> inline constexpr const char* error_message<expected_rule> = "expected the name of the rule whose expectations follow";
+template <> inline constexpr const char* error_message<expected_generation> = "expected a generation number";
+template <> inline constexpr const char* error_message<expect_body> = "expected '{' opening the expectations";
+template <> inline constexpr const char* error_message<count_unit> = "expected what is counted: faces, nodes, triangles, quads, pentagons, hexagons, heptagons, octagons or N-gons";
+template <> inline constexpr const char* error_message<close_expectations> = "expected a count such as '4 triangles' or '12 nodes', 'tiles', or '}' closing the expectations";
 
 }  // namespace anygeo::grammar

@@ -2,8 +2,11 @@
 // error messages in grammar/errors.hpp). A file is a list of top-level items:
 //
 //   param w1 = 0.66
+//   import T9, P2 from "lib/t9_p2.rules" (w1 = 0.5)
 //   start { face (-0.5, -0.5, 0) (0.5, -0.5, 0) (0.5, 0.5, 0) (-0.5, 0.5, 0) }
 //   rule Q12 <A B C D> { let s = length_xy(A) / 10  node ab1 = edge(A, B, w1) + s ...  face A ab1 da2 }
+//   expect rule Q12 { 4 triangles, 1 octagon, 12 nodes, tiles }
+//   expect generation 1 { 4 triangles, 1 octagon, 16 nodes }
 //
 // Statements begin with a keyword, so no separators are needed; a syntax error skips to the next
 // statement (inside a rule) or the next top-level item, so that one run reports every error.
@@ -28,8 +31,13 @@ struct kw_let : key<TAO_PEGTL_STRING("let")> {};
 struct kw_node : key<TAO_PEGTL_STRING("node")> {};
 struct kw_aux : key<TAO_PEGTL_STRING("aux")> {};
 struct kw_face : key<TAO_PEGTL_STRING("face")> {};
-struct top_keyword : sor<kw_param, kw_start, kw_rule> {};
-struct keyword : sor<top_keyword, kw_let, kw_node, kw_aux, kw_face> {};
+struct kw_import : key<TAO_PEGTL_STRING("import")> {};
+struct kw_from : key<TAO_PEGTL_STRING("from")> {};
+struct kw_expect : key<TAO_PEGTL_STRING("expect")> {};
+struct kw_generation : key<TAO_PEGTL_STRING("generation")> {};
+struct kw_tiles : key<TAO_PEGTL_STRING("tiles")> {};
+struct top_keyword : sor<kw_param, kw_start, kw_rule, kw_import, kw_expect> {};
+struct keyword : sor<top_keyword, kw_let, kw_node, kw_aux, kw_face, kw_from> {};
 struct name : seq<not_at<keyword>, identifier> {};
 
 // Numbers: 0.66, .33, 10, 1e-3, and the seed's Java spelling .66f.
@@ -98,7 +106,35 @@ struct start_point : if_must<open_paren, _, expr, _, comma, _, expr, _, comma, _
 struct start_face : if_must<kw_face, _, start_point, star<_, start_point>> {};
 struct start_body : if_must<open_brace, _, star<start_face, _>, close_brace> {};
 struct start_decl : if_must<kw_start, _, start_body> {};
-struct item : sor<param_decl, start_decl, rule_decl> {};
+
+// Imports: rules taken from another file, its parameters set for this use. The path is relative
+// to the importing file.
+struct imported_rule : name {};
+struct from_clause : kw_from {};
+struct path_text : star<not_one<'"', '\n', '\r'>> {};
+struct close_quote : one<'"'> {};
+struct import_path : if_must<one<'"'>, path_text, close_quote> {};
+struct argument_name : name {};
+struct import_argument : if_must<argument_name, _, equals, _, expr> {};
+struct import_arguments : if_must<one<'('>, _, opt<import_argument, star<_, comma, _, import_argument>>, _, close_paren> {};
+struct import_decl : if_must<kw_import, _, imported_rule, star<_, one<','>, _, imported_rule>, _, from_clause, _, import_path, opt<_, import_arguments>> {};
+
+// Expectations, verified by `anygeo-run FILE --check`: "4 triangles", "9-gons 2", "12 nodes", "tiles".
+struct count_value : digits {};
+struct count_unit : sor<seq<digits, one<'-'>, TAO_PEGTL_STRING("gon"), opt<one<'s'>>, not_at<identifier_other>>, identifier> {};
+struct expected_count : if_must<count_value, _, count_unit> {};
+struct expected_tiling : kw_tiles {};
+struct expected_item : sor<expected_count, expected_tiling> {};
+struct close_expectations : one<'}'> {};
+struct expect_body : if_must<open_brace, _, star<expected_item, _, opt<comma, _>>, close_expectations> {};
+struct expected_rule : name {};
+struct expected_generation : digits {};
+struct expect_rule : if_must<kw_rule, _, expected_rule> {};
+struct expect_generation : if_must<kw_generation, _, expected_generation> {};
+struct expect_target : sor<expect_rule, expect_generation> {};
+struct expect_decl : if_must<kw_expect, _, expect_target, _, expect_body> {};
+
+struct item : sor<param_decl, start_decl, rule_decl, import_decl, expect_decl> {};
 struct skip_line : sor<seq<plus<not_one<'\n'>>, opt<eol>>, eol> {};
 struct skip_item : seq<skip_line, star<not_at<_, top_keyword>, skip_line>> {};
 struct item_or_skip : sor<try_catch<must<item>>, skip_item> {};

@@ -1,0 +1,118 @@
+#include "compiler/expectations.hpp"
+
+#include <array>
+#include <charconv>
+
+#include <fmt/format.h>
+
+#include "compiler/limits.hpp"
+
+namespace anygeo {
+namespace {
+
+// Face sizes with a name of their own; the rest are "N-gons".
+constexpr std::array<const char*, 9> kSizeNames = {"", "", "", "triangle", "quad", "pentagon", "hexagon", "heptagon",
+                                                   "octagon"};
+
+// Generations beyond this are beyond any run; a larger number is a slip of the keyboard.
+constexpr int kMaxExpectedGeneration = 1000;
+
+std::optional<std::uint64_t> parse_count(const std::string& digits) {
+  std::uint64_t value = 0;
+  const auto [end, error] = std::from_chars(digits.data(), digits.data() + digits.size(), value);
+  if (error != std::errc() || end != digits.data() + digits.size()) return std::nullopt;
+  return value;
+}
+
+std::string describe_count(int what) {
+  if (what == kCountAllFaces) return "faces";
+  if (what == kCountNodes) return "nodes";
+  return size_name(what);
+}
+
+}  // namespace
+
+bool Expectation::counts_sizes() const {
+  for (const ExpectedCount& c : counts)
+    if (c.what >= kMinFaceSize) return true;
+  return false;
+}
+
+std::string size_name(int size, std::uint64_t count) {
+  const char* plural = count == 1 ? "" : "s";
+  if (size >= kMinFaceSize && size < static_cast<int>(kSizeNames.size())) return fmt::format("{}{}", kSizeNames[size], plural);
+  return fmt::format("{}-gon{}", size, plural);
+}
+
+std::optional<int> counted_thing(const std::string& unit) {
+  std::string word = unit;
+  if (word.size() > 1 && word.back() == 's') word.pop_back();
+  if (word == "face") return kCountAllFaces;
+  if (word == "node") return kCountNodes;
+  for (int size = kMinFaceSize; size < static_cast<int>(kSizeNames.size()); ++size)
+    if (word == kSizeNames[size]) return size;
+  const std::size_t dash = word.find("-gon");
+  if (dash != std::string::npos && dash + 4 == word.size()) {
+    int size = 0;
+    const auto [end, error] = std::from_chars(word.data(), word.data() + dash, size);
+    if (error == std::errc() && end == word.data() + dash && size >= kMinFaceSize && size <= kMaxFaceSize) return size;
+  }
+  return std::nullopt;
+}
+
+std::optional<Expectation> check_expectation(const ast::Expectation& block, const std::vector<std::string>& rules,
+                                             Diagnostics& diagnostics) {
+  const std::size_t errors = diagnostics.error_count();
+  Expectation out;
+  out.source = diagnostics.source();
+  out.pos = block.pos;
+  out.tiles = block.tiles;
+  if (block.of_rule) {
+    out.rule_name = block.rule.text;
+    for (std::size_t i = 0; i < rules.size(); ++i)
+      if (rules[i] == block.rule.text) out.rule = static_cast<int>(i);
+    if (out.rule < 0) {
+      std::string known;
+      for (const std::string& r : rules) known += fmt::format("{}{}", known.empty() ? "" : ", ", r);
+      diagnostics.error(block.rule.pos, fmt::format("there is no rule '{}' here{}", block.rule.text,
+                                                    known.empty() ? std::string() : fmt::format(" (the rules: {})", known)));
+    }
+  } else {
+    const auto generation = parse_count(block.generation);
+    if (!generation || *generation > static_cast<std::uint64_t>(kMaxExpectedGeneration))
+      diagnostics.error(block.generation_pos, fmt::format("generation {} is beyond any run (at most {})",
+                                                          block.generation, kMaxExpectedGeneration));
+    else
+      out.generation = static_cast<int>(*generation);
+    if (block.tiles)
+      diagnostics.error(*block.tiles, "'tiles' is a property of a rule; write it in 'expect rule NAME { ... }'");
+  }
+  for (const ast::ExpectedCount& c : block.counts) {
+    const auto what = counted_thing(c.unit);
+    const auto value = parse_count(c.value);
+    if (!what) {
+      diagnostics.error(c.pos, fmt::format("cannot count '{}': the things counted are faces, nodes, triangles, quads, "
+                                           "pentagons, hexagons, heptagons, octagons and N-gons (3 to {})",
+                                           c.unit, kMaxFaceSize));
+      continue;
+    }
+    if (!value) {
+      diagnostics.error(c.pos, fmt::format("{} is too large for a count (at most 2^64 - 1)", c.value));
+      continue;
+    }
+    bool repeated = false;
+    for (const ExpectedCount& earlier : out.counts)
+      if (earlier.what == *what) {
+        diagnostics.error(c.pos, fmt::format("{} are already counted in this block", describe_count(*what)));
+        diagnostics.note(earlier.pos, "counted here");
+        repeated = true;
+      }
+    if (!repeated) out.counts.push_back({c.pos, *what, *value});
+  }
+  if (block.counts.empty() && !block.tiles)
+    diagnostics.warning(block.pos, "this block expects nothing: give counts such as '4 triangles' or '12 nodes'");
+  if (diagnostics.error_count() != errors) return std::nullopt;
+  return out;
+}
+
+}  // namespace anygeo

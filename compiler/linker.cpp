@@ -1,0 +1,200 @@
+#include "compiler/linker.hpp"
+
+#include <fmt/format.h>
+
+#include "compiler/parser.hpp"
+
+namespace anygeo {
+
+// A rule as one file sees it: written there, or imported (then `use` is the import's name).
+struct VisibleRule {
+  const ast::Rule* rule;
+  const Scope* scope;
+  const Source* source;
+  SourcePos use;
+};
+
+struct Linker::Module {
+  const Source* source = nullptr;
+  ast::Module ast;
+  CheckedModule checked;
+  bool failed = false;  // it, or a file it imports, has errors: its rule set is not to be judged
+  std::vector<VisibleRule> rules;
+  std::vector<std::pair<const ast::Rule*, Expectation>> rule_expectations;
+  std::vector<Expectation> generation_expectations;
+
+  std::string rule_names() const {
+    std::string out;
+    for (const VisibleRule& r : rules) out += fmt::format("{}{}", out.empty() ? "" : ", ", r.rule->name.text);
+    return out;
+  }
+};
+
+namespace {
+
+std::filesystem::path identity_of(const std::string& path) {
+  std::error_code error;
+  const auto canonical = std::filesystem::weakly_canonical(path, error);
+  return error ? std::filesystem::path(path).lexically_normal() : canonical;
+}
+
+}  // namespace
+
+Linker::Linker(Diagnostics& diagnostics, SourceReader read) : diagnostics_(diagnostics), read_(std::move(read)) {}
+Linker::~Linker() = default;
+
+std::optional<LinkedSubdivision> Linker::link(const Source& main, const std::vector<ParamOverride>& overrides) {
+  Module& module = load(main, overrides);
+  diagnostics_.set_source(&main);
+  if (module.rules.empty() && !module.failed)
+    diagnostics_.error(SourcePos{0, 1, 1}, "the file has no rules; a subdivision needs at least one: rule NAME <A B C> { ... }");
+  if (diagnostics_.has_errors()) return std::nullopt;
+
+  LinkedSubdivision out;
+  for (const VisibleRule& r : module.rules) out.rules.push_back({r.rule, r.scope, r.source});
+  // Every file's expectations of a rule that is in this run, whoever imported it.
+  for (const Module& m : modules_)
+    for (const auto& [rule, expectation] : m.rule_expectations)
+      for (std::size_t i = 0; i < out.rules.size(); ++i)
+        if (out.rules[i].rule == rule) {
+          out.expectations.push_back(expectation);
+          out.expectations.back().rule = static_cast<int>(i);
+        }
+  for (const Expectation& e : module.generation_expectations) out.expectations.push_back(e);
+  out.start = module.checked.start;
+  return out;
+}
+
+Linker::Module& Linker::load(const Source& source, const std::vector<ParamOverride>& overrides) {
+  Module& module = modules_.emplace_back();
+  module.source = &source;
+  loading_.push_back(identity_of(source.name()));
+  diagnostics_.set_source(&source);
+  const std::size_t errors = diagnostics_.error_count();
+  module.ast = parse(source, diagnostics_);
+  // Semantic checks on a tree that syntax errors cut short would mostly report their echoes.
+  if (diagnostics_.error_count() == errors) {
+    module.checked = check(module.ast, overrides, diagnostics_);
+    for (const ast::Import& i : module.ast.imports) import(module, i);
+    for (std::size_t i = 0; i < module.ast.rules.size(); ++i) {
+      const ast::Rule& r = module.ast.rules[i];
+      module.rules.push_back({&r, module.checked.rule_scopes[i].get(), &source, r.name.pos});
+    }
+    diagnostics_.set_source(&source);
+    check_rule_set(module);
+    check_expectations(module);
+  }
+  module.failed |= diagnostics_.error_count() != errors;
+  loading_.pop_back();
+  return module;
+}
+
+void Linker::import(Module& into, const ast::Import& import) {
+  const Source& importer = *into.source;
+  diagnostics_.set_source(&importer);
+  std::vector<std::pair<const ast::ImportArgument*, float>> arguments;
+  for (const ast::ImportArgument& a : import.arguments) {
+    const std::size_t errors = diagnostics_.error_count();
+    const auto value = check_constant(*a.value, *into.checked.globals, diagnostics_);
+    if (!value && diagnostics_.error_count() == errors)
+      diagnostics_.error(a.value->pos, fmt::format("the value of '{}' must be a constant: numbers, parameters, "
+                                                   "+ - * / and sqrt", a.name.text));
+    if (value) arguments.emplace_back(&a, *value);
+  }
+
+  const std::string path = (std::filesystem::path(importer.name()).parent_path() / import.path).lexically_normal().string();
+  const std::filesystem::path identity = identity_of(path);
+  for (std::size_t i = 0; i < loading_.size(); ++i)
+    if (loading_[i] == identity) {
+      std::string chain;
+      for (const Source* s = &importer; s; s = s->importer()) chain = s->name() + " imports " + chain;
+      diagnostics_.error(import.path_pos, fmt::format("import cycle: {}{}", chain, path));
+      into.failed = true;
+      return;
+    }
+  const Source* imported = nullptr;
+  try {
+    Source& kept = diagnostics_.keep(read_(path));
+    kept.set_importer(&importer, import.pos);
+    imported = &kept;
+  } catch (const std::exception& e) {
+    diagnostics_.error(import.path_pos, fmt::format("cannot import: {}", e.what()));
+    into.failed = true;
+    return;
+  }
+
+  // The arguments must name the imported file's parameters; that is known once it is parsed, so
+  // parse it on its own first (parsing twice is cheap next to a confusing message).
+  Diagnostics scratch(imported);
+  const ast::Module header = parse(*imported, scratch);
+  std::vector<ParamOverride> overrides;
+  for (const auto& [argument, value] : arguments) {
+    bool known = false;
+    for (const ast::Param& p : header.params) known |= p.name.text == argument->name.text;
+    if (known || scratch.has_errors()) {
+      overrides.push_back({argument->name.text, value});
+      continue;
+    }
+    std::string names;
+    for (const ast::Param& p : header.params) names += fmt::format("{}{}", names.empty() ? "" : ", ", p.name.text);
+    diagnostics_.error(argument->name.pos, fmt::format("{} has no parameter '{}'{}", path, argument->name.text,
+                                                       names.empty() ? std::string(" (it declares none)")
+                                                                     : fmt::format(" (its parameters: {})", names)));
+  }
+
+  Module& from = load(*imported, overrides);
+  diagnostics_.set_source(&importer);
+  into.failed |= from.failed;
+  if (from.failed) return;
+  for (const ast::Name& name : import.rules) {
+    const VisibleRule* found = nullptr;
+    for (const VisibleRule& r : from.rules)
+      if (r.rule->name.text == name.text) found = &r;
+    if (!found) {
+      diagnostics_.error(name.pos, fmt::format("{} has no rule '{}'{}", path, name.text,
+                                               from.rules.empty() ? std::string(" (it has no rules)")
+                                                                  : fmt::format(" (its rules: {})", from.rule_names())));
+      continue;
+    }
+    into.rules.push_back({found->rule, found->scope, found->source, name.pos});
+  }
+}
+
+// A subdivision has one rule per polygon size, and one rule per name.
+void Linker::check_rule_set(Module& module) {
+  if (module.failed) return;
+  for (std::size_t i = 0; i < module.rules.size(); ++i)
+    for (std::size_t j = 0; j < i; ++j) {
+      const VisibleRule& a = module.rules[j];
+      const VisibleRule& b = module.rules[i];
+      if (a.rule->name.text == b.rule->name.text) {
+        diagnostics_.error(b.use, fmt::format("rule {} is already defined", b.rule->name.text));
+        diagnostics_.note(a.use, fmt::format("rule {} was defined here", a.rule->name.text));
+        break;
+      }
+      if (a.rule->corners.size() == b.rule->corners.size()) {
+        diagnostics_.error(b.use, fmt::format("rule {} has {} corners, like rule {}: a subdivision has one rule "
+                                              "per polygon size", b.rule->name.text, b.rule->corners.size(),
+                                              a.rule->name.text));
+        diagnostics_.note(a.use, fmt::format("rule {} was defined here", a.rule->name.text));
+        break;
+      }
+    }
+}
+
+void Linker::check_expectations(Module& module) {
+  std::vector<std::string> names;
+  for (const VisibleRule& r : module.rules) names.push_back(r.rule->name.text);
+  for (const ast::Expectation& block : module.ast.expectations) {
+    // A rule that failed to import is already reported; expectations of it would only echo that.
+    if (module.failed && block.of_rule) continue;
+    auto expectation = check_expectation(block, names, diagnostics_);
+    if (!expectation) continue;
+    if (block.of_rule)
+      module.rule_expectations.emplace_back(module.rules[expectation->rule].rule, std::move(*expectation));
+    else
+      module.generation_expectations.push_back(std::move(*expectation));
+  }
+}
+
+}  // namespace anygeo

@@ -1,0 +1,62 @@
+// Imports. A subdivision file may take rules from other files:
+//   import Q10 from "lib/q10.rules" (u = 0.25, v = 0.5)
+// The imported file is read (relative to the importer), parsed and checked on its own, with the
+// import's arguments (values in the importer's terms) in place of its parameters' defaults; the
+// named rules then belong to the importer as if written there. A file imported twice with other
+// arguments is two separate sets of rules. The linker also holds what spans files: one rule per
+// polygon size, one rule per name, and the expectations of the rules that end up in the run.
+#pragma once
+
+#include <deque>
+#include <filesystem>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "compiler/ast.hpp"
+#include "compiler/bytecode.hpp"
+#include "compiler/checker.hpp"
+#include "compiler/diagnostics.hpp"
+#include "compiler/expectations.hpp"
+
+namespace anygeo {
+
+// Reads an imported file; throws std::runtime_error saying why it cannot.
+using SourceReader = std::function<Source(const std::string& path)>;
+
+struct LinkedRule {
+  const ast::Rule* rule;
+  const Scope* scope;     // its own file's parameters, as imported
+  const Source* source;   // the file it is written in
+};
+
+struct LinkedSubdivision {
+  std::vector<LinkedRule> rules;  // imported rules in import order, then the file's own
+  std::vector<Expectation> expectations;  // `rule` indexes `rules`
+  std::vector<Face> start;
+};
+
+class Linker {
+ public:
+  Linker(Diagnostics& diagnostics, SourceReader read);
+  ~Linker();
+
+  // Nothing when any error was reported.
+  std::optional<LinkedSubdivision> link(const Source& main, const std::vector<ParamOverride>& overrides);
+
+ private:
+  struct Module;
+  Module& load(const Source& source, const std::vector<ParamOverride>& overrides);
+  void import(Module& into, const ast::Import& import);
+  void check_rule_set(Module& module);
+  void check_expectations(Module& module);
+
+  Diagnostics& diagnostics_;
+  SourceReader read_;
+  std::deque<Module> modules_;                   // every file loaded, with stable addresses
+  std::vector<std::filesystem::path> loading_;  // the chain of imports being loaded, to catch cycles
+};
+
+}  // namespace anygeo
