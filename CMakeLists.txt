@@ -65,7 +65,7 @@ pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 find_library(DXFLIB dxflib REQUIRED)
 target_link_libraries(anygeo_core PUBLIC taocpp::pegtl fmt::fmt TBB::tbb PkgConfig::CAIRO ${DXFLIB})
 
-add_executable(anygeo-run cli/main.cpp cli/options.cpp cli/progress.cpp cli/formats.cpp)
+add_executable(anygeo-run cli/main.cpp cli/options.cpp cli/progress.cpp cli/formats.cpp cli/check.cpp)
 target_link_libraries(anygeo-run PRIVATE anygeo_core CLI11::CLI11)
 
 # The benchmarks' hand-written kernel and the fuzz targets are also exercised by the tests,

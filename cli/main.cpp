@@ -8,6 +8,7 @@
 #include <memory>
 #include <stdexcept>
 
+#include "cli/check.hpp"
 #include "cli/formats.hpp"
 #include "cli/options.hpp"
 #include "cli/progress.hpp"
@@ -30,18 +31,13 @@
 namespace anygeo::cli {
 namespace {
 
-const char* size_name(int size) {
-  static const char* const names[] = {"", "", "", "triangles", "quads", "pentagons", "hexagons", "heptagons", "octagons"};
-  return size < 9 ? names[size] : nullptr;
-}
-
 template <typename Counts>
 std::string faces_by_size(const Counts& counts, bool grouped = false) {
   std::string out;
   for (int size = 0; size <= kMaxFaceSize; ++size) {
     if (!counts[size]) continue;
     out += fmt::format("{}{} {}", out.empty() ? "" : ", ", to_string(counts[size], grouped),
-                       size_name(size) ? size_name(size) : fmt::format("{}-gons", size).c_str());
+                       size_name(size, static_cast<std::uint64_t>(counts[size])));
   }
   return out;
 }
@@ -122,6 +118,7 @@ int run(const Options& o) {
     return 1;
   }
   if (o.dump) std::fputs(disassemble(*subdivision).c_str(), stdout);
+  if (o.check) return check_expectations(*subdivision, o.max_faces, o.threads);
   if (o.count) return print_counts(*subdivision, o);
   if (o.generations > kMaxRunGenerations) {
     fmt::print(stderr, "anygeo-run: a run goes to generation {} at most; --count gives the counts of any generation\n",

@@ -38,6 +38,7 @@ std::optional<Options> parse_options(int argc, char** argv, int& exit_code) {
   app.add_option("--max-faces", o.max_faces, "refuse to write an output of more faces than this")
       ->capture_default_str();
   app.add_flag("--count", o.count, "print the exact face counts of every generation, without running");
+  app.add_flag("--check", o.check, "verify the file's 'expect' blocks (and its imported rules'), like a test runner");
   app.add_option("-j,--threads", o.threads, "threads (default: all cores)")->check(CLI::Range(1, 1024));
   app.add_option("--units-per-task", o.units_per_task, "units of work per parallel task (output is the same for any)")
       ->check(CLI::Range(1, 1 << 20))

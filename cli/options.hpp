@@ -33,6 +33,7 @@ struct Options {
   Unmatched unmatched = Unmatched::keep;
   std::uint64_t max_faces = kDefaultMaxOutputFaces;
   bool count = false;
+  bool check = false;
   int threads = 0;  // all cores
   int units_per_task = 1;
   Weld weld = Weld::unit;
