@@ -55,7 +55,8 @@ int print_counts(const Subdivision& subdivision, const Options& o) {
       fmt::print("generation {}: more than 2^128 faces; the count stops here\n", g);
       return 0;
     }
-    fmt::print("generation {}: {} faces ({}), {} corners\n", g, to_string(counts[g].faces, true),
+    fmt::print("generation {}: {} face{} ({}), {} corners\n", g, to_string(counts[g].faces, true),
+               counts[g].faces == 1 ? "" : "s",
                faces_by_size(counts[g].by_size, true), to_string(counts[g].corners, true));
   }
   return 0;

@@ -23,3 +23,11 @@ target_compile_definitions(anygeo_tests PRIVATE
   ANYGEO_RUN="$<TARGET_FILE:anygeo-run>")
 add_dependencies(anygeo_tests anygeo-run)
 gtest_discover_tests(anygeo_tests DISCOVERY_TIMEOUT 60)
+
+# Every rule file carries its own expectations: each is a test of its own, run by anygeo-run.
+file(GLOB_RECURSE rule_files CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/rules/*.rules" "${PROJECT_SOURCE_DIR}/examples/*.rules")
+foreach(rule_file ${rule_files})
+  file(RELATIVE_PATH name "${PROJECT_SOURCE_DIR}" "${rule_file}")
+  add_test(NAME "RuleFile.${name}.PassesItsOwnChecks" COMMAND anygeo-run "${name}" --check -j 1
+           WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")
+endforeach()

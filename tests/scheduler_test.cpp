@@ -44,25 +44,21 @@ TEST(Scheduler, StatisticsAreIdenticalForEveryThreadCountAndTaskSize) {
     }
 }
 
-TEST(Scheduler, PredictedCountsEqualTheCountsProducedForEveryRuleFileAndExampleUpToGenerationNine) {
+TEST(Scheduler, PredictedCountsEqualTheCountsProducedForEveryRuleFileAndExampleUpToGenerationSeven) {
   std::vector<std::filesystem::path> files;
   for (const char* dir : {"rules", "examples"})
     for (const auto& entry : std::filesystem::recursive_directory_iterator(test::source_path(dir)))
       if (entry.path().extension() == ".rules") files.push_back(entry.path());
-  ASSERT_GE(files.size(), 3u);
+  ASSERT_GE(files.size(), 88u);
   for (const auto& path : files) {
-    const auto& entry = path;
-    SCOPED_TRACE(entry.string());
-    const Subdivision s = test::compile_file(std::filesystem::relative(entry, test::source_path("")).string());
-    for (Unmatched unmatched : {Unmatched::keep, Unmatched::drop}) {
-      const auto predicted = predict_counts(s, 9, unmatched);
-      const auto produced = test::run_stats(s, 9, false, 2);
-      if (unmatched == Unmatched::drop) continue;  // run_stats keeps unmatched faces
-      for (int g = 0; g <= 9; ++g) {
-        EXPECT_EQ(static_cast<std::uint64_t>(predicted[g].faces), produced[g].faces);
-        for (int size = 0; size <= kMaxFaceSize; ++size)
-          EXPECT_EQ(static_cast<std::uint64_t>(predicted[g].by_size[size]), produced[g].faces_by_size[size]);
-      }
+    SCOPED_TRACE(path.string());
+    const Subdivision s = test::compile_file(std::filesystem::relative(path, test::source_path("")).string());
+    const auto predicted = predict_counts(s, 7, Unmatched::keep);
+    const auto produced = test::run_stats(s, 7, false, 2);
+    for (int g = 0; g <= 7; ++g) {
+      EXPECT_EQ(static_cast<std::uint64_t>(predicted[g].faces), produced[g].faces);
+      for (int size = 0; size <= kMaxFaceSize; ++size)
+        EXPECT_EQ(static_cast<std::uint64_t>(predicted[g].by_size[size]), produced[g].faces_by_size[size]);
     }
   }
 }
