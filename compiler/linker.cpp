@@ -92,16 +92,6 @@ Linker::Module& Linker::load(const Source& source, const std::vector<ParamOverri
 void Linker::import(Module& into, const ast::Import& import) {
   const Source& importer = *into.source;
   diagnostics_.set_source(&importer);
-  std::vector<std::pair<const ast::ImportArgument*, float>> arguments;
-  for (const ast::ImportArgument& a : import.arguments) {
-    const std::size_t errors = diagnostics_.error_count();
-    const auto value = check_constant(*a.value, *into.checked.globals, diagnostics_);
-    if (!value && diagnostics_.error_count() == errors)
-      diagnostics_.error(a.value->pos, fmt::format("the value of '{}' must be a constant: numbers, parameters, "
-                                                   "+ - * / and sqrt", a.name.text));
-    if (value) arguments.emplace_back(&a, *value);
-  }
-
   const std::string path = (std::filesystem::path(importer.name()).parent_path() / import.path).lexically_normal().string();
   const std::filesystem::path identity = identity_of(path);
   for (std::size_t i = 0; i < loading_.size(); ++i)
@@ -123,23 +113,27 @@ void Linker::import(Module& into, const ast::Import& import) {
     return;
   }
 
-  // The arguments must name the imported file's parameters; that is known once it is parsed, so
-  // parse it on its own first (parsing twice is cheap next to a confusing message).
+  // The arguments must name the imported file's parameters, known once it is parsed: parse it on
+  // its own first (parsing twice is cheap next to a confusing message).
   Diagnostics scratch(imported);
   const ast::Module header = parse(*imported, scratch);
   std::vector<ParamOverride> overrides;
-  for (const auto& [argument, value] : arguments) {
-    bool known = false;
-    for (const ast::Param& p : header.params) known |= p.name.text == argument->name.text;
-    if (known || scratch.has_errors()) {
-      overrides.push_back({argument->name.text, value});
-      continue;
+  for (const ast::ImportArgument& a : import.arguments) {
+    bool known = scratch.has_errors();
+    for (const ast::Param& p : header.params) known |= p.name.text == a.name.text;
+    if (!known) {
+      std::string names;
+      for (const ast::Param& p : header.params) names += fmt::format("{}{}", names.empty() ? "" : ", ", p.name.text);
+      diagnostics_.error(a.name.pos, fmt::format("{} has no parameter '{}'{}", path, a.name.text,
+                                                 names.empty() ? std::string(" (it declares none)")
+                                                               : fmt::format(" (its parameters: {})", names)));
     }
-    std::string names;
-    for (const ast::Param& p : header.params) names += fmt::format("{}{}", names.empty() ? "" : ", ", p.name.text);
-    diagnostics_.error(argument->name.pos, fmt::format("{} has no parameter '{}'{}", path, argument->name.text,
-                                                       names.empty() ? std::string(" (it declares none)")
-                                                                     : fmt::format(" (its parameters: {})", names)));
+    const std::size_t errors = diagnostics_.error_count();
+    const auto value = check_constant(*a.value, *into.checked.globals, diagnostics_);
+    if (!value && diagnostics_.error_count() == errors)
+      diagnostics_.error(a.value->pos, fmt::format("the value of '{}' must be a constant: numbers, parameters, "
+                                                   "+ - * / and sqrt", a.name.text));
+    if (known && value) overrides.push_back({a.name.text, *value});
   }
 
   Module& from = load(*imported, overrides);

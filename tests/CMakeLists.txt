@@ -12,6 +12,7 @@ add_executable(anygeo_tests
   runtime_test.cpp
   writers_test.cpp
   cli_test.cpp
+  catalog_test.cpp
   hand_kernel_test.cpp
   scheduler_test.cpp
   exporters_test.cpp

@@ -1,5 +1,6 @@
 // One golden file per diagnostic: tests/diagnostics/NAME.rules is compiled and everything the
-// compiler reports must equal tests/diagnostics/NAME.expected. ANYGEO_UPDATE_GOLDEN=1 rewrites
+// compiler reports must equal tests/diagnostics/NAME.expected. The files they import are in
+// tests/diagnostics/imports/. ANYGEO_UPDATE_GOLDEN=1 rewrites
 // the expected files (review the diff before committing).
 #include <gtest/gtest.h>
 
@@ -23,7 +24,8 @@ class Diagnostic : public testing::TestWithParam<std::string> {};
 
 TEST_P(Diagnostic, IsReportedExactlyAsTheGoldenFileSays) {
   const std::string base = test::source_path("tests/diagnostics/" + GetParam());
-  const std::string actual = test::diagnostics_of(GetParam() + ".rules", test::read_text(base + ".rules"));
+  const std::string actual = test::diagnostics_of(GetParam() + ".rules", test::read_text(base + ".rules"), {},
+                                                  test::files_under("tests/diagnostics"));
   if (std::getenv("ANYGEO_UPDATE_GOLDEN")) std::ofstream(base + ".expected", std::ios::binary) << actual;
   EXPECT_EQ(actual, test::read_text(base + ".expected"));
 }

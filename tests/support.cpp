@@ -1,5 +1,7 @@
 #include "tests/support.hpp"
 
+#include <stdexcept>
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -40,11 +42,23 @@ Subdivision compile_file(const std::string& relative_path) {
 }
 
 std::string diagnostics_of(const std::string& name, const std::string& text,
-                           const std::vector<ParamOverride>& overrides) {
+                           const std::vector<ParamOverride>& overrides, const SourceReader& read) {
   Source source(name, text);
   Diagnostics diagnostics(&source);
-  compile(source, overrides, diagnostics);
+  compile(source, overrides, diagnostics, read);
   return diagnostics.format();
+}
+
+SourceReader files_under(const std::string& relative_folder) {
+  return [folder = source_path(relative_folder)](const std::string& path) {
+    try {
+      return Source(path, Source::read_file(folder + "/" + path).text());
+    } catch (const std::runtime_error& e) {
+      std::string message = e.what();  // said of the path as imported, as the real reader would
+      message.replace(0, folder.size() + 1, "");
+      throw std::runtime_error(message);
+    }
+  };
 }
 
 namespace {

@@ -22,7 +22,10 @@ Subdivision compile_text(const std::string& text, const std::vector<ParamOverrid
 Subdivision compile_file(const std::string& relative_path);
 // The diagnostics of compiling `text`, as printed, under the file name `name`.
 std::string diagnostics_of(const std::string& name, const std::string& text,
-                           const std::vector<ParamOverride>& overrides = {});
+                           const std::vector<ParamOverride>& overrides = {},
+                           const SourceReader& read = Source::read_file);
+// Reads imports from a folder of the repository, naming each file by the path it was imported as.
+SourceReader files_under(const std::string& relative_folder);
 
 // A face as its raw float32 bits: size, then x y z per corner. Sorted vectors of these compare
 // two runs as multisets, whatever order each produced its faces in.
