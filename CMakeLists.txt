@@ -18,9 +18,15 @@ if(ANYGEO_ARCH)
 endif()
 
 option(ANYGEO_FUZZ "build the libFuzzer targets (clang only; every file gets -fsanitize=fuzzer-no-link)" OFF)
+# Sanitizers catch more per execution; without them the targets run about ten times as many.
+set(ANYGEO_FUZZ_SANITIZERS "address,undefined" CACHE STRING "sanitizers of the fuzz build (empty: none, for speed)")
 if(ANYGEO_FUZZ)
-  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
-  add_link_options(-fsanitize=address,undefined)
+  if(ANYGEO_FUZZ_SANITIZERS)
+    add_compile_options(-fsanitize=fuzzer-no-link,${ANYGEO_FUZZ_SANITIZERS} -fno-omit-frame-pointer)
+    add_link_options(-fsanitize=${ANYGEO_FUZZ_SANITIZERS})
+  else()
+    add_compile_options(-fsanitize=fuzzer-no-link)
+  endif()
 endif()
 
 find_package(PkgConfig REQUIRED)

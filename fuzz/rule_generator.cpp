@@ -37,7 +37,10 @@ std::string generate_rules(ByteSource& in) {
     }
     text += "}\n";
   }
-  for (unsigned r = 0, rules = 1 + in.pick(3); r < rules; ++r) {
+  // fuzz/targets.cpp serves "lib.rules" (a triangle rule T with a parameter w) from memory.
+  if (in.pick(4) == 0) text += "import T from \"lib.rules\" (w = " + std::string(kNumbers[in.pick(12)]) + ")\n";
+  const unsigned rules = 1 + in.pick(3);
+  for (unsigned r = 0; r < rules; ++r) {
     const unsigned size = 3 + in.pick(6);
     std::vector<std::string> nodes, lets, faceable;
     text += fmt::format("rule R{} <", r);
@@ -90,6 +93,12 @@ std::string generate_rules(ByteSource& in) {
       text += "\n";
     }
     text += "}\n";
+  }
+  static constexpr const char* kCounted[] = {"triangles", "quads", "pentagons", "faces", "nodes", "9-gons"};
+  for (unsigned e = 0, blocks = in.pick(3); e < blocks; ++e) {
+    text += in.pick(2) ? fmt::format("expect rule R{} {{", in.pick(rules + 1)) : fmt::format("expect generation {} {{", in.pick(4));
+    for (unsigned c = 0, counts = in.pick(4); c < counts; ++c) text += fmt::format(" {} {},", in.pick(20), kCounted[in.pick(6)]);
+    text += in.pick(2) ? " tiles }\n" : " }\n";
   }
   if (in.pick(8) == 0) text.insert(in.pick(static_cast<unsigned>(text.size())), 1, "{}()<>,=.+#\n\x80"[in.pick(13)]);
   return text;
