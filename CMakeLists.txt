@@ -53,12 +53,15 @@ add_library(anygeo_core STATIC
   runtime/scheduler.cpp
   runtime/face_measures.cpp
   runtime/stats.cpp
+  runtime/placement.cpp
+  runtime/placing_sink.cpp
   runtime/face_counts.cpp
   io/atomic_file.cpp
   io/mesh_sink.cpp
   io/obj_sink.cpp
   io/ply_sink.cpp
   io/scene.cpp
+  io/mesh_reader.cpp
   io/colors.cpp
   io/projection.cpp
   io/picture.cpp

@@ -18,11 +18,13 @@
 #include "io/colors.hpp"
 #include "io/dxf_sink.hpp"
 #include "io/gltf_writer.hpp"
+#include "io/mesh_reader.hpp"
 #include "io/mesh_sink.hpp"
 #include "io/picture.hpp"
 #include "io/scene.hpp"
 #include "io/svg_writer.hpp"
 #include "runtime/face_counts.hpp"
+#include "runtime/placing_sink.hpp"
 #include "runtime/scheduler.hpp"
 #include "runtime/sink_pair.hpp"
 #include "runtime/stats.hpp"
@@ -75,8 +77,31 @@ void write_scene(const Scene& scene, const Subdivision& subdivision, const Optio
   if (format == Format::glb) write_glb(scene, coloring, subdivision, file);
 }
 
+// --start and --frame: the start faces, and where each one's descendants go. Without face frames
+// nothing moves, and the placements are empty.
+std::vector<Placement> place_start(Subdivision& subdivision, const Options& o) {
+  if (!o.start_mesh.empty()) subdivision.start = read_mesh(o.start_mesh);
+  std::vector<Placement> placements;
+  if (!o.face_frames) return placements;
+  for (Face& face : subdivision.start) {
+    Face local;
+    placements.push_back(face_frame(face, local));
+    face = std::move(local);
+  }
+  return placements;
+}
+
+// The sink that outputs go through: `output` itself, or a PlacingSink in front of it.
+Sink* placed(Sink* output, const std::vector<Placement>& placements, int generation,
+             std::unique_ptr<PlacingSink>& holder) {
+  if (!output || placements.empty()) return output;
+  holder = std::make_unique<PlacingSink>(*output, placements, generation, generation, Renumbering{});
+  return holder.get();
+}
+
 // --sheet A-B: each generation run on its own, drawn side by side.
-int contact_sheet(const Subdivision& subdivision, const Options& o, Format format) {
+int contact_sheet(const Subdivision& subdivision, const Options& o, Format format,
+                  const std::vector<Placement>& placements) {
   if (format != Format::png) {
     fmt::print(stderr, "anygeo-run: --sheet draws a PNG: give -o SHEET.png\n");
     return 2;
@@ -94,9 +119,10 @@ int contact_sheet(const Subdivision& subdivision, const Options& o, Format forma
   std::vector<SheetTile> tiles;
   for (int g = o.sheet_first; g <= o.sheet_last; ++g) {
     scenes.push_back(std::make_unique<SceneSink>(g));
+    std::unique_ptr<PlacingSink> holder;
     Scheduler(subdivision, [&] { return std::make_unique<Vm>(subdivision); },
               RunOptions{g, o.unmatched, o.threads, o.units_per_task})
-        .run(*scenes.back());
+        .run(*placed(scenes.back().get(), placements, g, holder));
     colorings.push_back(std::make_unique<Coloring>(parse_color_by(o.color_by), scenes.back()->scene(), subdivision));
     tiles.push_back({&scenes.back()->scene(), colorings.back().get()});
   }
@@ -118,6 +144,7 @@ int run(const Options& o) {
                o.rule_file);
     return 1;
   }
+  const std::vector<Placement> placements = place_start(*subdivision, o);
   if (o.dump) std::fputs(disassemble(*subdivision).c_str(), stdout);
   if (o.check) return check_expectations(*subdivision, o.max_faces, o.threads);
   if (o.count) return print_counts(*subdivision, o);
@@ -128,7 +155,7 @@ int run(const Options& o) {
   }
 
   const Format format = format_of(o.output);
-  if (o.sheet_first >= 0) return contact_sheet(*subdivision, o, format);
+  if (o.sheet_first >= 0) return contact_sheet(*subdivision, o, format, placements);
   const PredictedCounts predicted = predict_counts(*subdivision, o.generations, o.unmatched).back();
   if (predicted.overflow || predicted.faces > (Count(1) << 63)) {
     fmt::print(stderr, "anygeo-run: generation {} has more than 2^63 faces; no run can count them\n", o.generations);
@@ -177,7 +204,8 @@ int run(const Options& o) {
       *subdivision, [&] { return std::make_unique<Vm>(*subdivision); },
       RunOptions{o.generations, o.unmatched, o.threads, o.units_per_task});
   StatsSink stats(*subdivision, o.generations, o.unmatched, o.stats);
-  SinkPair sinks(stats, output);
+  std::unique_ptr<PlacingSink> placing;
+  SinkPair sinks(stats, placed(output, placements, o.generations, placing));
   Progress progress(predicted.faces, stderr_is_terminal());
   const auto start = std::chrono::steady_clock::now();
   scheduler.run(sinks, [&](std::uint64_t done) { progress.update(done); });

@@ -38,6 +38,12 @@ std::optional<Options> parse_options(int argc, char** argv, int& exit_code) {
   app.add_option("--max-faces", o.max_faces, "refuse to write an output of more faces than this")
       ->capture_default_str();
   app.add_flag("--count", o.count, "print the exact face counts of every generation, without running");
+  app.add_option("--start", o.start_mesh, "start from the faces of a mesh (.obj with n-gons, or .ply)");
+  std::string frame;
+  app.add_option("--frame", frame,
+                 "face: subdivide each start face in its own frame, its relief along its normal (default with "
+                 "--start); world: in world coordinates, the seed's z (default otherwise)")
+      ->check(CLI::IsMember({"face", "world"}));
   app.add_flag("--check", o.check, "verify the file's 'expect' blocks (and its imported rules'), like a test runner");
   app.add_option("-j,--threads", o.threads, "threads (default: all cores)")->check(CLI::Range(1, 1024));
   app.add_option("--units-per-task", o.units_per_task, "units of work per parallel task (output is the same for any)")
@@ -86,6 +92,7 @@ std::optional<Options> parse_options(int argc, char** argv, int& exit_code) {
         o.sheet_last < o.sheet_first || o.sheet_last > kMaxRunGenerations || o.sheet_last - o.sheet_first > 11)
       return fail("--sheet " + sheet + ": expected A-B, generations 0 to 24, at most 12 of them, e.g. 1-6");
   }
+  o.face_frames = frame.empty() ? !o.start_mesh.empty() : frame == "face";
   o.outlines = o.picture.outlines = !no_outlines;
   o.unmatched = drop ? Unmatched::drop : Unmatched::keep;
   o.weld = weld == "global" ? Weld::global : Weld::unit;

@@ -34,6 +34,8 @@ struct Options {
   std::uint64_t max_faces = kDefaultMaxOutputFaces;
   bool count = false;
   bool check = false;
+  std::string start_mesh;                 // --start: an OBJ or PLY whose faces are generation 0
+  bool face_frames = false;               // --frame face: each start face subdivided in its own frame
   int threads = 0;  // all cores
   int units_per_task = 1;
   Weld weld = Weld::unit;

@@ -1,0 +1,32 @@
+// Where the faces of a subdivided start face go in the world. A subdivision runs in a start face's
+// own frame, so that the seed's z shift (`+ s`) lifts nodes along that face's normal and
+// `length_xy(A)` measures from its centre: every side of a building gets the same ornament. Each
+// face that descends from the start face is then mapped by that face's placement.
+//
+// A face's frame takes its normal by Newell's method (the sum over edges of the cross products'
+// components, which is twice the face's vector area): it stays well defined for faces that are
+// not quite planar, where the cross product of two edges depends on which two.
+#pragma once
+
+#include <array>
+
+#include "compiler/bytecode.hpp"
+
+namespace anygeo {
+
+struct Placement {
+  // world = m * (x, y, z, 1): three rows of four, in double so that rounding happens once.
+  std::array<double, 12> m{1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0};
+
+  // A reflection turns counter-clockwise faces clockwise; writers then reverse the corner order.
+  bool mirrors() const;
+  std::array<float, 3> apply(const std::array<float, 3>& p) const;
+  // This placement after `first`: (this * first)(p) = this(first(p)).
+  Placement after(const Placement& first) const;
+};
+
+// The placement of `face`'s frame (origin at its centroid, x along its first edge, z its normal),
+// and the face's corners in that frame.
+Placement face_frame(const Face& face, Face& local);
+
+}  // namespace anygeo
