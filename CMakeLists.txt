@@ -47,6 +47,7 @@ add_library(anygeo_core STATIC
   compiler/expectations.cpp
   compiler/linker.cpp
   compiler/compiler.cpp
+  compiler/facade.cpp
   runtime/batch.cpp
   runtime/vm.cpp
   runtime/stage_runner.cpp
@@ -74,7 +75,8 @@ pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 find_library(DXFLIB dxflib REQUIRED)
 target_link_libraries(anygeo_core PUBLIC taocpp::pegtl fmt::fmt TBB::tbb PkgConfig::CAIRO ${DXFLIB})
 
-add_executable(anygeo-run cli/main.cpp cli/options.cpp cli/progress.cpp cli/formats.cpp cli/check.cpp)
+add_executable(anygeo-run cli/main.cpp cli/options.cpp cli/progress.cpp cli/formats.cpp cli/check.cpp cli/output.cpp
+  cli/facade_run.cpp)
 target_link_libraries(anygeo-run PRIVATE anygeo_core CLI11::CLI11)
 
 # The benchmarks' hand-written kernel and the fuzz targets are also exercised by the tests,

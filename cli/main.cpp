@@ -9,20 +9,19 @@
 #include <stdexcept>
 
 #include "cli/check.hpp"
+#include "cli/describe.hpp"
+#include "cli/facade_run.hpp"
 #include "cli/formats.hpp"
 #include "cli/options.hpp"
+#include "cli/output.hpp"
 #include "cli/progress.hpp"
 #include "compiler/compiler.hpp"
 #include "compiler/disassembler.hpp"
 #include "io/atomic_file.hpp"
 #include "io/colors.hpp"
-#include "io/dxf_sink.hpp"
-#include "io/gltf_writer.hpp"
 #include "io/mesh_reader.hpp"
-#include "io/mesh_sink.hpp"
 #include "io/picture.hpp"
 #include "io/scene.hpp"
-#include "io/svg_writer.hpp"
 #include "runtime/face_counts.hpp"
 #include "runtime/placing_sink.hpp"
 #include "runtime/scheduler.hpp"
@@ -32,23 +31,6 @@
 
 namespace anygeo::cli {
 namespace {
-
-template <typename Counts>
-std::string faces_by_size(const Counts& counts, bool grouped = false) {
-  std::string out;
-  for (int size = 0; size <= kMaxFaceSize; ++size) {
-    if (!counts[size]) continue;
-    out += fmt::format("{}{} {}", out.empty() ? "" : ", ", to_string(counts[size], grouped),
-                       size_name(size, static_cast<std::uint64_t>(counts[size])));
-  }
-  return out;
-}
-
-std::string gigabytes(double bytes) {
-  if (bytes >= 1e9) return fmt::format("{:.1f} GB", bytes / 1e9);
-  if (bytes >= 1e6) return fmt::format("{:.0f} MB", bytes / 1e6);
-  return fmt::format("{:.0f} kB", std::max(1.0, bytes / 1e3));
-}
 
 int print_counts(const Subdivision& subdivision, const Options& o) {
   const auto counts = predict_counts(subdivision, o.generations, o.unmatched);
@@ -66,15 +48,6 @@ int print_counts(const Subdivision& subdivision, const Options& o) {
 
 std::string picture_title(const Options& o, int generation, std::size_t faces) {
   return fmt::format("{}, generation {}, {} faces", o.rule_file, generation, to_string(faces, true));
-}
-
-void write_scene(const Scene& scene, const Subdivision& subdivision, const Options& o, Format format, AtomicFile& file) {
-  const Coloring coloring(parse_color_by(o.color_by), scene, subdivision);
-  PictureStyle style = o.picture;
-  style.title = picture_title(o, scene.generation, scene.face_count());
-  if (format == Format::png) write_png(scene, coloring, o.view, style, file);
-  if (format == Format::svg) write_svg(scene, coloring, style, file);
-  if (format == Format::glb) write_glb(scene, coloring, subdivision, file);
 }
 
 // --start and --frame: the start faces, and where each one's descendants go. Without face frames
@@ -135,6 +108,7 @@ int contact_sheet(const Subdivision& subdivision, const Options& o, Format forma
 }
 
 int run(const Options& o) {
+  if (is_facade_file(o.rule_file)) return run_facade(o);
   const Source source = Source::read_file(o.rule_file);
   Diagnostics diagnostics(&source);
   std::optional<Subdivision> subdivision = compile(source, o.defines, diagnostics);
@@ -178,42 +152,18 @@ int run(const Options& o) {
   }
 
   // Opened before the run, so that an unwritable path fails at once, not after the work.
-  std::unique_ptr<AtomicFile> file;
-  std::unique_ptr<MeshSink> mesh;
-  std::unique_ptr<DxfSink> dxf;
-  std::unique_ptr<SceneSink> scene;
-  const std::string comment = fmt::format("anygeo {} generation {}", o.rule_file, o.generations);
-  Sink* output = nullptr;
-  if (format != Format::none) {
-    file = std::make_unique<AtomicFile>(o.output);
-    if (format == Format::obj || format == Format::ply) {
-      MeshInfo info{o.generations, o.weld, comment, {}};
-      for (const RuleProgram& r : subdivision->rules) info.rule_names.push_back(r.name);
-      mesh = format == Format::obj ? make_obj_sink(*file, info) : make_ply_sink(*file, info);
-      output = mesh.get();
-    } else if (format == Format::dxf) {
-      dxf = std::make_unique<DxfSink>(*file, *subdivision, o.generations, o.outlines);
-      output = dxf.get();
-    } else {
-      scene = std::make_unique<SceneSink>(o.generations);
-      output = scene.get();
-    }
-  }
-
+  Output output(o, format, *subdivision, o.generations, picture_title(o, o.generations, static_cast<std::size_t>(predicted.faces)));
   Scheduler scheduler(
       *subdivision, [&] { return std::make_unique<Vm>(*subdivision); },
       RunOptions{o.generations, o.unmatched, o.threads, o.units_per_task});
   StatsSink stats(*subdivision, o.generations, o.unmatched, o.stats);
   std::unique_ptr<PlacingSink> placing;
-  SinkPair sinks(stats, placed(output, placements, o.generations, placing));
+  SinkPair sinks(stats, placed(output.sink(), placements, o.generations, placing));
   Progress progress(predicted.faces, stderr_is_terminal());
   const auto start = std::chrono::steady_clock::now();
   scheduler.run(sinks, [&](std::uint64_t done) { progress.update(done); });
   progress.finish();
-  if (mesh) mesh->close();
-  if (dxf) dxf->close();
-  if (scene) write_scene(scene->scene(), *subdivision, o, format, *file);
-  if (file) file->commit();
+  output.commit();
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const auto generations = stats.results(scheduler.seconds_per_generation());
 
@@ -225,9 +175,7 @@ int run(const Options& o) {
   fmt::print("generation {}: {} face{} ({}), {} corners, {} nodes, in {:.3f} s, peak memory {} MB\n", o.generations,
              last.faces, last.faces == 1 ? "" : "s", faces_by_size(last.faces_by_size), last.corners, last.all_nodes, seconds,
              usage.ru_maxrss / 1024);
-  if (mesh) fmt::print("wrote {}: {} faces, {} vertices\n", o.output, mesh->face_count(), mesh->vertex_count());
-  if (dxf) fmt::print("wrote {}: {} 3DFACE and {} LINE entities\n", o.output, dxf->face_entities(), dxf->line_entities());
-  if (scene) fmt::print("wrote {}: {} faces\n", o.output, scene->scene().face_count());
+  output.report();
   return 0;
 }
 

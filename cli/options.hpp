@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "compiler/checker.hpp"
+#include "compiler/limits.hpp"
 #include "io/mesh_sink.hpp"
 #include "io/picture.hpp"
 #include "io/projection.hpp"
@@ -18,8 +19,6 @@ namespace anygeo::cli {
 // (6.3 million faces, about 0.5 GB of OBJ) passes, generation 10 (3 GB) must be asked for.
 inline constexpr std::uint64_t kDefaultMaxOutputFaces = 10'000'000;
 
-// Runs count faces in 64 bits; Subdivision 43 passes 2^64 at generation 26.
-inline constexpr int kMaxRunGenerations = 24;
 // --count computes in 128 bits and says when even that overflows; this only bounds its table.
 inline constexpr int kMaxCountGenerations = 1000;
 

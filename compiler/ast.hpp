@@ -118,6 +118,30 @@ struct Expectation {
   std::optional<SourcePos> tiles;
 };
 
+// Facades. `columns 22 of bay` (count and size) or `rows (lower, upper)` (each size).
+struct Tracks {
+  SourcePos pos;
+  std::string count;  // digits, for `N of SIZE`; empty for a list
+  std::vector<ExprPtr> sizes;
+};
+
+// `3`, `3..7`, `1..22 every 2`: 1-based, inclusive.
+struct Range {
+  SourcePos pos;
+  std::string first, last, step;  // digits as written; last and step may be empty
+};
+
+struct Panel {
+  SourcePos pos;
+  bool all = false;
+  std::optional<Range> columns, rows, faces;
+  std::optional<Import> use;  // its `rules` are empty: a panel takes the whole file
+  ExprPtr generation;
+  SourcePos generation_pos;
+  char mirror = 0;  // 'x', 'y', or 0 when not said
+  std::optional<int> rotate;
+};
+
 struct Module {
   std::vector<Param> params;
   std::vector<Import> imports;
@@ -125,6 +149,12 @@ struct Module {
   std::vector<Rule> rules;
   std::vector<StartFace> start;  // empty: the seed's unit quad
   std::optional<SourcePos> start_pos;
+  // A facade's layout: columns and rows, or a mesh, and the panel statements.
+  std::optional<Tracks> columns, rows;
+  std::optional<Import> mesh;  // only its path is used
+  std::vector<Panel> panels;
+
+  bool is_facade() const { return columns || rows || mesh || !panels.empty(); }
 };
 
 }  // namespace anygeo::ast

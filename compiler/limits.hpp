@@ -10,4 +10,7 @@ inline constexpr int kMaxFaceSize = 64;
 // Faces are polygons: fewer than three corners enclose nothing.
 inline constexpr int kMinFaceSize = 3;
 
+// Runs count faces in 64 bits; Subdivision 43 passes 2^64 at generation 26.
+inline constexpr int kMaxRunGenerations = 24;
+
 }  // namespace anygeo

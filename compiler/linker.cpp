@@ -1,5 +1,7 @@
 #include "compiler/linker.hpp"
 
+#include <algorithm>
+
 #include <fmt/format.h>
 
 #include "compiler/parser.hpp"
@@ -40,6 +42,25 @@ std::filesystem::path identity_of(const std::string& path) {
 
 }  // namespace
 
+// Parsing a file twice (here, then to load it) is cheap next to a confusing message.
+std::optional<std::vector<std::string>> parameter_names(const Source& source) {
+  Diagnostics scratch(&source);
+  const ast::Module module = parse(source, scratch);
+  if (scratch.has_errors()) return std::nullopt;
+  std::vector<std::string> names;
+  for (const ast::Param& p : module.params) names.push_back(p.name.text);
+  return names;
+}
+
+void report_unknown_argument(const ast::Name& argument, const std::string& path, const std::vector<std::string>& names,
+                             Diagnostics& diagnostics) {
+  std::string known;
+  for (const std::string& n : names) known += fmt::format("{}{}", known.empty() ? "" : ", ", n);
+  diagnostics.error(argument.pos, fmt::format("{} has no parameter '{}'{}", path, argument.text,
+                                              known.empty() ? std::string(" (it declares none)")
+                                                            : fmt::format(" (its parameters: {})", known)));
+}
+
 Linker::Linker(Diagnostics& diagnostics, SourceReader read) : diagnostics_(diagnostics), read_(std::move(read)) {}
 Linker::~Linker() = default;
 
@@ -73,6 +94,9 @@ Linker::Module& Linker::load(const Source& source, const std::vector<ParamOverri
   const std::size_t errors = diagnostics_.error_count();
   module.ast = parse(source, diagnostics_);
   // Semantic checks on a tree that syntax errors cut short would mostly report their echoes.
+  if (diagnostics_.error_count() == errors && module.ast.is_facade())
+    diagnostics_.error(module.ast.panels.empty() ? SourcePos{0, 1, 1} : module.ast.panels.front().pos,
+                       "columns, rows, mesh and panel make a facade: give the file the extension .facade");
   if (diagnostics_.error_count() == errors) {
     module.checked = check(module.ast, overrides, diagnostics_);
     for (const ast::Import& i : module.ast.imports) import(module, i);
@@ -113,21 +137,11 @@ void Linker::import(Module& into, const ast::Import& import) {
     return;
   }
 
-  // The arguments must name the imported file's parameters, known once it is parsed: parse it on
-  // its own first (parsing twice is cheap next to a confusing message).
-  Diagnostics scratch(imported);
-  const ast::Module header = parse(*imported, scratch);
+  const auto parameters = parameter_names(*imported);
   std::vector<ParamOverride> overrides;
   for (const ast::ImportArgument& a : import.arguments) {
-    bool known = scratch.has_errors();
-    for (const ast::Param& p : header.params) known |= p.name.text == a.name.text;
-    if (!known) {
-      std::string names;
-      for (const ast::Param& p : header.params) names += fmt::format("{}{}", names.empty() ? "" : ", ", p.name.text);
-      diagnostics_.error(a.name.pos, fmt::format("{} has no parameter '{}'{}", path, a.name.text,
-                                                 names.empty() ? std::string(" (it declares none)")
-                                                               : fmt::format(" (its parameters: {})", names)));
-    }
+    const bool known = !parameters || std::find(parameters->begin(), parameters->end(), a.name.text) != parameters->end();
+    if (!known) report_unknown_argument(a.name, path, *parameters, diagnostics_);
     const std::size_t errors = diagnostics_.error_count();
     const auto value = check_constant(*a.value, *into.checked.globals, diagnostics_);
     if (!value && diagnostics_.error_count() == errors)

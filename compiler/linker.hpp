@@ -38,6 +38,14 @@ struct LinkedSubdivision {
   std::vector<Face> start;
 };
 
+// The names of a file's parameters, to check the arguments given for them (by an import or a
+// facade's panel); nothing when the file does not parse (its own errors will say why).
+std::optional<std::vector<std::string>> parameter_names(const Source& source);
+
+// "lib.rules has no parameter 'x' (its parameters: u, v)", at the argument.
+void report_unknown_argument(const ast::Name& argument, const std::string& path, const std::vector<std::string>& names,
+                             Diagnostics& diagnostics);
+
 class Linker {
  public:
   Linker(Diagnostics& diagnostics, SourceReader read);

@@ -29,6 +29,7 @@ struct ParseState {
   Diagnostics& diagnostics;
   ast::Module& module;
   int depth = 0;
+  bool in_panel = false;
 
   std::vector<ast::ExprPtr> exprs;
   std::vector<std::pair<char, SourcePos>> operators;
@@ -52,6 +53,9 @@ struct ParseState {
   ast::Name argument;
   ast::Expectation expectation;
   ast::ExpectedCount count;
+  ast::Tracks tracks;
+  ast::Panel panel;
+  ast::Range range;
 
   void begin_statement(SourcePos pos) {
     exprs.clear();
@@ -60,6 +64,7 @@ struct ParseState {
     names.clear();
     points.clear();
     has_shift = false;
+    in_panel = false;
     statement_pos = pos;
   }
   ast::ExprPtr pop_expr() {
@@ -458,6 +463,148 @@ template <> struct action<g::expect_decl> {
   static void apply(const Input&, ParseState& st) {
     st.module.expectations.push_back(std::move(st.expectation));
     st.expectation = ast::Expectation{};
+  }
+};
+
+template <> struct action<g::track_count> {
+  template <typename Input>
+  static void apply(const Input& in, ParseState& st) {
+    st.tracks.count = in.string();
+  }
+};
+
+template <typename Rule>
+struct collects_tracks {
+  template <typename Input>
+  static void apply(const Input& in, ParseState& st) {
+    st.tracks.pos = st.statement_pos;
+    st.tracks.sizes = st.pop_exprs(st.exprs.size());
+    auto& target = std::is_same_v<Rule, g::columns_decl> ? st.module.columns : st.module.rows;
+    if (target)
+      st.diagnostics.error(st.statement_pos, fmt::format("the {} are already given at line {}",
+                                                         std::is_same_v<Rule, g::columns_decl> ? "columns" : "rows",
+                                                         target->pos.line));
+    else
+      target = std::move(st.tracks);
+    st.tracks = ast::Tracks{};
+    (void)in;
+  }
+};
+template <> struct action<g::kw_columns> {
+  template <typename Input>
+  static void apply(const Input& in, ParseState& st) {
+    // `columns` also selects panels inside a panel statement; only at the top does it begin one.
+    if (!st.in_panel) st.begin_statement(position_of(in));
+  }
+};
+template <> struct action<g::kw_rows> : action<g::kw_columns> {};
+template <> struct action<g::columns_decl> : collects_tracks<g::columns_decl> {};
+template <> struct action<g::rows_decl> : collects_tracks<g::rows_decl> {};
+
+template <> struct action<g::kw_mesh> {
+  template <typename Input>
+  static void apply(const Input& in, ParseState& st) {
+    st.begin_statement(position_of(in));
+    st.import = ast::Import{};
+    st.import.pos = position_of(in);
+  }
+};
+template <> struct action<g::mesh_decl> {
+  template <typename Input>
+  static void apply(const Input& in, ParseState& st) {
+    if (st.module.mesh)
+      st.diagnostics.error(st.statement_pos, fmt::format("the mesh is already given at line {}", st.module.mesh->pos.line));
+    else
+      st.module.mesh = std::move(st.import);
+    (void)in;
+  }
+};
+
+template <> struct action<g::kw_panel> {
+  template <typename Input>
+  static void apply(const Input& in, ParseState& st) {
+    st.begin_statement(position_of(in));
+    st.panel = ast::Panel{};
+    st.panel.pos = position_of(in);
+    st.import = ast::Import{};
+    st.in_panel = true;
+  }
+};
+template <> struct action<g::range_first> {
+  template <typename Input>
+  static void apply(const Input& in, ParseState& st) {
+    st.range = ast::Range{position_of(in), in.string(), {}, {}};
+  }
+};
+template <> struct action<g::range_last> {
+  template <typename Input>
+  static void apply(const Input& in, ParseState& st) {
+    st.range.last = in.string();
+  }
+};
+template <> struct action<g::range_step> {
+  template <typename Input>
+  static void apply(const Input& in, ParseState& st) {
+    st.range.step = in.string();
+  }
+};
+template <> struct action<g::select_all> {
+  template <typename Input>
+  static void apply(const Input&, ParseState& st) {
+    st.panel.all = true;
+  }
+};
+template <> struct action<g::select_columns> {
+  template <typename Input>
+  static void apply(const Input&, ParseState& st) {
+    st.panel.columns = st.range;
+  }
+};
+template <> struct action<g::select_rows> {
+  template <typename Input>
+  static void apply(const Input&, ParseState& st) {
+    st.panel.rows = st.range;
+  }
+};
+template <> struct action<g::select_faces> {
+  template <typename Input>
+  static void apply(const Input&, ParseState& st) {
+    st.panel.faces = st.range;
+  }
+};
+template <> struct action<g::use_clause> {
+  template <typename Input>
+  static void apply(const Input& in, ParseState& st) {
+    st.import.pos = position_of(in);
+    st.panel.use = std::move(st.import);
+    st.import = ast::Import{};
+  }
+};
+template <> struct action<g::generation_clause> {
+  template <typename Input>
+  static void apply(const Input& in, ParseState& st) {
+    st.panel.generation = st.pop_expr();
+    st.panel.generation_pos = position_of(in);
+  }
+};
+template <> struct action<g::mirror_axis> {
+  template <typename Input>
+  static void apply(const Input& in, ParseState& st) {
+    st.panel.mirror = in.peek_char();
+  }
+};
+template <> struct action<g::rotation> {
+  template <typename Input>
+  static void apply(const Input& in, ParseState& st) {
+    st.panel.rotate = std::stoi(in.string());
+  }
+};
+template <> struct action<g::panel_decl> {
+  template <typename Input>
+  static void apply(const Input&, ParseState& st) {
+    st.module.panels.push_back(std::move(st.panel));
+    st.panel = ast::Panel{};
+    st.in_panel = false;
   }
 };
 

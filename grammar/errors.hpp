@@ -8,7 +8,7 @@ namespace anygeo::grammar {
 
 template <typename Rule> inline constexpr const char* error_message = "syntax error";
 
-template <> inline constexpr const char* error_message<item> = "expected 'param', 'import', 'start', 'rule' or 'expect'";
+template <> inline constexpr const char* error_message<item> = "expected 'param', 'import', 'start', 'rule' or 'expect' (or, in a facade, 'columns', 'rows', 'mesh' or 'panel')";
 template <> inline constexpr const char* error_message<statement> = "expected a statement: 'let', 'node', 'aux' or 'face' (or '}' to close the rule)";
 template <> inline constexpr const char* error_message<declared_name> = "expected a name (letters, digits and '_', not starting with a digit, not a keyword)";
 template <> inline constexpr const char* error_message<rule_name> = "expected the rule's name, e.g. 'rule Q12 <A B C D> { ... }'";
@@ -31,7 +31,7 @@ template <> inline constexpr const char* error_message<construction> = "expected
 template <> inline constexpr const char* error_message<node_argument> = "expected a node's name";
 template <> inline constexpr const char* error_message<face_corner> = "expected the face's corners: three or more node names";
 template <> inline constexpr const char* error_message<start_point> = "expected a point '(x, y, z)'";
-template <> inline constexpr const char* error_message<eof> = "expected 'param', 'import', 'start', 'rule' or 'expect'";
+template <> inline constexpr const char* error_message<eof> = "expected 'param', 'import', 'start', 'rule' or 'expect' (or, in a facade, 'columns', 'rows', 'mesh' or 'panel')";
 template <> inline constexpr const char* error_message<imported_rule> = "expected the name of a rule to import, e.g. 'import Q12 from \"lib/q12.rules\"'";
 template <> inline constexpr const char* error_message<from_clause> = "expected 'from' and the file to import from, e.g. 'import Q12 from \"lib/q12.rules\"' (rule names are separated by commas)";
 template <> inline constexpr const char* error_message<import_path> = "expected the file to import from, in double quotes";
@@ -45,4 +45,13 @@ template <> inline constexpr const char* error_message<expect_body> = "expected 
 template <> inline constexpr const char* error_message<count_unit> = "expected what is counted: faces, nodes, triangles, quads, pentagons, hexagons, heptagons, octagons or N-gons";
 template <> inline constexpr const char* error_message<close_expectations> = "expected a count such as '4 triangles' or '12 nodes', 'tiles', or '}' closing the expectations";
 
+template <> inline constexpr const char* error_message<tracks> = "expected 'N of SIZE' or a list of sizes '(a, b, ...)'";
+template <> inline constexpr const char* error_message<key<TAO_PEGTL_STRING("of")>> = "expected 'of' and the size, e.g. 'columns 22 of 3.048'";
+template <> inline constexpr const char* error_message<range_last> = "expected the last number of the range, e.g. 3..7";
+template <> inline constexpr const char* error_message<range_step> = "expected the step, e.g. 'every 2'";
+template <> inline constexpr const char* error_message<range> = "expected a number or a range, e.g. 3 or 3..7";
+template <> inline constexpr const char* error_message<selector> = "expected which panels: 'all', 'columns A..B', 'rows A..B', both, or 'faces A..B'";
+template <> inline constexpr const char* error_message<panel_property> = "expected 'use \"FILE\"', 'generation N', 'mirror x|y' or 'rotate 0|90|180|270'";
+template <> inline constexpr const char* error_message<mirror_axis> = "expected the axis to mirror: x or y";
+template <> inline constexpr const char* error_message<rotation> = "expected a rotation of 0, 90, 180 or 270 degrees";
 }  // namespace anygeo::grammar

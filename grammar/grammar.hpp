@@ -8,6 +8,11 @@
 //   expect rule Q12 { 4 triangles, 1 octagon, 12 nodes, tiles }
 //   expect generation 1 { 4 triangles, 1 octagon, 16 nodes }
 //
+// A facade file (.facade) lays subdivision files out as panels, in the same language:
+//   columns 22 of bay                 rows (lower, upper)
+//   panel all use "../../rules/t2.rules" generation 4
+//   panel columns 12..22 mirror x
+//
 // Statements begin with a keyword, so no separators are needed; a syntax error skips to the next
 // statement (inside a rule) or the next top-level item, so that one run reports every error.
 #pragma once
@@ -36,7 +41,11 @@ struct kw_from : key<TAO_PEGTL_STRING("from")> {};
 struct kw_expect : key<TAO_PEGTL_STRING("expect")> {};
 struct kw_generation : key<TAO_PEGTL_STRING("generation")> {};
 struct kw_tiles : key<TAO_PEGTL_STRING("tiles")> {};
-struct top_keyword : sor<kw_param, kw_start, kw_rule, kw_import, kw_expect> {};
+struct kw_columns : key<TAO_PEGTL_STRING("columns")> {};
+struct kw_rows : key<TAO_PEGTL_STRING("rows")> {};
+struct kw_mesh : key<TAO_PEGTL_STRING("mesh")> {};
+struct kw_panel : key<TAO_PEGTL_STRING("panel")> {};
+struct top_keyword : sor<kw_param, kw_start, kw_rule, kw_import, kw_expect, kw_columns, kw_rows, kw_mesh, kw_panel> {};
 struct keyword : sor<top_keyword, kw_let, kw_node, kw_aux, kw_face, kw_from> {};
 struct name : seq<not_at<keyword>, identifier> {};
 
@@ -134,7 +143,34 @@ struct expect_generation : if_must<kw_generation, _, expected_generation> {};
 struct expect_target : sor<expect_rule, expect_generation> {};
 struct expect_decl : if_must<kw_expect, _, expect_target, _, expect_body> {};
 
-struct item : sor<param_decl, start_decl, rule_decl, import_decl, expect_decl> {};
+// Facades: a grid of panels (column widths from the left, row heights from the bottom) or the faces
+// of a mesh; panel statements, in order, set what covers the panels they select.
+struct track_count : digits {};
+struct repeated_tracks : if_must<track_count, _, key<TAO_PEGTL_STRING("of")>, _, expr> {};
+struct listed_tracks : if_must<one<'('>, _, expr, star<_, comma, _, expr>, _, close_paren> {};
+struct tracks : sor<repeated_tracks, listed_tracks> {};
+struct columns_decl : if_must<kw_columns, _, tracks> {};
+struct rows_decl : if_must<kw_rows, _, tracks> {};
+struct mesh_decl : if_must<kw_mesh, _, import_path> {};
+struct range_first : digits {};
+struct range_last : digits {};
+struct range_step : digits {};
+struct range : seq<range_first, opt<_, two<'.'>, _, must<range_last>>, opt<_, key<TAO_PEGTL_STRING("every")>, _, must<range_step>>> {};
+struct select_all : key<TAO_PEGTL_STRING("all")> {};
+struct select_columns : if_must<kw_columns, _, range> {};
+struct select_rows : if_must<kw_rows, _, range> {};
+struct select_faces : if_must<key<TAO_PEGTL_STRING("faces")>, _, range> {};
+struct selector : sor<select_all, seq<select_columns, opt<_, select_rows>>, select_rows, select_faces> {};
+struct use_clause : if_must<key<TAO_PEGTL_STRING("use")>, _, import_path, opt<_, import_arguments>> {};
+struct generation_clause : if_must<kw_generation, _, expr> {};
+struct mirror_axis : one<'x', 'y'> {};
+struct mirror_clause : if_must<key<TAO_PEGTL_STRING("mirror")>, _, mirror_axis, not_at<identifier_other>> {};
+struct rotation : sor<TAO_PEGTL_STRING("270"), TAO_PEGTL_STRING("180"), TAO_PEGTL_STRING("90"), one<'0'>> {};
+struct rotate_clause : if_must<key<TAO_PEGTL_STRING("rotate")>, _, rotation, not_at<identifier_other>> {};
+struct panel_property : sor<use_clause, generation_clause, mirror_clause, rotate_clause> {};
+struct panel_decl : if_must<kw_panel, _, selector, _, panel_property, star<_, panel_property>> {};
+
+struct item : sor<param_decl, start_decl, rule_decl, import_decl, expect_decl, columns_decl, rows_decl, mesh_decl, panel_decl> {};
 struct skip_line : sor<seq<plus<not_one<'\n'>>, opt<eol>>, eol> {};
 struct skip_item : seq<skip_line, star<not_at<_, top_keyword>, skip_line>> {};
 struct item_or_skip : sor<try_catch<must<item>>, skip_item> {};

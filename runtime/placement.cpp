@@ -30,6 +30,20 @@ Placement Placement::after(const Placement& first) const {
   return out;
 }
 
+Placement panel_placement(double x, double y, double width, double height, char mirror, int rotate) {
+  double s[4] = {1, 0, 0, 1};  // the symmetry's 2x2 matrix, row by row
+  if (rotate == 90) s[0] = 0, s[1] = -1, s[2] = 1, s[3] = 0;
+  if (rotate == 180) s[0] = -1, s[3] = -1;
+  if (rotate == 270) s[0] = 0, s[1] = 1, s[2] = -1, s[3] = 0;
+  if (mirror == 'x') s[0] = -s[0], s[1] = -s[1];
+  if (mirror == 'y') s[2] = -s[2], s[3] = -s[3];
+  Placement out;
+  out.m = {width * s[0], width * s[1], 0, x + width / 2,
+           height * s[2], height * s[3], 0, y + height / 2,
+           0, 0, (width + height) / 2, 0};
+  return out;
+}
+
 Placement face_frame(const Face& face, Face& local) {
   const std::size_t n = face.size();
   double c[3] = {0, 0, 0}, normal[3] = {0, 0, 0};

@@ -25,6 +25,11 @@ struct Placement {
   Placement after(const Placement& first) const;
 };
 
+// A facade's grid panel: the unit square (where a catalog subdivision starts) rotated by
+// `rotate` degrees and mirrored ('x': x -> -x, 'y': y -> -y, 0: not), both exact, then scaled onto
+// the rectangle from (x, y) of `width` by `height`, its relief by the mean of the two, and centred there.
+Placement panel_placement(double x, double y, double width, double height, char mirror, int rotate);
+
 // The placement of `face`'s frame (origin at its centroid, x along its first edge, z its normal),
 // and the face's corners in that frame.
 Placement face_frame(const Face& face, Face& local);
