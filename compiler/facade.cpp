@@ -156,9 +156,9 @@ class FacadeCompiler {
     if (module_.mesh && (p.columns || p.rows))
       diag_.error(p.pos, "the panels of a mesh facade are its faces: select them with 'faces A..B'");
     if (!module_.mesh && p.faces) diag_.error(p.pos, "the panels of a grid facade are selected by 'columns' and 'rows'");
-    out.columns = range(p.columns, widths_.size(), "columns");
-    out.rows = range(p.rows, heights_.size(), "rows");
-    out.faces = range(p.faces, faces_.size(), "faces");
+    if (!module_.mesh) out.columns = range(p.columns, widths_.size(), "columns");
+    if (!module_.mesh) out.rows = range(p.rows, heights_.size(), "rows");
+    if (module_.mesh) out.faces = range(p.faces, faces_.size(), "faces");
     // Names are checked once, in a scope like every panel's; values are folded per panel.
     auto scope = panel_scope(1, 1, 1);
     if (p.generation) constant(*p.generation, *scope, "a generation");

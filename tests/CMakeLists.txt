@@ -13,6 +13,7 @@ add_executable(anygeo_tests
   writers_test.cpp
   cli_test.cpp
   catalog_test.cpp
+  facade_test.cpp
   hand_kernel_test.cpp
   scheduler_test.cpp
   exporters_test.cpp

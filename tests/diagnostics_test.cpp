@@ -15,7 +15,8 @@ namespace {
 std::vector<std::string> golden_cases() {
   std::vector<std::string> names;
   for (const auto& entry : std::filesystem::directory_iterator(test::source_path("tests/diagnostics")))
-    if (entry.path().extension() == ".rules") names.push_back(entry.path().stem().string());
+    if (entry.path().extension() == ".rules" || entry.path().extension() == ".facade")
+      names.push_back(entry.path().filename().string());
   std::sort(names.begin(), names.end());
   return names;
 }
@@ -23,15 +24,22 @@ std::vector<std::string> golden_cases() {
 class Diagnostic : public testing::TestWithParam<std::string> {};
 
 TEST_P(Diagnostic, IsReportedExactlyAsTheGoldenFileSays) {
-  const std::string base = test::source_path("tests/diagnostics/" + GetParam());
-  const std::string actual = test::diagnostics_of(GetParam() + ".rules", test::read_text(base + ".rules"), {},
-                                                  test::files_under("tests/diagnostics"));
-  if (std::getenv("ANYGEO_UPDATE_GOLDEN")) std::ofstream(base + ".expected", std::ios::binary) << actual;
-  EXPECT_EQ(actual, test::read_text(base + ".expected"));
+  const std::filesystem::path file = test::source_path("tests/diagnostics/" + GetParam());
+  const std::string text = test::read_text(file.string());
+  const auto reader = test::files_under("tests/diagnostics");
+  const std::string actual = file.extension() == ".facade" ? test::facade_diagnostics_of(GetParam(), text, reader)
+                                                           : test::diagnostics_of(GetParam(), text, {}, reader);
+  const std::string expected = std::filesystem::path(file).replace_extension(".expected").string();
+  if (std::getenv("ANYGEO_UPDATE_GOLDEN")) std::ofstream(expected, std::ios::binary) << actual;
+  EXPECT_EQ(actual, test::read_text(expected));
 }
 
 INSTANTIATE_TEST_SUITE_P(Golden, Diagnostic, testing::ValuesIn(golden_cases()),
-                         [](const testing::TestParamInfo<std::string>& info) { return info.param; });
+                         [](const testing::TestParamInfo<std::string>& info) {
+                           std::string name = info.param;
+                           for (char& c : name) c = std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
+                           return name;
+                         });
 
 TEST(Diagnostics, AnUnknownCommandLineParameterIsAnErrorListingTheKnownOnes) {
   const std::string text = test::diagnostics_of("p.rules", "param w = 1\nrule T <A B C> { face A B C }", {{"v", 2.0f}});

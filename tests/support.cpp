@@ -1,5 +1,9 @@
 #include "tests/support.hpp"
 
+#include "compiler/facade.hpp"
+#include "io/mesh_reader.hpp"
+#include "runtime/placing_sink.hpp"
+
 #include <stdexcept>
 
 #include <gtest/gtest.h>
@@ -49,6 +53,13 @@ std::string diagnostics_of(const std::string& name, const std::string& text,
   return diagnostics.format();
 }
 
+std::string facade_diagnostics_of(const std::string& name, const std::string& text, const SourceReader& read) {
+  Source source(name, text);
+  Diagnostics diagnostics(&source);
+  compile_facade(source, {}, diagnostics, read_mesh, read);
+  return diagnostics.format();
+}
+
 SourceReader files_under(const std::string& relative_folder) {
   return [folder = source_path(relative_folder)](const std::string& path) {
     try {
@@ -95,6 +106,14 @@ std::vector<FaceRecord> run_generation(const Subdivision& subdivision, int gener
                                        int threads, int units_per_task) {
   CollectSink sink(generation);
   vm_scheduler(subdivision, RunOptions{generation, unmatched, threads, units_per_task})->run(sink);
+  return std::move(sink.faces);
+}
+
+std::vector<FaceRecord> run_placed(const Subdivision& subdivision, int generation,
+                                   const std::vector<Placement>& placements) {
+  CollectSink sink(generation);
+  PlacingSink placing(sink, placements, generation, generation, Renumbering{});
+  vm_scheduler(subdivision, RunOptions{generation, Unmatched::keep, 1, 8})->run(placing);
   return std::move(sink.faces);
 }
 

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "compiler/compiler.hpp"
+#include "runtime/placement.hpp"
 #include "runtime/scheduler.hpp"
 #include "runtime/sink.hpp"
 #include "runtime/stats.hpp"
@@ -24,6 +25,8 @@ Subdivision compile_file(const std::string& relative_path);
 std::string diagnostics_of(const std::string& name, const std::string& text,
                            const std::vector<ParamOverride>& overrides = {},
                            const SourceReader& read = Source::read_file);
+// The same for a facade file.
+std::string facade_diagnostics_of(const std::string& name, const std::string& text, const SourceReader& read);
 // Reads imports from a folder of the repository, naming each file by the path it was imported as.
 SourceReader files_under(const std::string& relative_folder);
 
@@ -35,6 +38,9 @@ std::vector<FaceRecord> run_generation(const Subdivision& subdivision, int gener
                                        Unmatched unmatched = Unmatched::keep, int threads = 1,
                                        int units_per_task = 8);
 std::vector<FaceRecord> sorted(std::vector<FaceRecord> faces);
+// The faces of `generation`, each moved by the placement of its root, as a facade or --start moves them.
+std::vector<FaceRecord> run_placed(const Subdivision& subdivision, int generation,
+                                   const std::vector<Placement>& placements);
 
 // The statistics of a run of `generations` generations through the VM.
 std::vector<GenerationStats> run_stats(const Subdivision& subdivision, int generations, bool measure_geometry = true,
