@@ -115,6 +115,21 @@ TEST_F(Facade, APanelArgumentVariesAcrossColumnsAndEachValueIsCompiledOnce) {
   EXPECT_NE(test::read_text(dir_.path("gradient.obj")).find("g g2_q10(u=0.3).Q10"), std::string::npos);
 }
 
+TEST_F(Facade, AMeshsFacesArePanelsEachInItsOwnFrame) {
+  std::ofstream(dir_.path("cube.obj")) << "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 0 0 1\nv 1 0 1\nv 1 1 1\nv 0 1 1\n"
+                                          "f 1 4 3 2\nf 5 6 7 8\nf 1 2 6 5\nf 2 3 7 6\nf 3 4 8 7\nf 4 1 5 8\n";
+  const std::string file = write("cube.facade", "mesh \"cube.obj\"\n"
+                                                "panel all use \"" + rules("q12_t9_p2_o10") + "\" generation 2\n"
+                                                "panel faces 2 generation 3\n"
+                                                "panel faces 3..6 every 2 use \"" + rules("q9") + "\" generation 1\n");
+  int status;
+  const std::string out = run(file + " -o " + dir_.path("cube.obj.obj"), status);
+  ASSERT_EQ(status, 0) << out;
+  // Faces 1, 4, 6: subdivision 43 in generation 2; face 2 in generation 3; faces 3 and 5: Q9 once.
+  const std::uint64_t expected = 3 * predicted("q12_t9_p2_o10", 2) + predicted("q12_t9_p2_o10", 3) + 2 * 9;
+  EXPECT_EQ(faces_in_obj(dir_.path("cube.obj.obj")), expected);
+}
+
 TEST_F(Facade, EveryCrownHallPrototypeBuildsFromItsExampleFile) {
   for (const char* name : {"framework", "prototype-1", "prototype-2", "prototype-3", "prototype-4", "prototype-5"}) {
     SCOPED_TRACE(name);
