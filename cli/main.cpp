@@ -91,7 +91,7 @@ int contact_sheet(const Subdivision& subdivision, const Options& o, Format forma
   std::vector<std::unique_ptr<Coloring>> colorings;
   std::vector<SheetTile> tiles;
   for (int g = o.sheet_first; g <= o.sheet_last; ++g) {
-    scenes.push_back(std::make_unique<SceneSink>(g));
+    scenes.push_back(std::make_unique<SceneSink>(g, needs_measures(parse_color_by(o.color_by))));
     std::unique_ptr<PlacingSink> holder;
     Scheduler(subdivision, [&] { return std::make_unique<Vm>(subdivision); },
               RunOptions{g, o.unmatched, o.threads, o.units_per_task})

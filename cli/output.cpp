@@ -22,7 +22,7 @@ Output::Output(const Options& o, Format format, const Subdivision& rules, int ge
     dxf_ = std::make_unique<DxfSink>(*file_, rules, generation, o.outlines);
     sink_ = dxf_.get();
   } else {
-    scene_ = std::make_unique<SceneSink>(generation);
+    scene_ = std::make_unique<SceneSink>(generation, needs_measures(parse_color_by(o.color_by)));
     sink_ = scene_.get();
   }
 }

@@ -41,5 +41,7 @@ class Coloring {
 
 // Parses "size", "rule", ...; throws std::runtime_error naming the choices.
 ColorBy parse_color_by(const std::string& name);
+// Whether a colouring reads the seed's measures, which a SceneSink then has to compute.
+inline bool needs_measures(ColorBy by) { return by == ColorBy::area || by == ColorBy::jaggedness; }
 
 }  // namespace anygeo

@@ -8,18 +8,23 @@ namespace anygeo {
 
 void SceneSink::consume(int generation, const FaceBatch& batch, std::size_t begin, std::size_t count) {
   if (generation != scene_.generation) return;
-  area_.resize(kVectorLanes);
-  perimeter_.resize(kVectorLanes);
+  if (measured_) {
+    area_.resize(kVectorLanes);
+    perimeter_.resize(kVectorLanes);
+  }
   for (std::size_t at = begin; at < begin + count; at += kVectorLanes) {
     const std::size_t n = std::min(kVectorLanes, begin + count - at);
-    face_areas(batch, at, n, area_.data());
-    face_perimeters(batch, at, n, perimeter_.data());
+    if (measured_) {
+      face_areas(batch, at, n, area_.data());
+      face_perimeters(batch, at, n, perimeter_.data());
+    }
     for (std::size_t i = 0; i < n; ++i) {
       for (int c = 0; c < batch.size(); ++c)
         scene_.corners.push_back({batch.plane(c * 3)[at + i], batch.plane(c * 3 + 1)[at + i], batch.plane(c * 3 + 2)[at + i]});
       scene_.starts.push_back(static_cast<std::uint32_t>(scene_.corners.size()));
       scene_.maker.push_back(batch.maker()[at + i]);
       scene_.root.push_back(batch.root()[at + i]);
+      if (!measured_) continue;
       scene_.area.push_back(area_[i]);
       scene_.jaggedness.push_back(perimeter_[i] / area_[i]);
     }

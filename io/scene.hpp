@@ -15,7 +15,7 @@ struct Scene {
   std::vector<std::array<float, 3>> corners;  // face after face
   std::vector<std::uint32_t> starts{0};       // face f owns corners[starts[f] .. starts[f+1])
   std::vector<std::uint32_t> maker, root;
-  std::vector<float> area, jaggedness;        // the seed's getArea and getJaggedness
+  std::vector<float> area, jaggedness;        // the seed's getArea and getJaggedness, when measured
 
   std::size_t face_count() const { return starts.size() - 1; }
   std::uint32_t size(std::size_t f) const { return starts[f + 1] - starts[f]; }
@@ -23,14 +23,16 @@ struct Scene {
 
 class SceneSink final : public Sink {
  public:
-  explicit SceneSink(int generation) { scene_.generation = generation; }
+  // `measured`: also the seed's area and jaggedness of every face, which only colouring by them reads.
+  explicit SceneSink(int generation, bool measured = false) : measured_(measured) { scene_.generation = generation; }
   void consume(int generation, const FaceBatch& batch, std::size_t begin, std::size_t count) override;
-  std::unique_ptr<Sink> fork() override { return std::make_unique<SceneSink>(scene_.generation); }
+  std::unique_ptr<Sink> fork() override { return std::make_unique<SceneSink>(scene_.generation, measured_); }
   void join(Sink& part) override;
   const Scene& scene() const { return scene_; }
 
  private:
   Scene scene_;
+  bool measured_;
   std::vector<float> area_, perimeter_;
 };
 
