@@ -5,6 +5,7 @@
 
 #include "compiler/compiler.hpp"
 #include "compiler/disassembler.hpp"
+#include "compiler/facade.hpp"
 #include "fuzz/rule_generator.hpp"
 #include "runtime/face_counts.hpp"
 #include "runtime/scheduler.hpp"
@@ -38,6 +39,13 @@ void parse_compile(const std::uint8_t* data, std::size_t size) {
   Diagnostics diagnostics(&source);
   if (auto sub = compile(source, {}, diagnostics, reader_for(text))) (void)disassemble(*sub);
   (void)diagnostics.format();
+  // The same bytes as a facade, whose panels may use the library; meshes are refused like files.
+  Diagnostics facade(&source);
+  const MeshReader no_meshes = [](const std::string& path) -> std::vector<Face> {
+    throw std::runtime_error(path + ": no meshes are read while fuzzing");
+  };
+  (void)compile_facade(source, {}, facade, no_meshes, reader_for(text));
+  (void)facade.format();
 }
 
 void compile_run(const std::uint8_t* data, std::size_t size) {
