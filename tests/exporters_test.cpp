@@ -46,6 +46,21 @@ TEST_F(Exporters, DxfHoldsATriangleFaceForEachFanTriangleAndALineForEachEdgeOnLa
   EXPECT_EQ(out, fmt::format("{} {} g5_O10 g5_P2 g5_Q12 g5_T9\n", kTriangles, kCorners));
 }
 
+TEST_F(Exporters, SubdivisionFortyTwoInGenerationNineIsTheSeedsDxfFigure) {
+  // "47104 points, 32768 curves and 11776 faces": 11776 3DFACE of 4 points each, 32768 LINE.
+  std::string out;
+  ASSERT_EQ(test::run_command(std::string(ANYGEO_RUN) + " " + test::source_path("rules/q12_t1_p2_o10.rules") +
+                                  " -g 9 -o " + path("s42.dxf"), out),
+            0)
+      << out;
+  ASSERT_EQ(test::run_command("/usr/bin/python3 -c \"import ezdxf; m = ezdxf.readfile('" + path("s42.dxf") +
+                                  "').modelspace(); f = m.query('3DFACE'); print(len(f), 4 * len(f), len(m.query('LINE')))\"",
+                              out),
+            0)
+      << out;
+  EXPECT_EQ(out, "11776 47104 32768\n");
+}
+
 TEST_F(Exporters, DxfWithoutOutlinesHoldsNoLines) {
   write("g5.dxf", "--no-outlines");
   std::string out;
