@@ -55,6 +55,13 @@ std::string picture_title(const Options& o, int generation, std::size_t faces) {
 std::vector<Placement> place_start(Subdivision& subdivision, const Options& o) {
   if (!o.start_mesh.empty()) subdivision.start = read_mesh(o.start_mesh);
   std::vector<Placement> placements;
+  if (o.relief && !o.face_frames) {
+    const Placement frame = direction_frame(*o.relief);
+    for (Face& face : subdivision.start)
+      for (auto& corner : face) corner = unturn(frame, corner);
+    placements.assign(subdivision.start.size(), frame);
+    return placements;
+  }
   if (!o.face_frames) return placements;
   for (Face& face : subdivision.start) {
     Face local;

@@ -42,8 +42,8 @@ std::optional<Options> parse_options(int argc, char** argv, int& exit_code) {
   std::string frame;
   app.add_option("--frame", frame,
                  "face: subdivide each start face in its own frame, its relief along its normal (default with "
-                 "--start); world: in world coordinates, the seed's z (default otherwise)")
-      ->check(CLI::IsMember({"face", "world"}));
+                 "--start); world: in world coordinates, the seed's z (default otherwise); X,Y,Z: in world "
+                 "coordinates turned so that the relief goes along (X, Y, Z)");
   app.add_flag("--check", o.check, "verify the file's 'expect' blocks (and its imported rules'), like a test runner");
   app.add_option("-j,--threads", o.threads, "threads (default: all cores)")->check(CLI::Range(1, 1024));
   app.add_option("--units-per-task", o.units_per_task, "units of work per parallel task (output is the same for any)")
@@ -91,6 +91,14 @@ std::optional<Options> parse_options(int argc, char** argv, int& exit_code) {
     if (std::sscanf(sheet.c_str(), "%d-%d", &o.sheet_first, &o.sheet_last) != 2 || o.sheet_first < 0 ||
         o.sheet_last < o.sheet_first || o.sheet_last > kMaxRunGenerations || o.sheet_last - o.sheet_first > 11)
       return fail("--sheet " + sheet + ": expected A-B, generations 0 to 24, at most 12 of them, e.g. 1-6");
+  }
+  if (!frame.empty() && frame != "face" && frame != "world") {
+    std::array<double, 3> d{};
+    char end = 0;
+    if (std::sscanf(frame.c_str(), "%lf,%lf,%lf%c", &d[0], &d[1], &d[2], &end) != 3 ||
+        !(std::hypot(d[0], d[1], d[2]) > 0) || !std::isfinite(d[0] + d[1] + d[2]))
+      return fail("--frame " + frame + ": expected face, world, or a direction X,Y,Z such as 0,-1,0");
+    o.relief = d;
   }
   o.face_frames = frame.empty() ? !o.start_mesh.empty() : frame == "face";
   o.outlines = o.picture.outlines = !no_outlines;

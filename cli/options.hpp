@@ -1,6 +1,7 @@
 // The command line of anygeo-run.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -35,6 +36,7 @@ struct Options {
   bool check = false;
   std::string start_mesh;                 // --start: an OBJ or PLY whose faces are generation 0
   bool face_frames = false;               // --frame face: each start face subdivided in its own frame
+  std::optional<std::array<double, 3>> relief;  // --frame X,Y,Z: one frame for all, its z along this
   int threads = 0;  // all cores
   int units_per_task = 1;
   Weld weld = Weld::unit;

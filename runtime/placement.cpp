@@ -44,6 +44,35 @@ Placement panel_placement(double x, double y, double width, double height, char 
   return out;
 }
 
+Placement direction_frame(const std::array<double, 3>& direction) {
+  double n[3] = {direction[0], direction[1], direction[2]};
+  const double length = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+  for (double& v : n) v /= length;
+  // x: the world's x without its part along n; the world's y where x and n are (nearly) parallel.
+  double x[3] = {1, 0, 0};
+  if (std::abs(n[0]) > 0.9) x[0] = 0, x[1] = 1;
+  const double along = x[0] * n[0] + x[1] * n[1] + x[2] * n[2];
+  for (int k = 0; k < 3; ++k) x[k] -= along * n[k];
+  const double x_length = std::sqrt(x[0] * x[0] + x[1] * x[1] + x[2] * x[2]);
+  for (double& v : x) v /= x_length;
+  const double y[3] = {n[1] * x[2] - n[2] * x[1], n[2] * x[0] - n[0] * x[2], n[0] * x[1] - n[1] * x[0]};
+  Placement p;
+  for (int row = 0; row < 3; ++row) {
+    p.m[row * 4 + 0] = x[row];
+    p.m[row * 4 + 1] = y[row];
+    p.m[row * 4 + 2] = n[row];
+    p.m[row * 4 + 3] = 0;
+  }
+  return p;
+}
+
+std::array<float, 3> unturn(const Placement& frame, const std::array<float, 3>& p) {
+  std::array<float, 3> out;
+  for (int axis = 0; axis < 3; ++axis)
+    out[axis] = static_cast<float>(frame.m[axis] * p[0] + frame.m[4 + axis] * p[1] + frame.m[8 + axis] * p[2]);
+  return out;
+}
+
 Placement face_frame(const Face& face, Face& local) {
   const std::size_t n = face.size();
   double c[3] = {0, 0, 0}, normal[3] = {0, 0, 0};

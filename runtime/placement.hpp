@@ -30,6 +30,12 @@ struct Placement {
 // the rectangle from (x, y) of `width` by `height`, its relief by the mean of the two, and centred there.
 Placement panel_placement(double x, double y, double width, double height, char mirror, int rotate);
 
+// A frame whose z runs along `direction` (not zero), its x as close to the world's x as that
+// allows: for (0, 0, 1), the world itself.
+Placement direction_frame(const std::array<double, 3>& direction);
+// The placement's inverse, for a placement that only turns (an orthonormal frame).
+std::array<float, 3> unturn(const Placement& frame, const std::array<float, 3>& p);
+
 // The placement of `face`'s frame (origin at its centroid, x along its first edge, z its normal),
 // and the face's corners in that frame.
 Placement face_frame(const Face& face, Face& local);

@@ -205,6 +205,24 @@ TEST_F(StartMesh, TheSeedsQuadInItsOwnFrameIsTheSeedBitForBit) {
   EXPECT_EQ(test::read_text(dir_.path("plain.obj")), test::read_text(dir_.path("framed.obj")));
 }
 
+TEST_F(StartMesh, ReliefGoesAlongAnyDirectionAsked) {
+  // A wall standing in the xz plane, with the relief asked toward -y (out of the wall's front).
+  const std::string mesh = write("wall.obj", "v -0.5 0 0\nv 0.5 0 0\nv 0.5 0 1\nv -0.5 0 1\nf 1 2 3 4\n");
+  int status;
+  const std::string out = run(rules() + " --start " + mesh + " --frame 0,-1,0 -g 3 -o " + dir_.path("wall.obj"), status);
+  ASSERT_EQ(status, 0) << out;
+  double deepest = 0;
+  for (const auto& p : vertices(dir_.path("wall.obj"))) {
+    ASSERT_LE(p[1], 1e-6);
+    deepest = std::min(deepest, p[1]);
+  }
+  EXPECT_LT(deepest, -0.01);
+  // Along z, the direction of the seed, nothing moves at all.
+  ASSERT_EQ((run(rules() + " -g 4 -o " + dir_.path("plain.obj"), status), status), 0);
+  ASSERT_EQ((run(rules() + " --frame 0,0,1 -g 4 -o " + dir_.path("along-z.obj"), status), status), 0);
+  EXPECT_EQ(test::read_text(dir_.path("plain.obj")), test::read_text(dir_.path("along-z.obj")));
+}
+
 TEST_F(StartMesh, ANonPlanarQuadKeepsItsCorners) {
   const std::string mesh = write("bent.obj", "v 0 0 0\nv 2 0 0.3\nv 2 2 0\nv 0 2 0.5\nf 1 2 3 4\n");
   int status;
