@@ -44,26 +44,52 @@ Placement panel_placement(double x, double y, double width, double height, char 
   return out;
 }
 
-Placement direction_frame(const std::array<double, 3>& direction) {
-  double n[3] = {direction[0], direction[1], direction[2]};
-  const double length = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
-  for (double& v : n) v /= length;
-  // x: the world's x without its part along n; the world's y where x and n are (nearly) parallel.
-  double x[3] = {1, 0, 0};
-  if (std::abs(n[0]) > 0.9) x[0] = 0, x[1] = 1;
-  const double along = x[0] * n[0] + x[1] * n[1] + x[2] * n[2];
-  for (int k = 0; k < 3; ++k) x[k] -= along * n[k];
-  const double x_length = std::sqrt(x[0] * x[0] + x[1] * x[1] + x[2] * x[2]);
-  for (double& v : x) v /= x_length;
-  const double y[3] = {n[1] * x[2] - n[2] * x[1], n[2] * x[0] - n[0] * x[2], n[0] * x[1] - n[1] * x[0]};
+namespace {
+
+using Vector = std::array<double, 3>;
+
+double dot(const Vector& a, const Vector& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+Vector cross(const Vector& a, const Vector& b) {
+  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+}
+// False, leaving `v` as it was, for a zero vector.
+bool normalize(Vector& v) {
+  const double length = std::sqrt(dot(v, v));
+  if (length == 0) return false;
+  for (double& c : v) c /= length;
+  return true;
+}
+// `v` without its part along the unit vector `n`, made unit; false where nothing is left.
+bool across(Vector& v, const Vector& n) {
+  const double along = dot(v, n);
+  for (int k = 0; k < 3; ++k) v[k] -= along * n[k];
+  return normalize(v);
+}
+// A unit vector across `n`: the world's x, or where that runs along n, the world's y.
+Vector any_across(const Vector& n) {
+  Vector x = std::abs(n[0]) > 0.9 ? Vector{0, 1, 0} : Vector{1, 0, 0};
+  across(x, n);
+  return x;
+}
+// The frame with these axes (unit, right-handed) and origin.
+Placement frame(const Vector& x, const Vector& n, const Vector& origin) {
+  const Vector y = cross(n, x);
   Placement p;
   for (int row = 0; row < 3; ++row) {
     p.m[row * 4 + 0] = x[row];
     p.m[row * 4 + 1] = y[row];
     p.m[row * 4 + 2] = n[row];
-    p.m[row * 4 + 3] = 0;
+    p.m[row * 4 + 3] = origin[row];
   }
   return p;
+}
+
+}  // namespace
+
+Placement direction_frame(const std::array<double, 3>& direction) {
+  Vector n = direction;
+  normalize(n);
+  return frame(any_across(n), n, {0, 0, 0});
 }
 
 std::array<float, 3> unturn(const Placement& frame, const std::array<float, 3>& p) {
@@ -75,7 +101,7 @@ std::array<float, 3> unturn(const Placement& frame, const std::array<float, 3>& 
 
 Placement face_frame(const Face& face, Face& local) {
   const std::size_t n = face.size();
-  double c[3] = {0, 0, 0}, normal[3] = {0, 0, 0};
+  Vector c{0, 0, 0}, normal{0, 0, 0};
   for (std::size_t i = 0; i < n; ++i) {
     const auto& a = face[i];
     const auto& b = face[(i + 1) % n];
@@ -85,40 +111,16 @@ Placement face_frame(const Face& face, Face& local) {
     normal[2] += (static_cast<double>(a[0]) - b[0]) * (static_cast<double>(a[1]) + b[1]);
   }
   for (double& v : c) v /= static_cast<double>(n);
-  auto normalize = [](double* v) {
-    const double length = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
-    if (length == 0) return false;
-    for (int k = 0; k < 3; ++k) v[k] /= length;
-    return true;
-  };
-  if (!normalize(normal)) normal[0] = 0, normal[1] = 0, normal[2] = 1;  // degenerate: keep the world's z
-  // x: the first edge with its normal component removed; for a degenerate edge, any direction
-  // across the normal.
-  double x[3];
+  if (!normalize(normal)) normal = {0, 0, 1};  // a degenerate face keeps the world's z
+  Vector x;
   for (int k = 0; k < 3; ++k) x[k] = static_cast<double>(face[1 % n][k]) - face[0][k];
-  const double along = x[0] * normal[0] + x[1] * normal[1] + x[2] * normal[2];
-  for (int k = 0; k < 3; ++k) x[k] -= along * normal[k];
-  if (!normalize(x)) {
-    x[0] = std::abs(normal[0]) < 0.9 ? 1 : 0, x[1] = 1 - x[0], x[2] = 0;
-    const double a = x[0] * normal[0] + x[1] * normal[1];
-    for (int k = 0; k < 3; ++k) x[k] -= a * normal[k];
-    normalize(x);
-  }
-  const double y[3] = {normal[1] * x[2] - normal[2] * x[1], normal[2] * x[0] - normal[0] * x[2],
-                       normal[0] * x[1] - normal[1] * x[0]};
-  Placement p;
-  for (int row = 0; row < 3; ++row) {
-    p.m[row * 4 + 0] = x[row];
-    p.m[row * 4 + 1] = y[row];
-    p.m[row * 4 + 2] = normal[row];
-    p.m[row * 4 + 3] = c[row];
-  }
+  if (!across(x, normal)) x = any_across(normal);
+  const Placement p = frame(x, normal, c);
   local.clear();
   for (const auto& corner : face) {
-    const double d[3] = {corner[0] - c[0], corner[1] - c[1], corner[2] - c[2]};
-    local.push_back({static_cast<float>(d[0] * x[0] + d[1] * x[1] + d[2] * x[2]),
-                     static_cast<float>(d[0] * y[0] + d[1] * y[1] + d[2] * y[2]),
-                     static_cast<float>(d[0] * normal[0] + d[1] * normal[1] + d[2] * normal[2])});
+    const Vector d{corner[0] - c[0], corner[1] - c[1], corner[2] - c[2]};
+    local.push_back({static_cast<float>(dot(d, x)), static_cast<float>(dot(d, cross(normal, x))),
+                     static_cast<float>(dot(d, normal))});
   }
   return p;
 }
