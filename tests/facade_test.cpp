@@ -138,6 +138,10 @@ TEST_F(Facade, EveryCrownHallPrototypeBuildsFromItsExampleFile) {
     EXPECT_EQ(status, 0) << out;
     EXPECT_NE(out.find("facade: 44 panels"), std::string::npos) << out;
   }
+  int status;
+  const std::string out = run(test::source_path("examples/crown-hall/building.facade"), status);
+  EXPECT_EQ(status, 0) << out;
+  EXPECT_NE(out.find("facade: 136 panels of 2 subdivisions, 273512 faces"), std::string::npos) << out;
 }
 
 class StartMesh : public testing::Test {
