@@ -15,9 +15,9 @@ std::string disassemble(const RuleProgram& p) {
     if (p.children_by_size[size])
       children += fmt::format("{}{} of size {}", children.empty() ? "" : ", ", p.children_by_size[size], size);
   std::string out = fmt::format(
-      "rule {} ({} corners) at line {}: {} instructions, {} registers, {} constants\n"
+      "rule {} ({} corners) at {}:{}: {} instructions, {} registers, {} constants\n"
       "  children: {}; nodes per application: {}\n",
-      p.name, p.size, p.pos.line, p.instruction_lines.size(), p.register_count, p.constants.size(),
+      p.name, p.size, p.source_name, p.pos.line, p.instruction_lines.size(), p.register_count, p.constants.size(),
       children.empty() ? "none" : children, p.nodes_per_application);
   std::size_t index = 0;
   for (std::size_t pc = 0; pc < p.code.size(); ++index) {
