@@ -130,6 +130,18 @@ TEST_F(Facade, AMeshsFacesArePanelsEachInItsOwnFrame) {
   EXPECT_EQ(faces_in_obj(dir_.path("cube.obj.obj")), expected);
 }
 
+TEST_F(Facade, ItsFilesAreByteForByteTheSameOnOneThreadAndOnTwo) {
+  const std::string facade = test::source_path("examples/crown-hall/prototype-5.facade");
+  int status;
+  for (const char* threads : {"1", "2"})
+    for (const char* format : {"obj", "dxf"})
+      ASSERT_EQ((run(facade + " -j " + threads + " -o " + dir_.path(std::string("p5-") + threads + "." + format), status),
+                 status),
+                0);
+  EXPECT_EQ(test::read_text(dir_.path("p5-1.obj")), test::read_text(dir_.path("p5-2.obj")));
+  EXPECT_EQ(test::read_text(dir_.path("p5-1.dxf")), test::read_text(dir_.path("p5-2.dxf")));
+}
+
 TEST_F(Facade, EveryCrownHallPrototypeBuildsFromItsExampleFile) {
   for (const char* name : {"framework", "prototype-1", "prototype-2", "prototype-3", "prototype-4", "prototype-5"}) {
     SCOPED_TRACE(name);
