@@ -1,5 +1,7 @@
 #include "compiler/diagnostics.hpp"
 
+#include <algorithm>
+
 #include <fmt/format.h>
 
 namespace anygeo {
@@ -62,7 +64,9 @@ std::string Diagnostics::format() const {
     out += fmt::format("{}:{}:{}: {}: {}\n", d.source->name(), d.pos.line, d.pos.column, severity_name(d.severity),
                        d.message);
     // A very long line is quoted as a window around the caret, so one diagnostic stays readable.
-    std::size_t column = d.pos.column;
+    // The caret may stand past the quoted text: carriage returns before the line break count as
+    // columns but are not quoted.
+    std::size_t column = std::min(d.pos.column, line.size() + 1);
     std::string prefix, suffix;
     if (line.size() > kMaxQuotedLine) {
       const std::size_t from = column > kMaxQuotedLine / 2 ? column - kMaxQuotedLine / 2 : 0;

@@ -69,6 +69,13 @@ TEST(HostileInput, ATenMegabyteLineIsQuotedAsAWindowAroundTheError) {
   EXPECT_LT(out.size(), 1000u);  // not ten megabytes of diagnostics
 }
 
+TEST(HostileInput, CarriageReturnsAfterALongLinesErrorLeaveTheCaretAtItsEnd) {
+  const std::string text = "param w = " + std::string(200, '1') + " +" + std::string(300, '\r');  // and no line break
+  const std::string out = test::diagnostics_of("cr.rules", text);
+  EXPECT_NE(out.find("cr.rules:1:"), std::string::npos) << out;
+  EXPECT_NE(out.find("^"), std::string::npos) << out;
+}
+
 TEST(HostileInput, ThousandsOfErrorsAreAllReportedWithoutCrashing) {
   std::string text;
   for (int i = 0; i < 5000; ++i) text += "rule T" + std::to_string(i) + " <A B> { face A B }\n";
