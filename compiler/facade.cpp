@@ -1,5 +1,6 @@
 #include "compiler/facade.hpp"
 
+#include <algorithm>
 #include <bit>
 #include <charconv>
 #include <cmath>
