@@ -99,6 +99,7 @@ class FacadeCompiler {
         faces_ = read_mesh_(path);
       } catch (const std::exception& e) {
         diag_.error(module_.mesh->path_pos, fmt::format("cannot read the mesh: {}", e.what()));
+        mesh_unread_ = true;
       }
       return;
     }
@@ -159,7 +160,8 @@ class FacadeCompiler {
     if (!module_.mesh && p.faces) diag_.error(p.pos, "the panels of a grid facade are selected by 'columns' and 'rows'");
     if (!module_.mesh) out.columns = range(p.columns, widths_.size(), "columns");
     if (!module_.mesh) out.rows = range(p.rows, heights_.size(), "rows");
-    if (module_.mesh) out.faces = range(p.faces, faces_.size(), "faces");
+    // Without the mesh, every face number would be reported out of range: an echo of one error.
+    if (module_.mesh && !mesh_unread_) out.faces = range(p.faces, faces_.size(), "faces");
     // Names are checked once, in a scope like every panel's; values are folded per panel.
     auto scope = panel_scope(1, 1, 1);
     if (p.generation) constant(*p.generation, *scope, "a generation");
@@ -281,6 +283,7 @@ class FacadeCompiler {
   CheckedModule checked_;
   std::vector<double> widths_, heights_;
   std::vector<Face> faces_;
+  bool mesh_unread_ = false;
   std::vector<CheckedPanel> panels_;
   std::map<std::string, const Source*> used_;
   std::map<std::string, int> compiled_;
