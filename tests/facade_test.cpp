@@ -65,6 +65,19 @@ TEST_F(Panel, APanelTurnedAQuarterIsTheOriginalTurnedBitForBit) {
   EXPECT_EQ(test::sorted(placed(0, 90)), test::sorted(expected));
 }
 
+TEST_F(Panel, ThePanelNextAlongTheGridIsItsNeighbourTranslatedByTheBay) {
+  // Translation is not exact in float32 (x + 0.5 and x + 3.5 round apart), so within a rounding.
+  const auto here = test::run_placed(sub_, 4, {panel_placement(0, 0, 3, 2, 0, 0)});
+  const auto next = test::run_placed(sub_, 4, {panel_placement(3, 0, 3, 2, 0, 0)});
+  ASSERT_EQ(here.size(), next.size());
+  for (std::size_t f = 0; f < here.size(); ++f)
+    for (std::uint32_t c = 0; c < here[f][0]; ++c) {
+      EXPECT_NEAR(as_float(next[f][1 + c * 3]), as_float(here[f][1 + c * 3]) + 3, 1e-6);
+      EXPECT_EQ(next[f][2 + c * 3], here[f][2 + c * 3]);
+      EXPECT_EQ(next[f][3 + c * 3], here[f][3 + c * 3]);
+    }
+}
+
 TEST_F(Panel, MirroringTwiceByRotatingHalfATurnAndMirroringInYIsMirroringInX) {
   EXPECT_EQ(test::sorted(placed('y', 180)), test::sorted(placed('x', 0)));
 }
