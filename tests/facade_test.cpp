@@ -144,7 +144,7 @@ TEST_F(Facade, AMeshsFacesArePanelsEachInItsOwnFrame) {
 }
 
 TEST_F(Facade, ItsFilesAreByteForByteTheSameOnOneThreadAndOnTwo) {
-  const std::string facade = test::source_path("examples/crown-hall/prototype-5.facade");
+  const std::string facade = test::source_path("examples/crown-hall/prototype-1.facade");
   int status;
   for (const char* threads : {"1", "2"})
     for (const char* format : {"obj", "dxf"})
