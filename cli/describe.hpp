@@ -30,4 +30,9 @@ inline std::string gigabytes(double bytes) {
   return fmt::format("{:.0f} kB", std::max(1.0, bytes / 1e3));
 }
 
+// "3 errors in file.rules", after the diagnostics themselves.
+inline void print_error_count(std::size_t errors, const std::string& file) {
+  fmt::print(stderr, "{} error{} in {}\n", errors, errors == 1 ? "" : "s", file);
+}
+
 }  // namespace anygeo::cli

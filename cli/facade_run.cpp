@@ -50,8 +50,7 @@ int run_facade(const Options& o) {
   const std::optional<FacadePlan> plan = compile_facade(source, o.defines, diagnostics, read_mesh);
   std::fputs(diagnostics.format().c_str(), stderr);
   if (!plan) {
-    fmt::print(stderr, "{} error{} in {}\n", diagnostics.error_count(), diagnostics.error_count() == 1 ? "" : "s",
-               o.rule_file);
+    print_error_count(diagnostics.error_count(), o.rule_file);
     return 1;
   }
 

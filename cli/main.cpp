@@ -121,8 +121,7 @@ int run(const Options& o) {
   std::optional<Subdivision> subdivision = compile(source, o.defines, diagnostics);
   std::fputs(diagnostics.format().c_str(), stderr);
   if (!subdivision) {
-    fmt::print(stderr, "{} error{} in {}\n", diagnostics.error_count(), diagnostics.error_count() == 1 ? "" : "s",
-               o.rule_file);
+    print_error_count(diagnostics.error_count(), o.rule_file);
     return 1;
   }
   const std::vector<Placement> placements = place_start(*subdivision, o);

@@ -116,11 +116,11 @@ Placement face_frame(const Face& face, Face& local) {
   for (int k = 0; k < 3; ++k) x[k] = static_cast<double>(face[1 % n][k]) - face[0][k];
   if (!across(x, normal)) x = any_across(normal);
   const Placement p = frame(x, normal, c);
+  const Vector y = cross(normal, x);
   local.clear();
   for (const auto& corner : face) {
     const Vector d{corner[0] - c[0], corner[1] - c[1], corner[2] - c[2]};
-    local.push_back({static_cast<float>(dot(d, x)), static_cast<float>(dot(d, cross(normal, x))),
-                     static_cast<float>(dot(d, normal))});
+    local.push_back({static_cast<float>(dot(d, x)), static_cast<float>(dot(d, y)), static_cast<float>(dot(d, normal))});
   }
   return p;
 }
