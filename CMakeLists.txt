@@ -36,48 +36,32 @@ find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
 find_package(TBB REQUIRED)
 
-add_library(anygeo_core STATIC
-  compiler/source.cpp
-  compiler/diagnostics.cpp
-  compiler/parser.cpp
-  compiler/constant_folding.cpp
-  compiler/checker.cpp
-  compiler/lowering.cpp
-  compiler/disassembler.cpp
-  compiler/expectations.cpp
-  compiler/linker.cpp
-  compiler/compiler.cpp
-  compiler/facade.cpp
-  runtime/batch.cpp
-  runtime/vm.cpp
-  runtime/stage_runner.cpp
-  runtime/scheduler.cpp
-  runtime/face_measures.cpp
-  runtime/stats.cpp
-  runtime/placement.cpp
-  runtime/placing_sink.cpp
-  runtime/face_counts.cpp
-  io/atomic_file.cpp
-  io/mesh_sink.cpp
-  io/obj_sink.cpp
-  io/ply_sink.cpp
-  io/scene.cpp
-  io/mesh_reader.cpp
-  io/colors.cpp
-  io/projection.cpp
-  io/picture.cpp
-  io/svg_writer.cpp
-  io/gltf_writer.cpp
-  io/dxf_sink.cpp
-)
-target_include_directories(anygeo_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+# One library per folder, linked along the layers' arrows, so that a layer can use only what is
+# below it (tests/layers_test.cpp also holds every file's includes to them):
+#   grammar + compiler -> program <- runtime <- io <- api <- cli, bench, fuzz
+# program is what the compiler hands the runtime: bytecode, opcodes, limits, faces, expectations.
+function(anygeo_layer name folder)
+  file(GLOB sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*.cpp")
+  add_library(${name} STATIC ${sources})
+  target_include_directories(${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(${name} PUBLIC ${ARGN})
+endfunction()
+
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 find_library(DXFLIB dxflib REQUIRED)
-target_link_libraries(anygeo_core PUBLIC taocpp::pegtl fmt::fmt TBB::tbb PkgConfig::CAIRO ${DXFLIB})
+anygeo_layer(anygeo_program program fmt::fmt)
+anygeo_layer(anygeo_compiler compiler anygeo_program taocpp::pegtl)
+anygeo_layer(anygeo_runtime runtime anygeo_program TBB::tbb)
+anygeo_layer(anygeo_io io anygeo_runtime PkgConfig::CAIRO ${DXFLIB})
+anygeo_layer(anygeo_api api anygeo_compiler anygeo_io)
 
-add_executable(anygeo-run cli/main.cpp cli/options.cpp cli/progress.cpp cli/formats.cpp cli/check.cpp cli/output.cpp
-  cli/facade_run.cpp)
-target_link_libraries(anygeo-run PRIVATE anygeo_core CLI11::CLI11)
+# The command line's own code is a library too, so that the tests reach its reporting.
+file(GLOB cli_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp")
+list(REMOVE_ITEM cli_sources "${CMAKE_CURRENT_SOURCE_DIR}/cli/main.cpp")
+add_library(anygeo_cli STATIC ${cli_sources})
+target_link_libraries(anygeo_cli PUBLIC anygeo_api CLI11::CLI11)
+add_executable(anygeo-run cli/main.cpp)
+target_link_libraries(anygeo-run PRIVATE anygeo_cli)
 
 # The benchmarks' hand-written kernel and the fuzz targets are also exercised by the tests,
 # so bench/ and fuzz/ come first.

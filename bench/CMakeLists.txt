@@ -1,5 +1,5 @@
 add_library(anygeo_hand_kernel STATIC hand_kernel.cpp)
-target_link_libraries(anygeo_hand_kernel PUBLIC anygeo_core)
+target_link_libraries(anygeo_hand_kernel PUBLIC anygeo_api)
 
 add_executable(bench_sub43 bench_sub43.cpp)
 target_link_libraries(bench_sub43 PRIVATE anygeo_hand_kernel)

@@ -8,7 +8,6 @@
 
 namespace anygeo::cli {
 
-bool is_facade_file(const std::string& path);
 int run_facade(const Options& o);
 
 }  // namespace anygeo::cli

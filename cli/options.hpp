@@ -7,12 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "compiler/checker.hpp"
-#include "compiler/limits.hpp"
-#include "io/mesh_sink.hpp"
-#include "io/picture.hpp"
-#include "io/projection.hpp"
-#include "runtime/scheduler.hpp"
+#include "api/anygeo.hpp"
 
 namespace anygeo::cli {
 

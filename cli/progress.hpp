@@ -5,7 +5,7 @@
 #include <chrono>
 #include <cstdint>
 
-#include "runtime/face_counts.hpp"
+#include "api/anygeo.hpp"
 
 namespace anygeo::cli {
 

@@ -8,7 +8,7 @@
 #include <variant>
 #include <vector>
 
-#include "compiler/source.hpp"
+#include "program/source.hpp"
 
 namespace anygeo::ast {
 

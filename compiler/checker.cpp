@@ -6,7 +6,7 @@
 
 #include "compiler/constant_folding.hpp"
 #include "compiler/functions.hpp"
-#include "compiler/limits.hpp"
+#include "program/limits.hpp"
 
 namespace anygeo {
 

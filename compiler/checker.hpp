@@ -12,13 +12,9 @@
 #include "compiler/ast.hpp"
 #include "compiler/diagnostics.hpp"
 #include "compiler/scope.hpp"
+#include "program/param_override.hpp"
 
 namespace anygeo {
-
-struct ParamOverride {
-  std::string name;
-  float value;
-};
 
 struct CheckedModule {
   std::unique_ptr<Scope> globals = std::make_unique<Scope>();

@@ -5,11 +5,11 @@
 #include <optional>
 #include <vector>
 
-#include "compiler/bytecode.hpp"
+#include "program/bytecode.hpp"
 #include "compiler/checker.hpp"
 #include "compiler/diagnostics.hpp"
 #include "compiler/linker.hpp"
-#include "compiler/source.hpp"
+#include "program/source.hpp"
 
 namespace anygeo {
 

@@ -1,6 +1,7 @@
 #include "compiler/diagnostics.hpp"
 
 #include <algorithm>
+#include <cctype>
 
 #include <fmt/format.h>
 
@@ -76,6 +77,37 @@ std::string Diagnostics::format() const {
       column = column - from + prefix.size();
     }
     out += fmt::format("  {}{}{}\n  {}\n", prefix, line, suffix, caret_line(std::string(prefix) + std::string(line), column));
+  }
+  return out;
+}
+
+// Identifiers and numbers are what diagnostics point at; an editor underlines the whole of one.
+static std::optional<std::size_t> end_of_word(std::string_view line, std::size_t column) {
+  auto in_word = [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '.'; };
+  if (column == 0 || column > line.size() || !in_word(line[column - 1])) return std::nullopt;
+  std::size_t end = column;
+  while (end <= line.size() && in_word(line[end - 1])) ++end;
+  return end;
+}
+
+std::vector<DiagnosticRecord> Diagnostics::records() const {
+  std::vector<DiagnosticRecord> out;
+  for (const Diagnostic& d : list_) {
+    DiagnosticRecord r;
+    r.severity = d.severity;
+    r.message = d.message;
+    r.at.file = d.source ? d.source->name() : "anygeo";
+    if (d.source && d.pos.line > 0) {
+      r.at.line = d.pos.line;
+      r.at.column = d.pos.column;
+      r.end_column = end_of_word(d.source->line(d.pos.line), d.pos.column);
+      for (const Source* s = d.source; s->importer(); s = s->importer())
+        r.imported_from.push_back({s->importer()->name(), s->import_pos().line, s->import_pos().column});
+    }
+    if (d.severity == Severity::note && !out.empty())
+      out.back().notes.push_back(std::move(r));
+    else
+      out.push_back(std::move(r));
   }
   return out;
 }

@@ -7,10 +7,11 @@
 #pragma once
 
 #include <deque>
+#include <optional>
 #include <string>
 #include <vector>
 
-#include "compiler/source.hpp"
+#include "program/source.hpp"
 
 namespace anygeo {
 
@@ -21,6 +22,23 @@ struct Diagnostic {
   const Source* source;
   SourcePos pos;
   std::string message;
+};
+
+// A diagnostic as data, for front ends that place it themselves (an editor's squiggle, a
+// Python exception): notes belong to the error or warning before them, and a file brought in by
+// imports carries the chain of imports, innermost first.
+struct SourceLocation {
+  std::string file;
+  std::size_t line = 0, column = 0;
+};
+
+struct DiagnosticRecord {
+  Severity severity = Severity::error;
+  SourceLocation at;                     // line 0: about the file as a whole
+  std::optional<std::size_t> end_column;  // past the word or number the diagnostic points at
+  std::string message;
+  std::vector<DiagnosticRecord> notes;
+  std::vector<SourceLocation> imported_from;
 };
 
 class Diagnostics {
@@ -44,6 +62,8 @@ class Diagnostics {
 
   // Everything reported so far, in the order reported, each with its source line and caret.
   std::string format() const;
+  // The same as data.
+  std::vector<DiagnosticRecord> records() const;
 
  private:
   const Source* source_;

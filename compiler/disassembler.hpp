@@ -3,7 +3,7 @@
 
 #include <string>
 
-#include "compiler/bytecode.hpp"
+#include "program/bytecode.hpp"
 
 namespace anygeo {
 

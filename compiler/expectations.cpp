@@ -1,18 +1,14 @@
 #include "compiler/expectations.hpp"
 
-#include <array>
 #include <charconv>
 
 #include <fmt/format.h>
 
-#include "compiler/limits.hpp"
+#include "program/face_sizes.hpp"
+#include "program/limits.hpp"
 
 namespace anygeo {
 namespace {
-
-// Face sizes with a name of their own; the rest are "N-gons".
-constexpr std::array<const char*, 9> kSizeNames = {"", "", "", "triangle", "quad", "pentagon", "hexagon", "heptagon",
-                                                   "octagon"};
 
 // Generations beyond this are beyond any run; a larger number is a slip of the keyboard.
 constexpr int kMaxExpectedGeneration = 1000;
@@ -32,32 +28,12 @@ std::string describe_count(int what) {
 
 }  // namespace
 
-bool Expectation::counts_sizes() const {
-  for (const ExpectedCount& c : counts)
-    if (c.what >= kMinFaceSize) return true;
-  return false;
-}
-
-std::string size_name(int size, std::uint64_t count) {
-  const char* plural = count == 1 ? "" : "s";
-  if (size >= kMinFaceSize && size < static_cast<int>(kSizeNames.size())) return fmt::format("{}{}", kSizeNames[size], plural);
-  return fmt::format("{}-gon{}", size, plural);
-}
-
 std::optional<int> counted_thing(const std::string& unit) {
   std::string word = unit;
   if (word.size() > 1 && word.back() == 's') word.pop_back();
   if (word == "face") return kCountAllFaces;
   if (word == "node") return kCountNodes;
-  for (int size = kMinFaceSize; size < static_cast<int>(kSizeNames.size()); ++size)
-    if (word == kSizeNames[size]) return size;
-  const std::size_t dash = word.find("-gon");
-  if (dash != std::string::npos && dash + 4 == word.size()) {
-    int size = 0;
-    const auto [end, error] = std::from_chars(word.data(), word.data() + dash, size);
-    if (error == std::errc() && end == word.data() + dash && size >= kMinFaceSize && size <= kMaxFaceSize) return size;
-  }
-  return std::nullopt;
+  return size_of_name(word);
 }
 
 std::optional<Expectation> check_expectation(const ast::Expectation& block, const std::vector<std::string>& rules,

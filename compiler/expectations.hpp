@@ -1,48 +1,19 @@
-// What a rule file says its rules and generations must produce (`expect` blocks), checked for
-// sense here and verified by `anygeo-run FILE --check` (cli/check.cpp):
-//   expect rule Q12 { 4 triangles, 1 octagon, 12 nodes, tiles }
-//   expect generation 2 { 12 triangles, 16 quads, 4 pentagons, 77 nodes }
-// Once any size is counted, every size not named is expected to be absent.
+// `expect` blocks checked for sense: known rules, countable things, no count given twice. What
+// they say (program/expectation.hpp) is verified by `anygeo-run FILE --check`.
 #pragma once
 
-#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "compiler/ast.hpp"
 #include "compiler/diagnostics.hpp"
+#include "program/expectation.hpp"
 
 namespace anygeo {
 
-// What an expected count counts, besides faces of one size (3 and up).
-inline constexpr int kCountAllFaces = 0;
-inline constexpr int kCountNodes = -1;
-
-struct ExpectedCount {
-  SourcePos pos;
-  int what;  // a face size, kCountAllFaces or kCountNodes
-  std::uint64_t value;
-};
-
-struct Expectation {
-  const Source* source = nullptr;
-  SourcePos pos;
-  int rule = -1;  // an index into the rules, or -1 for a generation's expectations
-  std::string rule_name;
-  int generation = 0;
-  std::vector<ExpectedCount> counts;
-  // The rule's children, applied to a regular polygon, all run counter-clockwise and their areas
-  // add up to the parent's: they cover it without folding over.
-  std::optional<SourcePos> tiles;
-
-  bool counts_sizes() const;
-};
-
 // "4 triangles", "1 octagon", "9-gons" -> the size; "faces" and "nodes" -> the constants above.
 std::optional<int> counted_thing(const std::string& unit);
-// "triangles" for 3, "9-gons" for 9.
-std::string size_name(int size, std::uint64_t count = 2);
 
 // Checks one block; `rules` are the names of the rules visible where it is written, and the
 // result's `rule` indexes them.

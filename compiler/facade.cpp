@@ -11,7 +11,7 @@
 
 #include "compiler/compiler.hpp"
 #include "compiler/constant_folding.hpp"
-#include "compiler/limits.hpp"
+#include "program/limits.hpp"
 #include "compiler/parser.hpp"
 
 namespace anygeo {

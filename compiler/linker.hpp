@@ -16,15 +16,12 @@
 #include <vector>
 
 #include "compiler/ast.hpp"
-#include "compiler/bytecode.hpp"
+#include "program/bytecode.hpp"
 #include "compiler/checker.hpp"
 #include "compiler/diagnostics.hpp"
 #include "compiler/expectations.hpp"
 
 namespace anygeo {
-
-// Reads an imported file; throws std::runtime_error saying why it cannot.
-using SourceReader = std::function<Source(const std::string& path)>;
 
 struct LinkedRule {
   const ast::Rule* rule;

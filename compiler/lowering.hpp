@@ -4,7 +4,7 @@
 #pragma once
 
 #include "compiler/ast.hpp"
-#include "compiler/bytecode.hpp"
+#include "program/bytecode.hpp"
 #include "compiler/checker.hpp"
 
 namespace anygeo {

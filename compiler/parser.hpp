@@ -3,7 +3,7 @@
 
 #include "compiler/ast.hpp"
 #include "compiler/diagnostics.hpp"
-#include "compiler/source.hpp"
+#include "program/source.hpp"
 
 namespace anygeo {
 

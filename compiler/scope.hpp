@@ -5,7 +5,7 @@
 #include <string>
 #include <unordered_map>
 
-#include "compiler/source.hpp"
+#include "program/source.hpp"
 
 namespace anygeo {
 

@@ -1,7 +1,7 @@
 # The fuzz targets as a library (the tests replay the corpus through it), and with
 # -DANYGEO_FUZZ=ON under clang the libFuzzer executables (scripts/fuzz builds and runs them).
 add_library(anygeo_fuzz_targets STATIC targets.cpp rule_generator.cpp)
-target_link_libraries(anygeo_fuzz_targets PUBLIC anygeo_core)
+target_link_libraries(anygeo_fuzz_targets PUBLIC anygeo_api)
 
 if(ANYGEO_FUZZ)
   foreach(target parse_compile compile_run)

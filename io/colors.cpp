@@ -6,6 +6,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "program/face_sizes.hpp"
 #include "runtime/batch.hpp"
 
 namespace anygeo {
@@ -27,11 +28,6 @@ Rgb Coloring::ramp(float t) {
           stops[i].b + (stops[i + 1].b - stops[i].b) * u};
 }
 
-static const char* size_label(std::uint32_t size) {
-  static const char* const names[] = {"", "", "", "triangles", "quads", "pentagons", "hexagons", "heptagons", "octagons"};
-  return size < 9 ? names[size] : nullptr;
-}
-
 Coloring::Coloring(ColorBy by, const Scene& scene, const Subdivision& subdivision) : by_(by), scene_(scene) {
   switch (by) {
     case ColorBy::size: {
@@ -43,7 +39,7 @@ Coloring::Coloring(ColorBy by, const Scene& scene, const Subdivision& subdivisio
         // Fixed per size, so that pictures of different generations agree.
         by_key_[size] = kCategories[(size + 7) % 10];
         if (!present[size]) continue;
-        legend_.entries.push_back({size_label(size) ? size_label(size) : fmt::format("{}-gons", size), by_key_[size]});
+        legend_.entries.push_back({size_name(size), by_key_[size]});
       }
       break;
     }

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "compiler/bytecode.hpp"
+#include "program/bytecode.hpp"
 #include "io/scene.hpp"
 
 namespace anygeo {

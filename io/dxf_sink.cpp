@@ -5,6 +5,8 @@
 
 #include <stdexcept>
 
+#include "runtime/face_geometry.hpp"
+
 namespace anygeo {
 
 std::string DxfSink::layer(std::uint32_t maker) const {
@@ -62,7 +64,7 @@ void DxfSink::consume(int generation, const FaceBatch& batch, std::size_t begin,
   if (generation != generation_) return;
   for (std::size_t i = begin; i < begin + count; ++i) {
     for (int c = 0; c < batch.size(); ++c)
-      corners_.push_back({batch.plane(c * 3)[i], batch.plane(c * 3 + 1)[i], batch.plane(c * 3 + 2)[i]});
+      corners_.push_back(corner_of(batch, i, c));
     sizes_.push_back(static_cast<std::uint32_t>(batch.size()));
     makers_.push_back(batch.maker()[i]);
   }

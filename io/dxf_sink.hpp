@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "compiler/bytecode.hpp"
+#include "program/bytecode.hpp"
 #include "io/atomic_file.hpp"
 #include "runtime/sink.hpp"
 

@@ -12,7 +12,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "io/face_normal.hpp"
+#include "runtime/face_geometry.hpp"
 #include "runtime/batch.hpp"
 
 namespace anygeo {
@@ -42,7 +42,7 @@ int add_accessor(tinygltf::Model& model, const void* data, std::size_t bytes, st
 }
 
 std::array<float, 3> unit_normal(const Scene& scene, std::size_t f) {
-  const auto n = newell_normal(scene, f);
+  const auto n = newell_normal(&scene.corners[scene.starts[f]], scene.size(f));
   const double len = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
   if (!(len > 1e-30)) return {0, 0, 1};  // a degenerate face still needs a unit normal
   return {static_cast<float>(n[0] / len), static_cast<float>(n[1] / len), static_cast<float>(n[2] / len)};

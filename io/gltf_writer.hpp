@@ -4,7 +4,7 @@
 // -1 for start faces) and _ROOT (the start face it descends from), and the rule names in extras.
 #pragma once
 
-#include "compiler/bytecode.hpp"
+#include "program/bytecode.hpp"
 #include "io/atomic_file.hpp"
 #include "io/colors.hpp"
 #include "io/scene.hpp"

@@ -10,8 +10,8 @@
 
 #include <fmt/format.h>
 
-#include "compiler/limits.hpp"
-#include "compiler/source.hpp"
+#include "program/limits.hpp"
+#include "program/source.hpp"
 
 namespace anygeo {
 namespace {

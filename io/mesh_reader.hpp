@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "compiler/bytecode.hpp"
+#include "program/bytecode.hpp"
 
 namespace anygeo {
 

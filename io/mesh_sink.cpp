@@ -2,6 +2,8 @@
 
 #include <stdexcept>
 
+#include "runtime/face_geometry.hpp"
+
 
 namespace anygeo {
 
@@ -10,7 +12,7 @@ void MeshSink::consume(int generation, const FaceBatch& batch, std::size_t begin
   const bool weld = weld_ == Weld::unit;
   for (std::size_t i = begin; i < begin + count; ++i) {
     for (int c = 0; c < batch.size(); ++c) {
-      const std::array<float, 3> p{batch.plane(c * 3)[i], batch.plane(c * 3 + 1)[i], batch.plane(c * 3 + 2)[i]};
+      const Corner p = corner_of(batch, i, c);
       const auto next = static_cast<std::uint32_t>(vertices_.size());
       if (weld) {
         bool inserted;

@@ -8,7 +8,7 @@
 #include <memory>
 #include <stdexcept>
 
-#include "runtime/face_counts.hpp"
+#include "io/number_format.hpp"
 
 namespace anygeo {
 namespace {

@@ -6,7 +6,7 @@
 #include <cmath>
 #include <numeric>
 
-#include "io/face_normal.hpp"
+#include "runtime/face_geometry.hpp"
 
 namespace anygeo {
 
@@ -63,7 +63,7 @@ std::vector<std::uint32_t> Projection::painter_order() const {
 }
 
 float Projection::light(std::size_t f) const {
-  const auto n = newell_normal(scene_, f);
+  const auto n = newell_normal(&scene_.corners[scene_.starts[f]], scene_.size(f));
   const glm::dvec3 v = rotation_ * glm::dvec3(n[0], n[1], n[2]);
   const double len = glm::length(v);
   if (len == 0) return 0.5f;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "runtime/face_geometry.hpp"
 #include "runtime/face_measures.hpp"
 
 namespace anygeo {
@@ -20,7 +21,7 @@ void SceneSink::consume(int generation, const FaceBatch& batch, std::size_t begi
     }
     for (std::size_t i = 0; i < n; ++i) {
       for (int c = 0; c < batch.size(); ++c)
-        scene_.corners.push_back({batch.plane(c * 3)[at + i], batch.plane(c * 3 + 1)[at + i], batch.plane(c * 3 + 2)[at + i]});
+        scene_.corners.push_back(corner_of(batch, at + i, c));
       scene_.starts.push_back(static_cast<std::uint32_t>(scene_.corners.size()));
       scene_.maker.push_back(batch.maker()[at + i]);
       scene_.root.push_back(batch.root()[at + i]);

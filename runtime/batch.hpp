@@ -7,8 +7,8 @@
 #include <cstdint>
 #include <memory>
 
-#include "compiler/bytecode.hpp"
-#include "compiler/limits.hpp"
+#include "program/bytecode.hpp"
+#include "program/limits.hpp"
 
 namespace anygeo {
 

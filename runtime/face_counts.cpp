@@ -34,19 +34,4 @@ std::vector<PredictedCounts> predict_counts(const Subdivision& subdivision, int 
   return out;
 }
 
-std::string to_string(Count n, bool grouped) {
-  std::string digits;
-  int in_group = 0;
-  do {
-    if (grouped && in_group == 3) {
-      digits += ',';
-      in_group = 0;
-    }
-    digits += static_cast<char>('0' + static_cast<int>(n % 10));
-    n /= 10;
-    ++in_group;
-  } while (n);
-  return std::string(digits.rbegin(), digits.rend());
-}
-
 }  // namespace anygeo

@@ -5,10 +5,9 @@
 #pragma once
 
 #include <array>
-#include <string>
 #include <vector>
 
-#include "compiler/bytecode.hpp"
+#include "program/bytecode.hpp"
 #include "runtime/stage_runner.hpp"
 
 namespace anygeo {
@@ -23,8 +22,5 @@ struct PredictedCounts {
 };
 
 std::vector<PredictedCounts> predict_counts(const Subdivision& subdivision, int generations, Unmatched unmatched);
-
-// Decimal, with a comma between groups of three digits when `grouped` ("1,193,728,904").
-std::string to_string(Count n, bool grouped = false);
 
 }  // namespace anygeo

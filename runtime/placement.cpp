@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "runtime/face_geometry.hpp"
+
 namespace anygeo {
 
 bool Placement::mirrors() const {
@@ -101,15 +103,10 @@ std::array<float, 3> unturn(const Placement& frame, const std::array<float, 3>& 
 
 Placement face_frame(const Face& face, Face& local) {
   const std::size_t n = face.size();
-  Vector c{0, 0, 0}, normal{0, 0, 0};
-  for (std::size_t i = 0; i < n; ++i) {
-    const auto& a = face[i];
-    const auto& b = face[(i + 1) % n];
+  Vector c{0, 0, 0};
+  for (const Corner& a : face)
     for (int k = 0; k < 3; ++k) c[k] += a[k];
-    normal[0] += (static_cast<double>(a[1]) - b[1]) * (static_cast<double>(a[2]) + b[2]);
-    normal[1] += (static_cast<double>(a[2]) - b[2]) * (static_cast<double>(a[0]) + b[0]);
-    normal[2] += (static_cast<double>(a[0]) - b[0]) * (static_cast<double>(a[1]) + b[1]);
-  }
+  Vector normal = newell_normal(face.data(), n);
   for (double& v : c) v /= static_cast<double>(n);
   if (!normalize(normal)) normal = {0, 0, 1};  // a degenerate face keeps the world's z
   Vector x;

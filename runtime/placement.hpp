@@ -10,7 +10,7 @@
 
 #include <array>
 
-#include "compiler/bytecode.hpp"
+#include "program/bytecode.hpp"
 
 namespace anygeo {
 

@@ -1,5 +1,7 @@
 #include "runtime/placing_sink.hpp"
 
+#include "runtime/face_geometry.hpp"
+
 namespace anygeo {
 
 PlacingSink::PlacingSink(Sink& downstream, const std::vector<Placement>& placements, int generation, int relabelled,
@@ -30,9 +32,7 @@ void PlacingSink::consume(int generation, const FaceBatch& batch, std::size_t be
     const Placement& p = placements_[root[i]];
     const bool reverse = p.mirrors();
     for (int corner = 0; corner < size; ++corner) {
-      std::array<float, 3> point;
-      for (int axis = 0; axis < 3; ++axis) point[axis] = batch.plane(corner * 3 + axis)[begin + i];
-      point = p.apply(point);
+      const Corner point = p.apply(corner_of(batch, begin + i, corner));
       // Reversed from the second corner on, so the first corner stays first.
       const int to = reverse && corner > 0 ? size - corner : corner;
       for (int axis = 0; axis < 3; ++axis) moved->plane(to * 3 + axis)[i] = point[axis];

@@ -11,6 +11,7 @@
 #include <mutex>
 
 #include "runtime/face_counts.hpp"
+#include "runtime/face_geometry.hpp"
 
 namespace anygeo {
 namespace {
@@ -73,7 +74,7 @@ int Scheduler::next_boundary(int generation) const {
 static LooseFace face_at(const FaceBatch& batch, std::size_t lane) {
   LooseFace face{Face(batch.size()), batch.maker()[lane], batch.root()[lane]};
   for (int c = 0; c < batch.size(); ++c)
-    for (int axis = 0; axis < 3; ++axis) face.corners[c][axis] = batch.plane(c * 3 + axis)[lane];
+    face.corners[c] = corner_of(batch, lane, c);
   return face;
 }
 
@@ -109,7 +110,7 @@ bool Scheduler::next_unit(LooseFace& unit, Sink& prefix) {
   return false;
 }
 
-void Scheduler::run(Sink& sink, const std::function<void(std::uint64_t)>& progress) {
+bool Scheduler::run(Sink& sink, const std::function<void(std::uint64_t)>& progress) {
   if (frames_.empty()) frames_.push_back(std::make_unique<Frame>());
   Frame& root = *frames_[0];
   root.level.clear();
@@ -140,14 +141,19 @@ void Scheduler::run(Sink& sink, const std::function<void(std::uint64_t)>& progre
   });
   std::uint64_t delivered = 0;
   bool exhausted = false;
+  std::atomic<bool> stopped = false;
+  auto cancelled = [&] {
+    if (options_.cancel && options_.cancel->load(std::memory_order_relaxed)) stopped = true;
+    return stopped.load(std::memory_order_relaxed);
+  };
 
   auto take_units = [&](tbb::flow_control& control) -> Task* {
+    if (exhausted || cancelled()) {
+      control.stop();
+      return nullptr;
+    }
     Task* task = nullptr;
-    if (exhausted || !idle.try_pop(task)) {
-      if (exhausted) {
-        control.stop();
-        return nullptr;
-      }
+    if (!idle.try_pop(task)) {
       tasks.push_back(std::make_unique<Task>());
       task = tasks.back().get();
       task->prefix = sink.fork();
@@ -163,6 +169,7 @@ void Scheduler::run(Sink& sink, const std::function<void(std::uint64_t)>& progre
     StageRunner& worker = *worker_of_thread.local();
     task->last_generation_faces = 0;
     for (const LooseFace& unit : task->units) {
+      if (cancelled()) break;
       worker.run(unit, unit_generation_, options_.generations, *task->part, true);
       task->part->unit_done();
       task->last_generation_faces += worker.last().face_count();
@@ -198,6 +205,7 @@ void Scheduler::run(Sink& sink, const std::function<void(std::uint64_t)>& progre
             tbb::make_filter<Task*, void>(tbb::filter_mode::serial_in_order, join));
   });
   for (StageRunner* w : worker_of_thread) idle_workers_.push_back(w);
+  return !stopped;
 }
 
 std::vector<double> Scheduler::seconds_per_generation() const {

@@ -10,13 +10,14 @@
 // fixed by the rules alone.
 #pragma once
 
+#include <atomic>
 #include <cstdint>
 #include <functional>
 #include <mutex>
 #include <memory>
 #include <vector>
 
-#include "compiler/bytecode.hpp"
+#include "program/bytecode.hpp"
 #include "runtime/expander.hpp"
 #include "runtime/sink.hpp"
 #include "runtime/stage_runner.hpp"
@@ -35,6 +36,8 @@ struct RunOptions {
   Unmatched unmatched = Unmatched::keep;
   int threads = 1;         // 0: all cores
   int units_per_task = 1;  // how many units one pipeline task expands
+  // Read between units: once set, no new unit starts, and the run ends within a task's time.
+  const std::atomic<bool>* cancel = nullptr;
 };
 
 using ExpanderFactory = std::function<std::unique_ptr<Expander>()>;
@@ -45,8 +48,8 @@ class Scheduler {
   ~Scheduler();
 
   // `progress`, if given, is called from the joining thread with the faces of the last
-  // generation delivered so far.
-  void run(Sink& sink, const std::function<void(std::uint64_t)>& progress = {});
+  // generation delivered so far. False when the run was cancelled: the sink then holds part of it.
+  bool run(Sink& sink, const std::function<void(std::uint64_t)>& progress = {});
 
   int stage_depth() const { return stage_depth_; }
   // Seconds of work (summed over threads) spent making each generation.

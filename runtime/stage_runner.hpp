@@ -6,7 +6,7 @@
 #include <memory>
 #include <vector>
 
-#include "compiler/bytecode.hpp"
+#include "program/bytecode.hpp"
 #include "runtime/batch.hpp"
 #include "runtime/expander.hpp"
 #include "runtime/sink.hpp"

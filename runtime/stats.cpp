@@ -116,45 +116,4 @@ std::vector<GenerationStats> StatsSink::results(const std::vector<double>& secon
   return out;
 }
 
-std::string non_finite_warnings(const std::vector<GenerationStats>& stats, const Subdivision& subdivision) {
-  std::string out;
-  for (std::size_t g = 0; g < stats.size(); ++g) {
-    if (!stats[g].non_finite) continue;
-    std::string makers;
-    for (std::size_t m = 0; m < stats[g].non_finite_by_maker.size(); ++m) {
-      if (!stats[g].non_finite_by_maker[m]) continue;
-      const std::string name = m == kMaxFaceSize + 1 ? "the start shape" : "rule " + subdivision.rules[m].name;
-      makers += fmt::format("{}{} ({})", makers.empty() ? "" : ", ", name, stats[g].non_finite_by_maker[m]);
-    }
-    out += fmt::format("warning: generation {}: {} face{} with NaN or infinite coordinates, made by {}\n", g,
-                       stats[g].non_finite, stats[g].non_finite == 1 ? "" : "s", makers);
-  }
-  return out;
-}
-
-std::string format_stats(const std::vector<GenerationStats>& stats) {
-  std::vector<int> sizes;
-  for (int size = 0; size <= kMaxFaceSize; ++size)
-    for (const GenerationStats& s : stats)
-      if (s.faces_by_size[size]) {
-        sizes.push_back(size);
-        break;
-      }
-  static const char* const names[] = {"", "", "", "tri", "quad", "pent", "hex", "hept", "oct"};
-  std::string out = fmt::format("{:>3} {:>12}", "g", "faces");
-  for (int size : sizes)
-    out += size < 9 ? fmt::format(" {:>11}", names[size]) : fmt::format(" {:>11}", fmt::format("{}-gon", size));
-  out += fmt::format(" {:>13} {:>13} {:>11} {:>11} {:>11} {:>11} {:>11} {:>11} {:>9}\n", "corners", "allNodes",
-                     "area.min", "area.max", "perim.min", "perim.max", "jagged.min", "jagged.max", "cpu ms");
-  for (std::size_t g = 0; g < stats.size(); ++g) {
-    const GenerationStats& s = stats[g];
-    out += fmt::format("{:>3} {:>12}", g, s.faces);
-    for (int size : sizes) out += fmt::format(" {:>11}", s.faces_by_size[size]);
-    out += fmt::format(" {:>13} {:>13} {:>11.5g} {:>11.5g} {:>11.5g} {:>11.5g} {:>11.5g} {:>11.5g} {:>9.2f}\n",
-                       s.corners, s.all_nodes, s.min_area, s.max_area, s.min_perimeter, s.max_perimeter,
-                       s.min_jaggedness, s.max_jaggedness, s.seconds * 1e3);
-  }
-  return out;
-}
-
 }  // namespace anygeo

@@ -5,10 +5,9 @@
 
 #include <array>
 #include <cstdint>
-#include <string>
 #include <vector>
 
-#include "compiler/bytecode.hpp"
+#include "program/bytecode.hpp"
 #include "runtime/seed_fold.hpp"
 #include "runtime/sink.hpp"
 #include "runtime/stage_runner.hpp"
@@ -29,10 +28,6 @@ struct GenerationStats {
   std::uint64_t non_finite = 0;
   std::array<std::uint64_t, kMaxFaceSize + 2> non_finite_by_maker{};  // rule index, or the last: start
 };
-
-// "generation 5: 12 faces with NaN or infinite coordinates, made by R1", one line per generation
-// that has any; empty when none do.
-std::string non_finite_warnings(const std::vector<GenerationStats>& stats, const Subdivision& subdivision);
 
 class StatsSink final : public Sink {
  public:
@@ -61,7 +56,5 @@ class StatsSink final : public Sink {
 
 // The seed's allNodes grows by this much when a face of `size` corners is replaced.
 std::uint64_t nodes_created(const Subdivision& subdivision, int size, Unmatched unmatched);
-
-std::string format_stats(const std::vector<GenerationStats>& stats);
 
 }  // namespace anygeo

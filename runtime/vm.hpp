@@ -4,7 +4,7 @@
 
 #include <vector>
 
-#include "compiler/bytecode.hpp"
+#include "program/bytecode.hpp"
 #include "runtime/expander.hpp"
 
 namespace anygeo {

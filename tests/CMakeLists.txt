@@ -19,7 +19,7 @@ add_executable(anygeo_tests
   exporters_test.cpp
   fuzz_replay_test.cpp
 )
-target_link_libraries(anygeo_tests PRIVATE anygeo_core anygeo_hand_kernel anygeo_fuzz_targets GTest::gtest_main)
+target_link_libraries(anygeo_tests PRIVATE anygeo_cli anygeo_hand_kernel anygeo_fuzz_targets GTest::gtest_main)
 target_compile_definitions(anygeo_tests PRIVATE
   ANYGEO_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   ANYGEO_RUN="$<TARGET_FILE:anygeo-run>")

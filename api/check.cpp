@@ -1,19 +1,19 @@
-#include "cli/check.hpp"
-
+// `--check`: a rule file's `expect` blocks verified, as a test runner would. A rule block runs its
+// rule once on a regular polygon of its size, straight through one stage (no scheduler); the
+// generation blocks share one run to the deepest generation they name.
 #include <cmath>
 #include <numbers>
 
 #include <fmt/format.h>
 
-#include "compiler/diagnostics.hpp"
+#include "api/run_subdivision.hpp"
 #include "io/scene.hpp"
-#include "runtime/face_counts.hpp"
-#include "runtime/scheduler.hpp"
+#include "runtime/face_geometry.hpp"
 #include "runtime/sink_pair.hpp"
-#include "runtime/stats.hpp"
+#include "runtime/stage_runner.hpp"
 #include "runtime/vm.hpp"
 
-namespace anygeo::cli {
+namespace anygeo {
 namespace {
 
 // Children's areas may differ from their parent's by float32 rounding, nothing more.
@@ -29,17 +29,6 @@ Face regular_polygon(int size) {
     face.push_back({static_cast<float>(radius * std::cos(angle)), static_cast<float>(radius * std::sin(angle)), 0.0f});
   }
   return face;
-}
-
-// The shoelace formula over the face's projection on the xy plane: positive counter-clockwise.
-double signed_area_xy(const std::array<float, 3>* corners, std::size_t size) {
-  double twice = 0;
-  for (std::size_t i = 0; i < size; ++i) {
-    const auto& a = corners[i];
-    const auto& b = corners[(i + 1) % size];
-    twice += static_cast<double>(a[0]) * b[1] - static_cast<double>(b[0]) * a[1];
-  }
-  return twice / 2;
 }
 
 std::string describe(const Expectation& e) {
@@ -59,11 +48,9 @@ class Verdict {
  public:
   explicit Verdict(const Expectation& e) : expectation_(e), diagnostics_(e.source) {}
   void fail(SourcePos pos, std::string message) { diagnostics_.error(pos, std::move(message)); }
-  bool passed() const { return !diagnostics_.has_errors(); }
 
-  void print(const std::string& label) const {
-    fmt::print("  {:<4}  {}: {}\n", passed() ? "ok" : "FAIL", label, describe(expectation_));
-    if (!passed()) fmt::print("{}", diagnostics_.format());
+  ExpectationResult result(std::string label) const {
+    return {std::move(label), describe(expectation_), diagnostics_.records(), diagnostics_.format()};
   }
 
   // Counts of faces by size, of all faces and of nodes, against what was made.
@@ -116,74 +103,76 @@ void check_tiling(const Expectation& e, const Face& parent, const Scene& childre
                                        total / parent_area, total < parent_area ? "leave gaps in" : "overlap"));
 }
 
-bool check_rule(const Subdivision& subdivision, const Expectation& e, int threads) {
+// One application of the rule, on one face: a stage of one generation, no scheduler.
+ExpectationResult check_rule(const Subdivision& subdivision, const Expectation& e) {
   const RuleProgram& rule = subdivision.rules[e.rule];
-  Subdivision once = subdivision;
-  once.start = {regular_polygon(rule.size)};
-  Scheduler scheduler(once, [&] { return std::make_unique<Vm>(once); }, RunOptions{1, Unmatched::keep, threads});
-  StatsSink stats(once, 1, Unmatched::keep, false);
+  const LooseFace parent{regular_polygon(rule.size)};
+  StageRunner runner(subdivision, std::make_unique<Vm>(subdivision), Unmatched::keep, 1);
+  StatsSink stats(subdivision, 1, Unmatched::keep, false);
   SceneSink scene(1);
   SinkPair both(stats, &scene);
-  scheduler.run(both);
-  const auto generations = stats.results(scheduler.seconds_per_generation());
+  runner.run(parent, 0, 1, both, true);
+  const GenerationStats children = stats.results({}).back();
 
   Verdict verdict(e);
-  verdict.compare(fmt::format("rule {}", rule.name), generations[1].faces_by_size,
+  verdict.compare(fmt::format("rule {}", rule.name), children.faces_by_size,
                   static_cast<std::uint64_t>(rule.nodes_per_application), " per application");
-  if (generations[1].non_finite)
+  if (children.non_finite)
     verdict.fail(e.pos, fmt::format("rule {} makes {} faces with NaN or infinite coordinates on a regular {}", rule.name,
-                                    generations[1].non_finite, size_name(rule.size, 1)));
-  if (e.tiles) check_tiling(e, once.start[0], scene.scene(), verdict);
-  verdict.print(fmt::format("rule {} ({})", rule.name, rule.source_name));
-  return verdict.passed();
-}
-
-int run_checks(const Subdivision& subdivision, std::uint64_t max_faces, int threads) {
-  int last = 0;
-  for (const Expectation& e : subdivision.expectations)
-    if (e.rule < 0) last = std::max(last, e.generation);
-  const auto predicted = predict_counts(subdivision, last, Unmatched::keep);
-  for (int g = 0; g <= last; ++g)
-    if (predicted[g].overflow || predicted[g].faces > max_faces) {
-      fmt::print(stderr, "anygeo-run: generation {} has {} faces, more than --max-faces {}; raise it to check it\n", g,
-                 predicted[g].overflow ? std::string("more than 2^128") : to_string(predicted[g].faces, true), max_faces);
-      return 1;
-    }
-
-  int passed = 0, failed = 0;
-  for (const Expectation& e : subdivision.expectations)
-    if (e.rule >= 0) (check_rule(subdivision, e, threads) ? passed : failed)++;
-
-  Scheduler scheduler(subdivision, [&] { return std::make_unique<Vm>(subdivision); },
-                      RunOptions{last, Unmatched::keep, threads});
-  StatsSink stats(subdivision, last, Unmatched::keep, false);
-  scheduler.run(stats);
-  const auto generations = stats.results(scheduler.seconds_per_generation());
-  for (const Expectation& e : subdivision.expectations) {
-    if (e.rule >= 0) continue;
-    Verdict verdict(e);
-    const GenerationStats& g = generations[e.generation];
-    verdict.compare(fmt::format("generation {}", e.generation), g.faces_by_size, g.all_nodes, " (the seed's allNodes)");
-    if (g.non_finite)
-      verdict.fail(e.pos, fmt::format("generation {} has {} faces with NaN or infinite coordinates", e.generation,
-                                      g.non_finite));
-    verdict.print(fmt::format("generation {}", e.generation));
-    (verdict.passed() ? passed : failed)++;
-  }
-  fmt::print("{}: {} expectation{}, {} passed, {} failed\n", subdivision.source_name, passed + failed,
-             passed + failed == 1 ? "" : "s", passed, failed);
-  return failed ? 1 : 0;
+                                    children.non_finite, size_name(rule.size, 1)));
+  if (e.tiles) check_tiling(e, parent.corners, scene.scene(), verdict);
+  return verdict.result(fmt::format("rule {} ({})", rule.name, rule.source_name));
 }
 
 }  // namespace
 
-int check_expectations(const Subdivision& subdivision, std::uint64_t max_faces, int threads) {
-  fmt::print("{}\n", subdivision.source_name);
-  if (subdivision.expectations.empty()) {
-    fmt::print("  the file expects nothing: add 'expect rule NAME {{ ... }}' or 'expect generation N {{ ... }}'\n");
-    return 1;
-  }
-  return run_checks(subdivision, max_faces, threads);
+std::size_t CheckReport::passed() const {
+  std::size_t n = 0;
+  for (const ExpectationResult& r : results) n += r.passed();
+  return n;
 }
 
-}  // namespace anygeo::cli
+std::size_t CheckReport::failed() const { return results.size() - passed(); }
+
+std::string CheckReport::text(const std::string& file) const {
+  std::string out = fmt::format("{}\n", file);
+  if (results.empty())
+    return out + "  the file expects nothing: add 'expect rule NAME { ... }' or 'expect generation N { ... }'\n";
+  for (const ExpectationResult& r : results)
+    out += fmt::format("  {:<4}  {}: {}\n{}", r.passed() ? "ok" : "FAIL", r.label, r.expected, r.failures_text);
+  return out + fmt::format("{}: {} expectation{}, {} passed, {} failed\n", file, results.size(),
+                           results.size() == 1 ? "" : "s", passed(), failed());
+}
+
+CheckReport check_expectations(const Program& program, std::uint64_t max_faces, int threads) {
+  const Subdivision& subdivision = program.subdivision();
+  RunSettings settings;
+  settings.threads = threads;
+  settings.max_faces = max_faces;
+  settings.measure = false;
+  for (const Expectation& e : subdivision.expectations)
+    if (e.rule < 0) settings.generations = std::max(settings.generations, e.generation);
+  for (int g = 0; g <= settings.generations; ++g) {
+    RunSettings up_to = settings;
+    up_to.generations = g;
+    checked_faces(program, up_to);
+  }
+
+  CheckReport report;
+  for (const Expectation& e : subdivision.expectations)
+    if (e.rule >= 0) report.results.push_back(check_rule(subdivision, e));
+  const RunReport run = anygeo::run(program, settings);
+  for (const Expectation& e : subdivision.expectations) {
+    if (e.rule >= 0) continue;
+    Verdict verdict(e);
+    const GenerationStats& g = run.generations[e.generation];
+    verdict.compare(fmt::format("generation {}", e.generation), g.faces_by_size, g.all_nodes, " (the seed's allNodes)");
+    if (g.non_finite)
+      verdict.fail(e.pos, fmt::format("generation {} has {} faces with NaN or infinite coordinates", e.generation,
+                                      g.non_finite));
+    report.results.push_back(verdict.result(fmt::format("generation {}", e.generation)));
+  }
+  return report;
+}
+
+}  // namespace anygeo

@@ -7,10 +7,11 @@
 #include <string>
 #include <vector>
 
-#include "compiler/expectations.hpp"
-#include "compiler/limits.hpp"
-#include "compiler/opcodes.hpp"
-#include "compiler/source.hpp"
+#include "program/expectation.hpp"
+#include "program/face.hpp"
+#include "program/limits.hpp"
+#include "program/opcodes.hpp"
+#include "program/source.hpp"
 
 namespace anygeo {
 
@@ -41,8 +42,6 @@ struct RuleProgram {
   // node the rule constructs (auxiliary ones included).
   int nodes_per_application = 0;
 };
-
-using Face = std::vector<std::array<float, 3>>;
 
 struct Subdivision {
   std::string source_name;

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cstddef>
+#include <functional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -46,5 +47,9 @@ class Source {
   const Source* importer_ = nullptr;
   SourcePos import_pos_;
 };
+
+// Reads a file that another names (an import, a facade's subdivision); throws std::runtime_error
+// saying why it cannot. Tests and in-memory front ends read from elsewhere than the disk.
+using SourceReader = std::function<Source(const std::string& path)>;
 
 }  // namespace anygeo

@@ -1,4 +1,4 @@
-#include "compiler/source.hpp"
+#include "program/source.hpp"
 
 #include <cerrno>
 #include <cstring>

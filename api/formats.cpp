@@ -1,8 +1,9 @@
-#include "cli/formats.hpp"
+// Output formats, chosen by the file's extension, and what a designer should expect of each.
+#include "api/anygeo.hpp"
 
 #include <stdexcept>
 
-namespace anygeo::cli {
+namespace anygeo {
 
 namespace {
 struct FormatInfo {
@@ -36,4 +37,4 @@ double bytes_per_corner(Format format) {
   return 0;
 }
 
-}  // namespace anygeo::cli
+}  // namespace anygeo

@@ -1,0 +1,231 @@
+// anygeo's public API: everything a front end does with rule files, in one header. The command
+// line, the benchmarks and the fuzz targets include only this (a test holds them to it), and so
+// will the studio and the Python module.
+//
+//   Compilation<Program> c = compile_file("rules/q12_t9_p2_o10.rules");
+//   if (!c.value) { std::fputs(c.text.c_str(), stderr); return 1; }
+//   Writer obj("g6.obj", c.value->rule_names(), 6, WriterSettings{});
+//   RunReport r = run(*c.value, RunSettings{.generations = 6}, &obj.sink());
+//   obj.commit();
+//
+// Compiling gives a program or structured diagnostics (which also render as the command line
+// prints them). Running goes through one pipeline: the start shape (the program's own or a mesh,
+// in world or face frames), the scheduler over the bytecode VM, a face limit checked before any
+// work, progress, cancellation, and statistics gathered beside the caller's sink.
+#pragma once
+
+#include <array>
+#include <atomic>
+#include <cstdint>
+#include <functional>
+#include <limits>
+#include <memory>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "compiler/diagnostics.hpp"
+#include "io/atomic_file.hpp"  // AtomicFile::remove_temporaries_on_signals, for main()
+#include "io/colors.hpp"
+#include "io/mesh_reader.hpp"  // read_mesh: the faces of an OBJ or PLY, for RunSettings::start
+#include "io/mesh_sink.hpp"
+#include "io/number_format.hpp"
+#include "io/picture.hpp"
+#include "io/projection.hpp"
+#include "program/bytecode.hpp"
+#include "program/face_sizes.hpp"
+#include "program/param_override.hpp"
+#include "program/source.hpp"
+#include "runtime/expander.hpp"
+#include "runtime/face_counts.hpp"
+#include "runtime/sink.hpp"
+#include "runtime/stats.hpp"
+
+namespace anygeo {
+
+// ---- Compiling -------------------------------------------------------------------------------
+
+// A rule file compiled. Cheap to copy; it keeps the files it was compiled from (imports too),
+// which its expectations point into.
+class Program {
+ public:
+  const Subdivision& subdivision() const;
+  const std::string& name() const { return subdivision().source_name; }
+  // By rule index: the maker recorded in every face.
+  std::vector<std::string> rule_names() const;
+
+  struct State;
+  explicit Program(std::shared_ptr<const State> state) : state_(std::move(state)) {}
+
+ private:
+  std::shared_ptr<const State> state_;
+};
+
+// A `.facade` file compiled: panels of subdivisions, each with its generation and placement.
+class Facade {
+ public:
+  std::size_t panel_count() const;
+  std::size_t subdivision_count() const;
+  const std::string& name() const;
+  // Every panel's rules in one table, named after their files ("q3_t5.Q3"): the makers in the output.
+  const std::vector<std::string>& rule_names() const;
+
+  struct State;
+  explicit Facade(std::shared_ptr<const State> state) : state_(std::move(state)) {}
+  const State& state() const { return *state_; }
+
+ private:
+  std::shared_ptr<const State> state_;
+};
+
+template <typename T>
+struct Compilation {
+  std::optional<T> value;                    // nothing when any error was reported
+  std::vector<DiagnosticRecord> diagnostics;  // errors, warnings and their notes, in order
+  std::string text;                           // the same, as printed: file:line:col, the line, a caret
+  std::size_t errors = 0;
+};
+
+// Throws std::runtime_error when the file cannot be read at all; everything wrong inside it is a
+// diagnostic. Imports are read relative to the importing file, through `read` where given.
+Compilation<Program> compile_file(const std::string& path, const std::vector<ParamOverride>& defines = {});
+Compilation<Program> compile_text(const std::string& name, std::string text,
+                                  const std::vector<ParamOverride>& defines = {},
+                                  const SourceReader& read = Source::read_file);
+Compilation<Facade> compile_facade_file(const std::string& path, const std::vector<ParamOverride>& defines = {});
+Compilation<Facade> compile_facade_text(const std::string& name, std::string text,
+                                        const std::vector<ParamOverride>& defines = {},
+                                        const SourceReader& read = Source::read_file);
+bool is_facade_file(const std::string& path);
+
+// `--dump`: each rule's bytecode, as `luac -l` prints it.
+std::string disassemble(const Program& program);
+
+// ---- Running ---------------------------------------------------------------------------------
+
+// Where the start faces are subdivided: in world coordinates (the seed's z is the relief), each in
+// its own frame (relief along the face's normal), or in one frame whose z runs along a direction.
+enum class StartFrame { world, face, direction };
+
+// Face batches are applied a rule by an expander: the bytecode VM unless a caller (a benchmark's
+// hand-written kernel) brings its own.
+using KernelFactory = std::function<std::unique_ptr<Expander>(const Subdivision&)>;
+
+struct RunSettings {
+  int generations = 0;
+  Unmatched unmatched = Unmatched::keep;
+  int threads = 0;  // 0: all cores
+  int units_per_task = 1;
+  // A run whose last generation would hold more faces is refused before any work (FaceLimitError).
+  std::uint64_t max_faces = std::numeric_limits<std::uint64_t>::max();
+  bool measure = true;  // the statistics include the seed's area, perimeter and jaggedness
+  std::optional<std::vector<Face>> start;  // instead of the program's start shape (a mesh's faces)
+  StartFrame frame = StartFrame::world;
+  std::array<double, 3> direction{0, 0, 1};  // for StartFrame::direction
+  // Called from one thread with the faces of the last generation delivered so far, and the total.
+  std::function<void(std::uint64_t done, std::uint64_t total)> progress;
+  // Set from any thread to stop the run; it then stops within a task (a few milliseconds).
+  const std::atomic<bool>* cancel = nullptr;
+  KernelFactory kernel;
+};
+
+struct RunReport {
+  std::vector<GenerationStats> generations;  // 0 .. the last, with the processor time per generation
+  double seconds = 0;                         // wall clock
+  bool cancelled = false;                     // the sink then holds part of the run: do not commit it
+};
+
+class FaceLimitError : public std::runtime_error {
+ public:
+  FaceLimitError(std::string subject, Count faces, std::uint64_t limit);
+  std::string subject;  // "generation 10", "the facade"
+  Count faces;          // ~Count(0): more than 2^128
+  std::uint64_t limit;
+};
+
+// Faces by size of every generation up to `generations`, exactly, without running.
+std::vector<PredictedCounts> predict(const Program& program, const RunSettings& settings);
+// The face limit, the one guard of every run: the last generation's faces, or FaceLimitError past
+// settings.max_faces (std::runtime_error past kMaxRunGenerations). run() applies it before any
+// work; a front end calls it to refuse before it opens a file.
+Count checked_faces(const Program& program, const RunSettings& settings);
+// Runs the program into `output` (none: statistics only). Throws FaceLimitError, or
+// std::runtime_error for a start mesh that cannot be read or a generation past kMaxRunGenerations.
+RunReport run(const Program& program, const RunSettings& settings, Sink* output = nullptr);
+
+struct FacadeReport {
+  std::array<std::uint64_t, kMaxFaceSize + 1> faces_by_size{};  // of every panel's last generation
+  std::uint64_t faces = 0;
+  double seconds = 0;
+  bool cancelled = false;
+};
+// The facade's faces, each panel at its own generation; FaceLimitError past settings.max_faces.
+Count checked_faces(const Facade& facade, const RunSettings& settings);
+// Each panel in turn, its faces placed in the world and labelled as the last panel generation, so
+// that one file holds them all. `generations`, `start` and `frame` of the settings do not apply.
+FacadeReport run(const Facade& facade, const RunSettings& settings, Sink* output = nullptr);
+// The generation a facade's output is labelled with: its deepest panel's.
+int facade_generation(const Facade& facade);
+
+// ---- Writing ---------------------------------------------------------------------------------
+
+enum class Format { none, obj, ply, dxf, glb, svg, png };
+// By the file's extension; throws std::runtime_error, listing the formats, for one it does not know.
+Format format_of(const std::string& path);
+const char* format_name(Format format);
+// Bytes per corner of Subdivision 43 at generation 5 to 10, measured: enough to say "about".
+double bytes_per_corner(Format format);
+
+struct WriterSettings {
+  Weld weld = Weld::unit;
+  ColorBy color_by = ColorBy::size;
+  View view{25, 30, false};
+  PictureStyle picture;  // its title heads pictures
+  bool outlines = true;  // DXF's LINE entities
+  std::string comment;   // OBJ and PLY
+};
+
+// The file of one generation, whatever its format: opened at once (an unwritable path fails before
+// any work), fed as a sink, then committed (written whole, or not at all).
+class Writer {
+ public:
+  Writer(const std::string& path, std::vector<std::string> rule_names, int generation, WriterSettings settings);
+  ~Writer();
+  Sink& sink();
+  void commit();
+  // "wrote g6.obj: 33560 faces, 78569 vertices"
+  std::string summary() const;
+
+ private:
+  struct State;
+  std::unique_ptr<State> state_;
+};
+
+// Generations first..last, each run on its own, drawn side by side into a PNG.
+void write_contact_sheet(const Program& program, const RunSettings& settings, int first, int last,
+                         const std::string& path, const WriterSettings& writer);
+
+// ---- Checking --------------------------------------------------------------------------------
+
+struct ExpectationResult {
+  std::string label;                       // "rule Q12 (lib/q12.rules)", "generation 2"
+  std::string expected;                    // "4 triangles, 1 octagon, 12 nodes, tiles"
+  std::vector<DiagnosticRecord> failures;  // each at the count it belies
+  std::string failures_text;               // the same, as printed
+  bool passed() const { return failures.empty(); }
+};
+
+struct CheckReport {
+  std::vector<ExpectationResult> results;  // rule blocks, then generation blocks
+  std::size_t passed() const;
+  std::size_t failed() const;
+  // As `--check` prints it: a line per block, the failures under it, then the tally.
+  std::string text(const std::string& file) const;
+};
+
+// Verifies the program's `expect` blocks: each rule block on one regular polygon, the generation
+// blocks in one run. Throws FaceLimitError when a generation they name exceeds `max_faces`.
+CheckReport check_expectations(const Program& program, std::uint64_t max_faces, int threads = 0);
+
+}  // namespace anygeo

@@ -1,0 +1,64 @@
+// Compiling rule files and facades into programs, with their diagnostics as data and as text.
+#include "api/program_state.hpp"
+#include "compiler/compiler.hpp"
+#include "compiler/disassembler.hpp"
+
+namespace anygeo {
+
+const Subdivision& Program::subdivision() const { return state_->subdivision; }
+
+std::vector<std::string> Program::rule_names() const {
+  std::vector<std::string> names;
+  for (const RuleProgram& r : subdivision().rules) names.push_back(r.name);
+  return names;
+}
+
+std::size_t Facade::panel_count() const { return state_->plan.panels.size(); }
+std::size_t Facade::subdivision_count() const { return state_->plan.subdivisions.size(); }
+const std::string& Facade::name() const { return state_->source.name(); }
+const std::vector<std::string>& Facade::rule_names() const { return state_->rule_names; }
+
+template <typename T>
+static Compilation<T> finish(const Diagnostics& diagnostics, std::optional<T> value) {
+  return {diagnostics.has_errors() ? std::nullopt : std::move(value), diagnostics.records(), diagnostics.format(),
+          diagnostics.error_count()};
+}
+
+Compilation<Program> compile_text(const std::string& name, std::string text, const std::vector<ParamOverride>& defines,
+                                  const SourceReader& read) {
+  auto state = std::make_shared<Program::State>(Source(name, std::move(text)));
+  std::optional<Subdivision> compiled = compile(state->source, defines, state->diagnostics, read);
+  if (compiled) state->subdivision = std::move(*compiled);
+  const bool ok = compiled.has_value();
+  return finish(state->diagnostics, ok ? std::optional<Program>(Program(state)) : std::nullopt);
+}
+
+Compilation<Program> compile_file(const std::string& path, const std::vector<ParamOverride>& defines) {
+  Source source = Source::read_file(path);
+  return compile_text(source.name(), source.text(), defines);
+}
+
+Compilation<Facade> compile_facade_text(const std::string& name, std::string text,
+                                        const std::vector<ParamOverride>& defines, const SourceReader& read) {
+  auto state = std::make_shared<Facade::State>(Source(name, std::move(text)));
+  std::optional<FacadePlan> plan = compile_facade(state->source, defines, state->diagnostics, read_mesh, read);
+  if (!plan) return finish<Facade>(state->diagnostics, std::nullopt);
+  state->plan = std::move(*plan);
+  for (std::size_t i = 0; i < state->plan.subdivisions.size(); ++i) {
+    state->rule_offsets.push_back(static_cast<std::uint32_t>(state->rule_names.size()));
+    for (const RuleProgram& r : state->plan.subdivisions[i]->rules)
+      state->rule_names.push_back(state->plan.subdivision_names[i] + "." + r.name);
+  }
+  return finish(state->diagnostics, std::optional<Facade>(Facade(state)));
+}
+
+Compilation<Facade> compile_facade_file(const std::string& path, const std::vector<ParamOverride>& defines) {
+  Source source = Source::read_file(path);
+  return compile_facade_text(source.name(), source.text(), defines);
+}
+
+bool is_facade_file(const std::string& path) { return path.ends_with(".facade") && path.size() > 7; }
+
+std::string disassemble(const Program& program) { return disassemble(program.subdivision()); }
+
+}  // namespace anygeo

@@ -1,0 +1,26 @@
+// What a Program and a Facade hold: the files they were compiled from, kept where their
+// expectations and diagnostics point, and what the compiler made of them. Private to api/.
+#pragma once
+
+#include "api/anygeo.hpp"
+#include "compiler/facade.hpp"
+
+namespace anygeo {
+
+struct Program::State {
+  explicit State(Source s) : source(std::move(s)) {}
+  Source source;
+  Diagnostics diagnostics{&source};  // also keeps the imported files
+  Subdivision subdivision;
+};
+
+struct Facade::State {
+  explicit State(Source s) : source(std::move(s)) {}
+  Source source;
+  Diagnostics diagnostics{&source};
+  FacadePlan plan;
+  std::vector<std::string> rule_names;
+  std::vector<std::uint32_t> rule_offsets;  // by subdivision: where its rules start in rule_names
+};
+
+}  // namespace anygeo

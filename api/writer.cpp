@@ -1,0 +1,106 @@
+// The writers behind one interface: a mesh file (OBJ, PLY) or DXF streamed as the faces come, or
+// a scene held whole for pictures (PNG, SVG) and glTF; and contact sheets of several generations.
+#include <fmt/format.h>
+
+#include "api/run_subdivision.hpp"
+#include "io/atomic_file.hpp"
+#include "io/dxf_sink.hpp"
+#include "io/gltf_writer.hpp"
+#include "io/scene.hpp"
+#include "io/svg_writer.hpp"
+
+namespace anygeo {
+
+struct Writer::State {
+  std::string path;
+  Format format;
+  std::vector<std::string> rule_names;
+  WriterSettings settings;
+  Subdivision rules;  // the writers take their makers' names from a rule table
+  AtomicFile file;
+  std::unique_ptr<MeshSink> mesh;
+  std::unique_ptr<DxfSink> dxf;
+  std::unique_ptr<SceneSink> scene;
+  Sink* sink = nullptr;
+};
+
+static Subdivision rule_table(const std::vector<std::string>& names) {
+  Subdivision table;
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    table.rules.emplace_back();
+    table.rules.back().name = names[i];
+    table.rules.back().id = static_cast<std::uint32_t>(i);
+  }
+  return table;
+}
+
+Writer::Writer(const std::string& path, std::vector<std::string> rule_names, int generation, WriterSettings settings)
+    : state_(new State{path, format_of(path), std::move(rule_names), std::move(settings), {}, AtomicFile(path), {}, {}, {},
+                       nullptr}) {
+  State& s = *state_;
+  s.rules = rule_table(s.rule_names);
+  if (s.format == Format::obj || s.format == Format::ply) {
+    MeshInfo info{generation, s.settings.weld, s.settings.comment, s.rule_names};
+    s.mesh = s.format == Format::obj ? make_obj_sink(s.file, info) : make_ply_sink(s.file, info);
+    s.sink = s.mesh.get();
+  } else if (s.format == Format::dxf) {
+    s.dxf = std::make_unique<DxfSink>(s.file, s.rules, generation, s.settings.outlines);
+    s.sink = s.dxf.get();
+  } else {
+    s.scene = std::make_unique<SceneSink>(generation, needs_measures(s.settings.color_by));
+    s.sink = s.scene.get();
+  }
+}
+
+Writer::~Writer() = default;
+
+Sink& Writer::sink() { return *state_->sink; }
+
+void Writer::commit() {
+  State& s = *state_;
+  if (s.mesh) s.mesh->close();
+  if (s.dxf) s.dxf->close();
+  if (s.scene) {
+    const Scene& scene = s.scene->scene();
+    const Coloring coloring(s.settings.color_by, scene, s.rules);
+    if (s.format == Format::png) write_png(scene, coloring, s.settings.view, s.settings.picture, s.file);
+    if (s.format == Format::svg) write_svg(scene, coloring, s.settings.picture, s.file);
+    if (s.format == Format::glb) write_glb(scene, coloring, s.rules, s.file);
+  }
+  s.file.commit();
+}
+
+std::string Writer::summary() const {
+  const State& s = *state_;
+  if (s.mesh) return fmt::format("wrote {}: {} faces, {} vertices", s.path, s.mesh->face_count(), s.mesh->vertex_count());
+  if (s.dxf)
+    return fmt::format("wrote {}: {} 3DFACE and {} LINE entities", s.path, s.dxf->face_entities(), s.dxf->line_entities());
+  return fmt::format("wrote {}: {} faces", s.path, s.scene->scene().face_count());
+}
+
+void write_contact_sheet(const Program& program, const RunSettings& settings, int first, int last,
+                         const std::string& path, const WriterSettings& writer) {
+  if (format_of(path) != Format::png) throw std::runtime_error("a contact sheet is a PNG: " + path);
+  for (int g = first; g <= last; ++g) {
+    RunSettings one = settings;
+    one.generations = g;
+    checked_faces(program, one);
+  }
+  AtomicFile file(path);
+  const Subdivision rules = rule_table(program.rule_names());
+  std::vector<std::unique_ptr<SceneSink>> scenes;
+  std::vector<std::unique_ptr<Coloring>> colorings;
+  std::vector<SheetTile> tiles;
+  for (int g = first; g <= last; ++g) {
+    RunSettings one = settings;
+    one.generations = g;
+    scenes.push_back(std::make_unique<SceneSink>(g, needs_measures(writer.color_by)));
+    run(program, one, scenes.back().get());
+    colorings.push_back(std::make_unique<Coloring>(writer.color_by, scenes.back()->scene(), rules));
+    tiles.push_back({&scenes.back()->scene(), colorings.back().get()});
+  }
+  write_contact_sheet(tiles, writer.view, writer.picture, file);
+  file.commit();
+}
+
+}  // namespace anygeo

@@ -1,0 +1,50 @@
+#include "cli/report.hpp"
+
+#include <cstdio>
+
+namespace anygeo::cli {
+
+std::string non_finite_warnings(const std::vector<GenerationStats>& stats, const std::vector<std::string>& rule_names) {
+  std::string out;
+  for (std::size_t g = 0; g < stats.size(); ++g) {
+    if (!stats[g].non_finite) continue;
+    std::string makers;
+    for (std::size_t m = 0; m < stats[g].non_finite_by_maker.size(); ++m) {
+      if (!stats[g].non_finite_by_maker[m]) continue;
+      const std::string name = m == kMaxFaceSize + 1 ? "the start shape" : "rule " + rule_names[m];
+      makers += fmt::format("{}{} ({})", makers.empty() ? "" : ", ", name, stats[g].non_finite_by_maker[m]);
+    }
+    out += fmt::format("warning: generation {}: {} face{} with NaN or infinite coordinates, made by {}\n", g,
+                       stats[g].non_finite, stats[g].non_finite == 1 ? "" : "s", makers);
+  }
+  return out;
+}
+
+std::string format_stats(const std::vector<GenerationStats>& stats) {
+  std::vector<int> sizes;
+  for (int size = 0; size <= kMaxFaceSize; ++size)
+    for (const GenerationStats& s : stats)
+      if (s.faces_by_size[size]) {
+        sizes.push_back(size);
+        break;
+      }
+  std::string out = fmt::format("{:>3} {:>12}", "g", "faces");
+  for (int size : sizes) out += fmt::format(" {:>11}", size_abbreviation(size));
+  out += fmt::format(" {:>13} {:>13} {:>11} {:>11} {:>11} {:>11} {:>11} {:>11} {:>9}\n", "corners", "allNodes",
+                     "area.min", "area.max", "perim.min", "perim.max", "jagged.min", "jagged.max", "cpu ms");
+  for (std::size_t g = 0; g < stats.size(); ++g) {
+    const GenerationStats& s = stats[g];
+    out += fmt::format("{:>3} {:>12}", g, s.faces);
+    for (int size : sizes) out += fmt::format(" {:>11}", s.faces_by_size[size]);
+    out += fmt::format(" {:>13} {:>13} {:>11.5g} {:>11.5g} {:>11.5g} {:>11.5g} {:>11.5g} {:>11.5g} {:>9.2f}\n",
+                       s.corners, s.all_nodes, s.min_area, s.max_area, s.min_perimeter, s.max_perimeter,
+                       s.min_jaggedness, s.max_jaggedness, s.seconds * 1e3);
+  }
+  return out;
+}
+
+void print_error_count(std::size_t errors, const std::string& file) {
+  fmt::print(stderr, "{} error{} in {}\n", errors, errors == 1 ? "" : "s", file);
+}
+
+}  // namespace anygeo::cli

@@ -1,0 +1,37 @@
+// What anygeo-run prints for people: the statistics table, counts by size ("4 triangles,
+// 1 octagon"), warnings about non-finite faces and the closing error count.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "api/anygeo.hpp"
+
+namespace anygeo::cli {
+
+// "4 triangles, 1 octagon" from counts indexed by size (64- or 128-bit).
+template <typename Counts>
+std::string faces_by_size(const Counts& counts, bool grouped = false) {
+  std::string out;
+  for (int size = 0; size <= kMaxFaceSize; ++size) {
+    if (!counts[size]) continue;
+    out += fmt::format("{}{} {}", out.empty() ? "" : ", ", to_string(counts[size], grouped),
+                       size_name(size, static_cast<std::uint64_t>(counts[size])));
+  }
+  return out;
+}
+
+// `--stats`: a row per generation, a column per size that occurs, then the seed's measures.
+std::string format_stats(const std::vector<GenerationStats>& stats);
+
+// "generation 5: 12 faces with NaN or infinite coordinates, made by R1", one line per generation
+// that has any; empty when none do.
+std::string non_finite_warnings(const std::vector<GenerationStats>& stats, const std::vector<std::string>& rule_names);
+
+// "3 errors in file.rules", after the diagnostics themselves.
+void print_error_count(std::size_t errors, const std::string& file);
+
+}  // namespace anygeo::cli

@@ -1,0 +1,53 @@
+#include "cli/run_settings.hpp"
+
+#include <fmt/format.h>
+
+namespace anygeo::cli {
+
+RunSettings run_settings(const Options& o) {
+  RunSettings s;
+  s.generations = o.generations;
+  s.unmatched = o.unmatched;
+  s.threads = o.threads;
+  s.units_per_task = o.units_per_task;
+  if (!o.start_mesh.empty()) s.start = read_mesh(o.start_mesh);
+  if (o.relief && !o.face_frames) {
+    s.frame = StartFrame::direction;
+    s.direction = *o.relief;
+  } else if (o.face_frames) {
+    s.frame = StartFrame::face;
+  }
+  return s;
+}
+
+RunSettings limited(RunSettings settings, const Options& o) {
+  settings.max_faces = o.max_faces;
+  return settings;
+}
+
+WriterSettings writer_settings(const Options& o, int generation, std::string title) {
+  WriterSettings w;
+  w.weld = o.weld;
+  w.color_by = parse_color_by(o.color_by);
+  w.view = o.view;
+  w.picture = o.picture;
+  w.picture.title = std::move(title);
+  w.outlines = o.outlines;
+  w.comment = fmt::format("anygeo {} generation {}", o.rule_file, generation);
+  return w;
+}
+
+bool within_face_limit(const Options& o, const std::string& purpose, const std::function<void()>& attempt,
+                       const std::string& detail) {
+  try {
+    attempt();
+    return true;
+  } catch (const FaceLimitError& e) {
+    fmt::print(stderr, "anygeo-run: {} has {} faces, more than --max-faces {}{}; raise it to {}\n", e.subject,
+               e.faces == ~Count(0) ? std::string("more than 2^128") : to_string(e.faces, true), o.max_faces, detail,
+               purpose);
+    return false;
+  }
+}
+
+}  // namespace anygeo::cli
