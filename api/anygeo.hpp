@@ -96,8 +96,12 @@ Compilation<Program> compile_text(const std::string& name, std::string text,
 Compilation<Facade> compile_facade_file(const std::string& path, const std::vector<ParamOverride>& defines = {});
 Compilation<Facade> compile_facade_text(const std::string& name, std::string text,
                                         const std::vector<ParamOverride>& defines = {},
-                                        const SourceReader& read = Source::read_file);
+                                        const SourceReader& read = Source::read_file,
+                                        const MeshReader& meshes = read_mesh);
 bool is_facade_file(const std::string& path);
+
+// A program from a subdivision made or changed in code (a test's, a generator's).
+Program make_program(Subdivision subdivision);
 
 // `--dump`: each rule's bytecode, as `luac -l` prints it.
 std::string disassemble(const Program& program);
@@ -119,7 +123,11 @@ struct RunSettings {
   int units_per_task = 1;
   // A run whose last generation would hold more faces is refused before any work (FaceLimitError).
   std::uint64_t max_faces = std::numeric_limits<std::uint64_t>::max();
-  bool measure = true;  // the statistics include the seed's area, perimeter and jaggedness
+  // Statistics are gathered beside the output (RunReport::generations): counts by size always,
+  // the seed's area, perimeter and jaggedness when `measure`. A benchmark timing only the rules
+  // turns them off and brings a sink of its own.
+  bool statistics = true;
+  bool measure = true;
   std::optional<std::vector<Face>> start;  // instead of the program's start shape (a mesh's faces)
   StartFrame frame = StartFrame::world;
   std::array<double, 3> direction{0, 0, 1};  // for StartFrame::direction
@@ -131,7 +139,8 @@ struct RunSettings {
 };
 
 struct RunReport {
-  std::vector<GenerationStats> generations;  // 0 .. the last, with the processor time per generation
+  std::vector<GenerationStats> generations;  // 0 .. the last, with the processor time per generation; none
+                                              // without RunSettings::statistics
   double seconds = 0;                         // wall clock
   bool cancelled = false;                     // the sink then holds part of the run: do not commit it
 };
@@ -151,8 +160,23 @@ std::vector<PredictedCounts> predict(const Program& program, const RunSettings& 
 // work; a front end calls it to refuse before it opens a file.
 Count checked_faces(const Program& program, const RunSettings& settings);
 // Runs the program into `output` (none: statistics only). Throws FaceLimitError, or
-// std::runtime_error for a start mesh that cannot be read or a generation past kMaxRunGenerations.
+// std::runtime_error for a generation past kMaxRunGenerations.
 RunReport run(const Program& program, const RunSettings& settings, Sink* output = nullptr);
+
+// The same run, again and again, keeping its buffers between runs (fresh memory pages are slow):
+// for a live view that redraws, or a benchmark. The face limit is checked once, here.
+class Runner {
+ public:
+  Runner(const Program& program, RunSettings settings);
+  ~Runner();
+  RunReport run(Sink* output = nullptr);
+  Count faces() const;  // of the last generation
+
+  struct State;
+
+ private:
+  std::unique_ptr<State> state_;
+};
 
 struct FacadeReport {
   std::array<std::uint64_t, kMaxFaceSize + 1> faces_by_size{};  // of every panel's last generation

@@ -6,7 +6,7 @@
 
 #include <fmt/format.h>
 
-#include "api/run_subdivision.hpp"
+#include "api/runner_state.hpp"
 #include "io/scene.hpp"
 #include "runtime/face_geometry.hpp"
 #include "runtime/sink_pair.hpp"

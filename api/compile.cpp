@@ -39,9 +39,10 @@ Compilation<Program> compile_file(const std::string& path, const std::vector<Par
 }
 
 Compilation<Facade> compile_facade_text(const std::string& name, std::string text,
-                                        const std::vector<ParamOverride>& defines, const SourceReader& read) {
+                                        const std::vector<ParamOverride>& defines, const SourceReader& read,
+                                        const MeshReader& meshes) {
   auto state = std::make_shared<Facade::State>(Source(name, std::move(text)));
-  std::optional<FacadePlan> plan = compile_facade(state->source, defines, state->diagnostics, read_mesh, read);
+  std::optional<FacadePlan> plan = compile_facade(state->source, defines, state->diagnostics, meshes, read);
   if (!plan) return finish<Facade>(state->diagnostics, std::nullopt);
   state->plan = std::move(*plan);
   for (std::size_t i = 0; i < state->plan.subdivisions.size(); ++i) {
@@ -58,6 +59,12 @@ Compilation<Facade> compile_facade_file(const std::string& path, const std::vect
 }
 
 bool is_facade_file(const std::string& path) { return path.ends_with(".facade") && path.size() > 7; }
+
+Program make_program(Subdivision subdivision) {
+  auto state = std::make_shared<Program::State>(Source(subdivision.source_name, ""));
+  state->subdivision = std::move(subdivision);
+  return Program(state);
+}
 
 std::string disassemble(const Program& program) { return disassemble(program.subdivision()); }
 

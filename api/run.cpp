@@ -1,7 +1,7 @@
 // The one path from a program to a sink: start faces and their frames, the face limit, the
 // scheduler over the VM (or a caller's kernel), statistics beside the output, progress and
-// cancellation. Rule files, facades, contact sheets and checks all run through run_subdivision.
-#include "api/run_subdivision.hpp"
+// cancellation. Rule files, facades, contact sheets and checks all run through run_state.
+#include "api/runner_state.hpp"
 
 #include <fmt/format.h>
 
@@ -67,32 +67,53 @@ FaceLimitError::FaceLimitError(std::string subject, Count faces, std::uint64_t l
       faces(faces),
       limit(limit) {}
 
-RunReport run_subdivision(const Subdivision& subdivision, const RunSettings& settings, const Destination& destination,
-                          Count total) {
-  Scheduler scheduler(subdivision, expanders(subdivision, settings.kernel),
-                      RunOptions{settings.generations, settings.unmatched, settings.threads, settings.units_per_task,
-                                 settings.cancel});
-  StatsSink stats(subdivision, settings.generations, settings.unmatched, settings.measure);
-  Sink* output = destination.output;
+Runner::State::State(Subdivision subdivision_, RunSettings settings_, std::vector<Placement> placements_,
+                     int relabelled_, Renumbering renumbering_)
+    : subdivision(std::move(subdivision_)),
+      settings(std::move(settings_)),
+      placements(std::move(placements_)),
+      relabelled(relabelled_ < 0 ? settings.generations : relabelled_),
+      renumbering(renumbering_) {
+  total = checked_last_generation(subdivision, settings);
+  scheduler = std::make_unique<Scheduler>(subdivision, expanders(subdivision, settings.kernel),
+                                          RunOptions{settings.generations, settings.unmatched, settings.threads,
+                                                     settings.units_per_task, settings.cancel});
+}
+
+RunReport run_state(Runner::State& state, Sink* output) {
+  const RunSettings& settings = state.settings;
+  if (!settings.statistics && !output) throw std::invalid_argument("a run without statistics needs a sink");
+  StatsSink stats(state.subdivision, settings.generations, settings.unmatched, settings.measure);
   std::unique_ptr<PlacingSink> placing;
-  if (output && !destination.placements.empty()) {
-    placing = std::make_unique<PlacingSink>(*output, destination.placements, settings.generations,
-                                            destination.relabelled < 0 ? settings.generations : destination.relabelled,
-                                            destination.renumbering);
+  if (output && !state.placements.empty()) {
+    placing = std::make_unique<PlacingSink>(*output, state.placements, settings.generations, state.relabelled,
+                                            state.renumbering);
     output = placing.get();
   }
   SinkPair sinks(stats, output);
   const auto begin = std::chrono::steady_clock::now();
-  const auto total_faces = static_cast<std::uint64_t>(total);
-  const bool finished = scheduler.run(sinks, [&](std::uint64_t done) {
-    if (settings.progress) settings.progress(done, total_faces);
+  const auto total = static_cast<std::uint64_t>(state.total);
+  const bool finished = state.scheduler->run(settings.statistics ? sinks : *output, [&](std::uint64_t done) {
+    if (settings.progress) settings.progress(done, total);
   });
   RunReport report;
   report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
-  report.generations = stats.results(scheduler.seconds_per_generation());
+  if (settings.statistics) report.generations = stats.results(state.scheduler->seconds_per_generation());
   report.cancelled = !finished;
   return report;
 }
+
+static std::unique_ptr<Runner::State> program_state(const Program& program, RunSettings settings) {
+  Subdivision subdivision = program.subdivision();
+  std::vector<Placement> placements = place_start(subdivision, settings);
+  return std::make_unique<Runner::State>(std::move(subdivision), std::move(settings), std::move(placements), -1,
+                                         Renumbering{});
+}
+
+Runner::Runner(const Program& program, RunSettings settings) : state_(program_state(program, std::move(settings))) {}
+Runner::~Runner() = default;
+RunReport Runner::run(Sink* output) { return run_state(*state_, output); }
+Count Runner::faces() const { return state_->total; }
 
 std::vector<PredictedCounts> predict(const Program& program, const RunSettings& settings) {
   Subdivision subdivision = program.subdivision();
@@ -107,10 +128,7 @@ Count checked_faces(const Program& program, const RunSettings& settings) {
 }
 
 RunReport run(const Program& program, const RunSettings& settings, Sink* output) {
-  Subdivision subdivision = program.subdivision();
-  const std::vector<Placement> placements = place_start(subdivision, settings);
-  const Count total = checked_last_generation(subdivision, settings);
-  return run_subdivision(subdivision, settings, Destination{output, placements}, total);
+  return Runner(program, settings).run(output);
 }
 
 // A panel's subdivision with its start in its own frame, and the placement into the world.
@@ -153,17 +171,17 @@ FacadeReport run(const Facade& facade, const RunSettings& settings, Sink* output
   for (std::size_t i = 0; i < state.plan.panels.size() && !report.cancelled; ++i) {
     const FacadePanel& p = state.plan.panels[i];
     std::vector<Placement> placements;
-    const Subdivision subdivision = panel_run(state, p, placements);
+    Subdivision subdivision = panel_run(state, p, placements);
     RunSettings panel = settings;
+    panel.max_faces = std::numeric_limits<std::uint64_t>::max();
     panel.generations = p.generation;
     panel.measure = false;
     panel.progress = [&](std::uint64_t done, std::uint64_t) {
       if (settings.progress) settings.progress(done_before + done, static_cast<std::uint64_t>(total));
     };
-    const Destination destination{output, placements, last,
-                                  Renumbering{state.rule_offsets[p.subdivision], static_cast<std::int64_t>(i)}};
-    const RunReport r = run_subdivision(subdivision, panel, destination,
-                                        predict_counts(subdivision, p.generation, settings.unmatched).back().faces);
+    Runner::State runner(std::move(subdivision), std::move(panel), std::move(placements), last,
+                         Renumbering{state.rule_offsets[p.subdivision], static_cast<std::int64_t>(i)});
+    const RunReport r = run_state(runner, output);
     const GenerationStats& g = r.generations.back();
     for (int s = 0; s <= kMaxFaceSize; ++s) report.faces_by_size[s] += g.faces_by_size[s];
     report.faces += g.faces;

@@ -2,7 +2,7 @@
 // a scene held whole for pictures (PNG, SVG) and glTF; and contact sheets of several generations.
 #include <fmt/format.h>
 
-#include "api/run_subdivision.hpp"
+#include "api/runner_state.hpp"
 #include "io/atomic_file.hpp"
 #include "io/dxf_sink.hpp"
 #include "io/gltf_writer.hpp"

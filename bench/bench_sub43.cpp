@@ -14,16 +14,8 @@
 #include <utility>
 #include <vector>
 
+#include "api/anygeo.hpp"
 #include "bench/hand_kernel.hpp"
-#include "compiler/compiler.hpp"
-#include "io/atomic_file.hpp"
-#include "io/colors.hpp"
-#include "io/mesh_sink.hpp"
-#include "io/picture.hpp"
-#include "io/scene.hpp"
-#include "runtime/scheduler.hpp"
-#include "runtime/stats.hpp"
-#include "runtime/vm.hpp"
 
 using namespace anygeo;
 
@@ -47,23 +39,38 @@ class CountingSink final : public Sink {
   std::uint64_t faces = 0;
 };
 
-// Schedulers are made once and reused, as their buffers are: fresh pages are slow here.
-double time_run(const Subdivision& sub, Scheduler& scheduler, int generations, bool stats) {
-  StatsSink statistics(sub, generations, Unmatched::keep, true);
-  CountingSink counting;
-  Sink& sink = stats ? static_cast<Sink&>(statistics) : counting;
+// Runners are made once and reused, as their buffers are: fresh pages are slow here.
+double time_run(Runner& runner, Sink* sink) {
   const auto start = std::chrono::steady_clock::now();
-  scheduler.run(sink);
+  runner.run(sink);
   return seconds_since(start);
 }
 
-void compare(const Subdivision& sub, int threads, int repetitions) {
+RunSettings settings(int generations, int threads) {
+  RunSettings s;
+  s.generations = generations;
+  s.threads = threads;
+  return s;
+}
+
+// Counting only, so that the comparison measures the rules, not a sink.
+RunSettings rules_only(int generations, int threads, KernelFactory kernel = {}) {
+  RunSettings s = settings(generations, threads);
+  s.statistics = false;
+  s.kernel = std::move(kernel);
+  return s;
+}
+
+void compare(const Program& program, int threads, int repetitions) {
   for (int g : {8, 9}) {
-    Scheduler vm(sub, [&] { return std::make_unique<Vm>(sub); }, RunOptions{g, Unmatched::keep, threads});
-    Scheduler hand(sub, [&] { return std::make_unique<bench::HandKernel>(sub); }, RunOptions{g, Unmatched::keep, threads});
+    Runner vm(program, rules_only(g, threads));
+    Runner hand(program, rules_only(g, threads, [](const Subdivision& sub) {
+      return std::make_unique<bench::HandKernel>(sub);
+    }));
     std::vector<double> a, b;
     for (int r = 0; r <= repetitions; ++r) {
-      const double ta = time_run(sub, vm, g, false), tb = time_run(sub, hand, g, false);
+      CountingSink ca, cb;
+      const double ta = time_run(vm, &ca), tb = time_run(hand, &cb);
       if (r == 0) continue;  // the first run warms the buffers
       a.push_back(ta);
       b.push_back(tb);
@@ -73,18 +80,13 @@ void compare(const Subdivision& sub, int threads, int repetitions) {
   }
 }
 
-// Writes generation g to `path` with all cores and returns (seconds, bytes).
-std::pair<double, std::size_t> time_write(const Subdivision& sub, int g, bool obj, int threads, const std::string& path) {
-  Scheduler scheduler(sub, [&] { return std::make_unique<Vm>(sub); }, RunOptions{g, Unmatched::keep, threads});
+// Writes generation g to `path` and returns (seconds, bytes).
+std::pair<double, std::size_t> time_write(const Program& program, int g, int threads, const std::string& path) {
   const auto start = std::chrono::steady_clock::now();
-  AtomicFile file(path);
-  MeshInfo info{g, Weld::unit, "bench", {}};
-  for (const RuleProgram& r : sub.rules) info.rule_names.push_back(r.name);
-  auto sink = obj ? make_obj_sink(file, info) : make_ply_sink(file, info);
-  scheduler.run(*sink);
-  sink->close();
-  const std::size_t bytes = file.size();
-  file.commit();
+  Writer writer(path, program.rule_names(), g, WriterSettings{});
+  run(program, rules_only(g, threads), &writer.sink());
+  writer.commit();
+  const auto bytes = static_cast<std::size_t>(std::filesystem::file_size(path));
   return {seconds_since(start), bytes};
 }
 
@@ -92,37 +94,36 @@ std::pair<double, std::size_t> time_write(const Subdivision& sub, int g, bool ob
 
 int main(int argc, char** argv) {
   const int repetitions = argc > 1 ? std::atoi(argv[1]) : 15;
-  const Source source = Source::read_file(std::string(ANYGEO_SOURCE_DIR) + "/rules/q12_t9_p2_o10.rules");
-  Diagnostics diagnostics(&source);
-  const auto sub = compile(source, {}, diagnostics);
-  if (!sub) {
-    fmt::print(stderr, "{}", diagnostics.format());
+  const Compilation<Program> compiled = compile_file(std::string(ANYGEO_SOURCE_DIR) + "/rules/q12_t9_p2_o10.rules");
+  if (!compiled.value) {
+    fmt::print(stderr, "{}", compiled.text);
     return 1;
   }
+  const Program& program = *compiled.value;
   const int cores = static_cast<int>(std::thread::hardware_concurrency());
   fmt::print("Subdivision 43, bytecode VM against the hand-written kernel, {} alternating repetitions, medians\n",
              repetitions);
   fmt::print("{:>8} {:>4} {:>12} {:>12} {:>8}\n", "threads", "g", "vm ms", "hand ms", "vm/hand");
-  compare(*sub, 1, repetitions);
-  if (cores > 1) compare(*sub, cores, repetitions);
+  compare(program, 1, repetitions);
+  if (cores > 1) compare(program, cores, repetitions);
 
   for (int threads : {1, cores}) {
-    Scheduler stats(*sub, [&] { return std::make_unique<Vm>(*sub); }, RunOptions{9, Unmatched::keep, threads});
+    Runner stats(program, settings(9, threads));
     std::vector<double> t;
-    for (int r = 0; r <= repetitions; ++r) t.push_back(time_run(*sub, stats, 9, true));
+    for (int r = 0; r <= repetitions; ++r) t.push_back(time_run(stats, nullptr));
     t.erase(t.begin());
     fmt::print("generation 9 with --stats, {} thread{}: {:.1f} ms\n", threads, threads == 1 ? "" : "s",
                median(t) * 1e3);
   }
 
-  // Files go to the page cache (the build directory); each is written three times, median kept.
+  // Files go to the page cache (the temporary directory); each is written three times, median kept.
   const std::string dir = std::filesystem::temp_directory_path().string();
   for (auto [g, obj, threads] : {std::tuple{10, false, cores}, std::tuple{9, true, 1}, std::tuple{9, true, cores}}) {
     std::vector<double> t;
     std::size_t bytes = 0;
     const std::string path = dir + (obj ? "/anygeo-bench.obj" : "/anygeo-bench.ply");
     for (int r = 0; r < 3; ++r) {
-      auto [s, b] = time_write(*sub, g, obj, threads, path);
+      auto [s, b] = time_write(program, g, threads, path);
       t.push_back(s);
       bytes = b;
       std::filesystem::remove(path);
@@ -132,18 +133,17 @@ int main(int argc, char** argv) {
   }
   // Generation 7 rendered to a 2000-pixel PNG, as the README's pictures are made.
   {
-    Scheduler scheduler(*sub, [&] { return std::make_unique<Vm>(*sub); }, RunOptions{7, Unmatched::keep, cores});
     std::vector<double> t;
+    WriterSettings png;
+    png.picture = PictureStyle{2000, 1500, false, true, "bench"};
+    const std::string path = dir + "/anygeo-bench.png";
     for (int r = 0; r < 3; ++r) {
       const auto start = std::chrono::steady_clock::now();
-      SceneSink scene(7);
-      scheduler.run(scene);
-      const Coloring coloring(ColorBy::size, scene.scene(), *sub);
-      AtomicFile file(dir + "/anygeo-bench.png");
-      write_png(scene.scene(), coloring, View{25, 30, false}, PictureStyle{2000, 1500, false, true, "bench"}, file);
-      file.commit();
+      Writer writer(path, program.rule_names(), 7, png);
+      run(program, rules_only(7, cores), &writer.sink());
+      writer.commit();
       t.push_back(seconds_since(start));
-      std::filesystem::remove(dir + "/anygeo-bench.png");
+      std::filesystem::remove(path);
     }
     fmt::print("generation 7 (190,696 faces) to a 2000x1500 PNG: {:.2f} s\n", median(t));
   }

@@ -4,8 +4,7 @@
 // float32 operations, so its output is the VM's bit for bit (tests/hand_kernel_test.cpp).
 #pragma once
 
-#include "compiler/bytecode.hpp"
-#include "runtime/expander.hpp"
+#include "api/anygeo.hpp"
 
 namespace anygeo::bench {
 

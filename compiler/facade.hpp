@@ -54,8 +54,6 @@ struct FacadePlan {
   std::vector<FacadePanel> panels;  // grid: row by row from the bottom, left to right
 };
 
-using MeshReader = std::function<std::vector<Face>(const std::string& path)>;
-
 // Nothing when any error was reported.
 std::optional<FacadePlan> compile_facade(const Source& source, const std::vector<ParamOverride>& overrides,
                                          Diagnostics& diagnostics, const MeshReader& read_mesh,

@@ -3,14 +3,8 @@
 #include <stdexcept>
 #include <string>
 
-#include "compiler/compiler.hpp"
-#include "compiler/disassembler.hpp"
-#include "compiler/facade.hpp"
+#include "api/anygeo.hpp"
 #include "fuzz/rule_generator.hpp"
-#include "runtime/face_counts.hpp"
-#include "runtime/scheduler.hpp"
-#include "runtime/stats.hpp"
-#include "runtime/vm.hpp"
 
 namespace anygeo::fuzz {
 
@@ -35,36 +29,30 @@ SourceReader reader_for(const std::string& input) {
 
 void parse_compile(const std::uint8_t* data, std::size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);
-  Source source("fuzz.rules", text);
-  Diagnostics diagnostics(&source);
-  if (auto sub = compile(source, {}, diagnostics, reader_for(text))) (void)disassemble(*sub);
-  (void)diagnostics.format();
+  if (auto compiled = compile_text("fuzz.rules", text, {}, reader_for(text)); compiled.value)
+    (void)disassemble(*compiled.value);
   // The same bytes as a facade, whose panels may use the library; meshes are refused like files.
-  Diagnostics facade(&source);
   const MeshReader no_meshes = [](const std::string& path) -> std::vector<Face> {
     throw std::runtime_error(path + ": no meshes are read while fuzzing");
   };
-  (void)compile_facade(source, {}, facade, no_meshes, reader_for(text));
-  (void)facade.format();
+  (void)compile_facade_text("fuzz.rules", text, {}, reader_for(text), no_meshes);
 }
 
 void compile_run(const std::uint8_t* data, std::size_t size) {
   ByteSource in(data, size);
-  Source source("fuzz.rules", generate_rules(in));
-  Diagnostics diagnostics(&source);
-  auto sub = compile(source, {}, diagnostics, reader_for(source.text()));
-  (void)diagnostics.format();
-  if (!sub) return;
-  const auto counts = predict_counts(*sub, kMaxGenerations, Unmatched::keep);
-  int generations = 0;
-  while (generations < kMaxGenerations && !counts[generations + 1].overflow &&
-         counts[generations + 1].faces <= kMaxFaces)
-    ++generations;
-  Scheduler scheduler(*sub, [&] { return std::make_unique<Vm>(*sub); }, RunOptions{generations, Unmatched::keep, 2});
-  StatsSink stats(*sub, generations, Unmatched::keep);
-  scheduler.run(stats);
-  const auto result = stats.results(scheduler.seconds_per_generation());
-  if (result.back().faces != counts[generations].faces) __builtin_trap();  // the prediction is exact
+  const std::string text = generate_rules(in);
+  const auto compiled = compile_text("fuzz.rules", text, {}, reader_for(text));
+  if (!compiled.value) return;
+  RunSettings settings;
+  settings.generations = kMaxGenerations;
+  settings.threads = 2;
+  const auto counts = predict(*compiled.value, settings);
+  settings.generations = 0;
+  while (settings.generations < kMaxGenerations && !counts[settings.generations + 1].overflow &&
+         counts[settings.generations + 1].faces <= kMaxFaces)
+    ++settings.generations;
+  const RunReport result = run(*compiled.value, settings);
+  if (result.generations.back().faces != counts[settings.generations].faces) __builtin_trap();  // the prediction is exact
 }
 
 }  // namespace anygeo::fuzz

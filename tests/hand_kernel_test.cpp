@@ -28,8 +28,8 @@ class Collect final : public Sink {
 TEST(HandKernel, ProducesTheVmsFacesInTheVmsOrderBitForBit) {
   const Subdivision sub = test::compile_file("rules/q12_t9_p2_o10.rules");
   Collect a, b;
-  test::vm_scheduler(sub, RunOptions{6})->run(a);
-  Scheduler(sub, [&] { return std::make_unique<bench::HandKernel>(sub); }, RunOptions{6}).run(b);
+  test::run_vm(sub, RunOptions{6}, a);
+  test::run_vm(sub, RunOptions{6}, b, [](const Subdivision& s) { return std::make_unique<bench::HandKernel>(s); });
   ASSERT_GT(a.bits.size(), 100000u);
   EXPECT_TRUE(a.bits == b.bits);
 }

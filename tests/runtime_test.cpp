@@ -3,6 +3,7 @@
 
 #include <bit>
 
+#include "cli/report.hpp"
 #include "runtime/stats.hpp"
 #include "runtime/vm.hpp"
 #include "tests/support.hpp"
@@ -111,7 +112,7 @@ TEST(Runtime, EveryFaceKnowsTheRuleThatMadeItAndTheStartFaceItDescendsFrom) {
       "rule T <A B C> { node m = mid(A, B)  face A m C  face m B C A }\n"
       "rule Q <A B C D> { node m = mid(A, C)  face A B m  face B C m  face C D m  face D A m }\n");
   AttributeSink sink;
-  test::vm_scheduler(s, RunOptions{3, Unmatched::keep, 2})->run(sink);
+  test::run_vm(s, RunOptions{3, Unmatched::keep, 2}, sink);
   std::size_t from_quad_root = 0, from_triangle_root = 0;
   for (const auto& f : sink.seen) {
     if (f.generation == 0) {
@@ -149,7 +150,7 @@ TEST(Runtime, FacesWithNonFiniteCoordinatesAreKeptAndCountedByTheRuleThatMadeThe
   EXPECT_EQ(stats[1].non_finite_by_maker[0], 1u);
   // Generation 2 is finite again: its face drops the infinite corner (A m C with a new m).
   EXPECT_EQ(stats[2].non_finite, 0u);
-  EXPECT_EQ(non_finite_warnings(stats, s),
+  EXPECT_EQ(cli::non_finite_warnings(stats, make_program(s).rule_names()),
             "warning: generation 1: 1 face with NaN or infinite coordinates, made by rule T (1)\n");
 }
 

@@ -16,7 +16,6 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include "runtime/vm.hpp"
 
 namespace anygeo::test {
 
@@ -97,15 +96,21 @@ class CollectSink final : public Sink {
 };
 }  // namespace
 
-std::unique_ptr<Scheduler> vm_scheduler(const Subdivision& subdivision, RunOptions options) {
-  return std::make_unique<Scheduler>(subdivision, [&subdivision] { return std::make_unique<Vm>(subdivision); },
-                                     options);
+void run_vm(const Subdivision& subdivision, RunOptions options, Sink& sink, KernelFactory kernel) {
+  RunSettings settings;
+  settings.generations = options.generations;
+  settings.unmatched = options.unmatched;
+  settings.threads = options.threads;
+  settings.units_per_task = options.units_per_task;
+  settings.statistics = false;
+  settings.kernel = std::move(kernel);
+  run(make_program(subdivision), settings, &sink);
 }
 
 std::vector<FaceRecord> run_generation(const Subdivision& subdivision, int generation, Unmatched unmatched,
                                        int threads, int units_per_task) {
   CollectSink sink(generation);
-  vm_scheduler(subdivision, RunOptions{generation, unmatched, threads, units_per_task})->run(sink);
+  run_vm(subdivision, RunOptions{generation, unmatched, threads, units_per_task}, sink);
   return std::move(sink.faces);
 }
 
@@ -113,16 +118,18 @@ std::vector<FaceRecord> run_placed(const Subdivision& subdivision, int generatio
                                    const std::vector<Placement>& placements) {
   CollectSink sink(generation);
   PlacingSink placing(sink, placements, generation, generation, Renumbering{});
-  vm_scheduler(subdivision, RunOptions{generation, Unmatched::keep, 1, 8})->run(placing);
+  run_vm(subdivision, RunOptions{generation, Unmatched::keep, 1, 8}, placing);
   return std::move(sink.faces);
 }
 
 std::vector<GenerationStats> run_stats(const Subdivision& subdivision, int generations, bool measure_geometry,
                                        int threads, int units_per_task) {
-  auto scheduler = vm_scheduler(subdivision, RunOptions{generations, Unmatched::keep, threads, units_per_task});
-  StatsSink stats(subdivision, generations, Unmatched::keep, measure_geometry);
-  scheduler->run(stats);
-  return stats.results(scheduler->seconds_per_generation());
+  RunSettings settings;
+  settings.generations = generations;
+  settings.threads = threads;
+  settings.units_per_task = units_per_task;
+  settings.measure = measure_geometry;
+  return run(make_program(subdivision), settings).generations;
 }
 
 TempDir::TempDir(const std::string& purpose)

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "api/anygeo.hpp"
 #include "compiler/compiler.hpp"
 #include "runtime/placement.hpp"
 #include "runtime/scheduler.hpp"
@@ -45,8 +46,8 @@ std::vector<FaceRecord> run_placed(const Subdivision& subdivision, int generatio
 // The statistics of a run of `generations` generations through the VM.
 std::vector<GenerationStats> run_stats(const Subdivision& subdivision, int generations, bool measure_geometry = true,
                                        int threads = 1, int units_per_task = 8);
-// A scheduler running the VM.
-std::unique_ptr<Scheduler> vm_scheduler(const Subdivision& subdivision, RunOptions options);
+// Runs the VM into `sink` through the library's one run path, statistics off.
+void run_vm(const Subdivision& subdivision, RunOptions options, Sink& sink, KernelFactory kernel = {});
 
 // A fresh directory for one test's files, removed with everything in it afterwards.
 class TempDir {

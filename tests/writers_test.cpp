@@ -110,16 +110,16 @@ std::vector<test::FaceRecord> records(const ReadMesh& m) {
   return out;
 }
 
-enum class Format { obj, ply };
+enum class MeshFormat { obj, ply };
 
 // Writes generation g as the CLI does: a streaming sink over a parallel run, then close, commit.
-void write_mesh(const Subdivision& s, int g, Format format, Weld weld, const std::string& path, int threads = 1,
+void write_mesh(const Subdivision& s, int g, MeshFormat format, Weld weld, const std::string& path, int threads = 1,
                 int units_per_task = 8) {
   AtomicFile file(path);
   MeshInfo info{g, weld, "test", {}};
   for (const RuleProgram& r : s.rules) info.rule_names.push_back(r.name);
-  auto sink = format == Format::obj ? make_obj_sink(file, info) : make_ply_sink(file, info);
-  test::vm_scheduler(s, RunOptions{g, Unmatched::keep, threads, units_per_task})->run(*sink);
+  auto sink = format == MeshFormat::obj ? make_obj_sink(file, info) : make_ply_sink(file, info);
+  test::run_vm(s, RunOptions{g, Unmatched::keep, threads, units_per_task}, *sink);
   sink->close();
   file.commit();
 }
@@ -140,7 +140,7 @@ class Writers : public testing::Test {
 TEST_F(Writers, AnObjFileReadsBackToTheSameFacesBitForBit) {
   const Subdivision s = test::compile_file("rules/q12_t9_p2_o10.rules");
   for (Weld weld : {Weld::unit, Weld::global}) {
-    write_mesh(s, 4, Format::obj, weld, path("g4.obj"));
+    write_mesh(s, 4, MeshFormat::obj, weld, path("g4.obj"));
     const ReadMesh read = read_obj(path("g4.obj"));
     EXPECT_EQ(read.faces.size(), 1028u);
     EXPECT_EQ(test::sorted(records(read)), test::sorted(test::run_generation(s, 4)));
@@ -150,7 +150,7 @@ TEST_F(Writers, AnObjFileReadsBackToTheSameFacesBitForBit) {
 TEST_F(Writers, APlyFileReadsBackToTheSameFacesBitForBit) {
   const Subdivision s = test::compile_file("rules/q12_t9_p2_o10.rules");
   for (Weld weld : {Weld::unit, Weld::global}) {
-    write_mesh(s, 7, Format::ply, weld, path("g7.ply"), 2);
+    write_mesh(s, 7, MeshFormat::ply, weld, path("g7.ply"), 2);
     const ReadMesh read = read_ply(path("g7.ply"));
     EXPECT_EQ(read.faces.size(), 190696u);
     EXPECT_EQ(test::sorted(records(read)), test::sorted(test::run_generation(s, 7)));
@@ -159,8 +159,8 @@ TEST_F(Writers, APlyFileReadsBackToTheSameFacesBitForBit) {
 
 TEST_F(Writers, ObjGroupsAndPlyPropertiesNameTheRuleThatMadeEachFace) {
   const Subdivision s = test::compile_file("rules/q12_t9_p2_o10.rules");
-  write_mesh(s, 4, Format::obj, Weld::unit, path("g4.obj"), 2);
-  write_mesh(s, 4, Format::ply, Weld::unit, path("g4.ply"), 2);
+  write_mesh(s, 4, MeshFormat::obj, Weld::unit, path("g4.obj"), 2);
+  write_mesh(s, 4, MeshFormat::ply, Weld::unit, path("g4.ply"), 2);
   const ReadMesh obj = read_obj(path("g4.obj")), ply = read_ply(path("g4.ply"));
   ASSERT_EQ(obj.groups.size(), 1028u);
   ASSERT_EQ(ply.rules.size(), 1028u);
@@ -178,8 +178,8 @@ TEST_F(Writers, ObjGroupsAndPlyPropertiesNameTheRuleThatMadeEachFace) {
 TEST_F(Writers, GlobalWeldingWritesEachDistinctCornerOnceAndUnitWeldingAtLeastOnce) {
   const Subdivision s = test::compile_file("rules/q12_t9_p2_o10.rules");
   const std::size_t distinct = distinct_corners(test::run_generation(s, 7));
-  write_mesh(s, 7, Format::ply, Weld::global, path("global.ply"));
-  write_mesh(s, 7, Format::ply, Weld::unit, path("unit.ply"));
+  write_mesh(s, 7, MeshFormat::ply, Weld::global, path("global.ply"));
+  write_mesh(s, 7, MeshFormat::ply, Weld::unit, path("unit.ply"));
   EXPECT_EQ(read_ply(path("global.ply")).vertices.size(), distinct);
   const std::size_t unit = read_ply(path("unit.ply")).vertices.size();
   EXPECT_GT(unit, distinct);
@@ -188,7 +188,7 @@ TEST_F(Writers, GlobalWeldingWritesEachDistinctCornerOnceAndUnitWeldingAtLeastOn
 
 TEST_F(Writers, FilesAreByteIdenticalForEveryThreadCountAndTaskSize) {
   const Subdivision s = test::compile_file("rules/q12_t9_p2_o10.rules");
-  for (Format format : {Format::obj, Format::ply})
+  for (MeshFormat format : {MeshFormat::obj, MeshFormat::ply})
     for (Weld weld : {Weld::unit, Weld::global}) {
       write_mesh(s, 6, format, weld, path("reference"), 1, 8);
       const std::string reference = test::read_text(path("reference"));
