@@ -17,6 +17,7 @@ add_executable(anygeo_tests
   hand_kernel_test.cpp
   scheduler_test.cpp
   exporters_test.cpp
+  golden_outputs_test.cpp
   fuzz_replay_test.cpp
 )
 target_link_libraries(anygeo_tests PRIVATE anygeo_core anygeo_hand_kernel anygeo_fuzz_targets GTest::gtest_main)
