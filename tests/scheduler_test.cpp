@@ -2,6 +2,12 @@
 // task size, counts as predicted, memory bounded by stages.
 #include <gtest/gtest.h>
 
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <filesystem>
 
 #include "runtime/face_counts.hpp"
@@ -90,11 +96,47 @@ TEST(Scheduler, CountsPastSixtyFourBitsAreExactAndPastOneHundredTwentyEightAreFl
   EXPECT_EQ(to_string(counts[12].faces, true), "1,193,728,904");
 }
 
+// Runs this test again in a process of its own, with `ANYGEO_IN_CHILD=1` set, and returns its peak
+// resident memory in MB, or -1 if the child failed; `output` gets what it printed.
+long child_peak_memory_mb(std::string& output) {
+  const testing::TestInfo& self = *testing::UnitTest::GetInstance()->current_test_info();
+  const std::string filter = std::string("--gtest_filter=") + self.test_suite_name() + "." + self.name();
+  char* const argv[] = {const_cast<char*>("/proc/self/exe"), const_cast<char*>(filter.c_str()), nullptr};
+  std::vector<char*> env;
+  for (char** e = environ; *e; ++e) env.push_back(*e);
+  std::string in_child = "ANYGEO_IN_CHILD=1";
+  env.push_back(in_child.data());
+  env.push_back(nullptr);
+  test::TempDir dir("child");
+  const std::string log = dir.path("output");
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_adddup2(&actions, 1, 2);
+  pid_t pid;
+  const int spawned = posix_spawn(&pid, argv[0], &actions, nullptr, argv, env.data());
+  posix_spawn_file_actions_destroy(&actions);
+  if (spawned != 0) return -1;
+  int status;
+  rusage usage{};
+  const bool waited = ::wait4(pid, &status, 0, &usage) == pid;
+  output = test::read_text(log);
+  return waited && WIFEXITED(status) && WEXITSTATUS(status) == 0 ? usage.ru_maxrss / 1024 : -1;
+}
+
 TEST(Scheduler, ADeepRunKeepsOnlyAFewStagesOfFacesInMemory) {
-  // Generation 11 is 208 million faces (7.7 GB of positions); counting them must stay small.
-  const Subdivision s = test::compile_file("rules/q12_t9_p2_o10.rules");
-  const auto stats = test::run_stats(s, 11, false, 2);
-  EXPECT_EQ(stats[11].faces, 207745048u);
+  // Generation 11 is 208 million faces, 9.2 GB of positions; a run that held a whole generation
+  // would need more than that. The run is measured in a process of its own, so that its peak is
+  // not that of the tests run before it in this one.
+  if (std::getenv("ANYGEO_IN_CHILD")) {
+    const Subdivision s = test::compile_file("rules/q12_t9_p2_o10.rules");
+    EXPECT_EQ(test::run_stats(s, 11, false, 2)[11].faces, 207745048u);
+    return;
+  }
+  std::string output;
+  const long peak_mb = child_peak_memory_mb(output);
+  ASSERT_GE(peak_mb, 0) << "the run in a process of its own failed:\n" << output;
+  EXPECT_LT(peak_mb, 256);  // the bound the CLI tests set on anygeo-run's own report of generation 11
 }
 
 }  // namespace
