@@ -12,6 +12,7 @@ add_executable(anygeo_tests
   runtime_test.cpp
   writers_test.cpp
   cli_test.cpp
+  check_test.cpp
   catalog_test.cpp
   facade_test.cpp
   hand_kernel_test.cpp

@@ -1,0 +1,120 @@
+// anygeo-run --check: a file's `expect` blocks, and those of the rules it imports, verified like a
+// test runner's, each failure a located error.
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "tests/support.hpp"
+
+namespace anygeo {
+namespace {
+
+class Check : public testing::Test {
+ protected:
+  std::string write(const std::string& name, const std::string& text) {
+    std::ofstream(dir_.path(name)) << text;
+    return dir_.path(name);
+  }
+  std::string check(const std::string& file, int& status) {
+    std::string output;
+    status = test::run_command(std::string(ANYGEO_RUN) + " " + file + " --check", output);
+    return output;
+  }
+  test::TempDir dir_{"check"};
+};
+
+constexpr const char* kHalvingRule = "rule T <A B C> { node m = mid(B, C)  face m A B  face m C A }\n";
+
+TEST_F(Check, AFileWhoseExpectationsHoldPassesAndSaysSo) {
+  const std::string file = write("ok.rules", std::string("start { face (0, 0, 0) (1, 0, 0) (0, 1, 0) }\n") + kHalvingRule +
+                                                 "expect rule T { 2 triangles, 4 nodes, tiles }\n"
+                                                 "expect generation 3 { 8 triangles, 31 nodes }\n");
+  int status;
+  const std::string out = check(file, status);
+  EXPECT_EQ(status, 0) << out;
+  EXPECT_NE(out.find("  ok    rule T (" + file + "): 2 triangles, 4 nodes, tiles"), std::string::npos) << out;
+  EXPECT_NE(out.find("  ok    generation 3: 8 triangles, 31 nodes"), std::string::npos) << out;
+  EXPECT_NE(out.find(file + ": 2 expectations, 2 passed, 0 failed"), std::string::npos) << out;
+}
+
+TEST_F(Check, AWrongCountFailsWithALocatedErrorAndANonZeroExit) {
+  const std::string file = write("wrong.rules", std::string("start { face (0, 0, 0) (1, 0, 0) (0, 1, 0) }\n") +
+                                                    kHalvingRule + "expect generation 2 { 5 triangles, 2 quads }\n");
+  int status;
+  const std::string out = check(file, status);
+  EXPECT_EQ(status, 1) << out;
+  EXPECT_NE(out.find("  FAIL  generation 2: 5 triangles, 2 quads"), std::string::npos) << out;
+  EXPECT_NE(out.find(file + ":3:23: error: generation 2 has 4 triangles, not 5\n"
+                            "  expect generation 2 { 5 triangles, 2 quads }\n"
+                            "                        ^"),
+            std::string::npos)
+      << out;
+  EXPECT_NE(out.find(file + ":3:36: error: generation 2 has 0 quads, not 2"), std::string::npos) << out;
+}
+
+TEST_F(Check, ASizeTheBlockDoesNotNameMustBeAbsent) {
+  const std::string file = write("unnamed.rules", std::string(kHalvingRule) +
+                                                      "rule Q <A B C D> { node m = mid(A, B)  face A m D  face m B C D }\n"
+                                                      "expect rule Q { 1 quad }\n");
+  int status;
+  const std::string out = check(file, status);
+  EXPECT_EQ(status, 1) << out;
+  EXPECT_NE(out.find("error: rule Q also makes 1 triangle, which this block does not name"), std::string::npos) << out;
+}
+
+TEST_F(Check, ChildrenThatOverlapOrRunClockwiseDoNotTile) {
+  const std::string file = write("fold.rules", "rule T <A B C> { node m = mid(B, C)  face m A B  face m A C }\n"
+                                               "expect rule T { 2 triangles, tiles }\n");
+  int status;
+  const std::string out = check(file, status);
+  EXPECT_EQ(status, 1) << out;
+  EXPECT_NE(out.find(":2:30: error: child 2 (a triangle) runs clockwise on the regular triangle"), std::string::npos)
+      << out;
+}
+
+TEST_F(Check, ChildrenThatLeaveGapsDoNotTile) {
+  const std::string file = write("gap.rules", "rule T <A B C> { node a = mid(A, B)  node b = mid(B, C)  node c = mid(C, A)"
+                                              "  face A a c  face a B b  face c b C }\n"
+                                              "expect rule T { 3 triangles, tiles }\n");
+  int status;
+  const std::string out = check(file, status);
+  EXPECT_EQ(status, 1) << out;
+  EXPECT_NE(out.find("error: the children's areas add up to 0.75 of the parent's area: they leave gaps in it"),
+            std::string::npos)
+      << out;
+}
+
+TEST_F(Check, AFileThatExpectsNothingFailsRatherThanPassingEmpty) {
+  const std::string file = write("none.rules", kHalvingRule);
+  int status;
+  const std::string out = check(file, status);
+  EXPECT_EQ(status, 1) << out;
+  EXPECT_NE(out.find("the file expects nothing"), std::string::npos) << out;
+}
+
+TEST_F(Check, ImportedRulesAreCheckedWithTheArgumentsOfTheImport) {
+  write("lib.rules", "param w = 0.5\nrule T <A B C> { node m = edge(B, C, w)  face m A B  face m C A }\n"
+                     "expect rule T { 2 triangles, 4 nodes, tiles }\n");
+  // w = 1.5 puts the cut outside the edge: the children fold over, and the library's own
+  // expectation, checked for this use, says so.
+  const std::string file = write("use.rules", "import T from \"lib.rules\" (w = 1.5)\n");
+  int status;
+  const std::string out = check(file, status);
+  EXPECT_EQ(status, 1) << out;
+  EXPECT_NE(out.find("FAIL  rule T (" + dir_.path("lib.rules") + ")"), std::string::npos) << out;
+  EXPECT_NE(out.find(dir_.path("lib.rules") + ":3:39: error: child"), std::string::npos) << out;
+}
+
+TEST_F(Check, AGenerationBeyondMaxFacesIsRefusedBeforeAnyWork) {
+  const std::string file = write("big.rules", std::string("start { face (0, 0, 0) (1, 0, 0) (0, 1, 0) }\n") +
+                                                  kHalvingRule + "expect generation 40 { 1 face }\n");
+  int status;
+  const std::string out = check(file, status);
+  EXPECT_EQ(status, 1) << out;
+  EXPECT_NE(out.find("generation 24 has 16,777,216 faces, more than --max-faces 10000000; raise it to check it"),
+            std::string::npos)
+      << out;
+}
+
+}  // namespace
+}  // namespace anygeo
