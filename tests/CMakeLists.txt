@@ -12,11 +12,13 @@ add_executable(anygeo_tests
   runtime_test.cpp
   writers_test.cpp
   cli_test.cpp
+  check_test.cpp
   catalog_test.cpp
   facade_test.cpp
   hand_kernel_test.cpp
   scheduler_test.cpp
   exporters_test.cpp
+  golden_outputs_test.cpp
   fuzz_replay_test.cpp
   layers_test.cpp
 )
