@@ -5,6 +5,7 @@
 #include <numbers>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include "api/runner_state.hpp"
 #include "io/scene.hpp"
@@ -32,15 +33,15 @@ Face regular_polygon(int size) {
 }
 
 std::string describe(const Expectation& e) {
-  std::string out;
+  std::vector<std::string> items;
   for (const ExpectedCount& c : e.counts) {
     const std::string what = c.what == kCountAllFaces ? (c.value == 1 ? "face" : "faces")
                              : c.what == kCountNodes ? (c.value == 1 ? "node" : "nodes")
                                                      : size_name(c.what, c.value);
-    out += fmt::format("{}{} {}", out.empty() ? "" : ", ", c.value, what);
+    items.push_back(fmt::format("{} {}", c.value, what));
   }
-  if (e.tiles) out += out.empty() ? "tiles" : ", tiles";
-  return out;
+  if (e.tiles) items.emplace_back("tiles");
+  return fmt::format("{}", fmt::join(items, ", "));
 }
 
 // One block's verdict: the failures, each a diagnostic at the count it belies.

@@ -8,14 +8,14 @@ std::string non_finite_warnings(const std::vector<GenerationStats>& stats, const
   std::string out;
   for (std::size_t g = 0; g < stats.size(); ++g) {
     if (!stats[g].non_finite) continue;
-    std::string makers;
+    std::vector<std::string> makers;
     for (std::size_t m = 0; m < stats[g].non_finite_by_maker.size(); ++m) {
       if (!stats[g].non_finite_by_maker[m]) continue;
       const std::string name = m == kMaxFaceSize + 1 ? "the start shape" : "rule " + rule_names[m];
-      makers += fmt::format("{}{} ({})", makers.empty() ? "" : ", ", name, stats[g].non_finite_by_maker[m]);
+      makers.push_back(fmt::format("{} ({})", name, stats[g].non_finite_by_maker[m]));
     }
     out += fmt::format("warning: generation {}: {} face{} with NaN or infinite coordinates, made by {}\n", g,
-                       stats[g].non_finite, stats[g].non_finite == 1 ? "" : "s", makers);
+                       stats[g].non_finite, stats[g].non_finite == 1 ? "" : "s", fmt::join(makers, ", "));
   }
   return out;
 }

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include "api/anygeo.hpp"
 
@@ -15,13 +16,12 @@ namespace anygeo::cli {
 // "4 triangles, 1 octagon" from counts indexed by size (64- or 128-bit).
 template <typename Counts>
 std::string faces_by_size(const Counts& counts, bool grouped = false) {
-  std::string out;
-  for (int size = 0; size <= kMaxFaceSize; ++size) {
-    if (!counts[size]) continue;
-    out += fmt::format("{}{} {}", out.empty() ? "" : ", ", to_string(counts[size], grouped),
-                       size_name(size, static_cast<std::uint64_t>(counts[size])));
-  }
-  return out;
+  std::vector<std::string> items;
+  for (int size = 0; size <= kMaxFaceSize; ++size)
+    if (counts[size])
+      items.push_back(fmt::format("{} {}", to_string(counts[size], grouped),
+                                  size_name(size, static_cast<std::uint64_t>(counts[size]))));
+  return fmt::format("{}", fmt::join(items, ", "));
 }
 
 // `--stats`: a row per generation, a column per size that occurs, then the seed's measures.

@@ -110,6 +110,111 @@ bool Scheduler::next_unit(LooseFace& unit, Sink& prefix) {
   return false;
 }
 
+// One run's pipeline: a serial stage hands out units (the generator's walk), a parallel stage
+// expands them, then the sink's three steps (serial sequence, parallel finish, serial join in
+// order). Its members are what the stages share for the length of the run.
+class Scheduler::Pipeline {
+ public:
+  Pipeline(Scheduler& scheduler, Sink& sink, const std::function<void(std::uint64_t)>& progress)
+      : scheduler_(scheduler),
+        sink_(sink),
+        progress_(progress),
+        units_per_task_(std::max(1, scheduler.options_.units_per_task)),
+        worker_of_thread_([this] { return scheduler_.take_worker(); }) {}
+
+  // False when it was cancelled.
+  bool run(int threads) {
+    using tbb::filter_mode;
+    tbb::parallel_pipeline(
+        static_cast<std::size_t>(threads) * 2,
+        tbb::make_filter<void, Task*>(filter_mode::serial_in_order, [this](tbb::flow_control& c) { return take(c); }) &
+            tbb::make_filter<Task*, Task*>(filter_mode::parallel, [this](Task* t) { return expand(t); }) &
+            tbb::make_filter<Task*, Task*>(filter_mode::serial_in_order, [this](Task* t) { return step(&Sink::sequence, t); }) &
+            tbb::make_filter<Task*, Task*>(filter_mode::parallel, [this](Task* t) { return step(&Sink::finish, t); }) &
+            tbb::make_filter<Task*, void>(filter_mode::serial_in_order, [this](Task* t) { join(t); }));
+    for (StageRunner* w : worker_of_thread_) scheduler_.idle_workers_.push_back(w);
+    return !stopped_;
+  }
+
+ private:
+  bool cancelled() {
+    const std::atomic<bool>* cancel = scheduler_.options_.cancel;
+    if (cancel && cancel->load(std::memory_order_relaxed)) stopped_ = true;
+    return stopped_.load(std::memory_order_relaxed);
+  }
+
+  Task* take(tbb::flow_control& control) {
+    if (exhausted_ || cancelled()) {
+      control.stop();
+      return nullptr;
+    }
+    Task* task = nullptr;
+    if (!idle_.try_pop(task)) {
+      tasks_.push_back(std::make_unique<Task>());
+      task = tasks_.back().get();
+      task->prefix = sink_.fork();
+      task->part = sink_.fork();
+    }
+    task->units.clear();
+    LooseFace unit;
+    while (task->units.size() < units_per_task_ && scheduler_.next_unit(unit, *task->prefix))
+      task->units.push_back(std::move(unit));
+    if (task->units.size() < units_per_task_) exhausted_ = true;
+    return task;
+  }
+
+  Task* expand(Task* task) {
+    StageRunner& worker = *worker_of_thread_.local();
+    task->last_generation_faces = 0;
+    for (const LooseFace& unit : task->units) {
+      if (cancelled()) break;
+      worker.run(unit, scheduler_.unit_generation_, scheduler_.options_.generations, *task->part, true);
+      task->part->unit_done();
+      task->last_generation_faces += worker.last().face_count();
+    }
+    return task;
+  }
+
+  // One of the sink's steps, on both of a task's parts.
+  Task* step(void (Sink::*apply)(Sink&), Task* task) {
+    (sink_.*apply)(*task->prefix);
+    (sink_.*apply)(*task->part);
+    return task;
+  }
+
+  void join(Task* task) {
+    sink_.join(*task->prefix);
+    sink_.join(*task->part);
+    delivered_ += task->last_generation_faces;
+    if (progress_) progress_(delivered_);
+    idle_.push(task);
+  }
+
+  Scheduler& scheduler_;
+  Sink& sink_;
+  const std::function<void(std::uint64_t)>& progress_;
+  const std::size_t units_per_task_;
+  tbb::concurrent_queue<Task*> idle_;
+  std::vector<std::unique_ptr<Task>> tasks_;
+  tbb::enumerable_thread_specific<StageRunner*> worker_of_thread_;
+  std::uint64_t delivered_ = 0;
+  bool exhausted_ = false;
+  std::atomic<bool> stopped_ = false;
+};
+
+// Workers (an expander and its levels each) outlive the run, so the next run reuses their memory.
+StageRunner* Scheduler::take_worker() {
+  std::lock_guard lock(workers_mutex_);
+  if (!idle_workers_.empty()) {
+    StageRunner* w = idle_workers_.back();
+    idle_workers_.pop_back();
+    return w;
+  }
+  workers_.push_back(std::make_unique<StageRunner>(subdivision_, make_expander_(), options_.unmatched,
+                                                   options_.generations));
+  return workers_.back().get();
+}
+
 bool Scheduler::run(Sink& sink, const std::function<void(std::uint64_t)>& progress) {
   if (frames_.empty()) frames_.push_back(std::make_unique<Frame>());
   Frame& root = *frames_[0];
@@ -124,88 +229,11 @@ bool Scheduler::run(Sink& sink, const std::function<void(std::uint64_t)>& progre
   depth_ = 1;
 
   const int threads = options_.threads > 0 ? options_.threads : tbb::this_task_arena::max_concurrency();
-  const std::size_t units_per_task = std::max(1, options_.units_per_task);
-  tbb::concurrent_queue<Task*> idle;
-  std::vector<std::unique_ptr<Task>> tasks;
-  // Workers (an expander and its levels each) outlive the run, so the next run reuses their memory.
-  tbb::enumerable_thread_specific<StageRunner*> worker_of_thread([&] {
-    std::lock_guard lock(workers_mutex_);
-    if (!idle_workers_.empty()) {
-      StageRunner* w = idle_workers_.back();
-      idle_workers_.pop_back();
-      return w;
-    }
-    workers_.push_back(std::make_unique<StageRunner>(subdivision_, make_expander_(), options_.unmatched,
-                                                     options_.generations));
-    return workers_.back().get();
-  });
-  std::uint64_t delivered = 0;
-  bool exhausted = false;
-  std::atomic<bool> stopped = false;
-  auto cancelled = [&] {
-    if (options_.cancel && options_.cancel->load(std::memory_order_relaxed)) stopped = true;
-    return stopped.load(std::memory_order_relaxed);
-  };
-
-  auto take_units = [&](tbb::flow_control& control) -> Task* {
-    if (exhausted || cancelled()) {
-      control.stop();
-      return nullptr;
-    }
-    Task* task = nullptr;
-    if (!idle.try_pop(task)) {
-      tasks.push_back(std::make_unique<Task>());
-      task = tasks.back().get();
-      task->prefix = sink.fork();
-      task->part = sink.fork();
-    }
-    task->units.clear();
-    LooseFace unit;
-    while (task->units.size() < units_per_task && next_unit(unit, *task->prefix)) task->units.push_back(std::move(unit));
-    if (task->units.size() < units_per_task) exhausted = true;
-    return task;
-  };
-  auto expand_units = [&](Task* task) -> Task* {
-    StageRunner& worker = *worker_of_thread.local();
-    task->last_generation_faces = 0;
-    for (const LooseFace& unit : task->units) {
-      if (cancelled()) break;
-      worker.run(unit, unit_generation_, options_.generations, *task->part, true);
-      task->part->unit_done();
-      task->last_generation_faces += worker.last().face_count();
-    }
-    return task;
-  };
-  auto join = [&](Task* task) {
-    sink.join(*task->prefix);
-    sink.join(*task->part);
-    delivered += task->last_generation_faces;
-    if (progress) progress(delivered);
-    idle.push(task);
-  };
-
-  // A pipeline stage applying one of the sink's steps to both of a task's parts.
-  auto step = [&](void (Sink::*apply)(Sink&)) {
-    return [&sink, apply](Task* t) {
-      (sink.*apply)(*t->prefix);
-      (sink.*apply)(*t->part);
-      return t;
-    };
-  };
-
   // Asked for more threads than cores (tests of determinism do), TBB needs leave to oversubscribe.
   tbb::global_control parallelism(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(threads));
-  arena_for(threads).execute([&] {
-    tbb::parallel_pipeline(
-        static_cast<std::size_t>(threads) * 2,
-        tbb::make_filter<void, Task*>(tbb::filter_mode::serial_in_order, take_units) &
-            tbb::make_filter<Task*, Task*>(tbb::filter_mode::parallel, expand_units) &
-            tbb::make_filter<Task*, Task*>(tbb::filter_mode::serial_in_order, step(&Sink::sequence)) &
-            tbb::make_filter<Task*, Task*>(tbb::filter_mode::parallel, step(&Sink::finish)) &
-            tbb::make_filter<Task*, void>(tbb::filter_mode::serial_in_order, join));
-  });
-  for (StageRunner* w : worker_of_thread) idle_workers_.push_back(w);
-  return !stopped;
+  bool finished = false;
+  arena_for(threads).execute([&] { finished = Pipeline(*this, sink, progress).run(threads); });
+  return finished;
 }
 
 std::vector<double> Scheduler::seconds_per_generation() const {

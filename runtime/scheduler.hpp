@@ -58,7 +58,9 @@ class Scheduler {
  private:
   struct Frame;
   struct Task;
+  class Pipeline;
   bool next_unit(LooseFace& unit, Sink& prefix);
+  StageRunner* take_worker();
   int next_boundary(int generation) const;
 
   const Subdivision& subdivision_;

@@ -17,12 +17,7 @@ class SinkPair final : public Sink {
     if (second_) second_->unit_done();
   }
   std::unique_ptr<Sink> fork() override {
-    owned_first_ = first_.fork();
-    if (second_) owned_second_ = second_->fork();
-    auto part = std::make_unique<SinkPair>(*owned_first_, owned_second_.get());
-    part->owned_first_ = std::move(owned_first_);
-    part->owned_second_ = std::move(owned_second_);
-    return part;
+    return std::unique_ptr<Sink>(new SinkPair(first_.fork(), second_ ? second_->fork() : nullptr));
   }
   void sequence(Sink& p) override { each(p, &Sink::sequence); }
   void finish(Sink& p) override { each(p, &Sink::finish); }
@@ -34,9 +29,13 @@ class SinkPair final : public Sink {
     (first_.*step)(part.first_);
     if (second_) (second_->*step)(*part.second_);
   }
+  // A part: owns the parts of the two sinks it pairs.
+  SinkPair(std::unique_ptr<Sink> first, std::unique_ptr<Sink> second)
+      : first_(*first), second_(second.get()), owned_first_(std::move(first)), owned_second_(std::move(second)) {}
+
   Sink& first_;
   Sink* second_;
-  std::unique_ptr<Sink> owned_first_, owned_second_;
+  std::unique_ptr<Sink> owned_first_, owned_second_;  // set in parts only
 };
 
 }  // namespace anygeo

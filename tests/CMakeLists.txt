@@ -21,6 +21,7 @@ add_executable(anygeo_tests
   golden_outputs_test.cpp
   fuzz_replay_test.cpp
   layers_test.cpp
+  api_test.cpp
 )
 target_link_libraries(anygeo_tests PRIVATE anygeo_cli anygeo_hand_kernel anygeo_fuzz_targets GTest::gtest_main)
 target_compile_definitions(anygeo_tests PRIVATE

@@ -1,0 +1,166 @@
+// The public API as a front end uses it: compiling into structured diagnostics, running into a
+// caller's sink with progress, cancellation and a face limit, reusing a runner, checking.
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <utility>
+
+#include "api/anygeo.hpp"
+#include "tests/support.hpp"
+
+namespace anygeo {
+namespace {
+
+const std::string kSub43 = "rules/q12_t9_p2_o10.rules";
+
+// Counts the faces of every generation it is given, as a caller's own sink would.
+class CountingSink final : public Sink {
+ public:
+  void consume(int generation, const FaceBatch&, std::size_t, std::size_t count) override {
+    if (static_cast<std::size_t>(generation) >= faces.size()) faces.resize(generation + 1);
+    faces[generation] += count;
+  }
+  std::unique_ptr<Sink> fork() override { return std::make_unique<CountingSink>(); }
+  void join(Sink& part) override {
+    auto& p = static_cast<CountingSink&>(part);
+    if (p.faces.size() > faces.size()) faces.resize(p.faces.size());
+    for (std::size_t g = 0; g < p.faces.size(); ++g) faces[g] += std::exchange(p.faces[g], 0);
+  }
+  std::vector<std::uint64_t> faces;
+};
+
+Program compiled(const std::string& relative) {
+  Compilation<Program> c = compile_file(test::source_path(relative));
+  EXPECT_TRUE(c.value) << c.text;
+  return *c.value;
+}
+
+TEST(Api, AnErrorInAnImportedFileComesAsDataWithItsImportChainAndAsTheCommandLinesText) {
+  const std::string name = "import_error_inside.rules";
+  const std::string text = test::read_text(test::source_path("tests/diagnostics/" + name));
+  const auto reader = test::files_under("tests/diagnostics");
+  const Compilation<Program> c = compile_text(name, text, {}, reader);
+  EXPECT_FALSE(c.value);
+  EXPECT_EQ(c.errors, 1u);
+  EXPECT_EQ(c.text, test::diagnostics_of(name, text, {}, reader));
+  ASSERT_EQ(c.diagnostics.size(), 1u);
+  const DiagnosticRecord& d = c.diagnostics[0];
+  EXPECT_EQ(d.severity, Severity::error);
+  EXPECT_EQ(d.at.file, "imports/broken.rules");
+  EXPECT_EQ(d.at.line, 3u);
+  EXPECT_EQ(d.at.column, 19u);
+  EXPECT_EQ(d.end_column, 22u);  // past "Bee"
+  EXPECT_EQ(d.message, "unknown name 'Bee'");
+  ASSERT_EQ(d.imported_from.size(), 2u);
+  EXPECT_EQ(d.imported_from[0].file, "imports/outer.rules");
+  EXPECT_EQ(d.imported_from[1].file, name);
+  EXPECT_EQ(d.imported_from[1].line, 2u);
+}
+
+TEST(Api, NotesBelongToTheErrorBeforeThem) {
+  const Compilation<Program> c = compile_text(
+      "t.rules", "rule T <A B C> { face A B C }\nexpect rule T { 1 triangle, 2 triangles }\n");
+  ASSERT_EQ(c.diagnostics.size(), 1u) << c.text;
+  ASSERT_EQ(c.diagnostics[0].notes.size(), 1u);
+  EXPECT_EQ(c.diagnostics[0].notes[0].message, "counted here");
+  EXPECT_EQ(c.diagnostics[0].notes[0].severity, Severity::note);
+}
+
+TEST(Api, ACallersSinkReceivesEveryGenerationAndTheStatisticsAgree) {
+  const Program program = compiled(kSub43);
+  RunSettings settings;
+  settings.generations = 5;
+  CountingSink sink;
+  const RunReport report = run(program, settings, &sink);
+  const auto predicted = predict(program, settings);
+  ASSERT_EQ(sink.faces.size(), 6u);
+  for (int g = 0; g <= 5; ++g) {
+    EXPECT_EQ(sink.faces[g], static_cast<std::uint64_t>(predicted[g].faces));
+    EXPECT_EQ(report.generations[g].faces, sink.faces[g]);
+  }
+  EXPECT_EQ(report.generations[5].faces, 5752u);
+  EXPECT_FALSE(report.cancelled);
+}
+
+TEST(Api, ProgressCountsTheLastGenerationUpToItsTotal) {
+  const Program program = compiled(kSub43);
+  RunSettings settings;
+  settings.generations = 8;
+  std::uint64_t last_done = 0, last_total = 0, calls = 0;
+  settings.progress = [&](std::uint64_t done, std::uint64_t total) {
+    EXPECT_GE(done, last_done);
+    last_done = done;
+    last_total = total;
+    ++calls;
+  };
+  run(program, settings);
+  EXPECT_GT(calls, 1u);
+  EXPECT_EQ(last_total, 1101704u);
+  EXPECT_EQ(last_done, last_total);
+}
+
+TEST(Api, ACancelledRunStopsEarlyAndSaysSo) {
+  const Program program = compiled(kSub43);
+  std::atomic<bool> cancel = false;
+  RunSettings settings;
+  settings.generations = 10;
+  settings.threads = 2;
+  settings.cancel = &cancel;
+  settings.progress = [&](std::uint64_t, std::uint64_t) { cancel = true; };  // after the first task
+  CountingSink sink;
+  const RunReport report = run(program, settings, &sink);
+  EXPECT_TRUE(report.cancelled);
+  ASSERT_EQ(sink.faces.size(), 11u);
+  EXPECT_GT(sink.faces[10], 0u);
+  EXPECT_LT(sink.faces[10], 36000000u / 10);  // generation 10 has 35,958,128 faces
+}
+
+TEST(Api, TheFaceLimitRefusesARunBeforeAnyWork) {
+  const Program program = compiled(kSub43);
+  RunSettings settings;
+  settings.generations = 6;
+  settings.max_faces = 1000;
+  CountingSink sink;
+  try {
+    run(program, settings, &sink);
+    FAIL() << "no FaceLimitError";
+  } catch (const FaceLimitError& e) {
+    EXPECT_EQ(e.subject, "generation 6");
+    EXPECT_EQ(e.faces, Count(33560));
+    EXPECT_EQ(e.limit, 1000u);
+    EXPECT_STREQ(e.what(), "generation 6 has 33,560 faces, more than the limit of 1,000");
+  }
+  EXPECT_TRUE(sink.faces.empty());
+}
+
+TEST(Api, ARunnerRunsAgainWithTheSameResult) {
+  const Program program = compiled(kSub43);
+  RunSettings settings;
+  settings.generations = 6;
+  Runner runner(program, settings);
+  const RunReport first = runner.run(), second = runner.run();
+  EXPECT_EQ(runner.faces(), Count(33560));
+  EXPECT_EQ(first.generations.back().faces, second.generations.back().faces);
+  EXPECT_EQ(first.generations.back().min_area, second.generations.back().min_area);
+  EXPECT_EQ(first.generations.back().all_nodes, 78569u);
+}
+
+TEST(Api, ExpectationsAreVerifiedAsData) {
+  const Compilation<Program> c = compile_text(
+      "t.rules",
+      "start { face (0, 0, 0) (1, 0, 0) (0, 1, 0) }\nrule T <A B C> { node m = mid(A, B)  face A m C  face m B C }\n"
+      "expect rule T { 2 triangles, tiles }\nexpect generation 2 { 5 triangles }\n");
+  ASSERT_TRUE(c.value) << c.text;
+  const CheckReport report = check_expectations(*c.value, 1000);
+  ASSERT_EQ(report.results.size(), 2u);
+  EXPECT_TRUE(report.results[0].passed()) << report.results[0].failures_text;
+  EXPECT_EQ(report.results[0].expected, "2 triangles, tiles");
+  ASSERT_FALSE(report.results[1].passed());
+  EXPECT_EQ(report.results[1].failures[0].message, "generation 2 has 4 triangles, not 5");
+  EXPECT_EQ(report.results[1].failures[0].at.line, 4u);
+  EXPECT_EQ(report.passed(), 1u);
+  EXPECT_EQ(report.failed(), 1u);
+}
+
+}  // namespace
+}  // namespace anygeo
