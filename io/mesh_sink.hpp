@@ -82,8 +82,9 @@ class MeshSink : public Sink {
 // rule that made them (`g g5_Q12`).
 std::unique_ptr<MeshSink> make_obj_sink(class AtomicFile& file, const MeshInfo& info);
 // PLY: binary little-endian, float32 vertices; faces as uchar count + int32 indices, then
-// uchar rule (the index of the rule that made the face, 255 for start faces; the header's
-// comments name them) and uint root (the start face it descends from).
+// rule (the index of the rule that made the face; the header's comments name them) and uint root
+// (the start face it descends from). The rule is a uchar for up to 255 rules, a ushort for up to
+// 65535, a uint beyond; start faces carry the type's maximum (255, 65535, 2^32 - 1).
 std::unique_ptr<MeshSink> make_ply_sink(class AtomicFile& file, const MeshInfo& info);
 
 }  // namespace anygeo

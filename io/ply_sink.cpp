@@ -13,8 +13,19 @@ namespace {
 
 static_assert(std::endian::native == std::endian::little, "the PLY writer writes memory as little-endian");
 
-// The rule number of start faces in the face element's `rule` property.
-constexpr std::uint8_t kStartRule = 255;
+// The face element's `rule` property: the narrowest unsigned type whose maximum, the number that
+// marks start faces, is above every rule index (files of up to 255 rules keep the uchar they always had).
+struct RuleType {
+  const char* name;
+  std::size_t bytes;
+  std::uint32_t start;  // the type's maximum
+};
+
+RuleType rule_type(std::size_t rules) {
+  if (rules <= 0xFFu) return {"uchar", 1, 0xFFu};
+  if (rules <= 0xFFFFu) return {"ushort", 2, 0xFFFFu};
+  return {"uint", 4, 0xFFFFFFFFu};
+}
 
 std::string one_line(const std::string& text) {
   std::string line = text.substr(0, 200);
@@ -27,13 +38,14 @@ std::string one_line(const std::string& text) {
 // end; a padding comment absorbs the difference.
 std::string header(const MeshInfo& info, std::uint64_t vertices, std::uint64_t faces) {
   std::string head = fmt::format("ply\nformat binary_little_endian 1.0\ncomment {}\n", one_line(info.comment));
+  const RuleType rule = rule_type(info.rule_names.size());
   for (std::size_t r = 0; r < info.rule_names.size(); ++r)
     head += fmt::format("comment rule {} = {}\n", r, one_line(info.rule_names[r]));
-  head += fmt::format("comment rule {} = start shape\n", kStartRule);
+  head += fmt::format("comment rule {} = start shape\n", rule.start);
   const std::string tail = fmt::format(
       "element vertex {}\nproperty float x\nproperty float y\nproperty float z\nelement face {}\n"
-      "property list uchar int vertex_indices\nproperty uchar rule\nproperty uint root\nend_header\n",
-      vertices, faces);
+      "property list uchar int vertex_indices\nproperty {} rule\nproperty uint root\nend_header\n",
+      vertices, faces, rule.name);
   // Room for two 20-digit counts, whatever they turn out to be.
   const std::size_t room = head.size() + tail.size() + 64;
   const std::size_t used = head.size() + tail.size() + std::strlen("comment \n");
@@ -43,7 +55,11 @@ std::string header(const MeshInfo& info, std::uint64_t vertices, std::uint64_t f
 class PlySink final : public MeshSink {
  public:
   PlySink(AtomicFile* file, std::unique_ptr<AtomicFile> faces, const MeshInfo& info)
-      : MeshSink(info.generation, info.weld), file_(file), faces_(std::move(faces)), info_(info) {}
+      : MeshSink(info.generation, info.weld),
+        file_(file),
+        faces_(std::move(faces)),
+        info_(info),
+        rule_(rule_type(info.rule_names.size())) {}
 
   void close() override {
     if (vertex_count() > static_cast<std::uint64_t>(std::numeric_limits<std::int32_t>::max()))
@@ -59,7 +75,7 @@ class PlySink final : public MeshSink {
   // bytes_ holds the vertex block, then the face block; split_ marks where.
   void encode() override {
     const std::size_t vertex_bytes = vertices_.size() * 12;
-    bytes_.resize(vertex_bytes + sizes_.size() * 6 + indices_.size() * 4);
+    bytes_.resize(vertex_bytes + sizes_.size() * (1 + rule_.bytes + 4) + indices_.size() * 4);
     if (vertex_bytes) std::memcpy(bytes_.data(), vertices_.data(), vertex_bytes);
     char* out = bytes_.data() + vertex_bytes;
     std::size_t at = 0;
@@ -70,7 +86,10 @@ class PlySink final : public MeshSink {
         std::memcpy(out, &index, 4);
         out += 4;
       }
-      *out++ = static_cast<char>(makers_[f] == kStartShape ? kStartRule : static_cast<std::uint8_t>(makers_[f]));
+      // Little-endian: the low bytes of the number are the narrower type's.
+      const std::uint32_t rule = makers_[f] == kStartShape ? rule_.start : makers_[f];
+      std::memcpy(out, &rule, rule_.bytes);
+      out += rule_.bytes;
       std::memcpy(out, &roots_[f], 4);
       out += 4;
     }
@@ -87,6 +106,7 @@ class PlySink final : public MeshSink {
   AtomicFile* file_;
   std::unique_ptr<AtomicFile> faces_;  // the face block, appended after the vertices at the end
   MeshInfo info_;
+  RuleType rule_;
   std::size_t split_ = 0;
 };
 

@@ -6,6 +6,8 @@
 #include <charconv>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <map>
 #include <set>
 #include <sstream>
@@ -25,6 +27,7 @@ struct ReadMesh {
   std::vector<std::vector<std::uint32_t>> faces;  // 0-based
   std::vector<std::string> groups;                // OBJ: each face's group
   std::vector<unsigned> rules, roots;             // PLY: each face's properties
+  std::map<unsigned, std::string> rule_names;     // PLY: the header's `comment rule N = NAME`
 };
 
 ReadMesh read_obj(const std::string& path) {
@@ -64,6 +67,7 @@ ReadMesh read_ply(const std::string& path) {
   std::size_t vertices = 0, faces = 0;
   std::vector<std::pair<std::string, std::string>> face_scalars;  // (type, name) after the index list
   std::string element;
+  std::map<unsigned, std::string> rule_names;
   while (std::getline(header, line)) {
     std::istringstream w(line);
     std::string a, b, c;
@@ -75,8 +79,10 @@ ReadMesh read_ply(const std::string& path) {
     if (a == "element" && b == "vertex") std::istringstream(c) >> vertices;
     if (a == "element" && b == "face") std::istringstream(c) >> faces;
     if (a == "property" && element == "face" && b != "list") face_scalars.emplace_back(b, c);
+    if (a == "comment" && b == "rule") rule_names[static_cast<unsigned>(std::stoul(c))] = line.substr(line.find(" = ") + 3);
   }
   ReadMesh m;
+  m.rule_names = std::move(rule_names);
   const char* p = bytes.data() + end + std::strlen("end_header\n");
   m.vertices.resize(vertices);
   std::memcpy(m.vertices.data(), p, vertices * 12);
@@ -88,7 +94,8 @@ ReadMesh read_ply(const std::string& path) {
     p += n * 4;
     for (const auto& [type, name] : face_scalars) {
       unsigned value = 0;
-      const std::size_t bytes = type == "uchar" ? 1 : 4;
+      const std::size_t bytes = type == "uchar" ? 1 : type == "ushort" ? 2 : 4;
+      EXPECT_TRUE(type == "uchar" || type == "ushort" || type == "uint") << type;
       std::memcpy(&value, p, bytes);
       p += bytes;
       (name == "rule" ? m.rules : m.roots).push_back(value);
@@ -172,6 +179,30 @@ TEST_F(Writers, ObjGroupsAndPlyPropertiesNameTheRuleThatMadeEachFace) {
     if (auto it = only_maker.find(ply.faces[f].size()); it != only_maker.end()) {
       EXPECT_EQ(rule, it->second);
     }
+  }
+}
+
+TEST_F(Writers, APlyFileOfMoreThan255RulesKeepsEveryRuleAndTheStartShapeApart) {
+  // 260 panels, each its own rule (its parameter differs); ten of them left as start faces.
+  std::ofstream(path("wide.facade")) << "columns 260 of 1\nrows 1 of 1\npanel all use \""
+                                     << test::source_path("rules/lib/q10.rules")
+                                     << "\" (u = 0.2 + column / 1000) generation 1\npanel columns 1..10 generation 0\n";
+  std::string out;
+  ASSERT_EQ(test::run_command(std::string(ANYGEO_RUN) + " " + path("wide.facade") + " -o " + path("wide.ply"), out), 0)
+      << out;
+  const ReadMesh ply = read_ply(path("wide.ply"));
+  ASSERT_EQ(ply.rule_names.size(), 261u);
+  const unsigned start = ply.rule_names.rbegin()->first;
+  EXPECT_EQ(ply.rule_names.rbegin()->second, "start shape");
+  EXPECT_EQ(std::prev(ply.rule_names.rbegin())->first, 259u);  // the rules are 0 to 259, the start shape above
+  std::map<unsigned, int> faces_by_rule;
+  for (unsigned r : ply.rules) ++faces_by_rule[r];
+  EXPECT_EQ(faces_by_rule[start], 10);
+  faces_by_rule.erase(start);
+  EXPECT_EQ(faces_by_rule.size(), 250u);
+  for (const auto& [rule, faces] : faces_by_rule) {
+    EXPECT_EQ(faces, 4) << "rule " << rule;
+    EXPECT_TRUE(ply.rule_names.count(rule)) << "rule " << rule;
   }
 }
 
