@@ -3,9 +3,48 @@
 #include <dxflib/dl_dxf.h>
 #include <fmt/format.h>
 
+#include <map>
 #include <stdexcept>
 
 namespace anygeo {
+
+// dxflib writes the OBJECTS section's dictionaries, layouts and variables without their owners
+// (group 330 after the handle), and AutoCAD and ezdxf take such a file for a damaged one. Every
+// object there comes after the dictionary that lists it, so this writer notes which dictionary
+// holds which handle and writes each object's owner after its handle; the root's owner is 0.
+class OwnedObjectsWriter final : public DL_WriterA {
+ public:
+  using DL_WriterA::DL_WriterA;
+  void objects_follow() { objects_ = true; }
+
+  void dxfString(int gc, const char* value) const override {
+    DL_WriterA::dxfString(gc, value);
+    if (objects_) note(gc, value);
+  }
+  void dxfString(int gc, const std::string& value) const override {
+    DL_WriterA::dxfString(gc, value);
+    if (objects_) note(gc, value);
+  }
+
+ private:
+  void note(int gc, const std::string& value) const {
+    if (gc == 0) {
+      listing_ = value == "DICTIONARY" || value == "ACDBDICTIONARYWDFLT";
+    } else if (gc == 5) {
+      handle_ = value;
+      const auto owner = owners_.find(value);
+      DL_WriterA::dxfString(330, owner == owners_.end() ? std::string("0") : owner->second);
+    } else if (gc == 350 && listing_) {
+      owners_.emplace(value, handle_);
+    }
+  }
+
+  bool objects_ = false;
+  // dxflib's writing functions are const, and call these through a const writer.
+  mutable bool listing_ = false;  // the object being written is a dictionary
+  mutable std::string handle_;
+  mutable std::map<std::string, std::string> owners_;
+};
 
 std::string DxfSink::layer(std::uint32_t maker) const {
   return fmt::format("g{}_{}", generation_, maker == kStartShape ? std::string("start") : subdivision_.rules[maker].name);
@@ -15,8 +54,9 @@ DxfSink::DxfSink(const Subdivision& subdivision, int generation) : subdivision_(
 
 DxfSink::DxfSink(AtomicFile& file, const Subdivision& subdivision, int generation, bool outlines)
     : subdivision_(subdivision), generation_(generation), outlines_(outlines), dxf_(std::make_unique<DL_Dxf>()) {
-  writer_.reset(dxf_->out(file.temporary_path().c_str(), DL_Codes::AC1015));
-  if (!writer_) throw std::runtime_error(file.target() + ": cannot write");
+  // DL_Dxf writes AutoCAD 2000 (AC1015) unless out() is asked for another version.
+  writer_ = std::make_unique<OwnedObjectsWriter>(file.temporary_path().c_str(), DL_Codes::AC1015);
+  if (writer_->openFailed()) throw std::runtime_error(file.target() + ": cannot write");
   DL_WriterA& dw = *writer_;
   dxf_->writeHeader(dw);
   dw.sectionEnd();
@@ -36,7 +76,9 @@ DxfSink::DxfSink(AtomicFile& file, const Subdivision& subdivision, int generatio
                      DL_Attributes("", 1 + static_cast<int>(r.id % 6), 100, "CONTINUOUS", 1.0));
   dw.tableEnd();
   dw.tableStyle(1);
-  dxf_->writeStyle(dw, DL_StyleData("standard", 0, 2.5, 1.0, 0.0, 0, 2.5, "txt", ""));
+  // Named "Standard", as dxflib expects: only then does it keep the style's handle, which the
+  // DIMSTYLE below refers to (without it the reference is whatever memory held).
+  dxf_->writeStyle(dw, DL_StyleData("Standard", 0, 2.5, 1.0, 0.0, 0, 2.5, "txt", ""));
   dw.tableEnd();
   dxf_->writeView(dw);
   dxf_->writeUcs(dw);
@@ -100,6 +142,7 @@ void DxfSink::join(Sink& sink) {
 void DxfSink::close() {
   DL_WriterA& dw = *writer_;
   dw.sectionEnd();
+  writer_->objects_follow();
   dxf_->writeObjects(dw);
   dxf_->writeObjectsEnd(dw);
   dw.dxfEOF();

@@ -15,9 +15,10 @@
 #include "runtime/sink.hpp"
 
 class DL_Dxf;
-class DL_WriterA;
 
 namespace anygeo {
+
+class OwnedObjectsWriter;
 
 class DxfSink final : public Sink {
  public:
@@ -39,7 +40,7 @@ class DxfSink final : public Sink {
   int generation_;
   bool outlines_ = true;
   std::unique_ptr<DL_Dxf> dxf_;
-  std::unique_ptr<DL_WriterA> writer_;
+  std::unique_ptr<OwnedObjectsWriter> writer_;
   std::vector<std::array<float, 3>> corners_;
   std::vector<std::uint32_t> sizes_, makers_;
   std::size_t faces_ = 0, lines_ = 0;

@@ -72,6 +72,34 @@ TEST_F(Exporters, DxfWithoutOutlinesHoldsNoLines) {
   EXPECT_EQ(out, fmt::format("{} 0\n", kTriangles));
 }
 
+TEST_F(Exporters, DxfPassesEzdxfsRecoveryAndAuditWithNothingToFixAndItsHandlesPointAtWhatTheyName) {
+  write("g5.dxf");
+  std::string out;
+  ASSERT_EQ(test::run_command("/usr/bin/python3 -c \"from ezdxf import recover; d, r = recover.readfile('" + path("g5.dxf") +
+                                  "'); a = d.audit(); print(len(r.fixes), len(r.errors), len(a.fixes), len(a.errors), "
+                                  "[str(f.message) for f in r.fixes + r.errors + a.fixes + a.errors]); "
+                                  "print(d.dimstyles.get('Standard').dxf.get('dimtxsty'))\"",
+                              out),
+            0)
+      << out;
+  // The dimension style's text style (group 340) is the file's one STYLE, not whatever memory held.
+  EXPECT_EQ(out, "0 0 0 0 []\nStandard\n");
+}
+
+TEST_F(Exporters, EveryFormatIsByteIdenticalFromRunToRun) {
+  for (const char* name : {"g5.obj", "g5.ply", "g5.dxf", "g5.glb", "g5.svg", "g5.png"}) {
+    std::string out;
+    const std::string run = std::string(ANYGEO_RUN) + " " + test::source_path("rules/q12_t9_p2_o10.rules") + " -g 5 -o ";
+    ASSERT_EQ(test::run_command(run + path(std::string("first-") + name), out), 0) << out;
+    // The same command, with glibc filling each allocation with a pattern: a file that took a byte
+    // from memory never written (uninitialised memory is often the same from run to run, but
+    // not on every machine) differs.
+    ASSERT_EQ(test::run_command("MALLOC_PERTURB_=85 " + run + path(std::string("second-") + name), out), 0) << out;
+    EXPECT_TRUE(test::read_text(path(std::string("first-") + name)) == test::read_text(path(std::string("second-") + name)))
+        << name;
+  }
+}
+
 TEST_F(Exporters, AssimpReadsObjPlyAndGlbWithTheFacesTriangulated) {
   for (const char* name : {"g5.obj", "g5.ply", "g5.glb"}) {
     const std::string wrote = write(name);
