@@ -18,6 +18,7 @@ add_executable(anygeo_tests
   scheduler_test.cpp
   exporters_test.cpp
   fuzz_replay_test.cpp
+  mesh_reader_test.cpp
 )
 target_link_libraries(anygeo_tests PRIVATE anygeo_core anygeo_hand_kernel anygeo_fuzz_targets GTest::gtest_main)
 target_compile_definitions(anygeo_tests PRIVATE

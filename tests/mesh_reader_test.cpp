@@ -1,0 +1,163 @@
+// Meshes read a piece at a time: larger than any rule file, the same faces from OBJ and PLY across
+// the pieces' borders, and a located error, not a crash or a file read forever, past their limits.
+#include <fmt/format.h>
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "compiler/source.hpp"
+#include "io/mesh_reader.hpp"
+#include "tests/support.hpp"
+
+namespace anygeo {
+namespace {
+
+namespace fs = std::filesystem;
+
+// A wall of n x n vertices in quads, its coordinates written with six decimals as exporters do.
+struct Grid {
+  int n;
+  std::string coordinates(int i, int j) const {
+    return fmt::format("{:.6f} {:.6f} {:.6f}", i * 0.123457, j * 0.234567, ((i * 7 + j * 13) % 97) * 0.001031);
+  }
+  // As the reader makes them: the text read as a double, then rounded to float32.
+  std::array<float, 3> vertex(int i, int j) const {
+    std::istringstream in(coordinates(i, j));
+    double x, y, z;
+    in >> x >> y >> z;
+    return {static_cast<float>(x), static_cast<float>(y), static_cast<float>(z)};
+  }
+  int index(int i, int j) const { return j * n + i; }
+  std::array<int, 4> quad(int i, int j) const { return {index(i, j), index(i + 1, j), index(i + 1, j + 1), index(i, j + 1)}; }
+};
+
+void write_obj(const Grid& g, const std::string& path) {
+  std::ofstream out(path, std::ios::binary);
+  out << "# a generated wall\no wall\n";
+  fmt::memory_buffer text;
+  for (int j = 0; j < g.n; ++j) {
+    for (int i = 0; i < g.n; ++i) fmt::format_to(std::back_inserter(text), "v {}\n", g.coordinates(i, j));
+    out.write(text.data(), static_cast<std::streamsize>(text.size()));
+    text.clear();
+  }
+  out << "vt 0 0\nvn 0 0 1\n";
+  for (int j = 0; j + 1 < g.n; ++j) {
+    for (int i = 0; i + 1 < g.n; ++i) {
+      const auto q = g.quad(i, j);
+      fmt::format_to(std::back_inserter(text), "f {}/1/1 {}/1/1 {}/1/1 {}/1/1\n", q[0] + 1, q[1] + 1, q[2] + 1, q[3] + 1);
+    }
+    out.write(text.data(), static_cast<std::streamsize>(text.size()));
+    text.clear();
+  }
+}
+
+void write_ply(const Grid& g, const std::string& path, bool ascii) {
+  std::ofstream out(path, std::ios::binary);
+  out << fmt::format("ply\nformat {} 1.0\nelement vertex {}\nproperty float x\nproperty float y\nproperty float z\n"
+                     "element face {}\nproperty list uchar int vertex_indices\nend_header\n",
+                     ascii ? "ascii" : "binary_little_endian", g.n * g.n, (g.n - 1) * (g.n - 1));
+  for (int j = 0; j < g.n; ++j)
+    for (int i = 0; i < g.n; ++i) {
+      const auto v = g.vertex(i, j);
+      if (ascii) out << fmt::format("{} {} {}\n", v[0], v[1], v[2]);
+      else out.write(reinterpret_cast<const char*>(v.data()), sizeof v);
+    }
+  for (int j = 0; j + 1 < g.n; ++j)
+    for (int i = 0; i + 1 < g.n; ++i) {
+      const auto q = g.quad(i, j);
+      if (ascii) {
+        out << fmt::format("4 {} {} {} {}\n", q[0], q[1], q[2], q[3]);
+      } else {
+        out.put(4);
+        out.write(reinterpret_cast<const char*>(q.data()), sizeof q);
+      }
+    }
+}
+
+void expect_grid(const std::vector<Face>& faces, const Grid& g) {
+  ASSERT_EQ(faces.size(), static_cast<std::size_t>((g.n - 1) * (g.n - 1)));
+  for (const auto& [i, j] : {std::pair{0, 0}, {g.n / 2, g.n / 3}, {g.n - 2, g.n - 2}}) {
+    const Face& face = faces[static_cast<std::size_t>(j * (g.n - 1) + i)];
+    ASSERT_EQ(face.size(), 4u);
+    EXPECT_EQ(face[0], g.vertex(i, j));
+    EXPECT_EQ(face[1], g.vertex(i + 1, j));
+    EXPECT_EQ(face[2], g.vertex(i + 1, j + 1));
+    EXPECT_EQ(face[3], g.vertex(i, j + 1));
+  }
+}
+
+std::string error_of(const std::string& path, const MeshLimits& limits = {}) {
+  try {
+    read_mesh_within(path, limits);
+  } catch (const std::runtime_error& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+class MeshReader : public testing::Test {
+ protected:
+  std::string write(const std::string& name, const std::string& text) {
+    std::ofstream(path(name), std::ios::binary) << text;
+    return path(name);
+  }
+  std::string path(const std::string& name) const { return dir_.path(name); }
+  test::TempDir dir_{"mesh-reader"};
+};
+
+TEST_F(MeshReader, AnObjLargerThanARuleFileMayBeLoads) {
+  const Grid grid{950};  // 71 MB
+  write_obj(grid, path("wall.obj"));
+  ASSERT_GT(fs::file_size(path("wall.obj")), kMaxSourceBytes);
+  expect_grid(read_mesh(path("wall.obj")), grid);
+}
+
+TEST_F(MeshReader, ObjAsciiPlyAndBinaryPlyGiveTheSameFacesAcrossManyPieces) {
+  const Grid grid{400};  // 4 to 8 MB each
+  write_obj(grid, path("wall.obj"));
+  write_ply(grid, path("ascii.ply"), true);
+  write_ply(grid, path("binary.ply"), false);
+  const std::vector<Face> obj = read_mesh(path("wall.obj"));
+  expect_grid(obj, grid);
+  EXPECT_EQ(read_mesh(path("ascii.ply")), obj);
+  EXPECT_EQ(read_mesh(path("binary.ply")), obj);
+}
+
+TEST_F(MeshReader, AMeshPastALimitIsAnErrorNamingTheLine) {
+  const std::string quads = write("quads.obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 2 0 0\n# a comment\n"
+                                               "f 1 2 3 4\nf 1 2 3 4\nf 2 5 3\n");
+  MeshLimits limits;
+  limits.vertices = 4;
+  EXPECT_EQ(error_of(quads, limits), quads + ":5: 5 vertices, more than a mesh may have (4)");
+  limits = {};
+  limits.corners = 10;
+  EXPECT_EQ(error_of(quads, limits), quads + ":9: the faces have more than 10 corners in all, more than a mesh may have");
+  limits = {};
+  limits.line_bytes = 8;
+  EXPECT_EQ(error_of(quads, limits), quads + ":6: a line longer than 8 bytes: not a mesh file");
+  limits = {};
+  limits.bytes = 60;  // the 61st byte is on line 7
+  EXPECT_EQ(error_of(quads, limits), quads + ":7: the file is larger than 60 bytes, more than a mesh may be");
+  const std::string ply = write("quads.ply", "ply\nformat ascii 1.0\nelement vertex 5\nproperty float x\n");
+  limits = {};
+  limits.vertices = 4;
+  EXPECT_EQ(error_of(ply, limits), ply + ":3: 5 vertices, more than a mesh may have (4)");
+}
+
+TEST_F(MeshReader, AFileWithoutLineBreaksIsRefusedAfterItsFirstMegabyte) {
+  fs::create_symlink("/dev/zero", path("zero.obj"));
+  EXPECT_EQ(error_of(path("zero.obj")), path("zero.obj") + ":1: a line longer than 1 MiB: not a mesh file");
+  std::string out;
+  EXPECT_EQ(test::run_command(std::string(ANYGEO_RUN) + " " + test::source_path("rules/q12_t9_p2_o10.rules") +
+                                  " --start " + path("zero.obj") + " -g 1 -o " + path("never.obj"),
+                              out),
+            1);
+  EXPECT_NE(out.find("zero.obj:1: a line longer than 1 MiB: not a mesh file"), std::string::npos) << out;
+  EXPECT_FALSE(fs::exists(path("never.obj")));
+}
+
+}  // namespace
+}  // namespace anygeo
