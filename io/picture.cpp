@@ -11,16 +11,21 @@
 #include "runtime/face_counts.hpp"
 
 namespace anygeo {
-namespace {
 
-struct Palette {
-  Rgb background, ink, outline;
-  double outline_alpha, fill_light, fill_ambient;
-};
 // Day: the seed's white page, faces lit from the upper left, dark joints. Night: a dark sky,
 // faces dim, their joints glowing warm.
-constexpr Palette kDay{{1, 1, 1}, {0.1f, 0.1f, 0.12f}, {0.05f, 0.05f, 0.08f}, 0.45, 0.55, 0.45};
-constexpr Palette kNight{{0.035f, 0.045f, 0.07f}, {0.92f, 0.9f, 0.85f}, {1.0f, 0.82f, 0.5f}, 0.75, 0.25, 0.12};
+const Palette& palette(const PictureStyle& style) {
+  static constexpr Palette kDay{{1, 1, 1}, {0.1f, 0.1f, 0.12f}, {0.05f, 0.05f, 0.08f}, 0.45, 0.55, 0.45};
+  static constexpr Palette kNight{{0.035f, 0.045f, 0.07f}, {0.92f, 0.9f, 0.85f}, {1.0f, 0.82f, 0.5f}, 0.75, 0.25, 0.12};
+  return style.night ? kNight : kDay;
+}
+
+// Outlines thin enough not to drown faces of a few pixels, never thinner than a hairline.
+double outline_width(double w, double h, std::size_t faces) {
+  return std::clamp(std::min(w, h) / std::sqrt(static_cast<double>(std::max<std::size_t>(faces, 1))) / 12, 0.2, 1.2);
+}
+
+namespace {
 
 using Surface = std::unique_ptr<cairo_surface_t, decltype(&cairo_surface_destroy)>;
 using Context = std::unique_ptr<cairo_t, decltype(&cairo_destroy)>;
@@ -38,12 +43,10 @@ void text(cairo_t* cr, double x, double y, double size, const std::string& s, Rg
 // The scene fitted into the box (x, y, w, h).
 void draw_scene(cairo_t* cr, double x, double y, double w, double h, const Scene& scene, const Coloring& coloring,
                 const View& view, const PictureStyle& style) {
-  const Palette& p = style.night ? kNight : kDay;
+  const Palette& p = palette(style);
   const Projection projection(scene, view, w, h, std::min(w, h) * 0.04);
   const std::vector<std::uint32_t> order = projection.painter_order();
-  // Outlines thin enough not to drown faces of a few pixels, never thinner than a hairline.
-  const double faces_across = std::sqrt(static_cast<double>(std::max<std::size_t>(scene.face_count(), 1)));
-  const double line = std::clamp(std::min(w, h) / faces_across / 12, 0.2, 1.2);
+  const double line = outline_width(w, h, scene.face_count());
   cairo_save(cr);
   cairo_translate(cr, x, y);
   // Outlines are drawn as fills, not strokes (stroking costs Cairo three times as much): the face
@@ -70,7 +73,7 @@ void draw_scene(cairo_t* cr, double x, double y, double w, double h, const Scene
     points.clear();
     for (std::uint32_t c = scene.starts[f]; c < scene.starts[f + 1]; ++c) points.push_back(projection.screen(scene.corners[c]));
     const Rgb base = coloring.of(f);
-    const double k = p.fill_ambient + p.fill_light * projection.light(f);
+    const double k = p.shade(projection.light(f));
     const Rgb fill{static_cast<float>(base.r * k), static_cast<float>(base.g * k), static_cast<float>(base.b * k)};
     if (style.outlines) {
       const double a = p.outline_alpha;
@@ -96,7 +99,7 @@ double text_width(cairo_t* cr, double size, const std::string& s) {
 // `in_a_row` (a contact sheet's title band); a ramp is drawn under its title either way.
 void draw_legend(cairo_t* cr, const Legend& legend, const PictureStyle& style, double x, double y, double em,
                  bool in_a_row = false) {
-  const Palette& p = style.night ? kNight : kDay;
+  const Palette& p = palette(style);
   text(cr, x, y + em, em, legend.title, p.ink);
   if (legend.ramp) {
     y += 1.6 * em;
@@ -151,10 +154,10 @@ Canvas make_canvas(const PictureStyle& style) {
   Surface surface(cairo_image_surface_create(CAIRO_FORMAT_RGB24, style.width, style.height), cairo_surface_destroy);
   if (cairo_surface_status(surface.get()) != CAIRO_STATUS_SUCCESS) throw std::runtime_error("cannot make the picture");
   Context cr(cairo_create(surface.get()), cairo_destroy);
-  const Palette& palette = style.night ? kNight : kDay;
-  set(cr.get(), palette.background);
+  const Palette& colours = palette(style);
+  set(cr.get(), colours.background);
   cairo_paint(cr.get());
-  return {std::move(surface), std::move(cr), palette, std::max(11.0, std::min(style.width, style.height) / 60.0)};
+  return {std::move(surface), std::move(cr), colours, std::max(11.0, std::min(style.width, style.height) / 60.0)};
 }
 
 void finish(cairo_surface_t* surface, AtomicFile& file) {

@@ -20,6 +20,17 @@ struct PictureStyle {
   std::string title;  // written under the picture
 };
 
+// How PNG and SVG pictures colour what they draw.
+struct Palette {
+  Rgb background, ink, outline;
+  double outline_alpha, fill_light, fill_ambient;
+  // How bright a face of this light (Projection::light) is drawn.
+  double shade(float light) const { return fill_ambient + fill_light * light; }
+};
+const Palette& palette(const PictureStyle& style);
+// The width of outlines for `faces` faces in a box of w x h pixels.
+double outline_width(double w, double h, std::size_t faces);
+
 struct SheetTile {
   const Scene* scene;
   const Coloring* coloring;

@@ -27,23 +27,21 @@ static std::string escape(const std::string& s) {
 
 void write_svg(const Scene& scene, const Coloring& coloring, const PictureStyle& style, AtomicFile& file) {
   const Projection projection(scene, View{}, style.width, style.height, std::min(style.width, style.height) * 0.04);
-  const bool night = style.night;
+  const Palette& p = palette(style);
   std::string out = fmt::format(
       "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
       "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{0}\" height=\"{1}\" viewBox=\"0 0 {0} {1}\">\n"
       "<title>{2}</title>\n<rect width=\"100%\" height=\"100%\" fill=\"{3}\"/>\n"
       "<g stroke=\"{4}\" stroke-opacity=\"{5}\" stroke-width=\"{6:.3g}\" stroke-linejoin=\"round\">\n",
-      style.width, style.height, escape(style.title), night ? "#090b12" : "#ffffff", night ? "#ffd180" : "#0d0d14",
-      style.outlines ? (night ? 0.75 : 0.45) : 0.0,
-      std::clamp(std::min(style.width, style.height) / std::sqrt(std::max<double>(scene.face_count(), 1)) / 12, 0.2, 1.2));
+      style.width, style.height, escape(style.title), hex(p.background), hex(p.outline),
+      style.outlines ? p.outline_alpha : 0.0, outline_width(style.width, style.height, scene.face_count()));
   for (std::uint32_t f : projection.painter_order()) {
     out += "<polygon points=\"";
     for (std::uint32_t c = scene.starts[f]; c < scene.starts[f + 1]; ++c) {
       const auto s = projection.screen(scene.corners[c]);
       out += fmt::format("{}{:.2f},{:.2f}", c == scene.starts[f] ? "" : " ", s[0], s[1]);
     }
-    const double k = night ? 0.12 + 0.25 * projection.light(f) : 0.45 + 0.55 * projection.light(f);
-    out += fmt::format("\" fill=\"{}\"/>\n", hex(coloring.of(f), k));
+    out += fmt::format("\" fill=\"{}\"/>\n", hex(coloring.of(f), p.shade(projection.light(f))));
     if (out.size() > (1 << 20)) {
       file.write(out);
       out.clear();
