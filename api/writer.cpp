@@ -16,7 +16,6 @@ struct Writer::State {
   Format format;
   std::vector<std::string> rule_names;
   WriterSettings settings;
-  Subdivision rules;  // the writers take their makers' names from a rule table
   AtomicFile file;
   std::unique_ptr<MeshSink> mesh;
   std::unique_ptr<DxfSink> dxf;
@@ -24,27 +23,15 @@ struct Writer::State {
   Sink* sink = nullptr;
 };
 
-static Subdivision rule_table(const std::vector<std::string>& names) {
-  Subdivision table;
-  for (std::size_t i = 0; i < names.size(); ++i) {
-    table.rules.emplace_back();
-    table.rules.back().name = names[i];
-    table.rules.back().id = static_cast<std::uint32_t>(i);
-  }
-  return table;
-}
-
 Writer::Writer(const std::string& path, std::vector<std::string> rule_names, int generation, WriterSettings settings)
-    : state_(new State{path, format_of(path), std::move(rule_names), std::move(settings), {}, AtomicFile(path), {}, {}, {},
-                       nullptr}) {
+    : state_(new State{path, format_of(path), std::move(rule_names), std::move(settings), AtomicFile(path), {}, {}, {}, nullptr}) {
   State& s = *state_;
-  s.rules = rule_table(s.rule_names);
   if (s.format == Format::obj || s.format == Format::ply) {
     MeshInfo info{generation, s.settings.weld, s.settings.comment, s.rule_names};
     s.mesh = s.format == Format::obj ? make_obj_sink(s.file, info) : make_ply_sink(s.file, info);
     s.sink = s.mesh.get();
   } else if (s.format == Format::dxf) {
-    s.dxf = std::make_unique<DxfSink>(s.file, s.rules, generation, s.settings.outlines);
+    s.dxf = std::make_unique<DxfSink>(s.file, s.rule_names, generation, s.settings.outlines);
     s.sink = s.dxf.get();
   } else {
     s.scene = std::make_unique<SceneSink>(generation, needs_measures(s.settings.color_by));
@@ -62,10 +49,10 @@ void Writer::commit() {
   if (s.dxf) s.dxf->close();
   if (s.scene) {
     const Scene& scene = s.scene->scene();
-    const Coloring coloring(s.settings.color_by, scene, s.rules);
+    const Coloring coloring(s.settings.color_by, scene, s.rule_names);
     if (s.format == Format::png) write_png(scene, coloring, s.settings.view, s.settings.picture, s.file);
     if (s.format == Format::svg) write_svg(scene, coloring, s.settings.picture, s.file);
-    if (s.format == Format::glb) write_glb(scene, coloring, s.rules, s.file);
+    if (s.format == Format::glb) write_glb(scene, coloring, s.rule_names, s.file);
   }
   s.file.commit();
 }
@@ -87,7 +74,7 @@ void write_contact_sheet(const Program& program, const RunSettings& settings, in
     checked_faces(program, one);
   }
   AtomicFile file(path);
-  const Subdivision rules = rule_table(program.rule_names());
+  const std::vector<std::string> rules = program.rule_names();
   std::vector<std::unique_ptr<SceneSink>> scenes;
   std::vector<std::unique_ptr<Coloring>> colorings;
   std::vector<SheetTile> tiles;

@@ -28,7 +28,7 @@ Rgb Coloring::ramp(float t) {
           stops[i].b + (stops[i + 1].b - stops[i].b) * u};
 }
 
-Coloring::Coloring(ColorBy by, const Scene& scene, const Subdivision& subdivision) : by_(by), scene_(scene) {
+Coloring::Coloring(ColorBy by, const Scene& scene, const std::vector<std::string>& rule_names) : by_(by), scene_(scene) {
   switch (by) {
     case ColorBy::size: {
       legend_.title = "faces by size";
@@ -46,12 +46,12 @@ Coloring::Coloring(ColorBy by, const Scene& scene, const Subdivision& subdivisio
     case ColorBy::rule: {
       legend_.title = "made by rule";
       by_key_.push_back(kCategories[9]);  // start-shape faces
-      for (const RuleProgram& r : subdivision.rules) by_key_.push_back(kCategories[r.id % 9]);
+      for (std::size_t r = 0; r < rule_names.size(); ++r) by_key_.push_back(kCategories[r % 9]);
       std::vector<bool> present(by_key_.size());
       for (std::uint32_t m : scene.maker) present[m == kStartShape ? 0 : m + 1] = true;
       if (present[0]) legend_.entries.push_back({"start shape", by_key_[0]});
-      for (const RuleProgram& r : subdivision.rules)
-        if (present[r.id + 1]) legend_.entries.push_back({r.name, by_key_[r.id + 1]});
+      for (std::size_t r = 0; r < rule_names.size(); ++r)
+        if (present[r + 1]) legend_.entries.push_back({rule_names[r], by_key_[r + 1]});
       break;
     }
     case ColorBy::generation:

@@ -25,7 +25,8 @@ struct Legend {
 
 class Coloring {
  public:
-  Coloring(ColorBy by, const Scene& scene, const Subdivision& subdivision);
+  // `rule_names` by rule index: the makers the faces record.
+  Coloring(ColorBy by, const Scene& scene, const std::vector<std::string>& rule_names);
   Rgb of(std::size_t face) const;
   const Legend& legend() const { return legend_; }
   static Rgb ramp(float t);  // t in [0, 1]

@@ -49,13 +49,14 @@ class OwnedObjectsWriter final : public DL_WriterA {
 };
 
 std::string DxfSink::layer(std::uint32_t maker) const {
-  return fmt::format("g{}_{}", generation_, maker == kStartShape ? std::string("start") : subdivision_.rules[maker].name);
+  return fmt::format("g{}_{}", generation_, maker == kStartShape ? std::string("start") : rule_names_[maker]);
 }
 
-DxfSink::DxfSink(const Subdivision& subdivision, int generation) : subdivision_(subdivision), generation_(generation) {}
+DxfSink::DxfSink(const std::vector<std::string>& rule_names, int generation)
+    : rule_names_(rule_names), generation_(generation) {}
 
-DxfSink::DxfSink(AtomicFile& file, const Subdivision& subdivision, int generation, bool outlines)
-    : subdivision_(subdivision), generation_(generation), outlines_(outlines), dxf_(std::make_unique<DL_Dxf>()) {
+DxfSink::DxfSink(AtomicFile& file, const std::vector<std::string>& rule_names, int generation, bool outlines)
+    : rule_names_(rule_names), generation_(generation), outlines_(outlines), dxf_(std::make_unique<DL_Dxf>()) {
   // DL_Dxf writes AutoCAD 2000 (AC1015) unless out() is asked for another version.
   writer_ = std::make_unique<OwnedObjectsWriter>(file.temporary_path().c_str(), DL_Codes::AC1015);
   if (writer_->openFailed()) throw std::runtime_error(file.target() + ": cannot write");
@@ -70,12 +71,11 @@ DxfSink::DxfSink(AtomicFile& file, const Subdivision& subdivision, int generatio
   dxf_->writeLinetype(dw, DL_LinetypeData("CONTINUOUS", "Continuous", 0, 0, 0.0));
   dw.tableEnd();
   // Layer 0, one for the start shape's faces, one per rule; AutoCAD colours 1 to 6 in turn.
-  dw.tableLayers(static_cast<int>(subdivision.rules.size()) + 2);
+  dw.tableLayers(static_cast<int>(rule_names.size()) + 2);
   dxf_->writeLayer(dw, DL_LayerData("0", 0), DL_Attributes("", DL_Codes::black, 100, "CONTINUOUS", 1.0));
   dxf_->writeLayer(dw, DL_LayerData(layer(kStartShape), 0), DL_Attributes("", 8, 100, "CONTINUOUS", 1.0));
-  for (const RuleProgram& r : subdivision.rules)
-    dxf_->writeLayer(dw, DL_LayerData(layer(r.id), 0),
-                     DL_Attributes("", 1 + static_cast<int>(r.id % 6), 100, "CONTINUOUS", 1.0));
+  for (std::uint32_t r = 0; r < rule_names.size(); ++r)
+    dxf_->writeLayer(dw, DL_LayerData(layer(r), 0), DL_Attributes("", 1 + static_cast<int>(r % 6), 100, "CONTINUOUS", 1.0));
   dw.tableEnd();
   dw.tableStyle(1);
   // Named "Standard", as dxflib expects: only then does it keep the style's handle, which the
@@ -112,7 +112,7 @@ void DxfSink::consume(int generation, const FaceBatch& batch, std::size_t begin,
   }
 }
 
-std::unique_ptr<Sink> DxfSink::fork() { return std::unique_ptr<Sink>(new DxfSink(subdivision_, generation_)); }
+std::unique_ptr<Sink> DxfSink::fork() { return std::unique_ptr<Sink>(new DxfSink(rule_names_, generation_)); }
 
 void DxfSink::join(Sink& sink) {
   auto& part = static_cast<DxfSink&>(sink);

@@ -23,7 +23,8 @@ class OwnedObjectsWriter;
 class DxfSink final : public Sink {
  public:
   // Writes to the file's temporary path; commit the file after close().
-  DxfSink(AtomicFile& file, const Subdivision& subdivision, int generation, bool outlines);
+  // `rule_names` by rule index name the layers.
+  DxfSink(AtomicFile& file, const std::vector<std::string>& rule_names, int generation, bool outlines);
   ~DxfSink() override;
   void consume(int generation, const FaceBatch& batch, std::size_t begin, std::size_t count) override;
   std::unique_ptr<Sink> fork() override;
@@ -33,10 +34,10 @@ class DxfSink final : public Sink {
   std::size_t line_entities() const { return lines_; }
 
  private:
-  DxfSink(const Subdivision& subdivision, int generation);
+  DxfSink(const std::vector<std::string>& rule_names, int generation);
   std::string layer(std::uint32_t maker) const;
 
-  const Subdivision& subdivision_;
+  const std::vector<std::string>& rule_names_;
   int generation_;
   bool outlines_ = true;
   std::unique_ptr<DL_Dxf> dxf_;

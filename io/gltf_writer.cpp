@@ -50,7 +50,8 @@ std::array<float, 3> unit_normal(const Scene& scene, std::size_t f) {
 
 }  // namespace
 
-void write_glb(const Scene& scene, const Coloring& coloring, const Subdivision& subdivision, AtomicFile& file) {
+void write_glb(const Scene& scene, const Coloring& coloring, const std::vector<std::string>& rule_names,
+               AtomicFile& file) {
   const std::size_t vertices = scene.corners.size();
   std::vector<float> normals, colors, rules, roots;
   normals.reserve(vertices * 3);
@@ -101,7 +102,7 @@ void write_glb(const Scene& scene, const Coloring& coloring, const Subdivision& 
   mesh.name = fmt::format("generation {}", scene.generation);
   mesh.primitives.push_back(primitive);
   tinygltf::Value::Array names;
-  for (const RuleProgram& r : subdivision.rules) names.emplace_back(r.name);
+  for (const std::string& name : rule_names) names.emplace_back(name);
   tinygltf::Value::Object extras;
   extras["generation"] = tinygltf::Value(scene.generation);
   extras["rules"] = tinygltf::Value(names);

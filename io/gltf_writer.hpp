@@ -11,6 +11,6 @@
 
 namespace anygeo {
 
-void write_glb(const Scene& scene, const Coloring& coloring, const Subdivision& subdivision, AtomicFile& file);
+void write_glb(const Scene& scene, const Coloring& coloring, const std::vector<std::string>& rule_names, AtomicFile& file);
 
 }  // namespace anygeo
