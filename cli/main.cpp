@@ -1,4 +1,4 @@
-// anygeo-run: rule file in, generations out (statistics, counts, OBJ, PLY).
+// anygeo-run: a rule file or a facade in; statistics, counts, checks, OBJ, PLY, DXF, GLB, SVG, PNG, sheets out.
 #include <fmt/format.h>
 #include <sys/resource.h>
 

@@ -24,8 +24,8 @@ static std::string parse_define(const std::string& text, std::vector<ParamOverri
 
 std::optional<Options> parse_options(int argc, char** argv, int& exit_code) {
   Options o;
-  CLI::App app{"anygeo-run: compiles a rule file and runs its subdivision for N generations"};
-  app.add_option("FILE", o.rule_file, "rule file (.rules)")->required();
+  CLI::App app{"anygeo-run: compiles a rule file and runs its subdivision for N generations, or builds a facade"};
+  app.add_option("FILE", o.rule_file, "rule file (.rules) or facade (.facade)")->required();
   app.add_option("-g,--generations", o.generations, "generations to run (0 is the start shape)")
       ->check(CLI::Range(0, kMaxCountGenerations));
   app.add_option("-o,--output", o.output, "write the last generation: .obj .ply .dxf .glb .svg .png");

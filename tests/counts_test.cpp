@@ -1,5 +1,6 @@
 // Subdivision 43's faces by size and the seed's allNodes at every generation, against the table
-// in DESIGN.md section 3; and the nodes each rule creates per application.
+// of the seed's listing (*Facade, Any Geometry*, "Class of Subdivision 43"); and the nodes each rule
+// creates per application.
 #include <gtest/gtest.h>
 
 #include "runtime/face_counts.hpp"

@@ -13,7 +13,7 @@
 namespace anygeo {
 namespace {
 
-// int32 size, then size x (x, y, z) float32, little-endian, per face (DESIGN.md section 3).
+// int32 size, then size x (x, y, z) float32, little-endian, per face, in the seed's creation order.
 std::vector<test::FaceRecord> read_reference(const std::string& path) {
   const std::string bytes = test::read_text(path);
   std::vector<test::FaceRecord> faces;

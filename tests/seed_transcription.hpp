@@ -1,6 +1,6 @@
 // The seed's Subdivision 43 as plain scalar C++, one object per node as its Processing sketch
-// has them (facade-any-geometry.txt, "Class of Subdivision 43"), with the three slips DESIGN.md
-// resolves: the quad branch declares its shift like the others, the pentagon's unused w2 is
+// has them (*Facade, Any Geometry*, "Class of Subdivision 43"), with the listing's slips
+// resolved: the quad branch declares its shift like the others, the pentagon's unused w2 is
 // dropped. The runtime is compared against this bit for bit.
 #pragma once
 
