@@ -21,6 +21,8 @@ inline constexpr std::size_t kMaxSourceBytes = std::size_t(64) << 20;
 
 class Source {
  public:
+  // The text without a leading UTF-8 byte-order mark (Windows Notepad writes one): it is no
+  // character of the file, and positions count from after it, as an editor shows them.
   Source(std::string name, std::string text);
 
   // Reads a whole file; throws std::runtime_error with the OS's reason when it cannot.
