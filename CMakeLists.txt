@@ -40,6 +40,7 @@ add_library(anygeo_core STATIC
   compiler/source.cpp
   compiler/diagnostics.cpp
   compiler/parser.cpp
+  compiler/facade_parser.cpp
   compiler/constant_folding.cpp
   compiler/checker.cpp
   compiler/lowering.cpp

@@ -1,4 +1,4 @@
-// The abstract syntax tree of a rule file, every piece carrying where it was written.
+// The abstract syntax trees of a rule file and of a facade, every piece carrying where it was written.
 #pragma once
 
 #include <array>
@@ -149,12 +149,21 @@ struct Module {
   std::vector<Rule> rules;
   std::vector<StartFace> start;  // empty: the seed's unit quad
   std::optional<SourcePos> start_pos;
-  // A facade's layout: columns and rows, or a mesh, and the panel statements.
+};
+
+// An item of a rule file written in a facade: where, and what it is ("rules", "imports", ...).
+struct MisplacedItem {
+  SourcePos pos;
+  const char* what;
+};
+
+// A facade's layout (columns and rows, or a mesh) and its panel statements.
+struct Facade {
+  std::vector<Param> params;
   std::optional<Tracks> columns, rows;
   std::optional<Import> mesh;  // only its path is used
   std::vector<Panel> panels;
-
-  bool is_facade() const { return columns || rows || mesh || !panels.empty(); }
+  std::vector<MisplacedItem> misplaced;
 };
 
 }  // namespace anygeo::ast

@@ -115,8 +115,8 @@ class Checker {
     return s;
   }
 
-  void params(const ast::Module& module, const std::vector<ParamOverride>& overrides, Scope& globals) {
-    for (const ast::Param& p : module.params) {
+  void params(const std::vector<ast::Param>& params, const std::vector<ParamOverride>& overrides, Scope& globals) {
+    for (const ast::Param& p : params) {
       scalar(*p.value, globals);
       auto value = fold_constant(*p.value, globals);
       if (!value && !diag_.has_errors())
@@ -128,7 +128,7 @@ class Checker {
       Symbol* s = globals.find_local(o.name);
       if (!s) {
         std::string known;
-        for (const ast::Param& p : module.params) known += fmt::format("{}{}", known.empty() ? "" : ", ", p.name.text);
+        for (const ast::Param& p : params) known += fmt::format("{}{}", known.empty() ? "" : ", ", p.name.text);
         diag_.error_without_position(fmt::format("-D {}: the file has no parameter '{}'{}", o.name, o.name,
                                                  known.empty() ? std::string(" (it declares none)")
                                                                : fmt::format(" (its parameters: {})", known)));
@@ -138,7 +138,7 @@ class Checker {
     }
     // Parameters that depend on overridden ones take the new values: fold again in order.
     if (!overrides.empty()) {
-      for (const ast::Param& p : module.params) {
+      for (const ast::Param& p : params) {
         bool overridden = false;
         for (const ParamOverride& o : overrides) overridden |= o.name == p.name.text;
         if (!overridden)
@@ -239,10 +239,17 @@ std::optional<float> check_constant(const ast::Expr& e, Scope& scope, Diagnostic
   return fold_constant(e, scope);
 }
 
+std::unique_ptr<Scope> check_params(const std::vector<ast::Param>& params, const std::vector<ParamOverride>& overrides,
+                                    Diagnostics& diagnostics) {
+  auto globals = std::make_unique<Scope>();
+  Checker(diagnostics).params(params, overrides, *globals);
+  return globals;
+}
+
 CheckedModule check(const ast::Module& module, const std::vector<ParamOverride>& overrides, Diagnostics& diagnostics) {
   CheckedModule out;
   Checker checker(diagnostics);
-  checker.params(module, overrides, *out.globals);
+  checker.params(module.params, overrides, *out.globals);
   for (const ast::Rule& r : module.rules) {
     out.rule_scopes.push_back(std::make_unique<Scope>(out.globals.get()));
     checker.rule(r, *out.rule_scopes.back());

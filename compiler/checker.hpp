@@ -27,6 +27,9 @@ struct CheckedModule {
 };
 
 CheckedModule check(const ast::Module& module, const std::vector<ParamOverride>& overrides, Diagnostics& diagnostics);
+// The file-level scope of parameters alone, for a facade.
+std::unique_ptr<Scope> check_params(const std::vector<ast::Param>& params, const std::vector<ParamOverride>& overrides,
+                                    Diagnostics& diagnostics);
 
 // A value needed before the run (an import's argument): its names checked in `scope`, then folded;
 // nothing when it is not constant.

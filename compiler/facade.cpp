@@ -44,13 +44,14 @@ class FacadeCompiler {
 
   std::optional<FacadePlan> run(const std::vector<ParamOverride>& overrides) {
     diag_.set_source(&source_);
-    module_ = parse(source_, diag_);
+    facade_ = parse_facade(source_, diag_);
     if (diag_.has_errors()) return std::nullopt;
-    refuse_rules();
-    checked_ = check(module_, overrides, diag_);
+    for (const ast::MisplacedItem& m : facade_.misplaced)
+      diag_.error(m.pos, fmt::format("a facade holds panels, not {}: write them in a subdivision file and 'use' it", m.what));
+    globals_ = check_params(facade_.params, overrides, diag_);
     layout();
-    for (const ast::Panel& p : module_.panels) panels_.push_back(check_panel(p));
-    if (module_.panels.empty()) diag_.error(SourcePos{0, 1, 1}, "the facade has no panels: add 'panel all use \"FILE\" generation N'");
+    for (const ast::Panel& p : facade_.panels) panels_.push_back(check_panel(p));
+    if (facade_.panels.empty()) diag_.error(SourcePos{0, 1, 1}, "the facade has no panels: add 'panel all use \"FILE\" generation N'");
     if (diag_.has_errors()) return std::nullopt;
     assign();
     diag_.set_source(&source_);
@@ -60,21 +61,11 @@ class FacadeCompiler {
   }
 
  private:
-  void refuse_rules() {
-    auto refuse = [&](SourcePos pos, const char* what) {
-      diag_.error(pos, fmt::format("a facade holds panels, not {}: write them in a subdivision file and 'use' it", what));
-    };
-    for (const ast::Rule& r : module_.rules) refuse(r.name.pos, "rules");
-    for (const ast::Import& i : module_.imports) refuse(i.pos, "imports");
-    for (const ast::Expectation& e : module_.expectations) refuse(e.pos, "expectations");
-    if (module_.start_pos) refuse(*module_.start_pos, "start shapes");
-  }
-
   std::vector<double> tracks(const ast::Tracks& t, const char* what) {
     std::vector<double> sizes;
     for (const ast::ExprPtr& e : t.sizes) {
       const std::size_t errors = diag_.error_count();
-      const auto v = check_constant(*e, *checked_.globals, diag_);
+      const auto v = check_constant(*e, *globals_, diag_);
       if (!v && diag_.error_count() == errors) diag_.error(e->pos, fmt::format("a {} size must be a constant", what));
       if (v && !(*v > 0 && std::isfinite(*v))) diag_.error(e->pos, fmt::format("a {} size must be positive, not {}", what, *v));
       sizes.push_back(v.value_or(1));
@@ -91,27 +82,27 @@ class FacadeCompiler {
   }
 
   void layout() {
-    if (module_.mesh) {
-      if (module_.columns || module_.rows)
-        diag_.error(module_.mesh->pos, "a facade is laid out by 'columns' and 'rows' or by a 'mesh', not both");
-      const std::string path = resolve(module_.mesh->path);
+    if (facade_.mesh) {
+      if (facade_.columns || facade_.rows)
+        diag_.error(facade_.mesh->pos, "a facade is laid out by 'columns' and 'rows' or by a 'mesh', not both");
+      const std::string path = resolve(facade_.mesh->path);
       try {
         faces_ = read_mesh_(path);
       } catch (const std::exception& e) {
-        diag_.error(module_.mesh->path_pos, fmt::format("cannot read the mesh: {}", e.what()));
+        diag_.error(facade_.mesh->path_pos, fmt::format("cannot read the mesh: {}", e.what()));
         mesh_unread_ = true;
       }
       return;
     }
-    if (!module_.columns || !module_.rows) {
-      diag_.error(module_.columns ? module_.columns->pos : module_.rows ? module_.rows->pos : SourcePos{0, 1, 1},
+    if (!facade_.columns || !facade_.rows) {
+      diag_.error(facade_.columns ? facade_.columns->pos : facade_.rows ? facade_.rows->pos : SourcePos{0, 1, 1},
                   "a facade needs both 'columns' and 'rows' (or a 'mesh' whose faces are its panels)");
       return;
     }
-    widths_ = tracks(*module_.columns, "column");
-    heights_ = tracks(*module_.rows, "row");
+    widths_ = tracks(*facade_.columns, "column");
+    heights_ = tracks(*facade_.rows, "row");
     if (widths_.size() * heights_.size() > static_cast<std::size_t>(kMaxFacadePanels))
-      diag_.error(module_.rows->pos, fmt::format("{} x {} panels: a facade has at most {}", widths_.size(),
+      diag_.error(facade_.rows->pos, fmt::format("{} x {} panels: a facade has at most {}", widths_.size(),
                                                  heights_.size(), kMaxFacadePanels));
   }
 
@@ -137,11 +128,11 @@ class FacadeCompiler {
 
   // A scope as every panel sees it, with the panel's own place as parameters.
   std::unique_ptr<Scope> panel_scope(double column, double row, double face) const {
-    auto scope = std::make_unique<Scope>(checked_.globals.get());
+    auto scope = std::make_unique<Scope>(globals_.get());
     auto define = [&](const char* name, double value) {
       scope->define(name, Symbol{Symbol::Kind::param, SourcePos{}, 0, static_cast<float>(value)});
     };
-    if (module_.mesh) {
+    if (facade_.mesh) {
       define("face", face);
       define("faces", static_cast<double>(faces_.size()));
     } else {
@@ -155,13 +146,13 @@ class FacadeCompiler {
 
   CheckedPanel check_panel(const ast::Panel& p) {
     CheckedPanel out{&p, {}, {}, {}, nullptr, {}};
-    if (module_.mesh && (p.columns || p.rows))
+    if (facade_.mesh && (p.columns || p.rows))
       diag_.error(p.pos, "the panels of a mesh facade are its faces: select them with 'faces A..B'");
-    if (!module_.mesh && p.faces) diag_.error(p.pos, "the panels of a grid facade are selected by 'columns' and 'rows'");
-    if (!module_.mesh) out.columns = range(p.columns, widths_.size(), "columns");
-    if (!module_.mesh) out.rows = range(p.rows, heights_.size(), "rows");
+    if (!facade_.mesh && p.faces) diag_.error(p.pos, "the panels of a grid facade are selected by 'columns' and 'rows'");
+    if (!facade_.mesh) out.columns = range(p.columns, widths_.size(), "columns");
+    if (!facade_.mesh) out.rows = range(p.rows, heights_.size(), "rows");
     // Without the mesh, every face number would be reported out of range: an echo of one error.
-    if (module_.mesh && !mesh_unread_) out.faces = range(p.faces, faces_.size(), "faces");
+    if (facade_.mesh && !mesh_unread_) out.faces = range(p.faces, faces_.size(), "faces");
     // Names are checked once, in a scope like every panel's; values are folded per panel.
     auto scope = panel_scope(1, 1, 1);
     if (p.generation) constant(*p.generation, *scope, "a generation");
@@ -194,7 +185,7 @@ class FacadeCompiler {
   }
 
   void assign() {
-    const bool mesh = module_.mesh.has_value();
+    const bool mesh = facade_.mesh.has_value();
     const std::size_t count = mesh ? faces_.size() : widths_.size() * heights_.size();
     std::vector<std::string> uncovered;
     double y = 0;
@@ -247,7 +238,7 @@ class FacadeCompiler {
       std::string list;
       for (std::size_t i = 0; i < uncovered.size() && i < 4; ++i) list += (i ? "; " : "") + uncovered[i];
       if (uncovered.size() > 4) list += fmt::format("; and {} more", uncovered.size() - 4);
-      diag_.error(module_.panels.front().pos, fmt::format("{} panel{} not covered: {}", uncovered.size(),
+      diag_.error(facade_.panels.front().pos, fmt::format("{} panel{} not covered: {}", uncovered.size(),
                                                           uncovered.size() == 1 ? " is" : "s are", list));
     }
   }
@@ -279,8 +270,8 @@ class FacadeCompiler {
   Diagnostics& diag_;
   const MeshReader& read_mesh_;
   const SourceReader& read_;
-  ast::Module module_;
-  CheckedModule checked_;
+  ast::Facade facade_;
+  std::unique_ptr<Scope> globals_;
   std::vector<double> widths_, heights_;
   std::vector<Face> faces_;
   bool mesh_unread_ = false;

@@ -94,9 +94,6 @@ Linker::Module& Linker::load(const Source& source, const std::vector<ParamOverri
   const std::size_t errors = diagnostics_.error_count();
   module.ast = parse(source, diagnostics_);
   // Semantic checks on a tree that syntax errors cut short would mostly report their echoes.
-  if (diagnostics_.error_count() == errors && module.ast.is_facade())
-    diagnostics_.error(module.ast.panels.empty() ? SourcePos{0, 1, 1} : module.ast.panels.front().pos,
-                       "columns, rows, mesh and panel make a facade: give the file the extension .facade");
   if (diagnostics_.error_count() == errors) {
     module.checked = check(module.ast, overrides, diagnostics_);
     for (const ast::Import& i : module.ast.imports) import(module, i);

@@ -1,4 +1,5 @@
-// Text to AST: runs the PEGTL grammar with the actions that build the tree.
+// Text to AST: runs a PEGTL grammar (grammar/rules.hpp, grammar/facade.hpp) with the actions that
+// build the tree.
 #pragma once
 
 #include "compiler/ast.hpp"
@@ -11,8 +12,9 @@ namespace anygeo {
 // exhausting the parser's stack, which recurses once per level.
 inline constexpr int kMaxExpressionDepth = 200;
 
-// Reports every syntax error it can find (recovering at the next statement or item); the module
-// is complete only when no error was reported.
+// Each reports every syntax error it can find (recovering at the next statement or item); the
+// tree is complete only when no error was reported.
 ast::Module parse(const Source& source, Diagnostics& diagnostics);
+ast::Facade parse_facade(const Source& source, Diagnostics& diagnostics);
 
 }  // namespace anygeo

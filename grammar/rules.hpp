@@ -1,0 +1,97 @@
+// The grammar of rule files (.rules), as PEGTL rules (actions live in compiler/parser.cpp, error
+// messages in grammar/errors.hpp). A file is a list of top-level items:
+//
+//   param w1 = 0.66
+//   import T9, P2 from "lib/t9_p2.rules" (w1 = 0.5)
+//   start { face (-0.5, -0.5, 0) (0.5, -0.5, 0) (0.5, 0.5, 0) (-0.5, 0.5, 0) }
+//   rule Q12 <A B C D> { let s = length_xy(A) / 10  node ab1 = edge(A, B, w1) + s ...  face A ab1 da2 }
+//   expect rule Q12 { 4 triangles, 1 octagon, 12 nodes, tiles }
+//   expect generation 1 { 4 triangles, 1 octagon, 16 nodes }
+//
+// Statements begin with a keyword, so no separators are needed; a syntax error skips to the next
+// statement (inside a rule) or the next top-level item.
+#pragma once
+
+#include "grammar/file.hpp"
+
+namespace anygeo::grammar::rules {
+
+struct kw_start : key<TAO_PEGTL_STRING("start")> {};
+struct kw_rule : key<TAO_PEGTL_STRING("rule")> {};
+struct kw_let : key<TAO_PEGTL_STRING("let")> {};
+struct kw_node : key<TAO_PEGTL_STRING("node")> {};
+struct kw_aux : key<TAO_PEGTL_STRING("aux")> {};
+struct kw_face : key<TAO_PEGTL_STRING("face")> {};
+struct kw_import : key<TAO_PEGTL_STRING("import")> {};
+struct kw_from : key<TAO_PEGTL_STRING("from")> {};
+struct kw_expect : key<TAO_PEGTL_STRING("expect")> {};
+struct kw_generation : key<TAO_PEGTL_STRING("generation")> {};
+struct kw_tiles : key<TAO_PEGTL_STRING("tiles")> {};
+struct top_keyword : sor<kw_param, kw_start, kw_rule, kw_import, kw_expect> {};
+struct keyword : sor<top_keyword, kw_let, kw_node, kw_aux, kw_face, kw_from> {};
+struct name : name_but<keyword> {};
+
+// Node constructions.
+struct node_argument : name {};
+struct edge_call : if_must<seq<key<TAO_PEGTL_STRING("edge")>, _, one<'('>>, _, node_argument, _, comma, _, node_argument, _, comma, _, expr<name>, _, close_paren> {};
+struct centroid_call : if_must<seq<key<TAO_PEGTL_STRING("centroid")>, _, one<'('>>, _, node_argument, star<_, comma, _, node_argument>, _, close_paren> {};
+struct mid_call : if_must<seq<key<TAO_PEGTL_STRING("mid")>, _, one<'('>>, _, node_argument, _, comma, _, node_argument, _, close_paren> {};
+struct point_call : if_must<seq<key<TAO_PEGTL_STRING("point")>, _, one<'('>>, _, expr<name>, _, comma, _, expr<name>, _, comma, _, expr<name>, _, close_paren> {};
+struct copy_of : name {};
+struct construction : sor<edge_call, centroid_call, mid_call, point_call, copy_of> {};
+struct shift : if_must<seq<_, one<'+'>>, _, expr<name>> {};
+
+// Statements inside a rule.
+struct let_decl : if_must<kw_let, _, declared_name<name>, _, equals, _, expr<name>> {};
+struct node_decl : if_must<sor<kw_node, kw_aux>, _, declared_name<name>, _, equals, _, construction, opt<shift>> {};
+struct face_corner : name {};
+struct face_decl : if_must<kw_face, _, face_corner, star<_, face_corner>> {};
+struct statement : sor<let_decl, node_decl, face_decl> {};
+struct skip_statement : sor<seq<plus<not_one<'\n', '}'>>, opt<eol>>, eol> {};
+struct statement_or_skip : sor<try_catch<must<statement>>, skip_statement> {};
+struct close_brace : one<'}'> {};
+struct open_brace : one<'{'> {};
+struct close_rule : one<'}'> {};
+struct rule_body : if_must<open_brace, _, star<not_at<close_brace>, not_at<top_keyword>, not_at<eof>, statement_or_skip, _>, close_rule> {};
+
+// Top-level items.
+struct rule_name : name {};
+struct corner_name : name {};
+struct open_angle : one<'<'> {};
+struct close_angle : one<'>'> {};
+struct corner_list : if_must<open_angle, _, corner_name, star<_, corner_name>, _, close_angle> {};
+struct rule_decl : if_must<kw_rule, _, rule_name, _, corner_list, _, rule_body> {};
+struct start_point : if_must<open_paren, _, expr<name>, _, comma, _, expr<name>, _, comma, _, expr<name>, _, close_paren> {};
+struct start_face : if_must<kw_face, _, start_point, star<_, start_point>> {};
+struct start_body : if_must<open_brace, _, star<start_face, _>, close_brace> {};
+struct start_decl : if_must<kw_start, _, start_body> {};
+
+// Imports: rules taken from another file, its parameters set for this use.
+struct imported_rule : name {};
+struct from_clause : kw_from {};
+struct import_decl : if_must<kw_import, _, imported_rule, star<_, one<','>, _, imported_rule>, _, from_clause, _, import_path, opt<_, import_arguments<name>>> {};
+
+// Expectations, verified by `anygeo-run FILE --check`: "4 triangles", "9-gons 2", "12 nodes", "tiles".
+struct count_value : digits {};
+struct count_unit : sor<seq<digits, one<'-'>, TAO_PEGTL_STRING("gon"), opt<one<'s'>>, not_at<identifier_other>>, identifier> {};
+struct expected_count : if_must<count_value, _, count_unit> {};
+struct expected_tiling : kw_tiles {};
+struct expected_item : sor<expected_count, expected_tiling> {};
+struct close_expectations : one<'}'> {};
+struct expect_body : if_must<open_brace, _, star<expected_item, _, opt<comma, _>>, close_expectations> {};
+struct expected_rule : name {};
+struct expected_generation : digits {};
+struct expect_rule : if_must<kw_rule, _, expected_rule> {};
+struct expect_generation : if_must<kw_generation, _, expected_generation> {};
+struct expect_target : sor<expect_rule, expect_generation> {};
+struct expect_decl : if_must<kw_expect, _, expect_target, _, expect_body> {};
+
+// A facade's statement is an error that says which kind of file it belongs in; the words are
+// keywords of facades only, free as names here.
+struct facade_keyword : sor<key<TAO_PEGTL_STRING("columns")>, key<TAO_PEGTL_STRING("rows")>, key<TAO_PEGTL_STRING("mesh")>, key<TAO_PEGTL_STRING("panel")>> {};
+struct facade_statement : seq<at<facade_keyword>, tao::pegtl::raise<facade_statement>> {};
+
+struct item : sor<param_decl<name>, start_decl, rule_decl, import_decl, expect_decl, facade_statement> {};
+struct file : grammar::file<item, top_keyword> {};
+
+}  // namespace anygeo::grammar::rules
