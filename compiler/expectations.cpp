@@ -1,11 +1,11 @@
 #include "compiler/expectations.hpp"
 
 #include <array>
-#include <charconv>
 
 #include <fmt/format.h>
 
 #include "compiler/limits.hpp"
+#include "compiler/parse_number.hpp"
 
 namespace anygeo {
 namespace {
@@ -16,13 +16,6 @@ constexpr std::array<const char*, 9> kSizeNames = {"", "", "", "triangle", "quad
 
 // Generations beyond this are beyond any run; a larger number is a slip of the keyboard.
 constexpr int kMaxExpectedGeneration = 1000;
-
-std::optional<std::uint64_t> parse_count(const std::string& digits) {
-  std::uint64_t value = 0;
-  const auto [end, error] = std::from_chars(digits.data(), digits.data() + digits.size(), value);
-  if (error != std::errc() || end != digits.data() + digits.size()) return std::nullopt;
-  return value;
-}
 
 std::string describe_count(int what) {
   if (what == kCountAllFaces) return "faces";
@@ -53,9 +46,8 @@ std::optional<int> counted_thing(const std::string& unit) {
     if (word == kSizeNames[size]) return size;
   const std::size_t dash = word.find("-gon");
   if (dash != std::string::npos && dash + 4 == word.size()) {
-    int size = 0;
-    const auto [end, error] = std::from_chars(word.data(), word.data() + dash, size);
-    if (error == std::errc() && end == word.data() + dash && size >= kMinFaceSize && size <= kMaxFaceSize) return size;
+    const auto size = parse_number<int>(std::string_view(word).substr(0, dash));
+    if (size && *size >= kMinFaceSize && *size <= kMaxFaceSize) return size;
   }
   return std::nullopt;
 }
@@ -78,7 +70,7 @@ std::optional<Expectation> check_expectation(const ast::Expectation& block, cons
                                                     known.empty() ? std::string() : fmt::format(" (the rules: {})", known)));
     }
   } else {
-    const auto generation = parse_count(block.generation);
+    const auto generation = parse_number<std::uint64_t>(block.generation);
     if (!generation || *generation > static_cast<std::uint64_t>(kMaxExpectedGeneration))
       diagnostics.error(block.generation_pos, fmt::format("generation {} is beyond any run (at most {})",
                                                           block.generation, kMaxExpectedGeneration));
@@ -89,7 +81,7 @@ std::optional<Expectation> check_expectation(const ast::Expectation& block, cons
   }
   for (const ast::ExpectedCount& c : block.counts) {
     const auto what = counted_thing(c.unit);
-    const auto value = parse_count(c.value);
+    const auto value = parse_number<std::uint64_t>(c.value);
     if (!what) {
       diagnostics.error(c.pos, fmt::format("cannot count '{}': the things counted are faces, nodes, triangles, quads, "
                                            "pentagons, hexagons, heptagons, octagons and N-gons (3 to {})",

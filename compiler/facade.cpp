@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <bit>
-#include <charconv>
 #include <cmath>
 #include <filesystem>
 #include <map>
@@ -12,17 +11,11 @@
 #include "compiler/compiler.hpp"
 #include "compiler/constant_folding.hpp"
 #include "compiler/limits.hpp"
+#include "compiler/parse_number.hpp"
 #include "compiler/parser.hpp"
 
 namespace anygeo {
 namespace {
-
-std::optional<int> small_number(const std::string& digits) {
-  int value = 0;
-  const auto [end, error] = std::from_chars(digits.data(), digits.data() + digits.size(), value);
-  if (error != std::errc() || end != digits.data() + digits.size()) return std::nullopt;
-  return value;
-}
 
 struct CheckedRange {
   int first = 1, last = 1, step = 1;
@@ -71,7 +64,7 @@ class FacadeCompiler {
       sizes.push_back(v.value_or(1));
     }
     if (!t.count.empty()) {
-      const auto count = small_number(t.count);
+      const auto count = parse_number<int>(t.count);
       if (!count || *count < 1 || *count > kMaxFacadePanels) {
         diag_.error(t.pos, fmt::format("{} {}s: a facade has 1 to {} of them", t.count, what, kMaxFacadePanels));
         return {};
@@ -113,9 +106,9 @@ class FacadeCompiler {
   std::optional<CheckedRange> range(const std::optional<ast::Range>& r, std::size_t count, const char* what) {
     if (!r) return std::nullopt;
     CheckedRange out;
-    const auto first = small_number(r->first);
-    const auto last = r->last.empty() ? first : small_number(r->last);
-    const auto step = r->step.empty() ? std::optional<int>(1) : small_number(r->step);
+    const auto first = parse_number<int>(r->first);
+    const auto last = r->last.empty() ? first : parse_number<int>(r->last);
+    const auto step = r->step.empty() ? std::optional<int>(1) : parse_number<int>(r->step);
     if (!first || !last || !step || *first < 1 || *last < *first || *step < 1) {
       diag_.error(r->pos, fmt::format("a range of {} runs from 1 up, first to last, with a step of 1 or more", what));
       return out;

@@ -1,5 +1,6 @@
 #include "compiler/parser.hpp"
 
+#include "compiler/parse_number.hpp"
 #include "compiler/parse_actions.hpp"
 
 namespace anygeo {
@@ -142,7 +143,7 @@ template <> struct action<f::mirror_axis> {
 template <> struct action<f::rotation> {
   template <typename Input>
   static void apply(const Input& in, FacadeState& st) {
-    st.panel.rotate = std::stoi(in.string());
+    st.panel.rotate = parse_number<int>(in.string());
   }
 };
 template <> struct action<f::panel_decl> {

@@ -1,6 +1,5 @@
 #include "io/mesh_reader.hpp"
 
-#include <charconv>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -11,6 +10,7 @@
 #include <fmt/format.h>
 
 #include "compiler/limits.hpp"
+#include "compiler/parse_number.hpp"
 #include "compiler/source.hpp"
 
 namespace anygeo {
@@ -48,10 +48,10 @@ std::vector<Face> read_obj(const std::string& path, const std::string& text) {
     } else if (keyword == "f") {
       Face face;
       for (std::string corner; words >> corner;) {
-        long index = 0;
-        const auto [end, error] = std::from_chars(corner.data(), corner.data() + corner.size(), index);
-        if (error != std::errc() || (end != corner.data() + corner.size() && *end != '/'))
-          fail(path, number, fmt::format("'{}' is not a vertex index", corner));
+        // "7", or "7/1/3" with texture and normal indices, which a face has no use for.
+        const auto parsed = parse_number<long>(std::string_view(corner).substr(0, corner.find('/')));
+        if (!parsed) fail(path, number, fmt::format("'{}' is not a vertex index", corner));
+        const long index = *parsed;
         const long resolved = index < 0 ? static_cast<long>(vertices.size()) + index + 1 : index;
         if (index == 0 || resolved < 1 || resolved > static_cast<long>(vertices.size()))
           fail(path, number, fmt::format("a face refers to vertex {}, but there {} {} before it", index,

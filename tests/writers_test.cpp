@@ -3,13 +3,14 @@
 #include <gtest/gtest.h>
 
 #include <bit>
-#include <charconv>
+#include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <map>
 #include <set>
 #include <sstream>
 
+#include "compiler/parse_number.hpp"
 #include "io/atomic_file.hpp"
 #include "io/mesh_sink.hpp"
 #include "runtime/vm.hpp"
@@ -40,7 +41,7 @@ ReadMesh read_obj(const std::string& path) {
       for (float& c : v) {
         std::string word;
         words >> word;
-        std::from_chars(word.data(), word.data() + word.size(), c);
+        c = parse_number<float>(word).value_or(NAN);
       }
       m.vertices.push_back(v);
     } else if (tag == "g") {
