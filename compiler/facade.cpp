@@ -78,7 +78,7 @@ class FacadeCompiler {
     if (facade_.mesh) {
       if (facade_.columns || facade_.rows)
         diag_.error(facade_.mesh->pos, "a facade is laid out by 'columns' and 'rows' or by a 'mesh', not both");
-      const std::string path = resolve(facade_.mesh->path);
+      const std::string path = source_.resolve(facade_.mesh->path);
       try {
         faces_ = read_mesh_(path);
       } catch (const std::exception& e) {
@@ -97,10 +97,6 @@ class FacadeCompiler {
     if (widths_.size() * heights_.size() > static_cast<std::size_t>(kMaxFacadePanels))
       diag_.error(facade_.rows->pos, fmt::format("{} x {} panels: a facade has at most {}", widths_.size(),
                                                  heights_.size(), kMaxFacadePanels));
-  }
-
-  std::string resolve(const std::string& path) const {
-    return (std::filesystem::path(source_.name()).parent_path() / path).lexically_normal().string();
   }
 
   std::optional<CheckedRange> range(const std::optional<ast::Range>& r, std::size_t count, const char* what) {
@@ -150,7 +146,7 @@ class FacadeCompiler {
     auto scope = panel_scope(1, 1, 1);
     if (p.generation) constant(*p.generation, *scope, "a generation");
     if (!p.use) return out;
-    out.use_path = resolve(p.use->path);
+    out.use_path = source_.resolve(p.use->path);
     if (auto it = used_.find(out.use_path); it != used_.end()) {
       out.use = it->second;
     } else {

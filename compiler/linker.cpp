@@ -113,7 +113,7 @@ Linker::Module& Linker::load(const Source& source, const std::vector<ParamOverri
 void Linker::import(Module& into, const ast::Import& import) {
   const Source& importer = *into.source;
   diagnostics_.set_source(&importer);
-  const std::string path = (std::filesystem::path(importer.name()).parent_path() / import.path).lexically_normal().string();
+  const std::string path = importer.resolve(import.path);
   const std::filesystem::path identity = identity_of(path);
   for (std::size_t i = 0; i < loading_.size(); ++i)
     if (loading_[i] == identity) {

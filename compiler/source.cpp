@@ -42,4 +42,8 @@ std::string_view Source::line(std::size_t number) const {
   return std::string_view(text_).substr(begin, end - begin);
 }
 
+std::string Source::resolve(const std::string& path) const {
+  return (std::filesystem::path(name_).parent_path() / path).lexically_normal().string();
+}
+
 }  // namespace anygeo

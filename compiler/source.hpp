@@ -32,6 +32,8 @@ class Source {
   const std::string& text() const { return text_; }
   // The text of one 1-based line, without its line break.
   std::string_view line(std::size_t number) const;
+  // A file that this one names (an import, a facade's mesh or panel file), relative to this file.
+  std::string resolve(const std::string& path) const;
 
   // The import statement that brought this file in, if any: diagnostics print the chain.
   const Source* importer() const { return importer_; }
