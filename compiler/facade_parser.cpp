@@ -50,14 +50,7 @@ template <> struct action<f::kw_rows> : parsing::begins_statement {};
 template <> struct action<f::columns_decl> : collects_tracks<f::columns_decl> {};
 template <> struct action<f::rows_decl> : collects_tracks<f::rows_decl> {};
 
-template <> struct action<f::kw_mesh> {
-  template <typename Input>
-  static void apply(const Input& in, FacadeState& st) {
-    st.begin_statement(position_of(in));
-    st.import = ast::Import{};
-    st.import.pos = position_of(in);
-  }
-};
+template <> struct action<f::kw_mesh> : parsing::begins_naming_a_file {};
 template <> struct action<f::mesh_decl> {
   template <typename Input>
   static void apply(const Input&, FacadeState& st) {

@@ -130,6 +130,16 @@ struct begins_statement {
 };
 template <> struct action<g::kw_param> : begins_statement {};
 
+// The keyword of a statement that names a file (an import, a facade's mesh).
+struct begins_naming_a_file {
+  template <typename Input, typename State>
+  static void apply(const Input& in, State& st) {
+    st.begin_statement(position_of(in));
+    st.import = ast::Import{};
+    st.import.pos = position_of(in);
+  }
+};
+
 template <> struct action<g::number_literal> {
   template <typename Input>
   static void apply(const Input& in, ParseState& st) {

@@ -168,14 +168,7 @@ template <> struct action<r::start_decl> {
   }
 };
 
-template <> struct action<r::kw_import> {
-  template <typename Input>
-  static void apply(const Input& in, RuleFileState& st) {
-    st.begin_statement(position_of(in));
-    st.import = ast::Import{};
-    st.import.pos = position_of(in);
-  }
-};
+template <> struct action<r::kw_import> : parsing::begins_naming_a_file {};
 
 template <> struct action<r::imported_rule> {
   template <typename Input>
