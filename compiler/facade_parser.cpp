@@ -157,9 +157,9 @@ struct misplaces {
 inline constexpr char kRules[] = "rules", kImports[] = "imports", kExpectations[] = "expectations",
                       kStartShapes[] = "start shapes";
 template <> struct action<f::misplaced_rule_name> : misplaces<kRules> {};
-template <> struct action<f::kw_import> : misplaces<kImports> {};
-template <> struct action<f::kw_expect> : misplaces<kExpectations> {};
-template <> struct action<f::kw_start> : misplaces<kStartShapes> {};
+template <> struct action<grammar::rules::kw_import> : misplaces<kImports> {};
+template <> struct action<grammar::rules::kw_expect> : misplaces<kExpectations> {};
+template <> struct action<grammar::rules::kw_start> : misplaces<kStartShapes> {};
 
 }  // namespace
 

@@ -12,6 +12,7 @@
 #pragma once
 
 #include "grammar/file.hpp"
+#include "grammar/rules.hpp"
 
 namespace anygeo::grammar::facade {
 
@@ -19,12 +20,9 @@ struct kw_columns : key<TAO_PEGTL_STRING("columns")> {};
 struct kw_rows : key<TAO_PEGTL_STRING("rows")> {};
 struct kw_mesh : key<TAO_PEGTL_STRING("mesh")> {};
 struct kw_panel : key<TAO_PEGTL_STRING("panel")> {};
-// A rule file's items, which the facade compiler refuses, saying where they belong.
-struct kw_rule : key<TAO_PEGTL_STRING("rule")> {};
-struct kw_import : key<TAO_PEGTL_STRING("import")> {};
-struct kw_expect : key<TAO_PEGTL_STRING("expect")> {};
-struct kw_start : key<TAO_PEGTL_STRING("start")> {};
-struct top_keyword : sor<kw_param, kw_columns, kw_rows, kw_mesh, kw_panel, kw_rule, kw_import, kw_expect, kw_start> {};
+// A rule file's items begin items here too, so that the facade compiler can refuse each, saying
+// where it belongs.
+struct top_keyword : sor<kw_param, kw_columns, kw_rows, kw_mesh, kw_panel, rules::kw_rule, rules::kw_import, rules::kw_expect, rules::kw_start> {};
 // `columns` and `rows` are also the grid's size in expressions: statements and selections begin
 // with them where no expression can stand.
 struct keyword : sor<kw_param, kw_mesh, kw_panel> {};
@@ -58,11 +56,11 @@ struct rotate_clause : if_must<key<TAO_PEGTL_STRING("rotate")>, _, rotation, not
 struct panel_property : sor<use_clause, generation_clause, mirror_clause, rotate_clause> {};
 struct panel_decl : if_must<kw_panel, _, selector, _, panel_property, star<_, panel_property>> {};
 
-// A rule is placed at its name (or where its name would be), the others at their keyword; what
-// follows is skipped to the next item.
+// A rule file's item: a rule is placed at its name (or where its name would be), the others at
+// their keyword; what follows is skipped to the next item.
 struct misplaced_rule_name : opt<identifier> {};
-struct misplaced_rule : seq<kw_rule, _, misplaced_rule_name> {};
-struct misplaced_item : seq<sor<misplaced_rule, kw_import, kw_expect, kw_start>, opt<skip_item<top_keyword>>> {};
+struct misplaced_rule : seq<rules::kw_rule, _, misplaced_rule_name> {};
+struct misplaced_item : seq<sor<misplaced_rule, rules::kw_import, rules::kw_expect, rules::kw_start>, opt<skip_item<top_keyword>>> {};
 
 struct item : sor<param_decl<name>, columns_decl, rows_decl, mesh_decl, panel_decl, misplaced_item> {};
 struct file : grammar::file<item, top_keyword> {};

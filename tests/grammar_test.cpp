@@ -40,6 +40,18 @@ TEST(Grammar, AFacadeStatementInARuleFileSaysThatItBelongsInAFacade) {
                      "extension .facade"), 0u) << out;
 }
 
+TEST(Grammar, EachItemOfARuleFileInAFacadeIsRefusedWhereItStands) {
+  const std::string out = test::facade_diagnostics_of(
+      "items.facade", "import T from \"t.rules\"\nstart { face (0, 0, 0) (1, 0, 0) (0, 1, 0) }\n"
+                      "expect generation 1 { 1 quad }\nrule Q <A B C D> {\n  face A B C D\n}\n",
+      test::files_under("tests/diagnostics"));
+  const char* expected[] = {"items.facade:1:1: error: a facade holds panels, not imports",
+                            "items.facade:2:1: error: a facade holds panels, not start shapes",
+                            "items.facade:3:1: error: a facade holds panels, not expectations",
+                            "items.facade:4:6: error: a facade holds panels, not rules"};
+  for (const char* e : expected) EXPECT_NE(out.find(e), std::string::npos) << e << "\n" << out;
+}
+
 TEST(Grammar, AFacadesExpressionsMayUseTheSizeOfItsGrid) {
   const std::string out = test::facade_diagnostics_of(
       "size.facade", "columns 3 of 1\nrows 2 of 1\npanel all use \"imports/triangle.rules\" (weight = row / rows) "
