@@ -1,24 +1,16 @@
 #include "compiler/expectations.hpp"
 
-#include <charconv>
-
 #include <fmt/format.h>
 
 #include "program/face_sizes.hpp"
 #include "program/limits.hpp"
+#include "program/parse_number.hpp"
 
 namespace anygeo {
 namespace {
 
 // Generations beyond this are beyond any run; a larger number is a slip of the keyboard.
 constexpr int kMaxExpectedGeneration = 1000;
-
-std::optional<std::uint64_t> parse_count(const std::string& digits) {
-  std::uint64_t value = 0;
-  const auto [end, error] = std::from_chars(digits.data(), digits.data() + digits.size(), value);
-  if (error != std::errc() || end != digits.data() + digits.size()) return std::nullopt;
-  return value;
-}
 
 std::string describe_count(int what) {
   if (what == kCountAllFaces) return "faces";
@@ -54,7 +46,7 @@ std::optional<Expectation> check_expectation(const ast::Expectation& block, cons
                                                     known.empty() ? std::string() : fmt::format(" (the rules: {})", known)));
     }
   } else {
-    const auto generation = parse_count(block.generation);
+    const auto generation = parse_number<std::uint64_t>(block.generation);
     if (!generation || *generation > static_cast<std::uint64_t>(kMaxExpectedGeneration))
       diagnostics.error(block.generation_pos, fmt::format("generation {} is beyond any run (at most {})",
                                                           block.generation, kMaxExpectedGeneration));
@@ -65,7 +57,7 @@ std::optional<Expectation> check_expectation(const ast::Expectation& block, cons
   }
   for (const ast::ExpectedCount& c : block.counts) {
     const auto what = counted_thing(c.unit);
-    const auto value = parse_count(c.value);
+    const auto value = parse_number<std::uint64_t>(c.value);
     if (!what) {
       diagnostics.error(c.pos, fmt::format("cannot count '{}': the things counted are faces, nodes, triangles, quads, "
                                            "pentagons, hexagons, heptagons, octagons and N-gons (3 to {})",

@@ -94,9 +94,6 @@ Linker::Module& Linker::load(const Source& source, const std::vector<ParamOverri
   const std::size_t errors = diagnostics_.error_count();
   module.ast = parse(source, diagnostics_);
   // Semantic checks on a tree that syntax errors cut short would mostly report their echoes.
-  if (diagnostics_.error_count() == errors && module.ast.is_facade())
-    diagnostics_.error(module.ast.panels.empty() ? SourcePos{0, 1, 1} : module.ast.panels.front().pos,
-                       "columns, rows, mesh and panel make a facade: give the file the extension .facade");
   if (diagnostics_.error_count() == errors) {
     module.checked = check(module.ast, overrides, diagnostics_);
     for (const ast::Import& i : module.ast.imports) import(module, i);
@@ -116,7 +113,7 @@ Linker::Module& Linker::load(const Source& source, const std::vector<ParamOverri
 void Linker::import(Module& into, const ast::Import& import) {
   const Source& importer = *into.source;
   diagnostics_.set_source(&importer);
-  const std::string path = (std::filesystem::path(importer.name()).parent_path() / import.path).lexically_normal().string();
+  const std::string path = importer.resolve(import.path);
   const std::filesystem::path identity = identity_of(path);
   for (std::size_t i = 0; i < loading_.size(); ++i)
     if (loading_[i] == identity) {

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cerrno>
-#include <charconv>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
@@ -15,6 +14,7 @@
 #include <fmt/format.h>
 
 #include "program/limits.hpp"
+#include "program/parse_number.hpp"
 
 namespace anygeo {
 namespace {
@@ -54,8 +54,9 @@ template <typename T>
 bool parse(std::string_view word, T& value) {
   if constexpr (std::is_floating_point_v<T>)
     if (!word.empty() && word[0] == '+') word.remove_prefix(1);  // C's and C++'s streams read it too
-  const auto [end, error] = std::from_chars(word.data(), word.data() + word.size(), value);
-  return error == std::errc() && end == word.data() + word.size() && !word.empty();
+  const std::optional<T> parsed = parse_number<T>(word);
+  if (parsed) value = *parsed;
+  return parsed.has_value();
 }
 
 // A mesh file read a piece at a time: lines (OBJ, a PLY header), then words or bytes (a PLY body).
@@ -229,10 +230,10 @@ std::vector<Face> read_obj(MeshFile& file, const MeshLimits& limits) {
       const auto& vertices = mesh.vertices;
       Face face;
       for (std::string_view corner; words.next(corner);) {
-        long index = 0;
-        const auto [end, error] = std::from_chars(corner.data(), corner.data() + corner.size(), index);
-        if (error != std::errc() || (end != corner.data() + corner.size() && *end != '/'))
-          fail(path, number, fmt::format("'{}' is not a vertex index", corner));
+        // "7", or "7/1/3" with texture and normal indices, which a face has no use for.
+        const auto parsed = parse_number<long>(corner.substr(0, corner.find('/')));
+        if (!parsed) fail(path, number, fmt::format("'{}' is not a vertex index", corner));
+        const long index = *parsed;
         const long resolved = index < 0 ? static_cast<long>(vertices.size()) + index + 1 : index;
         if (index == 0 || resolved < 1 || resolved > static_cast<long>(vertices.size()))
           fail(path, number, fmt::format("a face refers to vertex {}, but there {} {} before it", index,

@@ -1,11 +1,11 @@
 #include "program/face_sizes.hpp"
 
 #include <array>
-#include <charconv>
 
 #include <fmt/format.h>
 
 #include "program/limits.hpp"
+#include "program/parse_number.hpp"
 
 namespace anygeo {
 namespace {
@@ -39,9 +39,8 @@ std::optional<int> size_of_name(std::string_view word) {
     if (word == kSizeNames[size].singular) return size;
   const std::size_t dash = word.find("-gon");
   if (dash == std::string_view::npos || dash + 4 != word.size()) return std::nullopt;
-  int size = 0;
-  const auto [end, error] = std::from_chars(word.data(), word.data() + dash, size);
-  if (error == std::errc() && end == word.data() + dash && size >= kMinFaceSize && size <= kMaxFaceSize) return size;
+  const std::optional<int> size = parse_number<int>(word.substr(0, dash));
+  if (size && *size >= kMinFaceSize && *size <= kMaxFaceSize) return size;
   return std::nullopt;
 }
 

@@ -11,6 +11,7 @@
 namespace anygeo {
 
 Source::Source(std::string name, std::string text) : name_(std::move(name)), text_(std::move(text)) {
+  if (text_.starts_with("\xEF\xBB\xBF")) text_.erase(0, 3);
   line_starts_.push_back(0);
   for (std::size_t i = 0; i < text_.size(); ++i)
     if (text_[i] == '\n') line_starts_.push_back(i + 1);
@@ -39,6 +40,10 @@ std::string_view Source::line(std::size_t number) const {
   std::size_t end = number < line_starts_.size() ? line_starts_[number] : text_.size();
   while (end > begin && (text_[end - 1] == '\n' || text_[end - 1] == '\r')) --end;
   return std::string_view(text_).substr(begin, end - begin);
+}
+
+std::string Source::resolve(const std::string& path) const {
+  return (std::filesystem::path(name_).parent_path() / path).lexically_normal().string();
 }
 
 }  // namespace anygeo

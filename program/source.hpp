@@ -22,6 +22,8 @@ inline constexpr std::size_t kMaxSourceBytes = std::size_t(64) << 20;
 
 class Source {
  public:
+  // The text without a leading UTF-8 byte-order mark (Windows Notepad writes one): it is no
+  // character of the file, and positions count from after it, as an editor shows them.
   Source(std::string name, std::string text);
 
   // Reads a whole file; throws std::runtime_error with the OS's reason when it cannot.
@@ -31,6 +33,8 @@ class Source {
   const std::string& text() const { return text_; }
   // The text of one 1-based line, without its line break.
   std::string_view line(std::size_t number) const;
+  // A file that this one names (an import, a facade's mesh or panel file), relative to this file.
+  std::string resolve(const std::string& path) const;
 
   // The import statement that brought this file in, if any: diagnostics print the chain.
   const Source* importer() const { return importer_; }
