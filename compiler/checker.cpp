@@ -3,6 +3,8 @@
 #include <algorithm>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
+#include <ranges>
 
 #include "compiler/constant_folding.hpp"
 #include "compiler/functions.hpp"
@@ -68,9 +70,8 @@ class Checker {
   void call(const ast::Expr& e, Scope& scope) {
     const FunctionInfo* f = find_function(e.text);
     if (!f) {
-      std::string known;
-      for (const FunctionInfo& k : kFunctions) known += fmt::format("{}{}", known.empty() ? "" : ", ", k.signature);
-      diag_.error(e.pos, fmt::format("unknown function '{}'; the functions are {}", e.text, known));
+      diag_.error(e.pos, fmt::format("unknown function '{}'; the functions are {}", e.text,
+                                     fmt::join(kFunctions | std::views::transform(&FunctionInfo::signature), ", ")));
       return;
     }
     if (static_cast<int>(e.operands.size()) != f->arguments) {
@@ -127,11 +128,10 @@ class Checker {
     for (const ParamOverride& o : overrides) {
       Symbol* s = globals.find_local(o.name);
       if (!s) {
-        std::string known;
-        for (const ast::Param& p : params) known += fmt::format("{}{}", known.empty() ? "" : ", ", p.name.text);
+        const auto names = params | std::views::transform([](const ast::Param& p) { return p.name.text; });
         diag_.error_without_position(fmt::format("-D {}: the file has no parameter '{}'{}", o.name, o.name,
-                                                 known.empty() ? std::string(" (it declares none)")
-                                                               : fmt::format(" (its parameters: {})", known)));
+                                                 params.empty() ? std::string(" (it declares none)")
+                                                                : fmt::format(" (its parameters: {})", fmt::join(names, ", "))));
         continue;
       }
       s->constant = o.value;

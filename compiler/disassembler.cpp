@@ -1,6 +1,7 @@
 #include "compiler/disassembler.hpp"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 namespace anygeo {
 
@@ -10,10 +11,10 @@ static std::string node_name(const RuleProgram& p, std::uint32_t reg) {
 }
 
 std::string disassemble(const RuleProgram& p) {
-  std::string children;
+  std::vector<std::string> sizes;
   for (int size = 0; size <= kMaxFaceSize; ++size)
-    if (p.children_by_size[size])
-      children += fmt::format("{}{} of size {}", children.empty() ? "" : ", ", p.children_by_size[size], size);
+    if (p.children_by_size[size]) sizes.push_back(fmt::format("{} of size {}", p.children_by_size[size], size));
+  const std::string children = fmt::format("{}", fmt::join(sizes, ", "));
   std::string out = fmt::format(
       "rule {} ({} corners) at {}:{}: {} instructions, {} registers, {} constants\n"
       "  children: {}; nodes per application: {}\n",

@@ -1,6 +1,7 @@
 #include "compiler/expectations.hpp"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include "program/face_sizes.hpp"
 #include "program/limits.hpp"
@@ -40,10 +41,9 @@ std::optional<Expectation> check_expectation(const ast::Expectation& block, cons
     for (std::size_t i = 0; i < rules.size(); ++i)
       if (rules[i] == block.rule.text) out.rule = static_cast<int>(i);
     if (out.rule < 0) {
-      std::string known;
-      for (const std::string& r : rules) known += fmt::format("{}{}", known.empty() ? "" : ", ", r);
-      diagnostics.error(block.rule.pos, fmt::format("there is no rule '{}' here{}", block.rule.text,
-                                                    known.empty() ? std::string() : fmt::format(" (the rules: {})", known)));
+      diagnostics.error(block.rule.pos,
+                        fmt::format("there is no rule '{}' here{}", block.rule.text,
+                                    rules.empty() ? std::string() : fmt::format(" (the rules: {})", fmt::join(rules, ", "))));
     }
   } else {
     const auto generation = parse_number<std::uint64_t>(block.generation);

@@ -3,6 +3,8 @@
 #include <algorithm>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
+#include <ranges>
 
 #include "compiler/parser.hpp"
 
@@ -26,9 +28,8 @@ struct Linker::Module {
   std::vector<Expectation> generation_expectations;
 
   std::string rule_names() const {
-    std::string out;
-    for (const VisibleRule& r : rules) out += fmt::format("{}{}", out.empty() ? "" : ", ", r.rule->name.text);
-    return out;
+    return fmt::format("{}", fmt::join(rules | std::views::transform([](const VisibleRule& r) { return r.rule->name.text; }),
+                                       ", "));
   }
 };
 
@@ -54,11 +55,9 @@ std::optional<std::vector<std::string>> parameter_names(const Source& source) {
 
 void report_unknown_argument(const ast::Name& argument, const std::string& path, const std::vector<std::string>& names,
                              Diagnostics& diagnostics) {
-  std::string known;
-  for (const std::string& n : names) known += fmt::format("{}{}", known.empty() ? "" : ", ", n);
   diagnostics.error(argument.pos, fmt::format("{} has no parameter '{}'{}", path, argument.text,
-                                              known.empty() ? std::string(" (it declares none)")
-                                                            : fmt::format(" (its parameters: {})", known)));
+                                              names.empty() ? std::string(" (it declares none)")
+                                                            : fmt::format(" (its parameters: {})", fmt::join(names, ", "))));
 }
 
 Linker::Linker(Diagnostics& diagnostics, SourceReader read) : diagnostics_(diagnostics), read_(std::move(read)) {}

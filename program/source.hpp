@@ -17,7 +17,7 @@ struct SourcePos {
 };
 
 // A rule file is text that people write: anything larger is not one, and reading it whole (from
-// /dev/zero, say, or a mistyped path to a mesh) would only exhaust memory.
+// /dev/zero, say) would only exhaust memory. Meshes have limits of their own (io/mesh_reader.hpp).
 inline constexpr std::size_t kMaxSourceBytes = std::size_t(64) << 20;
 
 class Source {
