@@ -66,6 +66,7 @@ target_link_libraries(anygeo-run PRIVATE anygeo_cli)
 # The benchmarks' hand-written kernel and the fuzz targets are also exercised by the tests,
 # so bench/ and fuzz/ come first.
 add_subdirectory(bench)
+add_subdirectory(examples/api)
 add_subdirectory(fuzz)
 option(ANYGEO_BUILD_TESTS "build the test suite" ON)
 if(ANYGEO_BUILD_TESTS)

@@ -18,11 +18,7 @@ int run_facade(const Options& o) {
     return 2;
   }
   const Compilation<Facade> compiled = compile_facade_file(o.rule_file, o.defines);
-  std::fputs(compiled.text.c_str(), stderr);
-  if (!compiled.value) {
-    print_error_count(compiled.errors, o.rule_file);
-    return 1;
-  }
+  if (!reported(compiled, o.rule_file)) return 1;
   const Facade& facade = *compiled.value;
   const Format format = format_of(o.output);
   RunSettings settings = run_settings(o);

@@ -103,11 +103,7 @@ void summary(const Program& program, const Options& o, const RunReport& report, 
 
 int run_rule_file(const Options& o) {
   const Compilation<Program> compiled = compile_file(o.rule_file, o.defines);
-  std::fputs(compiled.text.c_str(), stderr);
-  if (!compiled.value) {
-    print_error_count(compiled.errors, o.rule_file);
-    return 1;
-  }
+  if (!reported(compiled, o.rule_file)) return 1;
   const Program& program = *compiled.value;
   if (o.dump) std::fputs(disassemble(program).c_str(), stdout);
   if (o.check) return check(program, o);

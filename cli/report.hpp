@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <cstdio>
 #include <string>
 #include <vector>
 
@@ -33,5 +34,14 @@ std::string non_finite_warnings(const std::vector<GenerationStats>& stats, const
 
 // "3 errors in file.rules", after the diagnostics themselves.
 void print_error_count(std::size_t errors, const std::string& file);
+
+// Prints a compilation's diagnostics on stderr, and the error count when it failed: whether it
+// gave something to run.
+template <typename T>
+bool reported(const Compilation<T>& compiled, const std::string& file) {
+  std::fputs(compiled.text.c_str(), stderr);
+  if (!compiled.value) print_error_count(compiled.errors, file);
+  return compiled.value.has_value();
+}
 
 }  // namespace anygeo::cli

@@ -38,3 +38,10 @@ foreach(rule_file ${rule_files})
   add_test(NAME "RuleFile.${name}.PassesItsOwnChecks" COMMAND anygeo-run "${name}" --check -j 1
            WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")
 endforeach()
+
+# The README's example of the library in a program of one's own.
+add_test(NAME "Example.GrowWritesGenerationFourOfSubdivisionFortyThree"
+         COMMAND grow rules/q12_t9_p2_o10.rules 4 "${CMAKE_CURRENT_BINARY_DIR}/grow_g4.obj"
+         WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")
+set_tests_properties("Example.GrowWritesGenerationFourOfSubdivisionFortyThree" PROPERTIES
+                     PASS_REGULAR_EXPRESSION "1028 faces, 504 of them triangles; wrote .*grow_g4.obj: 1028 faces")

@@ -26,6 +26,7 @@ const std::map<std::string, std::set<std::string>> kMayInclude = {
     {"cli", {"api/anygeo.hpp"}},
     {"bench", {"api/anygeo.hpp"}},
     {"fuzz", {"api/anygeo.hpp"}},
+    {"examples", {"api/anygeo.hpp"}},
 };
 
 // "file:line: includes X" for every include that crosses a layer the wrong way.
