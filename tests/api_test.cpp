@@ -3,7 +3,6 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
-#include <utility>
 
 #include "api/anygeo.hpp"
 #include "tests/support.hpp"
@@ -13,21 +12,15 @@ namespace {
 
 const std::string kSub43 = "rules/q12_t9_p2_o10.rules";
 
-// Counts the faces of every generation it is given, as a caller's own sink would.
-class CountingSink final : public Sink {
- public:
-  void consume(int generation, const FaceBatch&, std::size_t, std::size_t count) override {
-    if (static_cast<std::size_t>(generation) >= faces.size()) faces.resize(generation + 1);
-    faces[generation] += count;
-  }
-  std::unique_ptr<Sink> fork() override { return std::make_unique<CountingSink>(); }
-  void join(Sink& part) override {
-    auto& p = static_cast<CountingSink&>(part);
-    if (p.faces.size() > faces.size()) faces.resize(p.faces.size());
-    for (std::size_t g = 0; g < p.faces.size(); ++g) faces[g] += std::exchange(p.faces[g], 0);
-  }
+// Faces by generation, from what a caller's own sink received.
+std::vector<std::uint64_t> faces_by_generation(const test::CollectSink& sink) {
   std::vector<std::uint64_t> faces;
-};
+  for (const auto& f : sink.faces) {
+    if (static_cast<std::size_t>(f.generation) >= faces.size()) faces.resize(f.generation + 1);
+    ++faces[f.generation];
+  }
+  return faces;
+}
 
 Program compiled(const std::string& relative) {
   Compilation<Program> c = compile_file(test::source_path(relative));
@@ -70,13 +63,14 @@ TEST(Api, ACallersSinkReceivesEveryGenerationAndTheStatisticsAgree) {
   const Program program = compiled(kSub43);
   RunSettings settings;
   settings.generations = 5;
-  CountingSink sink;
+  test::CollectSink sink;
   const RunReport report = run(program, settings, &sink);
   const auto predicted = predict(program, settings);
-  ASSERT_EQ(sink.faces.size(), 6u);
+  const auto received = faces_by_generation(sink);
+  ASSERT_EQ(received.size(), 6u);
   for (int g = 0; g <= 5; ++g) {
-    EXPECT_EQ(sink.faces[g], static_cast<std::uint64_t>(predicted[g].faces));
-    EXPECT_EQ(report.generations[g].faces, sink.faces[g]);
+    EXPECT_EQ(received[g], static_cast<std::uint64_t>(predicted[g].faces));
+    EXPECT_EQ(report.generations[g].faces, received[g]);
   }
   EXPECT_EQ(report.generations[5].faces, 5752u);
   EXPECT_FALSE(report.cancelled);
@@ -107,12 +101,11 @@ TEST(Api, ACancelledRunStopsEarlyAndSaysSo) {
   settings.threads = 2;
   settings.cancel = &cancel;
   settings.progress = [&](std::uint64_t, std::uint64_t) { cancel = true; };  // after the first task
-  CountingSink sink;
+  test::CollectSink sink(10);
   const RunReport report = run(program, settings, &sink);
   EXPECT_TRUE(report.cancelled);
-  ASSERT_EQ(sink.faces.size(), 11u);
-  EXPECT_GT(sink.faces[10], 0u);
-  EXPECT_LT(sink.faces[10], 36000000u / 10);  // generation 10 has 35,958,128 faces
+  EXPECT_GT(sink.faces.size(), 0u);
+  EXPECT_LT(sink.faces.size(), 36000000u / 10);  // generation 10 has 35,958,128 faces
 }
 
 TEST(Api, TheFaceLimitRefusesARunBeforeAnyWork) {
@@ -120,7 +113,7 @@ TEST(Api, TheFaceLimitRefusesARunBeforeAnyWork) {
   RunSettings settings;
   settings.generations = 6;
   settings.max_faces = 1000;
-  CountingSink sink;
+  test::CollectSink sink;
   try {
     run(program, settings, &sink);
     FAIL() << "no FaceLimitError";

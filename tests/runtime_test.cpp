@@ -87,40 +87,21 @@ TEST(Runtime, StatsFollowTheSeedsAreaFormulaForTheUnitQuad) {
 namespace anygeo {
 namespace {
 
-class AttributeSink final : public Sink {
- public:
-  void consume(int generation, const FaceBatch& batch, std::size_t begin, std::size_t count) override {
-    for (std::size_t i = begin; i < begin + count; ++i)
-      seen.push_back({generation, batch.size(), batch.maker()[i], batch.root()[i]});
-  }
-  std::unique_ptr<Sink> fork() override { return std::make_unique<AttributeSink>(); }
-  void join(Sink& part) override {
-    auto& p = static_cast<AttributeSink&>(part);
-    seen.insert(seen.end(), p.seen.begin(), p.seen.end());
-    p.seen.clear();
-  }
-  struct Seen {
-    int generation, size;
-    std::uint32_t maker, root;
-  };
-  std::vector<Seen> seen;
-};
-
 TEST(Runtime, EveryFaceKnowsTheRuleThatMadeItAndTheStartFaceItDescendsFrom) {
   const Subdivision s = test::compile_text(
       "start { face (0, 0, 0) (1, 0, 0) (1, 1, 0) (0, 1, 0)  face (2, 0, 0) (3, 0, 0) (2, 1, 0) }\n"
       "rule T <A B C> { node m = mid(A, B)  face A m C  face m B C A }\n"
       "rule Q <A B C D> { node m = mid(A, C)  face A B m  face B C m  face C D m  face D A m }\n");
-  AttributeSink sink;
+  test::CollectSink sink;
   test::run_vm(s, RunOptions{3, Unmatched::keep, 2}, sink);
   std::size_t from_quad_root = 0, from_triangle_root = 0;
-  for (const auto& f : sink.seen) {
+  for (const auto& f : sink.faces) {
     if (f.generation == 0) {
       EXPECT_EQ(f.maker, kStartShape);
       continue;
     }
     // Triangles come from both rules, quads only from T (rule 0).
-    if (f.size == 4) {
+    if (f.record[0] == 4) {
       EXPECT_EQ(f.maker, 0u);
     }
     EXPECT_LT(f.maker, 2u);

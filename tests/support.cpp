@@ -71,30 +71,26 @@ SourceReader files_under(const std::string& relative_folder) {
   };
 }
 
-namespace {
-class CollectSink final : public Sink {
- public:
-  explicit CollectSink(int generation) : generation_(generation) {}
-  void consume(int generation, const FaceBatch& batch, std::size_t begin, std::size_t count) override {
-    if (generation != generation_) return;
-    for (std::size_t i = begin; i < begin + count; ++i) {
-      FaceRecord r{static_cast<std::uint32_t>(batch.size())};
-      for (int p = 0; p < batch.planes(); ++p) r.push_back(std::bit_cast<std::uint32_t>(batch.plane(p)[i]));
-      faces.push_back(std::move(r));
-    }
+void CollectSink::consume(int generation, const FaceBatch& batch, std::size_t begin, std::size_t count) {
+  if (generation_ >= 0 && generation != generation_) return;
+  for (std::size_t i = begin; i < begin + count; ++i) {
+    FaceRecord r{static_cast<std::uint32_t>(batch.size())};
+    for (int p = 0; p < batch.planes(); ++p) r.push_back(std::bit_cast<std::uint32_t>(batch.plane(p)[i]));
+    faces.push_back({generation, std::move(r), batch.maker()[i], batch.root()[i]});
   }
-  std::unique_ptr<Sink> fork() override { return std::make_unique<CollectSink>(generation_); }
-  void join(Sink& part) override {
-    auto& p = static_cast<CollectSink&>(part);
-    for (auto& f : p.faces) faces.push_back(std::move(f));
-    p.faces.clear();
-  }
-  std::vector<FaceRecord> faces;
+}
 
- private:
-  int generation_;
-};
-}  // namespace
+void CollectSink::join(Sink& part) {
+  auto& p = static_cast<CollectSink&>(part);
+  for (auto& f : p.faces) faces.push_back(std::move(f));
+  p.faces.clear();
+}
+
+std::vector<FaceRecord> CollectSink::records() const {
+  std::vector<FaceRecord> out;
+  for (const Collected& f : faces) out.push_back(f.record);
+  return out;
+}
 
 void run_vm(const Subdivision& subdivision, RunOptions options, Sink& sink, KernelFactory kernel) {
   RunSettings settings;
@@ -111,7 +107,7 @@ std::vector<FaceRecord> run_generation(const Subdivision& subdivision, int gener
                                        int threads, int units_per_task) {
   CollectSink sink(generation);
   run_vm(subdivision, RunOptions{generation, unmatched, threads, units_per_task}, sink);
-  return std::move(sink.faces);
+  return sink.records();
 }
 
 std::vector<FaceRecord> run_placed(const Subdivision& subdivision, int generation,
@@ -119,7 +115,7 @@ std::vector<FaceRecord> run_placed(const Subdivision& subdivision, int generatio
   CollectSink sink(generation);
   PlacingSink placing(sink, placements, generation, generation, Renumbering{});
   run_vm(subdivision, RunOptions{generation, Unmatched::keep, 1, 8}, placing);
-  return std::move(sink.faces);
+  return sink.records();
 }
 
 std::vector<GenerationStats> run_stats(const Subdivision& subdivision, int generations, bool measure_geometry,

@@ -34,6 +34,26 @@ SourceReader files_under(const std::string& relative_folder);
 // A face as its raw float32 bits: size, then x y z per corner. Sorted vectors of these compare
 // two runs as multisets, whatever order each produced its faces in.
 using FaceRecord = std::vector<std::uint32_t>;
+// The one collecting sink of the tests: every face a run delivers (of one generation, or of all
+// when `generation` is -1), in the order delivered, with the rule that made it and its root.
+class CollectSink final : public Sink {
+ public:
+  struct Collected {
+    int generation;
+    FaceRecord record;
+    std::uint32_t maker, root;
+  };
+  explicit CollectSink(int generation = -1) : generation_(generation) {}
+  void consume(int generation, const FaceBatch& batch, std::size_t begin, std::size_t count) override;
+  std::unique_ptr<Sink> fork() override { return std::make_unique<CollectSink>(generation_); }
+  void join(Sink& part) override;
+  std::vector<FaceRecord> records() const;
+  std::vector<Collected> faces;
+
+ private:
+  int generation_;
+};
+
 // The faces of `generation`, in the order the run delivers them.
 std::vector<FaceRecord> run_generation(const Subdivision& subdivision, int generation,
                                        Unmatched unmatched = Unmatched::keep, int threads = 1,
