@@ -6,7 +6,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
-#include <regex>
+#include <optional>
 #include <set>
 #include <string>
 
@@ -29,9 +29,21 @@ const std::map<std::string, std::set<std::string>> kMayInclude = {
     {"examples", {"api/anygeo.hpp"}},
 };
 
+// The project header a line includes ("runtime/vm.hpp"), or nothing.
+std::optional<std::string> included(const std::string& line) {
+  std::size_t at = line.find_first_not_of(" \t");
+  if (at == std::string::npos || line[at] != '#') return std::nullopt;
+  at = line.find_first_not_of(" \t", at + 1);
+  if (at == std::string::npos || line.compare(at, 7, "include") != 0) return std::nullopt;
+  const std::size_t open = line.find_first_not_of(" \t", at + 7);
+  if (open == std::string::npos || line[open] != '"') return std::nullopt;
+  const std::size_t close = line.find('"', open + 1);
+  if (close == std::string::npos) return std::nullopt;
+  return line.substr(open + 1, close - open - 1);
+}
+
 // "file:line: includes X" for every include that crosses a layer the wrong way.
 std::vector<std::string> forbidden_includes(const std::filesystem::path& root) {
-  const std::regex include(R"re(^\s*#\s*include\s*"([^"]+)")re");
   std::vector<std::string> out;
   for (const auto& [folder, allowed] : kMayInclude) {
     for (const auto& entry : std::filesystem::recursive_directory_iterator(root / folder)) {
@@ -40,9 +52,9 @@ std::vector<std::string> forbidden_includes(const std::filesystem::path& root) {
       std::ifstream in(entry.path());
       std::string line;
       for (int number = 1; std::getline(in, line); ++number) {
-        std::smatch m;
-        if (!std::regex_search(line, m, include)) continue;
-        const std::string header = m[1];
+        const std::optional<std::string> header_of_line = included(line);
+        if (!header_of_line) continue;
+        const std::string& header = *header_of_line;
         const std::string layer = header.substr(0, header.find('/'));
         if (layer == folder || allowed.count(layer) || allowed.count(header)) continue;
         out.push_back(std::filesystem::relative(entry.path(), root).string() + ":" + std::to_string(number) +
