@@ -7,6 +7,7 @@
 #include <sys/resource.h>
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
@@ -146,6 +147,27 @@ int main(int argc, char** argv) {
       std::filesystem::remove(path);
     }
     fmt::print("generation 7 (190,696 faces) to a 2000x1500 PNG: {:.2f} s\n", median(t));
+  }
+  // How long a run takes to stop once its cancel flag is set (a live view's edit, Ctrl-C).
+  {
+    std::vector<double> t;
+    for (int r = 0; r < 5; ++r) {
+      std::atomic<bool> cancel = false;
+      RunSettings deep = rules_only(11, cores);
+      deep.cancel = &cancel;
+      CountingSink sink;
+      std::chrono::steady_clock::time_point set;
+      std::thread stopper([&] {
+        std::this_thread::sleep_for(std::chrono::milliseconds(50));
+        set = std::chrono::steady_clock::now();
+        cancel = true;
+      });
+      run(program, deep, &sink);
+      const auto returned = std::chrono::steady_clock::now();
+      stopper.join();
+      t.push_back(std::chrono::duration<double>(returned - set).count());
+    }
+    fmt::print("generation 11 cancelled 50 ms in: returns {:.2f} ms after the flag is set\n", median(t) * 1e3);
   }
   rusage usage{};
   getrusage(RUSAGE_SELF, &usage);
