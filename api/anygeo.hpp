@@ -244,7 +244,8 @@ struct CheckReport {
   std::vector<ExpectationResult> results;  // rule blocks, then generation blocks
   std::size_t passed() const;
   std::size_t failed() const;
-  // As `--check` prints it: a line per block, the failures under it, then the tally.
+  // As `--check` prints it under the file's name: a line per block, the failures under it, then
+  // the tally, which names `file`.
   std::string text(const std::string& file) const;
 };
 

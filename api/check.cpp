@@ -136,9 +136,8 @@ std::size_t CheckReport::passed() const {
 std::size_t CheckReport::failed() const { return results.size() - passed(); }
 
 std::string CheckReport::text(const std::string& file) const {
-  std::string out = fmt::format("{}\n", file);
-  if (results.empty())
-    return out + "  the file expects nothing: add 'expect rule NAME { ... }' or 'expect generation N { ... }'\n";
+  if (results.empty()) return "  the file expects nothing: add 'expect rule NAME { ... }' or 'expect generation N { ... }'\n";
+  std::string out;
   for (const ExpectationResult& r : results)
     out += fmt::format("  {:<4}  {}: {}\n{}", r.passed() ? "ok" : "FAIL", r.label, r.expected, r.failures_text);
   return out + fmt::format("{}: {} expectation{}, {} passed, {} failed\n", file, results.size(),

@@ -58,8 +58,7 @@ int check(const Program& program, const Options& o) {
   std::fflush(stdout);
   if (!within_face_limit(o, "check it", [&] { report = check_expectations(program, o.max_faces, o.threads); }))
     return 1;
-  const std::string text = report->text(program.name());
-  fmt::print("{}", text.substr(text.find('\n') + 1));
+  fmt::print("{}", report->text(program.name()));
   return report->results.empty() || report->failed() ? 1 : 0;
 }
 
