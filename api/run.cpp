@@ -24,8 +24,11 @@ ExpanderFactory expanders(const Subdivision& subdivision, const KernelFactory& k
 
 // The settings' start faces moved into the frames they are subdivided in, and the placement that
 // takes each one's descendants back into the world (none when nothing moves).
-std::vector<Placement> place_start(Subdivision& subdivision, const RunSettings& settings) {
-  if (settings.start) subdivision.start = *settings.start;
+std::vector<Placement> place_start(Subdivision& subdivision, RunSettings& settings) {
+  if (settings.start) {
+    subdivision.start = std::move(*settings.start);  // a mesh's faces may be millions: moved, not copied
+    settings.start.reset();
+  }
   std::vector<Placement> placements;
   switch (settings.frame) {
     case StartFrame::world: break;
@@ -47,10 +50,11 @@ std::vector<Placement> place_start(Subdivision& subdivision, const RunSettings& 
   return placements;
 }
 
-Count checked_last_generation(const Subdivision& subdivision, const RunSettings& settings) {
+Count checked_last_generation(const Subdivision& subdivision, const std::vector<Face>& start,
+                              const RunSettings& settings) {
   if (settings.generations > kMaxRunGenerations)
     throw std::runtime_error(fmt::format("a run goes to generation {} at most", kMaxRunGenerations));
-  const PredictedCounts last = predict_counts(subdivision, settings.generations, settings.unmatched).back();
+  const PredictedCounts last = predict_counts(subdivision, start, settings.generations, settings.unmatched).back();
   if (last.overflow || last.faces > settings.max_faces)
     throw FaceLimitError(fmt::format("generation {}", settings.generations),
                          last.overflow ? ~Count(0) : last.faces, settings.max_faces);
@@ -74,7 +78,7 @@ Runner::State::State(Subdivision subdivision_, RunSettings settings_, std::vecto
       placements(std::move(placements_)),
       relabelled(relabelled_ < 0 ? settings.generations : relabelled_),
       renumbering(renumbering_) {
-  total = checked_last_generation(subdivision, settings);
+  total = checked_last_generation(subdivision, subdivision.start, settings);
   scheduler = std::make_unique<Scheduler>(subdivision, expanders(subdivision, settings.kernel),
                                           RunOptions{settings.generations, settings.unmatched, settings.threads,
                                                      settings.units_per_task, settings.cancel});
@@ -115,16 +119,16 @@ Runner::~Runner() = default;
 RunReport Runner::run(Sink* output) { return run_state(*state_, output); }
 Count Runner::faces() const { return state_->total; }
 
+static const std::vector<Face>& start_of(const Program& program, const RunSettings& settings) {
+  return settings.start ? *settings.start : program.subdivision().start;
+}
+
 std::vector<PredictedCounts> predict(const Program& program, const RunSettings& settings) {
-  Subdivision subdivision = program.subdivision();
-  if (settings.start) subdivision.start = *settings.start;
-  return predict_counts(subdivision, settings.generations, settings.unmatched);
+  return predict_counts(program.subdivision(), start_of(program, settings), settings.generations, settings.unmatched);
 }
 
 Count checked_faces(const Program& program, const RunSettings& settings) {
-  Subdivision subdivision = program.subdivision();
-  if (settings.start) subdivision.start = *settings.start;
-  return checked_last_generation(subdivision, settings);
+  return checked_last_generation(program.subdivision(), start_of(program, settings), settings);
 }
 
 RunReport run(const Program& program, const RunSettings& settings, Sink* output) {

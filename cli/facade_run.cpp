@@ -22,7 +22,7 @@ int run_facade(const Options& o) {
   const Facade& facade = *compiled.value;
   const Format format = format_of(o.output);
   RunSettings settings = run_settings(o);
-  if (format != Format::none) settings = limited(settings, o);
+  if (format != Format::none) settings.max_faces = o.max_faces;
   Count total = 0;
   if (!within_face_limit(o, "write it", [&] { total = checked_faces(facade, settings); })) return 1;
 

@@ -33,12 +33,12 @@ int print_counts(const Program& program, const RunSettings& base) {
   return 0;
 }
 
-int contact_sheet(const Program& program, const Options& o, const RunSettings& base) {
+int contact_sheet(const Program& program, const Options& o, RunSettings settings) {
   if (format_of(o.output) != Format::png) {
     fmt::print(stderr, "anygeo-run: --sheet draws a PNG: give -o SHEET.png\n");
     return 2;
   }
-  RunSettings settings = limited(base, o);
+  settings.max_faces = o.max_faces;
   WriterSettings writer = writer_settings(o, o.sheet_last, fmt::format("{}: generations {} to {}", o.rule_file, o.sheet_first, o.sheet_last));
   if (!within_face_limit(o, "draw them", [&] {
         for (int g = o.sheet_first; g <= o.sheet_last; ++g) {
@@ -64,13 +64,13 @@ int check(const Program& program, const Options& o) {
 
 // The size check: nothing is opened or run for a generation that cannot be counted or written.
 // Says how big a run will be when it is big or goes to a file.
-bool size_check(const Program& program, const Options& o, const RunSettings& base, Format format, Count& faces) {
+bool size_check(const Program& program, const Options& o, RunSettings& settings, Format format, Count& faces) {
   if (o.generations > kMaxRunGenerations) {
     fmt::print(stderr, "anygeo-run: a run goes to generation {} at most; --count gives the counts of any generation\n",
                kMaxRunGenerations);
     return false;
   }
-  const PredictedCounts predicted = predict(program, base).back();
+  const PredictedCounts predicted = predict(program, settings).back();
   if (predicted.overflow || predicted.faces > (Count(1) << 63)) {
     fmt::print(stderr, "anygeo-run: generation {} has more than 2^63 faces; no run can count them\n", o.generations);
     return false;
@@ -78,9 +78,10 @@ bool size_check(const Program& program, const Options& o, const RunSettings& bas
   faces = predicted.faces;
   const double file_bytes = static_cast<double>(predicted.corners) * bytes_per_corner(format);
   const std::string about = file_bytes > 0 ? fmt::format(" (about {})", gigabytes(file_bytes)) : std::string();
-  if (format != Format::none &&
-      !within_face_limit(o, "write it", [&] { checked_faces(program, limited(base, o)); }, about))
-    return false;
+  if (format != Format::none) {
+    settings.max_faces = o.max_faces;  // the limit of an output file
+    if (!within_face_limit(o, "write it", [&] { checked_faces(program, settings); }, about)) return false;
+  }
   if (predicted.faces >= 10'000'000 || format != Format::none)
     fmt::print(stderr, "generation {}: {} faces, {} of positions{}\n", o.generations, to_string(predicted.faces, true),
                gigabytes(static_cast<double>(predicted.corners) * 12),
@@ -106,23 +107,22 @@ int run_rule_file(const Options& o) {
   const Program& program = *compiled.value;
   if (o.dump) std::fputs(disassemble(program).c_str(), stdout);
   if (o.check) return check(program, o);
-  const RunSettings base = run_settings(o);
-  if (o.count) return print_counts(program, base);
-  if (o.sheet_first >= 0) return contact_sheet(program, o, base);
+  RunSettings settings = run_settings(o);  // with a --start mesh's faces, so moved on, never copied
+  if (o.count) return print_counts(program, settings);
+  if (o.sheet_first >= 0) return contact_sheet(program, o, std::move(settings));
 
   const Format format = format_of(o.output);
   Count faces = 0;
-  if (!size_check(program, o, base, format, faces)) return 1;
+  if (!size_check(program, o, settings, format, faces)) return 1;
   std::unique_ptr<Writer> writer;
   if (format != Format::none)
     writer = std::make_unique<Writer>(
         o.output, program.rule_names(), o.generations,
         writer_settings(o, o.generations, fmt::format("{}, generation {}, {} faces", o.rule_file, o.generations, to_string(faces, true))));
   Progress progress(faces, stderr_is_terminal());
-  RunSettings settings = base;
   settings.measure = o.stats;
   settings.progress = [&](std::uint64_t done, std::uint64_t) { progress.update(done); };
-  const RunReport report = run(program, settings, writer ? &writer->sink() : nullptr);
+  const RunReport report = Runner(program, std::move(settings)).run(writer ? &writer->sink() : nullptr);
   progress.finish();
   if (writer) writer->commit();
   summary(program, o, report, writer.get());

@@ -20,11 +20,6 @@ RunSettings run_settings(const Options& o) {
   return s;
 }
 
-RunSettings limited(RunSettings settings, const Options& o) {
-  settings.max_faces = o.max_faces;
-  return settings;
-}
-
 WriterSettings writer_settings(const Options& o, int generation, std::string title) {
   WriterSettings w;
   w.weld = o.weld;

@@ -11,8 +11,6 @@ namespace anygeo::cli {
 
 // The run the options ask for (start mesh, read here, frame, threads), without a face limit.
 RunSettings run_settings(const Options& o);
-// The same settings with --max-faces as their limit.
-RunSettings limited(RunSettings settings, const Options& o);
 WriterSettings writer_settings(const Options& o, int generation, std::string title);
 
 // Runs `attempt`; when it hits the face limit, says so ("generation 10 has 37,775,104 faces, more

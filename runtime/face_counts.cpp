@@ -8,8 +8,13 @@ static bool add_product(Count& sum, Count a, Count b) {
 }
 
 std::vector<PredictedCounts> predict_counts(const Subdivision& subdivision, int generations, Unmatched unmatched) {
+  return predict_counts(subdivision, subdivision.start, generations, unmatched);
+}
+
+std::vector<PredictedCounts> predict_counts(const Subdivision& subdivision, const std::vector<Face>& start,
+                                            int generations, Unmatched unmatched) {
   std::vector<PredictedCounts> out(generations + 1);
-  for (const Face& f : subdivision.start) ++out[0].by_size[f.size()];
+  for (const Face& f : start) ++out[0].by_size[f.size()];
   for (int g = 0; g <= generations; ++g) {
     PredictedCounts& now = out[g];
     if (g > 0) {

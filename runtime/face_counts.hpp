@@ -22,5 +22,8 @@ struct PredictedCounts {
 };
 
 std::vector<PredictedCounts> predict_counts(const Subdivision& subdivision, int generations, Unmatched unmatched);
+// The same from other start faces than the subdivision's own (a mesh's).
+std::vector<PredictedCounts> predict_counts(const Subdivision& subdivision, const std::vector<Face>& start,
+                                            int generations, Unmatched unmatched);
 
 }  // namespace anygeo
