@@ -39,15 +39,13 @@ int contact_sheet(const Program& program, const Options& o, RunSettings settings
     return 2;
   }
   settings.max_faces = o.max_faces;
-  WriterSettings writer = writer_settings(o, o.sheet_last, fmt::format("{}: generations {} to {}", o.rule_file, o.sheet_first, o.sheet_last));
+  const WriterSettings writer =
+      writer_settings(o, o.sheet_last, fmt::format("{}: generations {} to {}", o.rule_file, o.sheet_first, o.sheet_last));
+  // The library checks every generation's size before it opens the file.
   if (!within_face_limit(o, "draw them", [&] {
-        for (int g = o.sheet_first; g <= o.sheet_last; ++g) {
-          settings.generations = g;
-          checked_faces(program, settings);
-        }
+        write_contact_sheet(program, settings, o.sheet_first, o.sheet_last, o.output, writer);
       }))
     return 1;
-  write_contact_sheet(program, settings, o.sheet_first, o.sheet_last, o.output, writer);
   fmt::print("wrote {}: generations {} to {}\n", o.output, o.sheet_first, o.sheet_last);
   return 0;
 }
