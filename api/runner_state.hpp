@@ -15,6 +15,9 @@ namespace anygeo {
 struct Runner::State {
   State(Subdivision subdivision, RunSettings settings, std::vector<Placement> placements, int relabelled,
         Renumbering renumbering);
+  // The scheduler refers to the subdivision: the state stays where it was made.
+  State(const State&) = delete;
+  State& operator=(const State&) = delete;
   Subdivision subdivision;
   RunSettings settings;
   std::vector<Placement> placements;  // by root; empty when nothing moves
