@@ -35,6 +35,7 @@ find_package(fmt REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
 find_package(TBB REQUIRED)
+find_package(nlohmann_json REQUIRED)
 
 # One library per folder, linked along the layers' arrows, so that a layer can use only what is
 # below it (tests/layers_test.cpp also holds every file's includes to them):
@@ -59,7 +60,7 @@ anygeo_layer(anygeo_api api anygeo_compiler anygeo_io)
 file(GLOB cli_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp")
 list(REMOVE_ITEM cli_sources "${CMAKE_CURRENT_SOURCE_DIR}/cli/main.cpp")
 add_library(anygeo_cli STATIC ${cli_sources})
-target_link_libraries(anygeo_cli PUBLIC anygeo_api CLI11::CLI11)
+target_link_libraries(anygeo_cli PUBLIC anygeo_api CLI11::CLI11 PRIVATE nlohmann_json::nlohmann_json)
 add_executable(anygeo-run cli/main.cpp)
 target_link_libraries(anygeo-run PRIVATE anygeo_cli)
 

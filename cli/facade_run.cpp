@@ -12,13 +12,14 @@
 namespace anygeo::cli {
 
 int run_facade(const Options& o) {
-  if (o.check || !o.start_mesh.empty() || o.sheet_first >= 0 || o.count || o.generations) {
+  if (o.check || !o.start_mesh.empty() || o.sheet_first >= 0 || o.count || o.generations ||
+      o.format != OutputFormat::table) {
     fmt::print(stderr, "anygeo-run: a facade sets each panel's generation and start itself; -g, --start, --check, "
-                       "--count and --sheet are for rule files\n");
+                       "--count, --sheet and --format are for rule files\n");
     return 2;
   }
   const Compilation<Facade> compiled = compile_facade_file(o.rule_file, o.defines);
-  if (!reported(compiled, o.rule_file)) return 1;
+  if (!reported(compiled, o.rule_file, o.diagnostics_json)) return 1;
   const Facade& facade = *compiled.value;
   const Format format = format_of(o.output);
   RunSettings settings = run_settings(o);

@@ -1,7 +1,7 @@
 // anygeo-run: a rule file or a facade in; statistics, counts, checks, disassembly, mesh files
 // (OBJ, PLY, DXF, glTF), pictures (PNG, SVG) and contact sheets out. Everything it does goes
 // through the library's API (api/anygeo.hpp); this file turns options into calls and results
-// into lines for people.
+// into lines for people (or, asked, into documents for programs: cli/machine_output.hpp).
 #include <fmt/format.h>
 #include <sys/resource.h>
 
@@ -11,6 +11,7 @@
 
 #include "api/anygeo.hpp"
 #include "cli/facade_run.hpp"
+#include "cli/machine_output.hpp"
 #include "cli/options.hpp"
 #include "cli/progress.hpp"
 #include "cli/report.hpp"
@@ -52,11 +53,14 @@ int contact_sheet(const Program& program, const Options& o, RunSettings settings
 
 int check(const Program& program, const Options& o) {
   std::optional<CheckReport> report;
-  fmt::print("{}\n", program.name());
-  std::fflush(stdout);
+  const bool json = o.format == OutputFormat::json;
+  if (!json) {
+    fmt::print("{}\n", program.name());
+    std::fflush(stdout);
+  }
   if (!within_face_limit(o, "check it", [&] { report = check_expectations(program, o.max_faces, o.threads); }))
     return 1;
-  fmt::print("{}", report->text(program.name()));
+  std::fputs((json ? check_json(program.name(), *report) : report->text(program.name())).c_str(), stdout);
   return report->results.empty() || report->failed() ? 1 : 0;
 }
 
@@ -87,21 +91,32 @@ bool size_check(const Program& program, const Options& o, RunSettings& settings,
   return true;
 }
 
+// The table (or CSV) and the closing lines, or one JSON document of both. With CSV on stdout the
+// closing lines go to stderr.
 void summary(const Program& program, const Options& o, const RunReport& report, const Writer* writer) {
-  if (o.stats) std::fputs(format_stats(report.generations).c_str(), stdout);
-  std::fputs(non_finite_warnings(report.generations, program.rule_names()).c_str(), stderr);
-  const GenerationStats& last = report.generations.back();
   rusage usage{};
   getrusage(RUSAGE_SELF, &usage);
-  fmt::print("generation {}: {} face{} ({}), {} corners, {} nodes, in {:.3f} s, peak memory {} MB\n", o.generations,
-             last.faces, last.faces == 1 ? "" : "s", faces_by_size(last.faces_by_size), last.corners, last.all_nodes,
-             report.seconds, usage.ru_maxrss / 1024);
-  if (writer) fmt::print("{}\n", writer->summary());
+  const RunSummary run{o.generations, report.seconds, usage.ru_maxrss / 1024,
+                       writer ? std::optional(o.output) : std::nullopt,
+                       writer ? std::optional(writer->summary()) : std::nullopt};
+  const std::string stats = !o.stats                           ? std::string()
+                            : o.format == OutputFormat::json ? stats_json(o.rule_file, report.generations, run)
+                            : o.format == OutputFormat::csv  ? stats_csv(report.generations)
+                                                             : format_stats(report.generations);
+  std::fputs(stats.c_str(), stdout);
+  std::fputs(non_finite_warnings(report.generations, program.rule_names()).c_str(), stderr);
+  if (o.format == OutputFormat::json) return;
+  std::FILE* lines = o.format == OutputFormat::csv ? stderr : stdout;
+  const GenerationStats& last = report.generations.back();
+  fmt::print(lines, "generation {}: {} face{} ({}), {} corners, {} nodes, in {:.3f} s, peak memory {} MB\n",
+             o.generations, last.faces, last.faces == 1 ? "" : "s", faces_by_size(last.faces_by_size), last.corners,
+             last.all_nodes, report.seconds, run.peak_memory_mb);
+  if (run.wrote) fmt::print(lines, "{}\n", *run.wrote);
 }
 
 int run_rule_file(const Options& o) {
   const Compilation<Program> compiled = compile_file(o.rule_file, o.defines);
-  if (!reported(compiled, o.rule_file)) return 1;
+  if (!reported(compiled, o.rule_file, o.diagnostics_json)) return 1;
   const Program& program = *compiled.value;
   if (o.dump) std::fputs(disassemble(program).c_str(), stdout);
   if (o.check) return check(program, o);

@@ -30,6 +30,13 @@ std::optional<Options> parse_options(int argc, char** argv, int& exit_code) {
       ->check(CLI::Range(0, kMaxCountGenerations));
   app.add_option("-o,--output", o.output, "write the last generation: .obj .ply .dxf .glb .svg .png");
   app.add_flag("--stats", o.stats, "per generation: faces by size, corners, allNodes, area, perimeter, jaggedness");
+  std::string format = "table", diagnostics = "text";
+  app.add_option("--format", format, "--stats and --check as a table, one JSON document or CSV (--stats only)")
+      ->check(CLI::IsMember({"table", "json", "csv"}))
+      ->capture_default_str();
+  app.add_option("--diagnostics", diagnostics, "compile errors and warnings on stderr as text or one JSON document")
+      ->check(CLI::IsMember({"text", "json"}))
+      ->capture_default_str();
   app.add_flag("--dump", o.dump, "print each rule's bytecode");
   std::vector<std::string> defines;
   app.add_option("-D,--define", defines, "override a parameter: -D NAME=VALUE")->take_all();
@@ -100,6 +107,12 @@ std::optional<Options> parse_options(int argc, char** argv, int& exit_code) {
       return fail("--frame " + frame + ": expected face, world, or a direction X,Y,Z such as 0,-1,0");
     o.relief = d;
   }
+  if (format != "table" && !o.stats && !o.check) return fail("--format " + format + " is for --stats and --check");
+  if (format == "csv" && o.check) return fail("--check --format csv: a check report is a table or json");
+  if (format != "table" && (o.dump || o.count || !sheet.empty()))
+    return fail("--format " + format + " prints one document: not with --dump, --count or --sheet");
+  o.format = format == "json" ? OutputFormat::json : format == "csv" ? OutputFormat::csv : OutputFormat::table;
+  o.diagnostics_json = diagnostics == "json";
   o.face_frames = frame.empty() ? !o.start_mesh.empty() : frame == "face";
   o.outlines = o.picture.outlines = !no_outlines;
   o.unmatched = drop ? Unmatched::drop : Unmatched::keep;

@@ -18,11 +18,16 @@ inline constexpr std::uint64_t kDefaultMaxOutputFaces = 10'000'000;
 // --count computes in 128 bits and says when even that overflows; this only bounds its table.
 inline constexpr int kMaxCountGenerations = 1000;
 
+// `--format`: how --stats and --check print; json and csv leave stdout to one document.
+enum class OutputFormat { table, json, csv };
+
 struct Options {
   std::string rule_file;
   int generations = 0;
   std::string output;
   bool stats = false;
+  OutputFormat format = OutputFormat::table;
+  bool diagnostics_json = false;  // --diagnostics json: the compile diagnostics as a document on stderr
   bool dump = false;
   std::vector<ParamOverride> defines;
   Unmatched unmatched = Unmatched::keep;

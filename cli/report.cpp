@@ -20,7 +20,7 @@ std::string non_finite_warnings(const std::vector<GenerationStats>& stats, const
   return out;
 }
 
-std::string format_stats(const std::vector<GenerationStats>& stats) {
+std::vector<int> sizes_in(const std::vector<GenerationStats>& stats) {
   std::vector<int> sizes;
   for (int size = 0; size <= kMaxFaceSize; ++size)
     for (const GenerationStats& s : stats)
@@ -28,10 +28,16 @@ std::string format_stats(const std::vector<GenerationStats>& stats) {
         sizes.push_back(size);
         break;
       }
+  return sizes;
+}
+
+std::string format_stats(const std::vector<GenerationStats>& stats) {
+  const std::vector<int> sizes = sizes_in(stats);
   std::string out = fmt::format("{:>3} {:>12}", "g", "faces");
   for (int size : sizes) out += fmt::format(" {:>11}", size_abbreviation(size));
-  out += fmt::format(" {:>13} {:>13} {:>11} {:>11} {:>11} {:>11} {:>11} {:>11} {:>9}\n", "corners", "allNodes",
-                     "area.min", "area.max", "perim.min", "perim.max", "jagged.min", "jagged.max", "cpu ms");
+  const auto& c = kMeasureColumns;
+  out += fmt::format(" {:>13} {:>13} {:>11} {:>11} {:>11} {:>11} {:>11} {:>11} {:>9}\n", c[0], c[1], c[2], c[3], c[4],
+                     c[5], c[6], c[7], c[8]);
   for (std::size_t g = 0; g < stats.size(); ++g) {
     const GenerationStats& s = stats[g];
     out += fmt::format("{:>3} {:>12}", g, s.faces);

@@ -2,6 +2,7 @@
 // 1 octagon"), warnings about non-finite faces and the closing error count.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <cstdio>
 #include <string>
@@ -11,6 +12,7 @@
 #include <fmt/ranges.h>
 
 #include "api/anygeo.hpp"
+#include "cli/machine_output.hpp"
 
 namespace anygeo::cli {
 
@@ -27,6 +29,11 @@ std::string faces_by_size(const Counts& counts, bool grouped = false) {
 
 // `--stats`: a row per generation, a column per size that occurs, then the seed's measures.
 std::string format_stats(const std::vector<GenerationStats>& stats);
+// The sizes that occur in any generation, smallest first: the table's columns after "faces".
+std::vector<int> sizes_in(const std::vector<GenerationStats>& stats);
+// The table's columns after the sizes, as its header names them (CSV's header too).
+inline constexpr std::array<const char*, 9> kMeasureColumns{"corners",   "allNodes",   "area.min",   "area.max", "perim.min",
+                                                            "perim.max", "jagged.min", "jagged.max", "cpu ms"};
 
 // "generation 5: 12 faces with NaN or infinite coordinates, made by R1", one line per generation
 // that has any; empty when none do.
@@ -35,12 +42,16 @@ std::string non_finite_warnings(const std::vector<GenerationStats>& stats, const
 // "3 errors in file.rules", after the diagnostics themselves.
 void print_error_count(std::size_t errors, const std::string& file);
 
-// Prints a compilation's diagnostics on stderr, and the error count when it failed: whether it
-// gave something to run.
+// Prints a compilation's diagnostics on stderr, and the error count when it failed, or (`json`)
+// one document of both, even when empty: whether it gave something to run.
 template <typename T>
-bool reported(const Compilation<T>& compiled, const std::string& file) {
-  std::fputs(compiled.text.c_str(), stderr);
-  if (!compiled.value) print_error_count(compiled.errors, file);
+bool reported(const Compilation<T>& compiled, const std::string& file, bool json) {
+  if (json) {
+    std::fputs(diagnostics_json(file, compiled.diagnostics, compiled.errors).c_str(), stderr);
+  } else {
+    std::fputs(compiled.text.c_str(), stderr);
+    if (!compiled.value) print_error_count(compiled.errors, file);
+  }
   return compiled.value.has_value();
 }
 

@@ -23,8 +23,10 @@ add_executable(anygeo_tests
   layers_test.cpp
   api_test.cpp
   mesh_reader_test.cpp
+  machine_output_test.cpp
 )
-target_link_libraries(anygeo_tests PRIVATE anygeo_cli anygeo_hand_kernel anygeo_fuzz_targets GTest::gtest_main)
+target_link_libraries(anygeo_tests PRIVATE anygeo_cli anygeo_hand_kernel anygeo_fuzz_targets GTest::gtest_main
+                      nlohmann_json::nlohmann_json)
 target_compile_definitions(anygeo_tests PRIVATE
   ANYGEO_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   ANYGEO_RUN="$<TARGET_FILE:anygeo-run>")

@@ -1,0 +1,134 @@
+#include "cli/machine_output.hpp"
+
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <nlohmann/json.hpp>
+
+#include "cli/report.hpp"
+
+namespace anygeo::cli {
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+// Rule files may hold bytes that are not UTF-8 (in a name a message quotes): replaced, not thrown.
+std::string dumped(const Json& document, int indent) {
+  return document.dump(indent, ' ', false, Json::error_handler_t::replace) + "\n";
+}
+
+// The shortest text that reads back to the same float32 (fmt's), held as the double it spells:
+// the JSON writer's shortest double is then that text. JSON has no infinity or NaN: null.
+Json float32(float v) {
+  if (!std::isfinite(v)) return nullptr;
+  return std::strtod(fmt::format("{}", v).c_str(), nullptr);
+}
+
+Json faces_by_size(const std::array<std::uint64_t, kMaxFaceSize + 1>& counts) {
+  Json by_size = Json::object();
+  for (int size = 0; size <= kMaxFaceSize; ++size)
+    if (counts[size]) by_size[std::to_string(size)] = counts[size];
+  return by_size;
+}
+
+Json location(const SourceLocation& at) { return {{"file", at.file}, {"line", at.line}, {"column", at.column}}; }
+
+Json diagnostic(const DiagnosticRecord& d) {
+  Json j = {{"severity", d.severity == Severity::error     ? "error"
+                         : d.severity == Severity::warning ? "warning"
+                                                           : "note"}};
+  j.update(location(d.at));
+  j["end_column"] = d.end_column ? Json(*d.end_column) : Json(nullptr);
+  j["message"] = d.message;
+  j["notes"] = Json::array();
+  for (const DiagnosticRecord& note : d.notes) j["notes"].push_back(diagnostic(note));
+  j["imported_from"] = Json::array();
+  for (const SourceLocation& at : d.imported_from) j["imported_from"].push_back(location(at));
+  return j;
+}
+
+Json diagnostics(const std::vector<DiagnosticRecord>& records) {
+  Json list = Json::array();
+  for (const DiagnosticRecord& d : records) list.push_back(diagnostic(d));
+  return list;
+}
+
+Json range(float min, float max) { return {{"min", float32(min)}, {"max", float32(max)}}; }
+
+}  // namespace
+
+std::string stats_json(const std::string& file, const std::vector<GenerationStats>& stats, const RunSummary& summary) {
+  Json generations = Json::array();
+  for (std::size_t g = 0; g < stats.size(); ++g) {
+    const GenerationStats& s = stats[g];
+    generations.push_back({{"g", g},
+                           {"faces", s.faces},
+                           {"faces_by_size", faces_by_size(s.faces_by_size)},
+                           {"corners", s.corners},
+                           {"all_nodes", s.all_nodes},
+                           {"area", range(s.min_area, s.max_area)},
+                           {"perimeter", range(s.min_perimeter, s.max_perimeter)},
+                           {"jaggedness", range(s.min_jaggedness, s.max_jaggedness)},
+                           {"cpu_ms", s.seconds * 1e3},
+                           {"non_finite", s.non_finite}});
+  }
+  const GenerationStats& last = stats.back();
+  const Json document = {{"document", "stats"},
+                         {"file", file},
+                         {"generations", std::move(generations)},
+                         {"summary",
+                          {{"generation", summary.generation},
+                           {"faces", last.faces},
+                           {"faces_by_size", faces_by_size(last.faces_by_size)},
+                           {"corners", last.corners},
+                           {"nodes", last.all_nodes},
+                           {"seconds", summary.seconds},
+                           {"peak_memory_mb", summary.peak_memory_mb},
+                           {"output", summary.output ? Json(*summary.output) : Json(nullptr)},
+                           {"wrote", summary.wrote ? Json(*summary.wrote) : Json(nullptr)}}}};
+  return dumped(document, 2);
+}
+
+std::string stats_csv(const std::vector<GenerationStats>& stats) {
+  const std::vector<int> sizes = sizes_in(stats);
+  std::vector<std::string> header{"g", "faces"};
+  for (int size : sizes) header.push_back(size_abbreviation(size));
+  header.insert(header.end(), kMeasureColumns.begin(), kMeasureColumns.end());
+  std::string out = fmt::format("{}\n", fmt::join(header, ","));
+  for (std::size_t g = 0; g < stats.size(); ++g) {
+    const GenerationStats& s = stats[g];
+    out += fmt::format("{},{}", g, s.faces);
+    for (int size : sizes) out += fmt::format(",{}", s.faces_by_size[size]);
+    out += fmt::format(",{},{},{},{},{},{},{},{},{}\n", s.corners, s.all_nodes, s.min_area, s.max_area,
+                       s.min_perimeter, s.max_perimeter, s.min_jaggedness, s.max_jaggedness, s.seconds * 1e3);
+  }
+  return out;
+}
+
+std::string check_json(const std::string& file, const CheckReport& report) {
+  Json results = Json::array();
+  for (const ExpectationResult& r : report.results)
+    results.push_back({{"label", r.label},
+                       {"expected", r.expected},
+                       {"passed", r.passed()},
+                       {"failures", diagnostics(r.failures)}});
+  const Json document = {{"document", "check"},     {"file", file},
+                         {"passed", report.passed()}, {"failed", report.failed()},
+                         {"results", std::move(results)}};
+  return dumped(document, 2);
+}
+
+std::string diagnostics_json(const std::string& file, const std::vector<DiagnosticRecord>& records,
+                             std::size_t errors) {
+  std::size_t warnings = 0;
+  for (const DiagnosticRecord& d : records) warnings += d.severity == Severity::warning;
+  const Json document = {{"document", "diagnostics"}, {"file", file},
+                         {"errors", errors},          {"warnings", warnings},
+                         {"diagnostics", diagnostics(records)}};
+  // On one line: stderr may go on with a progress bar or a warning after it.
+  return dumped(document, -1);
+}
+
+}  // namespace anygeo::cli

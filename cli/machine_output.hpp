@@ -1,0 +1,29 @@
+// What anygeo-run prints for programs (`--format json|csv`, `--diagnostics json`): the statistics,
+// the check report and the compile diagnostics as documents that docs/schema/anygeo-output.schema.json
+// describes. Each is one document, so that a reader can parse all of it.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "api/anygeo.hpp"
+
+namespace anygeo::cli {
+
+// What the closing line of a run says ("generation 6: 33560 faces (...), ... peak memory 17 MB").
+struct RunSummary {
+  int generation = 0;
+  double seconds = 0;
+  long peak_memory_mb = 0;
+  std::optional<std::string> output, wrote;  // the file written and the writer's "wrote ..." line
+};
+
+std::string stats_json(const std::string& file, const std::vector<GenerationStats>& stats, const RunSummary& summary);
+// A header row, then a row per generation: the columns of the table.
+std::string stats_csv(const std::vector<GenerationStats>& stats);
+std::string check_json(const std::string& file, const CheckReport& report);
+std::string diagnostics_json(const std::string& file, const std::vector<DiagnosticRecord>& diagnostics,
+                             std::size_t errors);
+
+}  // namespace anygeo::cli
