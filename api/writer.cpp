@@ -65,29 +65,54 @@ std::string Writer::summary() const {
   return fmt::format("wrote {}: {} faces", s.path, s.scene->scene().face_count());
 }
 
-void write_contact_sheet(const Program& program, const RunSettings& settings, int first, int last,
-                         const std::string& path, const WriterSettings& writer) {
+namespace {
+
+// One tile: a program run to a generation, under a label (none: the generation names it).
+struct TileRun {
+  const Program* program;
+  int generation;
+  std::string label;
+};
+
+// Every tile's size is checked before the file is opened.
+void write_sheet(const std::vector<TileRun>& runs, const RunSettings& settings, const std::string& path,
+                 const WriterSettings& writer) {
   if (format_of(path) != Format::png) throw std::runtime_error("a contact sheet is a PNG: " + path);
-  for (int g = first; g <= last; ++g) {
+  for (const TileRun& r : runs) {
     RunSettings one = settings;
-    one.generations = g;
-    checked_faces(program, one);
+    one.generations = r.generation;
+    checked_faces(*r.program, one);
   }
   AtomicFile file(path);
-  const std::vector<std::string> rules = program.rule_names();
   std::vector<std::unique_ptr<SceneSink>> scenes;
   std::vector<std::unique_ptr<Coloring>> colorings;
   std::vector<SheetTile> tiles;
-  for (int g = first; g <= last; ++g) {
+  for (const TileRun& r : runs) {
     RunSettings one = settings;
-    one.generations = g;
-    scenes.push_back(std::make_unique<SceneSink>(g, needs_measures(writer.color_by)));
-    run(program, one, scenes.back().get());
-    colorings.push_back(std::make_unique<Coloring>(writer.color_by, scenes.back()->scene(), rules));
-    tiles.push_back({&scenes.back()->scene(), colorings.back().get()});
+    one.generations = r.generation;
+    scenes.push_back(std::make_unique<SceneSink>(r.generation, needs_measures(writer.color_by)));
+    run(*r.program, one, scenes.back().get());
+    colorings.push_back(std::make_unique<Coloring>(writer.color_by, scenes.back()->scene(), r.program->rule_names()));
+    tiles.push_back({&scenes.back()->scene(), colorings.back().get(), r.label});
   }
   write_contact_sheet(tiles, writer.view, writer.picture, file);
   file.commit();
+}
+
+}  // namespace
+
+void write_contact_sheet(const Program& program, const RunSettings& settings, int first, int last,
+                         const std::string& path, const WriterSettings& writer) {
+  std::vector<TileRun> runs;
+  for (int g = first; g <= last; ++g) runs.push_back({&program, g, {}});
+  write_sheet(runs, settings, path, writer);
+}
+
+void write_contact_sheet(const std::vector<SheetVariant>& variants, const RunSettings& settings,
+                         const std::string& path, const WriterSettings& writer) {
+  std::vector<TileRun> runs;
+  for (const SheetVariant& v : variants) runs.push_back({&v.program, settings.generations, v.label});
+  write_sheet(runs, settings, path, writer);
 }
 
 }  // namespace anygeo

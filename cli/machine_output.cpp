@@ -57,9 +57,7 @@ Json diagnostics(const std::vector<DiagnosticRecord>& records) {
 
 Json range(float min, float max) { return {{"min", float32(min)}, {"max", float32(max)}}; }
 
-}  // namespace
-
-std::string stats_json(const std::string& file, const std::vector<GenerationStats>& stats, const RunSummary& summary) {
+Json stats_document(const std::string& file, const std::vector<GenerationStats>& stats, const RunSummary& summary) {
   Json generations = Json::array();
   for (std::size_t g = 0; g < stats.size(); ++g) {
     const GenerationStats& s = stats[g];
@@ -88,7 +86,25 @@ std::string stats_json(const std::string& file, const std::vector<GenerationStat
                            {"peak_memory_mb", summary.peak_memory_mb},
                            {"output", summary.output ? Json(*summary.output) : Json(nullptr)},
                            {"wrote", summary.wrote ? Json(*summary.wrote) : Json(nullptr)}}}};
-  return dumped(document, 2);
+  return document;
+}
+
+}  // namespace
+
+std::string stats_json(const std::string& file, const std::vector<GenerationStats>& stats, const RunSummary& summary) {
+  return dumped(stats_document(file, stats, summary), 2);
+}
+
+std::string sweep_json(const std::string& file, const std::vector<SweepRecord>& variants) {
+  Json records = Json::array();
+  for (const SweepRecord& v : variants) {
+    Json parameters = Json::object();
+    for (const ParamOverride& p : v.parameters) parameters[p.name] = float32(p.value);
+    Json record = {{"parameters", std::move(parameters)}};
+    record.update(stats_document(file, v.stats, v.summary));
+    records.push_back(std::move(record));
+  }
+  return dumped({{"document", "sweep"}, {"file", file}, {"variants", std::move(records)}}, 2);
 }
 
 std::string stats_csv(const std::vector<GenerationStats>& stats) {

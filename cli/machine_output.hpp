@@ -20,6 +20,14 @@ struct RunSummary {
 };
 
 std::string stats_json(const std::string& file, const std::vector<GenerationStats>& stats, const RunSummary& summary);
+// One variant of a --sweep: its parameters, and what a run's stats document holds.
+struct SweepRecord {
+  std::vector<ParamOverride> parameters;
+  std::vector<GenerationStats> stats;
+  RunSummary summary;
+};
+// One document of every variant's record: {"parameters": {...}} and the stats document's fields.
+std::string sweep_json(const std::string& file, const std::vector<SweepRecord>& variants);
 // A header row, then a row per generation: the columns of the table.
 std::string stats_csv(const std::vector<GenerationStats>& stats);
 std::string check_json(const std::string& file, const CheckReport& report);

@@ -16,6 +16,7 @@
 #include "cli/progress.hpp"
 #include "cli/report.hpp"
 #include "cli/run_settings.hpp"
+#include "cli/sweep.hpp"
 
 namespace anygeo::cli {
 namespace {
@@ -151,6 +152,7 @@ int main(int argc, char** argv) {
   const auto options = anygeo::cli::parse_options(argc, argv, exit_code);
   if (!options) return exit_code;
   try {
+    if (!options->sweeps.empty()) return anygeo::cli::run_sweep(*options);
     return anygeo::is_facade_file(options->rule_file) ? anygeo::cli::run_facade(*options)
                                                       : anygeo::cli::run_rule_file(*options);
   } catch (const std::exception& e) {

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <cmath>
 #include <cstdlib>
+#include <limits>
 
 namespace anygeo::cli {
 
@@ -19,6 +20,25 @@ static std::string parse_define(const std::string& text, std::vector<ParamOverri
   if (value.empty() || *end != '\0' || errno == ERANGE || !std::isfinite(v))
     return "the value of " + name + " must be a finite float32 number, got '" + value + "'";
   defines.push_back({name, v});
+  return "";
+}
+
+static std::string parse_sweep(const std::string& text, std::vector<Sweep>& sweeps) {
+  const std::size_t eq = text.find('=');
+  if (eq == std::string::npos || eq == 0) return "expected NAME=FROM:TO:COUNT, e.g. w1=0.3:0.7:5";
+  Sweep sweep{text.substr(0, eq)};
+  const std::string range = text.substr(eq + 1);
+  int used = 0;
+  if (std::sscanf(range.c_str(), "%lf:%lf:%d%n", &sweep.from, &sweep.to, &sweep.count, &used) != 3 ||
+      used != static_cast<int>(range.size()))
+    return "expected NAME=FROM:TO:COUNT, e.g. w1=0.3:0.7:5";
+  const double largest = std::numeric_limits<float>::max();
+  if (!(std::fabs(sweep.from) <= largest && std::fabs(sweep.to) <= largest))
+    return "FROM and TO must be finite float32 numbers";
+  if (sweep.count < 1) return "COUNT must be 1 or more";
+  for (const Sweep& other : sweeps)
+    if (other.name == sweep.name) return sweep.name + " is swept twice";
+  sweeps.push_back(sweep);
   return "";
 }
 
@@ -40,6 +60,10 @@ std::optional<Options> parse_options(int argc, char** argv, int& exit_code) {
   app.add_flag("--dump", o.dump, "print each rule's bytecode");
   std::vector<std::string> defines;
   app.add_option("-D,--define", defines, "override a parameter: -D NAME=VALUE")->take_all();
+  std::vector<std::string> sweeps;
+  app.add_option("--sweep", sweeps,
+                 "run every value of a parameter: --sweep NAME=FROM:TO:COUNT (again for another: all combinations)")
+      ->take_all();
   bool drop = false;
   app.add_flag("--drop-unmatched", drop, "drop faces whose size has no rule (the seed's behaviour); default: keep them");
   app.add_option("--max-faces", o.max_faces, "refuse to write an output of more faces than this")
@@ -90,6 +114,14 @@ std::optional<Options> parse_options(int argc, char** argv, int& exit_code) {
     exit_code = 2;
     return std::nullopt;
   };
+  for (const std::string& text : sweeps) {
+    if (std::string error = parse_sweep(text, o.sweeps); !error.empty()) return fail("--sweep " + text + ": " + error);
+    for (const ParamOverride& d : o.defines)
+      if (d.name == o.sweeps.back().name) return fail(d.name + " is both swept and set with -D: give one");
+  }
+  if (!o.sweeps.empty() && (o.count || o.check || o.dump || !sheet.empty() || o.format == OutputFormat::csv ||
+                            format == "csv"))
+    return fail("--sweep runs the variants: not with --count, --check, --dump, --sheet or --format csv");
   if (!view.empty() && std::sscanf(view.c_str(), "%f,%f", &o.view.azimuth, &o.view.elevation) != 2)
     return fail("--view " + view + ": expected AZIMUTH,ELEVATION in degrees, e.g. 25,30");
   if (!size.empty() && std::sscanf(size.c_str(), "%dx%d", &o.picture.width, &o.picture.height) != 2)

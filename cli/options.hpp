@@ -21,6 +21,13 @@ inline constexpr int kMaxCountGenerations = 1000;
 // `--format`: how --stats and --check print; json and csv leave stdout to one document.
 enum class OutputFormat { table, json, csv };
 
+// `--sweep NAME=FROM:TO:COUNT`: COUNT values of a parameter, evenly spaced, both ends included.
+struct Sweep {
+  std::string name;
+  double from = 0, to = 0;
+  int count = 1;
+};
+
 struct Options {
   std::string rule_file;
   int generations = 0;
@@ -30,6 +37,7 @@ struct Options {
   bool diagnostics_json = false;  // --diagnostics json: the compile diagnostics as a document on stderr
   bool dump = false;
   std::vector<ParamOverride> defines;
+  std::vector<Sweep> sweeps;  // each flag's values against every other's, the first varying slowest
   Unmatched unmatched = Unmatched::keep;
   std::uint64_t max_faces = kDefaultMaxOutputFaces;
   bool count = false;

@@ -195,8 +195,9 @@ void write_contact_sheet(const std::vector<SheetTile>& tiles, const View& view, 
     const double x = (i % columns) * w, y = top + (i / columns) * h;
     const Scene& scene = *tiles[i].scene;
     draw_scene(cr, x, y, w, h - label, scene, *tiles[i].coloring, view, style);
-    text(cr, x + em, y + h - 0.7 * em, 0.9 * em,
-         fmt::format("generation {}: {} faces", scene.generation, to_string(scene.face_count(), true)), p.ink);
+    const std::string name = tiles[i].label.empty() ? fmt::format("generation {}", scene.generation) : tiles[i].label;
+    text(cr, x + em, y + h - 0.7 * em, 0.9 * em, fmt::format("{}: {} faces", name, to_string(scene.face_count(), true)),
+         p.ink);
   }
   if (!tiles.empty()) draw_legend(cr, tiles.back().coloring->legend(), style, style.width * 0.45, 0.6 * em, 0.9 * em, true);
   finish(canvas.surface.get(), file);

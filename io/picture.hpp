@@ -34,11 +34,13 @@ double outline_width(double w, double h, std::size_t faces);
 struct SheetTile {
   const Scene* scene;
   const Coloring* coloring;
+  std::string label;  // "w1 = 0.4": named in place of the generation, which the title then gives
 };
 
 void write_png(const Scene& scene, const Coloring& coloring, const View& view, const PictureStyle& style,
                AtomicFile& file);
-// Tiles in a grid (three across for six), each labelled with its generation and face count.
+// Tiles in a grid (three across for six), each labelled with its generation (or its own label) and
+// face count.
 void write_contact_sheet(const std::vector<SheetTile>& tiles, const View& view, const PictureStyle& style,
                          AtomicFile& file);
 

@@ -24,6 +24,7 @@ add_executable(anygeo_tests
   api_test.cpp
   mesh_reader_test.cpp
   machine_output_test.cpp
+  sweep_test.cpp
 )
 target_link_libraries(anygeo_tests PRIVATE anygeo_cli anygeo_hand_kernel anygeo_fuzz_targets GTest::gtest_main
                       nlohmann_json::nlohmann_json)

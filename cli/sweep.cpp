@@ -1,0 +1,165 @@
+#include "cli/sweep.hpp"
+
+#include <fmt/format.h>
+#include <sys/resource.h>
+
+#include <cstdio>
+#include <memory>
+#include <set>
+
+#include "cli/machine_output.hpp"
+#include "cli/report.hpp"
+#include "cli/run_settings.hpp"
+
+namespace anygeo::cli {
+namespace {
+
+// A sheet stays readable with twelve tiles (four by three), as --sheet's generations do.
+constexpr std::size_t kMaxSheetVariants = 12;
+
+std::string value_text(float v) { return fmt::format("{}", v); }
+
+int refuse(const std::string& message) {
+  fmt::print(stderr, "anygeo-run: {}\n", message);
+  return 2;
+}
+
+// What -o asks for: nothing, a file per variant (a pattern with braces) or one sheet (a .png).
+enum class SweepOutput { none, files, sheet };
+
+// The reason the output cannot take these variants, or nothing.
+std::string output_problem(const Options& o, SweepOutput kind, const std::vector<std::vector<ParamOverride>>& variants) {
+  if (kind == SweepOutput::sheet) {
+    if (format_of(o.output) != Format::png)
+      return "with --sweep, -o is one contact sheet (.png) or a file per variant, its name a pattern such as 'out/{" +
+             o.sweeps.front().name + "}.obj'";
+    if (variants.size() > kMaxSheetVariants)
+      return fmt::format("a sheet draws {} variants at most; this sweep has {}: sweep fewer values, or write a file "
+                         "per variant with -o 'out/{{{}}}.png'",
+                         kMaxSheetVariants, variants.size(), o.sweeps.front().name);
+  }
+  if (kind == SweepOutput::files) {
+    for (const Sweep& s : o.sweeps)
+      if (o.output.find("{" + s.name + "}") == std::string::npos)
+        return "-o " + o.output + " does not name {" + s.name + "}: the variants' files would overwrite each other";
+    std::set<std::string> paths;
+    for (const auto& v : variants) {
+      const std::string path = variant_path(o.output, v);
+      if (const std::size_t open = path.find('{'); open != std::string::npos)
+        return "-o " + o.output + ": " + path.substr(open, path.find('}', open) - open + 1) +
+               " is no swept parameter (only those go in braces)";
+      if (!paths.insert(path).second) return "two variants would both write " + path + ": a value is swept twice";
+    }
+  }
+  return {};
+}
+
+long peak_memory_mb() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return usage.ru_maxrss / 1024;
+}
+
+}  // namespace
+
+std::vector<float> sweep_values(const Sweep& sweep) {
+  std::vector<float> values;
+  for (int i = 0; i < sweep.count; ++i)
+    values.push_back(sweep.count == 1 ? static_cast<float>(sweep.from)
+                                      : static_cast<float>(sweep.from + (sweep.to - sweep.from) * i / (sweep.count - 1)));
+  return values;
+}
+
+std::vector<std::vector<ParamOverride>> sweep_variants(const std::vector<Sweep>& sweeps) {
+  std::vector<std::vector<ParamOverride>> variants{{}};
+  for (const Sweep& sweep : sweeps) {
+    std::vector<std::vector<ParamOverride>> longer;
+    for (const auto& variant : variants)
+      for (float v : sweep_values(sweep)) {
+        longer.push_back(variant);
+        longer.back().push_back({sweep.name, v});
+      }
+    variants = std::move(longer);
+  }
+  return variants;
+}
+
+std::string variant_label(const std::vector<ParamOverride>& variant) {
+  std::string label;
+  for (const ParamOverride& p : variant) label += (label.empty() ? "" : ", ") + p.name + " = " + value_text(p.value);
+  return label;
+}
+
+std::string variant_path(const std::string& pattern, const std::vector<ParamOverride>& variant) {
+  std::string path = pattern;
+  for (const ParamOverride& p : variant)
+    for (std::size_t at; (at = path.find("{" + p.name + "}")) != std::string::npos;)
+      path.replace(at, p.name.size() + 2, value_text(p.value));
+  return path;
+}
+
+int run_sweep(const Options& o) {
+  if (is_facade_file(o.rule_file)) return refuse("--sweep runs a rule file's parameters, not a facade's");
+  const auto variants = sweep_variants(o.sweeps);
+  const SweepOutput kind = o.output.empty()                             ? SweepOutput::none
+                           : o.output.find('{') != std::string::npos ? SweepOutput::files
+                                                                         : SweepOutput::sheet;
+  if (std::string problem = output_problem(o, kind, variants); !problem.empty()) return refuse(problem);
+
+  // Every variant compiled (the first one's warnings shown, any one's errors) and sized before any is run.
+  std::vector<SheetVariant> programs;
+  for (std::size_t i = 0; i < variants.size(); ++i) {
+    std::vector<ParamOverride> defines = o.defines;
+    defines.insert(defines.end(), variants[i].begin(), variants[i].end());
+    Compilation<Program> compiled = compile_file(o.rule_file, defines);
+    if ((i == 0 || !compiled.value) && !reported(compiled, o.rule_file, o.diagnostics_json)) return 1;
+    programs.push_back({std::move(*compiled.value), variant_label(variants[i])});
+  }
+  RunSettings settings = run_settings(o);
+  if (kind != SweepOutput::none) settings.max_faces = o.max_faces;  // the limit of each output file
+  std::vector<Count> faces;
+  for (const SheetVariant& v : programs)
+    if (!within_face_limit(o, "write it", [&] { faces.push_back(checked_faces(v.program, settings)); },
+                           " (" + v.label + ")"))
+      return 1;
+
+  if (kind == SweepOutput::sheet) {
+    write_contact_sheet(programs, settings, o.output,
+                        writer_settings(o, o.generations, fmt::format("{}: generation {}", o.rule_file, o.generations)));
+    fmt::print("wrote {}: {} variants, generation {}\n", o.output, programs.size(), o.generations);
+    return 0;
+  }
+  const bool json = o.stats && o.format == OutputFormat::json;
+  std::vector<SweepRecord> records;
+  settings.measure = o.stats;
+  for (std::size_t i = 0; i < programs.size(); ++i) {
+    const Program& program = programs[i].program;
+    const std::string& label = programs[i].label;
+    std::unique_ptr<Writer> writer;
+    const std::string path = kind == SweepOutput::files ? variant_path(o.output, variants[i]) : std::string();
+    // Titled as a single run titles its picture: each file is the -D run's, byte for byte.
+    if (kind == SweepOutput::files)
+      writer = std::make_unique<Writer>(path, program.rule_names(), o.generations,
+                                        writer_settings(o, o.generations, fmt::format("{}, generation {}, {} faces", o.rule_file,
+                                                                          o.generations, to_string(faces[i], true))));
+    const RunReport report = run(program, settings, writer ? &writer->sink() : nullptr);
+    if (writer) writer->commit();
+    std::fputs(non_finite_warnings(report.generations, program.rule_names()).c_str(), stderr);
+    const GenerationStats& last = report.generations.back();
+    const RunSummary summary{o.generations, report.seconds, peak_memory_mb(),
+                             writer ? std::optional(path) : std::nullopt,
+                             writer ? std::optional(writer->summary()) : std::nullopt};
+    if (json) {
+      records.push_back({variants[i], report.generations, summary});
+      continue;
+    }
+    if (o.stats) fmt::print("{}{}:\n{}", i ? "\n" : "", label, format_stats(report.generations));
+    fmt::print("{}: generation {}: {} face{} ({}), {} corners, in {:.3f} s{}\n", label, o.generations, last.faces,
+               last.faces == 1 ? "" : "s", faces_by_size(last.faces_by_size), last.corners, report.seconds,
+               summary.wrote ? ", " + *summary.wrote : std::string());
+  }
+  if (json) std::fputs(sweep_json(o.rule_file, records).c_str(), stdout);
+  return 0;
+}
+
+}  // namespace anygeo::cli
