@@ -210,6 +210,8 @@ TEST_F(MachineOutput, EveryDocumentIsValidAgainstTheSchema) {
   ASSERT_EQ(run(std::string(kRules) + " -g 3 --stats --format json --diagnostics json -o " + path("g3.ply")), 0);
   documents.push_back(save("stats_written.json", out));
   documents.push_back(save("no_diagnostics.json", err.substr(0, err.find('\n'))));
+  ASSERT_EQ(run(std::string(kRules) + " -g 2 --stats --format json --sweep w1=0.5:0.7:2 --sweep w2=0.3:0.4:2"), 0) << err;
+  documents.push_back(save("sweep.json", out));
   EXPECT_EQ(run("rules/q12_t1_p2_o10.rules --check --format json"), 0) << err;
   documents.push_back(save("check.json", out));
   const std::string diagnostics = test::source_path("tests/diagnostics");
