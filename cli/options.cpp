@@ -119,8 +119,11 @@ std::optional<Options> parse_options(int argc, char** argv, int& exit_code) {
     for (const ParamOverride& d : o.defines)
       if (d.name == o.sweeps.back().name) return fail(d.name + " is both swept and set with -D: give one");
   }
-  if (!o.sweeps.empty() && (o.count || o.check || o.dump || !sheet.empty() || o.format == OutputFormat::csv ||
-                            format == "csv"))
+  double variants = 1;
+  for (const Sweep& s : o.sweeps) variants *= s.count;
+  if (variants > kMaxSweepVariants)
+    return fail(fmt::format("--sweep: {:.0f} variants; a sweep runs {} at most", variants, kMaxSweepVariants));
+  if (!o.sweeps.empty() && (o.count || o.check || o.dump || !sheet.empty() || format == "csv"))
     return fail("--sweep runs the variants: not with --count, --check, --dump, --sheet or --format csv");
   if (!view.empty() && std::sscanf(view.c_str(), "%f,%f", &o.view.azimuth, &o.view.elevation) != 2)
     return fail("--view " + view + ": expected AZIMUTH,ELEVATION in degrees, e.g. 25,30");

@@ -21,6 +21,9 @@ inline constexpr int kMaxCountGenerations = 1000;
 // `--format`: how --stats and --check print; json and csv leave stdout to one document.
 enum class OutputFormat { table, json, csv };
 
+// Each variant of a sweep is compiled and held before any is run: this bounds them (and their time).
+inline constexpr int kMaxSweepVariants = 1000;
+
 // `--sweep NAME=FROM:TO:COUNT`: COUNT values of a parameter, evenly spaced, both ends included.
 struct Sweep {
   std::string name;

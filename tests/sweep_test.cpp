@@ -14,14 +14,14 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string run(const std::string& arguments, int& status) {
-  std::string output;
-  status = test::run_command(std::string(ANYGEO_RUN) + " " + arguments, output);
-  return output;
-}
-
+// anygeo-run with these arguments: what it printed (stdout and stderr), and its exit status.
 class SweepCli : public testing::Test {
  protected:
+  std::string run(const std::string& arguments, int& status) const {
+    std::string output;
+    status = test::run_command(std::string(ANYGEO_RUN) + " " + arguments, output);
+    return output;
+  }
   std::string path(const std::string& name) const { return dir_.path(name); }
   std::string q10() const { return test::source_path("rules/lib/q10.rules"); }
   std::string subdivision43() const { return test::source_path("rules/q12_t9_p2_o10.rules"); }
@@ -130,7 +130,8 @@ TEST_F(SweepCli, BadSweepsAreRefusedWithExitTwoAndWriteNothing) {
   const std::string pattern = " -g 2 -o '" + path("{u}.obj") + "'";
   for (const std::string& bad : {std::string("--sweep u=0.3:0.7:0"), std::string("--sweep u=0.3:0.7"),
                                  std::string("--sweep u=a:b:2"), std::string("--sweep u=0.3:0.7:2 -D u=0.5"),
-                                 std::string("--sweep u=0.3:0.7:2 --sweep u=0.1:0.2:2")}) {
+                                 std::string("--sweep u=0.3:0.7:2 --sweep u=0.1:0.2:2"),
+                                 std::string("--sweep u=0:1:1000 --sweep v=0:1:2")}) {
     const std::string out = run(q10() + pattern + " " + bad, status);
     EXPECT_EQ(status, 2) << bad << "\n" << out;
     EXPECT_NE(out.find("anygeo-run: "), std::string::npos) << out;
