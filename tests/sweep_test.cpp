@@ -131,7 +131,8 @@ TEST_F(SweepCli, BadSweepsAreRefusedWithExitTwoAndWriteNothing) {
   for (const std::string& bad : {std::string("--sweep u=0.3:0.7:0"), std::string("--sweep u=0.3:0.7"),
                                  std::string("--sweep u=a:b:2"), std::string("--sweep u=0.3:0.7:2 -D u=0.5"),
                                  std::string("--sweep u=0.3:0.7:2 --sweep u=0.1:0.2:2"),
-                                 std::string("--sweep u=0:1:1000 --sweep v=0:1:2")}) {
+                                 std::string("--sweep u=0:1:1000 --sweep v=0:1:2"),
+                                 std::string("--sweep u=0.3:0.7:2 --count")}) {
     const std::string out = run(q10() + pattern + " " + bad, status);
     EXPECT_EQ(status, 2) << bad << "\n" << out;
     EXPECT_NE(out.find("anygeo-run: "), std::string::npos) << out;
@@ -142,6 +143,9 @@ TEST_F(SweepCli, BadSweepsAreRefusedWithExitTwoAndWriteNothing) {
   out = run(q10() + " -g 1 -o '" + path("{u}.obj") + "' --sweep u=0.1:0.9:2 --sweep v=0.1:0.9:2", status);
   EXPECT_EQ(status, 2);
   EXPECT_NE(out.find("does not name {v}: the variants' files would overwrite each other"), std::string::npos) << out;
+  out = run(test::source_path("examples/crown-hall/framework.facade") + " --sweep u=0.1:0.9:2", status);
+  EXPECT_EQ(status, 2);
+  EXPECT_NE(out.find("--sweep runs a rule file's parameters, not a facade's"), std::string::npos) << out;
   EXPECT_TRUE(dir_.empty());
 }
 
