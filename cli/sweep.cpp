@@ -138,10 +138,10 @@ int run_sweep(const Options& o) {
     std::unique_ptr<Writer> writer;
     const std::string path = kind == SweepOutput::files ? variant_path(o.output, variants[i]) : std::string();
     // Titled as a single run titles its picture: each file is the -D run's, byte for byte.
+    const std::string title =
+        fmt::format("{}, generation {}, {} faces", o.rule_file, o.generations, to_string(faces[i], true));
     if (kind == SweepOutput::files)
-      writer = std::make_unique<Writer>(path, program.rule_names(), o.generations,
-                                        writer_settings(o, o.generations, fmt::format("{}, generation {}, {} faces", o.rule_file,
-                                                                          o.generations, to_string(faces[i], true))));
+      writer = std::make_unique<Writer>(path, program.rule_names(), o.generations, writer_settings(o, o.generations, title));
     const RunReport report = run(program, settings, writer ? &writer->sink() : nullptr);
     if (writer) writer->commit();
     std::fputs(non_finite_warnings(report.generations, program.rule_names()).c_str(), stderr);
