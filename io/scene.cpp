@@ -12,13 +12,13 @@ void SceneSink::consume(int generation, const FaceBatch& batch, std::size_t begi
   if (measured_) {
     area_.resize(kVectorLanes);
     perimeter_.resize(kVectorLanes);
+    jaggedness_.resize(kVectorLanes);
+    non_finite_.resize(kVectorLanes);
   }
+  const FaceMeasures out{area_.data(), perimeter_.data(), jaggedness_.data(), non_finite_.data()};
   for (std::size_t at = begin; at < begin + count; at += kVectorLanes) {
     const std::size_t n = std::min(kVectorLanes, begin + count - at);
-    if (measured_) {
-      face_areas(batch, at, n, area_.data());
-      face_perimeters(batch, at, n, perimeter_.data());
-    }
+    if (measured_) measure_faces(batch, at, n, out);
     for (std::size_t i = 0; i < n; ++i) {
       for (int c = 0; c < batch.size(); ++c)
         scene_.corners.push_back(corner_of(batch, at + i, c));
@@ -27,7 +27,7 @@ void SceneSink::consume(int generation, const FaceBatch& batch, std::size_t begi
       scene_.root.push_back(batch.root()[at + i]);
       if (!measured_) continue;
       scene_.area.push_back(area_[i]);
-      scene_.jaggedness.push_back(perimeter_[i] / area_[i]);
+      scene_.jaggedness.push_back(jaggedness_[i]);
     }
   }
 }

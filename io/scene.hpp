@@ -33,7 +33,8 @@ class SceneSink final : public Sink {
  private:
   Scene scene_;
   bool measured_;
-  std::vector<float> area_, perimeter_;
+  std::vector<float> area_, perimeter_, jaggedness_;
+  std::vector<std::uint8_t> non_finite_;
 };
 
 }  // namespace anygeo

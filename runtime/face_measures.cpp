@@ -1,7 +1,8 @@
 #include "runtime/face_measures.hpp"
 
+#include <array>
 #include <cmath>
-#include <vector>
+#include <limits>
 
 namespace anygeo {
 namespace {
@@ -12,65 +13,79 @@ inline float determinant(float a, float b, float c, float d, float e, float f) {
   return a * e - a * f - b * d + b * f + c * d - c * e;
 }
 
-struct Corner {
-  const float* x;
-  const float* y;
-  const float* z;
-};
-
-Corner corner(const FaceBatch& batch, std::size_t begin, int c) {
-  return {batch.plane(c * 3) + begin, batch.plane(c * 3 + 1) + begin, batch.plane(c * 3 + 2) + begin};
+// Corners of the k-th of a face's size - 2 triangles, in the order the seed sums them.
+constexpr std::array<int, 3> triangle(int size, int k) {
+  if (size == 4) return k == 0 ? std::array{0, 1, 2} : std::array{2, 3, 0};
+  if (size == 5) return k == 0 ? std::array{0, 1, 2} : k == 1 ? std::array{2, 4, 0} : std::array{2, 3, 4};
+  return {0, k + 1, k + 2};
 }
 
-// Adds (or stores, for the first triangle) the area of triangle (a b c) to every lane: the seed
-// sums its triangles left to right, and 0 + t is t exactly.
-template <bool First>
-void triangle_area(Corner a, Corner b, Corner c, std::size_t n, float* __restrict out) {
-  const float *__restrict ax = a.x, *__restrict ay = a.y, *__restrict az = a.z;
-  const float *__restrict bx = b.x, *__restrict by = b.y, *__restrict bz = b.z;
-  const float *__restrict cx = c.x, *__restrict cy = c.y, *__restrict cz = c.z;
+// One loop over the faces, every corner of a face read once: with the size fixed (Size > 0) the
+// corner loops unroll and the compiler vectorises across faces; Size 0 takes the size at run time.
+// Sums start from their first term, as the seed's do (0 + t would also be t: no term is -0).
+template <int Size, bool Geometry>
+std::size_t measure(const float* __restrict base, std::ptrdiff_t stride, int size, std::size_t n,
+                    float* __restrict area, float* __restrict perimeter, float* __restrict jaggedness,
+                    std::uint8_t* __restrict non_finite) {
+  const int corners = Size > 0 ? Size : size;
+  std::size_t count = 0;
   for (std::size_t i = 0; i < n; ++i) {
-    const float dxy = determinant(ax[i], bx[i], cx[i], ay[i], by[i], cy[i]);
-    const float dyz = determinant(ay[i], by[i], cy[i], az[i], bz[i], cz[i]);
-    const float dzx = determinant(az[i], bz[i], cz[i], ax[i], bx[i], cx[i]);
-    const float t = .5f * std::sqrt(dxy * dxy + dyz * dyz + dzx * dzx);
-    out[i] = First ? t : out[i] + t;
+    const float* face = base + i;
+    auto at = [&](int c, int axis) { return face[(c * 3 + axis) * stride]; };
+    bool bad = false;
+#pragma GCC unroll 24
+    for (int p = 0; p < corners * 3; ++p) bad |= !(std::fabs(face[p * stride]) <= std::numeric_limits<float>::max());
+    non_finite[i] = bad;
+    count += bad;
+    if (!Geometry) continue;
+    float a = 0;
+#pragma GCC unroll 8
+    for (int k = 0; k + 2 < corners; ++k) {
+      const auto [p, q, r] = triangle(corners, k);
+      const float dxy = determinant(at(p, 0), at(q, 0), at(r, 0), at(p, 1), at(q, 1), at(r, 1));
+      const float dyz = determinant(at(p, 1), at(q, 1), at(r, 1), at(p, 2), at(q, 2), at(r, 2));
+      const float dzx = determinant(at(p, 2), at(q, 2), at(r, 2), at(p, 0), at(q, 0), at(r, 0));
+      const float t = .5f * std::sqrt(dxy * dxy + dyz * dyz + dzx * dzx);
+      a = k == 0 ? t : a + t;
+    }
+    float length = 0;
+#pragma GCC unroll 8
+    for (int c = 0; c < corners; ++c) {
+      const int d = c + 1 == corners ? 0 : c + 1;
+      const float dx = at(d, 0) - at(c, 0), dy = at(d, 1) - at(c, 1), dz = at(d, 2) - at(c, 2);
+      const float e = std::sqrt(dx * dx + dy * dy + dz * dz);
+      length = c == 0 ? e : length + e;
+    }
+    area[i] = a;
+    perimeter[i] = length;
+    jaggedness[i] = length / a;
   }
+  return count;
 }
-void add_triangle_area(Corner a, Corner b, Corner c, std::size_t n, float* out, bool first) {
-  first ? triangle_area<true>(a, b, c, n, out) : triangle_area<false>(a, b, c, n, out);
+
+template <bool Geometry>
+std::size_t measure_any(const FaceBatch& batch, std::size_t begin, std::size_t n, const FaceMeasures& o) {
+  const float* base = batch.plane(0) + begin;
+  const std::ptrdiff_t stride = batch.size() > 1 ? batch.plane(1) - batch.plane(0) : 0;
+  const auto run = [&]<int Size>() {
+    return measure<Size, Geometry>(base, stride, batch.size(), n, o.area, o.perimeter, o.jaggedness, o.non_finite);
+  };
+  switch (batch.size()) {
+    case 3: return run.template operator()<3>();
+    case 4: return run.template operator()<4>();
+    case 5: return run.template operator()<5>();
+    case 6: return run.template operator()<6>();
+    case 7: return run.template operator()<7>();
+    case 8: return run.template operator()<8>();
+    default: return run.template operator()<0>();
+  }
 }
 
 }  // namespace
 
-void face_areas(const FaceBatch& batch, std::size_t begin, std::size_t n, float* out) {
-  auto c = [&](int k) { return corner(batch, begin, k); };
-  switch (batch.size()) {
-    case 4:
-      add_triangle_area(c(0), c(1), c(2), n, out, true);
-      add_triangle_area(c(2), c(3), c(0), n, out, false);
-      return;
-    case 5:
-      add_triangle_area(c(0), c(1), c(2), n, out, true);
-      add_triangle_area(c(2), c(4), c(0), n, out, false);
-      add_triangle_area(c(2), c(3), c(4), n, out, false);
-      return;
-    default:
-      for (int k = 1; k + 1 < batch.size(); ++k) add_triangle_area(c(0), c(k), c(k + 1), n, out, k == 1);
-  }
-}
-
-void face_perimeters(const FaceBatch& batch, std::size_t begin, std::size_t n, float* __restrict out) {
-  for (int k = 0; k < batch.size(); ++k) {
-    const Corner a = corner(batch, begin, k), b = corner(batch, begin, (k + 1) % batch.size());
-    const float *__restrict ax = a.x, *__restrict ay = a.y, *__restrict az = a.z;
-    const float *__restrict bx = b.x, *__restrict by = b.y, *__restrict bz = b.z;
-    for (std::size_t i = 0; i < n; ++i) {
-      const float dx = bx[i] - ax[i], dy = by[i] - ay[i], dz = bz[i] - az[i];
-      const float d = std::sqrt(dx * dx + dy * dy + dz * dz);
-      out[i] = k == 0 ? d : out[i] + d;
-    }
-  }
+std::size_t measure_faces(const FaceBatch& batch, std::size_t begin, std::size_t n, const FaceMeasures& out,
+                          bool geometry) {
+  return geometry ? measure_any<true>(batch, begin, n, out) : measure_any<false>(batch, begin, n, out);
 }
 
 }  // namespace anygeo

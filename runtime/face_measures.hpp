@@ -3,16 +3,28 @@
 //   triangleArea = .5 * sqrt(det(x, y)^2 + det(y, z)^2 + det(z, x)^2), det with a column of ones;
 //   quads are triangles (1 2 3) + (3 4 1), pentagons (1 2 3) + (3 5 1) + (3 4 5), octagons a fan
 //   from corner 1. The seed gives other sizes area 0; anygeo fans them from corner 1 like octagons.
+//   perimeter is the sum of Processing's dist() over the edges, from corner 1 round; jaggedness is
+//   perimeter / area.
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 
 #include "runtime/batch.hpp"
 
 namespace anygeo {
 
-// out[i] = measure of face begin+i, for i < count.
-void face_areas(const FaceBatch& batch, std::size_t begin, std::size_t count, float* out);
-void face_perimeters(const FaceBatch& batch, std::size_t begin, std::size_t count, float* out);
+// Where the measures of a slice of faces go: element i is face begin+i's.
+struct FaceMeasures {
+  float* area;
+  float* perimeter;
+  float* jaggedness;
+  std::uint8_t* non_finite;  // 1 where a coordinate is NaN or infinite
+};
+
+// Measures faces [begin, begin+count), count <= kVectorLanes, in one pass over the batch's
+// planes, and returns how many are non-finite. Without `geometry`, only non_finite is written.
+std::size_t measure_faces(const FaceBatch& batch, std::size_t begin, std::size_t count, const FaceMeasures& out,
+                          bool geometry = true);
 
 }  // namespace anygeo

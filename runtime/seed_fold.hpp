@@ -16,24 +16,38 @@ namespace anygeo {
 inline float seed_min(float a, float b) { return a < b ? a : b; }
 inline float seed_max(float a, float b) { return a > b ? a : b; }
 
+// The extreme of n > 0 NaN-free values, in parallel lanes.
+template <bool Max>
+float extreme(const float* __restrict v, std::size_t n) {
+  constexpr std::size_t kLanes = 16;
+  const auto pick = [](float a, float b) { return Max ? seed_max(a, b) : seed_min(a, b); };
+  std::size_t i = 0;
+  float e = v[0];
+  if (n >= kLanes) {
+    float lanes[kLanes];
+    for (std::size_t j = 0; j < kLanes; ++j) lanes[j] = v[j];
+    // Not unrolled, the lane loop is one vector instruction; unrolled, it stays 16 scalar ones.
+    for (i = kLanes; i + kLanes <= n; i += kLanes) {
+#pragma GCC unroll 1
+      for (std::size_t j = 0; j < kLanes; ++j) lanes[j] = pick(lanes[j], v[i + j]);
+    }
+    e = lanes[0];
+    for (std::size_t j = 1; j < kLanes; ++j) e = pick(e, lanes[j]);
+  }
+  for (; i < n; ++i) e = pick(e, v[i]);
+  return e;
+}
+
+template <bool Max>
+class SeedFold;
+// Folds n values into a minimum and a maximum of them. Where the block has no NaN, its extremes
+// are taken in parallel lanes (the values are never -0, so equal values are equal bits and the
+// order cannot matter).
+inline void add(SeedFold<false>& min, SeedFold<true>& max, const float* v, std::size_t n);
+
 template <bool Max>
 class SeedFold {
  public:
-  // Folds n values; where the block has no NaN, its extreme is taken in parallel lanes (the
-  // values are never -0, so equal values are equal bits and the order cannot matter).
-  void add(const float* __restrict v, std::size_t n) {
-    if (n == 0) return;
-    int nans = 0;
-    for (std::size_t i = 0; i < n; ++i) nans += v[i] != v[i];
-    if (nans == 0) {
-      then(extreme(v, n));
-      return;
-    }
-    std::size_t last_nan = n - 1;
-    while (v[last_nan] == v[last_nan]) --last_nan;
-    kind_ = Kind::constant;
-    value_ = last_nan + 1 < n ? extreme(v + last_nan + 1, n - last_nan - 1) : std::numeric_limits<float>::quiet_NaN();
-  }
   // This fold followed by `later`.
   void append(const SeedFold& later) {
     if (later.kind_ == Kind::identity) return;
@@ -55,22 +69,15 @@ class SeedFold {
  private:
   enum class Kind { identity, monotone, constant };
   static float pick(float a, float b) { return Max ? seed_max(a, b) : seed_min(a, b); }
-  // The extreme of NaN-free values.
-  static float extreme(const float* __restrict v, std::size_t n) {
-    constexpr std::size_t kLanes = 16;
-    std::size_t i = 0;
-    float e = v[0];
-    if (n >= kLanes) {
-      float lanes[kLanes];
-      for (std::size_t j = 0; j < kLanes; ++j) lanes[j] = v[j];
-      for (i = kLanes; i + kLanes <= n; i += kLanes)
-        for (std::size_t j = 0; j < kLanes; ++j) lanes[j] = Max ? (v[i + j] > lanes[j] ? v[i + j] : lanes[j])
-                                                                : (v[i + j] < lanes[j] ? v[i + j] : lanes[j]);
-      e = lanes[0];
-      for (std::size_t j = 1; j < kLanes; ++j) e = pick(e, lanes[j]);
+  // The fold of a block with a NaN: a constant, from the values after its last NaN.
+  void after_nan(const float* v, std::size_t n) {
+    std::size_t last_nan = n - 1;
+    while (v[last_nan] == v[last_nan]) --last_nan;
+    kind_ = Kind::constant;
+    value_ = std::numeric_limits<float>::quiet_NaN();
+    if (last_nan + 1 < n) {
+      value_ = extreme<Max>(v + last_nan + 1, n - last_nan - 1);
     }
-    for (; i < n; ++i) e = pick(e, v[i]);
-    return e;
   }
   // Composes with seed_min(., x) for a NaN-free x.
   void then(float x) {
@@ -83,6 +90,20 @@ class SeedFold {
   }
   Kind kind_ = Kind::identity;
   float value_ = 0;
+  friend void add(SeedFold<false>&, SeedFold<true>&, const float*, std::size_t);
 };
+
+inline void add(SeedFold<false>& min, SeedFold<true>& max, const float* v, std::size_t n) {
+  if (n == 0) return;
+  int nans = 0;
+  for (std::size_t i = 0; i < n; ++i) nans += v[i] != v[i];
+  if (nans == 0) {
+    min.then(extreme<false>(v, n));
+    max.then(extreme<true>(v, n));
+    return;
+  }
+  min.after_nan(v, n);
+  max.after_nan(v, n);
+}
 
 }  // namespace anygeo

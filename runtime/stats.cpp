@@ -3,8 +3,6 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <cmath>
-#include <limits>
 
 #include "runtime/face_measures.hpp"
 
@@ -26,39 +24,22 @@ StatsSink::StatsSink(const Subdivision& subdivision, int generations, Unmatched 
       jaggedness_(kVectorLanes),
       bad_(kVectorLanes) {}
 
-// Marks the faces with a coordinate that is NaN or infinite; a loop the compiler vectorises.
-static std::size_t mark_non_finite(const FaceBatch& batch, std::size_t at, std::size_t n, std::uint8_t* __restrict bad) {
-  std::fill_n(bad, n, 0);
-  for (int p = 0; p < batch.planes(); ++p) {
-    const float* __restrict v = batch.plane(p) + at;
-    for (std::size_t i = 0; i < n; ++i) bad[i] |= !(std::fabs(v[i]) <= std::numeric_limits<float>::max());
-  }
-  std::size_t count = 0;
-  for (std::size_t i = 0; i < n; ++i) count += bad[i];
-  return count;
-}
-
 void StatsSink::consume(int generation, const FaceBatch& batch, std::size_t begin, std::size_t count) {
   Reduction& r = generations_[generation];
   r.faces_by_size[batch.size()] += count;
+  const FaceMeasures out{area_.data(), perimeter_.data(), jaggedness_.data(), bad_.data()};
   for (std::size_t at = begin; at < begin + count; at += kVectorLanes) {
     const std::size_t n = std::min(kVectorLanes, begin + count - at);
-    if (mark_non_finite(batch, at, n, bad_.data()))
+    if (measure_faces(batch, at, n, out, measure_geometry_))
       for (std::size_t i = 0; i < n; ++i)
         if (bad_[i]) {
           const std::uint32_t maker = batch.maker()[at + i];
           ++r.non_finite_by_maker[maker == kStartShape ? kMaxFaceSize + 1 : maker];
         }
     if (!measure_geometry_) continue;
-    face_areas(batch, at, n, area_.data());
-    face_perimeters(batch, at, n, perimeter_.data());
-    for (std::size_t i = 0; i < n; ++i) jaggedness_[i] = perimeter_[i] / area_[i];
-    r.min_area.add(area_.data(), n);
-    r.max_area.add(area_.data(), n);
-    r.min_perimeter.add(perimeter_.data(), n);
-    r.max_perimeter.add(perimeter_.data(), n);
-    r.min_jaggedness.add(jaggedness_.data(), n);
-    r.max_jaggedness.add(jaggedness_.data(), n);
+    add(r.min_area, r.max_area, area_.data(), n);
+    add(r.min_perimeter, r.max_perimeter, perimeter_.data(), n);
+    add(r.min_jaggedness, r.max_jaggedness, jaggedness_.data(), n);
   }
 }
 
