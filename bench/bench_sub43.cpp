@@ -62,7 +62,9 @@ RunSettings rules_only(int generations, int threads, KernelFactory kernel = {}) 
   return s;
 }
 
-void compare(const Program& program, int threads, int repetitions) {
+// Returns the VM's median for generation 9, the bare run the statistics are measured against.
+double compare(const Program& program, int threads, int repetitions) {
+  double bare = 0;
   for (int g : {8, 9}) {
     Runner vm(program, rules_only(g, threads));
     Runner hand(program, rules_only(g, threads, [](const Subdivision& sub) {
@@ -78,7 +80,9 @@ void compare(const Program& program, int threads, int repetitions) {
     }
     fmt::print("{:>8} {:>4} {:>12.2f} {:>12.2f} {:>8.3f}\n", threads, g, median(a) * 1e3, median(b) * 1e3,
                median(a) / median(b));
+    bare = median(a);
   }
+  return bare;
 }
 
 // Writes generation g to `path` and returns (seconds, bytes).
@@ -105,16 +109,17 @@ int main(int argc, char** argv) {
   fmt::print("Subdivision 43, bytecode VM against the hand-written kernel, {} alternating repetitions, medians\n",
              repetitions);
   fmt::print("{:>8} {:>4} {:>12} {:>12} {:>8}\n", "threads", "g", "vm ms", "hand ms", "vm/hand");
-  compare(program, 1, repetitions);
-  if (cores > 1) compare(program, cores, repetitions);
+  double bare[2] = {compare(program, 1, repetitions), 0};
+  if (cores > 1) bare[1] = compare(program, cores, repetitions);
 
   for (int threads : {1, cores}) {
     Runner stats(program, settings(9, threads));
     std::vector<double> t;
     for (int r = 0; r <= repetitions; ++r) t.push_back(time_run(stats, nullptr));
     t.erase(t.begin());
-    fmt::print("generation 9 with --stats, {} thread{}: {:.1f} ms\n", threads, threads == 1 ? "" : "s",
-               median(t) * 1e3);
+    const double against = bare[threads == 1 ? 0 : 1];
+    fmt::print("generation 9 with --stats, {} thread{}: {:.1f} ms, {:.2f} x the bare generation\n", threads,
+               threads == 1 ? "" : "s", median(t) * 1e3, against > 0 ? median(t) / against : 0.0);
   }
 
   // Files go to the page cache (the temporary directory); each is written three times, median kept.
