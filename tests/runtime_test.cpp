@@ -137,3 +137,50 @@ TEST(Runtime, FacesWithNonFiniteCoordinatesAreKeptAndCountedByTheRuleThatMadeThe
 
 }  // namespace
 }  // namespace anygeo
+
+namespace anygeo {
+namespace {
+
+TEST(Runtime, StatsOfAFaceOfNineCornersFanItFromItsFirstCorner) {
+  // The unit square with five more corners on its edges: every triangle of the fan, and every
+  // edge, is exact in float32, so area 1 and perimeter 4 are what the fan must give.
+  const Subdivision s = test::compile_text(
+      "start { face (0, 0, 0) (0.25, 0, 0) (0.5, 0, 0) (1, 0, 0) (1, 0.5, 0) (1, 1, 0) (0.5, 1, 0) (0, 1, 0)"
+      " (0, 0.5, 0) }\n"
+      "rule T <A B C> { face A B C }\n");
+  const auto g = test::run_stats(s, 0);
+  EXPECT_EQ(g[0].faces_by_size[9], 1u);
+  EXPECT_EQ(g[0].min_area, 1.0f);
+  EXPECT_EQ(g[0].max_perimeter, 4.0f);
+  EXPECT_EQ(g[0].max_jaggedness, 4.0f);
+}
+
+// The seed's sequential fold, m = min(m, x) with Processing's min, from its start value.
+float sequential_min(const std::vector<float>& v) {
+  float m = 100000;
+  for (float x : v) m = seed_min(m, x);
+  return m;
+}
+
+TEST(Runtime, SeedFoldsOfConsecutivePartsGiveTheSequentialFoldWhereverTheNaNsFall) {
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  std::vector<float> v(3000);
+  for (std::size_t i = 0; i < v.size(); ++i) v[i] = 1.0f + static_cast<float>((i * 7919) % 1000);
+  for (std::size_t at : {std::size_t{5}, std::size_t{1023}, std::size_t{1024}, std::size_t{2999}}) {
+    std::vector<float> w = v;
+    w[at] = nan;
+    for (std::size_t cut : {std::size_t{1}, std::size_t{16}, std::size_t{1024}, std::size_t{1500}}) {
+      SeedFold<false> min, part_min;
+      SeedFold<true> max, part_max;
+      add(min, max, w.data(), cut);
+      add(part_min, part_max, w.data() + cut, w.size() - cut);
+      min.append(part_min);
+      const float expected = sequential_min(w), got = min.result(100000);
+      EXPECT_TRUE(std::bit_cast<std::uint32_t>(got) == std::bit_cast<std::uint32_t>(expected))
+          << "NaN at " << at << ", cut at " << cut << ": " << got << " against " << expected;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace anygeo
