@@ -3,7 +3,6 @@
 // through the library's API (api/anygeo.hpp); this file turns options into calls and results
 // into lines for people (or, asked, into documents for programs: cli/machine_output.hpp).
 #include <fmt/format.h>
-#include <sys/resource.h>
 
 #include <cstdio>
 #include <memory>
@@ -95,9 +94,7 @@ bool size_check(const Program& program, const Options& o, RunSettings& settings,
 // The table (or CSV) and the closing lines, or one JSON document of both. With CSV on stdout the
 // closing lines go to stderr.
 void summary(const Program& program, const Options& o, const RunReport& report, const Writer* writer) {
-  rusage usage{};
-  getrusage(RUSAGE_SELF, &usage);
-  const RunSummary run{o.generations, report.seconds, usage.ru_maxrss / 1024,
+  const RunSummary run{o.generations, report.seconds, peak_memory_mb(),
                        writer ? std::optional(o.output) : std::nullopt,
                        writer ? std::optional(writer->summary()) : std::nullopt};
   const std::string stats = !o.stats                           ? std::string()

@@ -1,7 +1,6 @@
 #include "cli/sweep.hpp"
 
 #include <fmt/format.h>
-#include <sys/resource.h>
 
 #include <cstdio>
 #include <memory>
@@ -52,12 +51,6 @@ std::string output_problem(const Options& o, SweepOutput kind, const std::vector
     }
   }
   return {};
-}
-
-long peak_memory_mb() {
-  rusage usage{};
-  getrusage(RUSAGE_SELF, &usage);
-  return usage.ru_maxrss / 1024;
 }
 
 }  // namespace
