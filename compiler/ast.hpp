@@ -79,6 +79,7 @@ struct Rule {
 struct Param {
   Name name;
   ExprPtr value;
+  ExprPtr min, max;  // `in MIN .. MAX`, or none
 };
 
 struct StartFace {

@@ -1,6 +1,7 @@
 #include "compiler/checker.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
@@ -116,7 +117,9 @@ class Checker {
     return s;
   }
 
-  void params(const std::vector<ast::Param>& params, const std::vector<ParamOverride>& overrides, Scope& globals) {
+  std::vector<Parameter> params(const std::vector<ast::Param>& params, const std::vector<ParamOverride>& overrides,
+                                Scope& globals) {
+    std::vector<Parameter> out;
     for (const ast::Param& p : params) {
       scalar(*p.value, globals);
       auto value = fold_constant(*p.value, globals);
@@ -124,6 +127,7 @@ class Checker {
         diag_.error(p.value->pos, fmt::format("parameter '{}' must be a constant: numbers, other parameters, "
                                               "+ - * / and sqrt", p.name.text));
       define(globals, p.name, Symbol{Symbol::Kind::param, p.name.pos, 0, value.value_or(0.0f)});
+      out.push_back(parameter(p, value.value_or(0.0f), globals));
     }
     for (const ParamOverride& o : overrides) {
       Symbol* s = globals.find_local(o.name);
@@ -145,6 +149,39 @@ class Checker {
           if (auto v = fold_constant(*p.value, globals)) globals.find_local(p.name.text)->constant = v;
       }
     }
+    for (Parameter& p : out)
+      if (const Symbol* s = globals.find_local(p.name)) p.value = s->constant.value_or(p.value);
+    return out;
+  }
+
+  Parameter parameter(const ast::Param& p, float value, Scope& globals) {
+    Parameter out{p.name.text, value, value, 0, 1, p.min != nullptr, p.name.pos};
+    if (!p.min) {
+      if (value < 0 || value > 1) {
+        const float reach = std::max(2 * std::fabs(value), 1.0f);
+        out.min = value < 0 ? -reach : 0;
+        out.max = reach;
+      }
+      return out;
+    }
+    const std::size_t errors = diag_.error_count();
+    const auto bound = [&](const ast::Expr& e) {
+      scalar(e, globals);
+      auto v = fold_constant(e, globals);
+      if (!v && diag_.error_count() == errors)
+        diag_.error(e.pos, fmt::format("the range of '{}' must be constant: numbers and parameters", p.name.text));
+      return v;
+    };
+    const auto min = bound(*p.min), max = bound(*p.max);
+    if (!min || !max) return out;
+    out.min = *min;
+    out.max = *max;
+    if (!(*min < *max))
+      diag_.error(p.min->pos, fmt::format("the range of '{}' is empty: {} .. {}; the lowest value comes first",
+                                          p.name.text, *min, *max));
+    else if (!(value >= *min && value <= *max))
+      diag_.error(p.value->pos, fmt::format("'{}' = {} lies outside its range {} .. {}", p.name.text, value, *min, *max));
+    return out;
   }
 
   void rule(const ast::Rule& r, Scope& scope) {
@@ -249,7 +286,7 @@ std::unique_ptr<Scope> check_params(const std::vector<ast::Param>& params, const
 CheckedModule check(const ast::Module& module, const std::vector<ParamOverride>& overrides, Diagnostics& diagnostics) {
   CheckedModule out;
   Checker checker(diagnostics);
-  checker.params(module.params, overrides, *out.globals);
+  out.params = checker.params(module.params, overrides, *out.globals);
   for (const ast::Rule& r : module.rules) {
     out.rule_scopes.push_back(std::make_unique<Scope>(out.globals.get()));
     checker.rule(r, *out.rule_scopes.back());

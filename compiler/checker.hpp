@@ -12,6 +12,7 @@
 #include "compiler/ast.hpp"
 #include "compiler/diagnostics.hpp"
 #include "compiler/scope.hpp"
+#include "program/bytecode.hpp"
 #include "program/param_override.hpp"
 
 namespace anygeo {
@@ -20,6 +21,7 @@ struct CheckedModule {
   std::unique_ptr<Scope> globals = std::make_unique<Scope>();
   std::vector<std::unique_ptr<Scope>> rule_scopes;  // parallel to the module's rules
   std::vector<std::vector<std::array<float, 3>>> start;
+  std::vector<Parameter> params;
 };
 
 CheckedModule check(const ast::Module& module, const std::vector<ParamOverride>& overrides, Diagnostics& diagnostics);

@@ -21,6 +21,7 @@ std::optional<Subdivision> compile(const Source& source, const std::vector<Param
   }
   out.expectations = linked->expectations;
   out.start = linked->start;
+  out.params = linked->params;
   return out;
 }
 

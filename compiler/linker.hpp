@@ -33,6 +33,7 @@ struct LinkedSubdivision {
   std::vector<LinkedRule> rules;  // imported rules in import order, then the file's own
   std::vector<Expectation> expectations;  // `rule` indexes `rules`
   std::vector<Face> start;
+  std::vector<Parameter> params;  // the main file's
 };
 
 // The names of a file's parameters, to check the arguments given for them (by an import or a

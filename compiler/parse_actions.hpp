@@ -57,9 +57,12 @@ struct ParseState {
   ast::Name declared;
   ast::Import import;  // the file named last (imported, a mesh, a panel's), with its arguments
   ast::Name argument;
+  ast::ExprPtr range_min, range_max;  // a parameter's `in MIN .. MAX`, until its declaration ends
 
   void begin_statement(SourcePos pos) {
     exprs.clear();
+    range_min.reset();
+    range_max.reset();
     operators.clear();
     calls.clear();
     statement_pos = pos;
@@ -240,7 +243,17 @@ template <typename Name> struct action<g::argument_name<Name>> : keeps_name<&Par
 template <typename Name> struct action<g::param_decl<Name>> {
   template <typename Input>
   static void apply(const Input&, ParseState& st) {
-    st.params.push_back(ast::Param{st.declared, st.pop_expr()});
+    ast::ExprPtr max = std::move(st.range_max), min = std::move(st.range_min);
+    st.params.push_back(ast::Param{st.declared, st.pop_expr(), std::move(min), std::move(max)});
+  }
+};
+
+// The range's bounds are the last two expressions; the value, under them, is the declaration's.
+template <typename Name> struct action<g::param_range<Name>> {
+  template <typename Input>
+  static void apply(const Input&, ParseState& st) {
+    st.range_max = st.pop_expr();
+    st.range_min = st.pop_expr();
   }
 };
 

@@ -22,6 +22,9 @@ template <typename Name> inline constexpr const char* error_message<call_args<Na
 template <> inline constexpr const char* error_message<import_path> = "expected the file to import from, in double quotes";
 template <> inline constexpr const char* error_message<close_quote> = "expected '\"' closing the file name (it must end on the same line)";
 template <typename Name> inline constexpr const char* error_message<import_argument<Name>> = "expected a parameter of the imported file, e.g. (w1 = 0.5)";
+template <typename Name> inline constexpr const char* error_message<range_min<Name>> = "expected the range's lowest value, e.g. 'in 0 .. 1'";
+template <> inline constexpr const char* error_message<range_dots> = "expected '..' between the range's lowest and highest values, e.g. 'in 0 .. 1'";
+template <typename Name> inline constexpr const char* error_message<range_max<Name>> = "expected the range's highest value, e.g. 'in 0 .. 1'";
 template <typename Name> inline constexpr const char* error_message<argument_name<Name>> = "expected the name of a parameter of the imported file";
 
 // Rule files.

@@ -18,10 +18,10 @@ struct _ : star<blank> {};
 template <typename Word> struct key : seq<Word, not_at<identifier_other>> {};
 template <typename Keyword> struct name_but : seq<not_at<Keyword>, identifier> {};
 
-// Numbers: 0.66, .33, 10, 1e-3, and the seed's Java spelling .66f.
+// Numbers: 0.66, .33, 10, 1e-3, and the seed's Java spelling .66f; in `0..1` the dots are a range's.
 struct digits : plus<digit> {};
 struct exponent : seq<one<'e', 'E'>, opt<one<'+', '-'>>, digits> {};
-struct number : seq<sor<seq<digits, opt<one<'.'>, star<digit>>>, seq<one<'.'>, digits>>, opt<exponent>, opt<one<'f', 'F'>>, not_at<identifier_other>> {};
+struct number : seq<sor<seq<digits, opt<one<'.'>, not_at<one<'.'>>, star<digit>>>, seq<one<'.'>, digits>>, opt<exponent>, opt<one<'f', 'F'>>, not_at<identifier_other>> {};
 
 struct comma : one<','> {};
 struct equals : one<'='> {};

@@ -10,7 +10,13 @@ namespace anygeo::grammar {
 
 template <typename Name> struct declared_name : Name {};
 struct kw_param : key<TAO_PEGTL_STRING("param")> {};
-template <typename Name> struct param_decl : if_must<kw_param, _, declared_name<Name>, _, equals, _, expr<Name>> {};
+// `param w1 = 0.66 in 0 .. 1`: the range bounds a front end's slider, not the value -D may give.
+struct kw_in : key<TAO_PEGTL_STRING("in")> {};
+struct range_dots : TAO_PEGTL_STRING("..") {};
+template <typename Name> struct range_min : expr<Name> {};
+template <typename Name> struct range_max : expr<Name> {};
+template <typename Name> struct param_range : if_must<kw_in, _, range_min<Name>, _, range_dots, _, range_max<Name>> {};
+template <typename Name> struct param_decl : if_must<kw_param, _, declared_name<Name>, _, equals, _, expr<Name>, opt<_, param_range<Name>>> {};
 
 // A file named by another (an import, a facade's mesh or panel), relative to the file that names it.
 struct path_text : star<not_one<'"', '\n', '\r'>> {};

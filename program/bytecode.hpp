@@ -43,8 +43,21 @@ struct RuleProgram {
   int nodes_per_application = 0;
 };
 
+// A parameter of the compiled file (its imports' are set by it): what a front end offers as a slider.
+struct Parameter {
+  std::string name;
+  float value = 0;          // as run: after -D, and after parameters computed from overridden ones
+  float default_value = 0;  // as the file alone computes it
+  // `in MIN .. MAX`, or else 0 .. 1 for a default in it, 0 .. 2x for a larger one, and -2|x| .. 2|x|
+  // (at least -1 .. 1) for a negative one: a weight's range, or room either side of a length.
+  float min = 0, max = 1;
+  bool range_declared = false;
+  SourcePos pos;
+};
+
 struct Subdivision {
   std::string source_name;
+  std::vector<Parameter> params;  // in declaration order
   std::vector<RuleProgram> rules;
   std::array<int, kMaxFaceSize + 1> rule_for_size;  // index into rules, or -1
   std::vector<Face> start;

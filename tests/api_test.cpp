@@ -138,6 +138,36 @@ TEST(Api, ARunnerRunsAgainWithTheSameResult) {
   EXPECT_EQ(first.generations.back().all_nodes, 78569u);
 }
 
+TEST(Api, ParametersComeWithTheirValuesDefaultsAndRanges) {
+  const std::string text =
+      "param w1 = 0.66 in 0.25 .. 0.75\n"
+      "param w2 = w1 / 2\n"
+      "param bay = 3\n"
+      "param dip = -0.25\n"
+      "rule T <A B C> { node m = edge(A, B, w2) + bay * dip face A m C }\n";
+  Compilation<Program> c = compile_text("sliders.rules", text, {{"w1", 0.5f}});
+  ASSERT_TRUE(c.value) << c.text;
+  const std::vector<Parameter>& p = c.value->subdivision().params;
+  ASSERT_EQ(p.size(), 4u);
+  EXPECT_EQ(p[0].name, "w1");
+  EXPECT_EQ(p[0].value, 0.5f);
+  EXPECT_EQ(p[0].default_value, 0.66f);
+  EXPECT_TRUE(p[0].range_declared);
+  EXPECT_EQ(p[0].min, 0.25f);
+  EXPECT_EQ(p[0].max, 0.75f);
+  // Computed from an overridden parameter: the new value, the file's own default, the weight's range.
+  EXPECT_EQ(p[1].value, 0.25f);
+  EXPECT_EQ(p[1].default_value, 0.33f);
+  EXPECT_FALSE(p[1].range_declared);
+  EXPECT_EQ(p[1].min, 0.0f);
+  EXPECT_EQ(p[1].max, 1.0f);
+  EXPECT_EQ(p[2].min, 0.0f);
+  EXPECT_EQ(p[2].max, 6.0f);
+  EXPECT_EQ(p[3].min, -1.0f);
+  EXPECT_EQ(p[3].max, 1.0f);
+  EXPECT_EQ(p[3].pos.line, 4u);
+}
+
 TEST(Api, ExpectationsAreVerifiedAsData) {
   const Compilation<Program> c = compile_text(
       "t.rules",
