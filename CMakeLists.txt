@@ -37,6 +37,19 @@ find_package(Threads REQUIRED)
 find_package(TBB REQUIRED)
 find_package(nlohmann_json REQUIRED)
 
+# The Python module links the project's static libraries into a shared object: every object is
+# position-independent. Without semantic interposition the compiler still inlines across a file's
+# functions as it does in an executable, so the runtime loses nothing to it.
+option(ANYGEO_PYTHON "build the Python module (needs pybind11-dev, python3-dev, python3-numpy)" ON)
+if(ANYGEO_PYTHON)
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+  add_compile_options(-fno-semantic-interposition)
+  set(Python_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "the interpreter the Python module is built for")
+  find_package(Python 3 COMPONENTS Interpreter Development.Module NumPy REQUIRED)
+  set(PYBIND11_FINDPYTHON ON)
+  find_package(pybind11 CONFIG REQUIRED)
+endif()
+
 # One library per folder, linked along the layers' arrows, so that a layer can use only what is
 # below it (tests/layers_test.cpp also holds every file's includes to them):
 #   grammar + compiler -> program <- runtime <- io <- api <- cli, bench, fuzz
@@ -69,6 +82,9 @@ target_link_libraries(anygeo-run PRIVATE anygeo_cli)
 add_subdirectory(bench)
 add_subdirectory(examples/api)
 add_subdirectory(fuzz)
+if(ANYGEO_PYTHON)
+  add_subdirectory(python)
+endif()
 option(ANYGEO_BUILD_TESTS "build the test suite" ON)
 if(ANYGEO_BUILD_TESTS)
   enable_testing()

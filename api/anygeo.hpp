@@ -26,6 +26,7 @@
 #include <vector>
 
 #include "compiler/diagnostics.hpp"
+#include "io/array_mesh_sink.hpp"  // MeshArrays: the last generation in memory (the Python module's meshes)
 #include "io/atomic_file.hpp"  // AtomicFile::remove_temporaries_on_signals, for main()
 #include "io/colors.hpp"
 #include "io/mesh_reader.hpp"  // read_mesh: the faces of an OBJ or PLY, for RunSettings::start

@@ -44,6 +44,8 @@ class MeshSink : public Sink {
   virtual void close() = 0;
   std::uint64_t vertex_count() const { return vertices_written_; }
   std::uint64_t face_count() const { return faces_written_; }
+  int generation() const { return generation_; }
+  Weld weld() const { return weld_; }
 
  protected:
   // One part's faces: vertices, then each face's size and vertex numbers. Vertex numbers are

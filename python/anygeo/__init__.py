@@ -1,0 +1,276 @@
+"""anygeo: rule files of recursive polygon subdivision, compiled and run from Python.
+
+The same compiler, runtime and writers as ``anygeo-run`` (the library API, through the native
+extension ``anygeo._native``); meshes come out as numpy arrays::
+
+    import anygeo
+    program = anygeo.compile("rules/q12_t9_p2_o10.rules", defines={"w1": 0.5})
+    mesh = program.run(6)
+    mesh.positions.shape, len(mesh), mesh.rule_names
+    mesh.save("g6.obj")
+
+docs/python.md is the reference.
+"""
+
+from __future__ import annotations
+
+import os
+from dataclasses import dataclass
+from typing import Dict, Iterator, List, Mapping, Optional, Sequence, Tuple, Union
+
+import numpy as np
+
+from . import _native
+from ._native import FaceLimitError
+
+__all__ = [
+    "CheckReport",
+    "CheckResult",
+    "CompileError",
+    "Diagnostic",
+    "FaceLimitError",
+    "Mesh",
+    "Param",
+    "Program",
+    "compile",
+    "compile_file",
+    "compile_text",
+]
+
+START_SHAPE = 0xFFFFFFFF
+"""The ``rule`` of a start face that no rule replaced."""
+
+
+@dataclass(frozen=True)
+class Diagnostic:
+    """An error, warning or note of the compiler, where the command line would print it."""
+
+    file: str
+    line: int  # 0: about the file as a whole
+    column: int
+    end_column: Optional[int]
+    severity: str  # "error", "warning" or "note"
+    message: str
+    notes: Tuple["Diagnostic", ...] = ()
+    imported_from: Tuple[Tuple[str, int, int], ...] = ()
+
+    @staticmethod
+    def _of(d: dict) -> "Diagnostic":
+        return Diagnostic(d["file"], d["line"], d["column"], d["end_column"], d["severity"], d["message"],
+                          tuple(Diagnostic._of(n) for n in d["notes"]), tuple(d["imported_from"]))
+
+    def __str__(self) -> str:
+        return f"{self.file}:{self.line}:{self.column}: {self.severity}: {self.message}"
+
+
+class CompileError(Exception):
+    """A rule file that does not compile. ``str(error)`` is what ``anygeo-run`` prints."""
+
+    def __init__(self, text: str, diagnostics: Sequence[Diagnostic]):
+        super().__init__(text.rstrip("\n"))
+        self.text = text
+        self.diagnostics: List[Diagnostic] = list(diagnostics)
+
+
+@dataclass(frozen=True)
+class Param:
+    """A ``param`` of the file: its value as run, its default, and the range a slider spans."""
+
+    name: str
+    value: float
+    default: float
+    min: float
+    max: float
+    range_declared: bool  # ``param w1 = 0.66 in 0 .. 1``; otherwise the default range
+    line: int
+
+
+@dataclass(frozen=True)
+class CheckResult:
+    label: str  # "rule Q12 (lib/q12.rules)", "generation 2"
+    expected: str  # "4 triangles, 1 octagon, 12 nodes"
+    passed: bool
+    failures: Tuple[Diagnostic, ...]
+
+
+@dataclass(frozen=True)
+class CheckReport:
+    """The file's ``expect`` blocks verified, as ``anygeo-run --check`` verifies them."""
+
+    passed: int
+    failed: int
+    results: Tuple[CheckResult, ...]
+    text: str  # as --check prints it
+
+    def __bool__(self) -> bool:
+        return self.failed == 0
+
+
+StartMesh = Union["Mesh", Tuple[object, object, object]]
+
+
+def _run_arguments(generations: int, start: Optional[StartMesh], frame: str, direction: Sequence[float],
+                   unmatched: str, threads: Optional[int], max_faces: Optional[int]) -> "_native.RunArguments":
+    if isinstance(start, Mesh):
+        start = (start.positions, start.face_sizes, start.face_corners)
+    return _native.RunArguments(int(generations), start, frame, tuple(float(d) for d in direction), unmatched,
+                                int(threads or 0), max_faces)
+
+
+class Mesh:
+    """The last generation of a run: welded vertices and faces, as numpy arrays.
+
+    ``positions`` (V x 3 float32), ``face_sizes`` (uint8), ``face_corners`` (uint32 indices into
+    positions, face after face), ``face_starts`` (uint64: each face's first entry in face_corners),
+    ``rule`` (uint32 index into ``rule_names``; ``START_SHAPE`` for a start face), ``root`` (uint32:
+    the start face it descends from). The vertices are those, in the order, of the OBJ that
+    ``anygeo-run -o`` writes of the same run.
+    """
+
+    def __init__(self, arrays: dict, rule_names: List[str], generation: int,
+                 program: Optional["Program"] = None, arguments=None):
+        self.positions: np.ndarray = arrays["positions"]
+        self.face_sizes: np.ndarray = arrays["face_sizes"]
+        self.face_corners: np.ndarray = arrays["face_corners"]
+        self.face_starts: np.ndarray = arrays["face_starts"]
+        self.rule: np.ndarray = arrays["rule"]
+        self.root: np.ndarray = arrays["root"]
+        self.rule_names: List[str] = rule_names
+        self.generation: int = generation
+        self._program = program
+        self._arguments = arguments
+
+    def __len__(self) -> int:
+        return len(self.face_sizes)
+
+    def __repr__(self) -> str:
+        return f"<anygeo.Mesh generation {self.generation}: {len(self)} faces, {len(self.positions)} vertices>"
+
+    def save(self, path: Union[str, os.PathLike], weld: str = "unit", color_by: str = "size") -> str:
+        """Writes the run that made this mesh through the command line's writers, by the path's
+        extension: .obj, .ply, .dxf, .glb, .svg or .png. The run is made again (the writers stream
+        faces as they come), so the file is byte for byte what ``anygeo-run -o`` writes; the
+        arrays are not read. Returns the writer's summary ("wrote g6.obj: ...")."""
+        if self._program is None:
+            raise ValueError("a chunk of a stream cannot be saved on its own: save the run (program.run(...).save)")
+        return _native.save(self._program._native, self._arguments, os.fspath(path), weld, color_by)
+
+    def _repr_png_(self) -> bytes:
+        """The command line's PNG of this run, for Jupyter."""
+        if self._program is None:
+            raise ValueError("a chunk of a stream has no picture of its own")
+        return _native.png(self._program._native, self._arguments, "size")
+
+
+class Program:
+    """A compiled rule file. Made by :func:`compile`."""
+
+    def __init__(self, native: "_native.Program"):
+        self._native = native
+
+    @property
+    def name(self) -> str:
+        return self._native.name
+
+    @property
+    def rule_names(self) -> List[str]:
+        """By rule index: the names the ``rule`` arrays refer to."""
+        return self._native.rule_names
+
+    @property
+    def params(self) -> List[Param]:
+        return [Param(**p) for p in _native.params(self._native)]
+
+    def __repr__(self) -> str:
+        return f"<anygeo.Program {self.name}: rules {', '.join(self.rule_names)}>"
+
+    def run(self, generations: int, start: Optional[StartMesh] = None, frame: str = "face",
+            threads: Optional[int] = None, weld: str = "unit", direction: Sequence[float] = (0, 0, 1),
+            unmatched: str = "keep", max_faces: Optional[int] = None) -> Mesh:
+        """Runs ``generations`` generations and returns the last as a :class:`Mesh`.
+
+        start: a mesh ``(positions, face_sizes, face_corners)`` or a Mesh, whose faces replace the
+            file's start shape; frame: "face" (each start face in its own frame, relief along its
+            normal, as ``--start`` does), "world" or "direction" (z along ``direction``);
+            threads: None for every core; weld: "unit" (the command line's default) or "global";
+            unmatched: "keep" faces no rule takes, or "drop" them; max_faces: refuse a larger run
+            (FaceLimitError) before any work.
+        """
+        arguments = _run_arguments(generations, start, frame, direction, unmatched, threads, max_faces)
+        arrays = _native.run(self._native, arguments, weld)
+        return Mesh(arrays, self.rule_names, int(generations), self, arguments)
+
+    def stream(self, generations: int, chunk_faces: int = 1 << 20, start: Optional[StartMesh] = None,
+               frame: str = "face", threads: Optional[int] = None, weld: str = "unit",
+               direction: Sequence[float] = (0, 0, 1), unmatched: str = "keep",
+               max_faces: Optional[int] = None) -> Iterator[Mesh]:
+        """The mesh of :meth:`run`, in chunks of about ``chunk_faces`` faces, for runs too large
+        to hold: at most a few chunks are held at a time. Each chunk's face_corners index the
+        positions of every chunk so far, so the chunks concatenated are ``run``'s mesh. Closing
+        the generator early cancels the run."""
+        arguments = _run_arguments(generations, start, frame, direction, unmatched, threads, max_faces)
+        stream = _native.MeshStream(self._native, arguments, weld, int(chunk_faces))
+        try:
+            while True:
+                arrays = stream.next()
+                if arrays is None:
+                    return
+                yield Mesh(arrays, self.rule_names, int(generations))
+        finally:
+            stream.close()
+
+    def count(self, generations: int, unmatched: str = "keep") -> List[Dict[int, int]]:
+        """Faces by corner count of each generation 0..generations, exactly, without running."""
+        return _native.counts(self._native, int(generations), unmatched)
+
+    def stats(self, generations: int, start: Optional[StartMesh] = None, frame: str = "face",
+              threads: Optional[int] = None, direction: Sequence[float] = (0, 0, 1),
+              unmatched: str = "keep", max_faces: Optional[int] = None) -> List[dict]:
+        """``--stats`` of each generation, with the keys of ``--stats --format json``."""
+        arguments = _run_arguments(generations, start, frame, direction, unmatched, threads, max_faces)
+        return _native.stats(self._native, arguments)
+
+    def check(self, threads: Optional[int] = None) -> CheckReport:
+        """The file's ``expect`` blocks, verified."""
+        r = _native.check(self._native, int(threads or 0))
+        results = tuple(CheckResult(x["label"], x["expected"], x["passed"],
+                                    tuple(Diagnostic._of(d) for d in x["failures"])) for x in r["results"])
+        return CheckReport(r["passed"], r["failed"], results, r["text"])
+
+    def disassemble(self) -> str:
+        """Each rule's bytecode, as ``anygeo-run --dump`` prints it."""
+        return self._native.disassemble()
+
+
+def _compiled(result) -> Program:
+    native, diagnostics, text = result
+    if native is None:
+        raise CompileError(text, [Diagnostic._of(d) for d in diagnostics])
+    return Program(native)
+
+
+def _defines(defines: Optional[Mapping[str, float]]) -> Dict[str, float]:
+    return {str(k): float(v) for k, v in (defines or {}).items()}
+
+
+def compile_file(path: Union[str, os.PathLike], defines: Optional[Mapping[str, float]] = None) -> Program:
+    """Compiles a rule file; imports resolve relative to it. Raises CompileError, or OSError when
+    the file cannot be read."""
+    path = os.fspath(path)
+    if _native.is_facade_file(path):
+        raise ValueError(f"{path} is a facade, not a rule file: anygeo-run runs facades")
+    if not os.path.isfile(path):
+        raise FileNotFoundError(path)
+    return _compiled(_native.compile_file(path, _defines(defines)))
+
+
+def compile_text(text: str, name: str = "<text>", defines: Optional[Mapping[str, float]] = None) -> Program:
+    """Compiles rule text; diagnostics name it ``name``, imports resolve relative to the current folder."""
+    return _compiled(_native.compile_text(name, text, _defines(defines)))
+
+
+def compile(source: Union[str, os.PathLike], defines: Optional[Mapping[str, float]] = None) -> Program:
+    """Compiles a rule file (a path) or rule text (a str holding a newline or a ``{``)."""
+    if isinstance(source, str) and ("\n" in source or "{" in source):
+        return compile_text(source, defines=defines)
+    return compile_file(source, defines)

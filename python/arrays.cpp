@@ -1,0 +1,84 @@
+#include "python/arrays.hpp"
+
+#include <fmt/format.h>
+
+#include <memory>
+
+namespace py = pybind11;
+
+namespace anygeo::python {
+namespace {
+
+// A numpy array over a vector's buffer, which the array now owns.
+template <typename T>
+py::array owning(std::vector<T>&& values, std::vector<py::ssize_t> shape) {
+  auto* owner = new std::vector<T>(std::move(values));
+  py::capsule free(owner, [](void* p) { delete static_cast<std::vector<T>*>(p); });
+  return py::array_t<T>(shape, owner->data(), free);
+}
+
+}  // namespace
+
+py::dict to_numpy(MeshArrays&& mesh) {
+  const auto faces = static_cast<py::ssize_t>(mesh.face_sizes.size());
+  std::vector<std::uint64_t> starts(mesh.face_sizes.size());
+  std::uint64_t at = 0;
+  for (std::size_t f = 0; f < starts.size(); ++f) {
+    starts[f] = at;
+    at += mesh.face_sizes[f];
+  }
+  const auto vertices = static_cast<py::ssize_t>(mesh.positions.size());
+  // The positions' triples are contiguous floats: the array views them as V x 3.
+  static_assert(sizeof(std::array<float, 3>) == 3 * sizeof(float));
+  py::dict out;
+  {
+    auto* owner = new std::vector<std::array<float, 3>>(std::move(mesh.positions));
+    py::capsule free(owner, [](void* p) { delete static_cast<std::vector<std::array<float, 3>>*>(p); });
+    out["positions"] = py::array_t<float>({vertices, py::ssize_t(3)}, reinterpret_cast<float*>(owner->data()), free);
+  }
+  const auto corners = static_cast<py::ssize_t>(mesh.face_corners.size());
+  out["face_sizes"] = owning(std::move(mesh.face_sizes), {faces});
+  out["face_corners"] = owning(std::move(mesh.face_corners), {corners});
+  out["face_starts"] = owning(std::move(starts), {faces});
+  out["rule"] = owning(std::move(mesh.rule), {faces});
+  out["root"] = owning(std::move(mesh.root), {faces});
+  return out;
+}
+
+std::vector<Face> faces_of(const py::object& positions_in, const py::object& sizes_in, const py::object& corners_in) {
+  constexpr int kAnyNumbers = py::array::c_style | py::array::forcecast;
+  const auto positions = py::array_t<float, kAnyNumbers>::ensure(positions_in);
+  const auto sizes = py::array_t<std::int64_t, kAnyNumbers>::ensure(sizes_in);
+  const auto corners = py::array_t<std::int64_t, kAnyNumbers>::ensure(corners_in);
+  if (!positions || positions.ndim() != 2 || positions.shape(1) != 3)
+    throw py::value_error("start: positions must be an array of V x 3 numbers");
+  if (!sizes || sizes.ndim() != 1) throw py::value_error("start: face_sizes must be a one-dimensional array of integers");
+  if (!corners || corners.ndim() != 1)
+    throw py::value_error("start: face_corners must be a one-dimensional array of integers");
+  const auto p = positions.unchecked<2>();
+  const auto s = sizes.unchecked<1>();
+  const auto c = corners.unchecked<1>();
+  std::vector<Face> faces;
+  faces.reserve(static_cast<std::size_t>(s.shape(0)));
+  py::ssize_t at = 0;
+  for (py::ssize_t f = 0; f < s.shape(0); ++f) {
+    if (s(f) < kMinFaceSize || s(f) > kMaxFaceSize)
+      throw py::value_error(fmt::format("start: face {} has {} corners; faces have {} to {}", f, s(f), kMinFaceSize,
+                                        kMaxFaceSize));
+    if (at + s(f) > c.shape(0))
+      throw py::value_error(fmt::format("start: face {} needs corners {} to {}, but face_corners has {}", f, at,
+                                        at + s(f) - 1, c.shape(0)));
+    Face& face = faces.emplace_back();
+    for (py::ssize_t k = 0; k < s(f); ++k, ++at) {
+      const std::int64_t v = c(at);
+      if (v < 0 || v >= p.shape(0))
+        throw py::value_error(fmt::format("start: face {} refers to vertex {}, but there are {}", f, v, p.shape(0)));
+      face.push_back(std::array<float, 3>{p(v, 0), p(v, 1), p(v, 2)});
+    }
+  }
+  if (at != c.shape(0))
+    throw py::value_error(fmt::format("start: the faces use {} corners, but face_corners has {}", at, c.shape(0)));
+  return faces;
+}
+
+}  // namespace anygeo::python

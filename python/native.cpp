@@ -1,0 +1,295 @@
+// The native half of the Python module: the library API (api/anygeo.hpp) in pybind11's terms.
+// The package's Python half (anygeo/__init__.py) gives it its shape: keyword arguments with their
+// defaults, the Mesh and Program classes, the generator of `stream`.
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <fmt/format.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "api/anygeo.hpp"
+#include "python/arrays.hpp"
+#include "python/interruptible.hpp"
+#include "python/mesh_stream.hpp"
+
+namespace py = pybind11;
+
+namespace anygeo::python {
+namespace {
+
+const char* severity_name(Severity s) {
+  return s == Severity::error ? "error" : s == Severity::warning ? "warning" : "note";
+}
+
+py::dict diagnostic(const DiagnosticRecord& d) {
+  py::dict out;
+  out["severity"] = severity_name(d.severity);
+  out["file"] = d.at.file;
+  out["line"] = d.at.line;
+  out["column"] = d.at.column;
+  out["end_column"] = d.end_column ? py::cast(*d.end_column) : py::none();
+  out["message"] = d.message;
+  py::list notes, chain;
+  for (const DiagnosticRecord& n : d.notes) notes.append(diagnostic(n));
+  for (const SourceLocation& at : d.imported_from) chain.append(py::make_tuple(at.file, at.line, at.column));
+  out["notes"] = notes;
+  out["imported_from"] = chain;
+  return out;
+}
+
+py::list diagnostics(const std::vector<DiagnosticRecord>& records) {
+  py::list out;
+  for (const DiagnosticRecord& d : records) out.append(diagnostic(d));
+  return out;
+}
+
+std::vector<ParamOverride> overrides(const std::map<std::string, float>& defines) {
+  std::vector<ParamOverride> out;
+  for (const auto& [name, value] : defines) out.push_back({name, value});
+  return out;
+}
+
+// (program or None, diagnostics, text): the Python half raises CompileError on None, its text
+// what anygeo-run prints, the tally included.
+py::tuple compiled(Compilation<Program>&& c, const std::string& name) {
+  std::string text = c.text;
+  if (c.errors) text += fmt::format("{} error{} in {}\n", c.errors, c.errors == 1 ? "" : "s", name);
+  return py::make_tuple(c.value ? py::cast(std::move(*c.value)) : py::none(), diagnostics(c.diagnostics), text);
+}
+
+py::int_ exact(Count n) { return py::int_(py::str(to_string(n))); }
+
+StartFrame frame_of(const std::string& name) {
+  if (name == "face") return StartFrame::face;
+  if (name == "world") return StartFrame::world;
+  if (name == "direction") return StartFrame::direction;
+  throw py::value_error(fmt::format("frame '{}': expected 'face', 'world' or 'direction'", name));
+}
+
+Weld weld_of(const std::string& name) {
+  if (name == "unit") return Weld::unit;
+  if (name == "global") return Weld::global;
+  throw py::value_error(fmt::format("weld '{}': expected 'unit' or 'global'", name));
+}
+
+// What `run`, `stream` and `save` are given, as the library's settings.
+struct RunArguments {
+  int generations = 0;
+  py::object start = py::none();  // None or (positions, face_sizes, face_corners)
+  std::string frame = "face";
+  std::array<double, 3> direction{0, 0, 1};
+  std::string unmatched = "keep";
+  int threads = 0;
+  std::optional<std::uint64_t> max_faces;
+
+  RunSettings settings() const {
+    if (generations < 0) throw py::value_error(fmt::format("generations {}: expected 0 or more", generations));
+    RunSettings s;
+    s.generations = generations;
+    s.threads = threads;
+    if (unmatched != "keep" && unmatched != "drop")
+      throw py::value_error(fmt::format("unmatched '{}': expected 'keep' or 'drop'", unmatched));
+    s.unmatched = unmatched == "drop" ? Unmatched::drop : Unmatched::keep;
+    if (max_faces) s.max_faces = *max_faces;
+    if (!start.is_none()) {
+      const auto arrays = start.cast<py::tuple>();
+      if (arrays.size() != 3) throw py::value_error("start: expected (positions, face_sizes, face_corners)");
+      s.start = faces_of(arrays[0], arrays[1], arrays[2]);
+      s.frame = frame_of(frame);
+      s.direction = direction;
+    }
+    return s;
+  }
+};
+
+RunArguments run_arguments(int generations, py::object start, std::string frame, std::array<double, 3> direction,
+                           std::string unmatched, int threads, std::optional<std::uint64_t> max_faces) {
+  return {generations, std::move(start), std::move(frame), direction, std::move(unmatched), threads, max_faces};
+}
+
+py::dict run_mesh(const Program& program, const RunArguments& arguments, const std::string& weld) {
+  RunSettings settings = arguments.settings();
+  settings.statistics = false;  // a mesh wants its faces only: the measures would cost as much again
+  std::atomic<bool> cancel{false};
+  settings.cancel = &cancel;
+  const std::vector<PredictedCounts> counts = predict(program, settings);
+  checked_faces(program, settings);
+  MeshArrays mesh;
+  ArrayMeshSink sink(settings.generations, weld_of(weld), std::numeric_limits<std::size_t>::max(),
+                     [&](MeshArrays&& all) { mesh = std::move(all); });
+  if (!counts.back().overflow)
+    sink.reserve(static_cast<std::size_t>(counts.back().faces), static_cast<std::size_t>(counts.back().corners));
+  interruptible(cancel, [&] {
+    run(program, settings, &sink);
+    sink.close();
+    return 0;
+  });
+  return to_numpy(std::move(mesh));
+}
+
+py::list counts(const Program& program, int generations, const std::string& unmatched) {
+  RunArguments arguments;
+  arguments.generations = generations;
+  arguments.unmatched = unmatched;
+  py::list out;
+  for (const PredictedCounts& g : predict(program, arguments.settings())) {
+    if (g.overflow) throw py::value_error("the counts pass 2^128 faces, where the library's exact counts end");
+    py::dict by_size;
+    for (int size = 0; size <= kMaxFaceSize; ++size)
+      if (g.by_size[size]) by_size[py::int_(size)] = exact(g.by_size[size]);
+    out.append(by_size);
+  }
+  return out;
+}
+
+py::dict range(float min, float max) {
+  py::dict out;
+  out["min"] = min;
+  out["max"] = max;
+  return out;
+}
+
+py::list stats(const Program& program, const RunArguments& arguments) {
+  RunSettings settings = arguments.settings();
+  std::atomic<bool> cancel{false};
+  settings.cancel = &cancel;
+  const RunReport report = interruptible(cancel, [&] { return run(program, settings); });
+  py::list out;
+  for (std::size_t g = 0; g < report.generations.size(); ++g) {
+    const GenerationStats& s = report.generations[g];
+    py::dict by_size;
+    for (int size = 0; size <= kMaxFaceSize; ++size)
+      if (s.faces_by_size[size]) by_size[py::int_(size)] = s.faces_by_size[size];
+    py::dict d;
+    d["g"] = g;
+    d["faces"] = s.faces;
+    d["faces_by_size"] = by_size;
+    d["corners"] = s.corners;
+    d["all_nodes"] = s.all_nodes;
+    d["area"] = range(s.min_area, s.max_area);
+    d["perimeter"] = range(s.min_perimeter, s.max_perimeter);
+    d["jaggedness"] = range(s.min_jaggedness, s.max_jaggedness);
+    d["cpu_ms"] = s.seconds * 1e3;
+    d["non_finite"] = s.non_finite;
+    out.append(d);
+  }
+  return out;
+}
+
+py::dict check(const Program& program, int threads) {
+  const CheckReport report = check_expectations(program, std::numeric_limits<std::uint64_t>::max(), threads);
+  py::list results;
+  for (const ExpectationResult& r : report.results) {
+    py::dict d;
+    d["label"] = r.label;
+    d["expected"] = r.expected;
+    d["passed"] = r.passed();
+    d["failures"] = diagnostics(r.failures);
+    results.append(d);
+  }
+  py::dict out;
+  out["passed"] = report.passed();
+  out["failed"] = report.failed();
+  out["results"] = results;
+  out["text"] = report.text(program.name());
+  return out;
+}
+
+py::list params(const Program& program) {
+  py::list out;
+  for (const Parameter& p : program.subdivision().params) {
+    py::dict d;
+    d["name"] = p.name;
+    d["value"] = p.value;
+    d["default"] = p.default_value;
+    d["min"] = p.min;
+    d["max"] = p.max;
+    d["range_declared"] = p.range_declared;
+    d["line"] = p.pos.line;
+    out.append(d);
+  }
+  return out;
+}
+
+// The run again, into the CLI's writer for the path's format, named as `anygeo-run -o` names it.
+std::string save(const Program& program, const RunArguments& arguments, const std::string& path,
+                 const std::string& weld, const std::string& color_by) {
+  const RunSettings settings = arguments.settings();
+  const Count faces = checked_faces(program, settings);
+  WriterSettings w;
+  w.weld = weld_of(weld);
+  w.color_by = parse_color_by(color_by);
+  w.picture.title = fmt::format("{}, generation {}, {} faces", program.name(), settings.generations, to_string(faces, true));
+  w.comment = fmt::format("anygeo {} generation {}", program.name(), settings.generations);
+  Writer writer(path, program.rule_names(), settings.generations, w);
+  RunSettings quiet = settings;
+  quiet.statistics = false;
+  std::atomic<bool> cancel{false};
+  quiet.cancel = &cancel;
+  const RunReport report = interruptible(cancel, [&] { return run(program, quiet, &writer.sink()); });
+  if (report.cancelled) return {};
+  writer.commit();
+  return writer.summary();
+}
+
+py::bytes png(const Program& program, const RunArguments& arguments, const std::string& color_by) {
+  const std::filesystem::path path =
+      std::filesystem::temp_directory_path() / fmt::format("anygeo-{}-{}.png", ::getpid(), static_cast<const void*>(&program));
+  save(program, arguments, path.string(), "unit", color_by);
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream bytes;
+  bytes << in.rdbuf();
+  std::filesystem::remove(path);
+  return py::bytes(bytes.str());
+}
+
+}  // namespace
+}  // namespace anygeo::python
+
+PYBIND11_MODULE(_native, m) {
+  using namespace anygeo;
+  using namespace anygeo::python;
+  m.doc() = "anygeo's library API; use the package `anygeo`, which wraps it.";
+
+  py::register_exception<FaceLimitError>(m, "FaceLimitError", PyExc_ValueError);
+
+  py::class_<Program>(m, "Program")
+      .def_property_readonly("name", &Program::name)
+      .def_property_readonly("rule_names", &Program::rule_names)
+      .def("disassemble", [](const Program& p) { return disassemble(p); });
+
+  py::class_<RunArguments>(m, "RunArguments")
+      .def(py::init(&run_arguments), py::arg("generations"), py::arg("start"), py::arg("frame"), py::arg("direction"),
+           py::arg("unmatched"), py::arg("threads"), py::arg("max_faces"))
+      .def_readonly("generations", &RunArguments::generations);
+
+  m.def("compile_file", [](const std::string& path, const std::map<std::string, float>& defines) {
+    return compiled(compile_file(path, overrides(defines)), path);
+  });
+  m.def("compile_text", [](const std::string& name, std::string text, const std::map<std::string, float>& defines) {
+    return compiled(compile_text(name, std::move(text), overrides(defines)), name);
+  });
+  m.def("is_facade_file", &is_facade_file);
+  m.def("run", &run_mesh);
+  m.def("counts", &counts);
+  m.def("stats", &stats);
+  m.def("check", &check);
+  m.def("params", &params);
+  m.def("save", &save);
+  m.def("png", &png);
+
+  py::class_<MeshStream>(m, "MeshStream")
+      .def(py::init([](const Program& program, const RunArguments& arguments, const std::string& weld,
+                       std::size_t chunk_faces) {
+             return std::make_unique<MeshStream>(program, arguments.settings(), weld_of(weld), chunk_faces);
+           }))
+      .def("next", &MeshStream::next)
+      .def("close", [](MeshStream& s) {
+        py::gil_scoped_release release;
+        s.close();
+      });
+}
