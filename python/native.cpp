@@ -195,7 +195,7 @@ py::dict check(const Program& program, int threads) {
   out["passed"] = report.passed();
   out["failed"] = report.failed();
   out["results"] = results;
-  out["text"] = report.text(program.name());
+  out["text"] = program.name() + "\n" + report.text(program.name());  // as --check prints it
   return out;
 }
 

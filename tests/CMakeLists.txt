@@ -48,3 +48,14 @@ add_test(NAME "Example.GrowWritesGenerationFourOfSubdivisionFortyThree"
          WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")
 set_tests_properties("Example.GrowWritesGenerationFourOfSubdivisionFortyThree" PROPERTIES
                      PASS_REGULAR_EXPRESSION "1028 faces, 504 of them triangles; wrote .*grow_g4.obj: 1028 faces")
+
+# The Python module against the command line, a ctest per test class so that they run side by side.
+if(TARGET anygeo_python)
+  foreach(suite Meshes Figures Diagnostics Interruption)
+    add_test(NAME python.${suite}
+             COMMAND ${Python_EXECUTABLE} -m unittest -v test_module.${suite}
+             WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/python)
+    set_tests_properties(python.${suite} PROPERTIES ENVIRONMENT
+                         "PYTHONPATH=${PROJECT_BINARY_DIR}/python;ANYGEO_RUN=$<TARGET_FILE:anygeo-run>;PYTHONDONTWRITEBYTECODE=1")
+  endforeach()
+endif()

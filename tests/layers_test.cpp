@@ -1,5 +1,5 @@
 // The layers' arrows, held file by file: every project header a file includes must come from a
-// layer its own folder may use (grammar + compiler -> program <- runtime <- io <- api <- cli).
+// layer its own folder may use (grammar + compiler -> program <- runtime <- io <- api <- cli, python).
 // The CMake libraries enforce the same at link time; this names the offending line.
 #include <gtest/gtest.h>
 
@@ -27,6 +27,7 @@ const std::map<std::string, std::set<std::string>> kMayInclude = {
     {"bench", {"api/anygeo.hpp"}},
     {"fuzz", {"api/anygeo.hpp"}},
     {"examples", {"api/anygeo.hpp"}},
+    {"python", {"api/anygeo.hpp"}},
 };
 
 // The project header a line includes ("runtime/vm.hpp"), or nothing.
