@@ -2,43 +2,89 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <stdexcept>
 
 namespace anygeo {
 
-ArrayMeshSink::ArrayMeshSink(int generation, Weld weld, std::size_t chunk_faces, Deliver deliver)
-    : MeshSink(generation, weld), chunk_faces_(chunk_faces == 0 ? 1 : chunk_faces), deliver_(std::move(deliver)) {}
-
-void ArrayMeshSink::reserve(std::size_t faces, std::size_t corners) {
-  chunk_.positions.reserve(corners);  // welding only takes away; untouched pages cost nothing
-  chunk_.face_sizes.reserve(faces);
-  chunk_.face_corners.reserve(corners);
-  chunk_.rule.reserve(faces);
-  chunk_.root.reserve(faces);
+ArrayMeshSink::ArrayMeshSink(int generation, Weld weld, std::uint64_t faces, std::uint64_t corners)
+    : MeshSink(generation, weld), into_(&whole_) {
+  whole_.positions.resize(corners);  // trimmed to the vertices at close(); untouched pages cost nothing
+  whole_.face_sizes.resize(faces);
+  whole_.face_corners.resize(corners);
+  whole_.face_starts.resize(faces);
+  whole_.rule.resize(faces);
+  whole_.root.resize(faces);
 }
 
+ArrayMeshSink::ArrayMeshSink(int generation, Weld weld, std::size_t chunk_faces, Deliver deliver)
+    : MeshSink(generation, weld), chunk_faces_(std::max<std::size_t>(chunk_faces, 1)), deliver_(std::move(deliver)) {}
+
+ArrayMeshSink::ArrayMeshSink(int generation, Weld weld, MeshArrays* whole) : MeshSink(generation, weld), into_(whole) {}
+
 std::unique_ptr<MeshSink> ArrayMeshSink::make_part() const {
+  if (into_) return std::unique_ptr<MeshSink>(new ArrayMeshSink(generation(), weld(), into_));
   return std::make_unique<ArrayMeshSink>(generation(), weld(), chunk_faces_, nullptr);
 }
 
-// Runs in parallel, once the part's place is known: its vertex numbers become global.
+void ArrayMeshSink::sequence(Sink& sink) {
+  MeshSink::sequence(sink);
+  if (!into_) return;
+  auto& part = static_cast<ArrayMeshSink&>(sink);
+  part.face_at_ = face_at_;
+  part.corner_at_ = corner_at_;
+  face_at_ += part.sizes_.size();
+  corner_at_ += part.indices_.size();
+  if (face_at_ > into_->face_sizes.size() || corner_at_ > into_->face_corners.size())
+    throw std::logic_error("the run made more faces than were predicted");
+}
+
+// In parallel once the part's place is known (welded per unit), or serially after a global weld:
+// the part's vertex numbers become the mesh's.
 void ArrayMeshSink::encode() {
   if (index_offset_ + vertices_.size() > 0xFFFFFFFFull)
     throw std::runtime_error(fmt::format("more than 2^32 vertices ({} and more): too many for 32-bit corner indices",
                                          index_offset_ + vertices_.size()));
   const auto offset = static_cast<std::uint32_t>(index_offset_);
-  if (offset)
-    for (std::uint32_t& i : indices_) i += offset;
-  index_offset_ = 0;
+  if (!into_) {
+    if (offset)
+      for (std::uint32_t& i : indices_) i += offset;
+    index_offset_ = 0;
+    return;
+  }
+  MeshArrays& m = *into_;
+  std::copy(sizes_.begin(), sizes_.end(), m.face_sizes.begin() + face_at_);
+  std::copy(makers_.begin(), makers_.end(), m.rule.begin() + face_at_);
+  std::copy(roots_.begin(), roots_.end(), m.root.begin() + face_at_);
+  std::uint32_t* corners = m.face_corners.data() + corner_at_;
+  for (std::size_t i = 0; i < indices_.size(); ++i) corners[i] = indices_[i] + offset;
+  std::uint64_t start = corner_at_;
+  for (std::size_t f = 0; f < sizes_.size(); ++f) {
+    m.face_starts[face_at_ + f] = start;
+    start += sizes_[f];
+  }
+  if (weld() == Weld::unit) std::copy(vertices_.begin(), vertices_.end(), m.positions.begin() + index_offset_);
 }
 
-template <typename T>
-void append(std::vector<T>& to, const std::vector<T>& from) {
+template <typename To, typename From>
+void append(To& to, const From& from) {
   to.insert(to.end(), from.begin(), from.end());
 }
 
 void ArrayMeshSink::write(MeshSink& sink) {
   auto& part = static_cast<ArrayMeshSink&>(sink);
+  if (into_) {
+    // Welded globally, the part's vertices are the ones new to the mesh, numbered last.
+    if (weld() == Weld::global)
+      std::copy(part.vertices_.begin(), part.vertices_.end(),
+                into_->positions.begin() + (vertex_count() - part.vertices_.size()));
+    return;
+  }
+  std::uint64_t start = chunk_.face_corners.size();
+  for (std::uint8_t size : part.sizes_) {
+    chunk_.face_starts.push_back(start);
+    start += size;
+  }
   append(chunk_.positions, part.vertices_);
   append(chunk_.face_sizes, part.sizes_);
   append(chunk_.face_corners, part.indices_);
@@ -51,6 +97,11 @@ void ArrayMeshSink::write(MeshSink& sink) {
 }
 
 void ArrayMeshSink::close() {
+  if (into_) {
+    if (face_at_ != into_->face_sizes.size()) throw std::logic_error("the run made fewer faces than were predicted");
+    into_->positions.resize(vertex_count());
+    return;
+  }
   if (!chunk_.face_sizes.empty()) deliver_(std::move(chunk_));
   chunk_ = MeshArrays{};
 }

@@ -9,39 +9,29 @@ namespace py = pybind11;
 namespace anygeo::python {
 namespace {
 
-// A numpy array over a vector's buffer, which the array now owns.
-template <typename T>
-py::array owning(std::vector<T>&& values, std::vector<py::ssize_t> shape) {
-  auto* owner = new std::vector<T>(std::move(values));
-  py::capsule free(owner, [](void* p) { delete static_cast<std::vector<T>*>(p); });
-  return py::array_t<T>(shape, owner->data(), free);
+// A numpy array over a vector's buffer, which the array now owns; `shape` is in elements of T,
+// or of its scalars when T is a triple.
+template <typename Scalar, typename Vector>
+py::array owning(Vector&& values, std::vector<py::ssize_t> shape) {
+  auto* owner = new Vector(std::move(values));
+  py::capsule free(owner, [](void* p) { delete static_cast<Vector*>(p); });
+  return py::array_t<Scalar>(shape, reinterpret_cast<const Scalar*>(owner->data()), free);
 }
 
 }  // namespace
 
 py::dict to_numpy(MeshArrays&& mesh) {
   const auto faces = static_cast<py::ssize_t>(mesh.face_sizes.size());
-  std::vector<std::uint64_t> starts(mesh.face_sizes.size());
-  std::uint64_t at = 0;
-  for (std::size_t f = 0; f < starts.size(); ++f) {
-    starts[f] = at;
-    at += mesh.face_sizes[f];
-  }
-  const auto vertices = static_cast<py::ssize_t>(mesh.positions.size());
-  // The positions' triples are contiguous floats: the array views them as V x 3.
-  static_assert(sizeof(std::array<float, 3>) == 3 * sizeof(float));
-  py::dict out;
-  {
-    auto* owner = new std::vector<std::array<float, 3>>(std::move(mesh.positions));
-    py::capsule free(owner, [](void* p) { delete static_cast<std::vector<std::array<float, 3>>*>(p); });
-    out["positions"] = py::array_t<float>({vertices, py::ssize_t(3)}, reinterpret_cast<float*>(owner->data()), free);
-  }
   const auto corners = static_cast<py::ssize_t>(mesh.face_corners.size());
-  out["face_sizes"] = owning(std::move(mesh.face_sizes), {faces});
-  out["face_corners"] = owning(std::move(mesh.face_corners), {corners});
-  out["face_starts"] = owning(std::move(starts), {faces});
-  out["rule"] = owning(std::move(mesh.rule), {faces});
-  out["root"] = owning(std::move(mesh.root), {faces});
+  const auto vertices = static_cast<py::ssize_t>(mesh.positions.size());
+  static_assert(sizeof(std::array<float, 3>) == 3 * sizeof(float), "positions are contiguous floats, V x 3");
+  py::dict out;
+  out["positions"] = owning<float>(std::move(mesh.positions), {vertices, 3});
+  out["face_sizes"] = owning<std::uint8_t>(std::move(mesh.face_sizes), {faces});
+  out["face_corners"] = owning<std::uint32_t>(std::move(mesh.face_corners), {corners});
+  out["face_starts"] = owning<std::uint64_t>(std::move(mesh.face_starts), {faces});
+  out["rule"] = owning<std::uint32_t>(std::move(mesh.rule), {faces});
+  out["root"] = owning<std::uint32_t>(std::move(mesh.root), {faces});
   return out;
 }
 

@@ -116,19 +116,14 @@ py::dict run_mesh(const Program& program, const RunArguments& arguments, const s
   settings.statistics = false;  // a mesh wants its faces only: the measures would cost as much again
   std::atomic<bool> cancel{false};
   settings.cancel = &cancel;
-  const std::vector<PredictedCounts> counts = predict(program, settings);
   checked_faces(program, settings);
-  MeshArrays mesh;
-  ArrayMeshSink sink(settings.generations, weld_of(weld), std::numeric_limits<std::size_t>::max(),
-                     [&](MeshArrays&& all) { mesh = std::move(all); });
-  if (!counts.back().overflow)
-    sink.reserve(static_cast<std::size_t>(counts.back().faces), static_cast<std::size_t>(counts.back().corners));
-  interruptible(cancel, [&] {
-    run(program, settings, &sink);
-    sink.close();
-    return 0;
-  });
-  return to_numpy(std::move(mesh));
+  const PredictedCounts last = predict(program, settings).back();
+  ArrayMeshSink sink(settings.generations, weld_of(weld), static_cast<std::uint64_t>(last.faces),
+                     static_cast<std::uint64_t>(last.corners));
+  const RunReport report = interruptible(cancel, [&] { return run(program, settings, &sink); });
+  if (report.cancelled) throw std::logic_error("the run stopped without being interrupted");
+  sink.close();
+  return to_numpy(sink.take());
 }
 
 py::list counts(const Program& program, int generations, const std::string& unmatched) {

@@ -40,6 +40,11 @@ __all__ = [
 START_SHAPE = 0xFFFFFFFF
 """The ``rule`` of a start face that no rule replaced."""
 
+DEFAULT_MAX_FACES = 10_000_000
+"""The largest mesh ``run`` makes unless told otherwise, as ``anygeo-run --max-faces``: about 400 MB of
+arrays. A larger run is refused before any work (FaceLimitError); ``stream`` holds a few chunks
+at a time and has no such limit."""
+
 
 @dataclass(frozen=True)
 class Diagnostic:
@@ -186,7 +191,7 @@ class Program:
 
     def run(self, generations: int, start: Optional[StartMesh] = None, frame: str = "face",
             threads: Optional[int] = None, weld: str = "unit", direction: Sequence[float] = (0, 0, 1),
-            unmatched: str = "keep", max_faces: Optional[int] = None) -> Mesh:
+            unmatched: str = "keep", max_faces: Optional[int] = DEFAULT_MAX_FACES) -> Mesh:
         """Runs ``generations`` generations and returns the last as a :class:`Mesh`.
 
         start: a mesh ``(positions, face_sizes, face_corners)`` or a Mesh, whose faces replace the
@@ -194,7 +199,7 @@ class Program:
             normal, as ``--start`` does), "world" or "direction" (z along ``direction``);
             threads: None for every core; weld: "unit" (the command line's default) or "global";
             unmatched: "keep" faces no rule takes, or "drop" them; max_faces: refuse a larger run
-            (FaceLimitError) before any work.
+            (FaceLimitError) before any work; None for no limit.
         """
         arguments = _run_arguments(generations, start, frame, direction, unmatched, threads, max_faces)
         arrays = _native.run(self._native, arguments, weld)
