@@ -250,7 +250,8 @@ PYBIND11_MODULE(_native, m) {
   using namespace anygeo::python;
   m.doc() = "anygeo's library API; use the package `anygeo`, which wraps it.";
 
-  py::register_exception<FaceLimitError>(m, "FaceLimitError", PyExc_ValueError);
+  py::register_exception<FaceLimitError>(m, "FaceLimitError", PyExc_ValueError).attr("__doc__") =
+      "A run whose last generation would hold more faces than its max_faces, refused before any work.";
 
   py::class_<Program>(m, "Program")
       .def_property_readonly("name", &Program::name)

@@ -51,11 +51,17 @@ set_tests_properties("Example.GrowWritesGenerationFourOfSubdivisionFortyThree" P
 
 # The Python module against the command line, a ctest per test class so that they run side by side.
 if(TARGET anygeo_python)
-  foreach(suite Meshes Figures Diagnostics Interruption)
+  foreach(suite Meshes Figures Diagnostics Interruption Package)
     add_test(NAME python.${suite}
              COMMAND ${Python_EXECUTABLE} -m unittest -v test_module.${suite}
              WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/python)
     set_tests_properties(python.${suite} PROPERTIES ENVIRONMENT
                          "PYTHONPATH=${PROJECT_BINARY_DIR}/python;ANYGEO_RUN=$<TARGET_FILE:anygeo-run>;PYTHONDONTWRITEBYTECODE=1")
   endforeach()
+  # The example a notebook would hold: a sweep of w1 plotted with matplotlib.
+  add_test(NAME python.example_sweep_weights
+           COMMAND ${Python_EXECUTABLE} ${PROJECT_SOURCE_DIR}/examples/python/sweep_weights.py
+                   ${CMAKE_CURRENT_BINARY_DIR}/sweep_weights.png)
+  set_tests_properties(python.example_sweep_weights PROPERTIES ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python"
+                       PASS_REGULAR_EXPRESSION "w1 = 0.80: 5752 faces.*total 1.0000.*wrote")
 endif()

@@ -281,5 +281,21 @@ class Interruption(unittest.TestCase):
         self.assertLess(time.monotonic() - began, 5.0)
 
 
+class Package(unittest.TestCase):
+    def test_the_type_stub_names_everything_the_native_module_has(self):
+        import ast
+        stub = ast.parse((ROOT / "python" / "anygeo" / "_native.pyi").read_text())
+        stubbed = {n.name for n in stub.body if isinstance(n, (ast.FunctionDef, ast.ClassDef))}
+        native = {n for n in dir(anygeo._native) if not n.startswith("_")}
+        self.assertEqual(stubbed, native)
+
+    def test_every_public_name_has_a_docstring(self):
+        for name in anygeo.__all__:
+            with self.subTest(name):
+                self.assertTrue(getattr(anygeo, name).__doc__, name)
+        for method in ("run", "stream", "count", "stats", "check", "disassemble"):
+            self.assertTrue(getattr(anygeo.Program, method).__doc__, method)
+
+
 if __name__ == "__main__":
     unittest.main()
