@@ -133,7 +133,7 @@ class Mesh:
     """
 
     def __init__(self, arrays: dict, rule_names: List[str], generation: int,
-                 program: Optional["Program"] = None, arguments=None):
+                 program: Optional["Program"] = None, arguments=None, weld: str = "unit"):
         self.positions: np.ndarray = arrays["positions"]
         self.face_sizes: np.ndarray = arrays["face_sizes"]
         self.face_corners: np.ndarray = arrays["face_corners"]
@@ -144,6 +144,7 @@ class Mesh:
         self.generation: int = generation
         self._program = program
         self._arguments = arguments
+        self._weld = weld
 
     def __len__(self) -> int:
         return len(self.face_sizes)
@@ -151,14 +152,14 @@ class Mesh:
     def __repr__(self) -> str:
         return f"<anygeo.Mesh generation {self.generation}: {len(self)} faces, {len(self.positions)} vertices>"
 
-    def save(self, path: Union[str, os.PathLike], weld: str = "unit", color_by: str = "size") -> str:
+    def save(self, path: Union[str, os.PathLike], weld: Optional[str] = None, color_by: str = "size") -> str:
         """Writes the run that made this mesh through the command line's writers, by the path's
         extension: .obj, .ply, .dxf, .glb, .svg or .png. The run is made again (the writers stream
         faces as they come), so the file is byte for byte what ``anygeo-run -o`` writes; the
         arrays are not read. Returns the writer's summary ("wrote g6.obj: ...")."""
         if self._program is None:
             raise ValueError("a chunk of a stream cannot be saved on its own: save the run (program.run(...).save)")
-        return _native.save(self._program._native, self._arguments, os.fspath(path), weld, color_by)
+        return _native.save(self._program._native, self._arguments, os.fspath(path), weld or self._weld, color_by)
 
     def _repr_png_(self) -> bytes:
         """The command line's PNG of this run, for Jupyter."""
@@ -203,7 +204,7 @@ class Program:
         """
         arguments = _run_arguments(generations, start, frame, direction, unmatched, threads, max_faces)
         arrays = _native.run(self._native, arguments, weld)
-        return Mesh(arrays, self.rule_names, int(generations), self, arguments)
+        return Mesh(arrays, self.rule_names, int(generations), self, arguments, weld)
 
     def stream(self, generations: int, chunk_faces: int = 1 << 20, start: Optional[StartMesh] = None,
                frame: str = "face", threads: Optional[int] = None, weld: str = "unit",
