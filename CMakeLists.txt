@@ -74,3 +74,8 @@ if(ANYGEO_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
+
+# The Blender add-on packs the Python module; it comes last so that its tests join the suite.
+if(TARGET anygeo_python)
+  add_subdirectory(blender)
+endif()

@@ -1,0 +1,77 @@
+"""The operators: subdivide the active mesh's selected faces, add the rule file's own start shape
+as a new object, and read the rule file's parameters again."""
+
+import time
+
+import bpy
+from mathutils import Matrix
+
+from . import result, selection, settings
+
+
+def _run(operator, context, start, frame, name, matrix_world):
+    """Runs the panel's rule file from `start` (world coordinates; None: the file's own start shape)
+    and adds the result as a new object; anything the module raises
+    (the file's errors with the CLI's file:line:col text, a face limit, a missing file) is reported."""
+    scene = context.scene
+    began = time.perf_counter()
+    try:
+        program = settings.compile_program(scene)
+        mesh = program.run(scene.anygeo.generations, start=start, frame=frame,
+                           max_faces=scene.anygeo.max_faces)
+    except Exception as error:  # the module's errors are the user's to read, never a traceback
+        operator.report({'ERROR'}, str(error) or type(error).__name__)
+        return {'CANCELLED'}
+    if context.mode != 'OBJECT':
+        bpy.ops.object.mode_set(mode='OBJECT')
+    obj = result.new_object(context, mesh, name, matrix_world, in_world=start is not None)
+    operator.report({'INFO'}, f"{obj.name}: {len(mesh):,} faces of generation {mesh.generation} "
+                              f"in {time.perf_counter() - began:.2f} s")
+    return {'FINISHED'}
+
+
+class ANYGEO_OT_subdivide(bpy.types.Operator):
+    """Subdivide the selected faces (all when none is) with the rule file, into a new object"""
+    bl_idname = "mesh.anygeo_subdivide"
+    bl_label = "Subdivide with anygeo"
+    bl_options = {'REGISTER', 'UNDO'}
+
+    @classmethod
+    def poll(cls, context):
+        obj = context.active_object
+        return obj is not None and obj.type == 'MESH'
+
+    def execute(self, context):
+        source = context.active_object
+        start = selection.start_shape(source)
+        if len(start[1]) == 0:
+            self.report({'ERROR'}, f"{source.name} has no faces")
+            return {'CANCELLED'}
+        return _run(self, context, start, context.scene.anygeo.frame.lower(), f"{source.name} anygeo",
+                    source.matrix_world.copy())
+
+
+class ANYGEO_OT_add(bpy.types.Operator):
+    """Add the rule file's own start shape, subdivided, at the 3D cursor"""
+    bl_idname = "mesh.anygeo_add"
+    bl_label = "anygeo"
+    bl_options = {'REGISTER', 'UNDO'}
+
+    def execute(self, context):
+        name = bpy.path.display_name_from_filepath(context.scene.anygeo.filepath) or "anygeo"
+        return _run(self, context, None, "face", name, Matrix.Translation(context.scene.cursor.location))
+
+
+class ANYGEO_OT_reload(bpy.types.Operator):
+    """Read the rule file again: its parameters, their ranges and its errors"""
+    bl_idname = "anygeo.reload"
+    bl_label = "Reload"
+
+    def execute(self, context):
+        try:
+            settings.read_params(context.scene)
+        except Exception as error:  # as in _run: a report, not a traceback
+            self.report({'ERROR'}, str(error) or type(error).__name__)
+            return {'CANCELLED'}
+        self.report({'INFO'}, f"{context.scene.anygeo.filepath}: {len(settings.param_keys())} parameters")
+        return {'FINISHED'}

@@ -1,0 +1,35 @@
+"""The 3D view's sidebar tab "anygeo" and the Add > Mesh entry."""
+
+import bpy
+
+from . import operators, settings
+
+
+class ANYGEO_PT_panel(bpy.types.Panel):
+    bl_label = "anygeo"
+    bl_space_type = 'VIEW_3D'
+    bl_region_type = 'UI'
+    bl_category = "anygeo"
+
+    def draw(self, context):
+        layout = self.layout
+        options = context.scene.anygeo
+        row = layout.row(align=True)
+        row.prop(options, "filepath", text="")
+        row.operator(operators.ANYGEO_OT_reload.bl_idname, text="", icon='FILE_REFRESH')
+        layout.prop(options, "generations")
+        keys = settings.param_keys()
+        if keys:
+            box = layout.box()
+            for key in keys:
+                box.prop(context.scene.anygeo_params, key)
+        elif options.filepath:
+            layout.label(text="Reload to read the file's parameters", icon='INFO')
+        layout.prop(options, "frame", expand=True)
+        layout.prop(options, "max_faces")
+        layout.operator(operators.ANYGEO_OT_subdivide.bl_idname, icon='MOD_SUBSURF')
+        layout.operator(operators.ANYGEO_OT_add.bl_idname, text="Add start shape", icon='ADD')
+
+
+def add_menu_entry(self, context):
+    self.layout.operator(operators.ANYGEO_OT_add.bl_idname, icon='MOD_SUBSURF')
