@@ -10,6 +10,7 @@ import sys
 
 import addon_utils
 import bpy
+from mathutils import Vector
 
 addon_folder, out = sys.argv[sys.argv.index("--") + 1:]
 sys.path.insert(0, os.path.abspath(addon_folder))
@@ -19,7 +20,7 @@ scene = bpy.context.scene
 for obj in list(bpy.data.objects):
     if obj.type == 'MESH':
         bpy.data.objects.remove(obj)
-bpy.ops.mesh.primitive_monkey_add(rotation=(0, 0, math.radians(-25)))
+bpy.ops.mesh.primitive_monkey_add(rotation=(0, 0, math.radians(20)))
 head = bpy.context.active_object
 scene.anygeo.filepath = os.path.abspath("rules/q12_t9_p2_o10.rules")
 scene.anygeo.generations = 3
@@ -27,9 +28,9 @@ assert bpy.ops.mesh.anygeo_subdivide() == {'FINISHED'}
 head.hide_render = True
 
 camera = scene.camera
-camera.location = (0.9, -4.6, 1.2)
-camera.rotation_euler = (math.radians(77), 0, math.radians(11))
-camera.data.lens = 60
+camera.location = (2.4, -6.4, 1.6)
+camera.rotation_euler = (Vector((0, 0, 0.05)) - camera.location).to_track_quat('-Z', 'Y').to_euler()
+camera.data.lens = 70
 scene.render.engine = 'BLENDER_WORKBENCH'
 shading = scene.display.shading
 shading.light = 'STUDIO'
