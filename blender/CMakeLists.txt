@@ -1,6 +1,7 @@
 # The Blender add-on, ready to install: build/blender/anygeo_blender/ (its files and a copy of the
 # Python package, which it loads from beside itself) and the same folder as anygeo_blender.zip.
 file(GLOB addon_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/anygeo_blender/*.py")
+file(GLOB package_sources CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/python/anygeo/*")
 set(addon_dir "${CMAKE_CURRENT_BINARY_DIR}/anygeo_blender")
 set(addon_zip "${CMAKE_CURRENT_BINARY_DIR}/anygeo_blender.zip")
 set(package_dir "$<TARGET_FILE_DIR:anygeo_python>")
@@ -13,7 +14,7 @@ add_custom_command(OUTPUT "${addon_zip}"
   COMMAND "${CMAKE_COMMAND}" -E rm -rf "${addon_dir}/anygeo/__pycache__"
   COMMAND "${CMAKE_COMMAND}" -E tar cf "${addon_zip}" --format=zip anygeo_blender
   WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}"
-  DEPENDS ${addon_sources} anygeo_python
+  DEPENDS ${addon_sources} ${package_sources} anygeo_python
   COMMENT "Assembling the Blender add-on")
 add_custom_target(anygeo_blender ALL DEPENDS "${addon_zip}")
 

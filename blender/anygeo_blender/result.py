@@ -35,7 +35,7 @@ def new_object(context, result, name, matrix_world, in_world):
     mesh.polygons.add(len(sizes))
     mesh.polygons.foreach_set("loop_start", np.asarray(result.face_starts, dtype=np.int32))
     # Blender 3.4 stores each face's size; later versions derive it from the next face's start.
-    if not mesh.polygons.bl_rna.properties["loop_total"].is_readonly:
+    if not bpy.types.MeshPolygon.bl_rna.properties["loop_total"].is_readonly:
         mesh.polygons.foreach_set("loop_total", sizes.astype(np.int32))
     mesh.update(calc_edges=True)
 

@@ -2,7 +2,7 @@
 and one property per `param` of the file, made when the file is read (Blender's properties are
 declared on a class, so each file gets a class of its own with its parameters' ranges)."""
 
-import math
+import os
 
 import bpy
 
@@ -14,19 +14,24 @@ _params_class = None
 
 
 def rule_path(scene):
-    return bpy.path.abspath(scene.anygeo.filepath)
+    if not scene.anygeo.filepath:
+        raise FileNotFoundError("no rule file: choose one in the 3D view's sidebar, tab anygeo")
+    path = bpy.path.abspath(scene.anygeo.filepath)
+    if not os.path.isfile(path):
+        raise FileNotFoundError(f"{path}: no such file")
+    return path
 
 
 def compile_program(scene):
     """The rule file compiled with the panel's parameter values; raises what anygeo.compile raises."""
     anygeo = module.load()
     path = rule_path(scene)
-    program = anygeo.compile(path)
+    program = anygeo.compile_file(path)
     file_values = {p.name: p.value for p in program.params}
     # Only the parameters the user changed, so that those computed from them follow as with -D.
     defines = {name: value for name, value in param_values(scene).items()
                if name in file_values and value != file_values[name]}
-    return anygeo.compile(path, defines=defines) if defines else program
+    return anygeo.compile_file(path, defines) if defines else program
 
 
 def param_values(scene):
@@ -40,31 +45,40 @@ def param_keys():
     return list(_params_class.__annotations__) if _params_class else []
 
 
-def _float_property(param, previous):
-    limits = {}
-    if param.min is not None and math.isfinite(param.min):
-        limits["min"] = param.min
-    if param.max is not None and math.isfinite(param.max):
-        limits["max"] = param.max
-    value = previous if previous is not None else param.value
-    if not limits.get("min", value) <= value <= limits.get("max", value):
-        value = param.value
-    return bpy.props.FloatProperty(name=param.name, default=value, precision=3, step=1,
-                                   description=f"param {param.name} (the file's value: {param.default:g})",
-                                   **limits)
+def _float_property(param):
+    # The default is the file's value, so that Blender's "Reset to Default" goes back to it.
+    return bpy.props.FloatProperty(name=param.name, default=param.value, min=param.min, max=param.max,
+                                   precision=3, step=1,
+                                   description=f"param {param.name} (the file's value: {param.default:g})")
+
+
+def _kept_values(scene, path):
+    """The values to keep from before a reload: those the user moved off the file's value, if the
+    file is the same (all the stored ones after opening a .blend, whose file values are unknown)."""
+    stored = scene.get("anygeo_params")
+    if stored is None or scene.anygeo.params_file != path:
+        return {}
+    file_values = {key: _params_class.bl_rna.properties[key].default for key in param_keys()}
+    return {key: stored[key] for key in stored.keys() if stored[key] != file_values.get(key)}
 
 
 def read_params(scene):
     """Makes the properties of the rule file's parameters, keeping values the user set that are still
-    in range. Raises what anygeo.compile raises, leaving the old properties."""
+    in range. Raises what anygeo.compile_file raises, leaving the old properties."""
     global _params_class
-    params = module.load().compile(rule_path(scene)).params
-    previous = param_values(scene)
-    annotations = {_PREFIX + p.name: _float_property(p, previous.get(p.name)) for p in params}
+    path = rule_path(scene)
+    params = module.load().compile_file(path).params
+    kept = _kept_values(scene, path)
     forget_params()
+    annotations = {_PREFIX + p.name: _float_property(p) for p in params}
     _params_class = type("ANYGEO_PG_params", (bpy.types.PropertyGroup,), {"__annotations__": annotations})
     bpy.utils.register_class(_params_class)
     bpy.types.Scene.anygeo_params = bpy.props.PointerProperty(type=_params_class)
+    values = scene.anygeo_params
+    for p in params:
+        value = kept.get(_PREFIX + p.name)
+        setattr(values, _PREFIX + p.name, value if value is not None and p.min <= value <= p.max else p.value)
+    scene.anygeo.params_file = path
 
 
 def forget_params():
@@ -103,5 +117,7 @@ class ANYGEO_PG_settings(bpy.types.PropertyGroup):
         name="Frame", default='FACE',
         items=[('FACE', "Face", "each selected face in its own frame, relief along its normal"),
                ('WORLD', "World", "world coordinates, relief along z for every face")])
+    # The file the parameters' values belong to.
+    params_file: bpy.props.StringProperty(options={'HIDDEN'})
     max_faces: bpy.props.IntProperty(name="Face limit", default=5_000_000, min=1,
                                      description="refuse runs that would make more faces, before any work")
