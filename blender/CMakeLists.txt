@@ -31,7 +31,7 @@ endif()
 foreach(check SubdividesTheWholeMonkeyAsAnygeoRunStartDoes
               SubdividesTheFacesSelectedInEditModeWithThePanelsParameterAndFrame
               AddsTheRuleFilesOwnStartShapeFromAddMesh
-              HasAPropertyPerParameterWithItsRange
+              HasAPropertyPerParameterWithItsRangeWhoseChangesRunAsDefines
               ReportsARuleFilesErrorWithTheClisText)
   set(scratch "${CMAKE_CURRENT_BINARY_DIR}/tests/${check}")
   add_test(NAME "BlenderAddon.${check}"

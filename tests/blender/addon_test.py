@@ -208,15 +208,41 @@ def adds_the_rule_files_own_start_shape_from_add_mesh(ctx):
     assert_same_mesh(added, ctx.cli_mesh(SUB43, "-g", "3"), 3, rule_names(ctx, SUB43))
 
 
-def has_a_property_per_parameter_with_its_range(ctx):
-    settings(ctx, SUB43, 1)
-    params = anygeo().compile(os.path.join(ctx.source, SUB43)).params
-    properties = bpy.context.scene.anygeo_params.bl_rna.properties
+def has_a_property_per_parameter_with_its_range_whose_changes_run_as_defines(ctx):
+    # A declared range, a default one, and a parameter computed from another; Q12 alone, so the
+    # monkey's triangles stay start faces.
+    ranged = ctx.path("ranged.rules")
+    with open(ranged, "w") as f:
+        f.write("param w1 = 0.6 in 0.25 .. 0.75\nparam w2 = w1 / 2\n"
+                f'import Q12 from "{ctx.source}/rules/lib/q12.rules" (w1 = w1, w2 = w2)\n')
+    head = monkey()
+    write_obj(head, ctx.path("monkey.obj"), range(len(head.data.polygons)))
+    settings(ctx, ranged, 1)
+    values = bpy.context.scene.anygeo_params
+    properties = values.bl_rna.properties
+    params = anygeo().compile_file(ranged).params
+    assert [p.name for p in params] == ["w1", "w2"]
     for param in params:
         prop = properties["p_" + param.name]
-        assert prop.default == np.float32(param.value), (param.name, prop.default)
+        assert getattr(values, "p_" + param.name) == prop.default == np.float32(param.value), param.name
         assert (prop.hard_min, prop.hard_max) == (np.float32(param.min), np.float32(param.max)), param.name
+    assert (properties["p_w1"].hard_min, properties["p_w1"].hard_max) == (0.25, 0.75)
+    values.p_w1 = 0.9
+    assert values.p_w1 == 0.75, "a slider goes past its range"
+
+    # Only the moved parameter is passed, so that w2 follows it as with -D.
+    values.p_w1 = 0.5
+    assert bpy.ops.mesh.anygeo_subdivide() == {'FINISHED'}
+    cli = ctx.cli_mesh(ranged, "-g", "1", "--start", ctx.path("monkey.obj"), "-D", "w1=0.5")
+    assert (cli["rule"] == -1).any() and (cli["rule"] == 0).any()
+    assert_same_mesh(bpy.context.active_object, cli, 1, ["Q12"])
+    assert bpy.context.active_object.data.materials[1].name == "anygeo start shape"
+
+    # A reload keeps the moved value; another file brings its own.
     assert bpy.ops.anygeo.reload() == {'FINISHED'}
+    assert (bpy.context.scene.anygeo_params.p_w1, bpy.context.scene.anygeo_params.p_w2) == (0.5, np.float32(0.3))
+    settings(ctx, SUB43, 1)
+    assert bpy.context.scene.anygeo_params.p_w1 == np.float32(0.66)
 
 
 def reports_a_rule_files_error_with_the_clis_text(ctx):
@@ -241,7 +267,7 @@ def reports_a_rule_files_error_with_the_clis_text(ctx):
 CHECKS = {"".join(word.capitalize() for word in f.__name__.split("_")): f for f in (subdivides_the_whole_monkey_as_anygeo_run_start_does,
                                   subdivides_the_faces_selected_in_edit_mode_with_the_panels_parameter_and_frame,
                                   adds_the_rule_files_own_start_shape_from_add_mesh,
-                                  has_a_property_per_parameter_with_its_range,
+                                  has_a_property_per_parameter_with_its_range_whose_changes_run_as_defines,
                                   reports_a_rule_files_error_with_the_clis_text)}
 
 
