@@ -7,7 +7,7 @@ bl_info = {
     "author": "anygeo",
     "version": (0, 1, 0),
     "blender": (3, 4, 0),
-    "location": "View3D > Sidebar > anygeo, and Add > Mesh > anygeo",
+    "location": "View3D > Sidebar > anygeo; Add > Mesh > anygeo; Edit Mode > Face",
     "category": "Add Mesh",
 }
 
@@ -24,11 +24,13 @@ def register():
         bpy.utils.register_class(cls)
     bpy.types.Scene.anygeo = bpy.props.PointerProperty(type=settings.ANYGEO_PG_settings)
     bpy.types.VIEW3D_MT_mesh_add.append(panel.add_menu_entry)
+    bpy.types.VIEW3D_MT_edit_mesh_faces.append(panel.face_menu_entry)
     bpy.app.handlers.load_post.append(settings.params_after_load)
 
 
 def unregister():
     bpy.app.handlers.load_post.remove(settings.params_after_load)
+    bpy.types.VIEW3D_MT_edit_mesh_faces.remove(panel.face_menu_entry)
     bpy.types.VIEW3D_MT_mesh_add.remove(panel.add_menu_entry)
     settings.forget_params()
     del bpy.types.Scene.anygeo

@@ -1,4 +1,4 @@
-"""The 3D view's sidebar tab "anygeo" and the Add > Mesh entry."""
+"""The 3D view's sidebar tab "anygeo", the Add > Mesh entry and the edit mode's Face menu entry."""
 
 import bpy
 
@@ -33,3 +33,7 @@ class ANYGEO_PT_panel(bpy.types.Panel):
 
 def add_menu_entry(self, context):
     self.layout.operator(operators.ANYGEO_OT_add.bl_idname, icon='MOD_SUBSURF')
+
+
+def face_menu_entry(self, context):
+    self.layout.operator(operators.ANYGEO_OT_subdivide.bl_idname, icon='MOD_SUBSURF')
