@@ -37,7 +37,7 @@ foreach(check SubdividesTheWholeMonkeyAsAnygeoRunStartDoes
               SubdividesTheFacesSelectedInEditModeWithThePanelsParameterAndFrame
               AddsTheRuleFilesOwnStartShapeFromAddMesh
               HasAPropertyPerParameterWithItsRangeWhoseChangesRunAsDefines
-              ReportsARuleFilesErrorWithTheClisText)
+              ReportsARuleFilesErrorWithTheClisTextAndARunPastTheFaceLimit)
   set(scratch "${CMAKE_CURRENT_BINARY_DIR}/tests/${check}")
   add_test(NAME "BlenderAddon.${check}"
            COMMAND "${BLENDER}" -b --factory-startup --python-exit-code 1

@@ -9,19 +9,24 @@ from mathutils import Matrix
 from . import result, selection, settings
 
 
+def _refuse(operator, error):
+    """A report, never a traceback: what the module raises (the file's errors with the CLI's
+    file:line:col text, a face limit, a missing file) is the user's to read."""
+    operator.report({'ERROR'}, str(error) or type(error).__name__)
+    return {'CANCELLED'}
+
+
 def _run(operator, context, start, frame, name, matrix_world):
     """Runs the panel's rule file from `start` (world coordinates; None: the file's own start shape)
-    and adds the result as a new object; anything the module raises
-    (the file's errors with the CLI's file:line:col text, a face limit, a missing file) is reported."""
+    and adds the result as a new object."""
     scene = context.scene
     began = time.perf_counter()
     try:
         program = settings.compile_program(scene)
         mesh = program.run(scene.anygeo.generations, start=start, frame=frame,
                            max_faces=scene.anygeo.max_faces)
-    except Exception as error:  # the module's errors are the user's to read, never a traceback
-        operator.report({'ERROR'}, str(error) or type(error).__name__)
-        return {'CANCELLED'}
+    except Exception as error:
+        return _refuse(operator, error)
     if context.mode != 'OBJECT':
         bpy.ops.object.mode_set(mode='OBJECT')
     obj = result.new_object(context, mesh, name, matrix_world, in_world=start is not None)
@@ -70,8 +75,7 @@ class ANYGEO_OT_reload(bpy.types.Operator):
     def execute(self, context):
         try:
             settings.read_params(context.scene)
-        except Exception as error:  # as in _run: a report, not a traceback
-            self.report({'ERROR'}, str(error) or type(error).__name__)
-            return {'CANCELLED'}
+        except Exception as error:
+            return _refuse(self, error)
         self.report({'INFO'}, f"{context.scene.anygeo.filepath}: {len(settings.param_keys())} parameters")
         return {'FINISHED'}

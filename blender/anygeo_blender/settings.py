@@ -23,7 +23,7 @@ def rule_path(scene):
 
 
 def compile_program(scene):
-    """The rule file compiled with the panel's parameter values; raises what anygeo.compile raises."""
+    """The rule file compiled with the panel's parameter values; raises what anygeo.compile_file raises."""
     anygeo = module.load()
     path = rule_path(scene)
     program = anygeo.compile_file(path)

@@ -245,7 +245,7 @@ def has_a_property_per_parameter_with_its_range_whose_changes_run_as_defines(ctx
     assert bpy.context.scene.anygeo_params.p_w1 == np.float32(0.66)
 
 
-def reports_a_rule_files_error_with_the_clis_text(ctx):
+def reports_a_rule_files_error_with_the_clis_text_and_a_run_past_the_face_limit(ctx):
     bad = ctx.path("bad.rules")
     with open(bad, "w") as f:
         f.write("param w = 0.5\nrule Q { node A = lerp(P0, P1, w) face (P0 A P3) }\n")
@@ -263,12 +263,22 @@ def reports_a_rule_files_error_with_the_clis_text(ctx):
         assert report == "Error: " + expected, f"{operator.idname()} reported:\n{report}\nanygeo-run printed:\n{expected}"
         assert len(bpy.data.objects) == objects, "a failed run added an object"
 
+    # A run past the panel's face limit is refused before any work, also as a report.
+    settings(ctx, SUB43, 7)
+    bpy.context.scene.anygeo.max_faces = 1000
+    try:
+        bpy.ops.mesh.anygeo_add()
+    except RuntimeError as error:
+        assert str(error).strip() == "Error: generation 7 has 190,696 faces, more than the limit of 1,000", str(error)
+    else:
+        raise AssertionError("a run past the face limit went ahead")
+
 
 CHECKS = {"".join(word.capitalize() for word in f.__name__.split("_")): f for f in (subdivides_the_whole_monkey_as_anygeo_run_start_does,
                                   subdivides_the_faces_selected_in_edit_mode_with_the_panels_parameter_and_frame,
                                   adds_the_rule_files_own_start_shape_from_add_mesh,
                                   has_a_property_per_parameter_with_its_range_whose_changes_run_as_defines,
-                                  reports_a_rule_files_error_with_the_clis_text)}
+                                  reports_a_rule_files_error_with_the_clis_text_and_a_run_past_the_face_limit)}
 
 
 def main():
