@@ -11,6 +11,7 @@ import os
 import subprocess
 import sys
 import traceback
+import types
 
 import addon_utils
 import bmesh
@@ -136,6 +137,39 @@ def write_obj(obj, path, faces):
             f.write("f " + " ".join(str(number[v]) for v in polygon) + "\n")
 
 
+class Layout:
+    """Stands in for a panel's layout without a window: records what is drawn, and checks that every
+    property and operator drawn exists."""
+
+    def __init__(self, drawn):
+        self.drawn = drawn
+
+    def row(self, **_):
+        return self
+
+    box = column = row
+
+    def prop(self, data, key, **_):
+        assert key in data.bl_rna.properties, key
+        self.drawn.append(("prop", key))
+
+    def operator(self, idname, **_):
+        category, name = idname.split(".")
+        assert hasattr(getattr(bpy.ops, category), name), idname
+        self.drawn.append(("operator", idname))
+
+    def label(self, **_):
+        self.drawn.append(("label", None))
+
+
+def draw_panel():
+    """What the sidebar panel draws now."""
+    drawn = []
+    panel = types.SimpleNamespace(layout=Layout(drawn))
+    bpy.types.ANYGEO_PT_panel.draw(panel, bpy.context)
+    return drawn
+
+
 def settings(ctx, rule_file, generations, frame='FACE'):
     options = bpy.context.scene.anygeo
     options.filepath = os.path.join(ctx.source, rule_file)
@@ -229,6 +263,11 @@ def has_a_property_per_parameter_with_its_range_whose_changes_run_as_defines(ctx
     assert (properties["p_w1"].hard_min, properties["p_w1"].hard_max) == (0.25, 0.75)
     values.p_w1 = 0.9
     assert values.p_w1 == 0.75, "a slider goes past its range"
+    drawn = draw_panel()
+    for item in (("prop", "filepath"), ("prop", "generations"), ("prop", "p_w1"), ("prop", "p_w2"),
+                 ("prop", "frame"), ("operator", "anygeo.reload"), ("operator", "mesh.anygeo_subdivide"),
+                 ("operator", "mesh.anygeo_add")):
+        assert item in drawn, (item, drawn)
 
     # Only the moved parameter is passed, so that w2 follows it as with -D.
     values.p_w1 = 0.5
