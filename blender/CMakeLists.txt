@@ -34,6 +34,7 @@ endif()
 # Each check in a Blender of its own, installing the zip into a user scripts folder of its own.
 # The names are the test script's functions, in CamelCase.
 foreach(check SubdividesTheWholeMonkeyAsAnygeoRunStartDoes
+              SubdividesAMovedTurnedAndScaledObjectInWorldCoordinates
               SubdividesTheFacesSelectedInEditModeWithThePanelsParameterAndFrame
               AddsTheRuleFilesOwnStartShapeFromAddMesh
               HasAPropertyPerParameterWithItsRangeWhoseChangesRunAsDefines

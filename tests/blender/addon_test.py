@@ -212,6 +212,30 @@ def subdivides_the_whole_monkey_as_anygeo_run_start_does(ctx):
         assert {'REGISTER', 'UNDO'} <= operator.bl_options, operator.bl_options
 
 
+def subdivides_a_moved_turned_and_scaled_object_in_world_coordinates(ctx):
+    head = monkey()
+    head.location, head.rotation_euler, head.scale = (3, -1, 2), (0.3, 0.2, 1.1), (2, 1, 0.5)
+    bpy.context.view_layer.update()
+    matrix = np.array(head.matrix_world, dtype=np.float64)
+    local = np.array([v.co for v in head.data.vertices], dtype=np.float64)
+    world = (local @ matrix[:3, :3].T + matrix[:3, 3]).astype(np.float32)
+    with open(ctx.path("world.obj"), "w") as f:
+        f.writelines("v {!r} {!r} {!r}\n".format(*map(float, v)) for v in world)
+        f.writelines("f " + " ".join(str(v + 1) for v in p.vertices) + "\n" for p in head.data.polygons)
+    settings(ctx, SUB43, 2)
+    assert bpy.ops.mesh.anygeo_subdivide() == {'FINISHED'}
+    result = bpy.context.active_object
+    assert np.allclose(np.array(result.matrix_world), matrix), "the result is not where the object is"
+    # The result lies where the CLI puts the faces in world coordinates, as the object's own
+    # coordinates of the same points (so not bit for bit: one transform there and back).
+    cli = ctx.cli_mesh(SUB43, "-g", "2", "--start", ctx.path("world.obj"))
+    got = blender_mesh(result)
+    placed = got["positions"].astype(np.float64) @ matrix[:3, :3].T + matrix[:3, 3]
+    assert np.allclose(placed, cli["positions"], rtol=0, atol=1e-5), np.abs(placed - cli["positions"]).max()
+    assert all(np.array_equal(a, b) for a, b in zip(got["faces"], cli["faces"])), "faces differ"
+    assert np.array_equal(got["rule"], cli["rule"]) and np.array_equal(got["root"], cli["root"])
+
+
 def subdivides_the_faces_selected_in_edit_mode_with_the_panels_parameter_and_frame(ctx):
     head = monkey()
     chosen = list(range(0, len(head.data.polygons), 3))
@@ -314,6 +338,7 @@ def reports_a_rule_files_error_with_the_clis_text_and_a_run_past_the_face_limit(
 
 
 CHECKS = {"".join(word.capitalize() for word in f.__name__.split("_")): f for f in (subdivides_the_whole_monkey_as_anygeo_run_start_does,
+                                  subdivides_a_moved_turned_and_scaled_object_in_world_coordinates,
                                   subdivides_the_faces_selected_in_edit_mode_with_the_panels_parameter_and_frame,
                                   adds_the_rule_files_own_start_shape_from_add_mesh,
                                   has_a_property_per_parameter_with_its_range_whose_changes_run_as_defines,
