@@ -26,11 +26,6 @@ if(NOT BLENDER)
   message(STATUS "blender not found: the Blender add-on's tests are skipped (scripts/setup installs it)")
   return()
 endif()
-# Blender's own executable has no sanitizer runtime, so it cannot load a sanitized module.
-if(CMAKE_CXX_FLAGS MATCHES "-fsanitize")
-  message(STATUS "a sanitizer build: the Blender add-on's tests run in the normal build only")
-  return()
-endif()
 # Each check in a Blender of its own, installing the zip into a user scripts folder of its own.
 # The names are the test script's functions, in CamelCase.
 foreach(check SubdividesTheWholeMonkeyAsAnygeoRunStartDoes
