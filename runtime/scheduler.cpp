@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <map>
 #include <mutex>
+#include <stdexcept>
 
 #include "runtime/face_counts.hpp"
 #include "runtime/face_geometry.hpp"
@@ -28,6 +29,14 @@ tbb::task_arena& arena_for(int threads) {
   if (!arena) arena = std::make_unique<tbb::task_arena>(threads);
   return *arena;
 }
+
+// Where the generator's output goes on its way to units of other parts.
+class DiscardSink final : public Sink {
+ public:
+  void consume(int, const FaceBatch&, std::size_t, std::size_t) override {}
+  std::unique_ptr<Sink> fork() override { return std::make_unique<DiscardSink>(); }
+  void join(Sink&) override {}
+};
 
 }  // namespace
 
@@ -61,6 +70,8 @@ Scheduler::Scheduler(const Subdivision& subdivision, ExpanderFactory make_expand
       break;
     }
   unit_generation_ = std::max(0, options.generations - stage_depth_);
+  slice_ = slice_of(options.part,
+                    static_cast<std::uint64_t>(predict_counts(subdivision, unit_generation_, options.unmatched).back().faces));
   generator_ = std::make_unique<StageRunner>(subdivision, make_expander_(), options.unmatched, options.generations);
 }
 
@@ -78,9 +89,20 @@ static LooseFace face_at(const FaceBatch& batch, std::size_t lane) {
   return face;
 }
 
+// The next unit of the part's slice; units before it are walked past, their output discarded.
+bool Scheduler::next_unit(LooseFace& unit, Sink& prefix) {
+  DiscardSink discard;
+  for (; walked_ < slice_.begin; ++walked_)
+    if (!walk(unit, discard)) return false;
+  if (walked_ == slice_.end && slice_.end < slice_.total) return false;
+  if (!walk(unit, prefix)) return false;
+  ++walked_;
+  return true;
+}
+
 // Walks the stages above the unit generation depth-first, expanding each face into the next
 // boundary's level, until it reaches a face of the unit generation.
-bool Scheduler::next_unit(LooseFace& unit, Sink& prefix) {
+bool Scheduler::walk(LooseFace& unit, Sink& prefix) {
   while (depth_ > 0) {
     Frame& top = *frames_[depth_ - 1];
     while (top.size <= kMaxFaceSize && top.lane >= top.level[top.size].count()) {
@@ -227,6 +249,7 @@ bool Scheduler::run(Sink& sink, const std::function<void(std::uint64_t)>& progre
   root.size = kMinFaceSize;
   root.lane = 0;
   depth_ = 1;
+  walked_ = 0;
 
   const int threads = options_.threads > 0 ? options_.threads : tbb::this_task_arena::max_concurrency();
   // Asked for more threads than cores (tests of determinism do), TBB needs leave to oversubscribe.

@@ -8,6 +8,11 @@
 // units, a task's worth at a time, to a oneTBB pipeline; the tasks run in parallel and their
 // results are joined in unit order. Every generation's faces thus reach the sink in one order,
 // fixed by the rules alone.
+//
+// A run split across machines (RunOptions::part) does the K-th of N contiguous slices of the
+// units, numbered in that order. The generator still walks every stage above (a few thousandths of
+// the work), and what it makes on the way to a unit goes with that unit's part (what it makes after
+// the last unit, with the last part): every face of every generation is in exactly one part.
 #pragma once
 
 #include <atomic>
@@ -19,6 +24,7 @@
 
 #include "program/bytecode.hpp"
 #include "runtime/expander.hpp"
+#include "runtime/run_part.hpp"
 #include "runtime/sink.hpp"
 #include "runtime/stage_runner.hpp"
 
@@ -38,6 +44,7 @@ struct RunOptions {
   int units_per_task = 1;  // how many units one pipeline task expands
   // Read between units: once set, no new unit starts, and the run ends within a task's time.
   const std::atomic<bool>* cancel = nullptr;
+  RunPart part{};  // the whole run
 };
 
 using ExpanderFactory = std::function<std::unique_ptr<Expander>()>;
@@ -52,6 +59,8 @@ class Scheduler {
   bool run(Sink& sink, const std::function<void(std::uint64_t)>& progress = {});
 
   int stage_depth() const { return stage_depth_; }
+  // The units of this run's part, of all the run's units (the faces of the unit generation).
+  const PartSlice& slice() const { return slice_; }
   // Seconds of work (summed over threads) spent making each generation.
   std::vector<double> seconds_per_generation() const;
 
@@ -60,6 +69,7 @@ class Scheduler {
   struct Task;
   class Pipeline;
   bool next_unit(LooseFace& unit, Sink& prefix);
+  bool walk(LooseFace& unit, Sink& prefix);
   StageRunner* take_worker();
   int next_boundary(int generation) const;
 
@@ -68,6 +78,8 @@ class Scheduler {
   RunOptions options_;
   int stage_depth_ = 1;
   int unit_generation_ = 0;
+  PartSlice slice_;
+  std::uint64_t walked_ = 0;  // units the generator has reached in this run
   std::unique_ptr<StageRunner> generator_;
   std::vector<std::unique_ptr<Frame>> frames_;
   std::size_t depth_ = 0;  // frames in use
