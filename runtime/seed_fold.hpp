@@ -48,6 +48,12 @@ inline void add(SeedFold<false>& min, SeedFold<true>& max, const float* v, std::
 template <bool Max>
 class SeedFold {
  public:
+  // What the fold is as a function of m, exactly: a part of a split run records it in its manifest.
+  enum class Kind { identity, monotone, constant };
+  SeedFold() = default;
+  SeedFold(Kind kind, float value) : kind_(kind), value_(value) {}
+  Kind kind() const { return kind_; }
+  float value() const { return value_; }
   // This fold followed by `later`.
   void append(const SeedFold& later) {
     if (later.kind_ == Kind::identity) return;
@@ -67,7 +73,6 @@ class SeedFold {
   }
 
  private:
-  enum class Kind { identity, monotone, constant };
   static float pick(float a, float b) { return Max ? seed_max(a, b) : seed_min(a, b); }
   // The fold of a block with a NaN: a constant, from the values after its last NaN.
   void after_nan(const float* v, std::size_t n) {

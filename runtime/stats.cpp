@@ -3,10 +3,48 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <stdexcept>
 
 #include "runtime/face_measures.hpp"
 
 namespace anygeo {
+
+void StatsFolds::append(const StatsFolds& later) {
+  min_area.append(later.min_area);
+  max_area.append(later.max_area);
+  min_perimeter.append(later.min_perimeter);
+  max_perimeter.append(later.max_perimeter);
+  min_jaggedness.append(later.min_jaggedness);
+  max_jaggedness.append(later.max_jaggedness);
+}
+
+// The figures of the folds: the seed starts its minima at 100000 and its maxima at -100000.
+static void read_extremes(GenerationStats& s) {
+  s.min_area = s.folds.min_area.result(100000);
+  s.max_area = s.folds.max_area.result(-100000);
+  s.min_perimeter = s.folds.min_perimeter.result(100000);
+  s.max_perimeter = s.folds.max_perimeter.result(-100000);
+  s.min_jaggedness = s.folds.min_jaggedness.result(100000);
+  s.max_jaggedness = s.folds.max_jaggedness.result(-100000);
+}
+
+// allNodes is a sum over the faces of the generations before, so the parts' add up to the run's.
+void append_stats(std::vector<GenerationStats>& earlier, const std::vector<GenerationStats>& later) {
+  if (earlier.size() != later.size()) throw std::invalid_argument("statistics of different generations");
+  for (std::size_t g = 0; g < earlier.size(); ++g) {
+    GenerationStats& s = earlier[g];
+    const GenerationStats& t = later[g];
+    for (int size = 0; size <= kMaxFaceSize; ++size) s.faces_by_size[size] += t.faces_by_size[size];
+    s.faces += t.faces;
+    s.corners += t.corners;
+    s.all_nodes += t.all_nodes;
+    s.seconds += t.seconds;
+    s.non_finite += t.non_finite;
+    for (std::size_t m = 0; m < s.non_finite_by_maker.size(); ++m) s.non_finite_by_maker[m] += t.non_finite_by_maker[m];
+    s.folds.append(t.folds);
+    read_extremes(s);
+  }
+}
 
 std::uint64_t nodes_created(const Subdivision& subdivision, int size, Unmatched unmatched) {
   if (const RuleProgram* rule = subdivision.rule(size)) return rule->nodes_per_application;
@@ -37,9 +75,9 @@ void StatsSink::consume(int generation, const FaceBatch& batch, std::size_t begi
           ++r.non_finite_by_maker[maker == kStartShape ? kMaxFaceSize + 1 : maker];
         }
     if (!measure_geometry_) continue;
-    add(r.min_area, r.max_area, area_.data(), n);
-    add(r.min_perimeter, r.max_perimeter, perimeter_.data(), n);
-    add(r.min_jaggedness, r.max_jaggedness, jaggedness_.data(), n);
+    add(r.folds.min_area, r.folds.max_area, area_.data(), n);
+    add(r.folds.min_perimeter, r.folds.max_perimeter, perimeter_.data(), n);
+    add(r.folds.min_jaggedness, r.folds.max_jaggedness, jaggedness_.data(), n);
   }
 }
 
@@ -55,12 +93,7 @@ void StatsSink::join(Sink& sink) {
     Reduction& p = part.generations_[g];
     for (int size = 0; size <= kMaxFaceSize; ++size) r.faces_by_size[size] += p.faces_by_size[size];
     for (std::size_t m = 0; m < r.non_finite_by_maker.size(); ++m) r.non_finite_by_maker[m] += p.non_finite_by_maker[m];
-    r.min_area.append(p.min_area);
-    r.max_area.append(p.max_area);
-    r.min_perimeter.append(p.min_perimeter);
-    r.max_perimeter.append(p.max_perimeter);
-    r.min_jaggedness.append(p.min_jaggedness);
-    r.max_jaggedness.append(p.max_jaggedness);
+    r.folds.append(p.folds);
     p = Reduction{};
   }
 }
@@ -85,13 +118,8 @@ std::vector<GenerationStats> StatsSink::results(const std::vector<double>& secon
     s.all_nodes = nodes;
     s.non_finite_by_maker = r.non_finite_by_maker;
     for (std::uint64_t n : r.non_finite_by_maker) s.non_finite += n;
-    // The seed starts its minima at 100000 and its maxima at -100000.
-    s.min_area = r.min_area.result(100000);
-    s.max_area = r.max_area.result(-100000);
-    s.min_perimeter = r.min_perimeter.result(100000);
-    s.max_perimeter = r.max_perimeter.result(-100000);
-    s.min_jaggedness = r.min_jaggedness.result(100000);
-    s.max_jaggedness = r.max_jaggedness.result(-100000);
+    s.folds = r.folds;
+    read_extremes(s);
     s.seconds = g < seconds_per_generation.size() ? seconds_per_generation[g] : 0.0;
   }
   return out;

@@ -14,6 +14,15 @@
 
 namespace anygeo {
 
+// The six running extremes as folds, from which the figures below are read: what parts of a run
+// split across machines combine by, exactly.
+struct StatsFolds {
+  SeedFold<false> min_area, min_perimeter, min_jaggedness;
+  SeedFold<true> max_area, max_perimeter, max_jaggedness;
+  // This fold followed by `later`'s.
+  void append(const StatsFolds& later);
+};
+
 struct GenerationStats {
   std::array<std::uint64_t, kMaxFaceSize + 1> faces_by_size{};
   std::uint64_t faces = 0;
@@ -27,7 +36,13 @@ struct GenerationStats {
   // kept, with IEEE arithmetic's results, and counted here, by the rule that made them.
   std::uint64_t non_finite = 0;
   std::array<std::uint64_t, kMaxFaceSize + 2> non_finite_by_maker{};  // rule index, or the last: start
+  StatsFolds folds;
 };
+
+// The statistics of a run whose faces were `earlier`'s and then `later`'s (parts of a split run,
+// in order): counts, allNodes and times added, extremes folded on. The same generations, or
+// std::invalid_argument.
+void append_stats(std::vector<GenerationStats>& earlier, const std::vector<GenerationStats>& later);
 
 class StatsSink final : public Sink {
  public:
@@ -42,8 +57,7 @@ class StatsSink final : public Sink {
  private:
   struct Reduction {
     std::array<std::uint64_t, kMaxFaceSize + 1> faces_by_size{};
-    SeedFold<false> min_area, min_perimeter, min_jaggedness;
-    SeedFold<true> max_area, max_perimeter, max_jaggedness;
+    StatsFolds folds;
     std::array<std::uint64_t, kMaxFaceSize + 2> non_finite_by_maker{};
   };
   const Subdivision& subdivision_;
