@@ -53,16 +53,20 @@ find_library(DXFLIB dxflib REQUIRED)
 anygeo_layer(anygeo_program program fmt::fmt)
 anygeo_layer(anygeo_compiler compiler anygeo_program taocpp::pegtl)
 anygeo_layer(anygeo_runtime runtime anygeo_program TBB::tbb)
-anygeo_layer(anygeo_io io anygeo_runtime PkgConfig::CAIRO ${DXFLIB})
+anygeo_layer(anygeo_io io anygeo_runtime PkgConfig::CAIRO ${DXFLIB} nlohmann_json::nlohmann_json)
 anygeo_layer(anygeo_api api anygeo_compiler anygeo_io)
 
 # The command line's own code is a library too, so that the tests reach its reporting.
 file(GLOB cli_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp")
-list(REMOVE_ITEM cli_sources "${CMAKE_CURRENT_SOURCE_DIR}/cli/main.cpp")
+list(REMOVE_ITEM cli_sources "${CMAKE_CURRENT_SOURCE_DIR}/cli/main.cpp" "${CMAKE_CURRENT_SOURCE_DIR}/cli/merge_main.cpp")
 add_library(anygeo_cli STATIC ${cli_sources})
 target_link_libraries(anygeo_cli PUBLIC anygeo_api CLI11::CLI11 PRIVATE nlohmann_json::nlohmann_json)
 add_executable(anygeo-run cli/main.cpp)
 target_link_libraries(anygeo-run PRIVATE anygeo_cli)
+# A second executable, not a mode of anygeo-run: it takes no rule file and none of a run's options
+# (docs/decisions.md).
+add_executable(anygeo-merge cli/merge_main.cpp)
+target_link_libraries(anygeo-merge PRIVATE anygeo_cli CLI11::CLI11)
 
 # The benchmarks' hand-written kernel and the fuzz targets are also exercised by the tests,
 # so bench/ and fuzz/ come first.

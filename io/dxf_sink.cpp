@@ -98,6 +98,7 @@ DxfSink::DxfSink(AtomicFile& file, const std::vector<std::string>& rule_names, i
   }
   dw.sectionEnd();
   dw.sectionEntities();
+  first_handle_ = dw.getNextHandle();
 }
 
 DxfSink::~DxfSink() = default;

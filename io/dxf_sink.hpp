@@ -32,6 +32,9 @@ class DxfSink final : public Sink {
   void close();
   std::size_t face_entities() const { return faces_; }
   std::size_t line_entities() const { return lines_; }
+  // Entities are numbered on from here (after the tables' and blocks' handles), one each, and the
+  // OBJECTS section's new handles after them: what a merge of parts renumbers.
+  unsigned long first_entity_handle() const { return first_handle_; }
 
  private:
   DxfSink(const std::vector<std::string>& rule_names, int generation);
@@ -45,6 +48,7 @@ class DxfSink final : public Sink {
   std::vector<std::array<float, 3>> corners_;
   std::vector<std::uint32_t> sizes_, makers_;
   std::size_t faces_ = 0, lines_ = 0;
+  unsigned long first_handle_ = 0;
 };
 
 }  // namespace anygeo

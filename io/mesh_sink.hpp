@@ -86,5 +86,10 @@ std::unique_ptr<MeshSink> make_obj_sink(class AtomicFile& file, const MeshInfo& 
 // (the start face it descends from). The rule is a uchar for up to 255 rules, a ushort for up to
 // 65535, a uint beyond; start faces carry the type's maximum (255, 65535, 2^32 - 1).
 std::unique_ptr<MeshSink> make_ply_sink(class AtomicFile& file, const MeshInfo& info);
+// The PLY header of a mesh of these counts. Its length does not depend on them: the writer
+// rewrites it in place at the end, and a merge of parts writes the whole run's.
+std::string ply_header(const MeshInfo& info, std::uint64_t vertices, std::uint64_t faces);
+// Bytes of the face element's rule property in a file of `rules` rules.
+std::size_t ply_rule_bytes(std::size_t rules);
 
 }  // namespace anygeo

@@ -34,9 +34,11 @@ std::string one_line(const std::string& text) {
   return line;
 }
 
+}  // namespace
+
 // The header is written first with room for any counts and rewritten, same length, at the
 // end; a padding comment absorbs the difference.
-std::string header(const MeshInfo& info, std::uint64_t vertices, std::uint64_t faces) {
+std::string ply_header(const MeshInfo& info, std::uint64_t vertices, std::uint64_t faces) {
   std::string head = fmt::format("ply\nformat binary_little_endian 1.0\ncomment {}\n", one_line(info.comment));
   const RuleType rule = rule_type(info.rule_names.size());
   for (std::size_t r = 0; r < info.rule_names.size(); ++r)
@@ -52,6 +54,10 @@ std::string header(const MeshInfo& info, std::uint64_t vertices, std::uint64_t f
   return head + "comment " + std::string(room - used - fmt::formatted_size("{}{}", vertices, faces) + 2, ' ') + "\n" + tail;
 }
 
+std::size_t ply_rule_bytes(std::size_t rules) { return rule_type(rules).bytes; }
+
+namespace {
+
 class PlySink final : public MeshSink {
  public:
   PlySink(AtomicFile* file, std::unique_ptr<AtomicFile> faces, const MeshInfo& info)
@@ -65,7 +71,7 @@ class PlySink final : public MeshSink {
     if (vertex_count() > static_cast<std::uint64_t>(std::numeric_limits<std::int32_t>::max()))
       throw std::runtime_error(fmt::format("{} vertices are more than a PLY file's int32 indices can number",
                                            vertex_count()));
-    file_->write_at(0, header(info_, vertex_count(), face_count()));
+    file_->write_at(0, ply_header(info_, vertex_count(), face_count()));
     file_->append_contents_of(*faces_);
   }
 
@@ -113,7 +119,7 @@ class PlySink final : public MeshSink {
 }  // namespace
 
 std::unique_ptr<MeshSink> make_ply_sink(AtomicFile& file, const MeshInfo& info) {
-  file.write(header(info, 0, 0));
+  file.write(ply_header(info, 0, 0));
   // Never committed: removed when the sink goes.
   auto faces = std::make_unique<AtomicFile>(file.target() + ".faces");
   return std::make_unique<PlySink>(&file, std::move(faces), info);

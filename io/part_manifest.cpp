@@ -1,0 +1,160 @@
+#include "io/part_manifest.hpp"
+
+#include <fmt/format.h>
+
+#include <bit>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <stdexcept>
+
+#include "io/atomic_file.hpp"
+
+namespace anygeo {
+namespace {
+
+using nlohmann::json;
+
+// Manifests of another layout are refused rather than misread.
+constexpr int kManifestVersion = 1;
+
+template <bool Max>
+json fold_json(const SeedFold<Max>& fold) {
+  return json::array({static_cast<int>(fold.kind()), std::bit_cast<std::uint32_t>(fold.value())});
+}
+
+template <bool Max>
+SeedFold<Max> fold_of(const json& j) {
+  const int kind = j.at(0).get<int>();
+  if (kind < 0 || kind > 2) throw std::out_of_range("a fold's kind");
+  return {static_cast<typename SeedFold<Max>::Kind>(kind), std::bit_cast<float>(j.at(1).get<std::uint32_t>())};
+}
+
+json stats_json(const GenerationStats& s) {
+  const StatsFolds& f = s.folds;
+  return {{"faces_by_size", s.faces_by_size},
+          {"all_nodes", s.all_nodes},
+          {"seconds", s.seconds},
+          {"non_finite_by_maker", s.non_finite_by_maker},
+          {"folds", json::array({fold_json(f.min_area), fold_json(f.max_area), fold_json(f.min_perimeter),
+                                 fold_json(f.max_perimeter), fold_json(f.min_jaggedness), fold_json(f.max_jaggedness)})}};
+}
+
+// Everything but the extremes, which append_stats reads from the folds.
+GenerationStats stats_of(const json& j) {
+  GenerationStats s;
+  s.faces_by_size = j.at("faces_by_size").get<decltype(s.faces_by_size)>();
+  for (int size = 0; size <= kMaxFaceSize; ++size) {
+    s.faces += s.faces_by_size[size];
+    s.corners += s.faces_by_size[size] * static_cast<std::uint64_t>(size);
+  }
+  s.all_nodes = j.at("all_nodes").get<std::uint64_t>();
+  s.seconds = j.at("seconds").get<double>();
+  s.non_finite_by_maker = j.at("non_finite_by_maker").get<decltype(s.non_finite_by_maker)>();
+  for (std::uint64_t n : s.non_finite_by_maker) s.non_finite += n;
+  const json& f = j.at("folds");
+  s.folds = {fold_of<false>(f.at(0)), fold_of<false>(f.at(2)), fold_of<false>(f.at(4)),
+             fold_of<true>(f.at(1)),  fold_of<true>(f.at(3)),  fold_of<true>(f.at(5))};
+  return s;
+}
+
+std::string read_text(const std::string& path, const std::string& missing) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error(missing);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+}  // namespace
+
+std::string manifest_text(const PartManifest& m) {
+  json stats = json::array();
+  for (const GenerationStats& s : m.stats) stats.push_back(stats_json(s));
+  const json j = {{"anygeo_part", kManifestVersion},
+                  {"index", m.index},
+                  {"count", m.count},
+                  {"units", {m.first_unit, m.end_unit, m.units}},
+                  {"identity", m.identity},
+                  {"file", m.file},
+                  {"run", m.run},
+                  {"generation", m.generation},
+                  {"rule_names", m.rule_names},
+                  {"format", m.format},
+                  {"comment", m.comment},
+                  {"weld", m.weld == Weld::global ? "global" : "unit"},
+                  {"outlines", m.outlines},
+                  {"vertices", m.vertices},
+                  {"faces", m.faces},
+                  {"lines", m.lines},
+                  {"first_handle", m.first_handle},
+                  {"measured", m.measured},
+                  {"seconds", m.seconds},
+                  {"stats", stats}};
+  return j.dump();
+}
+
+PartManifest parse_manifest(const std::string& text, const std::string& name) {
+  try {
+    const json j = json::parse(text);
+    if (j.at("anygeo_part").get<int>() != kManifestVersion)
+      throw std::runtime_error(fmt::format("{}: a part manifest of another version of anygeo", name));
+    PartManifest m;
+    m.index = j.at("index").get<int>();
+    m.count = j.at("count").get<int>();
+    const json& units = j.at("units");
+    m.first_unit = units.at(0).get<std::uint64_t>();
+    m.end_unit = units.at(1).get<std::uint64_t>();
+    m.units = units.at(2).get<std::uint64_t>();
+    m.identity = j.at("identity").get<std::string>();
+    m.file = j.at("file").get<std::string>();
+    m.run = j.at("run").get<std::string>();
+    m.generation = j.at("generation").get<int>();
+    m.rule_names = j.at("rule_names").get<std::vector<std::string>>();
+    m.format = j.at("format").get<std::string>();
+    m.comment = j.at("comment").get<std::string>();
+    m.weld = j.at("weld").get<std::string>() == "global" ? Weld::global : Weld::unit;
+    m.outlines = j.at("outlines").get<bool>();
+    m.vertices = j.at("vertices").get<std::uint64_t>();
+    m.faces = j.at("faces").get<std::uint64_t>();
+    m.lines = j.at("lines").get<std::uint64_t>();
+    m.first_handle = j.at("first_handle").get<std::uint64_t>();
+    m.measured = j.at("measured").get<bool>();
+    m.seconds = j.at("seconds").get<double>();
+    std::vector<GenerationStats> raw;
+    for (const json& s : j.at("stats")) raw.push_back(stats_of(s));
+    m.stats.resize(raw.size());
+    append_stats(m.stats, raw);
+    return m;
+  } catch (const json::exception& e) {
+    throw std::runtime_error(fmt::format("{}: not a part manifest of anygeo-run --part ({})", name, e.what()));
+  } catch (const std::out_of_range& e) {
+    throw std::runtime_error(fmt::format("{}: not a part manifest of anygeo-run --part ({})", name, e.what()));
+  }
+}
+
+PartManifest read_manifest(const std::string& part) {
+  if (part.size() > 5 && part.compare(part.size() - 5, 5, ".json") == 0) {
+    const std::string text = read_text(part, part + ": cannot read it");
+    json doc;
+    try {
+      doc = json::parse(text);
+    } catch (const json::exception&) {
+      throw std::runtime_error(part + ": not a JSON document");
+    }
+    if (!doc.is_object() || !doc.contains("part"))
+      throw std::runtime_error(part + ": not the --stats --format json document of a run with --part K/N");
+    return parse_manifest(doc["part"].dump(), part);
+  }
+  return parse_manifest(read_text(part + ".part", part + ".part: no such manifest: " + part +
+                                                      " is not the file of a run with --part K/N, or its manifest was left behind"),
+                        part + ".part");
+}
+
+void write_manifest(const std::string& file, const PartManifest& manifest) {
+  AtomicFile out(file + ".part");
+  out.write(manifest_text(manifest) + "\n");
+  out.commit();
+}
+
+}  // namespace anygeo

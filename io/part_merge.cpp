@@ -1,0 +1,408 @@
+#include "io/part_merge.hpp"
+
+#include <fcntl.h>
+#include <fmt/format.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cerrno>
+#include <charconv>
+#include <cstring>
+#include <functional>
+#include <limits>
+#include <map>
+#include <stdexcept>
+#include <string_view>
+
+#include "io/atomic_file.hpp"
+
+namespace anygeo {
+namespace {
+
+// Reads and writes go in blocks this big: large enough that system calls cost nothing.
+constexpr std::size_t kBlock = 8 << 20;
+
+struct Part {
+  std::string path;
+  PartManifest manifest;
+};
+
+[[noreturn]] void damaged(const std::string& path, const std::string& what) {
+  throw std::runtime_error(fmt::format("{}: {}; is it the file its manifest describes?", path, what));
+}
+
+// A part's file, read in blocks from an offset.
+class PartFile {
+ public:
+  explicit PartFile(const std::string& path) : path_(path), fd_(::open(path.c_str(), O_RDONLY | O_CLOEXEC)) {
+    if (fd_ < 0) throw std::runtime_error(fmt::format("{}: cannot read it: {}", path, std::strerror(errno)));
+  }
+  ~PartFile() { ::close(fd_); }
+  PartFile(const PartFile&) = delete;
+  PartFile& operator=(const PartFile&) = delete;
+
+  std::uint64_t size() const { return static_cast<std::uint64_t>(::lseek(fd_, 0, SEEK_END)); }
+  // Calls `take` with each block of [from, to), in order.
+  void blocks(std::uint64_t from, std::uint64_t to, const std::function<void(const char*, std::size_t)>& take) {
+    buffer_.resize(kBlock);
+    while (from < to) {
+      const auto want = static_cast<std::size_t>(std::min<std::uint64_t>(kBlock, to - from));
+      const ssize_t got = ::pread(fd_, buffer_.data(), want, static_cast<off_t>(from));
+      if (got < 0 && errno == EINTR) continue;
+      if (got <= 0) damaged(path_, "it ends early");
+      take(buffer_.data(), static_cast<std::size_t>(got));
+      from += static_cast<std::uint64_t>(got);
+    }
+  }
+  std::string read(std::uint64_t from, std::uint64_t to) {
+    std::string text;
+    blocks(from, to, [&](const char* p, std::size_t n) { text.append(p, n); });
+    return text;
+  }
+
+ private:
+  std::string path_;
+  int fd_;
+  std::vector<char> buffer_;
+};
+
+// Output gathered into large writes.
+class Output {
+ public:
+  explicit Output(AtomicFile& file) : file_(file) { text_.reserve(kBlock + 4096); }
+  void put(std::string_view bytes) {
+    if (bytes.size() >= kBlock) {  // a block of its own goes straight to the file
+      flush();
+      file_.write(bytes);
+      return;
+    }
+    text_.append(bytes);
+    if (text_.size() >= kBlock) flush();
+  }
+  void flush() {
+    file_.write(text_);
+    text_.clear();
+  }
+
+ private:
+  AtomicFile& file_;
+  std::string text_;
+};
+
+// Calls `line` with each line (its '\n' included) of [from, to); the range ends with a whole line.
+void lines(PartFile& file, const std::string& path, std::uint64_t from, std::uint64_t to,
+           const std::function<void(std::string_view)>& line) {
+  std::string carry;
+  file.blocks(from, to, [&](const char* p, std::size_t n) {
+    const char* end = p + n;
+    if (!carry.empty()) {
+      const char* nl = static_cast<const char*>(std::memchr(p, '\n', n));
+      if (!nl) {
+        carry.append(p, n);
+        return;
+      }
+      carry.append(p, static_cast<std::size_t>(nl + 1 - p));
+      line(carry);
+      carry.clear();
+      p = nl + 1;
+    }
+    while (p < end) {
+      const char* nl = static_cast<const char*>(std::memchr(p, '\n', static_cast<std::size_t>(end - p)));
+      if (!nl) {
+        carry.assign(p, static_cast<std::size_t>(end - p));
+        break;
+      }
+      line(std::string_view(p, static_cast<std::size_t>(nl + 1 - p)));
+      p = nl + 1;
+    }
+  });
+  if (!carry.empty()) damaged(path, "its last line is cut off");
+}
+
+// ---- OBJ ----
+
+void merge_obj(const std::vector<Part>& parts, AtomicFile& file) {
+  Output out(file);
+  const std::string head = "# " + parts.front().manifest.comment + "\n";
+  out.put(head);
+  std::uint64_t offset = 0;
+  std::string face;
+  for (const Part& part : parts) {
+    PartFile in(part.path);
+    if (in.read(0, head.size()) != head) damaged(part.path, "it does not open with the run's comment");
+    std::uint64_t vertices = 0, faces = 0;
+    lines(in, part.path, head.size(), in.size(), [&](std::string_view line) {
+      if (line[0] == 'v') ++vertices;
+      if (line[0] != 'f') {
+        out.put(line);
+        return;
+      }
+      ++faces;
+      face.assign("f");
+      const char* p = line.data() + 1;
+      const char* end = line.data() + line.size() - 1;
+      while (p < end) {
+        std::uint64_t index = 0;
+        const auto [next, error] = std::from_chars(p + 1, end, index);
+        if (*p != ' ' || error != std::errc()) damaged(part.path, "a face line is not 'f' and vertex numbers");
+        char digits[24];
+        face += ' ';
+        face.append(digits, static_cast<std::size_t>(std::to_chars(digits, digits + 24, index + offset).ptr - digits));
+        p = next;
+      }
+      face += '\n';
+      out.put(face);
+    });
+    if (vertices != part.manifest.vertices || faces != part.manifest.faces)
+      damaged(part.path, fmt::format("it has {} vertices and {} faces, its manifest {} and {}", vertices, faces,
+                                     part.manifest.vertices, part.manifest.faces));
+    offset += vertices;
+  }
+  out.flush();
+}
+
+// ---- PLY ----
+
+MeshInfo mesh_info(const PartManifest& m) { return {m.generation, m.weld, m.comment, m.rule_names}; }
+
+void merge_ply(const std::vector<Part>& parts, std::uint64_t vertices, std::uint64_t faces, AtomicFile& file) {
+  const MeshInfo info = mesh_info(parts.front().manifest);
+  const std::string head = ply_header(info, vertices, faces);
+  const std::size_t rule_bytes = ply_rule_bytes(info.rule_names.size());
+  Output out(file);
+  out.put(head);
+  for (const Part& part : parts) {
+    PartFile in(part.path);
+    const PartManifest& m = part.manifest;
+    if (in.read(0, head.size()) != ply_header(info, m.vertices, m.faces))
+      damaged(part.path, "its header is not the run's");
+    in.blocks(head.size(), head.size() + m.vertices * 12, [&](const char* p, std::size_t n) { out.put({p, n}); });
+  }
+  std::uint64_t offset = 0;
+  std::string carry;
+  for (const Part& part : parts) {
+    PartFile in(part.path);
+    const PartManifest& m = part.manifest;
+    std::uint64_t count = 0;
+    const auto index_offset = static_cast<std::int32_t>(offset);
+    carry.clear();
+    // A face record: its corner count, as many int32 indices, the rule, the uint32 root. Moved on
+    // in place, whole records at a time; a record cut by the block's end waits for the next.
+    in.blocks(head.size() + m.vertices * 12, in.size(), [&](const char* p, std::size_t n) {
+      carry.append(p, n);
+      char* data = carry.data();
+      std::size_t at = 0;
+      while (at < carry.size()) {
+        const std::size_t corners = static_cast<unsigned char>(data[at]);
+        const std::size_t size = 1 + corners * 4 + rule_bytes + 4;
+        if (at + size > carry.size()) break;
+        for (char* c = data + at + 1; c < data + at + 1 + corners * 4; c += 4) {
+          std::int32_t index;
+          std::memcpy(&index, c, 4);
+          index += index_offset;
+          std::memcpy(c, &index, 4);
+        }
+        at += size;
+        ++count;
+      }
+      out.put(std::string_view(data, at));
+      carry.erase(0, at);
+    });
+    if (!carry.empty()) damaged(part.path, "its last face is cut off");
+    if (count != m.faces) damaged(part.path, fmt::format("it has {} faces, its manifest {}", count, m.faces));
+    offset += m.vertices;
+  }
+  out.flush();
+}
+
+// ---- DXF ----
+
+// Group codes whose values are handles (hexadecimal), in DXF's reference.
+bool is_handle_code(int code) {
+  return code == 5 || code == 105 || (code >= 320 && code <= 369) || (code >= 390 && code <= 399) ||
+         code == 480 || code == 481 || code == 1005;
+}
+
+// Where a DXF's code/value pairs go: verbatim, with handles at or past `threshold` moved on by
+// `shift`. Counts the entities (pairs of code 0) it is given.
+class DxfPairs {
+ public:
+  DxfPairs(Output& out, const std::string& path) : out_(out), path_(path) {}
+  // Calls back each pair: its code, its value trimmed, and both lines as they are.
+  void run(PartFile& in, const std::function<void(int code, std::string_view value, std::string_view pair)>& pair) {
+    lines(in, path_, 0, in.size(), [&](std::string_view line) {
+      if (!have_code_) {
+        code_line_.assign(line);
+        const std::string_view digits = trimmed(line);
+        if (std::from_chars(digits.data(), digits.data() + digits.size(), code_).ec != std::errc())
+          damaged(path_, "a DXF group code is not a number");
+        have_code_ = true;
+        return;
+      }
+      have_code_ = false;
+      pair_.assign(code_line_).append(line);
+      pair(code_, trimmed(line), pair_);
+    });
+    if (have_code_) damaged(path_, "its last group has no value");
+  }
+  void put_shifted(int code, std::string_view value, std::string_view pair, std::uint64_t threshold, std::uint64_t shift) {
+    std::uint64_t handle = 0;
+    if (shift && is_handle_code(code) &&
+        std::from_chars(value.data(), value.data() + value.size(), handle, 16).ec == std::errc() &&
+        handle >= threshold) {
+      out_.put(code_line_);
+      out_.put(fmt::format("{:X}\n", handle + shift));
+      return;
+    }
+    out_.put(pair);
+  }
+
+ private:
+  static std::string_view trimmed(std::string_view s) {
+    while (!s.empty() && (s.back() == '\n' || s.back() == '\r' || s.back() == ' ')) s.remove_suffix(1);
+    while (!s.empty() && s.front() == ' ') s.remove_prefix(1);
+    return s;
+  }
+  Output& out_;
+  const std::string& path_;
+  bool have_code_ = false;
+  int code_ = 0;
+  std::string code_line_, pair_;
+};
+
+enum class Phase { head, entities, tail };
+
+void merge_dxf(const std::vector<Part>& parts, std::uint64_t entities, AtomicFile& file) {
+  const auto entities_of = [](const PartManifest& m) { return m.faces + m.lines; };
+  Output out(file);
+  std::uint64_t before = 0;  // entities of the parts before
+  for (std::size_t k = 0; k < parts.size(); ++k) {
+    const Part& part = parts[k];
+    const PartManifest& m = part.manifest;
+    PartFile in(part.path);
+    DxfPairs pairs(out, part.path);
+    Phase phase = Phase::head;
+    bool section = false;
+    std::uint64_t count = 0;
+    const bool last = k + 1 == parts.size();
+    pairs.run(in, [&](int code, std::string_view value, std::string_view pair) {
+      switch (phase) {
+        case Phase::head:
+          if (k == 0) out.put(pair);
+          if (section && code == 2 && value == "ENTITIES") phase = Phase::entities;
+          section = code == 0 && value == "SECTION";
+          return;
+        case Phase::entities:
+          if (code == 0 && value == "ENDSEC") {
+            phase = Phase::tail;
+            if (last) out.put(pair);
+            return;
+          }
+          count += code == 0;
+          pairs.put_shifted(code, value, pair, m.first_handle, before);
+          return;
+        case Phase::tail:
+          // The OBJECTS section's new handles follow the last entity's.
+          if (last) pairs.put_shifted(code, value, pair, m.first_handle + entities_of(m), entities - entities_of(m));
+          return;
+      }
+    });
+    if (phase != Phase::tail) damaged(part.path, "it has no whole ENTITIES section");
+    if (count != entities_of(m)) damaged(part.path, fmt::format("it has {} entities, its manifest {}", count, entities_of(m)));
+    before += count;
+  }
+  out.flush();
+}
+
+// ---- The parts ----
+
+std::string extension(const std::string& path) {
+  const std::size_t dot = path.rfind('.');
+  if (dot == std::string::npos || path.find('/', dot) != std::string::npos) return {};
+  std::string e = path.substr(dot + 1);
+  for (char& c : e) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return e;
+}
+
+// Sorted by index, each of 1..N once, all of one run; or std::runtime_error saying which is not.
+std::vector<Part> checked(std::vector<Part> parts) {
+  if (parts.empty()) throw std::runtime_error("no parts to merge");
+  std::sort(parts.begin(), parts.end(), [](const Part& a, const Part& b) { return a.manifest.index < b.manifest.index; });
+  const PartManifest& first = parts.front().manifest;
+  for (const Part& p : parts) {
+    const PartManifest& m = p.manifest;
+    const auto differs = [&](const char* what) {
+      throw std::runtime_error(fmt::format("{} and {} are parts of different runs ({} differs): {} against {}",
+                                           parts.front().path, p.path, what, first.run, m.run));
+    };
+    if (m.identity != first.identity || m.generation != first.generation || m.rule_names != first.rule_names)
+      differs("the rules, their parameters, the start faces or the generation");
+    if (m.count != first.count) differs("the number of parts");
+    if (m.format != first.format || m.comment != first.comment || m.weld != first.weld || m.outlines != first.outlines)
+      differs("the output's format or settings");
+    if (m.measured != first.measured) differs("--stats");
+  }
+  const int n = first.count;
+  std::map<int, const Part*> by_index;
+  for (const Part& p : parts) {
+    if (p.manifest.index < 1 || p.manifest.index > n)
+      throw std::runtime_error(fmt::format("{}: part {}/{} is no part of {}", p.path, p.manifest.index, n, n));
+    const auto [at, fresh] = by_index.emplace(p.manifest.index, &p);
+    if (!fresh)
+      throw std::runtime_error(fmt::format("{} and {} are both part {}/{}", at->second->path, p.path, p.manifest.index, n));
+  }
+  std::string missing;
+  for (int k = 1; k <= n; ++k)
+    if (!by_index.count(k)) missing += fmt::format("{}{}/{}", missing.empty() ? "" : ", ", k, n);
+  if (!missing.empty()) {
+    const bool one = missing.find(',') == std::string::npos;
+    throw std::runtime_error(fmt::format("part{} {} {} missing", one ? "" : "s", missing, one ? "is" : "are"));
+  }
+  for (std::size_t k = 0; k + 1 < parts.size(); ++k)
+    if (parts[k].manifest.end_unit != parts[k + 1].manifest.first_unit || parts[k].manifest.units != first.units)
+      throw std::runtime_error(fmt::format("{} and {}: their units of work do not follow on", parts[k].path, parts[k + 1].path));
+  return parts;
+}
+
+}  // namespace
+
+PartManifest merge_parts(const std::string& out, const std::vector<std::string>& paths) {
+  std::vector<Part> parts;
+  for (const std::string& path : paths) parts.push_back({path, read_manifest(path)});
+  parts = checked(std::move(parts));
+  PartManifest whole = parts.front().manifest;
+  whole.index = whole.count = 1;
+  whole.first_unit = 0;
+  whole.end_unit = whole.units;
+  whole.vertices = whole.faces = whole.lines = 0;
+  whole.seconds = 0;
+  whole.stats.assign(whole.stats.size(), GenerationStats{});
+  for (const Part& p : parts) {
+    whole.vertices += p.manifest.vertices;
+    whole.faces += p.manifest.faces;
+    whole.lines += p.manifest.lines;
+    whole.seconds = std::max(whole.seconds, p.manifest.seconds);
+    append_stats(whole.stats, p.manifest.stats);
+  }
+  if (out.empty()) return whole;
+  const std::string format = extension(out);
+  if (format != "obj" && format != "ply" && format != "dxf")
+    throw std::runtime_error(out + ": parts merge into .obj, .ply or .dxf");
+  for (const Part& p : parts)
+    if (p.manifest.format != format)
+      throw std::runtime_error(fmt::format("{} is {}, not the .{} of {}", p.path,
+                                           p.manifest.format.empty() ? "no file, only statistics" : "a ." + p.manifest.format,
+                                           format, out));
+  if (whole.weld == Weld::global) throw std::runtime_error("parts weld per unit: these were welded globally");
+  if (format == "ply" && whole.vertices > static_cast<std::uint64_t>(std::numeric_limits<std::int32_t>::max()))
+    throw std::runtime_error(fmt::format("{} vertices are more than a PLY file's int32 indices can number", whole.vertices));
+  AtomicFile file(out);
+  if (format == "obj") merge_obj(parts, file);
+  if (format == "ply") merge_ply(parts, whole.vertices, whole.faces, file);
+  if (format == "dxf") merge_dxf(parts, whole.faces + whole.lines, file);
+  file.commit();
+  return whole;
+}
+
+}  // namespace anygeo
