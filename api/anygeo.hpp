@@ -31,6 +31,8 @@
 #include "io/mesh_reader.hpp"  // read_mesh: the faces of an OBJ or PLY, for RunSettings::start
 #include "io/mesh_sink.hpp"
 #include "io/number_format.hpp"
+#include "io/part_manifest.hpp"
+#include "io/part_merge.hpp"  // merge_parts: a split run's parts joined into its file
 #include "io/picture.hpp"
 #include "io/projection.hpp"
 #include "program/bytecode.hpp"
@@ -39,6 +41,7 @@
 #include "program/source.hpp"
 #include "runtime/expander.hpp"
 #include "runtime/face_counts.hpp"
+#include "runtime/run_part.hpp"
 #include "runtime/sink.hpp"
 #include "runtime/stats.hpp"
 
@@ -136,6 +139,9 @@ struct RunSettings {
   // Set from any thread to stop the run; it then stops within a task (a few milliseconds).
   const std::atomic<bool>* cancel = nullptr;
   KernelFactory kernel;
+  // Only the part's slice of the run's units of work, and the faces the generator makes on the
+  // way to them: the parts' outputs and statistics, merged, are the whole run's.
+  RunPart part{};
 };
 
 struct RunReport {
@@ -171,8 +177,11 @@ class Runner {
   ~Runner();
   RunReport run(Sink* output = nullptr);
   Count faces() const;  // of the last generation
+  // The units of work of the settings' part, of the run's.
+  PartSlice slice() const;
 
   struct State;
+  const State& state() const { return *state_; }
 
  private:
   std::unique_ptr<State> state_;
@@ -220,6 +229,8 @@ class Writer {
   void commit();
   // "wrote g6.obj: 33560 faces, 78569 vertices"
   std::string summary() const;
+  // Fills in what a part's manifest says of its file: format, counts, comment, settings.
+  void describe(PartManifest& manifest) const;
 
  private:
   struct State;
@@ -237,6 +248,22 @@ struct SheetVariant {
 };
 void write_contact_sheet(const std::vector<SheetVariant>& variants, const RunSettings& settings,
                          const std::string& path, const WriterSettings& writer);
+
+// ---- Splitting a run across machines ---------------------------------------------------------
+//
+//   anygeo-run FILE -g 9 --part 2/4 -o g9.2.ply     (on each machine, K = 1 .. 4)
+//   anygeo-merge g9.ply g9.1.ply g9.2.ply g9.3.ply g9.4.ply
+//
+// Each part writes its file and, beside it, its manifest (FILE.part: io/part_manifest.hpp), which
+// merge_parts (io/part_merge.hpp) reads to join the files into the one the whole run writes.
+
+// "K/N", as --part takes it; throws std::invalid_argument saying what is wrong.
+RunPart parse_part(const std::string& text);
+// The manifest of a part that `runner` ran (with `report`) into `writer`'s file (none: statistics
+// only). `file` is the rule file as named; `run` describes the run to people:
+// "rules/q3_t5.rules, generation 9, -D w=0.3".
+PartManifest part_manifest(const Runner& runner, const RunReport& report, const Writer* writer, std::string file,
+                           std::string run);
 
 // ---- Checking --------------------------------------------------------------------------------
 

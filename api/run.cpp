@@ -81,7 +81,7 @@ Runner::State::State(Subdivision subdivision_, RunSettings settings_, std::vecto
   total = checked_last_generation(subdivision, subdivision.start, settings);
   scheduler = std::make_unique<Scheduler>(subdivision, expanders(subdivision, settings.kernel),
                                           RunOptions{settings.generations, settings.unmatched, settings.threads,
-                                                     settings.units_per_task, settings.cancel});
+                                                     settings.units_per_task, settings.cancel, settings.part});
 }
 
 RunReport run_state(Runner::State& state, Sink* output) {
@@ -118,6 +118,7 @@ Runner::Runner(const Program& program, RunSettings settings) : state_(program_st
 Runner::~Runner() = default;
 RunReport Runner::run(Sink* output) { return run_state(*state_, output); }
 Count Runner::faces() const { return state_->total; }
+PartSlice Runner::slice() const { return state_->scheduler->slice(); }
 
 static const std::vector<Face>& start_of(const Program& program, const RunSettings& settings) {
   return settings.start ? *settings.start : program.subdivision().start;

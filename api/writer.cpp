@@ -2,6 +2,8 @@
 // a scene held whole for pictures (PNG, SVG) and glTF; and contact sheets of several generations.
 #include <fmt/format.h>
 
+#include <cctype>
+
 #include "api/runner_state.hpp"
 #include "io/atomic_file.hpp"
 #include "io/dxf_sink.hpp"
@@ -63,6 +65,24 @@ std::string Writer::summary() const {
   if (s.dxf)
     return fmt::format("wrote {}: {} 3DFACE and {} LINE entities", s.path, s.dxf->face_entities(), s.dxf->line_entities());
   return fmt::format("wrote {}: {} faces", s.path, s.scene->scene().face_count());
+}
+
+void Writer::describe(PartManifest& manifest) const {
+  const State& s = *state_;
+  manifest.format = format_name(s.format);
+  for (char& c : manifest.format) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  manifest.comment = s.settings.comment;
+  manifest.weld = s.settings.weld;
+  manifest.outlines = s.settings.outlines;
+  manifest.rule_names = s.rule_names;
+  if (s.mesh) {
+    manifest.vertices = s.mesh->vertex_count();
+    manifest.faces = s.mesh->face_count();
+  } else if (s.dxf) {
+    manifest.faces = s.dxf->face_entities();
+    manifest.lines = s.dxf->line_entities();
+    manifest.first_handle = s.dxf->first_entity_handle();
+  }
 }
 
 namespace {
