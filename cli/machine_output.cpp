@@ -73,7 +73,7 @@ Json stats_document(const std::string& file, const std::vector<GenerationStats>&
                            {"non_finite", s.non_finite}});
   }
   const GenerationStats& last = stats.back();
-  const Json document = {{"document", "stats"},
+  Json document = {{"document", "stats"},
                          {"file", file},
                          {"generations", std::move(generations)},
                          {"summary",
@@ -86,6 +86,7 @@ Json stats_document(const std::string& file, const std::vector<GenerationStats>&
                            {"peak_memory_mb", summary.peak_memory_mb},
                            {"output", summary.output ? Json(*summary.output) : Json(nullptr)},
                            {"wrote", summary.wrote ? Json(*summary.wrote) : Json(nullptr)}}}};
+  if (summary.part) document["part"] = Json::parse(*summary.part);
   return document;
 }
 

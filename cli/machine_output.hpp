@@ -17,6 +17,7 @@ struct RunSummary {
   double seconds = 0;
   long peak_memory_mb = 0;
   std::optional<std::string> output, wrote;  // the file written and the writer's "wrote ..." line
+  std::optional<std::string> part;           // with --part: the part's manifest (a JSON object)
 };
 
 std::string stats_json(const std::string& file, const std::vector<GenerationStats>& stats, const RunSummary& summary);

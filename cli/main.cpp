@@ -93,10 +93,12 @@ bool size_check(const Program& program, const Options& o, RunSettings& settings,
 
 // The table (or CSV) and the closing lines, or one JSON document of both. With CSV on stdout the
 // closing lines go to stderr.
-void summary(const Program& program, const Options& o, const RunReport& report, const Writer* writer) {
+void summary(const Program& program, const Options& o, const RunReport& report, const Writer* writer,
+             const std::optional<PartManifest>& part) {
   const RunSummary run{o.generations, report.seconds, peak_memory_mb(),
                        writer ? std::optional(o.output) : std::nullopt,
-                       writer ? std::optional(writer->summary()) : std::nullopt};
+                       writer ? std::optional(writer->summary()) : std::nullopt,
+                       part ? std::optional(manifest_text(*part)) : std::nullopt};
   const std::string stats = !o.stats                           ? std::string()
                             : o.format == OutputFormat::json ? stats_json(o.rule_file, report.generations, run)
                             : o.format == OutputFormat::csv  ? stats_csv(report.generations)
@@ -110,6 +112,28 @@ void summary(const Program& program, const Options& o, const RunReport& report, 
              o.generations, last.faces, last.faces == 1 ? "" : "s", faces_by_size(last.faces_by_size), last.corners,
              last.all_nodes, report.seconds, run.peak_memory_mb);
   if (run.wrote) fmt::print(lines, "{}\n", *run.wrote);
+  if (part)
+    fmt::print(lines, "part {}/{}: units {} to {} of {}{}\n", part->index, part->count, part->first_unit,
+               part->end_unit, part->units, writer ? ", manifest " + o.output + ".part" : std::string());
+}
+
+// With --part: the part's file is one that merges (no picture), or there is none and --stats says
+// what the part is for.
+bool part_output_problem(const Options& o, Format format) {
+  if (format == Format::obj || format == Format::ply || format == Format::dxf || (format == Format::none && o.stats))
+    return false;
+  fmt::print(stderr, "anygeo-run: --part {}/{} writes a part's .obj, .ply or .dxf (-o) or its --stats; {}\n",
+             o.part->index, o.part->count,
+             format == Format::none ? "give one" : "parts of pictures and glTF scenes do not merge");
+  return true;
+}
+
+std::string run_description(const Options& o) {
+  std::string text = fmt::format("{}, generation {}", o.rule_file, o.generations);
+  for (const ParamOverride& d : o.defines) text += fmt::format(", -D {}={}", d.name, d.value);
+  if (o.unmatched == Unmatched::drop) text += ", --drop-unmatched";
+  if (!o.start_mesh.empty()) text += ", --start " + o.start_mesh;
+  return text;
 }
 
 int run_rule_file(const Options& o) {
@@ -123,6 +147,10 @@ int run_rule_file(const Options& o) {
   if (o.sheet_first >= 0) return contact_sheet(program, o, std::move(settings));
 
   const Format format = format_of(o.output);
+  if (o.part) {
+    if (part_output_problem(o, format)) return 2;
+    settings.part = *o.part;
+  }
   Count faces = 0;
   if (!size_check(program, o, settings, format, faces)) return 1;
   std::unique_ptr<Writer> writer;
@@ -133,10 +161,16 @@ int run_rule_file(const Options& o) {
   Progress progress(faces, stderr_is_terminal());
   settings.measure = o.stats;
   settings.progress = [&](std::uint64_t done, std::uint64_t) { progress.update(done); };
-  const RunReport report = Runner(program, std::move(settings)).run(writer ? &writer->sink() : nullptr);
+  Runner runner(program, std::move(settings));
+  const RunReport report = runner.run(writer ? &writer->sink() : nullptr);
   progress.finish();
   if (writer) writer->commit();
-  summary(program, o, report, writer.get());
+  std::optional<PartManifest> part;
+  if (o.part) {
+    part = part_manifest(runner, report, writer.get(), o.rule_file, run_description(o));
+    if (writer) write_manifest(o.output, *part);
+  }
+  summary(program, o, report, writer.get(), part);
   return 0;
 }
 
@@ -150,6 +184,10 @@ int main(int argc, char** argv) {
   if (!options) return exit_code;
   try {
     if (!options->sweeps.empty()) return anygeo::cli::run_sweep(*options);
+    if (options->part && anygeo::is_facade_file(options->rule_file)) {
+      fmt::print(stderr, "anygeo-run: --part splits a rule file's run, not a facade's\n");
+      return 2;
+    }
     return anygeo::is_facade_file(options->rule_file) ? anygeo::cli::run_facade(*options)
                                                       : anygeo::cli::run_rule_file(*options);
   } catch (const std::exception& e) {

@@ -76,6 +76,10 @@ std::optional<Options> parse_options(int argc, char** argv, int& exit_code) {
                  "--start); world: in world coordinates, the seed's z (default otherwise); X,Y,Z: in world "
                  "coordinates turned so that the relief goes along (X, Y, Z)");
   app.add_flag("--check", o.check, "verify the file's 'expect' blocks (and its imported rules'), like a test runner");
+  std::string part;
+  app.add_option("--part", part,
+                 "run only part K of N (K/N): the K-th of N slices of the run's units of work, or of a sweep's "
+                 "variants; anygeo-merge joins the parts' files");
   app.add_option("-j,--threads", o.threads, "threads (default: all cores)")->check(CLI::Range(1, 1024));
   app.add_option("--units-per-task", o.units_per_task, "units of work per parallel task (output is the same for any)")
       ->check(CLI::Range(1, 1 << 20))
@@ -141,6 +145,16 @@ std::optional<Options> parse_options(int argc, char** argv, int& exit_code) {
         !(std::hypot(d[0], d[1], d[2]) > 0) || !std::isfinite(d[0] + d[1] + d[2]))
       return fail("--frame " + frame + ": expected face, world, or a direction X,Y,Z such as 0,-1,0");
     o.relief = d;
+  }
+  if (!part.empty()) {
+    try {
+      o.part = parse_part(part);
+    } catch (const std::invalid_argument& e) {
+      return fail("--part " + part + ": " + e.what());
+    }
+    if (o.count || o.check || !sheet.empty())
+      return fail("--part splits a run: not with --count, --check or --sheet");
+    if (weld == "global") return fail("--part welds per unit of work: --weld global needs the whole mesh at once");
   }
   if (format != "table" && !o.stats && !o.check) return fail("--format " + format + " is for --stats and --check");
   if (format == "csv" && o.check) return fail("--check --format csv: a check report is a table or json");

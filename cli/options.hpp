@@ -48,6 +48,7 @@ struct Options {
   std::string start_mesh;                 // --start: an OBJ or PLY whose faces are generation 0
   bool face_frames = false;               // --frame face: each start face subdivided in its own frame
   std::optional<std::array<double, 3>> relief;  // --frame X,Y,Z: one frame for all, its z along this
+  std::optional<RunPart> part;  // --part K/N: a slice of the run's units (or of a sweep's variants)
   int threads = 0;  // all cores
   int units_per_task = 1;
   Weld weld = Weld::unit;

@@ -93,10 +93,20 @@ std::string variant_path(const std::string& pattern, const std::vector<ParamOver
 
 int run_sweep(const Options& o) {
   if (is_facade_file(o.rule_file)) return refuse("--sweep runs a rule file's parameters, not a facade's");
-  const auto variants = sweep_variants(o.sweeps);
+  auto variants = sweep_variants(o.sweeps);
+  if (o.part) {
+    // The part's slice of the variants, in the sweep's order (perhaps none, with more parts than
+    // variants): the parts' files together are the sweep's.
+    const PartSlice slice = slice_of(*o.part, variants.size());
+    variants = {variants.begin() + static_cast<std::ptrdiff_t>(slice.begin),
+                variants.begin() + static_cast<std::ptrdiff_t>(slice.end)};
+  }
   const SweepOutput kind = o.output.empty()                             ? SweepOutput::none
                            : o.output.find('{') != std::string::npos ? SweepOutput::files
                                                                          : SweepOutput::sheet;
+  if (kind == SweepOutput::sheet && o.part)
+    return refuse("a contact sheet is one picture: with --part, write a file per variant (-o 'out/{" +
+                  o.sweeps.front().name + "}.png') or --stats");
   if (std::string problem = output_problem(o, kind, variants); !problem.empty()) return refuse(problem);
 
   // Every variant compiled (the first one's warnings shown, any one's errors) and sized before any is run.
@@ -141,7 +151,7 @@ int run_sweep(const Options& o) {
     const GenerationStats& last = report.generations.back();
     const RunSummary summary{o.generations, report.seconds, peak_memory_mb(),
                              writer ? std::optional(path) : std::nullopt,
-                             writer ? std::optional(writer->summary()) : std::nullopt};
+                             writer ? std::optional(writer->summary()) : std::nullopt, std::nullopt};
     if (json) {
       records.push_back({variants[i], report.generations, summary});
       continue;
