@@ -25,13 +25,15 @@ add_executable(anygeo_tests
   mesh_reader_test.cpp
   machine_output_test.cpp
   sweep_test.cpp
+  part_test.cpp
 )
 target_link_libraries(anygeo_tests PRIVATE anygeo_cli anygeo_hand_kernel anygeo_fuzz_targets GTest::gtest_main
                       nlohmann_json::nlohmann_json)
 target_compile_definitions(anygeo_tests PRIVATE
   ANYGEO_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-  ANYGEO_RUN="$<TARGET_FILE:anygeo-run>")
-add_dependencies(anygeo_tests anygeo-run)
+  ANYGEO_RUN="$<TARGET_FILE:anygeo-run>"
+  ANYGEO_MERGE="$<TARGET_FILE:anygeo-merge>")
+add_dependencies(anygeo_tests anygeo-run anygeo-merge)
 gtest_discover_tests(anygeo_tests DISCOVERY_TIMEOUT 60)
 
 # Every rule file carries its own expectations: each is a test of its own, run by anygeo-run.
@@ -48,3 +50,10 @@ add_test(NAME "Example.GrowWritesGenerationFourOfSubdivisionFortyThree"
          WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")
 set_tests_properties("Example.GrowWritesGenerationFourOfSubdivisionFortyThree" PROPERTIES
                      PASS_REGULAR_EXPRESSION "1028 faces, 504 of them triangles; wrote .*grow_g4.obj: 1028 faces")
+
+# A run split in four under GNU Parallel and merged: the single run's files and statistics.
+add_test(NAME "SplitRun.FourPartsUnderGnuParallelMergeIntoTheSingleRunsFilesAndStatistics"
+         COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/split_run_under_parallel.sh" $<TARGET_FILE:anygeo-run>
+                 $<TARGET_FILE:anygeo-merge> "${PROJECT_SOURCE_DIR}" "${CMAKE_CURRENT_BINARY_DIR}/split_run")
+set_tests_properties("SplitRun.FourPartsUnderGnuParallelMergeIntoTheSingleRunsFilesAndStatistics" PROPERTIES
+                     SKIP_RETURN_CODE 77)

@@ -212,6 +212,8 @@ TEST_F(MachineOutput, EveryDocumentIsValidAgainstTheSchema) {
   documents.push_back(save("no_diagnostics.json", err.substr(0, err.find('\n'))));
   ASSERT_EQ(run(std::string(kRules) + " -g 2 --stats --format json --sweep w1=0.5:0.7:2 --sweep w2=0.3:0.4:2"), 0) << err;
   documents.push_back(save("sweep.json", out));
+  ASSERT_EQ(run(std::string(kRules) + " -g 4 --stats --format json --part 2/3"), 0) << err;
+  documents.push_back(save("part.json", out));
   EXPECT_EQ(run("rules/q12_t1_p2_o10.rules --check --format json"), 0) << err;
   documents.push_back(save("check.json", out));
   const std::string diagnostics = test::source_path("tests/diagnostics");

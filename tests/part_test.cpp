@@ -1,0 +1,338 @@
+// Runs split across machines: `anygeo-run --part K/N` does a contiguous slice of the run's units
+// of work, and anygeo-merge joins the parts into the file (and statistics) of the whole run.
+#include <gtest/gtest.h>
+
+#include <bit>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <fmt/format.h>
+#include <limits>
+#include <nlohmann/json.hpp>
+
+#include "tests/support.hpp"
+
+#ifndef ANYGEO_MERGE
+#error "the tests need the path of anygeo-merge"
+#endif
+
+namespace anygeo {
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::string kSub43 = "rules/q12_t9_p2_o10.rules";
+
+// Every face of every generation, in the order delivered, of part K/N (or of the whole run).
+std::vector<test::CollectSink::Collected> part_faces(const Subdivision& s, int generations, RunPart part, int threads,
+                                                     int units_per_task) {
+  test::CollectSink sink;
+  RunSettings settings;
+  settings.generations = generations;
+  settings.threads = threads;
+  settings.units_per_task = units_per_task;
+  settings.statistics = false;
+  settings.part = part;
+  run(make_program(s), settings, &sink);
+  return sink.faces;
+}
+
+bool same(const std::vector<test::CollectSink::Collected>& a, const std::vector<test::CollectSink::Collected>& b) {
+  if (a.size() != b.size()) return false;
+  for (std::size_t i = 0; i < a.size(); ++i)
+    if (a[i].generation != b[i].generation || a[i].record != b[i].record || a[i].maker != b[i].maker ||
+        a[i].root != b[i].root)
+      return false;
+  return true;
+}
+
+TEST(PartSlices, AreContiguousCoverEveryUnitOnceAndDifferInSizeByOneAtMost) {
+  for (std::uint64_t total : std::vector<std::uint64_t>{0, 1, 5, 172, 1000003, (std::uint64_t{1} << 62) + 7})
+    for (int n : {1, 2, 3, 4, 7, 64}) {
+      std::uint64_t next = 0;
+      for (int k = 1; k <= n; ++k) {
+        const PartSlice s = slice_of({k, n}, total);
+        EXPECT_EQ(s.begin, next);
+        EXPECT_LE(s.end - s.begin, total / static_cast<unsigned>(n) + 1);
+        EXPECT_GE(s.end - s.begin, total / static_cast<unsigned>(n));
+        next = s.end;
+      }
+      EXPECT_EQ(next, total);
+    }
+}
+
+TEST(PartSlices, APartOutsideOneToNIsRefusedWithWhatIsWrong) {
+  EXPECT_THROW(slice_of({0, 4}, 10), std::invalid_argument);
+  EXPECT_THROW(slice_of({5, 4}, 10), std::invalid_argument);
+  EXPECT_EQ(parse_part("3/4").index, 3);
+  EXPECT_EQ(parse_part("3/4").count, 4);
+  for (const char* bad : {"", "3", "3/", "/4", "0/4", "5/4", "1/0", "-1/4", "1/4x", "a/b", "1.5/4", "1 /4"}) {
+    try {
+      parse_part(bad);
+      ADD_FAILURE() << bad << " was taken";
+    } catch (const std::invalid_argument& e) {
+      EXPECT_FALSE(std::string(e.what()).empty());
+    }
+  }
+  try {
+    parse_part("5/4");
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "K must be 1 to 4: parts are numbered from 1");
+  }
+}
+
+TEST(SplitRun, APartsFacesAreTheSameForOneThreadAndTwoAndAnyTaskSize) {
+  const Subdivision s = test::compile_file(kSub43);
+  for (int k = 1; k <= 3; ++k) {
+    const auto reference = part_faces(s, 7, {k, 3}, 1, 1);
+    EXPECT_FALSE(reference.empty());
+    EXPECT_TRUE(same(part_faces(s, 7, {k, 3}, 2, 1), reference)) << k;
+    EXPECT_TRUE(same(part_faces(s, 7, {k, 3}, 2, 5), reference)) << k;
+  }
+}
+
+TEST(SplitRun, ThePartsFacesOneAfterAnotherAreTheWholeRunsAndEveryFaceIsInOnePart) {
+  const Subdivision s = test::compile_file(kSub43);
+  const auto whole = part_faces(s, 7, {1, 1}, 2, 1);
+  for (int n : {2, 4, 5, 9}) {
+    std::vector<test::CollectSink::Collected> joined, last;
+    std::vector<test::FaceRecord> every;
+    for (int k = 1; k <= n; ++k)
+      for (const auto& f : part_faces(s, 7, {k, n}, 2, 3)) {
+        if (f.generation == 7) joined.push_back(f);
+        every.push_back(f.record);
+      }
+    for (const auto& f : whole)
+      if (f.generation == 7) last.push_back(f);
+    EXPECT_TRUE(same(joined, last)) << n << " parts";
+    std::vector<test::FaceRecord> all;
+    for (const auto& f : whole) all.push_back(f.record);
+    EXPECT_EQ(test::sorted(every), test::sorted(all)) << n << " parts";
+  }
+}
+
+TEST(SplitRun, ThePartsStatisticsAppendedAreTheWholeRunsBitForBit) {
+  const Program program = make_program(test::compile_file(kSub43));
+  RunSettings settings;
+  settings.generations = 8;
+  settings.threads = 2;
+  const std::vector<GenerationStats> whole = run(program, settings).generations;
+  for (int n : {3, 32, 40}) {
+    std::vector<GenerationStats> merged(whole.size());
+    for (int k = 1; k <= n; ++k) {
+      settings.part = {k, n};
+      append_stats(merged, run(program, settings).generations);
+    }
+    for (std::size_t g = 0; g < whole.size(); ++g) {
+      SCOPED_TRACE(testing::Message() << n << " parts, generation " << g);
+      EXPECT_EQ(merged[g].faces_by_size, whole[g].faces_by_size);
+      EXPECT_EQ(merged[g].corners, whole[g].corners);
+      EXPECT_EQ(merged[g].all_nodes, whole[g].all_nodes);
+      EXPECT_EQ(merged[g].non_finite, whole[g].non_finite);
+      for (auto [a, b] : {std::pair{merged[g].min_area, whole[g].min_area}, {merged[g].max_area, whole[g].max_area},
+                          {merged[g].min_perimeter, whole[g].min_perimeter}, {merged[g].max_perimeter, whole[g].max_perimeter},
+                          {merged[g].min_jaggedness, whole[g].min_jaggedness},
+                          {merged[g].max_jaggedness, whole[g].max_jaggedness}})
+        EXPECT_EQ(std::bit_cast<std::uint32_t>(a), std::bit_cast<std::uint32_t>(b));
+    }
+  }
+}
+
+TEST(PartManifest, ReadsBackExactlyNaNFoldsIncluded) {
+  PartManifest m;
+  m.index = 2;
+  m.count = 3;
+  m.first_unit = 4;
+  m.end_unit = 8;
+  m.units = 12;
+  m.identity = "0123456789abcdef";
+  m.file = "x.rules";
+  m.run = "x.rules, generation 2";
+  m.generation = 1;
+  m.rule_names = {"Q4", "T3"};
+  m.format = "dxf";
+  m.comment = "anygeo x.rules generation 1";
+  m.faces = 10;
+  m.lines = 40;
+  m.first_handle = 0x37;
+  m.measured = true;
+  m.seconds = 0.125;
+  GenerationStats s;
+  s.faces_by_size[4] = 1;
+  s.all_nodes = 4;
+  s.folds.min_area = {SeedFold<false>::Kind::constant, std::numeric_limits<float>::quiet_NaN()};
+  s.folds.max_area = {SeedFold<true>::Kind::monotone, 0.1f};
+  s.folds.min_perimeter = {SeedFold<false>::Kind::constant, 3.5f};
+  s.non_finite_by_maker[1] = 2;
+  s.seconds = 1e-7;
+  m.stats = {GenerationStats{}, s};
+  const PartManifest back = parse_manifest(manifest_text(m), "m");
+  EXPECT_EQ(manifest_text(back), manifest_text(m));
+  EXPECT_TRUE(std::isnan(back.stats[1].min_area));
+  EXPECT_EQ(back.stats[1].max_area, 0.1f);
+  EXPECT_EQ(back.stats[1].min_perimeter, 3.5f);
+  EXPECT_EQ(back.stats[1].max_perimeter, -100000.0f);  // no face: the seed's start
+  EXPECT_EQ(back.stats[1].non_finite, 2u);
+  EXPECT_EQ(back.stats[1].corners, 4u);
+  EXPECT_THROW(parse_manifest("{\"anygeo_part\": 1}", "m"), std::runtime_error);
+  EXPECT_THROW(parse_manifest("not json", "m"), std::runtime_error);
+}
+
+// anygeo-run in parts and anygeo-merge, as a shell would run them.
+class SplitCli : public testing::Test {
+ protected:
+  int run(const std::string& arguments) {
+    return test::run_command(std::string(ANYGEO_RUN) + " " + arguments, out);
+  }
+  int merge(const std::string& arguments) { return test::run_command(std::string(ANYGEO_MERGE) + " " + arguments, out); }
+  std::string path(const std::string& name) const { return dir_.path(name); }
+  // Runs `arguments` whole into whole.EXT and in `n` parts, and merges them into merged.EXT.
+  void split(const std::string& arguments, const std::string& ext, int n) {
+    ASSERT_EQ(run(arguments + " -j 2 -o " + path("whole." + ext)), 0) << out;
+    std::string parts;
+    for (int k = n; k >= 1; --k) {  // in any order
+      const std::string part = path(fmt::format("part{}.{}", k, ext));
+      ASSERT_EQ(run(fmt::format("{} -j {} --part {}/{} -o {}", arguments, 1 + k % 2, k, n, part)), 0) << out;
+      ASSERT_TRUE(fs::exists(part + ".part")) << out;
+      parts += " " + part;
+    }
+    ASSERT_EQ(merge(path("merged." + ext) + parts), 0) << out;
+  }
+  void expect_same(const std::string& a, const std::string& b) {
+    ASSERT_TRUE(fs::exists(path(a)) && fs::exists(path(b)));
+    EXPECT_EQ(test::read_text(path(a)), test::read_text(path(b))) << a << " and " << b << " differ";
+  }
+  std::string sub43() const { return test::source_path(kSub43); }
+  std::string crown_hall() const {
+    return test::source_path(kSub43) + " --start " + test::source_path("examples/crown-hall/building.obj");
+  }
+  std::string out;
+  test::TempDir dir_{"parts"};
+};
+
+TEST_F(SplitCli, FourMergedPartsAreTheSingleRunsObjPlyAndDxfByteForByte) {
+  split(sub43() + " -g 7", "obj", 4);
+  expect_same("whole.obj", "merged.obj");
+  EXPECT_NE(out.find("wrote " + path("merged.obj") + ": 190696 faces"), std::string::npos) << out;
+  split(sub43() + " -g 7", "ply", 4);
+  expect_same("whole.ply", "merged.ply");
+  split(crown_hall() + " -g 1", "dxf", 4);
+  expect_same("whole.dxf", "merged.dxf");
+  split(crown_hall() + " -g 1 --no-outlines", "dxf", 3);
+  expect_same("whole.dxf", "merged.dxf");
+  split(crown_hall() + " -g 2", "ply", 7);
+  expect_same("whole.ply", "merged.ply");
+}
+
+TEST_F(SplitCli, MorePartsThanUnitsLeavesSomePartsEmptyAndStillMerges) {
+  split(sub43() + " -g 3", "obj", 3);  // one unit: the start face
+  expect_same("whole.obj", "merged.obj");
+}
+
+TEST_F(SplitCli, MergedStatsDocumentsAreTheSingleRunsFigures) {
+  ASSERT_EQ(run(sub43() + " -g 8 -j 2 --stats --format json"), 0) << out;
+  nlohmann::json whole = nlohmann::json::parse(out);
+  std::string parts;
+  for (int k = 1; k <= 4; ++k) {
+    ASSERT_EQ(run(fmt::format("{} -g 8 -j 1 --stats --format json --part {}/4", sub43(), k)), 0) << out;
+    const std::string part = path(fmt::format("stats{}.json", k));
+    std::ofstream(part) << out;
+    parts += " " + part;
+  }
+  ASSERT_EQ(merge(path("merged.json") + parts), 0) << out;
+  nlohmann::json merged = nlohmann::json::parse(test::read_text(path("merged.json")));
+  for (nlohmann::json* d : {&whole, &merged}) {
+    for (auto& g : (*d)["generations"]) g.erase("cpu_ms");
+    (*d)["summary"].erase("seconds");
+    (*d)["summary"].erase("peak_memory_mb");
+  }
+  EXPECT_EQ(merged, whole);
+}
+
+TEST_F(SplitCli, MergingPartFilesWithStatsPrintsTheSingleRunsTable) {
+  ASSERT_EQ(run(sub43() + " -g 6 -j 2 --stats"), 0) << out;
+  const std::string table = out.substr(0, out.find("generation 6:"));
+  const auto without_times = [](std::string text) {  // the last column, cpu ms, is the machine's
+    std::string kept;
+    for (std::size_t at = 0; at < text.size();) {
+      const std::size_t end = text.find('\n', at);
+      const std::string line = text.substr(at, end - at);
+      kept += line.substr(0, line.find_last_not_of(' ', line.find_last_of(' '))) + "\n";
+      at = end + 1;
+    }
+    return kept;
+  };
+  std::string parts;
+  for (int k = 1; k <= 2; ++k) {
+    ASSERT_EQ(run(fmt::format("{} -g 6 --stats --part {}/2 -o {}", sub43(), k, path(fmt::format("p{}.ply", k)))), 0);
+    parts += " " + path(fmt::format("p{}.ply", k));
+  }
+  ASSERT_EQ(merge("--stats " + path("m.ply") + parts), 0) << out;
+  EXPECT_EQ(without_times(out.substr(0, out.find("wrote"))), without_times(table));
+}
+
+TEST_F(SplitCli, PartsOfDifferentRunsAreRefused) {
+  const std::string a = path("a.ply"), b = path("b.ply");
+  ASSERT_EQ(run(sub43() + " -g 5 --part 1/2 -o " + a), 0) << out;
+  ASSERT_EQ(run(sub43() + " -g 5 --part 2/2 -D w1=0.6 -o " + b), 0) << out;
+  EXPECT_EQ(merge(path("m.ply") + " " + a + " " + b), 1);
+  EXPECT_NE(out.find("are parts of different runs"), std::string::npos) << out;
+  EXPECT_NE(out.find("-D w1=0.6"), std::string::npos) << out;
+  ASSERT_EQ(run(sub43() + " -g 4 --part 2/2 -o " + b), 0) << out;
+  EXPECT_EQ(merge(path("m.ply") + " " + a + " " + b), 1);
+  EXPECT_NE(out.find("generation 5 against"), std::string::npos) << out;
+  ASSERT_EQ(run(sub43() + " -g 5 --part 2/3 -o " + b), 0) << out;
+  EXPECT_EQ(merge(path("m.ply") + " " + a + " " + b), 1);
+  EXPECT_NE(out.find("the number of parts differs"), std::string::npos) << out;
+  EXPECT_FALSE(fs::exists(path("m.ply")));
+}
+
+TEST_F(SplitCli, AMissingARepeatedOrAStrayPartIsRefusedAndNothingIsWritten) {
+  std::vector<std::string> parts;
+  for (int k = 1; k <= 3; ++k) {
+    parts.push_back(path(fmt::format("p{}.obj", k)));
+    ASSERT_EQ(run(fmt::format("{} -g 4 --part {}/3 -o {}", sub43(), k, parts.back())), 0) << out;
+  }
+  const std::string merged = path("m.obj");
+  EXPECT_EQ(merge(merged + " " + parts[0] + " " + parts[2]), 1);
+  EXPECT_NE(out.find("part 2/3 is missing"), std::string::npos) << out;
+  EXPECT_EQ(merge(merged + " " + parts[0]), 1);
+  EXPECT_NE(out.find("parts 2/3, 3/3 are missing"), std::string::npos) << out;
+  EXPECT_EQ(merge(merged + " " + parts[0] + " " + parts[1] + " " + parts[1] + " " + parts[2]), 1);
+  EXPECT_NE(out.find("are both part 2/3"), std::string::npos) << out;
+  EXPECT_EQ(merge(merged + " " + parts[0] + " " + parts[1] + " " + path("none.obj")), 1);
+  EXPECT_NE(out.find("none.obj.part: no such manifest"), std::string::npos) << out;
+  EXPECT_EQ(merge(path("m.ply") + " " + parts[0] + " " + parts[1] + " " + parts[2]), 1);
+  EXPECT_NE(out.find("is a .obj, not the .ply"), std::string::npos) << out;
+  // A part's file cut short is found out, and the merge leaves nothing behind.
+  fs::resize_file(parts[2], fs::file_size(parts[2]) - 3);
+  EXPECT_EQ(merge(merged + " " + parts[0] + " " + parts[1] + " " + parts[2]), 1);
+  EXPECT_NE(out.find("is it the file its manifest describes?"), std::string::npos) << out;
+  for (const auto& entry : fs::directory_iterator(path("")))
+    EXPECT_EQ(entry.path().string().find("m."), std::string::npos) << entry.path();
+}
+
+TEST_F(SplitCli, PartIsRefusedWhereItCannotMerge) {
+  EXPECT_EQ(run(sub43() + " -g 3 --part 1/2 -o " + path("a.png")), 2);
+  EXPECT_NE(out.find("parts of pictures and glTF scenes do not merge"), std::string::npos) << out;
+  EXPECT_EQ(run(sub43() + " -g 3 --part 1/2"), 2);
+  EXPECT_EQ(run(sub43() + " -g 3 --part 1/2 --weld global -o " + path("a.obj")), 2);
+  EXPECT_EQ(run(sub43() + " -g 3 --part 3/2 -o " + path("a.obj")), 2);
+  EXPECT_NE(out.find("--part 3/2: K must be 1 to 2"), std::string::npos) << out;
+  EXPECT_EQ(run(sub43() + " -g 3 --part 1/2 --count"), 2);
+  EXPECT_EQ(run(test::source_path("examples/crown-hall/building.facade") + " --part 1/2 -o " + path("a.obj")), 2);
+  EXPECT_NE(out.find("not a facade's"), std::string::npos) << out;
+}
+
+TEST_F(SplitCli, ASweepsPartsWriteTheirSlicesOfTheVariants) {
+  const std::string q10 = test::source_path("rules/lib/q10.rules");
+  ASSERT_EQ(run(q10 + " -g 2 --sweep u=0.3:0.7:5 --part 1/2 -o '" + path("{u}.obj") + "'"), 0) << out;
+  EXPECT_TRUE(fs::exists(path("0.3.obj")) && fs::exists(path("0.4.obj")));
+  EXPECT_FALSE(fs::exists(path("0.5.obj")));
+  ASSERT_EQ(run(q10 + " -g 2 --sweep u=0.3:0.7:5 --part 2/2 -o '" + path("{u}.obj") + "'"), 0) << out;
+  for (const char* u : {"0.5", "0.6", "0.7"}) EXPECT_TRUE(fs::exists(path(std::string(u) + ".obj"))) << u;
+  EXPECT_EQ(run(q10 + " -g 2 --sweep u=0.3:0.7:5 --part 2/2 -o " + path("sheet.png")), 2);
+}
+
+}  // namespace
+}  // namespace anygeo
