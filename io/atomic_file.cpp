@@ -111,15 +111,20 @@ void AtomicFile::write_at(std::size_t offset, std::string_view bytes) {
   }
 }
 
-void AtomicFile::append_contents_of(AtomicFile& other) {
-  loff_t from = 0;
+void AtomicFile::append_contents_of(AtomicFile& other) { copy_from(other.fd_, 0, other.size_); }
+
+void AtomicFile::append_range_of(int fd, std::size_t from, std::size_t size) { copy_from(fd, from, size); }
+
+void AtomicFile::copy_from(int fd, std::size_t offset, std::size_t size) {
+  auto from = static_cast<loff_t>(offset);
+  const auto end = static_cast<loff_t>(offset + size);
   std::vector<char> buffer;
-  while (static_cast<std::size_t>(from) < other.size_) {
-    ssize_t n = ::copy_file_range(other.fd_, &from, fd_, nullptr, other.size_ - from, 0);
+  while (from < end) {
+    ssize_t n = ::copy_file_range(fd, &from, fd_, nullptr, static_cast<std::size_t>(end - from), 0);
     if (n < 0 && (errno == EXDEV || errno == ENOSYS || errno == EINVAL)) {
       // No in-kernel copy between these files: read and write through a buffer.
       buffer.resize(1 << 20);
-      n = ::pread(other.fd_, buffer.data(), std::min<std::size_t>(buffer.size(), other.size_ - from), from);
+      n = ::pread(fd, buffer.data(), std::min<std::size_t>(buffer.size(), static_cast<std::size_t>(end - from)), from);
       if (n > 0) {
         write(buffer.data(), static_cast<std::size_t>(n));
         from += n;

@@ -25,6 +25,8 @@ class AtomicFile {
   void write_at(std::size_t offset, std::string_view bytes);
   // Appends everything written to `other` so far (copied by the kernel, not through memory).
   void append_contents_of(AtomicFile& other);
+  // Appends bytes [from, from + size) of the open file `fd` (a merge's part), the same way.
+  void append_range_of(int fd, std::size_t from, std::size_t size);
   std::size_t size() const { return size_; }
   const std::string& target() const { return target_; }
   // For libraries that insist on writing by name (dxflib): they write the temporary file, and
@@ -34,6 +36,7 @@ class AtomicFile {
 
  private:
   [[noreturn]] void fail(const char* what);
+  void copy_from(int fd, std::size_t from, std::size_t size);
   std::string target_;
   std::string temporary_;
   int slot_ = -1;  // in the table the signal handler reads

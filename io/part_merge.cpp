@@ -12,6 +12,7 @@
 #include <functional>
 #include <limits>
 #include <map>
+#include <memory>
 #include <stdexcept>
 #include <string_view>
 
@@ -22,6 +23,7 @@ namespace {
 
 // Reads and writes go in blocks this big: large enough that system calls cost nothing.
 constexpr std::size_t kBlock = 8 << 20;
+constexpr std::size_t kLongestFaceLine = 4096;
 
 struct Part {
   std::string path;
@@ -32,127 +34,151 @@ struct Part {
   throw std::runtime_error(fmt::format("{}: {}; is it the file its manifest describes?", path, what));
 }
 
-// A part's file, read in blocks from an offset.
+// A part's file, read in blocks of whole records (lines, PLY faces) from an offset.
 class PartFile {
  public:
-  explicit PartFile(const std::string& path) : path_(path), fd_(::open(path.c_str(), O_RDONLY | O_CLOEXEC)) {
+  PartFile(const std::string& path, std::vector<char>& buffer)
+      : path_(path), fd_(::open(path.c_str(), O_RDONLY | O_CLOEXEC)), buffer_(buffer) {
     if (fd_ < 0) throw std::runtime_error(fmt::format("{}: cannot read it: {}", path, std::strerror(errno)));
   }
   ~PartFile() { ::close(fd_); }
   PartFile(const PartFile&) = delete;
   PartFile& operator=(const PartFile&) = delete;
 
+  int fd() const { return fd_; }
   std::uint64_t size() const { return static_cast<std::uint64_t>(::lseek(fd_, 0, SEEK_END)); }
-  // Calls `take` with each block of [from, to), in order.
-  void blocks(std::uint64_t from, std::uint64_t to, const std::function<void(const char*, std::size_t)>& take) {
-    buffer_.resize(kBlock);
+  std::string read(std::uint64_t from, std::uint64_t to) {
+    std::string text(static_cast<std::size_t>(to - from), '\0');
+    if (fill(text.data(), text.size(), from) != text.size()) damaged(path_, "it ends early");
+    return text;
+  }
+  // Calls `take` with the bytes read of [from, to) that it has not used yet (whole records
+  // first, a record cut by the block's end last); it returns how many of them it used, whole
+  // records only, and the rest comes again, with the next block after it.
+  void records(std::uint64_t from, std::uint64_t to, const std::function<std::size_t(char*, std::size_t)>& take) {
+    std::size_t have = 0;
     while (from < to) {
       const auto want = static_cast<std::size_t>(std::min<std::uint64_t>(kBlock, to - from));
-      const ssize_t got = ::pread(fd_, buffer_.data(), want, static_cast<off_t>(from));
-      if (got < 0 && errno == EINTR) continue;
-      if (got <= 0) damaged(path_, "it ends early");
-      take(buffer_.data(), static_cast<std::size_t>(got));
-      from += static_cast<std::uint64_t>(got);
+      if (buffer_.size() < have + want) buffer_.resize(have + want);
+      if (fill(buffer_.data() + have, want, from) != want) damaged(path_, "it ends early");
+      from += want;
+      have += want;
+      const std::size_t used = take(buffer_.data(), have);
+      std::memmove(buffer_.data(), buffer_.data() + used, have - used);
+      have -= used;
     }
-  }
-  std::string read(std::uint64_t from, std::uint64_t to) {
-    std::string text;
-    blocks(from, to, [&](const char* p, std::size_t n) { text.append(p, n); });
-    return text;
+    if (have) damaged(path_, "its last record is cut off");
   }
 
  private:
+  std::size_t fill(char* into, std::size_t size, std::uint64_t from) {
+    std::size_t done = 0;
+    while (done < size) {
+      const ssize_t got = ::pread(fd_, into + done, size - done, static_cast<off_t>(from + done));
+      if (got < 0 && errno == EINTR) continue;
+      if (got <= 0) break;
+      done += static_cast<std::size_t>(got);
+    }
+    return done;
+  }
   std::string path_;
   int fd_;
-  std::vector<char> buffer_;
+  std::vector<char>& buffer_;  // one for the merge: fresh memory is slow
 };
 
 // Output gathered into large writes.
 class Output {
  public:
-  explicit Output(AtomicFile& file) : file_(file) { text_.reserve(kBlock + 4096); }
+  explicit Output(AtomicFile& file) : file_(file), text_(new char[2 * kBlock]) {}
   void put(std::string_view bytes) {
-    if (bytes.size() >= kBlock) {  // a block of its own goes straight to the file
+    if (bytes.size() >= kBlock / 4) {  // a block of its own goes straight to the file
       flush();
       file_.write(bytes);
       return;
     }
-    text_.append(bytes);
-    if (text_.size() >= kBlock) flush();
+    std::memcpy(room(bytes.size()), bytes.data(), bytes.size());
+    size_ += bytes.size();
+  }
+  // Room for `n` (< kBlock) bytes to be written in place; then advance() past those written.
+  char* room(std::size_t n) {
+    if (size_ + n > 2 * kBlock) flush();
+    return text_.get() + size_;
+  }
+  void advance(const char* end) {
+    size_ = static_cast<std::size_t>(end - text_.get());
+    if (size_ >= kBlock) flush();
   }
   void flush() {
-    file_.write(text_);
-    text_.clear();
+    file_.write(text_.get(), size_);
+    size_ = 0;
+  }
+  AtomicFile& file() {
+    flush();
+    return file_;
   }
 
  private:
   AtomicFile& file_;
-  std::string text_;
+  std::unique_ptr<char[]> text_;  // not zeroed: fresh memory is slow
+  std::size_t size_ = 0;
 };
 
-// Calls `line` with each line (its '\n' included) of [from, to); the range ends with a whole line.
-void lines(PartFile& file, const std::string& path, std::uint64_t from, std::uint64_t to,
-           const std::function<void(std::string_view)>& line) {
-  std::string carry;
-  file.blocks(from, to, [&](const char* p, std::size_t n) {
-    const char* end = p + n;
-    if (!carry.empty()) {
-      const char* nl = static_cast<const char*>(std::memchr(p, '\n', n));
-      if (!nl) {
-        carry.append(p, n);
-        return;
-      }
-      carry.append(p, static_cast<std::size_t>(nl + 1 - p));
-      line(carry);
-      carry.clear();
-      p = nl + 1;
+// Calls `line` with each line (its '\n' included) of [from, to), which must end with a whole line.
+void lines(PartFile& file, std::uint64_t from, std::uint64_t to, const std::function<void(std::string_view)>& line) {
+  file.records(from, to, [&](char* data, std::size_t size) {
+    std::size_t at = 0;
+    for (const char* nl; (nl = static_cast<const char*>(std::memchr(data + at, '\n', size - at)));) {
+      const auto end = static_cast<std::size_t>(nl - data) + 1;
+      line(std::string_view(data + at, end - at));
+      at = end;
     }
-    while (p < end) {
-      const char* nl = static_cast<const char*>(std::memchr(p, '\n', static_cast<std::size_t>(end - p)));
-      if (!nl) {
-        carry.assign(p, static_cast<std::size_t>(end - p));
-        break;
-      }
-      line(std::string_view(p, static_cast<std::size_t>(nl + 1 - p)));
-      p = nl + 1;
-    }
+    return at;
   });
-  if (!carry.empty()) damaged(path, "its last line is cut off");
 }
 
 // ---- OBJ ----
 
-void merge_obj(const std::vector<Part>& parts, AtomicFile& file) {
+void merge_obj(const std::vector<Part>& parts, std::vector<char>& buffer, AtomicFile& file) {
   Output out(file);
   const std::string head = "# " + parts.front().manifest.comment + "\n";
   out.put(head);
   std::uint64_t offset = 0;
-  std::string face;
   for (const Part& part : parts) {
-    PartFile in(part.path);
+    PartFile in(part.path, buffer);
     if (in.read(0, head.size()) != head) damaged(part.path, "it does not open with the run's comment");
     std::uint64_t vertices = 0, faces = 0;
-    lines(in, part.path, head.size(), in.size(), [&](std::string_view line) {
-      if (line[0] == 'v') ++vertices;
-      if (line[0] != 'f') {
-        out.put(line);
-        return;
+    // Lines go out as they are, in spans, but face lines after the first part's, whose vertex
+    // numbers move on.
+    in.records(head.size(), in.size(), [&](char* data, std::size_t size) {
+      std::size_t at = 0, span = 0;
+      for (const char* nl; (nl = static_cast<const char*>(std::memchr(data + at, '\n', size - at)));) {
+        const auto end = static_cast<std::size_t>(nl - data) + 1;
+        vertices += data[at] == 'v';
+        faces += data[at] == 'f';
+        if (data[at] == 'f' && offset) {
+          out.put(std::string_view(data + span, at - span));
+          // At most as many numbers as the line has characters, each at most 20 digits; the
+          // writer's lines are short (12 corners at most), so a long one is no face of anygeo's.
+          if (end - at > kLongestFaceLine) damaged(part.path, "a face line is too long");
+          char* o = out.room((end - at) * 21);
+          *o++ = 'f';
+          for (const char* p = data + at + 1; p < nl;) {
+            if (*p != ' ' || p + 1 == nl) damaged(part.path, "a face line is not 'f' and vertex numbers");
+            std::uint64_t index = 0;
+            const char* digits = ++p;
+            for (; *p >= '0' && *p <= '9'; ++p) index = index * 10 + static_cast<std::uint64_t>(*p - '0');
+            if (p == digits || p - digits > 19 || (p != nl && *p != ' ')) damaged(part.path, "a face line is not 'f' and vertex numbers");
+            *o++ = ' ';
+            o = std::to_chars(o, o + 20, index + offset).ptr;
+          }
+          *o++ = '\n';
+          out.advance(o);
+          span = end;
+        }
+        at = end;
       }
-      ++faces;
-      face.assign("f");
-      const char* p = line.data() + 1;
-      const char* end = line.data() + line.size() - 1;
-      while (p < end) {
-        std::uint64_t index = 0;
-        const auto [next, error] = std::from_chars(p + 1, end, index);
-        if (*p != ' ' || error != std::errc()) damaged(part.path, "a face line is not 'f' and vertex numbers");
-        char digits[24];
-        face += ' ';
-        face.append(digits, static_cast<std::size_t>(std::to_chars(digits, digits + 24, index + offset).ptr - digits));
-        p = next;
-      }
-      face += '\n';
-      out.put(face);
+      out.put(std::string_view(data + span, at - span));
+      return at;
     });
     if (vertices != part.manifest.vertices || faces != part.manifest.faces)
       damaged(part.path, fmt::format("it has {} vertices and {} faces, its manifest {} and {}", vertices, faces,
@@ -166,50 +192,47 @@ void merge_obj(const std::vector<Part>& parts, AtomicFile& file) {
 
 MeshInfo mesh_info(const PartManifest& m) { return {m.generation, m.weld, m.comment, m.rule_names}; }
 
-void merge_ply(const std::vector<Part>& parts, std::uint64_t vertices, std::uint64_t faces, AtomicFile& file) {
+void merge_ply(const std::vector<Part>& parts, std::uint64_t vertices, std::uint64_t faces, std::vector<char>& buffer,
+               AtomicFile& file) {
   const MeshInfo info = mesh_info(parts.front().manifest);
   const std::string head = ply_header(info, vertices, faces);
   const std::size_t rule_bytes = ply_rule_bytes(info.rule_names.size());
   Output out(file);
   out.put(head);
   for (const Part& part : parts) {
-    PartFile in(part.path);
+    PartFile in(part.path, buffer);
     const PartManifest& m = part.manifest;
     if (in.read(0, head.size()) != ply_header(info, m.vertices, m.faces))
       damaged(part.path, "its header is not the run's");
-    in.blocks(head.size(), head.size() + m.vertices * 12, [&](const char* p, std::size_t n) { out.put({p, n}); });
+    if (in.size() < head.size() + m.vertices * 12) damaged(part.path, "it ends early");
+    out.file().append_range_of(in.fd(), head.size(), m.vertices * 12);  // copied by the kernel
   }
   std::uint64_t offset = 0;
-  std::string carry;
   for (const Part& part : parts) {
-    PartFile in(part.path);
+    PartFile in(part.path, buffer);
     const PartManifest& m = part.manifest;
     std::uint64_t count = 0;
     const auto index_offset = static_cast<std::int32_t>(offset);
-    carry.clear();
-    // A face record: its corner count, as many int32 indices, the rule, the uint32 root. Moved on
-    // in place, whole records at a time; a record cut by the block's end waits for the next.
-    in.blocks(head.size() + m.vertices * 12, in.size(), [&](const char* p, std::size_t n) {
-      carry.append(p, n);
-      char* data = carry.data();
+    // A face record: its corner count, as many int32 indices, the rule, the uint32 root; its
+    // indices moved on in place.
+    in.records(head.size() + m.vertices * 12, in.size(), [&](char* data, std::size_t size) {
       std::size_t at = 0;
-      while (at < carry.size()) {
+      while (at < size) {
         const std::size_t corners = static_cast<unsigned char>(data[at]);
-        const std::size_t size = 1 + corners * 4 + rule_bytes + 4;
-        if (at + size > carry.size()) break;
+        const std::size_t record = 1 + corners * 4 + rule_bytes + 4;
+        if (at + record > size) break;
         for (char* c = data + at + 1; c < data + at + 1 + corners * 4; c += 4) {
           std::int32_t index;
           std::memcpy(&index, c, 4);
           index += index_offset;
           std::memcpy(c, &index, 4);
         }
-        at += size;
+        at += record;
         ++count;
       }
       out.put(std::string_view(data, at));
-      carry.erase(0, at);
+      return at;
     });
-    if (!carry.empty()) damaged(part.path, "its last face is cut off");
     if (count != m.faces) damaged(part.path, fmt::format("it has {} faces, its manifest {}", count, m.faces));
     offset += m.vertices;
   }
@@ -231,7 +254,7 @@ class DxfPairs {
   DxfPairs(Output& out, const std::string& path) : out_(out), path_(path) {}
   // Calls back each pair: its code, its value trimmed, and both lines as they are.
   void run(PartFile& in, const std::function<void(int code, std::string_view value, std::string_view pair)>& pair) {
-    lines(in, path_, 0, in.size(), [&](std::string_view line) {
+    lines(in, 0, in.size(), [&](std::string_view line) {
       if (!have_code_) {
         code_line_.assign(line);
         const std::string_view digits = trimmed(line);
@@ -273,14 +296,14 @@ class DxfPairs {
 
 enum class Phase { head, entities, tail };
 
-void merge_dxf(const std::vector<Part>& parts, std::uint64_t entities, AtomicFile& file) {
+void merge_dxf(const std::vector<Part>& parts, std::uint64_t entities, std::vector<char>& buffer, AtomicFile& file) {
   const auto entities_of = [](const PartManifest& m) { return m.faces + m.lines; };
   Output out(file);
   std::uint64_t before = 0;  // entities of the parts before
   for (std::size_t k = 0; k < parts.size(); ++k) {
     const Part& part = parts[k];
     const PartManifest& m = part.manifest;
-    PartFile in(part.path);
+    PartFile in(part.path, buffer);
     DxfPairs pairs(out, part.path);
     Phase phase = Phase::head;
     bool section = false;
@@ -398,9 +421,10 @@ PartManifest merge_parts(const std::string& out, const std::vector<std::string>&
   if (format == "ply" && whole.vertices > static_cast<std::uint64_t>(std::numeric_limits<std::int32_t>::max()))
     throw std::runtime_error(fmt::format("{} vertices are more than a PLY file's int32 indices can number", whole.vertices));
   AtomicFile file(out);
-  if (format == "obj") merge_obj(parts, file);
-  if (format == "ply") merge_ply(parts, whole.vertices, whole.faces, file);
-  if (format == "dxf") merge_dxf(parts, whole.faces + whole.lines, file);
+  std::vector<char> buffer;
+  if (format == "obj") merge_obj(parts, buffer, file);
+  if (format == "ply") merge_ply(parts, whole.vertices, whole.faces, buffer, file);
+  if (format == "dxf") merge_dxf(parts, whole.faces + whole.lines, buffer, file);
   file.commit();
   return whole;
 }
