@@ -225,8 +225,10 @@ TEST_F(SplitCli, FourMergedPartsAreTheSingleRunsObjPlyAndDxfByteForByte) {
 }
 
 TEST_F(SplitCli, MorePartsThanUnitsLeavesSomePartsEmptyAndStillMerges) {
-  split(sub43() + " -g 3", "obj", 3);  // one unit: the start face
-  expect_same("whole.obj", "merged.obj");
+  for (const char* ext : {"obj", "ply", "dxf"}) {
+    split(sub43() + " -g 3", ext, 3);  // one unit: the start face
+    expect_same(std::string("whole.") + ext, std::string("merged.") + ext);
+  }
 }
 
 TEST_F(SplitCli, MergedStatsDocumentsAreTheSingleRunsFigures) {
