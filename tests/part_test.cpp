@@ -138,6 +138,31 @@ TEST(SplitRun, ThePartsStatisticsAppendedAreTheWholeRunsBitForBit) {
   }
 }
 
+TEST(SplitRun, WithFacesDroppedThePartsStatisticsStillAddUpToTheWholeRuns) {
+  // Each triangle makes four and a quad, which --drop-unmatched drops: some units have no faces.
+  const Program program = make_program(test::compile_text(
+      "start { face (0, 0, 0) (1, 0, 0) (0, 1, 0) }\n"
+      "rule T <A B C> { node ab = mid(A, B)  node bc = mid(B, C)  node ca = mid(C, A)\n"
+      "  face A ab ca  face ab B bc  face ca bc C  face ab bc ca  face A ab bc ca }\n"));
+  RunSettings settings;
+  settings.generations = 9;
+  settings.unmatched = Unmatched::drop;
+  const std::vector<GenerationStats> whole = run(program, settings).generations;
+  ASSERT_EQ(whole.back().faces_by_size[3], 262144u);
+  std::vector<GenerationStats> merged(whole.size());
+  for (int k = 1; k <= 6; ++k) {
+    settings.part = {k, 6};
+    settings.threads = 1 + k % 2;
+    append_stats(merged, run(program, settings).generations);
+  }
+  for (std::size_t g = 0; g < whole.size(); ++g) {
+    EXPECT_EQ(merged[g].faces_by_size, whole[g].faces_by_size) << g;
+    EXPECT_EQ(merged[g].all_nodes, whole[g].all_nodes) << g;
+    EXPECT_EQ(std::bit_cast<std::uint32_t>(merged[g].min_area), std::bit_cast<std::uint32_t>(whole[g].min_area)) << g;
+    EXPECT_EQ(std::bit_cast<std::uint32_t>(merged[g].max_jaggedness), std::bit_cast<std::uint32_t>(whole[g].max_jaggedness)) << g;
+  }
+}
+
 TEST(PartManifest, ReadsBackExactlyNaNFoldsIncluded) {
   PartManifest m;
   m.index = 2;
