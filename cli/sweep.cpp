@@ -2,9 +2,14 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <atomic>
 #include <cstdio>
+#include <exception>
 #include <memory>
+#include <optional>
 #include <set>
+#include <thread>
 
 #include "cli/machine_output.hpp"
 #include "cli/report.hpp"
@@ -91,6 +96,53 @@ std::string variant_path(const std::string& pattern, const std::vector<ParamOver
   return path;
 }
 
+// A variant run into its file (where there is one): its report, the writer's summary, or what stopped it.
+struct VariantRun {
+  RunReport report;
+  std::optional<std::string> wrote;
+  std::exception_ptr failure;
+};
+
+// Variants run side by side, as many at once as there are threads (the machine's cores, or -j),
+// the threads shared out among them: a small variant is one unit of work, which one run cannot
+// spread over two cores, and many of them keep every core busy. Each file is the -D run's, byte for
+// byte, whoever runs it; what is printed comes after, in the sweep's order.
+std::vector<VariantRun> run_variants(const Options& o, const std::vector<SheetVariant>& programs,
+                                     const std::vector<Count>& faces, const std::vector<std::string>& paths,
+                                     RunSettings settings) {
+  const int threads = o.threads > 0 ? o.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const int at_once = static_cast<int>(std::min<std::size_t>(threads, programs.size()));
+  settings.threads = std::max(1, threads / std::max(1, at_once));
+  std::vector<VariantRun> runs(programs.size());
+  std::atomic<std::size_t> next{0};
+  const auto work = [&] {
+    for (std::size_t i; (i = next++) < programs.size();) {
+      try {
+        const Program& program = programs[i].program;
+        std::unique_ptr<Writer> writer;
+        // Titled as a single run titles its picture.
+        const std::string title =
+            fmt::format("{}, generation {}, {} faces", o.rule_file, o.generations, to_string(faces[i], true));
+        if (!paths[i].empty())
+          writer = std::make_unique<Writer>(paths[i], program.rule_names(), o.generations,
+                                            writer_settings(o, o.generations, title));
+        runs[i].report = run(program, settings, writer ? &writer->sink() : nullptr);
+        if (writer) {
+          writer->commit();
+          runs[i].wrote = writer->summary();
+        }
+      } catch (...) {
+        runs[i].failure = std::current_exception();
+      }
+    }
+  };
+  std::vector<std::thread> helpers;
+  for (int t = 1; t < at_once; ++t) helpers.emplace_back(work);
+  work();
+  for (std::thread& t : helpers) t.join();
+  return runs;
+}
+
 int run_sweep(const Options& o) {
   if (is_facade_file(o.rule_file)) return refuse("--sweep runs a rule file's parameters, not a facade's");
   auto variants = sweep_variants(o.sweeps);
@@ -133,33 +185,27 @@ int run_sweep(const Options& o) {
     return 0;
   }
   const bool json = o.stats && o.format == OutputFormat::json;
-  std::vector<SweepRecord> records;
   settings.measure = o.stats;
-  for (std::size_t i = 0; i < programs.size(); ++i) {
-    const Program& program = programs[i].program;
-    const std::string& label = programs[i].label;
-    std::unique_ptr<Writer> writer;
-    const std::string path = kind == SweepOutput::files ? variant_path(o.output, variants[i]) : std::string();
-    // Titled as a single run titles its picture: each file is the -D run's, byte for byte.
-    const std::string title =
-        fmt::format("{}, generation {}, {} faces", o.rule_file, o.generations, to_string(faces[i], true));
-    if (kind == SweepOutput::files)
-      writer = std::make_unique<Writer>(path, program.rule_names(), o.generations, writer_settings(o, o.generations, title));
-    const RunReport report = run(program, settings, writer ? &writer->sink() : nullptr);
-    if (writer) writer->commit();
-    std::fputs(non_finite_warnings(report.generations, program.rule_names()).c_str(), stderr);
+  std::vector<std::string> paths(programs.size());
+  if (kind == SweepOutput::files)
+    for (std::size_t i = 0; i < programs.size(); ++i) paths[i] = variant_path(o.output, variants[i]);
+  std::vector<VariantRun> runs = run_variants(o, programs, faces, paths, settings);
+  std::vector<SweepRecord> records;
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    if (runs[i].failure) std::rethrow_exception(runs[i].failure);  // the first in the sweep's order
+    const RunReport& report = runs[i].report;
+    std::fputs(non_finite_warnings(report.generations, programs[i].program.rule_names()).c_str(), stderr);
     const GenerationStats& last = report.generations.back();
     const RunSummary summary{o.generations, report.seconds, peak_memory_mb(),
-                             writer ? std::optional(path) : std::nullopt,
-                             writer ? std::optional(writer->summary()) : std::nullopt, std::nullopt};
+                             runs[i].wrote ? std::optional(paths[i]) : std::nullopt, runs[i].wrote, std::nullopt};
     if (json) {
       records.push_back({variants[i], report.generations, summary});
       continue;
     }
-    if (o.stats) fmt::print("{}{}:\n{}", i ? "\n" : "", label, format_stats(report.generations));
-    fmt::print("{}: generation {}: {} face{} ({}), {} corners, in {:.3f} s{}\n", label, o.generations, last.faces,
-               last.faces == 1 ? "" : "s", faces_by_size(last.faces_by_size), last.corners, report.seconds,
-               summary.wrote ? ", " + *summary.wrote : std::string());
+    if (o.stats) fmt::print("{}{}:\n{}", i ? "\n" : "", programs[i].label, format_stats(report.generations));
+    fmt::print("{}: generation {}: {} face{} ({}), {} corners, in {:.3f} s{}\n", programs[i].label, o.generations,
+               last.faces, last.faces == 1 ? "" : "s", faces_by_size(last.faces_by_size), last.corners,
+               report.seconds, summary.wrote ? ", " + *summary.wrote : std::string());
   }
   if (json) std::fputs(sweep_json(o.rule_file, records).c_str(), stdout);
   return 0;

@@ -19,16 +19,47 @@ namespace {
 
 // oneTBB keeps memory for every task_arena ever made (measured here: 2,000 arenas made and
 // destroyed left 14 MB more resident), and a long-lived process makes one per run: a fuzzer
-// millions, a facade one per panel. So each thread count gets one arena, made once and reused.
-// The table is never destroyed, so no arena outlives the TBB library at exit.
-tbb::task_arena& arena_for(int threads) {
-  static std::mutex mutex;
-  static auto* arenas = new std::map<int, std::unique_ptr<tbb::task_arena>>;
-  std::lock_guard lock(mutex);
-  auto& arena = (*arenas)[threads];
-  if (!arena) arena = std::make_unique<tbb::task_arena>(threads);
-  return *arena;
-}
+// millions, a facade one per panel. So arenas are made once and reused, by thread count. Runs at
+// the same time (a sweep's variants) each take an arena of their own: two runs executing in one
+// arena of one slot would take turns. The pool is never destroyed, so no arena outlives the TBB
+// library at exit.
+class ArenaPool {
+ public:
+  static ArenaPool& instance() {
+    static auto* pool = new ArenaPool;
+    return *pool;
+  }
+  std::unique_ptr<tbb::task_arena> take(int threads) {
+    std::lock_guard lock(mutex_);
+    auto& idle = idle_[threads];
+    if (idle.empty()) return std::make_unique<tbb::task_arena>(threads);
+    std::unique_ptr<tbb::task_arena> arena = std::move(idle.back());
+    idle.pop_back();
+    return arena;
+  }
+  void give_back(int threads, std::unique_ptr<tbb::task_arena> arena) {
+    std::lock_guard lock(mutex_);
+    idle_[threads].push_back(std::move(arena));
+  }
+
+ private:
+  std::mutex mutex_;
+  std::map<int, std::vector<std::unique_ptr<tbb::task_arena>>> idle_;
+};
+
+// An arena of the pool for the length of one run.
+class ArenaLease {
+ public:
+  explicit ArenaLease(int threads) : threads_(threads), arena_(ArenaPool::instance().take(threads)) {}
+  ~ArenaLease() { ArenaPool::instance().give_back(threads_, std::move(arena_)); }
+  ArenaLease(const ArenaLease&) = delete;
+  ArenaLease& operator=(const ArenaLease&) = delete;
+  tbb::task_arena& arena() { return *arena_; }
+
+ private:
+  int threads_;
+  std::unique_ptr<tbb::task_arena> arena_;
+};
 
 // Where the generator's output goes on its way to units of other parts.
 class DiscardSink final : public Sink {
@@ -255,7 +286,8 @@ bool Scheduler::run(Sink& sink, const std::function<void(std::uint64_t)>& progre
   // Asked for more threads than cores (tests of determinism do), TBB needs leave to oversubscribe.
   tbb::global_control parallelism(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(threads));
   bool finished = false;
-  arena_for(threads).execute([&] { finished = Pipeline(*this, sink, progress).run(threads); });
+  ArenaLease lease(threads);
+  lease.arena().execute([&] { finished = Pipeline(*this, sink, progress).run(threads); });
   return finished;
 }
 

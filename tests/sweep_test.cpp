@@ -115,6 +115,29 @@ TEST_F(SweepCli, StatisticsOfEachVariantAreThoseOfTheSingleRun) {
   EXPECT_LT(table.find("u = 0.3:\n"), table.find("u = 0.7:\n")) << table;
 }
 
+TEST_F(SweepCli, VariantsRunSideBySideGiveWhatTheyGiveOneAtATime) {
+  int status;
+  auto without_times = [](nlohmann::json sweep) {
+    for (auto& v : sweep["variants"]) {
+      for (auto& g : v["generations"]) g.erase("cpu_ms");
+      v.erase("summary");
+    }
+    return sweep;
+  };
+  const auto one = nlohmann::json::parse(run(subdivision43() + " -g 6 -j 1 --stats --format json --sweep w1=0.3:0.8:6", status));
+  const auto three = nlohmann::json::parse(run(subdivision43() + " -g 6 -j 3 --stats --format json --sweep w1=0.3:0.8:6", status));
+  ASSERT_EQ(status, 0);
+  EXPECT_EQ(without_times(one), without_times(three));
+  run(subdivision43() + " -g 5 -j 1 --sweep w1=0.3:0.8:6 -o '" + path("one_{w1}.ply") + "'", status);
+  run(subdivision43() + " -g 5 -j 3 --sweep w1=0.3:0.8:6 -o '" + path("three_{w1}.ply") + "'", status);
+  ASSERT_EQ(status, 0);
+  for (const char* w1 : {"0.3", "0.4", "0.5", "0.6", "0.7", "0.8"}) {
+    const std::string alone = test::read_text(path(std::string("one_") + w1 + ".ply"));
+    EXPECT_GT(alone.size(), 5752u * 12) << w1;
+    EXPECT_EQ(alone, test::read_text(path(std::string("three_") + w1 + ".ply"))) << w1;
+  }
+}
+
 TEST_F(SweepCli, WithoutOutputEachVariantGetsASummaryLineInOrder) {
   int status;
   const std::string out = run(q10() + " -g 2 --sweep u=0.3:0.7:2 --sweep v=0.5:0.5:1", status);
