@@ -2,10 +2,23 @@
 
 #include <fmt/format.h>
 
+#include <sys/mman.h>
+
 #include <algorithm>
+#include <new>
 #include <stdexcept>
 
 namespace anygeo {
+
+// Mapped whole, so that it is aligned to huge pages and goes back to the system when freed.
+void* allocate_large(std::size_t bytes) {
+  void* p = mmap(nullptr, bytes, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+  if (p == MAP_FAILED) throw std::bad_alloc();
+  madvise(p, bytes, MADV_HUGEPAGE);  // a request: where the kernel declines, 4 kB pages serve
+  return p;
+}
+
+void free_large(void* p, std::size_t bytes) noexcept { munmap(p, bytes); }
 
 ArrayMeshSink::ArrayMeshSink(int generation, Weld weld, std::uint64_t faces, std::uint64_t corners)
     : MeshSink(generation, weld), into_(&whole_) {

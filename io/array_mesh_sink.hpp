@@ -13,9 +13,14 @@
 
 namespace anygeo {
 
-// An allocator whose resize() leaves new elements uninitialised: filling a mesh's arrays from
-// several threads then touches each fresh page once, on the thread that fills it, instead of
-// first zeroing them all on one (fresh pages are slow to touch).
+// Fresh pages are slow to touch here: a mesh's arrays of generation 9 (320 MB) took 85,000 page
+// faults and 0.3 s of the kernel's time in 4 kB pages. So large arrays are asked for in huge pages
+// (2 MB, where the kernel gives them on request), and resize() leaves new elements uninitialised:
+// each page is touched once, by the thread that fills it, instead of first zeroed on one thread.
+void* allocate_large(std::size_t bytes);
+void free_large(void* p, std::size_t bytes) noexcept;
+inline constexpr std::size_t kLargeArrayBytes = std::size_t(4) << 20;
+
 template <typename T>
 struct UninitialisedAllocator : std::allocator<T> {
   template <typename U>
@@ -25,6 +30,14 @@ struct UninitialisedAllocator : std::allocator<T> {
   UninitialisedAllocator() = default;
   template <typename U>
   UninitialisedAllocator(const UninitialisedAllocator<U>&) noexcept {}
+  T* allocate(std::size_t n) {
+    if (n * sizeof(T) < kLargeArrayBytes) return std::allocator<T>::allocate(n);
+    return static_cast<T*>(allocate_large(n * sizeof(T)));
+  }
+  void deallocate(T* p, std::size_t n) noexcept {
+    if (n * sizeof(T) < kLargeArrayBytes) return std::allocator<T>::deallocate(p, n);
+    free_large(p, n * sizeof(T));
+  }
   template <typename U>
   void construct(U* p) noexcept {
     ::new (static_cast<void*>(p)) U;
