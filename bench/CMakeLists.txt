@@ -4,3 +4,7 @@ target_link_libraries(anygeo_hand_kernel PUBLIC anygeo_api)
 add_executable(bench_sub43 bench_sub43.cpp)
 target_link_libraries(bench_sub43 PRIVATE anygeo_hand_kernel)
 target_compile_definitions(bench_sub43 PRIVATE ANYGEO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+add_executable(bench_writers bench_writers.cpp)
+target_link_libraries(bench_writers PRIVATE anygeo_api)
+target_compile_definitions(bench_writers PRIVATE ANYGEO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
