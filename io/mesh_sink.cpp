@@ -1,7 +1,9 @@
 #include "io/mesh_sink.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 
+#include "program/limits.hpp"
 #include "runtime/face_geometry.hpp"
 
 
@@ -9,24 +11,40 @@ namespace anygeo {
 
 void MeshSink::consume(int generation, const FaceBatch& batch, std::size_t begin, std::size_t count) {
   if (generation != generation_) return;
-  const bool weld = weld_ == Weld::unit;
-  for (std::size_t i = begin; i < begin + count; ++i) {
-    for (int c = 0; c < batch.size(); ++c) {
-      const Corner p = corner_of(batch, i, c);
-      const auto next = static_cast<std::uint32_t>(vertices_.size());
-      if (weld) {
-        bool inserted;
-        const std::uint32_t number = unit_vertices_.number(p, next, inserted);
-        if (inserted) vertices_.push_back(p);
-        indices_.push_back(number);
-      } else {
-        vertices_.push_back(p);
-        indices_.push_back(next);
-      }
-    }
-    sizes_.push_back(static_cast<std::uint8_t>(batch.size()));
+  const int size = batch.size();
+  const std::size_t end = begin + count;
+  for (std::size_t i = begin; i < end; ++i) {
+    sizes_.push_back(static_cast<std::uint8_t>(size));
     makers_.push_back(batch.maker()[i]);
     roots_.push_back(batch.root()[i]);
+  }
+  if (weld_ != Weld::unit) {
+    for (std::size_t i = begin; i < end; ++i)
+      for (int c = 0; c < size; ++c) {
+        indices_.push_back(static_cast<std::uint32_t>(vertices_.size()));
+        vertices_.push_back(corner_of(batch, i, c));
+      }
+    return;
+  }
+  // A chunk of faces at a time: every corner hashed (its slot fetched) before any is numbered.
+  constexpr std::size_t kChunkCorners = 256;
+  const std::size_t faces_per_chunk = std::max<std::size_t>(1, kChunkCorners / static_cast<std::size_t>(size));
+  std::array<Corner, kChunkCorners + kMaxFaceSize> corners;
+  std::array<std::size_t, kChunkCorners + kMaxFaceSize> hashes;
+  for (std::size_t first = begin; first < end; first += faces_per_chunk) {
+    const std::size_t last = std::min(end, first + faces_per_chunk);
+    std::size_t n = 0;
+    for (std::size_t i = first; i < last; ++i)
+      for (int c = 0; c < size; ++c, ++n) {
+        corners[n] = corner_of(batch, i, c);
+        hashes[n] = unit_vertices_.fetch(corners[n]);
+      }
+    for (std::size_t k = 0; k < n; ++k) {
+      bool inserted;
+      const auto next = static_cast<std::uint32_t>(vertices_.size());
+      indices_.push_back(unit_vertices_.number(corners[k], hashes[k], next, inserted));
+      if (inserted) vertices_.push_back(corners[k]);
+    }
   }
 }
 
@@ -88,7 +106,7 @@ void MeshSink::join(Sink& sink) {
   part.roots_.clear();
   part.indices_.clear();
   part.unit_ends_.clear();
-  part.bytes_.clear();
+  part.bytes_.size = 0;
   part.unit_vertices_.clear();
 }
 

@@ -58,7 +58,19 @@ class MeshSink : public Sink {
   };
   std::vector<UnitEnd> unit_ends_;
   std::uint64_t index_offset_ = 0;
-  std::string bytes_;  // the part encoded for the file
+  // The part encoded for the file, `size` bytes. Grown as needed but never zeroed or shrunk:
+  // parts are reused from task to task, and zeroing or fresh pages cost about as much as encoding.
+  struct Bytes {
+    std::unique_ptr<char[]> data;
+    std::size_t size = 0, capacity = 0;
+    char* room(std::size_t n) {
+      if (n > capacity) {
+        capacity = n + n / 4;
+        data.reset(new char[capacity]);
+      }
+      return data.get();
+    }
+  } bytes_;
 
   virtual std::unique_ptr<MeshSink> make_part() const = 0;
   // Encodes vertices_, sizes_ and indices_ (+ index_offset_) into bytes_.

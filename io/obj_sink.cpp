@@ -24,8 +24,8 @@ class ObjSink final : public MeshSink {
     // Worst cases: "v " + 3 x (15 + 1) + "\n"; "f" + per corner " " + 20 digits, + "\n"; a group line.
     std::size_t longest_group = 0;
     for (const std::string& g : groups_) longest_group = std::max(longest_group, g.size());
-    bytes_.resize(vertices_.size() * 51 + sizes_.size() * (2 + longest_group) + indices_.size() * 21);
-    char* out = bytes_.data();
+    char* const start = bytes_.room(vertices_.size() * 51 + sizes_.size() * (2 + longest_group) + indices_.size() * 21);
+    char* out = start;
     std::size_t vertex = 0, face = 0, at = 0;
     for (const UnitEnd& unit : unit_ends_) {
       for (; vertex < unit.vertices; ++vertex) {
@@ -51,10 +51,13 @@ class ObjSink final : public MeshSink {
         *out++ = '\n';
       }
     }
-    bytes_.resize(static_cast<std::size_t>(out - bytes_.data()));
+    bytes_.size = static_cast<std::size_t>(out - start);
   }
 
-  void write(MeshSink& part) override { file_->write(static_cast<ObjSink&>(part).bytes_); }
+  void write(MeshSink& part) override {
+    const Bytes& bytes = static_cast<ObjSink&>(part).bytes_;
+    file_->write(bytes.data.get(), bytes.size);
+  }
 
  private:
   static constexpr std::uint32_t kNoGroup = 0xFFFFFFFF;

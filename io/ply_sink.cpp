@@ -75,9 +75,10 @@ class PlySink final : public MeshSink {
   // bytes_ holds the vertex block, then the face block; split_ marks where.
   void encode() override {
     const std::size_t vertex_bytes = vertices_.size() * 12;
-    bytes_.resize(vertex_bytes + sizes_.size() * (1 + rule_.bytes + 4) + indices_.size() * 4);
-    if (vertex_bytes) std::memcpy(bytes_.data(), vertices_.data(), vertex_bytes);
-    char* out = bytes_.data() + vertex_bytes;
+    bytes_.size = vertex_bytes + sizes_.size() * (1 + rule_.bytes + 4) + indices_.size() * 4;
+    char* const start = bytes_.room(bytes_.size);
+    if (vertex_bytes) std::memcpy(start, vertices_.data(), vertex_bytes);
+    char* out = start + vertex_bytes;
     std::size_t at = 0;
     for (std::size_t f = 0; f < sizes_.size(); ++f) {
       *out++ = static_cast<char>(sizes_[f]);
@@ -98,8 +99,8 @@ class PlySink final : public MeshSink {
 
   void write(MeshSink& sink) override {
     auto& part = static_cast<PlySink&>(sink);
-    file_->write(part.bytes_.data(), part.split_);
-    faces_->write(part.bytes_.data() + part.split_, part.bytes_.size() - part.split_);
+    file_->write(part.bytes_.data.get(), part.split_);
+    faces_->write(part.bytes_.data.get() + part.split_, part.bytes_.size - part.split_);
   }
 
  private:

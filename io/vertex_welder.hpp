@@ -23,11 +23,22 @@ class VertexWelder {
 
   // The number of `p`: `next` if it is new (and then remembered), else the one it was given.
   std::uint32_t number(const std::array<float, 3>& p, std::uint32_t next, bool& inserted) {
+    return number(p, hash(key_of(p)), next, inserted);
+  }
+
+  // A unit's table is megabytes, so a probe misses the cache. Callers with many corners hash
+  // them all first with fetch(), which starts loading each one's slot, then number them with
+  // the hashes: the loads overlap instead of each probe waiting for its own.
+  std::size_t fetch(const std::array<float, 3>& p) const {
+    const std::size_t h = hash(key_of(p));
+    if (!table_.empty()) __builtin_prefetch(table_.data() + (h & (table_.size() - 1)));
+    return h;
+  }
+  std::uint32_t number(const std::array<float, 3>& p, std::size_t hash, std::uint32_t next, bool& inserted) {
     if ((size_ + 1) * 2 > table_.size()) grow();
-    const Key key{std::bit_cast<std::uint32_t>(p[0]), std::bit_cast<std::uint32_t>(p[1]),
-                  std::bit_cast<std::uint32_t>(p[2])};
+    const Key key = key_of(p);
     const std::size_t mask = table_.size() - 1;
-    for (std::size_t i = hash(key) & mask;; i = (i + 1) & mask) {
+    for (std::size_t i = hash & mask;; i = (i + 1) & mask) {
       Entry& e = table_[i];
       if (e.stamp != stamp_) {
         e = Entry{key, stamp_, next};
@@ -44,6 +55,9 @@ class VertexWelder {
 
  private:
   using Key = std::array<std::uint32_t, 3>;
+  static Key key_of(const std::array<float, 3>& p) {
+    return {std::bit_cast<std::uint32_t>(p[0]), std::bit_cast<std::uint32_t>(p[1]), std::bit_cast<std::uint32_t>(p[2])};
+  }
   struct Entry {
     Key key;
     std::uint32_t stamp = 0;
