@@ -4,6 +4,7 @@
 #include <charconv>
 
 #include "io/atomic_file.hpp"
+#include "io/float_text.hpp"
 #include "io/mesh_sink.hpp"
 
 namespace anygeo {
@@ -32,7 +33,7 @@ class ObjSink final : public MeshSink {
         *out++ = 'v';
         for (float c : vertices_[vertex]) {
           *out++ = ' ';
-          out = std::to_chars(out, out + 16, c).ptr;
+          out = write_shortest(c, out);
         }
         *out++ = '\n';
       }

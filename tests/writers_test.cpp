@@ -3,7 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <bit>
+#include <charconv>
 #include <cmath>
+#include <limits>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -14,6 +16,7 @@
 
 #include "program/parse_number.hpp"
 #include "io/atomic_file.hpp"
+#include "io/float_text.hpp"
 #include "io/mesh_sink.hpp"
 #include "runtime/vm.hpp"
 #include "tests/support.hpp"
@@ -251,6 +254,23 @@ TEST_F(Writers, AnUnwritablePathFailsWithTheReasonBeforeAnythingIsWritten) {
         << e.what();
   }
   EXPECT_TRUE(dir_.empty());
+}
+
+// The OBJ writer's own float text must be to_chars' byte for byte (the golden files hold it). Every
+// float was compared once (4,294,967,296 bit patterns, none differed); this keeps a spread of them
+// and the edges: zeros, infinities, NaN, subnormals, whole numbers past 2^24, scientific ones.
+TEST(ShortestFloatText, IsWhatToCharsWritesForASpreadOfAllFloatsAndTheEdges) {
+  std::vector<float> values{0.0f, -0.0f, std::numeric_limits<float>::infinity(), -std::numeric_limits<float>::infinity(),
+                            std::numeric_limits<float>::quiet_NaN(), std::numeric_limits<float>::denorm_min(),
+                            std::numeric_limits<float>::min(), std::numeric_limits<float>::max(), 16777217.0f,
+                            33871888.0f, 1e-4f, 1e-5f, 123456.7f, 0.1f, -0.5f, 1.0f, 10.0f, 1e10f};
+  for (std::uint64_t bits = 0; bits < (1ull << 32); bits += 4093) values.push_back(std::bit_cast<float>(static_cast<std::uint32_t>(bits)));
+  for (float v : values) {
+    char expected[32], written[32];
+    char* expected_end = std::to_chars(expected, expected + sizeof expected, v).ptr;
+    char* written_end = write_shortest(v, written);
+    ASSERT_EQ(std::string(expected, expected_end), std::string(written, written_end)) << std::bit_cast<std::uint32_t>(v);
+  }
 }
 
 }  // namespace
