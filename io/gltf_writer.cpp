@@ -7,10 +7,13 @@
 #include <fmt/format.h>
 #include <tiny_gltf.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
-#include <sstream>
+#include <ostream>
 #include <stdexcept>
+#include <streambuf>
+#include <vector>
 
 #include "runtime/face_geometry.hpp"
 #include "runtime/batch.hpp"
@@ -41,6 +44,35 @@ int add_accessor(tinygltf::Model& model, const void* data, std::size_t bytes, st
   return static_cast<int>(model.accessors.size() - 1);
 }
 
+// tinygltf writes to a stream: this one hands the bytes to the file a megabyte at a time (large
+// blocks straight through), rather than growing a string of the whole file and copying it out.
+class FileStream final : public std::streambuf {
+ public:
+  explicit FileStream(AtomicFile& file) : file_(file), buffer_(1 << 20) { setp(buffer_.data(), buffer_.data() + buffer_.size()); }
+
+ protected:
+  int_type overflow(int_type c) override {
+    sync();
+    if (!traits_type::eq_int_type(c, traits_type::eof())) sputc(traits_type::to_char_type(c));
+    return traits_type::not_eof(c);
+  }
+  std::streamsize xsputn(const char* s, std::streamsize n) override {
+    if (n < epptr() - pptr()) return std::streambuf::xsputn(s, n);
+    sync();
+    file_.write(s, static_cast<std::size_t>(n));
+    return n;
+  }
+  int sync() override {
+    file_.write(pbase(), static_cast<std::size_t>(pptr() - pbase()));
+    setp(buffer_.data(), buffer_.data() + buffer_.size());
+    return 0;
+  }
+
+ private:
+  AtomicFile& file_;
+  std::vector<char> buffer_;
+};
+
 std::array<float, 3> unit_normal(const Scene& scene, std::size_t f) {
   const auto n = newell_normal(&scene.corners[scene.starts[f]], scene.size(f));
   const double len = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
@@ -56,7 +88,10 @@ void write_glb(const Scene& scene, const Coloring& coloring, const std::vector<s
   std::vector<float> normals, colors, rules, roots;
   normals.reserve(vertices * 3);
   colors.reserve(vertices * 3);
+  rules.reserve(vertices);
+  roots.reserve(vertices);
   std::vector<std::uint32_t> indices;
+  indices.reserve(3 * (vertices - std::min(vertices, 2 * scene.face_count())));  // a fan of size - 2 triangles a face
   std::vector<double> lo{INFINITY, INFINITY, INFINITY}, hi{-INFINITY, -INFINITY, -INFINITY};
   for (const auto& p : scene.corners)
     for (int a = 0; a < 3; ++a) lo[a] = std::min<double>(lo[a], p[a]), hi[a] = std::max<double>(hi[a], p[a]);
@@ -79,6 +114,9 @@ void write_glb(const Scene& scene, const Coloring& coloring, const std::vector<s
   model.asset.version = "2.0";
   model.asset.generator = "anygeo";
   model.buffers.resize(1);
+  // Every view's size is a multiple of 4, so they follow without padding: reserved whole, the
+  // buffer is never copied to grow.
+  model.buffers[0].data.reserve(vertices * (12 + 12 + 12 + 4 + 4) + indices.size() * 4);
   tinygltf::Primitive primitive;
   primitive.mode = TINYGLTF_MODE_TRIANGLES;
   constexpr int kArray = TINYGLTF_TARGET_ARRAY_BUFFER, kFloat = TINYGLTF_COMPONENT_TYPE_FLOAT;
@@ -117,10 +155,12 @@ void write_glb(const Scene& scene, const Coloring& coloring, const std::vector<s
   model.scenes.push_back(gltf_scene);
   model.defaultScene = 0;
 
-  std::ostringstream out;
+  FileStream to_file(file);
+  std::ostream out(&to_file);
+  out.exceptions(std::ios::badbit);  // the file's own error, not a silent bad stream
   tinygltf::TinyGLTF writer;
   if (!writer.WriteGltfSceneToStream(&model, out, false, true)) throw std::runtime_error(file.target() + ": cannot encode the glTF");
-  file.write(out.str());
+  out.flush();
 }
 
 }  // namespace anygeo
