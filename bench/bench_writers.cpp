@@ -98,7 +98,7 @@ int main(int argc, char** argv) {
   }
   const Program& program = *compiled.value;
   const std::vector<Case> cases{{"ply", "ply", 10, cores}, {"obj1", "obj", 9, 1}, {"obj2", "obj", 9, cores},
-                                {"dxf", "dxf", 7, cores}, {"glb", "glb", 8, cores}};
+                                {"dxf", "dxf", 6, cores}, {"glb", "glb", 8, cores}};
   const std::string dir = std::filesystem::temp_directory_path().string();
   fmt::print("Writers against dd in the same run (page cache of {}), {} repetitions, medians\n", dir, repetitions);
   fmt::print("{:>6} {:>3} {:>7} {:>8} {:>7} {:>8} {:>7} {:>7} {:>7} {:>9} {:>6}\n", "case", "g", "threads", "MB",

@@ -3,6 +3,9 @@
 #include <dxflib/dl_dxf.h>
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <cstdio>
+#include <cstring>
 #include <map>
 #include <stdexcept>
 
@@ -14,10 +17,29 @@ namespace anygeo {
 // (group 330 after the handle), and AutoCAD and ezdxf take such a file for a damaged one. Every
 // object there comes after the dictionary that lists it, so this writer notes which dictionary
 // holds which handle and writes each object's owner after its handle; the root's owner is 0.
+// It also writes reals as dxflib does but without its flush after each one, which made a system
+// call of every coordinate (nine tenths of a DXF export's time).
 class OwnedObjectsWriter final : public DL_WriterA {
  public:
   using DL_WriterA::DL_WriterA;
   void objects_follow() { objects_ = true; }
+
+  // dxflib's text for AutoCAD 2000: 16 decimals, trailing zeros cut but one kept after the point.
+  void dxfReal(int gc, double value) const override {
+    char text[400];
+    const int length = std::snprintf(text, sizeof text, "%.16f", value);
+    const char* point = std::strchr(text, '.');
+    int end = length;
+    if (point) {
+      const int dot = static_cast<int>(point - text);
+      end = dot + 2;
+      for (int i = dot + 1; i < length; ++i)
+        if (text[i] != '0') end = i + 1;
+      end = std::min(end, length);
+    }
+    text[end] = '\0';
+    dxfString(gc, text);
+  }
 
   void dxfString(int gc, const char* value) const override {
     DL_WriterA::dxfString(gc, value);
