@@ -1,5 +1,5 @@
 // Subdivision 43 through the bytecode runtime against the hand-written kernel, under the same
-// scheduler, on one thread and on all cores; then the file writers' throughput.
+// scheduler, on one thread and on all cores; then statistics, a picture and cancelling.
 // Runs alternate so both see the same machine noise; medians are printed.
 //
 //   build/bench/bench_sub43 [repetitions]
@@ -85,16 +85,6 @@ double compare(const Program& program, int threads, int repetitions) {
   return bare;
 }
 
-// Writes generation g to `path` and returns (seconds, bytes).
-std::pair<double, std::size_t> time_write(const Program& program, int g, int threads, const std::string& path) {
-  const auto start = std::chrono::steady_clock::now();
-  Writer writer(path, program.rule_names(), g, WriterSettings{});
-  run(program, rules_only(g, threads), &writer.sink());
-  writer.commit();
-  const auto bytes = static_cast<std::size_t>(std::filesystem::file_size(path));
-  return {seconds_since(start), bytes};
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -122,21 +112,9 @@ int main(int argc, char** argv) {
                threads == 1 ? "" : "s", median(t) * 1e3, against > 0 ? median(t) / against : 0.0);
   }
 
-  // Files go to the page cache (the temporary directory); each is written three times, median kept.
+  // Files go to the page cache (the temporary directory); the mesh writers' own benchmark is
+  // bench_writers, against dd.
   const std::string dir = std::filesystem::temp_directory_path().string();
-  for (auto [g, obj, threads] : {std::tuple{10, false, cores}, std::tuple{9, true, 1}, std::tuple{9, true, cores}}) {
-    std::vector<double> t;
-    std::size_t bytes = 0;
-    const std::string path = dir + (obj ? "/anygeo-bench.obj" : "/anygeo-bench.ply");
-    for (int r = 0; r < 3; ++r) {
-      auto [s, b] = time_write(program, g, threads, path);
-      t.push_back(s);
-      bytes = b;
-      std::filesystem::remove(path);
-    }
-    fmt::print("generation {} {} with {} thread{}: {:.0f} MB in {:.2f} s, {:.2f} GB/s\n", g, obj ? "OBJ" : "PLY",
-               threads, threads == 1 ? "" : "s", bytes / 1e6, median(t), bytes / median(t) / 1e9);
-  }
   // Generation 7 rendered to a 2000-pixel PNG, as the README's pictures are made.
   {
     std::vector<double> t;
