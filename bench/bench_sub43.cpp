@@ -16,29 +16,15 @@
 #include <vector>
 
 #include "api/anygeo.hpp"
+#include "bench/measure.hpp"
 #include "bench/hand_kernel.hpp"
 
 using namespace anygeo;
+using bench::CountingSink;
+using bench::median;
+using bench::seconds_since;
 
 namespace {
-
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v[v.size() / 2];
-}
-
-double seconds_since(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
-
-// Counts faces and nothing else, so that the comparison measures the rules, not a sink.
-class CountingSink final : public Sink {
- public:
-  void consume(int, const FaceBatch&, std::size_t, std::size_t count) override { faces += count; }
-  std::unique_ptr<Sink> fork() override { return std::make_unique<CountingSink>(); }
-  void join(Sink& part) override { faces += std::exchange(static_cast<CountingSink&>(part).faces, 0); }
-  std::uint64_t faces = 0;
-};
 
 // Runners are made once and reused, as their buffers are: fresh pages are slow here.
 double time_run(Runner& runner, Sink* sink) {

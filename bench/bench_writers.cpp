@@ -20,19 +20,14 @@
 #include <vector>
 
 #include "api/anygeo.hpp"
+#include "bench/measure.hpp"
 
 using namespace anygeo;
+using bench::CountingSink;
+using bench::median;
+using bench::seconds_since;
 
 namespace {
-
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v[v.size() / 2];
-}
-
-double seconds_since(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
 
 RunSettings rules_only(int generations, int threads) {
   RunSettings s;
@@ -41,18 +36,6 @@ RunSettings rules_only(int generations, int threads) {
   s.statistics = false;
   return s;
 }
-
-// Counts faces and nothing else: the run's own share of a writer's time.
-class CountingSink final : public Sink {
- public:
-  void consume(int, const FaceBatch&, std::size_t, std::size_t count) override { faces += count; }
-  std::unique_ptr<Sink> fork() override { return std::make_unique<CountingSink>(); }
-  void join(Sink& part) override {
-    faces += static_cast<CountingSink&>(part).faces;
-    static_cast<CountingSink&>(part).faces = 0;
-  }
-  std::uint64_t faces = 0;
-};
 
 // What dd does: a fresh file, large writes of one buffer, close; then the rename of a commit.
 double time_dd(std::size_t bytes, const std::string& path) {
