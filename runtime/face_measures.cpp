@@ -1,6 +1,7 @@
 #include "runtime/face_measures.hpp"
 
 #include <array>
+#include <bit>
 #include <cmath>
 #include <limits>
 
@@ -23,21 +24,39 @@ constexpr std::array<int, 3> triangle(int size, int k) {
 // One loop over the faces, every corner of a face read once: with the size fixed (Size > 0) the
 // corner loops unroll and the compiler vectorises across faces; Size 0 takes the size at run time.
 // Sums start from their first term, as the seed's do (0 + t would also be t: no term is -0).
+inline bool finite(float x) { return std::fabs(x) <= std::numeric_limits<float>::max(); }
+
+// Whether any of a face's coordinates is NaN or infinite.
+template <int Size>
+bool non_finite_face(const float* face, std::ptrdiff_t stride, int corners) {
+  bool bad = false;
+#pragma GCC unroll 24
+  for (int p = 0; p < (Size > 0 ? Size : corners) * 3; ++p) bad |= !finite(face[p * stride]);
+  return bad;
+}
+
+// The loop over faces writes floats only: a byte written per face (the non-finite flag) would
+// make the compiler take 64 faces a step, four vectors of every plane at once, which spill and are
+// read again from memory (twice the time). A non-finite coordinate makes both edges through its
+// corner NaN or infinite along its axis, and so the perimeter: the flags are found after the loop,
+// from the perimeters, and only faces whose perimeter is not finite (rare: those, and those whose
+// measures overflow) are checked coordinate by coordinate.
 template <int Size, bool Geometry>
 std::size_t measure(const float* __restrict base, std::ptrdiff_t stride, int size, std::size_t n,
                     float* __restrict area, float* __restrict perimeter, float* __restrict jaggedness,
                     std::uint8_t* __restrict non_finite) {
   const int corners = Size > 0 ? Size : size;
   std::size_t count = 0;
+  if (!Geometry) {
+    for (std::size_t i = 0; i < n; ++i) {
+      non_finite[i] = non_finite_face<Size>(base + i, stride, corners);
+      count += non_finite[i];
+    }
+    return count;
+  }
   for (std::size_t i = 0; i < n; ++i) {
     const float* face = base + i;
     auto at = [&](int c, int axis) { return face[(c * 3 + axis) * stride]; };
-    bool bad = false;
-#pragma GCC unroll 24
-    for (int p = 0; p < corners * 3; ++p) bad |= !(std::fabs(face[p * stride]) <= std::numeric_limits<float>::max());
-    non_finite[i] = bad;
-    count += bad;
-    if (!Geometry) continue;
     float a = 0;
 #pragma GCC unroll 8
     for (int k = 0; k + 2 < corners; ++k) {
@@ -60,6 +79,19 @@ std::size_t measure(const float* __restrict base, std::ptrdiff_t stride, int siz
     perimeter[i] = length;
     jaggedness[i] = length / a;
   }
+  // On the bits, so that the loop is vectorised (a comparison of floats into a flag is not).
+  std::uint32_t unsure = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const bool bad = (std::bit_cast<std::uint32_t>(perimeter[i]) & 0x7FFFFFFF) >= 0x7F800000;
+    non_finite[i] = bad;
+    unsure += bad;
+  }
+  if (unsure)
+    for (std::size_t i = 0; i < n; ++i)
+      if (non_finite[i]) {
+        non_finite[i] = non_finite_face<Size>(base + i, stride, corners);
+        count += non_finite[i];
+      }
   return count;
 }
 

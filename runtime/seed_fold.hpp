@@ -7,8 +7,10 @@
 // last leaves NaN). Such functions compose, so folds of consecutive parts combine exactly.
 #pragma once
 
+#include <array>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <limits>
 
 namespace anygeo {
@@ -16,34 +18,73 @@ namespace anygeo {
 inline float seed_min(float a, float b) { return a < b ? a : b; }
 inline float seed_max(float a, float b) { return a > b ? a : b; }
 
-// The extreme of n > 0 NaN-free values, in parallel lanes.
-template <bool Max>
-float extreme(const float* __restrict v, std::size_t n) {
+// The minima and maxima of n > 0 values of each of M measures of the same faces (v[m][i]), in one
+// pass and in parallel lanes, and whether the measure `nan_witness` has a NaN. The lanes start at
+// +inf and -inf, which no NaN-free fold can tell from no value at all (seed_min(+inf, x) is x).
+template <std::size_t M>
+struct Extremes {
+  std::array<float, M> min, max;
+  bool nan = false;
+};
+
+template <std::size_t M>
+Extremes<M> extremes(const std::array<const float*, M>& v, std::size_t n, std::size_t nan_witness) {
   constexpr std::size_t kLanes = 16;
-  const auto pick = [](float a, float b) { return Max ? seed_max(a, b) : seed_min(a, b); };
-  std::size_t i = 0;
-  float e = v[0];
-  if (n >= kLanes) {
-    float lanes[kLanes];
-    for (std::size_t j = 0; j < kLanes; ++j) lanes[j] = v[j];
-    // Not unrolled, the lane loop is one vector instruction; unrolled, it stays 16 scalar ones.
-    for (i = kLanes; i + kLanes <= n; i += kLanes) {
-#pragma GCC unroll 1
-      for (std::size_t j = 0; j < kLanes; ++j) lanes[j] = pick(lanes[j], v[i + j]);
+  constexpr float kInf = std::numeric_limits<float>::infinity();
+  float lo[M][kLanes], hi[M][kLanes];
+  std::uint32_t nan[kLanes];
+  for (std::size_t j = 0; j < kLanes; ++j) {
+    for (std::size_t m = 0; m < M; ++m) {
+      lo[m][j] = kInf;
+      hi[m][j] = -kInf;
     }
-    e = lanes[0];
-    for (std::size_t j = 1; j < kLanes; ++j) e = pick(e, lanes[j]);
+    nan[j] = 0;
   }
-  for (; i < n; ++i) e = pick(e, v[i]);
+  std::size_t i = 0;
+  // Not unrolled, each lane loop is one vector instruction; unrolled, it stays 16 scalar ones.
+  for (; i + kLanes <= n; i += kLanes) {
+    for (std::size_t m = 0; m < M; ++m) {
+      const float* x = v[m] + i;
+#pragma GCC unroll 1
+      for (std::size_t j = 0; j < kLanes; ++j) {
+        lo[m][j] = seed_min(lo[m][j], x[j]);
+        hi[m][j] = seed_max(hi[m][j], x[j]);
+      }
+    }
+    const float* x = v[nan_witness] + i;
+#pragma GCC unroll 1
+    for (std::size_t j = 0; j < kLanes; ++j) nan[j] |= x[j] != x[j];
+  }
+  Extremes<M> e;
+  for (std::size_t m = 0; m < M; ++m) {
+    e.min[m] = kInf;
+    e.max[m] = -kInf;
+    for (std::size_t j = 0; j < kLanes; ++j) {
+      e.min[m] = seed_min(e.min[m], lo[m][j]);
+      e.max[m] = seed_max(e.max[m], hi[m][j]);
+    }
+    for (std::size_t k = i; k < n; ++k) {
+      e.min[m] = seed_min(e.min[m], v[m][k]);
+      e.max[m] = seed_max(e.max[m], v[m][k]);
+    }
+  }
+  for (std::size_t j = 0; j < kLanes; ++j) e.nan |= nan[j] != 0;
+  for (std::size_t k = i; k < n; ++k) e.nan |= v[nan_witness][k] != v[nan_witness][k];
   return e;
 }
 
 template <bool Max>
 class SeedFold;
-// Folds n values into a minimum and a maximum of them. Where the block has no NaN, its extremes
-// are taken in parallel lanes (the values are never -0, so equal values are equal bits and the
-// order cannot matter).
-inline void add(SeedFold<false>& min, SeedFold<true>& max, const float* v, std::size_t n);
+// Folds n values of each of M measures into a minimum and a maximum of each. `nan_witness` is a
+// measure that is NaN wherever another one is (jaggedness, perimeter / area). Where it has no NaN,
+// the extremes are taken in parallel lanes (the values are never -0, so equal values are equal
+// bits and the order cannot matter); otherwise each measure is folded on its own.
+template <std::size_t M>
+void add(const std::array<SeedFold<false>*, M>& min, const std::array<SeedFold<true>*, M>& max,
+         const std::array<const float*, M>& v, std::size_t n, std::size_t nan_witness);
+inline void add(SeedFold<false>& min, SeedFold<true>& max, const float* v, std::size_t n) {
+  add<1>({&min}, {&max}, {v}, n, 0);
+}
 
 template <bool Max>
 class SeedFold {
@@ -81,7 +122,8 @@ class SeedFold {
     kind_ = Kind::constant;
     value_ = std::numeric_limits<float>::quiet_NaN();
     if (last_nan + 1 < n) {
-      value_ = extreme<Max>(v + last_nan + 1, n - last_nan - 1);
+      const Extremes<1> after = extremes<1>({v + last_nan + 1}, n - last_nan - 1, 0);
+      value_ = Max ? after.max[0] : after.min[0];
     }
   }
   // Composes with seed_min(., x) for a NaN-free x.
@@ -95,20 +137,27 @@ class SeedFold {
   }
   Kind kind_ = Kind::identity;
   float value_ = 0;
-  friend void add(SeedFold<false>&, SeedFold<true>&, const float*, std::size_t);
+  template <std::size_t M>
+  friend void add(const std::array<SeedFold<false>*, M>&, const std::array<SeedFold<true>*, M>&,
+                  const std::array<const float*, M>&, std::size_t, std::size_t);
 };
 
-inline void add(SeedFold<false>& min, SeedFold<true>& max, const float* v, std::size_t n) {
+template <std::size_t M>
+void add(const std::array<SeedFold<false>*, M>& min, const std::array<SeedFold<true>*, M>& max,
+         const std::array<const float*, M>& v, std::size_t n, std::size_t nan_witness) {
   if (n == 0) return;
-  int nans = 0;
-  for (std::size_t i = 0; i < n; ++i) nans += v[i] != v[i];
-  if (nans == 0) {
-    min.then(extreme<false>(v, n));
-    max.then(extreme<true>(v, n));
-    return;
+  const Extremes<M> e = extremes(v, n, nan_witness);
+  for (std::size_t m = 0; m < M; ++m) {
+    if (!e.nan) {
+      min[m]->then(e.min[m]);
+      max[m]->then(e.max[m]);
+    } else if (M > 1) {
+      add(*min[m], *max[m], v[m], n);
+    } else {
+      min[m]->after_nan(v[m], n);
+      max[m]->after_nan(v[m], n);
+    }
   }
-  min.after_nan(v, n);
-  max.after_nan(v, n);
 }
 
 }  // namespace anygeo

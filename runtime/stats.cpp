@@ -75,9 +75,9 @@ void StatsSink::consume(int generation, const FaceBatch& batch, std::size_t begi
           ++r.non_finite_by_maker[maker == kStartShape ? kMaxFaceSize + 1 : maker];
         }
     if (!measure_geometry_) continue;
-    add(r.folds.min_area, r.folds.max_area, area_.data(), n);
-    add(r.folds.min_perimeter, r.folds.max_perimeter, perimeter_.data(), n);
-    add(r.folds.min_jaggedness, r.folds.max_jaggedness, jaggedness_.data(), n);
+    add<3>({&r.folds.min_area, &r.folds.min_perimeter, &r.folds.min_jaggedness},
+           {&r.folds.max_area, &r.folds.max_perimeter, &r.folds.max_jaggedness},
+           {area_.data(), perimeter_.data(), jaggedness_.data()}, n, 2);
   }
 }
 
