@@ -155,6 +155,18 @@ TEST(Runtime, StatsOfAFaceOfNineCornersFanItFromItsFirstCorner) {
   EXPECT_EQ(g[0].max_jaggedness, 4.0f);
 }
 
+TEST(Runtime, FacesWhoseMeasuresOverflowAreFiniteAndTheirInfinitePerimeterIsFolded) {
+  // Finite corners whose edges' squares overflow: the perimeter is infinite (the measures find
+  // non-finite faces from it), yet no coordinate is, so the face is not counted as non-finite.
+  const Subdivision s = test::compile_text(
+      "start { face (0, 0, 0) (3e38, 0, 0) (0, 3e38, 0)  face (0, 0, 0) (1, 0, 0) (0, 1, 0) }\n"
+      "rule T <A B C> { face A B C }\n");
+  const auto g = test::run_stats(s, 0);
+  EXPECT_EQ(g[0].non_finite, 0u);
+  EXPECT_EQ(g[0].max_perimeter, std::numeric_limits<float>::infinity());
+  EXPECT_EQ(g[0].min_area, 0.5f);
+}
+
 // The seed's sequential fold, m = min(m, x) with Processing's min, from its start value.
 float sequential_min(const std::vector<float>& v) {
   float m = 100000;
