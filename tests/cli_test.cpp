@@ -163,10 +163,13 @@ TEST(CliSignals, AnInterruptedExportLeavesNoFileBehind) {
   test::TempDir dir("signals");
   for (const char* signal : {"INT", "TERM"}) {
     std::string out;
-    // Generation 9 takes about a second to write; the signal comes a third of the way in.
+    // Generation 9 takes about a second to write; the signal comes once its temporary file is there
+    // (a background job of a script starts with SIGINT ignored until anygeo-run sets its handler,
+    // which a sanitizer build on a busy machine may not have done 0.3 s in), a tenth of a second on.
     const std::string command = std::string(ANYGEO_RUN) + " " + test::source_path("rules/q12_t9_p2_o10.rules") +
-                                " -g 9 -j 1 -o " + dir.path("g9.ply") + " & pid=$!; sleep 0.3; kill -" + signal +
-                                " $pid; wait $pid; echo status=$?";
+                                " -g 9 -j 1 -o " + dir.path("g9.ply") + " & pid=$!; for i in $(seq 500); do " +
+                                "[ -n \"$(ls -A " + dir.path("") + ")\" ] && break; sleep 0.02; done; sleep 0.1; kill -" +
+                                signal + " $pid; wait $pid; echo status=$?";
     test::run_command("bash -c '" + command + "'", out);
     EXPECT_NE(out.find(std::string("status=") + (std::string(signal) == "INT" ? "130" : "143")), std::string::npos)
         << out;
