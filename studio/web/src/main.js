@@ -1,0 +1,4 @@
+// The page's entry: the editor beside the 3D view.
+import './style.css';
+
+document.getElementById('app').textContent = 'anygeo studio';
