@@ -74,3 +74,15 @@ add_test(NAME "SplitRun.FourPartsUnderGnuParallelMergeIntoTheSingleRunsFilesAndS
                  $<TARGET_FILE:anygeo-merge> "${PROJECT_SOURCE_DIR}" "${CMAKE_CURRENT_BINARY_DIR}/split_run")
 set_tests_properties("SplitRun.FourPartsUnderGnuParallelMergeIntoTheSingleRunsFilesAndStatistics" PROPERTIES
                      SKIP_RETURN_CODE 77)
+
+# The highlighting of rule files and facades, in editors (editors/) and in the studio's page, on
+# every file of the catalog: node's test runner with the page's npm packages (scripts/setup).
+find_program(NODE_EXECUTABLE node)
+if(NODE_EXECUTABLE AND EXISTS "${PROJECT_SOURCE_DIR}/studio/web/node_modules/vscode-textmate")
+  foreach(suite grammar codemirror)
+    add_test(NAME editors.${suite} COMMAND "${NODE_EXECUTABLE}" --test "${CMAKE_CURRENT_SOURCE_DIR}/editors/${suite}.test.mjs"
+             WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")
+  endforeach()
+else()
+  message(STATUS "The editors' tests need node and studio/web's npm packages (scripts/setup installs them): not registered")
+endif()
