@@ -42,12 +42,20 @@ test('every tag of the table is one @lezer/highlight knows, and none is unknown 
   assert.deepEqual(warnings, []);
 });
 
+// Text the catalog does not hold: mistakes half typed, as an editor shows them on the way.
+const typing = [
+  ['rules', 'rule T <A B C\n  face A B C\n}\nrule Q <A B\n\nC D> { }'],
+  ['rules', 'import T from "lib/t1.rules\nparam a = 1; b @ 2\nexpect generation { 3 7-gon, nodes 4 tiles }'],
+  ['rules', '\uFEFFparam w = 1e-3F in -1 .. 1e+2 // r\nstart { face (0, 0, 0) (1, 0, 0) (0, 1, 0)\nrule'],
+  ['facade', 'columns 3 of 2 rows 4 of columns / 2\npanel rows 2..3 every 2\n  mirror z rotate 45 use "a.rules" (w = face)\nmesh "x.obj'],
+];
+
 test('the studio tags every character of the catalog as the TextMate grammars scope it', async () => {
   const failures = [];
-  for (const path of [...catalog, ...oddCases]) {
-    const text = read(path);
-    const cm = highlight(text, languageOf(path));
-    const tm = await tokenize(text, languageOf(path));
+  const files = [...catalog, ...oddCases].map((path) => [languageOf(path), read(path), path]);
+  for (const [language, text, path = 'typing'] of [...files, ...typing]) {
+    const cm = highlight(text, language);
+    const tm = await tokenize(text, language);
     tm.forEach(({ line, scopes }, n) => {
       for (let i = 0; i < line.length && failures.length < 20; ++i) {
         const want = tagOfScopes(scopes[i]) ?? undefined;

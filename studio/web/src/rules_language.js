@@ -88,52 +88,59 @@ function streamParser(grammar) {
     startState: () => ({ stack: [], pending: [] }),
     blankLine: (state) => popEmptyEnds(state, '', 0),
     token(stream, state) {
-      if (state.pending.length) {
-        const [end, tag] = state.pending.splice(0, 2);
-        stream.pos = end;
-        return tag;
-      }
-      const line = stream.string;
-      for (;;) {
-        const top = regions[state.stack[state.stack.length - 1]];
-        const base = scopesOf(state.stack);
-        const found = firstMatch(line, stream.pos, top && top.end, top ? top.patterns : root);
-        if (!found) {
-          stream.skipToEnd();
-          return tagOfScopes(base) || null;
-        }
-        const { m, r, isEnd } = found;
-        if (m.index > stream.pos) {
-          stream.pos = m.index;
-          return tagOfScopes(base) || null;
-        }
-        if (m[0].length === 0) {
-          // A region ending before its next item: close it and look again from here. An empty match
-          // of anything else would not advance, so it is taken as no match.
-          if (isEnd) {
-            state.stack.pop();
-            continue;
-          }
-          stream.next();
-          return tagOfScopes(base) || null;
-        }
-        let out;
-        if (isEnd) {
-          out = pieces(m, scopesOf(state.stack.slice(0, -1)), top.name, top.endCaptures);
-          state.stack.pop();
-        } else if (r.match) {
-          out = pieces(m, base, r.name, r.captures);
-        } else {
-          out = pieces(m, base, r.name, r.beginCaptures);
-          state.stack.push(r.id);
-        }
-        state.pending = out.slice(2);
-        stream.pos = out[0];
-        return out[1];
-      }
+      const tag = next(stream, state);
+      // A region that ends at the line's end ends there, though nothing is left to read.
+      if (stream.eol() && !state.pending.length) popEmptyEnds(state, stream.string, stream.pos);
+      return tag;
     },
     languageData: { commentTokens: { line: '#' } },
   };
+
+  function next(stream, state) {
+    if (state.pending.length) {
+      const [end, tag] = state.pending.splice(0, 2);
+      stream.pos = end;
+      return tag;
+    }
+    const line = stream.string;
+    for (;;) {
+      const top = regions[state.stack[state.stack.length - 1]];
+      const base = scopesOf(state.stack);
+      const found = firstMatch(line, stream.pos, top && top.end, top ? top.patterns : root);
+      if (!found) {
+        stream.skipToEnd();
+        return tagOfScopes(base) || null;
+      }
+      const { m, r, isEnd } = found;
+      if (m.index > stream.pos) {
+        stream.pos = m.index;
+        return tagOfScopes(base) || null;
+      }
+      if (m[0].length === 0) {
+        // A region ending before its next item: close it and look again from here. An empty match
+        // of anything else would not advance, so it is taken as no match.
+        if (isEnd) {
+          state.stack.pop();
+          continue;
+        }
+        stream.next();
+        return tagOfScopes(base) || null;
+      }
+      let out;
+      if (isEnd) {
+        out = pieces(m, scopesOf(state.stack.slice(0, -1)), top.name, top.endCaptures);
+        state.stack.pop();
+      } else if (r.match) {
+        out = pieces(m, base, r.name, r.captures);
+      } else {
+        out = pieces(m, base, r.name, r.beginCaptures);
+        state.stack.push(r.id);
+      }
+      state.pending = out.slice(2);
+      stream.pos = out[0];
+      return out[1];
+    }
+  }
 }
 
 export const rulesLanguage = new LanguageSupport(StreamLanguage.define(streamParser(grammars.rules)));
