@@ -6,10 +6,12 @@
 // The words, as grammar/rules.hpp, grammar/facade.hpp and grammar/file.hpp spell them.
 export const words = {
   rules: {
-    // rules::keyword: never a name in a rule file.
+    // rules::keyword: never a name in a rule file, so a keyword wherever it stands.
     reserved: ['param', 'start', 'rule', 'let', 'node', 'aux', 'face', 'import', 'from', 'expect'],
     // rules::top_keyword: an item begins with one (a syntax error skips to the next).
     items: ['param', 'start', 'rule', 'import', 'expect'],
+    // The statements that define a name inside a rule.
+    definitions: ['let', 'node', 'aux'],
     // Node constructions (rules::construction).
     constructions: ['edge', 'centroid', 'mid', 'point'],
     // What an expectation counts (compiler/expectations.cpp, program/face_sizes.cpp), each also
@@ -17,11 +19,10 @@ export const words = {
     counts: ['faces', 'nodes', 'triangles', 'quads', 'pentagons', 'hexagons', 'heptagons', 'octagons'],
   },
   facade: {
-    // facade::keyword: never a name in a facade.
-    reserved: ['param', 'mesh', 'panel'],
-    // facade::top_keyword: a rule file's items begin items here too (the compiler refuses each).
-    items: ['param', 'columns', 'rows', 'mesh', 'panel', 'rule', 'import', 'expect', 'start'],
-    // The grid's statements; in expressions the same words are the grid's size.
+    // facade::keyword, never a name, and the rule file's items, which begin items in a facade too
+    // (facade::top_keyword; the compiler refuses each, saying where it belongs).
+    reserved: ['param', 'mesh', 'panel', 'rule', 'import', 'expect', 'start'],
+    // The grid's statements, items too; in expressions the same words are the grid's size.
     layout: ['columns', 'rows'],
     // What selects panels (facade::selector) and what a panel statement sets (facade::panel_property).
     selectors: ['columns', 'rows', 'faces'],
@@ -102,6 +103,8 @@ function shared(language, scope) {
         { match: `${captured(words.functions)}(?=\\s*\\()`, captures: { 1: { name: scope.builtin } } },
         ...(language === 'rules' ? [{ match: `${captured(words.rules.constructions)}(?=\\s*\\()`, captures: { 1: { name: scope.construction } } }] : []),
         ...(language === 'facade' ? [{ match: captured(words.facade.places), captures: { 1: { name: scope.place } } }] : []),
+        // A keyword where its statement cannot stand: a mistake, but still no name.
+        { match: captured(words[language].reserved), captures: { 1: { name: scope.keyword('misplaced') } } },
         { match: `\\b${name}(?=\\s*\\()`, name: scope.call },
         { match: `\\b(${name})(\\.)([xyz])\\b`,
           captures: { 1: { name: scope.variable }, 2: { name: scope.accessor }, 3: { name: scope.property } } },
@@ -210,9 +213,7 @@ function rulesGrammar() {
             patterns: [{ match: `\\b${name}\\b`, name: scope.corner }, { include: '#expression' }],
           },
           open,
-          definition('let'),
-          definition('node'),
-          definition('aux'),
+          ...words.rules.definitions.map(definition),
           { match: '\\b(face)\\b', captures: { 1: { name: scope.keyword('face') } } },
           { include: '#expression' },
         ],
@@ -241,10 +242,10 @@ function rulesGrammar() {
 
 function facadeGrammar() {
   const scope = scopes('facade');
-  const [reservedItems, layoutItems] = [words.facade.items.filter((w) => !words.facade.layout.includes(w)), words.facade.layout];
+  const layoutItems = words.facade.layout;
   // `columns` and `rows` begin a statement at a line's start, or after a finished expression
   // (`columns 22 of bay rows (a, b)`); anywhere else they are the grid's size.
-  const itemEnd = `(?=${anyOf(reservedItems)})|(?=^\\s*${anyOf(layoutItems)})`;
+  const itemEnd = `(?=${anyOf(words.facade.reserved)})|(?=^\\s*${anyOf(layoutItems)})`;
   const layoutEnd = `${itemEnd}|(?<=[A-Za-z0-9_)])(?<!\\bof)(?=\\s+${anyOf(layoutItems)})`;
   const keyword = (word) => ({ match: `\\b(${word})\\b`, captures: { 1: { name: scope.keyword(word) } } });
   return {
@@ -257,8 +258,6 @@ function facadeGrammar() {
       { include: '#layout' },
       { include: '#mesh' },
       { include: '#panel' },
-      // A rule file's item: refused by the compiler, which says where it belongs.
-      { match: captured(words.rules.items.filter((w) => w !== 'param')), captures: { 1: { name: scope.keyword('misplaced') } } },
       { include: '#expression' },
     ],
     repository: {

@@ -37,6 +37,21 @@ function keysIn(header, struct) {
 }
 const constructions = [...readFileSync(join(root, 'grammar', 'rules.hpp'), 'utf8')
   .matchAll(/key<TAO_PEGTL_STRING\("(\w+)"\)>, _, one<'\('>/g)].map((m) => m[1]);
+// The words a PEGTL rule of a header accepts, with its sor<...> of keyword rules expanded: a
+// `struct kw_x : key<TAO_PEGTL_STRING("x")>` is "x", `rules::kw_x` is rules.hpp's.
+function structs(header) {
+  const text = readFileSync(join(root, 'grammar', header), 'utf8');
+  return new Map([...text.matchAll(/^struct (\w+) : (.*) \{\};$/gm)].map((m) => [m[1], m[2]]));
+}
+export function words(header, struct) {
+  const [own, shared] = [structs(header), structs('file.hpp')];
+  const body = own.get(struct) ?? shared.get(struct);
+  const key = body.match(/^key<TAO_PEGTL_STRING\("(\w+)"\)>$/);
+  if (key) return [key[1]];
+  return body.replace(/^sor<|>$/g, '').split(', ')
+    .flatMap((part) => (part.startsWith('rules::') ? words('rules.hpp', part.slice(7)) : words(header, part)));
+}
+
 export const pegtl = {
   // A rule file's keywords: the words of file.hpp and rules.hpp, but the node constructions
   // (`edge(`, highlighted as functions) and the facade's words (names in a rule file).

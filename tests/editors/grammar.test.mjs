@@ -6,7 +6,8 @@ import { join } from 'node:path';
 import { test } from 'node:test';
 
 import { stale } from '../../editors/generate.mjs';
-import { catalog, editors, languageOf, lex, oddCases, pegtl, read, registry, tokenize } from './catalog.mjs';
+import { words } from '../../editors/language.mjs';
+import { catalog, editors, languageOf, lex, oddCases, pegtl, read, registry, tokenize, words as pegtlWords } from './catalog.mjs';
 
 const has = (scopes, prefix) => (scopes || []).some((s) => s.startsWith(prefix));
 const where = (path, t) => `${path}:${t.line + 1}:${t.start + 1}: '${t.text}'`;
@@ -28,6 +29,17 @@ test('the committed grammars are what editors/generate.mjs writes from editors/l
   assert.deepEqual(stale(), []);
 });
 
+test("the grammars' words are grammar/*.hpp's and compiler/functions.hpp's", () => {
+  const sorted = (list) => [...list].sort();
+  assert.deepEqual(sorted(words.rules.reserved), sorted(pegtlWords('rules.hpp', 'keyword')));
+  assert.deepEqual(sorted(words.rules.items), sorted(pegtlWords('rules.hpp', 'top_keyword')));
+  assert.deepEqual(sorted(words.rules.constructions), sorted(pegtl.constructions));
+  assert.deepEqual(sorted([...words.facade.reserved, ...words.facade.layout]), sorted(pegtlWords('facade.hpp', 'top_keyword')));
+  assert.ok(pegtlWords('facade.hpp', 'keyword').every((w) => words.facade.reserved.includes(w)));
+  const functions = [...readFileSync(join(editors, '..', 'compiler', 'functions.hpp'), 'utf8').matchAll(/\{Function::\w+, "(\w+)"/g)].map((m) => m[1]);
+  assert.deepEqual(sorted(words.functions), sorted(functions));
+});
+
 test('the catalog is there to be tokenized', () => {
   assert.ok(catalog.filter((p) => p.endsWith('.rules')).length > 80, catalog.length);
   assert.ok(catalog.filter((p) => p.endsWith('.facade')).length >= 6, catalog.length);
@@ -46,10 +58,8 @@ test('every keyword the PEGTL grammar defines is in a keyword scope wherever the
 });
 
 test('node constructions and the functions of compiler/functions.hpp are scoped as functions', async () => {
-  const functions = [...readFileSync(join(editors, '..', 'compiler', 'functions.hpp'), 'utf8').matchAll(/\{Function::\w+, "(\w+)"/g)].map((m) => m[1]);
-  assert.equal(functions.length, 5);
   await eachToken(catalog, (t, scopes) => {
-    if (t.kind !== 'word' || ![...functions, ...pegtl.constructions].includes(t.text)) return null;
+    if (t.kind !== 'word' || ![...words.functions, ...pegtl.constructions].includes(t.text)) return null;
     return scopes.every((s) => has(s, 'support.function.')) ? null : `is a function, scoped ${scopes[0]}`;
   });
 });
