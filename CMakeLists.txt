@@ -80,6 +80,8 @@ target_link_libraries(anygeo-run PRIVATE anygeo_cli)
 # (docs/decisions.md).
 add_executable(anygeo-merge cli/merge_main.cpp)
 target_link_libraries(anygeo-merge PRIVATE anygeo_cli CLI11::CLI11)
+# The live view: a local web server for the page in studio/web (docs/studio.md).
+add_subdirectory(studio)
 
 # The benchmarks' hand-written kernel and the fuzz targets are also exercised by the tests,
 # so bench/ and fuzz/ come first.

@@ -42,6 +42,7 @@
 #include "program/source.hpp"
 #include "runtime/expander.hpp"
 #include "runtime/face_counts.hpp"
+#include "runtime/face_measures.hpp"  // measure_faces: each face's area and jaggedness, as --stats sees them
 #include "runtime/run_part.hpp"
 #include "runtime/sink.hpp"
 #include "runtime/stats.hpp"
@@ -201,6 +202,14 @@ Count checked_faces(const Facade& facade, const RunSettings& settings);
 FacadeReport run(const Facade& facade, const RunSettings& settings, Sink* output = nullptr);
 // The generation a facade's output is labelled with: its deepest panel's.
 int facade_generation(const Facade& facade);
+// Each panel, in the order a facade run delivers them (its faces' root is the panel's index), with
+// the size of its last generation, predicted: what a front end lays out before the run.
+struct FacadePanelInfo {
+  std::string file;  // the rule file it subdivides with
+  int generation = 0;
+  Count faces = 0, corners = 0;
+};
+std::vector<FacadePanelInfo> facade_panels(const Facade& facade, const RunSettings& settings);
 
 // ---- Writing ---------------------------------------------------------------------------------
 

@@ -167,6 +167,17 @@ int facade_generation(const Facade& facade) {
   return last;
 }
 
+std::vector<FacadePanelInfo> facade_panels(const Facade& facade, const RunSettings& settings) {
+  const FacadePlan& plan = facade.state().plan;
+  std::vector<FacadePanelInfo> out;
+  for (const FacadePanel& p : plan.panels) {
+    std::vector<Placement> placements;
+    const PredictedCounts last = predict_counts(panel_run(facade.state(), p, placements), p.generation, settings.unmatched).back();
+    out.push_back({plan.subdivisions[p.subdivision]->source_name, p.generation, last.faces, last.corners});
+  }
+  return out;
+}
+
 FacadeReport run(const Facade& facade, const RunSettings& settings, Sink* output) {
   const Count total = checked_faces(facade, settings);
   const Facade::State& state = facade.state();

@@ -28,6 +28,7 @@ const std::map<std::string, std::set<std::string>> kMayInclude = {
     {"fuzz", {"api/anygeo.hpp"}},
     {"examples", {"api/anygeo.hpp"}},
     {"python", {"api/anygeo.hpp"}},
+    {"studio", {"api/anygeo.hpp", "cli/machine_output.hpp"}},
 };
 
 // The project header a line includes ("runtime/vm.hpp"), or nothing.

@@ -1,0 +1,137 @@
+#include "studio/exports.hpp"
+
+#include <fmt/format.h>
+
+#include <unistd.h>
+
+#include <atomic>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace anygeo::studio {
+namespace fs = std::filesystem;
+namespace {
+
+const char* content_type(Format format) {
+  switch (format) {
+    case Format::png: return "image/png";
+    case Format::svg: return "image/svg+xml";
+    case Format::glb: return "model/gltf-binary";
+    case Format::obj: return "model/obj";
+    case Format::dxf: return "image/vnd.dxf";
+    default: return "application/octet-stream";
+  }
+}
+
+// A file of this process's own in the temporary folder, removed when it goes out of scope.
+class Scratch {
+ public:
+  explicit Scratch(const std::string& extension) {
+    static std::atomic<unsigned> next{0};
+    path_ = (fs::temp_directory_path() / fmt::format("anygeo-studio-{}-{}.{}", ::getpid(), next++, extension)).string();
+  }
+  ~Scratch() {
+    std::error_code ignored;
+    fs::remove(path_, ignored);
+  }
+  const std::string& path() const { return path_; }
+  std::string bytes() const {
+    std::ifstream in(path_, std::ios::binary);
+    std::ostringstream out;
+    out << in.rdbuf();
+    return std::move(out).str();
+  }
+
+ private:
+  std::string path_;
+};
+
+// What anygeo-run's writer settings are without options, for the file at `path`.
+WriterSettings writer_settings(const std::string& path, int generation, std::string title, const std::string& color_by) {
+  WriterSettings w;
+  w.color_by = parse_color_by(color_by);
+  w.picture.title = std::move(title);
+  w.comment = fmt::format("anygeo {} generation {}", path, generation);
+  return w;
+}
+
+template <typename T>
+const T& compiled_or_refused(const Compilation<T>& compiled, const RunRequest& request) {
+  if (!compiled.value) throw Refusal(400, printed_diagnostics(compiled, request.path));
+  return *compiled.value;
+}
+
+}  // namespace
+
+ExportedFile export_file(const RunRequest& request, const Workspace& workspace, std::uint64_t face_budget) {
+  Format format = Format::none;
+  try {
+    format = format_of("export." + request.format);
+  } catch (const std::runtime_error& e) {
+    throw Refusal(400, e.what());
+  }
+  if (format == Format::none) throw Refusal(400, fmt::format("format '{}': expected obj, ply, dxf, glb, svg or png", request.format));
+  const std::string color_by = request.color_by.value_or("size");
+  try {
+    parse_color_by(color_by);
+  } catch (const std::exception& e) {
+    throw Refusal(400, e.what());
+  }
+  const bool facade = is_facade_file(request.path);
+  RunSettings settings;
+  settings.generations = request.generation;
+  settings.max_faces = face_budget;
+  settings.statistics = false;
+  const std::string stem = fs::path(request.path).stem().string();
+  ExportedFile out;
+  out.filename = facade ? fmt::format("{}.{}", stem, request.format)
+                        : fmt::format("{}.g{}.{}", stem, request.generation, request.format);
+  std::string options = "-o " + out.filename;
+  if (request.color_by) options += " --color-by " + *request.color_by;
+  out.command = equivalent_command(request, options);
+  out.content_type = content_type(format);
+  Scratch file(request.format);
+  if (facade) {
+    const Compilation<Facade> compiled = compile_facade(request, workspace);
+    const Facade& f = compiled_or_refused(compiled, request);
+    const Count faces = checked_faces(f, settings);
+    const int generation = facade_generation(f);
+    Writer writer(file.path(), f.rule_names(), generation,
+                  writer_settings(request.path, generation,
+                                  fmt::format("{}: {} panels, {} faces", request.path, f.panel_count(), to_string(faces, true)),
+                                  color_by));
+    run(f, settings, &writer.sink());
+    writer.commit();
+  } else {
+    const Compilation<Program> compiled = compile_program(request, workspace);
+    const Program& program = compiled_or_refused(compiled, request);
+    const Count faces = checked_faces(program, settings);
+    Writer writer(file.path(), program.rule_names(), request.generation,
+                  writer_settings(request.path, request.generation,
+                                  fmt::format("{}, generation {}, {} faces", request.path, request.generation,
+                                              to_string(faces, true)),
+                                  color_by));
+    run(program, settings, &writer.sink());
+    writer.commit();
+  }
+  out.bytes = file.bytes();
+  return out;
+}
+
+std::string contact_sheet(const std::string& path, const Workspace& workspace, int first, int last,
+                          std::uint64_t face_budget) {
+  RunRequest request;
+  request.path = path;
+  request.text = workspace.read(path).text;
+  const Compilation<Program> compiled = compile_program(request, workspace);
+  const Program& program = compiled_or_refused(compiled, request);
+  RunSettings settings;
+  settings.max_faces = face_budget;
+  Scratch file("png");
+  write_contact_sheet(program, settings, first, last, file.path(),
+                      writer_settings(path, last, fmt::format("{}: generations {} to {}", path, first, last), "size"));
+  return file.bytes();
+}
+
+}  // namespace anygeo::studio

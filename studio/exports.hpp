@@ -1,0 +1,28 @@
+// /api/export: the editor's text run into the command line's Writer for a format, in a temporary
+// file read back whole, with the anygeo-run command that writes the same file.
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+#include "studio/run_request.hpp"
+#include "studio/workspace.hpp"
+
+namespace anygeo::studio {
+
+struct ExportedFile {
+  std::string bytes;
+  std::string filename;      // "q12_t9_p2_o10.g5.dxf"
+  std::string content_type;
+  std::string command;       // "anygeo-run q12_t9_p2_o10.rules -g 5 -o q12_t9_p2_o10.g5.dxf"
+};
+
+// Throws Refusal (400) for a format it does not know or text that does not compile (the message
+// is the diagnostics as printed), FaceLimitError past `face_budget`.
+ExportedFile export_file(const RunRequest& request, const Workspace& workspace, std::uint64_t face_budget);
+
+// A PNG contact sheet of generations first..last of the file at `path` as it is on disk.
+std::string contact_sheet(const std::string& path, const Workspace& workspace, int first, int last,
+                          std::uint64_t face_budget);
+
+}  // namespace anygeo::studio

@@ -1,0 +1,265 @@
+#include "studio/live_run.hpp"
+
+#include <fmt/format.h>
+
+#include <sys/resource.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include "cli/machine_output.hpp"
+
+namespace anygeo::studio {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double since(Clock::time_point begin) { return std::chrono::duration<double>(Clock::now() - begin).count(); }
+
+long peak_memory_mb() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return usage.ru_maxrss / 1024;
+}
+
+cli::RunSummary run_summary(int generation, double seconds) {
+  cli::RunSummary summary;
+  summary.generation = generation;
+  summary.seconds = seconds;
+  summary.peak_memory_mb = peak_memory_mb();
+  return summary;
+}
+
+nlohmann::json counts_by_size(const std::array<Count, kMaxFaceSize + 1>& by_size) {
+  nlohmann::json out = nlohmann::json::object();
+  for (int size = 0; size <= kMaxFaceSize; ++size)
+    if (by_size[size]) out[std::to_string(size)] = to_string(by_size[size]);
+  return out;
+}
+
+// Generations first..last (as far as `all` goes), counts as decimal strings: they pass 2^53.
+nlohmann::json predictions(const std::vector<PredictedCounts>& all, std::size_t first) {
+  nlohmann::json out = nlohmann::json::array();
+  for (std::size_t g = first; g < all.size(); ++g) {
+    if (all[g].overflow) break;
+    out.push_back({{"generation", g}, {"faces", to_string(all[g].faces)}, {"by_size", counts_by_size(all[g].by_size)}});
+  }
+  return out;
+}
+
+nlohmann::json params_of(const Program& program) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const Parameter& p : program.subdivision().params)
+    out.push_back({{"name", p.name},
+                   {"value", p.value},
+                   {"default", p.default_value},
+                   {"min", p.min},
+                   {"max", p.max},
+                   {"range_declared", p.range_declared},
+                   {"line", p.pos.line}});
+  return out;
+}
+
+template <typename T>
+bool compiled_into(const Compilation<T>& compiled, const RunRequest& request, nlohmann::json& header) {
+  header["ok"] = compiled.value.has_value();
+  header["diagnostics"] = nlohmann::json::parse(cli::diagnostics_json(request.path, compiled.diagnostics, compiled.errors));
+  header["text"] = printed_diagnostics(compiled, request.path);
+  return compiled.value.has_value();
+}
+
+void over_budget(nlohmann::json& header, const FaceLimitError& e) {
+  header["over_budget"] = true;
+  header["predicted_faces"] = e.faces == ~Count(0) ? std::string("more than 2^128") : to_string(e.faces);
+  header["max_faces"] = e.limit;
+  header["error"] = e.what();
+}
+
+// Each panel's box, from its faces (a facade run gives each face its panel's index as its root).
+nlohmann::json panel_bounds(const std::vector<FacadePanelInfo>& panels, const StudioMesh& mesh) {
+  std::vector<std::array<float, 6>> boxes(panels.size(), {INFINITY, INFINITY, INFINITY, -INFINITY, -INFINITY, -INFINITY});
+  std::size_t corner = 0;
+  for (std::size_t f = 0; f < mesh.faces; ++f) {
+    auto& box = boxes.at(mesh.face_root[f]);
+    for (std::size_t c = 0; c < mesh.face_sizes[f]; ++c, ++corner)
+      for (int axis = 0; axis < 3; ++axis) {
+        const float v = mesh.positions[corner * 3 + axis];
+        box[axis] = std::min(box[axis], v);
+        box[axis + 3] = std::max(box[axis + 3], v);
+      }
+  }
+  nlohmann::json out = nlohmann::json::array();
+  for (std::size_t i = 0; i < panels.size(); ++i) {
+    nlohmann::json bounds = nlohmann::json::array();
+    for (float v : boxes[i]) bounds.push_back(std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr));
+    out.push_back({{"index", i}, {"file", panels[i].file}, {"generation", panels[i].generation}, {"bounds", bounds}});
+  }
+  return out;
+}
+
+}  // namespace
+
+LiveRuns::LiveRuns(const Workspace& workspace, std::uint64_t face_budget)
+    : workspace_(workspace), face_budget_(face_budget) {}
+
+LiveRuns::CancelFlag LiveRuns::enter(const std::string& channel) {
+  auto flag = std::make_shared<std::atomic<bool>>(false);
+  std::lock_guard lock(mutex_);
+  CancelFlag& current = channels_[channel];
+  if (current) current->store(true);
+  current = flag;
+  return flag;
+}
+
+void LiveRuns::leave(const std::string& channel, const CancelFlag& flag) {
+  std::lock_guard lock(mutex_);
+  const auto it = channels_.find(channel);
+  if (it != channels_.end() && it->second == flag) channels_.erase(it);
+}
+
+void LiveRuns::cancel_all() {
+  std::lock_guard lock(mutex_);
+  for (auto& [channel, flag] : channels_) flag->store(true);
+}
+
+std::unique_ptr<StudioMesh> LiveRuns::take_mesh() {
+  std::lock_guard lock(mutex_);
+  if (meshes_.empty()) return std::make_unique<StudioMesh>();
+  std::unique_ptr<StudioMesh> mesh = std::move(meshes_.back());
+  meshes_.pop_back();
+  return mesh;
+}
+
+void LiveRuns::give_back(std::unique_ptr<StudioMesh> mesh) {
+  std::lock_guard lock(mutex_);
+  meshes_.push_back(std::move(mesh));
+}
+
+std::string LiveRuns::run(const RunRequest& request) {
+  const CancelFlag cancel = enter(request.channel);
+  nlohmann::json header = {{"ok", false}, {"cancelled", false}, {"over_budget", false}};
+  const auto answer = [&](std::string bytes) {
+    leave(request.channel, cancel);
+    return bytes;
+  };
+  // A run waits for a slot only as long as no newer one on its channel replaces it.
+  while (!slots_.try_acquire_for(std::chrono::milliseconds(20)))
+    if (cancel->load()) {
+      header["cancelled"] = true;
+      return answer(encode_mesh(header, nullptr));
+    }
+  struct Slot {
+    std::counting_semaphore<2>& slots;
+    ~Slot() { slots.release(); }
+  } slot{slots_};
+  try {
+    return answer(is_facade_file(request.path) ? run_facade(request, header, *cancel)
+                                               : run_program(request, header, *cancel));
+  } catch (const FaceLimitError& e) {
+    over_budget(header, e);
+  } catch (const std::exception& e) {  // a generation past the last that runs, a start mesh unread
+    header["ok"] = false;
+    header["error"] = e.what();
+  }
+  return answer(encode_mesh(header, nullptr));
+}
+
+// A run that `run_into` makes into a mesh prepared for its counts, and its header's last fields
+// (`describe` adds what depends on the run). Cancelled: the header says so, and no arrays follow.
+std::string LiveRuns::mesh_answer(nlohmann::json& header, int generation, Count faces, Count corners,
+                                  const RunInto& run_into, const Describe& describe, bool panels) {
+  std::unique_ptr<StudioMesh> mesh = take_mesh();
+  struct Return {
+    LiveRuns& runs;
+    std::unique_ptr<StudioMesh>& mesh;
+    ~Return() { runs.give_back(std::move(mesh)); }
+  } kept{*this, mesh};
+  mesh->prepare(static_cast<std::size_t>(faces), static_cast<std::size_t>(corners));
+  StudioMeshSink sink(*mesh, generation);
+  const auto [cancelled, seconds] = run_into(sink);
+  if (cancelled) {
+    header["cancelled"] = true;
+    return encode_mesh(header, nullptr);
+  }
+  sink.close();
+  const auto encoding = Clock::now();
+  describe(header, *mesh);
+  header["faces"] = mesh->faces;
+  header["corners"] = mesh->corners;
+  header["triangles"] = mesh->triangle_count();
+  header["seconds"]["run"] = seconds;
+  header["seconds"]["encode"] = since(encoding);
+  return encode_mesh(header, mesh.get(), panels);
+}
+
+std::string LiveRuns::run_program(const RunRequest& request, nlohmann::json& header, const std::atomic<bool>& cancel) {
+  const auto begin = Clock::now();
+  const Compilation<Program> compiled = compile_program(request, workspace_);
+  header["generation"] = request.generation;
+  header["command"] = equivalent_command(request);
+  header["seconds"] = {{"compile", since(begin)}};
+  if (!compiled_into(compiled, request, header)) return encode_mesh(header, nullptr);
+  const Program& program = *compiled.value;
+  header["rule_names"] = program.rule_names();
+  header["params"] = params_of(program);
+
+  RunSettings settings;
+  settings.generations = request.generation;
+  settings.max_faces = std::min(request.max_faces.value_or(face_budget_), face_budget_);
+  settings.cancel = &cancel;
+  const Count faces = checked_faces(program, settings);  // the budget, before any work
+  RunSettings ahead = settings;
+  ahead.generations = request.generation + 3;
+  const std::vector<PredictedCounts> predicted = predict(program, ahead);
+  header["predicted"] = predictions(predicted, request.generation + 1);
+  RunReport report;
+  return mesh_answer(
+      header, request.generation, faces, predicted[request.generation].corners,
+      [&](Sink& sink) {
+        report = anygeo::run(program, settings, &sink);
+        return std::pair(report.cancelled, report.seconds);
+      },
+      [&](nlohmann::json& h, const StudioMesh&) {
+        h["stats"] = nlohmann::json::parse(cli::stats_json(
+            request.path, report.generations, run_summary(request.generation, report.seconds)));
+      },
+      false);
+}
+
+std::string LiveRuns::run_facade(const RunRequest& request, nlohmann::json& header, const std::atomic<bool>& cancel) {
+  const auto begin = Clock::now();
+  const Compilation<Facade> compiled = compile_facade(request, workspace_);
+  header["command"] = equivalent_command(request);
+  header["seconds"] = {{"compile", since(begin)}};
+  if (!compiled_into(compiled, request, header)) return encode_mesh(header, nullptr);
+  const Facade& facade = *compiled.value;
+  header["generation"] = facade_generation(facade);
+  header["rule_names"] = facade.rule_names();
+  header["params"] = nlohmann::json::array();
+  header["predicted"] = nlohmann::json::array();
+
+  RunSettings settings;
+  settings.max_faces = std::min(request.max_faces.value_or(face_budget_), face_budget_);
+  settings.cancel = &cancel;
+  checked_faces(facade, settings);
+  const std::vector<FacadePanelInfo> panels = facade_panels(facade, settings);
+  Count faces = 0, corners = 0;
+  for (const FacadePanelInfo& p : panels) {
+    faces += p.faces;
+    corners += p.corners;
+  }
+  return mesh_answer(
+      header, facade_generation(facade), faces, corners,
+      [&](Sink& sink) {
+        const FacadeReport report = anygeo::run(facade, settings, &sink);
+        return std::pair(report.cancelled, report.seconds);
+      },
+      [&](nlohmann::json& h, const StudioMesh& mesh) {
+        h["stats"] = nullptr;  // --stats is for rule files
+        h["panels"] = panel_bounds(panels, mesh);
+      },
+      true);
+}
+
+}  // namespace anygeo::studio

@@ -1,0 +1,51 @@
+// /api/run: the editor's text compiled and run to the mesh the page draws, within the face
+// budget (checked before any work), one run per channel (a newer one cancels the older), and at
+// most two at once (each uses every core; a third would only wait for them).
+#pragma once
+
+#include <atomic>
+#include <cstdint>
+#include <functional>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <semaphore>
+#include <string>
+#include <vector>
+
+#include "studio/mesh_encoding.hpp"
+#include "studio/run_request.hpp"
+#include "studio/workspace.hpp"
+
+namespace anygeo::studio {
+
+class LiveRuns {
+ public:
+  LiveRuns(const Workspace& workspace, std::uint64_t face_budget);
+  // The answer in the mesh format (docs/studio.md): a mesh, or a header saying why there is none.
+  std::string run(const RunRequest& request);
+  // Cancels every run in progress and every one that waits (the server is stopping).
+  void cancel_all();
+
+ private:
+  using CancelFlag = std::shared_ptr<std::atomic<bool>>;
+  CancelFlag enter(const std::string& channel);
+  void leave(const std::string& channel, const CancelFlag& flag);
+  std::unique_ptr<StudioMesh> take_mesh();
+  void give_back(std::unique_ptr<StudioMesh> mesh);
+  using RunInto = std::function<std::pair<bool, double>(Sink&)>;  // cancelled, seconds
+  using Describe = std::function<void(nlohmann::json&, const StudioMesh&)>;
+  std::string mesh_answer(nlohmann::json& header, int generation, Count faces, Count corners, const RunInto& run_into,
+                          const Describe& describe, bool panels);
+  std::string run_program(const RunRequest& request, nlohmann::json& header, const std::atomic<bool>& cancel);
+  std::string run_facade(const RunRequest& request, nlohmann::json& header, const std::atomic<bool>& cancel);
+
+  const Workspace& workspace_;
+  std::uint64_t face_budget_;
+  std::mutex mutex_;
+  std::map<std::string, CancelFlag> channels_;  // the run in progress (or waiting) on each
+  std::vector<std::unique_ptr<StudioMesh>> meshes_;  // kept from earlier runs, for their memory
+  std::counting_semaphore<2> slots_{2};
+};
+
+}  // namespace anygeo::studio

@@ -1,0 +1,183 @@
+#include "studio/mesh_encoding.hpp"
+
+#include <algorithm>
+#include <cstring>
+#include <stdexcept>
+
+namespace anygeo::studio {
+
+void StudioMesh::prepare(std::size_t face_count, std::size_t corner_count) {
+  if (corner_count < 3 * face_count) throw std::logic_error("a face has fewer than 3 corners");
+  faces = face_count;
+  corners = corner_count;
+  // Cleared first, so that growing moves nothing over from the earlier run.
+  const auto size = [](auto& array, std::size_t n) {
+    array.clear();
+    array.resize(n);
+  };
+  size(positions, corners * 3);
+  size(face_sizes, faces);
+  size(triangles, triangle_count() * 3);
+  size(outline, corners * 2);
+  size(face_rule, faces);
+  size(face_root, faces);
+  size(face_generation, faces);
+  size(face_area, faces);
+  size(face_jaggedness, faces);
+}
+
+StudioMeshSink::StudioMeshSink(StudioMesh& mesh, int generation)
+    : mesh_(mesh),
+      generation_(generation),
+      lane_area_(kVectorLanes),
+      lane_perimeter_(kVectorLanes),
+      lane_jaggedness_(kVectorLanes),
+      lane_non_finite_(kVectorLanes) {}
+
+void StudioMeshSink::consume(int generation, const FaceBatch& batch, std::size_t begin, std::size_t count) {
+  if (generation != generation_) return;
+  const int size = batch.size();
+  const std::size_t stride = static_cast<std::size_t>(size) * 3, at = positions_.size();
+  positions_.resize(at + count * stride);
+  for (int p = 0; p < size * 3; ++p) {
+    const float* plane = batch.plane(p) + begin;
+    float* to = positions_.data() + at + p;
+    for (std::size_t i = 0; i < count; ++i) to[i * stride] = plane[i];
+  }
+  sizes_.insert(sizes_.end(), count, static_cast<std::uint8_t>(size));
+  rules_.insert(rules_.end(), batch.maker() + begin, batch.maker() + begin + count);
+  roots_.insert(roots_.end(), batch.root() + begin, batch.root() + begin + count);
+  // The measures that --stats folds into its extremes, kept face by face (the same bits).
+  const FaceMeasures out{lane_area_.data(), lane_perimeter_.data(), lane_jaggedness_.data(), lane_non_finite_.data()};
+  for (std::size_t at = begin; at < begin + count; at += kVectorLanes) {
+    const std::size_t n = std::min(kVectorLanes, begin + count - at);
+    measure_faces(batch, at, n, out);
+    areas_.insert(areas_.end(), lane_area_.begin(), lane_area_.begin() + n);
+    jaggedness_.insert(jaggedness_.end(), lane_jaggedness_.begin(), lane_jaggedness_.begin() + n);
+  }
+}
+
+std::unique_ptr<Sink> StudioMeshSink::fork() { return std::make_unique<StudioMeshSink>(mesh_, generation_); }
+
+void StudioMeshSink::sequence(Sink& sink) {
+  auto& part = static_cast<StudioMeshSink&>(sink);
+  part.face_at_ = face_at_;
+  part.corner_at_ = corner_at_;
+  face_at_ += part.sizes_.size();
+  corner_at_ += part.positions_.size() / 3;
+  if (face_at_ > mesh_.faces || corner_at_ > mesh_.corners)
+    throw std::logic_error("the run made more faces than were predicted");
+}
+
+// In parallel with the other parts: each writes its own ranges of the arrays.
+void StudioMeshSink::finish(Sink& sink) {
+  auto& part = static_cast<StudioMeshSink&>(sink);
+  const std::size_t faces = part.sizes_.size(), f = part.face_at_;
+  std::copy(part.positions_.begin(), part.positions_.end(), mesh_.positions.begin() + part.corner_at_ * 3);
+  std::copy(part.sizes_.begin(), part.sizes_.end(), mesh_.face_sizes.begin() + f);
+  std::fill_n(mesh_.face_generation.begin() + f, faces, static_cast<std::uint8_t>(generation_));
+  std::copy(part.rules_.begin(), part.rules_.end(), mesh_.face_rule.begin() + f);
+  std::copy(part.roots_.begin(), part.roots_.end(), mesh_.face_root.begin() + f);
+  std::copy(part.areas_.begin(), part.areas_.end(), mesh_.face_area.begin() + f);
+  std::copy(part.jaggedness_.begin(), part.jaggedness_.end(), mesh_.face_jaggedness.begin() + f);
+  // A face of n corners from corner c: n - 2 fan triangles, n edges. Before this part, the run
+  // made corner_at_ corners in face_at_ faces, so corner_at_ - 2 * face_at_ triangles.
+  auto corner = static_cast<std::uint32_t>(part.corner_at_);
+  std::uint32_t* triangle = mesh_.triangles.data() + (part.corner_at_ - 2 * f) * 3;
+  std::uint32_t* edge = mesh_.outline.data() + part.corner_at_ * 2;
+  for (std::size_t i = 0; i < faces; ++i) {
+    const std::uint32_t n = part.sizes_[i];
+    for (std::uint32_t k = 1; k + 1 < n; ++k) {
+      *triangle++ = corner;
+      *triangle++ = corner + k;
+      *triangle++ = corner + k + 1;
+    }
+    for (std::uint32_t k = 0; k < n; ++k) {
+      *edge++ = corner + k;
+      *edge++ = corner + (k + 1 == n ? 0 : k + 1);
+    }
+    corner += n;
+  }
+}
+
+void StudioMeshSink::join(Sink& sink) {
+  auto& part = static_cast<StudioMeshSink&>(sink);
+  part.positions_.clear();
+  part.areas_.clear();
+  part.jaggedness_.clear();
+  part.sizes_.clear();
+  part.rules_.clear();
+  part.roots_.clear();
+}
+
+void StudioMeshSink::close() const {
+  if (face_at_ != mesh_.faces || corner_at_ != mesh_.corners)
+    throw std::logic_error("the run made fewer faces than were predicted");
+}
+
+namespace {
+
+constexpr std::size_t kPreamble = 16;
+
+std::size_t aligned(std::size_t n) { return (n + 7) / 8 * 8; }
+
+struct ArrayView {
+  const char* name;
+  const char* type;
+  const void* data;
+  std::size_t length, element_bytes;
+};
+
+template <typename Array>
+ArrayView view(const char* name, const char* type, const Array& array) {
+  return {name, type, array.data(), array.size(), sizeof(typename Array::value_type)};
+}
+
+void put_u32(std::string& out, std::size_t at, std::uint32_t value) {
+  for (int b = 0; b < 4; ++b) out[at + b] = static_cast<char>((value >> (8 * b)) & 0xFF);
+}
+
+}  // namespace
+
+std::string encode_mesh(nlohmann::json header, const StudioMesh* mesh, bool panels) {
+  std::vector<ArrayView> arrays;
+  if (mesh)
+    arrays = {view("positions", "f32", mesh->positions),       view("face_sizes", "u8", mesh->face_sizes),
+              view("triangles", "u32", mesh->triangles),       view("outline", "u32", mesh->outline),
+              view("face_rule", "u32", mesh->face_rule),       view("face_root", "u32", mesh->face_root),
+              view("face_generation", "u8", mesh->face_generation), view("face_area", "f32", mesh->face_area),
+              view("face_jaggedness", "f32", mesh->face_jaggedness)};
+  if (mesh && panels) arrays.push_back(view("face_panel", "u32", mesh->face_root));
+  // The offsets are written in the header they follow: grown until the header fits before them.
+  std::size_t room = 0;
+  std::string text;
+  std::vector<std::size_t> offsets(arrays.size());
+  for (;;) {
+    std::size_t at = kPreamble + room;
+    nlohmann::json described = nlohmann::json::object();
+    for (std::size_t i = 0; i < arrays.size(); ++i) {
+      offsets[i] = at;
+      described[arrays[i].name] = {{"type", arrays[i].type}, {"offset", at}, {"length", arrays[i].length}};
+      at = aligned(at + arrays[i].length * arrays[i].element_bytes);
+    }
+    if (mesh) header["arrays"] = described;
+    text = header.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+    if (text.size() <= room) break;
+    room = aligned(text.size() + 32);
+  }
+  text.resize(room, ' ');
+  std::size_t total = kPreamble + room;
+  for (std::size_t i = 0; i < arrays.size(); ++i) total = aligned(offsets[i] + arrays[i].length * arrays[i].element_bytes);
+  std::string out(total, '\0');
+  std::memcpy(out.data(), "AGEO", 4);
+  put_u32(out, 4, kMeshFormatVersion);
+  put_u32(out, 8, static_cast<std::uint32_t>(room));
+  put_u32(out, 12, 0);
+  std::memcpy(out.data() + kPreamble, text.data(), room);
+  // Little-endian as the host is (x86-64, aarch64): the arrays are copied as they lie in memory.
+  for (std::size_t i = 0; i < arrays.size(); ++i)
+    if (arrays[i].length) std::memcpy(out.data() + offsets[i], arrays[i].data, arrays[i].length * arrays[i].element_bytes);
+  return out;
+}
+
+}  // namespace anygeo::studio

@@ -1,0 +1,69 @@
+// The page's mesh (docs/studio.md, "The mesh format"): the last generation as the arrays WebGL
+// draws, every face's corners in order and not welded (faces are coloured flat), a triangle fan and
+// the edges of each face, and what the page colours and picks faces by.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "api/anygeo.hpp"
+
+namespace anygeo::studio {
+
+struct StudioMesh {
+  MeshArray<float> positions;  // corners × 3
+  MeshArray<std::uint8_t> face_sizes;
+  MeshArray<std::uint32_t> triangles;  // (corners - 2 × faces) × 3
+  MeshArray<std::uint32_t> outline;    // corners × 2
+  MeshArray<std::uint32_t> face_rule, face_root;
+  // The run's last generation for every face: a face no rule matched is carried into it, and is
+  // counted there, as --stats counts it.
+  MeshArray<std::uint8_t> face_generation;
+  MeshArray<float> face_area, face_jaggedness;
+  std::size_t faces = 0, corners = 0;
+
+  // Sized for a run whose counts are known before it starts. A mesh kept from an earlier run
+  // keeps its memory: the arrays are never zeroed, each element is written once by the run.
+  void prepare(std::size_t faces, std::size_t corners);
+  std::size_t triangle_count() const { return corners - 2 * faces; }
+};
+
+// Fills a prepared StudioMesh: each part gathers its faces, is given its place in the run's order
+// (sequence), then copies them there in parallel with the other parts (finish), as ArrayMeshSink
+// does for the Python module's meshes.
+class StudioMeshSink final : public Sink {
+ public:
+  // The faces of `generation`, the run's last (a facade's: its deepest panel's, as it labels them all).
+  StudioMeshSink(StudioMesh& mesh, int generation);
+  void consume(int generation, const FaceBatch& batch, std::size_t begin, std::size_t count) override;
+  std::unique_ptr<Sink> fork() override;
+  void sequence(Sink& part) override;
+  void finish(Sink& part) override;
+  void join(Sink& part) override;
+  // Throws std::logic_error when the run made fewer faces than the mesh was prepared for.
+  void close() const;
+
+ private:
+  StudioMesh& mesh_;
+  int generation_;
+  std::size_t face_at_ = 0, corner_at_ = 0;  // a part's place in the mesh; the whole's next free place
+  // A part's faces, kept from task to task (fresh memory is slow to touch).
+  std::vector<float> positions_, areas_, jaggedness_;
+  std::vector<std::uint8_t> sizes_;
+  std::vector<std::uint32_t> rules_, roots_;
+  // measure_faces' output for one vector of lanes.
+  std::vector<float> lane_area_, lane_perimeter_, lane_jaggedness_;
+  std::vector<std::uint8_t> lane_non_finite_;
+};
+
+// The response: "AGEO", the version, the header (the JSON given, with "arrays" added when `mesh`
+// is given), then the arrays, each at a multiple of 8 bytes from the start of the response. With
+// `panels` (a facade's mesh), face_panel too: a facade run gives each face its panel as its root.
+std::string encode_mesh(nlohmann::json header, const StudioMesh* mesh, bool panels = false);
+
+inline constexpr std::uint32_t kMeshFormatVersion = 1;
+
+}  // namespace anygeo::studio

@@ -1,0 +1,44 @@
+#include "studio/run_request.hpp"
+
+#include <fmt/format.h>
+
+namespace anygeo::studio {
+
+RunRequest parse_run_request(const std::string& body, const Workspace& workspace) {
+  RunRequest r;
+  try {
+    const nlohmann::json j = nlohmann::json::parse(body);
+    r.path = j.at("path").get<std::string>();
+    r.text = j.at("text").get<std::string>();
+    r.generation = j.value("generation", 0);
+    if (j.contains("defines"))
+      for (const auto& [name, value] : j.at("defines").items()) r.defines.push_back({name, value.get<float>()});
+    r.channel = j.value("channel", std::string());
+    if (j.contains("max_faces") && !j.at("max_faces").is_null()) r.max_faces = j.at("max_faces").get<std::uint64_t>();
+    r.format = j.value("format", std::string());
+    if (j.contains("color_by") && !j.at("color_by").is_null()) r.color_by = j.at("color_by").get<std::string>();
+  } catch (const nlohmann::json::exception& e) {
+    throw Refusal(400, fmt::format("the request is not a run: {}", e.what()));
+  }
+  if (r.generation < 0) throw Refusal(400, fmt::format("generation {}: expected 0 or more", r.generation));
+  workspace.resolve(r.path, Access::rules);
+  return r;
+}
+
+Compilation<Program> compile_program(const RunRequest& request, const Workspace& workspace) {
+  return compile_text(request.path, request.text, request.defines, workspace.reader());
+}
+
+Compilation<Facade> compile_facade(const RunRequest& request, const Workspace& workspace) {
+  return compile_facade_text(request.path, request.text, request.defines, workspace.reader(), workspace.mesh_reader());
+}
+
+std::string equivalent_command(const RunRequest& request, const std::string& extra) {
+  std::string command = "anygeo-run " + request.path;
+  if (!is_facade_file(request.path)) command += fmt::format(" -g {}", request.generation);
+  for (const ParamOverride& d : request.defines) command += fmt::format(" -D {}={}", d.name, d.value);
+  if (!extra.empty()) command += " " + extra;
+  return command;
+}
+
+}  // namespace anygeo::studio

@@ -1,0 +1,46 @@
+// What the page asks to run or export (the body of /api/run and /api/export), and the editor's
+// text compiled as if it were the file at its path: imports read from disk, confined to the workspace.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "api/anygeo.hpp"
+#include "studio/workspace.hpp"
+
+namespace anygeo::studio {
+
+struct RunRequest {
+  std::string path;  // relative to the workspace
+  std::string text;
+  int generation = 0;
+  std::vector<ParamOverride> defines;
+  std::string channel;
+  std::optional<std::uint64_t> max_faces;
+  std::string format;                   // exports only
+  std::optional<std::string> color_by;  // exports only
+};
+
+// Throws Refusal (400) for a body that is not such a request, or (403) for a path outside.
+RunRequest parse_run_request(const std::string& body, const Workspace& workspace);
+
+Compilation<Program> compile_program(const RunRequest& request, const Workspace& workspace);
+Compilation<Facade> compile_facade(const RunRequest& request, const Workspace& workspace);
+
+// What anygeo-run prints for a compilation: its diagnostics, then "N errors in PATH" when it failed.
+template <typename T>
+std::string printed_diagnostics(const Compilation<T>& compiled, const std::string& path) {
+  std::string text = compiled.text;
+  if (!compiled.value)
+    text += std::to_string(compiled.errors) + (compiled.errors == 1 ? " error in " : " errors in ") + path + "\n";
+  return text;
+}
+
+// "anygeo-run rules/q3_t5.rules -g 5 -D w1=0.5", run in the workspace; `extra` goes last ("-o g5.dxf").
+std::string equivalent_command(const RunRequest& request, const std::string& extra = {});
+
+}  // namespace anygeo::studio

@@ -1,0 +1,205 @@
+#include "studio/server.hpp"
+
+#include <fmt/format.h>
+#include <httplib.h>
+
+#include <chrono>
+#include <thread>
+
+#include <nlohmann/json.hpp>
+
+#include "studio/exports.hpp"
+#include "studio/page_assets.hpp"
+
+namespace anygeo::studio {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// Long polls each hold a thread: room for many tabs' watches beside the runs.
+constexpr std::size_t kServerThreads = 32;
+constexpr auto kWatchTimeout = std::chrono::seconds(20);
+constexpr auto kWatchInterval = std::chrono::milliseconds(100);
+
+void json_answer(httplib::Response& res, const nlohmann::json& body, int status = 200) {
+  res.status = status;
+  res.set_content(body.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace), "application/json");
+}
+
+void error_answer(httplib::Response& res, int status, const std::string& message) {
+  json_answer(res, {{"error", message}}, status);
+}
+
+// A route's work, its refusals turned into answers: a Refusal's status, 400 past the face budget
+// (the answer says the count), 500 for anything else, never a dropped connection.
+template <typename Work>
+void answering(httplib::Response& res, Work work) {
+  try {
+    work();
+  } catch (const Refusal& r) {
+    error_answer(res, r.status, r.what());
+  } catch (const FaceLimitError& e) {
+    error_answer(res, 400, e.what());
+  } catch (const std::exception& e) {
+    error_answer(res, 500, e.what());
+  }
+}
+
+std::string parameter(const httplib::Request& req, const char* name) {
+  if (!req.has_param(name)) throw Refusal(400, fmt::format("the request has no '{}'", name));
+  return req.get_param_value(name);
+}
+
+nlohmann::json file_json(const std::string& path, const VersionedText& file) {
+  return {{"path", path}, {"text", file.text}, {"version", file.version}};
+}
+
+std::string authority(const std::string& host, int port) {
+  return host.find(':') != std::string::npos ? fmt::format("[{}]:{}", host, port) : fmt::format("{}:{}", host, port);
+}
+
+}  // namespace
+
+StudioServer::StudioServer(const std::filesystem::path& path, ServerOptions options)
+    : options_(std::move(options)),
+      workspace_(path),
+      runs_(workspace_, options_.face_budget),
+      http_(std::make_unique<httplib::Server>()) {
+  http_->new_task_queue = [] { return new httplib::ThreadPool(kServerThreads); };
+  http_->set_payload_max_length(kMaxBodyBytes);  // httplib answers 413 past it, before reading it
+  route();
+}
+
+StudioServer::~StudioServer() { stop(); }
+
+int StudioServer::bind() {
+  if (options_.port == 0) {
+    port_ = http_->bind_to_any_port(options_.host);
+    if (port_ < 0) throw std::runtime_error(fmt::format("cannot listen on {}: no free port there", options_.host));
+  } else {
+    if (!http_->bind_to_port(options_.host, options_.port))
+      throw std::runtime_error(fmt::format("cannot listen on {}: the port is in use (or the address is not this "
+                                           "machine's); give another with --port, or --port 0 for any free one",
+                                           authority(options_.host, options_.port)));
+    port_ = options_.port;
+  }
+  guard_.emplace(options_.host, port_);
+  return port_;
+}
+
+void StudioServer::listen() { http_->listen_after_bind(); }
+
+void StudioServer::stop() {
+  stopping_ = true;
+  runs_.cancel_all();
+  http_->stop();
+}
+
+std::string StudioServer::url() const { return fmt::format("http://{}/", authority(options_.host, port_)); }
+
+void StudioServer::route() {
+  http_->set_pre_routing_handler([this](const httplib::Request& req, httplib::Response& res) {
+    const std::optional<std::string> origin =
+        req.has_header("Origin") ? std::optional(req.get_header_value("Origin")) : std::nullopt;
+    const std::optional<std::string> refused = guard_->refusal(req.method, req.get_header_value("Host"), origin);
+    if (!refused) return httplib::Server::HandlerResponse::Unhandled;
+    error_answer(res, 403, *refused);
+    return httplib::Server::HandlerResponse::Handled;
+  });
+
+  http_->Get("/api/workspace", [this](const httplib::Request&, httplib::Response& res) {
+    answering(res, [&] {
+      nlohmann::json files = nlohmann::json::array();
+      for (const WorkspaceFile& f : workspace_.files()) files.push_back({{"path", f.path}, {"kind", f.kind}});
+      const auto& opened = workspace_.opened();
+      json_answer(res, {{"root", workspace_.root().filename().string()},
+                        {"open", opened ? nlohmann::json(*opened) : nlohmann::json(nullptr)},
+                        {"files", files},
+                        {"face_budget", options_.face_budget}});
+    });
+  });
+
+  http_->Get("/api/file", [this](const httplib::Request& req, httplib::Response& res) {
+    answering(res, [&] {
+      const std::string path = parameter(req, "path");
+      json_answer(res, file_json(path, workspace_.read(path)));
+    });
+  });
+
+  http_->Put("/api/file", [this](const httplib::Request& req, httplib::Response& res) {
+    answering(res, [&] {
+      const std::string path = parameter(req, "path");
+      std::string text;
+      std::optional<std::string> version;
+      try {
+        const nlohmann::json body = nlohmann::json::parse(req.body);
+        text = body.at("text").get<std::string>();
+        if (body.contains("version") && !body.at("version").is_null()) version = body.at("version").get<std::string>();
+      } catch (const nlohmann::json::exception& e) {
+        throw Refusal(400, fmt::format("expected {{\"text\", \"version\"}}: {}", e.what()));
+      }
+      json_answer(res, {{"version", workspace_.save(path, text, version)}});
+    });
+  });
+
+  http_->Get("/api/watch", [this](const httplib::Request& req, httplib::Response& res) {
+    answering(res, [&] {
+      const std::string path = parameter(req, "path");
+      const std::string seen = req.has_param("version") ? req.get_param_value("version") : std::string();
+      workspace_.resolve(path, Access::rules);
+      const auto until = Clock::now() + kWatchTimeout;
+      while (!stopping_ && Clock::now() < until) {
+        if (workspace_.version(path) != seen) {
+          json_answer(res, file_json(path, workspace_.read(path)));
+          return;
+        }
+        std::this_thread::sleep_for(kWatchInterval);
+      }
+      res.status = 204;
+    });
+  });
+
+  http_->Post("/api/run", [this](const httplib::Request& req, httplib::Response& res) {
+    answering(res, [&] {
+      const RunRequest request = parse_run_request(req.body, workspace_);
+      res.set_content(runs_.run(request), "application/x-anygeo-mesh");
+    });
+  });
+
+  http_->Post("/api/export", [this](const httplib::Request& req, httplib::Response& res) {
+    answering(res, [&] {
+      const ExportedFile file = export_file(parse_run_request(req.body, workspace_), workspace_, options_.face_budget);
+      res.set_header("Content-Disposition", fmt::format("attachment; filename=\"{}\"", file.filename));
+      res.set_header("X-Anygeo-Command", file.command);
+      res.set_content(file.bytes, file.content_type);
+    });
+  });
+
+  http_->Get("/api/sheet", [this](const httplib::Request& req, httplib::Response& res) {
+    answering(res, [&] {
+      const std::string path = parameter(req, "path");
+      if (is_facade_file(path)) throw Refusal(400, fmt::format("{}: contact sheets are of rule files", path));
+      const std::string version = workspace_.version(path);
+      {
+        std::lock_guard lock(sheets_mutex_);
+        const auto it = sheets_.find(path);
+        if (it != sheets_.end() && it->second.first == version) {
+          res.set_content(it->second.second, "image/png");
+          return;
+        }
+      }
+      std::string png = contact_sheet(path, workspace_, 0, 4, options_.face_budget);
+      res.set_content(png, "image/png");
+      std::lock_guard lock(sheets_mutex_);
+      sheets_[path] = {version, std::move(png)};
+    });
+  });
+
+  http_->Get(".*", [](const httplib::Request& req, httplib::Response& res) {
+    const PageAsset* asset = page_asset(req.path);
+    if (!asset) return error_answer(res, 404, fmt::format("{}: no such page", req.path));
+    res.set_content(asset->bytes.data(), asset->bytes.size(), content_type_of(asset->name));
+  });
+}
+
+}  // namespace anygeo::studio

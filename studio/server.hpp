@@ -1,0 +1,57 @@
+// The studio's HTTP server: the embedded page and the protocol of docs/studio.md, each request
+// through the RequestGuard first.
+#pragma once
+
+#include <atomic>
+#include <cstdint>
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <string>
+
+#include "studio/live_run.hpp"
+#include "studio/request_guard.hpp"
+#include "studio/workspace.hpp"
+
+namespace httplib {
+class Server;
+}
+
+namespace anygeo::studio {
+
+struct ServerOptions {
+  std::string host = "127.0.0.1";
+  int port = 0;  // 0: any free port
+  std::uint64_t face_budget = 2'000'000;
+};
+
+class StudioServer {
+ public:
+  // Throws std::runtime_error when PATH is not a folder or a rule or facade file.
+  StudioServer(const std::filesystem::path& path, ServerOptions options);
+  ~StudioServer();
+  // Takes the port (the free one chosen for port 0); std::runtime_error saying why when it cannot.
+  int bind();
+  // Serves until stop(), from another thread or a signal's.
+  void listen();
+  void stop();
+  std::string url() const;  // "http://127.0.0.1:8421/"
+  const Workspace& workspace() const { return workspace_; }
+
+ private:
+  void route();
+
+  ServerOptions options_;
+  Workspace workspace_;
+  LiveRuns runs_;
+  std::unique_ptr<httplib::Server> http_;
+  std::optional<RequestGuard> guard_;
+  int port_ = 0;
+  std::atomic<bool> stopping_{false};
+  std::mutex sheets_mutex_;
+  std::map<std::string, std::pair<std::string, std::string>> sheets_;  // by path: version, PNG
+};
+
+}  // namespace anygeo::studio
