@@ -67,6 +67,12 @@ StudioServer::StudioServer(const std::filesystem::path& path, ServerOptions opti
       http_(std::make_unique<httplib::Server>()) {
   http_->new_task_queue = [] { return new httplib::ThreadPool(kServerThreads); };
   http_->set_payload_max_length(kMaxBodyBytes);  // httplib answers 413 past it, before reading it
+  // Not httplib's default SO_REUSEPORT, which lets a second studio share the port with the first
+  // (the kernel then splits their requests): reusing the address only restarts at once.
+  http_->set_socket_options([](socket_t sock) {
+    int yes = 1;
+    setsockopt(sock, SOL_SOCKET, SO_REUSEADDR, &yes, sizeof yes);
+  });
   route();
 }
 

@@ -131,12 +131,19 @@ std::string Workspace::save(const std::string& path, const std::string& text, co
 
 SourceReader Workspace::reader() const {
   return [this](const std::string& path) {
+    fs::path file;
     try {
-      std::optional<std::string> text = read_whole(resolve(path, Access::imports));
-      if (!text) throw std::runtime_error(fmt::format("cannot read {}", path));
-      return Source(path, std::move(*text));
+      file = resolve(path, Access::imports);
     } catch (const Refusal& refusal) {
       throw std::runtime_error(refusal.what());
+    }
+    // Read as the command line reads it (its limits, its messages), named as the workspace names it.
+    try {
+      return Source(path, Source::read_file(file.string()).text());
+    } catch (const std::runtime_error& e) {
+      std::string message = e.what();
+      if (message.starts_with(file.string())) message.replace(0, file.string().size(), path);
+      throw std::runtime_error(message);
     }
   };
 }

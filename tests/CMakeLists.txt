@@ -26,8 +26,9 @@ add_executable(anygeo_tests
   machine_output_test.cpp
   sweep_test.cpp
   part_test.cpp
+  studio_server_test.cpp
 )
-target_link_libraries(anygeo_tests PRIVATE anygeo_cli anygeo_hand_kernel anygeo_fuzz_targets GTest::gtest_main
+target_link_libraries(anygeo_tests PRIVATE anygeo_cli anygeo_studio anygeo_hand_kernel anygeo_fuzz_targets GTest::gtest_main
                       nlohmann_json::nlohmann_json)
 target_compile_definitions(anygeo_tests PRIVATE
   ANYGEO_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
@@ -74,3 +75,8 @@ add_test(NAME "SplitRun.FourPartsUnderGnuParallelMergeIntoTheSingleRunsFilesAndS
                  $<TARGET_FILE:anygeo-merge> "${PROJECT_SOURCE_DIR}" "${CMAKE_CURRENT_BINARY_DIR}/split_run")
 set_tests_properties("SplitRun.FourPartsUnderGnuParallelMergeIntoTheSingleRunsFilesAndStatistics" PROPERTIES
                      SKIP_RETURN_CODE 77)
+
+# The studio's executable, as people start it: on a port another one holds, one clear error.
+add_test(NAME "Studio.ABusyPortIsOneClearErrorAndANonZeroExit"
+         COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/studio_busy_port.sh" $<TARGET_FILE:anygeo-studio>
+                 "${PROJECT_SOURCE_DIR}/rules" "${CMAKE_CURRENT_BINARY_DIR}/studio_busy_port")

@@ -1,0 +1,408 @@
+// anygeo-studio's server, started in-process on a free port and spoken to over HTTP as the page
+// speaks to it (docs/studio.md): the workspace, files, runs in the mesh format, watches, exports
+// and each of its refusals.
+#include <gtest/gtest.h>
+#include <httplib.h>
+
+#include <chrono>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <future>
+#include <thread>
+
+#include <nlohmann/json.hpp>
+
+#include "studio/server.hpp"
+#include "support.hpp"
+
+namespace anygeo {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+// A response in the mesh format, read as the page reads it.
+struct Mesh {
+  json header;
+  std::string bytes;
+
+  explicit Mesh(std::string body) : bytes(std::move(body)) {
+    EXPECT_EQ(bytes.substr(0, 4), "AGEO");
+    std::uint32_t words[3];
+    std::memcpy(words, bytes.data() + 4, sizeof words);
+    EXPECT_EQ(words[0], 1u);
+    EXPECT_EQ(words[1] % 8, 0u);
+    header = json::parse(bytes.substr(16, words[1]));
+  }
+  template <typename T>
+  std::vector<T> array(const std::string& name) const {
+    const json& a = header.at("arrays").at(name);
+    const std::size_t offset = a.at("offset"), length = a.at("length");
+    EXPECT_EQ(offset % 8, 0u) << name;
+    EXPECT_LE(offset + length * sizeof(T), bytes.size()) << name;
+    std::vector<T> out(length);
+    std::memcpy(out.data(), bytes.data() + offset, length * sizeof(T));
+    return out;
+  }
+};
+
+class Studio : public ::testing::Test {
+ protected:
+  // A workspace of its own: a copy of rules/ (the tests write into it) and a facade.
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("anygeo-studio-test-" + std::to_string(::getpid()) + "-" +
+                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+    fs::copy(test::source_path("rules"), dir_ / "rules", fs::copy_options::recursive);
+    std::ofstream(dir_ / "wall.facade") << "columns 2 of 1\nrows (1)\npanel all use \"rules/q3_t5.rules\" generation 2\n"
+                                        << "panel columns 2 use \"rules/q12_t9_p2_o10.rules\" generation 3\n";
+    std::ofstream(dir_ / "notes.txt") << "not a rule file\n";
+  }
+  void TearDown() override {
+    if (server_) {
+      server_->stop();
+      thread_.join();
+    }
+    fs::remove_all(dir_);
+  }
+  void start(std::uint64_t face_budget = 2'000'000) {
+    studio::ServerOptions options;
+    options.face_budget = face_budget;
+    server_ = std::make_unique<studio::StudioServer>(dir_, options);
+    port_ = server_->bind();
+    thread_ = std::thread([this] { server_->listen(); });
+  }
+  httplib::Client client() const {
+    httplib::Client c("127.0.0.1", port_);
+    c.set_read_timeout(60);
+    return c;
+  }
+  static std::string rules_text(const std::string& path) { return test::read_text(test::source_path(path)); }
+  static json run_body(const std::string& path, const std::string& text, int generation, const std::string& channel = "tab") {
+    return {{"path", path}, {"text", text}, {"generation", generation}, {"channel", channel}};
+  }
+  Mesh run(const json& body) const {
+    const auto res = client().Post("/api/run", body.dump(), "application/json");
+    EXPECT_TRUE(res);
+    EXPECT_EQ(res->status, 200) << res->body;
+    EXPECT_EQ(res->get_header_value("Content-Type"), "application/x-anygeo-mesh");
+    return Mesh(res->body);
+  }
+  // anygeo-run in the workspace, as the studio's X-Anygeo-Command would run it.
+  std::string cli(const std::string& arguments, int& status) const {
+    std::string out;
+    status = test::run_command("cd " + dir_.string() + " && " + ANYGEO_RUN + " " + arguments, out);
+    return out;
+  }
+
+  fs::path dir_;
+  std::unique_ptr<studio::StudioServer> server_;
+  std::thread thread_;
+  int port_ = 0;
+};
+
+const std::string kSub43 = "rules/q12_t9_p2_o10.rules";
+
+TEST_F(Studio, ServesThePageAndListsTheWorkspacesRuleAndFacadeFiles) {
+  start();
+  const auto page = client().Get("/");
+  ASSERT_TRUE(page);
+  EXPECT_EQ(page->status, 200);
+  EXPECT_NE(page->body.find("<title>anygeo studio</title>"), std::string::npos);
+  EXPECT_EQ(client().Get("/app.js")->get_header_value("Content-Type"), "text/javascript; charset=utf-8");
+  EXPECT_EQ(client().Get("/nothing.js")->status, 404);
+
+  const json workspace = json::parse(client().Get("/api/workspace")->body);
+  EXPECT_EQ(workspace["root"], dir_.filename().string());
+  EXPECT_TRUE(workspace["open"].is_null());
+  EXPECT_EQ(workspace["face_budget"], 2'000'000);
+  std::set<std::string> paths;
+  for (const json& f : workspace["files"]) {
+    paths.insert(f["path"].get<std::string>());
+    EXPECT_EQ(f["kind"], f["path"].get<std::string>().ends_with(".facade") ? "facade" : "rules");
+  }
+  EXPECT_TRUE(paths.count(kSub43));
+  EXPECT_TRUE(paths.count("rules/lib/q12.rules"));
+  EXPECT_TRUE(paths.count("wall.facade"));
+  EXPECT_FALSE(paths.count("notes.txt"));
+}
+
+TEST_F(Studio, ARunOfSubdivisionFortyThreeAnswersItsFacesCornersAndMeasuresAsTheLibraryRunsThem) {
+  start();
+  const Mesh mesh = run(run_body(kSub43, rules_text(kSub43), 5));
+  const json& h = mesh.header;
+  ASSERT_TRUE(h["ok"]) << h.dump();
+  EXPECT_FALSE(h["cancelled"]);
+  EXPECT_EQ(h["faces"], 5752);
+  EXPECT_EQ(h["rule_names"], json({"Q12", "T9", "P2", "O10"}));
+  EXPECT_EQ(h["command"], "anygeo-run rules/q12_t9_p2_o10.rules -g 5");
+  EXPECT_EQ(h["predicted"][0]["generation"], 6);
+  EXPECT_EQ(h["predicted"][0]["faces"], "33560");
+
+  // An independent path to the same faces: the library's own arrays, unwelded through face_corners.
+  const Compilation<Program> compiled = compile_file(test::source_path(kSub43));
+  RunSettings settings;
+  settings.generations = 5;
+  const PredictedCounts last = predict(*compiled.value, settings).back();
+  ArrayMeshSink sink(5, Weld::unit, static_cast<std::uint64_t>(last.faces), static_cast<std::uint64_t>(last.corners));
+  const RunReport report = anygeo::run(*compiled.value, settings, &sink);
+  sink.close();
+  const MeshArrays expected = sink.take();
+
+  const auto positions = mesh.array<float>("positions");
+  const auto sizes = mesh.array<std::uint8_t>("face_sizes");
+  ASSERT_EQ(sizes.size(), expected.face_sizes.size());
+  ASSERT_EQ(positions.size(), expected.face_corners.size() * 3);
+  EXPECT_EQ(h["corners"], expected.face_corners.size());
+  for (std::size_t c = 0; c < expected.face_corners.size(); ++c)
+    for (int axis = 0; axis < 3; ++axis)
+      ASSERT_EQ(positions[c * 3 + axis], expected.positions[expected.face_corners[c]][axis]) << "corner " << c;
+  EXPECT_TRUE(std::equal(sizes.begin(), sizes.end(), expected.face_sizes.begin()));
+  const auto rules = mesh.array<std::uint32_t>("face_rule"), roots = mesh.array<std::uint32_t>("face_root");
+  EXPECT_TRUE(std::equal(rules.begin(), rules.end(), expected.rule.begin()));
+  EXPECT_TRUE(std::equal(roots.begin(), roots.end(), expected.root.begin()));
+
+  // Fans and outlines index each face's own corners.
+  const auto triangles = mesh.array<std::uint32_t>("triangles"), outline = mesh.array<std::uint32_t>("outline");
+  EXPECT_EQ(triangles.size(), (expected.face_corners.size() - 2 * sizes.size()) * 3);
+  EXPECT_EQ(h["triangles"], triangles.size() / 3);
+  EXPECT_EQ(outline.size(), expected.face_corners.size() * 2);
+  EXPECT_EQ(std::vector<std::uint32_t>(triangles.begin(), triangles.begin() + 3), (std::vector<std::uint32_t>{0, 1, 2}));
+  const std::uint32_t first = sizes[0];
+  EXPECT_EQ(outline[2 * first - 1], 0u);  // the first face's last edge closes it
+  EXPECT_EQ(outline[2 * first], first);   // the second face's first edge starts at its own corner
+
+  // Each face's measures are the bits --stats folds: their extremes are the document's.
+  const auto area = mesh.array<float>("face_area"), jaggedness = mesh.array<float>("face_jaggedness");
+  const json& g5 = h["stats"]["generations"][5];
+  EXPECT_EQ(h["stats"]["document"], "stats");
+  EXPECT_EQ(g5["faces"], 5752);
+  EXPECT_EQ(*std::min_element(area.begin(), area.end()), g5["area"]["min"].get<float>());
+  EXPECT_EQ(*std::max_element(area.begin(), area.end()), g5["area"]["max"].get<float>());
+  EXPECT_EQ(*std::min_element(jaggedness.begin(), jaggedness.end()), g5["jaggedness"]["min"].get<float>());
+  EXPECT_EQ(*std::max_element(jaggedness.begin(), jaggedness.end()), g5["jaggedness"]["max"].get<float>());
+  EXPECT_EQ(report.generations[5].min_area, g5["area"]["min"].get<float>());
+  const auto generation = mesh.array<std::uint8_t>("face_generation");
+  EXPECT_TRUE(std::all_of(generation.begin(), generation.end(), [](std::uint8_t g) { return g == 5; }));
+}
+
+TEST_F(Studio, TextWithASyntaxErrorAnswersNotOkWithTheCommandLinesDiagnostics) {
+  start();
+  const std::string text = rules_text(kSub43) + "param = 0.5\n";
+  std::ofstream(dir_ / "rules/broken.rules") << text;
+  const Mesh mesh = run(run_body("rules/broken.rules", text, 5));
+  EXPECT_FALSE(mesh.header["ok"]);
+  EXPECT_FALSE(mesh.header.contains("arrays"));
+  int status = 0;
+  EXPECT_EQ(mesh.header["text"], cli("rules/broken.rules -g 5", status));
+  EXPECT_EQ(status, 1);
+  EXPECT_EQ(mesh.header["diagnostics"], json::parse(cli("rules/broken.rules -g 5 --diagnostics json", status)));
+  EXPECT_GE(mesh.header["diagnostics"]["errors"], 1);
+  // A missing import reads as the command line says it.
+  const Mesh missing = run(run_body("rules/broken.rules", "import Q from \"lib/none.rules\"\n", 1));
+  std::ofstream(dir_ / "rules/broken.rules") << "import Q from \"lib/none.rules\"\n";
+  EXPECT_EQ(missing.header["text"], cli("rules/broken.rules", status));
+}
+
+TEST_F(Studio, ANewerRunOnAChannelCancelsTheOlderOne) {
+  start(10'000'000);
+  const std::string text = rules_text(kSub43);
+  auto older = std::async(std::launch::async, [&] { return run(run_body(kSub43, text, 9, "tab")); });
+  std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  const Mesh newer = run(run_body(kSub43, text, 2, "tab"));
+  const Mesh cancelled = older.get();
+  EXPECT_TRUE(cancelled.header["cancelled"]) << cancelled.header.dump().substr(0, 300);
+  EXPECT_FALSE(cancelled.header.contains("arrays"));
+  EXPECT_TRUE(newer.header["ok"]);
+  EXPECT_FALSE(newer.header["cancelled"]);
+  EXPECT_EQ(newer.header["faces"], 32);  // Subdivision 43's generation 2
+}
+
+TEST_F(Studio, ARunOverTheBudgetAnswersThePredictedCountAndNoArrays) {
+  start();
+  json body = run_body(kSub43, rules_text(kSub43), 5);
+  body["max_faces"] = 1000;
+  const Mesh mesh = run(body);
+  EXPECT_TRUE(mesh.header["over_budget"]);
+  EXPECT_EQ(mesh.header["predicted_faces"], "5752");
+  EXPECT_EQ(mesh.header["max_faces"], 1000);
+  EXPECT_FALSE(mesh.header.contains("arrays"));
+  // The request cannot raise the server's own budget.
+  body["max_faces"] = 100'000'000;
+  body["generation"] = 9;
+  EXPECT_TRUE(run(body).header["over_budget"]);
+}
+
+TEST_F(Studio, APutSavesAtomicallyAndAStaleVersionIsAConflict) {
+  start();
+  const json file = json::parse(client().Get("/api/file?path=rules/q3_t5.rules")->body);
+  EXPECT_EQ(file["text"], rules_text("rules/q3_t5.rules"));
+  const std::string edited = file["text"].get<std::string>() + "# edited\n";
+  const auto saved = client().Put("/api/file?path=rules/q3_t5.rules", json({{"text", edited}, {"version", file["version"]}}).dump(),
+                                  "application/json");
+  ASSERT_EQ(saved->status, 200) << saved->body;
+  EXPECT_EQ(test::read_text((dir_ / "rules/q3_t5.rules").string()), edited);
+  const std::string version = json::parse(saved->body)["version"];
+  EXPECT_NE(version, file["version"]);
+  EXPECT_EQ(json::parse(client().Get("/api/file?path=rules/q3_t5.rules")->body)["version"], version);
+
+  const auto stale = client().Put("/api/file?path=rules/q3_t5.rules", json({{"text", "lost"}, {"version", file["version"]}}).dump(),
+                                  "application/json");
+  EXPECT_EQ(stale->status, 409);
+  EXPECT_EQ(test::read_text((dir_ / "rules/q3_t5.rules").string()), edited);
+  const auto forced = client().Put("/api/file?path=new.rules", json({{"text", "# new\n"}, {"version", nullptr}}).dump(),
+                                   "application/json");
+  EXPECT_EQ(forced->status, 200);
+  for (const auto& entry : fs::directory_iterator(dir_ / "rules"))  // no temporary file left beside it
+    EXPECT_TRUE(entry.is_directory() || entry.path().extension() == ".rules" || entry.path().extension() == ".md")
+        << entry.path();
+}
+
+TEST_F(Studio, AWatchAnswersWithinASecondOfAnEditOnDisk) {
+  start();
+  const json file = json::parse(client().Get("/api/file?path=rules/q3_t5.rules")->body);
+  const auto begin = std::chrono::steady_clock::now();
+  auto watch = std::async(std::launch::async, [&] {
+    return client().Get("/api/watch?path=rules/q3_t5.rules&version=" + file["version"].get<std::string>());
+  });
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  const auto edited = std::chrono::steady_clock::now();
+  std::ofstream(dir_ / "rules/q3_t5.rules", std::ios::app) << "# edited elsewhere\n";
+  const auto res = watch.get();
+  ASSERT_TRUE(res);
+  EXPECT_EQ(res->status, 200);
+  EXPECT_LT(std::chrono::steady_clock::now() - edited, std::chrono::seconds(1));
+  EXPECT_GT(edited - begin, std::chrono::milliseconds(150));  // it waited for the edit
+  const json changed = json::parse(res->body);
+  EXPECT_NE(changed["version"], file["version"]);
+  EXPECT_NE(changed["text"].get<std::string>().find("# edited elsewhere"), std::string::npos);
+}
+
+TEST_F(Studio, AnExportIsTheFileItsCommandWrites) {
+  start();
+  json body = run_body(kSub43, rules_text(kSub43), 4);
+  body["format"] = "dxf";
+  const auto res = client().Post("/api/export", body.dump(), "application/json");
+  ASSERT_EQ(res->status, 200) << res->body;
+  const std::string command = res->get_header_value("X-Anygeo-Command");
+  EXPECT_EQ(command, "anygeo-run rules/q12_t9_p2_o10.rules -g 4 -o q12_t9_p2_o10.g4.dxf");
+  EXPECT_EQ(res->get_header_value("Content-Disposition"), "attachment; filename=\"q12_t9_p2_o10.g4.dxf\"");
+  int status = 0;
+  cli(command.substr(std::strlen("anygeo-run ")), status);
+  ASSERT_EQ(status, 0);
+  EXPECT_EQ(res->body, test::read_text((dir_ / "q12_t9_p2_o10.g4.dxf").string()));
+  // And a DXF reader reads it back: the faces of generation 4 and their outlines.
+  std::ofstream(dir_ / "export.dxf", std::ios::binary) << res->body;
+  std::string out;
+  EXPECT_EQ(test::run_command("/usr/bin/python3 -c 'import ezdxf,sys; d=ezdxf.readfile(sys.argv[1]); "
+                              "print(len(d.modelspace().query(\"3DFACE\")) + len(d.modelspace().query(\"POLYLINE\")))' " +
+                                  (dir_ / "export.dxf").string(),
+                              out),
+            0)
+      << out;
+  EXPECT_GT(std::stoi(out), 0) << out;
+}
+
+TEST_F(Studio, AFacadeRunAnswersItsPanelsAndEachFacesPanel) {
+  start();
+  const Mesh mesh = run(run_body("wall.facade", test::read_text((dir_ / "wall.facade").string()), 0));
+  const json& h = mesh.header;
+  ASSERT_TRUE(h["ok"]) << h.dump().substr(0, 500);
+  ASSERT_EQ(h["panels"].size(), 2u);
+  EXPECT_EQ(h["panels"][0]["file"], "rules/q3_t5.rules");
+  EXPECT_EQ(h["panels"][1]["generation"], 3);
+  const auto panel = mesh.array<std::uint32_t>("face_panel");
+  EXPECT_EQ(panel.size(), h["faces"].get<std::size_t>());
+  EXPECT_EQ(panel.front(), 0u);
+  EXPECT_EQ(panel.back(), 1u);
+  EXPECT_EQ(h["panels"][1]["bounds"][0], 1.0f);  // the second column starts at x = 1
+  EXPECT_EQ(h["panels"][1]["bounds"][3], 2.0f);
+  EXPECT_EQ(h["command"], "anygeo-run wall.facade");
+}
+
+TEST_F(Studio, AContactSheetIsAPicture) {
+  start();
+  const auto res = client().Get("/api/sheet?path=rules/q3_t5.rules");
+  ASSERT_EQ(res->status, 200) << res->body;
+  EXPECT_EQ(res->body.substr(1, 3), "PNG");
+  EXPECT_EQ(client().Get("/api/sheet?path=rules/q3_t5.rules")->body, res->body);  // cached by version
+}
+
+TEST_F(Studio, ARequestForAnotherHostIsRefused) {
+  start();
+  httplib::Headers rebound{{"Host", "attacker.example:" + std::to_string(port_)}};
+  EXPECT_EQ(client().Get("/api/workspace", rebound)->status, 403);
+  EXPECT_EQ(client().Get("/", rebound)->status, 403);
+  EXPECT_EQ(client().Get("/api/workspace", {{"Host", "localhost:" + std::to_string(port_)}})->status, 200);
+}
+
+TEST_F(Studio, APutOrPostFromAnotherSiteIsRefused) {
+  start();
+  const std::string body = run_body(kSub43, rules_text(kSub43), 1).dump();
+  EXPECT_EQ(client().Post("/api/run", {{"Origin", "https://attacker.example"}}, body, "application/json")->status, 403);
+  EXPECT_EQ(client().Put("/api/file?path=rules/q3_t5.rules", {{"Origin", "http://localhost:1"}},
+                         R"({"text": "x", "version": null})", "application/json")
+                ->status,
+            403);
+  EXPECT_EQ(test::read_text((dir_ / "rules/q3_t5.rules").string()), rules_text("rules/q3_t5.rules"));
+  const std::string own = "http://127.0.0.1:" + std::to_string(port_);
+  EXPECT_EQ(client().Post("/api/run", {{"Origin", own}}, body, "application/json")->status, 200);
+}
+
+TEST_F(Studio, PathsOutsideTheWorkspaceAreRefused) {
+  start();
+  std::ofstream(dir_.parent_path() / "outside.rules") << "# outside\n";
+  fs::create_symlink(dir_.parent_path() / "outside.rules", dir_ / "link.rules");
+  for (const std::string& path : std::vector<std::string>{"../outside.rules", "rules/../../outside.rules",
+                                                          (dir_ / "rules/q3_t5.rules").string(), "/etc/passwd", "link.rules"}) {
+    EXPECT_EQ(client().Get("/api/file", httplib::Params{{"path", path}}, httplib::Headers{})->status, 403) << path;
+    const json body = run_body(path, "# x\n", 0);
+    EXPECT_EQ(client().Post("/api/run", body.dump(), "application/json")->status, 403) << path;
+  }
+  EXPECT_EQ(client().Get("/api/file?path=rules%2Fq3_t5.rules%00.txt")->status, 400);
+  EXPECT_EQ(client().Get("/api/file?path=notes.txt")->status, 403);
+  // An import that climbs out is the compiler's error, read nowhere.
+  const Mesh mesh = run(run_body("rules/q3_t5.rules", "import Q3 from \"../../outside.rules\"\n", 1));
+  EXPECT_FALSE(mesh.header["ok"]);
+  EXPECT_NE(mesh.header["text"].get<std::string>().find("leaves the workspace"), std::string::npos) << mesh.header["text"];
+  fs::remove(dir_.parent_path() / "outside.rules");
+}
+
+TEST_F(Studio, WritesAreOfRuleAndFacadeFilesOnly) {
+  start();
+  for (const std::string& path : std::vector<std::string>{"notes.txt", "rules/evil.sh", "rules/lib", "x.obj"}) {
+    const auto res = client().Put("/api/file?path=" + path, R"({"text": "x", "version": null})", "application/json");
+    EXPECT_EQ(res->status, 403) << path;
+  }
+  EXPECT_EQ(test::read_text((dir_ / "notes.txt").string()), "not a rule file\n");
+  EXPECT_FALSE(fs::exists(dir_ / "rules/evil.sh"));
+}
+
+TEST_F(Studio, ABodyOverFourMegabytesIsRefused) {
+  start();
+  const std::string text(studio::kMaxBodyBytes + 1, '#');
+  const auto res = client().Put("/api/file?path=big.rules", json({{"text", text}, {"version", nullptr}}).dump(), "application/json");
+  ASSERT_TRUE(res);
+  EXPECT_EQ(res->status, 413);
+  EXPECT_FALSE(fs::exists(dir_ / "big.rules"));
+}
+
+TEST_F(Studio, HostileRuleTextAnswersWithAnErrorNotACrashOrAHang) {
+  start();
+  const std::string deep = "param w = " + std::string(100000, '(') + "1\nrule T <A B C> { face A B C }\n";
+  const Mesh nested = run(run_body("deep.rules", deep, 1));
+  EXPECT_FALSE(nested.header["ok"]);
+  EXPECT_NE(nested.header["text"].get<std::string>().find("nested too deeply"), std::string::npos);
+  const Mesh far = run(run_body(kSub43, rules_text(kSub43), 1000));
+  EXPECT_FALSE(far.header["ok"]);
+  EXPECT_NE(far.header["error"].get<std::string>().find("generation 24 at most"), std::string::npos) << far.header.dump();
+  const Mesh huge = run(run_body(kSub43, rules_text(kSub43), 20));
+  EXPECT_TRUE(huge.header["over_budget"]);
+  EXPECT_EQ(client().Post("/api/run", "{not json", "application/json")->status, 400);
+  EXPECT_EQ(client().Post("/api/run", R"({"path": "a.rules", "text": "", "generation": -1})", "application/json")->status, 400);
+}
+
+}  // namespace
+}  // namespace anygeo
