@@ -8,3 +8,8 @@ target_compile_definitions(bench_sub43 PRIVATE ANYGEO_SOURCE_DIR="${PROJECT_SOUR
 add_executable(bench_writers bench_writers.cpp)
 target_link_libraries(bench_writers PRIVATE anygeo_api)
 target_compile_definitions(bench_writers PRIVATE ANYGEO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+add_executable(bench_studio bench_studio.cpp)
+target_link_libraries(bench_studio PRIVATE anygeo_studio)
+target_compile_definitions(bench_studio PRIVATE ANYGEO_SOURCE_DIR="${PROJECT_SOURCE_DIR}" ANYGEO_RUN="$<TARGET_FILE:anygeo-run>")
+add_dependencies(bench_studio anygeo-run)

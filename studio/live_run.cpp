@@ -100,8 +100,37 @@ nlohmann::json panel_bounds(const std::vector<FacadePanelInfo>& panels, const St
 
 }  // namespace
 
+// Meshes that go back when the last answer that points into them is sent. Two are kept, one per
+// run that may go at once; fresh pages are slow to touch (each a page fault), kept ones are not.
+class MeshPool : public std::enable_shared_from_this<MeshPool> {
+ public:
+  std::shared_ptr<StudioMesh> take() {
+    std::unique_ptr<StudioMesh> mesh;
+    {
+      std::lock_guard lock(mutex_);
+      if (!free_.empty()) {
+        mesh = std::move(free_.back());
+        free_.pop_back();
+      }
+    }
+    if (!mesh) mesh = std::make_unique<StudioMesh>();
+    return std::shared_ptr<StudioMesh>(mesh.release(), [pool = weak_from_this()](StudioMesh* m) {
+      std::unique_ptr<StudioMesh> returned(m);
+      if (const auto p = pool.lock()) p->keep(std::move(returned));
+    });
+  }
+
+ private:
+  void keep(std::unique_ptr<StudioMesh> mesh) {
+    std::lock_guard lock(mutex_);
+    if (free_.size() < 2) free_.push_back(std::move(mesh));
+  }
+  std::mutex mutex_;
+  std::vector<std::unique_ptr<StudioMesh>> free_;
+};
+
 LiveRuns::LiveRuns(const Workspace& workspace, std::uint64_t face_budget)
-    : workspace_(workspace), face_budget_(face_budget) {}
+    : workspace_(workspace), face_budget_(face_budget), meshes_(std::make_shared<MeshPool>()) {}
 
 LiveRuns::CancelFlag LiveRuns::enter(const std::string& channel) {
   auto flag = std::make_shared<std::atomic<bool>>(false);
@@ -123,31 +152,18 @@ void LiveRuns::cancel_all() {
   for (auto& [channel, flag] : channels_) flag->store(true);
 }
 
-std::unique_ptr<StudioMesh> LiveRuns::take_mesh() {
-  std::lock_guard lock(mutex_);
-  if (meshes_.empty()) return std::make_unique<StudioMesh>();
-  std::unique_ptr<StudioMesh> mesh = std::move(meshes_.back());
-  meshes_.pop_back();
-  return mesh;
-}
-
-void LiveRuns::give_back(std::unique_ptr<StudioMesh> mesh) {
-  std::lock_guard lock(mutex_);
-  meshes_.push_back(std::move(mesh));
-}
-
-std::string LiveRuns::run(const RunRequest& request) {
+EncodedMesh LiveRuns::run(const RunRequest& request) {
   const CancelFlag cancel = enter(request.channel);
   nlohmann::json header = {{"ok", false}, {"cancelled", false}, {"over_budget", false}};
-  const auto answer = [&](std::string bytes) {
+  const auto answer = [&](EncodedMesh mesh) {
     leave(request.channel, cancel);
-    return bytes;
+    return mesh;
   };
   // A run waits for a slot only as long as no newer one on its channel replaces it.
   while (!slots_.try_acquire_for(std::chrono::milliseconds(20)))
     if (cancel->load()) {
       header["cancelled"] = true;
-      return answer(encode_mesh(header, nullptr));
+      return answer(encode_mesh(header));
     }
   struct Slot {
     std::counting_semaphore<2>& slots;
@@ -162,25 +178,20 @@ std::string LiveRuns::run(const RunRequest& request) {
     header["ok"] = false;
     header["error"] = e.what();
   }
-  return answer(encode_mesh(header, nullptr));
+  return answer(encode_mesh(header));
 }
 
 // A run that `run_into` makes into a mesh prepared for its counts, and its header's last fields
 // (`describe` adds what depends on the run). Cancelled: the header says so, and no arrays follow.
-std::string LiveRuns::mesh_answer(nlohmann::json& header, int generation, Count faces, Count corners,
+EncodedMesh LiveRuns::mesh_answer(nlohmann::json& header, int generation, Count faces, Count corners,
                                   const RunInto& run_into, const Describe& describe, bool panels) {
-  std::unique_ptr<StudioMesh> mesh = take_mesh();
-  struct Return {
-    LiveRuns& runs;
-    std::unique_ptr<StudioMesh>& mesh;
-    ~Return() { runs.give_back(std::move(mesh)); }
-  } kept{*this, mesh};
+  const std::shared_ptr<StudioMesh> mesh = meshes_->take();
   mesh->prepare(static_cast<std::size_t>(faces), static_cast<std::size_t>(corners));
   StudioMeshSink sink(*mesh, generation);
   const auto [cancelled, seconds] = run_into(sink);
   if (cancelled) {
     header["cancelled"] = true;
-    return encode_mesh(header, nullptr);
+    return encode_mesh(header);
   }
   sink.close();
   const auto encoding = Clock::now();
@@ -190,16 +201,16 @@ std::string LiveRuns::mesh_answer(nlohmann::json& header, int generation, Count 
   header["triangles"] = mesh->triangle_count();
   header["seconds"]["run"] = seconds;
   header["seconds"]["encode"] = since(encoding);
-  return encode_mesh(header, mesh.get(), panels);
+  return encode_mesh(header, mesh, panels);
 }
 
-std::string LiveRuns::run_program(const RunRequest& request, nlohmann::json& header, const std::atomic<bool>& cancel) {
+EncodedMesh LiveRuns::run_program(const RunRequest& request, nlohmann::json& header, const std::atomic<bool>& cancel) {
   const auto begin = Clock::now();
   const Compilation<Program> compiled = compile_program(request, workspace_);
   header["generation"] = request.generation;
   header["command"] = equivalent_command(request);
   header["seconds"] = {{"compile", since(begin)}};
-  if (!compiled_into(compiled, request, header)) return encode_mesh(header, nullptr);
+  if (!compiled_into(compiled, request, header)) return encode_mesh(header);
   const Program& program = *compiled.value;
   header["rule_names"] = program.rule_names();
   header["params"] = params_of(program);
@@ -227,12 +238,12 @@ std::string LiveRuns::run_program(const RunRequest& request, nlohmann::json& hea
       false);
 }
 
-std::string LiveRuns::run_facade(const RunRequest& request, nlohmann::json& header, const std::atomic<bool>& cancel) {
+EncodedMesh LiveRuns::run_facade(const RunRequest& request, nlohmann::json& header, const std::atomic<bool>& cancel) {
   const auto begin = Clock::now();
   const Compilation<Facade> compiled = compile_facade(request, workspace_);
   header["command"] = equivalent_command(request);
   header["seconds"] = {{"compile", since(begin)}};
-  if (!compiled_into(compiled, request, header)) return encode_mesh(header, nullptr);
+  if (!compiled_into(compiled, request, header)) return encode_mesh(header);
   const Facade& facade = *compiled.value;
   header["generation"] = facade_generation(facade);
   header["rule_names"] = facade.rule_names();

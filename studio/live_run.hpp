@@ -23,7 +23,7 @@ class LiveRuns {
  public:
   LiveRuns(const Workspace& workspace, std::uint64_t face_budget);
   // The answer in the mesh format (docs/studio.md): a mesh, or a header saying why there is none.
-  std::string run(const RunRequest& request);
+  EncodedMesh run(const RunRequest& request);
   // Cancels every run in progress and every one that waits (the server is stopping).
   void cancel_all();
 
@@ -31,20 +31,18 @@ class LiveRuns {
   using CancelFlag = std::shared_ptr<std::atomic<bool>>;
   CancelFlag enter(const std::string& channel);
   void leave(const std::string& channel, const CancelFlag& flag);
-  std::unique_ptr<StudioMesh> take_mesh();
-  void give_back(std::unique_ptr<StudioMesh> mesh);
   using RunInto = std::function<std::pair<bool, double>(Sink&)>;  // cancelled, seconds
   using Describe = std::function<void(nlohmann::json&, const StudioMesh&)>;
-  std::string mesh_answer(nlohmann::json& header, int generation, Count faces, Count corners, const RunInto& run_into,
+  EncodedMesh mesh_answer(nlohmann::json& header, int generation, Count faces, Count corners, const RunInto& run_into,
                           const Describe& describe, bool panels);
-  std::string run_program(const RunRequest& request, nlohmann::json& header, const std::atomic<bool>& cancel);
-  std::string run_facade(const RunRequest& request, nlohmann::json& header, const std::atomic<bool>& cancel);
+  EncodedMesh run_program(const RunRequest& request, nlohmann::json& header, const std::atomic<bool>& cancel);
+  EncodedMesh run_facade(const RunRequest& request, nlohmann::json& header, const std::atomic<bool>& cancel);
 
   const Workspace& workspace_;
   std::uint64_t face_budget_;
   std::mutex mutex_;
   std::map<std::string, CancelFlag> channels_;  // the run in progress (or waiting) on each
-  std::vector<std::unique_ptr<StudioMesh>> meshes_;  // kept from earlier runs, for their memory
+  std::shared_ptr<class MeshPool> meshes_;  // kept from earlier runs, for their memory
   std::counting_semaphore<2> slots_{2};
 };
 

@@ -139,7 +139,7 @@ void put_u32(std::string& out, std::size_t at, std::uint32_t value) {
 
 }  // namespace
 
-std::string encode_mesh(nlohmann::json header, const StudioMesh* mesh, bool panels) {
+EncodedMesh encode_mesh(nlohmann::json header, std::shared_ptr<const StudioMesh> mesh, bool panels) {
   std::vector<ArrayView> arrays;
   if (mesh)
     arrays = {view("positions", "f32", mesh->positions),       view("face_sizes", "u8", mesh->face_sizes),
@@ -148,35 +148,57 @@ std::string encode_mesh(nlohmann::json header, const StudioMesh* mesh, bool pane
               view("face_generation", "u8", mesh->face_generation), view("face_area", "f32", mesh->face_area),
               view("face_jaggedness", "f32", mesh->face_jaggedness)};
   if (mesh && panels) arrays.push_back(view("face_panel", "u32", mesh->face_root));
-  // The offsets are written in the header they follow: grown until the header fits before them.
+  // The offsets are written in the header they follow: it is given room until it fits before them.
   std::size_t room = 0;
   std::string text;
-  std::vector<std::size_t> offsets(arrays.size());
+  EncodedMesh out;
   for (;;) {
+    out.arrays.clear();
     std::size_t at = kPreamble + room;
     nlohmann::json described = nlohmann::json::object();
-    for (std::size_t i = 0; i < arrays.size(); ++i) {
-      offsets[i] = at;
-      described[arrays[i].name] = {{"type", arrays[i].type}, {"offset", at}, {"length", arrays[i].length}};
-      at = aligned(at + arrays[i].length * arrays[i].element_bytes);
+    for (const ArrayView& a : arrays) {
+      const std::size_t bytes = a.length * a.element_bytes;
+      out.arrays.push_back({at, static_cast<const char*>(a.data), bytes});
+      described[a.name] = {{"type", a.type}, {"offset", at}, {"length", a.length}};
+      at = aligned(at + bytes);
     }
+    out.size = at;
     if (mesh) header["arrays"] = described;
     text = header.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
     if (text.size() <= room) break;
     room = aligned(text.size() + 32);
   }
   text.resize(room, ' ');
-  std::size_t total = kPreamble + room;
-  for (std::size_t i = 0; i < arrays.size(); ++i) total = aligned(offsets[i] + arrays[i].length * arrays[i].element_bytes);
-  std::string out(total, '\0');
-  std::memcpy(out.data(), "AGEO", 4);
-  put_u32(out, 4, kMeshFormatVersion);
-  put_u32(out, 8, static_cast<std::uint32_t>(room));
-  put_u32(out, 12, 0);
-  std::memcpy(out.data() + kPreamble, text.data(), room);
-  // Little-endian as the host is (x86-64, aarch64): the arrays are copied as they lie in memory.
-  for (std::size_t i = 0; i < arrays.size(); ++i)
-    if (arrays[i].length) std::memcpy(out.data() + offsets[i], arrays[i].data, arrays[i].length * arrays[i].element_bytes);
+  out.head.assign(kPreamble, '\0');
+  std::memcpy(out.head.data(), "AGEO", 4);
+  put_u32(out.head, 4, kMeshFormatVersion);
+  put_u32(out.head, 8, static_cast<std::uint32_t>(room));
+  out.head += text;
+  out.mesh = std::move(mesh);
+  return out;
+}
+
+// Little-endian as the host is (x86-64, aarch64): the arrays go out as they lie in memory.
+void EncodedMesh::write(std::size_t offset, std::size_t n, const std::function<void(const char*, std::size_t)>& write) const {
+  static const char zeros[8] = {};
+  const std::size_t end = std::min(size, offset + n);
+  const auto span = [&](std::size_t from, const char* data, std::size_t bytes) {  // [from, from + bytes) of the whole
+    const std::size_t lo = std::max(offset, from), hi = std::min(end, from + bytes);
+    if (lo < hi) write(data + (lo - from), hi - lo);
+  };
+  span(0, head.data(), head.size());
+  for (std::size_t i = 0; i < arrays.size(); ++i) {
+    span(arrays[i].offset, arrays[i].data, arrays[i].bytes);
+    const std::size_t padded_end = i + 1 < arrays.size() ? arrays[i + 1].offset : size;
+    const std::size_t data_end = arrays[i].offset + arrays[i].bytes;
+    span(data_end, zeros, padded_end - data_end);
+  }
+}
+
+std::string EncodedMesh::bytes() const {
+  std::string out;
+  out.reserve(size);
+  write(0, size, [&](const char* data, std::size_t n) { out.append(data, n); });
   return out;
 }
 

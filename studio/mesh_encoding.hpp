@@ -5,7 +5,10 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <functional>
+#include <memory>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -59,10 +62,28 @@ class StudioMeshSink final : public Sink {
   std::vector<std::uint8_t> lane_non_finite_;
 };
 
-// The response: "AGEO", the version, the header (the JSON given, with "arrays" added when `mesh`
-// is given), then the arrays, each at a multiple of 8 bytes from the start of the response. With
-// `panels` (a facade's mesh), face_panel too: a facade run gives each face its panel as its root.
-std::string encode_mesh(nlohmann::json header, const StudioMesh* mesh, bool panels = false);
+// The response in pieces: "AGEO", the version, the header, then the arrays, each at a multiple of
+// 8 bytes from the start, read where they lie in the mesh: a large mesh is written to the socket
+// from there, not copied twice into fresh memory first (its page faults cost more than the run).
+struct EncodedMesh {
+  struct Piece {
+    std::size_t offset;
+    const char* data;
+    std::size_t bytes;
+  };
+  std::string head;  // up to the first array
+  std::vector<Piece> arrays;
+  std::size_t size = 0;
+  std::shared_ptr<const StudioMesh> mesh;  // what the pieces point into
+
+  // Hands bytes [offset, offset + n) to `write`, in pieces; the padding between arrays is zeros.
+  void write(std::size_t offset, std::size_t n, const std::function<void(const char*, std::size_t)>& write) const;
+  std::string bytes() const;  // all of it, in one string
+};
+
+// The header given, with "arrays" added when there is a mesh. With `panels` (a facade's mesh),
+// face_panel too: a facade run gives each face its panel as its root.
+EncodedMesh encode_mesh(nlohmann::json header, std::shared_ptr<const StudioMesh> mesh = nullptr, bool panels = false);
 
 inline constexpr std::uint32_t kMeshFormatVersion = 1;
 

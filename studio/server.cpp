@@ -20,6 +20,7 @@ using Clock = std::chrono::steady_clock;
 constexpr std::size_t kServerThreads = 32;
 constexpr auto kWatchTimeout = std::chrono::seconds(20);
 constexpr auto kWatchInterval = std::chrono::milliseconds(100);
+constexpr std::size_t kProvidedBytes = std::size_t(4) << 20;  // handed to the socket at a time
 
 void json_answer(httplib::Response& res, const nlohmann::json& body, int status = 200) {
   res.status = status;
@@ -168,7 +169,15 @@ void StudioServer::route() {
   http_->Post("/api/run", [this](const httplib::Request& req, httplib::Response& res) {
     answering(res, [&] {
       const RunRequest request = parse_run_request(req.body, workspace_);
-      res.set_content(runs_.run(request), "application/x-anygeo-mesh");
+      auto mesh = std::make_shared<const EncodedMesh>(runs_.run(request));
+      res.set_content_provider(mesh->size, "application/x-anygeo-mesh",
+                               [mesh](std::size_t offset, std::size_t length, httplib::DataSink& sink) {
+                                 bool written = true;
+                                 mesh->write(offset, std::min(length, kProvidedBytes), [&](const char* data, std::size_t n) {
+                                   written = written && sink.write(data, n);
+                                 });
+                                 return written;
+                               });
     });
   });
 

@@ -24,7 +24,7 @@ const std::map<std::string, std::set<std::string>> kMayInclude = {
     {"io", {"runtime", "program"}},
     {"api", {"compiler", "io", "runtime", "program"}},
     {"cli", {"api/anygeo.hpp"}},
-    {"bench", {"api/anygeo.hpp"}},
+    {"bench", {"api/anygeo.hpp", "studio"}},  // bench_studio times the studio's own run
     {"fuzz", {"api/anygeo.hpp"}},
     {"examples", {"api/anygeo.hpp"}},
     {"python", {"api/anygeo.hpp"}},
