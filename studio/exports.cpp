@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <atomic>
+#include <cctype>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -83,7 +84,10 @@ ExportedFile export_file(const RunRequest& request, const Workspace& workspace, 
   settings.generations = request.generation;
   settings.max_faces = face_budget;
   settings.statistics = false;
-  const std::string stem = fs::path(request.path).stem().string();
+  // Named for the header and the command line alike: plain characters only.
+  std::string stem = fs::path(request.path).stem().string();
+  for (char& c : stem)
+    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_' && c != '-' && c != '.') c = '_';
   ExportedFile out;
   out.filename = facade ? fmt::format("{}.{}", stem, request.format)
                         : fmt::format("{}.g{}.{}", stem, request.generation, request.format);

@@ -165,10 +165,7 @@ EncodedMesh LiveRuns::run(const RunRequest& request) {
       header["cancelled"] = true;
       return answer(encode_mesh(header));
     }
-  struct Slot {
-    std::counting_semaphore<2>& slots;
-    ~Slot() { slots.release(); }
-  } slot{slots_};
+  const SlotHeld held{slots_};
   try {
     return answer(is_facade_file(request.path) ? run_facade(request, header, *cancel)
                                                : run_program(request, header, *cancel));

@@ -26,8 +26,19 @@ class LiveRuns {
   EncodedMesh run(const RunRequest& request);
   // Cancels every run in progress and every one that waits (the server is stopping).
   void cancel_all();
+  // Other work that runs generations (an export, a contact sheet), in one of the same two slots.
+  template <typename Work>
+  auto in_slot(Work work) {
+    slots_.acquire();
+    const SlotHeld held{slots_};
+    return work();
+  }
 
  private:
+  struct SlotHeld {
+    std::counting_semaphore<2>& slots;
+    ~SlotHeld() { slots.release(); }
+  };
   using CancelFlag = std::shared_ptr<std::atomic<bool>>;
   CancelFlag enter(const std::string& channel);
   void leave(const std::string& channel, const CancelFlag& flag);

@@ -2,6 +2,10 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <cctype>
+#include <cstring>
+
 namespace anygeo::studio {
 
 RunRequest parse_run_request(const std::string& body, const Workspace& workspace) {
@@ -33,8 +37,23 @@ Compilation<Facade> compile_facade(const RunRequest& request, const Workspace& w
   return compile_facade_text(request.path, request.text, request.defines, workspace.reader(), workspace.mesh_reader());
 }
 
+namespace {
+
+// As a shell reads it: a path of plain characters as it is, any other in single quotes.
+std::string quoted(const std::string& word) {
+  const bool plain = !word.empty() && std::all_of(word.begin(), word.end(), [](unsigned char c) {
+    return std::isalnum(c) || std::strchr("_-./+=,:@%", c);
+  });
+  if (plain) return word;
+  std::string out = "'";
+  for (char c : word) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return out + "'";
+}
+
+}  // namespace
+
 std::string equivalent_command(const RunRequest& request, const std::string& extra) {
-  std::string command = "anygeo-run " + request.path;
+  std::string command = "anygeo-run " + quoted(request.path);
   if (!is_facade_file(request.path)) command += fmt::format(" -g {}", request.generation);
   for (const ParamOverride& d : request.defines) command += fmt::format(" -D {}={}", d.name, d.value);
   if (!extra.empty()) command += " " + extra;

@@ -183,7 +183,8 @@ void StudioServer::route() {
 
   http_->Post("/api/export", [this](const httplib::Request& req, httplib::Response& res) {
     answering(res, [&] {
-      const ExportedFile file = export_file(parse_run_request(req.body, workspace_), workspace_, options_.face_budget);
+      const RunRequest request = parse_run_request(req.body, workspace_);
+      const ExportedFile file = runs_.in_slot([&] { return export_file(request, workspace_, options_.face_budget); });
       res.set_header("Content-Disposition", fmt::format("attachment; filename=\"{}\"", file.filename));
       res.set_header("X-Anygeo-Command", file.command);
       res.set_content(file.bytes, file.content_type);
@@ -203,7 +204,7 @@ void StudioServer::route() {
           return;
         }
       }
-      std::string png = contact_sheet(path, workspace_, 0, 4, options_.face_budget);
+      std::string png = runs_.in_slot([&] { return contact_sheet(path, workspace_, 0, 4, options_.face_budget); });
       res.set_content(png, "image/png");
       std::lock_guard lock(sheets_mutex_);
       sheets_[path] = {version, std::move(png)};

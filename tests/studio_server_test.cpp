@@ -22,6 +22,8 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
+const std::string kSub43 = "rules/q12_t9_p2_o10.rules";
+
 // A response in the mesh format, read as the page reads it.
 struct Mesh {
   json header;
@@ -103,8 +105,6 @@ class Studio : public ::testing::Test {
   int port_ = 0;
 };
 
-const std::string kSub43 = "rules/q12_t9_p2_o10.rules";
-
 TEST_F(Studio, ServesThePageAndListsTheWorkspacesRuleAndFacadeFiles) {
   start();
   const auto page = client().Get("/");
@@ -127,6 +127,24 @@ TEST_F(Studio, ServesThePageAndListsTheWorkspacesRuleAndFacadeFiles) {
   EXPECT_TRUE(paths.count("rules/lib/q12.rules"));
   EXPECT_TRUE(paths.count("wall.facade"));
   EXPECT_FALSE(paths.count("notes.txt"));
+}
+
+TEST_F(Studio, AFileGivenAsThePathIsOpenedInItsFolder) {
+  studio::StudioServer server(dir_ / "rules/q3_t5.rules", studio::ServerOptions{});
+  EXPECT_EQ(server.workspace().root(), fs::canonical(dir_ / "rules"));
+  EXPECT_EQ(server.workspace().opened(), "q3_t5.rules");
+  EXPECT_THROW(studio::StudioServer(dir_ / "notes.txt", studio::ServerOptions{}), std::runtime_error);
+  EXPECT_THROW(studio::StudioServer(dir_ / "missing", studio::ServerOptions{}), std::runtime_error);
+}
+
+TEST_F(Studio, TheEquivalentCommandQuotesAPathAShellWouldSplit) {
+  start();
+  json body = run_body("rules/my q12.rules", rules_text(kSub43), 1);
+  body["defines"] = {{"w1", 0.5}};
+  const Mesh mesh = run(body);
+  EXPECT_TRUE(mesh.header["ok"]) << mesh.header["text"];
+  EXPECT_EQ(mesh.header["command"], "anygeo-run 'rules/my q12.rules' -g 1 -D w1=0.5");
+  EXPECT_EQ(mesh.header["params"][0]["value"], 0.5);
 }
 
 TEST_F(Studio, ARunOfSubdivisionFortyThreeAnswersItsFacesCornersAndMeasuresAsTheLibraryRunsThem) {
