@@ -134,6 +134,7 @@ LiveRuns::LiveRuns(const Workspace& workspace, std::uint64_t face_budget)
 
 LiveRuns::CancelFlag LiveRuns::enter(const std::string& channel) {
   auto flag = std::make_shared<std::atomic<bool>>(false);
+  if (channel.empty()) return flag;  // a run of no channel replaces none
   std::lock_guard lock(mutex_);
   CancelFlag& current = channels_[channel];
   if (current) current->store(true);
