@@ -86,3 +86,19 @@ if(NODE_EXECUTABLE AND EXISTS "${PROJECT_SOURCE_DIR}/studio/web/node_modules/vsc
 else()
   message(STATUS "The editors' tests need node and studio/web's npm packages (scripts/setup installs them): not registered")
 endif()
+
+# The studio's page in a real browser: Debian's chromium, headless, driven by playwright-core from
+# node's test runner, against the anygeo-studio binary serving a temporary copy of a few rule files.
+# One ctest per file, so that they run side by side; the README's screenshot goes to the build here.
+find_program(CHROMIUM_EXECUTABLE chromium)
+if(TARGET anygeo-studio AND NODE_EXECUTABLE AND CHROMIUM_EXECUTABLE
+   AND EXISTS "${PROJECT_SOURCE_DIR}/studio/web/node_modules/playwright-core")
+  foreach(suite view files export security)
+    add_test(NAME studio.${suite} COMMAND "${NODE_EXECUTABLE}" --test "${CMAKE_CURRENT_SOURCE_DIR}/studio/${suite}.test.mjs"
+             WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")
+    set_tests_properties(studio.${suite} PROPERTIES LABELS "studio;browser" TIMEOUT 120 ENVIRONMENT
+      "ANYGEO_STUDIO=$<TARGET_FILE:anygeo-studio>;ANYGEO_RUN=$<TARGET_FILE:anygeo-run>;ANYGEO_CHROMIUM=${CHROMIUM_EXECUTABLE};ANYGEO_STUDIO_SCREENSHOT=${CMAKE_CURRENT_BINARY_DIR}/studio.png")
+  endforeach()
+else()
+  message(STATUS "The studio's browser tests need anygeo-studio, node, chromium and studio/web's npm packages (scripts/setup): not registered")
+endif()

@@ -1,0 +1,42 @@
+// What is known of one face: the rule that made it, its generation, the start face it descends
+// from, its size, area and jaggedness, and for a facade the panel it belongs to.
+import { sizeName } from './colors.js';
+
+const START_FACE = 4294967295;
+
+export function describeFace(mesh, f) {
+  const { arrays, header } = mesh;
+  const rule = arrays.face_rule[f];
+  const facts = [
+    ['face', `${f.toLocaleString('en-US')} (${arrays.face_sizes[f]} corners, ${sizeName(arrays.face_sizes[f]).replace(/s$/, '')})`],
+    ['rule', rule === START_FACE ? 'start shape' : header.rule_names[rule]],
+    ['generation', String(arrays.face_generation[f])],
+    ['root start face', String(arrays.face_root[f])],
+    ['area', String(arrays.face_area[f])],
+    ['jaggedness', String(arrays.face_jaggedness[f])],
+  ];
+  const panel = arrays.face_panel ? header.panels?.[arrays.face_panel[f]] : null;
+  if (panel) facts.push(['panel', `${panel.index}: ${panel.file}, generation ${panel.generation}`]);
+  return { facts, panel };
+}
+
+export function showFace(container, mesh, f, pinned, openPanel) {
+  container.replaceChildren();
+  if (f < 0 || !mesh) {
+    container.textContent = 'hover over a face; click to keep it here';
+    return;
+  }
+  const { facts, panel } = describeFace(mesh, f);
+  const list = document.createElement('dl');
+  for (const [term, value] of facts) {
+    list.append(Object.assign(document.createElement('dt'), { textContent: term }),
+      Object.assign(document.createElement('dd'), { textContent: value }));
+  }
+  container.append(list);
+  if (pinned) container.append(Object.assign(document.createElement('p'), { className: 'hint', textContent: 'kept (click empty space to let go)' }));
+  if (panel) {
+    const button = Object.assign(document.createElement('button'), { textContent: `open ${panel.file}` });
+    button.addEventListener('click', () => openPanel(panel));
+    container.append(button);
+  }
+}

@@ -1,0 +1,107 @@
+// The page and the files on disk: an error written by another editor appears at its line with the
+// CLI's message and goes when it is fixed; imported files' errors are listed with their chain; Ctrl+S
+// saves; a change on disk under unsaved edits leaves them and says so.
+import { test, before, after } from 'node:test';
+import assert from 'node:assert/strict';
+import fs from 'node:fs';
+import path from 'node:path';
+import { SOURCE, workspaceCopy, startStudio, openBrowser, openStudio, waitForFaces } from './harness.mjs';
+import { execFileSync } from 'node:child_process';
+
+const RUN = process.env.ANYGEO_RUN || path.join(SOURCE, 'build/anygeo-run');
+let dir, file, original, studio, browser, page;
+
+// The CLI's diagnostics of a file, as `anygeo-run FILE --diagnostics json` gives them.
+function cliDiagnostics(cwd, relative) {
+  try {
+    execFileSync(RUN, [relative, '--diagnostics', 'json'], { cwd, encoding: 'utf8', stdio: ['ignore', 'pipe', 'pipe'] });
+  } catch (error) {
+    return JSON.parse(error.stderr || error.stdout).diagnostics;
+  }
+  return [];
+}
+
+// The editor's error underlines: the 1-based line each is on and the message its tooltip shows.
+async function inlineErrors() {
+  const ranges = await page.$$('.cm-lintRange-error');
+  const found = [];
+  for (const range of ranges) {
+    const line = await range.evaluate((e) => [...document.querySelectorAll('.cm-line')].indexOf(e.closest('.cm-line')) + 1);
+    await range.hover();
+    const tooltip = await page.waitForSelector('.cm-tooltip-lint .cm-diagnosticText');
+    found.push({ line, message: await tooltip.textContent() });
+    await page.mouse.move(5, 5);
+  }
+  return found;
+}
+
+before(async () => {
+  dir = workspaceCopy();
+  file = path.join(dir, 'rules/q12_t9_p2_o10.rules');
+  original = fs.readFileSync(file, 'utf8');
+  studio = startStudio(file);
+  browser = await openBrowser();
+  page = browser.page;
+  await openStudio(page, await studio.url);
+});
+
+after(async () => {
+  await browser?.close();
+  studio?.stop();
+  fs.rmSync(dir, { recursive: true, force: true });
+});
+
+test('a syntax error written into the file on disk appears at its line with the CLI message, and fixing it clears it', async () => {
+  fs.writeFileSync(file, original.replace('import T9 from "lib/t9.rules" (w1 = w1, w2 = w2)', 'import T9 from "lib/t9.rules" (w1 = w1, w2 = w2'));
+  const [expected] = cliDiagnostics(dir, 'rules/q12_t9_p2_o10.rules');
+  assert.ok(expected, 'the CLI finds the error');
+  await page.waitForSelector('.cm-lintRange-error', { timeout: 3000 });
+  assert.ok(await page.$('.cm-gutter-lint .cm-lint-marker-error'), 'a gutter marker');
+  assert.deepEqual(await inlineErrors(), [{ line: expected.line, message: expected.message }]);
+  assert.equal(await page.getAttribute('#status', 'data-state'), 'error');
+
+  fs.writeFileSync(file, original);
+  await page.waitForSelector('.cm-lintRange-error', { state: 'detached', timeout: 3000 });
+  await page.waitForFunction(() => document.getElementById('status').dataset.state === 'ready');
+});
+
+test('an error in an imported file is listed with its import chain and a link that opens the file', async () => {
+  const lib = path.join(dir, 'rules/lib/p2.rules');
+  const p2 = fs.readFileSync(lib, 'utf8');
+  fs.writeFileSync(lib, `${p2}\nrule oops\n`);
+  await page.focus('#view canvas');
+  await page.keyboard.press('2');
+  const item = await page.waitForSelector('#problems .problem');
+  const text = await item.textContent();
+  assert.match(text, /p2\.rules:\d+:\d+/);
+  assert.match(text, /imported from .*q12_t9_p2_o10\.rules:\d+/);
+  // Its import line in this file is marked.
+  assert.ok(await page.$('.cm-lintRange-error'));
+  await page.click('#problems .problem button.link');
+  await page.waitForFunction(() => document.getElementById('title').textContent.endsWith('p2.rules'));
+  fs.writeFileSync(lib, p2);
+});
+
+test('Ctrl+S saves the buffer, and a change on disk under unsaved edits keeps them with a notice', async () => {
+  await page.goto(await studio.url);
+  await page.waitForFunction(() => document.getElementById('status').dataset.state === 'ready');
+  await page.click('.cm-content');
+  await page.keyboard.press('Control+End');
+  await page.keyboard.type('\n# saved from the page\n');
+  assert.equal(await page.isVisible('#dirty'), true);
+  await page.keyboard.press('Control+s');
+  await page.waitForFunction(() => document.getElementById('dirty').hidden);
+  assert.match(fs.readFileSync(file, 'utf8'), /# saved from the page\n/);
+
+  await page.keyboard.type('# not saved\n');
+  fs.writeFileSync(file, original);
+  await page.waitForSelector('#notice:not([hidden])', { timeout: 3000 });
+  assert.match(await page.textContent('.cm-content'), /# not saved/);
+  assert.match(await page.textContent('#notice'), /changed on disk/);
+});
+
+test('the generation keys still work after all this', async () => {
+  await page.focus('#view canvas');
+  await page.keyboard.press('4');
+  await waitForFaces(page, '1,028');
+});

@@ -1,0 +1,102 @@
+// What every browser test of anygeo-studio needs: a temporary copy of a few rule files, the studio
+// serving it on a free port, and a headless chromium with a fresh profile.
+import { spawn, execFileSync } from 'node:child_process';
+import fs from 'node:fs';
+import os from 'node:os';
+import path from 'node:path';
+
+export const SOURCE = path.resolve(import.meta.dirname, '../..');
+export const STUDIO = process.env.ANYGEO_STUDIO || path.join(SOURCE, 'build/studio/anygeo-studio');
+const { chromium } = await import(path.join(SOURCE, 'studio/web/node_modules/playwright-core/index.mjs'));
+
+// Subdivision 43 and its rules, and the other files a test names, under a new folder.
+export function workspaceCopy(extra = []) {
+  const dir = fs.mkdtempSync(path.join(os.tmpdir(), 'anygeo-studio-test-'));
+  for (const file of ['rules/q12_t9_p2_o10.rules', 'rules/lib/q12.rules', 'rules/lib/t9.rules', 'rules/lib/p2.rules',
+    'rules/lib/o10.rules', ...extra]) {
+    fs.mkdirSync(path.dirname(path.join(dir, file)), { recursive: true });
+    fs.copyFileSync(path.join(SOURCE, file), path.join(dir, file));
+  }
+  return dir;
+}
+
+// The studio on `target` (a file or folder), once it has printed its URL.
+export function startStudio(target, args = []) {
+  const child = spawn(STUDIO, [target, '--port', '0', ...args], { stdio: ['ignore', 'pipe', 'pipe'] });
+  let output = '';
+  const url = new Promise((resolve, reject) => {
+    const timer = setTimeout(() => reject(new Error(`anygeo-studio printed no URL in 10 s:\n${output}`)), 10000);
+    const read = (chunk) => {
+      output += chunk;
+      const m = /http:\/\/[^\s]+/.exec(output);
+      if (m) { clearTimeout(timer); resolve(m[0].replace(/\/$/, '')); }
+    };
+    child.stdout.on('data', read);
+    child.stderr.on('data', read);
+    child.on('exit', (code) => { clearTimeout(timer); reject(new Error(`anygeo-studio exited (${code}):\n${output}`)); });
+  });
+  return {
+    url,
+    output: () => output,
+    stop() { child.kill('SIGTERM'); },
+  };
+}
+
+export async function openBrowser(extraArgs = []) {
+  const profile = fs.mkdtempSync(path.join(os.tmpdir(), 'anygeo-studio-chromium-'));
+  const context = await chromium.launchPersistentContext(profile, {
+    executablePath: process.env.ANYGEO_CHROMIUM || '/usr/bin/chromium',
+    headless: true,
+    viewport: { width: 1400, height: 820 },
+    acceptDownloads: true,
+    args: ['--headless', '--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run',
+      '--disable-background-networking', '--disable-component-update', '--disable-sync',
+      '--use-angle=swiftshader', '--enable-unsafe-swiftshader', ...extraArgs],
+  });
+  const page = context.pages()[0] || await context.newPage();
+  const errors = [];
+  page.on('pageerror', (error) => errors.push(error.message));
+  return {
+    context,
+    page,
+    errors,
+    async close() {
+      await context.close();
+      fs.rmSync(profile, { recursive: true, force: true });
+    },
+  };
+}
+
+// The page loaded and its first run shown.
+export async function openStudio(page, url) {
+  await page.goto(url);
+  await page.waitForFunction(() => document.getElementById('status')?.dataset.state === 'ready', null, { timeout: 20000 });
+}
+
+// Waits until the numbers panel shows `faces` faces (as the page writes them, "5,752").
+export async function waitForFaces(page, faces) {
+  await page.waitForFunction((text) => document.querySelector('#numbers .faces')?.textContent === text, faces, { timeout: 20000 });
+}
+
+// The view's canvas read back: how many distinct colours, and a checksum of its pixels.
+export async function viewColours(page) {
+  return page.evaluate(() => {
+    const canvas = document.querySelector('#view canvas');
+    const copy = Object.assign(document.createElement('canvas'), { width: canvas.width, height: canvas.height });
+    const context = copy.getContext('2d');
+    context.drawImage(canvas, 0, 0);
+    const pixels = context.getImageData(0, 0, copy.width, copy.height).data;
+    const colours = new Set();
+    let checksum = 0;
+    for (let i = 0; i < pixels.length; i += 4) {
+      const rgb = (pixels[i] << 16) | (pixels[i + 1] << 8) | pixels[i + 2];
+      colours.add(rgb);
+      checksum = (checksum * 31 + rgb) % 2147483647;
+    }
+    return { distinct: colours.size, checksum };
+  });
+}
+
+export function python(script, ...args) {
+  return execFileSync('/usr/bin/python3', ['-c', script, ...args], { encoding: 'utf8' });
+}
