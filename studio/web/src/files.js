@@ -16,14 +16,21 @@ export function showFiles(container, files, current, { thumbnails, onOpen }) {
   }
 }
 
-// A facade's panels ({index, file, generation, bounds}): a click opens the subdivision at its generation.
+// A facade's panels ({index, file, generation, bounds}), one line per subdivision and generation
+// they use: a click opens the subdivision at that generation.
 export function showPanels(container, panels, onOpen) {
   container.replaceChildren();
   container.hidden = !panels?.length;
   if (!panels?.length) return;
   container.append(element('h3', { textContent: 'panels' }));
+  const uses = new Map();
   for (const panel of panels) {
-    const button = element('button', { className: 'link', textContent: `${panel.index}: ${panel.file}, generation ${panel.generation}` });
+    const key = `${panel.file}\n${panel.generation}`;
+    if (!uses.has(key)) uses.set(key, { panel, count: 0 });
+    uses.get(key).count += 1;
+  }
+  for (const { panel, count } of uses.values()) {
+    const button = element('button', { className: 'link', textContent: `${panel.file}, generation ${panel.generation} (${count} panel${count === 1 ? '' : 's'})` });
     button.addEventListener('click', () => onOpen(panel));
     container.append(button);
   }

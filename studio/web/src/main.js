@@ -131,7 +131,8 @@ function show(mesh) {
   state.hovered = state.pinned = -1;
   const { bytes, legend } = cornerColors($('color-by').value, mesh);
   state.colors = bytes;
-  view.setMesh(mesh, bytes);
+  view.setMesh(mesh, bytes, { fit: state.fitNext });
+  state.fitNext = false;
   showLegend($('legend'), legend);
   showNumbers($('numbers'), header, mesh.milliseconds);
   inspect(-1);
@@ -154,6 +155,7 @@ function overBudget(header, faces) {
 }
 
 function setGeneration(g) {
+  if (state.kind === 'facade') return;
   state.generation = g;
   $('generation').value = g;
   $('generation-value').textContent = g;
@@ -175,6 +177,9 @@ async function openFile(path, { generation, line } = {}) {
   }
   state.path = file.path;
   state.kind = file.path.endsWith('.facade') ? 'facade' : 'rules';
+  state.fitNext = true;
+  // A facade names its panels' generations itself.
+  $('generation').disabled = state.kind === 'facade';
   state.savedText = file.text;
   state.version = state.diskVersion = file.version;
   params.defines = {};
@@ -354,7 +359,9 @@ async function start() {
   state.budget = workspace.face_budget || state.budget;
   $('budget').value = state.budget;
   $('files-pane').hidden = !!workspace.open;
-  const first = workspace.open || state.files[0]?.path;
+  // A folder opens at its shallowest file: a subdivision of the catalog rather than a rule of lib/.
+  const depth = (file) => file.path.split('/').length;
+  const first = workspace.open || [...state.files].sort((a, b) => depth(a) - depth(b))[0]?.path;
   listFiles();
   if (first) await openFile(first);
   else setStatus(`no rule files in ${workspace.root}`, 'failed');

@@ -25,7 +25,14 @@ export function showNumbers(container, header, roundTripMs) {
   const generations = header.stats?.generations || [];
   const g = generations.find((s) => s.g === header.generation) || generations[generations.length - 1];
   container.replaceChildren();
-  if (!g) return;
+  if (!g) {
+    // A facade: --stats is for rule files, so the counts are the mesh's own.
+    container.append(heading(`${header.panels?.length || 0} panels`), table([
+      ['faces', count(header.faces), 'faces'], ['corners', count(header.corners)], ['triangles drawn', count(header.triangles)],
+    ]));
+    timing(container, header, roundTripMs);
+    return;
+  }
   const rows = [['faces', count(g.faces), 'faces']];
   for (const [size, n] of Object.entries(g.faces_by_size)) rows.push([sizeName(Number(size)), count(n)]);
   rows.push(['corners', count(g.corners)], ['allNodes', count(g.all_nodes)]);
@@ -38,6 +45,10 @@ export function showNumbers(container, header, roundTripMs) {
     container.append(heading('next generations (predicted)'),
       table(header.predicted.map((p) => [`generation ${p.generation}`, `${count(p.faces)} faces`])));
   }
+  timing(container, header, roundTripMs);
+}
+
+function timing(container, header, roundTripMs) {
   const s = header.seconds || {};
   container.append(heading('time'), table([
     ['compile', ms(s.compile || 0)], ['run', ms(s.run || 0)], ['encode', ms(s.encode || 0)],

@@ -112,8 +112,8 @@ export class View3D {
   }
 
   // The mesh's arrays (views on the server's answer) become the geometry; `colors` is one RGB byte
-  // triple per corner.
-  setMesh(mesh, colors) {
+  // triple per corner; `fit` looks at it anew (the first mesh is seen in front elevation).
+  setMesh(mesh, colors, { fit } = {}) {
     this.dispose();
     const { positions, triangles, outline, face_sizes: sizes } = mesh.arrays;
     const position = new THREE.BufferAttribute(positions, 3);
@@ -139,7 +139,9 @@ export class View3D {
     this.setHighlight(-1);
     this.applyStyle();
     if (!this.fitted) this.front();
+    else if (fit) this.fit();
     this.fitted = true;
+    this.clip();
     this.requestRender();
   }
 
