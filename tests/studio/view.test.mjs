@@ -61,6 +61,51 @@ test('a parameter slider runs the generation with its value as a define and chan
   await page.waitForFunction(() => /param w1 = 0\.66\b/.test(document.querySelector('.cm-content').textContent));
 });
 
+test('an edit with an error keeps the last good geometry on screen, and undoing it runs again', async () => {
+  await page.focus('#view canvas');
+  await page.keyboard.press('4');
+  await waitForFaces(page, '1,028');
+  const good = await viewColours(page);
+  await page.click('.cm-content');
+  await page.keyboard.press('Control+End');
+  await page.keyboard.type('\nrule Q12 <A B C D> {');
+  // The error is at the end of the text, where CodeMirror marks a point rather than a range.
+  await page.waitForSelector('.cm-lintPoint-error, .cm-lintRange-error', { state: 'attached' });
+  assert.equal(await page.getAttribute('#status', 'data-state'), 'error');
+  assert.match(await page.textContent('#status'), /the last good geometry stays/);
+  assert.equal((await viewColours(page)).checksum, good.checksum);
+  assert.equal(await page.textContent('#numbers .faces'), '1,028');
+  for (let i = 0; i < 10 && /rule Q12 <A B C D>/.test(await page.textContent('.cm-content')); ++i) {
+    await page.keyboard.press('Control+z');
+  }
+  await page.waitForSelector('.cm-lintPoint-error, .cm-lintRange-error', { state: 'detached' });
+  await page.waitForFunction(() => document.getElementById('status').dataset.state === 'ready');
+});
+
+test('colour modes, night, outlines and the inspector act on the shown geometry', async () => {
+  const colours = [];
+  for (const mode of ['size', 'generation', 'area', 'jaggedness', 'rule']) {
+    await page.selectOption('#color-by', mode);
+    await page.waitForTimeout(50);
+    colours.push((await viewColours(page)).checksum);
+  }
+  assert.equal(new Set(colours).size, colours.length, 'each mode colours the faces its own way');
+  const day = await viewColours(page);
+  await page.focus('#view canvas');
+  await page.keyboard.press('n');
+  await page.waitForTimeout(50);
+  assert.notEqual((await viewColours(page)).checksum, day.checksum);
+  await page.keyboard.press('n');
+  await page.keyboard.press('o');
+  await page.waitForTimeout(50);
+  assert.notEqual((await viewColours(page)).checksum, day.checksum);
+  await page.keyboard.press('o');
+  const box = await page.$eval('#view canvas', (c) => { const r = c.getBoundingClientRect(); return { x: r.x + r.width / 2, y: r.y + r.height / 2 }; });
+  await page.mouse.move(box.x, box.y);
+  await page.waitForFunction(() => /rule/.test(document.getElementById('inspector').textContent));
+  assert.match(await page.textContent('#inspector'), /rule(Q12|T9|P2|O10)generation4root start face0area/);
+});
+
 test('the screenshot for the README: generation 6, the editor beside the view', async () => {
   await page.focus('#view canvas');
   await page.keyboard.press('6');

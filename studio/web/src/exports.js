@@ -1,19 +1,20 @@
 // Downloads of the shown generation made by the CLI's writers, and the `anygeo-run` command that makes
 // the same file.
 import { exportFile } from './client.js';
+import { element } from './dom.js';
 
-export const FORMATS = [['OBJ', 'obj'], ['PLY', 'ply'], ['glTF', 'glb'], ['DXF', 'dxf'], ['SVG', 'svg'], ['PNG', 'png']];
+const FORMATS = [['OBJ', 'obj'], ['PLY', 'ply'], ['glTF', 'glb'], ['DXF', 'dxf'], ['SVG', 'svg'], ['PNG', 'png']];
 
-export function download(blob, filename) {
+function download(blob, filename) {
   const url = URL.createObjectURL(blob);
-  const a = Object.assign(document.createElement('a'), { href: url, download: filename });
+  const a = element('a', { href: url, download: filename });
   document.body.append(a);
   a.click();
   a.remove();
   setTimeout(() => URL.revokeObjectURL(url), 10000);
 }
 
-// Makes `format` of `request` (the shown run) and downloads it; the command is shown in `commandBox`.
+// Makes `format` of `request` (the shown run) and downloads it; the command goes to `commandBox`.
 export async function exportAndDownload(request, format, colorBy, commandBox) {
   commandBox.textContent = `making ${format.toUpperCase()}…`;
   try {
@@ -25,12 +26,12 @@ export async function exportAndDownload(request, format, colorBy, commandBox) {
   }
 }
 
-export function showExports(container, { request, colorBy, commandBox }) {
-  container.replaceChildren();
-  for (const [label, format] of FORMATS) {
-    const button = Object.assign(document.createElement('button'), { textContent: label });
+// A button per format; `request()` and `colorBy()` say what is shown when one is pressed.
+export function exportButtons({ request, colorBy, commandBox }) {
+  return element('div', { className: 'buttons' }, ...FORMATS.map(([label, format]) => {
+    const button = element('button', { textContent: label });
     button.dataset.format = format;
     button.addEventListener('click', () => exportAndDownload(request(), format, colorBy(), commandBox));
-    container.append(button);
-  }
+    return button;
+  }));
 }

@@ -1,6 +1,7 @@
 // What is known of one face: the rule that made it, its generation, the start face it descends
 // from, its size, area and jaggedness, and for a facade the panel it belongs to.
 import { sizeName } from './colors.js';
+import { element } from './dom.js';
 
 const START_FACE = 4294967295;
 
@@ -27,15 +28,11 @@ export function showFace(container, mesh, f, pinned, openPanel) {
     return;
   }
   const { facts, panel } = describeFace(mesh, f);
-  const list = document.createElement('dl');
-  for (const [term, value] of facts) {
-    list.append(Object.assign(document.createElement('dt'), { textContent: term }),
-      Object.assign(document.createElement('dd'), { textContent: value }));
-  }
-  container.append(list);
-  if (pinned) container.append(Object.assign(document.createElement('p'), { className: 'hint', textContent: 'kept (click empty space to let go)' }));
+  container.append(element('dl', {}, ...facts.flatMap(([term, value]) =>
+    [element('dt', { textContent: term }), element('dd', { textContent: value })])));
+  if (pinned) container.append(element('p', { className: 'hint', textContent: 'kept (click empty space to let go)' }));
   if (panel) {
-    const button = Object.assign(document.createElement('button'), { textContent: `open ${panel.file}` });
+    const button = element('button', { textContent: `open ${panel.file}` });
     button.addEventListener('click', () => openPanel(panel));
     container.append(button);
   }

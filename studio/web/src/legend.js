@@ -1,7 +1,6 @@
 // The colour legend over the view, as the CLI's pictures draw theirs: a title, then a swatch per
 // category or a ramp between its two ends.
-
-const element = (tag, props) => Object.assign(document.createElement(tag), props);
+import { element } from './dom.js';
 
 export function showLegend(container, legend) {
   container.replaceChildren();
@@ -13,9 +12,6 @@ export function showLegend(container, legend) {
       element('div', { className: 'ends', textContent: `${legend.entries[0][0]} … ${legend.entries[1][0]}` }));
     return;
   }
-  for (const [label, color] of legend.entries) {
-    const row = element('div', { className: 'entry' });
-    row.append(element('span', { className: 'swatch', style: `background: ${color}` }), element('span', { textContent: label }));
-    container.append(row);
-  }
+  container.append(...legend.entries.map(([label, color]) => element('div', { className: 'entry' },
+    element('span', { className: 'swatch', style: `background: ${color}` }), element('span', { textContent: label }))));
 }

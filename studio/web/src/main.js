@@ -9,7 +9,8 @@ import { COLOR_MODES, cornerColors } from './colors.js';
 import { Params } from './params.js';
 import { showNumbers, showOverBudget } from './numbers.js';
 import { showFace } from './inspector.js';
-import { showExports, exportAndDownload, FORMATS } from './exports.js';
+import { exportButtons, exportAndDownload } from './exports.js';
+import { element } from './dom.js';
 import { showFiles, showPanels } from './files.js';
 import { showProblems } from './problems.js';
 import { showLegend } from './legend.js';
@@ -57,6 +58,8 @@ const updateDirty = () => { $('dirty').hidden = !dirty(); };
 function request() {
   return { path: state.path, text: editor.text, generation: state.generation, defines: { ...params.defines } };
 }
+
+const exporting = { request, colorBy: () => $('color-by').value, commandBox: $('command') };
 
 // --- running -------------------------------------------------------------------------------------
 
@@ -139,19 +142,17 @@ function show(mesh) {
   setStatus(`generation ${header.generation}: ${header.faces.toLocaleString('en-US')} faces in ${mesh.milliseconds.toFixed(0)} ms`, 'ready');
 }
 
+// Above the face budget nothing is drawn: the count, the exports, and the command that makes the
+// file without the page.
 function overBudget(header, faces) {
   const overlay = $('overlay');
+  const count = /^\d+$/.test(faces) ? BigInt(faces).toLocaleString('en-US') : faces;
   overlay.hidden = false;
-  overlay.replaceChildren(Object.assign(document.createElement('p'), {
-    textContent: `Generation ${header.generation} would make ${/^\d+$/.test(faces) ? BigInt(faces).toLocaleString('en-US') : faces} faces, more than the face budget of ${state.budget.toLocaleString('en-US')}. Export it instead, or raise the budget:`,
-  }));
-  const buttons = Object.assign(document.createElement('div'), { className: 'buttons' });
-  for (const [label, format] of FORMATS) {
-    const button = Object.assign(document.createElement('button'), { textContent: label });
-    button.addEventListener('click', () => exportAndDownload(request(), format, $('color-by').value, $('command')));
-    buttons.append(button);
-  }
-  overlay.append(buttons);
+  overlay.replaceChildren(
+    element('p', { textContent: `Generation ${header.generation} would make ${count} faces, more than the face budget of ${state.budget.toLocaleString('en-US')}. Export it instead:` }),
+    exportButtons(exporting),
+    element('p', { textContent: 'or make it with' }),
+    element('code', { textContent: `${header.command} -o ${state.path.replace(/^.*\//, '').replace(/\.[^.]*$/, '')}.dxf` }));
 }
 
 function setGeneration(g) {
@@ -345,7 +346,7 @@ window.addEventListener('keydown', (event) => {
   }
 });
 window.addEventListener('beforeunload', (event) => { if (dirty()) event.preventDefault(); });
-showExports($('exports'), { request, colorBy: () => $('color-by').value, commandBox: $('command') });
+$('exports').replaceChildren(exportButtons(exporting));
 
 async function start() {
   let workspace;
@@ -357,7 +358,8 @@ async function start() {
   }
   state.files = workspace.files || [];
   state.budget = workspace.face_budget || state.budget;
-  $('budget').value = state.budget;
+  // The server's budget caps what a page asks for; the page may only ask for less.
+  $('budget').value = $('budget').max = state.budget;
   $('files-pane').hidden = !!workspace.open;
   // A folder opens at its shallowest file: a subdivision of the catalog rather than a rule of lib/.
   const depth = (file) => file.path.split('/').length;

@@ -2,24 +2,16 @@
 // allNodes, the seed's min/max of area, perimeter and jaggedness; the predicted faces of the next
 // generations; the time taken.
 import { sizeName } from './colors.js';
+import { element } from './dom.js';
 
 const count = (n) => (typeof n === 'string' ? BigInt(n) : n).toLocaleString('en-US');
 const measure = (v) => (typeof v === 'number' ? Number(v.toPrecision(5)).toString() : String(v));
 const ms = (s) => `${(s * 1000).toFixed(1)} ms`;
 
-function table(rows) {
-  const element = document.createElement('table');
-  for (const [label, value, className] of rows) {
-    const tr = element.insertRow();
-    tr.insertCell().textContent = label;
-    const cell = tr.insertCell();
-    cell.textContent = value;
-    if (className) cell.className = className;
-  }
-  return element;
-}
+const table = (rows) => element('table', {}, ...rows.map(([label, value, className]) =>
+  element('tr', {}, element('td', { textContent: label }), element('td', { textContent: value, className: className || '' }))));
 
-const heading = (text) => Object.assign(document.createElement('h3'), { textContent: text });
+const heading = (text) => element('h3', { textContent: text });
 
 export function showNumbers(container, header, roundTripMs) {
   const generations = header.stats?.generations || [];

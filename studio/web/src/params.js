@@ -1,5 +1,6 @@
 // A slider for every `param` of the shown file, acting as `-D NAME=VALUE` does; the values reach the
 // file only when the author writes them back into the text (and then saves).
+import { element } from './dom.js';
 
 // A slider's value as the text will hold it: no more digits than the slider's resolution shows.
 export const formatValue = (v) => String(Number(v.toPrecision(6)));
@@ -29,36 +30,33 @@ export class Params {
     if (key !== this.key) this.build();
     this.key = key;
     for (const p of params) {
-      const row = this.rows.get(p.name);
-      if (document.activeElement !== row.slider) row.slider.value = p.value;
-      row.output.textContent = formatValue(p.value);
-      row.element.classList.toggle('changed', p.name in this.defines);
+      const { label, slider, output } = this.rows.get(p.name);
+      if (document.activeElement !== slider) slider.value = p.value;
+      output.textContent = formatValue(p.value);
+      label.classList.toggle('changed', p.name in this.defines);
     }
   }
 
   build() {
     this.container.replaceChildren();
     this.rows = new Map();
-    if (!this.params.length) this.container.append(Object.assign(document.createElement('p'), { className: 'empty', textContent: 'no parameters' }));
+    if (!this.params.length) this.container.append(element('p', { className: 'empty', textContent: 'no parameters' }));
     for (const p of this.params) {
-      const element = document.createElement('label');
-      element.className = 'param';
-      const name = Object.assign(document.createElement('span'), { className: 'name', textContent: p.name });
-      const slider = Object.assign(document.createElement('input'), {
+      const slider = element('input', {
         type: 'range', min: p.min, max: p.max, step: (p.max - p.min) / 1000 || 'any', value: p.value,
       });
       slider.dataset.param = p.name;
       slider.title = `${p.name}: ${formatValue(p.min)} .. ${formatValue(p.max)}${p.range_declared ? '' : ' (the default range)'}, the file says ${formatValue(p.default)}`;
-      const output = Object.assign(document.createElement('output'), { textContent: formatValue(p.value) });
+      const output = element('output', { textContent: formatValue(p.value) });
+      const label = element('label', { className: 'param' }, element('span', { className: 'name', textContent: p.name }), slider, output);
       slider.addEventListener('input', () => {
         this.defines[p.name] = Number(slider.value);
         output.textContent = formatValue(Number(slider.value));
-        element.classList.add('changed');
+        label.classList.add('changed');
         this.onChange();
       });
-      element.append(name, slider, output);
-      this.container.append(element);
-      this.rows.set(p.name, { element, slider, output });
+      this.container.append(label);
+      this.rows.set(p.name, { label, slider, output });
     }
   }
 

@@ -1,6 +1,8 @@
 // The 3D view: one indexed BufferGeometry for every face and one LineSegments for every outline,
 // both on the positions exactly as the server sent them; the seed's mouse (left drag orbits, right
 // drag zooms, middle drag pans); day and night as the CLI's pictures draw them (io/picture.cpp).
+// The projection is orthographic, as the CLI's pictures are: the front elevation is an elevation,
+// and a relief that grows towards the corners does not bulge them out of the square.
 import * as THREE from 'three';
 import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
 
@@ -67,7 +69,8 @@ export class View3D {
     container.appendChild(this.canvas);
 
     this.scene = new THREE.Scene();
-    this.camera = new THREE.PerspectiveCamera(20, 1, 0.001, 1000);
+    this.camera = new THREE.OrthographicCamera(-1, 1, 1, -1, 0.001, 1000);
+    this.halfHeight = 1;
     this.controls = new OrbitControls(this.camera, this.canvas);
     this.controls.mouseButtons = { LEFT: THREE.MOUSE.ROTATE, MIDDLE: THREE.MOUSE.PAN, RIGHT: THREE.MOUSE.DOLLY };
     this.controls.addEventListener('change', () => {
@@ -98,8 +101,7 @@ export class View3D {
     const { clientWidth: w, clientHeight: h } = this.container;
     if (!w || !h) return;
     this.renderer.setSize(w, h, false);
-    this.camera.aspect = w / h;
-    this.camera.updateProjectionMatrix();
+    this.frame();
     this.applyStyle();
   }
 
@@ -187,12 +189,18 @@ export class View3D {
     this.requestRender();
   }
 
-  // Looks from where the camera looks now, from the nearest distance at which every corner of the
-  // mesh's bounding box is inside the picture.
+  // The frustum: `halfHeight` up and down, as wide as the canvas is.
+  frame() {
+    const { clientWidth: w, clientHeight: h } = this.container;
+    const halfWidth = this.halfHeight * (w && h ? w / h : 1);
+    Object.assign(this.camera, { left: -halfWidth, right: halfWidth, top: this.halfHeight, bottom: -this.halfHeight });
+    this.camera.updateProjectionMatrix();
+  }
+
+  // Looks from where the camera looks now, every corner of the mesh's bounding box in the picture.
   fit() {
     const geometry = this.faces?.geometry;
     if (!geometry) return;
-    if (!geometry.boundingBox) geometry.computeBoundingBox();
     const box = geometry.boundingBox;
     const center = box.getCenter(new THREE.Vector3());
     const back = this.camera.position.clone().sub(this.controls.target);
@@ -200,17 +208,20 @@ export class View3D {
     back.normalize();
     const right = new THREE.Vector3().crossVectors(this.camera.up, back).normalize();
     const up = new THREE.Vector3().crossVectors(back, right);
-    const tanV = Math.tan(THREE.MathUtils.degToRad(this.camera.fov) / 2), tanH = tanV * this.camera.aspect;
-    let distance = 1e-6;
+    const { clientWidth: w, clientHeight: h } = this.container;
+    const aspect = w && h ? w / h : 1;
+    let half = 1e-6;
     const corner = new THREE.Vector3();
     for (let i = 0; i < 8; ++i) {
       corner.set(i & 1 ? box.max.x : box.min.x, i & 2 ? box.max.y : box.min.y, i & 4 ? box.max.z : box.min.z).sub(center);
-      const z = corner.dot(back);
-      distance = Math.max(distance, z + Math.abs(corner.dot(right)) / tanH, z + Math.abs(corner.dot(up)) / tanV);
+      half = Math.max(half, Math.abs(corner.dot(up)), Math.abs(corner.dot(right)) / aspect);
     }
-    distance *= 1.08;
+    this.halfHeight = half * 1.05;
+    this.camera.zoom = 1;
+    this.frame();
+    const size = box.getSize(new THREE.Vector3()).length() || 1;
     this.controls.target.copy(center);
-    this.camera.position.copy(center).addScaledVector(back, distance);
+    this.camera.position.copy(center).addScaledVector(back, size * 2);
     this.controls.update();
   }
 
@@ -221,7 +232,7 @@ export class View3D {
     if (!box) return;
     const size = box.getSize(new THREE.Vector3()).length() || 1;
     const distance = this.camera.position.distanceTo(box.getCenter(new THREE.Vector3()));
-    this.camera.near = Math.max(distance - size, distance / 200, size / 1e5);
+    this.camera.near = Math.max(distance - size, size / 1e5);
     this.camera.far = distance + size;
     this.camera.updateProjectionMatrix();
   }
