@@ -80,6 +80,7 @@ set_tests_properties("SplitRun.FourPartsUnderGnuParallelMergeIntoTheSingleRunsFi
 add_test(NAME "Studio.ABusyPortIsOneClearErrorAndANonZeroExit"
          COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/studio_busy_port.sh" $<TARGET_FILE:anygeo-studio>
                  "${PROJECT_SOURCE_DIR}/rules" "${CMAKE_CURRENT_BINARY_DIR}/studio_busy_port")
+
 # The highlighting of rule files and facades, in editors (editors/) and in the studio's page, on
 # every file of the catalog: node's test runner with the page's npm packages (scripts/setup).
 find_program(NODE_EXECUTABLE node)
