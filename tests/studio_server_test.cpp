@@ -4,6 +4,10 @@
 #include <gtest/gtest.h>
 #include <httplib.h>
 
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include <chrono>
 #include <cstring>
 #include <filesystem>
@@ -226,16 +230,33 @@ TEST_F(Studio, TextWithASyntaxErrorAnswersNotOkWithTheCommandLinesDiagnostics) {
 
 TEST_F(Studio, ANewerRunOnAChannelCancelsTheOlderOne) {
   start(10'000'000);
-  const std::string text = rules_text(kSub43);
+  // The older run imports a FIFO: it is held inside its compilation (its place on the channel
+  // taken) until the test writes the import, so the newer one surely comes while it is in progress.
+  const fs::path fifo = dir_ / "rules/lib/held.rules";
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  std::string text = rules_text(kSub43);
+  text.replace(text.find("lib/q12.rules"), 13, "lib/held.rules");
   auto older = std::async(std::launch::async, [&] { return run(run_body(kSub43, text, 9, "tab")); });
-  std::this_thread::sleep_for(std::chrono::milliseconds(100));
-  const Mesh newer = run(run_body(kSub43, text, 2, "tab"));
+  int writer = -1;
+  for (int tries = 0; writer < 0 && tries < 1000; ++tries) {
+    writer = ::open(fifo.c_str(), O_WRONLY | O_NONBLOCK);  // fails until the older run opens it to read
+    if (writer < 0) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  ASSERT_GE(writer, 0);
+  const Mesh newer = run(run_body(kSub43, rules_text(kSub43), 2, "tab"));
+  const std::string held = rules_text("rules/lib/q12.rules");
+  ASSERT_EQ(::write(writer, held.data(), held.size()), static_cast<ssize_t>(held.size()));
+  ::close(writer);
   const Mesh cancelled = older.get();
   EXPECT_TRUE(cancelled.header["cancelled"]) << cancelled.header.dump().substr(0, 300);
   EXPECT_FALSE(cancelled.header.contains("arrays"));
   EXPECT_TRUE(newer.header["ok"]);
   EXPECT_FALSE(newer.header["cancelled"]);
   EXPECT_EQ(newer.header["faces"], 32);  // Subdivision 43's generation 2
+  // Another channel's run is not this one's to cancel.
+  auto other = std::async(std::launch::async, [&] { return run(run_body(kSub43, rules_text(kSub43), 3, "other tab")); });
+  EXPECT_TRUE(run(run_body(kSub43, rules_text(kSub43), 3, "tab")).header["ok"]);
+  EXPECT_TRUE(other.get().header["ok"]);
 }
 
 TEST_F(Studio, ARunOverTheBudgetAnswersThePredictedCountAndNoArrays) {
