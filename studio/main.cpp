@@ -45,8 +45,9 @@ int main(int argc, char** argv) {
     std::fflush(stdout);
     if (open) open_in_browser(server.url());
     // Ctrl-C ends it as it ends anygeo-run: an export's temporary file removed on the way out.
-    server.listen();
-    return 0;
+    if (server.listen()) return 0;
+    fmt::print(stderr, "anygeo-studio: the server stopped: it could not accept connections on {}\n", server.url());
+    return 1;
   } catch (const std::exception& e) {
     fmt::print(stderr, "anygeo-studio: {}\n", e.what());
     return 1;

@@ -94,7 +94,7 @@ int StudioServer::bind() {
   return port_;
 }
 
-void StudioServer::listen() { http_->listen_after_bind(); }
+bool StudioServer::listen() { return http_->listen_after_bind(); }
 
 void StudioServer::stop() {
   stopping_ = true;
@@ -113,6 +113,15 @@ void StudioServer::route() {
     error_answer(res, 403, *refused);
     return httplib::Server::HandlerResponse::Handled;
   });
+
+  // What httplib answers itself (a body past the limit, a request it cannot parse) as the routes do.
+  http_->set_error_handler(httplib::Server::HandlerWithResponse([](const httplib::Request&, httplib::Response& res) {
+    if (!res.body.empty()) return httplib::Server::HandlerResponse::Unhandled;
+    error_answer(res, res.status,
+                 res.status == 413 ? fmt::format("the request's body is over the studio's limit of {} MB", kMaxBodyBytes >> 20)
+                                   : fmt::format("HTTP {}", res.status));
+    return httplib::Server::HandlerResponse::Handled;
+  }));
 
   http_->Get("/api/workspace", [this](const httplib::Request&, httplib::Response& res) {
     answering(res, [&] {

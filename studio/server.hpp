@@ -34,8 +34,8 @@ class StudioServer {
   ~StudioServer();
   // Takes the port (the free one chosen for port 0); std::runtime_error saying why when it cannot.
   int bind();
-  // Serves until stop(), from another thread or a signal's.
-  void listen();
+  // Serves until stop() (from another thread); false when it could not serve at all.
+  bool listen();
   void stop();
   std::string url() const;  // "http://127.0.0.1:8421/"
   const Workspace& workspace() const { return workspace_; }

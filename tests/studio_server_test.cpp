@@ -425,6 +425,7 @@ TEST_F(Studio, ABodyOverFourMegabytesIsRefused) {
   const auto res = client().Put("/api/file?path=big.rules", json({{"text", text}, {"version", nullptr}}).dump(), "application/json");
   ASSERT_TRUE(res);
   EXPECT_EQ(res->status, 413);
+  EXPECT_EQ(json::parse(res->body)["error"], "the request's body is over the studio's limit of 4 MB");
   EXPECT_FALSE(fs::exists(dir_ / "big.rules"));
 }
 
