@@ -13,12 +13,11 @@ std::string lower(std::string text) {
   return text;
 }
 
-// An IPv6 address goes in brackets before a port.
+}  // namespace
+
 std::string authority(const std::string& host, int port) {
   return host.find(':') != std::string::npos ? fmt::format("[{}]:{}", host, port) : fmt::format("{}:{}", host, port);
 }
-
-}  // namespace
 
 RequestGuard::RequestGuard(std::string host, int port) {
   hosts_ = {authority("127.0.0.1", port), authority("localhost", port), authority(lower(host), port)};

@@ -12,6 +12,9 @@ namespace anygeo::studio {
 
 inline constexpr std::size_t kMaxBodyBytes = std::size_t(4) << 20;
 
+// "127.0.0.1:8421", "[::1]:8421": an address and port as a Host header and a URL write them.
+std::string authority(const std::string& host, int port);
+
 class RequestGuard {
  public:
   // The address the server listens on (as --host gives it) and its port.

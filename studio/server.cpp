@@ -55,9 +55,6 @@ nlohmann::json file_json(const std::string& path, const VersionedText& file) {
   return {{"path", path}, {"text", file.text}, {"version", file.version}};
 }
 
-std::string authority(const std::string& host, int port) {
-  return host.find(':') != std::string::npos ? fmt::format("[{}]:{}", host, port) : fmt::format("{}:{}", host, port);
-}
 
 }  // namespace
 

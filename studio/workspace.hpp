@@ -21,7 +21,9 @@ class Refusal : public std::runtime_error {
   int status;
 };
 
-enum class Access { rules, imports, write };  // rule and facade files; and meshes; rule and facade files
+// What a path is wanted for: reading rule and facade files; reading what they import (those, and
+// the .obj and .ply start meshes of facade panels); writing rule and facade files.
+enum class Access { rules, imports, write };
 
 struct WorkspaceFile {
   std::string path;  // relative, with '/'
