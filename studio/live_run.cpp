@@ -160,13 +160,6 @@ EncodedMesh LiveRuns::run(const RunRequest& request) {
     leave(request.channel, cancel);
     return mesh;
   };
-  // A run waits for a slot only as long as no newer one on its channel replaces it.
-  while (!slots_.try_acquire_for(std::chrono::milliseconds(20)))
-    if (cancel->load()) {
-      header["cancelled"] = true;
-      return answer(encode_mesh(header));
-    }
-  const SlotHeld held{slots_};
   try {
     return answer(is_facade_file(request.path) ? run_facade(request, header, *cancel)
                                                : run_program(request, header, *cancel));
@@ -181,8 +174,16 @@ EncodedMesh LiveRuns::run(const RunRequest& request) {
 
 // A run that `run_into` makes into a mesh prepared for its counts, and its header's last fields
 // (`describe` adds what depends on the run). Cancelled: the header says so, and no arrays follow.
-EncodedMesh LiveRuns::mesh_answer(nlohmann::json& header, int generation, Count faces, Count corners,
-                                  const RunInto& run_into, const Describe& describe, bool panels) {
+EncodedMesh LiveRuns::mesh_answer(nlohmann::json& header, const std::atomic<bool>& cancel, int generation, Count faces,
+                                  Count corners, const RunInto& run_into, const Describe& describe, bool panels) {
+  // The slot is taken for the run alone: text with errors is answered at once, and a compilation
+  // held up (an import being read) holds no slot. It waits as long as no newer run replaces it.
+  while (!slots_.try_acquire_for(std::chrono::milliseconds(20)))
+    if (cancel.load()) {
+      header["cancelled"] = true;
+      return encode_mesh(header);
+    }
+  const SlotHeld held{slots_};
   const std::shared_ptr<StudioMesh> mesh = meshes_->take();
   mesh->prepare(static_cast<std::size_t>(faces), static_cast<std::size_t>(corners));
   StudioMeshSink sink(*mesh, generation);
@@ -224,7 +225,7 @@ EncodedMesh LiveRuns::run_program(const RunRequest& request, nlohmann::json& hea
   header["predicted"] = predictions(predicted, request.generation + 1);
   RunReport report;
   return mesh_answer(
-      header, request.generation, faces, predicted[request.generation].corners,
+      header, cancel, request.generation, faces, predicted[request.generation].corners,
       [&](Sink& sink) {
         report = anygeo::run(program, settings, &sink);
         return std::pair(report.cancelled, report.seconds);
@@ -259,7 +260,7 @@ EncodedMesh LiveRuns::run_facade(const RunRequest& request, nlohmann::json& head
     corners += p.corners;
   }
   return mesh_answer(
-      header, facade_generation(facade), faces, corners,
+      header, cancel, facade_generation(facade), faces, corners,
       [&](Sink& sink) {
         const FacadeReport report = anygeo::run(facade, settings, &sink);
         return std::pair(report.cancelled, report.seconds);

@@ -44,8 +44,8 @@ class LiveRuns {
   void leave(const std::string& channel, const CancelFlag& flag);
   using RunInto = std::function<std::pair<bool, double>(Sink&)>;  // cancelled, seconds
   using Describe = std::function<void(nlohmann::json&, const StudioMesh&)>;
-  EncodedMesh mesh_answer(nlohmann::json& header, int generation, Count faces, Count corners, const RunInto& run_into,
-                          const Describe& describe, bool panels);
+  EncodedMesh mesh_answer(nlohmann::json& header, const std::atomic<bool>& cancel, int generation, Count faces,
+                          Count corners, const RunInto& run_into, const Describe& describe, bool panels);
   EncodedMesh run_program(const RunRequest& request, nlohmann::json& header, const std::atomic<bool>& cancel);
   EncodedMesh run_facade(const RunRequest& request, nlohmann::json& header, const std::atomic<bool>& cancel);
 
