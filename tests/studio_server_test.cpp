@@ -367,6 +367,7 @@ TEST_F(Studio, AContactSheetIsAPicture) {
   ASSERT_EQ(res->status, 200) << res->body;
   EXPECT_EQ(res->body.substr(1, 3), "PNG");
   EXPECT_EQ(client().Get("/api/sheet?path=rules/q3_t5.rules")->body, res->body);  // cached by version
+  EXPECT_EQ(client().Get("/api/sheet?path=wall.facade")->status, 400);
 }
 
 TEST_F(Studio, ARequestForAnotherHostIsRefused) {
@@ -440,6 +441,11 @@ TEST_F(Studio, HostileRuleTextAnswersWithAnErrorNotACrashOrAHang) {
   EXPECT_NE(far.header["error"].get<std::string>().find("generation 24 at most"), std::string::npos) << far.header.dump();
   const Mesh huge = run(run_body(kSub43, rules_text(kSub43), 20));
   EXPECT_TRUE(huge.header["over_budget"]);
+  const std::string facade = "columns 1 of 1\nrows (1)\npanel all use \"rules/q12_t9_p2_o10.rules\" generation ";
+  const Mesh far_panel = run(run_body("wall.facade", facade + "1000\n", 0));
+  EXPECT_FALSE(far_panel.header["ok"]);
+  EXPECT_NE(far_panel.header["text"].get<std::string>().find("panels run generations 0 to 24"), std::string::npos);
+  EXPECT_TRUE(run(run_body("wall.facade", facade + "24\n", 0)).header["over_budget"]);
   EXPECT_EQ(client().Post("/api/run", "{not json", "application/json")->status, 400);
   EXPECT_EQ(client().Post("/api/run", R"({"path": "a.rules", "text": "", "generation": -1})", "application/json")->status, 400);
 }
