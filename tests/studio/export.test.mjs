@@ -1,26 +1,14 @@
 // Exports from the page: `s` in the view downloads a DXF of the shown generation that ezdxf reads
 // back, and each export shows the anygeo-run command that makes the same file.
-import { test, before, after } from 'node:test';
+import { test, before } from 'node:test';
 import assert from 'node:assert/strict';
 import fs from 'node:fs';
 import path from 'node:path';
-import { workspaceCopy, startStudio, openBrowser, openStudio, waitForFaces, python } from './harness.mjs';
+import { studioSession, waitForFaces, python } from './harness.mjs';
 
-let dir, studio, browser, page;
-
-before(async () => {
-  dir = workspaceCopy();
-  studio = startStudio(path.join(dir, 'rules/q12_t9_p2_o10.rules'));
-  browser = await openBrowser();
-  page = browser.page;
-  await openStudio(page, await studio.url);
-});
-
-after(async () => {
-  await browser?.close();
-  studio?.stop();
-  fs.rmSync(dir, { recursive: true, force: true });
-});
+const session = studioSession();
+let page, dir;
+before(async () => ({ page, dir } = await session.ready));
 
 test('s in the view downloads a DXF of the shown generation that ezdxf reads back', async () => {
   await page.focus('#view canvas');

@@ -1,15 +1,16 @@
 // The page and the files on disk: an error written by another editor appears at its line with the
 // CLI's message and goes when it is fixed; imported files' errors are listed with their chain; Ctrl+S
 // saves; a change on disk under unsaved edits leaves them and says so.
-import { test, before, after } from 'node:test';
+import { test, before } from 'node:test';
 import assert from 'node:assert/strict';
 import fs from 'node:fs';
 import path from 'node:path';
-import { SOURCE, workspaceCopy, startStudio, openBrowser, openStudio, waitForFaces } from './harness.mjs';
+import { SOURCE, SUB43, studioSession, waitForFaces } from './harness.mjs';
 import { execFileSync } from 'node:child_process';
 
 const RUN = process.env.ANYGEO_RUN || path.join(SOURCE, 'build/anygeo-run');
-let dir, file, original, studio, browser, page;
+const session = studioSession();
+let dir, file, original, page;
 
 // The CLI's diagnostics of a file, as `anygeo-run FILE --diagnostics json` gives them.
 function cliDiagnostics(cwd, relative) {
@@ -36,26 +37,18 @@ async function inlineErrors() {
 }
 
 before(async () => {
-  dir = workspaceCopy();
-  file = path.join(dir, 'rules/q12_t9_p2_o10.rules');
+  ({ page, dir } = await session.ready);
+  file = path.join(dir, SUB43);
   original = fs.readFileSync(file, 'utf8');
-  studio = startStudio(file);
-  browser = await openBrowser();
-  page = browser.page;
-  await openStudio(page, await studio.url);
 });
 
-after(async () => {
-  await browser?.close();
-  studio?.stop();
-  fs.rmSync(dir, { recursive: true, force: true });
-});
-
-test('a syntax error written into the file on disk appears at its line with the CLI message, and fixing it clears it', async () => {
+test('a syntax error written into the file on disk appears at its line with the CLI message, and fixing it clears it', async (t) => {
+  const written = Date.now();
   fs.writeFileSync(file, original.replace('import T9 from "lib/t9.rules" (w1 = w1, w2 = w2)', 'import T9 from "lib/t9.rules" (w1 = w1, w2 = w2'));
-  const [expected] = cliDiagnostics(dir, 'rules/q12_t9_p2_o10.rules');
+  const [expected] = cliDiagnostics(dir, SUB43);
   assert.ok(expected, 'the CLI finds the error');
   await page.waitForSelector('.cm-lintRange-error', { timeout: 3000 });
+  t.diagnostic(`the page showed the error ${Date.now() - written} ms after the file was written`);
   assert.ok(await page.$('.cm-gutter-lint .cm-lint-marker-error'), 'a gutter marker');
   assert.deepEqual(await inlineErrors(), [{ line: expected.line, message: expected.message }]);
   assert.equal(await page.getAttribute('#status', 'data-state'), 'error');
@@ -82,8 +75,8 @@ test('an error in an imported file is listed with its import chain and a link th
   fs.writeFileSync(lib, p2);
 });
 
-test('Ctrl+S saves the buffer, and a change on disk under unsaved edits keeps them with a notice', async () => {
-  await page.goto(await studio.url);
+test('Ctrl+S saves the buffer; a change on disk under unsaved edits keeps them with a notice, and saving then asks', async () => {
+  await page.goto(session.url);
   await page.waitForFunction(() => document.getElementById('status').dataset.state === 'ready');
   await page.click('.cm-content');
   await page.keyboard.press('Control+End');
@@ -98,6 +91,14 @@ test('Ctrl+S saves the buffer, and a change on disk under unsaved edits keeps th
   await page.waitForSelector('#notice:not([hidden])', { timeout: 3000 });
   assert.match(await page.textContent('.cm-content'), /# not saved/);
   assert.match(await page.textContent('#notice'), /changed on disk/);
+  // The save is refused (409) for the version it was read at; the page asks before it overwrites.
+  const asked = new Promise((resolve) => page.once('dialog', (dialog) => { resolve(dialog.message()); dialog.accept(); }));
+  await page.keyboard.press('Control+s');
+  assert.match(await asked, /changed on disk/);
+  await page.waitForFunction(() => document.getElementById('dirty').hidden);
+  assert.match(fs.readFileSync(file, 'utf8'), /# not saved\n/);
+  fs.writeFileSync(file, original);
+  await page.waitForFunction(() => !/# not saved/.test(document.querySelector('.cm-content').textContent));
 });
 
 test('the generation keys still work after all this', async () => {

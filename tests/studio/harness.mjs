@@ -1,18 +1,20 @@
 // What every browser test of anygeo-studio needs: a temporary copy of a few rule files, the studio
 // serving it on a free port, and a headless chromium with a fresh profile.
 import { spawn, execFileSync } from 'node:child_process';
+import { before, after } from 'node:test';
 import fs from 'node:fs';
 import os from 'node:os';
 import path from 'node:path';
 
 export const SOURCE = path.resolve(import.meta.dirname, '../..');
+export const SUB43 = 'rules/q12_t9_p2_o10.rules';
 export const STUDIO = process.env.ANYGEO_STUDIO || path.join(SOURCE, 'build/studio/anygeo-studio');
 const { chromium } = await import(path.join(SOURCE, 'studio/web/node_modules/playwright-core/index.mjs'));
 
 // Subdivision 43 and its rules, and the other files a test names, under a new folder.
 export function workspaceCopy(extra = []) {
   const dir = fs.mkdtempSync(path.join(os.tmpdir(), 'anygeo-studio-test-'));
-  for (const file of ['rules/q12_t9_p2_o10.rules', 'rules/lib/q12.rules', 'rules/lib/t9.rules', 'rules/lib/p2.rules',
+  for (const file of [SUB43, 'rules/lib/q12.rules', 'rules/lib/t9.rules', 'rules/lib/p2.rules',
     'rules/lib/o10.rules', ...extra]) {
     fs.mkdirSync(path.dirname(path.join(dir, file)), { recursive: true });
     fs.copyFileSync(path.join(SOURCE, file), path.join(dir, file));
@@ -99,4 +101,35 @@ export async function viewColours(page) {
 
 export function python(script, ...args) {
   return execFileSync('/usr/bin/python3', ['-c', script, ...args], { encoding: 'utf8' });
+}
+
+// A test file's fixture, made before its first test and removed after its last: a workspace copy
+// holding `files` as well, the studio serving `target` in it (Subdivision 43 unless said), and a
+// browser on the studio's page with the first run shown. `ready` resolves to its fields; a test
+// file's own hook awaits it (node 20 starts a file's top-level hooks without awaiting each other).
+export function studioSession({ files = [], target = SUB43, browserArgs = [], open = true } = {}) {
+  const session = {};
+  let made, failed;
+  session.ready = new Promise((resolve, reject) => { made = resolve; failed = reject; });
+  session.ready.catch(() => {});
+  before(async () => {
+    try {
+      session.dir = workspaceCopy(files);
+      session.studio = startStudio(path.join(session.dir, target));
+      session.url = await session.studio.url;
+      session.browser = await openBrowser(browserArgs);
+      session.page = session.browser.page;
+      if (open) await openStudio(session.page, session.url);
+      made(session);
+    } catch (error) {
+      failed(error);
+      throw error;
+    }
+  });
+  after(async () => {
+    await session.browser?.close();
+    session.studio?.stop();
+    if (session.dir) fs.rmSync(session.dir, { recursive: true, force: true });
+  });
+  return session;
 }

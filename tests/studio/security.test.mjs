@@ -6,35 +6,28 @@ import assert from 'node:assert/strict';
 import fs from 'node:fs';
 import http from 'node:http';
 import path from 'node:path';
-import { workspaceCopy, startStudio, openBrowser } from './harness.mjs';
+import { SUB43, studioSession } from './harness.mjs';
 
-let dir, file, studio, url, foreign, browser, page;
+const session = studioSession({ open: false, browserArgs: ['--host-resolver-rules=MAP rebound.test 127.0.0.1'] });
+let file, url, foreign, page;
 
 before(async () => {
-  dir = workspaceCopy();
-  file = path.join(dir, 'rules/q12_t9_p2_o10.rules');
-  studio = startStudio(file);
-  url = await studio.url;
+  let dir;
+  ({ page, url, dir } = await session.ready);
+  file = path.join(dir, SUB43);
   // Another site: a page on another port of the same machine.
   foreign = http.createServer((request, response) => {
     response.setHeader('Content-Type', 'text/html');
     response.end('<!doctype html><title>elsewhere</title>');
   });
   await new Promise((resolve) => foreign.listen(0, '127.0.0.1', resolve));
-  browser = await openBrowser([`--host-resolver-rules=MAP rebound.test 127.0.0.1`]);
-  page = browser.page;
   await page.goto(`http://127.0.0.1:${foreign.address().port}/`);
 });
 
-after(async () => {
-  await browser?.close();
-  studio?.stop();
-  foreign?.close();
-  fs.rmSync(dir, { recursive: true, force: true });
-});
+after(() => foreign?.close());
 
 test("another site's page cannot overwrite a rule file", async () => {
-  const before = fs.readFileSync(file, 'utf8');
+  const text = fs.readFileSync(file, 'utf8');
   const outcome = await page.evaluate(async (target) => {
     try {
       const response = await fetch(`${target}/api/file?path=rules/q12_t9_p2_o10.rules`, {
@@ -54,7 +47,7 @@ test("another site's page cannot overwrite a rule file", async () => {
     }).catch(() => null), url),
   ]);
   assert.ok(response.status() >= 400, `the studio answered ${response.status()}`);
-  assert.equal(fs.readFileSync(file, 'utf8'), before);
+  assert.equal(fs.readFileSync(file, 'utf8'), text);
 });
 
 test("another site's page cannot run rules on the studio", async () => {

@@ -1,26 +1,14 @@
 // The page's view of Subdivision 43: drawn, the seed's generation keys, a parameter's slider, and
 // the README's screenshot.
-import { test, before, after } from 'node:test';
+import { test, before } from 'node:test';
 import assert from 'node:assert/strict';
 import fs from 'node:fs';
 import path from 'node:path';
-import { SOURCE, workspaceCopy, startStudio, openBrowser, openStudio, waitForFaces, viewColours } from './harness.mjs';
+import { SOURCE, SUB43, studioSession, waitForFaces, viewColours } from './harness.mjs';
 
-let dir, studio, browser, page;
-
-before(async () => {
-  dir = workspaceCopy();
-  studio = startStudio(path.join(dir, 'rules/q12_t9_p2_o10.rules'));
-  browser = await openBrowser();
-  page = browser.page;
-  await openStudio(page, await studio.url);
-});
-
-after(async () => {
-  await browser?.close();
-  studio?.stop();
-  fs.rmSync(dir, { recursive: true, force: true });
-});
+const session = studioSession();
+let page, browser, dir;
+before(async () => ({ page, browser, dir } = await session.ready));
 
 test('the page loads and the 3D view shows the subdivision in several colours', async () => {
   const { distinct } = await viewColours(page);
@@ -42,7 +30,7 @@ test('a parameter slider runs the generation with its value as a define and chan
   await page.focus('#view canvas');
   await page.keyboard.press('3');
   await waitForFaces(page, '172');
-  const before = await viewColours(page);
+  const shown = await viewColours(page);
   const area = await page.textContent('#numbers');
   await page.$eval('input[data-param="w1"]', (slider) => {
     slider.value = '0.8';
@@ -51,11 +39,11 @@ test('a parameter slider runs the generation with its value as a define and chan
   await page.waitForFunction((text) => document.getElementById('numbers').textContent !== text, area);
   await page.waitForFunction(() => document.getElementById('status').dataset.state === 'ready');
   assert.match(await page.textContent('#command'), /-D w1=0\.8/);
-  assert.notEqual((await viewColours(page)).checksum, before.checksum);
+  assert.notEqual((await viewColours(page)).checksum, shown.checksum);
   // Writing the value back puts it in the text; the file on disk stays as it was until a save.
   await page.click('#write-back');
   await page.waitForFunction(() => /param w1 = 0\.8\b/.test(document.querySelector('.cm-content').textContent));
-  assert.match(fs.readFileSync(path.join(dir, 'rules/q12_t9_p2_o10.rules'), 'utf8'), /param w1 = 0\.66/);
+  assert.match(fs.readFileSync(path.join(dir, SUB43), 'utf8'), /param w1 = 0\.66/);
   await page.focus('.cm-content');
   await page.keyboard.press('Control+z');
   await page.waitForFunction(() => /param w1 = 0\.66\b/.test(document.querySelector('.cm-content').textContent));
