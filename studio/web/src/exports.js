@@ -14,11 +14,12 @@ function download(blob, filename) {
   setTimeout(() => URL.revokeObjectURL(url), 10000);
 }
 
-// Makes `format` of `request` (the shown run) and downloads it; the command goes to `commandBox`.
-export async function exportAndDownload(request, format, colorBy, commandBox) {
+// Makes `format` of what is shown (`request()`, coloured by `colorBy()` where the format has colours)
+// and downloads it; the command that makes the same file goes to `commandBox`.
+export async function exportAndDownload({ request, colorBy, commandBox }, format) {
   commandBox.textContent = `making ${format.toUpperCase()}…`;
   try {
-    const { blob, filename, command } = await exportFile(request, format, colorBy);
+    const { blob, filename, command } = await exportFile(request(), format, colorBy());
     commandBox.textContent = command;
     download(blob, filename);
   } catch (error) {
@@ -26,12 +27,12 @@ export async function exportAndDownload(request, format, colorBy, commandBox) {
   }
 }
 
-// A button per format; `request()` and `colorBy()` say what is shown when one is pressed.
-export function exportButtons({ request, colorBy, commandBox }) {
+// A button per format, for exportAndDownload.
+export function exportButtons(shown) {
   return element('div', { className: 'buttons' }, ...FORMATS.map(([label, format]) => {
     const button = element('button', { textContent: label });
     button.dataset.format = format;
-    button.addEventListener('click', () => exportAndDownload(request(), format, colorBy(), commandBox));
+    button.addEventListener('click', () => exportAndDownload(shown, format));
     return button;
   }));
 }

@@ -25,11 +25,11 @@ const state = {
   savedText: '',
   version: null,      // the version the buffer was read or saved at: a save against it detects conflicts
   diskVersion: null,  // the newest version seen on disk: what the watch waits to change
-  diskText: null,     // the disk's text, when it changed under unsaved edits
   generation: 4,
   budget: 2000000,
   shown: null,        // the last good mesh, on screen
-  colors: null,
+  colors: null,       // its corners' colours
+  fitNext: true,      // the next mesh is of a file just opened: fit the view to it
   hovered: -1,
   pinned: -1,
 };
@@ -90,8 +90,8 @@ async function runNow() {
 
 // Diagnostics in this file go inline; those of imported files to the panel, and onto the line of
 // this file that imports them.
-function showDiagnostics(document) {
-  const all = document?.diagnostics || [];
+function showDiagnostics(report) {
+  const all = report?.diagnostics || [];
   const own = [], imported = [], onImportLines = [];
   for (const d of all) {
     if (!d.imported_from?.length) { own.push(d); continue; }
@@ -198,24 +198,28 @@ async function openFile(path, { generation, line } = {}) {
 
 const openPanel = (panel) => openFile(panel.file, { generation: panel.generation });
 
+// Ctrl+S: the buffer saved against the version it was read at; when the file changed on disk since,
+// the author chooses (the server answers 409).
 async function save() {
   if (!state.path) return;
   const text = editor.text;
+  let version;
   try {
-    state.version = await client.saveFile(state.path, text, state.version);
+    version = await client.saveFile(state.path, text, state.version).catch((error) => {
+      if (!(error instanceof client.ConflictError)) throw error;
+      if (!confirm(`${state.path} changed on disk since it was opened here. Overwrite it with this text?`)) return null;
+      return client.saveFile(state.path, text, null);
+    });
   } catch (error) {
-    if (!(error instanceof client.ConflictError)) {
-      setStatus(`saving failed: ${error.message}`, 'failed');
-      return;
-    }
-    if (!confirm(`${state.path} changed on disk since it was opened here. Overwrite it with this text?`)) {
-      notice(`${state.path} changed on disk: not saved`, 'reload from disk', reloadFromDisk);
-      return;
-    }
-    state.version = await client.saveFile(state.path, text, null);
+    setStatus(`saving failed: ${error.message}`, 'failed');
+    return;
   }
+  if (version === null) {
+    notice(`${state.path} changed on disk: not saved`, 'reload from disk', reloadFromDisk);
+    return;
+  }
+  state.version = state.diskVersion = version;
   state.savedText = text;
-  state.diskVersion = state.version;
   notice('');
   updateDirty();
   watch();
@@ -296,7 +300,7 @@ function setOutlines(outlines) {
 view.canvas.addEventListener('keydown', (event) => {
   if (event.ctrlKey || event.metaKey || event.altKey) return;
   if (/^[0-9]$/.test(event.key)) setGeneration(Number(event.key));
-  else if (event.key === 's') exportAndDownload(request(), 'dxf', $('color-by').value, $('command'));
+  else if (event.key === 's') exportAndDownload(exporting, 'dxf');
   else if (event.key === 'f') view.fit();
   else if (event.key === 'e') view.front();
   else if (event.key === 'n') setNight(!$('night').checked);
@@ -332,8 +336,11 @@ $('front').addEventListener('click', () => view.front());
 $('night').addEventListener('change', () => setNight($('night').checked));
 $('outlines').addEventListener('change', () => setOutlines($('outlines').checked));
 $('budget').addEventListener('change', () => {
-  const budget = Number($('budget').value);
-  if (budget > 0) { state.budget = budget; runNow(); }
+  const budget = Math.min(Number($('budget').value), Number($('budget').max));
+  if (budget > 0) {
+    state.budget = $('budget').value = budget;
+    runNow();
+  }
 });
 $('save').addEventListener('click', save);
 $('thumbnails').addEventListener('change', listFiles);
