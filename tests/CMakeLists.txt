@@ -26,8 +26,9 @@ add_executable(anygeo_tests
   machine_output_test.cpp
   sweep_test.cpp
   part_test.cpp
+  studio_server_test.cpp
 )
-target_link_libraries(anygeo_tests PRIVATE anygeo_cli anygeo_hand_kernel anygeo_fuzz_targets GTest::gtest_main
+target_link_libraries(anygeo_tests PRIVATE anygeo_cli anygeo_studio anygeo_hand_kernel anygeo_fuzz_targets GTest::gtest_main
                       nlohmann_json::nlohmann_json)
 target_compile_definitions(anygeo_tests PRIVATE
   ANYGEO_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
@@ -75,6 +76,11 @@ add_test(NAME "SplitRun.FourPartsUnderGnuParallelMergeIntoTheSingleRunsFilesAndS
 set_tests_properties("SplitRun.FourPartsUnderGnuParallelMergeIntoTheSingleRunsFilesAndStatistics" PROPERTIES
                      SKIP_RETURN_CODE 77)
 
+# The studio's executable, as people start it: on a port another one holds, one clear error.
+add_test(NAME "Studio.ABusyPortIsOneClearErrorAndANonZeroExit"
+         COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/studio_busy_port.sh" $<TARGET_FILE:anygeo-studio>
+                 "${PROJECT_SOURCE_DIR}/rules" "${CMAKE_CURRENT_BINARY_DIR}/studio_busy_port")
+
 # The highlighting of rule files and facades, in editors (editors/) and in the studio's page, on
 # every file of the catalog: node's test runner with the page's npm packages (scripts/setup).
 find_program(NODE_EXECUTABLE node)
@@ -85,4 +91,20 @@ if(NODE_EXECUTABLE AND EXISTS "${PROJECT_SOURCE_DIR}/studio/web/node_modules/vsc
   endforeach()
 else()
   message(STATUS "The editors' tests need node and studio/web's npm packages (scripts/setup installs them): not registered")
+endif()
+
+# The studio's page in a real browser: Debian's chromium, headless, driven by playwright-core from
+# node's test runner, against the anygeo-studio binary serving a temporary copy of a few rule files.
+# One ctest per file, so that they run side by side; the README's screenshot goes to the build here.
+find_program(CHROMIUM_EXECUTABLE chromium)
+if(TARGET anygeo-studio AND NODE_EXECUTABLE AND CHROMIUM_EXECUTABLE
+   AND EXISTS "${PROJECT_SOURCE_DIR}/studio/web/node_modules/playwright-core")
+  foreach(suite view files workspace export security)
+    add_test(NAME studio.${suite} COMMAND "${NODE_EXECUTABLE}" --test "${CMAKE_CURRENT_SOURCE_DIR}/studio/${suite}.test.mjs"
+             WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")
+    set_tests_properties(studio.${suite} PROPERTIES LABELS "studio;browser" TIMEOUT 120 ENVIRONMENT
+      "ANYGEO_STUDIO=$<TARGET_FILE:anygeo-studio>;ANYGEO_RUN=$<TARGET_FILE:anygeo-run>;ANYGEO_CHROMIUM=${CHROMIUM_EXECUTABLE};ANYGEO_STUDIO_SCREENSHOT=${CMAKE_CURRENT_BINARY_DIR}/studio.png")
+  endforeach()
+else()
+  message(STATUS "The studio's browser tests need anygeo-studio, node, chromium and studio/web's npm packages (scripts/setup): not registered")
 endif()

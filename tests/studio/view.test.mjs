@@ -1,0 +1,106 @@
+// The page's view of Subdivision 43: drawn, the seed's generation keys, a parameter's slider, and
+// the README's screenshot.
+import { test, before } from 'node:test';
+import assert from 'node:assert/strict';
+import fs from 'node:fs';
+import path from 'node:path';
+import { SOURCE, SUB43, studioSession, waitForFaces, viewColours } from './harness.mjs';
+
+const session = studioSession();
+let page, browser, dir;
+before(async () => ({ page, browser, dir } = await session.ready));
+
+test('the page loads and the 3D view shows the subdivision in several colours', async () => {
+  const { distinct } = await viewColours(page);
+  assert.ok(distinct >= 8, `the canvas holds ${distinct} distinct colours`);
+  assert.deepEqual(browser.errors, []);
+});
+
+test('pressing 5 with the view focused shows generation 5: 5,752 faces', async () => {
+  await page.focus('#view canvas');
+  await page.keyboard.press('5');
+  await waitForFaces(page, '5,752');
+  assert.equal(await page.inputValue('#generation'), '5');
+  const numbers = await page.textContent('#numbers');
+  assert.match(numbers, /triangles\s*3,528/);
+  assert.match(numbers, /allNodes\s*13,649/);
+});
+
+test('a parameter slider runs the generation with its value as a define and changes the geometry', async () => {
+  await page.focus('#view canvas');
+  await page.keyboard.press('3');
+  await waitForFaces(page, '172');
+  const shown = await viewColours(page);
+  const area = await page.textContent('#numbers');
+  await page.$eval('input[data-param="w1"]', (slider) => {
+    slider.value = '0.8';
+    slider.dispatchEvent(new Event('input', { bubbles: true }));
+  });
+  await page.waitForFunction((text) => document.getElementById('numbers').textContent !== text, area);
+  await page.waitForFunction(() => document.getElementById('status').dataset.state === 'ready');
+  assert.match(await page.textContent('#command'), /-D w1=0\.8/);
+  assert.notEqual((await viewColours(page)).checksum, shown.checksum);
+  // Writing the value back puts it in the text; the file on disk stays as it was until a save.
+  await page.click('#write-back');
+  await page.waitForFunction(() => /param w1 = 0\.8\b/.test(document.querySelector('.cm-content').textContent));
+  assert.match(fs.readFileSync(path.join(dir, SUB43), 'utf8'), /param w1 = 0\.66/);
+  await page.focus('.cm-content');
+  await page.keyboard.press('Control+z');
+  await page.waitForFunction(() => /param w1 = 0\.66\b/.test(document.querySelector('.cm-content').textContent));
+});
+
+test('an edit with an error keeps the last good geometry on screen, and undoing it runs again', async () => {
+  await page.focus('#view canvas');
+  await page.keyboard.press('4');
+  await waitForFaces(page, '1,028');
+  const good = await viewColours(page);
+  await page.click('.cm-content');
+  await page.keyboard.press('Control+End');
+  await page.keyboard.type('\nrule Q12 <A B C D> {');
+  // The error is at the end of the text, where CodeMirror marks a point rather than a range.
+  await page.waitForSelector('.cm-lintPoint-error, .cm-lintRange-error', { state: 'attached' });
+  assert.equal(await page.getAttribute('#status', 'data-state'), 'error');
+  assert.match(await page.textContent('#status'), /the last good geometry stays/);
+  assert.equal((await viewColours(page)).checksum, good.checksum);
+  assert.equal(await page.textContent('#numbers .faces'), '1,028');
+  for (let i = 0; i < 10 && /rule Q12 <A B C D>/.test(await page.textContent('.cm-content')); ++i) {
+    await page.keyboard.press('Control+z');
+  }
+  await page.waitForSelector('.cm-lintPoint-error, .cm-lintRange-error', { state: 'detached' });
+  await page.waitForFunction(() => document.getElementById('status').dataset.state === 'ready');
+});
+
+test('colour modes, night, outlines and the inspector act on the shown geometry', async () => {
+  const colours = [];
+  for (const mode of ['size', 'generation', 'area', 'jaggedness', 'rule']) {
+    await page.selectOption('#color-by', mode);
+    await page.waitForTimeout(50);
+    colours.push((await viewColours(page)).checksum);
+  }
+  assert.equal(new Set(colours).size, colours.length, 'each mode colours the faces its own way');
+  const day = await viewColours(page);
+  await page.focus('#view canvas');
+  await page.keyboard.press('n');
+  await page.waitForTimeout(50);
+  assert.notEqual((await viewColours(page)).checksum, day.checksum);
+  await page.keyboard.press('n');
+  await page.keyboard.press('o');
+  await page.waitForTimeout(50);
+  assert.notEqual((await viewColours(page)).checksum, day.checksum);
+  await page.keyboard.press('o');
+  const box = await page.$eval('#view canvas', (c) => { const r = c.getBoundingClientRect(); return { x: r.x + r.width / 2, y: r.y + r.height / 2 }; });
+  await page.mouse.move(box.x, box.y);
+  await page.waitForFunction(() => /rule/.test(document.getElementById('inspector').textContent));
+  assert.match(await page.textContent('#inspector'), /rule(Q12|T9|P2|O10)generation4root start face0area/);
+});
+
+test('the screenshot for the README: generation 6, the editor beside the view', async () => {
+  await page.focus('#view canvas');
+  await page.keyboard.press('6');
+  await waitForFaces(page, '33,560');
+  await page.mouse.move(900, 450);
+  await page.waitForTimeout(300);
+  const file = process.env.ANYGEO_STUDIO_SCREENSHOT || path.join(SOURCE, 'docs/images/studio.png');
+  await page.screenshot({ path: file });
+  assert.ok(fs.statSync(file).size > 10000);
+});
