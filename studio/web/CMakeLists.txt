@@ -1,6 +1,8 @@
 # The page, bundled by esbuild (from scripts/setup's npm install) into index.html, app.js and
 # app.css in this folder of the build, which the server embeds: the binary needs no source tree.
-file(GLOB_RECURSE page_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/src/*" "${CMAKE_CURRENT_SOURCE_DIR}/index.html")
+# The editor's highlighting comes from editors/language.mjs, the grammars the editors read too.
+file(GLOB_RECURSE page_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/src/*" "${CMAKE_CURRENT_SOURCE_DIR}/index.html"
+     "${PROJECT_SOURCE_DIR}/editors/*.mjs")
 set(ANYGEO_STUDIO_PAGE_FILES "${CMAKE_CURRENT_BINARY_DIR}/index.html" "${CMAKE_CURRENT_BINARY_DIR}/app.js"
     "${CMAKE_CURRENT_BINARY_DIR}/app.css" PARENT_SCOPE)
 set(esbuild "${CMAKE_CURRENT_SOURCE_DIR}/node_modules/.bin/esbuild")

@@ -94,6 +94,30 @@ test('colour modes, night, outlines and the inspector act on the shown geometry'
   assert.match(await page.textContent('#inspector'), /rule(Q12|T9|P2|O10)generation4root start face0area/);
 });
 
+test("the seed's mouse: left drag orbits, right drag zooms, middle drag pans; e is the front elevation again", async () => {
+  const box = await page.$eval('#view canvas', (c) => { const r = c.getBoundingClientRect(); return { x: r.x, y: r.y, w: r.width, h: r.height }; });
+  const away = async () => {
+    // Onto the background (no face highlighted), by a move that fires wherever the pointer was.
+    await page.mouse.move(box.x + 6, box.y + 6);
+    await page.mouse.move(box.x + 3, box.y + 3);
+    await page.waitForTimeout(100);
+    return (await viewColours(page)).checksum;
+  };
+  await page.focus('#view canvas');
+  await page.keyboard.press('e');
+  const front = await away();
+  for (const button of ['left', 'right', 'middle']) {
+    await page.mouse.move(box.x + box.w / 2, box.y + box.h / 2);
+    await page.mouse.down({ button });
+    await page.mouse.move(box.x + box.w / 2 + 60, box.y + box.h / 2 + 40, { steps: 5 });
+    await page.mouse.up({ button });
+    const moved = await away();
+    assert.notEqual(moved, front, `a ${button} drag changes the view`);
+    await page.keyboard.press('e');
+    assert.equal(await away(), front, `after a ${button} drag, e shows the front elevation as it was`);
+  }
+});
+
 test('the screenshot for the README: generation 6, the editor beside the view', async () => {
   await page.focus('#view canvas');
   await page.keyboard.press('6');

@@ -222,7 +222,10 @@ export class View3D {
     const size = box.getSize(new THREE.Vector3()).length() || 1;
     this.controls.target.copy(center);
     this.camera.position.copy(center).addScaledVector(back, size * 2);
+    // The controls say nothing when only the zoom changes back: render here.
     this.controls.update();
+    this.clip();
+    this.requestRender();
   }
 
   // The depth range just around the mesh, wherever the camera is: the depth buffer's precision
