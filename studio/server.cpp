@@ -20,6 +20,7 @@ using Clock = std::chrono::steady_clock;
 constexpr std::size_t kServerThreads = 32;
 constexpr auto kWatchTimeout = std::chrono::seconds(20);
 constexpr auto kWatchInterval = std::chrono::milliseconds(100);
+constexpr std::size_t kProvidedBytes = std::size_t(4) << 20;  // handed to the socket at a time
 
 void json_answer(httplib::Response& res, const nlohmann::json& body, int status = 200) {
   res.status = status;
@@ -54,9 +55,6 @@ nlohmann::json file_json(const std::string& path, const VersionedText& file) {
   return {{"path", path}, {"text", file.text}, {"version", file.version}};
 }
 
-std::string authority(const std::string& host, int port) {
-  return host.find(':') != std::string::npos ? fmt::format("[{}]:{}", host, port) : fmt::format("{}:{}", host, port);
-}
 
 }  // namespace
 
@@ -67,6 +65,12 @@ StudioServer::StudioServer(const std::filesystem::path& path, ServerOptions opti
       http_(std::make_unique<httplib::Server>()) {
   http_->new_task_queue = [] { return new httplib::ThreadPool(kServerThreads); };
   http_->set_payload_max_length(kMaxBodyBytes);  // httplib answers 413 past it, before reading it
+  // Not httplib's default SO_REUSEPORT, which lets a second studio share the port with the first
+  // (the kernel then splits their requests): reusing the address only restarts at once.
+  http_->set_socket_options([](socket_t sock) {
+    int yes = 1;
+    setsockopt(sock, SOL_SOCKET, SO_REUSEADDR, &yes, sizeof yes);
+  });
   route();
 }
 
@@ -87,7 +91,7 @@ int StudioServer::bind() {
   return port_;
 }
 
-void StudioServer::listen() { http_->listen_after_bind(); }
+bool StudioServer::listen() { return http_->listen_after_bind(); }
 
 void StudioServer::stop() {
   stopping_ = true;
@@ -106,6 +110,15 @@ void StudioServer::route() {
     error_answer(res, 403, *refused);
     return httplib::Server::HandlerResponse::Handled;
   });
+
+  // What httplib answers itself (a body past the limit, a request it cannot parse) as the routes do.
+  http_->set_error_handler(httplib::Server::HandlerWithResponse([](const httplib::Request&, httplib::Response& res) {
+    if (!res.body.empty()) return httplib::Server::HandlerResponse::Unhandled;
+    error_answer(res, res.status,
+                 res.status == 413 ? fmt::format("the request's body is over the studio's limit of {} MB", kMaxBodyBytes >> 20)
+                                   : fmt::format("HTTP {}", res.status));
+    return httplib::Server::HandlerResponse::Handled;
+  }));
 
   http_->Get("/api/workspace", [this](const httplib::Request&, httplib::Response& res) {
     answering(res, [&] {
@@ -162,13 +175,22 @@ void StudioServer::route() {
   http_->Post("/api/run", [this](const httplib::Request& req, httplib::Response& res) {
     answering(res, [&] {
       const RunRequest request = parse_run_request(req.body, workspace_);
-      res.set_content(runs_.run(request), "application/x-anygeo-mesh");
+      auto mesh = std::make_shared<const EncodedMesh>(runs_.run(request));
+      res.set_content_provider(mesh->size, "application/x-anygeo-mesh",
+                               [mesh](std::size_t offset, std::size_t length, httplib::DataSink& sink) {
+                                 bool written = true;
+                                 mesh->write(offset, std::min(length, kProvidedBytes), [&](const char* data, std::size_t n) {
+                                   written = written && sink.write(data, n);
+                                 });
+                                 return written;
+                               });
     });
   });
 
   http_->Post("/api/export", [this](const httplib::Request& req, httplib::Response& res) {
     answering(res, [&] {
-      const ExportedFile file = export_file(parse_run_request(req.body, workspace_), workspace_, options_.face_budget);
+      const RunRequest request = parse_run_request(req.body, workspace_);
+      const ExportedFile file = runs_.in_slot([&] { return export_file(request, workspace_, options_.face_budget); });
       res.set_header("Content-Disposition", fmt::format("attachment; filename=\"{}\"", file.filename));
       res.set_header("X-Anygeo-Command", file.command);
       res.set_content(file.bytes, file.content_type);
@@ -188,7 +210,7 @@ void StudioServer::route() {
           return;
         }
       }
-      std::string png = contact_sheet(path, workspace_, 0, 4, options_.face_budget);
+      std::string png = runs_.in_slot([&] { return contact_sheet(path, workspace_, 0, 4, options_.face_budget); });
       res.set_content(png, "image/png");
       std::lock_guard lock(sheets_mutex_);
       sheets_[path] = {version, std::move(png)};
