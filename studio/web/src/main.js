@@ -4,6 +4,7 @@
 import './style.css';
 import * as client from './client.js';
 import { Editor } from './editor.js';
+import { FileSession } from './file_session.js';
 import { View3D } from './view3d.js';
 import { COLOR_MODES, cornerColors } from './colors.js';
 import { Params } from './params.js';
@@ -20,11 +21,6 @@ const $ = (id) => document.getElementById(id);
 
 const state = {
   files: [],
-  path: null,
-  kind: 'rules',
-  savedText: '',
-  version: null,      // the version the buffer was read or saved at: a save against it detects conflicts
-  diskVersion: null,  // the newest version seen on disk: what the watch waits to change
   generation: 4,
   budget: 2000000,
   shown: null,        // the last good mesh, on screen
@@ -51,12 +47,12 @@ function notice(text, action, onAction) {
   $('notice-action').onclick = onAction || null;
 }
 
-const dirty = () => editor.text !== state.savedText;
-const updateDirty = () => { $('dirty').hidden = !dirty(); };
+const updateDirty = () => { $('dirty').hidden = !file.dirty; };
+const file = new FileSession(editor, { onDiskText: () => runNow(), onSavedChange: updateDirty, notice, status: setStatus });
 
 // What the server runs: the editor's text (saved or not) as the file at `path`.
 function request() {
-  return { path: state.path, text: editor.text, generation: state.generation, defines: { ...params.defines } };
+  return { path: file.path, text: editor.text, generation: state.generation, defines: { ...params.defines } };
 }
 
 const exporting = { request, colorBy: () => $('color-by').value, commandBox: $('command') };
@@ -76,7 +72,7 @@ function edited() {
 
 async function runNow() {
   clearTimeout(timer);
-  if (!state.path) return;
+  if (!file.path) return;
   setStatus('running…', 'running');
   let mesh;
   try {
@@ -152,11 +148,11 @@ function overBudget(header, faces) {
     element('p', { textContent: `Generation ${header.generation} would make ${count} faces, more than the face budget of ${state.budget.toLocaleString('en-US')}. Export it instead:` }),
     exportButtons(exporting),
     element('p', { textContent: 'or make it with' }),
-    element('code', { textContent: `${header.command} -o ${state.path.replace(/^.*\//, '').replace(/\.[^.]*$/, '')}.dxf` }));
+    element('code', { textContent: `${header.command} -o ${file.path.replace(/^.*\//, '').replace(/\.[^.]*$/, '')}.dxf` }));
 }
 
 function setGeneration(g) {
-  if (state.kind === 'facade') return;
+  if (file.kind === 'facade') return;
   state.generation = g;
   $('generation').value = g;
   $('generation-value').textContent = g;
@@ -165,32 +161,15 @@ function setGeneration(g) {
 
 // --- files ---------------------------------------------------------------------------------------
 
-let watching = null;
-
 async function openFile(path, { generation, line } = {}) {
-  if (path !== state.path && dirty() && !confirm(`${state.path} has unsaved changes. Leave them?`)) return;
-  let file;
-  try {
-    file = await client.readFile(path);
-  } catch (error) {
-    setStatus(`cannot open ${path}: ${error.message}`, 'failed');
-    return;
-  }
-  state.path = file.path;
-  state.kind = file.path.endsWith('.facade') ? 'facade' : 'rules';
+  if (!(await file.open(path))) return;
   state.fitNext = true;
   // A facade names its panels' generations itself.
-  $('generation').disabled = state.kind === 'facade';
-  state.savedText = file.text;
-  state.version = state.diskVersion = file.version;
+  $('generation').disabled = file.kind === 'facade';
   params.defines = {};
-  editor.open(file.text, state.kind);
   $('title').textContent = file.path;
   document.title = `${file.path} · anygeo studio`;
-  notice('');
-  updateDirty();
   listFiles();
-  watch();
   if (line) editor.reveal(line);
   if (generation !== undefined) setGeneration(generation);
   else runNow();
@@ -198,75 +177,8 @@ async function openFile(path, { generation, line } = {}) {
 
 const openPanel = (panel) => openFile(panel.file, { generation: panel.generation });
 
-// Ctrl+S: the buffer saved against the version it was read at; when the file changed on disk since,
-// the author chooses (the server answers 409).
-async function save() {
-  if (!state.path) return;
-  const text = editor.text;
-  let version;
-  try {
-    version = await client.saveFile(state.path, text, state.version).catch((error) => {
-      if (!(error instanceof client.ConflictError)) throw error;
-      if (!confirm(`${state.path} changed on disk since it was opened here. Overwrite it with this text?`)) return null;
-      return client.saveFile(state.path, text, null);
-    });
-  } catch (error) {
-    setStatus(`saving failed: ${error.message}`, 'failed');
-    return;
-  }
-  if (version === null) {
-    notice(`${state.path} changed on disk: not saved`, 'reload from disk', reloadFromDisk);
-    return;
-  }
-  state.version = state.diskVersion = version;
-  state.savedText = text;
-  notice('');
-  updateDirty();
-  watch();
-}
-
-async function reloadFromDisk() {
-  const file = await client.readFile(state.path);
-  state.savedText = file.text;
-  state.version = state.diskVersion = file.version;
-  editor.replace(file.text);
-  notice('');
-  updateDirty();
-  runNow();
-}
-
-// Another editor's save reaches the page within the server's 100 ms poll: the buffer follows it
-// when it has no edits of its own; otherwise a notice says so and the edits stay.
-function watch() {
-  watching?.abort();
-  const controller = watching = new AbortController();
-  const path = state.path;
-  (async () => {
-    while (!controller.signal.aborted) {
-      try {
-        const file = await client.watchFile(path, state.diskVersion, controller.signal);
-        if (!file || controller.signal.aborted) continue;
-        state.diskVersion = file.version;
-        if (file.version === state.version) continue;
-        if (!dirty()) {
-          state.savedText = file.text;
-          state.version = file.version;
-          editor.replace(file.text);
-          updateDirty();
-          runNow();
-        } else {
-          notice(`${path} changed on disk; your unsaved edits are kept (saving will ask)`, 'reload from disk', reloadFromDisk);
-        }
-      } catch (error) {
-        if (controller.signal.aborted) return;
-        await new Promise((resolve) => setTimeout(resolve, 1000));
-      }
-    }
-  })();
-}
-
 function listFiles() {
-  showFiles($('files'), state.files, state.path, { thumbnails: $('thumbnails').checked, onOpen: (path) => openFile(path) });
+  showFiles($('files'), state.files, file.path, { thumbnails: $('thumbnails').checked, onOpen: (path) => openFile(path) });
 }
 
 // --- the view's controls -------------------------------------------------------------------------
@@ -342,17 +254,17 @@ $('budget').addEventListener('change', () => {
     runNow();
   }
 });
-$('save').addEventListener('click', save);
+$('save').addEventListener('click', () => file.save());
 $('thumbnails').addEventListener('change', listFiles);
 $('write-back').addEventListener('click', () => editor.change(params.writeBack(editor)));
 $('reset-params').addEventListener('click', () => params.reset());
 window.addEventListener('keydown', (event) => {
   if ((event.ctrlKey || event.metaKey) && event.key === 's') {
     event.preventDefault();
-    save();
+    file.save();
   }
 });
-window.addEventListener('beforeunload', (event) => { if (dirty()) event.preventDefault(); });
+window.addEventListener('beforeunload', (event) => { if (file.dirty) event.preventDefault(); });
 $('exports').replaceChildren(exportButtons(exporting));
 
 async function start() {
