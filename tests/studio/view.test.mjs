@@ -26,6 +26,19 @@ test('pressing 5 with the view focused shows generation 5: 5,752 faces', async (
   assert.match(numbers, /allNodes\s*13,649/);
 });
 
+test('a newer generation cancels the run in progress: the page drops the stale answer and shows the newer', async () => {
+  const dropped = [];
+  const listen = (request) => { if (request.url().endsWith('/api/run')) dropped.push(request.failure()?.errorText); };
+  page.on('requestfailed', listen);
+  await page.focus('#view canvas');
+  await page.keyboard.press('8');  // 1,101,704 faces: still running when the next key comes
+  await page.keyboard.press('3');
+  await waitForFaces(page, '172');
+  page.off('requestfailed', listen);
+  assert.deepEqual(dropped, ['net::ERR_ABORTED']);
+  assert.equal(await page.inputValue('#generation'), '3');
+});
+
 test('a parameter slider runs the generation with its value as a define and changes the geometry', async () => {
   await page.focus('#view canvas');
   await page.keyboard.press('3');

@@ -5,6 +5,16 @@ import { element } from './dom.js';
 
 const START_FACE = 4294967295;
 
+// A float32 in the fewest digits that read back as the same float, as the CLI writes numbers.
+function float32(v) {
+  if (!Number.isFinite(v)) return String(v);
+  for (let digits = 1; digits < 9; ++digits) {
+    const text = Number(v.toPrecision(digits));
+    if (Math.fround(text) === v) return String(text);
+  }
+  return String(Number(v.toPrecision(9)));
+}
+
 export function describeFace(mesh, f) {
   const { arrays, header } = mesh;
   const rule = arrays.face_rule[f];
@@ -13,8 +23,8 @@ export function describeFace(mesh, f) {
     ['rule', rule === START_FACE ? 'start shape' : header.rule_names[rule]],
     ['generation', String(arrays.face_generation[f])],
     ['root start face', String(arrays.face_root[f])],
-    ['area', String(arrays.face_area[f])],
-    ['jaggedness', String(arrays.face_jaggedness[f])],
+    ['area', float32(arrays.face_area[f])],
+    ['jaggedness', float32(arrays.face_jaggedness[f])],
   ];
   const panel = arrays.face_panel ? header.panels?.[arrays.face_panel[f]] : null;
   if (panel) facts.push(['panel', `${panel.index}: ${panel.file}, generation ${panel.generation}`]);
