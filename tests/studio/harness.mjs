@@ -82,7 +82,9 @@ export async function waitForFaces(page, faces) {
 
 // The view's canvas read back: how many distinct colours, and a checksum of its pixels.
 export async function viewColours(page) {
-  return page.evaluate(() => {
+  return page.evaluate(async () => {
+    // The view draws on the next animation frame after a change: let two pass.
+    for (let i = 0; i < 2; ++i) await new Promise(requestAnimationFrame);
     const canvas = document.querySelector('#view canvas');
     const copy = Object.assign(document.createElement('canvas'), { width: canvas.width, height: canvas.height });
     const context = copy.getContext('2d');

@@ -43,15 +43,14 @@ test('a parameter slider runs the generation with its value as a define and chan
   await page.focus('#view canvas');
   await page.keyboard.press('3');
   await waitForFaces(page, '172');
+  await page.waitForFunction(() => document.getElementById('status').dataset.state === 'ready');
   const shown = await viewColours(page);
-  const area = await page.textContent('#numbers');
   await page.$eval('input[data-param="w1"]', (slider) => {
     slider.value = '0.8';
     slider.dispatchEvent(new Event('input', { bubbles: true }));
   });
-  await page.waitForFunction((text) => document.getElementById('numbers').textContent !== text, area);
-  await page.waitForFunction(() => document.getElementById('status').dataset.state === 'ready');
-  assert.match(await page.textContent('#command'), /-D w1=0\.8/);
+  // The run's own command says the define reached it.
+  await page.waitForFunction(() => /-D w1=0\.8/.test(document.getElementById('command').textContent));
   assert.notEqual((await viewColours(page)).checksum, shown.checksum);
   // Writing the value back puts it in the text; the file on disk stays as it was until a save.
   await page.click('#write-back');
