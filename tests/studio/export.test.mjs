@@ -36,3 +36,26 @@ test('every format downloads from its button, with the command that makes it', a
     assert.match(await page.textContent('#command'), new RegExp(`^anygeo-run .*\\.${format}`));
   }
 });
+
+test('above the face budget nothing is drawn: the page says how many faces, and offers the exports and the command', async () => {
+  await page.fill('#budget', '10000');
+  await page.press('#budget', 'Enter');
+  await page.focus('#view canvas');
+  await page.keyboard.press('6');
+  await page.waitForSelector('#overlay:not([hidden])');
+  assert.match(await page.textContent('#overlay'), /Generation 6 would make 33,560 faces, more than the face budget of 10,000/);
+  assert.match(await page.textContent('#numbers'), /faces \(predicted\)\s*33,560/);
+  const [download] = await Promise.all([page.waitForEvent('download'), page.click('#overlay button[data-format="dxf"]')]);
+  assert.match(download.suggestedFilename(), /\.dxf$/);
+  // Past the studio's own budget (2,000,000 here), the command alone.
+  await page.focus('#view canvas');
+  await page.keyboard.press('9');
+  await page.waitForFunction(() => /6,298,648 faces/.test(document.getElementById('overlay').textContent));
+  assert.equal(await page.$('#overlay button'), null);
+  assert.match(await page.textContent('#overlay code'), /^anygeo-run .*q12_t9_p2_o10\.rules -g 9 -o q12_t9_p2_o10\.dxf$/);
+  await page.fill('#budget', '2000000');
+  await page.press('#budget', 'Enter');
+  await page.focus('#view canvas');
+  await page.keyboard.press('5');
+  await page.waitForSelector('#overlay', { state: 'hidden' });
+});

@@ -22,7 +22,8 @@ const $ = (id) => document.getElementById(id);
 const state = {
   files: [],
   generation: 4,
-  budget: 2000000,
+  budget: 2000000,       // the faces a run may make to be drawn: the page's field
+  serverBudget: 2000000, // the studio's --face-budget, which caps runs and exports
   shown: null,        // the last good mesh, on screen
   colors: null,       // its corners' colours
   fitNext: true,      // the next mesh is of a file just opened: fit the view to it
@@ -138,17 +139,19 @@ function show(mesh) {
   setStatus(`generation ${header.generation}: ${header.faces.toLocaleString('en-US')} faces in ${mesh.milliseconds.toFixed(0)} ms`, 'ready');
 }
 
-// Above the face budget nothing is drawn: the count, the exports, and the command that makes the
-// file without the page.
+// Above the face budget nothing is drawn: the count, the exports (as far as the studio's own budget
+// lets it make files), and the command that makes the file without the page.
 function overBudget(header, faces) {
-  const overlay = $('overlay');
-  const count = /^\d+$/.test(faces) ? BigInt(faces).toLocaleString('en-US') : faces;
-  overlay.hidden = false;
-  overlay.replaceChildren(
-    element('p', { textContent: `Generation ${header.generation} would make ${count} faces, more than the face budget of ${state.budget.toLocaleString('en-US')}. Export it instead:` }),
-    exportButtons(exporting),
-    element('p', { textContent: 'or make it with' }),
-    element('code', { textContent: `${header.command} -o ${file.path.replace(/^.*\//, '').replace(/\.[^.]*$/, '')}.dxf` }));
+  const known = /^\d+$/.test(faces);
+  const count = known ? BigInt(faces).toLocaleString('en-US') : faces;
+  const exportable = known && BigInt(faces) <= BigInt(state.serverBudget);
+  const command = `${header.command} -o ${file.path.replace(/^.*\//, '').replace(/\.[^.]*$/, '')}.dxf`;
+  $('overlay').hidden = false;
+  $('overlay').replaceChildren(
+    element('p', { textContent: `Generation ${header.generation} would make ${count} faces, more than the face budget of ${state.budget.toLocaleString('en-US')}.` }),
+    ...(exportable ? [element('p', { textContent: 'Export it instead:' }), exportButtons(exporting), element('p', { textContent: 'or make it with' })]
+      : [element('p', { textContent: `The studio makes files of up to ${state.serverBudget.toLocaleString('en-US')} faces (--face-budget); make this one with` })]),
+    element('code', { textContent: command }));
 }
 
 function setGeneration(g) {
@@ -276,7 +279,7 @@ async function start() {
     return;
   }
   state.files = workspace.files || [];
-  state.budget = workspace.face_budget || state.budget;
+  state.budget = state.serverBudget = workspace.face_budget || state.budget;
   // The server's budget caps what a page asks for; the page may only ask for less.
   $('budget').value = $('budget').max = state.budget;
   $('files-pane').hidden = !!workspace.open;
