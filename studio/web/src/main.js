@@ -91,7 +91,11 @@ function showDiagnostics(report) {
   const all = report?.diagnostics || [];
   const own = [], imported = [], onImportLines = [];
   for (const d of all) {
-    if (!d.imported_from?.length) { own.push(d); continue; }
+    if (!d.imported_from?.length) {
+      // A note (where a name was first declared, say) is marked where it points, as the CLI prints it.
+      own.push(d, ...(d.notes || []).filter((note) => note.file === d.file && note.line > 0));
+      continue;
+    }
     imported.push(d);
     const here = d.imported_from[d.imported_from.length - 1];
     onImportLines.push({ line: here.line, column: here.column, end_column: here.end_column || here.column,
