@@ -26,6 +26,21 @@ test('pressing 5 with the view focused shows generation 5: 5,752 faces', async (
   assert.match(numbers, /allNodes\s*13,649/);
 });
 
+test("generation 7's 190,696 faces are drawn and picked", async (t) => {
+  await page.focus('#view canvas');
+  const started = Date.now();
+  await page.keyboard.press('7');
+  await waitForFaces(page, '190,696');
+  const { distinct } = await viewColours(page);
+  t.diagnostic(`generation 7 shown ${Date.now() - started} ms after the key (${await page.textContent('#status')})`);
+  assert.ok(distinct >= 8);
+  // One hover: the software GL of a headless test draws this many faces in about a second a frame.
+  const box = await page.$eval('#view canvas', (c) => { const r = c.getBoundingClientRect(); return { x: r.x + r.width / 2, y: r.y + r.height / 2 }; });
+  await page.mouse.move(box.x + 7, box.y + 3);
+  await page.waitForFunction(() => /generation7/.test(document.getElementById('inspector').textContent));
+  assert.match(await page.textContent('#inspector'), /generation7/);
+});
+
 test('a newer generation cancels the run in progress: the page drops the stale answer and shows the newer', async () => {
   const dropped = [];
   const listen = (request) => { if (request.url().endsWith('/api/run')) dropped.push(request.failure()?.errorText); };
