@@ -3,15 +3,53 @@
 import { sheetUrl } from './client.js';
 import { element } from './dom.js';
 
-export function showFiles(container, files, current, { thumbnails, onOpen }) {
+// Sheets are made by the server in the slots that live runs use too (two): they load one at a time,
+// those in view first, so that the edited file's runs always find a slot free.
+const waiting = [];
+let loading = false;
+const visible = new IntersectionObserver((entries) => {
+  for (const { target, isIntersecting } of entries) {
+    if (!isIntersecting) continue;
+    visible.unobserve(target);
+    waiting.push(target);
+  }
+  loadNext();
+});
+
+function loadNext() {
+  if (loading || !waiting.length) return;
+  const img = waiting.shift();
+  if (!img.isConnected) return loadNext();
+  loading = true;
+  img.onload = img.onerror = () => {
+    loading = false;
+    loadNext();
+  };
+  img.src = img.dataset.src;
+}
+
+function thumbnail(path) {
+  const img = element('img', { alt: '' });
+  img.dataset.src = sheetUrl(path);
+  visible.observe(img);
+  return img;
+}
+
+// The list is made once (its sheets load once); markCurrent follows the file opened.
+export function showFiles(container, files, { thumbnails, onOpen }) {
+  for (const img of container.querySelectorAll('img')) visible.unobserve(img);
   container.replaceChildren(...files.map((file) => {
-    const button = element('button', { className: `file${file.path === current ? ' current' : ''}`, title: file.path },
-      ...(thumbnails && file.kind !== 'facade' ? [element('img', { src: sheetUrl(file.path), loading: 'lazy', alt: '' })] : []),
+    const button = element('button', { className: 'file', title: file.path },
+      ...(thumbnails && file.kind !== 'facade' ? [thumbnail(file.path)] : []),
       element('span', { textContent: file.path }));
     button.dataset.path = file.path;
     button.addEventListener('click', () => onOpen(file.path));
     return button;
   }));
+}
+
+export function markCurrent(container, path) {
+  for (const button of container.querySelectorAll('button.file')) button.classList.toggle('current', button.dataset.path === path);
 }
 
 // A facade's panels ({index, file, generation, bounds}), one line per subdivision and generation

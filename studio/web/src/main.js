@@ -12,7 +12,7 @@ import { showNumbers, showOverBudget } from './numbers.js';
 import { showFace } from './inspector.js';
 import { exportButtons, exportAndDownload } from './exports.js';
 import { element } from './dom.js';
-import { showFiles, showPanels } from './files.js';
+import { showFiles, markCurrent, showPanels } from './files.js';
 import { showProblems } from './problems.js';
 import { showLegend } from './legend.js';
 
@@ -176,7 +176,7 @@ async function openFile(path, { generation, line } = {}) {
   params.defines = {};
   $('title').textContent = file.path;
   document.title = `${file.path} · anygeo studio`;
-  listFiles();
+  markCurrent($('files'), file.path);
   if (line) editor.reveal(line);
   if (generation !== undefined) setGeneration(generation);
   else runNow();
@@ -185,7 +185,8 @@ async function openFile(path, { generation, line } = {}) {
 const openPanel = (panel) => openFile(panel.file, { generation: panel.generation });
 
 function listFiles() {
-  showFiles($('files'), state.files, file.path, { thumbnails: $('thumbnails').checked, onOpen: (path) => openFile(path) });
+  showFiles($('files'), state.files, { thumbnails: $('thumbnails').checked, onOpen: (path) => openFile(path) });
+  markCurrent($('files'), file.path);
 }
 
 // --- the view's controls -------------------------------------------------------------------------
