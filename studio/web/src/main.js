@@ -4,6 +4,7 @@
 import './style.css';
 import * as client from './client.js';
 import { Editor } from './editor.js';
+import { FileSession } from './file_session.js';
 import { View3D } from './view3d.js';
 import { COLOR_MODES, cornerColors } from './colors.js';
 import { Params } from './params.js';
@@ -11,7 +12,7 @@ import { showNumbers, showOverBudget } from './numbers.js';
 import { showFace } from './inspector.js';
 import { exportButtons, exportAndDownload } from './exports.js';
 import { element } from './dom.js';
-import { showFiles, showPanels } from './files.js';
+import { showFiles, markCurrent, showPanels } from './files.js';
 import { showProblems } from './problems.js';
 import { showLegend } from './legend.js';
 
@@ -20,13 +21,9 @@ const $ = (id) => document.getElementById(id);
 
 const state = {
   files: [],
-  path: null,
-  kind: 'rules',
-  savedText: '',
-  version: null,      // the version the buffer was read or saved at: a save against it detects conflicts
-  diskVersion: null,  // the newest version seen on disk: what the watch waits to change
   generation: 4,
-  budget: 2000000,
+  budget: 2000000,       // the faces a run may make to be drawn: the page's field
+  serverBudget: 2000000, // the studio's --face-budget, which caps runs and exports
   shown: null,        // the last good mesh, on screen
   colors: null,       // its corners' colours
   fitNext: true,      // the next mesh is of a file just opened: fit the view to it
@@ -51,12 +48,12 @@ function notice(text, action, onAction) {
   $('notice-action').onclick = onAction || null;
 }
 
-const dirty = () => editor.text !== state.savedText;
-const updateDirty = () => { $('dirty').hidden = !dirty(); };
+const updateDirty = () => { $('dirty').hidden = !file.dirty; };
+const file = new FileSession(editor, { onDiskText: () => runNow(), onSavedChange: updateDirty, notice, status: setStatus });
 
 // What the server runs: the editor's text (saved or not) as the file at `path`.
 function request() {
-  return { path: state.path, text: editor.text, generation: state.generation, defines: { ...params.defines } };
+  return { path: file.path, text: editor.text, generation: state.generation, defines: { ...params.defines } };
 }
 
 const exporting = { request, colorBy: () => $('color-by').value, commandBox: $('command') };
@@ -76,7 +73,7 @@ function edited() {
 
 async function runNow() {
   clearTimeout(timer);
-  if (!state.path) return;
+  if (!file.path) return;
   setStatus('running…', 'running');
   let mesh;
   try {
@@ -94,7 +91,11 @@ function showDiagnostics(report) {
   const all = report?.diagnostics || [];
   const own = [], imported = [], onImportLines = [];
   for (const d of all) {
-    if (!d.imported_from?.length) { own.push(d); continue; }
+    if (!d.imported_from?.length) {
+      // A note (where a name was first declared, say) is marked where it points, as the CLI prints it.
+      own.push(d, ...(d.notes || []).filter((note) => note.file === d.file && note.line > 0));
+      continue;
+    }
     imported.push(d);
     const here = d.imported_from[d.imported_from.length - 1];
     onImportLines.push({ line: here.line, column: here.column, end_column: here.end_column || here.column,
@@ -142,21 +143,23 @@ function show(mesh) {
   setStatus(`generation ${header.generation}: ${header.faces.toLocaleString('en-US')} faces in ${mesh.milliseconds.toFixed(0)} ms`, 'ready');
 }
 
-// Above the face budget nothing is drawn: the count, the exports, and the command that makes the
-// file without the page.
+// Above the face budget nothing is drawn: the count, the exports (as far as the studio's own budget
+// lets it make files), and the command that makes the file without the page.
 function overBudget(header, faces) {
-  const overlay = $('overlay');
-  const count = /^\d+$/.test(faces) ? BigInt(faces).toLocaleString('en-US') : faces;
-  overlay.hidden = false;
-  overlay.replaceChildren(
-    element('p', { textContent: `Generation ${header.generation} would make ${count} faces, more than the face budget of ${state.budget.toLocaleString('en-US')}. Export it instead:` }),
-    exportButtons(exporting),
-    element('p', { textContent: 'or make it with' }),
-    element('code', { textContent: `${header.command} -o ${state.path.replace(/^.*\//, '').replace(/\.[^.]*$/, '')}.dxf` }));
+  const known = /^\d+$/.test(faces);
+  const count = known ? BigInt(faces).toLocaleString('en-US') : faces;
+  const exportable = known && BigInt(faces) <= BigInt(state.serverBudget);
+  const command = `${header.command} -o ${file.path.replace(/^.*\//, '').replace(/\.[^.]*$/, '')}.dxf`;
+  $('overlay').hidden = false;
+  $('overlay').replaceChildren(
+    element('p', { textContent: `Generation ${header.generation} would make ${count} faces, more than the face budget of ${state.budget.toLocaleString('en-US')}.` }),
+    ...(exportable ? [element('p', { textContent: 'Export it instead:' }), exportButtons(exporting), element('p', { textContent: 'or make it with' })]
+      : [element('p', { textContent: `The studio makes files of up to ${state.serverBudget.toLocaleString('en-US')} faces (--face-budget); make this one with` })]),
+    element('code', { textContent: command }));
 }
 
 function setGeneration(g) {
-  if (state.kind === 'facade') return;
+  if (file.kind === 'facade') return;
   state.generation = g;
   $('generation').value = g;
   $('generation-value').textContent = g;
@@ -165,32 +168,15 @@ function setGeneration(g) {
 
 // --- files ---------------------------------------------------------------------------------------
 
-let watching = null;
-
 async function openFile(path, { generation, line } = {}) {
-  if (path !== state.path && dirty() && !confirm(`${state.path} has unsaved changes. Leave them?`)) return;
-  let file;
-  try {
-    file = await client.readFile(path);
-  } catch (error) {
-    setStatus(`cannot open ${path}: ${error.message}`, 'failed');
-    return;
-  }
-  state.path = file.path;
-  state.kind = file.path.endsWith('.facade') ? 'facade' : 'rules';
+  if (!(await file.open(path))) return;
   state.fitNext = true;
   // A facade names its panels' generations itself.
-  $('generation').disabled = state.kind === 'facade';
-  state.savedText = file.text;
-  state.version = state.diskVersion = file.version;
+  $('generation').disabled = file.kind === 'facade';
   params.defines = {};
-  editor.open(file.text, state.kind);
   $('title').textContent = file.path;
   document.title = `${file.path} · anygeo studio`;
-  notice('');
-  updateDirty();
-  listFiles();
-  watch();
+  markCurrent($('files'), file.path);
   if (line) editor.reveal(line);
   if (generation !== undefined) setGeneration(generation);
   else runNow();
@@ -198,75 +184,9 @@ async function openFile(path, { generation, line } = {}) {
 
 const openPanel = (panel) => openFile(panel.file, { generation: panel.generation });
 
-// Ctrl+S: the buffer saved against the version it was read at; when the file changed on disk since,
-// the author chooses (the server answers 409).
-async function save() {
-  if (!state.path) return;
-  const text = editor.text;
-  let version;
-  try {
-    version = await client.saveFile(state.path, text, state.version).catch((error) => {
-      if (!(error instanceof client.ConflictError)) throw error;
-      if (!confirm(`${state.path} changed on disk since it was opened here. Overwrite it with this text?`)) return null;
-      return client.saveFile(state.path, text, null);
-    });
-  } catch (error) {
-    setStatus(`saving failed: ${error.message}`, 'failed');
-    return;
-  }
-  if (version === null) {
-    notice(`${state.path} changed on disk: not saved`, 'reload from disk', reloadFromDisk);
-    return;
-  }
-  state.version = state.diskVersion = version;
-  state.savedText = text;
-  notice('');
-  updateDirty();
-  watch();
-}
-
-async function reloadFromDisk() {
-  const file = await client.readFile(state.path);
-  state.savedText = file.text;
-  state.version = state.diskVersion = file.version;
-  editor.replace(file.text);
-  notice('');
-  updateDirty();
-  runNow();
-}
-
-// Another editor's save reaches the page within the server's 100 ms poll: the buffer follows it
-// when it has no edits of its own; otherwise a notice says so and the edits stay.
-function watch() {
-  watching?.abort();
-  const controller = watching = new AbortController();
-  const path = state.path;
-  (async () => {
-    while (!controller.signal.aborted) {
-      try {
-        const file = await client.watchFile(path, state.diskVersion, controller.signal);
-        if (!file || controller.signal.aborted) continue;
-        state.diskVersion = file.version;
-        if (file.version === state.version) continue;
-        if (!dirty()) {
-          state.savedText = file.text;
-          state.version = file.version;
-          editor.replace(file.text);
-          updateDirty();
-          runNow();
-        } else {
-          notice(`${path} changed on disk; your unsaved edits are kept (saving will ask)`, 'reload from disk', reloadFromDisk);
-        }
-      } catch (error) {
-        if (controller.signal.aborted) return;
-        await new Promise((resolve) => setTimeout(resolve, 1000));
-      }
-    }
-  })();
-}
-
 function listFiles() {
-  showFiles($('files'), state.files, state.path, { thumbnails: $('thumbnails').checked, onOpen: (path) => openFile(path) });
+  showFiles($('files'), state.files, { thumbnails: $('thumbnails').checked, onOpen: (path) => openFile(path) });
+  markCurrent($('files'), file.path);
 }
 
 // --- the view's controls -------------------------------------------------------------------------
@@ -342,17 +262,17 @@ $('budget').addEventListener('change', () => {
     runNow();
   }
 });
-$('save').addEventListener('click', save);
+$('save').addEventListener('click', () => file.save());
 $('thumbnails').addEventListener('change', listFiles);
 $('write-back').addEventListener('click', () => editor.change(params.writeBack(editor)));
 $('reset-params').addEventListener('click', () => params.reset());
 window.addEventListener('keydown', (event) => {
   if ((event.ctrlKey || event.metaKey) && event.key === 's') {
     event.preventDefault();
-    save();
+    file.save();
   }
 });
-window.addEventListener('beforeunload', (event) => { if (dirty()) event.preventDefault(); });
+window.addEventListener('beforeunload', (event) => { if (file.dirty) event.preventDefault(); });
 $('exports').replaceChildren(exportButtons(exporting));
 
 async function start() {
@@ -364,7 +284,7 @@ async function start() {
     return;
   }
   state.files = workspace.files || [];
-  state.budget = workspace.face_budget || state.budget;
+  state.budget = state.serverBudget = workspace.face_budget || state.budget;
   // The server's budget caps what a page asks for; the page may only ask for less.
   $('budget').value = $('budget').max = state.budget;
   $('files-pane').hidden = !!workspace.open;
