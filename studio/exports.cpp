@@ -25,29 +25,6 @@ const char* content_type(Format format) {
   }
 }
 
-// A file of this process's own in the temporary folder, removed when it goes out of scope.
-class Scratch {
- public:
-  explicit Scratch(const std::string& extension) {
-    static std::atomic<unsigned> next{0};
-    path_ = (fs::temp_directory_path() / fmt::format("anygeo-studio-{}-{}.{}", ::getpid(), next++, extension)).string();
-  }
-  ~Scratch() {
-    std::error_code ignored;
-    fs::remove(path_, ignored);
-  }
-  const std::string& path() const { return path_; }
-  std::string bytes() const {
-    std::ifstream in(path_, std::ios::binary);
-    std::ostringstream out;
-    out << in.rdbuf();
-    return std::move(out).str();
-  }
-
- private:
-  std::string path_;
-};
-
 // What anygeo-run's writer settings are without options, for the file at `path`.
 WriterSettings writer_settings(const std::string& path, int generation, std::string title, const std::string& color_by) {
   WriterSettings w;
@@ -65,7 +42,26 @@ const T& compiled_or_refused(const Compilation<T>& compiled, const RunRequest& r
 
 }  // namespace
 
-ExportedFile export_file(const RunRequest& request, const Workspace& workspace, std::uint64_t face_budget) {
+ScratchFile::ScratchFile(const std::string& extension) {
+  static std::atomic<unsigned> next{0};
+  path_ = (fs::temp_directory_path() / fmt::format("anygeo-studio-{}-{}.{}", ::getpid(), next++, extension)).string();
+}
+
+ScratchFile::~ScratchFile() {
+  std::error_code ignored;
+  fs::remove(path_, ignored);
+}
+
+std::uint64_t ScratchFile::size() const { return fs::file_size(path_); }
+
+std::string ScratchFile::bytes() const {
+  std::ifstream in(path_, std::ios::binary);
+  std::ostringstream out;
+  out << in.rdbuf();
+  return std::move(out).str();
+}
+
+ExportedFile export_file(const RunRequest& request, const Workspace& workspace, std::uint64_t face_limit) {
   Format format = Format::none;
   try {
     format = format_of("export." + request.format);
@@ -82,7 +78,7 @@ ExportedFile export_file(const RunRequest& request, const Workspace& workspace, 
   const bool facade = is_facade_file(request.path);
   RunSettings settings;
   settings.generations = request.generation;
-  settings.max_faces = face_budget;
+  settings.max_faces = face_limit;
   settings.statistics = false;
   // Named for the header and the command line alike: plain characters only.
   std::string stem = fs::path(request.path).stem().string();
@@ -95,7 +91,8 @@ ExportedFile export_file(const RunRequest& request, const Workspace& workspace, 
   if (request.color_by) options += " --color-by " + *request.color_by;
   out.command = equivalent_command(request, options);
   out.content_type = content_type(format);
-  Scratch file(request.format);
+  auto scratch = std::make_shared<ScratchFile>(request.format);
+  const ScratchFile& file = *scratch;
   if (facade) {
     const Compilation<Facade> compiled = compile_facade(request, workspace);
     const Facade& f = compiled_or_refused(compiled, request);
@@ -119,7 +116,7 @@ ExportedFile export_file(const RunRequest& request, const Workspace& workspace, 
     run(program, settings, &writer.sink());
     writer.commit();
   }
-  out.bytes = file.bytes();
+  out.file = std::move(scratch);
   return out;
 }
 
@@ -132,7 +129,7 @@ std::string contact_sheet(const std::string& path, const Workspace& workspace, i
   const Program& program = compiled_or_refused(compiled, request);
   RunSettings settings;
   settings.max_faces = face_budget;
-  Scratch file("png");
+  ScratchFile file("png");
   write_contact_sheet(program, settings, first, last, file.path(),
                       writer_settings(path, last, fmt::format("{}: generations {} to {}", path, first, last), "size"));
   return file.bytes();

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <string>
 
 #include "studio/run_request.hpp"
@@ -10,16 +11,33 @@
 
 namespace anygeo::studio {
 
+// A file of this process's own in the temporary folder, removed when its last owner lets go: an
+// export is sent from it as the client reads, not held in memory.
+class ScratchFile {
+ public:
+  explicit ScratchFile(const std::string& extension);
+  ~ScratchFile();
+  ScratchFile(const ScratchFile&) = delete;
+  ScratchFile& operator=(const ScratchFile&) = delete;
+  const std::string& path() const { return path_; }
+  std::uint64_t size() const;
+  std::string bytes() const;
+
+ private:
+  std::string path_;
+};
+
 struct ExportedFile {
-  std::string bytes;
+  std::shared_ptr<const ScratchFile> file;
   std::string filename;      // "q12_t9_p2_o10.g5.dxf"
   std::string content_type;
   std::string command;       // "anygeo-run q12_t9_p2_o10.rules -g 5 -o q12_t9_p2_o10.g5.dxf"
 };
 
 // Throws Refusal (400) for a format it does not know or text that does not compile (the message
-// is the diagnostics as printed), FaceLimitError past `face_budget`.
-ExportedFile export_file(const RunRequest& request, const Workspace& workspace, std::uint64_t face_budget);
+// is the diagnostics as printed), FaceLimitError past `face_limit` (the server's export limit, not
+// its live face budget: a generation too large to draw can still be exported).
+ExportedFile export_file(const RunRequest& request, const Workspace& workspace, std::uint64_t face_limit);
 
 // A PNG contact sheet of generations first..last of the file at `path` as it is on disk.
 std::string contact_sheet(const std::string& path, const Workspace& workspace, int first, int last,

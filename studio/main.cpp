@@ -37,6 +37,8 @@ int main(int argc, char** argv) {
   app.add_option("--host", options.host, "the address to listen on (this machine only, unless you say otherwise)");
   app.add_flag("--open", open, "open the page in the browser (xdg-open)");
   app.add_option("--face-budget", options.face_budget, "refuse live runs of more faces than this, before any work");
+  app.add_option("--export-limit", options.export_limit,
+                 "refuse exports of more faces than this, before any work (anygeo-run's --max-faces default)");
   CLI11_PARSE(app, argc, argv);
   try {
     anygeo::studio::StudioServer server(path, options);

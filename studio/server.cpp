@@ -3,8 +3,11 @@
 #include <fmt/format.h>
 #include <httplib.h>
 
+#include <algorithm>
 #include <chrono>
+#include <fstream>
 #include <thread>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -128,7 +131,7 @@ void StudioServer::route() {
       json_answer(res, {{"root", workspace_.root().filename().string()},
                         {"open", opened ? nlohmann::json(*opened) : nlohmann::json(nullptr)},
                         {"files", files},
-                        {"face_budget", options_.face_budget}});
+                        {"face_budget", options_.face_budget}, {"export_limit", options_.export_limit}});
     });
   });
 
@@ -190,10 +193,24 @@ void StudioServer::route() {
   http_->Post("/api/export", [this](const httplib::Request& req, httplib::Response& res) {
     answering(res, [&] {
       const RunRequest request = parse_run_request(req.body, workspace_);
-      const ExportedFile file = runs_.in_slot([&] { return export_file(request, workspace_, options_.face_budget); });
+      const ExportedFile file = runs_.in_slot([&] { return export_file(request, workspace_, options_.export_limit); });
       res.set_header("Content-Disposition", fmt::format("attachment; filename=\"{}\"", file.filename));
       res.set_header("X-Anygeo-Command", file.command);
-      res.set_content(file.bytes, file.content_type);
+      // Sent from its file as the client reads (an export may be a gigabyte), which lives until then.
+      struct Sending {
+        std::shared_ptr<const ScratchFile> file;
+        std::ifstream in;
+        std::vector<char> buffer = std::vector<char>(std::size_t(1) << 20);
+      };
+      auto sending = std::make_shared<Sending>(Sending{file.file, std::ifstream(file.file->path(), std::ios::binary)});
+      res.set_content_provider(file.file->size(), file.content_type,
+                               [sending](std::size_t offset, std::size_t length, httplib::DataSink& sink) {
+                                 std::vector<char>& buffer = sending->buffer;
+                                 sending->in.seekg(static_cast<std::streamoff>(offset));
+                                 sending->in.read(buffer.data(), static_cast<std::streamsize>(std::min(length, buffer.size())));
+                                 const auto got = static_cast<std::size_t>(sending->in.gcount());
+                                 return got > 0 && sink.write(buffer.data(), got);
+                               });
     });
   });
 

@@ -73,9 +73,10 @@ class Studio : public ::testing::Test {
     }
     fs::remove_all(dir_);
   }
-  void start(std::uint64_t face_budget = 2'000'000) {
+  void start(std::uint64_t face_budget = 2'000'000, std::uint64_t export_limit = 10'000'000) {
     studio::ServerOptions options;
     options.face_budget = face_budget;
+    options.export_limit = export_limit;
     server_ = std::make_unique<studio::StudioServer>(dir_, options);
     port_ = server_->bind();
     thread_ = std::thread([this] { server_->listen(); });
@@ -342,6 +343,27 @@ TEST_F(Studio, AnExportIsTheFileItsCommandWrites) {
             0)
       << out;
   EXPECT_GT(std::stoi(out), 0) << out;
+}
+
+// A generation too large to draw can still be exported, up to the export limit; it is sent from
+// its file, so its bytes are whole however large it is.
+TEST_F(Studio, AnExportPastTheFaceBudgetIsMadeUpToTheExportLimit) {
+  start(1'000, 40'000);
+  json body = run_body(kSub43, rules_text(kSub43), 6);  // 33,560 faces
+  const auto refused = client().Post("/api/run", body.dump(), "application/json");
+  ASSERT_EQ(refused->status, 200);
+  EXPECT_TRUE(Mesh(refused->body).header["over_budget"]);
+  body["format"] = "ply";
+  const auto res = client().Post("/api/export", body.dump(), "application/json");
+  ASSERT_EQ(res->status, 200) << res->body;
+  int status = 0;
+  cli(res->get_header_value("X-Anygeo-Command").substr(std::strlen("anygeo-run ")), status);
+  ASSERT_EQ(status, 0);
+  EXPECT_EQ(res->body, test::read_text((dir_ / "q12_t9_p2_o10.g6.ply").string()));
+  body["generation"] = 7;  // 190,696 faces
+  const auto past = client().Post("/api/export", body.dump(), "application/json");
+  EXPECT_EQ(past->status, 400) << past->body;
+  EXPECT_NE(past->body.find("190,696"), std::string::npos) << past->body;
 }
 
 TEST_F(Studio, AFacadeRunAnswersItsPanelsAndEachFacesPanel) {

@@ -6,7 +6,9 @@ import fs from 'node:fs';
 import path from 'node:path';
 import { studioSession, waitForFaces, python } from './harness.mjs';
 
-const session = studioSession();
+// Live runs up to 200,000 faces, exports up to 2,000,000: generation 8 (1,101,704) is exported, not
+// drawn; generation 9 (6,298,648) is neither.
+const session = studioSession({ studioArgs: ['--face-budget', '200000', '--export-limit', '2000000'] });
 let page, dir;
 before(async () => ({ page, dir } = await session.ready));
 
@@ -47,14 +49,19 @@ test('above the face budget nothing is drawn: the page says how many faces, and 
   assert.match(await page.textContent('#numbers'), /faces \(predicted\)\s*33,560/);
   const [download] = await Promise.all([page.waitForEvent('download'), page.click('#overlay button[data-format="dxf"]')]);
   assert.match(download.suggestedFilename(), /\.dxf$/);
-  // Past the studio's own budget (2,000,000 here), the command alone.
+  // Past the studio's face budget but within its export limit: exported, not drawn.
+  await page.fill('#budget', '200000');
+  await page.press('#budget', 'Enter');
   await page.focus('#view canvas');
+  await page.keyboard.press('8');
+  await page.waitForFunction(() => /1,101,704 faces/.test(document.getElementById('overlay').textContent));
+  assert.notEqual(await page.$('#overlay button[data-format="ply"]'), null);
+  // Past the export limit, the command alone.
   await page.keyboard.press('9');
   await page.waitForFunction(() => /6,298,648 faces/.test(document.getElementById('overlay').textContent));
   assert.equal(await page.$('#overlay button'), null);
+  assert.match(await page.textContent('#overlay'), /files of up to 2,000,000 faces \(--export-limit\)/);
   assert.match(await page.textContent('#overlay code'), /^anygeo-run .*q12_t9_p2_o10\.rules -g 9 -o q12_t9_p2_o10\.dxf$/);
-  await page.fill('#budget', '2000000');
-  await page.press('#budget', 'Enter');
   await page.focus('#view canvas');
   await page.keyboard.press('5');
   await page.waitForSelector('#overlay', { state: 'hidden' });

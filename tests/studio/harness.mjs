@@ -106,10 +106,11 @@ export function python(script, ...args) {
 }
 
 // A test file's fixture, made before its first test and removed after its last: a workspace copy
-// holding `files` as well, the studio serving `target` in it (Subdivision 43 unless said), and a
+// holding `files` as well, the studio serving `target` in it (Subdivision 43 unless said; with
+// `studioArgs`), and a
 // browser on the studio's page with the first run shown. `ready` resolves to its fields; a test
 // file's own hook awaits it (node 20 starts a file's top-level hooks without awaiting each other).
-export function studioSession({ files = [], target = SUB43, browserArgs = [], open = true } = {}) {
+export function studioSession({ files = [], target = SUB43, studioArgs = [], browserArgs = [], open = true } = {}) {
   const session = {};
   let made, failed;
   session.ready = new Promise((resolve, reject) => { made = resolve; failed = reject; });
@@ -117,7 +118,7 @@ export function studioSession({ files = [], target = SUB43, browserArgs = [], op
   before(async () => {
     try {
       session.dir = workspaceCopy(files);
-      session.studio = startStudio(path.join(session.dir, target));
+      session.studio = startStudio(path.join(session.dir, target), studioArgs);
       session.url = await session.studio.url;
       session.browser = await openBrowser(browserArgs);
       session.page = session.browser.page;

@@ -23,7 +23,8 @@ const state = {
   files: [],
   generation: 4,
   budget: 2000000,       // the faces a run may make to be drawn: the page's field
-  serverBudget: 2000000, // the studio's --face-budget, which caps runs and exports
+  serverBudget: 2000000, // the studio's --face-budget, which caps live runs
+  exportLimit: 10000000, // the studio's --export-limit, which caps the files it makes
   shown: null,        // the last good mesh, on screen
   colors: null,       // its corners' colours
   fitNext: true,      // the next mesh is of a file just opened: fit the view to it
@@ -143,18 +144,18 @@ function show(mesh) {
   setStatus(`generation ${header.generation}: ${header.faces.toLocaleString('en-US')} faces in ${mesh.milliseconds.toFixed(0)} ms`, 'ready');
 }
 
-// Above the face budget nothing is drawn: the count, the exports (as far as the studio's own budget
-// lets it make files), and the command that makes the file without the page.
+// Above the face budget nothing is drawn: the count, the exports (as far as the studio's export
+// limit lets it make files), and the command that makes the file without the page.
 function overBudget(header, faces) {
   const known = /^\d+$/.test(faces);
   const count = known ? BigInt(faces).toLocaleString('en-US') : faces;
-  const exportable = known && BigInt(faces) <= BigInt(state.serverBudget);
+  const exportable = known && BigInt(faces) <= BigInt(state.exportLimit);
   const command = `${header.command} -o ${file.path.replace(/^.*\//, '').replace(/\.[^.]*$/, '')}.dxf`;
   $('overlay').hidden = false;
   $('overlay').replaceChildren(
     element('p', { textContent: `Generation ${header.generation} would make ${count} faces, more than the face budget of ${state.budget.toLocaleString('en-US')}.` }),
     ...(exportable ? [element('p', { textContent: 'Export it instead:' }), exportButtons(exporting), element('p', { textContent: 'or make it with' })]
-      : [element('p', { textContent: `The studio makes files of up to ${state.serverBudget.toLocaleString('en-US')} faces (--face-budget); make this one with` })]),
+      : [element('p', { textContent: `The studio makes files of up to ${state.exportLimit.toLocaleString('en-US')} faces (--export-limit); make this one with` })]),
     element('code', { textContent: command }));
 }
 
@@ -285,6 +286,7 @@ async function start() {
   }
   state.files = workspace.files || [];
   state.budget = state.serverBudget = workspace.face_budget || state.budget;
+  state.exportLimit = workspace.export_limit || state.exportLimit;
   // The server's budget caps what a page asks for; the page may only ask for less.
   $('budget').value = $('budget').max = state.budget;
   $('files-pane').hidden = !!workspace.open;
