@@ -4,7 +4,8 @@
 // page cache. Writer and dd alternate; medians of the times and of the per-repetition ratio
 // (dd's time over the writer's: 1.0 is the disk's pace) are printed.
 //
-//   build/bench/bench_writers [repetitions] [case...]      cases: ply obj1 obj2 dxf glb
+//   build/bench/bench_writers [repetitions] [case...]
+//   cases: ply obj1 obj2 dxf glb, and unwelded (--weld none) ply-none1 ply-none2 obj-none1 obj-none2
 #include <fcntl.h>
 #include <fmt/format.h>
 #include <sys/resource.h>
@@ -66,6 +67,7 @@ struct Case {
   const char* extension;
   int generation;
   int threads;
+  Weld weld = Weld::unit;
 };
 
 }  // namespace
@@ -81,10 +83,12 @@ int main(int argc, char** argv) {
   }
   const Program& program = *compiled.value;
   const std::vector<Case> cases{{"ply", "ply", 10, cores}, {"obj1", "obj", 9, 1}, {"obj2", "obj", 9, cores},
-                                {"dxf", "dxf", 6, cores}, {"glb", "glb", 8, cores}};
+                                {"dxf", "dxf", 6, cores}, {"glb", "glb", 8, cores},
+                                {"ply-none1", "ply", 10, 1, Weld::none}, {"ply-none2", "ply", 10, cores, Weld::none},
+                                {"obj-none1", "obj", 9, 1, Weld::none}, {"obj-none2", "obj", 9, cores, Weld::none}};
   const std::string dir = std::filesystem::temp_directory_path().string();
   fmt::print("Writers against dd in the same run (page cache of {}), {} repetitions, medians\n", dir, repetitions);
-  fmt::print("{:>6} {:>3} {:>7} {:>8} {:>7} {:>8} {:>7} {:>7} {:>7} {:>9} {:>6}\n", "case", "g", "threads", "MB",
+  fmt::print("{:>9} {:>3} {:>7} {:>8} {:>7} {:>8} {:>7} {:>7} {:>7} {:>9} {:>6}\n", "case", "g", "threads", "MB",
              "run s", "writer s", "user s", "sys s", "dd s", "dd/writer", "GB/s");
   for (const Case& c : cases) {
     if (!wanted.empty() && std::find(wanted.begin(), wanted.end(), c.name) == wanted.end()) continue;
@@ -100,7 +104,9 @@ int main(int argc, char** argv) {
       start = std::chrono::steady_clock::now();
       const auto [user_before, system_before] = processor_seconds();
       {
-        Writer w(path, program.rule_names(), c.generation, WriterSettings{});
+        WriterSettings settings;
+        settings.weld = c.weld;
+        Writer w(path, program.rule_names(), c.generation, settings);
         run(program, rules_only(c.generation, c.threads), &w.sink());
         w.commit();
       }
@@ -115,7 +121,7 @@ int main(int argc, char** argv) {
       std::filesystem::remove(path);
       ratio.push_back(dd.back() / writer.back());
     }
-    fmt::print("{:>6} {:>3} {:>7} {:>8.0f} {:>7.3f} {:>8.3f} {:>7.3f} {:>7.3f} {:>7.3f} {:>9.2f} {:>6.2f}\n", c.name,
+    fmt::print("{:>9} {:>3} {:>7} {:>8.0f} {:>7.3f} {:>8.3f} {:>7.3f} {:>7.3f} {:>7.3f} {:>9.2f} {:>6.2f}\n", c.name,
                c.generation, c.threads, bytes / 1e6, median(generation), median(writer), median(user), median(system),
                median(dd), median(ratio), bytes / median(writer) / 1e9);
   }

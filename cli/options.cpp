@@ -85,8 +85,10 @@ std::optional<Options> parse_options(int argc, char** argv, int& exit_code) {
       ->check(CLI::Range(1, 1 << 20))
       ->capture_default_str();
   std::string weld = "unit";
-  app.add_option("--weld", weld, "unit: weld vertices within each unit of work (parallel); global: across the mesh")
-      ->check(CLI::IsMember({"unit", "global"}))
+  app.add_option("--weld", weld,
+                 "unit: weld vertices within each unit of work (parallel); global: across the mesh; none: every "
+                 "face's corners vertices of their own (the fastest)")
+      ->check(CLI::IsMember({"unit", "global", "none"}))
       ->capture_default_str();
   std::string view, size, sheet;
   app.add_option("--view", view, "PNG view angles in degrees, AZIMUTH,ELEVATION (0,0 is the front elevation)")
@@ -165,7 +167,7 @@ std::optional<Options> parse_options(int argc, char** argv, int& exit_code) {
   o.face_frames = frame.empty() ? !o.start_mesh.empty() : frame == "face";
   o.outlines = o.picture.outlines = !no_outlines;
   o.unmatched = drop ? Unmatched::drop : Unmatched::keep;
-  o.weld = weld == "global" ? Weld::global : Weld::unit;
+  o.weld = *weld_named(weld);
   return o;
 }
 

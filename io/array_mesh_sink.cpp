@@ -52,7 +52,7 @@ void ArrayMeshSink::sequence(Sink& sink) {
     throw std::logic_error("the run made more faces than were predicted");
 }
 
-// In parallel once the part's place is known (welded per unit), or serially after a global weld:
+// In parallel once the part's place is known (welded per unit, or not at all), or serially after a global weld:
 // the part's vertex numbers become the mesh's.
 void ArrayMeshSink::encode() {
   if (index_offset_ + vertices_.size() > 0xFFFFFFFFull)
@@ -76,7 +76,7 @@ void ArrayMeshSink::encode() {
     m.face_starts[face_at_ + f] = start;
     start += sizes_[f];
   }
-  if (weld() == Weld::unit) std::copy(vertices_.begin(), vertices_.end(), m.positions.begin() + index_offset_);
+  if (weld() != Weld::global) std::copy(vertices_.begin(), vertices_.end(), m.positions.begin() + index_offset_);
 }
 
 template <typename To, typename From>

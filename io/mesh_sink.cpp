@@ -9,6 +9,21 @@
 
 namespace anygeo {
 
+const char* weld_name(Weld weld) {
+  switch (weld) {
+    case Weld::unit: return "unit";
+    case Weld::global: return "global";
+    case Weld::none: return "none";
+  }
+  return "unit";
+}
+
+std::optional<Weld> weld_named(std::string_view name) {
+  for (Weld w : {Weld::unit, Weld::global, Weld::none})
+    if (name == weld_name(w)) return w;
+  return std::nullopt;
+}
+
 void MeshSink::consume(int generation, const FaceBatch& batch, std::size_t begin, std::size_t count) {
   if (generation != generation_) return;
   const int size = batch.size();
@@ -18,7 +33,7 @@ void MeshSink::consume(int generation, const FaceBatch& batch, std::size_t begin
     makers_.push_back(batch.maker()[i]);
     roots_.push_back(batch.root()[i]);
   }
-  if (weld_ != Weld::unit) {
+  if (weld_ != Weld::unit) {  // unwelded, or welded globally at the join
     for (std::size_t i = begin; i < end; ++i)
       for (int c = 0; c < size; ++c) {
         indices_.push_back(static_cast<std::uint32_t>(vertices_.size()));
@@ -59,14 +74,14 @@ std::unique_ptr<Sink> MeshSink::fork() { return make_part(); }
 void MeshSink::sequence(Sink& sink) {
   auto& part = static_cast<MeshSink&>(sink);
   part.unit_done();  // faces after the last unit_done (there are none from the scheduler) end a unit too
-  if (weld_ != Weld::unit) return;
+  if (weld_ == Weld::global) return;  // numbered at the join
   part.index_offset_ = vertices_written_;
   vertices_written_ += part.vertices_.size();
   faces_written_ += part.sizes_.size();
 }
 
 void MeshSink::finish(Sink& sink) {
-  if (weld_ == Weld::unit) static_cast<MeshSink&>(sink).encode();
+  if (weld_ != Weld::global) static_cast<MeshSink&>(sink).encode();
 }
 
 // Keeps only the part's vertices not seen before, unit by unit, and renumbers its faces globally.

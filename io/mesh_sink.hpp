@@ -6,13 +6,17 @@
 //                parallel; a vertex on the border between two units is written once for each.
 //   Weld::global welds across the whole mesh, every shared corner written once. It keeps a hash
 //                table of every vertex (48 bytes each) and welds and encodes on one thread.
-// Either way the file is the same for every thread count and task size.
+//   Weld::none   writes every face's corners as vertices of their own: no table at all, parts
+//                encode in parallel, and the vertex count is the corner count, known in advance.
+// Whichever, the file is the same for every thread count and task size.
 #pragma once
 
 #include <array>
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "io/vertex_welder.hpp"
@@ -20,7 +24,10 @@
 
 namespace anygeo {
 
-enum class Weld { unit, global };
+enum class Weld { unit, global, none };
+// "unit", "global", "none": as the command line, the Python module and part manifests spell them.
+const char* weld_name(Weld weld);
+std::optional<Weld> weld_named(std::string_view name);
 
 // What a mesh file says besides its faces.
 struct MeshInfo {

@@ -82,7 +82,7 @@ std::string manifest_text(const PartManifest& m) {
                   {"rule_names", m.rule_names},
                   {"format", m.format},
                   {"comment", m.comment},
-                  {"weld", m.weld == Weld::global ? "global" : "unit"},
+                  {"weld", weld_name(m.weld)},
                   {"outlines", m.outlines},
                   {"vertices", m.vertices},
                   {"faces", m.faces},
@@ -113,7 +113,9 @@ PartManifest parse_manifest(const std::string& text, const std::string& name) {
     m.rule_names = j.at("rule_names").get<std::vector<std::string>>();
     m.format = j.at("format").get<std::string>();
     m.comment = j.at("comment").get<std::string>();
-    m.weld = j.at("weld").get<std::string>() == "global" ? Weld::global : Weld::unit;
+    const std::optional<Weld> weld = weld_named(j.at("weld").get<std::string>());
+    if (!weld) throw std::runtime_error(fmt::format("{}: a part manifest of an unknown weld", name));
+    m.weld = *weld;
     m.outlines = j.at("outlines").get<bool>();
     m.vertices = j.at("vertices").get<std::uint64_t>();
     m.faces = j.at("faces").get<std::uint64_t>();

@@ -417,7 +417,7 @@ PartManifest merge_parts(const std::string& out, const std::vector<std::string>&
       throw std::runtime_error(fmt::format("{} is {}, not the .{} of {}", p.path,
                                            p.manifest.format.empty() ? "no file, only statistics" : "a ." + p.manifest.format,
                                            format, out));
-  if (whole.weld == Weld::global) throw std::runtime_error("parts weld per unit: these were welded globally");
+  if (whole.weld == Weld::global) throw std::runtime_error("parts weld per unit or not at all: these were welded globally");
   if (format == "ply" && whole.vertices > static_cast<std::uint64_t>(std::numeric_limits<std::int32_t>::max()))
     throw std::runtime_error(fmt::format("{} vertices are more than a PLY file's int32 indices can number", whole.vertices));
   AtomicFile file(out);

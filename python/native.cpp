@@ -71,9 +71,8 @@ StartFrame frame_of(const std::string& name) {
 }
 
 Weld weld_of(const std::string& name) {
-  if (name == "unit") return Weld::unit;
-  if (name == "global") return Weld::global;
-  throw py::value_error(fmt::format("weld '{}': expected 'unit' or 'global'", name));
+  if (const std::optional<Weld> weld = weld_named(name)) return *weld;
+  throw py::value_error(fmt::format("weld '{}': expected 'unit', 'global' or 'none'", name));
 }
 
 // What `run`, `stream` and `save` are given, as the library's settings.

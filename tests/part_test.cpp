@@ -249,6 +249,18 @@ TEST_F(SplitCli, FourMergedPartsAreTheSingleRunsObjPlyAndDxfByteForByte) {
   expect_same("whole.ply", "merged.ply");
 }
 
+TEST_F(SplitCli, UnweldedPartsMergeToTheSingleRunsObjAndPlyByteForByte) {
+  for (const char* ext : {"obj", "ply"}) {
+    split(sub43() + " -g 7 --weld none", ext, 4);
+    expect_same(std::string("whole.") + ext, std::string("merged.") + ext);
+    EXPECT_NE(out.find("190696 faces, 707144 vertices"), std::string::npos) << out;  // a vertex per corner
+  }
+  ASSERT_EQ(run(sub43() + " -g 7 --part 1/2 -o " + path("unit.obj")), 0) << out;
+  ASSERT_EQ(run(sub43() + " -g 7 --part 2/2 --weld none -o " + path("none.obj")), 0) << out;
+  EXPECT_EQ(merge(path("mixed.obj") + " " + path("unit.obj") + " " + path("none.obj")), 1);
+  EXPECT_FALSE(fs::exists(path("mixed.obj")));
+}
+
 TEST_F(SplitCli, MorePartsThanUnitsLeavesSomePartsEmptyAndStillMerges) {
   for (const char* ext : {"obj", "ply", "dxf"}) {
     split(sub43() + " -g 3", ext, 3);  // one unit: the start face

@@ -150,7 +150,7 @@ class Writers : public testing::Test {
 
 TEST_F(Writers, AnObjFileReadsBackToTheSameFacesBitForBit) {
   const Subdivision s = test::compile_file("rules/q12_t9_p2_o10.rules");
-  for (Weld weld : {Weld::unit, Weld::global}) {
+  for (Weld weld : {Weld::unit, Weld::global, Weld::none}) {
     write_mesh(s, 4, MeshFormat::obj, weld, path("g4.obj"));
     const ReadMesh read = read_obj(path("g4.obj"));
     EXPECT_EQ(read.faces.size(), 1028u);
@@ -160,7 +160,7 @@ TEST_F(Writers, AnObjFileReadsBackToTheSameFacesBitForBit) {
 
 TEST_F(Writers, APlyFileReadsBackToTheSameFacesBitForBit) {
   const Subdivision s = test::compile_file("rules/q12_t9_p2_o10.rules");
-  for (Weld weld : {Weld::unit, Weld::global}) {
+  for (Weld weld : {Weld::unit, Weld::global, Weld::none}) {
     write_mesh(s, 7, MeshFormat::ply, weld, path("g7.ply"), 2);
     const ReadMesh read = read_ply(path("g7.ply"));
     EXPECT_EQ(read.faces.size(), 190696u);
@@ -221,10 +221,66 @@ TEST_F(Writers, GlobalWeldingWritesEachDistinctCornerOnceAndUnitWeldingAtLeastOn
   EXPECT_LT(unit, 707144u);  // fewer than one vertex per corner
 }
 
+TEST_F(Writers, WithoutWeldingEveryCornerIsAVertexOfItsOwnInTheFaceOrder) {
+  const Subdivision s = test::compile_file("rules/q12_t9_p2_o10.rules");
+  for (MeshFormat format : {MeshFormat::obj, MeshFormat::ply}) {
+    const std::string ext = format == MeshFormat::obj ? "obj" : "ply";
+    write_mesh(s, 6, format, Weld::none, path("none." + ext), 2, 3);
+    write_mesh(s, 6, format, Weld::unit, path("unit." + ext), 2, 3);
+    const auto read = [&](const std::string& name) { return format == MeshFormat::obj ? read_obj(path(name)) : read_ply(path(name)); };
+    const ReadMesh none = read("none." + ext), unit = read("unit." + ext);
+    std::size_t corners = 0;
+    for (const auto& f : none.faces)
+      for (std::uint32_t i : f) EXPECT_EQ(i, corners++) << ext;
+    EXPECT_EQ(none.vertices.size(), corners) << ext;
+    EXPECT_LT(unit.vertices.size(), corners) << ext;
+    // The same faces in the same order, position for position, as the welded file's.
+    EXPECT_TRUE(records(none) == records(unit)) << ext;
+    EXPECT_EQ(none.groups, unit.groups);
+    EXPECT_EQ(none.rules, unit.rules);
+    EXPECT_EQ(none.roots, unit.roots);
+  }
+}
+
+TEST_F(Writers, AnUnweldedPlyReadByPythonHasTheWeldedFilesFacesCornerByCorner) {
+  if (!fs::exists("/usr/bin/python3")) GTEST_SKIP() << "no /usr/bin/python3";
+  const Subdivision s = test::compile_file("rules/q12_t9_p2_o10.rules");
+  write_mesh(s, 6, MeshFormat::ply, Weld::none, path("none.ply"), 2);
+  write_mesh(s, 6, MeshFormat::ply, Weld::global, path("global.ply"), 2);
+  // A reader of its own, from the format's specification: each face as its corners' positions.
+  std::ofstream(path("faces.py")) << R"(import struct, sys
+def faces(name):
+    data = open(name, "rb").read()
+    end = data.index(b"end_header\n") + len("end_header\n")
+    counts = {}
+    for line in data[:end].decode().splitlines():
+        w = line.split()
+        if w[0] == "element": counts[w[1]] = int(w[2])
+    rule = 1 if b"property uchar rule" in data[:end] else 2 if b"property ushort rule" in data[:end] else 4
+    p = end
+    v = [data[p + 12 * i:p + 12 * i + 12] for i in range(counts["vertex"])]
+    p += 12 * counts["vertex"]
+    out = []
+    for _ in range(counts["face"]):
+        n = data[p]
+        idx = struct.unpack_from("<%di" % n, data, p + 1)
+        out.append(b"".join(v[i] for i in idx))
+        p += 1 + 4 * n + rule + 4
+    assert p == len(data)
+    return counts["vertex"], sum(len(f) // 12 for f in out), out
+nv, corners, a = faces(sys.argv[1])
+_, _, b = faces(sys.argv[2])
+print(nv, corners, len(a), a == b)
+)";
+  std::string out;
+  ASSERT_EQ(test::run_command("/usr/bin/python3 " + path("faces.py") + " " + path("none.ply") + " " + path("global.ply"), out), 0) << out;
+  EXPECT_EQ(out, "124632 124632 33560 True\n");
+}
+
 TEST_F(Writers, FilesAreByteIdenticalForEveryThreadCountAndTaskSize) {
   const Subdivision s = test::compile_file("rules/q12_t9_p2_o10.rules");
   for (MeshFormat format : {MeshFormat::obj, MeshFormat::ply})
-    for (Weld weld : {Weld::unit, Weld::global}) {
+    for (Weld weld : {Weld::unit, Weld::global, Weld::none}) {
       write_mesh(s, 6, format, weld, path("reference"), 1, 8);
       const std::string reference = test::read_text(path("reference"));
       for (int threads : {2, 3})

@@ -198,7 +198,8 @@ class Program:
         start: a mesh ``(positions, face_sizes, face_corners)`` or a Mesh, whose faces replace the
             file's start shape; frame: "face" (each start face in its own frame, relief along its
             normal, as ``--start`` does), "world" or "direction" (z along ``direction``);
-            threads: None for every core; weld: "unit" (the command line's default) or "global";
+            threads: None for every core; weld: "unit" (the command line's default), "global", or
+            "none" (every face's corners vertices of their own: positions has one row per corner);
             unmatched: "keep" faces no rule takes, or "drop" them; max_faces: refuse a larger run
             (FaceLimitError) before any work; None for no limit.
         """
