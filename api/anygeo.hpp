@@ -213,12 +213,16 @@ double bytes_per_corner(Format format);
 
 struct WriterSettings {
   Weld weld = Weld::unit;
+  std::optional<MeshCounts> predicted;  // predicted_mesh(): lets an unwelded PLY write in place
   ColorBy color_by = ColorBy::size;
   View view{25, 30, false};
   PictureStyle picture;  // its title heads pictures
   bool outlines = true;  // DXF's LINE entities
   std::string comment;   // OBJ and PLY
 };
+
+// The last generation's faces and corners for WriterSettings::predicted; none for a part of a run.
+std::optional<MeshCounts> predicted_mesh(const Program& program, const RunSettings& settings);
 
 // The file of one generation, whatever its format: opened at once (an unwritable path fails before
 // any work), fed as a sink, then committed (written whole, or not at all).

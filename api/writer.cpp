@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <cctype>
+#include <limits>
 
 #include "api/runner_state.hpp"
 #include "io/atomic_file.hpp"
@@ -29,7 +30,7 @@ Writer::Writer(const std::string& path, std::vector<std::string> rule_names, int
     : state_(new State{path, format_of(path), std::move(rule_names), std::move(settings), AtomicFile(path), {}, {}, {}, nullptr}) {
   State& s = *state_;
   if (s.format == Format::obj || s.format == Format::ply) {
-    MeshInfo info{generation, s.settings.weld, s.settings.comment, s.rule_names};
+    MeshInfo info{generation, s.settings.weld, s.settings.comment, s.rule_names, s.settings.predicted};
     s.mesh = s.format == Format::obj ? make_obj_sink(s.file, info) : make_ply_sink(s.file, info);
     s.sink = s.mesh.get();
   } else if (s.format == Format::dxf) {
@@ -42,6 +43,13 @@ Writer::Writer(const std::string& path, std::vector<std::string> rule_names, int
 }
 
 Writer::~Writer() = default;
+
+std::optional<MeshCounts> predicted_mesh(const Program& program, const RunSettings& settings) {
+  if (settings.part.count > 1) return std::nullopt;  // the counts are the whole run's
+  const PredictedCounts last = predict(program, settings).back();
+  if (last.overflow || last.corners > std::numeric_limits<std::uint64_t>::max()) return std::nullopt;
+  return MeshCounts{static_cast<std::uint64_t>(last.faces), static_cast<std::uint64_t>(last.corners)};
+}
 
 Sink& Writer::sink() { return *state_->sink; }
 

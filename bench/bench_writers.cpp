@@ -106,6 +106,7 @@ int main(int argc, char** argv) {
       {
         WriterSettings settings;
         settings.weld = c.weld;
+        settings.predicted = predicted_mesh(program, rules_only(c.generation, c.threads));  // as anygeo-run does
         Writer w(path, program.rule_names(), c.generation, settings);
         run(program, rules_only(c.generation, c.threads), &w.sink());
         w.commit();

@@ -154,10 +154,12 @@ int run_rule_file(const Options& o) {
   Count faces = 0;
   if (!size_check(program, o, settings, format, faces)) return 1;
   std::unique_ptr<Writer> writer;
-  if (format != Format::none)
-    writer = std::make_unique<Writer>(
-        o.output, program.rule_names(), o.generations,
-        writer_settings(o, o.generations, fmt::format("{}, generation {}, {} faces", o.rule_file, o.generations, to_string(faces, true))));
+  if (format != Format::none) {
+    WriterSettings w =
+        writer_settings(o, o.generations, fmt::format("{}, generation {}, {} faces", o.rule_file, o.generations, to_string(faces, true)));
+    w.predicted = predicted_mesh(program, settings);
+    writer = std::make_unique<Writer>(o.output, program.rule_names(), o.generations, std::move(w));
+  }
   Progress progress(faces, stderr_is_terminal());
   settings.measure = o.stats;
   settings.progress = [&](std::uint64_t done, std::uint64_t) { progress.update(done); };

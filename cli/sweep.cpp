@@ -123,9 +123,11 @@ std::vector<VariantRun> run_variants(const Options& o, const std::vector<SheetVa
         // Titled as a single run titles its picture.
         const std::string title =
             fmt::format("{}, generation {}, {} faces", o.rule_file, o.generations, to_string(faces[i], true));
-        if (!paths[i].empty())
-          writer = std::make_unique<Writer>(paths[i], program.rule_names(), o.generations,
-                                            writer_settings(o, o.generations, title));
+        if (!paths[i].empty()) {
+          WriterSettings w = writer_settings(o, o.generations, title);
+          w.predicted = predicted_mesh(program, settings);
+          writer = std::make_unique<Writer>(paths[i], program.rule_names(), o.generations, std::move(w));
+        }
         runs[i].report = run(program, settings, writer ? &writer->sink() : nullptr);
         if (writer) {
           writer->commit();

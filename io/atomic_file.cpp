@@ -99,13 +99,14 @@ void AtomicFile::write(const void* data, std::size_t size) {
   }
 }
 
-void AtomicFile::write_at(std::size_t offset, std::string_view bytes) {
-  std::size_t done = 0;
-  while (done < bytes.size()) {
-    const ssize_t n = ::pwrite(fd_, bytes.data() + done, bytes.size() - done, static_cast<off_t>(offset + done));
+void AtomicFile::write_at(std::size_t offset, const void* data, std::size_t size) {
+  const char* p = static_cast<const char*>(data);
+  for (std::size_t done = 0; done < size;) {
+    const ssize_t n = ::pwrite(fd_, p + done, size - done, static_cast<off_t>(offset + done));
     if (n < 0) {
       if (errno == EINTR) continue;
-      fail("cannot write");
+      // Not fail(): other threads may be writing through the descriptor; the destructor removes the file.
+      throw std::runtime_error(target_ + ": cannot write: " + std::strerror(errno));
     }
     done += static_cast<std::size_t>(n);
   }

@@ -21,8 +21,11 @@ class AtomicFile {
 
   void write(const void* data, std::size_t size);
   void write(std::string_view text) { write(text.data(), text.size()); }
-  // Overwrites bytes already written (a header whose counts are known only at the end).
-  void write_at(std::size_t offset, std::string_view bytes);
+  // Writes at an offset: over bytes already written (a header whose counts are known only at the
+  // end), or past the end (a part's block at its final place). Parts may write disjoint ranges
+  // from several threads at once; size() counts only what write() and the appends added.
+  void write_at(std::size_t offset, const void* data, std::size_t size);
+  void write_at(std::size_t offset, std::string_view bytes) { write_at(offset, bytes.data(), bytes.size()); }
   // Appends everything written to `other` so far (copied by the kernel, not through memory).
   void append_contents_of(AtomicFile& other);
   // Appends bytes [from, from + size) of the open file `fd` (a merge's part), the same way.

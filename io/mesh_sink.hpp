@@ -29,12 +29,20 @@ enum class Weld { unit, global, none };
 const char* weld_name(Weld weld);
 std::optional<Weld> weld_named(std::string_view name);
 
+// The last generation's counts, predicted before the run.
+struct MeshCounts {
+  std::uint64_t faces = 0, corners = 0;
+};
+
 // What a mesh file says besides its faces.
 struct MeshInfo {
   int generation = 0;
   Weld weld = Weld::unit;
   std::string comment;
   std::vector<std::string> rule_names;  // by rule index: each face records the rule that made it
+  // Where known: unwelded, a PLY file's layout is then known before the first face, and every
+  // part writes its vertices and faces at their final places (the run must make exactly these).
+  std::optional<MeshCounts> predicted;
 };
 
 class MeshSink : public Sink {

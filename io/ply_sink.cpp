@@ -58,6 +58,12 @@ std::size_t ply_rule_bytes(std::size_t rules) { return rule_type(rules).bytes; }
 
 namespace {
 
+// Unwelded with the counts predicted, every block's place in the file is known once the parts
+// before it are: the header is written first with the final counts, and each part writes its
+// vertices and faces there as soon as it is encoded, in parallel. Otherwise the face block goes
+// to a temporary file, appended when the vertices are all written.
+bool writes_in_place(const MeshInfo& info) { return info.weld == Weld::none && info.predicted.has_value(); }
+
 class PlySink final : public MeshSink {
  public:
   PlySink(AtomicFile* file, std::unique_ptr<AtomicFile> faces, const MeshInfo& info)
@@ -65,22 +71,58 @@ class PlySink final : public MeshSink {
         file_(file),
         faces_(std::move(faces)),
         info_(info),
-        rule_(rule_type(info.rule_names.size())) {}
+        rule_(rule_type(info.rule_names.size())),
+        in_place_(writes_in_place(info)) {
+    if (in_place_ && file_) {
+      vertex_at_ = file_->size();
+      face_at_ = vertex_at_ + 12 * info.predicted->corners;
+      face_end_ = face_at_ + info.predicted->faces * (1 + rule_.bytes + 4) + 4 * info.predicted->corners;
+    }
+  }
 
   void close() override {
     if (vertex_count() > static_cast<std::uint64_t>(std::numeric_limits<std::int32_t>::max()))
       throw std::runtime_error(fmt::format("{} vertices are more than a PLY file's int32 indices can number",
                                            vertex_count()));
+    if (in_place_) {
+      if (vertex_count() != info_.predicted->corners || face_count() != info_.predicted->faces)
+        throw std::logic_error(fmt::format("the run made {} faces of {} corners, not the {} of {} predicted", face_count(),
+                                           vertex_count(), info_.predicted->faces, info_.predicted->corners));
+      return;
+    }
     file_->write_at(0, ply_header(info_, vertex_count(), face_count()));
     file_->append_contents_of(*faces_);
   }
 
- protected:
-  std::unique_ptr<MeshSink> make_part() const override { return std::make_unique<PlySink>(nullptr, nullptr, info_); }
+  // Places the part after those before it.
+  void sequence(Sink& sink) override {
+    MeshSink::sequence(sink);
+    if (!in_place_) return;
+    auto& part = static_cast<PlySink&>(sink);
+    part.vertex_at_ = vertex_at_ + 12 * part.index_offset_;
+    part.face_at_ = face_at_;
+    face_at_ += part.sizes_.size() * (1 + rule_.bytes + 4) + part.indices_.size() * 4;
+    if (vertex_count() > info_.predicted->corners || face_at_ > face_end_)
+      throw std::logic_error("the run made more faces than were predicted");
+  }
 
-  // bytes_ holds the vertex block, then the face block; split_ marks where.
+  void finish(Sink& sink) override {
+    MeshSink::finish(sink);
+    if (!in_place_) return;
+    auto& part = static_cast<PlySink&>(sink);
+    file_->write_at(part.vertex_at_, part.vertices_.data(), part.vertices_.size() * 12);
+    file_->write_at(part.face_at_, part.bytes_.data.get(), part.bytes_.size);
+  }
+
+ protected:
+  std::unique_ptr<MeshSink> make_part() const override {
+    return std::make_unique<PlySink>(in_place_ ? file_ : nullptr, nullptr, info_);
+  }
+
+  // bytes_ holds the vertex block (unless written in place from vertices_), then the face block;
+  // split_ marks where.
   void encode() override {
-    const std::size_t vertex_bytes = vertices_.size() * 12;
+    const std::size_t vertex_bytes = in_place_ ? 0 : vertices_.size() * 12;
     bytes_.size = vertex_bytes + sizes_.size() * (1 + rule_.bytes + 4) + indices_.size() * 4;
     char* const start = bytes_.room(bytes_.size);
     if (vertex_bytes) std::memcpy(start, vertices_.data(), vertex_bytes);
@@ -104,6 +146,7 @@ class PlySink final : public MeshSink {
   }
 
   void write(MeshSink& sink) override {
+    if (in_place_) return;  // written when finished
     auto& part = static_cast<PlySink&>(sink);
     file_->write(part.bytes_.data.get(), part.split_);
     faces_->write(part.bytes_.data.get() + part.split_, part.bytes_.size - part.split_);
@@ -114,12 +157,23 @@ class PlySink final : public MeshSink {
   std::unique_ptr<AtomicFile> faces_;  // the face block, appended after the vertices at the end
   MeshInfo info_;
   RuleType rule_;
+  bool in_place_;
+  // In place: the file offsets of the part's vertices and faces; of the whole, the next part's,
+  // and the face block's end.
+  std::uint64_t vertex_at_ = 0, face_at_ = 0, face_end_ = 0;
   std::size_t split_ = 0;
 };
 
 }  // namespace
 
 std::unique_ptr<MeshSink> make_ply_sink(AtomicFile& file, const MeshInfo& info) {
+  if (writes_in_place(info)) {
+    if (info.predicted->corners > static_cast<std::uint64_t>(std::numeric_limits<std::int32_t>::max()))
+      throw std::runtime_error(fmt::format("{} vertices are more than a PLY file's int32 indices can number",
+                                           info.predicted->corners));
+    file.write(ply_header(info, info.predicted->corners, info.predicted->faces));
+    return std::make_unique<PlySink>(&file, nullptr, info);
+  }
   file.write(ply_header(info, 0, 0));
   // Never committed: removed when the sink goes.
   auto faces = std::make_unique<AtomicFile>(file.target() + ".faces");

@@ -216,6 +216,7 @@ std::string save(const Program& program, const RunArguments& arguments, const st
   const Count faces = checked_faces(program, settings);
   WriterSettings w;
   w.weld = weld_of(weld);
+  w.predicted = predicted_mesh(program, settings);
   w.color_by = parse_color_by(color_by);
   w.picture.title = fmt::format("{}, generation {}, {} faces", program.name(), settings.generations, to_string(faces, true));
   w.comment = fmt::format("anygeo {} generation {}", program.name(), settings.generations);

@@ -11,6 +11,7 @@
 #include <fstream>
 #include <iterator>
 #include <map>
+#include <optional>
 #include <set>
 #include <sstream>
 
@@ -125,9 +126,9 @@ enum class MeshFormat { obj, ply };
 
 // Writes generation g as the CLI does: a streaming sink over a parallel run, then close, commit.
 void write_mesh(const Subdivision& s, int g, MeshFormat format, Weld weld, const std::string& path, int threads = 1,
-                int units_per_task = 8) {
+                int units_per_task = 8, std::optional<MeshCounts> predicted = std::nullopt) {
   AtomicFile file(path);
-  MeshInfo info{g, weld, "test", {}};
+  MeshInfo info{g, weld, "test", {}, predicted};
   for (const RuleProgram& r : s.rules) info.rule_names.push_back(r.name);
   auto sink = format == MeshFormat::obj ? make_obj_sink(file, info) : make_ply_sink(file, info);
   test::run_vm(s, RunOptions{g, Unmatched::keep, threads, units_per_task}, *sink);
@@ -239,6 +240,23 @@ TEST_F(Writers, WithoutWeldingEveryCornerIsAVertexOfItsOwnInTheFaceOrder) {
     EXPECT_EQ(none.groups, unit.groups);
     EXPECT_EQ(none.rules, unit.rules);
     EXPECT_EQ(none.roots, unit.roots);
+  }
+}
+
+TEST_F(Writers, AnUnweldedPlyOfPredictedCountsWrittenInPlaceIsTheSameFileForEveryThreadCount) {
+  const Subdivision s = test::compile_file("rules/q12_t9_p2_o10.rules");
+  write_mesh(s, 6, MeshFormat::ply, Weld::none, path("appended.ply"));
+  const std::string appended = test::read_text(path("appended.ply"));
+  const MeshCounts g6{33560, 124632};
+  for (int threads : {1, 2, 3})
+    for (int units : {1, 5}) {
+      write_mesh(s, 6, MeshFormat::ply, Weld::none, path("in_place.ply"), threads, units, g6);
+      EXPECT_TRUE(test::read_text(path("in_place.ply")) == appended) << "threads " << threads << ", units per task " << units;
+    }
+  // A run that makes other counts than predicted fails, and leaves no file.
+  for (const MeshCounts wrong : {MeshCounts{33560, 124631}, MeshCounts{33561, 124633}}) {
+    EXPECT_THROW(write_mesh(s, 6, MeshFormat::ply, Weld::none, path("wrong.ply"), 2, 1, wrong), std::logic_error);
+    EXPECT_FALSE(fs::exists(path("wrong.ply")));
   }
 }
 
