@@ -112,6 +112,18 @@ class Meshes(unittest.TestCase):
         self.assertLess(len(welded.positions), len(unit.positions))
         np.testing.assert_array_equal(welded.positions[welded.face_corners], unit.positions[unit.face_corners])
 
+    def test_without_welding_every_corner_is_a_vertex_and_saves_as_the_command_line_writes(self):
+        unit, none = self.program.run(6), self.program.run(6, weld="none")
+        self.assertEqual(len(none.positions), len(none.face_corners))
+        np.testing.assert_array_equal(none.face_corners, np.arange(len(none.face_corners)))
+        np.testing.assert_array_equal(none.positions, unit.positions[unit.face_corners])
+        none.save(self.path("none.ply"))
+        cli(SUB43, "-g", 6, "--weld", "none", "-o", self.path("cli.ply"))
+        with open(self.path("none.ply"), "rb") as a, open(self.path("cli.ply"), "rb") as b:
+            self.assertEqual(a.read(), b.read())
+        with self.assertRaisesRegex(ValueError, "expected 'unit', 'global' or 'none'"):
+            self.program.run(2, weld="never")
+
     def test_the_result_is_the_same_for_every_thread_count(self):
         one, two = self.program.run(6, threads=1), self.program.run(6, threads=2)
         np.testing.assert_array_equal(one.positions, two.positions)
