@@ -28,17 +28,18 @@ void MeshSink::consume(int generation, const FaceBatch& batch, std::size_t begin
   if (generation != generation_) return;
   const int size = batch.size();
   const std::size_t end = begin + count;
-  for (std::size_t i = begin; i < end; ++i) {
-    sizes_.push_back(static_cast<std::uint8_t>(size));
-    makers_.push_back(batch.maker()[i]);
-    roots_.push_back(batch.root()[i]);
-  }
-  if (weld_ != Weld::unit) {  // unwelded, or welded globally at the join
-    for (std::size_t i = begin; i < end; ++i)
-      for (int c = 0; c < size; ++c) {
-        indices_.push_back(static_cast<std::uint32_t>(vertices_.size()));
-        vertices_.push_back(corner_of(batch, i, c));
-      }
+  sizes_.insert(sizes_.end(), count, static_cast<std::uint8_t>(size));
+  makers_.insert(makers_.end(), batch.maker() + begin, batch.maker() + end);
+  roots_.insert(roots_.end(), batch.root() + begin, batch.root() + end);
+  if (weld_ != Weld::unit) {  // unwelded, or welded globally at the join: a vertex per corner, in order
+    const std::size_t first = vertices_.size(), corners = count * static_cast<std::size_t>(size);
+    vertices_.resize(first + corners);
+    for (int c = 0; c < size; ++c) {  // plane by plane, each read in order
+      const float *x = batch.plane(c * 3) + begin, *y = batch.plane(c * 3 + 1) + begin, *z = batch.plane(c * 3 + 2) + begin;
+      std::array<float, 3>* to = vertices_.data() + first + c;
+      for (std::size_t i = 0; i < count; ++i) to[i * static_cast<std::size_t>(size)] = {x[i], y[i], z[i]};
+    }
+    for (std::size_t k = first; k < first + corners; ++k) indices_.push_back(static_cast<std::uint32_t>(k));
     return;
   }
   // A chunk of faces at a time: every corner hashed (its slot fetched) before any is numbered.
