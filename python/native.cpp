@@ -71,9 +71,8 @@ StartFrame frame_of(const std::string& name) {
 }
 
 Weld weld_of(const std::string& name) {
-  if (name == "unit") return Weld::unit;
-  if (name == "global") return Weld::global;
-  throw py::value_error(fmt::format("weld '{}': expected 'unit' or 'global'", name));
+  if (const std::optional<Weld> weld = weld_named(name)) return *weld;
+  throw py::value_error(fmt::format("weld '{}': expected 'unit', 'global' or 'none'", name));
 }
 
 // What `run`, `stream` and `save` are given, as the library's settings.
@@ -217,6 +216,7 @@ std::string save(const Program& program, const RunArguments& arguments, const st
   const Count faces = checked_faces(program, settings);
   WriterSettings w;
   w.weld = weld_of(weld);
+  w.predicted = predicted_mesh(program, settings);
   w.color_by = parse_color_by(color_by);
   w.picture.title = fmt::format("{}, generation {}, {} faces", program.name(), settings.generations, to_string(faces, true));
   w.comment = fmt::format("anygeo {} generation {}", program.name(), settings.generations);
