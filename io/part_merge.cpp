@@ -190,7 +190,8 @@ void merge_obj(const std::vector<Part>& parts, std::vector<char>& buffer, Atomic
 
 // ---- PLY ----
 
-MeshInfo mesh_info(const PartManifest& m) { return {m.generation, m.weld, m.comment, m.rule_names}; }
+// A part's file has no prediction: its merge appends the face block.
+MeshInfo mesh_info(const PartManifest& m) { return {m.generation, m.weld, m.comment, m.rule_names, std::nullopt}; }
 
 void merge_ply(const std::vector<Part>& parts, std::uint64_t vertices, std::uint64_t faces, std::vector<char>& buffer,
                AtomicFile& file) {
