@@ -3,6 +3,8 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
+#include <sys/resource.h>
+
 #include <cmath>
 #include <cstdlib>
 #include <nlohmann/json.hpp>
@@ -91,6 +93,12 @@ Json stats_document(const std::string& file, const std::vector<GenerationStats>&
 }
 
 }  // namespace
+
+long peak_memory_mb() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return usage.ru_maxrss / 1024;
+}
 
 std::string stats_json(const std::string& file, const std::vector<GenerationStats>& stats, const RunSummary& summary) {
   return dumped(stats_document(file, stats, summary), 2);

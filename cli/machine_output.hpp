@@ -20,6 +20,9 @@ struct RunSummary {
   std::optional<std::string> part;           // with --part: the part's manifest (a JSON object)
 };
 
+// The process's peak resident memory so far, in MB: what the closing line reports.
+long peak_memory_mb();
+
 std::string stats_json(const std::string& file, const std::vector<GenerationStats>& stats, const RunSummary& summary);
 // One variant of a --sweep: its parameters, and what a run's stats document holds.
 struct SweepRecord {

@@ -1,7 +1,5 @@
 #include "cli/report.hpp"
 
-#include <sys/resource.h>
-
 #include <cstdio>
 
 namespace anygeo::cli {
@@ -49,12 +47,6 @@ std::string format_stats(const std::vector<GenerationStats>& stats) {
                        s.min_jaggedness, s.max_jaggedness, s.seconds * 1e3);
   }
   return out;
-}
-
-long peak_memory_mb() {
-  rusage usage{};
-  getrusage(RUSAGE_SELF, &usage);
-  return usage.ru_maxrss / 1024;
 }
 
 void print_error_count(std::size_t errors, const std::string& file) {

@@ -39,9 +39,6 @@ inline constexpr std::array<const char*, 9> kMeasureColumns{"corners",   "allNod
 // that has any; empty when none do.
 std::string non_finite_warnings(const std::vector<GenerationStats>& stats, const std::vector<std::string>& rule_names);
 
-// The process's peak resident memory so far, in MB: what the closing line reports.
-long peak_memory_mb();
-
 // "3 errors in file.rules", after the diagnostics themselves.
 void print_error_count(std::size_t errors, const std::string& file);
 

@@ -6,7 +6,6 @@
 #include "program/limits.hpp"
 #include "runtime/face_geometry.hpp"
 
-
 namespace anygeo {
 
 const char* weld_name(Weld weld) {

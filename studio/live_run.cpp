@@ -2,8 +2,6 @@
 
 #include <fmt/format.h>
 
-#include <sys/resource.h>
-
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -17,17 +15,11 @@ using Clock = std::chrono::steady_clock;
 
 double since(Clock::time_point begin) { return std::chrono::duration<double>(Clock::now() - begin).count(); }
 
-long peak_memory_mb() {
-  rusage usage{};
-  getrusage(RUSAGE_SELF, &usage);
-  return usage.ru_maxrss / 1024;
-}
-
 cli::RunSummary run_summary(int generation, double seconds) {
   cli::RunSummary summary;
   summary.generation = generation;
   summary.seconds = seconds;
-  summary.peak_memory_mb = peak_memory_mb();
+  summary.peak_memory_mb = cli::peak_memory_mb();
   return summary;
 }
 
