@@ -48,8 +48,20 @@ std::string identity(const Runner::State& state) {
     h.number(r.register_count);
     h.number(r.nodes_per_application);
     for (int c : r.children_by_size) h.number(c);
+    h.number(r.guard_code.size());
+    h.bytes(r.guard_code.data(), r.guard_code.size() * sizeof(r.guard_code[0]));
+    for (const Child& c : r.children) {
+      h.number(c.target);
+      h.number(c.index);
+      h.number(c.material);
+    }
   }
-  for (int r : s.rule_for_size) h.number(r);
+  for (const auto& chain : s.rules_for_size) {
+    h.number(chain.size());
+    for (std::uint32_t r : chain) h.number(r);
+  }
+  h.number(s.materials.size());
+  for (const std::string& m : s.materials) h.text(m);
   h.number(s.start.size());
   for (const Face& face : s.start) {
     h.number(face.size());

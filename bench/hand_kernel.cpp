@@ -156,7 +156,8 @@ HandKernel::HandKernel(const Subdivision& subdivision) {
   for (int size : {3, 4, 5, 8}) makers_[size] = subdivision.rule(size)->id;
 }
 
-void HandKernel::expand(const FaceBatch& in, std::size_t begin, std::size_t count, Level& out) {
+void HandKernel::expand(const RuleProgram&, const FaceBatch& in, std::size_t begin, std::size_t count, int,
+                        Level& out) {
   switch (in.size()) {
     case 3: t9(in, begin, count, out, makers_[3]); break;
     case 4: q12(in, begin, count, out, makers_[4]); break;

@@ -12,7 +12,9 @@ class HandKernel final : public Expander {
  public:
   // The subdivision supplies the rule numbers its children record as their maker.
   explicit HandKernel(const Subdivision& subdivision);
-  void expand(const FaceBatch& in, std::size_t begin, std::size_t count, Level& out) override;
+  // Subdivision 43 has one rule per size: the program is known from the batch.
+  void expand(const RuleProgram& rule, const FaceBatch& in, std::size_t begin, std::size_t count, int generation,
+              Level& out) override;
 
  private:
   std::uint32_t makers_[9] = {};

@@ -14,7 +14,7 @@ std::optional<Subdivision> compile(const Source& source, const std::vector<Param
   Subdivision out;
   out.source_name = source.name();
   for (const LinkedRule& r : linked->rules) {
-    out.rule_for_size[r.rule->corners.size()] = static_cast<int>(out.rules.size());
+    out.rules_for_size[r.rule->corners.size()].push_back(static_cast<std::uint32_t>(out.rules.size()));
     out.rules.push_back(lower_rule(*r.rule, *r.scope));
     out.rules.back().id = static_cast<std::uint32_t>(out.rules.size() - 1);
     out.rules.back().source_name = r.source->name();

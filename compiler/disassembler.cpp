@@ -41,6 +41,7 @@ std::string disassemble(const RuleProgram& p) {
       if (f == 'r') add(fmt::format("r{}", v), p.register_names[v]);
       if (f == 'n') add(fmt::format("n{}", v), node_name(p, v));
       if (f == 'k') add(fmt::format("k{}", v), fmt::format("{}", p.constants[v]));
+      if (f == 'i') add(fmt::format("{}", v), fmt::format("{}", v));
     }
     out += fmt::format("  {:>4}  [{}]  {:<12} {:<24} ; {}\n", index + 1, p.instruction_lines[index], info(op).name,
                        raw, names);

@@ -209,6 +209,7 @@ class RuleLowering {
         p_.homes.push_back({reg, size, static_cast<std::uint32_t>(p_.children_by_size[size]), c});
     }
     emit_variadic(Op::EMIT, {}, f.corners, f.pos);
+    p_.children.push_back(Child{kBySize, face_statements_++, kInheritMaterial});
     ++p_.children_by_size[f.corners.size()];
   }
 
@@ -219,6 +220,7 @@ class RuleLowering {
   std::unordered_map<std::string, std::uint32_t> scalar_;  // register of each run-time let
   std::unordered_map<std::uint32_t, std::uint32_t> constant_index_;
   std::unordered_set<std::uint32_t> homed_;
+  std::uint32_t face_statements_ = 0;
 };
 
 }  // namespace

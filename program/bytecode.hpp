@@ -25,6 +25,24 @@ struct NodeHome {
   std::uint32_t corner;
 };
 
+// Where a child face goes in the next generation (`face ... -> Frame`): to the rules for its size
+// (unlabelled), to one rule (a label, resolved to the program of the child's size), or nowhere: kept
+// as it is for good (`-> keep`). A dropped child (`-> drop`) is never made, so it needs no target.
+inline constexpr std::uint32_t kBySize = 0xFFFFFFFF;
+inline constexpr std::uint32_t kKept = 0xFFFFFFFE;
+// A face statement that names no material: the child has its parent's.
+inline constexpr std::uint32_t kInheritMaterial = 0xFFFFFFFF;
+// The material of a start face, and of every face no rule gave one: the writers' default.
+inline constexpr std::uint32_t kNoMaterial = 0;
+
+// What a rule's EMIT instructions make, one entry per EMIT in code order: the k-th EMIT executed
+// makes the rule's k-th child. Old files (no labels, no materials) have every entry at its default.
+struct Child {
+  std::uint32_t target = kBySize;
+  std::uint32_t index = 0;  // its position among the rule's face statements, dropped ones counted
+  std::uint32_t material = kInheritMaterial;  // else an index into Subdivision::materials
+};
+
 struct RuleProgram {
   std::string name;
   std::string source_name;  // the file the rule is written in (an imported one, perhaps)
@@ -37,6 +55,16 @@ struct RuleProgram {
   std::vector<std::string> register_names;  // "A.x", "ab1.z", "s", "t3": for the disassembler
   std::vector<std::size_t> instruction_lines;  // source line of each instruction, in code order
   std::vector<NodeHome> homes;
+  std::vector<Child> children;  // parallel to the EMITs, in code order
+  // `when CONDITION`: code over the same registers (corners, per-face values) that leaves 1 in
+  // guard_result where the rule takes the face and 0 where not. Empty: no guard, it takes every face.
+  std::vector<std::uint32_t> guard_code;
+  std::vector<std::size_t> guard_lines;  // source line of each guard instruction
+  std::uint32_t guard_result = 0;
+  bool guarded() const { return !guard_code.empty(); }
+  bool is_default = false;    // `default rule`: the one of its size that unlabelled faces go to
+  bool any_polygon = false;   // one size's specialisation of a `<P...>` rule
+  std::uint32_t source_rule = 0;  // the rule as written: specialisations of one `<P...>` rule share it
   std::array<int, kMaxFaceSize + 1> children_by_size{};
   // The seed's allNodes grows by this much per application: a copy of every corner, plus every
   // node the rule constructs (auxiliary ones included).
@@ -55,17 +83,34 @@ struct Parameter {
   SourcePos pos;
 };
 
+// What the faces of a run carry beyond their corners, maker and root: only what some rule reads
+// or writes is kept up to date, so that a file written for the seed's model runs at its old speed.
+struct FaceAttributes {
+  bool targets = false;    // labels, `keep`, or guards: a face's next rule is not fixed by its size
+  bool paths = false;      // `index` or `random`: each face's child index and path hash
+  bool materials = false;  // some face names a material
+};
+
 struct Subdivision {
   std::string source_name;
   std::vector<Parameter> params;  // in declaration order
+  // Every rule program: one per rule as written, and one per size for each `<P...>` rule.
   std::vector<RuleProgram> rules;
-  std::array<int, kMaxFaceSize + 1> rule_for_size;  // index into rules, or -1
+  // The rules an unlabelled face of each size is offered, in file order: the first whose guard
+  // holds (or that has none) takes it; when none does, the face is unmatched (carried or dropped).
+  std::array<std::vector<std::uint32_t>, kMaxFaceSize + 1> rules_for_size;
+  std::vector<std::string> materials;  // names by index; 0 is "" (none)
+  FaceAttributes attributes;
   std::vector<Face> start;
   std::vector<Expectation> expectations;  // what `anygeo-run --check` verifies
 
-  Subdivision() { rule_for_size.fill(-1); }
+  Subdivision() : materials{std::string()} {}
+  // The seed's dispatch: the one rule of a size, without a guard, that every face of that size
+  // runs; null when faces of that size are unmatched or must be chosen among rules.
   const RuleProgram* rule(int size) const {
-    return size >= 0 && size <= kMaxFaceSize && rule_for_size[size] >= 0 ? &rules[rule_for_size[size]] : nullptr;
+    if (size < 0 || size > kMaxFaceSize || rules_for_size[size].size() != 1) return nullptr;
+    const RuleProgram& r = rules[rules_for_size[size][0]];
+    return r.guarded() ? nullptr : &r;
   }
 };
 

@@ -10,33 +10,45 @@ void FaceBatch::reserve(std::size_t faces) {
   const std::size_t capacity = std::max({faces, capacity_ * 2, kVectorLanes});
   const std::size_t stride = (capacity + kPlanePadding - 1) / kPlanePadding * kPlanePadding + kPlanePadding;
   std::unique_ptr<float[]> data(new float[stride * static_cast<std::size_t>(planes())]);
-  std::unique_ptr<std::uint32_t[]> attributes(new std::uint32_t[stride * 2]);
+  std::unique_ptr<std::uint32_t[]> attributes(new std::uint32_t[stride * kAttributes]);
+  std::unique_ptr<std::uint64_t[]> paths(new std::uint64_t[stride]);
   if (count_ > 0) {
     for (int p = 0; p < planes(); ++p)
       std::memcpy(data.get() + p * stride, data_.get() + p * stride_, count_ * sizeof(float));
-    for (int a = 0; a < 2; ++a)
+    for (int a = 0; a < kAttributes; ++a)
       std::memcpy(attributes.get() + a * stride, attributes_.get() + a * stride_, count_ * sizeof(std::uint32_t));
+    std::memcpy(paths.get(), paths_.get(), count_ * sizeof(std::uint64_t));
   }
   data_ = std::move(data);
   attributes_ = std::move(attributes);
+  paths_ = std::move(paths);
   capacity_ = capacity;
   stride_ = stride;
 }
 
 void FaceBatch::append(const Face& face, std::uint32_t maker, std::uint32_t root) {
+  append(LooseFace{face, maker, root});
+}
+
+void FaceBatch::append(const LooseFace& face) {
   reserve(count_ + 1);
   for (int c = 0; c < size_; ++c)
-    for (int axis = 0; axis < 3; ++axis) plane(c * 3 + axis)[count_] = face[c][axis];
-  this->maker()[count_] = maker;
-  this->root()[count_] = root;
+    for (int axis = 0; axis < 3; ++axis) plane(c * 3 + axis)[count_] = face.corners[c][axis];
+  maker()[count_] = face.maker;
+  root()[count_] = face.root;
+  target()[count_] = face.target;
+  material()[count_] = face.material;
+  index()[count_] = face.index;
+  path()[count_] = face.path;
   ++count_;
 }
 
 void FaceBatch::append(const FaceBatch& from, std::size_t begin, std::size_t count) {
   reserve(count_ + count);
   for (int p = 0; p < planes(); ++p) std::memcpy(plane(p) + count_, from.plane(p) + begin, count * sizeof(float));
-  std::memcpy(maker() + count_, from.maker() + begin, count * sizeof(std::uint32_t));
-  std::memcpy(root() + count_, from.root() + begin, count * sizeof(std::uint32_t));
+  for (int a = 0; a < kAttributes; ++a)
+    std::memcpy(attribute(Attribute(a)) + count_, from.attribute(Attribute(a)) + begin, count * sizeof(std::uint32_t));
+  std::memcpy(path() + count_, from.path() + begin, count * sizeof(std::uint64_t));
   count_ += count;
 }
 

@@ -25,6 +25,8 @@ inline constexpr std::size_t kPlanePadding = 16;
 // The maker of a start face: no rule made it.
 inline constexpr std::uint32_t kStartShape = 0xFFFFFFFF;
 
+struct LooseFace;
+
 class FaceBatch {
  public:
   explicit FaceBatch(int size = 0) : size_(size) {}
@@ -38,14 +40,27 @@ class FaceBatch {
 
   // Per face: which rule made it (an index into Subdivision::rules, or kStartShape), and which
   // face of the start shape it descends from.
-  std::uint32_t* maker() { return attributes_.get(); }
-  const std::uint32_t* maker() const { return attributes_.get(); }
-  std::uint32_t* root() { return attributes_.get() + stride_; }
-  const std::uint32_t* root() const { return attributes_.get() + stride_; }
+  std::uint32_t* maker() { return attribute(kMaker); }
+  const std::uint32_t* maker() const { return attribute(kMaker); }
+  std::uint32_t* root() { return attribute(kRoot); }
+  const std::uint32_t* root() const { return attribute(kRoot); }
+  // Kept up to date only where Subdivision::attributes says a rule uses them: where the face goes
+  // next (kBySize, kKept or a rule), its material (an index into Subdivision::materials), its
+  // position among its parent's face statements, and the hash of its path from the start shape
+  // (the seed, the root, the child indices), which `random` reads.
+  std::uint32_t* target() { return attribute(kTarget); }
+  const std::uint32_t* target() const { return attribute(kTarget); }
+  std::uint32_t* material() { return attribute(kMaterial); }
+  const std::uint32_t* material() const { return attribute(kMaterial); }
+  std::uint32_t* index() { return attribute(kIndex); }
+  const std::uint32_t* index() const { return attribute(kIndex); }
+  std::uint64_t* path() { return paths_.get(); }
+  const std::uint64_t* path() const { return paths_.get(); }
 
   // Keeps the faces; grows geometrically and never shrinks, since fresh pages are slow to touch.
   void reserve(std::size_t faces);
   void append(const Face& face, std::uint32_t maker, std::uint32_t root);
+  void append(const LooseFace& face);
   // Copies faces [begin, begin+count) of another batch of the same size onto the end.
   void append(const FaceBatch& from, std::size_t begin, std::size_t count);
   // Marks `count` more lanes as filled, after a writer put them at count()..count()+count-1.
@@ -58,7 +73,11 @@ class FaceBatch {
   std::size_t capacity_ = 0;
   std::size_t stride_ = 0;  // floats from one plane to the next
   std::unique_ptr<float[]> data_;
-  std::unique_ptr<std::uint32_t[]> attributes_;  // maker plane, then root plane, stride_ apart
+  enum Attribute { kMaker, kRoot, kTarget, kMaterial, kIndex, kAttributes };
+  std::uint32_t* attribute(Attribute a) { return attributes_.get() + a * stride_; }
+  const std::uint32_t* attribute(Attribute a) const { return attributes_.get() + a * stride_; }
+  std::unique_ptr<std::uint32_t[]> attributes_;  // kAttributes planes, stride_ apart
+  std::unique_ptr<std::uint64_t[]> paths_;
 };
 
 // One face outside a batch, with its attributes: a unit of work handed between stages.
@@ -66,6 +85,10 @@ struct LooseFace {
   Face corners;
   std::uint32_t maker = kStartShape;
   std::uint32_t root = 0;
+  std::uint32_t target = kBySize;
+  std::uint32_t material = kNoMaterial;
+  std::uint32_t index = 0;
+  std::uint64_t path = 0;
 };
 
 // The faces of one generation, one batch per size.

@@ -2,6 +2,7 @@
 // kernel, interchangeable under the same scheduler.
 #pragma once
 
+#include "program/bytecode.hpp"
 #include "runtime/batch.hpp"
 
 namespace anygeo {
@@ -9,9 +10,10 @@ namespace anygeo {
 class Expander {
  public:
   virtual ~Expander() = default;
-  // Applies the rule for in.size() to faces [begin, begin+count), count <= kVectorLanes, and
-  // appends their children to `out`, which has room for them.
-  virtual void expand(const FaceBatch& in, std::size_t begin, std::size_t count, Level& out) = 0;
+  // Applies `rule` (of in.size() corners) to faces [begin, begin+count) of generation
+  // `generation`, count <= kVectorLanes, and appends their children to `out`, which has room.
+  virtual void expand(const RuleProgram& rule, const FaceBatch& in, std::size_t begin, std::size_t count,
+                      int generation, Level& out) = 0;
 };
 
 }  // namespace anygeo

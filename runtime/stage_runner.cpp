@@ -14,7 +14,7 @@ void consume_level(int generation, const Level& level, Sink& sink) {
     if (level[size].count()) sink.consume(generation, level[size], 0, level[size].count());
 }
 
-void StageRunner::advance(const FaceBatch& batch, std::size_t begin, std::size_t count, Level& next) {
+void StageRunner::advance(const FaceBatch& batch, std::size_t begin, std::size_t count, int generation, Level& next) {
   const RuleProgram* rule = subdivision_.rule(batch.size());
   if (!rule) {
     if (unmatched_ == Unmatched::keep) next[batch.size()].append(batch, begin, count);
@@ -22,14 +22,14 @@ void StageRunner::advance(const FaceBatch& batch, std::size_t begin, std::size_t
   }
   for (int size = kMinFaceSize; size <= kMaxFaceSize; ++size)
     if (rule->children_by_size[size]) next[size].reserve(next[size].count() + count * rule->children_by_size[size]);
-  expander_->expand(batch, begin, count, next);
+  expander_->expand(*rule, batch, begin, count, generation, next);
 }
 
 void StageRunner::run(const LooseFace& root, int from, int to, Sink& sink, bool consume_last) {
   Level* current = &a_;
   Level* next = &b_;
   current->clear();
-  (*current)[static_cast<int>(root.corners.size())].append(root.corners, root.maker, root.root);
+  (*current)[static_cast<int>(root.corners.size())].append(root);
   for (int g = from; g < to; ++g) {
     consume_level(g, *current, sink);
     next->clear();
@@ -37,7 +37,7 @@ void StageRunner::run(const LooseFace& root, int from, int to, Sink& sink, bool 
     for (int size = kMinFaceSize; size <= kMaxFaceSize; ++size) {
       const FaceBatch& batch = (*current)[size];
       for (std::size_t begin = 0; begin < batch.count(); begin += kVectorLanes)
-        advance(batch, begin, std::min(kVectorLanes, batch.count() - begin), *next);
+        advance(batch, begin, std::min(kVectorLanes, batch.count() - begin), g, *next);
     }
     seconds_[g + 1] += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     std::swap(current, next);

@@ -31,7 +31,7 @@ class StageRunner {
   const std::vector<double>& seconds() const { return seconds_; }
 
  private:
-  void advance(const FaceBatch& batch, std::size_t begin, std::size_t count, Level& next);
+  void advance(const FaceBatch& batch, std::size_t begin, std::size_t count, int generation, Level& next);
 
   const Subdivision& subdivision_;
   std::unique_ptr<Expander> expander_;

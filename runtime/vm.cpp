@@ -4,6 +4,9 @@
 #include <cmath>
 #include <cstring>
 
+#include "runtime/face_measures.hpp"
+#include "runtime/face_path.hpp"
+
 namespace anygeo {
 namespace {
 
@@ -15,7 +18,12 @@ struct Frame {
   std::size_t n;
   Level* out;
   std::uint32_t maker;
-  const std::uint32_t* root;  // of the input faces
+  const FaceBatch& in;
+  std::size_t begin;  // of the input faces in `in`
+  int generation;
+  FaceAttributes attributes;
+  std::uint8_t* flags;           // kVectorLanes bytes of scratch
+  mutable const Child* child;    // what the next EMIT makes
 };
 
 using Operands = const std::uint32_t*;
@@ -203,6 +211,67 @@ void exec_SHIFTZK(const Frame& f, Operands o) {
   for (std::size_t i = 0; i < f.n; ++i) z[i] += s;
 }
 
+template <typename Fn>
+void condition(const Frame& f, Operands o, Fn fn) {
+  float* __restrict d = f.r[o[0]];
+  const float* __restrict a = f.r[o[1]];
+  const float* __restrict b = f.r[o[2]];
+  for (std::size_t i = 0; i < f.n; ++i) d[i] = fn(a[i], b[i]) ? 1.0f : 0.0f;
+}
+
+void exec_LT(const Frame& f, Operands o) { condition(f, o, [](float a, float b) { return a < b; }); }
+void exec_LE(const Frame& f, Operands o) { condition(f, o, [](float a, float b) { return a <= b; }); }
+void exec_GT(const Frame& f, Operands o) { condition(f, o, [](float a, float b) { return a > b; }); }
+void exec_GE(const Frame& f, Operands o) { condition(f, o, [](float a, float b) { return a >= b; }); }
+void exec_EQ(const Frame& f, Operands o) { condition(f, o, [](float a, float b) { return a == b; }); }
+void exec_NE(const Frame& f, Operands o) { condition(f, o, [](float a, float b) { return a != b; }); }
+void exec_AND(const Frame& f, Operands o) { condition(f, o, [](float a, float b) { return a != 0 && b != 0; }); }
+void exec_OR(const Frame& f, Operands o) { condition(f, o, [](float a, float b) { return a != 0 || b != 0; }); }
+
+void exec_NOT(const Frame& f, Operands o) {
+  float* __restrict d = f.r[o[0]];
+  const float* __restrict a = f.r[o[1]];
+  for (std::size_t i = 0; i < f.n; ++i) d[i] = a[i] == 0 ? 1.0f : 0.0f;
+}
+
+void exec_GENERATION(const Frame& f, Operands o) { std::fill_n(f.r[o[0]], f.n, static_cast<float>(f.generation)); }
+
+// The same function --stats measures with, so a guard on `area` sees the bits --stats reports.
+void exec_MEASURE(const Frame& f, Operands o) {
+  measure_faces(f.in, f.begin, f.n, FaceMeasures{f.r[o[0]], f.r[o[1]], f.r[o[2]], f.flags});
+}
+
+void exec_INDEX(const Frame& f, Operands o) {
+  float* __restrict d = f.r[o[0]];
+  const std::uint32_t* __restrict index = f.in.index() + f.begin;
+  for (std::size_t i = 0; i < f.n; ++i) d[i] = static_cast<float>(index[i]);
+}
+
+void exec_RANDOM(const Frame& f, Operands o) {
+  float* __restrict d = f.r[o[0]];
+  const std::uint64_t* __restrict path = f.in.path() + f.begin;
+  for (std::size_t i = 0; i < f.n; ++i) d[i] = uniform(path[i], o[1]);
+}
+
+// The attributes a child has beyond its corners, written only where some rule reads them.
+void emit_attributes(const Frame& f, FaceBatch& batch, std::size_t at) {
+  if (!f.attributes.targets && !f.attributes.materials && !f.attributes.paths) return;
+  const Child& child = *f.child++;
+  if (f.attributes.targets) std::fill_n(batch.target() + at, f.n, child.target);
+  if (f.attributes.materials) {
+    if (child.material == kInheritMaterial)
+      std::memcpy(batch.material() + at, f.in.material() + f.begin, f.n * sizeof(std::uint32_t));
+    else
+      std::fill_n(batch.material() + at, f.n, child.material);
+  }
+  if (f.attributes.paths) {
+    std::fill_n(batch.index() + at, f.n, child.index);
+    std::uint64_t* __restrict to = batch.path() + at;
+    const std::uint64_t* __restrict from = f.in.path() + f.begin;
+    for (std::size_t i = 0; i < f.n; ++i) to[i] = child_path(from[i], child.index);
+  }
+}
+
 void exec_EMIT(const Frame& f, Operands o) {
   const std::uint32_t size = o[0];
   FaceBatch& batch = (*f.out)[static_cast<int>(size)];
@@ -214,13 +283,14 @@ void exec_EMIT(const Frame& f, Operands o) {
       if (from != to) std::memcpy(to, from, f.n * sizeof(float));  // equal: the node was built in place
     }
   std::fill_n(batch.maker() + at, f.n, f.maker);
-  std::memcpy(batch.root() + at, f.root, f.n * sizeof(std::uint32_t));
+  std::memcpy(batch.root() + at, f.in.root() + f.begin, f.n * sizeof(std::uint32_t));
+  emit_attributes(f, batch, at);
   batch.grow(f.n);
 }
 
 }  // namespace
 
-Vm::Vm(const Subdivision& subdivision) : subdivision_(subdivision) {
+Vm::Vm(const Subdivision& subdivision) : subdivision_(subdivision), flags_(kVectorLanes) {
   std::size_t temporaries = 0, registers = 0;
   for (const RuleProgram& p : subdivision.rules) {
     temporaries = std::max<std::size_t>(temporaries, p.register_count - 3 * p.size);
@@ -230,20 +300,26 @@ Vm::Vm(const Subdivision& subdivision) : subdivision_(subdivision) {
   registers_.resize(registers);
 }
 
-void Vm::expand(const FaceBatch& in, std::size_t begin, std::size_t count, Level& out) {
-  const RuleProgram& p = *subdivision_.rule(in.size());
+// Corners are read in place from the input batch; other registers live in scratch, except the
+// nodes that are corners of a child (when there is a next generation to build them in).
+void Vm::bind(const RuleProgram& p, const FaceBatch& in, std::size_t begin, std::size_t count, Level* out) {
   const int corners = 3 * p.size;
   for (int r = 0; r < corners; ++r) registers_[r] = const_cast<float*>(in.plane(r)) + begin;
   for (int r = corners; r < p.register_count; ++r) registers_[r] = scratch_.get() + (r - corners) * kVectorLanes;
+  if (!out) return;
   for (const NodeHome& h : p.homes) {
-    FaceBatch& child = out[static_cast<int>(h.size)];
+    FaceBatch& child = (*out)[static_cast<int>(h.size)];
     for (std::uint32_t axis = 0; axis < 3; ++axis)
       registers_[h.reg + axis] = child.plane(static_cast<int>(h.corner * 3 + axis)) + child.count() + h.child * count;
   }
+}
 
-  const Frame frame{registers_.data(), p.constants.data(), count, &out, p.id, in.root() + begin};
-  const std::uint32_t* pc = p.code.data();
-  const std::uint32_t* end = pc + p.code.size();
+void Vm::execute(const RuleProgram& p, const std::vector<std::uint32_t>& code, const FaceBatch& in, std::size_t begin,
+                 std::size_t count, int generation, Level* out) {
+  const Frame frame{registers_.data(), p.constants.data(), count,  out, p.id, in, begin, generation,
+                    subdivision_.attributes, flags_.data(), p.children.data()};
+  const std::uint32_t* pc = code.data();
+  const std::uint32_t* end = pc + code.size();
   while (pc < end) {
     const Op op = static_cast<Op>(*pc);
     const std::uint32_t* operands = pc + 1;
@@ -255,6 +331,20 @@ void Vm::expand(const FaceBatch& in, std::size_t begin, std::size_t count, Level
     }
     pc += instruction_length(op, operands);
   }
+}
+
+void Vm::expand(const RuleProgram& rule, const FaceBatch& in, std::size_t begin, std::size_t count, int generation,
+                Level& out) {
+  bind(rule, in, begin, count, &out);
+  execute(rule, rule.code, in, begin, count, generation, &out);
+}
+
+void Vm::evaluate_guard(const RuleProgram& rule, const FaceBatch& in, std::size_t begin, std::size_t count,
+                        int generation, std::uint8_t* taken) {
+  bind(rule, in, begin, count, nullptr);
+  execute(rule, rule.guard_code, in, begin, count, generation, nullptr);
+  const float* __restrict result = registers_[rule.guard_result];
+  for (std::size_t i = 0; i < count; ++i) taken[i] = result[i] != 0;
 }
 
 }  // namespace anygeo
