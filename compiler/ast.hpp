@@ -17,7 +17,8 @@ struct Name {
   SourcePos pos;
 };
 
-// Scalar expressions: the shift, the weights, parameter values.
+// Scalar expressions (the shift, the weights, parameter values) and a guard's conditions, which
+// are 1 or 0 where they stand.
 struct Expr {
   enum class Kind {
     number,     // 0.66
@@ -25,12 +26,15 @@ struct Expr {
     component,  // A.x
     negate,     // -e
     binary,     // a + b, a - b, a * b, a / b
-    call,       // sqrt(e), length(N), length_xy(N), distance(N, M), distance_xy(N, M)
+    call,       // sqrt(e), length(N), length_xy(N), distance(N, M), distance_xy(N, M), random(k)
+    compare,    // a < b, a <= b, a > b, a >= b, a == b, a != b: `text` is the operator
+    logical,    // c and d, c or d: `text` is the word
+    negation,   // not c
   };
   Kind kind;
   SourcePos pos;
   float number = 0;
-  std::string text;  // the number as written, the name, or the function
+  std::string text;  // the number as written, the name, the function, or the comparison or logic word
   char op = 0;       // the binary operator, or the component letter
   std::vector<std::unique_ptr<Expr>> operands;
 };
@@ -63,16 +67,28 @@ struct LetDecl {
   ExprPtr value;
 };
 
+// Where a face statement's child goes: `-> Frame`, `-> keep`, `-> drop`, or (none) to the rules
+// for its size.
+struct FaceTarget {
+  enum class Kind { none, rule, keep, drop };
+  Kind kind = Kind::none;
+  Name label;  // the rule's name (or the word keep or drop), where written
+};
+
 struct FaceDecl {
   SourcePos pos;
   std::vector<Name> corners;
+  FaceTarget target;
+  std::optional<Name> material;  // `material "NAME"`: the name without quotes, at its opening quote
 };
 
 using Statement = std::variant<LetDecl, NodeDecl, FaceDecl>;
 
 struct Rule {
   Name name;
+  bool is_default = false;  // `default rule`: the fallback of its size's chain
   std::vector<Name> corners;
+  ExprPtr guard;  // `when CONDITION`, or none
   std::vector<Statement> body;
 };
 

@@ -8,6 +8,7 @@
 #include <ranges>
 
 #include "compiler/constant_folding.hpp"
+#include "compiler/face_values.hpp"
 #include "compiler/functions.hpp"
 #include "program/limits.hpp"
 
@@ -20,6 +21,7 @@ const char* describe(Symbol::Kind kind) {
     case Symbol::Kind::node: return "node";
     case Symbol::Kind::aux: return "auxiliary node";
     case Symbol::Kind::let: return "scalar";
+    case Symbol::Kind::face_value: return "per-face value";
   }
   return "name";
 }
@@ -65,10 +67,54 @@ class Checker {
         return;
       }
       case Kind::call: call(e, scope); return;
+      case Kind::compare:
+      case Kind::logical:
+      case Kind::negation: diag_.error(e.pos, "a condition stands only in a rule's guard: rule NAME <A B C> when CONDITION { ... }"); return;
     }
   }
 
+  // A guard: comparisons of scalars, joined by and, or, not.
+  void condition(const ast::Expr& e, Scope& scope) {
+    using Kind = ast::Expr::Kind;
+    switch (e.kind) {
+      case Kind::compare:
+        scalar(*e.operands[0], scope);
+        scalar(*e.operands[1], scope);
+        return;
+      case Kind::logical:
+        condition(*e.operands[0], scope);
+        condition(*e.operands[1], scope);
+        return;
+      case Kind::negation: condition(*e.operands[0], scope); return;
+      default:
+        scalar(e, scope);
+        diag_.error(e.pos, "a guard is a condition: area > 0.001, generation < 6, random < 0.3, ... joined by and, "
+                           "or, not; this is a number");
+        return;
+    }
+  }
+
+  // random(k): the face's k-th stream of chance, k a constant whole number.
+  void random_stream(const ast::Expr& e, Scope& scope) {
+    if (!rule_scope_) {
+      diag_.error(e.pos, fmt::format("'{}' is a per-face value: only inside a rule", kRandomStream));
+      return;
+    }
+    if (e.operands.size() != 1) {
+      diag_.error(e.pos, fmt::format("random takes one argument, the stream, not {}: random(k)", e.operands.size()));
+      return;
+    }
+    const std::size_t errors = diag_.error_count();
+    scalar(*e.operands[0], scope);
+    if (diag_.error_count() != errors) return;
+    const auto k = fold_constant(*e.operands[0], scope);
+    if (!k || !(*k >= 0) || *k != std::floor(*k) || *k > kMaxRandomStream)
+      diag_.error(e.operands[0]->pos, fmt::format("random(k) takes a constant stream number k: a whole number from 0 "
+                                                  "to {}, e.g. random(2)", kMaxRandomStream));
+  }
+
   void call(const ast::Expr& e, Scope& scope) {
+    if (e.text == kRandomStream) return random_stream(e, scope);
     const FunctionInfo* f = find_function(e.text);
     if (!f) {
       diag_.error(e.pos, fmt::format("unknown function '{}'; the functions are {}", e.text,
@@ -110,11 +156,24 @@ class Checker {
     Symbol* s = scope.find_local(name);
     if (!s) s = const_cast<Symbol*>(scope.find(name));
     if (!s) {
+      if (const FaceValueInfo* v = find_face_value(name)) return face_value(*v, pos);
       diag_.error(pos, fmt::format("unknown name '{}'", name));
       return nullptr;
     }
     s->used = true;
     return s;
+  }
+
+  // A per-face value that no name of the file shadows: defined in the rule's scope at its first use
+  // (`corners` as the rule's constant size), so that a later `let` of that name is a clash.
+  Symbol* face_value(const FaceValueInfo& v, SourcePos pos) {
+    if (!rule_scope_) {
+      diag_.error(pos, fmt::format("'{}' is a per-face value: only inside a rule", v.name));
+      return nullptr;
+    }
+    Symbol symbol{Symbol::Kind::face_value, pos, 0, std::nullopt, true, v.value};
+    if (v.value == FaceValue::corners) symbol.constant = static_cast<float>(rule_size_);
+    return &rule_scope_->define(std::string(v.name), symbol);
   }
 
   std::vector<Parameter> params(const std::vector<ast::Param>& params, const std::vector<ParamOverride>& overrides,
@@ -193,6 +252,13 @@ class Checker {
       diag_.error(r.name.pos, fmt::format("rule {} has {} corners; the most a face may have is {}", r.name.text,
                                           size, kMaxFaceSize));
     for (int i = 0; i < size; ++i) define(scope, r.corners[i], Symbol{Symbol::Kind::corner, r.corners[i].pos, i, std::nullopt});
+    rule_scope_ = &scope;
+    rule_size_ = size;
+    if (r.guard) {
+      condition(*r.guard, scope);
+      if (fold_condition(*r.guard, scope) == false)
+        diag_.warning(r.name.pos, fmt::format("rule {} never runs: its guard is always false", r.name.text));
+    }
 
     int faces = 0;
     for (const ast::Statement& st : r.body) {
@@ -215,6 +281,7 @@ class Checker {
     std::vector<std::pair<const std::string*, const Symbol*>> unused;
     for (const auto& [name, s] : scope.locals())
       if (!s.used && s.kind != Symbol::Kind::corner) unused.emplace_back(&name, &s);
+    rule_scope_ = nullptr;
     std::sort(unused.begin(), unused.end(), [](auto& a, auto& b) { return a.second->pos.byte < b.second->pos.byte; });
     for (auto [name, s] : unused) diag_.warning(s->pos, fmt::format("{} '{}' is never used", describe(s->kind), *name));
     if (faces == 0)
@@ -267,6 +334,8 @@ class Checker {
 
  private:
   Diagnostics& diag_;
+  Scope* rule_scope_ = nullptr;  // the scope of the rule being checked; none at file level
+  int rule_size_ = 0;
 };
 
 }  // namespace

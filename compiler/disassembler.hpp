@@ -7,7 +7,7 @@
 
 namespace anygeo {
 
-std::string disassemble(const RuleProgram& program);
+std::string disassemble(const RuleProgram& program, const Subdivision& subdivision);
 std::string disassemble(const Subdivision& subdivision);
 
 }  // namespace anygeo

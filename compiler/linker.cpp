@@ -6,6 +6,7 @@
 #include <fmt/ranges.h>
 #include <ranges>
 
+#include "compiler/constant_folding.hpp"
 #include "compiler/parser.hpp"
 
 namespace anygeo {
@@ -24,6 +25,7 @@ struct Linker::Module {
   CheckedModule checked;
   bool failed = false;  // it, or a file it imports, has errors: its rule set is not to be judged
   std::vector<VisibleRule> rules;
+  std::array<std::vector<std::uint32_t>, kMaxFaceSize + 1> chains;  // by size, indexes into `rules`
   std::vector<std::pair<const ast::Rule*, Expectation>> rule_expectations;
   std::vector<Expectation> generation_expectations;
 
@@ -39,6 +41,20 @@ std::filesystem::path identity_of(const std::string& path) {
   std::error_code error;
   const auto canonical = std::filesystem::weakly_canonical(path, error);
   return error ? std::filesystem::path(path).lexically_normal() : canonical;
+}
+
+// A rule takes every face offered it unless its guard may fail (a guard always true is none).
+bool guarded(const VisibleRule& r) { return r.rule->guard && fold_condition(*r.rule->guard, *r.scope) != true; }
+
+std::size_t size_of(const VisibleRule& r) { return r.rule->corners.size(); }
+
+// Whether a face of this many corners may be sent to the rule.
+bool takes_size(const ast::Rule& rule, std::size_t size) { return rule.corners.size() == size; }
+
+const VisibleRule* find_rule(const std::vector<VisibleRule>& rules, const std::string& name) {
+  for (const VisibleRule& r : rules)
+    if (r.rule->name.text == name) return &r;
+  return nullptr;
 }
 
 }  // namespace
@@ -70,8 +86,10 @@ std::optional<LinkedSubdivision> Linker::link(const Source& main, const std::vec
     diagnostics_.error(SourcePos{0, 1, 1}, "the file has no rules; a subdivision needs at least one: rule NAME <A B C> { ... }");
   if (diagnostics_.has_errors()) return std::nullopt;
 
+  warn_unreached(module);
   LinkedSubdivision out;
   for (const VisibleRule& r : module.rules) out.rules.push_back({r.rule, r.scope, r.source});
+  out.rules_for_size = module.chains;
   // Every file's expectations of a rule that is in this run, whoever imported it.
   for (const Module& m : modules_)
     for (const auto& [rule, expectation] : m.rule_expectations)
@@ -165,7 +183,9 @@ void Linker::import(Module& into, const ast::Import& import) {
   }
 }
 
-// A subdivision has one rule per polygon size, and one rule per name.
+// One rule per name; for each polygon size, the chain its unlabelled faces are offered: the
+// guarded rules written before the fallback, then the fallback (the `default` rule, else the one
+// rule without a guard); with no fallback, every guarded rule. Two fallbacks are an error.
 void Linker::check_rule_set(Module& module) {
   if (module.failed) return;
   for (std::size_t i = 0; i < module.rules.size(); ++i)
@@ -177,14 +197,100 @@ void Linker::check_rule_set(Module& module) {
         diagnostics_.note(a.use, fmt::format("rule {} was defined here", a.rule->name.text));
         break;
       }
-      if (a.rule->corners.size() == b.rule->corners.size()) {
-        diagnostics_.error(b.use, fmt::format("rule {} has {} corners, like rule {}: a subdivision has one rule "
-                                              "per polygon size", b.rule->name.text, b.rule->corners.size(),
-                                              a.rule->name.text));
-        diagnostics_.note(a.use, fmt::format("rule {} was defined here", a.rule->name.text));
-        break;
+    }
+  for (std::size_t size = 0; size <= static_cast<std::size_t>(kMaxFaceSize); ++size) {
+    const VisibleRule *first_default = nullptr, *first_unguarded = nullptr, *second_unguarded = nullptr;
+    std::optional<std::uint32_t> fallback, unguarded;
+    for (std::uint32_t i = 0; i < module.rules.size(); ++i) {
+      const VisibleRule& r = module.rules[i];
+      if (size_of(r) != size) continue;
+      if (r.rule->is_default && first_default) {
+        diagnostics_.error(r.use, fmt::format("rule {} is a second default rule of {} corners; rule {} is the default",
+                                              r.rule->name.text, size, first_default->rule->name.text));
+        diagnostics_.note(first_default->use, fmt::format("rule {} was marked default here", first_default->rule->name.text));
+      } else if (r.rule->is_default) {
+        first_default = &r;
+        fallback = i;
+      }
+      if (guarded(r)) continue;
+      if (!first_unguarded) {
+        first_unguarded = &r;
+        unguarded = i;
+      } else if (!second_unguarded) {
+        second_unguarded = &r;
       }
     }
+    if (!first_default && second_unguarded) {
+      diagnostics_.error(second_unguarded->use,
+                         fmt::format("rule {} has {} corners and no guard, like rule {}: which of them takes the {}-gons?",
+                                     second_unguarded->rule->name.text, size, first_unguarded->rule->name.text, size));
+      diagnostics_.note(first_unguarded->use, fmt::format("rule {} was defined here; mark one `default`, or give one "
+                                                          "a guard: when CONDITION", first_unguarded->rule->name.text));
+    }
+    if (!fallback) fallback = unguarded;
+    for (std::uint32_t i = 0; i < module.rules.size(); ++i) {
+      if (size_of(module.rules[i]) != size) continue;
+      if (fallback == i) {
+        module.chains[size].push_back(i);
+        break;
+      }
+      if (guarded(module.rules[i])) module.chains[size].push_back(i);
+    }
+  }
+  check_labels(module);
+}
+
+// A label names a rule of this file's set (its own or imported) that takes faces of the child's
+// size. An imported rule's labels were checked in its own file; here they must still find their
+// rule, by name, among the rules this file has.
+void Linker::check_labels(Module& module) {
+  for (const VisibleRule& r : module.rules) {
+    const bool own = r.source == module.source;
+    for (const ast::Statement& st : r.rule->body) {
+      const auto* face = std::get_if<ast::FaceDecl>(&st);
+      if (!face || face->target.kind != ast::FaceTarget::Kind::rule) continue;
+      const ast::Name& label = face->target.label;
+      const VisibleRule* target = find_rule(module.rules, label.text);
+      if (!target && own) {
+        diagnostics_.error(label.pos, fmt::format("there is no rule '{}' to send the face to (the rules: {}; or "
+                                                  "-> keep, -> drop)", label.text, module.rule_names()));
+      } else if (!target) {
+        diagnostics_.error(r.use, fmt::format("rule {} sends faces to rule {} (line {} of {}), which this file does not "
+                                              "have: import {} too", r.rule->name.text, label.text, label.pos.line,
+                                              r.source->name(), label.text));
+      } else if (!takes_size(*target->rule, face->corners.size())) {
+        const std::string message = fmt::format("rule {} takes {}-gons; this face has {} corners", label.text,
+                                                size_of(*target), face->corners.size());
+        if (own)
+          diagnostics_.error(label.pos, message);
+        else
+          diagnostics_.error(r.use, fmt::format("rule {} sends faces to rule {}, but {}", r.rule->name.text, label.text,
+                                                message));
+        diagnostics_.note(target->use, fmt::format("rule {} was defined here", label.text));
+      }
+    }
+  }
+}
+
+// A rule no chain holds and no label names would never run: most likely a second rule of a size
+// whose first takes every face.
+void Linker::warn_unreached(const Module& module) {
+  std::vector<bool> reached(module.rules.size(), false);
+  for (const auto& chain : module.chains)
+    for (std::uint32_t i : chain) reached[i] = true;
+  for (const VisibleRule& r : module.rules)
+    for (const ast::Statement& st : r.rule->body)
+      if (const auto* face = std::get_if<ast::FaceDecl>(&st); face && face->target.kind == ast::FaceTarget::Kind::rule)
+        for (std::size_t i = 0; i < module.rules.size(); ++i)
+          if (module.rules[i].rule->name.text == face->target.label.text) reached[i] = true;
+  for (std::size_t i = 0; i < module.rules.size(); ++i) {
+    if (reached[i]) continue;
+    const VisibleRule& r = module.rules[i];
+    const VisibleRule& first = module.rules[module.chains[size_of(r)].back()];
+    diagnostics_.warning(r.use, fmt::format("rule {} is never reached: rule {} takes the {}-gons before it, and no face "
+                                            "is sent to it (-> {})", r.rule->name.text, first.rule->name.text,
+                                            size_of(r), r.rule->name.text));
+  }
 }
 
 void Linker::check_expectations(Module& module) {

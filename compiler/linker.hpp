@@ -3,10 +3,13 @@
 // The imported file is read (relative to the importer), parsed and checked on its own, with the
 // import's arguments (values in the importer's terms) in place of its parameters' defaults; the
 // named rules then belong to the importer as if written there. A file imported twice with other
-// arguments is two separate sets of rules. The linker also holds what spans files: one rule per
-// polygon size, one rule per name, and the expectations of the rules that end up in the run.
+// arguments is two separate sets of rules. The linker also holds what spans files: the chain of
+// rules each polygon size is offered, the rules that labels name, one rule per name, and the
+// expectations of the rules that end up in the run.
 #pragma once
 
+#include <array>
+#include <cstdint>
 #include <deque>
 #include <filesystem>
 #include <functional>
@@ -31,6 +34,8 @@ struct LinkedRule {
 
 struct LinkedSubdivision {
   std::vector<LinkedRule> rules;  // imported rules in import order, then the file's own
+  // What an unlabelled face of each size is offered, in order (indexes into `rules`).
+  std::array<std::vector<std::uint32_t>, kMaxFaceSize + 1> rules_for_size;
   std::vector<Expectation> expectations;  // `rule` indexes `rules`
   std::vector<Face> start;
   std::vector<Parameter> params;  // the main file's
@@ -57,6 +62,8 @@ class Linker {
   Module& load(const Source& source, const std::vector<ParamOverride>& overrides);
   void import(Module& into, const ast::Import& import);
   void check_rule_set(Module& module);
+  void check_labels(Module& module);
+  void warn_unreached(const Module& module);
   void check_expectations(Module& module);
 
   Diagnostics& diagnostics_;

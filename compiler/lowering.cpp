@@ -1,13 +1,16 @@
 #include "compiler/lowering.hpp"
 
 #include <bit>
+#include <map>
 #include <optional>
+#include <set>
 #include <unordered_map>
 #include <unordered_set>
 
 #include <fmt/format.h>
 
 #include "compiler/constant_folding.hpp"
+#include "compiler/face_values.hpp"
 #include "compiler/functions.hpp"
 
 namespace anygeo {
@@ -22,8 +25,10 @@ struct Value {
 
 class RuleLowering {
  public:
-  RuleLowering(const ast::Rule& rule, const Scope& scope) : rule_(rule), scope_(scope) {
+  RuleLowering(const ast::Rule& rule, const Scope& scope, ChildNames& names)
+      : rule_(rule), scope_(scope), names_(names) {
     p_.name = rule.name.text;
+    p_.is_default = rule.is_default;
     p_.size = static_cast<int>(rule.corners.size());
     p_.pos = rule.name.pos;
     for (const ast::Name& c : rule.corners) node_[c.text] = allocate_node(c.text);
@@ -32,6 +37,14 @@ class RuleLowering {
   RuleProgram run() {
     for (const ast::Statement& st : rule_.body) std::visit([this](const auto& s) { lower(s); }, st);
     p_.nodes_per_application += p_.size;
+    // The guard comes after the body so that the body's code is the unguarded rule's; it reads
+    // the corners, and per-face values in registers of their own, which its own code fills.
+    if (rule_.guard && fold_condition(*rule_.guard, scope_) != true) {
+      code_ = &p_.guard_code;
+      lines_ = &p_.guard_lines;
+      emitted_.clear();
+      p_.guard_result = in_register(condition(*rule_.guard), rule_.guard->pos);
+    }
     return std::move(p_);
   }
 
@@ -56,15 +69,75 @@ class RuleLowering {
   }
 
   void emit(Op op, std::initializer_list<std::uint32_t> operands, SourcePos pos) {
-    p_.code.push_back(static_cast<std::uint32_t>(op));
-    p_.code.insert(p_.code.end(), operands);
-    p_.instruction_lines.push_back(pos.line);
+    code_->push_back(static_cast<std::uint32_t>(op));
+    code_->insert(code_->end(), operands);
+    lines_->push_back(pos.line);
   }
   void emit_variadic(Op op, std::initializer_list<std::uint32_t> fixed, const std::vector<ast::Name>& nodes,
                      SourcePos pos) {
     emit(op, fixed, pos);
-    p_.code.push_back(static_cast<std::uint32_t>(nodes.size()));
-    for (const ast::Name& n : nodes) p_.code.push_back(node_.at(n.text));
+    code_->push_back(static_cast<std::uint32_t>(nodes.size()));
+    for (const ast::Name& n : nodes) code_->push_back(node_.at(n.text));
+  }
+
+  // A per-face value's register. Each is filled once per code stream (the body, the guard), where
+  // first used: MEASURE fills area, perimeter and jaggedness at once.
+  std::uint32_t face_value(FaceValue v, std::uint32_t stream, SourcePos pos) {
+    const bool measured = v == FaceValue::area || v == FaceValue::perimeter || v == FaceValue::jaggedness;
+    const std::pair<FaceValue, std::uint32_t> key{measured ? FaceValue::area : v, stream};
+    auto [it, fresh] = face_registers_.try_emplace(key, 0);
+    if (fresh && measured) {
+      it->second = allocate("area");
+      allocate("perimeter");
+      allocate("jaggedness");
+    } else if (fresh) {
+      it->second = allocate(v != FaceValue::random ? std::string(find_name(v)) : stream ? fmt::format("random({})", stream) : "random");
+    }
+    const std::uint32_t r = it->second;
+    if (emitted_.insert(key).second) {
+      switch (key.first) {
+        case FaceValue::area: emit(Op::MEASURE, {r, r + 1, r + 2}, pos); break;
+        case FaceValue::generation: emit(Op::GENERATION, {r}, pos); break;
+        case FaceValue::index: emit(Op::INDEX, {r}, pos); break;
+        case FaceValue::random: emit(Op::RANDOM, {r, stream}, pos); break;
+        default: break;  // `corners` is the rule's size, always folded
+      }
+    }
+    return v == FaceValue::perimeter ? r + 1 : v == FaceValue::jaggedness ? r + 2 : r;
+  }
+  static std::string_view find_name(FaceValue v) {
+    for (const FaceValueInfo& info : kFaceValues)
+      if (info.value == v) return info.name;
+    return {};
+  }
+
+  // A condition: a register holding 1 or 0, or a constant 1 or 0 where known before the run.
+  Value condition(const ast::Expr& e) {
+    if (auto k = fold_condition(e, scope_)) return {true, *k ? 1.0f : 0.0f, 0};
+    using Kind = ast::Expr::Kind;
+    std::uint32_t r = 0;
+    if (e.kind == Kind::compare) {
+      const std::uint32_t a = in_register(value(*e.operands[0]), e.pos);
+      const std::uint32_t b = in_register(value(*e.operands[1]), e.pos);
+      r = temporary();
+      const std::string_view ops[] = {"<", "<=", ">", ">=", "==", "!="};
+      const Op codes[] = {Op::LT, Op::LE, Op::GT, Op::GE, Op::EQ, Op::NE};
+      for (int i = 0; i < 6; ++i)
+        if (e.text == ops[i]) emit(codes[i], {r, a, b}, e.pos);
+    } else if (e.kind == Kind::logical) {
+      // An operand known here is the neutral one (true for and, false for or): else all is known.
+      const Value a = condition(*e.operands[0]);
+      const Value b = condition(*e.operands[1]);
+      if (a.is_constant) return b;
+      if (b.is_constant) return a;
+      r = temporary();
+      emit(e.text == "and" ? Op::AND : Op::OR, {r, a.reg, b.reg}, e.pos);
+    } else {
+      const std::uint32_t a = condition(*e.operands[0]).reg;
+      r = temporary();
+      emit(Op::NOT, {r, a}, e.pos);
+    }
+    return {false, 0, r};
   }
 
   std::uint32_t in_register(Value v, SourcePos pos) {
@@ -79,7 +152,10 @@ class RuleLowering {
     using Kind = ast::Expr::Kind;
     switch (e.kind) {
       case Kind::number: break;  // always folded
-      case Kind::name: return {false, 0, scalar_.at(e.text)};
+      case Kind::name: {
+        if (auto it = scalar_.find(e.text); it != scalar_.end()) return {false, 0, it->second};
+        return {false, 0, face_value(scope_.find(e.text)->face_value, 0, e.pos)};
+      }
       case Kind::component: return {false, 0, node_.at(e.text) + static_cast<std::uint32_t>(e.op - 'x')};
       case Kind::negate: {
         std::uint32_t a = in_register(value(*e.operands[0]), e.pos);
@@ -89,6 +165,9 @@ class RuleLowering {
       }
       case Kind::binary: return binary(e);
       case Kind::call: return call(e);
+      case Kind::compare:
+      case Kind::logical:
+      case Kind::negation: return condition(e);
     }
     return {true, 0, 0};
   }
@@ -115,6 +194,10 @@ class RuleLowering {
   static int op_index(char op) { return op == '+' ? 0 : op == '-' ? 1 : op == '*' ? 2 : 3; }
 
   Value call(const ast::Expr& e) {
+    if (e.text == kRandomStream) {
+      const auto stream = static_cast<std::uint32_t>(*fold_constant(*e.operands[0], scope_));
+      return {false, 0, face_value(FaceValue::random, stream, e.pos)};
+    }
     const FunctionInfo* f = find_function(e.text);
     std::uint32_t r = 0;
     switch (f->function) {
@@ -202,6 +285,12 @@ class RuleLowering {
   }
 
   void lower(const ast::FaceDecl& f) {
+    using Target = ast::FaceTarget::Kind;
+    // A dropped child is never made, but it keeps its place among the face statements.
+    if (f.target.kind == Target::drop) {
+      ++face_statements_;
+      return;
+    }
     const auto size = static_cast<std::uint32_t>(f.corners.size());
     for (std::uint32_t c = 0; c < size; ++c) {
       const std::uint32_t reg = node_.at(f.corners[c].text);
@@ -209,13 +298,21 @@ class RuleLowering {
         p_.homes.push_back({reg, size, static_cast<std::uint32_t>(p_.children_by_size[size]), c});
     }
     emit_variadic(Op::EMIT, {}, f.corners, f.pos);
-    p_.children.push_back(Child{kBySize, face_statements_++, kInheritMaterial});
+    Child& child = p_.children.emplace_back(Child{kBySize, face_statements_++, kInheritMaterial});
+    if (f.target.kind == Target::keep) child.target = kKept;
+    if (f.target.kind == Target::rule) child.target = names_.rules.at(f.target.label.text);
+    if (f.material) child.material = names_.material(f.material->text);
     ++p_.children_by_size[f.corners.size()];
   }
 
   const ast::Rule& rule_;
   const Scope& scope_;
+  ChildNames& names_;
   RuleProgram p_;
+  std::vector<std::uint32_t>* code_ = &p_.code;  // the stream being written: the body, then the guard
+  std::vector<std::size_t>* lines_ = &p_.instruction_lines;
+  std::map<std::pair<FaceValue, std::uint32_t>, std::uint32_t> face_registers_;  // by value (area: all three) and stream
+  std::set<std::pair<FaceValue, std::uint32_t>> emitted_;                       // filled in this code stream
   std::unordered_map<std::string, std::uint32_t> node_;    // first register of each node
   std::unordered_map<std::string, std::uint32_t> scalar_;  // register of each run-time let
   std::unordered_map<std::uint32_t, std::uint32_t> constant_index_;
@@ -225,6 +322,15 @@ class RuleLowering {
 
 }  // namespace
 
-RuleProgram lower_rule(const ast::Rule& rule, const Scope& scope) { return RuleLowering(rule, scope).run(); }
+std::uint32_t ChildNames::material(const std::string& name) {
+  for (std::size_t i = 0; i < materials.size(); ++i)
+    if (materials[i] == name) return static_cast<std::uint32_t>(i);
+  materials.push_back(name);
+  return static_cast<std::uint32_t>(materials.size() - 1);
+}
+
+RuleProgram lower_rule(const ast::Rule& rule, const Scope& scope, ChildNames& names) {
+  return RuleLowering(rule, scope, names).run();
+}
 
 }  // namespace anygeo

@@ -3,12 +3,23 @@
 // reorders or re-associates arithmetic, and it folds only what constant_folding proves constant.
 #pragma once
 
+#include <string>
+#include <unordered_map>
+#include <vector>
+
 #include "compiler/ast.hpp"
 #include "program/bytecode.hpp"
 #include "compiler/checker.hpp"
 
 namespace anygeo {
 
-RuleProgram lower_rule(const ast::Rule& rule, const Scope& scope);
+// What the names of face statements (`-> Frame`, `material "brass"`) become in the subdivision.
+struct ChildNames {
+  std::unordered_map<std::string, std::uint32_t> rules;  // a label's rule program
+  std::vector<std::string> materials{std::string()};     // Subdivision::materials, in the order met
+  std::uint32_t material(const std::string& name);
+};
+
+RuleProgram lower_rule(const ast::Rule& rule, const Scope& scope, ChildNames& names);
 
 }  // namespace anygeo

@@ -53,6 +53,10 @@ struct ParseState {
   };
   std::vector<PendingCall> calls;
 
+  // Where a try that may fail after building expressions began (a parenthesis that might open a
+  // condition): the stack's size to go back to.
+  std::vector<std::size_t> marks;
+
   SourcePos statement_pos;
   ast::Name declared;
   ast::Import import;  // the file named last (imported, a mesh, a panel's), with its arguments
@@ -65,6 +69,7 @@ struct ParseState {
     range_max.reset();
     operators.clear();
     calls.clear();
+    marks.clear();
     statement_pos = pos;
   }
   ast::ExprPtr pop_expr() {
@@ -82,6 +87,9 @@ struct ParseState {
 
 template <typename Rule> inline constexpr bool is_unary = false;
 template <typename Name> inline constexpr bool is_unary<g::unary<Name>> = true;
+template <> inline constexpr bool is_unary<g::rules::condition_atom> = true;
+template <typename Rule> inline constexpr bool backtracks = false;
+template <> inline constexpr bool backtracks<g::rules::condition_paren> = true;
 
 template <typename Rule>
 struct control : pegtl::normal<Rule> {
@@ -93,14 +101,20 @@ struct control : pegtl::normal<Rule> {
         raise_message(in, st, fmt::format("expression nested too deeply (the limit is {} levels)", kMaxExpressionDepth));
       }
     }
+    if constexpr (backtracks<Rule>) st.marks.push_back(st.exprs.size());
   }
   template <typename Input>
   static void success(const Input&, ParseState& st) {
     if constexpr (is_unary<Rule>) --st.depth;
+    if constexpr (backtracks<Rule>) st.marks.pop_back();
   }
   template <typename Input>
   static void failure(const Input&, ParseState& st) {
     if constexpr (is_unary<Rule>) --st.depth;
+    if constexpr (backtracks<Rule>) {
+      st.exprs.resize(st.marks.back());
+      st.marks.pop_back();
+    }
   }
   template <typename Input>
   [[noreturn]] static void raise(const Input& in, ParseState& st) {

@@ -19,6 +19,9 @@ struct RuleFileState : parsing::ParseState {
   ast::Construction construction;
   bool has_shift = false;
   ast::Rule rule;
+  std::vector<ast::Name> condition_words;  // comparison operators, `and`, `or`: each until its tail
+  ast::FaceTarget target;
+  std::optional<ast::Name> material;
   std::vector<std::array<ast::ExprPtr, 3>> points;
   std::vector<ast::StartFace> start_faces;
   ast::Expectation expectation;
@@ -29,6 +32,9 @@ struct RuleFileState : parsing::ParseState {
     names.clear();
     points.clear();
     has_shift = false;
+    condition_words.clear();
+    target = ast::FaceTarget{};
+    material.reset();
   }
 };
 
@@ -66,6 +72,13 @@ struct collects_name {
 };
 template <> struct action<r::node_argument> : collects_name<r::node_argument> {};
 template <> struct action<r::face_corner> : collects_name<r::face_corner> {};
+
+struct collects_condition_word {
+  template <typename Input>
+  static void apply(const Input& in, RuleFileState& st) {
+    st.condition_words.push_back(name_of(in));
+  }
+};
 
 template <ast::Construction::Kind Kind, std::size_t ScalarCount>
 struct builds_construction {
@@ -109,11 +122,80 @@ template <> struct action<r::node_decl> {
   }
 };
 
+template <> struct action<r::material_name> {
+  template <typename Input>
+  static void apply(const Input& in, RuleFileState& st) {
+    const std::string quoted = in.string();
+    const ast::Name material{quoted.substr(1, quoted.size() - 2), position_of(in)};
+    if (st.material)
+      st.diagnostics.error(material.pos, fmt::format("a face has one material; this one is already \"{}\"", st.material->text));
+    else if (material.text.empty())
+      st.diagnostics.error(material.pos, "a material's name is not empty: material \"brass\"");
+    st.material = material;
+  }
+};
+
+template <> struct action<r::label> {
+  template <typename Input>
+  static void apply(const Input& in, RuleFileState& st) {
+    using Kind = ast::FaceTarget::Kind;
+    const ast::Name label = name_of(in);
+    if (st.target.kind != Kind::none)
+      st.diagnostics.error(label.pos, fmt::format("a face goes to one place; this one already goes -> {}", st.target.label.text));
+    st.target = {label.text == "keep" ? Kind::keep : label.text == "drop" ? Kind::drop : Kind::rule, label};
+  }
+};
+
 template <> struct action<r::face_decl> {
   template <typename Input>
   static void apply(const Input&, RuleFileState& st) {
-    st.rule.body.emplace_back(ast::FaceDecl{st.statement_pos, std::move(st.names)});
+    st.rule.body.emplace_back(ast::FaceDecl{st.statement_pos, std::move(st.names), std::move(st.target), std::move(st.material)});
     st.names.clear();
+  }
+};
+
+// Conditions are built on the expression stack: a tail takes its operator and its two operands.
+template <> struct action<r::compare_op> : collects_condition_word {};
+template <> struct action<r::kw_and> : collects_condition_word {};
+template <> struct action<r::kw_or> : collects_condition_word {};
+
+template <ast::Expr::Kind Kind>
+struct folds_condition {
+  template <typename Input>
+  static void apply(const Input&, RuleFileState& st) {
+    ast::Name word = std::move(st.condition_words.back());
+    st.condition_words.pop_back();
+    auto e = parsing::make_expr(Kind, word.pos);
+    e->text = std::move(word.text);
+    e->operands = st.pop_exprs(2);
+    st.exprs.push_back(std::move(e));
+  }
+};
+template <> struct action<r::comparison_tail> : folds_condition<ast::Expr::Kind::compare> {};
+template <> struct action<r::conjunction_tail> : folds_condition<ast::Expr::Kind::logical> {};
+template <> struct action<r::disjunction_tail> : folds_condition<ast::Expr::Kind::logical> {};
+
+template <> struct action<r::negated> {
+  template <typename Input>
+  static void apply(const Input& in, RuleFileState& st) {
+    auto e = parsing::make_expr(ast::Expr::Kind::negation, position_of(in));
+    e->text = "not";
+    e->operands.push_back(st.pop_expr());
+    st.exprs.push_back(std::move(e));
+  }
+};
+
+template <> struct action<r::guard> {
+  template <typename Input>
+  static void apply(const Input&, RuleFileState& st) {
+    st.rule.guard = st.pop_expr();
+  }
+};
+
+template <> struct action<r::default_marker> {
+  template <typename Input>
+  static void apply(const Input&, RuleFileState& st) {
+    st.rule.is_default = true;
   }
 };
 

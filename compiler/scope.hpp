@@ -5,17 +5,20 @@
 #include <string>
 #include <unordered_map>
 
+#include "compiler/face_values.hpp"
 #include "program/source.hpp"
 
 namespace anygeo {
 
 struct Symbol {
-  enum class Kind { param, corner, node, aux, let };
+  // face_value: a per-face value a rule uses (defined in the rule's scope where first used).
+  enum class Kind { param, corner, node, aux, let, face_value };
   Kind kind;
   SourcePos pos;
   int corner = 0;                 // for corners: the position in the rule's corner list
-  std::optional<float> constant;  // params, and lets whose value is known before the run
+  std::optional<float> constant;  // params, lets whose value is known before the run, `corners`
   bool used = false;
+  FaceValue face_value = FaceValue::generation;
 
   bool is_node() const { return kind == Kind::corner || kind == Kind::node || kind == Kind::aux; }
 };

@@ -41,6 +41,13 @@ template <> inline constexpr const char* error_message<rules::close_brace> = "ex
 template <> inline constexpr const char* error_message<rules::close_rule> = "expected '}' closing the rule's body";
 template <> inline constexpr const char* error_message<rules::construction> = "expected a node construction: edge(A, B, w), centroid(A, B, ...), mid(A, B), point(x, y, z) or a node's name";
 template <> inline constexpr const char* error_message<rules::node_argument> = "expected a node's name";
+template <> inline constexpr const char* error_message<rules::kw_rule> = "expected 'rule' after 'default', e.g. 'default rule Q <A B C D> { ... }'";
+template <> inline constexpr const char* error_message<rules::condition> = "expected a condition after 'when': a guard is a condition, e.g. 'when area > 0.001 and generation < 6'";
+template <> inline constexpr const char* error_message<rules::condition_atom> = "expected a condition, e.g. 'area > 0.001', 'random < 0.3' or 'not (generation >= 6)'";
+template <> inline constexpr const char* error_message<rules::conjunction> = "expected a condition after 'or', e.g. 'area > 0.001'";
+template <> inline constexpr const char* error_message<rules::material_name> = "expected the material's name in double quotes, e.g. material \"brass\"";
+template <> inline constexpr const char* error_message<rules::close_material> = "expected '\"' closing the material's name (it must end on the same line)";
+template <> inline constexpr const char* error_message<rules::label> = "expected where the face goes after '->': a rule's name, 'keep' or 'drop'";
 template <> inline constexpr const char* error_message<rules::face_corner> = "expected the face's corners: three or more node names";
 template <> inline constexpr const char* error_message<rules::start_point> = "expected a point '(x, y, z)'";
 template <> inline constexpr const char* error_message<rules::imported_rule> = "expected the name of a rule to import, e.g. 'import Q12 from \"lib/q12.rules\"'";

@@ -5,6 +5,7 @@
 //   import T9, P2 from "lib/t9_p2.rules" (w1 = 0.5)
 //   start { face (-0.5, -0.5, 0) (0.5, -0.5, 0) (0.5, 0.5, 0) (-0.5, 0.5, 0) }
 //   rule Q12 <A B C D> { let s = length_xy(A) / 10  node ab1 = edge(A, B, w1) + s ...  face A ab1 da2 }
+//   default rule Q <A B C D> when area > 0.001 and not (generation >= 6) { ... face A B c -> Frame material "brass" }
 //   expect rule Q12 { 4 triangles, 1 octagon, 12 nodes, tiles }
 //   expect generation 1 { 4 triangles, 1 octagon, 16 nodes }
 //
@@ -27,8 +28,14 @@ struct kw_from : key<TAO_PEGTL_STRING("from")> {};
 struct kw_expect : key<TAO_PEGTL_STRING("expect")> {};
 struct kw_generation : key<TAO_PEGTL_STRING("generation")> {};
 struct kw_tiles : key<TAO_PEGTL_STRING("tiles")> {};
-struct top_keyword : sor<kw_param, kw_start, kw_rule, kw_import, kw_expect> {};
-struct keyword : sor<top_keyword, kw_let, kw_node, kw_aux, kw_face, kw_from> {};
+struct kw_default : key<TAO_PEGTL_STRING("default")> {};
+struct kw_when : key<TAO_PEGTL_STRING("when")> {};
+struct kw_and : key<TAO_PEGTL_STRING("and")> {};
+struct kw_or : key<TAO_PEGTL_STRING("or")> {};
+struct kw_not : key<TAO_PEGTL_STRING("not")> {};
+struct kw_material : key<TAO_PEGTL_STRING("material")> {};
+struct top_keyword : sor<kw_param, kw_start, kw_default, kw_rule, kw_import, kw_expect> {};
+struct keyword : sor<top_keyword, kw_let, kw_node, kw_aux, kw_face, kw_from, kw_when, kw_and, kw_or, kw_not, kw_material> {};
 struct name : name_but<keyword> {};
 
 // Node constructions.
@@ -45,7 +52,20 @@ struct shift : if_must<seq<_, one<'+'>>, _, expr<name>> {};
 struct let_decl : if_must<kw_let, _, declared_name<name>, _, equals, _, expr<name>> {};
 struct node_decl : if_must<sor<kw_node, kw_aux>, _, declared_name<name>, _, equals, _, construction, opt<shift>> {};
 struct face_corner : name {};
-struct face_decl : if_must<kw_face, _, face_corner, star<_, face_corner>> {};
+// What follows the corners, in either order: `material "NAME"` (the child's and its descendants'),
+// `-> LABEL` (the rule the child goes to, or `keep`: it stays as it is for good, or `drop`: it is
+// never made). `keep` and `drop` are words only there, not keywords.
+struct material_text : star<not_one<'"', '\n', '\r'>> {};
+struct close_material : one<'"'> {};
+struct material_name : if_must<one<'"'>, material_text, close_material> {};
+struct material_clause : if_must<kw_material, _, material_name> {};
+struct kw_keep : key<TAO_PEGTL_STRING("keep")> {};
+struct kw_drop : key<TAO_PEGTL_STRING("drop")> {};
+struct label_rule : name {};
+struct label : sor<kw_keep, kw_drop, label_rule> {};
+struct target_clause : if_must<TAO_PEGTL_STRING("->"), _, label> {};
+struct face_suffix : sor<material_clause, target_clause> {};
+struct face_decl : if_must<kw_face, _, face_corner, star<_, face_corner>, star<_, face_suffix>> {};
 struct statement : sor<let_decl, node_decl, face_decl> {};
 struct skip_statement : sor<seq<plus<not_one<'\n', '}'>>, opt<eol>>, eol> {};
 struct statement_or_skip : sor<try_catch<must<statement>>, skip_statement> {};
@@ -54,13 +74,35 @@ struct open_brace : one<'{'> {};
 struct close_rule : one<'}'> {};
 struct rule_body : if_must<open_brace, _, star<not_at<close_brace>, not_at<top_keyword>, not_at<eof>, statement_or_skip, _>, close_rule> {};
 
+// Guards: comparisons of scalar expressions joined by `and` (which binds tighter), `or` and `not`,
+// with parentheses. A bare expression parses too, so that the checker can say at its place that
+// it is no condition.
+struct compare_op : sor<TAO_PEGTL_STRING("<="), TAO_PEGTL_STRING(">="), TAO_PEGTL_STRING("=="), TAO_PEGTL_STRING("!="), one<'<'>, one<'>'>> {};
+struct condition;
+struct condition_atom;
+struct comparison_tail : if_must<seq<_, compare_op>, _, expr<name>> {};
+struct comparison : seq<expr<name>, opt<comparison_tail>> {};
+// `(` opens a condition or an expression: `(a < b) or c` against `(a + b) * 2 < c`. The condition
+// is tried first and taken only when no operator of an expression or a comparison follows it; the
+// parser's control undoes what a failed try built.
+struct condition_paren : seq<one<'('>, _, condition, _, one<')'>, not_at<_, sor<mul_op, add_op, compare_op>>> {};
+struct negated : if_must<kw_not, _, condition_atom> {};
+struct condition_atom : sor<negated, condition_paren, comparison> {};
+struct conjunction_tail : if_must<seq<_, kw_and>, _, condition_atom> {};
+struct conjunction : seq<condition_atom, star<conjunction_tail>> {};
+struct disjunction_tail : if_must<seq<_, kw_or>, _, conjunction> {};
+struct condition : seq<conjunction, star<disjunction_tail>> {};
+struct guard : if_must<kw_when, _, condition> {};
+
 // Top-level items.
 struct rule_name : name {};
 struct corner_name : name {};
 struct open_angle : one<'<'> {};
 struct close_angle : one<'>'> {};
 struct corner_list : if_must<open_angle, _, corner_name, star<_, corner_name>, _, close_angle> {};
-struct rule_decl : if_must<kw_rule, _, rule_name, _, corner_list, _, rule_body> {};
+struct default_marker : if_must<kw_default, _, kw_rule> {};
+struct rule_keyword : sor<default_marker, kw_rule> {};
+struct rule_decl : if_must<rule_keyword, _, rule_name, _, corner_list, _, opt<guard, _>, rule_body> {};
 struct start_point : if_must<open_paren, _, expr<name>, _, comma, _, expr<name>, _, comma, _, expr<name>, _, close_paren> {};
 struct start_face : if_must<kw_face, _, start_point, star<_, start_point>> {};
 struct start_body : if_must<open_brace, _, star<start_face, _>, close_brace> {};
