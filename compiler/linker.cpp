@@ -188,54 +188,62 @@ void Linker::import(Module& into, const ast::Import& import) {
 // rule without a guard); with no fallback, every guarded rule. Two fallbacks are an error.
 void Linker::check_rule_set(Module& module) {
   if (module.failed) return;
-  for (std::size_t i = 0; i < module.rules.size(); ++i)
-    for (std::size_t j = 0; j < i; ++j) {
-      const VisibleRule& a = module.rules[j];
-      const VisibleRule& b = module.rules[i];
-      if (a.rule->name.text == b.rule->name.text) {
-        diagnostics_.error(b.use, fmt::format("rule {} is already defined", b.rule->name.text));
-        diagnostics_.note(a.use, fmt::format("rule {} was defined here", a.rule->name.text));
-        break;
-      }
-    }
-  for (std::size_t size = 0; size <= static_cast<std::size_t>(kMaxFaceSize); ++size) {
+  struct Size {
     const VisibleRule *first_default = nullptr, *first_unguarded = nullptr, *second_unguarded = nullptr;
-    std::optional<std::uint32_t> fallback, unguarded;
-    for (std::uint32_t i = 0; i < module.rules.size(); ++i) {
-      const VisibleRule& r = module.rules[i];
-      if (size_of(r) != size) continue;
-      if (r.rule->is_default && first_default) {
-        diagnostics_.error(r.use, fmt::format("rule {} is a second default rule of {} corners; rule {} is the default",
-                                              r.rule->name.text, size, first_default->rule->name.text));
-        diagnostics_.note(first_default->use, fmt::format("rule {} was marked default here", first_default->rule->name.text));
-      } else if (r.rule->is_default) {
-        first_default = &r;
-        fallback = i;
-      }
-      if (guarded(r)) continue;
-      if (!first_unguarded) {
-        first_unguarded = &r;
-        unguarded = i;
-      } else if (!second_unguarded) {
-        second_unguarded = &r;
-      }
+    std::optional<std::uint32_t> fallback;
+  };
+  std::array<Size, kMaxFaceSize + 1> sizes;
+  // A rule of too many corners is reported by the checker; it has no chain to be in.
+  const auto fits = [](const VisibleRule& r) { return size_of(r) <= static_cast<std::size_t>(kMaxFaceSize); };
+  for (std::uint32_t i = 0; i < module.rules.size(); ++i) {
+    const VisibleRule& r = module.rules[i];
+    if (!fits(r)) continue;
+    Size& size = sizes[size_of(r)];
+    if (r.rule->is_default && !size.first_default) {
+      size.first_default = &r;
+      size.fallback = i;
     }
-    if (!first_default && second_unguarded) {
-      diagnostics_.error(second_unguarded->use,
-                         fmt::format("rule {} has {} corners and no guard, like rule {}: which of them takes the {}-gons?",
-                                     second_unguarded->rule->name.text, size, first_unguarded->rule->name.text, size));
-      diagnostics_.note(first_unguarded->use, fmt::format("rule {} was defined here; mark one `default`, or give one "
-                                                          "a guard: when CONDITION", first_unguarded->rule->name.text));
+    if (guarded(r)) continue;
+    if (!size.first_unguarded && !size.first_default) size.fallback = i;
+    if (!size.first_unguarded)
+      size.first_unguarded = &r;
+    else if (!size.second_unguarded)
+      size.second_unguarded = &r;
+  }
+  // In the order written, so that the messages follow the file.
+  for (std::size_t i = 0; i < module.rules.size(); ++i) {
+    const VisibleRule& b = module.rules[i];
+    const Size& size = sizes[std::min<std::size_t>(size_of(b), kMaxFaceSize)];
+    const VisibleRule* a = nullptr;
+    for (std::size_t j = 0; j < i && !a; ++j)
+      if (module.rules[j].rule->name.text == b.rule->name.text) a = &module.rules[j];
+    if (a) {
+      diagnostics_.error(b.use, fmt::format("rule {} is already defined", b.rule->name.text));
+      diagnostics_.note(a->use, fmt::format("rule {} was defined here", a->rule->name.text));
+    } else if (!fits(b)) {
+      continue;
+    } else if (b.rule->is_default && size.first_default != &b) {
+      diagnostics_.error(b.use, fmt::format("rule {} is a second default rule of {} corners; rule {} is the default",
+                                            b.rule->name.text, size_of(b), size.first_default->rule->name.text));
+      diagnostics_.note(size.first_default->use,
+                        fmt::format("rule {} was marked default here", size.first_default->rule->name.text));
+    } else if (&b == size.second_unguarded && !size.first_default) {
+      diagnostics_.error(b.use, fmt::format("rule {} has {} corners and no guard, like rule {}: which of them takes the "
+                                            "{}-gons?", b.rule->name.text, size_of(b),
+                                            size.first_unguarded->rule->name.text, size_of(b)));
+      diagnostics_.note(size.first_unguarded->use, fmt::format("rule {} was defined here; mark one `default`, or give "
+                                                               "one a guard: when CONDITION",
+                                                               size.first_unguarded->rule->name.text));
     }
-    if (!fallback) fallback = unguarded;
-    for (std::uint32_t i = 0; i < module.rules.size(); ++i) {
-      if (size_of(module.rules[i]) != size) continue;
-      if (fallback == i) {
-        module.chains[size].push_back(i);
-        break;
-      }
-      if (guarded(module.rules[i])) module.chains[size].push_back(i);
-    }
+  }
+  for (std::uint32_t i = 0; i < module.rules.size(); ++i) {
+    const VisibleRule& r = module.rules[i];
+    if (!fits(r)) continue;
+    auto& chain = module.chains[size_of(r)];
+    const std::optional<std::uint32_t> fallback = sizes[size_of(r)].fallback;
+    // Past the fallback, rules are reached only by label.
+    if (!chain.empty() && chain.back() == fallback) continue;
+    if (fallback == i || guarded(r)) chain.push_back(i);
   }
   check_labels(module);
 }
