@@ -8,15 +8,16 @@
 namespace anygeo {
 namespace {
 
-std::vector<Op> opcodes(const RuleProgram& p) {
+std::vector<Op> opcodes(const std::vector<std::uint32_t>& code) {
   std::vector<Op> ops;
-  for (std::size_t pc = 0; pc < p.code.size();) {
-    const Op op = static_cast<Op>(p.code[pc]);
+  for (std::size_t pc = 0; pc < code.size();) {
+    const Op op = static_cast<Op>(code[pc]);
     ops.push_back(op);
-    pc += instruction_length(op, &p.code[pc + 1]);
+    pc += instruction_length(op, &code[pc + 1]);
   }
   return ops;
 }
+std::vector<Op> opcodes(const RuleProgram& p) { return opcodes(p.code); }
 
 const RuleProgram& only_rule(const Subdivision& s) { return s.rules.at(0); }
 
@@ -80,6 +81,104 @@ TEST(Bytecode, TheDisassemblyNamesEveryOperand) {
   EXPECT_NE(text.find("rule T (3 corners)"), std::string::npos) << text;
   EXPECT_NE(text.find("EDGEKS       n11 n0 n3 k1 r10         ; ab A B 0.66 s"), std::string::npos) << text;
   EXPECT_NE(text.find("EMIT         #3 n0 n11 n6             ; #3 A ab C"), std::string::npos) << text;
+}
+
+// Rules that choose: guards, per-face values, labels, materials and the chains of rules by size.
+
+TEST(Bytecode, AGuardIsCodeOfItsOwnOverTheRulesRegistersLeavingOneOrZero) {
+  auto s = test::compile_text("rule Q <A B C D> when area > 0.001 and not (generation >= 6) { face A B C D }");
+  const RuleProgram& q = only_rule(s);
+  ASSERT_TRUE(q.guarded());
+  EXPECT_EQ(opcodes(q.guard_code), (std::vector<Op>{Op::MEASURE, Op::LOADK, Op::GT, Op::GENERATION, Op::LOADK, Op::GE,
+                                                    Op::NOT, Op::AND}));
+  EXPECT_EQ(q.guard_lines.size(), 8u);
+  EXPECT_EQ(opcodes(q), (std::vector<Op>{Op::EMIT}));
+  EXPECT_EQ(q.guard_result, static_cast<std::uint32_t>(q.register_count - 1));
+  EXPECT_EQ(q.constants, (std::vector<float>{0.001f, 6.0f}));
+  EXPECT_EQ(s.rule(4), nullptr);  // a guarded size is not the seed's dispatch
+  EXPECT_EQ(s.rules_for_size[4], (std::vector<std::uint32_t>{0}));
+}
+
+TEST(Bytecode, AParenthesisOpensAnExpressionWhereAnOperatorFollowsItAndAConditionElsewhere) {
+  auto s = test::compile_text("rule T <A B C> when (A.x + A.y) * 2 < 1 or (A.x < 0) { face A B C }");
+  EXPECT_EQ(opcodes(only_rule(s).guard_code),
+            (std::vector<Op>{Op::ADD, Op::MULK, Op::LOADK, Op::LT, Op::LOADK, Op::LT, Op::OR}));
+}
+
+TEST(Bytecode, MeasureRunsOncePerCodeStreamAndItsThreeRegistersServeArePerimeterAndJaggedness) {
+  auto s = test::compile_text("rule T <A B C> when area < perimeter {\n"
+                              "  node m = edge(A, B, 0.5) + area * jaggedness\n  face A m C }");
+  const RuleProgram& t = only_rule(s);
+  EXPECT_EQ(opcodes(t.guard_code), (std::vector<Op>{Op::MEASURE, Op::LT}));
+  EXPECT_EQ(opcodes(t), (std::vector<Op>{Op::MEASURE, Op::MUL, Op::EDGEKS, Op::EMIT}));
+  EXPECT_EQ(t.code[1], t.guard_code[1]);  // the same three registers
+  EXPECT_EQ(t.register_names[t.code[1] + 2], "jaggedness");
+}
+
+TEST(Bytecode, AConstantGuardFoldsAlwaysTrueToNoGuardAndAlwaysFalseToAZero) {
+  auto s = test::compile_text("param g = 3\nrule T <A B C> when corners == 3 and g > 2 { face A B C -> U }\n"
+                              "rule U <A B C> when g < 2 or not (g == 3) { face A B C }");
+  EXPECT_FALSE(s.rules[0].guarded());
+  ASSERT_TRUE(s.rules[1].guarded());
+  EXPECT_EQ(opcodes(s.rules[1].guard_code), (std::vector<Op>{Op::LOADK}));
+  EXPECT_EQ(s.rules[1].constants.at(s.rules[1].guard_code[2]), 0.0f);
+}
+
+TEST(Bytecode, LabelledChildrenRecordTheirRuleKeepTheirIndexCountingDroppedFacesAndNameTheirMaterial) {
+  auto s = test::compile_text(
+      "rule Q <A B C D> {\n  node c = centroid(A, B, C, D)\n"
+      "  face A B c -> Frame material \"brass\"\n  face B C c -> keep\n  face C D c -> drop\n"
+      "  face D A c material \"iron\"\n}\nrule Frame <A B C> { face A B C material \"brass\" }");
+  const RuleProgram& q = s.rules[0];
+  EXPECT_EQ(opcodes(q), (std::vector<Op>{Op::CENTROID, Op::EMIT, Op::EMIT, Op::EMIT}));
+  ASSERT_EQ(q.children.size(), 3u);
+  EXPECT_EQ(q.children[0].target, 1u);
+  EXPECT_EQ(q.children[1].target, kKept);
+  EXPECT_EQ(q.children[2].target, kBySize);
+  EXPECT_EQ(q.children[0].index, 0u);
+  EXPECT_EQ(q.children[1].index, 1u);
+  EXPECT_EQ(q.children[2].index, 3u);
+  EXPECT_EQ(q.children[0].material, 1u);
+  EXPECT_EQ(q.children[1].material, kInheritMaterial);
+  EXPECT_EQ(q.children[2].material, 2u);
+  EXPECT_EQ(q.children_by_size[3], 3);
+  EXPECT_EQ(s.rules[1].children[0].material, 1u);
+  EXPECT_EQ(s.materials, (std::vector<std::string>{"", "brass", "iron"}));
+  EXPECT_TRUE(s.attributes.targets);
+  EXPECT_TRUE(s.attributes.materials);
+  EXPECT_FALSE(s.attributes.paths);
+  const std::string text = disassemble(s);
+  EXPECT_NE(text.find("labelled: face 1 -> Frame material \"brass\", face 2 -> keep, face 4 material \"iron\"\n"),
+            std::string::npos) << text;
+}
+
+TEST(Bytecode, RandomStreamsAreImmediatesAndIndexOrRandomAskForPaths) {
+  auto s = test::compile_text("rule T <A B C> { node m = edge(A, B, random(2)) + random + random(0) + index  face A m C }");
+  const RuleProgram& t = only_rule(s);
+  EXPECT_EQ(opcodes(t), (std::vector<Op>{Op::RANDOM, Op::ADD, Op::INDEX, Op::ADD, Op::RANDOM, Op::EDGE, Op::SHIFTZ, Op::EMIT}));
+  EXPECT_TRUE(s.attributes.paths);
+  EXPECT_FALSE(s.attributes.targets);
+}
+
+TEST(Bytecode, AUsersOwnNameShadowsAPerFaceValueOfTheSameSpelling) {
+  auto s = test::compile_text("param area = 2\nrule T <A B C> { let generation = A.x  node p = edge(A, B, area / 4) + generation  face A p C }");
+  EXPECT_EQ(opcodes(only_rule(s)), (std::vector<Op>{Op::EDGEKS, Op::EMIT}));
+  EXPECT_EQ(only_rule(s).constants, (std::vector<float>{0.5f}));
+}
+
+TEST(Bytecode, ASizesChainIsItsGuardedRulesBeforeTheFallbackThenTheFallback) {
+  auto s = test::compile_text(
+      "rule G1 <A B C D> when area > 1 { face A B C D -> U }\n"
+      "default rule D <A B C D> when area > 0.5 { face A B C D -> G2 }\n"
+      "rule G2 <A B C D> when area > 0.1 { face A B C D }\n"
+      "rule U <A B C D> { face A B C D }\n"
+      "rule T1 <A B C> when random < 0.5 { face A B C }\n"
+      "rule T2 <A B C> when random < 0.5 { face A B C }\n"
+      "rule P <A B C D E> { face A B C D E }");
+  EXPECT_EQ(s.rules_for_size[4], (std::vector<std::uint32_t>{0, 1}));
+  EXPECT_TRUE(s.rules[1].is_default);
+  EXPECT_EQ(s.rules_for_size[3], (std::vector<std::uint32_t>{4, 5}));  // no fallback: every guarded rule
+  EXPECT_EQ(s.rule(5), &s.rules[6]);
 }
 
 }  // namespace
