@@ -7,9 +7,16 @@
 export const words = {
   rules: {
     // rules::keyword: never a name in a rule file, so a keyword wherever it stands.
-    reserved: ['param', 'start', 'rule', 'let', 'node', 'aux', 'face', 'import', 'from', 'expect'],
+    reserved: ['param', 'start', 'default', 'rule', 'let', 'node', 'aux', 'face', 'import', 'from', 'expect',
+      'when', 'and', 'or', 'not', 'material'],
     // rules::top_keyword: an item begins with one (a syntax error skips to the next).
-    items: ['param', 'start', 'rule', 'import', 'expect'],
+    items: ['param', 'start', 'default', 'rule', 'import', 'expect'],
+    // A guard's words (rules::guard), and where a face goes (rules::label): `keep` and `drop` are
+    // words only after '->'.
+    conditions: ['and', 'or', 'not'],
+    labels: ['keep', 'drop'],
+    // compiler/face_values.hpp, kFaceValues: names a user's own names shadow.
+    faceValues: ['generation', 'area', 'perimeter', 'jaggedness', 'corners', 'index', 'random'],
     // The statements that define a name inside a rule.
     definitions: ['let', 'node', 'aux'],
     // Node constructions (rules::construction).
@@ -57,6 +64,9 @@ function scopes(language) {
     construction: s('support.function.construction'),
     call: s('variable.function'),
     place: s('variable.language.place'),
+    faceValue: s('variable.language.face-value'),
+    comparison: s('keyword.operator.comparison'),
+    arrow: s('keyword.operator.label'),
     variable: s('variable.other'),
     property: s('variable.other.property'),
     axis: s('constant.language.axis'),
@@ -103,6 +113,7 @@ function shared(language, scope) {
         { match: `${captured(words.functions)}(?=\\s*\\()`, captures: { 1: { name: scope.builtin } } },
         ...(language === 'rules' ? [{ match: `${captured(words.rules.constructions)}(?=\\s*\\()`, captures: { 1: { name: scope.construction } } }] : []),
         ...(language === 'facade' ? [{ match: captured(words.facade.places), captures: { 1: { name: scope.place } } }] : []),
+        ...(language === 'rules' ? [{ match: captured(words.rules.faceValues), captures: { 1: { name: scope.faceValue } } }] : []),
         // A keyword where its statement cannot stand: a mistake, but still no name.
         { match: captured(words[language].reserved), captures: { 1: { name: scope.keyword('misplaced') } } },
         { match: `\\b${name}(?=\\s*\\()`, name: scope.call },
@@ -196,15 +207,27 @@ function rulesGrammar() {
           { include: '#expression' },
         ],
       },
-      // `rule NAME <CORNERS> { STATEMENTS }`.
+      // `[default] rule NAME <CORNERS> [when CONDITION] { STATEMENTS }`.
       rule: {
-        begin: `\\b(rule)\\b(?:\\s+(${name}))?`,
-        beginCaptures: { 1: { name: scope.keyword('rule') }, 2: { name: scope.ruleDefinition } },
+        begin: `\\b(?:(default)\\s+)?(rule)\\b(?:\\s+(${name}))?`,
+        beginCaptures: { 1: { name: scope.keyword('default') }, 2: { name: scope.keyword('rule') }, 3: { name: scope.ruleDefinition } },
         end: blockEnd,
         endCaptures: blockEndCaptures,
         name: scope.meta('rule'),
         patterns: [
           { include: '#comment' },
+          {
+            begin: '\\b(when)\\b',
+            beginCaptures: { 1: { name: scope.keyword('when') } },
+            end: `(?=\\{)|${itemEnd}`,
+            name: scope.meta('guard'),
+            patterns: [
+              { include: '#comment' },
+              { match: captured(words.rules.conditions), captures: { 1: { name: scope.keyword('condition') } } },
+              { match: '<=|>=|==|!=|<|>', name: scope.comparison },
+              { include: '#expression' },
+            ],
+          },
           {
             begin: '<',
             beginCaptures: { 0: { name: scope.punctuation('definition.corners.begin') } },
@@ -215,6 +238,12 @@ function rulesGrammar() {
           open,
           ...words.rules.definitions.map(definition),
           { match: '\\b(face)\\b', captures: { 1: { name: scope.keyword('face') } } },
+          { match: '\\b(material)\\b', captures: { 1: { name: scope.keyword('material') } } },
+          { include: '#string' },
+          {
+            match: `(->)\\s*(?:${captured(words.rules.labels)}|\\b(${name})\\b)?`,
+            captures: { 1: { name: scope.arrow }, 2: { name: scope.keyword('label') }, 3: { name: scope.ruleReference } },
+          },
           { include: '#expression' },
         ],
       },
@@ -308,6 +337,8 @@ export const tagsOfScopes = [
   ['constant.numeric', 'number'],
   ['constant.language', 'atom'],
   ['keyword.operator.range', 'operator'],
+  ['keyword.operator.comparison', 'compareOperator'],
+  ['keyword.operator.label', 'operator'],
   ['keyword.operator.arithmetic', 'arithmeticOperator'],
   ['keyword.operator.assignment', 'definitionOperator'],
   ['keyword.other.unit', 'unit'],

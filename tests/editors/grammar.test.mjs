@@ -38,6 +38,8 @@ test("the grammars' words are grammar/*.hpp's and compiler/functions.hpp's", () 
   assert.ok(pegtlWords('facade.hpp', 'keyword').every((w) => words.facade.reserved.includes(w)));
   const functions = [...readFileSync(join(editors, '..', 'compiler', 'functions.hpp'), 'utf8').matchAll(/\{Function::\w+, "(\w+)"/g)].map((m) => m[1]);
   assert.deepEqual(sorted(words.functions), sorted(functions));
+  const faceValues = [...readFileSync(join(editors, '..', 'compiler', 'face_values.hpp'), 'utf8').matchAll(/\{FaceValue::\w+, "(\w+)"\}/g)].map((m) => m[1]);
+  assert.deepEqual(sorted(words.rules.faceValues), sorted(faceValues));
 });
 
 test('the catalog is there to be tokenized', () => {
@@ -144,6 +146,21 @@ test('a rule file tokenizes as it did (golden lines)', async () => {
       '0 constant.numeric.decimal', ', punctuation.separator.comma', '4 constant.numeric.decimal', 'nodes keyword.other.unit',
       ', punctuation.separator.comma', 'tiles keyword.other.tiles', '} punctuation.section.block.end'],
   ]);
+});
+
+test('a guard, a label and a material tokenize as what they are', async () => {
+  const sample = 'default rule Q <A B C D> when area > 0.001 and not (generation != 6) {\n  face A B C -> Frame material "brass"\n  face A C D -> keep\n}';
+  const lines = golden(await tokenize(sample, 'rules'));
+  assert.deepEqual(lines[0], ['default keyword.other.default', 'rule keyword.other.rule', 'Q entity.name.function.rule',
+    '< punctuation.definition.corners.begin', 'A variable.parameter.corner', 'B variable.parameter.corner', 'C variable.parameter.corner',
+    'D variable.parameter.corner', '> punctuation.definition.corners.end', 'when keyword.other.when', 'area variable.language.face-value',
+    '> keyword.operator.comparison', '0.001 constant.numeric.decimal', 'and keyword.other.condition', 'not keyword.other.condition',
+    '( punctuation.section.parens.begin', 'generation variable.language.face-value', '!= keyword.operator.comparison',
+    '6 constant.numeric.decimal', ') punctuation.section.parens.end', '{ punctuation.section.block.begin']);
+  assert.deepEqual(lines[1], ['face keyword.other.face', 'A variable.other', 'B variable.other', 'C variable.other', '-> keyword.operator.label',
+    'Frame variable.function.rule', 'material keyword.other.material', '" punctuation.definition.string.begin', 'brass string.quoted.double',
+    '" punctuation.definition.string.end']);
+  assert.deepEqual(lines[2].slice(-2), ['-> keyword.operator.label', 'keep keyword.other.label']);
 });
 
 test('a facade tokenizes as it did (golden lines)', async () => {
