@@ -226,8 +226,9 @@ class RuleLowering {
     const std::uint32_t first_new = static_cast<std::uint32_t>(p_.register_count);
     Value v = value(*let.value);
     if (v.is_constant) return;  // the scope already holds its value
-    // Registers are written once, so a let simply names the register its value is in.
-    if (v.reg >= first_new) p_.register_names[v.reg] = let.name.text;
+    // Registers are written once, so a let simply names the register its value is in (a
+    // temporary's: a per-face value's register keeps its name).
+    if (v.reg >= first_new && p_.register_names[v.reg] == fmt::format("t{}", v.reg)) p_.register_names[v.reg] = let.name.text;
     scalar_[let.name.text] = v.reg;
   }
 
