@@ -3,6 +3,7 @@
 #include <tao/pegtl/contrib/analyze.hpp>
 
 #include "grammar/facade.hpp"
+#include "compiler/parser.hpp"
 #include "grammar/rules.hpp"
 #include "tests/support.hpp"
 
@@ -57,6 +58,59 @@ TEST(Grammar, AFacadesExpressionsMayUseTheSizeOfItsGrid) {
       "size.facade", "columns 3 of 1\nrows 2 of 1\npanel all use \"imports/triangle.rules\" (weight = row / rows) "
                      "generation columns + rows - column - row\n", test::files_under("tests/diagnostics"));
   EXPECT_EQ(out, "");
+}
+
+ast::Module parsed(const std::string& text) {
+  const Source source("choose.rules", text);
+  Diagnostics diagnostics(&source);
+  ast::Module module = parse(source, diagnostics);
+  EXPECT_FALSE(diagnostics.has_errors()) << diagnostics.format();
+  return module;
+}
+
+TEST(Grammar, InAGuardAndBindsTighterThanOrAndNotTakesOneCondition) {
+  const ast::Module m = parsed("rule T <A B C> when A.x < 1 or A.y < 2 and not A.z < 3 { face A B C }");
+  const ast::Expr& guard = *m.rules.at(0).guard;
+  ASSERT_EQ(guard.kind, ast::Expr::Kind::logical);
+  EXPECT_EQ(guard.text, "or");
+  EXPECT_EQ(guard.operands[0]->kind, ast::Expr::Kind::compare);
+  const ast::Expr& conjunction = *guard.operands[1];
+  EXPECT_EQ(conjunction.text, "and");
+  EXPECT_EQ(conjunction.operands[1]->kind, ast::Expr::Kind::negation);
+  EXPECT_EQ(conjunction.operands[1]->operands[0]->text, "<");
+}
+
+TEST(Grammar, AParenthesisInAGuardIsAConditionOnlyWhenNoOperatorFollowsIt) {
+  const ast::Module m = parsed("rule T <A B C> when (A.x < 1) and (A.x + 1) * 2 >= (A.y) { face A B C }");
+  const ast::Expr& guard = *m.rules.at(0).guard;
+  ASSERT_EQ(guard.text, "and");
+  EXPECT_EQ(guard.operands[0]->kind, ast::Expr::Kind::compare);
+  const ast::Expr& right = *guard.operands[1];
+  EXPECT_EQ(right.text, ">=");
+  EXPECT_EQ(right.operands[0]->kind, ast::Expr::Kind::binary);
+  EXPECT_EQ(right.operands[1]->kind, ast::Expr::Kind::component);
+}
+
+TEST(Grammar, AFacesMaterialAndLabelComeInEitherOrderAndKeepAndDropAreWordsOnlyThere) {
+  const ast::Module m = parsed("default rule T <A B C> {\n  let keep = 1  let drop = keep\n"
+                               "  face A B C -> keep material \"m\"\n  face A B C material \"n\" -> T\n  face A C B -> drop\n}");
+  const ast::Rule& t = m.rules.at(0);
+  EXPECT_TRUE(t.is_default);
+  const auto& first = std::get<ast::FaceDecl>(t.body[2]);
+  const auto& second = std::get<ast::FaceDecl>(t.body[3]);
+  EXPECT_EQ(first.target.kind, ast::FaceTarget::Kind::keep);
+  EXPECT_EQ(first.material->text, "m");
+  EXPECT_EQ(second.target.kind, ast::FaceTarget::Kind::rule);
+  EXPECT_EQ(second.target.label.text, "T");
+  EXPECT_EQ(second.material->text, "n");
+  EXPECT_EQ(std::get<ast::FaceDecl>(t.body[4]).target.kind, ast::FaceTarget::Kind::drop);
+}
+
+TEST(Grammar, TheWordsOfGuardsAndMaterialsAreKeywordsNotNames) {
+  for (const char* word : {"default", "when", "and", "or", "not", "material"}) {
+    const std::string out = test::diagnostics_of("k.rules", std::string("param ") + word + " = 1\nrule T <A B C> { face A B C }");
+    EXPECT_NE(out.find("k.rules:1:7: error: expected a name"), std::string::npos) << word << ": " << out;
+  }
 }
 
 }  // namespace
