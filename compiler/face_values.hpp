@@ -26,6 +26,12 @@ inline const FaceValueInfo* find_face_value(std::string_view name) {
   return nullptr;
 }
 
+inline std::string_view name_of(FaceValue value) {
+  for (const FaceValueInfo& v : kFaceValues)
+    if (v.value == value) return v.name;
+  return {};
+}
+
 // `random(k)`: the k-th independent stream of a face's chance; `random` alone is stream 0.
 inline constexpr std::string_view kRandomStream = "random";
 // Streams are numbered by whole floats as written: up to 2^24 every one is exact.

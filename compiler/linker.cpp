@@ -213,16 +213,17 @@ void Linker::check_rule_set(Module& module) {
   // In the order written, so that the messages follow the file.
   for (std::size_t i = 0; i < module.rules.size(); ++i) {
     const VisibleRule& b = module.rules[i];
-    const Size& size = sizes[std::min<std::size_t>(size_of(b), kMaxFaceSize)];
     const VisibleRule* a = nullptr;
     for (std::size_t j = 0; j < i && !a; ++j)
       if (module.rules[j].rule->name.text == b.rule->name.text) a = &module.rules[j];
     if (a) {
       diagnostics_.error(b.use, fmt::format("rule {} is already defined", b.rule->name.text));
       diagnostics_.note(a->use, fmt::format("rule {} was defined here", a->rule->name.text));
-    } else if (!fits(b)) {
       continue;
-    } else if (b.rule->is_default && size.first_default != &b) {
+    }
+    if (!fits(b)) continue;
+    const Size& size = sizes[size_of(b)];
+    if (b.rule->is_default && size.first_default != &b) {
       diagnostics_.error(b.use, fmt::format("rule {} is a second default rule of {} corners; rule {} is the default",
                                             b.rule->name.text, size_of(b), size.first_default->rule->name.text));
       diagnostics_.note(size.first_default->use,

@@ -91,7 +91,8 @@ class RuleLowering {
       allocate("perimeter");
       allocate("jaggedness");
     } else if (fresh) {
-      it->second = allocate(v != FaceValue::random ? std::string(find_name(v)) : stream ? fmt::format("random({})", stream) : "random");
+      const bool other_stream = v == FaceValue::random && stream != 0;
+      it->second = allocate(other_stream ? fmt::format("random({})", stream) : std::string(name_of(v)));
     }
     const std::uint32_t r = it->second;
     if (emitted_.insert(key).second) {
@@ -104,11 +105,6 @@ class RuleLowering {
       }
     }
     return v == FaceValue::perimeter ? r + 1 : v == FaceValue::jaggedness ? r + 2 : r;
-  }
-  static std::string_view find_name(FaceValue v) {
-    for (const FaceValueInfo& info : kFaceValues)
-      if (info.value == v) return info.name;
-    return {};
   }
 
   // A condition: a register holding 1 or 0, or a constant 1 or 0 where known before the run.
