@@ -59,6 +59,9 @@ class Program {
   const std::string& name() const { return subdivision().source_name; }
   // By rule index: the maker recorded in every face.
   std::vector<std::string> rule_names() const;
+  // By material index (0 is "", none): what WriterSettings::materials takes. Empty where no face
+  // names a material, and the files then say nothing of materials.
+  std::vector<std::string> material_names() const;
 
   struct State;
   explicit Program(std::shared_ptr<const State> state) : state_(std::move(state)) {}
@@ -75,6 +78,8 @@ class Facade {
   const std::string& name() const;
   // Every panel's rules in one table, named after their files ("q3_t5.Q3"): the makers in the output.
   const std::vector<std::string>& rule_names() const;
+  // Every panel's materials, merged by name, as Program::material_names gives one program's.
+  const std::vector<std::string>& material_names() const;
 
   struct State;
   explicit Facade(std::shared_ptr<const State> state) : state_(std::move(state)) {}
@@ -228,6 +233,9 @@ struct WriterSettings {
   PictureStyle picture;  // its title heads pictures
   bool outlines = true;  // DXF's LINE entities
   std::string comment;   // OBJ and PLY
+  // Program::material_names() (or the facade's): OBJ's usemtl and .mtl, glTF's materials, DXF's
+  // layers, PLY's material property, --color-by material. Empty: none of them.
+  std::vector<std::string> materials;
 };
 
 // The last generation's faces and corners for WriterSettings::predicted; none for a part of a run.

@@ -1,4 +1,6 @@
 // Compiling rule files and facades into programs, with their diagnostics as data and as text.
+#include <map>
+
 #include "api/program_state.hpp"
 #include "compiler/compiler.hpp"
 #include "compiler/disassembler.hpp"
@@ -13,10 +15,33 @@ std::vector<std::string> Program::rule_names() const {
   return names;
 }
 
+std::vector<std::string> Program::material_names() const {
+  return subdivision().attributes.materials ? subdivision().materials : std::vector<std::string>{};
+}
+
 std::size_t Facade::panel_count() const { return state_->plan.panels.size(); }
 std::size_t Facade::subdivision_count() const { return state_->plan.subdivisions.size(); }
 const std::string& Facade::name() const { return state_->source.name(); }
 const std::vector<std::string>& Facade::rule_names() const { return state_->rule_names; }
+const std::vector<std::string>& Facade::material_names() const { return state_->materials; }
+
+static void merge_materials(Facade::State& state) {
+  std::map<std::string, std::uint32_t> index;
+  for (const auto& subdivision : state.plan.subdivisions) {
+    std::vector<std::uint32_t>& map = state.material_maps.emplace_back();
+    if (!subdivision->attributes.materials) continue;
+    if (state.materials.empty()) state.materials.push_back("");
+    for (std::size_t m = 0; m < subdivision->materials.size(); ++m) {
+      if (m == kNoMaterial) {
+        map.push_back(kNoMaterial);
+        continue;
+      }
+      const auto [at, fresh] = index.emplace(subdivision->materials[m], static_cast<std::uint32_t>(state.materials.size()));
+      if (fresh) state.materials.push_back(subdivision->materials[m]);
+      map.push_back(at->second);
+    }
+  }
+}
 
 template <typename T>
 static Compilation<T> finish(const Diagnostics& diagnostics, std::optional<T> value) {
@@ -50,6 +75,7 @@ Compilation<Facade> compile_facade_text(const std::string& name, std::string tex
     for (const RuleProgram& r : state->plan.subdivisions[i]->rules)
       state->rule_names.push_back(state->plan.subdivision_names[i] + "." + r.name);
   }
+  merge_materials(*state);
   return finish(state->diagnostics, std::optional<Facade>(Facade(state)));
 }
 

@@ -21,6 +21,10 @@ struct Facade::State {
   FacadePlan plan;
   std::vector<std::string> rule_names;
   std::vector<std::uint32_t> rule_offsets;  // by subdivision: where its rules start in rule_names
+  // Every panel's materials in one table, merged by name ("brass" is one material on every panel);
+  // empty where no panel has any. By subdivision, its material indices' places in it (empty: none).
+  std::vector<std::string> materials;
+  std::vector<std::vector<std::uint32_t>> material_maps;
 };
 
 }  // namespace anygeo

@@ -196,7 +196,8 @@ FacadeReport run(const Facade& facade, const RunSettings& settings, Sink* output
       if (settings.progress) settings.progress(done_before + done, static_cast<std::uint64_t>(total));
     };
     Runner::State runner(std::move(subdivision), std::move(panel), std::move(placements), last,
-                         Renumbering{state.rule_offsets[p.subdivision], static_cast<std::int64_t>(i)});
+                         Renumbering{state.rule_offsets[p.subdivision], static_cast<std::int64_t>(i),
+                                     state.materials.empty() ? nullptr : &state.material_maps[p.subdivision]});
     const RunReport r = run_state(runner, output);
     const GenerationStats& g = r.generations.back();
     for (int s = 0; s <= kMaxFaceSize; ++s) report.faces_by_size[s] += g.faces_by_size[s];

@@ -9,6 +9,7 @@
 #include "io/atomic_file.hpp"
 #include "io/dxf_sink.hpp"
 #include "io/gltf_writer.hpp"
+#include "io/material_library.hpp"
 #include "io/scene.hpp"
 #include "io/svg_writer.hpp"
 
@@ -20,6 +21,7 @@ struct Writer::State {
   std::vector<std::string> rule_names;
   WriterSettings settings;
   AtomicFile file;
+  std::unique_ptr<AtomicFile> library;  // an OBJ's materials, beside it
   std::unique_ptr<MeshSink> mesh;
   std::unique_ptr<DxfSink> dxf;
   std::unique_ptr<SceneSink> scene;
@@ -27,17 +29,21 @@ struct Writer::State {
 };
 
 Writer::Writer(const std::string& path, std::vector<std::string> rule_names, int generation, WriterSettings settings)
-    : state_(new State{path, format_of(path), std::move(rule_names), std::move(settings), AtomicFile(path), {}, {}, {}, nullptr}) {
+    : state_(new State{path, format_of(path), std::move(rule_names), std::move(settings), AtomicFile(path), {}, {}, {}, {}, nullptr}) {
   State& s = *state_;
   if (s.format == Format::obj || s.format == Format::ply) {
-    MeshInfo info{generation, s.settings.weld, s.settings.comment, s.rule_names, s.settings.predicted};
+    MeshInfo info{generation, s.settings.weld, s.settings.comment, s.rule_names, s.settings.predicted, s.settings.materials};
     s.mesh = s.format == Format::obj ? make_obj_sink(s.file, info) : make_ply_sink(s.file, info);
+    if (s.format == Format::obj && !info.materials.empty()) {
+      s.library = std::make_unique<AtomicFile>(material_library_path(path));
+      s.library->write(material_library(info.materials, s.settings.comment));
+    }
     s.sink = s.mesh.get();
   } else if (s.format == Format::dxf) {
-    s.dxf = std::make_unique<DxfSink>(s.file, s.rule_names, generation, s.settings.outlines);
+    s.dxf = std::make_unique<DxfSink>(s.file, s.rule_names, s.settings.materials, generation, s.settings.outlines);
     s.sink = s.dxf.get();
   } else {
-    s.scene = std::make_unique<SceneSink>(generation, needs_measures(s.settings.color_by));
+    s.scene = std::make_unique<SceneSink>(generation, needs_measures(s.settings.color_by), !s.settings.materials.empty());
     s.sink = s.scene.get();
   }
 }
@@ -59,11 +65,13 @@ void Writer::commit() {
   if (s.dxf) s.dxf->close();
   if (s.scene) {
     const Scene& scene = s.scene->scene();
-    const Coloring coloring(s.settings.color_by, scene, s.rule_names);
+    const Coloring coloring(s.settings.color_by, scene, s.rule_names, s.settings.materials);
     if (s.format == Format::png) write_png(scene, coloring, s.settings.view, s.settings.picture, s.file);
     if (s.format == Format::svg) write_svg(scene, coloring, s.settings.picture, s.file);
-    if (s.format == Format::glb) write_glb(scene, coloring, s.rule_names, s.file);
+    if (s.format == Format::glb) write_glb(scene, coloring, s.rule_names, s.settings.materials, s.file);
   }
+  // The library first: an OBJ is never there without the materials it names.
+  if (s.library) s.library->commit();
   s.file.commit();
 }
 
@@ -83,6 +91,7 @@ void Writer::describe(PartManifest& manifest) const {
   manifest.weld = s.settings.weld;
   manifest.outlines = s.settings.outlines;
   manifest.rule_names = s.rule_names;
+  manifest.materials = s.settings.materials;
   if (s.mesh) {
     manifest.vertices = s.mesh->vertex_count();
     manifest.faces = s.mesh->face_count();
@@ -118,9 +127,11 @@ void write_sheet(const std::vector<TileRun>& runs, const RunSettings& settings, 
   for (const TileRun& r : runs) {
     RunSettings one = settings;
     one.generations = r.generation;
-    scenes.push_back(std::make_unique<SceneSink>(r.generation, needs_measures(writer.color_by)));
+    const std::vector<std::string> materials = r.program->material_names();
+    scenes.push_back(std::make_unique<SceneSink>(r.generation, needs_measures(writer.color_by), !materials.empty()));
     run(*r.program, one, scenes.back().get());
-    colorings.push_back(std::make_unique<Coloring>(writer.color_by, scenes.back()->scene(), r.program->rule_names()));
+    colorings.push_back(
+        std::make_unique<Coloring>(writer.color_by, scenes.back()->scene(), r.program->rule_names(), materials));
     tiles.push_back({&scenes.back()->scene(), colorings.back().get(), r.label});
   }
   write_contact_sheet(tiles, writer.view, writer.picture, file);

@@ -29,10 +29,12 @@ int run_facade(const Options& o) {
 
   const int generation = facade_generation(facade);
   std::unique_ptr<Writer> writer;
-  if (format != Format::none)
-    writer = std::make_unique<Writer>(o.output, facade.rule_names(), generation,
-                                      writer_settings(o, generation, fmt::format("{}: {} panels, {} faces", o.rule_file,
-                                                                                 facade.panel_count(), to_string(total, true))));
+  if (format != Format::none) {
+    WriterSettings w = writer_settings(o, generation, fmt::format("{}: {} panels, {} faces", o.rule_file,
+                                                                  facade.panel_count(), to_string(total, true)));
+    w.materials = facade.material_names();
+    writer = std::make_unique<Writer>(o.output, facade.rule_names(), generation, std::move(w));
+  }
   const FacadeReport report = run(facade, settings, writer ? &writer->sink() : nullptr);
   if (writer) writer->commit();
   fmt::print("facade: {} panels of {} subdivisions, {} faces ({}), in {:.3f} s\n", facade.panel_count(),

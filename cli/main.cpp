@@ -158,6 +158,7 @@ int run_rule_file(const Options& o) {
     WriterSettings w =
         writer_settings(o, o.generations, fmt::format("{}, generation {}, {} faces", o.rule_file, o.generations, to_string(faces, true)));
     w.predicted = predicted_mesh(program, settings);
+    w.materials = program.material_names();
     writer = std::make_unique<Writer>(o.output, program.rule_names(), o.generations, std::move(w));
   }
   Progress progress(faces, stderr_is_terminal());

@@ -126,6 +126,7 @@ std::vector<VariantRun> run_variants(const Options& o, const std::vector<SheetVa
         if (!paths[i].empty()) {
           WriterSettings w = writer_settings(o, o.generations, title);
           w.predicted = predicted_mesh(program, settings);
+          w.materials = program.material_names();
           writer = std::make_unique<Writer>(paths[i], program.rule_names(), o.generations, std::move(w));
         }
         runs[i].report = run(program, settings, writer ? &writer->sink() : nullptr);

@@ -20,24 +20,26 @@ void* allocate_large(std::size_t bytes) {
 
 void free_large(void* p, std::size_t bytes) noexcept { munmap(p, bytes); }
 
-ArrayMeshSink::ArrayMeshSink(int generation, Weld weld, std::uint64_t faces, std::uint64_t corners)
-    : MeshSink(generation, weld), into_(&whole_) {
+ArrayMeshSink::ArrayMeshSink(int generation, Weld weld, std::uint64_t faces, std::uint64_t corners, bool materials)
+    : MeshSink(generation, weld, materials), into_(&whole_) {
   whole_.positions.resize(corners);  // trimmed to the vertices at close(); untouched pages cost nothing
   whole_.face_sizes.resize(faces);
   whole_.face_corners.resize(corners);
   whole_.face_starts.resize(faces);
   whole_.rule.resize(faces);
   whole_.root.resize(faces);
+  if (materials) whole_.material.resize(faces);
 }
 
-ArrayMeshSink::ArrayMeshSink(int generation, Weld weld, std::size_t chunk_faces, Deliver deliver)
-    : MeshSink(generation, weld), chunk_faces_(std::max<std::size_t>(chunk_faces, 1)), deliver_(std::move(deliver)) {}
+ArrayMeshSink::ArrayMeshSink(int generation, Weld weld, std::size_t chunk_faces, Deliver deliver, bool materials)
+    : MeshSink(generation, weld, materials), chunk_faces_(std::max<std::size_t>(chunk_faces, 1)), deliver_(std::move(deliver)) {}
 
-ArrayMeshSink::ArrayMeshSink(int generation, Weld weld, MeshArrays* whole) : MeshSink(generation, weld), into_(whole) {}
+ArrayMeshSink::ArrayMeshSink(int generation, Weld weld, bool materials, MeshArrays* whole)
+    : MeshSink(generation, weld, materials), into_(whole) {}
 
 std::unique_ptr<MeshSink> ArrayMeshSink::make_part() const {
-  if (into_) return std::unique_ptr<MeshSink>(new ArrayMeshSink(generation(), weld(), into_));
-  return std::make_unique<ArrayMeshSink>(generation(), weld(), chunk_faces_, nullptr);
+  if (into_) return std::unique_ptr<MeshSink>(new ArrayMeshSink(generation(), weld(), has_materials(), into_));
+  return std::make_unique<ArrayMeshSink>(generation(), weld(), chunk_faces_, nullptr, has_materials());
 }
 
 void ArrayMeshSink::sequence(Sink& sink) {
@@ -69,6 +71,7 @@ void ArrayMeshSink::encode() {
   std::copy(sizes_.begin(), sizes_.end(), m.face_sizes.begin() + face_at_);
   std::copy(makers_.begin(), makers_.end(), m.rule.begin() + face_at_);
   std::copy(roots_.begin(), roots_.end(), m.root.begin() + face_at_);
+  if (has_materials()) std::copy(materials_.begin(), materials_.end(), m.material.begin() + face_at_);
   std::uint32_t* corners = m.face_corners.data() + corner_at_;
   for (std::size_t i = 0; i < indices_.size(); ++i) corners[i] = indices_[i] + offset;
   std::uint64_t start = corner_at_;
@@ -103,6 +106,7 @@ void ArrayMeshSink::write(MeshSink& sink) {
   append(chunk_.face_corners, part.indices_);
   append(chunk_.rule, part.makers_);
   append(chunk_.root, part.roots_);
+  append(chunk_.material, part.materials_);
   if (chunk_.face_sizes.size() >= chunk_faces_) {
     deliver_(std::move(chunk_));
     chunk_ = MeshArrays{};

@@ -56,6 +56,7 @@ struct MeshArrays {
   MeshArray<std::uint32_t> face_corners;  // 0-based, into the positions of every chunk delivered so far
   MeshArray<std::uint64_t> face_starts;   // each face's first entry in this chunk's face_corners
   MeshArray<std::uint32_t> rule, root;    // per face: its maker (kStartShape for a start face), its start face
+  MeshArray<std::uint32_t> material;      // per face, an index into Subdivision::materials; empty without materials
 };
 
 class ArrayMeshSink final : public MeshSink {
@@ -63,11 +64,12 @@ class ArrayMeshSink final : public MeshSink {
   // The whole mesh, into arrays sized before the run (its faces and corners are known exactly
   // then, and its vertices are at most its corners): each part copies its faces into its own
   // place in parallel, as the writers format theirs. take() it after close().
-  ArrayMeshSink(int generation, Weld weld, std::uint64_t faces, std::uint64_t corners);
+  // `materials`: whether the program has materials, which only then are kept per face.
+  ArrayMeshSink(int generation, Weld weld, std::uint64_t faces, std::uint64_t corners, bool materials = false);
   // Chunks of at least `chunk_faces` faces (the last may hold fewer), in the file's order, handed
   // over from one thread at a time: the run's serial join. For runs too large to hold.
   using Deliver = std::function<void(MeshArrays&& chunk)>;
-  ArrayMeshSink(int generation, Weld weld, std::size_t chunk_faces, Deliver deliver);
+  ArrayMeshSink(int generation, Weld weld, std::size_t chunk_faces, Deliver deliver, bool materials = false);
 
   void sequence(Sink& part) override;
   void close() override;
@@ -79,7 +81,7 @@ class ArrayMeshSink final : public MeshSink {
   void write(MeshSink& part) override;
 
  private:
-  ArrayMeshSink(int generation, Weld weld, MeshArrays* whole);  // a part of a whole mesh
+  ArrayMeshSink(int generation, Weld weld, bool materials, MeshArrays* whole);  // a part of a whole mesh
   void place(MeshArrays& into) const;
 
   MeshArrays whole_;

@@ -28,7 +28,11 @@ Rgb Coloring::ramp(float t) {
           stops[i].b + (stops[i + 1].b - stops[i].b) * u};
 }
 
-Coloring::Coloring(ColorBy by, const Scene& scene, const std::vector<std::string>& rule_names) : by_(by), scene_(scene) {
+Rgb material_color(std::uint32_t material) { return material == kNoMaterial ? kCategories[9] : kCategories[(material - 1) % 9]; }
+
+Coloring::Coloring(ColorBy by, const Scene& scene, const std::vector<std::string>& rule_names,
+                   const std::vector<std::string>& materials)
+    : by_(by), scene_(scene) {
   switch (by) {
     case ColorBy::size: {
       legend_.title = "faces by size";
@@ -52,6 +56,17 @@ Coloring::Coloring(ColorBy by, const Scene& scene, const std::vector<std::string
       if (present[0]) legend_.entries.push_back({"start shape", by_key_[0]});
       for (std::size_t r = 0; r < rule_names.size(); ++r)
         if (present[r + 1]) legend_.entries.push_back({rule_names[r], by_key_[r + 1]});
+      break;
+    }
+    case ColorBy::material: {
+      legend_.title = "material";
+      const std::size_t known = std::max<std::size_t>(1, materials.size());
+      for (std::uint32_t m = 0; m < known; ++m) by_key_.push_back(material_color(m));
+      std::vector<bool> present(known);
+      for (std::uint32_t m : scene.material) present[m < known ? m : 0] = true;
+      if (scene.material.empty() && scene.face_count()) present[kNoMaterial] = true;  // a program without materials
+      for (std::uint32_t m = 0; m < known; ++m)
+        if (present[m]) legend_.entries.push_back({m == kNoMaterial ? std::string("no material") : materials[m], by_key_[m]});
       break;
     }
     case ColorBy::generation:
@@ -85,6 +100,8 @@ Rgb Coloring::of(std::size_t f) const {
   switch (by_) {
     case ColorBy::size: return by_key_[scene_.size(f)];
     case ColorBy::rule: return by_key_[scene_.maker[f] == kStartShape ? 0 : scene_.maker[f] + 1];
+    case ColorBy::material:
+      return by_key_[f < scene_.material.size() && scene_.material[f] < by_key_.size() ? scene_.material[f] : 0];
     case ColorBy::generation: return by_key_[0];
     case ColorBy::area: return ramp(position(scene_.area[f]));
     case ColorBy::jaggedness: return ramp(position(scene_.jaggedness[f]));
@@ -96,9 +113,10 @@ ColorBy parse_color_by(const std::string& name) {
   if (name == "size") return ColorBy::size;
   if (name == "generation") return ColorBy::generation;
   if (name == "rule") return ColorBy::rule;
+  if (name == "material") return ColorBy::material;
   if (name == "area") return ColorBy::area;
   if (name == "jaggedness") return ColorBy::jaggedness;
-  throw std::runtime_error("--color-by " + name + ": the choices are size, generation, rule, area, jaggedness");
+  throw std::runtime_error("--color-by " + name + ": the choices are size, generation, rule, material, area, jaggedness");
 }
 
 }  // namespace anygeo

@@ -1,8 +1,9 @@
-// `--color-by size|generation|rule|area|jaggedness`: a colour per face and the legend that
+// `--color-by size|generation|rule|material|area|jaggedness`: a colour per face and the legend that
 // explains it. Categories get a qualitative palette; area and jaggedness, which span orders of
 // magnitude, a perceptual ramp (viridis) on a log scale.
 #pragma once
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -11,7 +12,7 @@
 
 namespace anygeo {
 
-enum class ColorBy { size, generation, rule, area, jaggedness };
+enum class ColorBy { size, generation, rule, material, area, jaggedness };
 
 struct Rgb {
   float r, g, b;
@@ -25,8 +26,9 @@ struct Legend {
 
 class Coloring {
  public:
-  // `rule_names` by rule index: the makers the faces record.
-  Coloring(ColorBy by, const Scene& scene, const std::vector<std::string>& rule_names);
+  // `rule_names` by rule index: the makers the faces record; `materials` by material index (0: none).
+  Coloring(ColorBy by, const Scene& scene, const std::vector<std::string>& rule_names,
+           const std::vector<std::string>& materials = {});
   Rgb of(std::size_t face) const;
   const Legend& legend() const { return legend_; }
   static Rgb ramp(float t);  // t in [0, 1]
@@ -39,6 +41,10 @@ class Coloring {
   float lo_ = 0, hi_ = 1;
   Legend legend_;
 };
+
+// A material's colour wherever it is shown (pictures, .mtl, glTF, DXF layers), fixed by its index
+// so that every format and picture of one program agrees; 0 (no material) is the neutral grey.
+Rgb material_color(std::uint32_t material);
 
 // Parses "size", "rule", ...; throws std::runtime_error naming the choices.
 ColorBy parse_color_by(const std::string& name);

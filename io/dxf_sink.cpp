@@ -6,9 +6,12 @@
 #include <algorithm>
 #include <cstdio>
 #include <cstring>
+#include <cmath>
 #include <map>
+#include <set>
 #include <stdexcept>
 
+#include "io/colors.hpp"
 #include "runtime/face_geometry.hpp"
 
 namespace anygeo {
@@ -74,11 +77,26 @@ std::string DxfSink::layer(std::uint32_t maker) const {
   return fmt::format("g{}_{}", generation_, maker == kStartShape ? std::string("start") : rule_names_[maker]);
 }
 
-DxfSink::DxfSink(const std::vector<std::string>& rule_names, int generation)
-    : rule_names_(rule_names), generation_(generation) {}
+// A material's name as a layer's: without the characters DXF forbids in one.
+static std::string material_layer(const std::string& name) {
+  std::string layer = name;
+  for (char& c : layer)
+    if (std::strchr("<>/\\\":;?*|=`", c) || static_cast<unsigned char>(c) < 32) c = '_';
+  return layer;
+}
 
-DxfSink::DxfSink(AtomicFile& file, const std::vector<std::string>& rule_names, int generation, bool outlines)
-    : rule_names_(rule_names), generation_(generation), outlines_(outlines), dxf_(std::make_unique<DL_Dxf>()) {
+std::string DxfSink::layer(std::uint32_t maker, std::uint32_t material) const {
+  if (material == kNoMaterial || material >= materials_.size()) return layer(maker);
+  return material_layer(materials_[material]);
+}
+
+DxfSink::DxfSink(const std::vector<std::string>& rule_names, const std::vector<std::string>& materials, int generation)
+    : rule_names_(rule_names), materials_(materials), generation_(generation) {}
+
+DxfSink::DxfSink(AtomicFile& file, const std::vector<std::string>& rule_names, const std::vector<std::string>& materials,
+                 int generation, bool outlines)
+    : rule_names_(rule_names), materials_(materials), generation_(generation), outlines_(outlines),
+      dxf_(std::make_unique<DL_Dxf>()) {
   // DL_Dxf writes AutoCAD 2000 (AC1015) unless out() is asked for another version.
   writer_ = std::make_unique<OwnedObjectsWriter>(file.temporary_path().c_str(), DL_Codes::AC1015);
   if (writer_->openFailed()) throw std::runtime_error(file.target() + ": cannot write");
@@ -92,12 +110,25 @@ DxfSink::DxfSink(AtomicFile& file, const std::vector<std::string>& rule_names, i
   dxf_->writeLinetype(dw, DL_LinetypeData("BYLAYER", "BYLAYER", 0, 0, 0.0));
   dxf_->writeLinetype(dw, DL_LinetypeData("CONTINUOUS", "Continuous", 0, 0, 0.0));
   dw.tableEnd();
-  // Layer 0, one for the start shape's faces, one per rule; AutoCAD colours 1 to 6 in turn.
-  dw.tableLayers(static_cast<int>(rule_names.size()) + 2);
+  // Layer 0, one for the start shape's faces, one per rule; AutoCAD colours 1 to 6 in turn. Then
+  // one per material (two that read alike as layers are one), in the pictures' colour of it.
+  std::set<std::string> layers{"0", layer(kStartShape)};
+  for (std::uint32_t r = 0; r < rule_names.size(); ++r) layers.insert(layer(r));
+  std::vector<std::uint32_t> material_layers;
+  for (std::uint32_t m = 1; m < materials.size(); ++m)
+    if (layers.insert(layer(0, m)).second) material_layers.push_back(m);
+  dw.tableLayers(static_cast<int>(rule_names.size() + material_layers.size()) + 2);
   dxf_->writeLayer(dw, DL_LayerData("0", 0), DL_Attributes("", DL_Codes::black, 100, "CONTINUOUS", 1.0));
   dxf_->writeLayer(dw, DL_LayerData(layer(kStartShape), 0), DL_Attributes("", 8, 100, "CONTINUOUS", 1.0));
   for (std::uint32_t r = 0; r < rule_names.size(); ++r)
     dxf_->writeLayer(dw, DL_LayerData(layer(r), 0), DL_Attributes("", 1 + static_cast<int>(r % 6), 100, "CONTINUOUS", 1.0));
+  for (std::uint32_t m : material_layers) {
+    const Rgb c = material_color(m);
+    const auto byte = [](float v) { return static_cast<int>(std::lround(v * 255)); };
+    const int rgb = byte(c.r) << 16 | byte(c.g) << 8 | byte(c.b);
+    dxf_->writeLayer(dw, DL_LayerData(layer(0, m), 0),
+                     DL_Attributes("", 1 + static_cast<int>((m - 1) % 6), rgb, 100, "CONTINUOUS", 1.0));
+  }
   dw.tableEnd();
   dw.tableStyle(1);
   // Named "Standard", as dxflib expects: only then does it keep the style's handle, which the
@@ -132,17 +163,19 @@ void DxfSink::consume(int generation, const FaceBatch& batch, std::size_t begin,
       corners_.push_back(corner_of(batch, i, c));
     sizes_.push_back(static_cast<std::uint32_t>(batch.size()));
     makers_.push_back(batch.maker()[i]);
+    if (!materials_.empty()) face_materials_.push_back(batch.material()[i]);
   }
 }
 
-std::unique_ptr<Sink> DxfSink::fork() { return std::unique_ptr<Sink>(new DxfSink(rule_names_, generation_)); }
+std::unique_ptr<Sink> DxfSink::fork() { return std::unique_ptr<Sink>(new DxfSink(rule_names_, materials_, generation_)); }
 
 void DxfSink::join(Sink& sink) {
   auto& part = static_cast<DxfSink&>(sink);
   DL_WriterA& dw = *writer_;
   std::size_t at = 0;
   for (std::size_t f = 0; f < part.sizes_.size(); ++f) {
-    const DL_Attributes attributes(layer(part.makers_[f]), 256, -1, "BYLAYER", 1.0);
+    const std::uint32_t material = part.face_materials_.empty() ? kNoMaterial : part.face_materials_[f];
+    const DL_Attributes attributes(layer(part.makers_[f], material), 256, -1, "BYLAYER", 1.0);
     const auto* p = &part.corners_[at];
     const std::uint32_t size = part.sizes_[f];
     for (std::uint32_t k = 1; k + 1 < size; ++k) {
@@ -162,6 +195,7 @@ void DxfSink::join(Sink& sink) {
   part.corners_.clear();
   part.sizes_.clear();
   part.makers_.clear();
+  part.face_materials_.clear();
 }
 
 void DxfSink::close() {

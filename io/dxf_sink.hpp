@@ -23,8 +23,10 @@ class OwnedObjectsWriter;
 class DxfSink final : public Sink {
  public:
   // Writes to the file's temporary path; commit the file after close().
-  // `rule_names` by rule index name the layers.
-  DxfSink(AtomicFile& file, const std::vector<std::string>& rule_names, int generation, bool outlines);
+  // `rule_names` by rule index name the layers; a face with a material (an index into
+  // `materials`, which is empty where the program has none) is on its material's layer instead.
+  DxfSink(AtomicFile& file, const std::vector<std::string>& rule_names, const std::vector<std::string>& materials,
+          int generation, bool outlines);
   ~DxfSink() override;
   void consume(int generation, const FaceBatch& batch, std::size_t begin, std::size_t count) override;
   std::unique_ptr<Sink> fork() override;
@@ -37,16 +39,18 @@ class DxfSink final : public Sink {
   unsigned long first_entity_handle() const { return first_handle_; }
 
  private:
-  DxfSink(const std::vector<std::string>& rule_names, int generation);
+  DxfSink(const std::vector<std::string>& rule_names, const std::vector<std::string>& materials, int generation);
   std::string layer(std::uint32_t maker) const;
+  std::string layer(std::uint32_t maker, std::uint32_t material) const;
 
   const std::vector<std::string>& rule_names_;
+  const std::vector<std::string>& materials_;
   int generation_;
   bool outlines_ = true;
   std::unique_ptr<DL_Dxf> dxf_;
   std::unique_ptr<OwnedObjectsWriter> writer_;
   std::vector<std::array<float, 3>> corners_;
-  std::vector<std::uint32_t> sizes_, makers_;
+  std::vector<std::uint32_t> sizes_, makers_, face_materials_;
   std::size_t faces_ = 0, lines_ = 0;
   unsigned long first_handle_ = 0;
 };

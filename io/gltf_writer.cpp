@@ -83,15 +83,17 @@ std::array<float, 3> unit_normal(const Scene& scene, std::size_t f) {
 }  // namespace
 
 void write_glb(const Scene& scene, const Coloring& coloring, const std::vector<std::string>& rule_names,
-               AtomicFile& file) {
+               const std::vector<std::string>& materials, AtomicFile& file) {
   const std::size_t vertices = scene.corners.size();
   std::vector<float> normals, colors, rules, roots;
   normals.reserve(vertices * 3);
   colors.reserve(vertices * 3);
   rules.reserve(vertices);
   roots.reserve(vertices);
-  std::vector<std::uint32_t> indices;
-  indices.reserve(3 * (vertices - std::min(vertices, 2 * scene.face_count())));  // a fan of size - 2 triangles a face
+  // By material (one list without materials): each face's fan of size - 2 triangles, in face order.
+  const bool by_material = !materials.empty() && scene.material.size() == scene.face_count();
+  std::vector<std::vector<std::uint32_t>> indices(by_material ? materials.size() : 1);
+  indices[0].reserve(by_material ? 0 : 3 * (vertices - std::min(vertices, 2 * scene.face_count())));
   std::vector<double> lo{INFINITY, INFINITY, INFINITY}, hi{-INFINITY, -INFINITY, -INFINITY};
   for (const auto& p : scene.corners)
     for (int a = 0; a < 3; ++a) lo[a] = std::min<double>(lo[a], p[a]), hi[a] = std::max<double>(hi[a], p[a]);
@@ -105,8 +107,9 @@ void write_glb(const Scene& scene, const Coloring& coloring, const std::vector<s
       rules.push_back(rule);
       roots.push_back(static_cast<float>(scene.root[f]));
     }
+    auto& to = indices[by_material && scene.material[f] < materials.size() ? scene.material[f] : 0];
     for (std::uint32_t k = 1; k + 1 < scene.size(f); ++k)
-      indices.insert(indices.end(), {scene.starts[f], scene.starts[f] + k, scene.starts[f] + k + 1});
+      to.insert(to.end(), {scene.starts[f], scene.starts[f] + k, scene.starts[f] + k + 1});
   }
   if (scene.face_count() == 0) throw std::runtime_error("nothing to write: the generation has no faces");
 
@@ -116,7 +119,9 @@ void write_glb(const Scene& scene, const Coloring& coloring, const std::vector<s
   model.buffers.resize(1);
   // Every view's size is a multiple of 4, so they follow without padding: reserved whole, the
   // buffer is never copied to grow.
-  model.buffers[0].data.reserve(vertices * (12 + 12 + 12 + 4 + 4) + indices.size() * 4);
+  std::size_t index_count = 0;
+  for (const auto& list : indices) index_count += list.size();
+  model.buffers[0].data.reserve(vertices * (12 + 12 + 12 + 4 + 4) + index_count * 4);
   tinygltf::Primitive primitive;
   primitive.mode = TINYGLTF_MODE_TRIANGLES;
   constexpr int kArray = TINYGLTF_TARGET_ARRAY_BUFFER, kFloat = TINYGLTF_COMPONENT_TYPE_FLOAT;
@@ -126,24 +131,37 @@ void write_glb(const Scene& scene, const Coloring& coloring, const std::vector<s
   primitive.attributes["COLOR_0"] = add_accessor(model, colors.data(), colors.size() * 4, vertices, TINYGLTF_TYPE_VEC3, kFloat, kArray);
   primitive.attributes["_RULE"] = add_accessor(model, rules.data(), rules.size() * 4, vertices, TINYGLTF_TYPE_SCALAR, kFloat, kArray);
   primitive.attributes["_ROOT"] = add_accessor(model, roots.data(), roots.size() * 4, vertices, TINYGLTF_TYPE_SCALAR, kFloat, kArray);
-  primitive.indices = add_accessor(model, indices.data(), indices.size() * 4, indices.size(), TINYGLTF_TYPE_SCALAR,
-                                   TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT, TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER);
-  tinygltf::Material material;
-  material.name = "faces";
-  material.doubleSided = true;
-  material.pbrMetallicRoughness.metallicFactor = 0;
-  material.pbrMetallicRoughness.roughnessFactor = 0.8;
-  model.materials.push_back(material);
-  primitive.material = 0;
-
   tinygltf::Mesh mesh;
   mesh.name = fmt::format("generation {}", scene.generation);
-  mesh.primitives.push_back(primitive);
+  // A material per name, in the pictures' colour of it (faces of none keep the plain one), and a
+  // primitive of each material's faces over the shared vertices.
+  for (std::uint32_t m = 0; m < indices.size(); ++m) {
+    tinygltf::Material material;
+    material.name = m == kNoMaterial ? "faces" : materials[m];
+    material.doubleSided = true;
+    material.pbrMetallicRoughness.metallicFactor = 0;
+    material.pbrMetallicRoughness.roughnessFactor = 0.8;
+    if (m != kNoMaterial) {
+      const Rgb c = material_color(m);
+      material.pbrMetallicRoughness.baseColorFactor = {c.r, c.g, c.b, 1.0};
+    }
+    model.materials.push_back(material);
+    if (indices[m].empty()) continue;
+    primitive.indices = add_accessor(model, indices[m].data(), indices[m].size() * 4, indices[m].size(), TINYGLTF_TYPE_SCALAR,
+                                     TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT, TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER);
+    primitive.material = static_cast<int>(m);
+    mesh.primitives.push_back(primitive);
+  }
   tinygltf::Value::Array names;
   for (const std::string& name : rule_names) names.emplace_back(name);
   tinygltf::Value::Object extras;
   extras["generation"] = tinygltf::Value(scene.generation);
   extras["rules"] = tinygltf::Value(names);
+  if (by_material) {
+    tinygltf::Value::Array material_names;
+    for (const std::string& name : materials) material_names.emplace_back(name);
+    extras["materials"] = tinygltf::Value(material_names);
+  }
   extras["faces"] = tinygltf::Value(static_cast<int>(scene.face_count()));
   mesh.extras = tinygltf::Value(extras);
   model.meshes.push_back(mesh);

@@ -2,6 +2,8 @@
 // vertices (flat normals, a colour per face from the chosen colouring) fanned into triangles,
 // with the face attributes as vertex attributes _RULE (index of the rule that made the face,
 // -1 for start faces) and _ROOT (the start face it descends from), and the rule names in extras.
+// With materials (by index, 0 none; empty where the program has none): a glTF material per name,
+// one primitive per material that has faces, and the names in extras.
 #pragma once
 
 #include "program/bytecode.hpp"
@@ -11,6 +13,7 @@
 
 namespace anygeo {
 
-void write_glb(const Scene& scene, const Coloring& coloring, const std::vector<std::string>& rule_names, AtomicFile& file);
+void write_glb(const Scene& scene, const Coloring& coloring, const std::vector<std::string>& rule_names,
+               const std::vector<std::string>& materials, AtomicFile& file);
 
 }  // namespace anygeo

@@ -43,11 +43,14 @@ struct MeshInfo {
   // Where known: unwelded, a PLY file's layout is then known before the first face, and every
   // part writes its vertices and faces at their final places (the run must make exactly these).
   std::optional<MeshCounts> predicted;
+  // By material index, 0 the faces that have none (""). Empty where the program names no material:
+  // its files then say nothing of materials, byte for byte as before there were any.
+  std::vector<std::string> materials;
 };
 
 class MeshSink : public Sink {
  public:
-  MeshSink(int generation, Weld weld) : generation_(generation), weld_(weld) {}
+  MeshSink(int generation, Weld weld, bool materials) : generation_(generation), weld_(weld), materials_read_(materials) {}
   void consume(int generation, const FaceBatch& batch, std::size_t begin, std::size_t count) override;
   void unit_done() override;
   std::unique_ptr<Sink> fork() override;
@@ -61,6 +64,7 @@ class MeshSink : public Sink {
   std::uint64_t face_count() const { return faces_written_; }
   int generation() const { return generation_; }
   Weld weld() const { return weld_; }
+  bool has_materials() const { return materials_read_; }
 
  protected:
   // One part's faces: vertices, then each face's size and vertex numbers. Vertex numbers are
@@ -69,6 +73,7 @@ class MeshSink : public Sink {
   std::vector<std::array<float, 3>> vertices_;
   std::vector<std::uint8_t> sizes_;
   std::vector<std::uint32_t> makers_, roots_;
+  std::vector<std::uint32_t> materials_;  // only where the program has materials
   std::vector<std::uint32_t> indices_;
   struct UnitEnd {
     std::size_t vertices, faces, indices;
@@ -100,6 +105,7 @@ class MeshSink : public Sink {
 
   int generation_;
   Weld weld_;
+  bool materials_read_;  // batches keep materials only where the program has some
   VertexWelder unit_vertices_;
   VertexWelder global_vertices_;
   std::uint64_t vertices_written_ = 0;
@@ -108,17 +114,22 @@ class MeshSink : public Sink {
 
 // OBJ: `v x y z` with each coordinate the shortest text that reads back to the same float32,
 // then `f a b c ...` (1-based), each unit's vertices before its faces; faces are grouped by the
-// rule that made them (`g g5_Q12`).
+// rule that made them (`g g5_Q12`). With materials: `mtllib NAME.mtl` after the comment (the
+// library is material_library's, written beside the file), and `usemtl` where the material changes,
+// after each group line and at each unit's start (so that no reader carries one across a group).
 std::unique_ptr<MeshSink> make_obj_sink(class AtomicFile& file, const MeshInfo& info);
 // PLY: binary little-endian, float32 vertices; faces as uchar count + int32 indices, then
 // rule (the index of the rule that made the face; the header's comments name them) and uint root
 // (the start face it descends from). The rule is a uchar for up to 255 rules, a ushort for up to
-// 65535, a uint beyond; start faces carry the type's maximum (255, 65535, 2^32 - 1).
+// 65535, a uint beyond; start faces carry the type's maximum (255, 65535, 2^32 - 1). With
+// materials, a `material` property follows (the index; uchar, ushort or uint by the same rule,
+// 0 for none) and the header names each (`comment material 1 brass`).
 std::unique_ptr<MeshSink> make_ply_sink(class AtomicFile& file, const MeshInfo& info);
 // The PLY header of a mesh of these counts. Its length does not depend on them: the writer
 // rewrites it in place at the end, and a merge of parts writes the whole run's.
 std::string ply_header(const MeshInfo& info, std::uint64_t vertices, std::uint64_t faces);
-// Bytes of the face element's rule property in a file of `rules` rules.
+// Bytes of the face element's rule property in a file of `rules` rules (and of its material
+// property, of `rules` materials).
 std::size_t ply_rule_bytes(std::size_t rules);
 
 }  // namespace anygeo

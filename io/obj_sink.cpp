@@ -5,6 +5,7 @@
 
 #include "io/atomic_file.hpp"
 #include "io/float_text.hpp"
+#include "io/material_library.hpp"
 #include "io/mesh_sink.hpp"
 
 namespace anygeo {
@@ -12,9 +13,12 @@ namespace {
 
 class ObjSink final : public MeshSink {
  public:
-  ObjSink(AtomicFile* file, const MeshInfo& info) : MeshSink(info.generation, info.weld), file_(file), info_(info) {
+  ObjSink(AtomicFile* file, const MeshInfo& info)
+      : MeshSink(info.generation, info.weld, !info.materials.empty()), file_(file), info_(info) {
     for (const std::string& name : info.rule_names) groups_.push_back(fmt::format("g g{}_{}\n", info.generation, name));
     groups_.push_back(fmt::format("g g{}_start\n", info.generation));
+    for (std::uint32_t m = 0; m < info.materials.size(); ++m)
+      uses_.push_back("usemtl " + obj_material_name(info.materials, m) + "\n");
   }
   void close() override {}
 
@@ -22,10 +26,12 @@ class ObjSink final : public MeshSink {
   std::unique_ptr<MeshSink> make_part() const override { return std::make_unique<ObjSink>(nullptr, info_); }
 
   void encode() override {
-    // Worst cases: "v " + 3 x (15 + 1) + "\n"; "f" + per corner " " + 20 digits, + "\n"; a group line.
+    // Worst cases: "v " + 3 x (15 + 1) + "\n"; "f" + per corner " " + 20 digits, + "\n"; a group
+    // line and a usemtl line.
     std::size_t longest_group = 0;
     for (const std::string& g : groups_) longest_group = std::max(longest_group, g.size());
-    char* const start = bytes_.room(vertices_.size() * 51 + sizes_.size() * (2 + longest_group) + indices_.size() * 21);
+    for (const std::string& u : uses_) longest_group = std::max(longest_group, u.size());
+    char* const start = bytes_.room(vertices_.size() * 51 + sizes_.size() * (2 + 2 * longest_group) + indices_.size() * 21);
     char* out = start;
     std::size_t vertex = 0, face = 0, at = 0;
     for (const UnitEnd& unit : unit_ends_) {
@@ -38,11 +44,18 @@ class ObjSink final : public MeshSink {
         *out++ = '\n';
       }
       std::uint32_t group = kNoGroup;  // every unit opens with its group, whatever came before
+      std::uint32_t used = kNoGroup;   // and its material
       for (; face < unit.faces; ++face) {
         const std::uint32_t g = makers_[face] == kStartShape ? static_cast<std::uint32_t>(groups_.size() - 1) : makers_[face];
         if (g != group) {
           group = g;
+          used = kNoGroup;
           out = std::copy(groups_[g].begin(), groups_[g].end(), out);
+        }
+        if (!uses_.empty() && materials_[face] != used) {
+          used = materials_[face];
+          const std::string& u = uses_[used < uses_.size() ? used : 0];
+          out = std::copy(u.begin(), u.end(), out);
         }
         *out++ = 'f';
         for (std::uint8_t c = 0; c < sizes_[face]; ++c) {
@@ -65,12 +78,17 @@ class ObjSink final : public MeshSink {
   AtomicFile* file_;
   MeshInfo info_;
   std::vector<std::string> groups_;  // "g g5_Q12\n" by rule index, the start shape's last
+  std::vector<std::string> uses_;    // "usemtl brass\n" by material index; none without materials
 };
 
 }  // namespace
 
 std::unique_ptr<MeshSink> make_obj_sink(AtomicFile& file, const MeshInfo& info) {
   file.write("# " + info.comment + "\n");
+  if (!info.materials.empty()) {
+    const std::string library = material_library_path(file.target());
+    file.write("mtllib " + library.substr(library.find_last_of('/') + 1) + "\n");
+  }
   return std::make_unique<ObjSink>(&file, info);
 }
 

@@ -71,7 +71,7 @@ std::string read_text(const std::string& path, const std::string& missing) {
 std::string manifest_text(const PartManifest& m) {
   json stats = json::array();
   for (const GenerationStats& s : m.stats) stats.push_back(stats_json(s));
-  const json j = {{"anygeo_part", kManifestVersion},
+  json j = {{"anygeo_part", kManifestVersion},
                   {"index", m.index},
                   {"count", m.count},
                   {"units", {m.first_unit, m.end_unit, m.units}},
@@ -91,6 +91,7 @@ std::string manifest_text(const PartManifest& m) {
                   {"measured", m.measured},
                   {"seconds", m.seconds},
                   {"stats", stats}};
+  if (!m.materials.empty()) j["materials"] = m.materials;  // manifests without materials are as they were
   return j.dump();
 }
 
@@ -111,6 +112,7 @@ PartManifest parse_manifest(const std::string& text, const std::string& name) {
     m.run = j.at("run").get<std::string>();
     m.generation = j.at("generation").get<int>();
     m.rule_names = j.at("rule_names").get<std::vector<std::string>>();
+    if (j.contains("materials")) m.materials = j.at("materials").get<std::vector<std::string>>();
     m.format = j.at("format").get<std::string>();
     m.comment = j.at("comment").get<std::string>();
     const std::optional<Weld> weld = weld_named(j.at("weld").get<std::string>());

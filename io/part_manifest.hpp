@@ -21,6 +21,7 @@ struct PartManifest {
   std::string run;       // what was run, for people: "rules/q3_t5.rules, generation 9, -D w=0.3"
   int generation = 0;
   std::vector<std::string> rule_names;
+  std::vector<std::string> materials;  // by index, 0 ""; empty where the program has none
   // The part's file; the format is empty when the part wrote none (statistics only).
   std::string format;  // "obj", "ply", "dxf"
   std::string comment;

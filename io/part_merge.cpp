@@ -13,10 +13,12 @@
 #include <limits>
 #include <map>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string_view>
 
 #include "io/atomic_file.hpp"
+#include "io/material_library.hpp"
 
 namespace anygeo {
 namespace {
@@ -138,13 +140,22 @@ void lines(PartFile& file, std::uint64_t from, std::uint64_t to, const std::func
 
 // ---- OBJ ----
 
+// The comment, and with materials the line naming the library beside the file.
+std::string obj_head(const PartManifest& m, const std::string& path) {
+  std::string head = "# " + m.comment + "\n";
+  if (m.materials.empty()) return head;
+  const std::string library = material_library_path(path);
+  return head + "mtllib " + library.substr(library.find_last_of('/') + 1) + "\n";
+}
+
 void merge_obj(const std::vector<Part>& parts, std::vector<char>& buffer, AtomicFile& file) {
   Output out(file);
-  const std::string head = "# " + parts.front().manifest.comment + "\n";
-  out.put(head);
+  const PartManifest& first = parts.front().manifest;
+  out.put(obj_head(first, file.target()));
   std::uint64_t offset = 0;
   for (const Part& part : parts) {
     PartFile in(part.path, buffer);
+    const std::string head = obj_head(first, part.path);
     if (in.read(0, head.size()) != head) damaged(part.path, "it does not open with the run's comment");
     std::uint64_t vertices = 0, faces = 0;
     // Lines go out as they are, in spans, but face lines after the first part's, whose vertex
@@ -191,13 +202,16 @@ void merge_obj(const std::vector<Part>& parts, std::vector<char>& buffer, Atomic
 // ---- PLY ----
 
 // A part's file has no prediction: its merge appends the face block.
-MeshInfo mesh_info(const PartManifest& m) { return {m.generation, m.weld, m.comment, m.rule_names, std::nullopt}; }
+MeshInfo mesh_info(const PartManifest& m) {
+  return {m.generation, m.weld, m.comment, m.rule_names, std::nullopt, m.materials};
+}
 
 void merge_ply(const std::vector<Part>& parts, std::uint64_t vertices, std::uint64_t faces, std::vector<char>& buffer,
                AtomicFile& file) {
   const MeshInfo info = mesh_info(parts.front().manifest);
   const std::string head = ply_header(info, vertices, faces);
-  const std::size_t rule_bytes = ply_rule_bytes(info.rule_names.size());
+  const std::size_t rule_bytes =
+      ply_rule_bytes(info.rule_names.size()) + (info.materials.empty() ? 0 : ply_rule_bytes(info.materials.size()));
   Output out(file);
   out.put(head);
   for (const Part& part : parts) {
@@ -214,7 +228,8 @@ void merge_ply(const std::vector<Part>& parts, std::uint64_t vertices, std::uint
     const PartManifest& m = part.manifest;
     std::uint64_t count = 0;
     const auto index_offset = static_cast<std::int32_t>(offset);
-    // A face record: its corner count, as many int32 indices, the rule, the uint32 root; its
+    // A face record: its corner count, as many int32 indices, the rule, the uint32 root (and the
+    // material, counted here with the rule: it follows the root, and the merge leaves both); its
     // indices moved on in place.
     in.records(head.size() + m.vertices * 12, in.size(), [&](char* data, std::size_t size) {
       std::size_t at = 0;
@@ -360,7 +375,8 @@ std::vector<Part> checked(std::vector<Part> parts) {
       throw std::runtime_error(fmt::format("{} and {} are parts of different runs ({} differs): {} against {}",
                                            parts.front().path, p.path, what, first.run, m.run));
     };
-    if (m.identity != first.identity || m.generation != first.generation || m.rule_names != first.rule_names)
+    if (m.identity != first.identity || m.generation != first.generation || m.rule_names != first.rule_names ||
+        m.materials != first.materials)
       differs("the rules, their parameters, the start faces or the generation");
     if (m.count != first.count) differs("the number of parts");
     if (m.format != first.format || m.comment != first.comment || m.weld != first.weld || m.outlines != first.outlines)
@@ -423,9 +439,15 @@ PartManifest merge_parts(const std::string& out, const std::vector<std::string>&
     throw std::runtime_error(fmt::format("{} vertices are more than a PLY file's int32 indices can number", whole.vertices));
   AtomicFile file(out);
   std::vector<char> buffer;
+  std::optional<AtomicFile> library;  // an OBJ's materials, beside it, committed first
+  if (format == "obj" && !whole.materials.empty()) {
+    library.emplace(material_library_path(out));
+    library->write(material_library(whole.materials, whole.comment));
+  }
   if (format == "obj") merge_obj(parts, buffer, file);
   if (format == "ply") merge_ply(parts, whole.vertices, whole.faces, buffer, file);
   if (format == "dxf") merge_dxf(parts, whole.faces + whole.lines, buffer, file);
+  if (library) library->commit();
   file.commit();
   return whole;
 }

@@ -44,10 +44,14 @@ std::string ply_header(const MeshInfo& info, std::uint64_t vertices, std::uint64
   for (std::size_t r = 0; r < info.rule_names.size(); ++r)
     head += fmt::format("comment rule {} = {}\n", r, one_line(info.rule_names[r]));
   head += fmt::format("comment rule {} = start shape\n", rule.start);
+  for (std::size_t m = 1; m < info.materials.size(); ++m)
+    head += fmt::format("comment material {} {}\n", m, one_line(info.materials[m]));
+  const std::string material =
+      info.materials.empty() ? "" : fmt::format("property {} material\n", rule_type(info.materials.size()).name);
   const std::string tail = fmt::format(
       "element vertex {}\nproperty float x\nproperty float y\nproperty float z\nelement face {}\n"
-      "property list uchar int vertex_indices\nproperty {} rule\nproperty uint root\nend_header\n",
-      vertices, faces, rule.name);
+      "property list uchar int vertex_indices\nproperty {} rule\nproperty uint root\n{}end_header\n",
+      vertices, faces, rule.name, material);
   // Room for two 20-digit counts, whatever they turn out to be.
   const std::size_t room = head.size() + tail.size() + 64;
   const std::size_t used = head.size() + tail.size() + std::strlen("comment \n");
@@ -67,16 +71,18 @@ bool writes_in_place(const MeshInfo& info) { return info.weld == Weld::none && i
 class PlySink final : public MeshSink {
  public:
   PlySink(AtomicFile* file, std::unique_ptr<AtomicFile> faces, const MeshInfo& info)
-      : MeshSink(info.generation, info.weld),
+      : MeshSink(info.generation, info.weld, !info.materials.empty()),
         file_(file),
         faces_(std::move(faces)),
         info_(info),
         rule_(rule_type(info.rule_names.size())),
+        material_bytes_(info.materials.empty() ? 0 : rule_type(info.materials.size()).bytes),
+        record_(1 + rule_.bytes + 4 + material_bytes_),
         in_place_(writes_in_place(info)) {
     if (in_place_ && file_) {
       vertex_at_ = file_->size();
       face_at_ = vertex_at_ + 12 * info.predicted->corners;
-      face_end_ = face_at_ + info.predicted->faces * (1 + rule_.bytes + 4) + 4 * info.predicted->corners;
+      face_end_ = face_at_ + info.predicted->faces * record_ + 4 * info.predicted->corners;
     }
   }
 
@@ -101,7 +107,7 @@ class PlySink final : public MeshSink {
     auto& part = static_cast<PlySink&>(sink);
     part.vertex_at_ = vertex_at_ + 12 * part.index_offset_;
     part.face_at_ = face_at_;
-    face_at_ += part.sizes_.size() * (1 + rule_.bytes + 4) + part.indices_.size() * 4;
+    face_at_ += part.sizes_.size() * record_ + part.indices_.size() * 4;
     if (vertex_count() > info_.predicted->corners || face_at_ > face_end_)
       throw std::logic_error("the run made more faces than were predicted");
   }
@@ -123,7 +129,7 @@ class PlySink final : public MeshSink {
   // split_ marks where.
   void encode() override {
     const std::size_t vertex_bytes = in_place_ ? 0 : vertices_.size() * 12;
-    bytes_.size = vertex_bytes + sizes_.size() * (1 + rule_.bytes + 4) + indices_.size() * 4;
+    bytes_.size = vertex_bytes + sizes_.size() * record_ + indices_.size() * 4;
     char* const start = bytes_.room(bytes_.size);
     if (vertex_bytes) std::memcpy(start, vertices_.data(), vertex_bytes);
     char* out = start + vertex_bytes;
@@ -141,6 +147,10 @@ class PlySink final : public MeshSink {
       out += rule_.bytes;
       std::memcpy(out, &roots_[f], 4);
       out += 4;
+      if (material_bytes_) {
+        std::memcpy(out, &materials_[f], material_bytes_);
+        out += material_bytes_;
+      }
     }
     split_ = vertex_bytes;
   }
@@ -157,6 +167,8 @@ class PlySink final : public MeshSink {
   std::unique_ptr<AtomicFile> faces_;  // the face block, appended after the vertices at the end
   MeshInfo info_;
   RuleType rule_;
+  std::size_t material_bytes_;  // 0 without materials
+  std::size_t record_;          // a face's bytes besides its indices
   bool in_place_;
   // In place: the file offsets of the part's vertices and faces; of the whole, the next part's,
   // and the face block's end.

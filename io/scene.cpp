@@ -25,6 +25,7 @@ void SceneSink::consume(int generation, const FaceBatch& batch, std::size_t begi
       scene_.starts.push_back(static_cast<std::uint32_t>(scene_.corners.size()));
       scene_.maker.push_back(batch.maker()[at + i]);
       scene_.root.push_back(batch.root()[at + i]);
+      if (materials_) scene_.material.push_back(batch.material()[at + i]);
       if (!measured_) continue;
       scene_.area.push_back(area_[i]);
       scene_.jaggedness.push_back(jaggedness_[i]);
@@ -39,6 +40,7 @@ void SceneSink::join(Sink& sink) {
   for (std::size_t f = 1; f < part.starts.size(); ++f) scene_.starts.push_back(base + part.starts[f]);
   scene_.maker.insert(scene_.maker.end(), part.maker.begin(), part.maker.end());
   scene_.root.insert(scene_.root.end(), part.root.begin(), part.root.end());
+  scene_.material.insert(scene_.material.end(), part.material.begin(), part.material.end());
   scene_.area.insert(scene_.area.end(), part.area.begin(), part.area.end());
   scene_.jaggedness.insert(scene_.jaggedness.end(), part.jaggedness.begin(), part.jaggedness.end());
   const int generation = part.generation;

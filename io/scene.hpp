@@ -15,6 +15,7 @@ struct Scene {
   std::vector<std::array<float, 3>> corners;  // face after face
   std::vector<std::uint32_t> starts{0};       // face f owns corners[starts[f] .. starts[f+1])
   std::vector<std::uint32_t> maker, root;
+  std::vector<std::uint32_t> material;        // by Subdivision::materials, when the program has materials; else empty
   std::vector<float> area, jaggedness;        // the seed's getArea and getJaggedness, when measured
 
   std::size_t face_count() const { return starts.size() - 1; }
@@ -24,15 +25,19 @@ struct Scene {
 class SceneSink final : public Sink {
  public:
   // `measured`: also the seed's area and jaggedness of every face, which only colouring by them reads.
-  explicit SceneSink(int generation, bool measured = false) : measured_(measured) { scene_.generation = generation; }
+  // `materials`: also each face's material, which batches keep only when the program has materials.
+  explicit SceneSink(int generation, bool measured = false, bool materials = false)
+      : measured_(measured), materials_(materials) {
+    scene_.generation = generation;
+  }
   void consume(int generation, const FaceBatch& batch, std::size_t begin, std::size_t count) override;
-  std::unique_ptr<Sink> fork() override { return std::make_unique<SceneSink>(scene_.generation, measured_); }
+  std::unique_ptr<Sink> fork() override { return std::make_unique<SceneSink>(scene_.generation, measured_, materials_); }
   void join(Sink& part) override;
   const Scene& scene() const { return scene_; }
 
  private:
   Scene scene_;
-  bool measured_;
+  bool measured_, materials_;
   std::vector<float> area_, perimeter_, jaggedness_;
   std::vector<std::uint8_t> non_finite_;
 };

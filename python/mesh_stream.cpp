@@ -13,7 +13,8 @@ MeshStream::MeshStream(Program program, RunSettings settings, Weld weld, std::si
   checked_faces(program_, settings_);  // a run past the face limit is refused here, not in the thread
   worker_ = std::thread([this, weld, chunk_faces] {
     try {
-      ArrayMeshSink sink(settings_.generations, weld, chunk_faces, [this](MeshArrays&& chunk) { deliver(std::move(chunk)); });
+      ArrayMeshSink sink(settings_.generations, weld, chunk_faces, [this](MeshArrays&& chunk) { deliver(std::move(chunk)); },
+                         !program_.material_names().empty());
       const RunReport report = run(program_, settings_, &sink);
       if (!report.cancelled) sink.close();
     } catch (...) {

@@ -118,7 +118,7 @@ py::dict run_mesh(const Program& program, const RunArguments& arguments, const s
   checked_faces(program, settings);
   const PredictedCounts last = predict(program, settings).back();
   ArrayMeshSink sink(settings.generations, weld_of(weld), static_cast<std::uint64_t>(last.faces),
-                     static_cast<std::uint64_t>(last.corners));
+                     static_cast<std::uint64_t>(last.corners), !program.material_names().empty());
   const RunReport report = interruptible(cancel, [&] { return run(program, settings, &sink); });
   if (report.cancelled) throw std::logic_error("the run stopped without being interrupted");
   sink.close();
@@ -220,6 +220,7 @@ std::string save(const Program& program, const RunArguments& arguments, const st
   w.color_by = parse_color_by(color_by);
   w.picture.title = fmt::format("{}, generation {}, {} faces", program.name(), settings.generations, to_string(faces, true));
   w.comment = fmt::format("anygeo {} generation {}", program.name(), settings.generations);
+  w.materials = program.material_names();
   Writer writer(path, program.rule_names(), settings.generations, w);
   RunSettings quiet = settings;
   quiet.statistics = false;
@@ -256,6 +257,7 @@ PYBIND11_MODULE(_native, m) {
   py::class_<Program>(m, "Program")
       .def_property_readonly("name", &Program::name)
       .def_property_readonly("rule_names", &Program::rule_names)
+      .def_property_readonly("materials", &Program::material_names)
       .def("disassemble", [](const Program& p) { return disassemble(p); });
 
   py::class_<RunArguments>(m, "RunArguments")

@@ -40,6 +40,12 @@ void PlacingSink::consume(int generation, const FaceBatch& batch, std::size_t be
     out_maker[i] = maker[i] == kStartShape ? kStartShape : maker[i] + renumbering_.maker_offset;
     out_root[i] = renumbering_.root >= 0 ? static_cast<std::uint32_t>(renumbering_.root) : root[i];
   }
+  if (const std::vector<std::uint32_t>* map = renumbering_.materials) {
+    const std::uint32_t* material = batch.material() + begin;
+    std::uint32_t* out_material = moved->material();
+    for (std::size_t i = 0; i < count; ++i)
+      out_material[i] = map->empty() ? kNoMaterial : (*map)[material[i] < map->size() ? material[i] : kNoMaterial];
+  }
   moved->grow(count);
   downstream_.consume(relabelled_, *moved, 0, count);
 }

@@ -128,19 +128,23 @@ class Mesh:
     ``positions`` (V x 3 float32), ``face_sizes`` (uint8), ``face_corners`` (uint32 indices into
     positions, face after face), ``face_starts`` (uint64: each face's first entry in face_corners),
     ``rule`` (uint32 index into ``rule_names``; ``START_SHAPE`` for a start face), ``root`` (uint32:
-    the start face it descends from). The vertices are those, in the order, of the OBJ that
-    ``anygeo-run -o`` writes of the same run.
+    the start face it descends from), ``material`` (uint32 index into ``materials``; 0, "", for a
+    face of no material, and every face of a program without materials). The vertices are those,
+    in the order, of the OBJ that ``anygeo-run -o`` writes of the same run.
     """
 
     def __init__(self, arrays: dict, rule_names: List[str], generation: int,
-                 program: Optional["Program"] = None, arguments=None, weld: str = "unit"):
+                 program: Optional["Program"] = None, arguments=None, weld: str = "unit",
+                 materials: Optional[List[str]] = None):
         self.positions: np.ndarray = arrays["positions"]
         self.face_sizes: np.ndarray = arrays["face_sizes"]
         self.face_corners: np.ndarray = arrays["face_corners"]
         self.face_starts: np.ndarray = arrays["face_starts"]
         self.rule: np.ndarray = arrays["rule"]
         self.root: np.ndarray = arrays["root"]
+        self.material: np.ndarray = arrays["material"]
         self.rule_names: List[str] = rule_names
+        self.materials: List[str] = materials or []
         self.generation: int = generation
         self._program = program
         self._arguments = arguments
@@ -184,6 +188,12 @@ class Program:
         return self._native.rule_names
 
     @property
+    def materials(self) -> List[str]:
+        """By material index (0 is "", no material): the names the ``material`` arrays refer to;
+        empty where no face statement names a material."""
+        return self._native.materials
+
+    @property
     def params(self) -> List[Param]:
         return [Param(**p) for p in _native.params(self._native)]
 
@@ -205,7 +215,7 @@ class Program:
         """
         arguments = _run_arguments(generations, start, frame, direction, unmatched, threads, max_faces)
         arrays = _native.run(self._native, arguments, weld)
-        return Mesh(arrays, self.rule_names, int(generations), self, arguments, weld)
+        return Mesh(arrays, self.rule_names, int(generations), self, arguments, weld, self.materials)
 
     def stream(self, generations: int, chunk_faces: int = 1 << 20, start: Optional[StartMesh] = None,
                frame: str = "face", threads: Optional[int] = None, weld: str = "unit",
@@ -222,7 +232,7 @@ class Program:
                 arrays = stream.next()
                 if arrays is None:
                     return
-                yield Mesh(arrays, self.rule_names, int(generations))
+                yield Mesh(arrays, self.rule_names, int(generations), materials=self.materials)
         finally:
             stream.close()
 

@@ -1,0 +1,20 @@
+// An OBJ's materials: the `.mtl` library written beside it (Blender, assimp and most tools look
+// for it by the `mtllib` line's name, in the OBJ's own folder) and the names `usemtl` gives them.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace anygeo {
+
+// "out/g6.obj" -> "out/g6.mtl".
+std::string material_library_path(const std::string& obj_path);
+// The name in `newmtl` and `usemtl`: the material's own, its white space made '_' (readers split
+// the line at it); faces of no material are "default", declared like the others, so that a reader
+// that met `usemtl brass` before them does not give them brass.
+std::string obj_material_name(const std::vector<std::string>& materials, std::uint32_t material);
+// `newmtl` and its diffuse colour (the pictures' colour of that material) for every material, 0 first.
+std::string material_library(const std::vector<std::string>& materials, const std::string& comment);
+
+}  // namespace anygeo
