@@ -26,6 +26,7 @@ add_executable(anygeo_tests
   machine_output_test.cpp
   sweep_test.cpp
   part_test.cpp
+  materials_test.cpp
   studio_server_test.cpp
 )
 target_link_libraries(anygeo_tests PRIVATE anygeo_cli anygeo_studio anygeo_hand_kernel anygeo_fuzz_targets GTest::gtest_main

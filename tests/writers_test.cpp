@@ -128,7 +128,7 @@ enum class MeshFormat { obj, ply };
 void write_mesh(const Subdivision& s, int g, MeshFormat format, Weld weld, const std::string& path, int threads = 1,
                 int units_per_task = 8, std::optional<MeshCounts> predicted = std::nullopt) {
   AtomicFile file(path);
-  MeshInfo info{g, weld, "test", {}, predicted};
+  MeshInfo info{g, weld, "test", {}, predicted, {}};
   for (const RuleProgram& r : s.rules) info.rule_names.push_back(r.name);
   auto sink = format == MeshFormat::obj ? make_obj_sink(file, info) : make_ply_sink(file, info);
   test::run_vm(s, RunOptions{g, Unmatched::keep, threads, units_per_task}, *sink);

@@ -106,6 +106,12 @@ class Meshes(unittest.TestCase):
         np.testing.assert_array_equal(mesh.root, roots)
         self.assertEqual({mesh.rule_names[r] for r in mesh.rule}, {"T9", "Q12", "P2", "O10"})
 
+    def test_a_program_without_materials_names_none_and_its_faces_have_none(self):
+        mesh = self.program.run(3)
+        self.assertEqual(self.program.materials, [])
+        self.assertEqual(mesh.material.dtype, np.uint32)
+        np.testing.assert_array_equal(mesh.material, np.zeros(len(mesh), np.uint32))
+
     def test_global_welding_writes_every_shared_corner_once(self):
         unit, welded = self.program.run(8), self.program.run(8, weld="global")
         self.assertEqual(len(np.unique(welded.positions, axis=0)), len(welded.positions))
