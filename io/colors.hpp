@@ -31,6 +31,7 @@ class Coloring {
            const std::vector<std::string>& materials = {});
   Rgb of(std::size_t face) const;
   const Legend& legend() const { return legend_; }
+  ColorBy by() const { return by_; }
   static Rgb ramp(float t);  // t in [0, 1]
 
  private:

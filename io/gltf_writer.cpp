@@ -99,7 +99,8 @@ void write_glb(const Scene& scene, const Coloring& coloring, const std::vector<s
     for (int a = 0; a < 3; ++a) lo[a] = std::min<double>(lo[a], p[a]), hi[a] = std::max<double>(hi[a], p[a]);
   for (std::size_t f = 0; f < scene.face_count(); ++f) {
     const auto n = unit_normal(scene, f);
-    const Rgb c = coloring.of(f);
+    // Viewers multiply the vertex colour into the material's: coloured by material, the material says it all.
+    const Rgb c = by_material && coloring.by() == ColorBy::material ? Rgb{1, 1, 1} : coloring.of(f);
     const float rule = scene.maker[f] == kStartShape ? -1.0f : static_cast<float>(scene.maker[f]);
     for (std::uint32_t v = scene.starts[f]; v < scene.starts[f + 1]; ++v) {
       normals.insert(normals.end(), n.begin(), n.end());

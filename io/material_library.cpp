@@ -15,6 +15,11 @@ std::string material_library_path(const std::string& obj_path) {
   return (has_extension ? obj_path.substr(0, dot) : obj_path) + ".mtl";
 }
 
+std::string material_library_line(const std::string& obj_path) {
+  const std::string library = material_library_path(obj_path);
+  return "mtllib " + library.substr(library.find_last_of('/') + 1) + "\n";
+}
+
 std::string obj_material_name(const std::vector<std::string>& materials, std::uint32_t material) {
   if (material == 0 || material >= materials.size()) return "default";
   std::string name = materials[material];

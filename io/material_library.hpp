@@ -10,6 +10,8 @@ namespace anygeo {
 
 // "out/g6.obj" -> "out/g6.mtl".
 std::string material_library_path(const std::string& obj_path);
+// The OBJ's line naming it, by its name alone (it lies beside the OBJ): "mtllib g6.mtl\n".
+std::string material_library_line(const std::string& obj_path);
 // The name in `newmtl` and `usemtl`: the material's own, its white space made '_' (readers split
 // the line at it); faces of no material are "default", declared like the others, so that a reader
 // that met `usemtl brass` before them does not give them brass.

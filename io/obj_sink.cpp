@@ -85,10 +85,7 @@ class ObjSink final : public MeshSink {
 
 std::unique_ptr<MeshSink> make_obj_sink(AtomicFile& file, const MeshInfo& info) {
   file.write("# " + info.comment + "\n");
-  if (!info.materials.empty()) {
-    const std::string library = material_library_path(file.target());
-    file.write("mtllib " + library.substr(library.find_last_of('/') + 1) + "\n");
-  }
+  if (!info.materials.empty()) file.write(material_library_line(file.target()));
   return std::make_unique<ObjSink>(&file, info);
 }
 

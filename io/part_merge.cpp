@@ -142,10 +142,8 @@ void lines(PartFile& file, std::uint64_t from, std::uint64_t to, const std::func
 
 // The comment, and with materials the line naming the library beside the file.
 std::string obj_head(const PartManifest& m, const std::string& path) {
-  std::string head = "# " + m.comment + "\n";
-  if (m.materials.empty()) return head;
-  const std::string library = material_library_path(path);
-  return head + "mtllib " + library.substr(library.find_last_of('/') + 1) + "\n";
+  const std::string head = "# " + m.comment + "\n";
+  return m.materials.empty() ? head : head + material_library_line(path);
 }
 
 void merge_obj(const std::vector<Part>& parts, std::vector<char>& buffer, AtomicFile& file) {

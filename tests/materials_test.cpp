@@ -218,6 +218,30 @@ TEST_F(Materials, ColouringByMaterialGivesEachFaceItsMaterialsColourAndTheLegend
   for (const char* name : {"g3.png", "g3.svg"}) EXPECT_FALSE(test::read_text(write(name, ColorBy::material)).empty());
 }
 
+TEST_F(Materials, PartsOfARunMergeIntoItsObjWithItsLibraryAndItsPlyByteForByte) {
+  for (const char* format : {"obj", "ply"}) {
+    const std::string whole = write(fmt::format("g3.{}", format));
+    std::vector<std::string> parts;
+    for (int k = 1; k <= 3; ++k) {
+      RunSettings part = settings();
+      part.part = parse_part(fmt::format("{}/3", k));
+      WriterSettings w;
+      w.comment = "materials";
+      w.materials = program_.material_names();
+      parts.push_back(dir_.path(fmt::format("g3.{}.{}", k, format)));
+      Writer writer(parts.back(), program_.rule_names(), kGeneration, w);
+      Runner runner(program_, part);
+      const RunReport report = runner.run(&writer.sink());
+      writer.commit();
+      write_manifest(parts.back(), part_manifest(runner, report, &writer, "rules", "run"));
+    }
+    const std::string merged = dir_.path(fmt::format("merged.{}", format));
+    merge_parts(merged, parts);
+    EXPECT_EQ(test::read_text(merged), std::regex_replace(test::read_text(whole), std::regex("g3\\.mtl"), "merged.mtl")) << format;
+  }
+  EXPECT_EQ(test::read_text(dir_.path("merged.mtl")), test::read_text(dir_.path("g3.mtl")));
+}
+
 TEST_F(Materials, ArraysHoldEachFacesMaterialInTheFilesOrder) {
   const PredictedCounts last = predict(program_, settings()).back();
   ArrayMeshSink sink(kGeneration, Weld::unit, static_cast<std::uint64_t>(last.faces),
