@@ -12,9 +12,16 @@
 
 namespace anygeo::ast {
 
+struct Expr;
+
+// A name as written. In `<P...>` rules it may be an element, `P[i + 1]` (`index`, an integer
+// expression over the loop variable, `n` and literals), or a whole array spread, `P...`; unrolling
+// (compiler/unrolling.hpp) turns both into plain names such as `P[1]`. Shared, so names stay values.
 struct Name {
   std::string text;
   SourcePos pos;
+  std::shared_ptr<const Expr> index;
+  bool spread = false;
 };
 
 // Scalar expressions: the shift, the weights, parameter values.
@@ -33,6 +40,7 @@ struct Expr {
   std::string text;  // the number as written, the name, or the function
   char op = 0;       // the binary operator, or the component letter
   std::vector<std::unique_ptr<Expr>> operands;
+  std::shared_ptr<const Expr> index;  // a name or component of an element: P[i].x
 };
 using ExprPtr = std::unique_ptr<Expr>;
 
@@ -51,6 +59,7 @@ struct Construction {
   std::vector<ExprPtr> scalars;  // the weight of edge, the coordinates of point
 };
 
+// `name` may have an index (`node e[i] = ...`, `let d[i] = ...`): an array's element, in a loop.
 struct NodeDecl {
   bool auxiliary = false;  // `aux`: only builds other nodes, never a face corner
   Name name;
@@ -68,11 +77,21 @@ struct FaceDecl {
   std::vector<Name> corners;
 };
 
-using Statement = std::variant<LetDecl, NodeDecl, FaceDecl>;
+struct ForStatement;
+using Statement = std::variant<LetDecl, NodeDecl, FaceDecl, ForStatement>;
+
+// for i { ... }: its statements once per corner of a `<P...>` rule, i = 0 .. n-1.
+struct ForStatement {
+  SourcePos pos;
+  Name variable;
+  std::vector<Statement> body;
+};
 
 struct Rule {
   Name name;
-  std::vector<Name> corners;
+  std::vector<Name> corners;  // empty for `<P...>`
+  bool any_polygon = false;   // `<P...>`: specialised for each size it takes (compiler/unrolling.hpp)
+  Name polygon;               // P, the name `<P...>` binds
   std::vector<Statement> body;
 };
 

@@ -9,6 +9,7 @@
 
 #include "compiler/constant_folding.hpp"
 #include "compiler/functions.hpp"
+#include "compiler/unrolling.hpp"
 #include "program/limits.hpp"
 
 namespace anygeo {
@@ -47,13 +48,17 @@ class Checker {
     switch (e.kind) {
       case Kind::number: return;
       case Kind::name: {
+        if (e.index) return element_outside_rule(e);
         Symbol* s = resolve(scope, e.text, e.pos);
         if (s && s->is_node())
           diag_.error(e.pos, fmt::format("'{}' is a {}, not a number; use {}.x, {}.y or {}.z", e.text,
                                          describe(s->kind), e.text, e.text, e.text));
         return;
       }
-      case Kind::component: node(e.text, e.pos, scope); return;
+      case Kind::component:
+        if (e.index) return element_outside_rule(e);
+        node(e.text, e.pos, scope);
+        return;
       case Kind::negate: scalar(*e.operands[0], scope); return;
       case Kind::binary: {
         scalar(*e.operands[0], scope);
@@ -66,6 +71,13 @@ class Checker {
       }
       case Kind::call: call(e, scope); return;
     }
+  }
+
+  // A rule's elements are unrolled away before it is checked (compiler/unrolling.hpp); one left
+  // is in a parameter, a start point or a facade.
+  void element_outside_rule(const ast::Expr& e) {
+    diag_.error(e.pos, fmt::format("'{}[...]' is an element of a rule's corners or node array: only inside a rule for any "
+                                   "polygon, rule NAME <P...>", e.text));
   }
 
   void call(const ast::Expr& e, Scope& scope) {
@@ -110,7 +122,8 @@ class Checker {
     Symbol* s = scope.find_local(name);
     if (!s) s = const_cast<Symbol*>(scope.find(name));
     if (!s) {
-      diag_.error(pos, fmt::format("unknown name '{}'", name));
+      diag_.error(pos, fmt::format("unknown name '{}'{}", name,
+                                   name == "n" ? " (the corner count is 'n' only in rules for any polygon, <P...>)" : ""));
       return nullptr;
     }
     s->used = true;
@@ -207,10 +220,10 @@ class Checker {
         for (const ast::ExprPtr& e : n->value.scalars) scalar(*e, scope);
         if (n->shift) scalar(*n->shift, scope);
         define(scope, n->name, Symbol{n->auxiliary ? Symbol::Kind::aux : Symbol::Kind::node, n->name.pos, 0, std::nullopt});
-      } else {
-        face(std::get<ast::FaceDecl>(st), scope);
+      } else if (const auto* f = std::get_if<ast::FaceDecl>(&st)) {
+        face(*f, scope);
         ++faces;
-      }
+      }  // loops are unrolled before a rule is checked (compiler/unrolling.hpp)
     }
     std::vector<std::pair<const std::string*, const Symbol*>> unused;
     for (const auto& [name, s] : scope.locals())
@@ -276,6 +289,12 @@ std::optional<float> check_constant(const ast::Expr& e, Scope& scope, Diagnostic
   return fold_constant(e, scope);
 }
 
+std::unique_ptr<Scope> check_rule(const ast::Rule& rule, const Scope& parent, Diagnostics& diagnostics) {
+  auto scope = std::make_unique<Scope>(&parent);
+  Checker(diagnostics).rule(rule, *scope);
+  return scope;
+}
+
 std::unique_ptr<Scope> check_params(const std::vector<ast::Param>& params, const std::vector<ParamOverride>& overrides,
                                     Diagnostics& diagnostics) {
   auto globals = std::make_unique<Scope>();
@@ -289,7 +308,8 @@ CheckedModule check(const ast::Module& module, const std::vector<ParamOverride>&
   out.params = checker.params(module.params, overrides, *out.globals);
   for (const ast::Rule& r : module.rules) {
     out.rule_scopes.push_back(std::make_unique<Scope>(out.globals.get()));
-    checker.rule(r, *out.rule_scopes.back());
+    // A rule for any polygon is checked as each of its sizes (compiler/specialisation.hpp).
+    if (check_polygon_syntax(r, module.params, diagnostics) && !r.any_polygon) checker.rule(r, *out.rule_scopes.back());
   }
   out.start = checker.start(module, *out.globals);
   return out;

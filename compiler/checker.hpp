@@ -25,6 +25,9 @@ struct CheckedModule {
 };
 
 CheckedModule check(const ast::Module& module, const std::vector<ParamOverride>& overrides, Diagnostics& diagnostics);
+// One rule, checked in a scope of its own under `parent`: a `<P...>` rule's specialisation for one
+// size (compiler/specialisation.hpp), under the scope its file gave the rule as written.
+std::unique_ptr<Scope> check_rule(const ast::Rule& rule, const Scope& parent, Diagnostics& diagnostics);
 // The file-level scope of parameters alone, for a facade.
 std::unique_ptr<Scope> check_params(const std::vector<ast::Param>& params, const std::vector<ParamOverride>& overrides,
                                     Diagnostics& diagnostics);

@@ -57,6 +57,9 @@ class Diagnostics {
   // An error that belongs to no place in the file (a bad command-line value, say).
   void error_without_position(std::string message);
 
+  // Everything reported so far, as reported (to pass on a part of what a trial compile reported).
+  const std::vector<Diagnostic>& entries() const { return list_; }
+
   bool has_errors() const { return error_count_ > 0; }
   std::size_t error_count() const { return error_count_; }
 

@@ -15,10 +15,13 @@ std::string disassemble(const RuleProgram& p) {
   for (int size = 0; size <= kMaxFaceSize; ++size)
     if (p.children_by_size[size]) sizes.push_back(fmt::format("{} of size {}", p.children_by_size[size], size));
   const std::string children = fmt::format("{}", fmt::join(sizes, ", "));
+  // A specialisation's corners are registers `P[0].x` ...: the name before '[' is the one `<P...>` binds.
+  const std::string from = p.any_polygon ? fmt::format(", from <{}...>", node_name(p, 0).substr(0, node_name(p, 0).find('[')))
+                                         : std::string();
   std::string out = fmt::format(
-      "rule {} ({} corners) at {}:{}: {} instructions, {} registers, {} constants\n"
+      "rule {} ({} corners{}) at {}:{}: {} instructions, {} registers, {} constants\n"
       "  children: {}; nodes per application: {}\n",
-      p.name, p.size, p.source_name, p.pos.line, p.instruction_lines.size(), p.register_count, p.constants.size(),
+      p.name, p.size, from, p.source_name, p.pos.line, p.instruction_lines.size(), p.register_count, p.constants.size(),
       children.empty() ? "none" : children, p.nodes_per_application);
   std::size_t index = 0;
   for (std::size_t pc = 0; pc < p.code.size(); ++index) {

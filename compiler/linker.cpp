@@ -177,7 +177,8 @@ void Linker::check_rule_set(Module& module) {
         diagnostics_.note(a.use, fmt::format("rule {} was defined here", a.rule->name.text));
         break;
       }
-      if (a.rule->corners.size() == b.rule->corners.size()) {
+      // Rules for any polygon take by size only the sizes that no fixed-size rule takes.
+      if (!a.rule->any_polygon && !b.rule->any_polygon && a.rule->corners.size() == b.rule->corners.size()) {
         diagnostics_.error(b.use, fmt::format("rule {} has {} corners, like rule {}: a subdivision has one rule "
                                               "per polygon size", b.rule->name.text, b.rule->corners.size(),
                                               a.rule->name.text));
@@ -195,6 +196,12 @@ void Linker::check_expectations(Module& module) {
     if (module.failed && block.of_rule) continue;
     auto expectation = check_expectation(block, names, diagnostics_);
     if (!expectation) continue;
+    if (block.of_rule && module.rules[expectation->rule].rule->any_polygon) {
+      diagnostics_.error(block.rule.pos, fmt::format("rule {} is for any polygon: what it makes depends on the size; "
+                                                     "expect what a generation has instead, expect generation 1 {{ ... }}",
+                                                     block.rule.text));
+      continue;
+    }
     if (block.of_rule)
       module.rule_expectations.emplace_back(module.rules[expectation->rule].rule, std::move(*expectation));
     else

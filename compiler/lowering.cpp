@@ -201,6 +201,9 @@ class RuleLowering {
     ++p_.nodes_per_application;
   }
 
+  // A loop is unrolled before lowering (compiler/unrolling.hpp): a checked rule has none.
+  void lower(const ast::ForStatement&) {}
+
   void lower(const ast::FaceDecl& f) {
     const auto size = static_cast<std::uint32_t>(f.corners.size());
     for (std::uint32_t c = 0; c < size; ++c) {

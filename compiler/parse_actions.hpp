@@ -58,6 +58,7 @@ struct ParseState {
   ast::Import import;  // the file named last (imported, a mesh, a panel's), with its arguments
   ast::Name argument;
   ast::ExprPtr range_min, range_max;  // a parameter's `in MIN .. MAX`, until its declaration ends
+  std::shared_ptr<const ast::Expr> index;  // the last `[...]` read, until its element takes it
 
   void begin_statement(SourcePos pos) {
     exprs.clear();
@@ -172,6 +173,27 @@ template <typename Name> struct action<g::component<Name>> {
     const std::string text = in.string();
     e->text = text.substr(0, text.size() - 2);
     e->op = text.back();
+    st.exprs.push_back(std::move(e));
+  }
+};
+
+template <typename Name> struct action<g::element_index<Name>> {
+  template <typename Input>
+  static void apply(const Input&, ParseState& st) {
+    st.index = st.pop_expr();
+  }
+};
+
+// `P[i]` or `P[i].x`: the name is what precedes the '[', the letter what follows the last '.'.
+template <typename Name> struct action<g::element_reference<Name>> {
+  template <typename Input>
+  static void apply(const Input& in, ParseState& st) {
+    const std::string text = in.string();
+    const bool component = text.back() != ']';
+    auto e = make_expr(component ? ast::Expr::Kind::component : ast::Expr::Kind::name, position_of(in));
+    e->text = text.substr(0, text.find('['));
+    if (component) e->op = text.back();
+    e->index = std::move(st.index);
     st.exprs.push_back(std::move(e));
   }
 };

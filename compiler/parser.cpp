@@ -23,6 +23,12 @@ struct RuleFileState : parsing::ParseState {
   std::vector<ast::StartFace> start_faces;
   ast::Expectation expectation;
   ast::ExpectedCount count;
+  ast::Name reference;  // the name of the node reference being read, before its index or `...`
+  struct OpenLoop {
+    std::size_t first_statement;  // where its statements begin in the rule's body
+    ast::ForStatement loop;
+  };
+  std::vector<OpenLoop> loops;
 
   void begin_statement(SourcePos pos) {
     ParseState::begin_statement(pos);
@@ -54,18 +60,80 @@ template <> struct action<r::kw_rule> {
   static void apply(const Input& in, RuleFileState& st) {
     st.begin_statement(position_of(in));
     st.rule = ast::Rule{};
+    st.loops.clear();
   }
 };
 
-template <typename Rule>
-struct collects_name {
+template <> struct action<r::reference_name> {
   template <typename Input>
   static void apply(const Input& in, RuleFileState& st) {
-    st.names.push_back(name_of(in));
+    st.reference = name_of(in);
   }
 };
-template <> struct action<r::node_argument> : collects_name<r::node_argument> {};
-template <> struct action<r::face_corner> : collects_name<r::face_corner> {};
+
+// `A`, `P[i]` (its index the last one read) or `P...`.
+template <typename Input>
+ast::Name node_reference(const Input& in, RuleFileState& st) {
+  ast::Name name = st.reference;
+  const std::string text = in.string();
+  name.spread = text.ends_with("...");
+  if (text.back() == ']') name.index = std::move(st.index);
+  return name;
+}
+
+struct collects_reference {
+  template <typename Input>
+  static void apply(const Input& in, RuleFileState& st) {
+    st.names.push_back(node_reference(in, st));
+  }
+};
+template <> struct action<r::node_argument> : collects_reference {};
+template <> struct action<r::face_corner> : collects_reference {};
+
+template <> struct action<r::declared_index> {
+  template <typename Input>
+  static void apply(const Input&, RuleFileState& st) {
+    st.declared.index = st.pop_expr();
+  }
+};
+
+template <> struct action<r::kw_for> {
+  template <typename Input>
+  static void apply(const Input& in, RuleFileState& st) {
+    st.begin_statement(position_of(in));
+    st.loops.push_back({st.rule.body.size(), ast::ForStatement{position_of(in), {}, {}}});
+  }
+};
+
+template <> struct action<r::loop_variable> {
+  template <typename Input>
+  static void apply(const Input& in, RuleFileState& st) {
+    st.loops.back().loop.variable = name_of(in);
+  }
+};
+
+// The statements parsed since the loop opened are its body.
+template <> struct action<r::for_statement> {
+  template <typename Input>
+  static void apply(const Input&, RuleFileState& st) {
+    RuleFileState::OpenLoop open = std::move(st.loops.back());
+    st.loops.pop_back();
+    auto& body = st.rule.body;
+    const auto first = body.begin() + static_cast<std::ptrdiff_t>(std::min(open.first_statement, body.size()));
+    open.loop.body.assign(std::make_move_iterator(first), std::make_move_iterator(body.end()));
+    body.erase(first, body.end());
+    body.emplace_back(std::move(open.loop));
+  }
+};
+
+template <> struct action<r::any_polygon> {
+  template <typename Input>
+  static void apply(const Input&, RuleFileState& st) {
+    st.rule.any_polygon = true;
+    st.rule.polygon = st.rule.corners.back();
+    st.rule.corners.pop_back();
+  }
+};
 
 template <ast::Construction::Kind Kind, std::size_t ScalarCount>
 struct builds_construction {
@@ -82,7 +150,7 @@ template <> struct action<r::point_call> : builds_construction<ast::Construction
 template <> struct action<r::copy_of> {
   template <typename Input>
   static void apply(const Input& in, RuleFileState& st) {
-    st.construction = ast::Construction{ast::Construction::Kind::copy, position_of(in), {name_of(in)}, {}};
+    st.construction = ast::Construction{ast::Construction::Kind::copy, position_of(in), {node_reference(in, st)}, {}};
   }
 };
 

@@ -18,6 +18,7 @@ template <typename Name> inline constexpr const char* error_message<product<Name
 template <> inline constexpr const char* error_message<close_paren> = "expected ')'";
 template <> inline constexpr const char* error_message<comma> = "expected ','";
 template <> inline constexpr const char* error_message<component_letter> = "expected a coordinate after '.': x, y or z";
+template <> inline constexpr const char* error_message<close_bracket> = "expected ']' closing the index";
 template <typename Name> inline constexpr const char* error_message<call_args<Name>> = "expected the function's arguments";
 template <> inline constexpr const char* error_message<import_path> = "expected the file to import from, in double quotes";
 template <> inline constexpr const char* error_message<close_quote> = "expected '\"' closing the file name (it must end on the same line)";
@@ -41,6 +42,9 @@ template <> inline constexpr const char* error_message<rules::close_brace> = "ex
 template <> inline constexpr const char* error_message<rules::close_rule> = "expected '}' closing the rule's body";
 template <> inline constexpr const char* error_message<rules::construction> = "expected a node construction: edge(A, B, w), centroid(A, B, ...), mid(A, B), point(x, y, z) or a node's name";
 template <> inline constexpr const char* error_message<rules::node_argument> = "expected a node's name";
+template <> inline constexpr const char* error_message<rules::loop_variable> = "expected the loop's variable, e.g. 'for i { face P[i] P[i+1] c }'";
+template <> inline constexpr const char* error_message<rules::loop_body> = "expected '{' opening the loop's body";
+template <> inline constexpr const char* error_message<rules::close_loop> = "expected '}' closing the loop's body";
 template <> inline constexpr const char* error_message<rules::face_corner> = "expected the face's corners: three or more node names";
 template <> inline constexpr const char* error_message<rules::start_point> = "expected a point '(x, y, z)'";
 template <> inline constexpr const char* error_message<rules::imported_rule> = "expected the name of a rule to import, e.g. 'import Q12 from \"lib/q12.rules\"'";

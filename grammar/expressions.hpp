@@ -39,7 +39,13 @@ template <typename Name> struct call_args : opt<expr<Name>, star<_, one<','>, _,
 template <typename Name> struct function_call : if_must<call_open<Name>, _, call_args<Name>, _, close_paren> {};
 struct number_literal : number {};
 template <typename Name> struct name_reference : Name {};
-template <typename Name> struct primary : sor<number_literal, paren<Name>, function_call<Name>, component<Name>, name_reference<Name>> {};
+// `P[i + 1]`, `P[0].x`: an element of a `<P...>` rule's corners or of a node array (the compiler
+// refuses them elsewhere); the index is an integer expression, folded when the rule is unrolled.
+// One rule for both, so that the index's expression is built once.
+struct close_bracket : one<']'> {};
+template <typename Name> struct element_index : if_must<one<'['>, _, expr<Name>, _, close_bracket> {};
+template <typename Name> struct element_reference : seq<Name, element_index<Name>, opt<one<'.'>, must<component_letter>>> {};
+template <typename Name> struct primary : sor<number_literal, paren<Name>, function_call<Name>, component<Name>, element_reference<Name>, name_reference<Name>> {};
 template <typename Name> struct negation : if_must<one<'-'>, _, unary<Name>> {};
 template <typename Name> struct unary : sor<negation<Name>, primary<Name>> {};
 struct mul_op : one<'*', '/'> {};

@@ -5,6 +5,7 @@
 //   import T9, P2 from "lib/t9_p2.rules" (w1 = 0.5)
 //   start { face (-0.5, -0.5, 0) (0.5, -0.5, 0) (0.5, 0.5, 0) (-0.5, 0.5, 0) }
 //   rule Q12 <A B C D> { let s = length_xy(A) / 10  node ab1 = edge(A, B, w1) + s ...  face A ab1 da2 }
+//   rule Fan <P...> { node c = centroid(P...)  for i { face P[i] P[i+1] c } }
 //   expect rule Q12 { 4 triangles, 1 octagon, 12 nodes, tiles }
 //   expect generation 1 { 4 triangles, 1 octagon, 16 nodes }
 //
@@ -31,35 +32,54 @@ struct top_keyword : sor<kw_param, kw_start, kw_rule, kw_import, kw_expect> {};
 struct keyword : sor<top_keyword, kw_let, kw_node, kw_aux, kw_face, kw_from> {};
 struct name : name_but<keyword> {};
 
+// What names a node where one is expected: `A`, and in `<P...>` rules (grammar/polygons.hpp) also
+// an element `P[i + 1]` or all of an array spread, `P...`.
+struct reference_name : name {};
+struct spread : TAO_PEGTL_STRING("...") {};
+struct node_reference : seq<reference_name, opt<sor<element_index<name>, spread>>> {};
+
 // Node constructions.
-struct node_argument : name {};
+struct node_argument : node_reference {};
 struct edge_call : if_must<seq<key<TAO_PEGTL_STRING("edge")>, _, one<'('>>, _, node_argument, _, comma, _, node_argument, _, comma, _, expr<name>, _, close_paren> {};
 struct centroid_call : if_must<seq<key<TAO_PEGTL_STRING("centroid")>, _, one<'('>>, _, node_argument, star<_, comma, _, node_argument>, _, close_paren> {};
 struct mid_call : if_must<seq<key<TAO_PEGTL_STRING("mid")>, _, one<'('>>, _, node_argument, _, comma, _, node_argument, _, close_paren> {};
 struct point_call : if_must<seq<key<TAO_PEGTL_STRING("point")>, _, one<'('>>, _, expr<name>, _, comma, _, expr<name>, _, comma, _, expr<name>, _, close_paren> {};
-struct copy_of : name {};
+struct copy_of : node_reference {};
 struct construction : sor<edge_call, centroid_call, mid_call, point_call, copy_of> {};
 struct shift : if_must<seq<_, one<'+'>>, _, expr<name>> {};
 
 // Statements inside a rule.
-struct let_decl : if_must<kw_let, _, declared_name<name>, _, equals, _, expr<name>> {};
-struct node_decl : if_must<sor<kw_node, kw_aux>, _, declared_name<name>, _, equals, _, construction, opt<shift>> {};
-struct face_corner : name {};
+// `let d[i] = ...` and `node e[i] = ...` inside a loop declare one element per iteration.
+struct declared_index : element_index<name> {};
+struct let_decl : if_must<kw_let, _, declared_name<name>, opt<declared_index>, _, equals, _, expr<name>> {};
+struct node_decl : if_must<sor<kw_node, kw_aux>, _, declared_name<name>, opt<declared_index>, _, equals, _, construction, opt<shift>> {};
+struct face_corner : node_reference {};
 struct face_decl : if_must<kw_face, _, face_corner, star<_, face_corner>> {};
-struct statement : sor<let_decl, node_decl, face_decl> {};
+struct statement;
 struct skip_statement : sor<seq<plus<not_one<'\n', '}'>>, opt<eol>>, eol> {};
 struct statement_or_skip : sor<try_catch<must<statement>>, skip_statement> {};
 struct close_brace : one<'}'> {};
 struct open_brace : one<'{'> {};
+template <typename Close> struct statements_until : seq<star<not_at<close_brace>, not_at<top_keyword>, not_at<eof>, statement_or_skip, _>, Close> {};
+// `for i { ... }`: its statements once for each corner of a `<P...>` rule, i = 0 .. n-1. `for` is
+// a keyword only where a statement begins, so older files' names `for` still mean what they meant.
+struct kw_for : key<TAO_PEGTL_STRING("for")> {};
+struct loop_variable : name {};
+struct close_loop : one<'}'> {};
+struct loop_body : if_must<open_brace, _, statements_until<close_loop>> {};
+struct for_statement : if_must<kw_for, _, loop_variable, _, loop_body> {};
+struct statement : sor<let_decl, node_decl, face_decl, for_statement> {};
 struct close_rule : one<'}'> {};
-struct rule_body : if_must<open_brace, _, star<not_at<close_brace>, not_at<top_keyword>, not_at<eof>, statement_or_skip, _>, close_rule> {};
+struct rule_body : if_must<open_brace, _, statements_until<close_rule>> {};
 
 // Top-level items.
 struct rule_name : name {};
 struct corner_name : name {};
 struct open_angle : one<'<'> {};
 struct close_angle : one<'>'> {};
-struct corner_list : if_must<open_angle, _, corner_name, star<_, corner_name>, _, close_angle> {};
+// `<A B C D>` names each corner of a rule for one size; `<P...>` binds every corner of any polygon.
+struct any_polygon : spread {};
+struct corner_list : if_must<open_angle, _, corner_name, sor<any_polygon, star<_, corner_name>>, _, close_angle> {};
 struct rule_decl : if_must<kw_rule, _, rule_name, _, corner_list, _, rule_body> {};
 struct start_point : if_must<open_paren, _, expr<name>, _, comma, _, expr<name>, _, comma, _, expr<name>, _, close_paren> {};
 struct start_face : if_must<kw_face, _, start_point, star<_, start_point>> {};

@@ -8,6 +8,7 @@ add_executable(anygeo_tests
   counts_test.cpp
   exactness_test.cpp
   bytecode_test.cpp
+  any_polygon_test.cpp
   diagnostics_test.cpp
   runtime_test.cpp
   writers_test.cpp
