@@ -12,6 +12,8 @@ export const words = {
     items: ['param', 'start', 'rule', 'import', 'expect'],
     // The statements that define a name inside a rule.
     definitions: ['let', 'node', 'aux'],
+    // rules::kw_for: a keyword where a statement begins (a name elsewhere, as in older files).
+    loops: ['for'],
     // Node constructions (rules::construction).
     constructions: ['edge', 'centroid', 'mid', 'point'],
     // What an expectation counts (compiler/expectations.cpp, program/face_sizes.cpp), each also
@@ -61,6 +63,7 @@ function scopes(language) {
     property: s('variable.other.property'),
     axis: s('constant.language.axis'),
     range: s('keyword.operator.range'),
+    spread: s('keyword.operator.spread'),
     arithmetic: s('keyword.operator.arithmetic'),
     assignment: s('keyword.operator.assignment'),
     accessor: s('punctuation.accessor'),
@@ -108,6 +111,12 @@ function shared(language, scope) {
         { match: `\\b${name}(?=\\s*\\()`, name: scope.call },
         { match: `\\b(${name})(\\.)([xyz])\\b`,
           captures: { 1: { name: scope.variable }, 2: { name: scope.accessor }, 3: { name: scope.property } } },
+        // A rule for any polygon's spread, `P...`, and elements, `P[i + 1]`.
+        ...(language === 'rules' ? [
+          { match: '\\.\\.\\.', name: scope.spread },
+          { match: '\\[', name: scope.punctuation('section.brackets.begin') },
+          { match: '\\]', name: scope.punctuation('section.brackets.end') },
+        ] : []),
         { match: '\\.\\.', name: scope.range },
         { match: '[-+*/]', name: scope.arithmetic },
         { match: '=', name: scope.assignment },
@@ -147,6 +156,24 @@ function rulesGrammar() {
     match: `\\b(${word})\\b(?:\\s+(${name}))?`,
     captures: { 1: { name: scope.keyword(word) }, 2: { name: scope.variableDefinition(word) } },
   });
+  const statements = [
+    open,
+    ...words.rules.definitions.map(definition),
+    { match: '\\b(face)\\b', captures: { 1: { name: scope.keyword('face') } } },
+    { include: '#expression' },
+  ];
+  // Its braces close the loop, not the rule.
+  const loop = {
+    begin: `\\b(${words.rules.loops.join('|')})\\b(?:\\s+(${name}))?\\s*(\\{)`,
+    beginCaptures: {
+      1: { name: scope.keyword('for') }, 2: { name: scope.variableDefinition('loop') },
+      3: { name: scope.punctuation('section.block.begin') },
+    },
+    end: blockEnd,
+    endCaptures: blockEndCaptures,
+    name: scope.meta('loop'),
+    patterns: [{ include: '#comment' }, ...statements],
+  };
   const countWords = words.rules.counts.map((w) => `${w.slice(0, -1)}s?`);
   return {
     name: 'anygeo rules',
@@ -196,7 +223,7 @@ function rulesGrammar() {
           { include: '#expression' },
         ],
       },
-      // `rule NAME <CORNERS> { STATEMENTS }`.
+      // `rule NAME <CORNERS> { STATEMENTS }`, with `for i { STATEMENTS }` inside.
       rule: {
         begin: `\\b(rule)\\b(?:\\s+(${name}))?`,
         beginCaptures: { 1: { name: scope.keyword('rule') }, 2: { name: scope.ruleDefinition } },
@@ -212,10 +239,8 @@ function rulesGrammar() {
             endCaptures: { 1: { name: scope.punctuation('definition.corners.end') } },
             patterns: [{ match: `\\b${name}\\b`, name: scope.corner }, { include: '#expression' }],
           },
-          open,
-          ...words.rules.definitions.map(definition),
-          { match: '\\b(face)\\b', captures: { 1: { name: scope.keyword('face') } } },
-          { include: '#expression' },
+          loop,
+          ...statements,
         ],
       },
       // `expect rule NAME { COUNTS }`, `expect generation N { COUNTS }`.
@@ -308,6 +333,7 @@ export const tagsOfScopes = [
   ['constant.numeric', 'number'],
   ['constant.language', 'atom'],
   ['keyword.operator.range', 'operator'],
+  ['keyword.operator.spread', 'operator'],
   ['keyword.operator.arithmetic', 'arithmeticOperator'],
   ['keyword.operator.assignment', 'definitionOperator'],
   ['keyword.other.unit', 'unit'],
@@ -326,6 +352,7 @@ export const tagsOfScopes = [
   ['punctuation.accessor', 'derefOperator'],
   ['punctuation.separator', 'separator'],
   ['punctuation.section.parens', 'paren'],
+  ['punctuation.section.brackets', 'squareBracket'],
   ['punctuation.section.block', 'brace'],
   ['invalid', 'invalid'],
 ];
