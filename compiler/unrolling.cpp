@@ -164,7 +164,8 @@ class PolygonSyntax {
   // An index: integer literals, `n` and the loop's variable, + - * and parentheses.
   void index(const ast::Expr& e) {
     using Kind = ast::Expr::Kind;
-    const bool integer = e.kind == Kind::number && std::all_of(e.text.begin(), e.text.end(), ::isdigit);
+    const auto digit = [](char c) { return c >= '0' && c <= '9'; };
+    const bool integer = e.kind == Kind::number && std::all_of(e.text.begin(), e.text.end(), digit);
     const bool name = e.kind == Kind::name && !e.index;
     const bool known = name && (e.text == "n" || (loop_ && loop_->variable.text == e.text));
     if (name && !known && out_of_loop(ast::Name{e.text, e.pos, nullptr, false})) return;

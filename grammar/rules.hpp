@@ -60,17 +60,17 @@ struct skip_statement : sor<seq<plus<not_one<'\n', '}'>>, opt<eol>>, eol> {};
 struct statement_or_skip : sor<try_catch<must<statement>>, skip_statement> {};
 struct close_brace : one<'}'> {};
 struct open_brace : one<'{'> {};
-template <typename Close> struct statements_until : seq<star<not_at<close_brace>, not_at<top_keyword>, not_at<eof>, statement_or_skip, _>, Close> {};
+struct statements : star<not_at<close_brace>, not_at<top_keyword>, not_at<eof>, statement_or_skip, _> {};
 // `for i { ... }`: its statements once for each corner of a `<P...>` rule, i = 0 .. n-1. `for` is
 // a keyword only where a statement begins, so older files' names `for` still mean what they meant.
 struct kw_for : key<TAO_PEGTL_STRING("for")> {};
 struct loop_variable : name {};
 struct close_loop : one<'}'> {};
-struct loop_body : if_must<open_brace, _, statements_until<close_loop>> {};
+struct loop_body : if_must<open_brace, _, statements, close_loop> {};
 struct for_statement : if_must<kw_for, _, loop_variable, _, loop_body> {};
 struct statement : sor<let_decl, node_decl, face_decl, for_statement> {};
 struct close_rule : one<'}'> {};
-struct rule_body : if_must<open_brace, _, statements_until<close_rule>> {};
+struct rule_body : if_must<open_brace, _, statements, close_rule> {};
 
 // Top-level items.
 struct rule_name : name {};
