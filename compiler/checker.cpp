@@ -122,8 +122,13 @@ class Checker {
     Symbol* s = scope.find_local(name);
     if (!s) s = const_cast<Symbol*>(scope.find(name));
     if (!s) {
-      diag_.error(pos, fmt::format("unknown name '{}'{}", name,
-                                   name == "n" ? " (the corner count is 'n' only in rules for any polygon, <P...>)" : ""));
+      // An element (`q[1]`, of a rule for any polygon unrolled) is unknown until its iteration.
+      if (name.ends_with(']'))
+        diag_.error(pos, fmt::format("'{}' is not built yet: a loop builds one element per iteration, so build the "
+                                     "array in a loop of its own before one that reads its other elements", name));
+      else
+        diag_.error(pos, fmt::format("unknown name '{}'{}", name,
+                                     name == "n" ? " (the corner count is 'n' only in rules for any polygon, <P...>)" : ""));
       return nullptr;
     }
     s->used = true;
