@@ -1,6 +1,6 @@
 #include "compiler/compiler.hpp"
 
-#include "compiler/lowering.hpp"
+#include "compiler/specialisation.hpp"
 
 namespace anygeo {
 namespace {
@@ -36,20 +36,14 @@ std::optional<Subdivision> compile(const Source& source, const std::vector<Param
 
   Subdivision out;
   out.source_name = source.name();
-  ChildNames names;
-  for (std::size_t i = 0; i < linked->rules.size(); ++i)
-    names.rules[linked->rules[i].rule->name.text] = static_cast<std::uint32_t>(i);
-  for (const LinkedRule& r : linked->rules) {
-    out.rules.push_back(lower_rule(*r.rule, *r.scope, names));
-    out.rules.back().id = static_cast<std::uint32_t>(out.rules.size() - 1);
-    out.rules.back().source_rule = out.rules.back().id;
-    out.rules.back().source_name = r.source->name();
-  }
-  out.rules_for_size = linked->rules_for_size;
-  out.materials = std::move(names.materials);
-  out.attributes = attributes_of(out);
-  out.expectations = linked->expectations;
   out.start = linked->start;
+  const std::vector<int> program_of = lower_rules(*linked, out, diagnostics);
+  if (diagnostics.has_errors()) return std::nullopt;
+  out.attributes = attributes_of(out);
+  // Expectations of rules are of fixed-size ones (the linker refuses those of `<P...>` rules).
+  out.expectations = linked->expectations;
+  for (Expectation& e : out.expectations)
+    if (e.rule >= 0) e.rule = program_of[static_cast<std::size_t>(e.rule)];
   out.params = linked->params;
   return out;
 }

@@ -281,6 +281,9 @@ class RuleLowering {
     ++p_.nodes_per_application;
   }
 
+  // A loop is unrolled before lowering (compiler/unrolling.hpp): a checked rule has none.
+  void lower(const ast::ForStatement&) {}
+
   void lower(const ast::FaceDecl& f) {
     using Target = ast::FaceTarget::Kind;
     // A dropped child is never made, but it keeps its place among the face statements.
@@ -297,7 +300,7 @@ class RuleLowering {
     emit_variadic(Op::EMIT, {}, f.corners, f.pos);
     Child& child = p_.children.emplace_back(Child{kBySize, face_statements_++, kInheritMaterial});
     if (f.target.kind == Target::keep) child.target = kKept;
-    if (f.target.kind == Target::rule) child.target = names_.rules.at(f.target.label.text);
+    if (f.target.kind == Target::rule) child.target = names_.rule(f.target.label.text, f.corners.size());
     if (f.material) child.material = names_.material(f.material->text);
     ++p_.children_by_size[f.corners.size()];
   }

@@ -19,6 +19,8 @@ export const words = {
     faceValues: ['generation', 'area', 'perimeter', 'jaggedness', 'corners', 'index', 'random'],
     // The statements that define a name inside a rule.
     definitions: ['let', 'node', 'aux'],
+    // rules::kw_for: a keyword where a statement begins (a name elsewhere, as in older files).
+    loops: ['for'],
     // Node constructions (rules::construction).
     constructions: ['edge', 'centroid', 'mid', 'point'],
     // What an expectation counts (compiler/expectations.cpp, program/face_sizes.cpp), each also
@@ -71,6 +73,7 @@ function scopes(language) {
     property: s('variable.other.property'),
     axis: s('constant.language.axis'),
     range: s('keyword.operator.range'),
+    spread: s('keyword.operator.spread'),
     arithmetic: s('keyword.operator.arithmetic'),
     assignment: s('keyword.operator.assignment'),
     accessor: s('punctuation.accessor'),
@@ -119,6 +122,12 @@ function shared(language, scope) {
         { match: `\\b${name}(?=\\s*\\()`, name: scope.call },
         { match: `\\b(${name})(\\.)([xyz])\\b`,
           captures: { 1: { name: scope.variable }, 2: { name: scope.accessor }, 3: { name: scope.property } } },
+        // A rule for any polygon's spread, `P...`, and elements, `P[i + 1]`.
+        ...(language === 'rules' ? [
+          { match: '\\.\\.\\.', name: scope.spread },
+          { match: '\\[', name: scope.punctuation('section.brackets.begin') },
+          { match: '\\]', name: scope.punctuation('section.brackets.end') },
+        ] : []),
         { match: '\\.\\.', name: scope.range },
         { match: '[-+*/]', name: scope.arithmetic },
         { match: '=', name: scope.assignment },
@@ -158,6 +167,30 @@ function rulesGrammar() {
     match: `\\b(${word})\\b(?:\\s+(${name}))?`,
     captures: { 1: { name: scope.keyword(word) }, 2: { name: scope.variableDefinition(word) } },
   });
+  const statements = [
+    open,
+    ...words.rules.definitions.map(definition),
+    { match: '\\b(face)\\b', captures: { 1: { name: scope.keyword('face') } } },
+    { match: '\\b(material)\\b', captures: { 1: { name: scope.keyword('material') } } },
+    { include: '#string' },
+    {
+      match: `(->)\\s*(?:${captured(words.rules.labels)}|\\b(${name})\\b)?`,
+      captures: { 1: { name: scope.arrow }, 2: { name: scope.keyword('label') }, 3: { name: scope.ruleReference } },
+    },
+    { include: '#expression' },
+  ];
+  // Its braces close the loop, not the rule.
+  const loop = {
+    begin: `\\b(${words.rules.loops.join('|')})\\b(?:\\s+(${name}))?\\s*(\\{)`,
+    beginCaptures: {
+      1: { name: scope.keyword('for') }, 2: { name: scope.variableDefinition('loop') },
+      3: { name: scope.punctuation('section.block.begin') },
+    },
+    end: blockEnd,
+    endCaptures: blockEndCaptures,
+    name: scope.meta('loop'),
+    patterns: [{ include: '#comment' }, ...statements],
+  };
   const countWords = words.rules.counts.map((w) => `${w.slice(0, -1)}s?`);
   return {
     name: 'anygeo rules',
@@ -207,7 +240,7 @@ function rulesGrammar() {
           { include: '#expression' },
         ],
       },
-      // `[default] rule NAME <CORNERS> [when CONDITION] { STATEMENTS }`.
+      // `[default] rule NAME <CORNERS> [when CONDITION] { STATEMENTS }`, with `for i { STATEMENTS }` inside.
       rule: {
         begin: `\\b(?:(default)\\s+)?(rule)\\b(?:\\s+(${name}))?`,
         beginCaptures: { 1: { name: scope.keyword('default') }, 2: { name: scope.keyword('rule') }, 3: { name: scope.ruleDefinition } },
@@ -235,16 +268,8 @@ function rulesGrammar() {
             endCaptures: { 1: { name: scope.punctuation('definition.corners.end') } },
             patterns: [{ match: `\\b${name}\\b`, name: scope.corner }, { include: '#expression' }],
           },
-          open,
-          ...words.rules.definitions.map(definition),
-          { match: '\\b(face)\\b', captures: { 1: { name: scope.keyword('face') } } },
-          { match: '\\b(material)\\b', captures: { 1: { name: scope.keyword('material') } } },
-          { include: '#string' },
-          {
-            match: `(->)\\s*(?:${captured(words.rules.labels)}|\\b(${name})\\b)?`,
-            captures: { 1: { name: scope.arrow }, 2: { name: scope.keyword('label') }, 3: { name: scope.ruleReference } },
-          },
-          { include: '#expression' },
+          loop,
+          ...statements,
         ],
       },
       // `expect rule NAME { COUNTS }`, `expect generation N { COUNTS }`.
@@ -339,6 +364,7 @@ export const tagsOfScopes = [
   ['keyword.operator.range', 'operator'],
   ['keyword.operator.comparison', 'compareOperator'],
   ['keyword.operator.label', 'operator'],
+  ['keyword.operator.spread', 'operator'],
   ['keyword.operator.arithmetic', 'arithmeticOperator'],
   ['keyword.operator.assignment', 'definitionOperator'],
   ['keyword.other.unit', 'unit'],
@@ -357,6 +383,7 @@ export const tagsOfScopes = [
   ['punctuation.accessor', 'derefOperator'],
   ['punctuation.separator', 'separator'],
   ['punctuation.section.parens', 'paren'],
+  ['punctuation.section.brackets', 'squareBracket'],
   ['punctuation.section.block', 'brace'],
   ['invalid', 'invalid'],
 ];
