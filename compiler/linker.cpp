@@ -51,8 +51,13 @@ bool guarded(const VisibleRule& r) { return r.rule->guard && fold_condition(*r.r
 // built by the same logic, and takes the sizes no fixed-size rule takes (compiler/specialisation).
 std::size_t size_of(const VisibleRule& r) { return r.rule->corners.size(); }
 
-std::string polygons(std::size_t size) { return size ? fmt::format("{}-gons", size) : std::string("polygons"); }
-std::string corners(std::size_t size) { return size ? fmt::format("{} corners", size) : std::string("any corners, <P...>"); }
+std::string polygons(std::size_t size) {
+  return size ? fmt::format("{}-gons", size) : std::string("polygons no fixed-size rule takes");
+}
+std::string unguarded(std::size_t size) {
+  return size ? fmt::format("has {} corners and no guard", size) : std::string("is for any polygon and has no guard");
+}
+std::string of_size(std::size_t size) { return size ? fmt::format("of {} corners", size) : std::string("for any polygon"); }
 
 // Whether a face of this many corners may be sent to the rule.
 bool takes_size(const ast::Rule& rule, std::size_t size) {
@@ -240,13 +245,13 @@ void Linker::check_rule_set(Module& module) {
     if (!fits(b)) continue;
     const Size& size = sizes[size_of(b)];
     if (b.rule->is_default && size.first_default != &b) {
-      diagnostics_.error(b.use, fmt::format("rule {} is a second default rule of {}; rule {} is the default",
-                                            b.rule->name.text, corners(size_of(b)), size.first_default->rule->name.text));
+      diagnostics_.error(b.use, fmt::format("rule {} is a second default rule {}; rule {} is the default",
+                                            b.rule->name.text, of_size(size_of(b)), size.first_default->rule->name.text));
       diagnostics_.note(size.first_default->use,
                         fmt::format("rule {} was marked default here", size.first_default->rule->name.text));
     } else if (&b == size.second_unguarded && !size.first_default) {
-      diagnostics_.error(b.use, fmt::format("rule {} has {} and no guard, like rule {}: which of them takes the "
-                                            "{}?", b.rule->name.text, corners(size_of(b)),
+      diagnostics_.error(b.use, fmt::format("rule {} {}, like rule {}: which of them takes the {}?",
+                                            b.rule->name.text, unguarded(size_of(b)),
                                             size.first_unguarded->rule->name.text, polygons(size_of(b))));
       diagnostics_.note(size.first_unguarded->use, fmt::format("rule {} was defined here; mark one `default`, or give "
                                                                "one a guard: when CONDITION",

@@ -97,7 +97,7 @@ class Specialiser {
       if (!face || face->target.kind != ast::FaceTarget::Kind::rule) continue;
       const LinkedRule& target = linked_.rules[index_of_.at(face->target.label.text)];
       if (target.rule->any_polygon || target.rule->corners.size() == face->corners.size()) continue;
-      trial.error(face->target.label.pos, fmt::format("rule {} takes {}-gons; this face has {} corners (where rule {} has {})",
+      trial.error(face->target.label.pos, fmt::format("rule {} takes {}-gons; this face has {} corners (in rule {} for {} corners)",
                                                       face->target.label.text, target.rule->corners.size(),
                                                       face->corners.size(), unrolled.name.text, unrolled.corners.size()));
     }

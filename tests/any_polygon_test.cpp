@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <bit>
 
+#include <fmt/format.h>
+
 #include "compiler/disassembler.hpp"
 #include "tests/support.hpp"
 
@@ -157,6 +159,88 @@ rule Oct <A B C D E F G H> { node c = centroid(A, B, C, D, E, F, G, H) + length_
   const float cx = (4.0f + 5.0f + 5.7f + 5.7f + 5.0f + 4.0f + 3.3f + 3.3f) / 8;
   EXPECT_EQ(std::bit_cast<float>((*octagon)[7]), cx);
   EXPECT_EQ(std::bit_cast<float>((*octagon)[9]), (0.3f + 0.1f) / 8 + 4.0f / 10);
+}
+
+// With rules that choose: guards, labels, keep, drop, materials and default among `<P...>` rules.
+
+const RuleProgram& specialisation(const Subdivision& s, const std::string& name, int size) {
+  for (const RuleProgram& p : s.rules)
+    if (p.name == name && p.size == size) return p;
+  throw std::runtime_error("no such specialisation");
+}
+
+TEST(AnyPolygon, AFixedRuleLabellingAChildToARuleForAnyPolygonSendsItToTheSpecialisationForTheChildsSize) {
+  // Sizes 3 and 4 have fixed rules: Fan's specialisations for them exist only for the labels.
+  const auto s = test::compile_text(kQuad + R"(rule Q <A B C D> {
+  node c = centroid(A, B, C, D)
+  face A B c -> Fan
+  face B C D c -> Fan
+  face C D c
+}
+rule T <A B C> { face A B C }
+rule Fan <P...> { node c = centroid(P...)  for i { face P[i] P[i+1] c } })");
+  const RuleProgram& q = s.rules[0];
+  ASSERT_EQ(q.children.size(), 3u);
+  EXPECT_EQ(q.children[0].target, specialisation(s, "Fan", 3).id);
+  EXPECT_EQ(q.children[1].target, specialisation(s, "Fan", 4).id);
+  EXPECT_TRUE(s.rules[q.children[1].target].any_polygon);
+  EXPECT_EQ(q.children[2].target, kBySize);
+  EXPECT_EQ(s.rules_for_size[3], (std::vector<std::uint32_t>{1}));  // T's; Fan for 3 only by label
+  EXPECT_EQ(s.rules_for_size[4], (std::vector<std::uint32_t>{0}));
+  EXPECT_EQ(s.rule(5)->name, "Fan");
+  EXPECT_NE(disassemble(s).find("labelled: face 1 -> Fan, face 2 -> Fan\n"), std::string::npos);
+}
+
+TEST(AnyPolygon, KeepDropLabelsAndMaterialsOnFacesInALoopSurviveUnrolling) {
+  const auto s = test::compile_text(kQuad + R"(rule Q <A B C D> { face A B C D }
+rule Fan <P...> {
+  node c = centroid(P...)
+  for i { face P[i] P[i+1] c -> keep material "x"  face P[i] c P[i+1] -> drop }
+  face P... material "y" -> Fan
+})");
+  const RuleProgram& fan = specialisation(s, "Fan", 5);
+  ASSERT_EQ(fan.children.size(), 6u);
+  for (std::uint32_t k = 0; k < 5; ++k) {
+    EXPECT_EQ(fan.children[k].target, kKept) << k;
+    EXPECT_EQ(fan.children[k].material, 1u) << k;
+    EXPECT_EQ(fan.children[k].index, 2 * k) << k;  // the dropped faces keep their places
+  }
+  EXPECT_EQ(fan.children[5].target, fan.id);  // a pentagon to Fan for five corners: itself
+  EXPECT_EQ(fan.children[5].material, 2u);
+  EXPECT_EQ(fan.children[5].index, 10u);
+  EXPECT_EQ(fan.children_by_size[3], 5);
+  EXPECT_EQ(s.materials, (std::vector<std::string>{"", "x", "y"}));
+}
+
+// A rule of three corners that makes a 33-gon, which a doubling rule for any polygon cannot take.
+std::string makes_a_33_gon(const std::string& label) {
+  std::string mids, corners;
+  for (int k = 1; k <= 30; ++k) {
+    mids += fmt::format("  node m{} = edge(A, B, {})\n", k, k / 31.0);
+    corners += fmt::format(" m{}", k);
+  }
+  return "start { face (0, 0, 0) (1, 0, 0) (0, 1, 0) }\nrule T <A B C> {\n" + mids + "  face A" + corners + " B C -> " +
+         label + "\n  face A B C\n}\nrule Double <P...> { for i { node m[i] = mid(P[i], P[i+1]) }  face P... m... }\n";
+}
+
+TEST(AnyPolygon, AKeptChildsSizeIsReachedAndADroppedChildsIsNot) {
+  EXPECT_EQ(test::diagnostics_of("drop.rules", makes_a_33_gon("drop")), "");
+  EXPECT_NE(test::diagnostics_of("keep.rules", makes_a_33_gon("keep")).find("error:"), std::string::npos);
+}
+
+TEST(AnyPolygon, RulesForAnyPolygonFormAChainGuardedOnesBeforeTheDefault) {
+  const auto s = test::compile_text(kQuad + R"(rule Q <A B C D> { face A B C D }
+rule Big <P...> when area > 1 { face P... }
+default rule Fan <P...> { node c = centroid(P...)  for i { face P[i] P[i+1] c } }
+rule Ring <P...> { for i { node m[i] = mid(P[i], P[i+1]) }  face m... -> Big })");
+  for (int size : {3, 5, 64}) {
+    const std::vector<std::uint32_t> chain{specialisation(s, "Big", size).id, specialisation(s, "Fan", size).id};
+    EXPECT_EQ(s.rules_for_size[size], chain) << size;
+  }
+  EXPECT_TRUE(specialisation(s, "Fan", 5).is_default);
+  EXPECT_TRUE(specialisation(s, "Big", 5).guarded());
+  EXPECT_EQ(s.rules_for_size[4], (std::vector<std::uint32_t>{0}));
+  EXPECT_THROW(specialisation(s, "Ring", 5), std::runtime_error);  // reached by no label nor size
 }
 
 }  // namespace

@@ -181,5 +181,27 @@ TEST(Bytecode, ASizesChainIsItsGuardedRulesBeforeTheFallbackThenTheFallback) {
   EXPECT_EQ(s.rule(5), &s.rules[6]);
 }
 
+TEST(Bytecode, AGuardOfARuleForAnyPolygonIsCompiledForEachSizeAsTheGuardWrittenForThatSize) {
+  const std::string start = "start { face (0, 0, 0) (1, 0, 0) (1, 1, 0) (0, 1, 0) }\n";
+  auto any = test::compile_text(start + "rule Fan <P...> when area > 0.01 * n and P[1].y >= P[-1].y {\n"
+                                        "  node c = centroid(P...)  for i { face P[i] P[i+1] c } }");
+  auto written = test::compile_text(start + "rule Fan <A B C D> when area > 0.01 * 4 and B.y >= D.y {\n"
+                                            "  node c = centroid(A, B, C, D)  face A B c  face B C c  face C D c  face D A c }");
+  const RuleProgram* four = nullptr;
+  for (const RuleProgram& p : any.rules) {
+    ASSERT_TRUE(p.guarded()) << p.size;
+    EXPECT_EQ(opcodes(p.guard_code), (std::vector<Op>{Op::MEASURE, Op::LOADK, Op::GT, Op::GE, Op::AND})) << p.size;
+    EXPECT_EQ(p.constants.at(p.guard_code[6]), 0.01f * static_cast<float>(p.size)) << p.size;
+    if (p.size == 4) four = &p;
+  }
+  ASSERT_NE(four, nullptr);
+  EXPECT_EQ(four->guard_code, only_rule(written).guard_code);
+  EXPECT_EQ(four->code, only_rule(written).code);
+  EXPECT_EQ(four->constants, only_rule(written).constants);
+  EXPECT_NE(disassemble(any).find("rule Fan (4 corners, from <P...>) at test.rules:2: "), std::string::npos)
+      << disassemble(any);
+  EXPECT_NE(disassemble(any).find("  when: 5 instructions"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace anygeo
