@@ -1,6 +1,7 @@
 #include "compiler/linker.hpp"
 
 #include <algorithm>
+#include <functional>
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
@@ -46,10 +47,30 @@ std::filesystem::path identity_of(const std::string& path) {
 // A rule takes every face offered it unless its guard may fail (a guard always true is none).
 bool guarded(const VisibleRule& r) { return r.rule->guard && fold_condition(*r.rule->guard, *r.scope) != true; }
 
+// The rules for any polygon (`<P...>`, no corners of their own) share size 0: their chain is
+// built by the same logic, and takes the sizes no fixed-size rule takes (compiler/specialisation).
 std::size_t size_of(const VisibleRule& r) { return r.rule->corners.size(); }
 
+std::string polygons(std::size_t size) {
+  return size ? fmt::format("{}-gons", size) : std::string("polygons no fixed-size rule takes");
+}
+std::string unguarded(std::size_t size) {
+  return size ? fmt::format("has {} corners and no guard", size) : std::string("is for any polygon and has no guard");
+}
+std::string of_size(std::size_t size) { return size ? fmt::format("of {} corners", size) : std::string("for any polygon"); }
+
 // Whether a face of this many corners may be sent to the rule.
-bool takes_size(const ast::Rule& rule, std::size_t size) { return rule.corners.size() == size; }
+bool takes_size(const ast::Rule& rule, std::size_t size) {
+  return rule.any_polygon ? size >= static_cast<std::size_t>(kMinFaceSize) : rule.corners.size() == size;
+}
+
+// Each face statement of a body, those in loops too.
+void for_each_face(const std::vector<ast::Statement>& body, const std::function<void(const ast::FaceDecl&)>& f) {
+  for (const ast::Statement& st : body) {
+    if (const auto* face = std::get_if<ast::FaceDecl>(&st)) f(*face);
+    if (const auto* loop = std::get_if<ast::ForStatement>(&st)) for_each_face(loop->body, f);
+  }
+}
 
 const VisibleRule* find_rule(const std::vector<VisibleRule>& rules, const std::string& name) {
   for (const VisibleRule& r : rules)
@@ -224,14 +245,14 @@ void Linker::check_rule_set(Module& module) {
     if (!fits(b)) continue;
     const Size& size = sizes[size_of(b)];
     if (b.rule->is_default && size.first_default != &b) {
-      diagnostics_.error(b.use, fmt::format("rule {} is a second default rule of {} corners; rule {} is the default",
-                                            b.rule->name.text, size_of(b), size.first_default->rule->name.text));
+      diagnostics_.error(b.use, fmt::format("rule {} is a second default rule {}; rule {} is the default",
+                                            b.rule->name.text, of_size(size_of(b)), size.first_default->rule->name.text));
       diagnostics_.note(size.first_default->use,
                         fmt::format("rule {} was marked default here", size.first_default->rule->name.text));
     } else if (&b == size.second_unguarded && !size.first_default) {
-      diagnostics_.error(b.use, fmt::format("rule {} has {} corners and no guard, like rule {}: which of them takes the "
-                                            "{}-gons?", b.rule->name.text, size_of(b),
-                                            size.first_unguarded->rule->name.text, size_of(b)));
+      diagnostics_.error(b.use, fmt::format("rule {} {}, like rule {}: which of them takes the {}?",
+                                            b.rule->name.text, unguarded(size_of(b)),
+                                            size.first_unguarded->rule->name.text, polygons(size_of(b))));
       diagnostics_.note(size.first_unguarded->use, fmt::format("rule {} was defined here; mark one `default`, or give "
                                                                "one a guard: when CONDITION",
                                                                size.first_unguarded->rule->name.text));
@@ -255,10 +276,9 @@ void Linker::check_rule_set(Module& module) {
 void Linker::check_labels(Module& module) {
   for (const VisibleRule& r : module.rules) {
     const bool own = r.source == module.source;
-    for (const ast::Statement& st : r.rule->body) {
-      const auto* face = std::get_if<ast::FaceDecl>(&st);
-      if (!face || face->target.kind != ast::FaceTarget::Kind::rule) continue;
-      const ast::Name& label = face->target.label;
+    for_each_face(r.rule->body, [&](const ast::FaceDecl& face) {
+      if (face.target.kind != ast::FaceTarget::Kind::rule) return;
+      const ast::Name& label = face.target.label;
       const VisibleRule* target = find_rule(module.rules, label.text);
       if (!target && own) {
         diagnostics_.error(label.pos, fmt::format("there is no rule '{}' to send the face to (the rules: {}; or "
@@ -267,9 +287,10 @@ void Linker::check_labels(Module& module) {
         diagnostics_.error(r.use, fmt::format("rule {} sends faces to rule {} (line {} of {}), which this file does not "
                                               "have: import {} too", r.rule->name.text, label.text, label.pos.line,
                                               r.source->name(), label.text));
-      } else if (!takes_size(*target->rule, face->corners.size())) {
+      } else if (!r.rule->any_polygon && !takes_size(*target->rule, face.corners.size())) {
+        // A rule for any polygon's faces have their size only once unrolled: the compiler checks them.
         const std::string message = fmt::format("rule {} takes {}-gons; this face has {} corners", label.text,
-                                                size_of(*target), face->corners.size());
+                                                size_of(*target), face.corners.size());
         if (own)
           diagnostics_.error(label.pos, message);
         else
@@ -277,7 +298,7 @@ void Linker::check_labels(Module& module) {
                                                 message));
         diagnostics_.note(target->use, fmt::format("rule {} was defined here", label.text));
       }
-    }
+    });
   }
 }
 
@@ -288,17 +309,18 @@ void Linker::warn_unreached(const Module& module) {
   for (const auto& chain : module.chains)
     for (std::uint32_t i : chain) reached[i] = true;
   for (const VisibleRule& r : module.rules)
-    for (const ast::Statement& st : r.rule->body)
-      if (const auto* face = std::get_if<ast::FaceDecl>(&st); face && face->target.kind == ast::FaceTarget::Kind::rule)
-        for (std::size_t i = 0; i < module.rules.size(); ++i)
-          if (module.rules[i].rule->name.text == face->target.label.text) reached[i] = true;
+    for_each_face(r.rule->body, [&](const ast::FaceDecl& face) {
+      if (face.target.kind != ast::FaceTarget::Kind::rule) return;
+      for (std::size_t i = 0; i < module.rules.size(); ++i)
+        if (module.rules[i].rule->name.text == face.target.label.text) reached[i] = true;
+    });
   for (std::size_t i = 0; i < module.rules.size(); ++i) {
     if (reached[i]) continue;
     const VisibleRule& r = module.rules[i];
     const VisibleRule& first = module.rules[module.chains[size_of(r)].back()];
-    diagnostics_.warning(r.use, fmt::format("rule {} is never reached: rule {} takes the {}-gons before it, and no face "
+    diagnostics_.warning(r.use, fmt::format("rule {} is never reached: rule {} takes the {} before it, and no face "
                                             "is sent to it (-> {})", r.rule->name.text, first.rule->name.text,
-                                            size_of(r), r.rule->name.text));
+                                            polygons(size_of(r)), r.rule->name.text));
   }
 }
 
@@ -310,6 +332,12 @@ void Linker::check_expectations(Module& module) {
     if (module.failed && block.of_rule) continue;
     auto expectation = check_expectation(block, names, diagnostics_);
     if (!expectation) continue;
+    if (block.of_rule && module.rules[expectation->rule].rule->any_polygon) {
+      diagnostics_.error(block.rule.pos, fmt::format("rule {} is for any polygon: what it makes depends on the size; "
+                                                     "expect what a generation has instead, expect generation 1 {{ ... }}",
+                                                     block.rule.text));
+      continue;
+    }
     if (block.of_rule)
       module.rule_expectations.emplace_back(module.rules[expectation->rule].rule, std::move(*expectation));
     else

@@ -3,8 +3,8 @@
 // reorders or re-associates arithmetic, and it folds only what constant_folding proves constant.
 #pragma once
 
+#include <functional>
 #include <string>
-#include <unordered_map>
 #include <vector>
 
 #include "compiler/ast.hpp"
@@ -15,7 +15,9 @@ namespace anygeo {
 
 // What the names of face statements (`-> Frame`, `material "brass"`) become in the subdivision.
 struct ChildNames {
-  std::unordered_map<std::string, std::uint32_t> rules;  // a label's rule program
+  // A label's rule program for a child of `size` corners (of a `<P...>` rule, its specialisation
+  // for that size), as compiler/specialisation.hpp numbers it.
+  std::function<std::uint32_t(const std::string& label, std::size_t size)> rule;
   std::vector<std::string> materials{std::string()};     // Subdivision::materials, in the order met
   std::uint32_t material(const std::string& name);
 };

@@ -6,6 +6,7 @@
 //   start { face (-0.5, -0.5, 0) (0.5, -0.5, 0) (0.5, 0.5, 0) (-0.5, 0.5, 0) }
 //   rule Q12 <A B C D> { let s = length_xy(A) / 10  node ab1 = edge(A, B, w1) + s ...  face A ab1 da2 }
 //   default rule Q <A B C D> when area > 0.001 and not (generation >= 6) { ... face A B c -> Frame material "brass" }
+//   rule Fan <P...> { node c = centroid(P...)  for i { face P[i] P[i+1] c } }
 //   expect rule Q12 { 4 triangles, 1 octagon, 12 nodes, tiles }
 //   expect generation 1 { 4 triangles, 1 octagon, 16 nodes }
 //
@@ -38,20 +39,28 @@ struct top_keyword : sor<kw_param, kw_start, kw_default, kw_rule, kw_import, kw_
 struct keyword : sor<top_keyword, kw_let, kw_node, kw_aux, kw_face, kw_from, kw_when, kw_and, kw_or, kw_not, kw_material> {};
 struct name : name_but<keyword> {};
 
+// What names a node where one is expected: `A`, and in `<P...>` rules (grammar/polygons.hpp) also
+// an element `P[i + 1]` or all of an array spread, `P...`.
+struct reference_name : name {};
+struct spread : TAO_PEGTL_STRING("...") {};
+struct node_reference : seq<reference_name, opt<sor<element_index<name>, spread>>> {};
+
 // Node constructions.
-struct node_argument : name {};
+struct node_argument : node_reference {};
 struct edge_call : if_must<seq<key<TAO_PEGTL_STRING("edge")>, _, one<'('>>, _, node_argument, _, comma, _, node_argument, _, comma, _, expr<name>, _, close_paren> {};
 struct centroid_call : if_must<seq<key<TAO_PEGTL_STRING("centroid")>, _, one<'('>>, _, node_argument, star<_, comma, _, node_argument>, _, close_paren> {};
 struct mid_call : if_must<seq<key<TAO_PEGTL_STRING("mid")>, _, one<'('>>, _, node_argument, _, comma, _, node_argument, _, close_paren> {};
 struct point_call : if_must<seq<key<TAO_PEGTL_STRING("point")>, _, one<'('>>, _, expr<name>, _, comma, _, expr<name>, _, comma, _, expr<name>, _, close_paren> {};
-struct copy_of : name {};
+struct copy_of : node_reference {};
 struct construction : sor<edge_call, centroid_call, mid_call, point_call, copy_of> {};
 struct shift : if_must<seq<_, one<'+'>>, _, expr<name>> {};
 
 // Statements inside a rule.
-struct let_decl : if_must<kw_let, _, declared_name<name>, _, equals, _, expr<name>> {};
-struct node_decl : if_must<sor<kw_node, kw_aux>, _, declared_name<name>, _, equals, _, construction, opt<shift>> {};
-struct face_corner : name {};
+// `let d[i] = ...` and `node e[i] = ...` inside a loop declare one element per iteration.
+struct declared_index : element_index<name> {};
+struct let_decl : if_must<kw_let, _, declared_name<name>, opt<declared_index>, _, equals, _, expr<name>> {};
+struct node_decl : if_must<sor<kw_node, kw_aux>, _, declared_name<name>, opt<declared_index>, _, equals, _, construction, opt<shift>> {};
+struct face_corner : node_reference {};
 // What follows the corners, in either order: `material "NAME"` (the child's and its descendants'),
 // `-> LABEL` (the rule the child goes to, or `keep`: it stays as it is for good, or `drop`: it is
 // never made). `keep` and `drop` are words only there, not keywords.
@@ -66,13 +75,22 @@ struct label : sor<kw_keep, kw_drop, label_rule> {};
 struct target_clause : if_must<TAO_PEGTL_STRING("->"), _, label> {};
 struct face_suffix : sor<material_clause, target_clause> {};
 struct face_decl : if_must<kw_face, _, face_corner, star<_, face_corner>, star<_, face_suffix>> {};
-struct statement : sor<let_decl, node_decl, face_decl> {};
+struct statement;
 struct skip_statement : sor<seq<plus<not_one<'\n', '}'>>, opt<eol>>, eol> {};
 struct statement_or_skip : sor<try_catch<must<statement>>, skip_statement> {};
 struct close_brace : one<'}'> {};
 struct open_brace : one<'{'> {};
+struct statements : star<not_at<close_brace>, not_at<top_keyword>, not_at<eof>, statement_or_skip, _> {};
+// `for i { ... }`: its statements once for each corner of a `<P...>` rule, i = 0 .. n-1. `for` is
+// a keyword only where a statement begins, so older files' names `for` still mean what they meant.
+struct kw_for : key<TAO_PEGTL_STRING("for")> {};
+struct loop_variable : name {};
+struct close_loop : one<'}'> {};
+struct loop_body : if_must<open_brace, _, statements, close_loop> {};
+struct for_statement : if_must<kw_for, _, loop_variable, _, loop_body> {};
+struct statement : sor<let_decl, node_decl, face_decl, for_statement> {};
 struct close_rule : one<'}'> {};
-struct rule_body : if_must<open_brace, _, star<not_at<close_brace>, not_at<top_keyword>, not_at<eof>, statement_or_skip, _>, close_rule> {};
+struct rule_body : if_must<open_brace, _, statements, close_rule> {};
 
 // Guards: comparisons of scalar expressions joined by `and` (which binds tighter), `or` and `not`,
 // with parentheses. A bare expression parses too, so that the checker can say at its place that
@@ -99,7 +117,9 @@ struct rule_name : name {};
 struct corner_name : name {};
 struct open_angle : one<'<'> {};
 struct close_angle : one<'>'> {};
-struct corner_list : if_must<open_angle, _, corner_name, star<_, corner_name>, _, close_angle> {};
+// `<A B C D>` names each corner of a rule for one size; `<P...>` binds every corner of any polygon.
+struct any_polygon : spread {};
+struct corner_list : if_must<open_angle, _, corner_name, sor<any_polygon, star<_, corner_name>>, _, close_angle> {};
 struct default_marker : if_must<kw_default, _, kw_rule> {};
 struct rule_keyword : sor<default_marker, kw_rule> {};
 struct rule_decl : if_must<rule_keyword, _, rule_name, _, corner_list, _, opt<guard, _>, rule_body> {};
