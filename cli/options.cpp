@@ -94,8 +94,8 @@ std::optional<Options> parse_options(int argc, char** argv, int& exit_code) {
   app.add_option("--view", view, "PNG view angles in degrees, AZIMUTH,ELEVATION (0,0 is the front elevation)")
       ->default_str("25,30");
   app.add_flag("--perspective", o.view.perspective, "PNG in perspective instead of orthographic");
-  app.add_option("--color-by", o.color_by, "PNG, SVG and glTF colours: size, generation, rule, area or jaggedness")
-      ->check(CLI::IsMember({"size", "generation", "rule", "area", "jaggedness"}))
+  app.add_option("--color-by", o.color_by, "PNG, SVG and glTF colours: size, generation, rule, area, jaggedness or material")
+      ->check(CLI::IsMember({"size", "generation", "rule", "area", "jaggedness", "material"}))
       ->capture_default_str();
   app.add_option("--size", size, "PNG and SVG size in pixels, WIDTHxHEIGHT")->default_str("1600x1200");
   app.add_flag("--night", o.picture.night, "PNG and SVG in the seed's night view: dark, with glowing joints");
