@@ -144,6 +144,8 @@ struct RunSettings {
   // Only the part's slice of the run's units of work, and the faces the generator makes on the
   // way to them: the parts' outputs and statistics, merged, are the whole run's.
   RunPart part{};
+  // What `random` draws from (`--seed`): the same seed gives the same output, another seed another.
+  std::uint64_t seed = 0;
 };
 
 struct RunReport {
@@ -161,7 +163,8 @@ class FaceLimitError : public std::runtime_error {
   std::uint64_t limit;
 };
 
-// Faces by size of every generation up to `generations`, exactly, without running.
+// Faces by size of every generation up to `generations`, without running: exactly, or where
+// faces choose by their geometry, at most so many (PredictedCounts::exact).
 std::vector<PredictedCounts> predict(const Program& program, const RunSettings& settings);
 // The face limit, the one guard of every run: the last generation's faces, or FaceLimitError past
 // settings.max_faces (std::runtime_error past kMaxRunGenerations). run() applies it before any

@@ -109,7 +109,7 @@ ExpectationResult check_rule(const Subdivision& subdivision, const Expectation& 
   const RuleProgram& rule = subdivision.rules[e.rule];
   const LooseFace parent{regular_polygon(rule.size)};
   StageRunner runner(subdivision, std::make_unique<Vm>(subdivision), Unmatched::keep, 1);
-  StatsSink stats(subdivision, 1, Unmatched::keep, false);
+  StatsSink stats(subdivision, 1, false);
   SceneSink scene(1);
   SinkPair both(stats, &scene);
   runner.run(parent, 0, 1, both, true);

@@ -33,7 +33,7 @@ class Hash {
 
 // Everything a part's faces depend on: the compiled rules (parameters and -D values are in their
 // constants), the start faces in the frames they run in and the way back, the generation, and how
-// faces without a rule are treated. Names of files do not enter: a machine may keep them elsewhere.
+// faces without a rule are treated, the seed `random` draws from. Names of files do not enter: a machine may keep them elsewhere.
 std::string identity(const Runner::State& state) {
   Hash h;
   const Subdivision& s = state.subdivision;
@@ -73,6 +73,7 @@ std::string identity(const Runner::State& state) {
     for (double m : p.m) h.number(std::bit_cast<std::uint64_t>(m));
   h.number(state.settings.generations);
   h.number(static_cast<int>(state.settings.unmatched));
+  h.number(state.settings.seed);
   return h.hex();
 }
 

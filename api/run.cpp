@@ -81,13 +81,14 @@ Runner::State::State(Subdivision subdivision_, RunSettings settings_, std::vecto
   total = checked_last_generation(subdivision, subdivision.start, settings);
   scheduler = std::make_unique<Scheduler>(subdivision, expanders(subdivision, settings.kernel),
                                           RunOptions{settings.generations, settings.unmatched, settings.threads,
-                                                     settings.units_per_task, settings.cancel, settings.part});
+                                                     settings.units_per_task, settings.cancel, settings.part,
+                                                     settings.seed});
 }
 
 RunReport run_state(Runner::State& state, Sink* output) {
   const RunSettings& settings = state.settings;
   if (!settings.statistics && !output) throw std::invalid_argument("a run without statistics needs a sink");
-  StatsSink stats(state.subdivision, settings.generations, settings.unmatched, settings.measure);
+  StatsSink stats(state.subdivision, settings.generations, settings.measure);
   std::unique_ptr<PlacingSink> placing;
   if (output && !state.placements.empty()) {
     placing = std::make_unique<PlacingSink>(*output, state.placements, settings.generations, state.relabelled,

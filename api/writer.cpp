@@ -47,7 +47,8 @@ Writer::~Writer() = default;
 std::optional<MeshCounts> predicted_mesh(const Program& program, const RunSettings& settings) {
   if (settings.part.count > 1) return std::nullopt;  // the counts are the whole run's
   const PredictedCounts last = predict(program, settings).back();
-  if (last.overflow || last.corners > std::numeric_limits<std::uint64_t>::max()) return std::nullopt;
+  // A bound (faces that choose by their geometry) is no vertex count: such a PLY appends.
+  if (last.overflow || !last.exact || last.corners > std::numeric_limits<std::uint64_t>::max()) return std::nullopt;
   return MeshCounts{static_cast<std::uint64_t>(last.faces), static_cast<std::uint64_t>(last.corners)};
 }
 

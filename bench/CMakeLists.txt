@@ -1,4 +1,4 @@
-add_library(anygeo_hand_kernel STATIC hand_kernel.cpp)
+add_library(anygeo_hand_kernel STATIC hand_kernel.cpp hand_guards.cpp)
 target_link_libraries(anygeo_hand_kernel PUBLIC anygeo_api)
 
 add_executable(bench_sub43 bench_sub43.cpp)
@@ -13,3 +13,7 @@ add_executable(bench_studio bench_studio.cpp)
 target_link_libraries(bench_studio PRIVATE anygeo_studio)
 target_compile_definitions(bench_studio PRIVATE ANYGEO_SOURCE_DIR="${PROJECT_SOURCE_DIR}" ANYGEO_RUN="$<TARGET_FILE:anygeo-run>")
 add_dependencies(bench_studio anygeo-run)
+
+add_executable(bench_choices bench_choices.cpp)
+target_link_libraries(bench_choices PRIVATE anygeo_hand_kernel)
+target_compile_definitions(bench_choices PRIVATE ANYGEO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

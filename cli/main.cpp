@@ -27,7 +27,8 @@ int print_counts(const Program& program, const RunSettings& base) {
       fmt::print("generation {}: more than 2^128 faces; the count stops here\n", g);
       return 0;
     }
-    fmt::print("generation {}: {} face{} ({}), {} corners\n", g, to_string(counts[g].faces, true),
+    fmt::print("generation {}: {}{} face{} ({}), {} corners\n", g,
+               counts[g].exact ? "" : "depends on the geometry; at most ", to_string(counts[g].faces, true),
                counts[g].faces == 1 ? "" : "s", faces_by_size(counts[g].by_size, true),
                to_string(counts[g].corners, true));
   }

@@ -68,7 +68,11 @@ std::optional<Options> parse_options(int argc, char** argv, int& exit_code) {
   app.add_flag("--drop-unmatched", drop, "drop faces whose size has no rule (the seed's behaviour); default: keep them");
   app.add_option("--max-faces", o.max_faces, "refuse to write an output of more faces than this")
       ->capture_default_str();
-  app.add_flag("--count", o.count, "print the exact face counts of every generation, without running");
+  app.add_flag("--count", o.count,
+               "print the face counts of every generation, without running (exact, or a bound where faces choose "
+               "by their geometry)");
+  app.add_option("--seed", o.seed, "what `random` draws from: the same seed gives the same output")
+      ->capture_default_str();
   app.add_option("--start", o.start_mesh, "start from the faces of a mesh (.obj with n-gons, or .ply)");
   std::string frame;
   app.add_option("--frame", frame,

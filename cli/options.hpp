@@ -51,6 +51,7 @@ struct Options {
   std::optional<RunPart> part;  // --part K/N: a slice of the run's units (or of a sweep's variants)
   int threads = 0;  // all cores
   int units_per_task = 1;
+  std::uint64_t seed = 0;
   Weld weld = Weld::unit;
   // Pictures and exports.
   std::string color_by = "size";

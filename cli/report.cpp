@@ -11,7 +11,7 @@ std::string non_finite_warnings(const std::vector<GenerationStats>& stats, const
     std::vector<std::string> makers;
     for (std::size_t m = 0; m < stats[g].non_finite_by_maker.size(); ++m) {
       if (!stats[g].non_finite_by_maker[m]) continue;
-      const std::string name = m == kMaxFaceSize + 1 ? "the start shape" : "rule " + rule_names[m];
+      const std::string name = m + 1 == stats[g].non_finite_by_maker.size() ? "the start shape" : "rule " + rule_names[m];
       makers.push_back(fmt::format("{} ({})", name, stats[g].non_finite_by_maker[m]));
     }
     out += fmt::format("warning: generation {}: {} face{} with NaN or infinite coordinates, made by {}\n", g,

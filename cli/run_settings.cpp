@@ -10,6 +10,7 @@ RunSettings run_settings(const Options& o) {
   s.unmatched = o.unmatched;
   s.threads = o.threads;
   s.units_per_task = o.units_per_task;
+  s.seed = o.seed;
   if (!o.start_mesh.empty()) s.start = read_mesh(o.start_mesh);
   if (o.relief && !o.face_frames) {
     s.frame = StartFrame::direction;

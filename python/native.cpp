@@ -84,12 +84,14 @@ struct RunArguments {
   std::string unmatched = "keep";
   int threads = 0;
   std::optional<std::uint64_t> max_faces;
+  std::uint64_t seed = 0;
 
   RunSettings settings() const {
     if (generations < 0) throw py::value_error(fmt::format("generations {}: expected 0 or more", generations));
     RunSettings s;
     s.generations = generations;
     s.threads = threads;
+    s.seed = seed;
     if (unmatched != "keep" && unmatched != "drop")
       throw py::value_error(fmt::format("unmatched '{}': expected 'keep' or 'drop'", unmatched));
     s.unmatched = unmatched == "drop" ? Unmatched::drop : Unmatched::keep;
@@ -106,8 +108,9 @@ struct RunArguments {
 };
 
 RunArguments run_arguments(int generations, py::object start, std::string frame, std::array<double, 3> direction,
-                           std::string unmatched, int threads, std::optional<std::uint64_t> max_faces) {
-  return {generations, std::move(start), std::move(frame), direction, std::move(unmatched), threads, max_faces};
+                           std::string unmatched, int threads, std::optional<std::uint64_t> max_faces,
+                           std::uint64_t seed) {
+  return {generations, std::move(start), std::move(frame), direction, std::move(unmatched), threads, max_faces, seed};
 }
 
 py::dict run_mesh(const Program& program, const RunArguments& arguments, const std::string& weld) {
@@ -260,7 +263,7 @@ PYBIND11_MODULE(_native, m) {
 
   py::class_<RunArguments>(m, "RunArguments")
       .def(py::init(&run_arguments), py::arg("generations"), py::arg("start"), py::arg("frame"), py::arg("direction"),
-           py::arg("unmatched"), py::arg("threads"), py::arg("max_faces"))
+           py::arg("unmatched"), py::arg("threads"), py::arg("max_faces"), py::arg("seed"))
       .def_readonly("generations", &RunArguments::generations);
 
   m.def("compile_file", [](const std::string& path, const std::map<std::string, float>& defines) {

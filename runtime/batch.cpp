@@ -5,6 +5,12 @@
 
 namespace anygeo {
 
+template <typename T>
+static void gather_plane(T* __restrict to, const T* __restrict from, const std::uint32_t* __restrict lanes,
+                         std::size_t count) {
+  for (std::size_t i = 0; i < count; ++i) to[i] = from[lanes[i]];
+}
+
 void FaceBatch::reserve(std::size_t faces) {
   if (faces <= capacity_) return;
   const std::size_t capacity = std::max({faces, capacity_ * 2, kVectorLanes});
@@ -26,10 +32,6 @@ void FaceBatch::reserve(std::size_t faces) {
   stride_ = stride;
 }
 
-void FaceBatch::append(const Face& face, std::uint32_t maker, std::uint32_t root) {
-  append(LooseFace{face, maker, root});
-}
-
 void FaceBatch::append(const LooseFace& face) {
   reserve(count_ + 1);
   for (int c = 0; c < size_; ++c)
@@ -49,6 +51,15 @@ void FaceBatch::append(const FaceBatch& from, std::size_t begin, std::size_t cou
   for (int a = 0; a < kAttributes; ++a)
     std::memcpy(attribute(Attribute(a)) + count_, from.attribute(Attribute(a)) + begin, count * sizeof(std::uint32_t));
   std::memcpy(path() + count_, from.path() + begin, count * sizeof(std::uint64_t));
+  count_ += count;
+}
+
+void FaceBatch::gather(const FaceBatch& from, std::size_t begin, const std::uint32_t* lanes, std::size_t count) {
+  reserve(count_ + count);
+  for (int p = 0; p < planes(); ++p) gather_plane(plane(p) + count_, from.plane(p) + begin, lanes, count);
+  for (int a = 0; a < kAttributes; ++a)
+    gather_plane(attribute(Attribute(a)) + count_, from.attribute(Attribute(a)) + begin, lanes, count);
+  gather_plane(path() + count_, from.path() + begin, lanes, count);
   count_ += count;
 }
 

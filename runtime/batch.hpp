@@ -59,10 +59,12 @@ class FaceBatch {
 
   // Keeps the faces; grows geometrically and never shrinks, since fresh pages are slow to touch.
   void reserve(std::size_t faces);
-  void append(const Face& face, std::uint32_t maker, std::uint32_t root);
   void append(const LooseFace& face);
   // Copies faces [begin, begin+count) of another batch of the same size onto the end.
   void append(const FaceBatch& from, std::size_t begin, std::size_t count);
+  // Copies faces begin+lanes[0], begin+lanes[1], ... (count of them, ascending) onto the end: a
+  // slice's faces that one rule takes, gathered so that the rule runs over contiguous lanes.
+  void gather(const FaceBatch& from, std::size_t begin, const std::uint32_t* lanes, std::size_t count);
   // Marks `count` more lanes as filled, after a writer put them at count()..count()+count-1.
   void grow(std::size_t count) { count_ += count; }
   void clear() { count_ = 0; }

@@ -1,5 +1,9 @@
-// Faces by size per generation, predicted without running: each rule's children by size make
-// the counts a linear recurrence, count[g+1][s] = sum over t of count[g][t] * children(t -> s).
+// Faces by size per generation, predicted without running: each rule's children make the counts
+// a linear recurrence over states (a face's size, and where it goes next: by size, kept, or a
+// labelled rule), count[g+1][s] = sum over t of count[g][t] * children(t -> s). Where a face's
+// rule depends on its geometry (a guard on `area`, on `random`) the next state is not known: the
+// recurrence then takes, state by state, the most that any of the face's possible rules (or its
+// being unmatched) makes, and the counts are upper bounds.
 // Counts are 128-bit, exact to about 3.4e38 faces (Subdivision 43 passes 2^64 at generation 26);
 // past that a count is flagged as overflowing rather than wrapped.
 #pragma once
@@ -19,6 +23,7 @@ struct PredictedCounts {
   Count faces = 0;
   Count corners = 0;
   bool overflow = false;  // the true counts exceed 128 bits; the numbers above are meaningless
+  bool exact = true;      // false: the numbers above are upper bounds, the run's depend on the geometry
 };
 
 std::vector<PredictedCounts> predict_counts(const Subdivision& subdivision, int generations, Unmatched unmatched);

@@ -13,6 +13,7 @@
 
 #include "runtime/face_counts.hpp"
 #include "runtime/face_geometry.hpp"
+#include "runtime/face_path.hpp"
 
 namespace anygeo {
 namespace {
@@ -275,7 +276,9 @@ bool Scheduler::run(Sink& sink, const std::function<void(std::uint64_t)>& progre
   root.level.clear();
   for (std::size_t i = 0; i < subdivision_.start.size(); ++i) {
     const Face& face = subdivision_.start[i];
-    root.level[static_cast<int>(face.size())].append(face, kStartShape, static_cast<std::uint32_t>(i));
+    const auto index = static_cast<std::uint32_t>(i);
+    root.level[static_cast<int>(face.size())].append(
+        LooseFace{face, kStartShape, index, kBySize, kNoMaterial, index, root_path(options_.seed, index)});
   }
   root.generation = 0;
   root.size = kMinFaceSize;

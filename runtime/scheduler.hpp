@@ -45,6 +45,9 @@ struct RunOptions {
   // Read between units: once set, no new unit starts, and the run ends within a task's time.
   const std::atomic<bool>* cancel = nullptr;
   RunPart part{};  // the whole run
+  // What `random` draws from: start face i has path root_path(seed, i), so a run is one of a
+  // family of 2^64 that a seed names.
+  std::uint64_t seed = 0;
 };
 
 using ExpanderFactory = std::function<std::unique_ptr<Expander>()>;

@@ -7,6 +7,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <memory>
 
 #include "runtime/batch.hpp"
@@ -18,6 +19,9 @@ class Sink {
   virtual ~Sink() = default;
   // Faces [begin, begin+count) of `batch` belong to `generation`; valid only during the call.
   virtual void consume(int generation, const FaceBatch& batch, std::size_t begin, std::size_t count) = 0;
+  // The seed's allNodes grew by `nodes` when the faces of `generation` consumed here were replaced
+  // (what --stats reports; a rule's children alone do not tell it, as faces choose among rules).
+  virtual void replaced(int /*generation*/, std::uint64_t /*nodes*/) {}
   // The faces consumed since the last call all descend from one face: the run's unit of work.
   virtual void unit_done() {}
   virtual std::unique_ptr<Sink> fork() = 0;

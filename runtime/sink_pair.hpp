@@ -12,6 +12,10 @@ class SinkPair final : public Sink {
     first_.consume(generation, batch, begin, count);
     if (second_) second_->consume(generation, batch, begin, count);
   }
+  void replaced(int generation, std::uint64_t nodes) override {
+    first_.replaced(generation, nodes);
+    if (second_) second_->replaced(generation, nodes);
+  }
   void unit_done() override {
     first_.unit_done();
     if (second_) second_->unit_done();

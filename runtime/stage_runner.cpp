@@ -7,22 +7,11 @@ namespace anygeo {
 
 StageRunner::StageRunner(const Subdivision& subdivision, std::unique_ptr<Expander> expander, Unmatched unmatched,
                          int generations)
-    : subdivision_(subdivision), expander_(std::move(expander)), unmatched_(unmatched), seconds_(generations + 1) {}
+    : expander_(std::move(expander)), dispatcher_(subdivision, *expander_, unmatched), seconds_(generations + 1) {}
 
 void consume_level(int generation, const Level& level, Sink& sink) {
   for (int size = kMinFaceSize; size <= kMaxFaceSize; ++size)
     if (level[size].count()) sink.consume(generation, level[size], 0, level[size].count());
-}
-
-void StageRunner::advance(const FaceBatch& batch, std::size_t begin, std::size_t count, int generation, Level& next) {
-  const RuleProgram* rule = subdivision_.rule(batch.size());
-  if (!rule) {
-    if (unmatched_ == Unmatched::keep) next[batch.size()].append(batch, begin, count);
-    return;
-  }
-  for (int size = kMinFaceSize; size <= kMaxFaceSize; ++size)
-    if (rule->children_by_size[size]) next[size].reserve(next[size].count() + count * rule->children_by_size[size]);
-  expander_->expand(*rule, batch, begin, count, generation, next);
 }
 
 void StageRunner::run(const LooseFace& root, int from, int to, Sink& sink, bool consume_last) {
@@ -37,8 +26,9 @@ void StageRunner::run(const LooseFace& root, int from, int to, Sink& sink, bool 
     for (int size = kMinFaceSize; size <= kMaxFaceSize; ++size) {
       const FaceBatch& batch = (*current)[size];
       for (std::size_t begin = 0; begin < batch.count(); begin += kVectorLanes)
-        advance(batch, begin, std::min(kVectorLanes, batch.count() - begin), g, *next);
+        dispatcher_.advance(batch, begin, std::min(kVectorLanes, batch.count() - begin), g, *next);
     }
+    sink.replaced(g, dispatcher_.take_nodes());
     seconds_[g + 1] += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     std::swap(current, next);
   }

@@ -8,14 +8,11 @@
 
 #include "program/bytecode.hpp"
 #include "runtime/batch.hpp"
+#include "runtime/dispatch.hpp"
 #include "runtime/expander.hpp"
 #include "runtime/sink.hpp"
 
 namespace anygeo {
-
-// Faces of a size that has no rule: carried into the next generation unchanged (the default),
-// or dropped, as the seed's sketch does.
-enum class Unmatched { keep, drop };
 
 class StageRunner {
  public:
@@ -31,11 +28,8 @@ class StageRunner {
   const std::vector<double>& seconds() const { return seconds_; }
 
  private:
-  void advance(const FaceBatch& batch, std::size_t begin, std::size_t count, int generation, Level& next);
-
-  const Subdivision& subdivision_;
   std::unique_ptr<Expander> expander_;
-  Unmatched unmatched_;
+  Dispatcher dispatcher_;
   Level a_, b_;
   Level* current_ = &a_;
   std::vector<double> seconds_;

@@ -40,23 +40,19 @@ void append_stats(std::vector<GenerationStats>& earlier, const std::vector<Gener
     s.all_nodes += t.all_nodes;
     s.seconds += t.seconds;
     s.non_finite += t.non_finite;
-    for (std::size_t m = 0; m < s.non_finite_by_maker.size(); ++m) s.non_finite_by_maker[m] += t.non_finite_by_maker[m];
+    // An empty part (no face, no figures) may have none.
+    s.non_finite_by_maker.resize(std::max(s.non_finite_by_maker.size(), t.non_finite_by_maker.size()));
+    for (std::size_t m = 0; m < t.non_finite_by_maker.size(); ++m) s.non_finite_by_maker[m] += t.non_finite_by_maker[m];
     s.folds.append(t.folds);
     read_extremes(s);
   }
 }
 
-std::uint64_t nodes_created(const Subdivision& subdivision, int size, Unmatched unmatched) {
-  if (const RuleProgram* rule = subdivision.rule(size)) return rule->nodes_per_application;
-  // A carried face is copied into the next generation, corners and all, as the seed copies corners.
-  return unmatched == Unmatched::keep ? size : 0;
-}
-
-StatsSink::StatsSink(const Subdivision& subdivision, int generations, Unmatched unmatched, bool measure_geometry)
+StatsSink::StatsSink(const Subdivision& subdivision, int generations, bool measure_geometry)
     : subdivision_(subdivision),
-      unmatched_(unmatched),
       measure_geometry_(measure_geometry),
-      generations_(generations + 1),
+      empty_{{}, {}, std::vector<std::uint64_t>(subdivision.rules.size() + 1), 0},
+      generations_(generations + 1, empty_),
       area_(kVectorLanes),
       perimeter_(kVectorLanes),
       jaggedness_(kVectorLanes),
@@ -72,7 +68,7 @@ void StatsSink::consume(int generation, const FaceBatch& batch, std::size_t begi
       for (std::size_t i = 0; i < n; ++i)
         if (bad_[i]) {
           const std::uint32_t maker = batch.maker()[at + i];
-          ++r.non_finite_by_maker[maker == kStartShape ? kMaxFaceSize + 1 : maker];
+          ++r.non_finite_by_maker[maker == kStartShape ? r.non_finite_by_maker.size() - 1 : maker];
         }
     if (!measure_geometry_) continue;
     add<3>({&r.folds.min_area, &r.folds.min_perimeter, &r.folds.min_jaggedness},
@@ -82,7 +78,7 @@ void StatsSink::consume(int generation, const FaceBatch& batch, std::size_t begi
 }
 
 std::unique_ptr<Sink> StatsSink::fork() {
-  return std::make_unique<StatsSink>(subdivision_, static_cast<int>(generations_.size()) - 1, unmatched_,
+  return std::make_unique<StatsSink>(subdivision_, static_cast<int>(generations_.size()) - 1,
                                      measure_geometry_);
 }
 
@@ -94,7 +90,8 @@ void StatsSink::join(Sink& sink) {
     for (int size = 0; size <= kMaxFaceSize; ++size) r.faces_by_size[size] += p.faces_by_size[size];
     for (std::size_t m = 0; m < r.non_finite_by_maker.size(); ++m) r.non_finite_by_maker[m] += p.non_finite_by_maker[m];
     r.folds.append(p.folds);
-    p = Reduction{};
+    r.nodes_made += p.nodes_made;
+    p = empty_;
   }
 }
 
@@ -112,8 +109,7 @@ std::vector<GenerationStats> StatsSink::results(const std::vector<double>& secon
     if (g == 0) {
       nodes = s.corners;
     } else {
-      for (int size = 0; size <= kMaxFaceSize; ++size)
-        nodes += out[g - 1].faces_by_size[size] * nodes_created(subdivision_, size, unmatched_);
+      nodes += generations_[g - 1].nodes_made;
     }
     s.all_nodes = nodes;
     s.non_finite_by_maker = r.non_finite_by_maker;

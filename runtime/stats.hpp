@@ -35,7 +35,7 @@ struct GenerationStats {
   // Faces with a NaN or infinite coordinate (a rule dividing by zero on a degenerate face, say):
   // kept, with IEEE arithmetic's results, and counted here, by the rule that made them.
   std::uint64_t non_finite = 0;
-  std::array<std::uint64_t, kMaxFaceSize + 2> non_finite_by_maker{};  // rule index, or the last: start
+  std::vector<std::uint64_t> non_finite_by_maker;  // by rule program (Subdivision::rules), then the start shape
   StatsFolds folds;
 };
 
@@ -46,8 +46,9 @@ void append_stats(std::vector<GenerationStats>& earlier, const std::vector<Gener
 
 class StatsSink final : public Sink {
  public:
-  StatsSink(const Subdivision& subdivision, int generations, Unmatched unmatched, bool measure_geometry = true);
+  StatsSink(const Subdivision& subdivision, int generations, bool measure_geometry = true);
   void consume(int generation, const FaceBatch& batch, std::size_t begin, std::size_t count) override;
+  void replaced(int generation, std::uint64_t nodes) override { generations_[generation].nodes_made += nodes; }
   std::unique_ptr<Sink> fork() override;
   void join(Sink& part) override;
 
@@ -58,17 +59,15 @@ class StatsSink final : public Sink {
   struct Reduction {
     std::array<std::uint64_t, kMaxFaceSize + 1> faces_by_size{};
     StatsFolds folds;
-    std::array<std::uint64_t, kMaxFaceSize + 2> non_finite_by_maker{};
+    std::vector<std::uint64_t> non_finite_by_maker;
+    std::uint64_t nodes_made = 0;  // by replacing this generation's faces
   };
   const Subdivision& subdivision_;
-  Unmatched unmatched_;
   bool measure_geometry_;
+  Reduction empty_;  // what a generation's reduction starts as
   std::vector<Reduction> generations_;
   std::vector<float> area_, perimeter_, jaggedness_;
   std::vector<std::uint8_t> bad_;
 };
-
-// The seed's allNodes grows by this much when a face of `size` corners is replaced.
-std::uint64_t nodes_created(const Subdivision& subdivision, int size, Unmatched unmatched);
 
 }  // namespace anygeo

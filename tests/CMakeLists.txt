@@ -10,6 +10,7 @@ add_executable(anygeo_tests
   bytecode_test.cpp
   diagnostics_test.cpp
   runtime_test.cpp
+  choices_runtime_test.cpp
   writers_test.cpp
   cli_test.cpp
   check_test.cpp

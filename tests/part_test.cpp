@@ -188,7 +188,7 @@ TEST(PartManifest, ReadsBackExactlyNaNFoldsIncluded) {
   s.folds.min_area = {SeedFold<false>::Kind::constant, std::numeric_limits<float>::quiet_NaN()};
   s.folds.max_area = {SeedFold<true>::Kind::monotone, 0.1f};
   s.folds.min_perimeter = {SeedFold<false>::Kind::constant, 3.5f};
-  s.non_finite_by_maker[1] = 2;
+  s.non_finite_by_maker = {0, 2, 0};
   s.seconds = 1e-7;
   m.stats = {GenerationStats{}, s};
   const PartManifest back = parse_manifest(manifest_text(m), "m");

@@ -98,6 +98,7 @@ void run_vm(const Subdivision& subdivision, RunOptions options, Sink& sink, Kern
   settings.unmatched = options.unmatched;
   settings.threads = options.threads;
   settings.units_per_task = options.units_per_task;
+  settings.seed = options.seed;
   settings.statistics = false;
   settings.kernel = std::move(kernel);
   run(make_program(subdivision), settings, &sink);

@@ -115,11 +115,12 @@ StartMesh = Union["Mesh", Tuple[object, object, object]]
 
 
 def _run_arguments(generations: int, start: Optional[StartMesh], frame: str, direction: Sequence[float],
-                   unmatched: str, threads: Optional[int], max_faces: Optional[int]) -> "_native.RunArguments":
+                   unmatched: str, threads: Optional[int], max_faces: Optional[int],
+                   seed: int) -> "_native.RunArguments":
     if isinstance(start, Mesh):
         start = (start.positions, start.face_sizes, start.face_corners)
     return _native.RunArguments(int(generations), start, frame, tuple(float(d) for d in direction), unmatched,
-                                int(threads or 0), max_faces)
+                                int(threads or 0), max_faces, int(seed))
 
 
 class Mesh:
@@ -192,7 +193,7 @@ class Program:
 
     def run(self, generations: int, start: Optional[StartMesh] = None, frame: str = "face",
             threads: Optional[int] = None, weld: str = "unit", direction: Sequence[float] = (0, 0, 1),
-            unmatched: str = "keep", max_faces: Optional[int] = DEFAULT_MAX_FACES) -> Mesh:
+            unmatched: str = "keep", max_faces: Optional[int] = DEFAULT_MAX_FACES, seed: int = 0) -> Mesh:
         """Runs ``generations`` generations and returns the last as a :class:`Mesh`.
 
         start: a mesh ``(positions, face_sizes, face_corners)`` or a Mesh, whose faces replace the
@@ -201,21 +202,22 @@ class Program:
             threads: None for every core; weld: "unit" (the command line's default), "global", or
             "none" (every face's corners vertices of their own: positions has one row per corner);
             unmatched: "keep" faces no rule takes, or "drop" them; max_faces: refuse a larger run
-            (FaceLimitError) before any work; None for no limit.
+            (FaceLimitError) before any work; None for no limit; seed: what ``random`` draws from
+            (``--seed``): the same seed gives the same mesh.
         """
-        arguments = _run_arguments(generations, start, frame, direction, unmatched, threads, max_faces)
+        arguments = _run_arguments(generations, start, frame, direction, unmatched, threads, max_faces, seed)
         arrays = _native.run(self._native, arguments, weld)
         return Mesh(arrays, self.rule_names, int(generations), self, arguments, weld)
 
     def stream(self, generations: int, chunk_faces: int = 1 << 20, start: Optional[StartMesh] = None,
                frame: str = "face", threads: Optional[int] = None, weld: str = "unit",
                direction: Sequence[float] = (0, 0, 1), unmatched: str = "keep",
-               max_faces: Optional[int] = None) -> Iterator[Mesh]:
+               max_faces: Optional[int] = None, seed: int = 0) -> Iterator[Mesh]:
         """The mesh of :meth:`run`, in chunks of about ``chunk_faces`` faces, for runs too large
         to hold: at most a few chunks are held at a time. Each chunk's face_corners index the
         positions of every chunk so far, so the chunks concatenated are ``run``'s mesh. Closing
         the generator early cancels the run."""
-        arguments = _run_arguments(generations, start, frame, direction, unmatched, threads, max_faces)
+        arguments = _run_arguments(generations, start, frame, direction, unmatched, threads, max_faces, seed)
         stream = _native.MeshStream(self._native, arguments, weld, int(chunk_faces))
         try:
             while True:
@@ -232,9 +234,9 @@ class Program:
 
     def stats(self, generations: int, start: Optional[StartMesh] = None, frame: str = "face",
               threads: Optional[int] = None, direction: Sequence[float] = (0, 0, 1),
-              unmatched: str = "keep", max_faces: Optional[int] = None) -> List[dict]:
+              unmatched: str = "keep", max_faces: Optional[int] = None, seed: int = 0) -> List[dict]:
         """``--stats`` of each generation, with the keys of ``--stats --format json``."""
-        arguments = _run_arguments(generations, start, frame, direction, unmatched, threads, max_faces)
+        arguments = _run_arguments(generations, start, frame, direction, unmatched, threads, max_faces, seed)
         return _native.stats(self._native, arguments)
 
     def check(self, threads: Optional[int] = None) -> CheckReport:

@@ -1,0 +1,85 @@
+// What rules that choose cost: Subdivision 43 as it is against the same rules with a guard that
+// holds everywhere (`when generation >= 0`, which no compiler folds: the guard's evaluation is
+// the whole difference), and against every rule split 50/50 by chance between two copies of it
+// (`when random < 0.5`: every slice is partitioned, gathered and run twice), per output face.
+// Targets (issue 13): at most 1.3x each. Runs alternate so all see the same machine noise;
+// medians are printed.
+//
+//   build/bench/bench_choices [repetitions] [generation]
+#include <fmt/format.h>
+
+#include <cstdlib>
+#include <thread>
+#include <vector>
+
+#include "api/anygeo.hpp"
+#include "bench/hand_guards.hpp"
+#include "bench/measure.hpp"
+
+using namespace anygeo;
+using bench::CountingSink;
+using bench::median;
+using bench::seconds_since;
+
+namespace {
+
+RunSettings rules_only(int generations, int threads) {
+  RunSettings s;
+  s.generations = generations;
+  s.threads = threads;
+  s.statistics = false;
+  return s;
+}
+
+struct Variant {
+  const char* name;
+  Program program;
+  std::vector<double> seconds;
+  std::uint64_t faces = 0;
+};
+
+void compare(std::vector<Variant>& variants, int generation, int threads, int repetitions) {
+  std::vector<std::unique_ptr<Runner>> runners;
+  for (Variant& v : variants) {
+    v.seconds.clear();
+    runners.push_back(std::make_unique<Runner>(v.program, rules_only(generation, threads)));
+  }
+  for (int r = 0; r <= repetitions; ++r)
+    for (std::size_t i = 0; i < variants.size(); ++i) {
+      CountingSink sink;
+      const auto start = std::chrono::steady_clock::now();
+      runners[i]->run(&sink);
+      const double t = seconds_since(start);
+      variants[i].faces = sink.faces;
+      if (r > 0) variants[i].seconds.push_back(t);  // the first run warms the buffers
+    }
+  const double base = median(variants[0].seconds) / static_cast<double>(variants[0].faces);
+  for (const Variant& v : variants) {
+    const double per_face = median(v.seconds) / static_cast<double>(v.faces);
+    fmt::print("{:>8} {:>4} {:<28} {:>10.2f} {:>10} {:>9.2f} {:>8.3f}\n", threads, generation, v.name,
+               median(v.seconds) * 1e3, v.faces, per_face * 1e9, per_face / base);
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const int repetitions = argc > 1 ? std::atoi(argv[1]) : 11;
+  const int generation = argc > 2 ? std::atoi(argv[2]) : 9;
+  const Compilation<Program> compiled = compile_file(std::string(ANYGEO_SOURCE_DIR) + "/rules/q12_t9_p2_o10.rules");
+  if (!compiled.value) {
+    fmt::print(stderr, "{}", compiled.text);
+    return 1;
+  }
+  const Subdivision& sub43 = compiled.value->subdivision();
+  std::vector<Variant> variants;
+  variants.push_back({"as it is", make_program(sub43), {}});
+  variants.push_back({"when generation >= 0", make_program(bench::with_generation_guards(sub43)), {}});
+  variants.push_back({"random < 0.5, two copies", make_program(bench::with_random_split(sub43)), {}});
+  fmt::print("Subdivision 43 with choices, {} alternating repetitions, medians\n", repetitions);
+  fmt::print("{:>8} {:>4} {:<28} {:>10} {:>10} {:>9} {:>8}\n", "threads", "g", "variant", "ms", "faces", "ns/face",
+             "ratio");
+  compare(variants, generation, 1, repetitions);
+  const int cores = static_cast<int>(std::thread::hardware_concurrency());
+  if (cores > 1) compare(variants, generation, cores, repetitions);
+}

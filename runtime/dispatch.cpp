@@ -1,0 +1,102 @@
+#include "runtime/dispatch.hpp"
+
+#include <algorithm>
+
+namespace anygeo {
+
+static bool any_guarded(const Subdivision& subdivision) {
+  return std::any_of(subdivision.rules.begin(), subdivision.rules.end(),
+                     [](const RuleProgram& r) { return r.guarded(); });
+}
+
+Dispatcher::Dispatcher(const Subdivision& subdivision, Expander& expander, Unmatched unmatched)
+    : subdivision_(subdivision),
+      expander_(expander),
+      unmatched_(unmatched),
+      guards_(any_guarded(subdivision) ? std::make_unique<Vm>(subdivision) : nullptr),
+      holds_(kVectorLanes),
+      taken_lanes_(kVectorLanes),
+      rest_lanes_(kVectorLanes) {}
+
+void Dispatcher::advance(const FaceBatch& batch, std::size_t begin, std::size_t count, int generation, Level& next) {
+  // Without labels, keep or guards the target plane is not kept up to date: every face goes by size.
+  if (!subdivision_.attributes.targets) return route(kBySize, batch, begin, count, generation, next);
+  const std::uint32_t* target = batch.target() + begin;
+  const std::uint32_t first = target[0];
+  if (std::all_of(target + 1, target + count, [first](std::uint32_t t) { return t == first; }))
+    return route(first, batch, begin, count, generation, next);
+  targets_.clear();
+  std::size_t slot = 0;
+  for (std::size_t i = 0; i < count; ++i) {
+    if (slot >= targets_.size() || targets_[slot] != target[i]) {
+      slot = static_cast<std::size_t>(std::find(targets_.begin(), targets_.end(), target[i]) - targets_.begin());
+      if (slot == targets_.size()) {
+        targets_.push_back(target[i]);
+        if (group_lanes_.size() < targets_.size()) group_lanes_.emplace_back();
+        group_lanes_[slot].clear();
+      }
+    }
+    group_lanes_[slot].push_back(static_cast<std::uint32_t>(i));
+  }
+  for (std::size_t t = 0; t < targets_.size(); ++t) {
+    const std::vector<std::uint32_t>& lanes = group_lanes_[t];
+    FaceBatch& group = group_[batch.size()];
+    group.clear();
+    group.gather(batch, begin, lanes.data(), lanes.size());
+    route(targets_[t], group, 0, lanes.size(), generation, next);
+  }
+}
+
+void Dispatcher::route(std::uint32_t target, const FaceBatch& in, std::size_t begin, std::size_t count, int generation,
+                       Level& next) {
+  if (target == kKept) return carry(in, begin, count, next);
+  if (target != kBySize) return offer(&target, 1, &in, begin, count, generation, next);
+  const std::vector<std::uint32_t>& chain = subdivision_.rules_for_size[in.size()];
+  offer(chain.data(), chain.size(), &in, begin, count, generation, next);
+}
+
+// Down the chain: each guard splits the faces still on offer into those its rule takes and the rest.
+void Dispatcher::offer(const std::uint32_t* chain, std::size_t length, const FaceBatch* in, std::size_t begin,
+                       std::size_t count, int generation, Level& next) {
+  for (std::size_t k = 0; k < length && count > 0; ++k) {
+    const RuleProgram& rule = subdivision_.rules[chain[k]];
+    if (!rule.guarded()) return expand(rule, *in, begin, count, generation, next);
+    guards_->evaluate_guard(rule, *in, begin, count, generation, holds_.data());
+    std::size_t taken = 0, rest = 0;
+    for (std::size_t i = 0; i < count; ++i) {
+      taken_lanes_[taken] = static_cast<std::uint32_t>(i);
+      rest_lanes_[rest] = static_cast<std::uint32_t>(i);
+      taken += holds_[i];
+      rest += 1 - holds_[i];
+    }
+    if (taken == count) return expand(rule, *in, begin, count, generation, next);
+    if (taken == 0) continue;
+    FaceBatch& mine = taken_[in->size()];
+    mine.clear();
+    mine.gather(*in, begin, taken_lanes_.data(), taken);
+    expand(rule, mine, 0, taken, generation, next);
+    FaceBatch& left = in == &rest_[0][in->size()] ? rest_[1][in->size()] : rest_[0][in->size()];
+    left.clear();
+    left.gather(*in, begin, rest_lanes_.data(), rest);
+    in = &left;
+    begin = 0;
+    count = rest;
+  }
+  if (count > 0 && unmatched_ == Unmatched::keep) carry(*in, begin, count, next);
+}
+
+void Dispatcher::expand(const RuleProgram& rule, const FaceBatch& in, std::size_t begin, std::size_t count,
+                        int generation, Level& next) {
+  for (int size = kMinFaceSize; size <= kMaxFaceSize; ++size)
+    if (rule.children_by_size[size]) next[size].reserve(next[size].count() + count * rule.children_by_size[size]);
+  expander_.expand(rule, in, begin, count, generation, next);
+  nodes_ += static_cast<std::uint64_t>(rule.nodes_per_application) * count;
+}
+
+// A carried face is copied into the next generation, corners and all, as the seed copies corners.
+void Dispatcher::carry(const FaceBatch& in, std::size_t begin, std::size_t count, Level& next) {
+  next[in.size()].append(in, begin, count);
+  nodes_ += static_cast<std::uint64_t>(in.size()) * count;
+}
+
+}  // namespace anygeo

@@ -1,0 +1,59 @@
+// Which rule takes each face of a slice. A face offered a chain of rules (its size's, or its
+// label's one rule) goes to the first whose guard holds; one no rule takes is unmatched. Faces
+// are never dispatched one by one: a slice's lanes are partitioned by where they go, and each
+// part is gathered into contiguous lanes (stream compaction) and expanded as a whole. A slice
+// that one rule takes whole, as every slice of a file without choices is, runs in place.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <utility>
+#include <vector>
+
+#include "program/bytecode.hpp"
+#include "runtime/batch.hpp"
+#include "runtime/expander.hpp"
+#include "runtime/vm.hpp"
+
+namespace anygeo {
+
+// Faces that no rule takes: carried into the next generation unchanged (the default), or dropped,
+// as the seed's sketch does. A face labelled `keep` is carried whatever this says.
+enum class Unmatched { keep, drop };
+
+class Dispatcher {
+ public:
+  Dispatcher(const Subdivision& subdivision, Expander& expander, Unmatched unmatched);
+
+  // Makes the next generation of faces [begin, begin+count) of `batch`, count <= kVectorLanes,
+  // in `next`: the same faces in the same order whatever else shares the batch.
+  void advance(const FaceBatch& batch, std::size_t begin, std::size_t count, int generation, Level& next);
+  // The seed's allNodes gained by the faces advanced since the last call: each rule's nodes per
+  // application for the faces it took, a carried face's corners.
+  std::uint64_t take_nodes() { return std::exchange(nodes_, 0); }
+
+ private:
+  void route(std::uint32_t target, const FaceBatch& in, std::size_t begin, std::size_t count, int generation,
+             Level& next);
+  void offer(const std::uint32_t* chain, std::size_t length, const FaceBatch* in, std::size_t begin, std::size_t count,
+             int generation, Level& next);
+  void expand(const RuleProgram& rule, const FaceBatch& in, std::size_t begin, std::size_t count, int generation,
+              Level& next);
+  void carry(const FaceBatch& in, std::size_t begin, std::size_t count, Level& next);
+
+  const Subdivision& subdivision_;
+  Expander& expander_;
+  Unmatched unmatched_;
+  std::unique_ptr<Vm> guards_;  // guards are bytecode even where the expander is a hand kernel
+  std::uint64_t nodes_ = 0;
+  // Reused, as fresh pages are slow: a target's faces gathered, a rule's share of them, and the
+  // rest that the chain's next rule is offered (two, since the rest of the rest is gathered from one).
+  Level group_, taken_, rest_[2];
+  std::vector<std::uint8_t> holds_;
+  std::vector<std::uint32_t> taken_lanes_, rest_lanes_;
+  std::vector<std::uint32_t> targets_;                // the slice's distinct targets, in order of first face
+  std::vector<std::vector<std::uint32_t>> group_lanes_;  // parallel to targets_
+};
+
+}  // namespace anygeo
