@@ -301,8 +301,9 @@ struct CheckReport {
   std::string text(const std::string& file) const;
 };
 
-// Verifies the program's `expect` blocks: each rule block on one regular polygon, the generation
-// blocks in one run. Throws FaceLimitError when a generation they name exceeds `max_faces`.
-CheckReport check_expectations(const Program& program, std::uint64_t max_faces, int threads = 0);
+// Verifies the program's `expect` blocks: each rule block on one regular polygon (its guard aside),
+// the generation blocks in one run, of `seed` where rules draw chances. Throws FaceLimitError when a generation they name exceeds `max_faces`.
+CheckReport check_expectations(const Program& program, std::uint64_t max_faces, int threads = 0,
+                               std::uint64_t seed = 0);
 
 }  // namespace anygeo

@@ -10,6 +10,7 @@
 #include "api/runner_state.hpp"
 #include "io/scene.hpp"
 #include "runtime/face_geometry.hpp"
+#include "runtime/face_path.hpp"
 #include "runtime/sink_pair.hpp"
 #include "runtime/stage_runner.hpp"
 #include "runtime/vm.hpp"
@@ -104,10 +105,17 @@ void check_tiling(const Expectation& e, const Face& parent, const Scene& childre
                                        total / parent_area, total < parent_area ? "leave gaps in" : "overlap"));
 }
 
-// One application of the rule, on one face: a stage of one generation, no scheduler.
-ExpectationResult check_rule(const Subdivision& subdivision, const Expectation& e) {
+// One application of the rule, on one face: a stage of one generation, no scheduler. The face is
+// labelled for the rule and the guard taken off, so that the rule runs whatever its guard would say
+// of a regular polygon and whichever rule faces of its size go to.
+ExpectationResult check_rule(const Subdivision& file, const Expectation& e, std::uint64_t seed) {
+  Subdivision subdivision = file;
+  subdivision.rules[e.rule].guard_code.clear();
+  subdivision.attributes.targets = true;
   const RuleProgram& rule = subdivision.rules[e.rule];
-  const LooseFace parent{regular_polygon(rule.size)};
+  LooseFace parent{regular_polygon(rule.size)};
+  parent.target = rule.id;
+  parent.path = root_path(seed, 0);
   StageRunner runner(subdivision, std::make_unique<Vm>(subdivision), Unmatched::keep, 1);
   StatsSink stats(subdivision, 1, false);
   SceneSink scene(1);
@@ -144,10 +152,11 @@ std::string CheckReport::text(const std::string& file) const {
                            results.size() == 1 ? "" : "s", passed(), failed());
 }
 
-CheckReport check_expectations(const Program& program, std::uint64_t max_faces, int threads) {
+CheckReport check_expectations(const Program& program, std::uint64_t max_faces, int threads, std::uint64_t seed) {
   const Subdivision& subdivision = program.subdivision();
   RunSettings settings;
   settings.threads = threads;
+  settings.seed = seed;
   settings.max_faces = max_faces;
   settings.measure = false;
   for (const Expectation& e : subdivision.expectations)
@@ -160,7 +169,7 @@ CheckReport check_expectations(const Program& program, std::uint64_t max_faces, 
 
   CheckReport report;
   for (const Expectation& e : subdivision.expectations)
-    if (e.rule >= 0) report.results.push_back(check_rule(subdivision, e));
+    if (e.rule >= 0) report.results.push_back(check_rule(subdivision, e, seed));
   const RunReport run = anygeo::run(program, settings);
   for (const Expectation& e : subdivision.expectations) {
     if (e.rule >= 0) continue;

@@ -59,7 +59,7 @@ int check(const Program& program, const Options& o) {
     fmt::print("{}\n", program.name());
     std::fflush(stdout);
   }
-  if (!within_face_limit(o, "check it", [&] { report = check_expectations(program, o.max_faces, o.threads); }))
+  if (!within_face_limit(o, "check it", [&] { report = check_expectations(program, o.max_faces, o.threads, o.seed); }))
     return 1;
   std::fputs((json ? check_json(program.name(), *report) : report->text(program.name())).c_str(), stdout);
   return report->results.empty() || report->failed() ? 1 : 0;

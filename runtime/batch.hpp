@@ -62,9 +62,16 @@ class FaceBatch {
   void append(const LooseFace& face);
   // Copies faces [begin, begin+count) of another batch of the same size onto the end.
   void append(const FaceBatch& from, std::size_t begin, std::size_t count);
-  // Copies faces begin+lanes[0], begin+lanes[1], ... (count of them, ascending) onto the end: a
-  // slice's faces that one rule takes, gathered so that the rule runs over contiguous lanes.
-  void gather(const FaceBatch& from, std::size_t begin, const std::uint32_t* lanes, std::size_t count);
+  // Copies faces begin+lanes[0], begin+lanes[1], ... (count of them) onto the end, with their
+  // maker, root and the attributes `kept` names: a slice's faces that one rule takes, gathered so
+  // that the rule runs over contiguous lanes.
+  void gather(const FaceBatch& from, std::size_t begin, const std::uint32_t* lanes, std::size_t count,
+              const FaceAttributes& kept);
+  // Copies faces [begin, begin+count) of another batch onto the end in two runs, those whose
+  // `holds` is 1 (there are `taken`) and then the rest, each run in the faces' order: a guard's
+  // partition of the faces on offer, in one pass over each plane.
+  void partition(const FaceBatch& from, std::size_t begin, std::size_t count, const std::uint8_t* holds,
+                 std::size_t taken, const FaceAttributes& kept);
   // Marks `count` more lanes as filled, after a writer put them at count()..count()+count-1.
   void grow(std::size_t count) { count_ += count; }
   void clear() { count_ = 0; }
@@ -81,6 +88,11 @@ class FaceBatch {
   std::unique_ptr<std::uint32_t[]> attributes_;  // kAttributes planes, stride_ apart
   std::unique_ptr<std::uint64_t[]> paths_;
 };
+
+// The attribute planes a run keeps up to date: those Subdivision::attributes names, but targets
+// only where some child is labelled (a rule, `keep`): guards alone leave every face going by size,
+// so no plane need say so.
+FaceAttributes kept_attributes(const Subdivision& subdivision);
 
 // One face outside a batch, with its attributes: a unit of work handed between stages.
 struct LooseFace {

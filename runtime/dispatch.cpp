@@ -1,8 +1,14 @@
 #include "runtime/dispatch.hpp"
 
 #include <algorithm>
+#include <numeric>
 
 namespace anygeo {
+// Slices of at most kVectorLanes lanes, which is what an expander and a guard run over.
+template <typename Fn>
+static void by_slices(std::size_t begin, std::size_t count, Fn fn) {
+  for (std::size_t at = begin; at < begin + count; at += kVectorLanes) fn(at, std::min(kVectorLanes, begin + count - at));
+}
 
 static bool any_guarded(const Subdivision& subdivision) {
   return std::any_of(subdivision.rules.begin(), subdivision.rules.end(),
@@ -13,14 +19,14 @@ Dispatcher::Dispatcher(const Subdivision& subdivision, Expander& expander, Unmat
     : subdivision_(subdivision),
       expander_(expander),
       unmatched_(unmatched),
+      gathered_(kept_attributes(subdivision)),
       guards_(any_guarded(subdivision) ? std::make_unique<Vm>(subdivision) : nullptr),
-      holds_(kVectorLanes),
-      taken_lanes_(kVectorLanes),
-      rest_lanes_(kVectorLanes) {}
+      holds_(kVectorLanes) {}
+
 
 void Dispatcher::advance(const FaceBatch& batch, std::size_t begin, std::size_t count, int generation, Level& next) {
-  // Without labels, keep or guards the target plane is not kept up to date: every face goes by size.
-  if (!subdivision_.attributes.targets) return route(kBySize, batch, begin, count, generation, next);
+  // Without labels or keep the target plane is not kept up to date: every face goes by size.
+  if (!gathered_.targets) return route(kBySize, batch, begin, count, generation, next);
   const std::uint32_t* target = batch.target() + begin;
   const std::uint32_t first = target[0];
   if (std::all_of(target + 1, target + count, [first](std::uint32_t t) { return t == first; }))
@@ -42,7 +48,7 @@ void Dispatcher::advance(const FaceBatch& batch, std::size_t begin, std::size_t 
     const std::vector<std::uint32_t>& lanes = group_lanes_[t];
     FaceBatch& group = group_[batch.size()];
     group.clear();
-    group.gather(batch, begin, lanes.data(), lanes.size());
+    group.gather(batch, begin, lanes.data(), lanes.size(), gathered_);
     route(targets_[t], group, 0, lanes.size(), generation, next);
   }
 }
@@ -55,32 +61,28 @@ void Dispatcher::route(std::uint32_t target, const FaceBatch& in, std::size_t be
   offer(chain.data(), chain.size(), &in, begin, count, generation, next);
 }
 
-// Down the chain: each guard splits the faces still on offer into those its rule takes and the rest.
+// Down the chain: each guard partitions the faces still on offer into those its rule takes, which
+// it runs on, and the rest, which stay on offer: both in one pass, the taken ones first.
 void Dispatcher::offer(const std::uint32_t* chain, std::size_t length, const FaceBatch* in, std::size_t begin,
                        std::size_t count, int generation, Level& next) {
   for (std::size_t k = 0; k < length && count > 0; ++k) {
     const RuleProgram& rule = subdivision_.rules[chain[k]];
     if (!rule.guarded()) return expand(rule, *in, begin, count, generation, next);
-    guards_->evaluate_guard(rule, *in, begin, count, generation, holds_.data());
-    std::size_t taken = 0, rest = 0;
-    for (std::size_t i = 0; i < count; ++i) {
-      taken_lanes_[taken] = static_cast<std::uint32_t>(i);
-      rest_lanes_[rest] = static_cast<std::uint32_t>(i);
-      taken += holds_[i];
-      rest += 1 - holds_[i];
-    }
+    if (holds_.size() < count) holds_.resize(count);
+    std::uint8_t* holds = holds_.data();
+    by_slices(begin, count, [&](std::size_t at, std::size_t n) {
+      guards_->evaluate_guard(rule, *in, at, n, generation, holds + (at - begin));
+    });
+    const std::size_t taken = std::accumulate(holds, holds + count, std::size_t{0});
     if (taken == count) return expand(rule, *in, begin, count, generation, next);
     if (taken == 0) continue;
-    FaceBatch& mine = taken_[in->size()];
-    mine.clear();
-    mine.gather(*in, begin, taken_lanes_.data(), taken);
-    expand(rule, mine, 0, taken, generation, next);
-    FaceBatch& left = in == &rest_[0][in->size()] ? rest_[1][in->size()] : rest_[0][in->size()];
-    left.clear();
-    left.gather(*in, begin, rest_lanes_.data(), rest);
-    in = &left;
-    begin = 0;
-    count = rest;
+    FaceBatch& parted = in == &parts_[0][in->size()] ? parts_[1][in->size()] : parts_[0][in->size()];
+    parted.clear();
+    parted.partition(*in, begin, count, holds, taken, gathered_);
+    expand(rule, parted, 0, taken, generation, next);
+    in = &parted;
+    begin = taken;
+    count -= taken;
   }
   if (count > 0 && unmatched_ == Unmatched::keep) carry(*in, begin, count, next);
 }
@@ -89,7 +91,7 @@ void Dispatcher::expand(const RuleProgram& rule, const FaceBatch& in, std::size_
                         int generation, Level& next) {
   for (int size = kMinFaceSize; size <= kMaxFaceSize; ++size)
     if (rule.children_by_size[size]) next[size].reserve(next[size].count() + count * rule.children_by_size[size]);
-  expander_.expand(rule, in, begin, count, generation, next);
+  by_slices(begin, count, [&](std::size_t at, std::size_t n) { expander_.expand(rule, in, at, n, generation, next); });
   nodes_ += static_cast<std::uint64_t>(rule.nodes_per_application) * count;
 }
 

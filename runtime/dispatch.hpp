@@ -1,8 +1,8 @@
-// Which rule takes each face of a slice. A face offered a chain of rules (its size's, or its
+// Which rule takes each face of a batch. A face offered a chain of rules (its size's, or its
 // label's one rule) goes to the first whose guard holds; one no rule takes is unmatched. Faces
-// are never dispatched one by one: a slice's lanes are partitioned by where they go, and each
-// part is gathered into contiguous lanes (stream compaction) and expanded as a whole. A slice
-// that one rule takes whole, as every slice of a file without choices is, runs in place.
+// are never dispatched one by one: a batch's faces are partitioned by where they go, and each part
+// is gathered into contiguous lanes (stream compaction) and expanded as a whole, in full slices.
+// A batch that one rule takes whole, as every batch of a file without choices is, runs in place.
 #pragma once
 
 #include <array>
@@ -26,8 +26,8 @@ class Dispatcher {
  public:
   Dispatcher(const Subdivision& subdivision, Expander& expander, Unmatched unmatched);
 
-  // Makes the next generation of faces [begin, begin+count) of `batch`, count <= kVectorLanes,
-  // in `next`: the same faces in the same order whatever else shares the batch.
+  // Makes the next generation of faces [begin, begin+count) of `batch` in `next`, slice by slice:
+  // a rule's children, rule after rule, each rule's in the order of the faces it took.
   void advance(const FaceBatch& batch, std::size_t begin, std::size_t count, int generation, Level& next);
   // The seed's allNodes gained by the faces advanced since the last call: each rule's nodes per
   // application for the faces it took, a carried face's corners.
@@ -45,13 +45,14 @@ class Dispatcher {
   const Subdivision& subdivision_;
   Expander& expander_;
   Unmatched unmatched_;
+  FaceAttributes gathered_;  // the attribute planes kept up to date, which a gather copies
   std::unique_ptr<Vm> guards_;  // guards are bytecode even where the expander is a hand kernel
   std::uint64_t nodes_ = 0;
-  // Reused, as fresh pages are slow: a target's faces gathered, a rule's share of them, and the
-  // rest that the chain's next rule is offered (two, since the rest of the rest is gathered from one).
-  Level group_, taken_, rest_[2];
+  // Reused, as fresh pages are slow: a target's faces gathered, and a guard's partition of the
+  // faces on offer (those its rule takes, then the rest, which the chain's next rule is offered:
+  // two, since the rest may be partitioned again).
+  Level group_, parts_[2];
   std::vector<std::uint8_t> holds_;
-  std::vector<std::uint32_t> taken_lanes_, rest_lanes_;
   std::vector<std::uint32_t> targets_;                // the slice's distinct targets, in order of first face
   std::vector<std::vector<std::uint32_t>> group_lanes_;  // parallel to targets_
 };

@@ -23,11 +23,8 @@ void StageRunner::run(const LooseFace& root, int from, int to, Sink& sink, bool 
     consume_level(g, *current, sink);
     next->clear();
     const auto start = std::chrono::steady_clock::now();
-    for (int size = kMinFaceSize; size <= kMaxFaceSize; ++size) {
-      const FaceBatch& batch = (*current)[size];
-      for (std::size_t begin = 0; begin < batch.count(); begin += kVectorLanes)
-        dispatcher_.advance(batch, begin, std::min(kVectorLanes, batch.count() - begin), g, *next);
-    }
+    for (int size = kMinFaceSize; size <= kMaxFaceSize; ++size)
+      if ((*current)[size].count()) dispatcher_.advance((*current)[size], 0, (*current)[size].count(), g, *next);
     sink.replaced(g, dispatcher_.take_nodes());
     seconds_[g + 1] += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     std::swap(current, next);

@@ -290,7 +290,8 @@ void exec_EMIT(const Frame& f, Operands o) {
 
 }  // namespace
 
-Vm::Vm(const Subdivision& subdivision) : subdivision_(subdivision), flags_(kVectorLanes) {
+Vm::Vm(const Subdivision& subdivision)
+    : attributes_(kept_attributes(subdivision)), flags_(kVectorLanes) {
   std::size_t temporaries = 0, registers = 0;
   for (const RuleProgram& p : subdivision.rules) {
     temporaries = std::max<std::size_t>(temporaries, p.register_count - 3 * p.size);
@@ -317,7 +318,7 @@ void Vm::bind(const RuleProgram& p, const FaceBatch& in, std::size_t begin, std:
 void Vm::execute(const RuleProgram& p, const std::vector<std::uint32_t>& code, const FaceBatch& in, std::size_t begin,
                  std::size_t count, int generation, Level* out) {
   const Frame frame{registers_.data(), p.constants.data(), count,  out, p.id, in, begin, generation,
-                    subdivision_.attributes, flags_.data(), p.children.data()};
+                    attributes_, flags_.data(), p.children.data()};
   const std::uint32_t* pc = code.data();
   const std::uint32_t* end = pc + code.size();
   while (pc < end) {

@@ -23,7 +23,7 @@ class Vm final : public Expander {
   void execute(const RuleProgram& rule, const std::vector<std::uint32_t>& code, const FaceBatch& in,
                std::size_t begin, std::size_t count, int generation, Level* out);
 
-  const Subdivision& subdivision_;
+  FaceAttributes attributes_;  // what EMIT writes beyond corners, maker and root
   std::unique_ptr<float[]> scratch_;  // kVectorLanes floats per non-corner register, reused
   std::vector<float*> registers_;
   std::vector<std::uint8_t> flags_;  // MEASURE's non-finite flags, unread
