@@ -20,8 +20,8 @@ void* allocate_large(std::size_t bytes) {
 
 void free_large(void* p, std::size_t bytes) noexcept { munmap(p, bytes); }
 
-ArrayMeshSink::ArrayMeshSink(int generation, Weld weld, std::uint64_t faces, std::uint64_t corners)
-    : MeshSink(generation, weld), into_(&whole_) {
+ArrayMeshSink::ArrayMeshSink(int generation, Weld weld, std::uint64_t faces, std::uint64_t corners, bool exact)
+    : MeshSink(generation, weld), into_(&whole_), exact_(exact) {
   whole_.positions.resize(corners);  // trimmed to the vertices at close(); untouched pages cost nothing
   whole_.face_sizes.resize(faces);
   whole_.face_corners.resize(corners);
@@ -111,8 +111,15 @@ void ArrayMeshSink::write(MeshSink& sink) {
 
 void ArrayMeshSink::close() {
   if (into_) {
-    if (face_at_ != into_->face_sizes.size()) throw std::logic_error("the run made fewer faces than were predicted");
+    if (exact_ && face_at_ != into_->face_sizes.size())
+      throw std::logic_error("the run made fewer faces than were predicted");
     into_->positions.resize(vertex_count());
+    // A bound's room that no face took.
+    into_->face_sizes.resize(face_at_);
+    into_->face_starts.resize(face_at_);
+    into_->rule.resize(face_at_);
+    into_->root.resize(face_at_);
+    into_->face_corners.resize(corner_at_);
     return;
   }
   if (!chunk_.face_sizes.empty()) deliver_(std::move(chunk_));

@@ -60,10 +60,11 @@ struct MeshArrays {
 
 class ArrayMeshSink final : public MeshSink {
  public:
-  // The whole mesh, into arrays sized before the run (its faces and corners are known exactly
-  // then, and its vertices are at most its corners): each part copies its faces into its own
-  // place in parallel, as the writers format theirs. take() it after close().
-  ArrayMeshSink(int generation, Weld weld, std::uint64_t faces, std::uint64_t corners);
+  // The whole mesh, into arrays sized before the run (its faces and corners are known then, or
+  // at most so many where faces choose by their geometry, and its vertices are at most its
+  // corners): each part copies its faces into its own place in parallel, as the writers format
+  // theirs. take() it after close(). `exact`: fewer faces than `faces` is an error, not a bound.
+  ArrayMeshSink(int generation, Weld weld, std::uint64_t faces, std::uint64_t corners, bool exact = true);
   // Chunks of at least `chunk_faces` faces (the last may hold fewer), in the file's order, handed
   // over from one thread at a time: the run's serial join. For runs too large to hold.
   using Deliver = std::function<void(MeshArrays&& chunk)>;
@@ -86,6 +87,7 @@ class ArrayMeshSink final : public MeshSink {
   MeshArrays* into_ = nullptr;  // the whole mesh being filled, of this sink or the one it is a part of
   std::size_t face_at_ = 0, corner_at_ = 0;  // a part's place in it; the whole's next free place
   std::size_t chunk_faces_ = 0;
+  bool exact_ = true;
   Deliver deliver_;
   MeshArrays chunk_;
 };

@@ -121,7 +121,7 @@ py::dict run_mesh(const Program& program, const RunArguments& arguments, const s
   checked_faces(program, settings);
   const PredictedCounts last = predict(program, settings).back();
   ArrayMeshSink sink(settings.generations, weld_of(weld), static_cast<std::uint64_t>(last.faces),
-                     static_cast<std::uint64_t>(last.corners));
+                     static_cast<std::uint64_t>(last.corners), last.exact);
   const RunReport report = interruptible(cancel, [&] { return run(program, settings, &sink); });
   if (report.cancelled) throw std::logic_error("the run stopped without being interrupted");
   sink.close();
