@@ -19,17 +19,10 @@
 using namespace anygeo;
 using bench::CountingSink;
 using bench::median;
+using bench::rules_only;
 using bench::seconds_since;
 
 namespace {
-
-RunSettings rules_only(int generations, int threads) {
-  RunSettings s;
-  s.generations = generations;
-  s.threads = threads;
-  s.statistics = false;
-  return s;
-}
 
 struct Variant {
   const char* name;

@@ -26,17 +26,10 @@
 using namespace anygeo;
 using bench::CountingSink;
 using bench::median;
+using bench::rules_only;
 using bench::seconds_since;
 
 namespace {
-
-RunSettings rules_only(int generations, int threads) {
-  RunSettings s;
-  s.generations = generations;
-  s.threads = threads;
-  s.statistics = false;
-  return s;
-}
 
 // What dd does: a fresh file, large writes of one buffer, close; then the rename of a commit.
 double time_dd(std::size_t bytes, const std::string& path) {

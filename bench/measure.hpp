@@ -22,6 +22,15 @@ inline double seconds_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
+// A run that only counts, so that a comparison measures the rules, not a sink's statistics.
+inline RunSettings rules_only(int generations, int threads) {
+  RunSettings s;
+  s.generations = generations;
+  s.threads = threads;
+  s.statistics = false;
+  return s;
+}
+
 class CountingSink final : public Sink {
  public:
   void consume(int, const FaceBatch&, std::size_t, std::size_t count) override { faces += count; }

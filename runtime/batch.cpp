@@ -60,21 +60,28 @@ void FaceBatch::append(const FaceBatch& from, std::size_t begin, std::size_t cou
   count_ += count;
 }
 
+// Every corner plane, the maker and root, and the attribute planes `kept` names, as (this batch's
+// plane, `from`'s), for the copies that move faces with only what is kept up to date.
+template <typename Fn>
+void FaceBatch::each_kept_plane(const FaceBatch& from, const FaceAttributes& kept, Fn fn) {
+  for (int p = 0; p < planes(); ++p) fn(plane(p), from.plane(p));
+  const auto attribute_plane = [&](Attribute a) { fn(attribute(a), from.attribute(a)); };
+  attribute_plane(kMaker);
+  attribute_plane(kRoot);
+  if (kept.targets) attribute_plane(kTarget);
+  if (kept.materials) attribute_plane(kMaterial);
+  if (kept.paths) {
+    attribute_plane(kIndex);
+    fn(path(), from.path());
+  }
+}
+
 void FaceBatch::gather(const FaceBatch& from, std::size_t begin, const std::uint32_t* lanes, std::size_t count,
                        const FaceAttributes& kept) {
   reserve(count_ + count);
-  for (int p = 0; p < planes(); ++p) gather_plane(plane(p) + count_, from.plane(p) + begin, lanes, count);
-  const auto copy = [&](Attribute a) {
-    gather_plane(attribute(a) + count_, from.attribute(a) + begin, lanes, count);
-  };
-  copy(kMaker);
-  copy(kRoot);
-  if (kept.targets) copy(kTarget);
-  if (kept.materials) copy(kMaterial);
-  if (kept.paths) {
-    copy(kIndex);
-    gather_plane(path() + count_, from.path() + begin, lanes, count);
-  }
+  each_kept_plane(from, kept, [&](auto* to, const auto* source) {
+    gather_plane(to + count_, source + begin, lanes, count);
+  });
   count_ += count;
 }
 
@@ -133,19 +140,9 @@ static void partition_plane(T* __restrict taken, T* __restrict rest, const T* __
 void FaceBatch::partition(const FaceBatch& from, std::size_t begin, std::size_t count, const std::uint8_t* holds,
                           std::size_t taken, const FaceAttributes& kept) {
   reserve(count_ + count);
-  const auto split = [&](auto* to, const auto* source) {
+  each_kept_plane(from, kept, [&](auto* to, const auto* source) {
     partition_plane(to + count_, to + count_ + taken, source + begin, holds, count);
-  };
-  for (int p = 0; p < planes(); ++p) split(plane(p), from.plane(p));
-  const auto copy = [&](Attribute a) { split(attribute(a), from.attribute(a)); };
-  copy(kMaker);
-  copy(kRoot);
-  if (kept.targets) copy(kTarget);
-  if (kept.materials) copy(kMaterial);
-  if (kept.paths) {
-    copy(kIndex);
-    split(path(), from.path());
-  }
+  });
   count_ += count;
 }
 

@@ -86,6 +86,8 @@ class FaceBatch {
   std::uint32_t* attribute(Attribute a) { return attributes_.get() + a * stride_; }
   const std::uint32_t* attribute(Attribute a) const { return attributes_.get() + a * stride_; }
   std::unique_ptr<std::uint32_t[]> attributes_;  // kAttributes planes, stride_ apart
+  template <typename Fn>
+  void each_kept_plane(const FaceBatch& from, const FaceAttributes& kept, Fn fn);
   std::unique_ptr<std::uint64_t[]> paths_;
 };
 
