@@ -149,6 +149,8 @@ struct RunSettings {
   // Only the part's slice of the run's units of work, and the faces the generator makes on the
   // way to them: the parts' outputs and statistics, merged, are the whole run's.
   RunPart part{};
+  // What `random` draws from (`--seed`): the same seed gives the same output, another seed another.
+  std::uint64_t seed = 0;
 };
 
 struct RunReport {
@@ -166,7 +168,8 @@ class FaceLimitError : public std::runtime_error {
   std::uint64_t limit;
 };
 
-// Faces by size of every generation up to `generations`, exactly, without running.
+// Faces by size of every generation up to `generations`, without running: exactly, or where
+// faces choose by their geometry, at most so many (PredictedCounts::exact).
 std::vector<PredictedCounts> predict(const Program& program, const RunSettings& settings);
 // The face limit, the one guard of every run: the last generation's faces, or FaceLimitError past
 // settings.max_faces (std::runtime_error past kMaxRunGenerations). run() applies it before any
@@ -306,8 +309,9 @@ struct CheckReport {
   std::string text(const std::string& file) const;
 };
 
-// Verifies the program's `expect` blocks: each rule block on one regular polygon, the generation
-// blocks in one run. Throws FaceLimitError when a generation they name exceeds `max_faces`.
-CheckReport check_expectations(const Program& program, std::uint64_t max_faces, int threads = 0);
+// Verifies the program's `expect` blocks: each rule block on one regular polygon (its guard aside),
+// the generation blocks in one run, of `seed` where rules draw chances. Throws FaceLimitError when a generation they name exceeds `max_faces`.
+CheckReport check_expectations(const Program& program, std::uint64_t max_faces, int threads = 0,
+                               std::uint64_t seed = 0);
 
 }  // namespace anygeo

@@ -8,14 +8,11 @@
 
 #include "program/bytecode.hpp"
 #include "runtime/batch.hpp"
+#include "runtime/dispatch.hpp"
 #include "runtime/expander.hpp"
 #include "runtime/sink.hpp"
 
 namespace anygeo {
-
-// Faces of a size that has no rule: carried into the next generation unchanged (the default),
-// or dropped, as the seed's sketch does.
-enum class Unmatched { keep, drop };
 
 class StageRunner {
  public:
@@ -24,18 +21,16 @@ class StageRunner {
 
   // Puts `root` (a face of generation `from`) through generations from+1 .. to. Passes generations
   // from .. to-1 to the sink, and generation `to` too when `consume_last`; leaves generation `to`
-  // in last(). Within a generation, faces come in batch order: by size, then as made.
+  // in last(). Within a generation, faces come in batch order: by size, then as made (rule by
+  // rule, where faces choose among rules).
   void run(const LooseFace& root, int from, int to, Sink& sink, bool consume_last);
   const Level& last() const { return *current_; }
   // Seconds spent making each generation, summed over every run of this runner.
   const std::vector<double>& seconds() const { return seconds_; }
 
  private:
-  void advance(const FaceBatch& batch, std::size_t begin, std::size_t count, int generation, Level& next);
-
-  const Subdivision& subdivision_;
   std::unique_ptr<Expander> expander_;
-  Unmatched unmatched_;
+  Dispatcher dispatcher_;
   Level a_, b_;
   Level* current_ = &a_;
   std::vector<double> seconds_;

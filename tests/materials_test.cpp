@@ -245,7 +245,7 @@ TEST_F(Materials, PartsOfARunMergeIntoItsObjWithItsLibraryAndItsPlyByteForByte) 
 TEST_F(Materials, ArraysHoldEachFacesMaterialInTheFilesOrder) {
   const PredictedCounts last = predict(program_, settings()).back();
   ArrayMeshSink sink(kGeneration, Weld::unit, static_cast<std::uint64_t>(last.faces),
-                     static_cast<std::uint64_t>(last.corners), true);
+                     static_cast<std::uint64_t>(last.corners), true, true);
   run(program_, settings(), &sink);
   sink.close();
   const MeshArrays arrays = sink.take();

@@ -1,0 +1,104 @@
+#include "runtime/dispatch.hpp"
+
+#include <algorithm>
+#include <numeric>
+
+namespace anygeo {
+// Slices of at most kVectorLanes lanes, which is what an expander and a guard run over.
+template <typename Fn>
+static void by_slices(std::size_t begin, std::size_t count, Fn fn) {
+  for (std::size_t at = begin; at < begin + count; at += kVectorLanes) fn(at, std::min(kVectorLanes, begin + count - at));
+}
+
+static bool any_guarded(const Subdivision& subdivision) {
+  return std::any_of(subdivision.rules.begin(), subdivision.rules.end(),
+                     [](const RuleProgram& r) { return r.guarded(); });
+}
+
+Dispatcher::Dispatcher(const Subdivision& subdivision, Expander& expander, Unmatched unmatched)
+    : subdivision_(subdivision),
+      expander_(expander),
+      unmatched_(unmatched),
+      gathered_(kept_attributes(subdivision)),
+      guards_(any_guarded(subdivision) ? std::make_unique<Vm>(subdivision) : nullptr),
+      holds_(kVectorLanes) {}
+
+
+void Dispatcher::advance(const FaceBatch& batch, std::size_t begin, std::size_t count, int generation, Level& next) {
+  // Without labels or keep the target plane is not kept up to date: every face goes by size.
+  if (!gathered_.targets) return route(kBySize, batch, begin, count, generation, next);
+  const std::uint32_t* target = batch.target() + begin;
+  const std::uint32_t first = target[0];
+  if (std::all_of(target + 1, target + count, [first](std::uint32_t t) { return t == first; }))
+    return route(first, batch, begin, count, generation, next);
+  targets_.clear();
+  std::size_t slot = 0;
+  for (std::size_t i = 0; i < count; ++i) {
+    if (slot >= targets_.size() || targets_[slot] != target[i]) {
+      slot = static_cast<std::size_t>(std::find(targets_.begin(), targets_.end(), target[i]) - targets_.begin());
+      if (slot == targets_.size()) {
+        targets_.push_back(target[i]);
+        if (group_lanes_.size() < targets_.size()) group_lanes_.emplace_back();
+        group_lanes_[slot].clear();
+      }
+    }
+    group_lanes_[slot].push_back(static_cast<std::uint32_t>(i));
+  }
+  for (std::size_t t = 0; t < targets_.size(); ++t) {
+    const std::vector<std::uint32_t>& lanes = group_lanes_[t];
+    FaceBatch& group = group_[batch.size()];
+    group.clear();
+    group.gather(batch, begin, lanes.data(), lanes.size(), gathered_);
+    route(targets_[t], group, 0, lanes.size(), generation, next);
+  }
+}
+
+void Dispatcher::route(std::uint32_t target, const FaceBatch& in, std::size_t begin, std::size_t count, int generation,
+                       Level& next) {
+  if (target == kKept) return carry(in, begin, count, next);
+  if (target != kBySize) return offer(&target, 1, &in, begin, count, generation, next);
+  const std::vector<std::uint32_t>& chain = subdivision_.rules_for_size[in.size()];
+  offer(chain.data(), chain.size(), &in, begin, count, generation, next);
+}
+
+// Down the chain: each guard partitions the faces still on offer into those its rule takes, which
+// it runs on, and the rest, which stay on offer: both in one pass, the taken ones first.
+void Dispatcher::offer(const std::uint32_t* chain, std::size_t length, const FaceBatch* in, std::size_t begin,
+                       std::size_t count, int generation, Level& next) {
+  for (std::size_t k = 0; k < length && count > 0; ++k) {
+    const RuleProgram& rule = subdivision_.rules[chain[k]];
+    if (!rule.guarded()) return expand(rule, *in, begin, count, generation, next);
+    if (holds_.size() < count) holds_.resize(count);
+    std::uint8_t* holds = holds_.data();
+    by_slices(begin, count, [&](std::size_t at, std::size_t n) {
+      guards_->evaluate_guard(rule, *in, at, n, generation, holds + (at - begin));
+    });
+    const std::size_t taken = std::accumulate(holds, holds + count, std::size_t{0});
+    if (taken == count) return expand(rule, *in, begin, count, generation, next);
+    if (taken == 0) continue;
+    FaceBatch& parted = in == &parts_[0][in->size()] ? parts_[1][in->size()] : parts_[0][in->size()];
+    parted.clear();
+    parted.partition(*in, begin, count, holds, taken, gathered_);
+    expand(rule, parted, 0, taken, generation, next);
+    in = &parted;
+    begin = taken;
+    count -= taken;
+  }
+  if (count > 0 && unmatched_ == Unmatched::keep) carry(*in, begin, count, next);
+}
+
+void Dispatcher::expand(const RuleProgram& rule, const FaceBatch& in, std::size_t begin, std::size_t count,
+                        int generation, Level& next) {
+  for (int size = kMinFaceSize; size <= kMaxFaceSize; ++size)
+    if (rule.children_by_size[size]) next[size].reserve(next[size].count() + count * rule.children_by_size[size]);
+  by_slices(begin, count, [&](std::size_t at, std::size_t n) { expander_.expand(rule, in, at, n, generation, next); });
+  nodes_ += static_cast<std::uint64_t>(rule.nodes_per_application) * count;
+}
+
+// A carried face is copied into the next generation, corners and all, as the seed copies corners.
+void Dispatcher::carry(const FaceBatch& in, std::size_t begin, std::size_t count, Level& next) {
+  next[in.size()].append(in, begin, count);
+  nodes_ += static_cast<std::uint64_t>(in.size()) * count;
+}
+
+}  // namespace anygeo
