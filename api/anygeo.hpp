@@ -138,7 +138,7 @@ struct RunSettings {
   // turns them off and brings a sink of its own.
   bool statistics = true;
   bool measure = true;
-  std::optional<std::vector<Face>> start;  // instead of the program's start shape (a mesh's faces)
+  std::optional<std::vector<Face>> start{};  // instead of the program's start shape (a mesh's faces)
   StartFrame frame = StartFrame::world;
   std::array<double, 3> direction{0, 0, 1};  // for StartFrame::direction
   // Called from one thread with the faces of the last generation delivered so far, and the total.

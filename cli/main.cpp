@@ -156,8 +156,8 @@ int run_rule_file(const Options& o) {
   if (!size_check(program, o, settings, format, faces)) return 1;
   std::unique_ptr<Writer> writer;
   if (format != Format::none) {
-    WriterSettings w =
-        writer_settings(o, o.generations, fmt::format("{}, generation {}, {} faces", o.rule_file, o.generations, to_string(faces, true)));
+    WriterSettings w = writer_settings(o, o.generations, fmt::format("{}, generation {}", o.rule_file, o.generations));
+    w.picture.count_in_title = true;
     w.predicted = predicted_mesh(program, settings);
     w.materials = program.material_names();
     writer = std::make_unique<Writer>(o.output, program.rule_names(), o.generations, std::move(w));

@@ -20,7 +20,7 @@ struct Expr;
 struct Name {
   std::string text;
   SourcePos pos;
-  std::shared_ptr<const Expr> index;
+  std::shared_ptr<const Expr> index{};
   bool spread = false;
 };
 
@@ -44,7 +44,7 @@ struct Expr {
   std::string text;  // the number as written, the name, the function, or the comparison or logic word
   char op = 0;       // the binary operator, or the component letter
   std::vector<std::unique_ptr<Expr>> operands;
-  std::shared_ptr<const Expr> index;  // a name or component of an element: P[i].x
+  std::shared_ptr<const Expr> index{};  // a name or component of an element: P[i].x
 };
 using ExprPtr = std::unique_ptr<Expr>;
 

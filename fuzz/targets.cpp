@@ -51,8 +51,17 @@ void compile_run(const std::uint8_t* data, std::size_t size) {
   while (settings.generations < kMaxGenerations && !counts[settings.generations + 1].overflow &&
          counts[settings.generations + 1].faces <= kMaxFaces)
     ++settings.generations;
+  settings.seed = in.pick(3);
   const RunReport result = run(*compiled.value, settings);
-  if (result.generations.back().faces != counts[settings.generations].faces) __builtin_trap();  // the prediction is exact
+  // The prediction is exact, or (where faces choose by their geometry or by chance) a bound.
+  const PredictedCounts& predicted = counts[settings.generations];
+  const Count faces = result.generations.back().faces;
+  if (predicted.exact ? faces != predicted.faces : faces > predicted.faces) __builtin_trap();
+  // Chance is a hash of the face's path, not of the thread that ran it.
+  if (!predicted.exact) {
+    settings.threads = 1;
+    if (run(*compiled.value, settings).generations.back().faces != faces) __builtin_trap();
+  }
 }
 
 }  // namespace anygeo::fuzz

@@ -168,6 +168,11 @@ void finish(cairo_surface_t* surface, AtomicFile& file) {
 
 }  // namespace
 
+std::string title_of(const PictureStyle& style, const Scene& scene) {
+  if (!style.count_in_title) return style.title;
+  return fmt::format("{}, {} faces", style.title, to_string(scene.face_count(), true));
+}
+
 void write_png(const Scene& scene, const Coloring& coloring, const View& view, const PictureStyle& style,
                AtomicFile& file) {
   Canvas canvas = make_canvas(style);
@@ -175,7 +180,7 @@ void write_png(const Scene& scene, const Coloring& coloring, const View& view, c
   const double em = canvas.em;
   draw_scene(cr, 0, 0, style.width, style.height - 2 * em, scene, coloring, view, style);
   draw_legend(cr, coloring.legend(), style, em, em, em);
-  text(cr, em, style.height - 0.8 * em, 0.9 * em, style.title, canvas.palette.ink);
+  text(cr, em, style.height - 0.8 * em, 0.9 * em, title_of(style, scene), canvas.palette.ink);
   finish(canvas.surface.get(), file);
 }
 

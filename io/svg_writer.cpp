@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "io/picture.hpp"
 #include "io/projection.hpp"
 
 namespace anygeo {
@@ -33,7 +34,7 @@ void write_svg(const Scene& scene, const Coloring& coloring, const PictureStyle&
       "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{0}\" height=\"{1}\" viewBox=\"0 0 {0} {1}\">\n"
       "<title>{2}</title>\n<rect width=\"100%\" height=\"100%\" fill=\"{3}\"/>\n"
       "<g stroke=\"{4}\" stroke-opacity=\"{5}\" stroke-width=\"{6:.3g}\" stroke-linejoin=\"round\">\n",
-      style.width, style.height, escape(style.title), hex(p.background), hex(p.outline),
+      style.width, style.height, escape(title_of(style, scene)), hex(p.background), hex(p.outline),
       style.outlines ? p.outline_alpha : 0.0, outline_width(style.width, style.height, scene.face_count()));
   for (std::uint32_t f : projection.painter_order()) {
     out += "<polygon points=\"";

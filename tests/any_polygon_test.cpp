@@ -130,7 +130,10 @@ TEST(AnyPolygon, AFanRunsOnEveryPolygonOfTheStartAsTheRulesWrittenForEachSizeDo)
   const auto fan = compile_text("fan.rules", kStart + "rule Fan <P...> { node c = centroid(P...) + length_xy(P[0]) / 10\n"
                                                      "  for i { face P[i] P[i+1] c } }\n");
   ASSERT_TRUE(fan.value) << fan.text;
-  const RunReport report = run(*fan.value, RunSettings{.generations = 2, .threads = 1});
+  RunSettings settings;
+  settings.generations = 2;
+  settings.threads = 1;
+  const RunReport report = run(*fan.value, settings);
   ASSERT_EQ(report.generations.size(), 3u);
   EXPECT_EQ(report.generations[1].faces, 3u + 5u + 8u);  // every n-gon gives n triangles
   EXPECT_EQ(report.generations[1].faces_by_size[3], 16u);

@@ -192,12 +192,14 @@ TEST(ChoicesRuntime, CountsAreExactWithGenerationGuardsAndBoundsMarkedSoWithArea
   expect_counts_as_run(bench::with_random_split(sub43()), 5, Unmatched::keep, false);
 }
 
-TEST(ChoicesRuntime, CountsOfEveryFileWithoutChoicesAreExact) {
+// Labels, keep, drop and rules for any polygon are known before the run; only guards may not be.
+TEST(ChoicesRuntime, CountsOfEveryFileWithoutGuardsAreExact) {
   for (const char* dir : {"rules", "examples"})
     for (const auto& entry : std::filesystem::recursive_directory_iterator(test::source_path(dir)))
       if (entry.path().extension() == ".rules") {
         SCOPED_TRACE(entry.path().string());
         const Subdivision s = test::compile_file(std::filesystem::relative(entry.path(), test::source_path("")).string());
+        if (std::any_of(s.rules.begin(), s.rules.end(), [](const RuleProgram& r) { return r.guarded(); })) continue;
         EXPECT_TRUE(predict_counts(s, 8, Unmatched::keep).back().exact);
       }
 }

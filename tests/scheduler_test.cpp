@@ -50,7 +50,7 @@ TEST(Scheduler, StatisticsAreIdenticalForEveryThreadCountAndTaskSize) {
     }
 }
 
-TEST(Scheduler, PredictedCountsEqualTheCountsProducedForEveryRuleFileAndExampleUpToGenerationSeven) {
+TEST(Scheduler, PredictedCountsEqualOrBoundTheCountsProducedForEveryRuleFileAndExampleUpToGenerationSeven) {
   std::vector<std::filesystem::path> files;
   for (const char* dir : {"rules", "examples"})
     for (const auto& entry : std::filesystem::recursive_directory_iterator(test::source_path(dir)))
@@ -61,7 +61,14 @@ TEST(Scheduler, PredictedCountsEqualTheCountsProducedForEveryRuleFileAndExampleU
     const Subdivision s = test::compile_file(std::filesystem::relative(path, test::source_path("")).string());
     const auto predicted = predict_counts(s, 7, Unmatched::keep);
     const auto produced = test::run_stats(s, 7, false, 2);
+    // Where faces choose by their geometry or by chance, the prediction is a bound, size by size.
     for (int g = 0; g <= 7; ++g) {
+      if (!predicted[g].exact) {
+        EXPECT_GE(static_cast<std::uint64_t>(predicted[g].faces), produced[g].faces);
+        for (int size = 0; size <= kMaxFaceSize; ++size)
+          EXPECT_GE(static_cast<std::uint64_t>(predicted[g].by_size[size]), produced[g].faces_by_size[size]);
+        continue;
+      }
       EXPECT_EQ(static_cast<std::uint64_t>(predicted[g].faces), produced[g].faces);
       for (int size = 0; size <= kMaxFaceSize; ++size)
         EXPECT_EQ(static_cast<std::uint64_t>(predicted[g].by_size[size]), produced[g].faces_by_size[size]);

@@ -6,7 +6,7 @@ import { join } from 'node:path';
 import { test } from 'node:test';
 import { pathToFileURL } from 'node:url';
 
-import { tagOfScopes, tagsOfScopes } from '../../editors/language.mjs';
+import { tagOfScopes, tagsOfScopes, words } from '../../editors/language.mjs';
 import { catalog, languageOf, lex, nodeModules, oddCases, pegtl, read, root, tokenize } from './catalog.mjs';
 
 const warnings = [];
@@ -76,7 +76,9 @@ test('keywords, comments and numbers of the catalog get their tags in the studio
       const got = new Set(cm[t.line].slice(t.start, t.end));
       const contextual = language === 'facade' && pegtl.facadeContextual.includes(t.text);
       const keyword = t.kind === 'word' && (contextual ? t.first || t.previous === 'panel' : pegtl[language].includes(t.text));
-      const want = keyword ? ['keyword', 'moduleKeyword'] : { comment: ['lineComment'], number: ['number'], string: ['string'] }[t.kind];
+      // `generation` is a keyword after `expect` and a per-face value in a rule's expressions.
+      const faceValue = language === 'rules' && words.rules.faceValues.includes(t.text) ? ['variableName.standard'] : [];
+      const want = keyword ? ['keyword', 'moduleKeyword', ...faceValue] : { comment: ['lineComment'], number: ['number'], string: ['string'] }[t.kind];
       if (want && ![...got].every((g) => want.includes(g))) failures.push(`${path}:${t.line + 1}:${t.start + 1}: '${t.text}' is ${[...got]}`);
     }
   }

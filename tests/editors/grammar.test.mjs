@@ -53,7 +53,9 @@ test('every keyword the PEGTL grammar defines is in a keyword scope wherever the
     if (t.kind !== 'word') return null;
     const contextual = language === 'facade' && pegtl.facadeContextual.includes(t.text);
     const keyword = contextual ? t.first || t.previous === 'panel' : pegtl[language].includes(t.text);
-    if (keyword && !scopes.every((s) => has(s, 'keyword.'))) return `is a keyword, scoped ${scopes[0]}`;
+    // `generation` is a keyword after `expect` and a per-face value in a rule's expressions.
+    const faceValue = (s) => words.rules.faceValues.includes(t.text) && has(s, 'variable.language.face-value');
+    if (keyword && !scopes.every((s) => has(s, 'keyword.') || faceValue(s))) return `is a keyword, scoped ${scopes[0]}`;
     if (!keyword && scopes.some((s) => has(s, 'keyword.other.') && !has(s, 'keyword.other.unit'))) return `is not a keyword, scoped ${scopes[0]}`;
     return null;
   });
