@@ -111,7 +111,7 @@ void check_tiling(const Expectation& e, const Face& parent, const Scene& childre
 ExpectationResult check_rule(const Subdivision& file, const Expectation& e, std::uint64_t seed) {
   Subdivision subdivision = file;
   subdivision.rules[e.rule].guard_code.clear();
-  subdivision.attributes.targets = true;
+  subdivision.attributes.targets = true;  // the parent's label below must be read, whatever the file labels
   const RuleProgram& rule = subdivision.rules[e.rule];
   LooseFace parent{regular_polygon(rule.size)};
   parent.target = rule.id;

@@ -34,7 +34,6 @@ void set_guard(Subdivision& subdivision, std::uint32_t index, GuardInput left, O
   code.insert(code.end(), {static_cast<std::uint32_t>(comparison), result, value, bound});
   rule.guard_lines.assign(code.size(), rule.pos.line);
   rule.guard_result = result;
-  subdivision.attributes.targets = true;
   if (left == GuardInput::index || left == GuardInput::random) subdivision.attributes.paths = true;
 }
 

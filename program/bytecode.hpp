@@ -86,7 +86,7 @@ struct Parameter {
 // What the faces of a run carry beyond their corners, maker and root: only what some rule reads
 // or writes is kept up to date, so that a file written for the seed's model runs at its old speed.
 struct FaceAttributes {
-  bool targets = false;    // labels, `keep`, or guards: a face's next rule is not fixed by its size
+  bool targets = false;    // some child is labelled (a rule, `keep`): guards alone leave faces going by size
   bool paths = false;      // `index` or `random`: each face's child index and path hash
   bool materials = false;  // some face names a material
 };

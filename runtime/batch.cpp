@@ -146,15 +146,6 @@ void FaceBatch::partition(const FaceBatch& from, std::size_t begin, std::size_t 
   count_ += count;
 }
 
-FaceAttributes kept_attributes(const Subdivision& subdivision) {
-  FaceAttributes kept = subdivision.attributes;
-  kept.targets = false;
-  if (subdivision.attributes.targets)
-    for (const RuleProgram& rule : subdivision.rules)
-      for (const Child& child : rule.children) kept.targets |= child.target != kBySize;
-  return kept;
-}
-
 Level::Level() {
   for (int size = 0; size <= kMaxFaceSize; ++size) batches_[size] = FaceBatch(size);
 }

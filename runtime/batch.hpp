@@ -91,11 +91,6 @@ class FaceBatch {
   std::unique_ptr<std::uint64_t[]> paths_;
 };
 
-// The attribute planes a run keeps up to date: those Subdivision::attributes names, but targets
-// only where some child is labelled (a rule, `keep`): guards alone leave every face going by size,
-// so no plane need say so.
-FaceAttributes kept_attributes(const Subdivision& subdivision);
-
 // One face outside a batch, with its attributes: a unit of work handed between stages.
 struct LooseFace {
   Face corners;

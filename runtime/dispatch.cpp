@@ -19,7 +19,7 @@ Dispatcher::Dispatcher(const Subdivision& subdivision, Expander& expander, Unmat
     : subdivision_(subdivision),
       expander_(expander),
       unmatched_(unmatched),
-      gathered_(kept_attributes(subdivision)),
+      gathered_(subdivision.attributes),
       guards_(any_guarded(subdivision) ? std::make_unique<Vm>(subdivision) : nullptr),
       holds_(kVectorLanes) {}
 

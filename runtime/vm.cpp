@@ -291,7 +291,7 @@ void exec_EMIT(const Frame& f, Operands o) {
 }  // namespace
 
 Vm::Vm(const Subdivision& subdivision)
-    : attributes_(kept_attributes(subdivision)), flags_(kVectorLanes) {
+    : attributes_(subdivision.attributes), flags_(kVectorLanes) {
   std::size_t temporaries = 0, registers = 0;
   for (const RuleProgram& p : subdivision.rules) {
     temporaries = std::max<std::size_t>(temporaries, p.register_count - 3 * p.size);

@@ -37,6 +37,18 @@ TEST_F(Check, AFileWhoseExpectationsHoldPassesAndSaysSo) {
   EXPECT_NE(out.find(file + ": 2 expectations, 2 passed, 0 failed"), std::string::npos) << out;
 }
 
+// Unlabelled triangles would go to the guarded Centre first: the block must still run Split.
+TEST_F(Check, ARuleBlockRunsItsOwnRuleWhereAGuardedRuleOfItsSizeComesFirst) {
+  const std::string file = write("chain.rules", std::string("start { face (0, 0, 0) (1, 0, 0) (0, 1, 0) }\n") +
+                                                    "rule Centre <A B C> when area > 0 { node m = centroid(A, B, C)  "
+                                                    "face A B m  face B C m  face C A m }\n" +
+                                                    kHalvingRule + "expect rule T { 2 triangles }\n");
+  int status;
+  const std::string out = check(file, status);
+  EXPECT_EQ(status, 0) << out;
+  EXPECT_NE(out.find("  ok    rule T (" + file + "): 2 triangles"), std::string::npos) << out;
+}
+
 TEST_F(Check, AWrongCountFailsWithALocatedErrorAndANonZeroExit) {
   const std::string file = write("wrong.rules", std::string("start { face (0, 0, 0) (1, 0, 0) (0, 1, 0) }\n") +
                                                     kHalvingRule + "expect generation 2 { 5 triangles, 2 quads }\n");
