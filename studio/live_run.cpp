@@ -124,29 +124,41 @@ class MeshPool : public std::enable_shared_from_this<MeshPool> {
 LiveRuns::LiveRuns(const Workspace& workspace, std::uint64_t face_budget)
     : workspace_(workspace), face_budget_(face_budget), meshes_(std::make_shared<MeshPool>()) {}
 
-LiveRuns::CancelFlag LiveRuns::enter(const std::string& channel) {
+LiveRuns::CancelFlag LiveRuns::enter(const std::string& channel, std::uint64_t sequence) {
   auto flag = std::make_shared<std::atomic<bool>>(false);
   if (channel.empty()) return flag;  // a run of no channel replaces none
   std::lock_guard lock(mutex_);
-  CancelFlag& current = channels_[channel];
-  if (current) current->store(true);
-  current = flag;
+  Channel& current = channels_[channel];
+  // A tab's requests travel on connections of their own and may arrive out of order: the number
+  // the page gave each decides which is newer. One older than the latest is cancelled before it
+  // starts, even where the latest has already been answered.
+  if (sequence != 0 && sequence < current.sequence) {
+    flag->store(true);
+    return flag;
+  }
+  if (current.running) current.running->store(true);
+  current.running = flag;
+  current.sequence = std::max(current.sequence, sequence);
   return flag;
 }
 
 void LiveRuns::leave(const std::string& channel, const CancelFlag& flag) {
   std::lock_guard lock(mutex_);
   const auto it = channels_.find(channel);
-  if (it != channels_.end() && it->second == flag) channels_.erase(it);
+  if (it == channels_.end() || it->second.running != flag) return;
+  // The latest number stays (to refuse a late older request): a tab's entry is kept while it numbers its runs.
+  if (it->second.sequence == 0) channels_.erase(it);
+  else it->second.running = nullptr;
 }
 
 void LiveRuns::cancel_all() {
   std::lock_guard lock(mutex_);
-  for (auto& [channel, flag] : channels_) flag->store(true);
+  for (auto& [name, channel] : channels_)
+    if (channel.running) channel.running->store(true);
 }
 
 EncodedMesh LiveRuns::run(const RunRequest& request) {
-  const CancelFlag cancel = enter(request.channel);
+  const CancelFlag cancel = enter(request.channel, request.sequence);
   nlohmann::json header = {{"ok", false}, {"cancelled", false}, {"over_budget", false}};
   const auto answer = [&](EncodedMesh mesh) {
     leave(request.channel, cancel);

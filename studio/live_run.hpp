@@ -1,6 +1,7 @@
 // /api/run: the editor's text compiled and run to the mesh the page draws, within the face
-// budget (checked before any work), one run per channel (a newer one cancels the older), and at
-// most two at once (each uses every core; a third would only wait for them).
+// budget (checked before any work), one run per channel (a newer one, by the page's sequence
+// number where it gives one, cancels the older), and at most two at once (each uses every core; a
+// third would only wait for them).
 #pragma once
 
 #include <atomic>
@@ -40,7 +41,7 @@ class LiveRuns {
     ~SlotHeld() { slots.release(); }
   };
   using CancelFlag = std::shared_ptr<std::atomic<bool>>;
-  CancelFlag enter(const std::string& channel);
+  CancelFlag enter(const std::string& channel, std::uint64_t sequence);
   void leave(const std::string& channel, const CancelFlag& flag);
   using RunInto = std::function<std::pair<bool, double>(Sink&)>;  // cancelled, seconds
   using Describe = std::function<void(nlohmann::json&, const StudioMesh&)>;
@@ -52,7 +53,11 @@ class LiveRuns {
   const Workspace& workspace_;
   std::uint64_t face_budget_;
   std::mutex mutex_;
-  std::map<std::string, CancelFlag> channels_;  // the run in progress (or waiting) on each
+  struct Channel {
+    CancelFlag running;          // the run in progress (or waiting), if any
+    std::uint64_t sequence = 0;  // the highest number a run on it has carried
+  };
+  std::map<std::string, Channel> channels_;
   std::shared_ptr<class MeshPool> meshes_;  // kept from earlier runs, for their memory
   std::counting_semaphore<2> slots_{2};
 };

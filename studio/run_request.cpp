@@ -18,6 +18,7 @@ RunRequest parse_run_request(const std::string& body, const Workspace& workspace
     if (j.contains("defines"))
       for (const auto& [name, value] : j.at("defines").items()) r.defines.push_back({name, value.get<float>()});
     r.channel = j.value("channel", std::string());
+    r.sequence = j.value("sequence", std::uint64_t(0));
     if (j.contains("max_faces") && !j.at("max_faces").is_null()) r.max_faces = j.at("max_faces").get<std::uint64_t>();
     r.format = j.value("format", std::string());
     if (j.contains("color_by") && !j.at("color_by").is_null()) r.color_by = j.at("color_by").get<std::string>();

@@ -20,6 +20,7 @@ struct RunRequest {
   int generation = 0;
   std::vector<ParamOverride> defines;
   std::string channel;
+  std::uint64_t sequence = 0;  // orders a channel's runs; 0: by arrival
   std::optional<std::uint64_t> max_faces;
   std::string format;                   // exports only
   std::optional<std::string> color_by;  // exports only

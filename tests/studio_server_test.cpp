@@ -260,6 +260,26 @@ TEST_F(Studio, ANewerRunOnAChannelCancelsTheOlderOne) {
   EXPECT_TRUE(other.get().header["ok"]);
 }
 
+TEST_F(Studio, ARunNumberedBelowTheChannelsLatestIsCancelledEvenWhenItArrivesLater) {
+  start(10'000'000);
+  json newer = run_body(kSub43, rules_text(kSub43), 2, "tab");
+  newer["sequence"] = 7;
+  EXPECT_TRUE(run(newer).header["ok"]);
+  // The page's request for generation 9 came first and reaches the server last: it must not run.
+  json older = run_body(kSub43, rules_text(kSub43), 9, "tab");
+  older["sequence"] = 6;
+  const Mesh late = run(older);
+  EXPECT_TRUE(late.header["cancelled"]) << late.header.dump().substr(0, 300);
+  EXPECT_FALSE(late.header.contains("arrays"));
+  // A newer number runs, and another tab's numbers are its own.
+  older["sequence"] = 8;
+  older["generation"] = 3;
+  EXPECT_EQ(run(older).header["faces"], 172);
+  older["channel"] = "other tab";
+  older["sequence"] = 1;
+  EXPECT_TRUE(run(older).header["ok"]);
+}
+
 TEST_F(Studio, ARunOverTheBudgetAnswersThePredictedCountAndNoArrays) {
   start();
   json body = run_body(kSub43, rules_text(kSub43), 5);

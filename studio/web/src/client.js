@@ -69,6 +69,8 @@ export function decodeMesh(buffer) {
 }
 
 let running = null;
+// Numbers this tab's runs: their requests may reach the server out of order, and it keeps the newest.
+let sequence = 0;
 
 // Runs `request` ({path, text, generation, defines, max_faces}); resolves to the decoded mesh with the
 // round trip's milliseconds, or to null when a newer run superseded it (here or on the server).
@@ -79,7 +81,7 @@ export async function run(request) {
   try {
     const response = await fetch('/api/run', {
       method: 'POST', headers: { 'Content-Type': 'application/json' },
-      body: JSON.stringify({ ...request, channel }), signal: controller.signal,
+      body: JSON.stringify({ ...request, channel, sequence: ++sequence }), signal: controller.signal,
     });
     if (!response.ok) throw await failure(response);
     const mesh = decodeMesh(await response.arrayBuffer());
