@@ -1,9 +1,10 @@
 // What rules that choose cost: Subdivision 43 as it is against the same rules with a guard that
 // holds everywhere (`when generation >= 0`, which no compiler folds: the guard's evaluation is
-// the whole difference), and against every rule split 50/50 by chance between two copies of it
-// (`when random < 0.5`: every slice is partitioned, gathered and run twice), per output face.
-// Targets (issue 13): at most 1.3x each. Runs alternate so all see the same machine noise;
-// medians are printed.
+// the whole difference); with a guard of chance that holds everywhere (`when random < 2`: the
+// faces' paths kept and hashed, and the guard, but no partition); and with every rule split 50/50
+// by chance between two copies of it (`when random < 0.5`: every batch is partitioned and each
+// part run), per output face. Targets (issue 13): at most 1.3x each. Runs alternate so all see the
+// same machine noise; medians are printed.
 //
 //   build/bench/bench_choices [repetitions] [generation]
 #include <fmt/format.h>
@@ -68,6 +69,7 @@ int main(int argc, char** argv) {
   std::vector<Variant> variants;
   variants.push_back({"as it is", make_program(sub43), {}});
   variants.push_back({"when generation >= 0", make_program(bench::with_generation_guards(sub43)), {}});
+  variants.push_back({"random < 2", make_program(bench::with_random_guards(sub43)), {}});
   variants.push_back({"random < 0.5, two copies", make_program(bench::with_random_split(sub43)), {}});
   fmt::print("Subdivision 43 with choices, {} alternating repetitions, medians\n", repetitions);
   fmt::print("{:>8} {:>4} {:<28} {:>10} {:>10} {:>9} {:>8}\n", "threads", "g", "variant", "ms", "faces", "ns/face",

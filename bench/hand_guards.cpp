@@ -34,12 +34,19 @@ void set_guard(Subdivision& subdivision, std::uint32_t index, GuardInput left, O
   code.insert(code.end(), {static_cast<std::uint32_t>(comparison), result, value, bound});
   rule.guard_lines.assign(code.size(), rule.pos.line);
   rule.guard_result = result;
-  if (left == GuardInput::index || left == GuardInput::random) subdivision.attributes.paths = true;
+  if (left == GuardInput::index) subdivision.attributes.indices = true;
+  if (left == GuardInput::random) subdivision.attributes.paths = true;
 }
 
 Subdivision with_generation_guards(Subdivision subdivision) {
   for (std::uint32_t r = 0; r < subdivision.rules.size(); ++r)
     set_guard(subdivision, r, GuardInput::generation, Op::GE, 0);
+  return subdivision;
+}
+
+Subdivision with_random_guards(Subdivision subdivision) {
+  for (std::uint32_t r = 0; r < subdivision.rules.size(); ++r)
+    set_guard(subdivision, r, GuardInput::random, Op::LT, 2.0f);
   return subdivision;
 }
 

@@ -13,6 +13,8 @@ Subdivision with_generation_guards(Subdivision subdivision);
 // Every size's rule split into two copies, the first `when random < 0.5` (its own copy taking
 // the faces it refuses): each face goes to exactly one, by chance.
 Subdivision with_random_split(Subdivision subdivision);
+// `when random < 2` on every rule: holds on every face, but only a run can tell.
+Subdivision with_random_guards(Subdivision subdivision);
 // `when LEFT OP RIGHT` on `rule`: LEFT a per-face value (GENERATION, INDEX, RANDOM stream 0,
 // MEASURE's area) or the constant RIGHT itself, RIGHT a constant.
 enum class GuardInput { generation, index, random, area, constant };

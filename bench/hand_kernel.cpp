@@ -157,7 +157,7 @@ HandKernel::HandKernel(const Subdivision& subdivision) {
 }
 
 void HandKernel::expand(const RuleProgram&, const FaceBatch& in, std::size_t begin, std::size_t count, int,
-                        Level& out) {
+                        const FaceAttributes&, Level& out) {
   switch (in.size()) {
     case 3: t9(in, begin, count, out, makers_[3]); break;
     case 4: q12(in, begin, count, out, makers_[4]); break;

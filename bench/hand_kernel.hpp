@@ -13,8 +13,9 @@ class HandKernel final : public Expander {
   // The subdivision supplies the rule numbers its children record as their maker.
   explicit HandKernel(const Subdivision& subdivision);
   // Subdivision 43 has one rule per size: the program is known from the batch.
+  // It writes no attributes: Subdivision 43 reads none.
   void expand(const RuleProgram& rule, const FaceBatch& in, std::size_t begin, std::size_t count, int generation,
-              Level& out) override;
+              const FaceAttributes& written, Level& out) override;
 
  private:
   std::uint32_t makers_[9] = {};

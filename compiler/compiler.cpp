@@ -19,8 +19,10 @@ FaceAttributes attributes_of(const Subdivision& s) {
       a.targets |= c.target != kBySize;
       a.materials |= c.material != kInheritMaterial;
     }
-    for (const auto* code : {&p.code, &p.guard_code})
-      a.paths |= uses(*code, Op::INDEX) || uses(*code, Op::RANDOM);
+    for (const auto* code : {&p.code, &p.guard_code}) {
+      a.indices |= uses(*code, Op::INDEX);
+      a.paths |= uses(*code, Op::RANDOM);
+    }
   }
   return a;
 }

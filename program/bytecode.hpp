@@ -87,7 +87,8 @@ struct Parameter {
 // or writes is kept up to date, so that a file written for the seed's model runs at its old speed.
 struct FaceAttributes {
   bool targets = false;    // some child is labelled (a rule, `keep`): guards alone leave faces going by size
-  bool paths = false;      // `index` or `random`: each face's child index and path hash
+  bool indices = false;    // `index`: each face's position among its parent's children
+  bool paths = false;      // `random`: each face's path hash
   bool materials = false;  // some face names a material
 };
 

@@ -4,10 +4,6 @@
 #include <cstring>
 #include <type_traits>
 
-#if defined(__AVX512F__) && defined(__AVX512BW__) && defined(__AVX512VL__)
-#include <immintrin.h>
-#define ANYGEO_COMPRESS 1
-#endif
 
 namespace anygeo {
 
@@ -70,10 +66,8 @@ void FaceBatch::each_kept_plane(const FaceBatch& from, const FaceAttributes& kep
   attribute_plane(kRoot);
   if (kept.targets) attribute_plane(kTarget);
   if (kept.materials) attribute_plane(kMaterial);
-  if (kept.paths) {
-    attribute_plane(kIndex);
-    fn(path(), from.path());
-  }
+  if (kept.indices) attribute_plane(kIndex);
+  if (kept.paths) fn(path(), from.path());
 }
 
 void FaceBatch::gather(const FaceBatch& from, std::size_t begin, const std::uint32_t* lanes, std::size_t count,
@@ -85,65 +79,10 @@ void FaceBatch::gather(const FaceBatch& from, std::size_t begin, const std::uint
   count_ += count;
 }
 
-// Stream compaction of one plane: a scalar loop cannot be vectorised (each lane's destination
-// depends on the lanes before it), so where the machine has AVX-512, 16 lanes are compressed at
-// once. In a register, then stored under a mask: a compressing store to memory is microcoded on
-// AMD's Zen 4 (measured here, slower than gathering by index list).
-#ifdef ANYGEO_COMPRESS
-static __mmask16 first_lanes(unsigned n) { return static_cast<__mmask16>((1u << n) - 1); }
-
-static void compress_into(std::uint32_t*& to, __mmask16 lanes, __m512i v) {
-  const unsigned n = static_cast<unsigned>(__builtin_popcount(lanes));
-  _mm512_mask_storeu_epi32(to, first_lanes(n), _mm512_maskz_compress_epi32(lanes, v));
-  to += n;
-}
-
-static void compress_into(std::uint64_t*& to, __mmask8 lanes, __m512i v) {
-  const unsigned n = static_cast<unsigned>(__builtin_popcount(lanes));
-  _mm512_mask_storeu_epi64(to, static_cast<__mmask8>(first_lanes(n)), _mm512_maskz_compress_epi64(lanes, v));
-  to += n;
-}
-#endif
-
-template <typename T>
-static void partition_plane(T* __restrict taken, T* __restrict rest, const T* __restrict from,
-                            const std::uint8_t* __restrict holds, std::size_t count) {
-#ifdef ANYGEO_COMPRESS
-  static_assert(sizeof(T) == 4 || sizeof(T) == 8);
-  using Word = std::conditional_t<sizeof(T) == 4, std::uint32_t, std::uint64_t>;
-  auto* to_taken = reinterpret_cast<Word*>(taken);
-  auto* to_rest = reinterpret_cast<Word*>(rest);
-  for (std::size_t i = 0; i < count; i += 16) {
-    const __mmask16 lanes = count - i >= 16 ? __mmask16(0xFFFF) : first_lanes(static_cast<unsigned>(count - i));
-    const __mmask16 take = _mm_mask_cmpneq_epi8_mask(lanes, _mm_maskz_loadu_epi8(lanes, holds + i), _mm_setzero_si128());
-    const __mmask16 leave = lanes & static_cast<__mmask16>(~take);
-    if constexpr (sizeof(T) == 4) {
-      const __m512i v = _mm512_maskz_loadu_epi32(lanes, from + i);
-      compress_into(to_taken, take, v);
-      compress_into(to_rest, leave, v);
-    } else {
-      for (int half = 0; half < 2; ++half) {
-        const auto part = [half](__mmask16 m) { return static_cast<__mmask8>(m >> (8 * half)); };
-        const __m512i v = _mm512_maskz_loadu_epi64(part(lanes), from + i + 8 * half);
-        compress_into(to_taken, part(take), v);
-        compress_into(to_rest, part(leave), v);
-      }
-    }
-  }
-#else
-  for (std::size_t i = 0; i < count; ++i)
-    if (holds[i]) *taken++ = from[i];
-    else *rest++ = from[i];
-#endif
-}
-
-void FaceBatch::partition(const FaceBatch& from, std::size_t begin, std::size_t count, const std::uint8_t* holds,
-                          std::size_t taken, const FaceAttributes& kept) {
-  reserve(count_ + count);
-  each_kept_plane(from, kept, [&](auto* to, const auto* source) {
-    partition_plane(to + count_, to + count_ + taken, source + begin, holds, count);
-  });
-  count_ += count;
+void FaceBatch::partition(const FaceBatch& from, std::size_t begin, const LaneSplit& split, const FaceAttributes& kept) {
+  reserve(count_ + split.count());
+  each_kept_plane(from, kept, [&](auto* to, const auto* source) { split.apply(to + count_, source + begin); });
+  count_ += split.count();
 }
 
 Level::Level() {

@@ -9,6 +9,7 @@
 
 #include "program/bytecode.hpp"
 #include "program/limits.hpp"
+#include "runtime/lane_split.hpp"
 
 namespace anygeo {
 
@@ -67,11 +68,10 @@ class FaceBatch {
   // that the rule runs over contiguous lanes.
   void gather(const FaceBatch& from, std::size_t begin, const std::uint32_t* lanes, std::size_t count,
               const FaceAttributes& kept);
-  // Copies faces [begin, begin+count) of another batch onto the end in two runs, those whose
-  // `holds` is 1 (there are `taken`) and then the rest, each run in the faces' order: a guard's
-  // partition of the faces on offer, in one pass over each plane.
-  void partition(const FaceBatch& from, std::size_t begin, std::size_t count, const std::uint8_t* holds,
-                 std::size_t taken, const FaceAttributes& kept);
+  // Copies faces [begin, begin+split.count()) of another batch onto the end in two runs, those
+  // `split` takes and then the rest, each in the faces' order: a guard's partition of the faces
+  // on offer, in one pass over each plane.
+  void partition(const FaceBatch& from, std::size_t begin, const LaneSplit& split, const FaceAttributes& kept);
   // Marks `count` more lanes as filled, after a writer put them at count()..count()+count-1.
   void grow(std::size_t count) { count_ += count; }
   void clear() { count_ = 0; }

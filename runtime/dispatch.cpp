@@ -20,11 +20,14 @@ Dispatcher::Dispatcher(const Subdivision& subdivision, Expander& expander, Unmat
       expander_(expander),
       unmatched_(unmatched),
       gathered_(subdivision.attributes),
+      of_last_{.materials = subdivision.attributes.materials},
       guards_(any_guarded(subdivision) ? std::make_unique<Vm>(subdivision) : nullptr),
       holds_(kVectorLanes) {}
 
 
-void Dispatcher::advance(const FaceBatch& batch, std::size_t begin, std::size_t count, int generation, Level& next) {
+void Dispatcher::advance(const FaceBatch& batch, std::size_t begin, std::size_t count, int generation, bool last,
+                         Level& next) {
+  written_ = last ? &of_last_ : &gathered_;
   // Without labels or keep the target plane is not kept up to date: every face goes by size.
   if (!gathered_.targets) return route(kBySize, batch, begin, count, generation, next);
   const std::uint32_t* target = batch.target() + begin;
@@ -76,9 +79,10 @@ void Dispatcher::offer(const std::uint32_t* chain, std::size_t length, const Fac
     const std::size_t taken = std::accumulate(holds, holds + count, std::size_t{0});
     if (taken == count) return expand(rule, *in, begin, count, generation, next);
     if (taken == 0) continue;
+    split_.plan(holds, count);
     FaceBatch& parted = in == &parts_[0][in->size()] ? parts_[1][in->size()] : parts_[0][in->size()];
     parted.clear();
-    parted.partition(*in, begin, count, holds, taken, gathered_);
+    parted.partition(*in, begin, split_, gathered_);
     expand(rule, parted, 0, taken, generation, next);
     in = &parted;
     begin = taken;
@@ -91,7 +95,7 @@ void Dispatcher::expand(const RuleProgram& rule, const FaceBatch& in, std::size_
                         int generation, Level& next) {
   for (int size = kMinFaceSize; size <= kMaxFaceSize; ++size)
     if (rule.children_by_size[size]) next[size].reserve(next[size].count() + count * rule.children_by_size[size]);
-  by_slices(begin, count, [&](std::size_t at, std::size_t n) { expander_.expand(rule, in, at, n, generation, next); });
+  by_slices(begin, count, [&](std::size_t at, std::size_t n) { expander_.expand(rule, in, at, n, generation, *written_, next); });
   nodes_ += static_cast<std::uint64_t>(rule.nodes_per_application) * count;
 }
 

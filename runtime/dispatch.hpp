@@ -14,6 +14,7 @@
 #include "program/bytecode.hpp"
 #include "runtime/batch.hpp"
 #include "runtime/expander.hpp"
+#include "runtime/lane_split.hpp"
 #include "runtime/vm.hpp"
 
 namespace anygeo {
@@ -27,8 +28,9 @@ class Dispatcher {
   Dispatcher(const Subdivision& subdivision, Expander& expander, Unmatched unmatched);
 
   // Makes the next generation of faces [begin, begin+count) of `batch` in `next`, slice by slice:
-  // a rule's children, rule after rule, each rule's in the order of the faces it took.
-  void advance(const FaceBatch& batch, std::size_t begin, std::size_t count, int generation, Level& next);
+  // a rule's children, rule after rule, each rule's in the order of the faces it took. Where it
+  // is the run's last, no rule runs on it again: its faces get no labels and no paths.
+  void advance(const FaceBatch& batch, std::size_t begin, std::size_t count, int generation, bool last, Level& next);
   // The seed's allNodes gained by the faces advanced since the last call: each rule's nodes per
   // application for the faces it took, a carried face's corners.
   std::uint64_t take_nodes() { return std::exchange(nodes_, 0); }
@@ -46,6 +48,8 @@ class Dispatcher {
   Expander& expander_;
   Unmatched unmatched_;
   FaceAttributes gathered_;  // the attribute planes kept up to date, which a gather copies
+  FaceAttributes of_last_;   // those a sink reads: the materials
+  const FaceAttributes* written_ = nullptr;  // those the generation being made needs
   std::unique_ptr<Vm> guards_;  // guards are bytecode even where the expander is a hand kernel
   std::uint64_t nodes_ = 0;
   // Reused, as fresh pages are slow: a target's faces gathered, and a guard's partition of the
@@ -53,6 +57,7 @@ class Dispatcher {
   // two, since the rest may be partitioned again).
   Level group_, parts_[2];
   std::vector<std::uint8_t> holds_;
+  LaneSplit split_;
   std::vector<std::uint32_t> targets_;                // the slice's distinct targets, in order of first face
   std::vector<std::vector<std::uint32_t>> group_lanes_;  // parallel to targets_
 };

@@ -11,9 +11,10 @@ class Expander {
  public:
   virtual ~Expander() = default;
   // Applies `rule` (of in.size() corners) to faces [begin, begin+count) of generation
-  // `generation`, count <= kVectorLanes, and appends their children to `out`, which has room.
+  // `generation`, count <= kVectorLanes, and appends their children to `out`, which has room,
+  // with the attribute planes `written` names beyond corners, maker and root.
   virtual void expand(const RuleProgram& rule, const FaceBatch& in, std::size_t begin, std::size_t count,
-                      int generation, Level& out) = 0;
+                      int generation, const FaceAttributes& written, Level& out) = 0;
 };
 
 }  // namespace anygeo

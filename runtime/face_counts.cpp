@@ -41,8 +41,10 @@ bool depends_on_generation_only(const RuleProgram& rule) {
 // The recurrence's states: a face's size and where it goes next (by size, kept, or one rule).
 class Recurrence {
  public:
-  Recurrence(const Subdivision& subdivision, Unmatched unmatched)
-      : subdivision_(subdivision), unmatched_(unmatched), columns_(subdivision.rules.size() + 2) {
+  // Guessing: a guard that reads the face is taken to hold, and the counts are what the rules
+  // make then, neither a bound nor exact.
+  Recurrence(const Subdivision& subdivision, Unmatched unmatched, bool guessing)
+      : subdivision_(subdivision), unmatched_(unmatched), guessing_(guessing), columns_(subdivision.rules.size() + 2) {
     for (const RuleProgram& rule : subdivision.rules) children_.push_back(child_states(rule));
   }
   std::size_t states() const { return columns_ * (kMaxFaceSize + 1); }
@@ -67,7 +69,7 @@ class Recurrence {
     const auto offer = [&](std::uint32_t r) {
       if (settled) return;
       const RuleProgram& rule = subdivision_.rules[r];
-      if (!rule.guarded()) {
+      if (!rule.guarded() || guessing_) {
         settled = true;
       } else if (depends_on_generation_only(rule)) {
         if (!holds(rule, g)) return;
@@ -138,6 +140,7 @@ class Recurrence {
 
   const Subdivision& subdivision_;
   Unmatched unmatched_;
+  bool guessing_;
   std::size_t columns_;
   std::vector<std::vector<std::size_t>> children_;
   std::unique_ptr<Vm> vm_;
@@ -150,9 +153,9 @@ std::vector<PredictedCounts> predict_counts(const Subdivision& subdivision, int 
   return predict_counts(subdivision, subdivision.start, generations, unmatched);
 }
 
-std::vector<PredictedCounts> predict_counts(const Subdivision& subdivision, const std::vector<Face>& start,
-                                            int generations, Unmatched unmatched) {
-  Recurrence recurrence(subdivision, unmatched);
+static std::vector<PredictedCounts> run_recurrence(const Subdivision& subdivision, const std::vector<Face>& start,
+                                                   int generations, Unmatched unmatched, bool guessing) {
+  Recurrence recurrence(subdivision, unmatched, guessing);
   std::vector<PredictedCounts> out(generations + 1);
   std::vector<Count> now(recurrence.states()), next(recurrence.states());
   for (const Face& f : start) ++now[recurrence.state(static_cast<int>(f.size()), kBySize)];
@@ -174,6 +177,15 @@ std::vector<PredictedCounts> predict_counts(const Subdivision& subdivision, cons
     }
   }
   return out;
+}
+
+std::vector<PredictedCounts> predict_counts(const Subdivision& subdivision, const std::vector<Face>& start,
+                                            int generations, Unmatched unmatched) {
+  return run_recurrence(subdivision, start, generations, unmatched, false);
+}
+
+std::vector<PredictedCounts> guess_counts(const Subdivision& subdivision, int generations, Unmatched unmatched) {
+  return run_recurrence(subdivision, subdivision.start, generations, unmatched, true);
 }
 
 }  // namespace anygeo

@@ -30,5 +30,9 @@ std::vector<PredictedCounts> predict_counts(const Subdivision& subdivision, int 
 // The same from other start faces than the subdivision's own (a mesh's).
 std::vector<PredictedCounts> predict_counts(const Subdivision& subdivision, const std::vector<Face>& start,
                                             int generations, Unmatched unmatched);
+// A guess where the prediction is a bound: the counts if every guard that reads the face held.
+// A bound adds up every rule a face might take, so a 50/50 chance between two rules counts both
+// rules' children; a guess counts one. What the scheduler sizes its work by.
+std::vector<PredictedCounts> guess_counts(const Subdivision& subdivision, int generations, Unmatched unmatched);
 
 }  // namespace anygeo

@@ -92,8 +92,9 @@ struct Scheduler::Task {
 
 Scheduler::Scheduler(const Subdivision& subdivision, ExpanderFactory make_expander, RunOptions options)
     : subdivision_(subdivision), make_expander_(std::move(make_expander)), options_(options) {
-  // The shallowest stage whose subtree, from the start shape, reaches kUnitFaces faces.
-  const auto counts = predict_counts(subdivision, kMaxStageDepth, options.unmatched);
+  // The shallowest stage whose subtree, from the start shape, reaches kUnitFaces faces (by the
+  // guess where counts depend on the geometry: a bound would make the units small and many).
+  const auto counts = guess_counts(subdivision, kMaxStageDepth, options.unmatched);
   const auto start = std::max<std::uint64_t>(1, static_cast<std::uint64_t>(counts[0].faces));
   stage_depth_ = kMaxStageDepth;
   for (int d = 1; d <= kMaxStageDepth; ++d)

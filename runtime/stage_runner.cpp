@@ -7,7 +7,10 @@ namespace anygeo {
 
 StageRunner::StageRunner(const Subdivision& subdivision, std::unique_ptr<Expander> expander, Unmatched unmatched,
                          int generations)
-    : expander_(std::move(expander)), dispatcher_(subdivision, *expander_, unmatched), seconds_(generations + 1) {}
+    : expander_(std::move(expander)),
+      dispatcher_(subdivision, *expander_, unmatched),
+      last_(generations),
+      seconds_(generations + 1) {}
 
 void consume_level(int generation, const Level& level, Sink& sink) {
   for (int size = kMinFaceSize; size <= kMaxFaceSize; ++size)
@@ -24,7 +27,8 @@ void StageRunner::run(const LooseFace& root, int from, int to, Sink& sink, bool 
     next->clear();
     const auto start = std::chrono::steady_clock::now();
     for (int size = kMinFaceSize; size <= kMaxFaceSize; ++size)
-      if ((*current)[size].count()) dispatcher_.advance((*current)[size], 0, (*current)[size].count(), g, *next);
+      if (const FaceBatch& batch = (*current)[size]; batch.count())
+        dispatcher_.advance(batch, 0, batch.count(), g, g + 1 == last_, *next);
     sink.replaced(g, dispatcher_.take_nodes());
     seconds_[g + 1] += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     std::swap(current, next);

@@ -31,6 +31,7 @@ class StageRunner {
  private:
   std::unique_ptr<Expander> expander_;
   Dispatcher dispatcher_;
+  int last_;  // the run's last generation
   Level a_, b_;
   Level* current_ = &a_;
   std::vector<double> seconds_;

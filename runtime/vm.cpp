@@ -255,7 +255,7 @@ void exec_RANDOM(const Frame& f, Operands o) {
 
 // The attributes a child has beyond its corners, written only where some rule reads them.
 void emit_attributes(const Frame& f, FaceBatch& batch, std::size_t at) {
-  if (!f.attributes.targets && !f.attributes.materials && !f.attributes.paths) return;
+  if (!f.attributes.targets && !f.attributes.materials && !f.attributes.indices && !f.attributes.paths) return;
   const Child& child = *f.child++;
   if (f.attributes.targets) std::fill_n(batch.target() + at, f.n, child.target);
   if (f.attributes.materials) {
@@ -264,8 +264,8 @@ void emit_attributes(const Frame& f, FaceBatch& batch, std::size_t at) {
     else
       std::fill_n(batch.material() + at, f.n, child.material);
   }
+  if (f.attributes.indices) std::fill_n(batch.index() + at, f.n, child.index);
   if (f.attributes.paths) {
-    std::fill_n(batch.index() + at, f.n, child.index);
     std::uint64_t* __restrict to = batch.path() + at;
     const std::uint64_t* __restrict from = f.in.path() + f.begin;
     for (std::size_t i = 0; i < f.n; ++i) to[i] = child_path(from[i], child.index);
@@ -291,7 +291,7 @@ void exec_EMIT(const Frame& f, Operands o) {
 }  // namespace
 
 Vm::Vm(const Subdivision& subdivision)
-    : attributes_(subdivision.attributes), flags_(kVectorLanes) {
+    : flags_(kVectorLanes) {
   std::size_t temporaries = 0, registers = 0;
   for (const RuleProgram& p : subdivision.rules) {
     temporaries = std::max<std::size_t>(temporaries, p.register_count - 3 * p.size);
@@ -316,9 +316,9 @@ void Vm::bind(const RuleProgram& p, const FaceBatch& in, std::size_t begin, std:
 }
 
 void Vm::execute(const RuleProgram& p, const std::vector<std::uint32_t>& code, const FaceBatch& in, std::size_t begin,
-                 std::size_t count, int generation, Level* out) {
+                 std::size_t count, int generation, const FaceAttributes& written, Level* out) {
   const Frame frame{registers_.data(), p.constants.data(), count,  out, p.id, in, begin, generation,
-                    attributes_, flags_.data(), p.children.data()};
+                    written, flags_.data(), p.children.data()};
   const std::uint32_t* pc = code.data();
   const std::uint32_t* end = pc + code.size();
   while (pc < end) {
@@ -335,15 +335,15 @@ void Vm::execute(const RuleProgram& p, const std::vector<std::uint32_t>& code, c
 }
 
 void Vm::expand(const RuleProgram& rule, const FaceBatch& in, std::size_t begin, std::size_t count, int generation,
-                Level& out) {
+                const FaceAttributes& written, Level& out) {
   bind(rule, in, begin, count, &out);
-  execute(rule, rule.code, in, begin, count, generation, &out);
+  execute(rule, rule.code, in, begin, count, generation, written, &out);
 }
 
 void Vm::evaluate_guard(const RuleProgram& rule, const FaceBatch& in, std::size_t begin, std::size_t count,
                         int generation, std::uint8_t* taken) {
   bind(rule, in, begin, count, nullptr);
-  execute(rule, rule.guard_code, in, begin, count, generation, nullptr);
+  execute(rule, rule.guard_code, in, begin, count, generation, FaceAttributes{}, nullptr);
   const float* __restrict result = registers_[rule.guard_result];
   for (std::size_t i = 0; i < count; ++i) taken[i] = result[i] != 0;
 }

@@ -13,7 +13,7 @@ class Vm final : public Expander {
  public:
   explicit Vm(const Subdivision& subdivision);
   void expand(const RuleProgram& rule, const FaceBatch& in, std::size_t begin, std::size_t count, int generation,
-              Level& out) override;
+              const FaceAttributes& written, Level& out) override;
   // Runs a guarded rule's guard over faces [begin, begin+count): taken[i] is 1 where it holds.
   void evaluate_guard(const RuleProgram& rule, const FaceBatch& in, std::size_t begin, std::size_t count,
                       int generation, std::uint8_t* taken);
@@ -21,9 +21,8 @@ class Vm final : public Expander {
  private:
   void bind(const RuleProgram& rule, const FaceBatch& in, std::size_t begin, std::size_t count, Level* out);
   void execute(const RuleProgram& rule, const std::vector<std::uint32_t>& code, const FaceBatch& in,
-               std::size_t begin, std::size_t count, int generation, Level* out);
+               std::size_t begin, std::size_t count, int generation, const FaceAttributes& written, Level* out);
 
-  FaceAttributes attributes_;  // what EMIT writes beyond corners, maker and root
   std::unique_ptr<float[]> scratch_;  // kVectorLanes floats per non-corner register, reused
   std::vector<float*> registers_;
   std::vector<std::uint8_t> flags_;  // MEASURE's non-finite flags, unread

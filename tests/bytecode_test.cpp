@@ -146,18 +146,22 @@ TEST(Bytecode, LabelledChildrenRecordTheirRuleKeepTheirIndexCountingDroppedFaces
   EXPECT_EQ(s.materials, (std::vector<std::string>{"", "brass", "iron"}));
   EXPECT_TRUE(s.attributes.targets);
   EXPECT_TRUE(s.attributes.materials);
+  EXPECT_FALSE(s.attributes.indices);
   EXPECT_FALSE(s.attributes.paths);
   const std::string text = disassemble(s);
   EXPECT_NE(text.find("labelled: face 1 -> Frame material \"brass\", face 2 -> keep, face 4 material \"iron\"\n"),
             std::string::npos) << text;
 }
 
-TEST(Bytecode, RandomStreamsAreImmediatesAndIndexOrRandomAskForPaths) {
+TEST(Bytecode, RandomStreamsAreImmediatesAndIndexAndRandomAskForTheirPlanes) {
   auto s = test::compile_text("rule T <A B C> { node m = edge(A, B, random(2)) + random + random(0) + index  face A m C }");
   const RuleProgram& t = only_rule(s);
   EXPECT_EQ(opcodes(t), (std::vector<Op>{Op::RANDOM, Op::ADD, Op::INDEX, Op::ADD, Op::RANDOM, Op::EDGE, Op::SHIFTZ, Op::EMIT}));
+  EXPECT_TRUE(s.attributes.indices);
   EXPECT_TRUE(s.attributes.paths);
   EXPECT_FALSE(s.attributes.targets);
+  EXPECT_FALSE(test::compile_text("rule T <A B C> { node m = edge(A, B, random)  face A m C }").attributes.indices);
+  EXPECT_FALSE(test::compile_text("rule T <A B C> when index == 0 { face A B C }").attributes.paths);
 }
 
 TEST(Bytecode, AUsersOwnNameShadowsAPerFaceValueOfTheSameSpelling) {

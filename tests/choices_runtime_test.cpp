@@ -192,6 +192,18 @@ TEST(ChoicesRuntime, CountsAreExactWithGenerationGuardsAndBoundsMarkedSoWithArea
   expect_counts_as_run(bench::with_random_split(sub43()), 5, Unmatched::keep, false);
 }
 
+// The scheduler's guess takes each guard to hold: the counts of a guard that does are the run's,
+// where the bound also counts the faces it might leave.
+TEST(ChoicesRuntime, TheGuessedCountsAreTheRunsWhereEveryGuardHolds) {
+  const Subdivision always = bench::with_random_guards(sub43());
+  const auto guessed = guess_counts(always, 6, Unmatched::keep);
+  const auto bound = predict_counts(always, 6, Unmatched::keep);
+  const auto plain = predict_counts(sub43(), 6, Unmatched::keep);
+  for (int g = 0; g <= 6; ++g) EXPECT_EQ(guessed[g].faces, plain[g].faces) << "generation " << g;
+  EXPECT_GT(bound[6].faces, plain[6].faces);
+  EXPECT_FALSE(bound[6].exact);
+}
+
 // Labels, keep, drop and rules for any polygon are known before the run; only guards may not be.
 TEST(ChoicesRuntime, CountsOfEveryFileWithoutGuardsAreExact) {
   for (const char* dir : {"rules", "examples"})

@@ -1,0 +1,121 @@
+#include "runtime/lane_split.hpp"
+
+#include <algorithm>
+
+#if defined(__AVX512F__) && defined(__AVX512BW__) && defined(__AVX512VL__)
+#include <immintrin.h>
+#define ANYGEO_AVX512 1
+#endif
+
+namespace anygeo {
+
+#ifndef ANYGEO_AVX512
+template <typename T>
+static void apply_in_order(T* __restrict to, const T* __restrict from, std::size_t count, std::size_t taken_count,
+                           const std::uint32_t* order, const std::uint16_t* taken_mask) {
+  T* taken = to;
+  T* left = to + taken_count;
+  for (std::size_t g = 0, first = 0; first < count; ++g, first += LaneSplit::kGroup) {
+    const std::size_t lanes = std::min(LaneSplit::kGroup, count - first);
+    const auto n = static_cast<std::size_t>(__builtin_popcount(taken_mask[g]));
+    for (std::size_t i = 0; i < n; ++i) *taken++ = from[first + order[first + i]];
+    for (std::size_t i = n; i < lanes; ++i) *left++ = from[first + order[first + i]];
+  }
+}
+#endif
+
+#ifdef ANYGEO_AVX512
+static __mmask16 first_lanes(unsigned n) { return static_cast<__mmask16>((1u << n) - 1); }
+#endif
+
+// Without branches on the results, which chance makes as unpredictable as a coin.
+void LaneSplit::plan(const std::uint8_t* holds, std::size_t count) {
+  const std::size_t groups = (count + kGroup - 1) / kGroup;
+  count_ = count;
+  taken_ = 0;
+  order_.resize(groups * kGroup);
+  taken_mask_.resize(groups);
+  for (std::size_t g = 0, first = 0; g < groups; ++g, first += kGroup) {
+    const auto lanes = static_cast<unsigned>(std::min(kGroup, count - first));
+#ifdef ANYGEO_AVX512
+    const __m512i lane_numbers = _mm512_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15);
+    const __mmask16 mask = _mm_mask_cmpneq_epi8_mask(first_lanes(lanes), _mm_maskz_loadu_epi8(first_lanes(lanes), holds + first),
+                                                     _mm_setzero_si128());
+    const auto n = static_cast<unsigned>(__builtin_popcount(mask));
+    const __m512i taken = _mm512_maskz_compress_epi32(mask, lane_numbers);
+    const __m512i left = _mm512_maskz_compress_epi32(static_cast<__mmask16>(~mask), lane_numbers);
+    _mm512_storeu_si512(order_.data() + first, _mm512_mask_expand_epi32(taken, static_cast<__mmask16>(~first_lanes(n)), left));
+#else
+    std::uint32_t* order = order_.data() + first;
+    std::uint32_t left[kGroup];
+    std::uint16_t mask = 0;
+    std::size_t n = 0, m = 0;
+    for (std::uint32_t i = 0; i < kGroup; ++i) {
+      const std::uint32_t take = i < lanes && holds[first + i] != 0;
+      mask = static_cast<std::uint16_t>(mask | take << i);
+      order[n] = i;
+      left[m] = i;
+      n += take;
+      m += 1 - take;
+    }
+    std::copy(left, left + m, order + n);
+#endif
+    taken_mask_[g] = mask;
+    taken_ += n;
+  }
+}
+
+void LaneSplit::apply(std::uint32_t* __restrict to, const std::uint32_t* __restrict from) const {
+  std::uint32_t* taken = to;
+  std::uint32_t* left = to + taken_;
+#ifdef ANYGEO_AVX512
+  // A full store of the taken lanes where it stays inside the taken run (its tail is overwritten by
+  // the next group's); under a mask at the run's end, not to spill into the rest. The left lanes
+  // are stored under a mask from where they sit in the register.
+  const auto* order = reinterpret_cast<const __m512i*>(order_.data());
+  for (std::size_t g = 0, first = 0; first < count_; ++g, first += kGroup) {
+    const unsigned lanes = static_cast<unsigned>(std::min(kGroup, count_ - first));
+    const unsigned n = static_cast<unsigned>(__builtin_popcount(taken_mask_[g]));
+    const __m512i v = _mm512_permutexvar_epi32(_mm512_loadu_si512(order + g),
+                                               _mm512_maskz_loadu_epi32(first_lanes(lanes), from + first));
+    if (taken + kGroup <= to + taken_) _mm512_storeu_si512(taken, v);
+    else _mm512_mask_storeu_epi32(taken, first_lanes(n), v);
+    _mm512_mask_storeu_epi32(left - n, static_cast<__mmask16>(first_lanes(lanes) & ~first_lanes(n)), v);
+    taken += n;
+    left += lanes - n;
+  }
+#else
+  apply_in_order(to, from, count_, taken_, order_.data(), taken_mask_.data());
+#endif
+}
+
+void LaneSplit::apply(float* __restrict to, const float* __restrict from) const {
+  apply(reinterpret_cast<std::uint32_t*>(to), reinterpret_cast<const std::uint32_t*>(from));
+}
+
+// Eight 64-bit lanes to a register: each half of a group compressed by its mask.
+void LaneSplit::apply(std::uint64_t* __restrict to, const std::uint64_t* __restrict from) const {
+#ifdef ANYGEO_AVX512
+  std::uint64_t* taken = to;
+  std::uint64_t* left = to + taken_;
+  for (std::size_t g = 0, first = 0; first < count_; ++g, first += kGroup) {
+    const std::size_t lanes = std::min(kGroup, count_ - first);
+    for (std::size_t half = 0; half < 2 && half * 8 < lanes; ++half) {
+      const unsigned here = static_cast<unsigned>(std::min<std::size_t>(8, lanes - half * 8));
+      const auto valid = static_cast<__mmask8>(first_lanes(here));
+      const auto take = static_cast<__mmask8>(taken_mask_[g] >> (8 * half)) & valid;
+      const auto leave = static_cast<__mmask8>(valid & ~take);
+      const __m512i v = _mm512_maskz_loadu_epi64(valid, from + first + 8 * half);
+      const unsigned n = static_cast<unsigned>(__builtin_popcount(take));
+      _mm512_mask_storeu_epi64(taken, static_cast<__mmask8>(first_lanes(n)), _mm512_maskz_compress_epi64(take, v));
+      _mm512_mask_storeu_epi64(left, static_cast<__mmask8>(first_lanes(here - n)), _mm512_maskz_compress_epi64(leave, v));
+      taken += n;
+      left += here - n;
+    }
+  }
+#else
+  apply_in_order(to, from, count_, taken_, order_.data(), taken_mask_.data());
+#endif
+}
+
+}  // namespace anygeo
