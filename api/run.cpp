@@ -8,6 +8,7 @@
 #include <chrono>
 
 #include "api/program_state.hpp"
+#include "runtime/face_path.hpp"
 #include "runtime/placement.hpp"
 #include "runtime/placing_sink.hpp"
 #include "runtime/scheduler.hpp"
@@ -192,6 +193,8 @@ FacadeReport run(const Facade& facade, const RunSettings& settings, Sink* output
     RunSettings panel = settings;
     panel.max_faces = std::numeric_limits<std::uint64_t>::max();
     panel.generations = p.generation;
+    // Each panel draws its own chances: panels of one rule file are not copies of each other.
+    panel.seed = path_step(settings.seed, static_cast<std::uint64_t>(i));
     panel.measure = false;
     panel.progress = [&](std::uint64_t done, std::uint64_t) {
       if (settings.progress) settings.progress(done_before + done, static_cast<std::uint64_t>(total));

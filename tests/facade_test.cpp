@@ -5,6 +5,7 @@
 #include <bit>
 #include <cmath>
 #include <fstream>
+#include <set>
 #include <sstream>
 
 #include <fmt/format.h>
@@ -141,6 +142,50 @@ TEST_F(Facade, AMeshsFacesArePanelsEachInItsOwnFrame) {
   // Faces 1, 4, 6: subdivision 43 in generation 2; face 2 in generation 3; faces 3 and 5: Q9 once.
   const std::uint64_t expected = 3 * predicted("q12_t9_p2_o10", 2) + predicted("q12_t9_p2_o10", 3) + 2 * 9;
   EXPECT_EQ(faces_in_obj(dir_.path("cube.obj.obj")), expected);
+}
+
+TEST_F(Facade, PanelsOfOneRuleFileDrawTheirOwnChancesAndTheSeedReproducesThem) {
+  const std::string weathered = test::source_path("examples/choices/weathered.rules");
+  const std::string file = write("chance.facade", "columns 2 of 1\nrows 1 of 1\npanel all use \"" + weathered + "\" generation 4\n");
+  int status;
+  const auto obj_of_seed = [&](const std::string& seed) {
+    const std::string obj = dir_.path("chance" + seed + ".obj");
+    EXPECT_EQ((run(file + " --seed " + seed + " -o " + obj, status), status), 0);
+    return test::read_text(obj);
+  };
+  // The panels lie side by side, x in [0, 1] and [1, 2]: each panel's face centres, in its own frame.
+  const auto panels = [](const std::string& obj) {
+    std::istringstream text(obj);
+    std::vector<std::array<float, 2>> vertices(1);
+    std::array<std::multiset<std::pair<long, long>>, 2> centres;
+    for (std::string line; std::getline(text, line);) {
+      std::istringstream words(line);
+      std::string kind;
+      words >> kind;
+      if (kind == "v") {
+        auto& v = vertices.emplace_back();
+        words >> v[0] >> v[1];
+      }
+      if (kind != "f") continue;
+      float x = 0, y = 0;
+      int corners = 0;
+      for (std::string corner; words >> corner; ++corners) {
+        x += vertices[std::stoul(corner)][0];
+        y += vertices[std::stoul(corner)][1];
+      }
+      x /= static_cast<float>(corners);
+      y /= static_cast<float>(corners);
+      const int panel = x < 1 ? 0 : 1;
+      centres[panel].emplace(std::lround((x - static_cast<float>(panel)) * 1e4f), std::lround(y * 1e4f));
+    }
+    return centres;
+  };
+  const std::string seed_0 = obj_of_seed("0");
+  const auto centres = panels(seed_0);
+  ASSERT_FALSE(centres[0].empty());
+  EXPECT_NE(centres[0], centres[1]) << "the two panels are copies";
+  EXPECT_EQ(obj_of_seed("0"), seed_0);
+  EXPECT_NE(obj_of_seed("1"), seed_0);
 }
 
 TEST_F(Facade, ItsFilesAreByteForByteTheSameOnOneThreadAndOnTwo) {
