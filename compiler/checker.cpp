@@ -4,8 +4,6 @@
 #include <cmath>
 
 #include <fmt/format.h>
-#include <fmt/ranges.h>
-#include <ranges>
 
 #include "compiler/constant_folding.hpp"
 #include "compiler/face_values.hpp"
@@ -130,7 +128,7 @@ class Checker {
     const FunctionInfo* f = find_function(e.text);
     if (!f) {
       diag_.error(e.pos, fmt::format("unknown function '{}'; the functions are {}", e.text,
-                                     fmt::join(kFunctions | std::views::transform(&FunctionInfo::signature), ", ")));
+                                     listed(kFunctions, [](const FunctionInfo& f) { return std::string(f.signature); })));
       return;
     }
     if (static_cast<int>(e.operands.size()) != f->arguments) {
@@ -209,10 +207,9 @@ class Checker {
     for (const ParamOverride& o : overrides) {
       Symbol* s = globals.find_local(o.name);
       if (!s) {
-        const auto names = params | std::views::transform([](const ast::Param& p) { return p.name.text; });
         diag_.error_without_position(fmt::format("-D {}: the file has no parameter '{}'{}", o.name, o.name,
                                                  params.empty() ? std::string(" (it declares none)")
-                                                                : fmt::format(" (its parameters: {})", fmt::join(names, ", "))));
+                                                                : fmt::format(" (its parameters: {})", listed(params, [](const ast::Param& p) { return p.name.text; }))));
         continue;
       }
       s->constant = o.value;

@@ -17,6 +17,18 @@ namespace anygeo {
 
 enum class Severity { error, warning, note };
 
+// A message's list, "a, b, c": what `name` makes of each of `items`. A loop, not a view: clang 14
+// (which the fuzzing builds with) cannot compose libstdc++ 12's range adaptors.
+template <typename Items, typename Name>
+std::string listed(const Items& items, Name name) {
+  std::string out;
+  for (const auto& item : items) {
+    if (!out.empty()) out += ", ";
+    out += name(item);
+  }
+  return out;
+}
+
 struct Diagnostic {
   Severity severity;
   const Source* source;

@@ -5,7 +5,6 @@
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
-#include <ranges>
 
 #include "compiler/constant_folding.hpp"
 #include "compiler/parser.hpp"
@@ -31,8 +30,7 @@ struct Linker::Module {
   std::vector<Expectation> generation_expectations;
 
   std::string rule_names() const {
-    return fmt::format("{}", fmt::join(rules | std::views::transform([](const VisibleRule& r) { return r.rule->name.text; }),
-                                       ", "));
+    return listed(rules, [](const VisibleRule& r) { return r.rule->name.text; });
   }
 };
 
