@@ -128,19 +128,23 @@ py::dict run_mesh(const Program& program, const RunArguments& arguments, const s
   return to_numpy(sink.take());
 }
 
-py::list counts(const Program& program, int generations, const std::string& unmatched) {
+// The counts of each generation, and whether they are exact (else upper bounds: guards that read
+// the face decide during the run).
+py::tuple counts(const Program& program, int generations, const std::string& unmatched) {
   RunArguments arguments;
   arguments.generations = generations;
   arguments.unmatched = unmatched;
   py::list out;
+  bool exact_counts = true;
   for (const PredictedCounts& g : predict(program, arguments.settings())) {
+    exact_counts = g.exact;
     if (g.overflow) throw py::value_error("the counts pass 2^128 faces, where the library's exact counts end");
     py::dict by_size;
     for (int size = 0; size <= kMaxFaceSize; ++size)
       if (g.by_size[size]) by_size[py::int_(size)] = exact(g.by_size[size]);
     out.append(by_size);
   }
-  return out;
+  return py::make_tuple(out, exact_counts);
 }
 
 py::dict range(float min, float max) {

@@ -173,6 +173,15 @@ class Mesh:
         return _native.png(self._program._native, self._arguments, "size")
 
 
+class Counts(list):
+    """``Program.count``'s list, one ``dict`` per generation; ``exact`` is False where the numbers
+    are upper bounds, as ``--count`` says "depends on the geometry; at most N"."""
+
+    def __init__(self, by_generation, exact: bool):
+        super().__init__(by_generation)
+        self.exact = bool(exact)
+
+
 class Program:
     """A compiled rule file. Made by :func:`compile`."""
 
@@ -238,9 +247,11 @@ class Program:
         finally:
             stream.close()
 
-    def count(self, generations: int, unmatched: str = "keep") -> List[Dict[int, int]]:
-        """Faces by corner count of each generation 0..generations, exactly, without running."""
-        return _native.counts(self._native, int(generations), unmatched)
+    def count(self, generations: int, unmatched: str = "keep") -> "Counts":
+        """Faces by corner count of each generation 0..generations, without running: exact, or
+        upper bounds where guards on the geometry or on ``random`` decide (``.exact`` says which)."""
+        by_generation, exact = _native.counts(self._native, int(generations), unmatched)
+        return Counts(by_generation, exact)
 
     def stats(self, generations: int, start: Optional[StartMesh] = None, frame: str = "face",
               threads: Optional[int] = None, direction: Sequence[float] = (0, 0, 1),

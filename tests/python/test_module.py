@@ -206,9 +206,18 @@ class Figures(unittest.TestCase):
             total = int(re.search(r"generation \d+: ([\d,]+) face", line).group(1).replace(",", ""))
             self.assertEqual(sum(counts[g].values()), total, line)
         self.assertEqual(counts[9], {3: 3605400, 4: 2068344, 5: 241632, 8: 383272})
+        self.assertTrue(counts.exact)
         far = self.program.count(30)[-1]
         self.assertGreater(sum(far.values()), 2**64)
         self.assertIsInstance(far[3], int)
+
+    def test_counts_that_guards_decide_are_upper_bounds_and_say_so(self):
+        path = ROOT / "examples" / "choices" / "weathered.rules"
+        counts = anygeo.compile(str(path)).count(5)
+        self.assertFalse(counts.exact)
+        bound = sum(counts[5].values())
+        self.assertIn(f"at most {bound:,} faces", cli(path, "--count", "-g", 5).stdout)
+        self.assertGreaterEqual(bound, len(anygeo.compile(str(path)).run(5)))
 
     def test_statistics_are_those_of_stats_format_json(self):
         ours = self.program.stats(6)
