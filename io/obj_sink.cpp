@@ -17,8 +17,7 @@ class ObjSink final : public MeshSink {
       : MeshSink(info.generation, info.weld, !info.materials.empty()), file_(file), info_(info) {
     for (const std::string& name : info.rule_names) groups_.push_back(fmt::format("g g{}_{}\n", info.generation, name));
     groups_.push_back(fmt::format("g g{}_start\n", info.generation));
-    for (std::uint32_t m = 0; m < info.materials.size(); ++m)
-      uses_.push_back("usemtl " + obj_material_name(info.materials, m) + "\n");
+    for (const std::string& name : obj_material_names(info.materials)) uses_.push_back("usemtl " + name + "\n");
   }
   void close() override {}
 

@@ -12,6 +12,7 @@
 #include <sstream>
 
 #include "api/anygeo.hpp"
+#include "io/material_library.hpp"
 #include "tests/support.hpp"
 
 namespace anygeo {
@@ -127,6 +128,13 @@ TEST_F(Materials, TheObjSaysEachFacesMaterialWithUsemtlAndItsLibraryBesideItDecl
     }
   }
   EXPECT_EQ(declared, (std::vector<std::string>{"default", "brass", "stained_glass"}));
+}
+
+TEST(MaterialNames, NoTwoMaterialsShareAnObjNameNotEvenTheFacesOfNone) {
+  EXPECT_EQ(obj_material_names({"", "default", "a b", "a_b", "a_b_2"}),
+            (std::vector<std::string>{"default_2", "default", "a_b", "a_b_2", "a_b_2_2"}));
+  EXPECT_EQ(obj_material_names({"", "brass"}), (std::vector<std::string>{"default", "brass"}));
+  EXPECT_TRUE(obj_material_names({}).empty());
 }
 
 TEST_F(Materials, AssimpReadsTheObjsMaterialsFromItsLibrary) {
