@@ -216,6 +216,7 @@ struct FacadePanelInfo {
   std::string file;  // the rule file it subdivides with
   int generation = 0;
   Count faces = 0, corners = 0;
+  bool exact = true;  // false: faces and corners are upper bounds (guards decide in the run)
 };
 std::vector<FacadePanelInfo> facade_panels(const Facade& facade, const RunSettings& settings);
 

@@ -175,7 +175,7 @@ std::vector<FacadePanelInfo> facade_panels(const Facade& facade, const RunSettin
   for (const FacadePanel& p : plan.panels) {
     std::vector<Placement> placements;
     const PredictedCounts last = predict_counts(panel_run(facade.state(), p, placements), p.generation, settings.unmatched).back();
-    out.push_back({plan.subdivisions[p.subdivision]->source_name, p.generation, last.faces, last.corners});
+    out.push_back({plan.subdivisions[p.subdivision]->source_name, p.generation, last.faces, last.corners, last.exact});
   }
   return out;
 }

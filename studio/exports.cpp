@@ -26,9 +26,11 @@ const char* content_type(Format format) {
 }
 
 // What anygeo-run's writer settings are without options, for the file at `path`.
-WriterSettings writer_settings(const std::string& path, int generation, std::string title, const std::string& color_by) {
+WriterSettings writer_settings(const std::string& path, int generation, std::string title, const std::string& color_by,
+                               std::vector<std::string> materials = {}) {
   WriterSettings w;
   w.color_by = parse_color_by(color_by);
+  w.materials = std::move(materials);
   w.picture.title = std::move(title);
   w.comment = fmt::format("anygeo {} generation {}", path, generation);
   return w;
@@ -42,24 +44,28 @@ const T& compiled_or_refused(const Compilation<T>& compiled, const RunRequest& r
 
 }  // namespace
 
-ScratchFile::ScratchFile(const std::string& extension) {
+ScratchFile::ScratchFile(const std::string& name) {
   static std::atomic<unsigned> next{0};
-  path_ = (fs::temp_directory_path() / fmt::format("anygeo-studio-{}-{}.{}", ::getpid(), next++, extension)).string();
+  folder_ = (fs::temp_directory_path() / fmt::format("anygeo-studio-{}-{}", ::getpid(), next++)).string();
+  fs::create_directories(folder_);
+  path_ = (fs::path(folder_) / name).string();
 }
 
 ScratchFile::~ScratchFile() {
   std::error_code ignored;
-  fs::remove(path_, ignored);
+  fs::remove_all(folder_, ignored);
 }
 
 std::uint64_t ScratchFile::size() const { return fs::file_size(path_); }
 
-std::string ScratchFile::bytes() const {
-  std::ifstream in(path_, std::ios::binary);
+static std::string read_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
   std::ostringstream out;
   out << in.rdbuf();
   return std::move(out).str();
 }
+
+std::string ScratchFile::bytes() const { return read_file(path_); }
 
 ExportedFile export_file(const RunRequest& request, const Workspace& workspace, std::uint64_t face_limit) {
   Format format = Format::none;
@@ -79,6 +85,7 @@ ExportedFile export_file(const RunRequest& request, const Workspace& workspace, 
   RunSettings settings;
   settings.generations = request.generation;
   settings.max_faces = face_limit;
+  settings.seed = request.seed;
   settings.statistics = false;
   // Named for the header and the command line alike: plain characters only.
   std::string stem = fs::path(request.path).stem().string();
@@ -91,7 +98,7 @@ ExportedFile export_file(const RunRequest& request, const Workspace& workspace, 
   if (request.color_by) options += " --color-by " + *request.color_by;
   out.command = equivalent_command(request, options);
   out.content_type = content_type(format);
-  auto scratch = std::make_shared<ScratchFile>(request.format);
+  auto scratch = std::make_shared<ScratchFile>(out.filename);
   const ScratchFile& file = *scratch;
   if (facade) {
     const Compilation<Facade> compiled = compile_facade(request, workspace);
@@ -101,7 +108,7 @@ ExportedFile export_file(const RunRequest& request, const Workspace& workspace, 
     Writer writer(file.path(), f.rule_names(), generation,
                   writer_settings(request.path, generation,
                                   fmt::format("{}: {} panels, {} faces", request.path, f.panel_count(), to_string(faces, true)),
-                                  color_by));
+                                  color_by, f.material_names()));
     run(f, settings, &writer.sink());
     writer.commit();
   } else {
@@ -112,9 +119,13 @@ ExportedFile export_file(const RunRequest& request, const Workspace& workspace, 
                   writer_settings(request.path, request.generation,
                                   fmt::format("{}, generation {}, {} faces", request.path, request.generation,
                                               to_string(faces, true)),
-                                  color_by));
+                                  color_by, program.material_names()));
     run(program, settings, &writer.sink());
     writer.commit();
+  }
+  if (format == Format::obj) {
+    const fs::path library = fs::path(file.path()).replace_extension(".mtl");
+    if (fs::exists(library)) out.material_library = read_file(library.string());
   }
   out.file = std::move(scratch);
   return out;
@@ -129,7 +140,7 @@ std::string contact_sheet(const std::string& path, const Workspace& workspace, i
   const Program& program = compiled_or_refused(compiled, request);
   RunSettings settings;
   settings.max_faces = face_budget;
-  ScratchFile file("png");
+  ScratchFile file("sheet.png");
   write_contact_sheet(program, settings, first, last, file.path(),
                       writer_settings(path, last, fmt::format("{}: generations {} to {}", path, first, last), "size"));
   return file.bytes();

@@ -15,7 +15,8 @@ namespace anygeo::studio {
 // export is sent from it as the client reads, not held in memory.
 class ScratchFile {
  public:
-  explicit ScratchFile(const std::string& extension);
+  // `name` in a folder of its own (an OBJ's .mtl is written beside it, and goes with it).
+  explicit ScratchFile(const std::string& name);
   ~ScratchFile();
   ScratchFile(const ScratchFile&) = delete;
   ScratchFile& operator=(const ScratchFile&) = delete;
@@ -24,7 +25,7 @@ class ScratchFile {
   std::string bytes() const;
 
  private:
-  std::string path_;
+  std::string folder_, path_;
 };
 
 struct ExportedFile {
@@ -32,6 +33,7 @@ struct ExportedFile {
   std::string filename;      // "q12_t9_p2_o10.g5.dxf"
   std::string content_type;
   std::string command;       // "anygeo-run q12_t9_p2_o10.rules -g 5 -o q12_t9_p2_o10.g5.dxf"
+  std::string material_library;  // an OBJ's .mtl, which its mtllib line names; empty without materials
 };
 
 // Throws Refusal (400) for a format it does not know or text that does not compile (the message

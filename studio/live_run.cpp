@@ -179,7 +179,8 @@ EncodedMesh LiveRuns::run(const RunRequest& request) {
 // A run that `run_into` makes into a mesh prepared for its counts, and its header's last fields
 // (`describe` adds what depends on the run). Cancelled: the header says so, and no arrays follow.
 EncodedMesh LiveRuns::mesh_answer(nlohmann::json& header, const std::atomic<bool>& cancel, int generation, Count faces,
-                                  Count corners, const RunInto& run_into, const Describe& describe, bool panels) {
+                                  Count corners, bool exact, const RunInto& run_into, const Describe& describe,
+                                  bool panels) {
   // The slot is taken for the run alone: text with errors is answered at once, and a compilation
   // held up (an import being read) holds no slot. It waits as long as no newer run replaces it.
   while (!slots_.try_acquire_for(std::chrono::milliseconds(20)))
@@ -189,7 +190,7 @@ EncodedMesh LiveRuns::mesh_answer(nlohmann::json& header, const std::atomic<bool
     }
   const SlotHeld held{slots_};
   const std::shared_ptr<StudioMesh> mesh = meshes_->take();
-  mesh->prepare(static_cast<std::size_t>(faces), static_cast<std::size_t>(corners));
+  mesh->prepare(static_cast<std::size_t>(faces), static_cast<std::size_t>(corners), exact);
   StudioMeshSink sink(*mesh, generation);
   const auto [cancelled, seconds] = run_into(sink);
   if (cancelled) {
@@ -221,6 +222,7 @@ EncodedMesh LiveRuns::run_program(const RunRequest& request, nlohmann::json& hea
   RunSettings settings;
   settings.generations = request.generation;
   settings.max_faces = std::min(request.max_faces.value_or(face_budget_), face_budget_);
+  settings.seed = request.seed;
   settings.cancel = &cancel;
   const Count faces = checked_faces(program, settings);  // the budget, before any work
   RunSettings ahead = settings;
@@ -229,7 +231,7 @@ EncodedMesh LiveRuns::run_program(const RunRequest& request, nlohmann::json& hea
   header["predicted"] = predictions(predicted, request.generation + 1);
   RunReport report;
   return mesh_answer(
-      header, cancel, request.generation, faces, predicted[request.generation].corners,
+      header, cancel, request.generation, faces, predicted[request.generation].corners, predicted[request.generation].exact,
       [&](Sink& sink) {
         report = anygeo::run(program, settings, &sink);
         return std::pair(report.cancelled, report.seconds);
@@ -255,16 +257,19 @@ EncodedMesh LiveRuns::run_facade(const RunRequest& request, nlohmann::json& head
 
   RunSettings settings;
   settings.max_faces = std::min(request.max_faces.value_or(face_budget_), face_budget_);
+  settings.seed = request.seed;
   settings.cancel = &cancel;
   checked_faces(facade, settings);
   const std::vector<FacadePanelInfo> panels = facade_panels(facade, settings);
   Count faces = 0, corners = 0;
+  bool exact = true;
   for (const FacadePanelInfo& p : panels) {
     faces += p.faces;
     corners += p.corners;
+    exact &= p.exact;
   }
   return mesh_answer(
-      header, cancel, facade_generation(facade), faces, corners,
+      header, cancel, facade_generation(facade), faces, corners, exact,
       [&](Sink& sink) {
         const FacadeReport report = anygeo::run(facade, settings, &sink);
         return std::pair(report.cancelled, report.seconds);

@@ -46,7 +46,7 @@ class LiveRuns {
   using RunInto = std::function<std::pair<bool, double>(Sink&)>;  // cancelled, seconds
   using Describe = std::function<void(nlohmann::json&, const StudioMesh&)>;
   EncodedMesh mesh_answer(nlohmann::json& header, const std::atomic<bool>& cancel, int generation, Count faces,
-                          Count corners, const RunInto& run_into, const Describe& describe, bool panels);
+                          Count corners, bool exact, const RunInto& run_into, const Describe& describe, bool panels);
   EncodedMesh run_program(const RunRequest& request, nlohmann::json& header, const std::atomic<bool>& cancel);
   EncodedMesh run_facade(const RunRequest& request, nlohmann::json& header, const std::atomic<bool>& cancel);
 

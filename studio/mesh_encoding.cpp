@@ -6,24 +6,22 @@
 
 namespace anygeo::studio {
 
-void StudioMesh::prepare(std::size_t face_count, std::size_t corner_count) {
+void StudioMesh::prepare(std::size_t face_count, std::size_t corner_count, bool exact_counts) {
   if (corner_count < 3 * face_count) throw std::logic_error("a face has fewer than 3 corners");
   faces = face_count;
   corners = corner_count;
+  exact = exact_counts;
   // Cleared first, so that growing moves nothing over from the earlier run.
-  const auto size = [](auto& array, std::size_t n) {
+  each_array([](auto& array, std::size_t n) {
     array.clear();
     array.resize(n);
-  };
-  size(positions, corners * 3);
-  size(face_sizes, faces);
-  size(triangles, triangle_count() * 3);
-  size(outline, corners * 2);
-  size(face_rule, faces);
-  size(face_root, faces);
-  size(face_generation, faces);
-  size(face_area, faces);
-  size(face_jaggedness, faces);
+  });
+}
+
+void StudioMesh::cut(std::size_t face_count, std::size_t corner_count) {
+  faces = face_count;
+  corners = corner_count;
+  each_array([](auto& array, std::size_t n) { array.resize(n); });
 }
 
 StudioMeshSink::StudioMeshSink(StudioMesh& mesh, int generation)
@@ -110,7 +108,8 @@ void StudioMeshSink::join(Sink& sink) {
   part.roots_.clear();
 }
 
-void StudioMeshSink::close() const {
+void StudioMeshSink::close() {
+  if (!mesh_.exact) return mesh_.cut(face_at_, corner_at_);
   if (face_at_ != mesh_.faces || corner_at_ != mesh_.corners)
     throw std::logic_error("the run made fewer faces than were predicted");
 }

@@ -27,11 +27,29 @@ struct StudioMesh {
   MeshArray<std::uint8_t> face_generation;
   MeshArray<float> face_area, face_jaggedness;
   std::size_t faces = 0, corners = 0;
+  bool exact = true;  // false: faces and corners are a bound, which the run may not reach
 
-  // Sized for a run whose counts are known before it starts. A mesh kept from an earlier run
-  // keeps its memory: the arrays are never zeroed, each element is written once by the run.
-  void prepare(std::size_t faces, std::size_t corners);
+  // Sized for a run whose counts are known before it starts, or bounded (guards decide in the
+  // run: the mesh is then cut to what the run made). A mesh kept from an earlier run keeps its
+  // memory: the arrays are never zeroed, each element is written once by the run.
+  void prepare(std::size_t faces, std::size_t corners, bool exact);
+  void cut(std::size_t faces, std::size_t corners);
   std::size_t triangle_count() const { return corners - 2 * faces; }
+
+ private:
+  // Each array with the length the counts give it.
+  template <typename Fn>
+  void each_array(Fn fn) {
+    fn(positions, corners * 3);
+    fn(face_sizes, faces);
+    fn(triangles, triangle_count() * 3);
+    fn(outline, corners * 2);
+    fn(face_rule, faces);
+    fn(face_root, faces);
+    fn(face_generation, faces);
+    fn(face_area, faces);
+    fn(face_jaggedness, faces);
+  }
 };
 
 // Fills a prepared StudioMesh: each part gathers its faces, is given its place in the run's order
@@ -46,8 +64,9 @@ class StudioMeshSink final : public Sink {
   void sequence(Sink& part) override;
   void finish(Sink& part) override;
   void join(Sink& part) override;
-  // Throws std::logic_error when the run made fewer faces than the mesh was prepared for.
-  void close() const;
+  // Cuts a bounded mesh to the faces made; throws std::logic_error when the run made fewer faces
+  // than an exact prediction.
+  void close();
 
  private:
   StudioMesh& mesh_;

@@ -19,6 +19,7 @@ RunRequest parse_run_request(const std::string& body, const Workspace& workspace
       for (const auto& [name, value] : j.at("defines").items()) r.defines.push_back({name, value.get<float>()});
     r.channel = j.value("channel", std::string());
     r.sequence = j.value("sequence", std::uint64_t(0));
+    r.seed = j.value("seed", std::uint64_t(0));
     if (j.contains("max_faces") && !j.at("max_faces").is_null()) r.max_faces = j.at("max_faces").get<std::uint64_t>();
     r.format = j.value("format", std::string());
     if (j.contains("color_by") && !j.at("color_by").is_null()) r.color_by = j.at("color_by").get<std::string>();
@@ -57,6 +58,7 @@ std::string equivalent_command(const RunRequest& request, const std::string& ext
   std::string command = "anygeo-run " + quoted(request.path);
   if (!is_facade_file(request.path)) command += fmt::format(" -g {}", request.generation);
   for (const ParamOverride& d : request.defines) command += fmt::format(" -D {}={}", d.name, d.value);
+  if (request.seed != 0) command += fmt::format(" --seed {}", request.seed);
   if (!extra.empty()) command += " " + extra;
   return command;
 }

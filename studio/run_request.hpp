@@ -21,6 +21,7 @@ struct RunRequest {
   std::vector<ParamOverride> defines;
   std::string channel;
   std::uint64_t sequence = 0;  // orders a channel's runs; 0: by arrival
+  std::uint64_t seed = 0;      // --seed: what `random` draws from
   std::optional<std::uint64_t> max_faces;
   std::string format;                   // exports only
   std::optional<std::string> color_by;  // exports only

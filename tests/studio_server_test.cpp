@@ -365,6 +365,41 @@ TEST_F(Studio, AnExportIsTheFileItsCommandWrites) {
   EXPECT_GT(std::stoi(out), 0) << out;
 }
 
+// A rule of chance: the seed reaches the run, its command and its export, which is the file the
+// command writes.
+TEST_F(Studio, TheSeedPicksARuleOfChancesOutcomesInTheRunItsCommandAndItsExport) {
+  start();
+  const std::string text = rules_text("examples/choices/weathered.rules");
+  json body = run_body("rules/weathered.rules", text, 4);
+  const Mesh seed_0 = run(body);
+  body["seed"] = 7;
+  const Mesh seed_7 = run(body);
+  ASSERT_TRUE(seed_7.header["ok"]) << seed_7.header.dump().substr(0, 300);
+  EXPECT_EQ(seed_7.header["command"], "anygeo-run rules/weathered.rules -g 4 --seed 7");
+  EXPECT_EQ(seed_0.header["command"], "anygeo-run rules/weathered.rules -g 4");
+  EXPECT_NE(seed_7.array<float>("positions"), seed_0.array<float>("positions"));
+  EXPECT_EQ(run(body).array<float>("positions"), seed_7.array<float>("positions"));
+  std::ofstream(dir_ / "rules/weathered.rules") << text;
+  body["format"] = "obj";
+  const auto res = client().Post("/api/export", body.dump(), "application/json");
+  ASSERT_EQ(res->status, 200) << res->body;
+  const std::string command = res->get_header_value("X-Anygeo-Command");
+  EXPECT_EQ(command, "anygeo-run rules/weathered.rules -g 4 --seed 7 -o weathered.g4.obj");
+  int status = 0;
+  cli(command.substr(std::strlen("anygeo-run ")), status);
+  ASSERT_EQ(status, 0);
+  EXPECT_EQ(res->body, test::read_text((dir_ / "weathered.g4.obj").string()));
+  // Its materials: usemtl in the OBJ, the .mtl its mtllib names in a header, percent-encoded.
+  EXPECT_NE(res->body.find("\nmtllib weathered.g4.mtl\n"), std::string::npos);
+  EXPECT_NE(res->body.find("\nusemtl frame\n"), std::string::npos);
+  std::string library = res->get_header_value("X-Anygeo-Material-Library");
+  for (std::size_t at = library.find('%'); at != std::string::npos; at = library.find('%', at + 1))
+    library.replace(at, 3, 1, static_cast<char>(std::stoi(library.substr(at + 1, 2), nullptr, 16)));
+  EXPECT_EQ(library, test::read_text((dir_ / "weathered.g4.mtl").string()));
+  body["format"] = "dxf";
+  EXPECT_FALSE(client().Post("/api/export", body.dump(), "application/json")->has_header("X-Anygeo-Material-Library"));
+}
+
 // A generation too large to draw can still be exported, up to the export limit; it is sent from
 // its file, so its bytes are whole however large it is.
 TEST_F(Studio, AnExportPastTheFaceBudgetIsMadeUpToTheExportLimit) {

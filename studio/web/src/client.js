@@ -105,9 +105,12 @@ export async function exportFile(request, format, colorBy) {
   if (!response.ok) throw await failure(response);
   const disposition = response.headers.get('Content-Disposition') || '';
   const named = /filename="?([^";]+)"?/.exec(disposition);
+  const library = response.headers.get('X-Anygeo-Material-Library');
   return {
     blob: await response.blob(),
     filename: named ? named[1] : `export.${format}`,
     command: response.headers.get('X-Anygeo-Command') || '',
+    // An OBJ's .mtl, which its mtllib line names: the file's name with .mtl.
+    materialLibrary: library === null ? null : decodeURIComponent(library),
   };
 }

@@ -22,6 +22,7 @@ const $ = (id) => document.getElementById(id);
 const state = {
   files: [],
   generation: 4,
+  seed: 0,               // --seed: what `random` draws from
   budget: 2000000,       // the faces a run may make to be drawn: the page's field
   serverBudget: 2000000, // the studio's --face-budget, which caps live runs
   exportLimit: 10000000, // the studio's --export-limit, which caps the files it makes
@@ -54,7 +55,7 @@ const file = new FileSession(editor, { onDiskText: () => runNow(), onSavedChange
 
 // What the server runs: the editor's text (saved or not) as the file at `path`.
 function request() {
-  return { path: file.path, text: editor.text, generation: state.generation, defines: { ...params.defines } };
+  return { path: file.path, text: editor.text, generation: state.generation, seed: state.seed, defines: { ...params.defines } };
 }
 
 const exporting = { request, colorBy: () => $('color-by').value, commandBox: $('command') };
@@ -159,6 +160,12 @@ function overBudget(header, faces) {
     element('code', { textContent: command }));
 }
 
+function setSeed(seed) {
+  state.seed = seed;
+  $('seed').value = seed;
+  runNow();
+}
+
 function setGeneration(g) {
   if (file.kind === 'facade') return;
   state.generation = g;
@@ -222,6 +229,7 @@ view.canvas.addEventListener('keydown', (event) => {
   if (event.ctrlKey || event.metaKey || event.altKey) return;
   if (/^[0-9]$/.test(event.key)) setGeneration(Number(event.key));
   else if (event.key === 's') exportAndDownload(exporting, 'dxf');
+  else if (event.key === 'r') setSeed(state.seed + 1);
   else if (event.key === 'f') view.fit();
   else if (event.key === 'e') view.front();
   else if (event.key === 'n') setNight(!$('night').checked);
@@ -252,6 +260,10 @@ for (const mode of COLOR_MODES) $('color-by').append(new Option(mode, mode));
 $('color-by').value = 'rule';
 $('color-by').addEventListener('change', recolor);
 $('generation').addEventListener('input', () => setGeneration(Number($('generation').value)));
+$('seed').addEventListener('change', () => {
+  const seed = Number($('seed').value);
+  setSeed(Number.isSafeInteger(seed) && seed >= 0 ? seed : 0);
+});
 $('fit').addEventListener('click', () => view.fit());
 $('front').addEventListener('click', () => view.front());
 $('night').addEventListener('change', () => setNight($('night').checked));

@@ -1,0 +1,51 @@
+// A rule file of chance in the page: its counts are a bound, so the page shows what the run made;
+// `r` draws the next seed, which reaches the run and its command; an OBJ of it downloads with the
+// .mtl of its materials.
+import { test, before } from 'node:test';
+import assert from 'node:assert/strict';
+import fs from 'node:fs';
+import path from 'node:path';
+import { studioSession, viewColours } from './harness.mjs';
+
+const WEATHERED = 'examples/choices/weathered.rules';
+const session = studioSession({ files: [WEATHERED], target: WEATHERED });
+let page, dir;
+before(async () => ({ page, dir } = await session.ready));
+
+const shownFaces = async () => Number((await page.textContent('#numbers .faces')).replace(/,/g, ''));
+
+test('a rule of chance is drawn with the faces its run made, fewer than the bound', async () => {
+  assert.match(await page.textContent('#status'), /^generation 4: [\d,]+ faces/);
+  const faces = await shownFaces();
+  assert.ok(faces > 0);
+  assert.ok(faces < 256 * 4, `${faces} faces: a cell that opens makes its frame and no centre`);
+  assert.deepEqual(session.browser.errors, []);
+});
+
+test('r draws the next seed: the run and its command take it, and the view changes', async () => {
+  const before = await viewColours(page);
+  await page.focus('#view canvas');
+  await page.keyboard.press('r');
+  await page.waitForFunction(() => /--seed 1$/.test(document.getElementById('command').textContent));
+  await page.waitForFunction(() => document.getElementById('status').dataset.state === 'ready');
+  assert.equal(await page.inputValue('#seed'), '1');
+  assert.notEqual((await viewColours(page)).checksum, before.checksum);
+});
+
+test('an OBJ of a file with materials downloads with its .mtl', async () => {
+  const downloads = [];
+  page.on('download', (d) => downloads.push(d));
+  await page.click('#exports button[data-format="obj"]');
+  await page.waitForFunction(() => /-o \S+\.obj|failed/.test(document.getElementById('command').textContent));
+  assert.match(await page.textContent('#command'), /--seed 1 -o weathered\.g4\.obj/);
+  for (let waited = 0; downloads.length < 2 && waited < 10000; waited += 50) await new Promise((resolve) => setTimeout(resolve, 50));
+  const names = downloads.map((d) => d.suggestedFilename()).sort();
+  assert.deepEqual(names, ['weathered.g4.mtl', 'weathered.g4.obj']);
+  const saved = {};
+  for (const d of downloads) {
+    saved[d.suggestedFilename()] = path.join(dir, d.suggestedFilename());
+    await d.saveAs(saved[d.suggestedFilename()]);
+  }
+  assert.match(fs.readFileSync(saved['weathered.g4.obj'], 'utf8'), /\nmtllib weathered\.g4\.mtl\n[\s\S]*\nusemtl frame\n/);
+  assert.match(fs.readFileSync(saved['weathered.g4.mtl'], 'utf8'), /newmtl frame\nKd /);
+});
