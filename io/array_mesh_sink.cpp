@@ -124,6 +124,7 @@ void ArrayMeshSink::close() {
     into_->face_starts.resize(face_at_);
     into_->rule.resize(face_at_);
     into_->root.resize(face_at_);
+    if (has_materials()) into_->material.resize(face_at_);
     into_->face_corners.resize(corner_at_);
     return;
   }

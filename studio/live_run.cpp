@@ -178,9 +178,8 @@ EncodedMesh LiveRuns::run(const RunRequest& request) {
 
 // A run that `run_into` makes into a mesh prepared for its counts, and its header's last fields
 // (`describe` adds what depends on the run). Cancelled: the header says so, and no arrays follow.
-EncodedMesh LiveRuns::mesh_answer(nlohmann::json& header, const std::atomic<bool>& cancel, int generation, Count faces,
-                                  Count corners, bool exact, const RunInto& run_into, const Describe& describe,
-                                  bool panels) {
+EncodedMesh LiveRuns::mesh_answer(nlohmann::json& header, const std::atomic<bool>& cancel, const MeshPlan& plan,
+                                  const RunInto& run_into, const Describe& describe) {
   // The slot is taken for the run alone: text with errors is answered at once, and a compilation
   // held up (an import being read) holds no slot. It waits as long as no newer run replaces it.
   while (!slots_.try_acquire_for(std::chrono::milliseconds(20)))
@@ -190,8 +189,8 @@ EncodedMesh LiveRuns::mesh_answer(nlohmann::json& header, const std::atomic<bool
     }
   const SlotHeld held{slots_};
   const std::shared_ptr<StudioMesh> mesh = meshes_->take();
-  mesh->prepare(static_cast<std::size_t>(faces), static_cast<std::size_t>(corners), exact);
-  StudioMeshSink sink(*mesh, generation);
+  mesh->prepare(static_cast<std::size_t>(plan.faces), static_cast<std::size_t>(plan.corners), plan.exact);
+  StudioMeshSink sink(*mesh, plan.generation, !plan.materials.empty());
   const auto [cancelled, seconds] = run_into(sink);
   if (cancelled) {
     header["cancelled"] = true;
@@ -200,12 +199,13 @@ EncodedMesh LiveRuns::mesh_answer(nlohmann::json& header, const std::atomic<bool
   sink.close();
   const auto encoding = Clock::now();
   describe(header, *mesh);
+  header["materials"] = plan.materials;
   header["faces"] = mesh->faces;
   header["corners"] = mesh->corners;
   header["triangles"] = mesh->triangle_count();
   header["seconds"]["run"] = seconds;
   header["seconds"]["encode"] = since(encoding);
-  return encode_mesh(header, mesh, panels);
+  return encode_mesh(header, mesh, plan.panels);
 }
 
 EncodedMesh LiveRuns::run_program(const RunRequest& request, nlohmann::json& header, const std::atomic<bool>& cancel) {
@@ -230,8 +230,10 @@ EncodedMesh LiveRuns::run_program(const RunRequest& request, nlohmann::json& hea
   const std::vector<PredictedCounts> predicted = predict(program, ahead);
   header["predicted"] = predictions(predicted, request.generation + 1);
   RunReport report;
+  const MeshPlan plan{request.generation, faces, predicted[request.generation].corners,
+                      predicted[request.generation].exact, program.material_names(), false};
   return mesh_answer(
-      header, cancel, request.generation, faces, predicted[request.generation].corners, predicted[request.generation].exact,
+      header, cancel, plan,
       [&](Sink& sink) {
         report = anygeo::run(program, settings, &sink);
         return std::pair(report.cancelled, report.seconds);
@@ -239,8 +241,7 @@ EncodedMesh LiveRuns::run_program(const RunRequest& request, nlohmann::json& hea
       [&](nlohmann::json& h, const StudioMesh&) {
         h["stats"] = nlohmann::json::parse(cli::stats_json(
             request.path, report.generations, run_summary(request.generation, report.seconds)));
-      },
-      false);
+      });
 }
 
 EncodedMesh LiveRuns::run_facade(const RunRequest& request, nlohmann::json& header, const std::atomic<bool>& cancel) {
@@ -268,8 +269,9 @@ EncodedMesh LiveRuns::run_facade(const RunRequest& request, nlohmann::json& head
     corners += p.corners;
     exact &= p.exact;
   }
+  const MeshPlan plan{facade_generation(facade), faces, corners, exact, facade.material_names(), true};
   return mesh_answer(
-      header, cancel, facade_generation(facade), faces, corners, exact,
+      header, cancel, plan,
       [&](Sink& sink) {
         const FacadeReport report = anygeo::run(facade, settings, &sink);
         return std::pair(report.cancelled, report.seconds);
@@ -277,8 +279,7 @@ EncodedMesh LiveRuns::run_facade(const RunRequest& request, nlohmann::json& head
       [&](nlohmann::json& h, const StudioMesh& mesh) {
         h["stats"] = nullptr;  // --stats is for rule files
         h["panels"] = panel_bounds(panels, mesh);
-      },
-      true);
+      });
 }
 
 }  // namespace anygeo::studio

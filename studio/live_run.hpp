@@ -45,8 +45,16 @@ class LiveRuns {
   void leave(const std::string& channel, const CancelFlag& flag);
   using RunInto = std::function<std::pair<bool, double>(Sink&)>;  // cancelled, seconds
   using Describe = std::function<void(nlohmann::json&, const StudioMesh&)>;
-  EncodedMesh mesh_answer(nlohmann::json& header, const std::atomic<bool>& cancel, int generation, Count faces,
-                          Count corners, bool exact, const RunInto& run_into, const Describe& describe, bool panels);
+  // What the mesh of a run will hold, known before it starts.
+  struct MeshPlan {
+    int generation;
+    Count faces, corners;
+    bool exact;                          // else faces and corners are bounds
+    std::vector<std::string> materials;  // empty: the rules name none
+    bool panels;                         // a facade's: each face's panel is sent
+  };
+  EncodedMesh mesh_answer(nlohmann::json& header, const std::atomic<bool>& cancel, const MeshPlan& plan,
+                          const RunInto& run_into, const Describe& describe);
   EncodedMesh run_program(const RunRequest& request, nlohmann::json& header, const std::atomic<bool>& cancel);
   EncodedMesh run_facade(const RunRequest& request, nlohmann::json& header, const std::atomic<bool>& cancel);
 

@@ -24,9 +24,10 @@ void StudioMesh::cut(std::size_t face_count, std::size_t corner_count) {
   each_array([](auto& array, std::size_t n) { array.resize(n); });
 }
 
-StudioMeshSink::StudioMeshSink(StudioMesh& mesh, int generation)
+StudioMeshSink::StudioMeshSink(StudioMesh& mesh, int generation, bool materials)
     : mesh_(mesh),
       generation_(generation),
+      materials_(materials),
       lane_area_(kVectorLanes),
       lane_perimeter_(kVectorLanes),
       lane_jaggedness_(kVectorLanes),
@@ -45,6 +46,8 @@ void StudioMeshSink::consume(int generation, const FaceBatch& batch, std::size_t
   sizes_.insert(sizes_.end(), count, static_cast<std::uint8_t>(size));
   rules_.insert(rules_.end(), batch.maker() + begin, batch.maker() + begin + count);
   roots_.insert(roots_.end(), batch.root() + begin, batch.root() + begin + count);
+  if (materials_) face_materials_.insert(face_materials_.end(), batch.material() + begin, batch.material() + begin + count);
+  else face_materials_.insert(face_materials_.end(), count, kNoMaterial);
   // The measures that --stats folds into its extremes, kept face by face (the same bits).
   const FaceMeasures out{lane_area_.data(), lane_perimeter_.data(), lane_jaggedness_.data(), lane_non_finite_.data()};
   for (std::size_t at = begin; at < begin + count; at += kVectorLanes) {
@@ -55,7 +58,7 @@ void StudioMeshSink::consume(int generation, const FaceBatch& batch, std::size_t
   }
 }
 
-std::unique_ptr<Sink> StudioMeshSink::fork() { return std::make_unique<StudioMeshSink>(mesh_, generation_); }
+std::unique_ptr<Sink> StudioMeshSink::fork() { return std::make_unique<StudioMeshSink>(mesh_, generation_, materials_); }
 
 void StudioMeshSink::sequence(Sink& sink) {
   auto& part = static_cast<StudioMeshSink&>(sink);
@@ -76,6 +79,7 @@ void StudioMeshSink::finish(Sink& sink) {
   std::fill_n(mesh_.face_generation.begin() + f, faces, static_cast<std::uint8_t>(generation_));
   std::copy(part.rules_.begin(), part.rules_.end(), mesh_.face_rule.begin() + f);
   std::copy(part.roots_.begin(), part.roots_.end(), mesh_.face_root.begin() + f);
+  std::copy(part.face_materials_.begin(), part.face_materials_.end(), mesh_.face_material.begin() + f);
   std::copy(part.areas_.begin(), part.areas_.end(), mesh_.face_area.begin() + f);
   std::copy(part.jaggedness_.begin(), part.jaggedness_.end(), mesh_.face_jaggedness.begin() + f);
   // A face of n corners from corner c: n - 2 fan triangles, n edges. Before this part, the run
@@ -106,6 +110,7 @@ void StudioMeshSink::join(Sink& sink) {
   part.sizes_.clear();
   part.rules_.clear();
   part.roots_.clear();
+  part.face_materials_.clear();
 }
 
 void StudioMeshSink::close() {
@@ -144,6 +149,7 @@ EncodedMesh encode_mesh(nlohmann::json header, std::shared_ptr<const StudioMesh>
     arrays = {view("positions", "f32", mesh->positions),       view("face_sizes", "u8", mesh->face_sizes),
               view("triangles", "u32", mesh->triangles),       view("outline", "u32", mesh->outline),
               view("face_rule", "u32", mesh->face_rule),       view("face_root", "u32", mesh->face_root),
+              view("face_material", "u32", mesh->face_material),
               view("face_generation", "u8", mesh->face_generation), view("face_area", "f32", mesh->face_area),
               view("face_jaggedness", "f32", mesh->face_jaggedness)};
   if (mesh && panels) arrays.push_back(view("face_panel", "u32", mesh->face_root));

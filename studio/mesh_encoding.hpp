@@ -22,6 +22,7 @@ struct StudioMesh {
   MeshArray<std::uint32_t> triangles;  // (corners - 2 × faces) × 3
   MeshArray<std::uint32_t> outline;    // corners × 2
   MeshArray<std::uint32_t> face_rule, face_root;
+  MeshArray<std::uint32_t> face_material;  // an index into the header's materials; 0: none
   // The run's last generation for every face: a face no rule matched is carried into it, and is
   // counted there, as --stats counts it.
   MeshArray<std::uint8_t> face_generation;
@@ -46,6 +47,7 @@ struct StudioMesh {
     fn(outline, corners * 2);
     fn(face_rule, faces);
     fn(face_root, faces);
+    fn(face_material, faces);
     fn(face_generation, faces);
     fn(face_area, faces);
     fn(face_jaggedness, faces);
@@ -58,7 +60,8 @@ struct StudioMesh {
 class StudioMeshSink final : public Sink {
  public:
   // The faces of `generation`, the run's last (a facade's: its deepest panel's, as it labels them all).
-  StudioMeshSink(StudioMesh& mesh, int generation);
+  // `materials`: the rules name some, and the faces' material planes are kept up to date.
+  StudioMeshSink(StudioMesh& mesh, int generation, bool materials);
   void consume(int generation, const FaceBatch& batch, std::size_t begin, std::size_t count) override;
   std::unique_ptr<Sink> fork() override;
   void sequence(Sink& part) override;
@@ -71,11 +74,12 @@ class StudioMeshSink final : public Sink {
  private:
   StudioMesh& mesh_;
   int generation_;
+  bool materials_;
   std::size_t face_at_ = 0, corner_at_ = 0;  // a part's place in the mesh; the whole's next free place
   // A part's faces, kept from task to task (fresh memory is slow to touch).
   std::vector<float> positions_, areas_, jaggedness_;
   std::vector<std::uint8_t> sizes_;
-  std::vector<std::uint32_t> rules_, roots_;
+  std::vector<std::uint32_t> rules_, roots_, face_materials_;
   // measure_faces' output for one vector of lanes.
   std::vector<float> lane_area_, lane_perimeter_, lane_jaggedness_;
   std::vector<std::uint8_t> lane_non_finite_;

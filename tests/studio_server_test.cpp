@@ -379,6 +379,21 @@ TEST_F(Studio, TheSeedPicksARuleOfChancesOutcomesInTheRunItsCommandAndItsExport)
   EXPECT_EQ(seed_0.header["command"], "anygeo-run rules/weathered.rules -g 4");
   EXPECT_NE(seed_7.array<float>("positions"), seed_0.array<float>("positions"));
   EXPECT_EQ(run(body).array<float>("positions"), seed_7.array<float>("positions"));
+  // Each face's material, as the library's arrays have it.
+  const Compilation<Program> compiled = compile_text("weathered.rules", text);
+  RunSettings settings;
+  settings.generations = 4;
+  settings.seed = 7;
+  const PredictedCounts bound = predict(*compiled.value, settings).back();
+  ArrayMeshSink sink(4, Weld::unit, static_cast<std::uint64_t>(bound.faces), static_cast<std::uint64_t>(bound.corners),
+                     false, true);
+  anygeo::run(*compiled.value, settings, &sink);
+  sink.close();
+  const MeshArrays expected = sink.take();
+  EXPECT_EQ(seed_7.header["materials"], json(compiled.value->material_names()));
+  const auto materials = seed_7.array<std::uint32_t>("face_material");
+  EXPECT_TRUE(std::equal(materials.begin(), materials.end(), expected.material.begin(), expected.material.end()));
+  EXPECT_TRUE(std::count(materials.begin(), materials.end(), 0u) < static_cast<std::ptrdiff_t>(materials.size()));
   std::ofstream(dir_ / "rules/weathered.rules") << text;
   body["format"] = "obj";
   const auto res = client().Post("/api/export", body.dump(), "application/json");

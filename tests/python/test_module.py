@@ -217,7 +217,11 @@ class Figures(unittest.TestCase):
         self.assertFalse(counts.exact)
         bound = sum(counts[5].values())
         self.assertIn(f"at most {bound:,} faces", cli(path, "--count", "-g", 5).stdout)
-        self.assertGreaterEqual(bound, len(anygeo.compile(str(path)).run(5)))
+        mesh = anygeo.compile(str(path)).run(5)
+        self.assertGreaterEqual(bound, len(mesh))
+        # The arrays are cut to the faces made, the materials too.
+        self.assertEqual(len(mesh.material), len(mesh))
+        self.assertEqual(set(mesh.material.tolist()) - set(range(len(mesh.materials))), set())
 
     def test_statistics_are_those_of_stats_format_json(self):
         ours = self.program.stats(6)

@@ -1,6 +1,6 @@
 // A rule file of chance in the page: its counts are a bound, so the page shows what the run made;
-// `r` draws the next seed, which reaches the run and its command; an OBJ of it downloads with the
-// .mtl of its materials.
+// `r` draws the next seed, which reaches the run and its command; its faces colour by material,
+// and an OBJ of it downloads with the .mtl of its materials.
 import { test, before } from 'node:test';
 import assert from 'node:assert/strict';
 import fs from 'node:fs';
@@ -30,6 +30,18 @@ test('r draws the next seed: the run and its command take it, and the view chang
   await page.waitForFunction(() => document.getElementById('status').dataset.state === 'ready');
   assert.equal(await page.inputValue('#seed'), '1');
   assert.notEqual((await viewColours(page)).checksum, before.checksum);
+});
+
+test('colour by material gives each material its colour and names them in the legend', async () => {
+  // (By rule it would look the same: the rule Opening makes the frames, Cell the stone.)
+  await page.selectOption('#color-by', 'size');
+  const bySize = await viewColours(page);
+  await page.selectOption('#color-by', 'material');
+  await page.waitForFunction(() => /material/.test(document.getElementById('legend').textContent));
+  const legend = await page.textContent('#legend');
+  for (const name of ['frame', 'stone']) assert.match(legend, new RegExp(name));
+  assert.notEqual((await viewColours(page)).checksum, bySize.checksum);
+  await page.selectOption('#color-by', 'rule');
 });
 
 test('an OBJ of a file with materials downloads with its .mtl', async () => {

@@ -1,4 +1,4 @@
-// Face colours by size, rule, generation, area or jaggedness: the palettes of the CLI's PNG pictures
+// Face colours by size, rule, material, generation, area or jaggedness: the palettes of the CLI's PNG pictures
 // (io/colors.cpp), so that the page and `anygeo-run -o x.png --color-by ...` agree.
 
 // Tableau's ten colours.
@@ -10,7 +10,7 @@ const RAMP = [[0.267, 0.005, 0.329], [0.255, 0.267, 0.529], [0.164, 0.471, 0.557
   [0.478, 0.820, 0.318], [0.993, 0.906, 0.144]];
 const START_FACE = 4294967295;
 
-export const COLOR_MODES = ['size', 'rule', 'generation', 'area', 'jaggedness'];
+export const COLOR_MODES = ['size', 'rule', 'material', 'generation', 'area', 'jaggedness'];
 
 export function ramp(t) {
   t = Math.min(1, Math.max(0, t)) * 5;
@@ -51,6 +51,15 @@ function scheme(mode, mesh) {
       return {
         colorOf: (f) => colorOfKey(keyOf(f)),
         legend: { title: 'made by rule', entries: seen.map((k) => [k < 0 ? 'start shape' : header.rule_names[k], css(colorOfKey(k))]) },
+      };
+    }
+    case 'material': {
+      // io/colors.cpp's material_color: none grey, then the categories in turn.
+      const colorOfKey = (m) => (m === 0 ? CATEGORIES[9] : CATEGORIES[(m - 1) % 9]);
+      const seen = [...present((f) => arrays.face_material[f])].sort((a, b) => a - b);
+      return {
+        colorOf: (f) => colorOfKey(arrays.face_material[f]),
+        legend: { title: 'material', entries: seen.map((m) => [m === 0 ? 'no material' : header.materials[m], css(colorOfKey(m))]) },
       };
     }
     case 'generation': {
