@@ -207,9 +207,10 @@ class Checker {
     for (const ParamOverride& o : overrides) {
       Symbol* s = globals.find_local(o.name);
       if (!s) {
+        const std::string names = listed(params, [](const ast::Param& p) { return p.name.text; });
         diag_.error_without_position(fmt::format("-D {}: the file has no parameter '{}'{}", o.name, o.name,
                                                  params.empty() ? std::string(" (it declares none)")
-                                                                : fmt::format(" (its parameters: {})", listed(params, [](const ast::Param& p) { return p.name.text; }))));
+                                                                : fmt::format(" (its parameters: {})", names)));
         continue;
       }
       s->constant = o.value;

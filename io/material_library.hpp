@@ -12,9 +12,10 @@ namespace anygeo {
 std::string material_library_path(const std::string& obj_path);
 // The OBJ's line naming it, by its name alone (it lies beside the OBJ): "mtllib g6.mtl\n".
 std::string material_library_line(const std::string& obj_path);
-// The names in `newmtl` and `usemtl`, one per material, 0 first (none for a program without): the material's own, its white
-// space made '_' (readers split the line at it); faces of no material are "default", declared
-// like the others, so that a reader that met `usemtl brass` before them does not give them brass.
+// The names in `newmtl` and `usemtl`, one per material, 0 first (none for a program without): the
+// material's own, its white space made '_' (readers split the line at it); faces of no material
+// are "default", declared like the others, so that a reader that met `usemtl brass` before them
+// does not give them brass.
 // Names that would then be the same (a material called "default", "a b" beside "a_b") get "_2",
 // "_3", ...: two materials are never one in the file.
 std::vector<std::string> obj_material_names(const std::vector<std::string>& materials);

@@ -95,7 +95,8 @@ void Dispatcher::expand(const RuleProgram& rule, const FaceBatch& in, std::size_
                         int generation, Level& next) {
   for (int size = kMinFaceSize; size <= kMaxFaceSize; ++size)
     if (rule.children_by_size[size]) next[size].reserve(next[size].count() + count * rule.children_by_size[size]);
-  by_slices(begin, count, [&](std::size_t at, std::size_t n) { expander_.expand(rule, in, at, n, generation, *written_, next); });
+  by_slices(begin, count,
+            [&](std::size_t at, std::size_t n) { expander_.expand(rule, in, at, n, generation, *written_, next); });
   nodes_ += static_cast<std::uint64_t>(rule.nodes_per_application) * count;
 }
 

@@ -69,10 +69,12 @@ class Recurrence {
     const auto offer = [&](std::uint32_t r) {
       if (settled) return;
       const RuleProgram& rule = subdivision_.rules[r];
-      if (!rule.guarded() || guessing_) {
+      if (!rule.guarded()) {
         settled = true;
       } else if (depends_on_generation_only(rule)) {
         if (!holds(rule, g)) return;
+        settled = true;
+      } else if (guessing_) {
         settled = true;
       }
       outcomes.push_back(r);

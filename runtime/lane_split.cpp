@@ -22,9 +22,7 @@ static void apply_in_order(T* __restrict to, const T* __restrict from, std::size
     for (std::size_t i = n; i < lanes; ++i) *left++ = from[first + order[first + i]];
   }
 }
-#endif
-
-#ifdef ANYGEO_AVX512
+#else
 static __mmask16 first_lanes(unsigned n) { return static_cast<__mmask16>((1u << n) - 1); }
 #endif
 
@@ -39,12 +37,14 @@ void LaneSplit::plan(const std::uint8_t* holds, std::size_t count) {
     const auto lanes = static_cast<unsigned>(std::min(kGroup, count - first));
 #ifdef ANYGEO_AVX512
     const __m512i lane_numbers = _mm512_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15);
-    const __mmask16 mask = _mm_mask_cmpneq_epi8_mask(first_lanes(lanes), _mm_maskz_loadu_epi8(first_lanes(lanes), holds + first),
-                                                     _mm_setzero_si128());
+    const __mmask16 valid = first_lanes(lanes);
+    const __mmask16 mask =
+        _mm_mask_cmpneq_epi8_mask(valid, _mm_maskz_loadu_epi8(valid, holds + first), _mm_setzero_si128());
     const auto n = static_cast<unsigned>(__builtin_popcount(mask));
     const __m512i taken = _mm512_maskz_compress_epi32(mask, lane_numbers);
     const __m512i left = _mm512_maskz_compress_epi32(static_cast<__mmask16>(~mask), lane_numbers);
-    _mm512_storeu_si512(order_.data() + first, _mm512_mask_expand_epi32(taken, static_cast<__mmask16>(~first_lanes(n)), left));
+    const __m512i order = _mm512_mask_expand_epi32(taken, static_cast<__mmask16>(~first_lanes(n)), left);
+    _mm512_storeu_si512(order_.data() + first, order);
 #else
     std::uint32_t* order = order_.data() + first;
     std::uint32_t left[kGroup];
@@ -107,8 +107,9 @@ void LaneSplit::apply(std::uint64_t* __restrict to, const std::uint64_t* __restr
       const auto leave = static_cast<__mmask8>(valid & ~take);
       const __m512i v = _mm512_maskz_loadu_epi64(valid, from + first + 8 * half);
       const unsigned n = static_cast<unsigned>(__builtin_popcount(take));
-      _mm512_mask_storeu_epi64(taken, static_cast<__mmask8>(first_lanes(n)), _mm512_maskz_compress_epi64(take, v));
-      _mm512_mask_storeu_epi64(left, static_cast<__mmask8>(first_lanes(here - n)), _mm512_maskz_compress_epi64(leave, v));
+      const auto first_n = [](unsigned k) { return static_cast<__mmask8>(first_lanes(k)); };
+      _mm512_mask_storeu_epi64(taken, first_n(n), _mm512_maskz_compress_epi64(take, v));
+      _mm512_mask_storeu_epi64(left, first_n(here - n), _mm512_maskz_compress_epi64(leave, v));
       taken += n;
       left += here - n;
     }

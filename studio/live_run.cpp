@@ -146,7 +146,8 @@ void LiveRuns::leave(const std::string& channel, const CancelFlag& flag) {
   std::lock_guard lock(mutex_);
   const auto it = channels_.find(channel);
   if (it == channels_.end() || it->second.running != flag) return;
-  // The latest number stays (to refuse a late older request): a tab's entry is kept while it numbers its runs.
+  // The latest number stays, to refuse a late older request: a tab that numbers its runs keeps
+  // its entry.
   if (it->second.sequence == 0) channels_.erase(it);
   else it->second.running = nullptr;
 }

@@ -46,8 +46,10 @@ void StudioMeshSink::consume(int generation, const FaceBatch& batch, std::size_t
   sizes_.insert(sizes_.end(), count, static_cast<std::uint8_t>(size));
   rules_.insert(rules_.end(), batch.maker() + begin, batch.maker() + begin + count);
   roots_.insert(roots_.end(), batch.root() + begin, batch.root() + begin + count);
-  if (materials_) face_materials_.insert(face_materials_.end(), batch.material() + begin, batch.material() + begin + count);
-  else face_materials_.insert(face_materials_.end(), count, kNoMaterial);
+  if (materials_)
+    face_materials_.insert(face_materials_.end(), batch.material() + begin, batch.material() + begin + count);
+  else
+    face_materials_.insert(face_materials_.end(), count, kNoMaterial);
   // The measures that --stats folds into its extremes, kept face by face (the same bits).
   const FaceMeasures out{lane_area_.data(), lane_perimeter_.data(), lane_jaggedness_.data(), lane_non_finite_.data()};
   for (std::size_t at = begin; at < begin + count; at += kVectorLanes) {

@@ -202,6 +202,14 @@ TEST(ChoicesRuntime, TheGuessedCountsAreTheRunsWhereEveryGuardHolds) {
   for (int g = 0; g <= 6; ++g) EXPECT_EQ(guessed[g].faces, plain[g].faces) << "generation " << g;
   EXPECT_GT(bound[6].faces, plain[6].faces);
   EXPECT_FALSE(bound[6].exact);
+  // A guard on the generation alone is no guess: it holds where it holds.
+  Subdivision later = sub43();
+  bench::set_guard(later, rule_of_size(later, 4), GuardInput::generation, Op::GE, 3.0f);
+  const auto exact = predict_counts(later, 6, Unmatched::keep);
+  const auto guessed_later = guess_counts(later, 6, Unmatched::keep);
+  ASSERT_TRUE(exact[6].exact);
+  EXPECT_NE(exact[6].faces, plain[6].faces);
+  for (int g = 0; g <= 6; ++g) EXPECT_EQ(guessed_later[g].faces, exact[g].faces) << "generation " << g;
 }
 
 // Labels, keep, drop and rules for any polygon are known before the run; only guards may not be.
