@@ -1,7 +1,9 @@
 #include "runtime/batch.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cstring>
+#include <type_traits>
 
 namespace anygeo {
 
@@ -79,7 +81,18 @@ void FaceBatch::gather(const FaceBatch& from, std::size_t begin, const std::uint
 
 void FaceBatch::partition(const FaceBatch& from, std::size_t begin, const LaneSplit& split, const FaceAttributes& kept) {
   reserve(count_ + split.count());
-  each_kept_plane(from, kept, [&](auto* to, const auto* source) { split.apply(to + count_, source + begin); });
+  // Every 32-bit plane at once, so the split reads its plan once a group; the paths on their own.
+  std::array<LaneSplit::Plane, kMaxFaceSize * 3 + kAttributes> planes;
+  std::size_t plane_count = 0;
+  each_kept_plane(from, kept, [&](auto* to, const auto* source) {
+    using Lane = std::remove_cvref_t<decltype(*to)>;
+    if constexpr (sizeof(Lane) == sizeof(std::uint32_t))
+      planes[plane_count++] = {reinterpret_cast<std::uint32_t*>(to + count_),
+                               reinterpret_cast<const std::uint32_t*>(source + begin)};
+    else
+      split.apply(to + count_, source + begin);
+  });
+  split.apply(planes.data(), plane_count);
   count_ += split.count();
 }
 

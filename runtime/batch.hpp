@@ -21,7 +21,9 @@ inline constexpr std::size_t kVectorLanes = 1024;
 // Planes are this many floats (one cache line) further apart than their capacity needs: with a
 // power-of-two stride, the 24 planes of an octagon would all fall into the same cache sets, and a
 // loop touching every corner at once (a hand-written rule, the face measures) would evict itself.
+// They also hold what a guard's split writes past a plane's last lane.
 inline constexpr std::size_t kPlanePadding = 16;
+static_assert(kPlanePadding >= LaneSplit::kSpill);
 
 // The maker of a start face: no rule made it.
 inline constexpr std::uint32_t kStartShape = 0xFFFFFFFF;

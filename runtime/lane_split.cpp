@@ -31,11 +31,14 @@ void LaneSplit::plan(const std::uint8_t* holds, std::size_t count) {
   const std::size_t groups = (count + kGroup - 1) / kGroup;
   count_ = count;
   taken_ = 0;
-  order_.resize(groups * kGroup);
+  taken_first_.resize(groups * kGroup);
+  left_first_.resize(groups * kGroup);
+  taken_before_.resize(groups);
   taken_mask_.resize(groups);
   for (std::size_t g = 0, first = 0; g < groups; ++g, first += kGroup) {
     const auto lanes = static_cast<unsigned>(std::min(kGroup, count - first));
 #ifdef ANYGEO_AVX512
+    // The lanes past the count are left lanes: their values land behind the left run's last.
     const __m512i lane_numbers = _mm512_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15);
     const __mmask16 valid = first_lanes(lanes);
     const __mmask16 mask =
@@ -43,10 +46,12 @@ void LaneSplit::plan(const std::uint8_t* holds, std::size_t count) {
     const auto n = static_cast<unsigned>(__builtin_popcount(mask));
     const __m512i taken = _mm512_maskz_compress_epi32(mask, lane_numbers);
     const __m512i left = _mm512_maskz_compress_epi32(static_cast<__mmask16>(~mask), lane_numbers);
-    const __m512i order = _mm512_mask_expand_epi32(taken, static_cast<__mmask16>(~first_lanes(n)), left);
-    _mm512_storeu_si512(order_.data() + first, order);
+    _mm512_storeu_si512(taken_first_.data() + first,
+                        _mm512_mask_expand_epi32(taken, static_cast<__mmask16>(~first_lanes(n)), left));
+    _mm512_storeu_si512(left_first_.data() + first,
+                        _mm512_mask_expand_epi32(left, static_cast<__mmask16>(~first_lanes(kGroup - n)), taken));
 #else
-    std::uint32_t* order = order_.data() + first;
+    std::uint32_t* order = taken_first_.data() + first;
     std::uint32_t left[kGroup];
     std::uint16_t mask = 0;
     std::size_t n = 0, m = 0;
@@ -60,37 +65,60 @@ void LaneSplit::plan(const std::uint8_t* holds, std::size_t count) {
     }
     std::copy(left, left + m, order + n);
 #endif
+    taken_before_[g] = static_cast<std::uint32_t>(taken_);
     taken_mask_[g] = mask;
     taken_ += n;
   }
 }
 
-void LaneSplit::apply(std::uint32_t* __restrict to, const std::uint32_t* __restrict from) const {
-  std::uint32_t* taken = to;
-  std::uint32_t* left = to + taken_;
 #ifdef ANYGEO_AVX512
-  // A full store of the taken lanes where it stays inside the taken run (its tail is overwritten by
-  // the next group's); under a mask at the run's end, not to spill into the rest. The left lanes
-  // are stored under a mask from where they sit in the register.
-  const auto* order = reinterpret_cast<const __m512i*>(order_.data());
-  for (std::size_t g = 0, first = 0; first < count_; ++g, first += kGroup) {
-    const unsigned lanes = static_cast<unsigned>(std::min(kGroup, count_ - first));
-    const unsigned n = static_cast<unsigned>(__builtin_popcount(taken_mask_[g]));
-    const __m512i v = _mm512_permutexvar_epi32(_mm512_loadu_si512(order + g),
-                                               _mm512_maskz_loadu_epi32(first_lanes(lanes), from + first));
-    if (taken + kGroup <= to + taken_) _mm512_storeu_si512(taken, v);
-    else _mm512_mask_storeu_epi32(taken, first_lanes(n), v);
-    _mm512_mask_storeu_epi32(left - n, static_cast<__mmask16>(first_lanes(lanes) & ~first_lanes(n)), v);
-    taken += n;
-    left += lanes - n;
+// The same instruction as _mm512_permutexvar_epi32, whose undefined pass-through GCC 12 takes for
+// an uninitialised value once inlined here.
+static __m512i permute(__m512i order, __m512i v) { return _mm512_maskz_permutexvar_epi32(0xFFFF, order, v); }
+
+// Groups g..g+Groups-1 of every plane, plane by plane. Whole: the groups are full and the taken
+// run goes on past them, so no store needs a mask.
+template <std::size_t Groups, bool Whole>
+void LaneSplit::split_groups(const Plane* planes, std::size_t plane_count, std::size_t g) const {
+  __m512i by_taken[Groups], by_left[Groups];
+  std::size_t from_at[Groups], taken_at[Groups], left_at[Groups];
+  for (std::size_t j = 0; j < Groups; ++j) {
+    from_at[j] = (g + j) * kGroup;
+    by_taken[j] = _mm512_loadu_si512(taken_first_.data() + from_at[j]);
+    by_left[j] = _mm512_loadu_si512(left_first_.data() + from_at[j]);
+    taken_at[j] = taken_before_[g + j];
+    left_at[j] = taken_ + from_at[j] - taken_at[j];
+  }
+  const __mmask16 valid = Whole ? 0xFFFF : first_lanes(static_cast<unsigned>(std::min(kGroup, count_ - from_at[0])));
+  const __mmask16 taken_lanes = Whole ? 0xFFFF : first_lanes(static_cast<unsigned>(__builtin_popcount(taken_mask_[g])));
+  for (std::size_t p = 0; p < plane_count; ++p) {
+    const Plane plane = planes[p];  // a copy: the stores could, for all the compiler knows, change it
+    for (std::size_t j = 0; j < Groups; ++j) {
+      const std::uint32_t* from = plane.from + from_at[j];
+      const __m512i v = Whole ? _mm512_loadu_si512(from) : _mm512_maskz_loadu_epi32(valid, from);
+      if (Whole) _mm512_storeu_si512(plane.to + taken_at[j], permute(by_taken[j], v));
+      else _mm512_mask_storeu_epi32(plane.to + taken_at[j], taken_lanes, permute(by_taken[j], v));
+      _mm512_storeu_si512(plane.to + left_at[j], permute(by_left[j], v));
+    }
+  }
+}
+#endif
+
+void LaneSplit::apply(const Plane* planes, std::size_t plane_count) const {
+#ifdef ANYGEO_AVX512
+  const std::size_t groups = (count_ + kGroup - 1) / kGroup;
+  const auto whole = [&](std::size_t g) { return (g + 1) * kGroup <= count_ && taken_before_[g] + kGroup <= taken_; };
+  std::size_t g = 0;
+  // Two groups a plane at a time took 0.6 of the time of one (a plane's 128 bytes read at once).
+  for (; g + 2 <= groups && whole(g + 1); g += 2) split_groups<2, true>(planes, plane_count, g);
+  for (; g < groups; ++g) {
+    if (whole(g)) split_groups<1, true>(planes, plane_count, g);
+    else split_groups<1, false>(planes, plane_count, g);
   }
 #else
-  apply_in_order(to, from, count_, taken_, order_.data(), taken_mask_.data());
+  for (std::size_t p = 0; p < plane_count; ++p)
+    apply_in_order(planes[p].to, planes[p].from, count_, taken_, taken_first_.data(), taken_mask_.data());
 #endif
-}
-
-void LaneSplit::apply(float* __restrict to, const float* __restrict from) const {
-  apply(reinterpret_cast<std::uint32_t*>(to), reinterpret_cast<const std::uint32_t*>(from));
 }
 
 // Eight 64-bit lanes to a register: each half of a group compressed by its mask.
@@ -115,7 +143,7 @@ void LaneSplit::apply(std::uint64_t* __restrict to, const std::uint64_t* __restr
     }
   }
 #else
-  apply_in_order(to, from, count_, taken_, order_.data(), taken_mask_.data());
+  apply_in_order(to, from, count_, taken_, taken_first_.data(), taken_mask_.data());
 #endif
 }
 

@@ -1,5 +1,5 @@
-// A guard's two-way split of lanes against std::stable_partition, on every plane type a batch
-// has, for counts around the 16-lane groups (a group partly filled, the taken run ending inside a
+// A guard's two-way split of lanes against std::stable_partition, on the 32-bit planes split
+// together and the 64-bit one, for counts around the 16-lane groups (a group partly filled, the taken run ending inside a
 // group) and for groups all taken or all left.
 #include <gtest/gtest.h>
 
@@ -21,20 +21,45 @@ std::vector<T> expected_split(const std::vector<T>& from, const std::vector<std:
   return taken;
 }
 
+// Guards on both sides: a split writes nothing before its lanes, nor further past them than it
+// says it may.
 template <typename T>
-void expect_split_like_stable_partition(const LaneSplit& split, const std::vector<std::uint8_t>& holds) {
-  std::vector<T> from(holds.size());
-  std::iota(from.begin(), from.end(), T(1000));
-  // Guards on both sides: the split writes nothing outside its lanes.
-  std::vector<T> to(holds.size() + 2 * LaneSplit::kGroup, T(7));
-  split.apply(to.data() + LaneSplit::kGroup, from.data());
-  const std::vector<T> got(to.begin() + LaneSplit::kGroup, to.begin() + LaneSplit::kGroup + holds.size());
-  EXPECT_EQ(got, expected_split(from, holds)) << holds.size() << " lanes";
-  EXPECT_TRUE(std::all_of(to.begin(), to.begin() + LaneSplit::kGroup, [](T v) { return v == T(7); }));
-  EXPECT_TRUE(std::all_of(to.end() - LaneSplit::kGroup, to.end(), [](T v) { return v == T(7); }));
+std::vector<T> guarded_plane(std::size_t count) {
+  return std::vector<T>(count + LaneSplit::kGroup + LaneSplit::kSpill + LaneSplit::kGroup, T(7));
 }
 
-TEST(LaneSplit, KeepsTheTakenLanesThenTheRestEachInOrderOnEveryPlaneType) {
+template <typename T>
+void expect_guards_intact(const std::vector<T>& to, std::size_t count, std::size_t spill) {
+  EXPECT_TRUE(std::all_of(to.begin(), to.begin() + LaneSplit::kGroup, [](T v) { return v == T(7); }));
+  EXPECT_TRUE(std::all_of(to.begin() + LaneSplit::kGroup + count + spill, to.end(), [](T v) { return v == T(7); }));
+}
+
+// Three 32-bit planes split together (as a batch's corners are) and a 64-bit one on its own.
+void expect_split_like_stable_partition(const LaneSplit& split, const std::vector<std::uint8_t>& holds) {
+  const std::size_t count = holds.size();
+  std::vector<std::vector<std::uint32_t>> from(3, std::vector<std::uint32_t>(count));
+  std::vector<std::vector<std::uint32_t>> to(3, guarded_plane<std::uint32_t>(count));
+  std::vector<LaneSplit::Plane> planes;
+  for (std::size_t p = 0; p < from.size(); ++p) {
+    std::iota(from[p].begin(), from[p].end(), static_cast<std::uint32_t>(1000 * (p + 1)));
+    planes.push_back({to[p].data() + LaneSplit::kGroup, from[p].data()});
+  }
+  split.apply(planes.data(), planes.size());
+  for (std::size_t p = 0; p < from.size(); ++p) {
+    const std::vector<std::uint32_t> got(to[p].begin() + LaneSplit::kGroup, to[p].begin() + LaneSplit::kGroup + count);
+    EXPECT_EQ(got, expected_split(from[p], holds)) << count << " lanes, plane " << p;
+    expect_guards_intact(to[p], count, LaneSplit::kSpill);
+  }
+  std::vector<std::uint64_t> wide(count);
+  std::iota(wide.begin(), wide.end(), std::uint64_t{1} << 40);
+  std::vector<std::uint64_t> wide_to = guarded_plane<std::uint64_t>(count);
+  split.apply(wide_to.data() + LaneSplit::kGroup, wide.data());
+  const std::vector<std::uint64_t> got(wide_to.begin() + LaneSplit::kGroup, wide_to.begin() + LaneSplit::kGroup + count);
+  EXPECT_EQ(got, expected_split(wide, holds)) << count << " lanes, 64-bit";
+  expect_guards_intact(wide_to, count, 0);
+}
+
+TEST(LaneSplit, KeepsTheTakenLanesThenTheRestEachInOrderOnEveryPlane) {
   std::mt19937 random(5);
   for (std::size_t count : {1u, 5u, 15u, 16u, 17u, 31u, 32u, 33u, 100u, 1024u, 1031u})
     for (int odds : {0, 1, 2, 3, 4}) {  // of 4 that a lane is taken
@@ -44,9 +69,7 @@ TEST(LaneSplit, KeepsTheTakenLanesThenTheRestEachInOrderOnEveryPlaneType) {
       split.plan(holds.data(), count);
       EXPECT_EQ(split.count(), count);
       EXPECT_EQ(split.taken(), static_cast<std::size_t>(std::count(holds.begin(), holds.end(), 1)));
-      expect_split_like_stable_partition<std::uint32_t>(split, holds);
-      expect_split_like_stable_partition<float>(split, holds);
-      expect_split_like_stable_partition<std::uint64_t>(split, holds);
+      expect_split_like_stable_partition(split, holds);
     }
 }
 
@@ -57,7 +80,7 @@ TEST(LaneSplit, APlanIsReplacedByTheNextOneOfFewerLanes) {
   std::vector<std::uint8_t> few = {0, 1, 0};
   split.plan(few.data(), few.size());
   EXPECT_EQ(split.taken(), 1u);
-  expect_split_like_stable_partition<std::uint32_t>(split, few);
+  expect_split_like_stable_partition(split, few);
 }
 
 }  // namespace
