@@ -270,11 +270,7 @@ class Checker {
     for (int i = 0; i < size; ++i) define(scope, r.corners[i], Symbol{Symbol::Kind::corner, r.corners[i].pos, i, std::nullopt});
     rule_scope_ = &scope;
     rule_size_ = size;
-    if (r.guard) {
-      condition(*r.guard, scope);
-      if (fold_condition(*r.guard, scope) == false)
-        diag_.warning(r.name.pos, fmt::format("rule {} never runs: its guard is always false", r.name.text));
-    }
+    if (r.guard) condition(*r.guard, scope);
 
     int faces = 0;
     for (const ast::Statement& st : r.body) {
@@ -361,6 +357,15 @@ std::optional<float> check_constant(const ast::Expr& e, Scope& scope, Diagnostic
   return fold_constant(e, scope);
 }
 
+bool never_runs(const ast::Rule& rule, const Scope& scope) {
+  return rule.guard && fold_condition(*rule.guard, scope) == false;
+}
+
+std::string never_runs_message(const ast::Rule& rule) {
+  return fmt::format("rule {} never runs: its guard is always false{}", rule.name.text,
+                     rule.any_polygon ? " for every size it takes" : "");
+}
+
 std::unique_ptr<Scope> check_rule(const ast::Rule& rule, const Scope& parent, Diagnostics& diagnostics) {
   auto scope = std::make_unique<Scope>(&parent);
   Checker(diagnostics).rule(rule, *scope);
@@ -380,8 +385,11 @@ CheckedModule check(const ast::Module& module, const std::vector<ParamOverride>&
   out.params = checker.params(module.params, overrides, *out.globals);
   for (const ast::Rule& r : module.rules) {
     out.rule_scopes.push_back(std::make_unique<Scope>(out.globals.get()));
-    // A rule for any polygon is checked as each of its sizes (compiler/specialisation.hpp).
-    if (check_polygon_syntax(r, module.params, diagnostics) && !r.any_polygon) checker.rule(r, *out.rule_scopes.back());
+    // A rule for any polygon is checked as each of its sizes (compiler/specialisation.hpp), and
+    // may never run at some of them: only one whose guard fails at every size never runs.
+    if (!check_polygon_syntax(r, module.params, diagnostics) || r.any_polygon) continue;
+    checker.rule(r, *out.rule_scopes.back());
+    if (never_runs(r, *out.rule_scopes.back())) diagnostics.warning(r.name.pos, never_runs_message(r));
   }
   out.start = checker.start(module, *out.globals);
   return out;

@@ -25,6 +25,10 @@ struct CheckedModule {
 };
 
 CheckedModule check(const ast::Module& module, const std::vector<ParamOverride>& overrides, Diagnostics& diagnostics);
+// Whether a checked rule's guard is false for every face, and what to warn of it: a `<P...>` rule
+// is warned of only when that holds at every size it takes.
+bool never_runs(const ast::Rule& rule, const Scope& scope);
+std::string never_runs_message(const ast::Rule& rule);
 // One rule, checked in a scope of its own under `parent`: a `<P...>` rule's specialisation for one
 // size (compiler/specialisation.hpp), under the scope its file gave the rule as written.
 std::unique_ptr<Scope> check_rule(const ast::Rule& rule, const Scope& parent, Diagnostics& diagnostics);

@@ -1,5 +1,6 @@
 #include "compiler/specialisation.hpp"
 
+#include <algorithm>
 #include <map>
 #include <optional>
 #include <set>
@@ -19,6 +20,7 @@ namespace {
 struct Specialisation {
   std::optional<RuleProgram> program;
   std::vector<Diagnostic> diagnostics;
+  bool never_runs = false;  // its guard is false at this size
 };
 
 class Specialiser {
@@ -50,14 +52,15 @@ class Specialiser {
           for (std::size_t r : chain_) {
             const Specialisation& sp = at(r, s);
             // An unreached size is taken only if it compiles: a mesh's faces may have it, or not.
-            if (reached[s] || sp.program) report(sp.diagnostics);
+            if (reached[s] || sp.program) take(r, s);
           }
     }
     // A label's specialisation is made whatever the size's rules, and may label others in turn.
     for (std::size_t k = 0; k < requests_.size(); ++k) {
       const auto [rule, size] = requests_[k];
-      if (linked_.rules[rule].rule->any_polygon) report(at(rule, size).diagnostics);
+      if (linked_.rules[rule].rule->any_polygon) take(rule, size);
     }
+    warn_of_rules_that_never_run();
     append();
     out_.materials = std::move(names_.materials);
     return program_of_;
@@ -80,6 +83,7 @@ class Specialiser {
     const std::unique_ptr<Scope> scope = check_rule(unrolled, *r.scope, trial);
     check_label_sizes(unrolled, trial);
     it->second.diagnostics = trial.entries();
+    it->second.never_runs = never_runs(unrolled, *scope);
     if (!trial.has_errors()) {
       RuleProgram p = lower_rule(unrolled, *scope, names_);
       p.any_polygon = true;
@@ -130,6 +134,24 @@ class Specialiser {
         if (const Specialisation& sp = at(r, s); sp.program) reach_children(*sp.program);
     }
     return reached;
+  }
+
+  // A size the rule takes: its specialisation's diagnostics are the file's.
+  void take(std::size_t rule, int size) {
+    report(at(rule, size).diagnostics);
+    taken_.insert({rule, size});
+  }
+
+  void warn_of_rules_that_never_run() {
+    for (std::size_t r = 0; r < linked_.rules.size(); ++r) {
+      const auto first = taken_.lower_bound({r, 0}), last = taken_.lower_bound({r + 1, 0});
+      const bool never = first != last && std::all_of(first, last, [&](const std::pair<std::size_t, int>& t) {
+        return specialisations_.at(t).never_runs;
+      });
+      if (!never) continue;
+      diagnostics_.set_source(linked_.rules[r].source);
+      diagnostics_.warning(linked_.rules[r].rule->name.pos, never_runs_message(*linked_.rules[r].rule));
+    }
   }
 
   // Once per place and kind, however many sizes say it; a note goes with what it annotates.
@@ -189,6 +211,7 @@ class Specialiser {
   std::array<bool, kMaxFaceSize + 1> fixed_{};
   std::map<std::pair<std::size_t, int>, Specialisation> specialisations_;
   std::set<std::tuple<const Source*, std::size_t, Severity>> reported_;
+  std::set<std::pair<std::size_t, int>> taken_;  // (rule, size) of the specialisations taken
 };
 
 }  // namespace
