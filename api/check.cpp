@@ -123,14 +123,16 @@ ExpectationResult check_rule(const Subdivision& file, const Expectation& e, std:
   runner.run(parent, 0, 1, both, true);
   const GenerationStats children = stats.results({}).back();
 
+  // A `<P...>` rule is named with the size it was applied to, as its expectation writes it.
+  const std::string name = rule.any_polygon ? fmt::format("{} <{}>", rule.name, rule.size) : rule.name;
   Verdict verdict(e);
-  verdict.compare(fmt::format("rule {}", rule.name), children.faces_by_size,
+  verdict.compare(fmt::format("rule {}", name), children.faces_by_size,
                   static_cast<std::uint64_t>(rule.nodes_per_application), " per application");
   if (children.non_finite)
-    verdict.fail(e.pos, fmt::format("rule {} makes {} faces with NaN or infinite coordinates on a regular {}", rule.name,
+    verdict.fail(e.pos, fmt::format("rule {} makes {} faces with NaN or infinite coordinates on a regular {}", name,
                                     children.non_finite, size_name(rule.size, 1)));
   if (e.tiles) check_tiling(e, parent.corners, scene.scene(), verdict);
-  return verdict.result(fmt::format("rule {} ({})", rule.name, rule.source_name));
+  return verdict.result(fmt::format("rule {} ({})", name, rule.source_name));
 }
 
 }  // namespace

@@ -137,7 +137,8 @@ struct Import {
   std::vector<ImportArgument> arguments;
 };
 
-// expect rule Q12 { 4 triangles, 1 octagon, 12 nodes, tiles } or expect generation 3 { ... }.
+// expect rule Q12 { 4 triangles, 1 octagon, 12 nodes, tiles }, expect rule Fan <6> { ... } (a
+// `<P...>` rule on a hexagon) or expect generation 3 { ... }.
 struct ExpectedCount {
   SourcePos pos;
   std::string value;  // the digits as written: checked for range by the compiler
@@ -148,6 +149,8 @@ struct Expectation {
   SourcePos pos;
   bool of_rule = false;  // otherwise of a generation
   Name rule;
+  std::string size;        // `<6>`: the digits as written, empty where the rule's own size is meant
+  SourcePos size_pos;
   std::string generation;  // digits as written
   SourcePos generation_pos;
   std::vector<ExpectedCount> counts;

@@ -39,13 +39,9 @@ std::optional<Subdivision> compile(const Source& source, const std::vector<Param
   Subdivision out;
   out.source_name = source.name();
   out.start = linked->start;
-  const std::vector<int> program_of = lower_rules(*linked, out, diagnostics);
+  lower_rules(*linked, out, diagnostics);
   if (diagnostics.has_errors()) return std::nullopt;
   out.attributes = attributes_of(out);
-  // Expectations of rules are of fixed-size ones (the linker refuses those of `<P...>` rules).
-  out.expectations = linked->expectations;
-  for (Expectation& e : out.expectations)
-    if (e.rule >= 0) e.rule = program_of[static_cast<std::size_t>(e.rule)];
   out.params = linked->params;
   return out;
 }

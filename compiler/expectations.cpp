@@ -45,6 +45,14 @@ std::optional<Expectation> check_expectation(const ast::Expectation& block, cons
                         fmt::format("there is no rule '{}' here{}", block.rule.text,
                                     rules.empty() ? std::string() : fmt::format(" (the rules: {})", fmt::join(rules, ", "))));
     }
+    if (!block.size.empty()) {
+      const auto size = parse_number<std::uint64_t>(block.size);
+      if (!size || *size < static_cast<std::uint64_t>(kMinFaceSize) || *size > static_cast<std::uint64_t>(kMaxFaceSize))
+        diagnostics.error(block.size_pos, fmt::format("a face has {} to {} corners, not {}", kMinFaceSize, kMaxFaceSize,
+                                                      block.size));
+      else
+        out.size = static_cast<int>(*size);
+    }
   } else {
     const auto generation = parse_number<std::uint64_t>(block.generation);
     if (!generation || *generation > static_cast<std::uint64_t>(kMaxExpectedGeneration))

@@ -8,6 +8,7 @@
 
 #include "compiler/constant_folding.hpp"
 #include "compiler/parser.hpp"
+#include "program/face_sizes.hpp"
 
 namespace anygeo {
 
@@ -330,11 +331,22 @@ void Linker::check_expectations(Module& module) {
     if (module.failed && block.of_rule) continue;
     auto expectation = check_expectation(block, names, diagnostics_);
     if (!expectation) continue;
-    if (block.of_rule && module.rules[expectation->rule].rule->any_polygon) {
-      diagnostics_.error(block.rule.pos, fmt::format("rule {} is for any polygon: what it makes depends on the size; "
-                                                     "expect what a generation has instead, expect generation 1 {{ ... }}",
-                                                     block.rule.text));
-      continue;
+    if (block.of_rule) {
+      // A `<P...>` rule is applied to a face of the size written; a rule of one size, to its own.
+      const ast::Rule& rule = *module.rules[expectation->rule].rule;
+      const int size = static_cast<int>(rule.corners.size());
+      if (rule.any_polygon && expectation->size == 0) {
+        diagnostics_.error(block.rule.pos, fmt::format("rule {} is for any polygon: say which size to apply it to, "
+                                                       "e.g. expect rule {} <6> {{ ... }} for a hexagon",
+                                                       block.rule.text, block.rule.text));
+        continue;
+      }
+      if (!rule.any_polygon && expectation->size != 0 && expectation->size != size) {
+        diagnostics_.error(block.size_pos, fmt::format("rule {} takes {}; it cannot be applied to a face of {} corners",
+                                                       block.rule.text, size_name(size), expectation->size));
+        continue;
+      }
+      if (expectation->size == 0) expectation->size = size;
     }
     if (block.of_rule)
       module.rule_expectations.emplace_back(module.rules[expectation->rule].rule, std::move(*expectation));

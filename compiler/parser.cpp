@@ -352,6 +352,14 @@ template <> struct action<r::expected_rule> {
   }
 };
 
+template <> struct action<r::expected_size> {
+  template <typename Input>
+  static void apply(const Input& in, RuleFileState& st) {
+    st.expectation.size = in.string();
+    st.expectation.size_pos = position_of(in);
+  }
+};
+
 template <> struct action<r::expected_generation> {
   template <typename Input>
   static void apply(const Input& in, RuleFileState& st) {

@@ -33,7 +33,7 @@ class Specialiser {
     for (int s = kMinFaceSize; s <= kMaxFaceSize; ++s) fixed_[s] = !linked.rules_for_size[s].empty();
   }
 
-  std::vector<int> run() {
+  void run() {
     for (std::size_t i = 0; i < linked_.rules.size(); ++i) {
       const LinkedRule& r = linked_.rules[i];
       if (r.rule->any_polygon) continue;
@@ -61,9 +61,21 @@ class Specialiser {
       if (linked_.rules[rule].rule->any_polygon) take(rule, size);
     }
     warn_of_rules_that_never_run();
+    // An expectation's size is made whatever the faces take: it says what the rule makes of one.
+    for (const Expectation& e : linked_.expectations)
+      if (e.rule >= 0 && linked_.rules[static_cast<std::size_t>(e.rule)].rule->any_polygon)
+        report(at(static_cast<std::size_t>(e.rule), e.size).diagnostics);
     append();
     out_.materials = std::move(names_.materials);
-    return program_of_;
+    for (Expectation e : linked_.expectations) {
+      if (e.rule >= 0) {
+        const auto rule = static_cast<std::size_t>(e.rule);
+        if (!linked_.rules[rule].rule->any_polygon) e.rule = program_of_[rule];
+        else if (auto it = id_.find({rule, e.size}); it != id_.end()) e.rule = static_cast<int>(it->second);
+        else continue;  // the size's specialisation does not compile, and has said why
+      }
+      out_.expectations.push_back(std::move(e));
+    }
   }
 
  private:
@@ -174,18 +186,17 @@ class Specialiser {
   // After the fixed-size rules, rule by rule, size by size; each size's chain offered the faces
   // of its size; then each label's target is the program's index.
   void append() {
-    std::map<std::pair<std::size_t, int>, std::uint32_t> id;
     for (std::size_t r = 0; r < linked_.rules.size(); ++r)
       for (int s = kMinFaceSize; s <= kMaxFaceSize; ++s) {
         auto it = specialisations_.find({r, s});
         if (it == specialisations_.end() || !it->second.program) continue;
-        id[{r, s}] = it->second.program->id = static_cast<std::uint32_t>(out_.rules.size());
+        id_[{r, s}] = it->second.program->id = static_cast<std::uint32_t>(out_.rules.size());
         out_.rules.push_back(std::move(*it->second.program));
       }
     for (int s = kMinFaceSize; s <= kMaxFaceSize; ++s)
       if (!fixed_[s])
         for (std::size_t r : chain_)
-          if (auto it = id.find({r, s}); it != id.end()) out_.rules_for_size[s].push_back(it->second);
+          if (auto it = id_.find({r, s}); it != id_.end()) out_.rules_for_size[s].push_back(it->second);
     for (RuleProgram& p : out_.rules)
       for (Child& c : p.children) {
         if (c.target == kBySize || c.target == kKept) continue;
@@ -193,7 +204,7 @@ class Specialiser {
         // A label's specialisation that does not compile has reported its errors.
         if (!linked_.rules[rule].rule->any_polygon)
           c.target = static_cast<std::uint32_t>(program_of_[rule]);
-        else if (auto it = id.find({rule, size}); it != id.end())
+        else if (auto it = id_.find({rule, size}); it != id_.end())
           c.target = it->second;
       }
   }
@@ -211,16 +222,16 @@ class Specialiser {
   std::array<bool, kMaxFaceSize + 1> fixed_{};
   std::map<std::pair<std::size_t, int>, Specialisation> specialisations_;
   std::set<std::tuple<const Source*, std::size_t, Severity>> reported_;
+  std::map<std::pair<std::size_t, int>, std::uint32_t> id_;  // (rule, size): its program, once appended
   std::set<std::pair<std::size_t, int>> taken_;  // (rule, size) of the specialisations taken
 };
 
 }  // namespace
 
-std::vector<int> lower_rules(const LinkedSubdivision& linked, Subdivision& out, Diagnostics& diagnostics) {
+void lower_rules(const LinkedSubdivision& linked, Subdivision& out, Diagnostics& diagnostics) {
   const Source* source = diagnostics.source();
-  std::vector<int> program_of = Specialiser(linked, out, diagnostics).run();
+  Specialiser(linked, out, diagnostics).run();
   diagnostics.set_source(source);
-  return program_of;
 }
 
 }  // namespace anygeo

@@ -16,9 +16,11 @@
 namespace anygeo {
 
 // Fills `out.rules` (the fixed-size rules in linked order, then the `<P...>` rules'
-// specialisations, rule by rule, size by size), `out.rules_for_size` and `out.materials`. Errors
-// and warnings of the specialisations are reported once each, at the place written, whatever the
-// number of sizes. Returns each linked rule's program index, -1 for a `<P...>` rule.
-std::vector<int> lower_rules(const LinkedSubdivision& linked, Subdivision& out, Diagnostics& diagnostics);
+// specialisations, rule by rule, size by size), `out.rules_for_size`, `out.materials` and
+// `out.expectations`, whose rules become programs: an expectation of a `<P...>` rule takes its
+// specialisation for the size expected, made for it if no face of that size takes the rule.
+// Errors and warnings of the specialisations are reported once each, at the place written,
+// whatever the number of sizes.
+void lower_rules(const LinkedSubdivision& linked, Subdivision& out, Diagnostics& diagnostics);
 
 }  // namespace anygeo

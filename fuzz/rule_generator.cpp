@@ -150,7 +150,10 @@ std::string generate_rules(ByteSource& in) {
   }
   static constexpr const char* kCounted[] = {"triangles", "quads", "pentagons", "faces", "nodes", "9-gons"};
   for (unsigned e = 0, blocks = in.pick(3); e < blocks; ++e) {
-    text += in.pick(2) ? fmt::format("expect rule R{} {{", in.pick(rules + 1)) : fmt::format("expect generation {} {{", in.pick(4));
+    // A size for any rule, of any polygon or not, and out of range at times: `<2>` .. `<9>`.
+    const std::string size = in.pick(2) ? fmt::format(" <{}>", 2 + in.pick(8)) : std::string();
+    text += in.pick(2) ? fmt::format("expect rule R{}{} {{", in.pick(rules + 1), size)
+                       : fmt::format("expect generation {} {{", in.pick(4));
     for (unsigned c = 0, counts = in.pick(4); c < counts; ++c) text += fmt::format(" {} {},", in.pick(20), kCounted[in.pick(6)]);
     text += in.pick(2) ? " tiles }\n" : " }\n";
   }

@@ -8,6 +8,7 @@
 //   default rule Q <A B C D> when area > 0.001 and not (generation >= 6) { ... face A B c -> Frame material "brass" }
 //   rule Fan <P...> { node c = centroid(P...)  for i { face P[i] P[i+1] c } }
 //   expect rule Q12 { 4 triangles, 1 octagon, 12 nodes, tiles }
+//   expect rule Fan <6> { 6 triangles }
 //   expect generation 1 { 4 triangles, 1 octagon, 16 nodes }
 //
 // Statements begin with a keyword, so no separators are needed; a syntax error skips to the next
@@ -142,8 +143,11 @@ struct expected_item : sor<expected_count, expected_tiling> {};
 struct close_expectations : one<'}'> {};
 struct expect_body : if_must<open_brace, _, star<expected_item, _, opt<comma, _>>, close_expectations> {};
 struct expected_rule : name {};
+struct expected_size : digits {};
+struct close_expected_size : one<'>'> {};
+struct expect_size : if_must<open_angle, _, expected_size, _, close_expected_size> {};
 struct expected_generation : digits {};
-struct expect_rule : if_must<kw_rule, _, expected_rule> {};
+struct expect_rule : if_must<kw_rule, _, expected_rule, opt<_, expect_size>> {};
 struct expect_generation : if_must<kw_generation, _, expected_generation> {};
 struct expect_target : sor<expect_rule, expect_generation> {};
 struct expect_decl : if_must<kw_expect, _, expect_target, _, expect_body> {};

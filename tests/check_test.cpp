@@ -49,6 +49,29 @@ TEST_F(Check, ARuleBlockRunsItsOwnRuleWhereAGuardedRuleOfItsSizeComesFirst) {
   EXPECT_NE(out.find("  ok    rule T (" + file + "): 2 triangles"), std::string::npos) << out;
 }
 
+// A rule for any polygon is applied to the size named, even one no face of the run has (the
+// octagon), and even where a rule of that size takes the faces (the quad).
+TEST_F(Check, ARuleForAnyPolygonIsAppliedToARegularPolygonOfTheSizeItsBlockNames) {
+  const std::string file =
+      write("fan.rules", std::string("start { face (0, 0, 0) (1, 0, 0) (0, 1, 0) }\n") +
+                             "rule Fan <P...> { node c = centroid(P...)  for i { face P[i] P[i+1] c } }\n"
+                             "rule Q <A B C D> { face A B C D }\n"
+                             "expect rule Fan <3> { 3 triangles, 4 nodes, tiles }\n"
+                             "expect rule Fan <8> { 8 triangles, tiles }\n"
+                             "expect rule Fan <4> { 4 triangles }\n"
+                             "expect rule Fan <5> { 4 triangles }\n"
+                             "expect rule Q <4> { 1 quad }\n");
+  int status;
+  const std::string out = check(file, status);
+  EXPECT_EQ(status, 1) << out;
+  EXPECT_NE(out.find("  ok    rule Fan <3> (" + file + "): 3 triangles, 4 nodes, tiles"), std::string::npos) << out;
+  EXPECT_NE(out.find("  ok    rule Fan <8> (" + file + "): 8 triangles, tiles"), std::string::npos) << out;
+  EXPECT_NE(out.find("  ok    rule Fan <4> (" + file + "): 4 triangles"), std::string::npos) << out;
+  EXPECT_NE(out.find(file + ":7:23: error: rule Fan <5> makes 5 triangles, not 4\n"), std::string::npos) << out;
+  EXPECT_NE(out.find("  ok    rule Q (" + file + "): 1 quad"), std::string::npos) << out;
+  EXPECT_NE(out.find(file + ": 5 expectations, 4 passed, 1 failed"), std::string::npos) << out;
+}
+
 TEST_F(Check, AWrongCountFailsWithALocatedErrorAndANonZeroExit) {
   const std::string file = write("wrong.rules", std::string("start { face (0, 0, 0) (1, 0, 0) (0, 1, 0) }\n") +
                                                     kHalvingRule + "expect generation 2 { 5 triangles, 2 quads }\n");
