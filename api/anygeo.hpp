@@ -141,7 +141,10 @@ struct RunSettings {
   std::optional<std::vector<Face>> start{};  // instead of the program's start shape (a mesh's faces)
   StartFrame frame = StartFrame::world;
   std::array<double, 3> direction{0, 0, 1};  // for StartFrame::direction
-  // Called from one thread with the faces of the last generation delivered so far, and the total.
+  // Called from one thread with the faces of the last generation delivered so far, and the total:
+  // the count where it is exact; where guards decide it in the run, an estimate that starts at the
+  // bound and follows the run (the faces delivered over the share of the units that made them),
+  // never below `done` nor above the bound, and `done` itself at the end.
   std::function<void(std::uint64_t done, std::uint64_t total)> progress;
   // Set from any thread to stop the run; it then stops within a task (a few milliseconds).
   const std::atomic<bool>* cancel = nullptr;
@@ -162,10 +165,11 @@ struct RunReport {
 
 class FaceLimitError : public std::runtime_error {
  public:
-  FaceLimitError(std::string subject, Count faces, std::uint64_t limit);
+  FaceLimitError(std::string subject, Count faces, std::uint64_t limit, bool bound = false);
   std::string subject;  // "generation 10", "the facade"
   Count faces;          // ~Count(0): more than 2^128
   std::uint64_t limit;
+  bool bound;           // `faces` is an upper bound: guards decide in the run how many there are
 };
 
 // Faces by size of every generation up to `generations`, without running: exactly, or where

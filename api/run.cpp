@@ -5,7 +5,9 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 
 #include "api/program_state.hpp"
 #include "runtime/face_path.hpp"
@@ -51,26 +53,40 @@ std::vector<Placement> place_start(Subdivision& subdivision, RunSettings& settin
   return placements;
 }
 
-Count checked_last_generation(const Subdivision& subdivision, const std::vector<Face>& start,
-                              const RunSettings& settings) {
+PredictedCounts checked_last_generation(const Subdivision& subdivision, const std::vector<Face>& start,
+                                        const RunSettings& settings) {
   if (settings.generations > kMaxRunGenerations)
     throw std::runtime_error(fmt::format("a run goes to generation {} at most", kMaxRunGenerations));
   const PredictedCounts last = predict_counts(subdivision, start, settings.generations, settings.unmatched).back();
   if (last.overflow || last.faces > settings.max_faces)
     throw FaceLimitError(fmt::format("generation {}", settings.generations),
-                         last.overflow ? ~Count(0) : last.faces, settings.max_faces);
-  return last.faces;
+                         last.overflow ? ~Count(0) : last.faces, settings.max_faces, !last.exact);
+  return last;
+}
+
+// Below this share of the run, the faces delivered say too little of the rest: a few units whose
+// faces happened to stop early would make the estimate a small fraction of the truth.
+constexpr double kShareToEstimateFrom = 0.1;
+
+// What the last generation will come to, for progress: the count where it is exact; where it is a
+// bound, the faces delivered over the share of the run that made them, between the two.
+std::uint64_t estimated_total(std::uint64_t done, double share, std::uint64_t bound, bool exact) {
+  if (exact || share < kShareToEstimateFrom) return bound;
+  const double estimate = std::ceil(static_cast<double>(done) / share);
+  if (estimate >= static_cast<double>(bound)) return bound;
+  return std::max(done, static_cast<std::uint64_t>(estimate));
 }
 
 }  // namespace
 
-FaceLimitError::FaceLimitError(std::string subject, Count faces, std::uint64_t limit)
-    : std::runtime_error(fmt::format("{} has {} faces, more than the limit of {}", subject,
+FaceLimitError::FaceLimitError(std::string subject, Count faces, std::uint64_t limit, bool bound)
+    : std::runtime_error(fmt::format("{} {} {} faces, more than the limit of {}", subject, bound ? "may have up to" : "has",
                                      faces == ~Count(0) ? std::string("more than 2^128") : to_string(faces, true),
                                      to_string(limit, true))),
       subject(std::move(subject)),
       faces(faces),
-      limit(limit) {}
+      limit(limit),
+      bound(bound) {}
 
 Runner::State::State(Subdivision subdivision_, RunSettings settings_, std::vector<Placement> placements_,
                      int relabelled_, Renumbering renumbering_)
@@ -79,7 +95,9 @@ Runner::State::State(Subdivision subdivision_, RunSettings settings_, std::vecto
       placements(std::move(placements_)),
       relabelled(relabelled_ < 0 ? settings.generations : relabelled_),
       renumbering(renumbering_) {
-  total = checked_last_generation(subdivision, subdivision.start, settings);
+  const PredictedCounts last = checked_last_generation(subdivision, subdivision.start, settings);
+  total = last.faces;
+  exact = last.exact;
   scheduler = std::make_unique<Scheduler>(subdivision, expanders(subdivision, settings.kernel),
                                           RunOptions{settings.generations, settings.unmatched, settings.threads,
                                                      settings.units_per_task, settings.cancel, settings.part,
@@ -99,8 +117,8 @@ RunReport run_state(Runner::State& state, Sink* output) {
   SinkPair sinks(stats, output);
   const auto begin = std::chrono::steady_clock::now();
   const auto total = static_cast<std::uint64_t>(state.total);
-  const bool finished = state.scheduler->run(settings.statistics ? sinks : *output, [&](std::uint64_t done) {
-    if (settings.progress) settings.progress(done, total);
+  const bool finished = state.scheduler->run(settings.statistics ? sinks : *output, [&](std::uint64_t done, double share) {
+    if (settings.progress) settings.progress(done, estimated_total(done, share, total, state.exact));
   });
   RunReport report;
   report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
@@ -131,7 +149,7 @@ std::vector<PredictedCounts> predict(const Program& program, const RunSettings& 
 }
 
 Count checked_faces(const Program& program, const RunSettings& settings) {
-  return checked_last_generation(program.subdivision(), start_of(program, settings), settings);
+  return checked_last_generation(program.subdivision(), start_of(program, settings), settings).faces;
 }
 
 RunReport run(const Program& program, const RunSettings& settings, Sink* output) {
@@ -155,11 +173,15 @@ static Subdivision panel_run(const Facade::State& facade, const FacadePanel& pan
 
 Count checked_faces(const Facade& facade, const RunSettings& settings) {
   Count total = 0;
+  bool exact = true;
   for (const FacadePanel& p : facade.state().plan.panels) {
     std::vector<Placement> placements;
-    total += predict_counts(panel_run(facade.state(), p, placements), p.generation, settings.unmatched).back().faces;
+    const PredictedCounts last =
+        predict_counts(panel_run(facade.state(), p, placements), p.generation, settings.unmatched).back();
+    total += last.faces;
+    exact &= last.exact;
   }
-  if (total > settings.max_faces) throw FaceLimitError("the facade", total, settings.max_faces);
+  if (total > settings.max_faces) throw FaceLimitError("the facade", total, settings.max_faces, !exact);
   return total;
 }
 
@@ -186,6 +208,7 @@ FacadeReport run(const Facade& facade, const RunSettings& settings, Sink* output
   const int last = facade_generation(facade);
   FacadeReport report;
   std::uint64_t done_before = 0;
+  Count bounds_before = 0;  // of the panels run: the rest of `total` is the bounds of those to come
   for (std::size_t i = 0; i < state.plan.panels.size() && !report.cancelled; ++i) {
     const FacadePanel& p = state.plan.panels[i];
     std::vector<Placement> placements;
@@ -196,12 +219,16 @@ FacadeReport run(const Facade& facade, const RunSettings& settings, Sink* output
     // Each panel draws its own chances: panels of one rule file are not copies of each other.
     panel.seed = path_step(settings.seed, static_cast<std::uint64_t>(i));
     panel.measure = false;
-    panel.progress = [&](std::uint64_t done, std::uint64_t) {
-      if (settings.progress) settings.progress(done_before + done, static_cast<std::uint64_t>(total));
+    Count panel_bound = 0;
+    panel.progress = [&](std::uint64_t done, std::uint64_t panel_total) {
+      if (settings.progress)
+        settings.progress(done_before + done,
+                          static_cast<std::uint64_t>(done_before + panel_total + (total - bounds_before - panel_bound)));
     };
     Runner::State runner(std::move(subdivision), std::move(panel), std::move(placements), last,
                          Renumbering{state.rule_offsets[p.subdivision], static_cast<std::int64_t>(i),
                                      state.materials.empty() ? nullptr : &state.material_maps[p.subdivision]});
+    panel_bound = runner.total;
     const RunReport r = run_state(runner, output);
     const GenerationStats& g = r.generations.back();
     for (int s = 0; s <= kMaxFaceSize; ++s) report.faces_by_size[s] += g.faces_by_size[s];
@@ -209,6 +236,7 @@ FacadeReport run(const Facade& facade, const RunSettings& settings, Sink* output
     report.seconds += r.seconds;
     report.cancelled = r.cancelled;
     done_before += g.faces;
+    bounds_before += panel_bound;
   }
   return report;
 }

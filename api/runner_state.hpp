@@ -23,7 +23,8 @@ struct Runner::State {
   std::vector<Placement> placements;  // by root; empty when nothing moves
   int relabelled;
   Renumbering renumbering;
-  Count total = 0;  // the last generation's faces
+  Count total = 0;     // the last generation's faces
+  bool exact = true;   // false: `total` is a bound (guards decide in the run)
   std::unique_ptr<Scheduler> scheduler;
 };
 

@@ -67,18 +67,18 @@ int check(const Program& program, const Options& o) {
 
 // The size check: nothing is opened or run for a generation that cannot be counted or written.
 // Says how big a run will be when it is big or goes to a file.
-bool size_check(const Program& program, const Options& o, RunSettings& settings, Format format, Count& faces) {
+bool size_check(const Program& program, const Options& o, RunSettings& settings, Format format,
+                PredictedCounts& predicted) {
   if (o.generations > kMaxRunGenerations) {
     fmt::print(stderr, "anygeo-run: a run goes to generation {} at most; --count gives the counts of any generation\n",
                kMaxRunGenerations);
     return false;
   }
-  const PredictedCounts predicted = predict(program, settings).back();
+  predicted = predict(program, settings).back();
   if (predicted.overflow || predicted.faces > (Count(1) << 63)) {
     fmt::print(stderr, "anygeo-run: generation {} has more than 2^63 faces; no run can count them\n", o.generations);
     return false;
   }
-  faces = predicted.faces;
   const double file_bytes = static_cast<double>(predicted.corners) * bytes_per_corner(format);
   const std::string about = file_bytes > 0 ? fmt::format(" (about {})", gigabytes(file_bytes)) : std::string();
   if (format != Format::none) {
@@ -86,7 +86,8 @@ bool size_check(const Program& program, const Options& o, RunSettings& settings,
     if (!within_face_limit(o, "write it", [&] { checked_faces(program, settings); }, about)) return false;
   }
   if (predicted.faces >= 10'000'000 || format != Format::none)
-    fmt::print(stderr, "generation {}: {} faces, {} of positions{}\n", o.generations, to_string(predicted.faces, true),
+    fmt::print(stderr, "generation {}: {}{} faces, {} of positions{}\n", o.generations, predicted.exact ? "" : "at most ",
+               to_string(predicted.faces, true),
                gigabytes(static_cast<double>(predicted.corners) * 12),
                file_bytes > 0 ? fmt::format(", about {} of {}", gigabytes(file_bytes), format_name(format)) : std::string());
   return true;
@@ -152,8 +153,8 @@ int run_rule_file(const Options& o) {
     if (part_output_problem(o, format)) return 2;
     settings.part = *o.part;
   }
-  Count faces = 0;
-  if (!size_check(program, o, settings, format, faces)) return 1;
+  PredictedCounts predicted;
+  if (!size_check(program, o, settings, format, predicted)) return 1;
   std::unique_ptr<Writer> writer;
   if (format != Format::none) {
     WriterSettings w = writer_settings(o, o.generations, fmt::format("{}, generation {}", o.rule_file, o.generations));
@@ -162,9 +163,9 @@ int run_rule_file(const Options& o) {
     w.materials = program.material_names();
     writer = std::make_unique<Writer>(o.output, program.rule_names(), o.generations, std::move(w));
   }
-  Progress progress(faces, stderr_is_terminal());
+  Progress progress(predicted.faces, predicted.exact, stderr_is_terminal());
   settings.measure = o.stats;
-  settings.progress = [&](std::uint64_t done, std::uint64_t) { progress.update(done); };
+  settings.progress = [&](std::uint64_t done, std::uint64_t total) { progress.update(done, total); };
   Runner runner(program, std::move(settings));
   const RunReport report = runner.run(writer ? &writer->sink() : nullptr);
   progress.finish();

@@ -1,5 +1,6 @@
-// A progress bar on stderr for long runs: faces of the last generation done, of the exactly
-// predicted total, with the rate and the time left. Drawn only when stderr is a terminal.
+// A progress bar on stderr for long runs: faces of the last generation done, of the predicted
+// total (exact, or "about" an estimate that the run refines where guards decide the count), with
+// the rate and the time left. Drawn only when stderr is a terminal.
 #pragma once
 
 #include <chrono>
@@ -11,13 +12,15 @@ namespace anygeo::cli {
 
 class Progress {
  public:
-  Progress(Count total, bool enabled);
-  void update(std::uint64_t done);
+  Progress(Count total, bool exact, bool enabled);
+  void update(std::uint64_t done, std::uint64_t total);
   void finish();
 
  private:
-  void draw(std::uint64_t done);
+  void draw();
+  std::uint64_t done_ = 0;
   Count total_;
+  bool exact_;
   bool enabled_;
   bool drawn_ = false;
   std::chrono::steady_clock::time_point start_, last_draw_;

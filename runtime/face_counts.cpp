@@ -41,30 +41,26 @@ bool depends_on_generation_only(const RuleProgram& rule) {
 // The recurrence's states: a face's size and where it goes next (by size, kept, or one rule).
 class Recurrence {
  public:
-  // Guessing: a guard that reads the face is taken to hold, and the counts are what the rules
-  // make then, neither a bound nor exact.
-  Recurrence(const Subdivision& subdivision, Unmatched unmatched, bool guessing)
-      : subdivision_(subdivision), unmatched_(unmatched), guessing_(guessing), columns_(subdivision.rules.size() + 2) {
+  Recurrence(const Subdivision& subdivision, Unmatched unmatched)
+      : subdivision_(subdivision), unmatched_(unmatched), columns_(subdivision.rules.size() + 2) {
     for (const RuleProgram& rule : subdivision.rules) children_.push_back(child_states(rule));
   }
   std::size_t states() const { return columns_ * (kMaxFaceSize + 1); }
   static int size_of(std::size_t state) { return static_cast<int>(state % (kMaxFaceSize + 1)); }
 
-  std::size_t state(int size, std::uint32_t target) const {
+  static std::size_t state(int size, std::uint32_t target) {
     const std::size_t column = target == kBySize ? 0 : target == kKept ? 1 : 2 + target;
     return column * (kMaxFaceSize + 1) + static_cast<std::size_t>(size);
   }
 
-  // Adds what `count` faces in `from`, of generation g, become in generation g+1; false where
-  // they may become different things, and an upper bound, per state, was added.
-  bool advance(std::size_t from, Count count, int g, std::vector<Count>& to, bool& overflow) {
+  // What a face in `from`, of generation g, may become in generation g+1: the states of the
+  // children of each rule that may take it (or the face itself, carried). One outcome where its
+  // rule is known before the run; none where it is dropped unmatched.
+  std::vector<std::vector<std::size_t>> outcomes(std::size_t from, int g) {
     const int size = size_of(from);
     const std::size_t column = from / (kMaxFaceSize + 1);
-    if (column == 1) {  // kept for good
-      overflow |= add_product(to[from], count, 1);
-      return true;
-    }
-    std::vector<std::uint32_t> outcomes;  // rules that may take the face; kKept: unmatched
+    if (column == 1) return {{from}};  // kept for good
+    std::vector<std::vector<std::size_t>> out;
     bool settled = false;
     const auto offer = [&](std::uint32_t r) {
       if (settled) return;
@@ -74,43 +70,106 @@ class Recurrence {
       } else if (depends_on_generation_only(rule)) {
         if (!holds(rule, g)) return;
         settled = true;
-      } else if (guessing_) {
-        settled = true;
       }
-      outcomes.push_back(r);
+      out.push_back(children_[r]);
     };
     if (column == 0)
       for (std::uint32_t r : subdivision_.rules_for_size[size]) offer(r);
     else
       offer(static_cast<std::uint32_t>(column - 2));
-    if (!settled) outcomes.push_back(kKept);
-    if (outcomes.size() == 1) {
-      add_outcome(outcomes[0], from, count, to, overflow);
+    if (!settled) out.push_back(unmatched_ == Unmatched::keep ? std::vector<std::size_t>{from} : std::vector<std::size_t>{});
+    return out;
+  }
+
+  // Adds what `count` faces in `from`, of generation g, become in generation g+1; false where
+  // they may become different things, and the most of each state that any of them makes was
+  // added (which keeps every state that may occur, for bound_at()).
+  bool advance(std::size_t from, Count count, int g, std::vector<Count>& to, bool& overflow) {
+    const std::vector<std::vector<std::size_t>> possible = outcomes(from, g);
+    if (possible.size() == 1) {
+      for (std::size_t s : possible[0]) overflow |= add_product(to[s], count, 1);
       return true;
     }
-    std::map<std::size_t, Count> bound;
-    for (std::uint32_t o : outcomes) {
+    std::map<std::size_t, Count> most;
+    for (const std::vector<std::size_t>& children : possible) {
       std::map<std::size_t, Count> made;
-      if (o == kKept) {
-        if (unmatched_ == Unmatched::keep) made[from] = 1;
-      } else {
-        for (std::size_t s : children_[o]) ++made[s];
-      }
-      for (const auto& [s, n] : made) bound[s] = std::max(bound[s], n);
+      for (std::size_t s : children) ++made[s];
+      for (const auto& [s, n] : made) most[s] = std::max(most[s], n);
     }
-    for (const auto& [s, n] : bound) overflow |= add_product(to[s], count, n);
+    for (const auto& [s, n] : most) overflow |= add_product(to[s], count, n);
     return false;
   }
 
- private:
-  void add_outcome(std::uint32_t outcome, std::size_t from, Count count, std::vector<Count>& to, bool& overflow) {
-    if (outcome == kKept) {
-      if (unmatched_ == Unmatched::keep) overflow |= add_product(to[from], count, 1);
-      return;
-    }
-    for (std::size_t s : children_[outcome]) overflow |= add_product(to[s], count, 1);
+  // By generation g and state, at most how many faces of generation `last` a face in that state
+  // at g has below it: the most of any of its outcomes, generation by generation.
+  std::vector<std::vector<double>> subtree_bounds(int last) {
+    std::vector<std::vector<double>> out(static_cast<std::size_t>(last) + 1, std::vector<double>(states()));
+    std::fill(out[last].begin(), out[last].end(), 1.0);
+    for (int g = last - 1; g >= 0; --g)
+      for (std::size_t s = 0; s < states(); ++s) {
+        double most = 0;
+        for (const std::vector<std::size_t>& children : outcomes(s, g)) {
+          double made = 0;
+          for (std::size_t c : children) made += out[g + 1][c];
+          most = std::max(most, made);
+        }
+        out[g][s] = most;
+      }
+    return out;
   }
 
+  // At most how many faces (by size, in all, and their corners) generation `last` has, from the
+  // faces `start` of generation 0: backwards from `last`, each state's most below it, the most of
+  // any of its outcomes, over the states that may occur (`reach`, by generation). Tighter than the
+  // forward recurrence, which takes the most of each child state separately and so adds up
+  // outcomes that exclude each other: a cell that either opens into four kept frames or splits
+  // into four cells counted eight faces there, where this counts four. Each total is the most of
+  // its own: the sizes' may add up to more than the faces', as no face takes every outcome at once.
+  PredictedCounts bound_at(int last, const std::vector<Count>& start, const std::vector<std::vector<bool>>& reach) {
+    // Only the sizes that occur, then faces and corners, in reused buffers: a run's scheduler
+    // asks for 16 generations.
+    std::vector<int> sizes;
+    for (const std::vector<bool>& states_of_generation : reach)
+      for (std::size_t s = 0; s < states(); ++s)
+        if (states_of_generation[s] && std::find(sizes.begin(), sizes.end(), size_of(s)) == sizes.end())
+          sizes.push_back(size_of(s));
+    const std::size_t faces = sizes.size(), corners = faces + 1, k = faces + 2;
+    const auto slot = [&](int size) { return static_cast<std::size_t>(std::find(sizes.begin(), sizes.end(), size) - sizes.begin()); };
+    below_.assign(states() * k, 0);
+    above_.assign(states() * k, 0);
+    std::vector<Count> made(k), most(k);
+    PredictedCounts out;
+    for (std::size_t s = 0; s < states(); ++s)
+      if (reach[last][s]) {
+        below_[s * k + slot(size_of(s))] = 1;
+        below_[s * k + faces] = 1;
+        below_[s * k + corners] = static_cast<Count>(size_of(s));
+      }
+    for (int g = last - 1; g >= 0; --g) {
+      for (std::size_t s = 0; s < states(); ++s) {
+        if (!reach[g][s]) continue;
+        std::fill(most.begin(), most.end(), Count(0));
+        for (const std::vector<std::size_t>& children : outcomes(s, g)) {
+          std::fill(made.begin(), made.end(), Count(0));
+          for (std::size_t c : children)
+            for (std::size_t i = 0; i < k; ++i) out.overflow |= add_product(made[i], below_[c * k + i], 1);
+          for (std::size_t i = 0; i < k; ++i) most[i] = std::max(most[i], made[i]);
+        }
+        std::copy(most.begin(), most.end(), above_.begin() + static_cast<std::ptrdiff_t>(s * k));
+      }
+      std::swap(below_, above_);
+    }
+    for (std::size_t s = 0; s < states(); ++s) {
+      if (!start[s]) continue;
+      for (std::size_t i = 0; i < faces; ++i) out.overflow |= add_product(out.by_size[sizes[i]], start[s], below_[s * k + i]);
+      out.overflow |= add_product(out.faces, start[s], below_[s * k + faces]);
+      out.overflow |= add_product(out.corners, start[s], below_[s * k + corners]);
+    }
+    out.exact = false;
+    return out;
+  }
+
+ private:
   // The state of each child a rule makes, in EMIT order.
   std::vector<std::size_t> child_states(const RuleProgram& rule) const {
     std::vector<std::size_t> out;
@@ -142,25 +201,35 @@ class Recurrence {
 
   const Subdivision& subdivision_;
   Unmatched unmatched_;
-  bool guessing_;
   std::size_t columns_;
   std::vector<std::vector<std::size_t>> children_;
   std::unique_ptr<Vm> vm_;
   std::map<std::pair<std::uint32_t, int>, bool> held_;
+  std::vector<Count> below_, above_;  // bound_at()'s subtrees by state and size
 };
 
 }  // namespace
+
+std::vector<std::vector<double>> subtree_bounds(const Subdivision& subdivision, int last, Unmatched unmatched) {
+  return Recurrence(subdivision, unmatched).subtree_bounds(last);
+}
+
+std::size_t count_state(const Subdivision& subdivision, int size, std::uint32_t target) {
+  return Recurrence::state(size, subdivision.attributes.targets ? target : kBySize);
+}
 
 std::vector<PredictedCounts> predict_counts(const Subdivision& subdivision, int generations, Unmatched unmatched) {
   return predict_counts(subdivision, subdivision.start, generations, unmatched);
 }
 
-static std::vector<PredictedCounts> run_recurrence(const Subdivision& subdivision, const std::vector<Face>& start,
-                                                   int generations, Unmatched unmatched, bool guessing) {
-  Recurrence recurrence(subdivision, unmatched, guessing);
+std::vector<PredictedCounts> predict_counts(const Subdivision& subdivision, const std::vector<Face>& start,
+                                            int generations, Unmatched unmatched) {
+  Recurrence recurrence(subdivision, unmatched);
   std::vector<PredictedCounts> out(generations + 1);
   std::vector<Count> now(recurrence.states()), next(recurrence.states());
   for (const Face& f : start) ++now[recurrence.state(static_cast<int>(f.size()), kBySize)];
+  const std::vector<Count> first = now;
+  std::vector<std::vector<bool>> reach;  // by generation, the states that may occur
   for (int g = 0; g <= generations; ++g) {
     PredictedCounts& counts = out[g];
     if (g > 0) {
@@ -171,6 +240,14 @@ static std::vector<PredictedCounts> run_recurrence(const Subdivision& subdivisio
         if (now[s]) counts.exact &= recurrence.advance(s, now[s], g - 1, next, counts.overflow);
       std::swap(now, next);
     }
+    reach.emplace_back(now.size());
+    for (std::size_t s = 0; s < now.size(); ++s) reach.back()[s] = now[s] != 0;
+    if (!counts.exact) {
+      const bool overflow = counts.overflow;
+      counts = recurrence.bound_at(g, first, reach);
+      counts.overflow |= overflow;
+      continue;
+    }
     for (std::size_t s = 0; s < now.size(); ++s)
       if (now[s]) counts.overflow |= add_product(counts.by_size[Recurrence::size_of(s)], now[s], 1);
     for (int s = 0; s <= kMaxFaceSize; ++s) {
@@ -179,15 +256,6 @@ static std::vector<PredictedCounts> run_recurrence(const Subdivision& subdivisio
     }
   }
   return out;
-}
-
-std::vector<PredictedCounts> predict_counts(const Subdivision& subdivision, const std::vector<Face>& start,
-                                            int generations, Unmatched unmatched) {
-  return run_recurrence(subdivision, start, generations, unmatched, false);
-}
-
-std::vector<PredictedCounts> guess_counts(const Subdivision& subdivision, int generations, Unmatched unmatched) {
-  return run_recurrence(subdivision, subdivision.start, generations, unmatched, true);
 }
 
 }  // namespace anygeo

@@ -1,9 +1,10 @@
 // Faces by size per generation, predicted without running: each rule's children make the counts
 // a linear recurrence over states (a face's size, and where it goes next: by size, kept, or a
 // labelled rule), count[g+1][s] = sum over t of count[g][t] * children(t -> s). Where a face's
-// rule depends on its geometry (a guard on `area`, on `random`) the next state is not known: the
-// recurrence then takes, state by state, the most that any of the face's possible rules (or its
-// being unmatched) makes, and the counts are upper bounds.
+// rule depends on its geometry (a guard on `area`, on `random`) the next state is not known, and
+// the counts are upper bounds: by size, the most faces that a face's subtree can have, whichever
+// of its possible rules (or its being unmatched) it takes in each generation. A 50/50 chance
+// between two rules counts one rule's subtree, the larger, not both.
 // Counts are 128-bit, exact to about 3.4e38 faces (Subdivision 43 passes 2^64 at generation 26);
 // past that a count is flagged as overflowing rather than wrapped.
 #pragma once
@@ -30,9 +31,11 @@ std::vector<PredictedCounts> predict_counts(const Subdivision& subdivision, int 
 // The same from other start faces than the subdivision's own (a mesh's).
 std::vector<PredictedCounts> predict_counts(const Subdivision& subdivision, const std::vector<Face>& start,
                                             int generations, Unmatched unmatched);
-// A guess where the prediction is a bound: the counts if every guard that reads the face held.
-// A bound adds up every rule a face might take, so a 50/50 chance between two rules counts both
-// rules' children; a guess counts one. What the scheduler sizes its work by.
-std::vector<PredictedCounts> guess_counts(const Subdivision& subdivision, int generations, Unmatched unmatched);
+
+// For telling how far a run is: by generation g (0..last) and a face's state, at most how many
+// faces of generation `last` a face of generation g in that state has below it. A face's state is
+// count_state() of its size and target.
+std::vector<std::vector<double>> subtree_bounds(const Subdivision& subdivision, int last, Unmatched unmatched);
+std::size_t count_state(const Subdivision& subdivision, int size, std::uint32_t target);
 
 }  // namespace anygeo

@@ -78,6 +78,10 @@ struct Scheduler::Frame {
   int generation = 0;
   int size = kMinFaceSize;
   std::size_t lane = 0;
+  // For walked_share(), where the run weighs faces: each face's weight and those before it, in
+  // walk order (size by size), and all of them.
+  std::vector<double> weight, before;
+  double weight_total = 0;
 };
 
 // What travels down the pipeline: units from the generator, the generator's own output since
@@ -88,13 +92,15 @@ struct Scheduler::Task {
   std::unique_ptr<Sink> prefix;
   std::unique_ptr<Sink> part;
   std::uint64_t last_generation_faces = 0;
+  double share = 0;  // of the run's units handed out, up to this task's
 };
 
 Scheduler::Scheduler(const Subdivision& subdivision, ExpanderFactory make_expander, RunOptions options)
     : subdivision_(subdivision), make_expander_(std::move(make_expander)), options_(options) {
-  // The shallowest stage whose subtree, from the start shape, reaches kUnitFaces faces (by the
-  // guess where counts depend on the geometry: a bound would make the units small and many).
-  const auto counts = guess_counts(subdivision, kMaxStageDepth, options.unmatched);
+  // The shallowest stage whose subtree, from the start shape, reaches kUnitFaces faces (where
+  // guards decide, by the bound: each face's largest subtree, which a split between rules that
+  // make alike, or a guard that always holds, meets).
+  const auto counts = predict_counts(subdivision, kMaxStageDepth, options.unmatched);
   const auto start = std::max<std::uint64_t>(1, static_cast<std::uint64_t>(counts[0].faces));
   stage_depth_ = kMaxStageDepth;
   for (int d = 1; d <= kMaxStageDepth; ++d)
@@ -162,8 +168,52 @@ bool Scheduler::walk(LooseFace& unit, Sink& prefix) {
     next.generation = boundary;
     next.size = kMinFaceSize;
     next.lane = 0;
+    weigh(next);
   }
   return false;
+}
+
+// The share of the units handed out so far, from where the walk stands: each frame's faces before
+// the one being expanded, and that face's share of the frames below it, down to the unit just
+// handed out, which counts whole. Faces of a frame count alike, whatever their subtrees: the share
+// is exact in the units of the frames, and for many units close to the share of the faces. A
+// part counts its own units, of its slice.
+double Scheduler::walked_share() const {
+  if (options_.part.count > 1) {
+    const std::uint64_t units = std::max<std::uint64_t>(1, slice_.end - slice_.begin);
+    return std::min(1.0, static_cast<double>(walked_ - slice_.begin) / static_cast<double>(units));
+  }
+  double share = 1;
+  for (std::size_t k = depth_; k-- > 0;) {
+    const Frame& frame = *frames_[k];
+    std::size_t taken = frame.lane;
+    for (int size = kMinFaceSize; size < frame.size; ++size) taken += frame.level[size].count();
+    const std::size_t current = taken - 1;
+    if (frame.weight_total > 0)
+      share = (frame.before[current] + frame.weight[current] * share) / frame.weight_total;
+    else
+      share = (static_cast<double>(current) + share) / static_cast<double>(frame.level.face_count());
+  }
+  return share;
+}
+
+// A frame's faces weighed by how many faces of the last generation they can have below them, so
+// that a face kept for good (one face) is not taken for a share of the run as large as a cell's
+// that goes on dividing. Uniform where the counts are exact; none without progress to report.
+void Scheduler::weigh(Frame& frame) const {
+  frame.weight.clear();
+  frame.before.clear();
+  frame.weight_total = 0;
+  if (subtree_bounds_.empty()) return;
+  const std::vector<double>& of_state = subtree_bounds_[static_cast<std::size_t>(frame.generation)];
+  for (int size = kMinFaceSize; size <= kMaxFaceSize; ++size) {
+    const FaceBatch& batch = frame.level[size];
+    for (std::size_t lane = 0; lane < batch.count(); ++lane) {
+      frame.before.push_back(frame.weight_total);
+      frame.weight.push_back(of_state[count_state(subdivision_, size, batch.target()[lane])]);
+      frame.weight_total += frame.weight.back();
+    }
+  }
 }
 
 // One run's pipeline: a serial stage hands out units (the generator's walk), a parallel stage
@@ -171,7 +221,7 @@ bool Scheduler::walk(LooseFace& unit, Sink& prefix) {
 // order). Its members are what the stages share for the length of the run.
 class Scheduler::Pipeline {
  public:
-  Pipeline(Scheduler& scheduler, Sink& sink, const std::function<void(std::uint64_t)>& progress)
+  Pipeline(Scheduler& scheduler, Sink& sink, const Progress& progress)
       : scheduler_(scheduler),
         sink_(sink),
         progress_(progress),
@@ -216,6 +266,7 @@ class Scheduler::Pipeline {
     while (task->units.size() < units_per_task_ && scheduler_.next_unit(unit, *task->prefix))
       task->units.push_back(std::move(unit));
     if (task->units.size() < units_per_task_) exhausted_ = true;
+    task->share = exhausted_ ? 1.0 : scheduler_.walked_share();
     return task;
   }
 
@@ -242,13 +293,13 @@ class Scheduler::Pipeline {
     sink_.join(*task->prefix);
     sink_.join(*task->part);
     delivered_ += task->last_generation_faces;
-    if (progress_) progress_(delivered_);
+    if (progress_) progress_(delivered_, task->share);
     idle_.push(task);
   }
 
   Scheduler& scheduler_;
   Sink& sink_;
-  const std::function<void(std::uint64_t)>& progress_;
+  const Progress& progress_;
   const std::size_t units_per_task_;
   tbb::concurrent_queue<Task*> idle_;
   std::vector<std::unique_ptr<Task>> tasks_;
@@ -271,7 +322,7 @@ StageRunner* Scheduler::take_worker() {
   return workers_.back().get();
 }
 
-bool Scheduler::run(Sink& sink, const std::function<void(std::uint64_t)>& progress) {
+bool Scheduler::run(Sink& sink, const Progress& progress) {
   if (frames_.empty()) frames_.push_back(std::make_unique<Frame>());
   Frame& root = *frames_[0];
   root.level.clear();
@@ -284,6 +335,9 @@ bool Scheduler::run(Sink& sink, const std::function<void(std::uint64_t)>& progre
   root.generation = 0;
   root.size = kMinFaceSize;
   root.lane = 0;
+  if (progress && subtree_bounds_.empty())
+    subtree_bounds_ = subtree_bounds(subdivision_, options_.generations, options_.unmatched);
+  weigh(root);
   depth_ = 1;
   walked_ = 0;
 

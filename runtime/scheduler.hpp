@@ -58,8 +58,11 @@ class Scheduler {
   ~Scheduler();
 
   // `progress`, if given, is called from the joining thread with the faces of the last
-  // generation delivered so far. False when the run was cancelled: the sink then holds part of it.
-  bool run(Sink& sink, const std::function<void(std::uint64_t)>& progress = {});
+  // generation delivered so far, and the share of the run's units of work (of the part's, for a
+  // part) that made them, in (0, 1]. Where the counts are bounds, the faces the run will deliver
+  // are about delivered / share. False when the run was cancelled: the sink then holds part of it.
+  using Progress = std::function<void(std::uint64_t delivered, double share)>;
+  bool run(Sink& sink, const Progress& progress = {});
 
   int stage_depth() const { return stage_depth_; }
   // The units of this run's part, of all the run's units (the faces of the unit generation).
@@ -73,6 +76,8 @@ class Scheduler {
   class Pipeline;
   bool next_unit(LooseFace& unit, Sink& prefix);
   bool walk(LooseFace& unit, Sink& prefix);
+  double walked_share() const;
+  void weigh(Frame& frame) const;
   StageRunner* take_worker();
   int next_boundary(int generation) const;
 
@@ -85,6 +90,7 @@ class Scheduler {
   std::uint64_t walked_ = 0;  // units the generator has reached in this run
   std::unique_ptr<StageRunner> generator_;
   std::vector<std::unique_ptr<Frame>> frames_;
+  std::vector<std::vector<double>> subtree_bounds_;  // made for the first run that reports progress
   std::size_t depth_ = 0;  // frames in use
   std::mutex workers_mutex_;
   std::vector<std::unique_ptr<StageRunner>> workers_;       // every worker made, for the timings

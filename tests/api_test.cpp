@@ -93,6 +93,35 @@ TEST(Api, ProgressCountsTheLastGenerationUpToItsTotal) {
   EXPECT_EQ(last_done, last_total);
 }
 
+// Chance opens 18% of the cells, and an opening stops, so the bound (every cell subdivided) is
+// about four times what the run makes: the estimate starts there, follows the run once a tenth of
+// it is done, and ends at what it made.
+TEST(Api, ProgressOfARunThatChoosesEstimatesItsTotalFromTheShareWalkedAndEndsAtTheFacesMade) {
+  const Program program = compiled("examples/choices/weathered.rules");
+  RunSettings settings;
+  settings.generations = 10;
+  settings.measure = false;
+  const std::uint64_t bound = static_cast<std::uint64_t>(checked_faces(program, settings));
+  std::vector<std::pair<std::uint64_t, std::uint64_t>> calls;  // (done, total)
+  settings.progress = [&](std::uint64_t done, std::uint64_t total) { calls.emplace_back(done, total); };
+  const RunReport report = run(program, settings);
+  const std::uint64_t made = report.generations.back().faces;
+  ASSERT_GT(calls.size(), 10u);
+  ASSERT_LT(made, bound / 3) << "the bound should be loose here, or this test shows nothing";
+  for (const auto& [done, total] : calls) {
+    EXPECT_GE(total, done);
+    EXPECT_LE(total, bound);
+  }
+  EXPECT_EQ(calls.back().first, made);
+  EXPECT_EQ(calls.back().second, made);
+  // The first calls say the bound; from halfway on, each estimate is within a tenth of the faces
+  // made (the bound is nearly four times them).
+  EXPECT_EQ(calls.front().second, bound);
+  for (std::size_t i = calls.size() / 2; i < calls.size(); ++i)
+    EXPECT_NEAR(static_cast<double>(calls[i].second), static_cast<double>(made), 0.1 * static_cast<double>(made))
+        << "call " << i << " of " << calls.size() << ": " << calls[i].first << " done";
+}
+
 TEST(Api, ACancelledRunStopsEarlyAndSaysSo) {
   const Program program = compiled(kSub43);
   std::atomic<bool> cancel = false;

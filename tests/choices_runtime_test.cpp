@@ -8,7 +8,9 @@
 
 #include "bench/hand_guards.hpp"
 #include "runtime/face_counts.hpp"
+#include "runtime/scheduler.hpp"
 #include "runtime/stats.hpp"
+#include "runtime/vm.hpp"
 #include "tests/support.hpp"
 
 namespace anygeo {
@@ -192,24 +194,36 @@ TEST(ChoicesRuntime, CountsAreExactWithGenerationGuardsAndBoundsMarkedSoWithArea
   expect_counts_as_run(bench::with_random_split(sub43()), 5, Unmatched::keep, false);
 }
 
-// The scheduler's guess takes each guard to hold: the counts of a guard that does are the run's,
-// where the bound also counts the faces it might leave.
-TEST(ChoicesRuntime, TheGuessedCountsAreTheRunsWhereEveryGuardHolds) {
-  const Subdivision always = bench::with_random_guards(sub43());
-  const auto guessed = guess_counts(always, 6, Unmatched::keep);
-  const auto bound = predict_counts(always, 6, Unmatched::keep);
+// A bound adds up a face's possible rules no more than it must: each face's subtree is the larger
+// of its rules' subtrees, so a guard that always holds, or a split between rules that make alike,
+// is bounded by exactly the faces and corners the run makes (and is still marked a bound).
+TEST(ChoicesRuntime, TheBoundOfAChoiceIsItsLargestOutcomeNotTheSumOfAll) {
   const auto plain = predict_counts(sub43(), 6, Unmatched::keep);
-  for (int g = 0; g <= 6; ++g) EXPECT_EQ(guessed[g].faces, plain[g].faces) << "generation " << g;
-  EXPECT_GT(bound[6].faces, plain[6].faces);
-  EXPECT_FALSE(bound[6].exact);
-  // A guard on the generation alone is no guess: it holds where it holds.
-  Subdivision later = sub43();
-  bench::set_guard(later, rule_of_size(later, 4), GuardInput::generation, Op::GE, 3.0f);
-  const auto exact = predict_counts(later, 6, Unmatched::keep);
-  const auto guessed_later = guess_counts(later, 6, Unmatched::keep);
-  ASSERT_TRUE(exact[6].exact);
-  EXPECT_NE(exact[6].faces, plain[6].faces);
-  for (int g = 0; g <= 6; ++g) EXPECT_EQ(guessed_later[g].faces, exact[g].faces) << "generation " << g;
+  for (const Subdivision& chosen : {bench::with_random_guards(sub43()), bench::with_random_split(sub43())}) {
+    const auto bound = predict_counts(chosen, 6, Unmatched::keep);
+    for (int g = 0; g <= 6; ++g) {
+      EXPECT_EQ(bound[g].faces, plain[g].faces) << "generation " << g;
+      EXPECT_EQ(bound[g].corners, plain[g].corners) << "generation " << g;
+      EXPECT_EQ(bound[g].exact, g == 0);
+      // Each size's bound is the most of that size alone, which a carried face may be.
+      for (int size = kMinFaceSize; size <= kMaxFaceSize; ++size) EXPECT_GE(bound[g].by_size[size], plain[g].by_size[size]);
+    }
+  }
+  // A cell either opens into four frames kept for good, or splits into four cells: the bound is
+  // the cells' four a generation, not the frames' and the cells' eight.
+  const Subdivision weathered = test::compile_file("examples/choices/weathered.rules");
+  const auto bound = predict_counts(weathered, 6, Unmatched::keep);
+  EXPECT_EQ(bound[6].faces, 4096u);
+  EXPECT_LT(test::run_stats(weathered, 6).back().faces, 4096u);
+}
+
+// The scheduler sizes its stages by the bound: a file whose guarded rule stops (an opening kept
+// for good) still has units to share among threads, as the file without the guard has.
+TEST(ChoicesRuntime, TheStagesOfAFileWhoseChoicesStopAreSizedByItsLargestOutcome) {
+  const Subdivision weathered = test::compile_file("examples/choices/weathered.rules");
+  const Scheduler scheduler(weathered, [&] { return std::make_unique<Vm>(weathered); }, RunOptions{10});
+  EXPECT_LT(scheduler.stage_depth(), 10);
+  EXPECT_GT(scheduler.slice().total, 1u);
 }
 
 // Labels, keep, drop and rules for any polygon are known before the run; only guards may not be.
