@@ -90,7 +90,10 @@ TEST(Catalog, TheIndexListsTheFortyThreeSubdivisionsWithTheRulesTheirFilesImport
     EXPECT_EQ(names, row.rules);
     // A file is named after its rules, quad rule first: q12_t9_p2_o10.rules is Q12, T9, P2, O10.
     std::string stem;
-    for (const std::string& n : names) stem += (stem.empty() ? "" : "_") + lowercase(n);
+    for (const std::string& n : names) {
+      if (!stem.empty()) stem += '_';
+      stem += lowercase(n);
+    }
     EXPECT_EQ(row.file.substr(0, stem.size()), stem);
   }
   EXPECT_EQ(files.size(), 43u) << "two subdivisions share a file";

@@ -178,7 +178,10 @@ TEST_F(Materials, TheDxfPutsEachFaceOnItsMaterialsLayerDeclaredInTheMaterialsCol
   for (std::size_t f = 0; f < faces_.materials.size(); ++f) {
     const std::uint32_t m = faces_.materials[f];
     const std::string layer = m ? kMaterials[m] : fmt::format("g{}_{}", kGeneration, names.at(faces_.makers[f]));
-    for (int t = 0; t + 2 < faces_.sizes[f]; ++t) expected += (expected.empty() ? "" : " ") + std::regex_replace(layer, std::regex(" "), "+");
+    for (int t = 0; t + 2 < faces_.sizes[f]; ++t) {
+      if (!expected.empty()) expected += ' ';
+      expected += std::regex_replace(layer, std::regex(" "), "+");
+    }
   }
   const auto rgb = [](std::uint32_t m) {
     const Rgb c = material_color(m);

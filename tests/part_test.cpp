@@ -304,7 +304,8 @@ TEST_F(SplitCli, MergingPartFilesWithStatsPrintsTheSingleRunsTable) {
   std::string parts;
   for (int k = 1; k <= 2; ++k) {
     ASSERT_EQ(run(fmt::format("{} -g 6 --stats --part {}/2 -o {}", sub43(), k, path(fmt::format("p{}.ply", k)))), 0);
-    parts += " " + path(fmt::format("p{}.ply", k));
+    parts += ' ';
+    parts += path(fmt::format("p{}.ply", k));
   }
   ASSERT_EQ(merge("--stats " + path("m.ply") + parts), 0) << out;
   EXPECT_EQ(without_times(out.substr(0, out.find("wrote"))), without_times(table));
