@@ -122,6 +122,31 @@ TEST(Api, ProgressOfARunThatChoosesEstimatesItsTotalFromTheShareWalkedAndEndsAtT
         << "call " << i << " of " << calls.size() << ": " << calls[i].first << " done";
 }
 
+// A facade's total is its panels': the panels run, the estimate of the one running, and the
+// bounds of those to come; at the end, the faces made.
+TEST(Api, ProgressOfAFacadeAddsItsPanelsAndEndsAtTheFacesMade) {
+  const Compilation<Facade> facade = compile_facade_text(
+      "two.facade", "columns 3 of 1\nrows 1 of 1\npanel all use \"" + test::source_path("examples/choices/weathered.rules") +
+                        "\" generation 9\npanel columns 2 use \"" + test::source_path(kSub43) + "\" generation 6\n");
+  ASSERT_TRUE(facade.value) << facade.text;
+  RunSettings settings;
+  settings.measure = false;
+  const std::uint64_t bound = static_cast<std::uint64_t>(checked_faces(*facade.value, settings));
+  std::vector<std::pair<std::uint64_t, std::uint64_t>> calls;  // (done, total)
+  settings.progress = [&](std::uint64_t done, std::uint64_t total) { calls.emplace_back(done, total); };
+  const FacadeReport report = run(*facade.value, settings);
+  ASSERT_GT(calls.size(), 3u);
+  EXPECT_EQ(calls.front().second, bound);
+  for (std::size_t i = 0; i < calls.size(); ++i) {
+    EXPECT_GE(calls[i].second, calls[i].first);
+    EXPECT_LE(calls[i].second, bound);
+    if (i > 0) EXPECT_GE(calls[i].first, calls[i - 1].first);
+  }
+  EXPECT_LT(report.faces, bound);
+  EXPECT_EQ(calls.back().first, report.faces);
+  EXPECT_EQ(calls.back().second, report.faces);
+}
+
 TEST(Api, ACancelledRunStopsEarlyAndSaysSo) {
   const Program program = compiled(kSub43);
   std::atomic<bool> cancel = false;
