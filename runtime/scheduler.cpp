@@ -173,11 +173,10 @@ bool Scheduler::walk(LooseFace& unit, Sink& prefix) {
   return false;
 }
 
-// The share of the units handed out so far, from where the walk stands: each frame's faces before
-// the one being expanded, and that face's share of the frames below it, down to the unit just
-// handed out, which counts whole. Faces of a frame count alike, whatever their subtrees: the share
-// is exact in the units of the frames, and for many units close to the share of the faces. A
-// part counts its own units, of its slice.
+// The share of the run walked so far, from where the walk stands: each frame's faces before the
+// one being expanded, and that face's share of the frames below it, down to the unit just handed
+// out, which counts whole. A face weighs what its subtree can make (weigh()), or all alike where
+// no weights were made. A part counts its own units, of its slice.
 double Scheduler::walked_share() const {
   if (options_.part.count > 1) {
     const std::uint64_t units = std::max<std::uint64_t>(1, slice_.end - slice_.begin);
