@@ -27,10 +27,11 @@ int print_counts(const Program& program, const RunSettings& base) {
       fmt::print("generation {}: more than 2^128 faces; the count stops here\n", g);
       return 0;
     }
-    fmt::print("generation {}: {}{} face{} ({}), {} corners\n", g,
+    // A bound's sizes are each the most of that size alone, and may add up to more than the faces.
+    fmt::print("generation {}: {}{} face{} ({}{}), {} corners\n", g,
                counts[g].exact ? "" : "depends on the geometry; at most ", to_string(counts[g].faces, true),
-               counts[g].faces == 1 ? "" : "s", faces_by_size(counts[g].by_size, true),
-               to_string(counts[g].corners, true));
+               counts[g].faces == 1 ? "" : "s", counts[g].exact ? "" : "by size at most ",
+               faces_by_size(counts[g].by_size, true), to_string(counts[g].corners, true));
   }
   return 0;
 }
