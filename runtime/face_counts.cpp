@@ -100,72 +100,83 @@ class Recurrence {
     return false;
   }
 
-  // By generation g and state, at most how many faces of generation `last` a face in that state
-  // at g has below it: the most of any of its outcomes, generation by generation.
-  std::vector<std::vector<double>> subtree_bounds(int last) {
-    std::vector<std::vector<double>> out(static_cast<std::size_t>(last) + 1, std::vector<double>(states()));
-    std::fill(out[last].begin(), out[last].end(), 1.0);
-    for (int g = last - 1; g >= 0; --g)
+  // At most how many faces of generation `last` a face of generation g has below it, for each g
+  // from `last` down to 0 and each state that may occur (`reach`, by generation; every state where
+  // it is null), in `slots` quantities: one per size in `sizes` (faces of that size), then all
+  // faces, then their corners. Backwards from `last`, each state's bound is, quantity by quantity,
+  // the largest of its outcomes' sums. This is tighter than the forward recurrence, which takes
+  // the most of each child state separately and so adds up outcomes that exclude each other: a
+  // cell that either opens into four kept frames or splits into four cells counted eight faces
+  // there, where this counts four. As each quantity is the most of its own, the sizes' may add up
+  // to more than the faces', no face taking every outcome at once. Calls layer(g, bounds) with
+  // bounds[state * slots + quantity]; false where a count overflowed.
+  template <typename Layer>
+  bool walk_back(int last, const std::vector<int>& sizes, const std::vector<std::vector<bool>>* reach, Layer layer) {
+    const std::size_t faces = sizes.size(), corners = faces + 1, k = faces + 2;
+    const auto occurs = [&](int g, std::size_t s) { return !reach || (*reach)[static_cast<std::size_t>(g)][s]; };
+    // Reused: a run's scheduler asks for 16 generations.
+    below_.assign(states() * k, 0);
+    above_.assign(states() * k, 0);
+    made_.resize(k);
+    most_.resize(k);
+    bool overflow = false;
+    for (std::size_t s = 0; s < states(); ++s) {
+      if (!occurs(last, s)) continue;
+      const auto slot = std::find(sizes.begin(), sizes.end(), size_of(s)) - sizes.begin();
+      if (static_cast<std::size_t>(slot) < faces) below_[s * k + static_cast<std::size_t>(slot)] = 1;
+      below_[s * k + faces] = 1;
+      below_[s * k + corners] = static_cast<Count>(size_of(s));
+    }
+    layer(last, below_);
+    for (int g = last - 1; g >= 0; --g) {
       for (std::size_t s = 0; s < states(); ++s) {
-        double most = 0;
+        if (!occurs(g, s)) continue;
+        std::fill(most_.begin(), most_.end(), Count(0));
         for (const std::vector<std::size_t>& children : outcomes(s, g)) {
-          double made = 0;
-          for (std::size_t c : children) made += out[g + 1][c];
-          most = std::max(most, made);
+          std::fill(made_.begin(), made_.end(), Count(0));
+          for (std::size_t c : children)
+            for (std::size_t i = 0; i < k; ++i) overflow |= add_product(made_[i], below_[c * k + i], 1);
+          for (std::size_t i = 0; i < k; ++i) most_[i] = std::max(most_[i], made_[i]);
         }
-        out[g][s] = most;
+        std::copy(most_.begin(), most_.end(), above_.begin() + static_cast<std::ptrdiff_t>(s * k));
       }
-    return out;
+      std::swap(below_, above_);
+      layer(g, below_);
+    }
+    return !overflow;
   }
 
   // At most how many faces (by size, in all, and their corners) generation `last` has, from the
-  // faces `start` of generation 0: backwards from `last`, each state's most below it, the most of
-  // any of its outcomes, over the states that may occur (`reach`, by generation). Tighter than the
-  // forward recurrence, which takes the most of each child state separately and so adds up
-  // outcomes that exclude each other: a cell that either opens into four kept frames or splits
-  // into four cells counted eight faces there, where this counts four. Each total is the most of
-  // its own: the sizes' may add up to more than the faces', as no face takes every outcome at once.
+  // faces `start` of generation 0, over the sizes and states that may occur.
   PredictedCounts bound_at(int last, const std::vector<Count>& start, const std::vector<std::vector<bool>>& reach) {
-    // Only the sizes that occur, then faces and corners, in reused buffers: a run's scheduler
-    // asks for 16 generations.
     std::vector<int> sizes;
     for (const std::vector<bool>& states_of_generation : reach)
       for (std::size_t s = 0; s < states(); ++s)
         if (states_of_generation[s] && std::find(sizes.begin(), sizes.end(), size_of(s)) == sizes.end())
           sizes.push_back(size_of(s));
     const std::size_t faces = sizes.size(), corners = faces + 1, k = faces + 2;
-    const auto slot = [&](int size) { return static_cast<std::size_t>(std::find(sizes.begin(), sizes.end(), size) - sizes.begin()); };
-    below_.assign(states() * k, 0);
-    above_.assign(states() * k, 0);
-    std::vector<Count> made(k), most(k);
     PredictedCounts out;
-    for (std::size_t s = 0; s < states(); ++s)
-      if (reach[last][s]) {
-        below_[s * k + slot(size_of(s))] = 1;
-        below_[s * k + faces] = 1;
-        below_[s * k + corners] = static_cast<Count>(size_of(s));
-      }
-    for (int g = last - 1; g >= 0; --g) {
-      for (std::size_t s = 0; s < states(); ++s) {
-        if (!reach[g][s]) continue;
-        std::fill(most.begin(), most.end(), Count(0));
-        for (const std::vector<std::size_t>& children : outcomes(s, g)) {
-          std::fill(made.begin(), made.end(), Count(0));
-          for (std::size_t c : children)
-            for (std::size_t i = 0; i < k; ++i) out.overflow |= add_product(made[i], below_[c * k + i], 1);
-          for (std::size_t i = 0; i < k; ++i) most[i] = std::max(most[i], made[i]);
-        }
-        std::copy(most.begin(), most.end(), above_.begin() + static_cast<std::ptrdiff_t>(s * k));
-      }
-      std::swap(below_, above_);
-    }
-    for (std::size_t s = 0; s < states(); ++s) {
-      if (!start[s]) continue;
-      for (std::size_t i = 0; i < faces; ++i) out.overflow |= add_product(out.by_size[sizes[i]], start[s], below_[s * k + i]);
-      out.overflow |= add_product(out.faces, start[s], below_[s * k + faces]);
-      out.overflow |= add_product(out.corners, start[s], below_[s * k + corners]);
-    }
     out.exact = false;
+    out.overflow = !walk_back(last, sizes, &reach, [&](int g, const std::vector<Count>& below) {
+      if (g > 0) return;
+      for (std::size_t s = 0; s < states(); ++s) {
+        if (!start[s]) continue;
+        for (std::size_t i = 0; i < faces; ++i) out.overflow |= add_product(out.by_size[sizes[i]], start[s], below[s * k + i]);
+        out.overflow |= add_product(out.faces, start[s], below[s * k + faces]);
+        out.overflow |= add_product(out.corners, start[s], below[s * k + corners]);
+      }
+    });
+    return out;
+  }
+
+  // By generation g and state, at most how many faces of generation `last` a face in that state
+  // at g has below it; none where that overflows.
+  std::vector<std::vector<double>> subtree_bounds(int last) {
+    std::vector<std::vector<double>> out(static_cast<std::size_t>(last) + 1, std::vector<double>(states()));
+    const bool counted = walk_back(last, {}, nullptr, [&](int g, const std::vector<Count>& below) {
+      for (std::size_t s = 0; s < states(); ++s) out[static_cast<std::size_t>(g)][s] = static_cast<double>(below[s * 2]);
+    });
+    if (!counted) out.clear();
     return out;
   }
 
@@ -205,7 +216,7 @@ class Recurrence {
   std::vector<std::vector<std::size_t>> children_;
   std::unique_ptr<Vm> vm_;
   std::map<std::pair<std::uint32_t, int>, bool> held_;
-  std::vector<Count> below_, above_;  // bound_at()'s subtrees by state and size
+  std::vector<Count> below_, above_, made_, most_;  // walk_back()'s, reused
 };
 
 }  // namespace

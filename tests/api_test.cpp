@@ -140,7 +140,9 @@ TEST(Api, ProgressOfAFacadeAddsItsPanelsAndEndsAtTheFacesMade) {
   for (std::size_t i = 0; i < calls.size(); ++i) {
     EXPECT_GE(calls[i].second, calls[i].first);
     EXPECT_LE(calls[i].second, bound);
-    if (i > 0) EXPECT_GE(calls[i].first, calls[i - 1].first);
+    if (i > 0) {
+      EXPECT_GE(calls[i].first, calls[i - 1].first);
+    }
   }
   EXPECT_LT(report.faces, bound);
   EXPECT_EQ(calls.back().first, report.faces);
