@@ -62,11 +62,12 @@ function(anygeo_layer name folder)
 endfunction()
 
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
+pkg_check_modules(ZLIB REQUIRED IMPORTED_TARGET zlib)
 find_library(DXFLIB dxflib REQUIRED)
 anygeo_layer(anygeo_program program fmt::fmt)
 anygeo_layer(anygeo_compiler compiler anygeo_program taocpp::pegtl)
 anygeo_layer(anygeo_runtime runtime anygeo_program TBB::tbb)
-anygeo_layer(anygeo_io io anygeo_runtime PkgConfig::CAIRO ${DXFLIB} nlohmann_json::nlohmann_json)
+anygeo_layer(anygeo_io io anygeo_runtime PkgConfig::CAIRO PkgConfig::ZLIB ${DXFLIB} nlohmann_json::nlohmann_json)
 anygeo_layer(anygeo_api api anygeo_compiler anygeo_io)
 
 # The command line's own code is a library too, so that the tests reach its reporting.

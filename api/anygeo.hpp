@@ -36,6 +36,7 @@
 #include "io/part_merge.hpp"  // merge_parts: a split run's parts joined into its file
 #include "io/picture.hpp"
 #include "io/projection.hpp"
+#include "io/zip_archive.hpp"  // write_zip: an OBJ and its .mtl in one download (the studio's)
 #include "program/bytecode.hpp"
 #include "program/face_sizes.hpp"
 #include "program/param_override.hpp"

@@ -58,7 +58,7 @@ Subdivision with_random_split(Subdivision subdivision) {
     copy.name += "_other";
     subdivision.rules.push_back(std::move(copy));
     std::vector<std::uint32_t>& chain = subdivision.rules_for_size[subdivision.rules[r].size];
-    if (chain.size() == 1 && chain[0] == r) chain.push_back(subdivision.rules.back().id);
+    if (chain == std::vector<std::uint32_t>{r}) chain = {r, subdivision.rules.back().id};
     set_guard(subdivision, r, GuardInput::random, Op::LT, 0.5f);
   }
   return subdivision;

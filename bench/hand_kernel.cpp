@@ -54,8 +54,10 @@ struct Out {
                        batch.plane(c * 3 + 2) + at + child * n};
     batch.grow(Children * n);
   }
+  // Always inlined: GCC's identical-code folding otherwise merges put<0> of Out<3, 3> and of
+  // Out<3, 4>, inlines the merged one into t9 and warns that Out<3, 4> overruns t9's Out<3, 3>.
   template <int Child, typename... Ps>
-  void put(std::size_t i, Ps... corners) const {
+  [[gnu::always_inline]] void put(std::size_t i, Ps... corners) const {
     static_assert(Child < Children && sizeof...(Ps) == Size);
     int c = 0;
     (t[Child][c++].put(i, corners), ...);

@@ -58,14 +58,12 @@ ScratchFile::~ScratchFile() {
 
 std::uint64_t ScratchFile::size() const { return fs::file_size(path_); }
 
-static std::string read_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
+std::string ScratchFile::bytes() const {
+  std::ifstream in(path_, std::ios::binary);
   std::ostringstream out;
   out << in.rdbuf();
   return std::move(out).str();
 }
-
-std::string ScratchFile::bytes() const { return read_file(path_); }
 
 ExportedFile export_file(const RunRequest& request, const Workspace& workspace, std::uint64_t face_limit) {
   Format format = Format::none;
@@ -123,9 +121,15 @@ ExportedFile export_file(const RunRequest& request, const Workspace& workspace, 
     run(program, settings, &writer.sink());
     writer.commit();
   }
-  if (format == Format::obj) {
-    const fs::path library = fs::path(file.path()).replace_extension(".mtl");
-    if (fs::exists(library)) out.material_library = read_file(library.string());
+  // An OBJ with materials names its .mtl beside it: both go in one zip, one download.
+  const fs::path library = fs::path(file.path()).replace_extension(".mtl");
+  if (format == Format::obj && fs::exists(library)) {
+    const std::string obj = out.filename;
+    out.filename = fs::path(obj).replace_extension(".zip").string();
+    out.content_type = "application/zip";
+    auto zip = std::make_shared<ScratchFile>(out.filename);
+    write_zip(zip->path(), {{obj, file.path()}, {library.filename().string(), library.string()}});
+    scratch = std::move(zip);
   }
   out.file = std::move(scratch);
   return out;

@@ -60,17 +60,6 @@ nlohmann::json file_json(const std::string& path, const VersionedText& file) {
   return {{"path", path}, {"text", file.text}, {"version", file.version}};
 }
 
-
-// As JavaScript's encodeURIComponent leaves a text, which its decodeURIComponent reverses.
-std::string percent_encoded(const std::string& text) {
-  std::string out;
-  for (const unsigned char c : text) {
-    if (std::isalnum(c) || (c != 0 && std::strchr("-_.!~*'()", c))) out += static_cast<char>(c);
-    else out += fmt::format("%{:02X}", c);
-  }
-  return out;
-}
-
 }  // namespace
 
 StudioServer::StudioServer(const std::filesystem::path& path, ServerOptions options)
@@ -208,10 +197,6 @@ void StudioServer::route() {
       const ExportedFile file = runs_.in_slot([&] { return export_file(request, workspace_, options_.export_limit); });
       res.set_header("Content-Disposition", fmt::format("attachment; filename=\"{}\"", file.filename));
       res.set_header("X-Anygeo-Command", file.command);
-      // A download is one file: an OBJ's .mtl comes with it in a header, percent-encoded (it has
-      // lines), for the page to save beside it.
-      if (!file.material_library.empty())
-        res.set_header("X-Anygeo-Material-Library", percent_encoded(file.material_library));
       // Sent from its file as the client reads (an export may be a gigabyte), which lives until then.
       struct Sending {
         std::shared_ptr<const ScratchFile> file;

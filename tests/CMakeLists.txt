@@ -30,6 +30,7 @@ add_executable(anygeo_tests
   sweep_test.cpp
   part_test.cpp
   materials_test.cpp
+  zip_archive_test.cpp
   studio_server_test.cpp
 )
 target_link_libraries(anygeo_tests PRIVATE anygeo_cli anygeo_studio anygeo_hand_kernel anygeo_fuzz_targets GTest::gtest_main

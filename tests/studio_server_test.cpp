@@ -403,16 +403,27 @@ TEST_F(Studio, TheSeedPicksARuleOfChancesOutcomesInTheRunItsCommandAndItsExport)
   int status = 0;
   cli(command.substr(std::strlen("anygeo-run ")), status);
   ASSERT_EQ(status, 0);
-  EXPECT_EQ(res->body, test::read_text((dir_ / "weathered.g4.obj").string()));
-  // Its materials: usemtl in the OBJ, the .mtl its mtllib names in a header, percent-encoded.
-  EXPECT_NE(res->body.find("\nmtllib weathered.g4.mtl\n"), std::string::npos);
-  EXPECT_NE(res->body.find("\nusemtl frame\n"), std::string::npos);
-  std::string library = res->get_header_value("X-Anygeo-Material-Library");
-  for (std::size_t at = library.find('%'); at != std::string::npos; at = library.find('%', at + 1))
-    library.replace(at, 3, 1, static_cast<char>(std::stoi(library.substr(at + 1, 2), nullptr, 16)));
-  EXPECT_EQ(library, test::read_text((dir_ / "weathered.g4.mtl").string()));
+  // With materials, the OBJ and the .mtl its mtllib names come as one zip (one download), each
+  // stored as the command writes it.
+  EXPECT_EQ(res->get_header_value("Content-Disposition"), "attachment; filename=\"weathered.g4.zip\"");
+  EXPECT_EQ(res->get_header_value("Content-Type"), "application/zip");
+  const std::string zip = (dir_ / "download.zip").string();
+  std::ofstream(zip, std::ios::binary) << res->body;
+  std::string members;
+  ASSERT_EQ(test::run_command("/usr/bin/python3 -c \"import sys, zipfile\nz = zipfile.ZipFile(sys.argv[1])\n"
+                              "for n in z.namelist(): print(n, z.read(n) == open(sys.argv[2] + '/' + n, 'rb').read())\" " +
+                                  zip + " " + dir_.string(),
+                              members),
+            0)
+      << members;
+  EXPECT_EQ(members, "weathered.g4.obj True\nweathered.g4.mtl True\n");
+  const std::string obj = test::read_text((dir_ / "weathered.g4.obj").string());
+  EXPECT_NE(obj.find("\nmtllib weathered.g4.mtl\n"), std::string::npos);
+  EXPECT_NE(obj.find("\nusemtl frame\n"), std::string::npos);
+  // Other formats hold their materials in the one file.
   body["format"] = "dxf";
-  EXPECT_FALSE(client().Post("/api/export", body.dump(), "application/json")->has_header("X-Anygeo-Material-Library"));
+  EXPECT_EQ(client().Post("/api/export", body.dump(), "application/json")->get_header_value("Content-Disposition"),
+            "attachment; filename=\"weathered.g4.dxf\"");
 }
 
 // A generation too large to draw can still be exported, up to the export limit; it is sent from

@@ -1,11 +1,11 @@
 // A rule file of chance in the page: its counts are a bound, so the page shows what the run made;
 // `r` draws the next seed, which reaches the run and its command; its faces colour by material,
-// and an OBJ of it downloads with the .mtl of its materials.
+// and an OBJ of it downloads as one zip with the .mtl of its materials.
 import { test, before } from 'node:test';
 import assert from 'node:assert/strict';
 import fs from 'node:fs';
 import path from 'node:path';
-import { studioSession, viewColours } from './harness.mjs';
+import { studioSession, viewColours, python } from './harness.mjs';
 
 const WEATHERED = 'examples/choices/weathered.rules';
 const session = studioSession({ files: [WEATHERED], target: WEATHERED });
@@ -44,20 +44,23 @@ test('colour by material gives each material its colour and names them in the le
   await page.selectOption('#color-by', 'rule');
 });
 
-test('an OBJ of a file with materials downloads with its .mtl', async () => {
+test('an OBJ of a file with materials downloads as one zip of it and its .mtl', async () => {
   const downloads = [];
   page.on('download', (d) => downloads.push(d));
   await page.click('#exports button[data-format="obj"]');
   await page.waitForFunction(() => /-o \S+\.obj|failed/.test(document.getElementById('command').textContent));
   assert.match(await page.textContent('#command'), /--seed 1 -o weathered\.g4\.obj/);
-  for (let waited = 0; downloads.length < 2 && waited < 10000; waited += 50) await new Promise((resolve) => setTimeout(resolve, 50));
-  const names = downloads.map((d) => d.suggestedFilename()).sort();
-  assert.deepEqual(names, ['weathered.g4.mtl', 'weathered.g4.obj']);
-  const saved = {};
-  for (const d of downloads) {
-    saved[d.suggestedFilename()] = path.join(dir, d.suggestedFilename());
-    await d.saveAs(saved[d.suggestedFilename()]);
-  }
-  assert.match(fs.readFileSync(saved['weathered.g4.obj'], 'utf8'), /\nmtllib weathered\.g4\.mtl\n[\s\S]*\nusemtl frame\n/);
-  assert.match(fs.readFileSync(saved['weathered.g4.mtl'], 'utf8'), /newmtl frame\nKd /);
+  for (let waited = 0; downloads.length < 1 && waited < 10000; waited += 50) await new Promise((resolve) => setTimeout(resolve, 50));
+  // A moment more, for a second download that should not come.
+  await new Promise((resolve) => setTimeout(resolve, 500));
+  assert.deepEqual(downloads.map((d) => d.suggestedFilename()), ['weathered.g4.zip']);
+  const saved = path.join(dir, 'weathered.g4.zip');
+  await downloads[0].saveAs(saved);
+  const members = JSON.parse(python(`
+import json, sys, zipfile
+z = zipfile.ZipFile(sys.argv[1])
+print(json.dumps({n: z.read(n).decode() for n in z.namelist()}))`, saved));
+  assert.deepEqual(Object.keys(members), ['weathered.g4.obj', 'weathered.g4.mtl']);
+  assert.match(members['weathered.g4.obj'], /\nmtllib weathered\.g4\.mtl\n[\s\S]*\nusemtl frame\n/);
+  assert.match(members['weathered.g4.mtl'], /newmtl frame\nKd /);
 });

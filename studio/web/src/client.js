@@ -96,7 +96,8 @@ export async function run(request) {
   }
 }
 
-// A file of the shown generation made by the CLI's writers: {blob, filename, command}.
+// A file of the shown generation made by the CLI's writers: {blob, filename, command}. An OBJ with
+// materials comes as a zip of it and its .mtl, one download.
 export async function exportFile(request, format, colorBy) {
   const response = await fetch('/api/export', {
     method: 'POST', headers: { 'Content-Type': 'application/json' },
@@ -105,12 +106,9 @@ export async function exportFile(request, format, colorBy) {
   if (!response.ok) throw await failure(response);
   const disposition = response.headers.get('Content-Disposition') || '';
   const named = /filename="?([^";]+)"?/.exec(disposition);
-  const library = response.headers.get('X-Anygeo-Material-Library');
   return {
     blob: await response.blob(),
     filename: named ? named[1] : `export.${format}`,
     command: response.headers.get('X-Anygeo-Command') || '',
-    // An OBJ's .mtl, which its mtllib line names: the file's name with .mtl.
-    materialLibrary: library === null ? null : decodeURIComponent(library),
   };
 }

@@ -19,10 +19,9 @@ function download(blob, filename) {
 export async function exportAndDownload({ request, colorBy, commandBox }, format) {
   commandBox.textContent = `making ${format.toUpperCase()}…`;
   try {
-    const { blob, filename, command, materialLibrary } = await exportFile(request(), format, colorBy());
+    const { blob, filename, command } = await exportFile(request(), format, colorBy());
     commandBox.textContent = command;
     download(blob, filename);
-    if (materialLibrary !== null) download(new Blob([materialLibrary], { type: 'text/plain' }), filename.replace(/\.obj$/, '.mtl'));
   } catch (error) {
     commandBox.textContent = `export failed: ${error.message}`;
   }
