@@ -69,11 +69,18 @@ Coloring::Coloring(ColorBy by, const Scene& scene, const std::vector<std::string
         if (present[m]) legend_.entries.push_back({m == kNoMaterial ? std::string("no material") : materials[m], by_key_[m]});
       break;
     }
-    case ColorBy::generation:
+    case ColorBy::generation: {
+      // Each face's own: a face kept, or left by its guards, keeps the colour of when it was made.
       legend_.title = "generation";
-      by_key_.push_back(kCategories[scene.generation % 10]);
-      legend_.entries.push_back({fmt::format("{}", scene.generation), by_key_[0]});
+      const std::uint32_t last = scene.made.empty() ? 0 : *std::max_element(scene.made.begin(), scene.made.end());
+      std::vector<bool> present(last + 1);
+      for (std::uint32_t g : scene.made) present[g] = true;
+      for (std::uint32_t g = 0; g <= last; ++g) {
+        by_key_.push_back(kCategories[g % 10]);
+        if (present[g]) legend_.entries.push_back({fmt::format("{}", g), by_key_[g]});
+      }
       break;
+    }
     case ColorBy::area:
     case ColorBy::jaggedness: {
       const auto& values = by == ColorBy::area ? scene.area : scene.jaggedness;
@@ -102,7 +109,7 @@ Rgb Coloring::of(std::size_t f) const {
     case ColorBy::rule: return by_key_[scene_.maker[f] == kStartShape ? 0 : scene_.maker[f] + 1];
     case ColorBy::material:
       return by_key_[f < scene_.material.size() && scene_.material[f] < by_key_.size() ? scene_.material[f] : 0];
-    case ColorBy::generation: return by_key_[0];
+    case ColorBy::generation: return by_key_[scene_.made[f]];
     case ColorBy::area: return ramp(position(scene_.area[f]));
     case ColorBy::jaggedness: return ramp(position(scene_.jaggedness[f]));
   }

@@ -26,6 +26,7 @@ void SceneSink::consume(int generation, const FaceBatch& batch, std::size_t begi
       scene_.maker.push_back(batch.maker()[at + i]);
       scene_.root.push_back(batch.root()[at + i]);
       if (materials_) scene_.material.push_back(batch.material()[at + i]);
+      scene_.made.push_back(batch.made_in(at + i, generation));
       if (!measured_) continue;
       scene_.area.push_back(area_[i]);
       scene_.jaggedness.push_back(jaggedness_[i]);
@@ -41,6 +42,7 @@ void SceneSink::join(Sink& sink) {
   scene_.maker.insert(scene_.maker.end(), part.maker.begin(), part.maker.end());
   scene_.root.insert(scene_.root.end(), part.root.begin(), part.root.end());
   scene_.material.insert(scene_.material.end(), part.material.begin(), part.material.end());
+  scene_.made.insert(scene_.made.end(), part.made.begin(), part.made.end());
   scene_.area.insert(scene_.area.end(), part.area.begin(), part.area.end());
   scene_.jaggedness.insert(scene_.jaggedness.end(), part.jaggedness.begin(), part.jaggedness.end());
   const int generation = part.generation;

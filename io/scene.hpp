@@ -16,6 +16,7 @@ struct Scene {
   std::vector<std::uint32_t> starts{0};       // face f owns corners[starts[f] .. starts[f+1])
   std::vector<std::uint32_t> maker, root;
   std::vector<std::uint32_t> material;        // by Subdivision::materials, when the program has materials; else empty
+  std::vector<std::uint32_t> made;            // the generation each face was made in (FaceBatch::made)
   std::vector<float> area, jaggedness;        // the seed's getArea and getJaggedness, when measured
 
   std::size_t face_count() const { return starts.size() - 1; }

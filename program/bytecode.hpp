@@ -90,6 +90,9 @@ struct FaceAttributes {
   bool indices = false;    // `index`: each face's position among its parent's children
   bool paths = false;      // `random`: each face's path hash
   bool materials = false;  // some face names a material
+  // Each face's generation of making: some face may outlive its generation, kept for good or
+  // offered only guarded rules that may all refuse it (it is then carried into the next).
+  bool generations = false;
 };
 
 struct Subdivision {

@@ -44,6 +44,7 @@ void FaceBatch::append(const LooseFace& face) {
   material()[count_] = face.material;
   index()[count_] = face.index;
   path()[count_] = face.path;
+  made()[count_] = face.made;
   ++count_;
 }
 
@@ -67,6 +68,7 @@ void FaceBatch::each_kept_plane(const FaceBatch& from, const FaceAttributes& kep
   if (kept.targets) attribute_plane(kTarget);
   if (kept.materials) attribute_plane(kMaterial);
   if (kept.indices) attribute_plane(kIndex);
+  if (kept.generations) attribute_plane(kMade);
   if (kept.paths) fn(path(), from.path());
 }
 
@@ -102,6 +104,10 @@ Level::Level() {
 
 void Level::clear() {
   for (FaceBatch& b : batches_) b.clear();
+}
+
+void Level::keep_generations(bool kept) {
+  for (FaceBatch& b : batches_) b.keep_generations(kept);
 }
 
 std::size_t Level::face_count() const {

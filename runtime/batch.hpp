@@ -59,6 +59,17 @@ class FaceBatch {
   const std::uint32_t* index() const { return attribute(kIndex); }
   std::uint64_t* path() { return paths_.get(); }
   const std::uint64_t* path() const { return paths_.get(); }
+  // The generation each face was made in (0: the start shape), kept up to date where a face may
+  // outlive its generation (FaceAttributes::generations, and a facade's placed panels). Where
+  // keeps_generations() is false, every face is of the generation of the level it is in.
+  std::uint32_t* made() { return attribute(kMade); }
+  const std::uint32_t* made() const { return attribute(kMade); }
+  bool keeps_generations() const { return keeps_generations_; }
+  // The generation face `lane` was made in, where this batch is of `generation`.
+  std::uint32_t made_in(std::size_t lane, int generation) const {
+    return keeps_generations_ ? made()[lane] : static_cast<std::uint32_t>(generation);
+  }
+  void keep_generations(bool kept) { keeps_generations_ = kept; }
 
   // Keeps the faces; grows geometrically and never shrinks, since fresh pages are slow to touch.
   void reserve(std::size_t faces);
@@ -84,7 +95,8 @@ class FaceBatch {
   std::size_t capacity_ = 0;
   std::size_t stride_ = 0;  // floats from one plane to the next
   std::unique_ptr<float[]> data_;
-  enum Attribute { kMaker, kRoot, kTarget, kMaterial, kIndex, kAttributes };
+  bool keeps_generations_ = false;
+  enum Attribute { kMaker, kRoot, kTarget, kMaterial, kIndex, kMade, kAttributes };
   std::uint32_t* attribute(Attribute a) { return attributes_.get() + a * stride_; }
   const std::uint32_t* attribute(Attribute a) const { return attributes_.get() + a * stride_; }
   std::unique_ptr<std::uint32_t[]> attributes_;  // kAttributes planes, stride_ apart
@@ -102,6 +114,7 @@ struct LooseFace {
   std::uint32_t material = kNoMaterial;
   std::uint32_t index = 0;
   std::uint64_t path = 0;
+  std::uint32_t made = 0;  // its generation of making
 };
 
 // The faces of one generation, one batch per size.
@@ -111,7 +124,8 @@ class Level {
   FaceBatch& operator[](int size) { return batches_[size]; }
   const FaceBatch& operator[](int size) const { return batches_[size]; }
   std::size_t face_count() const;
-  void clear();
+  void clear();  // of faces: what its batches keep stays
+  void keep_generations(bool kept);
 
  private:
   std::array<FaceBatch, kMaxFaceSize + 1> batches_;

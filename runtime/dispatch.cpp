@@ -20,7 +20,7 @@ Dispatcher::Dispatcher(const Subdivision& subdivision, Expander& expander, Unmat
       expander_(expander),
       unmatched_(unmatched),
       gathered_(subdivision.attributes),
-      of_last_{.materials = subdivision.attributes.materials},
+      of_last_{.materials = subdivision.attributes.materials, .generations = subdivision.attributes.generations},
       guards_(any_guarded(subdivision) ? std::make_unique<Vm>(subdivision) : nullptr),
       holds_(kVectorLanes) {}
 

@@ -48,7 +48,7 @@ class Dispatcher {
   Expander& expander_;
   Unmatched unmatched_;
   FaceAttributes gathered_;  // the attribute planes kept up to date, which a gather copies
-  FaceAttributes of_last_;   // those a sink reads: the materials
+  FaceAttributes of_last_;   // those a sink reads: the materials, the generations of making
   const FaceAttributes* written_ = nullptr;  // those the generation being made needs
   std::unique_ptr<Vm> guards_;  // guards are bytecode even where the expander is a hand kernel
   std::uint64_t nodes_ = 0;

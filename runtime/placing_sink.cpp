@@ -46,6 +46,9 @@ void PlacingSink::consume(int generation, const FaceBatch& batch, std::size_t be
     for (std::size_t i = 0; i < count; ++i)
       out_material[i] = map->empty() ? kNoMaterial : (*map)[material[i] < map->size() ? material[i] : kNoMaterial];
   }
+  // Relabelled, each face still says its own generation: the panel's, or its making's.
+  moved->keep_generations(true);
+  for (std::size_t i = 0; i < count; ++i) moved->made()[i] = batch.made_in(begin + i, generation);
   moved->grow(count);
   downstream_.consume(relabelled_, *moved, 0, count);
 }

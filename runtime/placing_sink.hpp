@@ -1,7 +1,8 @@
 // A sink in front of another that moves faces into the world: each face is mapped by the
 // placement of its root (the start face it descends from), its corners reversed where the
 // placement mirrors, and its maker, root and material renumbered into the caller's tables. Only faces of
-// one generation pass, relabelled: a facade feeds panels of several generations into one file.
+// one generation pass, relabelled: a facade feeds panels of several generations into one file. Each
+// keeps its own generation (FaceBatch::made), for colouring by generation.
 #pragma once
 
 #include <array>

@@ -10,7 +10,10 @@ StageRunner::StageRunner(const Subdivision& subdivision, std::unique_ptr<Expande
     : expander_(std::move(expander)),
       dispatcher_(subdivision, *expander_, unmatched),
       last_(generations),
-      seconds_(generations + 1) {}
+      seconds_(generations + 1) {
+  a_.keep_generations(subdivision.attributes.generations);
+  b_.keep_generations(subdivision.attributes.generations);
+}
 
 void consume_level(int generation, const Level& level, Sink& sink) {
   for (int size = kMinFaceSize; size <= kMaxFaceSize; ++size)

@@ -255,7 +255,9 @@ void exec_RANDOM(const Frame& f, Operands o) {
 
 // The attributes a child has beyond its corners, written only where some rule reads them.
 void emit_attributes(const Frame& f, FaceBatch& batch, std::size_t at) {
-  if (!f.attributes.targets && !f.attributes.materials && !f.attributes.indices && !f.attributes.paths) return;
+  if (!f.attributes.targets && !f.attributes.materials && !f.attributes.indices && !f.attributes.paths &&
+      !f.attributes.generations)
+    return;
   const Child& child = *f.child++;
   if (f.attributes.targets) std::fill_n(batch.target() + at, f.n, child.target);
   if (f.attributes.materials) {
@@ -265,6 +267,7 @@ void emit_attributes(const Frame& f, FaceBatch& batch, std::size_t at) {
       std::fill_n(batch.material() + at, f.n, child.material);
   }
   if (f.attributes.indices) std::fill_n(batch.index() + at, f.n, child.index);
+  if (f.attributes.generations) std::fill_n(batch.made() + at, f.n, static_cast<std::uint32_t>(f.generation + 1));
   if (f.attributes.paths) {
     std::uint64_t* __restrict to = batch.path() + at;
     const std::uint64_t* __restrict from = f.in.path() + f.begin;

@@ -44,6 +44,7 @@ void StudioMeshSink::consume(int generation, const FaceBatch& batch, std::size_t
     for (std::size_t i = 0; i < count; ++i) to[i * stride] = plane[i];
   }
   sizes_.insert(sizes_.end(), count, static_cast<std::uint8_t>(size));
+  for (std::size_t i = begin; i < begin + count; ++i) generations_.push_back(static_cast<std::uint8_t>(batch.made_in(i, generation)));
   rules_.insert(rules_.end(), batch.maker() + begin, batch.maker() + begin + count);
   roots_.insert(roots_.end(), batch.root() + begin, batch.root() + begin + count);
   if (materials_)
@@ -78,7 +79,7 @@ void StudioMeshSink::finish(Sink& sink) {
   const std::size_t faces = part.sizes_.size(), f = part.face_at_;
   std::copy(part.positions_.begin(), part.positions_.end(), mesh_.positions.begin() + part.corner_at_ * 3);
   std::copy(part.sizes_.begin(), part.sizes_.end(), mesh_.face_sizes.begin() + f);
-  std::fill_n(mesh_.face_generation.begin() + f, faces, static_cast<std::uint8_t>(generation_));
+  std::copy(part.generations_.begin(), part.generations_.end(), mesh_.face_generation.begin() + f);
   std::copy(part.rules_.begin(), part.rules_.end(), mesh_.face_rule.begin() + f);
   std::copy(part.roots_.begin(), part.roots_.end(), mesh_.face_root.begin() + f);
   std::copy(part.face_materials_.begin(), part.face_materials_.end(), mesh_.face_material.begin() + f);
@@ -110,6 +111,7 @@ void StudioMeshSink::join(Sink& sink) {
   part.areas_.clear();
   part.jaggedness_.clear();
   part.sizes_.clear();
+  part.generations_.clear();
   part.rules_.clear();
   part.roots_.clear();
   part.face_materials_.clear();

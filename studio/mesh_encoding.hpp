@@ -23,8 +23,8 @@ struct StudioMesh {
   MeshArray<std::uint32_t> outline;    // corners × 2
   MeshArray<std::uint32_t> face_rule, face_root;
   MeshArray<std::uint32_t> face_material;  // an index into the header's materials; 0: none
-  // The run's last generation for every face: a face no rule matched is carried into it, and is
-  // counted there, as --stats counts it.
+  // The generation each face was made in: the run's last, but for a face kept, or left by its
+  // guards, from an earlier one (FaceBatch::made), and a facade panel's own.
   MeshArray<std::uint8_t> face_generation;
   MeshArray<float> face_area, face_jaggedness;
   std::size_t faces = 0, corners = 0;
@@ -78,7 +78,7 @@ class StudioMeshSink final : public Sink {
   std::size_t face_at_ = 0, corner_at_ = 0;  // a part's place in the mesh; the whole's next free place
   // A part's faces, kept from task to task (fresh memory is slow to touch).
   std::vector<float> positions_, areas_, jaggedness_;
-  std::vector<std::uint8_t> sizes_;
+  std::vector<std::uint8_t> sizes_, generations_;
   std::vector<std::uint32_t> rules_, roots_, face_materials_;
   // measure_faces' output for one vector of lanes.
   std::vector<float> lane_area_, lane_perimeter_, lane_jaggedness_;

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <map>
 
 #include "bench/hand_guards.hpp"
 #include "runtime/face_counts.hpp"
@@ -227,6 +228,39 @@ TEST(ChoicesRuntime, TheStagesOfAFileWhoseChoicesStopAreSizedByItsLargestOutcome
 }
 
 // Labels, keep, drop and rules for any polygon are known before the run; only guards may not be.
+// A face kept for good, or left by its guards, is carried into later generations as it was: it
+// says the generation it was made in, and is a face of that generation's own run.
+TEST(ChoicesRuntime, AFaceCarriedIntoLaterGenerationsSaysTheGenerationItWasMadeIn) {
+  for (const auto& [file, last] : {std::pair{"examples/choices/framed_centre.rules", 5},
+                                   std::pair{"examples/choices/adaptive.rules", 8}}) {
+    SCOPED_TRACE(file);
+    const Subdivision s = test::compile_file(file);
+    ASSERT_TRUE(s.attributes.generations);
+    RunOptions options;
+    options.generations = last;
+    options.threads = 2;
+    options.units_per_task = 1;
+    test::CollectSink sink(last);
+    test::run_vm(s, options, sink);
+    std::map<std::uint32_t, std::vector<test::FaceRecord>> runs;  // by generation: its run's faces, sorted
+    std::size_t carried = 0;
+    for (const auto& face : sink.faces) {
+      ASSERT_LE(face.made, static_cast<std::uint32_t>(last));
+      if (face.made == static_cast<std::uint32_t>(last)) continue;
+      ++carried;
+      if (!runs.count(face.made)) runs[face.made] = test::sorted(test::run_generation(s, static_cast<int>(face.made)));
+      EXPECT_TRUE(std::binary_search(runs[face.made].begin(), runs[face.made].end(), face.record))
+          << "a face said to be of generation " << face.made << " is not in its run";
+    }
+    EXPECT_GT(carried, 0u);
+    EXPECT_GE(runs.size(), file == std::string("examples/choices/adaptive.rules") ? 3u : 1u);
+  }
+  // A file for the seed's model carries no face: its batches keep no more than they did.
+  EXPECT_FALSE(sub43().attributes.generations);
+  const Subdivision split = bench::with_random_split(sub43());
+  EXPECT_FALSE(split.attributes.generations);
+}
+
 TEST(ChoicesRuntime, CountsOfEveryFileWithoutGuardsAreExact) {
   for (const char* dir : {"rules", "examples"})
     for (const auto& entry : std::filesystem::recursive_directory_iterator(test::source_path(dir)))

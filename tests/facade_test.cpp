@@ -2,6 +2,8 @@
 // meshes of every kind as the start, and bad facade and mesh files.
 #include <gtest/gtest.h>
 
+#include <map>
+
 #include <bit>
 #include <cmath>
 #include <fstream>
@@ -198,6 +200,23 @@ TEST_F(Facade, ItsFilesAreByteForByteTheSameOnOneThreadAndOnTwo) {
                 0);
   EXPECT_EQ(test::read_text(dir_.path("p5-1.obj")), test::read_text(dir_.path("p5-2.obj")));
   EXPECT_EQ(test::read_text(dir_.path("p5-1.dxf")), test::read_text(dir_.path("p5-2.dxf")));
+}
+
+// A facade's file labels every face with its deepest panel's generation, but each face still says
+// its panel's own, which colouring by generation shows.
+TEST_F(Facade, EachFaceSaysItsPanelsOwnGeneration) {
+  const Compilation<anygeo::Facade> facade = compile_facade_text(
+      "two.facade", "columns 3 of 1\nrows 1 of 1\npanel all use \"" + rules("q12_t9_p2_o10") +
+                        "\" generation 2\npanel columns 2 use \"" + rules("t2") + "\" generation 4\n");
+  ASSERT_TRUE(facade.value) << facade.text;
+  test::CollectSink sink(4);
+  RunSettings settings;
+  settings.measure = false;
+  run(*facade.value, settings, &sink);
+  std::map<std::uint32_t, std::uint64_t> by_generation;
+  for (const auto& face : sink.faces) ++by_generation[face.made];
+  EXPECT_EQ(by_generation, (std::map<std::uint32_t, std::uint64_t>{{2, 2 * predicted("q12_t9_p2_o10", 2)},
+                                                                    {4, predicted("t2", 4)}}));
 }
 
 TEST_F(Facade, EveryCrownHallPrototypeBuildsFromItsExampleFile) {

@@ -365,6 +365,20 @@ TEST_F(Studio, AnExportIsTheFileItsCommandWrites) {
   EXPECT_GT(std::stoi(out), 0) << out;
 }
 
+// The view colours and the inspector name each face's own generation: the glass of a framed
+// panel was made in generation 1 and kept, its border in the generation shown.
+TEST_F(Studio, EachFaceOfTheMeshSaysTheGenerationItWasMadeIn) {
+  start();
+  const Mesh mesh = run(run_body("rules/framed_centre.rules", rules_text("examples/choices/framed_centre.rules"), 4));
+  ASSERT_TRUE(mesh.header["ok"]) << mesh.header.dump().substr(0, 300);
+  const auto made = mesh.array<std::uint8_t>("face_generation");
+  const auto materials = mesh.array<std::uint32_t>("face_material");
+  const auto glass = static_cast<std::uint32_t>(
+      std::find(mesh.header["materials"].begin(), mesh.header["materials"].end(), "glass") - mesh.header["materials"].begin());
+  ASSERT_EQ(made.size(), 257u);
+  for (std::size_t f = 0; f < made.size(); ++f) EXPECT_EQ(made[f], materials[f] == glass ? 1 : 4) << "face " << f;
+}
+
 // A rule of chance: the seed reaches the run, its command and its export, which is the file the
 // command writes.
 TEST_F(Studio, TheSeedPicksARuleOfChancesOutcomesInTheRunItsCommandAndItsExport) {

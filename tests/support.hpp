@@ -42,6 +42,7 @@ class CollectSink final : public Sink {
     int generation;
     FaceRecord record;
     std::uint32_t maker, root;
+    std::uint32_t made;  // the generation it was made in: FaceBatch::made, or `generation`
   };
   explicit CollectSink(int generation = -1) : generation_(generation) {}
   void consume(int generation, const FaceBatch& batch, std::size_t begin, std::size_t count) override;

@@ -349,3 +349,32 @@ TEST(ShortestFloatText, IsWhatToCharsWritesForASpreadOfAllFloatsAndTheEdges) {
 
 }  // namespace
 }  // namespace anygeo
+
+namespace anygeo {
+namespace {
+
+// Coloured by generation, each face takes the colour of the generation it was made in, and the
+// legend lists those present: a framed panel's kept glass (1) against its border (3).
+TEST(Coloring, ByGenerationEachFaceHasTheColourOfItsOwnAndTheLegendThoseThatOccur) {
+  const Subdivision s = test::compile_file("examples/choices/framed_centre.rules");
+  RunOptions options;
+  options.generations = 3;
+  SceneSink sink(3, false, true);
+  test::run_vm(s, options, sink);
+  const Scene& scene = sink.scene();
+  const Coloring coloring(ColorBy::generation, scene, {});
+  ASSERT_EQ(coloring.legend().entries.size(), 2u);
+  EXPECT_EQ(coloring.legend().entries[0].first, "1");
+  EXPECT_EQ(coloring.legend().entries[1].first, "3");
+  std::size_t glass = 0;
+  for (std::size_t f = 0; f < scene.face_count(); ++f) {
+    const Rgb expected = coloring.legend().entries[scene.made[f] == 1 ? 0 : 1].second;
+    EXPECT_EQ(coloring.of(f).r, expected.r);
+    glass += scene.made[f] == 1;
+  }
+  EXPECT_EQ(glass, 1u);
+  EXPECT_NE(coloring.legend().entries[0].second.r, coloring.legend().entries[1].second.r);
+}
+
+}  // namespace
+}  // namespace anygeo
