@@ -30,6 +30,7 @@ ArrayMeshSink::ArrayMeshSink(int generation, Weld weld, std::uint64_t faces, std
   whole_.rule.resize(faces);
   whole_.root.resize(faces);
   if (materials) whole_.material.resize(faces);
+  whole_.made.resize(faces);
 }
 
 ArrayMeshSink::ArrayMeshSink(int generation, Weld weld, std::size_t chunk_faces, Deliver deliver, bool materials)
@@ -73,6 +74,8 @@ void ArrayMeshSink::encode() {
   std::copy(makers_.begin(), makers_.end(), m.rule.begin() + face_at_);
   std::copy(roots_.begin(), roots_.end(), m.root.begin() + face_at_);
   if (has_materials()) std::copy(materials_.begin(), materials_.end(), m.material.begin() + face_at_);
+  if (made_.empty()) std::fill_n(m.made.begin() + face_at_, sizes_.size(), static_cast<std::uint8_t>(generation()));
+  else std::copy(made_.begin(), made_.end(), m.made.begin() + face_at_);
   std::uint32_t* corners = m.face_corners.data() + corner_at_;
   for (std::size_t i = 0; i < indices_.size(); ++i) corners[i] = indices_[i] + offset;
   std::uint64_t start = corner_at_;
@@ -108,6 +111,8 @@ void ArrayMeshSink::write(MeshSink& sink) {
   append(chunk_.rule, part.makers_);
   append(chunk_.root, part.roots_);
   append(chunk_.material, part.materials_);
+  if (part.made_.empty()) chunk_.made.insert(chunk_.made.end(), part.sizes_.size(), static_cast<std::uint8_t>(generation()));
+  else append(chunk_.made, part.made_);
   if (chunk_.face_sizes.size() >= chunk_faces_) {
     deliver_(std::move(chunk_));
     chunk_ = MeshArrays{};
@@ -125,6 +130,7 @@ void ArrayMeshSink::close() {
     into_->rule.resize(face_at_);
     into_->root.resize(face_at_);
     if (has_materials()) into_->material.resize(face_at_);
+    into_->made.resize(face_at_);
     into_->face_corners.resize(corner_at_);
     return;
   }

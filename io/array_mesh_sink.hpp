@@ -57,6 +57,7 @@ struct MeshArrays {
   MeshArray<std::uint64_t> face_starts;   // each face's first entry in this chunk's face_corners
   MeshArray<std::uint32_t> rule, root;    // per face: its maker (kStartShape for a start face), its start face
   MeshArray<std::uint32_t> material;      // per face, an index into Subdivision::materials; empty without materials
+  MeshArray<std::uint8_t> made;           // per face, the generation it was made in (FaceBatch::made)
 };
 
 class ArrayMeshSink final : public MeshSink {

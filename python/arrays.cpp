@@ -34,6 +34,7 @@ py::dict to_numpy(MeshArrays&& mesh) {
   out["root"] = owning<std::uint32_t>(std::move(mesh.root), {faces});
   if (mesh.material.empty()) mesh.material.assign(static_cast<std::size_t>(faces), kNoMaterial);  // a program without materials
   out["material"] = owning<std::uint32_t>(std::move(mesh.material), {faces});
+  out["made"] = owning<std::uint8_t>(std::move(mesh.made), {faces});
   return out;
 }
 

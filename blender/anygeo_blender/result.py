@@ -1,5 +1,5 @@
 """A run's mesh as a new Blender object: its faces, the face attributes anygeo_rule, anygeo_root and
-anygeo_generation, and a material per rule."""
+anygeo_generation (the generation each face was made in), and a material per rule."""
 
 import bpy
 import numpy as np
@@ -41,7 +41,7 @@ def new_object(context, result, name, matrix_world, in_world):
 
     _face_attribute(mesh, "anygeo_rule", rule.view(np.int32))
     _face_attribute(mesh, "anygeo_root", np.asarray(result.root))
-    _face_attribute(mesh, "anygeo_generation", np.full(len(sizes), result.generation))
+    _face_attribute(mesh, "anygeo_generation", np.asarray(result.made))
 
     for index, rule_name in enumerate(result.rule_names):
         mesh.materials.append(colors.material(rule_name, index))
