@@ -1,7 +1,12 @@
 """The panel's settings, kept in the scene: the rule file, the generation, the frame, a face limit,
 and one property per `param` of the file, made when the file is read (Blender's properties are
-declared on a class, so each file gets a class of its own with its parameters' ranges)."""
+declared on a class, so each file gets a class of its own with its parameters' ranges).
 
+A parameter the user sets is passed to the run as `-D` passes it; the others follow the file, so a
+parameter computed from a set one (`param w2 = w1 / 2`) shows the value the run gives it. Setting a
+parameter back to the file's value lets it follow again."""
+
+import json
 import os
 
 import bpy
@@ -11,6 +16,8 @@ from . import module
 # Parameter names become attributes with this prefix, clear of Blender's own (`name`, `rna_type`).
 _PREFIX = "p_"
 _params_class = None
+# True while the add-on itself writes the parameters' properties, whose updates are then not the user's.
+_writing = False
 
 
 def rule_path(scene):
@@ -22,16 +29,52 @@ def rule_path(scene):
     return path
 
 
+def _set_by_user(scene):
+    return set(json.loads(scene.anygeo.params_set or "[]"))
+
+
+def _defines(scene):
+    """The parameters the user set, by name: what the run passes as -D."""
+    values = param_values(scene)
+    return {name: values[name] for name in _set_by_user(scene) if name in values}
+
+
 def compile_program(scene):
     """The rule file compiled with the panel's parameter values; raises what anygeo.compile_file raises."""
-    anygeo = module.load()
-    path = rule_path(scene)
-    program = anygeo.compile_file(path)
-    file_values = {p.name: p.value for p in program.params}
-    # Only the parameters the user changed, so that those computed from them follow as with -D.
-    defines = {name: value for name, value in param_values(scene).items()
-               if name in file_values and value != file_values[name]}
-    return anygeo.compile_file(path, defines) if defines else program
+    return module.load().compile_file(rule_path(scene), _defines(scene))
+
+
+def _write_params(scene, values_by_name):
+    global _writing
+    _writing = True
+    try:
+        for name, value in values_by_name.items():
+            setattr(scene.anygeo_params, _PREFIX + name, value)
+    finally:
+        _writing = False
+
+
+def _follow(scene):
+    """Shows each parameter the user did not set at the value the run gives it."""
+    program = compile_program(scene)
+    chosen = _set_by_user(scene)
+    _write_params(scene, {p.name: p.value for p in program.params if p.name not in chosen})
+
+
+def _param_changed(scene, name):
+    if _writing:
+        return
+    chosen = _set_by_user(scene)
+    file_value = _params_class.bl_rna.properties[_PREFIX + name].default
+    if getattr(scene.anygeo_params, _PREFIX + name) == file_value:
+        chosen.discard(name)
+    else:
+        chosen.add(name)
+    scene.anygeo.params_set = json.dumps(sorted(chosen))
+    try:
+        _follow(scene)
+    except Exception:  # the operators report the error when they compile the file
+        pass
 
 
 def param_values(scene):
@@ -49,17 +92,17 @@ def _float_property(param):
     # The default is the file's value, so that Blender's "Reset to Default" goes back to it.
     return bpy.props.FloatProperty(name=param.name, default=param.value, min=param.min, max=param.max,
                                    precision=3, step=1,
+                                   update=lambda self, context: _param_changed(context.scene, param.name),
                                    description=f"param {param.name} (the file's value: {param.default:g})")
 
 
 def _kept_values(scene, path):
-    """The values to keep from before a reload: those the user moved off the file's value, if the
-    file is the same (all the stored ones after opening a .blend, whose file values are unknown)."""
+    """The values to keep from before a reload, by name: those the user set, if the file is the same
+    (they are stored in the scene, so an opened .blend has them too)."""
     stored = scene.get("anygeo_params")
     if stored is None or scene.anygeo.params_file != path:
         return {}
-    file_values = {key: _params_class.bl_rna.properties[key].default for key in param_keys()}
-    return {key: stored[key] for key in stored.keys() if stored[key] != file_values.get(key)}
+    return {name: stored[_PREFIX + name] for name in _set_by_user(scene) if _PREFIX + name in stored.keys()}
 
 
 def read_params(scene):
@@ -74,11 +117,12 @@ def read_params(scene):
     _params_class = type("ANYGEO_PG_params", (bpy.types.PropertyGroup,), {"__annotations__": annotations})
     bpy.utils.register_class(_params_class)
     bpy.types.Scene.anygeo_params = bpy.props.PointerProperty(type=_params_class)
-    values = scene.anygeo_params
-    for p in params:
-        value = kept.get(_PREFIX + p.name)
-        setattr(values, _PREFIX + p.name, value if value is not None and p.min <= value <= p.max else p.value)
+    kept = {name: value for name, value in kept.items()
+            if any(p.name == name and p.min <= value <= p.max for p in params)}
+    scene.anygeo.params_set = json.dumps(sorted(kept))
     scene.anygeo.params_file = path
+    _write_params(scene, {p.name: kept.get(p.name, p.value) for p in params})
+    _follow(scene)
 
 
 def forget_params():
@@ -117,7 +161,8 @@ class ANYGEO_PG_settings(bpy.types.PropertyGroup):
         name="Frame", default='FACE',
         items=[('FACE', "Face", "each selected face in its own frame, relief along its normal"),
                ('WORLD', "World", "world coordinates, relief along z for every face")])
-    # The file the parameters' values belong to.
+    # The file the parameters' values belong to, and those of them the user set (a JSON list).
     params_file: bpy.props.StringProperty(options={'HIDDEN'})
+    params_set: bpy.props.StringProperty(options={'HIDDEN'})
     max_faces: bpy.props.IntProperty(name="Face limit", default=5_000_000, min=1,
                                      description="refuse runs that would make more faces, before any work")

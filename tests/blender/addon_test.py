@@ -293,17 +293,28 @@ def has_a_property_per_parameter_with_its_range_whose_changes_run_as_defines(ctx
                  ("operator", "mesh.anygeo_add")):
         assert item in drawn, (item, drawn)
 
-    # Only the moved parameter is passed, so that w2 follows it as with -D.
+    # Only the moved parameter is passed, so that w2 follows it as with -D, and its slider shows it.
     values.p_w1 = 0.5
+    assert values.p_w2 == np.float32(0.25), values.p_w2
     assert bpy.ops.mesh.anygeo_subdivide() == {'FINISHED'}
     cli = ctx.cli_mesh(ranged, "-g", "1", "--start", ctx.path("monkey.obj"), "-D", "w1=0.5")
     assert (cli["rule"] == -1).any() and (cli["rule"] == 0).any()
     assert_same_mesh(bpy.context.active_object, cli, 1, ["Q12"])
     assert bpy.context.active_object.data.materials[1].name == "anygeo start shape"
 
-    # A reload keeps the moved value; another file brings its own.
+    # A reload keeps the moved value, and w2 still follows it.
     assert bpy.ops.anygeo.reload() == {'FINISHED'}
-    assert (bpy.context.scene.anygeo_params.p_w1, bpy.context.scene.anygeo_params.p_w2) == (0.5, np.float32(0.3))
+    values = bpy.context.scene.anygeo_params
+    assert (values.p_w1, values.p_w2) == (0.5, np.float32(0.25))
+    # A computed parameter set by hand stays where it was put; set back to the file's value, it follows again.
+    values.p_w2 = 0.1
+    values.p_w1 = 0.4
+    assert (values.p_w1, values.p_w2) == (np.float32(0.4), np.float32(0.1))
+    program = sys.modules["anygeo_blender"].settings.compile_program(bpy.context.scene)
+    assert [p.value for p in program.params] == [np.float32(0.4), np.float32(0.1)]
+    values.p_w2 = values.bl_rna.properties["p_w2"].default
+    assert values.p_w2 == np.float32(0.2), "w2 set to the file's value follows w1 again"
+    # Another file brings its own.
     settings(ctx, SUB43, 1)
     assert bpy.context.scene.anygeo_params.p_w1 == np.float32(0.66)
 
