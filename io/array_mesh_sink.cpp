@@ -74,8 +74,7 @@ void ArrayMeshSink::encode() {
   std::copy(makers_.begin(), makers_.end(), m.rule.begin() + face_at_);
   std::copy(roots_.begin(), roots_.end(), m.root.begin() + face_at_);
   if (has_materials()) std::copy(materials_.begin(), materials_.end(), m.material.begin() + face_at_);
-  if (made_.empty()) std::fill_n(m.made.begin() + face_at_, sizes_.size(), static_cast<std::uint8_t>(generation()));
-  else std::copy(made_.begin(), made_.end(), m.made.begin() + face_at_);
+  std::copy(made_.begin(), made_.end(), m.made.begin() + face_at_);
   std::uint32_t* corners = m.face_corners.data() + corner_at_;
   for (std::size_t i = 0; i < indices_.size(); ++i) corners[i] = indices_[i] + offset;
   std::uint64_t start = corner_at_;
@@ -111,8 +110,7 @@ void ArrayMeshSink::write(MeshSink& sink) {
   append(chunk_.rule, part.makers_);
   append(chunk_.root, part.roots_);
   append(chunk_.material, part.materials_);
-  if (part.made_.empty()) chunk_.made.insert(chunk_.made.end(), part.sizes_.size(), static_cast<std::uint8_t>(generation()));
-  else append(chunk_.made, part.made_);
+  append(chunk_.made, part.made_);
   if (chunk_.face_sizes.size() >= chunk_faces_) {
     deliver_(std::move(chunk_));
     chunk_ = MeshArrays{};

@@ -31,7 +31,7 @@ void MeshSink::consume(int generation, const FaceBatch& batch, std::size_t begin
   makers_.insert(makers_.end(), batch.maker() + begin, batch.maker() + end);
   roots_.insert(roots_.end(), batch.root() + begin, batch.root() + end);
   if (materials_read_) materials_.insert(materials_.end(), batch.material() + begin, batch.material() + end);
-  if (batch.keeps_generations()) made_.insert(made_.end(), batch.made() + begin, batch.made() + end);
+  for (std::size_t i = begin; i < end; ++i) made_.push_back(static_cast<std::uint8_t>(batch.made_in(i, generation)));
   if (weld_ != Weld::unit) {  // unwelded, or welded globally at the join: a vertex per corner, in order
     const std::size_t first = vertices_.size(), corners = count * static_cast<std::size_t>(size);
     vertices_.resize(first + corners);

@@ -74,7 +74,7 @@ class MeshSink : public Sink {
   std::vector<std::uint8_t> sizes_;
   std::vector<std::uint32_t> makers_, roots_;
   std::vector<std::uint32_t> materials_;  // only where the program has materials
-  std::vector<std::uint8_t> made_;         // only where the batches keep each face's generation
+  std::vector<std::uint8_t> made_;         // each face's generation of making (FaceBatch::made_in)
   std::vector<std::uint32_t> indices_;
   struct UnitEnd {
     std::size_t vertices, faces, indices;

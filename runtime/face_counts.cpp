@@ -102,14 +102,14 @@ class Recurrence {
 
   // At most how many faces of generation `last` a face of generation g has below it, for each g
   // from `last` down to 0 and each state that may occur (`reach`, by generation; every state where
-  // it is null), in `slots` quantities: one per size in `sizes` (faces of that size), then all
-  // faces, then their corners. Backwards from `last`, each state's bound is, quantity by quantity,
+  // it is null), in k = sizes.size() + 2 quantities: one per size in `sizes` (faces of that size),
+  // then all faces, then their corners. Backwards from `last`, each state's bound is, quantity by quantity,
   // the largest of its outcomes' sums. This is tighter than the forward recurrence, which takes
   // the most of each child state separately and so adds up outcomes that exclude each other: a
   // cell that either opens into four kept frames or splits into four cells counted eight faces
   // there, where this counts four. As each quantity is the most of its own, the sizes' may add up
   // to more than the faces', no face taking every outcome at once. Calls layer(g, bounds) with
-  // bounds[state * slots + quantity]; false where a count overflowed.
+  // bounds[state * k + quantity]; false where a count overflowed.
   template <typename Layer>
   bool walk_back(int last, const std::vector<int>& sizes, const std::vector<std::vector<bool>>* reach, Layer layer) {
     const std::size_t faces = sizes.size(), corners = faces + 1, k = faces + 2;
@@ -117,7 +117,7 @@ class Recurrence {
     // Reused: a run's scheduler asks for 16 generations.
     below_.assign(states() * k, 0);
     above_.assign(states() * k, 0);
-    made_.resize(k);
+    sum_.resize(k);
     most_.resize(k);
     bool overflow = false;
     for (std::size_t s = 0; s < states(); ++s) {
@@ -133,10 +133,10 @@ class Recurrence {
         if (!occurs(g, s)) continue;
         std::fill(most_.begin(), most_.end(), Count(0));
         for (const std::vector<std::size_t>& children : outcomes(s, g)) {
-          std::fill(made_.begin(), made_.end(), Count(0));
+          std::fill(sum_.begin(), sum_.end(), Count(0));
           for (std::size_t c : children)
-            for (std::size_t i = 0; i < k; ++i) overflow |= add_product(made_[i], below_[c * k + i], 1);
-          for (std::size_t i = 0; i < k; ++i) most_[i] = std::max(most_[i], made_[i]);
+            for (std::size_t i = 0; i < k; ++i) overflow |= add_product(sum_[i], below_[c * k + i], 1);
+          for (std::size_t i = 0; i < k; ++i) most_[i] = std::max(most_[i], sum_[i]);
         }
         std::copy(most_.begin(), most_.end(), above_.begin() + static_cast<std::ptrdiff_t>(s * k));
       }
@@ -216,7 +216,7 @@ class Recurrence {
   std::vector<std::vector<std::size_t>> children_;
   std::unique_ptr<Vm> vm_;
   std::map<std::pair<std::uint32_t, int>, bool> held_;
-  std::vector<Count> below_, above_, made_, most_;  // walk_back()'s, reused
+  std::vector<Count> below_, above_, sum_, most_;  // walk_back()'s, reused
 };
 
 }  // namespace
