@@ -116,7 +116,7 @@ ExpectationResult check_rule(const Subdivision& file, const Expectation& e, std:
   LooseFace parent{regular_polygon(rule.size)};
   parent.target = rule.id;
   parent.path = root_path(seed, 0);
-  StageRunner runner(subdivision, std::make_unique<Vm>(subdivision), Unmatched::keep, 1);
+  StageRunner runner(subdivision, subdivision.attributes, std::make_unique<Vm>(subdivision), Unmatched::keep, 1);
   StatsSink stats(subdivision, 1, false);
   SceneSink scene(1);
   SinkPair both(stats, &scene);

@@ -24,14 +24,6 @@ FaceAttributes attributes_of(const Subdivision& s) {
       a.paths |= uses(*code, Op::RANDOM);
     }
   }
-  // A face outlives its generation where it is kept, labelled to a guarded rule, or of a size
-  // whose rules are all guarded (a size with no rule at all is carried too, but a file for the
-  // seed's model names no such size, and its faces keep no more than they did).
-  for (const RuleProgram& p : s.rules)
-    for (const Child& c : p.children)
-      a.generations |= c.target == kKept || (c.target < s.rules.size() && s.rules[c.target].guarded());
-  for (const std::vector<std::uint32_t>& chain : s.rules_for_size)
-    a.generations |= !chain.empty() && s.rules[chain.back()].guarded();
   return a;
 }
 

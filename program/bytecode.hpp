@@ -90,8 +90,9 @@ struct FaceAttributes {
   bool indices = false;    // `index`: each face's position among its parent's children
   bool paths = false;      // `random`: each face's path hash
   bool materials = false;  // some face names a material
-  // Each face's generation of making: some face may outlive its generation, kept for good or
-  // offered only guarded rules that may all refuse it (it is then carried into the next).
+  // Each face's generation of making, where a face of the run may outlive its generation (kept
+  // for good, or taken by no rule, and carried): set per run by the scheduler (may_carry()), as
+  // it depends on the start faces, which a run may bring (a mesh).
   bool generations = false;
 };
 

@@ -15,12 +15,13 @@ static bool any_guarded(const Subdivision& subdivision) {
                      [](const RuleProgram& r) { return r.guarded(); });
 }
 
-Dispatcher::Dispatcher(const Subdivision& subdivision, Expander& expander, Unmatched unmatched)
+Dispatcher::Dispatcher(const Subdivision& subdivision, const FaceAttributes& attributes, Expander& expander,
+                       Unmatched unmatched)
     : subdivision_(subdivision),
       expander_(expander),
       unmatched_(unmatched),
-      gathered_(subdivision.attributes),
-      of_last_{.materials = subdivision.attributes.materials, .generations = subdivision.attributes.generations},
+      gathered_(attributes),
+      of_last_{.materials = attributes.materials, .generations = attributes.generations},
       guards_(any_guarded(subdivision) ? std::make_unique<Vm>(subdivision) : nullptr),
       holds_(kVectorLanes) {}
 

@@ -25,7 +25,7 @@ enum class Unmatched { keep, drop };
 
 class Dispatcher {
  public:
-  Dispatcher(const Subdivision& subdivision, Expander& expander, Unmatched unmatched);
+  Dispatcher(const Subdivision& subdivision, const FaceAttributes& attributes, Expander& expander, Unmatched unmatched);
 
   // Makes the next generation of faces [begin, begin+count) of `batch` in `next`, slice by slice:
   // a rule's children, rule after rule, each rule's in the order of the faces it took. Where it

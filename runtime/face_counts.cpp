@@ -225,6 +225,24 @@ std::vector<std::vector<double>> subtree_bounds(const Subdivision& subdivision, 
   return Recurrence(subdivision, unmatched).subtree_bounds(last);
 }
 
+bool may_carry(const Subdivision& subdivision, int generations, Unmatched unmatched) {
+  Recurrence recurrence(subdivision, unmatched);
+  std::vector<bool> now(recurrence.states()), next(recurrence.states());
+  for (const Face& f : subdivision.start) now[Recurrence::state(static_cast<int>(f.size()), kBySize)] = true;
+  for (int g = 0; g < generations; ++g) {
+    std::fill(next.begin(), next.end(), false);
+    for (std::size_t s = 0; s < now.size(); ++s) {
+      if (!now[s]) continue;
+      for (const std::vector<std::size_t>& children : recurrence.outcomes(s, g)) {
+        if (children == std::vector<std::size_t>{s}) return true;  // the face itself, carried
+        for (std::size_t c : children) next[c] = true;
+      }
+    }
+    std::swap(now, next);
+  }
+  return false;
+}
+
 std::size_t count_state(const Subdivision& subdivision, int size, std::uint32_t target) {
   return Recurrence::state(size, subdivision.attributes.targets ? target : kBySize);
 }

@@ -36,6 +36,10 @@ std::vector<PredictedCounts> predict_counts(const Subdivision& subdivision, cons
 // faces of generation `last` a face of generation g in that state has below it. A face's state is
 // count_state() of its size and target.
 std::vector<std::vector<double>> subtree_bounds(const Subdivision& subdivision, int last, Unmatched unmatched);
+// Whether a face of a run of the subdivision's start for `generations` generations may be carried
+// into the next generation as it is: kept for good, or taken by no rule (of a size without one, or
+// refused by every guard it is offered) where unmatched faces are kept.
+bool may_carry(const Subdivision& subdivision, int generations, Unmatched unmatched);
 std::size_t count_state(const Subdivision& subdivision, int size, std::uint32_t target);
 
 }  // namespace anygeo

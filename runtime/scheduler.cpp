@@ -110,7 +110,10 @@ Scheduler::Scheduler(const Subdivision& subdivision, ExpanderFactory make_expand
     }
   unit_generation_ = std::max(0, options.generations - stage_depth_);
   slice_ = slice_of(options.part, static_cast<std::uint64_t>(counts[unit_generation_].faces));
-  generator_ = std::make_unique<StageRunner>(subdivision, make_expander_(), options.unmatched, options.generations);
+  attributes_ = subdivision.attributes;
+  attributes_.generations = may_carry(subdivision, options.generations, options.unmatched);
+  generator_ = std::make_unique<StageRunner>(subdivision, attributes_, make_expander_(), options.unmatched,
+                                             options.generations);
 }
 
 Scheduler::~Scheduler() = default;
@@ -315,7 +318,7 @@ StageRunner* Scheduler::take_worker() {
     idle_workers_.pop_back();
     return w;
   }
-  workers_.push_back(std::make_unique<StageRunner>(subdivision_, make_expander_(), options_.unmatched,
+  workers_.push_back(std::make_unique<StageRunner>(subdivision_, attributes_, make_expander_(), options_.unmatched,
                                                    options_.generations));
   return workers_.back().get();
 }

@@ -84,6 +84,7 @@ class Scheduler {
   const Subdivision& subdivision_;
   ExpanderFactory make_expander_;
   RunOptions options_;
+  FaceAttributes attributes_;  // those the run keeps up to date
   int stage_depth_ = 1;
   int unit_generation_ = 0;
   PartSlice slice_;

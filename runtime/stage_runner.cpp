@@ -5,14 +5,14 @@
 
 namespace anygeo {
 
-StageRunner::StageRunner(const Subdivision& subdivision, std::unique_ptr<Expander> expander, Unmatched unmatched,
-                         int generations)
+StageRunner::StageRunner(const Subdivision& subdivision, const FaceAttributes& attributes,
+                         std::unique_ptr<Expander> expander, Unmatched unmatched, int generations)
     : expander_(std::move(expander)),
-      dispatcher_(subdivision, *expander_, unmatched),
+      dispatcher_(subdivision, attributes, *expander_, unmatched),
       last_(generations),
       seconds_(generations + 1) {
-  a_.keep_generations(subdivision.attributes.generations);
-  b_.keep_generations(subdivision.attributes.generations);
+  a_.keep_generations(attributes.generations);
+  b_.keep_generations(attributes.generations);
 }
 
 void consume_level(int generation, const Level& level, Sink& sink) {

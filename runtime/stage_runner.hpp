@@ -16,8 +16,10 @@ namespace anygeo {
 
 class StageRunner {
  public:
-  StageRunner(const Subdivision& subdivision, std::unique_ptr<Expander> expander, Unmatched unmatched,
-              int generations);
+  // `attributes`: those the run keeps up to date (the subdivision's, with the scheduler's word on
+  // FaceAttributes::generations).
+  StageRunner(const Subdivision& subdivision, const FaceAttributes& attributes, std::unique_ptr<Expander> expander,
+              Unmatched unmatched, int generations);
 
   // Puts `root` (a face of generation `from`) through generations from+1 .. to. Passes generations
   // from .. to-1 to the sink, and generation `to` too when `consume_last`; leaves generation `to`

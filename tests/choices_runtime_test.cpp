@@ -235,7 +235,7 @@ TEST(ChoicesRuntime, AFaceCarriedIntoLaterGenerationsSaysTheGenerationItWasMadeI
                                    std::pair{"examples/choices/adaptive.rules", 8}}) {
     SCOPED_TRACE(file);
     const Subdivision s = test::compile_file(file);
-    ASSERT_TRUE(s.attributes.generations);
+    ASSERT_TRUE(may_carry(s, last, Unmatched::keep));
     RunOptions options;
     options.generations = last;
     options.threads = 2;
@@ -255,10 +255,33 @@ TEST(ChoicesRuntime, AFaceCarriedIntoLaterGenerationsSaysTheGenerationItWasMadeI
     EXPECT_GT(carried, 0u);
     EXPECT_GE(runs.size(), file == std::string("examples/choices/adaptive.rules") ? 3u : 1u);
   }
-  // A file for the seed's model carries no face: its batches keep no more than they did.
-  EXPECT_FALSE(sub43().attributes.generations);
-  const Subdivision split = bench::with_random_split(sub43());
-  EXPECT_FALSE(split.attributes.generations);
+  // A file for the seed's model carries no face: its batches keep no more than they did; nor does
+  // a split whose chains all end in a rule without a guard.
+  EXPECT_FALSE(may_carry(sub43(), 12, Unmatched::keep));
+  EXPECT_FALSE(may_carry(bench::with_random_split(sub43()), 12, Unmatched::keep));
+  EXPECT_FALSE(may_carry(bench::with_generation_guards(sub43()), 12, Unmatched::keep));
+}
+
+// A start face of a size that no rule takes is carried through every generation: it says it was
+// made in generation 0 (unless unmatched faces are dropped, when nothing is carried).
+TEST(ChoicesRuntime, AStartFaceThatNoRuleTakesSaysItWasMadeInGenerationZero) {
+  const Subdivision s = test::compile_text(
+      "start {\n  face (0, 0, 0) (1, 0, 0) (1, 1, 0) (0, 1, 0)\n  face (2, 0, 0) (3, 0, 0) (2, 1, 0)\n}\n"
+      "rule Q <A B C D> {\n  node m = centroid(A, B, C, D)\n  face A B m\n  face B C D m\n}\n");
+  EXPECT_TRUE(may_carry(s, 3, Unmatched::keep));
+  EXPECT_FALSE(may_carry(s, 3, Unmatched::drop));
+  EXPECT_FALSE(may_carry(s, 0, Unmatched::keep));
+  RunOptions options;
+  options.generations = 3;
+  test::CollectSink sink(3);
+  test::run_vm(s, options, sink);
+  // Each generation the quad makes a triangle, carried from then on, and a quad divided again.
+  std::map<std::uint32_t, std::size_t> by_made;
+  for (const auto& face : sink.faces) {
+    ++by_made[face.made];
+    EXPECT_EQ(face.maker == kStartShape, face.made == 0);
+  }
+  EXPECT_EQ(by_made, (std::map<std::uint32_t, std::size_t>{{0, 1}, {1, 1}, {2, 1}, {3, 2}}));
 }
 
 TEST(ChoicesRuntime, CountsOfEveryFileWithoutGuardsAreExact) {

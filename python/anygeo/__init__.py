@@ -131,8 +131,8 @@ class Mesh:
     ``rule`` (uint32 index into ``rule_names``; ``START_SHAPE`` for a start face), ``root`` (uint32:
     the start face it descends from), ``material`` (uint32 index into ``materials``; 0, "", for a
     face of no material, and every face of a program without materials), ``made`` (uint8: the
-    generation each face was made in, ``generation`` but for a face kept, or left by its guards,
-    in an earlier one and carried since; a start face 0). The vertices are those,
+    generation each face was made in, ``generation`` but for a face carried since an earlier one:
+    kept, refused by its guards, or of a size no rule takes; a start face 0). The vertices are those,
     in the order, of the OBJ that ``anygeo-run -o`` writes of the same run.
     """
 

@@ -106,14 +106,15 @@ def blender_mesh(obj):
 
 def assert_same_mesh(obj, cli, generation, rule_names):
     """The object holds anygeo-run's mesh exactly: the same float32 positions in the same order, the
-    same faces, rules and roots; every face has the generation; a material per rule."""
+    same faces, rules and roots; each face the generation it was made in; a material per rule."""
     got = blender_mesh(obj)
     assert len(got["faces"]) == len(cli["faces"]), f"{len(got['faces'])} faces, anygeo-run made {len(cli['faces'])}"
     assert np.array_equal(got["positions"], cli["positions"]), "positions differ"
     assert all(np.array_equal(a, b) for a, b in zip(got["faces"], cli["faces"])), "faces differ"
     assert np.array_equal(got["rule"], cli["rule"]), "rules differ"
     assert np.array_equal(got["root"], cli["root"]), "roots differ"
-    assert (got["generation"] == generation).all(), "generations differ"
+    # Made in the run's last generation, but for a start face no rule took: carried from 0.
+    assert np.array_equal(got["generation"], np.where(cli["rule"] == -1, 0, generation)), "generations differ"
     names = [f"anygeo {name}" for name in rule_names]
     assert got["materials"][:len(names)] == names, got["materials"]
     slots = np.where(got["rule"] < 0, len(names), got["rule"])
