@@ -91,7 +91,7 @@ struct FaceAttributes {
   bool paths = false;      // `random`: each face's path hash
   bool materials = false;  // some face names a material
   // Each face's generation of making, where a face of the run may outlive its generation (kept
-  // for good, or taken by no rule, and carried): set per run by the scheduler (may_carry()), as
+  // for good, or taken by no rule, and carried): set per run by the scheduler (PredictedCounts::carried), as
   // it depends on the start faces, which a run may bring (a mesh).
   bool generations = false;
 };

@@ -83,9 +83,11 @@ class Recurrence {
 
   // Adds what `count` faces in `from`, of generation g, become in generation g+1; false where
   // they may become different things, and the most of each state that any of them makes was
-  // added (which keeps every state that may occur, for bound_at()).
-  bool advance(std::size_t from, Count count, int g, std::vector<Count>& to, bool& overflow) {
+  // added (which keeps every state that may occur, for bound_at()). Sets `carried` where one of
+  // them may be the face itself.
+  bool advance(std::size_t from, Count count, int g, std::vector<Count>& to, bool& overflow, bool& carried) {
     const std::vector<std::vector<std::size_t>> possible = outcomes(from, g);
+    for (const std::vector<std::size_t>& children : possible) carried |= children == std::vector<std::size_t>{from};
     if (possible.size() == 1) {
       for (std::size_t s : possible[0]) overflow |= add_product(to[s], count, 1);
       return true;
@@ -103,8 +105,8 @@ class Recurrence {
   // At most how many faces of generation `last` a face of generation g has below it, for each g
   // from `last` down to 0 and each state that may occur (`reach`, by generation; every state where
   // it is null), in k = sizes.size() + 2 quantities: one per size in `sizes` (faces of that size),
-  // then all faces, then their corners. Backwards from `last`, each state's bound is, quantity by quantity,
-  // the largest of its outcomes' sums. This is tighter than the forward recurrence, which takes
+  // then all faces, then their corners. Backwards from `last`, each state's bound is, quantity by
+  // quantity, the largest of its outcomes' sums. This is tighter than the forward recurrence, which takes
   // the most of each child state separately and so adds up outcomes that exclude each other: a
   // cell that either opens into four kept frames or splits into four cells counted eight faces
   // there, where this counts four. As each quantity is the most of its own, the sizes' may add up
@@ -225,24 +227,6 @@ std::vector<std::vector<double>> subtree_bounds(const Subdivision& subdivision, 
   return Recurrence(subdivision, unmatched).subtree_bounds(last);
 }
 
-bool may_carry(const Subdivision& subdivision, int generations, Unmatched unmatched) {
-  Recurrence recurrence(subdivision, unmatched);
-  std::vector<bool> now(recurrence.states()), next(recurrence.states());
-  for (const Face& f : subdivision.start) now[Recurrence::state(static_cast<int>(f.size()), kBySize)] = true;
-  for (int g = 0; g < generations; ++g) {
-    std::fill(next.begin(), next.end(), false);
-    for (std::size_t s = 0; s < now.size(); ++s) {
-      if (!now[s]) continue;
-      for (const std::vector<std::size_t>& children : recurrence.outcomes(s, g)) {
-        if (children == std::vector<std::size_t>{s}) return true;  // the face itself, carried
-        for (std::size_t c : children) next[c] = true;
-      }
-    }
-    std::swap(now, next);
-  }
-  return false;
-}
-
 std::size_t count_state(const Subdivision& subdivision, int size, std::uint32_t target) {
   return Recurrence::state(size, subdivision.attributes.targets ? target : kBySize);
 }
@@ -264,17 +248,19 @@ std::vector<PredictedCounts> predict_counts(const Subdivision& subdivision, cons
     if (g > 0) {
       counts.overflow = out[g - 1].overflow;
       counts.exact = out[g - 1].exact;
+      counts.carried = out[g - 1].carried;
       std::fill(next.begin(), next.end(), Count(0));
       for (std::size_t s = 0; s < now.size(); ++s)
-        if (now[s]) counts.exact &= recurrence.advance(s, now[s], g - 1, next, counts.overflow);
+        if (now[s]) counts.exact &= recurrence.advance(s, now[s], g - 1, next, counts.overflow, counts.carried);
       std::swap(now, next);
     }
     reach.emplace_back(now.size());
     for (std::size_t s = 0; s < now.size(); ++s) reach.back()[s] = now[s] != 0;
     if (!counts.exact) {
-      const bool overflow = counts.overflow;
+      const bool overflow = counts.overflow, carried = counts.carried;
       counts = recurrence.bound_at(g, first, reach);
       counts.overflow |= overflow;
+      counts.carried = carried;
       continue;
     }
     for (std::size_t s = 0; s < now.size(); ++s)

@@ -25,6 +25,10 @@ struct PredictedCounts {
   Count corners = 0;
   bool overflow = false;  // the true counts exceed 128 bits; the numbers above are meaningless
   bool exact = true;      // false: the numbers above are upper bounds, the run's depend on the geometry
+  // Some face may have been carried into this generation, or an earlier one, as it was: kept for
+  // good, or taken by no rule (of a size without one, or refused by every guard it was offered)
+  // where unmatched faces are kept.
+  bool carried = false;
 };
 
 std::vector<PredictedCounts> predict_counts(const Subdivision& subdivision, int generations, Unmatched unmatched);
@@ -36,10 +40,6 @@ std::vector<PredictedCounts> predict_counts(const Subdivision& subdivision, cons
 // faces of generation `last` a face of generation g in that state has below it. A face's state is
 // count_state() of its size and target.
 std::vector<std::vector<double>> subtree_bounds(const Subdivision& subdivision, int last, Unmatched unmatched);
-// Whether a face of a run of the subdivision's start for `generations` generations may be carried
-// into the next generation as it is: kept for good, or taken by no rule (of a size without one, or
-// refused by every guard it is offered) where unmatched faces are kept.
-bool may_carry(const Subdivision& subdivision, int generations, Unmatched unmatched);
 std::size_t count_state(const Subdivision& subdivision, int size, std::uint32_t target);
 
 }  // namespace anygeo

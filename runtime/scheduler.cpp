@@ -111,7 +111,7 @@ Scheduler::Scheduler(const Subdivision& subdivision, ExpanderFactory make_expand
   unit_generation_ = std::max(0, options.generations - stage_depth_);
   slice_ = slice_of(options.part, static_cast<std::uint64_t>(counts[unit_generation_].faces));
   attributes_ = subdivision.attributes;
-  attributes_.generations = may_carry(subdivision, options.generations, options.unmatched);
+  attributes_.generations = counts[options.generations].carried;
   generator_ = std::make_unique<StageRunner>(subdivision, attributes_, make_expander_(), options.unmatched,
                                              options.generations);
 }

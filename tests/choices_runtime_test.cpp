@@ -228,6 +228,11 @@ TEST(ChoicesRuntime, TheStagesOfAFileWhoseChoicesStopAreSizedByItsLargestOutcome
 }
 
 // Labels, keep, drop and rules for any polygon are known before the run; only guards may not be.
+// Whether the counts' recurrence says a run of `generations` may carry a face as it was.
+bool may_carry(const Subdivision& s, int generations, Unmatched unmatched) {
+  return predict_counts(s, generations, unmatched).back().carried;
+}
+
 // A face kept for good, or left by its guards, is carried into later generations as it was: it
 // says the generation it was made in, and is a face of that generation's own run.
 TEST(ChoicesRuntime, AFaceCarriedIntoLaterGenerationsSaysTheGenerationItWasMadeIn) {
