@@ -144,7 +144,8 @@ struct RunSettings {
   std::array<double, 3> direction{0, 0, 1};  // for StartFrame::direction
   // Called from one thread with the faces of the last generation delivered so far, and the total:
   // the count where it is exact; where guards decide it in the run, an estimate that starts at the
-  // bound and follows the run (the faces delivered over the share of the units that made them),
+  // mean over seeds where chance alone decides (PredictedCounts::expected), else at the bound, and
+  // follows the run (the faces delivered over the share of the units that made them),
   // never below `done` nor above the bound, and `done` itself at the end.
   std::function<void(std::uint64_t done, std::uint64_t total)> progress;
   // Set from any thread to stop the run; it then stops within a task (a few milliseconds).

@@ -69,10 +69,13 @@ PredictedCounts checked_last_generation(const Subdivision& subdivision, const st
 constexpr double kShareToEstimateFrom = 0.1;
 
 // What the last generation will come to, for progress: the count where it is exact; where it is a
-// bound, the faces delivered over the share of the run that made them, between the two.
-std::uint64_t estimated_total(std::uint64_t done, double share, std::uint64_t bound, bool exact) {
-  if (exact || share < kShareToEstimateFrom) return bound;
-  const double estimate = std::ceil(static_cast<double>(done) / share);
+// bound, the faces delivered over the share of the run that made them, between the two, and before
+// that share says enough, the mean where there is one, else the bound.
+std::uint64_t estimated_total(std::uint64_t done, double share, std::uint64_t bound, bool exact,
+                              std::optional<double> expected) {
+  if (exact) return bound;
+  if (share < kShareToEstimateFrom && !expected) return bound;
+  const double estimate = share < kShareToEstimateFrom ? std::ceil(*expected) : std::ceil(static_cast<double>(done) / share);
   if (estimate >= static_cast<double>(bound)) return bound;
   return std::max(done, static_cast<std::uint64_t>(estimate));
 }
@@ -98,6 +101,7 @@ Runner::State::State(Subdivision subdivision_, RunSettings settings_, std::vecto
   const PredictedCounts last = checked_last_generation(subdivision, subdivision.start, settings);
   total = last.faces;
   exact = last.exact;
+  if (last.expected) expected = last.expected->faces;
   scheduler = std::make_unique<Scheduler>(subdivision, expanders(subdivision, settings.kernel),
                                           RunOptions{settings.generations, settings.unmatched, settings.threads,
                                                      settings.units_per_task, settings.cancel, settings.part,
@@ -118,7 +122,7 @@ RunReport run_state(Runner::State& state, Sink* output) {
   const auto begin = std::chrono::steady_clock::now();
   const auto total = static_cast<std::uint64_t>(state.total);
   const bool finished = state.scheduler->run(settings.statistics ? sinks : *output, [&](std::uint64_t done, double share) {
-    if (settings.progress) settings.progress(done, estimated_total(done, share, total, state.exact));
+    if (settings.progress) settings.progress(done, estimated_total(done, share, total, state.exact, state.expected));
   });
   RunReport report;
   report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
@@ -203,12 +207,20 @@ std::vector<FacadePanelInfo> facade_panels(const Facade& facade, const RunSettin
 }
 
 FacadeReport run(const Facade& facade, const RunSettings& settings, Sink* output) {
-  const Count total = checked_faces(facade, settings);
+  checked_faces(facade, settings);  // throws past the limit
   const Facade::State& state = facade.state();
   const int last = facade_generation(facade);
   FacadeReport report;
+  // For progress, what the panels from i on will make: each one's mean where chance alone decides
+  // it, else its count or bound.
+  std::vector<double> to_come(state.plan.panels.size() + 1, 0.0);
+  for (std::size_t i = state.plan.panels.size(); i-- > 0;) {
+    const FacadePanel& p = state.plan.panels[i];
+    std::vector<Placement> placements;
+    const PredictedCounts last = predict_counts(panel_run(state, p, placements), p.generation, settings.unmatched).back();
+    to_come[i] = to_come[i + 1] + (last.expected ? std::ceil(last.expected->faces) : static_cast<double>(last.faces));
+  }
   std::uint64_t done_before = 0;
-  Count bounds_before = 0;  // of the panels run: the rest of `total` is the bounds of those to come
   for (std::size_t i = 0; i < state.plan.panels.size() && !report.cancelled; ++i) {
     const FacadePanel& p = state.plan.panels[i];
     std::vector<Placement> placements;
@@ -219,16 +231,13 @@ FacadeReport run(const Facade& facade, const RunSettings& settings, Sink* output
     // Each panel draws its own chances: panels of one rule file are not copies of each other.
     panel.seed = path_step(settings.seed, static_cast<std::uint64_t>(i));
     panel.measure = false;
-    Count panel_bound = 0;
     panel.progress = [&](std::uint64_t done, std::uint64_t panel_total) {
       if (settings.progress)
-        settings.progress(done_before + done,
-                          static_cast<std::uint64_t>(done_before + panel_total + (total - bounds_before - panel_bound)));
+        settings.progress(done_before + done, done_before + panel_total + static_cast<std::uint64_t>(to_come[i + 1]));
     };
     Runner::State runner(std::move(subdivision), std::move(panel), std::move(placements), last,
                          Renumbering{state.rule_offsets[p.subdivision], static_cast<std::int64_t>(i),
                                      state.materials.empty() ? nullptr : &state.material_maps[p.subdivision]});
-    panel_bound = runner.total;
     const RunReport r = run_state(runner, output);
     const GenerationStats& g = r.generations.back();
     for (int s = 0; s <= kMaxFaceSize; ++s) report.faces_by_size[s] += g.faces_by_size[s];
@@ -236,7 +245,6 @@ FacadeReport run(const Facade& facade, const RunSettings& settings, Sink* output
     report.seconds += r.seconds;
     report.cancelled = r.cancelled;
     done_before += g.faces;
-    bounds_before += panel_bound;
   }
   return report;
 }

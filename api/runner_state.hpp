@@ -25,6 +25,7 @@ struct Runner::State {
   Renumbering renumbering;
   Count total = 0;     // the last generation's faces
   bool exact = true;   // false: `total` is a bound (guards decide in the run)
+  std::optional<double> expected;  // where chance alone decides: the mean over seeds of `total`
   std::unique_ptr<Scheduler> scheduler;
 };
 

@@ -27,11 +27,20 @@ int print_counts(const Program& program, const RunSettings& base) {
       fmt::print("generation {}: more than 2^128 faces; the count stops here\n", g);
       return 0;
     }
-    // A bound's sizes are each the most of that size alone, and may add up to more than the faces.
-    fmt::print("generation {}: {}{} face{} ({}{}), {} corners\n", g,
-               counts[g].exact ? "" : "depends on the geometry; at most ", to_string(counts[g].faces, true),
-               counts[g].faces == 1 ? "" : "s", counts[g].exact ? "" : "by size at most ",
-               faces_by_size(counts[g].by_size, true), to_string(counts[g].corners, true));
+    const PredictedCounts& c = counts[g];
+    const std::string count = fmt::format("{} face{} ({}{}), {} corners", to_string(c.faces, true), c.faces == 1 ? "" : "s",
+                                          c.exact ? "" : "by size at most ", faces_by_size(c.by_size, true),
+                                          to_string(c.corners, true));
+    if (c.exact) {
+      fmt::print("generation {}: {}\n", g, count);
+    } else if (c.expected) {
+      fmt::print("generation {}: depends on chance; about {} face{} ({}), {} corners; at most {}\n", g,
+                 about(c.expected->faces), std::round(c.expected->faces) == 1 ? "" : "s",
+                 expected_by_size(c.expected->by_size), about(c.expected->corners), count);
+    } else {
+      // A bound's sizes are each the most of that size alone, and may add up to more than the faces.
+      fmt::print("generation {}: depends on the geometry; at most {}\n", g, count);
+    }
   }
   return 0;
 }

@@ -69,8 +69,8 @@ std::optional<Options> parse_options(int argc, char** argv, int& exit_code) {
   app.add_option("--max-faces", o.max_faces, "refuse to write an output of more faces than this")
       ->capture_default_str();
   app.add_flag("--count", o.count,
-               "print the face counts of every generation, without running (exact, or a bound where faces choose "
-               "by their geometry)");
+               "print the face counts of every generation, without running (exact; where faces choose, a bound, "
+               "and the mean over seeds where they choose by chance alone)");
   app.add_option("--seed", o.seed, "what `random` draws from: the same seed gives the same output")
       ->capture_default_str();
   app.add_option("--start", o.start_mesh, "start from the faces of a mesh (.obj with n-gons, or .ply)");

@@ -1,8 +1,17 @@
 #include "cli/report.hpp"
 
+#include <cmath>
 #include <cstdio>
 
 namespace anygeo::cli {
+
+std::string expected_by_size(const std::array<double, kMaxFaceSize + 1>& means) {
+  std::vector<std::string> items;
+  for (int size = 0; size <= kMaxFaceSize; ++size)
+    if (means[size] >= 1e-3)
+      items.push_back(fmt::format("{} {}", about(means[size]), size_name(size, std::round(means[size]) == 1 ? 1 : 2)));
+  return fmt::format("{}", fmt::join(items, ", "));
+}
 
 std::string non_finite_warnings(const std::vector<GenerationStats>& stats, const std::vector<std::string>& rule_names) {
   std::string out;

@@ -27,6 +27,10 @@ std::string faces_by_size(const Counts& counts, bool grouped = false) {
   return fmt::format("{}", fmt::join(items, ", "));
 }
 
+// "2,380 quads, 52.5 octagons" from mean counts indexed by size; a size whose mean is
+// below one face in a thousand is left out.
+std::string expected_by_size(const std::array<double, kMaxFaceSize + 1>& means);
+
 // `--stats`: a row per generation, a column per size that occurs, then the seed's measures.
 std::string format_stats(const std::vector<GenerationStats>& stats);
 // The sizes that occur in any generation, smallest first: the table's columns after "faces".

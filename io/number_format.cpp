@@ -1,6 +1,7 @@
 #include "io/number_format.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 #include <fmt/format.h>
 
@@ -19,6 +20,12 @@ std::string to_string(Count n, bool grouped) {
     ++in_group;
   } while (n);
   return std::string(digits.rbegin(), digits.rend());
+}
+
+std::string about(double n) {
+  if (n < 100) return fmt::format("{:.3g}", n);
+  const double unit = std::pow(10.0, std::floor(std::log10(n)) - 2);
+  return to_string(static_cast<Count>(std::round(n / unit) * unit), true);
 }
 
 std::string gigabytes(double bytes) {

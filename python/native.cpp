@@ -128,23 +128,29 @@ py::dict run_mesh(const Program& program, const RunArguments& arguments, const s
   return to_numpy(sink.take());
 }
 
-// The counts of each generation, and whether they are exact (else upper bounds: guards that read
-// the face decide during the run).
+// The counts of each generation, whether they are exact (else upper bounds: guards that read the
+// face or chance decide during the run), and where chance alone decides, each generation's mean
+// faces by size (else None).
 py::tuple counts(const Program& program, int generations, const std::string& unmatched) {
   RunArguments arguments;
   arguments.generations = generations;
   arguments.unmatched = unmatched;
-  py::list out;
-  bool exact_counts = true;
+  py::list out, means;
+  bool exact_counts = true, by_chance = true;
   for (const PredictedCounts& g : predict(program, arguments.settings())) {
     exact_counts = g.exact;
     if (g.overflow) throw py::value_error("the counts pass 2^128 faces, where the library's exact counts end");
-    py::dict by_size;
-    for (int size = 0; size <= kMaxFaceSize; ++size)
+    py::dict by_size, mean;
+    for (int size = 0; size <= kMaxFaceSize; ++size) {
       if (g.by_size[size]) by_size[py::int_(size)] = exact(g.by_size[size]);
+      if (g.expected && g.expected->by_size[size] > 0) mean[py::int_(size)] = g.expected->by_size[size];
+      else if (g.exact && g.by_size[size]) mean[py::int_(size)] = static_cast<double>(g.by_size[size]);
+    }
     out.append(by_size);
+    by_chance &= g.exact || g.expected.has_value();
+    means.append(mean);
   }
-  return py::make_tuple(out, exact_counts);
+  return py::make_tuple(out, exact_counts, by_chance ? py::object(means) : py::none());
 }
 
 py::dict range(float min, float max) {

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <map>
 
+#include "runtime/guard_reads.hpp"
 #include "runtime/vm.hpp"
 
 namespace anygeo {
@@ -13,37 +14,15 @@ bool add_product(Count& sum, Count a, Count b) {
   return __builtin_mul_overflow(a, b, &product) || __builtin_add_overflow(sum, product, &sum);
 }
 
-// What a guard depends on, read from its code: nothing but the generation and constants (then
-// every face of a generation takes the same branch, and counts stay exact), or the face itself.
-bool depends_on_generation_only(const RuleProgram& rule) {
-  std::vector<bool> computed(static_cast<std::size_t>(rule.register_count), false);
-  const std::uint32_t* pc = rule.guard_code.data();
-  const std::uint32_t* end = pc + rule.guard_code.size();
-  while (pc < end) {
-    const Op op = static_cast<Op>(*pc);
-    switch (op) {
-      case Op::LOADK: case Op::MOVE: case Op::NEG: case Op::SQRT: case Op::ADD: case Op::SUB: case Op::MUL:
-      case Op::DIV: case Op::ADDK: case Op::SUBK: case Op::MULK: case Op::DIVK: case Op::KSUB: case Op::KDIV:
-      case Op::LT: case Op::LE: case Op::GT: case Op::GE: case Op::EQ: case Op::NE: case Op::AND: case Op::OR:
-      case Op::NOT: case Op::GENERATION: break;
-      default: return false;
-    }
-    // These formats are registers and constants only, the destination first.
-    const std::string_view format = info(op).operands;
-    for (std::size_t o = 1; o < format.size(); ++o)
-      if (format[o] == 'r' && !computed[pc[1 + o]]) return false;
-    computed[pc[1]] = true;
-    pc += instruction_length(op, pc + 1);
-  }
-  return true;
-}
-
 // The recurrence's states: a face's size and where it goes next (by size, kept, or one rule).
 class Recurrence {
  public:
   Recurrence(const Subdivision& subdivision, Unmatched unmatched)
       : subdivision_(subdivision), unmatched_(unmatched), columns_(subdivision.rules.size() + 2) {
-    for (const RuleProgram& rule : subdivision.rules) children_.push_back(child_states(rule));
+    for (const RuleProgram& rule : subdivision.rules) {
+      children_.push_back(child_states(rule));
+      reads_.push_back(guard_reads(rule));
+    }
   }
   std::size_t states() const { return columns_ * (kMaxFaceSize + 1); }
   static int size_of(std::size_t state) { return static_cast<int>(state % (kMaxFaceSize + 1)); }
@@ -53,32 +32,74 @@ class Recurrence {
     return column * (kMaxFaceSize + 1) + static_cast<std::size_t>(size);
   }
 
-  // What a face in `from`, of generation g, may become in generation g+1: the states of the
-  // children of each rule that may take it (or the face itself, carried). One outcome where its
-  // rule is known before the run; none where it is dropped unmatched.
-  std::vector<std::vector<std::size_t>> outcomes(std::size_t from, int g) {
+  // The rules that may take a face in `from`, of generation g, in the order it is offered them,
+  // and whether the last takes it for sure (else it may be left unmatched): a chain stops at its
+  // first rule without a guard, or with a guard of the generation that holds, and passes over
+  // those of the generation that fail.
+  struct Offer {
+    std::vector<std::uint32_t> rules;
+    bool settled = false;
+  };
+  Offer offered(std::size_t from, int g) {
     const int size = size_of(from);
     const std::size_t column = from / (kMaxFaceSize + 1);
-    if (column == 1) return {{from}};  // kept for good
-    std::vector<std::vector<std::size_t>> out;
-    bool settled = false;
+    Offer out;
     const auto offer = [&](std::uint32_t r) {
-      if (settled) return;
+      if (out.settled) return;
       const RuleProgram& rule = subdivision_.rules[r];
       if (!rule.guarded()) {
-        settled = true;
-      } else if (depends_on_generation_only(rule)) {
+        out.settled = true;
+      } else if (reads_[r] == GuardReads::generation) {
         if (!holds(rule, g)) return;
-        settled = true;
+        out.settled = true;
       }
-      out.push_back(children_[r]);
+      out.rules.push_back(r);
     };
     if (column == 0)
       for (std::uint32_t r : subdivision_.rules_for_size[size]) offer(r);
     else
       offer(static_cast<std::uint32_t>(column - 2));
-    if (!settled) out.push_back(unmatched_ == Unmatched::keep ? std::vector<std::size_t>{from} : std::vector<std::size_t>{});
     return out;
+  }
+
+  // What a face in `from`, of generation g, may become in generation g+1: the states of the
+  // children of each rule that may take it (or the face itself, carried), as offered(). One
+  // outcome where its rule is known before the run; none where it is dropped unmatched.
+  std::vector<std::vector<std::size_t>> outcomes(std::size_t from, int g) {
+    if (from / (kMaxFaceSize + 1) == 1) return {{from}};  // kept for good
+    const Offer offer = offered(from, g);
+    std::vector<std::vector<std::size_t>> out;
+    for (std::uint32_t r : offer.rules) out.push_back(children_[r]);
+    if (!offer.settled) out.push_back(unmatched_ == Unmatched::keep ? std::vector<std::size_t>{from} : std::vector<std::size_t>{});
+    return out;
+  }
+
+  // The share of faces in `from`, of generation g, that comes to each of outcomes(from, g);
+  // empty where a guard they are offered reads the face itself.
+  std::vector<double> outcome_shares(std::size_t from, int g) {
+    if (from / (kMaxFaceSize + 1) == 1) return {1.0};
+    const Offer offer = offered(from, g);
+    if (offer.rules.size() == 1 && offer.settled) return {1.0};
+    if (offer.rules.empty()) return {1.0};  // unmatched for sure
+    for (std::uint32_t r : offer.rules)
+      if (reads_[r] == GuardReads::face) return {};
+    std::vector<double> shares = shares_taken(subdivision_, offer.rules, g, vm());
+    if (offer.settled && !shares.empty()) shares.pop_back();  // none is left: the last rule takes the rest
+    return shares;
+  }
+
+  // The mean over seeds of generation g+1's faces by state, added to `next` from generation g's
+  // in `now`; false where a guard that decides reads the face itself.
+  bool expect(const std::vector<double>& now, int g, std::vector<double>& next) {
+    for (std::size_t s = 0; s < now.size(); ++s) {
+      if (now[s] == 0) continue;
+      const std::vector<double> shares = outcome_shares(s, g);
+      if (shares.empty()) return false;
+      const std::vector<std::vector<std::size_t>> possible = outcomes(s, g);
+      for (std::size_t k = 0; k < possible.size(); ++k)
+        for (std::size_t c : possible[k]) next[c] += now[s] * shares[k];
+    }
+    return true;
   }
 
   // Adds what `count` faces in `from`, of generation g, become in generation g+1; false where
@@ -204,22 +225,37 @@ class Recurrence {
   bool holds(const RuleProgram& rule, int g) {
     const auto key = std::make_pair(rule.id, g);
     if (const auto found = held_.find(key); found != held_.end()) return found->second;
-    if (!vm_) vm_ = std::make_unique<Vm>(subdivision_);
     FaceBatch face(rule.size);
     face.append(LooseFace{Face(static_cast<std::size_t>(rule.size))});
     std::uint8_t taken = 0;
-    vm_->evaluate_guard(rule, face, 0, 1, g, &taken);
+    vm().evaluate_guard(rule, face, 0, 1, g, &taken);
     return held_[key] = taken != 0;
+  }
+
+  Vm& vm() {
+    if (!vm_) vm_ = std::make_unique<Vm>(subdivision_);
+    return *vm_;
   }
 
   const Subdivision& subdivision_;
   Unmatched unmatched_;
   std::size_t columns_;
   std::vector<std::vector<std::size_t>> children_;
+  std::vector<GuardReads> reads_;  // by rule
   std::unique_ptr<Vm> vm_;
   std::map<std::pair<std::uint32_t, int>, bool> held_;
   std::vector<Count> below_, above_, sum_, most_;  // walk_back()'s, reused
 };
+
+ExpectedCounts expected_from(const std::vector<double>& by_state) {
+  ExpectedCounts out;
+  for (std::size_t s = 0; s < by_state.size(); ++s) out.by_size[Recurrence::size_of(s)] += by_state[s];
+  for (int size = 0; size <= kMaxFaceSize; ++size) {
+    out.faces += out.by_size[size];
+    out.corners += out.by_size[size] * size;
+  }
+  return out;
+}
 
 }  // namespace
 
@@ -243,6 +279,9 @@ std::vector<PredictedCounts> predict_counts(const Subdivision& subdivision, cons
   for (const Face& f : start) ++now[recurrence.state(static_cast<int>(f.size()), kBySize)];
   const std::vector<Count> first = now;
   std::vector<std::vector<bool>> reach;  // by generation, the states that may occur
+  // The mean counts by state, while no guard that decides reads the face.
+  std::vector<double> mean(now.begin(), now.end()), mean_next(now.size());
+  bool by_chance = true;
   for (int g = 0; g <= generations; ++g) {
     PredictedCounts& counts = out[g];
     if (g > 0) {
@@ -253,6 +292,13 @@ std::vector<PredictedCounts> predict_counts(const Subdivision& subdivision, cons
       for (std::size_t s = 0; s < now.size(); ++s)
         if (now[s]) counts.exact &= recurrence.advance(s, now[s], g - 1, next, counts.overflow, counts.carried);
       std::swap(now, next);
+      if (by_chance && !counts.exact) {
+        std::fill(mean_next.begin(), mean_next.end(), 0.0);
+        by_chance = recurrence.expect(mean, g - 1, mean_next);
+        std::swap(mean, mean_next);
+      } else if (by_chance) {
+        std::copy(now.begin(), now.end(), mean.begin());
+      }
     }
     reach.emplace_back(now.size());
     for (std::size_t s = 0; s < now.size(); ++s) reach.back()[s] = now[s] != 0;
@@ -261,6 +307,7 @@ std::vector<PredictedCounts> predict_counts(const Subdivision& subdivision, cons
       counts = recurrence.bound_at(g, first, reach);
       counts.overflow |= overflow;
       counts.carried = carried;
+      if (by_chance) counts.expected = expected_from(mean);
       continue;
     }
     for (std::size_t s = 0; s < now.size(); ++s)

@@ -10,6 +10,7 @@
 #pragma once
 
 #include <array>
+#include <optional>
 #include <vector>
 
 #include "program/bytecode.hpp"
@@ -18,6 +19,13 @@
 namespace anygeo {
 
 __extension__ typedef unsigned __int128 Count;
+
+// Counts' mean over seeds: by size, in all, and their corners.
+struct ExpectedCounts {
+  std::array<double, kMaxFaceSize + 1> by_size{};
+  double faces = 0;
+  double corners = 0;
+};
 
 struct PredictedCounts {
   std::array<Count, kMaxFaceSize + 1> by_size{};
@@ -29,6 +37,10 @@ struct PredictedCounts {
   // good, or taken by no rule (of a size without one, or refused by every guard it was offered)
   // where unmatched faces are kept.
   bool carried = false;
+  // Where the counts are bounds because of chance alone (every guard that decides reads no more
+  // than `random`, `generation` and constants): their mean over seeds, as each face's rule is
+  // chosen with the probability its guards hold. Absent where a guard reads the face.
+  std::optional<ExpectedCounts> expected;
 };
 
 std::vector<PredictedCounts> predict_counts(const Subdivision& subdivision, int generations, Unmatched unmatched);

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <stdexcept>
 
 #include "runtime/face_measures.hpp"
 #include "runtime/face_path.hpp"
@@ -24,6 +25,7 @@ struct Frame {
   FaceAttributes attributes;
   std::uint8_t* flags;           // kVectorLanes bytes of scratch
   mutable const Child* child;    // what the next EMIT makes
+  const Draws* draws;            // what `random` reads, where not the faces' paths
 };
 
 using Operands = const std::uint32_t*;
@@ -249,6 +251,10 @@ void exec_INDEX(const Frame& f, Operands o) {
 
 void exec_RANDOM(const Frame& f, Operands o) {
   float* __restrict d = f.r[o[0]];
+  if (f.draws) {
+    std::memcpy(d, f.draws->of(o[1]) + f.begin, f.n * sizeof(float));
+    return;
+  }
   const std::uint64_t* __restrict path = f.in.path() + f.begin;
   for (std::size_t i = 0; i < f.n; ++i) d[i] = uniform(path[i], o[1]);
 }
@@ -293,6 +299,12 @@ void exec_EMIT(const Frame& f, Operands o) {
 
 }  // namespace
 
+const float* Draws::of(std::uint32_t stream) const {
+  const auto found = std::find(streams.begin(), streams.end(), stream);
+  if (found == streams.end()) throw std::logic_error("a guard draws from a stream it was given no values for");
+  return values[static_cast<std::size_t>(found - streams.begin())];
+}
+
 Vm::Vm(const Subdivision& subdivision)
     : flags_(kVectorLanes) {
   std::size_t temporaries = 0, registers = 0;
@@ -319,9 +331,10 @@ void Vm::bind(const RuleProgram& p, const FaceBatch& in, std::size_t begin, std:
 }
 
 void Vm::execute(const RuleProgram& p, const std::vector<std::uint32_t>& code, const FaceBatch& in, std::size_t begin,
-                 std::size_t count, int generation, const FaceAttributes& written, Level* out) {
+                 std::size_t count, int generation, const FaceAttributes& written, Level* out,
+                 const Draws* draws) {
   const Frame frame{registers_.data(), p.constants.data(), count,  out, p.id, in, begin, generation,
-                    written, flags_.data(), p.children.data()};
+                    written, flags_.data(), p.children.data(), draws};
   const std::uint32_t* pc = code.data();
   const std::uint32_t* end = pc + code.size();
   while (pc < end) {
@@ -344,9 +357,9 @@ void Vm::expand(const RuleProgram& rule, const FaceBatch& in, std::size_t begin,
 }
 
 void Vm::evaluate_guard(const RuleProgram& rule, const FaceBatch& in, std::size_t begin, std::size_t count,
-                        int generation, std::uint8_t* taken) {
+                        int generation, std::uint8_t* taken, const Draws* draws) {
   bind(rule, in, begin, count, nullptr);
-  execute(rule, rule.guard_code, in, begin, count, generation, FaceAttributes{}, nullptr);
+  execute(rule, rule.guard_code, in, begin, count, generation, FaceAttributes{}, nullptr, draws);
   const float* __restrict result = registers_[rule.guard_result];
   for (std::size_t i = 0; i < count; ++i) taken[i] = result[i] != 0;
 }

@@ -12,6 +12,7 @@ add_executable(anygeo_tests
   diagnostics_test.cpp
   runtime_test.cpp
   choices_runtime_test.cpp
+  chance_counts_test.cpp
   lane_split_test.cpp
   writers_test.cpp
   cli_test.cpp

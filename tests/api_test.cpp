@@ -94,8 +94,8 @@ TEST(Api, ProgressCountsTheLastGenerationUpToItsTotal) {
 }
 
 // Chance opens 18% of the cells, and an opening stops, so the bound (every cell subdivided) is
-// about four times what the run makes: the estimate starts there, follows the run once a tenth of
-// it is done, and ends at what it made.
+// about four times what the run makes: the estimate starts at the mean over seeds, follows the run
+// once a tenth of it is done, and ends at what it made.
 TEST(Api, ProgressOfARunThatChoosesEstimatesItsTotalFromTheShareWalkedAndEndsAtTheFacesMade) {
   const Program program = compiled("examples/choices/weathered.rules");
   RunSettings settings;
@@ -114,16 +114,19 @@ TEST(Api, ProgressOfARunThatChoosesEstimatesItsTotalFromTheShareWalkedAndEndsAtT
   }
   EXPECT_EQ(calls.back().first, made);
   EXPECT_EQ(calls.back().second, made);
-  // The first calls say the bound; from halfway on, each estimate is within a tenth of the faces
-  // made (the bound is nearly four times them).
-  EXPECT_EQ(calls.front().second, bound);
+  // The first calls say the mean, which this seed's run is within a tenth of; from halfway on,
+  // each estimate is within a tenth of the faces made (the bound is nearly four times them).
+  const double mean = predict(program, settings).back().expected.value().faces;
+  EXPECT_EQ(calls.front().second, static_cast<std::uint64_t>(std::ceil(mean)));
+  EXPECT_NEAR(mean, static_cast<double>(made), 0.1 * static_cast<double>(made));
   for (std::size_t i = calls.size() / 2; i < calls.size(); ++i)
     EXPECT_NEAR(static_cast<double>(calls[i].second), static_cast<double>(made), 0.1 * static_cast<double>(made))
         << "call " << i << " of " << calls.size() << ": " << calls[i].first << " done";
 }
 
 // A facade's total is its panels': the panels run, the estimate of the one running, and the
-// bounds of those to come; at the end, the faces made.
+// estimates of those to come (a mean where chance decides, else the count); at the end, the faces
+// made.
 TEST(Api, ProgressOfAFacadeAddsItsPanelsAndEndsAtTheFacesMade) {
   const Compilation<Facade> facade = compile_facade_text(
       "two.facade", "columns 3 of 1\nrows 1 of 1\npanel all use \"" + test::source_path("examples/choices/weathered.rules") +
@@ -136,7 +139,9 @@ TEST(Api, ProgressOfAFacadeAddsItsPanelsAndEndsAtTheFacesMade) {
   settings.progress = [&](std::uint64_t done, std::uint64_t total) { calls.emplace_back(done, total); };
   const FacadeReport report = run(*facade.value, settings);
   ASSERT_GT(calls.size(), 3u);
-  EXPECT_EQ(calls.front().second, bound);
+  // The weathered panels' means are well below their bounds, and near what their seeds make (a
+  // seed's count of generation 9 is within about a tenth of the mean).
+  EXPECT_LT(calls.front().second, bound * 0.9);
   for (std::size_t i = 0; i < calls.size(); ++i) {
     EXPECT_GE(calls[i].second, calls[i].first);
     EXPECT_LE(calls[i].second, bound);
@@ -145,6 +150,7 @@ TEST(Api, ProgressOfAFacadeAddsItsPanelsAndEndsAtTheFacesMade) {
     }
   }
   EXPECT_LT(report.faces, bound);
+  EXPECT_NEAR(static_cast<double>(calls.front().second), static_cast<double>(report.faces), 0.25 * static_cast<double>(report.faces));
   EXPECT_EQ(calls.back().first, report.faces);
   EXPECT_EQ(calls.back().second, report.faces);
 }

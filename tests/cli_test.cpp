@@ -105,6 +105,22 @@ TEST_F(Cli, CountAnswersForGenerationThirtyWithoutRunning) {
   EXPECT_NE(deep.find("more than 2^128 faces"), std::string::npos) << deep;
 }
 
+// Where chance decides, the mean over seeds comes before the bound; where the face does, the bound
+// alone.
+TEST_F(Cli, CountGivesTheMeanWhereChanceDecidesAndTheBoundWhereTheFaceDoes) {
+  int status;
+  const std::string chance = run(test::source_path("examples/choices/weathered.rules") + " --count -g 4", status);
+  ASSERT_EQ(status, 0) << chance;
+  EXPECT_NE(chance.find("generation 4: depends on chance; about 221 faces (221 quads), 886 corners; at most 256 faces "
+                        "(by size at most 256 quads), 1,024 corners\n"),
+            std::string::npos)
+      << chance;
+  const std::string face = run(test::source_path("examples/choices/adaptive.rules") + " --count -g 4", status);
+  ASSERT_EQ(status, 0) << face;
+  EXPECT_NE(face.find("generation 4: depends on the geometry; at most "), std::string::npos) << face;
+  EXPECT_EQ(face.find("about"), std::string::npos) << face;
+}
+
 TEST_F(Cli, ABigRunStatesItsSizeFirstAndDrawsNoProgressBarWhenStderrIsNoTerminal) {
   int status;
   const std::string out = run(rules() + " -g 11 -j 2", status);

@@ -178,11 +178,14 @@ class Mesh:
 
 class Counts(list):
     """``Program.count``'s list, one ``dict`` per generation; ``exact`` is False where the numbers
-    are upper bounds, as ``--count`` says "depends on the geometry; at most N"."""
+    are upper bounds, as ``--count`` says "depends on ...; at most N". Where chance alone decides
+    (guards on ``random``, ``generation`` and constants), ``expected`` is a list of the same shape
+    with each generation's mean over seeds (floats), as ``--count``'s "about N"; else None."""
 
-    def __init__(self, by_generation, exact: bool):
+    def __init__(self, by_generation, exact: bool, expected=None):
         super().__init__(by_generation)
         self.exact = bool(exact)
+        self.expected = expected
 
 
 class Program:
@@ -252,9 +255,10 @@ class Program:
 
     def count(self, generations: int, unmatched: str = "keep") -> "Counts":
         """Faces by corner count of each generation 0..generations, without running: exact, or
-        upper bounds where guards on the geometry or on ``random`` decide (``.exact`` says which)."""
-        by_generation, exact = _native.counts(self._native, int(generations), unmatched)
-        return Counts(by_generation, exact)
+        upper bounds where guards on the geometry or on ``random`` decide (``.exact`` says which),
+        with the means over seeds where only chance decides (``.expected``)."""
+        by_generation, exact, expected = _native.counts(self._native, int(generations), unmatched)
+        return Counts(by_generation, exact, expected)
 
     def stats(self, generations: int, start: Optional[StartMesh] = None, frame: str = "face",
               threads: Optional[int] = None, direction: Sequence[float] = (0, 0, 1),

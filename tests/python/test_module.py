@@ -235,6 +235,23 @@ class Figures(unittest.TestCase):
         self.assertEqual(len(mesh.material), len(mesh))
         self.assertEqual(set(mesh.material.tolist()) - set(range(len(mesh.materials))), set())
 
+    def test_counts_that_chance_decides_have_the_mean_that_count_prints(self):
+        path = ROOT / "examples" / "choices" / "weathered.rules"
+        counts = anygeo.compile(str(path)).count(6)
+        self.assertEqual(len(counts.expected), 7)
+        self.assertEqual(counts.expected[0], {4: 1.0})  # the start, exactly
+        mean = counts.expected[6][4]
+        self.assertLess(mean, sum(counts[6].values()))
+        line = cli(path, "--count", "-g", 6).stdout.splitlines()[6]
+        self.assertIn(f"about {round(mean, -1):,.0f} faces", line)
+        # A guard on the face itself leaves no mean.
+        adaptive = anygeo.compile(str(ROOT / "examples" / "choices" / "adaptive.rules")).count(6)
+        self.assertFalse(adaptive.exact)
+        self.assertIsNone(adaptive.expected)
+        # Where nothing is left to chance, the mean is the count.
+        exact = self.program.count(3)
+        self.assertEqual(exact.expected[3], {size: float(n) for size, n in exact[3].items()})
+
     def test_statistics_are_those_of_stats_format_json(self):
         ours = self.program.stats(6)
         theirs = json.loads(cli(SUB43, "-g", 6, "--stats", "--format", "json").stdout)["generations"]

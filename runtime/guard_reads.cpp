@@ -1,0 +1,85 @@
+#include "runtime/guard_reads.hpp"
+
+#include <algorithm>
+
+namespace anygeo {
+
+GuardReads guard_reads(const RuleProgram& rule) {
+  std::vector<bool> computed(static_cast<std::size_t>(rule.register_count), false);
+  GuardReads reads = GuardReads::generation;
+  const std::uint32_t* pc = rule.guard_code.data();
+  const std::uint32_t* end = pc + rule.guard_code.size();
+  while (pc < end) {
+    const Op op = static_cast<Op>(*pc);
+    switch (op) {
+      case Op::LOADK: case Op::MOVE: case Op::NEG: case Op::SQRT: case Op::ADD: case Op::SUB: case Op::MUL:
+      case Op::DIV: case Op::ADDK: case Op::SUBK: case Op::MULK: case Op::DIVK: case Op::KSUB: case Op::KDIV:
+      case Op::LT: case Op::LE: case Op::GT: case Op::GE: case Op::EQ: case Op::NE: case Op::AND: case Op::OR:
+      case Op::NOT: case Op::GENERATION: break;
+      case Op::RANDOM: reads = GuardReads::chance; break;
+      default: return GuardReads::face;
+    }
+    // These formats are registers, constants and streams only, the destination first; a register
+    // read before it is computed is a corner's.
+    const std::string_view format = info(op).operands;
+    for (std::size_t o = 1; o < format.size(); ++o)
+      if (format[o] == 'r' && !computed[pc[1 + o]]) return GuardReads::face;
+    computed[pc[1]] = true;
+    pc += instruction_length(op, pc + 1);
+  }
+  return reads;
+}
+
+// Draws at this many points in all: enough for a threshold to be met to four digits, few enough
+// that every generation's shares of a file cost microseconds before its run.
+static constexpr std::size_t kDrawPoints = 4096;
+// Past this many streams in one chain's guards, two points a stream are more than kDrawPoints.
+static constexpr std::size_t kMostStreams = 12;
+
+std::vector<double> shares_taken(const Subdivision& subdivision, const std::vector<std::uint32_t>& rules, int g,
+                                 Vm& vm) {
+  Draws draws;
+  for (std::uint32_t r : rules) {
+    const RuleProgram& rule = subdivision.rules[r];
+    for (const std::uint32_t* pc = rule.guard_code.data(); pc < rule.guard_code.data() + rule.guard_code.size();
+         pc += instruction_length(static_cast<Op>(*pc), pc + 1))
+      if (static_cast<Op>(*pc) == Op::RANDOM && std::find(draws.streams.begin(), draws.streams.end(), pc[2]) == draws.streams.end())
+        draws.streams.push_back(pc[2]);
+  }
+  if (draws.streams.size() > kMostStreams) return {};
+  // The points of a grid over the streams' unit cube, at the centres of its cells.
+  const std::size_t streams = draws.streams.size();
+  const auto points_for = [&](std::size_t per_axis) {
+    std::size_t n = 1;
+    for (std::size_t s = 0; s < streams; ++s) n *= per_axis;
+    return n;
+  };
+  std::size_t per_axis = 2;
+  while (streams > 0 && points_for(per_axis + 1) <= kDrawPoints) ++per_axis;
+  const std::size_t points = points_for(per_axis);
+  std::vector<std::vector<float>> values(streams, std::vector<float>(points));
+  for (std::size_t i = 0; i < points; ++i)
+    for (std::size_t s = 0, digits = i; s < streams; ++s, digits /= per_axis)
+      values[s][i] = (static_cast<float>(digits % per_axis) + 0.5f) / static_cast<float>(per_axis);
+  for (const std::vector<float>& v : values) draws.values.push_back(v.data());
+
+  // The guards read no corner, so the faces are any of the rules' size.
+  FaceBatch faces(subdivision.rules[rules.front()].size);
+  for (std::size_t i = 0; i < points; ++i) faces.append(LooseFace{Face(static_cast<std::size_t>(faces.size()))});
+  constexpr std::size_t kUntaken = ~std::size_t{0};
+  std::vector<std::size_t> taker(points, kUntaken);
+  std::vector<std::uint8_t> holds(points);
+  for (std::size_t k = 0; k < rules.size(); ++k) {
+    const RuleProgram& rule = subdivision.rules[rules[k]];
+    if (rule.guarded())
+      for (std::size_t at = 0; at < points; at += kVectorLanes)
+        vm.evaluate_guard(rule, faces, at, std::min(kVectorLanes, points - at), g, holds.data() + at, &draws);
+    for (std::size_t i = 0; i < points; ++i)
+      if (taker[i] == kUntaken && (!rule.guarded() || holds[i])) taker[i] = k;
+  }
+  std::vector<double> shares(rules.size() + 1);
+  for (std::size_t t : taker) shares[t == kUntaken ? rules.size() : t] += 1.0 / static_cast<double>(points);
+  return shares;
+}
+
+}  // namespace anygeo
