@@ -83,7 +83,8 @@ class Recurrence {
     if (offer.rules.empty()) return {1.0};  // unmatched for sure
     for (std::uint32_t r : offer.rules)
       if (reads_[r] == GuardReads::face) return {};
-    std::vector<double> shares = shares_taken(subdivision_, offer.rules, g, vm());
+    if (!draw_shares_) draw_shares_ = std::make_unique<DrawShares>(subdivision_);
+    std::vector<double> shares = (*draw_shares_)(offer.rules, g);
     if (offer.settled && !shares.empty()) shares.pop_back();  // none is left: the last rule takes the rest
     return shares;
   }
@@ -225,16 +226,12 @@ class Recurrence {
   bool holds(const RuleProgram& rule, int g) {
     const auto key = std::make_pair(rule.id, g);
     if (const auto found = held_.find(key); found != held_.end()) return found->second;
+    if (!vm_) vm_ = std::make_unique<Vm>(subdivision_);
     FaceBatch face(rule.size);
     face.append(LooseFace{Face(static_cast<std::size_t>(rule.size))});
     std::uint8_t taken = 0;
-    vm().evaluate_guard(rule, face, 0, 1, g, &taken);
+    vm_->evaluate_guard(rule, face, 0, 1, g, &taken);
     return held_[key] = taken != 0;
-  }
-
-  Vm& vm() {
-    if (!vm_) vm_ = std::make_unique<Vm>(subdivision_);
-    return *vm_;
   }
 
   const Subdivision& subdivision_;
@@ -243,6 +240,7 @@ class Recurrence {
   std::vector<std::vector<std::size_t>> children_;
   std::vector<GuardReads> reads_;  // by rule
   std::unique_ptr<Vm> vm_;
+  std::unique_ptr<DrawShares> draw_shares_;
   std::map<std::pair<std::uint32_t, int>, bool> held_;
   std::vector<Count> below_, above_, sum_, most_;  // walk_back()'s, reused
 };

@@ -36,16 +36,30 @@ static constexpr std::size_t kDrawPoints = 4096;
 // Past this many streams in one chain's guards, two points a stream are more than kDrawPoints.
 static constexpr std::size_t kMostStreams = 12;
 
-std::vector<double> shares_taken(const Subdivision& subdivision, const std::vector<std::uint32_t>& rules, int g,
-                                 Vm& vm) {
-  Draws draws;
+template <typename Fn>
+void DrawShares::each_guard_instruction(const std::vector<std::uint32_t>& rules, Fn fn) const {
   for (std::uint32_t r : rules) {
-    const RuleProgram& rule = subdivision.rules[r];
-    for (const std::uint32_t* pc = rule.guard_code.data(); pc < rule.guard_code.data() + rule.guard_code.size();
+    const std::vector<std::uint32_t>& code = subdivision_.rules[r].guard_code;
+    for (const std::uint32_t* pc = code.data(); pc < code.data() + code.size();
          pc += instruction_length(static_cast<Op>(*pc), pc + 1))
-      if (static_cast<Op>(*pc) == Op::RANDOM && std::find(draws.streams.begin(), draws.streams.end(), pc[2]) == draws.streams.end())
-        draws.streams.push_back(pc[2]);
+      fn(static_cast<Op>(*pc), pc + 1);
   }
+}
+
+const std::vector<double>& DrawShares::operator()(const std::vector<std::uint32_t>& rules, int g) {
+  bool reads_generation = false;
+  each_guard_instruction(rules, [&](Op op, const std::uint32_t*) { reads_generation |= op == Op::GENERATION; });
+  auto key = std::make_pair(rules, reads_generation ? g : -1);
+  if (const auto found = known_.find(key); found != known_.end()) return found->second;
+  return known_[std::move(key)] = measure(rules, g);
+}
+
+std::vector<double> DrawShares::measure(const std::vector<std::uint32_t>& rules, int g) {
+  Draws draws;
+  each_guard_instruction(rules, [&](Op op, const std::uint32_t* operands) {
+    if (op == Op::RANDOM && std::find(draws.streams.begin(), draws.streams.end(), operands[1]) == draws.streams.end())
+      draws.streams.push_back(operands[1]);
+  });
   if (draws.streams.size() > kMostStreams) return {};
   // The points of a grid over the streams' unit cube, at the centres of its cells.
   const std::size_t streams = draws.streams.size();
@@ -63,22 +77,26 @@ std::vector<double> shares_taken(const Subdivision& subdivision, const std::vect
       values[s][i] = (static_cast<float>(digits % per_axis) + 0.5f) / static_cast<float>(per_axis);
   for (const std::vector<float>& v : values) draws.values.push_back(v.data());
 
-  // The guards read no corner, so the faces are any of the rules' size.
-  FaceBatch faces(subdivision.rules[rules.front()].size);
-  for (std::size_t i = 0; i < points; ++i) faces.append(LooseFace{Face(static_cast<std::size_t>(faces.size()))});
+  // The guards read no corner, so the faces' lanes are left as they are.
+  const int size = subdivision_.rules[rules.front()].size;
+  FaceBatch& faces = faces_[size];
+  if (faces.size() != size) faces = FaceBatch(size);
+  faces.clear();
+  faces.reserve(points);
+  faces.grow(points);
   constexpr std::size_t kUntaken = ~std::size_t{0};
-  std::vector<std::size_t> taker(points, kUntaken);
-  std::vector<std::uint8_t> holds(points);
+  taker_.assign(points, kUntaken);
+  holds_.resize(points);
   for (std::size_t k = 0; k < rules.size(); ++k) {
-    const RuleProgram& rule = subdivision.rules[rules[k]];
+    const RuleProgram& rule = subdivision_.rules[rules[k]];
     if (rule.guarded())
       for (std::size_t at = 0; at < points; at += kVectorLanes)
-        vm.evaluate_guard(rule, faces, at, std::min(kVectorLanes, points - at), g, holds.data() + at, &draws);
+        vm_.evaluate_guard(rule, faces, at, std::min(kVectorLanes, points - at), g, holds_.data() + at, &draws);
     for (std::size_t i = 0; i < points; ++i)
-      if (taker[i] == kUntaken && (!rule.guarded() || holds[i])) taker[i] = k;
+      if (taker_[i] == kUntaken && (!rule.guarded() || holds_[i])) taker_[i] = k;
   }
   std::vector<double> shares(rules.size() + 1);
-  for (std::size_t t : taker) shares[t == kUntaken ? rules.size() : t] += 1.0 / static_cast<double>(points);
+  for (std::size_t t : taker_) shares[t == kUntaken ? rules.size() : t] += 1.0 / static_cast<double>(points);
   return shares;
 }
 

@@ -3,10 +3,14 @@
 // has a mean over seeds where the branch depends only on `random`.
 #pragma once
 
+#include <array>
 #include <cstdint>
+#include <map>
+#include <utility>
 #include <vector>
 
 #include "program/bytecode.hpp"
+#include "runtime/batch.hpp"
 #include "runtime/vm.hpp"
 
 namespace anygeo {
@@ -19,12 +23,29 @@ enum class GuardReads {
 
 GuardReads guard_reads(const RuleProgram& rule);
 
-// Of the faces offered `rules` in generation g, in order, each the first whose guard holds: the
-// share each rule takes, and last the share none takes. Every guard reads chance at most (an
-// unguarded rule takes the rest). The shares are those of draws at evenly spaced points of each
-// stream's [0, 1) (4,096 in all, across the streams the guards read), so a threshold on one
-// stream is met to within 1/8,192.
-std::vector<double> shares_taken(const Subdivision& subdivision, const std::vector<std::uint32_t>& rules, int g,
-                                 Vm& vm);
+// Of the faces offered a chain of rules in generation g, each going to the first whose guard
+// holds: the share each rule takes, and last the share none takes. Every guard reads chance at
+// most (an unguarded rule takes the rest). The shares are those of draws at evenly spaced points
+// of each stream's [0, 1) (4,096 in all, across the streams the guards read), so a threshold on
+// one stream is met to within 1/8,192. Each chain's shares are measured once a generation, or
+// once where no guard reads the generation; empty where the guards read too many streams.
+class DrawShares {
+ public:
+  explicit DrawShares(const Subdivision& subdivision) : subdivision_(subdivision), vm_(subdivision) {}
+  const std::vector<double>& operator()(const std::vector<std::uint32_t>& rules, int g);
+
+ private:
+  std::vector<double> measure(const std::vector<std::uint32_t>& rules, int g);
+  // fn(op, operands) for each instruction of the rules' guards.
+  template <typename Fn>
+  void each_guard_instruction(const std::vector<std::uint32_t>& rules, Fn fn) const;
+
+  const Subdivision& subdivision_;
+  Vm vm_;
+  std::map<std::pair<std::vector<std::uint32_t>, int>, std::vector<double>> known_;
+  std::array<FaceBatch, kMaxFaceSize + 1> faces_;  // by size, reused: the guards read no corner
+  std::vector<std::uint8_t> holds_;
+  std::vector<std::size_t> taker_;
+};
 
 }  // namespace anygeo
