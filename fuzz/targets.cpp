@@ -57,6 +57,10 @@ void compile_run(const std::uint8_t* data, std::size_t size) {
   const PredictedCounts& predicted = counts[settings.generations];
   const Count faces = result.generations.back().faces;
   if (predicted.exact ? faces != predicted.faces : faces > predicted.faces) __builtin_trap();
+  // A mean over seeds is between none and the bound (which rounding may touch).
+  if (predicted.expected && !(predicted.expected->faces >= 0 &&
+                              predicted.expected->faces <= static_cast<double>(predicted.faces) * (1 + 1e-9)))
+    __builtin_trap();
   // Chance is a hash of the face's path, not of the thread that ran it.
   if (!predicted.exact) {
     settings.threads = 1;
