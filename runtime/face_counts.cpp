@@ -136,34 +136,16 @@ class Recurrence {
   // bounds[state * k + quantity]; false where a count overflowed.
   template <typename Layer>
   bool walk_back(int last, const std::vector<int>& sizes, const std::vector<std::vector<bool>>* reach, Layer layer) {
-    const std::size_t faces = sizes.size(), corners = faces + 1, k = faces + 2;
+    const std::size_t k = sizes.size() + 2;
     const auto occurs = [&](int g, std::size_t s) { return !reach || (*reach)[static_cast<std::size_t>(g)][s]; };
     // Reused: a run's scheduler asks for 16 generations.
-    below_.assign(states() * k, 0);
+    set_leaves(sizes, [&](std::size_t s) { return occurs(last, s); }, below_);
     above_.assign(states() * k, 0);
-    sum_.resize(k);
-    most_.resize(k);
-    bool overflow = false;
-    for (std::size_t s = 0; s < states(); ++s) {
-      if (!occurs(last, s)) continue;
-      const auto slot = std::find(sizes.begin(), sizes.end(), size_of(s)) - sizes.begin();
-      if (static_cast<std::size_t>(slot) < faces) below_[s * k + static_cast<std::size_t>(slot)] = 1;
-      below_[s * k + faces] = 1;
-      below_[s * k + corners] = static_cast<Count>(size_of(s));
-    }
     layer(last, below_);
+    bool overflow = false;
     for (int g = last - 1; g >= 0; --g) {
-      for (std::size_t s = 0; s < states(); ++s) {
-        if (!occurs(g, s)) continue;
-        std::fill(most_.begin(), most_.end(), Count(0));
-        for (const std::vector<std::size_t>& children : outcomes(s, g)) {
-          std::fill(sum_.begin(), sum_.end(), Count(0));
-          for (std::size_t c : children)
-            for (std::size_t i = 0; i < k; ++i) overflow |= add_product(sum_[i], below_[c * k + i], 1);
-          for (std::size_t i = 0; i < k; ++i) most_[i] = std::max(most_[i], sum_[i]);
-        }
-        std::copy(most_.begin(), most_.end(), above_.begin() + static_cast<std::ptrdiff_t>(s * k));
-      }
+      for (std::size_t s = 0; s < states(); ++s)
+        if (occurs(g, s)) overflow |= !most_of(outcomes(s, g), below_, k, &above_[s * k]);
       std::swap(below_, above_);
       layer(g, below_);
     }
@@ -178,18 +160,62 @@ class Recurrence {
       for (std::size_t s = 0; s < states(); ++s)
         if (states_of_generation[s] && std::find(sizes.begin(), sizes.end(), size_of(s)) == sizes.end())
           sizes.push_back(size_of(s));
-    const std::size_t faces = sizes.size(), corners = faces + 1, k = faces + 2;
     PredictedCounts out;
-    out.exact = false;
     out.overflow = !walk_back(last, sizes, &reach, [&](int g, const std::vector<Count>& below) {
-      if (g > 0) return;
-      for (std::size_t s = 0; s < states(); ++s) {
-        if (!start[s]) continue;
-        for (std::size_t i = 0; i < faces; ++i) out.overflow |= add_product(out.by_size[sizes[i]], start[s], below[s * k + i]);
-        out.overflow |= add_product(out.faces, start[s], below[s * k + faces]);
-        out.overflow |= add_product(out.corners, start[s], below[s * k + corners]);
-      }
+      if (g == 0) add_from(start, sizes, below, out);
     });
+    return out;
+  }
+
+  // Every size a face may have, from faces `start` (the start's, and those of any rule's children).
+  std::vector<int> sizes_from(const std::vector<Count>& start) const {
+    std::vector<int> sizes;
+    const auto add = [&](int size) {
+      if (std::find(sizes.begin(), sizes.end(), size) == sizes.end()) sizes.push_back(size);
+    };
+    for (std::size_t s = 0; s < states(); ++s)
+      if (start[s]) add(size_of(s));
+    for (const std::vector<std::size_t>& children : children_)
+      for (std::size_t c : children) add(size_of(c));
+    return sizes;
+  }
+
+  // Whether every state's outcomes are the same in every generation: no guard decides by the
+  // generation alone. A face's bound then depends only on how many generations lie below it.
+  bool same_every_generation() const {
+    return std::none_of(reads_.begin(), reads_.end(), [](GuardReads r) { return r == GuardReads::generation; });
+  }
+
+  // bound_at(last, ...) where same_every_generation(), over `sizes` (each that may occur): the
+  // bounds of subtrees one generation deeper are made from those of the last depth asked for, so
+  // asking for generations 0, 1, 2, ... is one pass down, where walk_back() makes one for each.
+  PredictedCounts bound_by_depth(int last, const std::vector<Count>& start, const std::vector<int>& sizes) {
+    const std::size_t k = sizes.size() + 2;
+    if (depth_ < 0 || last < depth_) {
+      // The states a face from the start may ever be in, and what each may become.
+      fixed_outcomes_.assign(states(), {});
+      std::vector<bool> live(states(), false);
+      live_.clear();
+      for (std::size_t s = 0; s < states(); ++s)
+        if (start[s]) live_.push_back(s), live[s] = true;
+      for (std::size_t i = 0; i < live_.size(); ++i) {
+        fixed_outcomes_[live_[i]] = outcomes(live_[i], 0);
+        for (const std::vector<std::size_t>& children : fixed_outcomes_[live_[i]])
+          for (std::size_t c : children)
+            if (!live[c]) live_.push_back(c), live[c] = true;
+      }
+      set_leaves(sizes, [&](std::size_t s) { return live[s]; }, depth_below_);
+      depth_above_.assign(states() * k, 0);
+      depth_ = 0;
+      depth_overflow_ = false;
+    }
+    for (; depth_ < last; ++depth_) {
+      for (std::size_t s : live_) depth_overflow_ |= !most_of(fixed_outcomes_[s], depth_below_, k, &depth_above_[s * k]);
+      std::swap(depth_below_, depth_above_);
+    }
+    PredictedCounts out;
+    add_from(start, sizes, depth_below_, out);
+    out.overflow |= depth_overflow_;
     return out;
   }
 
@@ -222,6 +248,50 @@ class Recurrence {
     return out;
   }
 
+  // The bounds of subtrees no generation deep, in walk_back()'s layout: a face of its own size,
+  // for each state where `occurs`, else none.
+  template <typename Occurs>
+  void set_leaves(const std::vector<int>& sizes, Occurs occurs, std::vector<Count>& bounds) const {
+    const std::size_t faces = sizes.size(), corners = faces + 1, k = faces + 2;
+    bounds.assign(states() * k, 0);
+    for (std::size_t s = 0; s < states(); ++s) {
+      if (!occurs(s)) continue;
+      const auto slot = static_cast<std::size_t>(std::find(sizes.begin(), sizes.end(), size_of(s)) - sizes.begin());
+      if (slot < faces) bounds[s * k + slot] = 1;
+      bounds[s * k + faces] = 1;
+      bounds[s * k + corners] = static_cast<Count>(size_of(s));
+    }
+  }
+
+  // Into most[0..k): quantity by quantity, the largest over `possible` outcomes of the sum of
+  // their children's bounds in `below`; false where a sum overflowed.
+  bool most_of(const std::vector<std::vector<std::size_t>>& possible, const std::vector<Count>& below, std::size_t k,
+               Count* most) {
+    sum_.resize(k);
+    bool overflow = false;
+    std::fill(most, most + k, Count(0));
+    for (const std::vector<std::size_t>& children : possible) {
+      std::fill(sum_.begin(), sum_.end(), Count(0));
+      for (std::size_t c : children)
+        for (std::size_t i = 0; i < k; ++i) overflow |= add_product(sum_[i], below[c * k + i], 1);
+      for (std::size_t i = 0; i < k; ++i) most[i] = std::max(most[i], sum_[i]);
+    }
+    return !overflow;
+  }
+
+  // Adds the bounds of the faces `start` to `out`, from their states' in `below`.
+  void add_from(const std::vector<Count>& start, const std::vector<int>& sizes, const std::vector<Count>& below,
+                PredictedCounts& out) const {
+    const std::size_t faces = sizes.size(), corners = faces + 1, k = faces + 2;
+    out.exact = false;
+    for (std::size_t s = 0; s < states(); ++s) {
+      if (!start[s]) continue;
+      for (std::size_t i = 0; i < faces; ++i) out.overflow |= add_product(out.by_size[sizes[i]], start[s], below[s * k + i]);
+      out.overflow |= add_product(out.faces, start[s], below[s * k + faces]);
+      out.overflow |= add_product(out.corners, start[s], below[s * k + corners]);
+    }
+  }
+
   // A guard of the generation alone, run on one face (any face: it reads none).
   bool holds(const RuleProgram& rule, int g) {
     const auto key = std::make_pair(rule.id, g);
@@ -242,7 +312,13 @@ class Recurrence {
   std::unique_ptr<Vm> vm_;
   std::unique_ptr<DrawShares> draw_shares_;
   std::map<std::pair<std::uint32_t, int>, bool> held_;
-  std::vector<Count> below_, above_, sum_, most_;  // walk_back()'s, reused
+  std::vector<Count> below_, above_, sum_;  // walk_back()'s, reused
+  // bound_by_depth()'s: each live state's outcomes, and the bounds of subtrees depth_ deep.
+  std::vector<std::vector<std::vector<std::size_t>>> fixed_outcomes_;
+  std::vector<std::size_t> live_;  // the states a start face may come to, in the order found
+  std::vector<Count> depth_below_, depth_above_;
+  int depth_ = -1;
+  bool depth_overflow_ = false;
 };
 
 ExpectedCounts expected_from(const std::vector<double>& by_state) {
@@ -277,6 +353,8 @@ std::vector<PredictedCounts> predict_counts(const Subdivision& subdivision, cons
   for (const Face& f : start) ++now[recurrence.state(static_cast<int>(f.size()), kBySize)];
   const std::vector<Count> first = now;
   std::vector<std::vector<bool>> reach;  // by generation, the states that may occur
+  const bool by_depth = recurrence.same_every_generation();
+  const std::vector<int> sizes = recurrence.sizes_from(first);
   // The mean counts by state, while no guard that decides reads the face.
   std::vector<double> mean(now.begin(), now.end()), mean_next(now.size());
   bool by_chance = true;
@@ -302,7 +380,7 @@ std::vector<PredictedCounts> predict_counts(const Subdivision& subdivision, cons
     for (std::size_t s = 0; s < now.size(); ++s) reach.back()[s] = now[s] != 0;
     if (!counts.exact) {
       const bool overflow = counts.overflow, carried = counts.carried;
-      counts = recurrence.bound_at(g, first, reach);
+      counts = by_depth ? recurrence.bound_by_depth(g, first, sizes) : recurrence.bound_at(g, first, reach);
       counts.overflow |= overflow;
       counts.carried = carried;
       if (by_chance) counts.expected = expected_from(mean);

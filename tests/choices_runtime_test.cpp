@@ -218,6 +218,29 @@ TEST(ChoicesRuntime, TheBoundOfAChoiceIsItsLargestOutcomeNotTheSumOfAll) {
   EXPECT_LT(test::run_stats(weathered, 6).back().faces, 4096u);
 }
 
+// Where no guard decides by the generation alone, each generation's bound comes from one pass down
+// the depths; a guard of the generation makes each walk back from its own generation. A rule of
+// a size that never occurs, with such a guard, switches the second way on without changing what
+// the file makes: both give the same bounds, generation by generation.
+TEST(ChoicesRuntime, BoundsAreTheSameFromOnePassDownAsFromAWalkBackForEachGeneration) {
+  const std::string rules =
+      "rule Q <A B C D> when random < 0.3 { node m = centroid(A, B, C, D)  face A B m  face B C m  face C D m  face D A m }\n"
+      "rule Q2 <A B C D> when area > 0.01 { node ab = mid(A, B)  node cd = mid(C, D)  face A ab cd D  face ab B C cd }\n"
+      "rule T <A B C> when random(2) < 0.5 or index == 1 { node m = centroid(A, B, C)  face A B m  face B C m -> L  "
+      "face C A m -> keep }\n"
+      "rule L <A B C> when random < 0.7 { node ab = mid(A, B)  face A ab C  face ab B C }\n";
+  const std::string never = "rule Never <A B C D E F G> when generation >= 0 { face A B C }\n";
+  const auto down = predict_counts(test::compile_text(rules), 14, Unmatched::keep);
+  const auto back = predict_counts(test::compile_text(rules + never), 14, Unmatched::keep);
+  for (int g = 0; g <= 14; ++g) {
+    EXPECT_EQ(down[g].exact, g == 0);
+    EXPECT_EQ(down[g].faces, back[g].faces) << "generation " << g;
+    EXPECT_EQ(down[g].corners, back[g].corners) << "generation " << g;
+    EXPECT_EQ(down[g].by_size, back[g].by_size) << "generation " << g;
+  }
+  EXPECT_GT(down[14].faces, 50000u);  // a bound of some size, over four rules and both kinds of guard
+}
+
 // The scheduler sizes its stages by the bound: a file whose guarded rule stops (an opening kept
 // for good) still has units to share among threads, as the file without the guard has.
 TEST(ChoicesRuntime, TheStagesOfAFileWhoseChoicesStopAreSizedByItsLargestOutcome) {
