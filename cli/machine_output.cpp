@@ -132,6 +132,40 @@ std::string stats_csv(const std::vector<GenerationStats>& stats) {
   return out;
 }
 
+// Written by hand, not through the JSON library, whose integers end at 64 bits.
+std::string counts_json(const std::string& file, const std::vector<PredictedCounts>& counts) {
+  const auto by_size = [](const auto& of_size, auto number) {
+    std::vector<std::string> items;
+    for (int size = 0; size <= kMaxFaceSize; ++size)
+      if (of_size[size] > 0) items.push_back(fmt::format("\"{}\": {}", size, number(of_size[size])));
+    return fmt::format("{{{}}}", fmt::join(items, ", "));
+  };
+  const auto count = [](Count n) { return to_string(n); };
+  const auto mean = [](double n) { return fmt::format("{}", n); };
+  std::vector<std::string> generations;
+  std::string overflow = "null";
+  for (std::size_t g = 0; g < counts.size(); ++g) {
+    const PredictedCounts& c = counts[g];
+    if (c.overflow) {
+      overflow = std::to_string(g);
+      break;
+    }
+    std::string expected = "null";
+    if (c.expected)
+      expected = fmt::format("{{\"faces\": {}, \"faces_by_size\": {}, \"corners\": {}}}", mean(c.expected->faces),
+                             by_size(c.expected->by_size, mean), mean(c.expected->corners));
+    else if (c.exact)
+      expected = fmt::format("{{\"faces\": {}, \"faces_by_size\": {}, \"corners\": {}}}", count(c.faces),
+                             by_size(c.by_size, count), count(c.corners));
+    generations.push_back(fmt::format(
+        "    {{\"g\": {}, \"exact\": {}, \"faces\": {}, \"faces_by_size\": {}, \"corners\": {}, \"expected\": {}}}", g,
+        c.exact, count(c.faces), by_size(c.by_size, count), count(c.corners), expected));
+  }
+  return fmt::format("{{\n  \"document\": \"counts\",\n  \"file\": {},\n  \"generations\": [\n{}\n  ],\n  \"overflow\": {}\n}}\n",
+                     Json(file).dump(-1, ' ', false, Json::error_handler_t::replace), fmt::join(generations, ",\n"),
+                     overflow);
+}
+
 std::string check_json(const std::string& file, const CheckReport& report) {
   Json results = Json::array();
   for (const ExpectationResult& r : report.results)

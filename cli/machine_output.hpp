@@ -35,6 +35,9 @@ std::string sweep_json(const std::string& file, const std::vector<SweepRecord>& 
 // A header row, then a row per generation: the columns of the table.
 std::string stats_csv(const std::vector<GenerationStats>& stats);
 std::string check_json(const std::string& file, const CheckReport& report);
+// --count: each generation's faces (exact, or a bound) and their mean over seeds. Counts are
+// JSON integers to 2^128, past what a 64-bit reader holds; the list stops where they pass it.
+std::string counts_json(const std::string& file, const std::vector<PredictedCounts>& counts);
 std::string diagnostics_json(const std::string& file, const std::vector<DiagnosticRecord>& diagnostics,
                              std::size_t errors);
 

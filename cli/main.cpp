@@ -20,8 +20,12 @@
 namespace anygeo::cli {
 namespace {
 
-int print_counts(const Program& program, const RunSettings& base) {
+int print_counts(const Program& program, const RunSettings& base, const Options& o) {
   const auto counts = predict(program, base);
+  if (o.format == OutputFormat::json) {
+    std::fputs(counts_json(o.rule_file, counts).c_str(), stdout);
+    return 0;
+  }
   for (std::size_t g = 0; g < counts.size(); ++g) {
     if (counts[g].overflow) {
       fmt::print("generation {}: more than 2^128 faces; the count stops here\n", g);
@@ -95,11 +99,18 @@ bool size_check(const Program& program, const Options& o, RunSettings& settings,
     settings.max_faces = o.max_faces;  // the limit of an output file
     if (!within_face_limit(o, "write it", [&] { checked_faces(program, settings); }, about)) return false;
   }
-  if (predicted.faces >= 10'000'000 || format != Format::none)
-    fmt::print(stderr, "generation {}: {}{} faces, {} of positions{}\n", o.generations, predicted.exact ? "" : "at most ",
-               to_string(predicted.faces, true),
-               gigabytes(static_cast<double>(predicted.corners) * 12),
-               file_bytes > 0 ? fmt::format(", about {} of {}", gigabytes(file_bytes), format_name(format)) : std::string());
+  if (predicted.faces < 10'000'000 && format == Format::none) return true;
+  // Where chance decides, the mean says more of the run to come than the bound.
+  std::string faces = fmt::format("{}{} faces", predicted.exact ? "" : "at most ", to_string(predicted.faces, true));
+  double corners = static_cast<double>(predicted.corners);
+  if (predicted.expected) {
+    faces = fmt::format("about {} faces (at most {})", anygeo::about(predicted.expected->faces), to_string(predicted.faces, true));
+    corners = predicted.expected->corners;
+  }
+  const char* estimate = predicted.expected ? "about " : "";
+  fmt::print(stderr, "generation {}: {}, {}{} of positions{}\n", o.generations, faces, estimate, gigabytes(corners * 12),
+             file_bytes > 0 ? fmt::format(", about {} of {}", gigabytes(corners * bytes_per_corner(format)), format_name(format))
+                            : std::string());
   return true;
 }
 
@@ -155,7 +166,7 @@ int run_rule_file(const Options& o) {
   if (o.dump) std::fputs(disassemble(program).c_str(), stdout);
   if (o.check) return check(program, o);
   RunSettings settings = run_settings(o);  // with a --start mesh's faces, so moved on, never copied
-  if (o.count) return print_counts(program, settings);
+  if (o.count) return print_counts(program, settings, o);
   if (o.sheet_first >= 0) return contact_sheet(program, o, std::move(settings));
 
   const Format format = format_of(o.output);

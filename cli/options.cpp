@@ -51,7 +51,7 @@ std::optional<Options> parse_options(int argc, char** argv, int& exit_code) {
   app.add_option("-o,--output", o.output, "write the last generation: .obj .ply .dxf .glb .svg .png");
   app.add_flag("--stats", o.stats, "per generation: faces by size, corners, allNodes, area, perimeter, jaggedness");
   std::string format = "table", diagnostics = "text";
-  app.add_option("--format", format, "--stats and --check as a table, one JSON document or CSV (--stats only)")
+  app.add_option("--format", format, "--stats, --check and --count as a table, one JSON document or CSV (--stats only)")
       ->check(CLI::IsMember({"table", "json", "csv"}))
       ->capture_default_str();
   app.add_option("--diagnostics", diagnostics, "compile errors and warnings on stderr as text or one JSON document")
@@ -162,10 +162,11 @@ std::optional<Options> parse_options(int argc, char** argv, int& exit_code) {
       return fail("--part splits a run: not with --count, --check or --sheet");
     if (weld == "global") return fail("--part welds per unit of work: --weld global needs the whole mesh at once");
   }
-  if (format != "table" && !o.stats && !o.check) return fail("--format " + format + " is for --stats and --check");
-  if (format == "csv" && o.check) return fail("--check --format csv: a check report is a table or json");
-  if (format != "table" && (o.dump || o.count || !sheet.empty()))
-    return fail("--format " + format + " prints one document: not with --dump, --count or --sheet");
+  if (format != "table" && !o.stats && !o.check && !o.count)
+    return fail("--format " + format + " is for --stats, --check and --count");
+  if (format == "csv" && (o.check || o.count)) return fail("--format csv is for --stats: the others are a table or json");
+  if (format != "table" && (o.dump || !sheet.empty() || (o.count && (o.stats || o.check))))
+    return fail("--format " + format + " prints one document: not with --dump or --sheet, nor --count with --stats or --check");
   o.format = format == "json" ? OutputFormat::json : format == "csv" ? OutputFormat::csv : OutputFormat::table;
   o.diagnostics_json = diagnostics == "json";
   o.face_frames = frame.empty() ? !o.start_mesh.empty() : frame == "face";

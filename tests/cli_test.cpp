@@ -119,6 +119,12 @@ TEST_F(Cli, CountGivesTheMeanWhereChanceDecidesAndTheBoundWhereTheFaceDoes) {
   ASSERT_EQ(status, 0) << face;
   EXPECT_NE(face.find("generation 4: depends on the geometry; at most "), std::string::npos) << face;
   EXPECT_EQ(face.find("about"), std::string::npos) << face;
+  // A run that writes a file says what it will make first: the mean, and the bound.
+  const std::string written = run(test::source_path("examples/choices/weathered.rules") + " -g 9 -o " + path("w.ply"), status);
+  ASSERT_EQ(status, 0) << written;
+  EXPECT_EQ(written.find("generation 9: about 86,000 faces (at most 262,144), about 4 MB of positions, about 3 MB of PLY\n"),
+            0u)
+      << written;
 }
 
 TEST_F(Cli, ABigRunStatesItsSizeFirstAndDrawsNoProgressBarWhenStderrIsNoTerminal) {

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <limits>
 #include <nlohmann/json.hpp>
@@ -196,9 +197,36 @@ TEST_F(MachineOutput, CheckAsJsonMarksTheFailingBlockAndKeepsTheExitCode) {
 
 TEST_F(MachineOutput, FormatIsRefusedWhereThereIsNoDocumentToPrint) {
   EXPECT_EQ(run(std::string(kRules) + " -g 2 --format json"), 2);
-  EXPECT_NE(err.find("--format json is for --stats and --check"), std::string::npos) << err;
+  EXPECT_NE(err.find("--format json is for --stats, --check and --count"), std::string::npos) << err;
   EXPECT_EQ(run(std::string(kRules) + " --check --format csv"), 2);
+  EXPECT_EQ(run(std::string(kRules) + " --count --format csv"), 2);
   EXPECT_EQ(run(std::string(kRules) + " -g 2 --stats --count --format json"), 2);
+}
+
+// --count's document: the counts, exact or bounds, and the means where chance decides; integers
+// in full to 2^128 (past 64 bits, where a JSON library's integers end), and where they stop.
+TEST_F(MachineOutput, CountsAreOneDocumentWithBoundsMeansAndIntegersTo2To128) {
+  ASSERT_EQ(run("examples/choices/weathered.rules -g 4 --count --format json"), 0) << err;
+  const Json chance = Json::parse(out);
+  EXPECT_EQ(chance["document"], "counts");
+  ASSERT_EQ(chance["generations"].size(), 5u);
+  const Json& g4 = chance["generations"][4];
+  EXPECT_EQ(g4["g"], 4);
+  EXPECT_FALSE(g4["exact"].get<bool>());
+  EXPECT_EQ(g4["faces"], 256);
+  EXPECT_EQ(g4["faces_by_size"]["4"], 256);
+  EXPECT_NEAR(g4["expected"]["faces"].get<double>(), 221.4, 0.1);  // as --count's "about 221"
+  EXPECT_EQ(chance["generations"][0]["expected"]["faces"], 1);
+  EXPECT_TRUE(chance["overflow"].is_null());
+
+  ASSERT_EQ(run("examples/choices/adaptive.rules -g 4 --count --format json"), 0) << err;
+  EXPECT_TRUE(Json::parse(out)["generations"][4]["expected"].is_null());
+
+  ASSERT_EQ(run(std::string(kRules) + " -g 80 --count --format json"), 0) << err;
+  const Json deep = Json::parse(out);
+  EXPECT_NE(out.find("\"faces\": 54651101826052752052040,"), std::string::npos);  // generation 30, past 2^64
+  ASSERT_TRUE(deep["overflow"].is_number_integer());
+  EXPECT_EQ(deep["generations"].size(), deep["overflow"].get<std::size_t>());
 }
 
 // Every kind of document, checked by Python's jsonschema against the schema; and a document
@@ -216,6 +244,12 @@ TEST_F(MachineOutput, EveryDocumentIsValidAgainstTheSchema) {
   documents.push_back(save("part.json", out));
   EXPECT_EQ(run("rules/q12_t1_p2_o10.rules --check --format json"), 0) << err;
   documents.push_back(save("check.json", out));
+  for (const std::string file : {"examples/choices/weathered.rules", "examples/choices/adaptive.rules"}) {
+    ASSERT_EQ(run(file + " -g 6 --count --format json"), 0) << err;
+    documents.push_back(save(std::filesystem::path(file).stem().string() + "_counts.json", out));
+  }
+  ASSERT_EQ(run(std::string(kRules) + " -g 80 --count --format json"), 0) << err;
+  documents.push_back(save("counts_past_2_128.json", out));
   const std::string diagnostics = test::source_path("tests/diagnostics");
   for (const std::string file : {"import_error_inside.rules", "duplicate_name.rules", "facade_errors.facade"}) {
     EXPECT_EQ(run(std::string(file) + " --diagnostics json", diagnostics), 1);
