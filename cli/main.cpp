@@ -94,7 +94,11 @@ bool size_check(const Program& program, const Options& o, RunSettings& settings,
     return false;
   }
   const double file_bytes = static_cast<double>(predicted.corners) * bytes_per_corner(format);
-  const std::string about = file_bytes > 0 ? fmt::format(" (about {})", gigabytes(file_bytes)) : std::string();
+  std::string about = file_bytes > 0 ? fmt::format(" (about {})", gigabytes(file_bytes)) : std::string();
+  if (file_bytes > 0 && predicted.expected)
+    about = fmt::format(" (about {} at most; about {} faces and {} by the mean over seeds)", gigabytes(file_bytes),
+                        anygeo::about(predicted.expected->faces),
+                        gigabytes(predicted.expected->corners * bytes_per_corner(format)));
   if (format != Format::none) {
     settings.max_faces = o.max_faces;  // the limit of an output file
     if (!within_face_limit(o, "write it", [&] { checked_faces(program, settings); }, about)) return false;

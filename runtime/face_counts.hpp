@@ -4,7 +4,8 @@
 // rule depends on its geometry (a guard on `area`, on `random`) the next state is not known, and
 // the counts are upper bounds: by size, the most faces that a face's subtree can have, whichever
 // of its possible rules (or its being unmatched) it takes in each generation. A 50/50 chance
-// between two rules counts one rule's subtree, the larger, not both.
+// between two rules counts one rule's subtree, the larger, not both. Where only chance decides
+// (guards on `random`, `generation` and constants), the counts also have a mean over seeds.
 // Counts are 128-bit, exact to about 3.4e38 faces (Subdivision 43 passes 2^64 at generation 26);
 // past that a count is flagged as overflowing rather than wrapped.
 #pragma once

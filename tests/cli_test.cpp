@@ -125,6 +125,15 @@ TEST_F(Cli, CountGivesTheMeanWhereChanceDecidesAndTheBoundWhereTheFaceDoes) {
   EXPECT_EQ(written.find("generation 9: about 86,000 faces (at most 262,144), about 4 MB of positions, about 3 MB of PLY\n"),
             0u)
       << written;
+  // A file refused by the bound says what the mean would write.
+  const std::string refused =
+      run(test::source_path("examples/choices/weathered.rules") + " -g 9 --max-faces 100000 -o " + path("refused.ply"), status);
+  EXPECT_EQ(status, 1);
+  EXPECT_NE(refused.find("generation 9 may have up to 262,144 faces, more than --max-faces 100000 (about 10 MB at most; "
+                         "about 86,000 faces and 3 MB by the mean over seeds); raise it to write it"),
+            std::string::npos)
+      << refused;
+  EXPECT_FALSE(std::filesystem::exists(path("refused.ply")));
 }
 
 TEST_F(Cli, ABigRunStatesItsSizeFirstAndDrawsNoProgressBarWhenStderrIsNoTerminal) {
