@@ -167,11 +167,13 @@ struct RunReport {
 
 class FaceLimitError : public std::runtime_error {
  public:
-  FaceLimitError(std::string subject, Count faces, std::uint64_t limit, bool bound = false);
+  FaceLimitError(std::string subject, Count faces, std::uint64_t limit, bool bound = false,
+                 std::optional<double> expected = std::nullopt);
   std::string subject;  // "generation 10", "the facade"
   Count faces;          // ~Count(0): more than 2^128
   std::uint64_t limit;
   bool bound;           // `faces` is an upper bound: guards decide in the run how many there are
+  std::optional<double> expected;  // where chance alone decides: the mean over seeds of the faces
 };
 
 // Faces by size of every generation up to `generations`, without running: exactly, or where

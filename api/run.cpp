@@ -59,8 +59,9 @@ PredictedCounts checked_last_generation(const Subdivision& subdivision, const st
     throw std::runtime_error(fmt::format("a run goes to generation {} at most", kMaxRunGenerations));
   const PredictedCounts last = predict_counts(subdivision, start, settings.generations, settings.unmatched).back();
   if (last.overflow || last.faces > settings.max_faces)
-    throw FaceLimitError(fmt::format("generation {}", settings.generations),
-                         last.overflow ? ~Count(0) : last.faces, settings.max_faces, !last.exact);
+    throw FaceLimitError(fmt::format("generation {}", settings.generations), last.overflow ? ~Count(0) : last.faces,
+                         settings.max_faces, !last.exact,
+                         last.expected ? std::optional<double>(last.expected->faces) : std::nullopt);
   return last;
 }
 
@@ -82,14 +83,17 @@ std::uint64_t estimated_total(std::uint64_t done, double share, std::uint64_t bo
 
 }  // namespace
 
-FaceLimitError::FaceLimitError(std::string subject, Count faces, std::uint64_t limit, bool bound)
-    : std::runtime_error(fmt::format("{} {} {} faces, more than the limit of {}", subject, bound ? "may have up to" : "has",
+FaceLimitError::FaceLimitError(std::string subject, Count faces, std::uint64_t limit, bool bound,
+                               std::optional<double> expected)
+    : std::runtime_error(fmt::format("{} {} {} faces{}, more than the limit of {}", subject, bound ? "may have up to" : "has",
                                      faces == ~Count(0) ? std::string("more than 2^128") : to_string(faces, true),
+                                     expected ? fmt::format(" (about {} by the mean over seeds)", about(*expected)) : "",
                                      to_string(limit, true))),
       subject(std::move(subject)),
       faces(faces),
       limit(limit),
-      bound(bound) {}
+      bound(bound),
+      expected(expected) {}
 
 Runner::State::State(Subdivision subdivision_, RunSettings settings_, std::vector<Placement> placements_,
                      int relabelled_, Renumbering renumbering_)
@@ -178,14 +182,19 @@ static Subdivision panel_run(const Facade::State& facade, const FacadePanel& pan
 Count checked_faces(const Facade& facade, const RunSettings& settings) {
   Count total = 0;
   bool exact = true;
+  std::optional<double> mean = 0.0;  // while every panel's faces have a mean (their count, where exact)
   for (const FacadePanel& p : facade.state().plan.panels) {
     std::vector<Placement> placements;
     const PredictedCounts last =
         predict_counts(panel_run(facade.state(), p, placements), p.generation, settings.unmatched).back();
     total += last.faces;
     exact &= last.exact;
+    if (last.expected) *mean += last.expected->faces;
+    else if (last.exact && mean) *mean += static_cast<double>(last.faces);
+    else mean.reset();
   }
-  if (total > settings.max_faces) throw FaceLimitError("the facade", total, settings.max_faces, !exact);
+  if (total > settings.max_faces)
+    throw FaceLimitError("the facade", total, settings.max_faces, !exact, exact ? std::nullopt : mean);
   return total;
 }
 

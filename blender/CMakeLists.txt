@@ -33,6 +33,7 @@ foreach(check SubdividesTheWholeMonkeyAsAnygeoRunStartDoes
               SubdividesTheFacesSelectedInEditModeWithThePanelsParameterAndFrame
               AddsTheRuleFilesOwnStartShapeFromAddMesh
               HasAPropertyPerParameterWithItsRangeWhoseChangesRunAsDefines
+              DrawsItsChancesFromThePanelsSeedAsAnygeoRunDoes
               ReportsARuleFilesErrorWithTheClisTextAndARunPastTheFaceLimit)
   set(scratch "${CMAKE_CURRENT_BINARY_DIR}/tests/${check}")
   add_test(NAME "BlenderAddon.${check}"

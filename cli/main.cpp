@@ -96,8 +96,7 @@ bool size_check(const Program& program, const Options& o, RunSettings& settings,
   const double file_bytes = static_cast<double>(predicted.corners) * bytes_per_corner(format);
   std::string about = file_bytes > 0 ? fmt::format(" (about {})", gigabytes(file_bytes)) : std::string();
   if (file_bytes > 0 && predicted.expected)
-    about = fmt::format(" (about {} at most; about {} faces and {} by the mean over seeds)", gigabytes(file_bytes),
-                        anygeo::about(predicted.expected->faces),
+    about = fmt::format(" (about {} at most, {} by the mean)", gigabytes(file_bytes),
                         gigabytes(predicted.expected->corners * bytes_per_corner(format)));
   if (format != Format::none) {
     settings.max_faces = o.max_faces;  // the limit of an output file

@@ -39,10 +39,11 @@ bool within_face_limit(const Options& o, const std::string& purpose, const std::
     attempt();
     return true;
   } catch (const FaceLimitError& e) {
-    fmt::print(stderr, "anygeo-run: {} {} {} faces, more than --max-faces {}{}; raise it to {}\n", e.subject,
+    fmt::print(stderr, "anygeo-run: {} {} {} faces{}, more than --max-faces {}{}; raise it to {}\n", e.subject,
                e.bound ? "may have up to" : "has",
-               e.faces == ~Count(0) ? std::string("more than 2^128") : to_string(e.faces, true), o.max_faces, detail,
-               purpose);
+               e.faces == ~Count(0) ? std::string("more than 2^128") : to_string(e.faces, true),
+               e.expected ? fmt::format(" (about {} by the mean over seeds)", about(*e.expected)) : "", o.max_faces,
+               detail, purpose);
     return false;
   }
 }

@@ -184,8 +184,40 @@ TEST(Api, TheFaceLimitRefusesARunBeforeAnyWork) {
     EXPECT_EQ(e.faces, Count(33560));
     EXPECT_EQ(e.limit, 1000u);
     EXPECT_STREQ(e.what(), "generation 6 has 33,560 faces, more than the limit of 1,000");
+    EXPECT_FALSE(e.expected);
   }
   EXPECT_TRUE(sink.faces.empty());
+}
+
+// Refused by the bound where chance decides, a run says the mean too, so that the limit can be
+// set knowing what a seed will likely make; a facade says the sum of its panels'.
+TEST(Api, TheFaceLimitOfARunThatChanceDecidesSaysTheMeanBesideTheBound) {
+  RunSettings settings;
+  settings.generations = 9;
+  settings.max_faces = 1000;
+  try {
+    run(compiled("examples/choices/weathered.rules"), settings);
+    FAIL() << "no FaceLimitError";
+  } catch (const FaceLimitError& e) {
+    EXPECT_TRUE(e.bound);
+    EXPECT_EQ(e.faces, Count(262144));
+    ASSERT_TRUE(e.expected);
+    EXPECT_NEAR(*e.expected, 86000, 500);
+    EXPECT_STREQ(e.what(), "generation 9 may have up to 262,144 faces (about 86,000 by the mean over seeds), more than "
+                           "the limit of 1,000");
+  }
+  const Compilation<Facade> facade = compile_facade_text(
+      "two.facade", "columns 2 of 1\nrows 1 of 1\npanel all use \"" + test::source_path("examples/choices/weathered.rules") +
+                        "\" generation 9\npanel columns 2 use \"" + test::source_path(kSub43) + "\" generation 6\n");
+  ASSERT_TRUE(facade.value) << facade.text;
+  try {
+    checked_faces(*facade.value, settings);
+    FAIL() << "no FaceLimitError";
+  } catch (const FaceLimitError& e) {
+    EXPECT_EQ(e.faces, Count(262144 + 33560));
+    ASSERT_TRUE(e.expected);
+    EXPECT_NEAR(*e.expected, 86000 + 33560, 500);  // the weathered panel's mean, and the other's count
+  }
 }
 
 TEST(Api, ARunnerRunsAgainWithTheSameResult) {

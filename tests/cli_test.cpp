@@ -129,8 +129,8 @@ TEST_F(Cli, CountGivesTheMeanWhereChanceDecidesAndTheBoundWhereTheFaceDoes) {
   const std::string refused =
       run(test::source_path("examples/choices/weathered.rules") + " -g 9 --max-faces 100000 -o " + path("refused.ply"), status);
   EXPECT_EQ(status, 1);
-  EXPECT_NE(refused.find("generation 9 may have up to 262,144 faces, more than --max-faces 100000 (about 10 MB at most; "
-                         "about 86,000 faces and 3 MB by the mean over seeds); raise it to write it"),
+  EXPECT_NE(refused.find("generation 9 may have up to 262,144 faces (about 86,000 by the mean over seeds), more than "
+                         "--max-faces 100000 (about 10 MB at most, 3 MB by the mean); raise it to write it"),
             std::string::npos)
       << refused;
   EXPECT_FALSE(std::filesystem::exists(path("refused.ply")));

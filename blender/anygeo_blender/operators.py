@@ -24,7 +24,7 @@ def _run(operator, context, start, frame, name, matrix_world):
     try:
         program = settings.compile_program(scene)
         mesh = program.run(scene.anygeo.generations, start=start, frame=frame,
-                           max_faces=scene.anygeo.max_faces)
+                           max_faces=scene.anygeo.max_faces, seed=scene.anygeo.seed)
     except Exception as error:
         return _refuse(operator, error)
     if context.mode != 'OBJECT':

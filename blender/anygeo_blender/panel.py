@@ -26,6 +26,7 @@ class ANYGEO_PT_panel(bpy.types.Panel):
         elif options.filepath:
             layout.label(text="Reload to read the file's parameters", icon='INFO')
         layout.prop(options, "frame", expand=True)
+        layout.prop(options, "seed")
         layout.prop(options, "max_faces")
         layout.operator(operators.ANYGEO_OT_subdivide.bl_idname, icon='MOD_SUBSURF')
         layout.operator(operators.ANYGEO_OT_add.bl_idname, text="Add start shape", icon='ADD')

@@ -1,5 +1,5 @@
 """The panel's settings, kept in the scene: the rule file, the generation, the frame, a face limit,
-and one property per `param` of the file, made when the file is read (Blender's properties are
+the seed `random` draws from, and one property per `param` of the file, made when the file is read (Blender's properties are
 declared on a class, so each file gets a class of its own with its parameters' ranges).
 
 A parameter the user sets is passed to the run as `-D` passes it; the others follow the file, so a
@@ -166,3 +166,6 @@ class ANYGEO_PG_settings(bpy.types.PropertyGroup):
     params_set: bpy.props.StringProperty(options={'HIDDEN'})
     max_faces: bpy.props.IntProperty(name="Face limit", default=5_000_000, min=1,
                                      description="refuse runs that would make more faces, before any work")
+    seed: bpy.props.IntProperty(name="Seed", default=0, min=0,
+                                description="what `random` draws from (--seed): the same seed gives the same "
+                                            "faces, another seed other choices")

@@ -320,6 +320,30 @@ def has_a_property_per_parameter_with_its_range_whose_changes_run_as_defines(ctx
     assert bpy.context.scene.anygeo_params.p_w1 == np.float32(0.66)
 
 
+def draws_its_chances_from_the_panels_seed_as_anygeo_run_does(ctx):
+    # A cell splits by chance, or is carried as it is.
+    chance = ctx.path("chance.rules")
+    with open(chance, "w") as f:
+        f.write("rule Cell <A B C D> when random < 0.6 {\n"
+                "  node ab = mid(A, B)  node bc = mid(B, C)  node cd = mid(C, D)  node da = mid(D, A)\n"
+                "  node m = centroid(A, B, C, D)\n"
+                "  face A ab m da  face ab B bc m  face m bc C cd  face da m cd D\n}\n")
+    settings(ctx, chance, 4)
+    assert ("prop", "seed") in draw_panel(), draw_panel()
+    meshes = {}
+    for seed in (0, 7):
+        bpy.context.scene.anygeo.seed = seed
+        assert bpy.ops.mesh.anygeo_add() == {'FINISHED'}
+        got = blender_mesh(bpy.context.active_object)
+        cli = ctx.cli_mesh(chance, "-g", "4", "--seed", str(seed))
+        assert np.array_equal(got["positions"], cli["positions"]), f"seed {seed}: positions differ"
+        assert all(np.array_equal(a, b) for a, b in zip(got["faces"], cli["faces"])), f"seed {seed}: faces differ"
+        assert np.array_equal(got["rule"], cli["rule"]), f"seed {seed}: rules differ"
+        meshes[seed] = got
+    assert len(meshes[0]["faces"]) != len(meshes[7]["faces"]) or not np.array_equal(
+        meshes[0]["positions"], meshes[7]["positions"]), "another seed made the same choices"
+
+
 def reports_a_rule_files_error_with_the_clis_text_and_a_run_past_the_face_limit(ctx):
     bad = ctx.path("bad.rules")
     with open(bad, "w") as f:
@@ -354,6 +378,7 @@ CHECKS = {"".join(word.capitalize() for word in f.__name__.split("_")): f for f 
                                   subdivides_the_faces_selected_in_edit_mode_with_the_panels_parameter_and_frame,
                                   adds_the_rule_files_own_start_shape_from_add_mesh,
                                   has_a_property_per_parameter_with_its_range_whose_changes_run_as_defines,
+                                  draws_its_chances_from_the_panels_seed_as_anygeo_run_does,
                                   reports_a_rule_files_error_with_the_clis_text_and_a_run_past_the_face_limit)}
 
 
