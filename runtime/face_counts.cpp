@@ -341,12 +341,13 @@ std::size_t count_state(const Subdivision& subdivision, int size, std::uint32_t 
   return Recurrence::state(size, subdivision.attributes.targets ? target : kBySize);
 }
 
-std::vector<PredictedCounts> predict_counts(const Subdivision& subdivision, int generations, Unmatched unmatched) {
-  return predict_counts(subdivision, subdivision.start, generations, unmatched);
+std::vector<PredictedCounts> predict_counts(const Subdivision& subdivision, int generations, Unmatched unmatched,
+                                            bool means) {
+  return predict_counts(subdivision, subdivision.start, generations, unmatched, means);
 }
 
 std::vector<PredictedCounts> predict_counts(const Subdivision& subdivision, const std::vector<Face>& start,
-                                            int generations, Unmatched unmatched) {
+                                            int generations, Unmatched unmatched, bool means) {
   Recurrence recurrence(subdivision, unmatched);
   std::vector<PredictedCounts> out(generations + 1);
   std::vector<Count> now(recurrence.states()), next(recurrence.states());
@@ -357,7 +358,7 @@ std::vector<PredictedCounts> predict_counts(const Subdivision& subdivision, cons
   const std::vector<int> sizes = recurrence.sizes_from(first);
   // The mean counts by state, while no guard that decides reads the face.
   std::vector<double> mean(now.begin(), now.end()), mean_next(now.size());
-  bool by_chance = true;
+  bool by_chance = means;
   for (int g = 0; g <= generations; ++g) {
     PredictedCounts& counts = out[g];
     if (g > 0) {

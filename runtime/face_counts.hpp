@@ -44,10 +44,12 @@ struct PredictedCounts {
   std::optional<ExpectedCounts> expected;
 };
 
-std::vector<PredictedCounts> predict_counts(const Subdivision& subdivision, int generations, Unmatched unmatched);
+// `means`: whether to find PredictedCounts::expected, which runs guards (a millisecond or so).
+std::vector<PredictedCounts> predict_counts(const Subdivision& subdivision, int generations, Unmatched unmatched,
+                                            bool means = true);
 // The same from other start faces than the subdivision's own (a mesh's).
 std::vector<PredictedCounts> predict_counts(const Subdivision& subdivision, const std::vector<Face>& start,
-                                            int generations, Unmatched unmatched);
+                                            int generations, Unmatched unmatched, bool means = true);
 
 // For telling how far a run is: by generation g (0..last) and a face's state, at most how many
 // faces of generation `last` a face of generation g in that state has below it. A face's state is

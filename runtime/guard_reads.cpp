@@ -30,12 +30,6 @@ GuardReads guard_reads(const RuleProgram& rule) {
   return reads;
 }
 
-// Draws at this many points in all: enough for a threshold to be met to four digits, few enough
-// that every generation's shares of a file cost microseconds before its run.
-static constexpr std::size_t kDrawPoints = 4096;
-// Past this many streams in one chain's guards, two points a stream are more than kDrawPoints.
-static constexpr std::size_t kMostStreams = 12;
-
 template <typename Fn>
 void DrawShares::each_guard_instruction(const std::vector<std::uint32_t>& rules, Fn fn) const {
   for (std::uint32_t r : rules) {
@@ -61,21 +55,9 @@ std::vector<double> DrawShares::measure(const std::vector<std::uint32_t>& rules,
       draws.streams.push_back(operands[1]);
   });
   if (draws.streams.size() > kMostStreams) return {};
-  // The points of a grid over the streams' unit cube, at the centres of its cells.
-  const std::size_t streams = draws.streams.size();
-  const auto points_for = [&](std::size_t per_axis) {
-    std::size_t n = 1;
-    for (std::size_t s = 0; s < streams; ++s) n *= per_axis;
-    return n;
-  };
-  std::size_t per_axis = 2;
-  while (streams > 0 && points_for(per_axis + 1) <= kDrawPoints) ++per_axis;
-  const std::size_t points = points_for(per_axis);
-  std::vector<std::vector<float>> values(streams, std::vector<float>(points));
-  for (std::size_t i = 0; i < points; ++i)
-    for (std::size_t s = 0, digits = i; s < streams; ++s, digits /= per_axis)
-      values[s][i] = (static_cast<float>(digits % per_axis) + 0.5f) / static_cast<float>(per_axis);
-  for (const std::vector<float>& v : values) draws.values.push_back(v.data());
+  const std::vector<std::vector<float>>& grid = grid_for(draws.streams.size());
+  const std::size_t points = grid.empty() ? 1 : grid[0].size();
+  for (const std::vector<float>& v : grid) draws.values.push_back(v.data());
 
   // The guards read no corner, so the faces' lanes are left as they are.
   const int size = subdivision_.rules[rules.front()].size;
@@ -96,8 +78,30 @@ std::vector<double> DrawShares::measure(const std::vector<std::uint32_t>& rules,
       if (taker_[i] == kUntaken && (!rule.guarded() || holds_[i])) taker_[i] = k;
   }
   std::vector<double> shares(rules.size() + 1);
-  for (std::size_t t : taker_) shares[t == kUntaken ? rules.size() : t] += 1.0 / static_cast<double>(points);
+  for (std::size_t k = 0; k <= rules.size(); ++k)
+    shares[k] = static_cast<double>(std::count(taker_.begin(), taker_.end(), k < rules.size() ? k : kUntaken)) /
+                static_cast<double>(points);
   return shares;
+}
+
+// The points of a grid over the streams' unit cube, at the centres of its cells: values[s][i] is
+// stream s's draw at point i.
+const std::vector<std::vector<float>>& DrawShares::grid_for(std::size_t streams) {
+  std::vector<std::vector<float>>& values = grids_[streams];
+  if (streams == 0 || !values.empty()) return values;
+  const auto points_for = [&](std::size_t per_axis) {
+    std::size_t n = 1;
+    for (std::size_t s = 0; s < streams; ++s) n *= per_axis;
+    return n;
+  };
+  std::size_t per_axis = 2;
+  while (points_for(per_axis + 1) <= kDrawPoints) ++per_axis;
+  const std::size_t points = points_for(per_axis);
+  values.assign(streams, std::vector<float>(points));
+  for (std::size_t i = 0; i < points; ++i)
+    for (std::size_t s = 0, digits = i; s < streams; ++s, digits /= per_axis)
+      values[s][i] = (static_cast<float>(digits % per_axis) + 0.5f) / static_cast<float>(per_axis);
+  return values;
 }
 
 }  // namespace anygeo

@@ -31,11 +31,18 @@ GuardReads guard_reads(const RuleProgram& rule);
 // once where no guard reads the generation; empty where the guards read too many streams.
 class DrawShares {
  public:
+  // Draws at this many points in all: enough for a threshold to be met to four digits, few enough
+  // that every generation's shares of a file cost microseconds before its run.
+  static constexpr std::size_t kDrawPoints = 4096;
+  // Past this many streams in one chain's guards, two points a stream are more than kDrawPoints.
+  static constexpr std::size_t kMostStreams = 12;
+
   explicit DrawShares(const Subdivision& subdivision) : subdivision_(subdivision), vm_(subdivision) {}
   const std::vector<double>& operator()(const std::vector<std::uint32_t>& rules, int g);
 
  private:
   std::vector<double> measure(const std::vector<std::uint32_t>& rules, int g);
+  const std::vector<std::vector<float>>& grid_for(std::size_t streams);
   // fn(op, operands) for each instruction of the rules' guards.
   template <typename Fn>
   void each_guard_instruction(const std::vector<std::uint32_t>& rules, Fn fn) const;
@@ -44,6 +51,7 @@ class DrawShares {
   Vm vm_;
   std::map<std::pair<std::vector<std::uint32_t>, int>, std::vector<double>> known_;
   std::array<FaceBatch, kMaxFaceSize + 1> faces_;  // by size, reused: the guards read no corner
+  std::array<std::vector<std::vector<float>>, kMostStreams + 1> grids_;  // by the number of streams
   std::vector<std::uint8_t> holds_;
   std::vector<std::size_t> taker_;
 };

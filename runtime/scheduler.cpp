@@ -100,7 +100,8 @@ Scheduler::Scheduler(const Subdivision& subdivision, ExpanderFactory make_expand
   // The shallowest stage whose subtree, from the start shape, reaches kUnitFaces faces (where
   // guards decide, by the bound: each face's largest subtree, which a split between rules that
   // make alike, or a guard that always holds, meets).
-  const auto counts = predict_counts(subdivision, std::max(kMaxStageDepth, options.generations), options.unmatched);
+  const auto counts =
+      predict_counts(subdivision, std::max(kMaxStageDepth, options.generations), options.unmatched, /*means=*/false);
   const auto start = std::max<std::uint64_t>(1, static_cast<std::uint64_t>(counts[0].faces));
   stage_depth_ = kMaxStageDepth;
   for (int d = 1; d <= kMaxStageDepth; ++d)
