@@ -61,7 +61,7 @@ PredictedCounts checked_last_generation(const Subdivision& subdivision, const st
   if (last.overflow || last.faces > settings.max_faces)
     throw FaceLimitError(fmt::format("generation {}", settings.generations), last.overflow ? ~Count(0) : last.faces,
                          settings.max_faces, !last.exact,
-                         last.expected ? std::optional<double>(last.expected->faces) : std::nullopt);
+                         !last.exact && last.expected ? std::optional<double>(last.expected->faces) : std::nullopt);
   return last;
 }
 
@@ -179,23 +179,34 @@ static Subdivision panel_run(const Facade::State& facade, const FacadePanel& pan
   return subdivision;
 }
 
-Count checked_faces(const Facade& facade, const RunSettings& settings) {
-  Count total = 0;
-  bool exact = true;
-  std::optional<double> mean = 0.0;  // while every panel's faces have a mean (their count, where exact)
+// Each panel's counts of its own generation.
+static std::vector<PredictedCounts> panel_counts(const Facade& facade, const RunSettings& settings) {
+  std::vector<PredictedCounts> out;
   for (const FacadePanel& p : facade.state().plan.panels) {
     std::vector<Placement> placements;
-    const PredictedCounts last =
-        predict_counts(panel_run(facade.state(), p, placements), p.generation, settings.unmatched).back();
+    out.push_back(predict_counts(panel_run(facade.state(), p, placements), p.generation, settings.unmatched).back());
+  }
+  return out;
+}
+
+// The facade's faces from its panels' counts; FaceLimitError past settings.max_faces.
+static Count checked_faces(const std::vector<PredictedCounts>& panels, const RunSettings& settings) {
+  Count total = 0;
+  bool exact = true;
+  std::optional<double> mean = 0.0;  // while every panel's faces have one
+  for (const PredictedCounts& last : panels) {
     total += last.faces;
     exact &= last.exact;
-    if (last.expected) *mean += last.expected->faces;
-    else if (last.exact && mean) *mean += static_cast<double>(last.faces);
+    if (mean && last.expected) *mean += last.expected->faces;
     else mean.reset();
   }
   if (total > settings.max_faces)
     throw FaceLimitError("the facade", total, settings.max_faces, !exact, exact ? std::nullopt : mean);
   return total;
+}
+
+Count checked_faces(const Facade& facade, const RunSettings& settings) {
+  return checked_faces(panel_counts(facade, settings), settings);
 }
 
 int facade_generation(const Facade& facade) {
@@ -206,29 +217,28 @@ int facade_generation(const Facade& facade) {
 
 std::vector<FacadePanelInfo> facade_panels(const Facade& facade, const RunSettings& settings) {
   const FacadePlan& plan = facade.state().plan;
+  const std::vector<PredictedCounts> counts = panel_counts(facade, settings);
   std::vector<FacadePanelInfo> out;
-  for (const FacadePanel& p : plan.panels) {
-    std::vector<Placement> placements;
-    const PredictedCounts last = predict_counts(panel_run(facade.state(), p, placements), p.generation, settings.unmatched).back();
-    out.push_back({plan.subdivisions[p.subdivision]->source_name, p.generation, last.faces, last.corners, last.exact});
+  for (std::size_t i = 0; i < plan.panels.size(); ++i) {
+    const FacadePanel& p = plan.panels[i];
+    out.push_back({plan.subdivisions[p.subdivision]->source_name, p.generation, counts[i].faces, counts[i].corners,
+                   counts[i].exact});
   }
   return out;
 }
 
 FacadeReport run(const Facade& facade, const RunSettings& settings, Sink* output) {
-  checked_faces(facade, settings);  // throws past the limit
+  const std::vector<PredictedCounts> counts = panel_counts(facade, settings);
+  checked_faces(counts, settings);  // throws past the limit
   const Facade::State& state = facade.state();
   const int last = facade_generation(facade);
   FacadeReport report;
-  // For progress, what the panels from i on will make: each one's mean where chance alone decides
-  // it, else its count or bound.
+  // For progress, what the panels from i on will make: each one's mean where there is one (its
+  // count where exact), else its bound.
   std::vector<double> to_come(state.plan.panels.size() + 1, 0.0);
-  for (std::size_t i = state.plan.panels.size(); i-- > 0;) {
-    const FacadePanel& p = state.plan.panels[i];
-    std::vector<Placement> placements;
-    const PredictedCounts last = predict_counts(panel_run(state, p, placements), p.generation, settings.unmatched).back();
-    to_come[i] = to_come[i + 1] + (last.expected ? std::ceil(last.expected->faces) : static_cast<double>(last.faces));
-  }
+  for (std::size_t i = state.plan.panels.size(); i-- > 0;)
+    to_come[i] = to_come[i + 1] + (counts[i].expected ? std::ceil(counts[i].expected->faces)
+                                                      : static_cast<double>(counts[i].faces));
   std::uint64_t done_before = 0;
   for (std::size_t i = 0; i < state.plan.panels.size() && !report.cancelled; ++i) {
     const FacadePanel& p = state.plan.panels[i];

@@ -150,13 +150,14 @@ std::string counts_json(const std::string& file, const std::vector<PredictedCoun
       overflow = std::to_string(g);
       break;
     }
+    // Where exact, the mean is the counts, in full as integers.
     std::string expected = "null";
-    if (c.expected)
-      expected = fmt::format("{{\"faces\": {}, \"faces_by_size\": {}, \"corners\": {}}}", mean(c.expected->faces),
-                             by_size(c.expected->by_size, mean), mean(c.expected->corners));
-    else if (c.exact)
+    if (c.exact)
       expected = fmt::format("{{\"faces\": {}, \"faces_by_size\": {}, \"corners\": {}}}", count(c.faces),
                              by_size(c.by_size, count), count(c.corners));
+    else if (c.expected)
+      expected = fmt::format("{{\"faces\": {}, \"faces_by_size\": {}, \"corners\": {}}}", mean(c.expected->faces),
+                             by_size(c.expected->by_size, mean), mean(c.expected->corners));
     generations.push_back(fmt::format(
         "    {{\"g\": {}, \"exact\": {}, \"faces\": {}, \"faces_by_size\": {}, \"corners\": {}, \"expected\": {}}}", g,
         c.exact, count(c.faces), by_size(c.by_size, count), count(c.corners), expected));

@@ -94,8 +94,10 @@ bool size_check(const Program& program, const Options& o, RunSettings& settings,
     return false;
   }
   const double file_bytes = static_cast<double>(predicted.corners) * bytes_per_corner(format);
+  // Where chance decides, the mean says more of the run to come than the bound.
+  const bool by_chance = !predicted.exact && predicted.expected;
   std::string about = file_bytes > 0 ? fmt::format(" (about {})", gigabytes(file_bytes)) : std::string();
-  if (file_bytes > 0 && predicted.expected)
+  if (file_bytes > 0 && by_chance)
     about = fmt::format(" (about {} at most, {} by the mean)", gigabytes(file_bytes),
                         gigabytes(predicted.expected->corners * bytes_per_corner(format)));
   if (format != Format::none) {
@@ -103,14 +105,13 @@ bool size_check(const Program& program, const Options& o, RunSettings& settings,
     if (!within_face_limit(o, "write it", [&] { checked_faces(program, settings); }, about)) return false;
   }
   if (predicted.faces < 10'000'000 && format == Format::none) return true;
-  // Where chance decides, the mean says more of the run to come than the bound.
   std::string faces = fmt::format("{}{} faces", predicted.exact ? "" : "at most ", to_string(predicted.faces, true));
   double corners = static_cast<double>(predicted.corners);
-  if (predicted.expected) {
+  if (by_chance) {
     faces = fmt::format("about {} faces (at most {})", anygeo::about(predicted.expected->faces), to_string(predicted.faces, true));
     corners = predicted.expected->corners;
   }
-  const char* estimate = predicted.expected ? "about " : "";
+  const char* estimate = by_chance ? "about " : "";
   fmt::print(stderr, "generation {}: {}, {}{} of positions{}\n", o.generations, faces, estimate, gigabytes(corners * 12),
              file_bytes > 0 ? fmt::format(", about {} of {}", gigabytes(corners * bytes_per_corner(format)), format_name(format))
                             : std::string());

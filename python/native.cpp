@@ -144,10 +144,9 @@ py::tuple counts(const Program& program, int generations, const std::string& unm
     for (int size = 0; size <= kMaxFaceSize; ++size) {
       if (g.by_size[size]) by_size[py::int_(size)] = exact(g.by_size[size]);
       if (g.expected && g.expected->by_size[size] > 0) mean[py::int_(size)] = g.expected->by_size[size];
-      else if (g.exact && g.by_size[size]) mean[py::int_(size)] = static_cast<double>(g.by_size[size]);
     }
     out.append(by_size);
-    by_chance &= g.exact || g.expected.has_value();
+    by_chance &= g.expected.has_value();
     means.append(mean);
   }
   return py::make_tuple(out, exact_counts, by_chance ? py::object(means) : py::none());

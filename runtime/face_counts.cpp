@@ -384,15 +384,15 @@ std::vector<PredictedCounts> predict_counts(const Subdivision& subdivision, cons
       counts = by_depth ? recurrence.bound_by_depth(g, first, sizes) : recurrence.bound_at(g, first, reach);
       counts.overflow |= overflow;
       counts.carried = carried;
-      if (by_chance) counts.expected = expected_from(mean);
-      continue;
+    } else {
+      for (std::size_t s = 0; s < now.size(); ++s)
+        if (now[s]) counts.overflow |= add_product(counts.by_size[Recurrence::size_of(s)], now[s], 1);
+      for (int s = 0; s <= kMaxFaceSize; ++s) {
+        counts.overflow |= add_product(counts.faces, counts.by_size[s], 1);
+        counts.overflow |= add_product(counts.corners, counts.by_size[s], static_cast<Count>(s));
+      }
     }
-    for (std::size_t s = 0; s < now.size(); ++s)
-      if (now[s]) counts.overflow |= add_product(counts.by_size[Recurrence::size_of(s)], now[s], 1);
-    for (int s = 0; s <= kMaxFaceSize; ++s) {
-      counts.overflow |= add_product(counts.faces, counts.by_size[s], 1);
-      counts.overflow |= add_product(counts.corners, counts.by_size[s], static_cast<Count>(s));
-    }
+    if (by_chance) counts.expected = expected_from(mean);
   }
   return out;
 }

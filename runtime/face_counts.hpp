@@ -38,9 +38,10 @@ struct PredictedCounts {
   // good, or taken by no rule (of a size without one, or refused by every guard it was offered)
   // where unmatched faces are kept.
   bool carried = false;
-  // Where the counts are bounds because of chance alone (every guard that decides reads no more
-  // than `random`, `generation` and constants): their mean over seeds, as each face's rule is
-  // chosen with the probability its guards hold. Absent where a guard reads the face.
+  // The mean over seeds of the faces, as each face's rule is chosen with the probability its guards
+  // hold: where the counts are bounds because of chance alone (every guard that decides reads no
+  // more than `random`, `generation` and constants), and the counts themselves where exact. Absent
+  // where a guard reads the face.
   std::optional<ExpectedCounts> expected;
 };
 
