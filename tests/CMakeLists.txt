@@ -114,3 +114,10 @@ if(TARGET anygeo-studio AND NODE_EXECUTABLE AND CHROMIUM_EXECUTABLE
 else()
   message(STATUS "The studio's browser tests need anygeo-studio, node, chromium and studio/web's npm packages (scripts/setup): not registered")
 endif()
+
+# Every shell example of the README and docs/ runs, and prints what its page shows, so that the
+# manual cannot drift from the program (scripts/doctest says how a page marks its examples).
+add_test(NAME "Docs.EveryExampleInTheReadmeAndTheManualRuns"
+         COMMAND "${PROJECT_SOURCE_DIR}/scripts/doctest" $<TARGET_FILE:anygeo-run> $<TARGET_FILE:anygeo-merge>
+         WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")
+set_tests_properties("Docs.EveryExampleInTheReadmeAndTheManualRuns" PROPERTIES TIMEOUT 300)
