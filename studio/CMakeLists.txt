@@ -14,7 +14,7 @@ add_custom_command(
   VERBATIM)
 
 # Everything but main(), so that the tests and the benchmark start the server in-process.
-file(GLOB studio_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.cpp")
+file(GLOB studio_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.cpp" "${CMAKE_CURRENT_SOURCE_DIR}/routes/*.cpp")
 list(REMOVE_ITEM studio_sources "${CMAKE_CURRENT_SOURCE_DIR}/main.cpp" "${CMAKE_CURRENT_SOURCE_DIR}/embed_page.cpp")
 add_library(anygeo_studio STATIC ${studio_sources} "${page_cpp}")
 add_dependencies(anygeo_studio anygeo_studio_page)

@@ -2,17 +2,15 @@
 // through the RequestGuard first.
 #pragma once
 
-#include <atomic>
 #include <cstdint>
 #include <filesystem>
-#include <map>
 #include <memory>
-#include <mutex>
 #include <optional>
 #include <string>
 
 #include "studio/live_run.hpp"
 #include "studio/request_guard.hpp"
+#include "studio/routes/file_changes.hpp"
 #include "studio/workspace.hpp"
 
 namespace httplib {
@@ -50,9 +48,7 @@ class StudioServer {
   std::unique_ptr<httplib::Server> http_;
   std::optional<RequestGuard> guard_;
   int port_ = 0;
-  std::atomic<bool> stopping_{false};
-  std::mutex sheets_mutex_;
-  std::map<std::string, std::pair<std::string, std::string>> sheets_;  // by path: version, PNG
+  FileChanges changes_;
 };
 
 }  // namespace anygeo::studio

@@ -97,6 +97,12 @@ class Studio : public ::testing::Test {
     EXPECT_EQ(res->get_header_value("Content-Type"), "application/x-anygeo-mesh");
     return Mesh(res->body);
   }
+  // A watch of PATH by a page whose editor has VERSION, waiting on a thread of its own.
+  std::future<httplib::Result> watching(const std::string& path, const std::string& version) const {
+    return std::async(std::launch::async, [this, path, version] {
+      return client().Get("/api/watch?path=" + path + "&version=" + version);
+    });
+  }
   // anygeo-run in the workspace, as the studio's X-Anygeo-Command would run it.
   std::string cli(const std::string& arguments, int& status) const {
     std::string out;
@@ -324,9 +330,7 @@ TEST_F(Studio, AWatchAnswersWithinASecondOfAnEditOnDisk) {
   start();
   const json file = json::parse(client().Get("/api/file?path=rules/q3_t5.rules")->body);
   const auto begin = std::chrono::steady_clock::now();
-  auto watch = std::async(std::launch::async, [&] {
-    return client().Get("/api/watch?path=rules/q3_t5.rules&version=" + file["version"].get<std::string>());
-  });
+  auto watch = watching("rules/q3_t5.rules", file["version"]);
   std::this_thread::sleep_for(std::chrono::milliseconds(200));
   const auto edited = std::chrono::steady_clock::now();
   std::ofstream(dir_ / "rules/q3_t5.rules", std::ios::app) << "# edited elsewhere\n";
@@ -338,6 +342,38 @@ TEST_F(Studio, AWatchAnswersWithinASecondOfAnEditOnDisk) {
   const json changed = json::parse(res->body);
   EXPECT_NE(changed["version"], file["version"]);
   EXPECT_NE(changed["text"].get<std::string>().find("# edited elsewhere"), std::string::npos);
+}
+
+TEST_F(Studio, ASaveThroughTheStudioWakesAWaitingWatchWithTheSavedText) {
+  start();
+  const json file = json::parse(client().Get("/api/file?path=rules/q3_t5.rules")->body);
+  auto watch = watching("rules/q3_t5.rules", file["version"]);
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  const std::string edited = file["text"].get<std::string>() + "# saved in another tab\n";
+  const auto saved = client().Put("/api/file?path=rules/q3_t5.rules", json({{"text", edited}, {"version", file["version"]}}).dump(),
+                                  "application/json");
+  ASSERT_EQ(saved->status, 200) << saved->body;
+  const auto res = watch.get();
+  ASSERT_TRUE(res);
+  EXPECT_EQ(res->status, 200);
+  const json changed = json::parse(res->body);
+  EXPECT_EQ(changed["text"], edited);
+  EXPECT_EQ(changed["version"], json::parse(saved->body)["version"]);
+}
+
+TEST_F(Studio, StoppingTheServerReleasesAWaitingWatchAtOnce) {
+  start();
+  const json file = json::parse(client().Get("/api/file?path=rules/q3_t5.rules")->body);
+  auto watch = watching("rules/q3_t5.rules", file["version"]);
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  const auto stopped = std::chrono::steady_clock::now();
+  server_->stop();
+  const auto res = watch.get();
+  thread_.join();
+  server_.reset();
+  ASSERT_TRUE(res);
+  EXPECT_EQ(res->status, 204);
+  EXPECT_LT(std::chrono::steady_clock::now() - stopped, std::chrono::seconds(5));  // not the watch's 20 s
 }
 
 TEST_F(Studio, AnExportIsTheFileItsCommandWrites) {
