@@ -4,20 +4,24 @@
 //
 //   Compilation<Program> c = compile_file("rules/q12_t9_p2_o10.rules");
 //   if (!c.value) { std::fputs(c.text.c_str(), stderr); return 1; }
-//   Writer obj("g6.obj", c.value->rule_names(), 6, WriterSettings{});
-//   RunReport r = run(*c.value, RunSettings{.generations = 6}, &obj.sink());
+//   Plan p = plan(*c.value, RunSettings{.generations = 6, .max_faces = 10'000'000});
+//   if (p.refusal()) { std::fputs(p.refusal()->what(), stderr); return 1; }
+//   Writer obj("g6.obj", p, WriterSettings{});
+//   RunReport r = execute(p, {&obj.sink()});
 //   obj.commit();
 //
 // Compiling gives a program or structured diagnostics (which also render as the command line
-// prints them). Running goes through one pipeline: the start shape (the program's own or a mesh,
-// in world or face frames), the scheduler over the bytecode VM, a face limit checked before any
-// work, progress, cancellation, and statistics gathered beside the caller's sink.
+// prints them). A plan decides a run before any face is made: the start shape (the program's own
+// or a mesh, in world or face frames; a facade's panels), the counts, the face limit's verdict,
+// the files' sizes. Executing it goes through one pipeline: the scheduler over the bytecode VM,
+// progress, cancellation, and statistics gathered beside the outputs.
 #pragma once
 
 #include <array>
 #include <atomic>
 #include <cstdint>
 #include <functional>
+#include <initializer_list>
 #include <limits>
 #include <memory>
 #include <optional>
@@ -158,13 +162,8 @@ struct RunSettings {
   std::uint64_t seed = 0;
 };
 
-struct RunReport {
-  std::vector<GenerationStats> generations;  // 0 .. the last, with the processor time per generation; none
-                                              // without RunSettings::statistics
-  double seconds = 0;                         // wall clock
-  bool cancelled = false;                     // the sink then holds part of the run: do not commit it
-};
-
+// A run refused before any work: its last generation would hold more faces than
+// RunSettings::max_faces.
 class FaceLimitError : public std::runtime_error {
  public:
   FaceLimitError(std::string subject, Count faces, std::uint64_t limit, bool bound = false,
@@ -176,59 +175,14 @@ class FaceLimitError : public std::runtime_error {
   std::optional<double> expected;  // where chance alone decides: the mean over seeds of the faces
 };
 
-// Faces by size of every generation up to `generations`, without running: exactly, or where
-// faces choose by their geometry, at most so many (PredictedCounts::exact).
-std::vector<PredictedCounts> predict(const Program& program, const RunSettings& settings);
-// The face limit, the one guard of every run: the last generation's faces, or FaceLimitError past
-// settings.max_faces (std::runtime_error past kMaxRunGenerations). run() applies it before any
-// work; a front end calls it to refuse before it opens a file.
-Count checked_faces(const Program& program, const RunSettings& settings);
-// Runs the program into `output` (none: statistics only). Throws FaceLimitError, or
-// std::runtime_error for a generation past kMaxRunGenerations.
-RunReport run(const Program& program, const RunSettings& settings, Sink* output = nullptr);
-
-// The same run, again and again, keeping its buffers between runs (fresh memory pages are slow):
-// for a live view that redraws, or a benchmark. The face limit is checked once, here.
-class Runner {
- public:
-  Runner(const Program& program, RunSettings settings);
-  ~Runner();
-  RunReport run(Sink* output = nullptr);
-  Count faces() const;  // of the last generation
-  // The units of work of the settings' part, of the run's.
-  PartSlice slice() const;
-
-  struct State;
-  const State& state() const { return *state_; }
-
- private:
-  std::unique_ptr<State> state_;
-};
-
-struct FacadeReport {
-  std::array<std::uint64_t, kMaxFaceSize + 1> faces_by_size{};  // of every panel's last generation
-  std::uint64_t faces = 0;
-  double seconds = 0;
-  bool cancelled = false;
-};
-// The facade's faces, each panel at its own generation; FaceLimitError past settings.max_faces.
-Count checked_faces(const Facade& facade, const RunSettings& settings);
-// Each panel in turn, its faces placed in the world and labelled as the last panel generation, so
-// that one file holds them all. `generations`, `start` and `frame` of the settings do not apply.
-FacadeReport run(const Facade& facade, const RunSettings& settings, Sink* output = nullptr);
-// The generation a facade's output is labelled with: its deepest panel's.
-int facade_generation(const Facade& facade);
-// Each panel, in the order a facade run delivers them (its faces' root is the panel's index), with
-// the size of its last generation, predicted: what a front end lays out before the run.
+// Each panel of a facade, in the order its run delivers them (its faces' root is the panel's
+// index), with the counts of its last generation: what a front end lays out before the run.
 struct FacadePanelInfo {
   std::string file;  // the rule file it subdivides with
   int generation = 0;
   Count faces = 0, corners = 0;
   bool exact = true;  // false: faces and corners are upper bounds (guards decide in the run)
 };
-std::vector<FacadePanelInfo> facade_panels(const Facade& facade, const RunSettings& settings);
-
-// ---- Writing ---------------------------------------------------------------------------------
 
 enum class Format { none, obj, ply, dxf, glb, svg, png };
 // By the file's extension; throws std::runtime_error, listing the formats, for one it does not know.
@@ -237,9 +191,95 @@ const char* format_name(Format format);
 // Bytes per corner of Subdivision 43 at generation 5 to 10, measured: enough to say "about".
 double bytes_per_corner(Format format);
 
+// The size of the file a format would write, by the corners it will hold.
+struct FileSize {
+  double bytes = 0;                     // at most, where the counts are bounds
+  std::optional<double> expected_bytes;  // where chance alone decides: by the mean over seeds
+};
+
+// A run decided before any face is made, as a prepared statement is: the start (the program's
+// shape or a mesh, in its frames; a facade's panels), the counts of every generation (exact, or
+// bound and mean), the face limit's verdict, the sizes of the files it would write, its rule and
+// material tables. Counts are predicted here, once; execute() and the scheduler read them. A plan
+// executes again and again, keeping a rule file's buffers between runs (fresh pages are slow): a
+// live view that redraws, a benchmark.
+class Plan {
+ public:
+  Plan(Plan&&) noexcept;
+  Plan& operator=(Plan&&) noexcept;
+  ~Plan();
+
+  const std::string& name() const;  // the rule file or facade, as compiled
+  bool is_facade() const;
+  // The generation of the output: the run's last, or a facade's deepest panel's, whose label
+  // every panel's faces carry so that one file holds them all.
+  int generation() const;
+  // The last generation's faces and corners by size (a facade's: its panels', added up).
+  const PredictedCounts& counts() const;
+  // A rule file's generations 0 .. generation(); empty for a facade (its panels differ).
+  std::vector<PredictedCounts> counts_by_generation() const;
+  const std::vector<FacadePanelInfo>& panels() const;  // empty for a rule file
+  // The settings' face limit passed: what execute() throws. A front end says it before it
+  // opens a file.
+  const FaceLimitError* refusal() const;
+  FileSize file_size(Format format) const;
+  // The faces and corners an unwelded PLY is written in place by: where the counts are exact and
+  // the run is whole, not a part.
+  std::optional<MeshCounts> mesh() const;
+  // By rule index: the maker recorded in every face ("q3_t5.Q3" for a facade's).
+  const std::vector<std::string>& rule_names() const;
+  // By material index (0 is "", none); empty where no face names one.
+  const std::vector<std::string>& material_names() const;
+  // What a picture is headed with: "rules/x.rules, generation 6, 33,560 faces",
+  // "crown.facade: 12 panels, 40,272 faces" (the bound where guards decide).
+  std::string title() const;
+  const RunSettings& settings() const;
+  // The units of work of the settings' part, of the run's (a rule file's).
+  PartSlice slice() const;
+
+  struct State;
+  explicit Plan(std::unique_ptr<State> state);
+  State& state() const { return *state_; }
+
+ private:
+  std::unique_ptr<State> state_;
+};
+
+// Throws std::runtime_error for a generation past kMaxRunGenerations (predict() counts any); a
+// run past the face limit is planned, with its refusal().
+Plan plan(const Program& program, RunSettings settings);
+// `generations`, `start`, `frame` and `part` of the settings do not apply: each panel has its own.
+Plan plan(const Facade& facade, RunSettings settings);
+
+struct RunReport {
+  // 0 .. the last, with the processor time per generation; none without RunSettings::statistics
+  // nor for a facade (its panels' generations differ).
+  std::vector<GenerationStats> generations;
+  // The last generation's faces (a facade's: every panel's last), statistics or not.
+  std::uint64_t faces = 0;
+  std::array<std::uint64_t, kMaxFaceSize + 1> faces_by_size{};
+  double seconds = 0;      // wall clock
+  bool cancelled = false;  // the outputs then hold part of the run: do not commit them
+};
+
+// Runs the plan into every output at once (null ones are skipped; none: statistics only; a
+// Writer's sink, arrays in memory, a caller's own). Throws the plan's FaceLimitError.
+RunReport execute(Plan& plan, std::initializer_list<Sink*> outputs = {});
+
+// plan, then execute, for a run made once.
+RunReport run(const Program& program, const RunSettings& settings, Sink* output = nullptr);
+RunReport run(const Facade& facade, const RunSettings& settings, Sink* output = nullptr);
+
+// Faces by size of every generation up to `generations`, without running: exactly, or where
+// faces choose by their geometry, at most so many (PredictedCounts::exact). Any generation: the
+// counts stop at 2^128 (PredictedCounts::overflow).
+std::vector<PredictedCounts> predict(const Program& program, const RunSettings& settings);
+
+// ---- Writing ---------------------------------------------------------------------------------
+
 struct WriterSettings {
   Weld weld = Weld::unit;
-  std::optional<MeshCounts> predicted;  // predicted_mesh(): lets an unwelded PLY write in place
+  std::optional<MeshCounts> predicted;  // Plan::mesh(): lets an unwelded PLY write in place
   ColorBy color_by = ColorBy::size;
   View view{25, 30, false};
   PictureStyle picture;  // its title heads pictures
@@ -250,13 +290,13 @@ struct WriterSettings {
   std::vector<std::string> materials;
 };
 
-// The last generation's faces and corners for WriterSettings::predicted; none for a part of a run.
-std::optional<MeshCounts> predicted_mesh(const Program& program, const RunSettings& settings);
-
 // The file of one generation, whatever its format: opened at once (an unwritable path fails before
 // any work), fed as a sink, then committed (written whole, or not at all).
 class Writer {
  public:
+  // The file of the plan's output: its rules, generation, materials and predicted mesh.
+  Writer(const std::string& path, const Plan& plan, WriterSettings settings);
+  // Of faces that no plan made (a caller's own): as they say.
   Writer(const std::string& path, std::vector<std::string> rule_names, int generation, WriterSettings settings);
   ~Writer();
   Sink& sink();
@@ -293,10 +333,10 @@ void write_contact_sheet(const std::vector<SheetVariant>& variants, const RunSet
 
 // "K/N", as --part takes it; throws std::invalid_argument saying what is wrong.
 RunPart parse_part(const std::string& text);
-// The manifest of a part that `runner` ran (with `report`) into `writer`'s file (none: statistics
+// The manifest of a part that `plan` ran (with `report`) into `writer`'s file (none: statistics
 // only). `file` is the rule file as named; `run` describes the run to people:
 // "rules/q3_t5.rules, generation 9, -D w=0.3".
-PartManifest part_manifest(const Runner& runner, const RunReport& report, const Writer* writer, std::string file,
+PartManifest part_manifest(const Plan& plan, const RunReport& report, const Writer* writer, std::string file,
                            std::string run);
 
 // ---- Checking --------------------------------------------------------------------------------

@@ -7,11 +7,11 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
-#include "api/runner_state.hpp"
+#include "api/plan_state.hpp"
 #include "io/scene.hpp"
 #include "runtime/face_geometry.hpp"
 #include "runtime/face_path.hpp"
-#include "runtime/sink_pair.hpp"
+#include "runtime/sink_fan.hpp"
 #include "runtime/stage_runner.hpp"
 #include "runtime/vm.hpp"
 
@@ -119,7 +119,7 @@ ExpectationResult check_rule(const Subdivision& file, const Expectation& e, std:
   StageRunner runner(subdivision, subdivision.attributes, std::make_unique<Vm>(subdivision), Unmatched::keep, 1);
   StatsSink stats(subdivision, 1, false);
   SceneSink scene(1);
-  SinkPair both(stats, &scene);
+  SinkFan both({&stats, &scene});
   runner.run(parent, 0, 1, both, true);
   const GenerationStats children = stats.results({}).back();
 
@@ -163,11 +163,10 @@ CheckReport check_expectations(const Program& program, std::uint64_t max_faces, 
   settings.measure = false;
   for (const Expectation& e : subdivision.expectations)
     if (e.rule < 0) settings.generations = std::max(settings.generations, e.generation);
-  for (int g = 0; g <= settings.generations; ++g) {
-    RunSettings up_to = settings;
-    up_to.generations = g;
-    checked_faces(program, up_to);
-  }
+  // Every generation named, not only the last: where faces are dropped, a middle one may be the largest.
+  const std::vector<PredictedCounts> counts = predict(program, settings);
+  for (int g = 0; g <= settings.generations; ++g)
+    if (auto refused = over_limit(fmt::format("generation {}", g), counts[g], max_faces)) throw *refused;
 
   CheckReport report;
   for (const Expectation& e : subdivision.expectations)

@@ -19,15 +19,15 @@ std::vector<std::string> Program::material_names() const {
   return subdivision().attributes.materials ? subdivision().materials : std::vector<std::string>{};
 }
 
-std::size_t Facade::panel_count() const { return state_->plan.panels.size(); }
-std::size_t Facade::subdivision_count() const { return state_->plan.subdivisions.size(); }
+std::size_t Facade::panel_count() const { return state_->layout.panels.size(); }
+std::size_t Facade::subdivision_count() const { return state_->layout.subdivisions.size(); }
 const std::string& Facade::name() const { return state_->source.name(); }
 const std::vector<std::string>& Facade::rule_names() const { return state_->rule_names; }
 const std::vector<std::string>& Facade::material_names() const { return state_->materials; }
 
 static void merge_materials(Facade::State& state) {
   std::map<std::string, std::uint32_t> index;
-  for (const auto& subdivision : state.plan.subdivisions) {
+  for (const auto& subdivision : state.layout.subdivisions) {
     std::vector<std::uint32_t>& map = state.material_maps.emplace_back();
     if (!subdivision->attributes.materials) continue;
     if (state.materials.empty()) state.materials.push_back("");
@@ -67,13 +67,13 @@ Compilation<Facade> compile_facade_text(const std::string& name, std::string tex
                                         const std::vector<ParamOverride>& defines, const SourceReader& read,
                                         const MeshReader& meshes) {
   auto state = std::make_shared<Facade::State>(Source(name, std::move(text)));
-  std::optional<FacadePlan> plan = compile_facade(state->source, defines, state->diagnostics, meshes, read);
-  if (!plan) return finish<Facade>(state->diagnostics, std::nullopt);
-  state->plan = std::move(*plan);
-  for (std::size_t i = 0; i < state->plan.subdivisions.size(); ++i) {
+  std::optional<FacadeLayout> layout = compile_facade(state->source, defines, state->diagnostics, meshes, read);
+  if (!layout) return finish<Facade>(state->diagnostics, std::nullopt);
+  state->layout = std::move(*layout);
+  for (std::size_t i = 0; i < state->layout.subdivisions.size(); ++i) {
     state->rule_offsets.push_back(static_cast<std::uint32_t>(state->rule_names.size()));
-    for (const RuleProgram& r : state->plan.subdivisions[i]->rules)
-      state->rule_names.push_back(state->plan.subdivision_names[i] + "." + r.name);
+    for (const RuleProgram& r : state->layout.subdivisions[i]->rules)
+      state->rule_names.push_back(state->layout.subdivision_names[i] + "." + r.name);
   }
   merge_materials(*state);
   return finish(state->diagnostics, std::optional<Facade>(Facade(state)));

@@ -5,7 +5,7 @@
 #include <charconv>
 #include <stdexcept>
 
-#include "api/runner_state.hpp"
+#include "api/plan_state.hpp"
 
 namespace anygeo {
 namespace {
@@ -34,7 +34,7 @@ class Hash {
 // Everything a part's faces depend on: the compiled rules (parameters and -D values are in their
 // constants), the start faces in the frames they run in and the way back, the generation, and how
 // faces without a rule are treated, the seed `random` draws from. Names of files do not enter: a machine may keep them elsewhere.
-std::string identity(const Runner::State& state) {
+std::string identity(const RunState& state) {
   Hash h;
   const Subdivision& s = state.subdivision;
   h.number(s.rules.size());
@@ -95,13 +95,14 @@ RunPart parse_part(const std::string& text) {
   return part;
 }
 
-PartManifest part_manifest(const Runner& runner, const RunReport& report, const Writer* writer, std::string file,
+PartManifest part_manifest(const Plan& plan, const RunReport& report, const Writer* writer, std::string file,
                            std::string run) {
-  const Runner::State& state = runner.state();
+  if (plan.is_facade()) throw std::logic_error("a facade's run has no parts");
+  const RunState& state = *plan.state().runs.front();
   PartManifest m;
   m.index = state.settings.part.index;
   m.count = state.settings.part.count;
-  const PartSlice slice = runner.slice();
+  const PartSlice slice = plan.slice();
   m.first_unit = slice.begin;
   m.end_unit = slice.end;
   m.units = slice.total;

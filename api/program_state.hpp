@@ -18,7 +18,7 @@ struct Facade::State {
   explicit State(Source s) : source(std::move(s)) {}
   Source source;
   Diagnostics diagnostics{&source};
-  FacadePlan plan;
+  FacadeLayout layout;
   std::vector<std::string> rule_names;
   std::vector<std::uint32_t> rule_offsets;  // by subdivision: where its rules start in rule_names
   // Every panel's materials in one table, merged by name ("brass" is one material on every panel);

@@ -5,7 +5,7 @@
 #include <cctype>
 #include <limits>
 
-#include "api/runner_state.hpp"
+#include "api/plan_state.hpp"
 #include "io/atomic_file.hpp"
 #include "io/dxf_sink.hpp"
 #include "io/gltf_writer.hpp"
@@ -48,15 +48,14 @@ Writer::Writer(const std::string& path, std::vector<std::string> rule_names, int
   }
 }
 
-Writer::~Writer() = default;
+Writer::Writer(const std::string& path, const Plan& plan, WriterSettings settings)
+    : Writer(path, plan.rule_names(), plan.generation(), [&] {
+        settings.predicted = plan.mesh();
+        settings.materials = plan.material_names();
+        return std::move(settings);
+      }()) {}
 
-std::optional<MeshCounts> predicted_mesh(const Program& program, const RunSettings& settings) {
-  if (settings.part.count > 1) return std::nullopt;  // the counts are the whole run's
-  const PredictedCounts last = predict(program, settings).back();
-  // A bound (faces that choose by their geometry) is no vertex count: such a PLY appends.
-  if (last.overflow || !last.exact || last.corners > std::numeric_limits<std::uint64_t>::max()) return std::nullopt;
-  return MeshCounts{static_cast<std::uint64_t>(last.faces), static_cast<std::uint64_t>(last.corners)};
-}
+Writer::~Writer() = default;
 
 Sink& Writer::sink() { return *state_->sink; }
 
@@ -116,24 +115,24 @@ struct TileRun {
 void write_sheet(const std::vector<TileRun>& runs, const RunSettings& settings, const std::string& path,
                  const WriterSettings& writer) {
   if (format_of(path) != Format::png) throw std::runtime_error("a contact sheet is a PNG: " + path);
+  std::vector<Plan> plans;
   for (const TileRun& r : runs) {
     RunSettings one = settings;
     one.generations = r.generation;
-    checked_faces(*r.program, one);
+    plans.push_back(plan(*r.program, std::move(one)));
+    if (const FaceLimitError* refused = plans.back().refusal()) throw *refused;
   }
   AtomicFile file(path);
   std::vector<std::unique_ptr<SceneSink>> scenes;
   std::vector<std::unique_ptr<Coloring>> colorings;
   std::vector<SheetTile> tiles;
-  for (const TileRun& r : runs) {
-    RunSettings one = settings;
-    one.generations = r.generation;
-    const std::vector<std::string> materials = r.program->material_names();
-    scenes.push_back(std::make_unique<SceneSink>(r.generation, needs_measures(writer.color_by), !materials.empty()));
-    run(*r.program, one, scenes.back().get());
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    Plan& p = plans[i];
+    scenes.push_back(std::make_unique<SceneSink>(p.generation(), needs_measures(writer.color_by), !p.material_names().empty()));
+    execute(p, {scenes.back().get()});
     colorings.push_back(
-        std::make_unique<Coloring>(writer.color_by, scenes.back()->scene(), r.program->rule_names(), materials));
-    tiles.push_back({&scenes.back()->scene(), colorings.back().get(), r.label});
+        std::make_unique<Coloring>(writer.color_by, scenes.back()->scene(), p.rule_names(), p.material_names()));
+    tiles.push_back({&scenes.back()->scene(), colorings.back().get(), runs[i].label});
   }
   write_contact_sheet(tiles, writer.view, writer.picture, file);
   file.commit();

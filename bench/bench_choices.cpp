@@ -33,16 +33,16 @@ struct Variant {
 };
 
 void compare(std::vector<Variant>& variants, int generation, int threads, int repetitions) {
-  std::vector<std::unique_ptr<Runner>> runners;
+  std::vector<Plan> plans;
   for (Variant& v : variants) {
     v.seconds.clear();
-    runners.push_back(std::make_unique<Runner>(v.program, rules_only(generation, threads)));
+    plans.push_back(plan(v.program, rules_only(generation, threads)));
   }
   for (int r = 0; r <= repetitions; ++r)
     for (std::size_t i = 0; i < variants.size(); ++i) {
       CountingSink sink;
       const auto start = std::chrono::steady_clock::now();
-      runners[i]->run(&sink);
+      execute(plans[i], {&sink});
       const double t = seconds_since(start);
       variants[i].faces = sink.faces;
       if (r > 0) variants[i].seconds.push_back(t);  // the first run warms the buffers

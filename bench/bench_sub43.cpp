@@ -26,10 +26,10 @@ using bench::seconds_since;
 
 namespace {
 
-// Runners are made once and reused, as their buffers are: fresh pages are slow here.
-double time_run(Runner& runner, Sink* sink) {
+// Plans are made once and executed again, keeping their buffers: fresh pages are slow here.
+double time_run(Plan& plan, Sink* sink) {
   const auto start = std::chrono::steady_clock::now();
-  runner.run(sink);
+  execute(plan, {sink});
   return seconds_since(start);
 }
 
@@ -52,8 +52,8 @@ RunSettings rules_only(int generations, int threads, KernelFactory kernel = {}) 
 double compare(const Program& program, int threads, int repetitions) {
   double bare = 0;
   for (int g : {8, 9}) {
-    Runner vm(program, rules_only(g, threads));
-    Runner hand(program, rules_only(g, threads, [](const Subdivision& sub) {
+    Plan vm = plan(program, rules_only(g, threads));
+    Plan hand = plan(program, rules_only(g, threads, [](const Subdivision& sub) {
       return std::make_unique<bench::HandKernel>(sub);
     }));
     std::vector<double> a, b;
@@ -89,7 +89,7 @@ int main(int argc, char** argv) {
   if (cores > 1) bare[1] = compare(program, cores, repetitions);
 
   for (int threads : {1, cores}) {
-    Runner stats(program, settings(9, threads));
+    Plan stats = plan(program, settings(9, threads));
     std::vector<double> t;
     for (int r = 0; r <= repetitions; ++r) t.push_back(time_run(stats, nullptr));
     t.erase(t.begin());

@@ -99,9 +99,9 @@ int main(int argc, char** argv) {
       {
         WriterSettings settings;
         settings.weld = c.weld;
-        settings.predicted = predicted_mesh(program, rules_only(c.generation, c.threads));  // as anygeo-run does
-        Writer w(path, program.rule_names(), c.generation, settings);
-        run(program, rules_only(c.generation, c.threads), &w.sink());
+        Plan p = plan(program, rules_only(c.generation, c.threads));
+        Writer w(path, p, settings);  // as anygeo-run writes it
+        execute(p, {&w.sink()});
         w.commit();
       }
       writer.push_back(seconds_since(start));

@@ -32,6 +32,7 @@ foreach(check SubdividesTheWholeMonkeyAsAnygeoRunStartDoes
               SubdividesAMovedTurnedAndScaledObjectInWorldCoordinates
               SubdividesTheFacesSelectedInEditModeWithThePanelsParameterAndFrame
               AddsTheRuleFilesOwnStartShapeFromAddMesh
+              AddsAFacadesPanelsAsAnygeoRunWritesThem
               HasAPropertyPerParameterWithItsRangeWhoseChangesRunAsDefines
               DrawsItsChancesFromThePanelsSeedAsAnygeoRunDoes
               ReportsARuleFilesErrorWithTheClisTextAndARunPastTheFaceLimit)

@@ -24,18 +24,11 @@ int run_facade(const Options& o) {
   const Format format = format_of(o.output);
   RunSettings settings = run_settings(o);
   if (format != Format::none) settings.max_faces = o.max_faces;
-  Count total = 0;
-  if (!within_face_limit(o, "write it", [&] { total = checked_faces(facade, settings); })) return 1;
-
-  const int generation = facade_generation(facade);
+  Plan plan = anygeo::plan(facade, std::move(settings));
+  if (!within_face_limit(o, "write it", plan)) return 1;
   std::unique_ptr<Writer> writer;
-  if (format != Format::none) {
-    WriterSettings w = writer_settings(o, generation, fmt::format("{}: {} panels, {} faces", o.rule_file,
-                                                                  facade.panel_count(), to_string(total, true)));
-    w.materials = facade.material_names();
-    writer = std::make_unique<Writer>(o.output, facade.rule_names(), generation, std::move(w));
-  }
-  const FacadeReport report = run(facade, settings, writer ? &writer->sink() : nullptr);
+  if (format != Format::none) writer = std::make_unique<Writer>(o.output, plan, writer_settings(o, plan.generation(), plan.title()));
+  const RunReport report = execute(plan, {writer ? &writer->sink() : nullptr});
   if (writer) writer->commit();
   fmt::print("facade: {} panels of {} subdivisions, {} faces ({}), in {:.3f} s\n", facade.panel_count(),
              facade.subdivision_count(), report.faces, faces_by_size(report.faces_by_size), report.seconds);

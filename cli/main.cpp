@@ -81,30 +81,20 @@ int check(const Program& program, const Options& o) {
 
 // The size check: nothing is opened or run for a generation that cannot be counted or written.
 // Says how big a run will be when it is big or goes to a file.
-bool size_check(const Program& program, const Options& o, RunSettings& settings, Format format,
-                PredictedCounts& predicted) {
-  if (o.generations > kMaxRunGenerations) {
-    fmt::print(stderr, "anygeo-run: a run goes to generation {} at most; --count gives the counts of any generation\n",
-               kMaxRunGenerations);
-    return false;
-  }
-  predicted = predict(program, settings).back();
+bool size_check(const Plan& plan, const Options& o, Format format) {
+  const PredictedCounts& predicted = plan.counts();
   if (predicted.overflow || predicted.faces > (Count(1) << 63)) {
     fmt::print(stderr, "anygeo-run: generation {} has more than 2^63 faces; no run can count them\n", o.generations);
     return false;
   }
-  const double file_bytes = static_cast<double>(predicted.corners) * bytes_per_corner(format);
+  const FileSize file = plan.file_size(format);
+  std::string about = file.bytes > 0 ? fmt::format(" (about {})", gigabytes(file.bytes)) : std::string();
+  if (file.bytes > 0 && file.expected_bytes)
+    about = fmt::format(" (about {} at most, {} by the mean)", gigabytes(file.bytes), gigabytes(*file.expected_bytes));
+  if (format != Format::none && !within_face_limit(o, "write it", plan, about)) return false;
+  if (predicted.faces < 10'000'000 && format == Format::none) return true;
   // Where chance decides, the mean says more of the run to come than the bound.
   const bool by_chance = !predicted.exact && predicted.expected;
-  std::string about = file_bytes > 0 ? fmt::format(" (about {})", gigabytes(file_bytes)) : std::string();
-  if (file_bytes > 0 && by_chance)
-    about = fmt::format(" (about {} at most, {} by the mean)", gigabytes(file_bytes),
-                        gigabytes(predicted.expected->corners * bytes_per_corner(format)));
-  if (format != Format::none) {
-    settings.max_faces = o.max_faces;  // the limit of an output file
-    if (!within_face_limit(o, "write it", [&] { checked_faces(program, settings); }, about)) return false;
-  }
-  if (predicted.faces < 10'000'000 && format == Format::none) return true;
   std::string faces = fmt::format("{}{} faces", predicted.exact ? "" : "at most ", to_string(predicted.faces, true));
   double corners = static_cast<double>(predicted.corners);
   if (by_chance) {
@@ -113,7 +103,7 @@ bool size_check(const Program& program, const Options& o, RunSettings& settings,
   }
   const char* estimate = by_chance ? "about " : "";
   fmt::print(stderr, "generation {}: {}, {}{} of positions{}\n", o.generations, faces, estimate, gigabytes(corners * 12),
-             file_bytes > 0 ? fmt::format(", about {} of {}", gigabytes(corners * bytes_per_corner(format)), format_name(format))
+             file.bytes > 0 ? fmt::format(", about {} of {}", gigabytes(corners * bytes_per_corner(format)), format_name(format))
                             : std::string());
   return true;
 }
@@ -178,26 +168,31 @@ int run_rule_file(const Options& o) {
     if (part_output_problem(o, format)) return 2;
     settings.part = *o.part;
   }
-  PredictedCounts predicted;
-  if (!size_check(program, o, settings, format, predicted)) return 1;
+  if (o.generations > kMaxRunGenerations) {
+    fmt::print(stderr, "anygeo-run: a run goes to generation {} at most; --count gives the counts of any generation\n",
+               kMaxRunGenerations);
+    return 1;
+  }
+  // The limit is of an output file: statistics alone may count any run.
+  if (format != Format::none) settings.max_faces = o.max_faces;
+  settings.measure = o.stats;
+  std::optional<Progress> progress;  // drawn from the plan's counts
+  settings.progress = [&](std::uint64_t done, std::uint64_t total) { progress->update(done, total); };
+  Plan plan = anygeo::plan(program, std::move(settings));
+  if (!size_check(plan, o, format)) return 1;
+  progress.emplace(plan.counts().faces, plan.counts().exact, stderr_is_terminal());
   std::unique_ptr<Writer> writer;
   if (format != Format::none) {
     WriterSettings w = writer_settings(o, o.generations, fmt::format("{}, generation {}", o.rule_file, o.generations));
     w.picture.count_in_title = true;
-    w.predicted = predicted_mesh(program, settings);
-    w.materials = program.material_names();
-    writer = std::make_unique<Writer>(o.output, program.rule_names(), o.generations, std::move(w));
+    writer = std::make_unique<Writer>(o.output, plan, std::move(w));
   }
-  Progress progress(predicted.faces, predicted.exact, stderr_is_terminal());
-  settings.measure = o.stats;
-  settings.progress = [&](std::uint64_t done, std::uint64_t total) { progress.update(done, total); };
-  Runner runner(program, std::move(settings));
-  const RunReport report = runner.run(writer ? &writer->sink() : nullptr);
-  progress.finish();
+  const RunReport report = execute(plan, {writer ? &writer->sink() : nullptr});
+  progress->finish();
   if (writer) writer->commit();
   std::optional<PartManifest> part;
   if (o.part) {
-    part = part_manifest(runner, report, writer.get(), o.rule_file, run_description(o));
+    part = part_manifest(plan, report, writer.get(), o.rule_file, run_description(o));
     if (writer) write_manifest(o.output, *part);
   }
   summary(program, o, report, writer.get(), part);

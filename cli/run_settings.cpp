@@ -33,19 +33,33 @@ WriterSettings writer_settings(const Options& o, int generation, std::string tit
   return w;
 }
 
+namespace {
+
+void say_over_limit(const Options& o, const std::string& purpose, const FaceLimitError& e, const std::string& detail) {
+  fmt::print(stderr, "anygeo-run: {} {} {} faces{}, more than --max-faces {}{}; raise it to {}\n", e.subject,
+             e.bound ? "may have up to" : "has",
+             e.faces == ~Count(0) ? std::string("more than 2^128") : to_string(e.faces, true),
+             e.expected ? fmt::format(" (about {} by the mean over seeds)", about(*e.expected)) : "", o.max_faces,
+             detail, purpose);
+}
+
+}  // namespace
+
 bool within_face_limit(const Options& o, const std::string& purpose, const std::function<void()>& attempt,
                        const std::string& detail) {
   try {
     attempt();
     return true;
   } catch (const FaceLimitError& e) {
-    fmt::print(stderr, "anygeo-run: {} {} {} faces{}, more than --max-faces {}{}; raise it to {}\n", e.subject,
-               e.bound ? "may have up to" : "has",
-               e.faces == ~Count(0) ? std::string("more than 2^128") : to_string(e.faces, true),
-               e.expected ? fmt::format(" (about {} by the mean over seeds)", about(*e.expected)) : "", o.max_faces,
-               detail, purpose);
+    say_over_limit(o, purpose, e, detail);
     return false;
   }
+}
+
+bool within_face_limit(const Options& o, const std::string& purpose, const Plan& plan, const std::string& detail) {
+  if (!plan.refusal()) return true;
+  say_over_limit(o, purpose, *plan.refusal(), detail);
+  return false;
 }
 
 }  // namespace anygeo::cli

@@ -17,5 +17,7 @@ WriterSettings writer_settings(const Options& o, int generation, std::string tit
 // than --max-faces 10000000 (about 3.1 GB); raise it to write it") and returns false.
 bool within_face_limit(const Options& o, const std::string& purpose, const std::function<void()>& attempt,
                        const std::string& detail = {});
+// The same of a plan's verdict.
+bool within_face_limit(const Options& o, const std::string& purpose, const Plan& plan, const std::string& detail = {});
 
 }  // namespace anygeo::cli

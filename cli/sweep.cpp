@@ -107,29 +107,23 @@ struct VariantRun {
 // the threads shared out among them: a small variant is one unit of work, which one run cannot
 // spread over two cores, and many of them keep every core busy. Each file is the -D run's, byte for
 // byte, whoever runs it; what is printed comes after, in the sweep's order.
-std::vector<VariantRun> run_variants(const Options& o, const std::vector<SheetVariant>& programs,
-                                     const std::vector<Count>& faces, const std::vector<std::string>& paths,
-                                     RunSettings settings) {
-  const int threads = o.threads > 0 ? o.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  const int at_once = static_cast<int>(std::min<std::size_t>(threads, programs.size()));
-  settings.threads = std::max(1, threads / std::max(1, at_once));
-  std::vector<VariantRun> runs(programs.size());
+int threads_of(const Options& o) {
+  return o.threads > 0 ? o.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+}
+
+std::vector<VariantRun> run_variants(const Options& o, std::vector<Plan>& plans, const std::vector<std::string>& paths) {
+  const int at_once = static_cast<int>(std::min<std::size_t>(threads_of(o), plans.size()));
+  std::vector<VariantRun> runs(plans.size());
   std::atomic<std::size_t> next{0};
   const auto work = [&] {
-    for (std::size_t i; (i = next++) < programs.size();) {
+    for (std::size_t i; (i = next++) < plans.size();) {
       try {
-        const Program& program = programs[i].program;
+        Plan& plan = plans[i];
         std::unique_ptr<Writer> writer;
         // Titled as a single run titles its picture.
-        const std::string title =
-            fmt::format("{}, generation {}, {} faces", o.rule_file, o.generations, to_string(faces[i], true));
-        if (!paths[i].empty()) {
-          WriterSettings w = writer_settings(o, o.generations, title);
-          w.predicted = predicted_mesh(program, settings);
-          w.materials = program.material_names();
-          writer = std::make_unique<Writer>(paths[i], program.rule_names(), o.generations, std::move(w));
-        }
-        runs[i].report = run(program, settings, writer ? &writer->sink() : nullptr);
+        if (!paths[i].empty())
+          writer = std::make_unique<Writer>(paths[i], plan, writer_settings(o, o.generations, plan.title()));
+        runs[i].report = execute(plan, {writer ? &writer->sink() : nullptr});
         if (writer) {
           writer->commit();
           runs[i].wrote = writer->summary();
@@ -175,11 +169,13 @@ int run_sweep(const Options& o) {
   }
   RunSettings settings = run_settings(o);
   if (kind != SweepOutput::none) settings.max_faces = o.max_faces;  // the limit of each output file
-  std::vector<Count> faces;
-  for (const SheetVariant& v : programs)
-    if (!within_face_limit(o, "write it", [&] { faces.push_back(checked_faces(v.program, settings)); },
-                           " (" + v.label + ")"))
-      return 1;
+  settings.measure = o.stats;
+  settings.threads = std::max(1, threads_of(o) / static_cast<int>(std::min<std::size_t>(threads_of(o), programs.size())));
+  std::vector<Plan> plans;
+  for (const SheetVariant& v : programs) {
+    plans.push_back(plan(v.program, settings));
+    if (!within_face_limit(o, "write it", plans.back(), " (" + v.label + ")")) return 1;
+  }
 
   if (kind == SweepOutput::sheet) {
     write_contact_sheet(programs, settings, o.output,
@@ -188,11 +184,10 @@ int run_sweep(const Options& o) {
     return 0;
   }
   const bool json = o.stats && o.format == OutputFormat::json;
-  settings.measure = o.stats;
   std::vector<std::string> paths(programs.size());
   if (kind == SweepOutput::files)
     for (std::size_t i = 0; i < programs.size(); ++i) paths[i] = variant_path(o.output, variants[i]);
-  std::vector<VariantRun> runs = run_variants(o, programs, faces, paths, settings);
+  std::vector<VariantRun> runs = run_variants(o, plans, paths);
   std::vector<SweepRecord> records;
   for (std::size_t i = 0; i < runs.size(); ++i) {
     if (runs[i].failure) std::rethrow_exception(runs[i].failure);  // the first in the sweep's order

@@ -35,7 +35,7 @@ class FacadeCompiler {
   FacadeCompiler(const Source& source, Diagnostics& diagnostics, const MeshReader& read_mesh, const SourceReader& read)
       : source_(source), diag_(diagnostics), read_mesh_(read_mesh), read_(read) {}
 
-  std::optional<FacadePlan> run(const std::vector<ParamOverride>& overrides) {
+  std::optional<FacadeLayout> run(const std::vector<ParamOverride>& overrides) {
     diag_.set_source(&source_);
     facade_ = parse_facade(source_, diag_);
     if (diag_.has_errors()) return std::nullopt;
@@ -49,8 +49,8 @@ class FacadeCompiler {
     assign();
     diag_.set_source(&source_);
     if (diag_.has_errors()) return std::nullopt;
-    plan_.source_name = source_.name();
-    return std::move(plan_);
+    layout_.source_name = source_.name();
+    return std::move(layout_);
   }
 
  private:
@@ -221,7 +221,7 @@ class FacadeCompiler {
       }
       panel.generation = static_cast<int>(std::floor(g));
       panel.subdivision = subdivision(*use, *scope);
-      plan_.panels.push_back(std::move(panel));
+      layout_.panels.push_back(std::move(panel));
     }
     if (!uncovered.empty()) {
       std::string list;
@@ -247,11 +247,11 @@ class FacadeCompiler {
     if (auto it = compiled_.find(key); it != compiled_.end()) return it->second;
     auto sub = compile(*p.use, arguments, diag_, read_);
     diag_.set_source(&source_);
-    const int index = static_cast<int>(plan_.subdivisions.size());
+    const int index = static_cast<int>(layout_.subdivisions.size());
     compiled_[key] = sub ? index : -1;
     if (!sub) return -1;
-    plan_.subdivisions.push_back(std::make_unique<Subdivision>(std::move(*sub)));
-    plan_.subdivision_names.push_back(name);
+    layout_.subdivisions.push_back(std::make_unique<Subdivision>(std::move(*sub)));
+    layout_.subdivision_names.push_back(name);
     return index;
   }
 
@@ -267,12 +267,12 @@ class FacadeCompiler {
   std::vector<CheckedPanel> panels_;
   std::map<std::string, const Source*> used_;
   std::map<std::string, int> compiled_;
-  FacadePlan plan_;
+  FacadeLayout layout_;
 };
 
 }  // namespace
 
-std::optional<FacadePlan> compile_facade(const Source& source, const std::vector<ParamOverride>& overrides,
+std::optional<FacadeLayout> compile_facade(const Source& source, const std::vector<ParamOverride>& overrides,
                                          Diagnostics& diagnostics, const MeshReader& read_mesh,
                                          const SourceReader& read) {
   return FacadeCompiler(source, diagnostics, read_mesh, read).run(overrides);

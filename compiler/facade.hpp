@@ -36,7 +36,7 @@ inline constexpr int kMaxFacadePanels = 100000;
 struct FacadePanel {
   int column = 0, row = 0;  // 1-based, for grid panels
   int face = 0;             // 1-based, for mesh panels
-  int subdivision = -1;     // into FacadePlan::subdivisions
+  int subdivision = -1;     // into FacadeLayout::subdivisions
   int generation = 0;
   // Grid panels: the rectangle, from its lower left corner, and the symmetry applied in the unit
   // square before scaling onto it.
@@ -46,7 +46,7 @@ struct FacadePanel {
   Face mesh_face;   // mesh panels: the face, in world coordinates
 };
 
-struct FacadePlan {
+struct FacadeLayout {
   std::string source_name;
   // One per distinct file and arguments, with a name for its rules ("q3_t5", "q9(w1=0.61)").
   std::vector<std::unique_ptr<Subdivision>> subdivisions;
@@ -55,7 +55,7 @@ struct FacadePlan {
 };
 
 // Nothing when any error was reported.
-std::optional<FacadePlan> compile_facade(const Source& source, const std::vector<ParamOverride>& overrides,
+std::optional<FacadeLayout> compile_facade(const Source& source, const std::vector<ParamOverride>& overrides,
                                          Diagnostics& diagnostics, const MeshReader& read_mesh,
                                          const SourceReader& read = Source::read_file);
 

@@ -7,15 +7,19 @@ namespace py = pybind11;
 
 namespace anygeo::python {
 
-MeshStream::MeshStream(Program program, RunSettings settings, Weld weld, std::size_t chunk_faces)
-    : program_(std::move(program)), settings_(std::move(settings)) {
-  settings_.cancel = &cancel_;
-  checked_faces(program_, settings_);  // a run past the face limit is refused here, not in the thread
+static RunSettings cancelled_by(RunSettings settings, const std::atomic<bool>& cancel) {
+  settings.cancel = &cancel;
+  return settings;
+}
+
+MeshStream::MeshStream(const Runnable& runnable, RunSettings settings, Weld weld, std::size_t chunk_faces)
+    : plan_(plan_of(runnable, cancelled_by(std::move(settings), cancel_))) {
+  if (const FaceLimitError* refused = plan_.refusal()) throw *refused;
   worker_ = std::thread([this, weld, chunk_faces] {
     try {
-      ArrayMeshSink sink(settings_.generations, weld, chunk_faces, [this](MeshArrays&& chunk) { deliver(std::move(chunk)); },
-                         !program_.material_names().empty());
-      const RunReport report = run(program_, settings_, &sink);
+      ArrayMeshSink sink(plan_.generation(), weld, chunk_faces, [this](MeshArrays&& chunk) { deliver(std::move(chunk)); },
+                         !plan_.material_names().empty());
+      const RunReport report = execute(plan_, {&sink});
       if (!report.cancelled) sink.close();
     } catch (...) {
       std::lock_guard lock(mutex_);

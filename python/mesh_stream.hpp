@@ -1,4 +1,4 @@
-// `program.stream(...)`: a run on a thread of its own, handing its mesh over in chunks through a
+// `program.stream(...)` and `facade.stream(...)`: a run on a thread of its own, handing its mesh over in chunks through a
 // queue of bounded length, so that a run too large to hold is held a chunk or two at a time: the
 // run waits while the queue is full.
 #pragma once
@@ -13,12 +13,14 @@
 #include <thread>
 
 #include "api/anygeo.hpp"
+#include "python/runnable.hpp"
 
 namespace anygeo::python {
 
 class MeshStream {
  public:
-  MeshStream(Program program, RunSettings settings, Weld weld, std::size_t chunk_faces);
+  // A run past its face limit is refused here, not in the thread.
+  MeshStream(const Runnable& runnable, RunSettings settings, Weld weld, std::size_t chunk_faces);
   ~MeshStream();  // close()
   // The next chunk's arrays (python/arrays.hpp's dict), or None after the last; re-raises what
   // stopped the run. KeyboardInterrupt on Ctrl+C, which also closes the stream.
@@ -32,9 +34,8 @@ class MeshStream {
 
   void deliver(MeshArrays&& chunk);
 
-  Program program_;
-  RunSettings settings_;
   std::atomic<bool> cancel_{false};
+  Plan plan_;  // cancelled by cancel_
   std::mutex mutex_;
   std::condition_variable changed_;
   std::deque<MeshArrays> queue_;

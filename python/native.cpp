@@ -15,6 +15,7 @@
 #include "python/arrays.hpp"
 #include "python/interruptible.hpp"
 #include "python/mesh_stream.hpp"
+#include "python/runnable.hpp"
 
 namespace py = pybind11;
 
@@ -53,9 +54,10 @@ std::vector<ParamOverride> overrides(const std::map<std::string, float>& defines
   return out;
 }
 
-// (program or None, diagnostics, text): the Python half raises CompileError on None, its text
+// (program or facade or None, diagnostics, text): the Python half raises CompileError on None, its text
 // what anygeo-run prints, the tally included.
-py::tuple compiled(Compilation<Program>&& c, const std::string& name) {
+template <typename T>
+py::tuple compiled(Compilation<T>&& c, const std::string& name) {
   std::string text = c.text;
   if (c.errors) text += fmt::format("{} error{} in {}\n", c.errors, c.errors == 1 ? "" : "s", name);
   return py::make_tuple(c.value ? py::cast(std::move(*c.value)) : py::none(), diagnostics(c.diagnostics), text);
@@ -113,16 +115,30 @@ RunArguments run_arguments(int generations, py::object start, std::string frame,
   return {generations, std::move(start), std::move(frame), direction, std::move(unmatched), threads, max_faces, seed};
 }
 
-py::dict run_mesh(const Program& program, const RunArguments& arguments, const std::string& weld) {
+// A Program or a Facade, as Python hands either (pybind11's variant needs alternatives it can
+// make empty, which these are not).
+Runnable runnable_of(const py::handle& compiled) {
+  if (py::isinstance<Facade>(compiled)) return compiled.cast<Facade>();
+  return compiled.cast<Program>();
+}
+
+// The plan of a run that Ctrl+C cancels through `cancel`; refused past its face limit.
+Plan cancellable_plan(const py::handle& compiled, RunSettings settings, const std::atomic<bool>& cancel) {
+  settings.cancel = &cancel;
+  Plan plan = plan_of(runnable_of(compiled), std::move(settings));
+  if (const FaceLimitError* refused = plan.refusal()) throw *refused;
+  return plan;
+}
+
+py::dict run_mesh(const py::object& compiled, const RunArguments& arguments, const std::string& weld) {
   RunSettings settings = arguments.settings();
   settings.statistics = false;  // a mesh wants its faces only: the measures would cost as much again
   std::atomic<bool> cancel{false};
-  settings.cancel = &cancel;
-  checked_faces(program, settings);
-  const PredictedCounts last = predict(program, settings).back();
-  ArrayMeshSink sink(settings.generations, weld_of(weld), static_cast<std::uint64_t>(last.faces),
-                     static_cast<std::uint64_t>(last.corners), last.exact, !program.material_names().empty());
-  const RunReport report = interruptible(cancel, [&] { return run(program, settings, &sink); });
+  Plan plan = cancellable_plan(compiled, std::move(settings), cancel);
+  const PredictedCounts& last = plan.counts();
+  ArrayMeshSink sink(plan.generation(), weld_of(weld), static_cast<std::uint64_t>(last.faces),
+                     static_cast<std::uint64_t>(last.corners), last.exact, !plan.material_names().empty());
+  const RunReport report = interruptible(cancel, [&] { return execute(plan, {&sink}); });
   if (report.cancelled) throw std::logic_error("the run stopped without being interrupted");
   sink.close();
   return to_numpy(sink.take());
@@ -222,32 +238,28 @@ py::list params(const Program& program) {
 }
 
 // The run again, into the CLI's writer for the path's format, named as `anygeo-run -o` names it.
-std::string save(const Program& program, const RunArguments& arguments, const std::string& path,
+std::string save(const py::object& compiled, const RunArguments& arguments, const std::string& path,
                  const std::string& weld, const std::string& color_by) {
-  const RunSettings settings = arguments.settings();
-  const Count faces = checked_faces(program, settings);
+  RunSettings settings = arguments.settings();
+  settings.statistics = false;
+  std::atomic<bool> cancel{false};
+  Plan plan = cancellable_plan(compiled, std::move(settings), cancel);
   WriterSettings w;
   w.weld = weld_of(weld);
-  w.predicted = predicted_mesh(program, settings);
   w.color_by = parse_color_by(color_by);
-  w.picture.title = fmt::format("{}, generation {}, {} faces", program.name(), settings.generations, to_string(faces, true));
-  w.comment = fmt::format("anygeo {} generation {}", program.name(), settings.generations);
-  w.materials = program.material_names();
-  Writer writer(path, program.rule_names(), settings.generations, w);
-  RunSettings quiet = settings;
-  quiet.statistics = false;
-  std::atomic<bool> cancel{false};
-  quiet.cancel = &cancel;
-  const RunReport report = interruptible(cancel, [&] { return run(program, quiet, &writer.sink()); });
+  w.picture.title = plan.title();
+  w.comment = fmt::format("anygeo {} generation {}", plan.name(), plan.generation());
+  Writer writer(path, plan, w);
+  const RunReport report = interruptible(cancel, [&] { return execute(plan, {&writer.sink()}); });
   if (report.cancelled) return {};
   writer.commit();
   return writer.summary();
 }
 
-py::bytes png(const Program& program, const RunArguments& arguments, const std::string& color_by) {
+py::bytes png(const py::object& compiled, const RunArguments& arguments, const std::string& color_by) {
   const std::filesystem::path path =
-      std::filesystem::temp_directory_path() / fmt::format("anygeo-{}-{}.png", ::getpid(), static_cast<const void*>(&program));
-  save(program, arguments, path.string(), "unit", color_by);
+      std::filesystem::temp_directory_path() / fmt::format("anygeo-{}-{}.png", ::getpid(), static_cast<const void*>(compiled.ptr()));
+  save(compiled, arguments, path.string(), "unit", color_by);
   std::ifstream in(path, std::ios::binary);
   std::ostringstream bytes;
   bytes << in.rdbuf();
@@ -272,6 +284,25 @@ PYBIND11_MODULE(_native, m) {
       .def_property_readonly("materials", &Program::material_names)
       .def("disassemble", [](const Program& p) { return disassemble(p); });
 
+  py::class_<Facade>(m, "Facade")
+      .def_property_readonly("name", &Facade::name)
+      .def_property_readonly("rule_names", &Facade::rule_names)
+      .def_property_readonly("materials", &Facade::material_names)
+      .def("panels", [](const Facade& f) {
+        const Plan plan = anygeo::plan(f, RunSettings{});
+        py::list out;
+        for (const FacadePanelInfo& p : plan.panels()) {
+          py::dict d;
+          d["file"] = p.file;
+          d["generation"] = p.generation;
+          d["faces"] = exact(p.faces);
+          d["corners"] = exact(p.corners);
+          d["exact"] = p.exact;
+          out.append(d);
+        }
+        return py::make_tuple(out, plan.generation());
+      });
+
   py::class_<RunArguments>(m, "RunArguments")
       .def(py::init(&run_arguments), py::arg("generations"), py::arg("start"), py::arg("frame"), py::arg("direction"),
            py::arg("unmatched"), py::arg("threads"), py::arg("max_faces"), py::arg("seed"))
@@ -283,6 +314,9 @@ PYBIND11_MODULE(_native, m) {
   m.def("compile_text", [](const std::string& name, std::string text, const std::map<std::string, float>& defines) {
     return compiled(compile_text(name, std::move(text), overrides(defines)), name);
   });
+  m.def("compile_facade_file", [](const std::string& path, const std::map<std::string, float>& defines) {
+    return compiled(compile_facade_file(path, overrides(defines)), path);
+  });
   m.def("is_facade_file", &is_facade_file);
   m.def("run", &run_mesh);
   m.def("counts", &counts);
@@ -293,9 +327,9 @@ PYBIND11_MODULE(_native, m) {
   m.def("png", &png);
 
   py::class_<MeshStream>(m, "MeshStream")
-      .def(py::init([](const Program& program, const RunArguments& arguments, const std::string& weld,
+      .def(py::init([](const py::object& compiled, const RunArguments& arguments, const std::string& weld,
                        std::size_t chunk_faces) {
-             return std::make_unique<MeshStream>(program, arguments.settings(), weld_of(weld), chunk_faces);
+             return std::make_unique<MeshStream>(runnable_of(compiled), arguments.settings(), weld_of(weld), chunk_faces);
            }))
       .def("next", &MeshStream::next)
       .def("close", [](MeshStream& s) {

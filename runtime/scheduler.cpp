@@ -95,13 +95,14 @@ struct Scheduler::Task {
   double share = 0;  // of the run's units handed out, up to this task's
 };
 
-Scheduler::Scheduler(const Subdivision& subdivision, ExpanderFactory make_expander, RunOptions options)
+Scheduler::Scheduler(const Subdivision& subdivision, ExpanderFactory make_expander, RunOptions options,
+                     const std::vector<PredictedCounts>& counts)
     : subdivision_(subdivision), make_expander_(std::move(make_expander)), options_(options) {
+  if (counts.size() <= static_cast<std::size_t>(scheduled_generations(options.generations)))
+    throw std::invalid_argument("a scheduler reads the counts of generations 0 to scheduled_generations()");
   // The shallowest stage whose subtree, from the start shape, reaches kUnitFaces faces (where
   // guards decide, by the bound: each face's largest subtree, which a split between rules that
   // make alike, or a guard that always holds, meets).
-  const auto counts =
-      predict_counts(subdivision, std::max(kMaxStageDepth, options.generations), options.unmatched, /*means=*/false);
   const auto start = std::max<std::uint64_t>(1, static_cast<std::uint64_t>(counts[0].faces));
   stage_depth_ = kMaxStageDepth;
   for (int d = 1; d <= kMaxStageDepth; ++d)

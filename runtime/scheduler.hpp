@@ -24,6 +24,7 @@
 
 #include "program/bytecode.hpp"
 #include "runtime/expander.hpp"
+#include "runtime/face_counts.hpp"
 #include "runtime/run_part.hpp"
 #include "runtime/sink.hpp"
 #include "runtime/stage_runner.hpp"
@@ -52,9 +53,15 @@ struct RunOptions {
 
 using ExpanderFactory = std::function<std::unique_ptr<Expander>()>;
 
+// The generations, 0 .. this, whose counts a scheduler reads: the run's, and as deep as a stage may go.
+inline int scheduled_generations(int generations) { return generations > kMaxStageDepth ? generations : kMaxStageDepth; }
+
 class Scheduler {
  public:
-  Scheduler(const Subdivision& subdivision, ExpanderFactory make_expander, RunOptions options);
+  // `counts`: predict_counts() of the subdivision through scheduled_generations(), predicted
+  // once by the run's plan (means are not read).
+  Scheduler(const Subdivision& subdivision, ExpanderFactory make_expander, RunOptions options,
+            const std::vector<PredictedCounts>& counts);
   ~Scheduler();
 
   // `progress`, if given, is called from the joining thread with the faces of the last

@@ -26,11 +26,9 @@ const char* content_type(Format format) {
 }
 
 // What anygeo-run's writer settings are without options, for the file at `path`.
-WriterSettings writer_settings(const std::string& path, int generation, std::string title, const std::string& color_by,
-                               std::vector<std::string> materials = {}) {
+WriterSettings writer_settings(const std::string& path, int generation, std::string title, const std::string& color_by) {
   WriterSettings w;
   w.color_by = parse_color_by(color_by);
-  w.materials = std::move(materials);
   w.picture.title = std::move(title);
   w.comment = fmt::format("anygeo {} generation {}", path, generation);
   return w;
@@ -98,29 +96,12 @@ ExportedFile export_file(const RunRequest& request, const Workspace& workspace, 
   out.content_type = content_type(format);
   auto scratch = std::make_shared<ScratchFile>(out.filename);
   const ScratchFile& file = *scratch;
-  if (facade) {
-    const Compilation<Facade> compiled = compile_facade(request, workspace);
-    const Facade& f = compiled_or_refused(compiled, request);
-    const Count faces = checked_faces(f, settings);
-    const int generation = facade_generation(f);
-    Writer writer(file.path(), f.rule_names(), generation,
-                  writer_settings(request.path, generation,
-                                  fmt::format("{}: {} panels, {} faces", request.path, f.panel_count(), to_string(faces, true)),
-                                  color_by, f.material_names()));
-    run(f, settings, &writer.sink());
-    writer.commit();
-  } else {
-    const Compilation<Program> compiled = compile_program(request, workspace);
-    const Program& program = compiled_or_refused(compiled, request);
-    const Count faces = checked_faces(program, settings);
-    Writer writer(file.path(), program.rule_names(), request.generation,
-                  writer_settings(request.path, request.generation,
-                                  fmt::format("{}, generation {}, {} faces", request.path, request.generation,
-                                              to_string(faces, true)),
-                                  color_by, program.material_names()));
-    run(program, settings, &writer.sink());
-    writer.commit();
-  }
+  Plan plan = facade ? anygeo::plan(compiled_or_refused(compile_facade(request, workspace), request), settings)
+                     : anygeo::plan(compiled_or_refused(compile_program(request, workspace), request), settings);
+  if (const FaceLimitError* refused = plan.refusal()) throw *refused;
+  Writer writer(file.path(), plan, writer_settings(request.path, plan.generation(), plan.title(), color_by));
+  execute(plan, {&writer.sink()});
+  writer.commit();
   // An OBJ with materials names its .mtl beside it: both go in one zip, one download.
   const fs::path library = fs::path(file.path()).replace_extension(".mtl");
   if (format == Format::obj && fs::exists(library)) {

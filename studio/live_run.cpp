@@ -177,10 +177,10 @@ EncodedMesh LiveRuns::run(const RunRequest& request) {
   return answer(encode_mesh(header));
 }
 
-// A run that `run_into` makes into a mesh prepared for its counts, and its header's last fields
+// The plan's run, made into a mesh prepared for its counts, and its header's last fields
 // (`describe` adds what depends on the run). Cancelled: the header says so, and no arrays follow.
-EncodedMesh LiveRuns::mesh_answer(nlohmann::json& header, const std::atomic<bool>& cancel, const MeshPlan& plan,
-                                  const RunInto& run_into, const Describe& describe) {
+EncodedMesh LiveRuns::mesh_answer(nlohmann::json& header, const std::atomic<bool>& cancel, Plan& plan,
+                                  const Describe& describe) {
   // The slot is taken for the run alone: text with errors is answered at once, and a compilation
   // held up (an import being read) holds no slot. It waits as long as no newer run replaces it.
   while (!slots_.try_acquire_for(std::chrono::milliseconds(20)))
@@ -190,23 +190,33 @@ EncodedMesh LiveRuns::mesh_answer(nlohmann::json& header, const std::atomic<bool
     }
   const SlotHeld held{slots_};
   const std::shared_ptr<StudioMesh> mesh = meshes_->take();
-  mesh->prepare(static_cast<std::size_t>(plan.faces), static_cast<std::size_t>(plan.corners), plan.exact);
-  StudioMeshSink sink(*mesh, plan.generation, !plan.materials.empty());
-  const auto [cancelled, seconds] = run_into(sink);
-  if (cancelled) {
+  const PredictedCounts& counts = plan.counts();
+  mesh->prepare(static_cast<std::size_t>(counts.faces), static_cast<std::size_t>(counts.corners), counts.exact);
+  StudioMeshSink sink(*mesh, plan.generation(), !plan.material_names().empty());
+  const RunReport report = execute(plan, {&sink});
+  if (report.cancelled) {
     header["cancelled"] = true;
     return encode_mesh(header);
   }
   sink.close();
   const auto encoding = Clock::now();
-  describe(header, *mesh);
-  header["materials"] = plan.materials;
+  describe(header, *mesh, report);
+  header["materials"] = plan.material_names();
   header["faces"] = mesh->faces;
   header["corners"] = mesh->corners;
   header["triangles"] = mesh->triangle_count();
-  header["seconds"]["run"] = seconds;
+  header["seconds"]["run"] = report.seconds;
   header["seconds"]["encode"] = since(encoding);
-  return encode_mesh(header, mesh, plan.panels);
+  return encode_mesh(header, mesh, plan.is_facade());
+}
+
+// The settings of a live run: within the budget, cancelled by a newer run of its channel.
+RunSettings LiveRuns::live_settings(const RunRequest& request, const std::atomic<bool>& cancel) const {
+  RunSettings settings;
+  settings.max_faces = std::min(request.max_faces.value_or(face_budget_), face_budget_);
+  settings.seed = request.seed;
+  settings.cancel = &cancel;
+  return settings;
 }
 
 EncodedMesh LiveRuns::run_program(const RunRequest& request, nlohmann::json& header, const std::atomic<bool>& cancel) {
@@ -220,29 +230,17 @@ EncodedMesh LiveRuns::run_program(const RunRequest& request, nlohmann::json& hea
   header["rule_names"] = program.rule_names();
   header["params"] = params_of(program);
 
-  RunSettings settings;
+  RunSettings settings = live_settings(request, cancel);
   settings.generations = request.generation;
-  settings.max_faces = std::min(request.max_faces.value_or(face_budget_), face_budget_);
-  settings.seed = request.seed;
-  settings.cancel = &cancel;
-  const Count faces = checked_faces(program, settings);  // the budget, before any work
-  RunSettings ahead = settings;
-  ahead.generations = request.generation + 3;
-  const std::vector<PredictedCounts> predicted = predict(program, ahead);
-  header["predicted"] = predictions(predicted, request.generation + 1);
-  RunReport report;
-  const MeshPlan plan{request.generation, faces, predicted[request.generation].corners,
-                      predicted[request.generation].exact, program.material_names(), false};
-  return mesh_answer(
-      header, cancel, plan,
-      [&](Sink& sink) {
-        report = anygeo::run(program, settings, &sink);
-        return std::pair(report.cancelled, report.seconds);
-      },
-      [&](nlohmann::json& h, const StudioMesh&) {
-        h["stats"] = nlohmann::json::parse(cli::stats_json(
-            request.path, report.generations, run_summary(request.generation, report.seconds)));
-      });
+  Plan plan = anygeo::plan(program, settings);
+  if (const FaceLimitError* refused = plan.refusal()) throw *refused;  // the budget, before any work
+  // The generations past this one, for the page's slider: what each would draw.
+  settings.generations = request.generation + 3;
+  header["predicted"] = predictions(predict(program, settings), request.generation + 1);
+  return mesh_answer(header, cancel, plan, [&](nlohmann::json& h, const StudioMesh&, const RunReport& report) {
+    h["stats"] = nlohmann::json::parse(
+        cli::stats_json(request.path, report.generations, run_summary(request.generation, report.seconds)));
+  });
 }
 
 EncodedMesh LiveRuns::run_facade(const RunRequest& request, nlohmann::json& header, const std::atomic<bool>& cancel) {
@@ -252,35 +250,16 @@ EncodedMesh LiveRuns::run_facade(const RunRequest& request, nlohmann::json& head
   header["seconds"] = {{"compile", since(begin)}};
   if (!compiled_into(compiled, request, header)) return encode_mesh(header);
   const Facade& facade = *compiled.value;
-  header["generation"] = facade_generation(facade);
+  Plan plan = anygeo::plan(facade, live_settings(request, cancel));
+  header["generation"] = plan.generation();
   header["rule_names"] = facade.rule_names();
   header["params"] = nlohmann::json::array();
   header["predicted"] = nlohmann::json::array();
-
-  RunSettings settings;
-  settings.max_faces = std::min(request.max_faces.value_or(face_budget_), face_budget_);
-  settings.seed = request.seed;
-  settings.cancel = &cancel;
-  checked_faces(facade, settings);
-  const std::vector<FacadePanelInfo> panels = facade_panels(facade, settings);
-  Count faces = 0, corners = 0;
-  bool exact = true;
-  for (const FacadePanelInfo& p : panels) {
-    faces += p.faces;
-    corners += p.corners;
-    exact &= p.exact;
-  }
-  const MeshPlan plan{facade_generation(facade), faces, corners, exact, facade.material_names(), true};
-  return mesh_answer(
-      header, cancel, plan,
-      [&](Sink& sink) {
-        const FacadeReport report = anygeo::run(facade, settings, &sink);
-        return std::pair(report.cancelled, report.seconds);
-      },
-      [&](nlohmann::json& h, const StudioMesh& mesh) {
-        h["stats"] = nullptr;  // --stats is for rule files
-        h["panels"] = panel_bounds(panels, mesh);
-      });
+  if (const FaceLimitError* refused = plan.refusal()) throw *refused;
+  return mesh_answer(header, cancel, plan, [&](nlohmann::json& h, const StudioMesh& mesh, const RunReport&) {
+    h["stats"] = nullptr;  // --stats is for rule files
+    h["panels"] = panel_bounds(plan.panels(), mesh);
+  });
 }
 
 }  // namespace anygeo::studio

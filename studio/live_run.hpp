@@ -43,18 +43,11 @@ class LiveRuns {
   using CancelFlag = std::shared_ptr<std::atomic<bool>>;
   CancelFlag enter(const std::string& channel, std::uint64_t sequence);
   void leave(const std::string& channel, const CancelFlag& flag);
-  using RunInto = std::function<std::pair<bool, double>(Sink&)>;  // cancelled, seconds
-  using Describe = std::function<void(nlohmann::json&, const StudioMesh&)>;
-  // What the mesh of a run will hold, known before it starts.
-  struct MeshPlan {
-    int generation;
-    Count faces, corners;
-    bool exact;                          // else faces and corners are bounds
-    std::vector<std::string> materials;  // empty: the rules name none
-    bool panels;                         // a facade's: each face's panel is sent
-  };
-  EncodedMesh mesh_answer(nlohmann::json& header, const std::atomic<bool>& cancel, const MeshPlan& plan,
-                          const RunInto& run_into, const Describe& describe);
+  // What the header says of a run once it is made, besides its mesh.
+  using Describe = std::function<void(nlohmann::json&, const StudioMesh&, const RunReport&)>;
+  EncodedMesh mesh_answer(nlohmann::json& header, const std::atomic<bool>& cancel, Plan& plan,
+                          const Describe& describe);
+  RunSettings live_settings(const RunRequest& request, const std::atomic<bool>& cancel) const;
   EncodedMesh run_program(const RunRequest& request, nlohmann::json& header, const std::atomic<bool>& cancel);
   EncodedMesh run_facade(const RunRequest& request, nlohmann::json& header, const std::atomic<bool>& cancel);
 

@@ -60,7 +60,7 @@ set_tests_properties("Example.GrowWritesGenerationFourOfSubdivisionFortyThree" P
 
 # The Python module against the command line, a ctest per test class so that they run side by side.
 if(TARGET anygeo_python)
-  foreach(suite Meshes Figures Diagnostics Interruption Package)
+  foreach(suite Meshes Facades Figures Diagnostics Interruption Package)
     add_test(NAME python.${suite}
              COMMAND ${Python_EXECUTABLE} -m unittest -v test_module.${suite}
              WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/python)

@@ -101,7 +101,7 @@ TEST(Api, ProgressOfARunThatChoosesEstimatesItsTotalFromTheShareWalkedAndEndsAtT
   RunSettings settings;
   settings.generations = 10;
   settings.measure = false;
-  const std::uint64_t bound = static_cast<std::uint64_t>(checked_faces(program, settings));
+  const std::uint64_t bound = static_cast<std::uint64_t>(plan(program, settings).counts().faces);
   std::vector<std::pair<std::uint64_t, std::uint64_t>> calls;  // (done, total)
   settings.progress = [&](std::uint64_t done, std::uint64_t total) { calls.emplace_back(done, total); };
   const RunReport report = run(program, settings);
@@ -134,10 +134,10 @@ TEST(Api, ProgressOfAFacadeAddsItsPanelsAndEndsAtTheFacesMade) {
   ASSERT_TRUE(facade.value) << facade.text;
   RunSettings settings;
   settings.measure = false;
-  const std::uint64_t bound = static_cast<std::uint64_t>(checked_faces(*facade.value, settings));
+  const std::uint64_t bound = static_cast<std::uint64_t>(plan(*facade.value, settings).counts().faces);
   std::vector<std::pair<std::uint64_t, std::uint64_t>> calls;  // (done, total)
   settings.progress = [&](std::uint64_t done, std::uint64_t total) { calls.emplace_back(done, total); };
-  const FacadeReport report = run(*facade.value, settings);
+  const RunReport report = run(*facade.value, settings);
   ASSERT_GT(calls.size(), 3u);
   // The weathered panels' means are well below their bounds, and near what their seeds make (a
   // seed's count of generation 9 is within about a tenth of the mean).
@@ -210,23 +210,21 @@ TEST(Api, TheFaceLimitOfARunThatChanceDecidesSaysTheMeanBesideTheBound) {
       "two.facade", "columns 2 of 1\nrows 1 of 1\npanel all use \"" + test::source_path("examples/choices/weathered.rules") +
                         "\" generation 9\npanel columns 2 use \"" + test::source_path(kSub43) + "\" generation 6\n");
   ASSERT_TRUE(facade.value) << facade.text;
-  try {
-    checked_faces(*facade.value, settings);
-    FAIL() << "no FaceLimitError";
-  } catch (const FaceLimitError& e) {
-    EXPECT_EQ(e.faces, Count(262144 + 33560));
-    ASSERT_TRUE(e.expected);
-    EXPECT_NEAR(*e.expected, 86000 + 33560, 500);  // the weathered panel's mean, and the other's count
-  }
+  const Plan refused = plan(*facade.value, settings);
+  ASSERT_TRUE(refused.refusal()) << "no FaceLimitError";
+  const FaceLimitError& e = *refused.refusal();
+  EXPECT_EQ(e.faces, Count(262144 + 33560));
+  ASSERT_TRUE(e.expected);
+  EXPECT_NEAR(*e.expected, 86000 + 33560, 500);  // the weathered panel's mean, and the other's count
 }
 
-TEST(Api, ARunnerRunsAgainWithTheSameResult) {
+TEST(Api, APlanExecutesAgainWithTheSameResult) {
   const Program program = compiled(kSub43);
   RunSettings settings;
   settings.generations = 6;
-  Runner runner(program, settings);
-  const RunReport first = runner.run(), second = runner.run();
-  EXPECT_EQ(runner.faces(), Count(33560));
+  Plan p = plan(program, settings);
+  const RunReport first = execute(p), second = execute(p);
+  EXPECT_EQ(p.counts().faces, Count(33560));
   EXPECT_EQ(first.generations.back().faces, second.generations.back().faces);
   EXPECT_EQ(first.generations.back().min_area, second.generations.back().min_area);
   EXPECT_EQ(first.generations.back().all_nodes, 78569u);

@@ -245,7 +245,8 @@ TEST(ChoicesRuntime, BoundsAreTheSameFromOnePassDownAsFromAWalkBackForEachGenera
 // for good) still has units to share among threads, as the file without the guard has.
 TEST(ChoicesRuntime, TheStagesOfAFileWhoseChoicesStopAreSizedByItsLargestOutcome) {
   const Subdivision weathered = test::compile_file("examples/choices/weathered.rules");
-  const Scheduler scheduler(weathered, [&] { return std::make_unique<Vm>(weathered); }, RunOptions{10});
+  const Scheduler scheduler(weathered, [&] { return std::make_unique<Vm>(weathered); }, RunOptions{10},
+                            predict_counts(weathered, scheduled_generations(10), Unmatched::keep, /*means=*/false));
   EXPECT_LT(scheduler.stage_depth(), 10);
   EXPECT_GT(scheduler.slice().total, 1u);
 }

@@ -238,13 +238,12 @@ TEST_F(Materials, PartsOfARunMergeIntoItsObjWithItsLibraryAndItsPlyByteForByte) 
       part.part = parse_part(fmt::format("{}/3", k));
       WriterSettings w;
       w.comment = "materials";
-      w.materials = program_.material_names();
       parts.push_back(dir_.path(fmt::format("g3.{}.{}", k, format)));
-      Writer writer(parts.back(), program_.rule_names(), kGeneration, w);
-      Runner runner(program_, part);
-      const RunReport report = runner.run(&writer.sink());
+      Plan p = plan(program_, part);
+      Writer writer(parts.back(), p, w);
+      const RunReport report = execute(p, {&writer.sink()});
       writer.commit();
-      write_manifest(parts.back(), part_manifest(runner, report, &writer, "rules", "run"));
+      write_manifest(parts.back(), part_manifest(p, report, &writer, "rules", "run"));
     }
     const std::string merged = dir_.path(fmt::format("merged.{}", format));
     merge_parts(merged, parts);

@@ -1,5 +1,5 @@
 """The operators: subdivide the active mesh's selected faces, add the rule file's own start shape
-as a new object, and read the rule file's parameters again."""
+(or the facade's panels) as a new object, and read the rule file's parameters again."""
 
 import time
 
@@ -17,14 +17,20 @@ def _refuse(operator, error):
 
 
 def _run(operator, context, start, frame, name, matrix_world):
-    """Runs the panel's rule file from `start` (world coordinates; None: the file's own start shape)
-    and adds the result as a new object."""
+    """Runs the panel's rule file from `start` (world coordinates; None: the file's own start shape),
+    or its facade (each panel at its own generation), and adds the result as a new object."""
     scene = context.scene
     began = time.perf_counter()
     try:
         program = settings.compile_program(scene)
-        mesh = program.run(scene.anygeo.generations, start=start, frame=frame,
-                           max_faces=scene.anygeo.max_faces, seed=scene.anygeo.seed)
+        if settings.is_facade(scene):
+            if start is not None:
+                raise ValueError(f"{scene.anygeo.filepath} is a facade, which lays out its own panels: add it "
+                                 "(Add > Mesh > anygeo) rather than subdivide a mesh with it")
+            mesh = program.run(max_faces=scene.anygeo.max_faces, seed=scene.anygeo.seed)
+        else:
+            mesh = program.run(scene.anygeo.generations, start=start, frame=frame,
+                               max_faces=scene.anygeo.max_faces, seed=scene.anygeo.seed)
     except Exception as error:
         return _refuse(operator, error)
     if context.mode != 'OBJECT':

@@ -17,19 +17,24 @@ class ANYGEO_PT_panel(bpy.types.Panel):
         row = layout.row(align=True)
         row.prop(options, "filepath", text="")
         row.operator(operators.ANYGEO_OT_reload.bl_idname, text="", icon='FILE_REFRESH')
-        layout.prop(options, "generations")
+        # A facade sets each panel's generation and place itself: it is added, never a subdivision.
+        facade = settings.is_facade(context.scene)
+        if not facade:
+            layout.prop(options, "generations")
         keys = settings.param_keys()
         if keys:
             box = layout.box()
             for key in keys:
                 box.prop(context.scene.anygeo_params, key)
-        elif options.filepath:
+        elif options.filepath and not facade:
             layout.label(text="Reload to read the file's parameters", icon='INFO')
-        layout.prop(options, "frame", expand=True)
+        if not facade:
+            layout.prop(options, "frame", expand=True)
         layout.prop(options, "seed")
         layout.prop(options, "max_faces")
-        layout.operator(operators.ANYGEO_OT_subdivide.bl_idname, icon='MOD_SUBSURF')
-        layout.operator(operators.ANYGEO_OT_add.bl_idname, text="Add start shape", icon='ADD')
+        if not facade:
+            layout.operator(operators.ANYGEO_OT_subdivide.bl_idname, icon='MOD_SUBSURF')
+        layout.operator(operators.ANYGEO_OT_add.bl_idname, text="Add facade" if facade else "Add start shape", icon='ADD')
 
 
 def add_menu_entry(self, context):

@@ -29,6 +29,12 @@ def rule_path(scene):
     return path
 
 
+def is_facade(scene):
+    """A .facade file lays out panels of rule files, each at its own generation: the panel's
+    generation and frame do not apply to it."""
+    return scene.anygeo.filepath.endswith(".facade")
+
+
 def _set_by_user(scene):
     return set(json.loads(scene.anygeo.params_set or "[]"))
 
@@ -154,7 +160,7 @@ def params_after_load(_):
 
 class ANYGEO_PG_settings(bpy.types.PropertyGroup):
     filepath: bpy.props.StringProperty(name="Rule file", subtype='FILE_PATH', update=_file_changed,
-                                       description="the .rules file to run")
+                                       description="the .rules file to run, or a .facade of panels")
     generations: bpy.props.IntProperty(name="Generation", default=3, min=0, max=24, soft_max=8,
                                        description="how many times the rules are applied")
     frame: bpy.props.EnumProperty(

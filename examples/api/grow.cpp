@@ -1,5 +1,5 @@
 // The library from a program of your own: compile a rule file, report its errors the way the
-// command line does, run it to a generation with a progress callback and write an OBJ.
+// command line does, plan a run to a generation with a progress callback, and execute it into an OBJ.
 //
 //   build/examples/api/grow rules/q12_t9_p2_o10.rules 6 sub43_g6.obj
 #include <cstdio>
@@ -26,12 +26,17 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "\r%llu / %llu faces", static_cast<unsigned long long>(done),
                    static_cast<unsigned long long>(total));
     };
-    anygeo::Writer obj(argv[3], program.rule_names(), settings.generations, anygeo::WriterSettings{});
-    const anygeo::RunReport report = anygeo::run(program, settings, &obj.sink());
+    // Decided before any face is made: the counts, and whether the run is within its face limit.
+    anygeo::Plan plan = anygeo::plan(program, settings);
+    if (const anygeo::FaceLimitError* refused = plan.refusal()) {
+      std::fprintf(stderr, "grow: %s\n", refused->what());
+      return 1;
+    }
+    anygeo::Writer obj(argv[3], plan, anygeo::WriterSettings{});
+    const anygeo::RunReport report = anygeo::execute(plan, {&obj.sink()});
     obj.commit();
-    const anygeo::GenerationStats& last = report.generations.back();
     std::printf("\n%s: %llu faces, %llu of them triangles; %s\n", program.name().c_str(),
-                static_cast<unsigned long long>(last.faces), static_cast<unsigned long long>(last.faces_by_size[3]),
+                static_cast<unsigned long long>(report.faces), static_cast<unsigned long long>(report.faces_by_size[3]),
                 obj.summary().c_str());
     return 0;
   } catch (const std::exception& e) {  // an unreadable file, a face limit, an unwritable output

@@ -28,8 +28,10 @@ __all__ = [
     "CheckResult",
     "CompileError",
     "Diagnostic",
+    "Facade",
     "FaceLimitError",
     "Mesh",
+    "Panel",
     "Param",
     "Program",
     "compile",
@@ -188,10 +190,10 @@ class Counts(list):
         self.expected = expected
 
 
-class Program:
-    """A compiled rule file. Made by :func:`compile`."""
+class _Compiled:
+    """What a compiled file names: the rules and materials its meshes' arrays refer to."""
 
-    def __init__(self, native: "_native.Program"):
+    def __init__(self, native):
         self._native = native
 
     @property
@@ -200,14 +202,19 @@ class Program:
 
     @property
     def rule_names(self) -> List[str]:
-        """By rule index: the names the ``rule`` arrays refer to."""
+        """By rule index: the names the ``rule`` arrays refer to (a facade's, named after their
+        files: "q3_t5.Q3")."""
         return self._native.rule_names
 
     @property
     def materials(self) -> List[str]:
         """By material index (0 is "", no material): the names the ``material`` arrays refer to;
-        empty where no face statement names a material."""
+        empty where no face statement names a material (a facade's: every panel's, merged by name)."""
         return self._native.materials
+
+
+class Program(_Compiled):
+    """A compiled rule file. Made by :func:`compile`."""
 
     @property
     def params(self) -> List[Param]:
@@ -231,8 +238,7 @@ class Program:
             (``--seed``): the same seed gives the same mesh.
         """
         arguments = _run_arguments(generations, start, frame, direction, unmatched, threads, max_faces, seed)
-        arrays = _native.run(self._native, arguments, weld)
-        return Mesh(arrays, self.rule_names, int(generations), self, arguments, weld, self.materials)
+        return _run(self, arguments, weld, int(generations))
 
     def stream(self, generations: int, chunk_faces: int = 1 << 20, start: Optional[StartMesh] = None,
                frame: str = "face", threads: Optional[int] = None, weld: str = "unit",
@@ -243,15 +249,7 @@ class Program:
         positions of every chunk so far, so the chunks concatenated are ``run``'s mesh. Closing
         the generator early cancels the run."""
         arguments = _run_arguments(generations, start, frame, direction, unmatched, threads, max_faces, seed)
-        stream = _native.MeshStream(self._native, arguments, weld, int(chunk_faces))
-        try:
-            while True:
-                arrays = stream.next()
-                if arrays is None:
-                    return
-                yield Mesh(arrays, self.rule_names, int(generations), materials=self.materials)
-        finally:
-            stream.close()
+        return _stream(self, arguments, weld, int(chunk_faces), int(generations))
 
     def count(self, generations: int, unmatched: str = "keep") -> "Counts":
         """Faces by corner count of each generation 0..generations, without running: exact, or
@@ -279,25 +277,101 @@ class Program:
         return self._native.disassemble()
 
 
-def _compiled(result) -> Program:
+def _run(compiled: Union["Program", "Facade"], arguments, weld: str, generation: int) -> Mesh:
+    arrays = _native.run(compiled._native, arguments, weld)
+    return Mesh(arrays, compiled.rule_names, generation, compiled, arguments, weld, compiled.materials)
+
+
+def _stream(compiled: Union["Program", "Facade"], arguments, weld: str, chunk_faces: int,
+            generation: int) -> Iterator[Mesh]:
+    stream = _native.MeshStream(compiled._native, arguments, weld, chunk_faces)
+    try:
+        while True:
+            arrays = stream.next()
+            if arrays is None:
+                return
+            yield Mesh(arrays, compiled.rule_names, generation, materials=compiled.materials)
+    finally:
+        stream.close()
+
+
+@dataclass(frozen=True)
+class Panel:
+    """A panel of a facade, in the order its faces come (its index is their ``root``): the rule
+    file it subdivides with, its generation, and the faces and corners of that generation (upper
+    bounds where ``exact`` is False: guards decide in the run)."""
+
+    file: str
+    generation: int
+    faces: int
+    corners: int
+    exact: bool
+
+
+class Facade(_Compiled):
+    """A compiled ``.facade`` file: panels of rule files, each at its own generation, laid out on a
+    grid or on a building's faces. Made by :func:`compile`. A run gives one :class:`Mesh` of every
+    panel's faces, placed in the world, as ``anygeo-run FACADE -o`` writes them."""
+
+    def __init__(self, native: "_native.Facade"):
+        super().__init__(native)
+        panels, generation = native.panels()
+        self._panels = [Panel(**p) for p in panels]
+        self._generation = int(generation)
+
+    @property
+    def panels(self) -> List[Panel]:
+        return list(self._panels)
+
+    @property
+    def params(self) -> List[Param]:
+        """A facade's own ``param`` lines are not listed yet (they are set with ``defines``, as
+        ``-D``): empty, so that a front end asking every file for its parameters gets none."""
+        return []
+
+    @property
+    def generation(self) -> int:
+        """The deepest panel's generation, which labels the mesh (every panel's faces carry it)."""
+        return self._generation
+
+    def __repr__(self) -> str:
+        return f"<anygeo.Facade {self.name}: {len(self._panels)} panels>"
+
+    def run(self, threads: Optional[int] = None, weld: str = "unit", max_faces: Optional[int] = DEFAULT_MAX_FACES,
+            seed: int = 0) -> Mesh:
+        """Runs every panel to its own generation and returns their faces as one :class:`Mesh`
+        (``root`` is each face's panel). The arguments are :meth:`Program.run`'s; each panel draws
+        its chances from its own seed, derived from ``seed``."""
+        return _run(self, _run_arguments(0, None, "face", (0, 0, 1), "keep", threads, max_faces, seed), weld,
+                    self._generation)
+
+    def stream(self, chunk_faces: int = 1 << 20, threads: Optional[int] = None, weld: str = "unit",
+               max_faces: Optional[int] = None, seed: int = 0) -> Iterator[Mesh]:
+        """The mesh of :meth:`run` in chunks, as :meth:`Program.stream` gives a program's."""
+        return _stream(self, _run_arguments(0, None, "face", (0, 0, 1), "keep", threads, max_faces, seed), weld,
+                       int(chunk_faces), self._generation)
+
+
+def _compiled(result) -> Union[Program, Facade]:
     native, diagnostics, text = result
     if native is None:
         raise CompileError(text, [Diagnostic._of(d) for d in diagnostics])
-    return Program(native)
+    return Facade(native) if isinstance(native, _native.Facade) else Program(native)
 
 
 def _defines(defines: Optional[Mapping[str, float]]) -> Dict[str, float]:
     return {str(k): float(v) for k, v in (defines or {}).items()}
 
 
-def compile_file(path: Union[str, os.PathLike], defines: Optional[Mapping[str, float]] = None) -> Program:
-    """Compiles a rule file; imports resolve relative to it. Raises CompileError, or OSError when
-    the file cannot be read."""
+def compile_file(path: Union[str, os.PathLike],
+                 defines: Optional[Mapping[str, float]] = None) -> Union[Program, Facade]:
+    """Compiles a rule file, or a ``.facade`` file into a :class:`Facade`; imports and panels'
+    files resolve relative to it. Raises CompileError, or OSError when the file cannot be read."""
     path = os.fspath(path)
-    if _native.is_facade_file(path):
-        raise ValueError(f"{path} is a facade, not a rule file: anygeo-run runs facades")
     if not os.path.isfile(path):
         raise FileNotFoundError(path)
+    if _native.is_facade_file(path):
+        return _compiled(_native.compile_facade_file(path, _defines(defines)))
     return _compiled(_native.compile_file(path, _defines(defines)))
 
 
@@ -306,8 +380,9 @@ def compile_text(text: str, name: str = "<text>", defines: Optional[Mapping[str,
     return _compiled(_native.compile_text(name, text, _defines(defines)))
 
 
-def compile(source: Union[str, os.PathLike], defines: Optional[Mapping[str, float]] = None) -> Program:
-    """Compiles a rule file (a path) or rule text (a str holding a newline or a ``{``)."""
+def compile(source: Union[str, os.PathLike],
+            defines: Optional[Mapping[str, float]] = None) -> Union[Program, Facade]:
+    """Compiles a rule file or a facade (a path) or rule text (a str holding a newline or a ``{``)."""
     if isinstance(source, str) and ("\n" in source or "{" in source):
         return compile_text(source, defines=defines)
     return compile_file(source, defines)

@@ -267,6 +267,32 @@ def adds_the_rule_files_own_start_shape_from_add_mesh(ctx):
     assert_same_mesh(added, ctx.cli_mesh(SUB43, "-g", "3"), 3, rule_names(ctx, SUB43))
 
 
+def adds_a_facades_panels_as_anygeo_run_writes_them(ctx):
+    facade = "examples/crown-hall/prototype-1.facade"
+    bpy.context.scene.cursor.location = (0, 0, 0)
+    settings(ctx, facade, 3)  # the panel's generation is the facade's panels' own
+    assert bpy.ops.mesh.anygeo_add() == {'FINISHED'}
+    got = blender_mesh(bpy.context.active_object)
+    cli = ctx.cli_mesh(facade)
+    assert len(got["faces"]) == len(cli["faces"]) == 25520, f"{len(got['faces'])} faces, anygeo-run made {len(cli['faces'])}"
+    assert np.array_equal(got["positions"], cli["positions"]), "positions differ"
+    assert all(np.array_equal(a, b) for a, b in zip(got["faces"], cli["faces"])), "faces differ"
+    assert np.array_equal(got["rule"], cli["rule"]), "rules differ"
+    assert np.array_equal(got["root"], cli["root"]), "roots differ: each face's is its panel's"
+    # Panels of generation 4 and 5 alternate bay by bay.
+    assert set(np.unique(got["generation"])) == {4, 5}, np.unique(got["generation"])
+    drawn = draw_panel()
+    assert ("prop", "generations") not in drawn and ("prop", "frame") not in drawn, drawn
+    assert ("operator", "mesh.anygeo_subdivide") not in drawn, drawn
+    monkey()
+    try:
+        bpy.ops.mesh.anygeo_subdivide()
+    except RuntimeError as error:
+        assert "is a facade, which lays out its own panels" in str(error), str(error)
+    else:
+        raise AssertionError("a facade subdivided a mesh")
+
+
 def has_a_property_per_parameter_with_its_range_whose_changes_run_as_defines(ctx):
     # A declared range, a default one, and a parameter computed from another; Q12 alone, so the
     # monkey's triangles stay start faces.
@@ -377,6 +403,7 @@ CHECKS = {"".join(word.capitalize() for word in f.__name__.split("_")): f for f 
                                   subdivides_a_moved_turned_and_scaled_object_in_world_coordinates,
                                   subdivides_the_faces_selected_in_edit_mode_with_the_panels_parameter_and_frame,
                                   adds_the_rule_files_own_start_shape_from_add_mesh,
+                                  adds_a_facades_panels_as_anygeo_run_writes_them,
                                   has_a_property_per_parameter_with_its_range_whose_changes_run_as_defines,
                                   draws_its_chances_from_the_panels_seed_as_anygeo_run_does,
                                   reports_a_rule_files_error_with_the_clis_text_and_a_run_past_the_face_limit)}

@@ -74,10 +74,11 @@ def read_ply_faces(path):
     return np.array([anygeo.START_SHAPE if r == start else r for r in rules]), np.array(roots)
 
 
-class Meshes(unittest.TestCase):
+class WithScratchFolder(unittest.TestCase):
+    """A folder of the class's own for the files its tests write."""
+
     @classmethod
     def setUpClass(cls):
-        cls.program = anygeo.compile(SUB43)
         cls.dir = tempfile.TemporaryDirectory()
 
     @classmethod
@@ -86,6 +87,13 @@ class Meshes(unittest.TestCase):
 
     def path(self, name):
         return os.path.join(self.dir.name, name)
+
+
+class Meshes(WithScratchFolder):
+    @classmethod
+    def setUpClass(cls):
+        super().setUpClass()
+        cls.program = anygeo.compile(SUB43)
 
     def test_subdivision_43_generation_7_has_the_arrays_of_the_command_lines_obj(self):
         mesh = self.program.run(7)
@@ -326,8 +334,71 @@ class Diagnostics(unittest.TestCase):
         self.assertEqual(anygeo.compile("rule T <A B C> { face A B C }").rule_names, ["T"])
         with self.assertRaises(FileNotFoundError):
             anygeo.compile("no/such.rules")
-        with self.assertRaises(ValueError):
-            anygeo.compile(str(ROOT / "examples" / "crown-hall" / "crown_hall.facade"))
+        self.assertIsInstance(anygeo.compile(str(ROOT / "examples" / "crown-hall" / "prototype-1.facade")),
+                              anygeo.Facade)
+
+
+class Facades(WithScratchFolder):
+    FACADE = ROOT / "examples" / "crown-hall" / "prototype-1.facade"
+
+    @classmethod
+    def setUpClass(cls):
+        super().setUpClass()
+        cls.facade = anygeo.compile(cls.FACADE)
+
+    def test_a_facade_runs_into_the_arrays_of_the_command_lines_obj(self):
+        mesh = self.facade.run()
+        cli(self.FACADE, "-o", self.path("facade.obj"))
+        positions, sizes, corners = read_obj(self.path("facade.obj"))
+        self.assertEqual(len(mesh), 25520)
+        np.testing.assert_array_equal(mesh.positions, positions)
+        np.testing.assert_array_equal(mesh.face_sizes, sizes)
+        np.testing.assert_array_equal(mesh.face_corners, corners)
+        self.assertEqual(mesh.generation, 5)
+        self.assertEqual(mesh.rule_names, self.facade.rule_names)
+
+    def test_each_face_of_a_facade_names_its_panel_as_its_root(self):
+        mesh = self.facade.run()
+        panels = self.facade.panels
+        self.assertEqual(len(panels), 44)
+        self.assertEqual([p.generation for p in panels[:2]], [4, 5])
+        self.assertTrue(all(p.exact for p in panels))
+        np.testing.assert_array_equal(np.bincount(mesh.root, minlength=len(panels)), [p.faces for p in panels])
+
+    def test_a_facade_saves_the_command_lines_file_byte_for_byte(self):
+        for extension in ("obj", "ply", "dxf"):
+            with self.subTest(extension):
+                self.facade.run().save(self.path("api." + extension))
+                cli(self.FACADE, "-o", self.path("cli." + extension))
+                self.assertEqual(pathlib.Path(self.path("api." + extension)).read_bytes(),
+                                 pathlib.Path(self.path("cli." + extension)).read_bytes())
+
+    def test_a_facade_streams_the_mesh_of_its_run(self):
+        mesh = self.facade.run()
+        chunks = list(self.facade.stream(chunk_faces=5000))
+        self.assertGreater(len(chunks), 3)
+        for name in ("positions", "face_sizes", "face_corners", "rule", "root"):
+            np.testing.assert_array_equal(np.concatenate([getattr(c, name) for c in chunks]), getattr(mesh, name), name)
+
+    def test_a_facade_past_the_face_limit_is_refused_before_any_work(self):
+        with self.assertRaisesRegex(anygeo.FaceLimitError, "the facade has 25,520 faces, more than the limit of 1,000"):
+            self.facade.run(max_faces=1000)
+
+    def test_a_facade_of_chance_draws_from_its_seed_as_the_command_line_does(self):
+        chance = self.path("weathered.facade")
+        with open(chance, "w") as f:
+            f.write(f'columns 3 of 1\nrows 1 of 1\npanel all use "{ROOT / "examples" / "choices" / "weathered.rules"}" '
+                    'generation 5\n')
+        facade = anygeo.compile(chance)
+        self.assertFalse(any(p.exact for p in facade.panels))
+        for seed in (0, 7):
+            with self.subTest(seed):
+                facade.run(seed=seed).save(self.path(f"api{seed}.ply"))
+                cli(chance, "--seed", seed, "-o", self.path(f"cli{seed}.ply"))
+                self.assertEqual(pathlib.Path(self.path(f"api{seed}.ply")).read_bytes(),
+                                 pathlib.Path(self.path(f"cli{seed}.ply")).read_bytes())
+        self.assertNotEqual(pathlib.Path(self.path("api0.ply")).read_bytes(),
+                            pathlib.Path(self.path("api7.ply")).read_bytes())
 
 
 class Interruption(unittest.TestCase):
@@ -345,7 +416,7 @@ class Package(unittest.TestCase):
     def test_the_type_stub_names_everything_the_native_module_has(self):
         import ast
         stub = ast.parse((ROOT / "python" / "anygeo" / "_native.pyi").read_text())
-        stubbed = {n.name for n in stub.body if isinstance(n, (ast.FunctionDef, ast.ClassDef))}
+        stubbed = {n.name for n in stub.body if isinstance(n, (ast.FunctionDef, ast.ClassDef)) and n.name[0] != "_"}
         native = {n for n in dir(anygeo._native) if not n.startswith("_")}
         self.assertEqual(stubbed, native)
 
@@ -355,6 +426,8 @@ class Package(unittest.TestCase):
                 self.assertTrue(getattr(anygeo, name).__doc__, name)
         for method in ("run", "stream", "count", "stats", "check", "disassemble"):
             self.assertTrue(getattr(anygeo.Program, method).__doc__, method)
+        for method in ("run", "stream"):
+            self.assertTrue(getattr(anygeo.Facade, method).__doc__, method)
 
 
 if __name__ == "__main__":
