@@ -1,5 +1,6 @@
-// The public API as a front end uses it: compiling into structured diagnostics, running into a
-// caller's sink with progress, cancellation and a face limit, reusing a runner, checking.
+// The public API as a front end uses it: compiling into structured diagnostics, planning a run
+// and executing it into a caller's sinks with progress, cancellation and a face limit, executing
+// a plan again, checking.
 #include <gtest/gtest.h>
 
 #include <atomic>
@@ -228,6 +229,90 @@ TEST(Api, APlanExecutesAgainWithTheSameResult) {
   EXPECT_EQ(first.generations.back().faces, second.generations.back().faces);
   EXPECT_EQ(first.generations.back().min_area, second.generations.back().min_area);
   EXPECT_EQ(first.generations.back().all_nodes, 78569u);
+}
+
+TEST(Api, APlanSaysWhatTheRunWillMakeBeforeAnyFaceIsMade) {
+  const Program program = compiled(kSub43);
+  RunSettings settings;
+  settings.generations = 6;
+  const Plan p = plan(program, settings);
+  EXPECT_FALSE(p.is_facade());
+  EXPECT_EQ(p.generation(), 6);
+  EXPECT_TRUE(p.counts().exact);
+  EXPECT_EQ(p.counts().faces, Count(33560));
+  const std::vector<PredictedCounts> by_generation = p.counts_by_generation();
+  ASSERT_EQ(by_generation.size(), 7u);
+  EXPECT_EQ(by_generation[0].faces, Count(1));  // the start shape, one quad
+  EXPECT_EQ(by_generation[6].faces, p.counts().faces);
+  EXPECT_FALSE(p.refusal());
+  ASSERT_TRUE(p.mesh());
+  EXPECT_EQ(p.mesh()->faces, 33560u);
+  EXPECT_EQ(p.mesh()->corners, static_cast<std::uint64_t>(p.counts().corners));
+  EXPECT_DOUBLE_EQ(p.file_size(Format::ply).bytes, static_cast<double>(p.counts().corners) * bytes_per_corner(Format::ply));
+  EXPECT_FALSE(p.file_size(Format::ply).expected_bytes);
+  EXPECT_EQ(p.rule_names(), program.rule_names());
+  EXPECT_EQ(p.title(), program.name() + ", generation 6, 33,560 faces");
+  EXPECT_TRUE(p.panels().empty());
+}
+
+TEST(Api, APlanOfARunThatChanceDecidesHasTheBoundTheMeanAndNoMeshCounts) {
+  RunSettings settings;
+  settings.generations = 9;
+  const Plan p = plan(compiled("examples/choices/weathered.rules"), settings);
+  EXPECT_FALSE(p.counts().exact);
+  EXPECT_EQ(p.counts().faces, Count(262144));
+  ASSERT_TRUE(p.counts().expected);
+  EXPECT_NEAR(p.counts().expected->faces, 86000, 500);
+  EXPECT_FALSE(p.mesh()) << "a bound is no vertex count";
+  ASSERT_TRUE(p.file_size(Format::obj).expected_bytes);
+  EXPECT_LT(*p.file_size(Format::obj).expected_bytes, p.file_size(Format::obj).bytes);
+}
+
+TEST(Api, APlanPastTheFaceLimitSaysSoAndExecutingItThrowsBeforeAnyWork) {
+  RunSettings settings;
+  settings.generations = 9;
+  settings.max_faces = 1000;
+  Plan p = plan(compiled(kSub43), settings);
+  ASSERT_TRUE(p.refusal());
+  EXPECT_STREQ(p.refusal()->what(), "generation 9 has 6,298,648 faces, more than the limit of 1,000");
+  test::CollectSink sink;
+  EXPECT_THROW(execute(p, {&sink}), FaceLimitError);
+  EXPECT_TRUE(sink.faces.empty());
+}
+
+TEST(Api, ExecutingIntoTwoOutputsGivesEachTheFacesOfOneRun) {
+  RunSettings settings;
+  settings.generations = 4;
+  settings.threads = 2;
+  Plan p = plan(compiled(kSub43), settings);
+  test::CollectSink first, second, alone;
+  const RunReport both = execute(p, {&first, nullptr, &second});
+  execute(p, {&alone});
+  ASSERT_EQ(first.faces.size(), second.faces.size());
+  EXPECT_TRUE(first.records() == second.records());
+  EXPECT_TRUE(first.records() == alone.records());
+  EXPECT_EQ(faces_by_generation(first).back(), both.faces);
+  EXPECT_EQ(both.faces, both.generations.back().faces);
+}
+
+TEST(Api, AFacadesPlanAddsItsPanelsAndItsRunMakesWhatItPlanned) {
+  const Compilation<Facade> facade = compile_facade_file(test::source_path("examples/crown-hall/prototype-1.facade"));
+  ASSERT_TRUE(facade.value) << facade.text;
+  Plan p = plan(*facade.value, RunSettings{});
+  EXPECT_TRUE(p.is_facade());
+  EXPECT_EQ(p.generation(), 5);
+  ASSERT_EQ(p.panels().size(), 44u);
+  Count faces = 0;
+  for (const FacadePanelInfo& panel : p.panels()) faces += panel.faces;
+  EXPECT_EQ(p.counts().faces, faces);
+  EXPECT_TRUE(p.counts().exact);
+  EXPECT_TRUE(p.counts_by_generation().empty());
+  EXPECT_EQ(p.title(), facade.value->name() + ": 44 panels, 25,520 faces");
+  test::CollectSink sink;
+  const RunReport report = execute(p, {&sink});
+  EXPECT_EQ(report.faces, 25520u);
+  EXPECT_EQ(sink.faces.size(), 25520u);
+  EXPECT_TRUE(report.generations.empty()) << "a facade's panels have generations of their own";
 }
 
 TEST(Api, ParametersComeWithTheirValuesDefaultsAndRanges) {
