@@ -96,6 +96,8 @@ std::string variant_path(const std::string& pattern, const std::vector<ParamOver
   return path;
 }
 
+namespace {
+
 // A variant run into its file (where there is one): its report, the writer's summary, or what stopped it.
 struct VariantRun {
   RunReport report;
@@ -140,54 +142,36 @@ std::vector<VariantRun> run_variants(const Options& o, std::vector<Plan>& plans,
   return runs;
 }
 
-int run_sweep(const Options& o) {
-  if (is_facade_file(o.rule_file)) return refuse("--sweep runs a rule file's parameters, not a facade's");
+// The variants a sweep runs: every combination of the swept values, or a part's slice of them, in
+// the sweep's order (perhaps none, with more parts than variants): the parts' files together are
+// the sweep's.
+std::vector<std::vector<ParamOverride>> variants_to_run(const Options& o) {
   auto variants = sweep_variants(o.sweeps);
-  if (o.part) {
-    // The part's slice of the variants, in the sweep's order (perhaps none, with more parts than
-    // variants): the parts' files together are the sweep's.
-    const PartSlice slice = slice_of(*o.part, variants.size());
-    variants = {variants.begin() + static_cast<std::ptrdiff_t>(slice.begin),
-                variants.begin() + static_cast<std::ptrdiff_t>(slice.end)};
-  }
-  const SweepOutput kind = o.output.empty()                             ? SweepOutput::none
-                           : o.output.find('{') != std::string::npos ? SweepOutput::files
-                                                                         : SweepOutput::sheet;
-  if (kind == SweepOutput::sheet && o.part)
-    return refuse("a contact sheet is one picture: with --part, write a file per variant (-o 'out/{" +
-                  o.sweeps.front().name + "}.png') or --stats");
-  if (std::string problem = output_problem(o, kind, variants); !problem.empty()) return refuse(problem);
+  if (!o.part) return variants;
+  const PartSlice slice = slice_of(*o.part, variants.size());
+  return {variants.begin() + static_cast<std::ptrdiff_t>(slice.begin),
+          variants.begin() + static_cast<std::ptrdiff_t>(slice.end)};
+}
 
-  // Every variant compiled (the first one's warnings shown, any one's errors) and sized before any is run.
+// Every variant compiled, the first one's warnings shown and any one's errors; nothing where one fails.
+std::optional<std::vector<SheetVariant>> compiled_variants(const Options& o,
+                                                           const std::vector<std::vector<ParamOverride>>& variants) {
   std::vector<SheetVariant> programs;
   for (std::size_t i = 0; i < variants.size(); ++i) {
     std::vector<ParamOverride> defines = o.defines;
     defines.insert(defines.end(), variants[i].begin(), variants[i].end());
     Compilation<Program> compiled = compile_file(o.rule_file, defines);
-    if ((i == 0 || !compiled.value) && !reported(compiled, o.rule_file, o.diagnostics_json)) return 1;
+    if ((i == 0 || !compiled.value) && !reported(compiled, o.rule_file, o.diagnostics_json)) return std::nullopt;
     programs.push_back({std::move(*compiled.value), variant_label(variants[i])});
   }
-  RunSettings settings = run_settings(o);
-  if (kind != SweepOutput::none) settings.max_faces = o.max_faces;  // the limit of each output file
-  settings.measure = o.stats;
-  settings.threads = std::max(1, threads_of(o) / static_cast<int>(std::min<std::size_t>(threads_of(o), programs.size())));
-  std::vector<Plan> plans;
-  for (const SheetVariant& v : programs) {
-    plans.push_back(plan(v.program, settings));
-    if (!within_face_limit(o, "write it", plans.back(), " (" + v.label + ")")) return 1;
-  }
+  return programs;
+}
 
-  if (kind == SweepOutput::sheet) {
-    write_contact_sheet(programs, settings, o.output,
-                        writer_settings(o, o.generations, fmt::format("{}: generation {}", o.rule_file, o.generations)));
-    fmt::print("wrote {}: {} variants, generation {}\n", o.output, programs.size(), o.generations);
-    return 0;
-  }
+// What the variants made, in the sweep's order: a table and a line each, or one JSON document.
+void report_variants(const Options& o, const std::vector<std::vector<ParamOverride>>& variants,
+                     const std::vector<SheetVariant>& programs, const std::vector<VariantRun>& runs,
+                     const std::vector<std::string>& paths) {
   const bool json = o.stats && o.format == OutputFormat::json;
-  std::vector<std::string> paths(programs.size());
-  if (kind == SweepOutput::files)
-    for (std::size_t i = 0; i < programs.size(); ++i) paths[i] = variant_path(o.output, variants[i]);
-  std::vector<VariantRun> runs = run_variants(o, plans, paths);
   std::vector<SweepRecord> records;
   for (std::size_t i = 0; i < runs.size(); ++i) {
     if (runs[i].failure) std::rethrow_exception(runs[i].failure);  // the first in the sweep's order
@@ -206,6 +190,44 @@ int run_sweep(const Options& o) {
                report.seconds, summary.wrote ? ", " + *summary.wrote : std::string());
   }
   if (json) std::fputs(sweep_json(o.rule_file, records).c_str(), stdout);
+}
+
+}  // namespace
+
+int run_sweep(const Options& o) {
+  if (is_facade_file(o.rule_file)) return refuse("--sweep runs a rule file's parameters, not a facade's");
+  const std::vector<std::vector<ParamOverride>> variants = variants_to_run(o);
+  const SweepOutput kind = o.output.empty()                             ? SweepOutput::none
+                           : o.output.find('{') != std::string::npos ? SweepOutput::files
+                                                                         : SweepOutput::sheet;
+  if (kind == SweepOutput::sheet && o.part)
+    return refuse("a contact sheet is one picture: with --part, write a file per variant (-o 'out/{" +
+                  o.sweeps.front().name + "}.png') or --stats");
+  if (std::string problem = output_problem(o, kind, variants); !problem.empty()) return refuse(problem);
+
+  // Every variant compiled and planned (so sized) before any is run.
+  const std::optional<std::vector<SheetVariant>> programs = compiled_variants(o, variants);
+  if (!programs) return 1;
+  RunSettings settings = run_settings(o);
+  if (kind != SweepOutput::none) settings.max_faces = o.max_faces;  // the limit of each output file
+  settings.measure = o.stats;
+  settings.threads = std::max(1, threads_of(o) / static_cast<int>(std::min<std::size_t>(threads_of(o), programs->size())));
+  std::vector<Plan> plans;
+  for (const SheetVariant& v : *programs) {
+    plans.push_back(plan(v.program, settings));
+    if (!within_face_limit(o, "write it", plans.back(), " (" + v.label + ")")) return 1;
+  }
+
+  if (kind == SweepOutput::sheet) {
+    write_contact_sheet(*programs, settings, o.output,
+                        writer_settings(o, o.generations, fmt::format("{}: generation {}", o.rule_file, o.generations)));
+    fmt::print("wrote {}: {} variants, generation {}\n", o.output, programs->size(), o.generations);
+    return 0;
+  }
+  std::vector<std::string> paths(programs->size());
+  if (kind == SweepOutput::files)
+    for (std::size_t i = 0; i < programs->size(); ++i) paths[i] = variant_path(o.output, variants[i]);
+  report_variants(o, variants, *programs, run_variants(o, plans, paths), paths);
   return 0;
 }
 
