@@ -110,26 +110,7 @@ DxfSink::DxfSink(AtomicFile& file, const std::vector<std::string>& rule_names, c
   dxf_->writeLinetype(dw, DL_LinetypeData("BYLAYER", "BYLAYER", 0, 0, 0.0));
   dxf_->writeLinetype(dw, DL_LinetypeData("CONTINUOUS", "Continuous", 0, 0, 0.0));
   dw.tableEnd();
-  // Layer 0, one for the start shape's faces, one per rule; AutoCAD colours 1 to 6 in turn. Then
-  // one per material (two that read alike as layers are one), in the pictures' colour of it.
-  std::set<std::string> layers{"0", layer(kStartShape)};
-  for (std::uint32_t r = 0; r < rule_names.size(); ++r) layers.insert(layer(r));
-  std::vector<std::uint32_t> material_layers;
-  for (std::uint32_t m = 1; m < materials.size(); ++m)
-    if (layers.insert(layer(0, m)).second) material_layers.push_back(m);
-  dw.tableLayers(static_cast<int>(rule_names.size() + material_layers.size()) + 2);
-  dxf_->writeLayer(dw, DL_LayerData("0", 0), DL_Attributes("", DL_Codes::black, 100, "CONTINUOUS", 1.0));
-  dxf_->writeLayer(dw, DL_LayerData(layer(kStartShape), 0), DL_Attributes("", 8, 100, "CONTINUOUS", 1.0));
-  for (std::uint32_t r = 0; r < rule_names.size(); ++r)
-    dxf_->writeLayer(dw, DL_LayerData(layer(r), 0), DL_Attributes("", 1 + static_cast<int>(r % 6), 100, "CONTINUOUS", 1.0));
-  for (std::uint32_t m : material_layers) {
-    const Rgb c = material_color(m);
-    const auto byte = [](float v) { return static_cast<int>(std::lround(v * 255)); };
-    const int rgb = byte(c.r) << 16 | byte(c.g) << 8 | byte(c.b);
-    dxf_->writeLayer(dw, DL_LayerData(layer(0, m), 0),
-                     DL_Attributes("", 1 + static_cast<int>((m - 1) % 6), rgb, 100, "CONTINUOUS", 1.0));
-  }
-  dw.tableEnd();
+  write_layers(dw);
   dw.tableStyle(1);
   // Named "Standard", as dxflib expects: only then does it keep the style's handle, which the
   // DIMSTYLE below refers to (without it the reference is whatever memory held).
@@ -152,6 +133,29 @@ DxfSink::DxfSink(AtomicFile& file, const std::vector<std::string>& rule_names, c
   dw.sectionEnd();
   dw.sectionEntities();
   first_handle_ = dw.getNextHandle();
+}
+
+// Layer 0, one for the start shape's faces, one per rule; AutoCAD colours 1 to 6 in turn. Then
+// one per material (two that read alike as layers are one), in the pictures' colour of it.
+void DxfSink::write_layers(DL_WriterA& dw) {
+  std::set<std::string> layers{"0", layer(kStartShape)};
+  for (std::uint32_t r = 0; r < rule_names_.size(); ++r) layers.insert(layer(r));
+  std::vector<std::uint32_t> material_layers;
+  for (std::uint32_t m = 1; m < materials_.size(); ++m)
+    if (layers.insert(layer(0, m)).second) material_layers.push_back(m);
+  dw.tableLayers(static_cast<int>(rule_names_.size() + material_layers.size()) + 2);
+  dxf_->writeLayer(dw, DL_LayerData("0", 0), DL_Attributes("", DL_Codes::black, 100, "CONTINUOUS", 1.0));
+  dxf_->writeLayer(dw, DL_LayerData(layer(kStartShape), 0), DL_Attributes("", 8, 100, "CONTINUOUS", 1.0));
+  for (std::uint32_t r = 0; r < rule_names_.size(); ++r)
+    dxf_->writeLayer(dw, DL_LayerData(layer(r), 0), DL_Attributes("", 1 + static_cast<int>(r % 6), 100, "CONTINUOUS", 1.0));
+  for (std::uint32_t m : material_layers) {
+    const Rgb c = material_color(m);
+    const auto byte = [](float v) { return static_cast<int>(std::lround(v * 255)); };
+    const int rgb = byte(c.r) << 16 | byte(c.g) << 8 | byte(c.b);
+    dxf_->writeLayer(dw, DL_LayerData(layer(0, m), 0),
+                     DL_Attributes("", 1 + static_cast<int>((m - 1) % 6), rgb, 100, "CONTINUOUS", 1.0));
+  }
+  dw.tableEnd();
 }
 
 DxfSink::~DxfSink() = default;

@@ -15,6 +15,7 @@
 #include "runtime/sink.hpp"
 
 class DL_Dxf;
+class DL_WriterA;
 
 namespace anygeo {
 
@@ -42,6 +43,7 @@ class DxfSink final : public Sink {
   DxfSink(const std::vector<std::string>& rule_names, const std::vector<std::string>& materials, int generation);
   std::string layer(std::uint32_t maker) const;
   std::string layer(std::uint32_t maker, std::uint32_t material) const;
+  void write_layers(DL_WriterA& dw);
 
   const std::vector<std::string>& rule_names_;
   const std::vector<std::string>& materials_;

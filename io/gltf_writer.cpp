@@ -80,63 +80,50 @@ std::array<float, 3> unit_normal(const Scene& scene, std::size_t f) {
   return {static_cast<float>(n[0] / len), static_cast<float>(n[1] / len), static_cast<float>(n[2] / len)};
 }
 
-}  // namespace
-
-void write_glb(const Scene& scene, const Coloring& coloring, const std::vector<std::string>& rule_names,
-               const std::vector<std::string>& materials, AtomicFile& file) {
-  const std::size_t vertices = scene.corners.size();
+// What each corner carries beside its position, its box, and by material (one list without
+// materials) each face's fan of size - 2 triangles, in face order.
+struct CornerColumns {
   std::vector<float> normals, colors, rules, roots;
-  normals.reserve(vertices * 3);
-  colors.reserve(vertices * 3);
-  rules.reserve(vertices);
-  roots.reserve(vertices);
-  // By material (one list without materials): each face's fan of size - 2 triangles, in face order.
-  const bool by_material = !materials.empty() && scene.material.size() == scene.face_count();
-  std::vector<std::vector<std::uint32_t>> indices(by_material ? materials.size() : 1);
-  indices[0].reserve(by_material ? 0 : 3 * (vertices - std::min(vertices, 2 * scene.face_count())));
   std::vector<double> lo{INFINITY, INFINITY, INFINITY}, hi{-INFINITY, -INFINITY, -INFINITY};
+  bool by_material = false;
+  std::vector<std::vector<std::uint32_t>> indices;
+};
+
+CornerColumns corner_columns(const Scene& scene, const Coloring& coloring, const std::vector<std::string>& materials) {
+  const std::size_t vertices = scene.corners.size();
+  CornerColumns c;
+  c.normals.reserve(vertices * 3);
+  c.colors.reserve(vertices * 3);
+  c.rules.reserve(vertices);
+  c.roots.reserve(vertices);
+  c.by_material = !materials.empty() && scene.material.size() == scene.face_count();
+  c.indices.resize(c.by_material ? materials.size() : 1);
+  c.indices[0].reserve(c.by_material ? 0 : 3 * (vertices - std::min(vertices, 2 * scene.face_count())));
   for (const auto& p : scene.corners)
-    for (int a = 0; a < 3; ++a) lo[a] = std::min<double>(lo[a], p[a]), hi[a] = std::max<double>(hi[a], p[a]);
+    for (int a = 0; a < 3; ++a) c.lo[a] = std::min<double>(c.lo[a], p[a]), c.hi[a] = std::max<double>(c.hi[a], p[a]);
   for (std::size_t f = 0; f < scene.face_count(); ++f) {
     const auto n = unit_normal(scene, f);
     // Viewers multiply the vertex colour into the material's: coloured by material, the material says it all.
-    const Rgb c = by_material && coloring.by() == ColorBy::material ? Rgb{1, 1, 1} : coloring.of(f);
+    const Rgb rgb = c.by_material && coloring.by() == ColorBy::material ? Rgb{1, 1, 1} : coloring.of(f);
     const float rule = scene.maker[f] == kStartShape ? -1.0f : static_cast<float>(scene.maker[f]);
     for (std::uint32_t v = scene.starts[f]; v < scene.starts[f + 1]; ++v) {
-      normals.insert(normals.end(), n.begin(), n.end());
-      colors.insert(colors.end(), {c.r, c.g, c.b});
-      rules.push_back(rule);
-      roots.push_back(static_cast<float>(scene.root[f]));
+      c.normals.insert(c.normals.end(), n.begin(), n.end());
+      c.colors.insert(c.colors.end(), {rgb.r, rgb.g, rgb.b});
+      c.rules.push_back(rule);
+      c.roots.push_back(static_cast<float>(scene.root[f]));
     }
-    auto& to = indices[by_material && scene.material[f] < materials.size() ? scene.material[f] : 0];
+    auto& to = c.indices[c.by_material && scene.material[f] < materials.size() ? scene.material[f] : 0];
     for (std::uint32_t k = 1; k + 1 < scene.size(f); ++k)
       to.insert(to.end(), {scene.starts[f], scene.starts[f] + k, scene.starts[f] + k + 1});
   }
-  if (scene.face_count() == 0) throw std::runtime_error("nothing to write: the generation has no faces");
+  return c;
+}
 
-  tinygltf::Model model;
-  model.asset.version = "2.0";
-  model.asset.generator = "anygeo";
-  model.buffers.resize(1);
-  // Every view's size is a multiple of 4, so they follow without padding: reserved whole, the
-  // buffer is never copied to grow.
-  std::size_t index_count = 0;
-  for (const auto& list : indices) index_count += list.size();
-  model.buffers[0].data.reserve(vertices * (12 + 12 + 12 + 4 + 4) + index_count * 4);
-  tinygltf::Primitive primitive;
-  primitive.mode = TINYGLTF_MODE_TRIANGLES;
-  constexpr int kArray = TINYGLTF_TARGET_ARRAY_BUFFER, kFloat = TINYGLTF_COMPONENT_TYPE_FLOAT;
-  primitive.attributes["POSITION"] = add_accessor(model, scene.corners.data(), vertices * 12, vertices,
-                                                  TINYGLTF_TYPE_VEC3, kFloat, kArray, lo, hi);
-  primitive.attributes["NORMAL"] = add_accessor(model, normals.data(), normals.size() * 4, vertices, TINYGLTF_TYPE_VEC3, kFloat, kArray);
-  primitive.attributes["COLOR_0"] = add_accessor(model, colors.data(), colors.size() * 4, vertices, TINYGLTF_TYPE_VEC3, kFloat, kArray);
-  primitive.attributes["_RULE"] = add_accessor(model, rules.data(), rules.size() * 4, vertices, TINYGLTF_TYPE_SCALAR, kFloat, kArray);
-  primitive.attributes["_ROOT"] = add_accessor(model, roots.data(), roots.size() * 4, vertices, TINYGLTF_TYPE_SCALAR, kFloat, kArray);
-  tinygltf::Mesh mesh;
-  mesh.name = fmt::format("generation {}", scene.generation);
-  // A material per name, in the pictures' colour of it (faces of none keep the plain one), and a
-  // primitive of each material's faces over the shared vertices.
-  for (std::uint32_t m = 0; m < indices.size(); ++m) {
+// A material per name, in the pictures' colour of it (faces of none keep the plain one), and a
+// primitive of each material's faces over the shared vertices.
+void add_materials(tinygltf::Model& model, tinygltf::Mesh& mesh, tinygltf::Primitive primitive,
+                   const CornerColumns& columns, const std::vector<std::string>& materials) {
+  for (std::uint32_t m = 0; m < columns.indices.size(); ++m) {
     tinygltf::Material material;
     material.name = m == kNoMaterial ? "faces" : materials[m];
     material.doubleSided = true;
@@ -147,12 +134,18 @@ void write_glb(const Scene& scene, const Coloring& coloring, const std::vector<s
       material.pbrMetallicRoughness.baseColorFactor = {c.r, c.g, c.b, 1.0};
     }
     model.materials.push_back(material);
-    if (indices[m].empty()) continue;
-    primitive.indices = add_accessor(model, indices[m].data(), indices[m].size() * 4, indices[m].size(), TINYGLTF_TYPE_SCALAR,
+    const std::vector<std::uint32_t>& indices = columns.indices[m];
+    if (indices.empty()) continue;
+    primitive.indices = add_accessor(model, indices.data(), indices.size() * 4, indices.size(), TINYGLTF_TYPE_SCALAR,
                                      TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT, TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER);
     primitive.material = static_cast<int>(m);
     mesh.primitives.push_back(primitive);
   }
+}
+
+// What anygeo says of the mesh beyond glTF: its generation, rule and material names, faces.
+tinygltf::Value mesh_extras(const Scene& scene, const std::vector<std::string>& rule_names,
+                            const std::vector<std::string>& materials, bool by_material) {
   tinygltf::Value::Array names;
   for (const std::string& name : rule_names) names.emplace_back(name);
   tinygltf::Value::Object extras;
@@ -164,7 +157,39 @@ void write_glb(const Scene& scene, const Coloring& coloring, const std::vector<s
     extras["materials"] = tinygltf::Value(material_names);
   }
   extras["faces"] = tinygltf::Value(static_cast<int>(scene.face_count()));
-  mesh.extras = tinygltf::Value(extras);
+  return tinygltf::Value(extras);
+}
+
+}  // namespace
+
+void write_glb(const Scene& scene, const Coloring& coloring, const std::vector<std::string>& rule_names,
+               const std::vector<std::string>& materials, AtomicFile& file) {
+  const std::size_t vertices = scene.corners.size();
+  const CornerColumns c = corner_columns(scene, coloring, materials);
+  if (scene.face_count() == 0) throw std::runtime_error("nothing to write: the generation has no faces");
+
+  tinygltf::Model model;
+  model.asset.version = "2.0";
+  model.asset.generator = "anygeo";
+  model.buffers.resize(1);
+  // Every view's size is a multiple of 4, so they follow without padding: reserved whole, the
+  // buffer is never copied to grow.
+  std::size_t index_count = 0;
+  for (const auto& list : c.indices) index_count += list.size();
+  model.buffers[0].data.reserve(vertices * (12 + 12 + 12 + 4 + 4) + index_count * 4);
+  tinygltf::Primitive primitive;
+  primitive.mode = TINYGLTF_MODE_TRIANGLES;
+  constexpr int kArray = TINYGLTF_TARGET_ARRAY_BUFFER, kFloat = TINYGLTF_COMPONENT_TYPE_FLOAT;
+  primitive.attributes["POSITION"] = add_accessor(model, scene.corners.data(), vertices * 12, vertices,
+                                                  TINYGLTF_TYPE_VEC3, kFloat, kArray, c.lo, c.hi);
+  primitive.attributes["NORMAL"] = add_accessor(model, c.normals.data(), c.normals.size() * 4, vertices, TINYGLTF_TYPE_VEC3, kFloat, kArray);
+  primitive.attributes["COLOR_0"] = add_accessor(model, c.colors.data(), c.colors.size() * 4, vertices, TINYGLTF_TYPE_VEC3, kFloat, kArray);
+  primitive.attributes["_RULE"] = add_accessor(model, c.rules.data(), c.rules.size() * 4, vertices, TINYGLTF_TYPE_SCALAR, kFloat, kArray);
+  primitive.attributes["_ROOT"] = add_accessor(model, c.roots.data(), c.roots.size() * 4, vertices, TINYGLTF_TYPE_SCALAR, kFloat, kArray);
+  tinygltf::Mesh mesh;
+  mesh.name = fmt::format("generation {}", scene.generation);
+  add_materials(model, mesh, primitive, c, materials);
+  mesh.extras = mesh_extras(scene, rule_names, materials, c.by_material);
   model.meshes.push_back(mesh);
   tinygltf::Node node;
   node.mesh = 0;

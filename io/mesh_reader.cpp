@@ -327,9 +327,14 @@ class PlyBody {
   PlyFormat format_;
 };
 
-std::vector<Face> read_ply(MeshFile& file, const MeshLimits& limits) {
+// The header's elements with their properties, and the body's format.
+struct PlyHeader {
+  std::vector<PlyElement> elements;
+  PlyFormat format;
+};
+
+PlyHeader read_ply_header(MeshFile& file, MeshContents& mesh) {
   const std::string& path = file.path();
-  MeshContents mesh(path, limits);
   std::vector<PlyElement> elements;
   std::optional<PlyFormat> format;
   bool header_ends = false;
@@ -371,45 +376,54 @@ std::vector<Face> read_ply(MeshFile& file, const MeshLimits& limits) {
     }
   }
   if (!header_ends || !format) fail(path, 0, "the PLY header has no format or no end_header");
+  return {std::move(elements), *format};
+}
 
-  PlyBody body(file, *format);
-  for (const PlyElement& e : elements) {
-    if (e.properties.empty()) continue;  // nothing to read, however many there are
-    const bool vertex = e.name == "vertex", face = e.name == "face";
-    if (vertex) mesh.vertices.reserve(e.count);
-    for (std::size_t i = 0; i < e.count; ++i) {
-      double xyz[3] = {0, 0, 0};
-      int found = 0;
-      Face corners;
-      for (const PlyProperty& p : e.properties) {
-        if (p.list) {
-          const double count = body.read(p.count_type, e, i);
-          if (count < 0 || count > 1e6)
-            fail(path, 0, fmt::format("{} {} of {} has a list of {} items", e.name, i + 1, e.count, count));
-          const bool indices = face && (p.name == "vertex_indices" || p.name == "vertex_index");
-          for (std::size_t k = 0; k < static_cast<std::size_t>(count); ++k) {
-            const double index = body.read(p.type, e, i);
-            if (!indices) continue;
-            if (index < 0 || index >= static_cast<double>(mesh.vertices.size()) || index != std::floor(index))
-              fail(path, 0, fmt::format("{} {} of {} refers to vertex {}, but there are {}", e.name, i + 1, e.count,
-                                        index, mesh.vertices.size()));
-            corners.push_back(mesh.vertices[static_cast<std::size_t>(index)]);
-          }
-          continue;
-        }
-        const double v = body.read(p.type, e, i);
-        if (vertex && p.name.size() == 1 && p.name[0] >= 'x' && p.name[0] <= 'z') {
-          xyz[p.name[0] - 'x'] = v;
-          found |= 1 << (p.name[0] - 'x');
-        }
+// Item `i` of element `e`: a vertex's position, a face's corners (of the vertices read so far), or
+// anything else read past.
+void read_ply_item(PlyBody& body, const std::string& path, const PlyElement& e, std::size_t i, MeshContents& mesh) {
+  const bool vertex = e.name == "vertex", face = e.name == "face";
+  double xyz[3] = {0, 0, 0};
+  int found = 0;
+  Face corners;
+  for (const PlyProperty& p : e.properties) {
+    if (p.list) {
+      const double count = body.read(p.count_type, e, i);
+      if (count < 0 || count > 1e6)
+        fail(path, 0, fmt::format("{} {} of {} has a list of {} items", e.name, i + 1, e.count, count));
+      const bool indices = face && (p.name == "vertex_indices" || p.name == "vertex_index");
+      for (std::size_t k = 0; k < static_cast<std::size_t>(count); ++k) {
+        const double index = body.read(p.type, e, i);
+        if (!indices) continue;
+        if (index < 0 || index >= static_cast<double>(mesh.vertices.size()) || index != std::floor(index))
+          fail(path, 0, fmt::format("{} {} of {} refers to vertex {}, but there are {}", e.name, i + 1, e.count,
+                                    index, mesh.vertices.size()));
+        corners.push_back(mesh.vertices[static_cast<std::size_t>(index)]);
       }
-      if (vertex) {
-        if (found != 7) fail(path, 0, "the vertices lack an x, y or z property");
-        mesh.add_vertex(0, finite_point(path, 0, xyz[0], xyz[1], xyz[2]));
-      } else if (face) {
-        mesh.add_face(0, std::move(corners));
-      }
+      continue;
     }
+    const double v = body.read(p.type, e, i);
+    if (vertex && p.name.size() == 1 && p.name[0] >= 'x' && p.name[0] <= 'z') {
+      xyz[p.name[0] - 'x'] = v;
+      found |= 1 << (p.name[0] - 'x');
+    }
+  }
+  if (vertex) {
+    if (found != 7) fail(path, 0, "the vertices lack an x, y or z property");
+    mesh.add_vertex(0, finite_point(path, 0, xyz[0], xyz[1], xyz[2]));
+  } else if (face) {
+    mesh.add_face(0, std::move(corners));
+  }
+}
+
+std::vector<Face> read_ply(MeshFile& file, const MeshLimits& limits) {
+  MeshContents mesh(file.path(), limits);
+  const PlyHeader header = read_ply_header(file, mesh);
+  PlyBody body(file, header.format);
+  for (const PlyElement& e : header.elements) {
+    if (e.properties.empty()) continue;  // nothing to read, however many there are
+    if (e.name == "vertex") mesh.vertices.reserve(e.count);
+    for (std::size_t i = 0; i < e.count; ++i) read_ply_item(body, file.path(), e, i, mesh);
   }
   return std::move(mesh.faces);
 }
