@@ -34,7 +34,8 @@ class ANYGEO_PT_panel(bpy.types.Panel):
         layout.prop(options, "max_faces")
         if not facade:
             layout.operator(operators.ANYGEO_OT_subdivide.bl_idname, icon='MOD_SUBSURF')
-        layout.operator(operators.ANYGEO_OT_add.bl_idname, text="Add facade" if facade else "Add start shape", icon='ADD')
+        layout.operator(operators.ANYGEO_OT_add.bl_idname, text="Add facade" if facade else "Add start shape",
+                        icon='ADD')
 
 
 def add_menu_entry(self, context):

@@ -1,6 +1,6 @@
 """The panel's settings, kept in the scene: the rule file, the generation, the frame, a face limit,
-the seed `random` draws from, and one property per `param` of the file, made when the file is read (Blender's properties are
-declared on a class, so each file gets a class of its own with its parameters' ranges).
+the seed `random` draws from, and one property per `param` of the file, made when the file is read
+(Blender's properties are declared on a class, so each file gets a class of its own with its parameters' ranges).
 
 A parameter the user sets is passed to the run as `-D` passes it; the others follow the file, so a
 parameter computed from a set one (`param w2 = w1 / 2`) shows the value the run gives it. Setting a

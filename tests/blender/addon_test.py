@@ -274,7 +274,8 @@ def adds_a_facades_panels_as_anygeo_run_writes_them(ctx):
     assert bpy.ops.mesh.anygeo_add() == {'FINISHED'}
     got = blender_mesh(bpy.context.active_object)
     cli = ctx.cli_mesh(facade)
-    assert len(got["faces"]) == len(cli["faces"]) == 25520, f"{len(got['faces'])} faces, anygeo-run made {len(cli['faces'])}"
+    assert len(got["faces"]) == len(cli["faces"]) == 25520, \
+        f"{len(got['faces'])} faces, anygeo-run made {len(cli['faces'])}"
     assert np.array_equal(got["positions"], cli["positions"]), "positions differ"
     assert all(np.array_equal(a, b) for a, b in zip(got["faces"], cli["faces"])), "faces differ"
     assert np.array_equal(got["rule"], cli["rule"]), "rules differ"
@@ -385,7 +386,8 @@ def reports_a_rule_files_error_with_the_clis_text_and_a_run_past_the_face_limit(
             report = str(error).strip()
         else:
             raise AssertionError(f"{operator.idname()} did not fail")
-        assert report == "Error: " + expected, f"{operator.idname()} reported:\n{report}\nanygeo-run printed:\n{expected}"
+        assert report == "Error: " + expected, \
+            f"{operator.idname()} reported:\n{report}\nanygeo-run printed:\n{expected}"
         assert len(bpy.data.objects) == objects, "a failed run added an object"
 
     # A run past the panel's face limit is refused before any work, also as a report.
@@ -399,14 +401,15 @@ def reports_a_rule_files_error_with_the_clis_text_and_a_run_past_the_face_limit(
         raise AssertionError("a run past the face limit went ahead")
 
 
-CHECKS = {"".join(word.capitalize() for word in f.__name__.split("_")): f for f in (subdivides_the_whole_monkey_as_anygeo_run_start_does,
-                                  subdivides_a_moved_turned_and_scaled_object_in_world_coordinates,
-                                  subdivides_the_faces_selected_in_edit_mode_with_the_panels_parameter_and_frame,
-                                  adds_the_rule_files_own_start_shape_from_add_mesh,
-                                  adds_a_facades_panels_as_anygeo_run_writes_them,
-                                  has_a_property_per_parameter_with_its_range_whose_changes_run_as_defines,
-                                  draws_its_chances_from_the_panels_seed_as_anygeo_run_does,
-                                  reports_a_rule_files_error_with_the_clis_text_and_a_run_past_the_face_limit)}
+CHECKS = {"".join(word.capitalize() for word in f.__name__.split("_")): f
+          for f in (subdivides_the_whole_monkey_as_anygeo_run_start_does,
+                    subdivides_a_moved_turned_and_scaled_object_in_world_coordinates,
+                    subdivides_the_faces_selected_in_edit_mode_with_the_panels_parameter_and_frame,
+                    adds_the_rule_files_own_start_shape_from_add_mesh,
+                    adds_a_facades_panels_as_anygeo_run_writes_them,
+                    has_a_property_per_parameter_with_its_range_whose_changes_run_as_defines,
+                    draws_its_chances_from_the_panels_seed_as_anygeo_run_does,
+                    reports_a_rule_files_error_with_the_clis_text_and_a_run_past_the_face_limit)}
 
 
 def main():

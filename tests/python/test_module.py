@@ -173,7 +173,8 @@ class Meshes(WithScratchFolder):
 
     def test_a_start_mesh_given_as_arrays_is_the_command_lines_start(self):
         # A cube, the corners of each face counter-clockwise seen from outside.
-        positions = np.array([[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0], [0, 0, 1], [1, 0, 1], [1, 1, 1], [0, 1, 1]], dtype=np.float32)
+        positions = np.array([[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0], [0, 0, 1], [1, 0, 1], [1, 1, 1], [0, 1, 1]],
+                             dtype=np.float32)
         quads = [[0, 3, 2, 1], [4, 5, 6, 7], [0, 1, 5, 4], [1, 2, 6, 5], [2, 3, 7, 6], [3, 0, 4, 7]]
         sizes = np.full(len(quads), 4)
         corners = np.array(quads).ravel()
@@ -185,7 +186,8 @@ class Meshes(WithScratchFolder):
         np.testing.assert_array_equal(mesh.face_corners, c)
         self.assertEqual(sorted(set(mesh.root.tolist())), list(range(6)))
         # A mesh is a start too: its faces' sizes, not their frames, set the counts.
-        self.assertEqual(len(self.program.run(1, start=mesh)), len(self.program.run(4, start=(positions, sizes, corners))))
+        self.assertEqual(len(self.program.run(1, start=mesh)),
+                         len(self.program.run(4, start=(positions, sizes, corners))))
 
     def test_a_start_mesh_out_of_shape_is_a_value_error_naming_the_face(self):
         positions = np.zeros((4, 3))
