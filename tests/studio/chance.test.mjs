@@ -3,7 +3,6 @@
 // and an OBJ of it downloads as one zip with the .mtl of its materials.
 import { test, before } from 'node:test';
 import assert from 'node:assert/strict';
-import fs from 'node:fs';
 import path from 'node:path';
 import { studioSession, viewColours, python } from './harness.mjs';
 

@@ -34,7 +34,7 @@ test("another site's page cannot overwrite a rule file", async () => {
         method: 'PUT', headers: { 'Content-Type': 'application/json' }, body: JSON.stringify({ text: 'hacked', version: null }),
       });
       return `answered ${response.status}`;
-    } catch (error) {
+    } catch {
       return 'refused';
     }
   }, url);
