@@ -1,7 +1,7 @@
 // anygeo-run: a rule file or a facade in; statistics, counts, checks, disassembly, mesh files
 // (OBJ, PLY, DXF, glTF), pictures (PNG, SVG) and contact sheets out. Everything it does goes
 // through the library's API (api/anygeo.hpp); this file turns options into calls and results
-// into lines for people (or, asked, into documents for programs: cli/machine_output.hpp).
+// into lines for people (or, asked, into documents for programs: api/documents.hpp).
 #include <fmt/format.h>
 
 #include <cstdio>
@@ -10,7 +10,6 @@
 
 #include "api/anygeo.hpp"
 #include "cli/facade_run.hpp"
-#include "cli/machine_output.hpp"
 #include "cli/options.hpp"
 #include "cli/progress.hpp"
 #include "cli/report.hpp"
@@ -23,7 +22,7 @@ namespace {
 int print_counts(const Program& program, const RunSettings& base, const Options& o) {
   const auto counts = predict(program, base);
   if (o.format == OutputFormat::json) {
-    std::fputs(counts_json(o.rule_file, counts).c_str(), stdout);
+    std::fputs(counts_document_text(o.rule_file, counts).c_str(), stdout);
     return 0;
   }
   for (std::size_t g = 0; g < counts.size(); ++g) {
@@ -75,7 +74,7 @@ int check(const Program& program, const Options& o) {
   }
   if (!within_face_limit(o, "check it", [&] { report = check_expectations(program, o.max_faces, o.threads, o.seed); }))
     return 1;
-  std::fputs((json ? check_json(program.name(), *report) : report->text(program.name())).c_str(), stdout);
+  std::fputs((json ? document_text(check_document(program.name(), *report)) : report->text(program.name())).c_str(), stdout);
   return report->results.empty() || report->failed() ? 1 : 0;
 }
 
@@ -115,9 +114,9 @@ void summary(const Program& program, const Options& o, const RunReport& report, 
   const RunSummary run{o.generations, report.seconds, peak_memory_mb(),
                        writer ? std::optional(o.output) : std::nullopt,
                        writer ? std::optional(writer->summary()) : std::nullopt,
-                       part ? std::optional(manifest_text(*part)) : std::nullopt};
+                       part ? std::optional(manifest_json(*part)) : std::nullopt};
   const std::string stats = !o.stats                           ? std::string()
-                            : o.format == OutputFormat::json ? stats_json(o.rule_file, report.generations, run)
+                            : o.format == OutputFormat::json ? document_text(stats_document(o.rule_file, report.generations, run))
                             : o.format == OutputFormat::csv  ? stats_csv(report.generations)
                                                              : format_stats(report.generations);
   std::fputs(stats.c_str(), stdout);

@@ -8,7 +8,6 @@
 #include <cstdio>
 
 #include "api/anygeo.hpp"
-#include "cli/machine_output.hpp"
 #include "cli/report.hpp"
 
 namespace anygeo::cli {
@@ -33,7 +32,7 @@ int merge(const std::string& out, const std::vector<std::string>& parts, bool st
                            document ? std::nullopt : std::optional(out), line, std::nullopt};
   if (document) {
     AtomicFile file(out);
-    file.write(stats_json(whole.file, whole.stats, summary));
+    file.write(document_text(stats_document(whole.file, whole.stats, summary)));
     file.commit();
     fmt::print("wrote {}: the statistics of {}, from {} parts\n", out, whole.run, parts.size());
     return 0;
@@ -43,7 +42,7 @@ int merge(const std::string& out, const std::vector<std::string>& parts, bool st
     return 0;
   }
   if (format == "json") {
-    std::fputs(stats_json(whole.file, whole.stats, summary).c_str(), stdout);
+    std::fputs(document_text(stats_document(whole.file, whole.stats, summary)).c_str(), stdout);
     return 0;
   }
   std::fputs((format == "csv" ? stats_csv(whole.stats) : format_stats(whole.stats)).c_str(), stdout);

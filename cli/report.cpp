@@ -62,4 +62,20 @@ void print_error_count(std::size_t errors, const std::string& file) {
   fmt::print(stderr, "{} error{} in {}\n", errors, errors == 1 ? "" : "s", file);
 }
 
+std::string stats_csv(const std::vector<GenerationStats>& stats) {
+  const std::vector<int> sizes = sizes_in(stats);
+  std::vector<std::string> header{"g", "faces"};
+  for (int size : sizes) header.push_back(size_abbreviation(size));
+  header.insert(header.end(), kMeasureColumns.begin(), kMeasureColumns.end());
+  std::string out = fmt::format("{}\n", fmt::join(header, ","));
+  for (std::size_t g = 0; g < stats.size(); ++g) {
+    const GenerationStats& s = stats[g];
+    out += fmt::format("{},{}", g, s.faces);
+    for (int size : sizes) out += fmt::format(",{}", s.faces_by_size[size]);
+    out += fmt::format(",{},{},{},{},{},{},{},{},{}\n", s.corners, s.all_nodes, s.min_area, s.max_area,
+                       s.min_perimeter, s.max_perimeter, s.min_jaggedness, s.max_jaggedness, s.seconds * 1e3);
+  }
+  return out;
+}
+
 }  // namespace anygeo::cli

@@ -12,7 +12,7 @@
 #include <fmt/ranges.h>
 
 #include "api/anygeo.hpp"
-#include "cli/machine_output.hpp"
+#include "api/documents.hpp"
 
 namespace anygeo::cli {
 
@@ -35,6 +35,8 @@ std::string expected_by_size(const std::array<double, kMaxFaceSize + 1>& means);
 std::string format_stats(const std::vector<GenerationStats>& stats);
 // The sizes that occur in any generation, smallest first: the table's columns after "faces".
 std::vector<int> sizes_in(const std::vector<GenerationStats>& stats);
+// The table as CSV (`--format csv`): a header row, then a row per generation.
+std::string stats_csv(const std::vector<GenerationStats>& stats);
 // The table's columns after the sizes, as its header names them (CSV's header too).
 inline constexpr std::array<const char*, 9> kMeasureColumns{"corners",   "allNodes",   "area.min",   "area.max", "perim.min",
                                                             "perim.max", "jagged.min", "jagged.max", "cpu ms"};
@@ -51,7 +53,8 @@ void print_error_count(std::size_t errors, const std::string& file);
 template <typename T>
 bool reported(const Compilation<T>& compiled, const std::string& file, bool json) {
   if (json) {
-    std::fputs(diagnostics_json(file, compiled.diagnostics, compiled.errors).c_str(), stderr);
+    // On one line: stderr may go on with a progress bar or a warning after it.
+    std::fputs(document_text(diagnostics_document(file, compiled.diagnostics, compiled.errors), true).c_str(), stderr);
   } else {
     std::fputs(compiled.text.c_str(), stderr);
     if (!compiled.value) print_error_count(compiled.errors, file);

@@ -11,7 +11,6 @@
 #include <set>
 #include <thread>
 
-#include "cli/machine_output.hpp"
 #include "cli/report.hpp"
 #include "cli/run_settings.hpp"
 
@@ -189,7 +188,7 @@ void report_variants(const Options& o, const std::vector<std::vector<ParamOverri
                last.faces, last.faces == 1 ? "" : "s", faces_by_size(last.faces_by_size), last.corners,
                report.seconds, summary.wrote ? ", " + *summary.wrote : std::string());
   }
-  if (json) std::fputs(sweep_json(o.rule_file, records).c_str(), stdout);
+  if (json) std::fputs(document_text(sweep_document(o.rule_file, records)).c_str(), stdout);
 }
 
 }  // namespace

@@ -4,16 +4,16 @@
 
 #include <bit>
 #include <fstream>
-#include <nlohmann/json.hpp>
 #include <sstream>
 #include <stdexcept>
 
 #include "io/atomic_file.hpp"
+#include "io/json.hpp"
 
 namespace anygeo {
 namespace {
 
-using nlohmann::json;
+using json = Json;
 
 // Manifests of another layout are refused rather than misread.
 constexpr int kManifestVersion = 1;
@@ -30,14 +30,15 @@ SeedFold<Max> fold_of(const json& j) {
   return {static_cast<typename SeedFold<Max>::Kind>(kind), std::bit_cast<float>(j.at(1).get<std::uint32_t>())};
 }
 
-json stats_json(const GenerationStats& s) {
+// Keys in the order manifests have always had them, alphabetical.
+json manifest_stats(const GenerationStats& s) {
   const StatsFolds& f = s.folds;
-  return {{"faces_by_size", s.faces_by_size},
-          {"all_nodes", s.all_nodes},
-          {"seconds", s.seconds},
-          {"non_finite_by_maker", s.non_finite_by_maker},
+  return {{"all_nodes", s.all_nodes},
+          {"faces_by_size", s.faces_by_size},
           {"folds", json::array({fold_json(f.min_area), fold_json(f.max_area), fold_json(f.min_perimeter),
-                                 fold_json(f.max_perimeter), fold_json(f.min_jaggedness), fold_json(f.max_jaggedness)})}};
+                                 fold_json(f.max_perimeter), fold_json(f.min_jaggedness), fold_json(f.max_jaggedness)})},
+          {"non_finite_by_maker", s.non_finite_by_maker},
+          {"seconds", s.seconds}};
 }
 
 // Everything but the extremes, which append_stats reads from the folds.
@@ -68,36 +69,56 @@ std::string read_text(const std::string& path, const std::string& missing) {
 
 }  // namespace
 
-std::string manifest_text(const PartManifest& m) {
+Json manifest_json(const PartManifest& m) {
   json stats = json::array();
-  for (const GenerationStats& s : m.stats) stats.push_back(stats_json(s));
+  for (const GenerationStats& s : m.stats) stats.push_back(manifest_stats(s));
+  // Alphabetical, as manifests have always been written.
   json j = {{"anygeo_part", kManifestVersion},
-                  {"index", m.index},
-                  {"count", m.count},
-                  {"units", {m.first_unit, m.end_unit, m.units}},
-                  {"identity", m.identity},
-                  {"file", m.file},
-                  {"run", m.run},
-                  {"generation", m.generation},
-                  {"rule_names", m.rule_names},
-                  {"format", m.format},
-                  {"comment", m.comment},
-                  {"weld", weld_name(m.weld)},
-                  {"outlines", m.outlines},
-                  {"vertices", m.vertices},
-                  {"faces", m.faces},
-                  {"lines", m.lines},
-                  {"first_handle", m.first_handle},
-                  {"measured", m.measured},
-                  {"seconds", m.seconds},
-                  {"stats", stats}};
+            {"comment", m.comment},
+            {"count", m.count},
+            {"faces", m.faces},
+            {"file", m.file},
+            {"first_handle", m.first_handle},
+            {"format", m.format},
+            {"generation", m.generation},
+            {"identity", m.identity},
+            {"index", m.index},
+            {"lines", m.lines}};
   if (!m.materials.empty()) j["materials"] = m.materials;  // manifests without materials are as they were
-  return j.dump();
+  j.update(json{{"measured", m.measured},
+                {"outlines", m.outlines},
+                {"rule_names", m.rule_names},
+                {"run", m.run},
+                {"seconds", m.seconds},
+                {"stats", stats},
+                {"units", {m.first_unit, m.end_unit, m.units}},
+                {"vertices", m.vertices},
+                {"weld", weld_name(m.weld)}});
+  return j;
 }
 
+std::string manifest_text(const PartManifest& m) { return json_text(manifest_json(m)); }
+
+namespace {
+
+std::runtime_error not_a_manifest(const std::string& name, const char* why) {
+  return std::runtime_error(fmt::format("{}: not a part manifest of anygeo-run --part ({})", name, why));
+}
+
+}  // namespace
+
 PartManifest parse_manifest(const std::string& text, const std::string& name) {
+  json j;
   try {
-    const json j = json::parse(text);
+    j = json::parse(text);
+  } catch (const json::exception& e) {
+    throw not_a_manifest(name, e.what());
+  }
+  return manifest_of(j, name);
+}
+
+PartManifest manifest_of(const Json& j, const std::string& name) {
+  try {
     if (j.at("anygeo_part").get<int>() != kManifestVersion)
       throw std::runtime_error(fmt::format("{}: a part manifest of another version of anygeo", name));
     PartManifest m;
@@ -131,9 +152,9 @@ PartManifest parse_manifest(const std::string& text, const std::string& name) {
     append_stats(m.stats, raw);
     return m;
   } catch (const json::exception& e) {
-    throw std::runtime_error(fmt::format("{}: not a part manifest of anygeo-run --part ({})", name, e.what()));
+    throw not_a_manifest(name, e.what());
   } catch (const std::out_of_range& e) {
-    throw std::runtime_error(fmt::format("{}: not a part manifest of anygeo-run --part ({})", name, e.what()));
+    throw not_a_manifest(name, e.what());
   }
 }
 
@@ -148,7 +169,7 @@ PartManifest read_manifest(const std::string& part) {
     }
     if (!doc.is_object() || !doc.contains("part"))
       throw std::runtime_error(part + ": not the --stats --format json document of a run with --part K/N");
-    return parse_manifest(doc["part"].dump(), part);
+    return manifest_of(doc["part"], part);
   }
   return parse_manifest(read_text(part + ".part", part + ".part: no such manifest: " + part +
                                                       " is not the file of a run with --part K/N, or its manifest was left behind"),

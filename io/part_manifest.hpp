@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "io/json.hpp"
+
 #include "io/mesh_sink.hpp"
 #include "runtime/stats.hpp"
 
@@ -36,8 +38,10 @@ struct PartManifest {
 };
 
 // As one JSON object; floats as their bits, so that they read back exactly.
-std::string manifest_text(const PartManifest& manifest);
-// Throws std::runtime_error naming `name` for a text that is no manifest.
+Json manifest_json(const PartManifest& manifest);
+std::string manifest_text(const PartManifest& manifest);  // its one-line text, as FILE.part holds it
+// Throws std::runtime_error naming `name` for a value or text that is no manifest.
+PartManifest manifest_of(const Json& value, const std::string& name);
 PartManifest parse_manifest(const std::string& text, const std::string& name);
 // The manifest of a part: FILE.part beside a part's file, or the "part" member of a part's
 // `--stats --format json` document (a .json). Throws std::runtime_error naming what is missing.

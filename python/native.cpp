@@ -12,7 +12,9 @@
 #include <sstream>
 
 #include "api/anygeo.hpp"
+#include "api/documents.hpp"
 #include "python/arrays.hpp"
+#include "python/documents.hpp"
 #include "python/interruptible.hpp"
 #include "python/mesh_stream.hpp"
 #include "python/runnable.hpp"
@@ -21,32 +23,6 @@ namespace py = pybind11;
 
 namespace anygeo::python {
 namespace {
-
-const char* severity_name(Severity s) {
-  return s == Severity::error ? "error" : s == Severity::warning ? "warning" : "note";
-}
-
-py::dict diagnostic(const DiagnosticRecord& d) {
-  py::dict out;
-  out["severity"] = severity_name(d.severity);
-  out["file"] = d.at.file;
-  out["line"] = d.at.line;
-  out["column"] = d.at.column;
-  out["end_column"] = d.end_column ? py::cast(*d.end_column) : py::none();
-  out["message"] = d.message;
-  py::list notes, chain;
-  for (const DiagnosticRecord& n : d.notes) notes.append(diagnostic(n));
-  for (const SourceLocation& at : d.imported_from) chain.append(py::make_tuple(at.file, at.line, at.column));
-  out["notes"] = notes;
-  out["imported_from"] = chain;
-  return out;
-}
-
-py::list diagnostics(const std::vector<DiagnosticRecord>& records) {
-  py::list out;
-  for (const DiagnosticRecord& d : records) out.append(diagnostic(d));
-  return out;
-}
 
 std::vector<ParamOverride> overrides(const std::map<std::string, float>& defines) {
   std::vector<ParamOverride> out;
@@ -60,7 +36,8 @@ template <typename T>
 py::tuple compiled(Compilation<T>&& c, const std::string& name) {
   std::string text = c.text;
   if (c.errors) text += fmt::format("{} error{} in {}\n", c.errors, c.errors == 1 ? "" : "s", name);
-  return py::make_tuple(c.value ? py::cast(std::move(*c.value)) : py::none(), diagnostics(c.diagnostics), text);
+  return py::make_tuple(c.value ? py::cast(std::move(*c.value)) : py::none(),
+                        python_value(diagnostics_document(name, c.diagnostics, c.errors)["diagnostics"]), text);
 }
 
 py::int_ exact(Count n) { return py::int_(py::str(to_string(n))); }
@@ -168,74 +145,27 @@ py::tuple counts(const Program& program, int generations, const std::string& unm
   return py::make_tuple(out, exact_counts, by_chance ? py::object(means) : py::none());
 }
 
-py::dict range(float min, float max) {
-  py::dict out;
-  out["min"] = min;
-  out["max"] = max;
-  return out;
-}
-
-py::list stats(const Program& program, const RunArguments& arguments) {
+// The generations of `--stats --format json`.
+py::object stats(const Program& program, const RunArguments& arguments) {
   RunSettings settings = arguments.settings();
   std::atomic<bool> cancel{false};
   settings.cancel = &cancel;
   const RunReport report = interruptible(cancel, [&] { return run(program, settings); });
-  py::list out;
-  for (std::size_t g = 0; g < report.generations.size(); ++g) {
-    const GenerationStats& s = report.generations[g];
-    py::dict by_size;
-    for (int size = 0; size <= kMaxFaceSize; ++size)
-      if (s.faces_by_size[size]) by_size[py::int_(size)] = s.faces_by_size[size];
-    py::dict d;
-    d["g"] = g;
-    d["faces"] = s.faces;
-    d["faces_by_size"] = by_size;
-    d["corners"] = s.corners;
-    d["all_nodes"] = s.all_nodes;
-    d["area"] = range(s.min_area, s.max_area);
-    d["perimeter"] = range(s.min_perimeter, s.max_perimeter);
-    d["jaggedness"] = range(s.min_jaggedness, s.max_jaggedness);
-    d["cpu_ms"] = s.seconds * 1e3;
-    d["non_finite"] = s.non_finite;
-    out.append(d);
-  }
-  return out;
+  RunSummary summary;
+  summary.generation = settings.generations;
+  summary.seconds = report.seconds;
+  return python_value(stats_document(program.name(), report.generations, summary)["generations"]);
 }
 
-py::dict check(const Program& program, int threads) {
+// `--check --format json`'s document, and the text --check prints.
+py::object check(const Program& program, int threads) {
   const CheckReport report = check_expectations(program, std::numeric_limits<std::uint64_t>::max(), threads);
-  py::list results;
-  for (const ExpectationResult& r : report.results) {
-    py::dict d;
-    d["label"] = r.label;
-    d["expected"] = r.expected;
-    d["passed"] = r.passed();
-    d["failures"] = diagnostics(r.failures);
-    results.append(d);
-  }
-  py::dict out;
-  out["passed"] = report.passed();
-  out["failed"] = report.failed();
-  out["results"] = results;
-  out["text"] = program.name() + "\n" + report.text(program.name());  // as --check prints it
+  py::object out = python_value(check_document(program.name(), report));
+  out["text"] = program.name() + "\n" + report.text(program.name());
   return out;
 }
 
-py::list params(const Program& program) {
-  py::list out;
-  for (const Parameter& p : program.subdivision().params) {
-    py::dict d;
-    d["name"] = p.name;
-    d["value"] = p.value;
-    d["default"] = p.default_value;
-    d["min"] = p.min;
-    d["max"] = p.max;
-    d["range_declared"] = p.range_declared;
-    d["line"] = p.pos.line;
-    out.append(d);
-  }
-  return out;
-}
+py::object params(const Program& program) { return python_value(parameters_document(program)); }
 
 // The run again, into the CLI's writer for the path's format, named as `anygeo-run -o` names it.
 std::string save(const py::object& compiled, const RunArguments& arguments, const std::string& path,

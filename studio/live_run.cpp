@@ -6,7 +6,7 @@
 #include <chrono>
 #include <cmath>
 
-#include "cli/machine_output.hpp"
+#include "api/documents.hpp"
 
 namespace anygeo::studio {
 namespace {
@@ -15,24 +15,24 @@ using Clock = std::chrono::steady_clock;
 
 double since(Clock::time_point begin) { return std::chrono::duration<double>(Clock::now() - begin).count(); }
 
-cli::RunSummary run_summary(int generation, double seconds) {
-  cli::RunSummary summary;
+RunSummary run_summary(int generation, double seconds) {
+  RunSummary summary;
   summary.generation = generation;
   summary.seconds = seconds;
-  summary.peak_memory_mb = cli::peak_memory_mb();
+  summary.peak_memory_mb = peak_memory_mb();
   return summary;
 }
 
-nlohmann::json counts_by_size(const std::array<Count, kMaxFaceSize + 1>& by_size) {
-  nlohmann::json out = nlohmann::json::object();
+Json counts_by_size(const std::array<Count, kMaxFaceSize + 1>& by_size) {
+  Json out = Json::object();
   for (int size = 0; size <= kMaxFaceSize; ++size)
     if (by_size[size]) out[std::to_string(size)] = to_string(by_size[size]);
   return out;
 }
 
 // Generations first..last (as far as `all` goes), counts as decimal strings: they pass 2^53.
-nlohmann::json predictions(const std::vector<PredictedCounts>& all, std::size_t first) {
-  nlohmann::json out = nlohmann::json::array();
+Json predictions(const std::vector<PredictedCounts>& all, std::size_t first) {
+  Json out = Json::array();
   for (std::size_t g = first; g < all.size(); ++g) {
     if (all[g].overflow) break;
     out.push_back({{"generation", g}, {"faces", to_string(all[g].faces)}, {"by_size", counts_by_size(all[g].by_size)}});
@@ -40,28 +40,15 @@ nlohmann::json predictions(const std::vector<PredictedCounts>& all, std::size_t 
   return out;
 }
 
-nlohmann::json params_of(const Program& program) {
-  nlohmann::json out = nlohmann::json::array();
-  for (const Parameter& p : program.subdivision().params)
-    out.push_back({{"name", p.name},
-                   {"value", p.value},
-                   {"default", p.default_value},
-                   {"min", p.min},
-                   {"max", p.max},
-                   {"range_declared", p.range_declared},
-                   {"line", p.pos.line}});
-  return out;
-}
-
 template <typename T>
-bool compiled_into(const Compilation<T>& compiled, const RunRequest& request, nlohmann::json& header) {
+bool compiled_into(const Compilation<T>& compiled, const RunRequest& request, Json& header) {
   header["ok"] = compiled.value.has_value();
-  header["diagnostics"] = nlohmann::json::parse(cli::diagnostics_json(request.path, compiled.diagnostics, compiled.errors));
+  header["diagnostics"] = diagnostics_document(request.path, compiled.diagnostics, compiled.errors);
   header["text"] = printed_diagnostics(compiled, request.path);
   return compiled.value.has_value();
 }
 
-void over_budget(nlohmann::json& header, const FaceLimitError& e) {
+void over_budget(Json& header, const FaceLimitError& e) {
   header["over_budget"] = true;
   header["predicted_faces"] = e.faces == ~Count(0) ? std::string("more than 2^128") : to_string(e.faces);
   header["max_faces"] = e.limit;
@@ -69,7 +56,7 @@ void over_budget(nlohmann::json& header, const FaceLimitError& e) {
 }
 
 // Each panel's box, from its faces (a facade run gives each face its panel's index as its root).
-nlohmann::json panel_bounds(const std::vector<FacadePanelInfo>& panels, const StudioMesh& mesh) {
+Json panel_bounds(const std::vector<FacadePanelInfo>& panels, const StudioMesh& mesh) {
   std::vector<std::array<float, 6>> boxes(panels.size(), {INFINITY, INFINITY, INFINITY, -INFINITY, -INFINITY, -INFINITY});
   std::size_t corner = 0;
   for (std::size_t f = 0; f < mesh.faces; ++f) {
@@ -81,10 +68,10 @@ nlohmann::json panel_bounds(const std::vector<FacadePanelInfo>& panels, const St
         box[axis + 3] = std::max(box[axis + 3], v);
       }
   }
-  nlohmann::json out = nlohmann::json::array();
+  Json out = Json::array();
   for (std::size_t i = 0; i < panels.size(); ++i) {
-    nlohmann::json bounds = nlohmann::json::array();
-    for (float v : boxes[i]) bounds.push_back(std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr));
+    Json bounds = Json::array();
+    for (float v : boxes[i]) bounds.push_back(std::isfinite(v) ? Json(v) : Json(nullptr));
     out.push_back({{"index", i}, {"file", panels[i].file}, {"generation", panels[i].generation}, {"bounds", bounds}});
   }
   return out;
@@ -160,7 +147,7 @@ void LiveRuns::cancel_all() {
 
 EncodedMesh LiveRuns::run(const RunRequest& request) {
   const CancelFlag cancel = enter(request.channel, request.sequence);
-  nlohmann::json header = {{"ok", false}, {"cancelled", false}, {"over_budget", false}};
+  Json header = {{"ok", false}, {"cancelled", false}, {"over_budget", false}};
   const auto answer = [&](EncodedMesh mesh) {
     leave(request.channel, cancel);
     return mesh;
@@ -179,7 +166,7 @@ EncodedMesh LiveRuns::run(const RunRequest& request) {
 
 // The plan's run, made into a mesh prepared for its counts, and its header's last fields
 // (`describe` adds what depends on the run). Cancelled: the header says so, and no arrays follow.
-EncodedMesh LiveRuns::mesh_answer(nlohmann::json& header, const std::atomic<bool>& cancel, Plan& plan,
+EncodedMesh LiveRuns::mesh_answer(Json& header, const std::atomic<bool>& cancel, Plan& plan,
                                   const Describe& describe) {
   // The slot is taken for the run alone: text with errors is answered at once, and a compilation
   // held up (an import being read) holds no slot. It waits as long as no newer run replaces it.
@@ -219,7 +206,7 @@ RunSettings LiveRuns::live_settings(const RunRequest& request, const std::atomic
   return settings;
 }
 
-EncodedMesh LiveRuns::run_program(const RunRequest& request, nlohmann::json& header, const std::atomic<bool>& cancel) {
+EncodedMesh LiveRuns::run_program(const RunRequest& request, Json& header, const std::atomic<bool>& cancel) {
   const auto begin = Clock::now();
   const Compilation<Program> compiled = compile_program(request, workspace_);
   header["generation"] = request.generation;
@@ -228,7 +215,7 @@ EncodedMesh LiveRuns::run_program(const RunRequest& request, nlohmann::json& hea
   if (!compiled_into(compiled, request, header)) return encode_mesh(header);
   const Program& program = *compiled.value;
   header["rule_names"] = program.rule_names();
-  header["params"] = params_of(program);
+  header["params"] = parameters_document(program);
 
   RunSettings settings = live_settings(request, cancel);
   settings.generations = request.generation;
@@ -237,13 +224,12 @@ EncodedMesh LiveRuns::run_program(const RunRequest& request, nlohmann::json& hea
   // The generations past this one, for the page's slider: what each would draw.
   settings.generations = request.generation + 3;
   header["predicted"] = predictions(predict(program, settings), request.generation + 1);
-  return mesh_answer(header, cancel, plan, [&](nlohmann::json& h, const StudioMesh&, const RunReport& report) {
-    h["stats"] = nlohmann::json::parse(
-        cli::stats_json(request.path, report.generations, run_summary(request.generation, report.seconds)));
+  return mesh_answer(header, cancel, plan, [&](Json& h, const StudioMesh&, const RunReport& report) {
+    h["stats"] = stats_document(request.path, report.generations, run_summary(request.generation, report.seconds));
   });
 }
 
-EncodedMesh LiveRuns::run_facade(const RunRequest& request, nlohmann::json& header, const std::atomic<bool>& cancel) {
+EncodedMesh LiveRuns::run_facade(const RunRequest& request, Json& header, const std::atomic<bool>& cancel) {
   const auto begin = Clock::now();
   const Compilation<Facade> compiled = compile_facade(request, workspace_);
   header["command"] = equivalent_command(request);
@@ -253,10 +239,10 @@ EncodedMesh LiveRuns::run_facade(const RunRequest& request, nlohmann::json& head
   Plan plan = anygeo::plan(facade, live_settings(request, cancel));
   header["generation"] = plan.generation();
   header["rule_names"] = facade.rule_names();
-  header["params"] = nlohmann::json::array();
-  header["predicted"] = nlohmann::json::array();
+  header["params"] = Json::array();
+  header["predicted"] = Json::array();
   if (const FaceLimitError* refused = plan.refusal()) throw *refused;
-  return mesh_answer(header, cancel, plan, [&](nlohmann::json& h, const StudioMesh& mesh, const RunReport&) {
+  return mesh_answer(header, cancel, plan, [&](Json& h, const StudioMesh& mesh, const RunReport&) {
     h["stats"] = nullptr;  // --stats is for rule files
     h["panels"] = panel_bounds(plan.panels(), mesh);
   });

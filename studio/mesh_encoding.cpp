@@ -147,7 +147,7 @@ void put_u32(std::string& out, std::size_t at, std::uint32_t value) {
 
 }  // namespace
 
-EncodedMesh encode_mesh(nlohmann::json header, std::shared_ptr<const StudioMesh> mesh, bool panels) {
+EncodedMesh encode_mesh(Json header, std::shared_ptr<const StudioMesh> mesh, bool panels) {
   std::vector<ArrayView> arrays;
   if (mesh)
     arrays = {view("positions", "f32", mesh->positions),       view("face_sizes", "u8", mesh->face_sizes),
@@ -164,7 +164,7 @@ EncodedMesh encode_mesh(nlohmann::json header, std::shared_ptr<const StudioMesh>
   for (;;) {
     out.arrays.clear();
     std::size_t at = kPreamble + room;
-    nlohmann::json described = nlohmann::json::object();
+    Json described = Json::object();
     for (const ArrayView& a : arrays) {
       const std::size_t bytes = a.length * a.element_bytes;
       out.arrays.push_back({at, static_cast<const char*>(a.data), bytes});
@@ -173,7 +173,7 @@ EncodedMesh encode_mesh(nlohmann::json header, std::shared_ptr<const StudioMesh>
     }
     out.size = at;
     if (mesh) header["arrays"] = described;
-    text = header.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+    text = json_text(header);
     if (text.size() <= room) break;
     room = aligned(text.size() + 32);
   }

@@ -10,9 +10,7 @@
 #include <string>
 #include <vector>
 
-#include <nlohmann/json.hpp>
-
-#include "api/anygeo.hpp"
+#include "api/documents.hpp"
 
 namespace anygeo::studio {
 
@@ -106,7 +104,7 @@ struct EncodedMesh {
 
 // The header given, with "arrays" added when there is a mesh. With `panels` (a facade's mesh),
 // face_panel too: a facade run gives each face its panel as its root.
-EncodedMesh encode_mesh(nlohmann::json header, std::shared_ptr<const StudioMesh> mesh = nullptr, bool panels = false);
+EncodedMesh encode_mesh(Json header, std::shared_ptr<const StudioMesh> mesh = nullptr, bool panels = false);
 
 inline constexpr std::uint32_t kMeshFormatVersion = 1;
 

@@ -11,7 +11,7 @@ namespace anygeo::studio {
 RunRequest parse_run_request(const std::string& body, const Workspace& workspace) {
   RunRequest r;
   try {
-    const nlohmann::json j = nlohmann::json::parse(body);
+    const Json j = Json::parse(body);
     r.path = j.at("path").get<std::string>();
     r.text = j.at("text").get<std::string>();
     r.generation = j.value("generation", 0);
@@ -23,7 +23,7 @@ RunRequest parse_run_request(const std::string& body, const Workspace& workspace
     if (j.contains("max_faces") && !j.at("max_faces").is_null()) r.max_faces = j.at("max_faces").get<std::uint64_t>();
     r.format = j.value("format", std::string());
     if (j.contains("color_by") && !j.at("color_by").is_null()) r.color_by = j.at("color_by").get<std::string>();
-  } catch (const nlohmann::json::exception& e) {
+  } catch (const Json::exception& e) {
     throw Refusal(400, fmt::format("the request is not a run: {}", e.what()));
   }
   if (r.generation < 0) throw Refusal(400, fmt::format("generation {}: expected 0 or more", r.generation));

@@ -7,9 +7,7 @@
 #include <string>
 #include <vector>
 
-#include <nlohmann/json.hpp>
-
-#include "api/anygeo.hpp"
+#include "api/documents.hpp"
 #include "studio/workspace.hpp"
 
 namespace anygeo::studio {

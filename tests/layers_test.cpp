@@ -23,12 +23,12 @@ const std::map<std::string, std::set<std::string>> kMayInclude = {
     {"runtime", {"program"}},
     {"io", {"runtime", "program"}},
     {"api", {"compiler", "io", "runtime", "program"}},
-    {"cli", {"api/anygeo.hpp"}},
+    {"cli", {"api/anygeo.hpp", "api/documents.hpp"}},
     {"bench", {"api/anygeo.hpp", "studio"}},  // bench_studio times the studio's own run
     {"fuzz", {"api/anygeo.hpp"}},
     {"examples", {"api/anygeo.hpp"}},
-    {"python", {"api/anygeo.hpp"}},
-    {"studio", {"api/anygeo.hpp", "cli/machine_output.hpp"}},
+    {"python", {"api/anygeo.hpp", "api/documents.hpp"}},
+    {"studio", {"api/anygeo.hpp", "api/documents.hpp"}},
 };
 
 // The project header a line includes ("runtime/vm.hpp"), or nothing.

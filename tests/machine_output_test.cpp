@@ -12,13 +12,12 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "cli/machine_output.hpp"
+#include "api/documents.hpp"
 #include "tests/support.hpp"
 
 namespace anygeo {
 namespace {
 
-using Json = nlohmann::json;
 
 std::vector<std::string> split(const std::string& text, char separator) {
   std::vector<std::string> parts;
@@ -127,7 +126,7 @@ TEST_F(MachineOutput, NonFiniteMeasuresAreNullInJson) {
   s.min_area = std::numeric_limits<float>::infinity();
   s.max_area = std::numeric_limits<float>::quiet_NaN();
   s.min_perimeter = -std::numeric_limits<float>::infinity();
-  const Json doc = Json::parse(cli::stats_json("x.rules", {s}, {}));
+  const Json doc = stats_document("x.rules", {s}, {});
   EXPECT_TRUE(doc["generations"][0]["area"]["min"].is_null());
   EXPECT_TRUE(doc["generations"][0]["area"]["max"].is_null());
   EXPECT_TRUE(doc["generations"][0]["perimeter"]["min"].is_null());

@@ -64,7 +64,8 @@ class Diagnostic:
     @staticmethod
     def _of(d: dict) -> "Diagnostic":
         return Diagnostic(d["file"], d["line"], d["column"], d["end_column"], d["severity"], d["message"],
-                          tuple(Diagnostic._of(n) for n in d["notes"]), tuple(d["imported_from"]))
+                          tuple(Diagnostic._of(n) for n in d["notes"]),
+                          tuple((at["file"], at["line"], at["column"]) for at in d["imported_from"]))
 
     def __str__(self) -> str:
         return f"{self.file}:{self.line}:{self.column}: {self.severity}: {self.message}"
@@ -263,7 +264,10 @@ class Program(_Compiled):
               unmatched: str = "keep", max_faces: Optional[int] = None, seed: int = 0) -> List[dict]:
         """``--stats`` of each generation, with the keys of ``--stats --format json``."""
         arguments = _run_arguments(generations, start, frame, direction, unmatched, threads, max_faces, seed)
-        return _native.stats(self._native, arguments)
+        generations = _native.stats(self._native, arguments)
+        for g in generations:  # JSON's object keys are text; Python's sizes are ints
+            g["faces_by_size"] = {int(size): n for size, n in g["faces_by_size"].items()}
+        return generations
 
     def check(self, threads: Optional[int] = None) -> CheckReport:
         """The file's ``expect`` blocks, verified."""

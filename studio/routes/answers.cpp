@@ -4,9 +4,9 @@
 
 namespace anygeo::studio {
 
-void json_answer(httplib::Response& res, const nlohmann::json& body, int status) {
+void json_answer(httplib::Response& res, const Json& body, int status) {
   res.status = status;
-  res.set_content(body.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace), "application/json");
+  res.set_content(json_text(body), "application/json");
 }
 
 void error_answer(httplib::Response& res, int status, const std::string& message) {
@@ -18,7 +18,7 @@ std::string parameter(const httplib::Request& req, const char* name) {
   return req.get_param_value(name);
 }
 
-nlohmann::json file_json(const std::string& path, const VersionedText& file) {
+Json file_json(const std::string& path, const VersionedText& file) {
   return {{"path", path}, {"text", file.text}, {"version", file.version}};
 }
 

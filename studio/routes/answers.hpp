@@ -6,14 +6,12 @@
 
 #include <string>
 
-#include <nlohmann/json.hpp>
-
-#include "api/anygeo.hpp"
+#include "api/documents.hpp"
 #include "studio/workspace.hpp"
 
 namespace anygeo::studio {
 
-void json_answer(httplib::Response& res, const nlohmann::json& body, int status = 200);
+void json_answer(httplib::Response& res, const Json& body, int status = 200);
 void error_answer(httplib::Response& res, int status, const std::string& message);
 
 // A route's work, its refusals turned into answers: a Refusal's status, 400 past the face budget
@@ -35,6 +33,6 @@ void answering(httplib::Response& res, Work work) {
 std::string parameter(const httplib::Request& req, const char* name);
 
 // A file as GET /api/file and GET /api/watch answer it.
-nlohmann::json file_json(const std::string& path, const VersionedText& file);
+Json file_json(const std::string& path, const VersionedText& file);
 
 }  // namespace anygeo::studio

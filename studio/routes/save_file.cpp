@@ -14,10 +14,10 @@ Route save_file_route(Workspace& workspace, FileChanges& changes) {
       std::string text;
       std::optional<std::string> version;
       try {
-        const nlohmann::json body = nlohmann::json::parse(req.body);
+        const Json body = Json::parse(req.body);
         text = body.at("text").get<std::string>();
         if (body.contains("version") && !body.at("version").is_null()) version = body.at("version").get<std::string>();
-      } catch (const nlohmann::json::exception& e) {
+      } catch (const Json::exception& e) {
         throw Refusal(400, fmt::format("expected {{\"text\", \"version\"}}: {}", e.what()));
       }
       json_answer(res, {{"version", workspace.save(path, text, version)}});

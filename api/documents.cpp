@@ -1,4 +1,5 @@
-#include "cli/machine_output.hpp"
+// The documents, built as values; docs/schema/anygeo-output.schema.json is their contract.
+#include "api/documents.hpp"
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
@@ -7,19 +8,11 @@
 
 #include <cmath>
 #include <cstdlib>
-#include <nlohmann/json.hpp>
 
-#include "cli/report.hpp"
+#include "io/number_format.hpp"
 
-namespace anygeo::cli {
+namespace anygeo {
 namespace {
-
-using Json = nlohmann::ordered_json;
-
-// Rule files may hold bytes that are not UTF-8 (in a name a message quotes): replaced, not thrown.
-std::string dumped(const Json& document, int indent) {
-  return document.dump(indent, ' ', false, Json::error_handler_t::replace) + "\n";
-}
 
 // The shortest text that reads back to the same float32 (fmt's), held as the double it spells:
 // the JSON writer's shortest double is then that text. JSON has no infinity or NaN: null.
@@ -59,6 +52,14 @@ Json diagnostics(const std::vector<DiagnosticRecord>& records) {
 
 Json range(float min, float max) { return {{"min", float32(min)}, {"max", float32(max)}}; }
 
+}  // namespace
+
+long peak_memory_mb() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return usage.ru_maxrss / 1024;
+}
+
 Json stats_document(const std::string& file, const std::vector<GenerationStats>& stats, const RunSummary& summary) {
   Json generations = Json::array();
   for (std::size_t g = 0; g < stats.size(); ++g) {
@@ -88,23 +89,11 @@ Json stats_document(const std::string& file, const std::vector<GenerationStats>&
                            {"peak_memory_mb", summary.peak_memory_mb},
                            {"output", summary.output ? Json(*summary.output) : Json(nullptr)},
                            {"wrote", summary.wrote ? Json(*summary.wrote) : Json(nullptr)}}}};
-  if (summary.part) document["part"] = Json::parse(*summary.part);
+  if (summary.part) document["part"] = *summary.part;
   return document;
 }
 
-}  // namespace
-
-long peak_memory_mb() {
-  rusage usage{};
-  getrusage(RUSAGE_SELF, &usage);
-  return usage.ru_maxrss / 1024;
-}
-
-std::string stats_json(const std::string& file, const std::vector<GenerationStats>& stats, const RunSummary& summary) {
-  return dumped(stats_document(file, stats, summary), 2);
-}
-
-std::string sweep_json(const std::string& file, const std::vector<SweepRecord>& variants) {
+Json sweep_document(const std::string& file, const std::vector<SweepRecord>& variants) {
   Json records = Json::array();
   for (const SweepRecord& v : variants) {
     Json parameters = Json::object();
@@ -113,27 +102,47 @@ std::string sweep_json(const std::string& file, const std::vector<SweepRecord>& 
     record.update(stats_document(file, v.stats, v.summary));
     records.push_back(std::move(record));
   }
-  return dumped({{"document", "sweep"}, {"file", file}, {"variants", std::move(records)}}, 2);
+  return {{"document", "sweep"}, {"file", file}, {"variants", std::move(records)}};
 }
 
-std::string stats_csv(const std::vector<GenerationStats>& stats) {
-  const std::vector<int> sizes = sizes_in(stats);
-  std::vector<std::string> header{"g", "faces"};
-  for (int size : sizes) header.push_back(size_abbreviation(size));
-  header.insert(header.end(), kMeasureColumns.begin(), kMeasureColumns.end());
-  std::string out = fmt::format("{}\n", fmt::join(header, ","));
-  for (std::size_t g = 0; g < stats.size(); ++g) {
-    const GenerationStats& s = stats[g];
-    out += fmt::format("{},{}", g, s.faces);
-    for (int size : sizes) out += fmt::format(",{}", s.faces_by_size[size]);
-    out += fmt::format(",{},{},{},{},{},{},{},{},{}\n", s.corners, s.all_nodes, s.min_area, s.max_area,
-                       s.min_perimeter, s.max_perimeter, s.min_jaggedness, s.max_jaggedness, s.seconds * 1e3);
-  }
+Json check_document(const std::string& file, const CheckReport& report) {
+  Json results = Json::array();
+  for (const ExpectationResult& r : report.results)
+    results.push_back({{"label", r.label},
+                       {"expected", r.expected},
+                       {"passed", r.passed()},
+                       {"failures", diagnostics(r.failures)}});
+  return {{"document", "check"},       {"file", file},
+          {"passed", report.passed()}, {"failed", report.failed()},
+          {"results", std::move(results)}};
+}
+
+Json diagnostics_document(const std::string& file, const std::vector<DiagnosticRecord>& records,
+                          std::size_t errors) {
+  std::size_t warnings = 0;
+  for (const DiagnosticRecord& d : records) warnings += d.severity == Severity::warning;
+  return {{"document", "diagnostics"}, {"file", file},
+          {"errors", errors},          {"warnings", warnings},
+          {"diagnostics", diagnostics(records)}};
+}
+
+Json parameters_document(const Program& program) {
+  Json out = Json::array();
+  for (const Parameter& p : program.subdivision().params)
+    out.push_back({{"name", p.name},
+                   {"value", p.value},
+                   {"default", p.default_value},
+                   {"min", p.min},
+                   {"max", p.max},
+                   {"range_declared", p.range_declared},
+                   {"line", p.pos.line}});
   return out;
 }
 
+std::string document_text(const Json& document, bool one_line) { return json_text(document, one_line ? -1 : 2) + "\n"; }
+
 // Written by hand, not through the JSON library, whose integers end at 64 bits.
-std::string counts_json(const std::string& file, const std::vector<PredictedCounts>& counts) {
+std::string counts_document_text(const std::string& file, const std::vector<PredictedCounts>& counts) {
   const auto by_size = [](const auto& of_size, auto number) {
     std::vector<std::string> items;
     for (int size = 0; size <= kMaxFaceSize; ++size)
@@ -163,32 +172,8 @@ std::string counts_json(const std::string& file, const std::vector<PredictedCoun
         c.exact, count(c.faces), by_size(c.by_size, count), count(c.corners), expected));
   }
   return fmt::format("{{\n  \"document\": \"counts\",\n  \"file\": {},\n  \"generations\": [\n{}\n  ],\n  \"overflow\": {}\n}}\n",
-                     Json(file).dump(-1, ' ', false, Json::error_handler_t::replace), fmt::join(generations, ",\n"),
+                     json_text(Json(file)), fmt::join(generations, ",\n"),
                      overflow);
 }
 
-std::string check_json(const std::string& file, const CheckReport& report) {
-  Json results = Json::array();
-  for (const ExpectationResult& r : report.results)
-    results.push_back({{"label", r.label},
-                       {"expected", r.expected},
-                       {"passed", r.passed()},
-                       {"failures", diagnostics(r.failures)}});
-  const Json document = {{"document", "check"},     {"file", file},
-                         {"passed", report.passed()}, {"failed", report.failed()},
-                         {"results", std::move(results)}};
-  return dumped(document, 2);
-}
-
-std::string diagnostics_json(const std::string& file, const std::vector<DiagnosticRecord>& records,
-                             std::size_t errors) {
-  std::size_t warnings = 0;
-  for (const DiagnosticRecord& d : records) warnings += d.severity == Severity::warning;
-  const Json document = {{"document", "diagnostics"}, {"file", file},
-                         {"errors", errors},          {"warnings", warnings},
-                         {"diagnostics", diagnostics(records)}};
-  // On one line: stderr may go on with a progress bar or a warning after it.
-  return dumped(document, -1);
-}
-
-}  // namespace anygeo::cli
+}  // namespace anygeo
