@@ -216,8 +216,10 @@ class Plan {
   int generation() const;
   // The last generation's faces and corners by size (a facade's: its panels', added up).
   const PredictedCounts& counts() const;
-  // A rule file's generations 0 .. generation(); empty for a facade (its panels differ).
-  std::vector<PredictedCounts> counts_by_generation() const;
+  // A rule file's generations 0 .. `last` (the run's own last generation where negative), from
+  // the counts the plan predicted (as deep as the scheduler's stages reach, at least 16
+  // generations) or, past them, predicted now; empty for a facade (its panels differ).
+  std::vector<PredictedCounts> counts_by_generation(int last = -1) const;
   const std::vector<FacadePanelInfo>& panels() const;  // empty for a rule file
   // The settings' face limit passed: what execute() throws. A front end says it before it
   // opens a file.

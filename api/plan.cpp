@@ -173,10 +173,13 @@ bool Plan::is_facade() const { return state_->facade; }
 int Plan::generation() const { return state_->generation; }
 const PredictedCounts& Plan::counts() const { return state_->last; }
 
-std::vector<PredictedCounts> Plan::counts_by_generation() const {
+std::vector<PredictedCounts> Plan::counts_by_generation(int last) const {
   if (state_->facade) return {};
-  const std::vector<PredictedCounts>& all = state_->runs.front()->counts;
-  return {all.begin(), all.begin() + state_->generation + 1};
+  const RunState& run = *state_->runs.front();
+  if (last < 0) last = state_->generation;
+  if (static_cast<std::size_t>(last) >= run.counts.size())
+    return predict_counts(run.subdivision, last, run.settings.unmatched);
+  return {run.counts.begin(), run.counts.begin() + last + 1};
 }
 
 const std::vector<FacadePanelInfo>& Plan::panels() const { return state_->panels; }

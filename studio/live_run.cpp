@@ -222,8 +222,7 @@ EncodedMesh LiveRuns::run_program(const RunRequest& request, Json& header, const
   Plan plan = anygeo::plan(program, settings);
   if (const FaceLimitError* refused = plan.refusal()) throw *refused;  // the budget, before any work
   // The generations past this one, for the page's slider: what each would draw.
-  settings.generations = request.generation + 3;
-  header["predicted"] = predictions(predict(program, settings), request.generation + 1);
+  header["predicted"] = predictions(plan.counts_by_generation(request.generation + 3), request.generation + 1);
   return mesh_answer(header, cancel, plan, [&](Json& h, const StudioMesh&, const RunReport& report) {
     h["stats"] = stats_document(request.path, report.generations, run_summary(request.generation, report.seconds));
   });

@@ -244,6 +244,11 @@ TEST(Api, APlanSaysWhatTheRunWillMakeBeforeAnyFaceIsMade) {
   ASSERT_EQ(by_generation.size(), 7u);
   EXPECT_EQ(by_generation[0].faces, Count(1));  // the start shape, one quad
   EXPECT_EQ(by_generation[6].faces, p.counts().faces);
+  // Past the run, from the counts the plan predicted for its stages, and past those, predicted then.
+  EXPECT_EQ(p.counts_by_generation(9).back().faces, Count(6298648));
+  RunSettings deep;
+  deep.generations = 30;
+  EXPECT_EQ(p.counts_by_generation(30).back().faces, predict(program, deep).back().faces);
   EXPECT_FALSE(p.refusal());
   ASSERT_TRUE(p.mesh());
   EXPECT_EQ(p.mesh()->faces, 33560u);
