@@ -249,7 +249,7 @@ class Plan {
 // run past the face limit is planned, with its refusal().
 Plan plan(const Program& program, RunSettings settings);
 // `generations`, `start`, `frame` and `part` of the settings do not apply: each panel has its own.
-Plan plan(const Facade& facade, RunSettings settings);
+Plan plan(const Facade& facade, const RunSettings& settings);
 
 struct RunReport {
   // 0 .. the last, with the processor time per generation; none without RunSettings::statistics

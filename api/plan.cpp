@@ -121,7 +121,7 @@ Plan plan(const Program& program, RunSettings settings) {
   return Plan(std::move(state));
 }
 
-Plan plan(const Facade& facade, RunSettings settings) {
+Plan plan(const Facade& facade, const RunSettings& settings) {
   const Facade::State& source = facade.state();
   const FacadeLayout& layout = source.layout;
   auto state = std::make_unique<Plan::State>();

@@ -150,6 +150,7 @@ void write_contact_sheet(const Program& program, const RunSettings& settings, in
 void write_contact_sheet(const std::vector<SheetVariant>& variants, const RunSettings& settings,
                          const std::string& path, const WriterSettings& writer) {
   std::vector<TileRun> runs;
+  runs.reserve(variants.size());
   for (const SheetVariant& v : variants) runs.push_back({&v.program, settings.generations, v.label});
   write_sheet(runs, settings, path, writer);
 }

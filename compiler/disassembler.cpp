@@ -20,7 +20,7 @@ static std::string instructions(const RuleProgram& p, const std::vector<std::uin
     const std::uint32_t* operands = &code[pc + 1];
     std::string raw, names;
     std::size_t i = 0;
-    auto add = [&](std::string r, std::string n) {
+    auto add = [&](const std::string& r, const std::string& n) {
       raw += (raw.empty() ? "" : " ") + r;
       names += (names.empty() ? "" : " ") + n;
     };

@@ -156,7 +156,7 @@ void Linker::import(Module& into, const ast::Import& import) {
   for (std::size_t i = 0; i < loading_.size(); ++i)
     if (loading_[i] == identity) {
       std::string chain;
-      for (const Source* s = &importer; s; s = s->importer()) chain = s->name() + " imports " + chain;
+      for (const Source* s = &importer; s; s = s->importer()) chain.insert(0, s->name() + " imports ");
       diagnostics_.error(import.path_pos, fmt::format("import cycle: {}{}", chain, path));
       into.failed = true;
       return;

@@ -74,14 +74,14 @@ class ArrayMeshSink final : public MeshSink {
   using Deliver = std::function<void(MeshArrays&& chunk)>;
   ArrayMeshSink(int generation, Weld weld, std::size_t chunk_faces, Deliver deliver, bool materials = false);
 
-  void sequence(Sink& part) override;
+  void sequence(Sink& sink) override;
   void close() override;
   MeshArrays take() { return std::move(whole_); }
 
  protected:
   std::unique_ptr<MeshSink> make_part() const override;
   void encode() override;
-  void write(MeshSink& part) override;
+  void write(MeshSink& sink) override;
 
  private:
   ArrayMeshSink(int generation, Weld weld, bool materials, MeshArrays* whole);  // a part of a whole mesh

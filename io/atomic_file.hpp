@@ -39,7 +39,7 @@ class AtomicFile {
 
  private:
   [[noreturn]] void fail(const char* what);
-  void copy_from(int fd, std::size_t from, std::size_t size);
+  void copy_from(int fd, std::size_t offset, std::size_t size);
   std::string target_;
   std::string temporary_;
   int slot_ = -1;  // in the table the signal handler reads

@@ -31,7 +31,7 @@ class DxfSink final : public Sink {
   ~DxfSink() override;
   void consume(int generation, const FaceBatch& batch, std::size_t begin, std::size_t count) override;
   std::unique_ptr<Sink> fork() override;
-  void join(Sink& part) override;
+  void join(Sink& sink) override;
   void close();
   std::size_t face_entities() const { return faces_; }
   std::size_t line_entities() const { return lines_; }

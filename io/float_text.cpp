@@ -29,12 +29,12 @@ void write_digits(std::uint32_t n, char* out, int count) {
   char* p = out + count;
   while (n >= 100) {
     p -= 2;
-    std::memcpy(p, kPairs + 2 * (n % 100), 2);
+    std::memcpy(p, kPairs + 2 * std::size_t(n % 100), 2);
     n /= 100;
   }
   if (n >= 10) {
     p -= 2;
-    std::memcpy(p, kPairs + 2 * n, 2);
+    std::memcpy(p, kPairs + 2 * std::size_t(n), 2);
   } else {
     *--p = static_cast<char>('0' + n);
   }

@@ -84,7 +84,7 @@ std::array<float, 3> unit_normal(const Scene& scene, std::size_t f) {
 // materials) each face's fan of size - 2 triangles, in face order.
 struct CornerColumns {
   std::vector<float> normals, colors, rules, roots;
-  std::vector<double> lo{INFINITY, INFINITY, INFINITY}, hi{-INFINITY, -INFINITY, -INFINITY};
+  std::vector<double> lo{HUGE_VAL, HUGE_VAL, HUGE_VAL}, hi{-HUGE_VAL, -HUGE_VAL, -HUGE_VAL};
   bool by_material = false;
   std::vector<std::vector<std::uint32_t>> indices;
 };

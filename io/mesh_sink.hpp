@@ -54,9 +54,9 @@ class MeshSink : public Sink {
   void consume(int generation, const FaceBatch& batch, std::size_t begin, std::size_t count) override;
   void unit_done() override;
   std::unique_ptr<Sink> fork() override;
-  void sequence(Sink& part) override;
-  void finish(Sink& part) override;
-  void join(Sink& part) override;
+  void sequence(Sink& sink) override;
+  void finish(Sink& sink) override;
+  void join(Sink& sink) override;
 
   // Writes what only the end knows (headers, counts) and closes the mesh; commit the file after.
   virtual void close() = 0;

@@ -117,37 +117,37 @@ PartManifest parse_manifest(const std::string& text, const std::string& name) {
   return manifest_of(j, name);
 }
 
-PartManifest manifest_of(const Json& j, const std::string& name) {
+PartManifest manifest_of(const Json& value, const std::string& name) {
   try {
-    if (j.at("anygeo_part").get<int>() != kManifestVersion)
+    if (value.at("anygeo_part").get<int>() != kManifestVersion)
       throw std::runtime_error(fmt::format("{}: a part manifest of another version of anygeo", name));
     PartManifest m;
-    m.index = j.at("index").get<int>();
-    m.count = j.at("count").get<int>();
-    const json& units = j.at("units");
+    m.index = value.at("index").get<int>();
+    m.count = value.at("count").get<int>();
+    const json& units = value.at("units");
     m.first_unit = units.at(0).get<std::uint64_t>();
     m.end_unit = units.at(1).get<std::uint64_t>();
     m.units = units.at(2).get<std::uint64_t>();
-    m.identity = j.at("identity").get<std::string>();
-    m.file = j.at("file").get<std::string>();
-    m.run = j.at("run").get<std::string>();
-    m.generation = j.at("generation").get<int>();
-    m.rule_names = j.at("rule_names").get<std::vector<std::string>>();
-    if (j.contains("materials")) m.materials = j.at("materials").get<std::vector<std::string>>();
-    m.format = j.at("format").get<std::string>();
-    m.comment = j.at("comment").get<std::string>();
-    const std::optional<Weld> weld = weld_named(j.at("weld").get<std::string>());
+    m.identity = value.at("identity").get<std::string>();
+    m.file = value.at("file").get<std::string>();
+    m.run = value.at("run").get<std::string>();
+    m.generation = value.at("generation").get<int>();
+    m.rule_names = value.at("rule_names").get<std::vector<std::string>>();
+    if (value.contains("materials")) m.materials = value.at("materials").get<std::vector<std::string>>();
+    m.format = value.at("format").get<std::string>();
+    m.comment = value.at("comment").get<std::string>();
+    const std::optional<Weld> weld = weld_named(value.at("weld").get<std::string>());
     if (!weld) throw std::runtime_error(fmt::format("{}: a part manifest of an unknown weld", name));
     m.weld = *weld;
-    m.outlines = j.at("outlines").get<bool>();
-    m.vertices = j.at("vertices").get<std::uint64_t>();
-    m.faces = j.at("faces").get<std::uint64_t>();
-    m.lines = j.at("lines").get<std::uint64_t>();
-    m.first_handle = j.at("first_handle").get<std::uint64_t>();
-    m.measured = j.at("measured").get<bool>();
-    m.seconds = j.at("seconds").get<double>();
+    m.outlines = value.at("outlines").get<bool>();
+    m.vertices = value.at("vertices").get<std::uint64_t>();
+    m.faces = value.at("faces").get<std::uint64_t>();
+    m.lines = value.at("lines").get<std::uint64_t>();
+    m.first_handle = value.at("first_handle").get<std::uint64_t>();
+    m.measured = value.at("measured").get<bool>();
+    m.seconds = value.at("seconds").get<double>();
     std::vector<GenerationStats> raw;
-    for (const json& s : j.at("stats")) raw.push_back(stats_of(s));
+    for (const json& s : value.at("stats")) raw.push_back(stats_of(s));
     m.stats.resize(raw.size());
     append_stats(m.stats, raw);
     return m;

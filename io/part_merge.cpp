@@ -73,7 +73,7 @@ class PartFile {
   }
 
  private:
-  std::size_t fill(char* into, std::size_t size, std::uint64_t from) {
+  std::size_t fill(char* into, std::size_t size, std::uint64_t from) const {
     std::size_t done = 0;
     while (done < size) {
       const ssize_t got = ::pread(fd_, into + done, size - done, static_cast<off_t>(from + done));
@@ -407,6 +407,7 @@ std::vector<Part> checked(std::vector<Part> parts) {
 
 PartManifest merge_parts(const std::string& out, const std::vector<std::string>& paths) {
   std::vector<Part> parts;
+  parts.reserve(paths.size());
   for (const std::string& path : paths) parts.push_back({path, read_manifest(path)});
   parts = checked(std::move(parts));
   PartManifest whole = parts.front().manifest;

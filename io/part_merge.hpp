@@ -11,10 +11,10 @@
 
 namespace anygeo {
 
-// `parts` in any order, each a part's file (its manifest beside it, FILE.part) or, with no `out`,
+// `paths` in any order, each a part's file (its manifest beside it, FILE.part) or, with no `out`,
 // a part's --stats --format json document. Writes `out` (none: statistics only) whole or not at
 // all, and returns the whole run's manifest: part 1 of 1, its counts and statistics the run's.
 // Throws std::runtime_error for a missing, repeated or damaged part, or parts of different runs.
-PartManifest merge_parts(const std::string& out, const std::vector<std::string>& parts);
+PartManifest merge_parts(const std::string& out, const std::vector<std::string>& paths);
 
 }  // namespace anygeo

@@ -197,7 +197,8 @@ void write_contact_sheet(const std::vector<SheetTile>& tiles, const View& view, 
   const double w = static_cast<double>(style.width) / columns, h = (style.height - top) / rows;
   text(cr, em, 1.6 * em, 1.1 * em, style.title, p.ink);
   for (int i = 0; i < n; ++i) {
-    const double x = (i % columns) * w, y = top + (i / columns) * h;
+    const int row = i / columns, column = i % columns;
+    const double x = column * w, y = top + row * h;
     const Scene& scene = *tiles[i].scene;
     draw_scene(cr, x, y, w, h - label, scene, *tiles[i].coloring, view, style);
     const std::string name = tiles[i].label.empty() ? fmt::format("generation {}", scene.generation) : tiles[i].label;

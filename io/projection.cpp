@@ -20,13 +20,13 @@ Projection::Projection(const Scene& scene, const View& view, double width, doubl
   const glm::dmat4 tilt = glm::rotate(glm::dmat4(1), glm::radians(double(view.elevation)), glm::dvec3(1, 0, 0));
   rotation_ = glm::dmat3(tilt * turn);
 
-  glm::dvec3 lo(INFINITY), hi(-INFINITY);
+  glm::dvec3 lo(HUGE_VAL), hi(-HUGE_VAL);
   for (const auto& p : scene.corners) lo = glm::min(lo, vec(p)), hi = glm::max(hi, vec(p));
   if (scene.corners.empty()) lo = hi = glm::dvec3(0);
   center_ = (lo + hi) / 2.0;
   eye_distance_ = 3 * std::max(glm::length(hi - lo) / 2, 1e-9);
 
-  glm::dvec2 plo(INFINITY), phi(-INFINITY);
+  glm::dvec2 plo(HUGE_VAL), phi(-HUGE_VAL);
   for (const auto& p : scene.corners) {
     const glm::dvec2 s = project(rotate(p));
     plo = glm::min(plo, s), phi = glm::max(phi, s);

@@ -33,7 +33,7 @@ class SceneSink final : public Sink {
   }
   void consume(int generation, const FaceBatch& batch, std::size_t begin, std::size_t count) override;
   std::unique_ptr<Sink> fork() override { return std::make_unique<SceneSink>(scene_.generation, measured_, materials_); }
-  void join(Sink& part) override;
+  void join(Sink& sink) override;
   const Scene& scene() const { return scene_; }
 
  private:

@@ -14,6 +14,6 @@ std::string size_name(int size, std::uint64_t count = 2);
 // "tri", "quad", ..., "oct", "9-gon": a column heading.
 std::string size_abbreviation(int size);
 // The size named by "triangle", "quad", ..., "9-gon" (singular); nothing for other words.
-std::optional<int> size_of_name(std::string_view singular);
+std::optional<int> size_of_name(std::string_view word);
 
 }  // namespace anygeo

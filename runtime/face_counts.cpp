@@ -351,7 +351,7 @@ std::vector<PredictedCounts> predict_counts(const Subdivision& subdivision, cons
   Recurrence recurrence(subdivision, unmatched);
   std::vector<PredictedCounts> out(generations + 1);
   std::vector<Count> now(recurrence.states()), next(recurrence.states());
-  for (const Face& f : start) ++now[recurrence.state(static_cast<int>(f.size()), kBySize)];
+  for (const Face& f : start) ++now[Recurrence::state(static_cast<int>(f.size()), kBySize)];
   const std::vector<Count> first = now;
   std::vector<std::vector<bool>> reach;  // by generation, the states that may occur
   const bool by_depth = recurrence.same_every_generation();

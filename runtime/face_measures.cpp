@@ -115,9 +115,9 @@ std::size_t measure_any(const FaceBatch& batch, std::size_t begin, std::size_t n
 
 }  // namespace
 
-std::size_t measure_faces(const FaceBatch& batch, std::size_t begin, std::size_t n, const FaceMeasures& out,
+std::size_t measure_faces(const FaceBatch& batch, std::size_t begin, std::size_t count, const FaceMeasures& out,
                           bool geometry) {
-  return geometry ? measure_any<true>(batch, begin, n, out) : measure_any<false>(batch, begin, n, out);
+  return geometry ? measure_any<true>(batch, begin, count, out) : measure_any<false>(batch, begin, count, out);
 }
 
 }  // namespace anygeo

@@ -14,7 +14,7 @@ bool Placement::mirrors() const {
 
 std::array<float, 3> Placement::apply(const std::array<float, 3>& p) const {
   std::array<float, 3> out;
-  for (int row = 0; row < 3; ++row) {
+  for (std::size_t row = 0; row < 3; ++row) {
     const double* r = &m[row * 4];
     out[row] = static_cast<float>(r[0] * p[0] + r[1] * p[1] + r[2] * p[2] + r[3]);
   }

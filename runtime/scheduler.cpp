@@ -106,7 +106,7 @@ Scheduler::Scheduler(const Subdivision& subdivision, ExpanderFactory make_expand
   const auto start = std::max<std::uint64_t>(1, static_cast<std::uint64_t>(counts[0].faces));
   stage_depth_ = kMaxStageDepth;
   for (int d = 1; d <= kMaxStageDepth; ++d)
-    if (counts[d].overflow || counts[d].faces >= start * kUnitFaces) {
+    if (counts[d].overflow || counts[d].faces >= Count(start) * kUnitFaces) {
       stage_depth_ = d;
       break;
     }

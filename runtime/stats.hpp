@@ -50,7 +50,7 @@ class StatsSink final : public Sink {
   void consume(int generation, const FaceBatch& batch, std::size_t begin, std::size_t count) override;
   void replaced(int generation, std::uint64_t nodes) override { generations_[generation].nodes_made += nodes; }
   std::unique_ptr<Sink> fork() override;
-  void join(Sink& part) override;
+  void join(Sink& sink) override;
 
   // The statistics of everything joined, with allNodes and the given times filled in.
   std::vector<GenerationStats> results(const std::vector<double>& seconds_per_generation) const;

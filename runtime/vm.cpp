@@ -318,23 +318,23 @@ Vm::Vm(const Subdivision& subdivision)
 
 // Corners are read in place from the input batch; other registers live in scratch, except the
 // nodes that are corners of a child (when there is a next generation to build them in).
-void Vm::bind(const RuleProgram& p, const FaceBatch& in, std::size_t begin, std::size_t count, Level* out) {
-  const int corners = 3 * p.size;
+void Vm::bind(const RuleProgram& rule, const FaceBatch& in, std::size_t begin, std::size_t count, Level* out) {
+  const int corners = 3 * rule.size;
   for (int r = 0; r < corners; ++r) registers_[r] = const_cast<float*>(in.plane(r)) + begin;
-  for (int r = corners; r < p.register_count; ++r) registers_[r] = scratch_.get() + (r - corners) * kVectorLanes;
+  for (int r = corners; r < rule.register_count; ++r) registers_[r] = scratch_.get() + (r - corners) * kVectorLanes;
   if (!out) return;
-  for (const NodeHome& h : p.homes) {
+  for (const NodeHome& h : rule.homes) {
     FaceBatch& child = (*out)[static_cast<int>(h.size)];
     for (std::uint32_t axis = 0; axis < 3; ++axis)
       registers_[h.reg + axis] = child.plane(static_cast<int>(h.corner * 3 + axis)) + child.count() + h.child * count;
   }
 }
 
-void Vm::execute(const RuleProgram& p, const std::vector<std::uint32_t>& code, const FaceBatch& in, std::size_t begin,
-                 std::size_t count, int generation, const FaceAttributes& written, Level* out,
+void Vm::execute(const RuleProgram& rule, const std::vector<std::uint32_t>& code, const FaceBatch& in,
+                 std::size_t begin, std::size_t count, int generation, const FaceAttributes& written, Level* out,
                  const Draws* draws) {
-  const Frame frame{registers_.data(), p.constants.data(), count,  out, p.id, in, begin, generation,
-                    written, flags_.data(), p.children.data(), draws};
+  const Frame frame{registers_.data(), rule.constants.data(), count,  out, rule.id, in, begin, generation,
+                    written, flags_.data(), rule.children.data(), draws};
   const std::uint32_t* pc = code.data();
   const std::uint32_t* end = pc + code.size();
   while (pc < end) {
