@@ -31,7 +31,7 @@
 
 #include "compiler/diagnostics.hpp"
 #include "io/array_mesh_sink.hpp"  // MeshArrays: the last generation in memory (the Python module's meshes)
-#include "io/atomic_file.hpp"  // AtomicFile::remove_temporaries_on_signals, for main()
+#include "io/atomic_file.hpp"      // AtomicFile::remove_temporaries_on_signals, for main()
 #include "io/colors.hpp"
 #include "io/mesh_reader.hpp"  // read_mesh: the faces of an OBJ or PLY, for RunSettings::start
 #include "io/mesh_sink.hpp"
@@ -96,7 +96,7 @@ class Facade {
 
 template <typename T>
 struct Compilation {
-  std::optional<T> value;                    // nothing when any error was reported
+  std::optional<T> value;                     // nothing when any error was reported
   std::vector<DiagnosticRecord> diagnostics;  // errors, warnings and their notes, in order
   std::string text;                           // the same, as printed: file:line:col, the line, a caret
   std::size_t errors = 0;
@@ -171,7 +171,7 @@ class FaceLimitError : public std::runtime_error {
   std::string subject;  // "generation 10", "the facade"
   Count faces;          // ~Count(0): more than 2^128
   std::uint64_t limit;
-  bool bound;           // `faces` is an upper bound: guards decide in the run how many there are
+  bool bound;                      // `faces` is an upper bound: guards decide in the run how many there are
   std::optional<double> expected;  // where chance alone decides: the mean over seeds of the faces
 };
 
@@ -193,7 +193,7 @@ double bytes_per_corner(Format format);
 
 // The size of the file a format would write, by the corners it will hold.
 struct FileSize {
-  double bytes = 0;                     // at most, where the counts are bounds
+  double bytes = 0;                      // at most, where the counts are bounds
   std::optional<double> expected_bytes;  // where chance alone decides: by the mean over seeds
 };
 
@@ -361,7 +361,8 @@ struct CheckReport {
 };
 
 // Verifies the program's `expect` blocks: each rule block on one regular polygon (its guard aside),
-// the generation blocks in one run, of `seed` where rules draw chances. Throws FaceLimitError when a generation they name exceeds `max_faces`.
+// the generation blocks in one run, of `seed` where rules draw chances. Throws FaceLimitError when a generation they
+// name exceeds `max_faces`.
 CheckReport check_expectations(const Program& program, std::uint64_t max_faces, int threads = 0,
                                std::uint64_t seed = 0);
 

@@ -37,8 +37,8 @@ std::string describe(const Expectation& e) {
   std::vector<std::string> items;
   for (const ExpectedCount& c : e.counts) {
     const std::string what = c.what == kCountAllFaces ? (c.value == 1 ? "face" : "faces")
-                             : c.what == kCountNodes ? (c.value == 1 ? "node" : "nodes")
-                                                     : size_name(c.what, c.value);
+                             : c.what == kCountNodes  ? (c.value == 1 ? "node" : "nodes")
+                                                      : size_name(c.what, c.value);
     items.push_back(fmt::format("{} {}", c.value, what));
   }
   if (e.tiles) items.emplace_back("tiles");
@@ -63,7 +63,8 @@ class Verdict {
     std::array<bool, kMaxFaceSize + 1> named{};
     for (const ExpectedCount& c : expectation_.counts) {
       if (c.what == kCountNodes) {
-        if (nodes != c.value) fail(c.pos, fmt::format("{} {} {} nodes{}, not {}", subject, verb(), nodes, nodes_meaning, c.value));
+        if (nodes != c.value)
+          fail(c.pos, fmt::format("{} {} {} nodes{}, not {}", subject, verb(), nodes, nodes_meaning, c.value));
       } else if (c.what == kCountAllFaces) {
         if (faces != c.value) fail(c.pos, fmt::format("{} {} {} faces, not {}", subject, verb(), faces, c.value));
       } else {
@@ -146,7 +147,8 @@ std::size_t CheckReport::passed() const {
 std::size_t CheckReport::failed() const { return results.size() - passed(); }
 
 std::string CheckReport::text(const std::string& file) const {
-  if (results.empty()) return "  the file expects nothing: add 'expect rule NAME { ... }' or 'expect generation N { ... }'\n";
+  if (results.empty())
+    return "  the file expects nothing: add 'expect rule NAME { ... }' or 'expect generation N { ... }'\n";
   std::string out;
   for (const ExpectationResult& r : results)
     out += fmt::format("  {:<4}  {}: {}\n{}", r.passed() ? "ok" : "FAIL", r.label, r.expected, r.failures_text);

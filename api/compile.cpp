@@ -36,7 +36,8 @@ static void merge_materials(Facade::State& state) {
         map.push_back(kNoMaterial);
         continue;
       }
-      const auto [at, fresh] = index.emplace(subdivision->materials[m], static_cast<std::uint32_t>(state.materials.size()));
+      const auto [at, fresh] =
+          index.emplace(subdivision->materials[m], static_cast<std::uint32_t>(state.materials.size()));
       if (fresh) state.materials.push_back(subdivision->materials[m]);
       map.push_back(at->second);
     }

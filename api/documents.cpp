@@ -77,18 +77,18 @@ Json stats_document(const std::string& file, const std::vector<GenerationStats>&
   }
   const GenerationStats& last = stats.back();
   Json document = {{"document", "stats"},
-                         {"file", file},
-                         {"generations", std::move(generations)},
-                         {"summary",
-                          {{"generation", summary.generation},
-                           {"faces", last.faces},
-                           {"faces_by_size", faces_by_size(last.faces_by_size)},
-                           {"corners", last.corners},
-                           {"nodes", last.all_nodes},
-                           {"seconds", summary.seconds},
-                           {"peak_memory_mb", summary.peak_memory_mb},
-                           {"output", summary.output ? Json(*summary.output) : Json(nullptr)},
-                           {"wrote", summary.wrote ? Json(*summary.wrote) : Json(nullptr)}}}};
+                   {"file", file},
+                   {"generations", std::move(generations)},
+                   {"summary",
+                    {{"generation", summary.generation},
+                     {"faces", last.faces},
+                     {"faces_by_size", faces_by_size(last.faces_by_size)},
+                     {"corners", last.corners},
+                     {"nodes", last.all_nodes},
+                     {"seconds", summary.seconds},
+                     {"peak_memory_mb", summary.peak_memory_mb},
+                     {"output", summary.output ? Json(*summary.output) : Json(nullptr)},
+                     {"wrote", summary.wrote ? Json(*summary.wrote) : Json(nullptr)}}}};
   if (summary.part) document["part"] = *summary.part;
   return document;
 }
@@ -108,21 +108,22 @@ Json sweep_document(const std::string& file, const std::vector<SweepRecord>& var
 Json check_document(const std::string& file, const CheckReport& report) {
   Json results = Json::array();
   for (const ExpectationResult& r : report.results)
-    results.push_back({{"label", r.label},
-                       {"expected", r.expected},
-                       {"passed", r.passed()},
-                       {"failures", diagnostics(r.failures)}});
-  return {{"document", "check"},       {"file", file},
-          {"passed", report.passed()}, {"failed", report.failed()},
+    results.push_back(
+        {{"label", r.label}, {"expected", r.expected}, {"passed", r.passed()}, {"failures", diagnostics(r.failures)}});
+  return {{"document", "check"},
+          {"file", file},
+          {"passed", report.passed()},
+          {"failed", report.failed()},
           {"results", std::move(results)}};
 }
 
-Json diagnostics_document(const std::string& file, const std::vector<DiagnosticRecord>& records,
-                          std::size_t errors) {
+Json diagnostics_document(const std::string& file, const std::vector<DiagnosticRecord>& records, std::size_t errors) {
   std::size_t warnings = 0;
   for (const DiagnosticRecord& d : records) warnings += d.severity == Severity::warning;
-  return {{"document", "diagnostics"}, {"file", file},
-          {"errors", errors},          {"warnings", warnings},
+  return {{"document", "diagnostics"},
+          {"file", file},
+          {"errors", errors},
+          {"warnings", warnings},
           {"diagnostics", diagnostics(records)}};
 }
 
@@ -171,9 +172,9 @@ std::string counts_document_text(const std::string& file, const std::vector<Pred
         "    {{\"g\": {}, \"exact\": {}, \"faces\": {}, \"faces_by_size\": {}, \"corners\": {}, \"expected\": {}}}", g,
         c.exact, count(c.faces), by_size(c.by_size, count), count(c.corners), expected));
   }
-  return fmt::format("{{\n  \"document\": \"counts\",\n  \"file\": {},\n  \"generations\": [\n{}\n  ],\n  \"overflow\": {}\n}}\n",
-                     json_text(Json(file)), fmt::join(generations, ",\n"),
-                     overflow);
+  return fmt::format(
+      "{{\n  \"document\": \"counts\",\n  \"file\": {},\n  \"generations\": [\n{}\n  ],\n  \"overflow\": {}\n}}\n",
+      json_text(Json(file)), fmt::join(generations, ",\n"), overflow);
 }
 
 }  // namespace anygeo

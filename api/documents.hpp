@@ -36,8 +36,7 @@ struct SweepRecord {
 // Every variant's record: {"parameters": {...}} and the stats document's fields.
 Json sweep_document(const std::string& file, const std::vector<SweepRecord>& variants);
 Json check_document(const std::string& file, const CheckReport& report);
-Json diagnostics_document(const std::string& file, const std::vector<DiagnosticRecord>& records,
-                          std::size_t errors);
+Json diagnostics_document(const std::string& file, const std::vector<DiagnosticRecord>& records, std::size_t errors);
 // Each `param` of the program: its value as run, default, range and line.
 Json parameters_document(const Program& program);
 

@@ -28,7 +28,8 @@ std::uint64_t estimated_total(std::uint64_t done, double share, std::uint64_t bo
                               std::optional<double> expected) {
   if (exact) return bound;
   if (share < kShareToEstimateFrom && !expected) return bound;
-  const double estimate = share < kShareToEstimateFrom ? std::ceil(*expected) : std::ceil(static_cast<double>(done) / share);
+  const double estimate =
+      share < kShareToEstimateFrom ? std::ceil(*expected) : std::ceil(static_cast<double>(done) / share);
   if (estimate >= static_cast<double>(bound)) return bound;
   return std::max(done, static_cast<std::uint64_t>(estimate));
 }
@@ -71,11 +72,11 @@ RunReport execute_facade(Plan::State& plan, Sink* output) {
 
 Scheduler& RunState::ready_scheduler() {
   if (!scheduler)
-    scheduler = std::make_unique<Scheduler>(subdivision, expanders(subdivision, settings.kernel),
-                                            RunOptions{settings.generations, settings.unmatched, settings.threads,
-                                                       settings.units_per_task, settings.cancel, settings.part,
-                                                       settings.seed},
-                                            counts);
+    scheduler =
+        std::make_unique<Scheduler>(subdivision, expanders(subdivision, settings.kernel),
+                                    RunOptions{settings.generations, settings.unmatched, settings.threads,
+                                               settings.units_per_task, settings.cancel, settings.part, settings.seed},
+                                    counts);
   return *scheduler;
 }
 

@@ -13,7 +13,7 @@ struct FormatInfo {
   double bytes_per_corner;  // measured on Subdivision 43 (OBJ g9, PLY g10, the others g5)
 };
 constexpr FormatInfo kFormats[] = {
-    {Format::obj, ".obj", "OBJ", 22.9}, {Format::ply, ".ply", "PLY", 9.2},  {Format::dxf, ".dxf", "DXF", 330},
+    {Format::obj, ".obj", "OBJ", 22.9}, {Format::ply, ".ply", "PLY", 9.2}, {Format::dxf, ".dxf", "DXF", 330},
     {Format::glb, ".glb", "glTF", 45},  {Format::svg, ".svg", "SVG", 32},  {Format::png, ".png", "PNG", 0},
 };
 }  // namespace

@@ -33,7 +33,8 @@ class Hash {
 
 // Everything a part's faces depend on: the compiled rules (parameters and -D values are in their
 // constants), the start faces in the frames they run in and the way back, the generation, and how
-// faces without a rule are treated, the seed `random` draws from. Names of files do not enter: a machine may keep them elsewhere.
+// faces without a rule are treated, the seed `random` draws from. Names of files do not enter: a machine may keep them
+// elsewhere.
 std::string identity(const RunState& state) {
   Hash h;
   const Subdivision& s = state.subdivision;

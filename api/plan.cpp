@@ -42,7 +42,8 @@ std::vector<Placement> place_start(Subdivision& subdivision, RunSettings& settin
 }
 
 // A panel's subdivision with its start in its own frame, and the placement into the world.
-Subdivision panel_subdivision(const FacadeLayout& layout, const FacadePanel& panel, std::vector<Placement>& placements) {
+Subdivision panel_subdivision(const FacadeLayout& layout, const FacadePanel& panel,
+                              std::vector<Placement>& placements) {
   Subdivision subdivision = *layout.subdivisions[panel.subdivision];
   Placement placement;
   if (panel.mesh_face.empty()) {
@@ -78,10 +79,11 @@ void add_counts(PredictedCounts& sum, const PredictedCounts& panel) {
 
 FaceLimitError::FaceLimitError(std::string subject, Count faces, std::uint64_t limit, bool bound,
                                std::optional<double> expected)
-    : std::runtime_error(fmt::format("{} {} {} faces{}, more than the limit of {}", subject, bound ? "may have up to" : "has",
-                                     faces == ~Count(0) ? std::string("more than 2^128") : to_string(faces, true),
-                                     expected ? fmt::format(" (about {} by the mean over seeds)", about(*expected)) : "",
-                                     to_string(limit, true))),
+    : std::runtime_error(
+          fmt::format("{} {} {} faces{}, more than the limit of {}", subject, bound ? "may have up to" : "has",
+                      faces == ~Count(0) ? std::string("more than 2^128") : to_string(faces, true),
+                      expected ? fmt::format(" (about {} by the mean over seeds)", about(*expected)) : "",
+                      to_string(limit, true))),
       subject(std::move(subject)),
       faces(faces),
       limit(limit),
@@ -91,11 +93,12 @@ FaceLimitError::FaceLimitError(std::string subject, Count faces, std::uint64_t l
 std::optional<FaceLimitError> over_limit(std::string subject, const PredictedCounts& counts, std::uint64_t limit) {
   if (!counts.overflow && counts.faces <= limit) return std::nullopt;
   return FaceLimitError(std::move(subject), counts.overflow ? ~Count(0) : counts.faces, limit, !counts.exact,
-                        !counts.exact && counts.expected ? std::optional<double>(counts.expected->faces) : std::nullopt);
+                        !counts.exact && counts.expected ? std::optional<double>(counts.expected->faces)
+                                                         : std::nullopt);
 }
 
-RunState::RunState(Subdivision subdivision_, RunSettings settings_, std::vector<Placement> placements_,
-                   int relabelled_, Renumbering renumbering_)
+RunState::RunState(Subdivision subdivision_, RunSettings settings_, std::vector<Placement> placements_, int relabelled_,
+                   Renumbering renumbering_)
     : subdivision(std::move(subdivision_)),
       settings(std::move(settings_)),
       placements(std::move(placements_)),
@@ -114,8 +117,8 @@ Plan plan(const Program& program, RunSettings settings) {
   Subdivision subdivision = program.subdivision();
   std::vector<Placement> placements = place_start(subdivision, settings);
   state->settings = settings;
-  state->runs.push_back(
-      std::make_unique<RunState>(std::move(subdivision), std::move(settings), std::move(placements), -1, Renumbering{}));
+  state->runs.push_back(std::make_unique<RunState>(std::move(subdivision), std::move(settings), std::move(placements),
+                                                   -1, Renumbering{}));
   state->last = state->runs.front()->last();
   state->refusal = over_limit(fmt::format("generation {}", state->generation), state->last, state->settings.max_faces);
   return Plan(std::move(state));
@@ -147,14 +150,15 @@ Plan plan(const Facade& facade, const RunSettings& settings) {
     panel.start.reset();
     panel.frame = StartFrame::world;
     panel.part = RunPart{};
-    auto run = std::make_unique<RunState>(
-        std::move(subdivision), std::move(panel), std::move(placements), state->generation,
-        Renumbering{source.rule_offsets[p.subdivision], static_cast<std::int64_t>(i),
-                    source.materials.empty() ? nullptr : &source.material_maps[p.subdivision]});
+    auto run =
+        std::make_unique<RunState>(std::move(subdivision), std::move(panel), std::move(placements), state->generation,
+                                   Renumbering{source.rule_offsets[p.subdivision], static_cast<std::int64_t>(i),
+                                               source.materials.empty() ? nullptr
+                                                                        : &source.material_maps[p.subdivision]});
     const PredictedCounts& last = run->last();
     add_counts(state->last, last);
-    state->panels.push_back({layout.subdivisions[p.subdivision]->source_name, p.generation, last.faces, last.corners,
-                             last.exact});
+    state->panels.push_back(
+        {layout.subdivisions[p.subdivision]->source_name, p.generation, last.faces, last.corners, last.exact});
     state->runs.push_back(std::move(run));
   }
   if (state->last.exact) state->last.expected.reset();

@@ -29,10 +29,20 @@ struct Writer::State {
 };
 
 Writer::Writer(const std::string& path, std::vector<std::string> rule_names, int generation, WriterSettings settings)
-    : state_(new State{path, format_of(path), std::move(rule_names), std::move(settings), AtomicFile(path), {}, {}, {}, {}, nullptr}) {
+    : state_(new State{path,
+                       format_of(path),
+                       std::move(rule_names),
+                       std::move(settings),
+                       AtomicFile(path),
+                       {},
+                       {},
+                       {},
+                       {},
+                       nullptr}) {
   State& s = *state_;
   if (s.format == Format::obj || s.format == Format::ply) {
-    MeshInfo info{generation, s.settings.weld, s.settings.comment, s.rule_names, s.settings.predicted, s.settings.materials};
+    MeshInfo info{generation,   s.settings.weld,      s.settings.comment,
+                  s.rule_names, s.settings.predicted, s.settings.materials};
     s.mesh = s.format == Format::obj ? make_obj_sink(s.file, info) : make_ply_sink(s.file, info);
     if (s.format == Format::obj && !info.materials.empty()) {
       s.library = std::make_unique<AtomicFile>(material_library_path(path));
@@ -43,7 +53,8 @@ Writer::Writer(const std::string& path, std::vector<std::string> rule_names, int
     s.dxf = std::make_unique<DxfSink>(s.file, s.rule_names, s.settings.materials, generation, s.settings.outlines);
     s.sink = s.dxf.get();
   } else {
-    s.scene = std::make_unique<SceneSink>(generation, needs_measures(s.settings.color_by), !s.settings.materials.empty());
+    s.scene =
+        std::make_unique<SceneSink>(generation, needs_measures(s.settings.color_by), !s.settings.materials.empty());
     s.sink = s.scene.get();
   }
 }
@@ -77,9 +88,11 @@ void Writer::commit() {
 
 std::string Writer::summary() const {
   const State& s = *state_;
-  if (s.mesh) return fmt::format("wrote {}: {} faces, {} vertices", s.path, s.mesh->face_count(), s.mesh->vertex_count());
+  if (s.mesh)
+    return fmt::format("wrote {}: {} faces, {} vertices", s.path, s.mesh->face_count(), s.mesh->vertex_count());
   if (s.dxf)
-    return fmt::format("wrote {}: {} 3DFACE and {} LINE entities", s.path, s.dxf->face_entities(), s.dxf->line_entities());
+    return fmt::format("wrote {}: {} 3DFACE and {} LINE entities", s.path, s.dxf->face_entities(),
+                       s.dxf->line_entities());
   return fmt::format("wrote {}: {} faces", s.path, s.scene->scene().face_count());
 }
 
@@ -128,7 +141,8 @@ void write_sheet(const std::vector<TileRun>& runs, const RunSettings& settings, 
   std::vector<SheetTile> tiles;
   for (std::size_t i = 0; i < runs.size(); ++i) {
     Plan& p = plans[i];
-    scenes.push_back(std::make_unique<SceneSink>(p.generation(), needs_measures(writer.color_by), !p.material_names().empty()));
+    scenes.push_back(
+        std::make_unique<SceneSink>(p.generation(), needs_measures(writer.color_by), !p.material_names().empty()));
     execute(p, {scenes.back().get()});
     colorings.push_back(
         std::make_unique<Coloring>(writer.color_by, scenes.back()->scene(), p.rule_names(), p.material_names()));

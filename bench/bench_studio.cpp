@@ -13,10 +13,10 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <fcntl.h>
 #include <chrono>
 #include <cstdlib>
 #include <cstring>
-#include <fcntl.h>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -110,9 +110,8 @@ int main(int argc, char** argv) {
   const int port = server.bind();
   std::thread serving([&] { server.listen(); });
   std::vector<char> buffer(std::size_t(64) << 20);
-  const std::string body = nlohmann::json({{"path", path}, {"text", request.text}, {"generation", generation},
-                                           {"channel", "bench"}})
-                               .dump();
+  const std::string body =
+      nlohmann::json({{"path", path}, {"text", request.text}, {"generation", generation}, {"channel", "bench"}}).dump();
 
   std::vector<double> live, http, cli, live_ratio, http_ratio;
   std::size_t bytes = 0;
@@ -141,7 +140,9 @@ int main(int argc, char** argv) {
   fmt::print("Subdivision 43, generation {}: {} faces, {:.1f} MB of mesh; {} repetitions, medians\n", generation, faces,
              bytes / 1e6, repetitions);
   fmt::print("{:>34} {:>9} {:>14}\n", "", "ms", "/ anygeo-run");
-  fmt::print("{:>34} {:>9.1f} {:>14.2f}\n", "studio, in-process (LiveRuns::run)", median(live) * 1e3, median(live_ratio));
+  fmt::print("{:>34} {:>9.1f} {:>14.2f}\n", "studio, in-process (LiveRuns::run)", median(live) * 1e3,
+             median(live_ratio));
   fmt::print("{:>34} {:>9.1f} {:>14.2f}\n", "studio, over HTTP on loopback", median(http) * 1e3, median(http_ratio));
-  fmt::print("{:>34} {:>9.1f} {:>14}\n", fmt::format("anygeo-run -g {} --stats (process)", generation), median(cli) * 1e3, "1");
+  fmt::print("{:>34} {:>9.1f} {:>14}\n", fmt::format("anygeo-run -g {} --stats (process)", generation),
+             median(cli) * 1e3, "1");
 }

@@ -16,8 +16,8 @@
 #include <vector>
 
 #include "api/anygeo.hpp"
-#include "bench/measure.hpp"
 #include "bench/hand_kernel.hpp"
+#include "bench/measure.hpp"
 
 using namespace anygeo;
 using bench::CountingSink;
@@ -53,9 +53,9 @@ double compare(const Program& program, int threads, int repetitions) {
   double bare = 0;
   for (int g : {8, 9}) {
     Plan vm = plan(program, rules_only(g, threads));
-    Plan hand = plan(program, rules_only(g, threads, [](const Subdivision& sub) {
-      return std::make_unique<bench::HandKernel>(sub);
-    }));
+    Plan hand =
+        plan(program,
+             rules_only(g, threads, [](const Subdivision& sub) { return std::make_unique<bench::HandKernel>(sub); }));
     std::vector<double> a, b;
     for (int r = 0; r <= repetitions; ++r) {
       CountingSink ca, cb;

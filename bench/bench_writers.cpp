@@ -75,10 +75,15 @@ int main(int argc, char** argv) {
     return 1;
   }
   const Program& program = *compiled.value;
-  const std::vector<Case> cases{{"ply", "ply", 10, cores}, {"obj1", "obj", 9, 1}, {"obj2", "obj", 9, cores},
-                                {"dxf", "dxf", 6, cores}, {"glb", "glb", 8, cores},
-                                {"ply-none1", "ply", 10, 1, Weld::none}, {"ply-none2", "ply", 10, cores, Weld::none},
-                                {"obj-none1", "obj", 9, 1, Weld::none}, {"obj-none2", "obj", 9, cores, Weld::none}};
+  const std::vector<Case> cases{{"ply", "ply", 10, cores},
+                                {"obj1", "obj", 9, 1},
+                                {"obj2", "obj", 9, cores},
+                                {"dxf", "dxf", 6, cores},
+                                {"glb", "glb", 8, cores},
+                                {"ply-none1", "ply", 10, 1, Weld::none},
+                                {"ply-none2", "ply", 10, cores, Weld::none},
+                                {"obj-none1", "obj", 9, 1, Weld::none},
+                                {"obj-none2", "obj", 9, cores, Weld::none}};
   const std::string dir = std::filesystem::temp_directory_path().string();
   fmt::print("Writers against dd in the same run (page cache of {}), {} repetitions, medians\n", dir, repetitions);
   fmt::print("{:>9} {:>3} {:>7} {:>8} {:>7} {:>8} {:>7} {:>7} {:>7} {:>9} {:>6}\n", "case", "g", "threads", "MB",

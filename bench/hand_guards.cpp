@@ -29,8 +29,7 @@ void set_guard(Subdivision& subdivision, std::uint32_t index, GuardInput left, O
   rule.constants.push_back(right);
   const auto k = static_cast<std::uint32_t>(rule.constants.size() - 1);
   code.insert(code.end(), {static_cast<std::uint32_t>(Op::LOADK), bound, k});
-  if (left == GuardInput::constant)
-    code.insert(code.end(), {static_cast<std::uint32_t>(Op::LOADK), value, k});
+  if (left == GuardInput::constant) code.insert(code.end(), {static_cast<std::uint32_t>(Op::LOADK), value, k});
   code.insert(code.end(), {static_cast<std::uint32_t>(comparison), result, value, bound});
   rule.guard_lines.assign(code.size(), rule.pos.line);
   rule.guard_result = result;

@@ -67,7 +67,8 @@ struct Out {
 void q12(const FaceBatch& in, std::size_t begin, std::size_t n, Level& out, std::uint32_t maker) {
   const Out<3, 4> tri(out[3], n, in, begin, maker);
   const Out<8, 1> oct(out[8], n, in, begin, maker);
-  const Planes pa = corner(in, 0, begin), pb = corner(in, 1, begin), pc = corner(in, 2, begin), pd = corner(in, 3, begin);
+  const Planes pa = corner(in, 0, begin), pb = corner(in, 1, begin), pc = corner(in, 2, begin),
+               pd = corner(in, 3, begin);
   const float w1 = 0.66f, w2 = 0.33f;
 #pragma GCC ivdep
   for (std::size_t i = 0; i < n; ++i) {
@@ -137,7 +138,8 @@ void o10(const FaceBatch& in, std::size_t begin, std::size_t n, Level& out, std:
     const float s = shift(A);
     const P ab = edge(A, B, h, s), bc = edge(B, C, h, s), cd = edge(C, D, h, s), de = edge(D, E, h, s);
     const P ef = edge(E, F, h, s), fg = edge(F, G, h, s), gh = edge(G, H, h, s), ha = edge(H, A, h, s);
-    const P cen{(A.x + B.x + C.x + D.x + E.x + F.x + G.x + H.x) / 8, (A.y + B.y + C.y + D.y + E.y + F.y + G.y + H.y) / 8,
+    const P cen{(A.x + B.x + C.x + D.x + E.x + F.x + G.x + H.x) / 8,
+                (A.y + B.y + C.y + D.y + E.y + F.y + G.y + H.y) / 8,
                 (A.z + B.z + C.z + D.z + E.z + F.z + G.z + H.z) / 8 + s};
     auto mid = [&](P a) { return P{(a.x + cen.x) / 2, (a.y + cen.y) / 2, (a.z + cen.z) / 2 + s}; };
     const P a1 = mid(ab), c1 = mid(cd), e1 = mid(ef), g1 = mid(gh);

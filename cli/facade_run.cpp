@@ -14,8 +14,9 @@ namespace anygeo::cli {
 int run_facade(const Options& o) {
   if (o.check || !o.start_mesh.empty() || o.sheet_first >= 0 || o.count || o.generations ||
       o.format != OutputFormat::table) {
-    fmt::print(stderr, "anygeo-run: a facade sets each panel's generation and start itself; -g, --start, --check, "
-                       "--count, --sheet and --format are for rule files\n");
+    fmt::print(stderr,
+               "anygeo-run: a facade sets each panel's generation and start itself; -g, --start, --check, "
+               "--count, --sheet and --format are for rule files\n");
     return 2;
   }
   const Compilation<Facade> compiled = compile_facade_file(o.rule_file, o.defines);
@@ -27,7 +28,8 @@ int run_facade(const Options& o) {
   Plan plan = anygeo::plan(facade, std::move(settings));
   if (!within_face_limit(o, "write it", plan)) return 1;
   std::unique_ptr<Writer> writer;
-  if (format != Format::none) writer = std::make_unique<Writer>(o.output, plan, writer_settings(o, plan.generation(), plan.title()));
+  if (format != Format::none)
+    writer = std::make_unique<Writer>(o.output, plan, writer_settings(o, plan.generation(), plan.title()));
   const RunReport report = execute(plan, {writer ? &writer->sink() : nullptr});
   if (writer) writer->commit();
   fmt::print("facade: {} panels of {} subdivisions, {} faces ({}), in {:.3f} s\n", facade.panel_count(),

@@ -31,9 +31,9 @@ int print_counts(const Program& program, const RunSettings& base, const Options&
       return 0;
     }
     const PredictedCounts& c = counts[g];
-    const std::string count = fmt::format("{} face{} ({}{}), {} corners", to_string(c.faces, true), c.faces == 1 ? "" : "s",
-                                          c.exact ? "" : "by size at most ", faces_by_size(c.by_size, true),
-                                          to_string(c.corners, true));
+    const std::string count =
+        fmt::format("{} face{} ({}{}), {} corners", to_string(c.faces, true), c.faces == 1 ? "" : "s",
+                    c.exact ? "" : "by size at most ", faces_by_size(c.by_size, true), to_string(c.corners, true));
     if (c.exact) {
       fmt::print("generation {}: {}\n", g, count);
     } else if (c.expected) {
@@ -55,7 +55,8 @@ int contact_sheet(const Program& program, const Options& o, RunSettings settings
   }
   settings.max_faces = o.max_faces;
   const WriterSettings writer =
-      writer_settings(o, o.sheet_last, fmt::format("{}: generations {} to {}", o.rule_file, o.sheet_first, o.sheet_last));
+      writer_settings(o, o.sheet_last,
+                      fmt::format("{}: generations {} to {}", o.rule_file, o.sheet_first, o.sheet_last));
   // The library checks every generation's size before it opens the file.
   if (!within_face_limit(o, "draw them", [&] {
         write_contact_sheet(program, settings, o.sheet_first, o.sheet_last, o.output, writer);
@@ -74,7 +75,8 @@ int check(const Program& program, const Options& o) {
   }
   if (!within_face_limit(o, "check it", [&] { report = check_expectations(program, o.max_faces, o.threads, o.seed); }))
     return 1;
-  std::fputs((json ? document_text(check_document(program.name(), *report)) : report->text(program.name())).c_str(), stdout);
+  std::fputs((json ? document_text(check_document(program.name(), *report)) : report->text(program.name())).c_str(),
+             stdout);
   return report->results.empty() || report->failed() ? 1 : 0;
 }
 
@@ -97,13 +99,16 @@ bool size_check(const Plan& plan, const Options& o, Format format) {
   std::string faces = fmt::format("{}{} faces", predicted.exact ? "" : "at most ", to_string(predicted.faces, true));
   double corners = static_cast<double>(predicted.corners);
   if (by_chance) {
-    faces = fmt::format("about {} faces (at most {})", anygeo::about(predicted.expected->faces), to_string(predicted.faces, true));
+    faces = fmt::format("about {} faces (at most {})", anygeo::about(predicted.expected->faces),
+                        to_string(predicted.faces, true));
     corners = predicted.expected->corners;
   }
   const char* estimate = by_chance ? "about " : "";
-  fmt::print(stderr, "generation {}: {}, {}{} of positions{}\n", o.generations, faces, estimate, gigabytes(corners * 12),
-             file.bytes > 0 ? fmt::format(", about {} of {}", gigabytes(corners * bytes_per_corner(format)), format_name(format))
-                            : std::string());
+  fmt::print(stderr, "generation {}: {}, {}{} of positions{}\n", o.generations, faces, estimate,
+             gigabytes(corners * 12),
+             file.bytes > 0
+                 ? fmt::format(", about {} of {}", gigabytes(corners * bytes_per_corner(format)), format_name(format))
+                 : std::string());
   return true;
 }
 
@@ -111,14 +116,17 @@ bool size_check(const Plan& plan, const Options& o, Format format) {
 // closing lines go to stderr.
 void summary(const Program& program, const Options& o, const RunReport& report, const Writer* writer,
              const std::optional<PartManifest>& part) {
-  const RunSummary run{o.generations, report.seconds, peak_memory_mb(),
+  const RunSummary run{o.generations,
+                       report.seconds,
+                       peak_memory_mb(),
                        writer ? std::optional(o.output) : std::nullopt,
                        writer ? std::optional(writer->summary()) : std::nullopt,
                        part ? std::optional(manifest_json(*part)) : std::nullopt};
-  const std::string stats = !o.stats                           ? std::string()
-                            : o.format == OutputFormat::json ? document_text(stats_document(o.rule_file, report.generations, run))
-                            : o.format == OutputFormat::csv  ? stats_csv(report.generations)
-                                                             : format_stats(report.generations);
+  const std::string stats = !o.stats ? std::string()
+                            : o.format == OutputFormat::json
+                                ? document_text(stats_document(o.rule_file, report.generations, run))
+                            : o.format == OutputFormat::csv ? stats_csv(report.generations)
+                                                            : format_stats(report.generations);
   std::fputs(stats.c_str(), stdout);
   std::fputs(non_finite_warnings(report.generations, program.rule_names()).c_str(), stderr);
   if (o.format == OutputFormat::json) return;

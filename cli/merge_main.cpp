@@ -2,8 +2,8 @@
 // into the file the whole run writes, byte for byte, and the whole run's statistics. Everything it
 // does is the library's merge_parts (api/anygeo.hpp); this file turns arguments into the call and
 // the result into what anygeo-run would have printed.
-#include <CLI/CLI.hpp>
 #include <fmt/format.h>
+#include <CLI/CLI.hpp>
 
 #include <cstdio>
 
@@ -24,12 +24,14 @@ int merge(const std::string& out, const std::vector<std::string>& parts, bool st
   const PartManifest whole = merge_parts(document ? std::string() : out, parts);
   const std::optional<std::string> line = document ? std::nullopt : std::optional(wrote(out, whole));
   if ((document || stats) && !whole.measured) {
-    fmt::print(stderr, "anygeo-merge: the parts ran without --stats, so their areas, perimeters and jaggedness "
-                       "were not gathered: run them with --stats\n");
+    fmt::print(stderr,
+               "anygeo-merge: the parts ran without --stats, so their areas, perimeters and jaggedness "
+               "were not gathered: run them with --stats\n");
     return 1;
   }
-  const RunSummary summary{whole.generation, whole.seconds, peak_memory_mb(),
-                           document ? std::nullopt : std::optional(out), line, std::nullopt};
+  const RunSummary summary{
+      whole.generation, whole.seconds, peak_memory_mb(), document ? std::nullopt : std::optional(out), line,
+      std::nullopt};
   if (document) {
     AtomicFile file(out);
     file.write(document_text(stats_document(whole.file, whole.stats, summary)));
@@ -58,8 +60,9 @@ int main(int argc, char** argv) {
   std::string out, format = "table";
   std::vector<std::string> parts;
   bool stats = false;
-  CLI::App app{"anygeo-merge: joins the parts of a run split with anygeo-run --part K/N into the file the whole run "
-               "writes, byte for byte (OBJ, PLY, DXF), and its statistics"};
+  CLI::App app{
+      "anygeo-merge: joins the parts of a run split with anygeo-run --part K/N into the file the whole run "
+      "writes, byte for byte (OBJ, PLY, DXF), and its statistics"};
   app.add_option("OUT", out, "the whole run's file (.obj .ply .dxf), or its --stats --format json document (.json)")
       ->required();
   app.add_option("PART", parts,

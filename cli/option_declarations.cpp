@@ -10,7 +10,8 @@ void declare_run_options(CLI::App& app, Options& o, RawOptions& raw) {
       ->check(CLI::Range(0, kMaxCountGenerations));
   app.add_option("-o,--output", o.output, "write the last generation: .obj .ply .dxf .glb .svg .png");
   app.add_flag("--stats", o.stats, "per generation: faces by size, corners, allNodes, area, perimeter, jaggedness");
-  app.add_option("--format", raw.format, "--stats, --check and --count as a table, one JSON document or CSV (--stats only)")
+  app.add_option("--format", raw.format,
+                 "--stats, --check and --count as a table, one JSON document or CSV (--stats only)")
       ->check(CLI::IsMember({"table", "json", "csv"}))
       ->capture_default_str();
   app.add_option("--diagnostics", raw.diagnostics, "compile errors and warnings on stderr as text or one JSON document")
@@ -21,7 +22,8 @@ void declare_run_options(CLI::App& app, Options& o, RawOptions& raw) {
   app.add_option("--sweep", raw.sweeps,
                  "run every value of a parameter: --sweep NAME=FROM:TO:COUNT (again for another: all combinations)")
       ->take_all();
-  app.add_flag("--drop-unmatched", raw.drop, "drop faces whose size has no rule (the seed's behaviour); default: keep them");
+  app.add_flag("--drop-unmatched", raw.drop,
+               "drop faces whose size has no rule (the seed's behaviour); default: keep them");
   app.add_option("--max-faces", o.max_faces, "refuse to write an output of more faces than this")
       ->capture_default_str();
   app.add_flag("--count", o.count,
@@ -58,7 +60,8 @@ void declare_picture_options(CLI::App& app, Options& o, RawOptions& raw) {
   app.add_option("--view", raw.view, "PNG view angles in degrees, AZIMUTH,ELEVATION (0,0 is the front elevation)")
       ->default_str("25,30");
   app.add_flag("--perspective", o.view.perspective, "PNG in perspective instead of orthographic");
-  app.add_option("--color-by", o.color_by, "PNG, SVG and glTF colours: size, generation, rule, area, jaggedness or material")
+  app.add_option("--color-by", o.color_by,
+                 "PNG, SVG and glTF colours: size, generation, rule, area, jaggedness or material")
       ->check(CLI::IsMember({"size", "generation", "rule", "area", "jaggedness", "material"}))
       ->capture_default_str();
   app.add_option("--size", raw.size, "PNG and SVG size in pixels, WIDTHxHEIGHT")->default_str("1600x1200");

@@ -107,7 +107,8 @@ Refusal check_format(const RawOptions& raw, const Options& o) {
     return "--format " + format + " is for --stats, --check and --count";
   if (format == "csv" && (o.check || o.count)) return "--format csv is for --stats: the others are a table or json";
   if (format != "table" && (o.dump || !raw.sheet.empty() || (o.count && (o.stats || o.check))))
-    return "--format " + format + " prints one document: not with --dump or --sheet, nor --count with --stats or --check";
+    return "--format " + format +
+           " prints one document: not with --dump or --sheet, nor --count with --stats or --check";
   return std::nullopt;
 }
 

@@ -45,11 +45,11 @@ struct Options {
   std::uint64_t max_faces = kDefaultMaxOutputFaces;
   bool count = false;
   bool check = false;
-  std::string start_mesh;                 // --start: an OBJ or PLY whose faces are generation 0
-  bool face_frames = false;               // --frame face: each start face subdivided in its own frame
+  std::string start_mesh;                       // --start: an OBJ or PLY whose faces are generation 0
+  bool face_frames = false;                     // --frame face: each start face subdivided in its own frame
   std::optional<std::array<double, 3>> relief;  // --frame X,Y,Z: one frame for all, its z along this
-  std::optional<RunPart> part;  // --part K/N: a slice of the run's units (or of a sweep's variants)
-  int threads = 0;  // all cores
+  std::optional<RunPart> part;                  // --part K/N: a slice of the run's units (or of a sweep's variants)
+  int threads = 0;                              // all cores
   int units_per_task = 1;
   std::uint64_t seed = 0;
   Weld weld = Weld::unit;

@@ -14,7 +14,10 @@ constexpr int kBarWidth = 30;
 bool stderr_is_terminal() { return isatty(STDERR_FILENO) == 1; }
 
 Progress::Progress(Count total, bool exact, bool enabled)
-    : total_(total), exact_(exact), enabled_(enabled && total > 0), start_(std::chrono::steady_clock::now()),
+    : total_(total),
+      exact_(exact),
+      enabled_(enabled && total > 0),
+      start_(std::chrono::steady_clock::now()),
       last_draw_(start_) {}
 
 void Progress::update(std::uint64_t done, std::uint64_t total) {
@@ -33,7 +36,8 @@ void Progress::draw() {
   const double rate = seconds > 0 ? done_ / seconds : 0;
   const int filled = static_cast<int>(fraction * kBarWidth);
   std::string left = "--";
-  if (rate > 0) left = fmt::format("{}{:.1f} s left", exact_ ? "" : "about ", (static_cast<double>(total_) - done_) / rate);
+  if (rate > 0)
+    left = fmt::format("{}{:.1f} s left", exact_ ? "" : "about ", (static_cast<double>(total_) - done_) / rate);
   fmt::print(stderr, "\r[{}{}] {:5.1f}%  {} / {}{} faces  {:.0f} M faces/s  {}   ", std::string(filled, '#'),
              std::string(kBarWidth - filled, '-'), fraction * 100, to_string(done_, true), exact_ ? "" : "about ",
              to_string(total_, true), rate / 1e6, left);

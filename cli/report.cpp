@@ -20,7 +20,8 @@ std::string non_finite_warnings(const std::vector<GenerationStats>& stats, const
     std::vector<std::string> makers;
     for (std::size_t m = 0; m < stats[g].non_finite_by_maker.size(); ++m) {
       if (!stats[g].non_finite_by_maker[m]) continue;
-      const std::string name = m + 1 == stats[g].non_finite_by_maker.size() ? "the start shape" : "rule " + rule_names[m];
+      const std::string name =
+          m + 1 == stats[g].non_finite_by_maker.size() ? "the start shape" : "rule " + rule_names[m];
       makers.push_back(fmt::format("{} ({})", name, stats[g].non_finite_by_maker[m]));
     }
     out += fmt::format("warning: generation {}: {} face{} with NaN or infinite coordinates, made by {}\n", g,
@@ -72,8 +73,8 @@ std::string stats_csv(const std::vector<GenerationStats>& stats) {
     const GenerationStats& s = stats[g];
     out += fmt::format("{},{}", g, s.faces);
     for (int size : sizes) out += fmt::format(",{}", s.faces_by_size[size]);
-    out += fmt::format(",{},{},{},{},{},{},{},{},{}\n", s.corners, s.all_nodes, s.min_area, s.max_area,
-                       s.min_perimeter, s.max_perimeter, s.min_jaggedness, s.max_jaggedness, s.seconds * 1e3);
+    out += fmt::format(",{},{},{},{},{},{},{},{},{}\n", s.corners, s.all_nodes, s.min_area, s.max_area, s.min_perimeter,
+                       s.max_perimeter, s.min_jaggedness, s.max_jaggedness, s.seconds * 1e3);
   }
   return out;
 }

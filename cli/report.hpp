@@ -38,8 +38,9 @@ std::vector<int> sizes_in(const std::vector<GenerationStats>& stats);
 // The table as CSV (`--format csv`): a header row, then a row per generation.
 std::string stats_csv(const std::vector<GenerationStats>& stats);
 // The table's columns after the sizes, as its header names them (CSV's header too).
-inline constexpr std::array<const char*, 9> kMeasureColumns{"corners",   "allNodes",   "area.min",   "area.max", "perim.min",
-                                                            "perim.max", "jagged.min", "jagged.max", "cpu ms"};
+inline constexpr std::array<const char*, 9> kMeasureColumns{"corners",    "allNodes",   "area.min",
+                                                            "area.max",   "perim.min",  "perim.max",
+                                                            "jagged.min", "jagged.max", "cpu ms"};
 
 // "generation 5: 12 faces with NaN or infinite coordinates, made by R1", one line per generation
 // that has any; empty when none do.

@@ -31,15 +31,17 @@ int refuse(const std::string& message) {
 enum class SweepOutput { none, files, sheet };
 
 // The reason the output cannot take these variants, or nothing.
-std::string output_problem(const Options& o, SweepOutput kind, const std::vector<std::vector<ParamOverride>>& variants) {
+std::string output_problem(const Options& o, SweepOutput kind,
+                           const std::vector<std::vector<ParamOverride>>& variants) {
   if (kind == SweepOutput::sheet) {
     if (format_of(o.output) != Format::png)
       return "with --sweep, -o is one contact sheet (.png) or a file per variant, its name a pattern such as 'out/{" +
              o.sweeps.front().name + "}.obj'";
     if (variants.size() > kMaxSheetVariants)
-      return fmt::format("a sheet draws {} variants at most; this sweep has {}: sweep fewer values, or write a file "
-                         "per variant with -o 'out/{{{}}}.png'",
-                         kMaxSheetVariants, variants.size(), o.sweeps.front().name);
+      return fmt::format(
+          "a sheet draws {} variants at most; this sweep has {}: sweep fewer values, or write a file "
+          "per variant with -o 'out/{{{}}}.png'",
+          kMaxSheetVariants, variants.size(), o.sweeps.front().name);
   }
   if (kind == SweepOutput::files) {
     for (const Sweep& s : o.sweeps)
@@ -62,8 +64,9 @@ std::string output_problem(const Options& o, SweepOutput kind, const std::vector
 std::vector<float> sweep_values(const Sweep& sweep) {
   std::vector<float> values;
   for (int i = 0; i < sweep.count; ++i)
-    values.push_back(sweep.count == 1 ? static_cast<float>(sweep.from)
-                                      : static_cast<float>(sweep.from + (sweep.to - sweep.from) * i / (sweep.count - 1)));
+    values.push_back(sweep.count == 1
+                         ? static_cast<float>(sweep.from)
+                         : static_cast<float>(sweep.from + (sweep.to - sweep.from) * i / (sweep.count - 1)));
   return values;
 }
 
@@ -112,7 +115,8 @@ int threads_of(const Options& o) {
   return o.threads > 0 ? o.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
 }
 
-std::vector<VariantRun> run_variants(const Options& o, std::vector<Plan>& plans, const std::vector<std::string>& paths) {
+std::vector<VariantRun> run_variants(const Options& o, std::vector<Plan>& plans,
+                                     const std::vector<std::string>& paths) {
   const int at_once = static_cast<int>(std::min<std::size_t>(threads_of(o), plans.size()));
   std::vector<VariantRun> runs(plans.size());
   std::atomic<std::size_t> next{0};
@@ -177,16 +181,17 @@ void report_variants(const Options& o, const std::vector<std::vector<ParamOverri
     const RunReport& report = runs[i].report;
     std::fputs(non_finite_warnings(report.generations, programs[i].program.rule_names()).c_str(), stderr);
     const GenerationStats& last = report.generations.back();
-    const RunSummary summary{o.generations, report.seconds, peak_memory_mb(),
-                             runs[i].wrote ? std::optional(paths[i]) : std::nullopt, runs[i].wrote, std::nullopt};
+    const RunSummary summary{o.generations,    report.seconds,
+                             peak_memory_mb(), runs[i].wrote ? std::optional(paths[i]) : std::nullopt,
+                             runs[i].wrote,    std::nullopt};
     if (json) {
       records.push_back({variants[i], report.generations, summary});
       continue;
     }
     if (o.stats) fmt::print("{}{}:\n{}", i ? "\n" : "", programs[i].label, format_stats(report.generations));
     fmt::print("{}: generation {}: {} face{} ({}), {} corners, in {:.3f} s{}\n", programs[i].label, o.generations,
-               last.faces, last.faces == 1 ? "" : "s", faces_by_size(last.faces_by_size), last.corners,
-               report.seconds, summary.wrote ? ", " + *summary.wrote : std::string());
+               last.faces, last.faces == 1 ? "" : "s", faces_by_size(last.faces_by_size), last.corners, report.seconds,
+               summary.wrote ? ", " + *summary.wrote : std::string());
   }
   if (json) std::fputs(document_text(sweep_document(o.rule_file, records)).c_str(), stdout);
 }
@@ -196,9 +201,9 @@ void report_variants(const Options& o, const std::vector<std::vector<ParamOverri
 int run_sweep(const Options& o) {
   if (is_facade_file(o.rule_file)) return refuse("--sweep runs a rule file's parameters, not a facade's");
   const std::vector<std::vector<ParamOverride>> variants = variants_to_run(o);
-  const SweepOutput kind = o.output.empty()                             ? SweepOutput::none
+  const SweepOutput kind = o.output.empty()                          ? SweepOutput::none
                            : o.output.find('{') != std::string::npos ? SweepOutput::files
-                                                                         : SweepOutput::sheet;
+                                                                     : SweepOutput::sheet;
   if (kind == SweepOutput::sheet && o.part)
     return refuse("a contact sheet is one picture: with --part, write a file per variant (-o 'out/{" +
                   o.sweeps.front().name + "}.png') or --stats");
@@ -210,7 +215,8 @@ int run_sweep(const Options& o) {
   RunSettings settings = run_settings(o);
   if (kind != SweepOutput::none) settings.max_faces = o.max_faces;  // the limit of each output file
   settings.measure = o.stats;
-  settings.threads = std::max(1, threads_of(o) / static_cast<int>(std::min<std::size_t>(threads_of(o), programs->size())));
+  settings.threads =
+      std::max(1, threads_of(o) / static_cast<int>(std::min<std::size_t>(threads_of(o), programs->size())));
   std::vector<Plan> plans;
   for (const SheetVariant& v : *programs) {
     plans.push_back(plan(v.program, settings));
@@ -219,7 +225,8 @@ int run_sweep(const Options& o) {
 
   if (kind == SweepOutput::sheet) {
     write_contact_sheet(*programs, settings, o.output,
-                        writer_settings(o, o.generations, fmt::format("{}: generation {}", o.rule_file, o.generations)));
+                        writer_settings(o, o.generations,
+                                        fmt::format("{}: generation {}", o.rule_file, o.generations)));
     fmt::print("wrote {}: {} variants, generation {}\n", o.output, programs->size(), o.generations);
     return 0;
   }

@@ -103,7 +103,7 @@ struct ForStatement {
 
 struct Rule {
   Name name;
-  bool is_default = false;  // `default rule`: the fallback of its size's chain
+  bool is_default = false;    // `default rule`: the fallback of its size's chain
   std::vector<Name> corners;  // empty for `<P...>`
   bool any_polygon = false;   // `<P...>`: specialised for each size it takes (compiler/unrolling.hpp)
   Name polygon;               // P, the name `<P...>` binds
@@ -149,7 +149,7 @@ struct Expectation {
   SourcePos pos;
   bool of_rule = false;  // otherwise of a generation
   Name rule;
-  std::string size;        // `<6>`: the digits as written, empty where the rule's own size is meant
+  std::string size;  // `<6>`: the digits as written, empty where the rule's own size is meant
   SourcePos size_pos;
   std::string generation;  // digits as written
   SourcePos generation_pos;

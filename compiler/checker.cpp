@@ -72,7 +72,9 @@ class Checker {
       case Kind::call: call(e, scope); return;
       case Kind::compare:
       case Kind::logical:
-      case Kind::negation: diag_.error(e.pos, "a condition stands only in a rule's guard: rule NAME <A B C> when CONDITION { ... }"); return;
+      case Kind::negation:
+        diag_.error(e.pos, "a condition stands only in a rule's guard: rule NAME <A B C> when CONDITION { ... }");
+        return;
     }
   }
 
@@ -91,8 +93,9 @@ class Checker {
       case Kind::negation: condition(*e.operands[0], scope); return;
       default:
         scalar(e, scope);
-        diag_.error(e.pos, "a guard is a condition: area > 0.001, generation < 6, random < 0.3, ... joined by and, "
-                           "or, not; this is a number");
+        diag_.error(e.pos,
+                    "a guard is a condition: area > 0.001, generation < 6, random < 0.3, ... joined by and, "
+                    "or, not; this is a number");
         return;
     }
   }
@@ -113,22 +116,26 @@ class Checker {
     const auto k = fold_constant(*e.operands[0], scope);
     if (!k || !(*k >= 0) || *k != std::floor(*k) || *k > kMaxRandomStream)
       diag_.error(e.operands[0]->pos, fmt::format("random(k) takes a constant stream number k: a whole number from 0 "
-                                                  "to {}, e.g. random(2)", kMaxRandomStream));
+                                                  "to {}, e.g. random(2)",
+                                                  kMaxRandomStream));
   }
 
   // A rule's elements are unrolled away before it is checked (compiler/unrolling.hpp); one left
   // is in a parameter, a start point or a facade.
   void element_outside_rule(const ast::Expr& e) {
-    diag_.error(e.pos, fmt::format("'{}[...]' is an element of a rule's corners or node array: only inside a rule for any "
-                                   "polygon, rule NAME <P...>", e.text));
+    diag_.error(e.pos,
+                fmt::format("'{}[...]' is an element of a rule's corners or node array: only inside a rule for any "
+                            "polygon, rule NAME <P...>",
+                            e.text));
   }
 
   void call(const ast::Expr& e, Scope& scope) {
     if (e.text == kRandomStream) return random_stream(e, scope);
     const FunctionInfo* f = find_function(e.text);
     if (!f) {
-      diag_.error(e.pos, fmt::format("unknown function '{}'; the functions are {}", e.text,
-                                     listed(kFunctions, [](const FunctionInfo& f) { return std::string(f.signature); })));
+      diag_.error(e.pos,
+                  fmt::format("unknown function '{}'; the functions are {}", e.text,
+                              listed(kFunctions, [](const FunctionInfo& f) { return std::string(f.signature); })));
       return;
     }
     if (static_cast<int>(e.operands.size()) != f->arguments) {
@@ -156,7 +163,8 @@ class Checker {
       return nullptr;
     }
     if (as_face_corner && s->kind == Symbol::Kind::aux) {
-      diag_.error(pos, fmt::format("'{}' is an auxiliary node and cannot be a face corner; declare it with 'node'", name));
+      diag_.error(pos,
+                  fmt::format("'{}' is an auxiliary node and cannot be a face corner; declare it with 'node'", name));
       return nullptr;
     }
     return s;
@@ -170,10 +178,12 @@ class Checker {
       // An element (`q[1]`, of a rule for any polygon unrolled) is unknown until its iteration.
       if (name.ends_with(']'))
         diag_.error(pos, fmt::format("'{}' is not built yet: a loop builds one element per iteration, so build the "
-                                     "array in a loop of its own before one that reads its other elements", name));
+                                     "array in a loop of its own before one that reads its other elements",
+                                     name));
       else
-        diag_.error(pos, fmt::format("unknown name '{}'{}", name,
-                                     name == "n" ? " (the corner count is 'n' only in rules for any polygon, <P...>)" : ""));
+        diag_.error(pos,
+                    fmt::format("unknown name '{}'{}", name,
+                                name == "n" ? " (the corner count is 'n' only in rules for any polygon, <P...>)" : ""));
       return nullptr;
     }
     s->used = true;
@@ -200,7 +210,8 @@ class Checker {
       auto value = fold_constant(*p.value, globals);
       if (!value && !diag_.has_errors())
         diag_.error(p.value->pos, fmt::format("parameter '{}' must be a constant: numbers, other parameters, "
-                                              "+ - * / and sqrt", p.name.text));
+                                              "+ - * / and sqrt",
+                                              p.name.text));
       define(globals, p.name, Symbol{Symbol::Kind::param, p.name.pos, 0, value.value_or(0.0f)});
       out.push_back(parameter(p, value.value_or(0.0f), globals));
     }
@@ -255,7 +266,8 @@ class Checker {
       diag_.error(p.min->pos, fmt::format("the range of '{}' is empty: {} .. {}; the lowest value comes first",
                                           p.name.text, *min, *max));
     else if (!(value >= *min && value <= *max))
-      diag_.error(p.value->pos, fmt::format("'{}' = {} lies outside its range {} .. {}", p.name.text, value, *min, *max));
+      diag_.error(p.value->pos,
+                  fmt::format("'{}' = {} lies outside its range {} .. {}", p.name.text, value, *min, *max));
     return out;
   }
 
@@ -265,9 +277,10 @@ class Checker {
       diag_.error(r.name.pos, fmt::format("rule {} has {} corner{}; a polygon has at least {}", r.name.text, size,
                                           size == 1 ? "" : "s", kMinFaceSize));
     if (size > kMaxFaceSize)
-      diag_.error(r.name.pos, fmt::format("rule {} has {} corners; the most a face may have is {}", r.name.text,
-                                          size, kMaxFaceSize));
-    for (int i = 0; i < size; ++i) define(scope, r.corners[i], Symbol{Symbol::Kind::corner, r.corners[i].pos, i, std::nullopt});
+      diag_.error(r.name.pos, fmt::format("rule {} has {} corners; the most a face may have is {}", r.name.text, size,
+                                          kMaxFaceSize));
+    for (int i = 0; i < size; ++i)
+      define(scope, r.corners[i], Symbol{Symbol::Kind::corner, r.corners[i].pos, i, std::nullopt});
     rule_scope_ = &scope;
     rule_size_ = size;
     if (r.guard) condition(*r.guard, scope);
@@ -284,7 +297,8 @@ class Checker {
                                                 n->value.nodes.size()));
         for (const ast::ExprPtr& e : n->value.scalars) scalar(*e, scope);
         if (n->shift) scalar(*n->shift, scope);
-        define(scope, n->name, Symbol{n->auxiliary ? Symbol::Kind::aux : Symbol::Kind::node, n->name.pos, 0, std::nullopt});
+        define(scope, n->name,
+               Symbol{n->auxiliary ? Symbol::Kind::aux : Symbol::Kind::node, n->name.pos, 0, std::nullopt});
       } else if (const auto* f = std::get_if<ast::FaceDecl>(&st)) {
         face(*f, scope);
         ++faces;
@@ -327,8 +341,8 @@ class Checker {
     for (const ast::StartFace& f : module.start) {
       const int size = static_cast<int>(f.points.size());
       if (size < kMinFaceSize || size > kMaxFaceSize)
-        diag_.error(f.pos, fmt::format("a start face has {} to {} corners, this one has {}", kMinFaceSize,
-                                       kMaxFaceSize, size));
+        diag_.error(f.pos, fmt::format("a start face has {} to {} corners, this one has {}", kMinFaceSize, kMaxFaceSize,
+                                       size));
       auto& face = faces.emplace_back();
       for (const auto& point : f.points) {
         auto& p = face.emplace_back();

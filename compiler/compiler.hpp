@@ -5,10 +5,10 @@
 #include <optional>
 #include <vector>
 
-#include "program/bytecode.hpp"
 #include "compiler/checker.hpp"
 #include "compiler/diagnostics.hpp"
 #include "compiler/linker.hpp"
+#include "program/bytecode.hpp"
 #include "program/source.hpp"
 
 namespace anygeo {

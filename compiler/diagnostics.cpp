@@ -76,7 +76,8 @@ std::string Diagnostics::format() const {
       line = line.substr(from, kMaxQuotedLine);
       column = column - from + prefix.size();
     }
-    out += fmt::format("  {}{}{}\n  {}\n", prefix, line, suffix, caret_line(std::string(prefix) + std::string(line), column));
+    out += fmt::format("  {}{}{}\n  {}\n", prefix, line, suffix,
+                       caret_line(std::string(prefix) + std::string(line), column));
   }
   return out;
 }

@@ -46,7 +46,7 @@ struct SourceLocation {
 
 struct DiagnosticRecord {
   Severity severity = Severity::error;
-  SourceLocation at;                     // line 0: about the file as a whole
+  SourceLocation at;                      // line 0: about the file as a whole
   std::optional<std::size_t> end_column;  // past the word or number the diagnostic points at
   std::string message;
   std::vector<DiagnosticRecord> notes;

@@ -63,8 +63,9 @@ std::string disassemble(const RuleProgram& p, const Subdivision& s) {
     if (p.children_by_size[size]) sizes.push_back(fmt::format("{} of size {}", p.children_by_size[size], size));
   const std::string children = fmt::format("{}", fmt::join(sizes, ", "));
   // A specialisation's corners are registers `P[0].x` ...: the name before '[' is the one `<P...>` binds.
-  const std::string from = p.any_polygon ? fmt::format(", from <{}...>", node_name(p, 0).substr(0, node_name(p, 0).find('[')))
-                                         : std::string();
+  const std::string from = p.any_polygon
+                               ? fmt::format(", from <{}...>", node_name(p, 0).substr(0, node_name(p, 0).find('[')))
+                               : std::string();
   std::string out = fmt::format(
       "{}rule {} ({} corners{}) at {}:{}: {} instructions, {} registers, {} constants\n"
       "  children: {}; nodes per application: {}\n",

@@ -43,13 +43,14 @@ std::optional<Expectation> check_expectation(const ast::Expectation& block, cons
     if (out.rule < 0) {
       diagnostics.error(block.rule.pos,
                         fmt::format("there is no rule '{}' here{}", block.rule.text,
-                                    rules.empty() ? std::string() : fmt::format(" (the rules: {})", fmt::join(rules, ", "))));
+                                    rules.empty() ? std::string()
+                                                  : fmt::format(" (the rules: {})", fmt::join(rules, ", "))));
     }
     if (!block.size.empty()) {
       const auto size = parse_number<std::uint64_t>(block.size);
       if (!size || *size < static_cast<std::uint64_t>(kMinFaceSize) || *size > static_cast<std::uint64_t>(kMaxFaceSize))
-        diagnostics.error(block.size_pos, fmt::format("a face has {} to {} corners, not {}", kMinFaceSize, kMaxFaceSize,
-                                                      block.size));
+        diagnostics.error(block.size_pos,
+                          fmt::format("a face has {} to {} corners, not {}", kMinFaceSize, kMaxFaceSize, block.size));
       else
         out.size = static_cast<int>(*size);
     }

@@ -10,9 +10,9 @@
 
 #include "compiler/compiler.hpp"
 #include "compiler/constant_folding.hpp"
+#include "compiler/parser.hpp"
 #include "program/limits.hpp"
 #include "program/parse_number.hpp"
-#include "compiler/parser.hpp"
 
 namespace anygeo {
 namespace {
@@ -40,11 +40,13 @@ class FacadeCompiler {
     facade_ = parse_facade(source_, diag_);
     if (diag_.has_errors()) return std::nullopt;
     for (const ast::MisplacedItem& m : facade_.misplaced)
-      diag_.error(m.pos, fmt::format("a facade holds panels, not {}: write them in a subdivision file and 'use' it", m.what));
+      diag_.error(m.pos,
+                  fmt::format("a facade holds panels, not {}: write them in a subdivision file and 'use' it", m.what));
     globals_ = check_params(facade_.params, overrides, diag_);
     layout();
     for (const ast::Panel& p : facade_.panels) panels_.push_back(check_panel(p));
-    if (facade_.panels.empty()) diag_.error(SourcePos{0, 1, 1}, "the facade has no panels: add 'panel all use \"FILE\" generation N'");
+    if (facade_.panels.empty())
+      diag_.error(SourcePos{0, 1, 1}, "the facade has no panels: add 'panel all use \"FILE\" generation N'");
     if (diag_.has_errors()) return std::nullopt;
     assign();
     diag_.set_source(&source_);
@@ -60,7 +62,8 @@ class FacadeCompiler {
       const std::size_t errors = diag_.error_count();
       const auto v = check_constant(*e, *globals_, diag_);
       if (!v && diag_.error_count() == errors) diag_.error(e->pos, fmt::format("a {} size must be a constant", what));
-      if (v && !(*v > 0 && std::isfinite(*v))) diag_.error(e->pos, fmt::format("a {} size must be positive, not {}", what, *v));
+      if (v && !(*v > 0 && std::isfinite(*v)))
+        diag_.error(e->pos, fmt::format("a {} size must be positive, not {}", what, *v));
       sizes.push_back(v.value_or(1));
     }
     if (!t.count.empty()) {
@@ -88,7 +91,9 @@ class FacadeCompiler {
       return;
     }
     if (!facade_.columns || !facade_.rows) {
-      diag_.error(facade_.columns ? facade_.columns->pos : facade_.rows ? facade_.rows->pos : SourcePos{0, 1, 1},
+      diag_.error(facade_.columns ? facade_.columns->pos
+                  : facade_.rows  ? facade_.rows->pos
+                                  : SourcePos{0, 1, 1},
                   "a facade needs both 'columns' and 'rows' (or a 'mesh' whose faces are its panels)");
       return;
     }
@@ -137,7 +142,8 @@ class FacadeCompiler {
     CheckedPanel out{&p, {}, {}, {}, nullptr, {}};
     if (facade_.mesh && (p.columns || p.rows))
       diag_.error(p.pos, "the panels of a mesh facade are its faces: select them with 'faces A..B'");
-    if (!facade_.mesh && p.faces) diag_.error(p.pos, "the panels of a grid facade are selected by 'columns' and 'rows'");
+    if (!facade_.mesh && p.faces)
+      diag_.error(p.pos, "the panels of a grid facade are selected by 'columns' and 'rows'");
     if (!facade_.mesh) out.columns = range(p.columns, widths_.size(), "columns");
     if (!facade_.mesh) out.rows = range(p.rows, heights_.size(), "rows");
     // Without the mesh, every face number would be reported out of range: an echo of one error.
@@ -170,7 +176,8 @@ class FacadeCompiler {
   void constant(const ast::Expr& e, Scope& scope, const char* what) {
     const std::size_t errors = diag_.error_count();
     if (!check_constant(e, scope, diag_) && diag_.error_count() == errors)
-      diag_.error(e.pos, fmt::format("{} must be a constant: numbers, parameters, column, row, + - * / and sqrt", what));
+      diag_.error(e.pos,
+                  fmt::format("{} must be a constant: numbers, parameters, column, row, + - * / and sqrt", what));
   }
 
   void assign() {
@@ -206,8 +213,8 @@ class FacadeCompiler {
         if (p.panel->mirror) panel.mirror = p.panel->mirror;
         if (p.panel->rotate) panel.rotate = *p.panel->rotate;
       }
-      const std::string where = mesh ? fmt::format("face {}", panel.face)
-                                     : fmt::format("column {}, row {}", panel.column, panel.row);
+      const std::string where =
+          mesh ? fmt::format("face {}", panel.face) : fmt::format("column {}, row {}", panel.column, panel.row);
       if (!use || !generation) {
         uncovered.push_back(fmt::format("{} ({})", where, !use ? "no 'use'" : "no 'generation'"));
         continue;
@@ -273,8 +280,8 @@ class FacadeCompiler {
 }  // namespace
 
 std::optional<FacadeLayout> compile_facade(const Source& source, const std::vector<ParamOverride>& overrides,
-                                         Diagnostics& diagnostics, const MeshReader& read_mesh,
-                                         const SourceReader& read) {
+                                           Diagnostics& diagnostics, const MeshReader& read_mesh,
+                                           const SourceReader& read) {
   return FacadeCompiler(source, diagnostics, read_mesh, read).run(overrides);
 }
 

@@ -23,10 +23,10 @@
 #include <string>
 #include <vector>
 
-#include "program/bytecode.hpp"
 #include "compiler/checker.hpp"
 #include "compiler/diagnostics.hpp"
 #include "compiler/linker.hpp"
+#include "program/bytecode.hpp"
 
 namespace anygeo {
 
@@ -56,7 +56,7 @@ struct FacadeLayout {
 
 // Nothing when any error was reported.
 std::optional<FacadeLayout> compile_facade(const Source& source, const std::vector<ParamOverride>& overrides,
-                                         Diagnostics& diagnostics, const MeshReader& read_mesh,
-                                         const SourceReader& read = Source::read_file);
+                                           Diagnostics& diagnostics, const MeshReader& read_mesh,
+                                           const SourceReader& read = Source::read_file);
 
 }  // namespace anygeo

@@ -1,7 +1,7 @@
 #include "compiler/parser.hpp"
 
-#include "program/parse_number.hpp"
 #include "compiler/parse_actions.hpp"
+#include "program/parse_number.hpp"
 
 namespace anygeo {
 namespace {
@@ -22,7 +22,8 @@ struct FacadeState : parsing::ParseState {
 template <typename Rule>
 struct action : parsing::action<Rule> {};
 
-template <> struct action<f::track_count> {
+template <>
+struct action<f::track_count> {
   template <typename Input>
   static void apply(const Input& in, FacadeState& st) {
     st.tracks.count = in.string();
@@ -37,31 +38,39 @@ struct collects_tracks {
     st.tracks.sizes = st.pop_exprs(st.exprs.size());
     auto& target = std::is_same_v<Rule, f::columns_decl> ? st.facade.columns : st.facade.rows;
     if (target)
-      st.diagnostics.error(st.statement_pos, fmt::format("the {} are already given at line {}",
-                                                         std::is_same_v<Rule, f::columns_decl> ? "columns" : "rows",
-                                                         target->pos.line));
+      st.diagnostics.error(st.statement_pos,
+                           fmt::format("the {} are already given at line {}",
+                                       std::is_same_v<Rule, f::columns_decl> ? "columns" : "rows", target->pos.line));
     else
       target = std::move(st.tracks);
     st.tracks = ast::Tracks{};
   }
 };
-template <> struct action<f::kw_columns> : parsing::begins_statement {};
-template <> struct action<f::kw_rows> : parsing::begins_statement {};
-template <> struct action<f::columns_decl> : collects_tracks<f::columns_decl> {};
-template <> struct action<f::rows_decl> : collects_tracks<f::rows_decl> {};
+template <>
+struct action<f::kw_columns> : parsing::begins_statement {};
+template <>
+struct action<f::kw_rows> : parsing::begins_statement {};
+template <>
+struct action<f::columns_decl> : collects_tracks<f::columns_decl> {};
+template <>
+struct action<f::rows_decl> : collects_tracks<f::rows_decl> {};
 
-template <> struct action<f::kw_mesh> : parsing::begins_naming_a_file {};
-template <> struct action<f::mesh_decl> {
+template <>
+struct action<f::kw_mesh> : parsing::begins_naming_a_file {};
+template <>
+struct action<f::mesh_decl> {
   template <typename Input>
   static void apply(const Input&, FacadeState& st) {
     if (st.facade.mesh)
-      st.diagnostics.error(st.statement_pos, fmt::format("the mesh is already given at line {}", st.facade.mesh->pos.line));
+      st.diagnostics.error(st.statement_pos,
+                           fmt::format("the mesh is already given at line {}", st.facade.mesh->pos.line));
     else
       st.facade.mesh = std::move(st.import);
   }
 };
 
-template <> struct action<f::kw_panel> {
+template <>
+struct action<f::kw_panel> {
   template <typename Input>
   static void apply(const Input& in, FacadeState& st) {
     st.begin_statement(position_of(in));
@@ -70,49 +79,57 @@ template <> struct action<f::kw_panel> {
     st.import = ast::Import{};
   }
 };
-template <> struct action<f::range_first> {
+template <>
+struct action<f::range_first> {
   template <typename Input>
   static void apply(const Input& in, FacadeState& st) {
     st.range = ast::Range{position_of(in), in.string(), {}, {}};
   }
 };
-template <> struct action<f::range_last> {
+template <>
+struct action<f::range_last> {
   template <typename Input>
   static void apply(const Input& in, FacadeState& st) {
     st.range.last = in.string();
   }
 };
-template <> struct action<f::range_step> {
+template <>
+struct action<f::range_step> {
   template <typename Input>
   static void apply(const Input& in, FacadeState& st) {
     st.range.step = in.string();
   }
 };
-template <> struct action<f::select_all> {
+template <>
+struct action<f::select_all> {
   template <typename Input>
   static void apply(const Input&, FacadeState& st) {
     st.panel.all = true;
   }
 };
-template <> struct action<f::select_columns> {
+template <>
+struct action<f::select_columns> {
   template <typename Input>
   static void apply(const Input&, FacadeState& st) {
     st.panel.columns = st.range;
   }
 };
-template <> struct action<f::select_rows> {
+template <>
+struct action<f::select_rows> {
   template <typename Input>
   static void apply(const Input&, FacadeState& st) {
     st.panel.rows = st.range;
   }
 };
-template <> struct action<f::select_faces> {
+template <>
+struct action<f::select_faces> {
   template <typename Input>
   static void apply(const Input&, FacadeState& st) {
     st.panel.faces = st.range;
   }
 };
-template <> struct action<f::use_clause> {
+template <>
+struct action<f::use_clause> {
   template <typename Input>
   static void apply(const Input& in, FacadeState& st) {
     st.import.pos = position_of(in);
@@ -120,26 +137,30 @@ template <> struct action<f::use_clause> {
     st.import = ast::Import{};
   }
 };
-template <> struct action<f::generation_clause> {
+template <>
+struct action<f::generation_clause> {
   template <typename Input>
   static void apply(const Input& in, FacadeState& st) {
     st.panel.generation = st.pop_expr();
     st.panel.generation_pos = position_of(in);
   }
 };
-template <> struct action<f::mirror_axis> {
+template <>
+struct action<f::mirror_axis> {
   template <typename Input>
   static void apply(const Input& in, FacadeState& st) {
     st.panel.mirror = in.peek_char();
   }
 };
-template <> struct action<f::rotation> {
+template <>
+struct action<f::rotation> {
   template <typename Input>
   static void apply(const Input& in, FacadeState& st) {
     st.panel.rotate = parse_number<int>(in.string());
   }
 };
-template <> struct action<f::panel_decl> {
+template <>
+struct action<f::panel_decl> {
   template <typename Input>
   static void apply(const Input&, FacadeState& st) {
     st.facade.panels.push_back(std::move(st.panel));
@@ -156,10 +177,14 @@ struct misplaces {
 };
 inline constexpr char kRules[] = "rules", kImports[] = "imports", kExpectations[] = "expectations",
                       kStartShapes[] = "start shapes";
-template <> struct action<f::misplaced_rule_name> : misplaces<kRules> {};
-template <> struct action<grammar::rules::kw_import> : misplaces<kImports> {};
-template <> struct action<grammar::rules::kw_expect> : misplaces<kExpectations> {};
-template <> struct action<grammar::rules::kw_start> : misplaces<kStartShapes> {};
+template <>
+struct action<f::misplaced_rule_name> : misplaces<kRules> {};
+template <>
+struct action<grammar::rules::kw_import> : misplaces<kImports> {};
+template <>
+struct action<grammar::rules::kw_expect> : misplaces<kExpectations> {};
+template <>
+struct action<grammar::rules::kw_start> : misplaces<kStartShapes> {};
 
 }  // namespace
 

@@ -56,7 +56,9 @@ std::string polygons(std::size_t size) {
 std::string unguarded(std::size_t size) {
   return size ? fmt::format("has {} corners and no guard", size) : std::string("is for any polygon and has no guard");
 }
-std::string of_size(std::size_t size) { return size ? fmt::format("of {} corners", size) : std::string("for any polygon"); }
+std::string of_size(std::size_t size) {
+  return size ? fmt::format("of {} corners", size) : std::string("for any polygon");
+}
 
 // Whether a face of this many corners may be sent to the rule.
 bool takes_size(const ast::Rule& rule, std::size_t size) {
@@ -91,9 +93,10 @@ std::optional<std::vector<std::string>> parameter_names(const Source& source) {
 
 void report_unknown_argument(const ast::Name& argument, const std::string& path, const std::vector<std::string>& names,
                              Diagnostics& diagnostics) {
-  diagnostics.error(argument.pos, fmt::format("{} has no parameter '{}'{}", path, argument.text,
-                                              names.empty() ? std::string(" (it declares none)")
-                                                            : fmt::format(" (its parameters: {})", fmt::join(names, ", "))));
+  diagnostics.error(argument.pos,
+                    fmt::format("{} has no parameter '{}'{}", path, argument.text,
+                                names.empty() ? std::string(" (it declares none)")
+                                              : fmt::format(" (its parameters: {})", fmt::join(names, ", "))));
 }
 
 Linker::Linker(Diagnostics& diagnostics, SourceReader read) : diagnostics_(diagnostics), read_(std::move(read)) {}
@@ -103,7 +106,8 @@ std::optional<LinkedSubdivision> Linker::link(const Source& main, const std::vec
   Module& module = load(main, overrides);
   diagnostics_.set_source(&main);
   if (module.rules.empty() && !module.failed)
-    diagnostics_.error(SourcePos{0, 1, 1}, "the file has no rules; a subdivision needs at least one: rule NAME <A B C> { ... }");
+    diagnostics_.error(SourcePos{0, 1, 1},
+                       "the file has no rules; a subdivision needs at least one: rule NAME <A B C> { ... }");
   if (diagnostics_.has_errors()) return std::nullopt;
 
   warn_unreached(module);
@@ -175,13 +179,15 @@ void Linker::import(Module& into, const ast::Import& import) {
   const auto parameters = parameter_names(*imported);
   std::vector<ParamOverride> overrides;
   for (const ast::ImportArgument& a : import.arguments) {
-    const bool known = !parameters || std::find(parameters->begin(), parameters->end(), a.name.text) != parameters->end();
+    const bool known =
+        !parameters || std::find(parameters->begin(), parameters->end(), a.name.text) != parameters->end();
     if (!known) report_unknown_argument(a.name, path, *parameters, diagnostics_);
     const std::size_t errors = diagnostics_.error_count();
     const auto value = check_constant(*a.value, *into.checked.globals, diagnostics_);
     if (!value && diagnostics_.error_count() == errors)
       diagnostics_.error(a.value->pos, fmt::format("the value of '{}' must be a constant: numbers, parameters, "
-                                                   "+ - * / and sqrt", a.name.text));
+                                                   "+ - * / and sqrt",
+                                                   a.name.text));
     if (known && value) overrides.push_back({a.name.text, *value});
   }
 
@@ -194,9 +200,10 @@ void Linker::import(Module& into, const ast::Import& import) {
     for (const VisibleRule& r : from.rules)
       if (r.rule->name.text == name.text) found = &r;
     if (!found) {
-      diagnostics_.error(name.pos, fmt::format("{} has no rule '{}'{}", path, name.text,
-                                               from.rules.empty() ? std::string(" (it has no rules)")
-                                                                  : fmt::format(" (its rules: {})", from.rule_names())));
+      diagnostics_.error(name.pos,
+                         fmt::format("{} has no rule '{}'{}", path, name.text,
+                                     from.rules.empty() ? std::string(" (it has no rules)")
+                                                        : fmt::format(" (its rules: {})", from.rule_names())));
       continue;
     }
     into.rules.push_back({found->rule, found->scope, found->source, name.pos});
@@ -244,14 +251,15 @@ void Linker::check_rule_set(Module& module) {
     if (!fits(b)) continue;
     const Size& size = sizes[size_of(b)];
     if (b.rule->is_default && size.first_default != &b) {
-      diagnostics_.error(b.use, fmt::format("rule {} is a second default rule {}; rule {} is the default",
-                                            b.rule->name.text, of_size(size_of(b)), size.first_default->rule->name.text));
+      diagnostics_.error(b.use,
+                         fmt::format("rule {} is a second default rule {}; rule {} is the default", b.rule->name.text,
+                                     of_size(size_of(b)), size.first_default->rule->name.text));
       diagnostics_.note(size.first_default->use,
                         fmt::format("rule {} was marked default here", size.first_default->rule->name.text));
     } else if (&b == size.second_unguarded && !size.first_default) {
-      diagnostics_.error(b.use, fmt::format("rule {} {}, like rule {}: which of them takes the {}?",
-                                            b.rule->name.text, unguarded(size_of(b)),
-                                            size.first_unguarded->rule->name.text, polygons(size_of(b))));
+      diagnostics_.error(b.use, fmt::format("rule {} {}, like rule {}: which of them takes the {}?", b.rule->name.text,
+                                            unguarded(size_of(b)), size.first_unguarded->rule->name.text,
+                                            polygons(size_of(b))));
       diagnostics_.note(size.first_unguarded->use, fmt::format("rule {} was defined here; mark one `default`, or give "
                                                                "one a guard: when CONDITION",
                                                                size.first_unguarded->rule->name.text));
@@ -281,11 +289,13 @@ void Linker::check_labels(Module& module) {
       const VisibleRule* target = find_rule(module.rules, label.text);
       if (!target && own) {
         diagnostics_.error(label.pos, fmt::format("there is no rule '{}' to send the face to (the rules: {}; or "
-                                                  "-> keep, -> drop)", label.text, module.rule_names()));
+                                                  "-> keep, -> drop)",
+                                                  label.text, module.rule_names()));
       } else if (!target) {
-        diagnostics_.error(r.use, fmt::format("rule {} sends faces to rule {} (line {} of {}), which this file does not "
-                                              "have: import {} too", r.rule->name.text, label.text, label.pos.line,
-                                              r.source->name(), label.text));
+        diagnostics_.error(r.use,
+                           fmt::format("rule {} sends faces to rule {} (line {} of {}), which this file does not "
+                                       "have: import {} too",
+                                       r.rule->name.text, label.text, label.pos.line, r.source->name(), label.text));
       } else if (!r.rule->any_polygon && !takes_size(*target->rule, face.corners.size())) {
         // A rule for any polygon's faces have their size only once unrolled: the compiler checks them.
         const std::string message = fmt::format("rule {} takes {}-gons; this face has {} corners", label.text,
@@ -318,8 +328,9 @@ void Linker::warn_unreached(const Module& module) {
     const VisibleRule& r = module.rules[i];
     const VisibleRule& first = module.rules[module.chains[size_of(r)].back()];
     diagnostics_.warning(r.use, fmt::format("rule {} is never reached: rule {} takes the {} before it, and no face "
-                                            "is sent to it (-> {})", r.rule->name.text, first.rule->name.text,
-                                            polygons(size_of(r)), r.rule->name.text));
+                                            "is sent to it (-> {})",
+                                            r.rule->name.text, first.rule->name.text, polygons(size_of(r)),
+                                            r.rule->name.text));
   }
 }
 

@@ -19,17 +19,17 @@
 #include <vector>
 
 #include "compiler/ast.hpp"
-#include "program/bytecode.hpp"
 #include "compiler/checker.hpp"
 #include "compiler/diagnostics.hpp"
 #include "compiler/expectations.hpp"
+#include "program/bytecode.hpp"
 
 namespace anygeo {
 
 struct LinkedRule {
   const ast::Rule* rule;
-  const Scope* scope;     // its own file's parameters, as imported
-  const Source* source;   // the file it is written in
+  const Scope* scope;    // its own file's parameters, as imported
+  const Source* source;  // the file it is written in
 };
 
 struct LinkedSubdivision {
@@ -68,7 +68,7 @@ class Linker {
 
   Diagnostics& diagnostics_;
   SourceReader read_;
-  std::deque<Module> modules_;                   // every file loaded, with stable addresses
+  std::deque<Module> modules_;                  // every file loaded, with stable addresses
   std::vector<std::filesystem::path> loading_;  // the chain of imports being loaded, to catch cycles
 };
 

@@ -224,7 +224,8 @@ class RuleLowering {
     if (v.is_constant) return;  // the scope already holds its value
     // Registers are written once, so a let simply names the register its value is in (a
     // temporary's: a per-face value's register keeps its name).
-    if (v.reg >= first_new && p_.register_names[v.reg] == fmt::format("t{}", v.reg)) p_.register_names[v.reg] = let.name.text;
+    if (v.reg >= first_new && p_.register_names[v.reg] == fmt::format("t{}", v.reg))
+      p_.register_names[v.reg] = let.name.text;
     scalar_[let.name.text] = v.reg;
   }
 
@@ -311,8 +312,9 @@ class RuleLowering {
   RuleProgram p_;
   std::vector<std::uint32_t>* code_ = &p_.code;  // the stream being written: the body, then the guard
   std::vector<std::size_t>* lines_ = &p_.instruction_lines;
-  std::map<std::pair<FaceValue, std::uint32_t>, std::uint32_t> face_registers_;  // by value (area: all three) and stream
-  std::set<std::pair<FaceValue, std::uint32_t>> emitted_;                       // filled in this code stream
+  std::map<std::pair<FaceValue, std::uint32_t>, std::uint32_t>
+      face_registers_;                                     // by value (area: all three) and stream
+  std::set<std::pair<FaceValue, std::uint32_t>> emitted_;  // filled in this code stream
   std::unordered_map<std::string, std::uint32_t> node_;    // first register of each node
   std::unordered_map<std::string, std::uint32_t> scalar_;  // register of each run-time let
   std::unordered_map<std::uint32_t, std::uint32_t> constant_index_;

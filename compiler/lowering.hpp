@@ -8,8 +8,8 @@
 #include <vector>
 
 #include "compiler/ast.hpp"
-#include "program/bytecode.hpp"
 #include "compiler/checker.hpp"
+#include "program/bytecode.hpp"
 
 namespace anygeo {
 
@@ -18,7 +18,7 @@ struct ChildNames {
   // A label's rule program for a child of `size` corners (of a `<P...>` rule, its specialisation
   // for that size), as compiler/specialisation.hpp numbers it.
   std::function<std::uint32_t(const std::string& label, std::size_t size)> rule;
-  std::vector<std::string> materials{std::string()};     // Subdivision::materials, in the order met
+  std::vector<std::string> materials{std::string()};  // Subdivision::materials, in the order met
   std::uint32_t material(const std::string& name);
 };
 

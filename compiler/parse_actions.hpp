@@ -61,7 +61,7 @@ struct ParseState {
   ast::Name declared;
   ast::Import import;  // the file named last (imported, a mesh, a panel's), with its arguments
   ast::Name argument;
-  ast::ExprPtr range_min, range_max;  // a parameter's `in MIN .. MAX`, until its declaration ends
+  ast::ExprPtr range_min, range_max;       // a parameter's `in MIN .. MAX`, until its declaration ends
   std::shared_ptr<const ast::Expr> index;  // the last `[...]` read, until its element takes it
 
   void begin_statement(SourcePos pos) {
@@ -86,11 +86,16 @@ struct ParseState {
   }
 };
 
-template <typename Rule> inline constexpr bool is_unary = false;
-template <typename Name> inline constexpr bool is_unary<g::unary<Name>> = true;
-template <> inline constexpr bool is_unary<g::rules::condition_atom> = true;
-template <typename Rule> inline constexpr bool backtracks = false;
-template <> inline constexpr bool backtracks<g::rules::condition_paren> = true;
+template <typename Rule>
+inline constexpr bool is_unary = false;
+template <typename Name>
+inline constexpr bool is_unary<g::unary<Name>> = true;
+template <>
+inline constexpr bool is_unary<g::rules::condition_atom> = true;
+template <typename Rule>
+inline constexpr bool backtracks = false;
+template <>
+inline constexpr bool backtracks<g::rules::condition_paren> = true;
 
 template <typename Rule>
 struct control : pegtl::normal<Rule> {
@@ -99,7 +104,8 @@ struct control : pegtl::normal<Rule> {
     if constexpr (is_unary<Rule>) {
       if (++st.depth > kMaxExpressionDepth) {
         --st.depth;
-        raise_message(in, st, fmt::format("expression nested too deeply (the limit is {} levels)", kMaxExpressionDepth));
+        raise_message(in, st,
+                      fmt::format("expression nested too deeply (the limit is {} levels)", kMaxExpressionDepth));
       }
     }
     if constexpr (backtracks<Rule>) st.marks.push_back(st.exprs.size());
@@ -146,7 +152,8 @@ struct begins_statement {
     st.begin_statement(position_of(in));
   }
 };
-template <> struct action<g::kw_param> : begins_statement {};
+template <>
+struct action<g::kw_param> : begins_statement {};
 
 // The keyword of a statement that names a file (an import, a facade's mesh).
 struct begins_naming_a_file {
@@ -158,7 +165,8 @@ struct begins_naming_a_file {
   }
 };
 
-template <> struct action<g::number_literal> {
+template <>
+struct action<g::number_literal> {
   template <typename Input>
   static void apply(const Input& in, ParseState& st) {
     auto e = make_expr(ast::Expr::Kind::number, position_of(in));
@@ -171,7 +179,8 @@ template <> struct action<g::number_literal> {
   }
 };
 
-template <typename Name> struct action<g::name_reference<Name>> {
+template <typename Name>
+struct action<g::name_reference<Name>> {
   template <typename Input>
   static void apply(const Input& in, ParseState& st) {
     auto e = make_expr(ast::Expr::Kind::name, position_of(in));
@@ -180,7 +189,8 @@ template <typename Name> struct action<g::name_reference<Name>> {
   }
 };
 
-template <typename Name> struct action<g::component<Name>> {
+template <typename Name>
+struct action<g::component<Name>> {
   template <typename Input>
   static void apply(const Input& in, ParseState& st) {
     auto e = make_expr(ast::Expr::Kind::component, position_of(in));
@@ -191,7 +201,8 @@ template <typename Name> struct action<g::component<Name>> {
   }
 };
 
-template <typename Name> struct action<g::element_index<Name>> {
+template <typename Name>
+struct action<g::element_index<Name>> {
   template <typename Input>
   static void apply(const Input&, ParseState& st) {
     st.index = st.pop_expr();
@@ -199,7 +210,8 @@ template <typename Name> struct action<g::element_index<Name>> {
 };
 
 // `P[i]` or `P[i].x`: the name is what precedes the '[', the letter what follows the last '.'.
-template <typename Name> struct action<g::element_reference<Name>> {
+template <typename Name>
+struct action<g::element_reference<Name>> {
   template <typename Input>
   static void apply(const Input& in, ParseState& st) {
     const std::string text = in.string();
@@ -212,7 +224,8 @@ template <typename Name> struct action<g::element_reference<Name>> {
   }
 };
 
-template <typename Name> struct action<g::call_open<Name>> {
+template <typename Name>
+struct action<g::call_open<Name>> {
   template <typename Input>
   static void apply(const Input& in, ParseState& st) {
     std::string text = in.string();
@@ -222,7 +235,8 @@ template <typename Name> struct action<g::call_open<Name>> {
   }
 };
 
-template <typename Name> struct action<g::function_call<Name>> {
+template <typename Name>
+struct action<g::function_call<Name>> {
   template <typename Input>
   static void apply(const Input&, ParseState& st) {
     ParseState::PendingCall call = std::move(st.calls.back());
@@ -234,7 +248,8 @@ template <typename Name> struct action<g::function_call<Name>> {
   }
 };
 
-template <typename Name> struct action<g::negation<Name>> {
+template <typename Name>
+struct action<g::negation<Name>> {
   template <typename Input>
   static void apply(const Input& in, ParseState& st) {
     auto e = make_expr(ast::Expr::Kind::negate, position_of(in));
@@ -249,8 +264,10 @@ struct pushes_operator {
     st.operators.emplace_back(in.peek_char(), position_of(in));
   }
 };
-template <> struct action<g::mul_op> : pushes_operator {};
-template <> struct action<g::add_op> : pushes_operator {};
+template <>
+struct action<g::mul_op> : pushes_operator {};
+template <>
+struct action<g::add_op> : pushes_operator {};
 
 struct folds_binary {
   template <typename Input>
@@ -263,8 +280,10 @@ struct folds_binary {
     st.exprs.push_back(std::move(e));
   }
 };
-template <typename Name> struct action<g::product_tail<Name>> : folds_binary {};
-template <typename Name> struct action<g::sum_tail<Name>> : folds_binary {};
+template <typename Name>
+struct action<g::product_tail<Name>> : folds_binary {};
+template <typename Name>
+struct action<g::sum_tail<Name>> : folds_binary {};
 
 template <ast::Name ParseState::*Field>
 struct keeps_name {
@@ -273,10 +292,13 @@ struct keeps_name {
     st.*Field = name_of(in);
   }
 };
-template <typename Name> struct action<g::declared_name<Name>> : keeps_name<&ParseState::declared> {};
-template <typename Name> struct action<g::argument_name<Name>> : keeps_name<&ParseState::argument> {};
+template <typename Name>
+struct action<g::declared_name<Name>> : keeps_name<&ParseState::declared> {};
+template <typename Name>
+struct action<g::argument_name<Name>> : keeps_name<&ParseState::argument> {};
 
-template <typename Name> struct action<g::param_decl<Name>> {
+template <typename Name>
+struct action<g::param_decl<Name>> {
   template <typename Input>
   static void apply(const Input&, ParseState& st) {
     ast::ExprPtr max = std::move(st.range_max), min = std::move(st.range_min);
@@ -285,7 +307,8 @@ template <typename Name> struct action<g::param_decl<Name>> {
 };
 
 // The range's bounds are the last two expressions; the value, under them, is the declaration's.
-template <typename Name> struct action<g::param_range<Name>> {
+template <typename Name>
+struct action<g::param_range<Name>> {
   template <typename Input>
   static void apply(const Input&, ParseState& st) {
     st.range_max = st.pop_expr();
@@ -293,7 +316,8 @@ template <typename Name> struct action<g::param_range<Name>> {
   }
 };
 
-template <> struct action<g::import_path> {
+template <>
+struct action<g::import_path> {
   template <typename Input>
   static void apply(const Input& in, ParseState& st) {
     const std::string quoted = in.string();
@@ -302,7 +326,8 @@ template <> struct action<g::import_path> {
   }
 };
 
-template <typename Name> struct action<g::import_argument<Name>> {
+template <typename Name>
+struct action<g::import_argument<Name>> {
   template <typename Input>
   static void apply(const Input&, ParseState& st) {
     st.import.arguments.push_back(ast::ImportArgument{st.argument, st.pop_expr()});

@@ -55,13 +55,19 @@ struct begins_statement {
     st.auxiliary = std::is_same_v<Keyword, r::kw_aux>;
   }
 };
-template <> struct action<r::kw_let> : begins_statement<r::kw_let> {};
-template <> struct action<r::kw_node> : begins_statement<r::kw_node> {};
-template <> struct action<r::kw_aux> : begins_statement<r::kw_aux> {};
-template <> struct action<r::kw_face> : begins_statement<r::kw_face> {};
-template <> struct action<r::kw_start> : begins_statement<r::kw_start> {};
+template <>
+struct action<r::kw_let> : begins_statement<r::kw_let> {};
+template <>
+struct action<r::kw_node> : begins_statement<r::kw_node> {};
+template <>
+struct action<r::kw_aux> : begins_statement<r::kw_aux> {};
+template <>
+struct action<r::kw_face> : begins_statement<r::kw_face> {};
+template <>
+struct action<r::kw_start> : begins_statement<r::kw_start> {};
 
-template <> struct action<r::kw_rule> {
+template <>
+struct action<r::kw_rule> {
   template <typename Input>
   static void apply(const Input& in, RuleFileState& st) {
     st.begin_statement(position_of(in));
@@ -70,7 +76,8 @@ template <> struct action<r::kw_rule> {
   }
 };
 
-template <> struct action<r::reference_name> {
+template <>
+struct action<r::reference_name> {
   template <typename Input>
   static void apply(const Input& in, RuleFileState& st) {
     st.reference = name_of(in);
@@ -93,17 +100,21 @@ struct collects_reference {
     st.names.push_back(node_reference(in, st));
   }
 };
-template <> struct action<r::node_argument> : collects_reference {};
-template <> struct action<r::face_corner> : collects_reference {};
+template <>
+struct action<r::node_argument> : collects_reference {};
+template <>
+struct action<r::face_corner> : collects_reference {};
 
-template <> struct action<r::declared_index> {
+template <>
+struct action<r::declared_index> {
   template <typename Input>
   static void apply(const Input&, RuleFileState& st) {
     st.declared.index = st.pop_expr();
   }
 };
 
-template <> struct action<r::kw_for> {
+template <>
+struct action<r::kw_for> {
   template <typename Input>
   static void apply(const Input& in, RuleFileState& st) {
     st.begin_statement(position_of(in));
@@ -111,7 +122,8 @@ template <> struct action<r::kw_for> {
   }
 };
 
-template <> struct action<r::loop_variable> {
+template <>
+struct action<r::loop_variable> {
   template <typename Input>
   static void apply(const Input& in, RuleFileState& st) {
     st.loops.back().loop.variable = name_of(in);
@@ -119,7 +131,8 @@ template <> struct action<r::loop_variable> {
 };
 
 // The statements parsed since the loop opened are its body.
-template <> struct action<r::for_statement> {
+template <>
+struct action<r::for_statement> {
   template <typename Input>
   static void apply(const Input&, RuleFileState& st) {
     RuleFileState::OpenLoop open = std::move(st.loops.back());
@@ -132,7 +145,8 @@ template <> struct action<r::for_statement> {
   }
 };
 
-template <> struct action<r::any_polygon> {
+template <>
+struct action<r::any_polygon> {
   template <typename Input>
   static void apply(const Input&, RuleFileState& st) {
     st.rule.any_polygon = true;
@@ -156,32 +170,40 @@ struct builds_construction {
     st.names.clear();
   }
 };
-template <> struct action<r::edge_call> : builds_construction<ast::Construction::Kind::edge, 1> {};
-template <> struct action<r::centroid_call> : builds_construction<ast::Construction::Kind::centroid, 0> {};
-template <> struct action<r::mid_call> : builds_construction<ast::Construction::Kind::mid, 0> {};
-template <> struct action<r::point_call> : builds_construction<ast::Construction::Kind::point, 3> {};
-template <> struct action<r::copy_of> {
+template <>
+struct action<r::edge_call> : builds_construction<ast::Construction::Kind::edge, 1> {};
+template <>
+struct action<r::centroid_call> : builds_construction<ast::Construction::Kind::centroid, 0> {};
+template <>
+struct action<r::mid_call> : builds_construction<ast::Construction::Kind::mid, 0> {};
+template <>
+struct action<r::point_call> : builds_construction<ast::Construction::Kind::point, 3> {};
+template <>
+struct action<r::copy_of> {
   template <typename Input>
   static void apply(const Input& in, RuleFileState& st) {
     st.construction = ast::Construction{ast::Construction::Kind::copy, position_of(in), {node_reference(in, st)}, {}};
   }
 };
 
-template <> struct action<r::shift> {
+template <>
+struct action<r::shift> {
   template <typename Input>
   static void apply(const Input&, RuleFileState& st) {
     st.has_shift = true;
   }
 };
 
-template <> struct action<r::let_decl> {
+template <>
+struct action<r::let_decl> {
   template <typename Input>
   static void apply(const Input&, RuleFileState& st) {
     st.rule.body.emplace_back(ast::LetDecl{st.declared, st.pop_expr()});
   }
 };
 
-template <> struct action<r::node_decl> {
+template <>
+struct action<r::node_decl> {
   template <typename Input>
   static void apply(const Input&, RuleFileState& st) {
     ast::NodeDecl node{st.auxiliary, st.declared, std::move(st.construction), nullptr};
@@ -190,42 +212,51 @@ template <> struct action<r::node_decl> {
   }
 };
 
-template <> struct action<r::material_name> {
+template <>
+struct action<r::material_name> {
   template <typename Input>
   static void apply(const Input& in, RuleFileState& st) {
     const std::string quoted = in.string();
     const ast::Name material{quoted.substr(1, quoted.size() - 2), position_of(in)};
     if (st.material)
-      st.diagnostics.error(material.pos, fmt::format("a face has one material; this one is already \"{}\"", st.material->text));
+      st.diagnostics.error(material.pos,
+                           fmt::format("a face has one material; this one is already \"{}\"", st.material->text));
     else if (material.text.empty())
       st.diagnostics.error(material.pos, "a material's name is not empty: material \"brass\"");
     st.material = material;
   }
 };
 
-template <> struct action<r::label> {
+template <>
+struct action<r::label> {
   template <typename Input>
   static void apply(const Input& in, RuleFileState& st) {
     using Kind = ast::FaceTarget::Kind;
     const ast::Name label = name_of(in);
     if (st.target.kind != Kind::none)
-      st.diagnostics.error(label.pos, fmt::format("a face goes to one place; this one already goes -> {}", st.target.label.text));
+      st.diagnostics.error(label.pos,
+                           fmt::format("a face goes to one place; this one already goes -> {}", st.target.label.text));
     st.target = {label.text == "keep" ? Kind::keep : label.text == "drop" ? Kind::drop : Kind::rule, label};
   }
 };
 
-template <> struct action<r::face_decl> {
+template <>
+struct action<r::face_decl> {
   template <typename Input>
   static void apply(const Input&, RuleFileState& st) {
-    st.rule.body.emplace_back(ast::FaceDecl{st.statement_pos, std::move(st.names), std::move(st.target), std::move(st.material)});
+    st.rule.body.emplace_back(
+        ast::FaceDecl{st.statement_pos, std::move(st.names), std::move(st.target), std::move(st.material)});
     st.names.clear();
   }
 };
 
 // Conditions are built on the expression stack: a tail takes its operator and its two operands.
-template <> struct action<r::compare_op> : collects_condition_word {};
-template <> struct action<r::kw_and> : collects_condition_word {};
-template <> struct action<r::kw_or> : collects_condition_word {};
+template <>
+struct action<r::compare_op> : collects_condition_word {};
+template <>
+struct action<r::kw_and> : collects_condition_word {};
+template <>
+struct action<r::kw_or> : collects_condition_word {};
 
 template <ast::Expr::Kind Kind>
 struct folds_condition {
@@ -239,11 +270,15 @@ struct folds_condition {
     st.exprs.push_back(std::move(e));
   }
 };
-template <> struct action<r::comparison_tail> : folds_condition<ast::Expr::Kind::compare> {};
-template <> struct action<r::conjunction_tail> : folds_condition<ast::Expr::Kind::logical> {};
-template <> struct action<r::disjunction_tail> : folds_condition<ast::Expr::Kind::logical> {};
+template <>
+struct action<r::comparison_tail> : folds_condition<ast::Expr::Kind::compare> {};
+template <>
+struct action<r::conjunction_tail> : folds_condition<ast::Expr::Kind::logical> {};
+template <>
+struct action<r::disjunction_tail> : folds_condition<ast::Expr::Kind::logical> {};
 
-template <> struct action<r::negated> {
+template <>
+struct action<r::negated> {
   template <typename Input>
   static void apply(const Input& in, RuleFileState& st) {
     auto e = parsing::make_expr(ast::Expr::Kind::negation, position_of(in));
@@ -253,35 +288,40 @@ template <> struct action<r::negated> {
   }
 };
 
-template <> struct action<r::guard> {
+template <>
+struct action<r::guard> {
   template <typename Input>
   static void apply(const Input&, RuleFileState& st) {
     st.rule.guard = st.pop_expr();
   }
 };
 
-template <> struct action<r::default_marker> {
+template <>
+struct action<r::default_marker> {
   template <typename Input>
   static void apply(const Input&, RuleFileState& st) {
     st.rule.is_default = true;
   }
 };
 
-template <> struct action<r::rule_name> {
+template <>
+struct action<r::rule_name> {
   template <typename Input>
   static void apply(const Input& in, RuleFileState& st) {
     st.rule.name = name_of(in);
   }
 };
 
-template <> struct action<r::corner_name> {
+template <>
+struct action<r::corner_name> {
   template <typename Input>
   static void apply(const Input& in, RuleFileState& st) {
     st.rule.corners.push_back(name_of(in));
   }
 };
 
-template <> struct action<r::rule_decl> {
+template <>
+struct action<r::rule_decl> {
   template <typename Input>
   static void apply(const Input&, RuleFileState& st) {
     st.module.rules.push_back(std::move(st.rule));
@@ -289,7 +329,8 @@ template <> struct action<r::rule_decl> {
   }
 };
 
-template <> struct action<r::start_point> {
+template <>
+struct action<r::start_point> {
   template <typename Input>
   static void apply(const Input&, RuleFileState& st) {
     auto xyz = st.pop_exprs(3);
@@ -297,7 +338,8 @@ template <> struct action<r::start_point> {
   }
 };
 
-template <> struct action<r::start_face> {
+template <>
+struct action<r::start_face> {
   template <typename Input>
   static void apply(const Input&, RuleFileState& st) {
     st.start_faces.push_back(ast::StartFace{st.statement_pos, std::move(st.points)});
@@ -305,7 +347,8 @@ template <> struct action<r::start_face> {
   }
 };
 
-template <> struct action<r::start_decl> {
+template <>
+struct action<r::start_decl> {
   template <typename Input>
   static void apply(const Input& in, RuleFileState& st) {
     if (st.module.start_pos)
@@ -318,16 +361,19 @@ template <> struct action<r::start_decl> {
   }
 };
 
-template <> struct action<r::kw_import> : parsing::begins_naming_a_file {};
+template <>
+struct action<r::kw_import> : parsing::begins_naming_a_file {};
 
-template <> struct action<r::imported_rule> {
+template <>
+struct action<r::imported_rule> {
   template <typename Input>
   static void apply(const Input& in, RuleFileState& st) {
     st.import.rules.push_back(name_of(in));
   }
 };
 
-template <> struct action<r::import_decl> {
+template <>
+struct action<r::import_decl> {
   template <typename Input>
   static void apply(const Input&, RuleFileState& st) {
     st.module.imports.push_back(std::move(st.import));
@@ -335,7 +381,8 @@ template <> struct action<r::import_decl> {
   }
 };
 
-template <> struct action<r::kw_expect> {
+template <>
+struct action<r::kw_expect> {
   template <typename Input>
   static void apply(const Input& in, RuleFileState& st) {
     st.begin_statement(position_of(in));
@@ -344,7 +391,8 @@ template <> struct action<r::kw_expect> {
   }
 };
 
-template <> struct action<r::expected_rule> {
+template <>
+struct action<r::expected_rule> {
   template <typename Input>
   static void apply(const Input& in, RuleFileState& st) {
     st.expectation.of_rule = true;
@@ -352,7 +400,8 @@ template <> struct action<r::expected_rule> {
   }
 };
 
-template <> struct action<r::expected_size> {
+template <>
+struct action<r::expected_size> {
   template <typename Input>
   static void apply(const Input& in, RuleFileState& st) {
     st.expectation.size = in.string();
@@ -360,7 +409,8 @@ template <> struct action<r::expected_size> {
   }
 };
 
-template <> struct action<r::expected_generation> {
+template <>
+struct action<r::expected_generation> {
   template <typename Input>
   static void apply(const Input& in, RuleFileState& st) {
     st.expectation.generation = in.string();
@@ -368,14 +418,16 @@ template <> struct action<r::expected_generation> {
   }
 };
 
-template <> struct action<r::count_value> {
+template <>
+struct action<r::count_value> {
   template <typename Input>
   static void apply(const Input& in, RuleFileState& st) {
     st.count = ast::ExpectedCount{position_of(in), in.string(), {}};
   }
 };
 
-template <> struct action<r::count_unit> {
+template <>
+struct action<r::count_unit> {
   template <typename Input>
   static void apply(const Input& in, RuleFileState& st) {
     st.count.unit = in.string();
@@ -383,16 +435,17 @@ template <> struct action<r::count_unit> {
   }
 };
 
-template <> struct action<r::expected_tiling> {
+template <>
+struct action<r::expected_tiling> {
   template <typename Input>
   static void apply(const Input& in, RuleFileState& st) {
-    if (st.expectation.tiles)
-      st.diagnostics.error(position_of(in), "'tiles' is already expected in this block");
+    if (st.expectation.tiles) st.diagnostics.error(position_of(in), "'tiles' is already expected in this block");
     st.expectation.tiles = position_of(in);
   }
 };
 
-template <> struct action<r::expect_decl> {
+template <>
+struct action<r::expect_decl> {
   template <typename Input>
   static void apply(const Input&, RuleFileState& st) {
     st.module.expectations.push_back(std::move(st.expectation));

@@ -26,7 +26,10 @@ struct Specialisation {
 class Specialiser {
  public:
   Specialiser(const LinkedSubdivision& linked, Subdivision& out, Diagnostics& diagnostics)
-      : linked_(linked), out_(out), diagnostics_(diagnostics), chain_(linked.rules_for_size[0]),
+      : linked_(linked),
+        out_(out),
+        diagnostics_(diagnostics),
+        chain_(linked.rules_for_size[0]),
         program_of_(linked.rules.size(), -1) {
     for (std::size_t i = 0; i < linked.rules.size(); ++i) index_of_[linked.rules[i].rule->name.text] = i;
     names_.rule = [this](const std::string& label, std::size_t size) { return request(index_of_.at(label), size); };
@@ -44,7 +47,8 @@ class Specialiser {
       p.source_name = r.source->name();
     }
     for (int s = kMinFaceSize; s <= kMaxFaceSize; ++s)
-      for (std::uint32_t i : linked_.rules_for_size[s]) out_.rules_for_size[s].push_back(static_cast<std::uint32_t>(program_of_[i]));
+      for (std::uint32_t i : linked_.rules_for_size[s])
+        out_.rules_for_size[s].push_back(static_cast<std::uint32_t>(program_of_[i]));
     if (!chain_.empty()) {
       const std::array<bool, kMaxFaceSize + 1> reached = reach();
       for (int s = kMinFaceSize; s <= kMaxFaceSize; ++s)
@@ -70,9 +74,12 @@ class Specialiser {
     for (Expectation e : linked_.expectations) {
       if (e.rule >= 0) {
         const auto rule = static_cast<std::size_t>(e.rule);
-        if (!linked_.rules[rule].rule->any_polygon) e.rule = program_of_[rule];
-        else if (auto it = id_.find({rule, e.size}); it != id_.end()) e.rule = static_cast<int>(it->second);
-        else continue;  // the size's specialisation does not compile, and has said why
+        if (!linked_.rules[rule].rule->any_polygon)
+          e.rule = program_of_[rule];
+        else if (auto it = id_.find({rule, e.size}); it != id_.end())
+          e.rule = static_cast<int>(it->second);
+        else
+          continue;  // the size's specialisation does not compile, and has said why
       }
       out_.expectations.push_back(std::move(e));
     }
@@ -81,7 +88,8 @@ class Specialiser {
  private:
   // A label's target until every program has its index: a place in requests_.
   std::uint32_t request(std::size_t rule, std::size_t size) {
-    const auto [it, fresh] = request_of_.try_emplace({rule, static_cast<int>(size)}, static_cast<std::uint32_t>(requests_.size()));
+    const auto [it, fresh] =
+        request_of_.try_emplace({rule, static_cast<int>(size)}, static_cast<std::uint32_t>(requests_.size()));
     if (fresh) requests_.emplace_back(rule, static_cast<int>(size));
     return it->second;
   }
@@ -113,9 +121,10 @@ class Specialiser {
       if (!face || face->target.kind != ast::FaceTarget::Kind::rule) continue;
       const LinkedRule& target = linked_.rules[index_of_.at(face->target.label.text)];
       if (target.rule->any_polygon || target.rule->corners.size() == face->corners.size()) continue;
-      trial.error(face->target.label.pos, fmt::format("rule {} takes {}-gons; this face has {} corners (in rule {} for {} corners)",
-                                                      face->target.label.text, target.rule->corners.size(),
-                                                      face->corners.size(), unrolled.name.text, unrolled.corners.size()));
+      trial.error(face->target.label.pos,
+                  fmt::format("rule {} takes {}-gons; this face has {} corners (in rule {} for {} corners)",
+                              face->target.label.text, target.rule->corners.size(), face->corners.size(),
+                              unrolled.name.text, unrolled.corners.size()));
     }
   }
 
@@ -158,8 +167,8 @@ class Specialiser {
     for (std::size_t r = 0; r < linked_.rules.size(); ++r) {
       const auto first = taken_.lower_bound({r, 0}), last = taken_.lower_bound({r + 1, 0});
       const bool never = first != last && std::all_of(first, last, [&](const std::pair<std::size_t, int>& t) {
-        return specialisations_.at(t).never_runs;
-      });
+                           return specialisations_.at(t).never_runs;
+                         });
       if (!never) continue;
       diagnostics_.set_source(linked_.rules[r].source);
       diagnostics_.warning(linked_.rules[r].rule->name.pos, never_runs_message(*linked_.rules[r].rule));
@@ -223,7 +232,7 @@ class Specialiser {
   std::map<std::pair<std::size_t, int>, Specialisation> specialisations_;
   std::set<std::tuple<const Source*, std::size_t, Severity>> reported_;
   std::map<std::pair<std::size_t, int>, std::uint32_t> id_;  // (rule, size): its program, once appended
-  std::set<std::pair<std::size_t, int>> taken_;  // (rule, size) of the specialisations taken
+  std::set<std::pair<std::size_t, int>> taken_;              // (rule, size) of the specialisations taken
 };
 
 }  // namespace

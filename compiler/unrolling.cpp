@@ -48,8 +48,8 @@ class PolygonSyntax {
   bool is_array(const std::string& name) const { return name == polygon() || arrays_.contains(name); }
 
   void fixed_size_only(SourcePos pos, const std::string& what) {
-    diag_.error(pos, fmt::format("{} is for rules of any polygon, `rule {} <P...>`; rule {} has {} corners",
-                                 what, rule_.name.text, rule_.name.text, rule_.corners.size()));
+    diag_.error(pos, fmt::format("{} is for rules of any polygon, `rule {} <P...>`; rule {} has {} corners", what,
+                                 rule_.name.text, rule_.name.text, rule_.corners.size()));
   }
 
   void statements(const std::vector<ast::Statement>& body) {
@@ -73,18 +73,21 @@ class PolygonSyntax {
   void statement(const ast::ForStatement& loop) {
     if (!any_polygon()) return fixed_size_only(loop.pos, "'for'");
     if (loop_) {
-      diag_.error(loop.pos, fmt::format("a loop inside a loop: loops do not nest (this one is inside the loop at line {})",
-                                        loop_->pos.line));
+      diag_.error(loop.pos,
+                  fmt::format("a loop inside a loop: loops do not nest (this one is inside the loop at line {})",
+                              loop_->pos.line));
       return;
     }
     const std::string& v = loop.variable.text;
-    const char* hidden = v == polygon()          ? "the rule's corners"
-                         : v == "n"              ? "the corner count, n"
-                         : plain_.contains(v)    ? "a name of this rule"
-                         : arrays_.contains(v)   ? "a node array of this rule"
-                         : params_.contains(v)   ? "a parameter"
-                                                 : nullptr;
-    if (hidden) diag_.error(loop.variable.pos, fmt::format("the loop variable '{}' would hide {}; choose another name", v, hidden));
+    const char* hidden = v == polygon()        ? "the rule's corners"
+                         : v == "n"            ? "the corner count, n"
+                         : plain_.contains(v)  ? "a name of this rule"
+                         : arrays_.contains(v) ? "a node array of this rule"
+                         : params_.contains(v) ? "a parameter"
+                                               : nullptr;
+    if (hidden)
+      diag_.error(loop.variable.pos,
+                  fmt::format("the loop variable '{}' would hide {}; choose another name", v, hidden));
     loop_ = &loop;
     statements(loop.body);
     loop_ = nullptr;
@@ -96,15 +99,16 @@ class PolygonSyntax {
       if (name.index) fixed_size_only(name.pos, fmt::format("an array '{}[...]'", name.text));
       return;
     }
-    if (name.text == "n") diag_.error(name.pos, "'n' is the corner count in a rule for any polygon; choose another name");
+    if (name.text == "n")
+      diag_.error(name.pos, "'n' is the corner count in a rule for any polygon; choose another name");
     if (name.text == polygon())
       diag_.error(name.pos, fmt::format("'{}' names the rule's corners; choose another name", name.text));
     if (loop_ && !name.index)
       diag_.error(name.pos, fmt::format("'{}' is declared in a loop, once per corner: make it an array, '{}[{}]'",
                                         name.text, name.text, loop_->variable.text));
     if (!loop_ && name.index)
-      diag_.error(name.pos, fmt::format("an array's elements, '{}[...]', are declared in a loop: for i {{ ... }}",
-                                        name.text));
+      diag_.error(name.pos,
+                  fmt::format("an array's elements, '{}[...]', are declared in a loop: for i {{ ... }}", name.text));
     if (name.index) {
       index(*name.index);
       if (loop_) elements_.insert(name.text);
@@ -121,24 +125,30 @@ class PolygonSyntax {
     }
     if (name.spread) {
       if (spread_refused)
-        diag_.error(name.pos, fmt::format("'{}...' stands for several nodes: only among {}", name.text, spread_refused));
+        diag_.error(name.pos,
+                    fmt::format("'{}...' stands for several nodes: only among {}", name.text, spread_refused));
       else if (!is_array(name.text))
-        diag_.error(name.pos, fmt::format("'{}' is not an array: only the corners, {}..., and node arrays (node e[i] = ...) "
-                                          "spread", name.text, polygon()));
+        diag_.error(name.pos,
+                    fmt::format("'{}' is not an array: only the corners, {}..., and node arrays (node e[i] = ...) "
+                                "spread",
+                                name.text, polygon()));
       return;
     }
     if (name.index) {
       if (!is_array(name.text))
-        diag_.error(name.pos, fmt::format("'{}' is not an array: only the corners, {}[...], and node arrays (node e[i] = ...) "
-                                          "take an index", name.text, polygon()));
+        diag_.error(name.pos,
+                    fmt::format("'{}' is not an array: only the corners, {}[...], and node arrays (node e[i] = ...) "
+                                "take an index",
+                                name.text, polygon()));
       index(*name.index);
       return;
     }
     if (name.text == polygon())
-      diag_.error(name.pos, fmt::format("'{}' is every corner: take one, {}[0], or all, {}...", name.text, name.text, name.text));
+      diag_.error(name.pos,
+                  fmt::format("'{}' is every corner: take one, {}[0], or all, {}...", name.text, name.text, name.text));
     else if (arrays_.contains(name.text) && !elements_.contains(name.text))
-      diag_.error(name.pos, fmt::format("'{}' is a node array: take one element, {}[0], or all, {}...", name.text, name.text,
-                                        name.text));
+      diag_.error(name.pos, fmt::format("'{}' is a node array: take one element, {}[0], or all, {}...", name.text,
+                                        name.text, name.text));
   }
 
   // A scalar expression: names of nodes in it may be elements; a loop variable is a number in its loop.
@@ -171,10 +181,12 @@ class PolygonSyntax {
     const bool known = name && (e.text == "n" || (loop_ && loop_->variable.text == e.text));
     if (name && !known && out_of_loop(ast::Name{e.text, e.pos, nullptr, false})) return;
     if (!(integer || known || e.kind == Kind::negate || (e.kind == Kind::binary && e.op != '/'))) {
-      diag_.error(e.pos, loop_ ? fmt::format("an index is a whole number made of '{}', n and integer literals, with + - * "
-                                             "and parentheses", loop_->variable.text)
-                               : std::string("an index outside a loop is a whole number made of n and integer literals, "
-                                             "with + - * and parentheses"));
+      diag_.error(e.pos,
+                  loop_ ? fmt::format("an index is a whole number made of '{}', n and integer literals, with + - * "
+                                      "and parentheses",
+                                      loop_->variable.text)
+                        : std::string("an index outside a loop is a whole number made of n and integer literals, "
+                                      "with + - * and parentheses"));
       return;
     }
     for (const ast::ExprPtr& operand : e.operands) index(*operand);

@@ -10,19 +10,25 @@ namespace {
 const char* const kNumbers[] = {"0", "0.5", "0.66", ".33f", "1", "2", "10", "-1", "1e-3", "3.4e38", "1e-40", "0.0"};
 
 // The values a rule reads from the face it is applied to.
-const char* const kPerFace[] = {"generation", "area", "perimeter", "jaggedness", "corners", "index", "random", "random(1)", "random(7)"};
+const char* const kPerFace[] = {"generation", "area",   "perimeter", "jaggedness", "corners",
+                                "index",      "random", "random(1)", "random(7)"};
 
-std::string scalar(ByteSource& in, const std::vector<std::string>& nodes, const std::vector<std::string>& lets, int depth) {
+std::string scalar(ByteSource& in, const std::vector<std::string>& nodes, const std::vector<std::string>& lets,
+                   int depth) {
   if (in.pick(8) == 0) return kPerFace[in.pick(9)];
   switch (depth > 3 ? in.pick(3) : in.pick(9)) {
     case 0: return kNumbers[in.pick(12)];
     case 1: return nodes[in.pick(static_cast<unsigned>(nodes.size()))] + "." + "xyz"[in.pick(3)];
     case 2: return lets.empty() ? "w" : lets[in.pick(static_cast<unsigned>(lets.size()))];
-    case 3: return "(" + scalar(in, nodes, lets, depth + 1) + " " + "+-*/"[in.pick(4)] + " " + scalar(in, nodes, lets, depth + 1) + ")";
+    case 3:
+      return "(" + scalar(in, nodes, lets, depth + 1) + " " + "+-*/"[in.pick(4)] + " " +
+             scalar(in, nodes, lets, depth + 1) + ")";
     case 4: return "-" + scalar(in, nodes, lets, depth + 1);
     case 5: return "sqrt(" + scalar(in, nodes, lets, depth + 1) + ")";
     case 6: return "length_xy(" + nodes[in.pick(static_cast<unsigned>(nodes.size()))] + ")";
-    case 7: return "distance(" + nodes[in.pick(static_cast<unsigned>(nodes.size()))] + ", " + nodes[in.pick(static_cast<unsigned>(nodes.size()))] + ")";
+    case 7:
+      return "distance(" + nodes[in.pick(static_cast<unsigned>(nodes.size()))] + ", " +
+             nodes[in.pick(static_cast<unsigned>(nodes.size()))] + ")";
     default: return "length(" + nodes[in.pick(static_cast<unsigned>(nodes.size()))] + ")";
   }
 }
@@ -35,8 +41,7 @@ std::string condition(ByteSource& in, const std::vector<std::string>& nodes, int
     case 2: return condition(in, nodes, depth + 1) + " or " + condition(in, nodes, depth + 1);
     case 3: return "not (" + condition(in, nodes, depth + 1) + ")";
     case 4: return in.pick(4) ? "(" + condition(in, nodes, depth + 1) + ")" : scalar(in, nodes, {}, 2);
-    default:
-      return scalar(in, nodes, {}, 2) + " " + kComparisons[in.pick(6)] + " " + scalar(in, nodes, {}, 2);
+    default: return scalar(in, nodes, {}, 2) + " " + kComparisons[in.pick(6)] + " " + scalar(in, nodes, {}, 2);
   }
 }
 
@@ -82,7 +87,8 @@ std::string generate_rules(ByteSource& in) {
     for (unsigned f = 0, faces = 1 + in.pick(3); f < faces; ++f) {
       text += "  face";
       for (unsigned c = 0, corners = 3 + in.pick(4); c < corners; ++c)
-        text += fmt::format(" ({}, {}, {})", static_cast<int>(in.pick(9)) - 4, static_cast<int>(in.pick(9)) - 4, in.pick(3));
+        text += fmt::format(" ({}, {}, {})", static_cast<int>(in.pick(9)) - 4, static_cast<int>(in.pick(9)) - 4,
+                            in.pick(3));
       text += "\n";
     }
     text += "}\n";
@@ -112,8 +118,8 @@ std::string generate_rules(ByteSource& in) {
           lets.push_back(name);
           continue;
         case 1:
-          text += "  node " + name + " = edge(" + nodes[in.pick(nodes.size())] + ", " + nodes[in.pick(nodes.size())] + ", " +
-                  scalar(in, nodes, lets, 2) + ")";
+          text += "  node " + name + " = edge(" + nodes[in.pick(nodes.size())] + ", " + nodes[in.pick(nodes.size())] +
+                  ", " + scalar(in, nodes, lets, 2) + ")";
           break;
         case 2: {
           text += "  node " + name + " = centroid(";
@@ -121,10 +127,13 @@ std::string generate_rules(ByteSource& in) {
           text += ")";
           break;
         }
-        case 3: text += "  node " + name + " = mid(" + nodes[in.pick(nodes.size())] + ", " + nodes[in.pick(nodes.size())] + ")"; break;
+        case 3:
+          text +=
+              "  node " + name + " = mid(" + nodes[in.pick(nodes.size())] + ", " + nodes[in.pick(nodes.size())] + ")";
+          break;
         case 4:
-          text += "  aux " + name + " = point(" + scalar(in, nodes, lets, 2) + ", " + scalar(in, nodes, lets, 2) + ", " +
-                  scalar(in, nodes, lets, 2) + ")";
+          text += "  aux " + name + " = point(" + scalar(in, nodes, lets, 2) + ", " + scalar(in, nodes, lets, 2) +
+                  ", " + scalar(in, nodes, lets, 2) + ")";
           nodes.push_back(name);
           text += "\n";
           continue;
@@ -154,7 +163,8 @@ std::string generate_rules(ByteSource& in) {
     const std::string size = in.pick(2) ? fmt::format(" <{}>", 2 + in.pick(8)) : std::string();
     text += in.pick(2) ? fmt::format("expect rule R{}{} {{", in.pick(rules + 1), size)
                        : fmt::format("expect generation {} {{", in.pick(4));
-    for (unsigned c = 0, counts = in.pick(4); c < counts; ++c) text += fmt::format(" {} {},", in.pick(20), kCounted[in.pick(6)]);
+    for (unsigned c = 0, counts = in.pick(4); c < counts; ++c)
+      text += fmt::format(" {} {},", in.pick(20), kCounted[in.pick(6)]);
     text += in.pick(2) ? " tiles }\n" : " }\n";
   }
   if (in.pick(8) == 0) text.insert(in.pick(static_cast<unsigned>(text.size())), 1, "{}()<>,=.+#\n\x80"[in.pick(13)]);

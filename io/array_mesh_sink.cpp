@@ -34,7 +34,9 @@ ArrayMeshSink::ArrayMeshSink(int generation, Weld weld, std::uint64_t faces, std
 }
 
 ArrayMeshSink::ArrayMeshSink(int generation, Weld weld, std::size_t chunk_faces, Deliver deliver, bool materials)
-    : MeshSink(generation, weld, materials), chunk_faces_(std::max<std::size_t>(chunk_faces, 1)), deliver_(std::move(deliver)) {}
+    : MeshSink(generation, weld, materials),
+      chunk_faces_(std::max<std::size_t>(chunk_faces, 1)),
+      deliver_(std::move(deliver)) {}
 
 ArrayMeshSink::ArrayMeshSink(int generation, Weld weld, bool materials, MeshArrays* whole)
     : MeshSink(generation, weld, materials), into_(whole) {}

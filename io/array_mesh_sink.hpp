@@ -88,7 +88,7 @@ class ArrayMeshSink final : public MeshSink {
   void place(MeshArrays& into) const;
 
   MeshArrays whole_;
-  MeshArrays* into_ = nullptr;  // the whole mesh being filled, of this sink or the one it is a part of
+  MeshArrays* into_ = nullptr;               // the whole mesh being filled, of this sink or the one it is a part of
   std::size_t face_at_ = 0, corner_at_ = 0;  // a part's place in it; the whole's next free place
   std::size_t chunk_faces_ = 0;
   bool exact_ = true;

@@ -28,7 +28,9 @@ Rgb Coloring::ramp(float t) {
           stops[i].b + (stops[i + 1].b - stops[i].b) * u};
 }
 
-Rgb material_color(std::uint32_t material) { return material == kNoMaterial ? kCategories[9] : kCategories[(material - 1) % 9]; }
+Rgb material_color(std::uint32_t material) {
+  return material == kNoMaterial ? kCategories[9] : kCategories[(material - 1) % 9];
+}
 
 Coloring::Coloring(ColorBy by, const Scene& scene, const std::vector<std::string>& rule_names,
                    const std::vector<std::string>& materials)
@@ -66,7 +68,8 @@ Coloring::Coloring(ColorBy by, const Scene& scene, const std::vector<std::string
       for (std::uint32_t m : scene.material) present[m < known ? m : 0] = true;
       if (scene.material.empty() && scene.face_count()) present[kNoMaterial] = true;  // a program without materials
       for (std::uint32_t m = 0; m < known; ++m)
-        if (present[m]) legend_.entries.push_back({m == kNoMaterial ? std::string("no material") : materials[m], by_key_[m]});
+        if (present[m])
+          legend_.entries.push_back({m == kNoMaterial ? std::string("no material") : materials[m], by_key_[m]});
       break;
     }
     case ColorBy::generation: {
@@ -123,7 +126,8 @@ ColorBy parse_color_by(const std::string& name) {
   if (name == "material") return ColorBy::material;
   if (name == "area") return ColorBy::area;
   if (name == "jaggedness") return ColorBy::jaggedness;
-  throw std::runtime_error("--color-by " + name + ": the choices are size, generation, rule, material, area, jaggedness");
+  throw std::runtime_error("--color-by " + name +
+                           ": the choices are size, generation, rule, material, area, jaggedness");
 }
 
 }  // namespace anygeo

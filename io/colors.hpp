@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "program/bytecode.hpp"
 #include "io/scene.hpp"
+#include "program/bytecode.hpp"
 
 namespace anygeo {
 

@@ -4,9 +4,9 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
-#include <cmath>
 #include <map>
 #include <set>
 #include <stdexcept>
@@ -93,9 +93,12 @@ std::string DxfSink::layer(std::uint32_t maker, std::uint32_t material) const {
 DxfSink::DxfSink(const std::vector<std::string>& rule_names, const std::vector<std::string>& materials, int generation)
     : rule_names_(rule_names), materials_(materials), generation_(generation) {}
 
-DxfSink::DxfSink(AtomicFile& file, const std::vector<std::string>& rule_names, const std::vector<std::string>& materials,
-                 int generation, bool outlines)
-    : rule_names_(rule_names), materials_(materials), generation_(generation), outlines_(outlines),
+DxfSink::DxfSink(AtomicFile& file, const std::vector<std::string>& rule_names,
+                 const std::vector<std::string>& materials, int generation, bool outlines)
+    : rule_names_(rule_names),
+      materials_(materials),
+      generation_(generation),
+      outlines_(outlines),
       dxf_(std::make_unique<DL_Dxf>()) {
   // DL_Dxf writes AutoCAD 2000 (AC1015) unless out() is asked for another version.
   writer_ = std::make_unique<OwnedObjectsWriter>(file.temporary_path().c_str(), DL_Codes::AC1015);
@@ -147,7 +150,8 @@ void DxfSink::write_layers(DL_WriterA& dw) {
   dxf_->writeLayer(dw, DL_LayerData("0", 0), DL_Attributes("", DL_Codes::black, 100, "CONTINUOUS", 1.0));
   dxf_->writeLayer(dw, DL_LayerData(layer(kStartShape), 0), DL_Attributes("", 8, 100, "CONTINUOUS", 1.0));
   for (std::uint32_t r = 0; r < rule_names_.size(); ++r)
-    dxf_->writeLayer(dw, DL_LayerData(layer(r), 0), DL_Attributes("", 1 + static_cast<int>(r % 6), 100, "CONTINUOUS", 1.0));
+    dxf_->writeLayer(dw, DL_LayerData(layer(r), 0),
+                     DL_Attributes("", 1 + static_cast<int>(r % 6), 100, "CONTINUOUS", 1.0));
   for (std::uint32_t m : material_layers) {
     const Rgb c = material_color(m);
     const auto byte = [](float v) { return static_cast<int>(std::lround(v * 255)); };
@@ -163,15 +167,16 @@ DxfSink::~DxfSink() = default;
 void DxfSink::consume(int generation, const FaceBatch& batch, std::size_t begin, std::size_t count) {
   if (generation != generation_) return;
   for (std::size_t i = begin; i < begin + count; ++i) {
-    for (int c = 0; c < batch.size(); ++c)
-      corners_.push_back(corner_of(batch, i, c));
+    for (int c = 0; c < batch.size(); ++c) corners_.push_back(corner_of(batch, i, c));
     sizes_.push_back(static_cast<std::uint32_t>(batch.size()));
     makers_.push_back(batch.maker()[i]);
     if (!materials_.empty()) face_materials_.push_back(batch.material()[i]);
   }
 }
 
-std::unique_ptr<Sink> DxfSink::fork() { return std::unique_ptr<Sink>(new DxfSink(rule_names_, materials_, generation_)); }
+std::unique_ptr<Sink> DxfSink::fork() {
+  return std::unique_ptr<Sink>(new DxfSink(rule_names_, materials_, generation_));
+}
 
 void DxfSink::join(Sink& sink) {
   auto& part = static_cast<DxfSink&>(sink);

@@ -10,8 +10,8 @@
 #include <string>
 #include <vector>
 
-#include "program/bytecode.hpp"
 #include "io/atomic_file.hpp"
+#include "program/bytecode.hpp"
 #include "runtime/sink.hpp"
 
 class DL_Dxf;

@@ -19,7 +19,8 @@ constexpr char kPairs[] =
 // Of a significand below 10^9 (a float's shortest has at most 9 digits): log2 gives log10
 // nearly (1233/4096 is just above log10(2)), one comparison fixes it.
 int digit_count(std::uint32_t n) {
-  static constexpr std::uint32_t kPowers[] = {1, 10, 100, 1000, 10000, 100000, 1000000, 10000000, 100000000, 1000000000};
+  static constexpr std::uint32_t kPowers[] = {1,      10,      100,      1000,      10000,
+                                              100000, 1000000, 10000000, 100000000, 1000000000};
   const int guess = (32 - std::countl_zero(n | 1)) * 1233 >> 12;
   return guess + (n >= kPowers[guess]);
 }

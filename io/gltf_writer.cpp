@@ -15,8 +15,8 @@
 #include <streambuf>
 #include <vector>
 
-#include "runtime/face_geometry.hpp"
 #include "runtime/batch.hpp"
+#include "runtime/face_geometry.hpp"
 
 namespace anygeo {
 namespace {
@@ -48,7 +48,9 @@ int add_accessor(tinygltf::Model& model, const void* data, std::size_t bytes, st
 // blocks straight through), rather than growing a string of the whole file and copying it out.
 class FileStream final : public std::streambuf {
  public:
-  explicit FileStream(AtomicFile& file) : file_(file), buffer_(1 << 20) { setp(buffer_.data(), buffer_.data() + buffer_.size()); }
+  explicit FileStream(AtomicFile& file) : file_(file), buffer_(1 << 20) {
+    setp(buffer_.data(), buffer_.data() + buffer_.size());
+  }
 
  protected:
   int_type overflow(int_type c) override {
@@ -182,10 +184,14 @@ void write_glb(const Scene& scene, const Coloring& coloring, const std::vector<s
   constexpr int kArray = TINYGLTF_TARGET_ARRAY_BUFFER, kFloat = TINYGLTF_COMPONENT_TYPE_FLOAT;
   primitive.attributes["POSITION"] = add_accessor(model, scene.corners.data(), vertices * 12, vertices,
                                                   TINYGLTF_TYPE_VEC3, kFloat, kArray, c.lo, c.hi);
-  primitive.attributes["NORMAL"] = add_accessor(model, c.normals.data(), c.normals.size() * 4, vertices, TINYGLTF_TYPE_VEC3, kFloat, kArray);
-  primitive.attributes["COLOR_0"] = add_accessor(model, c.colors.data(), c.colors.size() * 4, vertices, TINYGLTF_TYPE_VEC3, kFloat, kArray);
-  primitive.attributes["_RULE"] = add_accessor(model, c.rules.data(), c.rules.size() * 4, vertices, TINYGLTF_TYPE_SCALAR, kFloat, kArray);
-  primitive.attributes["_ROOT"] = add_accessor(model, c.roots.data(), c.roots.size() * 4, vertices, TINYGLTF_TYPE_SCALAR, kFloat, kArray);
+  primitive.attributes["NORMAL"] =
+      add_accessor(model, c.normals.data(), c.normals.size() * 4, vertices, TINYGLTF_TYPE_VEC3, kFloat, kArray);
+  primitive.attributes["COLOR_0"] =
+      add_accessor(model, c.colors.data(), c.colors.size() * 4, vertices, TINYGLTF_TYPE_VEC3, kFloat, kArray);
+  primitive.attributes["_RULE"] =
+      add_accessor(model, c.rules.data(), c.rules.size() * 4, vertices, TINYGLTF_TYPE_SCALAR, kFloat, kArray);
+  primitive.attributes["_ROOT"] =
+      add_accessor(model, c.roots.data(), c.roots.size() * 4, vertices, TINYGLTF_TYPE_SCALAR, kFloat, kArray);
   tinygltf::Mesh mesh;
   mesh.name = fmt::format("generation {}", scene.generation);
   add_materials(model, mesh, primitive, c, materials);
@@ -203,7 +209,8 @@ void write_glb(const Scene& scene, const Coloring& coloring, const std::vector<s
   std::ostream out(&to_file);
   out.exceptions(std::ios::badbit);  // the file's own error, not a silent bad stream
   tinygltf::TinyGLTF writer;
-  if (!writer.WriteGltfSceneToStream(&model, out, false, true)) throw std::runtime_error(file.target() + ": cannot encode the glTF");
+  if (!writer.WriteGltfSceneToStream(&model, out, false, true))
+    throw std::runtime_error(file.target() + ": cannot encode the glTF");
   out.flush();
 }
 

@@ -6,10 +6,10 @@
 // one primitive per material that has faces, and the names in extras.
 #pragma once
 
-#include "program/bytecode.hpp"
 #include "io/atomic_file.hpp"
 #include "io/colors.hpp"
 #include "io/scene.hpp"
+#include "program/bytecode.hpp"
 
 namespace anygeo {
 

@@ -6,8 +6,8 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
-#include <stdexcept>
 #include <optional>
+#include <stdexcept>
 #include <string_view>
 #include <type_traits>
 
@@ -77,8 +77,9 @@ class MeshFile {
   bool line(std::string_view& out) {
     std::size_t scanned = begin_;
     for (;;) {
-      const char* found =
-          end_ > scanned ? static_cast<const char*>(std::memchr(buffer_.data() + scanned, '\n', end_ - scanned)) : nullptr;
+      const char* found = end_ > scanned
+                              ? static_cast<const char*>(std::memchr(buffer_.data() + scanned, '\n', end_ - scanned))
+                              : nullptr;
       if (found) {
         const std::size_t at = static_cast<std::size_t>(found - buffer_.data());
         check_length(at - begin_, "line");
@@ -134,15 +135,16 @@ class MeshFile {
 
   void check_length(std::size_t length, const char* what) const {
     if (length > limits_.line_bytes)
-      fail(path_, line_ + 1, fmt::format("a {} longer than {}: not a mesh file", what, amount_of_bytes(limits_.line_bytes)));
+      fail(path_, line_ + 1,
+           fmt::format("a {} longer than {}: not a mesh file", what, amount_of_bytes(limits_.line_bytes)));
   }
 
   // Reads the next piece after what is still unread; false at the end of the file. Pointers
   // into the buffer, and the views handed out, are invalid after it.
   bool fill() {
     if (!in_) return false;
-    std::copy(buffer_.begin() + static_cast<std::ptrdiff_t>(begin_), buffer_.begin() + static_cast<std::ptrdiff_t>(end_),
-              buffer_.begin());
+    std::copy(buffer_.begin() + static_cast<std::ptrdiff_t>(begin_),
+              buffer_.begin() + static_cast<std::ptrdiff_t>(end_), buffer_.begin());
     end_ -= begin_;
     begin_ = 0;
     if (buffer_.size() < end_ + kPiece) buffer_.resize(end_ + kPiece);
@@ -152,7 +154,8 @@ class MeshFile {
       fail(path_, lines_end_ ? 0 : line_ + 1,
            fmt::format("the file is larger than {}, more than a mesh may be", amount_of_bytes(limits_.bytes)));
     }
-    in_.read(buffer_.data() + end_, static_cast<std::streamsize>(std::min<std::uint64_t>(kPiece, limits_.bytes - read_)));
+    in_.read(buffer_.data() + end_,
+             static_cast<std::streamsize>(std::min<std::uint64_t>(kPiece, limits_.bytes - read_)));
     const auto got = static_cast<std::size_t>(in_.gcount());
     if (in_.bad()) throw std::runtime_error(path_ + ": cannot read: " + std::strerror(errno));
     end_ += got;
@@ -199,8 +202,8 @@ class MeshContents {
     check_face_size(path_, line, face.size());
     corners_ += face.size();
     if (corners_ > limits_.corners)
-      fail(path_, line, fmt::format("the faces have more than {} corners in all, more than a mesh may have",
-                                    limits_.corners));
+      fail(path_, line,
+           fmt::format("the faces have more than {} corners in all, more than a mesh may have", limits_.corners));
     faces.push_back(std::move(face));
   }
 
@@ -224,7 +227,8 @@ std::vector<Face> read_obj(MeshFile& file, const MeshLimits& limits) {
     if (keyword == "v") {
       double xyz[3];
       for (double& c : xyz)
-        if (std::string_view w; !words.next(w) || !parse(w, c)) fail(path, number, "a vertex needs three coordinates: v X Y Z");
+        if (std::string_view w; !words.next(w) || !parse(w, c))
+          fail(path, number, "a vertex needs three coordinates: v X Y Z");
       mesh.add_vertex(number, finite_point(path, number, xyz[0], xyz[1], xyz[2]));
     } else if (keyword == "f") {
       const auto& vertices = mesh.vertices;
@@ -236,8 +240,9 @@ std::vector<Face> read_obj(MeshFile& file, const MeshLimits& limits) {
         const long index = *parsed;
         const long resolved = index < 0 ? static_cast<long>(vertices.size()) + index + 1 : index;
         if (index == 0 || resolved < 1 || resolved > static_cast<long>(vertices.size()))
-          fail(path, number, fmt::format("a face refers to vertex {}, but there {} {} before it", index,
-                                         vertices.size() == 1 ? "is" : "are", vertices.size()));
+          fail(path, number,
+               fmt::format("a face refers to vertex {}, but there {} {} before it", index,
+                           vertices.size() == 1 ? "is" : "are", vertices.size()));
         face.push_back(vertices[resolved - 1]);
       }
       mesh.add_face(number, std::move(face));
@@ -263,9 +268,13 @@ PlyType ply_type(const std::string& path, std::size_t line, std::string_view nam
 
 std::size_t size_of(PlyType type) {
   switch (type) {
-    case PlyType::int8: case PlyType::uint8: return 1;
-    case PlyType::int16: case PlyType::uint16: return 2;
-    case PlyType::int32: case PlyType::uint32: case PlyType::float32: return 4;
+    case PlyType::int8:
+    case PlyType::uint8: return 1;
+    case PlyType::int16:
+    case PlyType::uint16: return 2;
+    case PlyType::int32:
+    case PlyType::uint32:
+    case PlyType::float32: return 4;
     case PlyType::float64: return 8;
   }
   return 8;
@@ -346,10 +355,14 @@ PlyHeader read_ply_header(MeshFile& file, MeshContents& mesh) {
     if (number == 1 && keyword != "ply") fail(path, 1, "not a PLY file: the first line must be 'ply'");
     if (keyword == "format") {
       words.next(word);
-      if (word == "ascii") format = PlyFormat::ascii;
-      else if (word == "binary_little_endian") format = PlyFormat::binary_little_endian;
-      else if (word == "binary_big_endian") format = PlyFormat::binary_big_endian;
-      else fail(path, number, fmt::format("unknown PLY format '{}'", word));
+      if (word == "ascii")
+        format = PlyFormat::ascii;
+      else if (word == "binary_little_endian")
+        format = PlyFormat::binary_little_endian;
+      else if (word == "binary_big_endian")
+        format = PlyFormat::binary_big_endian;
+      else
+        fail(path, number, fmt::format("unknown PLY format '{}'", word));
     } else if (keyword == "element") {
       PlyElement e;
       if (std::string_view count; !words.next(word) || !words.next(count) || !parse(count, e.count))
@@ -396,8 +409,9 @@ void read_ply_item(PlyBody& body, const std::string& path, const PlyElement& e, 
         const double index = body.read(p.type, e, i);
         if (!indices) continue;
         if (index < 0 || index >= static_cast<double>(mesh.vertices.size()) || index != std::floor(index))
-          fail(path, 0, fmt::format("{} {} of {} refers to vertex {}, but there are {}", e.name, i + 1, e.count,
-                                    index, mesh.vertices.size()));
+          fail(path, 0,
+               fmt::format("{} {} of {} refers to vertex {}, but there are {}", e.name, i + 1, e.count, index,
+                           mesh.vertices.size()));
         corners.push_back(mesh.vertices[static_cast<std::size_t>(index)]);
       }
       continue;

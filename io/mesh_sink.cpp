@@ -36,7 +36,8 @@ void MeshSink::consume(int generation, const FaceBatch& batch, std::size_t begin
     const std::size_t first = vertices_.size(), corners = count * static_cast<std::size_t>(size);
     vertices_.resize(first + corners);
     for (int c = 0; c < size; ++c) {  // plane by plane, each read in order
-      const float *x = batch.plane(c * 3) + begin, *y = batch.plane(c * 3 + 1) + begin, *z = batch.plane(c * 3 + 2) + begin;
+      const float *x = batch.plane(c * 3) + begin, *y = batch.plane(c * 3 + 1) + begin,
+                  *z = batch.plane(c * 3 + 2) + begin;
       std::array<float, 3>* to = vertices_.data() + first + c;
       for (std::size_t i = 0; i < count; ++i) to[i * static_cast<std::size_t>(size)] = {x[i], y[i], z[i]};
     }
@@ -95,7 +96,8 @@ void MeshSink::weld_globally(MeshSink& part) {
     for (std::size_t v = first; v < unit.vertices; ++v) {
       bool inserted;
       const std::uint64_t next = vertices_written_ + fresh.size();
-      if (next > 0xFFFFFFFFull) throw std::runtime_error("more than 2^32 distinct vertices: weld per unit instead (--weld unit)");
+      if (next > 0xFFFFFFFFull)
+        throw std::runtime_error("more than 2^32 distinct vertices: weld per unit instead (--weld unit)");
       global[v] = global_vertices_.number(part.vertices_[v], static_cast<std::uint32_t>(next), inserted);
       if (inserted) fresh.push_back(part.vertices_[v]);
     }

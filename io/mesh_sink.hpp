@@ -50,7 +50,8 @@ struct MeshInfo {
 
 class MeshSink : public Sink {
  public:
-  MeshSink(int generation, Weld weld, bool materials) : generation_(generation), weld_(weld), materials_read_(materials) {}
+  MeshSink(int generation, Weld weld, bool materials)
+      : generation_(generation), weld_(weld), materials_read_(materials) {}
   void consume(int generation, const FaceBatch& batch, std::size_t begin, std::size_t count) override;
   void unit_done() override;
   std::unique_ptr<Sink> fork() override;
@@ -74,7 +75,7 @@ class MeshSink : public Sink {
   std::vector<std::uint8_t> sizes_;
   std::vector<std::uint32_t> makers_, roots_;
   std::vector<std::uint32_t> materials_;  // only where the program has materials
-  std::vector<std::uint8_t> made_;         // each face's generation of making (FaceBatch::made_in)
+  std::vector<std::uint8_t> made_;        // each face's generation of making (FaceBatch::made_in)
   std::vector<std::uint32_t> indices_;
   struct UnitEnd {
     std::size_t vertices, faces, indices;

@@ -30,7 +30,8 @@ class ObjSink final : public MeshSink {
     std::size_t longest_group = 0;
     for (const std::string& g : groups_) longest_group = std::max(longest_group, g.size());
     for (const std::string& u : uses_) longest_group = std::max(longest_group, u.size());
-    char* const start = bytes_.room(vertices_.size() * 51 + sizes_.size() * (2 + 2 * longest_group) + indices_.size() * 21);
+    char* const start =
+        bytes_.room(vertices_.size() * 51 + sizes_.size() * (2 + 2 * longest_group) + indices_.size() * 21);
     char* out = start;
     std::size_t vertex = 0, face = 0, at = 0;
     for (const UnitEnd& unit : unit_ends_) {
@@ -45,7 +46,8 @@ class ObjSink final : public MeshSink {
       std::uint32_t group = kNoGroup;  // every unit opens with its group, whatever came before
       std::uint32_t used = kNoGroup;   // and its material
       for (; face < unit.faces; ++face) {
-        const std::uint32_t g = makers_[face] == kStartShape ? static_cast<std::uint32_t>(groups_.size() - 1) : makers_[face];
+        const std::uint32_t g =
+            makers_[face] == kStartShape ? static_cast<std::uint32_t>(groups_.size() - 1) : makers_[face];
         if (g != group) {
           group = g;
           used = kNoGroup;

@@ -35,8 +35,9 @@ json manifest_stats(const GenerationStats& s) {
   const StatsFolds& f = s.folds;
   return {{"all_nodes", s.all_nodes},
           {"faces_by_size", s.faces_by_size},
-          {"folds", json::array({fold_json(f.min_area), fold_json(f.max_area), fold_json(f.min_perimeter),
-                                 fold_json(f.max_perimeter), fold_json(f.min_jaggedness), fold_json(f.max_jaggedness)})},
+          {"folds",
+           json::array({fold_json(f.min_area), fold_json(f.max_area), fold_json(f.min_perimeter),
+                        fold_json(f.max_perimeter), fold_json(f.min_jaggedness), fold_json(f.max_jaggedness)})},
           {"non_finite_by_maker", s.non_finite_by_maker},
           {"seconds", s.seconds}};
 }
@@ -171,8 +172,9 @@ PartManifest read_manifest(const std::string& part) {
       throw std::runtime_error(part + ": not the --stats --format json document of a run with --part K/N");
     return manifest_of(doc["part"], part);
   }
-  return parse_manifest(read_text(part + ".part", part + ".part: no such manifest: " + part +
-                                                      " is not the file of a run with --part K/N, or its manifest was left behind"),
+  return parse_manifest(read_text(part + ".part",
+                                  part + ".part: no such manifest: " + part +
+                                      " is not the file of a run with --part K/N, or its manifest was left behind"),
                         part + ".part");
 }
 

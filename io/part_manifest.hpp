@@ -16,7 +16,7 @@
 namespace anygeo {
 
 struct PartManifest {
-  int index = 1, count = 1;  // part K of N
+  int index = 1, count = 1;                               // part K of N
   std::uint64_t first_unit = 0, end_unit = 0, units = 0;  // its slice of the run's units of work
   std::string identity;  // a hash of what was run: compiled rules, start faces, generation, options
   std::string file;      // the rule file, as the command line named it

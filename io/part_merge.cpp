@@ -176,7 +176,8 @@ void merge_obj(const std::vector<Part>& parts, std::vector<char>& buffer, Atomic
             std::uint64_t index = 0;
             const char* digits = ++p;
             for (; *p >= '0' && *p <= '9'; ++p) index = index * 10 + static_cast<std::uint64_t>(*p - '0');
-            if (p == digits || p - digits > 19 || (p != nl && *p != ' ')) damaged(part.path, "a face line is not 'f' and vertex numbers");
+            if (p == digits || p - digits > 19 || (p != nl && *p != ' '))
+              damaged(part.path, "a face line is not 'f' and vertex numbers");
             *o++ = ' ';
             o = std::to_chars(o, o + 20, index + offset).ptr;
           }
@@ -257,8 +258,8 @@ void merge_ply(const std::vector<Part>& parts, std::uint64_t vertices, std::uint
 
 // Group codes whose values are handles (hexadecimal), in DXF's reference.
 bool is_handle_code(int code) {
-  return code == 5 || code == 105 || (code >= 320 && code <= 369) || (code >= 390 && code <= 399) ||
-         code == 480 || code == 481 || code == 1005;
+  return code == 5 || code == 105 || (code >= 320 && code <= 369) || (code >= 390 && code <= 399) || code == 480 ||
+         code == 481 || code == 1005;
 }
 
 // Where a DXF's code/value pairs go: verbatim, with handles at or past `threshold` moved on by
@@ -283,7 +284,8 @@ class DxfPairs {
     });
     if (have_code_) damaged(path_, "its last group has no value");
   }
-  void put_shifted(int code, std::string_view value, std::string_view pair, std::uint64_t threshold, std::uint64_t shift) {
+  void put_shifted(int code, std::string_view value, std::string_view pair, std::uint64_t threshold,
+                   std::uint64_t shift) {
     std::uint64_t handle = 0;
     if (shift && is_handle_code(code) &&
         std::from_chars(value.data(), value.data() + value.size(), handle, 16).ec == std::errc() &&
@@ -346,7 +348,8 @@ void merge_dxf(const std::vector<Part>& parts, std::uint64_t entities, std::vect
       }
     });
     if (phase != Phase::tail) damaged(part.path, "it has no whole ENTITIES section");
-    if (count != entities_of(m)) damaged(part.path, fmt::format("it has {} entities, its manifest {}", count, entities_of(m)));
+    if (count != entities_of(m))
+      damaged(part.path, fmt::format("it has {} entities, its manifest {}", count, entities_of(m)));
     before += count;
   }
   out.flush();
@@ -365,7 +368,8 @@ std::string extension(const std::string& path) {
 // Sorted by index, each of 1..N once, all of one run; or std::runtime_error saying which is not.
 std::vector<Part> checked(std::vector<Part> parts) {
   if (parts.empty()) throw std::runtime_error("no parts to merge");
-  std::sort(parts.begin(), parts.end(), [](const Part& a, const Part& b) { return a.manifest.index < b.manifest.index; });
+  std::sort(parts.begin(), parts.end(),
+            [](const Part& a, const Part& b) { return a.manifest.index < b.manifest.index; });
   const PartManifest& first = parts.front().manifest;
   for (const Part& p : parts) {
     const PartManifest& m = p.manifest;
@@ -388,7 +392,8 @@ std::vector<Part> checked(std::vector<Part> parts) {
       throw std::runtime_error(fmt::format("{}: part {}/{} is no part of {}", p.path, p.manifest.index, n, n));
     const auto [at, fresh] = by_index.emplace(p.manifest.index, &p);
     if (!fresh)
-      throw std::runtime_error(fmt::format("{} and {} are both part {}/{}", at->second->path, p.path, p.manifest.index, n));
+      throw std::runtime_error(
+          fmt::format("{} and {} are both part {}/{}", at->second->path, p.path, p.manifest.index, n));
   }
   std::string missing;
   for (int k = 1; k <= n; ++k)
@@ -399,7 +404,8 @@ std::vector<Part> checked(std::vector<Part> parts) {
   }
   for (std::size_t k = 0; k + 1 < parts.size(); ++k)
     if (parts[k].manifest.end_unit != parts[k + 1].manifest.first_unit || parts[k].manifest.units != first.units)
-      throw std::runtime_error(fmt::format("{} and {}: their units of work do not follow on", parts[k].path, parts[k + 1].path));
+      throw std::runtime_error(
+          fmt::format("{} and {}: their units of work do not follow on", parts[k].path, parts[k + 1].path));
   return parts;
 }
 
@@ -430,12 +436,14 @@ PartManifest merge_parts(const std::string& out, const std::vector<std::string>&
     throw std::runtime_error(out + ": parts merge into .obj, .ply or .dxf");
   for (const Part& p : parts)
     if (p.manifest.format != format)
-      throw std::runtime_error(fmt::format("{} is {}, not the .{} of {}", p.path,
-                                           p.manifest.format.empty() ? "no file, only statistics" : "a ." + p.manifest.format,
-                                           format, out));
-  if (whole.weld == Weld::global) throw std::runtime_error("parts weld per unit or not at all: these were welded globally");
+      throw std::runtime_error(
+          fmt::format("{} is {}, not the .{} of {}", p.path,
+                      p.manifest.format.empty() ? "no file, only statistics" : "a ." + p.manifest.format, format, out));
+  if (whole.weld == Weld::global)
+    throw std::runtime_error("parts weld per unit or not at all: these were welded globally");
   if (format == "ply" && whole.vertices > static_cast<std::uint64_t>(std::numeric_limits<std::int32_t>::max()))
-    throw std::runtime_error(fmt::format("{} vertices are more than a PLY file's int32 indices can number", whole.vertices));
+    throw std::runtime_error(
+        fmt::format("{} vertices are more than a PLY file's int32 indices can number", whole.vertices));
   AtomicFile file(out);
   std::vector<char> buffer;
   std::optional<AtomicFile> library;  // an OBJ's materials, beside it, committed first

@@ -71,7 +71,8 @@ void draw_scene(cairo_t* cr, double x, double y, double w, double h, const Scene
   };
   for (std::uint32_t f : order) {
     points.clear();
-    for (std::uint32_t c = scene.starts[f]; c < scene.starts[f + 1]; ++c) points.push_back(projection.screen(scene.corners[c]));
+    for (std::uint32_t c = scene.starts[f]; c < scene.starts[f + 1]; ++c)
+      points.push_back(projection.screen(scene.corners[c]));
     const Rgb base = coloring.of(f);
     const double k = p.shade(projection.light(f));
     const Rgb fill{static_cast<float>(base.r * k), static_cast<float>(base.g * k), static_cast<float>(base.b * k)};
@@ -150,7 +151,8 @@ struct Canvas {
 
 Canvas make_canvas(const PictureStyle& style) {
   if (style.width < 16 || style.height < 16 || style.width > 20000 || style.height > 20000)
-    throw std::runtime_error(fmt::format("--size {}x{}: a picture is 16 to 20000 pixels a side", style.width, style.height));
+    throw std::runtime_error(
+        fmt::format("--size {}x{}: a picture is 16 to 20000 pixels a side", style.width, style.height));
   Surface surface(cairo_image_surface_create(CAIRO_FORMAT_RGB24, style.width, style.height), cairo_surface_destroy);
   if (cairo_surface_status(surface.get()) != CAIRO_STATUS_SUCCESS) throw std::runtime_error("cannot make the picture");
   Context cr(cairo_create(surface.get()), cairo_destroy);
@@ -205,7 +207,8 @@ void write_contact_sheet(const std::vector<SheetTile>& tiles, const View& view, 
     text(cr, x + em, y + h - 0.7 * em, 0.9 * em, fmt::format("{}: {} faces", name, to_string(scene.face_count(), true)),
          p.ink);
   }
-  if (!tiles.empty()) draw_legend(cr, tiles.back().coloring->legend(), style, style.width * 0.45, 0.6 * em, 0.9 * em, true);
+  if (!tiles.empty())
+    draw_legend(cr, tiles.back().coloring->legend(), style, style.width * 0.45, 0.6 * em, 0.9 * em, true);
   finish(canvas.surface.get(), file);
 }
 

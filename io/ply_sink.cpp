@@ -55,7 +55,8 @@ std::string ply_header(const MeshInfo& info, std::uint64_t vertices, std::uint64
   // Room for two 20-digit counts, whatever they turn out to be.
   const std::size_t room = head.size() + tail.size() + 64;
   const std::size_t used = head.size() + tail.size() + std::strlen("comment \n");
-  return head + "comment " + std::string(room - used - fmt::formatted_size("{}{}", vertices, faces) + 2, ' ') + "\n" + tail;
+  return head + "comment " + std::string(room - used - fmt::formatted_size("{}{}", vertices, faces) + 2, ' ') + "\n" +
+         tail;
 }
 
 std::size_t ply_rule_bytes(std::size_t rules) { return rule_type(rules).bytes; }
@@ -88,12 +89,13 @@ class PlySink final : public MeshSink {
 
   void close() override {
     if (vertex_count() > static_cast<std::uint64_t>(std::numeric_limits<std::int32_t>::max()))
-      throw std::runtime_error(fmt::format("{} vertices are more than a PLY file's int32 indices can number",
-                                           vertex_count()));
+      throw std::runtime_error(
+          fmt::format("{} vertices are more than a PLY file's int32 indices can number", vertex_count()));
     if (in_place_) {
       if (vertex_count() != info_.predicted->corners || face_count() != info_.predicted->faces)
-        throw std::logic_error(fmt::format("the run made {} faces of {} corners, not the {} of {} predicted", face_count(),
-                                           vertex_count(), info_.predicted->faces, info_.predicted->corners));
+        throw std::logic_error(fmt::format("the run made {} faces of {} corners, not the {} of {} predicted",
+                                           face_count(), vertex_count(), info_.predicted->faces,
+                                           info_.predicted->corners));
       return;
     }
     file_->write_at(0, ply_header(info_, vertex_count(), face_count()));
@@ -181,8 +183,8 @@ class PlySink final : public MeshSink {
 std::unique_ptr<MeshSink> make_ply_sink(AtomicFile& file, const MeshInfo& info) {
   if (writes_in_place(info)) {
     if (info.predicted->corners > static_cast<std::uint64_t>(std::numeric_limits<std::int32_t>::max()))
-      throw std::runtime_error(fmt::format("{} vertices are more than a PLY file's int32 indices can number",
-                                           info.predicted->corners));
+      throw std::runtime_error(
+          fmt::format("{} vertices are more than a PLY file's int32 indices can number", info.predicted->corners));
     file.write(ply_header(info, info.predicted->corners, info.predicted->faces));
     return std::make_unique<PlySink>(&file, nullptr, info);
   }

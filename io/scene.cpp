@@ -20,8 +20,7 @@ void SceneSink::consume(int generation, const FaceBatch& batch, std::size_t begi
     const std::size_t n = std::min(kVectorLanes, begin + count - at);
     if (measured_) measure_faces(batch, at, n, out);
     for (std::size_t i = 0; i < n; ++i) {
-      for (int c = 0; c < batch.size(); ++c)
-        scene_.corners.push_back(corner_of(batch, at + i, c));
+      for (int c = 0; c < batch.size(); ++c) scene_.corners.push_back(corner_of(batch, at + i, c));
       scene_.starts.push_back(static_cast<std::uint32_t>(scene_.corners.size()));
       scene_.maker.push_back(batch.maker()[at + i]);
       scene_.root.push_back(batch.root()[at + i]);

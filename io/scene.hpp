@@ -15,9 +15,9 @@ struct Scene {
   std::vector<std::array<float, 3>> corners;  // face after face
   std::vector<std::uint32_t> starts{0};       // face f owns corners[starts[f] .. starts[f+1])
   std::vector<std::uint32_t> maker, root;
-  std::vector<std::uint32_t> material;        // by Subdivision::materials, when the program has materials; else empty
-  std::vector<std::uint32_t> made;            // the generation each face was made in (FaceBatch::made)
-  std::vector<float> area, jaggedness;        // the seed's getArea and getJaggedness, when measured
+  std::vector<std::uint32_t> material;  // by Subdivision::materials, when the program has materials; else empty
+  std::vector<std::uint32_t> made;      // the generation each face was made in (FaceBatch::made)
+  std::vector<float> area, jaggedness;  // the seed's getArea and getJaggedness, when measured
 
   std::size_t face_count() const { return starts.size() - 1; }
   std::uint32_t size(std::size_t f) const { return starts[f + 1] - starts[f]; }
@@ -32,7 +32,9 @@ class SceneSink final : public Sink {
     scene_.generation = generation;
   }
   void consume(int generation, const FaceBatch& batch, std::size_t begin, std::size_t count) override;
-  std::unique_ptr<Sink> fork() override { return std::make_unique<SceneSink>(scene_.generation, measured_, materials_); }
+  std::unique_ptr<Sink> fork() override {
+    return std::make_unique<SceneSink>(scene_.generation, measured_, materials_);
+  }
   void join(Sink& sink) override;
   const Scene& scene() const { return scene_; }
 

@@ -39,20 +39,20 @@ inline constexpr std::uint32_t kNoMaterial = 0;
 // makes the rule's k-th child. Old files (no labels, no materials) have every entry at its default.
 struct Child {
   std::uint32_t target = kBySize;
-  std::uint32_t index = 0;  // its position among the rule's face statements, dropped ones counted
+  std::uint32_t index = 0;                    // its position among the rule's face statements, dropped ones counted
   std::uint32_t material = kInheritMaterial;  // else an index into Subdivision::materials
 };
 
 struct RuleProgram {
   std::string name;
   std::string source_name;  // the file the rule is written in (an imported one, perhaps)
-  std::uint32_t id = 0;  // its index in Subdivision::rules, recorded as the maker of its children
-  int size = 0;  // corners of the faces it applies to
+  std::uint32_t id = 0;     // its index in Subdivision::rules, recorded as the maker of its children
+  int size = 0;             // corners of the faces it applies to
   SourcePos pos;
   std::vector<std::uint32_t> code;
   std::vector<float> constants;
   int register_count = 0;
-  std::vector<std::string> register_names;  // "A.x", "ab1.z", "s", "t3": for the disassembler
+  std::vector<std::string> register_names;     // "A.x", "ab1.z", "s", "t3": for the disassembler
   std::vector<std::size_t> instruction_lines;  // source line of each instruction, in code order
   std::vector<NodeHome> homes;
   std::vector<Child> children;  // parallel to the EMITs, in code order
@@ -62,8 +62,8 @@ struct RuleProgram {
   std::vector<std::size_t> guard_lines;  // source line of each guard instruction
   std::uint32_t guard_result = 0;
   bool guarded() const { return !guard_code.empty(); }
-  bool is_default = false;    // `default rule`: the one of its size that unlabelled faces go to
-  bool any_polygon = false;   // one size's specialisation of a `<P...>` rule
+  bool is_default = false;        // `default rule`: the one of its size that unlabelled faces go to
+  bool any_polygon = false;       // one size's specialisation of a `<P...>` rule
   std::uint32_t source_rule = 0;  // the rule as written: specialisations of one `<P...>` rule share it
   std::array<int, kMaxFaceSize + 1> children_by_size{};
   // The seed's allNodes grows by this much per application: a copy of every corner, plus every

@@ -30,7 +30,7 @@ struct Expectation {
   SourcePos pos;
   int rule = -1;  // an index into the rules, or -1 for a generation's expectations
   std::string rule_name;
-  int size = 0;   // the corners of the face the rule is applied to (`<6>`); 0 where not written
+  int size = 0;  // the corners of the face the rule is applied to (`<6>`); 0 where not written
   int generation = 0;
   std::vector<ExpectedCount> counts;
   // The rule's children, applied to a regular polygon, all run counter-clockwise and their areas

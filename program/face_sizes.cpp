@@ -16,8 +16,14 @@ struct SizeName {
 };
 
 // Face sizes with a name of their own; the rest are "N-gons".
-constexpr std::array<SizeName, 9> kSizeNames = {{{"", ""}, {"", ""}, {"", ""}, {"triangle", "tri"}, {"quad", "quad"},
-                                                 {"pentagon", "pent"}, {"hexagon", "hex"}, {"heptagon", "hept"},
+constexpr std::array<SizeName, 9> kSizeNames = {{{"", ""},
+                                                 {"", ""},
+                                                 {"", ""},
+                                                 {"triangle", "tri"},
+                                                 {"quad", "quad"},
+                                                 {"pentagon", "pent"},
+                                                 {"hexagon", "hex"},
+                                                 {"heptagon", "hept"},
                                                  {"octagon", "oct"}}};
 
 bool has_own_name(int size) { return size >= kMinFaceSize && size < static_cast<int>(kSizeNames.size()); }

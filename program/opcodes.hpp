@@ -45,18 +45,18 @@ namespace anygeo {
   X(CENTROIDS, "nr*", "CENTROID, then N.z = N.z + s, in one pass")                   \
   X(SHIFTZ, "nr", "N.z = N.z + s")                                                   \
   X(SHIFTZK, "nk", "N.z = N.z + k")                                                  \
-  X(LT, "rrr", "r = a < b ? 1 : 0")                                                 \
-  X(LE, "rrr", "r = a <= b ? 1 : 0")                                                \
-  X(GT, "rrr", "r = a > b ? 1 : 0")                                                 \
-  X(GE, "rrr", "r = a >= b ? 1 : 0")                                                \
-  X(EQ, "rrr", "r = a == b ? 1 : 0")                                                \
-  X(NE, "rrr", "r = a != b ? 1 : 0")                                                \
-  X(AND, "rrr", "r = a and b (conditions: 1 or 0)")                                 \
-  X(OR, "rrr", "r = a or b (conditions: 1 or 0)")                                   \
-  X(NOT, "rr", "r = not a (a condition: 1 or 0)")                                   \
-  X(GENERATION, "r", "r = the generation of the faces being subdivided (0: start)") \
-  X(MEASURE, "rrr", "area, perimeter, jaggedness of the face, as --stats has them") \
-  X(INDEX, "r", "r = the face's position among its parent's face statements")       \
+  X(LT, "rrr", "r = a < b ? 1 : 0")                                                  \
+  X(LE, "rrr", "r = a <= b ? 1 : 0")                                                 \
+  X(GT, "rrr", "r = a > b ? 1 : 0")                                                  \
+  X(GE, "rrr", "r = a >= b ? 1 : 0")                                                 \
+  X(EQ, "rrr", "r = a == b ? 1 : 0")                                                 \
+  X(NE, "rrr", "r = a != b ? 1 : 0")                                                 \
+  X(AND, "rrr", "r = a and b (conditions: 1 or 0)")                                  \
+  X(OR, "rrr", "r = a or b (conditions: 1 or 0)")                                    \
+  X(NOT, "rr", "r = not a (a condition: 1 or 0)")                                    \
+  X(GENERATION, "r", "r = the generation of the faces being subdivided (0: start)")  \
+  X(MEASURE, "rrr", "area, perimeter, jaggedness of the face, as --stats has them")  \
+  X(INDEX, "r", "r = the face's position among its parent's face statements")        \
   X(RANDOM, "ri", "r = uniform in [0, 1) from the face's path hash, stream i")       \
   X(EMIT, "*", "append the face (A B ...) to the next generation's batch of its size")
 

@@ -32,7 +32,8 @@ py::dict to_numpy(MeshArrays&& mesh) {
   out["face_starts"] = owning<std::uint64_t>(std::move(mesh.face_starts), {faces});
   out["rule"] = owning<std::uint32_t>(std::move(mesh.rule), {faces});
   out["root"] = owning<std::uint32_t>(std::move(mesh.root), {faces});
-  if (mesh.material.empty()) mesh.material.assign(static_cast<std::size_t>(faces), kNoMaterial);  // a program without materials
+  if (mesh.material.empty())
+    mesh.material.assign(static_cast<std::size_t>(faces), kNoMaterial);  // a program without materials
   out["material"] = owning<std::uint32_t>(std::move(mesh.material), {faces});
   out["made"] = owning<std::uint8_t>(std::move(mesh.made), {faces});
   return out;
@@ -45,7 +46,8 @@ std::vector<Face> faces_of(const py::object& positions_in, const py::object& siz
   const auto corners = py::array_t<std::int64_t, kAnyNumbers>::ensure(corners_in);
   if (!positions || positions.ndim() != 2 || positions.shape(1) != 3)
     throw py::value_error("start: positions must be an array of V x 3 numbers");
-  if (!sizes || sizes.ndim() != 1) throw py::value_error("start: face_sizes must be a one-dimensional array of integers");
+  if (!sizes || sizes.ndim() != 1)
+    throw py::value_error("start: face_sizes must be a one-dimensional array of integers");
   if (!corners || corners.ndim() != 1)
     throw py::value_error("start: face_corners must be a one-dimensional array of integers");
   const auto p = positions.unchecked<2>();
@@ -56,8 +58,8 @@ std::vector<Face> faces_of(const py::object& positions_in, const py::object& siz
   py::ssize_t at = 0;
   for (py::ssize_t f = 0; f < s.shape(0); ++f) {
     if (s(f) < kMinFaceSize || s(f) > kMaxFaceSize)
-      throw py::value_error(fmt::format("start: face {} has {} corners; faces have {} to {}", f, s(f), kMinFaceSize,
-                                        kMaxFaceSize));
+      throw py::value_error(
+          fmt::format("start: face {} has {} corners; faces have {} to {}", f, s(f), kMinFaceSize, kMaxFaceSize));
     if (at + s(f) > c.shape(0))
       throw py::value_error(fmt::format("start: face {} needs corners {} to {}, but face_corners has {}", f, at,
                                         at + s(f) - 1, c.shape(0)));

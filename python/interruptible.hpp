@@ -35,9 +35,8 @@ auto interruptible(std::atomic<bool>& cancel, Work&& work) {
   std::packaged_task<decltype(work())()> task(std::forward<Work>(work));
   auto result = task.get_future();
   std::thread worker(std::move(task));
-  const bool finished = wait_interruptibly([&](auto timeout) {
-    return result.wait_for(timeout) == std::future_status::ready;
-  });
+  const bool finished =
+      wait_interruptibly([&](auto timeout) { return result.wait_for(timeout) == std::future_status::ready; });
   {
     pybind11::gil_scoped_release release;
     if (!finished) cancel = true;

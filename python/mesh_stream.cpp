@@ -17,8 +17,9 @@ MeshStream::MeshStream(const Runnable& runnable, RunSettings settings, Weld weld
   if (const FaceLimitError* refused = plan_.refusal()) throw *refused;
   worker_ = std::thread([this, weld, chunk_faces] {
     try {
-      ArrayMeshSink sink(plan_.generation(), weld, chunk_faces, [this](MeshArrays&& chunk) { deliver(std::move(chunk)); },
-                         !plan_.material_names().empty());
+      ArrayMeshSink sink(
+          plan_.generation(), weld, chunk_faces, [this](MeshArrays&& chunk) { deliver(std::move(chunk)); },
+          !plan_.material_names().empty());
       const RunReport report = execute(plan_, {&sink});
       if (!report.cancelled) sink.close();
     } catch (...) {

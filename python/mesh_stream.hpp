@@ -1,6 +1,6 @@
-// `program.stream(...)` and `facade.stream(...)`: a run on a thread of its own, handing its mesh over in chunks through a
-// queue of bounded length, so that a run too large to hold is held a chunk or two at a time: the
-// run waits while the queue is full.
+// `program.stream(...)` and `facade.stream(...)`: a run on a thread of its own, handing its mesh over in chunks through
+// a queue of bounded length, so that a run too large to hold is held a chunk or two at a time: the run waits while the
+// queue is full.
 #pragma once
 
 #include <pybind11/pybind11.h>

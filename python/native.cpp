@@ -188,7 +188,8 @@ std::string save(const py::object& compiled, const RunArguments& arguments, cons
 
 py::bytes png(const py::object& compiled, const RunArguments& arguments, const std::string& color_by) {
   const std::filesystem::path path =
-      std::filesystem::temp_directory_path() / fmt::format("anygeo-{}-{}.png", ::getpid(), static_cast<const void*>(compiled.ptr()));
+      std::filesystem::temp_directory_path() /
+      fmt::format("anygeo-{}-{}.png", ::getpid(), static_cast<const void*>(compiled.ptr()));
   save(compiled, arguments, path.string(), "unit", color_by);
   std::ifstream in(path, std::ios::binary);
   std::ostringstream bytes;
@@ -259,8 +260,8 @@ PYBIND11_MODULE(_native, m) {
   py::class_<MeshStream>(m, "MeshStream")
       .def(py::init([](const py::object& compiled, const RunArguments& arguments, const std::string& weld,
                        std::size_t chunk_faces) {
-             return std::make_unique<MeshStream>(runnable_of(compiled), arguments.settings(), weld_of(weld), chunk_faces);
-           }))
+        return std::make_unique<MeshStream>(runnable_of(compiled), arguments.settings(), weld_of(weld), chunk_faces);
+      }))
       .def("next", &MeshStream::next)
       .def("close", [](MeshStream& s) {
         py::gil_scoped_release release;

@@ -75,13 +75,13 @@ void FaceBatch::each_kept_plane(const FaceBatch& from, const FaceAttributes& kep
 void FaceBatch::gather(const FaceBatch& from, std::size_t begin, const std::uint32_t* lanes, std::size_t count,
                        const FaceAttributes& kept) {
   reserve(count_ + count);
-  each_kept_plane(from, kept, [&](auto* to, const auto* source) {
-    gather_plane(to + count_, source + begin, lanes, count);
-  });
+  each_kept_plane(from, kept,
+                  [&](auto* to, const auto* source) { gather_plane(to + count_, source + begin, lanes, count); });
   count_ += count;
 }
 
-void FaceBatch::partition(const FaceBatch& from, std::size_t begin, const LaneSplit& split, const FaceAttributes& kept) {
+void FaceBatch::partition(const FaceBatch& from, std::size_t begin, const LaneSplit& split,
+                          const FaceAttributes& kept) {
   reserve(count_ + split.count());
   // Every 32-bit plane at once, so the split reads its plan once a group; the paths on their own.
   std::array<LaneSplit::Plane, kMaxFaceSize * 3 + kAttributes> planes;

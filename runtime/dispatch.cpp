@@ -7,7 +7,8 @@ namespace anygeo {
 // Slices of at most kVectorLanes lanes, which is what an expander and a guard run over.
 template <typename Fn>
 static void by_slices(std::size_t begin, std::size_t count, Fn fn) {
-  for (std::size_t at = begin; at < begin + count; at += kVectorLanes) fn(at, std::min(kVectorLanes, begin + count - at));
+  for (std::size_t at = begin; at < begin + count; at += kVectorLanes)
+    fn(at, std::min(kVectorLanes, begin + count - at));
 }
 
 static bool any_guarded(const Subdivision& subdivision) {
@@ -24,7 +25,6 @@ Dispatcher::Dispatcher(const Subdivision& subdivision, const FaceAttributes& att
       of_last_{.materials = attributes.materials, .generations = attributes.generations},
       guards_(any_guarded(subdivision) ? std::make_unique<Vm>(subdivision) : nullptr),
       holds_(kVectorLanes) {}
-
 
 void Dispatcher::advance(const FaceBatch& batch, std::size_t begin, std::size_t count, int generation, bool last,
                          Level& next) {

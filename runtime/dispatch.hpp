@@ -47,10 +47,10 @@ class Dispatcher {
   const Subdivision& subdivision_;
   Expander& expander_;
   Unmatched unmatched_;
-  FaceAttributes gathered_;  // the attribute planes kept up to date, which a gather copies
-  FaceAttributes of_last_;   // those a sink reads: the materials, the generations of making
+  FaceAttributes gathered_;                  // the attribute planes kept up to date, which a gather copies
+  FaceAttributes of_last_;                   // those a sink reads: the materials, the generations of making
   const FaceAttributes* written_ = nullptr;  // those the generation being made needs
-  std::unique_ptr<Vm> guards_;  // guards are bytecode even where the expander is a hand kernel
+  std::unique_ptr<Vm> guards_;               // guards are bytecode even where the expander is a hand kernel
   std::uint64_t nodes_ = 0;
   // Reused, as fresh pages are slow: a target's faces gathered, and a guard's partition of the
   // faces on offer (those its rule takes, then the rest, which the chain's next rule is offered:
@@ -58,7 +58,7 @@ class Dispatcher {
   Level group_, parts_[2];
   std::vector<std::uint8_t> holds_;
   LaneSplit split_;
-  std::vector<std::uint32_t> targets_;                // the slice's distinct targets, in order of first face
+  std::vector<std::uint32_t> targets_;                   // the slice's distinct targets, in order of first face
   std::vector<std::vector<std::uint32_t>> group_lanes_;  // parallel to targets_
 };
 

@@ -70,7 +70,8 @@ class Recurrence {
     const Offer offer = offered(from, g);
     std::vector<std::vector<std::size_t>> out;
     for (std::uint32_t r : offer.rules) out.push_back(children_[r]);
-    if (!offer.settled) out.push_back(unmatched_ == Unmatched::keep ? std::vector<std::size_t>{from} : std::vector<std::size_t>{});
+    if (!offer.settled)
+      out.push_back(unmatched_ == Unmatched::keep ? std::vector<std::size_t>{from} : std::vector<std::size_t>{});
     return out;
   }
 
@@ -139,7 +140,8 @@ class Recurrence {
     const std::size_t k = sizes.size() + 2;
     const auto occurs = [&](int g, std::size_t s) { return !reach || (*reach)[static_cast<std::size_t>(g)][s]; };
     // Reused: a run's scheduler asks for 16 generations.
-    set_leaves(sizes, [&](std::size_t s) { return occurs(last, s); }, below_);
+    set_leaves(
+        sizes, [&](std::size_t s) { return occurs(last, s); }, below_);
     above_.assign(states() * k, 0);
     layer(last, below_);
     bool overflow = false;
@@ -204,13 +206,15 @@ class Recurrence {
           for (std::size_t c : children)
             if (!live[c]) live_.push_back(c), live[c] = true;
       }
-      set_leaves(sizes, [&](std::size_t s) { return live[s]; }, depth_below_);
+      set_leaves(
+          sizes, [&](std::size_t s) { return live[s]; }, depth_below_);
       depth_above_.assign(states() * k, 0);
       depth_ = 0;
       depth_overflow_ = false;
     }
     for (; depth_ < last; ++depth_) {
-      for (std::size_t s : live_) depth_overflow_ |= !most_of(fixed_outcomes_[s], depth_below_, k, &depth_above_[s * k]);
+      for (std::size_t s : live_)
+        depth_overflow_ |= !most_of(fixed_outcomes_[s], depth_below_, k, &depth_above_[s * k]);
       std::swap(depth_below_, depth_above_);
     }
     PredictedCounts out;
@@ -224,7 +228,8 @@ class Recurrence {
   std::vector<std::vector<double>> subtree_bounds(int last) {
     std::vector<std::vector<double>> out(static_cast<std::size_t>(last) + 1, std::vector<double>(states()));
     const bool counted = walk_back(last, {}, nullptr, [&](int g, const std::vector<Count>& below) {
-      for (std::size_t s = 0; s < states(); ++s) out[static_cast<std::size_t>(g)][s] = static_cast<double>(below[s * 2]);
+      for (std::size_t s = 0; s < states(); ++s)
+        out[static_cast<std::size_t>(g)][s] = static_cast<double>(below[s * 2]);
     });
     if (!counted) out.clear();
     return out;
@@ -286,7 +291,8 @@ class Recurrence {
     out.exact = false;
     for (std::size_t s = 0; s < states(); ++s) {
       if (!start[s]) continue;
-      for (std::size_t i = 0; i < faces; ++i) out.overflow |= add_product(out.by_size[sizes[i]], start[s], below[s * k + i]);
+      for (std::size_t i = 0; i < faces; ++i)
+        out.overflow |= add_product(out.by_size[sizes[i]], start[s], below[s * k + i]);
       out.overflow |= add_product(out.faces, start[s], below[s * k + faces]);
       out.overflow |= add_product(out.corners, start[s], below[s * k + corners]);
     }

@@ -12,10 +12,30 @@ GuardReads guard_reads(const RuleProgram& rule) {
   while (pc < end) {
     const Op op = static_cast<Op>(*pc);
     switch (op) {
-      case Op::LOADK: case Op::MOVE: case Op::NEG: case Op::SQRT: case Op::ADD: case Op::SUB: case Op::MUL:
-      case Op::DIV: case Op::ADDK: case Op::SUBK: case Op::MULK: case Op::DIVK: case Op::KSUB: case Op::KDIV:
-      case Op::LT: case Op::LE: case Op::GT: case Op::GE: case Op::EQ: case Op::NE: case Op::AND: case Op::OR:
-      case Op::NOT: case Op::GENERATION: break;
+      case Op::LOADK:
+      case Op::MOVE:
+      case Op::NEG:
+      case Op::SQRT:
+      case Op::ADD:
+      case Op::SUB:
+      case Op::MUL:
+      case Op::DIV:
+      case Op::ADDK:
+      case Op::SUBK:
+      case Op::MULK:
+      case Op::DIVK:
+      case Op::KSUB:
+      case Op::KDIV:
+      case Op::LT:
+      case Op::LE:
+      case Op::GT:
+      case Op::GE:
+      case Op::EQ:
+      case Op::NE:
+      case Op::AND:
+      case Op::OR:
+      case Op::NOT:
+      case Op::GENERATION: break;
       case Op::RANDOM: reads = GuardReads::chance; break;
       default: return GuardReads::face;
     }

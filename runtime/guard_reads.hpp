@@ -50,7 +50,7 @@ class DrawShares {
   const Subdivision& subdivision_;
   Vm vm_;
   std::map<std::pair<std::vector<std::uint32_t>, int>, std::vector<double>> known_;
-  std::array<FaceBatch, kMaxFaceSize + 1> faces_;  // by size, reused: the guards read no corner
+  std::array<FaceBatch, kMaxFaceSize + 1> faces_;                        // by size, reused: the guards read no corner
   std::array<std::vector<std::vector<float>>, kMostStreams + 1> grids_;  // by the number of streams
   std::vector<std::uint8_t> holds_;
   std::vector<std::size_t> taker_;

@@ -96,8 +96,10 @@ void LaneSplit::split_groups(const Plane* planes, std::size_t plane_count, std::
     for (std::size_t j = 0; j < Groups; ++j) {
       const std::uint32_t* from = plane.from + from_at[j];
       const __m512i v = Whole ? _mm512_loadu_si512(from) : _mm512_maskz_loadu_epi32(valid, from);
-      if (Whole) _mm512_storeu_si512(plane.to + taken_at[j], permute(by_taken[j], v));
-      else _mm512_mask_storeu_epi32(plane.to + taken_at[j], taken_lanes, permute(by_taken[j], v));
+      if (Whole)
+        _mm512_storeu_si512(plane.to + taken_at[j], permute(by_taken[j], v));
+      else
+        _mm512_mask_storeu_epi32(plane.to + taken_at[j], taken_lanes, permute(by_taken[j], v));
       _mm512_storeu_si512(plane.to + left_at[j], permute(by_left[j], v));
     }
   }
@@ -112,8 +114,10 @@ void LaneSplit::apply(const Plane* planes, std::size_t plane_count) const {
   // Two groups a plane at a time took 0.6 of the time of one (a plane's 128 bytes read at once).
   for (; g + 2 <= groups && whole(g + 1); g += 2) split_groups<2, true>(planes, plane_count, g);
   for (; g < groups; ++g) {
-    if (whole(g)) split_groups<1, true>(planes, plane_count, g);
-    else split_groups<1, false>(planes, plane_count, g);
+    if (whole(g))
+      split_groups<1, true>(planes, plane_count, g);
+    else
+      split_groups<1, false>(planes, plane_count, g);
   }
 #else
   for (std::size_t p = 0; p < plane_count; ++p)

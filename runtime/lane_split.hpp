@@ -46,8 +46,8 @@ class LaneSplit {
   void split_groups(const Plane* planes, std::size_t plane_count, std::size_t g) const;
 
   std::size_t count_ = 0, taken_ = 0;
-  std::vector<std::uint32_t> taken_first_;  // per group, its lane numbers (0..15), the taken first
-  std::vector<std::uint32_t> left_first_;   // per group, its lane numbers, the left first
+  std::vector<std::uint32_t> taken_first_;   // per group, its lane numbers (0..15), the taken first
+  std::vector<std::uint32_t> left_first_;    // per group, its lane numbers, the left first
   std::vector<std::uint32_t> taken_before_;  // per group, the lanes taken in the groups before it
   std::vector<std::uint16_t> taken_mask_;    // per group, bit i set where lane i is taken
 };

@@ -7,8 +7,8 @@
 namespace anygeo {
 
 bool Placement::mirrors() const {
-  const double det = m[0] * (m[5] * m[10] - m[6] * m[9]) - m[1] * (m[4] * m[10] - m[6] * m[8]) +
-                     m[2] * (m[4] * m[9] - m[5] * m[8]);
+  const double det =
+      m[0] * (m[5] * m[10] - m[6] * m[9]) - m[1] * (m[4] * m[10] - m[6] * m[8]) + m[2] * (m[4] * m[9] - m[5] * m[8]);
   return det < 0;
 }
 
@@ -40,9 +40,18 @@ Placement panel_placement(double x, double y, double width, double height, char 
   if (mirror == 'x') s[0] = -s[0], s[1] = -s[1];
   if (mirror == 'y') s[2] = -s[2], s[3] = -s[3];
   Placement out;
-  out.m = {width * s[0], width * s[1], 0, x + width / 2,
-           height * s[2], height * s[3], 0, y + height / 2,
-           0, 0, (width + height) / 2, 0};
+  out.m = {width * s[0],
+           width * s[1],
+           0,
+           x + width / 2,
+           height * s[2],
+           height * s[3],
+           0,
+           y + height / 2,
+           0,
+           0,
+           (width + height) / 2,
+           0};
   return out;
 }
 

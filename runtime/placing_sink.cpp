@@ -6,16 +6,21 @@ namespace anygeo {
 
 PlacingSink::PlacingSink(Sink& downstream, const std::vector<Placement>& placements, int generation, int relabelled,
                          Renumbering renumbering)
-    : downstream_(downstream), placements_(placements), generation_(generation), relabelled_(relabelled),
+    : downstream_(downstream),
+      placements_(placements),
+      generation_(generation),
+      relabelled_(relabelled),
       renumbering_(renumbering) {}
 
 PlacingSink::PlacingSink(std::unique_ptr<Sink> owned, const PlacingSink& like)
-    : owned_(std::move(owned)), downstream_(*owned_), placements_(like.placements_), generation_(like.generation_),
-      relabelled_(like.relabelled_), renumbering_(like.renumbering_) {}
+    : owned_(std::move(owned)),
+      downstream_(*owned_),
+      placements_(like.placements_),
+      generation_(like.generation_),
+      relabelled_(like.relabelled_),
+      renumbering_(like.renumbering_) {}
 
-std::unique_ptr<Sink> PlacingSink::fork() {
-  return std::unique_ptr<Sink>(new PlacingSink(downstream_.fork(), *this));
-}
+std::unique_ptr<Sink> PlacingSink::fork() { return std::unique_ptr<Sink>(new PlacingSink(downstream_.fork(), *this)); }
 
 void PlacingSink::consume(int generation, const FaceBatch& batch, std::size_t begin, std::size_t count) {
   if (generation != generation_) return;

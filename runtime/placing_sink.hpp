@@ -16,8 +16,8 @@
 namespace anygeo {
 
 struct Renumbering {
-  std::uint32_t maker_offset = 0;       // added to every maker but kStartShape
-  std::int64_t root = -1;               // every face's root becomes this; -1 keeps it
+  std::uint32_t maker_offset = 0;  // added to every maker but kStartShape
+  std::int64_t root = -1;          // every face's root becomes this; -1 keeps it
   // By the panel's material index, the caller's. Null: the caller keeps no materials; empty: the
   // panel has none, and its faces (whose material plane is not kept) get none.
   const std::vector<std::uint32_t>* materials = nullptr;

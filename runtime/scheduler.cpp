@@ -114,8 +114,8 @@ Scheduler::Scheduler(const Subdivision& subdivision, ExpanderFactory make_expand
   slice_ = slice_of(options.part, static_cast<std::uint64_t>(counts[unit_generation_].faces));
   attributes_ = subdivision.attributes;
   attributes_.generations = counts[options.generations].carried;
-  generator_ = std::make_unique<StageRunner>(subdivision, attributes_, make_expander_(), options.unmatched,
-                                             options.generations);
+  generator_ =
+      std::make_unique<StageRunner>(subdivision, attributes_, make_expander_(), options.unmatched, options.generations);
 }
 
 Scheduler::~Scheduler() = default;
@@ -126,10 +126,9 @@ int Scheduler::next_boundary(int generation) const {
 }
 
 static LooseFace face_at(const FaceBatch& batch, std::size_t lane) {
-  LooseFace face{Face(batch.size()), batch.maker()[lane], batch.root()[lane], batch.target()[lane],
+  LooseFace face{Face(batch.size()),     batch.maker()[lane], batch.root()[lane], batch.target()[lane],
                  batch.material()[lane], batch.index()[lane], batch.path()[lane], batch.made()[lane]};
-  for (int c = 0; c < batch.size(); ++c)
-    face.corners[c] = corner_of(batch, lane, c);
+  for (int c = 0; c < batch.size(); ++c) face.corners[c] = corner_of(batch, lane, c);
   return face;
 }
 
@@ -168,7 +167,8 @@ bool Scheduler::walk(LooseFace& unit, Sink& prefix) {
     Frame& next = *frames_[depth_++];
     next.level.clear();
     for (int size = kMinFaceSize; size <= kMaxFaceSize; ++size)
-      if (generator_->last()[size].count()) next.level[size].append(generator_->last()[size], 0, generator_->last()[size].count());
+      if (generator_->last()[size].count())
+        next.level[size].append(generator_->last()[size], 0, generator_->last()[size].count());
     next.generation = boundary;
     next.size = kMinFaceSize;
     next.lane = 0;
@@ -238,7 +238,8 @@ class Scheduler::Pipeline {
         static_cast<std::size_t>(threads) * 2,
         tbb::make_filter<void, Task*>(filter_mode::serial_in_order, [this](tbb::flow_control& c) { return take(c); }) &
             tbb::make_filter<Task*, Task*>(filter_mode::parallel, [this](Task* t) { return expand(t); }) &
-            tbb::make_filter<Task*, Task*>(filter_mode::serial_in_order, [this](Task* t) { return step(&Sink::sequence, t); }) &
+            tbb::make_filter<Task*, Task*>(filter_mode::serial_in_order,
+                                           [this](Task* t) { return step(&Sink::sequence, t); }) &
             tbb::make_filter<Task*, Task*>(filter_mode::parallel, [this](Task* t) { return step(&Sink::finish, t); }) &
             tbb::make_filter<Task*, void>(filter_mode::serial_in_order, [this](Task* t) { join(t); }));
     for (StageRunner* w : worker_of_thread_) scheduler_.idle_workers_.push_back(w);

@@ -18,8 +18,8 @@
 #include <atomic>
 #include <cstdint>
 #include <functional>
-#include <mutex>
 #include <memory>
+#include <mutex>
 #include <vector>
 
 #include "program/bytecode.hpp"
@@ -54,7 +54,9 @@ struct RunOptions {
 using ExpanderFactory = std::function<std::unique_ptr<Expander>()>;
 
 // The generations, 0 .. this, whose counts a scheduler reads: the run's, and as deep as a stage may go.
-inline int scheduled_generations(int generations) { return generations > kMaxStageDepth ? generations : kMaxStageDepth; }
+inline int scheduled_generations(int generations) {
+  return generations > kMaxStageDepth ? generations : kMaxStageDepth;
+}
 
 class Scheduler {
  public:
@@ -99,10 +101,10 @@ class Scheduler {
   std::unique_ptr<StageRunner> generator_;
   std::vector<std::unique_ptr<Frame>> frames_;
   std::vector<std::vector<double>> subtree_bounds_;  // made for the first run that reports progress
-  std::size_t depth_ = 0;  // frames in use
+  std::size_t depth_ = 0;                            // frames in use
   std::mutex workers_mutex_;
-  std::vector<std::unique_ptr<StageRunner>> workers_;       // every worker made, for the timings
-  std::vector<StageRunner*> idle_workers_;                   // those free for the next run
+  std::vector<std::unique_ptr<StageRunner>> workers_;  // every worker made, for the timings
+  std::vector<StageRunner*> idle_workers_;             // those free for the next run
 };
 
 }  // namespace anygeo

@@ -78,8 +78,7 @@ void StatsSink::consume(int generation, const FaceBatch& batch, std::size_t begi
 }
 
 std::unique_ptr<Sink> StatsSink::fork() {
-  return std::make_unique<StatsSink>(subdivision_, static_cast<int>(generations_.size()) - 1,
-                                     measure_geometry_);
+  return std::make_unique<StatsSink>(subdivision_, static_cast<int>(generations_.size()) - 1, measure_geometry_);
 }
 
 void StatsSink::join(Sink& sink) {

@@ -23,9 +23,9 @@ struct Frame {
   std::size_t begin;  // of the input faces in `in`
   int generation;
   FaceAttributes attributes;
-  std::uint8_t* flags;           // kVectorLanes bytes of scratch
-  mutable const Child* child;    // what the next EMIT makes
-  const Draws* draws;            // what `random` reads, where not the faces' paths
+  std::uint8_t* flags;         // kVectorLanes bytes of scratch
+  mutable const Child* child;  // what the next EMIT makes
+  const Draws* draws;          // what `random` reads, where not the faces' paths
 };
 
 using Operands = const std::uint32_t*;
@@ -88,21 +88,21 @@ void exec_KDIV(const Frame& f, Operands o) { binary_kr(f, o, div); }
 
 void exec_LENGTH(const Frame& f, Operands o) {
   float* __restrict d = f.r[o[0]];
-  const float *__restrict x = f.r[o[1]], *__restrict y = f.r[o[1] + 1], *__restrict z = f.r[o[1] + 2];
+  const float* __restrict x = f.r[o[1]], * __restrict y = f.r[o[1] + 1], * __restrict z = f.r[o[1] + 2];
   for (std::size_t i = 0; i < f.n; ++i) d[i] = std::sqrt(x[i] * x[i] + y[i] * y[i] + z[i] * z[i]);
 }
 
 void exec_LENGTH_XY(const Frame& f, Operands o) {
   float* __restrict d = f.r[o[0]];
-  const float *__restrict x = f.r[o[1]], *__restrict y = f.r[o[1] + 1];
+  const float* __restrict x = f.r[o[1]], * __restrict y = f.r[o[1] + 1];
   for (std::size_t i = 0; i < f.n; ++i) d[i] = std::sqrt(x[i] * x[i] + y[i] * y[i]);
 }
 
 // Processing's dist(a, b) squares b - a; the square of a - b is the same float.
 void exec_DISTANCE(const Frame& f, Operands o) {
   float* __restrict d = f.r[o[0]];
-  const float *__restrict ax = f.r[o[1]], *__restrict ay = f.r[o[1] + 1], *__restrict az = f.r[o[1] + 2];
-  const float *__restrict bx = f.r[o[2]], *__restrict by = f.r[o[2] + 1], *__restrict bz = f.r[o[2] + 2];
+  const float* __restrict ax = f.r[o[1]], * __restrict ay = f.r[o[1] + 1], * __restrict az = f.r[o[1] + 2];
+  const float* __restrict bx = f.r[o[2]], * __restrict by = f.r[o[2] + 1], * __restrict bz = f.r[o[2] + 2];
   for (std::size_t i = 0; i < f.n; ++i) {
     const float dx = bx[i] - ax[i], dy = by[i] - ay[i], dz = bz[i] - az[i];
     d[i] = std::sqrt(dx * dx + dy * dy + dz * dz);
@@ -111,8 +111,8 @@ void exec_DISTANCE(const Frame& f, Operands o) {
 
 void exec_DISTANCE_XY(const Frame& f, Operands o) {
   float* __restrict d = f.r[o[0]];
-  const float *__restrict ax = f.r[o[1]], *__restrict ay = f.r[o[1] + 1];
-  const float *__restrict bx = f.r[o[2]], *__restrict by = f.r[o[2] + 1];
+  const float* __restrict ax = f.r[o[1]], * __restrict ay = f.r[o[1] + 1];
+  const float* __restrict bx = f.r[o[2]], * __restrict by = f.r[o[2] + 1];
   for (std::size_t i = 0; i < f.n; ++i) {
     const float dx = bx[i] - ax[i], dy = by[i] - ay[i];
     d[i] = std::sqrt(dx * dx + dy * dy);
@@ -120,8 +120,7 @@ void exec_DISTANCE_XY(const Frame& f, Operands o) {
 }
 
 void exec_COPY(const Frame& f, Operands o) {
-  for (std::uint32_t axis = 0; axis < 3; ++axis)
-    std::memcpy(f.r[o[0] + axis], f.r[o[1] + axis], f.n * sizeof(float));
+  for (std::uint32_t axis = 0; axis < 3; ++axis) std::memcpy(f.r[o[0] + axis], f.r[o[1] + axis], f.n * sizeof(float));
 }
 
 // The seed's `w * A.x + (1 - w) * B.x`, and for z optionally `... + shift` in the same pass.
@@ -150,7 +149,7 @@ void exec_EDGE(const Frame& f, Operands o) {
   const float* __restrict w = f.r[o[3]];
   for (std::uint32_t axis = 0; axis < 3; ++axis) {
     float* __restrict d = f.r[o[0] + axis];
-    const float *__restrict a = f.r[o[1] + axis], *__restrict b = f.r[o[2] + axis];
+    const float* __restrict a = f.r[o[1] + axis], * __restrict b = f.r[o[2] + axis];
     for (std::size_t i = 0; i < f.n; ++i) d[i] = w[i] * a[i] + (1 - w[i]) * b[i];
   }
 }
@@ -221,14 +220,30 @@ void condition(const Frame& f, Operands o, Fn fn) {
   for (std::size_t i = 0; i < f.n; ++i) d[i] = fn(a[i], b[i]) ? 1.0f : 0.0f;
 }
 
-void exec_LT(const Frame& f, Operands o) { condition(f, o, [](float a, float b) { return a < b; }); }
-void exec_LE(const Frame& f, Operands o) { condition(f, o, [](float a, float b) { return a <= b; }); }
-void exec_GT(const Frame& f, Operands o) { condition(f, o, [](float a, float b) { return a > b; }); }
-void exec_GE(const Frame& f, Operands o) { condition(f, o, [](float a, float b) { return a >= b; }); }
-void exec_EQ(const Frame& f, Operands o) { condition(f, o, [](float a, float b) { return a == b; }); }
-void exec_NE(const Frame& f, Operands o) { condition(f, o, [](float a, float b) { return a != b; }); }
-void exec_AND(const Frame& f, Operands o) { condition(f, o, [](float a, float b) { return a != 0 && b != 0; }); }
-void exec_OR(const Frame& f, Operands o) { condition(f, o, [](float a, float b) { return a != 0 || b != 0; }); }
+void exec_LT(const Frame& f, Operands o) {
+  condition(f, o, [](float a, float b) { return a < b; });
+}
+void exec_LE(const Frame& f, Operands o) {
+  condition(f, o, [](float a, float b) { return a <= b; });
+}
+void exec_GT(const Frame& f, Operands o) {
+  condition(f, o, [](float a, float b) { return a > b; });
+}
+void exec_GE(const Frame& f, Operands o) {
+  condition(f, o, [](float a, float b) { return a >= b; });
+}
+void exec_EQ(const Frame& f, Operands o) {
+  condition(f, o, [](float a, float b) { return a == b; });
+}
+void exec_NE(const Frame& f, Operands o) {
+  condition(f, o, [](float a, float b) { return a != b; });
+}
+void exec_AND(const Frame& f, Operands o) {
+  condition(f, o, [](float a, float b) { return a != 0 && b != 0; });
+}
+void exec_OR(const Frame& f, Operands o) {
+  condition(f, o, [](float a, float b) { return a != 0 || b != 0; });
+}
 
 void exec_NOT(const Frame& f, Operands o) {
   float* __restrict d = f.r[o[0]];
@@ -305,8 +320,7 @@ const float* Draws::of(std::uint32_t stream) const {
   return values[static_cast<std::size_t>(found - streams.begin())];
 }
 
-Vm::Vm(const Subdivision& subdivision)
-    : flags_(kVectorLanes) {
+Vm::Vm(const Subdivision& subdivision) : flags_(kVectorLanes) {
   std::size_t temporaries = 0, registers = 0;
   for (const RuleProgram& p : subdivision.rules) {
     temporaries = std::max<std::size_t>(temporaries, p.register_count - 3 * p.size);
@@ -333,8 +347,8 @@ void Vm::bind(const RuleProgram& rule, const FaceBatch& in, std::size_t begin, s
 void Vm::execute(const RuleProgram& rule, const std::vector<std::uint32_t>& code, const FaceBatch& in,
                  std::size_t begin, std::size_t count, int generation, const FaceAttributes& written, Level* out,
                  const Draws* draws) {
-  const Frame frame{registers_.data(), rule.constants.data(), count,  out, rule.id, in, begin, generation,
-                    written, flags_.data(), rule.children.data(), draws};
+  const Frame frame{registers_.data(), rule.constants.data(), count, out, rule.id, in, begin, generation, written,
+                    flags_.data(),     rule.children.data(),  draws};
   const std::uint32_t* pc = code.data();
   const std::uint32_t* end = pc + code.size();
   while (pc < end) {

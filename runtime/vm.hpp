@@ -30,8 +30,8 @@ class Vm final : public Expander {
 
  private:
   void bind(const RuleProgram& rule, const FaceBatch& in, std::size_t begin, std::size_t count, Level* out);
-  void execute(const RuleProgram& rule, const std::vector<std::uint32_t>& code, const FaceBatch& in,
-               std::size_t begin, std::size_t count, int generation, const FaceAttributes& written, Level* out,
+  void execute(const RuleProgram& rule, const std::vector<std::uint32_t>& code, const FaceBatch& in, std::size_t begin,
+               std::size_t count, int generation, const FaceAttributes& written, Level* out,
                const Draws* draws = nullptr);
 
   std::unique_ptr<float[]> scratch_;  // kVectorLanes floats per non-corner register, reused

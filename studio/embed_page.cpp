@@ -30,11 +30,14 @@ int main(int argc, char** argv) {
       out += std::to_string(static_cast<unsigned char>(bytes[b])) + ",";
     }
     out += "0};\n";  // an empty file still makes an array
-    table += "      {\"" + std::filesystem::path(argv[i]).filename().string() + "\", {reinterpret_cast<const char*>(asset_" +
-             std::to_string(i) + "), " + std::to_string(bytes.size()) + "}},\n";
+    table += "      {\"" + std::filesystem::path(argv[i]).filename().string() +
+             "\", {reinterpret_cast<const char*>(asset_" + std::to_string(i) + "), " + std::to_string(bytes.size()) +
+             "}},\n";
   }
-  out += "}  // namespace\n\nconst std::vector<PageAsset>& page_assets() {\n  static const std::vector<PageAsset> assets{\n" +
-         table + "  };\n  return assets;\n}\n\n}  // namespace anygeo::studio\n";
+  out +=
+      "}  // namespace\n\nconst std::vector<PageAsset>& page_assets() {\n  static const std::vector<PageAsset> "
+      "assets{\n" +
+      table + "  };\n  return assets;\n}\n\n}  // namespace anygeo::studio\n";
   // Written only when it changed, so that an unchanged page does not recompile.
   std::ifstream old(argv[1], std::ios::binary);
   const std::string before((std::istreambuf_iterator<char>(old)), std::istreambuf_iterator<char>());

@@ -26,7 +26,8 @@ const char* content_type(Format format) {
 }
 
 // What anygeo-run's writer settings are without options, for the file at `path`.
-WriterSettings writer_settings(const std::string& path, int generation, std::string title, const std::string& color_by) {
+WriterSettings writer_settings(const std::string& path, int generation, std::string title,
+                               const std::string& color_by) {
   WriterSettings w;
   w.color_by = parse_color_by(color_by);
   w.picture.title = std::move(title);
@@ -70,7 +71,8 @@ ExportedFile export_file(const RunRequest& request, const Workspace& workspace, 
   } catch (const std::runtime_error& e) {
     throw Refusal(400, e.what());
   }
-  if (format == Format::none) throw Refusal(400, fmt::format("format '{}': expected obj, ply, dxf, glb, svg or png", request.format));
+  if (format == Format::none)
+    throw Refusal(400, fmt::format("format '{}': expected obj, ply, dxf, glb, svg or png", request.format));
   const std::string color_by = request.color_by.value_or("size");
   try {
     parse_color_by(color_by);

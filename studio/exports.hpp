@@ -30,9 +30,9 @@ class ScratchFile {
 
 struct ExportedFile {
   std::shared_ptr<const ScratchFile> file;
-  std::string filename;      // "q12_t9_p2_o10.g5.dxf"; an OBJ with materials is a zip of it and its .mtl
+  std::string filename;  // "q12_t9_p2_o10.g5.dxf"; an OBJ with materials is a zip of it and its .mtl
   std::string content_type;
-  std::string command;       // "anygeo-run q12_t9_p2_o10.rules -g 5 -o q12_t9_p2_o10.g5.dxf"
+  std::string command;  // "anygeo-run q12_t9_p2_o10.rules -g 5 -o q12_t9_p2_o10.g5.dxf"
 };
 
 // Throws Refusal (400) for a format it does not know or text that does not compile (the message

@@ -57,7 +57,8 @@ void over_budget(Json& header, const FaceLimitError& e) {
 
 // Each panel's box, from its faces (a facade run gives each face its panel's index as its root).
 Json panel_bounds(const std::vector<FacadePanelInfo>& panels, const StudioMesh& mesh) {
-  std::vector<std::array<float, 6>> boxes(panels.size(), {INFINITY, INFINITY, INFINITY, -INFINITY, -INFINITY, -INFINITY});
+  std::vector<std::array<float, 6>> boxes(panels.size(),
+                                          {INFINITY, INFINITY, INFINITY, -INFINITY, -INFINITY, -INFINITY});
   std::size_t corner = 0;
   for (std::size_t f = 0; f < mesh.faces; ++f) {
     auto& box = boxes.at(mesh.face_root[f]);
@@ -135,8 +136,10 @@ void LiveRuns::leave(const std::string& channel, const CancelFlag& flag) {
   if (it == channels_.end() || it->second.running != flag) return;
   // The latest number stays, to refuse a late older request: a tab that numbers its runs keeps
   // its entry.
-  if (it->second.sequence == 0) channels_.erase(it);
-  else it->second.running = nullptr;
+  if (it->second.sequence == 0)
+    channels_.erase(it);
+  else
+    it->second.running = nullptr;
 }
 
 void LiveRuns::cancel_all() {
@@ -166,8 +169,7 @@ EncodedMesh LiveRuns::run(const RunRequest& request) {
 
 // The plan's run, made into a mesh prepared for its counts, and its header's last fields
 // (`describe` adds what depends on the run). Cancelled: the header says so, and no arrays follow.
-EncodedMesh LiveRuns::mesh_answer(Json& header, const std::atomic<bool>& cancel, Plan& plan,
-                                  const Describe& describe) {
+EncodedMesh LiveRuns::mesh_answer(Json& header, const std::atomic<bool>& cancel, Plan& plan, const Describe& describe) {
   // The slot is taken for the run alone: text with errors is answered at once, and a compilation
   // held up (an import being read) holds no slot. It waits as long as no newer run replaces it.
   while (!slots_.try_acquire_for(std::chrono::milliseconds(20)))

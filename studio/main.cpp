@@ -1,7 +1,7 @@
 // anygeo-studio: the rule files of a folder in a page (code editor beside a 3D view) served on
 // this machine. The page and its protocol are docs/studio.md; this file turns options into a server.
-#include <CLI/CLI.hpp>
 #include <fmt/format.h>
+#include <CLI/CLI.hpp>
 
 #include <spawn.h>
 

@@ -44,7 +44,8 @@ void StudioMeshSink::consume(int generation, const FaceBatch& batch, std::size_t
     for (std::size_t i = 0; i < count; ++i) to[i * stride] = plane[i];
   }
   sizes_.insert(sizes_.end(), count, static_cast<std::uint8_t>(size));
-  for (std::size_t i = begin; i < begin + count; ++i) generations_.push_back(static_cast<std::uint8_t>(batch.made_in(i, generation)));
+  for (std::size_t i = begin; i < begin + count; ++i)
+    generations_.push_back(static_cast<std::uint8_t>(batch.made_in(i, generation)));
   rules_.insert(rules_.end(), batch.maker() + begin, batch.maker() + begin + count);
   roots_.insert(roots_.end(), batch.root() + begin, batch.root() + begin + count);
   if (materials_)
@@ -61,7 +62,9 @@ void StudioMeshSink::consume(int generation, const FaceBatch& batch, std::size_t
   }
 }
 
-std::unique_ptr<Sink> StudioMeshSink::fork() { return std::make_unique<StudioMeshSink>(mesh_, generation_, materials_); }
+std::unique_ptr<Sink> StudioMeshSink::fork() {
+  return std::make_unique<StudioMeshSink>(mesh_, generation_, materials_);
+}
 
 void StudioMeshSink::sequence(Sink& sink) {
   auto& part = static_cast<StudioMeshSink&>(sink);
@@ -150,12 +153,11 @@ void put_u32(std::string& out, std::size_t at, std::uint32_t value) {
 EncodedMesh encode_mesh(Json header, std::shared_ptr<const StudioMesh> mesh, bool panels) {
   std::vector<ArrayView> arrays;
   if (mesh)
-    arrays = {view("positions", "f32", mesh->positions),       view("face_sizes", "u8", mesh->face_sizes),
-              view("triangles", "u32", mesh->triangles),       view("outline", "u32", mesh->outline),
-              view("face_rule", "u32", mesh->face_rule),       view("face_root", "u32", mesh->face_root),
-              view("face_material", "u32", mesh->face_material),
-              view("face_generation", "u8", mesh->face_generation), view("face_area", "f32", mesh->face_area),
-              view("face_jaggedness", "f32", mesh->face_jaggedness)};
+    arrays = {view("positions", "f32", mesh->positions),         view("face_sizes", "u8", mesh->face_sizes),
+              view("triangles", "u32", mesh->triangles),         view("outline", "u32", mesh->outline),
+              view("face_rule", "u32", mesh->face_rule),         view("face_root", "u32", mesh->face_root),
+              view("face_material", "u32", mesh->face_material), view("face_generation", "u8", mesh->face_generation),
+              view("face_area", "f32", mesh->face_area),         view("face_jaggedness", "f32", mesh->face_jaggedness)};
   if (mesh && panels) arrays.push_back(view("face_panel", "u32", mesh->face_root));
   // The offsets are written in the header they follow: it is given room until it fits before them.
   std::size_t room = 0;
@@ -188,7 +190,8 @@ EncodedMesh encode_mesh(Json header, std::shared_ptr<const StudioMesh> mesh, boo
 }
 
 // Little-endian as the host is (x86-64, aarch64): the arrays go out as they lie in memory.
-void EncodedMesh::write(std::size_t offset, std::size_t n, const std::function<void(const char*, std::size_t)>& write) const {
+void EncodedMesh::write(std::size_t offset, std::size_t n,
+                        const std::function<void(const char*, std::size_t)>& write) const {
   static const char zeros[8] = {};
   const std::size_t end = std::min(size, offset + n);
   const auto span = [&](std::size_t from, const char* data, std::size_t bytes) {  // [from, from + bytes) of the whole

@@ -29,7 +29,8 @@ std::optional<std::string> RequestGuard::refusal(const std::string& method, cons
     return fmt::format("Host '{}' is not the studio's address", host_header);
   if (origin && (method == "PUT" || method == "POST")) {
     const std::string o = lower(*origin);
-    const bool own = std::any_of(hosts_.begin(), hosts_.end(), [&](const std::string& h) { return o == "http://" + h; });
+    const bool own =
+        std::any_of(hosts_.begin(), hosts_.end(), [&](const std::string& h) { return o == "http://" + h; });
     if (!own) return fmt::format("Origin '{}' is not the studio's own", *origin);
   }
   return std::nullopt;

@@ -38,9 +38,10 @@ int StudioServer::bind() {
     if (port_ < 0) throw std::runtime_error(fmt::format("cannot listen on {}: no free port there", options_.host));
   } else {
     if (!http_->bind_to_port(options_.host, options_.port))
-      throw std::runtime_error(fmt::format("cannot listen on {}: the port is in use (or the address is not this "
-                                           "machine's); give another with --port, or --port 0 for any free one",
-                                           authority(options_.host, options_.port)));
+      throw std::runtime_error(
+          fmt::format("cannot listen on {}: the port is in use (or the address is not this "
+                      "machine's); give another with --port, or --port 0 for any free one",
+                      authority(options_.host, options_.port)));
     port_ = options_.port;
   }
   guard_.emplace(options_.host, port_);
@@ -71,8 +72,9 @@ void StudioServer::route() {
   http_->set_error_handler(httplib::Server::HandlerWithResponse([](const httplib::Request&, httplib::Response& res) {
     if (!res.body.empty()) return httplib::Server::HandlerResponse::Unhandled;
     error_answer(res, res.status,
-                 res.status == 413 ? fmt::format("the request's body is over the studio's limit of {} MB", kMaxBodyBytes >> 20)
-                                   : fmt::format("HTTP {}", res.status));
+                 res.status == 413
+                     ? fmt::format("the request's body is over the studio's limit of {} MB", kMaxBodyBytes >> 20)
+                     : fmt::format("HTTP {}", res.status));
     return httplib::Server::HandlerResponse::Handled;
   }));
 

@@ -21,8 +21,8 @@ namespace anygeo::studio {
 
 struct ServerOptions {
   std::string host = "127.0.0.1";
-  int port = 0;  // 0: any free port
-  std::uint64_t face_budget = 2'000'000;  // live runs: what the page may be asked to draw
+  int port = 0;                             // 0: any free port
+  std::uint64_t face_budget = 2'000'000;    // live runs: what the page may be asked to draw
   std::uint64_t export_limit = 10'000'000;  // exports: anygeo-run's own --max-faces default
 };
 

@@ -55,7 +55,8 @@ Workspace::Workspace(const fs::path& path) {
     root_ = given;
     return;
   }
-  if (!kind_of(given.string())) throw std::runtime_error(fmt::format("{}: not a .rules or .facade file, nor a folder", path.string()));
+  if (!kind_of(given.string()))
+    throw std::runtime_error(fmt::format("{}: not a .rules or .facade file, nor a folder", path.string()));
   root_ = given.parent_path();
   opened_ = given.filename().string();
 }
@@ -115,7 +116,8 @@ std::string Workspace::version(const std::string& path) const {
   return text ? version_of(*text) : std::string();
 }
 
-std::string Workspace::save(const std::string& path, const std::string& text, const std::optional<std::string>& expected) {
+std::string Workspace::save(const std::string& path, const std::string& text,
+                            const std::optional<std::string>& expected) {
   const fs::path target = resolve(path, Access::write);
   std::lock_guard lock(saving_);
   if (expected) {

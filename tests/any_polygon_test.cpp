@@ -109,8 +109,9 @@ rule Fan <P...> { node c = centroid(P...)  for i { face P[i] P[i+1] c } })");
 TEST(AnyPolygon, ASizeThatIsNotReachedIsLeftOutQuietlyWhenItsSpecialisationDoesNotCompile) {
   // Doubling the corners, a rule fails to compile from 33 corners on; from a triangle, the
   // hexagons it makes go to a rule of their own, so only 3 is reached.
-  const std::string text = "start { face (0, 0, 0) (1, 0, 0) (0, 1, 0) }\nrule Hex <A B C D E F> { face A C E }\n"
-                           "rule Double <P...> { for i { node m[i] = mid(P[i], P[i+1]) }  face P... m... }\n";
+  const std::string text =
+      "start { face (0, 0, 0) (1, 0, 0) (0, 1, 0) }\nrule Hex <A B C D E F> { face A C E }\n"
+      "rule Double <P...> { for i { node m[i] = mid(P[i], P[i+1]) }  face P... m... }\n";
   const auto s = test::compile_text(text);
   EXPECT_EQ(s.rule(3)->name, "Double");
   EXPECT_EQ(s.rule(6)->name, "Hex");
@@ -127,8 +128,9 @@ const std::string kStart =
     "}\n";
 
 TEST(AnyPolygon, AFanRunsOnEveryPolygonOfTheStartAsTheRulesWrittenForEachSizeDo) {
-  const auto fan = compile_text("fan.rules", kStart + "rule Fan <P...> { node c = centroid(P...) + length_xy(P[0]) / 10\n"
-                                                     "  for i { face P[i] P[i+1] c } }\n");
+  const auto fan = compile_text("fan.rules", kStart +
+                                                 "rule Fan <P...> { node c = centroid(P...) + length_xy(P[0]) / 10\n"
+                                                 "  for i { face P[i] P[i+1] c } }\n");
   ASSERT_TRUE(fan.value) << fan.text;
   RunSettings settings;
   settings.generations = 2;
@@ -140,8 +142,9 @@ TEST(AnyPolygon, AFanRunsOnEveryPolygonOfTheStartAsTheRulesWrittenForEachSizeDo)
   EXPECT_EQ(report.generations[2].faces, 48u);
   EXPECT_EQ(report.generations[2].faces_by_size[3], 48u);
 
-  const auto any = test::compile_text(kStart + "rule Fan <P...> { node c = centroid(P...) + length_xy(P[0]) / 10\n"
-                                               "  for i { face P[i] P[i+1] c } }\n");
+  const auto any = test::compile_text(kStart +
+                                      "rule Fan <P...> { node c = centroid(P...) + length_xy(P[0]) / 10\n"
+                                      "  for i { face P[i] P[i+1] c } }\n");
   const auto written = test::compile_text(kStart + R"(
 rule T <A B C> { node c = centroid(A, B, C) + length_xy(A) / 10  face A B c  face B C c  face C A c }
 rule Pent <A B C D E> { node c = centroid(A, B, C, D, E) + length_xy(A) / 10

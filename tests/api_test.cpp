@@ -52,8 +52,8 @@ TEST(Api, AnErrorInAnImportedFileComesAsDataWithItsImportChainAndAsTheCommandLin
 }
 
 TEST(Api, NotesBelongToTheErrorBeforeThem) {
-  const Compilation<Program> c = compile_text(
-      "t.rules", "rule T <A B C> { face A B C }\nexpect rule T { 1 triangle, 2 triangles }\n");
+  const Compilation<Program> c =
+      compile_text("t.rules", "rule T <A B C> { face A B C }\nexpect rule T { 1 triangle, 2 triangles }\n");
   ASSERT_EQ(c.diagnostics.size(), 1u) << c.text;
   ASSERT_EQ(c.diagnostics[0].notes.size(), 1u);
   EXPECT_EQ(c.diagnostics[0].notes[0].message, "counted here");
@@ -129,9 +129,11 @@ TEST(Api, ProgressOfARunThatChoosesEstimatesItsTotalFromTheShareWalkedAndEndsAtT
 // estimates of those to come (a mean where chance decides, else the count); at the end, the faces
 // made.
 TEST(Api, ProgressOfAFacadeAddsItsPanelsAndEndsAtTheFacesMade) {
-  const Compilation<Facade> facade = compile_facade_text(
-      "two.facade", "columns 3 of 1\nrows 1 of 1\npanel all use \"" + test::source_path("examples/choices/weathered.rules") +
-                        "\" generation 9\npanel columns 2 use \"" + test::source_path(kSub43) + "\" generation 6\n");
+  const Compilation<Facade> facade =
+      compile_facade_text("two.facade", "columns 3 of 1\nrows 1 of 1\npanel all use \"" +
+                                            test::source_path("examples/choices/weathered.rules") +
+                                            "\" generation 9\npanel columns 2 use \"" + test::source_path(kSub43) +
+                                            "\" generation 6\n");
   ASSERT_TRUE(facade.value) << facade.text;
   RunSettings settings;
   settings.measure = false;
@@ -151,7 +153,8 @@ TEST(Api, ProgressOfAFacadeAddsItsPanelsAndEndsAtTheFacesMade) {
     }
   }
   EXPECT_LT(report.faces, bound);
-  EXPECT_NEAR(static_cast<double>(calls.front().second), static_cast<double>(report.faces), 0.25 * static_cast<double>(report.faces));
+  EXPECT_NEAR(static_cast<double>(calls.front().second), static_cast<double>(report.faces),
+              0.25 * static_cast<double>(report.faces));
   EXPECT_EQ(calls.back().first, report.faces);
   EXPECT_EQ(calls.back().second, report.faces);
 }
@@ -204,12 +207,15 @@ TEST(Api, TheFaceLimitOfARunThatChanceDecidesSaysTheMeanBesideTheBound) {
     EXPECT_EQ(e.faces, Count(262144));
     ASSERT_TRUE(e.expected);
     EXPECT_NEAR(*e.expected, 86000, 500);
-    EXPECT_STREQ(e.what(), "generation 9 may have up to 262,144 faces (about 86,000 by the mean over seeds), more than "
-                           "the limit of 1,000");
+    EXPECT_STREQ(e.what(),
+                 "generation 9 may have up to 262,144 faces (about 86,000 by the mean over seeds), more than "
+                 "the limit of 1,000");
   }
-  const Compilation<Facade> facade = compile_facade_text(
-      "two.facade", "columns 2 of 1\nrows 1 of 1\npanel all use \"" + test::source_path("examples/choices/weathered.rules") +
-                        "\" generation 9\npanel columns 2 use \"" + test::source_path(kSub43) + "\" generation 6\n");
+  const Compilation<Facade> facade =
+      compile_facade_text("two.facade", "columns 2 of 1\nrows 1 of 1\npanel all use \"" +
+                                            test::source_path("examples/choices/weathered.rules") +
+                                            "\" generation 9\npanel columns 2 use \"" + test::source_path(kSub43) +
+                                            "\" generation 6\n");
   ASSERT_TRUE(facade.value) << facade.text;
   const Plan refused = plan(*facade.value, settings);
   ASSERT_TRUE(refused.refusal()) << "no FaceLimitError";
@@ -253,7 +259,8 @@ TEST(Api, APlanSaysWhatTheRunWillMakeBeforeAnyFaceIsMade) {
   ASSERT_TRUE(p.mesh());
   EXPECT_EQ(p.mesh()->faces, 33560u);
   EXPECT_EQ(p.mesh()->corners, static_cast<std::uint64_t>(p.counts().corners));
-  EXPECT_DOUBLE_EQ(p.file_size(Format::ply).bytes, static_cast<double>(p.counts().corners) * bytes_per_corner(Format::ply));
+  EXPECT_DOUBLE_EQ(p.file_size(Format::ply).bytes,
+                   static_cast<double>(p.counts().corners) * bytes_per_corner(Format::ply));
   EXPECT_FALSE(p.file_size(Format::ply).expected_bytes);
   EXPECT_EQ(p.rule_names(), program.rule_names());
   EXPECT_EQ(p.title(), program.name() + ", generation 6, 33,560 faces");

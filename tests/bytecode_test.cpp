@@ -28,7 +28,8 @@ TEST(Bytecode, AnEdgePointWithAConstantWeightAndShiftIsOneEdgeAndOneShift) {
 }
 
 TEST(Bytecode, TheSeedsShiftIsALengthThenADivisionAndFusesIntoTheCentroid) {
-  auto s = test::compile_text("rule T <A B C> { let s = length_xy(A) / 10  node c = centroid(A, B, C) + s  face A B c }");
+  auto s =
+      test::compile_text("rule T <A B C> { let s = length_xy(A) / 10  node c = centroid(A, B, C) + s  face A B c }");
   EXPECT_EQ(opcodes(only_rule(s)), (std::vector<Op>{Op::LENGTH_XY, Op::DIVK, Op::CENTROIDS, Op::EMIT}));
 }
 
@@ -52,8 +53,9 @@ TEST(Bytecode, AWeightKnownOnlyPerFaceUsesTheRegisterFormOfEdge) {
 }
 
 TEST(Bytecode, ANodeThatIsAFaceCornerIsBuiltInItsFirstChildsSlot) {
-  auto s = test::compile_text("rule T <A B C> { node m = mid(A, B)  aux n = mid(B, C)  node p = mid(n, C)\n"
-                              "  face A m C  face m B p  face p C A }");
+  auto s = test::compile_text(
+      "rule T <A B C> { node m = mid(A, B)  aux n = mid(B, C)  node p = mid(n, C)\n"
+      "  face A m C  face m B p  face p C A }");
   const auto& homes = only_rule(s).homes;
   ASSERT_EQ(homes.size(), 2u);  // m and p; n is auxiliary, the corners are read in place
   EXPECT_EQ(homes[0].child, 0u);
@@ -76,7 +78,8 @@ TEST(Bytecode, ACommandLineDefineReplacesAParameterAndWhatDependsOnIt) {
 }
 
 TEST(Bytecode, TheDisassemblyNamesEveryOperand) {
-  auto s = test::compile_text("rule T <A B C> { let s = length_xy(A) / 10  node ab = edge(A, B, 0.66) + s  face A ab C }");
+  auto s =
+      test::compile_text("rule T <A B C> { let s = length_xy(A) / 10  node ab = edge(A, B, 0.66) + s  face A ab C }");
   const std::string text = disassemble(s);
   EXPECT_NE(text.find("rule T (3 corners)"), std::string::npos) << text;
   EXPECT_NE(text.find("EDGEKS       n11 n0 n3 k1 r10         ; ab A B 0.66 s"), std::string::npos) << text;
@@ -89,8 +92,8 @@ TEST(Bytecode, AGuardIsCodeOfItsOwnOverTheRulesRegistersLeavingOneOrZero) {
   auto s = test::compile_text("rule Q <A B C D> when area > 0.001 and not (generation >= 6) { face A B C D }");
   const RuleProgram& q = only_rule(s);
   ASSERT_TRUE(q.guarded());
-  EXPECT_EQ(opcodes(q.guard_code), (std::vector<Op>{Op::MEASURE, Op::LOADK, Op::GT, Op::GENERATION, Op::LOADK, Op::GE,
-                                                    Op::NOT, Op::AND}));
+  EXPECT_EQ(opcodes(q.guard_code),
+            (std::vector<Op>{Op::MEASURE, Op::LOADK, Op::GT, Op::GENERATION, Op::LOADK, Op::GE, Op::NOT, Op::AND}));
   EXPECT_EQ(q.guard_lines.size(), 8u);
   EXPECT_EQ(opcodes(q), (std::vector<Op>{Op::EMIT}));
   EXPECT_EQ(q.guard_result, static_cast<std::uint32_t>(q.register_count - 1));
@@ -106,8 +109,9 @@ TEST(Bytecode, AParenthesisOpensAnExpressionWhereAnOperatorFollowsItAndAConditio
 }
 
 TEST(Bytecode, MeasureRunsOncePerCodeStreamAndItsThreeRegistersServeArePerimeterAndJaggedness) {
-  auto s = test::compile_text("rule T <A B C> when area < perimeter {\n"
-                              "  node m = edge(A, B, 0.5) + area * jaggedness\n  face A m C }");
+  auto s = test::compile_text(
+      "rule T <A B C> when area < perimeter {\n"
+      "  node m = edge(A, B, 0.5) + area * jaggedness\n  face A m C }");
   const RuleProgram& t = only_rule(s);
   EXPECT_EQ(opcodes(t.guard_code), (std::vector<Op>{Op::MEASURE, Op::LT}));
   EXPECT_EQ(opcodes(t), (std::vector<Op>{Op::MEASURE, Op::MUL, Op::EDGEKS, Op::EMIT}));
@@ -116,8 +120,9 @@ TEST(Bytecode, MeasureRunsOncePerCodeStreamAndItsThreeRegistersServeArePerimeter
 }
 
 TEST(Bytecode, AConstantGuardFoldsAlwaysTrueToNoGuardAndAlwaysFalseToAZero) {
-  auto s = test::compile_text("param g = 3\nrule T <A B C> when corners == 3 and g > 2 { face A B C -> U }\n"
-                              "rule U <A B C> when g < 2 or not (g == 3) { face A B C }");
+  auto s = test::compile_text(
+      "param g = 3\nrule T <A B C> when corners == 3 and g > 2 { face A B C -> U }\n"
+      "rule U <A B C> when g < 2 or not (g == 3) { face A B C }");
   EXPECT_FALSE(s.rules[0].guarded());
   ASSERT_TRUE(s.rules[1].guarded());
   EXPECT_EQ(opcodes(s.rules[1].guard_code), (std::vector<Op>{Op::LOADK}));
@@ -150,13 +155,16 @@ TEST(Bytecode, LabelledChildrenRecordTheirRuleKeepTheirIndexCountingDroppedFaces
   EXPECT_FALSE(s.attributes.paths);
   const std::string text = disassemble(s);
   EXPECT_NE(text.find("labelled: face 1 -> Frame material \"brass\", face 2 -> keep, face 4 material \"iron\"\n"),
-            std::string::npos) << text;
+            std::string::npos)
+      << text;
 }
 
 TEST(Bytecode, RandomStreamsAreImmediatesAndIndexAndRandomAskForTheirPlanes) {
-  auto s = test::compile_text("rule T <A B C> { node m = edge(A, B, random(2)) + random + random(0) + index  face A m C }");
+  auto s =
+      test::compile_text("rule T <A B C> { node m = edge(A, B, random(2)) + random + random(0) + index  face A m C }");
   const RuleProgram& t = only_rule(s);
-  EXPECT_EQ(opcodes(t), (std::vector<Op>{Op::RANDOM, Op::ADD, Op::INDEX, Op::ADD, Op::RANDOM, Op::EDGE, Op::SHIFTZ, Op::EMIT}));
+  EXPECT_EQ(opcodes(t),
+            (std::vector<Op>{Op::RANDOM, Op::ADD, Op::INDEX, Op::ADD, Op::RANDOM, Op::EDGE, Op::SHIFTZ, Op::EMIT}));
   EXPECT_TRUE(s.attributes.indices);
   EXPECT_TRUE(s.attributes.paths);
   EXPECT_FALSE(s.attributes.targets);
@@ -165,7 +173,9 @@ TEST(Bytecode, RandomStreamsAreImmediatesAndIndexAndRandomAskForTheirPlanes) {
 }
 
 TEST(Bytecode, AUsersOwnNameShadowsAPerFaceValueOfTheSameSpelling) {
-  auto s = test::compile_text("param area = 2\nrule T <A B C> { let generation = A.x  node p = edge(A, B, area / 4) + generation  face A p C }");
+  auto s = test::compile_text(
+      "param area = 2\nrule T <A B C> { let generation = A.x  node p = edge(A, B, area / 4) + generation  face A p C "
+      "}");
   EXPECT_EQ(opcodes(only_rule(s)), (std::vector<Op>{Op::EDGEKS, Op::EMIT}));
   EXPECT_EQ(only_rule(s).constants, (std::vector<float>{0.5f}));
 }
@@ -187,10 +197,13 @@ TEST(Bytecode, ASizesChainIsItsGuardedRulesBeforeTheFallbackThenTheFallback) {
 
 TEST(Bytecode, AGuardOfARuleForAnyPolygonIsCompiledForEachSizeAsTheGuardWrittenForThatSize) {
   const std::string start = "start { face (0, 0, 0) (1, 0, 0) (1, 1, 0) (0, 1, 0) }\n";
-  auto any = test::compile_text(start + "rule Fan <P...> when area > 0.01 * n and P[1].y >= P[-1].y {\n"
-                                        "  node c = centroid(P...)  for i { face P[i] P[i+1] c } }");
-  auto written = test::compile_text(start + "rule Fan <A B C D> when area > 0.01 * 4 and B.y >= D.y {\n"
-                                            "  node c = centroid(A, B, C, D)  face A B c  face B C c  face C D c  face D A c }");
+  auto any = test::compile_text(start +
+                                "rule Fan <P...> when area > 0.01 * n and P[1].y >= P[-1].y {\n"
+                                "  node c = centroid(P...)  for i { face P[i] P[i+1] c } }");
+  auto written =
+      test::compile_text(start +
+                         "rule Fan <A B C D> when area > 0.01 * 4 and B.y >= D.y {\n"
+                         "  node c = centroid(A, B, C, D)  face A B c  face B C c  face C D c  face D A c }");
   const RuleProgram* four = nullptr;
   for (const RuleProgram& p : any.rules) {
     ASSERT_TRUE(p.guarded()) << p.size;

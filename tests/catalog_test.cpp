@@ -38,7 +38,8 @@ struct IndexRow {
 
 std::vector<IndexRow> index_rows() {
   std::istringstream in(test::read_text(test::source_path("rules/README.md")));
-  const std::regex row(R"(^\| (\d+) \| \[([a-z0-9_]+\.rules)\]\([a-z0-9_]+\.rules\) \| ([A-Z0-9, ]+) \| ([A-Za-z0-9, ]+) \|)");
+  const std::regex row(
+      R"(^\| (\d+) \| \[([a-z0-9_]+\.rules)\]\([a-z0-9_]+\.rules\) \| ([A-Z0-9, ]+) \| ([A-Za-z0-9, ]+) \|)");
   std::vector<IndexRow> rows;
   std::string line;
   while (std::getline(in, line)) {
@@ -85,7 +86,8 @@ TEST(Catalog, TheIndexListsTheFortyThreeSubdivisionsWithTheRulesTheirFilesImport
     std::vector<std::string> names;
     for (const RuleProgram& r : s.rules) {
       names.push_back(r.name);
-      EXPECT_EQ(fs::relative(r.source_name, test::source_path("")).string(), "rules/lib/" + lowercase(r.name) + ".rules");
+      EXPECT_EQ(fs::relative(r.source_name, test::source_path("")).string(),
+                "rules/lib/" + lowercase(r.name) + ".rules");
     }
     EXPECT_EQ(names, row.rules);
     // A file is named after its rules, quad rule first: q12_t9_p2_o10.rules is Q12, T9, P2, O10.

@@ -15,9 +15,10 @@ namespace {
 // (`GUARD_A`, `GUARD_B`); triangles have no rule and are carried, so generation 1's mean number
 // of triangles is 1 * share(A) + 2 * share(B) + 3 * share(neither).
 Subdivision triangles_by(const std::string& guard_a, const std::string& guard_b) {
-  return test::compile_text("rule One <A B C D> when " + guard_a + " { face A B C }\n" +
-                            "rule Two <A B C D> when " + guard_b + " { face A B C  face A C D }\n" +
-                            "rule Three <A B C D> { node m = centroid(A, B, C, D)  face A B m  face B C m  face C D m }\n");
+  return test::compile_text(
+      "rule One <A B C D> when " + guard_a + " { face A B C }\n" + "rule Two <A B C D> when " + guard_b +
+      " { face A B C  face A C D }\n" +
+      "rule Three <A B C D> { node m = centroid(A, B, C, D)  face A B m  face B C m  face C D m }\n");
 }
 
 double mean_triangles(const Subdivision& s) {
@@ -89,7 +90,8 @@ TEST(ChanceCounts, RunsWithManySeedsAverageToTheMean) {
 TEST(ChanceCounts, AGuardThatReadsTheFaceHasNoMeanAndOneOfTheGenerationAloneIsExact) {
   EXPECT_FALSE(predict_counts(triangles_by("area > 0.5", "random < 0.5"), 1, Unmatched::keep)[1].expected);
   EXPECT_FALSE(predict_counts(triangles_by("index == 0", "random < 0.5"), 1, Unmatched::keep)[1].expected);
-  const PredictedCounts by_generation = predict_counts(triangles_by("generation == 0", "random < 0.5"), 1, Unmatched::keep)[1];
+  const PredictedCounts by_generation =
+      predict_counts(triangles_by("generation == 0", "random < 0.5"), 1, Unmatched::keep)[1];
   EXPECT_TRUE(by_generation.exact);
   EXPECT_EQ(by_generation.by_size[3], 1u);
 }

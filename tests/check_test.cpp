@@ -26,9 +26,10 @@ class Check : public testing::Test {
 constexpr const char* kHalvingRule = "rule T <A B C> { node m = mid(B, C)  face m A B  face m C A }\n";
 
 TEST_F(Check, AFileWhoseExpectationsHoldPassesAndSaysSo) {
-  const std::string file = write("ok.rules", std::string("start { face (0, 0, 0) (1, 0, 0) (0, 1, 0) }\n") + kHalvingRule +
-                                                 "expect rule T { 2 triangles, 4 nodes, tiles }\n"
-                                                 "expect generation 3 { 8 triangles, 31 nodes }\n");
+  const std::string file =
+      write("ok.rules", std::string("start { face (0, 0, 0) (1, 0, 0) (0, 1, 0) }\n") + kHalvingRule +
+                            "expect rule T { 2 triangles, 4 nodes, tiles }\n"
+                            "expect generation 3 { 8 triangles, 31 nodes }\n");
   int status;
   const std::string out = check(file, status);
   EXPECT_EQ(status, 0) << out;
@@ -88,9 +89,10 @@ TEST_F(Check, AWrongCountFailsWithALocatedErrorAndANonZeroExit) {
 }
 
 TEST_F(Check, ASizeTheBlockDoesNotNameMustBeAbsent) {
-  const std::string file = write("unnamed.rules", std::string(kHalvingRule) +
-                                                      "rule Q <A B C D> { node m = mid(A, B)  face A m D  face m B C D }\n"
-                                                      "expect rule Q { 1 quad }\n");
+  const std::string file =
+      write("unnamed.rules", std::string(kHalvingRule) +
+                                 "rule Q <A B C D> { node m = mid(A, B)  face A m D  face m B C D }\n"
+                                 "expect rule Q { 1 quad }\n");
   int status;
   const std::string out = check(file, status);
   EXPECT_EQ(status, 1) << out;
@@ -98,8 +100,9 @@ TEST_F(Check, ASizeTheBlockDoesNotNameMustBeAbsent) {
 }
 
 TEST_F(Check, ChildrenThatOverlapOrRunClockwiseDoNotTile) {
-  const std::string file = write("fold.rules", "rule T <A B C> { node m = mid(B, C)  face m A B  face m A C }\n"
-                                               "expect rule T { 2 triangles, tiles }\n");
+  const std::string file = write("fold.rules",
+                                 "rule T <A B C> { node m = mid(B, C)  face m A B  face m A C }\n"
+                                 "expect rule T { 2 triangles, tiles }\n");
   int status;
   const std::string out = check(file, status);
   EXPECT_EQ(status, 1) << out;
@@ -108,9 +111,10 @@ TEST_F(Check, ChildrenThatOverlapOrRunClockwiseDoNotTile) {
 }
 
 TEST_F(Check, ChildrenThatLeaveGapsDoNotTile) {
-  const std::string file = write("gap.rules", "rule T <A B C> { node a = mid(A, B)  node b = mid(B, C)  node c = mid(C, A)"
-                                              "  face A a c  face a B b  face c b C }\n"
-                                              "expect rule T { 3 triangles, tiles }\n");
+  const std::string file = write("gap.rules",
+                                 "rule T <A B C> { node a = mid(A, B)  node b = mid(B, C)  node c = mid(C, A)"
+                                 "  face A a c  face a B b  face c b C }\n"
+                                 "expect rule T { 3 triangles, tiles }\n");
   int status;
   const std::string out = check(file, status);
   EXPECT_EQ(status, 1) << out;
@@ -128,8 +132,9 @@ TEST_F(Check, AFileThatExpectsNothingFailsRatherThanPassingEmpty) {
 }
 
 TEST_F(Check, ImportedRulesAreCheckedWithTheArgumentsOfTheImport) {
-  write("lib.rules", "param w = 0.5\nrule T <A B C> { node m = edge(B, C, w)  face m A B  face m C A }\n"
-                     "expect rule T { 2 triangles, 4 nodes, tiles }\n");
+  write("lib.rules",
+        "param w = 0.5\nrule T <A B C> { node m = edge(B, C, w)  face m A B  face m C A }\n"
+        "expect rule T { 2 triangles, 4 nodes, tiles }\n");
   // w = 1.5 puts the cut outside the edge: the children fold over, and the library's own
   // expectation, checked for this use, says so.
   const std::string file = write("use.rules", "import T from \"lib.rules\" (w = 1.5)\n");

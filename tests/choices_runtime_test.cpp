@@ -64,8 +64,10 @@ void label_children(Subdivision& s, std::uint32_t rule, int size, std::uint32_t 
   RuleProgram& r = s.rules[rule];
   std::size_t k = 0;
   for (std::size_t pc = 0; pc < r.code.size(); pc += instruction_length(static_cast<Op>(r.code[pc]), &r.code[pc + 1]))
-    if (static_cast<Op>(r.code[pc]) == Op::EMIT && static_cast<int>(r.code[pc + 1]) == size) r.children.at(k++).target = target;
-    else if (static_cast<Op>(r.code[pc]) == Op::EMIT) ++k;
+    if (static_cast<Op>(r.code[pc]) == Op::EMIT && static_cast<int>(r.code[pc + 1]) == size)
+      r.children.at(k++).target = target;
+    else if (static_cast<Op>(r.code[pc]) == Op::EMIT)
+      ++k;
   s.attributes.targets = true;
 }
 
@@ -75,8 +77,10 @@ void expect_counts_as_run(const Subdivision& s, int generations, Unmatched unmat
     SCOPED_TRACE(testing::Message() << "generation " << g);
     const Delivered d = deliver(s, g, RunOptions{g, unmatched});
     EXPECT_EQ(predicted[g].exact, exact || g == 0);
-    if (exact) EXPECT_EQ(static_cast<std::uint64_t>(predicted[g].faces), d.records.size());
-    else EXPECT_GE(static_cast<std::uint64_t>(predicted[g].faces), d.records.size());
+    if (exact)
+      EXPECT_EQ(static_cast<std::uint64_t>(predicted[g].faces), d.records.size());
+    else
+      EXPECT_GE(static_cast<std::uint64_t>(predicted[g].faces), d.records.size());
   }
 }
 
@@ -207,7 +211,8 @@ TEST(ChoicesRuntime, TheBoundOfAChoiceIsItsLargestOutcomeNotTheSumOfAll) {
       EXPECT_EQ(bound[g].corners, plain[g].corners) << "generation " << g;
       EXPECT_EQ(bound[g].exact, g == 0);
       // Each size's bound is the most of that size alone, which a carried face may be.
-      for (int size = kMinFaceSize; size <= kMaxFaceSize; ++size) EXPECT_GE(bound[g].by_size[size], plain[g].by_size[size]);
+      for (int size = kMinFaceSize; size <= kMaxFaceSize; ++size)
+        EXPECT_GE(bound[g].by_size[size], plain[g].by_size[size]);
     }
   }
   // A cell either opens into four frames kept for good, or splits into four cells: the bound is
@@ -224,8 +229,10 @@ TEST(ChoicesRuntime, TheBoundOfAChoiceIsItsLargestOutcomeNotTheSumOfAll) {
 // the file makes: both give the same bounds, generation by generation.
 TEST(ChoicesRuntime, BoundsAreTheSameFromOnePassDownAsFromAWalkBackForEachGeneration) {
   const std::string rules =
-      "rule Q <A B C D> when random < 0.3 { node m = centroid(A, B, C, D)  face A B m  face B C m  face C D m  face D A m }\n"
-      "rule Q2 <A B C D> when area > 0.01 { node ab = mid(A, B)  node cd = mid(C, D)  face A ab cd D  face ab B C cd }\n"
+      "rule Q <A B C D> when random < 0.3 { node m = centroid(A, B, C, D)  face A B m  face B C m  face C D m  face D "
+      "A m }\n"
+      "rule Q2 <A B C D> when area > 0.01 { node ab = mid(A, B)  node cd = mid(C, D)  face A ab cd D  face ab B C cd "
+      "}\n"
       "rule T <A B C> when random(2) < 0.5 or index == 1 { node m = centroid(A, B, C)  face A B m  face B C m -> L  "
       "face C A m -> keep }\n"
       "rule L <A B C> when random < 0.7 { node ab = mid(A, B)  face A ab C  face ab B C }\n";
@@ -245,8 +252,9 @@ TEST(ChoicesRuntime, BoundsAreTheSameFromOnePassDownAsFromAWalkBackForEachGenera
 // for good) still has units to share among threads, as the file without the guard has.
 TEST(ChoicesRuntime, TheStagesOfAFileWhoseChoicesStopAreSizedByItsLargestOutcome) {
   const Subdivision weathered = test::compile_file("examples/choices/weathered.rules");
-  const Scheduler scheduler(weathered, [&] { return std::make_unique<Vm>(weathered); }, RunOptions{10},
-                            predict_counts(weathered, scheduled_generations(10), Unmatched::keep, /*means=*/false));
+  const Scheduler scheduler(
+      weathered, [&] { return std::make_unique<Vm>(weathered); }, RunOptions{10},
+      predict_counts(weathered, scheduled_generations(10), Unmatched::keep, /*means=*/false));
   EXPECT_LT(scheduler.stage_depth(), 10);
   EXPECT_GT(scheduler.slice().total, 1u);
 }
@@ -260,8 +268,8 @@ bool may_carry(const Subdivision& s, int generations, Unmatched unmatched) {
 // A face kept for good, or left by its guards, is carried into later generations as it was: it
 // says the generation it was made in, and is a face of that generation's own run.
 TEST(ChoicesRuntime, AFaceCarriedIntoLaterGenerationsSaysTheGenerationItWasMadeIn) {
-  for (const auto& [file, last] : {std::pair{"examples/choices/framed_centre.rules", 5},
-                                   std::pair{"examples/choices/adaptive.rules", 8}}) {
+  for (const auto& [file, last] :
+       {std::pair{"examples/choices/framed_centre.rules", 5}, std::pair{"examples/choices/adaptive.rules", 8}}) {
     SCOPED_TRACE(file);
     const Subdivision s = test::compile_file(file);
     ASSERT_TRUE(may_carry(s, last, Unmatched::keep));
@@ -318,7 +326,8 @@ TEST(ChoicesRuntime, CountsOfEveryFileWithoutGuardsAreExact) {
     for (const auto& entry : std::filesystem::recursive_directory_iterator(test::source_path(dir)))
       if (entry.path().extension() == ".rules") {
         SCOPED_TRACE(entry.path().string());
-        const Subdivision s = test::compile_file(std::filesystem::relative(entry.path(), test::source_path("")).string());
+        const Subdivision s =
+            test::compile_file(std::filesystem::relative(entry.path(), test::source_path("")).string());
         if (std::any_of(s.rules.begin(), s.rules.end(), [](const RuleProgram& r) { return r.guarded(); })) continue;
         EXPECT_TRUE(predict_counts(s, 8, Unmatched::keep).back().exact);
       }

@@ -120,14 +120,17 @@ TEST_F(Cli, CountGivesTheMeanWhereChanceDecidesAndTheBoundWhereTheFaceDoes) {
   EXPECT_NE(face.find("generation 4: depends on the geometry; at most "), std::string::npos) << face;
   EXPECT_EQ(face.find("about"), std::string::npos) << face;
   // A run that writes a file says what it will make first: the mean, and the bound.
-  const std::string written = run(test::source_path("examples/choices/weathered.rules") + " -g 9 -o " + path("w.ply"), status);
+  const std::string written =
+      run(test::source_path("examples/choices/weathered.rules") + " -g 9 -o " + path("w.ply"), status);
   ASSERT_EQ(status, 0) << written;
-  EXPECT_EQ(written.find("generation 9: about 86,000 faces (at most 262,144), about 4 MB of positions, about 3 MB of PLY\n"),
+  EXPECT_EQ(written.find(
+                "generation 9: about 86,000 faces (at most 262,144), about 4 MB of positions, about 3 MB of PLY\n"),
             0u)
       << written;
   // A file refused by the bound says what the mean would write.
   const std::string refused =
-      run(test::source_path("examples/choices/weathered.rules") + " -g 9 --max-faces 100000 -o " + path("refused.ply"), status);
+      run(test::source_path("examples/choices/weathered.rules") + " -g 9 --max-faces 100000 -o " + path("refused.ply"),
+          status);
   EXPECT_EQ(status, 1);
   EXPECT_NE(refused.find("generation 9 may have up to 262,144 faces (about 86,000 by the mean over seeds), more than "
                          "--max-faces 100000 (about 10 MB at most, 3 MB by the mean); raise it to write it"),
@@ -180,7 +183,8 @@ TEST_F(Cli, DumpPrintsEachRulesBytecode) {
   int status;
   const std::string out = run(rules() + " --dump", status);
   ASSERT_EQ(status, 0) << out;
-  for (const char* rule : {"rule Q12 (4 corners)", "rule T9 (3 corners)", "rule P2 (5 corners)", "rule O10 (8 corners)"})
+  for (const char* rule :
+       {"rule Q12 (4 corners)", "rule T9 (3 corners)", "rule P2 (5 corners)", "rule O10 (8 corners)"})
     EXPECT_NE(out.find(rule), std::string::npos) << out;
 }
 
@@ -197,10 +201,10 @@ TEST(CliSignals, AnInterruptedExportLeavesNoFileBehind) {
     // Generation 9 takes about a second to write; the signal comes once its temporary file is there
     // (a background job of a script starts with SIGINT ignored until anygeo-run sets its handler,
     // which a sanitizer build on a busy machine may not have done 0.3 s in), a tenth of a second on.
-    const std::string command = std::string(ANYGEO_RUN) + " " + test::source_path("rules/q12_t9_p2_o10.rules") +
-                                " -g 9 -j 1 -o " + dir.path("g9.ply") + " & pid=$!; for i in $(seq 500); do " +
-                                "[ -n \"$(ls -A " + dir.path("") + ")\" ] && break; sleep 0.02; done; sleep 0.1; kill -" +
-                                signal + " $pid; wait $pid; echo status=$?";
+    const std::string command =
+        std::string(ANYGEO_RUN) + " " + test::source_path("rules/q12_t9_p2_o10.rules") + " -g 9 -j 1 -o " +
+        dir.path("g9.ply") + " & pid=$!; for i in $(seq 500); do " + "[ -n \"$(ls -A " + dir.path("") +
+        ")\" ] && break; sleep 0.02; done; sleep 0.1; kill -" + signal + " $pid; wait $pid; echo status=$?";
     test::run_command("bash -c '" + command + "'", out);
     EXPECT_NE(out.find(std::string("status=") + (std::string(signal) == "INT" ? "130" : "143")), std::string::npos)
         << out;

@@ -20,9 +20,10 @@ class Exporters : public testing::Test {
   std::string path(const std::string& name) const { return dir_.path(name); }
   std::string write(const std::string& name, const std::string& flags = "") {
     std::string out;
-    const int status = test::run_command(std::string(ANYGEO_RUN) + " " + test::source_path("rules/q12_t9_p2_o10.rules") +
-                                             " -g 5 " + flags + " -o " + path(name),
-                                         out);
+    const int status =
+        test::run_command(std::string(ANYGEO_RUN) + " " + test::source_path("rules/q12_t9_p2_o10.rules") + " -g 5 " +
+                              flags + " -o " + path(name),
+                          out);
     EXPECT_EQ(status, 0) << out;
     return out;
   }
@@ -50,13 +51,15 @@ TEST_F(Exporters, SubdivisionFortyTwoInGenerationNineIsTheSeedsDxfFigure) {
   // "47104 points, 32768 curves and 11776 faces": 11776 3DFACE of 4 points each, 32768 LINE.
   std::string out;
   ASSERT_EQ(test::run_command(std::string(ANYGEO_RUN) + " " + test::source_path("rules/q12_t1_p2_o10.rules") +
-                                  " -g 9 -o " + path("s42.dxf"), out),
-            0)
-      << out;
-  ASSERT_EQ(test::run_command("/usr/bin/python3 -c \"import ezdxf; m = ezdxf.readfile('" + path("s42.dxf") +
-                                  "').modelspace(); f = m.query('3DFACE'); print(len(f), 4 * len(f), len(m.query('LINE')))\"",
+                                  " -g 9 -o " + path("s42.dxf"),
                               out),
             0)
+      << out;
+  ASSERT_EQ(
+      test::run_command("/usr/bin/python3 -c \"import ezdxf; m = ezdxf.readfile('" + path("s42.dxf") +
+                            "').modelspace(); f = m.query('3DFACE'); print(len(f), 4 * len(f), len(m.query('LINE')))\"",
+                        out),
+      0)
       << out;
   EXPECT_EQ(out, "11776 47104 32768\n");
 }
@@ -75,7 +78,8 @@ TEST_F(Exporters, DxfWithoutOutlinesHoldsNoLines) {
 TEST_F(Exporters, DxfPassesEzdxfsRecoveryAndAuditWithNothingToFixAndItsHandlesPointAtWhatTheyName) {
   write("g5.dxf");
   std::string out;
-  ASSERT_EQ(test::run_command("/usr/bin/python3 -c \"from ezdxf import recover; d, r = recover.readfile('" + path("g5.dxf") +
+  ASSERT_EQ(test::run_command("/usr/bin/python3 -c \"from ezdxf import recover; d, r = recover.readfile('" +
+                                  path("g5.dxf") +
                                   "'); a = d.audit(); print(len(r.fixes), len(r.errors), len(a.fixes), len(a.errors), "
                                   "[str(f.message) for f in r.fixes + r.errors + a.fixes + a.errors]); "
                                   "print(d.dimstyles.get('Standard').dxf.get('dimtxsty'))\"",
@@ -89,13 +93,15 @@ TEST_F(Exporters, DxfPassesEzdxfsRecoveryAndAuditWithNothingToFixAndItsHandlesPo
 TEST_F(Exporters, EveryFormatIsByteIdenticalFromRunToRun) {
   for (const char* name : {"g5.obj", "g5.ply", "g5.dxf", "g5.glb", "g5.svg", "g5.png"}) {
     std::string out;
-    const std::string run = std::string(ANYGEO_RUN) + " " + test::source_path("rules/q12_t9_p2_o10.rules") + " -g 5 -o ";
+    const std::string run =
+        std::string(ANYGEO_RUN) + " " + test::source_path("rules/q12_t9_p2_o10.rules") + " -g 5 -o ";
     ASSERT_EQ(test::run_command(run + path(std::string("first-") + name), out), 0) << out;
     // The same command, with glibc filling each allocation with a pattern: a file that took a byte
     // from memory never written (uninitialised memory is often the same from run to run, but
     // not on every machine) differs.
     ASSERT_EQ(test::run_command("MALLOC_PERTURB_=85 " + run + path(std::string("second-") + name), out), 0) << out;
-    EXPECT_TRUE(test::read_text(path(std::string("first-") + name)) == test::read_text(path(std::string("second-") + name)))
+    EXPECT_TRUE(test::read_text(path(std::string("first-") + name)) ==
+                test::read_text(path(std::string("second-") + name)))
         << name;
   }
 }
@@ -129,7 +135,8 @@ TEST_F(Exporters, TheGlbPassesTheKhronosValidatorWithoutErrorsOrWarnings) {
 TEST_F(Exporters, TheSvgIsWellFormedWithAPolygonPerFace) {
   write("g5.svg");
   std::string out;
-  ASSERT_EQ(test::run_command("/usr/bin/python3 -c \"import xml.etree.ElementTree as E; r = E.parse('" + path("g5.svg") +
+  ASSERT_EQ(test::run_command("/usr/bin/python3 -c \"import xml.etree.ElementTree as E; r = E.parse('" +
+                                  path("g5.svg") +
                                   "').getroot(); print(len(r.findall('.//{http://www.w3.org/2000/svg}polygon')))\"",
                               out),
             0)
@@ -145,7 +152,9 @@ double coverage(const std::string& png, int& width, int& height, std::uint32_t& 
   height = cairo_image_surface_get_height(s);
   const int stride = cairo_image_surface_get_stride(s);
   const unsigned char* data = cairo_image_surface_get_data(s);
-  auto pixel = [&](int x, int y) { return *reinterpret_cast<const std::uint32_t*>(data + y * stride + x * 4) & 0xFFFFFF; };
+  auto pixel = [&](int x, int y) {
+    return *reinterpret_cast<const std::uint32_t*>(data + y * stride + x * 4) & 0xFFFFFF;
+  };
   background = pixel(0, 0);
   std::size_t covered = 0;
   for (int y = 0; y < height; ++y)

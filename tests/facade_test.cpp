@@ -57,14 +57,24 @@ TEST_F(Panel, AnUnrotatedUnitPanelIsTheSeedsArithmeticUntouched) {
 TEST_F(Panel, AMirroredPanelIsTheOriginalReflectedBitForBitWithItsFacesStillCounterClockwise) {
   std::vector<test::FaceRecord> expected;
   for (const auto& f : test::run_generation(sub_, 4))
-    expected.push_back(transformed(f, [](std::array<float, 3> p) { return std::array<float, 3>{-p[0], p[1], p[2]}; }, true));
+    expected.push_back(transformed(
+        f,
+        [](std::array<float, 3> p) {
+          return std::array<float, 3>{-p[0], p[1], p[2]};
+        },
+        true));
   EXPECT_EQ(test::sorted(placed('x', 0)), test::sorted(expected));
 }
 
 TEST_F(Panel, APanelTurnedAQuarterIsTheOriginalTurnedBitForBit) {
   std::vector<test::FaceRecord> expected;
   for (const auto& f : test::run_generation(sub_, 4))
-    expected.push_back(transformed(f, [](std::array<float, 3> p) { return std::array<float, 3>{-p[1], p[0], p[2]}; }, false));
+    expected.push_back(transformed(
+        f,
+        [](std::array<float, 3> p) {
+          return std::array<float, 3>{-p[1], p[0], p[2]};
+        },
+        false));
   EXPECT_EQ(test::sorted(placed(0, 90)), test::sorted(expected));
 }
 
@@ -99,18 +109,23 @@ class Facade : public testing::Test {
     return faces;
   }
   static std::uint64_t predicted(const std::string& name, int generation) {
-    return static_cast<std::uint64_t>(predict_counts(test::compile_file("rules/" + name + ".rules"), generation, Unmatched::keep)
-                                          .back()
-                                          .faces);
+    return static_cast<std::uint64_t>(
+        predict_counts(test::compile_file("rules/" + name + ".rules"), generation, Unmatched::keep).back().faces);
   }
   test::TempDir dir_{"facade"};
 };
 
 TEST_F(Facade, ItsFaceCountIsTheSumOfItsPanels) {
-  const std::string file = write("three.facade", "columns 3 of 2\nrows (1, 1.5)\n"
-                                                 "panel all use \"" + rules("q12_t9_p2_o10") + "\" generation 3\n"
-                                                 "panel columns 2 use \"" + rules("t2") + "\" generation 2 + row\n"
-                                                 "panel columns 3 rows 2 use \"" + rules("q9") + "\" generation 2 mirror y\n");
+  const std::string file = write("three.facade",
+                                 "columns 3 of 2\nrows (1, 1.5)\n"
+                                 "panel all use \"" +
+                                     rules("q12_t9_p2_o10") +
+                                     "\" generation 3\n"
+                                     "panel columns 2 use \"" +
+                                     rules("t2") +
+                                     "\" generation 2 + row\n"
+                                     "panel columns 3 rows 2 use \"" +
+                                     rules("q9") + "\" generation 2 mirror y\n");
   int status;
   const std::string out = run(file + " -o " + dir_.path("three.obj"), status);
   ASSERT_EQ(status, 0) << out;
@@ -122,8 +137,10 @@ TEST_F(Facade, ItsFaceCountIsTheSumOfItsPanels) {
 }
 
 TEST_F(Facade, APanelArgumentVariesAcrossColumnsAndEachValueIsCompiledOnce) {
-  const std::string file = write("gradient.facade", "columns 4 of 1\nrows 1 of 1\n"
-                                                    "panel all use \"" + rules("lib/q10") + "\" (u = 0.2 + column / 10) generation 2\n");
+  const std::string file = write("gradient.facade",
+                                 "columns 4 of 1\nrows 1 of 1\n"
+                                 "panel all use \"" +
+                                     rules("lib/q10") + "\" (u = 0.2 + column / 10) generation 2\n");
   int status;
   const std::string out = run(file + " -o " + dir_.path("gradient.obj"), status);
   ASSERT_EQ(status, 0) << out;
@@ -134,10 +151,14 @@ TEST_F(Facade, APanelArgumentVariesAcrossColumnsAndEachValueIsCompiledOnce) {
 TEST_F(Facade, AMeshsFacesArePanelsEachInItsOwnFrame) {
   std::ofstream(dir_.path("cube.obj")) << "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 0 0 1\nv 1 0 1\nv 1 1 1\nv 0 1 1\n"
                                           "f 1 4 3 2\nf 5 6 7 8\nf 1 2 6 5\nf 2 3 7 6\nf 3 4 8 7\nf 4 1 5 8\n";
-  const std::string file = write("cube.facade", "mesh \"cube.obj\"\n"
-                                                "panel all use \"" + rules("q12_t9_p2_o10") + "\" generation 2\n"
-                                                "panel faces 2 generation 3\n"
-                                                "panel faces 3..6 every 2 use \"" + rules("q9") + "\" generation 1\n");
+  const std::string file = write("cube.facade",
+                                 "mesh \"cube.obj\"\n"
+                                 "panel all use \"" +
+                                     rules("q12_t9_p2_o10") +
+                                     "\" generation 2\n"
+                                     "panel faces 2 generation 3\n"
+                                     "panel faces 3..6 every 2 use \"" +
+                                     rules("q9") + "\" generation 1\n");
   int status;
   const std::string out = run(file + " -o " + dir_.path("cube.obj.obj"), status);
   ASSERT_EQ(status, 0) << out;
@@ -148,7 +169,8 @@ TEST_F(Facade, AMeshsFacesArePanelsEachInItsOwnFrame) {
 
 TEST_F(Facade, PanelsOfOneRuleFileDrawTheirOwnChancesAndTheSeedReproducesThem) {
   const std::string weathered = test::source_path("examples/choices/weathered.rules");
-  const std::string file = write("chance.facade", "columns 2 of 1\nrows 1 of 1\npanel all use \"" + weathered + "\" generation 4\n");
+  const std::string file =
+      write("chance.facade", "columns 2 of 1\nrows 1 of 1\npanel all use \"" + weathered + "\" generation 4\n");
   int status;
   const auto obj_of_seed = [&](const std::string& seed) {
     const std::string obj = dir_.path("chance" + seed + ".obj");
@@ -195,7 +217,8 @@ TEST_F(Facade, ItsFilesAreByteForByteTheSameOnOneThreadAndOnTwo) {
   int status;
   for (const char* threads : {"1", "2"})
     for (const char* format : {"obj", "dxf"})
-      ASSERT_EQ((run(facade + " -j " + threads + " -o " + dir_.path(std::string("p5-") + threads + "." + format), status),
+      ASSERT_EQ((run(facade + " -j " + threads + " -o " + dir_.path(std::string("p5-") + threads + "." + format),
+                     status),
                  status),
                 0);
   EXPECT_EQ(test::read_text(dir_.path("p5-1.obj")), test::read_text(dir_.path("p5-2.obj")));
@@ -205,9 +228,10 @@ TEST_F(Facade, ItsFilesAreByteForByteTheSameOnOneThreadAndOnTwo) {
 // A facade's file labels every face with its deepest panel's generation, but each face still says
 // its panel's own, which colouring by generation shows.
 TEST_F(Facade, EachFaceSaysItsPanelsOwnGeneration) {
-  const Compilation<anygeo::Facade> facade = compile_facade_text(
-      "two.facade", "columns 3 of 1\nrows 1 of 1\npanel all use \"" + rules("q12_t9_p2_o10") +
-                        "\" generation 2\npanel columns 2 use \"" + rules("t2") + "\" generation 4\n");
+  const Compilation<anygeo::Facade> facade =
+      compile_facade_text("two.facade", "columns 3 of 1\nrows 1 of 1\npanel all use \"" + rules("q12_t9_p2_o10") +
+                                            "\" generation 2\npanel columns 2 use \"" + rules("t2") +
+                                            "\" generation 4\n");
   ASSERT_TRUE(facade.value) << facade.text;
   test::CollectSink sink(4);
   RunSettings settings;
@@ -215,8 +239,8 @@ TEST_F(Facade, EachFaceSaysItsPanelsOwnGeneration) {
   run(*facade.value, settings, &sink);
   std::map<std::uint32_t, std::uint64_t> by_generation;
   for (const auto& face : sink.faces) ++by_generation[face.made];
-  EXPECT_EQ(by_generation, (std::map<std::uint32_t, std::uint64_t>{{2, 2 * predicted("q12_t9_p2_o10", 2)},
-                                                                    {4, predicted("t2", 4)}}));
+  EXPECT_EQ(by_generation,
+            (std::map<std::uint32_t, std::uint64_t>{{2, 2 * predicted("q12_t9_p2_o10", 2)}, {4, predicted("t2", 4)}}));
 }
 
 TEST_F(Facade, EveryCrownHallPrototypeBuildsFromItsExampleFile) {
@@ -261,9 +285,10 @@ constexpr const char* kCube =
     "f 1 4 3 2\nf 5 6 7 8\nf 1 2 6 5\nf 2 3 7 6\nf 3 4 8 7\nf 4 1 5 8\n";
 
 TEST_F(StartMesh, TrianglesQuadsAndNGonsAreEachSubdividedByTheRuleForTheirSize) {
-  const std::string mesh = write("mixed.obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 2 0 0\nv 3 1 0\nv 2.5 2 0\n"
-                                              "v 1.5 2 0\nv 4 0 0\nv 5 0 0\nv 5.5 1 0\nv 5 2 0\nv 4 2 0\nv 3.5 1 0\n"
-                                              "f 1 2 3\nf 1 2 3 4\nf 5 6 7 8 2/1/1\nf -6 -5 -4 -3 -2 -1\n");
+  const std::string mesh = write("mixed.obj",
+                                 "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 2 0 0\nv 3 1 0\nv 2.5 2 0\n"
+                                 "v 1.5 2 0\nv 4 0 0\nv 5 0 0\nv 5.5 1 0\nv 5 2 0\nv 4 2 0\nv 3.5 1 0\n"
+                                 "f 1 2 3\nf 1 2 3 4\nf 5 6 7 8 2/1/1\nf -6 -5 -4 -3 -2 -1\n");
   int status;
   const std::string out = run(rules() + " --start " + mesh + " -g 3 --stats", status);
   ASSERT_EQ(status, 0) << out;
@@ -302,7 +327,8 @@ TEST_F(StartMesh, ReliefGoesAlongAnyDirectionAsked) {
   // A wall standing in the xz plane, with the relief asked toward -y (out of the wall's front).
   const std::string mesh = write("wall.obj", "v -0.5 0 0\nv 0.5 0 0\nv 0.5 0 1\nv -0.5 0 1\nf 1 2 3 4\n");
   int status;
-  const std::string out = run(rules() + " --start " + mesh + " --frame 0,-1,0 -g 3 -o " + dir_.path("wall.obj"), status);
+  const std::string out =
+      run(rules() + " --start " + mesh + " --frame 0,-1,0 -g 3 -o " + dir_.path("wall.obj"), status);
   ASSERT_EQ(status, 0) << out;
   double deepest = 0;
   for (const auto& p : vertices(dir_.path("wall.obj"))) {
@@ -332,10 +358,12 @@ TEST_F(StartMesh, ANonPlanarQuadKeepsItsCorners) {
 
 TEST_F(StartMesh, AsciiAndBinaryPlyGiveWhatTheSameObjGives) {
   const std::string obj = write("cube.obj", kCube);
-  std::string ascii = "ply\nformat ascii 1.0\nelement vertex 8\nproperty float x\nproperty float y\nproperty float z\n"
-                      "element face 6\nproperty list uchar int vertex_indices\nend_header\n";
-  std::string binary = "ply\nformat binary_little_endian 1.0\nelement vertex 8\nproperty double x\nproperty double y\n"
-                       "property double z\nelement face 6\nproperty list uchar uint vertex_indices\nend_header\n";
+  std::string ascii =
+      "ply\nformat ascii 1.0\nelement vertex 8\nproperty float x\nproperty float y\nproperty float z\n"
+      "element face 6\nproperty list uchar int vertex_indices\nend_header\n";
+  std::string binary =
+      "ply\nformat binary_little_endian 1.0\nelement vertex 8\nproperty double x\nproperty double y\n"
+      "property double z\nelement face 6\nproperty list uchar uint vertex_indices\nend_header\n";
   const int corners[8][3] = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {0, 0, 1}, {1, 0, 1}, {1, 1, 1}, {0, 1, 1}};
   const int faces[6][4] = {{0, 3, 2, 1}, {4, 5, 6, 7}, {0, 1, 5, 4}, {1, 2, 6, 5}, {2, 3, 7, 6}, {3, 0, 4, 7}};
   for (const auto& c : corners) {

@@ -33,9 +33,12 @@ std::vector<Input> inputs() {
 void replay(const Input& input) {
   const std::string bytes = test::read_text(input.path);
   const auto* data = reinterpret_cast<const std::uint8_t*>(bytes.data());
-  if (input.target == "parse_compile") fuzz::parse_compile(data, bytes.size());
-  else if (input.target == "compile_run") fuzz::compile_run(data, bytes.size());
-  else ADD_FAILURE() << input.path << ": a regression's name starts with its target, e.g. compile_run-crash.bin";
+  if (input.target == "parse_compile")
+    fuzz::parse_compile(data, bytes.size());
+  else if (input.target == "compile_run")
+    fuzz::compile_run(data, bytes.size());
+  else
+    ADD_FAILURE() << input.path << ": a regression's name starts with its target, e.g. compile_run-crash.bin";
 }
 
 TEST(FuzzReplay, EverySavedInputRunsThroughItsTargetWithoutACrash) {

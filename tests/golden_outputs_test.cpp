@@ -198,8 +198,8 @@ TEST_P(GoldenOutput, IsByteForByteTheSameAsBefore) {
   ASSERT_NE(expected, lines.end()) << kManifest << " has no line for " << golden.name
                                    << ": ANYGEO_UPDATE_GOLDEN=1 adds it";
   if (actual.bytes != expected->second.bytes || actual.hash != expected->second.hash)
-    ADD_FAILURE() << golden.name << " (" << rerun << ") differs from " << kManifest << ":\n  expected: "
-                  << expected->second.bytes << " bytes, fnv1a-128 " << expected->second.hash
+    ADD_FAILURE() << golden.name << " (" << rerun << ") differs from " << kManifest
+                  << ":\n  expected: " << expected->second.bytes << " bytes, fnv1a-128 " << expected->second.hash
                   << "\n  actual:   " << actual.bytes << " bytes, fnv1a-128 " << actual.hash;
 }
 

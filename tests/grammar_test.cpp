@@ -2,8 +2,8 @@
 #include <gtest/gtest.h>
 #include <tao/pegtl/contrib/analyze.hpp>
 
-#include "grammar/facade.hpp"
 #include "compiler/parser.hpp"
+#include "grammar/facade.hpp"
 #include "grammar/rules.hpp"
 #include "tests/support.hpp"
 
@@ -35,17 +35,21 @@ rule mesh <panel all faces> {
 }
 
 TEST(Grammar, AFacadeStatementInARuleFileSaysThatItBelongsInAFacade) {
-  const std::string out = test::diagnostics_of("grid.rules", "param w = 1\ncolumns 2 of 1\nrows 1 of 1\n"
-                                                             "panel all use \"t.rules\" generation 1\n");
+  const std::string out = test::diagnostics_of("grid.rules",
+                                               "param w = 1\ncolumns 2 of 1\nrows 1 of 1\n"
+                                               "panel all use \"t.rules\" generation 1\n");
   EXPECT_EQ(out.find("grid.rules:2:1: error: columns, rows, mesh and panel make a facade: give the file the "
-                     "extension .facade"), 0u) << out;
+                     "extension .facade"),
+            0u)
+      << out;
 }
 
 TEST(Grammar, EachItemOfARuleFileInAFacadeIsRefusedWhereItStands) {
-  const std::string out = test::facade_diagnostics_of(
-      "items.facade", "import T from \"t.rules\"\nstart { face (0, 0, 0) (1, 0, 0) (0, 1, 0) }\n"
-                      "expect generation 1 { 1 quad }\nrule Q <A B C D> {\n  face A B C D\n}\n",
-      test::files_under("tests/diagnostics"));
+  const std::string out =
+      test::facade_diagnostics_of("items.facade",
+                                  "import T from \"t.rules\"\nstart { face (0, 0, 0) (1, 0, 0) (0, 1, 0) }\n"
+                                  "expect generation 1 { 1 quad }\nrule Q <A B C D> {\n  face A B C D\n}\n",
+                                  test::files_under("tests/diagnostics"));
   const char* expected[] = {"items.facade:1:1: error: a facade holds panels, not imports",
                             "items.facade:2:1: error: a facade holds panels, not start shapes",
                             "items.facade:3:1: error: a facade holds panels, not expectations",
@@ -55,8 +59,10 @@ TEST(Grammar, EachItemOfARuleFileInAFacadeIsRefusedWhereItStands) {
 
 TEST(Grammar, AFacadesExpressionsMayUseTheSizeOfItsGrid) {
   const std::string out = test::facade_diagnostics_of(
-      "size.facade", "columns 3 of 1\nrows 2 of 1\npanel all use \"imports/triangle.rules\" (weight = row / rows) "
-                     "generation columns + rows - column - row\n", test::files_under("tests/diagnostics"));
+      "size.facade",
+      "columns 3 of 1\nrows 2 of 1\npanel all use \"imports/triangle.rules\" (weight = row / rows) "
+      "generation columns + rows - column - row\n",
+      test::files_under("tests/diagnostics"));
   EXPECT_EQ(out, "");
 }
 
@@ -92,8 +98,9 @@ TEST(Grammar, AParenthesisInAGuardIsAConditionOnlyWhenNoOperatorFollowsIt) {
 }
 
 TEST(Grammar, AFacesMaterialAndLabelComeInEitherOrderAndKeepAndDropAreWordsOnlyThere) {
-  const ast::Module m = parsed("default rule T <A B C> {\n  let keep = 1  let drop = keep\n"
-                               "  face A B C -> keep material \"m\"\n  face A B C material \"n\" -> T\n  face A C B -> drop\n}");
+  const ast::Module m = parsed(
+      "default rule T <A B C> {\n  let keep = 1  let drop = keep\n"
+      "  face A B C -> keep material \"m\"\n  face A B C material \"n\" -> T\n  face A C B -> drop\n}");
   const ast::Rule& t = m.rules.at(0);
   EXPECT_TRUE(t.is_default);
   const auto& first = std::get<ast::FaceDecl>(t.body[2]);
@@ -108,7 +115,8 @@ TEST(Grammar, AFacesMaterialAndLabelComeInEitherOrderAndKeepAndDropAreWordsOnlyT
 
 TEST(Grammar, TheWordsOfGuardsAndMaterialsAreKeywordsNotNames) {
   for (const char* word : {"default", "when", "and", "or", "not", "material"}) {
-    const std::string out = test::diagnostics_of("k.rules", std::string("param ") + word + " = 1\nrule T <A B C> { face A B C }");
+    const std::string out =
+        test::diagnostics_of("k.rules", std::string("param ") + word + " = 1\nrule T <A B C> { face A B C }");
     EXPECT_NE(out.find("k.rules:1:7: error: expected a name"), std::string::npos) << word << ": " << out;
   }
 }

@@ -1,6 +1,6 @@
 // A guard's two-way split of lanes against std::stable_partition, on the 32-bit planes split
-// together and the 64-bit one, for counts around the 16-lane groups (a group partly filled, the taken run ending inside a
-// group) and for groups all taken or all left.
+// together and the 64-bit one, for counts around the 16-lane groups (a group partly filled, the taken run ending inside
+// a group) and for groups all taken or all left.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -54,7 +54,8 @@ void expect_split_like_stable_partition(const LaneSplit& split, const std::vecto
   std::iota(wide.begin(), wide.end(), std::uint64_t{1} << 40);
   std::vector<std::uint64_t> wide_to = guarded_plane<std::uint64_t>(count);
   split.apply(wide_to.data() + LaneSplit::kGroup, wide.data());
-  const std::vector<std::uint64_t> got(wide_to.begin() + LaneSplit::kGroup, wide_to.begin() + LaneSplit::kGroup + count);
+  const std::vector<std::uint64_t> got(wide_to.begin() + LaneSplit::kGroup,
+                                       wide_to.begin() + LaneSplit::kGroup + count);
   EXPECT_EQ(got, expected_split(wide, holds)) << count << " lanes, 64-bit";
   expect_guards_intact(wide_to, count, 0);
 }

@@ -18,7 +18,6 @@
 namespace anygeo {
 namespace {
 
-
 std::vector<std::string> split(const std::string& text, char separator) {
   std::vector<std::string> parts;
   std::istringstream in(text);
@@ -100,8 +99,9 @@ TEST_F(MachineOutput, CsvHasTheTablesColumnsAndRows) {
   ASSERT_EQ(run(std::string(kRules) + " -g 6 --stats --format csv"), 0) << err;
   const std::vector<std::string> csv = split(out, '\n');
   ASSERT_EQ(csv.size(), 8u) << out;  // the header and generations 0 to 6, nothing else
-  EXPECT_EQ(csv[0], "g,faces,tri,quad,pent,oct,corners,allNodes,area.min,area.max,perim.min,perim.max,jagged.min,"
-                    "jagged.max,cpu ms");
+  EXPECT_EQ(csv[0],
+            "g,faces,tri,quad,pent,oct,corners,allNodes,area.min,area.max,perim.min,perim.max,jagged.min,"
+            "jagged.max,cpu ms");
   EXPECT_NE(err.find("generation 6: 33560 faces"), std::string::npos) << err;  // the closing line, off stdout
 
   const auto stats = test::run_stats(test::compile_file(kRules), 6);
@@ -172,10 +172,11 @@ TEST_F(MachineOutput, AFacadesDiagnosticsAreJsonToo) {
 }
 
 TEST_F(MachineOutput, CheckAsJsonMarksTheFailingBlockAndKeepsTheExitCode) {
-  const std::string file = save("wrong.rules", "start { face (0, 0, 0) (1, 0, 0) (0, 1, 0) }\n"
-                                               "rule T <A B C> { node m = mid(B, C)  face m A B  face m C A }\n"
-                                               "expect rule T { 2 triangles, 4 nodes, tiles }\n"
-                                               "expect generation 2 { 5 triangles, 2 quads }\n");
+  const std::string file = save("wrong.rules",
+                                "start { face (0, 0, 0) (1, 0, 0) (0, 1, 0) }\n"
+                                "rule T <A B C> { node m = mid(B, C)  face m A B  face m C A }\n"
+                                "expect rule T { 2 triangles, 4 nodes, tiles }\n"
+                                "expect generation 2 { 5 triangles, 2 quads }\n");
   EXPECT_EQ(run(file + " --check --format json"), 1) << err;
   const Json doc = Json::parse(out);
   EXPECT_EQ(doc["file"], file);
@@ -237,7 +238,8 @@ TEST_F(MachineOutput, EveryDocumentIsValidAgainstTheSchema) {
   ASSERT_EQ(run(std::string(kRules) + " -g 3 --stats --format json --diagnostics json -o " + path("g3.ply")), 0);
   documents.push_back(save("stats_written.json", out));
   documents.push_back(save("no_diagnostics.json", err.substr(0, err.find('\n'))));
-  ASSERT_EQ(run(std::string(kRules) + " -g 2 --stats --format json --sweep w1=0.5:0.7:2 --sweep w2=0.3:0.4:2"), 0) << err;
+  ASSERT_EQ(run(std::string(kRules) + " -g 2 --stats --format json --sweep w1=0.5:0.7:2 --sweep w2=0.3:0.4:2"), 0)
+      << err;
   documents.push_back(save("sweep.json", out));
   ASSERT_EQ(run(std::string(kRules) + " -g 4 --stats --format json --part 2/3"), 0) << err;
   documents.push_back(save("part.json", out));
@@ -258,13 +260,14 @@ TEST_F(MachineOutput, EveryDocumentIsValidAgainstTheSchema) {
   broken["generations"][1].erase("all_nodes");
   const std::string invalid = save("invalid.json", broken.dump());
 
-  std::string script = "import json, sys, jsonschema\nfrom jsonschema.exceptions import best_match\n"
-                       "schema = json.load(open(sys.argv[1]))\n"
-                       "jsonschema.Draft202012Validator.check_schema(schema)\n"
-                       "v = jsonschema.Draft202012Validator(schema)\n"
-                       "for f in sys.argv[2:]:\n"
-                       "    errors = list(v.iter_errors(json.load(open(f))))\n"
-                       "    print(f.rsplit('/', 1)[-1], 'valid' if not errors else 'invalid: ' + best_match(errors).message)\n";
+  std::string script =
+      "import json, sys, jsonschema\nfrom jsonschema.exceptions import best_match\n"
+      "schema = json.load(open(sys.argv[1]))\n"
+      "jsonschema.Draft202012Validator.check_schema(schema)\n"
+      "v = jsonschema.Draft202012Validator(schema)\n"
+      "for f in sys.argv[2:]:\n"
+      "    errors = list(v.iter_errors(json.load(open(f))))\n"
+      "    print(f.rsplit('/', 1)[-1], 'valid' if not errors else 'invalid: ' + best_match(errors).message)\n";
   std::string command = "/usr/bin/python3 " + save("validate.py", script) + " " +
                         test::source_path("docs/schema/anygeo-output.schema.json");
   for (const std::string& d : documents) command += " " + d;

@@ -4,11 +4,11 @@
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
-#include <cstring>
 #include <cmath>
+#include <cstring>
 #include <map>
-#include <set>
 #include <regex>
+#include <set>
 #include <sstream>
 
 #include "api/anygeo.hpp"
@@ -84,7 +84,8 @@ class Materials : public testing::Test {
   }
   std::size_t triangles_of(std::uint32_t material) const {
     std::size_t n = 0;
-    for (std::size_t f = 0; f < faces_.sizes.size(); ++f) n += faces_.materials[f] == material ? faces_.sizes[f] - 2 : 0;
+    for (std::size_t f = 0; f < faces_.sizes.size(); ++f)
+      n += faces_.materials[f] == material ? faces_.sizes[f] - 2 : 0;
     return n;
   }
   static std::string python(const std::string& script) {
@@ -171,7 +172,8 @@ TEST_F(Materials, ThePlyHasEachFacesMaterialAsAPropertyAndNamesThemInItsHeader) 
 TEST_F(Materials, TheDxfPutsEachFaceOnItsMaterialsLayerDeclaredInTheMaterialsColour) {
   const std::string dxf = write("g3.dxf");
   const std::string out =
-      python("import ezdxf; d = ezdxf.readfile('" + dxf + "'); print(' '.join(e.dxf.layer.replace(' ', '+') for e in "
+      python("import ezdxf; d = ezdxf.readfile('" + dxf +
+             "'); print(' '.join(e.dxf.layer.replace(' ', '+') for e in "
              "d.modelspace().query('3DFACE'))); print(d.layers.get('brass').rgb, d.layers.get('stained glass').rgb)");
   const std::vector<std::string> names = program_.rule_names();
   std::string expected;
@@ -197,11 +199,12 @@ TEST_F(Materials, TheGlbHasAMaterialPerNameAPrimitiveOfEachMaterialsFacesAndPass
   ASSERT_EQ(test::run_command("node " + test::source_path("tools/validate_gltf.mjs") + " " + glb, report), 0) << report;
   EXPECT_NE(report.find("\"errors\":0,\"warnings\":0"), std::string::npos) << report;
   // The JSON chunk: after the 12-byte header, its length and type.
-  const std::string out = python(
-      "import json, struct; b = open('" + glb + "', 'rb').read(); n = struct.unpack('<I', b[12:16])[0]; "
-      "j = json.loads(b[20:20 + n]); print([m['name'] for m in j['materials']]); "
-      "print([(p['material'], j['accessors'][p['indices']]['count']) for p in j['meshes'][0]['primitives']]); "
-      "print([m['pbrMetallicRoughness'].get('baseColorFactor') is not None for m in j['materials']])");
+  const std::string out =
+      python("import json, struct; b = open('" + glb +
+             "', 'rb').read(); n = struct.unpack('<I', b[12:16])[0]; "
+             "j = json.loads(b[20:20 + n]); print([m['name'] for m in j['materials']]); "
+             "print([(p['material'], j['accessors'][p['indices']]['count']) for p in j['meshes'][0]['primitives']]); "
+             "print([m['pbrMetallicRoughness'].get('baseColorFactor') is not None for m in j['materials']])");
   EXPECT_EQ(out, fmt::format("['faces', 'brass', 'stained glass']\n[(0, {}), (1, {}), (2, {})]\n[False, True, True]\n",
                              3 * triangles_of(0), 3 * triangles_of(1), 3 * triangles_of(2)));
   std::string info;
@@ -247,7 +250,8 @@ TEST_F(Materials, PartsOfARunMergeIntoItsObjWithItsLibraryAndItsPlyByteForByte) 
     }
     const std::string merged = dir_.path(fmt::format("merged.{}", format));
     merge_parts(merged, parts);
-    EXPECT_EQ(test::read_text(merged), std::regex_replace(test::read_text(whole), std::regex("g3\\.mtl"), "merged.mtl")) << format;
+    EXPECT_EQ(test::read_text(merged), std::regex_replace(test::read_text(whole), std::regex("g3\\.mtl"), "merged.mtl"))
+        << format;
   }
   EXPECT_EQ(test::read_text(dir_.path("merged.mtl")), test::read_text(dir_.path("g3.mtl")));
 }

@@ -8,8 +8,8 @@
 #include <fstream>
 #include <sstream>
 
-#include "program/source.hpp"
 #include "io/mesh_reader.hpp"
+#include "program/source.hpp"
 #include "tests/support.hpp"
 
 namespace anygeo {
@@ -31,7 +31,9 @@ struct Grid {
     return {static_cast<float>(x), static_cast<float>(y), static_cast<float>(z)};
   }
   int index(int i, int j) const { return j * n + i; }
-  std::array<int, 4> quad(int i, int j) const { return {index(i, j), index(i + 1, j), index(i + 1, j + 1), index(i, j + 1)}; }
+  std::array<int, 4> quad(int i, int j) const {
+    return {index(i, j), index(i + 1, j), index(i + 1, j + 1), index(i, j + 1)};
+  }
 };
 
 void write_obj(const Grid& g, const std::string& path) {
@@ -47,7 +49,8 @@ void write_obj(const Grid& g, const std::string& path) {
   for (int j = 0; j + 1 < g.n; ++j) {
     for (int i = 0; i + 1 < g.n; ++i) {
       const auto q = g.quad(i, j);
-      fmt::format_to(std::back_inserter(text), "f {}/1/1 {}/1/1 {}/1/1 {}/1/1\n", q[0] + 1, q[1] + 1, q[2] + 1, q[3] + 1);
+      fmt::format_to(std::back_inserter(text), "f {}/1/1 {}/1/1 {}/1/1 {}/1/1\n", q[0] + 1, q[1] + 1, q[2] + 1,
+                     q[3] + 1);
     }
     out.write(text.data(), static_cast<std::streamsize>(text.size()));
     text.clear();
@@ -56,14 +59,17 @@ void write_obj(const Grid& g, const std::string& path) {
 
 void write_ply(const Grid& g, const std::string& path, bool ascii) {
   std::ofstream out(path, std::ios::binary);
-  out << fmt::format("ply\nformat {} 1.0\nelement vertex {}\nproperty float x\nproperty float y\nproperty float z\n"
-                     "element face {}\nproperty list uchar int vertex_indices\nend_header\n",
-                     ascii ? "ascii" : "binary_little_endian", g.n * g.n, (g.n - 1) * (g.n - 1));
+  out << fmt::format(
+      "ply\nformat {} 1.0\nelement vertex {}\nproperty float x\nproperty float y\nproperty float z\n"
+      "element face {}\nproperty list uchar int vertex_indices\nend_header\n",
+      ascii ? "ascii" : "binary_little_endian", g.n * g.n, (g.n - 1) * (g.n - 1));
   for (int j = 0; j < g.n; ++j)
     for (int i = 0; i < g.n; ++i) {
       const auto v = g.vertex(i, j);
-      if (ascii) out << fmt::format("{} {} {}\n", v[0], v[1], v[2]);
-      else out.write(reinterpret_cast<const char*>(v.data()), sizeof v);
+      if (ascii)
+        out << fmt::format("{} {} {}\n", v[0], v[1], v[2]);
+      else
+        out.write(reinterpret_cast<const char*>(v.data()), sizeof v);
     }
   for (int j = 0; j + 1 < g.n; ++j)
     for (int i = 0; i + 1 < g.n; ++i) {
@@ -127,14 +133,16 @@ TEST_F(MeshReader, ObjAsciiPlyAndBinaryPlyGiveTheSameFacesAcrossManyPieces) {
 }
 
 TEST_F(MeshReader, AMeshPastALimitIsAnErrorNamingTheLine) {
-  const std::string quads = write("quads.obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 2 0 0\n# a comment\n"
-                                               "f 1 2 3 4\nf 1 2 3 4\nf 2 5 3\n");
+  const std::string quads = write("quads.obj",
+                                  "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 2 0 0\n# a comment\n"
+                                  "f 1 2 3 4\nf 1 2 3 4\nf 2 5 3\n");
   MeshLimits limits;
   limits.vertices = 4;
   EXPECT_EQ(error_of(quads, limits), quads + ":5: 5 vertices, more than a mesh may have (4)");
   limits = {};
   limits.corners = 10;
-  EXPECT_EQ(error_of(quads, limits), quads + ":9: the faces have more than 10 corners in all, more than a mesh may have");
+  EXPECT_EQ(error_of(quads, limits),
+            quads + ":9: the faces have more than 10 corners in all, more than a mesh may have");
   limits = {};
   limits.line_bytes = 8;
   EXPECT_EQ(error_of(quads, limits), quads + ":6: a line longer than 8 bytes: not a mesh file");

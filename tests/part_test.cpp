@@ -2,11 +2,11 @@
 // of work, and anygeo-merge joins the parts into the file (and statistics) of the whole run.
 #include <gtest/gtest.h>
 
+#include <fmt/format.h>
 #include <bit>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
-#include <fmt/format.h>
 #include <limits>
 #include <nlohmann/json.hpp>
 
@@ -129,8 +129,10 @@ TEST(SplitRun, ThePartsStatisticsAppendedAreTheWholeRunsBitForBit) {
       EXPECT_EQ(merged[g].corners, whole[g].corners);
       EXPECT_EQ(merged[g].all_nodes, whole[g].all_nodes);
       EXPECT_EQ(merged[g].non_finite, whole[g].non_finite);
-      for (auto [a, b] : {std::pair{merged[g].min_area, whole[g].min_area}, {merged[g].max_area, whole[g].max_area},
-                          {merged[g].min_perimeter, whole[g].min_perimeter}, {merged[g].max_perimeter, whole[g].max_perimeter},
+      for (auto [a, b] : {std::pair{merged[g].min_area, whole[g].min_area},
+                          {merged[g].max_area, whole[g].max_area},
+                          {merged[g].min_perimeter, whole[g].min_perimeter},
+                          {merged[g].max_perimeter, whole[g].max_perimeter},
                           {merged[g].min_jaggedness, whole[g].min_jaggedness},
                           {merged[g].max_jaggedness, whole[g].max_jaggedness}})
         EXPECT_EQ(std::bit_cast<std::uint32_t>(a), std::bit_cast<std::uint32_t>(b));
@@ -140,10 +142,10 @@ TEST(SplitRun, ThePartsStatisticsAppendedAreTheWholeRunsBitForBit) {
 
 TEST(SplitRun, WithFacesDroppedThePartsStatisticsStillAddUpToTheWholeRuns) {
   // Each triangle makes four and a quad, which --drop-unmatched drops: some units have no faces.
-  const Program program = make_program(test::compile_text(
-      "start { face (0, 0, 0) (1, 0, 0) (0, 1, 0) }\n"
-      "rule T <A B C> { node ab = mid(A, B)  node bc = mid(B, C)  node ca = mid(C, A)\n"
-      "  face A ab ca  face ab B bc  face ca bc C  face ab bc ca  face A ab bc ca }\n"));
+  const Program program = make_program(
+      test::compile_text("start { face (0, 0, 0) (1, 0, 0) (0, 1, 0) }\n"
+                         "rule T <A B C> { node ab = mid(A, B)  node bc = mid(B, C)  node ca = mid(C, A)\n"
+                         "  face A ab ca  face ab B bc  face ca bc C  face ab bc ca  face A ab bc ca }\n"));
   RunSettings settings;
   settings.generations = 9;
   settings.unmatched = Unmatched::drop;
@@ -159,7 +161,9 @@ TEST(SplitRun, WithFacesDroppedThePartsStatisticsStillAddUpToTheWholeRuns) {
     EXPECT_EQ(merged[g].faces_by_size, whole[g].faces_by_size) << g;
     EXPECT_EQ(merged[g].all_nodes, whole[g].all_nodes) << g;
     EXPECT_EQ(std::bit_cast<std::uint32_t>(merged[g].min_area), std::bit_cast<std::uint32_t>(whole[g].min_area)) << g;
-    EXPECT_EQ(std::bit_cast<std::uint32_t>(merged[g].max_jaggedness), std::bit_cast<std::uint32_t>(whole[g].max_jaggedness)) << g;
+    EXPECT_EQ(std::bit_cast<std::uint32_t>(merged[g].max_jaggedness),
+              std::bit_cast<std::uint32_t>(whole[g].max_jaggedness))
+        << g;
   }
 }
 
@@ -206,10 +210,10 @@ TEST(PartManifest, ReadsBackExactlyNaNFoldsIncluded) {
 // anygeo-run in parts and anygeo-merge, as a shell would run them.
 class SplitCli : public testing::Test {
  protected:
-  int run(const std::string& arguments) {
-    return test::run_command(std::string(ANYGEO_RUN) + " " + arguments, out);
+  int run(const std::string& arguments) { return test::run_command(std::string(ANYGEO_RUN) + " " + arguments, out); }
+  int merge(const std::string& arguments) {
+    return test::run_command(std::string(ANYGEO_MERGE) + " " + arguments, out);
   }
-  int merge(const std::string& arguments) { return test::run_command(std::string(ANYGEO_MERGE) + " " + arguments, out); }
   std::string path(const std::string& name) const { return dir_.path(name); }
   // Runs `arguments` whole into whole.EXT and in `n` parts, and merges them into merged.EXT.
   void split(const std::string& arguments, const std::string& ext, int n) {

@@ -38,14 +38,22 @@ void Subdivision43::subdivide(int g) {
       const Node* bb = node(nB.x, nB.y, nB.z, nB.g + 1);
       const Node* cc = node(nC.x, nC.y, nC.z, nC.g + 1);
       const Node* dd = node(nD.x, nD.y, nD.z, nD.g + 1);
-      const Node* ab1 = node(w1 * nA.x + (1 - w1) * nB.x, w1 * nA.y + (1 - w1) * nB.y, w1 * nA.z + (1 - w1) * nB.z + shift, g + 1);
-      const Node* ab2 = node(w2 * nA.x + (1 - w2) * nB.x, w2 * nA.y + (1 - w2) * nB.y, w2 * nA.z + (1 - w2) * nB.z + shift, g + 1);
-      const Node* bc1 = node(w1 * nB.x + (1 - w1) * nC.x, w1 * nB.y + (1 - w1) * nC.y, w1 * nB.z + (1 - w1) * nC.z + shift, g + 1);
-      const Node* bc2 = node(w2 * nB.x + (1 - w2) * nC.x, w2 * nB.y + (1 - w2) * nC.y, w2 * nB.z + (1 - w2) * nC.z + shift, g + 1);
-      const Node* cd1 = node(w1 * nC.x + (1 - w1) * nD.x, w1 * nC.y + (1 - w1) * nD.y, w1 * nC.z + (1 - w1) * nD.z + shift, g + 1);
-      const Node* cd2 = node(w2 * nC.x + (1 - w2) * nD.x, w2 * nC.y + (1 - w2) * nD.y, w2 * nC.z + (1 - w2) * nD.z + shift, g + 1);
-      const Node* da1 = node(w1 * nD.x + (1 - w1) * nA.x, w1 * nD.y + (1 - w1) * nA.y, w1 * nD.z + (1 - w1) * nA.z + shift, g + 1);
-      const Node* da2 = node(w2 * nD.x + (1 - w2) * nA.x, w2 * nD.y + (1 - w2) * nA.y, w2 * nD.z + (1 - w2) * nA.z + shift, g + 1);
+      const Node* ab1 =
+          node(w1 * nA.x + (1 - w1) * nB.x, w1 * nA.y + (1 - w1) * nB.y, w1 * nA.z + (1 - w1) * nB.z + shift, g + 1);
+      const Node* ab2 =
+          node(w2 * nA.x + (1 - w2) * nB.x, w2 * nA.y + (1 - w2) * nB.y, w2 * nA.z + (1 - w2) * nB.z + shift, g + 1);
+      const Node* bc1 =
+          node(w1 * nB.x + (1 - w1) * nC.x, w1 * nB.y + (1 - w1) * nC.y, w1 * nB.z + (1 - w1) * nC.z + shift, g + 1);
+      const Node* bc2 =
+          node(w2 * nB.x + (1 - w2) * nC.x, w2 * nB.y + (1 - w2) * nC.y, w2 * nB.z + (1 - w2) * nC.z + shift, g + 1);
+      const Node* cd1 =
+          node(w1 * nC.x + (1 - w1) * nD.x, w1 * nC.y + (1 - w1) * nD.y, w1 * nC.z + (1 - w1) * nD.z + shift, g + 1);
+      const Node* cd2 =
+          node(w2 * nC.x + (1 - w2) * nD.x, w2 * nC.y + (1 - w2) * nD.y, w2 * nC.z + (1 - w2) * nD.z + shift, g + 1);
+      const Node* da1 =
+          node(w1 * nD.x + (1 - w1) * nA.x, w1 * nD.y + (1 - w1) * nA.y, w1 * nD.z + (1 - w1) * nA.z + shift, g + 1);
+      const Node* da2 =
+          node(w2 * nD.x + (1 - w2) * nA.x, w2 * nD.y + (1 - w2) * nA.y, w2 * nD.z + (1 - w2) * nA.z + shift, g + 1);
       face({aa, ab1, da2}, g + 1);
       face({bb, bc1, ab2}, g + 1);
       face({cc, cd1, bc2}, g + 1);
@@ -58,13 +66,20 @@ void Subdivision43::subdivide(int g) {
       const Node* aa = node(nA.x, nA.y, nA.z, nA.g + 1);
       const Node* bb = node(nB.x, nB.y, nB.z, nB.g + 1);
       const Node* cc = node(nC.x, nC.y, nC.z, nC.g + 1);
-      const Node* ab1 = node(w1 * nA.x + (1 - w1) * nB.x, w1 * nA.y + (1 - w1) * nB.y, w1 * nA.z + (1 - w1) * nB.z + shift, g + 1);
-      const Node* ab2 = node(w2 * nA.x + (1 - w2) * nB.x, w2 * nA.y + (1 - w2) * nB.y, w2 * nA.z + (1 - w2) * nB.z + shift, g + 1);
-      const Node* bc1 = node(w1 * nB.x + (1 - w1) * nC.x, w1 * nB.y + (1 - w1) * nC.y, w1 * nB.z + (1 - w1) * nC.z + shift, g + 1);
-      const Node* bc2 = node(w2 * nB.x + (1 - w2) * nC.x, w2 * nB.y + (1 - w2) * nC.y, w2 * nB.z + (1 - w2) * nC.z + shift, g + 1);
-      const Node* ca1 = node(w1 * nC.x + (1 - w1) * nA.x, w1 * nC.y + (1 - w1) * nA.y, w1 * nC.z + (1 - w1) * nA.z + shift, g + 1);
-      const Node* ca2 = node(w2 * nC.x + (1 - w2) * nA.x, w2 * nC.y + (1 - w2) * nA.y, w2 * nC.z + (1 - w2) * nA.z + shift, g + 1);
-      const Node* cen = node((nA.x + nB.x + nC.x) / 3, (nA.y + nB.y + nC.y) / 3, (nA.z + nB.z + nC.z) / 3 + shift, g + 2);
+      const Node* ab1 =
+          node(w1 * nA.x + (1 - w1) * nB.x, w1 * nA.y + (1 - w1) * nB.y, w1 * nA.z + (1 - w1) * nB.z + shift, g + 1);
+      const Node* ab2 =
+          node(w2 * nA.x + (1 - w2) * nB.x, w2 * nA.y + (1 - w2) * nB.y, w2 * nA.z + (1 - w2) * nB.z + shift, g + 1);
+      const Node* bc1 =
+          node(w1 * nB.x + (1 - w1) * nC.x, w1 * nB.y + (1 - w1) * nC.y, w1 * nB.z + (1 - w1) * nC.z + shift, g + 1);
+      const Node* bc2 =
+          node(w2 * nB.x + (1 - w2) * nC.x, w2 * nB.y + (1 - w2) * nC.y, w2 * nB.z + (1 - w2) * nC.z + shift, g + 1);
+      const Node* ca1 =
+          node(w1 * nC.x + (1 - w1) * nA.x, w1 * nC.y + (1 - w1) * nA.y, w1 * nC.z + (1 - w1) * nA.z + shift, g + 1);
+      const Node* ca2 =
+          node(w2 * nC.x + (1 - w2) * nA.x, w2 * nC.y + (1 - w2) * nA.y, w2 * nC.z + (1 - w2) * nA.z + shift, g + 1);
+      const Node* cen =
+          node((nA.x + nB.x + nC.x) / 3, (nA.y + nB.y + nC.y) / 3, (nA.z + nB.z + nC.z) / 3 + shift, g + 2);
       face({aa, ab1, cen, ca2}, g + 1);
       face({bb, bc1, cen, ab2}, g + 1);
       face({cc, ca1, cen, bc2}, g + 1);
@@ -99,14 +114,22 @@ void Subdivision43::subdivide(int g) {
       const Node* ff = node(nF.x, nF.y, nF.z, nF.g + 1);
       const Node* gg = node(nG.x, nG.y, nG.z, nG.g + 1);
       const Node* hh = node(nH.x, nH.y, nH.z, nH.g + 1);
-      const Node* ab = node(w1 * nA.x + (1 - w1) * nB.x, w1 * nA.y + (1 - w1) * nB.y, w1 * nA.z + (1 - w1) * nB.z + shift, g + 1);
-      const Node* bc = node(w1 * nB.x + (1 - w1) * nC.x, w1 * nB.y + (1 - w1) * nC.y, w1 * nB.z + (1 - w1) * nC.z + shift, g + 1);
-      const Node* cd = node(w1 * nC.x + (1 - w1) * nD.x, w1 * nC.y + (1 - w1) * nD.y, w1 * nC.z + (1 - w1) * nD.z + shift, g + 1);
-      const Node* de = node(w1 * nD.x + (1 - w1) * nE.x, w1 * nD.y + (1 - w1) * nE.y, w1 * nD.z + (1 - w1) * nE.z + shift, g + 1);
-      const Node* ef = node(w1 * nE.x + (1 - w1) * nF.x, w1 * nE.y + (1 - w1) * nF.y, w1 * nE.z + (1 - w1) * nF.z + shift, g + 1);
-      const Node* fg = node(w1 * nF.x + (1 - w1) * nG.x, w1 * nF.y + (1 - w1) * nG.y, w1 * nF.z + (1 - w1) * nG.z + shift, g + 1);
-      const Node* gh = node(w1 * nG.x + (1 - w1) * nH.x, w1 * nG.y + (1 - w1) * nH.y, w1 * nG.z + (1 - w1) * nH.z + shift, g + 1);
-      const Node* ha = node(w1 * nH.x + (1 - w1) * nA.x, w1 * nH.y + (1 - w1) * nA.y, w1 * nH.z + (1 - w1) * nA.z + shift, g + 1);
+      const Node* ab =
+          node(w1 * nA.x + (1 - w1) * nB.x, w1 * nA.y + (1 - w1) * nB.y, w1 * nA.z + (1 - w1) * nB.z + shift, g + 1);
+      const Node* bc =
+          node(w1 * nB.x + (1 - w1) * nC.x, w1 * nB.y + (1 - w1) * nC.y, w1 * nB.z + (1 - w1) * nC.z + shift, g + 1);
+      const Node* cd =
+          node(w1 * nC.x + (1 - w1) * nD.x, w1 * nC.y + (1 - w1) * nD.y, w1 * nC.z + (1 - w1) * nD.z + shift, g + 1);
+      const Node* de =
+          node(w1 * nD.x + (1 - w1) * nE.x, w1 * nD.y + (1 - w1) * nE.y, w1 * nD.z + (1 - w1) * nE.z + shift, g + 1);
+      const Node* ef =
+          node(w1 * nE.x + (1 - w1) * nF.x, w1 * nE.y + (1 - w1) * nF.y, w1 * nE.z + (1 - w1) * nF.z + shift, g + 1);
+      const Node* fg =
+          node(w1 * nF.x + (1 - w1) * nG.x, w1 * nF.y + (1 - w1) * nG.y, w1 * nF.z + (1 - w1) * nG.z + shift, g + 1);
+      const Node* gh =
+          node(w1 * nG.x + (1 - w1) * nH.x, w1 * nG.y + (1 - w1) * nH.y, w1 * nG.z + (1 - w1) * nH.z + shift, g + 1);
+      const Node* ha =
+          node(w1 * nH.x + (1 - w1) * nA.x, w1 * nH.y + (1 - w1) * nA.y, w1 * nH.z + (1 - w1) * nA.z + shift, g + 1);
       const Node* cen = node((nA.x + nB.x + nC.x + nD.x + nE.x + nF.x + nG.x + nH.x) / 8,
                              (nA.y + nB.y + nC.y + nD.y + nE.y + nF.y + nG.y + nH.y) / 8,
                              (nA.z + nB.z + nC.z + nD.z + nE.z + nF.z + nG.z + nH.z) / 8 + shift, g + 1);
@@ -139,9 +162,9 @@ static float determinant(float a, float b, float c, float d, float e, float f, f
 static float pow2(float x) { return static_cast<float>(static_cast<double>(x) * static_cast<double>(x)); }
 
 static float triangleArea(float xa, float ya, float za, float xb, float yb, float zb, float xc, float yc, float zc) {
-  return .5f * static_cast<float>(std::sqrt(static_cast<double>(
-                   pow2(determinant(xa, xb, xc, ya, yb, yc, 1, 1, 1)) + pow2(determinant(ya, yb, yc, za, zb, zc, 1, 1, 1)) +
-                   pow2(determinant(za, zb, zc, xa, xb, xc, 1, 1, 1)))));
+  return .5f * static_cast<float>(std::sqrt(static_cast<double>(pow2(determinant(xa, xb, xc, ya, yb, yc, 1, 1, 1)) +
+                                                                pow2(determinant(ya, yb, yc, za, zb, zc, 1, 1, 1)) +
+                                                                pow2(determinant(za, zb, zc, xa, xb, xc, 1, 1, 1)))));
 }
 
 static float tri(const Node* a, const Node* b, const Node* c) {

@@ -62,8 +62,9 @@ class Studio : public ::testing::Test {
     fs::remove_all(dir_);
     fs::create_directories(dir_);
     fs::copy(test::source_path("rules"), dir_ / "rules", fs::copy_options::recursive);
-    std::ofstream(dir_ / "wall.facade") << "columns 2 of 1\nrows (1)\npanel all use \"rules/q3_t5.rules\" generation 2\n"
-                                        << "panel columns 2 use \"rules/q12_t9_p2_o10.rules\" generation 3\n";
+    std::ofstream(dir_ / "wall.facade")
+        << "columns 2 of 1\nrows (1)\npanel all use \"rules/q3_t5.rules\" generation 2\n"
+        << "panel columns 2 use \"rules/q12_t9_p2_o10.rules\" generation 3\n";
     std::ofstream(dir_ / "notes.txt") << "not a rule file\n";
   }
   void TearDown() override {
@@ -87,7 +88,8 @@ class Studio : public ::testing::Test {
     return c;
   }
   static std::string rules_text(const std::string& path) { return test::read_text(test::source_path(path)); }
-  static json run_body(const std::string& path, const std::string& text, int generation, const std::string& channel = "tab") {
+  static json run_body(const std::string& path, const std::string& text, int generation,
+                       const std::string& channel = "tab") {
     return {{"path", path}, {"text", text}, {"generation", generation}, {"channel", channel}};
   }
   Mesh run(const json& body) const {
@@ -198,7 +200,8 @@ TEST_F(Studio, ARunOfSubdivisionFortyThreeAnswersItsFacesCornersAndMeasuresAsThe
   EXPECT_EQ(triangles.size(), (expected.face_corners.size() - 2 * sizes.size()) * 3);
   EXPECT_EQ(h["triangles"], triangles.size() / 3);
   EXPECT_EQ(outline.size(), expected.face_corners.size() * 2);
-  EXPECT_EQ(std::vector<std::uint32_t>(triangles.begin(), triangles.begin() + 3), (std::vector<std::uint32_t>{0, 1, 2}));
+  EXPECT_EQ(std::vector<std::uint32_t>(triangles.begin(), triangles.begin() + 3),
+            (std::vector<std::uint32_t>{0, 1, 2}));
   const std::uint32_t first = sizes[0];
   EXPECT_EQ(outline[2 * first - 1], 0u);  // the first face's last edge closes it
   EXPECT_EQ(outline[2 * first], first);   // the second face's first edge starts at its own corner
@@ -261,7 +264,8 @@ TEST_F(Studio, ANewerRunOnAChannelCancelsTheOlderOne) {
   EXPECT_FALSE(newer.header["cancelled"]);
   EXPECT_EQ(newer.header["faces"], 32);  // Subdivision 43's generation 2
   // Another channel's run is not this one's to cancel.
-  auto other = std::async(std::launch::async, [&] { return run(run_body(kSub43, rules_text(kSub43), 3, "other tab")); });
+  auto other =
+      std::async(std::launch::async, [&] { return run(run_body(kSub43, rules_text(kSub43), 3, "other tab")); });
   EXPECT_TRUE(run(run_body(kSub43, rules_text(kSub43), 3, "tab")).header["ok"]);
   EXPECT_TRUE(other.get().header["ok"]);
 }
@@ -306,16 +310,16 @@ TEST_F(Studio, APutSavesAtomicallyAndAStaleVersionIsAConflict) {
   const json file = json::parse(client().Get("/api/file?path=rules/q3_t5.rules")->body);
   EXPECT_EQ(file["text"], rules_text("rules/q3_t5.rules"));
   const std::string edited = file["text"].get<std::string>() + "# edited\n";
-  const auto saved = client().Put("/api/file?path=rules/q3_t5.rules", json({{"text", edited}, {"version", file["version"]}}).dump(),
-                                  "application/json");
+  const auto saved = client().Put("/api/file?path=rules/q3_t5.rules",
+                                  json({{"text", edited}, {"version", file["version"]}}).dump(), "application/json");
   ASSERT_EQ(saved->status, 200) << saved->body;
   EXPECT_EQ(test::read_text((dir_ / "rules/q3_t5.rules").string()), edited);
   const std::string version = json::parse(saved->body)["version"];
   EXPECT_NE(version, file["version"]);
   EXPECT_EQ(json::parse(client().Get("/api/file?path=rules/q3_t5.rules")->body)["version"], version);
 
-  const auto stale = client().Put("/api/file?path=rules/q3_t5.rules", json({{"text", "lost"}, {"version", file["version"]}}).dump(),
-                                  "application/json");
+  const auto stale = client().Put("/api/file?path=rules/q3_t5.rules",
+                                  json({{"text", "lost"}, {"version", file["version"]}}).dump(), "application/json");
   EXPECT_EQ(stale->status, 409);
   EXPECT_EQ(test::read_text((dir_ / "rules/q3_t5.rules").string()), edited);
   const auto forced = client().Put("/api/file?path=new.rules", json({{"text", "# new\n"}, {"version", nullptr}}).dump(),
@@ -350,8 +354,8 @@ TEST_F(Studio, ASaveThroughTheStudioWakesAWaitingWatchWithTheSavedText) {
   auto watch = watching("rules/q3_t5.rules", file["version"]);
   std::this_thread::sleep_for(std::chrono::milliseconds(200));
   const std::string edited = file["text"].get<std::string>() + "# saved in another tab\n";
-  const auto saved = client().Put("/api/file?path=rules/q3_t5.rules", json({{"text", edited}, {"version", file["version"]}}).dump(),
-                                  "application/json");
+  const auto saved = client().Put("/api/file?path=rules/q3_t5.rules",
+                                  json({{"text", edited}, {"version", file["version"]}}).dump(), "application/json");
   ASSERT_EQ(saved->status, 200) << saved->body;
   const auto res = watch.get();
   ASSERT_TRUE(res);
@@ -392,11 +396,12 @@ TEST_F(Studio, AnExportIsTheFileItsCommandWrites) {
   // And a DXF reader reads it back: the faces of generation 4 and their outlines.
   std::ofstream(dir_ / "export.dxf", std::ios::binary) << res->body;
   std::string out;
-  EXPECT_EQ(test::run_command("/usr/bin/python3 -c 'import ezdxf,sys; d=ezdxf.readfile(sys.argv[1]); "
-                              "print(len(d.modelspace().query(\"3DFACE\")) + len(d.modelspace().query(\"POLYLINE\")))' " +
-                                  (dir_ / "export.dxf").string(),
-                              out),
-            0)
+  EXPECT_EQ(
+      test::run_command("/usr/bin/python3 -c 'import ezdxf,sys; d=ezdxf.readfile(sys.argv[1]); "
+                        "print(len(d.modelspace().query(\"3DFACE\")) + len(d.modelspace().query(\"POLYLINE\")))' " +
+                            (dir_ / "export.dxf").string(),
+                        out),
+      0)
       << out;
   EXPECT_GT(std::stoi(out), 0) << out;
 }
@@ -409,8 +414,9 @@ TEST_F(Studio, EachFaceOfTheMeshSaysTheGenerationItWasMadeIn) {
   ASSERT_TRUE(mesh.header["ok"]) << mesh.header.dump().substr(0, 300);
   const auto made = mesh.array<std::uint8_t>("face_generation");
   const auto materials = mesh.array<std::uint32_t>("face_material");
-  const auto glass = static_cast<std::uint32_t>(
-      std::find(mesh.header["materials"].begin(), mesh.header["materials"].end(), "glass") - mesh.header["materials"].begin());
+  const auto glass =
+      static_cast<std::uint32_t>(std::find(mesh.header["materials"].begin(), mesh.header["materials"].end(), "glass") -
+                                 mesh.header["materials"].begin());
   ASSERT_EQ(made.size(), 257u);
   for (std::size_t f = 0; f < made.size(); ++f) EXPECT_EQ(made[f], materials[f] == glass ? 1 : 4) << "face " << f;
 }
@@ -460,11 +466,12 @@ TEST_F(Studio, TheSeedPicksARuleOfChancesOutcomesInTheRunItsCommandAndItsExport)
   const std::string zip = (dir_ / "download.zip").string();
   std::ofstream(zip, std::ios::binary) << res->body;
   std::string members;
-  ASSERT_EQ(test::run_command("/usr/bin/python3 -c \"import sys, zipfile\nz = zipfile.ZipFile(sys.argv[1])\n"
-                              "for n in z.namelist(): print(n, z.read(n) == open(sys.argv[2] + '/' + n, 'rb').read())\" " +
-                                  zip + " " + dir_.string(),
-                              members),
-            0)
+  ASSERT_EQ(
+      test::run_command("/usr/bin/python3 -c \"import sys, zipfile\nz = zipfile.ZipFile(sys.argv[1])\n"
+                        "for n in z.namelist(): print(n, z.read(n) == open(sys.argv[2] + '/' + n, 'rb').read())\" " +
+                            zip + " " + dir_.string(),
+                        members),
+      0)
       << members;
   EXPECT_EQ(members, "weathered.g4.obj True\nweathered.g4.mtl True\n");
   const std::string obj = test::read_text((dir_ / "weathered.g4.obj").string());
@@ -535,8 +542,9 @@ TEST_F(Studio, APutOrPostFromAnotherSiteIsRefused) {
   start();
   const std::string body = run_body(kSub43, rules_text(kSub43), 1).dump();
   EXPECT_EQ(client().Post("/api/run", {{"Origin", "https://attacker.example"}}, body, "application/json")->status, 403);
-  EXPECT_EQ(client().Put("/api/file?path=rules/q3_t5.rules", {{"Origin", "http://localhost:1"}},
-                         R"({"text": "x", "version": null})", "application/json")
+  EXPECT_EQ(client()
+                .Put("/api/file?path=rules/q3_t5.rules", {{"Origin", "http://localhost:1"}},
+                     R"({"text": "x", "version": null})", "application/json")
                 ->status,
             403);
   EXPECT_EQ(test::read_text((dir_ / "rules/q3_t5.rules").string()), rules_text("rules/q3_t5.rules"));
@@ -548,8 +556,9 @@ TEST_F(Studio, PathsOutsideTheWorkspaceAreRefused) {
   start();
   std::ofstream(dir_.parent_path() / "outside.rules") << "# outside\n";
   fs::create_symlink(dir_.parent_path() / "outside.rules", dir_ / "link.rules");
-  for (const std::string& path : std::vector<std::string>{"../outside.rules", "rules/../../outside.rules",
-                                                          (dir_ / "rules/q3_t5.rules").string(), "/etc/passwd", "link.rules"}) {
+  for (const std::string& path :
+       std::vector<std::string>{"../outside.rules", "rules/../../outside.rules", (dir_ / "rules/q3_t5.rules").string(),
+                                "/etc/passwd", "link.rules"}) {
     EXPECT_EQ(client().Get("/api/file", httplib::Params{{"path", path}}, httplib::Headers{})->status, 403) << path;
     const json body = run_body(path, "# x\n", 0);
     EXPECT_EQ(client().Post("/api/run", body.dump(), "application/json")->status, 403) << path;
@@ -559,7 +568,8 @@ TEST_F(Studio, PathsOutsideTheWorkspaceAreRefused) {
   // An import that climbs out is the compiler's error, read nowhere.
   const Mesh mesh = run(run_body("rules/q3_t5.rules", "import Q3 from \"../../outside.rules\"\n", 1));
   EXPECT_FALSE(mesh.header["ok"]);
-  EXPECT_NE(mesh.header["text"].get<std::string>().find("leaves the workspace"), std::string::npos) << mesh.header["text"];
+  EXPECT_NE(mesh.header["text"].get<std::string>().find("leaves the workspace"), std::string::npos)
+      << mesh.header["text"];
   fs::remove(dir_.parent_path() / "outside.rules");
 }
 
@@ -576,7 +586,8 @@ TEST_F(Studio, WritesAreOfRuleAndFacadeFilesOnly) {
 TEST_F(Studio, ABodyOverFourMegabytesIsRefused) {
   start();
   const std::string text(studio::kMaxBodyBytes + 1, '#');
-  const auto res = client().Put("/api/file?path=big.rules", json({{"text", text}, {"version", nullptr}}).dump(), "application/json");
+  const auto res =
+      client().Put("/api/file?path=big.rules", json({{"text", text}, {"version", nullptr}}).dump(), "application/json");
   ASSERT_TRUE(res);
   EXPECT_EQ(res->status, 413);
   EXPECT_EQ(json::parse(res->body)["error"], "the request's body is over the studio's limit of 4 MB");
@@ -591,7 +602,8 @@ TEST_F(Studio, HostileRuleTextAnswersWithAnErrorNotACrashOrAHang) {
   EXPECT_NE(nested.header["text"].get<std::string>().find("nested too deeply"), std::string::npos);
   const Mesh far = run(run_body(kSub43, rules_text(kSub43), 1000));
   EXPECT_FALSE(far.header["ok"]);
-  EXPECT_NE(far.header["error"].get<std::string>().find("generation 24 at most"), std::string::npos) << far.header.dump();
+  EXPECT_NE(far.header["error"].get<std::string>().find("generation 24 at most"), std::string::npos)
+      << far.header.dump();
   const Mesh huge = run(run_body(kSub43, rules_text(kSub43), 20));
   EXPECT_TRUE(huge.header["over_budget"]);
   const std::string facade = "columns 1 of 1\nrows (1)\npanel all use \"rules/q12_t9_p2_o10.rules\" generation ";
@@ -600,7 +612,9 @@ TEST_F(Studio, HostileRuleTextAnswersWithAnErrorNotACrashOrAHang) {
   EXPECT_NE(far_panel.header["text"].get<std::string>().find("panels run generations 0 to 24"), std::string::npos);
   EXPECT_TRUE(run(run_body("wall.facade", facade + "24\n", 0)).header["over_budget"]);
   EXPECT_EQ(client().Post("/api/run", "{not json", "application/json")->status, 400);
-  EXPECT_EQ(client().Post("/api/run", R"({"path": "a.rules", "text": "", "generation": -1})", "application/json")->status, 400);
+  EXPECT_EQ(
+      client().Post("/api/run", R"({"path": "a.rules", "text": "", "generation": -1})", "application/json")->status,
+      400);
 }
 
 }  // namespace

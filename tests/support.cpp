@@ -8,14 +8,13 @@
 
 #include <gtest/gtest.h>
 
+#include <sys/wait.h>
+#include <unistd.h>
 #include <algorithm>
 #include <bit>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
-#include <sys/wait.h>
-#include <unistd.h>
-
 
 namespace anygeo::test {
 
@@ -104,8 +103,8 @@ void run_vm(const Subdivision& subdivision, RunOptions options, Sink& sink, Kern
   run(make_program(subdivision), settings, &sink);
 }
 
-std::vector<FaceRecord> run_generation(const Subdivision& subdivision, int generation, Unmatched unmatched,
-                                       int threads, int units_per_task) {
+std::vector<FaceRecord> run_generation(const Subdivision& subdivision, int generation, Unmatched unmatched, int threads,
+                                       int units_per_task) {
   CollectSink sink(generation);
   run_vm(subdivision, RunOptions{generation, unmatched, threads, units_per_task}, sink);
   return sink.records();

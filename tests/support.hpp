@@ -57,8 +57,7 @@ class CollectSink final : public Sink {
 
 // The faces of `generation`, in the order the run delivers them.
 std::vector<FaceRecord> run_generation(const Subdivision& subdivision, int generation,
-                                       Unmatched unmatched = Unmatched::keep, int threads = 1,
-                                       int units_per_task = 8);
+                                       Unmatched unmatched = Unmatched::keep, int threads = 1, int units_per_task = 8);
 std::vector<FaceRecord> sorted(std::vector<FaceRecord> faces);
 // The faces of `generation`, each moved by the placement of its root, as a facade or --start moves them.
 std::vector<FaceRecord> run_placed(const Subdivision& subdivision, int generation,

@@ -1,9 +1,9 @@
 // anygeo-run --sweep: a variant per combination of parameter values, each the run -D gives.
 #include <gtest/gtest.h>
 
+#include <fmt/format.h>
 #include <cstdlib>
 #include <filesystem>
-#include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
 #include "cli/sweep.hpp"
@@ -48,8 +48,8 @@ TEST(Sweep, TwoSweepsGiveEveryCombinationTheFirstVaryingSlowest) {
 
 TEST_F(SweepCli, EachVariantsFileEqualsTheSingleRunWithTheMatchingDefines) {
   int status;
-  const std::string out = run(q10() + " -g 3 -j 2 --sweep u=0.3:0.7:3 --sweep v=0.4:0.6:2 -o '" + path("{u}_{v}.obj") + "'",
-                              status);
+  const std::string out =
+      run(q10() + " -g 3 -j 2 --sweep u=0.3:0.7:3 --sweep v=0.4:0.6:2 -o '" + path("{u}_{v}.obj") + "'", status);
   ASSERT_EQ(status, 0) << out;
   int files = 0;
   for (const char* u : {"0.3", "0.5", "0.7"})
@@ -124,8 +124,10 @@ TEST_F(SweepCli, VariantsRunSideBySideGiveWhatTheyGiveOneAtATime) {
     }
     return sweep;
   };
-  const auto one = nlohmann::json::parse(run(subdivision43() + " -g 6 -j 1 --stats --format json --sweep w1=0.3:0.8:6", status));
-  const auto three = nlohmann::json::parse(run(subdivision43() + " -g 6 -j 3 --stats --format json --sweep w1=0.3:0.8:6", status));
+  const auto one =
+      nlohmann::json::parse(run(subdivision43() + " -g 6 -j 1 --stats --format json --sweep w1=0.3:0.8:6", status));
+  const auto three =
+      nlohmann::json::parse(run(subdivision43() + " -g 6 -j 3 --stats --format json --sweep w1=0.3:0.8:6", status));
   ASSERT_EQ(status, 0);
   EXPECT_EQ(without_times(one), without_times(three));
   run(subdivision43() + " -g 5 -j 1 --sweep w1=0.3:0.8:6 -o '" + path("one_{w1}.ply") + "'", status);
@@ -142,7 +144,8 @@ TEST_F(SweepCli, WithoutOutputEachVariantGetsASummaryLineInOrder) {
   int status;
   const std::string out = run(q10() + " -g 2 --sweep u=0.3:0.7:2 --sweep v=0.5:0.5:1", status);
   ASSERT_EQ(status, 0) << out;
-  const std::size_t first = out.find("u = 0.3, v = 0.5: generation 2: "), second = out.find("u = 0.7, v = 0.5: generation 2: ");
+  const std::size_t first = out.find("u = 0.3, v = 0.5: generation 2: "),
+                    second = out.find("u = 0.7, v = 0.5: generation 2: ");
   EXPECT_NE(first, std::string::npos) << out;
   EXPECT_NE(second, std::string::npos) << out;
   EXPECT_LT(first, second);
@@ -151,11 +154,10 @@ TEST_F(SweepCli, WithoutOutputEachVariantGetsASummaryLineInOrder) {
 TEST_F(SweepCli, BadSweepsAreRefusedWithExitTwoAndWriteNothing) {
   int status;
   const std::string pattern = " -g 2 -o '" + path("{u}.obj") + "'";
-  for (const std::string& bad : {std::string("--sweep u=0.3:0.7:0"), std::string("--sweep u=0.3:0.7"),
-                                 std::string("--sweep u=a:b:2"), std::string("--sweep u=0.3:0.7:2 -D u=0.5"),
-                                 std::string("--sweep u=0.3:0.7:2 --sweep u=0.1:0.2:2"),
-                                 std::string("--sweep u=0:1:1000 --sweep v=0:1:2"),
-                                 std::string("--sweep u=0.3:0.7:2 --count")}) {
+  for (const std::string& bad :
+       {std::string("--sweep u=0.3:0.7:0"), std::string("--sweep u=0.3:0.7"), std::string("--sweep u=a:b:2"),
+        std::string("--sweep u=0.3:0.7:2 -D u=0.5"), std::string("--sweep u=0.3:0.7:2 --sweep u=0.1:0.2:2"),
+        std::string("--sweep u=0:1:1000 --sweep v=0:1:2"), std::string("--sweep u=0.3:0.7:2 --count")}) {
     const std::string out = run(q10() + pattern + " " + bad, status);
     EXPECT_EQ(status, 2) << bad << "\n" << out;
     EXPECT_NE(out.find("anygeo-run: "), std::string::npos) << out;

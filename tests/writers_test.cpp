@@ -5,20 +5,20 @@
 #include <bit>
 #include <charconv>
 #include <cmath>
-#include <limits>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <limits>
 #include <map>
 #include <optional>
 #include <set>
 #include <sstream>
 
-#include "program/parse_number.hpp"
 #include "io/atomic_file.hpp"
 #include "io/float_text.hpp"
 #include "io/mesh_sink.hpp"
+#include "program/parse_number.hpp"
 #include "runtime/vm.hpp"
 #include "tests/support.hpp"
 
@@ -84,7 +84,8 @@ ReadMesh read_ply(const std::string& path) {
     if (a == "element" && b == "vertex") std::istringstream(c) >> vertices;
     if (a == "element" && b == "face") std::istringstream(c) >> faces;
     if (a == "property" && element == "face" && b != "list") face_scalars.emplace_back(b, c);
-    if (a == "comment" && b == "rule") rule_names[static_cast<unsigned>(std::stoul(c))] = line.substr(line.find(" = ") + 3);
+    if (a == "comment" && b == "rule")
+      rule_names[static_cast<unsigned>(std::stoul(c))] = line.substr(line.find(" = ") + 3);
   }
   ReadMesh m;
   m.rule_names = std::move(rule_names);
@@ -228,7 +229,9 @@ TEST_F(Writers, WithoutWeldingEveryCornerIsAVertexOfItsOwnInTheFaceOrder) {
     const std::string ext = format == MeshFormat::obj ? "obj" : "ply";
     write_mesh(s, 6, format, Weld::none, path("none." + ext), 2, 3);
     write_mesh(s, 6, format, Weld::unit, path("unit." + ext), 2, 3);
-    const auto read = [&](const std::string& name) { return format == MeshFormat::obj ? read_obj(path(name)) : read_ply(path(name)); };
+    const auto read = [&](const std::string& name) {
+      return format == MeshFormat::obj ? read_obj(path(name)) : read_ply(path(name));
+    };
     const ReadMesh none = read("none." + ext), unit = read("unit." + ext);
     std::size_t corners = 0;
     for (const auto& f : none.faces)
@@ -251,7 +254,8 @@ TEST_F(Writers, AnUnweldedPlyOfPredictedCountsWrittenInPlaceIsTheSameFileForEver
   for (int threads : {1, 2, 3})
     for (int units : {1, 5}) {
       write_mesh(s, 6, MeshFormat::ply, Weld::none, path("in_place.ply"), threads, units, g6);
-      EXPECT_TRUE(test::read_text(path("in_place.ply")) == appended) << "threads " << threads << ", units per task " << units;
+      EXPECT_TRUE(test::read_text(path("in_place.ply")) == appended)
+          << "threads " << threads << ", units per task " << units;
     }
   // A run that makes other counts than predicted fails, and leaves no file.
   for (const MeshCounts wrong : {MeshCounts{33560, 124631}, MeshCounts{33561, 124633}}) {
@@ -291,7 +295,11 @@ _, _, b = faces(sys.argv[2])
 print(nv, corners, len(a), a == b)
 )";
   std::string out;
-  ASSERT_EQ(test::run_command("/usr/bin/python3 " + path("faces.py") + " " + path("none.ply") + " " + path("global.ply"), out), 0) << out;
+  ASSERT_EQ(test::run_command("/usr/bin/python3 " + path("faces.py") + " " + path("none.ply") + " " +
+                                  path("global.ply"),
+                              out),
+            0)
+      << out;
   EXPECT_EQ(out, "124632 124632 33560 True\n");
 }
 
@@ -334,16 +342,32 @@ TEST_F(Writers, AnUnwritablePathFailsWithTheReasonBeforeAnythingIsWritten) {
 // float was compared once (4,294,967,296 bit patterns, none differed); this keeps a spread of them
 // and the edges: zeros, infinities, NaN, subnormals, whole numbers past 2^24, scientific ones.
 TEST(ShortestFloatText, IsWhatToCharsWritesForASpreadOfAllFloatsAndTheEdges) {
-  std::vector<float> values{0.0f, -0.0f, std::numeric_limits<float>::infinity(), -std::numeric_limits<float>::infinity(),
-                            std::numeric_limits<float>::quiet_NaN(), std::numeric_limits<float>::denorm_min(),
-                            std::numeric_limits<float>::min(), std::numeric_limits<float>::max(), 16777217.0f,
-                            33871888.0f, 1e-4f, 1e-5f, 123456.7f, 0.1f, -0.5f, 1.0f, 10.0f, 1e10f};
-  for (std::uint64_t bits = 0; bits < (1ull << 32); bits += 4093) values.push_back(std::bit_cast<float>(static_cast<std::uint32_t>(bits)));
+  std::vector<float> values{0.0f,
+                            -0.0f,
+                            std::numeric_limits<float>::infinity(),
+                            -std::numeric_limits<float>::infinity(),
+                            std::numeric_limits<float>::quiet_NaN(),
+                            std::numeric_limits<float>::denorm_min(),
+                            std::numeric_limits<float>::min(),
+                            std::numeric_limits<float>::max(),
+                            16777217.0f,
+                            33871888.0f,
+                            1e-4f,
+                            1e-5f,
+                            123456.7f,
+                            0.1f,
+                            -0.5f,
+                            1.0f,
+                            10.0f,
+                            1e10f};
+  for (std::uint64_t bits = 0; bits < (1ull << 32); bits += 4093)
+    values.push_back(std::bit_cast<float>(static_cast<std::uint32_t>(bits)));
   for (float v : values) {
     char expected[32], written[32];
     char* expected_end = std::to_chars(expected, expected + sizeof expected, v).ptr;
     char* written_end = write_shortest(v, written);
-    ASSERT_EQ(std::string(expected, expected_end), std::string(written, written_end)) << std::bit_cast<std::uint32_t>(v);
+    ASSERT_EQ(std::string(expected, expected_end), std::string(written, written_end))
+        << std::bit_cast<std::uint32_t>(v);
   }
 }
 

@@ -20,14 +20,17 @@ class ZipArchive : public ::testing::Test {
     std::ofstream(dir_.path("empty.mtl"), std::ios::binary);
   }
   std::vector<ZipMember> members() const {
-    return {{"shape.obj", dir_.path("shape.obj")}, {"every.bin", dir_.path("every.bin")}, {"empty.mtl", dir_.path("empty.mtl")}};
+    return {{"shape.obj", dir_.path("shape.obj")},
+            {"every.bin", dir_.path("every.bin")},
+            {"empty.mtl", dir_.path("empty.mtl")}};
   }
   // Each member's name, size and whether its bytes are those of the file it was made from.
   std::string read_back(const std::string& zip) const {
     std::string out;
     EXPECT_EQ(test::run_command("/usr/bin/python3 -c \"import sys, zipfile\nz = zipfile.ZipFile(sys.argv[1])\n"
                                 "assert z.testzip() is None\nfor i in z.infolist():\n"
-                                "  print(i.filename, i.file_size, i.compress_type, z.read(i) == open(sys.argv[2] + '/' + i.filename, 'rb').read())\" " +
+                                "  print(i.filename, i.file_size, i.compress_type, z.read(i) == open(sys.argv[2] + '/' "
+                                "+ i.filename, 'rb').read())\" " +
                                     zip + " " + dir_.path(""),
                                 out),
               0)

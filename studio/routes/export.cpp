@@ -29,7 +29,8 @@ Route export_route(const Workspace& workspace, LiveRuns& runs, std::uint64_t exp
                                [sending](std::size_t offset, std::size_t length, httplib::DataSink& sink) {
                                  std::vector<char>& buffer = sending->buffer;
                                  sending->in.seekg(static_cast<std::streamoff>(offset));
-                                 sending->in.read(buffer.data(), static_cast<std::streamsize>(std::min(length, buffer.size())));
+                                 sending->in.read(buffer.data(),
+                                                  static_cast<std::streamsize>(std::min(length, buffer.size())));
                                  const auto got = static_cast<std::size_t>(sending->in.gcount());
                                  return got > 0 && sink.write(buffer.data(), got);
                                });

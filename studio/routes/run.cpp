@@ -19,9 +19,10 @@ Route run_route(const Workspace& workspace, LiveRuns& runs) {
       res.set_content_provider(mesh->size, "application/x-anygeo-mesh",
                                [mesh](std::size_t offset, std::size_t length, httplib::DataSink& sink) {
                                  bool written = true;
-                                 mesh->write(offset, std::min(length, kProvidedBytes), [&](const char* data, std::size_t n) {
-                                   written = written && sink.write(data, n);
-                                 });
+                                 mesh->write(offset, std::min(length, kProvidedBytes),
+                                             [&](const char* data, std::size_t n) {
+                                               written = written && sink.write(data, n);
+                                             });
                                  return written;
                                });
     });

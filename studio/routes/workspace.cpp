@@ -12,7 +12,8 @@ Route workspace_route(const Workspace& workspace, const ServerOptions& options) 
       json_answer(res, {{"root", workspace.root().filename().string()},
                         {"open", opened ? Json(*opened) : Json(nullptr)},
                         {"files", files},
-                        {"face_budget", options.face_budget}, {"export_limit", options.export_limit}});
+                        {"face_budget", options.face_budget},
+                        {"export_limit", options.export_limit}});
     });
   };
 }
