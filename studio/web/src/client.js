@@ -9,13 +9,15 @@ const ARRAY_TYPES = { f32: Float32Array, u32: Uint32Array, u8: Uint8Array };
 export class ConflictError extends Error {}
 
 // A tab's own channel: the server cancels this tab's run in progress when a newer one comes.
-const channel = (crypto.randomUUID ? crypto.randomUUID() : String(Math.random()).slice(2));
+const channel = crypto.randomUUID ? crypto.randomUUID() : String(Math.random()).slice(2);
 
 async function failure(response) {
   let message = `${response.status} ${response.statusText}`;
   try {
     message = (await response.json()).error || message;
-  } catch { /* not JSON: the status says it */ }
+  } catch {
+    /* not JSON: the status says it */
+  }
   return new Error(message);
 }
 
@@ -35,7 +37,9 @@ export const readFile = (path) => json(`/api/file?${query(path)}`);
 // (a null version overwrites whatever is there).
 export async function saveFile(path, text, version) {
   const response = await fetch(`/api/file?${query(path)}`, {
-    method: 'PUT', headers: { 'Content-Type': 'application/json' }, body: JSON.stringify({ text, version }),
+    method: 'PUT',
+    headers: { 'Content-Type': 'application/json' },
+    body: JSON.stringify({ text, version }),
   });
   if (response.status === 409) throw new ConflictError((await failure(response)).message);
   if (!response.ok) throw await failure(response);
@@ -58,7 +62,8 @@ export function decodeMesh(buffer) {
   const words = new DataView(buffer);
   const magic = String.fromCharCode(...new Uint8Array(buffer, 0, 4));
   if (magic !== MESH_MAGIC) throw new Error('the server answered something that is not a mesh');
-  if (words.getUint32(4, true) !== MESH_VERSION) throw new Error(`mesh format version ${words.getUint32(4, true)} is not 1`);
+  if (words.getUint32(4, true) !== MESH_VERSION)
+    throw new Error(`mesh format version ${words.getUint32(4, true)} is not 1`);
   const headerBytes = words.getUint32(8, true);
   const header = JSON.parse(new TextDecoder().decode(new Uint8Array(buffer, 16, headerBytes)));
   const arrays = {};
@@ -76,12 +81,14 @@ let sequence = 0;
 // round trip's milliseconds, or to null when a newer run superseded it (here or on the server).
 export async function run(request) {
   running?.abort();
-  const controller = running = new AbortController();
+  const controller = (running = new AbortController());
   const started = performance.now();
   try {
     const response = await fetch('/api/run', {
-      method: 'POST', headers: { 'Content-Type': 'application/json' },
-      body: JSON.stringify({ ...request, channel, sequence: ++sequence }), signal: controller.signal,
+      method: 'POST',
+      headers: { 'Content-Type': 'application/json' },
+      body: JSON.stringify({ ...request, channel, sequence: ++sequence }),
+      signal: controller.signal,
     });
     if (!response.ok) throw await failure(response);
     const mesh = decodeMesh(await response.arrayBuffer());
@@ -100,7 +107,8 @@ export async function run(request) {
 // materials comes as a zip of it and its .mtl, one download.
 export async function exportFile(request, format, colorBy) {
   const response = await fetch('/api/export', {
-    method: 'POST', headers: { 'Content-Type': 'application/json' },
+    method: 'POST',
+    headers: { 'Content-Type': 'application/json' },
     body: JSON.stringify({ ...request, channel: `${channel}-export`, format, color_by: colorBy }),
   });
   if (!response.ok) throw await failure(response);

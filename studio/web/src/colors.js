@@ -2,12 +2,27 @@
 // (io/colors.cpp), so that the page and `anygeo-run -o x.png --color-by ...` agree.
 
 // Tableau's ten colours.
-const CATEGORIES = [[0.306, 0.475, 0.655], [0.949, 0.557, 0.169], [0.882, 0.341, 0.349], [0.463, 0.718, 0.698],
-  [0.349, 0.631, 0.310], [0.929, 0.788, 0.282], [0.690, 0.478, 0.631], [1.000, 0.616, 0.655],
-  [0.612, 0.459, 0.373], [0.729, 0.690, 0.675]];
+const CATEGORIES = [
+  [0.306, 0.475, 0.655],
+  [0.949, 0.557, 0.169],
+  [0.882, 0.341, 0.349],
+  [0.463, 0.718, 0.698],
+  [0.349, 0.631, 0.31],
+  [0.929, 0.788, 0.282],
+  [0.69, 0.478, 0.631],
+  [1.0, 0.616, 0.655],
+  [0.612, 0.459, 0.373],
+  [0.729, 0.69, 0.675],
+];
 // Viridis at six stops.
-const RAMP = [[0.267, 0.005, 0.329], [0.255, 0.267, 0.529], [0.164, 0.471, 0.557], [0.134, 0.659, 0.518],
-  [0.478, 0.820, 0.318], [0.993, 0.906, 0.144]];
+const RAMP = [
+  [0.267, 0.005, 0.329],
+  [0.255, 0.267, 0.529],
+  [0.164, 0.471, 0.557],
+  [0.134, 0.659, 0.518],
+  [0.478, 0.82, 0.318],
+  [0.993, 0.906, 0.144],
+];
 const START_FACE = 4294967295;
 
 export const COLOR_MODES = ['size', 'rule', 'material', 'generation', 'area', 'jaggedness'];
@@ -26,8 +41,13 @@ const css = ([r, g, b]) => `rgb(${Math.round(r * 255)}, ${Math.round(g * 255)}, 
 
 // The smallest and largest positive finite value: the log scale's ends, as the PNG's legend gives them.
 function range(values) {
-  let lo = Infinity, hi = -Infinity;
-  for (const v of values) if (v > 0 && v < Infinity) { if (v < lo) lo = v; if (v > hi) hi = v; }
+  let lo = Infinity,
+    hi = -Infinity;
+  for (const v of values)
+    if (v > 0 && v < Infinity) {
+      if (v < lo) lo = v;
+      if (v > hi) hi = v;
+    }
   return lo <= hi ? [lo, hi] : [1, 1];
 }
 
@@ -35,7 +55,11 @@ function range(values) {
 function scheme(mode, mesh) {
   const { arrays, header } = mesh;
   const faces = arrays.face_sizes.length;
-  const present = (keyOf) => { const seen = new Set(); for (let f = 0; f < faces; ++f) seen.add(keyOf(f)); return seen; };
+  const present = (keyOf) => {
+    const seen = new Set();
+    for (let f = 0; f < faces; ++f) seen.add(keyOf(f));
+    return seen;
+  };
   switch (mode) {
     case 'size': {
       const seen = [...present((f) => arrays.face_sizes[f])].sort((a, b) => a - b);
@@ -50,7 +74,10 @@ function scheme(mode, mesh) {
       const seen = [...present(keyOf)].sort((a, b) => a - b);
       return {
         colorOf: (f) => colorOfKey(keyOf(f)),
-        legend: { title: 'made by rule', entries: seen.map((k) => [k < 0 ? 'start shape' : header.rule_names[k], css(colorOfKey(k))]) },
+        legend: {
+          title: 'made by rule',
+          entries: seen.map((k) => [k < 0 ? 'start shape' : header.rule_names[k], css(colorOfKey(k))]),
+        },
       };
     }
     case 'material': {
@@ -59,7 +86,10 @@ function scheme(mode, mesh) {
       const seen = [...present((f) => arrays.face_material[f])].sort((a, b) => a - b);
       return {
         colorOf: (f) => colorOfKey(arrays.face_material[f]),
-        legend: { title: 'material', entries: seen.map((m) => [m === 0 ? 'no material' : header.materials[m], css(colorOfKey(m))]) },
+        legend: {
+          title: 'material',
+          entries: seen.map((m) => [m === 0 ? 'no material' : header.materials[m], css(colorOfKey(m))]),
+        },
       };
     }
     case 'generation': {
@@ -79,7 +109,10 @@ function scheme(mode, mesh) {
         legend: {
           title: mode === 'area' ? 'area (log scale)' : 'jaggedness, perimeter / area (log scale)',
           ramp: [0, 0.2, 0.4, 0.6, 0.8, 1].map((t) => css(ramp(t))),
-          entries: [[lo.toPrecision(3), ''], [hi.toPrecision(3), '']],
+          entries: [
+            [lo.toPrecision(3), ''],
+            [hi.toPrecision(3), ''],
+          ],
         },
       };
     }
@@ -91,11 +124,18 @@ function scheme(mode, mesh) {
 export function cornerColors(mode, mesh, target) {
   const { colorOf, legend } = scheme(mode, mesh);
   const sizes = mesh.arrays.face_sizes;
-  const bytes = target && target.length === mesh.arrays.positions.length ? target : new Uint8Array(mesh.arrays.positions.length);
+  const bytes =
+    target && target.length === mesh.arrays.positions.length ? target : new Uint8Array(mesh.arrays.positions.length);
   for (let f = 0, c = 0; f < sizes.length; ++f) {
     const [r, g, b] = colorOf(f);
-    const R = Math.round(r * 255), G = Math.round(g * 255), B = Math.round(b * 255);
-    for (const end = c + sizes[f] * 3; c < end; c += 3) { bytes[c] = R; bytes[c + 1] = G; bytes[c + 2] = B; }
+    const R = Math.round(r * 255),
+      G = Math.round(g * 255),
+      B = Math.round(b * 255);
+    for (const end = c + sizes[f] * 3; c < end; c += 3) {
+      bytes[c] = R;
+      bytes[c + 1] = G;
+      bytes[c + 2] = B;
+    }
   }
   return { bytes, legend };
 }

@@ -2,8 +2,15 @@
 // and the compiler's diagnostics inline (an underline from column to end_column, a gutter marker,
 // the CLI's message). Ctrl+S is the page's, not the editor's: it saves wherever the focus is.
 import { EditorState, Compartment } from '@codemirror/state';
-import { EditorView, keymap, lineNumbers, highlightActiveLine, highlightActiveLineGutter, drawSelection,
-  highlightSpecialChars } from '@codemirror/view';
+import {
+  EditorView,
+  keymap,
+  lineNumbers,
+  highlightActiveLine,
+  highlightActiveLineGutter,
+  drawSelection,
+  highlightSpecialChars,
+} from '@codemirror/view';
 import { defaultKeymap, history, historyKeymap, indentWithTab } from '@codemirror/commands';
 import { searchKeymap, highlightSelectionMatches } from '@codemirror/search';
 import { syntaxHighlighting, defaultHighlightStyle, bracketMatching } from '@codemirror/language';
@@ -38,16 +45,26 @@ export class Editor {
     return EditorState.create({
       doc: text,
       extensions: [
-        lineNumbers(), highlightActiveLineGutter(), highlightSpecialChars(), history(), drawSelection(),
-        highlightActiveLine(), highlightSelectionMatches(), bracketMatching(),
-        syntaxHighlighting(defaultHighlightStyle, { fallback: true }), this.language.of(language), lintGutter(),
+        lineNumbers(),
+        highlightActiveLineGutter(),
+        highlightSpecialChars(),
+        history(),
+        drawSelection(),
+        highlightActiveLine(),
+        highlightSelectionMatches(),
+        bracketMatching(),
+        syntaxHighlighting(defaultHighlightStyle, { fallback: true }),
+        this.language.of(language),
+        lintGutter(),
         keymap.of([...defaultKeymap, ...historyKeymap, ...searchKeymap, ...lintKeymap, indentWithTab]),
         EditorView.theme({ '&': { height: '100%' }, '.cm-scroller': { fontFamily: 'ui-monospace, monospace' } }),
       ],
     });
   }
 
-  get text() { return this.view.state.doc.toString(); }
+  get text() {
+    return this.view.state.doc.toString();
+  }
 
   // A file opened: a fresh history; `kind` is "rules" or "facade".
   open(text, kind) {
@@ -59,7 +76,10 @@ export class Editor {
   replace(text) {
     const head = Math.min(this.view.state.selection.main.head, text.length);
     this.silent = true;
-    this.view.dispatch({ changes: { from: 0, to: this.view.state.doc.length, insert: text }, selection: { anchor: head } });
+    this.view.dispatch({
+      changes: { from: 0, to: this.view.state.doc.length, insert: text },
+      selection: { anchor: head },
+    });
     this.silent = false;
   }
 
@@ -81,7 +101,9 @@ export class Editor {
   }
 
   // Line `n` (1-based) of the text.
-  line(n) { return this.view.state.doc.line(n); }
+  line(n) {
+    return this.view.state.doc.line(n);
+  }
 
   reveal(line) {
     const l = this.line(Math.min(Math.max(line, 1), this.view.state.doc.lines));

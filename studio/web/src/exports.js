@@ -3,7 +3,14 @@
 import { exportFile } from './client.js';
 import { element } from './dom.js';
 
-const FORMATS = [['OBJ', 'obj'], ['PLY', 'ply'], ['glTF', 'glb'], ['DXF', 'dxf'], ['SVG', 'svg'], ['PNG', 'png']];
+const FORMATS = [
+  ['OBJ', 'obj'],
+  ['PLY', 'ply'],
+  ['glTF', 'glb'],
+  ['DXF', 'dxf'],
+  ['SVG', 'svg'],
+  ['PNG', 'png'],
+];
 
 function download(blob, filename) {
   const url = URL.createObjectURL(blob);
@@ -29,10 +36,14 @@ export async function exportAndDownload({ request, colorBy, commandBox }, format
 
 // A button per format, for exportAndDownload.
 export function exportButtons(shown) {
-  return element('div', { className: 'buttons' }, ...FORMATS.map(([label, format]) => {
-    const button = element('button', { textContent: label });
-    button.dataset.format = format;
-    button.addEventListener('click', () => exportAndDownload(shown, format));
-    return button;
-  }));
+  return element(
+    'div',
+    { className: 'buttons' },
+    ...FORMATS.map(([label, format]) => {
+      const button = element('button', { textContent: label });
+      button.dataset.format = format;
+      button.addEventListener('click', () => exportAndDownload(shown, format));
+      return button;
+    }),
+  );
 }

@@ -11,12 +11,14 @@ export class FileSession {
     this.path = null;
     this.kind = 'rules';
     this.savedText = '';
-    this.version = null;      // the version the buffer was read or saved at: a save against it detects conflicts
-    this.diskVersion = null;  // the newest version seen on disk: what the watch waits to change
+    this.version = null; // the version the buffer was read or saved at: a save against it detects conflicts
+    this.diskVersion = null; // the newest version seen on disk: what the watch waits to change
     this.watching = null;
   }
 
-  get dirty() { return this.editor.text !== this.savedText; }
+  get dirty() {
+    return this.editor.text !== this.savedText;
+  }
 
   // The file at `path` in the editor (once the author agreed to leave unsaved edits); false when not.
   async open(path) {
@@ -46,7 +48,8 @@ export class FileSession {
     try {
       version = await client.saveFile(this.path, text, this.version).catch((error) => {
         if (!(error instanceof client.ConflictError)) throw error;
-        if (!confirm(`${this.path} changed on disk since it was opened here. Overwrite it with this text?`)) return null;
+        if (!confirm(`${this.path} changed on disk since it was opened here. Overwrite it with this text?`))
+          return null;
         return client.saveFile(this.path, text, null);
       });
     } catch (error) {
@@ -86,7 +89,7 @@ export class FileSession {
   // when it has no edits of its own; otherwise a notice says so and the edits stay.
   watch() {
     this.watching?.abort();
-    const controller = this.watching = new AbortController();
+    const controller = (this.watching = new AbortController());
     const path = this.path;
     (async () => {
       while (!controller.signal.aborted) {
@@ -96,10 +99,15 @@ export class FileSession {
           this.diskVersion = file.version;
           if (file.version === this.version) continue;
           if (!this.dirty) this.take(file);
-          else this.notice(`${path} changed on disk; your unsaved edits are kept (saving will ask)`, 'reload from disk', () => this.reload());
+          else
+            this.notice(
+              `${path} changed on disk; your unsaved edits are kept (saving will ask)`,
+              'reload from disk',
+              () => this.reload(),
+            );
         } catch {
           if (controller.signal.aborted) return;
-          await new Promise((resolve) => setTimeout(resolve, 1000));  // the file is gone, or the server
+          await new Promise((resolve) => setTimeout(resolve, 1000)); // the file is gone, or the server
         }
       }
     })();

@@ -38,18 +38,24 @@ function thumbnail(path) {
 // The list is made once (its sheets load once); markCurrent follows the file opened.
 export function showFiles(container, files, { thumbnails, onOpen }) {
   for (const img of container.querySelectorAll('img')) visible.unobserve(img);
-  container.replaceChildren(...files.map((file) => {
-    const button = element('button', { className: 'file', title: file.path },
-      ...(thumbnails && file.kind !== 'facade' ? [thumbnail(file.path)] : []),
-      element('span', { textContent: file.path }));
-    button.dataset.path = file.path;
-    button.addEventListener('click', () => onOpen(file.path));
-    return button;
-  }));
+  container.replaceChildren(
+    ...files.map((file) => {
+      const button = element(
+        'button',
+        { className: 'file', title: file.path },
+        ...(thumbnails && file.kind !== 'facade' ? [thumbnail(file.path)] : []),
+        element('span', { textContent: file.path }),
+      );
+      button.dataset.path = file.path;
+      button.addEventListener('click', () => onOpen(file.path));
+      return button;
+    }),
+  );
 }
 
 export function markCurrent(container, path) {
-  for (const button of container.querySelectorAll('button.file')) button.classList.toggle('current', button.dataset.path === path);
+  for (const button of container.querySelectorAll('button.file'))
+    button.classList.toggle('current', button.dataset.path === path);
 }
 
 // A facade's panels ({index, file, generation, bounds}), one line per subdivision and generation
@@ -64,10 +70,15 @@ export function showPanels(container, panels, onOpen) {
     if (!uses.has(key)) uses.set(key, { panel, count: 0 });
     uses.get(key).count += 1;
   }
-  container.append(element('h3', { textContent: 'panels' }), ...[...uses.values()].map(({ panel, count }) => {
-    const button = element('button', { className: 'link',
-      textContent: `${panel.file}, generation ${panel.generation} (${count} panel${count === 1 ? '' : 's'})` });
-    button.addEventListener('click', () => onOpen(panel));
-    return button;
-  }));
+  container.append(
+    element('h3', { textContent: 'panels' }),
+    ...[...uses.values()].map(({ panel, count }) => {
+      const button = element('button', {
+        className: 'link',
+        textContent: `${panel.file}, generation ${panel.generation} (${count} panel${count === 1 ? '' : 's'})`,
+      });
+      button.addEventListener('click', () => onOpen(panel));
+      return button;
+    }),
+  );
 }

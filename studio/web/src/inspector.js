@@ -19,7 +19,10 @@ export function describeFace(mesh, f) {
   const { arrays, header } = mesh;
   const rule = arrays.face_rule[f];
   const facts = [
-    ['face', `${f.toLocaleString('en-US')} (${arrays.face_sizes[f]} corners, ${sizeName(arrays.face_sizes[f]).replace(/s$/, '')})`],
+    [
+      'face',
+      `${f.toLocaleString('en-US')} (${arrays.face_sizes[f]} corners, ${sizeName(arrays.face_sizes[f]).replace(/s$/, '')})`,
+    ],
     ['rule', rule === START_FACE ? 'start shape' : header.rule_names[rule]],
     ['generation', String(arrays.face_generation[f])],
     ['root start face', String(arrays.face_root[f])],
@@ -38,8 +41,16 @@ export function showFace(container, mesh, f, pinned, openPanel) {
     return;
   }
   const { facts, panel } = describeFace(mesh, f);
-  container.append(element('dl', {}, ...facts.flatMap(([term, value]) =>
-    [element('dt', { textContent: term }), element('dd', { textContent: value })])));
+  container.append(
+    element(
+      'dl',
+      {},
+      ...facts.flatMap(([term, value]) => [
+        element('dt', { textContent: term }),
+        element('dd', { textContent: value }),
+      ]),
+    ),
+  );
   if (pinned) container.append(element('p', { className: 'hint', textContent: 'kept (click empty space to let go)' }));
   if (panel) {
     const button = element('button', { textContent: `open ${panel.file}` });

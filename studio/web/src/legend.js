@@ -8,10 +8,20 @@ export function showLegend(container, legend) {
   if (!legend) return;
   container.append(element('div', { className: 'title', textContent: legend.title }));
   if (legend.ramp) {
-    container.append(element('div', { className: 'ramp', style: `background: linear-gradient(to right, ${legend.ramp.join(', ')})` }),
-      element('div', { className: 'ends', textContent: `${legend.entries[0][0]} … ${legend.entries[1][0]}` }));
+    container.append(
+      element('div', { className: 'ramp', style: `background: linear-gradient(to right, ${legend.ramp.join(', ')})` }),
+      element('div', { className: 'ends', textContent: `${legend.entries[0][0]} … ${legend.entries[1][0]}` }),
+    );
     return;
   }
-  container.append(...legend.entries.map(([label, color]) => element('div', { className: 'entry' },
-    element('span', { className: 'swatch', style: `background: ${color}` }), element('span', { textContent: label }))));
+  container.append(
+    ...legend.entries.map(([label, color]) =>
+      element(
+        'div',
+        { className: 'entry' },
+        element('span', { className: 'swatch', style: `background: ${color}` }),
+        element('span', { textContent: label }),
+      ),
+    ),
+  );
 }

@@ -22,13 +22,13 @@ const $ = (id) => document.getElementById(id);
 const state = {
   files: [],
   generation: 4,
-  seed: 0,               // --seed: what `random` draws from
-  budget: 2000000,       // the faces a run may make to be drawn: the page's field
+  seed: 0, // --seed: what `random` draws from
+  budget: 2000000, // the faces a run may make to be drawn: the page's field
   serverBudget: 2000000, // the studio's --face-budget, which caps live runs
   exportLimit: 10000000, // the studio's --export-limit, which caps the files it makes
-  shown: null,        // the last good mesh, on screen
-  colors: null,       // its corners' colours
-  fitNext: true,      // the next mesh is of a file just opened: fit the view to it
+  shown: null, // the last good mesh, on screen
+  colors: null, // its corners' colours
+  fitNext: true, // the next mesh is of a file just opened: fit the view to it
   hovered: -1,
   pinned: -1,
 };
@@ -50,12 +50,25 @@ function notice(text, action, onAction) {
   $('notice-action').onclick = onAction || null;
 }
 
-const updateDirty = () => { $('dirty').hidden = !file.dirty; };
-const file = new FileSession(editor, { onDiskText: () => runNow(), onSavedChange: updateDirty, notice, status: setStatus });
+const updateDirty = () => {
+  $('dirty').hidden = !file.dirty;
+};
+const file = new FileSession(editor, {
+  onDiskText: () => runNow(),
+  onSavedChange: updateDirty,
+  notice,
+  status: setStatus,
+});
 
 // What the server runs: the editor's text (saved or not) as the file at `path`.
 function request() {
-  return { path: file.path, text: editor.text, generation: state.generation, seed: state.seed, defines: { ...params.defines } };
+  return {
+    path: file.path,
+    text: editor.text,
+    generation: state.generation,
+    seed: state.seed,
+    defines: { ...params.defines },
+  };
 }
 
 const exporting = { request, colorBy: () => $('color-by').value, commandBox: $('command') };
@@ -91,7 +104,9 @@ async function runNow() {
 // this file that imports them.
 function showDiagnostics(report) {
   const all = report?.diagnostics || [];
-  const own = [], imported = [], onImportLines = [];
+  const own = [],
+    imported = [],
+    onImportLines = [];
   for (const d of all) {
     if (!d.imported_from?.length) {
       // A note (where a name was first declared, say) is marked where it points, as the CLI prints it.
@@ -100,9 +115,13 @@ function showDiagnostics(report) {
     }
     imported.push(d);
     const here = d.imported_from[d.imported_from.length - 1];
-    onImportLines.push({ line: here.line, column: here.column, end_column: here.end_column || here.column,
+    onImportLines.push({
+      line: here.line,
+      column: here.column,
+      end_column: here.end_column || here.column,
       severity: d.severity === 'warning' ? 'warning' : 'error',
-      message: `in ${d.file}:${d.line}:${d.column}: ${d.message}` });
+      message: `in ${d.file}:${d.line}:${d.column}: ${d.message}`,
+    });
   }
   editor.showDiagnostics(own, onImportLines);
   showProblems($('problems'), imported, (file, line) => openFile(file, { line }));
@@ -117,7 +136,10 @@ function show(mesh) {
       setStatus(header.error, 'error');
       return;
     }
-    setStatus(`${errors} error${errors === 1 ? '' : 's'}${state.shown ? ': the last good geometry stays' : ''}`, 'error');
+    setStatus(
+      `${errors} error${errors === 1 ? '' : 's'}${state.shown ? ': the last good geometry stays' : ''}`,
+      'error',
+    );
     return;
   }
   params.update(header.params || []);
@@ -142,7 +164,10 @@ function show(mesh) {
   showLegend($('legend'), legend);
   showNumbers($('numbers'), header, mesh.milliseconds);
   inspect(-1);
-  setStatus(`generation ${header.generation}: ${header.faces.toLocaleString('en-US')} faces in ${mesh.milliseconds.toFixed(0)} ms`, 'ready');
+  setStatus(
+    `generation ${header.generation}: ${header.faces.toLocaleString('en-US')} faces in ${mesh.milliseconds.toFixed(0)} ms`,
+    'ready',
+  );
 }
 
 // Above the face budget nothing is drawn: the count, the exports (as far as the studio's export
@@ -154,10 +179,22 @@ function overBudget(header, faces) {
   const command = `${header.command} -o ${file.path.replace(/^.*\//, '').replace(/\.[^.]*$/, '')}.dxf`;
   $('overlay').hidden = false;
   $('overlay').replaceChildren(
-    element('p', { textContent: `Generation ${header.generation} would make ${count} faces, more than the face budget of ${state.budget.toLocaleString('en-US')}.` }),
-    ...(exportable ? [element('p', { textContent: 'Export it instead:' }), exportButtons(exporting), element('p', { textContent: 'or make it with' })]
-      : [element('p', { textContent: `The studio makes files of up to ${state.exportLimit.toLocaleString('en-US')} faces (--export-limit); make this one with` })]),
-    element('code', { textContent: command }));
+    element('p', {
+      textContent: `Generation ${header.generation} would make ${count} faces, more than the face budget of ${state.budget.toLocaleString('en-US')}.`,
+    }),
+    ...(exportable
+      ? [
+          element('p', { textContent: 'Export it instead:' }),
+          exportButtons(exporting),
+          element('p', { textContent: 'or make it with' }),
+        ]
+      : [
+          element('p', {
+            textContent: `The studio makes files of up to ${state.exportLimit.toLocaleString('en-US')} faces (--export-limit); make this one with`,
+          }),
+        ]),
+    element('code', { textContent: command }),
+  );
 }
 
 function setSeed(seed) {
@@ -239,7 +276,9 @@ view.canvas.addEventListener('keydown', (event) => {
 });
 
 // Hover picks once a frame at most; a click (a press without a drag) keeps the face.
-let pickFrame = 0, pointer = null, pressed = null;
+let pickFrame = 0,
+  pointer = null,
+  pressed = null;
 view.canvas.addEventListener('pointermove', (event) => {
   pointer = [event.offsetX, event.offsetY];
   if (event.buttons || pickFrame || !state.shown) return;
@@ -249,7 +288,10 @@ view.canvas.addEventListener('pointermove', (event) => {
     if (f !== state.hovered) inspect(f);
   });
 });
-view.canvas.addEventListener('pointerdown', (event) => { pressed = [event.offsetX, event.offsetY]; view.canvas.focus(); });
+view.canvas.addEventListener('pointerdown', (event) => {
+  pressed = [event.offsetX, event.offsetY];
+  view.canvas.focus();
+});
 view.canvas.addEventListener('pointerup', (event) => {
   if (!pressed || event.button !== 0 || Math.hypot(event.offsetX - pressed[0], event.offsetY - pressed[1]) > 4) return;
   state.pinned = view.pick(event.offsetX, event.offsetY);
@@ -285,7 +327,9 @@ window.addEventListener('keydown', (event) => {
     file.save();
   }
 });
-window.addEventListener('beforeunload', (event) => { if (file.dirty) event.preventDefault(); });
+window.addEventListener('beforeunload', (event) => {
+  if (file.dirty) event.preventDefault();
+});
 $('exports').replaceChildren(exportButtons(exporting));
 
 async function start() {

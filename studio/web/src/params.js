@@ -43,12 +43,22 @@ export class Params {
     if (!this.params.length) this.container.append(element('p', { className: 'empty', textContent: 'no parameters' }));
     for (const p of this.params) {
       const slider = element('input', {
-        type: 'range', min: p.min, max: p.max, step: (p.max - p.min) / 1000 || 'any', value: p.value,
+        type: 'range',
+        min: p.min,
+        max: p.max,
+        step: (p.max - p.min) / 1000 || 'any',
+        value: p.value,
       });
       slider.dataset.param = p.name;
       slider.title = `${p.name}: ${formatValue(p.min)} .. ${formatValue(p.max)}${p.range_declared ? '' : ' (the default range)'}, the file says ${formatValue(p.default)}`;
       const output = element('output', { textContent: formatValue(p.value) });
-      const label = element('label', { className: 'param' }, element('span', { className: 'name', textContent: p.name }), slider, output);
+      const label = element(
+        'label',
+        { className: 'param' },
+        element('span', { className: 'name', textContent: p.name }),
+        slider,
+        output,
+      );
       slider.addEventListener('input', () => {
         this.defines[p.name] = Number(slider.value);
         output.textContent = formatValue(Number(slider.value));
@@ -74,7 +84,12 @@ export class Params {
       if (!(p.name in this.defines) || !p.line) continue;
       const line = editor.line(p.line);
       const span = valueSpan(line.text, p.name);
-      if (span) changes.push({ from: line.from + span.from, to: line.from + span.to, insert: formatValue(this.defines[p.name]) });
+      if (span)
+        changes.push({
+          from: line.from + span.from,
+          to: line.from + span.to,
+          insert: formatValue(this.defines[p.name]),
+        });
     }
     this.defines = {};
     return changes;

@@ -8,11 +8,20 @@ export function showProblems(container, diagnostics, onOpen) {
   container.replaceChildren();
   container.hidden = !diagnostics.length;
   if (!diagnostics.length) return;
-  container.append(element('h3', { textContent: 'in imported files' }), ...diagnostics.map((d) => {
-    const link = element('button', { className: 'link', textContent: at(d) });
-    link.addEventListener('click', () => onOpen(d.file, d.line));
-    return element('div', { className: `problem ${d.severity}` }, link,
-      element('span', { textContent: `: ${d.severity}: ${d.message}` }),
-      ...(d.imported_from || []).map((from) => element('div', { className: 'chain', textContent: `imported from ${at(from)}` })));
-  }));
+  container.append(
+    element('h3', { textContent: 'in imported files' }),
+    ...diagnostics.map((d) => {
+      const link = element('button', { className: 'link', textContent: at(d) });
+      link.addEventListener('click', () => onOpen(d.file, d.line));
+      return element(
+        'div',
+        { className: `problem ${d.severity}` },
+        link,
+        element('span', { textContent: `: ${d.severity}: ${d.message}` }),
+        ...(d.imported_from || []).map((from) =>
+          element('div', { className: 'chain', textContent: `imported from ${at(from)}` }),
+        ),
+      );
+    }),
+  );
 }

@@ -12,11 +12,12 @@ function compile(grammar) {
   const regions = [];
   const compiled = new Map();
   const regex = (source) => new RegExp(source, 'dg');
-  const leaves = (patterns) => patterns.flatMap((p) => {
-    if (p.include) return leaves([p.include === '$self' ? grammar : grammar.repository[p.include.slice(1)]]);
-    if (!p.match && !p.begin) return leaves(p.patterns);
-    return [rule(p)];
-  });
+  const leaves = (patterns) =>
+    patterns.flatMap((p) => {
+      if (p.include) return leaves([p.include === '$self' ? grammar : grammar.repository[p.include.slice(1)]]);
+      if (!p.match && !p.begin) return leaves(p.patterns);
+      return [rule(p)];
+    });
   const rule = (p) => {
     if (compiled.has(p)) return compiled.get(p);
     const r = { name: p.name };
@@ -58,7 +59,8 @@ function streamParser(grammar) {
   // The match's pieces as [end, tag] pairs: its captures, and between them the rule's own scope.
   const pieces = (m, base, name, captures) => {
     const outer = name ? [...base, name] : base;
-    const start = m.index, stop = m.index + m[0].length;
+    const start = m.index,
+      stop = m.index + m[0].length;
     const out = [];
     let at = start;
     for (const [group, { name: scope }] of Object.entries(captures || {})) {

@@ -13,13 +13,23 @@ THREE.ColorManagement.enabled = false;
 // io/picture.cpp's palettes: background, outline, outline alpha, light, ambient.
 const PALETTES = {
   day: { background: [1, 1, 1], outline: [0.05, 0.05, 0.08], outlineAlpha: 0.45, light: 0.55, ambient: 0.45 },
-  night: { background: [0.035, 0.045, 0.07], outline: [1.0, 0.82, 0.5], outlineAlpha: 0.75, light: 0.25, ambient: 0.12 },
+  night: {
+    background: [0.035, 0.045, 0.07],
+    outline: [1.0, 0.82, 0.5],
+    outlineAlpha: 0.75,
+    light: 0.25,
+    ambient: 0.12,
+  },
 };
 
 // Flat shading from the screen-space derivatives of the view position, lit as io/projection.cpp
 // lights a face: from the upper left in front of the picture, whichever side faces the viewer.
 const faceShader = {
-  uniforms: { ambient: { value: 0.45 }, light: { value: 0.55 }, lightDirection: { value: new THREE.Vector3(-0.45, 0.55, 0.7).normalize() } },
+  uniforms: {
+    ambient: { value: 0.45 },
+    light: { value: 0.55 },
+    lightDirection: { value: new THREE.Vector3(-0.45, 0.55, 0.7).normalize() },
+  },
   vertexShader: `
     attribute vec3 faceColor;
     varying vec3 vColor;
@@ -91,14 +101,22 @@ export class View3D {
     });
     this.canvas.addEventListener('contextmenu', (event) => event.preventDefault());
 
-    this.faceMaterial = new THREE.ShaderMaterial({ ...faceShader, uniforms: THREE.UniformsUtils.clone(faceShader.uniforms), side: THREE.DoubleSide,
-      polygonOffset: true, polygonOffsetFactor: 1, polygonOffsetUnits: 1 });
+    this.faceMaterial = new THREE.ShaderMaterial({
+      ...faceShader,
+      uniforms: THREE.UniformsUtils.clone(faceShader.uniforms),
+      side: THREE.DoubleSide,
+      polygonOffset: true,
+      polygonOffsetFactor: 1,
+      polygonOffsetUnits: 1,
+    });
     this.lineMaterial = new THREE.LineBasicMaterial({ transparent: true, depthWrite: false });
     this.pickMaterial = new THREE.ShaderMaterial({ ...pickShader, side: THREE.DoubleSide, blending: THREE.NoBlending });
     this.pickTarget = new THREE.WebGLRenderTarget(1, 1);
     this.pickScene = new THREE.Scene();
-    this.highlight = new THREE.LineLoop(new THREE.BufferGeometry(),
-      new THREE.LineBasicMaterial({ color: 0xff2bd6, depthTest: false, transparent: true }));
+    this.highlight = new THREE.LineLoop(
+      new THREE.BufferGeometry(),
+      new THREE.LineBasicMaterial({ color: 0xff2bd6, depthTest: false, transparent: true }),
+    );
     this.highlight.renderOrder = 2;
     this.highlight.visible = false;
     this.scene.add(this.highlight);
@@ -225,7 +243,9 @@ export class View3D {
     let half = 1e-6;
     const corner = new THREE.Vector3();
     for (let i = 0; i < 8; ++i) {
-      corner.set(i & 1 ? box.max.x : box.min.x, i & 2 ? box.max.y : box.min.y, i & 4 ? box.max.z : box.min.z).sub(center);
+      corner
+        .set(i & 1 ? box.max.x : box.min.x, i & 2 ? box.max.y : box.min.y, i & 4 ? box.max.z : box.min.z)
+        .sub(center);
       half = Math.max(half, Math.abs(corner.dot(up)), Math.abs(corner.dot(right)) / aspect);
     }
     this.halfHeight = half * 1.05;
@@ -289,8 +309,10 @@ export class View3D {
       const positions = this.faces.geometry.getAttribute('position').array;
       this.highlight.geometry.dispose();
       this.highlight.geometry = new THREE.BufferGeometry();
-      this.highlight.geometry.setAttribute('position', new THREE.BufferAttribute(
-        positions.slice(this.starts[f] * 3, this.starts[f + 1] * 3), 3));
+      this.highlight.geometry.setAttribute(
+        'position',
+        new THREE.BufferAttribute(positions.slice(this.starts[f] * 3, this.starts[f + 1] * 3), 3),
+      );
     }
     this.requestRender();
   }
