@@ -62,7 +62,7 @@ class Program {
  public:
   const Subdivision& subdivision() const;
   const std::string& name() const { return subdivision().source_name; }
-  // By rule index: the maker recorded in every face.
+  // By rule index: the rule recorded in every face.
   std::vector<std::string> rule_names() const;
   // By material index (0 is "", none): what WriterSettings::materials takes. Empty where no face
   // names a material, and the files then say nothing of materials.
@@ -81,7 +81,7 @@ class Facade {
   std::size_t panel_count() const;
   std::size_t subdivision_count() const;
   const std::string& name() const;
-  // Every panel's rules in one table, named after their files ("q3_t5.Q3"): the makers in the output.
+  // Every panel's rules in one table, named after their files ("q3_t5.Q3"): the rules in the output.
   const std::vector<std::string>& rule_names() const;
   // Every panel's materials, merged by name, as Program::material_names gives one program's.
   const std::vector<std::string>& material_names() const;
@@ -228,7 +228,7 @@ class Plan {
   // The faces and corners an unwelded PLY is written in place by: where the counts are exact and
   // the run is whole, not a part.
   std::optional<MeshCounts> mesh() const;
-  // By rule index: the maker recorded in every face ("q3_t5.Q3" for a facade's).
+  // By rule index: the rule recorded in every face ("q3_t5.Q3" for a facade's).
   const std::vector<std::string>& rule_names() const;
   // By material index (0 is "", none); empty where no face names one.
   const std::vector<std::string>& material_names() const;

@@ -42,10 +42,10 @@ inline float shift(P a) { return std::sqrt(a.x * a.x + a.y * a.y) / 10; }
 template <int Size, int Children>
 struct Out {
   Target t[Children][Size];
-  Out(FaceBatch& batch, std::size_t n, const FaceBatch& in, std::size_t begin, std::uint32_t maker) {
+  Out(FaceBatch& batch, std::size_t n, const FaceBatch& in, std::size_t begin, std::uint32_t rule) {
     const std::size_t at = batch.count();
     for (int child = 0; child < Children; ++child) {
-      std::fill_n(batch.maker() + at + child * n, n, maker);
+      std::fill_n(batch.rule() + at + child * n, n, rule);
       std::memcpy(batch.root() + at + child * n, in.root() + begin, n * sizeof(std::uint32_t));
     }
     for (int child = 0; child < Children; ++child)
@@ -64,9 +64,9 @@ struct Out {
   }
 };
 
-void q12(const FaceBatch& in, std::size_t begin, std::size_t n, Level& out, std::uint32_t maker) {
-  const Out<3, 4> tri(out[3], n, in, begin, maker);
-  const Out<8, 1> oct(out[8], n, in, begin, maker);
+void q12(const FaceBatch& in, std::size_t begin, std::size_t n, Level& out, std::uint32_t rule) {
+  const Out<3, 4> tri(out[3], n, in, begin, rule);
+  const Out<8, 1> oct(out[8], n, in, begin, rule);
   const Planes pa = corner(in, 0, begin), pb = corner(in, 1, begin), pc = corner(in, 2, begin),
                pd = corner(in, 3, begin);
   const float w1 = 0.66f, w2 = 0.33f;
@@ -84,10 +84,10 @@ void q12(const FaceBatch& in, std::size_t begin, std::size_t n, Level& out, std:
   }
 }
 
-void t9(const FaceBatch& in, std::size_t begin, std::size_t n, Level& out, std::uint32_t maker) {
+void t9(const FaceBatch& in, std::size_t begin, std::size_t n, Level& out, std::uint32_t rule) {
   // The VM emits in statement order: three quads, then three triangles.
-  const Out<4, 3> quad(out[4], n, in, begin, maker);
-  const Out<3, 3> tri(out[3], n, in, begin, maker);
+  const Out<4, 3> quad(out[4], n, in, begin, rule);
+  const Out<3, 3> tri(out[3], n, in, begin, rule);
   const Planes pa = corner(in, 0, begin), pb = corner(in, 1, begin), pc = corner(in, 2, begin);
   const float w1 = 0.66f, w2 = 0.33f;
 #pragma GCC ivdep
@@ -106,8 +106,8 @@ void t9(const FaceBatch& in, std::size_t begin, std::size_t n, Level& out, std::
   }
 }
 
-void p2(const FaceBatch& in, std::size_t begin, std::size_t n, Level& out, std::uint32_t maker) {
-  const Out<3, 5> tri(out[3], n, in, begin, maker);
+void p2(const FaceBatch& in, std::size_t begin, std::size_t n, Level& out, std::uint32_t rule) {
+  const Out<3, 5> tri(out[3], n, in, begin, rule);
   Planes p[5];
   for (int k = 0; k < 5; ++k) p[k] = corner(in, k, begin);
 #pragma GCC ivdep
@@ -124,10 +124,10 @@ void p2(const FaceBatch& in, std::size_t begin, std::size_t n, Level& out, std::
   }
 }
 
-void o10(const FaceBatch& in, std::size_t begin, std::size_t n, Level& out, std::uint32_t maker) {
+void o10(const FaceBatch& in, std::size_t begin, std::size_t n, Level& out, std::uint32_t rule) {
   // Statement order: pentagon, quad, pentagon, quad, ...; each size keeps its own child index.
-  const Out<5, 4> pent(out[5], n, in, begin, maker);
-  const Out<4, 4> quad(out[4], n, in, begin, maker);
+  const Out<5, 4> pent(out[5], n, in, begin, rule);
+  const Out<4, 4> quad(out[4], n, in, begin, rule);
   Planes p[8];
   for (int k = 0; k < 8; ++k) p[k] = corner(in, k, begin);
   const float h = .5f;
@@ -157,16 +157,16 @@ void o10(const FaceBatch& in, std::size_t begin, std::size_t n, Level& out, std:
 }  // namespace
 
 HandKernel::HandKernel(const Subdivision& subdivision) {
-  for (int size : {3, 4, 5, 8}) makers_[size] = subdivision.rule(size)->id;
+  for (int size : {3, 4, 5, 8}) rules_[size] = subdivision.rule(size)->id;
 }
 
 void HandKernel::expand(const RuleProgram&, const FaceBatch& in, std::size_t begin, std::size_t count, int,
                         const FaceAttributes&, Level& out) {
   switch (in.size()) {
-    case 3: t9(in, begin, count, out, makers_[3]); break;
-    case 4: q12(in, begin, count, out, makers_[4]); break;
-    case 5: p2(in, begin, count, out, makers_[5]); break;
-    case 8: o10(in, begin, count, out, makers_[8]); break;
+    case 3: t9(in, begin, count, out, rules_[3]); break;
+    case 4: q12(in, begin, count, out, rules_[4]); break;
+    case 5: p2(in, begin, count, out, rules_[5]); break;
+    case 8: o10(in, begin, count, out, rules_[8]); break;
   }
 }
 

@@ -10,7 +10,7 @@ namespace anygeo::bench {
 
 class HandKernel final : public Expander {
  public:
-  // The subdivision supplies the rule numbers its children record as their maker.
+  // The subdivision supplies the rule numbers its children record as their rule.
   explicit HandKernel(const Subdivision& subdivision);
   // Subdivision 43 has one rule per size: the program is known from the batch.
   // It writes no attributes: Subdivision 43 reads none.
@@ -18,7 +18,7 @@ class HandKernel final : public Expander {
               const FaceAttributes& written, Level& out) override;
 
  private:
-  std::uint32_t makers_[9] = {};
+  std::uint32_t rules_[9] = {};
 };
 
 }  // namespace anygeo::bench

@@ -17,15 +17,15 @@ std::string non_finite_warnings(const std::vector<GenerationStats>& stats, const
   std::string out;
   for (std::size_t g = 0; g < stats.size(); ++g) {
     if (!stats[g].non_finite) continue;
-    std::vector<std::string> makers;
-    for (std::size_t m = 0; m < stats[g].non_finite_by_maker.size(); ++m) {
-      if (!stats[g].non_finite_by_maker[m]) continue;
+    std::vector<std::string> rules;
+    for (std::size_t m = 0; m < stats[g].non_finite_by_rule.size(); ++m) {
+      if (!stats[g].non_finite_by_rule[m]) continue;
       const std::string name =
-          m + 1 == stats[g].non_finite_by_maker.size() ? "the start shape" : "rule " + rule_names[m];
-      makers.push_back(fmt::format("{} ({})", name, stats[g].non_finite_by_maker[m]));
+          m + 1 == stats[g].non_finite_by_rule.size() ? "the start shape" : "rule " + rule_names[m];
+      rules.push_back(fmt::format("{} ({})", name, stats[g].non_finite_by_rule[m]));
     }
     out += fmt::format("warning: generation {}: {} face{} with NaN or infinite coordinates, made by {}\n", g,
-                       stats[g].non_finite, stats[g].non_finite == 1 ? "" : "s", fmt::join(makers, ", "));
+                       stats[g].non_finite, stats[g].non_finite == 1 ? "" : "s", fmt::join(rules, ", "));
   }
   return out;
 }

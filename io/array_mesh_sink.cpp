@@ -30,7 +30,7 @@ ArrayMeshSink::ArrayMeshSink(int generation, Weld weld, std::uint64_t faces, std
   whole_.rule.resize(faces);
   whole_.root.resize(faces);
   if (materials) whole_.material.resize(faces);
-  whole_.made.resize(faces);
+  whole_.generation_made.resize(faces);
 }
 
 ArrayMeshSink::ArrayMeshSink(int generation, Weld weld, std::size_t chunk_faces, Deliver deliver, bool materials)
@@ -73,10 +73,10 @@ void ArrayMeshSink::encode() {
   }
   MeshArrays& m = *into_;
   std::copy(sizes_.begin(), sizes_.end(), m.face_sizes.begin() + face_at_);
-  std::copy(makers_.begin(), makers_.end(), m.rule.begin() + face_at_);
+  std::copy(rules_.begin(), rules_.end(), m.rule.begin() + face_at_);
   std::copy(roots_.begin(), roots_.end(), m.root.begin() + face_at_);
   if (has_materials()) std::copy(materials_.begin(), materials_.end(), m.material.begin() + face_at_);
-  std::copy(made_.begin(), made_.end(), m.made.begin() + face_at_);
+  std::copy(generations_made_.begin(), generations_made_.end(), m.generation_made.begin() + face_at_);
   std::uint32_t* corners = m.face_corners.data() + corner_at_;
   for (std::size_t i = 0; i < indices_.size(); ++i) corners[i] = indices_[i] + offset;
   std::uint64_t start = corner_at_;
@@ -109,10 +109,10 @@ void ArrayMeshSink::write(MeshSink& sink) {
   append(chunk_.positions, part.vertices_);
   append(chunk_.face_sizes, part.sizes_);
   append(chunk_.face_corners, part.indices_);
-  append(chunk_.rule, part.makers_);
+  append(chunk_.rule, part.rules_);
   append(chunk_.root, part.roots_);
   append(chunk_.material, part.materials_);
-  append(chunk_.made, part.made_);
+  append(chunk_.generation_made, part.generations_made_);
   if (chunk_.face_sizes.size() >= chunk_faces_) {
     deliver_(std::move(chunk_));
     chunk_ = MeshArrays{};
@@ -130,7 +130,7 @@ void ArrayMeshSink::close() {
     into_->rule.resize(face_at_);
     into_->root.resize(face_at_);
     if (has_materials()) into_->material.resize(face_at_);
-    into_->made.resize(face_at_);
+    into_->generation_made.resize(face_at_);
     into_->face_corners.resize(corner_at_);
     return;
   }

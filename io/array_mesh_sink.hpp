@@ -53,11 +53,11 @@ using MeshArray = std::vector<T, UninitialisedAllocator<T>>;
 struct MeshArrays {
   MeshArray<std::array<float, 3>> positions;
   MeshArray<std::uint8_t> face_sizes;
-  MeshArray<std::uint32_t> face_corners;  // 0-based, into the positions of every chunk delivered so far
-  MeshArray<std::uint64_t> face_starts;   // each face's first entry in this chunk's face_corners
-  MeshArray<std::uint32_t> rule, root;    // per face: its maker (kStartShape for a start face), its start face
-  MeshArray<std::uint32_t> material;      // per face, an index into Subdivision::materials; empty without materials
-  MeshArray<std::uint8_t> made;           // per face, the generation it was made in (FaceBatch::made)
+  MeshArray<std::uint32_t> face_corners;    // 0-based, into the positions of every chunk delivered so far
+  MeshArray<std::uint64_t> face_starts;     // each face's first entry in this chunk's face_corners
+  MeshArray<std::uint32_t> rule, root;      // per face: its rule (kStartShape for a start face), its start face
+  MeshArray<std::uint32_t> material;        // per face, an index into Subdivision::materials; empty without materials
+  MeshArray<std::uint8_t> generation_made;  // per face, the generation it was made in (FaceBatch::generation_made)
 };
 
 class ArrayMeshSink final : public MeshSink {

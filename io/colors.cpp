@@ -54,7 +54,7 @@ Coloring::Coloring(ColorBy by, const Scene& scene, const std::vector<std::string
       by_key_.push_back(kCategories[9]);  // start-shape faces
       for (std::size_t r = 0; r < rule_names.size(); ++r) by_key_.push_back(kCategories[r % 9]);
       std::vector<bool> present(by_key_.size());
-      for (std::uint32_t m : scene.maker) present[m == kStartShape ? 0 : m + 1] = true;
+      for (std::uint32_t m : scene.rule) present[m == kStartShape ? 0 : m + 1] = true;
       if (present[0]) legend_.entries.push_back({"start shape", by_key_[0]});
       for (std::size_t r = 0; r < rule_names.size(); ++r)
         if (present[r + 1]) legend_.entries.push_back({rule_names[r], by_key_[r + 1]});
@@ -75,9 +75,11 @@ Coloring::Coloring(ColorBy by, const Scene& scene, const std::vector<std::string
     case ColorBy::generation: {
       // Each face's own: a face kept, or left by its guards, keeps the colour of when it was made.
       legend_.title = "generation";
-      const std::uint32_t last = scene.made.empty() ? 0 : *std::max_element(scene.made.begin(), scene.made.end());
+      const std::uint32_t last = scene.generation_made.empty()
+                                     ? 0
+                                     : *std::max_element(scene.generation_made.begin(), scene.generation_made.end());
       std::vector<bool> present(last + 1);
-      for (std::uint32_t g : scene.made) present[g] = true;
+      for (std::uint32_t g : scene.generation_made) present[g] = true;
       for (std::uint32_t g = 0; g <= last; ++g) {
         by_key_.push_back(kCategories[g % 10]);
         if (present[g]) legend_.entries.push_back({fmt::format("{}", g), by_key_[g]});
@@ -109,10 +111,10 @@ float Coloring::position(float v) const {
 Rgb Coloring::of(std::size_t f) const {
   switch (by_) {
     case ColorBy::size: return by_key_[scene_.size(f)];
-    case ColorBy::rule: return by_key_[scene_.maker[f] == kStartShape ? 0 : scene_.maker[f] + 1];
+    case ColorBy::rule: return by_key_[scene_.rule[f] == kStartShape ? 0 : scene_.rule[f] + 1];
     case ColorBy::material:
       return by_key_[f < scene_.material.size() && scene_.material[f] < by_key_.size() ? scene_.material[f] : 0];
-    case ColorBy::generation: return by_key_[scene_.made[f]];
+    case ColorBy::generation: return by_key_[scene_.generation_made[f]];
     case ColorBy::area: return ramp(position(scene_.area[f]));
     case ColorBy::jaggedness: return ramp(position(scene_.jaggedness[f]));
   }

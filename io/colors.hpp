@@ -26,7 +26,7 @@ struct Legend {
 
 class Coloring {
  public:
-  // `rule_names` by rule index: the makers the faces record; `materials` by material index (0: none).
+  // `rule_names` by rule index: the rules the faces record; `materials` by material index (0: none).
   Coloring(ColorBy by, const Scene& scene, const std::vector<std::string>& rule_names,
            const std::vector<std::string>& materials = {});
   Rgb of(std::size_t face) const;

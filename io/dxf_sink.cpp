@@ -73,8 +73,8 @@ class OwnedObjectsWriter final : public DL_WriterA {
   mutable std::map<std::string, std::string> owners_;
 };
 
-std::string DxfSink::layer(std::uint32_t maker) const {
-  return fmt::format("g{}_{}", generation_, maker == kStartShape ? std::string("start") : rule_names_[maker]);
+std::string DxfSink::layer(std::uint32_t rule) const {
+  return fmt::format("g{}_{}", generation_, rule == kStartShape ? std::string("start") : rule_names_[rule]);
 }
 
 // A material's name as a layer's: without the characters DXF forbids in one.
@@ -85,8 +85,8 @@ static std::string material_layer(const std::string& name) {
   return layer;
 }
 
-std::string DxfSink::layer(std::uint32_t maker, std::uint32_t material) const {
-  if (material == kNoMaterial || material >= materials_.size()) return layer(maker);
+std::string DxfSink::layer(std::uint32_t rule, std::uint32_t material) const {
+  if (material == kNoMaterial || material >= materials_.size()) return layer(rule);
   return material_layer(materials_[material]);
 }
 
@@ -169,7 +169,7 @@ void DxfSink::consume(int generation, const FaceBatch& batch, std::size_t begin,
   for (std::size_t i = begin; i < begin + count; ++i) {
     for (int c = 0; c < batch.size(); ++c) corners_.push_back(corner_of(batch, i, c));
     sizes_.push_back(static_cast<std::uint32_t>(batch.size()));
-    makers_.push_back(batch.maker()[i]);
+    rules_.push_back(batch.rule()[i]);
     if (!materials_.empty()) face_materials_.push_back(batch.material()[i]);
   }
 }
@@ -184,7 +184,7 @@ void DxfSink::join(Sink& sink) {
   std::size_t at = 0;
   for (std::size_t f = 0; f < part.sizes_.size(); ++f) {
     const std::uint32_t material = part.face_materials_.empty() ? kNoMaterial : part.face_materials_[f];
-    const DL_Attributes attributes(layer(part.makers_[f], material), 256, -1, "BYLAYER", 1.0);
+    const DL_Attributes attributes(layer(part.rules_[f], material), 256, -1, "BYLAYER", 1.0);
     const auto* p = &part.corners_[at];
     const std::uint32_t size = part.sizes_[f];
     for (std::uint32_t k = 1; k + 1 < size; ++k) {
@@ -203,7 +203,7 @@ void DxfSink::join(Sink& sink) {
   }
   part.corners_.clear();
   part.sizes_.clear();
-  part.makers_.clear();
+  part.rules_.clear();
   part.face_materials_.clear();
 }
 

@@ -41,8 +41,8 @@ class DxfSink final : public Sink {
 
  private:
   DxfSink(const std::vector<std::string>& rule_names, const std::vector<std::string>& materials, int generation);
-  std::string layer(std::uint32_t maker) const;
-  std::string layer(std::uint32_t maker, std::uint32_t material) const;
+  std::string layer(std::uint32_t rule) const;
+  std::string layer(std::uint32_t rule, std::uint32_t material) const;
   void write_layers(DL_WriterA& dw);
 
   const std::vector<std::string>& rule_names_;
@@ -52,7 +52,7 @@ class DxfSink final : public Sink {
   std::unique_ptr<DL_Dxf> dxf_;
   std::unique_ptr<OwnedObjectsWriter> writer_;
   std::vector<std::array<float, 3>> corners_;
-  std::vector<std::uint32_t> sizes_, makers_, face_materials_;
+  std::vector<std::uint32_t> sizes_, rules_, face_materials_;
   std::size_t faces_ = 0, lines_ = 0;
   unsigned long first_handle_ = 0;
 };

@@ -107,7 +107,7 @@ CornerColumns corner_columns(const Scene& scene, const Coloring& coloring, const
     const auto n = unit_normal(scene, f);
     // Viewers multiply the vertex colour into the material's: coloured by material, the material says it all.
     const Rgb rgb = c.by_material && coloring.by() == ColorBy::material ? Rgb{1, 1, 1} : coloring.of(f);
-    const float rule = scene.maker[f] == kStartShape ? -1.0f : static_cast<float>(scene.maker[f]);
+    const float rule = scene.rule[f] == kStartShape ? -1.0f : static_cast<float>(scene.rule[f]);
     for (std::uint32_t v = scene.starts[f]; v < scene.starts[f + 1]; ++v) {
       c.normals.insert(c.normals.end(), n.begin(), n.end());
       c.colors.insert(c.colors.end(), {rgb.r, rgb.g, rgb.b});

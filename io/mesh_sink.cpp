@@ -28,10 +28,11 @@ void MeshSink::consume(int generation, const FaceBatch& batch, std::size_t begin
   const int size = batch.size();
   const std::size_t end = begin + count;
   sizes_.insert(sizes_.end(), count, static_cast<std::uint8_t>(size));
-  makers_.insert(makers_.end(), batch.maker() + begin, batch.maker() + end);
+  rules_.insert(rules_.end(), batch.rule() + begin, batch.rule() + end);
   roots_.insert(roots_.end(), batch.root() + begin, batch.root() + end);
   if (materials_read_) materials_.insert(materials_.end(), batch.material() + begin, batch.material() + end);
-  for (std::size_t i = begin; i < end; ++i) made_.push_back(static_cast<std::uint8_t>(batch.made_in(i, generation)));
+  for (std::size_t i = begin; i < end; ++i)
+    generations_made_.push_back(static_cast<std::uint8_t>(batch.generation_made_in(i, generation)));
   if (weld_ != Weld::unit) {  // unwelded, or welded globally at the join: a vertex per corner, in order
     const std::size_t first = vertices_.size(), corners = count * static_cast<std::size_t>(size);
     vertices_.resize(first + corners);
@@ -121,10 +122,10 @@ void MeshSink::join(Sink& sink) {
   write(part);
   part.vertices_.clear();
   part.sizes_.clear();
-  part.makers_.clear();
+  part.rules_.clear();
   part.roots_.clear();
   part.materials_.clear();
-  part.made_.clear();
+  part.generations_made_.clear();
   part.indices_.clear();
   part.unit_ends_.clear();
   part.bytes_.size = 0;

@@ -73,9 +73,9 @@ class MeshSink : public Sink {
   // together, so that the bytes do not depend on how units were grouped into parts.
   std::vector<std::array<float, 3>> vertices_;
   std::vector<std::uint8_t> sizes_;
-  std::vector<std::uint32_t> makers_, roots_;
-  std::vector<std::uint32_t> materials_;  // only where the program has materials
-  std::vector<std::uint8_t> made_;        // each face's generation of making (FaceBatch::made_in)
+  std::vector<std::uint32_t> rules_, roots_;
+  std::vector<std::uint32_t> materials_;        // only where the program has materials
+  std::vector<std::uint8_t> generations_made_;  // each face's generation of making (FaceBatch::made_in)
   std::vector<std::uint32_t> indices_;
   struct UnitEnd {
     std::size_t vertices, faces, indices;

@@ -47,7 +47,7 @@ class ObjSink final : public MeshSink {
       std::uint32_t used = kNoGroup;   // and its material
       for (; face < unit.faces; ++face) {
         const std::uint32_t g =
-            makers_[face] == kStartShape ? static_cast<std::uint32_t>(groups_.size() - 1) : makers_[face];
+            rules_[face] == kStartShape ? static_cast<std::uint32_t>(groups_.size() - 1) : rules_[face];
         if (g != group) {
           group = g;
           used = kNoGroup;

@@ -38,7 +38,7 @@ json manifest_stats(const GenerationStats& s) {
           {"folds",
            json::array({fold_json(f.min_area), fold_json(f.max_area), fold_json(f.min_perimeter),
                         fold_json(f.max_perimeter), fold_json(f.min_jaggedness), fold_json(f.max_jaggedness)})},
-          {"non_finite_by_maker", s.non_finite_by_maker},
+          {"non_finite_by_maker", s.non_finite_by_rule},  // the key manifests have always had
           {"seconds", s.seconds}};
 }
 
@@ -52,8 +52,8 @@ GenerationStats stats_of(const json& j) {
   }
   s.all_nodes = j.at("all_nodes").get<std::uint64_t>();
   s.seconds = j.at("seconds").get<double>();
-  s.non_finite_by_maker = j.at("non_finite_by_maker").get<decltype(s.non_finite_by_maker)>();
-  for (std::uint64_t n : s.non_finite_by_maker) s.non_finite += n;
+  s.non_finite_by_rule = j.at("non_finite_by_maker").get<decltype(s.non_finite_by_rule)>();
+  for (std::uint64_t n : s.non_finite_by_rule) s.non_finite += n;
   const json& f = j.at("folds");
   s.folds = {fold_of<false>(f.at(0)), fold_of<false>(f.at(2)), fold_of<false>(f.at(4)),
              fold_of<true>(f.at(1)),  fold_of<true>(f.at(3)),  fold_of<true>(f.at(5))};

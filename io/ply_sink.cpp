@@ -144,7 +144,7 @@ class PlySink final : public MeshSink {
         out += 4;
       }
       // Little-endian: the low bytes of the number are the narrower type's.
-      const std::uint32_t rule = makers_[f] == kStartShape ? rule_.start : makers_[f];
+      const std::uint32_t rule = rules_[f] == kStartShape ? rule_.start : rules_[f];
       std::memcpy(out, &rule, rule_.bytes);
       out += rule_.bytes;
       std::memcpy(out, &roots_[f], 4);

@@ -22,10 +22,10 @@ void SceneSink::consume(int generation, const FaceBatch& batch, std::size_t begi
     for (std::size_t i = 0; i < n; ++i) {
       for (int c = 0; c < batch.size(); ++c) scene_.corners.push_back(corner_of(batch, at + i, c));
       scene_.starts.push_back(static_cast<std::uint32_t>(scene_.corners.size()));
-      scene_.maker.push_back(batch.maker()[at + i]);
+      scene_.rule.push_back(batch.rule()[at + i]);
       scene_.root.push_back(batch.root()[at + i]);
       if (materials_) scene_.material.push_back(batch.material()[at + i]);
-      scene_.made.push_back(batch.made_in(at + i, generation));
+      scene_.generation_made.push_back(batch.generation_made_in(at + i, generation));
       if (!measured_) continue;
       scene_.area.push_back(area_[i]);
       scene_.jaggedness.push_back(jaggedness_[i]);
@@ -38,10 +38,10 @@ void SceneSink::join(Sink& sink) {
   const auto base = static_cast<std::uint32_t>(scene_.corners.size());
   scene_.corners.insert(scene_.corners.end(), part.corners.begin(), part.corners.end());
   for (std::size_t f = 1; f < part.starts.size(); ++f) scene_.starts.push_back(base + part.starts[f]);
-  scene_.maker.insert(scene_.maker.end(), part.maker.begin(), part.maker.end());
+  scene_.rule.insert(scene_.rule.end(), part.rule.begin(), part.rule.end());
   scene_.root.insert(scene_.root.end(), part.root.begin(), part.root.end());
   scene_.material.insert(scene_.material.end(), part.material.begin(), part.material.end());
-  scene_.made.insert(scene_.made.end(), part.made.begin(), part.made.end());
+  scene_.generation_made.insert(scene_.generation_made.end(), part.generation_made.begin(), part.generation_made.end());
   scene_.area.insert(scene_.area.end(), part.area.begin(), part.area.end());
   scene_.jaggedness.insert(scene_.jaggedness.end(), part.jaggedness.begin(), part.jaggedness.end());
   const int generation = part.generation;

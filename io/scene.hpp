@@ -14,10 +14,10 @@ struct Scene {
   int generation = 0;
   std::vector<std::array<float, 3>> corners;  // face after face
   std::vector<std::uint32_t> starts{0};       // face f owns corners[starts[f] .. starts[f+1])
-  std::vector<std::uint32_t> maker, root;
-  std::vector<std::uint32_t> material;  // by Subdivision::materials, when the program has materials; else empty
-  std::vector<std::uint32_t> made;      // the generation each face was made in (FaceBatch::made)
-  std::vector<float> area, jaggedness;  // the seed's getArea and getJaggedness, when measured
+  std::vector<std::uint32_t> rule, root;
+  std::vector<std::uint32_t> material;         // by Subdivision::materials, when the program has materials; else empty
+  std::vector<std::uint32_t> generation_made;  // the generation each face was made in (FaceBatch::generation_made)
+  std::vector<float> area, jaggedness;         // the seed's getArea and getJaggedness, when measured
 
   std::size_t face_count() const { return starts.size() - 1; }
   std::uint32_t size(std::size_t f) const { return starts[f + 1] - starts[f]; }

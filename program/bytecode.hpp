@@ -46,7 +46,7 @@ struct Child {
 struct RuleProgram {
   std::string name;
   std::string source_name;  // the file the rule is written in (an imported one, perhaps)
-  std::uint32_t id = 0;     // its index in Subdivision::rules, recorded as the maker of its children
+  std::uint32_t id = 0;     // its index in Subdivision::rules, recorded as the rule of its children
   int size = 0;             // corners of the faces it applies to
   SourcePos pos;
   std::vector<std::uint32_t> code;
@@ -83,7 +83,7 @@ struct Parameter {
   SourcePos pos;
 };
 
-// What the faces of a run carry beyond their corners, maker and root: only what some rule reads
+// What the faces of a run carry beyond their corners, rule and root: only what some rule reads
 // or writes is kept up to date, so that a file written for the seed's model runs at its old speed.
 struct FaceAttributes {
   bool targets = false;    // some child is labelled (a rule, `keep`): guards alone leave faces going by size

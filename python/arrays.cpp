@@ -35,7 +35,7 @@ py::dict to_numpy(MeshArrays&& mesh) {
   if (mesh.material.empty())
     mesh.material.assign(static_cast<std::size_t>(faces), kNoMaterial);  // a program without materials
   out["material"] = owning<std::uint32_t>(std::move(mesh.material), {faces});
-  out["made"] = owning<std::uint8_t>(std::move(mesh.made), {faces});
+  out["generation_made"] = owning<std::uint8_t>(std::move(mesh.generation_made), {faces});
   return out;
 }
 

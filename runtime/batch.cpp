@@ -38,13 +38,13 @@ void FaceBatch::append(const LooseFace& face) {
   reserve(count_ + 1);
   for (int c = 0; c < size_; ++c)
     for (int axis = 0; axis < 3; ++axis) plane(c * 3 + axis)[count_] = face.corners[c][axis];
-  maker()[count_] = face.maker;
+  rule()[count_] = face.rule;
   root()[count_] = face.root;
   target()[count_] = face.target;
   material()[count_] = face.material;
   index()[count_] = face.index;
   path()[count_] = face.path;
-  made()[count_] = face.made;
+  generation_made()[count_] = face.generation_made;
   ++count_;
 }
 
@@ -57,18 +57,18 @@ void FaceBatch::append(const FaceBatch& from, std::size_t begin, std::size_t cou
   count_ += count;
 }
 
-// Every corner plane, the maker and root, and the attribute planes `kept` names, as (this batch's
+// Every corner plane, the rule and root, and the attribute planes `kept` names, as (this batch's
 // plane, `from`'s), for the copies that move faces with only what is kept up to date.
 template <typename Fn>
 void FaceBatch::each_kept_plane(const FaceBatch& from, const FaceAttributes& kept, Fn fn) {
   for (int p = 0; p < planes(); ++p) fn(plane(p), from.plane(p));
   const auto attribute_plane = [&](Attribute a) { fn(attribute(a), from.attribute(a)); };
-  attribute_plane(kMaker);
+  attribute_plane(kRule);
   attribute_plane(kRoot);
   if (kept.targets) attribute_plane(kTarget);
   if (kept.materials) attribute_plane(kMaterial);
   if (kept.indices) attribute_plane(kIndex);
-  if (kept.generations) attribute_plane(kMade);
+  if (kept.generations) attribute_plane(kGenerationMade);
   if (kept.paths) fn(path(), from.path());
 }
 

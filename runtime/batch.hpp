@@ -25,7 +25,7 @@ inline constexpr std::size_t kVectorLanes = 1024;
 inline constexpr std::size_t kPlanePadding = 16;
 static_assert(kPlanePadding >= LaneSplit::kSpill);
 
-// The maker of a start face: no rule made it.
+// The rule of a start face: no rule made it.
 inline constexpr std::uint32_t kStartShape = 0xFFFFFFFF;
 
 struct LooseFace;
@@ -43,8 +43,8 @@ class FaceBatch {
 
   // Per face: which rule made it (an index into Subdivision::rules, or kStartShape), and which
   // face of the start shape it descends from.
-  std::uint32_t* maker() { return attribute(kMaker); }
-  const std::uint32_t* maker() const { return attribute(kMaker); }
+  std::uint32_t* rule() { return attribute(kRule); }
+  const std::uint32_t* rule() const { return attribute(kRule); }
   std::uint32_t* root() { return attribute(kRoot); }
   const std::uint32_t* root() const { return attribute(kRoot); }
   // Kept up to date only where Subdivision::attributes says a rule uses them: where the face goes
@@ -62,12 +62,12 @@ class FaceBatch {
   // The generation each face was made in (0: the start shape), kept up to date where a face may
   // outlive its generation (FaceAttributes::generations, and a facade's placed panels). Where
   // keeps_generations() is false, every face is of the generation of the level it is in.
-  std::uint32_t* made() { return attribute(kMade); }
-  const std::uint32_t* made() const { return attribute(kMade); }
+  std::uint32_t* generation_made() { return attribute(kGenerationMade); }
+  const std::uint32_t* generation_made() const { return attribute(kGenerationMade); }
   bool keeps_generations() const { return keeps_generations_; }
   // The generation face `lane` was made in, where this batch is of `generation`.
-  std::uint32_t made_in(std::size_t lane, int generation) const {
-    return keeps_generations_ ? made()[lane] : static_cast<std::uint32_t>(generation);
+  std::uint32_t generation_made_in(std::size_t lane, int generation) const {
+    return keeps_generations_ ? generation_made()[lane] : static_cast<std::uint32_t>(generation);
   }
   void keep_generations(bool kept) { keeps_generations_ = kept; }
 
@@ -77,7 +77,7 @@ class FaceBatch {
   // Copies faces [begin, begin+count) of another batch of the same size onto the end.
   void append(const FaceBatch& from, std::size_t begin, std::size_t count);
   // Copies faces begin+lanes[0], begin+lanes[1], ... (count of them) onto the end, with their
-  // maker, root and the attributes `kept` names: a slice's faces that one rule takes, gathered so
+  // rule, root and the attributes `kept` names: a slice's faces that one rule takes, gathered so
   // that the rule runs over contiguous lanes.
   void gather(const FaceBatch& from, std::size_t begin, const std::uint32_t* lanes, std::size_t count,
               const FaceAttributes& kept);
@@ -96,7 +96,7 @@ class FaceBatch {
   std::size_t stride_ = 0;  // floats from one plane to the next
   std::unique_ptr<float[]> data_;
   bool keeps_generations_ = false;
-  enum Attribute { kMaker, kRoot, kTarget, kMaterial, kIndex, kMade, kAttributes };
+  enum Attribute { kRule, kRoot, kTarget, kMaterial, kIndex, kGenerationMade, kAttributes };
   std::uint32_t* attribute(Attribute a) { return attributes_.get() + a * stride_; }
   const std::uint32_t* attribute(Attribute a) const { return attributes_.get() + a * stride_; }
   std::unique_ptr<std::uint32_t[]> attributes_;  // kAttributes planes, stride_ apart
@@ -108,13 +108,13 @@ class FaceBatch {
 // One face outside a batch, with its attributes: a unit of work handed between stages.
 struct LooseFace {
   Face corners;
-  std::uint32_t maker = kStartShape;
+  std::uint32_t rule = kStartShape;
   std::uint32_t root = 0;
   std::uint32_t target = kBySize;
   std::uint32_t material = kNoMaterial;
   std::uint32_t index = 0;
   std::uint64_t path = 0;
-  std::uint32_t made = 0;  // its generation of making
+  std::uint32_t generation_made = 0;  // its generation of making
 };
 
 // The faces of one generation, one batch per size.

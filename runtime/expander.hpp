@@ -12,7 +12,7 @@ class Expander {
   virtual ~Expander() = default;
   // Applies `rule` (of in.size() corners) to faces [begin, begin+count) of generation
   // `generation`, count <= kVectorLanes, and appends their children to `out`, which has room,
-  // with the attribute planes `written` names beyond corners, maker and root.
+  // with the attribute planes `written` names beyond corners, rule and root.
   virtual void expand(const RuleProgram& rule, const FaceBatch& in, std::size_t begin, std::size_t count,
                       int generation, const FaceAttributes& written, Level& out) = 0;
 };

@@ -29,9 +29,9 @@ void PlacingSink::consume(int generation, const FaceBatch& batch, std::size_t be
   if (!moved) moved = std::make_unique<FaceBatch>(size);
   moved->clear();
   moved->reserve(count);
-  const std::uint32_t* maker = batch.maker() + begin;
+  const std::uint32_t* rule = batch.rule() + begin;
   const std::uint32_t* root = batch.root() + begin;
-  std::uint32_t* out_maker = moved->maker();
+  std::uint32_t* out_rule = moved->rule();
   std::uint32_t* out_root = moved->root();
   for (std::size_t i = 0; i < count; ++i) {
     const Placement& p = placements_[root[i]];
@@ -42,7 +42,7 @@ void PlacingSink::consume(int generation, const FaceBatch& batch, std::size_t be
       const int to = reverse && corner > 0 ? size - corner : corner;
       for (int axis = 0; axis < 3; ++axis) moved->plane(to * 3 + axis)[i] = point[axis];
     }
-    out_maker[i] = maker[i] == kStartShape ? kStartShape : maker[i] + renumbering_.maker_offset;
+    out_rule[i] = rule[i] == kStartShape ? kStartShape : rule[i] + renumbering_.rule_offset;
     out_root[i] = renumbering_.root >= 0 ? static_cast<std::uint32_t>(renumbering_.root) : root[i];
   }
   if (const std::vector<std::uint32_t>* map = renumbering_.materials) {
@@ -53,7 +53,7 @@ void PlacingSink::consume(int generation, const FaceBatch& batch, std::size_t be
   }
   // Relabelled, each face still says its own generation: the panel's, or its making's.
   moved->keep_generations(true);
-  for (std::size_t i = 0; i < count; ++i) moved->made()[i] = batch.made_in(begin + i, generation);
+  for (std::size_t i = 0; i < count; ++i) moved->generation_made()[i] = batch.generation_made_in(begin + i, generation);
   moved->grow(count);
   downstream_.consume(relabelled_, *moved, 0, count);
 }

@@ -1,8 +1,8 @@
 // A sink in front of another that moves faces into the world: each face is mapped by the
 // placement of its root (the start face it descends from), its corners reversed where the
-// placement mirrors, and its maker, root and material renumbered into the caller's tables. Only faces of
+// placement mirrors, and its rule, root and material renumbered into the caller's tables. Only faces of
 // one generation pass, relabelled: a facade feeds panels of several generations into one file. Each
-// keeps its own generation (FaceBatch::made), for colouring by generation.
+// keeps its own generation (FaceBatch::generation_made), for colouring by generation.
 #pragma once
 
 #include <array>
@@ -16,8 +16,8 @@
 namespace anygeo {
 
 struct Renumbering {
-  std::uint32_t maker_offset = 0;  // added to every maker but kStartShape
-  std::int64_t root = -1;          // every face's root becomes this; -1 keeps it
+  std::uint32_t rule_offset = 0;  // added to every rule but kStartShape
+  std::int64_t root = -1;         // every face's root becomes this; -1 keeps it
   // By the panel's material index, the caller's. Null: the caller keeps no materials; empty: the
   // panel has none, and its faces (whose material plane is not kept) get none.
   const std::vector<std::uint32_t>* materials = nullptr;

@@ -41,8 +41,8 @@ void append_stats(std::vector<GenerationStats>& earlier, const std::vector<Gener
     s.seconds += t.seconds;
     s.non_finite += t.non_finite;
     // An empty part (no face, no figures) may have none.
-    s.non_finite_by_maker.resize(std::max(s.non_finite_by_maker.size(), t.non_finite_by_maker.size()));
-    for (std::size_t m = 0; m < t.non_finite_by_maker.size(); ++m) s.non_finite_by_maker[m] += t.non_finite_by_maker[m];
+    s.non_finite_by_rule.resize(std::max(s.non_finite_by_rule.size(), t.non_finite_by_rule.size()));
+    for (std::size_t m = 0; m < t.non_finite_by_rule.size(); ++m) s.non_finite_by_rule[m] += t.non_finite_by_rule[m];
     s.folds.append(t.folds);
     read_extremes(s);
   }
@@ -67,8 +67,8 @@ void StatsSink::consume(int generation, const FaceBatch& batch, std::size_t begi
     if (measure_faces(batch, at, n, out, measure_geometry_))
       for (std::size_t i = 0; i < n; ++i)
         if (bad_[i]) {
-          const std::uint32_t maker = batch.maker()[at + i];
-          ++r.non_finite_by_maker[maker == kStartShape ? r.non_finite_by_maker.size() - 1 : maker];
+          const std::uint32_t rule = batch.rule()[at + i];
+          ++r.non_finite_by_rule[rule == kStartShape ? r.non_finite_by_rule.size() - 1 : rule];
         }
     if (!measure_geometry_) continue;
     add<3>({&r.folds.min_area, &r.folds.min_perimeter, &r.folds.min_jaggedness},
@@ -87,7 +87,7 @@ void StatsSink::join(Sink& sink) {
     Reduction& r = generations_[g];
     Reduction& p = part.generations_[g];
     for (int size = 0; size <= kMaxFaceSize; ++size) r.faces_by_size[size] += p.faces_by_size[size];
-    for (std::size_t m = 0; m < r.non_finite_by_maker.size(); ++m) r.non_finite_by_maker[m] += p.non_finite_by_maker[m];
+    for (std::size_t m = 0; m < r.non_finite_by_rule.size(); ++m) r.non_finite_by_rule[m] += p.non_finite_by_rule[m];
     r.folds.append(p.folds);
     r.nodes_made += p.nodes_made;
     p = empty_;
@@ -111,8 +111,8 @@ std::vector<GenerationStats> StatsSink::results(const std::vector<double>& secon
       nodes += generations_[g - 1].nodes_made;
     }
     s.all_nodes = nodes;
-    s.non_finite_by_maker = r.non_finite_by_maker;
-    for (std::uint64_t n : r.non_finite_by_maker) s.non_finite += n;
+    s.non_finite_by_rule = r.non_finite_by_rule;
+    for (std::uint64_t n : r.non_finite_by_rule) s.non_finite += n;
     s.folds = r.folds;
     read_extremes(s);
     s.seconds = g < seconds_per_generation.size() ? seconds_per_generation[g] : 0.0;

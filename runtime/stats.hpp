@@ -35,7 +35,7 @@ struct GenerationStats {
   // Faces with a NaN or infinite coordinate (a rule dividing by zero on a degenerate face, say):
   // kept, with IEEE arithmetic's results, and counted here, by the rule that made them.
   std::uint64_t non_finite = 0;
-  std::vector<std::uint64_t> non_finite_by_maker;  // by rule program (Subdivision::rules), then the start shape
+  std::vector<std::uint64_t> non_finite_by_rule;  // by rule program (Subdivision::rules), then the start shape
   StatsFolds folds;
 };
 
@@ -59,7 +59,7 @@ class StatsSink final : public Sink {
   struct Reduction {
     std::array<std::uint64_t, kMaxFaceSize + 1> faces_by_size{};
     StatsFolds folds;
-    std::vector<std::uint64_t> non_finite_by_maker;
+    std::vector<std::uint64_t> non_finite_by_rule;
     std::uint64_t nodes_made = 0;  // by replacing this generation's faces
   };
   const Subdivision& subdivision_;

@@ -18,7 +18,7 @@ struct Frame {
   const float* k;
   std::size_t n;
   Level* out;
-  std::uint32_t maker;
+  std::uint32_t rule;
   const FaceBatch& in;
   std::size_t begin;  // of the input faces in `in`
   int generation;
@@ -288,7 +288,8 @@ void emit_attributes(const Frame& f, FaceBatch& batch, std::size_t at) {
       std::fill_n(batch.material() + at, f.n, child.material);
   }
   if (f.attributes.indices) std::fill_n(batch.index() + at, f.n, child.index);
-  if (f.attributes.generations) std::fill_n(batch.made() + at, f.n, static_cast<std::uint32_t>(f.generation + 1));
+  if (f.attributes.generations)
+    std::fill_n(batch.generation_made() + at, f.n, static_cast<std::uint32_t>(f.generation + 1));
   if (f.attributes.paths) {
     std::uint64_t* __restrict to = batch.path() + at;
     const std::uint64_t* __restrict from = f.in.path() + f.begin;
@@ -306,7 +307,7 @@ void exec_EMIT(const Frame& f, Operands o) {
       const float* from = f.r[o[1 + c] + axis];
       if (from != to) std::memcpy(to, from, f.n * sizeof(float));  // equal: the node was built in place
     }
-  std::fill_n(batch.maker() + at, f.n, f.maker);
+  std::fill_n(batch.rule() + at, f.n, f.rule);
   std::memcpy(batch.root() + at, f.in.root() + f.begin, f.n * sizeof(std::uint32_t));
   emit_attributes(f, batch, at);
   batch.grow(f.n);

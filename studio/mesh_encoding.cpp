@@ -45,8 +45,8 @@ void StudioMeshSink::consume(int generation, const FaceBatch& batch, std::size_t
   }
   sizes_.insert(sizes_.end(), count, static_cast<std::uint8_t>(size));
   for (std::size_t i = begin; i < begin + count; ++i)
-    generations_.push_back(static_cast<std::uint8_t>(batch.made_in(i, generation)));
-  rules_.insert(rules_.end(), batch.maker() + begin, batch.maker() + begin + count);
+    generations_.push_back(static_cast<std::uint8_t>(batch.generation_made_in(i, generation)));
+  rules_.insert(rules_.end(), batch.rule() + begin, batch.rule() + begin + count);
   roots_.insert(roots_.end(), batch.root() + begin, batch.root() + begin + count);
   if (materials_)
     face_materials_.insert(face_materials_.end(), batch.material() + begin, batch.material() + begin + count);

@@ -22,7 +22,7 @@ struct StudioMesh {
   MeshArray<std::uint32_t> face_rule, face_root;
   MeshArray<std::uint32_t> face_material;  // an index into the header's materials; 0: none
   // The generation each face was made in: the run's last, but for a face kept, or left by its
-  // guards, from an earlier one (FaceBatch::made), and a facade panel's own.
+  // guards, from an earlier one (FaceBatch::generation_made), and a facade panel's own.
   MeshArray<std::uint8_t> face_generation;
   MeshArray<float> face_area, face_jaggedness;
   std::size_t faces = 0, corners = 0;

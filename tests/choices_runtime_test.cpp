@@ -26,10 +26,10 @@ const Subdivision& sub43() {
 
 std::uint32_t rule_of_size(const Subdivision& s, int size) { return s.rules_for_size[size].at(0); }
 
-// Every face of `generation` as delivered, with its maker: what a file written from it holds.
+// Every face of `generation` as delivered, with its rule: what a file written from it holds.
 struct Delivered {
   std::vector<test::FaceRecord> records;
-  std::vector<std::uint32_t> makers;
+  std::vector<std::uint32_t> rules;
   bool operator==(const Delivered&) const = default;
 };
 
@@ -41,13 +41,13 @@ Delivered deliver(const Subdivision& s, int generation, RunOptions options = {})
   Delivered out;
   for (const auto& f : sink.faces) {
     out.records.push_back(f.record);
-    out.makers.push_back(f.maker);
+    out.rules.push_back(f.rule);
   }
   return out;
 }
 
 std::size_t made_by(const Delivered& d, std::uint32_t rule) {
-  return static_cast<std::size_t>(std::count(d.makers.begin(), d.makers.end(), rule));
+  return static_cast<std::size_t>(std::count(d.rules.begin(), d.rules.end(), rule));
 }
 
 // A copy of `rule` that only a label reaches.
@@ -150,9 +150,9 @@ TEST(ChoicesRuntime, AKeptFaceSurvivesDropUnmatchedUnchanged) {
   const Delivered five = deliver(s, 5, RunOptions{5, Unmatched::drop});
   std::vector<test::FaceRecord> kept_two, kept_five;
   for (std::size_t f = 0; f < two.records.size(); ++f)
-    if (two.makers[f] == o && two.records[f][0] == 4) kept_two.push_back(two.records[f]);
+    if (two.rules[f] == o && two.records[f][0] == 4) kept_two.push_back(two.records[f]);
   for (std::size_t f = 0; f < five.records.size(); ++f)
-    if (five.makers[f] == o && five.records[f][0] == 4) kept_five.push_back(five.records[f]);
+    if (five.rules[f] == o && five.records[f][0] == 4) kept_five.push_back(five.records[f]);
   EXPECT_FALSE(kept_two.empty());
   // Every quad O10 made in generation 2 is still there in generation 5, bit for bit.
   for (const auto& q : kept_two) EXPECT_NE(std::find(kept_five.begin(), kept_five.end(), q), kept_five.end());
@@ -282,12 +282,13 @@ TEST(ChoicesRuntime, AFaceCarriedIntoLaterGenerationsSaysTheGenerationItWasMadeI
     std::map<std::uint32_t, std::vector<test::FaceRecord>> runs;  // by generation: its run's faces, sorted
     std::size_t carried = 0;
     for (const auto& face : sink.faces) {
-      ASSERT_LE(face.made, static_cast<std::uint32_t>(last));
-      if (face.made == static_cast<std::uint32_t>(last)) continue;
+      ASSERT_LE(face.generation_made, static_cast<std::uint32_t>(last));
+      if (face.generation_made == static_cast<std::uint32_t>(last)) continue;
       ++carried;
-      if (!runs.count(face.made)) runs[face.made] = test::sorted(test::run_generation(s, static_cast<int>(face.made)));
-      EXPECT_TRUE(std::binary_search(runs[face.made].begin(), runs[face.made].end(), face.record))
-          << "a face said to be of generation " << face.made << " is not in its run";
+      if (!runs.count(face.generation_made))
+        runs[face.generation_made] = test::sorted(test::run_generation(s, static_cast<int>(face.generation_made)));
+      EXPECT_TRUE(std::binary_search(runs[face.generation_made].begin(), runs[face.generation_made].end(), face.record))
+          << "a face said to be of generation " << face.generation_made << " is not in its run";
     }
     EXPECT_GT(carried, 0u);
     EXPECT_GE(runs.size(), file == std::string("examples/choices/adaptive.rules") ? 3u : 1u);
@@ -315,8 +316,8 @@ TEST(ChoicesRuntime, AStartFaceThatNoRuleTakesSaysItWasMadeInGenerationZero) {
   // Each generation the quad makes a triangle, carried from then on, and a quad divided again.
   std::map<std::uint32_t, std::size_t> by_made;
   for (const auto& face : sink.faces) {
-    ++by_made[face.made];
-    EXPECT_EQ(face.maker == kStartShape, face.made == 0);
+    ++by_made[face.generation_made];
+    EXPECT_EQ(face.rule == kStartShape, face.generation_made == 0);
   }
   EXPECT_EQ(by_made, (std::map<std::uint32_t, std::size_t>{{0, 1}, {1, 1}, {2, 1}, {3, 2}}));
 }
@@ -336,7 +337,7 @@ TEST(ChoicesRuntime, CountsOfEveryFileWithoutGuardsAreExact) {
 TEST(ChoicesRuntime, NonFiniteFacesAreCountedByRuleProgramWhateverTheirNumber) {
   const Subdivision split = bench::with_random_split(sub43());
   const auto stats = test::run_stats(split, 3);
-  for (const GenerationStats& g : stats) EXPECT_EQ(g.non_finite_by_maker.size(), split.rules.size() + 1);
+  for (const GenerationStats& g : stats) EXPECT_EQ(g.non_finite_by_rule.size(), split.rules.size() + 1);
 }
 
 }  // namespace

@@ -238,7 +238,7 @@ TEST_F(Facade, EachFaceSaysItsPanelsOwnGeneration) {
   settings.measure = false;
   run(*facade.value, settings, &sink);
   std::map<std::uint32_t, std::uint64_t> by_generation;
-  for (const auto& face : sink.faces) ++by_generation[face.made];
+  for (const auto& face : sink.faces) ++by_generation[face.generation_made];
   EXPECT_EQ(by_generation,
             (std::map<std::uint32_t, std::uint64_t>{{2, 2 * predicted("q12_t9_p2_o10", 2)}, {4, predicted("t2", 4)}}));
 }

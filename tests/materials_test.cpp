@@ -43,7 +43,7 @@ class MaterialsSink final : public Sink {
     for (std::size_t i = begin; i < begin + count; ++i) {
       materials.push_back(batch.material()[i]);
       sizes.push_back(batch.size());
-      makers.push_back(batch.maker()[i]);
+      rules.push_back(batch.rule()[i]);
     }
   }
   std::unique_ptr<Sink> fork() override { return std::make_unique<MaterialsSink>(); }
@@ -51,10 +51,10 @@ class MaterialsSink final : public Sink {
     auto& part = static_cast<MaterialsSink&>(sink);
     materials.insert(materials.end(), part.materials.begin(), part.materials.end());
     sizes.insert(sizes.end(), part.sizes.begin(), part.sizes.end());
-    makers.insert(makers.end(), part.makers.begin(), part.makers.end());
+    rules.insert(rules.end(), part.rules.begin(), part.rules.end());
     part = MaterialsSink{};
   }
-  std::vector<std::uint32_t> materials, makers;
+  std::vector<std::uint32_t> materials, rules;
   std::vector<int> sizes;
 };
 
@@ -179,7 +179,7 @@ TEST_F(Materials, TheDxfPutsEachFaceOnItsMaterialsLayerDeclaredInTheMaterialsCol
   std::string expected;
   for (std::size_t f = 0; f < faces_.materials.size(); ++f) {
     const std::uint32_t m = faces_.materials[f];
-    const std::string layer = m ? kMaterials[m] : fmt::format("g{}_{}", kGeneration, names.at(faces_.makers[f]));
+    const std::string layer = m ? kMaterials[m] : fmt::format("g{}_{}", kGeneration, names.at(faces_.rules[f]));
     for (int t = 0; t + 2 < faces_.sizes[f]; ++t) {
       if (!expected.empty()) expected += ' ';
       expected += std::regex_replace(layer, std::regex(" "), "+");
@@ -218,7 +218,7 @@ TEST_F(Materials, ColouringByMaterialGivesEachFaceItsMaterialsColourAndTheLegend
   for (std::uint32_t m : {2u, 0u, 2u}) {
     scene.corners.insert(scene.corners.end(), {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}});
     scene.starts.push_back(static_cast<std::uint32_t>(scene.corners.size()));
-    scene.maker.push_back(kStartShape);
+    scene.rule.push_back(kStartShape);
     scene.root.push_back(0);
     scene.material.push_back(m);
   }

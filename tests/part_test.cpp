@@ -40,7 +40,7 @@ std::vector<test::CollectSink::Collected> part_faces(const Subdivision& s, int g
 bool same(const std::vector<test::CollectSink::Collected>& a, const std::vector<test::CollectSink::Collected>& b) {
   if (a.size() != b.size()) return false;
   for (std::size_t i = 0; i < a.size(); ++i)
-    if (a[i].generation != b[i].generation || a[i].record != b[i].record || a[i].maker != b[i].maker ||
+    if (a[i].generation != b[i].generation || a[i].record != b[i].record || a[i].rule != b[i].rule ||
         a[i].root != b[i].root)
       return false;
   return true;
@@ -192,7 +192,7 @@ TEST(PartManifest, ReadsBackExactlyNaNFoldsIncluded) {
   s.folds.min_area = {SeedFold<false>::Kind::constant, std::numeric_limits<float>::quiet_NaN()};
   s.folds.max_area = {SeedFold<true>::Kind::monotone, 0.1f};
   s.folds.min_perimeter = {SeedFold<false>::Kind::constant, 3.5f};
-  s.non_finite_by_maker = {0, 2, 0};
+  s.non_finite_by_rule = {0, 2, 0};
   s.seconds = 1e-7;
   m.stats = {GenerationStats{}, s};
   const PartManifest back = parse_manifest(manifest_text(m), "m");

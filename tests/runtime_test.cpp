@@ -97,14 +97,14 @@ TEST(Runtime, EveryFaceKnowsTheRuleThatMadeItAndTheStartFaceItDescendsFrom) {
   std::size_t from_quad_root = 0, from_triangle_root = 0;
   for (const auto& f : sink.faces) {
     if (f.generation == 0) {
-      EXPECT_EQ(f.maker, kStartShape);
+      EXPECT_EQ(f.rule, kStartShape);
       continue;
     }
     // Triangles come from both rules, quads only from T (rule 0).
     if (f.record[0] == 4) {
-      EXPECT_EQ(f.maker, 0u);
+      EXPECT_EQ(f.rule, 0u);
     }
-    EXPECT_LT(f.maker, 2u);
+    EXPECT_LT(f.rule, 2u);
     (f.root == 0 ? from_quad_root : from_triangle_root) += f.generation == 3;
     EXPECT_LT(f.root, 2u);
   }
@@ -128,7 +128,7 @@ TEST(Runtime, FacesWithNonFiniteCoordinatesAreKeptAndCountedByTheRuleThatMadeThe
   const auto stats = test::run_stats(s, 2);
   EXPECT_EQ(stats[1].faces, 1u);
   EXPECT_EQ(stats[1].non_finite, 1u);
-  EXPECT_EQ(stats[1].non_finite_by_maker[0], 1u);
+  EXPECT_EQ(stats[1].non_finite_by_rule[0], 1u);
   // Generation 2 is finite again: its face drops the infinite corner (A m C with a new m).
   EXPECT_EQ(stats[2].non_finite, 0u);
   EXPECT_EQ(cli::non_finite_warnings(stats, make_program(s).rule_names()),

@@ -75,7 +75,8 @@ void CollectSink::consume(int generation, const FaceBatch& batch, std::size_t be
   for (std::size_t i = begin; i < begin + count; ++i) {
     FaceRecord r{static_cast<std::uint32_t>(batch.size())};
     for (int p = 0; p < batch.planes(); ++p) r.push_back(std::bit_cast<std::uint32_t>(batch.plane(p)[i]));
-    faces.push_back({generation, std::move(r), batch.maker()[i], batch.root()[i], batch.made_in(i, generation)});
+    faces.push_back(
+        {generation, std::move(r), batch.rule()[i], batch.root()[i], batch.generation_made_in(i, generation)});
   }
 }
 

@@ -41,8 +41,8 @@ class CollectSink final : public Sink {
   struct Collected {
     int generation;
     FaceRecord record;
-    std::uint32_t maker, root;
-    std::uint32_t made;  // the generation it was made in: FaceBatch::made, or `generation`
+    std::uint32_t rule, root;
+    std::uint32_t generation_made;  // the generation it was made in: FaceBatch::generation_made, or `generation`
   };
   explicit CollectSink(int generation = -1) : generation_(generation) {}
   void consume(int generation, const FaceBatch& batch, std::size_t begin, std::size_t count) override;

@@ -392,9 +392,9 @@ TEST(Coloring, ByGenerationEachFaceHasTheColourOfItsOwnAndTheLegendThoseThatOccu
   EXPECT_EQ(coloring.legend().entries[1].first, "3");
   std::size_t glass = 0;
   for (std::size_t f = 0; f < scene.face_count(); ++f) {
-    const Rgb expected = coloring.legend().entries[scene.made[f] == 1 ? 0 : 1].second;
+    const Rgb expected = coloring.legend().entries[scene.generation_made[f] == 1 ? 0 : 1].second;
     EXPECT_EQ(coloring.of(f).r, expected.r);
-    glass += scene.made[f] == 1;
+    glass += scene.generation_made[f] == 1;
   }
   EXPECT_EQ(glass, 1u);
   EXPECT_NE(coloring.legend().entries[0].second.r, coloring.legend().entries[1].second.r);

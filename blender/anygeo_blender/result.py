@@ -41,7 +41,7 @@ def new_object(context, result, name, matrix_world, in_world):
 
     _face_attribute(mesh, "anygeo_rule", rule.view(np.int32))
     _face_attribute(mesh, "anygeo_root", np.asarray(result.root))
-    _face_attribute(mesh, "anygeo_generation", np.asarray(result.made))
+    _face_attribute(mesh, "anygeo_generation", np.asarray(result.generation_made))
 
     for index, rule_name in enumerate(result.rule_names):
         mesh.materials.append(colors.material(rule_name, index))

@@ -133,7 +133,7 @@ class Mesh:
     positions, face after face), ``face_starts`` (uint64: each face's first entry in face_corners),
     ``rule`` (uint32 index into ``rule_names``; ``START_SHAPE`` for a start face), ``root`` (uint32:
     the start face it descends from), ``material`` (uint32 index into ``materials``; 0, "", for a
-    face of no material, and every face of a program without materials), ``made`` (uint8: the
+    face of no material, and every face of a program without materials), ``generation_made`` (uint8: the
     generation each face was made in, ``generation`` but for a face carried since an earlier one:
     kept, refused by its guards, or of a size no rule takes; a start face 0). The vertices are those,
     in the order, of the OBJ that ``anygeo-run -o`` writes of the same run.
@@ -149,7 +149,7 @@ class Mesh:
         self.rule: np.ndarray = arrays["rule"]
         self.root: np.ndarray = arrays["root"]
         self.material: np.ndarray = arrays["material"]
-        self.made: np.ndarray = arrays["made"]
+        self.generation_made: np.ndarray = arrays["generation_made"]
         self.rule_names: List[str] = rule_names
         self.materials: List[str] = materials or []
         self.generation: int = generation

@@ -123,14 +123,14 @@ class Meshes(WithScratchFolder):
     def test_each_face_says_the_generation_it_was_made_in(self):
         framed = anygeo.compile(str(ROOT / "examples" / "choices" / "framed_centre.rules"))
         mesh = framed.run(8)
-        self.assertEqual(mesh.made.dtype, np.uint8)
+        self.assertEqual(mesh.generation_made.dtype, np.uint8)
         # The glass was made in generation 1 and kept; the border is made anew each generation.
         glass = mesh.materials.index("glass")
-        np.testing.assert_array_equal(mesh.made, np.where(mesh.material == glass, 1, 8))
+        np.testing.assert_array_equal(mesh.generation_made, np.where(mesh.material == glass, 1, 8))
         chunks = list(framed.stream(8, chunk_faces=50))
         self.assertGreater(len(chunks), 1)
-        np.testing.assert_array_equal(np.concatenate([c.made for c in chunks]), mesh.made)
-        np.testing.assert_array_equal(self.program.run(3).made, np.full(172, 3, np.uint8))
+        np.testing.assert_array_equal(np.concatenate([c.generation_made for c in chunks]), mesh.generation_made)
+        np.testing.assert_array_equal(self.program.run(3).generation_made, np.full(172, 3, np.uint8))
 
     def test_global_welding_writes_every_shared_corner_once(self):
         unit, welded = self.program.run(8), self.program.run(8, weld="global")
