@@ -19,40 +19,209 @@
 
 #include <array>
 #include <atomic>
+#include <cstddef>
 #include <cstdint>
 #include <functional>
 #include <initializer_list>
 #include <limits>
 #include <memory>
+#include <new>
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <string_view>
+#include <utility>
 #include <vector>
 
-#include "compiler/diagnostics.hpp"
-#include "io/array_mesh_sink.hpp"  // MeshArrays: the last generation in memory (the Python module's meshes)
-#include "io/atomic_file.hpp"      // AtomicFile::remove_temporaries_on_signals, for main()
-#include "io/colors.hpp"
-#include "io/mesh_reader.hpp"  // read_mesh: the faces of an OBJ or PLY, for RunSettings::start
-#include "io/mesh_sink.hpp"
-#include "io/number_format.hpp"
-#include "io/part_manifest.hpp"
-#include "io/part_merge.hpp"  // merge_parts: a split run's parts joined into its file
-#include "io/picture.hpp"
-#include "io/projection.hpp"
-#include "io/zip_archive.hpp"  // write_zip: an OBJ and its .mtl in one download (the studio's)
-#include "program/bytecode.hpp"
-#include "program/face_sizes.hpp"
-#include "program/param_override.hpp"
-#include "program/source.hpp"
-#include "runtime/expander.hpp"
-#include "runtime/face_counts.hpp"
-#include "runtime/face_measures.hpp"  // measure_faces: each face's area and jaggedness, as --stats sees them
-#include "runtime/run_part.hpp"
-#include "runtime/sink.hpp"
-#include "runtime/stats.hpp"
-
 namespace anygeo {
+
+// ---- The vocabulary ---------------------------------------------------------------------------
+//
+// The value types below are the library's own: every layer inside speaks them too (as Lua's
+// internals include lua.h), so nothing is converted at this boundary. The internal ones (the
+// bytecode, the face batches, the sinks a run feeds) are only named here, never opened.
+
+struct Subdivision;  // a compiled rule file's bytecode (program/bytecode.hpp)
+class Sink;          // where a run's faces go, batch by batch (runtime/sink.hpp)
+class Expander;      // what applies a rule to a batch: the VM, or a benchmark's hand-written kernel
+
+// The runtime keeps one face batch per polygon size in every generation, indexed by size; 64
+// corners is far beyond any rule in the seed's catalog (octagons at most) and keeps that table small.
+inline constexpr int kMaxFaceSize = 64;
+// Faces are polygons: fewer than three corners enclose nothing.
+inline constexpr int kMinFaceSize = 3;
+// Runs count faces in 64 bits; Subdivision 43 passes 2^64 at generation 26.
+inline constexpr int kMaxRunGenerations = 24;
+// The rule of a start face: no rule made it.
+inline constexpr std::uint32_t kStartShape = 0xFFFFFFFF;
+
+// The material of a start face, and of every face no rule gave one: the writers' default.
+inline constexpr std::uint32_t kNoMaterial = 0;
+
+// A face outside a run: its corners in order, each x, y, z in float32 as the seed computes them.
+using Face = std::vector<std::array<float, 3>>;
+
+// A parameter's value set from outside its file: `-D w1=0.5` on the command line, an import's or
+// a facade panel's argument. It replaces the default in the file's own `param` statement.
+struct ParamOverride {
+  std::string name;
+  float value;
+};
+
+// The text of a file that another names (an import, a facade's subdivision); throws
+// std::runtime_error saying why it cannot. Tests and in-memory front ends (an editor's unsaved
+// buffers) read from elsewhere than the disk.
+using SourceReader = std::function<std::string(const std::string& path)>;
+// The faces of a mesh file (a facade's `mesh`); throws std::runtime_error saying why it cannot.
+using MeshReader = std::function<std::vector<Face>(const std::string& path)>;
+
+// Faces that no rule takes: carried into the next generation unchanged (the default), or dropped,
+// as the seed's sketch does. A face labelled `keep` is carried whatever this says.
+enum class Unmatched { keep, drop };
+
+// ---- Diagnostics -------------------------------------------------------------------------------
+
+enum class Severity { error, warning, note };
+
+struct SourceLocation {
+  std::string file;
+  std::size_t line = 0, column = 0;  // 1-based, as editors show them
+};
+
+// A diagnostic as data, for front ends that place it themselves (an editor's squiggle, a
+// Python exception): notes belong to the error or warning before them, and a file brought in by
+// imports carries the chain of imports, innermost first.
+struct DiagnosticRecord {
+  Severity severity = Severity::error;
+  SourceLocation at;                      // line 0: about the file as a whole
+  std::optional<std::size_t> end_column;  // past the word or number the diagnostic points at
+  std::string message;
+  std::vector<DiagnosticRecord> notes;
+  std::vector<SourceLocation> imported_from;
+};
+
+// ---- Counts ------------------------------------------------------------------------------------
+
+// Faces counted without running, exact to about 3.4e38 (Subdivision 43 passes 2^64 at generation 26).
+__extension__ typedef unsigned __int128 Count;
+
+// Counts' mean over seeds: by size, in all, and their corners.
+struct ExpectedCounts {
+  std::array<double, kMaxFaceSize + 1> by_size{};
+  double faces = 0;
+  double corners = 0;
+};
+
+// One generation's faces by size, predicted (runtime/face_counts.hpp says how).
+struct PredictedCounts {
+  std::array<Count, kMaxFaceSize + 1> by_size{};
+  Count faces = 0;
+  Count corners = 0;
+  bool overflow = false;  // the true counts exceed 128 bits; the numbers above are meaningless
+  bool exact = true;      // false: the numbers above are upper bounds, the run's depend on the geometry
+  // Some face may have been carried into this generation, or an earlier one, as it was: kept for
+  // good, or taken by no rule (of a size without one, or refused by every guard it was offered)
+  // where unmatched faces are kept.
+  bool carried = false;
+  // The mean over seeds of the faces, as each face's rule is chosen with the probability its guards
+  // hold: where the counts are bounds because of chance alone (every guard that decides reads no
+  // more than `random`, `generation` and constants), and the counts themselves where exact. Absent
+  // where a guard reads the face.
+  std::optional<ExpectedCounts> expected;
+};
+
+// The last generation's faces and corners, where known before the run.
+struct MeshCounts {
+  std::uint64_t faces = 0, corners = 0;
+};
+
+// ---- Statistics --------------------------------------------------------------------------------
+
+// A running minimum or maximum (the seed's getMinMaxValues) as the function it is of the value
+// before the faces it saw: the identity (none), the seed's min or max with `value`, or the
+// constant `value` (after a NaN). Such functions compose, so the parts of a run split across
+// machines combine into the very figures one sequential run gives (runtime/seed_fold.hpp).
+struct ExtremeFold {
+  enum class Kind : std::uint8_t { identity, monotone, constant };
+  Kind kind = Kind::identity;
+  float value = 0;
+};
+
+struct StatsFolds {
+  ExtremeFold min_area, min_perimeter, min_jaggedness;
+  ExtremeFold max_area, max_perimeter, max_jaggedness;
+};
+
+// `--stats`, per generation: faces by size, corners, the seed's cumulative node count (allNodes)
+// and its extremes of area, perimeter and jaggedness (= perimeter / area).
+struct GenerationStats {
+  std::array<std::uint64_t, kMaxFaceSize + 1> faces_by_size{};
+  std::uint64_t faces = 0;
+  std::uint64_t corners = 0;
+  std::uint64_t all_nodes = 0;
+  float min_area = 0, max_area = 0;
+  float min_perimeter = 0, max_perimeter = 0;
+  float min_jaggedness = 0, max_jaggedness = 0;
+  double seconds = 0;
+  // Faces with a NaN or infinite coordinate (a rule dividing by zero on a degenerate face, say):
+  // kept, with IEEE arithmetic's results, and counted here, by the rule that made them.
+  std::uint64_t non_finite = 0;
+  std::vector<std::uint64_t> non_finite_by_rule;  // by rule index, then the start shape
+  StatsFolds folds;                               // what the extremes above are read from
+};
+
+// ---- A generation's faces in memory -------------------------------------------------------------
+
+// Fresh pages are slow to touch here: a mesh's arrays of generation 9 (320 MB) took 85,000 page
+// faults and 0.3 s of the kernel's time in 4 kB pages. So large arrays are asked for in huge pages
+// (2 MB, where the kernel gives them on request), and resize() leaves new elements uninitialised:
+// each page is touched once, by the thread that fills it, instead of first zeroed on one thread.
+void* allocate_large(std::size_t bytes);
+void free_large(void* p, std::size_t bytes) noexcept;
+inline constexpr std::size_t kLargeArrayBytes = std::size_t(4) << 20;
+
+template <typename T>
+struct UninitialisedAllocator : std::allocator<T> {
+  template <typename U>
+  struct rebind {
+    using other = UninitialisedAllocator<U>;
+  };
+  UninitialisedAllocator() = default;
+  template <typename U>
+  UninitialisedAllocator(const UninitialisedAllocator<U>&) noexcept {}
+  T* allocate(std::size_t n) {
+    if (n * sizeof(T) < kLargeArrayBytes) return std::allocator<T>::allocate(n);
+    return static_cast<T*>(allocate_large(n * sizeof(T)));
+  }
+  void deallocate(T* p, std::size_t n) noexcept {
+    if (n * sizeof(T) < kLargeArrayBytes) return std::allocator<T>::deallocate(p, n);
+    free_large(p, n * sizeof(T));
+  }
+  template <typename U>
+  void construct(U* p) noexcept {
+    ::new (static_cast<void*>(p)) U;
+  }
+  template <typename U, typename... Args>
+  void construct(U* p, Args&&... args) {
+    ::new (static_cast<void*>(p)) U(std::forward<Args>(args)...);
+  }
+};
+template <typename T>
+using MeshArray = std::vector<T, UninitialisedAllocator<T>>;
+
+// The one record of a generation's faces as columns, which the Python module's arrays and the
+// studio's page are made of: the vertices, each face's size and corners, and per face what the
+// writers record of it. Faces are in the files' order; a facade's face's root is its panel.
+struct MeshArrays {
+  MeshArray<std::array<float, 3>> positions;  // welded vertices, or (unindexed) every face's corners in order
+  MeshArray<std::uint8_t> face_sizes;
+  MeshArray<std::uint32_t> face_corners;    // 0-based into the positions of every chunk so far; empty unindexed
+  MeshArray<std::uint64_t> face_starts;     // each face's first entry in this chunk's face_corners; empty unindexed
+  MeshArray<std::uint32_t> rule, root;      // per face: its rule (kStartShape for a start face), its start face
+  MeshArray<std::uint32_t> material;        // per face, by material index (kNoMaterial where the program has none)
+  MeshArray<std::uint8_t> generation_made;  // per face, the generation it was made in (a kept face's is earlier)
+  MeshArray<float> area, jaggedness;        // per face, the seed's getArea and getJaggedness, where measured
+};
 
 // ---- Compiling -------------------------------------------------------------------------------
 
@@ -60,13 +229,14 @@ namespace anygeo {
 // which its expectations point into.
 class Program {
  public:
-  const Subdivision& subdivision() const;
-  const std::string& name() const { return subdivision().source_name; }
+  const std::string& name() const;
   // By rule index: the rule recorded in every face.
   std::vector<std::string> rule_names() const;
   // By material index (0 is "", none): what WriterSettings::materials takes. Empty where no face
   // names a material, and the files then say nothing of materials.
   std::vector<std::string> material_names() const;
+  // The bytecode, for the runtime's plugins (a benchmark's hand-written kernel); opaque here.
+  const Subdivision& subdivision() const;
 
   struct State;
   explicit Program(std::shared_ptr<const State> state) : state_(std::move(state)) {}
@@ -103,19 +273,18 @@ struct Compilation {
 };
 
 // Throws std::runtime_error when the file cannot be read at all; everything wrong inside it is a
-// diagnostic. Imports are read relative to the importing file, through `read` where given.
+// diagnostic. Imports are read relative to the importing file, through `read` where given (else
+// from the disk), and a facade's meshes through `meshes` (else read_mesh).
 Compilation<Program> compile_file(const std::string& path, const std::vector<ParamOverride>& defines = {});
 Compilation<Program> compile_text(const std::string& name, std::string text,
-                                  const std::vector<ParamOverride>& defines = {},
-                                  const SourceReader& read = Source::read_file);
+                                  const std::vector<ParamOverride>& defines = {}, const SourceReader& read = {});
 Compilation<Facade> compile_facade_file(const std::string& path, const std::vector<ParamOverride>& defines = {});
 Compilation<Facade> compile_facade_text(const std::string& name, std::string text,
-                                        const std::vector<ParamOverride>& defines = {},
-                                        const SourceReader& read = Source::read_file,
-                                        const MeshReader& meshes = read_mesh);
+                                        const std::vector<ParamOverride>& defines = {}, const SourceReader& read = {},
+                                        const MeshReader& meshes = {});
 bool is_facade_file(const std::string& path);
 
-// A program from a subdivision made or changed in code (a test's, a generator's).
+// A program from a subdivision made or changed in code (a test's, a benchmark's variant).
 Program make_program(Subdivision subdivision);
 
 // `--dump`: each rule's bytecode, as `luac -l` prints it.
@@ -126,6 +295,19 @@ std::string disassemble(const Program& program);
 // Where the start faces are subdivided: in world coordinates (the seed's z is the relief), each in
 // its own frame (relief along the face's normal), or in one frame whose z runs along a direction.
 enum class StartFrame { world, face, direction };
+
+// A run split across machines: part K of N does the K-th of N contiguous slices of the run's
+// units of work, or of a sweep's variants. The whole run is part 1 of 1.
+struct RunPart {
+  int index = 1;  // 1-based
+  int count = 1;
+};
+// Items [begin, end) of `total`: the part's contiguous slice, the same for every thread count.
+struct PartSlice {
+  std::uint64_t begin = 0, end = 0, total = 0;
+};
+// Throws std::invalid_argument unless 1 <= index <= count.
+PartSlice slice_of(RunPart part, std::uint64_t total);
 
 // Face batches are applied a rule by an expander: the bytecode VM unless a caller (a benchmark's
 // hand-written kernel) brings its own.
@@ -151,10 +333,10 @@ struct RunSettings {
   // mean over seeds where chance alone decides (PredictedCounts::expected), else at the bound, and
   // follows the run (the faces delivered over the share of the units that made them),
   // never below `done` nor above the bound, and `done` itself at the end.
-  std::function<void(std::uint64_t done, std::uint64_t total)> progress;
+  std::function<void(std::uint64_t done, std::uint64_t total)> progress{};
   // Set from any thread to stop the run; it then stops within a task (a few milliseconds).
   const std::atomic<bool>* cancel = nullptr;
-  KernelFactory kernel;
+  KernelFactory kernel{};
   // Only the part's slice of the run's units of work, and the faces the generator makes on the
   // way to them: the parts' outputs and statistics, merged, are the whole run's.
   RunPart part{};
@@ -279,6 +461,44 @@ std::vector<PredictedCounts> predict(const Program& program, const RunSettings& 
 
 // ---- Writing ---------------------------------------------------------------------------------
 
+// Welding (making bit-identical corners one vertex) is a choice of cost:
+//   unit   (the default) welds within each unit of work, the subtree of one face a stage above
+//          the last generation (a few thousand faces), in parallel; a vertex on the border
+//          between two units is written once for each.
+//   global welds across the whole mesh, every shared corner written once, on one thread, with a
+//          hash table of every vertex (48 bytes each).
+//   none   writes every face's corners as vertices of their own: the vertex count is the corner
+//          count, known in advance.
+// Whichever, the file is the same for every thread count and task size.
+enum class Weld { unit, global, none };
+// "unit", "global", "none": as the command line, the Python module and part manifests spell them.
+const char* weld_name(Weld weld);
+std::optional<Weld> weld_named(std::string_view name);
+
+// `--color-by`: a colour per face and the legend that explains it. Categories get a qualitative
+// palette; area and jaggedness, which span orders of magnitude, a perceptual ramp on a log scale.
+enum class ColorBy { size, generation, rule, material, area, jaggedness };
+// Parses "size", "rule", ...; throws std::runtime_error naming the choices.
+ColorBy parse_color_by(const std::string& name);
+
+// How a picture sees the faces: rotated by azimuth (about the vertical axis) and elevation
+// (about the horizontal), orthographic or in perspective. Azimuth 0, elevation 0 is the front
+// elevation: the facade's xy plane, its relief (z) towards the viewer.
+struct View {
+  float azimuth = 0, elevation = 0;  // degrees
+  bool perspective = false;
+};
+
+struct PictureStyle {
+  int width = 1600, height = 1200;
+  bool night = false;  // the seed's dark night view, else white as in the seed
+  bool outlines = true;
+  std::string title;  // written under the picture
+  // The title ends ", N faces" with the count of the faces drawn: a run whose faces choose by
+  // their geometry or by chance knows its count only once it has run.
+  bool count_in_title = false;
+};
+
 struct WriterSettings {
   Weld weld = Weld::unit;
   std::optional<MeshCounts> predicted;  // Plan::mesh(): lets an unwelded PLY write in place
@@ -291,6 +511,8 @@ struct WriterSettings {
   // layers, PLY's material property, --color-by material. Empty: none of them.
   std::vector<std::string> materials;
 };
+
+struct PartManifest;  // what a part of a split run says of itself (below)
 
 // The file of one generation, whatever its format: opened at once (an unwritable path fails before
 // any work), fed as a sink, then committed (written whole, or not at all).
@@ -307,6 +529,34 @@ class Writer {
   std::string summary() const;
   // Fills in what a part's manifest says of its file: format, counts, comment, settings.
   void describe(PartManifest& manifest) const;
+
+ private:
+  struct State;
+  std::unique_ptr<State> state_;
+};
+
+// The last generation as arrays in memory (MeshArrays), welded exactly as the OBJ and PLY writers
+// weld: the same vertices, in the same order, as the file would hold. Each part of the run copies
+// its faces into its own place in parallel, as the writers format theirs.
+struct ArraySettings {
+  Weld weld = Weld::unit;
+  bool indexed = true;    // false: no face_corners nor face_starts; the positions are the corners in order
+  bool measured = false;  // also each face's area and jaggedness, the same bits --stats folds
+};
+class ArrayOutput {
+ public:
+  // The whole mesh into `into`, sized from the plan's counts (a bound's room cut at close()): its
+  // arrays are resized, never zeroed, so that memory kept from an earlier run is reused as it is.
+  ArrayOutput(const Plan& plan, MeshArrays& into, ArraySettings settings);
+  // Chunks of at least `chunk_faces` faces (the last may hold fewer), in the file's order, handed
+  // over from one thread at a time: for runs too large to hold.
+  using Deliver = std::function<void(MeshArrays&& chunk)>;
+  ArrayOutput(const Plan& plan, std::size_t chunk_faces, Deliver deliver, ArraySettings settings);
+  ~ArrayOutput();
+  Sink& sink();
+  // After a whole run: cuts a bounded mesh to what the run made (throws std::logic_error where it
+  // made fewer faces than exact counts say), or delivers the last chunk.
+  void close();
 
  private:
   struct State;
@@ -330,8 +580,32 @@ void write_contact_sheet(const std::vector<SheetVariant>& variants, const RunSet
 //   anygeo-run FILE -g 9 --part 2/4 -o g9.2.ply     (on each machine, K = 1 .. 4)
 //   anygeo-merge g9.ply g9.1.ply g9.2.ply g9.3.ply g9.4.ply
 //
-// Each part writes its file and, beside it, its manifest (FILE.part: io/part_manifest.hpp), which
-// merge_parts (io/part_merge.hpp) reads to join the files into the one the whole run writes.
+// Each part writes its file and, beside it, its manifest (FILE.part), which merge_parts reads to
+// join the files into the one the whole run writes, byte for byte.
+
+// What a part says of itself: what a merge needs to join the parts into the whole run's file and
+// statistics, exactly, and to refuse parts that are not of one run.
+struct PartManifest {
+  int index = 1, count = 1;                               // part K of N
+  std::uint64_t first_unit = 0, end_unit = 0, units = 0;  // its slice of the run's units of work
+  std::string identity;  // a hash of what was run: compiled rules, start faces, generation, options
+  std::string file;      // the rule file, as the command line named it
+  std::string run;       // what was run, for people: "rules/q3_t5.rules, generation 9, -D w=0.3"
+  int generation = 0;
+  std::vector<std::string> rule_names;
+  std::vector<std::string> materials;  // by index, 0 ""; empty where the program has none
+  // The part's file; the format is empty when the part wrote none (statistics only).
+  std::string format;  // "obj", "ply", "dxf"
+  std::string comment;
+  Weld weld = Weld::unit;
+  bool outlines = true;
+  std::uint64_t vertices = 0, faces = 0;  // OBJ and PLY; DXF: faces are its 3DFACE entities
+  std::uint64_t lines = 0;                // DXF: LINE entities
+  std::uint64_t first_handle = 0;         // DXF: the first entity's handle
+  bool measured = false;                  // the extremes were gathered (--stats)
+  std::vector<GenerationStats> stats;     // of the part's faces, generation by generation
+  double seconds = 0;                     // the part's wall clock
+};
 
 // "K/N", as --part takes it; throws std::invalid_argument saying what is wrong.
 RunPart parse_part(const std::string& text);
@@ -340,6 +614,13 @@ RunPart parse_part(const std::string& text);
 // "rules/q3_t5.rules, generation 9, -D w=0.3".
 PartManifest part_manifest(const Plan& plan, const RunReport& report, const Writer* writer, std::string file,
                            std::string run);
+// Writes FILE.part, whole or not at all.
+void write_manifest(const std::string& file, const PartManifest& manifest);
+// `paths` in any order, each a part's file (its manifest beside it, FILE.part) or, with no `out`,
+// a part's --stats --format json document. Writes `out` (none: statistics only) whole or not at
+// all, and returns the whole run's manifest: part 1 of 1, its counts and statistics the run's.
+// Throws std::runtime_error for a missing, repeated or damaged part, or parts of different runs.
+PartManifest merge_parts(const std::string& out, const std::vector<std::string>& paths);
 
 // ---- Checking --------------------------------------------------------------------------------
 
@@ -365,5 +646,47 @@ struct CheckReport {
 // name exceeds `max_faces`.
 CheckReport check_expectations(const Program& program, std::uint64_t max_faces, int threads = 0,
                                std::uint64_t seed = 0);
+
+// ---- Files and numbers -----------------------------------------------------------------------
+
+// The faces of a Wavefront OBJ (n-gons) or a PLY (ascii or binary), in file order, each a start
+// face; throws std::runtime_error("mesh.obj:12: a face refers to vertex 9, but there are 8") and
+// the like, naming the file, the line or element, and what is wrong.
+std::vector<Face> read_mesh(const std::string& path);
+// A rule file's text, as compiling reads it: whole, within a size limit (a device or a pipe that
+// never ends is no rule file); throws std::runtime_error with the OS's reason when it cannot.
+std::string read_rule_text(const std::string& path);
+// Writes `bytes` to `path` whole or not at all: into a temporary beside it, renamed over it.
+void write_file(const std::string& path, std::string_view bytes);
+// Makes SIGINT, SIGTERM and SIGHUP remove every temporary file still open before the process
+// ends, so an interrupted run leaves nothing behind. Call once, early in main().
+void remove_temporaries_on_signals();
+
+// A zip archive of files stored as they are (an OBJ and the .mtl its mtllib line names, in one
+// download), ZIP64 past 4 GiB, written whole or not at all; throws std::runtime_error naming the
+// file that could not be read or written.
+struct ZipMember {
+  std::string name;  // its path in the archive, '/'-separated
+  std::string file;  // the file on disk whose bytes it holds
+};
+// Sizes and offsets at or past this get ZIP64 records: the largest a 32-bit field holds, since
+// 0xFFFFFFFF itself says "see the ZIP64 record".
+inline constexpr std::uint64_t kZip64From = 0xFFFFFFFF;
+// `zip64_from` is lowered only by tests, which cannot afford 4 GiB files to reach the ZIP64 records.
+void write_zip(const std::string& path, const std::vector<ZipMember>& members, std::uint64_t zip64_from = kZip64From);
+
+// Numbers as people read them in pictures and on the command line: decimal, with a comma between
+// groups of three digits when `grouped` ("1,193,728,904").
+std::string to_string(Count n, bool grouped = false);
+// A mean, to three significant figures, grouped as to_string(): "275,000", "2,380", "52.5", "0.18".
+std::string about(double n);
+// "1.2 GB", "72 MB", "3 kB": a size to one or two significant figures, for an estimate.
+std::string gigabytes(double bytes);
+// "triangles" for 3 (or "triangle" when count is 1), "9-gons" for 9.
+std::string size_name(int size, std::uint64_t count = 2);
+// "tri", "quad", ..., "oct", "9-gon": a column heading.
+std::string size_abbreviation(int size);
+// The size named by "triangle", "quad", ..., "9-gon" (singular); nothing for other words.
+std::optional<int> size_of_name(std::string_view word);
 
 }  // namespace anygeo

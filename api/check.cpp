@@ -8,11 +8,15 @@
 #include <fmt/ranges.h>
 
 #include "api/plan_state.hpp"
+#include "compiler/diagnostics.hpp"
 #include "io/scene.hpp"
+#include "program/bytecode.hpp"
+#include "runtime/face_counts.hpp"
 #include "runtime/face_geometry.hpp"
 #include "runtime/face_path.hpp"
 #include "runtime/sink_fan.hpp"
 #include "runtime/stage_runner.hpp"
+#include "runtime/stats.hpp"
 #include "runtime/vm.hpp"
 
 namespace anygeo {

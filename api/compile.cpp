@@ -3,11 +3,14 @@
 
 #include "api/program_state.hpp"
 #include "compiler/compiler.hpp"
+#include "compiler/diagnostics.hpp"
 #include "compiler/disassembler.hpp"
+#include "program/bytecode.hpp"
 
 namespace anygeo {
 
 const Subdivision& Program::subdivision() const { return state_->subdivision; }
+const std::string& Program::name() const { return subdivision().source_name; }
 
 std::vector<std::string> Program::rule_names() const {
   std::vector<std::string> names;
@@ -53,7 +56,8 @@ static Compilation<T> finish(const Diagnostics& diagnostics, std::optional<T> va
 Compilation<Program> compile_text(const std::string& name, std::string text, const std::vector<ParamOverride>& defines,
                                   const SourceReader& read) {
   auto state = std::make_shared<Program::State>(Source(name, std::move(text)));
-  std::optional<Subdivision> compiled = compile(state->source, defines, state->diagnostics, read);
+  std::optional<Subdivision> compiled =
+      compile(state->source, defines, state->diagnostics, read ? read : SourceReader(read_rule_text));
   if (compiled) state->subdivision = std::move(*compiled);
   const bool ok = compiled.has_value();
   return finish(state->diagnostics, ok ? std::optional<Program>(Program(state)) : std::nullopt);
@@ -68,7 +72,9 @@ Compilation<Facade> compile_facade_text(const std::string& name, std::string tex
                                         const std::vector<ParamOverride>& defines, const SourceReader& read,
                                         const MeshReader& meshes) {
   auto state = std::make_shared<Facade::State>(Source(name, std::move(text)));
-  std::optional<FacadeLayout> layout = compile_facade(state->source, defines, state->diagnostics, meshes, read);
+  std::optional<FacadeLayout> layout =
+      compile_facade(state->source, defines, state->diagnostics, meshes ? meshes : MeshReader(read_mesh),
+                     read ? read : SourceReader(read_rule_text));
   if (!layout) return finish<Facade>(state->diagnostics, std::nullopt);
   state->layout = std::move(*layout);
   for (std::size_t i = 0; i < state->layout.subdivisions.size(); ++i) {

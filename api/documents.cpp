@@ -9,7 +9,8 @@
 #include <cmath>
 #include <cstdlib>
 
-#include "io/number_format.hpp"
+#include "api/anygeo.hpp"
+#include "program/bytecode.hpp"
 
 namespace anygeo {
 namespace {

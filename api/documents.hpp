@@ -9,10 +9,16 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
 #include "api/anygeo.hpp"
-#include "io/json.hpp"
 
 namespace anygeo {
+
+// The one JSON flavour, keys in the order they are written, and its one writer: declared in
+// io/json.hpp too, and again here so that this header stands alone on nlohmann's.
+using Json = nlohmann::ordered_json;
+// Compact with indent < 0, else indented by so many spaces; bytes that are not UTF-8 replaced.
+std::string json_text(const Json& value, int indent = -1);
 
 // What the closing line of a run says ("generation 6: 33560 faces (...), ... peak memory 17 MB").
 struct RunSummary {
@@ -37,6 +43,9 @@ struct SweepRecord {
 Json sweep_document(const std::string& file, const std::vector<SweepRecord>& variants);
 Json check_document(const std::string& file, const CheckReport& report);
 Json diagnostics_document(const std::string& file, const std::vector<DiagnosticRecord>& records, std::size_t errors);
+// A part's manifest (PartManifest) as one object, floats as their bits so that they read back
+// exactly: what FILE.part holds, and the "part" of a part's --stats document.
+Json manifest_json(const PartManifest& manifest);
 // Each `param` of the program: its value as run, default, range and line.
 Json parameters_document(const Program& program);
 

@@ -6,7 +6,9 @@
 #include <cmath>
 
 #include "api/plan_state.hpp"
+#include "program/bytecode.hpp"
 #include "runtime/sink_fan.hpp"
+#include "runtime/stats.hpp"
 #include "runtime/vm.hpp"
 
 namespace anygeo {

@@ -6,6 +6,8 @@
 #include <stdexcept>
 
 #include "api/plan_state.hpp"
+#include "io/part_manifest.hpp"
+#include "program/bytecode.hpp"
 
 namespace anygeo {
 namespace {

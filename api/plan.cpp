@@ -5,9 +5,11 @@
 #include <algorithm>
 #include <limits>
 
+#include "api/anygeo.hpp"
 #include "api/plan_state.hpp"
 #include "api/program_state.hpp"
-#include "io/number_format.hpp"
+#include "program/bytecode.hpp"
+#include "runtime/face_counts.hpp"
 #include "runtime/face_path.hpp"
 
 namespace anygeo {

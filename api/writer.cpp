@@ -7,11 +7,17 @@
 
 #include "api/plan_state.hpp"
 #include "io/atomic_file.hpp"
+#include "io/colors.hpp"
 #include "io/dxf_sink.hpp"
 #include "io/gltf_writer.hpp"
 #include "io/material_library.hpp"
+#include "io/mesh_sink.hpp"
+#include "io/part_manifest.hpp"
+#include "io/picture.hpp"
+#include "io/projection.hpp"
 #include "io/scene.hpp"
 #include "io/svg_writer.hpp"
+#include "program/bytecode.hpp"
 
 namespace anygeo {
 

@@ -14,8 +14,9 @@
 #include <vector>
 
 #include "api/anygeo.hpp"
-#include "bench/hand_guards.hpp"
 #include "bench/measure.hpp"
+#include "bench/plugins/counting_sink.hpp"
+#include "bench/plugins/hand_guards.hpp"
 
 using namespace anygeo;
 using bench::CountingSink;
@@ -65,12 +66,12 @@ int main(int argc, char** argv) {
     fmt::print(stderr, "{}", compiled.text);
     return 1;
   }
-  const Subdivision& sub43 = compiled.value->subdivision();
+  const Program& sub43 = *compiled.value;
   std::vector<Variant> variants;
-  variants.push_back({"as it is", make_program(sub43), {}});
-  variants.push_back({"when generation >= 0", make_program(bench::with_generation_guards(sub43)), {}});
-  variants.push_back({"random < 2", make_program(bench::with_random_guards(sub43)), {}});
-  variants.push_back({"random < 0.5, two copies", make_program(bench::with_random_split(sub43)), {}});
+  variants.push_back({"as it is", sub43, {}});
+  variants.push_back({"when generation >= 0", bench::variant(sub43, bench::with_generation_guards), {}});
+  variants.push_back({"random < 2", bench::variant(sub43, bench::with_random_guards), {}});
+  variants.push_back({"random < 0.5, two copies", bench::variant(sub43, bench::with_random_split), {}});
   fmt::print("Subdivision 43 with choices, {} alternating repetitions, medians\n", repetitions);
   fmt::print("{:>8} {:>4} {:<28} {:>10} {:>10} {:>9} {:>8}\n", "threads", "g", "variant", "ms", "faces", "ns/face",
              "ratio");

@@ -16,8 +16,9 @@
 #include <vector>
 
 #include "api/anygeo.hpp"
-#include "bench/hand_kernel.hpp"
 #include "bench/measure.hpp"
+#include "bench/plugins/counting_sink.hpp"
+#include "bench/plugins/hand_kernel.hpp"
 
 using namespace anygeo;
 using bench::CountingSink;

@@ -22,6 +22,7 @@
 
 #include "api/anygeo.hpp"
 #include "bench/measure.hpp"
+#include "bench/plugins/counting_sink.hpp"
 
 using namespace anygeo;
 using bench::CountingSink;

@@ -1,12 +1,8 @@
-// What the benchmarks share: medians of repetitions, a stopwatch, and a sink that only counts, so
-// that a run's own time can be told from a writer's.
+// What the benchmarks share: medians of repetitions, a stopwatch, and runs that gather no statistics.
 #pragma once
 
 #include <algorithm>
 #include <chrono>
-#include <cstdint>
-#include <memory>
-#include <utility>
 #include <vector>
 
 #include "api/anygeo.hpp"
@@ -30,13 +26,5 @@ inline RunSettings rules_only(int generations, int threads) {
   s.statistics = false;
   return s;
 }
-
-class CountingSink final : public Sink {
- public:
-  void consume(int, const FaceBatch&, std::size_t, std::size_t count) override { faces += count; }
-  std::unique_ptr<Sink> fork() override { return std::make_unique<CountingSink>(); }
-  void join(Sink& part) override { faces += std::exchange(static_cast<CountingSink&>(part).faces, 0); }
-  std::uint64_t faces = 0;
-};
 
 }  // namespace anygeo::bench

@@ -210,7 +210,7 @@ int run_rule_file(const Options& o) {
 }  // namespace anygeo::cli
 
 int main(int argc, char** argv) {
-  anygeo::AtomicFile::remove_temporaries_on_signals();
+  anygeo::remove_temporaries_on_signals();
   int exit_code = 0;
   const auto options = anygeo::cli::parse_options(argc, argv, exit_code);
   if (!options) return exit_code;

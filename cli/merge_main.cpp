@@ -33,9 +33,7 @@ int merge(const std::string& out, const std::vector<std::string>& parts, bool st
       whole.generation, whole.seconds, peak_memory_mb(), document ? std::nullopt : std::optional(out), line,
       std::nullopt};
   if (document) {
-    AtomicFile file(out);
-    file.write(document_text(stats_document(whole.file, whole.stats, summary)));
-    file.commit();
+    write_file(out, document_text(stats_document(whole.file, whole.stats, summary)));
     fmt::print("wrote {}: the statistics of {}, from {} parts\n", out, whole.run, parts.size());
     return 0;
   }
@@ -56,7 +54,7 @@ int merge(const std::string& out, const std::vector<std::string>& parts, bool st
 }  // namespace anygeo::cli
 
 int main(int argc, char** argv) {
-  anygeo::AtomicFile::remove_temporaries_on_signals();
+  anygeo::remove_temporaries_on_signals();
   std::string out, format = "table";
   std::vector<std::string> parts;
   bool stats = false;

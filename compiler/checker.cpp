@@ -5,11 +5,11 @@
 
 #include <fmt/format.h>
 
+#include "api/anygeo.hpp"
 #include "compiler/constant_folding.hpp"
 #include "compiler/face_values.hpp"
 #include "compiler/functions.hpp"
 #include "compiler/unrolling.hpp"
-#include "program/limits.hpp"
 
 namespace anygeo {
 

@@ -9,11 +9,11 @@
 #include <string>
 #include <vector>
 
+#include "api/anygeo.hpp"
 #include "compiler/ast.hpp"
 #include "compiler/diagnostics.hpp"
 #include "compiler/scope.hpp"
 #include "program/bytecode.hpp"
-#include "program/param_override.hpp"
 
 namespace anygeo {
 

@@ -14,6 +14,6 @@
 namespace anygeo {
 
 std::optional<Subdivision> compile(const Source& source, const std::vector<ParamOverride>& overrides,
-                                   Diagnostics& diagnostics, const SourceReader& read = Source::read_file);
+                                   Diagnostics& diagnostics, const SourceReader& read = read_rule_text);
 
 }  // namespace anygeo

@@ -11,11 +11,10 @@
 #include <string>
 #include <vector>
 
+#include "api/anygeo.hpp"
 #include "program/source.hpp"
 
 namespace anygeo {
-
-enum class Severity { error, warning, note };
 
 // A message's list, "a, b, c": what `name` makes of each of `items`. A loop, not a view: clang 14
 // (which the fuzzing builds with) cannot compose libstdc++ 12's range adaptors.
@@ -34,23 +33,6 @@ struct Diagnostic {
   const Source* source;
   SourcePos pos;
   std::string message;
-};
-
-// A diagnostic as data, for front ends that place it themselves (an editor's squiggle, a
-// Python exception): notes belong to the error or warning before them, and a file brought in by
-// imports carries the chain of imports, innermost first.
-struct SourceLocation {
-  std::string file;
-  std::size_t line = 0, column = 0;
-};
-
-struct DiagnosticRecord {
-  Severity severity = Severity::error;
-  SourceLocation at;                      // line 0: about the file as a whole
-  std::optional<std::size_t> end_column;  // past the word or number the diagnostic points at
-  std::string message;
-  std::vector<DiagnosticRecord> notes;
-  std::vector<SourceLocation> imported_from;
 };
 
 class Diagnostics {

@@ -3,8 +3,7 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
-#include "program/face_sizes.hpp"
-#include "program/limits.hpp"
+#include "api/anygeo.hpp"
 #include "program/parse_number.hpp"
 
 namespace anygeo {

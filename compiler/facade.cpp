@@ -8,10 +8,10 @@
 
 #include <fmt/format.h>
 
+#include "api/anygeo.hpp"
 #include "compiler/compiler.hpp"
 #include "compiler/constant_folding.hpp"
 #include "compiler/parser.hpp"
-#include "program/limits.hpp"
 #include "program/parse_number.hpp"
 
 namespace anygeo {
@@ -157,7 +157,7 @@ class FacadeCompiler {
       out.use = it->second;
     } else {
       try {
-        Source& kept = diag_.keep(read_(out.use_path));
+        Source& kept = diag_.keep(Source(out.use_path, read_(out.use_path)));
         kept.set_importer(&source_, p.use->pos);
         out.use = used_[out.use_path] = &kept;
       } catch (const std::exception& e) {

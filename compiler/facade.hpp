@@ -57,6 +57,6 @@ struct FacadeLayout {
 // Nothing when any error was reported.
 std::optional<FacadeLayout> compile_facade(const Source& source, const std::vector<ParamOverride>& overrides,
                                            Diagnostics& diagnostics, const MeshReader& read_mesh,
-                                           const SourceReader& read = Source::read_file);
+                                           const SourceReader& read = read_rule_text);
 
 }  // namespace anygeo

@@ -6,9 +6,9 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
+#include "api/anygeo.hpp"
 #include "compiler/constant_folding.hpp"
 #include "compiler/parser.hpp"
-#include "program/face_sizes.hpp"
 
 namespace anygeo {
 
@@ -167,7 +167,7 @@ void Linker::import(Module& into, const ast::Import& import) {
     }
   const Source* imported = nullptr;
   try {
-    Source& kept = diagnostics_.keep(read_(path));
+    Source& kept = diagnostics_.keep(Source(path, read_(path)));
     kept.set_importer(&importer, import.pos);
     imported = &kept;
   } catch (const std::exception& e) {

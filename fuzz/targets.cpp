@@ -21,8 +21,8 @@ expect rule T { 2 triangles, 4 nodes, tiles }
 
 SourceReader reader_for(const std::string& input) {
   return [input](const std::string& path) {
-    if (path == "lib.rules") return Source(path, kLibrary);
-    if (path == "fuzz.rules") return Source(path, input);
+    if (path == "lib.rules") return std::string(kLibrary);
+    if (path == "fuzz.rules") return input;
     throw std::runtime_error(path + ": cannot open: no files are read while fuzzing");
   };
 }

@@ -8,6 +8,8 @@
 #include <new>
 #include <stdexcept>
 
+#include "runtime/face_measures.hpp"
+
 namespace anygeo {
 
 // Mapped whole, so that it is aligned to huge pages and goes back to the system when freed.
@@ -20,30 +22,86 @@ void* allocate_large(std::size_t bytes) {
 
 void free_large(void* p, std::size_t bytes) noexcept { munmap(p, bytes); }
 
-ArrayMeshSink::ArrayMeshSink(int generation, Weld weld, std::uint64_t faces, std::uint64_t corners, bool exact,
-                             bool materials)
-    : MeshSink(generation, weld, materials), into_(&whole_), exact_(exact) {
-  whole_.positions.resize(corners);  // trimmed to the vertices at close(); untouched pages cost nothing
-  whole_.face_sizes.resize(faces);
-  whole_.face_corners.resize(corners);
-  whole_.face_starts.resize(faces);
-  whole_.rule.resize(faces);
-  whole_.root.resize(faces);
-  if (materials) whole_.material.resize(faces);
-  whole_.generation_made.resize(faces);
+namespace {
+
+// Every column the settings keep, with the length `faces` and `corners` give it.
+template <typename Fn>
+void each_column(MeshArrays& m, const ArraySettings& settings, std::size_t faces, std::size_t corners, Fn fn) {
+  fn(m.positions, corners);  // trimmed to the vertices at close(); untouched pages cost nothing
+  fn(m.face_sizes, faces);
+  if (settings.indexed) {
+    fn(m.face_corners, corners);
+    fn(m.face_starts, faces);
+  }
+  fn(m.rule, faces);
+  fn(m.root, faces);
+  fn(m.material, faces);
+  fn(m.generation_made, faces);
+  if (settings.measured) {
+    fn(m.area, faces);
+    fn(m.jaggedness, faces);
+  }
 }
 
-ArrayMeshSink::ArrayMeshSink(int generation, Weld weld, std::size_t chunk_faces, Deliver deliver, bool materials)
-    : MeshSink(generation, weld, materials),
-      chunk_faces_(std::max<std::size_t>(chunk_faces, 1)),
-      deliver_(std::move(deliver)) {}
+template <typename To, typename From>
+void append(To& to, const From& from) {
+  to.insert(to.end(), from.begin(), from.end());
+}
 
-ArrayMeshSink::ArrayMeshSink(int generation, Weld weld, bool materials, MeshArrays* whole)
-    : MeshSink(generation, weld, materials), into_(whole) {}
+// Unindexed, a face's corners are its own vertices, in order: the arrays are not welded.
+ArraySettings normalised(ArraySettings settings) {
+  if (!settings.indexed) settings.weld = Weld::none;
+  return settings;
+}
+
+}  // namespace
+
+ArrayMeshSink::ArrayMeshSink(int generation, const ArraySettings& settings, bool materials, MeshArrays& into,
+                             MeshCounts counts, bool exact)
+    : ArrayMeshSink(generation, settings, materials, &into) {
+  exact_ = exact;
+  // Cleared first, so that growing moves nothing over from an earlier run; never zeroed.
+  each_column(into, settings_, counts.faces, counts.corners, [](auto& column, std::size_t n) {
+    column.clear();
+    column.resize(n);
+  });
+  if (!settings_.indexed) {
+    into.face_corners.clear();
+    into.face_starts.clear();
+  }
+}
+
+ArrayMeshSink::ArrayMeshSink(int generation, const ArraySettings& settings, bool materials, std::size_t chunk_faces,
+                             ArrayOutput::Deliver deliver)
+    : ArrayMeshSink(generation, settings, materials, nullptr) {
+  chunk_faces_ = std::max<std::size_t>(chunk_faces, 1);
+  deliver_ = std::move(deliver);
+}
+
+ArrayMeshSink::ArrayMeshSink(int generation, const ArraySettings& settings, bool materials, MeshArrays* whole)
+    : MeshSink(generation, normalised(settings).weld, materials), settings_(normalised(settings)), into_(whole) {
+  if (!settings_.measured) return;
+  for (auto* lane : {&lane_area_, &lane_perimeter_, &lane_jaggedness_}) lane->resize(kVectorLanes);
+  lane_non_finite_.resize(kVectorLanes);
+}
 
 std::unique_ptr<MeshSink> ArrayMeshSink::make_part() const {
-  if (into_) return std::unique_ptr<MeshSink>(new ArrayMeshSink(generation(), weld(), has_materials(), into_));
-  return std::make_unique<ArrayMeshSink>(generation(), weld(), chunk_faces_, nullptr, has_materials());
+  auto part = std::unique_ptr<ArrayMeshSink>(new ArrayMeshSink(generation(), settings_, has_materials(), into_));
+  part->chunk_faces_ = chunk_faces_;
+  return part;
+}
+
+// The measures that --stats folds into its extremes, kept face by face (the same bits).
+void ArrayMeshSink::consume(int generation, const FaceBatch& batch, std::size_t begin, std::size_t count) {
+  MeshSink::consume(generation, batch, begin, count);
+  if (generation != this->generation() || !settings_.measured) return;
+  const FaceMeasures out{lane_area_.data(), lane_perimeter_.data(), lane_jaggedness_.data(), lane_non_finite_.data()};
+  for (std::size_t at = begin; at < begin + count; at += kVectorLanes) {
+    const std::size_t n = std::min(kVectorLanes, begin + count - at);
+    measure_faces(batch, at, n, out);
+    areas_.insert(areas_.end(), lane_area_.begin(), lane_area_.begin() + n);
+    jaggedness_.insert(jaggedness_.end(), lane_jaggedness_.begin(), lane_jaggedness_.begin() + n);
+  }
 }
 
 void ArrayMeshSink::sequence(Sink& sink) {
@@ -54,7 +112,7 @@ void ArrayMeshSink::sequence(Sink& sink) {
   part.corner_at_ = corner_at_;
   face_at_ += part.sizes_.size();
   corner_at_ += part.indices_.size();
-  if (face_at_ > into_->face_sizes.size() || corner_at_ > into_->face_corners.size())
+  if (face_at_ > into_->face_sizes.size() || corner_at_ > into_->positions.size())
     throw std::logic_error("the run made more faces than were predicted");
 }
 
@@ -75,21 +133,25 @@ void ArrayMeshSink::encode() {
   std::copy(sizes_.begin(), sizes_.end(), m.face_sizes.begin() + face_at_);
   std::copy(rules_.begin(), rules_.end(), m.rule.begin() + face_at_);
   std::copy(roots_.begin(), roots_.end(), m.root.begin() + face_at_);
-  if (has_materials()) std::copy(materials_.begin(), materials_.end(), m.material.begin() + face_at_);
+  if (has_materials())
+    std::copy(materials_.begin(), materials_.end(), m.material.begin() + face_at_);
+  else
+    std::fill_n(m.material.begin() + face_at_, sizes_.size(), kNoMaterial);
   std::copy(generations_made_.begin(), generations_made_.end(), m.generation_made.begin() + face_at_);
-  std::uint32_t* corners = m.face_corners.data() + corner_at_;
-  for (std::size_t i = 0; i < indices_.size(); ++i) corners[i] = indices_[i] + offset;
-  std::uint64_t start = corner_at_;
-  for (std::size_t f = 0; f < sizes_.size(); ++f) {
-    m.face_starts[face_at_ + f] = start;
-    start += sizes_[f];
+  if (settings_.measured) {
+    std::copy(areas_.begin(), areas_.end(), m.area.begin() + face_at_);
+    std::copy(jaggedness_.begin(), jaggedness_.end(), m.jaggedness.begin() + face_at_);
+  }
+  if (settings_.indexed) {
+    std::uint32_t* corners = m.face_corners.data() + corner_at_;
+    for (std::size_t i = 0; i < indices_.size(); ++i) corners[i] = indices_[i] + offset;
+    std::uint64_t start = corner_at_;
+    for (std::size_t f = 0; f < sizes_.size(); ++f) {
+      m.face_starts[face_at_ + f] = start;
+      start += sizes_[f];
+    }
   }
   if (weld() != Weld::global) std::copy(vertices_.begin(), vertices_.end(), m.positions.begin() + index_offset_);
-}
-
-template <typename To, typename From>
-void append(To& to, const From& from) {
-  to.insert(to.end(), from.begin(), from.end());
 }
 
 void ArrayMeshSink::write(MeshSink& sink) {
@@ -99,20 +161,29 @@ void ArrayMeshSink::write(MeshSink& sink) {
     if (weld() == Weld::global)
       std::copy(part.vertices_.begin(), part.vertices_.end(),
                 into_->positions.begin() + (vertex_count() - part.vertices_.size()));
+    part.clear_measures();
     return;
   }
-  std::uint64_t start = chunk_.face_corners.size();
-  for (std::uint8_t size : part.sizes_) {
-    chunk_.face_starts.push_back(start);
-    start += size;
+  if (settings_.indexed) {
+    std::uint64_t start = chunk_.face_corners.size();
+    for (std::uint8_t size : part.sizes_) {
+      chunk_.face_starts.push_back(start);
+      start += size;
+    }
+    append(chunk_.face_corners, part.indices_);
   }
   append(chunk_.positions, part.vertices_);
   append(chunk_.face_sizes, part.sizes_);
-  append(chunk_.face_corners, part.indices_);
   append(chunk_.rule, part.rules_);
   append(chunk_.root, part.roots_);
-  append(chunk_.material, part.materials_);
+  if (has_materials())
+    append(chunk_.material, part.materials_);
+  else
+    chunk_.material.resize(chunk_.material.size() + part.sizes_.size(), kNoMaterial);
   append(chunk_.generation_made, part.generations_made_);
+  append(chunk_.area, part.areas_);
+  append(chunk_.jaggedness, part.jaggedness_);
+  part.clear_measures();
   if (chunk_.face_sizes.size() >= chunk_faces_) {
     deliver_(std::move(chunk_));
     chunk_ = MeshArrays{};
@@ -123,15 +194,9 @@ void ArrayMeshSink::close() {
   if (into_) {
     if (exact_ && face_at_ != into_->face_sizes.size())
       throw std::logic_error("the run made fewer faces than were predicted");
-    into_->positions.resize(vertex_count());
     // A bound's room that no face took.
-    into_->face_sizes.resize(face_at_);
-    into_->face_starts.resize(face_at_);
-    into_->rule.resize(face_at_);
-    into_->root.resize(face_at_);
-    if (has_materials()) into_->material.resize(face_at_);
-    into_->generation_made.resize(face_at_);
-    into_->face_corners.resize(corner_at_);
+    each_column(*into_, settings_, face_at_, corner_at_, [](auto& column, std::size_t n) { column.resize(n); });
+    into_->positions.resize(vertex_count());
     return;
   }
   if (!chunk_.face_sizes.empty()) deliver_(std::move(chunk_));

@@ -48,8 +48,14 @@ extern "C" void remove_temporaries_and_die(int signal) {
 
 }  // namespace
 
-void AtomicFile::remove_temporaries_on_signals() {
+void remove_temporaries_on_signals() {
   for (int s : {SIGINT, SIGTERM, SIGHUP}) std::signal(s, remove_temporaries_and_die);
+}
+
+void write_file(const std::string& path, std::string_view bytes) {
+  AtomicFile file(path);
+  file.write(bytes);
+  file.commit();
 }
 
 AtomicFile::AtomicFile(std::string target) : target_(std::move(target)) {

@@ -1,10 +1,13 @@
 // An output file that appears whole or not at all: written to a temporary file beside the
-// target, then renamed over it. If anything fails before commit(), the temporary is removed.
+// target, then renamed over it. If anything fails before commit(), the temporary is removed; a
+// signal removes it too, once remove_temporaries_on_signals() (api/anygeo.hpp) is called.
 #pragma once
 
 #include <cstddef>
 #include <string>
 #include <string_view>
+
+#include "api/anygeo.hpp"
 
 namespace anygeo {
 
@@ -12,9 +15,6 @@ class AtomicFile {
  public:
   explicit AtomicFile(std::string target);  // throws std::runtime_error naming the path and the reason
 
-  // Makes SIGINT, SIGTERM and SIGHUP remove every temporary file still open before the process
-  // ends, so an interrupted run leaves nothing behind. Call once, early in main().
-  static void remove_temporaries_on_signals();
   ~AtomicFile();
   AtomicFile(const AtomicFile&) = delete;
   AtomicFile& operator=(const AtomicFile&) = delete;

@@ -6,7 +6,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "program/face_sizes.hpp"
+#include "api/anygeo.hpp"
 #include "runtime/batch.hpp"
 
 namespace anygeo {

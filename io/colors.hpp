@@ -7,12 +7,11 @@
 #include <string>
 #include <vector>
 
+#include "api/anygeo.hpp"
 #include "io/scene.hpp"
 #include "program/bytecode.hpp"
 
 namespace anygeo {
-
-enum class ColorBy { size, generation, rule, material, area, jaggedness };
 
 struct Rgb {
   float r, g, b;
@@ -47,8 +46,6 @@ class Coloring {
 // so that every format and picture of one program agrees; 0 (no material) is the neutral grey.
 Rgb material_color(std::uint32_t material);
 
-// Parses "size", "rule", ...; throws std::runtime_error naming the choices.
-ColorBy parse_color_by(const std::string& name);
 // Whether a colouring reads the seed's measures, which a SceneSink then has to compute.
 inline bool needs_measures(ColorBy by) { return by == ColorBy::area || by == ColorBy::jaggedness; }
 

@@ -13,7 +13,7 @@
 
 #include <fmt/format.h>
 
-#include "program/limits.hpp"
+#include "api/anygeo.hpp"
 #include "program/parse_number.hpp"
 
 namespace anygeo {

@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "program/bytecode.hpp"
+#include "api/anygeo.hpp"
 
 namespace anygeo {
 
@@ -30,9 +30,7 @@ struct MeshLimits {
   std::uint64_t corners = std::uint64_t(1) << 27;
 };
 
-// Throws std::runtime_error("mesh.obj:12: a face refers to vertex 9, but there are 8") and the
-// like: the file, the line (OBJ, PLY header) or element (PLY body), and what is wrong.
-std::vector<Face> read_mesh(const std::string& path);  // within MeshLimits{}
+// read_mesh (api/anygeo.hpp) reads within MeshLimits{}; this, within others (a test's).
 std::vector<Face> read_mesh_within(const std::string& path, const MeshLimits& limits);
 
 }  // namespace anygeo

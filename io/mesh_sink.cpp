@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <stdexcept>
 
-#include "program/limits.hpp"
+#include "api/anygeo.hpp"
 #include "runtime/face_geometry.hpp"
 
 namespace anygeo {

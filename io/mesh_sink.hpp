@@ -19,20 +19,11 @@
 #include <string_view>
 #include <vector>
 
+#include "api/anygeo.hpp"
 #include "io/vertex_welder.hpp"
 #include "runtime/sink.hpp"
 
 namespace anygeo {
-
-enum class Weld { unit, global, none };
-// "unit", "global", "none": as the command line, the Python module and part manifests spell them.
-const char* weld_name(Weld weld);
-std::optional<Weld> weld_named(std::string_view name);
-
-// The last generation's counts, predicted before the run.
-struct MeshCounts {
-  std::uint64_t faces = 0, corners = 0;
-};
 
 // What a mesh file says besides its faces.
 struct MeshInfo {

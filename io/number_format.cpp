@@ -1,4 +1,4 @@
-#include "io/number_format.hpp"
+#include "api/anygeo.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -9,6 +9,7 @@
 
 #include "io/atomic_file.hpp"
 #include "io/json.hpp"
+#include "runtime/stats.hpp"
 
 namespace anygeo {
 namespace {
@@ -18,16 +19,14 @@ using json = Json;
 // Manifests of another layout are refused rather than misread.
 constexpr int kManifestVersion = 1;
 
-template <bool Max>
-json fold_json(const SeedFold<Max>& fold) {
-  return json::array({static_cast<int>(fold.kind()), std::bit_cast<std::uint32_t>(fold.value())});
+json fold_json(const ExtremeFold& fold) {
+  return json::array({static_cast<int>(fold.kind), std::bit_cast<std::uint32_t>(fold.value)});
 }
 
-template <bool Max>
-SeedFold<Max> fold_of(const json& j) {
+ExtremeFold fold_of(const json& j) {
   const int kind = j.at(0).get<int>();
   if (kind < 0 || kind > 2) throw std::out_of_range("a fold's kind");
-  return {static_cast<typename SeedFold<Max>::Kind>(kind), std::bit_cast<float>(j.at(1).get<std::uint32_t>())};
+  return {static_cast<ExtremeFold::Kind>(kind), std::bit_cast<float>(j.at(1).get<std::uint32_t>())};
 }
 
 // Keys in the order manifests have always had them, alphabetical.
@@ -55,8 +54,8 @@ GenerationStats stats_of(const json& j) {
   s.non_finite_by_rule = j.at("non_finite_by_maker").get<decltype(s.non_finite_by_rule)>();
   for (std::uint64_t n : s.non_finite_by_rule) s.non_finite += n;
   const json& f = j.at("folds");
-  s.folds = {fold_of<false>(f.at(0)), fold_of<false>(f.at(2)), fold_of<false>(f.at(4)),
-             fold_of<true>(f.at(1)),  fold_of<true>(f.at(3)),  fold_of<true>(f.at(5))};
+  s.folds = {fold_of(f.at(0)), fold_of(f.at(2)), fold_of(f.at(4)),
+             fold_of(f.at(1)), fold_of(f.at(3)), fold_of(f.at(5))};
   return s;
 }
 

@@ -1,4 +1,4 @@
-#include "io/part_merge.hpp"
+#include "api/anygeo.hpp"
 
 #include <fcntl.h>
 #include <fmt/format.h>
@@ -19,6 +19,9 @@
 
 #include "io/atomic_file.hpp"
 #include "io/material_library.hpp"
+#include "io/mesh_sink.hpp"
+#include "io/part_manifest.hpp"
+#include "runtime/stats.hpp"
 
 namespace anygeo {
 namespace {

@@ -8,7 +8,7 @@
 #include <memory>
 #include <stdexcept>
 
-#include "io/number_format.hpp"
+#include "api/anygeo.hpp"
 
 namespace anygeo {
 

@@ -13,16 +13,6 @@
 
 namespace anygeo {
 
-struct PictureStyle {
-  int width = 1600, height = 1200;
-  bool night = false;
-  bool outlines = true;
-  std::string title;  // written under the picture
-  // The title ends ", N faces" with the count of the faces drawn: a run whose faces choose by
-  // their geometry or by chance knows its count only once it has run.
-  bool count_in_title = false;
-};
-
 // The title as written: style.title, with the scene's face count when style.count_in_title.
 std::string title_of(const PictureStyle& style, const Scene& scene);
 

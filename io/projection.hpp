@@ -9,14 +9,10 @@
 #include <glm/glm.hpp>
 #include <vector>
 
+#include "api/anygeo.hpp"
 #include "io/scene.hpp"
 
 namespace anygeo {
-
-struct View {
-  float azimuth = 0, elevation = 0;  // degrees
-  bool perspective = false;
-};
 
 class Projection {
  public:

@@ -1,4 +1,4 @@
-#include "io/zip_archive.hpp"
+#include "api/anygeo.hpp"
 
 #include <fcntl.h>
 #include <sys/stat.h>

@@ -7,9 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "api/anygeo.hpp"
 #include "program/expectation.hpp"
-#include "program/face.hpp"
-#include "program/limits.hpp"
 #include "program/opcodes.hpp"
 #include "program/source.hpp"
 
@@ -32,8 +31,6 @@ inline constexpr std::uint32_t kBySize = 0xFFFFFFFF;
 inline constexpr std::uint32_t kKept = 0xFFFFFFFE;
 // A face statement that names no material: the child has its parent's.
 inline constexpr std::uint32_t kInheritMaterial = 0xFFFFFFFF;
-// The material of a start face, and of every face no rule gave one: the writers' default.
-inline constexpr std::uint32_t kNoMaterial = 0;
 
 // What a rule's EMIT instructions make, one entry per EMIT in code order: the k-th EMIT executed
 // makes the rule's k-th child. Old files (no labels, no materials) have every entry at its default.

@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "program/limits.hpp"
+#include "api/anygeo.hpp"
 #include "program/source.hpp"
 
 namespace anygeo {

@@ -1,10 +1,9 @@
-#include "program/face_sizes.hpp"
+#include "api/anygeo.hpp"
 
 #include <array>
 
 #include <fmt/format.h>
 
-#include "program/limits.hpp"
 #include "program/parse_number.hpp"
 
 namespace anygeo {

@@ -17,7 +17,7 @@ Source::Source(std::string name, std::string text) : name_(std::move(name)), tex
     if (text_[i] == '\n') line_starts_.push_back(i + 1);
 }
 
-Source Source::read_file(const std::string& path) {
+std::string read_rule_text(const std::string& path) {
   std::error_code error;
   if (std::filesystem::is_directory(path, error)) throw std::runtime_error(path + ": cannot read: it is a directory");
   std::ifstream in(path, std::ios::binary);
@@ -31,7 +31,7 @@ Source Source::read_file(const std::string& path) {
       throw std::runtime_error(fmt::format("{}: larger than {} MiB: not a rule file", path, kMaxSourceBytes >> 20));
   }
   if (in.bad()) throw std::runtime_error(path + ": cannot read: " + std::strerror(errno));
-  return Source(path, std::move(text));
+  return text;
 }
 
 std::string_view Source::line(std::size_t number) const {

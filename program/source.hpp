@@ -7,6 +7,8 @@
 #include <string_view>
 #include <vector>
 
+#include "api/anygeo.hpp"
+
 namespace anygeo {
 
 // 1-based line and column, the way editors and compilers print them; byte is 0-based.
@@ -26,8 +28,8 @@ class Source {
   // character of the file, and positions count from after it, as an editor shows them.
   Source(std::string name, std::string text);
 
-  // Reads a whole file; throws std::runtime_error with the OS's reason when it cannot.
-  static Source read_file(const std::string& path);
+  // Reads a whole file (read_rule_text); throws std::runtime_error with the OS's reason when it cannot.
+  static Source read_file(const std::string& path) { return Source(path, read_rule_text(path)); }
 
   const std::string& name() const { return name_; }
   const std::string& text() const { return text_; }
@@ -51,9 +53,5 @@ class Source {
   const Source* importer_ = nullptr;
   SourcePos import_pos_;
 };
-
-// Reads a file that another names (an import, a facade's subdivision); throws std::runtime_error
-// saying why it cannot. Tests and in-memory front ends read from elsewhere than the disk.
-using SourceReader = std::function<Source(const std::string& path)>;
 
 }  // namespace anygeo

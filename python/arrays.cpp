@@ -32,8 +32,6 @@ py::dict to_numpy(MeshArrays&& mesh) {
   out["face_starts"] = owning<std::uint64_t>(std::move(mesh.face_starts), {faces});
   out["rule"] = owning<std::uint32_t>(std::move(mesh.rule), {faces});
   out["root"] = owning<std::uint32_t>(std::move(mesh.root), {faces});
-  if (mesh.material.empty())
-    mesh.material.assign(static_cast<std::size_t>(faces), kNoMaterial);  // a program without materials
   out["material"] = owning<std::uint32_t>(std::move(mesh.material), {faces});
   out["generation_made"] = owning<std::uint8_t>(std::move(mesh.generation_made), {faces});
   return out;

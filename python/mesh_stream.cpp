@@ -17,11 +17,10 @@ MeshStream::MeshStream(const Runnable& runnable, RunSettings settings, Weld weld
   if (const FaceLimitError* refused = plan_.refusal()) throw *refused;
   worker_ = std::thread([this, weld, chunk_faces] {
     try {
-      ArrayMeshSink sink(
-          plan_.generation(), weld, chunk_faces, [this](MeshArrays&& chunk) { deliver(std::move(chunk)); },
-          !plan_.material_names().empty());
-      const RunReport report = execute(plan_, {&sink});
-      if (!report.cancelled) sink.close();
+      ArrayOutput arrays(
+          plan_, chunk_faces, [this](MeshArrays&& chunk) { deliver(std::move(chunk)); }, ArraySettings{.weld = weld});
+      const RunReport report = execute(plan_, {&arrays.sink()});
+      if (!report.cancelled) arrays.close();
     } catch (...) {
       std::lock_guard lock(mutex_);
       failure_ = std::current_exception();

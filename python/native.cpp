@@ -112,13 +112,12 @@ py::dict run_mesh(const py::object& compiled, const RunArguments& arguments, con
   settings.statistics = false;  // a mesh wants its faces only: the measures would cost as much again
   std::atomic<bool> cancel{false};
   Plan plan = cancellable_plan(compiled, std::move(settings), cancel);
-  const PredictedCounts& last = plan.counts();
-  ArrayMeshSink sink(plan.generation(), weld_of(weld), static_cast<std::uint64_t>(last.faces),
-                     static_cast<std::uint64_t>(last.corners), last.exact, !plan.material_names().empty());
-  const RunReport report = interruptible(cancel, [&] { return execute(plan, {&sink}); });
+  MeshArrays mesh;
+  ArrayOutput arrays(plan, mesh, ArraySettings{.weld = weld_of(weld)});
+  const RunReport report = interruptible(cancel, [&] { return execute(plan, {&arrays.sink()}); });
   if (report.cancelled) throw std::logic_error("the run stopped without being interrupted");
-  sink.close();
-  return to_numpy(sink.take());
+  arrays.close();
+  return to_numpy(std::move(mesh));
 }
 
 // The counts of each generation, whether they are exact (else upper bounds: guards that read the

@@ -7,8 +7,8 @@
 #include <cstdint>
 #include <memory>
 
+#include "api/anygeo.hpp"
 #include "program/bytecode.hpp"
-#include "program/limits.hpp"
 #include "runtime/lane_split.hpp"
 
 namespace anygeo {
@@ -24,9 +24,6 @@ inline constexpr std::size_t kVectorLanes = 1024;
 // They also hold what a guard's split writes past a plane's last lane.
 inline constexpr std::size_t kPlanePadding = 16;
 static_assert(kPlanePadding >= LaneSplit::kSpill);
-
-// The rule of a start face: no rule made it.
-inline constexpr std::uint32_t kStartShape = 0xFFFFFFFF;
 
 struct LooseFace;
 

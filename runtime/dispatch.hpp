@@ -19,10 +19,6 @@
 
 namespace anygeo {
 
-// Faces that no rule takes: carried into the next generation unchanged (the default), or dropped,
-// as the seed's sketch does. A face labelled `keep` is carried whatever this says.
-enum class Unmatched { keep, drop };
-
 class Dispatcher {
  public:
   Dispatcher(const Subdivision& subdivision, const FaceAttributes& attributes, Expander& expander, Unmatched unmatched);

@@ -6,8 +6,8 @@
 // of its possible rules (or its being unmatched) it takes in each generation. A 50/50 chance
 // between two rules counts one rule's subtree, the larger, not both. Where only chance decides
 // (guards on `random`, `generation` and constants), the counts also have a mean over seeds.
-// Counts are 128-bit, exact to about 3.4e38 faces (Subdivision 43 passes 2^64 at generation 26);
-// past that a count is flagged as overflowing rather than wrapped.
+// Counts are 128-bit (Count, PredictedCounts: api/anygeo.hpp), exact to about 3.4e38 faces; past
+// that a count is flagged as overflowing rather than wrapped.
 #pragma once
 
 #include <array>
@@ -18,32 +18,6 @@
 #include "runtime/stage_runner.hpp"
 
 namespace anygeo {
-
-__extension__ typedef unsigned __int128 Count;
-
-// Counts' mean over seeds: by size, in all, and their corners.
-struct ExpectedCounts {
-  std::array<double, kMaxFaceSize + 1> by_size{};
-  double faces = 0;
-  double corners = 0;
-};
-
-struct PredictedCounts {
-  std::array<Count, kMaxFaceSize + 1> by_size{};
-  Count faces = 0;
-  Count corners = 0;
-  bool overflow = false;  // the true counts exceed 128 bits; the numbers above are meaningless
-  bool exact = true;      // false: the numbers above are upper bounds, the run's depend on the geometry
-  // Some face may have been carried into this generation, or an earlier one, as it was: kept for
-  // good, or taken by no rule (of a size without one, or refused by every guard it was offered)
-  // where unmatched faces are kept.
-  bool carried = false;
-  // The mean over seeds of the faces, as each face's rule is chosen with the probability its guards
-  // hold: where the counts are bounds because of chance alone (every guard that decides reads no
-  // more than `random`, `generation` and constants), and the counts themselves where exact. Absent
-  // where a guard reads the face.
-  std::optional<ExpectedCounts> expected;
-};
 
 // `means`: whether to find PredictedCounts::expected, which runs guards (a millisecond or so).
 std::vector<PredictedCounts> predict_counts(const Subdivision& subdivision, int generations, Unmatched unmatched,

@@ -1,4 +1,4 @@
-#include "runtime/run_part.hpp"
+#include "api/anygeo.hpp"
 
 #include <stdexcept>
 

@@ -22,10 +22,10 @@
 #include <mutex>
 #include <vector>
 
+#include "api/anygeo.hpp"
 #include "program/bytecode.hpp"
 #include "runtime/expander.hpp"
 #include "runtime/face_counts.hpp"
-#include "runtime/run_part.hpp"
 #include "runtime/sink.hpp"
 #include "runtime/stage_runner.hpp"
 

@@ -13,6 +13,8 @@
 #include <cstdint>
 #include <limits>
 
+#include "api/anygeo.hpp"
+
 namespace anygeo {
 
 inline float seed_min(float a, float b) { return a < b ? a : b; }
@@ -90,9 +92,10 @@ template <bool Max>
 class SeedFold {
  public:
   // What the fold is as a function of m, exactly: a part of a split run records it in its manifest.
-  enum class Kind { identity, monotone, constant };
+  using Kind = ExtremeFold::Kind;
   SeedFold() = default;
-  SeedFold(Kind kind, float value) : kind_(kind), value_(value) {}
+  explicit SeedFold(ExtremeFold fold) : kind_(fold.kind), value_(fold.value) {}
+  ExtremeFold state() const { return {kind_, value_}; }
   Kind kind() const { return kind_; }
   float value() const { return value_; }
   // This fold followed by `later`.

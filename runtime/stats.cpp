@@ -9,7 +9,20 @@
 
 namespace anygeo {
 
-void StatsFolds::append(const StatsFolds& later) {
+SeedFolds::SeedFolds(const StatsFolds& f)
+    : min_area(f.min_area),
+      min_perimeter(f.min_perimeter),
+      min_jaggedness(f.min_jaggedness),
+      max_area(f.max_area),
+      max_perimeter(f.max_perimeter),
+      max_jaggedness(f.max_jaggedness) {}
+
+StatsFolds SeedFolds::state() const {
+  return {min_area.state(), min_perimeter.state(), min_jaggedness.state(),
+          max_area.state(), max_perimeter.state(), max_jaggedness.state()};
+}
+
+void SeedFolds::append(const SeedFolds& later) {
   min_area.append(later.min_area);
   max_area.append(later.max_area);
   min_perimeter.append(later.min_perimeter);
@@ -19,13 +32,14 @@ void StatsFolds::append(const StatsFolds& later) {
 }
 
 // The figures of the folds: the seed starts its minima at 100000 and its maxima at -100000.
-static void read_extremes(GenerationStats& s) {
-  s.min_area = s.folds.min_area.result(100000);
-  s.max_area = s.folds.max_area.result(-100000);
-  s.min_perimeter = s.folds.min_perimeter.result(100000);
-  s.max_perimeter = s.folds.max_perimeter.result(-100000);
-  s.min_jaggedness = s.folds.min_jaggedness.result(100000);
-  s.max_jaggedness = s.folds.max_jaggedness.result(-100000);
+static void read_extremes(GenerationStats& s, const SeedFolds& folds) {
+  s.folds = folds.state();
+  s.min_area = folds.min_area.result(100000);
+  s.max_area = folds.max_area.result(-100000);
+  s.min_perimeter = folds.min_perimeter.result(100000);
+  s.max_perimeter = folds.max_perimeter.result(-100000);
+  s.min_jaggedness = folds.min_jaggedness.result(100000);
+  s.max_jaggedness = folds.max_jaggedness.result(-100000);
 }
 
 // allNodes is a sum over the faces of the generations before, so the parts' add up to the run's.
@@ -43,8 +57,9 @@ void append_stats(std::vector<GenerationStats>& earlier, const std::vector<Gener
     // An empty part (no face, no figures) may have none.
     s.non_finite_by_rule.resize(std::max(s.non_finite_by_rule.size(), t.non_finite_by_rule.size()));
     for (std::size_t m = 0; m < t.non_finite_by_rule.size(); ++m) s.non_finite_by_rule[m] += t.non_finite_by_rule[m];
-    s.folds.append(t.folds);
-    read_extremes(s);
+    SeedFolds folds(s.folds);
+    folds.append(SeedFolds(t.folds));
+    read_extremes(s, folds);
   }
 }
 
@@ -113,8 +128,7 @@ std::vector<GenerationStats> StatsSink::results(const std::vector<double>& secon
     s.all_nodes = nodes;
     s.non_finite_by_rule = r.non_finite_by_rule;
     for (std::uint64_t n : r.non_finite_by_rule) s.non_finite += n;
-    s.folds = r.folds;
-    read_extremes(s);
+    read_extremes(s, r.folds);
     s.seconds = g < seconds_per_generation.size() ? seconds_per_generation[g] : 0.0;
   }
   return out;

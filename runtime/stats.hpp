@@ -14,29 +14,16 @@
 
 namespace anygeo {
 
-// The six running extremes as folds, from which the figures below are read: what parts of a run
-// split across machines combine by, exactly.
-struct StatsFolds {
+// The six running extremes as folds, from which GenerationStats' figures are read: what parts of
+// a run split across machines combine by, exactly.
+struct SeedFolds {
   SeedFold<false> min_area, min_perimeter, min_jaggedness;
   SeedFold<true> max_area, max_perimeter, max_jaggedness;
+  SeedFolds() = default;
+  explicit SeedFolds(const StatsFolds& folds);
+  StatsFolds state() const;
   // This fold followed by `later`'s.
-  void append(const StatsFolds& later);
-};
-
-struct GenerationStats {
-  std::array<std::uint64_t, kMaxFaceSize + 1> faces_by_size{};
-  std::uint64_t faces = 0;
-  std::uint64_t corners = 0;
-  std::uint64_t all_nodes = 0;
-  float min_area = 0, max_area = 0;
-  float min_perimeter = 0, max_perimeter = 0;
-  float min_jaggedness = 0, max_jaggedness = 0;
-  double seconds = 0;
-  // Faces with a NaN or infinite coordinate (a rule dividing by zero on a degenerate face, say):
-  // kept, with IEEE arithmetic's results, and counted here, by the rule that made them.
-  std::uint64_t non_finite = 0;
-  std::vector<std::uint64_t> non_finite_by_rule;  // by rule program (Subdivision::rules), then the start shape
-  StatsFolds folds;
+  void append(const SeedFolds& later);
 };
 
 // The statistics of a run whose faces were `earlier`'s and then `later`'s (parts of a split run,
@@ -58,7 +45,7 @@ class StatsSink final : public Sink {
  private:
   struct Reduction {
     std::array<std::uint64_t, kMaxFaceSize + 1> faces_by_size{};
-    StatsFolds folds;
+    SeedFolds folds;
     std::vector<std::uint64_t> non_finite_by_rule;
     std::uint64_t nodes_made = 0;  // by replacing this generation's faces
   };

@@ -59,12 +59,13 @@ void over_budget(Json& header, const FaceLimitError& e) {
 Json panel_bounds(const std::vector<FacadePanelInfo>& panels, const StudioMesh& mesh) {
   std::vector<std::array<float, 6>> boxes(panels.size(),
                                           {INFINITY, INFINITY, INFINITY, -INFINITY, -INFINITY, -INFINITY});
+  const MeshArrays& faces = mesh.faces;
   std::size_t corner = 0;
-  for (std::size_t f = 0; f < mesh.faces; ++f) {
-    auto& box = boxes.at(mesh.face_root[f]);
-    for (std::size_t c = 0; c < mesh.face_sizes[f]; ++c, ++corner)
+  for (std::size_t f = 0; f < mesh.face_count(); ++f) {
+    auto& box = boxes.at(faces.root[f]);
+    for (std::size_t c = 0; c < faces.face_sizes[f]; ++c, ++corner)
       for (int axis = 0; axis < 3; ++axis) {
-        const float v = mesh.positions[corner * 3 + axis];
+        const float v = faces.positions[corner][axis];
         box[axis] = std::min(box[axis], v);
         box[axis + 3] = std::max(box[axis + 3], v);
       }
@@ -179,20 +180,19 @@ EncodedMesh LiveRuns::mesh_answer(Json& header, const std::atomic<bool>& cancel,
     }
   const SlotHeld held{slots_};
   const std::shared_ptr<StudioMesh> mesh = meshes_->take();
-  const PredictedCounts& counts = plan.counts();
-  mesh->prepare(static_cast<std::size_t>(counts.faces), static_cast<std::size_t>(counts.corners), counts.exact);
-  StudioMeshSink sink(*mesh, plan.generation(), !plan.material_names().empty());
-  const RunReport report = execute(plan, {&sink});
+  ArrayOutput arrays(plan, mesh->faces, ArraySettings{.indexed = false, .measured = true});
+  const RunReport report = execute(plan, {&arrays.sink()});
   if (report.cancelled) {
     header["cancelled"] = true;
     return encode_mesh(header);
   }
-  sink.close();
+  arrays.close();
   const auto encoding = Clock::now();
+  mesh->index();
   describe(header, *mesh, report);
   header["materials"] = plan.material_names();
-  header["faces"] = mesh->faces;
-  header["corners"] = mesh->corners;
+  header["faces"] = mesh->face_count();
+  header["corners"] = mesh->corner_count();
   header["triangles"] = mesh->triangle_count();
   header["seconds"]["run"] = report.seconds;
   header["seconds"]["encode"] = since(encoding);

@@ -26,7 +26,7 @@ void open_in_browser(const std::string& url) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  anygeo::AtomicFile::remove_temporaries_on_signals();
+  anygeo::remove_temporaries_on_signals();
   CLI::App app("anygeo-studio: edit rule files beside their live 3D view, in a browser");
   std::string path;
   anygeo::studio::ServerOptions options;

@@ -6,95 +6,17 @@
 
 namespace anygeo::studio {
 
-void StudioMesh::prepare(std::size_t face_count, std::size_t corner_count, bool exact_counts) {
-  if (corner_count < 3 * face_count) throw std::logic_error("a face has fewer than 3 corners");
-  faces = face_count;
-  corners = corner_count;
-  exact = exact_counts;
-  // Cleared first, so that growing moves nothing over from the earlier run.
-  each_array([](auto& array, std::size_t n) {
-    array.clear();
-    array.resize(n);
-  });
-}
-
-void StudioMesh::cut(std::size_t face_count, std::size_t corner_count) {
-  faces = face_count;
-  corners = corner_count;
-  each_array([](auto& array, std::size_t n) { array.resize(n); });
-}
-
-StudioMeshSink::StudioMeshSink(StudioMesh& mesh, int generation, bool materials)
-    : mesh_(mesh),
-      generation_(generation),
-      materials_(materials),
-      lane_area_(kVectorLanes),
-      lane_perimeter_(kVectorLanes),
-      lane_jaggedness_(kVectorLanes),
-      lane_non_finite_(kVectorLanes) {}
-
-void StudioMeshSink::consume(int generation, const FaceBatch& batch, std::size_t begin, std::size_t count) {
-  if (generation != generation_) return;
-  const int size = batch.size();
-  const std::size_t stride = static_cast<std::size_t>(size) * 3, at = positions_.size();
-  positions_.resize(at + count * stride);
-  for (int p = 0; p < size * 3; ++p) {
-    const float* plane = batch.plane(p) + begin;
-    float* to = positions_.data() + at + p;
-    for (std::size_t i = 0; i < count; ++i) to[i * stride] = plane[i];
-  }
-  sizes_.insert(sizes_.end(), count, static_cast<std::uint8_t>(size));
-  for (std::size_t i = begin; i < begin + count; ++i)
-    generations_.push_back(static_cast<std::uint8_t>(batch.generation_made_in(i, generation)));
-  rules_.insert(rules_.end(), batch.rule() + begin, batch.rule() + begin + count);
-  roots_.insert(roots_.end(), batch.root() + begin, batch.root() + begin + count);
-  if (materials_)
-    face_materials_.insert(face_materials_.end(), batch.material() + begin, batch.material() + begin + count);
-  else
-    face_materials_.insert(face_materials_.end(), count, kNoMaterial);
-  // The measures that --stats folds into its extremes, kept face by face (the same bits).
-  const FaceMeasures out{lane_area_.data(), lane_perimeter_.data(), lane_jaggedness_.data(), lane_non_finite_.data()};
-  for (std::size_t at = begin; at < begin + count; at += kVectorLanes) {
-    const std::size_t n = std::min(kVectorLanes, begin + count - at);
-    measure_faces(batch, at, n, out);
-    areas_.insert(areas_.end(), lane_area_.begin(), lane_area_.begin() + n);
-    jaggedness_.insert(jaggedness_.end(), lane_jaggedness_.begin(), lane_jaggedness_.begin() + n);
-  }
-}
-
-std::unique_ptr<Sink> StudioMeshSink::fork() {
-  return std::make_unique<StudioMeshSink>(mesh_, generation_, materials_);
-}
-
-void StudioMeshSink::sequence(Sink& sink) {
-  auto& part = static_cast<StudioMeshSink&>(sink);
-  part.face_at_ = face_at_;
-  part.corner_at_ = corner_at_;
-  face_at_ += part.sizes_.size();
-  corner_at_ += part.positions_.size() / 3;
-  if (face_at_ > mesh_.faces || corner_at_ > mesh_.corners)
-    throw std::logic_error("the run made more faces than were predicted");
-}
-
-// In parallel with the other parts: each writes its own ranges of the arrays.
-void StudioMeshSink::finish(Sink& sink) {
-  auto& part = static_cast<StudioMeshSink&>(sink);
-  const std::size_t faces = part.sizes_.size(), f = part.face_at_;
-  std::copy(part.positions_.begin(), part.positions_.end(), mesh_.positions.begin() + part.corner_at_ * 3);
-  std::copy(part.sizes_.begin(), part.sizes_.end(), mesh_.face_sizes.begin() + f);
-  std::copy(part.generations_.begin(), part.generations_.end(), mesh_.face_generation.begin() + f);
-  std::copy(part.rules_.begin(), part.rules_.end(), mesh_.face_rule.begin() + f);
-  std::copy(part.roots_.begin(), part.roots_.end(), mesh_.face_root.begin() + f);
-  std::copy(part.face_materials_.begin(), part.face_materials_.end(), mesh_.face_material.begin() + f);
-  std::copy(part.areas_.begin(), part.areas_.end(), mesh_.face_area.begin() + f);
-  std::copy(part.jaggedness_.begin(), part.jaggedness_.end(), mesh_.face_jaggedness.begin() + f);
-  // A face of n corners from corner c: n - 2 fan triangles, n edges. Before this part, the run
-  // made corner_at_ corners in face_at_ faces, so corner_at_ - 2 * face_at_ triangles.
-  auto corner = static_cast<std::uint32_t>(part.corner_at_);
-  std::uint32_t* triangle = mesh_.triangles.data() + (part.corner_at_ - 2 * f) * 3;
-  std::uint32_t* edge = mesh_.outline.data() + part.corner_at_ * 2;
-  for (std::size_t i = 0; i < faces; ++i) {
-    const std::uint32_t n = part.sizes_[i];
+// A face of n corners from corner c: n - 2 fan triangles, n edges.
+void StudioMesh::index() {
+  triangles.clear();
+  triangles.resize(triangle_count() * 3);
+  outline.clear();
+  outline.resize(corner_count() * 2);
+  std::uint32_t corner = 0;
+  std::uint32_t* triangle = triangles.data();
+  std::uint32_t* edge = outline.data();
+  for (const std::uint8_t size : faces.face_sizes) {
+    const std::uint32_t n = size;
     for (std::uint32_t k = 1; k + 1 < n; ++k) {
       *triangle++ = corner;
       *triangle++ = corner + k;
@@ -106,24 +28,6 @@ void StudioMeshSink::finish(Sink& sink) {
     }
     corner += n;
   }
-}
-
-void StudioMeshSink::join(Sink& sink) {
-  auto& part = static_cast<StudioMeshSink&>(sink);
-  part.positions_.clear();
-  part.areas_.clear();
-  part.jaggedness_.clear();
-  part.sizes_.clear();
-  part.generations_.clear();
-  part.rules_.clear();
-  part.roots_.clear();
-  part.face_materials_.clear();
-}
-
-void StudioMeshSink::close() {
-  if (!mesh_.exact) return mesh_.cut(face_at_, corner_at_);
-  if (face_at_ != mesh_.faces || corner_at_ != mesh_.corners)
-    throw std::logic_error("the run made fewer faces than were predicted");
 }
 
 namespace {
@@ -144,6 +48,11 @@ ArrayView view(const char* name, const char* type, const Array& array) {
   return {name, type, array.data(), array.size(), sizeof(typename Array::value_type)};
 }
 
+// Points as the page reads them: three floats each, one after another.
+ArrayView view(const char* name, const MeshArray<std::array<float, 3>>& points) {
+  return {name, "f32", points.data(), points.size() * 3, sizeof(float)};
+}
+
 void put_u32(std::string& out, std::size_t at, std::uint32_t value) {
   for (int b = 0; b < 4; ++b) out[at + b] = static_cast<char>((value >> (8 * b)) & 0xFF);
 }
@@ -152,13 +61,20 @@ void put_u32(std::string& out, std::size_t at, std::uint32_t value) {
 
 EncodedMesh encode_mesh(Json header, std::shared_ptr<const StudioMesh> mesh, bool panels) {
   std::vector<ArrayView> arrays;
-  if (mesh)
-    arrays = {view("positions", "f32", mesh->positions),         view("face_sizes", "u8", mesh->face_sizes),
-              view("triangles", "u32", mesh->triangles),         view("outline", "u32", mesh->outline),
-              view("face_rule", "u32", mesh->face_rule),         view("face_root", "u32", mesh->face_root),
-              view("face_material", "u32", mesh->face_material), view("face_generation", "u8", mesh->face_generation),
-              view("face_area", "f32", mesh->face_area),         view("face_jaggedness", "f32", mesh->face_jaggedness)};
-  if (mesh && panels) arrays.push_back(view("face_panel", "u32", mesh->face_root));
+  if (mesh) {
+    const MeshArrays& f = mesh->faces;
+    arrays = {view("positions", f.positions),
+              view("face_sizes", "u8", f.face_sizes),
+              view("triangles", "u32", mesh->triangles),
+              view("outline", "u32", mesh->outline),
+              view("face_rule", "u32", f.rule),
+              view("face_root", "u32", f.root),
+              view("face_material", "u32", f.material),
+              view("face_generation", "u8", f.generation_made),
+              view("face_area", "f32", f.area),
+              view("face_jaggedness", "f32", f.jaggedness)};
+  }
+  if (mesh && panels) arrays.push_back(view("face_panel", "u32", mesh->faces.root));
   // The offsets are written in the header they follow: it is given room until it fits before them.
   std::size_t room = 0;
   std::string text;

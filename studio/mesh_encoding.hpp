@@ -8,79 +8,23 @@
 #include <functional>
 #include <memory>
 #include <string>
-#include <vector>
 
 #include "api/documents.hpp"
 
 namespace anygeo::studio {
 
 struct StudioMesh {
-  MeshArray<float> positions;  // corners × 3
-  MeshArray<std::uint8_t> face_sizes;
-  MeshArray<std::uint32_t> triangles;  // (corners - 2 × faces) × 3
-  MeshArray<std::uint32_t> outline;    // corners × 2
-  MeshArray<std::uint32_t> face_rule, face_root;
-  MeshArray<std::uint32_t> face_material;  // an index into the header's materials; 0: none
-  // The generation each face was made in: the run's last, but for a face kept, or left by its
-  // guards, from an earlier one (FaceBatch::generation_made), and a facade panel's own.
-  MeshArray<std::uint8_t> face_generation;
-  MeshArray<float> face_area, face_jaggedness;
-  std::size_t faces = 0, corners = 0;
-  bool exact = true;  // false: faces and corners are a bound, which the run may not reach
-
-  // Sized for a run whose counts are known before it starts, or bounded (guards decide in the
-  // run: the mesh is then cut to what the run made). A mesh kept from an earlier run keeps its
-  // memory: the arrays are never zeroed, each element is written once by the run.
-  void prepare(std::size_t faces, std::size_t corners, bool exact);
-  void cut(std::size_t faces, std::size_t corners);
-  std::size_t triangle_count() const { return corners - 2 * faces; }
-
- private:
-  // Each array with the length the counts give it.
-  template <typename Fn>
-  void each_array(Fn fn) {
-    fn(positions, corners * 3);
-    fn(face_sizes, faces);
-    fn(triangles, triangle_count() * 3);
-    fn(outline, corners * 2);
-    fn(face_rule, faces);
-    fn(face_root, faces);
-    fn(face_material, faces);
-    fn(face_generation, faces);
-    fn(face_area, faces);
-    fn(face_jaggedness, faces);
-  }
-};
-
-// Fills a prepared StudioMesh: each part gathers its faces, is given its place in the run's order
-// (sequence), then copies them there in parallel with the other parts (finish), as ArrayMeshSink
-// does for the Python module's meshes.
-class StudioMeshSink final : public Sink {
- public:
-  // The faces of `generation`, the run's last (a facade's: its deepest panel's, as it labels them all).
-  // `materials`: the rules name some, and the faces' material planes are kept up to date.
-  StudioMeshSink(StudioMesh& mesh, int generation, bool materials);
-  void consume(int generation, const FaceBatch& batch, std::size_t begin, std::size_t count) override;
-  std::unique_ptr<Sink> fork() override;
-  void sequence(Sink& part) override;
-  void finish(Sink& part) override;
-  void join(Sink& part) override;
-  // Cuts a bounded mesh to the faces made; throws std::logic_error when the run made fewer faces
-  // than an exact prediction.
-  void close();
-
- private:
-  StudioMesh& mesh_;
-  int generation_;
-  bool materials_;
-  std::size_t face_at_ = 0, corner_at_ = 0;  // a part's place in the mesh; the whole's next free place
-  // A part's faces, kept from task to task (fresh memory is slow to touch).
-  std::vector<float> positions_, areas_, jaggedness_;
-  std::vector<std::uint8_t> sizes_, generations_;
-  std::vector<std::uint32_t> rules_, roots_, face_materials_;
-  // measure_faces' output for one vector of lanes.
-  std::vector<float> lane_area_, lane_perimeter_, lane_jaggedness_;
-  std::vector<std::uint8_t> lane_non_finite_;
+  // The run's last generation as the library records it (ArrayOutput): every face's corners in
+  // order, unindexed, with its rule, root, material, generation made, area and jaggedness.
+  MeshArrays faces;
+  MeshArray<std::uint32_t> triangles;  // (corners - 2 × faces) × 3: each face a fan from its first corner
+  MeshArray<std::uint32_t> outline;    // corners × 2: each face's edges, round
+  // Writes triangles and outline for the faces. A mesh kept from an earlier run keeps its memory:
+  // the arrays are never zeroed, each element is written once.
+  void index();
+  std::size_t face_count() const { return faces.face_sizes.size(); }
+  std::size_t corner_count() const { return faces.positions.size(); }
+  std::size_t triangle_count() const { return corner_count() - 2 * face_count(); }
 };
 
 // The response in pieces: "AGEO", the version, the header, then the arrays, each at a multiple of

@@ -125,9 +125,7 @@ std::string Workspace::save(const std::string& path, const std::string& text,
     if (now && version_of(*now) != *expected)
       throw Refusal(409, fmt::format("{} changed on disk since it was opened", path));
   }
-  AtomicFile file(target.string());
-  file.write(text);
-  file.commit();
+  write_file(target.string(), text);
   return version_of(text);
 }
 
@@ -141,7 +139,7 @@ SourceReader Workspace::reader() const {
     }
     // Read as the command line reads it (its limits, its messages), named as the workspace names it.
     try {
-      return Source(path, Source::read_file(file.string()).text());
+      return read_rule_text(file.string());
     } catch (const std::runtime_error& e) {
       std::string message = e.what();
       if (message.starts_with(file.string())) message.replace(0, file.string().size(), path);

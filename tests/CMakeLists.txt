@@ -121,3 +121,13 @@ add_test(NAME "Docs.EveryExampleInTheReadmeAndTheManualRuns"
          COMMAND "${PROJECT_SOURCE_DIR}/scripts/doctest" $<TARGET_FILE:anygeo-run> $<TARGET_FILE:anygeo-merge>
          WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")
 set_tests_properties("Docs.EveryExampleInTheReadmeAndTheManualRuns" PROPERTIES TIMEOUT 300)
+
+# The public headers stand alone: copied where nothing else of the project is, they compile with
+# the standard library and nlohmann's JSON only (tests/layers_test.cpp checks that those are
+# all they include).
+foreach(header anygeo.hpp documents.hpp)
+  configure_file("${PROJECT_SOURCE_DIR}/api/${header}" "${CMAKE_CURRENT_BINARY_DIR}/standalone/api/${header}" COPYONLY)
+endforeach()
+add_test(NAME "Api.ThePublicHeadersCompileWithNothingOfTheProjectBesideThem"
+         COMMAND "${CMAKE_CXX_COMPILER}" -std=c++20 -fsyntax-only -Wall -Wextra -Werror -pedantic
+                 -iquote "${CMAKE_CURRENT_BINARY_DIR}/standalone" "${CMAKE_CURRENT_SOURCE_DIR}/standalone/public_headers.cpp")

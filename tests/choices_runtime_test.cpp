@@ -1,13 +1,13 @@
 // The runtime of rules that choose: guards, labels, keep and chance, partitioned over a slice's
 // lanes. The subdivisions are compiled from today's syntax with guards and labels set by hand
-// (bench/hand_guards.hpp), as the front end's compiler would set them.
+// (bench/plugins/hand_guards.hpp), as the front end's compiler would set them.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <filesystem>
 #include <map>
 
-#include "bench/hand_guards.hpp"
+#include "bench/plugins/hand_guards.hpp"
 #include "runtime/face_counts.hpp"
 #include "runtime/scheduler.hpp"
 #include "runtime/stats.hpp"

@@ -1,7 +1,7 @@
 // The benchmark's yardstick computes what the VM computes: same faces, same order, same bits.
 #include <gtest/gtest.h>
 
-#include "bench/hand_kernel.hpp"
+#include "bench/plugins/hand_kernel.hpp"
 #include "runtime/vm.hpp"
 #include "tests/support.hpp"
 

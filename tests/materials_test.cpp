@@ -12,7 +12,9 @@
 #include <sstream>
 
 #include "api/anygeo.hpp"
+#include "io/colors.hpp"
 #include "io/material_library.hpp"
+#include "io/scene.hpp"
 #include "tests/support.hpp"
 
 namespace anygeo {
@@ -257,12 +259,11 @@ TEST_F(Materials, PartsOfARunMergeIntoItsObjWithItsLibraryAndItsPlyByteForByte) 
 }
 
 TEST_F(Materials, ArraysHoldEachFacesMaterialInTheFilesOrder) {
-  const PredictedCounts last = predict(program_, settings()).back();
-  ArrayMeshSink sink(kGeneration, Weld::unit, static_cast<std::uint64_t>(last.faces),
-                     static_cast<std::uint64_t>(last.corners), true, true);
-  run(program_, settings(), &sink);
-  sink.close();
-  const MeshArrays arrays = sink.take();
+  Plan planned = plan(program_, settings());
+  MeshArrays arrays;
+  ArrayOutput output(planned, arrays, ArraySettings{});
+  execute(planned, {&output.sink()});
+  output.close();
   EXPECT_EQ(std::vector<std::uint32_t>(arrays.material.begin(), arrays.material.end()), faces_.materials);
 }
 

@@ -10,6 +10,7 @@
 #include <limits>
 #include <nlohmann/json.hpp>
 
+#include "io/part_manifest.hpp"
 #include "tests/support.hpp"
 
 #ifndef ANYGEO_MERGE

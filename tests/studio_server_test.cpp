@@ -176,11 +176,11 @@ TEST_F(Studio, ARunOfSubdivisionFortyThreeAnswersItsFacesCornersAndMeasuresAsThe
   const Compilation<Program> compiled = compile_file(test::source_path(kSub43));
   RunSettings settings;
   settings.generations = 5;
-  const PredictedCounts last = predict(*compiled.value, settings).back();
-  ArrayMeshSink sink(5, Weld::unit, static_cast<std::uint64_t>(last.faces), static_cast<std::uint64_t>(last.corners));
-  const RunReport report = anygeo::run(*compiled.value, settings, &sink);
-  sink.close();
-  const MeshArrays expected = sink.take();
+  Plan planned = plan(*compiled.value, settings);
+  MeshArrays expected;
+  ArrayOutput arrays(planned, expected, ArraySettings{});
+  const RunReport report = execute(planned, {&arrays.sink()});
+  arrays.close();
 
   const auto positions = mesh.array<float>("positions");
   const auto sizes = mesh.array<std::uint8_t>("face_sizes");
@@ -440,12 +440,11 @@ TEST_F(Studio, TheSeedPicksARuleOfChancesOutcomesInTheRunItsCommandAndItsExport)
   RunSettings settings;
   settings.generations = 4;
   settings.seed = 7;
-  const PredictedCounts bound = predict(*compiled.value, settings).back();
-  ArrayMeshSink sink(4, Weld::unit, static_cast<std::uint64_t>(bound.faces), static_cast<std::uint64_t>(bound.corners),
-                     false, true);
-  anygeo::run(*compiled.value, settings, &sink);
-  sink.close();
-  const MeshArrays expected = sink.take();
+  Plan planned = plan(*compiled.value, settings);
+  MeshArrays expected;
+  ArrayOutput arrays(planned, expected, ArraySettings{});
+  execute(planned, {&arrays.sink()});
+  arrays.close();
   EXPECT_EQ(seed_7.header["materials"], json(compiled.value->material_names()));
   const auto materials = seed_7.array<std::uint32_t>("face_material");
   EXPECT_TRUE(std::equal(materials.begin(), materials.end(), expected.material.begin(), expected.material.end()));

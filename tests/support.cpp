@@ -61,7 +61,7 @@ std::string facade_diagnostics_of(const std::string& name, const std::string& te
 SourceReader files_under(const std::string& relative_folder) {
   return [folder = source_path(relative_folder)](const std::string& path) {
     try {
-      return Source(path, Source::read_file(folder + "/" + path).text());
+      return read_rule_text(folder + "/" + path);
     } catch (const std::runtime_error& e) {
       std::string message = e.what();  // said of the path as imported, as the real reader would
       message.replace(0, folder.size() + 1, "");

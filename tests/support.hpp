@@ -24,8 +24,7 @@ Subdivision compile_text(const std::string& text, const std::vector<ParamOverrid
 Subdivision compile_file(const std::string& relative_path);
 // The diagnostics of compiling `text`, as printed, under the file name `name`.
 std::string diagnostics_of(const std::string& name, const std::string& text,
-                           const std::vector<ParamOverride>& overrides = {},
-                           const SourceReader& read = Source::read_file);
+                           const std::vector<ParamOverride>& overrides = {}, const SourceReader& read = read_rule_text);
 // The same for a facade file.
 std::string facade_diagnostics_of(const std::string& name, const std::string& text, const SourceReader& read);
 // Reads imports from a folder of the repository, naming each file by the path it was imported as.

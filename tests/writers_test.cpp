@@ -16,6 +16,7 @@
 #include <sstream>
 
 #include "io/atomic_file.hpp"
+#include "io/colors.hpp"
 #include "io/float_text.hpp"
 #include "io/mesh_sink.hpp"
 #include "program/parse_number.hpp"

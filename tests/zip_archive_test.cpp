@@ -5,7 +5,7 @@
 #include <fstream>
 #include <stdexcept>
 
-#include "io/zip_archive.hpp"
+#include "api/anygeo.hpp"
 #include "support.hpp"
 
 namespace anygeo {

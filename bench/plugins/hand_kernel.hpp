@@ -5,6 +5,7 @@
 #pragma once
 
 #include "api/anygeo.hpp"
+#include "runtime/expander.hpp"
 
 namespace anygeo::bench {
 

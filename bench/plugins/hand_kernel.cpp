@@ -1,4 +1,4 @@
-#include "bench/hand_kernel.hpp"
+#include "bench/plugins/hand_kernel.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "bench/hand_guards.hpp"
+#include "bench/plugins/hand_guards.hpp"
 
 namespace anygeo::bench {
 
@@ -61,6 +61,10 @@ Subdivision with_random_split(Subdivision subdivision) {
     set_guard(subdivision, r, GuardInput::random, Op::LT, 0.5f);
   }
   return subdivision;
+}
+
+Program variant(const Program& program, Subdivision (*change)(Subdivision)) {
+  return make_program(change(program.subdivision()));
 }
 
 }  // namespace anygeo::bench

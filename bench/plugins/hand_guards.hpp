@@ -4,8 +4,12 @@
 #pragma once
 
 #include "api/anygeo.hpp"
+#include "program/bytecode.hpp"
 
 namespace anygeo::bench {
+
+// `change` made to a compiled program's bytecode: the variants bench_choices times.
+Program variant(const Program& program, Subdivision (*change)(Subdivision));
 
 // `when generation >= 0` on every rule: holds on every face, but is not a constant, so no
 // compiler could fold it away.
