@@ -566,14 +566,11 @@ class ArrayOutput {
 // Generations first..last, each run on its own, drawn side by side into a PNG.
 void write_contact_sheet(const Program& program, const RunSettings& settings, int first, int last,
                          const std::string& path, const WriterSettings& writer);
-// Variants of a rule file (compiled with different parameters), each run to settings.generations
-// and drawn side by side into a PNG, each tile under its label ("w1 = 0.4").
-struct SheetVariant {
-  Program program;
-  std::string label;
-};
-void write_contact_sheet(const std::vector<SheetVariant>& variants, const RunSettings& settings,
-                         const std::string& path, const WriterSettings& writer);
+// Plans (variants of a rule file compiled with different parameters, say), each executed and drawn
+// side by side into a PNG, each tile under its label ("w1 = 0.4"; empty: its generation). Throws
+// the first refusal among them before the file is opened.
+void write_contact_sheet(std::vector<Plan>& plans, const std::vector<std::string>& labels, const std::string& path,
+                         const WriterSettings& writer);
 
 // ---- Splitting a run across machines ---------------------------------------------------------
 //

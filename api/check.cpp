@@ -95,7 +95,7 @@ void check_tiling(const Expectation& e, const Face& parent, const Scene& childre
   const double parent_area = signed_area_xy(parent.data(), parent.size());
   double total = 0;
   for (std::size_t f = 0; f < children.face_count(); ++f) {
-    const double area = signed_area_xy(&children.corners[children.starts[f]], children.size(f));
+    const double area = signed_area_xy(&children.faces.positions[children.starts[f]], children.size(f));
     if (!std::isfinite(area) || area <= kAreaTolerance * parent_area) {
       verdict.fail(*e.tiles, fmt::format("child {} (a {}) {} on the regular {}: area {:.6g} of the parent's {:.6g}",
                                          f + 1, size_name(static_cast<int>(children.size(f)), 1),
@@ -124,8 +124,13 @@ ExpectationResult check_rule(const Subdivision& file, const Expectation& e, std:
   StageRunner runner(subdivision, subdivision.attributes, std::make_unique<Vm>(subdivision), Unmatched::keep, 1);
   StatsSink stats(subdivision, 1, false);
   SceneSink scene(1);
-  SinkFan both({&stats, &scene});
+  // One part of the scene, handed over as the scheduler hands over a task's (runtime/sink.hpp).
+  const std::unique_ptr<Sink> children_part = scene.sink().fork();
+  SinkFan both({&stats, children_part.get()});
   runner.run(parent, 0, 1, both, true);
+  scene.sink().sequence(*children_part);
+  scene.sink().finish(*children_part);
+  scene.sink().join(*children_part);
   const GenerationStats children = stats.results({}).back();
 
   // A `<P...>` rule is named with the size it was applied to, as its expectation writes it.
@@ -170,14 +175,16 @@ CheckReport check_expectations(const Program& program, std::uint64_t max_faces, 
   for (const Expectation& e : subdivision.expectations)
     if (e.rule < 0) settings.generations = std::max(settings.generations, e.generation);
   // Every generation named, not only the last: where faces are dropped, a middle one may be the largest.
-  const std::vector<PredictedCounts> counts = predict(program, settings);
+  // The plan's counts, predicted once for the run too.
+  Plan planned = plan(program, settings);
+  const std::vector<PredictedCounts> counts = planned.counts_by_generation();
   for (int g = 0; g <= settings.generations; ++g)
     if (auto refused = over_limit(fmt::format("generation {}", g), counts[g], max_faces)) throw *refused;
 
   CheckReport report;
   for (const Expectation& e : subdivision.expectations)
     if (e.rule >= 0) report.results.push_back(check_rule(subdivision, e, seed));
-  const RunReport run = anygeo::run(program, settings);
+  const RunReport run = execute(planned);
   for (const Expectation& e : subdivision.expectations) {
     if (e.rule >= 0) continue;
     Verdict verdict(e);

@@ -61,7 +61,7 @@ Writer::Writer(const std::string& path, std::vector<std::string> rule_names, int
   } else {
     s.scene =
         std::make_unique<SceneSink>(generation, needs_measures(s.settings.color_by), !s.settings.materials.empty());
-    s.sink = s.scene.get();
+    s.sink = &s.scene->sink();
   }
 }
 
@@ -121,58 +121,37 @@ void Writer::describe(PartManifest& manifest) const {
   }
 }
 
-namespace {
-
-// One tile: a program run to a generation, under a label (none: the generation names it).
-struct TileRun {
-  const Program* program;
-  int generation;
-  std::string label;
-};
-
-// Every tile's size is checked before the file is opened.
-void write_sheet(const std::vector<TileRun>& runs, const RunSettings& settings, const std::string& path,
-                 const WriterSettings& writer) {
+void write_contact_sheet(std::vector<Plan>& plans, const std::vector<std::string>& labels, const std::string& path,
+                         const WriterSettings& writer) {
   if (format_of(path) != Format::png) throw std::runtime_error("a contact sheet is a PNG: " + path);
-  std::vector<Plan> plans;
-  for (const TileRun& r : runs) {
-    RunSettings one = settings;
-    one.generations = r.generation;
-    plans.push_back(plan(*r.program, std::move(one)));
-    if (const FaceLimitError* refused = plans.back().refusal()) throw *refused;
-  }
+  for (const Plan& p : plans)
+    if (const FaceLimitError* refused = p.refusal()) throw *refused;
   AtomicFile file(path);
   std::vector<std::unique_ptr<SceneSink>> scenes;
   std::vector<std::unique_ptr<Coloring>> colorings;
   std::vector<SheetTile> tiles;
-  for (std::size_t i = 0; i < runs.size(); ++i) {
+  for (std::size_t i = 0; i < plans.size(); ++i) {
     Plan& p = plans[i];
     scenes.push_back(
         std::make_unique<SceneSink>(p.generation(), needs_measures(writer.color_by), !p.material_names().empty()));
-    execute(p, {scenes.back().get()});
+    execute(p, {&scenes.back()->sink()});
     colorings.push_back(
         std::make_unique<Coloring>(writer.color_by, scenes.back()->scene(), p.rule_names(), p.material_names()));
-    tiles.push_back({&scenes.back()->scene(), colorings.back().get(), runs[i].label});
+    tiles.push_back({&scenes.back()->scene(), colorings.back().get(), i < labels.size() ? labels[i] : std::string()});
   }
   write_contact_sheet(tiles, writer.view, writer.picture, file);
   file.commit();
 }
 
-}  // namespace
-
 void write_contact_sheet(const Program& program, const RunSettings& settings, int first, int last,
                          const std::string& path, const WriterSettings& writer) {
-  std::vector<TileRun> runs;
-  for (int g = first; g <= last; ++g) runs.push_back({&program, g, {}});
-  write_sheet(runs, settings, path, writer);
-}
-
-void write_contact_sheet(const std::vector<SheetVariant>& variants, const RunSettings& settings,
-                         const std::string& path, const WriterSettings& writer) {
-  std::vector<TileRun> runs;
-  runs.reserve(variants.size());
-  for (const SheetVariant& v : variants) runs.push_back({&v.program, settings.generations, v.label});
-  write_sheet(runs, settings, path, writer);
+  std::vector<Plan> plans;
+  for (int g = first; g <= last; ++g) {
+    RunSettings one = settings;
+    one.generations = g;
+    plans.push_back(plan(program, std::move(one)));
+  }
+  write_contact_sheet(plans, {}, path, writer);
 }
 
 }  // namespace anygeo

@@ -18,7 +18,7 @@ namespace anygeo::cli {
 namespace {
 
 // A sheet stays readable with twelve tiles (four by three), as --sheet's generations do.
-constexpr std::size_t kMaxSheetVariants = 12;
+constexpr std::size_t kMaxCompiledVariants = 12;
 
 std::string value_text(float v) { return fmt::format("{}", v); }
 
@@ -37,11 +37,11 @@ std::string output_problem(const Options& o, SweepOutput kind,
     if (format_of(o.output) != Format::png)
       return "with --sweep, -o is one contact sheet (.png) or a file per variant, its name a pattern such as 'out/{" +
              o.sweeps.front().name + "}.obj'";
-    if (variants.size() > kMaxSheetVariants)
+    if (variants.size() > kMaxCompiledVariants)
       return fmt::format(
           "a sheet draws {} variants at most; this sweep has {}: sweep fewer values, or write a file "
           "per variant with -o 'out/{{{}}}.png'",
-          kMaxSheetVariants, variants.size(), o.sweeps.front().name);
+          kMaxCompiledVariants, variants.size(), o.sweeps.front().name);
   }
   if (kind == SweepOutput::files) {
     for (const Sweep& s : o.sweeps)
@@ -156,10 +156,16 @@ std::vector<std::vector<ParamOverride>> variants_to_run(const Options& o) {
           variants.begin() + static_cast<std::ptrdiff_t>(slice.end)};
 }
 
+// A variant as compiled, under its label ("w1 = 0.4").
+struct CompiledVariant {
+  Program program;
+  std::string label;
+};
+
 // Every variant compiled, the first one's warnings shown and any one's errors; nothing where one fails.
-std::optional<std::vector<SheetVariant>> compiled_variants(const Options& o,
-                                                           const std::vector<std::vector<ParamOverride>>& variants) {
-  std::vector<SheetVariant> programs;
+std::optional<std::vector<CompiledVariant>> compiled_variants(const Options& o,
+                                                              const std::vector<std::vector<ParamOverride>>& variants) {
+  std::vector<CompiledVariant> programs;
   for (std::size_t i = 0; i < variants.size(); ++i) {
     std::vector<ParamOverride> defines = o.defines;
     defines.insert(defines.end(), variants[i].begin(), variants[i].end());
@@ -172,7 +178,7 @@ std::optional<std::vector<SheetVariant>> compiled_variants(const Options& o,
 
 // What the variants made, in the sweep's order: a table and a line each, or one JSON document.
 void report_variants(const Options& o, const std::vector<std::vector<ParamOverride>>& variants,
-                     const std::vector<SheetVariant>& programs, const std::vector<VariantRun>& runs,
+                     const std::vector<CompiledVariant>& programs, const std::vector<VariantRun>& runs,
                      const std::vector<std::string>& paths) {
   const bool json = o.stats && o.format == OutputFormat::json;
   std::vector<SweepRecord> records;
@@ -210,7 +216,7 @@ int run_sweep(const Options& o) {
   if (std::string problem = output_problem(o, kind, variants); !problem.empty()) return refuse(problem);
 
   // Every variant compiled and planned (so sized) before any is run.
-  const std::optional<std::vector<SheetVariant>> programs = compiled_variants(o, variants);
+  const std::optional<std::vector<CompiledVariant>> programs = compiled_variants(o, variants);
   if (!programs) return 1;
   RunSettings settings = run_settings(o);
   if (kind != SweepOutput::none) settings.max_faces = o.max_faces;  // the limit of each output file
@@ -218,13 +224,15 @@ int run_sweep(const Options& o) {
   settings.threads =
       std::max(1, threads_of(o) / static_cast<int>(std::min<std::size_t>(threads_of(o), programs->size())));
   std::vector<Plan> plans;
-  for (const SheetVariant& v : *programs) {
+  for (const CompiledVariant& v : *programs) {
     plans.push_back(plan(v.program, settings));
     if (!within_face_limit(o, "write it", plans.back(), " (" + v.label + ")")) return 1;
   }
 
   if (kind == SweepOutput::sheet) {
-    write_contact_sheet(*programs, settings, o.output,
+    std::vector<std::string> labels;
+    for (const CompiledVariant& v : *programs) labels.push_back(v.label);
+    write_contact_sheet(plans, labels, o.output,
                         writer_settings(o, o.generations,
                                         fmt::format("{}: generation {}", o.rule_file, o.generations)));
     fmt::print("wrote {}: {} variants, generation {}\n", o.output, programs->size(), o.generations);

@@ -54,7 +54,7 @@ Coloring::Coloring(ColorBy by, const Scene& scene, const std::vector<std::string
       by_key_.push_back(kCategories[9]);  // start-shape faces
       for (std::size_t r = 0; r < rule_names.size(); ++r) by_key_.push_back(kCategories[r % 9]);
       std::vector<bool> present(by_key_.size());
-      for (std::uint32_t m : scene.rule) present[m == kStartShape ? 0 : m + 1] = true;
+      for (std::uint32_t m : scene.faces.rule) present[m == kStartShape ? 0 : m + 1] = true;
       if (present[0]) legend_.entries.push_back({"start shape", by_key_[0]});
       for (std::size_t r = 0; r < rule_names.size(); ++r)
         if (present[r + 1]) legend_.entries.push_back({rule_names[r], by_key_[r + 1]});
@@ -65,8 +65,9 @@ Coloring::Coloring(ColorBy by, const Scene& scene, const std::vector<std::string
       const std::size_t known = std::max<std::size_t>(1, materials.size());
       for (std::uint32_t m = 0; m < known; ++m) by_key_.push_back(material_color(m));
       std::vector<bool> present(known);
-      for (std::uint32_t m : scene.material) present[m < known ? m : 0] = true;
-      if (scene.material.empty() && scene.face_count()) present[kNoMaterial] = true;  // a program without materials
+      for (std::uint32_t m : scene.faces.material) present[m < known ? m : 0] = true;
+      if (scene.faces.material.empty() && scene.face_count())
+        present[kNoMaterial] = true;  // a program without materials
       for (std::uint32_t m = 0; m < known; ++m)
         if (present[m])
           legend_.entries.push_back({m == kNoMaterial ? std::string("no material") : materials[m], by_key_[m]});
@@ -75,11 +76,12 @@ Coloring::Coloring(ColorBy by, const Scene& scene, const std::vector<std::string
     case ColorBy::generation: {
       // Each face's own: a face kept, or left by its guards, keeps the colour of when it was made.
       legend_.title = "generation";
-      const std::uint32_t last = scene.generation_made.empty()
-                                     ? 0
-                                     : *std::max_element(scene.generation_made.begin(), scene.generation_made.end());
+      const std::uint32_t last =
+          scene.faces.generation_made.empty()
+              ? 0
+              : *std::max_element(scene.faces.generation_made.begin(), scene.faces.generation_made.end());
       std::vector<bool> present(last + 1);
-      for (std::uint32_t g : scene.generation_made) present[g] = true;
+      for (std::uint32_t g : scene.faces.generation_made) present[g] = true;
       for (std::uint32_t g = 0; g <= last; ++g) {
         by_key_.push_back(kCategories[g % 10]);
         if (present[g]) legend_.entries.push_back({fmt::format("{}", g), by_key_[g]});
@@ -88,7 +90,7 @@ Coloring::Coloring(ColorBy by, const Scene& scene, const std::vector<std::string
     }
     case ColorBy::area:
     case ColorBy::jaggedness: {
-      const auto& values = by == ColorBy::area ? scene.area : scene.jaggedness;
+      const auto& values = by == ColorBy::area ? scene.faces.area : scene.faces.jaggedness;
       lo_ = INFINITY;
       hi_ = -INFINITY;
       for (float v : values)
@@ -111,12 +113,14 @@ float Coloring::position(float v) const {
 Rgb Coloring::of(std::size_t f) const {
   switch (by_) {
     case ColorBy::size: return by_key_[scene_.size(f)];
-    case ColorBy::rule: return by_key_[scene_.rule[f] == kStartShape ? 0 : scene_.rule[f] + 1];
+    case ColorBy::rule: return by_key_[scene_.faces.rule[f] == kStartShape ? 0 : scene_.faces.rule[f] + 1];
     case ColorBy::material:
-      return by_key_[f < scene_.material.size() && scene_.material[f] < by_key_.size() ? scene_.material[f] : 0];
-    case ColorBy::generation: return by_key_[scene_.generation_made[f]];
-    case ColorBy::area: return ramp(position(scene_.area[f]));
-    case ColorBy::jaggedness: return ramp(position(scene_.jaggedness[f]));
+      return by_key_[f < scene_.faces.material.size() && scene_.faces.material[f] < by_key_.size()
+                         ? scene_.faces.material[f]
+                         : 0];
+    case ColorBy::generation: return by_key_[scene_.faces.generation_made[f]];
+    case ColorBy::area: return ramp(position(scene_.faces.area[f]));
+    case ColorBy::jaggedness: return ramp(position(scene_.faces.jaggedness[f]));
   }
   return by_key_[0];
 }

@@ -76,7 +76,7 @@ class FileStream final : public std::streambuf {
 };
 
 std::array<float, 3> unit_normal(const Scene& scene, std::size_t f) {
-  const auto n = newell_normal(&scene.corners[scene.starts[f]], scene.size(f));
+  const auto n = newell_normal(&scene.faces.positions[scene.starts[f]], scene.size(f));
   const double len = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
   if (!(len > 1e-30)) return {0, 0, 1};  // a degenerate face still needs a unit normal
   return {static_cast<float>(n[0] / len), static_cast<float>(n[1] / len), static_cast<float>(n[2] / len)};
@@ -92,29 +92,29 @@ struct CornerColumns {
 };
 
 CornerColumns corner_columns(const Scene& scene, const Coloring& coloring, const std::vector<std::string>& materials) {
-  const std::size_t vertices = scene.corners.size();
+  const std::size_t vertices = scene.faces.positions.size();
   CornerColumns c;
   c.normals.reserve(vertices * 3);
   c.colors.reserve(vertices * 3);
   c.rules.reserve(vertices);
   c.roots.reserve(vertices);
-  c.by_material = !materials.empty() && scene.material.size() == scene.face_count();
+  c.by_material = !materials.empty() && scene.faces.material.size() == scene.face_count();
   c.indices.resize(c.by_material ? materials.size() : 1);
   c.indices[0].reserve(c.by_material ? 0 : 3 * (vertices - std::min(vertices, 2 * scene.face_count())));
-  for (const auto& p : scene.corners)
+  for (const auto& p : scene.faces.positions)
     for (int a = 0; a < 3; ++a) c.lo[a] = std::min<double>(c.lo[a], p[a]), c.hi[a] = std::max<double>(c.hi[a], p[a]);
   for (std::size_t f = 0; f < scene.face_count(); ++f) {
     const auto n = unit_normal(scene, f);
     // Viewers multiply the vertex colour into the material's: coloured by material, the material says it all.
     const Rgb rgb = c.by_material && coloring.by() == ColorBy::material ? Rgb{1, 1, 1} : coloring.of(f);
-    const float rule = scene.rule[f] == kStartShape ? -1.0f : static_cast<float>(scene.rule[f]);
+    const float rule = scene.faces.rule[f] == kStartShape ? -1.0f : static_cast<float>(scene.faces.rule[f]);
     for (std::uint32_t v = scene.starts[f]; v < scene.starts[f + 1]; ++v) {
       c.normals.insert(c.normals.end(), n.begin(), n.end());
       c.colors.insert(c.colors.end(), {rgb.r, rgb.g, rgb.b});
       c.rules.push_back(rule);
-      c.roots.push_back(static_cast<float>(scene.root[f]));
+      c.roots.push_back(static_cast<float>(scene.faces.root[f]));
     }
-    auto& to = c.indices[c.by_material && scene.material[f] < materials.size() ? scene.material[f] : 0];
+    auto& to = c.indices[c.by_material && scene.faces.material[f] < materials.size() ? scene.faces.material[f] : 0];
     for (std::uint32_t k = 1; k + 1 < scene.size(f); ++k)
       to.insert(to.end(), {scene.starts[f], scene.starts[f] + k, scene.starts[f] + k + 1});
   }
@@ -166,7 +166,7 @@ tinygltf::Value mesh_extras(const Scene& scene, const std::vector<std::string>& 
 
 void write_glb(const Scene& scene, const Coloring& coloring, const std::vector<std::string>& rule_names,
                const std::vector<std::string>& materials, AtomicFile& file) {
-  const std::size_t vertices = scene.corners.size();
+  const std::size_t vertices = scene.faces.positions.size();
   const CornerColumns c = corner_columns(scene, coloring, materials);
   if (scene.face_count() == 0) throw std::runtime_error("nothing to write: the generation has no faces");
 
@@ -182,7 +182,7 @@ void write_glb(const Scene& scene, const Coloring& coloring, const std::vector<s
   tinygltf::Primitive primitive;
   primitive.mode = TINYGLTF_MODE_TRIANGLES;
   constexpr int kArray = TINYGLTF_TARGET_ARRAY_BUFFER, kFloat = TINYGLTF_COMPONENT_TYPE_FLOAT;
-  primitive.attributes["POSITION"] = add_accessor(model, scene.corners.data(), vertices * 12, vertices,
+  primitive.attributes["POSITION"] = add_accessor(model, scene.faces.positions.data(), vertices * 12, vertices,
                                                   TINYGLTF_TYPE_VEC3, kFloat, kArray, c.lo, c.hi);
   primitive.attributes["NORMAL"] =
       add_accessor(model, c.normals.data(), c.normals.size() * 4, vertices, TINYGLTF_TYPE_VEC3, kFloat, kArray);

@@ -72,7 +72,7 @@ void draw_scene(cairo_t* cr, double x, double y, double w, double h, const Scene
   for (std::uint32_t f : order) {
     points.clear();
     for (std::uint32_t c = scene.starts[f]; c < scene.starts[f + 1]; ++c)
-      points.push_back(projection.screen(scene.corners[c]));
+      points.push_back(projection.screen(scene.faces.positions[c]));
     const Rgb base = coloring.of(f);
     const double k = p.shade(projection.light(f));
     const Rgb fill{static_cast<float>(base.r * k), static_cast<float>(base.g * k), static_cast<float>(base.b * k)};

@@ -21,17 +21,17 @@ Projection::Projection(const Scene& scene, const View& view, double width, doubl
   rotation_ = glm::dmat3(tilt * turn);
 
   glm::dvec3 lo(HUGE_VAL), hi(-HUGE_VAL);
-  for (const auto& p : scene.corners) lo = glm::min(lo, vec(p)), hi = glm::max(hi, vec(p));
-  if (scene.corners.empty()) lo = hi = glm::dvec3(0);
+  for (const auto& p : scene.faces.positions) lo = glm::min(lo, vec(p)), hi = glm::max(hi, vec(p));
+  if (scene.faces.positions.empty()) lo = hi = glm::dvec3(0);
   center_ = (lo + hi) / 2.0;
   eye_distance_ = 3 * std::max(glm::length(hi - lo) / 2, 1e-9);
 
   glm::dvec2 plo(HUGE_VAL), phi(-HUGE_VAL);
-  for (const auto& p : scene.corners) {
+  for (const auto& p : scene.faces.positions) {
     const glm::dvec2 s = project(rotate(p));
     plo = glm::min(plo, s), phi = glm::max(phi, s);
   }
-  if (scene.corners.empty()) plo = phi = glm::dvec2(0);
+  if (scene.faces.positions.empty()) plo = phi = glm::dvec2(0);
   const glm::dvec2 size = glm::max(phi - plo, glm::dvec2(1e-12));
   scale_ = std::min((width - 2 * margin) / size.x, (height - 2 * margin) / size.y);
   offset_ = (glm::dvec2(width, height) - size * scale_) / 2.0 - plo * scale_;
@@ -53,7 +53,7 @@ std::vector<std::uint32_t> Projection::painter_order() const {
   std::vector<double> depth(scene_.face_count());
   for (std::size_t f = 0; f < depth.size(); ++f) {
     double sum = 0;
-    for (std::uint32_t c = scene_.starts[f]; c < scene_.starts[f + 1]; ++c) sum += rotate(scene_.corners[c]).z;
+    for (std::uint32_t c = scene_.starts[f]; c < scene_.starts[f + 1]; ++c) sum += rotate(scene_.faces.positions[c]).z;
     depth[f] = sum / scene_.size(f);
   }
   std::vector<std::uint32_t> order(depth.size());
@@ -63,7 +63,7 @@ std::vector<std::uint32_t> Projection::painter_order() const {
 }
 
 float Projection::light(std::size_t f) const {
-  const auto n = newell_normal(&scene_.corners[scene_.starts[f]], scene_.size(f));
+  const auto n = newell_normal(&scene_.faces.positions[scene_.starts[f]], scene_.size(f));
   const glm::dvec3 v = rotation_ * glm::dvec3(n[0], n[1], n[2]);
   const double len = glm::length(v);
   if (len == 0) return 0.5f;

@@ -43,7 +43,7 @@ void write_svg(const Scene& scene, const Coloring& coloring, const PictureStyle&
   for (std::uint32_t f : projection.painter_order()) {
     out += "<polygon points=\"";
     for (std::uint32_t c = scene.starts[f]; c < scene.starts[f + 1]; ++c) {
-      const auto s = projection.screen(scene.corners[c]);
+      const auto s = projection.screen(scene.faces.positions[c]);
       out += fmt::format("{}{:.2f},{:.2f}", c == scene.starts[f] ? "" : " ", s[0], s[1]);
     }
     out += fmt::format("\" fill=\"{}\"/>\n", hex(coloring.of(f), p.shade(projection.light(f))));

@@ -218,17 +218,17 @@ TEST_F(Materials, ColouringByMaterialGivesEachFaceItsMaterialsColourAndTheLegend
   EXPECT_EQ(parse_color_by("material"), ColorBy::material);
   Scene scene;
   for (std::uint32_t m : {2u, 0u, 2u}) {
-    scene.corners.insert(scene.corners.end(), {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}});
-    scene.starts.push_back(static_cast<std::uint32_t>(scene.corners.size()));
-    scene.rule.push_back(kStartShape);
-    scene.root.push_back(0);
-    scene.material.push_back(m);
+    scene.faces.positions.insert(scene.faces.positions.end(), {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}});
+    scene.starts.push_back(static_cast<std::uint32_t>(scene.faces.positions.size()));
+    scene.faces.rule.push_back(kStartShape);
+    scene.faces.root.push_back(0);
+    scene.faces.material.push_back(m);
   }
   const Coloring coloring(ColorBy::material, scene, {}, kMaterials);
   ASSERT_EQ(coloring.legend().entries.size(), 2u);
   EXPECT_EQ(coloring.legend().entries[0].first, "no material");
   EXPECT_EQ(coloring.legend().entries[1].first, "stained glass");
-  for (std::size_t f = 0; f < 3; ++f) EXPECT_EQ(coloring.of(f).r, material_color(scene.material[f]).r);
+  for (std::size_t f = 0; f < 3; ++f) EXPECT_EQ(coloring.of(f).r, material_color(scene.faces.material[f]).r);
   EXPECT_NE(material_color(1).r, material_color(2).r);
   // Pictures of it are written.
   for (const char* name : {"g3.png", "g3.svg"}) EXPECT_FALSE(test::read_text(write(name, ColorBy::material)).empty());

@@ -385,7 +385,7 @@ TEST(Coloring, ByGenerationEachFaceHasTheColourOfItsOwnAndTheLegendThoseThatOccu
   RunOptions options;
   options.generations = 3;
   SceneSink sink(3, false, true);
-  test::run_vm(s, options, sink);
+  test::run_vm(s, options, sink.sink());
   const Scene& scene = sink.scene();
   const Coloring coloring(ColorBy::generation, scene, {});
   ASSERT_EQ(coloring.legend().entries.size(), 2u);
@@ -393,9 +393,9 @@ TEST(Coloring, ByGenerationEachFaceHasTheColourOfItsOwnAndTheLegendThoseThatOccu
   EXPECT_EQ(coloring.legend().entries[1].first, "3");
   std::size_t glass = 0;
   for (std::size_t f = 0; f < scene.face_count(); ++f) {
-    const Rgb expected = coloring.legend().entries[scene.generation_made[f] == 1 ? 0 : 1].second;
+    const Rgb expected = coloring.legend().entries[scene.faces.generation_made[f] == 1 ? 0 : 1].second;
     EXPECT_EQ(coloring.of(f).r, expected.r);
-    glass += scene.generation_made[f] == 1;
+    glass += scene.faces.generation_made[f] == 1;
   }
   EXPECT_EQ(glass, 1u);
   EXPECT_NE(coloring.legend().entries[0].second.r, coloring.legend().entries[1].second.r);
