@@ -3,6 +3,7 @@
 // generation blocks share one run to the deepest generation they name.
 #include <cmath>
 #include <numbers>
+#include <optional>
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
@@ -175,16 +176,20 @@ CheckReport check_expectations(const Program& program, std::uint64_t max_faces, 
   for (const Expectation& e : subdivision.expectations)
     if (e.rule < 0) settings.generations = std::max(settings.generations, e.generation);
   // Every generation named, not only the last: where faces are dropped, a middle one may be the largest.
-  // The plan's counts, predicted once for the run too.
-  Plan planned = plan(program, settings);
-  const std::vector<PredictedCounts> counts = planned.counts_by_generation();
+  // The plan's counts, predicted once for the run too; a file may name a generation past the
+  // deepest a run reaches, and its counts then come from predict(), so that the refusal names the
+  // first generation too large, if any is.
+  std::optional<Plan> planned;
+  if (settings.generations <= kMaxRunGenerations) planned = plan(program, settings);
+  const std::vector<PredictedCounts> counts = planned ? planned->counts_by_generation() : predict(program, settings);
   for (int g = 0; g <= settings.generations; ++g)
     if (auto refused = over_limit(fmt::format("generation {}", g), counts[g], max_faces)) throw *refused;
+  if (!planned) planned = plan(program, settings);  // throws: no run goes past kMaxRunGenerations
 
   CheckReport report;
   for (const Expectation& e : subdivision.expectations)
     if (e.rule >= 0) report.results.push_back(check_rule(subdivision, e, seed));
-  const RunReport run = execute(planned);
+  const RunReport run = execute(*planned);
   for (const Expectation& e : subdivision.expectations) {
     if (e.rule >= 0) continue;
     Verdict verdict(e);

@@ -59,8 +59,8 @@ Writer::Writer(const std::string& path, std::vector<std::string> rule_names, int
     s.dxf = std::make_unique<DxfSink>(s.file, s.rule_names, s.settings.materials, generation, s.settings.outlines);
     s.sink = s.dxf.get();
   } else {
-    s.scene =
-        std::make_unique<SceneSink>(generation, needs_measures(s.settings.color_by), !s.settings.materials.empty());
+    s.scene = std::make_unique<SceneSink>(generation, needs_measures(s.settings.color_by),
+                                          !s.settings.materials.empty(), s.settings.predicted);
     s.sink = &s.scene->sink();
   }
 }
@@ -132,8 +132,8 @@ void write_contact_sheet(std::vector<Plan>& plans, const std::vector<std::string
   std::vector<SheetTile> tiles;
   for (std::size_t i = 0; i < plans.size(); ++i) {
     Plan& p = plans[i];
-    scenes.push_back(
-        std::make_unique<SceneSink>(p.generation(), needs_measures(writer.color_by), !p.material_names().empty()));
+    scenes.push_back(std::make_unique<SceneSink>(p.generation(), needs_measures(writer.color_by),
+                                                 !p.material_names().empty(), p.mesh()));
     execute(p, {&scenes.back()->sink()});
     colorings.push_back(
         std::make_unique<Coloring>(writer.color_by, scenes.back()->scene(), p.rule_names(), p.material_names()));

@@ -80,6 +80,7 @@ ArrayMeshSink::ArrayMeshSink(int generation, const ArraySettings& settings, bool
 
 ArrayMeshSink::ArrayMeshSink(int generation, const ArraySettings& settings, bool materials, MeshArrays* whole)
     : MeshSink(generation, normalised(settings).weld, materials), settings_(normalised(settings)), into_(whole) {
+  if (!settings_.indexed) keep_no_indices();
   if (!settings_.measured) return;
   for (auto* lane : {&lane_area_, &lane_perimeter_, &lane_jaggedness_}) lane->resize(kVectorLanes);
   lane_non_finite_.resize(kVectorLanes);
@@ -99,8 +100,8 @@ void ArrayMeshSink::consume(int generation, const FaceBatch& batch, std::size_t 
   for (std::size_t at = begin; at < begin + count; at += kVectorLanes) {
     const std::size_t n = std::min(kVectorLanes, begin + count - at);
     measure_faces(batch, at, n, out);
-    areas_.insert(areas_.end(), lane_area_.begin(), lane_area_.begin() + n);
-    jaggedness_.insert(jaggedness_.end(), lane_jaggedness_.begin(), lane_jaggedness_.begin() + n);
+    columns_.area.insert(columns_.area.end(), lane_area_.begin(), lane_area_.begin() + n);
+    columns_.jaggedness.insert(columns_.jaggedness.end(), lane_jaggedness_.begin(), lane_jaggedness_.begin() + n);
   }
 }
 
@@ -110,8 +111,9 @@ void ArrayMeshSink::sequence(Sink& sink) {
   auto& part = static_cast<ArrayMeshSink&>(sink);
   part.face_at_ = face_at_;
   part.corner_at_ = corner_at_;
-  face_at_ += part.sizes_.size();
-  corner_at_ += part.indices_.size();
+  face_at_ += part.columns_.face_sizes.size();
+  // Unindexed, its vertices are its corners.
+  corner_at_ += settings_.indexed ? part.columns_.face_corners.size() : part.columns_.positions.size();
   if (face_at_ > into_->face_sizes.size() || corner_at_ > into_->positions.size())
     throw std::logic_error("the run made more faces than were predicted");
 }
@@ -119,39 +121,40 @@ void ArrayMeshSink::sequence(Sink& sink) {
 // In parallel once the part's place is known (welded per unit, or not at all), or serially after a global weld:
 // the part's vertex numbers become the mesh's.
 void ArrayMeshSink::encode() {
-  if (index_offset_ + vertices_.size() > 0xFFFFFFFFull)
+  if (index_offset_ + columns_.positions.size() > 0xFFFFFFFFull)
     throw std::runtime_error(fmt::format("more than 2^32 vertices ({} and more): too many for 32-bit corner indices",
-                                         index_offset_ + vertices_.size()));
+                                         index_offset_ + columns_.positions.size()));
   const auto offset = static_cast<std::uint32_t>(index_offset_);
   if (!into_) {
     if (offset)
-      for (std::uint32_t& i : indices_) i += offset;
+      for (std::uint32_t& i : columns_.face_corners) i += offset;
     index_offset_ = 0;
     return;
   }
   MeshArrays& m = *into_;
-  std::copy(sizes_.begin(), sizes_.end(), m.face_sizes.begin() + face_at_);
-  std::copy(rules_.begin(), rules_.end(), m.rule.begin() + face_at_);
-  std::copy(roots_.begin(), roots_.end(), m.root.begin() + face_at_);
+  std::copy(columns_.face_sizes.begin(), columns_.face_sizes.end(), m.face_sizes.begin() + face_at_);
+  std::copy(columns_.rule.begin(), columns_.rule.end(), m.rule.begin() + face_at_);
+  std::copy(columns_.root.begin(), columns_.root.end(), m.root.begin() + face_at_);
   if (has_materials())
-    std::copy(materials_.begin(), materials_.end(), m.material.begin() + face_at_);
+    std::copy(columns_.material.begin(), columns_.material.end(), m.material.begin() + face_at_);
   else
-    std::fill_n(m.material.begin() + face_at_, sizes_.size(), kNoMaterial);
-  std::copy(generations_made_.begin(), generations_made_.end(), m.generation_made.begin() + face_at_);
+    std::fill_n(m.material.begin() + face_at_, columns_.face_sizes.size(), kNoMaterial);
+  std::copy(columns_.generation_made.begin(), columns_.generation_made.end(), m.generation_made.begin() + face_at_);
   if (settings_.measured) {
-    std::copy(areas_.begin(), areas_.end(), m.area.begin() + face_at_);
-    std::copy(jaggedness_.begin(), jaggedness_.end(), m.jaggedness.begin() + face_at_);
+    std::copy(columns_.area.begin(), columns_.area.end(), m.area.begin() + face_at_);
+    std::copy(columns_.jaggedness.begin(), columns_.jaggedness.end(), m.jaggedness.begin() + face_at_);
   }
   if (settings_.indexed) {
     std::uint32_t* corners = m.face_corners.data() + corner_at_;
-    for (std::size_t i = 0; i < indices_.size(); ++i) corners[i] = indices_[i] + offset;
+    for (std::size_t i = 0; i < columns_.face_corners.size(); ++i) corners[i] = columns_.face_corners[i] + offset;
     std::uint64_t start = corner_at_;
-    for (std::size_t f = 0; f < sizes_.size(); ++f) {
+    for (std::size_t f = 0; f < columns_.face_sizes.size(); ++f) {
       m.face_starts[face_at_ + f] = start;
-      start += sizes_[f];
+      start += columns_.face_sizes[f];
     }
   }
-  if (weld() != Weld::global) std::copy(vertices_.begin(), vertices_.end(), m.positions.begin() + index_offset_);
+  if (weld() != Weld::global)
+    std::copy(columns_.positions.begin(), columns_.positions.end(), m.positions.begin() + index_offset_);
 }
 
 void ArrayMeshSink::write(MeshSink& sink) {
@@ -159,31 +162,29 @@ void ArrayMeshSink::write(MeshSink& sink) {
   if (into_) {
     // Welded globally, the part's vertices are the ones new to the mesh, numbered last.
     if (weld() == Weld::global)
-      std::copy(part.vertices_.begin(), part.vertices_.end(),
-                into_->positions.begin() + (vertex_count() - part.vertices_.size()));
-    part.clear_measures();
+      std::copy(part.columns_.positions.begin(), part.columns_.positions.end(),
+                into_->positions.begin() + (vertex_count() - part.columns_.positions.size()));
     return;
   }
   if (settings_.indexed) {
     std::uint64_t start = chunk_.face_corners.size();
-    for (std::uint8_t size : part.sizes_) {
+    for (std::uint8_t size : part.columns_.face_sizes) {
       chunk_.face_starts.push_back(start);
       start += size;
     }
-    append(chunk_.face_corners, part.indices_);
+    append(chunk_.face_corners, part.columns_.face_corners);
   }
-  append(chunk_.positions, part.vertices_);
-  append(chunk_.face_sizes, part.sizes_);
-  append(chunk_.rule, part.rules_);
-  append(chunk_.root, part.roots_);
+  append(chunk_.positions, part.columns_.positions);
+  append(chunk_.face_sizes, part.columns_.face_sizes);
+  append(chunk_.rule, part.columns_.rule);
+  append(chunk_.root, part.columns_.root);
   if (has_materials())
-    append(chunk_.material, part.materials_);
+    append(chunk_.material, part.columns_.material);
   else
-    chunk_.material.resize(chunk_.material.size() + part.sizes_.size(), kNoMaterial);
-  append(chunk_.generation_made, part.generations_made_);
-  append(chunk_.area, part.areas_);
-  append(chunk_.jaggedness, part.jaggedness_);
-  part.clear_measures();
+    chunk_.material.resize(chunk_.material.size() + part.columns_.face_sizes.size(), kNoMaterial);
+  append(chunk_.generation_made, part.columns_.generation_made);
+  append(chunk_.area, part.columns_.area);
+  append(chunk_.jaggedness, part.columns_.jaggedness);
   if (chunk_.face_sizes.size() >= chunk_faces_) {
     deliver_(std::move(chunk_));
     chunk_ = MeshArrays{};

@@ -40,10 +40,6 @@ class ArrayMeshSink final : public MeshSink {
  private:
   // A part of a whole mesh (`whole`) or of a chunked one (null).
   ArrayMeshSink(int generation, const ArraySettings& settings, bool materials, MeshArrays* whole);
-  void clear_measures() {
-    areas_.clear();
-    jaggedness_.clear();
-  }
 
   ArraySettings settings_;
   MeshArrays* into_ = nullptr;               // the whole mesh being filled, of this sink or the one it is a part of
@@ -52,7 +48,6 @@ class ArrayMeshSink final : public MeshSink {
   bool exact_ = true;
   ArrayOutput::Deliver deliver_;
   MeshArrays chunk_;
-  std::vector<float> areas_, jaggedness_;  // a part's measures, where measured
   // measure_faces' output for one vector of lanes.
   std::vector<float> lane_area_, lane_perimeter_, lane_jaggedness_;
   std::vector<std::uint8_t> lane_non_finite_;

@@ -167,10 +167,10 @@ DxfSink::~DxfSink() = default;
 void DxfSink::consume(int generation, const FaceBatch& batch, std::size_t begin, std::size_t count) {
   if (generation != generation_) return;
   for (std::size_t i = begin; i < begin + count; ++i) {
-    for (int c = 0; c < batch.size(); ++c) corners_.push_back(corner_of(batch, i, c));
-    sizes_.push_back(static_cast<std::uint32_t>(batch.size()));
-    rules_.push_back(batch.rule()[i]);
-    if (!materials_.empty()) face_materials_.push_back(batch.material()[i]);
+    for (int c = 0; c < batch.size(); ++c) columns_.positions.push_back(corner_of(batch, i, c));
+    columns_.face_sizes.push_back(static_cast<std::uint8_t>(batch.size()));
+    columns_.rule.push_back(batch.rule()[i]);
+    if (!materials_.empty()) columns_.material.push_back(batch.material()[i]);
   }
 }
 
@@ -182,11 +182,11 @@ void DxfSink::join(Sink& sink) {
   auto& part = static_cast<DxfSink&>(sink);
   DL_WriterA& dw = *writer_;
   std::size_t at = 0;
-  for (std::size_t f = 0; f < part.sizes_.size(); ++f) {
-    const std::uint32_t material = part.face_materials_.empty() ? kNoMaterial : part.face_materials_[f];
-    const DL_Attributes attributes(layer(part.rules_[f], material), 256, -1, "BYLAYER", 1.0);
-    const auto* p = &part.corners_[at];
-    const std::uint32_t size = part.sizes_[f];
+  for (std::size_t f = 0; f < part.columns_.face_sizes.size(); ++f) {
+    const std::uint32_t material = part.columns_.material.empty() ? kNoMaterial : part.columns_.material[f];
+    const DL_Attributes attributes(layer(part.columns_.rule[f], material), 256, -1, "BYLAYER", 1.0);
+    const auto* p = &part.columns_.positions[at];
+    const std::uint32_t size = part.columns_.face_sizes[f];
     for (std::uint32_t k = 1; k + 1 < size; ++k) {
       const auto &a = p[0], &b = p[k], &c = p[k + 1];
       dxf_->write3dFace(dw, DL_3dFaceData(a[0], a[1], a[2], b[0], b[1], b[2], c[0], c[1], c[2], c[0], c[1], c[2], 0.0),
@@ -201,10 +201,10 @@ void DxfSink::join(Sink& sink) {
       }
     at += size;
   }
-  part.corners_.clear();
-  part.sizes_.clear();
-  part.rules_.clear();
-  part.face_materials_.clear();
+  part.columns_.positions.clear();
+  part.columns_.face_sizes.clear();
+  part.columns_.rule.clear();
+  part.columns_.material.clear();
 }
 
 void DxfSink::close() {

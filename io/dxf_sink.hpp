@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "api/anygeo.hpp"
 #include "io/atomic_file.hpp"
 #include "program/bytecode.hpp"
 #include "runtime/sink.hpp"
@@ -51,8 +52,8 @@ class DxfSink final : public Sink {
   bool outlines_ = true;
   std::unique_ptr<DL_Dxf> dxf_;
   std::unique_ptr<OwnedObjectsWriter> writer_;
-  std::vector<std::array<float, 3>> corners_;
-  std::vector<std::uint32_t> sizes_, rules_, face_materials_;
+  // A part's faces, as the library records faces (unindexed; materials where the program has some).
+  MeshArrays columns_;
   std::size_t faces_ = 0, lines_ = 0;
   unsigned long first_handle_ = 0;
 };

@@ -27,22 +27,25 @@ void MeshSink::consume(int generation, const FaceBatch& batch, std::size_t begin
   if (generation != generation_) return;
   const int size = batch.size();
   const std::size_t end = begin + count;
-  sizes_.insert(sizes_.end(), count, static_cast<std::uint8_t>(size));
-  rules_.insert(rules_.end(), batch.rule() + begin, batch.rule() + end);
-  roots_.insert(roots_.end(), batch.root() + begin, batch.root() + end);
-  if (materials_read_) materials_.insert(materials_.end(), batch.material() + begin, batch.material() + end);
+  columns_.face_sizes.insert(columns_.face_sizes.end(), count, static_cast<std::uint8_t>(size));
+  columns_.rule.insert(columns_.rule.end(), batch.rule() + begin, batch.rule() + end);
+  columns_.root.insert(columns_.root.end(), batch.root() + begin, batch.root() + end);
+  if (materials_read_)
+    columns_.material.insert(columns_.material.end(), batch.material() + begin, batch.material() + end);
   for (std::size_t i = begin; i < end; ++i)
-    generations_made_.push_back(static_cast<std::uint8_t>(batch.generation_made_in(i, generation)));
+    columns_.generation_made.push_back(static_cast<std::uint8_t>(batch.generation_made_in(i, generation)));
   if (weld_ != Weld::unit) {  // unwelded, or welded globally at the join: a vertex per corner, in order
-    const std::size_t first = vertices_.size(), corners = count * static_cast<std::size_t>(size);
-    vertices_.resize(first + corners);
+    const std::size_t first = columns_.positions.size(), corners = count * static_cast<std::size_t>(size);
+    columns_.positions.resize(first + corners);
     for (int c = 0; c < size; ++c) {  // plane by plane, each read in order
       const float *x = batch.plane(c * 3) + begin, *y = batch.plane(c * 3 + 1) + begin,
                   *z = batch.plane(c * 3 + 2) + begin;
-      std::array<float, 3>* to = vertices_.data() + first + c;
+      std::array<float, 3>* to = columns_.positions.data() + first + c;
       for (std::size_t i = 0; i < count; ++i) to[i * static_cast<std::size_t>(size)] = {x[i], y[i], z[i]};
     }
-    for (std::size_t k = first; k < first + corners; ++k) indices_.push_back(static_cast<std::uint32_t>(k));
+    if (indices_kept_)
+      for (std::size_t k = first; k < first + corners; ++k)
+        columns_.face_corners.push_back(static_cast<std::uint32_t>(k));
     return;
   }
   // A chunk of faces at a time: every corner hashed (its slot fetched) before any is numbered.
@@ -60,17 +63,17 @@ void MeshSink::consume(int generation, const FaceBatch& batch, std::size_t begin
       }
     for (std::size_t k = 0; k < n; ++k) {
       bool inserted;
-      const auto next = static_cast<std::uint32_t>(vertices_.size());
-      indices_.push_back(unit_vertices_.number(corners[k], hashes[k], next, inserted));
-      if (inserted) vertices_.push_back(corners[k]);
+      const auto next = static_cast<std::uint32_t>(columns_.positions.size());
+      columns_.face_corners.push_back(unit_vertices_.number(corners[k], hashes[k], next, inserted));
+      if (inserted) columns_.positions.push_back(corners[k]);
     }
   }
 }
 
 void MeshSink::unit_done() {
   unit_vertices_.clear();
-  if (unit_ends_.empty() || unit_ends_.back().faces != sizes_.size())
-    unit_ends_.push_back({vertices_.size(), sizes_.size(), indices_.size()});
+  if (unit_ends_.empty() || unit_ends_.back().faces != columns_.face_sizes.size())
+    unit_ends_.push_back({columns_.positions.size(), columns_.face_sizes.size(), columns_.face_corners.size()});
 }
 
 std::unique_ptr<Sink> MeshSink::fork() { return make_part(); }
@@ -80,8 +83,8 @@ void MeshSink::sequence(Sink& sink) {
   part.unit_done();  // faces after the last unit_done (there are none from the scheduler) end a unit too
   if (weld_ == Weld::global) return;  // numbered at the join
   part.index_offset_ = vertices_written_;
-  vertices_written_ += part.vertices_.size();
-  faces_written_ += part.sizes_.size();
+  vertices_written_ += part.columns_.positions.size();
+  faces_written_ += part.columns_.face_sizes.size();
 }
 
 void MeshSink::finish(Sink& sink) {
@@ -90,8 +93,8 @@ void MeshSink::finish(Sink& sink) {
 
 // Keeps only the part's vertices not seen before, unit by unit, and renumbers its faces globally.
 void MeshSink::weld_globally(MeshSink& part) {
-  std::vector<std::uint64_t> global(part.vertices_.size());
-  std::vector<std::array<float, 3>> fresh;
+  std::vector<std::uint64_t> global(part.columns_.positions.size());
+  MeshArray<std::array<float, 3>> fresh;
   std::size_t first = 0;
   for (UnitEnd& unit : part.unit_ends_) {
     for (std::size_t v = first; v < unit.vertices; ++v) {
@@ -99,18 +102,18 @@ void MeshSink::weld_globally(MeshSink& part) {
       const std::uint64_t next = vertices_written_ + fresh.size();
       if (next > 0xFFFFFFFFull)
         throw std::runtime_error("more than 2^32 distinct vertices: weld per unit instead (--weld unit)");
-      global[v] = global_vertices_.number(part.vertices_[v], static_cast<std::uint32_t>(next), inserted);
-      if (inserted) fresh.push_back(part.vertices_[v]);
+      global[v] = global_vertices_.number(part.columns_.positions[v], static_cast<std::uint32_t>(next), inserted);
+      if (inserted) fresh.push_back(part.columns_.positions[v]);
     }
     first = unit.vertices;
     unit.vertices = fresh.size();
   }
   // Indices are written as offset + local number; with a zero offset they are global numbers.
-  for (std::uint32_t& i : part.indices_) i = static_cast<std::uint32_t>(global[i]);
-  part.vertices_ = std::move(fresh);
+  for (std::uint32_t& i : part.columns_.face_corners) i = static_cast<std::uint32_t>(global[i]);
+  part.columns_.positions = std::move(fresh);
   part.index_offset_ = 0;
-  vertices_written_ += part.vertices_.size();
-  faces_written_ += part.sizes_.size();
+  vertices_written_ += part.columns_.positions.size();
+  faces_written_ += part.columns_.face_sizes.size();
 }
 
 void MeshSink::join(Sink& sink) {
@@ -120,13 +123,15 @@ void MeshSink::join(Sink& sink) {
     part.encode();
   }
   write(part);
-  part.vertices_.clear();
-  part.sizes_.clear();
-  part.rules_.clear();
-  part.roots_.clear();
-  part.materials_.clear();
-  part.generations_made_.clear();
-  part.indices_.clear();
+  part.columns_.positions.clear();
+  part.columns_.face_sizes.clear();
+  part.columns_.rule.clear();
+  part.columns_.root.clear();
+  part.columns_.material.clear();
+  part.columns_.generation_made.clear();
+  part.columns_.area.clear();
+  part.columns_.jaggedness.clear();
+  part.columns_.face_corners.clear();
   part.unit_ends_.clear();
   part.bytes_.size = 0;
   part.unit_vertices_.clear();

@@ -43,6 +43,9 @@ class MeshSink : public Sink {
  public:
   MeshSink(int generation, Weld weld, bool materials)
       : generation_(generation), weld_(weld), materials_read_(materials) {}
+  // Unwelded, a face's vertex numbers are its corners' places in order: a sink that writes no
+  // numbers (arrays of the corners alone) need not keep them.
+  void keep_no_indices() { indices_kept_ = weld_ != Weld::none; }
   void consume(int generation, const FaceBatch& batch, std::size_t begin, std::size_t count) override;
   void unit_done() override;
   std::unique_ptr<Sink> fork() override;
@@ -59,15 +62,12 @@ class MeshSink : public Sink {
   bool has_materials() const { return materials_read_; }
 
  protected:
-  // One part's faces: vertices, then each face's size and vertex numbers. Vertex numbers are
-  // local (add index_offset) until joined globally. Files lay out each unit's vertices and faces
-  // together, so that the bytes do not depend on how units were grouped into parts.
-  std::vector<std::array<float, 3>> vertices_;
-  std::vector<std::uint8_t> sizes_;
-  std::vector<std::uint32_t> rules_, roots_;
-  std::vector<std::uint32_t> materials_;        // only where the program has materials
-  std::vector<std::uint8_t> generations_made_;  // each face's generation of making (FaceBatch::made_in)
-  std::vector<std::uint32_t> indices_;
+  // One part's faces, as the library records faces: vertices, then each face's size, vertex
+  // numbers (face_corners; face_starts is not kept) and attributes, materials only where the
+  // program has some. Vertex numbers are local (add index_offset) until joined globally. Files lay
+  // out each unit's vertices and faces together, so that the bytes do not depend on how units
+  // were grouped into parts.
+  MeshArrays columns_;
   struct UnitEnd {
     std::size_t vertices, faces, indices;
   };
@@ -88,7 +88,7 @@ class MeshSink : public Sink {
   } bytes_;
 
   virtual std::unique_ptr<MeshSink> make_part() const = 0;
-  // Encodes vertices_, sizes_ and indices_ (+ index_offset_) into bytes_.
+  // Encodes columns_.positions, columns_.face_sizes and columns_.face_corners (+ index_offset_) into bytes_.
   virtual void encode() = 0;
   // Writes a part's encoded bytes to the file.
   virtual void write(MeshSink& part) = 0;
@@ -99,6 +99,7 @@ class MeshSink : public Sink {
   int generation_;
   Weld weld_;
   bool materials_read_;  // batches keep materials only where the program has some
+  bool indices_kept_ = true;
   VertexWelder unit_vertices_;
   VertexWelder global_vertices_;
   std::uint64_t vertices_written_ = 0;

@@ -31,13 +31,14 @@ class ObjSink final : public MeshSink {
     for (const std::string& g : groups_) longest_group = std::max(longest_group, g.size());
     for (const std::string& u : uses_) longest_group = std::max(longest_group, u.size());
     char* const start =
-        bytes_.room(vertices_.size() * 51 + sizes_.size() * (2 + 2 * longest_group) + indices_.size() * 21);
+        bytes_.room(columns_.positions.size() * 51 + columns_.face_sizes.size() * (2 + 2 * longest_group) +
+                    columns_.face_corners.size() * 21);
     char* out = start;
     std::size_t vertex = 0, face = 0, at = 0;
     for (const UnitEnd& unit : unit_ends_) {
       for (; vertex < unit.vertices; ++vertex) {
         *out++ = 'v';
-        for (float c : vertices_[vertex]) {
+        for (float c : columns_.positions[vertex]) {
           *out++ = ' ';
           out = write_shortest(c, out);
         }
@@ -47,21 +48,21 @@ class ObjSink final : public MeshSink {
       std::uint32_t used = kNoGroup;   // and its material
       for (; face < unit.faces; ++face) {
         const std::uint32_t g =
-            rules_[face] == kStartShape ? static_cast<std::uint32_t>(groups_.size() - 1) : rules_[face];
+            columns_.rule[face] == kStartShape ? static_cast<std::uint32_t>(groups_.size() - 1) : columns_.rule[face];
         if (g != group) {
           group = g;
           used = kNoGroup;
           out = std::copy(groups_[g].begin(), groups_[g].end(), out);
         }
-        if (!uses_.empty() && materials_[face] != used) {
-          used = materials_[face];
+        if (!uses_.empty() && columns_.material[face] != used) {
+          used = columns_.material[face];
           const std::string& u = uses_[used < uses_.size() ? used : 0];
           out = std::copy(u.begin(), u.end(), out);
         }
         *out++ = 'f';
-        for (std::uint8_t c = 0; c < sizes_[face]; ++c) {
+        for (std::uint8_t c = 0; c < columns_.face_sizes[face]; ++c) {
           *out++ = ' ';
-          out = std::to_chars(out, out + 20, indices_[at++] + index_offset_ + 1).ptr;
+          out = std::to_chars(out, out + 20, columns_.face_corners[at++] + index_offset_ + 1).ptr;
         }
         *out++ = '\n';
       }

@@ -109,7 +109,7 @@ class PlySink final : public MeshSink {
     auto& part = static_cast<PlySink&>(sink);
     part.vertex_at_ = vertex_at_ + 12 * part.index_offset_;
     part.face_at_ = face_at_;
-    face_at_ += part.sizes_.size() * record_ + part.indices_.size() * 4;
+    face_at_ += part.columns_.face_sizes.size() * record_ + part.columns_.face_corners.size() * 4;
     if (vertex_count() > info_.predicted->corners || face_at_ > face_end_)
       throw std::logic_error("the run made more faces than were predicted");
   }
@@ -118,7 +118,7 @@ class PlySink final : public MeshSink {
     MeshSink::finish(sink);
     if (!in_place_) return;
     auto& part = static_cast<PlySink&>(sink);
-    file_->write_at(part.vertex_at_, part.vertices_.data(), part.vertices_.size() * 12);
+    file_->write_at(part.vertex_at_, part.columns_.positions.data(), part.columns_.positions.size() * 12);
     file_->write_at(part.face_at_, part.bytes_.data.get(), part.bytes_.size);
   }
 
@@ -127,30 +127,30 @@ class PlySink final : public MeshSink {
     return std::make_unique<PlySink>(in_place_ ? file_ : nullptr, nullptr, info_);
   }
 
-  // bytes_ holds the vertex block (unless written in place from vertices_), then the face block;
+  // bytes_ holds the vertex block (unless written in place from columns_.positions), then the face block;
   // split_ marks where.
   void encode() override {
-    const std::size_t vertex_bytes = in_place_ ? 0 : vertices_.size() * 12;
-    bytes_.size = vertex_bytes + sizes_.size() * record_ + indices_.size() * 4;
+    const std::size_t vertex_bytes = in_place_ ? 0 : columns_.positions.size() * 12;
+    bytes_.size = vertex_bytes + columns_.face_sizes.size() * record_ + columns_.face_corners.size() * 4;
     char* const start = bytes_.room(bytes_.size);
-    if (vertex_bytes) std::memcpy(start, vertices_.data(), vertex_bytes);
+    if (vertex_bytes) std::memcpy(start, columns_.positions.data(), vertex_bytes);
     char* out = start + vertex_bytes;
     std::size_t at = 0;
-    for (std::size_t f = 0; f < sizes_.size(); ++f) {
-      *out++ = static_cast<char>(sizes_[f]);
-      for (std::uint8_t c = 0; c < sizes_[f]; ++c) {
-        const auto index = static_cast<std::int32_t>(indices_[at++] + index_offset_);
+    for (std::size_t f = 0; f < columns_.face_sizes.size(); ++f) {
+      *out++ = static_cast<char>(columns_.face_sizes[f]);
+      for (std::uint8_t c = 0; c < columns_.face_sizes[f]; ++c) {
+        const auto index = static_cast<std::int32_t>(columns_.face_corners[at++] + index_offset_);
         std::memcpy(out, &index, 4);
         out += 4;
       }
       // Little-endian: the low bytes of the number are the narrower type's.
-      const std::uint32_t rule = rules_[f] == kStartShape ? rule_.start : rules_[f];
+      const std::uint32_t rule = columns_.rule[f] == kStartShape ? rule_.start : columns_.rule[f];
       std::memcpy(out, &rule, rule_.bytes);
       out += rule_.bytes;
-      std::memcpy(out, &roots_[f], 4);
+      std::memcpy(out, &columns_.root[f], 4);
       out += 4;
       if (material_bytes_) {
-        std::memcpy(out, &materials_[f], material_bytes_);
+        std::memcpy(out, &columns_.material[f], material_bytes_);
         out += material_bytes_;
       }
     }

@@ -4,10 +4,14 @@
 
 namespace anygeo {
 
-SceneSink::SceneSink(int generation, bool measured, bool materials)
-    : arrays_(generation, ArraySettings{.indexed = false, .measured = measured}, materials, 1,
-              [this](MeshArrays&& part) { deliver(std::move(part)); }) {
+SceneSink::SceneSink(int generation, bool measured, bool materials, std::optional<MeshCounts> counts) {
   scene_.generation = generation;
+  const ArraySettings settings{.indexed = false, .measured = measured};
+  if (counts)
+    arrays_ = std::make_unique<ArrayMeshSink>(generation, settings, materials, scene_.faces, *counts, true);
+  else
+    arrays_ = std::make_unique<ArrayMeshSink>(generation, settings, materials, 1,
+                                              [this](MeshArrays&& part) { deliver(std::move(part)); });
 }
 
 template <typename Column>
@@ -17,7 +21,6 @@ static void append(Column& to, const Column& from) {
 
 // The first part is taken as it is; later ones are appended.
 void SceneSink::deliver(MeshArrays&& part) {
-  for (const std::uint8_t size : part.face_sizes) scene_.starts.push_back(scene_.starts.back() + size);
   MeshArrays& f = scene_.faces;
   if (f.face_sizes.empty()) {
     f = std::move(part);
@@ -34,7 +37,10 @@ void SceneSink::deliver(MeshArrays&& part) {
 }
 
 const Scene& SceneSink::scene() {
-  if (!std::exchange(closed_, true)) arrays_.close();
+  if (std::exchange(closed_, true)) return scene_;
+  arrays_->close();
+  scene_.starts.reserve(scene_.faces.face_sizes.size() + 1);
+  for (const std::uint8_t size : scene_.faces.face_sizes) scene_.starts.push_back(scene_.starts.back() + size);
   return scene_;
 }
 

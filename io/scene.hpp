@@ -4,6 +4,8 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <memory>
+#include <optional>
 #include <vector>
 
 #include "api/anygeo.hpp"
@@ -20,21 +22,23 @@ struct Scene {
   std::uint32_t size(std::size_t f) const { return starts[f + 1] - starts[f]; }
 };
 
-// Gathers a run's last generation into a Scene: the library's arrays (ArrayMeshSink), delivered
+// Gathers a run's last generation into a Scene: the library's arrays (ArrayMeshSink), copied into
+// place by the parts in parallel where the counts are known before (`counts`), else delivered
 // part after part in the run's order.
 class SceneSink {
  public:
   // `measured`: also the seed's area and jaggedness of every face, which only colouring by them reads.
   // `materials`: the program has materials, which batches then keep per face.
-  explicit SceneSink(int generation, bool measured = false, bool materials = false);
-  Sink& sink() { return arrays_; }
+  explicit SceneSink(int generation, bool measured = false, bool materials = false,
+                     std::optional<MeshCounts> counts = std::nullopt);
+  Sink& sink() { return *arrays_; }
   // After the run: the scene of every face delivered.
   const Scene& scene();
 
  private:
   void deliver(MeshArrays&& part);
   Scene scene_;
-  ArrayMeshSink arrays_;
+  std::unique_ptr<ArrayMeshSink> arrays_;
   bool closed_ = false;
 };
 

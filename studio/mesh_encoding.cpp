@@ -3,20 +3,19 @@
 #include <algorithm>
 #include <cstring>
 #include <stdexcept>
+#include <thread>
+#include <vector>
 
 namespace anygeo::studio {
 
-// A face of n corners from corner c: n - 2 fan triangles, n edges.
-void StudioMesh::index() {
-  triangles.clear();
-  triangles.resize(triangle_count() * 3);
-  outline.clear();
-  outline.resize(corner_count() * 2);
-  std::uint32_t corner = 0;
-  std::uint32_t* triangle = triangles.data();
-  std::uint32_t* edge = outline.data();
-  for (const std::uint8_t size : faces.face_sizes) {
-    const std::uint32_t n = size;
+// A face of n corners from corner c: n - 2 fan triangles, n edges. Faces [first, end) start at
+// corner `corner`, after `first` faces: so after corner - 2 * first triangles.
+static void index_faces(const StudioMesh& mesh, std::size_t first, std::size_t end, std::uint32_t corner,
+                        std::uint32_t* triangles, std::uint32_t* outline) {
+  std::uint32_t* triangle = triangles + (corner - 2 * first) * 3;
+  std::uint32_t* edge = outline + static_cast<std::size_t>(corner) * 2;
+  for (std::size_t f = first; f < end; ++f) {
+    const std::uint32_t n = mesh.faces.face_sizes[f];
     for (std::uint32_t k = 1; k + 1 < n; ++k) {
       *triangle++ = corner;
       *triangle++ = corner + k;
@@ -28,6 +27,35 @@ void StudioMesh::index() {
     }
     corner += n;
   }
+}
+
+// In pieces on every core, as the run itself: written serially, the 11 MB of generation 7's
+// triangles and edges cost a tenth of the answer.
+void StudioMesh::index() {
+  triangles.clear();
+  triangles.resize(triangle_count() * 3);
+  outline.clear();
+  outline.resize(corner_count() * 2);
+  constexpr std::size_t kFacesPerPiece = 1 << 15;
+  const std::size_t total = face_count();
+  const std::size_t pieces =
+      std::clamp<std::size_t>(total / kFacesPerPiece, 1, std::max(1u, std::thread::hardware_concurrency()));
+  std::vector<std::thread> helpers;
+  std::uint32_t corner = 0;
+  std::size_t first = 0;
+  for (std::size_t p = 0; p < pieces; ++p) {
+    const std::size_t end = total * (p + 1) / pieces;
+    const auto piece = [this, first, end, corner] {
+      index_faces(*this, first, end, corner, triangles.data(), outline.data());
+    };
+    if (p + 1 < pieces)
+      helpers.emplace_back(piece);
+    else
+      piece();
+    for (std::size_t f = first; f < end; ++f) corner += faces.face_sizes[f];
+    first = end;
+  }
+  for (std::thread& helper : helpers) helper.join();
 }
 
 namespace {
