@@ -507,6 +507,10 @@ struct WriterSettings {
   PictureStyle picture;  // its title heads pictures
   bool outlines = true;  // DXF's LINE entities
   std::string comment;   // OBJ and PLY
+  // The file on disk before commit() returns, and its name (fsync of it, then of its folder);
+  // false: a scratch output, which a power cut may lose (a 534 MB OBJ of generation 9 commits
+  // about 0.4 s sooner).
+  bool synced = true;
   // Program::material_names() (or the facade's): OBJ's usemtl and .mtl, glTF's materials, DXF's
   // layers, PLY's material property, --color-by material. Empty: none of them.
   std::vector<std::string> materials;

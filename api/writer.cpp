@@ -25,8 +25,8 @@ struct Writer::State {
   std::string path;
   Format format;
   std::vector<std::string> rule_names;
+  AtomicFile file;  // before the settings, which are moved in after it is opened as they say
   WriterSettings settings;
-  AtomicFile file;
   std::unique_ptr<AtomicFile> library;  // an OBJ's materials, beside it
   std::unique_ptr<MeshSink> mesh;
   std::unique_ptr<DxfSink> dxf;
@@ -38,8 +38,8 @@ Writer::Writer(const std::string& path, std::vector<std::string> rule_names, int
     : state_(new State{path,
                        format_of(path),
                        std::move(rule_names),
+                       AtomicFile(path, settings.synced),
                        std::move(settings),
-                       AtomicFile(path),
                        {},
                        {},
                        {},
@@ -51,7 +51,7 @@ Writer::Writer(const std::string& path, std::vector<std::string> rule_names, int
                   s.rule_names, s.settings.predicted, s.settings.materials};
     s.mesh = s.format == Format::obj ? make_obj_sink(s.file, info) : make_ply_sink(s.file, info);
     if (s.format == Format::obj && !info.materials.empty()) {
-      s.library = std::make_unique<AtomicFile>(material_library_path(path));
+      s.library = std::make_unique<AtomicFile>(material_library_path(path), s.settings.synced);
       s.library->write(material_library(info.materials, s.settings.comment));
     }
     s.sink = s.mesh.get();

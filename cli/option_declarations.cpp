@@ -67,6 +67,7 @@ void declare_picture_options(CLI::App& app, Options& o, RawOptions& raw) {
   app.add_option("--size", raw.size, "PNG and SVG size in pixels, WIDTHxHEIGHT")->default_str("1600x1200");
   app.add_flag("--night", o.picture.night, "PNG and SVG in the seed's night view: dark, with glowing joints");
   app.add_flag("--no-outlines", raw.no_outlines, "leave out DXF's LINE entities and the pictures' face outlines");
+  app.add_flag("--no-sync", raw.no_sync, "a scratch output: do not wait for it to reach the disk");
   app.add_option("--sheet", raw.sheet, "a contact sheet of generations A to B (e.g. 1-6), written to the -o .png");
 }
 

@@ -16,7 +16,7 @@ struct RawOptions {
   std::string format = "table", diagnostics = "text", weld = "unit";
   std::vector<std::string> defines, sweeps;
   std::string frame, part, view, size, sheet;
-  bool drop = false, no_outlines = false;
+  bool drop = false, no_outlines = false, no_sync = false;
 };
 
 // Declares every option and flag on `app`, each parsed into `options` or `raw`.

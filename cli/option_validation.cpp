@@ -118,6 +118,7 @@ void read_choices(const RawOptions& raw, Options& o) {
   o.diagnostics_json = raw.diagnostics == "json";
   o.face_frames = raw.frame.empty() ? !o.start_mesh.empty() : raw.frame == "face";
   o.outlines = o.picture.outlines = !raw.no_outlines;
+  o.synced = !raw.no_sync;
   o.unmatched = raw.drop ? Unmatched::drop : Unmatched::keep;
   o.weld = *weld_named(raw.weld);
 }

@@ -58,6 +58,7 @@ struct Options {
   View view{25, 30, false};
   PictureStyle picture;
   bool outlines = true;
+  bool synced = true;                     // --no-sync: outputs not synced to disk
   int sheet_first = -1, sheet_last = -1;  // --sheet A-B
 };
 

@@ -29,6 +29,7 @@ WriterSettings writer_settings(const Options& o, int generation, std::string tit
   w.picture = o.picture;
   w.picture.title = std::move(title);
   w.outlines = o.outlines;
+  w.synced = o.synced;
   w.comment = fmt::format("anygeo {} generation {}", o.rule_file, generation);
   return w;
 }

@@ -1,5 +1,6 @@
 #include "io/atomic_file.hpp"
 
+#include <dirent.h>
 #include <fcntl.h>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -10,7 +11,11 @@
 #include <csignal>
 #include <cstdio>
 #include <cstring>
+#include <mutex>
+#include <optional>
+#include <set>
 #include <stdexcept>
+#include <string>
 #include <vector>
 
 namespace anygeo {
@@ -46,6 +51,71 @@ extern "C" void remove_temporaries_and_die(int signal) {
   std::raise(signal);
 }
 
+// A temporary's name says whose it is: ".g9.ply.anygeo.4711@node7.tmp-Zvfhcf" is process 4711's
+// on host node7. A SIGKILL (a job's time limit, the OOM killer) leaves it behind; a later write
+// into the folder on the same host removes it once that process is gone. The host is in the name
+// because a folder may be shared between machines (NFS on a cluster), whose process ids mean
+// nothing to each other.
+constexpr const char* kMark = ".anygeo.";
+constexpr const char* kTail = ".tmp-";
+
+const std::string& host_name() {
+  static const std::string name = [] {
+    char buffer[256] = {};
+    if (gethostname(buffer, sizeof buffer - 1) != 0 || !buffer[0]) return std::string("localhost");
+    std::string host = buffer;
+    std::replace(host.begin(), host.end(), '/', '_');
+    return host;
+  }();
+  return name;
+}
+
+// The process whose temporary `name` is, if it is one of this host's.
+std::optional<pid_t> owner_of(const std::string& name) {
+  const std::size_t mark = name.find(kMark), tail = name.rfind(kTail);
+  if (name.empty() || name[0] != '.' || mark == std::string::npos || tail == std::string::npos || tail < mark)
+    return std::nullopt;
+  const std::size_t at = name.find('@', mark);
+  if (at == std::string::npos || at > tail || name.compare(at + 1, tail - at - 1, host_name()) != 0)
+    return std::nullopt;
+  const std::string digits = name.substr(mark + std::strlen(kMark), at - mark - std::strlen(kMark));
+  if (digits.empty() || digits.size() > 9 || digits.find_first_not_of("0123456789") != std::string::npos)
+    return std::nullopt;
+  return static_cast<pid_t>(std::stol(digits));
+}
+
+// Once per folder and process: what the writers of processes now gone left in it.
+void remove_stale_temporaries(const std::string& folder) {
+  static std::mutex mutex;
+  static std::set<std::string> swept;
+  const std::lock_guard lock(mutex);
+  if (!swept.insert(folder).second) return;
+  DIR* dir = opendir(folder.empty() ? "." : folder.c_str());
+  if (!dir) return;  // the write itself says why the folder cannot be used
+  while (const dirent* entry = readdir(dir)) {
+    const std::string name = entry->d_name;
+    const std::optional<pid_t> owner = owner_of(name);
+    if (!owner || *owner == getpid() || kill(*owner, 0) == 0 || errno != ESRCH) continue;
+    const std::string path = folder + name;
+    if (unlink(path.c_str()) == 0)
+      std::fprintf(stderr, "anygeo: removed %s, left by process %d, which is gone\n", path.c_str(),
+                   static_cast<int>(*owner));
+  }
+  closedir(dir);
+}
+
+// Makes a rename into `folder` survive a power cut: the folder's entry is on disk once this returns.
+void sync_folder(const std::string& folder, const std::string& target) {
+  const int fd = open(folder.empty() ? "." : folder.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (fd < 0)
+    throw std::runtime_error(target + ": cannot open its folder to make the file durable: " + std::strerror(errno));
+  const int status = fsync(fd), error = errno;
+  close(fd);
+  // Some file systems cannot sync a folder (EINVAL): there the rename is as durable as they make it.
+  if (status != 0 && error != EINVAL)
+    throw std::runtime_error(target + ": cannot make the file durable: " + std::strerror(error));
+}
+
 }  // namespace
 
 void remove_temporaries_on_signals() {
@@ -58,11 +128,12 @@ void write_file(const std::string& path, std::string_view bytes) {
   file.commit();
 }
 
-AtomicFile::AtomicFile(std::string target) : target_(std::move(target)) {
+AtomicFile::AtomicFile(std::string target, bool synced) : target_(std::move(target)), synced_(synced) {
   const std::size_t slash = target_.rfind('/');
-  const std::string dir = slash == std::string::npos ? "" : target_.substr(0, slash + 1);
+  folder_ = slash == std::string::npos ? "" : target_.substr(0, slash + 1);
   const std::string base = slash == std::string::npos ? target_ : target_.substr(slash + 1);
-  temporary_ = dir + "." + base + ".tmp-XXXXXX";
+  remove_stale_temporaries(folder_);
+  temporary_ = folder_ + "." + base + kMark + std::to_string(getpid()) + "@" + host_name() + kTail + "XXXXXX";
   std::vector<char> name(temporary_.begin(), temporary_.end());
   name.push_back('\0');
   fd_ = mkstemp(name.data());
@@ -147,7 +218,10 @@ void AtomicFile::copy_from(int fd, std::size_t offset, std::size_t size) {
   }
 }
 
+// Durable as SQLite and git make their files: the data on disk before the rename (else a power
+// cut may leave the new name on an empty file), the rename on disk before commit returns.
 void AtomicFile::commit() {
+  if (synced_ && fsync(fd_) != 0) fail("cannot write it to disk");
   if (close(fd_) != 0) {
     const int error = errno;
     unlink(temporary_.c_str());
@@ -160,6 +234,7 @@ void AtomicFile::commit() {
     unlink(temporary_.c_str());
     throw std::runtime_error(target_ + ": cannot rename the finished file into place: " + std::strerror(error));
   }
+  if (synced_) sync_folder(folder_, target_);
 }
 
 }  // namespace anygeo

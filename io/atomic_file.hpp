@@ -1,6 +1,8 @@
-// An output file that appears whole or not at all: written to a temporary file beside the
-// target, then renamed over it. If anything fails before commit(), the temporary is removed; a
-// signal removes it too, once remove_temporaries_on_signals() (api/anygeo.hpp) is called.
+// An output file that appears whole or not at all, and stays so through a power cut: written to a
+// temporary file beside the target, synced to disk, renamed over it, and the folder synced. If
+// anything fails before commit(), the temporary is removed; a signal removes it too, once
+// remove_temporaries_on_signals() (api/anygeo.hpp) is called; and what a SIGKILL leaves, the next
+// write into the folder removes, its name telling whose it was (atomic_file.cpp).
 #pragma once
 
 #include <cstddef>
@@ -13,7 +15,9 @@ namespace anygeo {
 
 class AtomicFile {
  public:
-  explicit AtomicFile(std::string target);  // throws std::runtime_error naming the path and the reason
+  // Throws std::runtime_error naming the path and the reason. Not `synced`: commit() renames
+  // without waiting for the disk (a scratch output).
+  explicit AtomicFile(std::string target, bool synced = true);
 
   ~AtomicFile();
   AtomicFile(const AtomicFile&) = delete;
@@ -41,6 +45,8 @@ class AtomicFile {
   [[noreturn]] void fail(const char* what);
   void copy_from(int fd, std::size_t offset, std::size_t size);
   std::string target_;
+  std::string folder_;  // the target's, with its '/'; empty: the working directory
+  bool synced_;
   std::string temporary_;
   int slot_ = -1;  // in the table the signal handler reads
   int fd_ = -1;
