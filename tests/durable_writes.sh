@@ -11,6 +11,8 @@ run=$1 source=$2 work=$3
 sub43="$source/rules/q12_t9_p2_o10.rules"
 rm -rf "$work" && mkdir -p "$work" && cd "$work" || exit 1
 fail() { echo "FAIL: $*"; exit 1; }
+# LeakSanitizer cannot run under ptrace: a sanitizer build's traced runs check no leaks.
+traced() { ASAN_OPTIONS="${ASAN_OPTIONS:-}:detect_leaks=0" strace -f -y -e trace=fsync,rename,renameat,renameat2 "$@"; }
 temporaries() { find . -maxdepth 1 -name '.*.tmp-*' | sort; }
 
 # The temporary appears at once (an unwritable path fails before any work) and grows as the run
@@ -32,7 +34,7 @@ kill_mid_write() {
 
 # strace: fsync of the temporary, then its rename over the target, then fsync of the folder.
 command -v strace >/dev/null || fail "strace is not installed (scripts/setup installs it)"
-strace -f -y -e trace=fsync,rename,renameat,renameat2 -o calls.txt "$run" "$sub43" -g 3 -o durable.obj >traced.out 2>&1 ||
+traced -o calls.txt "$run" "$sub43" -g 3 -o durable.obj >traced.out 2>&1 ||
   fail "the traced run failed"
 folder=$(pwd -P)
 grep -n "" calls.txt | grep -E "fsync\(|rename" > order.txt
@@ -86,7 +88,7 @@ rm -f "$live" "$remote"
 echo "ok: a live process's temporary stays, and another host's"
 
 # --no-sync: a scratch output is renamed into place without waiting for the disk.
-strace -f -y -e trace=fsync,rename,renameat,renameat2 -o scratch.txt "$run" "$sub43" -g 3 --no-sync -o scratch.obj \
+traced -o scratch.txt "$run" "$sub43" -g 3 --no-sync -o scratch.obj \
   >scratch.out 2>&1 || fail "the scratch run failed"
 grep -q "rename.*scratch\.obj\"" scratch.txt || { cat scratch.txt; fail "--no-sync: no rename"; }
 grep -q "fsync(" scratch.txt && { cat scratch.txt; fail "--no-sync synced"; }
