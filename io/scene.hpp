@@ -23,8 +23,8 @@ struct Scene {
 };
 
 // Gathers a run's last generation into a Scene: the library's arrays (ArrayMeshSink), copied into
-// place by the parts in parallel where the counts are known before (`counts`), else delivered
-// part after part in the run's order.
+// place by the parts in parallel where the counts are known before (`counts`), else gathered in
+// the run's order and handed over whole at the end.
 class SceneSink {
  public:
   // `measured`: also the seed's area and jaggedness of every face, which only colouring by them reads.
@@ -36,7 +36,6 @@ class SceneSink {
   const Scene& scene();
 
  private:
-  void deliver(MeshArrays&& part);
   Scene scene_;
   std::unique_ptr<ArrayMeshSink> arrays_;
   bool closed_ = false;
