@@ -99,7 +99,7 @@ int main(int argc, char** argv) {
   const std::string path = "q12_t9_p2_o10.rules";
 
   studio::Workspace workspace(folder);
-  studio::LiveRuns runs(workspace, 2'000'000);
+  studio::LiveRuns runs(workspace, 2'000'000, studio::kWaitingLimit);
   studio::RunRequest request;
   request.path = path;
   request.text = workspace.read(path).text;

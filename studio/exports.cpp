@@ -10,6 +10,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "studio/client_connection.hpp"
+
 namespace anygeo::studio {
 namespace fs = std::filesystem;
 namespace {
@@ -64,7 +66,8 @@ std::string ScratchFile::bytes() const {
   return std::move(out).str();
 }
 
-ExportedFile export_file(const RunRequest& request, const Workspace& workspace, std::uint64_t face_limit) {
+ExportedFile export_file(const RunRequest& request, const Workspace& workspace, std::uint64_t face_limit,
+                         const std::atomic<bool>& cancel) {
   Format format = Format::none;
   try {
     format = format_of("export." + request.format);
@@ -85,6 +88,7 @@ ExportedFile export_file(const RunRequest& request, const Workspace& workspace, 
   settings.max_faces = face_limit;
   settings.seed = request.seed;
   settings.statistics = false;
+  settings.cancel = &cancel;
   // Named for the header and the command line alike: plain characters only.
   std::string stem = fs::path(request.path).stem().string();
   for (char& c : stem)
@@ -102,7 +106,8 @@ ExportedFile export_file(const RunRequest& request, const Workspace& workspace, 
                      : anygeo::plan(compiled_or_refused(compile_program(request, workspace), request), settings);
   if (const FaceLimitError* refused = plan.refusal()) throw *refused;
   Writer writer(file.path(), plan, writer_settings(request.path, plan.generation(), plan.title(), color_by));
-  execute(plan, {&writer.sink()});
+  if (execute(plan, {&writer.sink()}).cancelled)
+    throw Refusal(kClientClosedRequest, "the client closed its connection");
   writer.commit();
   // An OBJ with materials names its .mtl beside it: both go in one zip, one download.
   const fs::path library = fs::path(file.path()).replace_extension(".mtl");

@@ -2,6 +2,7 @@
 // file read back whole, with the anygeo-run command that writes the same file.
 #pragma once
 
+#include <atomic>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -37,8 +38,10 @@ struct ExportedFile {
 
 // Throws Refusal (400) for a format it does not know or text that does not compile (the message
 // is the diagnostics as printed), FaceLimitError past `face_limit` (the server's export limit, not
-// its live face budget: a generation too large to draw can still be exported).
-ExportedFile export_file(const RunRequest& request, const Workspace& workspace, std::uint64_t face_limit);
+// its live face budget: a generation too large to draw can still be exported), and Refusal
+// (kClientClosedRequest) once `cancel` is set, leaving no file.
+ExportedFile export_file(const RunRequest& request, const Workspace& workspace, std::uint64_t face_limit,
+                         const std::atomic<bool>& cancel);
 
 // A PNG contact sheet of generations first..last of the file at `path` as it is on disk.
 std::string contact_sheet(const std::string& path, const Workspace& workspace, int first, int last,

@@ -110,8 +110,8 @@ class MeshPool : public std::enable_shared_from_this<MeshPool> {
   std::vector<std::unique_ptr<StudioMesh>> free_;
 };
 
-LiveRuns::LiveRuns(const Workspace& workspace, std::uint64_t face_budget)
-    : workspace_(workspace), face_budget_(face_budget), meshes_(std::make_shared<MeshPool>()) {}
+LiveRuns::LiveRuns(const Workspace& workspace, std::uint64_t face_budget, int waiting_limit)
+    : workspace_(workspace), face_budget_(face_budget), meshes_(std::make_shared<MeshPool>()), slots_(waiting_limit) {}
 
 LiveRuns::CancelFlag LiveRuns::enter(const std::string& channel, std::uint64_t sequence) {
   auto flag = std::make_shared<std::atomic<bool>>(false);
@@ -147,25 +147,40 @@ void LiveRuns::cancel_all() {
   std::lock_guard lock(mutex_);
   for (auto& [name, channel] : channels_)
     if (channel.running) channel.running->store(true);
+  for (const CancelFlag& work : in_slot_work_) work->store(true);
 }
 
-EncodedMesh LiveRuns::run(const RunRequest& request) {
+LiveRuns::Registered::Registered(LiveRuns& r, CancelFlag c) : runs(r), cancel(std::move(c)) {
+  std::lock_guard lock(runs.mutex_);
+  runs.in_slot_work_.insert(cancel);
+}
+
+LiveRuns::Registered::~Registered() {
+  std::lock_guard lock(runs.mutex_);
+  runs.in_slot_work_.erase(cancel);
+}
+
+EncodedMesh LiveRuns::run(const RunRequest& request, ClientConnection client) {
   const CancelFlag cancel = enter(request.channel, request.sequence);
+  struct Leaving {
+    LiveRuns& runs;
+    const RunRequest& request;
+    const CancelFlag& cancel;
+    ~Leaving() { runs.leave(request.channel, cancel); }
+  } const leaving{*this, request, cancel};
+  const DisconnectWatch watch(client, *cancel);
   Json header = {{"ok", false}, {"cancelled", false}, {"over_budget", false}};
-  const auto answer = [&](EncodedMesh mesh) {
-    leave(request.channel, cancel);
-    return mesh;
-  };
   try {
-    return answer(is_facade_file(request.path) ? run_facade(request, header, *cancel)
-                                               : run_program(request, header, *cancel));
+    return is_facade_file(request.path) ? run_facade(request, header, *cancel) : run_program(request, header, *cancel);
+  } catch (const StudioBusy&) {  // an HTTP answer, not a mesh's
+    throw;
   } catch (const FaceLimitError& e) {
     over_budget(header, e);
   } catch (const std::exception& e) {  // a generation past the last that runs, a start mesh unread
     header["ok"] = false;
     header["error"] = e.what();
   }
-  return answer(encode_mesh(header));
+  return encode_mesh(header);
 }
 
 // The plan's run, made into a mesh prepared for its counts, and its header's last fields
@@ -173,12 +188,11 @@ EncodedMesh LiveRuns::run(const RunRequest& request) {
 EncodedMesh LiveRuns::mesh_answer(Json& header, const std::atomic<bool>& cancel, Plan& plan, const Describe& describe) {
   // The slot is taken for the run alone: text with errors is answered at once, and a compilation
   // held up (an import being read) holds no slot. It waits as long as no newer run replaces it.
-  while (!slots_.try_acquire_for(std::chrono::milliseconds(20)))
-    if (cancel.load()) {
-      header["cancelled"] = true;
-      return encode_mesh(header);
-    }
-  const SlotHeld held{slots_};
+  const std::optional<RunSlots::Held> held = slots_.take(cancel);
+  if (!held) {
+    header["cancelled"] = true;
+    return encode_mesh(header);
+  }
   const std::shared_ptr<StudioMesh> mesh = meshes_->take();
   ArrayOutput arrays(plan, mesh->faces, ArraySettings{.indexed = false, .measured = true});
   const RunReport report = execute(plan, {&arrays.sink()});

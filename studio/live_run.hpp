@@ -1,7 +1,7 @@
 // /api/run: the editor's text compiled and run to the mesh the page draws, within the face
 // budget (checked before any work), one run per channel (a newer one, by the page's sequence
-// number where it gives one, cancels the older), and at most two at once (each uses every core; a
-// third would only wait for them).
+// number where it gives one, cancels the older, and a client that goes cancels its own), in one of
+// the RunSlots.
 #pragma once
 
 #include <atomic>
@@ -10,37 +10,52 @@
 #include <map>
 #include <memory>
 #include <mutex>
-#include <semaphore>
+#include <set>
 #include <string>
+#include <utility>
 #include <vector>
 
+#include "studio/client_connection.hpp"
 #include "studio/mesh_encoding.hpp"
 #include "studio/run_request.hpp"
+#include "studio/run_slots.hpp"
 #include "studio/workspace.hpp"
 
 namespace anygeo::studio {
 
 class LiveRuns {
  public:
-  LiveRuns(const Workspace& workspace, std::uint64_t face_budget);
+  // At most `waiting_limit` runs, exports and sheets wait for a slot; past it they are refused.
+  LiveRuns(const Workspace& workspace, std::uint64_t face_budget, int waiting_limit);
   // The answer in the mesh format (docs/studio.md): a mesh, or a header saying why there is none.
-  EncodedMesh run(const RunRequest& request);
-  // Cancels every run in progress and every one that waits (the server is stopping).
+  // Throws StudioBusy when the studio has no slot for it.
+  EncodedMesh run(const RunRequest& request, ClientConnection client = ClientConnection::none());
+  // Cancels every run and export in progress and every one that waits (the server is stopping).
   void cancel_all();
-  // Other work that runs generations (an export, a contact sheet), in one of the same two slots.
+  // Other work that runs generations (an export, a contact sheet), in one of the same slots:
+  // `work(cancel)`, whose cancel is set once the client goes or the server stops (the work then
+  // throws, or the slot never came: a Refusal (kClientClosedRequest)).
   template <typename Work>
-  auto in_slot(Work work) {
-    slots_.acquire();
-    const SlotHeld held{slots_};
-    return work();
+  auto in_slot(ClientConnection client, Work work) {
+    const CancelFlag cancel = std::make_shared<std::atomic<bool>>(false);
+    const Registered registered{*this, cancel};
+    const DisconnectWatch watch(client, *cancel);
+    const std::optional<RunSlots::Held> held = slots_.take(*cancel);
+    if (!held) throw Refusal(kClientClosedRequest, "the client closed its connection");
+    return work(std::as_const(*cancel));
   }
 
  private:
-  struct SlotHeld {
-    std::counting_semaphore<2>& slots;
-    ~SlotHeld() { slots.release(); }
-  };
   using CancelFlag = std::shared_ptr<std::atomic<bool>>;
+  // In-slot work, known to cancel_all while it lives.
+  struct Registered {
+    LiveRuns& runs;
+    CancelFlag cancel;
+    Registered(LiveRuns& r, CancelFlag c);
+    ~Registered();
+    Registered(const Registered&) = delete;
+    Registered& operator=(const Registered&) = delete;
+  };
   CancelFlag enter(const std::string& channel, std::uint64_t sequence);
   void leave(const std::string& channel, const CancelFlag& flag);
   // What the header says of a run once it is made, besides its mesh.
@@ -58,8 +73,9 @@ class LiveRuns {
     std::uint64_t sequence = 0;  // the highest number a run on it has carried
   };
   std::map<std::string, Channel> channels_;
+  std::set<CancelFlag> in_slot_work_;
   std::shared_ptr<class MeshPool> meshes_;  // kept from earlier runs, for their memory
-  std::counting_semaphore<2> slots_{2};
+  RunSlots slots_;
 };
 
 }  // namespace anygeo::studio

@@ -17,7 +17,7 @@ constexpr std::size_t kServerThreads = 32;
 StudioServer::StudioServer(const std::filesystem::path& path, ServerOptions options)
     : options_(std::move(options)),
       workspace_(path),
-      runs_(workspace_, options_.face_budget),
+      runs_(workspace_, options_.face_budget, options_.waiting_limit),
       http_(std::make_unique<httplib::Server>()) {
   http_->new_task_queue = [] { return new httplib::ThreadPool(kServerThreads); };
   http_->set_payload_max_length(kMaxBodyBytes);  // httplib answers 413 past it, before reading it

@@ -11,6 +11,7 @@
 #include "studio/live_run.hpp"
 #include "studio/request_guard.hpp"
 #include "studio/routes/file_changes.hpp"
+#include "studio/run_slots.hpp"
 #include "studio/workspace.hpp"
 
 namespace httplib {
@@ -24,6 +25,7 @@ struct ServerOptions {
   int port = 0;                             // 0: any free port
   std::uint64_t face_budget = 2'000'000;    // live runs: what the page may be asked to draw
   std::uint64_t export_limit = 10'000'000;  // exports: anygeo-run's own --max-faces default
+  int waiting_limit = kWaitingLimit;        // runs and exports waiting for a slot, past which: 503
 };
 
 class StudioServer {

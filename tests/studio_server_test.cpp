@@ -4,7 +4,10 @@
 #include <gtest/gtest.h>
 #include <httplib.h>
 
+#include <arpa/inet.h>
 #include <fcntl.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -53,6 +56,45 @@ struct Mesh {
   }
 };
 
+// A request on a socket of the test's own, which it closes before the answer comes, as a tab that
+// closes or a fetch that is aborted does.
+class AbandonedRequest {
+ public:
+  AbandonedRequest(int port, const std::string& target, const std::string& body)
+      : socket_(::socket(AF_INET, SOCK_STREAM, 0)) {
+    sockaddr_in address{};
+    address.sin_family = AF_INET;
+    address.sin_port = htons(static_cast<std::uint16_t>(port));
+    address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+    EXPECT_EQ(::connect(socket_, reinterpret_cast<const sockaddr*>(&address), sizeof address), 0);
+    const std::string request = "POST " + target + " HTTP/1.1\r\nHost: 127.0.0.1:" + std::to_string(port) +
+                                "\r\nContent-Type: application/json\r\nContent-Length: " + std::to_string(body.size()) +
+                                "\r\n\r\n" + body;
+    EXPECT_EQ(::send(socket_, request.data(), request.size(), 0), static_cast<ssize_t>(request.size()));
+  }
+  ~AbandonedRequest() { close(); }
+  AbandonedRequest(const AbandonedRequest&) = delete;
+  AbandonedRequest& operator=(const AbandonedRequest&) = delete;
+  void close() {
+    if (socket_ >= 0) ::close(socket_);
+    socket_ = -1;
+  }
+
+ private:
+  int socket_;
+};
+
+// Whether `holds` came true within `limit`, asked every 10 ms.
+template <typename Condition>
+bool eventually(Condition holds, std::chrono::seconds limit) {
+  const auto give_up = std::chrono::steady_clock::now() + limit;
+  while (!holds()) {
+    if (std::chrono::steady_clock::now() > give_up) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  return true;
+}
+
 class Studio : public ::testing::Test {
  protected:
   // A workspace of its own: a copy of rules/ (the tests write into it) and a facade.
@@ -74,10 +116,12 @@ class Studio : public ::testing::Test {
     }
     fs::remove_all(dir_);
   }
-  void start(std::uint64_t face_budget = 2'000'000, std::uint64_t export_limit = 10'000'000) {
+  void start(std::uint64_t face_budget = 2'000'000, std::uint64_t export_limit = 10'000'000,
+             int waiting_limit = studio::kWaitingLimit) {
     studio::ServerOptions options;
     options.face_budget = face_budget;
     options.export_limit = export_limit;
+    options.waiting_limit = waiting_limit;
     server_ = std::make_unique<studio::StudioServer>(dir_, options);
     port_ = server_->bind();
     thread_ = std::thread([this] { server_->listen(); });
@@ -288,6 +332,37 @@ TEST_F(Studio, ARunNumberedBelowTheChannelsLatestIsCancelledEvenWhenItArrivesLat
   older["channel"] = "other tab";
   older["sequence"] = 1;
   EXPECT_TRUE(run(older).header["ok"]);
+}
+
+TEST_F(Studio, ABusyStudioAnswers503AndAClientThatGoesMidRunOrMidExportGivesItsSlotBackAtOnce) {
+  // No room to wait: once the two slots are taken, a third request is refused at once. Generation
+  // 11 (208 million faces) takes minutes to make: only the client's going can end it this soon.
+  start(1'000'000'000, 1'000'000'000, 0);
+  const std::string text = rules_text(kSub43);
+  json exported = run_body(kSub43, text, 11, "");
+  exported["format"] = "obj";
+  AbandonedRequest running(port_, "/api/run", run_body(kSub43, text, 11, "gone").dump());
+  AbandonedRequest exporting(port_, "/api/export", exported.dump());
+  const json probe = run_body(kSub43, text, 1, "probe");
+  httplib::Response refused;
+  ASSERT_TRUE(eventually(
+      [&] {
+        const auto res = client().Post("/api/run", probe.dump(), "application/json");
+        if (res) refused = *res;
+        return res && res->status == 503;
+      },
+      std::chrono::seconds(60)));
+  EXPECT_NE(json::parse(refused.body)["error"].get<std::string>().find("the studio is busy"), std::string::npos)
+      << refused.body;
+  EXPECT_EQ(refused.get_header_value("Retry-After"), "1");
+
+  running.close();
+  exporting.close();
+  const auto closed = std::chrono::steady_clock::now();
+  ASSERT_TRUE(eventually([&] { return client().Post("/api/run", probe.dump(), "application/json")->status == 200; },
+                         std::chrono::seconds(60)));
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - closed).count(), 2.0);
+  EXPECT_EQ(run(probe).header["faces"], 5);
 }
 
 TEST_F(Studio, ARunOverTheBudgetAnswersThePredictedCountAndNoArrays) {

@@ -1,6 +1,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <atomic>
 #include <fstream>
 #include <memory>
 #include <vector>
@@ -15,7 +16,9 @@ Route export_route(const Workspace& workspace, LiveRuns& runs, std::uint64_t exp
   return [&workspace, &runs, export_limit](const httplib::Request& req, httplib::Response& res) {
     answering(res, [&] {
       const RunRequest request = parse_run_request(req.body, workspace);
-      const ExportedFile file = runs.in_slot([&] { return export_file(request, workspace, export_limit); });
+      const ExportedFile file = runs.in_slot(ClientConnection::of(req), [&](const std::atomic<bool>& cancel) {
+        return export_file(request, workspace, export_limit, cancel);
+      });
       res.set_header("Content-Disposition", fmt::format("attachment; filename=\"{}\"", file.filename));
       res.set_header("X-Anygeo-Command", file.command);
       // Sent from its file as the client reads (an export may be a gigabyte), which lives until then.

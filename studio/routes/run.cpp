@@ -15,7 +15,7 @@ Route run_route(const Workspace& workspace, LiveRuns& runs) {
   return [&workspace, &runs](const httplib::Request& req, httplib::Response& res) {
     answering(res, [&] {
       const RunRequest request = parse_run_request(req.body, workspace);
-      auto mesh = std::make_shared<const EncodedMesh>(runs.run(request));
+      auto mesh = std::make_shared<const EncodedMesh>(runs.run(request, ClientConnection::of(req)));
       res.set_content_provider(mesh->size, "application/x-anygeo-mesh",
                                [mesh](std::size_t offset, std::size_t length, httplib::DataSink& sink) {
                                  bool written = true;

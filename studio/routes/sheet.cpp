@@ -1,5 +1,6 @@
 #include <fmt/format.h>
 
+#include <atomic>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -35,7 +36,10 @@ Route sheet_route(const Workspace& workspace, LiveRuns& runs, std::uint64_t face
           return;
         }
       }
-      std::string png = runs.in_slot([&] { return contact_sheet(path, workspace, 0, 4, face_budget); });
+      // Five small generations, made in a blink: not cancelled once begun.
+      std::string png = runs.in_slot(ClientConnection::of(req), [&](const std::atomic<bool>&) {
+        return contact_sheet(path, workspace, 0, 4, face_budget);
+      });
       res.set_content(png, "image/png");
       std::lock_guard lock(sheets->mutex);
       sheets->by_path[path] = {version, std::move(png)};
