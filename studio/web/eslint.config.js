@@ -1,6 +1,6 @@
 // The page's modules run in the browser; the tests under tests/studio and tests/editors run in node
-// and hand functions to the browser (page.evaluate), so they see both sets of globals; this file
-// and the formatter beside it run in node.
+// and hand functions to the browser (page.evaluate), so they see both sets of globals; this file,
+// the formatter beside it and the benchmarks' scripts run in node.
 // scripts/lint runs this from the repository root: eslint --config studio/web/eslint.config.js.
 import js from '@eslint/js';
 import globals from 'globals';
@@ -16,7 +16,7 @@ export default [
     languageOptions: { ecmaVersion: 2024, sourceType: 'module', globals: { ...globals.node, ...globals.browser } },
   },
   {
-    files: ['studio/web/*.js'],
+    files: ['studio/web/*.js', 'bench/**/*.mjs'],
     languageOptions: { ecmaVersion: 2022, sourceType: 'module', globals: globals.node },
   },
 ];

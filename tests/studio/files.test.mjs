@@ -5,7 +5,7 @@ import { test, before } from 'node:test';
 import assert from 'node:assert/strict';
 import fs from 'node:fs';
 import path from 'node:path';
-import { SOURCE, SUB43, studioSession, waitForFaces } from './harness.mjs';
+import { SOURCE, SUB43, openStudio, studioSession, waitForFaces } from './harness.mjs';
 import { execFileSync } from 'node:child_process';
 
 const RUN = process.env.ANYGEO_RUN || path.join(SOURCE, 'build/anygeo-run');
@@ -105,4 +105,25 @@ test('the generation keys still work after all this', async () => {
   await page.focus('#view canvas');
   await page.keyboard.press('4');
   await waitForFaces(page, '1,028');
+});
+
+test('a page with unsaved edits asks before it closes, and one without closes without asking', async () => {
+  const { browser, url } = await session.ready;
+  const closing = async (edit) => {
+    const other = await browser.context.newPage();
+    await openStudio(other, url);
+    await other.click('.cm-content');
+    await other.keyboard.press('End');
+    if (edit) await other.keyboard.type(' # unsaved');
+    else await other.keyboard.press('ArrowDown');  // the user's touch, without an edit
+    let asked = null;
+    other.on('dialog', (dialog) => { asked = dialog.type(); dialog.dismiss(); });
+    await other.close({ runBeforeUnload: true });
+    // A dismissed beforeunload leaves the page open: close it for good.
+    await new Promise((resolve) => setTimeout(resolve, 300));
+    if (!other.isClosed()) await other.close();
+    return asked;
+  };
+  assert.equal(await closing(true), 'beforeunload');
+  assert.equal(await closing(false), null);
 });
