@@ -58,6 +58,8 @@ extern "C" void remove_temporaries_and_die(int signal) {
 // nothing to each other.
 constexpr const char* kMark = ".anygeo.";
 constexpr const char* kTail = ".tmp-";
+// Links followed to the file a write replaces, as Linux follows at most (past it: ELOOP).
+constexpr int kMaxLinksFollowed = 40;
 
 const std::string& host_name() {
   static const std::string name = [] {
@@ -116,6 +118,23 @@ void sync_folder(const std::string& folder, const std::string& target) {
     throw std::runtime_error(target + ": cannot make the file durable: " + std::strerror(error));
 }
 
+// The file a write replaces: a symbolic link's destination, followed as far as links lead, so that
+// writing through a link keeps the link (as editors do) instead of putting a file in its place.
+std::string destination_of(const std::string& target) {
+  std::string path = target;
+  for (int hops = 0; hops < kMaxLinksFollowed; ++hops) {
+    struct stat link;
+    if (lstat(path.c_str(), &link) != 0 || !S_ISLNK(link.st_mode)) return path;
+    std::vector<char> leads(static_cast<std::size_t>(link.st_size) + 1);
+    const ssize_t n = readlink(path.c_str(), leads.data(), leads.size());
+    if (n < 0 || static_cast<std::size_t>(n) >= leads.size()) return path;  // changed meanwhile: rename finds out
+    const std::string to(leads.data(), static_cast<std::size_t>(n));
+    const std::size_t slash = path.rfind('/');
+    path = to.front() == '/' || slash == std::string::npos ? to : path.substr(0, slash + 1) + to;
+  }
+  throw std::runtime_error(target + ": cannot write: " + std::strerror(ELOOP));
+}
+
 }  // namespace
 
 void remove_temporaries_on_signals() {
@@ -128,10 +147,24 @@ void write_file(const std::string& path, std::string_view bytes) {
   file.commit();
 }
 
-AtomicFile::AtomicFile(std::string target, bool synced) : target_(std::move(target)), synced_(synced) {
-  const std::size_t slash = target_.rfind('/');
-  folder_ = slash == std::string::npos ? "" : target_.substr(0, slash + 1);
-  const std::string base = slash == std::string::npos ? target_ : target_.substr(slash + 1);
+AtomicFile::AtomicFile(std::string target, bool synced)
+    : target_(std::move(target)), destination_(destination_of(target_)), synced_(synced) {
+  // Before any work: a rename over a folder would fail only once the whole file is written.
+  struct stat existing;
+  if (stat(destination_.c_str(), &existing) == 0 && S_ISDIR(existing.st_mode))
+    throw std::runtime_error(target_ + ": is a folder; give the name of a file to write");
+  create_temporary();
+}
+
+AtomicFile::AtomicFile(const AtomicFile& file, const std::string& suffix)
+    : target_(file.target_), destination_(file.destination_ + suffix), synced_(false) {
+  create_temporary();
+}
+
+void AtomicFile::create_temporary() {
+  const std::size_t slash = destination_.rfind('/');
+  folder_ = slash == std::string::npos ? "" : destination_.substr(0, slash + 1);
+  const std::string base = slash == std::string::npos ? destination_ : destination_.substr(slash + 1);
   remove_stale_temporaries(folder_);
   temporary_ = folder_ + "." + base + kMark + std::to_string(getpid()) + "@" + host_name() + kTail + "XXXXXX";
   std::vector<char> name(temporary_.begin(), temporary_.end());
@@ -229,7 +262,7 @@ void AtomicFile::commit() {
     throw std::runtime_error(target_ + ": cannot write: " + std::strerror(error));
   }
   fd_ = -1;
-  if (std::rename(temporary_.c_str(), target_.c_str()) != 0) {
+  if (std::rename(temporary_.c_str(), destination_.c_str()) != 0) {
     const int error = errno;
     unlink(temporary_.c_str());
     throw std::runtime_error(target_ + ": cannot rename the finished file into place: " + std::strerror(error));

@@ -15,9 +15,14 @@ namespace anygeo {
 
 class AtomicFile {
  public:
-  // Throws std::runtime_error naming the path and the reason. Not `synced`: commit() renames
-  // without waiting for the disk (a scratch output).
+  // Throws std::runtime_error naming the path and the reason: at once when it names a folder.
+  // A target that is a symbolic link stays one: the file it leads to is replaced. Not `synced`:
+  // commit() renames without waiting for the disk (a scratch output).
   explicit AtomicFile(std::string target, bool synced = true);
+
+  // A scratch file beside `file`, named for it with `suffix`: part of writing it (never
+  // committed), so its errors name `file`'s target.
+  AtomicFile(const AtomicFile& file, const std::string& suffix);
 
   ~AtomicFile();
   AtomicFile(const AtomicFile&) = delete;
@@ -42,10 +47,12 @@ class AtomicFile {
   void commit();
 
  private:
+  void create_temporary();
   [[noreturn]] void fail(const char* what);
   void copy_from(int fd, std::size_t offset, std::size_t size);
-  std::string target_;
-  std::string folder_;  // the target's, with its '/'; empty: the working directory
+  std::string target_;       // as given, for messages
+  std::string destination_;  // what it names once symbolic links are followed: the file replaced
+  std::string folder_;       // the destination's, with its '/'; empty: the working directory
   bool synced_;
   std::string temporary_;
   int slot_ = -1;  // in the table the signal handler reads

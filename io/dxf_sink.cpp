@@ -7,14 +7,32 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <fstream>
 #include <map>
 #include <set>
 #include <stdexcept>
+#include <string_view>
 
 #include "io/colors.hpp"
 #include "runtime/face_geometry.hpp"
 
 namespace anygeo {
+namespace {
+
+// What dxfEOF() writes, the last bytes of every DXF.
+constexpr std::string_view kDxfEnd = "  0\nEOF\n";
+
+bool ends_with(const std::string& path, std::string_view end) {
+  std::ifstream in(path, std::ios::binary | std::ios::ate);
+  const std::streamoff size = in.tellg();
+  if (!in || size < static_cast<std::streamoff>(end.size())) return false;
+  std::string tail(end.size(), '\0');
+  in.seekg(size - static_cast<std::streamoff>(end.size()));
+  in.read(tail.data(), static_cast<std::streamsize>(tail.size()));
+  return in && tail == end;
+}
+
+}  // namespace
 
 // dxflib writes the OBJECTS section's dictionaries, layouts and variables without their owners
 // (group 330 after the handle), and AutoCAD and ezdxf take such a file for a damaged one. Every
@@ -99,7 +117,8 @@ DxfSink::DxfSink(AtomicFile& file, const std::vector<std::string>& rule_names,
       materials_(materials),
       generation_(generation),
       outlines_(outlines),
-      dxf_(std::make_unique<DL_Dxf>()) {
+      dxf_(std::make_unique<DL_Dxf>()),
+      file_(&file) {
   // DL_Dxf writes AutoCAD 2000 (AC1015) unless out() is asked for another version.
   writer_ = std::make_unique<OwnedObjectsWriter>(file.temporary_path().c_str(), DL_Codes::AC1015);
   if (writer_->openFailed()) throw std::runtime_error(file.target() + ": cannot write");
@@ -215,6 +234,11 @@ void DxfSink::close() {
   dxf_->writeObjectsEnd(dw);
   dw.dxfEOF();
   dw.close();
+  // dxflib's stream drops what it cannot write without a word (a full disk, a file size limit),
+  // and writes nothing more once it failed: a file that does not end with the EOF it wrote last
+  // was cut short.
+  if (!ends_with(file_->temporary_path(), kDxfEnd))
+    throw std::runtime_error(file_->target() + ": cannot write: the file came out short (is the disk full?)");
 }
 
 }  // namespace anygeo

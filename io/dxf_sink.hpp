@@ -52,6 +52,7 @@ class DxfSink final : public Sink {
   bool outlines_ = true;
   std::unique_ptr<DL_Dxf> dxf_;
   std::unique_ptr<OwnedObjectsWriter> writer_;
+  const AtomicFile* file_ = nullptr;  // the one the root writes; parts write none
   // A part's faces, as the library records faces (unindexed; materials where the program has some).
   MeshArrays columns_;
   std::size_t faces_ = 0, lines_ = 0;

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <exception>
 #include <memory>
 #include <stdexcept>
 
@@ -132,11 +133,20 @@ void draw_legend(cairo_t* cr, const Legend& legend, const PictureStyle& style, d
   }
 }
 
+// Cairo's stream of PNG bytes into the file; the file's own error (its path and errno's reason) is
+// kept for after, as Cairo's status says only that writing failed.
+struct PngStream {
+  AtomicFile& file;
+  std::exception_ptr error;
+};
+
 cairo_status_t write_to_file(void* closure, const unsigned char* data, unsigned int length) {
+  auto& stream = *static_cast<PngStream*>(closure);
   try {
-    static_cast<AtomicFile*>(closure)->write(data, length);
+    stream.file.write(data, length);
     return CAIRO_STATUS_SUCCESS;
   } catch (const std::exception&) {
+    stream.error = std::current_exception();
     return CAIRO_STATUS_WRITE_ERROR;
   }
 }
@@ -164,8 +174,11 @@ Canvas make_canvas(const PictureStyle& style) {
 
 void finish(cairo_surface_t* surface, AtomicFile& file) {
   cairo_surface_flush(surface);
-  if (cairo_surface_write_to_png_stream(surface, write_to_file, &file) != CAIRO_STATUS_SUCCESS)
+  PngStream stream{file, nullptr};
+  if (cairo_surface_write_to_png_stream(surface, write_to_file, &stream) != CAIRO_STATUS_SUCCESS) {
+    if (stream.error) std::rethrow_exception(stream.error);
     throw std::runtime_error(file.target() + ": cannot write the PNG");
+  }
 }
 
 }  // namespace

@@ -190,7 +190,7 @@ std::unique_ptr<MeshSink> make_ply_sink(AtomicFile& file, const MeshInfo& info) 
   }
   file.write(ply_header(info, 0, 0));
   // Never committed: removed when the sink goes.
-  auto faces = std::make_unique<AtomicFile>(file.target() + ".faces");
+  auto faces = std::make_unique<AtomicFile>(file, ".faces");
   return std::make_unique<PlySink>(&file, std::move(faces), info);
 }
 

@@ -139,6 +139,11 @@ add_test(NAME "Api.ThePublicHeadersCompileWithNothingOfTheProjectBesideThem"
          COMMAND "${CMAKE_CXX_COMPILER}" -std=c++20 -fsyntax-only -Wall -Wextra -Werror -pedantic
                  -iquote "${CMAKE_CURRENT_BINARY_DIR}/standalone" "${CMAKE_CURRENT_SOURCE_DIR}/standalone/public_headers.cpp")
 
+# Outputs that cannot be written, each one clear error (tests/bad_targets.sh says which).
+add_test(NAME "Files.EachTargetThatCannotBeWrittenIsOneErrorNamingItAndLeavesTheOldFileWhole"
+         COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/bad_targets.sh" "$<TARGET_FILE:anygeo-run>" "${PROJECT_SOURCE_DIR}"
+                 "${CMAKE_CURRENT_BINARY_DIR}/bad_targets")
+
 # Writes that survive a kill and a power cut (tests/durable_writes.sh says what it checks).
 add_test(NAME "Files.AKilledRunLeavesTheOldFileAndTheNextWriteRemovesItsTemporaryAndEveryWriteIsSynced"
          COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/durable_writes.sh" "$<TARGET_FILE:anygeo-run>" "${PROJECT_SOURCE_DIR}"
