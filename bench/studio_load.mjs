@@ -69,7 +69,7 @@ function exportedFaces(format, bytes) {
 }
 
 class Figures {
-  constructor() { Object.assign(this, { latencies: {}, answered: 0, busy: 0, conflicts: 0, wrong: [] }); }
+  constructor() { Object.assign(this, { latencies: {}, answered: 0, busy: 0, conflicts: 0, resent: 0, wrong: [] }); }
   time(kind, ms) { (this.latencies[kind] ||= []).push(ms); }
   percentiles() {
     const rows = {};
@@ -92,7 +92,17 @@ async function author({ url, dir, n, until, expected, figures }) {
   const headers = { 'Content-Type': 'application/json' };
   const timed = async (kind, request) => {
     const began = performance.now();
-    const res = await request();
+    let res;
+    try {
+      res = await request();
+    } catch (error) {
+      // Closed before any answer came: a kept-alive connection that the server closed as idle
+      // (httplib: after 5 s) just as the request went out on it. Browsers send such a request
+      // again on a new connection; so does this, and counts it (a save sent twice would be a 409).
+      if (error.cause?.code !== 'UND_ERR_SOCKET') throw error;
+      figures.resent += 1;
+      res = await request();
+    }
     const bytes = await res.arrayBuffer();
     figures.time(kind, performance.now() - began);
     if (res.status === 503) {
@@ -178,7 +188,7 @@ export async function loadStudio({ seconds = 60, clients = 8 } = {}) {
     clearInterval(sampler);
     const { peak } = memory(studio.child.pid);
     return { clients, seconds, latency: figures.percentiles(), answered: figures.answered, busy: figures.busy,
-      conflicts: figures.conflicts, wrong: figures.wrong, rssMaxMb: rssMax, peakMb: peak };
+      conflicts: figures.conflicts, resent: figures.resent, wrong: figures.wrong, rssMaxMb: rssMax, peakMb: peak };
   } finally {
     studio.child.kill('SIGTERM');
     fs.rmSync(dir, { recursive: true, force: true });
@@ -187,7 +197,8 @@ export async function loadStudio({ seconds = 60, clients = 8 } = {}) {
 
 export function printFigures(f) {
   console.log(`${f.clients} authors for ${f.seconds} s: ${f.answered} answers checked, ${f.busy} refused as busy (503), ` +
-    `${f.conflicts} saves over another editor's edit refused (409), ${f.wrong.length} wrong`);
+    `${f.conflicts} saves over another editor's edit refused (409), ${f.resent} sent again on a new connection, ` +
+    `${f.wrong.length} wrong`);
   console.log(`studio memory: resident at most ${f.rssMaxMb.toFixed(0)} MB sampled, peak ${f.peakMb.toFixed(0)} MB`);
   console.log(`${'request'.padEnd(12)} ${'count'.padStart(6)} ${'p50 ms'.padStart(9)} ${'p99 ms'.padStart(9)}`);
   for (const [kind, row] of Object.entries(f.latency).sort())
