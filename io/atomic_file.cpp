@@ -130,7 +130,12 @@ std::string destination_of(const std::string& target) {
     if (n < 0 || static_cast<std::size_t>(n) >= leads.size()) return path;  // changed meanwhile: rename finds out
     const std::string to(leads.data(), static_cast<std::size_t>(n));
     const std::size_t slash = path.rfind('/');
-    path = to.front() == '/' || slash == std::string::npos ? to : path.substr(0, slash + 1) + to;
+    if (to.starts_with('/') || slash == std::string::npos) {
+      path = to;
+    } else {  // relative to the link's own folder
+      path.resize(slash + 1);
+      path += to;
+    }
   }
   throw std::runtime_error(target + ": cannot write: " + std::strerror(ELOOP));
 }
