@@ -179,6 +179,43 @@ TEST_F(Cli, AnUnknownFlagADirectoryAndAFailedWriteAreErrorsThatLeaveNothingBehin
   EXPECT_TRUE(dir_.empty());
 }
 
+// On a terminal (script(1) gives the run one) the bar is redrawn as the faces come and ends at the
+// run's own count, then a new line; into a file or a pipe it is never drawn.
+TEST_F(Cli, OnATerminalAProgressBarFollowsTheRunAndEndsAtItsCount) {
+  std::string shown;
+  int status = test::run_command("script -qec '" + std::string(ANYGEO_RUN) + " " + rules() + " -g 9 --no-sync -o " +
+                                     path("g9.ply") + "' /dev/null",
+                                 shown);
+  ASSERT_EQ(status, 0) << shown;
+  std::size_t redraws = 0;
+  for (std::size_t at = shown.find("\r["); at != std::string::npos; at = shown.find("\r[", at + 1)) ++redraws;
+  EXPECT_GE(redraws, 2u) << shown;
+  const std::size_t last = shown.rfind("\r[");
+  ASSERT_NE(last, std::string::npos) << shown;
+  const std::string bar = shown.substr(last, shown.find('\n', last) - last);
+  EXPECT_NE(bar.find("[" + std::string(30, '#') + "] 100.0%  6,298,648 / 6,298,648 faces"), std::string::npos) << bar;
+  EXPECT_EQ(bar.find("about"), std::string::npos) << bar;  // the count is exact: no estimate
+  const std::string piped = run(rules() + " -g 9 --no-sync -o " + path("g9.ply"), status);
+  ASSERT_EQ(status, 0) << piped;
+  EXPECT_EQ(piped.find("\r["), std::string::npos) << piped;
+
+  // Where chance decides the count, the bar estimates it ("about"), and ends at the count made.
+  status = test::run_command("script -qec '" + std::string(ANYGEO_RUN) + " " +
+                                 test::source_path("examples/choices/weathered.rules") +
+                                 " -g 12 -j 1 --max-faces 20000000 --no-sync -o " + path("w.ply") + "' /dev/null",
+                             shown);
+  ASSERT_EQ(status, 0) << shown;
+  EXPECT_NE(shown.find("faces (at most 16,777,216)"), std::string::npos) << shown;
+  EXPECT_NE(shown.find(" / about "), std::string::npos) << shown;
+  const std::string made = shown.substr(shown.find("generation 12: ", shown.find("\r[")) + 15);
+  const std::string faces = made.substr(0, made.find(' '));
+  const std::string end = shown.substr(shown.rfind("\r["));
+  std::string counted = faces;
+  for (int at = static_cast<int>(counted.size()) - 3; at > 0; at -= 3)
+    counted.insert(static_cast<std::size_t>(at), ",");
+  EXPECT_NE(end.find("100.0%  " + counted + " / " + counted + " faces"), std::string::npos) << end << "\n" << faces;
+}
+
 TEST_F(Cli, DumpPrintsEachRulesBytecode) {
   int status;
   const std::string out = run(rules() + " --dump", status);
