@@ -82,10 +82,14 @@ add_test(NAME "SplitRun.FourPartsUnderGnuParallelMergeIntoTheSingleRunsFilesAndS
 set_tests_properties("SplitRun.FourPartsUnderGnuParallelMergeIntoTheSingleRunsFilesAndStatistics" PROPERTIES
                      SKIP_RETURN_CODE 77)
 
-# The studio's executable, as people start it: on a port another one holds, one clear error.
+# The studio's executable, as people start it: on a port another one holds, one clear error; a
+# path that is no workspace; --open; Ctrl-C.
 add_test(NAME "Studio.ABusyPortIsOneClearErrorAndANonZeroExit"
          COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/studio_busy_port.sh" $<TARGET_FILE:anygeo-studio>
                  "${PROJECT_SOURCE_DIR}/rules" "${CMAKE_CURRENT_BINARY_DIR}/studio_busy_port")
+add_test(NAME "Studio.APathThatIsNoWorkspaceIsOneErrorOpenHandsTheUrlToTheBrowserAndCtrlCEndsIt"
+         COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/studio_command_line.sh" $<TARGET_FILE:anygeo-studio>
+                 "${PROJECT_SOURCE_DIR}" "${CMAKE_CURRENT_BINARY_DIR}/studio_command_line")
 
 # The highlighting of rule files and facades, in editors (editors/) and in the studio's page, on
 # every file of the catalog: node's test runner with the page's npm packages (scripts/setup).
