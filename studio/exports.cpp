@@ -2,10 +2,13 @@
 
 #include <fmt/format.h>
 
+#include <signal.h>
 #include <unistd.h>
 
 #include <atomic>
 #include <cctype>
+#include <cerrno>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -44,6 +47,21 @@ const T& compiled_or_refused(const Compilation<T>& compiled, const RunRequest& r
 }
 
 }  // namespace
+
+void remove_stale_scratch_folders() {
+  std::error_code error;
+  for (const auto& entry : fs::directory_iterator(fs::temp_directory_path(error), error)) {
+    const std::string name = entry.path().filename().string();
+    unsigned long pid = 0;
+    unsigned number = 0;
+    char end = 0;
+    if (std::sscanf(name.c_str(), "anygeo-studio-%lu-%u%c", &pid, &number, &end) != 2 || !entry.is_directory(error))
+      continue;
+    if (::kill(static_cast<pid_t>(pid), 0) == 0 || errno != ESRCH) continue;  // running, or not ours to ask
+    if (fs::remove_all(entry.path(), error) != static_cast<std::uintmax_t>(-1))
+      fmt::print(stderr, "anygeo-studio: removed {}, left by process {}, which is gone\n", entry.path().string(), pid);
+  }
+}
 
 ScratchFile::ScratchFile(const std::string& name) {
   static std::atomic<unsigned> next{0};

@@ -29,6 +29,10 @@ class ScratchFile {
   std::string folder_, path_;
 };
 
+// Removes the scratch folders that studios no longer running left in the temporary folder (one
+// killed, or stopped by a signal in the middle of sending an export), saying so on stderr.
+void remove_stale_scratch_folders();
+
 struct ExportedFile {
   std::shared_ptr<const ScratchFile> file;
   std::string filename;  // "q12_t9_p2_o10.g5.dxf"; an OBJ with materials is a zip of it and its .mtl

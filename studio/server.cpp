@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 #include <httplib.h>
 
+#include "studio/exports.hpp"
 #include "studio/routes/answers.hpp"
 #include "studio/routes/routes.hpp"
 
@@ -19,6 +20,7 @@ StudioServer::StudioServer(const std::filesystem::path& path, ServerOptions opti
       workspace_(path),
       runs_(workspace_, options_.face_budget, options_.waiting_limit),
       http_(std::make_unique<httplib::Server>()) {
+  remove_stale_scratch_folders();
   http_->new_task_queue = [] { return new httplib::ThreadPool(kServerThreads); };
   http_->set_payload_max_length(kMaxBodyBytes);  // httplib answers 413 past it, before reading it
   // Not httplib's default SO_REUSEPORT, which lets a second studio share the port with the first

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # anygeo-studio as people start it, beside tests/studio_busy_port.sh: a path that is not a workspace
 # is one error and a non-zero exit; --open hands the URL it prints to xdg-open, and says what to do
-# where there is none; Ctrl-C ends it at once.
+# where there is none; Ctrl-C ends it at once; it removes the scratch folders of studios gone.
 #   studio_command_line.sh ANYGEO_STUDIO SOURCE_DIR WORK_DIR
 set -uo pipefail
 studio=$1 source=$2 work=$3
@@ -43,3 +43,18 @@ grep -qx "anygeo-studio: could not run xdg-open; open $url yourself" studio.out 
 kill -TERM $pid
 wait $pid 2>/dev/null
 echo "ok: without xdg-open it says where to go"
+
+# A studio killed while it sent an export left its scratch folder: the next one removes it, and
+# leaves a running process's alone.
+mkdir -p tmp && sleep 0 &
+wait $!
+gone=$!
+mkdir -p "tmp/anygeo-studio-$gone-3" "tmp/anygeo-studio-$$-0" && touch "tmp/anygeo-studio-$gone-3/q3_t5.g9.obj"
+TMPDIR="$work/tmp" studio_path=$PATH start "$source/rules" --port 0
+kill -TERM $pid
+wait $pid 2>/dev/null
+[ -e "tmp/anygeo-studio-$gone-3" ] && fail "the scratch folder of process $gone, which is gone, stayed"
+[ -d "tmp/anygeo-studio-$$-0" ] || fail "a running process's scratch folder was removed"
+grep -qx "anygeo-studio: removed $work/tmp/anygeo-studio-$gone-3, left by process $gone, which is gone" studio.out ||
+  { cat studio.out; fail "the removal was not said"; }
+echo "ok: the scratch folders of studios gone are removed"
