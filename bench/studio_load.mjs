@@ -120,7 +120,8 @@ async function author({ url, dir, n, until, expected, figures }) {
     const text = `${texts[variant]}\n# author ${n}, edit ${sequence}\n`;
 
     // Another editor changed the file on disk since this author's last save: saving must refuse.
-    const raced = sequence % 5 === 0 && version !== null;
+    // From the second edit on, every fifth: an author slowed down (a sanitizer build) meets it too.
+    const raced = sequence % 5 === 2 && version !== null;
     if (raced) fs.writeFileSync(onDisk, `${texts[variant]}\n# another editor's edit\n`);
     const saved = await timed('save', () => fetch(`${url}/api/file?path=${file}`, {
       method: 'PUT', headers, body: JSON.stringify({ text, version }),

@@ -116,7 +116,7 @@ if(TARGET anygeo-studio AND NODE_EXECUTABLE AND CHROMIUM_EXECUTABLE
       "ANYGEO_STUDIO=$<TARGET_FILE:anygeo-studio>;ANYGEO_RUN=$<TARGET_FILE:anygeo-run>;ANYGEO_CHROMIUM=${CHROMIUM_EXECUTABLE};ANYGEO_STUDIO_SCREENSHOT=${CMAKE_CURRENT_BINARY_DIR}/studio.png")
   endforeach()
   # Eight authors for a minute against the binary (bench/studio_load.mjs), no browser: under the
-  # sanitizers too, where the server's threads meet, for half as long.
+  # sanitizers too, where the server's threads meet.
   string(FIND "${CMAKE_CXX_FLAGS}" "-fsanitize=address" sanitized_at)
   add_test(NAME studio.load COMMAND "${NODE_EXECUTABLE}" --test "${CMAKE_CURRENT_SOURCE_DIR}/studio/load.test.mjs"
            WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")
