@@ -37,7 +37,13 @@ mkdir real && echo "the old file" > real/out.ply && ln -s real/out.ply linked.pl
 "$run" "$small" -g 3 -o direct.ply > /dev/null 2>&1 || fail "the direct write failed"
 [ -L linked.ply ] || fail "the link was replaced by a file"
 cmp -s real/out.ply direct.ply || fail "the file the link leads to is not what a direct write makes"
-echo "ok: a link to a file stays a link and its file is replaced"
+# A link in another folder leads from that folder; links that lead round in a loop are an error.
+mkdir -p sub/deeper && echo "the old file" > sub/deeper/real.ply && ln -s deeper/real.ply sub/link.ply
+"$run" "$small" -g 3 -o sub/link.ply > /dev/null 2>&1 || fail "writing through sub/link.ply failed"
+[ -L sub/link.ply ] && cmp -s sub/deeper/real.ply direct.ply || fail "sub/link.ply: not its own folder's deeper/real.ply replaced"
+ln -s loop2.ply loop1.ply && ln -s loop1.ply loop2.ply
+refused "loop1.ply: cannot write: Too many levels of symbolic links" "$run" "$small" -g 3 -o loop1.ply
+echo "ok: a link to a file stays a link and its file is replaced, from the link's own folder; a loop is an error"
 
 refused "missing/out.ply: cannot create: No such file or directory" "$run" "$small" -g 3 -o missing/out.ply
 echo "ok: a missing folder"
