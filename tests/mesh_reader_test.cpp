@@ -3,6 +3,9 @@
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
+#include <cstdint>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -165,6 +168,73 @@ TEST_F(MeshReader, AFileWithoutLineBreaksIsRefusedAfterItsFirstMegabyte) {
             1);
   EXPECT_NE(out.find("zero.obj:1: a line longer than 1 MiB: not a mesh file"), std::string::npos) << out;
   EXPECT_FALSE(fs::exists(path("never.obj")));
+}
+
+}  // namespace
+}  // namespace anygeo
+
+namespace anygeo {
+namespace {
+
+// A PLY header over the given vertex properties, a triangle's face list, and `format`.
+std::string ply_header(const std::string& format, const std::string& vertex_type, int vertices, int faces) {
+  return fmt::format(
+      "ply\nformat {} 1.0\nelement vertex {}\nproperty {} x\nproperty {} y\nproperty {} z\n"
+      "element face {}\nproperty list uchar int vertex_indices\nend_header\n",
+      format, vertices, vertex_type, vertex_type, vertex_type, faces);
+}
+
+template <typename T>
+void put(std::string& out, T value, bool big_endian = false) {
+  char bytes[sizeof(T)];
+  std::memcpy(bytes, &value, sizeof(T));
+  if (big_endian) std::reverse(bytes, bytes + sizeof(T));
+  out.append(bytes, sizeof(T));
+}
+
+// A binary triangle (0,0,0) (1,0,0) (0,1,0) with coordinates of type T.
+template <typename T>
+std::string binary_triangle(const std::string& type, bool big_endian = false) {
+  std::string ply = ply_header(big_endian ? "binary_big_endian" : "binary_little_endian", type, 3, 1);
+  for (const auto& v : {std::array<T, 3>{0, 0, 0}, {1, 0, 0}, {0, 1, 0}})
+    for (T c : v) put(ply, c, big_endian);
+  ply.push_back(3);
+  for (std::int32_t i : {0, 1, 2}) put(ply, i, big_endian);
+  return ply;
+}
+
+const std::vector<Face> kTriangle = {{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}}};
+
+TEST_F(MeshReader, BigEndianAndIntegerCoordinatePlysAndAnObjWithoutAFinalNewlineReadAsTheirFaces) {
+  EXPECT_EQ(read_mesh(write("big.ply", binary_triangle<float>("float", true))), kTriangle);
+  EXPECT_EQ(read_mesh(write("double.ply", binary_triangle<double>("double", true))), kTriangle);
+  EXPECT_EQ(read_mesh(write("short.ply", binary_triangle<std::int16_t>("short"))), kTriangle);
+  EXPECT_EQ(read_mesh(write("ushort.ply", binary_triangle<std::uint16_t>("ushort"))), kTriangle);
+  EXPECT_EQ(read_mesh(write("char.ply", binary_triangle<std::int8_t>("char"))), kTriangle);
+  EXPECT_EQ(read_mesh(write("uchar.ply", binary_triangle<std::uint8_t>("uchar"))), kTriangle);
+  EXPECT_EQ(read_mesh(write("end.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3")), kTriangle);
+}
+
+TEST_F(MeshReader, DamagedObjAndPlyFilesAreErrorsNamingTheLineOrItem) {
+  const std::string obj = "v 0 0 0\nv 1 0 0\nv 0 1 0\n";
+  EXPECT_EQ(error_of(write("two.obj", obj + "f 1 2\n")),
+            path("two.obj") + ":4: a face has 2 corners; faces have 3 to 64");
+  EXPECT_EQ(error_of(write("flat.obj", "v 1 2\n")), path("flat.obj") + ":1: a vertex needs three coordinates: v X Y Z");
+  const std::string ply = binary_triangle<float>("float");
+  EXPECT_EQ(error_of(write("short.ply", ply.substr(0, ply.size() - 20))),
+            path("short.ply") + ": the body ends before vertex 3 of 3");
+  std::string past = ply;
+  past[past.size() - 4] = 9;  // the last corner's index, little-endian
+  EXPECT_EQ(error_of(write("past.ply", past)), path("past.ply") + ": face 1 of 1 refers to vertex 9, but there are 3");
+  std::string ascii = ply_header("ascii", "float", 3, 1) + "0 0 0\n1 0 0\n0 1 0\n-1 0 1 2\n";
+  ascii.replace(ascii.find("list uchar int"), 14, "list int int");
+  EXPECT_EQ(error_of(write("list.ply", ascii)), path("list.ply") + ": face 1 of 1 has a list of -1 items");
+  EXPECT_EQ(error_of(write("format.ply", "ply\nformat binary_middle_endian 1.0\nend_header\n")),
+            path("format.ply") + ":2: unknown PLY format 'binary_middle_endian'");
+  EXPECT_EQ(error_of(write("element.ply", "ply\nformat ascii 1.0\nelement vertex\nend_header\n")),
+            path("element.ply") + ":3: expected 'element NAME COUNT'");
+  EXPECT_EQ(error_of(write("type.ply", ply_header("ascii", "half", 3, 1))),
+            path("type.ply") + ":4: unknown property type 'half'");
 }
 
 }  // namespace

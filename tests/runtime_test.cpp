@@ -2,6 +2,9 @@
 #include <gtest/gtest.h>
 
 #include <bit>
+#include <cmath>
+
+#include <fmt/format.h>
 
 #include "cli/report.hpp"
 #include "runtime/stats.hpp"
@@ -191,6 +194,45 @@ TEST(Runtime, SeedFoldsOfConsecutivePartsGiveTheSequentialFoldWhereverTheNaNsFal
       EXPECT_TRUE(std::bit_cast<std::uint32_t>(got) == std::bit_cast<std::uint32_t>(expected))
           << "NaN at " << at << ", cut at " << cut << ": " << got << " against " << expected;
     }
+  }
+}
+
+}  // namespace
+}  // namespace anygeo
+
+namespace anygeo {
+namespace {
+
+// The centroids of seven and of nine nodes (the second the VM's general loop, past its fixed
+// counts) and a shift by distance_xy: each coordinate is the seed's arithmetic in float32, the sum
+// left to right, bit for bit. The corners are not exact in binary, so another order would show.
+TEST(Runtime, CentroidsOfSevenAndOfNineNodesAndDistanceXYAreTheSeedsFloat32ArithmeticBitForBit) {
+  const float corners[9][3] = {{0.1f, 0.2f, 0.3f},  {1.7f, 0.3f, 0.05f}, {2.9f, 1.1f, 0.7f},
+                               {3.3f, 2.6f, 0.11f}, {2.2f, 3.9f, 0.9f},  {1.3f, 3.7f, 0.13f},
+                               {0.4f, 3.1f, 0.6f},  {-0.7f, 2.3f, 0.2f}, {-0.3f, 1.1f, 0.01f}};
+  std::string start = "start { face";
+  for (const auto& c : corners) start += fmt::format(" ({}, {}, {})", c[0], c[1], c[2]);
+  const Subdivision s = test::compile_text(start + " }\n" + R"(
+rule Nine <A B C D E F G H I> {
+  node c7 = centroid(A, B, C, D, E, F, G) + distance_xy(A, E)
+  node c9 = centroid(A, B, C, D, E, F, G, H, I)
+  face c7 c9 A
+}
+)");
+  const auto g1 = test::run_generation(s, 1);
+  ASSERT_EQ(g1.size(), 1u);
+  ASSERT_EQ(g1[0].size(), 1u + 9u);
+  const float dx = corners[4][0] - corners[0][0], dy = corners[4][1] - corners[0][1];
+  const float shift = std::sqrt(dx * dx + dy * dy);
+  for (int axis = 0; axis < 3; ++axis) {
+    float sum = corners[0][axis];
+    for (int j = 1; j < 7; ++j) sum += corners[j][axis];
+    const float c7 = axis == 2 ? sum / 7.0f + shift : sum / 7.0f;
+    for (int j = 7; j < 9; ++j) sum += corners[j][axis];
+    const float c9 = sum / 9.0f;
+    EXPECT_EQ(g1[0][1 + axis], std::bit_cast<std::uint32_t>(c7)) << axis;
+    EXPECT_EQ(g1[0][4 + axis], std::bit_cast<std::uint32_t>(c9)) << axis;
+    EXPECT_EQ(g1[0][7 + axis], std::bit_cast<std::uint32_t>(corners[0][axis])) << axis;
   }
 }
 
