@@ -357,6 +357,48 @@ TEST_F(SplitCli, AMissingARepeatedOrAStrayPartIsRefusedAndNothingIsWritten) {
     EXPECT_EQ(entry.path().string().find("m."), std::string::npos) << entry.path();
 }
 
+// Parts whose files or manifests were changed, mixed up or written by something else: each one
+// error naming what is wrong, and no merged file.
+TEST_F(SplitCli, ADamagedOrForeignPartOrManifestIsOneErrorNamingItAndNothingIsWritten) {
+  std::vector<std::string> parts;
+  std::string all;
+  for (int k = 1; k <= 4; ++k) {
+    parts.push_back(path(fmt::format("p{}.obj", k)));
+    ASSERT_EQ(run(fmt::format("{} -g 7 --part {}/4 -o {}", sub43(), k, parts.back())), 0) << out;
+    all += " " + parts.back();
+  }
+  const std::string merged = path("m.obj");
+  const auto refused = [&](const std::string& arguments, const std::string& message) {
+    EXPECT_NE(merge(arguments), 0) << arguments;
+    EXPECT_NE(out.find(message), std::string::npos) << out;
+    EXPECT_EQ(std::count(out.begin(), out.end(), '\n'), 1) << out;
+    EXPECT_FALSE(fs::exists(merged));
+  };
+  refused(path("m.glb") + all, "m.glb: parts merge into .obj, .ply or .dxf");
+  refused("--format json " + merged + all, "--format json is for --stats");
+  const auto edited = [&](int k, const std::string& from, const std::string& to) {
+    const std::string manifest = parts[k - 1] + ".part";
+    std::string text = test::read_text(manifest);
+    const std::size_t at = text.find(from);
+    EXPECT_NE(at, std::string::npos) << text;
+    std::ofstream(manifest, std::ios::binary) << text.replace(at, from.size(), to);
+    return text;
+  };
+  const std::string kept = test::read_text(parts[3] + ".part");
+  edited(4, "\"index\":4", "\"index\":5");
+  refused(merged + all, "p4.obj: part 5/4 is no part of 4");
+  edited(4, "\"anygeo_part\":", "\"anygeo_part\":99,\"was\":");
+  refused(merged + all, "p4.obj.part: a part manifest of another version of anygeo");
+  std::ofstream(parts[3] + ".part") << "not json";
+  refused(merged + all, "p4.obj.part: not a part manifest of anygeo-run --part");
+  std::ofstream(parts[3] + ".part", std::ios::binary) << kept;
+  std::ofstream(parts[3], std::ios::app) << "f 1 2 3\n";
+  refused(merged + all, "p4.obj: it has");
+  const std::string other = path("q2.obj");
+  ASSERT_EQ(run(fmt::format("{} -g 7 --part 2/3 -o {}", sub43(), other)), 0) << out;
+  refused(merged + " " + parts[0] + " " + other, "are parts of different runs (the number of parts differs)");
+}
+
 TEST_F(SplitCli, PartIsRefusedWhereItCannotMerge) {
   EXPECT_EQ(run(sub43() + " -g 3 --part 1/2 -o " + path("a.png")), 2);
   EXPECT_NE(out.find("parts of pictures and glTF scenes do not merge"), std::string::npos) << out;
