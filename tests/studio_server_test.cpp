@@ -365,6 +365,50 @@ TEST_F(Studio, ABusyStudioAnswers503AndAClientThatGoesMidRunOrMidExportGivesItsS
   EXPECT_EQ(run(probe).header["faces"], 5);
 }
 
+TEST_F(Studio, ARunWaitingForASlotIsCancelledByANewerOneOnItsChannelWhichRunsOnceASlotFrees) {
+  start();
+  // Two exports hold the two slots: each imports a FIFO, and so waits inside its compilation, in
+  // its slot, until the test writes the import.
+  std::string text = rules_text(kSub43);
+  std::vector<int> writers;
+  std::vector<std::future<httplib::Result>> exports;
+  for (const char* held : {"held1", "held2"}) {
+    const fs::path fifo = dir_ / "rules/lib" / (std::string(held) + ".rules");
+    ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+    json body = run_body(kSub43, text, 2, "");
+    body["text"] = std::string(text).replace(text.find("lib/q12.rules"), 13, "lib/" + std::string(held) + ".rules");
+    body["format"] = "obj";
+    exports.push_back(std::async(std::launch::async, [this, body] {
+      return client().Post("/api/export", body.dump(), "application/json");
+    }));
+    int writer = -1;
+    for (int tries = 0; writer < 0 && tries < 1000; ++tries) {
+      writer = ::open(fifo.c_str(), O_WRONLY | O_NONBLOCK);  // fails until the export opens it to read
+      if (writer < 0) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+    ASSERT_GE(writer, 0);
+    writers.push_back(writer);
+  }
+  json older = run_body(kSub43, text, 2, "tab");
+  older["sequence"] = 1;
+  auto waiting = std::async(std::launch::async, [&] { return run(older); });
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));  // long enough to be waiting
+  json newer = run_body(kSub43, text, 3, "tab");
+  newer["sequence"] = 2;
+  auto replacing = std::async(std::launch::async, [&] { return run(newer); });
+  const Mesh cancelled = waiting.get();
+  EXPECT_TRUE(cancelled.header["cancelled"]) << cancelled.header.dump().substr(0, 300);
+  EXPECT_FALSE(cancelled.header.contains("arrays"));
+
+  const std::string import = rules_text("rules/lib/q12.rules");
+  for (const int writer : writers) {
+    ASSERT_EQ(::write(writer, import.data(), import.size()), static_cast<ssize_t>(import.size()));
+    ::close(writer);
+  }
+  for (auto& exported : exports) EXPECT_EQ(exported.get()->status, 200);
+  EXPECT_EQ(replacing.get().header["faces"], 172);  // generation 3
+}
+
 TEST_F(Studio, ARunOverTheBudgetAnswersThePredictedCountAndNoArrays) {
   start();
   json body = run_body(kSub43, rules_text(kSub43), 5);
