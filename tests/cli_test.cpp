@@ -216,6 +216,42 @@ TEST_F(Cli, OnATerminalAProgressBarFollowsTheRunAndEndsAtItsCount) {
   EXPECT_NE(end.find("100.0%  " + counted + " / " + counted + " faces"), std::string::npos) << end << "\n" << faces;
 }
 
+// Each option given wrong is one error saying what is expected, a non-zero exit and no file.
+TEST_F(Cli, EachMistakenOptionIsOneErrorSayingWhatIsExpected) {
+  const std::string png = " -o " + path("out.png");
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {" -g 40", "a run goes to generation 24 at most; --count gives the counts of any generation"},
+      {" --sheet 0:30" + png, "--sheet 0:30: expected A-B, generations 0 to 24, at most 12 of them, e.g. 1-6"},
+      {" --sweep w1=0:inf:3 -g 2" + png, "--sweep w1=0:inf:3: FROM and TO must be finite float32 numbers"},
+      {" --sweep w1=0.1:0.9:3 -g 2 -o " + path("out.obj"),
+       "with --sweep, -o is one contact sheet (.png) or a file per variant, its name a pattern such as 'out/{w1}.obj'"},
+      {" --sweep w1=0.1:0.9:3 -g 2 -o " + path("out_{w2}.obj"),
+       "-o " + path("out_{w2}.obj") + " does not name {w1}: the variants' files would overwrite each other"},
+      {" --size axb -g 2" + png, "--size axb: expected WIDTHxHEIGHT in pixels, e.g. 1600x1200"},
+      {" --size 10x10 -g 2" + png, "--size 10x10: a picture is 16 to 20000 pixels a side"},
+      {" --frame sideways -g 2" + png, "--frame sideways: expected face, world, or a direction X,Y,Z such as 0,-1,0"},
+  };
+  for (const auto& [options, message] : cases) {
+    int status;
+    const std::string out = run(rules() + options, status);
+    EXPECT_NE(status, 0) << options;
+    EXPECT_NE(out.find("anygeo-run: " + message), std::string::npos) << options << "\n" << out;
+    EXPECT_EQ(std::count(out.begin(), out.end(), ':') > 0 && out.find("anygeo-run: ") == out.rfind("anygeo-run: "),
+              true)
+        << "more than one error: " << out;
+  }
+  int status;
+  const std::string facade =
+      run(test::source_path("examples/crown-hall/building.facade") + " -g 2 -o " + path("out.obj"), status);
+  EXPECT_NE(status, 0);
+  EXPECT_NE(facade.find("a facade sets each panel's generation and start itself"), std::string::npos) << facade;
+  EXPECT_TRUE(dir_.empty());
+  const std::string help = run("--help", status);
+  EXPECT_EQ(status, 0);
+  EXPECT_NE(help.find("Usage: "), std::string::npos) << help;
+  EXPECT_NE(help.find("--no-sync"), std::string::npos) << help;
+}
+
 TEST_F(Cli, DumpPrintsEachRulesBytecode) {
   int status;
   const std::string out = run(rules() + " --dump", status);
