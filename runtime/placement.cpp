@@ -21,17 +21,6 @@ std::array<float, 3> Placement::apply(const std::array<float, 3>& p) const {
   return out;
 }
 
-Placement Placement::after(const Placement& first) const {
-  Placement out;
-  for (int row = 0; row < 3; ++row)
-    for (int col = 0; col < 4; ++col) {
-      double v = col == 3 ? m[row * 4 + 3] : 0;
-      for (int k = 0; k < 3; ++k) v += m[row * 4 + k] * first.m[k * 4 + col];
-      out.m[row * 4 + col] = v;
-    }
-  return out;
-}
-
 Placement panel_placement(double x, double y, double width, double height, char mirror, int rotate) {
   double s[4] = {1, 0, 0, 1};  // the symmetry's 2x2 matrix, row by row
   if (rotate == 90) s[0] = 0, s[1] = -1, s[2] = 1, s[3] = 0;

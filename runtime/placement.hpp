@@ -21,8 +21,6 @@ struct Placement {
   // A reflection turns counter-clockwise faces clockwise; writers then reverse the corner order.
   bool mirrors() const;
   std::array<float, 3> apply(const std::array<float, 3>& p) const;
-  // This placement after `first`: (this * first)(p) = this(first(p)).
-  Placement after(const Placement& first) const;
 };
 
 // A facade's grid panel: the unit square (where a catalog subdivision starts) rotated by

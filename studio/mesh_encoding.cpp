@@ -151,11 +151,4 @@ void EncodedMesh::write(std::size_t offset, std::size_t n,
   }
 }
 
-std::string EncodedMesh::bytes() const {
-  std::string out;
-  out.reserve(size);
-  write(0, size, [&](const char* data, std::size_t n) { out.append(data, n); });
-  return out;
-}
-
 }  // namespace anygeo::studio

@@ -43,7 +43,6 @@ struct EncodedMesh {
 
   // Hands bytes [offset, offset + n) to `write`, in pieces; the padding between arrays is zeros.
   void write(std::size_t offset, std::size_t n, const std::function<void(const char*, std::size_t)>& write) const;
-  std::string bytes() const;  // all of it, in one string
 };
 
 // The header given, with "arrays" added when there is a mesh. With `panels` (a facade's mesh),
