@@ -75,11 +75,13 @@ struct RunArguments {
       throw py::value_error(fmt::format("unmatched '{}': expected 'keep' or 'drop'", unmatched));
     s.unmatched = unmatched == "drop" ? Unmatched::drop : Unmatched::keep;
     if (max_faces) s.max_faces = *max_faces;
+    // Checked with or without a start: a misspelt frame is a mistake even where it changes nothing.
+    const StartFrame start_frame = frame_of(frame);
     if (!start.is_none()) {
       const auto arrays = start.cast<py::tuple>();
       if (arrays.size() != 3) throw py::value_error("start: expected (positions, face_sizes, face_corners)");
       s.start = faces_of(arrays[0], arrays[1], arrays[2]);
-      s.frame = frame_of(frame);
+      s.frame = start_frame;
       s.direction = direction;
     }
     return s;

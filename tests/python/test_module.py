@@ -196,6 +196,31 @@ class Meshes(WithScratchFolder):
         with self.assertRaisesRegex(ValueError, "face 0 has 2 corners"):
             self.program.run(1, start=(positions, [2], [0, 1]))
 
+    def test_start_arrays_of_the_wrong_shape_and_unknown_choices_are_value_errors_saying_what_is_expected(self):
+        positions = np.zeros((4, 3))
+        for start, message in [((np.zeros((4, 2)), [3], [0, 1, 2]), "positions must be an array of V x 3"),
+                               ((positions, [[3]], [0, 1, 2]), "face_sizes must be a one-dimensional array"),
+                               ((positions, [3], [[0, 1, 2]]), "face_corners must be a one-dimensional array"),
+                               ((positions, [3, 3], [0, 1, 2, 3]),
+                                "face 1 needs corners 3 to 5, but face_corners has 4"),
+                               ((positions, [3], [0, 1, 2, 3]), "the faces use 3 corners, but face_corners has 4")]:
+            with self.assertRaisesRegex(ValueError, message):
+                self.program.run(1, start=start)
+        with self.assertRaisesRegex(ValueError, "frame 'sideways': expected 'face', 'world' or 'direction'"):
+            self.program.run(1, frame="sideways")
+        with self.assertRaisesRegex(ValueError, "unmatched 'maybe': expected 'keep' or 'drop'"):
+            self.program.run(1, unmatched="maybe")
+
+    def test_a_start_in_a_direction_frame_is_the_command_lines_frame_direction(self):
+        positions = np.array([[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0]], dtype=np.float32)
+        sizes, corners = np.array([4]), np.array([0, 1, 2, 3])
+        write_obj(self.path("quad.obj"), positions, sizes, corners)
+        mesh = self.program.run(2, start=(positions, sizes, corners), frame="direction", direction=(0, -1, 0))
+        cli(SUB43, "-g", 2, "--start", self.path("quad.obj"), "--frame", "0,-1,0", "-o", self.path("quad-g2.obj"))
+        p, s, c = read_obj(self.path("quad-g2.obj"))
+        np.testing.assert_array_equal(mesh.positions, p)
+        np.testing.assert_array_equal(mesh.face_corners, c)
+
     def test_a_run_past_the_face_limit_is_refused_before_any_work(self):
         with self.assertRaises(anygeo.FaceLimitError) as caught:
             self.program.run(12, max_faces=1_000_000)
