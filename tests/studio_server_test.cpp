@@ -603,6 +603,47 @@ TEST_F(Studio, TheSeedPicksARuleOfChancesOutcomesInTheRunItsCommandAndItsExport)
 
 // A generation too large to draw can still be exported, up to the export limit; it is sent from
 // its file, so its bytes are whole however large it is.
+// Every format, and a facade, is the file its command writes, with its content type; an export
+// the studio cannot make is a 400 saying why.
+TEST_F(Studio, EachFormatAndAFacadeExportAsTheirCommandsFilesAndAnUnknownFormatOrColouringIsRefused) {
+  start();
+  const std::vector<std::pair<std::string, std::string>> formats = {{"png", "image/png"},
+                                                                    {"svg", "image/svg+xml"},
+                                                                    {"glb", "model/gltf-binary"},
+                                                                    {"ply", "application/octet-stream"}};
+  for (const auto& [format, type] : formats) {
+    json body = run_body(kSub43, rules_text(kSub43), 3);
+    body["format"] = format;
+    const auto res = client().Post("/api/export", body.dump(), "application/json");
+    ASSERT_EQ(res->status, 200) << res->body;
+    EXPECT_EQ(res->get_header_value("Content-Type"), type);
+    int status = 0;
+    cli(res->get_header_value("X-Anygeo-Command").substr(std::strlen("anygeo-run ")), status);
+    ASSERT_EQ(status, 0);
+    EXPECT_EQ(res->body, test::read_text((dir_ / ("q12_t9_p2_o10.g3." + format)).string())) << format;
+  }
+  json facade = run_body("wall.facade", test::read_text((dir_ / "wall.facade").string()), 0);
+  facade["format"] = "obj";
+  const auto wall = client().Post("/api/export", facade.dump(), "application/json");
+  ASSERT_EQ(wall->status, 200) << wall->body;
+  EXPECT_EQ(wall->get_header_value("Content-Disposition"), "attachment; filename=\"wall.obj\"");
+  int status = 0;
+  cli(wall->get_header_value("X-Anygeo-Command").substr(std::strlen("anygeo-run ")), status);
+  ASSERT_EQ(status, 0);
+  EXPECT_EQ(wall->body, test::read_text((dir_ / "wall.obj").string()));
+
+  json bad = run_body(kSub43, rules_text(kSub43), 3);
+  bad["format"] = "stl";
+  auto refused = client().Post("/api/export", bad.dump(), "application/json");
+  EXPECT_EQ(refused->status, 400);
+  EXPECT_NE(json::parse(refused->body)["error"].get<std::string>().find("stl"), std::string::npos) << refused->body;
+  bad["format"] = "png";
+  bad["color_by"] = "mood";
+  refused = client().Post("/api/export", bad.dump(), "application/json");
+  EXPECT_EQ(refused->status, 400);
+  EXPECT_NE(json::parse(refused->body)["error"].get<std::string>().find("mood"), std::string::npos) << refused->body;
+}
+
 TEST_F(Studio, AnExportPastTheFaceBudgetIsMadeUpToTheExportLimit) {
   start(1'000, 40'000);
   json body = run_body(kSub43, rules_text(kSub43), 6);  // 33,560 faces
