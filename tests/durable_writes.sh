@@ -78,14 +78,17 @@ sleep 30 &
 alive=$!
 host=$(hostname)
 live=".theirs.obj.anygeo.$alive@$host.tmp-abcdef" remote=".remote.obj.anygeo.999999@another-host.tmp-abcdef"
-touch "$live" "$remote"
+# And names that only look like ours: no process id, or not a number.
+odd1=".odd.obj.anygeo.@$host.tmp-abcdef" odd2=".odd.obj.anygeo.12ab@$host.tmp-abcdef"
+touch "$live" "$remote" "$odd1" "$odd2"
 "$run" "$sub43" -g 1 -o next2.obj > /dev/null 2> next2.err || fail "the run beside them failed"
 kill $alive
 [ -f "$live" ] || fail "a live process's temporary was removed"
 [ -f "$remote" ] || fail "another host's temporary was removed"
+[ -f "$odd1" ] && [ -f "$odd2" ] || fail "a file whose name has no process id was removed"
 grep -q "removed" next2.err && { cat next2.err; fail "the run beside them removed something"; }
-rm -f "$live" "$remote"
-echo "ok: a live process's temporary stays, and another host's"
+rm -f "$live" "$remote" "$odd1" "$odd2"
+echo "ok: a live process's temporary stays, and another host's, and a name without a process id"
 
 # --no-sync: a scratch output is renamed into place without waiting for the disk.
 traced -o scratch.txt "$run" "$sub43" -g 3 --no-sync -o scratch.obj \

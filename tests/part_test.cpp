@@ -254,6 +254,22 @@ TEST_F(SplitCli, FourMergedPartsAreTheSingleRunsObjPlyAndDxfByteForByte) {
   expect_same("whole.ply", "merged.ply");
 }
 
+// Parts on one file system (a node's local /dev/shm) merged into a file on another: the kernel's
+// copy between the two falls back to reading and writing, and the bytes are the same.
+TEST_F(SplitCli, PartsOnAnotherFileSystemMergeToTheSingleRunsPlyByteForByte) {
+  if (!fs::is_directory("/dev/shm")) GTEST_SKIP() << "no /dev/shm on this machine";
+  const test::TempDir shm{"parts-shm", "/dev/shm"};
+  ASSERT_EQ(run(sub43() + " -g 7 -o " + path("whole.ply")), 0) << out;
+  std::string parts;
+  for (int k = 1; k <= 3; ++k) {
+    const std::string part = shm.path(fmt::format("part{}.ply", k));
+    ASSERT_EQ(run(fmt::format("{} -g 7 --part {}/3 -o {}", sub43(), k, part)), 0) << out;
+    parts += " " + part;
+  }
+  ASSERT_EQ(merge(path("merged.ply") + parts), 0) << out;
+  expect_same("whole.ply", "merged.ply");
+}
+
 TEST_F(SplitCli, UnweldedPartsMergeToTheSingleRunsObjAndPlyByteForByte) {
   for (const char* ext : {"obj", "ply"}) {
     split(sub43() + " -g 7 --weld none", ext, 4);

@@ -129,8 +129,8 @@ std::vector<GenerationStats> run_stats(const Subdivision& subdivision, int gener
   return run(make_program(subdivision), settings).generations;
 }
 
-TempDir::TempDir(const std::string& purpose)
-    : dir_(std::filesystem::temp_directory_path() / ("anygeo-" + purpose + "-" + std::to_string(::getpid()))) {
+TempDir::TempDir(const std::string& purpose, const std::filesystem::path& parent)
+    : dir_(parent / ("anygeo-" + purpose + "-" + std::to_string(::getpid()))) {
   std::filesystem::remove_all(dir_);
   std::filesystem::create_directories(dir_);
 }

@@ -71,7 +71,9 @@ void run_vm(const Subdivision& subdivision, RunOptions options, Sink& sink, Kern
 // A fresh directory for one test's files, removed with everything in it afterwards.
 class TempDir {
  public:
-  explicit TempDir(const std::string& purpose);
+  // In the temporary folder, or under `parent` (another file system, say).
+  explicit TempDir(const std::string& purpose,
+                   const std::filesystem::path& parent = std::filesystem::temp_directory_path());
   ~TempDir();
   std::string path(const std::string& name) const { return (dir_ / name).string(); }
   bool empty() const { return std::filesystem::is_empty(dir_); }
