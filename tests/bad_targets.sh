@@ -48,13 +48,18 @@ echo "ok: a link to a file stays a link and its file is replaced, from the link'
 refused "missing/out.ply: cannot create: No such file or directory" "$run" "$small" -g 3 -o missing/out.ply
 echo "ok: a missing folder"
 
-# A folder that cannot be written. Root writes anywhere: it runs as nobody instead.
+# A folder that cannot be written. Root writes anywhere: it runs as nobody instead, where nobody
+# can reach the build and this folder (not under a private home, say).
 mkdir locked && echo "the old file" > locked/out.ply && chmod 555 locked
 as_user=()
 [ "$(id -u)" = 0 ] && as_user=(setpriv --reuid=65534 --regid=65534 --clear-groups)
-refused "locked/out.ply: cannot create: Permission denied" "${as_user[@]}" "$run" "$small" -g 3 -o locked/out.ply
-[ "$(cat locked/out.ply)" = "the old file" ] || fail "the unwritable folder's file changed"
-echo "ok: a folder that cannot be written"
+if "${as_user[@]}" test -x "$run" -a -r "$small" -a -r locked/out.ply 2>/dev/null; then
+  refused "locked/out.ply: cannot create: Permission denied" "${as_user[@]}" "$run" "$small" -g 3 -o locked/out.ply
+  [ "$(cat locked/out.ply)" = "the old file" ] || fail "the unwritable folder's file changed"
+  echo "ok: a folder that cannot be written"
+else
+  echo "skipped: a folder that cannot be written (the user nobody cannot reach $run or this folder)"
+fi
 
 # Odd names: spaces, both quotes, a leading dash. The same bytes as a plain name's.
 for name in "with space 'single' \"double\".ply" "-dash.ply"; do
