@@ -361,7 +361,8 @@ TEST_F(Studio, ABusyStudioAnswers503AndAClientThatGoesMidRunOrMidExportGivesItsS
   const auto closed = std::chrono::steady_clock::now();
   ASSERT_TRUE(eventually([&] { return client().Post("/api/run", probe.dump(), "application/json")->status == 200; },
                          std::chrono::seconds(60)));
-  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - closed).count(), 2.0);
+  // Seconds at most, even under the sanitizers, where the runs themselves would take many minutes.
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - closed).count(), 5.0);
   EXPECT_EQ(run(probe).header["faces"], 5);
 }
 
