@@ -252,6 +252,14 @@ TEST_F(Cli, EachMistakenOptionIsOneErrorSayingWhatIsExpected) {
   EXPECT_NE(help.find("--no-sync"), std::string::npos) << help;
 }
 
+// /dev/zero named as the rule file never ends: it is refused once past the limit, not read for ever.
+TEST_F(Cli, ARuleFileThatNeverEndsIsRefusedPastTheSizeLimit) {
+  int status;
+  const std::string out = run("/dev/zero", status);
+  EXPECT_EQ(status, 1) << out;
+  EXPECT_NE(out.find("/dev/zero: larger than 64 MiB: not a rule file"), std::string::npos) << out;
+}
+
 TEST_F(Cli, DumpPrintsEachRulesBytecode) {
   int status;
   const std::string out = run(rules() + " --dump", status);
