@@ -88,6 +88,23 @@ TEST_F(Check, AWrongCountFailsWithALocatedErrorAndANonZeroExit) {
   EXPECT_NE(out.find(file + ":3:36: error: generation 2 has 0 quads, not 2"), std::string::npos) << out;
 }
 
+// Counts of all faces and of nodes are checked too, each failure at its own place.
+TEST_F(Check, WrongCountsOfAllFacesAndOfNodesFailEachAtItsPlace) {
+  const std::string file =
+      write("counts.rules", std::string("start { face (0, 0, 0) (1, 0, 0) (0, 1, 0) }\n") + kHalvingRule +
+                                "expect rule T { 3 faces, 5 nodes }\n"
+                                "expect generation 3 { 9 faces, 30 nodes }\n");
+  int status;
+  const std::string out = check(file, status);
+  EXPECT_EQ(status, 1) << out;
+  EXPECT_NE(out.find(file + ":3:17: error: rule T makes 2 faces, not 3"), std::string::npos) << out;
+  EXPECT_NE(out.find(file + ":3:26: error: rule T makes 4 nodes per application, not 5"), std::string::npos) << out;
+  EXPECT_NE(out.find(file + ":4:23: error: generation 3 has 8 faces, not 9"), std::string::npos) << out;
+  EXPECT_NE(out.find(file + ":4:32: error: generation 3 has 31 nodes (the seed's allNodes), not 30"), std::string::npos)
+      << out;
+  EXPECT_NE(out.find(file + ": 2 expectations, 0 passed, 2 failed"), std::string::npos) << out;
+}
+
 TEST_F(Check, ASizeTheBlockDoesNotNameMustBeAbsent) {
   const std::string file =
       write("unnamed.rules", std::string(kHalvingRule) +
