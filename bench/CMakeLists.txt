@@ -19,3 +19,7 @@ add_dependencies(bench_studio anygeo-run)
 add_executable(bench_choices bench_choices.cpp)
 target_link_libraries(bench_choices PRIVATE anygeo_hand_kernel)
 target_compile_definitions(bench_choices PRIVATE ANYGEO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+add_executable(bench_expand bench_expand.cpp)
+target_link_libraries(bench_expand PRIVATE anygeo_hand_kernel)
+target_compile_definitions(bench_expand PRIVATE ANYGEO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

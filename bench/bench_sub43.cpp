@@ -3,6 +3,10 @@
 // Runs alternate so both see the same machine noise; medians are printed.
 //
 //   build/bench/bench_sub43 [repetitions]
+//   build/bench/bench_sub43 --only vm|hand GENERATION THREADS REPETITIONS
+//
+// The second form runs one side alone, for a profiler to count its instructions and misses:
+//   valgrind --tool=cachegrind --toggle-collect='*::expand*' build/bench/bench_sub43 --only vm 8 1 1
 #include <fmt/format.h>
 #include <sys/resource.h>
 
@@ -11,6 +15,7 @@
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
+#include <string_view>
 #include <thread>
 #include <utility>
 #include <vector>
@@ -49,14 +54,32 @@ RunSettings rules_only(int generations, int threads, KernelFactory kernel = {}) 
   return s;
 }
 
+KernelFactory hand_kernel() {
+  return [](const Subdivision& sub) { return std::make_unique<bench::HandKernel>(sub); };
+}
+
+int profile_one_side(const Program& program, std::string_view side, int generation, int threads, int repetitions) {
+  if (side != "vm" && side != "hand") {
+    fmt::print(stderr, "bench_sub43: --only takes vm or hand, not {}\n", side);
+    return 2;
+  }
+  Plan one = plan(program, rules_only(generation, threads, side == "hand" ? hand_kernel() : KernelFactory{}));
+  std::vector<double> t;
+  for (int r = 0; r < std::max(1, repetitions); ++r) {
+    CountingSink sink;
+    t.push_back(time_run(one, &sink));
+  }
+  fmt::print("{} alone, generation {}, {} thread(s): {:.2f} ms (median of {})\n", side, generation, threads,
+             median(t) * 1e3, t.size());
+  return 0;
+}
+
 // Returns the VM's median for generation 9, the bare run the statistics are measured against.
 double compare(const Program& program, int threads, int repetitions) {
   double bare = 0;
   for (int g : {8, 9}) {
     Plan vm = plan(program, rules_only(g, threads));
-    Plan hand =
-        plan(program,
-             rules_only(g, threads, [](const Subdivision& sub) { return std::make_unique<bench::HandKernel>(sub); }));
+    Plan hand = plan(program, rules_only(g, threads, hand_kernel()));
     std::vector<double> a, b;
     for (int r = 0; r <= repetitions; ++r) {
       CountingSink ca, cb;
@@ -75,13 +98,19 @@ double compare(const Program& program, int threads, int repetitions) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  const int repetitions = argc > 1 ? std::atoi(argv[1]) : 15;
+  const bool only = argc > 1 && std::string_view(argv[1]) == "--only";
+  if (only && argc != 6) {
+    fmt::print(stderr, "usage: bench_sub43 --only vm|hand GENERATION THREADS REPETITIONS\n");
+    return 2;
+  }
+  const int repetitions = argc > 1 && !only ? std::atoi(argv[1]) : 15;
   const Compilation<Program> compiled = compile_file(std::string(ANYGEO_SOURCE_DIR) + "/rules/q12_t9_p2_o10.rules");
   if (!compiled.value) {
     fmt::print(stderr, "{}", compiled.text);
     return 1;
   }
   const Program& program = *compiled.value;
+  if (only) return profile_one_side(program, argv[2], std::atoi(argv[3]), std::atoi(argv[4]), std::atoi(argv[5]));
   const int cores = static_cast<int>(std::thread::hardware_concurrency());
   fmt::print("Subdivision 43, bytecode VM against the hand-written kernel, {} alternating repetitions, medians\n",
              repetitions);

@@ -1,11 +1,11 @@
 #include "compiler/lowering.hpp"
 
+#include <algorithm>
 #include <bit>
 #include <map>
 #include <optional>
 #include <set>
 #include <unordered_map>
-#include <unordered_set>
 
 #include <fmt/format.h>
 
@@ -36,6 +36,9 @@ class RuleLowering {
 
   RuleProgram run() {
     for (const ast::Statement& st : rule_.body) std::visit([this](const auto& s) { lower(s); }, st);
+    // A node's homes side by side, its first child's slot first (bytecode.hpp).
+    std::stable_sort(p_.homes.begin(), p_.homes.end(),
+                     [](const NodeHome& a, const NodeHome& b) { return a.reg < b.reg; });
     p_.nodes_per_application += p_.size;
     // The guard comes after the body so that the body's code is the unguarded rule's; it reads
     // the corners, and per-face values in registers of their own, which its own code fills.
@@ -295,8 +298,7 @@ class RuleLowering {
     const auto size = static_cast<std::uint32_t>(f.corners.size());
     for (std::uint32_t c = 0; c < size; ++c) {
       const std::uint32_t reg = node_.at(f.corners[c].text);
-      if (reg >= static_cast<std::uint32_t>(3 * p_.size) && homed_.insert(reg).second)
-        p_.homes.push_back({reg, size, static_cast<std::uint32_t>(p_.children_by_size[size]), c});
+      p_.homes.push_back({reg, size, static_cast<std::uint32_t>(p_.children_by_size[size]), c});
     }
     emit_variadic(Op::EMIT, {}, f.corners, f.pos);
     Child& child = p_.children.emplace_back(Child{kBySize, face_statements_++, kInheritMaterial});
@@ -318,7 +320,6 @@ class RuleLowering {
   std::unordered_map<std::string, std::uint32_t> node_;    // first register of each node
   std::unordered_map<std::string, std::uint32_t> scalar_;  // register of each run-time let
   std::unordered_map<std::uint32_t, std::uint32_t> constant_index_;
-  std::unordered_set<std::uint32_t> homed_;
   std::uint32_t face_statements_ = 0;
 };
 

@@ -14,9 +14,12 @@
 
 namespace anygeo {
 
-// Where a node lives while its rule runs: a node that is a corner of some child face is computed
-// straight into that child's slot in the next generation's batch (its "home"), so emitting that
-// face copies nothing for it. Child k of size s lands at lanes count + k*n of batch s.
+// Where a node lives while its rule runs: a node that is a corner of child faces is computed
+// straight into those children's slots in the next generation's batch (its "homes"), stored into
+// each in the pass that computes it, as a hand-written rule stores a node from the register it
+// computed it in; emitting a child then copies only the parent's corners. The register is its
+// first home, which later instructions read. Child k of size s lands at lanes count + k*n of batch
+// s. A rule's homes are ordered by register, each node's in the order of its children.
 struct NodeHome {
   std::uint32_t reg;    // the node's first register
   std::uint32_t size;   // the child face's size

@@ -80,16 +80,36 @@ inline constexpr OpInfo kOpInfo[] = {
 
 inline constexpr const OpInfo& info(Op op) { return kOpInfo[static_cast<int>(op)]; }
 
+// An opcode's fixed operands, and whether a count and that many operands follow, from its format:
+// computed once at compile time, since the interpreter steps by it after every instruction.
+struct OperandShape {
+  std::uint8_t fixed = 0;
+  bool variadic = false;
+};
+
+inline constexpr OperandShape operand_shape(std::string_view format) {
+  OperandShape shape;
+  for (char c : format) {
+    if (c == '*') {
+      shape.variadic = true;
+      break;
+    }
+    ++shape.fixed;
+  }
+  return shape;
+}
+
+inline constexpr OperandShape kOperandShapes[] = {
+#define ANYGEO_OPCODE_SHAPE(name, operands, meaning) operand_shape(operands),
+    ANYGEO_OPCODES(ANYGEO_OPCODE_SHAPE)
+#undef ANYGEO_OPCODE_SHAPE
+};
+
 // Words an instruction occupies in the code stream: the opcode, its fixed operands, and for
 // variadic ones the count and that many operands.
 inline constexpr std::size_t instruction_length(Op op, const std::uint32_t* operands) {
-  std::string_view format = info(op).operands;
-  std::size_t fixed = 0;
-  for (char c : format) {
-    if (c == '*') return 1 + fixed + 1 + operands[fixed];
-    ++fixed;
-  }
-  return 1 + fixed;
+  const OperandShape shape = kOperandShapes[static_cast<int>(op)];
+  return 1 + shape.fixed + (shape.variadic ? 1 + operands[shape.fixed] : 0);
 }
 
 }  // namespace anygeo

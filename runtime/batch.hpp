@@ -37,6 +37,7 @@ class FaceBatch {
   // Plane p = corner*3 + axis holds that coordinate of every face in the batch.
   float* plane(int p) { return data_.get() + static_cast<std::size_t>(p) * stride_; }
   const float* plane(int p) const { return data_.get() + static_cast<std::size_t>(p) * stride_; }
+  std::size_t plane_stride() const { return stride_; }  // plane(p + 1) - plane(p)
 
   // Per face: which rule made it (an index into Subdivision::rules, or kStartShape), and which
   // face of the start shape it descends from.

@@ -1,6 +1,7 @@
 #include "runtime/vm.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstring>
 #include <stdexcept>
@@ -12,62 +13,168 @@ namespace anygeo {
 namespace {
 
 // One instruction's view of the machine: a pointer per register (corners point into the input
-// batch, the rest into scratch), the constants, the lane count, the next generation.
+// batch, nodes that are child corners into their first child's slot, the rest into scratch), the
+// constants, the lane count, the next generation.
 struct Frame {
   float* const* r;
   const float* k;
-  std::size_t n;
+  std::size_t first, last;  // the lanes this pass runs over, of the slice's
+  std::size_t count;        // the slice's lanes: child k of a size lands at count * k
   Level* out;
   std::uint32_t rule;
   const FaceBatch& in;
   std::size_t begin;  // of the input faces in `in`
   int generation;
   FaceAttributes attributes;
-  std::uint8_t* flags;         // kVectorLanes bytes of scratch
-  mutable const Child* child;  // what the next EMIT makes
-  const Draws* draws;          // what `random` reads, where not the faces' paths
+  std::uint8_t* flags;          // kVectorLanes bytes of scratch
+  mutable const Child* child;   // what the next EMIT makes
+  const Draws* draws;           // what `random` reads, where not the faces' paths
+  Vm::Homes homes;             // where each register is stored
+  mutable std::array<std::uint32_t, kMaxFaceSize + 1> emitted{};  // children of each size so far
 };
 
 using Operands = const std::uint32_t*;
 
 // The loops below are the whole runtime: each is written so that GCC vectorises it, with the
 // float32 operations exactly in the seed's order (the build forbids contraction into FMA).
+// Registers are whole planes that either coincide or do not overlap, so no iteration depends on
+// another (ivdep) even where an instruction writes the register it reads (SHIFTZ).
 
-void exec_LOADK(const Frame& f, Operands o) { std::fill_n(f.r[o[0]], f.n, f.k[o[1]]); }
-void exec_MOVE(const Frame& f, Operands o) { std::memcpy(f.r[o[0]], f.r[o[1]], f.n * sizeof(float)); }
+// A register with more homes than this has the rest copied from its first after the pass, while
+// that is in L1. None of the catalog's has more than T9's centroid, a corner of all six children.
+constexpr std::size_t kStoredAtOnce = 6;
+
+// Lanes one pass of a rule's code runs over: few enough that the corners it reads again and
+// again stay in L1 while it streams its children out, many enough that dispatch costs little.
+constexpr std::size_t kPassLanes = 1024;
+
+template <std::size_t Planes, typename Value>
+[[gnu::always_inline]] inline void store(float* const* to, std::size_t first, std::size_t last, Value value) {
+  static_assert(Planes >= 1 && Planes <= kStoredAtOnce);
+  float* d0 = to[0];
+  [[maybe_unused]] float* d1 = Planes > 1 ? to[1] : nullptr;
+  [[maybe_unused]] float* d2 = Planes > 2 ? to[2] : nullptr;
+  [[maybe_unused]] float* d3 = Planes > 3 ? to[3] : nullptr;
+  [[maybe_unused]] float* d4 = Planes > 4 ? to[4] : nullptr;
+  [[maybe_unused]] float* d5 = Planes > 5 ? to[5] : nullptr;
+#pragma GCC ivdep
+  for (std::size_t i = first; i < last; ++i) {
+    const float v = value(i);
+    d0[i] = v;
+    if constexpr (Planes > 1) d1[i] = v;
+    if constexpr (Planes > 2) d2[i] = v;
+    if constexpr (Planes > 3) d3[i] = v;
+    if constexpr (Planes > 4) d4[i] = v;
+    if constexpr (Planes > 5) d5[i] = v;
+  }
+}
+
+// value(i), lane by lane, into each of `to`.
+template <typename Value>
+[[gnu::always_inline]] inline void store_all(const Frame& f, std::span<float* const> to, Value value) {
+  switch (std::min(to.size(), kStoredAtOnce)) {
+    case 1: return store<1>(to.data(), f.first, f.last, value);
+    case 2: return store<2>(to.data(), f.first, f.last, value);
+    case 3: return store<3>(to.data(), f.first, f.last, value);
+    case 4: return store<4>(to.data(), f.first, f.last, value);
+    case 5: return store<5>(to.data(), f.first, f.last, value);
+  }
+  store<kStoredAtOnce>(to.data(), f.first, f.last, value);
+  for (std::size_t k = kStoredAtOnce; k < to.size(); ++k)
+    std::memcpy(to[k] + f.first, to[0] + f.first, (f.last - f.first) * sizeof(float));
+}
+
+// Register `reg` = value(i), into its homes, or in place where it has none.
+template <typename Value>
+[[gnu::always_inline]] inline void produce(const Frame& f, std::uint32_t reg, Value value) {
+  const std::span<float* const> homes = f.homes.of(reg);
+  if (homes.empty()) return store<1>(f.r + reg, f.first, f.last, value);
+  store_all(f, homes, value);
+}
+
+// A node's three coordinates in one pass: value(i) gives x, y and z. Its registers have as many
+// homes each; a node of one or two homes (most: an edge point of two children) is stored from one
+// loop, more from a loop per axis, as the pointers would no longer fit the machine's registers.
+using Xyz = std::array<float, 3>;
+
+template <std::size_t Planes, typename Value>
+[[gnu::always_inline]] inline void store_xyz(float* const* x, float* const* y, float* const* z, std::size_t first,
+                                             std::size_t last, Value value) {
+  float *x0 = x[0], *y0 = y[0], *z0 = z[0];
+  [[maybe_unused]] float *x1 = Planes > 1 ? x[1] : nullptr, *y1 = Planes > 1 ? y[1] : nullptr,
+                         *z1 = Planes > 1 ? z[1] : nullptr;
+#pragma GCC ivdep
+  for (std::size_t i = first; i < last; ++i) {
+    const Xyz v = value(i);
+    x0[i] = v[0];
+    y0[i] = v[1];
+    z0[i] = v[2];
+    if constexpr (Planes > 1) {
+      x1[i] = v[0];
+      y1[i] = v[1];
+      z1[i] = v[2];
+    }
+  }
+}
+
+template <typename Value>
+[[gnu::always_inline]] inline void produce_node(const Frame& f, std::uint32_t reg, Value value) {
+  const std::span<float* const> x = f.homes.of(reg), y = f.homes.of(reg + 1), z = f.homes.of(reg + 2);
+  switch (x.size()) {
+    case 0: return store_xyz<1>(f.r + reg, f.r + reg + 1, f.r + reg + 2, f.first, f.last, value);
+    case 1: return store_xyz<1>(x.data(), y.data(), z.data(), f.first, f.last, value);
+    case 2: return store_xyz<2>(x.data(), y.data(), z.data(), f.first, f.last, value);
+  }
+  store_all(f, x, [&value](std::size_t i) { return value(i)[0]; });
+  store_all(f, y, [&value](std::size_t i) { return value(i)[1]; });
+  store_all(f, z, [&value](std::size_t i) { return value(i)[2]; });
+}
+
+// The parent's corners into the children's slots that are theirs.
+void copy_corners(const Frame& f) {
+  for (std::uint32_t c = 0; c < static_cast<std::uint32_t>(f.in.size()); ++c)
+    if (!f.homes.of(3 * c).empty()) {
+      const float *x = f.r[3 * c], *y = f.r[3 * c + 1], *z = f.r[3 * c + 2];
+      produce_node(f, 3 * c, [=](std::size_t i) { return Xyz{x[i], y[i], z[i]}; });
+    }
+}
+
+void exec_LOADK(const Frame& f, Operands o) {
+  const float k = f.k[o[1]];
+  produce(f, o[0], [k](std::size_t) { return k; });
+}
+
+void exec_MOVE(const Frame& f, Operands o) {
+  const float* a = f.r[o[1]];
+  produce(f, o[0], [a](std::size_t i) { return a[i]; });
+}
 
 void exec_NEG(const Frame& f, Operands o) {
-  float* __restrict d = f.r[o[0]];
-  const float* __restrict a = f.r[o[1]];
-  for (std::size_t i = 0; i < f.n; ++i) d[i] = -a[i];
+  const float* a = f.r[o[1]];
+  produce(f, o[0], [a](std::size_t i) { return -a[i]; });
 }
 
 void exec_SQRT(const Frame& f, Operands o) {
-  float* __restrict d = f.r[o[0]];
-  const float* __restrict a = f.r[o[1]];
-  for (std::size_t i = 0; i < f.n; ++i) d[i] = std::sqrt(a[i]);
+  const float* a = f.r[o[1]];
+  produce(f, o[0], [a](std::size_t i) { return std::sqrt(a[i]); });
 }
 
 template <typename Fn>
 void binary_rr(const Frame& f, Operands o, Fn fn) {
-  float* __restrict d = f.r[o[0]];
-  const float* __restrict a = f.r[o[1]];
-  const float* __restrict b = f.r[o[2]];
-  for (std::size_t i = 0; i < f.n; ++i) d[i] = fn(a[i], b[i]);
+  const float *a = f.r[o[1]], *b = f.r[o[2]];
+  produce(f, o[0], [a, b, fn](std::size_t i) { return fn(a[i], b[i]); });
 }
 template <typename Fn>
 void binary_rk(const Frame& f, Operands o, Fn fn) {
-  float* __restrict d = f.r[o[0]];
-  const float* __restrict a = f.r[o[1]];
+  const float* a = f.r[o[1]];
   const float k = f.k[o[2]];
-  for (std::size_t i = 0; i < f.n; ++i) d[i] = fn(a[i], k);
+  produce(f, o[0], [a, k, fn](std::size_t i) { return fn(a[i], k); });
 }
 template <typename Fn>
 void binary_kr(const Frame& f, Operands o, Fn fn) {
-  float* __restrict d = f.r[o[0]];
   const float k = f.k[o[1]];
-  const float* __restrict a = f.r[o[2]];
-  for (std::size_t i = 0; i < f.n; ++i) d[i] = fn(k, a[i]);
+  const float* a = f.r[o[2]];
+  produce(f, o[0], [a, k, fn](std::size_t i) { return fn(k, a[i]); });
 }
 
 constexpr auto add = [](float a, float b) { return a + b; };
@@ -87,104 +194,108 @@ void exec_KSUB(const Frame& f, Operands o) { binary_kr(f, o, sub); }
 void exec_KDIV(const Frame& f, Operands o) { binary_kr(f, o, div); }
 
 void exec_LENGTH(const Frame& f, Operands o) {
-  float* __restrict d = f.r[o[0]];
-  const float* __restrict x = f.r[o[1]], * __restrict y = f.r[o[1] + 1], * __restrict z = f.r[o[1] + 2];
-  for (std::size_t i = 0; i < f.n; ++i) d[i] = std::sqrt(x[i] * x[i] + y[i] * y[i] + z[i] * z[i]);
+  const float *x = f.r[o[1]], *y = f.r[o[1] + 1], *z = f.r[o[1] + 2];
+  produce(f, o[0], [x, y, z](std::size_t i) { return std::sqrt(x[i] * x[i] + y[i] * y[i] + z[i] * z[i]); });
 }
 
 void exec_LENGTH_XY(const Frame& f, Operands o) {
-  float* __restrict d = f.r[o[0]];
-  const float* __restrict x = f.r[o[1]], * __restrict y = f.r[o[1] + 1];
-  for (std::size_t i = 0; i < f.n; ++i) d[i] = std::sqrt(x[i] * x[i] + y[i] * y[i]);
+  const float *x = f.r[o[1]], *y = f.r[o[1] + 1];
+  produce(f, o[0], [x, y](std::size_t i) { return std::sqrt(x[i] * x[i] + y[i] * y[i]); });
 }
 
 // Processing's dist(a, b) squares b - a; the square of a - b is the same float.
 void exec_DISTANCE(const Frame& f, Operands o) {
-  float* __restrict d = f.r[o[0]];
-  const float* __restrict ax = f.r[o[1]], * __restrict ay = f.r[o[1] + 1], * __restrict az = f.r[o[1] + 2];
-  const float* __restrict bx = f.r[o[2]], * __restrict by = f.r[o[2] + 1], * __restrict bz = f.r[o[2] + 2];
-  for (std::size_t i = 0; i < f.n; ++i) {
+  const float *ax = f.r[o[1]], *ay = f.r[o[1] + 1], *az = f.r[o[1] + 2];
+  const float *bx = f.r[o[2]], *by = f.r[o[2] + 1], *bz = f.r[o[2] + 2];
+  produce(f, o[0], [=](std::size_t i) {
     const float dx = bx[i] - ax[i], dy = by[i] - ay[i], dz = bz[i] - az[i];
-    d[i] = std::sqrt(dx * dx + dy * dy + dz * dz);
-  }
+    return std::sqrt(dx * dx + dy * dy + dz * dz);
+  });
 }
 
 void exec_DISTANCE_XY(const Frame& f, Operands o) {
-  float* __restrict d = f.r[o[0]];
-  const float* __restrict ax = f.r[o[1]], * __restrict ay = f.r[o[1] + 1];
-  const float* __restrict bx = f.r[o[2]], * __restrict by = f.r[o[2] + 1];
-  for (std::size_t i = 0; i < f.n; ++i) {
+  const float *ax = f.r[o[1]], *ay = f.r[o[1] + 1];
+  const float *bx = f.r[o[2]], *by = f.r[o[2] + 1];
+  produce(f, o[0], [=](std::size_t i) {
     const float dx = bx[i] - ax[i], dy = by[i] - ay[i];
-    d[i] = std::sqrt(dx * dx + dy * dy);
-  }
+    return std::sqrt(dx * dx + dy * dy);
+  });
 }
 
 void exec_COPY(const Frame& f, Operands o) {
-  for (std::uint32_t axis = 0; axis < 3; ++axis) std::memcpy(f.r[o[0] + axis], f.r[o[1] + axis], f.n * sizeof(float));
+  const float *x = f.r[o[1]], *y = f.r[o[1] + 1], *z = f.r[o[1] + 2];
+  produce_node(f, o[0], [=](std::size_t i) { return Xyz{x[i], y[i], z[i]}; });
 }
 
 // The seed's `w * A.x + (1 - w) * B.x`, and for z optionally `... + shift` in the same pass.
-void lerp(float* __restrict d, const float* __restrict a, const float* __restrict b, float w, std::size_t n) {
-  const float v = 1 - w;
-  for (std::size_t i = 0; i < n; ++i) d[i] = w * a[i] + v * b[i];
-}
-void lerp_shift(float* __restrict d, const float* __restrict a, const float* __restrict b, float w,
-                const float* __restrict s, std::size_t n) {
-  const float v = 1 - w;
-  for (std::size_t i = 0; i < n; ++i) d[i] = w * a[i] + v * b[i] + s[i];
-}
-
 void exec_EDGEK(const Frame& f, Operands o) {
-  for (std::uint32_t axis = 0; axis < 3; ++axis)
-    lerp(f.r[o[0] + axis], f.r[o[1] + axis], f.r[o[2] + axis], f.k[o[3]], f.n);
+  const float *ax = f.r[o[1]], *ay = f.r[o[1] + 1], *az = f.r[o[1] + 2];
+  const float *bx = f.r[o[2]], *by = f.r[o[2] + 1], *bz = f.r[o[2] + 2];
+  const float w = f.k[o[3]], v = 1 - w;
+  produce_node(f, o[0], [=](std::size_t i) {
+    return Xyz{w * ax[i] + v * bx[i], w * ay[i] + v * by[i], w * az[i] + v * bz[i]};
+  });
 }
 
 void exec_EDGEKS(const Frame& f, Operands o) {
-  for (std::uint32_t axis = 0; axis < 2; ++axis)
-    lerp(f.r[o[0] + axis], f.r[o[1] + axis], f.r[o[2] + axis], f.k[o[3]], f.n);
-  lerp_shift(f.r[o[0] + 2], f.r[o[1] + 2], f.r[o[2] + 2], f.k[o[3]], f.r[o[4]], f.n);
+  const float *ax = f.r[o[1]], *ay = f.r[o[1] + 1], *az = f.r[o[1] + 2];
+  const float *bx = f.r[o[2]], *by = f.r[o[2] + 1], *bz = f.r[o[2] + 2];
+  const float w = f.k[o[3]], v = 1 - w;
+  const float* s = f.r[o[4]];
+  produce_node(f, o[0], [=](std::size_t i) {
+    return Xyz{w * ax[i] + v * bx[i], w * ay[i] + v * by[i], w * az[i] + v * bz[i] + s[i]};
+  });
 }
 
 void exec_EDGE(const Frame& f, Operands o) {
-  const float* __restrict w = f.r[o[3]];
-  for (std::uint32_t axis = 0; axis < 3; ++axis) {
-    float* __restrict d = f.r[o[0] + axis];
-    const float* __restrict a = f.r[o[1] + axis], * __restrict b = f.r[o[2] + axis];
-    for (std::size_t i = 0; i < f.n; ++i) d[i] = w[i] * a[i] + (1 - w[i]) * b[i];
-  }
+  const float *ax = f.r[o[1]], *ay = f.r[o[1] + 1], *az = f.r[o[1] + 2];
+  const float *bx = f.r[o[2]], *by = f.r[o[2] + 1], *bz = f.r[o[2] + 2];
+  const float* w = f.r[o[3]];
+  produce_node(f, o[0], [=](std::size_t i) {
+    const float v = 1 - w[i];
+    return Xyz{w[i] * ax[i] + v * bx[i], w[i] * ay[i] + v * by[i], w[i] * az[i] + v * bz[i]};
+  });
 }
 
 // (A + B + ...) / count, summed left to right as the seed writes it, then + shift if given.
-// The seed's counts (2, 3, 5, 8) get one pass each; larger ones accumulate pass by pass.
+// Counts up to 8 (the seed's are 2, 3, 5 and 8) get one pass each, per axis; larger ones
+// accumulate pass by pass into the register, which the last pass divides.
 template <int Count>
-void centroid_fixed(float* __restrict d, const float* const* src, const float* __restrict s, std::size_t n) {
+void centroid_fixed(const Frame& f, std::uint32_t dst, const float* const* src, const float* s) {
   const float divisor = Count;
-  const float* __restrict p[Count];
-  for (int j = 0; j < Count; ++j) p[j] = src[j];
-  for (std::size_t i = 0; i < n; ++i) {
-    float sum = p[0][i];
-    for (int j = 1; j < Count; ++j) sum += p[j][i];
-    d[i] = s ? sum / divisor + s[i] : sum / divisor;
-  }
+  std::array<const float*, Count> p;
+  std::copy_n(src, Count, p.begin());
+  const auto sum = [p](std::size_t i) {
+    float total = p[0][i];
+    for (int j = 1; j < Count; ++j) total += p[j][i];
+    return total;
+  };
+  if (s)
+    produce(f, dst, [=](std::size_t i) { return sum(i) / divisor + s[i]; });
+  else
+    produce(f, dst, [=](std::size_t i) { return sum(i) / divisor; });
 }
 
-void centroid(float* __restrict d, const float* const* src, std::uint32_t count, const float* __restrict s,
-              std::size_t n) {
+void centroid(const Frame& f, std::uint32_t dst, const float* const* src, std::uint32_t count, const float* s) {
   switch (count) {
-    case 1: return centroid_fixed<1>(d, src, s, n);
-    case 2: return centroid_fixed<2>(d, src, s, n);
-    case 3: return centroid_fixed<3>(d, src, s, n);
-    case 4: return centroid_fixed<4>(d, src, s, n);
-    case 5: return centroid_fixed<5>(d, src, s, n);
-    case 6: return centroid_fixed<6>(d, src, s, n);
-    case 7: return centroid_fixed<7>(d, src, s, n);
-    case 8: return centroid_fixed<8>(d, src, s, n);
+    case 1: return centroid_fixed<1>(f, dst, src, s);
+    case 2: return centroid_fixed<2>(f, dst, src, s);
+    case 3: return centroid_fixed<3>(f, dst, src, s);
+    case 4: return centroid_fixed<4>(f, dst, src, s);
+    case 5: return centroid_fixed<5>(f, dst, src, s);
+    case 6: return centroid_fixed<6>(f, dst, src, s);
+    case 7: return centroid_fixed<7>(f, dst, src, s);
+    case 8: return centroid_fixed<8>(f, dst, src, s);
   }
   const float divisor = static_cast<float>(count);
-  for (std::size_t i = 0; i < n; ++i) d[i] = src[0][i] + src[1][i];
+  float* d = f.r[dst];
+  for (std::size_t i = f.first; i < f.last; ++i) d[i] = src[0][i] + src[1][i];
   for (std::uint32_t j = 2; j < count; ++j)
-    for (std::size_t i = 0; i < n; ++i) d[i] += src[j][i];
-  for (std::size_t i = 0; i < n; ++i) d[i] = s ? d[i] / divisor + s[i] : d[i] / divisor;
+    for (std::size_t i = f.first; i < f.last; ++i) d[i] += src[j][i];
+  if (s)
+    produce(f, dst, [=](std::size_t i) { return d[i] / divisor + s[i]; });
+  else
+    produce(f, dst, [=](std::size_t i) { return d[i] / divisor; });
 }
 
 // Operands: destination, [shift], count, nodes.
@@ -193,7 +304,7 @@ void centroid_op(const Frame& f, std::uint32_t dst, const float* shift, Operands
   const float* src[kMaxFaceSize];
   for (std::uint32_t axis = 0; axis < 3; ++axis) {
     for (std::uint32_t j = 0; j < count; ++j) src[j] = f.r[list[1 + j] + axis];
-    centroid(f.r[dst + axis], src, count, axis == 2 ? shift : nullptr, f.n);
+    centroid(f, dst + axis, src, count, axis == 2 ? shift : nullptr);
   }
 }
 
@@ -201,23 +312,20 @@ void exec_CENTROID(const Frame& f, Operands o) { centroid_op(f, o[0], nullptr, o
 void exec_CENTROIDS(const Frame& f, Operands o) { centroid_op(f, o[0], f.r[o[1]], o + 2); }
 
 void exec_SHIFTZ(const Frame& f, Operands o) {
-  float* __restrict z = f.r[o[0] + 2];
-  const float* __restrict s = f.r[o[1]];
-  for (std::size_t i = 0; i < f.n; ++i) z[i] += s[i];
+  const float *z = f.r[o[0] + 2], *s = f.r[o[1]];
+  produce(f, o[0] + 2, [z, s](std::size_t i) { return z[i] + s[i]; });
 }
 
 void exec_SHIFTZK(const Frame& f, Operands o) {
-  float* __restrict z = f.r[o[0] + 2];
+  const float* z = f.r[o[0] + 2];
   const float s = f.k[o[1]];
-  for (std::size_t i = 0; i < f.n; ++i) z[i] += s;
+  produce(f, o[0] + 2, [z, s](std::size_t i) { return z[i] + s; });
 }
 
 template <typename Fn>
 void condition(const Frame& f, Operands o, Fn fn) {
-  float* __restrict d = f.r[o[0]];
-  const float* __restrict a = f.r[o[1]];
-  const float* __restrict b = f.r[o[2]];
-  for (std::size_t i = 0; i < f.n; ++i) d[i] = fn(a[i], b[i]) ? 1.0f : 0.0f;
+  const float *a = f.r[o[1]], *b = f.r[o[2]];
+  produce(f, o[0], [a, b, fn](std::size_t i) { return fn(a[i], b[i]) ? 1.0f : 0.0f; });
 }
 
 void exec_LT(const Frame& f, Operands o) {
@@ -246,71 +354,75 @@ void exec_OR(const Frame& f, Operands o) {
 }
 
 void exec_NOT(const Frame& f, Operands o) {
-  float* __restrict d = f.r[o[0]];
-  const float* __restrict a = f.r[o[1]];
-  for (std::size_t i = 0; i < f.n; ++i) d[i] = a[i] == 0 ? 1.0f : 0.0f;
+  const float* a = f.r[o[1]];
+  produce(f, o[0], [a](std::size_t i) { return a[i] == 0 ? 1.0f : 0.0f; });
 }
 
-void exec_GENERATION(const Frame& f, Operands o) { std::fill_n(f.r[o[0]], f.n, static_cast<float>(f.generation)); }
+void exec_GENERATION(const Frame& f, Operands o) {
+  const auto generation = static_cast<float>(f.generation);
+  produce(f, o[0], [generation](std::size_t) { return generation; });
+}
 
 // The same function --stats measures with, so a guard on `area` sees the bits --stats reports.
 void exec_MEASURE(const Frame& f, Operands o) {
-  measure_faces(f.in, f.begin, f.n, FaceMeasures{f.r[o[0]], f.r[o[1]], f.r[o[2]], f.flags});
+  measure_faces(f.in, f.begin + f.first, f.last - f.first,
+                FaceMeasures{f.r[o[0]] + f.first, f.r[o[1]] + f.first, f.r[o[2]] + f.first, f.flags});
+  for (std::uint32_t k = 0; k < 3; ++k) {  // never a child's corner, as it is: kept general
+    const float* measured = f.r[o[k]];
+    for (float* home : f.homes.of(o[k]))
+      if (home != measured) std::memcpy(home + f.first, measured + f.first, (f.last - f.first) * sizeof(float));
+  }
 }
 
 void exec_INDEX(const Frame& f, Operands o) {
-  float* __restrict d = f.r[o[0]];
-  const std::uint32_t* __restrict index = f.in.index() + f.begin;
-  for (std::size_t i = 0; i < f.n; ++i) d[i] = static_cast<float>(index[i]);
+  const std::uint32_t* index = f.in.index() + f.begin;
+  produce(f, o[0], [index](std::size_t i) { return static_cast<float>(index[i]); });
 }
 
 void exec_RANDOM(const Frame& f, Operands o) {
-  float* __restrict d = f.r[o[0]];
   if (f.draws) {
-    std::memcpy(d, f.draws->of(o[1]) + f.begin, f.n * sizeof(float));
-    return;
+    const float* drawn = f.draws->of(o[1]) + f.begin;
+    return produce(f, o[0], [drawn](std::size_t i) { return drawn[i]; });
   }
-  const std::uint64_t* __restrict path = f.in.path() + f.begin;
-  for (std::size_t i = 0; i < f.n; ++i) d[i] = uniform(path[i], o[1]);
+  const std::uint64_t* path = f.in.path() + f.begin;
+  const std::uint32_t stream = o[1];
+  produce(f, o[0], [path, stream](std::size_t i) { return uniform(path[i], stream); });
 }
 
-// The attributes a child has beyond its corners, written only where some rule reads them.
+// The attributes a child has beyond its corners, written only where some rule reads them: `at`
+// is where the pass's first lane's child goes.
 void emit_attributes(const Frame& f, FaceBatch& batch, std::size_t at) {
   if (!f.attributes.targets && !f.attributes.materials && !f.attributes.indices && !f.attributes.paths &&
       !f.attributes.generations)
     return;
   const Child& child = *f.child++;
-  if (f.attributes.targets) std::fill_n(batch.target() + at, f.n, child.target);
+  const std::size_t n = f.last - f.first, from = f.begin + f.first;
+  if (f.attributes.targets) std::fill_n(batch.target() + at, n, child.target);
   if (f.attributes.materials) {
     if (child.material == kInheritMaterial)
-      std::memcpy(batch.material() + at, f.in.material() + f.begin, f.n * sizeof(std::uint32_t));
+      std::memcpy(batch.material() + at, f.in.material() + from, n * sizeof(std::uint32_t));
     else
-      std::fill_n(batch.material() + at, f.n, child.material);
+      std::fill_n(batch.material() + at, n, child.material);
   }
-  if (f.attributes.indices) std::fill_n(batch.index() + at, f.n, child.index);
+  if (f.attributes.indices) std::fill_n(batch.index() + at, n, child.index);
   if (f.attributes.generations)
-    std::fill_n(batch.generation_made() + at, f.n, static_cast<std::uint32_t>(f.generation + 1));
+    std::fill_n(batch.generation_made() + at, n, static_cast<std::uint32_t>(f.generation + 1));
   if (f.attributes.paths) {
     std::uint64_t* __restrict to = batch.path() + at;
-    const std::uint64_t* __restrict from = f.in.path() + f.begin;
-    for (std::size_t i = 0; i < f.n; ++i) to[i] = child_path(from[i], child.index);
+    const std::uint64_t* __restrict parent = f.in.path() + from;
+    for (std::size_t i = 0; i < n; ++i) to[i] = child_path(parent[i], child.index);
   }
 }
 
+// The child's corners are in its slots already (their homes): it gets its rule, root and
+// attributes. The batch grows once the whole slice has run (Vm::expand).
 void exec_EMIT(const Frame& f, Operands o) {
   const std::uint32_t size = o[0];
   FaceBatch& batch = (*f.out)[static_cast<int>(size)];
-  const std::size_t at = batch.count();
-  for (std::uint32_t c = 0; c < size; ++c)
-    for (std::uint32_t axis = 0; axis < 3; ++axis) {
-      float* to = batch.plane(static_cast<int>(c * 3 + axis)) + at;
-      const float* from = f.r[o[1 + c] + axis];
-      if (from != to) std::memcpy(to, from, f.n * sizeof(float));  // equal: the node was built in place
-    }
-  std::fill_n(batch.rule() + at, f.n, f.rule);
-  std::memcpy(batch.root() + at, f.in.root() + f.begin, f.n * sizeof(std::uint32_t));
+  const std::size_t at = batch.count() + f.emitted[size]++ * f.count + f.first, n = f.last - f.first;
+  std::fill_n(batch.rule() + at, n, f.rule);
+  std::memcpy(batch.root() + at, f.in.root() + f.begin + f.first, n * sizeof(std::uint32_t));
   emit_attributes(f, batch, at);
-  batch.grow(f.n);
 }
 
 }  // namespace
@@ -322,46 +434,87 @@ const float* Draws::of(std::uint32_t stream) const {
 }
 
 Vm::Vm(const Subdivision& subdivision) : flags_(kVectorLanes) {
-  std::size_t temporaries = 0, registers = 0;
+  std::size_t temporaries = 0, homes = 0, registers = 0;
   for (const RuleProgram& p : subdivision.rules) {
     temporaries = std::max<std::size_t>(temporaries, p.register_count - 3 * p.size);
+    homes = std::max(homes, p.homes.size());
     registers = std::max<std::size_t>(registers, p.register_count);
   }
+  no_homes_.assign(registers + 1, 0);
   scratch_.reset(new float[std::max<std::size_t>(temporaries, 1) * kVectorLanes]);
-  registers_.resize(registers);
-}
-
-// Corners are read in place from the input batch; other registers live in scratch, except the
-// nodes that are corners of a child (when there is a next generation to build them in).
-void Vm::bind(const RuleProgram& rule, const FaceBatch& in, std::size_t begin, std::size_t count, Level* out) {
-  const int corners = 3 * rule.size;
-  for (int r = 0; r < corners; ++r) registers_[r] = const_cast<float*>(in.plane(r)) + begin;
-  for (int r = corners; r < rule.register_count; ++r) registers_[r] = scratch_.get() + (r - corners) * kVectorLanes;
-  if (!out) return;
-  for (const NodeHome& h : rule.homes) {
-    FaceBatch& child = (*out)[static_cast<int>(h.size)];
-    for (std::uint32_t axis = 0; axis < 3; ++axis)
-      registers_[h.reg + axis] = child.plane(static_cast<int>(h.corner * 3 + axis)) + child.count() + h.child * count;
+  planes_.resize(3 * homes);
+  layouts_.resize(subdivision.rules.size());
+  for (const RuleProgram& rule : subdivision.rules) {
+    Layout& layout = layouts_[rule.id];
+    const auto corners = static_cast<std::uint32_t>(3 * rule.size);
+    layout.registers.resize(static_cast<std::size_t>(rule.register_count));
+    for (std::size_t r = corners; r < layout.registers.size(); ++r) layout.registers[r] = scratch(r, corners);
+    // A node's homes side by side in planes_, per axis: x's, then y's, then z's.
+    std::vector<std::uint32_t> homes_of(layout.registers.size()), placed(layout.registers.size());
+    for (const NodeHome& h : rule.homes)
+      for (std::uint32_t axis = 0; axis < 3; ++axis) ++homes_of[h.reg + axis];
+    layout.first.assign(layout.registers.size() + 1, 0);
+    for (std::size_t r = 0; r < layout.registers.size(); ++r) layout.first[r + 1] = layout.first[r] + homes_of[r];
+    for (const NodeHome& h : rule.homes) {
+      layout.homes.push_back({layout.first[h.reg] + placed[h.reg]++, homes_of[h.reg], h.size, 3 * h.corner, h.child});
+      if (h.reg >= corners && placed[h.reg] == 1) layout.homed.push_back(h.reg);
+    }
+    for (int size = kMinFaceSize; size <= kMaxFaceSize; ++size)
+      if (rule.children_by_size[size]) layout.children.emplace_back(size, rule.children_by_size[size]);
   }
 }
 
+float* Vm::scratch(std::size_t reg, std::size_t corners) const { return scratch_.get() + (reg - corners) * kVectorLanes; }
+
+// Corners are read in place from the input batch; other registers live in scratch, except the
+// nodes that are corners of children (when there is a next generation to build them in), which
+// live in their first child's slot.
+void Vm::bind(const RuleProgram& rule, const FaceBatch& in, std::size_t begin, std::size_t count, Level* out) {
+  Layout& layout = layouts_[rule.id];
+  const auto corners = static_cast<std::uint32_t>(3 * rule.size);
+  for (std::uint32_t r = 0; r < corners; ++r) layout.registers[r] = const_cast<float*>(in.plane(r)) + begin;
+  if (!out) {  // homed nodes back in scratch, should a guard read one
+    for (std::uint32_t reg : layout.homed)
+      for (std::uint32_t axis = 0; axis < 3; ++axis) layout.registers[reg + axis] = scratch(reg + axis, corners);
+    return;
+  }
+  for (const Home& h : layout.homes) {
+    FaceBatch& child = (*out)[static_cast<int>(h.size)];
+    float* x = child.plane(static_cast<int>(h.plane)) + child.count() + h.child * count;
+    const std::size_t stride = child.plane_stride();
+    planes_[h.plane_at] = x;
+    planes_[h.plane_at + h.spacing] = x + stride;
+    planes_[h.plane_at + 2 * h.spacing] = x + 2 * stride;
+  }
+  for (std::uint32_t reg : layout.homed)
+    for (std::uint32_t axis = 0; axis < 3; ++axis) layout.registers[reg + axis] = planes_[layout.first[reg + axis]];
+}
+
+// Runs `code` pass by pass over kPassLanes lanes of the slice at a time.
 void Vm::execute(const RuleProgram& rule, const std::vector<std::uint32_t>& code, const FaceBatch& in,
                  std::size_t begin, std::size_t count, int generation, const FaceAttributes& written, Level* out,
                  const Draws* draws) {
-  const Frame frame{registers_.data(), rule.constants.data(), count, out, rule.id, in, begin, generation, written,
-                    flags_.data(),     rule.children.data(),  draws};
-  const std::uint32_t* pc = code.data();
-  const std::uint32_t* end = pc + code.size();
-  while (pc < end) {
-    const Op op = static_cast<Op>(*pc);
-    const std::uint32_t* operands = pc + 1;
-    switch (op) {
+  const Layout& layout = layouts_[rule.id];
+  // A guard's registers are never homed: it stores nothing into children.
+  const Homes homes{out ? layout.first.data() : no_homes_.data(), planes_.data()};
+  for (std::size_t first = 0; first < count; first += kPassLanes) {
+    const Frame frame{layout.registers.data(), rule.constants.data(), first, std::min(count, first + kPassLanes),
+                      count, out, rule.id, in, begin, generation, written, flags_.data(), rule.children.data(),
+                      draws, homes};
+    if (out) copy_corners(frame);
+    const std::uint32_t* pc = code.data();
+    const std::uint32_t* end = pc + code.size();
+    while (pc < end) {
+      const Op op = static_cast<Op>(*pc);
+      const std::uint32_t* operands = pc + 1;
+      switch (op) {
 #define ANYGEO_OPCODE_CASE(name, format, meaning) \
   case Op::name: exec_##name(frame, operands); break;
-      ANYGEO_OPCODES(ANYGEO_OPCODE_CASE)
+        ANYGEO_OPCODES(ANYGEO_OPCODE_CASE)
 #undef ANYGEO_OPCODE_CASE
+      }
+      pc += instruction_length(op, operands);
     }
-    pc += instruction_length(op, operands);
   }
 }
 
@@ -369,13 +522,14 @@ void Vm::expand(const RuleProgram& rule, const FaceBatch& in, std::size_t begin,
                 const FaceAttributes& written, Level& out) {
   bind(rule, in, begin, count, &out);
   execute(rule, rule.code, in, begin, count, generation, written, &out);
+  for (const auto& [size, children] : layouts_[rule.id].children) out[size].grow(children * count);
 }
 
 void Vm::evaluate_guard(const RuleProgram& rule, const FaceBatch& in, std::size_t begin, std::size_t count,
                         int generation, std::uint8_t* taken, const Draws* draws) {
   bind(rule, in, begin, count, nullptr);
   execute(rule, rule.guard_code, in, begin, count, generation, FaceAttributes{}, nullptr, draws);
-  const float* __restrict result = registers_[rule.guard_result];
+  const float* __restrict result = layouts_[rule.id].registers[rule.guard_result];
   for (std::size_t i = 0; i < count; ++i) taken[i] = result[i] != 0;
 }
 

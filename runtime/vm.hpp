@@ -2,6 +2,7 @@
 // of lanes, so dispatch is paid once per slice and every instruction is a vectorisable loop.
 #pragma once
 
+#include <span>
 #include <vector>
 
 #include "program/bytecode.hpp"
@@ -20,6 +21,14 @@ struct Draws {
 
 class Vm final : public Expander {
  public:
+  // Each register's homes (NodeHome) in the next generation's batches, as planes for the slice
+  // being run: where an instruction that writes the register stores its values, in the same pass,
+  // and where a corner of the parent is copied. A register without homes is stored in place.
+  struct Homes {
+    const std::uint32_t* first;  // per register and one more: its homes are planes[first[r], first[r+1])
+    float* const* planes;
+    std::span<float* const> of(std::uint32_t reg) const { return {planes + first[reg], planes + first[reg + 1]}; }
+  };
   explicit Vm(const Subdivision& subdivision);
   void expand(const RuleProgram& rule, const FaceBatch& in, std::size_t begin, std::size_t count, int generation,
               const FaceAttributes& written, Level& out) override;
@@ -29,14 +38,30 @@ class Vm final : public Expander {
                       int generation, std::uint8_t* taken, const Draws* draws = nullptr);
 
  private:
+  // A node's home in a child, for binding: the child's size, which of its children, the plane of
+  // the corner's x; and where in planes_ the x plane goes, y's and z's `spacing` further on.
+  struct Home {
+    std::uint32_t plane_at, spacing, size, plane, child;
+  };
+  // What is fixed of a rule's registers: scratch planes, and the homes of each.
+  struct Layout {
+    std::vector<float*> registers;                        // corners and homed nodes bound per slice
+    std::vector<std::uint32_t> first;                     // as Homes::first
+    std::vector<Home> homes;                              // one per corner of a child
+    std::vector<std::uint32_t> homed;                     // nodes (not corners) that have homes
+    std::vector<std::pair<int, std::size_t>> children;  // how many of each size the rule makes
+  };
+  float* scratch(std::size_t reg, std::size_t corners) const;
   void bind(const RuleProgram& rule, const FaceBatch& in, std::size_t begin, std::size_t count, Level* out);
   void execute(const RuleProgram& rule, const std::vector<std::uint32_t>& code, const FaceBatch& in, std::size_t begin,
                std::size_t count, int generation, const FaceAttributes& written, Level* out,
                const Draws* draws = nullptr);
 
   std::unique_ptr<float[]> scratch_;  // kVectorLanes floats per non-corner register, reused
-  std::vector<float*> registers_;
-  std::vector<std::uint8_t> flags_;  // MEASURE's non-finite flags, unread
+  std::vector<Layout> layouts_;       // by rule
+  std::vector<float*> planes_;        // the bound rule's homes, for the slice being run
+  std::vector<std::uint32_t> no_homes_;  // a Homes::first where no register has any
+  std::vector<std::uint8_t> flags_;   // MEASURE's non-finite flags, unread
 };
 
 }  // namespace anygeo
