@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <bit>
+#include <cstdint>
 #include <map>
 #include <optional>
 #include <set>
@@ -45,6 +46,7 @@ class RuleLowering {
     if (rule_.guard && fold_condition(*rule_.guard, scope_) != true) {
       code_ = &p_.guard_code;
       lines_ = &p_.guard_lines;
+      last_ = SIZE_MAX;
       emitted_.clear();
       p_.guard_result = in_register(condition(*rule_.guard), rule_.guard->pos);
     }
@@ -72,9 +74,25 @@ class RuleLowering {
   }
 
   void emit(Op op, std::initializer_list<std::uint32_t> operands, SourcePos pos) {
+    last_ = code_->size();
     code_->push_back(static_cast<std::uint32_t>(op));
     code_->insert(code_->end(), operands);
     lines_->push_back(pos.line);
+  }
+  // An edge point on the same edge, with the same shift, as the one just before it (the seed's
+  // pairs: ab1 and ab2) joins it in one instruction, whose pass reads A, B and s once for both.
+  // It keeps the first's line.
+  void emit_shifted_edge(std::uint32_t dst, std::uint32_t a, std::uint32_t b, std::uint32_t k, std::uint32_t s,
+                         SourcePos pos) {
+    std::vector<std::uint32_t>& code = *code_;
+    if (last_ < code.size() && static_cast<Op>(code[last_]) == Op::EDGEKS && code[last_ + 2] == a &&
+        code[last_ + 3] == b && code[last_ + 5] == s) {
+      const std::uint32_t first = code[last_ + 1], first_k = code[last_ + 4];
+      code.resize(last_);
+      code.insert(code.end(), {static_cast<std::uint32_t>(Op::EDGEKS2), first, dst, a, b, first_k, k, s});
+      return;
+    }
+    emit(Op::EDGEKS, {dst, a, b, k, s}, pos);
   }
   void emit_variadic(Op op, std::initializer_list<std::uint32_t> fixed, const std::vector<ast::Name>& nodes,
                      SourcePos pos) {
@@ -247,7 +265,7 @@ class RuleLowering {
         Value w = value(*c.scalars[0]);
         const std::uint32_t a = node_.at(c.nodes[0].text), b = node_.at(c.nodes[1].text);
         if (w.is_constant && fuse) {
-          emit(Op::EDGEKS, {dst, a, b, constant(w.constant), shift->reg}, c.pos);
+          emit_shifted_edge(dst, a, b, constant(w.constant), shift->reg, c.pos);
           shift.reset();
         } else if (w.is_constant) {
           emit(Op::EDGEK, {dst, a, b, constant(w.constant)}, c.pos);
@@ -321,6 +339,7 @@ class RuleLowering {
   std::unordered_map<std::string, std::uint32_t> scalar_;  // register of each run-time let
   std::unordered_map<std::uint32_t, std::uint32_t> constant_index_;
   std::uint32_t face_statements_ = 0;
+  std::size_t last_ = SIZE_MAX;  // where the last instruction emitted starts in *code_
 };
 
 }  // namespace

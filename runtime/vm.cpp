@@ -123,11 +123,42 @@ template <typename Value>
   switch (x.size()) {
     case 0: return store_xyz<1>(f.r + reg, f.r + reg + 1, f.r + reg + 2, f.first, f.last, value);
     case 1: return store_xyz<1>(x.data(), y.data(), z.data(), f.first, f.last, value);
-    case 2: return store_xyz<2>(x.data(), y.data(), z.data(), f.first, f.last, value);
   }
   store_all(f, x, [&value](std::size_t i) { return value(i)[0]; });
   store_all(f, y, [&value](std::size_t i) { return value(i)[1]; });
   store_all(f, z, [&value](std::size_t i) { return value(i)[2]; });
+}
+
+// Two registers computed in one pass, value(i) giving both, each into its homes: one or two
+// each (an edge point's), from one loop; more, from one loop each.
+template <std::size_t P, std::size_t Q, typename Value>
+[[gnu::always_inline]] inline void store_pair(float* const* p, float* const* q, std::size_t first, std::size_t last,
+                                              Value value) {
+  float *p0 = p[0], *q0 = q[0];
+  [[maybe_unused]] float *p1 = P > 1 ? p[1] : nullptr, *q1 = Q > 1 ? q[1] : nullptr;
+#pragma GCC ivdep
+  for (std::size_t i = first; i < last; ++i) {
+    const std::array<float, 2> v = value(i);
+    p0[i] = v[0];
+    if constexpr (P > 1) p1[i] = v[0];
+    q0[i] = v[1];
+    if constexpr (Q > 1) q1[i] = v[1];
+  }
+}
+
+template <typename Value>
+[[gnu::always_inline]] inline void produce_pair(const Frame& f, std::uint32_t p, std::uint32_t q, Value value) {
+  std::span<float* const> to_p = f.homes.of(p), to_q = f.homes.of(q);
+  if (to_p.empty()) to_p = {f.r + p, 1};
+  if (to_q.empty()) to_q = {f.r + q, 1};
+  switch (to_p.size() * 4 + to_q.size()) {
+    case 1 * 4 + 1: return store_pair<1, 1>(to_p.data(), to_q.data(), f.first, f.last, value);
+    case 1 * 4 + 2: return store_pair<1, 2>(to_p.data(), to_q.data(), f.first, f.last, value);
+    case 2 * 4 + 1: return store_pair<2, 1>(to_p.data(), to_q.data(), f.first, f.last, value);
+    case 2 * 4 + 2: return store_pair<2, 2>(to_p.data(), to_q.data(), f.first, f.last, value);
+  }
+  store_all(f, to_p, [&value](std::size_t i) { return value(i)[0]; });
+  store_all(f, to_q, [&value](std::size_t i) { return value(i)[1]; });
 }
 
 // The parent's corners into the children's slots that are theirs.
@@ -244,6 +275,21 @@ void exec_EDGEKS(const Frame& f, Operands o) {
   const float* s = f.r[o[4]];
   produce_node(f, o[0], [=](std::size_t i) {
     return Xyz{w * ax[i] + v * bx[i], w * ay[i] + v * by[i], w * az[i] + v * bz[i] + s[i]};
+  });
+}
+
+void exec_EDGEKS2(const Frame& f, Operands o) {
+  const float wn = f.k[o[4]], vn = 1 - wn, wm = f.k[o[5]], vm = 1 - wm;
+  const float* s = f.r[o[6]];
+  for (std::uint32_t axis = 0; axis < 2; ++axis) {
+    const float *a = f.r[o[2] + axis], *b = f.r[o[3] + axis];
+    produce_pair(f, o[0] + axis, o[1] + axis, [=](std::size_t i) {
+      return std::array<float, 2>{wn * a[i] + vn * b[i], wm * a[i] + vm * b[i]};
+    });
+  }
+  const float *a = f.r[o[2] + 2], *b = f.r[o[3] + 2];
+  produce_pair(f, o[0] + 2, o[1] + 2, [=](std::size_t i) {
+    return std::array<float, 2>{wn * a[i] + vn * b[i] + s[i], wm * a[i] + vm * b[i] + s[i]};
   });
 }
 
