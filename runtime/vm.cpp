@@ -460,15 +460,12 @@ void emit_attributes(const Frame& f, FaceBatch& batch, std::size_t at) {
   }
 }
 
-// The child's corners are in its slots already (their homes): it gets its rule, root and
-// attributes. The batch grows once the whole slice has run (Vm::expand).
+// The child's corners are in its slots already (their homes), and Vm::expand gives every child
+// its rule and root: EMIT writes the attributes only some rules read.
 void exec_EMIT(const Frame& f, Operands o) {
   const std::uint32_t size = o[0];
   FaceBatch& batch = (*f.out)[static_cast<int>(size)];
-  const std::size_t at = batch.count() + f.emitted[size]++ * f.count + f.first, n = f.last - f.first;
-  std::fill_n(batch.rule() + at, n, f.rule);
-  std::memcpy(batch.root() + at, f.in.root() + f.begin + f.first, n * sizeof(std::uint32_t));
-  emit_attributes(f, batch, at);
+  emit_attributes(f, batch, batch.count() + f.emitted[size]++ * f.count + f.first);
 }
 
 }  // namespace
@@ -568,7 +565,15 @@ void Vm::expand(const RuleProgram& rule, const FaceBatch& in, std::size_t begin,
                 const FaceAttributes& written, Level& out) {
   bind(rule, in, begin, count, &out);
   execute(rule, rule.code, in, begin, count, generation, written, &out);
-  for (const auto& [size, children] : layouts_[rule.id].children) out[size].grow(children * count);
+  // Each size's children at once: the rule over all of them, the parent's root into each.
+  const std::uint32_t* root = in.root() + begin;
+  for (const auto& [size, children] : layouts_[rule.id].children) {
+    FaceBatch& batch = out[size];
+    std::fill_n(batch.rule() + batch.count(), children * count, rule.id);
+    for (std::size_t k = 0; k < children; ++k)
+      std::memcpy(batch.root() + batch.count() + k * count, root, count * sizeof(std::uint32_t));
+    batch.grow(children * count);
+  }
 }
 
 void Vm::evaluate_guard(const RuleProgram& rule, const FaceBatch& in, std::size_t begin, std::size_t count,
