@@ -1,6 +1,7 @@
 # The runtime plugins the benchmarks bring (a hand-written expander, hand-written guards, a sink
-# that only counts): they implement the runtime's own interfaces, so they alone see inside.
-add_library(anygeo_hand_kernel STATIC plugins/hand_kernel.cpp plugins/hand_guards.cpp)
+# that only counts, the bytecode VM on its own): they implement or hand out the runtime's own
+# interfaces, so they alone see inside.
+add_library(anygeo_hand_kernel STATIC plugins/hand_kernel.cpp plugins/hand_guards.cpp plugins/bytecode_vm.cpp)
 target_link_libraries(anygeo_hand_kernel PUBLIC anygeo_api)
 
 add_executable(bench_sub43 bench_sub43.cpp)

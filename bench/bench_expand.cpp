@@ -14,8 +14,8 @@
 
 #include "api/anygeo.hpp"
 #include "bench/measure.hpp"
+#include "bench/plugins/bytecode_vm.hpp"
 #include "bench/plugins/hand_kernel.hpp"
-#include "runtime/vm.hpp"
 
 using namespace anygeo;
 using bench::median;
@@ -73,7 +73,7 @@ int main(int argc, char** argv) {
     return 1;
   }
   const Subdivision& sub = compiled.value->subdivision();
-  Vm vm(sub);
+  const std::unique_ptr<Expander> vm = bench::bytecode_vm(sub);
   bench::HandKernel hand(sub);
   fmt::print("One slice through one rule, {} alternating repetitions, medians\n", repetitions);
   fmt::print("{:<5} {:>6} {:>11} {:>11} {:>12} {:>12} {:>8}\n", "rule", "lanes", "vm ns", "hand ns", "vm ns/lane",
@@ -86,7 +86,7 @@ int main(int argc, char** argv) {
     for (std::size_t lanes : slices) {
       std::vector<double> a, b;
       for (int r = 0; r <= repetitions; ++r) {
-        const double ta = time_calls(vm, rule, in, lanes, out), tb = time_calls(hand, rule, in, lanes, out);
+        const double ta = time_calls(*vm, rule, in, lanes, out), tb = time_calls(hand, rule, in, lanes, out);
         if (r == 0) continue;  // the first warms the children's pages
         a.push_back(ta);
         b.push_back(tb);

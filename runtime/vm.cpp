@@ -18,8 +18,7 @@ namespace {
 struct Frame {
   float* const* r;
   const float* k;
-  std::size_t first, last;  // the lanes this pass runs over, of the slice's
-  std::size_t count;        // the slice's lanes: child k of a size lands at count * k
+  std::size_t n;  // lanes: child k of a size lands at n * k in its batch
   Level* out;
   std::uint32_t rule;
   const FaceBatch& in;
@@ -44,12 +43,8 @@ using Operands = const std::uint32_t*;
 // that is in L1. None of the catalog's has more than T9's centroid, a corner of all six children.
 constexpr std::size_t kStoredAtOnce = 6;
 
-// Lanes one pass of a rule's code runs over: few enough that the corners it reads again and
-// again stay in L1 while it streams its children out, many enough that dispatch costs little.
-constexpr std::size_t kPassLanes = 1024;
-
 template <std::size_t Planes, typename Value>
-[[gnu::always_inline]] inline void store(float* const* to, std::size_t first, std::size_t last, Value value) {
+[[gnu::always_inline]] inline void store(float* const* to, std::size_t n, Value value) {
   static_assert(Planes >= 1 && Planes <= kStoredAtOnce);
   float* d0 = to[0];
   [[maybe_unused]] float* d1 = Planes > 1 ? to[1] : nullptr;
@@ -58,7 +53,8 @@ template <std::size_t Planes, typename Value>
   [[maybe_unused]] float* d4 = Planes > 4 ? to[4] : nullptr;
   [[maybe_unused]] float* d5 = Planes > 5 ? to[5] : nullptr;
 #pragma GCC ivdep
-  for (std::size_t i = first; i < last; ++i) {
+#pragma GCC unroll 2
+  for (std::size_t i = 0; i < n; ++i) {
     const float v = value(i);
     d0[i] = v;
     if constexpr (Planes > 1) d1[i] = v;
@@ -73,22 +69,22 @@ template <std::size_t Planes, typename Value>
 template <typename Value>
 [[gnu::always_inline]] inline void store_all(const Frame& f, std::span<float* const> to, Value value) {
   switch (std::min(to.size(), kStoredAtOnce)) {
-    case 1: return store<1>(to.data(), f.first, f.last, value);
-    case 2: return store<2>(to.data(), f.first, f.last, value);
-    case 3: return store<3>(to.data(), f.first, f.last, value);
-    case 4: return store<4>(to.data(), f.first, f.last, value);
-    case 5: return store<5>(to.data(), f.first, f.last, value);
+    case 1: return store<1>(to.data(), f.n, value);
+    case 2: return store<2>(to.data(), f.n, value);
+    case 3: return store<3>(to.data(), f.n, value);
+    case 4: return store<4>(to.data(), f.n, value);
+    case 5: return store<5>(to.data(), f.n, value);
   }
-  store<kStoredAtOnce>(to.data(), f.first, f.last, value);
+  store<kStoredAtOnce>(to.data(), f.n, value);
   for (std::size_t k = kStoredAtOnce; k < to.size(); ++k)
-    std::memcpy(to[k] + f.first, to[0] + f.first, (f.last - f.first) * sizeof(float));
+    std::memcpy(to[k], to[0], f.n * sizeof(float));
 }
 
 // Register `reg` = value(i), into its homes, or in place where it has none.
 template <typename Value>
 [[gnu::always_inline]] inline void produce(const Frame& f, std::uint32_t reg, Value value) {
   const std::span<float* const> homes = f.homes.of(reg);
-  if (homes.empty()) return store<1>(f.r + reg, f.first, f.last, value);
+  if (homes.empty()) return store<1>(f.r + reg, f.n, value);
   store_all(f, homes, value);
 }
 
@@ -98,13 +94,14 @@ template <typename Value>
 using Xyz = std::array<float, 3>;
 
 template <std::size_t Planes, typename Value>
-[[gnu::always_inline]] inline void store_xyz(float* const* x, float* const* y, float* const* z, std::size_t first,
-                                             std::size_t last, Value value) {
+[[gnu::always_inline]] inline void store_xyz(float* const* x, float* const* y, float* const* z, std::size_t n,
+                                             Value value) {
   float *x0 = x[0], *y0 = y[0], *z0 = z[0];
   [[maybe_unused]] float *x1 = Planes > 1 ? x[1] : nullptr, *y1 = Planes > 1 ? y[1] : nullptr,
                          *z1 = Planes > 1 ? z[1] : nullptr;
 #pragma GCC ivdep
-  for (std::size_t i = first; i < last; ++i) {
+#pragma GCC unroll 2
+  for (std::size_t i = 0; i < n; ++i) {
     const Xyz v = value(i);
     x0[i] = v[0];
     y0[i] = v[1];
@@ -121,8 +118,8 @@ template <typename Value>
 [[gnu::always_inline]] inline void produce_node(const Frame& f, std::uint32_t reg, Value value) {
   const std::span<float* const> x = f.homes.of(reg), y = f.homes.of(reg + 1), z = f.homes.of(reg + 2);
   switch (x.size()) {
-    case 0: return store_xyz<1>(f.r + reg, f.r + reg + 1, f.r + reg + 2, f.first, f.last, value);
-    case 1: return store_xyz<1>(x.data(), y.data(), z.data(), f.first, f.last, value);
+    case 0: return store_xyz<1>(f.r + reg, f.r + reg + 1, f.r + reg + 2, f.n, value);
+    case 1: return store_xyz<1>(x.data(), y.data(), z.data(), f.n, value);
   }
   store_all(f, x, [&value](std::size_t i) { return value(i)[0]; });
   store_all(f, y, [&value](std::size_t i) { return value(i)[1]; });
@@ -132,12 +129,12 @@ template <typename Value>
 // Two registers computed in one pass, value(i) giving both, each into its homes: one or two
 // each (an edge point's), from one loop; more, from one loop each.
 template <std::size_t P, std::size_t Q, typename Value>
-[[gnu::always_inline]] inline void store_pair(float* const* p, float* const* q, std::size_t first, std::size_t last,
-                                              Value value) {
+[[gnu::always_inline]] inline void store_pair(float* const* p, float* const* q, std::size_t n, Value value) {
   float *p0 = p[0], *q0 = q[0];
   [[maybe_unused]] float *p1 = P > 1 ? p[1] : nullptr, *q1 = Q > 1 ? q[1] : nullptr;
 #pragma GCC ivdep
-  for (std::size_t i = first; i < last; ++i) {
+#pragma GCC unroll 2
+  for (std::size_t i = 0; i < n; ++i) {
     const std::array<float, 2> v = value(i);
     p0[i] = v[0];
     if constexpr (P > 1) p1[i] = v[0];
@@ -152,10 +149,10 @@ template <typename Value>
   if (to_p.empty()) to_p = {f.r + p, 1};
   if (to_q.empty()) to_q = {f.r + q, 1};
   switch (to_p.size() * 4 + to_q.size()) {
-    case 1 * 4 + 1: return store_pair<1, 1>(to_p.data(), to_q.data(), f.first, f.last, value);
-    case 1 * 4 + 2: return store_pair<1, 2>(to_p.data(), to_q.data(), f.first, f.last, value);
-    case 2 * 4 + 1: return store_pair<2, 1>(to_p.data(), to_q.data(), f.first, f.last, value);
-    case 2 * 4 + 2: return store_pair<2, 2>(to_p.data(), to_q.data(), f.first, f.last, value);
+    case 1 * 4 + 1: return store_pair<1, 1>(to_p.data(), to_q.data(), f.n, value);
+    case 1 * 4 + 2: return store_pair<1, 2>(to_p.data(), to_q.data(), f.n, value);
+    case 2 * 4 + 1: return store_pair<2, 1>(to_p.data(), to_q.data(), f.n, value);
+    case 2 * 4 + 2: return store_pair<2, 2>(to_p.data(), to_q.data(), f.n, value);
   }
   store_all(f, to_p, [&value](std::size_t i) { return value(i)[0]; });
   store_all(f, to_q, [&value](std::size_t i) { return value(i)[1]; });
@@ -335,9 +332,9 @@ void centroid(const Frame& f, std::uint32_t dst, const float* const* src, std::u
   }
   const float divisor = static_cast<float>(count);
   float* d = f.r[dst];
-  for (std::size_t i = f.first; i < f.last; ++i) d[i] = src[0][i] + src[1][i];
+  for (std::size_t i = 0; i < f.n; ++i) d[i] = src[0][i] + src[1][i];
   for (std::uint32_t j = 2; j < count; ++j)
-    for (std::size_t i = f.first; i < f.last; ++i) d[i] += src[j][i];
+    for (std::size_t i = 0; i < f.n; ++i) d[i] += src[j][i];
   if (s)
     produce(f, dst, [=](std::size_t i) { return d[i] / divisor + s[i]; });
   else
@@ -411,12 +408,11 @@ void exec_GENERATION(const Frame& f, Operands o) {
 
 // The same function --stats measures with, so a guard on `area` sees the bits --stats reports.
 void exec_MEASURE(const Frame& f, Operands o) {
-  measure_faces(f.in, f.begin + f.first, f.last - f.first,
-                FaceMeasures{f.r[o[0]] + f.first, f.r[o[1]] + f.first, f.r[o[2]] + f.first, f.flags});
+  measure_faces(f.in, f.begin, f.n, FaceMeasures{f.r[o[0]], f.r[o[1]], f.r[o[2]], f.flags});
   for (std::uint32_t k = 0; k < 3; ++k) {  // never a child's corner, as it is: kept general
     const float* measured = f.r[o[k]];
     for (float* home : f.homes.of(o[k]))
-      if (home != measured) std::memcpy(home + f.first, measured + f.first, (f.last - f.first) * sizeof(float));
+      if (home != measured) std::memcpy(home, measured, f.n * sizeof(float));
   }
 }
 
@@ -436,13 +432,13 @@ void exec_RANDOM(const Frame& f, Operands o) {
 }
 
 // The attributes a child has beyond its corners, written only where some rule reads them: `at`
-// is where the pass's first lane's child goes.
+// is where the first lane's child goes.
 void emit_attributes(const Frame& f, FaceBatch& batch, std::size_t at) {
   if (!f.attributes.targets && !f.attributes.materials && !f.attributes.indices && !f.attributes.paths &&
       !f.attributes.generations)
     return;
   const Child& child = *f.child++;
-  const std::size_t n = f.last - f.first, from = f.begin + f.first;
+  const std::size_t n = f.n, from = f.begin;
   if (f.attributes.targets) std::fill_n(batch.target() + at, n, child.target);
   if (f.attributes.materials) {
     if (child.material == kInheritMaterial)
@@ -465,7 +461,7 @@ void emit_attributes(const Frame& f, FaceBatch& batch, std::size_t at) {
 void exec_EMIT(const Frame& f, Operands o) {
   const std::uint32_t size = o[0];
   FaceBatch& batch = (*f.out)[static_cast<int>(size)];
-  emit_attributes(f, batch, batch.count() + f.emitted[size]++ * f.count + f.first);
+  emit_attributes(f, batch, batch.count() + f.emitted[size]++ * f.n);
 }
 
 }  // namespace
@@ -533,31 +529,27 @@ void Vm::bind(const RuleProgram& rule, const FaceBatch& in, std::size_t begin, s
     for (std::uint32_t axis = 0; axis < 3; ++axis) layout.registers[reg + axis] = planes_[layout.first[reg + axis]];
 }
 
-// Runs `code` pass by pass over kPassLanes lanes of the slice at a time.
 void Vm::execute(const RuleProgram& rule, const std::vector<std::uint32_t>& code, const FaceBatch& in,
                  std::size_t begin, std::size_t count, int generation, const FaceAttributes& written, Level* out,
                  const Draws* draws) {
   const Layout& layout = layouts_[rule.id];
   // A guard's registers are never homed: it stores nothing into children.
   const Homes homes{out ? layout.first.data() : no_homes_.data(), planes_.data()};
-  for (std::size_t first = 0; first < count; first += kPassLanes) {
-    const Frame frame{layout.registers.data(), rule.constants.data(), first, std::min(count, first + kPassLanes),
-                      count, out, rule.id, in, begin, generation, written, flags_.data(), rule.children.data(),
-                      draws, homes};
-    if (out) copy_corners(frame);
-    const std::uint32_t* pc = code.data();
-    const std::uint32_t* end = pc + code.size();
-    while (pc < end) {
-      const Op op = static_cast<Op>(*pc);
-      const std::uint32_t* operands = pc + 1;
-      switch (op) {
+  const Frame frame{layout.registers.data(), rule.constants.data(), count, out, rule.id, in, begin, generation,
+                    written, flags_.data(), rule.children.data(), draws, homes};
+  if (out) copy_corners(frame);
+  const std::uint32_t* pc = code.data();
+  const std::uint32_t* end = pc + code.size();
+  while (pc < end) {
+    const Op op = static_cast<Op>(*pc);
+    const std::uint32_t* operands = pc + 1;
+    switch (op) {
 #define ANYGEO_OPCODE_CASE(name, format, meaning) \
   case Op::name: exec_##name(frame, operands); break;
-        ANYGEO_OPCODES(ANYGEO_OPCODE_CASE)
+      ANYGEO_OPCODES(ANYGEO_OPCODE_CASE)
 #undef ANYGEO_OPCODE_CASE
-      }
-      pc += instruction_length(op, operands);
     }
+    pc += instruction_length(op, operands);
   }
 }
 

@@ -52,16 +52,43 @@ TEST(Bytecode, AWeightKnownOnlyPerFaceUsesTheRegisterFormOfEdge) {
   EXPECT_EQ(opcodes(only_rule(s)), (std::vector<Op>{Op::MULK, Op::EDGE, Op::EMIT}));
 }
 
-TEST(Bytecode, ANodeThatIsAFaceCornerIsBuiltInItsFirstChildsSlot) {
+TEST(Bytecode, EveryCornerOfEveryChildIsAHomeOrderedByRegisterThenChild) {
   auto s = test::compile_text(
       "rule T <A B C> { node m = mid(A, B)  aux n = mid(B, C)  node p = mid(n, C)\n"
       "  face A m C  face m B p  face p C A }");
-  const auto& homes = only_rule(s).homes;
-  ASSERT_EQ(homes.size(), 2u);  // m and p; n is auxiliary, the corners are read in place
-  EXPECT_EQ(homes[0].child, 0u);
-  EXPECT_EQ(homes[0].corner, 1u);
-  EXPECT_EQ(homes[1].child, 1u);
-  EXPECT_EQ(homes[1].corner, 2u);
+  const RuleProgram& rule = only_rule(s);
+  // Corners are stored into their children's slots too; n, auxiliary, has none.
+  struct Seen {
+    std::uint32_t reg, child, corner;
+    bool operator==(const Seen&) const = default;
+  };
+  std::vector<Seen> homes;
+  for (const NodeHome& h : rule.homes) homes.push_back({h.reg, h.child, h.corner});
+  const std::uint32_t a = 0, b = 3, c = 6, m = 9, p = 15;
+  EXPECT_EQ(homes, (std::vector<Seen>{{a, 0, 0},
+                                      {a, 2, 2},
+                                      {b, 1, 1},
+                                      {c, 0, 2},
+                                      {c, 2, 1},
+                                      {m, 0, 1},
+                                      {m, 1, 0},
+                                      {p, 1, 2},
+                                      {p, 2, 0}}));
+  EXPECT_EQ(rule.register_names[p], "p.x");
+}
+
+TEST(Bytecode, TwoShiftedPointsOnOneEdgeAreOneInstructionAndOthersStayApart) {
+  auto s = test::compile_text(
+      "rule T <A B C> { let s = length_xy(A) / 10\n"
+      "  node ab1 = edge(A, B, 0.66) + s  node ab2 = edge(A, B, 0.33) + s\n"
+      "  node bc1 = edge(B, C, 0.66) + s  node ca1 = edge(C, A, 0.66) + s\n"
+      "  face ab1 ab2 C  face bc1 ca1 A }");
+  EXPECT_EQ(opcodes(only_rule(s)),
+            (std::vector<Op>{Op::LENGTH_XY, Op::DIVK, Op::EDGEKS2, Op::EDGEKS, Op::EDGEKS, Op::EMIT, Op::EMIT}));
+  const RuleProgram& rule = only_rule(s);
+  EXPECT_EQ(rule.instruction_lines.size(), 7u);
+  EXPECT_EQ(rule.instruction_lines[2], 2u);  // the pair keeps the first's line
+  EXPECT_EQ(rule.instruction_lines[3], 3u);
 }
 
 TEST(Bytecode, MidpointsAndCopiesAreCentroidAndCopy) {
