@@ -162,6 +162,8 @@ struct GenerationStats {
   float min_area = 0, max_area = 0;
   float min_perimeter = 0, max_perimeter = 0;
   float min_jaggedness = 0, max_jaggedness = 0;
+  // Processor seconds making the generation, summed over threads; the last generation's include
+  // measuring its faces, which happens as they are made, while they are in cache.
   double seconds = 0;
   // Faces with a NaN or infinite coordinate (a rule dividing by zero on a degenerate face, say):
   // kept, with IEEE arithmetic's results, and counted here, by the rule that made them.

@@ -41,7 +41,7 @@ namespace anygeo {
   X(EDGE, "nnnr", "N = w*A + (1-w)*B, per coordinate, w a register")                 \
   X(EDGEK, "nnnk", "N = w*A + (1-w)*B, per coordinate, w a constant")                \
   X(EDGEKS, "nnnkr", "EDGEK, then N.z = N.z + s, in one pass")                       \
-  X(EDGEKS2, "nnnnkkr", "EDGEKS into N with weight k and into M with weight l")       \
+  X(EDGEKS2, "nnnnkkr", "EDGEKS into N with weight k and into M with weight l")      \
   X(CENTROID, "n*", "N = (A + B + ...)/count, per coordinate, summed left to right") \
   X(CENTROIDS, "nr*", "CENTROID, then N.z = N.z + s, in one pass")                   \
   X(SHIFTZ, "nr", "N.z = N.z + s")                                                   \

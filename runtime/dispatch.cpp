@@ -1,6 +1,7 @@
 #include "runtime/dispatch.hpp"
 
 #include <algorithm>
+#include <array>
 #include <numeric>
 
 namespace anygeo {
@@ -24,11 +25,19 @@ Dispatcher::Dispatcher(const Subdivision& subdivision, const FaceAttributes& att
       gathered_(attributes),
       of_last_{.materials = attributes.materials, .generations = attributes.generations},
       guards_(any_guarded(subdivision) ? std::make_unique<Vm>(subdivision) : nullptr),
-      holds_(kVectorLanes) {}
+      holds_(kVectorLanes) {
+  for (const RuleProgram& rule : subdivision.rules) {
+    std::vector<int>& sizes = child_sizes_.emplace_back();
+    for (int size = kMinFaceSize; size <= kMaxFaceSize; ++size)
+      if (rule.children_by_size[size]) sizes.push_back(size);
+  }
+}
 
 void Dispatcher::advance(const FaceBatch& batch, std::size_t begin, std::size_t count, int generation, bool last,
-                         Level& next) {
+                         Level& next, Sink* made) {
   written_ = last ? &of_last_ : &gathered_;
+  made_ = made;
+  made_generation_ = generation + 1;
   // Without labels or keep the target plane is not kept up to date: every face goes by size.
   if (!gathered_.targets) return route(kBySize, batch, begin, count, generation, next);
   const std::uint32_t* target = batch.target() + begin;
@@ -94,17 +103,31 @@ void Dispatcher::offer(const std::uint32_t* chain, std::size_t length, const Fac
 
 void Dispatcher::expand(const RuleProgram& rule, const FaceBatch& in, std::size_t begin, std::size_t count,
                         int generation, Level& next) {
-  for (int size = kMinFaceSize; size <= kMaxFaceSize; ++size)
-    if (rule.children_by_size[size]) next[size].reserve(next[size].count() + count * rule.children_by_size[size]);
-  by_slices(begin, count,
-            [&](std::size_t at, std::size_t n) { expander_.expand(rule, in, at, n, generation, *written_, next); });
+  const std::vector<int>& sizes = child_sizes_[rule.id];
+  for (int size : sizes) next[size].reserve(next[size].count() + count * rule.children_by_size[size]);
+  std::array<std::size_t, kMaxFaceSize + 1> before{};
+  by_slices(begin, count, [&](std::size_t at, std::size_t n) {
+    if (made_)
+      for (int size : sizes) before[size] = next[size].count();
+    expander_.expand(rule, in, at, n, generation, *written_, next);
+    if (made_)
+      for (int size : sizes) hand_on(size, before[size], next);
+  });
   nodes_ += static_cast<std::uint64_t>(rule.nodes_per_application) * count;
 }
 
 // A carried face is copied into the next generation, corners and all, as the seed copies corners.
 void Dispatcher::carry(const FaceBatch& in, std::size_t begin, std::size_t count, Level& next) {
+  const std::size_t before = next[in.size()].count();
   next[in.size()].append(in, begin, count);
+  if (made_) hand_on(in.size(), before, next);
   nodes_ += static_cast<std::uint64_t>(in.size()) * count;
+}
+
+// The faces of `size` made since `from`, to the sink taking the generation as it is made.
+void Dispatcher::hand_on(int size, std::size_t from, const Level& next) {
+  const FaceBatch& batch = next[size];
+  if (batch.count() > from) made_->consume(made_generation_, batch, from, batch.count() - from);
 }
 
 }  // namespace anygeo

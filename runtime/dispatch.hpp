@@ -15,6 +15,7 @@
 #include "runtime/batch.hpp"
 #include "runtime/expander.hpp"
 #include "runtime/lane_split.hpp"
+#include "runtime/sink.hpp"
 #include "runtime/vm.hpp"
 
 namespace anygeo {
@@ -25,8 +26,10 @@ class Dispatcher {
 
   // Makes the next generation of faces [begin, begin+count) of `batch` in `next`, slice by slice:
   // a rule's children, rule after rule, each rule's in the order of the faces it took. Where it
-  // is the run's last, no rule runs on it again: its faces get no labels and no paths.
-  void advance(const FaceBatch& batch, std::size_t begin, std::size_t count, int generation, bool last, Level& next);
+  // is the run's last, no rule runs on it again: its faces get no labels and no paths. With
+  // `made`, which takes sizes interleaved, each slice's new faces go to it as they are made.
+  void advance(const FaceBatch& batch, std::size_t begin, std::size_t count, int generation, bool last, Level& next,
+               Sink* made = nullptr);
   // The seed's allNodes gained by the faces advanced since the last call: each rule's nodes per
   // application for the faces it took, a carried face's corners.
   std::uint64_t take_nodes() { return std::exchange(nodes_, 0); }
@@ -39,6 +42,7 @@ class Dispatcher {
   void expand(const RuleProgram& rule, const FaceBatch& in, std::size_t begin, std::size_t count, int generation,
               Level& next);
   void carry(const FaceBatch& in, std::size_t begin, std::size_t count, Level& next);
+  void hand_on(int size, std::size_t from, const Level& next);
 
   const Subdivision& subdivision_;
   Expander& expander_;
@@ -46,7 +50,10 @@ class Dispatcher {
   FaceAttributes gathered_;                  // the attribute planes kept up to date, which a gather copies
   FaceAttributes of_last_;                   // those a sink reads: the materials, the generations of making
   const FaceAttributes* written_ = nullptr;  // those the generation being made needs
-  std::unique_ptr<Vm> guards_;               // guards are bytecode even where the expander is a hand kernel
+  Sink* made_ = nullptr;                     // where the generation being made goes as it is made
+  int made_generation_ = 0;
+  std::vector<std::vector<int>> child_sizes_;  // by rule: the sizes of its children
+  std::unique_ptr<Vm> guards_;                 // guards are bytecode even where the expander is a hand kernel
   std::uint64_t nodes_ = 0;
   // Reused, as fresh pages are slow: a target's faces gathered, and a guard's partition of the
   // faces on offer (those its rule takes, then the rest, which the chain's next rule is offered:

@@ -29,6 +29,9 @@ class PlacingSink final : public Sink {
   PlacingSink(Sink& downstream, const std::vector<Placement>& placements, int generation, int relabelled,
               Renumbering renumbering);
   void consume(int generation, const FaceBatch& batch, std::size_t begin, std::size_t count) override;
+  void level_done(int generation) override {
+    if (generation == generation_) downstream_.level_done(relabelled_);
+  }
   void unit_done() override { downstream_.unit_done(); }
   std::unique_ptr<Sink> fork() override;
   void sequence(Sink& part) override { downstream_.sequence(*inner(part)); }

@@ -22,6 +22,13 @@ class Sink {
   // The seed's allNodes grew by `nodes` when the faces of `generation` consumed here were replaced
   // (what --stats reports; a rule's children alone do not tell it, as faces choose among rules).
   virtual void replaced(int /*generation*/, std::uint64_t /*nodes*/) {}
+  // The faces of `generation` consumed since the last call were one whole level of a subtree.
+  virtual void level_done(int /*generation*/) {}
+  // Whether the run may give this sink a level's faces as each rule makes them, while they are
+  // still in cache: each size's in the order made, but the sizes interleaved (a rule makes
+  // children of several sizes at once), the level closed by level_done(). True where what the
+  // sink computes of each size combines afterwards in the sizes' order (statistics).
+  virtual bool takes_sizes_interleaved() const { return false; }
   // The faces consumed since the last call all descend from one face: the run's unit of work.
   virtual void unit_done() {}
   virtual std::unique_ptr<Sink> fork() = 0;

@@ -2,6 +2,7 @@
 // gets every call in the order the run makes them, and forks, sequences and joins its own parts.
 #pragma once
 
+#include <algorithm>
 #include <initializer_list>
 #include <memory>
 #include <vector>
@@ -26,6 +27,12 @@ class SinkFan final : public Sink {
   }
   void replaced(int generation, std::uint64_t nodes) override {
     for (Sink* s : sinks_) s->replaced(generation, nodes);
+  }
+  void level_done(int generation) override {
+    for (Sink* s : sinks_) s->level_done(generation);
+  }
+  bool takes_sizes_interleaved() const override {
+    return std::all_of(sinks_.begin(), sinks_.end(), [](const Sink* s) { return s->takes_sizes_interleaved(); });
   }
   void unit_done() override {
     for (Sink* s : sinks_) s->unit_done();

@@ -18,6 +18,7 @@ StageRunner::StageRunner(const Subdivision& subdivision, const FaceAttributes& a
 void consume_level(int generation, const Level& level, Sink& sink) {
   for (int size = kMinFaceSize; size <= kMaxFaceSize; ++size)
     if (level[size].count()) sink.consume(generation, level[size], 0, level[size].count());
+  sink.level_done(generation);
 }
 
 void StageRunner::run(const LooseFace& root, int from, int to, Sink& sink, bool consume_last) {
@@ -25,18 +26,22 @@ void StageRunner::run(const LooseFace& root, int from, int to, Sink& sink, bool 
   Level* next = &b_;
   current->clear();
   (*current)[static_cast<int>(root.corners.size())].append(root);
+  // The last level goes to a sink that can take it so as it is made, while it is in cache.
+  const bool consume_as_made = consume_last && sink.takes_sizes_interleaved();
   for (int g = from; g < to; ++g) {
     consume_level(g, *current, sink);
     next->clear();
+    Sink* made = consume_as_made && g + 1 == to ? &sink : nullptr;
     const auto start = std::chrono::steady_clock::now();
     for (int size = kMinFaceSize; size <= kMaxFaceSize; ++size)
       if (const FaceBatch& batch = (*current)[size]; batch.count())
-        dispatcher_.advance(batch, 0, batch.count(), g, g + 1 == last_, *next);
+        dispatcher_.advance(batch, 0, batch.count(), g, g + 1 == last_, *next, made);
+    if (made) made->level_done(g + 1);
     sink.replaced(g, dispatcher_.take_nodes());
     seconds_[g + 1] += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     std::swap(current, next);
   }
-  if (consume_last) consume_level(to, *current, sink);
+  if (consume_last && (!consume_as_made || from == to)) consume_level(to, *current, sink);
   current_ = current;
 }
 

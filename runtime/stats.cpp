@@ -73,7 +73,23 @@ StatsSink::StatsSink(const Subdivision& subdivision, int generations, bool measu
       jaggedness_(kVectorLanes),
       bad_(kVectorLanes) {}
 
+void StatsSink::close_level() {
+  if (open_generation_ < 0) return;
+  SeedFolds& folds = generations_[open_generation_].folds;
+  for (int size = kMinFaceSize; size <= kMaxFaceSize; ++size)
+    if (open_sizes_[size]) {
+      folds.append(open_[size]);
+      open_[size] = SeedFolds();
+    }
+  open_sizes_.reset();
+  open_generation_ = -1;
+}
+
 void StatsSink::consume(int generation, const FaceBatch& batch, std::size_t begin, std::size_t count) {
+  if (generation != open_generation_) close_level();
+  open_generation_ = generation;
+  open_sizes_.set(static_cast<std::size_t>(batch.size()));
+  SeedFolds& folds = open_[batch.size()];
   Reduction& r = generations_[generation];
   r.faces_by_size[batch.size()] += count;
   const FaceMeasures out{area_.data(), perimeter_.data(), jaggedness_.data(), bad_.data()};
@@ -86,8 +102,8 @@ void StatsSink::consume(int generation, const FaceBatch& batch, std::size_t begi
           ++r.non_finite_by_rule[rule == kStartShape ? r.non_finite_by_rule.size() - 1 : rule];
         }
     if (!measure_geometry_) continue;
-    add<3>({&r.folds.min_area, &r.folds.min_perimeter, &r.folds.min_jaggedness},
-           {&r.folds.max_area, &r.folds.max_perimeter, &r.folds.max_jaggedness},
+    add<3>({&folds.min_area, &folds.min_perimeter, &folds.min_jaggedness},
+           {&folds.max_area, &folds.max_perimeter, &folds.max_jaggedness},
            {area_.data(), perimeter_.data(), jaggedness_.data()}, n, 2);
   }
 }
@@ -97,7 +113,9 @@ std::unique_ptr<Sink> StatsSink::fork() {
 }
 
 void StatsSink::join(Sink& sink) {
+  close_level();
   auto& part = static_cast<StatsSink&>(sink);
+  part.close_level();
   for (std::size_t g = 0; g < generations_.size(); ++g) {
     Reduction& r = generations_[g];
     Reduction& p = part.generations_[g];
@@ -128,7 +146,11 @@ std::vector<GenerationStats> StatsSink::results(const std::vector<double>& secon
     s.all_nodes = nodes;
     s.non_finite_by_rule = r.non_finite_by_rule;
     for (std::uint64_t n : r.non_finite_by_rule) s.non_finite += n;
-    read_extremes(s, r.folds);
+    SeedFolds folds = r.folds;  // and a level still open (a run cancelled in it)
+    if (static_cast<int>(g) == open_generation_)
+      for (int size = kMinFaceSize; size <= kMaxFaceSize; ++size)
+        if (open_sizes_[size]) folds.append(open_[size]);
+    read_extremes(s, folds);
     s.seconds = g < seconds_per_generation.size() ? seconds_per_generation[g] : 0.0;
   }
   return out;

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <array>
+#include <bitset>
 #include <cstdint>
 #include <vector>
 
@@ -36,6 +37,9 @@ class StatsSink final : public Sink {
   StatsSink(const Subdivision& subdivision, int generations, bool measure_geometry = true);
   void consume(int generation, const FaceBatch& batch, std::size_t begin, std::size_t count) override;
   void replaced(int generation, std::uint64_t nodes) override { generations_[generation].nodes_made += nodes; }
+  void level_done(int) override { close_level(); }
+  bool takes_sizes_interleaved() const override { return true; }
+  void unit_done() override { close_level(); }
   std::unique_ptr<Sink> fork() override;
   void join(Sink& sink) override;
 
@@ -53,6 +57,12 @@ class StatsSink final : public Sink {
   bool measure_geometry_;
   Reduction empty_;  // what a generation's reduction starts as
   std::vector<Reduction> generations_;
+  // The level being consumed: its extremes size by size, appended in the sizes' order when it is
+  // done, so that they are the level's in batch order however its sizes came.
+  int open_generation_ = -1;
+  std::array<SeedFolds, kMaxFaceSize + 1> open_;
+  std::bitset<kMaxFaceSize + 1> open_sizes_;
+  void close_level();
   std::vector<float> area_, perimeter_, jaggedness_;
   std::vector<std::uint8_t> bad_;
 };

@@ -25,10 +25,10 @@ struct Frame {
   std::size_t begin;  // of the input faces in `in`
   int generation;
   FaceAttributes attributes;
-  std::uint8_t* flags;          // kVectorLanes bytes of scratch
-  mutable const Child* child;   // what the next EMIT makes
-  const Draws* draws;           // what `random` reads, where not the faces' paths
-  Vm::Homes homes;             // where each register is stored
+  std::uint8_t* flags;                                            // kVectorLanes bytes of scratch
+  mutable const Child* child;                                     // what the next EMIT makes
+  const Draws* draws;                                             // what `random` reads, where not the faces' paths
+  Vm::Homes homes;                                                // where each register is stored
   mutable std::array<std::uint32_t, kMaxFaceSize + 1> emitted{};  // children of each size so far
 };
 
@@ -76,8 +76,7 @@ template <typename Value>
     case 5: return store<5>(to.data(), f.n, value);
   }
   store<kStoredAtOnce>(to.data(), f.n, value);
-  for (std::size_t k = kStoredAtOnce; k < to.size(); ++k)
-    std::memcpy(to[k], to[0], f.n * sizeof(float));
+  for (std::size_t k = kStoredAtOnce; k < to.size(); ++k) std::memcpy(to[k], to[0], f.n * sizeof(float));
 }
 
 // Register `reg` = value(i), into its homes, or in place where it has none.
@@ -116,7 +115,7 @@ template <std::size_t Planes, typename Value>
 
 template <typename Value>
 [[gnu::always_inline]] inline void produce_node(const Frame& f, std::uint32_t reg, Value value) {
-  const std::span<float* const> x = f.homes.of(reg), y = f.homes.of(reg + 1), z = f.homes.of(reg + 2);
+  const std::span<float*const> x = f.homes.of(reg), y = f.homes.of(reg + 1), z = f.homes.of(reg + 2);
   switch (x.size()) {
     case 0: return store_xyz<1>(f.r + reg, f.r + reg + 1, f.r + reg + 2, f.n, value);
     case 1: return store_xyz<1>(x.data(), y.data(), z.data(), f.n, value);
@@ -145,7 +144,7 @@ template <std::size_t P, std::size_t Q, typename Value>
 
 template <typename Value>
 [[gnu::always_inline]] inline void produce_pair(const Frame& f, std::uint32_t p, std::uint32_t q, Value value) {
-  std::span<float* const> to_p = f.homes.of(p), to_q = f.homes.of(q);
+  std::span<float*const> to_p = f.homes.of(p), to_q = f.homes.of(q);
   if (to_p.empty()) to_p = {f.r + p, 1};
   if (to_q.empty()) to_q = {f.r + q, 1};
   switch (to_p.size() * 4 + to_q.size()) {
@@ -503,7 +502,9 @@ Vm::Vm(const Subdivision& subdivision) : flags_(kVectorLanes) {
   }
 }
 
-float* Vm::scratch(std::size_t reg, std::size_t corners) const { return scratch_.get() + (reg - corners) * kVectorLanes; }
+float* Vm::scratch(std::size_t reg, std::size_t corners) const {
+  return scratch_.get() + (reg - corners) * kVectorLanes;
+}
 
 // Corners are read in place from the input batch; other registers live in scratch, except the
 // nodes that are corners of children (when there is a next generation to build them in), which
@@ -535,8 +536,9 @@ void Vm::execute(const RuleProgram& rule, const std::vector<std::uint32_t>& code
   const Layout& layout = layouts_[rule.id];
   // A guard's registers are never homed: it stores nothing into children.
   const Homes homes{out ? layout.first.data() : no_homes_.data(), planes_.data()};
-  const Frame frame{layout.registers.data(), rule.constants.data(), count, out, rule.id, in, begin, generation,
-                    written, flags_.data(), rule.children.data(), draws, homes};
+  const Frame frame{
+      layout.registers.data(), rule.constants.data(), count, out,  rule.id, in, begin, generation, written,
+      flags_.data(),           rule.children.data(),  draws, homes};
   if (out) copy_corners(frame);
   const std::uint32_t* pc = code.data();
   const std::uint32_t* end = pc + code.size();

@@ -45,10 +45,10 @@ class Vm final : public Expander {
   };
   // What is fixed of a rule's registers: scratch planes, and the homes of each.
   struct Layout {
-    std::vector<float*> registers;                        // corners and homed nodes bound per slice
-    std::vector<std::uint32_t> first;                     // as Homes::first
-    std::vector<Home> homes;                              // one per corner of a child
-    std::vector<std::uint32_t> homed;                     // nodes (not corners) that have homes
+    std::vector<float*> registers;                      // corners and homed nodes bound per slice
+    std::vector<std::uint32_t> first;                   // as Homes::first
+    std::vector<Home> homes;                            // one per corner of a child
+    std::vector<std::uint32_t> homed;                   // nodes (not corners) that have homes
     std::vector<std::pair<int, std::size_t>> children;  // how many of each size the rule makes
   };
   float* scratch(std::size_t reg, std::size_t corners) const;
@@ -57,11 +57,11 @@ class Vm final : public Expander {
                std::size_t count, int generation, const FaceAttributes& written, Level* out,
                const Draws* draws = nullptr);
 
-  std::unique_ptr<float[]> scratch_;  // kVectorLanes floats per non-corner register, reused
-  std::vector<Layout> layouts_;       // by rule
-  std::vector<float*> planes_;        // the bound rule's homes, for the slice being run
+  std::unique_ptr<float[]> scratch_;     // kVectorLanes floats per non-corner register, reused
+  std::vector<Layout> layouts_;          // by rule
+  std::vector<float*> planes_;           // the bound rule's homes, for the slice being run
   std::vector<std::uint32_t> no_homes_;  // a Homes::first where no register has any
-  std::vector<std::uint8_t> flags_;   // MEASURE's non-finite flags, unread
+  std::vector<std::uint8_t> flags_;      // MEASURE's non-finite flags, unread
 };
 
 }  // namespace anygeo

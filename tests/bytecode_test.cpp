@@ -65,15 +65,9 @@ TEST(Bytecode, EveryCornerOfEveryChildIsAHomeOrderedByRegisterThenChild) {
   std::vector<Seen> homes;
   for (const NodeHome& h : rule.homes) homes.push_back({h.reg, h.child, h.corner});
   const std::uint32_t a = 0, b = 3, c = 6, m = 9, p = 15;
-  EXPECT_EQ(homes, (std::vector<Seen>{{a, 0, 0},
-                                      {a, 2, 2},
-                                      {b, 1, 1},
-                                      {c, 0, 2},
-                                      {c, 2, 1},
-                                      {m, 0, 1},
-                                      {m, 1, 0},
-                                      {p, 1, 2},
-                                      {p, 2, 0}}));
+  EXPECT_EQ(homes,
+            (std::vector<Seen>{
+                {a, 0, 0}, {a, 2, 2}, {b, 1, 1}, {c, 0, 2}, {c, 2, 1}, {m, 0, 1}, {m, 1, 0}, {p, 1, 2}, {p, 2, 0}}));
   EXPECT_EQ(rule.register_names[p], "p.x");
 }
 

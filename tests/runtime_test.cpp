@@ -238,3 +238,42 @@ rule Nine <A B C D E F G H I> {
 
 }  // namespace
 }  // namespace anygeo
+
+namespace anygeo {
+namespace {
+
+// Bits, so that NaN extremes compare too.
+std::vector<std::uint32_t> extremes(const std::vector<GenerationStats>& stats) {
+  std::vector<std::uint32_t> bits;
+  for (const GenerationStats& g : stats)
+    for (float v : {g.min_area, g.max_area, g.min_perimeter, g.max_perimeter, g.min_jaggedness, g.max_jaggedness})
+      bits.push_back(std::bit_cast<std::uint32_t>(v));
+  return bits;
+}
+
+TEST(Runtime, StatisticsTakenAsTheLastGenerationIsMadeAreTheWholeLevelsWhereverTheNaNsFall) {
+  // One unit: P makes a small triangle and a large quad; then both T and Q make a triangle and a
+  // quad. The statistics get T's children, then Q's, as they are made; the level's batches hold
+  // the triangles (T's, Q's) and then the quads (T's, Q's). The seed's fold restarts after a NaN:
+  // Q's triangle is NaN (zero over zero), so the smallest area is the smaller of the quads, T's,
+  // which a fold in the order made would have passed already.
+  const Subdivision s = test::compile_text(
+      "start { face (0, 0, 0) (1, 0, 0) (10, 0, 0) (10, 10, 0) (0, 10, 0) }\n"
+      "rule P <A B C D E> { face A B E  face B C D E }\n"
+      "rule T <A B C> { node m = mid(A, B)  face A m C  face m B C A }\n"
+      "rule Q <A B C D> { let s = 0 / (A.y - B.y)  node m = mid(A, B) + s  node n = mid(A, B)\n"
+      "  face A m D  face n B C D }\n");
+  RunSettings settings;
+  settings.generations = 2;
+  const RunReport as_made = run(make_program(s), settings);
+  test::CollectSink collect;  // a sink that takes levels whole: the statistics do too, beside it
+  const RunReport whole = run(make_program(s), settings, &collect);
+  const GenerationStats& last = as_made.generations[2];
+  EXPECT_EQ(last.non_finite, 1u);
+  EXPECT_EQ(last.min_area, 5.0f);  // T's quad; Q's is 72.5
+  EXPECT_EQ(extremes(as_made.generations), extremes(whole.generations));
+  EXPECT_EQ(last.non_finite_by_rule, whole.generations[2].non_finite_by_rule);
+}
+
+}  // namespace
+}  // namespace anygeo
