@@ -159,10 +159,10 @@ template <typename Value>
 
 // The parent's corners into the children's slots that are theirs.
 void copy_corners(const Frame& f) {
-  for (std::uint32_t c = 0; c < static_cast<std::uint32_t>(f.in.size()); ++c)
-    if (!f.homes.of(3 * c).empty()) {
-      const float *x = f.r[3 * c], *y = f.r[3 * c + 1], *z = f.r[3 * c + 2];
-      produce_node(f, 3 * c, [=](std::size_t i) { return Xyz{x[i], y[i], z[i]}; });
+  for (std::uint32_t reg = 0; reg < static_cast<std::uint32_t>(3 * f.in.size()); reg += 3)
+    if (!f.homes.of(reg).empty()) {
+      const float *x = f.r[reg], *y = f.r[reg + 1], *z = f.r[reg + 2];
+      produce_node(f, reg, [=](std::size_t i) { return Xyz{x[i], y[i], z[i]}; });
     }
 }
 
