@@ -73,14 +73,15 @@ StatsSink::StatsSink(const Subdivision& subdivision, int generations, bool measu
       jaggedness_(kVectorLanes),
       bad_(kVectorLanes) {}
 
+void StatsSink::append_open_level(SeedFolds& folds) const {
+  for (int size = kMinFaceSize; size <= kMaxFaceSize; ++size)
+    if (open_sizes_[size]) folds.append(open_[size]);
+}
+
 void StatsSink::close_level() {
   if (open_generation_ < 0) return;
-  SeedFolds& folds = generations_[open_generation_].folds;
-  for (int size = kMinFaceSize; size <= kMaxFaceSize; ++size)
-    if (open_sizes_[size]) {
-      folds.append(open_[size]);
-      open_[size] = SeedFolds();
-    }
+  append_open_level(generations_[open_generation_].folds);
+  open_.fill(SeedFolds());
   open_sizes_.reset();
   open_generation_ = -1;
 }
@@ -147,9 +148,7 @@ std::vector<GenerationStats> StatsSink::results(const std::vector<double>& secon
     s.non_finite_by_rule = r.non_finite_by_rule;
     for (std::uint64_t n : r.non_finite_by_rule) s.non_finite += n;
     SeedFolds folds = r.folds;  // and a level still open (a run cancelled in it)
-    if (static_cast<int>(g) == open_generation_)
-      for (int size = kMinFaceSize; size <= kMaxFaceSize; ++size)
-        if (open_sizes_[size]) folds.append(open_[size]);
+    if (static_cast<int>(g) == open_generation_) append_open_level(folds);
     read_extremes(s, folds);
     s.seconds = g < seconds_per_generation.size() ? seconds_per_generation[g] : 0.0;
   }

@@ -62,6 +62,7 @@ class StatsSink final : public Sink {
   int open_generation_ = -1;
   std::array<SeedFolds, kMaxFaceSize + 1> open_;
   std::bitset<kMaxFaceSize + 1> open_sizes_;
+  void append_open_level(SeedFolds& folds) const;  // the open level's folds, in the sizes' order
   void close_level();
   std::vector<float> area_, perimeter_, jaggedness_;
   std::vector<std::uint8_t> bad_;
