@@ -343,6 +343,9 @@ TEST_F(Studio, ABusyStudioAnswers503AndAClientThatGoesMidRunOrMidExportGivesItsS
   exported["format"] = "obj";
   AbandonedRequest running(port_, "/api/run", run_body(kSub43, text, 11, "gone").dump());
   AbandonedRequest exporting(port_, "/api/export", exported.dump());
+  // Both must be in their slots before the first probe: a probe holding a slot for the moment it
+  // runs would have one of them refused (no room to wait), and then no probe ever could be.
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));
   const json probe = run_body(kSub43, text, 1, "probe");
   httplib::Response refused;
   ASSERT_TRUE(eventually(
