@@ -17,9 +17,9 @@ void FaceBatch::reserve(std::size_t faces) {
   if (faces <= capacity_) return;
   const std::size_t capacity = std::max({faces, capacity_ * 2, kVectorLanes});
   const std::size_t stride = (capacity + kPlanePadding - 1) / kPlanePadding * kPlanePadding + kPlanePadding;
-  std::unique_ptr<float[]> data(new float[stride * static_cast<std::size_t>(planes())]);
-  std::unique_ptr<std::uint32_t[]> attributes(new std::uint32_t[stride * kAttributes]);
-  std::unique_ptr<std::uint64_t[]> paths(new std::uint64_t[stride]);
+  AlignedArray<float> data = allocate_aligned<float>(stride * static_cast<std::size_t>(planes()));
+  AlignedArray<std::uint32_t> attributes = allocate_aligned<std::uint32_t>(stride * kAttributes);
+  AlignedArray<std::uint64_t> paths = allocate_aligned<std::uint64_t>(stride);
   if (count_ > 0) {
     for (int p = 0; p < planes(); ++p)
       std::memcpy(data.get() + p * stride, data_.get() + p * stride_, count_ * sizeof(float));

@@ -6,6 +6,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <memory>
+#include <new>
 
 #include "api/anygeo.hpp"
 #include "program/bytecode.hpp"
@@ -26,6 +27,19 @@ inline constexpr std::size_t kPlanePadding = 16;
 static_assert(kPlanePadding >= LaneSplit::kSpill);
 
 struct LooseFace;
+
+// Planes start on a cache line (kPlaneAlignment bytes): a slice's loops then store whole lines
+// where a child's lanes start on a multiple of 16, as most do, not two halves of two lines.
+inline constexpr std::size_t kPlaneAlignment = 64;
+struct AlignedDelete {
+  void operator()(void* p) const { ::operator delete[](p, std::align_val_t{kPlaneAlignment}); }
+};
+template <typename T>
+using AlignedArray = std::unique_ptr<T[], AlignedDelete>;
+template <typename T>
+AlignedArray<T> allocate_aligned(std::size_t n) {
+  return AlignedArray<T>(static_cast<T*>(::operator new[](n * sizeof(T), std::align_val_t{kPlaneAlignment})));
+}
 
 class FaceBatch {
  public:
@@ -92,15 +106,15 @@ class FaceBatch {
   std::size_t count_ = 0;
   std::size_t capacity_ = 0;
   std::size_t stride_ = 0;  // floats from one plane to the next
-  std::unique_ptr<float[]> data_;
+  AlignedArray<float> data_;
   bool keeps_generations_ = false;
   enum Attribute { kRule, kRoot, kTarget, kMaterial, kIndex, kGenerationMade, kAttributes };
   std::uint32_t* attribute(Attribute a) { return attributes_.get() + a * stride_; }
   const std::uint32_t* attribute(Attribute a) const { return attributes_.get() + a * stride_; }
-  std::unique_ptr<std::uint32_t[]> attributes_;  // kAttributes planes, stride_ apart
+  AlignedArray<std::uint32_t> attributes_;  // kAttributes planes, stride_ apart
   template <typename Fn>
   void each_kept_plane(const FaceBatch& from, const FaceAttributes& kept, Fn fn);
-  std::unique_ptr<std::uint64_t[]> paths_;
+  AlignedArray<std::uint64_t> paths_;
 };
 
 // One face outside a batch, with its attributes: a unit of work handed between stages.

@@ -1,5 +1,6 @@
 #include "runtime/face_measures.hpp"
 
+#include <algorithm>
 #include <array>
 #include <bit>
 #include <cmath>
@@ -35,6 +36,22 @@ bool non_finite_face(const float* face, std::ptrdiff_t stride, int corners) {
   return bad;
 }
 
+// Whether any coordinate of faces [0, n) is NaN or infinite: the largest magnitude's bits are
+// those of a NaN or an infinity if any is. Face by face, every corner at once, as the planes are
+// many streams the loads can overlap (plane after plane, the check took longer than the flags it
+// spares); faces are flagged one by one only in a slice that has one.
+template <int Size>
+bool any_non_finite(const float* base, std::ptrdiff_t stride, int corners, std::size_t n) {
+  std::uint32_t largest = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const float* face = base + i;
+#pragma GCC unroll 24
+    for (int p = 0; p < (Size > 0 ? Size : corners) * 3; ++p)
+      largest = std::max(largest, std::bit_cast<std::uint32_t>(face[p * stride]) & 0x7FFFFFFF);
+  }
+  return largest >= 0x7F800000;
+}
+
 // The loop over faces writes floats only: a byte written per face (the non-finite flag) would
 // make the compiler take 64 faces a step, four vectors of every plane at once, which spill and are
 // read again from memory (twice the time). A non-finite coordinate makes both edges through its
@@ -48,6 +65,7 @@ std::size_t measure(const float* __restrict base, std::ptrdiff_t stride, int siz
   const int corners = Size > 0 ? Size : size;
   std::size_t count = 0;
   if (!Geometry) {
+    if (!any_non_finite<Size>(base, stride, corners, n)) return 0;
     for (std::size_t i = 0; i < n; ++i) {
       non_finite[i] = non_finite_face<Size>(base + i, stride, corners);
       count += non_finite[i];

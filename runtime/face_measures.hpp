@@ -23,7 +23,8 @@ struct FaceMeasures {
 };
 
 // Measures faces [begin, begin+count), count <= kVectorLanes, in one pass over the batch's
-// planes, and returns how many are non-finite. Without `geometry`, only non_finite is written.
+// planes, and returns how many are non-finite. Without `geometry`, only non_finite is written,
+// and only where some face is: a return of 0 leaves it as it was.
 std::size_t measure_faces(const FaceBatch& batch, std::size_t begin, std::size_t count, const FaceMeasures& out,
                           bool geometry = true);
 

@@ -138,6 +138,26 @@ TEST(Runtime, FacesWithNonFiniteCoordinatesAreKeptAndCountedByTheRuleThatMadeThe
             "warning: generation 1: 1 face with NaN or infinite coordinates, made by rule T (1)\n");
 }
 
+TEST(Runtime, ARunWithoutMeasuresCountsTheNonFiniteFacesAMeasuringRunCounts) {
+  // In one slice: a degenerate face (its children get an infinite corner, and theirs some), an
+  // ordinary one, and one with corners near the largest float (finite, though its measures are
+  // not). A run that measures nothing finds them from the coordinates alone, face by face only
+  // in a slice that has one.
+  const Subdivision s = test::compile_text(
+      "start { face (0, 0, 0) (0, 0, 0) (1, 1, 0)  face (0, 0, 0) (1, 0, 0) (0, 1, 0)"
+      "  face (0, 0, 0) (3e38, 0, 0) (0, 3e38, 0) }\n"
+      "rule T <A B C> { let s = 1 / (B.x - A.x)  node m = mid(A, C) + s  face A m C  face m B C }\n");
+  const auto measured = test::run_stats(s, 3);
+  const auto bare = test::run_stats(s, 3, false);
+  EXPECT_EQ(measured[1].non_finite, 2u);
+  for (int g = 0; g <= 3; ++g) {
+    EXPECT_EQ(bare[g].faces, measured[g].faces) << "generation " << g;
+    EXPECT_EQ(bare[g].non_finite, measured[g].non_finite) << "generation " << g;
+    EXPECT_EQ(bare[g].non_finite_by_rule, measured[g].non_finite_by_rule) << "generation " << g;
+  }
+  EXPECT_LT(bare[3].non_finite, bare[3].faces);
+}
+
 }  // namespace
 }  // namespace anygeo
 
