@@ -29,13 +29,46 @@ if(ANYGEO_FUZZ)
   endif()
 endif()
 
-find_package(PkgConfig REQUIRED)
-find_package(pegtl REQUIRED)
-find_package(fmt REQUIRED)
-find_package(CLI11 REQUIRED)
-find_package(Threads REQUIRED)
-find_package(TBB REQUIRED)
-find_package(nlohmann_json REQUIRED)
+# What a build leaves out where the platform lacks it (WebAssembly: scripts/build-wasm). Without
+# threads the runtime's pipeline runs its stages in the same order on the calling thread, with the
+# same output; without the system writers there is no PNG (Cairo), DXF (dxflib) or zip (zlib), and
+# asking for a .png or .dxf is an error that says so (docs/decisions.md).
+option(ANYGEO_THREADS "run on several threads, with oneTBB" ON)
+option(ANYGEO_SYSTEM_WRITERS "the writers that link system libraries: PNG (Cairo), DXF (dxflib), zip (zlib)" ON)
+add_compile_definitions(ANYGEO_THREADS=$<BOOL:${ANYGEO_THREADS}> ANYGEO_SYSTEM_WRITERS=$<BOOL:${ANYGEO_SYSTEM_WRITERS}>)
+
+if(EMSCRIPTEN)
+  # Debian's header-only libraries through a folder of their own links: their packages' include
+  # folder, /usr/include, would put glibc's headers before Emscripten's.
+  set(debian_headers "${CMAKE_BINARY_DIR}/debian-headers")
+  file(MAKE_DIRECTORY "${debian_headers}")
+  foreach(dir fmt tao nlohmann glm fast_float CLI tiny_gltf.h)
+    if(NOT EXISTS "${debian_headers}/${dir}")
+      file(CREATE_LINK "/usr/include/${dir}" "${debian_headers}/${dir}" SYMBOLIC)
+    endif()
+  endforeach()
+  add_library(anygeo_debian_headers INTERFACE)
+  target_include_directories(anygeo_debian_headers SYSTEM INTERFACE "${debian_headers}")
+  target_compile_definitions(anygeo_debian_headers INTERFACE FMT_HEADER_ONLY)
+  foreach(name fmt::fmt taocpp::pegtl nlohmann_json::nlohmann_json glm::glm CLI11::CLI11)
+    add_library(${name} ALIAS anygeo_debian_headers)
+  endforeach()
+  set(FAST_FLOAT_INCLUDE "${debian_headers}")
+  # Exceptions carry the library's errors; memory grows with the run, as a native process's does.
+  add_compile_options(-fwasm-exceptions -msimd128)
+  add_link_options(-fwasm-exceptions -sALLOW_MEMORY_GROWTH=1)
+else()
+  find_package(pegtl REQUIRED)
+  find_package(fmt REQUIRED)
+  find_package(nlohmann_json REQUIRED)
+  find_package(glm REQUIRED)
+  find_package(CLI11 REQUIRED)
+  find_path(FAST_FLOAT_INCLUDE fast_float/fast_float.h REQUIRED)
+endif()
+if(ANYGEO_THREADS)
+  find_package(Threads REQUIRED)
+  find_package(TBB REQUIRED)
+endif()
 
 # The Python module links the project's static libraries into a shared object: every object is
 # position-independent. Without semantic interposition the compiler still inlines across a file's
@@ -61,13 +94,23 @@ function(anygeo_layer name folder)
   target_link_libraries(${name} PUBLIC ${ARGN})
 endfunction()
 
-pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
-pkg_check_modules(ZLIB REQUIRED IMPORTED_TARGET zlib)
-find_library(DXFLIB dxflib REQUIRED)
 anygeo_layer(anygeo_program program fmt::fmt)
+target_include_directories(anygeo_program PUBLIC ${FAST_FLOAT_INCLUDE})
 anygeo_layer(anygeo_compiler compiler anygeo_program taocpp::pegtl)
-anygeo_layer(anygeo_runtime runtime anygeo_program TBB::tbb)
-anygeo_layer(anygeo_io io anygeo_runtime PkgConfig::CAIRO PkgConfig::ZLIB ${DXFLIB} nlohmann_json::nlohmann_json)
+anygeo_layer(anygeo_runtime runtime anygeo_program $<$<BOOL:${ANYGEO_THREADS}>:TBB::tbb>)
+anygeo_layer(anygeo_io io anygeo_runtime nlohmann_json::nlohmann_json glm::glm)
+if(ANYGEO_SYSTEM_WRITERS)
+  find_package(PkgConfig REQUIRED)
+  pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
+  pkg_check_modules(ZLIB REQUIRED IMPORTED_TARGET zlib)
+  find_library(DXFLIB dxflib REQUIRED)
+  target_link_libraries(anygeo_io PUBLIC PkgConfig::CAIRO PkgConfig::ZLIB ${DXFLIB})
+else()
+  get_target_property(io_sources anygeo_io SOURCES)
+  list(REMOVE_ITEM io_sources "${CMAKE_CURRENT_SOURCE_DIR}/io/picture.cpp" "${CMAKE_CURRENT_SOURCE_DIR}/io/dxf_sink.cpp"
+       "${CMAKE_CURRENT_SOURCE_DIR}/io/zip_archive.cpp")
+  set_target_properties(anygeo_io PROPERTIES SOURCES "${io_sources}")
+endif()
 anygeo_layer(anygeo_api api anygeo_compiler anygeo_io)
 
 # The command line's own code is a library too, so that the tests reach its reporting.
@@ -81,6 +124,15 @@ target_link_libraries(anygeo-run PRIVATE anygeo_cli)
 # (docs/decisions.md).
 add_executable(anygeo-merge cli/merge_main.cpp)
 target_link_libraries(anygeo-merge PRIVATE anygeo_cli CLI11::CLI11)
+if(EMSCRIPTEN)
+  # The command line for node, on the host's files (NODERAWFS): what the tests compare with the
+  # native one, byte for byte. Compiled as it loads: node 20's fetch takes no file path, which the
+  # asynchronous load would hand it. The rest (the studio, Python, the tests) is native only.
+  set(node_command_line -sENVIRONMENT=node -sNODERAWFS=1 -sEXIT_RUNTIME=1 -sWASM_ASYNC_COMPILATION=0)
+  target_link_options(anygeo-run PRIVATE ${node_command_line})
+  target_link_options(anygeo-merge PRIVATE ${node_command_line})
+  return()
+endif()
 # The live view: a local web server for the page in studio/web (docs/studio.md).
 add_subdirectory(studio)
 

@@ -55,10 +55,15 @@ Json range(float min, float max) { return {{"min", float32(min)}, {"max", float3
 
 }  // namespace
 
+// WebAssembly has no resident set: its linear memory only grows, so its size is the peak.
 long peak_memory_mb() {
+#ifdef __EMSCRIPTEN__
+  return static_cast<long>(__builtin_wasm_memory_size(0) * 65536 / (1024 * 1024));
+#else
   rusage usage{};
   getrusage(RUSAGE_SELF, &usage);
   return usage.ru_maxrss / 1024;
+#endif
 }
 
 Json stats_document(const std::string& file, const std::vector<GenerationStats>& stats, const RunSummary& summary) {

@@ -11,18 +11,32 @@ struct FormatInfo {
   const char* extension;
   const char* name;
   double bytes_per_corner;  // measured on Subdivision 43 (OBJ g9, PLY g10, the others g5)
+  const char* left_out;     // why this build has no writer for it, or null
 };
+// A build without the system writers (WebAssembly) has no Cairo and no dxflib.
+constexpr const char* kWithoutSystemWriters = ANYGEO_SYSTEM_WRITERS ? nullptr : "";
 constexpr FormatInfo kFormats[] = {
-    {Format::obj, ".obj", "OBJ", 22.9}, {Format::ply, ".ply", "PLY", 9.2}, {Format::dxf, ".dxf", "DXF", 330},
-    {Format::glb, ".glb", "glTF", 45},  {Format::svg, ".svg", "SVG", 32},  {Format::png, ".png", "PNG", 0},
+    {Format::obj, ".obj", "OBJ", 22.9, nullptr},
+    {Format::ply, ".ply", "PLY", 9.2, nullptr},
+    {Format::dxf, ".dxf", "DXF", 330, kWithoutSystemWriters ? "it is written with dxflib" : nullptr},
+    {Format::glb, ".glb", "glTF", 45, nullptr},
+    {Format::svg, ".svg", "SVG", 32, nullptr},
+    {Format::png, ".png", "PNG", 0, kWithoutSystemWriters ? "it is drawn with Cairo" : nullptr},
 };
 }  // namespace
 
 Format format_of(const std::string& path) {
   if (path.empty()) return Format::none;
   for (const FormatInfo& f : kFormats)
-    if (path.size() > 4 && path.ends_with(f.extension)) return f.format;
-  throw std::runtime_error(path + ": unknown output format; the formats are .obj .ply .dxf .glb .svg .png");
+    if (path.size() > 4 && path.ends_with(f.extension)) {
+      if (f.left_out)
+        throw std::runtime_error(
+            path + ": this build of anygeo writes no " + f.name + " (" + f.left_out +
+            ", which the WebAssembly build goes without); the formats here are .obj .ply .glb .svg");
+      return f.format;
+    }
+  throw std::runtime_error(path + ": unknown output format; the formats are " +
+                           (ANYGEO_SYSTEM_WRITERS ? ".obj .ply .dxf .glb .svg .png" : ".obj .ply .glb .svg"));
 }
 
 const char* format_name(Format format) {

@@ -1,12 +1,12 @@
 // Runs split across machines: what --part takes, and what a part says of itself for the merge.
 #include <fmt/format.h>
 
-#include <bit>
 #include <charconv>
 #include <stdexcept>
 
 #include "api/plan_state.hpp"
 #include "io/part_manifest.hpp"
+#include "program/bit_cast.hpp"
 #include "program/bytecode.hpp"
 
 namespace anygeo {
@@ -47,7 +47,7 @@ std::string identity(const RunState& state) {
     h.number(r.code.size());
     h.bytes(r.code.data(), r.code.size() * sizeof(r.code[0]));
     h.number(r.constants.size());
-    for (float c : r.constants) h.number(std::bit_cast<std::uint32_t>(c));
+    for (float c : r.constants) h.number(bit_cast<std::uint32_t>(c));
     h.number(r.register_count);
     h.number(r.nodes_per_application);
     for (int c : r.children_by_size) h.number(c);
@@ -69,11 +69,11 @@ std::string identity(const RunState& state) {
   for (const Face& face : s.start) {
     h.number(face.size());
     for (const auto& corner : face)
-      for (float c : corner) h.number(std::bit_cast<std::uint32_t>(c));
+      for (float c : corner) h.number(bit_cast<std::uint32_t>(c));
   }
   h.number(state.placements.size());
   for (const Placement& p : state.placements)
-    for (double m : p.m) h.number(std::bit_cast<std::uint64_t>(m));
+    for (double m : p.m) h.number(bit_cast<std::uint64_t>(m));
   h.number(state.settings.generations);
   h.number(static_cast<int>(state.settings.unmatched));
   h.number(state.settings.seed);

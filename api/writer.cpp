@@ -8,12 +8,14 @@
 #include "api/plan_state.hpp"
 #include "io/atomic_file.hpp"
 #include "io/colors.hpp"
+#if ANYGEO_SYSTEM_WRITERS
 #include "io/dxf_sink.hpp"
+#include "io/picture.hpp"
+#endif
 #include "io/gltf_writer.hpp"
 #include "io/material_library.hpp"
 #include "io/mesh_sink.hpp"
 #include "io/part_manifest.hpp"
-#include "io/picture.hpp"
 #include "io/projection.hpp"
 #include "io/scene.hpp"
 #include "io/svg_writer.hpp"
@@ -29,22 +31,21 @@ struct Writer::State {
   WriterSettings settings;
   std::unique_ptr<AtomicFile> library;  // an OBJ's materials, beside it
   std::unique_ptr<MeshSink> mesh;
+#if ANYGEO_SYSTEM_WRITERS
   std::unique_ptr<DxfSink> dxf;
+#endif
   std::unique_ptr<SceneSink> scene;
   Sink* sink = nullptr;
 };
 
 Writer::Writer(const std::string& path, std::vector<std::string> rule_names, int generation, WriterSettings settings)
-    : state_(new State{path,
-                       format_of(path),
-                       std::move(rule_names),
-                       AtomicFile(path, settings.synced),
-                       std::move(settings),
-                       {},
-                       {},
-                       {},
-                       {},
-                       nullptr}) {
+    : state_(new State {
+        path, format_of(path), std::move(rule_names), AtomicFile(path, settings.synced), std::move(settings), {}, {},
+#if ANYGEO_SYSTEM_WRITERS
+            {},
+#endif
+            {}, nullptr
+      }) {
   State& s = *state_;
   if (s.format == Format::obj || s.format == Format::ply) {
     MeshInfo info{generation,   s.settings.weld,      s.settings.comment,
@@ -55,9 +56,11 @@ Writer::Writer(const std::string& path, std::vector<std::string> rule_names, int
       s.library->write(material_library(info.materials, s.settings.comment));
     }
     s.sink = s.mesh.get();
+#if ANYGEO_SYSTEM_WRITERS
   } else if (s.format == Format::dxf) {
     s.dxf = std::make_unique<DxfSink>(s.file, s.rule_names, s.settings.materials, generation, s.settings.outlines);
     s.sink = s.dxf.get();
+#endif
   } else {
     s.scene = std::make_unique<SceneSink>(generation, needs_measures(s.settings.color_by),
                                           !s.settings.materials.empty(), s.settings.predicted);
@@ -79,11 +82,15 @@ Sink& Writer::sink() { return *state_->sink; }
 void Writer::commit() {
   State& s = *state_;
   if (s.mesh) s.mesh->close();
+#if ANYGEO_SYSTEM_WRITERS
   if (s.dxf) s.dxf->close();
+#endif
   if (s.scene) {
     const Scene& scene = s.scene->scene();
     const Coloring coloring(s.settings.color_by, scene, s.rule_names, s.settings.materials);
+#if ANYGEO_SYSTEM_WRITERS
     if (s.format == Format::png) write_png(scene, coloring, s.settings.view, s.settings.picture, s.file);
+#endif
     if (s.format == Format::svg) write_svg(scene, coloring, s.settings.picture, s.file);
     if (s.format == Format::glb) write_glb(scene, coloring, s.rule_names, s.settings.materials, s.file);
   }
@@ -96,9 +103,11 @@ std::string Writer::summary() const {
   const State& s = *state_;
   if (s.mesh)
     return fmt::format("wrote {}: {} faces, {} vertices", s.path, s.mesh->face_count(), s.mesh->vertex_count());
+#if ANYGEO_SYSTEM_WRITERS
   if (s.dxf)
     return fmt::format("wrote {}: {} 3DFACE and {} LINE entities", s.path, s.dxf->face_entities(),
                        s.dxf->line_entities());
+#endif
   return fmt::format("wrote {}: {} faces", s.path, s.scene->scene().face_count());
 }
 
@@ -114,16 +123,22 @@ void Writer::describe(PartManifest& manifest) const {
   if (s.mesh) {
     manifest.vertices = s.mesh->vertex_count();
     manifest.faces = s.mesh->face_count();
-  } else if (s.dxf) {
+  }
+#if ANYGEO_SYSTEM_WRITERS
+  if (s.dxf) {
     manifest.faces = s.dxf->face_entities();
     manifest.lines = s.dxf->line_entities();
     manifest.first_handle = s.dxf->first_entity_handle();
   }
+#endif
 }
 
-void write_contact_sheet(std::vector<Plan>& plans, const std::vector<std::string>& labels, const std::string& path,
-                         const WriterSettings& writer) {
+// Without the system writers format_of refuses the .png, and nothing is left to do.
+void write_contact_sheet([[maybe_unused]] std::vector<Plan>& plans,
+                         [[maybe_unused]] const std::vector<std::string>& labels, const std::string& path,
+                         [[maybe_unused]] const WriterSettings& writer) {
   if (format_of(path) != Format::png) throw std::runtime_error("a contact sheet is a PNG: " + path);
+#if ANYGEO_SYSTEM_WRITERS
   for (const Plan& p : plans)
     if (const FaceLimitError* refused = p.refusal()) throw *refused;
   AtomicFile file(path);
@@ -141,6 +156,7 @@ void write_contact_sheet(std::vector<Plan>& plans, const std::vector<std::string
   }
   write_contact_sheet(tiles, writer.view, writer.picture, file);
   file.commit();
+#endif
 }
 
 void write_contact_sheet(const Program& program, const RunSettings& settings, int first, int last,

@@ -110,8 +110,10 @@ struct VariantRun {
 // Variants run side by side, as many at once as there are threads (the machine's cores, or -j),
 // the threads shared out among them: a small variant is one unit of work, which one run cannot
 // spread over two cores, and many of them keep every core busy. Each file is the -D run's, byte for
-// byte, whoever runs it; what is printed comes after, in the sweep's order.
+// byte, whoever runs it; what is printed comes after, in the sweep's order. A build without
+// threads (WebAssembly) runs them one after another.
 int threads_of(const Options& o) {
+  if (!ANYGEO_THREADS) return 1;
   return o.threads > 0 ? o.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
 }
 

@@ -1,7 +1,6 @@
 #include "compiler/facade.hpp"
 
 #include <algorithm>
-#include <bit>
 #include <cmath>
 #include <filesystem>
 #include <map>
@@ -12,6 +11,7 @@
 #include "compiler/compiler.hpp"
 #include "compiler/constant_folding.hpp"
 #include "compiler/parser.hpp"
+#include "program/bit_cast.hpp"
 #include "program/parse_number.hpp"
 
 namespace anygeo {
@@ -247,7 +247,7 @@ class FacadeCompiler {
     for (const ast::ImportArgument& a : p.panel->use->arguments) {
       const float v = fold_constant(*a.value, scope).value_or(0);
       arguments.push_back({a.name.text, v});
-      key += fmt::format("|{}={:08x}", a.name.text, std::bit_cast<std::uint32_t>(v));
+      key += fmt::format("|{}={:08x}", a.name.text, bit_cast<std::uint32_t>(v));
       values += fmt::format("{}{}={:g}", values.empty() ? "" : ",", a.name.text, v);
     }
     if (!values.empty()) name += "(" + values + ")";

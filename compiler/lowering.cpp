@@ -1,7 +1,6 @@
 #include "compiler/lowering.hpp"
 
 #include <algorithm>
-#include <bit>
 #include <cstdint>
 #include <map>
 #include <optional>
@@ -13,6 +12,7 @@
 #include "compiler/constant_folding.hpp"
 #include "compiler/face_values.hpp"
 #include "compiler/functions.hpp"
+#include "program/bit_cast.hpp"
 
 namespace anygeo {
 namespace {
@@ -67,7 +67,7 @@ class RuleLowering {
   std::uint32_t temporary() { return allocate(fmt::format("t{}", p_.register_count)); }
 
   std::uint32_t constant(float k) {
-    const std::uint32_t bits = std::bit_cast<std::uint32_t>(k);
+    const std::uint32_t bits = bit_cast<std::uint32_t>(k);
     auto [it, inserted] = constant_index_.try_emplace(bits, static_cast<std::uint32_t>(p_.constants.size()));
     if (inserted) p_.constants.push_back(k);
     return it->second;

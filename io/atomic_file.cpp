@@ -231,12 +231,24 @@ void AtomicFile::append_contents_of(AtomicFile& other) { copy_from(other.fd_, 0,
 
 void AtomicFile::append_range_of(int fd, std::size_t from, std::size_t size) { copy_from(fd, from, size); }
 
+// Linux's copy between files in the kernel; elsewhere (WebAssembly's file system) none, so the
+// buffered copy below, as for two files the kernel cannot copy between.
+static ssize_t copy_in_kernel([[maybe_unused]] int from_fd, [[maybe_unused]] loff_t* from, [[maybe_unused]] int to_fd,
+                              [[maybe_unused]] std::size_t size) {
+#ifdef __linux__
+  return ::copy_file_range(from_fd, from, to_fd, nullptr, size, 0);
+#else
+  errno = ENOSYS;
+  return -1;
+#endif
+}
+
 void AtomicFile::copy_from(int fd, std::size_t offset, std::size_t size) {
   auto from = static_cast<loff_t>(offset);
   const auto end = static_cast<loff_t>(offset + size);
   std::vector<char> buffer;
   while (from < end) {
-    ssize_t n = ::copy_file_range(fd, &from, fd_, nullptr, static_cast<std::size_t>(end - from), 0);
+    ssize_t n = copy_in_kernel(fd, &from, fd_, static_cast<std::size_t>(end - from));
     if (n < 0 && (errno == EXDEV || errno == ENOSYS || errno == EINVAL)) {
       // No in-kernel copy between these files: read and write through a buffer.
       buffer.resize(1 << 20);

@@ -2,13 +2,13 @@
 
 #include <fmt/format.h>
 
-#include <bit>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
 
 #include "io/atomic_file.hpp"
 #include "io/json.hpp"
+#include "program/bit_cast.hpp"
 #include "runtime/stats.hpp"
 
 namespace anygeo {
@@ -20,13 +20,13 @@ using json = Json;
 constexpr int kManifestVersion = 1;
 
 json fold_json(const ExtremeFold& fold) {
-  return json::array({static_cast<int>(fold.kind), std::bit_cast<std::uint32_t>(fold.value)});
+  return json::array({static_cast<int>(fold.kind), bit_cast<std::uint32_t>(fold.value)});
 }
 
 ExtremeFold fold_of(const json& j) {
   const int kind = j.at(0).get<int>();
   if (kind < 0 || kind > 2) throw std::out_of_range("a fold's kind");
-  return {static_cast<ExtremeFold::Kind>(kind), std::bit_cast<float>(j.at(1).get<std::uint32_t>())};
+  return {static_cast<ExtremeFold::Kind>(kind), bit_cast<float>(j.at(1).get<std::uint32_t>())};
 }
 
 // Keys in the order manifests have always had them, alphabetical.

@@ -5,7 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "io/picture.hpp"
+#include "io/palette.hpp"
 #include "io/projection.hpp"
 
 namespace anygeo {

@@ -4,7 +4,7 @@
 
 #include "io/atomic_file.hpp"
 #include "io/colors.hpp"
-#include "io/picture.hpp"
+#include "io/palette.hpp"
 #include "io/scene.hpp"
 
 namespace anygeo {

@@ -4,9 +4,10 @@
 #pragma once
 
 #include <array>
-#include <bit>
 #include <cstdint>
 #include <vector>
+
+#include "program/bit_cast.hpp"
 
 namespace anygeo {
 
@@ -56,7 +57,7 @@ class VertexWelder {
  private:
   using Key = std::array<std::uint32_t, 3>;
   static Key key_of(const std::array<float, 3>& p) {
-    return {std::bit_cast<std::uint32_t>(p[0]), std::bit_cast<std::uint32_t>(p[1]), std::bit_cast<std::uint32_t>(p[2])};
+    return {bit_cast<std::uint32_t>(p[0]), bit_cast<std::uint32_t>(p[1]), bit_cast<std::uint32_t>(p[2])};
   }
   struct Entry {
     Key key;

@@ -2,9 +2,10 @@
 
 #include <algorithm>
 #include <array>
-#include <bit>
 #include <cmath>
 #include <limits>
+
+#include "program/bit_cast.hpp"
 
 namespace anygeo {
 namespace {
@@ -37,19 +38,29 @@ bool non_finite_face(const float* face, std::ptrdiff_t stride, int corners) {
 }
 
 // Whether any coordinate of faces [0, n) is NaN or infinite: the largest magnitude's bits are
-// those of a NaN or an infinity if any is. Face by face, every corner at once, as the planes are
-// many streams the loads can overlap (plane after plane, the check took longer than the flags it
-// spares); faces are flagged one by one only in a slice that has one.
+// those of a NaN or an infinity if any is. Sixteen faces at a time, every corner of them: many
+// streams of loads at once (plane after plane for a whole slice was slower than the flags it
+// spares), each a loop over 16 contiguous lanes, which GCC and Clang both make vector operations
+// (Clang left a loop over faces with the corners inside scalar: 40% of a bare run in WebAssembly).
+// Faces are flagged one by one only in a slice that has one.
 template <int Size>
 bool any_non_finite(const float* base, std::ptrdiff_t stride, int corners, std::size_t n) {
-  std::uint32_t largest = 0;
-  for (std::size_t i = 0; i < n; ++i) {
-    const float* face = base + i;
+  constexpr std::size_t kLanes = 16;
+  std::uint32_t largest[kLanes] = {};
+  std::size_t i = 0;
+  for (; i + kLanes <= n; i += kLanes)
 #pragma GCC unroll 24
+    for (int p = 0; p < (Size > 0 ? Size : corners) * 3; ++p) {
+      const float* x = base + p * stride + i;
+#pragma GCC unroll 1
+      for (std::size_t j = 0; j < kLanes; ++j)
+        largest[j] = std::max(largest[j], bit_cast<std::uint32_t>(x[j]) & 0x7FFFFFFF);
+    }
+  std::uint32_t all = *std::max_element(largest, largest + kLanes);
+  for (; i < n; ++i)
     for (int p = 0; p < (Size > 0 ? Size : corners) * 3; ++p)
-      largest = std::max(largest, std::bit_cast<std::uint32_t>(face[p * stride]) & 0x7FFFFFFF);
-  }
-  return largest >= 0x7F800000;
+      all = std::max(all, bit_cast<std::uint32_t>(base[p * stride + i]) & 0x7FFFFFFF);
+  return all >= 0x7F800000;
 }
 
 // The loop over faces writes floats only: a byte written per face (the non-finite flag) would
@@ -100,7 +111,7 @@ std::size_t measure(const float* __restrict base, std::ptrdiff_t stride, int siz
   // On the bits, so that the loop is vectorised (a comparison of floats into a flag is not).
   std::uint32_t unsure = 0;
   for (std::size_t i = 0; i < n; ++i) {
-    const bool bad = (std::bit_cast<std::uint32_t>(perimeter[i]) & 0x7FFFFFFF) >= 0x7F800000;
+    const bool bad = (bit_cast<std::uint32_t>(perimeter[i]) & 0x7FFFFFFF) >= 0x7F800000;
     non_finite[i] = bad;
     unsure += bad;
   }

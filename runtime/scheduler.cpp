@@ -1,12 +1,15 @@
 #include "runtime/scheduler.hpp"
 
+#if ANYGEO_THREADS
 #include <tbb/concurrent_queue.h>
 #include <tbb/enumerable_thread_specific.h>
 #include <tbb/global_control.h>
 #include <tbb/parallel_pipeline.h>
 #include <tbb/task_arena.h>
+#endif
 
 #include <algorithm>
+#include <deque>
 #include <map>
 #include <mutex>
 #include <stdexcept>
@@ -18,6 +21,7 @@
 namespace anygeo {
 namespace {
 
+#if ANYGEO_THREADS
 // oneTBB keeps memory for every task_arena ever made (measured here: 2,000 arenas made and
 // destroyed left 14 MB more resident), and a long-lived process makes one per run: a fuzzer
 // millions, a facade one per panel. So arenas are made once and reused, by thread count. Runs at
@@ -61,6 +65,27 @@ class ArenaLease {
   int threads_;
   std::unique_ptr<tbb::task_arena> arena_;
 };
+
+template <typename T>
+using ConcurrentQueue = tbb::concurrent_queue<T>;
+#else
+// A build without threads (ANYGEO_THREADS off: WebAssembly, embedders) runs the same stages in the
+// same order on the calling thread; the queue of idle tasks needs no lock there.
+template <typename T>
+class ConcurrentQueue {
+ public:
+  void push(T item) { items_.push_back(std::move(item)); }
+  bool try_pop(T& item) {
+    if (items_.empty()) return false;
+    item = std::move(items_.front());
+    items_.pop_front();
+    return true;
+  }
+
+ private:
+  std::deque<T> items_;
+};
+#endif
 
 // Where the generator's output goes on its way to units of other parts.
 class DiscardSink final : public Sink {
@@ -228,15 +253,26 @@ class Scheduler::Pipeline {
       : scheduler_(scheduler),
         sink_(sink),
         progress_(progress),
-        units_per_task_(std::max(1, scheduler.options_.units_per_task)),
-        worker_of_thread_([this] { return scheduler_.take_worker(); }) {}
+        units_per_task_(std::max(1, scheduler.options_.units_per_task))
+#if ANYGEO_THREADS
+        ,
+        worker_of_thread_([this] { return scheduler_.take_worker(); })
+#endif
+  {
+  }
 
   // False when it was cancelled.
+#if ANYGEO_THREADS
   bool run(int threads) {
     using tbb::filter_mode;
+    const auto take_or_stop = [this](tbb::flow_control& control) {
+      Task* task = take();
+      if (!task) control.stop();
+      return task;
+    };
     tbb::parallel_pipeline(
         static_cast<std::size_t>(threads) * 2,
-        tbb::make_filter<void, Task*>(filter_mode::serial_in_order, [this](tbb::flow_control& c) { return take(c); }) &
+        tbb::make_filter<void, Task*>(filter_mode::serial_in_order, take_or_stop) &
             tbb::make_filter<Task*, Task*>(filter_mode::parallel, [this](Task* t) { return expand(t); }) &
             tbb::make_filter<Task*, Task*>(filter_mode::serial_in_order,
                                            [this](Task* t) { return step(&Sink::sequence, t); }) &
@@ -245,6 +281,13 @@ class Scheduler::Pipeline {
     for (StageRunner* w : worker_of_thread_) scheduler_.idle_workers_.push_back(w);
     return !stopped_;
   }
+#else
+  bool run(int) {
+    while (Task* task = take()) join(step(&Sink::finish, step(&Sink::sequence, expand(task))));
+    if (worker_) scheduler_.idle_workers_.push_back(worker_);
+    return !stopped_;
+  }
+#endif
 
  private:
   bool cancelled() {
@@ -253,11 +296,9 @@ class Scheduler::Pipeline {
     return stopped_.load(std::memory_order_relaxed);
   }
 
-  Task* take(tbb::flow_control& control) {
-    if (exhausted_ || cancelled()) {
-      control.stop();
-      return nullptr;
-    }
+  // The next task, or none when the units are all handed out or the run is cancelled.
+  Task* take() {
+    if (exhausted_ || cancelled()) return nullptr;
     Task* task = nullptr;
     if (!idle_.try_pop(task)) {
       tasks_.push_back(std::make_unique<Task>());
@@ -274,8 +315,17 @@ class Scheduler::Pipeline {
     return task;
   }
 
+  StageRunner& worker() {
+#if ANYGEO_THREADS
+    return *worker_of_thread_.local();
+#else
+    if (!worker_) worker_ = scheduler_.take_worker();
+    return *worker_;
+#endif
+  }
+
   Task* expand(Task* task) {
-    StageRunner& worker = *worker_of_thread_.local();
+    StageRunner& worker = this->worker();
     task->last_generation_faces = 0;
     for (const LooseFace& unit : task->units) {
       if (cancelled()) break;
@@ -305,9 +355,13 @@ class Scheduler::Pipeline {
   Sink& sink_;
   const Progress& progress_;
   const std::size_t units_per_task_;
-  tbb::concurrent_queue<Task*> idle_;
+  ConcurrentQueue<Task*> idle_;
   std::vector<std::unique_ptr<Task>> tasks_;
+#if ANYGEO_THREADS
   tbb::enumerable_thread_specific<StageRunner*> worker_of_thread_;
+#else
+  StageRunner* worker_ = nullptr;
+#endif
   std::uint64_t delivered_ = 0;
   bool exhausted_ = false;
   std::atomic<bool> stopped_ = false;
@@ -345,6 +399,7 @@ bool Scheduler::run(Sink& sink, const Progress& progress) {
   depth_ = 1;
   walked_ = 0;
 
+#if ANYGEO_THREADS
   const int threads = options_.threads > 0 ? options_.threads : tbb::this_task_arena::max_concurrency();
   // Asked for more threads than cores (tests of determinism do), TBB needs leave to oversubscribe.
   tbb::global_control parallelism(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(threads));
@@ -352,6 +407,9 @@ bool Scheduler::run(Sink& sink, const Progress& progress) {
   ArenaLease lease(threads);
   lease.arena().execute([&] { finished = Pipeline(*this, sink, progress).run(threads); });
   return finished;
+#else
+  return Pipeline(*this, sink, progress).run(1);
+#endif
 }
 
 std::vector<double> Scheduler::seconds_per_generation() const {

@@ -34,10 +34,17 @@ struct Frame {
 
 using Operands = const std::uint32_t*;
 
-// The loops below are the whole runtime: each is written so that GCC vectorises it, with the
-// float32 operations exactly in the seed's order (the build forbids contraction into FMA).
+// The loops below are the whole runtime: each is written so that GCC and Clang vectorise it, with
+// the float32 operations exactly in the seed's order (the build forbids contraction into FMA).
 // Registers are whole planes that either coincide or do not overlap, so no iteration depends on
-// another (ivdep) even where an instruction writes the register it reads (SHIFTZ).
+// another even where an instruction writes the register it reads (SHIFTZ): GCC's ivdep, Clang's
+// assume_safety (which Emscripten's build needs: without it Clang left the loops scalar, their
+// many pointers too many to check at run time).
+#ifdef __clang__
+#define ANYGEO_LANES_INDEPENDENT _Pragma("clang loop vectorize(assume_safety)")
+#else
+#define ANYGEO_LANES_INDEPENDENT _Pragma("GCC ivdep")
+#endif
 
 // A register with more homes than this has the rest copied from its first after the pass, while
 // that is in L1. None of the catalog's has more than T9's centroid, a corner of all six children.
@@ -52,7 +59,7 @@ template <std::size_t Planes, typename Value>
   [[maybe_unused]] float* d3 = Planes > 3 ? to[3] : nullptr;
   [[maybe_unused]] float* d4 = Planes > 4 ? to[4] : nullptr;
   [[maybe_unused]] float* d5 = Planes > 5 ? to[5] : nullptr;
-#pragma GCC ivdep
+  ANYGEO_LANES_INDEPENDENT
 #pragma GCC unroll 2
   for (std::size_t i = 0; i < n; ++i) {
     const float v = value(i);
@@ -98,7 +105,7 @@ template <std::size_t Planes, typename Value>
   float *x0 = x[0], *y0 = y[0], *z0 = z[0];
   [[maybe_unused]] float *x1 = Planes > 1 ? x[1] : nullptr, *y1 = Planes > 1 ? y[1] : nullptr,
                          *z1 = Planes > 1 ? z[1] : nullptr;
-#pragma GCC ivdep
+  ANYGEO_LANES_INDEPENDENT
 #pragma GCC unroll 2
   for (std::size_t i = 0; i < n; ++i) {
     const Xyz v = value(i);
@@ -131,7 +138,7 @@ template <std::size_t P, std::size_t Q, typename Value>
 [[gnu::always_inline]] inline void store_pair(float* const* p, float* const* q, std::size_t n, Value value) {
   float *p0 = p[0], *q0 = q[0];
   [[maybe_unused]] float *p1 = P > 1 ? p[1] : nullptr, *q1 = Q > 1 ? q[1] : nullptr;
-#pragma GCC ivdep
+  ANYGEO_LANES_INDEPENDENT
 #pragma GCC unroll 2
   for (std::size_t i = 0; i < n; ++i) {
     const std::array<float, 2> v = value(i);

@@ -143,6 +143,16 @@ add_test(NAME "Api.ThePublicHeadersCompileWithNothingOfTheProjectBesideThem"
          COMMAND "${CMAKE_CXX_COMPILER}" -std=c++20 -fsyntax-only -Wall -Wextra -Werror -pedantic
                  -iquote "${CMAKE_CURRENT_BINARY_DIR}/standalone" "${CMAKE_CURRENT_SOURCE_DIR}/standalone/public_headers.cpp")
 
+# The WebAssembly build (scripts/build-wasm) against this one, byte for byte, run as node runs it;
+# once, in the release build (scripts/test-sanitizers turns it off: the sanitizers add nothing).
+option(ANYGEO_WASM_TESTS "compare the WebAssembly build's outputs with this build's (scripts/build-wasm first)" ON)
+set(ANYGEO_WASM_BUILD "${PROJECT_SOURCE_DIR}/build-wasm" CACHE PATH "where scripts/build-wasm built")
+if(ANYGEO_WASM_TESTS)
+  add_test(NAME Wasm.TheWebAssemblyCommandLineWritesTheNativeBytesAndRefusesWhatItHasNoLibraryFor
+           COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/wasm_same_bytes.sh" "$<TARGET_FILE:anygeo-run>"
+                   "${ANYGEO_WASM_BUILD}/anygeo-run.js" "${PROJECT_SOURCE_DIR}" "${CMAKE_CURRENT_BINARY_DIR}/wasm_same_bytes")
+endif()
+
 # Outputs that cannot be written, each one clear error (tests/bad_targets.sh says which).
 add_test(NAME "Files.EachTargetThatCannotBeWrittenIsOneErrorNamingItAndLeavesTheOldFileWhole"
          COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/bad_targets.sh" "$<TARGET_FILE:anygeo-run>" "${PROJECT_SOURCE_DIR}"

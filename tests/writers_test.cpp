@@ -372,6 +372,67 @@ TEST(ShortestFloatText, IsWhatToCharsWritesForASpreadOfAllFloatsAndTheEdges) {
   }
 }
 
+// parse_number's floats come from fast_float (Emscripten's libc++ has no floating from_chars):
+// the same values and the same refusals as libstdc++'s from_chars, out-of-range ones included.
+TEST(FloatText, IsReadAsFromCharsReadsItAndRefusedWhereFromCharsRefusesIt) {
+  const std::vector<std::string> texts{"0",
+                                       "-0",
+                                       "1",
+                                       "-1.5",
+                                       "0.1",
+                                       ".5",
+                                       "5.",
+                                       "1e10",
+                                       "1E-5",
+                                       "3.4028235e38",
+                                       "3.5e38",
+                                       "1e39",
+                                       "-1e39",
+                                       "1e-45",
+                                       "1.4e-45",
+                                       "1e-46",
+                                       "0e-99",
+                                       "0.000",
+                                       "inf",
+                                       "-inf",
+                                       "infinity",
+                                       "nan",
+                                       "-nan",
+                                       "+1",
+                                       " 1",
+                                       "1 ",
+                                       "1e",
+                                       "e5",
+                                       "-",
+                                       "",
+                                       "0x10",
+                                       "1.2.3",
+                                       "123456789012345678901234567890",
+                                       "1e-38",
+                                       "1.17549435e-38",
+                                       "2.5e-39"};
+  for (const std::string& text : texts) {
+    float expected = 0;
+    const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), expected);
+    const bool accepted = error == std::errc() && end == text.data() + text.size();
+    const std::optional<float> parsed = parse_number<float>(text);
+    ASSERT_EQ(parsed.has_value(), accepted) << '"' << text << '"';
+    if (accepted) {
+      EXPECT_EQ(std::bit_cast<std::uint32_t>(*parsed), std::bit_cast<std::uint32_t>(expected)) << text;
+    }
+  }
+  for (std::uint64_t bits = 0; bits < (1ull << 32); bits += 65521) {  // every shortest text reads back
+    const float v = std::bit_cast<float>(static_cast<std::uint32_t>(bits));
+    char text[32];
+    char* end = std::to_chars(text, text + sizeof text, v).ptr;
+    const std::optional<float> parsed = parse_number<float>(std::string_view(text, end - text));
+    ASSERT_TRUE(parsed.has_value()) << std::string(text, end);
+    if (v == v) {
+      EXPECT_EQ(std::bit_cast<std::uint32_t>(*parsed), std::bit_cast<std::uint32_t>(v)) << std::string(text, end);
+    }
+  }
+}
+
 }  // namespace
 }  // namespace anygeo
 
