@@ -2,6 +2,7 @@
 #include "api/anygeo.hpp"
 
 #include <stdexcept>
+#include <string>
 
 namespace anygeo {
 
@@ -14,15 +15,23 @@ struct FormatInfo {
   const char* left_out;     // why this build has no writer for it, or null
 };
 // A build without the system writers (WebAssembly) has no Cairo and no dxflib.
-constexpr const char* kWithoutSystemWriters = ANYGEO_SYSTEM_WRITERS ? nullptr : "";
+constexpr bool kSystemWriters = ANYGEO_SYSTEM_WRITERS;
 constexpr FormatInfo kFormats[] = {
     {Format::obj, ".obj", "OBJ", 22.9, nullptr},
     {Format::ply, ".ply", "PLY", 9.2, nullptr},
-    {Format::dxf, ".dxf", "DXF", 330, kWithoutSystemWriters ? "it is written with dxflib" : nullptr},
+    {Format::dxf, ".dxf", "DXF", 330, kSystemWriters ? nullptr : "it is written with dxflib"},
     {Format::glb, ".glb", "glTF", 45, nullptr},
     {Format::svg, ".svg", "SVG", 32, nullptr},
-    {Format::png, ".png", "PNG", 0, kWithoutSystemWriters ? "it is drawn with Cairo" : nullptr},
+    {Format::png, ".png", "PNG", 0, kSystemWriters ? nullptr : "it is drawn with Cairo"},
 };
+
+// The extensions this build writes, as the errors list them: ".obj .ply ...".
+std::string formats_here() {
+  std::string list;
+  for (const FormatInfo& f : kFormats)
+    if (!f.left_out) list += (list.empty() ? "" : " ") + std::string(f.extension);
+  return list;
+}
 }  // namespace
 
 Format format_of(const std::string& path) {
@@ -30,13 +39,11 @@ Format format_of(const std::string& path) {
   for (const FormatInfo& f : kFormats)
     if (path.size() > 4 && path.ends_with(f.extension)) {
       if (f.left_out)
-        throw std::runtime_error(
-            path + ": this build of anygeo writes no " + f.name + " (" + f.left_out +
-            ", which the WebAssembly build goes without); the formats here are .obj .ply .glb .svg");
+        throw std::runtime_error(path + ": this build of anygeo writes no " + f.name + " (" + f.left_out +
+                                 ", which the WebAssembly build goes without); the formats here are " + formats_here());
       return f.format;
     }
-  throw std::runtime_error(path + ": unknown output format; the formats are " +
-                           (ANYGEO_SYSTEM_WRITERS ? ".obj .ply .dxf .glb .svg .png" : ".obj .ply .glb .svg"));
+  throw std::runtime_error(path + ": unknown output format; the formats are " + formats_here());
 }
 
 const char* format_name(Format format) {

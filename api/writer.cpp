@@ -24,6 +24,12 @@
 namespace anygeo {
 
 struct Writer::State {
+  State(const std::string& target, std::vector<std::string> names, WriterSettings wanted)
+      : path(target),
+        format(format_of(target)),
+        rule_names(std::move(names)),
+        file(target, wanted.synced),
+        settings(std::move(wanted)) {}
   std::string path;
   Format format;
   std::vector<std::string> rule_names;
@@ -39,13 +45,7 @@ struct Writer::State {
 };
 
 Writer::Writer(const std::string& path, std::vector<std::string> rule_names, int generation, WriterSettings settings)
-    : state_(new State {
-        path, format_of(path), std::move(rule_names), AtomicFile(path, settings.synced), std::move(settings), {}, {},
-#if ANYGEO_SYSTEM_WRITERS
-            {},
-#endif
-            {}, nullptr
-      }) {
+    : state_(new State(path, std::move(rule_names), std::move(settings))) {
   State& s = *state_;
   if (s.format == Format::obj || s.format == Format::ply) {
     MeshInfo info{generation,   s.settings.weld,      s.settings.comment,

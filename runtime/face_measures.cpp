@@ -27,6 +27,10 @@ constexpr std::array<int, 3> triangle(int size, int k) {
 // corner loops unroll and the compiler vectorises across faces; Size 0 takes the size at run time.
 // Sums start from their first term, as the seed's do (0 + t would also be t: no term is -0).
 inline bool finite(float x) { return std::fabs(x) <= std::numeric_limits<float>::max(); }
+// The same on the bits, which vectorises where a comparison of floats into a flag does not: a
+// magnitude at or past an infinity's is a NaN or an infinity.
+inline std::uint32_t magnitude_bits(float x) { return bit_cast<std::uint32_t>(x) & 0x7FFFFFFF; }
+constexpr std::uint32_t kInfinityBits = 0x7F800000;
 
 // Whether any of a face's coordinates is NaN or infinite.
 template <int Size>
@@ -53,14 +57,12 @@ bool any_non_finite(const float* base, std::ptrdiff_t stride, int corners, std::
     for (int p = 0; p < (Size > 0 ? Size : corners) * 3; ++p) {
       const float* x = base + p * stride + i;
 #pragma GCC unroll 1
-      for (std::size_t j = 0; j < kLanes; ++j)
-        largest[j] = std::max(largest[j], bit_cast<std::uint32_t>(x[j]) & 0x7FFFFFFF);
+      for (std::size_t j = 0; j < kLanes; ++j) largest[j] = std::max(largest[j], magnitude_bits(x[j]));
     }
   std::uint32_t all = *std::max_element(largest, largest + kLanes);
   for (; i < n; ++i)
-    for (int p = 0; p < (Size > 0 ? Size : corners) * 3; ++p)
-      all = std::max(all, bit_cast<std::uint32_t>(base[p * stride + i]) & 0x7FFFFFFF);
-  return all >= 0x7F800000;
+    for (int p = 0; p < (Size > 0 ? Size : corners) * 3; ++p) all = std::max(all, magnitude_bits(base[p * stride + i]));
+  return all >= kInfinityBits;
 }
 
 // The loop over faces writes floats only: a byte written per face (the non-finite flag) would
@@ -111,7 +113,7 @@ std::size_t measure(const float* __restrict base, std::ptrdiff_t stride, int siz
   // On the bits, so that the loop is vectorised (a comparison of floats into a flag is not).
   std::uint32_t unsure = 0;
   for (std::size_t i = 0; i < n; ++i) {
-    const bool bad = (bit_cast<std::uint32_t>(perimeter[i]) & 0x7FFFFFFF) >= 0x7F800000;
+    const bool bad = magnitude_bits(perimeter[i]) >= kInfinityBits;
     non_finite[i] = bad;
     unsure += bad;
   }
