@@ -131,6 +131,8 @@ if(EMSCRIPTEN)
   set(node_command_line -sENVIRONMENT=node -sNODERAWFS=1 -sEXIT_RUNTIME=1 -sWASM_ASYNC_COMPILATION=0)
   target_link_options(anygeo-run PRIVATE ${node_command_line})
   target_link_options(anygeo-merge PRIVATE ${node_command_line})
+  # The npm package's module.
+  add_subdirectory(js)
   return()
 endif()
 # The live view: a local web server for the page in studio/web (docs/studio.md).

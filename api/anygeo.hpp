@@ -518,6 +518,12 @@ struct WriterSettings {
   std::vector<std::string> materials;
 };
 
+// What anygeo-run writes a plan's output with when no option says otherwise: pictures headed
+// "rules/x.rules, generation 6, 33,560 faces" (the count the run made; a facade's: its plan's
+// title), OBJ and PLY commented "anygeo rules/x.rules generation 6". Every front end starts from
+// these, so that its files are the command line's, byte for byte.
+WriterSettings output_settings(const Plan& plan);
+
 struct PartManifest;  // what a part of a split run says of itself (below)
 
 // The file of one generation, whatever its format: opened at once (an unwritable path fails before
@@ -651,6 +657,13 @@ CheckReport check_expectations(const Program& program, std::uint64_t max_faces, 
                                std::uint64_t seed = 0);
 
 // ---- Files and numbers -----------------------------------------------------------------------
+// Start faces from the columns of MeshArrays: `vertices` x, y, z triples, each face's size, and its
+// corners as indices into the vertices, face after face. What a front end with arrays of its own
+// hands a run (Python's numpy, JavaScript's typed arrays). Throws std::invalid_argument naming the
+// face that is wrong: a size outside kMinFaceSize..kMaxFaceSize, a corner past the vertices, more
+// or fewer corners than the sizes add up to.
+std::vector<Face> faces_of_arrays(const float* positions, std::size_t vertices, const std::int64_t* face_sizes,
+                                  std::size_t faces, const std::int64_t* face_corners, std::size_t corners);
 
 // The faces of a Wavefront OBJ (n-gons) or a PLY (ascii or binary), in file order, each a start
 // face; throws std::runtime_error("mesh.obj:12: a face refers to vertex 9, but there are 8") and

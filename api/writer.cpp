@@ -75,6 +75,18 @@ Writer::Writer(const std::string& path, const Plan& plan, WriterSettings setting
         return std::move(settings);
       }()) {}
 
+WriterSettings output_settings(const Plan& plan) {
+  WriterSettings w;
+  if (plan.is_facade()) {
+    w.picture.title = plan.title();
+  } else {
+    w.picture.title = fmt::format("{}, generation {}", plan.name(), plan.generation());
+    w.picture.count_in_title = true;
+  }
+  w.comment = fmt::format("anygeo {} generation {}", plan.name(), plan.generation());
+  return w;
+}
+
 Writer::~Writer() = default;
 
 Sink& Writer::sink() { return *state_->sink; }

@@ -29,7 +29,7 @@ int run_facade(const Options& o) {
   if (!within_face_limit(o, "write it", plan)) return 1;
   std::unique_ptr<Writer> writer;
   if (format != Format::none)
-    writer = std::make_unique<Writer>(o.output, plan, writer_settings(o, plan.generation(), plan.title()));
+    writer = std::make_unique<Writer>(o.output, plan, writer_settings(o, output_settings(plan)));
   const RunReport report = execute(plan, {writer ? &writer->sink() : nullptr});
   if (writer) writer->commit();
   fmt::print("facade: {} panels of {} subdivisions, {} faces ({}), in {:.3f} s\n", facade.panel_count(),

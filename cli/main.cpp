@@ -54,9 +54,9 @@ int contact_sheet(const Program& program, const Options& o, RunSettings settings
     return 2;
   }
   settings.max_faces = o.max_faces;
-  const WriterSettings writer =
-      writer_settings(o, o.sheet_last,
-                      fmt::format("{}: generations {} to {}", o.rule_file, o.sheet_first, o.sheet_last));
+  WriterSettings sheet;
+  sheet.picture.title = fmt::format("{}: generations {} to {}", o.rule_file, o.sheet_first, o.sheet_last);
+  const WriterSettings writer = writer_settings(o, std::move(sheet));
   // The library checks every generation's size before it opens the file.
   if (!within_face_limit(o, "draw them", [&] {
         write_contact_sheet(program, settings, o.sheet_first, o.sheet_last, o.output, writer);
@@ -190,9 +190,7 @@ int run_rule_file(const Options& o) {
   progress.emplace(plan.counts().faces, plan.counts().exact, stderr_is_terminal());
   std::unique_ptr<Writer> writer;
   if (format != Format::none) {
-    WriterSettings w = writer_settings(o, o.generations, fmt::format("{}, generation {}", o.rule_file, o.generations));
-    w.picture.count_in_title = true;
-    writer = std::make_unique<Writer>(o.output, plan, std::move(w));
+    writer = std::make_unique<Writer>(o.output, plan, writer_settings(o, output_settings(plan)));
   }
   const RunReport report = execute(plan, {writer ? &writer->sink() : nullptr});
   progress->finish();

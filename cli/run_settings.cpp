@@ -21,16 +21,17 @@ RunSettings run_settings(const Options& o) {
   return s;
 }
 
-WriterSettings writer_settings(const Options& o, int generation, std::string title) {
-  WriterSettings w;
+WriterSettings writer_settings(const Options& o, WriterSettings defaults) {
+  WriterSettings w = std::move(defaults);
   w.weld = o.weld;
   w.color_by = parse_color_by(o.color_by);
   w.view = o.view;
+  const PictureStyle headed = w.picture;
   w.picture = o.picture;
-  w.picture.title = std::move(title);
+  w.picture.title = headed.title;
+  w.picture.count_in_title = headed.count_in_title;
   w.outlines = o.outlines;
   w.synced = o.synced;
-  w.comment = fmt::format("anygeo {} generation {}", o.rule_file, generation);
   return w;
 }
 

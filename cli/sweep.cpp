@@ -129,7 +129,7 @@ std::vector<VariantRun> run_variants(const Options& o, std::vector<Plan>& plans,
         std::unique_ptr<Writer> writer;
         // Titled as a single run titles its picture.
         if (!paths[i].empty())
-          writer = std::make_unique<Writer>(paths[i], plan, writer_settings(o, o.generations, plan.title()));
+          writer = std::make_unique<Writer>(paths[i], plan, writer_settings(o, output_settings(plan)));
         runs[i].report = execute(plan, {writer ? &writer->sink() : nullptr});
         if (writer) {
           writer->commit();
@@ -234,9 +234,9 @@ int run_sweep(const Options& o) {
   if (kind == SweepOutput::sheet) {
     std::vector<std::string> labels;
     for (const CompiledVariant& v : *programs) labels.push_back(v.label);
-    write_contact_sheet(plans, labels, o.output,
-                        writer_settings(o, o.generations,
-                                        fmt::format("{}: generation {}", o.rule_file, o.generations)));
+    WriterSettings sheet;
+    sheet.picture.title = fmt::format("{}: generation {}", o.rule_file, o.generations);
+    write_contact_sheet(plans, labels, o.output, writer_settings(o, std::move(sheet)));
     fmt::print("wrote {}: {} variants, generation {}\n", o.output, programs->size(), o.generations);
     return 0;
   }

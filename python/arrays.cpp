@@ -1,7 +1,5 @@
 #include "python/arrays.hpp"
 
-#include <fmt/format.h>
-
 #include <memory>
 
 namespace py = pybind11;
@@ -48,30 +46,9 @@ std::vector<Face> faces_of(const py::object& positions_in, const py::object& siz
     throw py::value_error("start: face_sizes must be a one-dimensional array of integers");
   if (!corners || corners.ndim() != 1)
     throw py::value_error("start: face_corners must be a one-dimensional array of integers");
-  const auto p = positions.unchecked<2>();
-  const auto s = sizes.unchecked<1>();
-  const auto c = corners.unchecked<1>();
-  std::vector<Face> faces;
-  faces.reserve(static_cast<std::size_t>(s.shape(0)));
-  py::ssize_t at = 0;
-  for (py::ssize_t f = 0; f < s.shape(0); ++f) {
-    if (s(f) < kMinFaceSize || s(f) > kMaxFaceSize)
-      throw py::value_error(
-          fmt::format("start: face {} has {} corners; faces have {} to {}", f, s(f), kMinFaceSize, kMaxFaceSize));
-    if (at + s(f) > c.shape(0))
-      throw py::value_error(fmt::format("start: face {} needs corners {} to {}, but face_corners has {}", f, at,
-                                        at + s(f) - 1, c.shape(0)));
-    Face& face = faces.emplace_back();
-    for (py::ssize_t k = 0; k < s(f); ++k, ++at) {
-      const std::int64_t v = c(at);
-      if (v < 0 || v >= p.shape(0))
-        throw py::value_error(fmt::format("start: face {} refers to vertex {}, but there are {}", f, v, p.shape(0)));
-      face.push_back(std::array<float, 3>{p(v, 0), p(v, 1), p(v, 2)});
-    }
-  }
-  if (at != c.shape(0))
-    throw py::value_error(fmt::format("start: the faces use {} corners, but face_corners has {}", at, c.shape(0)));
-  return faces;
+  return faces_of_arrays(positions.data(), static_cast<std::size_t>(positions.shape(0)), sizes.data(),
+                         static_cast<std::size_t>(sizes.shape(0)), corners.data(),
+                         static_cast<std::size_t>(corners.shape(0)));
 }
 
 }  // namespace anygeo::python

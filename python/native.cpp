@@ -175,12 +175,10 @@ std::string save(const py::object& compiled, const RunArguments& arguments, cons
   settings.statistics = false;
   std::atomic<bool> cancel{false};
   Plan plan = cancellable_plan(compiled, std::move(settings), cancel);
-  WriterSettings w;
+  WriterSettings w = output_settings(plan);
   w.weld = weld_of(weld);
   w.color_by = parse_color_by(color_by);
-  w.picture.title = plan.title();
-  w.comment = fmt::format("anygeo {} generation {}", plan.name(), plan.generation());
-  Writer writer(path, plan, w);
+  Writer writer(path, plan, std::move(w));
   const RunReport report = interruptible(cancel, [&] { return execute(plan, {&writer.sink()}); });
   if (report.cancelled) return {};
   writer.commit();

@@ -30,16 +30,6 @@ const char* content_type(Format format) {
   }
 }
 
-// What anygeo-run's writer settings are without options, for the file at `path`.
-WriterSettings writer_settings(const std::string& path, int generation, std::string title,
-                               const std::string& color_by) {
-  WriterSettings w;
-  w.color_by = parse_color_by(color_by);
-  w.picture.title = std::move(title);
-  w.comment = fmt::format("anygeo {} generation {}", path, generation);
-  return w;
-}
-
 template <typename T>
 const T& compiled_or_refused(const Compilation<T>& compiled, const RunRequest& request) {
   if (!compiled.value) throw Refusal(400, printed_diagnostics(compiled, request.path));
@@ -123,7 +113,9 @@ ExportedFile export_file(const RunRequest& request, const Workspace& workspace, 
   Plan plan = facade ? anygeo::plan(compiled_or_refused(compile_facade(request, workspace), request), settings)
                      : anygeo::plan(compiled_or_refused(compile_program(request, workspace), request), settings);
   if (const FaceLimitError* refused = plan.refusal()) throw *refused;
-  Writer writer(file.path(), plan, writer_settings(request.path, plan.generation(), plan.title(), color_by));
+  WriterSettings written = output_settings(plan);
+  written.color_by = parse_color_by(color_by);
+  Writer writer(file.path(), plan, std::move(written));
   if (execute(plan, {&writer.sink()}).cancelled)
     throw Refusal(kClientClosedRequest, "the client closed its connection");
   writer.commit();
@@ -151,8 +143,9 @@ std::string contact_sheet(const std::string& path, const Workspace& workspace, i
   RunSettings settings;
   settings.max_faces = face_budget;
   ScratchFile file("sheet.png");
-  write_contact_sheet(program, settings, first, last, file.path(),
-                      writer_settings(path, last, fmt::format("{}: generations {} to {}", path, first, last), "size"));
+  WriterSettings sheet;
+  sheet.picture.title = fmt::format("{}: generations {} to {}", path, first, last);
+  write_contact_sheet(program, settings, first, last, file.path(), sheet);
   return file.bytes();
 }
 

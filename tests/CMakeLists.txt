@@ -151,6 +151,11 @@ if(ANYGEO_WASM_TESTS)
   add_test(NAME Wasm.TheWebAssemblyCommandLineWritesTheNativeBytesAndRefusesWhatItHasNoLibraryFor
            COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/wasm_same_bytes.sh" "$<TARGET_FILE:anygeo-run>"
                    "${ANYGEO_WASM_BUILD}/anygeo-run.js" "${PROJECT_SOURCE_DIR}" "${CMAKE_CURRENT_BINARY_DIR}/wasm_same_bytes")
+  # The npm package (js/, its module copied into js/dist by scripts/build-wasm), packed, installed
+  # into an empty project and used there as a user would.
+  add_test(NAME Npm.ThePackedPackageInstalledIntoAnEmptyProjectWritesTheCommandLinesBytesAndTypeChecks
+           COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/npm/installed_package.sh" "$<TARGET_FILE:anygeo-run>"
+                   "${PROJECT_SOURCE_DIR}" "${CMAKE_CURRENT_BINARY_DIR}/npm_package")
 endif()
 
 # Outputs that cannot be written, each one clear error (tests/bad_targets.sh says which).
