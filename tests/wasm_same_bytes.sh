@@ -32,21 +32,7 @@ same_stats() {
   local name=$1; shift
   "$native" "$@" --stats --format json > "native-$name.json" || fail "native $name --stats"
   wasm "$@" --stats --format json > "wasm-$name.json" || fail "wasm $name --stats"
-  /usr/bin/python3 - "native-$name.json" "wasm-$name.json" <<'PY' || fail "$name: the statistics differ"
-import json, sys
-def figures(path):
-    doc = json.load(open(path))
-    def strip(v):
-        if isinstance(v, dict):
-            return {k: strip(x) for k, x in v.items() if k not in ("cpu_ms", "seconds", "peak_memory_mb")}
-        if isinstance(v, list):
-            return [strip(x) for x in v]
-        return v
-    return strip(doc)
-a, b = figures(sys.argv[1]), figures(sys.argv[2])
-if a != b:
-    print(json.dumps(a)[:2000]); print(json.dumps(b)[:2000]); sys.exit(1)
-PY
+  /usr/bin/python3 "$source/tests/same_statistics.py" "native-$name.json" "wasm-$name.json" || fail "$name: the statistics differ"
   compared=$((compared + 1))
 }
 

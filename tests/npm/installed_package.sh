@@ -63,20 +63,7 @@ done
 
 (cd "$source" && "$native" rules/q12_t9_p2_o10.rules -g 7 --stats --format json) > "$work/cli-stats.json" ||
   fail "anygeo-run --stats"
-/usr/bin/python3 - "$work/cli-stats.json" "$work/js/sub43-g7-stats.json" <<'PY' || fail "the statistics differ"
-import json, sys
-def figures(path):
-    def strip(v):
-        if isinstance(v, dict):
-            return {k: strip(x) for k, x in v.items() if k not in ("cpu_ms", "seconds", "peak_memory_mb")}
-        if isinstance(v, list):
-            return [strip(x) for x in v]
-        return v
-    return strip(json.load(open(path)))
-a, b = figures(sys.argv[1]), figures(sys.argv[2])
-if a != b:
-    print(json.dumps(a)[:1500]); print(json.dumps(b)[:1500]); sys.exit(1)
-PY
+/usr/bin/python3 "$source/tests/same_statistics.py" "$work/cli-stats.json" "$work/js/sub43-g7-stats.json" || fail "the statistics differ"
 
 # The declarations as a TypeScript user's compiler reads them, strictly.
 "$source/js/node_modules/.bin/tsc" --noEmit --strict --target es2022 --module nodenext --moduleResolution nodenext \
