@@ -52,6 +52,9 @@ test('a syntax error written into the file on disk appears at its line with the 
   assert.ok(await page.$('.cm-gutter-lint .cm-lint-marker-error'), 'a gutter marker');
   assert.deepEqual(await inlineErrors(), [{ line: expected.line, message: expected.message }]);
   assert.equal(await page.getAttribute('#status', 'data-state'), 'error');
+  // The message stands in the status line, where it reads without hovering.
+  const status = await page.textContent('#status');
+  assert.ok(status.includes(`.rules:${expected.line}:${expected.column}: ${expected.message}`), status);
 
   fs.writeFileSync(file, original);
   await page.waitForSelector('.cm-lintRange-error', { state: 'detached', timeout: 3000 });

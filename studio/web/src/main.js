@@ -128,6 +128,16 @@ function showDiagnostics(report) {
   return all.filter((d) => d.severity === 'error').length;
 }
 
+// The first error in words, where it is and what it says, so that it reads without hovering over
+// its underline; the others are counted.
+function errorStatus(diagnostics, errors) {
+  const first = diagnostics.find((d) => d.severity === 'error');
+  const others = errors > 1 ? `, and ${errors - 1} more error${errors === 2 ? '' : 's'}` : '';
+  const kept = state.shown ? '; the last good geometry stays' : '';
+  if (!first) return `${errors} error${errors === 1 ? '' : 's'}${kept}`;
+  return `${first.file}:${first.line}:${first.column}: ${first.message}${others}${kept}`;
+}
+
 function show(mesh) {
   const { header } = mesh;
   const errors = showDiagnostics(header.diagnostics);
@@ -136,10 +146,7 @@ function show(mesh) {
       setStatus(header.error, 'error');
       return;
     }
-    setStatus(
-      `${errors} error${errors === 1 ? '' : 's'}${state.shown ? ': the last good geometry stays' : ''}`,
-      'error',
-    );
+    setStatus(errorStatus(header.diagnostics.diagnostics, errors), 'error');
     return;
   }
   params.update(header.params || []);
