@@ -58,13 +58,6 @@ class LiveRuns {
   };
   CancelFlag enter(const std::string& channel, std::uint64_t sequence);
   void leave(const std::string& channel, const CancelFlag& flag);
-  // What the header says of a run once it is made, besides its mesh.
-  using Describe = std::function<void(Json&, const StudioMesh&, const RunReport&)>;
-  EncodedMesh mesh_answer(Json& header, const std::atomic<bool>& cancel, Plan& plan, const Describe& describe);
-  RunSettings live_settings(const RunRequest& request, const std::atomic<bool>& cancel) const;
-  EncodedMesh run_program(const RunRequest& request, Json& header, const std::atomic<bool>& cancel);
-  EncodedMesh run_facade(const RunRequest& request, Json& header, const std::atomic<bool>& cancel);
-
   const Workspace& workspace_;
   std::uint64_t face_budget_;
   std::mutex mutex_;
