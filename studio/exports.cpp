@@ -6,7 +6,6 @@
 #include <unistd.h>
 
 #include <atomic>
-#include <cctype>
 #include <cerrno>
 #include <cstdio>
 #include <filesystem>
@@ -14,29 +13,11 @@
 #include <sstream>
 
 #include "studio/client_connection.hpp"
+#include "studio/export_writer.hpp"
 
 namespace anygeo::studio {
 namespace fs = std::filesystem;
-namespace {
-
-const char* content_type(Format format) {
-  switch (format) {
-    case Format::png: return "image/png";
-    case Format::svg: return "image/svg+xml";
-    case Format::glb: return "model/gltf-binary";
-    case Format::obj: return "model/obj";
-    case Format::dxf: return "image/vnd.dxf";
-    default: return "application/octet-stream";
-  }
-}
-
-template <typename T>
-const T& compiled_or_refused(const Compilation<T>& compiled, const RunRequest& request) {
-  if (!compiled.value) throw Refusal(400, printed_diagnostics(compiled, request.path));
-  return *compiled.value;
-}
-
-}  // namespace
+namespace {}  // namespace
 
 void remove_stale_scratch_folders() {
   std::error_code error;
@@ -76,57 +57,19 @@ std::string ScratchFile::bytes() const {
 
 ExportedFile export_file(const RunRequest& request, const Workspace& workspace, std::uint64_t face_limit,
                          const std::atomic<bool>& cancel) {
-  Format format = Format::none;
-  try {
-    format = format_of("export." + request.format);
-  } catch (const std::runtime_error& e) {
-    throw Refusal(400, e.what());
-  }
-  if (format == Format::none)
-    throw Refusal(400, fmt::format("format '{}': expected obj, ply, dxf, glb, svg or png", request.format));
-  const std::string color_by = request.color_by.value_or("size");
-  try {
-    parse_color_by(color_by);
-  } catch (const std::exception& e) {
-    throw Refusal(400, e.what());
-  }
-  const bool facade = is_facade_file(request.path);
-  RunSettings settings;
-  settings.generations = request.generation;
-  settings.max_faces = face_limit;
-  settings.seed = request.seed;
-  settings.statistics = false;
-  settings.cancel = &cancel;
-  // Named for the header and the command line alike: plain characters only.
-  std::string stem = fs::path(request.path).stem().string();
-  for (char& c : stem)
-    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_' && c != '-' && c != '.') c = '_';
-  ExportedFile out;
-  out.filename = facade ? fmt::format("{}.{}", stem, request.format)
-                        : fmt::format("{}.g{}.{}", stem, request.generation, request.format);
-  std::string options = "-o " + out.filename;
-  if (request.color_by) options += " --color-by " + *request.color_by;
-  out.command = equivalent_command(request, options);
-  out.content_type = content_type(format);
+  const ExportName name = export_name(request);
+  ExportedFile out{.filename = name.filename, .content_type = name.content_type, .command = name.command};
   auto scratch = std::make_shared<ScratchFile>(out.filename);
-  const ScratchFile& file = *scratch;
-  Plan plan = facade ? anygeo::plan(compiled_or_refused(compile_facade(request, workspace), request), settings)
-                     : anygeo::plan(compiled_or_refused(compile_program(request, workspace), request), settings);
-  if (const FaceLimitError* refused = plan.refusal()) throw *refused;
-  WriterSettings written = output_settings(plan);
-  written.color_by = parse_color_by(color_by);
-  Writer writer(file.path(), plan, std::move(written));
-  if (execute(plan, {&writer.sink()}).cancelled)
+  if (!write_export(request, workspace, face_limit, cancel, scratch->path()))
     throw Refusal(kClientClosedRequest, "the client closed its connection");
-  writer.commit();
   // An OBJ with materials names its .mtl beside it: both go in one zip, one download.
-  const fs::path library = fs::path(file.path()).replace_extension(".mtl");
-  if (format == Format::obj && fs::exists(library)) {
+  const fs::path library = fs::path(scratch->path()).replace_extension(".mtl");
+  if (name.format == Format::obj && fs::exists(library)) {
     const std::string obj = out.filename;
     out.filename = fs::path(obj).replace_extension(".zip").string();
     out.content_type = "application/zip";
     auto zip = std::make_shared<ScratchFile>(out.filename);
-    write_zip(zip->path(), {{obj, file.path()}, {library.filename().string(), library.string()}});
+    write_zip(zip->path(), {{obj, scratch->path()}, {library.filename().string(), library.string()}});
     scratch = std::move(zip);
   }
   out.file = std::move(scratch);

@@ -40,6 +40,13 @@ std::string printed_diagnostics(const Compilation<T>& compiled, const std::strin
   return text;
 }
 
+// The compiled file, or a Refusal (400) whose message is its diagnostics as printed.
+template <typename T>
+const T& compiled_or_refused(const Compilation<T>& compiled, const RunRequest& request) {
+  if (!compiled.value) throw Refusal(400, printed_diagnostics(compiled, request.path));
+  return *compiled.value;
+}
+
 // "anygeo-run rules/q3_t5.rules -g 5 -D w1=0.5", run in the workspace; `extra` goes last ("-o g5.dxf").
 std::string equivalent_command(const RunRequest& request, const std::string& extra = {});
 

@@ -1,0 +1,71 @@
+#include "studio/export_writer.hpp"
+
+#include <fmt/format.h>
+
+#include <cctype>
+#include <filesystem>
+
+namespace anygeo::studio {
+namespace {
+
+const char* content_type(Format format) {
+  switch (format) {
+    case Format::png: return "image/png";
+    case Format::svg: return "image/svg+xml";
+    case Format::glb: return "model/gltf-binary";
+    case Format::obj: return "model/obj";
+    case Format::dxf: return "image/vnd.dxf";
+    default: return "application/octet-stream";
+  }
+}
+
+}  // namespace
+
+ExportName export_name(const RunRequest& request) {
+  ExportName out;
+  try {
+    out.format = format_of("export." + request.format);
+  } catch (const std::runtime_error& e) {
+    throw Refusal(400, e.what());
+  }
+  if (out.format == Format::none)
+    throw Refusal(400, fmt::format("format '{}': expected obj, ply, dxf, glb, svg or png", request.format));
+  try {
+    parse_color_by(request.color_by.value_or("size"));
+  } catch (const std::exception& e) {
+    throw Refusal(400, e.what());
+  }
+  // Named for the header and the command line alike: plain characters only.
+  std::string stem = std::filesystem::path(request.path).stem().string();
+  for (char& c : stem)
+    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_' && c != '-' && c != '.') c = '_';
+  out.filename = is_facade_file(request.path) ? fmt::format("{}.{}", stem, request.format)
+                                              : fmt::format("{}.g{}.{}", stem, request.generation, request.format);
+  std::string options = "-o " + out.filename;
+  if (request.color_by) options += " --color-by " + *request.color_by;
+  out.command = equivalent_command(request, options);
+  out.content_type = content_type(out.format);
+  return out;
+}
+
+bool write_export(const RunRequest& request, const Workspace& workspace, std::uint64_t face_limit,
+                  const std::atomic<bool>& cancel, const std::string& path) {
+  RunSettings settings;
+  settings.generations = request.generation;
+  settings.max_faces = face_limit;
+  settings.seed = request.seed;
+  settings.statistics = false;
+  settings.cancel = &cancel;
+  Plan plan = is_facade_file(request.path)
+                  ? anygeo::plan(compiled_or_refused(compile_facade(request, workspace), request), settings)
+                  : anygeo::plan(compiled_or_refused(compile_program(request, workspace), request), settings);
+  if (const FaceLimitError* refused = plan.refusal()) throw *refused;
+  WriterSettings written = output_settings(plan);
+  written.color_by = parse_color_by(request.color_by.value_or("size"));
+  Writer writer(path, plan, std::move(written));
+  if (execute(plan, {&writer.sink()}).cancelled) return false;
+  writer.commit();
+  return true;
+}
+
+}  // namespace anygeo::studio
