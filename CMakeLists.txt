@@ -31,10 +31,10 @@ endif()
 
 # What a build leaves out where the platform lacks it (WebAssembly: scripts/build-wasm). Without
 # threads the runtime's pipeline runs its stages in the same order on the calling thread, with the
-# same output; without the system writers there is no PNG (Cairo), DXF (dxflib) or zip (zlib), and
+# same output; without the system writers there is no PNG (Cairo) or DXF (dxflib), and
 # asking for a .png or .dxf is an error that says so (docs/decisions.md).
 option(ANYGEO_THREADS "run on several threads, with oneTBB" ON)
-option(ANYGEO_SYSTEM_WRITERS "the writers that link system libraries: PNG (Cairo), DXF (dxflib), zip (zlib)" ON)
+option(ANYGEO_SYSTEM_WRITERS "the writers that link system libraries: PNG (Cairo), DXF (dxflib)" ON)
 add_compile_definitions(ANYGEO_THREADS=$<BOOL:${ANYGEO_THREADS}> ANYGEO_SYSTEM_WRITERS=$<BOOL:${ANYGEO_SYSTEM_WRITERS}>)
 
 if(EMSCRIPTEN)
@@ -102,13 +102,11 @@ anygeo_layer(anygeo_io io anygeo_runtime nlohmann_json::nlohmann_json glm::glm)
 if(ANYGEO_SYSTEM_WRITERS)
   find_package(PkgConfig REQUIRED)
   pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
-  pkg_check_modules(ZLIB REQUIRED IMPORTED_TARGET zlib)
   find_library(DXFLIB dxflib REQUIRED)
-  target_link_libraries(anygeo_io PUBLIC PkgConfig::CAIRO PkgConfig::ZLIB ${DXFLIB})
+  target_link_libraries(anygeo_io PUBLIC PkgConfig::CAIRO ${DXFLIB})
 else()
   get_target_property(io_sources anygeo_io SOURCES)
-  list(REMOVE_ITEM io_sources "${CMAKE_CURRENT_SOURCE_DIR}/io/picture.cpp" "${CMAKE_CURRENT_SOURCE_DIR}/io/dxf_sink.cpp"
-       "${CMAKE_CURRENT_SOURCE_DIR}/io/zip_archive.cpp")
+  list(REMOVE_ITEM io_sources "${CMAKE_CURRENT_SOURCE_DIR}/io/picture.cpp" "${CMAKE_CURRENT_SOURCE_DIR}/io/dxf_sink.cpp")
   set_target_properties(anygeo_io PROPERTIES SOURCES "${io_sources}")
 endif()
 anygeo_layer(anygeo_api api anygeo_compiler anygeo_io)
@@ -131,8 +129,9 @@ if(EMSCRIPTEN)
   set(node_command_line -sENVIRONMENT=node -sNODERAWFS=1 -sEXIT_RUNTIME=1 -sWASM_ASYNC_COMPILATION=0)
   target_link_options(anygeo-run PRIVATE ${node_command_line})
   target_link_options(anygeo-merge PRIVATE ${node_command_line})
-  # The npm package's module.
+  # The npm package's module, and the playground's worker module.
   add_subdirectory(js)
+  add_subdirectory(playground)
   return()
 endif()
 # The live view: a local web server for the page in studio/web (docs/studio.md).

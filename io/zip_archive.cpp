@@ -3,7 +3,6 @@
 #include <fcntl.h>
 #include <sys/stat.h>
 #include <unistd.h>
-#include <zlib.h>
 
 #include <cerrno>
 #include <cstring>
@@ -11,6 +10,7 @@
 #include <stdexcept>
 
 #include "io/atomic_file.hpp"
+#include "io/crc32.hpp"
 
 namespace anygeo {
 namespace {
@@ -64,15 +64,15 @@ class Source {
 
   std::uint32_t crc32() const {
     std::vector<unsigned char> buffer(1 << 20);
-    uLong crc = ::crc32_z(0, nullptr, 0);
+    std::uint32_t crc = 0;
     for (std::uint64_t at = 0; at < size_;) {
       const ssize_t n = ::pread(fd_, buffer.data(), buffer.size(), static_cast<off_t>(at));
       if (n < 0 && errno == EINTR) continue;
       if (n <= 0) fail();
-      crc = ::crc32_z(crc, buffer.data(), static_cast<z_size_t>(n));
+      crc = anygeo::crc32(crc, buffer.data(), static_cast<std::size_t>(n));
       at += static_cast<std::uint64_t>(n);
     }
-    return static_cast<std::uint32_t>(crc);
+    return crc;
   }
 
  private:

@@ -68,4 +68,15 @@ bool write_export(const RunRequest& request, const Workspace& workspace, std::ui
   return true;
 }
 
+std::optional<std::string> zipped_name(const ExportName& name, const std::string& path) {
+  if (name.format != Format::obj || !std::filesystem::exists(std::filesystem::path(path).replace_extension(".mtl")))
+    return std::nullopt;
+  return std::filesystem::path(name.filename).replace_extension(".zip").string();
+}
+
+void zip_with_library(const std::string& path, const std::string& zip) {
+  const std::filesystem::path obj(path), library = std::filesystem::path(path).replace_extension(".mtl");
+  write_zip(zip, {{obj.filename().string(), obj.string()}, {library.filename().string(), library.string()}});
+}
+
 }  // namespace anygeo::studio

@@ -5,6 +5,7 @@
 
 #include <atomic>
 #include <cstdint>
+#include <optional>
 #include <string>
 
 #include "studio/run_request.hpp"
@@ -27,5 +28,11 @@ ExportName export_name(const RunRequest& request);
 // the diagnostics as printed) and FaceLimitError past `face_limit`.
 bool write_export(const RunRequest& request, const Workspace& workspace, std::uint64_t face_limit,
                   const std::atomic<bool>& cancel, const std::string& path);
+
+// An OBJ with materials names its .mtl beside it, which goes with it in one download: the name of
+// the zip of both ("x.g5.zip"), or nothing for any other export.
+std::optional<std::string> zipped_name(const ExportName& name, const std::string& path);
+// Zips the OBJ at `path` and its .mtl into `zip`, each by its own name.
+void zip_with_library(const std::string& path, const std::string& zip);
 
 }  // namespace anygeo::studio

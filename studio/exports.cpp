@@ -62,14 +62,11 @@ ExportedFile export_file(const RunRequest& request, const Workspace& workspace, 
   auto scratch = std::make_shared<ScratchFile>(out.filename);
   if (!write_export(request, workspace, face_limit, cancel, scratch->path()))
     throw Refusal(kClientClosedRequest, "the client closed its connection");
-  // An OBJ with materials names its .mtl beside it: both go in one zip, one download.
-  const fs::path library = fs::path(scratch->path()).replace_extension(".mtl");
-  if (name.format == Format::obj && fs::exists(library)) {
-    const std::string obj = out.filename;
-    out.filename = fs::path(obj).replace_extension(".zip").string();
+  if (const std::optional<std::string> zipped = zipped_name(name, scratch->path())) {
+    auto zip = std::make_shared<ScratchFile>(*zipped);
+    zip_with_library(scratch->path(), zip->path());
+    out.filename = *zipped;
     out.content_type = "application/zip";
-    auto zip = std::make_shared<ScratchFile>(out.filename);
-    write_zip(zip->path(), {{obj, scratch->path()}, {library.filename().string(), library.string()}});
     scratch = std::move(zip);
   }
   out.file = std::move(scratch);

@@ -153,6 +153,13 @@ if(ANYGEO_WASM_TESTS)
                    "${ANYGEO_WASM_BUILD}/anygeo-run.js" "${PROJECT_SOURCE_DIR}" "${CMAKE_CURRENT_BINARY_DIR}/wasm_same_bytes")
   # The npm package (js/, its module copied into js/dist by scripts/build-wasm), packed, installed
   # into an empty project and used there as a user would.
+  # The static playground (scripts/site, into build-site/) in chromium, served and from file://.
+  if(NODE_EXECUTABLE AND CHROMIUM_EXECUTABLE)
+    add_test(NAME playground.chromium COMMAND "${NODE_EXECUTABLE}" --test "${CMAKE_CURRENT_SOURCE_DIR}/playground/playground.test.mjs"
+             WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")
+    set_tests_properties(playground.chromium PROPERTIES LABELS "browser" TIMEOUT 240 ENVIRONMENT
+      "ANYGEO_SITE=${PROJECT_SOURCE_DIR}/build-site;ANYGEO_RUN=$<TARGET_FILE:anygeo-run>;ANYGEO_CHROMIUM=${CHROMIUM_EXECUTABLE}")
+  endif()
   add_test(NAME Npm.ThePackedPackageInstalledIntoAnEmptyProjectWritesTheCommandLinesBytesAndTypeChecks
            COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/npm/installed_package.sh" "$<TARGET_FILE:anygeo-run>"
                    "${PROJECT_SOURCE_DIR}" "${CMAKE_CURRENT_BINARY_DIR}/npm_package")

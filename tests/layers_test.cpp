@@ -1,6 +1,6 @@
 // The layers' arrows, held file by file: every project header a file includes must come from a
 // layer its own folder may use (grammar + compiler -> program <- runtime <- io <- api <- cli,
-// python, js, studio, bench, fuzz, examples), and the public header from none.
+// python, js, studio <- playground, bench, fuzz, examples), and the public header from none.
 // The CMake libraries enforce the same at link time; this names the offending line.
 #include <gtest/gtest.h>
 
@@ -38,6 +38,7 @@ const std::map<std::string, std::set<std::string>> kMayInclude = {
     {"examples", {}},
     {"python", {"api/documents.hpp"}},
     {"js", {"api/documents.hpp"}},
+    {"playground", {"api/documents.hpp", "studio"}},  // the studio's answers, without its server
     {"studio", {"api/documents.hpp"}},
 };
 

@@ -6,10 +6,25 @@
 #include <stdexcept>
 
 #include "api/anygeo.hpp"
+#include "io/crc32.hpp"
 #include "support.hpp"
 
 namespace anygeo {
 namespace {
+
+// The standard's check value, and a CRC carried on across pieces of every length around the
+// eight bytes a step: what the whole gives, as a member read in pieces of a megabyte is.
+TEST(Crc32, GivesTheCheckValueAndTheSameAcrossPiecesOfAnyLength) {
+  const std::string check = "123456789";
+  EXPECT_EQ(crc32(0, reinterpret_cast<const unsigned char*>(check.data()), check.size()), 0xCBF43926u);
+  EXPECT_EQ(crc32(0, nullptr, 0), 0u);
+  std::vector<unsigned char> bytes(1000);
+  for (std::size_t i = 0; i < bytes.size(); ++i) bytes[i] = static_cast<unsigned char>(i * 131 + (i >> 3));
+  const std::uint32_t whole = crc32(0, bytes.data(), bytes.size());
+  for (std::size_t cut = 0; cut <= 17; ++cut)
+    EXPECT_EQ(crc32(crc32(0, bytes.data(), cut), bytes.data() + cut, bytes.size() - cut), whole) << cut;
+  EXPECT_EQ(whole, 0x298A27D5u);  // Python's zlib.crc32 of the same bytes
+}
 
 class ZipArchive : public ::testing::Test {
  protected:

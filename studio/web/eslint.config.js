@@ -1,7 +1,8 @@
 // The page's modules run in the browser; the tests under tests/studio and tests/editors run in node
 // and hand functions to the browser (page.evaluate), so they see both sets of globals; this file,
 // the formatter beside it and the benchmarks' scripts run in node; the npm package (js/) runs in
-// both, its tests (tests/npm) in node.
+// both, its tests (tests/npm) in node; the playground's page and worker (playground/) in the browser,
+// its site builder in node.
 // scripts/lint runs this from the repository root: eslint --config studio/web/eslint.config.js.
 import js from '@eslint/js';
 import globals from 'globals';
@@ -13,15 +14,23 @@ export default [
     languageOptions: { ecmaVersion: 2022, sourceType: 'module', globals: globals.browser },
   },
   {
-    files: ['tests/studio/**/*.mjs', 'tests/editors/**/*.mjs'],
+    files: ['tests/studio/**/*.mjs', 'tests/editors/**/*.mjs', 'tests/playground/**/*.mjs'],
     languageOptions: { ecmaVersion: 2024, sourceType: 'module', globals: { ...globals.node, ...globals.browser } },
+  },
+  {
+    files: ['playground/*.js'],
+    languageOptions: { ecmaVersion: 2022, sourceType: 'module', globals: { ...globals.browser, ...globals.worker } },
+  },
+  {
+    files: ['playground/worker.js'],
+    languageOptions: { sourceType: 'script' },
   },
   {
     files: ['js/*.js'],
     languageOptions: { ecmaVersion: 2022, sourceType: 'module', globals: { ...globals.node, ...globals.browser } },
   },
   {
-    files: ['studio/web/*.js', 'bench/**/*.mjs', 'js/*.mjs', 'tests/npm/**/*.mjs'],
+    files: ['studio/web/*.js', 'bench/**/*.mjs', 'js/*.mjs', 'playground/*.mjs', 'tests/npm/**/*.mjs'],
     languageOptions: { ecmaVersion: 2022, sourceType: 'module', globals: globals.node },
   },
 ];

@@ -352,7 +352,8 @@ async function start() {
   state.exportLimit = workspace.export_limit || state.exportLimit;
   // The server's budget caps what a page asks for; the page may only ask for less.
   $('budget').value = $('budget').max = state.budget;
-  $('files-pane').hidden = !!workspace.open;
+  // A file opened alone hides the list, unless the workspace asks for it (the playground's does).
+  $('files-pane').hidden = !!workspace.open && !workspace.show_files;
   // A folder opens at its shallowest file: a subdivision of the catalog rather than a rule of lib/.
   const depth = (file) => file.path.split('/').length;
   const first = workspace.open || [...state.files].sort((a, b) => depth(a) - depth(b))[0]?.path;

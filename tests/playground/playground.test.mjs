@@ -1,0 +1,146 @@
+// The static playground (scripts/site) in Debian's Chromium, twice: served by a plain static
+// server on 127.0.0.1, and opened from file://. Each time: the page loads to its first picture,
+// a link opens a file of the catalog, keys run generations (a newer run stops the one in
+// progress), an error shows its message in the status line, an export's bytes are anygeo-run's,
+// and a saved file survives a reload.
+//   ANYGEO_SITE=build-site ANYGEO_RUN=build/anygeo-run node --test tests/playground/playground.test.mjs
+import { test, before, after } from 'node:test';
+import assert from 'node:assert/strict';
+import { execFileSync } from 'node:child_process';
+import fs from 'node:fs';
+import http from 'node:http';
+import os from 'node:os';
+import path from 'node:path';
+import { pathToFileURL } from 'node:url';
+
+import { SOURCE, SUB43, openBrowser, waitForFaces } from '../studio/harness.mjs';
+
+const SITE = path.resolve(process.env.ANYGEO_SITE || path.join(SOURCE, 'build-site'));
+const RUN = process.env.ANYGEO_RUN || path.join(SOURCE, 'build/anygeo-run');
+const TYPES = { '.html': 'text/html', '.js': 'text/javascript', '.css': 'text/css', '.png': 'image/png' };
+
+// A static host and nothing more: files by path, 404 otherwise.
+function serve(folder) {
+  const server = http.createServer((req, res) => {
+    const file = path.join(folder, decodeURIComponent(new URL(req.url, 'http://x').pathname));
+    if (!file.startsWith(folder) || !fs.existsSync(file) || fs.statSync(file).isDirectory()) {
+      res.writeHead(404).end();
+      return;
+    }
+    res.writeHead(200, { 'Content-Type': TYPES[path.extname(file)] || 'application/octet-stream' });
+    fs.createReadStream(file).pipe(res);
+  });
+  return new Promise((resolve) => server.listen(0, '127.0.0.1', () => resolve(server)));
+}
+
+let server, browser, scratch;
+before(async () => {
+  assert.ok(fs.existsSync(path.join(SITE, 'index.html')), `no playground in ${SITE}: run scripts/site`);
+  server = await serve(SITE);
+  browser = await openBrowser();
+  scratch = fs.mkdtempSync(path.join(os.tmpdir(), 'anygeo-playground-test-'));
+});
+after(async () => {
+  await browser?.close();
+  server?.close();
+  if (scratch) fs.rmSync(scratch, { recursive: true, force: true });
+});
+
+const status = () => browser.page.textContent('#status');
+const ready = () =>
+  browser.page.waitForFunction(() => document.getElementById('status')?.dataset.state === 'ready', null, {
+    timeout: 30000,
+  });
+
+for (const [where, base] of [
+  ['from a static server', () => `http://127.0.0.1:${server.address().port}/`],
+  ['from file://', () => pathToFileURL(SITE).href + '/'],
+]) {
+  test(`${where}: the page loads to its first picture`, async (t) => {
+    const started = Date.now();
+    await browser.page.goto(`${base()}index.html`);
+    await ready();
+    t.diagnostic(`first picture ${Date.now() - started} ms after the page was asked for (${await status()})`);
+    assert.match(await status(), /^generation \d+: [\d,]+ faces/);
+    assert.deepEqual(browser.errors, []);
+  });
+
+  test(`${where}: a link opens Subdivision 43, and keys run its generations, a newer run stopping the older`, async (t) => {
+    const { page } = browser;
+    await page.goto('about:blank');
+    await page.goto(`${base()}index.html#open=${encodeURIComponent(SUB43)}`);
+    await ready();
+    assert.equal(await page.textContent('#title'), SUB43);
+    await page.focus('#view canvas');
+    await page.keyboard.press('6');
+    await waitForFaces(page, '33,560');
+    // Generation 8 takes a second or more in WebAssembly. Pressed again and followed at once by 3,
+    // its run is stopped (its worker ended): 3 shows long before 8 would have.
+    let started = Date.now();
+    await page.keyboard.press('8');
+    await waitForFaces(page, '1,101,704');
+    const eight = Date.now() - started;
+    await page.keyboard.press('7');
+    await waitForFaces(page, '190,696');
+    started = Date.now();
+    await page.keyboard.press('8');
+    await page.keyboard.press('3');
+    await waitForFaces(page, '172');
+    const three = Date.now() - started;
+    t.diagnostic(`generation 8 shown ${eight} ms after its key; 3 after 8 and 3, ${three} ms`);
+    assert.ok(three < 0.75 * eight, `3 took ${three} ms, generation 8 alone ${eight} ms: 8 was not stopped`);
+    await ready();
+    assert.match(await status(), /^generation 3: 172 faces/);
+  });
+
+  test(`${where}: an error shows its message in the status line, and undoing it runs again`, async () => {
+    const { page } = browser;
+    await page.click('.cm-content');
+    await page.keyboard.press('Control+End');
+    await page.keyboard.type('\nnode x = nowhere');
+    await page.waitForFunction(() => document.getElementById('status').dataset.state === 'error', null, {
+      timeout: 20000,
+    });
+    assert.match(await status(), /q12_t9_p2_o10\.rules:\d+:\d+: .+; the last good geometry stays/);
+    for (let i = 0; i < 20 && (await page.textContent('.cm-content')).includes('nowhere'); ++i)
+      await page.keyboard.press('Control+z');
+    await ready();
+  });
+
+  test(`${where}: an export's bytes are anygeo-run's`, async () => {
+    const { page } = browser;
+    await page.focus('#view canvas');
+    await page.keyboard.press('5');
+    await waitForFaces(page, '5,752');
+    for (const format of ['obj', 'ply', 'glb', 'svg']) {
+      const [download] = await Promise.all([
+        page.waitForEvent('download'),
+        page.click(`#exports button[data-format="${format}"]`),
+      ]);
+      assert.equal(download.suggestedFilename(), `q12_t9_p2_o10.g5.${format}`);
+      const saved = path.join(scratch, `page.${format}`);
+      await download.saveAs(saved);
+      // The command the page shows, run as it says, makes the same file.
+      const [program, ...args] = (await page.textContent('#command')).split(' ');
+      assert.equal(program, 'anygeo-run');
+      assert.deepEqual(args.slice(0, 5), [SUB43, '-g', '5', '-o', `q12_t9_p2_o10.g5.${format}`]);
+      const cli = path.join(scratch, args[4]);
+      args[4] = cli;
+      execFileSync(RUN, [...args, '--no-sync'], { cwd: SOURCE, stdio: 'pipe' });
+      assert.ok(fs.readFileSync(saved).equals(fs.readFileSync(cli)), `${format}: the page's file is anygeo-run's`);
+    }
+  });
+
+  test(`${where}: a saved file survives a reload`, async () => {
+    const { page } = browser;
+    const mark = `# saved ${where} at ${Date.now()}`;
+    await page.click('.cm-content');
+    await page.keyboard.press('Control+End');
+    await page.keyboard.type(`\n${mark}`);
+    await page.keyboard.press('Control+s');
+    await page.waitForFunction(() => document.getElementById('dirty').hidden, null, { timeout: 10000 });
+    await page.reload();
+    await ready();
+    assert.ok((await page.textContent('.cm-content')).includes(mark), 'the saved text is back after a reload');
+  });
+}
