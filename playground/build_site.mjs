@@ -70,6 +70,10 @@ if (/<\/script/i.test(worker)) throw new Error('the worker script holds </script
 const page = readFileSync(join(studioWeb, 'index.html'), 'utf8')
   .replace('<title>anygeo studio</title>', '<title>anygeo playground</title>')
   .replace('<strong>anygeo studio</strong>', '<strong>anygeo playground</strong> <a href="gallery.html">gallery</a>')
+  .replace(
+    '<button id="save" title="Ctrl+S">save</button>',
+    '<button id="save" title="Ctrl+S">save</button> <button id="share" title="a link that carries this design">share</button> <span id="share-status"></span>',
+  )
   .replace('href="/app.css"', 'href="app.css"')
   .replace(
     '<script type="module" src="/app.js"></script>',
@@ -81,7 +85,7 @@ const page = readFileSync(join(studioWeb, 'index.html'), 'utf8')
       '<script src="app.js"></script>',
     ].join('\n'),
   );
-if (!page.includes('id="anygeo-worker"') || page.includes('src="/'))
+if (!page.includes('id="anygeo-worker"') || !page.includes('id="share"') || page.includes('src="/'))
   throw new Error('index.html changed: update build_site.mjs');
 writeFileSync(join(out, 'index.html'), page);
 

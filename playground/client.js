@@ -9,6 +9,7 @@
 // inlined as base64 (globalThis.anygeoWasm, from wasm.js), the catalog's files as JSON
 // (globalThis.anygeoCatalog, from catalog.js). The user's own files live in localStorage.
 import { decodeMesh } from '../studio/web/src/client.js';
+import { designFragment, designOf } from './share.js';
 
 export { decodeMesh };
 
@@ -30,6 +31,9 @@ function keep(path, text) {
   files[path] = text;
   localStorage.setItem(STORAGE_KEY, JSON.stringify(files));
 }
+
+// A shared design's files: in the workspace for this visit, not kept unless saved.
+let shared = {};
 
 let compiled = null;
 function wasmModule() {
@@ -67,7 +71,12 @@ function start() {
       new Promise((resolve) => {
         const id = nextId++;
         pending.set(id, { resolve, message: null });
-        started.postMessage({ id, call: 'init', module, catalog: { ...globalThis.anygeoCatalog, ...ownFiles() } });
+        started.postMessage({
+          id,
+          call: 'init',
+          module,
+          catalog: { ...globalThis.anygeoCatalog, ...ownFiles(), ...shared },
+        });
       }),
   );
   return ready;
@@ -113,12 +122,25 @@ function restart() {
   });
 }
 
-// The catalog and the user's files; a link's #open=PATH (the gallery's) opens that file, with the
-// list of the others beside it.
+// The catalog and the user's files, with the list of them shown beside the file opened: a link's
+// #open=PATH (the gallery's), or the design a shared link carries (#design=...), opened with its
+// generation, seed and parameters.
 export async function workspace() {
+  let design = null;
+  try {
+    design = await designOf(location.hash);
+  } catch (error) {
+    shareStatus(`this link's design could not be opened: ${error.message}`);
+  }
+  if (design) shared = { ...design.files, [design.path]: design.text };
   const listing = answered(await ask('workspace'));
-  const open = new URLSearchParams(location.hash.slice(1)).get('open');
-  return { ...listing, open: listing.files.some((f) => f.path === open) ? open : null, show_files: true };
+  const open = design?.path ?? new URLSearchParams(location.hash.slice(1)).get('open');
+  return {
+    ...listing,
+    open: listing.files.some((f) => f.path === open) ? open : null,
+    show_files: true,
+    design: design && { generation: design.generation, seed: Number(design.seed), defines: design.defines },
+  };
 }
 
 export const readFile = async (path) => answered(await ask('read', { path }));
@@ -143,10 +165,42 @@ export function watchFile(path, version, signal) {
 export const sheetUrl = (path) => globalThis.anygeoSheets?.[path] ?? '';
 
 let running = null;
+let lastRequest = null;
+
+// What Share says, beside its button.
+function shareStatus(text) {
+  const box = document.getElementById('share-status');
+  if (box) box.textContent = text;
+}
+
+// A link to the design last run: its text, the user's own files beside it (imports the catalog
+// does not have), generation, seed and parameters. It goes into the address bar, and to the
+// clipboard where the page may write there.
+async function share() {
+  if (!lastRequest) return;
+  const { path, text, generation, seed, defines } = lastRequest;
+  const files = Object.fromEntries(Object.entries(ownFiles()).filter(([p]) => p !== path));
+  try {
+    const fragment = await designFragment({ path, text, generation, seed: String(seed), defines, files });
+    history.replaceState(null, '', `#${fragment}`);
+    shareStatus(`the link to this design is in the address bar (${Math.ceil(location.href.length / 1024)} kB)`);
+    await navigator.clipboard?.writeText(location.href).then(
+      () =>
+        shareStatus(
+          `the link to this design is in the address bar and copied (${Math.ceil(location.href.length / 1024)} kB)`,
+        ),
+      () => {},
+    );
+  } catch (error) {
+    shareStatus(error.message);
+  }
+}
+document.getElementById('share')?.addEventListener('click', share);
 
 // As the studio's run: the decoded mesh with its milliseconds, or null where a newer run
 // superseded it.
 export async function run(request) {
+  lastRequest = request;
   if (running) {
     running.superseded = true;
     restart();

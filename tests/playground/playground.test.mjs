@@ -144,3 +144,96 @@ for (const [where, base] of [
     assert.ok((await page.textContent('.cm-content')).includes(mark), 'the saved text is back after a reload');
   });
 }
+
+// A link made on one browser, opened on another with nothing stored: the design as it was shared.
+test('a share link opened in a fresh browser runs the same design, to the same export bytes', async () => {
+  const { page } = browser;
+  await page.goto('about:blank');
+  await page.goto(`http://127.0.0.1:${server.address().port}/index.html#open=${encodeURIComponent(SUB43)}`);
+  await ready();
+  await page.click('.cm-content');
+  await page.keyboard.press('Control+End');
+  await page.keyboard.type('\n# shared, not saved');
+  await page.focus('#view canvas');
+  await page.keyboard.press('5');
+  await waitForFaces(page, '5,752');
+  // A parameter moved on its slider: the link carries the value, which the file does not say.
+  await page.evaluate(() => {
+    const slider = document.querySelector('input[data-param="w1"]');
+    slider.value = '0.5';
+    slider.dispatchEvent(new Event('input'));
+  });
+  await page.waitForFunction(() => document.querySelector('#params .changed'));
+  await ready();
+  const exported = async (p) => {
+    const [download] = await Promise.all([p.waitForEvent('download'), p.click('#exports button[data-format="obj"]')]);
+    const saved = path.join(scratch, `shared-${Date.now()}.obj`);
+    await download.saveAs(saved);
+    return fs.readFileSync(saved);
+  };
+  const original = await exported(page);
+  await page.click('#share');
+  await page.waitForFunction(() => location.hash.startsWith('#design='));
+  const link = page.url();
+  assert.ok(link.length < 32768, `${link.length} characters`);
+
+  const fresh = await openBrowser();
+  try {
+    await fresh.page.goto(link);
+    await fresh.page.waitForFunction(() => document.getElementById('status')?.dataset.state === 'ready', null, {
+      timeout: 30000,
+    });
+    assert.equal(await fresh.page.textContent('#title'), SUB43);
+    assert.ok((await fresh.page.textContent('.cm-content')).includes('# shared, not saved'));
+    assert.equal(await fresh.page.textContent('#generation-value'), '5');
+    assert.ok((await exported(fresh.page)).equals(original), "the link's design exports the same OBJ");
+    assert.deepEqual(fresh.errors, []);
+  } finally {
+    await fresh.close();
+  }
+});
+
+test('a design too large for a link is refused with a message that offers the file instead', async () => {
+  const { page } = browser;
+  // Text that does not compress: a link of it would pass 32 kB.
+  let noise = '';
+  // xorshift32, in 32-bit integers (a multiplying generator passes 2^53 and repeats itself).
+  for (let i = 0, x = 2463534242; i < 1500; ++i) {
+    let word = '';
+    for (let k = 0; k < 40; ++k) {
+      x ^= x << 13;
+      x ^= x >>> 17;
+      x ^= x << 5;
+      word += String.fromCharCode(97 + ((x >>> 0) % 26));
+    }
+    noise += `\n# ${word}`;
+  }
+  // Share links the design last run: the run of the edit is waited for.
+  await page.evaluate(() => {
+    window.runsSeen = 0;
+    new MutationObserver(() => {
+      if (document.getElementById('status').dataset.state === 'running') window.runsSeen += 1;
+    }).observe(document.getElementById('status'), { attributes: true });
+  });
+  await page.click('.cm-content');
+  await page.keyboard.press('Control+End');
+  await page.keyboard.insertText(noise);
+  await page.waitForFunction(() => window.runsSeen > 0, null, { timeout: 30000 });
+  await ready();
+  const before = page.url();
+  await page.click('#share');
+  await page.waitForFunction(() => /save the file/.test(document.getElementById('share-status').textContent));
+  assert.match(
+    await page.textContent('#share-status'),
+    /needs a link of \d+ kB, more than the 32 kB .*save the file \(Ctrl\+S\) and send it instead/,
+  );
+  assert.equal(page.url(), before, 'the address bar keeps the last link that fits');
+});
+
+test('a damaged link says so and opens the playground as it is', async () => {
+  const { page } = browser;
+  await page.goto('about:blank');
+  await page.goto(`http://127.0.0.1:${server.address().port}/index.html#design=AAAA-not-deflate`);
+  await ready();
+  assert.match(await page.textContent('#share-status'), /this link's design could not be opened: the link is damaged/);
+});

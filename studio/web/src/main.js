@@ -220,12 +220,17 @@ function setGeneration(g) {
 
 // --- files ---------------------------------------------------------------------------------------
 
-async function openFile(path, { generation, line } = {}) {
+// `seed` and `defines` set the run's (a link that carries a design opens with its own).
+async function openFile(path, { generation, line, seed, defines } = {}) {
   if (!(await file.open(path))) return;
   state.fitNext = true;
   // A facade names its panels' generations itself.
   $('generation').disabled = file.kind === 'facade';
-  params.defines = {};
+  params.defines = { ...defines };
+  if (seed !== undefined) {
+    state.seed = seed;
+    $('seed').value = seed;
+  }
   $('title').textContent = file.path;
   document.title = `${file.path} · anygeo studio`;
   markCurrent($('files'), file.path);
@@ -358,7 +363,8 @@ async function start() {
   const depth = (file) => file.path.split('/').length;
   const first = workspace.open || [...state.files].sort((a, b) => depth(a) - depth(b))[0]?.path;
   listFiles();
-  if (first) await openFile(first);
+  // A design the workspace brings (the playground's link) opens as it was shared.
+  if (first) await openFile(first, workspace.design || {});
   else setStatus(`no rule files in ${workspace.root}`, 'failed');
   view.canvas.focus();
 }
