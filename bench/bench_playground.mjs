@@ -7,12 +7,11 @@
 // first picture from a local static server.
 //   node bench/bench_playground.mjs [repetitions] [generation]   (after scripts/build)
 /* global document -- in the functions handed to the page */
-import { spawn } from 'node:child_process';
 import { readFileSync } from 'node:fs';
 import http from 'node:http';
 import path from 'node:path';
 
-import { SOURCE, SUB43, openBrowser } from '../tests/studio/harness.mjs';
+import { SOURCE, SUB43, openBrowser, startStudio } from '../tests/studio/harness.mjs';
 
 const repetitions = Number(process.argv[2] ?? 5);
 const generation = Number(process.argv[3] ?? 7);
@@ -29,19 +28,8 @@ const server = http.createServer((req, res) => {
   }
 });
 await new Promise((resolve) => server.listen(0, '127.0.0.1', resolve));
-const studio = spawn(path.join(SOURCE, 'build/studio/anygeo-studio'), [SOURCE, '--port', '0'], {
-  stdio: ['ignore', 'pipe', 'pipe'],
-});
-const studioUrl = await new Promise((resolve) => {
-  let output = '';
-  const read = (chunk) => {
-    output += chunk;
-    const m = /http:\/\/[^\s]+/.exec(output);
-    if (m) resolve(m[0].replace(/\/$/, ''));
-  };
-  studio.stdout.on('data', read);
-  studio.stderr.on('data', read);
-});
+const studio = startStudio(SOURCE);
+const studioUrl = await studio.url;
 
 const browser = await openBrowser();
 const { page } = browser;
@@ -90,5 +78,5 @@ console.log(
     `(${(median(pageTimes) / median(serverTimes)).toFixed(2)}x)`,
 );
 await browser.close();
-studio.kill('SIGTERM');
+studio.stop();
 server.close();
