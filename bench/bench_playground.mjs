@@ -8,26 +8,17 @@
 //   node bench/bench_playground.mjs [repetitions] [generation]   (after scripts/build)
 /* global document -- in the functions handed to the page */
 import { readFileSync } from 'node:fs';
-import http from 'node:http';
 import path from 'node:path';
 
 import { SOURCE, SUB43, openBrowser, startStudio } from '../tests/studio/harness.mjs';
+import { serve } from '../tests/playground/static_server.mjs';
 
 const repetitions = Number(process.argv[2] ?? 5);
 const generation = Number(process.argv[3] ?? 7);
 const site = path.join(SOURCE, 'build-site');
 const median = (v) => [...v].sort((a, b) => a - b)[Math.floor(v.length / 2)];
 
-const server = http.createServer((req, res) => {
-  const file = path.join(site, decodeURIComponent(new URL(req.url, 'http://x').pathname));
-  try {
-    res.writeHead(200, { 'Content-Type': file.endsWith('.html') ? 'text/html' : 'text/javascript' });
-    res.end(readFileSync(file));
-  } catch {
-    res.writeHead(404).end();
-  }
-});
-await new Promise((resolve) => server.listen(0, '127.0.0.1', resolve));
+const server = await serve(site);
 const studio = startStudio(SOURCE);
 const studioUrl = await studio.url;
 

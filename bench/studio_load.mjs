@@ -69,8 +69,12 @@ function exportedFaces(format, bytes) {
 }
 
 class Figures {
-  constructor() { Object.assign(this, { latencies: {}, answered: 0, busy: 0, conflicts: 0, resent: 0, wrong: [] }); }
-  time(kind, ms) { (this.latencies[kind] ||= []).push(ms); }
+  constructor() {
+    Object.assign(this, { latencies: {}, answered: 0, busy: 0, conflicts: 0, resent: 0, wrong: [] });
+  }
+  time(kind, ms) {
+    (this.latencies[kind] ||= []).push(ms);
+  }
   percentiles() {
     const rows = {};
     for (const [kind, all] of Object.entries(this.latencies)) {
@@ -86,7 +90,9 @@ class Figures {
 async function author({ url, dir, n, until, expected, figures }) {
   const file = `rules/author${n}.rules`;
   const onDisk = path.join(dir, file);
-  const texts = Object.fromEntries(VARIANTS.map((v) => [v, fs.readFileSync(path.join(SOURCE, 'rules', `${v}.rules`), 'utf8')]));
+  const texts = Object.fromEntries(
+    VARIANTS.map((v) => [v, fs.readFileSync(path.join(SOURCE, 'rules', `${v}.rules`), 'utf8')]),
+  );
   let version = null;
   let sequence = 0;
   const headers = { 'Content-Type': 'application/json' };
@@ -107,12 +113,15 @@ async function author({ url, dir, n, until, expected, figures }) {
     figures.time(kind, performance.now() - began);
     if (res.status === 503) {
       figures.busy += 1;
-      if (!/the studio is busy/.test(Buffer.from(bytes).toString())) figures.wrong.push(`${kind}: a 503 that does not say why`);
+      if (!/the studio is busy/.test(Buffer.from(bytes).toString()))
+        figures.wrong.push(`${kind}: a 503 that does not say why`);
       return null;
     }
     return { res, bytes };
   };
-  const expect = (holds, what) => { if (!holds) figures.wrong.push(`author ${n}: ${what}`); };
+  const expect = (holds, what) => {
+    if (!holds) figures.wrong.push(`author ${n}: ${what}`);
+  };
 
   while (performance.now() < until) {
     sequence += 1;
@@ -123,14 +132,21 @@ async function author({ url, dir, n, until, expected, figures }) {
     // From the second edit on, every fifth: an author slowed down (a sanitizer build) meets it too.
     const raced = sequence % 5 === 2 && version !== null;
     if (raced) fs.writeFileSync(onDisk, `${texts[variant]}\n# another editor's edit\n`);
-    const saved = await timed('save', () => fetch(`${url}/api/file?path=${file}`, {
-      method: 'PUT', headers, body: JSON.stringify({ text, version }),
-    }));
+    const saved = await timed('save', () =>
+      fetch(`${url}/api/file?path=${file}`, {
+        method: 'PUT',
+        headers,
+        body: JSON.stringify({ text, version }),
+      }),
+    );
     if (saved) {
       const body = JSON.parse(Buffer.from(saved.bytes).toString());
       if (raced) {
         expect(saved.res.status === 409, `a save over another editor's edit answered ${saved.res.status}`);
-        expect(fs.readFileSync(onDisk, 'utf8').includes("another editor's edit"), 'the other editor\'s edit was overwritten');
+        expect(
+          fs.readFileSync(onDisk, 'utf8').includes("another editor's edit"),
+          "the other editor's edit was overwritten",
+        );
         figures.conflicts += 1;
         const reread = await (await fetch(`${url}/api/file?path=${file}`)).json();
         version = reread.version;
@@ -142,30 +158,42 @@ async function author({ url, dir, n, until, expected, figures }) {
     }
 
     const generation = GENERATIONS[(n * 7 + sequence) % GENERATIONS.length];
-    const ran = await timed(`run g${generation}`, () => fetch(`${url}/api/run`, {
-      method: 'POST', headers,
-      body: JSON.stringify({ path: file, text, generation, channel: `author ${n}`, sequence }),
-    }));
+    const ran = await timed(`run g${generation}`, () =>
+      fetch(`${url}/api/run`, {
+        method: 'POST',
+        headers,
+        body: JSON.stringify({ path: file, text, generation, channel: `author ${n}`, sequence }),
+      }),
+    );
     if (ran) {
       expect(ran.res.status === 200, `a run answered ${ran.res.status}`);
       const header = meshHeader(ran.bytes);
       const want = expected[variant][generation];
       expect(header.ok && !header.cancelled, `a run of ${variant} g${generation} was not ok: ${header.error}`);
-      expect(header.faces === want.faces && header.corners === want.corners,
-        `${variant} g${generation}: ${header.faces} faces, ${header.corners} corners; anygeo-run makes ${want.faces}, ${want.corners}`);
+      expect(
+        header.faces === want.faces && header.corners === want.corners,
+        `${variant} g${generation}: ${header.faces} faces, ${header.corners} corners; anygeo-run makes ${want.faces}, ${want.corners}`,
+      );
       figures.answered += 1;
     }
 
     if (sequence % 3 === 0) {
       const format = sequence % 2 ? 'ply' : 'obj';
       const g = EXPORT_GENERATIONS[sequence % EXPORT_GENERATIONS.length];
-      const exported = await timed(`export g${g}`, () => fetch(`${url}/api/export`, {
-        method: 'POST', headers, body: JSON.stringify({ path: file, text, generation: g, format }),
-      }));
+      const exported = await timed(`export g${g}`, () =>
+        fetch(`${url}/api/export`, {
+          method: 'POST',
+          headers,
+          body: JSON.stringify({ path: file, text, generation: g, format }),
+        }),
+      );
       if (exported) {
         expect(exported.res.status === 200, `an export answered ${exported.res.status}`);
         const faces = exportedFaces(format, exported.bytes);
-        expect(faces === expected[variant][g].faces, `${variant} g${g} ${format}: ${faces} faces; anygeo-run makes ${expected[variant][g].faces}`);
+        expect(
+          faces === expected[variant][g].faces,
+          `${variant} g${g} ${format}: ${faces} faces; anygeo-run makes ${expected[variant][g].faces}`,
+        );
         figures.answered += 1;
       }
     }
@@ -176,20 +204,33 @@ async function author({ url, dir, n, until, expected, figures }) {
 export async function loadStudio({ seconds = 60, clients = 8 } = {}) {
   const dir = fs.mkdtempSync(path.join(os.tmpdir(), 'anygeo-studio-load-'));
   fs.cpSync(path.join(SOURCE, 'rules'), path.join(dir, 'rules'), { recursive: true });
-  for (let n = 0; n < clients; ++n) fs.copyFileSync(path.join(SOURCE, 'rules', `${VARIANTS[0]}.rules`), path.join(dir, `rules/author${n}.rules`));
+  for (let n = 0; n < clients; ++n)
+    fs.copyFileSync(path.join(SOURCE, 'rules', `${VARIANTS[0]}.rules`), path.join(dir, `rules/author${n}.rules`));
   const expected = Object.fromEntries(VARIANTS.map((v) => [v, cliCounts(path.join(SOURCE, 'rules', `${v}.rules`))]));
   const studio = startStudio(dir);
   try {
     const url = await studio.url;
     const figures = new Figures();
     let rssMax = 0;
-    const sampler = setInterval(() => { rssMax = Math.max(rssMax, memory(studio.child.pid).rss); }, 100);
+    const sampler = setInterval(() => {
+      rssMax = Math.max(rssMax, memory(studio.child.pid).rss);
+    }, 100);
     const until = performance.now() + seconds * 1000;
     await Promise.all(Array.from({ length: clients }, (_, n) => author({ url, dir, n, until, expected, figures })));
     clearInterval(sampler);
     const { peak } = memory(studio.child.pid);
-    return { clients, seconds, latency: figures.percentiles(), answered: figures.answered, busy: figures.busy,
-      conflicts: figures.conflicts, resent: figures.resent, wrong: figures.wrong, rssMaxMb: rssMax, peakMb: peak };
+    return {
+      clients,
+      seconds,
+      latency: figures.percentiles(),
+      answered: figures.answered,
+      busy: figures.busy,
+      conflicts: figures.conflicts,
+      resent: figures.resent,
+      wrong: figures.wrong,
+      rssMaxMb: rssMax,
+      peakMb: peak,
+    };
   } finally {
     studio.child.kill('SIGTERM');
     fs.rmSync(dir, { recursive: true, force: true });
@@ -197,13 +238,17 @@ export async function loadStudio({ seconds = 60, clients = 8 } = {}) {
 }
 
 export function printFigures(f) {
-  console.log(`${f.clients} authors for ${f.seconds} s: ${f.answered} answers checked, ${f.busy} refused as busy (503), ` +
-    `${f.conflicts} saves over another editor's edit refused (409), ${f.resent} sent again on a new connection, ` +
-    `${f.wrong.length} wrong`);
+  console.log(
+    `${f.clients} authors for ${f.seconds} s: ${f.answered} answers checked, ${f.busy} refused as busy (503), ` +
+      `${f.conflicts} saves over another editor's edit refused (409), ${f.resent} sent again on a new connection, ` +
+      `${f.wrong.length} wrong`,
+  );
   console.log(`studio memory: resident at most ${f.rssMaxMb.toFixed(0)} MB sampled, peak ${f.peakMb.toFixed(0)} MB`);
   console.log(`${'request'.padEnd(12)} ${'count'.padStart(6)} ${'p50 ms'.padStart(9)} ${'p99 ms'.padStart(9)}`);
   for (const [kind, row] of Object.entries(f.latency).sort())
-    console.log(`${kind.padEnd(12)} ${String(row.count).padStart(6)} ${row.p50.toFixed(1).padStart(9)} ${row.p99.toFixed(1).padStart(9)}`);
+    console.log(
+      `${kind.padEnd(12)} ${String(row.count).padStart(6)} ${row.p50.toFixed(1).padStart(9)} ${row.p99.toFixed(1).padStart(9)}`,
+    );
   for (const line of f.wrong.slice(0, 20)) console.log(`wrong: ${line}`);
 }
 

@@ -160,6 +160,14 @@ if(ANYGEO_WASM_TESTS)
     set_tests_properties(playground.chromium PROPERTIES LABELS "browser" TIMEOUT 240 ENVIRONMENT
       "ANYGEO_SITE=${PROJECT_SOURCE_DIR}/build-site;ANYGEO_RUN=$<TARGET_FILE:anygeo-run>;ANYGEO_CHROMIUM=${CHROMIUM_EXECUTABLE}")
   endif()
+  # Its core checks in Firefox ESR, through WebDriver BiDi (puppeteer-core).
+  find_program(FIREFOX_EXECUTABLE firefox-esr)
+  if(NODE_EXECUTABLE AND FIREFOX_EXECUTABLE AND EXISTS "${PROJECT_SOURCE_DIR}/studio/web/node_modules/puppeteer-core")
+    add_test(NAME playground.firefox COMMAND "${NODE_EXECUTABLE}" --test "${CMAKE_CURRENT_SOURCE_DIR}/playground/firefox.test.mjs"
+             WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")
+    set_tests_properties(playground.firefox PROPERTIES LABELS "browser" TIMEOUT 240 ENVIRONMENT
+      "ANYGEO_SITE=${PROJECT_SOURCE_DIR}/build-site;ANYGEO_RUN=$<TARGET_FILE:anygeo-run>;ANYGEO_FIREFOX=${FIREFOX_EXECUTABLE}")
+  endif()
   add_test(NAME Npm.ThePackedPackageInstalledIntoAnEmptyProjectWritesTheCommandLinesBytesAndTypeChecks
            COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/npm/installed_package.sh" "$<TARGET_FILE:anygeo-run>"
                    "${PROJECT_SOURCE_DIR}" "${CMAKE_CURRENT_BINARY_DIR}/npm_package")

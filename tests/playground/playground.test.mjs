@@ -8,31 +8,15 @@ import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { execFileSync } from 'node:child_process';
 import fs from 'node:fs';
-import http from 'node:http';
 import os from 'node:os';
 import path from 'node:path';
 import { pathToFileURL } from 'node:url';
 
 import { SOURCE, SUB43, openBrowser, waitForFaces } from '../studio/harness.mjs';
+import { serve } from './static_server.mjs';
 
 const SITE = path.resolve(process.env.ANYGEO_SITE || path.join(SOURCE, 'build-site'));
 const RUN = process.env.ANYGEO_RUN || path.join(SOURCE, 'build/anygeo-run');
-const TYPES = { '.html': 'text/html', '.js': 'text/javascript', '.css': 'text/css', '.png': 'image/png' };
-
-// A static host and nothing more: files by path, 404 otherwise.
-function serve(folder) {
-  const server = http.createServer((req, res) => {
-    const file = path.join(folder, decodeURIComponent(new URL(req.url, 'http://x').pathname));
-    if (!file.startsWith(folder) || !fs.existsSync(file) || fs.statSync(file).isDirectory()) {
-      res.writeHead(404).end();
-      return;
-    }
-    res.writeHead(200, { 'Content-Type': TYPES[path.extname(file)] || 'application/octet-stream' });
-    fs.createReadStream(file).pipe(res);
-  });
-  return new Promise((resolve) => server.listen(0, '127.0.0.1', () => resolve(server)));
-}
-
 let server, browser, scratch;
 before(async () => {
   assert.ok(fs.existsSync(path.join(SITE, 'index.html')), `no playground in ${SITE}: run scripts/site`);

@@ -5,7 +5,7 @@ import './style.css';
 import * as client from './client.js';
 import { Editor } from './editor.js';
 import { FileSession } from './file_session.js';
-import { View3D } from './view3d.js';
+import { NoView, View3D } from './view3d.js';
 import { COLOR_MODES, cornerColors } from './colors.js';
 import { Params } from './params.js';
 import { showNumbers, showOverBudget } from './numbers.js';
@@ -34,7 +34,13 @@ const state = {
 };
 
 const editor = new Editor($('editor'), { onChange: edited });
-const view = new View3D($('view'));
+const view = (() => {
+  try {
+    return new View3D($('view'));
+  } catch (error) {
+    return new NoView($('view'), error.message);
+  }
+})();
 const params = new Params($('params'), { onChange: () => schedule(EDIT_DELAY_MS) });
 
 function setStatus(text, kind) {

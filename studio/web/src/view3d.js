@@ -317,3 +317,26 @@ export class View3D {
     this.requestRender();
   }
 }
+
+// Where the browser gives no WebGL (a locked-down machine, a headless Firefox here): a focusable
+// panel that says so in the view's place, its methods doing nothing, so that runs, the numbers,
+// the parameters, keys and exports all still work.
+export class NoView {
+  constructor(container, reason) {
+    this.canvas = document.createElement('div');
+    this.canvas.className = 'no-view';
+    this.canvas.tabIndex = 0;
+    this.canvas.textContent = `This browser gives the page no WebGL, so the view cannot draw (${reason}). Runs, numbers and exports work.`;
+    container.appendChild(this.canvas);
+  }
+  setMesh() {}
+  setColors() {}
+  clear() {}
+  setStyle() {}
+  fit() {}
+  front() {}
+  pick() {
+    return -1;
+  }
+  setHighlight() {}
+}
