@@ -168,6 +168,19 @@ if(ANYGEO_WASM_TESTS)
     set_tests_properties(playground.firefox PROPERTIES LABELS "browser" TIMEOUT 240 ENVIRONMENT
       "ANYGEO_SITE=${PROJECT_SOURCE_DIR}/build-site;ANYGEO_RUN=$<TARGET_FILE:anygeo-run>;ANYGEO_FIREFOX=${FIREFOX_EXECUTABLE}")
   endif()
+  # And in WebKit: WebKitGTK's MiniBrowser through WebKitWebDriver (selenium-webdriver), in a
+  # virtual display, which WebKitGTK needs even under automation.
+  find_program(WEBKIT_DRIVER_EXECUTABLE WebKitWebDriver)
+  find_program(XVFB_RUN_EXECUTABLE xvfb-run)
+  find_file(MINIBROWSER_EXECUTABLE MiniBrowser PATHS /usr/lib/x86_64-linux-gnu/webkit2gtk-4.1 NO_DEFAULT_PATH)
+  if(NODE_EXECUTABLE AND WEBKIT_DRIVER_EXECUTABLE AND XVFB_RUN_EXECUTABLE AND MINIBROWSER_EXECUTABLE
+     AND EXISTS "${PROJECT_SOURCE_DIR}/studio/web/node_modules/selenium-webdriver")
+    add_test(NAME playground.webkit
+             COMMAND "${XVFB_RUN_EXECUTABLE}" -a "${NODE_EXECUTABLE}" --test "${CMAKE_CURRENT_SOURCE_DIR}/playground/webkit.test.mjs"
+             WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")
+    set_tests_properties(playground.webkit PROPERTIES LABELS "browser" TIMEOUT 240 ENVIRONMENT
+      "ANYGEO_SITE=${PROJECT_SOURCE_DIR}/build-site;ANYGEO_RUN=$<TARGET_FILE:anygeo-run>;ANYGEO_WEBKIT_DRIVER=${WEBKIT_DRIVER_EXECUTABLE};ANYGEO_MINIBROWSER=${MINIBROWSER_EXECUTABLE}")
+  endif()
   add_test(NAME Npm.ThePackedPackageInstalledIntoAnEmptyProjectWritesTheCommandLinesBytesAndTypeChecks
            COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/npm/installed_package.sh" "$<TARGET_FILE:anygeo-run>"
                    "${PROJECT_SOURCE_DIR}" "${CMAKE_CURRENT_BINARY_DIR}/npm_package")
