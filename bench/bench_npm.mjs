@@ -27,7 +27,7 @@ const program = anygeo.compile(readFileSync(`${root}/${path}`, 'utf8'), {
   files: Object.fromEntries(lib.map((file) => [file, readFileSync(`${root}/${file}`, 'utf8')])),
 });
 const python = `
-import sys, time
+import time
 import anygeo
 program = anygeo.compile_file("${path}")
 program.run(${generation}, threads=1)

@@ -263,7 +263,7 @@ export class Program {
   }
 
   // `anygeo-run --check --format json`'s document, with `text` as --check prints it.
-  check({ seed = 0, maxFaces } = {}) {
+  check({ seed = 0, maxFaces = defaultMaxFaces } = {}) {
     return answer(this.#native.check(JSON.stringify({ seed: String(seed), maxFaces })));
   }
 

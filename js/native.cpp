@@ -163,7 +163,9 @@ class Mesh {
   explicit Mesh(MeshArrays arrays) : arrays_(std::move(arrays)) {}
   const std::string& error() const { return error_; }
   val positions() const {
-    return val(emscripten::typed_memory_view(3 * arrays_.positions.size(), arrays_.positions.data()->data()));
+    // Through the vector's pointer, not its first point's: an empty mesh has none.
+    const float* first = reinterpret_cast<const float*>(arrays_.positions.data());
+    return val(emscripten::typed_memory_view(3 * arrays_.positions.size(), first));
   }
   val face_sizes() const { return view(arrays_.face_sizes); }
   val face_corners() const { return view(arrays_.face_corners); }
@@ -274,9 +276,8 @@ class Compiled {
   // `--check --format json`'s document, with the text --check prints.
   std::string check(const std::string& options_json) const {
     return answered([&] {
-      const Json options = Json::parse(options_json);
-      const CheckReport report = check_expectations(program(), option(options, "maxFaces", kCheckFaces), 1,
-                                                    std::stoull(option<std::string>(options, "seed", "0")));
+      const RunSettings settings = run_settings(Json::parse(options_json));
+      const CheckReport report = check_expectations(program(), settings.max_faces, 1, settings.seed);
       Json out = check_document(program().name(), report);
       out["text"] = program().name() + "\n" + report.text(program().name());
       return out;
@@ -325,9 +326,6 @@ class Compiled {
   }
 
  private:
-  // --check's face limit where the caller gives none: the command line's --max-faces default.
-  static constexpr std::uint64_t kCheckFaces = 10'000'000;
-
   template <typename T>
   void diagnosed(const std::string& name, Compilation<T>&& c) {
     Json document = diagnostics_document(name, c.diagnostics, c.errors);

@@ -92,6 +92,12 @@ check('a run into an earlier mesh reuses its memory and gives what a fresh run g
   assert.equal(larger.faceCount, 33560);
 });
 
+check('a start of no faces runs to a mesh of none', () => {
+  const empty = sub43.run(2, { start: { positions: [], faceSizes: [], faceCorners: [] } });
+  assert.equal(empty.faceCount, 0);
+  assert.equal(empty.positions.length, 0);
+});
+
 check('counts past 2^53 are exact BigInts', () => {
   const counts = sub43.count(24);
   assert.equal(counts.length, 25);
