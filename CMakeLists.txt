@@ -116,6 +116,8 @@ file(GLOB cli_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp")
 list(REMOVE_ITEM cli_sources "${CMAKE_CURRENT_SOURCE_DIR}/cli/main.cpp" "${CMAKE_CURRENT_SOURCE_DIR}/cli/merge_main.cpp")
 add_library(anygeo_cli STATIC ${cli_sources})
 target_link_libraries(anygeo_cli PUBLIC anygeo_api CLI11::CLI11 PRIVATE nlohmann_json::nlohmann_json)
+# --html's page, where scripts/site writes it (ANYGEO_CONFIGURATOR names another at run time).
+target_compile_definitions(anygeo_cli PRIVATE ANYGEO_CONFIGURATOR_PAGE="${PROJECT_SOURCE_DIR}/build-site/configurator.html")
 add_executable(anygeo-run cli/main.cpp)
 target_link_libraries(anygeo-run PRIVATE anygeo_cli)
 # A second executable, not a mode of anygeo-run: it takes no rule file and none of a run's options

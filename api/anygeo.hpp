@@ -237,6 +237,8 @@ class Program {
   // By material index (0 is "", none): what WriterSettings::materials takes. Empty where no face
   // names a material, and the files then say nothing of materials.
   std::vector<std::string> material_names() const;
+  // Whether some rule draws `random`: then RunSettings::seed chooses among the file's variants.
+  bool uses_chance() const;
   // The bytecode, for the runtime's plugins (a benchmark's hand-written kernel); opaque here.
   const Subdivision& subdivision() const;
 
@@ -257,6 +259,8 @@ class Facade {
   const std::vector<std::string>& rule_names() const;
   // Every panel's materials, merged by name, as Program::material_names gives one program's.
   const std::vector<std::string>& material_names() const;
+  // Whether some panel's rules draw `random`, as Program::uses_chance.
+  bool uses_chance() const;
 
   struct State;
   explicit Facade(std::shared_ptr<const State> state) : state_(std::move(state)) {}

@@ -22,11 +22,18 @@ std::vector<std::string> Program::material_names() const {
   return subdivision().attributes.materials ? subdivision().materials : std::vector<std::string>{};
 }
 
+bool Program::uses_chance() const { return subdivision().attributes.paths; }
+
 std::size_t Facade::panel_count() const { return state_->layout.panels.size(); }
 std::size_t Facade::subdivision_count() const { return state_->layout.subdivisions.size(); }
 const std::string& Facade::name() const { return state_->source.name(); }
 const std::vector<std::string>& Facade::rule_names() const { return state_->rule_names; }
 const std::vector<std::string>& Facade::material_names() const { return state_->materials; }
+bool Facade::uses_chance() const {
+  for (const auto& subdivision : state_->layout.subdivisions)
+    if (subdivision->attributes.paths) return true;
+  return false;
+}
 
 static void merge_materials(Facade::State& state) {
   std::map<std::string, std::uint32_t> index;

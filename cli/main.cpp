@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "api/anygeo.hpp"
+#include "cli/configurator.hpp"
 #include "cli/facade_run.hpp"
 #include "cli/options.hpp"
 #include "cli/progress.hpp"
@@ -214,6 +215,7 @@ int main(int argc, char** argv) {
   if (!options) return exit_code;
   try {
     if (!options->sweeps.empty()) return anygeo::cli::run_sweep(*options);
+    if (!options->html.empty()) return anygeo::cli::write_configurator(*options);
     if (options->part && anygeo::is_facade_file(options->rule_file)) {
       fmt::print(stderr, "anygeo-run: --part splits a rule file's run, not a facade's\n");
       return 2;

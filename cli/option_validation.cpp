@@ -101,6 +101,21 @@ Refusal check_part(const RawOptions& raw, Options& o) {
   return std::nullopt;
 }
 
+// --html writes the design for a browser to run: nothing else is run or written.
+Refusal check_html(const RawOptions& raw, Options& o) {
+  if (o.html.empty()) return std::nullopt;
+  if (!o.html.ends_with(".html") && !o.html.ends_with(".htm")) return "--html " + o.html + ": a page's name ends in .html";
+  if (!o.output.empty() || o.stats || o.count || o.check || o.dump || !o.start_mesh.empty() || !raw.sheet.empty() ||
+      !raw.part.empty() || !raw.sweeps.empty())
+    return "--html writes the design's configurator: not with -o, --stats, --count, --check, --dump, --start, "
+           "--sheet, --part or --sweep";
+  if (o.generations > kMaxRunGenerations)
+    return fmt::format("--html: a configurator runs to generation {} at most", kMaxRunGenerations);
+  if (!(std::fabs(o.view.elevation) <= 90))
+    return "--view " + raw.view + ": a configurator looks from an elevation of -90 to 90 degrees";
+  return std::nullopt;
+}
+
 Refusal check_format(const RawOptions& raw, const Options& o) {
   const std::string& format = raw.format;
   if (format != "table" && !o.stats && !o.check && !o.count)
@@ -126,7 +141,7 @@ void read_choices(const RawOptions& raw, Options& o) {
 }  // namespace
 
 std::optional<std::string> validate_options(const RawOptions& raw, Options& options) {
-  for (const auto check : {check_parameters, check_pictures, check_frame, check_part})
+  for (const auto check : {check_parameters, check_pictures, check_frame, check_part, check_html})
     if (Refusal refusal = check(raw, options)) return refusal;
   if (Refusal refusal = check_format(raw, options)) return refusal;
   read_choices(raw, options);

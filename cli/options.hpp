@@ -60,6 +60,7 @@ struct Options {
   bool outlines = true;
   bool synced = true;                     // --no-sync: outputs not synced to disk
   int sheet_first = -1, sheet_last = -1;  // --sheet A-B
+  std::string html;                       // --html: a one-file configurator of the design
 };
 
 // Returns the options, or the exit code when the command line was wrong or only asked for help.

@@ -118,11 +118,8 @@ function withFiles(files, work) {
   const written = [];
   try {
     for (const [path, contents] of Object.entries(files)) {
-      const folders = path.split('/').slice(0, -1);
-      for (let i = 1; i <= folders.length; ++i) {
-        const folder = folders.slice(0, i).join('/');
-        if (folder && !FS.analyzePath(folder).exists) FS.mkdir(folder);
-      }
+      const slash = path.lastIndexOf('/');
+      if (slash > 0) FS.mkdirTree(`${FS.cwd()}/${path.slice(0, slash)}`);
       FS.writeFile(path, contents);
       written.push(path);
     }

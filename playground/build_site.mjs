@@ -9,6 +9,7 @@ import { mkdirSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
 import { createRequire } from 'node:module';
 import { dirname, join, relative, resolve } from 'node:path';
 
+import { buildConfiguratorPage, studioClientPlugin } from '../configurator/build_page.mjs';
 import { catalogFiles } from '../js/build_catalog.mjs';
 
 const [out, anygeoRun, moduleScript, moduleWasm] = process.argv.slice(2).map((p) => resolve(p));
@@ -20,8 +21,7 @@ rmSync(out, { recursive: true, force: true });
 mkdirSync(join(out, 'pictures'), { recursive: true });
 
 // The page: the studio's modules, with every import of its client.js taking the playground's.
-const playgroundClient = join(root, 'playground/client.js');
-const studioClient = join(studioWeb, 'src/client.js');
+const studioClientTo = studioClientPlugin(studioWeb);
 await esbuild.build({
   entryPoints: [join(studioWeb, 'src/main.js')],
   bundle: true,
@@ -30,17 +30,7 @@ await esbuild.build({
   target: 'es2020',
   logLevel: 'warning',
   outfile: join(out, 'app.js'),
-  plugins: [
-    {
-      name: 'playground-client',
-      setup(build) {
-        build.onResolve({ filter: /client\.js$/ }, ({ path, resolveDir, importer }) => {
-          const target = resolve(resolveDir, path);
-          return { path: target === studioClient && importer !== playgroundClient ? playgroundClient : target };
-        });
-      },
-    },
-  ],
+  plugins: [studioClientTo(join(root, 'playground/client.js'))],
 });
 
 // The files the worker's workspace holds, and a picture of each.
@@ -67,12 +57,26 @@ writeFileSync(join(out, 'wasm.js'), `globalThis.anygeoWasm = "${readFileSync(mod
 
 const worker = `${readFileSync(moduleScript, 'utf8')}\n${readFileSync(join(root, 'playground/worker.js'), 'utf8')}`;
 if (/<\/script/i.test(worker)) throw new Error('the worker script holds </script, which would end its element');
+
+// The configurator's page, design null: as a page (what anygeo-run --html fills) and as a script
+// the playground loads when its Configurator button is pressed.
+const configurator = await buildConfiguratorPage({
+  esbuild,
+  studioClientTo,
+  worker,
+  wasm: readFileSync(moduleWasm),
+  catalog,
+});
+writeFileSync(join(out, 'configurator.html'), configurator);
+writeFileSync(join(out, 'configurator.js'), `globalThis.anygeoConfigurator = ${JSON.stringify(configurator)};\n`);
 const page = readFileSync(join(studioWeb, 'index.html'), 'utf8')
   .replace('<title>anygeo studio</title>', '<title>anygeo playground</title>')
   .replace('<strong>anygeo studio</strong>', '<strong>anygeo playground</strong> <a href="gallery.html">gallery</a>')
   .replace(
     '<button id="save" title="Ctrl+S">save</button>',
-    '<button id="save" title="Ctrl+S">save</button> <button id="share" title="a link that carries this design">share</button> <span id="share-status"></span>',
+    '<button id="save" title="Ctrl+S">save</button> <button id="share" title="a link that carries this design">share</button> ' +
+      '<button id="configurator" title="this design in one HTML file that opens offline, for a client to choose a variant">configurator</button> ' +
+      '<span id="share-status"></span>',
   )
   .replace('href="/app.css"', 'href="app.css"')
   .replace(
@@ -85,7 +89,7 @@ const page = readFileSync(join(studioWeb, 'index.html'), 'utf8')
       '<script src="app.js"></script>',
     ].join('\n'),
   );
-if (!page.includes('id="anygeo-worker"') || !page.includes('id="share"') || page.includes('src="/'))
+if (!page.includes('id="anygeo-worker"') || !page.includes('id="configurator"') || page.includes('src="/'))
   throw new Error('index.html changed: update build_site.mjs');
 writeFileSync(join(out, 'index.html'), page);
 
@@ -132,5 +136,6 @@ ${cards.join('\n')}
 const size = (file) => readFileSync(join(out, file)).length;
 console.log(
   `${relative(process.cwd(), out)}: ${shown.length} designs in the gallery, ${Object.keys(catalog).length} files; ` +
-    `app.js ${size('app.js')} bytes, wasm.js ${size('wasm.js')}, index.html ${size('index.html')}`,
+    `app.js ${size('app.js')} bytes, wasm.js ${size('wasm.js')}, index.html ${size('index.html')}, ` +
+    `configurator.html ${size('configurator.html')}`,
 );

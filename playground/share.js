@@ -1,5 +1,5 @@
 // Links that carry a design: the file's text, the files of the user's it needs, the generation, the
-// seed and the parameters, as JSON deflated into the URL's fragment (#design=...), which no server
+// seed, the parameters and the view's angles, as JSON deflated into the URL's fragment (#design=...), which no server
 // ever sees. Opened in a fresh browser, the link runs the same design, to the same bytes.
 //
 // A link is data from anyone: it is decoded within limits (its length, what it inflates to) and
@@ -50,7 +50,7 @@ async function inflated(bytes) {
   return new TextDecoder().decode(await new Blob(chunks).arrayBuffer());
 }
 
-// The fragment of a link to `design` ({path, text, generation, seed, defines, files}); a
+// The fragment of a link to `design` ({path, text, generation, seed, defines, files, view}); a
 // LinkError where the link would be longer than MAX_LINK_CHARS.
 export async function designFragment(design) {
   const fragment = `design=${toBase64Url(await deflated(JSON.stringify(design)))}`;
@@ -63,6 +63,7 @@ export async function designFragment(design) {
 }
 
 const isText = (value) => typeof value === 'string';
+const isAngle = (value, most) => typeof value === 'number' && Math.abs(value) <= most;
 
 // The design a fragment carries, checked; null where the fragment carries none.
 export async function designOf(hash) {
@@ -76,7 +77,13 @@ export async function designOf(hash) {
     if (error instanceof LinkError) throw error;
     throw new LinkError('the link is damaged: its design cannot be read');
   }
-  const { path, text, generation, seed, defines = {}, files = {} } = design ?? {};
+  return checkedDesign(design);
+}
+
+// `design` as a link or a configurator carries it, field by field, or a LinkError saying what is
+// wrong; the view's angles ({azimuth, elevation} in degrees, as anygeo-run's --view) may be absent.
+export function checkedDesign(design) {
+  const { path, text, generation, seed, defines = {}, files = {}, view } = design ?? {};
   if (!isText(path) || !PATH.test(path)) throw new LinkError('the link names no rule or facade file');
   if (!isText(text)) throw new LinkError('the link carries no text');
   if (!Number.isInteger(generation) || generation < 0 || generation > 24)
@@ -86,5 +93,9 @@ export async function designOf(hash) {
     throw new LinkError("the link's parameters are not numbers");
   if (typeof files !== 'object' || Object.entries(files).some(([p, t]) => !FILE_PATH.test(p) || !isText(t)))
     throw new LinkError("the link's files are not text files of a workspace");
-  return { path, text, generation, seed, defines: { ...defines }, files: { ...files } };
+  if (view !== undefined && !(isAngle(view?.azimuth, 360) && isAngle(view?.elevation, 90)))
+    throw new LinkError("the link's view is not an azimuth and an elevation in degrees");
+  const checked = { path, text, generation, seed, defines: { ...defines }, files: { ...files } };
+  if (view) checked.view = { azimuth: view.azimuth, elevation: view.elevation };
+  return checked;
 }

@@ -10,11 +10,8 @@ let files = null;
 
 // The bundled catalog and the user's own files, in the module's in-memory file system.
 function put(path, text) {
-  const folders = path.split('/').slice(0, -1);
-  for (let i = 1; i <= folders.length; ++i) {
-    const folder = `${ROOT}/${folders.slice(0, i).join('/')}`;
-    if (!files.analyzePath(folder).exists) files.mkdir(folder);
-  }
+  const slash = path.lastIndexOf('/');
+  if (slash > 0) files.mkdirTree(`${ROOT}/${path.slice(0, slash)}`);
   files.writeFile(`${ROOT}/${path}`, text);
 }
 

@@ -146,6 +146,7 @@ EncodedMesh LiveAnswer::run_program(Json& header) const {
   const Program& program = *compiled.value;
   header["rule_names"] = program.rule_names();
   header["params"] = parameters_document(program);
+  header["chance"] = program.uses_chance();
 
   RunSettings settings = live_settings();
   settings.generations = request.generation;
@@ -169,6 +170,7 @@ EncodedMesh LiveAnswer::run_facade(Json& header) const {
   header["generation"] = plan.generation();
   header["rule_names"] = facade.rule_names();
   header["params"] = Json::array();
+  header["chance"] = facade.uses_chance();
   header["predicted"] = Json::array();
   if (const FaceLimitError* refused = plan.refusal()) throw *refused;
   return mesh_answer(header, plan, [&](Json& h, const StudioMesh& mesh, const RunReport&) {

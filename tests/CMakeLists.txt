@@ -16,6 +16,7 @@ add_executable(anygeo_tests
   lane_split_test.cpp
   writers_test.cpp
   cli_test.cpp
+  configurator_test.cpp
   check_test.cpp
   catalog_test.cpp
   facade_test.cpp
@@ -158,6 +159,13 @@ if(ANYGEO_WASM_TESTS)
     add_test(NAME playground.chromium COMMAND "${NODE_EXECUTABLE}" --test "${CMAKE_CURRENT_SOURCE_DIR}/playground/playground.test.mjs"
              WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")
     set_tests_properties(playground.chromium PROPERTIES LABELS "browser" TIMEOUT 240 ENVIRONMENT
+      "ANYGEO_SITE=${PROJECT_SOURCE_DIR}/build-site;ANYGEO_RUN=$<TARGET_FILE:anygeo-run>;ANYGEO_CHROMIUM=${CHROMIUM_EXECUTABLE}")
+  endif()
+  # The one-file configurator (anygeo-run --html over scripts/site's page), opened from disk offline.
+  if(NODE_EXECUTABLE AND CHROMIUM_EXECUTABLE)
+    add_test(NAME configurator.chromium COMMAND "${NODE_EXECUTABLE}" --test "${CMAKE_CURRENT_SOURCE_DIR}/configurator/configurator.test.mjs"
+             WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")
+    set_tests_properties(configurator.chromium PROPERTIES LABELS "browser" TIMEOUT 240 ENVIRONMENT
       "ANYGEO_SITE=${PROJECT_SOURCE_DIR}/build-site;ANYGEO_RUN=$<TARGET_FILE:anygeo-run>;ANYGEO_CHROMIUM=${CHROMIUM_EXECUTABLE}")
   endif()
   # Its core checks in Firefox ESR, through WebDriver BiDi (puppeteer-core).

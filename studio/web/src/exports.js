@@ -12,7 +12,8 @@ const FORMATS = [
   ['PNG', 'png'],
 ];
 
-function download(blob, filename) {
+// Offers `blob` as a file named `filename`, as a link with `download` does.
+export function download(blob, filename) {
   const url = URL.createObjectURL(blob);
   const a = element('a', { href: url, download: filename });
   document.body.append(a);
@@ -34,12 +35,12 @@ export async function exportAndDownload({ request, colorBy, commandBox }, format
   }
 }
 
-// A button per format, for exportAndDownload.
-export function exportButtons(shown) {
+// A button per format (or per format of `only`, where a build writes fewer), for exportAndDownload.
+export function exportButtons(shown, only) {
   return element(
     'div',
     { className: 'buttons' },
-    ...FORMATS.map(([label, format]) => {
+    ...FORMATS.filter(([, format]) => !only || only.includes(format)).map(([label, format]) => {
       const button = element('button', { textContent: label });
       button.dataset.format = format;
       button.addEventListener('click', () => exportAndDownload(shown, format));

@@ -29,6 +29,7 @@ const state = {
   shown: null, // the last good mesh, on screen
   colors: null, // its corners' colours
   fitNext: true, // the next mesh is of a file just opened: fit the view to it
+  anglesNext: null, // and look at it from these angles (a design's)
   hovered: -1,
   pinned: -1,
 };
@@ -173,7 +174,9 @@ function show(mesh) {
   const { bytes, legend } = cornerColors($('color-by').value, mesh);
   state.colors = bytes;
   view.setMesh(mesh, bytes, { fit: state.fitNext });
+  if (state.anglesNext) view.setAngles(state.anglesNext);
   state.fitNext = false;
+  state.anglesNext = null;
   showLegend($('legend'), legend);
   showNumbers($('numbers'), header, mesh.milliseconds);
   inspect(-1);
@@ -226,10 +229,11 @@ function setGeneration(g) {
 
 // --- files ---------------------------------------------------------------------------------------
 
-// `seed` and `defines` set the run's (a link that carries a design opens with its own).
-async function openFile(path, { generation, line, seed, defines } = {}) {
+// `seed`, `defines` and `view` (angles) set the run's (a link that carries a design opens with its own).
+async function openFile(path, { generation, line, seed, defines, view: angles } = {}) {
   if (!(await file.open(path))) return;
   state.fitNext = true;
+  state.anglesNext = angles ?? null;
   // A facade names its panels' generations itself.
   $('generation').disabled = file.kind === 'facade';
   params.defines = { ...defines };
@@ -353,7 +357,8 @@ $('exports').replaceChildren(exportButtons(exporting));
 async function start() {
   let workspace;
   try {
-    workspace = await client.workspace();
+    // The design on screen, for the front ends that pass it on (the playground's links).
+    workspace = await client.workspace(() => ({ ...request(), view: view.angles() }));
   } catch (error) {
     setStatus(`the studio does not answer: ${error.message}`, 'failed');
     return;

@@ -279,6 +279,26 @@ export class View3D {
     this.fit();
   }
 
+  // Where the camera looks from, as anygeo-run's --view says it: the azimuth turns about the
+  // vertical (y) axis, the elevation looks down from above; 0, 0 is the front elevation. Tenths of
+  // a degree, which a link carries.
+  angles() {
+    const back = this.camera.position.clone().sub(this.controls.target).normalize();
+    const tenths = (radians) => Math.round(THREE.MathUtils.radToDeg(radians) * 10) / 10 || 0;
+    return { azimuth: tenths(Math.atan2(-back.x, back.z)), elevation: tenths(Math.asin(back.y)) };
+  }
+
+  // Looks from `angles` ({azimuth, elevation} in degrees), the mesh fitted: the PNG's picture of the
+  // same --view.
+  setAngles({ azimuth, elevation }) {
+    const a = THREE.MathUtils.degToRad(azimuth),
+      e = THREE.MathUtils.degToRad(elevation);
+    const back = new THREE.Vector3(-Math.sin(a) * Math.cos(e), Math.sin(e), Math.cos(a) * Math.cos(e));
+    this.camera.up.set(0, 1, 0);
+    this.camera.position.copy(this.controls.target).add(back);
+    this.fit();
+  }
+
   // The face under the canvas point (CSS pixels), or -1.
   pick(x, y) {
     if (!this.faces) return -1;
@@ -335,6 +355,13 @@ export class NoView {
   setStyle() {}
   fit() {}
   front() {}
+  // The angles a design came with stay its own, for a link made here.
+  angles() {
+    return this.kept ?? null;
+  }
+  setAngles(angles) {
+    this.kept = angles;
+  }
   pick() {
     return -1;
   }
