@@ -39,8 +39,8 @@ fs::path absolute_path(const std::string& path) { return fs::absolute(path).lexi
 
 std::string carried_mesh(const std::string& path) {
   if (fs::file_size(path) > kMaxCarriedMeshBytes)
-    throw std::runtime_error(fmt::format("{}: larger than {} MiB, too large for a configurator to carry", path,
-                                         kMaxCarriedMeshBytes >> 20));
+    throw std::runtime_error(
+        fmt::format("{}: larger than {} MiB, too large for a configurator to carry", path, kMaxCarriedMeshBytes >> 20));
   std::string bytes = read_rule_text(path);
   for (const unsigned char c : bytes)
     if (c == 0 || c > 0x7f)
@@ -61,8 +61,9 @@ Json carried_files(const ReadFiles& files, const fs::path& main, std::string& ma
   for (const auto& [path, text] : files) {
     const std::string name = path.lexically_relative(root).generic_string();
     if (!std::regex_match(name, kCarriedName))
-      throw std::runtime_error(fmt::format(
-          "{}: a configurator names its files with letters, digits, '_', '-', '.', ' ' and '/' alone", name));
+      throw std::runtime_error(
+          fmt::format("{}: a configurator names its files with letters, digits, '_', '-', '.', ' ' and '/' alone",
+                      name));
     if (path == main)
       main_name = name;
     else
@@ -84,7 +85,8 @@ Json design_of(const Options& o, const std::string& text, const ReadFiles& files
               {"seed", std::to_string(o.seed)},
               {"defines", std::move(defines)},
               {"files", std::move(carried)},
-              {"view", {{"azimuth", double(std::fmod(o.view.azimuth, 360.0f))}, {"elevation", double(o.view.elevation)}}}};
+              {"view",
+               {{"azimuth", double(std::fmod(o.view.azimuth, 360.0f))}, {"elevation", double(o.view.elevation)}}}};
 }
 
 // The page with `design` in its slot; JSON's "<" as \u003c, so that no text in it ends the element.
@@ -124,8 +126,8 @@ int write_configurator(const Options& o) {
       files[absolute_path(path)] = carried_mesh(path);
       return read_mesh(path);
     };
-    compiled = reported(compile_facade_text(o.rule_file, text, o.defines, read, meshes), o.rule_file,
-                        o.diagnostics_json);
+    compiled =
+        reported(compile_facade_text(o.rule_file, text, o.defines, read, meshes), o.rule_file, o.diagnostics_json);
   } else {
     compiled = reported(compile_text(o.rule_file, text, o.defines, read), o.rule_file, o.diagnostics_json);
   }

@@ -69,9 +69,10 @@ void declare_picture_options(CLI::App& app, Options& o, RawOptions& raw) {
   app.add_flag("--no-outlines", raw.no_outlines, "leave out DXF's LINE entities and the pictures' face outlines");
   app.add_flag("--no-sync", raw.no_sync, "a scratch output: do not wait for it to reach the disk");
   app.add_option("--sheet", raw.sheet, "a contact sheet of generations A to B (e.g. 1-6), written to the -o .png");
-  app.add_option("--html", o.html,
-                 "write a one-file configurator of the design (-g, -D, --seed, --view): an HTML page with its 3D view, "
-                 "the generation, a slider per parameter and exports, that opens offline (scripts/site builds its page)");
+  app.add_option(
+      "--html", o.html,
+      "write a one-file configurator of the design (-g, -D, --seed, --view): an HTML page with its 3D view, "
+      "the generation, a slider per parameter and exports, that opens offline (scripts/site builds its page)");
 }
 
 }  // namespace

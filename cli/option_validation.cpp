@@ -104,7 +104,8 @@ Refusal check_part(const RawOptions& raw, Options& o) {
 // --html writes the design for a browser to run: nothing else is run or written.
 Refusal check_html(const RawOptions& raw, Options& o) {
   if (o.html.empty()) return std::nullopt;
-  if (!o.html.ends_with(".html") && !o.html.ends_with(".htm")) return "--html " + o.html + ": a page's name ends in .html";
+  if (!o.html.ends_with(".html") && !o.html.ends_with(".htm"))
+    return "--html " + o.html + ": a page's name ends in .html";
   if (!o.output.empty() || o.stats || o.count || o.check || o.dump || !o.start_mesh.empty() || !raw.sheet.empty() ||
       !raw.part.empty() || !raw.sweeps.empty())
     return "--html writes the design's configurator: not with -o, --stats, --count, --check, --dump, --start, "

@@ -5,12 +5,10 @@
 import '../studio/web/src/style.css';
 import './style.css';
 import * as client from './client.js';
-import { NoView, View3D } from '../studio/web/src/view3d.js';
-import { COLOR_MODES, cornerColors } from '../studio/web/src/colors.js';
+import { ViewControls } from '../studio/web/src/view_controls.js';
 import { Params } from '../studio/web/src/params.js';
 import { exportButtons } from '../studio/web/src/exports.js';
 import { element } from '../studio/web/src/dom.js';
-import { showLegend } from '../studio/web/src/legend.js';
 
 const $ = (id) => document.getElementById(id);
 // Formats the WebAssembly build writes (DXF and PNG need system libraries it has not).
@@ -22,15 +20,10 @@ function setStatus(text, kind) {
   $('status').dataset.state = kind;
 }
 
-const state = { design: null, generation: 0, seed: 0, budget: 0, shown: null, colors: null, first: true };
+const state = { design: null, generation: 0, seed: 0, budget: 0, first: true };
 
-const view = (() => {
-  try {
-    return new View3D($('view'));
-  } catch (error) {
-    return new NoView($('view'), error.message);
-  }
-})();
+const controls = new ViewControls($('view'));
+const { view } = controls;
 
 let timer = 0;
 const params = new Params($('params'), {
@@ -49,7 +42,7 @@ function request() {
     defines: { ...params.defines },
   };
 }
-const exporting = { request, colorBy: () => $('color-by').value, commandBox: $('command') };
+const exporting = { request, colorBy: () => controls.colorBy, commandBox: $('command') };
 
 async function runNow() {
   clearTimeout(timer);
@@ -92,13 +85,9 @@ function show(mesh) {
   $('command').textContent = header.command || '';
   if (header.over_budget) return overBudget(header);
   $('overlay').hidden = true;
-  state.shown = mesh;
-  const { bytes, legend } = cornerColors($('color-by').value, mesh);
-  state.colors = bytes;
-  view.setMesh(mesh, bytes, { fit: state.first });
+  controls.show(mesh, { fit: state.first });
   if (state.first && state.design.view) view.setAngles(state.design.view);
   state.first = false;
-  showLegend($('legend'), legend);
   setStatus(
     `generation ${header.generation}: ${header.faces.toLocaleString('en-US')} faces in ${mesh.milliseconds.toFixed(0)} ms`,
     'ready',
@@ -119,49 +108,20 @@ function setSeed(seed) {
   runNow();
 }
 
-function recolor() {
-  if (!state.shown) return;
-  const { bytes, legend } = cornerColors($('color-by').value, state.shown, state.colors);
-  view.setColors(bytes);
-  showLegend($('legend'), legend);
-}
-
-function setNight(night) {
-  $('night').checked = night;
-  view.setStyle({ night });
-  document.body.classList.toggle('night', night);
-}
-
-function setOutlines(outlines) {
-  $('outlines').checked = outlines;
-  view.setStyle({ outlines });
-}
-
 view.canvas.addEventListener('keydown', (event) => {
   if (event.ctrlKey || event.metaKey || event.altKey) return;
   if (/^[0-9]$/.test(event.key)) setGeneration(Number(event.key));
   else if (event.key === 'r' && !$('seed-control').hidden) setSeed(state.seed + 1);
-  else if (event.key === 'f') view.fit();
-  else if (event.key === 'e') view.front();
-  else if (event.key === 'n') setNight(!$('night').checked);
-  else if (event.key === 'o') setOutlines(!$('outlines').checked);
-  else return;
+  else if (!controls.key(event.key)) return;
   event.preventDefault();
 });
 view.canvas.addEventListener('pointerdown', () => view.canvas.focus());
 
-for (const mode of COLOR_MODES) $('color-by').append(new Option(mode, mode));
-$('color-by').value = 'rule';
-$('color-by').addEventListener('change', recolor);
 $('generation').addEventListener('input', () => setGeneration(Number($('generation').value)));
 $('seed').addEventListener('change', () => {
   const seed = Number($('seed').value);
   setSeed(Number.isSafeInteger(seed) && seed >= 0 ? seed : 0);
 });
-$('fit').addEventListener('click', () => view.fit());
-$('front').addEventListener('click', () => view.front());
-$('night').addEventListener('change', () => setNight($('night').checked));
-$('outlines').addEventListener('change', () => setOutlines($('outlines').checked));
 $('reset-params').addEventListener('click', () => params.reset());
 $('exports').replaceChildren(exportButtons(exporting, FORMATS));
 

@@ -24,9 +24,9 @@ class ConfiguratorCommand : public testing::Test {
   // anygeo-run ARGUMENTS, with this test's page as the configurator's.
   std::string run(const std::string& arguments, int& status, const std::string& page = {}) {
     std::string output;
-    status = test::run_command("ANYGEO_CONFIGURATOR='" + (page.empty() ? page_ : page) + "' " + ANYGEO_RUN + " " +
-                                   arguments,
-                               output);
+    status =
+        test::run_command("ANYGEO_CONFIGURATOR='" + (page.empty() ? page_ : page) + "' " + ANYGEO_RUN + " " + arguments,
+                          output);
     return output;
   }
   static std::string read(const std::string& path) {
@@ -47,9 +47,9 @@ class ConfiguratorCommand : public testing::Test {
 TEST_F(ConfiguratorCommand, TheDesignGoesIntoThePageWithTheFilesItImportsNamedFromTheFolderThatHoldsThemAll) {
   int status;
   const std::string out = dir_.path("sub43.html");
-  const std::string said = run(test::source_path("rules/q12_t9_p2_o10.rules") +
-                                   " -g 3 -D w1=0.25 --seed 7 --view 10,20 --html " + out,
-                               status);
+  const std::string said =
+      run(test::source_path("rules/q12_t9_p2_o10.rules") + " -g 3 -D w1=0.25 --seed 7 --view 10,20 --html " + out,
+          status);
   ASSERT_EQ(status, 0) << said;
   EXPECT_NE(said.find("wrote " + out + ": "), std::string::npos) << said;
   const std::string page = read(out);
@@ -73,7 +73,8 @@ TEST_F(ConfiguratorCommand, AFacadeCarriesItsSubdivisionsAndItsMeshAndNoTextEnds
   fs::create_directories(folder / "lib");
   for (const char* rules : {"q3_t5.rules", "lib/q3.rules", "lib/t5.rules"})
     fs::copy_file(test::source_path(std::string("rules/") + rules), folder / rules);
-  std::ofstream(folder / "wall.obj") << "# </script><script>alert(1)</script>\nv 0 0 0\nv 4 0 0\nv 4 3 0\nv 0 3 0\nf 1 2 3 4\n";
+  std::ofstream(folder / "wall.obj")
+      << "# </script><script>alert(1)</script>\nv 0 0 0\nv 4 0 0\nv 4 3 0\nv 0 3 0\nf 1 2 3 4\n";
   std::ofstream(folder / "hall.facade") << "mesh \"wall.obj\"\npanel all use \"q3_t5.rules\" generation 2\n";
   int status;
   const std::string out = dir_.path("hall.html");

@@ -14,9 +14,10 @@ import { pathToFileURL } from 'node:url';
 
 import { SOURCE, SUB43, openBrowser } from '../studio/harness.mjs';
 import { serve } from '../playground/static_server.mjs';
+import { SUB43_G6_SHOWN, writeConfigurator } from './write_configurator.mjs';
 
 const SITE = path.resolve(process.env.ANYGEO_SITE || path.join(SOURCE, 'build-site'));
-const RUN = process.env.ANYGEO_RUN || path.join(SOURCE, 'build/anygeo-run');
+const RUN = path.resolve(process.env.ANYGEO_RUN || path.join(SOURCE, 'build/anygeo-run'));
 // The issue's aim for Subdivision 43's page.
 const MAX_PAGE_BYTES = 2 * 1000 * 1000;
 let browser, scratch;
@@ -27,18 +28,10 @@ before(async () => {
 });
 after(async () => {
   await browser?.close();
-  if (scratch) fs.rmSync(scratch, { recursive: true, force: true });
+  if (scratch && !process.env.ANYGEO_KEEP) fs.rmSync(scratch, { recursive: true, force: true });
 });
 
-const configurator = (args, name) => {
-  const out = path.join(scratch, name);
-  execFileSync(RUN, [...args, '--html', out], {
-    cwd: SOURCE,
-    stdio: 'pipe',
-    env: { ...process.env, ANYGEO_CONFIGURATOR: path.join(SITE, 'configurator.html') },
-  });
-  return out;
-};
+const configurator = (args, name) => writeConfigurator({ run: RUN, site: SITE, args, out: path.join(scratch, name) });
 
 // The page opened from disk, offline: the URLs it asked for beside its own (none, if it works).
 async function openOffline(file) {
@@ -88,6 +81,7 @@ async function exportedAndCommandLine(format, folder) {
   const cli = path.join(scratch, args[at + 1]);
   args[at + 1] = cli;
   execFileSync(RUN, [...args, '--no-sync'], { cwd: folder, stdio: 'pipe' });
+  if (process.env.ANYGEO_KEEP) console.log('kept', saved, cli);
   return { page: fs.readFileSync(saved), cli: fs.readFileSync(cli), name: download.suggestedFilename() };
 }
 
@@ -98,7 +92,7 @@ test('Subdivision 43 opens from disk offline at its generation, its slider and k
   assert.ok(bytes <= MAX_PAGE_BYTES, `${bytes} bytes, more than ${MAX_PAGE_BYTES}`);
   const started = Date.now();
   const asked = await openOffline(file);
-  await readyWith(/^generation 6: 33,560 faces/);
+  await readyWith(SUB43_G6_SHOWN);
   t.diagnostic(`first picture ${Date.now() - started} ms after the file was opened`);
   assert.equal(await browser.page.textContent('#title'), 'q12_t9_p2_o10.rules');
   assert.ok(await browser.page.isHidden('#seed-control'), 'Subdivision 43 draws no random: no variant to choose');
@@ -136,16 +130,17 @@ test("a chance file's configurator opens at its seed's variant, and the next var
   assert.ok(await browser.page.isVisible('#seed-control'), 'a file that draws random offers its variants');
   assert.equal(await browser.page.inputValue('#seed'), '11');
   const folder = path.join(SOURCE, 'examples/choices');
-  let made = await exportedAndCommandLine('obj', folder);
+  // PLY: an OBJ of faces with materials comes zipped with its .mtl.
+  let made = await exportedAndCommandLine('ply', folder);
   assert.match(await browser.page.textContent('#command'), /--seed 11/);
-  assert.ok(made.page.equals(made.cli), 'seed 11: the configurator exports the command line OBJ');
+  assert.ok(made.page.equals(made.cli), "seed 11: the configurator exports the command line's PLY");
   await browser.page.focus('#view canvas');
   await browser.page.keyboard.press('r');
   await browser.page.waitForFunction(() => document.getElementById('seed').value === '12');
   await readyWith(/^generation 3: /);
-  made = await exportedAndCommandLine('obj', folder);
+  made = await exportedAndCommandLine('ply', folder);
   assert.match(await browser.page.textContent('#command'), /--seed 12/);
-  assert.ok(made.page.equals(made.cli), 'seed 12: the configurator exports the command line OBJ');
+  assert.ok(made.page.equals(made.cli), "seed 12: the configurator exports the command line's PLY");
   assert.deepEqual(asked, []);
 });
 

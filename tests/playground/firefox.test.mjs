@@ -14,9 +14,10 @@ import { pathToFileURL } from 'node:url';
 
 import { SOURCE, SUB43 } from '../studio/harness.mjs';
 import { serve } from './static_server.mjs';
+import { SUB43_G6_SHOWN, writeConfigurator } from '../configurator/write_configurator.mjs';
 
 const SITE = path.resolve(process.env.ANYGEO_SITE || path.join(SOURCE, 'build-site'));
-const RUN = process.env.ANYGEO_RUN || path.join(SOURCE, 'build/anygeo-run');
+const RUN = path.resolve(process.env.ANYGEO_RUN || path.join(SOURCE, 'build/anygeo-run'));
 const FIREFOX = process.env.ANYGEO_FIREFOX || '/usr/bin/firefox-esr';
 const { default: puppeteer } = await import(
   path.join(SOURCE, 'studio/web/node_modules/puppeteer-core/lib/esm/puppeteer/puppeteer-core.js')
@@ -136,3 +137,28 @@ for (const [where, base] of [
     }
   });
 }
+
+test("a configurator written by anygeo-run --html opens from disk and exports anygeo-run's bytes", async () => {
+  const file = writeConfigurator({
+    run: RUN,
+    site: SITE,
+    args: [SUB43, '-g', '6'],
+    out: path.join(scratch, 'sub43.html'),
+  });
+  await page.goto('about:blank');
+  await page.goto(pathToFileURL(file).href);
+  await page.waitForFunction(
+    (shown) => new RegExp(shown).test(document.getElementById('status')?.textContent),
+    { timeout: 30000 },
+    SUB43_G6_SHOWN.source,
+  );
+  const { name, bytes } = await exported(page, 'ply');
+  assert.equal(name, 'q12_t9_p2_o10.g6.ply');
+  const cli = path.join(scratch, `cli-${name}`);
+  execFileSync(RUN, ['q12_t9_p2_o10.rules', '-g', '6', '-o', cli, '--no-sync'], {
+    cwd: path.join(SOURCE, 'rules'),
+    stdio: 'pipe',
+  });
+  assert.ok(bytes.equals(fs.readFileSync(cli)), "the configurator's PLY is anygeo-run's");
+  assert.deepEqual(errors, []);
+});

@@ -11,6 +11,7 @@ import fs from 'node:fs';
 import os from 'node:os';
 import path from 'node:path';
 import { pathToFileURL } from 'node:url';
+import zlib from 'node:zlib';
 
 import { SOURCE, SUB43, openBrowser, waitForFaces } from '../studio/harness.mjs';
 import { serve } from './static_server.mjs';
@@ -31,6 +32,11 @@ after(async () => {
 });
 
 const status = () => browser.page.textContent('#status');
+// The design a link carries, decoded as the page decodes it.
+const linkDesign = (link) => {
+  const encoded = new URLSearchParams(new URL(link).hash.slice(1)).get('design');
+  return JSON.parse(zlib.inflateRawSync(Buffer.from(encoded, 'base64url')).toString('utf8'));
+};
 const ready = () =>
   browser.page.waitForFunction(() => document.getElementById('status')?.dataset.state === 'ready', null, {
     timeout: 30000,
@@ -156,10 +162,19 @@ test('a share link opened in a fresh browser runs the same design, to the same e
     return fs.readFileSync(saved);
   };
   const original = await exported(page);
+  // The view turned by a drag: the link carries its angles.
+  const box = await page.locator('#view canvas').boundingBox();
+  await page.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
+  await page.mouse.down();
+  await page.mouse.move(box.x + box.width / 2 + 120, box.y + box.height / 2 + 40, { steps: 5 });
+  await page.mouse.up();
   await page.click('#share');
   await page.waitForFunction(() => location.hash.startsWith('#design='));
   const link = page.url();
   assert.ok(link.length < 32768, `${link.length} characters`);
+  const { view } = linkDesign(link);
+  assert.ok(Number.isFinite(view?.azimuth) && Number.isFinite(view?.elevation), JSON.stringify(view));
+  assert.notDeepEqual(view, { azimuth: 0, elevation: 0 });
 
   const fresh = await openBrowser();
   try {
@@ -171,6 +186,11 @@ test('a share link opened in a fresh browser runs the same design, to the same e
     assert.ok((await fresh.page.textContent('.cm-content')).includes('# shared, not saved'));
     assert.equal(await fresh.page.textContent('#generation-value'), '5');
     assert.ok((await exported(fresh.page)).equals(original), "the link's design exports the same OBJ");
+    // Shared again from where it opened: the same angles (the view opened at them).
+    await fresh.page.evaluate(() => history.replaceState(null, '', '#'));
+    await fresh.page.click('#share');
+    await fresh.page.waitForFunction(() => location.hash.startsWith('#design='));
+    assert.deepEqual(linkDesign(fresh.page.url()).view, view);
     assert.deepEqual(fresh.errors, []);
   } finally {
     await fresh.close();

@@ -15,9 +15,10 @@ import { pathToFileURL } from 'node:url';
 
 import { SOURCE, SUB43 } from '../studio/harness.mjs';
 import { serve } from './static_server.mjs';
+import { SUB43_G6_SHOWN, writeConfigurator } from '../configurator/write_configurator.mjs';
 
 const SITE = path.resolve(process.env.ANYGEO_SITE || path.join(SOURCE, 'build-site'));
-const RUN = process.env.ANYGEO_RUN || path.join(SOURCE, 'build/anygeo-run');
+const RUN = path.resolve(process.env.ANYGEO_RUN || path.join(SOURCE, 'build/anygeo-run'));
 const DRIVER = process.env.ANYGEO_WEBKIT_DRIVER || '/usr/bin/WebKitWebDriver';
 const MINIBROWSER = process.env.ANYGEO_MINIBROWSER || '/usr/lib/x86_64-linux-gnu/webkit2gtk-4.1/MiniBrowser';
 const { Builder, By, Key } = await import(path.join(SOURCE, 'studio/web/node_modules/selenium-webdriver/index.js'));
@@ -152,3 +153,22 @@ for (const [where, base] of [
     assert.ok((await exported(session, 'ply')).bytes.equals(bytes), "the link's design exports the same PLY");
   });
 }
+
+test("a configurator written by anygeo-run --html opens from disk and exports anygeo-run's bytes", async () => {
+  const file = writeConfigurator({
+    run: RUN,
+    site: SITE,
+    args: [SUB43, '-g', '6'],
+    out: path.join(scratch, 'sub43.html'),
+  });
+  await session.get(pathToFileURL(file).href);
+  await until(session, `() => ${SUB43_G6_SHOWN}.test(document.getElementById('status')?.textContent)`, 'generation 6');
+  const { name, bytes } = await exported(session, 'ply');
+  assert.equal(name, 'q12_t9_p2_o10.g6.ply');
+  const cli = path.join(scratch, `cli-${name}`);
+  execFileSync(RUN, ['q12_t9_p2_o10.rules', '-g', '6', '-o', cli, '--no-sync'], {
+    cwd: path.join(SOURCE, 'rules'),
+    stdio: 'pipe',
+  });
+  assert.ok(bytes.equals(fs.readFileSync(cli)), "the configurator's PLY is anygeo-run's");
+});

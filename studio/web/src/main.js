@@ -5,8 +5,7 @@ import './style.css';
 import * as client from './client.js';
 import { Editor } from './editor.js';
 import { FileSession } from './file_session.js';
-import { NoView, View3D } from './view3d.js';
-import { COLOR_MODES, cornerColors } from './colors.js';
+import { ViewControls } from './view_controls.js';
 import { Params } from './params.js';
 import { showNumbers, showOverBudget } from './numbers.js';
 import { showFace } from './inspector.js';
@@ -14,7 +13,6 @@ import { exportButtons, exportAndDownload } from './exports.js';
 import { element } from './dom.js';
 import { showFiles, markCurrent, showPanels } from './files.js';
 import { showProblems } from './problems.js';
-import { showLegend } from './legend.js';
 
 const EDIT_DELAY_MS = 150;
 const $ = (id) => document.getElementById(id);
@@ -27,7 +25,6 @@ const state = {
   serverBudget: 2000000, // the studio's --face-budget, which caps live runs
   exportLimit: 10000000, // the studio's --export-limit, which caps the files it makes
   shown: null, // the last good mesh, on screen
-  colors: null, // its corners' colours
   fitNext: true, // the next mesh is of a file just opened: fit the view to it
   anglesNext: null, // and look at it from these angles (a design's)
   hovered: -1,
@@ -35,13 +32,8 @@ const state = {
 };
 
 const editor = new Editor($('editor'), { onChange: edited });
-const view = (() => {
-  try {
-    return new View3D($('view'));
-  } catch (error) {
-    return new NoView($('view'), error.message);
-  }
-})();
+const controls = new ViewControls($('view'));
+const { view } = controls;
 const params = new Params($('params'), { onChange: () => schedule(EDIT_DELAY_MS) });
 
 function setStatus(text, kind) {
@@ -78,7 +70,7 @@ function request() {
   };
 }
 
-const exporting = { request, colorBy: () => $('color-by').value, commandBox: $('command') };
+const exporting = { request, colorBy: () => controls.colorBy, commandBox: $('command') };
 
 // --- running -------------------------------------------------------------------------------------
 
@@ -162,8 +154,7 @@ function show(mesh) {
   if (header.over_budget) {
     const faces = showOverBudget($('numbers'), header, state.budget);
     state.shown = null;
-    view.clear();
-    showLegend($('legend'), null);
+    controls.clear();
     overBudget(header, faces);
     setStatus(`generation ${header.generation} is above the face budget`, 'over-budget');
     return;
@@ -171,13 +162,10 @@ function show(mesh) {
   $('overlay').hidden = true;
   state.shown = mesh;
   state.hovered = state.pinned = -1;
-  const { bytes, legend } = cornerColors($('color-by').value, mesh);
-  state.colors = bytes;
-  view.setMesh(mesh, bytes, { fit: state.fitNext });
+  controls.show(mesh, { fit: state.fitNext });
   if (state.anglesNext) view.setAngles(state.anglesNext);
   state.fitNext = false;
   state.anglesNext = null;
-  showLegend($('legend'), legend);
   showNumbers($('numbers'), header, mesh.milliseconds);
   inspect(-1);
   setStatus(
@@ -265,35 +253,13 @@ function inspect(f) {
   showFace($('inspector'), state.shown, shown, state.pinned >= 0, openPanel);
 }
 
-function recolor() {
-  if (!state.shown) return;
-  const { bytes, legend } = cornerColors($('color-by').value, state.shown, state.colors);
-  view.setColors(bytes);
-  showLegend($('legend'), legend);
-}
-
-function setNight(night) {
-  $('night').checked = night;
-  view.setStyle({ night });
-  document.body.classList.toggle('night', night);
-}
-
-function setOutlines(outlines) {
-  $('outlines').checked = outlines;
-  view.setStyle({ outlines });
-}
-
 // The seed's keys, with the view focused: 0-9 the generation, s a DXF; and the page's own.
 view.canvas.addEventListener('keydown', (event) => {
   if (event.ctrlKey || event.metaKey || event.altKey) return;
   if (/^[0-9]$/.test(event.key)) setGeneration(Number(event.key));
   else if (event.key === 's') exportAndDownload(exporting, 'dxf');
   else if (event.key === 'r') setSeed(state.seed + 1);
-  else if (event.key === 'f') view.fit();
-  else if (event.key === 'e') view.front();
-  else if (event.key === 'n') setNight(!$('night').checked);
-  else if (event.key === 'o') setOutlines(!$('outlines').checked);
-  else return;
+  else if (!controls.key(event.key)) return;
   event.preventDefault();
 });
 
@@ -320,18 +286,11 @@ view.canvas.addEventListener('pointerup', (event) => {
   inspect(state.pinned);
 });
 
-for (const mode of COLOR_MODES) $('color-by').append(new Option(mode, mode));
-$('color-by').value = 'rule';
-$('color-by').addEventListener('change', recolor);
 $('generation').addEventListener('input', () => setGeneration(Number($('generation').value)));
 $('seed').addEventListener('change', () => {
   const seed = Number($('seed').value);
   setSeed(Number.isSafeInteger(seed) && seed >= 0 ? seed : 0);
 });
-$('fit').addEventListener('click', () => view.fit());
-$('front').addEventListener('click', () => view.front());
-$('night').addEventListener('change', () => setNight($('night').checked));
-$('outlines').addEventListener('change', () => setOutlines($('outlines').checked));
 $('budget').addEventListener('change', () => {
   const budget = Math.min(Number($('budget').value), Number($('budget').max));
   if (budget > 0) {
