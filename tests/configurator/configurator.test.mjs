@@ -14,7 +14,7 @@ import { pathToFileURL } from 'node:url';
 
 import { SOURCE, SUB43, openBrowser } from '../studio/harness.mjs';
 import { serve } from '../playground/static_server.mjs';
-import { SUB43_G6_SHOWN, writeConfigurator } from './write_configurator.mjs';
+import { SUB43_G6, writeConfigurator } from './write_configurator.mjs';
 
 const SITE = path.resolve(process.env.ANYGEO_SITE || path.join(SOURCE, 'build-site'));
 const RUN = path.resolve(process.env.ANYGEO_RUN || path.join(SOURCE, 'build/anygeo-run'));
@@ -86,13 +86,13 @@ async function exportedAndCommandLine(format, folder) {
 }
 
 test('Subdivision 43 opens from disk offline at its generation, its slider and keys run it, and its exports are anygeo-run bytes', async (t) => {
-  const file = configurator([SUB43, '-g', '6'], 'sub43.html');
+  const file = configurator(SUB43_G6.args, 'sub43.html');
   const bytes = fs.statSync(file).size;
   t.diagnostic(`Subdivision 43's configurator: ${bytes} bytes`);
   assert.ok(bytes <= MAX_PAGE_BYTES, `${bytes} bytes, more than ${MAX_PAGE_BYTES}`);
   const started = Date.now();
   const asked = await openOffline(file);
-  await readyWith(SUB43_G6_SHOWN);
+  await readyWith(SUB43_G6.shown);
   t.diagnostic(`first picture ${Date.now() - started} ms after the file was opened`);
   assert.equal(await browser.page.textContent('#title'), 'q12_t9_p2_o10.rules');
   assert.ok(await browser.page.isHidden('#seed-control'), 'Subdivision 43 draws no random: no variant to choose');

@@ -1,5 +1,6 @@
 // `anygeo-run ARGS --html OUT` over the site's configurator page: what each engine's tests open.
 import { execFileSync } from 'node:child_process';
+import fs from 'node:fs';
 import path from 'node:path';
 
 import { SOURCE } from '../studio/harness.mjs';
@@ -13,5 +14,16 @@ export function writeConfigurator({ run, site, args, out }) {
   return out;
 }
 
-// The page's status line says generation 6 of Subdivision 43 is shown.
-export const SUB43_G6_SHOWN = /^generation 6: 33,560 faces/;
+// Subdivision 43's configurator at generation 6, which each engine opens, and what it shows.
+export const SUB43_G6 = { args: ['rules/q12_t9_p2_o10.rules', '-g', '6'], shown: /^generation 6: 33,560 faces/ };
+
+// anygeo-run's PLY of the design SUB43_G6 carries, run as the page's command says (in rules/, the
+// folder that holds its files), written into `folder`.
+export function sub43G6Ply(run, folder) {
+  const out = path.join(folder, 'cli-q12_t9_p2_o10.g6.ply');
+  execFileSync(run, ['q12_t9_p2_o10.rules', '-g', '6', '-o', out, '--no-sync'], {
+    cwd: path.join(SOURCE, 'rules'),
+    stdio: 'pipe',
+  });
+  return fs.readFileSync(out);
+}

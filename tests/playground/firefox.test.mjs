@@ -14,7 +14,7 @@ import { pathToFileURL } from 'node:url';
 
 import { SOURCE, SUB43 } from '../studio/harness.mjs';
 import { serve } from './static_server.mjs';
-import { SUB43_G6_SHOWN, writeConfigurator } from '../configurator/write_configurator.mjs';
+import { SUB43_G6, sub43G6Ply, writeConfigurator } from '../configurator/write_configurator.mjs';
 
 const SITE = path.resolve(process.env.ANYGEO_SITE || path.join(SOURCE, 'build-site'));
 const RUN = path.resolve(process.env.ANYGEO_RUN || path.join(SOURCE, 'build/anygeo-run'));
@@ -142,7 +142,7 @@ test("a configurator written by anygeo-run --html opens from disk and exports an
   const file = writeConfigurator({
     run: RUN,
     site: SITE,
-    args: [SUB43, '-g', '6'],
+    args: SUB43_G6.args,
     out: path.join(scratch, 'sub43.html'),
   });
   await page.goto('about:blank');
@@ -150,15 +150,10 @@ test("a configurator written by anygeo-run --html opens from disk and exports an
   await page.waitForFunction(
     (shown) => new RegExp(shown).test(document.getElementById('status')?.textContent),
     { timeout: 30000 },
-    SUB43_G6_SHOWN.source,
+    SUB43_G6.shown.source,
   );
   const { name, bytes } = await exported(page, 'ply');
   assert.equal(name, 'q12_t9_p2_o10.g6.ply');
-  const cli = path.join(scratch, `cli-${name}`);
-  execFileSync(RUN, ['q12_t9_p2_o10.rules', '-g', '6', '-o', cli, '--no-sync'], {
-    cwd: path.join(SOURCE, 'rules'),
-    stdio: 'pipe',
-  });
-  assert.ok(bytes.equals(fs.readFileSync(cli)), "the configurator's PLY is anygeo-run's");
+  assert.ok(bytes.equals(sub43G6Ply(RUN, scratch)), "the configurator's PLY is anygeo-run's");
   assert.deepEqual(errors, []);
 });
