@@ -38,6 +38,9 @@ const worker = new WorkerClient({
   wasmBytes: async () => decodeBase64(globalThis.anygeoWasm),
   files: () => ({ ...globalThis.anygeoCatalog, ...ownFiles(), ...shared }),
 });
+// The module compiles on the browser's threads while the page sets itself up: the worker, which
+// needs a link's files first, starts on the first request.
+worker.compiled();
 
 // What Share and Configurator say, beside their buttons.
 function shareStatus(text) {
