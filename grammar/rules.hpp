@@ -61,7 +61,12 @@ struct shift : if_must<seq<_, one<'+'>>, _, expr<name>> {};
 struct declared_index : element_index<name> {};
 struct let_decl : if_must<kw_let, _, declared_name<name>, opt<declared_index>, _, equals, _, expr<name>> {};
 struct node_decl : if_must<sor<kw_node, kw_aux>, _, declared_name<name>, opt<declared_index>, _, equals, _, construction, opt<shift>> {};
-struct face_corner : node_reference {};
+// A face's corners end where the next statement begins. `let`, `node`, `aux` and `face` are
+// keywords, which no corner is; `for` is a keyword only where a statement begins, so a corner is
+// no `for` that a loop's variable and its `{` follow (a node named `for` is still a corner).
+struct kw_for : key<TAO_PEGTL_STRING("for")> {};
+struct loop_start : seq<kw_for, _, name, _, one<'{'>> {};
+struct face_corner : seq<not_at<loop_start>, node_reference> {};
 // What follows the corners, in either order: `material "NAME"` (the child's and its descendants'),
 // `-> LABEL` (the rule the child goes to, or `keep`: it stays as it is for good, or `drop`: it is
 // never made). `keep` and `drop` are words only there, not keywords.
@@ -84,7 +89,6 @@ struct open_brace : one<'{'> {};
 struct statements : star<not_at<close_brace>, not_at<top_keyword>, not_at<eof>, statement_or_skip, _> {};
 // `for i { ... }`: its statements once for each corner of a `<P...>` rule, i = 0 .. n-1. `for` is
 // a keyword only where a statement begins, so older files' names `for` still mean what they meant.
-struct kw_for : key<TAO_PEGTL_STRING("for")> {};
 struct loop_variable : name {};
 struct close_loop : one<'}'> {};
 struct loop_body : if_must<open_brace, _, statements, close_loop> {};

@@ -113,6 +113,25 @@ TEST(Grammar, AFacesMaterialAndLabelComeInEitherOrderAndKeepAndDropAreWordsOnlyT
   EXPECT_EQ(std::get<ast::FaceDecl>(t.body[4]).target.kind, ast::FaceTarget::Kind::drop);
 }
 
+// A face's corners run up to the next statement, whichever it is: a loop's `for` too (which once
+// read as two more corners, `for` and `i`, and failed at its `{`), after a label or a material too.
+TEST(Grammar, EveryStatementEndsAFacesCornersALoopToo) {
+  const std::vector<std::string> nexts = {"let s = 1", "node m = mid(P[0], P[1])", "aux a = mid(P[0], P[1])",
+                                          "face P[0] P[1] P[2]", "for i { face P[i] e[i] e[i-1] }"};
+  for (const char* suffix : {"", " -> Ring", " material \"glass\"", " -> keep material \"glass\""}) {
+    for (const std::string& next : nexts) {
+      const ast::Module m = parsed("rule Ring <P...> {\n  for i { node e[i] = edge(P[i], P[i+1], 0.5) }\n  face e..." +
+                                   std::string(suffix) + "\n  " + next + "\n}\n");
+      const ast::Rule& ring = m.rules.at(0);
+      ASSERT_EQ(ring.body.size(), 3u) << suffix << " then " << next;
+      EXPECT_EQ(std::get<ast::FaceDecl>(ring.body[1]).corners.size(), 1u) << suffix << " then " << next;
+    }
+  }
+  // `for` not followed by a loop is a name, as in files written before loops: here a corner.
+  const ast::Module named = parsed("rule T <A B C> {\n  node for = mid(A, B)\n  face A for C\n}\n");
+  EXPECT_EQ(std::get<ast::FaceDecl>(named.rules.at(0).body[1]).corners.size(), 3u);
+}
+
 TEST(Grammar, TheWordsOfGuardsAndMaterialsAreKeywordsNotNames) {
   for (const char* word : {"default", "when", "and", "or", "not", "material"}) {
     const std::string out =
