@@ -1,5 +1,7 @@
 #include "compiler/compiler.hpp"
 
+#include <fmt/format.h>
+
 #include "compiler/specialisation.hpp"
 
 namespace anygeo {
@@ -27,6 +29,15 @@ FaceAttributes attributes_of(const Subdivision& s) {
   return a;
 }
 
+// A parameter of the file that nothing reads (a rule, a guard, an import's argument, another
+// parameter, the start shape): once every rule, those for any polygon at each of their sizes too,
+// has been checked. Only the file's own: an imported file's parameters are its author's.
+void warn_of_unread_params(const LinkedSubdivision& linked, Diagnostics& diagnostics) {
+  for (const Parameter& p : linked.params)
+    if (const Symbol* s = linked.globals->find(p.name); s && !s->used)
+      diagnostics.warning(p.pos, fmt::format("parameter '{}' is never read", p.name));
+}
+
 }  // namespace
 
 std::optional<Subdivision> compile(const Source& source, const std::vector<ParamOverride>& overrides,
@@ -41,6 +52,7 @@ std::optional<Subdivision> compile(const Source& source, const std::vector<Param
   out.start = linked->start;
   lower_rules(*linked, out, diagnostics);
   if (diagnostics.has_errors()) return std::nullopt;
+  warn_of_unread_params(*linked, diagnostics);
   out.attributes = attributes_of(out);
   out.params = linked->params;
   return out;

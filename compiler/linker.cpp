@@ -125,6 +125,7 @@ std::optional<LinkedSubdivision> Linker::link(const Source& main, const std::vec
   for (const Expectation& e : module.generation_expectations) out.expectations.push_back(e);
   out.start = module.checked.start;
   out.params = module.checked.params;
+  out.globals = module.checked.globals.get();
   return out;
 }
 

@@ -39,6 +39,9 @@ struct LinkedSubdivision {
   std::vector<Expectation> expectations;  // `rule` indexes `rules`
   std::vector<Face> start;
   std::vector<Parameter> params;  // the main file's
+  // The main file's parameters as its checks resolved them, marked where something reads them;
+  // valid as long as the linker that made it.
+  const Scope* globals = nullptr;
 };
 
 // The names of a file's parameters, to check the arguments given for them (by an import or a
