@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include "compiler/reachability.hpp"
 #include "compiler/specialisation.hpp"
 
 namespace anygeo {
@@ -52,6 +53,7 @@ std::optional<Subdivision> compile(const Source& source, const std::vector<Param
   out.start = linked->start;
   lower_rules(*linked, out, diagnostics);
   if (diagnostics.has_errors()) return std::nullopt;
+  warn_of_rules_the_start_cannot_reach(*linked, out, diagnostics);
   warn_of_unread_params(*linked, diagnostics);
   out.attributes = attributes_of(out);
   out.params = linked->params;

@@ -112,7 +112,7 @@ std::optional<LinkedSubdivision> Linker::link(const Source& main, const std::vec
 
   warn_unreached(module);
   LinkedSubdivision out;
-  for (const VisibleRule& r : module.rules) out.rules.push_back({r.rule, r.scope, r.source});
+  for (const VisibleRule& r : module.rules) out.rules.push_back({r.rule, r.scope, r.source, r.use});
   out.rules_for_size = module.chains;
   // Every file's expectations of a rule that is in this run, whoever imported it.
   for (const Module& m : modules_)
@@ -124,6 +124,7 @@ std::optional<LinkedSubdivision> Linker::link(const Source& main, const std::vec
         }
   for (const Expectation& e : module.generation_expectations) out.expectations.push_back(e);
   out.start = module.checked.start;
+  out.start_written = module.ast.start_pos.has_value();
   out.params = module.checked.params;
   out.globals = module.checked.globals.get();
   return out;

@@ -30,6 +30,7 @@ struct LinkedRule {
   const ast::Rule* rule;
   const Scope* scope;    // its own file's parameters, as imported
   const Source* source;  // the file it is written in
+  SourcePos use;         // where the main file has it: its name, or the import's
 };
 
 struct LinkedSubdivision {
@@ -38,6 +39,7 @@ struct LinkedSubdivision {
   std::array<std::vector<std::uint32_t>, kMaxFaceSize + 1> rules_for_size;
   std::vector<Expectation> expectations;  // `rule` indexes `rules`
   std::vector<Face> start;
+  bool start_written = false;     // the main file has a `start` (else the start is the seed's quad)
   std::vector<Parameter> params;  // the main file's
   // The main file's parameters as its checks resolved them, marked where something reads them;
   // valid as long as the linker that made it.

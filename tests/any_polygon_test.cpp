@@ -230,7 +230,11 @@ std::string makes_a_33_gon(const std::string& label) {
 }
 
 TEST(AnyPolygon, AKeptChildsSizeIsReachedAndADroppedChildsIsNot) {
-  EXPECT_EQ(test::diagnostics_of("drop.rules", makes_a_33_gon("drop")), "");
+  // Dropped, the 33-gon is never made: no error for it, and Double, which only it would reach, is
+  // said to be reached by nothing.
+  const std::string dropped = test::diagnostics_of("drop.rules", makes_a_33_gon("drop"));
+  EXPECT_EQ(dropped.find("error:"), std::string::npos) << dropped;
+  EXPECT_NE(dropped.find("warning: rule Double is never reached from the start shape"), std::string::npos) << dropped;
   EXPECT_NE(test::diagnostics_of("keep.rules", makes_a_33_gon("keep")).find("error:"), std::string::npos);
 }
 
