@@ -290,6 +290,39 @@ Compilation<Facade> compile_facade_text(const std::string& name, std::string tex
                                         const MeshReader& meshes = {});
 bool is_facade_file(const std::string& path);
 
+// ---- Analysis: what an editor shows of a rule file ---------------------------------------------
+
+// Every name a rule file and the files it imports define, where, and every place it is used: what
+// go to definition, find references and rename answer from. Made by the compile itself, so that
+// a name means in the editor what it means in a run. Facades are not analysed yet.
+enum class SymbolKind { param, rule, corner, node, let };
+const char* symbol_kind_name(SymbolKind kind);
+
+// A name as written: its file, line, column and the column past it (1-based, in bytes).
+struct SymbolPlace {
+  std::string file;
+  std::size_t line = 0, column = 0, end_column = 0;
+};
+
+struct SymbolRecord {
+  std::string name;
+  SymbolKind kind;
+  SymbolPlace definition;
+  std::vector<SymbolPlace> uses;  // by file name, line and column
+};
+
+struct Analysis {
+  std::vector<DiagnosticRecord> diagnostics;  // as compile_text gives them
+  std::size_t errors = 0;
+  // Those defined before the first error stopped a check, where there are errors: a file being
+  // typed still has its names.
+  std::vector<SymbolRecord> symbols;
+};
+
+// `text` as the file `name`, its imports read as compile_text reads them.
+Analysis analyze(const std::string& name, std::string text, const std::vector<ParamOverride>& defines = {},
+                 const SourceReader& read = {});
+
 // A program from a subdivision made or changed in code (a test's, a benchmark's variant).
 Program make_program(Subdivision subdivision);
 

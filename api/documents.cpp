@@ -111,6 +111,22 @@ Json sweep_document(const std::string& file, const std::vector<SweepRecord>& var
   return {{"document", "sweep"}, {"file", file}, {"variants", std::move(records)}};
 }
 
+Json symbols_document(const std::string& file, const Analysis& analysis) {
+  const auto place = [](const SymbolPlace& p) {
+    return Json{{"file", p.file}, {"line", p.line}, {"column", p.column}, {"end_column", p.end_column}};
+  };
+  Json symbols = Json::array();
+  for (const SymbolRecord& s : analysis.symbols) {
+    Json uses = Json::array();
+    for (const SymbolPlace& u : s.uses) uses.push_back(place(u));
+    symbols.push_back(
+        {{"name", s.name}, {"kind", symbol_kind_name(s.kind)}, {"definition", place(s.definition)}, {"uses", uses}});
+  }
+  return Json{{"file", file},
+              {"diagnostics", diagnostics_document(file, analysis.diagnostics, analysis.errors)},
+              {"symbols", std::move(symbols)}};
+}
+
 Json check_document(const std::string& file, const CheckReport& report) {
   Json results = Json::array();
   for (const ExpectationResult& r : report.results)

@@ -42,6 +42,9 @@ struct SweepRecord {
 // Every variant's record: {"parameters": {...}} and the stats document's fields.
 Json sweep_document(const std::string& file, const std::vector<SweepRecord>& variants);
 Json check_document(const std::string& file, const CheckReport& report);
+// `anygeo-run FILE --symbols`: the analysis (its diagnostics' document and every symbol with its
+// definition and uses, each {file, line, column, end_column}).
+Json symbols_document(const std::string& file, const Analysis& analysis);
 Json diagnostics_document(const std::string& file, const std::vector<DiagnosticRecord>& records, std::size_t errors);
 // A part's manifest (PartManifest) as one object, floats as their bits so that they read back
 // exactly: what FILE.part holds, and the "part" of a part's --stats document.

@@ -161,6 +161,17 @@ std::string run_description(const Options& o) {
   return text;
 }
 
+// --symbols: the analysis, whole even where the file has errors (then the exit code is 1).
+int print_symbols(const Options& o) {
+  if (is_facade_file(o.rule_file)) {
+    fmt::print(stderr, "anygeo-run: --symbols analyses rule files; facades are not analysed yet\n");
+    return 2;
+  }
+  const Analysis analysis = analyze(o.rule_file, read_rule_text(o.rule_file), o.defines);
+  std::fputs(document_text(symbols_document(o.rule_file, analysis)).c_str(), stdout);
+  return analysis.errors ? 1 : 0;
+}
+
 int run_rule_file(const Options& o) {
   const Compilation<Program> compiled = compile_file(o.rule_file, o.defines);
   if (!reported(compiled, o.rule_file, o.diagnostics_json)) return 1;
@@ -216,6 +227,7 @@ int main(int argc, char** argv) {
   try {
     if (!options->sweeps.empty()) return anygeo::cli::run_sweep(*options);
     if (!options->html.empty()) return anygeo::cli::write_configurator(*options);
+    if (options->symbols) return anygeo::cli::print_symbols(*options);
     if (options->part && anygeo::is_facade_file(options->rule_file)) {
       fmt::print(stderr, "anygeo-run: --part splits a rule file's run, not a facade's\n");
       return 2;

@@ -18,6 +18,9 @@ void declare_run_options(CLI::App& app, Options& o, RawOptions& raw) {
       ->check(CLI::IsMember({"text", "json"}))
       ->capture_default_str();
   app.add_flag("--dump", o.dump, "print each rule's bytecode");
+  app.add_flag("--symbols", o.symbols,
+               "print every name of the file and its imports (parameters, rules, corners, nodes, lets) with where "
+               "it is defined and used, as one JSON document, with the diagnostics: what an editor reads");
   app.add_option("-D,--define", raw.defines, "override a parameter: -D NAME=VALUE")->take_all();
   app.add_option("--sweep", raw.sweeps,
                  "run every value of a parameter: --sweep NAME=FROM:TO:COUNT (again for another: all combinations)")

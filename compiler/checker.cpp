@@ -27,6 +27,19 @@ const char* describe(Symbol::Kind kind) {
 
 namespace {
 
+// What an editor calls a symbol: per-face values (`area`, `generation`) are the language's own.
+std::optional<NameKind> name_kind(Symbol::Kind kind) {
+  switch (kind) {
+    case Symbol::Kind::param: return NameKind::param;
+    case Symbol::Kind::corner: return NameKind::corner;
+    case Symbol::Kind::node:
+    case Symbol::Kind::aux: return NameKind::node;
+    case Symbol::Kind::let: return NameKind::let;
+    case Symbol::Kind::face_value: return std::nullopt;
+  }
+  return std::nullopt;
+}
+
 class Checker {
  public:
   Checker(Diagnostics& d) : diag_(d) {}
@@ -39,6 +52,8 @@ class Checker {
       return false;
     }
     scope.define(name.text, symbol);
+    if (const std::optional<NameKind> kind = name_kind(symbol.kind))
+      diag_.defined(name.text, *kind, {diag_.source(), name.pos});
     return true;
   }
 
@@ -187,6 +202,7 @@ class Checker {
       return nullptr;
     }
     s->used = true;
+    if (name_kind(s->kind)) diag_.used({diag_.source(), pos}, base_name(name).size(), {diag_.source(), s->pos});
     return s;
   }
 

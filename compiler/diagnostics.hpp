@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "api/anygeo.hpp"
+#include "compiler/name_table.hpp"
 #include "program/source.hpp"
 
 namespace anygeo {
@@ -51,6 +52,17 @@ class Diagnostics {
   // An error that belongs to no place in the file (a bad command-line value, say).
   void error_without_position(std::string message);
 
+  // Where the checks record the names they define and resolve, for a front end that asks
+  // (an editor's); nothing is recorded otherwise.
+  void record_names(NameTable* names) { names_ = names; }
+  NameTable* names() const { return names_; }
+  void defined(const std::string& name, NameKind kind, NamePlace at) const {
+    if (names_) names_->definitions.push_back({std::string(base_name(name)), kind, at});
+  }
+  void used(NamePlace at, std::size_t length, NamePlace definition) const {
+    if (names_) names_->uses.push_back({at, length, definition});
+  }
+
   // Everything reported so far, as reported (to pass on a part of what a trial compile reported).
   const std::vector<Diagnostic>& entries() const { return list_; }
 
@@ -67,6 +79,7 @@ class Diagnostics {
   std::deque<Source> kept_;
   std::vector<Diagnostic> list_;
   std::size_t error_count_ = 0;
+  NameTable* names_ = nullptr;
 };
 
 }  // namespace anygeo

@@ -144,6 +144,7 @@ Linker::Module& Linker::load(const Source& source, const std::vector<ParamOverri
     for (std::size_t i = 0; i < module.ast.rules.size(); ++i) {
       const ast::Rule& r = module.ast.rules[i];
       module.rules.push_back({&r, module.checked.rule_scopes[i].get(), &source, r.name.pos});
+      diagnostics_.defined(r.name.text, NameKind::rule, {&source, r.name.pos});
     }
     diagnostics_.set_source(&source);
     check_rule_set(module);
@@ -195,6 +196,10 @@ void Linker::import(Module& into, const ast::Import& import) {
 
   Module& from = load(*imported, overrides);
   diagnostics_.set_source(&importer);
+  for (const ast::ImportArgument& a : import.arguments)
+    for (const ast::Param& p : from.ast.params)
+      if (p.name.text == a.name.text)
+        diagnostics_.used({&importer, a.name.pos}, a.name.text.size(), {imported, p.name.pos});
   into.failed |= from.failed;
   if (from.failed) return;
   for (const ast::Name& name : import.rules) {
@@ -209,6 +214,7 @@ void Linker::import(Module& into, const ast::Import& import) {
       continue;
     }
     into.rules.push_back({found->rule, found->scope, found->source, name.pos});
+    diagnostics_.used({&importer, name.pos}, name.text.size(), {found->source, found->rule->name.pos});
   }
 }
 
@@ -289,6 +295,8 @@ void Linker::check_labels(Module& module) {
       if (face.target.kind != ast::FaceTarget::Kind::rule) return;
       const ast::Name& label = face.target.label;
       const VisibleRule* target = find_rule(module.rules, label.text);
+      if (target && own)
+        diagnostics_.used({r.source, label.pos}, label.text.size(), {target->source, target->rule->name.pos});
       if (!target && own) {
         diagnostics_.error(label.pos, fmt::format("there is no rule '{}' to send the face to (the rules: {}; or "
                                                   "-> keep, -> drop)",

@@ -100,6 +100,7 @@ class Specialiser {
     const LinkedRule& r = linked_.rules[rule];
     const ast::Rule unrolled = unroll(*r.rule, size);
     Diagnostics trial(r.source);
+    trial.record_names(diagnostics_.names());
     const std::unique_ptr<Scope> scope = check_rule(unrolled, *r.scope, trial);
     check_label_sizes(unrolled, trial);
     it->second.diagnostics = trial.entries();

@@ -17,6 +17,7 @@ add_executable(anygeo_tests
   writers_test.cpp
   cli_test.cpp
   configurator_test.cpp
+  analysis_test.cpp
   check_test.cpp
   catalog_test.cpp
   facade_test.cpp
