@@ -138,6 +138,8 @@ if(EMSCRIPTEN)
 endif()
 # The live view: a local web server for the page in studio/web (docs/studio.md).
 add_subdirectory(studio)
+# The language server, for editors (docs/editors.md).
+add_subdirectory(lsp)
 
 # The benchmarks' hand-written kernel and the fuzz targets are also exercised by the tests,
 # so bench/ and fuzz/ come first.

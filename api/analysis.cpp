@@ -2,6 +2,7 @@
 // (compiler/name_table.hpp), made into symbols with their places.
 #include <algorithm>
 #include <map>
+#include <set>
 #include <tuple>
 
 #include "compiler/compiler.hpp"
@@ -60,12 +61,12 @@ Analysis analyze(const std::string& name, std::string text, const std::vector<Pa
   for (const NameDefinition& d : names.definitions) {
     if (symbol_at.count(key_of(d.at))) continue;
     symbol_at[key_of(d.at)] = out.symbols.size();
-    out.symbols.push_back({d.name, symbol_kind(d.kind), place_of(d.at, d.name.size()), {}});
+    out.symbols.push_back({d.name, symbol_kind(d.kind), place_of(d.at, d.name.size()), {}, d.detail});
   }
-  std::map<PlaceKey, bool> seen;
+  std::set<PlaceKey> seen;
   for (const NameUse& u : names.uses) {
     const auto symbol = symbol_at.find(key_of(u.definition));
-    if (symbol == symbol_at.end() || !seen.emplace(key_of(u.at), true).second) continue;
+    if (symbol == symbol_at.end() || !seen.insert(key_of(u.at)).second) continue;
     out.symbols[symbol->second].uses.push_back(place_of(u.at, u.length));
   }
   for (SymbolRecord& s : out.symbols)

@@ -91,6 +91,15 @@ struct SourceLocation {
 // A diagnostic as data, for front ends that place it themselves (an editor's squiggle, a
 // Python exception): notes belong to the error or warning before them, and a file brought in by
 // imports carries the chain of imports, innermost first.
+// An edit that mends what a diagnostic reports, as clang's fix-its: on one line, the text from
+// column to end_column (past it) replaced, or inserted where they are equal. An editor's quick fix.
+struct FixRecord {
+  std::string title;  // "change 'ab' to 'ab1'"
+  SourceLocation at;
+  std::size_t end_column = 0;
+  std::string replacement;
+};
+
 struct DiagnosticRecord {
   Severity severity = Severity::error;
   SourceLocation at;                      // line 0: about the file as a whole
@@ -98,6 +107,7 @@ struct DiagnosticRecord {
   std::string message;
   std::vector<DiagnosticRecord> notes;
   std::vector<SourceLocation> imported_from;
+  std::vector<FixRecord> fixes;  // in the file of `at`
 };
 
 // ---- Counts ------------------------------------------------------------------------------------
@@ -309,6 +319,10 @@ struct SymbolRecord {
   SymbolKind kind;
   SymbolPlace definition;
   std::vector<SymbolPlace> uses;  // by file name, line and column
+  // One line for a hover: the declaration as written on one line ("node ab1 = edge(A, B, w1) + s"),
+  // with a parameter's value where an override or an import's argument sets it ("..., here 0.5"), a
+  // let's where it is known before the run; a corner's rule; a rule's corners and expectations.
+  std::string detail;
 };
 
 struct Analysis {
@@ -322,6 +336,18 @@ struct Analysis {
 // `text` as the file `name`, its imports read as compile_text reads them.
 Analysis analyze(const std::string& name, std::string text, const std::vector<ParamOverride>& defines = {},
                  const SourceReader& read = {});
+
+// The language's own words, for an editor's completion and hover: the keywords, the node
+// constructions, the functions of scalar expressions and the per-face values, each with how it is
+// written and one line of what it means. In the order a reference lists them.
+enum class WordKind { keyword, construction, function, face_value };
+struct LanguageWord {
+  std::string_view name;
+  WordKind kind;
+  std::string_view written;  // "edge(N, M, w)"
+  std::string_view meaning;  // "w*N + (1-w)*M per coordinate, as the seed writes it"
+};
+const std::vector<LanguageWord>& language_words();
 
 // A program from a subdivision made or changed in code (a test's, a benchmark's variant).
 Program make_program(Subdivision subdivision);

@@ -42,6 +42,14 @@ Json diagnostic(const DiagnosticRecord& d) {
   for (const DiagnosticRecord& note : d.notes) j["notes"].push_back(diagnostic(note));
   j["imported_from"] = Json::array();
   for (const SourceLocation& at : d.imported_from) j["imported_from"].push_back(location(at));
+  j["fixes"] = Json::array();
+  for (const FixRecord& f : d.fixes) {
+    Json fix = {{"title", f.title}};
+    fix.update(location(f.at));
+    fix["end_column"] = f.end_column;
+    fix["replacement"] = f.replacement;
+    j["fixes"].push_back(std::move(fix));
+  }
   return j;
 }
 
@@ -119,8 +127,11 @@ Json symbols_document(const std::string& file, const Analysis& analysis) {
   for (const SymbolRecord& s : analysis.symbols) {
     Json uses = Json::array();
     for (const SymbolPlace& u : s.uses) uses.push_back(place(u));
-    symbols.push_back(
-        {{"name", s.name}, {"kind", symbol_kind_name(s.kind)}, {"definition", place(s.definition)}, {"uses", uses}});
+    symbols.push_back({{"name", s.name},
+                       {"kind", symbol_kind_name(s.kind)},
+                       {"definition", place(s.definition)},
+                       {"uses", uses},
+                       {"detail", s.detail}});
   }
   return Json{{"file", file},
               {"diagnostics", diagnostics_document(file, analysis.diagnostics, analysis.errors)},

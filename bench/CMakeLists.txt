@@ -24,3 +24,7 @@ target_compile_definitions(bench_choices PRIVATE ANYGEO_SOURCE_DIR="${PROJECT_SO
 add_executable(bench_expand bench_expand.cpp)
 target_link_libraries(bench_expand PRIVATE anygeo_hand_kernel)
 target_compile_definitions(bench_expand PRIVATE ANYGEO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+add_executable(bench_lsp bench_lsp.cpp)
+target_link_libraries(bench_lsp PRIVATE anygeo_lsp)
+target_compile_definitions(bench_lsp PRIVATE ANYGEO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

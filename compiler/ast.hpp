@@ -68,12 +68,14 @@ struct NodeDecl {
   bool auxiliary = false;  // `aux`: only builds other nodes, never a face corner
   Name name;
   Construction value;
-  ExprPtr shift;  // `+ s`: added to z after the point is formed; may be null
+  ExprPtr shift;        // `+ s`: added to z after the point is formed; may be null
+  std::string written;  // the statement as written, its spaces run together: what an editor's hover shows
 };
 
 struct LetDecl {
   Name name;
   ExprPtr value;
+  std::string written;  // as NodeDecl's
 };
 
 // Where a face statement's child goes: `-> Frame`, `-> keep`, `-> drop`, or (none) to the rules
@@ -114,7 +116,8 @@ struct Rule {
 struct Param {
   Name name;
   ExprPtr value;
-  ExprPtr min, max;  // `in MIN .. MAX`, or none
+  ExprPtr min, max;     // `in MIN .. MAX`, or none
+  std::string written;  // as NodeDecl's
 };
 
 struct StartFace {

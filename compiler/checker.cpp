@@ -9,6 +9,7 @@
 #include "compiler/constant_folding.hpp"
 #include "compiler/face_values.hpp"
 #include "compiler/functions.hpp"
+#include "compiler/nearest_name.hpp"
 #include "compiler/unrolling.hpp"
 
 namespace anygeo {
@@ -40,12 +41,26 @@ std::optional<NameKind> name_kind(Symbol::Kind kind) {
   return std::nullopt;
 }
 
+// "corner 2 of rule T9 <A B C>"; a rule for any polygon's, unrolled, are one name to its author.
+std::string corner_detail(const ast::Rule& r, int corner) {
+  const std::string& name = r.corners[corner].text;
+  if (name.find('[') != std::string::npos) {
+    const std::string_view polygon = base_name(name);
+    return fmt::format("the corners of rule {} <{}...>, {}[0] to {}[n - 1] on a face of n corners", r.name.text,
+                       polygon, polygon, polygon);
+  }
+  std::string corners;
+  for (const ast::Name& c : r.corners) corners += (corners.empty() ? "" : " ") + c.text;
+  return fmt::format("corner {} of rule {} <{}>", corner + 1, r.name.text, corners);
+}
+
 class Checker {
  public:
   Checker(Diagnostics& d) : diag_(d) {}
 
-  // Defines a name unless it is taken, in this scope or (for rule names) at file level.
-  bool define(Scope& scope, const ast::Name& name, Symbol symbol) {
+  // Defines a name unless it is taken, in this scope or (for rule names) at file level; the
+  // detail is what an editor's hover says of it.
+  bool define(Scope& scope, const ast::Name& name, Symbol symbol, std::string detail) {
     if (const Symbol* old = scope.find(name.text)) {
       diag_.error(name.pos, fmt::format("'{}' is already defined as a {}", name.text, describe(old->kind)));
       diag_.note(old->pos, fmt::format("'{}' was defined here", name.text));
@@ -53,7 +68,7 @@ class Checker {
     }
     scope.define(name.text, symbol);
     if (const std::optional<NameKind> kind = name_kind(symbol.kind))
-      diag_.defined(name.text, *kind, {diag_.source(), name.pos});
+      diag_.defined(name.text, *kind, {diag_.source(), name.pos}, std::move(detail));
     return true;
   }
 
@@ -64,7 +79,7 @@ class Checker {
       case Kind::number: return;
       case Kind::name: {
         if (e.index) return element_outside_rule(e);
-        Symbol* s = resolve(scope, e.text, e.pos);
+        Symbol* s = resolve(scope, e.text, e.pos, true);
         if (s && s->is_node())
           diag_.error(e.pos, fmt::format("'{}' is a {}, not a number; use {}.x, {}.y or {}.z", e.text,
                                          describe(s->kind), e.text, e.text, e.text));
@@ -148,9 +163,14 @@ class Checker {
     if (e.text == kRandomStream) return random_stream(e, scope);
     const FunctionInfo* f = find_function(e.text);
     if (!f) {
+      std::vector<std::string> names;
+      for (const FunctionInfo& known : kFunctions) names.emplace_back(known.name);
+      const std::optional<std::string> meant = nearest_name(e.text, names);
       diag_.error(e.pos,
-                  fmt::format("unknown function '{}'; the functions are {}", e.text,
+                  fmt::format("unknown function '{}'; {}the functions are {}", e.text,
+                              meant ? fmt::format("did you mean '{}'? ", *meant) : "",
                               listed(kFunctions, [](const FunctionInfo& f) { return std::string(f.signature); })));
+      if (meant) diag_.fix({fmt::format("change '{}' to '{}'", e.text, *meant), e.pos, e.text.size(), *meant});
       return;
     }
     if (static_cast<int>(e.operands.size()) != f->arguments) {
@@ -185,7 +205,8 @@ class Checker {
     return s;
   }
 
-  Symbol* resolve(Scope& scope, const std::string& name, SourcePos pos) {
+  // A scalar's name (may_be_param) that is unknown may be a parameter not yet declared.
+  Symbol* resolve(Scope& scope, const std::string& name, SourcePos pos, bool may_be_param = false) {
     Symbol* s = scope.find_local(name);
     if (!s) s = const_cast<Symbol*>(scope.find(name));
     if (!s) {
@@ -196,9 +217,7 @@ class Checker {
                                      "array in a loop of its own before one that reads its other elements",
                                      name));
       else
-        diag_.error(pos,
-                    fmt::format("unknown name '{}'{}", name,
-                                name == "n" ? " (the corner count is 'n' only in rules for any polygon, <P...>)" : ""));
+        unknown_name(scope, name, pos, may_be_param);
       return nullptr;
     }
     s->used = true;
@@ -218,8 +237,33 @@ class Checker {
     return &rule_scope_->define(std::string(v.name), symbol);
   }
 
+  // "unknown name 'ab'; did you mean 'ab1'?", with the edit that makes it so, and one that
+  // declares it a parameter where a number is wanted.
+  void unknown_name(const Scope& scope, const std::string& name, SourcePos pos, bool may_be_param) {
+    std::vector<std::string> candidates;
+    for (const Scope* s = &scope; s; s = s->parent())
+      for (const auto& [defined, symbol] : s->locals())
+        if (defined.find('[') == std::string::npos && (may_be_param || symbol.is_node())) candidates.push_back(defined);
+    if (may_be_param)
+      for (const FaceValueInfo& v : kFaceValues) candidates.emplace_back(v.name);
+    std::sort(candidates.begin(), candidates.end());
+    const std::optional<std::string> meant = nearest_name(name, candidates);
+    diag_.error(pos, fmt::format("unknown name '{}'{}{}", name,
+                                 name == "n" ? " (the corner count is 'n' only in rules for any polygon, <P...>)" : "",
+                                 meant ? fmt::format("; did you mean '{}'?", *meant) : ""));
+    if (meant) diag_.fix({fmt::format("change '{}' to '{}'", name, *meant), pos, name.size(), *meant});
+    if (may_be_param && name != "n")
+      diag_.fix(
+          {fmt::format("declare parameter '{}'", name), param_insertion_, 0, fmt::format("param {} = 0\n", name)});
+  }
+
   std::vector<Parameter> params(const std::vector<ast::Param>& params, const std::vector<ParamOverride>& overrides,
                                 Scope& globals) {
+    // A parameter that a quick fix declares goes with the others, or first in the file.
+    if (!params.empty()) {
+      const SourcePos first = params.front().name.pos;
+      param_insertion_ = {first.byte - (first.column - 1), first.line, 1};
+    }
     std::vector<Parameter> out;
     for (const ast::Param& p : params) {
       scalar(*p.value, globals);
@@ -228,7 +272,7 @@ class Checker {
         diag_.error(p.value->pos, fmt::format("parameter '{}' must be a constant: numbers, other parameters, "
                                               "+ - * / and sqrt",
                                               p.name.text));
-      define(globals, p.name, Symbol{Symbol::Kind::param, p.name.pos, 0, value.value_or(0.0f)});
+      define(globals, p.name, Symbol{Symbol::Kind::param, p.name.pos, 0, value.value_or(0.0f)}, p.written);
       out.push_back(parameter(p, value.value_or(0.0f), globals));
     }
     for (const ParamOverride& o : overrides) {
@@ -251,8 +295,12 @@ class Checker {
           if (auto v = fold_constant(*p.value, globals)) globals.find_local(p.name.text)->constant = v;
       }
     }
-    for (Parameter& p : out)
+    for (std::size_t i = 0; i < out.size(); ++i) {
+      Parameter& p = out[i];
       if (const Symbol* s = globals.find_local(p.name)) p.value = s->constant.value_or(p.value);
+      if (p.value != p.default_value)
+        diag_.redescribed({diag_.source(), p.pos}, fmt::format("{}, here {}", params[i].written, p.value));
+    }
     return out;
   }
 
@@ -296,7 +344,7 @@ class Checker {
       diag_.error(r.name.pos, fmt::format("rule {} has {} corners; the most a face may have is {}", r.name.text, size,
                                           kMaxFaceSize));
     for (int i = 0; i < size; ++i)
-      define(scope, r.corners[i], Symbol{Symbol::Kind::corner, r.corners[i].pos, i, std::nullopt});
+      define(scope, r.corners[i], Symbol{Symbol::Kind::corner, r.corners[i].pos, i, std::nullopt}, corner_detail(r, i));
     rule_scope_ = &scope;
     rule_size_ = size;
     if (r.guard) condition(*r.guard, scope);
@@ -305,7 +353,9 @@ class Checker {
     for (const ast::Statement& st : r.body) {
       if (const auto* let = std::get_if<ast::LetDecl>(&st)) {
         scalar(*let->value, scope);
-        define(scope, let->name, Symbol{Symbol::Kind::let, let->name.pos, 0, fold_constant(*let->value, scope)});
+        const std::optional<float> value = fold_constant(*let->value, scope);
+        define(scope, let->name, Symbol{Symbol::Kind::let, let->name.pos, 0, value},
+               value ? fmt::format("{}, known before the run: {}", let->written, *value) : let->written);
       } else if (const auto* n = std::get_if<ast::NodeDecl>(&st)) {
         for (const ast::Name& arg : n->value.nodes) node(arg.text, arg.pos, scope);
         if (n->value.nodes.size() > static_cast<std::size_t>(kMaxFaceSize))
@@ -314,7 +364,7 @@ class Checker {
         for (const ast::ExprPtr& e : n->value.scalars) scalar(*e, scope);
         if (n->shift) scalar(*n->shift, scope);
         define(scope, n->name,
-               Symbol{n->auxiliary ? Symbol::Kind::aux : Symbol::Kind::node, n->name.pos, 0, std::nullopt});
+               Symbol{n->auxiliary ? Symbol::Kind::aux : Symbol::Kind::node, n->name.pos, 0, std::nullopt}, n->written);
       } else if (const auto* f = std::get_if<ast::FaceDecl>(&st)) {
         face(*f, scope);
         ++faces;
@@ -377,6 +427,7 @@ class Checker {
  private:
   Diagnostics& diag_;
   Scope* rule_scope_ = nullptr;  // the scope of the rule being checked; none at file level
+  SourcePos param_insertion_{0, 1, 1};
   int rule_size_ = 0;
 };
 

@@ -11,16 +11,16 @@ namespace anygeo {
 constexpr std::size_t kMaxQuotedLine = 120;
 
 void Diagnostics::error(SourcePos pos, std::string message) {
-  list_.push_back({Severity::error, source_, pos, std::move(message)});
+  list_.push_back({Severity::error, source_, pos, std::move(message), {}});
   ++error_count_;
 }
 
 void Diagnostics::warning(SourcePos pos, std::string message) {
-  list_.push_back({Severity::warning, source_, pos, std::move(message)});
+  list_.push_back({Severity::warning, source_, pos, std::move(message), {}});
 }
 
 void Diagnostics::note(SourcePos pos, std::string message) {
-  list_.push_back({Severity::note, source_, pos, std::move(message)});
+  list_.push_back({Severity::note, source_, pos, std::move(message), {}});
 }
 
 void Diagnostics::error_without_position(std::string message) { error(SourcePos{}, std::move(message)); }
@@ -104,6 +104,8 @@ std::vector<DiagnosticRecord> Diagnostics::records() const {
       r.end_column = end_of_word(d.source->line(d.pos.line), d.pos.column);
       for (const Source* s = d.source; s->importer(); s = s->importer())
         r.imported_from.push_back({s->importer()->name(), s->import_pos().line, s->import_pos().column});
+      for (const Fix& f : d.fixes)
+        r.fixes.push_back({f.title, {r.at.file, f.pos.line, f.pos.column}, f.pos.column + f.length, f.replacement});
     }
     if (d.severity == Severity::note && !out.empty())
       out.back().notes.push_back(std::move(r));

@@ -9,6 +9,7 @@
 #include <deque>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "api/anygeo.hpp"
@@ -29,11 +30,20 @@ std::string listed(const Items& items, Name name) {
   return out;
 }
 
+// An edit that would mend a diagnostic (FixRecord): `length` bytes at `pos` replaced.
+struct Fix {
+  std::string title;
+  SourcePos pos;
+  std::size_t length = 0;
+  std::string replacement;
+};
+
 struct Diagnostic {
   Severity severity;
   const Source* source;
   SourcePos pos;
   std::string message;
+  std::vector<Fix> fixes;
 };
 
 class Diagnostics {
@@ -51,13 +61,26 @@ class Diagnostics {
   void note(SourcePos pos, std::string message);
   // An error that belongs to no place in the file (a bad command-line value, say).
   void error_without_position(std::string message);
+  // An edit that would mend the error or warning just reported, in its file.
+  void fix(Fix fix) {
+    if (!list_.empty()) list_.back().fixes.push_back(std::move(fix));
+  }
 
   // Where the checks record the names they define and resolve, for a front end that asks
   // (an editor's); nothing is recorded otherwise.
   void record_names(NameTable* names) { names_ = names; }
   NameTable* names() const { return names_; }
-  void defined(const std::string& name, NameKind kind, NamePlace at) const {
-    if (names_) names_->definitions.push_back({std::string(base_name(name)), kind, at});
+  void defined(const std::string& name, NameKind kind, NamePlace at, std::string detail) const {
+    if (names_) names_->definitions.push_back({std::string(base_name(name)), kind, at, std::move(detail)});
+  }
+  // A definition's detail once more is known (a parameter's value after the overrides).
+  void redescribed(NamePlace at, std::string detail) const {
+    if (!names_) return;
+    for (auto d = names_->definitions.rbegin(); d != names_->definitions.rend(); ++d)
+      if (d->at.source == at.source && d->at.pos.byte == at.pos.byte) {
+        d->detail = std::move(detail);
+        return;
+      }
   }
   void used(NamePlace at, std::size_t length, NamePlace definition) const {
     if (names_) names_->uses.push_back({at, length, definition});

@@ -12,12 +12,18 @@ enum class FaceValue { generation, area, perimeter, jaggedness, corners, index, 
 struct FaceValueInfo {
   FaceValue value;
   std::string_view name;
+  std::string_view meaning;  // one line, for an editor's hover
 };
 
 inline constexpr FaceValueInfo kFaceValues[] = {
-    {FaceValue::generation, "generation"}, {FaceValue::area, "area"},       {FaceValue::perimeter, "perimeter"},
-    {FaceValue::jaggedness, "jaggedness"}, {FaceValue::corners, "corners"}, {FaceValue::index, "index"},
-    {FaceValue::random, "random"},
+    {FaceValue::generation, "generation", "the generation of the face being subdivided: 0 for the start shape"},
+    {FaceValue::area, "area", "the face's area, the seed's getArea, bit for bit what --stats measures"},
+    {FaceValue::perimeter, "perimeter", "the length of the face's edges, added in order"},
+    {FaceValue::jaggedness, "jaggedness", "the seed's getJaggedness of the face, as --stats measures it"},
+    {FaceValue::corners, "corners", "the rule's size, a constant"},
+    {FaceValue::index, "index", "the face's place among its parent's face statements, or in the start shape, from 0"},
+    {FaceValue::random, "random",
+     "uniform in [0, 1) from the face's path, the same on every run of a seed; random(k) is stream k"},
 };
 
 inline const FaceValueInfo* find_face_value(std::string_view name) {

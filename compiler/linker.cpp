@@ -8,6 +8,7 @@
 
 #include "api/anygeo.hpp"
 #include "compiler/constant_folding.hpp"
+#include "compiler/nearest_name.hpp"
 #include "compiler/parser.hpp"
 
 namespace anygeo {
@@ -58,6 +59,24 @@ std::string unguarded(std::size_t size) {
 }
 std::string of_size(std::size_t size) {
   return size ? fmt::format("of {} corners", size) : std::string("for any polygon");
+}
+
+// "rule T9 <A B C>, guarded; expect rule T9 { 4 triangles, 12 nodes, tiles }": what an editor's
+// hover says of a rule.
+std::string rule_detail(const ast::Rule& r, const std::vector<ast::Expectation>& expectations) {
+  std::string corners = r.any_polygon ? r.polygon.text + "..." : std::string();
+  for (const ast::Name& c : r.corners) corners += (corners.empty() ? "" : " ") + c.text;
+  std::string out = fmt::format("{}rule {} <{}>{}", r.is_default ? "default " : "", r.name.text, corners,
+                                r.guard ? ", guarded (when ...)" : "");
+  for (const ast::Expectation& e : expectations) {
+    if (!e.of_rule || e.rule.text != r.name.text) continue;
+    std::vector<std::string> counts;
+    for (const ast::ExpectedCount& c : e.counts) counts.push_back(c.value + " " + c.unit);
+    if (e.tiles) counts.emplace_back("tiles");
+    out += fmt::format("; expect rule {}{} {{ {} }}", r.name.text, e.size.empty() ? "" : " <" + e.size + ">",
+                       fmt::join(counts, ", "));
+  }
+  return out;
 }
 
 // Whether a face of this many corners may be sent to the rule.
@@ -144,7 +163,7 @@ Linker::Module& Linker::load(const Source& source, const std::vector<ParamOverri
     for (std::size_t i = 0; i < module.ast.rules.size(); ++i) {
       const ast::Rule& r = module.ast.rules[i];
       module.rules.push_back({&r, module.checked.rule_scopes[i].get(), &source, r.name.pos});
-      diagnostics_.defined(r.name.text, NameKind::rule, {&source, r.name.pos});
+      diagnostics_.defined(r.name.text, NameKind::rule, {&source, r.name.pos}, rule_detail(r, module.ast.expectations));
     }
     diagnostics_.set_source(&source);
     check_rule_set(module);
@@ -298,9 +317,16 @@ void Linker::check_labels(Module& module) {
       if (target && own)
         diagnostics_.used({r.source, label.pos}, label.text.size(), {target->source, target->rule->name.pos});
       if (!target && own) {
-        diagnostics_.error(label.pos, fmt::format("there is no rule '{}' to send the face to (the rules: {}; or "
+        std::vector<std::string> names = {"keep", "drop"};
+        for (const VisibleRule& v : module.rules) names.push_back(v.rule->name.text);
+        const std::optional<std::string> meant = nearest_name(label.text, names);
+        diagnostics_.error(label.pos, fmt::format("there is no rule '{}' to send the face to{} (the rules: {}; or "
                                                   "-> keep, -> drop)",
-                                                  label.text, module.rule_names()));
+                                                  label.text, meant ? fmt::format("; did you mean '{}'?", *meant) : "",
+                                                  module.rule_names()));
+        if (meant)
+          diagnostics_.fix(
+              {fmt::format("change '{}' to '{}'", label.text, *meant), label.pos, label.text.size(), *meant});
       } else if (!target) {
         diagnostics_.error(r.use,
                            fmt::format("rule {} sends faces to rule {} (line {} of {}), which this file does not "
@@ -368,6 +394,11 @@ void Linker::check_expectations(Module& module) {
         continue;
       }
       if (expectation->size == 0) expectation->size = size;
+    }
+    if (block.of_rule) {
+      const VisibleRule& expected = module.rules[expectation->rule];
+      diagnostics_.used({module.source, block.rule.pos}, block.rule.text.size(),
+                        {expected.source, expected.rule->name.pos});
     }
     if (block.of_rule)
       module.rule_expectations.emplace_back(module.rules[expectation->rule].rule, std::move(*expectation));

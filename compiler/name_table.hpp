@@ -24,6 +24,9 @@ struct NameDefinition {
   std::string name;
   NameKind kind;
   NamePlace at;
+  // What an editor's hover says of it: the declaration as written, a parameter's value as run, a
+  // corner's rule, a rule's expectation.
+  std::string detail;
 };
 
 struct NameUse {

@@ -30,6 +30,20 @@ SourcePos position_of(const Input& in) {
   return SourcePos{p.byte, p.line, p.column};
 }
 
+// A statement's text on one line, each run of spaces, tabs and line breaks one space.
+template <typename Input>
+std::string as_written(const Input& in) {
+  std::string out;
+  for (const char c : in.string_view()) {
+    const bool space = c == ' ' || c == '\t' || c == '\n' || c == '\r';
+    if (!space)
+      out += c;
+    else if (!out.empty() && out.back() != ' ')
+      out += ' ';
+  }
+  return out;
+}
+
 template <typename Input>
 ast::Name name_of(const Input& in) {
   return ast::Name{in.string(), position_of(in)};
@@ -300,9 +314,9 @@ struct action<g::argument_name<Name>> : keeps_name<&ParseState::argument> {};
 template <typename Name>
 struct action<g::param_decl<Name>> {
   template <typename Input>
-  static void apply(const Input&, ParseState& st) {
+  static void apply(const Input& in, ParseState& st) {
     ast::ExprPtr max = std::move(st.range_max), min = std::move(st.range_min);
-    st.params.push_back(ast::Param{st.declared, st.pop_expr(), std::move(min), std::move(max)});
+    st.params.push_back(ast::Param{st.declared, st.pop_expr(), std::move(min), std::move(max), as_written(in)});
   }
 };
 

@@ -6,6 +6,7 @@ namespace anygeo {
 namespace {
 
 namespace r = grammar::rules;
+using parsing::as_written;
 using parsing::name_of;
 using parsing::position_of;
 
@@ -197,16 +198,16 @@ struct action<r::shift> {
 template <>
 struct action<r::let_decl> {
   template <typename Input>
-  static void apply(const Input&, RuleFileState& st) {
-    st.rule.body.emplace_back(ast::LetDecl{st.declared, st.pop_expr()});
+  static void apply(const Input& in, RuleFileState& st) {
+    st.rule.body.emplace_back(ast::LetDecl{st.declared, st.pop_expr(), as_written(in)});
   }
 };
 
 template <>
 struct action<r::node_decl> {
   template <typename Input>
-  static void apply(const Input&, RuleFileState& st) {
-    ast::NodeDecl node{st.auxiliary, st.declared, std::move(st.construction), nullptr};
+  static void apply(const Input& in, RuleFileState& st) {
+    ast::NodeDecl node{st.auxiliary, st.declared, std::move(st.construction), nullptr, as_written(in)};
     if (st.has_shift) node.shift = st.pop_expr();
     st.rule.body.emplace_back(std::move(node));
   }

@@ -37,6 +37,7 @@ class Scope {
   }
   Symbol& define(const std::string& name, Symbol symbol) { return symbols_[name] = symbol; }
   const std::unordered_map<std::string, Symbol>& locals() const { return symbols_; }
+  const Scope* parent() const { return parent_; }
 
  private:
   const Scope* parent_;

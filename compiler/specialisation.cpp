@@ -190,6 +190,7 @@ class Specialiser {
       if (d.severity == Severity::error) diagnostics_.error(d.pos, d.message);
       if (d.severity == Severity::warning) diagnostics_.warning(d.pos, d.message);
       if (d.severity == Severity::note) diagnostics_.note(d.pos, d.message);
+      for (const Fix& f : d.fixes) diagnostics_.fix(f);
     }
   }
 

@@ -14,6 +14,8 @@ export interface Diagnostic {
   message: string;
   notes: Diagnostic[];
   imported_from: { file: string; line: number; column: number }[];
+  /** Edits that mend it, in its file: on one line, column to end_column replaced (inserted where equal). */
+  fixes: { title: string; file: string; line: number; column: number; end_column: number; replacement: string }[];
 }
 
 export class CompileError extends Error {

@@ -18,6 +18,7 @@ add_executable(anygeo_tests
   cli_test.cpp
   configurator_test.cpp
   analysis_test.cpp
+  language_server_test.cpp
   check_test.cpp
   catalog_test.cpp
   facade_test.cpp
@@ -36,7 +37,7 @@ add_executable(anygeo_tests
   zip_archive_test.cpp
   studio_server_test.cpp
 )
-target_link_libraries(anygeo_tests PRIVATE anygeo_cli anygeo_studio anygeo_hand_kernel anygeo_fuzz_targets GTest::gtest_main
+target_link_libraries(anygeo_tests PRIVATE anygeo_cli anygeo_studio anygeo_lsp anygeo_hand_kernel anygeo_fuzz_targets GTest::gtest_main
                       nlohmann_json::nlohmann_json)
 target_compile_definitions(anygeo_tests PRIVATE
   ANYGEO_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
@@ -103,6 +104,24 @@ if(NODE_EXECUTABLE AND EXISTS "${PROJECT_SOURCE_DIR}/studio/web/node_modules/vsc
   endforeach()
 else()
   message(STATUS "The editors' tests need node and studio/web's npm packages (scripts/setup installs them): not registered")
+endif()
+if(NODE_EXECUTABLE AND EXISTS "${PROJECT_SOURCE_DIR}/editors/vscode/node_modules/@vscode/vsce")
+  add_test(NAME editors.vscode_package COMMAND "${NODE_EXECUTABLE}" --test "${CMAKE_CURRENT_SOURCE_DIR}/editors/vscode_package.test.mjs")
+endif()
+
+# The language server as editors drive it: Neovim's built-in client, headless (Debian's neovim,
+# scripts/setup), and the JSON-RPC client of VS Code's extensions from node (studio/web's packages).
+find_program(NVIM_EXECUTABLE nvim)
+if(NVIM_EXECUTABLE)
+  add_test(NAME "LanguageServer.NeovimShowsTheCommandLinesDiagnosticsHoversGoesToTheDefinitionAndRenames"
+           COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/lsp/neovim_test.py" $<TARGET_FILE:anygeo-run>
+                   $<TARGET_FILE:anygeo-lsp>)
+else()
+  message(STATUS "Neovim (scripts/setup installs it) is not here: its language server test is not registered")
+endif()
+if(NODE_EXECUTABLE AND EXISTS "${PROJECT_SOURCE_DIR}/studio/web/node_modules/vscode-languageserver-protocol")
+  add_test(NAME lsp.session COMMAND "${NODE_EXECUTABLE}" --test "${CMAKE_CURRENT_SOURCE_DIR}/lsp/session.test.mjs")
+  set_tests_properties(lsp.session PROPERTIES ENVIRONMENT "ANYGEO_LSP=$<TARGET_FILE:anygeo-lsp>")
 endif()
 
 # The studio's page in a real browser: Debian's chromium, headless, driven by playwright-core from

@@ -32,7 +32,7 @@ const std::map<std::string, std::set<std::string>> kMayInclude = {
     {"io", {"runtime", "program"}},
     {"api", {"compiler", "io", "runtime", "program"}},
     {"cli", {"api/documents.hpp"}},
-    {"bench", {"studio"}},  // bench_studio times the studio's own run
+    {"bench", {"studio", "lsp"}},  // bench_studio and bench_lsp time the studio's and the server's own work
     {"bench/plugins", {"runtime", "program"}},
     {"fuzz", {}},
     {"examples", {}},
@@ -40,6 +40,7 @@ const std::map<std::string, std::set<std::string>> kMayInclude = {
     {"js", {"api/documents.hpp"}},
     {"playground", {"api/documents.hpp", "studio"}},  // the studio's answers, without its server
     {"studio", {"api/documents.hpp"}},
+    {"lsp", {}},
 };
 
 // The headers of the C++ standard library that the public headers may include: nothing else.

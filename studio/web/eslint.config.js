@@ -2,7 +2,8 @@
 // and hand functions to the browser (page.evaluate), so they see both sets of globals; this file,
 // the formatter beside it and the benchmarks' scripts run in node; the npm package (js/) runs in
 // both, its tests (tests/npm) in node; the playground's page and worker (playground/) and the
-// configurator's page (configurator/) in the browser, their builders in node.
+// configurator's page (configurator/) in the browser, their builders in node; the language
+// server's tests (tests/lsp) in node, and the VS Code extension (editors/vscode) in VS Code's node.
 // scripts/lint runs this from the repository root: eslint --config studio/web/eslint.config.js.
 import js from '@eslint/js';
 import globals from 'globals';
@@ -30,7 +31,11 @@ export default [
     languageOptions: { ecmaVersion: 2022, sourceType: 'module', globals: { ...globals.node, ...globals.browser } },
   },
   {
-    files: ['studio/web/*.js', 'bench/**/*.mjs', 'js/*.mjs', 'playground/*.mjs', 'configurator/*.mjs', 'tests/npm/**/*.mjs'],
-    languageOptions: { ecmaVersion: 2022, sourceType: 'module', globals: globals.node },
+    files: ['studio/web/*.js', 'bench/**/*.mjs', 'js/*.mjs', 'playground/*.mjs', 'configurator/*.mjs', 'tests/npm/**/*.mjs', 'tests/lsp/**/*.mjs'],
+    languageOptions: { ecmaVersion: 2024, sourceType: 'module', globals: globals.node },
+  },
+  {
+    files: ['editors/vscode/*.js'],
+    languageOptions: { ecmaVersion: 2022, sourceType: 'commonjs', globals: globals.node },
   },
 ];

@@ -38,8 +38,17 @@ test("the grammars' words are grammar/*.hpp's and compiler/functions.hpp's", () 
   assert.ok(pegtlWords('facade.hpp', 'keyword').every((w) => words.facade.reserved.includes(w)));
   const functions = [...readFileSync(join(editors, '..', 'compiler', 'functions.hpp'), 'utf8').matchAll(/\{Function::\w+, "(\w+)"/g)].map((m) => m[1]);
   assert.deepEqual(sorted(words.functions), sorted(functions));
-  const faceValues = [...readFileSync(join(editors, '..', 'compiler', 'face_values.hpp'), 'utf8').matchAll(/\{FaceValue::\w+, "(\w+)"\}/g)].map((m) => m[1]);
+  const faceValues = [...readFileSync(join(editors, '..', 'compiler', 'face_values.hpp'), 'utf8').matchAll(/\{FaceValue::\w+, "(\w+)"/g)].map((m) => m[1]);
   assert.deepEqual(sorted(words.rules.faceValues), sorted(faceValues));
+});
+
+// The language server's completion and hover (api/language_words.cpp) offer the same words.
+test("the language server's words are the grammar's", () => {
+  const table = readFileSync(join(editors, '..', 'api', 'language_words.cpp'), 'utf8');
+  const of = (kind) => [...table.matchAll(new RegExp(`\\{"(\\w+)", WordKind::${kind}`, 'g'))].map((m) => m[1]).sort();
+  // `generation` is a keyword in `expect generation 2` and a per-face value elsewhere: offered as the value.
+  assert.deepEqual([...of('keyword'), 'generation'].sort(), [...pegtl.rules].sort());
+  assert.deepEqual(of('construction'), [...pegtl.constructions].sort());
 });
 
 test('the catalog is there to be tokenized', () => {

@@ -1,0 +1,60 @@
+#!/usr/bin/env python3
+"""Neovim's LSP client on anygeo-lsp: the diagnostics it shows are the command line's (line,
+column, message), a hover shows the node's declaration, go to definition lands on it, and a
+rename changes the node and its uses. Arguments: the anygeo-run and anygeo-lsp executables."""
+import json
+import os
+import subprocess
+import sys
+import tempfile
+
+RULES = """param w = 0.5
+rule T <A B C> {
+  node m = edge(A, B, w)
+  face A m Cc
+}
+"""
+
+
+def main(run, server):
+    with tempfile.TemporaryDirectory() as folder:
+        rule_file = os.path.join(folder, "typo.rules")
+        with open(rule_file, "w") as f:
+            f.write(RULES)
+        cli = subprocess.run([run, rule_file, "-g", "1", "--diagnostics", "json"], capture_output=True, text=True)
+        expected = json.loads(cli.stderr)["diagnostics"]  # the diagnostics go where the text would, to stderr
+        result_file = os.path.join(folder, "result.json")
+        env = dict(os.environ, ANYGEO_LSP=server, ANYGEO_RULE_FILE=rule_file, ANYGEO_RESULT=result_file,
+                   XDG_CONFIG_HOME=folder, XDG_DATA_HOME=folder, XDG_STATE_HOME=folder)
+        script = os.path.join(os.path.dirname(os.path.abspath(__file__)), "neovim.lua")
+        subprocess.run(["nvim", "--headless", "--clean", "-n", "-c", "luafile " + script], env=env, timeout=120,
+                       check=True, stdin=subprocess.DEVNULL, capture_output=True)
+        with open(result_file) as f:
+            seen = json.load(f)
+    failures = []
+
+    def check(condition, what):
+        if not condition:
+            failures.append(what)
+
+    check("error" not in seen, seen.get("error"))
+    shown = sorted((d["line"], d["col"], d["message"]) for d in seen["diagnostics"])
+    printed = sorted((d["line"] - 1, d["column"] - 1, d["message"]) for d in expected)
+    check(shown == printed, f"Neovim shows {shown}, the command line prints {printed}")
+    check(printed and printed[0][2] == "unknown name 'Cc'; did you mean 'C'?", f"the message: {printed}")
+    check("node m = edge(A, B, w)" in (seen.get("hover") or ""), f"the hover: {seen.get('hover')}")
+    definition = seen.get("definition") or {}
+    if isinstance(definition, list):
+        definition = definition[0] if definition else {}
+    check(definition.get("range", {}).get("start") == {"line": 2, "character": 7}, f"the definition: {definition}")
+    check(seen.get("lines", [])[2:4] == ["  node mid_ab = edge(A, B, w)", "  face A mid_ab Cc"],
+          f"after the rename: {seen.get('lines')}")
+    for f in failures:
+        print("FAILED:", f)
+    if failures:
+        print("Neovim saw:", json.dumps(seen))
+    return 1 if failures else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1], sys.argv[2]))
