@@ -293,13 +293,14 @@ class Unrolling {
 
   void statement(const ast::LetDecl& let, std::vector<ast::Statement>& out) {
     ast::ExprPtr value = expr(let.value);
-    out.emplace_back(ast::LetDecl{declared(let.name), std::move(value)});
+    out.emplace_back(ast::LetDecl{declared(let.name), std::move(value), let.written});
   }
   void statement(const ast::NodeDecl& node, std::vector<ast::Statement>& out) {
     ast::Construction value{node.value.kind, node.value.pos, names(node.value.nodes), {}};
     for (const ast::ExprPtr& e : node.value.scalars) value.scalars.push_back(expr(e));
     ast::ExprPtr shift = expr(node.shift);
-    out.emplace_back(ast::NodeDecl{node.auxiliary, declared(node.name), std::move(value), std::move(shift)});
+    out.emplace_back(
+        ast::NodeDecl{node.auxiliary, declared(node.name), std::move(value), std::move(shift), node.written});
   }
   void statement(const ast::FaceDecl& face, std::vector<ast::Statement>& out) {
     ast::FaceDecl copy = face;  // whatever else a face statement says is the same at every size

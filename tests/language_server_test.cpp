@@ -232,6 +232,24 @@ TEST(LanguageServer, HoverShowsADeclarationAsWrittenAParametersValueAsTheImportS
   EXPECT_NE(word["contents"]["value"].get<std::string>().find("centroid(A, B, C)"), std::string::npos) << word.dump();
 }
 
+TEST(LanguageServer, HoverInARuleForAnyPolygonShowsTheLoopsDeclarationOnceAndTheCornersAsTheirArray) {
+  Folder folder;
+  Editor editor(folder);
+  const std::string uri = folder.uri("ring.rules");
+  editor.open(uri,
+              "rule Ring <P...> {\n"
+              "  for i { node e[i] = edge(P[i], P[i+1], 0.5) }\n"
+              "  face e...\n"
+              "  for i { face P[i] e[i] e[i-1] }\n"
+              "}\n");
+  const auto hover = [&](int line, int character) {
+    return editor.request("textDocument/hover", Editor::at(uri, line, character))["contents"]["value"].get<std::string>();
+  };
+  EXPECT_EQ(hover(2, 7), "```anygeo\nnode e[i] = edge(P[i], P[i+1], 0.5)\n```\n\nnode `e`, line 2; used 3 times");
+  EXPECT_TRUE(begins(hover(3, 15),
+                     "```anygeo\nthe corners of rule Ring <P...>, P[0] to P[n - 1] on a face of n corners\n```"));
+}
+
 TEST(LanguageServer, TheSettingsParametersReachTheFilesThatHaveThemAsDashDDoes) {
   Folder folder;
   Editor editor(folder, Json::object(), {{"defines", {{"w", 0.5}, {"elsewhere", 1}}}});

@@ -1,8 +1,7 @@
--- Neovim's own LSP client (0.7, built in) on anygeo-lsp, headless: opens the rule file, waits for
--- its diagnostics, asks for a hover and a definition, renames a node, and writes what it saw as
--- JSON for neovim_test.py to compare with the command line's. Positions are found in the text, as
--- a user's cursor would be put there.
-local server = os.getenv("ANYGEO_LSP")
+-- Neovim's own LSP client (0.7, built in) on anygeo-lsp, headless, started by the init.lua that
+-- docs/editors.md gives: opens the rule file, waits for its diagnostics, asks for a hover and a
+-- definition, renames a node, and writes what it saw as JSON for neovim_test.py to compare with the
+-- command line's. Positions are found in the text, as a user's cursor would be put there.
 local file = os.getenv("ANYGEO_RULE_FILE")
 local out = os.getenv("ANYGEO_RESULT")
 
@@ -15,13 +14,16 @@ end
 
 vim.cmd("edit " .. vim.fn.fnameescape(file))
 local buf = vim.api.nvim_get_current_buf()
-local client_id = vim.lsp.start_client({
-  name = "anygeo",
-  cmd = { server },
-  root_dir = vim.fn.fnamemodify(file, ":h"),
-})
-vim.lsp.buf_attach_client(buf, client_id)
 local result = { diagnostics = {} }
+local client
+if not vim.wait(20000, function()
+  -- A table by client id.
+  client = select(2, next(vim.lsp.buf_get_clients(buf)))
+  return client ~= nil
+end, 20) then
+  result.error = "init.lua attached no client to the rule file"
+  return finish(result)
+end
 
 if not vim.wait(20000, function() return #vim.diagnostic.get(buf) > 0 end, 20) then
   result.error = "no diagnostics within 20 s"
@@ -39,7 +41,6 @@ local function position_of(pattern)
   end
 end
 
-local client = vim.lsp.get_client_by_id(client_id)
 local uri = vim.uri_from_bufnr(buf)
 local use = position_of("A m Cc")
 use.character = use.character + 2

@@ -1,9 +1,11 @@
 #!/usr/bin/env python3
-"""Neovim's LSP client on anygeo-lsp: the diagnostics it shows are the command line's (line,
-column, message), a hover shows the node's declaration, go to definition lands on it, and a
-rename changes the node and its uses. Arguments: the anygeo-run and anygeo-lsp executables."""
+"""Neovim's LSP client on anygeo-lsp, configured by the snippet docs/editors.md gives: the
+diagnostics it shows are the command line's (line, column, message), a hover shows the node's
+declaration, go to definition lands on it, and a rename changes the node and its uses.
+Arguments: the anygeo-run and anygeo-lsp executables."""
 import json
 import os
+import re
 import subprocess
 import sys
 import tempfile
@@ -16,6 +18,17 @@ rule T <A B C> {
 """
 
 
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+
+
+def documented_config():
+    """The first lua block of docs/editors.md's Neovim section: what a user pastes into init.lua."""
+    with open(os.path.join(ROOT, "docs", "editors.md")) as f:
+        page = f.read()
+    section = page[page.index("## Neovim"):]
+    return re.search(r"```lua\n(.*?)```", section, re.S).group(1)
+
+
 def main(run, server):
     with tempfile.TemporaryDirectory() as folder:
         rule_file = os.path.join(folder, "typo.rules")
@@ -24,11 +37,16 @@ def main(run, server):
         cli = subprocess.run([run, rule_file, "-g", "1", "--diagnostics", "json"], capture_output=True, text=True)
         expected = json.loads(cli.stderr)["diagnostics"]  # the diagnostics go where the text would, to stderr
         result_file = os.path.join(folder, "result.json")
-        env = dict(os.environ, ANYGEO_LSP=server, ANYGEO_RULE_FILE=rule_file, ANYGEO_RESULT=result_file,
+        init = os.path.join(folder, "init.lua")
+        with open(init, "w") as f:
+            f.write(documented_config())
+        # The snippet starts `anygeo-lsp` by name, from the PATH, as a user's would.
+        path = os.path.dirname(os.path.abspath(server)) + os.pathsep + os.environ.get("PATH", "")
+        env = dict(os.environ, PATH=path, ANYGEO_RULE_FILE=rule_file, ANYGEO_RESULT=result_file,
                    XDG_CONFIG_HOME=folder, XDG_DATA_HOME=folder, XDG_STATE_HOME=folder)
         script = os.path.join(os.path.dirname(os.path.abspath(__file__)), "neovim.lua")
-        subprocess.run(["nvim", "--headless", "--clean", "-n", "-c", "luafile " + script], env=env, timeout=120,
-                       check=True, stdin=subprocess.DEVNULL, capture_output=True)
+        subprocess.run(["nvim", "--headless", "-n", "-i", "NONE", "-u", init, "-c", "luafile " + script], env=env,
+                       timeout=120, check=True, stdin=subprocess.DEVNULL, capture_output=True, cwd=folder)
         with open(result_file) as f:
             seen = json.load(f)
     failures = []
