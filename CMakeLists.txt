@@ -113,7 +113,8 @@ anygeo_layer(anygeo_api api anygeo_compiler anygeo_io)
 
 # The command line's own code is a library too, so that the tests reach its reporting.
 file(GLOB cli_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp")
-list(REMOVE_ITEM cli_sources "${CMAKE_CURRENT_SOURCE_DIR}/cli/main.cpp" "${CMAKE_CURRENT_SOURCE_DIR}/cli/merge_main.cpp")
+list(REMOVE_ITEM cli_sources "${CMAKE_CURRENT_SOURCE_DIR}/cli/main.cpp" "${CMAKE_CURRENT_SOURCE_DIR}/cli/merge_main.cpp"
+     "${CMAKE_CURRENT_SOURCE_DIR}/cli/fmt_main.cpp")
 add_library(anygeo_cli STATIC ${cli_sources})
 target_link_libraries(anygeo_cli PUBLIC anygeo_api CLI11::CLI11 PRIVATE nlohmann_json::nlohmann_json)
 # --html's page, where scripts/site writes it (ANYGEO_CONFIGURATOR names another at run time).
@@ -124,6 +125,11 @@ target_link_libraries(anygeo-run PRIVATE anygeo_cli)
 # (docs/decisions.md).
 add_executable(anygeo-merge cli/merge_main.cpp)
 target_link_libraries(anygeo-merge PRIVATE anygeo_cli CLI11::CLI11)
+# The formatter, a third: it runs nothing (docs/language.md#layout); an editor's tool, native only.
+if(NOT EMSCRIPTEN)
+  add_executable(anygeo-fmt cli/fmt_main.cpp)
+  target_link_libraries(anygeo-fmt PRIVATE anygeo_api CLI11::CLI11)
+endif()
 if(EMSCRIPTEN)
   # The command line for node, on the host's files (NODERAWFS): what the tests compare with the
   # native one, byte for byte. Compiled as it loads: node 20's fetch takes no file path, which the

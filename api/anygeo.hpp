@@ -337,6 +337,19 @@ struct Analysis {
 Analysis analyze(const std::string& name, std::string text, const std::vector<ParamOverride>& defines = {},
                  const SourceReader& read = {});
 
+// ---- Formatting: the one layout of a rule file -------------------------------------------------
+
+// A rule file laid out as anygeo-fmt and the language server write it (docs/language.md#layout):
+// comments kept where they were, every other token as it was, in order (so the meaning cannot
+// change), and laying it out again changes nothing. A file with syntax errors is not laid out:
+// its diagnostics say why.
+struct Formatting {
+  std::optional<std::string> text;
+  std::vector<DiagnosticRecord> diagnostics;
+  std::string diagnostics_text;  // the same, as printed
+};
+Formatting format_rule_text(const std::string& name, const std::string& text);
+
 // The language's own words, for an editor's completion and hover: the keywords, the node
 // constructions, the functions of scalar expressions and the per-face values, each with how it is
 // written and one line of what it means. In the order a reference lists them.

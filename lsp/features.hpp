@@ -35,5 +35,6 @@ Json rename(Workspace& workspace, const Json& params);
 Json completion(Workspace& workspace, const Json& params);
 Json document_symbols(Workspace& workspace, const Json& params);
 Json code_actions(Workspace& workspace, const Json& params);
+Json formatting(Workspace& workspace, const Json& params);
 
 }  // namespace anygeo::lsp

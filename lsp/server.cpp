@@ -25,6 +25,7 @@ const std::map<std::string, Feature>& features() {
       {"textDocument/completion", &completion},
       {"textDocument/documentSymbol", &document_symbols},
       {"textDocument/codeAction", &code_actions},
+      {"textDocument/formatting", &formatting},
   };
   return table;
 }
@@ -100,7 +101,8 @@ Json Server::initialize(const Json& params) {
             {"renameProvider", {{"prepareProvider", true}}},
             {"completionProvider", {{"triggerCharacters", {">", "(", " "}}}},
             {"documentSymbolProvider", true},
-            {"codeActionProvider", {{"codeActionKinds", {"quickfix"}}}}}},
+            {"codeActionProvider", {{"codeActionKinds", {"quickfix"}}}},
+            {"documentFormattingProvider", true}}},
           {"serverInfo", {{"name", "anygeo-lsp"}, {"version", "0.1.0"}}}};
 }
 

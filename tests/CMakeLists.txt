@@ -19,6 +19,7 @@ add_executable(anygeo_tests
   configurator_test.cpp
   analysis_test.cpp
   language_server_test.cpp
+  formatter_test.cpp
   check_test.cpp
   catalog_test.cpp
   facade_test.cpp
@@ -42,8 +43,9 @@ target_link_libraries(anygeo_tests PRIVATE anygeo_cli anygeo_studio anygeo_lsp a
 target_compile_definitions(anygeo_tests PRIVATE
   ANYGEO_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   ANYGEO_RUN="$<TARGET_FILE:anygeo-run>"
-  ANYGEO_MERGE="$<TARGET_FILE:anygeo-merge>")
-add_dependencies(anygeo_tests anygeo-run anygeo-merge)
+  ANYGEO_MERGE="$<TARGET_FILE:anygeo-merge>"
+  ANYGEO_FMT="$<TARGET_FILE:anygeo-fmt>")
+add_dependencies(anygeo_tests anygeo-run anygeo-merge anygeo-fmt)
 gtest_discover_tests(anygeo_tests DISCOVERY_TIMEOUT 60)
 
 # Every rule file carries its own expectations: each is a test of its own, run by anygeo-run.
@@ -53,6 +55,10 @@ foreach(rule_file ${rule_files})
   add_test(NAME "RuleFile.${name}.PassesItsOwnChecks" COMMAND anygeo-run "${name}" --check -j 1
            WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")
 endforeach()
+
+# The catalog and the examples stay in the one layout (docs/language.md#layout).
+add_test(NAME "Format.TheCatalogAndTheExamplesAreInTheOneLayout" COMMAND anygeo-fmt --check rules examples
+         WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")
 
 # The README's example of the library in a program of one's own.
 add_test(NAME "Example.GrowWritesGenerationFourOfSubdivisionFortyThree"

@@ -23,24 +23,18 @@ namespace fs = std::filesystem;
 // A folder of rule files on the disk, removed after the test.
 class Folder {
  public:
-  Folder()
-      : path_(fs::temp_directory_path() /
-              ("anygeo-lsp-" + std::to_string(::getpid()) + "-" + std::to_string(next_++))) {
-    fs::create_directories(path_);
-  }
-  ~Folder() { fs::remove_all(path_); }
+  Folder() : dir_("anygeo-lsp") {}
   std::string write(const std::string& name, const std::string& text) const {
-    const fs::path file = path_ / name;
+    const fs::path file = dir_.path(name);
     fs::create_directories(file.parent_path());
     std::ofstream(file, std::ios::binary) << text;
     return file.string();
   }
-  std::string path() const { return path_.string(); }
-  std::string uri(const std::string& name) const { return lsp::uri_of_path((path_ / name).string()); }
+  std::string path() const { return fs::path(dir_.path("x")).parent_path().string(); }
+  std::string uri(const std::string& name) const { return lsp::uri_of_path(dir_.path(name)); }
 
  private:
-  static inline int next_ = 0;
-  fs::path path_;
+  test::TempDir dir_;
 };
 
 // A message as an editor sends it: UTF-8, a fuzz input's stray bytes replaced as an editor would.
@@ -243,11 +237,12 @@ TEST(LanguageServer, HoverInARuleForAnyPolygonShowsTheLoopsDeclarationOnceAndThe
               "  for i { face P[i] e[i] e[i-1] }\n"
               "}\n");
   const auto hover = [&](int line, int character) {
-    return editor.request("textDocument/hover", Editor::at(uri, line, character))["contents"]["value"].get<std::string>();
+    return editor.request("textDocument/hover", Editor::at(uri, line, character))["contents"]["value"]
+        .get<std::string>();
   };
   EXPECT_EQ(hover(2, 7), "```anygeo\nnode e[i] = edge(P[i], P[i+1], 0.5)\n```\n\nnode `e`, line 2; used 3 times");
-  EXPECT_TRUE(begins(hover(3, 15),
-                     "```anygeo\nthe corners of rule Ring <P...>, P[0] to P[n - 1] on a face of n corners\n```"));
+  EXPECT_TRUE(
+      begins(hover(3, 15), "```anygeo\nthe corners of rule Ring <P...>, P[0] to P[n - 1] on a face of n corners\n```"));
 }
 
 TEST(LanguageServer, TheSettingsParametersReachTheFilesThatHaveThemAsDashDDoes) {
@@ -358,6 +353,24 @@ TEST(LanguageServer, QuickFixesChangeAMisspeltNameAndDeclareAMissingParameter) {
   EXPECT_EQ(actions[2]["edit"]["changes"][uri][0], (Json{{"range", range(0, 0, 0)}, {"newText", "param v = 0\n"}}));
 }
 
+TEST(LanguageServer, FormattingIsOneEditToAnygeoFmtsLayoutNoneWhereItIsLaidOutAndAnErrorWhereItDoesNotParse) {
+  Folder folder;
+  Editor editor(folder);
+  const std::string uri = folder.uri("t.rules");
+  const std::string messy = "rule T<A B C>{ face A B C }  # é𝑥\n";
+  editor.open(uri, messy);
+  const Json edits =
+      editor.request("textDocument/formatting", {{"textDocument", {{"uri", uri}}}, {"options", Json::object()}});
+  ASSERT_EQ(edits.size(), 1u) << edits.dump();
+  EXPECT_EQ(edits[0]["newText"], format_rule_text("t.rules", messy).text.value());
+  EXPECT_EQ(edits[0]["range"],
+            (Json{{"start", {{"line", 0}, {"character", 0}}}, {"end", {{"line", 1}, {"character", 0}}}}));
+  editor.replace_all(uri, edits[0]["newText"]);
+  EXPECT_EQ(editor.request("textDocument/formatting", {{"textDocument", {{"uri", uri}}}}), Json::array());
+  editor.replace_all(uri, "rule T <A B C> {");
+  EXPECT_EQ(editor.request("textDocument/formatting", {{"textDocument", {{"uri", uri}}}})["error"]["code"], -32803);
+}
+
 TEST(LanguageServer, TheOutlineNestsARulesCornersNodesAndLetsUnderIt) {
   Folder folder;
   folder.write("lib/split.rules", kLibrary);
@@ -449,9 +462,7 @@ TEST(LanguageServer, ABodyThatIsNoJsonAnUnknownMethodAndAMissingDocumentAreError
   editor.server_.receive("{not json", editor.now);
   ASSERT_FALSE(editor.received_.empty());
   EXPECT_EQ(editor.received_.back()["error"]["code"], -32700);
-  EXPECT_EQ(editor.request("textDocument/formatting",
-                           {{"textDocument", {{"uri", "file:///x.rules"}}}})["error"]["code"],
-            -32601);
+  EXPECT_EQ(editor.request("textDocument/signatureHelp", Editor::at("file:///x.rules", 0, 0))["error"]["code"], -32601);
   EXPECT_EQ(editor.request("textDocument/hover", Editor::at("file:///not-open.rules", 0, 0))["error"]["code"], -32602);
   EXPECT_EQ(editor.request("textDocument/hover", {{"textDocument", 3}})["error"]["code"], -32603);
   EXPECT_FALSE(editor.server_.exited());

@@ -1,6 +1,6 @@
 // A whole edit of a rule file through anygeo-lsp's stdio, by the JSON-RPC client VS Code's own
 // extensions use (vscode-languageserver-protocol): initialize, open an empty file, type it
-// character by character, take a completion, close it, shut down. ANYGEO_LSP names the server.
+// character by character, take a completion and a quick fix, format it, close it, shut down. ANYGEO_LSP names the server.
 import assert from 'node:assert/strict';
 import { spawn } from 'node:child_process';
 import { mkdtempSync, rmSync } from 'node:fs';
@@ -22,7 +22,7 @@ rule T <A B C> {
 }
 `;
 
-test('a file typed character by character is diagnosed once quiet, completed, closed and the server exits with 0', async () => {
+test('a file typed character by character is diagnosed once quiet, completed, formatted, closed and the server exits with 0', async () => {
   const folder = mkdtempSync(join(tmpdir(), 'anygeo-lsp-'));
   const server = spawn(process.env.ANYGEO_LSP, ['--stdio'], { stdio: ['pipe', 'pipe', 'inherit'] });
   const exited = new Promise((resolve) => server.on('exit', (code) => resolve(code)));
@@ -93,6 +93,17 @@ test('a file typed character by character is diagnosed once quiet, completed, cl
     assert.deepEqual(actions[0].edit.changes[uri], [{ range: last.diagnostics[0].range, newText: 'T' }]);
     const hover = await connection.sendRequest(rpc.HoverRequest.type, { textDocument: { uri }, position: { line: 3, character: 9 } });
     assert.match(hover.contents.value, /node m = edge\(A, B, w\)/);
+
+    // What was typed is in the layout; the same squeezed together comes back as it was typed.
+    const format = () => connection.sendRequest(rpc.DocumentFormattingRequest.type, { textDocument: { uri }, options: { tabSize: 2, insertSpaces: true } });
+    assert.deepEqual(await format(), []);
+    await connection.sendNotification(rpc.DidChangeTextDocumentNotification.type, {
+      textDocument: { uri, version: typed.length + 1 },
+      contentChanges: [{ text: typed.replaceAll(' = ', '=').replaceAll(', ', ',').replaceAll('\n  ', '\n') }],
+    });
+    const edits = await format();
+    assert.equal(edits.length, 1);
+    assert.equal(edits[0].newText, typed);
 
     published.length = 0;
     const cleared = new Promise((resolve) => (onPublished = () => resolve(published.at(-1))));
