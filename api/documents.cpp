@@ -119,7 +119,7 @@ Json sweep_document(const std::string& file, const std::vector<SweepRecord>& var
   return {{"document", "sweep"}, {"file", file}, {"variants", std::move(records)}};
 }
 
-Json symbols_document(const std::string& file, const Analysis& analysis) {
+Json symbols_json(const Analysis& analysis) {
   const auto place = [](const SymbolPlace& p) {
     return Json{{"file", p.file}, {"line", p.line}, {"column", p.column}, {"end_column", p.end_column}};
   };
@@ -133,9 +133,29 @@ Json symbols_document(const std::string& file, const Analysis& analysis) {
                        {"uses", uses},
                        {"detail", s.detail}});
   }
+  return symbols;
+}
+
+Json symbols_document(const std::string& file, const Analysis& analysis) {
   return Json{{"file", file},
               {"diagnostics", diagnostics_document(file, analysis.diagnostics, analysis.errors)},
-              {"symbols", std::move(symbols)}};
+              {"symbols", symbols_json(analysis)}};
+}
+
+Json language_words_document() {
+  const auto kind_name = [](WordKind kind) {
+    switch (kind) {
+      case WordKind::keyword: return "keyword";
+      case WordKind::construction: return "construction";
+      case WordKind::function: return "function";
+      case WordKind::face_value: return "face_value";
+    }
+    return "";
+  };
+  Json words = Json::array();
+  for (const LanguageWord& w : language_words())
+    words.push_back({{"name", w.name}, {"kind", kind_name(w.kind)}, {"written", w.written}, {"meaning", w.meaning}});
+  return words;
 }
 
 Json check_document(const std::string& file, const CheckReport& report) {

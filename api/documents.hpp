@@ -45,6 +45,10 @@ Json check_document(const std::string& file, const CheckReport& report);
 // `anygeo-run FILE --symbols`: the analysis (its diagnostics' document and every symbol with its
 // definition and uses, each {file, line, column, end_column}).
 Json symbols_document(const std::string& file, const Analysis& analysis);
+// The symbols alone, as symbols_document lists them: what the studio's editor hovers and completes.
+Json symbols_json(const Analysis& analysis);
+// The language's words (language_words()), each {name, kind, written, meaning}.
+Json language_words_document();
 Json diagnostics_document(const std::string& file, const std::vector<DiagnosticRecord>& records, std::size_t errors);
 // A part's manifest (PartManifest) as one object, floats as their bits so that they read back
 // exactly: what FILE.part holds, and the "part" of a part's --stats document.

@@ -58,11 +58,9 @@ class Studio {
     return answered([&] {
       Json files = Json::array();
       for (const studio::WorkspaceFile& f : workspace_.files()) files.push_back({{"path", f.path}, {"kind", f.kind}});
-      return Json{{"root", "playground"},
-                  {"open", nullptr},
-                  {"files", std::move(files)},
-                  {"face_budget", kFaceBudget},
-                  {"export_limit", kExportLimit}};
+      return Json{{"root", "playground"},         {"open", nullptr},
+                  {"files", std::move(files)},    {"face_budget", kFaceBudget},
+                  {"export_limit", kExportLimit}, {"words", language_words_document()}};
     });
   }
 

@@ -142,6 +142,8 @@ EncodedMesh LiveAnswer::run_program(Json& header) const {
   header["generation"] = request.generation;
   header["command"] = equivalent_command(request);
   header["seconds"] = {{"compile", since(begin)}};
+  // The names as the compile resolves them, those of a file with errors too, for the editor.
+  header["symbols"] = symbols_json(analyze_program(request, workspace));
   if (!compiled_into(compiled, request, header)) return encode_mesh(header);
   const Program& program = *compiled.value;
   header["rule_names"] = program.rule_names();
@@ -164,6 +166,7 @@ EncodedMesh LiveAnswer::run_facade(Json& header) const {
   const Compilation<Facade> compiled = compile_facade(request, workspace);
   header["command"] = equivalent_command(request);
   header["seconds"] = {{"compile", since(begin)}};
+  header["symbols"] = Json::array();  // facades are not analysed yet
   if (!compiled_into(compiled, request, header)) return encode_mesh(header);
   const Facade& facade = *compiled.value;
   Plan plan = anygeo::plan(facade, live_settings());

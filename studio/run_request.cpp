@@ -35,6 +35,10 @@ Compilation<Program> compile_program(const RunRequest& request, const Workspace&
   return compile_text(request.path, request.text, request.defines, workspace.reader());
 }
 
+Analysis analyze_program(const RunRequest& request, const Workspace& workspace) {
+  return analyze(request.path, request.text, request.defines, workspace.reader());
+}
+
 Compilation<Facade> compile_facade(const RunRequest& request, const Workspace& workspace) {
   return compile_facade_text(request.path, request.text, request.defines, workspace.reader(), workspace.mesh_reader());
 }

@@ -29,6 +29,8 @@ struct RunRequest {
 RunRequest parse_run_request(const std::string& body, const Workspace& workspace);
 
 Compilation<Program> compile_program(const RunRequest& request, const Workspace& workspace);
+// The names of the request's rule file, for the page's hover and completion (api/anygeo.hpp, analyze).
+Analysis analyze_program(const RunRequest& request, const Workspace& workspace);
 Compilation<Facade> compile_facade(const RunRequest& request, const Workspace& workspace);
 
 // What anygeo-run prints for a compilation: its diagnostics, then "N errors in PATH" when it failed.

@@ -136,7 +136,7 @@ endif()
 find_program(CHROMIUM_EXECUTABLE chromium)
 if(TARGET anygeo-studio AND NODE_EXECUTABLE AND CHROMIUM_EXECUTABLE
    AND EXISTS "${PROJECT_SOURCE_DIR}/studio/web/node_modules/playwright-core")
-  foreach(suite view files workspace export security chance)
+  foreach(suite view files workspace export security chance names)
     add_test(NAME studio.${suite} COMMAND "${NODE_EXECUTABLE}" --test "${CMAKE_CURRENT_SOURCE_DIR}/studio/${suite}.test.mjs"
              WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")
     set_tests_properties(studio.${suite} PROPERTIES LABELS "studio;browser" TIMEOUT 240 ENVIRONMENT

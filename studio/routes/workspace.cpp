@@ -13,7 +13,8 @@ Route workspace_route(const Workspace& workspace, const ServerOptions& options) 
                         {"open", opened ? Json(*opened) : Json(nullptr)},
                         {"files", files},
                         {"face_budget", options.face_budget},
-                        {"export_limit", options.export_limit}});
+                        {"export_limit", options.export_limit},
+                        {"words", language_words_document()}});
     });
   };
 }

@@ -13,7 +13,7 @@ import path from 'node:path';
 import { pathToFileURL } from 'node:url';
 import zlib from 'node:zlib';
 
-import { SOURCE, SUB43, openBrowser, waitForFaces } from '../studio/harness.mjs';
+import { SOURCE, SUB43, hoverCard, openBrowser, waitForFaces } from '../studio/harness.mjs';
 import { serve } from './static_server.mjs';
 
 const SITE = path.resolve(process.env.ANYGEO_SITE || path.join(SOURCE, 'build-site'));
@@ -81,6 +81,10 @@ for (const [where, base] of [
     assert.ok(three < 0.75 * eight, `3 took ${three} ms, generation 8 alone ${eight} ms: 8 was not stopped`);
     await ready();
     assert.match(await status(), /^generation 3: 172 faces/);
+  });
+
+  test(`${where}: hover over a name shows its declaration, from the worker's analysis`, async () => {
+    assert.equal(await hoverCard(browser.page, 'param w1 = 0.66', 'w1'), 'param w1 = 0.66parameter w1, line 9; used 2 times');
   });
 
   test(`${where}: an error shows its message in the status line, and undoing it runs again`, async () => {

@@ -101,6 +101,39 @@ export async function viewColours(page) {
   });
 }
 
+// The middle of the `index`-th character of `word` on the first line of the editor holding `text`.
+export async function pointAt(page, text, word, index = 0) {
+  const point = await page.evaluate(({ text, word, index }) => {
+    const line = [...document.querySelectorAll('#editor .cm-line')].find((l) => l.textContent.includes(text));
+    if (!line) return null;
+    let offset = line.textContent.indexOf(text) + text.indexOf(word) + index;
+    const walker = document.createTreeWalker(line, NodeFilter.SHOW_TEXT);
+    for (let node = walker.nextNode(); node; node = walker.nextNode()) {
+      if (offset < node.length) {
+        const range = document.createRange();
+        range.setStart(node, offset);
+        range.setEnd(node, offset + 1);
+        const box = range.getBoundingClientRect();
+        return { x: box.x + box.width / 2, y: box.y + box.height / 2 };
+      }
+      offset -= node.length;
+    }
+    return null;
+  }, { text, word, index });
+  if (!point) throw new Error(`no "${word}" in a line of the editor with "${text}"`);
+  return point;
+}
+
+// What the editor's hover card says over `word` (its second character) on the line holding `text`.
+export async function hoverCard(page, text, word) {
+  await page.mouse.move(5, 5);
+  await page.waitForSelector('.cm-name-card', { state: 'detached' }).catch(() => {});
+  const { x, y } = await pointAt(page, text, word, 1);
+  await page.mouse.move(x, y);
+  const card = await page.waitForSelector('.cm-name-card', { timeout: 5000 });
+  return card.textContent();
+}
+
 export function python(script, ...args) {
   return execFileSync('/usr/bin/python3', ['-c', script, ...args], { encoding: 'utf8' });
 }

@@ -1,6 +1,6 @@
 // The code editor (CodeMirror 6): line numbers, history, search, the rule language's highlighting,
-// and the compiler's diagnostics inline (an underline from column to end_column, a gutter marker,
-// the CLI's message). Ctrl+S is the page's, not the editor's: it saves wherever the focus is.
+// the compiler's diagnostics inline (an underline from column to end_column, a gutter marker,
+// the CLI's message), and hover and completion from the analysis's names (names.js). Ctrl+S is the page's, not the editor's: it saves wherever the focus is.
 import { EditorState, Compartment } from '@codemirror/state';
 import {
   EditorView,
@@ -16,6 +16,7 @@ import { searchKeymap, highlightSelectionMatches } from '@codemirror/search';
 import { syntaxHighlighting, defaultHighlightStyle, bracketMatching } from '@codemirror/language';
 import { lintGutter, setDiagnostics, lintKeymap } from '@codemirror/lint';
 import { rulesLanguage, facadeLanguage } from './rules_language.js';
+import { namesExtension } from './names.js';
 
 // A diagnostic of the compiler (1-based line and columns, end_column past the last) as a range of
 // the document; a zero-width one covers the character it points at.
@@ -28,7 +29,9 @@ function range(doc, { line, column, end_column: endColumn }) {
 }
 
 export class Editor {
-  constructor(parent, { onChange }) {
+  // `names` gives the file's analysis and the language's words when hover or completion asks.
+  constructor(parent, { onChange, names }) {
+    this.names = namesExtension(names);
     this.language = new Compartment();
     this.silent = false;
     this.view = new EditorView({
@@ -56,6 +59,7 @@ export class Editor {
         syntaxHighlighting(defaultHighlightStyle, { fallback: true }),
         this.language.of(language),
         lintGutter(),
+        this.names,
         keymap.of([...defaultKeymap, ...historyKeymap, ...searchKeymap, ...lintKeymap, indentWithTab]),
         EditorView.theme({ '&': { height: '100%' }, '.cm-scroller': { fontFamily: 'ui-monospace, monospace' } }),
       ],

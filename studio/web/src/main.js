@@ -29,9 +29,16 @@ const state = {
   anglesNext: null, // and look at it from these angles (a design's)
   hovered: -1,
   pinned: -1,
+  // The analysis's names of the file (its last run's, kept while a file being typed has none) and
+  // the language's words: the editor's hover and completion.
+  symbols: [],
+  words: [],
 };
 
-const editor = new Editor($('editor'), { onChange: edited });
+const editor = new Editor($('editor'), {
+  onChange: edited,
+  names: () => ({ symbols: state.symbols, words: state.words, path: file.path || '' }),
+});
 const controls = new ViewControls($('view'));
 const { view } = controls;
 const params = new Params($('params'), { onChange: () => schedule(EDIT_DELAY_MS) });
@@ -140,6 +147,7 @@ function errorStatus(diagnostics, errors) {
 function show(mesh) {
   const { header } = mesh;
   const errors = showDiagnostics(header.diagnostics);
+  if (header.symbols?.length) state.symbols = header.symbols;
   if (!header.ok && !header.over_budget) {
     if (header.error && !errors) {
       setStatus(header.error, 'error');
@@ -325,6 +333,7 @@ async function start() {
   state.files = workspace.files || [];
   state.budget = state.serverBudget = workspace.face_budget || state.budget;
   state.exportLimit = workspace.export_limit || state.exportLimit;
+  state.words = workspace.words || [];
   // The server's budget caps what a page asks for; the page may only ask for less.
   $('budget').value = $('budget').max = state.budget;
   // A file opened alone hides the list, unless the workspace asks for it (the playground's does).
