@@ -107,27 +107,34 @@ if(NODE_EXECUTABLE AND EXISTS "${PROJECT_SOURCE_DIR}/studio/web/node_modules/vsc
   foreach(suite grammar codemirror)
     add_test(NAME editors.${suite} COMMAND "${NODE_EXECUTABLE}" --test "${CMAKE_CURRENT_SOURCE_DIR}/editors/${suite}.test.mjs"
              WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")
+    set_tests_properties(editors.${suite} PROPERTIES LABELS "client")
   endforeach()
 else()
   message(STATUS "The editors' tests need node and studio/web's npm packages (scripts/setup installs them): not registered")
 endif()
 if(NODE_EXECUTABLE AND EXISTS "${PROJECT_SOURCE_DIR}/editors/vscode/node_modules/@vscode/vsce")
   add_test(NAME editors.vscode_package COMMAND "${NODE_EXECUTABLE}" --test "${CMAKE_CURRENT_SOURCE_DIR}/editors/vscode_package.test.mjs")
+  set_tests_properties(editors.vscode_package PROPERTIES LABELS "client")
 endif()
 
 # The language server as editors drive it: Neovim's built-in client, headless (Debian's neovim,
 # scripts/setup), and the JSON-RPC client of VS Code's extensions from node (studio/web's packages).
+# Labelled `client`, as the editors' own tests: real clients of code the sanitizers already see
+# driven in-process (LanguageServer.*), so scripts/test-sanitizers runs them once, in the release
+# build, not again.
 find_program(NVIM_EXECUTABLE nvim)
 if(NVIM_EXECUTABLE)
   add_test(NAME "LanguageServer.NeovimShowsTheCommandLinesDiagnosticsHoversGoesToTheDefinitionAndRenames"
            COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/lsp/neovim_test.py" $<TARGET_FILE:anygeo-run>
                    $<TARGET_FILE:anygeo-lsp>)
+  set_tests_properties("LanguageServer.NeovimShowsTheCommandLinesDiagnosticsHoversGoesToTheDefinitionAndRenames"
+                       PROPERTIES LABELS "client")
 else()
   message(STATUS "Neovim (scripts/setup installs it) is not here: its language server test is not registered")
 endif()
 if(NODE_EXECUTABLE AND EXISTS "${PROJECT_SOURCE_DIR}/studio/web/node_modules/vscode-languageserver-protocol")
   add_test(NAME lsp.session COMMAND "${NODE_EXECUTABLE}" --test "${CMAKE_CURRENT_SOURCE_DIR}/lsp/session.test.mjs")
-  set_tests_properties(lsp.session PROPERTIES ENVIRONMENT "ANYGEO_LSP=$<TARGET_FILE:anygeo-lsp>")
+  set_tests_properties(lsp.session PROPERTIES LABELS "client" ENVIRONMENT "ANYGEO_LSP=$<TARGET_FILE:anygeo-lsp>")
 endif()
 
 # The studio's page in a real browser: Debian's chromium, headless, driven by playwright-core from
