@@ -5,9 +5,8 @@
 #include <set>
 #include <tuple>
 
-#include "compiler/compiler.hpp"
-#include "compiler/diagnostics.hpp"
-#include "program/source.hpp"
+#include "api/program_state.hpp"
+#include "compiler/name_table.hpp"
 
 namespace anygeo {
 namespace {
@@ -19,6 +18,7 @@ SymbolKind symbol_kind(NameKind kind) {
     case NameKind::corner: return SymbolKind::corner;
     case NameKind::node: return SymbolKind::node;
     case NameKind::let: return SymbolKind::let;
+    case NameKind::loop: return SymbolKind::loop;
   }
   return SymbolKind::node;
 }
@@ -41,21 +41,18 @@ const char* symbol_kind_name(SymbolKind kind) {
     case SymbolKind::corner: return "corner";
     case SymbolKind::node: return "node";
     case SymbolKind::let: return "let";
+    case SymbolKind::loop: return "loop";
   }
   return "";
 }
 
 Analysis analyze(const std::string& name, std::string text, const std::vector<ParamOverride>& defines,
                  const SourceReader& read) {
-  const Source source(name, std::move(text));
-  Diagnostics diagnostics(&source);
+  // The state outlives the places the table points into: the program keeps it, or this function.
+  const auto state = std::make_shared<Program::State>(Source(name, std::move(text)));
   NameTable names;
-  diagnostics.record_names(&names);
-  compile(source, defines, diagnostics, read ? read : SourceReader(read_rule_text));
-
   Analysis out;
-  out.diagnostics = diagnostics.records();
-  out.errors = diagnostics.error_count();
+  out.compiled = compile_into(state, defines, read, &names);
   // Definitions once each (a rule for any polygon defines its names once per size), in order.
   std::map<PlaceKey, std::size_t> symbol_at;
   for (const NameDefinition& d : names.definitions) {

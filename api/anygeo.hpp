@@ -305,7 +305,7 @@ bool is_facade_file(const std::string& path);
 // Every name a rule file and the files it imports define, where, and every place it is used: what
 // go to definition, find references and rename answer from. Made by the compile itself, so that
 // a name means in the editor what it means in a run. Facades are not analysed yet.
-enum class SymbolKind { param, rule, corner, node, let };
+enum class SymbolKind { param, rule, corner, node, let, loop };
 const char* symbol_kind_name(SymbolKind kind);
 
 // A name as written: its file, line, column and the column past it (1-based, in bytes).
@@ -326,8 +326,10 @@ struct SymbolRecord {
 };
 
 struct Analysis {
-  std::vector<DiagnosticRecord> diagnostics;  // as compile_text gives them
-  std::size_t errors = 0;
+  // The compile that found the names, as compile_text gives it: the program where there are no
+  // errors, the diagnostics and their text. A front end that runs the file runs this program, so
+  // that what it shows and what it runs come from one reading of the files.
+  Compilation<Program> compiled;
   // Those defined before the first error stopped a check, where there are errors: a file being
   // typed still has its names.
   std::vector<SymbolRecord> symbols;

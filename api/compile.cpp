@@ -60,14 +60,21 @@ static Compilation<T> finish(const Diagnostics& diagnostics, std::optional<T> va
           diagnostics.error_count()};
 }
 
-Compilation<Program> compile_text(const std::string& name, std::string text, const std::vector<ParamOverride>& defines,
-                                  const SourceReader& read) {
-  auto state = std::make_shared<Program::State>(Source(name, std::move(text)));
+Compilation<Program> compile_into(const std::shared_ptr<Program::State>& state,
+                                  const std::vector<ParamOverride>& defines, const SourceReader& read,
+                                  NameTable* names) {
+  state->diagnostics.record_names(names);
   std::optional<Subdivision> compiled =
       compile(state->source, defines, state->diagnostics, read ? read : SourceReader(read_rule_text));
+  state->diagnostics.record_names(nullptr);  // the program outlives the table
   if (compiled) state->subdivision = std::move(*compiled);
   const bool ok = compiled.has_value();
   return finish(state->diagnostics, ok ? std::optional<Program>(Program(state)) : std::nullopt);
+}
+
+Compilation<Program> compile_text(const std::string& name, std::string text, const std::vector<ParamOverride>& defines,
+                                  const SourceReader& read) {
+  return compile_into(std::make_shared<Program::State>(Source(name, std::move(text))), defines, read);
 }
 
 Compilation<Program> compile_file(const std::string& path, const std::vector<ParamOverride>& defines) {

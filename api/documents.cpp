@@ -138,7 +138,7 @@ Json symbols_json(const Analysis& analysis) {
 
 Json symbols_document(const std::string& file, const Analysis& analysis) {
   return Json{{"file", file},
-              {"diagnostics", diagnostics_document(file, analysis.diagnostics, analysis.errors)},
+              {"diagnostics", diagnostics_document(file, analysis.compiled.diagnostics, analysis.compiled.errors)},
               {"symbols", symbols_json(analysis)}};
 }
 

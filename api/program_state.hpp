@@ -14,6 +14,12 @@ struct Program::State {
   Subdivision subdivision;
 };
 
+// Compiles the state's source into its subdivision, recording the names the checks define and
+// resolve into `names` where given: compile_text's compile, and analyze's.
+Compilation<Program> compile_into(const std::shared_ptr<Program::State>& state,
+                                  const std::vector<ParamOverride>& defines, const SourceReader& read,
+                                  NameTable* names = nullptr);
+
 struct Facade::State {
   explicit State(Source s) : source(std::move(s)) {}
   Source source;

@@ -169,7 +169,7 @@ int print_symbols(const Options& o) {
   }
   const Analysis analysis = analyze(o.rule_file, read_rule_text(o.rule_file), o.defines);
   std::fputs(document_text(symbols_document(o.rule_file, analysis)).c_str(), stdout);
-  return analysis.errors ? 1 : 0;
+  return analysis.compiled.errors ? 1 : 0;
 }
 
 int run_rule_file(const Options& o) {

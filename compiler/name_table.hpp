@@ -1,5 +1,5 @@
 // The names of a compile as its checks resolve them: each definition (a parameter, a rule, a
-// rule's corners, nodes and lets) and each use with the definition it resolves to, across the
+// rule's corners, nodes, lets and loop variables) and each use with the definition it resolves to, across the
 // files a file imports. Recorded only when a front end asks (Diagnostics::record_names): what an
 // editor answers go to definition, find references and rename from (api/analysis.cpp).
 #pragma once
@@ -12,7 +12,7 @@
 
 namespace anygeo {
 
-enum class NameKind { param, rule, corner, node, let };
+enum class NameKind { param, rule, corner, node, let, loop };
 
 // Where a name is written: its file (kept by the compile's Diagnostics) and its first character.
 struct NamePlace {

@@ -88,6 +88,8 @@ class PolygonSyntax {
     if (hidden)
       diag_.error(loop.variable.pos,
                   fmt::format("the loop variable '{}' would hide {}; choose another name", v, hidden));
+    diag_.defined(v, NameKind::loop, {diag_.source(), loop.variable.pos},
+                  fmt::format("for {} {{ ... }}: the loop's variable, each corner's index, 0 to n - 1", v));
     loop_ = &loop;
     statements(loop.body);
     loop_ = nullptr;
@@ -157,9 +159,16 @@ class PolygonSyntax {
     if (e.kind == Kind::name || e.kind == Kind::component) {
       ast::Name name{e.text, e.pos, e.index, false};
       if (!e.index && e.kind == Kind::name && any_polygon()) out_of_loop(name);
+      if (!e.index && e.kind == Kind::name) loop_variable_used(e);
       reference(name, nullptr);
     }
     for (const ast::ExprPtr& operand : e.operands) expr(*operand);
+  }
+
+  // The loop's variable, where it is used in its loop: for an editor's references.
+  void loop_variable_used(const ast::Expr& e) {
+    if (loop_ && loop_->variable.text == e.text)
+      diag_.used({diag_.source(), e.pos}, e.text.size(), {diag_.source(), loop_->variable.pos});
   }
 
   // A loop's variable used outside it (and meaning nothing else there).
@@ -179,6 +188,7 @@ class PolygonSyntax {
     const bool integer = e.kind == Kind::number && std::all_of(e.text.begin(), e.text.end(), digit);
     const bool name = e.kind == Kind::name && !e.index;
     const bool known = name && (e.text == "n" || (loop_ && loop_->variable.text == e.text));
+    if (known) loop_variable_used(e);
     if (name && !known && out_of_loop(ast::Name{e.text, e.pos, nullptr, false})) return;
     if (!(integer || known || e.kind == Kind::negate || (e.kind == Kind::binary && e.op != '/'))) {
       diag_.error(e.pos,

@@ -10,7 +10,7 @@ Json code_actions(Workspace& workspace, const Json& params) {
   const std::size_t first = params.at("range").at("start").at("line").get<std::size_t>() + 1;
   const std::size_t last = params.at("range").at("end").at("line").get<std::size_t>() + 1;
   Json out = Json::array();
-  for (const DiagnosticRecord& d : workspace.analysis(cursor.uri).diagnostics) {
+  for (const DiagnosticRecord& d : workspace.analysis(cursor.uri).compiled.diagnostics) {
     if (d.fixes.empty() || !same_file(d.at.file, cursor.path) || d.at.line < first || d.at.line > last) continue;
     const Json diagnostic = diagnostic_json(workspace, cursor.path, d);
     for (const FixRecord& fix : d.fixes) {

@@ -94,7 +94,8 @@ int item_kind(SymbolKind kind) {
     case SymbolKind::rule: return kClass;
     case SymbolKind::corner: return kField;
     case SymbolKind::node:
-    case SymbolKind::let: return kVariable;
+    case SymbolKind::let:
+    case SymbolKind::loop: return kVariable;
   }
   return kVariable;
 }

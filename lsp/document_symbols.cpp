@@ -12,7 +12,8 @@ int outline_kind(SymbolKind kind) {
     case SymbolKind::rule: return 5;    // Class
     case SymbolKind::corner: return 8;  // Field
     case SymbolKind::node:
-    case SymbolKind::let: return 13;  // Variable
+    case SymbolKind::let:
+    case SymbolKind::loop: return 13;  // Variable
   }
   return 13;
 }

@@ -17,6 +17,7 @@ const char* kind_word(SymbolKind kind) {
     case SymbolKind::corner: return "corner";
     case SymbolKind::node: return "node";
     case SymbolKind::let: return "scalar";
+    case SymbolKind::loop: return "loop variable";
   }
   return "";
 }

@@ -69,7 +69,8 @@ Json published_diagnostics(Workspace& workspace, const std::string& uri) {
   const Analysis& analysis = workspace.analysis(uri);
   const std::string path = normal_path(path_of_uri(uri));
   Json list = Json::array();
-  for (const DiagnosticRecord& record : analysis.diagnostics) list.push_back(diagnostic_json(workspace, path, record));
+  for (const DiagnosticRecord& record : analysis.compiled.diagnostics)
+    list.push_back(diagnostic_json(workspace, path, record));
   return {{"uri", uri}, {"version", workspace.document(uri)->version()}, {"diagnostics", std::move(list)}};
 }
 

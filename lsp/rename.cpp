@@ -15,8 +15,7 @@ const SymbolRecord* clash(const std::vector<SymbolRecord>& symbols, const Symbol
                           const std::string& name) {
   const std::string& file = symbol.definition.file;
   const SymbolRecord* rule = rule_around(symbols, file, symbol.definition.line, symbol.definition.column);
-  const bool local =
-      symbol.kind == SymbolKind::corner || symbol.kind == SymbolKind::node || symbol.kind == SymbolKind::let;
+  const bool local = symbol.kind != SymbolKind::param && symbol.kind != SymbolKind::rule;
   for (const SymbolRecord& s : symbols) {
     if (s.name != name || !same_file(s.definition.file, file)) continue;
     if (s.kind == SymbolKind::rule) {

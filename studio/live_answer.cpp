@@ -138,12 +138,13 @@ RunSettings LiveAnswer::live_settings() const {
 
 EncodedMesh LiveAnswer::run_program(Json& header) const {
   const auto begin = Clock::now();
-  const Compilation<Program> compiled = compile_program(request, workspace);
+  // One compile for the run and for the editor's names (those of a file with errors too).
+  const Analysis analysis = analyze_program(request, workspace);
+  const Compilation<Program>& compiled = analysis.compiled;
   header["generation"] = request.generation;
   header["command"] = equivalent_command(request);
   header["seconds"] = {{"compile", since(begin)}};
-  // The names as the compile resolves them, those of a file with errors too, for the editor.
-  header["symbols"] = symbols_json(analyze_program(request, workspace));
+  header["symbols"] = symbols_json(analysis);
   if (!compiled_into(compiled, request, header)) return encode_mesh(header);
   const Program& program = *compiled.value;
   header["rule_names"] = program.rule_names();

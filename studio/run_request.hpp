@@ -29,7 +29,7 @@ struct RunRequest {
 RunRequest parse_run_request(const std::string& body, const Workspace& workspace);
 
 Compilation<Program> compile_program(const RunRequest& request, const Workspace& workspace);
-// The names of the request's rule file, for the page's hover and completion (api/anygeo.hpp, analyze).
+// The request's rule file compiled, with its names for the page's hover and completion (analyze).
 Analysis analyze_program(const RunRequest& request, const Workspace& workspace);
 Compilation<Facade> compile_facade(const RunRequest& request, const Workspace& workspace);
 

@@ -147,7 +147,7 @@ if(TARGET anygeo-studio AND NODE_EXECUTABLE AND CHROMIUM_EXECUTABLE
     add_test(NAME studio.${suite} COMMAND "${NODE_EXECUTABLE}" --test "${CMAKE_CURRENT_SOURCE_DIR}/studio/${suite}.test.mjs"
              WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")
     set_tests_properties(studio.${suite} PROPERTIES LABELS "studio;browser" TIMEOUT 240 ENVIRONMENT
-      "ANYGEO_STUDIO=$<TARGET_FILE:anygeo-studio>;ANYGEO_RUN=$<TARGET_FILE:anygeo-run>;ANYGEO_CHROMIUM=${CHROMIUM_EXECUTABLE};ANYGEO_STUDIO_SCREENSHOT=${CMAKE_CURRENT_BINARY_DIR}/studio.png")
+      "ANYGEO_STUDIO=$<TARGET_FILE:anygeo-studio>;ANYGEO_RUN=$<TARGET_FILE:anygeo-run>;ANYGEO_CHROMIUM=${CHROMIUM_EXECUTABLE};ANYGEO_STUDIO_SCREENSHOT=${CMAKE_CURRENT_BINARY_DIR}/studio.png;ANYGEO_STUDIO_PICTURES=${CMAKE_CURRENT_BINARY_DIR}")
   endforeach()
   # Eight authors for a minute against the binary (bench/studio_load.mjs), no browser: under the
   # sanitizers too, where the server's threads meet.

@@ -55,7 +55,7 @@ const std::string kMain =
 
 TEST(Analysis, EachNameHasItsDefinitionAndEveryUseAcrossTheImportsAsTheCompileResolvesThem) {
   const Analysis a = analyze("main.rules", kMain, {}, reader_of({{"lib/t.rules", kLibrary}}));
-  EXPECT_EQ(a.errors, 0u);
+  EXPECT_EQ(a.compiled.errors, 0u);
   const SymbolRecord& w = symbol(a, "w", SymbolKind::param);
   EXPECT_EQ(place(w.definition), "main.rules:1:7-8");
   EXPECT_EQ(places(w.uses), (std::vector<std::string>{"main.rules:2:39-40", "main.rules:3:30-31"}));
@@ -85,7 +85,7 @@ TEST(Analysis, ARuleForAnyPolygonHasItsArraysOnceThoughItIsCheckedAtEverySize) {
                              "  face e...\n"
                              "  for i { face P[i] e[i] e[i-1] }\n"
                              "}\n");
-  EXPECT_EQ(a.errors, 0u);
+  EXPECT_EQ(a.compiled.errors, 0u);
   std::size_t arrays = 0;
   for (const SymbolRecord& s : a.symbols) arrays += s.name == "e";
   EXPECT_EQ(arrays, 1u);
@@ -97,9 +97,9 @@ TEST(Analysis, ARuleForAnyPolygonHasItsArraysOnceThoughItIsCheckedAtEverySize) {
 TEST(Analysis, AFileWithAnErrorKeepsTheNamesBeforeItAndTheErrorsRecord) {
   const Analysis a =
       analyze("typing.rules", "param w = 0.5\nrule T <A B C> {\n  node m = mid(A, B) + w\n  face A m nowhere\n}\n");
-  EXPECT_EQ(a.errors, 1u);
-  ASSERT_EQ(a.diagnostics.size(), 1u);
-  EXPECT_EQ(a.diagnostics[0].message, "unknown name 'nowhere'");
+  EXPECT_EQ(a.compiled.errors, 1u);
+  ASSERT_EQ(a.compiled.diagnostics.size(), 1u);
+  EXPECT_EQ(a.compiled.diagnostics[0].message, "unknown name 'nowhere'");
   EXPECT_EQ(places(symbol(a, "w", SymbolKind::param).uses), (std::vector<std::string>{"typing.rules:3:24-25"}));
   EXPECT_EQ(places(symbol(a, "m", SymbolKind::node).uses), (std::vector<std::string>{"typing.rules:4:10-11"}));
 }

@@ -243,6 +243,12 @@ TEST(LanguageServer, HoverInARuleForAnyPolygonShowsTheLoopsDeclarationOnceAndThe
   EXPECT_EQ(hover(2, 7), "```anygeo\nnode e[i] = edge(P[i], P[i+1], 0.5)\n```\n\nnode `e`, line 2; used 3 times");
   EXPECT_TRUE(
       begins(hover(3, 15), "```anygeo\nthe corners of rule Ring <P...>, P[0] to P[n - 1] on a face of n corners\n```"));
+  // Each loop's variable is a name of its own, used in its loop's indices.
+  EXPECT_EQ(hover(3, 17),
+            "```anygeo\nfor i { ... }: the loop's variable, each corner's index, 0 to n - 1\n```\n\n"
+            "loop variable `i`, line 4; used 3 times");
+  const Json references = editor.request("textDocument/references", Editor::at(uri, 1, 6));
+  EXPECT_EQ(references.size(), 4u) << references.dump();  // `for i` and e[i], P[i], P[i+1] of line 2
 }
 
 TEST(LanguageServer, TheSettingsParametersReachTheFilesThatHaveThemAsDashDDoes) {

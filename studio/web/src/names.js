@@ -37,7 +37,14 @@ function symbolAt(doc, symbols, path, pos) {
   return null;
 }
 
-const KIND_WORDS = { param: 'parameter', rule: 'rule', corner: 'corner', node: 'node', let: 'scalar' };
+const KIND_WORDS = {
+  param: 'parameter',
+  rule: 'rule',
+  corner: 'corner',
+  node: 'node',
+  let: 'scalar',
+  loop: 'loop variable',
+};
 
 function card(code, line) {
   const box = document.createElement('div');
@@ -77,7 +84,14 @@ function ruleAround(doc, symbols, path, pos) {
 }
 
 const COMPLETION_TYPES = { keyword: 'keyword', construction: 'function', function: 'function', face_value: 'variable' };
-const SYMBOL_TYPES = { param: 'constant', rule: 'class', corner: 'property', node: 'variable', let: 'variable' };
+const SYMBOL_TYPES = {
+  param: 'constant',
+  rule: 'class',
+  corner: 'property',
+  node: 'variable',
+  let: 'variable',
+  loop: 'variable',
+};
 
 // `names` gives, when asked, {symbols, words, path}: the last analysis, the words, the file open.
 export function namesExtension(names) {
