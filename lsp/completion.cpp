@@ -55,17 +55,19 @@ Place place_before(const std::string& text, std::size_t end) {
       std::size_t j = i;
       while (j < text.size() && in_word(text[j])) ++j;
       const std::string word = text.substr(i, j - i);
-      if (p.depth == 0 && (word == "rule" || word == "default" || word == "start" || word == "expect" ||
-                           word == "param" || word == "import")) {
-        // `default rule` is one item, begun at its first word.
-        if (!(word == "rule" && last_keyword == "default")) p.item = i;
-        last_keyword = word;
+      // `default rule` and `expect rule` are one item each, begun at their first word.
+      const bool continues = word == "rule" && (last_keyword == "default" || last_keyword == "expect");
+      if (p.depth == 0 && !continues &&
+          (word == "rule" || word == "default" || word == "start" || word == "expect" || word == "param" ||
+           word == "import")) {
+        p.item = i;
+        last_keyword = word == "default" ? "rule" : word;
       }
       i = j;
       continue;
     }
-    if (c == '{' && ++p.depth == 1) p.block = last_keyword == "default" ? "rule" : last_keyword;
-    if (c == '{' && p.depth == 1 && p.block != "rule" && p.block != "start" && p.block != "expect") p.block.clear();
+    if (c == '{' && ++p.depth == 1)
+      p.block = last_keyword == "rule" || last_keyword == "start" || last_keyword == "expect" ? last_keyword : "";
     if (c == '}' && p.depth > 0 && --p.depth == 0) p.block.clear();
     ++i;
   }

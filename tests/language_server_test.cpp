@@ -328,6 +328,13 @@ TEST(LanguageServer, CompletionOffersRulesAfterAnArrowTheImportedParametersInIts
   const std::vector<std::string> top = labels(editor.request("textDocument/completion", Editor::at(uri, 7, 0)));
   EXPECT_EQ(top, (std::vector<std::string>{"param", "import", "start", "rule", "default", "expect"}));
   EXPECT_TRUE(editor.request("textDocument/completion", Editor::at(uri, 0, 22)).empty()) << "inside a string";
+  // In an expectation, what it counts.
+  const std::string library = folder.uri("lib/split.rules");
+  editor.open(library, kLibrary);
+  const std::vector<std::string> counted =
+      labels(editor.request("textDocument/completion", Editor::at(library, 6, 20)));
+  for (const char* unit : {"triangles", "quads", "nodes", "tiles"}) EXPECT_TRUE(has(counted, unit)) << unit;
+  EXPECT_FALSE(has(counted, "node"));
 }
 
 TEST(LanguageServer, AFileBeingTypedStillOffersTheNamesItHadAKeystrokeAgo) {
