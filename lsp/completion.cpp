@@ -33,8 +33,6 @@ struct Place {
   std::size_t item = 0;  // where the top-level item around the cursor begins
 };
 
-bool in_word(char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; }
-
 Place place_before(const std::string& text, std::size_t end) {
   Place p;
   std::string last_keyword;
@@ -51,9 +49,9 @@ Place place_before(const std::string& text, std::size_t end) {
       i = close + 1;
       continue;
     }
-    if (in_word(c)) {
+    if (word_character(c)) {
       std::size_t j = i;
-      while (j < text.size() && in_word(text[j])) ++j;
+      while (j < text.size() && word_character(text[j])) ++j;
       const std::string word = text.substr(i, j - i);
       // `default rule` and `expect rule` are one item each, begun at their first word.
       const bool continues = word == "rule" && (last_keyword == "default" || last_keyword == "expect");

@@ -26,11 +26,8 @@ SymbolPlace word_place(Workspace& workspace, const SourceLocation& at, std::opti
     place.end_column = *end_column;
     return place;
   }
-  const std::string& text = workspace.text_of(at.file);
-  const LineIndex& lines = workspace.lines_of(at.file);
-  const std::size_t offset =
-      lines.offset(lines.position(at.line, at.column, PositionEncoding::utf8), PositionEncoding::utf8);
-  const auto [start, end] = word_around(text, offset);
+  const std::size_t offset = workspace.lines_of(at.file).offset(at.line, at.column);
+  const auto [start, end] = word_around(workspace.text_of(at.file), offset);
   place.end_column = at.column + (end > offset && start <= offset ? end - offset : 1);
   return place;
 }

@@ -9,14 +9,14 @@
 namespace anygeo::lsp {
 namespace {
 
-bool in_word(char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; }
-
 bool covers(const SymbolPlace& place, const Cursor& cursor) {
   return place.line == cursor.line && same_file(place.file, cursor.path) && cursor.column >= place.column &&
          cursor.column <= place.end_column;
 }
 
 }  // namespace
+
+bool word_character(char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; }
 
 Cursor cursor_of(Workspace& workspace, const Json& params) {
   Cursor c;
@@ -93,8 +93,8 @@ const SymbolRecord* rule_around(const std::vector<SymbolRecord>& symbols, const 
 
 std::pair<std::size_t, std::size_t> word_around(const std::string& text, std::size_t offset) {
   std::size_t start = std::min(offset, text.size()), end = start;
-  while (start > 0 && in_word(text[start - 1])) --start;
-  while (end < text.size() && in_word(text[end])) ++end;
+  while (start > 0 && word_character(text[start - 1])) --start;
+  while (end < text.size() && word_character(text[end])) ++end;
   return {start, end};
 }
 

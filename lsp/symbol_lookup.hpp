@@ -43,6 +43,9 @@ Json range_json(Workspace& workspace, const SymbolPlace& place);
 const SymbolRecord* rule_around(const std::vector<SymbolRecord>& symbols, const std::string& path, std::size_t line,
                                 std::size_t column);
 
+// A character of a name or a number, as the language spells them.
+bool word_character(char c);
+
 // The identifier the byte offset is in or just after ("" where none): [start, end).
 std::pair<std::size_t, std::size_t> word_around(const std::string& text, std::size_t offset);
 

@@ -28,10 +28,15 @@ std::size_t LineIndex::line_end(std::size_t line0) const {
   return end;
 }
 
+std::size_t LineIndex::offset(std::size_t line, std::size_t column) const {
+  const std::size_t line0 = std::min(line == 0 ? 0 : line - 1, starts_.size() - 1);
+  return std::min(starts_[line0] + (column == 0 ? 0 : column - 1), line_end(line0));
+}
+
 Json LineIndex::position(std::size_t line, std::size_t column, PositionEncoding encoding) const {
   const std::size_t line0 = std::min(line == 0 ? 0 : line - 1, starts_.size() - 1);
-  const std::size_t start = starts_[line0], end = line_end(line0);
-  const std::size_t byte = std::min(start + (column == 0 ? 0 : column - 1), end);
+  const std::size_t start = starts_[line0];
+  const std::size_t byte = offset(line, column);
   if (encoding == PositionEncoding::utf8) return {{"line", line0}, {"character", byte - start}};
   std::size_t units = 0;
   for (std::size_t i = start; i < byte;) {

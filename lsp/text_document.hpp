@@ -24,6 +24,8 @@ class LineIndex {
   Json range(std::size_t line, std::size_t column, std::size_t end_column, PositionEncoding encoding) const;
   // The byte offset of a protocol position (clamped to its line and to the text).
   std::size_t offset(const Json& position, PositionEncoding encoding) const;
+  // The byte offset of a 1-based line and byte column (clamped to the line and to the text).
+  std::size_t offset(std::size_t line, std::size_t column) const;
   // The 1-based line and byte column of a byte offset.
   std::pair<std::size_t, std::size_t> line_column(std::size_t offset) const;
 

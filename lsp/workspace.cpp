@@ -1,11 +1,7 @@
 #include "lsp/workspace.hpp"
 
 #include <algorithm>
-#include <cerrno>
-#include <cstring>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <stdexcept>
 
 namespace anygeo::lsp {
@@ -65,10 +61,11 @@ Workspace::DiskFile& Workspace::disk_file(const std::string& path) {
   const std::string key = normal_path(path);
   auto [it, inserted] = disk_.try_emplace(key);
   if (inserted) {
-    std::ifstream in(key, std::ios::binary);
-    std::ostringstream text;
-    text << in.rdbuf();
-    it->second.text = text.str();
+    try {
+      it->second.text = read_rule_text(key);
+    } catch (const std::runtime_error& e) {
+      it->second.error = e.what();
+    }
     it->second.lines = std::make_unique<LineIndex>(it->second.text);
   }
   return it->second;
@@ -92,13 +89,12 @@ const LineIndex& Workspace::lines_of(const std::string& path) {
 }
 
 Analysis Workspace::analyze_file(const std::string& path, const std::string& text) {
+  // An import as the editor has it, else as this state of the disk has it: each file read once.
   const SourceReader read = [this](const std::string& imported) {
     if (Document* d = open_document(imported)) return d->text.text();
-    std::ifstream in(imported, std::ios::binary);
-    if (!in) throw std::runtime_error(std::string(std::strerror(errno)));
-    std::ostringstream contents;
-    contents << in.rdbuf();
-    return contents.str();
+    const DiskFile& file = disk_file(imported);
+    if (file.error) throw std::runtime_error(*file.error);
+    return file.text;
   };
   Analysis plain = analyze(path, text, {}, read);
   // The settings' parameters reach the files that have them, as -D would.

@@ -59,7 +59,8 @@ class Workspace {
     std::vector<SymbolRecord> recent_symbols;
   };
   struct DiskFile {
-    std::string text;
+    std::string text;                  // empty where it cannot be read
+    std::optional<std::string> error;  // why not, as read_rule_text says
     std::unique_ptr<LineIndex> lines;
     std::optional<Analysis> analysis;
   };
