@@ -446,7 +446,7 @@ struct FacadePanelInfo {
   bool exact = true;  // false: faces and corners are upper bounds (guards decide in the run)
 };
 
-enum class Format { none, obj, ply, dxf, glb, svg, png };
+enum class Format { none, obj, ply, dxf, glb, svg, png, stl, threemf };
 // By the file's extension; throws std::runtime_error, listing the formats, for one it does not know.
 Format format_of(const std::string& path);
 const char* format_name(Format format);
@@ -579,6 +579,50 @@ struct PictureStyle {
   bool count_in_title = false;
 };
 
+// ---- Solids: what a printer and a laser cutter take -----------------------------------------
+//
+// STL and 3MF hold closed shells, one per face of the output (each face its own shell: the seed's
+// shift lifts a face's new nodes by its own first corner, so neighbours do not meet edge to edge
+// and no exact stitching joins them; docs/decisions.md says what a slicer makes of that).
+enum class Units { mm, cm, m };
+// "mm", "cm", "m"; std::nullopt for any other name.
+std::optional<Units> units_named(std::string_view name);
+const char* units_name(Units units);
+double millimetres_per_unit(Units units);
+
+struct SolidSettings {
+  // Lengths are the file's, after `scale`: the shell's depth behind each face, against its normal,
+  // so that the face the rule made stays the visible front, bit for bit (at scale 1).
+  float thickness = 0;
+  // The back on the plane z = base instead (a relief plate whose back is flat): the shell reaches
+  // from each face straight down (or up) to it.
+  std::optional<float> base;
+  // Each face a frame: the ring between its outline and the outline shrunk towards the face's
+  // centroid, at least this wide, its opening through. Faces a `keep` carried over from an
+  // earlier generation stay whole.
+  std::optional<float> frame;
+  float scale = 1;  // every coordinate times this
+  Units units = Units::mm;
+  // Walls, frames and faces narrower than this many millimetres (a common nozzle) are counted in a
+  // warning.
+  double min_feature_mm = 0.4;
+  bool ascii_stl = false;  // STL as text (what admesh and PrusaSlicer here read) instead of binary
+};
+// What is wrong with the settings ("the thickness must be more than 0, got -1"), or empty.
+std::string solid_settings_problem(const SolidSettings& solid);
+
+// What a solid's writer made, and what it left out.
+struct SolidReport {
+  std::uint64_t shells = 0, triangles = 0;
+  std::uint64_t degenerate = 0;     // faces skipped: no area, collinear or repeated corners, crossing edges
+  std::uint64_t frames_whole = 0;   // frames that would vanish or cross themselves, written whole
+  std::uint64_t narrow = 0;         // faces, frames or openings narrower than the minimum feature
+  double volume = 0;                // in the file's units, cubed: every shell's, added up
+  std::array<float, 3> low{}, high{};  // the bounding box of what was written
+};
+// The warnings a designer reads of it: "3 faces of no area were left out", one line each.
+std::vector<std::string> solid_warnings(const SolidReport& report, const SolidSettings& solid);
+
 struct WriterSettings {
   Weld weld = Weld::unit;
   std::optional<MeshCounts> predicted;  // Plan::mesh(): lets an unwelded PLY write in place
@@ -594,6 +638,8 @@ struct WriterSettings {
   // Program::material_names() (or the facade's): OBJ's usemtl and .mtl, glTF's materials, DXF's
   // layers, PLY's material property, --color-by material. Empty: none of them.
   std::vector<std::string> materials;
+  // STL and 3MF (which need it): how each face becomes a solid.
+  std::optional<SolidSettings> solid;
 };
 
 // What anygeo-run writes a plan's output with when no option says otherwise: pictures headed
@@ -617,10 +663,15 @@ class Writer {
   void commit();
   // "wrote g6.obj: 33560 faces, 78569 vertices"
   std::string summary() const;
+  // An STL's or 3MF's, after commit(); none for the other formats.
+  std::optional<SolidReport> solid_report() const;
   // Fills in what a part's manifest says of its file: format, counts, comment, settings.
   void describe(PartManifest& manifest) const;
 
  private:
+  // `panels`: by root, what a 3MF names each panel's object (a facade's).
+  Writer(const std::string& path, std::vector<std::string> rule_names, int generation, WriterSettings settings,
+         std::vector<std::string> panels);
   struct State;
   std::unique_ptr<State> state_;
 };

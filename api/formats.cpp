@@ -23,6 +23,8 @@ constexpr FormatInfo kFormats[] = {
     {Format::glb, ".glb", "glTF", 45, nullptr},
     {Format::svg, ".svg", "SVG", 32, nullptr},
     {Format::png, ".png", "PNG", 0, kSystemWriters ? nullptr : "it is drawn with Cairo"},
+    {Format::stl, ".stl", "STL", 170, nullptr},
+    {Format::threemf, ".3mf", "3MF", 110, nullptr},
 };
 
 // The extensions this build writes, as the errors list them: ".obj .ply ...".

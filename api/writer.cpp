@@ -18,6 +18,7 @@
 #include "io/part_manifest.hpp"
 #include "io/projection.hpp"
 #include "io/scene.hpp"
+#include "io/solid_sink.hpp"
 #include "io/svg_writer.hpp"
 #include "program/bytecode.hpp"
 
@@ -37,6 +38,7 @@ struct Writer::State {
   WriterSettings settings;
   std::unique_ptr<AtomicFile> library;  // an OBJ's materials, beside it
   std::unique_ptr<MeshSink> mesh;
+  SolidSink* solid = nullptr;  // the mesh, where it is an STL's or a 3MF's
 #if ANYGEO_SYSTEM_WRITERS
   std::unique_ptr<DxfSink> dxf;
 #endif
@@ -45,9 +47,28 @@ struct Writer::State {
 };
 
 Writer::Writer(const std::string& path, std::vector<std::string> rule_names, int generation, WriterSettings settings)
+    : Writer(path, std::move(rule_names), generation, std::move(settings), {}) {}
+
+Writer::Writer(const std::string& path, std::vector<std::string> rule_names, int generation, WriterSettings settings,
+               std::vector<std::string> panels)
     : state_(new State(path, std::move(rule_names), std::move(settings))) {
   State& s = *state_;
-  if (s.format == Format::obj || s.format == Format::ply) {
+  if (s.format == Format::stl || s.format == Format::threemf) {
+    const char* name = format_name(s.format);
+    if (!s.settings.solid)
+      throw std::runtime_error(fmt::format("{}: an {} holds solids: give them a thickness (--solid T, or a base "
+                                           "plane, --base Z)",
+                                           path, name));
+    if (const std::string problem = solid_settings_problem(*s.settings.solid); !problem.empty())
+      throw std::runtime_error(path + ": " + problem);
+    SolidInfo info{MeshInfo{generation, Weld::none, s.settings.comment, s.rule_names, std::nullopt, s.settings.materials},
+                   *s.settings.solid, std::move(panels)};
+    std::unique_ptr<SolidSink> solid =
+        s.format == Format::stl ? make_stl_sink(s.file, info) : make_threemf_sink(s.file, info);
+    s.solid = solid.get();
+    s.mesh = std::move(solid);
+    s.sink = s.mesh.get();
+  } else if (s.format == Format::obj || s.format == Format::ply) {
     MeshInfo info{generation,   s.settings.weld,      s.settings.comment,
                   s.rule_names, s.settings.predicted, s.settings.materials};
     s.mesh = s.format == Format::obj ? make_obj_sink(s.file, info) : make_ply_sink(s.file, info);
@@ -69,11 +90,19 @@ Writer::Writer(const std::string& path, std::vector<std::string> rule_names, int
 }
 
 Writer::Writer(const std::string& path, const Plan& plan, WriterSettings settings)
-    : Writer(path, plan.rule_names(), plan.generation(), [&] {
-        settings.predicted = plan.mesh();
-        settings.materials = plan.material_names();
-        return std::move(settings);
-      }()) {}
+    : Writer(
+          path, plan.rule_names(), plan.generation(),
+          [&] {
+            settings.predicted = plan.mesh();
+            settings.materials = plan.material_names();
+            return std::move(settings);
+          }(),
+          [&] {
+            std::vector<std::string> panels;
+            for (std::size_t i = 0; i < plan.panels().size(); ++i)
+              panels.push_back(fmt::format("panel {}: {}", i + 1, plan.panels()[i].file));
+            return panels;
+          }()) {}
 
 WriterSettings output_settings(const Plan& plan) {
   WriterSettings w;
@@ -113,6 +142,11 @@ void Writer::commit() {
 
 std::string Writer::summary() const {
   const State& s = *state_;
+  if (s.solid) {
+    const SolidReport& r = s.solid->report();
+    return fmt::format("wrote {}: {} shells, {} triangles, {:.6g} {}^3", s.path, r.shells, r.triangles, r.volume,
+                       units_name(s.settings.solid->units));
+  }
   if (s.mesh)
     return fmt::format("wrote {}: {} faces, {} vertices", s.path, s.mesh->face_count(), s.mesh->vertex_count());
 #if ANYGEO_SYSTEM_WRITERS
@@ -121,6 +155,11 @@ std::string Writer::summary() const {
                        s.dxf->line_entities());
 #endif
   return fmt::format("wrote {}: {} faces", s.path, s.scene->scene().face_count());
+}
+
+std::optional<SolidReport> Writer::solid_report() const {
+  if (!state_->solid) return std::nullopt;
+  return state_->solid->report();
 }
 
 void Writer::describe(PartManifest& manifest) const {

@@ -149,7 +149,7 @@ bool part_output_problem(const Options& o, Format format) {
     return false;
   fmt::print(stderr, "anygeo-run: --part {}/{} writes a part's .obj, .ply or .dxf (-o) or its --stats; {}\n",
              o.part->index, o.part->count,
-             format == Format::none ? "give one" : "parts of pictures and glTF scenes do not merge");
+             format == Format::none ? "give one" : "parts of pictures, glTF scenes and solids do not merge");
   return true;
 }
 
@@ -207,6 +207,7 @@ int run_rule_file(const Options& o) {
   const RunReport report = execute(plan, {writer ? &writer->sink() : nullptr});
   progress->finish();
   if (writer) writer->commit();
+  if (writer && o.solid) print_solid_warnings(*writer, *o.solid);
   std::optional<PartManifest> part;
   if (o.part) {
     part = part_manifest(plan, report, writer.get(), o.rule_file, run_description(o));

@@ -8,7 +8,7 @@ void declare_run_options(CLI::App& app, Options& o, RawOptions& raw) {
   app.add_option("FILE", o.rule_file, "rule file (.rules) or facade (.facade)")->required();
   app.add_option("-g,--generations", o.generations, "generations to run (0 is the start shape)")
       ->check(CLI::Range(0, kMaxCountGenerations));
-  app.add_option("-o,--output", o.output, "write the last generation: .obj .ply .dxf .glb .svg .png");
+  app.add_option("-o,--output", o.output, "write the last generation: .obj .ply .dxf .glb .svg .png .stl .3mf");
   app.add_flag("--stats", o.stats, "per generation: faces by size, corners, allNodes, area, perimeter, jaggedness");
   app.add_option("--format", raw.format,
                  "--stats, --check and --count as a table, one JSON document or CSV (--stats only)")
@@ -78,6 +78,25 @@ void declare_picture_options(CLI::App& app, Options& o, RawOptions& raw) {
       "the generation, a slider per parameter and exports, that opens offline (scripts/site builds its page)");
 }
 
+// Solids to print: STL and 3MF.
+void declare_solid_options(CLI::App& app, RawOptions& raw) {
+  app.add_option("--solid", raw.thickness,
+                 "STL and 3MF: each face a closed shell this thick, its back behind the face along its normal "
+                 "(in the file's units, after --scale)");
+  app.add_option("--base", raw.base, "STL and 3MF: each face a shell down to the plane z = Z (a relief plate's flat back)");
+  app.add_option("--frame-width", raw.frame_width,
+                 "STL and 3MF: each face a frame at least this wide around an opening (faces a `keep` carried stay "
+                 "whole)");
+  app.add_option("--units", raw.units, "STL and 3MF: the unit of the file's lengths, mm, cm or m")
+      ->check(CLI::IsMember({"mm", "cm", "m"}))
+      ->capture_default_str();
+  app.add_option("--scale", raw.scale, "STL and 3MF: every coordinate times this")->capture_default_str();
+  app.add_option("--min-feature", raw.min_feature,
+                 "STL and 3MF: warn of walls, frames and faces narrower than this many millimetres (a nozzle)")
+      ->capture_default_str();
+  app.add_flag("--ascii-stl", raw.ascii_stl, "STL as text rather than binary");
+}
+
 }  // namespace
 
 void declare_options(CLI::App& app, Options& options, RawOptions& raw) {
@@ -85,6 +104,7 @@ void declare_options(CLI::App& app, Options& options, RawOptions& raw) {
   declare_run_options(app, options, raw);
   declare_work_options(app, options, raw);
   declare_picture_options(app, options, raw);
+  declare_solid_options(app, raw);
 }
 
 }  // namespace anygeo::cli

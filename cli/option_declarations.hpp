@@ -2,6 +2,7 @@
 // CLI11 makes itself. What needs more than that is read into Options by option_validation.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -15,7 +16,11 @@ namespace anygeo::cli {
 struct RawOptions {
   std::string format = "table", diagnostics = "text", weld = "unit";
   std::vector<std::string> defines, sweeps;
-  std::string frame, part, view, size, sheet;
+  std::string frame, part, view, size, sheet, units = "mm";
+  std::optional<float> thickness, base, frame_width;
+  float scale = 1;
+  double min_feature = 0.4;
+  bool ascii_stl = false;
   bool drop = false, no_outlines = false, no_sync = false;
 };
 

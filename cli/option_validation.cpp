@@ -117,6 +117,31 @@ Refusal check_html(const RawOptions& raw, Options& o) {
   return std::nullopt;
 }
 
+// --solid T or --base Z make solids, which only STL and 3MF hold; the others shape them.
+Refusal check_solid(const RawOptions& raw, Options& o) {
+  const bool solid_output = o.output.ends_with(".stl") || o.output.ends_with(".3mf");
+  const bool shaped = raw.frame_width || raw.units != "mm" || raw.scale != 1 || raw.min_feature != 0.4 || raw.ascii_stl;
+  if (!raw.thickness && !raw.base) {
+    if (solid_output) return o.output + ": STL and 3MF hold solids: give a thickness (--solid T) or a base plane (--base Z)";
+    if (shaped) return "--frame-width, --units, --scale, --min-feature and --ascii-stl shape solids: give --solid T or --base Z";
+    return std::nullopt;
+  }
+  if (!solid_output) return "--solid and --base make solids, which an .stl or a .3mf (-o) holds";
+  if (raw.thickness && raw.base) return "--solid T puts each shell's back behind its face, --base Z on a plane: give one";
+  if (raw.ascii_stl && !o.output.ends_with(".stl")) return "--ascii-stl is for an .stl";
+  SolidSettings solid;
+  solid.thickness = raw.thickness.value_or(0);
+  solid.base = raw.base;
+  solid.frame = raw.frame_width;
+  solid.units = *units_named(raw.units);
+  solid.scale = raw.scale;
+  solid.min_feature_mm = raw.min_feature;
+  solid.ascii_stl = raw.ascii_stl;
+  if (const std::string problem = solid_settings_problem(solid); !problem.empty()) return problem;
+  o.solid = solid;
+  return std::nullopt;
+}
+
 Refusal check_format(const RawOptions& raw, const Options& o) {
   const std::string& format = raw.format;
   if (format != "table" && !o.stats && !o.check && !o.count)
@@ -142,7 +167,7 @@ void read_choices(const RawOptions& raw, Options& o) {
 }  // namespace
 
 std::optional<std::string> validate_options(const RawOptions& raw, Options& options) {
-  for (const auto check : {check_parameters, check_pictures, check_frame, check_part, check_html})
+  for (const auto check : {check_parameters, check_pictures, check_frame, check_part, check_html, check_solid})
     if (Refusal refusal = check(raw, options)) return refusal;
   if (Refusal refusal = check_format(raw, options)) return refusal;
   read_choices(raw, options);

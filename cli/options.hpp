@@ -62,6 +62,7 @@ struct Options {
   int sheet_first = -1, sheet_last = -1;  // --sheet A-B
   std::string html;                       // --html: a one-file configurator of the design
   bool symbols = false;                   // --symbols: the file's names, where defined and used
+  std::optional<SolidSettings> solid;     // --solid or --base: STL and 3MF
 };
 
 // Returns the options, or the exit code when the command line was wrong or only asked for help.

@@ -59,6 +59,12 @@ std::string format_stats(const std::vector<GenerationStats>& stats) {
   return out;
 }
 
+void print_solid_warnings(const Writer& writer, const SolidSettings& solid) {
+  if (const std::optional<SolidReport> report = writer.solid_report())
+    for (const std::string& warning : solid_warnings(*report, solid))
+      fmt::print(stderr, "anygeo-run: warning: {}\n", warning);
+}
+
 void print_error_count(std::size_t errors, const std::string& file) {
   fmt::print(stderr, "{} error{} in {}\n", errors, errors == 1 ? "" : "s", file);
 }

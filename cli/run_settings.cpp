@@ -32,6 +32,7 @@ WriterSettings writer_settings(const Options& o, WriterSettings defaults) {
   w.picture.count_in_title = headed.count_in_title;
   w.outlines = o.outlines;
   w.synced = o.synced;
+  w.solid = o.solid;
   return w;
 }
 

@@ -32,6 +32,8 @@ Rgb material_color(std::uint32_t material) {
   return material == kNoMaterial ? kCategories[9] : kCategories[(material - 1) % 9];
 }
 
+Rgb rule_color(std::uint32_t rule) { return rule == kStartShape ? kCategories[9] : kCategories[rule % 9]; }
+
 Coloring::Coloring(ColorBy by, const Scene& scene, const std::vector<std::string>& rule_names,
                    const std::vector<std::string>& materials)
     : by_(by), scene_(scene) {
@@ -51,8 +53,8 @@ Coloring::Coloring(ColorBy by, const Scene& scene, const std::vector<std::string
     }
     case ColorBy::rule: {
       legend_.title = "made by rule";
-      by_key_.push_back(kCategories[9]);  // start-shape faces
-      for (std::size_t r = 0; r < rule_names.size(); ++r) by_key_.push_back(kCategories[r % 9]);
+      by_key_.push_back(rule_color(kStartShape));
+      for (std::size_t r = 0; r < rule_names.size(); ++r) by_key_.push_back(rule_color(static_cast<std::uint32_t>(r)));
       std::vector<bool> present(by_key_.size());
       for (std::uint32_t m : scene.faces.rule) present[m == kStartShape ? 0 : m + 1] = true;
       if (present[0]) legend_.entries.push_back({"start shape", by_key_[0]});

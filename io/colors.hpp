@@ -45,6 +45,9 @@ class Coloring {
 // A material's colour wherever it is shown (pictures, .mtl, glTF, DXF layers), fixed by its index
 // so that every format and picture of one program agrees; 0 (no material) is the neutral grey.
 Rgb material_color(std::uint32_t material);
+// A rule's colour (--color-by rule, a 3MF's base materials without materials), by its index;
+// kStartShape's is the neutral grey.
+Rgb rule_color(std::uint32_t rule);
 
 // Whether a colouring reads the seed's measures, which a SceneSink then has to compute.
 inline bool needs_measures(ColorBy by) { return by == ColorBy::area || by == ColorBy::jaggedness; }

@@ -1,4 +1,4 @@
-#include "api/anygeo.hpp"
+#include "io/zip_writer.hpp"
 
 #include <fcntl.h>
 #include <sys/stat.h>
@@ -8,6 +8,7 @@
 #include <cstring>
 #include <ctime>
 #include <stdexcept>
+#include <tuple>
 
 #include "io/atomic_file.hpp"
 #include "io/crc32.hpp"
@@ -94,55 +95,72 @@ std::pair<std::uint16_t, std::uint16_t> dos_now() {
           static_cast<std::uint16_t>((year - 1980) << 9 | (t.tm_mon + 1) << 5 | t.tm_mday)};
 }
 
-struct Written {
-  std::uint64_t offset, size;
-  std::uint32_t crc;
-};
-
 }  // namespace
 
-void write_zip(const std::string& path, const std::vector<ZipMember>& members, std::uint64_t zip64_from) {
-  AtomicFile out(path);
-  const auto [time, date] = dos_now();
-  const auto big = [&](std::uint64_t v) { return v >= zip64_from; };
+ZipWriter::ZipWriter(AtomicFile& out, std::uint64_t zip64_from, Dated dated) : out_(out), zip64_from_(zip64_from) {
+  constexpr std::uint16_t kMidnight = 0, kFirstOfJanuary1980 = 1 << 5 | 1;
+  std::tie(time_, date_) = dated == Dated::yes ? dos_now() : std::pair{kMidnight, kFirstOfJanuary1980};
+}
+
+void ZipWriter::local_header(const Member& m) {
+  const bool big = m.size >= zip64_from_;
+  // A local header's ZIP64 field holds both sizes, and only the sizes (APPNOTE 4.5.3).
+  Record extra;
+  if (big) extra.u16(kZip64Extra).u16(16).u64(m.size).u64(m.size);
+  const std::uint64_t size32 = big ? kMost32 : m.size;
+  Record header;
+  header.u32(kLocalHeader).u16(big ? kZip64Version : kPlainVersion).u16(kUtf8Names).u16(kStored);
+  header.u16(time_).u16(date_).u32(m.crc).u32(size32).u32(size32);
+  header.u16(m.name.size()).u16(extra.bytes().size()).text(m.name).text(extra.bytes());
+  out_.write(header.bytes());
+}
+
+void ZipWriter::add(const std::string& name, std::string_view bytes) {
+  const Member m{name, out_.size(), bytes.size(),
+                 crc32(0, reinterpret_cast<const unsigned char*>(bytes.data()), bytes.size())};
+  local_header(m);
+  out_.write(bytes);
+  members_.push_back(m);
+}
+
+void ZipWriter::add(const std::string& name, int fd, std::uint64_t size, std::uint32_t crc) {
+  const Member m{name, out_.size(), size, crc};
+  local_header(m);
+  out_.append_range_of(fd, 0, size);
+  members_.push_back(m);
+}
+
+void ZipWriter::add(const std::string& name, AtomicFile& contents, std::uint32_t crc) {
+  const Member m{name, out_.size(), contents.size(), crc};
+  local_header(m);
+  out_.append_contents_of(contents);
+  members_.push_back(m);
+}
+
+void ZipWriter::finish() {
+  const auto big = [&](std::uint64_t v) { return v >= zip64_from_; };
   const auto field32 = [&](std::uint64_t v) { return big(v) ? kMost32 : v; };
-  std::vector<Written> written;
-  for (const ZipMember& m : members) {
-    const Source source(m.file);
-    const Written w{out.size(), source.size(), source.crc32()};
-    // A local header's ZIP64 field holds both sizes, and only the sizes (APPNOTE 4.5.3).
-    Record extra;
-    if (big(w.size)) extra.u16(kZip64Extra).u16(16).u64(w.size).u64(w.size);
-    Record header;
-    header.u32(kLocalHeader).u16(big(w.size) ? kZip64Version : kPlainVersion).u16(kUtf8Names).u16(kStored);
-    header.u16(time).u16(date).u32(w.crc).u32(field32(w.size)).u32(field32(w.size));
-    header.u16(m.name.size()).u16(extra.bytes().size()).text(m.name).text(extra.bytes());
-    out.write(header.bytes());
-    out.append_range_of(source.fd(), 0, w.size);
-    written.push_back(w);
-  }
-  const std::uint64_t directory_at = out.size();
-  for (std::size_t i = 0; i < members.size(); ++i) {
-    const Written& w = written[i];
+  const std::uint64_t directory_at = out_.size();
+  for (const Member& m : members_) {
     // The central directory's ZIP64 field holds what its 32-bit fields could not, in this order.
     Record extra;
-    if (big(w.size) || big(w.offset)) {
-      extra.u16(kZip64Extra).u16((big(w.size) ? 16 : 0) + (big(w.offset) ? 8 : 0));
-      if (big(w.size)) extra.u64(w.size).u64(w.size);
-      if (big(w.offset)) extra.u64(w.offset);
+    if (big(m.size) || big(m.offset)) {
+      extra.u16(kZip64Extra).u16((big(m.size) ? 16 : 0) + (big(m.offset) ? 8 : 0));
+      if (big(m.size)) extra.u64(m.size).u64(m.size);
+      if (big(m.offset)) extra.u64(m.offset);
     }
     Record entry;
     entry.u32(kCentralHeader).u16(kMadeBy).u16(extra.bytes().empty() ? kPlainVersion : kZip64Version);
-    entry.u16(kUtf8Names).u16(kStored).u16(time).u16(date).u32(w.crc).u32(field32(w.size)).u32(field32(w.size));
-    entry.u16(members[i].name.size()).u16(extra.bytes().size()).u16(0);  // no comment
-    entry.u16(0).u16(0).u32(kRegularFile).u32(field32(w.offset));        // disk 0, binary
-    entry.text(members[i].name).text(extra.bytes());
-    out.write(entry.bytes());
+    entry.u16(kUtf8Names).u16(kStored).u16(time_).u16(date_).u32(m.crc).u32(field32(m.size)).u32(field32(m.size));
+    entry.u16(m.name.size()).u16(extra.bytes().size()).u16(0);  // no comment
+    entry.u16(0).u16(0).u32(kRegularFile).u32(field32(m.offset));  // disk 0, binary
+    entry.text(m.name).text(extra.bytes());
+    out_.write(entry.bytes());
   }
-  const std::uint64_t directory_size = out.size() - directory_at, count = members.size();
+  const std::uint64_t directory_size = out_.size() - directory_at, count = members_.size();
   Record end;
-  if (big(directory_at) || big(directory_size) || count >= std::min(kMost16, zip64_from)) {
-    const std::uint64_t zip64_end_at = out.size();
+  if (big(directory_at) || big(directory_size) || count >= std::min(kMost16, zip64_from_)) {
+    const std::uint64_t zip64_end_at = out_.size();
     end.u32(kZip64End).u64(44).u16(kMadeBy).u16(kZip64Version).u32(0).u32(0);
     end.u64(count).u64(count).u64(directory_size).u64(directory_at);
     end.u32(kZip64Locator).u32(0).u64(zip64_end_at).u32(1);
@@ -150,7 +168,17 @@ void write_zip(const std::string& path, const std::vector<ZipMember>& members, s
   } else {
     end.u32(kEnd).u16(0).u16(0).u16(count).u16(count).u32(directory_size).u32(directory_at).u16(0);
   }
-  out.write(end.bytes());
+  out_.write(end.bytes());
+}
+
+void write_zip(const std::string& path, const std::vector<ZipMember>& members, std::uint64_t zip64_from) {
+  AtomicFile out(path);
+  ZipWriter zip(out, zip64_from);
+  for (const ZipMember& m : members) {
+    const Source source(m.file);
+    zip.add(m.name, source.fd(), source.size(), source.crc32());
+  }
+  zip.finish();
   out.commit();
 }
 

@@ -1,0 +1,76 @@
+#include "io/solid_sink.hpp"
+
+#include <algorithm>
+#include <limits>
+
+namespace anygeo {
+namespace {
+
+SolidReport nothing_written() {
+  constexpr float kFar = std::numeric_limits<float>::infinity();
+  SolidReport report;
+  report.low = {kFar, kFar, kFar};
+  report.high = {-kFar, -kFar, -kFar};
+  return report;
+}
+
+}  // namespace
+
+SolidSink::SolidSink(const SolidInfo& info)
+    : MeshSink(info.mesh.generation, Weld::none, !info.mesh.materials.empty()), info_(info), maker_(info.solid) {
+  keep_no_indices();
+  report_ = nothing_written();
+}
+
+void SolidSink::encode() {
+  std::size_t face = 0, corner = 0;
+  for (const UnitEnd& unit : unit_ends_) {
+    if (face == unit.faces) continue;
+    begin_unit(columns_.root[face]);
+    double volume = 0;
+    for (; face < unit.faces; ++face) {
+      const int size = columns_.face_sizes[face];
+      const bool framed = columns_.generation_made[face] == generation();
+      const ShellMade made = maker_.make(columns_.positions.data() + corner, size, framed, shell_);
+      corner += static_cast<std::size_t>(size);
+      if (made == ShellMade::degenerate) {
+        ++report_.degenerate;
+        continue;
+      }
+      report_.frames_whole += made == ShellMade::frame_whole;
+      report_.narrow += maker_.narrowest() * millimetres_per_unit(info_.solid.units) < info_.solid.min_feature_mm;
+      ++report_.shells;
+      report_.triangles += shell_.triangles.size();
+      volume += shell_volume(shell_);
+      for (const Corner& v : shell_.vertices)
+        for (int k = 0; k < 3; ++k) {
+          report_.low[k] = std::min(report_.low[k], v[k]);
+          report_.high[k] = std::max(report_.high[k], v[k]);
+        }
+      add_shell(shell_, face);
+    }
+    unit_volumes_.push_back(volume);
+    end_unit();
+  }
+}
+
+void SolidSink::write(MeshSink& sink) {
+  auto& part = static_cast<SolidSink&>(sink);
+  SolidReport& file = report_;
+  const SolidReport& made = part.report_;
+  file.shells += made.shells;
+  file.triangles += made.triangles;
+  file.degenerate += made.degenerate;
+  file.frames_whole += made.frames_whole;
+  file.narrow += made.narrow;
+  for (const double v : part.unit_volumes_) file.volume += v;
+  for (int k = 0; k < 3; ++k) {
+    file.low[k] = std::min(file.low[k], made.low[k]);
+    file.high[k] = std::max(file.high[k], made.high[k]);
+  }
+  write_solids(part);
+  part.unit_volumes_.clear();
+  part.report_ = nothing_written();
+}
+
+}  // namespace anygeo
