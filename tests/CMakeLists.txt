@@ -36,6 +36,7 @@ add_executable(anygeo_tests
   part_test.cpp
   materials_test.cpp
   zip_archive_test.cpp
+  solids_test.cpp
   studio_server_test.cpp
 )
 target_link_libraries(anygeo_tests PRIVATE anygeo_cli anygeo_studio anygeo_lsp anygeo_hand_kernel anygeo_fuzz_targets GTest::gtest_main
