@@ -614,10 +614,10 @@ std::string solid_settings_problem(const SolidSettings& solid);
 // What a solid's writer made, and what it left out.
 struct SolidReport {
   std::uint64_t shells = 0, triangles = 0;
-  std::uint64_t degenerate = 0;     // faces skipped: no area, collinear or repeated corners, crossing edges
-  std::uint64_t frames_whole = 0;   // frames that would vanish or cross themselves, written whole
-  std::uint64_t narrow = 0;         // faces, frames or openings narrower than the minimum feature
-  double volume = 0;                // in the file's units, cubed: every shell's, added up
+  std::uint64_t degenerate = 0;        // faces skipped: no area, collinear or repeated corners, crossing edges
+  std::uint64_t frames_whole = 0;      // frames that would vanish or cross themselves, written whole
+  std::uint64_t narrow = 0;            // faces, frames or openings narrower than the minimum feature
+  double volume = 0;                   // in the file's units, cubed: every shell's, added up
   std::array<float, 3> low{}, high{};  // the bounding box of what was written
 };
 // The warnings a designer reads of it: "3 faces of no area were left out", one line each.

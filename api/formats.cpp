@@ -11,7 +11,7 @@ struct FormatInfo {
   Format format;
   const char* extension;
   const char* name;
-  double bytes_per_corner;  // measured on Subdivision 43 (OBJ g9, PLY g10, the others g5)
+  double bytes_per_corner;  // measured on Subdivision 43 (OBJ g9, PLY g10, STL and 3MF of shells g7, the others g5)
   const char* left_out;     // why this build has no writer for it, or null
 };
 // A build without the system writers (WebAssembly) has no Cairo and no dxflib.
@@ -23,8 +23,8 @@ constexpr FormatInfo kFormats[] = {
     {Format::glb, ".glb", "glTF", 45, nullptr},
     {Format::svg, ".svg", "SVG", 32, nullptr},
     {Format::png, ".png", "PNG", 0, kSystemWriters ? nullptr : "it is drawn with Cairo"},
-    {Format::stl, ".stl", "STL", 170, nullptr},
-    {Format::threemf, ".3mf", "3MF", 110, nullptr},
+    {Format::stl, ".stl", "STL", 146, nullptr},
+    {Format::threemf, ".3mf", "3MF", 257, nullptr},
 };
 
 // The extensions this build writes, as the errors list them: ".obj .ply ...".

@@ -56,12 +56,14 @@ Writer::Writer(const std::string& path, std::vector<std::string> rule_names, int
   if (s.format == Format::stl || s.format == Format::threemf) {
     const char* name = format_name(s.format);
     if (!s.settings.solid)
-      throw std::runtime_error(fmt::format("{}: an {} holds solids: give them a thickness (--solid T, or a base "
-                                           "plane, --base Z)",
-                                           path, name));
+      throw std::runtime_error(
+          fmt::format("{}: an {} holds solids: give them a thickness (--solid T, or a base "
+                      "plane, --base Z)",
+                      path, name));
     if (const std::string problem = solid_settings_problem(*s.settings.solid); !problem.empty())
       throw std::runtime_error(path + ": " + problem);
-    SolidInfo info{MeshInfo{generation, Weld::none, s.settings.comment, s.rule_names, std::nullopt, s.settings.materials},
+    SolidInfo info{MeshInfo{generation, Weld::none, s.settings.comment, s.rule_names, std::nullopt,
+                            s.settings.materials},
                    *s.settings.solid, std::move(panels)};
     std::unique_ptr<SolidSink> solid =
         s.format == Format::stl ? make_stl_sink(s.file, info) : make_threemf_sink(s.file, info);
@@ -144,7 +146,7 @@ std::string Writer::summary() const {
   const State& s = *state_;
   if (s.solid) {
     const SolidReport& r = s.solid->report();
-    return fmt::format("wrote {}: {} shells, {} triangles, {:.6g} {}^3", s.path, r.shells, r.triangles, r.volume,
+    return fmt::format("wrote {}: {} shells, {} triangles, {:.7g} {}^3", s.path, r.shells, r.triangles, r.volume,
                        units_name(s.settings.solid->units));
   }
   if (s.mesh)

@@ -32,10 +32,10 @@ int run_facade(const Options& o) {
     writer = std::make_unique<Writer>(o.output, plan, writer_settings(o, output_settings(plan)));
   const RunReport report = execute(plan, {writer ? &writer->sink() : nullptr});
   if (writer) writer->commit();
-  if (writer && o.solid) print_solid_warnings(*writer, *o.solid);
   fmt::print("facade: {} panels of {} subdivisions, {} faces ({}), in {:.3f} s\n", facade.panel_count(),
              facade.subdivision_count(), report.faces, faces_by_size(report.faces_by_size), report.seconds);
   if (writer) fmt::print("{}\n", writer->summary());
+  if (writer && o.solid) print_solid_warnings(*writer, *o.solid);
   return 0;
 }
 

@@ -207,13 +207,13 @@ int run_rule_file(const Options& o) {
   const RunReport report = execute(plan, {writer ? &writer->sink() : nullptr});
   progress->finish();
   if (writer) writer->commit();
-  if (writer && o.solid) print_solid_warnings(*writer, *o.solid);
   std::optional<PartManifest> part;
   if (o.part) {
     part = part_manifest(plan, report, writer.get(), o.rule_file, run_description(o));
     if (writer) write_manifest(o.output, *part);
   }
   summary(program, o, report, writer.get(), part);
+  if (writer && o.solid) print_solid_warnings(*writer, *o.solid);
   return 0;
 }
 

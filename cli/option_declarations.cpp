@@ -83,7 +83,8 @@ void declare_solid_options(CLI::App& app, RawOptions& raw) {
   app.add_option("--solid", raw.thickness,
                  "STL and 3MF: each face a closed shell this thick, its back behind the face along its normal "
                  "(in the file's units, after --scale)");
-  app.add_option("--base", raw.base, "STL and 3MF: each face a shell down to the plane z = Z (a relief plate's flat back)");
+  app.add_option("--base", raw.base,
+                 "STL and 3MF: each face a shell down to the plane z = Z (a relief plate's flat back)");
   app.add_option("--frame-width", raw.frame_width,
                  "STL and 3MF: each face a frame at least this wide around an opening (faces a `keep` carried stay "
                  "whole)");

@@ -122,12 +122,15 @@ Refusal check_solid(const RawOptions& raw, Options& o) {
   const bool solid_output = o.output.ends_with(".stl") || o.output.ends_with(".3mf");
   const bool shaped = raw.frame_width || raw.units != "mm" || raw.scale != 1 || raw.min_feature != 0.4 || raw.ascii_stl;
   if (!raw.thickness && !raw.base) {
-    if (solid_output) return o.output + ": STL and 3MF hold solids: give a thickness (--solid T) or a base plane (--base Z)";
-    if (shaped) return "--frame-width, --units, --scale, --min-feature and --ascii-stl shape solids: give --solid T or --base Z";
+    if (solid_output)
+      return o.output + ": STL and 3MF hold solids: give a thickness (--solid T) or a base plane (--base Z)";
+    if (shaped)
+      return "--frame-width, --units, --scale, --min-feature and --ascii-stl shape solids: give --solid T or --base Z";
     return std::nullopt;
   }
   if (!solid_output) return "--solid and --base make solids, which an .stl or a .3mf (-o) holds";
-  if (raw.thickness && raw.base) return "--solid T puts each shell's back behind its face, --base Z on a plane: give one";
+  if (raw.thickness && raw.base)
+    return "--solid T puts each shell's back behind its face, --base Z on a plane: give one";
   if (raw.ascii_stl && !o.output.ends_with(".stl")) return "--ascii-stl is for an .stl";
   SolidSettings solid;
   solid.thickness = raw.thickness.value_or(0);

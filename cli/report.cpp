@@ -60,6 +60,7 @@ std::string format_stats(const std::vector<GenerationStats>& stats) {
 }
 
 void print_solid_warnings(const Writer& writer, const SolidSettings& solid) {
+  std::fflush(stdout);  // after the summary, whatever stdout is
   if (const std::optional<SolidReport> report = writer.solid_report())
     for (const std::string& warning : solid_warnings(*report, solid))
       fmt::print(stderr, "anygeo-run: warning: {}\n", warning);

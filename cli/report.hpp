@@ -47,7 +47,7 @@ inline constexpr std::array<const char*, 9> kMeasureColumns{"corners",    "allNo
 std::string non_finite_warnings(const std::vector<GenerationStats>& stats, const std::vector<std::string>& rule_names);
 
 // An STL's or 3MF's warnings on stderr ("anygeo-run: warning: 12 faces were left out: ..."),
-// where the writer wrote solids.
+// where the writer wrote solids: after the summary on stdout, which it flushes first.
 void print_solid_warnings(const Writer& writer, const SolidSettings& solid);
 
 // "3 errors in file.rules", after the diagnostics themselves.

@@ -33,10 +33,10 @@ struct Shell {
 };
 
 enum class ShellMade {
-  solid,         // the face whole
-  frame,         // the ring, its opening through
-  frame_whole,   // framed, but the ring would vanish or cross itself: the face whole instead
-  degenerate,    // no area, collinear or repeated corners, crossing edges, a back on the face: none
+  solid,        // the face whole
+  frame,        // the ring, its opening through
+  frame_whole,  // framed, but the ring would vanish or cross itself: the face whole instead
+  degenerate,   // no area, collinear or repeated corners, crossing edges, a back on the face: none
 };
 
 class ShellMaker {
@@ -56,11 +56,11 @@ class ShellMaker {
   bool close_frame(int size, Shell& shell);
   Corner behind(const Corner& p) const;
   SolidSettings settings_;
-  std::vector<Corner> top_, back_;          // the face's corners at scale, in the shell's winding, and behind them
+  std::vector<Corner> top_, back_;           // the face's corners at scale, in the shell's winding, and behind them
   std::vector<std::array<double, 2>> flat_;  // the corners projected, counter-clockwise
   std::vector<int> remaining_;
   std::vector<std::array<int, 3>> ears_;
-  std::array<double, 3> normal_{};  // unit, outward from the face's side of the shell
+  std::array<double, 3> normal_{};                    // unit, outward from the face's side of the shell
   double area_ = 0, perimeter_ = 0, least_area_ = 0;  // of the projection; of the face
   double narrowest_ = 0;
 };

@@ -38,7 +38,7 @@ class SolidSink : public MeshSink {
 
  private:
   void encode() final;
-  void write(MeshSink& part) final;
+  void write(MeshSink& sink) final;
   SolidInfo info_;
   ShellMaker maker_;
   Shell shell_;

@@ -68,11 +68,12 @@ class ThreemfSink final : public SolidSink {
   ThreemfSink(AtomicFile* file, const SolidInfo& info) : SolidSink(info), file_(file) {
     if (!file_) return;
     model_ = std::make_unique<AtomicFile>(*file_, ".model");
-    emit(fmt::format("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<model unit=\"{}\" xml:lang=\"en-US\" "
-                     "xmlns=\"http://schemas.microsoft.com/3dmanufacturing/core/2015/02\">\n"
-                     "<metadata name=\"Title\">{}</metadata>\n<metadata name=\"Application\">anygeo</metadata>\n"
-                     "<resources>\n<basematerials id=\"{}\">\n",
-                     model_unit(info.solid.units), escaped(info.mesh.comment), kMaterialsId));
+    emit(
+        fmt::format("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<model unit=\"{}\" xml:lang=\"en-US\" "
+                    "xmlns=\"http://schemas.microsoft.com/3dmanufacturing/core/2015/02\">\n"
+                    "<metadata name=\"Title\">{}</metadata>\n<metadata name=\"Application\">anygeo</metadata>\n"
+                    "<resources>\n<basematerials id=\"{}\">\n",
+                    model_unit(info.solid.units), escaped(info.mesh.comment), kMaterialsId));
     // By material where the program has materials, else by the rule that made the face (the
     // start shape's last).
     std::string bases;
@@ -85,7 +86,8 @@ class ThreemfSink final : public SolidSink {
       for (std::size_t r = 0; r < info.mesh.rule_names.size(); ++r)
         bases += fmt::format("<base name=\"{}\" displaycolor=\"{}\"/>\n", escaped(info.mesh.rule_names[r]),
                              display_color(rule_color(static_cast<std::uint32_t>(r))));
-      bases += fmt::format("<base name=\"start shape\" displaycolor=\"{}\"/>\n", display_color(rule_color(kStartShape)));
+      bases +=
+          fmt::format("<base name=\"start shape\" displaycolor=\"{}\"/>\n", display_color(rule_color(kStartShape)));
     }
     emit(bases + "</basematerials>\n");
   }
@@ -128,11 +130,11 @@ class ThreemfSink final : public SolidSink {
 
   void add_shell(const Shell& shell, std::size_t face) override {
     Unit& unit = units_.back();
-    const std::uint32_t paint = info().mesh.materials.empty()
-                                    ? (columns_.rule[face] == kStartShape
-                                           ? static_cast<std::uint32_t>(info().mesh.rule_names.size())
-                                           : columns_.rule[face])
-                                    : columns_.material[face];
+    const std::uint32_t paint =
+        info().mesh.materials.empty()
+            ? (columns_.rule[face] == kStartShape ? static_cast<std::uint32_t>(info().mesh.rule_names.size())
+                                                  : columns_.rule[face])
+            : columns_.material[face];
     if (unit.paint == kNoPaint) unit.paint = paint;
     char line[96];
     for (const Corner& v : shell.vertices) {
@@ -146,8 +148,8 @@ class ThreemfSink final : public SolidSink {
     }
     const std::string painted = paint == unit.paint ? "" : fmt::format(" p1=\"{}\"", paint);
     for (const auto& [a, b, c] : shell.triangles)
-      triangles_ += fmt::format("<triangle v1=\"{}\" v2=\"{}\" v3=\"{}\"{}/>\n", unit_vertices_ + a,
-                                unit_vertices_ + b, unit_vertices_ + c, painted);
+      triangles_ += fmt::format("<triangle v1=\"{}\" v2=\"{}\" v3=\"{}\"{}/>\n", unit_vertices_ + a, unit_vertices_ + b,
+                                unit_vertices_ + c, painted);
     unit_vertices_ += shell.vertices.size();
   }
 
@@ -164,8 +166,8 @@ class ThreemfSink final : public SolidSink {
       const std::uint32_t id = next_id_++;
       if (!panel_units_.contains(unit.root)) panel_order_.push_back(unit.root);
       panel_units_[unit.root].push_back(id);
-      emit(fmt::format("<object id=\"{}\" type=\"model\" pid=\"{}\" pindex=\"{}\"><mesh><vertices>\n", id,
-                       kMaterialsId, unit.paint));
+      emit(fmt::format("<object id=\"{}\" type=\"model\" pid=\"{}\" pindex=\"{}\"><mesh><vertices>\n", id, kMaterialsId,
+                       unit.paint));
       emit(std::string_view(part.vertices_).substr(unit.vertices_start, unit.vertices_end - unit.vertices_start));
       emit("</vertices><triangles>\n");
       emit(std::string_view(part.triangles_).substr(unit.triangles_start, unit.triangles_end - unit.triangles_start));

@@ -152,7 +152,7 @@ void ZipWriter::finish() {
     Record entry;
     entry.u32(kCentralHeader).u16(kMadeBy).u16(extra.bytes().empty() ? kPlainVersion : kZip64Version);
     entry.u16(kUtf8Names).u16(kStored).u16(time_).u16(date_).u32(m.crc).u32(field32(m.size)).u32(field32(m.size));
-    entry.u16(m.name.size()).u16(extra.bytes().size()).u16(0);  // no comment
+    entry.u16(m.name.size()).u16(extra.bytes().size()).u16(0);     // no comment
     entry.u16(0).u16(0).u32(kRegularFile).u32(field32(m.offset));  // disk 0, binary
     entry.text(m.name).text(extra.bytes());
     out_.write(entry.bytes());

@@ -133,6 +133,19 @@ if(NVIM_EXECUTABLE)
 else()
   message(STATUS "Neovim (scripts/setup installs it) is not here: its language server test is not registered")
 endif()
+# Solids as fabricators' tools read them: PrusaSlicer, admesh, assimp and the Manifold library
+# (scripts/setup installs them). Labelled `client`: run once, in the release build.
+find_program(PRUSA_SLICER_EXECUTABLE prusa-slicer)
+find_program(ADMESH_EXECUTABLE admesh)
+if(PRUSA_SLICER_EXECUTABLE AND ADMESH_EXECUTABLE AND NODE_EXECUTABLE AND
+   EXISTS "${PROJECT_SOURCE_DIR}/tools/node_modules/manifold-3d")
+  add_test(NAME "Fabrication.SlicersManifoldAdmeshAndAssimpTakeTheSolidsAndFramesWithoutRepair"
+           COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/fabrication/slicers_test.py" $<TARGET_FILE:anygeo-run>)
+  set_tests_properties("Fabrication.SlicersManifoldAdmeshAndAssimpTakeTheSolidsAndFramesWithoutRepair"
+                       PROPERTIES LABELS "client" TIMEOUT 900)
+else()
+  message(STATUS "PrusaSlicer, admesh or manifold-3d (scripts/setup installs them) is not here: the fabrication test is not registered")
+endif()
 if(NODE_EXECUTABLE AND EXISTS "${PROJECT_SOURCE_DIR}/studio/web/node_modules/vscode-languageserver-protocol")
   add_test(NAME lsp.session COMMAND "${NODE_EXECUTABLE}" --test "${CMAKE_CURRENT_SOURCE_DIR}/lsp/session.test.mjs")
   set_tests_properties(lsp.session PROPERTIES LABELS "client" ENVIRONMENT "ANYGEO_LSP=$<TARGET_FILE:anygeo-lsp>")

@@ -34,7 +34,8 @@ bool closed_and_oriented(const std::vector<std::array<Corner, 3>>& triangles) {
 
 std::vector<std::array<Corner, 3>> triangles_of(const Shell& shell) {
   std::vector<std::array<Corner, 3>> out;
-  for (const auto& [a, b, c] : shell.triangles) out.push_back({shell.vertices[a], shell.vertices[b], shell.vertices[c]});
+  for (const auto& [a, b, c] : shell.triangles)
+    out.push_back({shell.vertices[a], shell.vertices[b], shell.vertices[c]});
   return out;
 }
 
