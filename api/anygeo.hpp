@@ -623,6 +623,18 @@ struct SolidReport {
 // The warnings a designer reads of it: "3 faces of no area were left out", one line each.
 std::vector<std::string> solid_warnings(const SolidReport& report, const SolidSettings& solid);
 
+// The shells an STL or a 3MF holds of these faces, in memory, made as the writers make them: what a
+// front end with arrays of its own shows or hands on (Python's mesh.solid). `whole`, by face
+// (empty: none), marks those a frame leaves whole (faces carried from an earlier generation).
+// Throws std::invalid_argument for settings solid_settings_problem refuses.
+struct Solids {
+  std::vector<std::array<float, 3>> positions;  // each shell's own vertices, shell after shell
+  std::vector<std::array<std::uint32_t, 3>> triangles;  // counter-clockwise seen from outside
+  std::vector<std::uint64_t> face;                      // per triangle: the face whose shell it is of
+  SolidReport report;
+};
+Solids make_solids(const std::vector<Face>& faces, const std::vector<bool>& whole, const SolidSettings& settings);
+
 struct WriterSettings {
   Weld weld = Weld::unit;
   std::optional<MeshCounts> predicted;  // Plan::mesh(): lets an unwelded PLY write in place

@@ -33,4 +33,4 @@ export async function open(design) {
 }
 
 export const run = (request) => worker.run(request);
-export const exportFile = (request, format, colorBy) => worker.exportFile(request, format, colorBy);
+export const exportFile = (request, format, colorBy, solid) => worker.exportFile(request, format, colorBy, solid);

@@ -49,6 +49,11 @@ bool in_closed_triangle(const Flat& p, const Flat& a, const Flat& b, const Flat&
   return cross(a, b, p) >= 0 && cross(b, c, p) >= 0 && cross(c, a, p) >= 0;
 }
 
+// A square root, not std::hypot: IEEE rounds it correctly everywhere, where libm's hypot differs
+// in its last bit from one C library to another (glibc's and WebAssembly's musl), and a frame's
+// corners must be the same bits in every build.
+double length_of(double x, double y, double z) { return std::sqrt(x * x + y * y + z * z); }
+
 Corner rounded(const std::array<double, 3>& p) {
   return {static_cast<float>(p[0]), static_cast<float>(p[1]), static_cast<float>(p[2])};
 }
@@ -65,8 +70,8 @@ bool ShellMaker::project(int size) {
   perimeter_ = 0;
   for (int i = 0; i < size; ++i) {
     const Corner &a = top_[i], &b = top_[(i + 1) % size];
-    perimeter_ += std::hypot(static_cast<double>(b[0]) - a[0], static_cast<double>(b[1]) - a[1],
-                             static_cast<double>(b[2]) - a[2]);
+    perimeter_ += length_of(static_cast<double>(b[0]) - a[0], static_cast<double>(b[1]) - a[1],
+                            static_cast<double>(b[2]) - a[2]);
   }
   least_area_ = kLeastAreaPerPerimeter2 * perimeter_ * perimeter_;
   if (!(length / 2 > least_area_)) return false;
@@ -181,7 +186,7 @@ bool ShellMaker::close_frame(int size, Shell& shell) {
   double nearest = std::numeric_limits<double>::infinity();
   for (int i = 0; i < size; ++i) {
     const Flat &a = flat_[i], &b = flat_[(i + 1) % size];
-    nearest = std::min(nearest, cross(a, b, centre) / std::hypot(b[0] - a[0], b[1] - a[1]));
+    nearest = std::min(nearest, cross(a, b, centre) / length_of(b[0] - a[0], b[1] - a[1], 0));
   }
   const double width = *settings_.frame;
   if (!(nearest > width)) return false;
@@ -251,6 +256,32 @@ ShellMade ShellMaker::make(const Corner* corners, int size, bool framed, Shell& 
   }
   close_solid(size, shell);
   return ShellMade::solid;
+}
+
+SolidReport empty_solid_report() {
+  constexpr float kFar = std::numeric_limits<float>::infinity();
+  SolidReport report;
+  report.low = {kFar, kFar, kFar};
+  report.high = {-kFar, -kFar, -kFar};
+  return report;
+}
+
+double record_shell(SolidReport& report, ShellMade made, const ShellMaker& maker, const Shell& shell,
+                    const SolidSettings& settings) {
+  if (made == ShellMade::degenerate) {
+    ++report.degenerate;
+    return 0;
+  }
+  report.frames_whole += made == ShellMade::frame_whole;
+  report.narrow += maker.narrowest() * millimetres_per_unit(settings.units) < settings.min_feature_mm;
+  ++report.shells;
+  report.triangles += shell.triangles.size();
+  for (const Corner& v : shell.vertices)
+    for (int k = 0; k < 3; ++k) {
+      report.low[k] = std::min(report.low[k], v[k]);
+      report.high[k] = std::max(report.high[k], v[k]);
+    }
+  return shell_volume(shell);
 }
 
 std::array<double, 3> triangle_normal(const Corner& a, const Corner& b, const Corner& c) {

@@ -65,6 +65,14 @@ class ShellMaker {
   double narrowest_ = 0;
 };
 
+// A report of nothing yet: no shells, an empty bounding box.
+SolidReport empty_solid_report();
+// Counts a shell made (or a face left out, or framed whole) into `report`, all but its volume,
+// which it returns: the writers add volumes unit by unit, so that the sum is the same for any
+// grouping of units.
+double record_shell(SolidReport& report, ShellMade made, const ShellMaker& maker, const Shell& shell,
+                    const SolidSettings& settings);
+
 // Twice the triangle's area vector: its direction the facet normal STL records.
 std::array<double, 3> triangle_normal(const Corner& a, const Corner& b, const Corner& c);
 // The volume a closed shell's triangles enclose (the divergence theorem: the signed tetrahedra

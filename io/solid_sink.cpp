@@ -1,25 +1,13 @@
 #include "io/solid_sink.hpp"
 
 #include <algorithm>
-#include <limits>
 
 namespace anygeo {
-namespace {
-
-SolidReport nothing_written() {
-  constexpr float kFar = std::numeric_limits<float>::infinity();
-  SolidReport report;
-  report.low = {kFar, kFar, kFar};
-  report.high = {-kFar, -kFar, -kFar};
-  return report;
-}
-
-}  // namespace
 
 SolidSink::SolidSink(const SolidInfo& info)
     : MeshSink(info.mesh.generation, Weld::none, !info.mesh.materials.empty()), info_(info), maker_(info.solid) {
   keep_no_indices();
-  report_ = nothing_written();
+  report_ = empty_solid_report();
 }
 
 void SolidSink::encode() {
@@ -33,20 +21,8 @@ void SolidSink::encode() {
       const bool framed = columns_.generation_made[face] == generation();
       const ShellMade made = maker_.make(columns_.positions.data() + corner, size, framed, shell_);
       corner += static_cast<std::size_t>(size);
-      if (made == ShellMade::degenerate) {
-        ++report_.degenerate;
-        continue;
-      }
-      report_.frames_whole += made == ShellMade::frame_whole;
-      report_.narrow += maker_.narrowest() * millimetres_per_unit(info_.solid.units) < info_.solid.min_feature_mm;
-      ++report_.shells;
-      report_.triangles += shell_.triangles.size();
-      volume += shell_volume(shell_);
-      for (const Corner& v : shell_.vertices)
-        for (int k = 0; k < 3; ++k) {
-          report_.low[k] = std::min(report_.low[k], v[k]);
-          report_.high[k] = std::max(report_.high[k], v[k]);
-        }
+      volume += record_shell(report_, made, maker_, shell_, info_.solid);
+      if (made == ShellMade::degenerate) continue;
       add_shell(shell_, face);
     }
     unit_volumes_.push_back(volume);
@@ -70,7 +46,7 @@ void SolidSink::write(MeshSink& sink) {
   }
   write_solids(part);
   part.unit_volumes_.clear();
-  part.report_ = nothing_written();
+  part.report_ = empty_solid_report();
 }
 
 }  // namespace anygeo

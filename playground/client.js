@@ -137,4 +137,4 @@ document.getElementById('configurator')?.addEventListener('click', () => {
 
 export const run = (request) => worker.run(request);
 
-export const exportFile = (request, format, colorBy) => worker.exportFile(request, format, colorBy);
+export const exportFile = (request, format, colorBy, solid) => worker.exportFile(request, format, colorBy, solid);

@@ -7,6 +7,7 @@
 
 #include <fmt/format.h>
 
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -168,9 +169,63 @@ py::object check(const Program& program, int threads) {
 
 py::object params(const Program& program) { return python_value(parameters_document(program)); }
 
+// Python's keywords of a solid (thickness, base, frame, units, scale, min_feature, ascii_stl), as
+// the writers take them; ValueError saying what is wrong.
+SolidSettings solid_settings_of(const py::dict& keywords) {
+  SolidSettings s;
+  if (!keywords["thickness"].is_none()) s.thickness = keywords["thickness"].cast<float>();
+  if (!keywords["base"].is_none()) s.base = keywords["base"].cast<float>();
+  if (!keywords["frame"].is_none()) s.frame = keywords["frame"].cast<float>();
+  const auto units = units_named(keywords["units"].cast<std::string>());
+  if (!units) throw py::value_error("units must be \"mm\", \"cm\" or \"m\"");
+  s.units = *units;
+  s.scale = keywords["scale"].cast<float>();
+  s.min_feature_mm = keywords["min_feature"].cast<double>();
+  s.ascii_stl = keywords["ascii_stl"].cast<bool>();
+  if (const std::string problem = solid_settings_problem(s); !problem.empty()) throw py::value_error(problem);
+  return s;
+}
+
+py::dict report_of(const SolidReport& r, const SolidSettings& s) {
+  py::dict d;
+  d["shells"] = r.shells;
+  d["triangles"] = r.triangles;
+  d["degenerate"] = r.degenerate;
+  d["frames_whole"] = r.frames_whole;
+  d["narrow"] = r.narrow;
+  d["volume"] = r.volume;
+  d["warnings"] = solid_warnings(r, s);
+  return d;
+}
+
+// Mesh.solid: the shells of a mesh's faces, as arrays.
+py::dict solid(const py::object& positions, const py::object& face_sizes, const py::object& face_corners,
+               const py::array_t<bool, py::array::c_style | py::array::forcecast>& whole, const py::dict& keywords) {
+  const SolidSettings settings = solid_settings_of(keywords);
+  const std::vector<Face> faces = python::faces_of(positions, face_sizes, face_corners);
+  std::vector<bool> kept(whole.data(), whole.data() + whole.size());
+  Solids made = [&] {
+    py::gil_scoped_release release;
+    return make_solids(faces, kept, settings);
+  }();
+  py::dict out;
+  const auto n = static_cast<py::ssize_t>(made.positions.size()), m = static_cast<py::ssize_t>(made.triangles.size());
+  py::array_t<float> vertices({n, py::ssize_t{3}});
+  std::memcpy(vertices.mutable_data(), made.positions.data(), made.positions.size() * sizeof(made.positions[0]));
+  py::array_t<std::uint32_t> triangles({m, py::ssize_t{3}});
+  std::memcpy(triangles.mutable_data(), made.triangles.data(), made.triangles.size() * sizeof(made.triangles[0]));
+  py::array_t<std::uint64_t> face(m);
+  std::memcpy(face.mutable_data(), made.face.data(), made.face.size() * sizeof(made.face[0]));
+  out["positions"] = vertices;
+  out["triangles"] = triangles;
+  out["face"] = face;
+  out["report"] = report_of(made.report, settings);
+  return out;
+}
+
 // The run again, into the CLI's writer for the path's format, named as `anygeo-run -o` names it.
 std::string save(const py::object& compiled, const RunArguments& arguments, const std::string& path,
-                 const std::string& weld, const std::string& color_by) {
+                 const std::string& weld, const std::string& color_by, const py::object& solid) {
   RunSettings settings = arguments.settings();
   settings.statistics = false;
   std::atomic<bool> cancel{false};
@@ -178,6 +233,7 @@ std::string save(const py::object& compiled, const RunArguments& arguments, cons
   WriterSettings w = output_settings(plan);
   w.weld = weld_of(weld);
   w.color_by = parse_color_by(color_by);
+  if (!solid.is_none()) w.solid = solid_settings_of(solid.cast<py::dict>());
   Writer writer(path, plan, std::move(w));
   const RunReport report = interruptible(cancel, [&] { return execute(plan, {&writer.sink()}); });
   if (report.cancelled) return {};
@@ -189,7 +245,7 @@ py::bytes png(const py::object& compiled, const RunArguments& arguments, const s
   const std::filesystem::path path =
       std::filesystem::temp_directory_path() /
       fmt::format("anygeo-{}-{}.png", ::getpid(), static_cast<const void*>(compiled.ptr()));
-  save(compiled, arguments, path.string(), "unit", color_by);
+  save(compiled, arguments, path.string(), "unit", color_by, py::none());
   std::ifstream in(path, std::ios::binary);
   std::ostringstream bytes;
   bytes << in.rdbuf();
@@ -254,6 +310,7 @@ PYBIND11_MODULE(_native, m) {
   m.def("check", &check);
   m.def("params", &params);
   m.def("save", &save);
+  m.def("solid", &solid);
   m.def("png", &png);
 
   py::class_<MeshStream>(m, "MeshStream")

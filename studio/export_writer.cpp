@@ -15,6 +15,8 @@ const char* content_type(Format format) {
     case Format::glb: return "model/gltf-binary";
     case Format::obj: return "model/obj";
     case Format::dxf: return "image/vnd.dxf";
+    case Format::stl: return "model/stl";
+    case Format::threemf: return "model/3mf";
     default: return "application/octet-stream";
   }
 }
@@ -29,7 +31,7 @@ ExportName export_name(const RunRequest& request) {
     throw Refusal(400, e.what());
   }
   if (out.format == Format::none)
-    throw Refusal(400, fmt::format("format '{}': expected obj, ply, dxf, glb, svg or png", request.format));
+    throw Refusal(400, fmt::format("format '{}': expected obj, ply, dxf, glb, svg, png, stl or 3mf", request.format));
   try {
     parse_color_by(request.color_by.value_or("size"));
   } catch (const std::exception& e) {
@@ -41,8 +43,21 @@ ExportName export_name(const RunRequest& request) {
     if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_' && c != '-' && c != '.') c = '_';
   out.filename = is_facade_file(request.path) ? fmt::format("{}.{}", stem, request.format)
                                               : fmt::format("{}.g{}.{}", stem, request.generation, request.format);
+  const bool solid = out.format == Format::stl || out.format == Format::threemf;
+  if (solid != request.solid.has_value())
+    throw Refusal(400, solid ? fmt::format("format '{}' holds solids: give the request a solid, "
+                                           "{{\"thickness\": T}} or {{\"base\": Z}}",
+                                           request.format)
+                             : fmt::format("format '{}' holds no solid: only stl and 3mf do", request.format));
   std::string options = "-o " + out.filename;
   if (request.color_by) options += " --color-by " + *request.color_by;
+  if (request.solid) {
+    const SolidSettings& s = *request.solid;
+    options += s.base ? fmt::format(" --base {}", *s.base) : fmt::format(" --solid {}", s.thickness);
+    if (s.frame) options += fmt::format(" --frame-width {}", *s.frame);
+    if (s.units != Units::mm) options += fmt::format(" --units {}", units_name(s.units));
+    if (s.scale != 1) options += fmt::format(" --scale {}", s.scale);
+  }
   out.command = equivalent_command(request, options);
   out.content_type = content_type(out.format);
   return out;
@@ -62,6 +77,7 @@ bool write_export(const RunRequest& request, const Workspace& workspace, std::ui
   if (const FaceLimitError* refused = plan.refusal()) throw *refused;
   WriterSettings written = output_settings(plan);
   written.color_by = parse_color_by(request.color_by.value_or("size"));
+  written.solid = request.solid;
   Writer writer(path, plan, std::move(written));
   if (execute(plan, {&writer.sink()}).cancelled) return false;
   writer.commit();

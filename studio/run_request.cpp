@@ -8,6 +8,27 @@
 
 namespace anygeo::studio {
 
+namespace {
+
+SolidSettings solid_settings_of(const Json& j) {
+  SolidSettings s;
+  s.thickness = j.value("thickness", 0.0f);
+  if (j.contains("base") && !j.at("base").is_null()) s.base = j.at("base").get<float>();
+  if (j.contains("frame") && !j.at("frame").is_null()) s.frame = j.at("frame").get<float>();
+  const std::string units = j.value("units", std::string("mm"));
+  if (const auto named = units_named(units)) {
+    s.units = *named;
+  } else {
+    throw Refusal(400, fmt::format("solid: units '{}': expected mm, cm or m", units));
+  }
+  s.scale = j.value("scale", 1.0f);
+  if (const std::string problem = solid_settings_problem(s); !problem.empty())
+    throw Refusal(400, "solid: " + problem);
+  return s;
+}
+
+}  // namespace
+
 RunRequest parse_run_request(const std::string& body, const Workspace& workspace) {
   RunRequest r;
   try {
@@ -23,6 +44,7 @@ RunRequest parse_run_request(const std::string& body, const Workspace& workspace
     if (j.contains("max_faces") && !j.at("max_faces").is_null()) r.max_faces = j.at("max_faces").get<std::uint64_t>();
     r.format = j.value("format", std::string());
     if (j.contains("color_by") && !j.at("color_by").is_null()) r.color_by = j.at("color_by").get<std::string>();
+    if (j.contains("solid") && !j.at("solid").is_null()) r.solid = solid_settings_of(j.at("solid"));
   } catch (const Json::exception& e) {
     throw Refusal(400, fmt::format("the request is not a run: {}", e.what()));
   }

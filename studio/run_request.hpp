@@ -23,6 +23,9 @@ struct RunRequest {
   std::optional<std::uint64_t> max_faces;
   std::string format;                   // exports only
   std::optional<std::string> color_by;  // exports only
+  // STL and 3MF exports: {"thickness": T} or {"base": Z}, and "frame", "units", "scale" as
+  // anygeo-run's --solid, --base, --frame-width, --units and --scale.
+  std::optional<SolidSettings> solid;
 };
 
 // Throws Refusal (400) for a body that is not such a request, or (403) for a path outside.

@@ -417,7 +417,7 @@ TEST_F(SplitCli, ADamagedOrForeignPartOrManifestIsOneErrorNamingItAndNothingIsWr
 
 TEST_F(SplitCli, PartIsRefusedWhereItCannotMerge) {
   EXPECT_EQ(run(sub43() + " -g 3 --part 1/2 -o " + path("a.png")), 2);
-  EXPECT_NE(out.find("parts of pictures and glTF scenes do not merge"), std::string::npos) << out;
+  EXPECT_NE(out.find("parts of pictures, glTF scenes and solids do not merge"), std::string::npos) << out;
   EXPECT_EQ(run(sub43() + " -g 3 --part 1/2"), 2);
   EXPECT_EQ(run(sub43() + " -g 3 --part 1/2 --weld global -o " + path("a.obj")), 2);
   EXPECT_EQ(run(sub43() + " -g 3 --part 3/2 -o " + path("a.obj")), 2);

@@ -2,6 +2,7 @@
 // speaks to it (docs/studio.md): the workspace, files, runs in the mesh format, watches, exports
 // and each of its refusals.
 #include <gtest/gtest.h>
+#include <fmt/format.h>
 #include <httplib.h>
 
 #include <arpa/inet.h>
@@ -636,6 +637,23 @@ TEST_F(Studio, EachFormatAndAFacadeExportAsTheirCommandsFilesAndAnUnknownFormatO
   ASSERT_EQ(status, 0);
   EXPECT_EQ(wall->body, test::read_text((dir_ / "wall.obj").string()));
 
+  for (const char* format : {"stl", "3mf"}) {
+    json solid = run_body(kSub43, rules_text(kSub43), 3);
+    solid["format"] = format;
+    solid["solid"] = {{"thickness", 0.05}, {"frame", 0.01}, {"scale", 2}};
+    const auto made = client().Post("/api/export", solid.dump(), "application/json");
+    ASSERT_EQ(made->status, 200) << made->body;
+    const std::string command = made->get_header_value("X-Anygeo-Command");
+    EXPECT_NE(command.find("--solid 0.05 --frame-width 0.01 --scale 2"), std::string::npos) << command;
+    int status = 0;
+    cli(command.substr(std::strlen("anygeo-run ")), status);
+    ASSERT_EQ(status, 0);
+    EXPECT_EQ(made->body, test::read_text((dir_ / fmt::format("q12_t9_p2_o10.g3.{}", format)).string())) << format;
+    solid["solid"] = {{"thickness", -1}};
+    const auto thin = client().Post("/api/export", solid.dump(), "application/json");
+    EXPECT_EQ(thin->status, 400);
+    EXPECT_NE(thin->body.find("the thickness must be a number more than 0"), std::string::npos) << thin->body;
+  }
   json bad = run_body(kSub43, rules_text(kSub43), 3);
   bad["format"] = "stl";
   auto refused = client().Post("/api/export", bad.dump(), "application/json");

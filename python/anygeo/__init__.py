@@ -34,6 +34,7 @@ __all__ = [
     "Panel",
     "Param",
     "Program",
+    "Solid",
     "compile",
     "compile_file",
     "compile_text",
@@ -163,20 +164,68 @@ class Mesh:
     def __repr__(self) -> str:
         return f"<anygeo.Mesh generation {self.generation}: {len(self)} faces, {len(self.positions)} vertices>"
 
-    def save(self, path: Union[str, os.PathLike], weld: Optional[str] = None, color_by: str = "size") -> str:
+    def save(self, path: Union[str, os.PathLike], weld: Optional[str] = None, color_by: str = "size",
+             thickness: Optional[float] = None, frame: Optional[float] = None, base: Optional[float] = None,
+             units: str = "mm", scale: float = 1.0, min_feature: float = 0.4, ascii_stl: bool = False) -> str:
         """Writes the run that made this mesh through the command line's writers, by the path's
-        extension: .obj, .ply, .dxf, .glb, .svg or .png. The run is made again (the writers stream
-        faces as they come), so the file is byte for byte what ``anygeo-run -o`` writes; the
-        arrays are not read. Returns the writer's summary ("wrote g6.obj: ...")."""
+        extension: .obj, .ply, .dxf, .glb, .svg, .png, or, for solids to print, .stl and .3mf
+        (``thickness`` or ``base``, and ``frame``, ``units``, ``scale``, ``min_feature`` and
+        ``ascii_stl`` as ``--solid``, ``--base``, ``--frame-width``, ... say; docs/fabrication.md).
+        The run is made again (the writers stream faces as they come), so the file is byte for byte
+        what ``anygeo-run -o`` writes; the arrays are not read. Returns the writer's summary
+        ("wrote g6.obj: ...")."""
         if self._program is None:
             raise ValueError("a chunk of a stream cannot be saved on its own: save the run (program.run(...).save)")
-        return _native.save(self._program._native, self._arguments, os.fspath(path), weld or self._weld, color_by)
+        solid = None
+        if thickness is not None or base is not None:
+            solid = _solid_keywords(thickness, frame, base, units, scale, min_feature, ascii_stl)
+        return _native.save(self._program._native, self._arguments, os.fspath(path), weld or self._weld, color_by,
+                            solid)
+
+    def solid(self, thickness: Optional[float] = None, frame: Optional[float] = None, base: Optional[float] = None,
+              units: str = "mm", scale: float = 1.0, min_feature: float = 0.4) -> "Solid":
+        """Each face as the closed shell an STL or 3MF of this mesh holds: ``thickness`` behind the
+        face (or down to the plane z = ``base``), a frame at least ``frame`` wide around an opening
+        where given (faces carried from an earlier generation stay whole), after ``scale``. Faces
+        with no shell (no area, crossing themselves) are left out and counted."""
+        made = _native.solid(self.positions, self.face_sizes, self.face_corners,
+                             self.generation_made != self.generation,
+                             _solid_keywords(thickness, frame, base, units, scale, min_feature, False))
+        return Solid(made)
 
     def _repr_png_(self) -> bytes:
         """The command line's PNG of this run, for Jupyter."""
         if self._program is None:
             raise ValueError("a chunk of a stream has no picture of its own")
         return _native.png(self._program._native, self._arguments, "size")
+
+
+def _solid_keywords(thickness, frame, base, units, scale, min_feature, ascii_stl):
+    return {"thickness": thickness, "frame": frame, "base": base, "units": units, "scale": scale,
+            "min_feature": min_feature, "ascii_stl": ascii_stl}
+
+
+class Solid:
+    """``Mesh.solid``'s shells: ``positions`` (N x 3 float32, each shell's own vertices),
+    ``triangles`` (M x 3 uint32, counter-clockwise seen from outside), ``face`` (uint64 per
+    triangle: the mesh's face it is of), and what was made: ``shells``, ``degenerate`` (faces left
+    out), ``frames_whole``, ``narrow`` (narrower than the minimum feature), ``volume`` and the
+    ``warnings`` the command line prints."""
+
+    def __init__(self, made: dict):
+        self.positions: np.ndarray = made["positions"]
+        self.triangles: np.ndarray = made["triangles"]
+        self.face: np.ndarray = made["face"]
+        report = made["report"]
+        self.shells: int = report["shells"]
+        self.degenerate: int = report["degenerate"]
+        self.frames_whole: int = report["frames_whole"]
+        self.narrow: int = report["narrow"]
+        self.volume: float = report["volume"]
+        self.warnings: List[str] = list(report["warnings"])
+
+    def __repr__(self) -> str:
+        return f"<anygeo.Solid: {self.shells} shells, {len(self.triangles)} triangles, volume {self.volume:.7g}>"
 
 
 class Counts(list):

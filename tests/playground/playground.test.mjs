@@ -106,7 +106,9 @@ for (const [where, base] of [
     await page.focus('#view canvas');
     await page.keyboard.press('5');
     await waitForFaces(page, '5,752');
-    for (const format of ['obj', 'ply', 'glb', 'svg']) {
+    // STL and 3MF with the fields' defaults (--solid 1 --scale 100): the shells' doubles round to
+    // the same float32 bits in WebAssembly.
+    for (const format of ['obj', 'ply', 'glb', 'svg', 'stl', '3mf']) {
       const [download] = await Promise.all([
         page.waitForEvent('download'),
         page.click(`#exports button[data-format="${format}"]`),

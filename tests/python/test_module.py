@@ -235,6 +235,44 @@ class Meshes(WithScratchFolder):
                 self.assertEqual(pathlib.Path(self.path("api." + extension)).read_bytes(),
                                  pathlib.Path(self.path("cli." + extension)).read_bytes())
 
+    def test_solids_save_as_the_command_lines_stl_and_3mf_byte_for_byte(self):
+        mesh = self.program.run(4)
+        for extension, options in (("stl", ["--solid", "0.05"]), ("3mf", ["--solid", "0.05", "--frame-width", "0.01"])):
+            with self.subTest(extension):
+                frame = 0.01 if extension == "3mf" else None
+                summary = mesh.save(self.path("api." + extension), thickness=0.05, frame=frame)
+                cli(SUB43, "-g", 4, *options, "-o", self.path("cli." + extension))
+                self.assertIn("shells", summary)
+                self.assertEqual(pathlib.Path(self.path("api." + extension)).read_bytes(),
+                                 pathlib.Path(self.path("cli." + extension)).read_bytes())
+        with self.assertRaisesRegex(ValueError, "the thickness must be a number more than 0, got -1"):
+            mesh.save(self.path("bad.stl"), thickness=-1)
+        self.assertFalse(os.path.exists(self.path("bad.stl")))
+
+    def test_mesh_solid_gives_the_shells_the_stl_holds(self):
+        mesh = self.program.run(4)
+        solid = mesh.solid(0.05)
+        mesh.save(self.path("g4.stl"), thickness=0.05)
+        stl = pathlib.Path(self.path("g4.stl")).read_bytes()
+        count = int(np.frombuffer(stl[80:84], dtype="<u4")[0])
+        self.assertEqual(len(solid.triangles), count)
+        self.assertEqual(solid.shells + solid.degenerate, len(mesh))
+        # The STL's facets in order are the shells' triangles, corner for corner.
+        facets = np.frombuffer(stl[84:], dtype=np.dtype([("normal", "<f4", 3), ("corners", "<f4", (3, 3)),
+                                                         ("attribute", "<u2")]))
+        np.testing.assert_array_equal(facets["corners"], solid.positions[solid.triangles])
+        # Closed and outward: every directed edge is met by its reverse, and the volume is positive.
+        edges = np.concatenate([solid.triangles[:, [0, 1]], solid.triangles[:, [1, 2]], solid.triangles[:, [2, 0]]])
+        forward = {tuple(e) for e in edges.tolist()}
+        self.assertTrue(all((b, a) in forward for a, b in forward))
+        self.assertGreater(solid.volume, 0)
+        framed = mesh.solid(0.05, frame=0.005)
+        self.assertLess(framed.volume, solid.volume)
+        self.assertGreater(len(framed.triangles), len(solid.triangles))
+        self.assertEqual(mesh.solid(0.05, scale=0.001).narrow, solid.shells)
+        with self.assertRaisesRegex(ValueError, "not both"):
+            mesh.solid(0.05, base=-1)
+
     def test_a_notebook_shows_the_mesh_as_a_png(self):
         png = self.program.run(3)._repr_png_()
         self.assertEqual(png[:8], b"\x89PNG\r\n\x1a\n")

@@ -39,6 +39,29 @@ test('every format downloads from its button, with the command that makes it', a
   }
 });
 
+test('STL and 3MF download as solids of the thickness, frame and scale in their fields, with the command', async () => {
+  await page.focus('#view canvas');
+  await page.keyboard.press('3');
+  await waitForFaces(page, '172');
+  await page.fill('#exports input[name="scale"]', '93.5');
+  await page.fill('#exports input[name="thickness"]', '1.5');
+  await page.fill('#exports input[name="frame"]', '0.5');
+  for (const format of ['stl', '3mf']) {
+    const [download] = await Promise.all([page.waitForEvent('download'), page.click(`#exports button[data-format="${format}"]`)]);
+    const saved = path.join(dir, `export.${format}`);
+    await download.saveAs(saved);
+    assert.match(download.suggestedFilename(), new RegExp(`\\.g3\\.${format}$`));
+    const command = await page.textContent('#command');
+    assert.match(command, new RegExp(`-o \\S+\\.${format} --solid 1\\.5 --frame-width 0\\.5 --scale 93\\.5$`));
+    const bytes = fs.readFileSync(saved);
+    if (format === 'stl') assert.equal(bytes.length, 84 + 50 * bytes.readUInt32LE(80));
+    else assert.equal(bytes.readUInt32LE(0), 0x04034b50);  // a zip, as 3MF packages are
+  }
+  await page.fill('#exports input[name="thickness"]', '0');
+  await page.click('#exports button[data-format="stl"]');
+  await page.waitForFunction(() => /thickness must be a number more than 0/.test(document.getElementById('command').textContent));
+});
+
 test('above the face budget nothing is drawn: the page says how many faces, and offers the exports and the command', async () => {
   await page.fill('#budget', '10000');
   await page.press('#budget', 'Enter');
