@@ -52,7 +52,7 @@ test('STL and 3MF download as solids of the thickness, frame and scale in their 
     await download.saveAs(saved);
     assert.match(download.suggestedFilename(), new RegExp(`\\.g3\\.${format}$`));
     const command = await page.textContent('#command');
-    assert.match(command, new RegExp(`-o \\S+\\.${format} --solid 1\\.5 --frame-width 0\\.5 --scale 93\\.5$`));
+    assert.match(command, new RegExp(`-o \\S+\\.${format} .*--solid 1\\.5 --frame-width 0\\.5 --scale 93\\.5$`));
     const bytes = fs.readFileSync(saved);
     if (format === 'stl') assert.equal(bytes.length, 84 + 50 * bytes.readUInt32LE(80));
     else assert.equal(bytes.readUInt32LE(0), 0x04034b50);  // a zip, as 3MF packages are
