@@ -32,6 +32,7 @@ foreach(check SubdividesTheWholeMonkeyAsAnygeoRunStartDoes
               SubdividesAMovedTurnedAndScaledObjectInWorldCoordinates
               SubdividesTheFacesSelectedInEditModeWithThePanelsParameterAndFrame
               AddsTheRuleFilesOwnStartShapeFromAddMesh
+              AddsSolidsOfThePanelsThicknessAndFrameAsAnygeoRunWritesTheirStl
               AddsAFacadesPanelsAsAnygeoRunWritesThem
               HasAPropertyPerParameterWithItsRangeWhoseChangesRunAsDefines
               DrawsItsChancesFromThePanelsSeedAsAnygeoRunDoes

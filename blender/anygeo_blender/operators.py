@@ -31,6 +31,8 @@ def _run(operator, context, start, frame, name, matrix_world):
         else:
             mesh = program.run(scene.anygeo.generations, start=start, frame=frame,
                                max_faces=scene.anygeo.max_faces, seed=scene.anygeo.seed)
+        if scene.anygeo.thickness > 0:
+            mesh = result.Shells(mesh, mesh.solid(scene.anygeo.thickness, frame=scene.anygeo.frame_width or None))
     except Exception as error:
         return _refuse(operator, error)
     if context.mode != 'OBJECT':

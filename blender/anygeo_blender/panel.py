@@ -30,6 +30,9 @@ class ANYGEO_PT_panel(bpy.types.Panel):
             layout.label(text="Reload to read the file's parameters", icon='INFO')
         if not facade:
             layout.prop(options, "frame", expand=True)
+        row = layout.row(align=True)
+        row.prop(options, "thickness")
+        row.prop(options, "frame_width")
         layout.prop(options, "seed")
         layout.prop(options, "max_faces")
         if not facade:

@@ -10,6 +10,26 @@ from . import colors
 _START = np.uint32(0xFFFFFFFF)
 
 
+class Shells:
+    """A mesh's faces as the closed shells anygeo-run's STL holds (Mesh.solid), in new_object's terms:
+    each triangle a face, with the rule, root and generation of the face it is of."""
+
+    def __init__(self, mesh, solid):
+        self.positions = solid.positions
+        self.face_sizes = np.full(len(solid.triangles), 3, dtype=np.uint8)
+        self.face_corners = solid.triangles.ravel()
+        self.face_starts = np.arange(len(solid.triangles), dtype=np.uint64) * 3
+        self.rule = mesh.rule[solid.face]
+        self.root = mesh.root[solid.face]
+        self.generation_made = mesh.generation_made[solid.face]
+        self.rule_names = mesh.rule_names
+        self.generation = mesh.generation
+        self.solid = solid
+
+    def __len__(self):
+        return len(self.face_sizes)
+
+
 def _face_attribute(mesh, name, values):
     attribute = mesh.attributes.new(name=name, type='INT', domain='FACE')
     attribute.data.foreach_set("value", np.ascontiguousarray(values, dtype=np.int32))

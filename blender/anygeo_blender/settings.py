@@ -172,6 +172,13 @@ class ANYGEO_PG_settings(bpy.types.PropertyGroup):
     params_set: bpy.props.StringProperty(options={'HIDDEN'})
     max_faces: bpy.props.IntProperty(name="Face limit", default=5_000_000, min=1,
                                      description="refuse runs that would make more faces, before any work")
+    # Solids to print (anygeo-run's --solid and --frame-width): 0 leaves the faces surfaces.
+    thickness: bpy.props.FloatProperty(name="Thickness", default=0, min=0, soft_max=1, precision=3,
+                                       description="each face a closed shell this thick behind it, for printing "
+                                                   "(0: faces of no thickness)")
+    frame_width: bpy.props.FloatProperty(name="Frame", default=0, min=0, soft_max=1, precision=3,
+                                         description="with a thickness: each face a frame this wide around an "
+                                                     "opening (0: whole faces)")
     seed: bpy.props.IntProperty(name="Seed", default=0, min=0,
                                 description="what `random` draws from (--seed): the same seed gives the same "
                                             "faces, another seed other choices")

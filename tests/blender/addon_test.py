@@ -267,6 +267,35 @@ def adds_the_rule_files_own_start_shape_from_add_mesh(ctx):
     assert_same_mesh(added, ctx.cli_mesh(SUB43, "-g", "3"), 3, rule_names(ctx, SUB43))
 
 
+def adds_solids_of_the_panels_thickness_and_frame_as_anygeo_run_writes_their_stl(ctx):
+    settings(ctx, SUB43, 3)
+    options = bpy.context.scene.anygeo
+    options.thickness, options.frame_width = 0.05, 0.01
+    assert ("prop", "thickness") in draw_panel() and ("prop", "frame_width") in draw_panel()
+    assert bpy.ops.mesh.anygeo_add() == {'FINISHED'}
+    solid = bpy.context.active_object
+    stl = ctx.path("g3.stl")
+    subprocess.run([ctx.anygeo_run, SUB43, "-g", "3", "--solid", "0.05", "--frame-width", "0.01", "-o", stl],
+                   check=True, capture_output=True, cwd=ctx.source)
+    with open(stl, "rb") as f:
+        data = f.read()
+    count = int(np.frombuffer(data[80:84], dtype="<u4")[0])
+    facets = np.frombuffer(data[84:], dtype=np.dtype([("n", "<f4", 3), ("v", "<f4", (3, 3)), ("a", "<u2")]))
+    mesh = solid.data
+    assert len(mesh.polygons) == count, (len(mesh.polygons), count)
+    corners = np.empty(len(mesh.loops), dtype=np.int32)
+    mesh.loops.foreach_get("vertex_index", corners)
+    positions = np.empty(len(mesh.vertices) * 3, dtype=np.float32)
+    mesh.vertices.foreach_get("co", positions)
+    np.testing.assert_array_equal(positions.reshape(-1, 3)[corners].reshape(-1, 3, 3), facets["v"])
+    # Every shell closed: each edge between exactly two faces.
+    bm = bmesh.new()
+    bm.from_mesh(mesh)
+    assert all(edge.is_manifold for edge in bm.edges)
+    bm.free()
+    options.thickness, options.frame_width = 0, 0
+
+
 def adds_a_facades_panels_as_anygeo_run_writes_them(ctx):
     facade = "examples/crown-hall/prototype-1.facade"
     bpy.context.scene.cursor.location = (0, 0, 0)
@@ -406,6 +435,7 @@ CHECKS = {"".join(word.capitalize() for word in f.__name__.split("_")): f
                     subdivides_a_moved_turned_and_scaled_object_in_world_coordinates,
                     subdivides_the_faces_selected_in_edit_mode_with_the_panels_parameter_and_frame,
                     adds_the_rule_files_own_start_shape_from_add_mesh,
+                    adds_solids_of_the_panels_thickness_and_frame_as_anygeo_run_writes_their_stl,
                     adds_a_facades_panels_as_anygeo_run_writes_them,
                     has_a_property_per_parameter_with_its_range_whose_changes_run_as_defines,
                     draws_its_chances_from_the_panels_seed_as_anygeo_run_does,
