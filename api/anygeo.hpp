@@ -628,7 +628,7 @@ std::vector<std::string> solid_warnings(const SolidReport& report, const SolidSe
 // (empty: none), marks those a frame leaves whole (faces carried from an earlier generation).
 // Throws std::invalid_argument for settings solid_settings_problem refuses.
 struct Solids {
-  std::vector<std::array<float, 3>> positions;  // each shell's own vertices, shell after shell
+  std::vector<std::array<float, 3>> positions;          // each shell's own vertices, shell after shell
   std::vector<std::array<std::uint32_t, 3>> triangles;  // counter-clockwise seen from outside
   std::vector<std::uint64_t> face;                      // per triangle: the face whose shell it is of
   SolidReport report;

@@ -70,8 +70,8 @@ bool ShellMaker::project(int size) {
   perimeter_ = 0;
   for (int i = 0; i < size; ++i) {
     const Corner &a = top_[i], &b = top_[(i + 1) % size];
-    perimeter_ += length_of(static_cast<double>(b[0]) - a[0], static_cast<double>(b[1]) - a[1],
-                            static_cast<double>(b[2]) - a[2]);
+    perimeter_ +=
+        length_of(static_cast<double>(b[0]) - a[0], static_cast<double>(b[1]) - a[1], static_cast<double>(b[2]) - a[2]);
   }
   least_area_ = kLeastAreaPerPerimeter2 * perimeter_ * perimeter_;
   if (!(length / 2 > least_area_)) return false;

@@ -22,8 +22,7 @@ SolidSettings solid_settings_of(const Json& j) {
     throw Refusal(400, fmt::format("solid: units '{}': expected mm, cm or m", units));
   }
   s.scale = j.value("scale", 1.0f);
-  if (const std::string problem = solid_settings_problem(s); !problem.empty())
-    throw Refusal(400, "solid: " + problem);
+  if (const std::string problem = solid_settings_problem(s); !problem.empty()) throw Refusal(400, "solid: " + problem);
   return s;
 }
 

@@ -1,8 +1,8 @@
 // anygeo-studio's server, started in-process on a free port and spoken to over HTTP as the page
 // speaks to it (docs/studio.md): the workspace, files, runs in the mesh format, watches, exports
 // and each of its refusals.
-#include <gtest/gtest.h>
 #include <fmt/format.h>
+#include <gtest/gtest.h>
 #include <httplib.h>
 
 #include <arpa/inet.h>
