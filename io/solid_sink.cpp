@@ -11,6 +11,7 @@ SolidSink::SolidSink(const SolidInfo& info)
 }
 
 void SolidSink::encode() {
+  expect(columns_.positions.size());
   std::size_t face = 0, corner = 0;
   for (const UnitEnd& unit : unit_ends_) {
     if (face == unit.faces) continue;

@@ -27,6 +27,9 @@ class SolidSink : public MeshSink {
   const SolidReport& report() const { return report_; }
 
  protected:
+  // Before a part's shells: its faces have `corners` corners, and each face of n corners makes at
+  // most 8n triangles (a frame's), so that a format can make room once.
+  virtual void expect(std::size_t corners) = 0;
   // A format's encoding of one unit of work's shells (a 3MF object, a run of STL facets). `face`
   // indexes the part's columns_ (its rule, material and root).
   virtual void begin_unit(std::uint32_t root) = 0;

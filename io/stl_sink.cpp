@@ -1,9 +1,12 @@
 // STL, binary (an 80-byte header, the triangle count, 50 bytes a triangle) or ASCII: facets only,
 // each with its normal, a shell's facets together. STL has no units and no colours.
+#include <algorithm>
 #include <bit>
 #include <cmath>
 #include <cstring>
+#include <memory>
 #include <stdexcept>
+#include <string_view>
 
 #include "io/atomic_file.hpp"
 #include "io/float_text.hpp"
@@ -15,6 +18,9 @@ namespace {
 static_assert(std::endian::native == std::endian::little, "the STL writer writes memory as little-endian");
 
 constexpr std::size_t kHeaderBytes = 80, kCountBytes = 4, kFacetBytes = 50;
+// "facet normal" and " outer loop", three "  vertex" lines, " endloop" and "endfacet": 12 numbers
+// of at most 15 characters each, with their spaces and the words and line ends.
+constexpr std::size_t kAsciiFacetBytes = 12 * 16 + 80;
 
 std::array<float, 3> unit_normal(const Corner& a, const Corner& b, const Corner& c) {
   const std::array<double, 3> n = triangle_normal(a, b, c);
@@ -61,54 +67,79 @@ class StlSink final : public SolidSink {
 
  protected:
   std::unique_ptr<MeshSink> make_part() const override { return std::make_unique<StlSink>(nullptr, info()); }
+  void expect(std::size_t corners) override {
+    facets_.reserve(corners * 8 * (info().solid.ascii_stl ? kAsciiFacetBytes : kFacetBytes));
+  }
   void begin_unit(std::uint32_t) override {}
   void end_unit() override {}
 
   void add_shell(const Shell& shell, std::size_t) override {
     const bool ascii = info().solid.ascii_stl;
+    // Written in place: a facet at most kAsciiFacetBytes as text ("facet normal", 4 lines of 3
+    // numbers of 15 characters at most, the loop's words), kFacetBytes in binary.
+    char* const start = facets_.extend(shell.triangles.size() * (ascii ? kAsciiFacetBytes : kFacetBytes));
+    char* out = start;
     for (const auto& [a, b, c] : shell.triangles) {
       const Corner &p = shell.vertices[a], &q = shell.vertices[b], &r = shell.vertices[c];
       const std::array<float, 3> n = unit_normal(p, q, r);
       if (ascii) {
-        // 3 x 15 characters a line of numbers, at most.
-        char line[96];
-        text_ += "facet normal";
-        text_.append(line, numbers(n, line));
-        text_ += "\n outer loop\n";
+        out = text(out, "facet normal");
+        out = numbers(n, out);
+        out = text(out, "\n outer loop\n");
         for (const Corner* v : {&p, &q, &r}) {
-          text_ += "  vertex";
-          text_.append(line, numbers(*v, line));
-          text_ += '\n';
+          out = text(out, "  vertex");
+          out = numbers(*v, out);
+          *out++ = '\n';
         }
-        text_ += " endloop\nendfacet\n";
+        out = text(out, " endloop\nendfacet\n");
       } else {
-        char facet[kFacetBytes] = {};
-        std::memcpy(facet, n.data(), 12);
-        std::memcpy(facet + 12, p.data(), 12);
-        std::memcpy(facet + 24, q.data(), 12);
-        std::memcpy(facet + 36, r.data(), 12);
-        text_.append(facet, kFacetBytes);  // the attribute byte count, 0
+        std::memcpy(out, n.data(), 12);
+        std::memcpy(out + 12, p.data(), 12);
+        std::memcpy(out + 24, q.data(), 12);
+        std::memcpy(out + 36, r.data(), 12);
+        out[48] = out[49] = 0;  // the attribute byte count
+        out += kFacetBytes;
       }
     }
+    facets_.used -=
+        static_cast<std::size_t>(start + shell.triangles.size() * (ascii ? kAsciiFacetBytes : kFacetBytes) - out);
   }
 
   void write_solids(SolidSink& part) override {
-    std::string& bytes = static_cast<StlSink&>(part).text_;
-    file_->write(bytes);
-    bytes.clear();
+    Encoded& bytes = static_cast<StlSink&>(part).facets_;
+    file_->write(bytes.data.get(), bytes.used);
+    bytes.used = 0;
   }
 
  private:
-  static std::size_t numbers(const std::array<float, 3>& v, char* out) {
-    char* end = out;
-    for (const float c : v) {
-      *end++ = ' ';
-      end = write_shortest(c, end);
+  // A part's facets, encoded. Kept from task to task and grown by copying, never zeroed: fresh
+  // pages and zeroing cost as much as the encoding.
+  struct Encoded {
+    std::unique_ptr<char[]> data;
+    std::size_t used = 0, capacity = 0;
+    void reserve(std::size_t n) {
+      if (n <= capacity) return;
+      capacity = n;
+      auto grown = std::make_unique_for_overwrite<char[]>(capacity);
+      std::memcpy(grown.get(), data.get(), used);
+      data = std::move(grown);
     }
-    return static_cast<std::size_t>(end - out);
+    char* extend(std::size_t n) {
+      if (used + n > capacity) reserve((used + n) + (used + n) / 2);
+      used += n;
+      return data.get() + used - n;
+    }
+  };
+  static char* text(char* out, std::string_view words) { return std::copy(words.begin(), words.end(), out); }
+  static char* numbers(const std::array<float, 3>& v, char* out) {
+    for (const float c : v) {
+      *out++ = ' ';
+      out = write_shortest(c, out);
+    }
+    return out;
   }
   AtomicFile* file_;
-  std::string text_;  // the part's facets, encoded; reused from task to task
+  Encoded facets_;
 };
 
 }  // namespace

@@ -122,6 +122,8 @@ class ThreemfSink final : public SolidSink {
  protected:
   std::unique_ptr<MeshSink> make_part() const override { return std::make_unique<ThreemfSink>(nullptr, info()); }
 
+  void expect(std::size_t) override {}
+
   void begin_unit(std::uint32_t root) override {
     // A rule file's faces are one object, whatever start faces they descend from.
     units_.push_back({info().panels.empty() ? 0 : root, kNoPaint, vertices_.size(), triangles_.size()});
