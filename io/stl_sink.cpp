@@ -120,7 +120,7 @@ class StlSink final : public SolidSink {
     void reserve(std::size_t n) {
       if (n <= capacity) return;
       capacity = n;
-      auto grown = std::make_unique_for_overwrite<char[]>(capacity);
+      std::unique_ptr<char[]> grown(new char[capacity]);  // not zeroed
       std::memcpy(grown.get(), data.get(), used);
       data = std::move(grown);
     }
