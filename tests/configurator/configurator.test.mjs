@@ -106,6 +106,9 @@ test('Subdivision 43 opens from disk offline at its generation, its slider and k
     slider.dispatchEvent(new Event('input'));
   });
   await browser.page.waitForFunction(() => document.querySelector('#params .changed'));
+  // The slider's run done: it shows its command (an export's would come after it, and a run that
+  // finished after an export would put its own, without -o, in the box the export reads).
+  await browser.page.waitForFunction(() => /-g 4 -D w1=0\.5/.test(document.getElementById('command').textContent));
   await readyWith(/^generation 4: /);
   for (const format of ['obj', 'ply', 'glb', 'svg']) {
     const made = await exportedAndCommandLine(format, path.join(SOURCE, 'rules'));
