@@ -121,7 +121,7 @@ class StlSink final : public SolidSink {
       if (n <= capacity) return;
       capacity = n;
       std::unique_ptr<char[]> grown(new char[capacity]);  // not zeroed
-      std::memcpy(grown.get(), data.get(), used);
+      if (used > 0) std::memcpy(grown.get(), data.get(), used);  // data is null before the first
       data = std::move(grown);
     }
     char* extend(std::size_t n) {
