@@ -120,7 +120,7 @@ class StlSink final : public SolidSink {
     void reserve(std::size_t n) {
       if (n <= capacity) return;
       capacity = n;
-      std::unique_ptr<char[]> grown(new char[capacity]);  // not zeroed
+      std::unique_ptr<char[]> grown(new char[capacity]);         // not zeroed
       if (used > 0) std::memcpy(grown.get(), data.get(), used);  // data is null before the first
       data = std::move(grown);
     }
