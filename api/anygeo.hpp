@@ -635,6 +635,32 @@ struct Solids {
 };
 Solids make_solids(const std::vector<Face>& faces, const std::vector<bool>& whole, const SolidSettings& settings);
 
+// ---- Cut sheets: what a laser cutter takes ---------------------------------------------------
+//
+// Each panel as it is cut from a flat sheet, seen in plan (the front elevation, as the seed draws
+// it): its outline (the boundary of the union of its faces, each line cut once where faces meet),
+// the holes that faces which `drop` leave, and each face's frame opening; panel after panel on as
+// many sheets as it takes, each labelled with its panel and the file's name on a layer of its own.
+struct CutSheetSettings {
+  // Each face's frame this wide, in the file's units after `scale` (SolidSettings::frame's
+  // opening, found in plan); none: only outlines and the holes of dropped faces are cut.
+  std::optional<float> frame;
+  float scale = 1;
+  Units units = Units::mm;
+  double min_feature_mm = 0.4;             // frames and openings narrower than this are counted
+  double width_mm = 600, height_mm = 400;  // one sheet of the material
+};
+// What is wrong with the settings ("the sheet must be wider than 10 mm, got 5"), or empty.
+std::string cut_sheet_settings_problem(const CutSheetSettings& sheet);
+
+struct CutSheetReport {
+  std::uint64_t panels = 0, sheets = 0;
+  std::uint64_t outlines = 0, holes = 0, openings = 0;  // closed cut paths, of each kind
+  std::uint64_t frames_whole = 0;  // frames that would vanish or cross themselves: no opening
+  std::uint64_t narrow = 0;        // frames or openings narrower than the minimum feature
+};
+std::vector<std::string> cut_sheet_warnings(const CutSheetReport& report, const CutSheetSettings& sheet);
+
 struct WriterSettings {
   Weld weld = Weld::unit;
   std::optional<MeshCounts> predicted;  // Plan::mesh(): lets an unwelded PLY write in place
@@ -652,6 +678,8 @@ struct WriterSettings {
   std::vector<std::string> materials;
   // STL and 3MF (which need it): how each face becomes a solid.
   std::optional<SolidSettings> solid;
+  // An SVG or a DXF as a laser's cut sheet instead of a drawing of the faces.
+  std::optional<CutSheetSettings> cut_sheet;
 };
 
 // What anygeo-run writes a plan's output with when no option says otherwise: pictures headed
@@ -677,13 +705,16 @@ class Writer {
   std::string summary() const;
   // An STL's or 3MF's, after commit(); none for the other formats.
   std::optional<SolidReport> solid_report() const;
+  // A cut sheet's, after commit(); none for the other files.
+  std::optional<CutSheetReport> cut_sheet_report() const;
   // Fills in what a part's manifest says of its file: format, counts, comment, settings.
   void describe(PartManifest& manifest) const;
 
  private:
-  // `panels`: by root, what a 3MF names each panel's object (a facade's).
+  // `panels`: by root, what a 3MF names each panel's object (a facade's); `labels`: by root (or
+  // one for every face), what a cut sheet writes beside each panel.
   Writer(const std::string& path, std::vector<std::string> rule_names, int generation, WriterSettings settings,
-         std::vector<std::string> panels);
+         std::vector<std::string> panels, std::vector<std::string> labels);
   struct State;
   std::unique_ptr<State> state_;
 };

@@ -8,6 +8,7 @@
 #include "api/plan_state.hpp"
 #include "io/atomic_file.hpp"
 #include "io/colors.hpp"
+#include "io/cut_sheet.hpp"
 #if ANYGEO_SYSTEM_WRITERS
 #include "io/dxf_sink.hpp"
 #include "io/picture.hpp"
@@ -23,6 +24,8 @@
 #include "program/bytecode.hpp"
 
 namespace anygeo {
+
+static std::string file_name_of(const std::string& path) { return path.substr(path.rfind('/') + 1); }
 
 struct Writer::State {
   State(const std::string& target, std::vector<std::string> names, WriterSettings wanted)
@@ -43,17 +46,28 @@ struct Writer::State {
   std::unique_ptr<DxfSink> dxf;
 #endif
   std::unique_ptr<SceneSink> scene;
+  std::vector<std::string> sheet_labels;  // a cut sheet's, by panel
+  std::optional<CutSheetReport> cut_sheet;  // once written
   Sink* sink = nullptr;
 };
 
 Writer::Writer(const std::string& path, std::vector<std::string> rule_names, int generation, WriterSettings settings)
-    : Writer(path, std::move(rule_names), generation, std::move(settings), {}) {}
+    : Writer(path, std::move(rule_names), generation, std::move(settings), {},
+             {fmt::format("generation {}", generation)}) {}
 
 Writer::Writer(const std::string& path, std::vector<std::string> rule_names, int generation, WriterSettings settings,
-               std::vector<std::string> panels)
+               std::vector<std::string> panels, std::vector<std::string> labels)
     : state_(new State(path, std::move(rule_names), std::move(settings))) {
   State& s = *state_;
-  if (s.format == Format::stl || s.format == Format::threemf) {
+  if (s.settings.cut_sheet) {
+    if (s.format != Format::svg && s.format != Format::dxf)
+      throw std::runtime_error(path + ": a cut sheet is an .svg or a .dxf");
+    if (const std::string problem = cut_sheet_settings_problem(*s.settings.cut_sheet); !problem.empty())
+      throw std::runtime_error(path + ": " + problem);
+    s.sheet_labels = std::move(labels);
+    s.scene = std::make_unique<SceneSink>(generation, false, false, s.settings.predicted);
+    s.sink = &s.scene->sink();
+  } else if (s.format == Format::stl || s.format == Format::threemf) {
     const char* name = format_name(s.format);
     if (!s.settings.solid)
       throw std::runtime_error(
@@ -91,6 +105,23 @@ Writer::Writer(const std::string& path, std::vector<std::string> rule_names, int
   }
 }
 
+// A facade's panels by their rule file's name alone: the facade names them by their whole path.
+static std::vector<std::string> panel_names(const Plan& plan) {
+  std::vector<std::string> panels;
+  for (std::size_t i = 0; i < plan.panels().size(); ++i)
+    panels.push_back(fmt::format("panel {}: {}", i + 1, file_name_of(plan.panels()[i].file)));
+  return panels;
+}
+
+// What a cut sheet writes under each panel: the panel and the file it is of.
+static std::vector<std::string> sheet_labels(const Plan& plan) {
+  std::vector<std::string> labels;
+  for (const std::string& panel : panel_names(plan))
+    labels.push_back(fmt::format("{}, {}", file_name_of(plan.name()), panel));
+  if (labels.empty()) labels.push_back(fmt::format("{}, generation {}", plan.name(), plan.generation()));
+  return labels;
+}
+
 Writer::Writer(const std::string& path, const Plan& plan, WriterSettings settings)
     : Writer(
           path, plan.rule_names(), plan.generation(),
@@ -99,12 +130,7 @@ Writer::Writer(const std::string& path, const Plan& plan, WriterSettings setting
             settings.materials = plan.material_names();
             return std::move(settings);
           }(),
-          [&] {
-            std::vector<std::string> panels;
-            for (std::size_t i = 0; i < plan.panels().size(); ++i)
-              panels.push_back(fmt::format("panel {}: {}", i + 1, plan.panels()[i].file));
-            return panels;
-          }()) {}
+          panel_names(plan), sheet_labels(plan)) {}
 
 WriterSettings output_settings(const Plan& plan) {
   WriterSettings w;
@@ -128,7 +154,14 @@ void Writer::commit() {
 #if ANYGEO_SYSTEM_WRITERS
   if (s.dxf) s.dxf->close();
 #endif
-  if (s.scene) {
+  if (s.scene && s.settings.cut_sheet) {
+    const CutSheet sheet = lay_out_cut_sheet(s.scene->scene(), s.sheet_labels, *s.settings.cut_sheet);
+#if ANYGEO_SYSTEM_WRITERS
+    if (s.format == Format::dxf) write_cut_sheet_dxf(sheet, s.file);
+#endif
+    if (s.format == Format::svg) write_cut_sheet_svg(sheet, s.settings.picture.title, s.file);
+    s.cut_sheet = sheet.report;
+  } else if (s.scene) {
     const Scene& scene = s.scene->scene();
     const Coloring coloring(s.settings.color_by, scene, s.rule_names, s.settings.materials);
 #if ANYGEO_SYSTEM_WRITERS
@@ -144,6 +177,13 @@ void Writer::commit() {
 
 std::string Writer::summary() const {
   const State& s = *state_;
+  if (s.cut_sheet) {
+    const CutSheetReport& r = *s.cut_sheet;
+    const CutSheetSettings& c = *s.settings.cut_sheet;
+    return fmt::format("wrote {}: {} panel{} on {} sheet{} of {:g} x {:g} mm, cut paths: {} outlines, {} holes, {} openings",
+                       s.path, r.panels, r.panels == 1 ? "" : "s", r.sheets, r.sheets == 1 ? "" : "s", c.width_mm,
+                       c.height_mm, r.outlines, r.holes, r.openings);
+  }
   if (s.solid) {
     const SolidReport& r = s.solid->report();
     return fmt::format("wrote {}: {} shells, {} triangles, {:.7g} {}^3", s.path, r.shells, r.triangles, r.volume,
@@ -163,6 +203,8 @@ std::optional<SolidReport> Writer::solid_report() const {
   if (!state_->solid) return std::nullopt;
   return state_->solid->report();
 }
+
+std::optional<CutSheetReport> Writer::cut_sheet_report() const { return state_->cut_sheet; }
 
 void Writer::describe(PartManifest& manifest) const {
   const State& s = *state_;

@@ -24,18 +24,24 @@ int run_facade(const Options& o) {
   const Facade& facade = *compiled.value;
   const Format format = format_of(o.output);
   RunSettings settings = run_settings(o);
-  if (format != Format::none) settings.max_faces = o.max_faces;
+  if (format != Format::none || o.cut_sheet) settings.max_faces = o.max_faces;
   Plan plan = anygeo::plan(facade, std::move(settings));
   if (!within_face_limit(o, "write it", plan)) return 1;
   std::unique_ptr<Writer> writer;
   if (format != Format::none)
     writer = std::make_unique<Writer>(o.output, plan, writer_settings(o, output_settings(plan)));
-  const RunReport report = execute(plan, {writer ? &writer->sink() : nullptr});
+  std::unique_ptr<Writer> sheet;
+  if (o.cut_sheet)
+    sheet = std::make_unique<Writer>(o.cut_sheet_path, plan, cut_sheet_settings(o, output_settings(plan)));
+  const RunReport report = execute(plan, {writer ? &writer->sink() : nullptr, sheet ? &sheet->sink() : nullptr});
   if (writer) writer->commit();
+  if (sheet) sheet->commit();
   fmt::print("facade: {} panels of {} subdivisions, {} faces ({}), in {:.3f} s\n", facade.panel_count(),
              facade.subdivision_count(), report.faces, faces_by_size(report.faces_by_size), report.seconds);
-  if (writer) fmt::print("{}\n", writer->summary());
-  if (writer && o.solid) print_solid_warnings(*writer, *o.solid);
+  for (const Writer* w : {writer.get(), sheet.get()})
+    if (w) fmt::print("{}\n", w->summary());
+  for (const Writer* w : {writer.get(), sheet.get()})
+    if (w) print_writer_warnings(*w, o);
   return 0;
 }
 

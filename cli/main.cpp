@@ -193,7 +193,7 @@ int run_rule_file(const Options& o) {
     return 1;
   }
   // The limit is of an output file: statistics alone may count any run.
-  if (format != Format::none) settings.max_faces = o.max_faces;
+  if (format != Format::none || o.cut_sheet) settings.max_faces = o.max_faces;
   settings.measure = o.stats;
   std::optional<Progress> progress;  // drawn from the plan's counts
   settings.progress = [&](std::uint64_t done, std::uint64_t total) { progress->update(done, total); };
@@ -204,16 +204,22 @@ int run_rule_file(const Options& o) {
   if (format != Format::none) {
     writer = std::make_unique<Writer>(o.output, plan, writer_settings(o, output_settings(plan)));
   }
-  const RunReport report = execute(plan, {writer ? &writer->sink() : nullptr});
+  std::unique_ptr<Writer> sheet;
+  if (o.cut_sheet)
+    sheet = std::make_unique<Writer>(o.cut_sheet_path, plan, cut_sheet_settings(o, output_settings(plan)));
+  const RunReport report = execute(plan, {writer ? &writer->sink() : nullptr, sheet ? &sheet->sink() : nullptr});
   progress->finish();
   if (writer) writer->commit();
+  if (sheet) sheet->commit();
   std::optional<PartManifest> part;
   if (o.part) {
     part = part_manifest(plan, report, writer.get(), o.rule_file, run_description(o));
     if (writer) write_manifest(o.output, *part);
   }
   summary(program, o, report, writer.get(), part);
-  if (writer && o.solid) print_solid_warnings(*writer, *o.solid);
+  if (sheet) fmt::print(o.format == OutputFormat::table ? stdout : stderr, "{}\n", sheet->summary());
+  for (const Writer* w : {writer.get(), sheet.get()})
+    if (w) print_writer_warnings(*w, o);
   return 0;
 }
 

@@ -86,16 +86,25 @@ void declare_solid_options(CLI::App& app, RawOptions& raw) {
   app.add_option("--base", raw.base,
                  "STL and 3MF: each face a shell down to the plane z = Z (a relief plate's flat back)");
   app.add_option("--frame-width", raw.frame_width,
-                 "STL and 3MF: each face a frame at least this wide around an opening (faces a `keep` carried stay "
+                 "STL, 3MF and --cut-sheet: each face a frame at least this wide around an opening (faces a `keep` carried stay "
                  "whole)");
-  app.add_option("--units", raw.units, "STL and 3MF: the unit of the file's lengths, mm, cm or m")
+  app.add_option("--units", raw.units, "STL, 3MF and --cut-sheet: the unit of the file's lengths, mm, cm or m")
       ->check(CLI::IsMember({"mm", "cm", "m"}))
       ->capture_default_str();
-  app.add_option("--scale", raw.scale, "STL and 3MF: every coordinate times this")->capture_default_str();
+  app.add_option("--scale", raw.scale, "STL, 3MF and --cut-sheet: every coordinate times this")->capture_default_str();
   app.add_option("--min-feature", raw.min_feature,
-                 "STL and 3MF: warn of walls, frames and faces narrower than this many millimetres (a nozzle)")
+                 "STL, 3MF and --cut-sheet: warn of walls, frames and faces narrower than this many millimetres (a nozzle)")
       ->capture_default_str();
   app.add_flag("--ascii-stl", raw.ascii_stl, "STL as text rather than binary");
+}
+
+// A laser's cut sheets, an output of their own beside -o.
+void declare_cut_sheet_options(CLI::App& app, Options& o, RawOptions& raw) {
+  app.add_option("--cut-sheet", o.cut_sheet_path,
+                 "also write the panels as a laser's cut sheets (.svg or .dxf, in mm): outlines, the openings of "
+                 "--frame-width's frames and the holes dropped faces leave on a cut layer, labels on an engrave layer");
+  app.add_option("--sheet-size", raw.sheet_size,
+                 "--cut-sheet: one sheet's width and height in millimetres, WxH (default 600x400)");
 }
 
 }  // namespace
@@ -106,6 +115,7 @@ void declare_options(CLI::App& app, Options& options, RawOptions& raw) {
   declare_work_options(app, options, raw);
   declare_picture_options(app, options, raw);
   declare_solid_options(app, raw);
+  declare_cut_sheet_options(app, options, raw);
 }
 
 }  // namespace anygeo::cli

@@ -17,6 +17,7 @@ struct RawOptions {
   std::string format = "table", diagnostics = "text", weld = "unit";
   std::vector<std::string> defines, sweeps;
   std::string frame, part, view, size, sheet, units = "mm";
+  std::optional<std::string> sheet_size;  // --cut-sheet's, WxH in mm
   std::optional<float> thickness, base, frame_width;
   float scale = 1;
   double min_feature = 0.4;

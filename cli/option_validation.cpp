@@ -8,6 +8,9 @@
 #include <cstdlib>
 #include <limits>
 #include <stdexcept>
+#include <string_view>
+
+#include "program/parse_number.hpp"
 
 namespace anygeo::cli {
 namespace {
@@ -124,8 +127,10 @@ Refusal check_solid(const RawOptions& raw, Options& o) {
   if (!raw.thickness && !raw.base) {
     if (solid_output)
       return o.output + ": STL and 3MF hold solids: give a thickness (--solid T) or a base plane (--base Z)";
-    if (shaped)
-      return "--frame-width, --units, --scale, --min-feature and --ascii-stl shape solids: give --solid T or --base Z";
+    if (raw.ascii_stl) return "--ascii-stl is for an .stl (-o)";
+    if (shaped && o.cut_sheet_path.empty())
+      return "--frame-width, --units, --scale and --min-feature shape solids and cut sheets: give --solid T, "
+             "--base Z or --cut-sheet FILE";
     return std::nullopt;
   }
   if (!solid_output) return "--solid and --base make solids, which an .stl or a .3mf (-o) holds";
@@ -142,6 +147,37 @@ Refusal check_solid(const RawOptions& raw, Options& o) {
   solid.ascii_stl = raw.ascii_stl;
   if (const std::string problem = solid_settings_problem(solid); !problem.empty()) return problem;
   o.solid = solid;
+  return std::nullopt;
+}
+
+// --cut-sheet FILE: a laser's sheets beside -o, shaped by the solids' frame, scale and units.
+Refusal check_cut_sheet(const RawOptions& raw, Options& o) {
+  if (o.cut_sheet_path.empty()) {
+    if (raw.sheet_size) return "--sheet-size is the size of --cut-sheet's sheets: give --cut-sheet FILE";
+    return std::nullopt;
+  }
+  const std::string& path = o.cut_sheet_path;
+  if (!path.ends_with(".svg") && !path.ends_with(".dxf"))
+    return "--cut-sheet " + path + ": a cut sheet is an .svg or a .dxf";
+  if (path == o.output) return "--cut-sheet " + path + ": is -o's file too: give each its own";
+  if (o.part || !raw.sweeps.empty() || !raw.sheet.empty() || o.count || o.check || !o.html.empty())
+    return "--cut-sheet writes one run's panels: not with --part, --sweep, --sheet, --count, --check or --html";
+  CutSheetSettings sheet;
+  const std::string text = raw.sheet_size.value_or("600x400");
+  const std::string_view size = text;
+  const std::size_t by = size.find('x');
+  const std::optional<double> width = parse_number<double>(size.substr(0, by));
+  const std::optional<double> height = by == std::string::npos ? std::nullopt : parse_number<double>(size.substr(by + 1));
+  if (!width || !height) return "--sheet-size " + text + ": give the width and height in mm, WxH";
+  sheet.width_mm = *width;
+  sheet.height_mm = *height;
+  sheet.frame = raw.frame_width;
+  sheet.units = *units_named(raw.units);
+  sheet.scale = raw.scale;
+  sheet.min_feature_mm = raw.min_feature;
+  if (const std::string problem = cut_sheet_settings_problem(sheet); !problem.empty())
+    return "--cut-sheet " + path + ": " + problem;
+  o.cut_sheet = sheet;
   return std::nullopt;
 }
 
@@ -170,7 +206,7 @@ void read_choices(const RawOptions& raw, Options& o) {
 }  // namespace
 
 std::optional<std::string> validate_options(const RawOptions& raw, Options& options) {
-  for (const auto check : {check_parameters, check_pictures, check_frame, check_part, check_html, check_solid})
+  for (const auto check : {check_parameters, check_pictures, check_frame, check_part, check_html, check_solid, check_cut_sheet})
     if (Refusal refusal = check(raw, options)) return refusal;
   if (Refusal refusal = check_format(raw, options)) return refusal;
   read_choices(raw, options);

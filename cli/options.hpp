@@ -63,6 +63,8 @@ struct Options {
   std::string html;                       // --html: a one-file configurator of the design
   bool symbols = false;                   // --symbols: the file's names, where defined and used
   std::optional<SolidSettings> solid;     // --solid or --base: STL and 3MF
+  std::string cut_sheet_path;             // --cut-sheet: a laser's sheets, SVG or DXF, beside -o
+  std::optional<CutSheetSettings> cut_sheet;
 };
 
 // Returns the options, or the exit code when the command line was wrong or only asked for help.

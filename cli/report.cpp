@@ -59,11 +59,14 @@ std::string format_stats(const std::vector<GenerationStats>& stats) {
   return out;
 }
 
-void print_solid_warnings(const Writer& writer, const SolidSettings& solid) {
+void print_writer_warnings(const Writer& writer, const Options& o) {
   std::fflush(stdout);  // after the summary, whatever stdout is
-  if (const std::optional<SolidReport> report = writer.solid_report())
-    for (const std::string& warning : solid_warnings(*report, solid))
-      fmt::print(stderr, "anygeo-run: warning: {}\n", warning);
+  std::vector<std::string> warnings;
+  if (const std::optional<SolidReport> report = writer.solid_report(); report && o.solid)
+    warnings = solid_warnings(*report, *o.solid);
+  if (const std::optional<CutSheetReport> report = writer.cut_sheet_report(); report && o.cut_sheet)
+    warnings = cut_sheet_warnings(*report, *o.cut_sheet);
+  for (const std::string& warning : warnings) fmt::print(stderr, "anygeo-run: warning: {}\n", warning);
 }
 
 void print_error_count(std::size_t errors, const std::string& file) {

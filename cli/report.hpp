@@ -13,6 +13,7 @@
 
 #include "api/anygeo.hpp"
 #include "api/documents.hpp"
+#include "cli/options.hpp"
 
 namespace anygeo::cli {
 
@@ -46,9 +47,10 @@ inline constexpr std::array<const char*, 9> kMeasureColumns{"corners",    "allNo
 // that has any; empty when none do.
 std::string non_finite_warnings(const std::vector<GenerationStats>& stats, const std::vector<std::string>& rule_names);
 
-// An STL's or 3MF's warnings on stderr ("anygeo-run: warning: 12 faces were left out: ..."),
-// where the writer wrote solids: after the summary on stdout, which it flushes first.
-void print_solid_warnings(const Writer& writer, const SolidSettings& solid);
+// An STL's, 3MF's or cut sheet's warnings on stderr ("anygeo-run: warning: 12 faces were left
+// out: ..."), where the writer wrote solids or sheets: after the summary on stdout, which it
+// flushes first.
+void print_writer_warnings(const Writer& writer, const Options& o);
 
 // "3 errors in file.rules", after the diagnostics themselves.
 void print_error_count(std::size_t errors, const std::string& file);

@@ -36,6 +36,13 @@ WriterSettings writer_settings(const Options& o, WriterSettings defaults) {
   return w;
 }
 
+WriterSettings cut_sheet_settings(const Options& o, WriterSettings defaults) {
+  WriterSettings w = writer_settings(o, std::move(defaults));
+  w.solid.reset();
+  w.cut_sheet = o.cut_sheet;
+  return w;
+}
+
 namespace {
 
 void say_over_limit(const Options& o, const std::string& purpose, const FaceLimitError& e, const std::string& detail) {

@@ -13,6 +13,8 @@ namespace anygeo::cli {
 RunSettings run_settings(const Options& o);
 // The options over `defaults`: a plan's output_settings, or a contact sheet's title.
 WriterSettings writer_settings(const Options& o, WriterSettings defaults);
+// --cut-sheet's: the output's, as a cut sheet.
+WriterSettings cut_sheet_settings(const Options& o, WriterSettings defaults);
 
 // Runs `attempt`; when it hits the face limit, says so ("generation 10 has 37,775,104 faces, more
 // than --max-faces 10000000 (about 3.1 GB); raise it to write it") and returns false.

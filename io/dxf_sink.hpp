@@ -12,6 +12,7 @@
 
 #include "api/anygeo.hpp"
 #include "io/atomic_file.hpp"
+#include "io/dxf_document.hpp"
 #include "program/bytecode.hpp"
 #include "runtime/sink.hpp"
 
@@ -19,8 +20,6 @@ class DL_Dxf;
 class DL_WriterA;
 
 namespace anygeo {
-
-class OwnedObjectsWriter;
 
 class DxfSink final : public Sink {
  public:
@@ -38,25 +37,22 @@ class DxfSink final : public Sink {
   std::size_t line_entities() const { return lines_; }
   // Entities are numbered on from here (after the tables' and blocks' handles), one each, and the
   // OBJECTS section's new handles after them: what a merge of parts renumbers.
-  unsigned long first_entity_handle() const { return first_handle_; }
+  unsigned long first_entity_handle() const { return document_->first_entity_handle(); }
 
  private:
   DxfSink(const std::vector<std::string>& rule_names, const std::vector<std::string>& materials, int generation);
   std::string layer(std::uint32_t rule) const;
   std::string layer(std::uint32_t rule, std::uint32_t material) const;
-  void write_layers(DL_WriterA& dw);
+  void write_layers(DL_Dxf& dxf, DL_WriterA& dw);
 
   const std::vector<std::string>& rule_names_;
   const std::vector<std::string>& materials_;
   int generation_;
   bool outlines_ = true;
-  std::unique_ptr<DL_Dxf> dxf_;
-  std::unique_ptr<OwnedObjectsWriter> writer_;
-  const AtomicFile* file_ = nullptr;  // the one the root writes; parts write none
+  std::unique_ptr<DxfDocument> document_;  // the root's; parts write none
   // A part's faces, as the library records faces (unindexed; materials where the program has some).
   MeshArrays columns_;
   std::size_t faces_ = 0, lines_ = 0;
-  unsigned long first_handle_ = 0;
 };
 
 }  // namespace anygeo

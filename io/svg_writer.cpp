@@ -7,27 +7,13 @@
 
 #include "io/palette.hpp"
 #include "io/projection.hpp"
+#include "io/xml_text.hpp"
 
 namespace anygeo {
 
 static std::string hex(Rgb c, double k = 1) {
   auto byte = [&](float v) { return static_cast<int>(std::lround(std::clamp(v * k, 0.0, 1.0) * 255)); };
   return fmt::format("#{:02x}{:02x}{:02x}", byte(c.r), byte(c.g), byte(c.b));
-}
-
-static std::string escape(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    if (c == '<')
-      out += "&lt;";
-    else if (c == '>')
-      out += "&gt;";
-    else if (c == '&')
-      out += "&amp;";
-    else
-      out += c;
-  }
-  return out;
 }
 
 void write_svg(const Scene& scene, const Coloring& coloring, const PictureStyle& style, AtomicFile& file) {
@@ -38,7 +24,7 @@ void write_svg(const Scene& scene, const Coloring& coloring, const PictureStyle&
       "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{0}\" height=\"{1}\" viewBox=\"0 0 {0} {1}\">\n"
       "<title>{2}</title>\n<rect width=\"100%\" height=\"100%\" fill=\"{3}\"/>\n"
       "<g stroke=\"{4}\" stroke-opacity=\"{5}\" stroke-width=\"{6:.3g}\" stroke-linejoin=\"round\">\n",
-      style.width, style.height, escape(title_of(style, scene)), hex(p.background), hex(p.outline),
+      style.width, style.height, xml_escaped(title_of(style, scene)), hex(p.background), hex(p.outline),
       style.outlines ? p.outline_alpha : 0.0, outline_width(style.width, style.height, scene.face_count()));
   for (std::uint32_t f : projection.painter_order()) {
     out += "<polygon points=\"";

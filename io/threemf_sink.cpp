@@ -14,6 +14,7 @@
 #include "io/crc32.hpp"
 #include "io/float_text.hpp"
 #include "io/solid_sink.hpp"
+#include "io/xml_text.hpp"
 #include "io/zip_writer.hpp"
 
 namespace anygeo {
@@ -33,21 +34,6 @@ constexpr const char* kRelationships =
 // The base materials' resource id; objects are numbered after it.
 constexpr std::uint32_t kMaterialsId = 1;
 
-std::string escaped(const std::string& text) {
-  std::string out;
-  for (const char c : text) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      case '\n':
-      case '\r': out += ' '; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
 
 const char* model_unit(Units units) {
   switch (units) {
@@ -73,18 +59,18 @@ class ThreemfSink final : public SolidSink {
                     "xmlns=\"http://schemas.microsoft.com/3dmanufacturing/core/2015/02\">\n"
                     "<metadata name=\"Title\">{}</metadata>\n<metadata name=\"Application\">anygeo</metadata>\n"
                     "<resources>\n<basematerials id=\"{}\">\n",
-                    model_unit(info.solid.units), escaped(info.mesh.comment), kMaterialsId));
+                    model_unit(info.solid.units), xml_escaped(info.mesh.comment), kMaterialsId));
     // By material where the program has materials, else by the rule that made the face (the
     // start shape's last).
     std::string bases;
     if (!info.mesh.materials.empty()) {
       for (std::size_t m = 0; m < info.mesh.materials.size(); ++m)
         bases += fmt::format("<base name=\"{}\" displaycolor=\"{}\"/>\n",
-                             m == kNoMaterial ? "no material" : escaped(info.mesh.materials[m]),
+                             m == kNoMaterial ? "no material" : xml_escaped(info.mesh.materials[m]),
                              display_color(material_color(static_cast<std::uint32_t>(m))));
     } else {
       for (std::size_t r = 0; r < info.mesh.rule_names.size(); ++r)
-        bases += fmt::format("<base name=\"{}\" displaycolor=\"{}\"/>\n", escaped(info.mesh.rule_names[r]),
+        bases += fmt::format("<base name=\"{}\" displaycolor=\"{}\"/>\n", xml_escaped(info.mesh.rule_names[r]),
                              display_color(rule_color(static_cast<std::uint32_t>(r))));
       bases +=
           fmt::format("<base name=\"start shape\" displaycolor=\"{}\"/>\n", display_color(rule_color(kStartShape)));
@@ -103,7 +89,7 @@ class ThreemfSink final : public SolidSink {
       const std::string name = info().panels.empty()         ? info().mesh.comment
                                : root < info().panels.size() ? info().panels[root]
                                                              : fmt::format("panel {}", root + 1);
-      tail += fmt::format("<object id=\"{}\" type=\"model\" name=\"{}\"><components>\n", id, escaped(name));
+      tail += fmt::format("<object id=\"{}\" type=\"model\" name=\"{}\"><components>\n", id, xml_escaped(name));
       for (const std::uint32_t unit : panel_units_[root]) tail += fmt::format("<component objectid=\"{}\"/>\n", unit);
       tail += "</components></object>\n";
       items.push_back(id++);

@@ -37,6 +37,7 @@ add_executable(anygeo_tests
   materials_test.cpp
   zip_archive_test.cpp
   solids_test.cpp
+  cut_sheet_test.cpp
   studio_server_test.cpp
 )
 target_link_libraries(anygeo_tests PRIVATE anygeo_cli anygeo_studio anygeo_lsp anygeo_hand_kernel anygeo_fuzz_targets GTest::gtest_main
@@ -145,6 +146,13 @@ if(PRUSA_SLICER_EXECUTABLE AND ADMESH_EXECUTABLE AND NODE_EXECUTABLE AND
                        PROPERTIES LABELS "client" TIMEOUT 900)
 else()
   message(STATUS "PrusaSlicer, admesh or manifold-3d (scripts/setup installs them) is not here: the fabrication test is not registered")
+endif()
+# Cut sheets as ezdxf reads the DXF and Chromium draws the SVG. Labelled `client`, as above.
+if(NODE_EXECUTABLE AND EXISTS "${PROJECT_SOURCE_DIR}/studio/web/node_modules/playwright-core")
+  add_test(NAME "Fabrication.EzdxfAndChromiumReadTheCutSheetsClosedPathsEachLineCutOnce"
+           COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/fabrication/cut_sheet_test.py" $<TARGET_FILE:anygeo-run>)
+  set_tests_properties("Fabrication.EzdxfAndChromiumReadTheCutSheetsClosedPathsEachLineCutOnce"
+                       PROPERTIES LABELS "client;browser" TIMEOUT 300)
 endif()
 if(NODE_EXECUTABLE AND EXISTS "${PROJECT_SOURCE_DIR}/studio/web/node_modules/vscode-languageserver-protocol")
   add_test(NAME lsp.session COMMAND "${NODE_EXECUTABLE}" --test "${CMAKE_CURRENT_SOURCE_DIR}/lsp/session.test.mjs")
