@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <cctype>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
@@ -9,8 +10,6 @@
 #include <limits>
 #include <stdexcept>
 #include <string_view>
-
-#include "program/parse_number.hpp"
 
 namespace anygeo::cli {
 namespace {
@@ -164,10 +163,17 @@ Refusal check_cut_sheet(const RawOptions& raw, Options& o) {
     return "--cut-sheet writes one run's panels: not with --part, --sweep, --sheet, --count, --check or --html";
   CutSheetSettings sheet;
   const std::string text = raw.sheet_size.value_or("600x400");
-  const std::string_view size = text;
-  const std::size_t by = size.find('x');
-  const std::optional<double> width = parse_number<double>(size.substr(0, by));
-  const std::optional<double> height = by == std::string::npos ? std::nullopt : parse_number<double>(size.substr(by + 1));
+  // A length that is the whole of its text: "600", "297.5"; not "", " 600" or "600mm".
+  const auto length = [](const std::string& part) -> std::optional<double> {
+    if (part.empty() || std::isspace(static_cast<unsigned char>(part[0]))) return std::nullopt;
+    char* end = nullptr;
+    const double value = std::strtod(part.c_str(), &end);
+    if (end != part.c_str() + part.size()) return std::nullopt;
+    return value;
+  };
+  const std::size_t by = text.find('x');
+  const std::optional<double> width = length(text.substr(0, by));
+  const std::optional<double> height = by == std::string::npos ? std::nullopt : length(text.substr(by + 1));
   if (!width || !height) return "--sheet-size " + text + ": give the width and height in mm, WxH";
   sheet.width_mm = *width;
   sheet.height_mm = *height;
