@@ -223,9 +223,27 @@ py::dict solid(const py::object& positions, const py::object& face_sizes, const 
   return out;
 }
 
-// The run again, into the CLI's writer for the path's format, named as `anygeo-run -o` names it.
+// Python's keywords of a cut sheet (frame, units, scale, min_feature, width, height), as the
+// writers take them; ValueError saying what is wrong.
+CutSheetSettings cut_sheet_settings_of(const py::dict& keywords) {
+  CutSheetSettings s;
+  if (!keywords["frame"].is_none()) s.frame = keywords["frame"].cast<float>();
+  const auto units = units_named(keywords["units"].cast<std::string>());
+  if (!units) throw py::value_error("units must be \"mm\", \"cm\" or \"m\"");
+  s.units = *units;
+  s.scale = keywords["scale"].cast<float>();
+  s.min_feature_mm = keywords["min_feature"].cast<double>();
+  s.width_mm = keywords["width"].cast<double>();
+  s.height_mm = keywords["height"].cast<double>();
+  if (const std::string problem = cut_sheet_settings_problem(s); !problem.empty()) throw py::value_error(problem);
+  return s;
+}
+
+// The run again, into the CLI's writer for the path's format, named as `anygeo-run -o` names it
+// (or as --cut-sheet names a cut sheet).
 std::string save(const py::object& compiled, const RunArguments& arguments, const std::string& path,
-                 const std::string& weld, const std::string& color_by, const py::object& solid) {
+                 const std::string& weld, const std::string& color_by, const py::object& solid,
+                 const py::object& cut_sheet) {
   RunSettings settings = arguments.settings();
   settings.statistics = false;
   std::atomic<bool> cancel{false};
@@ -234,6 +252,7 @@ std::string save(const py::object& compiled, const RunArguments& arguments, cons
   w.weld = weld_of(weld);
   w.color_by = parse_color_by(color_by);
   if (!solid.is_none()) w.solid = solid_settings_of(solid.cast<py::dict>());
+  if (!cut_sheet.is_none()) w.cut_sheet = cut_sheet_settings_of(cut_sheet.cast<py::dict>());
   Writer writer(path, plan, std::move(w));
   const RunReport report = interruptible(cancel, [&] { return execute(plan, {&writer.sink()}); });
   if (report.cancelled) return {};
@@ -245,7 +264,7 @@ py::bytes png(const py::object& compiled, const RunArguments& arguments, const s
   const std::filesystem::path path =
       std::filesystem::temp_directory_path() /
       fmt::format("anygeo-{}-{}.png", ::getpid(), static_cast<const void*>(compiled.ptr()));
-  save(compiled, arguments, path.string(), "unit", color_by, py::none());
+  save(compiled, arguments, path.string(), "unit", color_by, py::none(), py::none());
   std::ifstream in(path, std::ios::binary);
   std::ostringstream bytes;
   bytes << in.rdbuf();

@@ -180,7 +180,21 @@ class Mesh:
         if thickness is not None or base is not None:
             solid = _solid_keywords(thickness, frame, base, units, scale, min_feature, ascii_stl)
         return _native.save(self._program._native, self._arguments, os.fspath(path), weld or self._weld, color_by,
-                            solid)
+                            solid, None)
+
+    def cut_sheet(self, path: Union[str, os.PathLike], frame: Optional[float] = None,
+                  sheet_size: Tuple[float, float] = (600, 400), units: str = "mm", scale: float = 1.0,
+                  min_feature: float = 0.4) -> str:
+        """Writes the run that made this mesh as a laser's cut sheets, .svg or .dxf in millimetres,
+        as ``anygeo-run --cut-sheet`` does (``frame``, ``sheet_size``, ``units``, ``scale`` and
+        ``min_feature`` as ``--frame-width``, ``--sheet-size``, ...; docs/fabrication.md): each
+        panel's outline, its holes and its faces' frame openings. Returns the writer's summary."""
+        if self._program is None:
+            raise ValueError("a chunk of a stream cannot be saved on its own: save the run (program.run(...).save)")
+        keywords = {"frame": frame, "units": units, "scale": scale, "min_feature": min_feature,
+                    "width": float(sheet_size[0]), "height": float(sheet_size[1])}
+        return _native.save(self._program._native, self._arguments, os.fspath(path), self._weld, "size", None,
+                            keywords)
 
     def solid(self, thickness: Optional[float] = None, frame: Optional[float] = None, base: Optional[float] = None,
               units: str = "mm", scale: float = 1.0, min_feature: float = 0.4) -> "Solid":

@@ -249,6 +249,20 @@ class Meshes(WithScratchFolder):
             mesh.save(self.path("bad.stl"), thickness=-1)
         self.assertFalse(os.path.exists(self.path("bad.stl")))
 
+    def test_cut_sheets_save_as_the_command_lines_svg_and_dxf_byte_for_byte(self):
+        mesh = self.program.run(4)
+        for extension in ("svg", "dxf"):
+            with self.subTest(extension):
+                summary = mesh.cut_sheet(self.path("api." + extension), frame=0.5, scale=93.5, sheet_size=(300, 200))
+                cli(SUB43, "-g", 4, "--frame-width", 0.5, "--scale", 93.5, "--sheet-size", "300x200",
+                    "--cut-sheet", self.path("cli." + extension))
+                self.assertIn("1 panel on 1 sheet of 300 x 200 mm", summary)
+                self.assertEqual(pathlib.Path(self.path("api." + extension)).read_bytes(),
+                                 pathlib.Path(self.path("cli." + extension)).read_bytes())
+        with self.assertRaisesRegex(ValueError, "a sheet must be more than 20 mm each way"):
+            mesh.cut_sheet(self.path("bad.svg"), sheet_size=(10, 10))
+        self.assertFalse(os.path.exists(self.path("bad.svg")))
+
     def test_mesh_solid_gives_the_shells_the_stl_holds(self):
         mesh = self.program.run(4)
         solid = mesh.solid(0.05)
