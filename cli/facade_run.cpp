@@ -41,7 +41,7 @@ int run_facade(const Options& o) {
   for (const Writer* w : {writer.get(), sheet.get()})
     if (w) fmt::print("{}\n", w->summary());
   for (const Writer* w : {writer.get(), sheet.get()})
-    if (w) print_writer_warnings(*w, o);
+    if (w) print_warnings(writer_warnings(*w, o));
   return 0;
 }
 

@@ -219,7 +219,7 @@ int run_rule_file(const Options& o) {
   summary(program, o, report, writer.get(), part);
   if (sheet) fmt::print(o.format == OutputFormat::table ? stdout : stderr, "{}\n", sheet->summary());
   for (const Writer* w : {writer.get(), sheet.get()})
-    if (w) print_writer_warnings(*w, o);
+    if (w) print_warnings(writer_warnings(*w, o));
   return 0;
 }
 

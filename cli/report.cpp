@@ -59,13 +59,16 @@ std::string format_stats(const std::vector<GenerationStats>& stats) {
   return out;
 }
 
-void print_writer_warnings(const Writer& writer, const Options& o) {
-  std::fflush(stdout);  // after the summary, whatever stdout is
-  std::vector<std::string> warnings;
+std::vector<std::string> writer_warnings(const Writer& writer, const Options& o) {
   if (const std::optional<SolidReport> report = writer.solid_report(); report && o.solid)
-    warnings = solid_warnings(*report, *o.solid);
+    return solid_warnings(*report, *o.solid);
   if (const std::optional<CutSheetReport> report = writer.cut_sheet_report(); report && o.cut_sheet)
-    warnings = cut_sheet_warnings(*report, *o.cut_sheet);
+    return cut_sheet_warnings(*report, *o.cut_sheet);
+  return {};
+}
+
+void print_warnings(const std::vector<std::string>& warnings) {
+  std::fflush(stdout);  // after the summary, whatever stdout is
   for (const std::string& warning : warnings) fmt::print(stderr, "anygeo-run: warning: {}\n", warning);
 }
 

@@ -47,10 +47,11 @@ inline constexpr std::array<const char*, 9> kMeasureColumns{"corners",    "allNo
 // that has any; empty when none do.
 std::string non_finite_warnings(const std::vector<GenerationStats>& stats, const std::vector<std::string>& rule_names);
 
-// An STL's, 3MF's or cut sheet's warnings on stderr ("anygeo-run: warning: 12 faces were left
-// out: ..."), where the writer wrote solids or sheets: after the summary on stdout, which it
-// flushes first.
-void print_writer_warnings(const Writer& writer, const Options& o);
+// An STL's, 3MF's or cut sheet's warnings ("12 faces were left out: ..."), where the writer wrote
+// solids or sheets; none for the other files.
+std::vector<std::string> writer_warnings(const Writer& writer, const Options& o);
+// Them on stderr ("anygeo-run: warning: ..."): after the summary on stdout, which it flushes first.
+void print_warnings(const std::vector<std::string>& warnings);
 
 // "3 errors in file.rules", after the diagnostics themselves.
 void print_error_count(std::size_t errors, const std::string& file);

@@ -104,6 +104,7 @@ namespace {
 struct VariantRun {
   RunReport report;
   std::optional<std::string> wrote;
+  std::vector<std::string> warnings;  // a solid's
   std::exception_ptr failure;
 };
 
@@ -134,6 +135,7 @@ std::vector<VariantRun> run_variants(const Options& o, std::vector<Plan>& plans,
         if (writer) {
           writer->commit();
           runs[i].wrote = writer->summary();
+          runs[i].warnings = writer_warnings(*writer, o);
         }
       } catch (...) {
         runs[i].failure = std::current_exception();
@@ -194,12 +196,14 @@ void report_variants(const Options& o, const std::vector<std::vector<ParamOverri
                              runs[i].wrote,    std::nullopt};
     if (json) {
       records.push_back({variants[i], report.generations, summary});
+      print_warnings(runs[i].warnings);
       continue;
     }
     if (o.stats) fmt::print("{}{}:\n{}", i ? "\n" : "", programs[i].label, format_stats(report.generations));
     fmt::print("{}: generation {}: {} face{} ({}), {} corners, in {:.3f} s{}\n", programs[i].label, o.generations,
                last.faces, last.faces == 1 ? "" : "s", faces_by_size(last.faces_by_size), last.corners, report.seconds,
                summary.wrote ? ", " + *summary.wrote : std::string());
+    print_warnings(runs[i].warnings);
   }
   if (json) std::fputs(document_text(sweep_document(o.rule_file, records)).c_str(), stdout);
 }

@@ -77,7 +77,8 @@ class StlSink final : public SolidSink {
     const bool ascii = info().solid.ascii_stl;
     // Written in place: a facet at most kAsciiFacetBytes as text ("facet normal", 4 lines of 3
     // numbers of 15 characters at most, the loop's words), kFacetBytes in binary.
-    char* const start = facets_.extend(shell.triangles.size() * (ascii ? kAsciiFacetBytes : kFacetBytes));
+    const std::size_t room = shell.triangles.size() * (ascii ? kAsciiFacetBytes : kFacetBytes);
+    char* const start = facets_.extend(room);
     char* out = start;
     for (const auto& [a, b, c] : shell.triangles) {
       const Corner &p = shell.vertices[a], &q = shell.vertices[b], &r = shell.vertices[c];
@@ -101,8 +102,7 @@ class StlSink final : public SolidSink {
         out += kFacetBytes;
       }
     }
-    facets_.used -=
-        static_cast<std::size_t>(start + shell.triangles.size() * (ascii ? kAsciiFacetBytes : kFacetBytes) - out);
+    facets_.used -= room - static_cast<std::size_t>(out - start);
   }
 
   void write_solids(SolidSink& part) override {

@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 #include <cstdlib>
 #include <filesystem>
+#include <regex>
 #include <nlohmann/json.hpp>
 
 #include "cli/sweep.hpp"
@@ -149,6 +150,16 @@ TEST_F(SweepCli, WithoutOutputEachVariantGetsASummaryLineInOrder) {
   EXPECT_NE(first, std::string::npos) << out;
   EXPECT_NE(second, std::string::npos) << out;
   EXPECT_LT(first, second);
+}
+
+TEST_F(SweepCli, EachVariantsSolidsWarnAsTheSingleRunsDo) {
+  int status;
+  const std::string out = run(subdivision43() + " -g 3 --solid 0.01 --frame-width 5 --sweep w1=0.5:0.66:2 -o " +
+                                  path("s{w1}.stl"),
+                              status);
+  ASSERT_EQ(status, 0) << out;
+  const std::regex warning("warning: 172 of 172 shells were written whole, not framed");
+  EXPECT_EQ(std::distance(std::sregex_iterator(out.begin(), out.end(), warning), std::sregex_iterator()), 2) << out;
 }
 
 TEST_F(SweepCli, BadSweepsAreRefusedWithExitTwoAndWriteNothing) {
