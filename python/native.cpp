@@ -169,18 +169,24 @@ py::object check(const Program& program, int threads) {
 
 py::object params(const Program& program) { return python_value(parameters_document(program)); }
 
-// Python's keywords of a solid (thickness, base, frame, units, scale, min_feature, ascii_stl), as
-// the writers take them; ValueError saying what is wrong.
-SolidSettings solid_settings_of(const py::dict& keywords) {
-  SolidSettings s;
-  if (!keywords["thickness"].is_none()) s.thickness = keywords["thickness"].cast<float>();
-  if (!keywords["base"].is_none()) s.base = keywords["base"].cast<float>();
+// The keywords solids and cut sheets share (frame, units, scale, min_feature) into either's settings.
+template <typename Settings>
+void read_shape(const py::dict& keywords, Settings& s) {
   if (!keywords["frame"].is_none()) s.frame = keywords["frame"].cast<float>();
   const auto units = units_named(keywords["units"].cast<std::string>());
   if (!units) throw py::value_error("units must be \"mm\", \"cm\" or \"m\"");
   s.units = *units;
   s.scale = keywords["scale"].cast<float>();
   s.min_feature_mm = keywords["min_feature"].cast<double>();
+}
+
+// Python's keywords of a solid (thickness, base, frame, units, scale, min_feature, ascii_stl), as
+// the writers take them; ValueError saying what is wrong.
+SolidSettings solid_settings_of(const py::dict& keywords) {
+  SolidSettings s;
+  if (!keywords["thickness"].is_none()) s.thickness = keywords["thickness"].cast<float>();
+  if (!keywords["base"].is_none()) s.base = keywords["base"].cast<float>();
+  read_shape(keywords, s);
   s.ascii_stl = keywords["ascii_stl"].cast<bool>();
   if (const std::string problem = solid_settings_problem(s); !problem.empty()) throw py::value_error(problem);
   return s;
@@ -227,12 +233,7 @@ py::dict solid(const py::object& positions, const py::object& face_sizes, const 
 // writers take them; ValueError saying what is wrong.
 CutSheetSettings cut_sheet_settings_of(const py::dict& keywords) {
   CutSheetSettings s;
-  if (!keywords["frame"].is_none()) s.frame = keywords["frame"].cast<float>();
-  const auto units = units_named(keywords["units"].cast<std::string>());
-  if (!units) throw py::value_error("units must be \"mm\", \"cm\" or \"m\"");
-  s.units = *units;
-  s.scale = keywords["scale"].cast<float>();
-  s.min_feature_mm = keywords["min_feature"].cast<double>();
+  read_shape(keywords, s);
   s.width_mm = keywords["width"].cast<double>();
   s.height_mm = keywords["height"].cast<double>();
   if (const std::string problem = cut_sheet_settings_problem(s); !problem.empty()) throw py::value_error(problem);
