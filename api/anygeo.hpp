@@ -656,8 +656,8 @@ std::string cut_sheet_settings_problem(const CutSheetSettings& sheet);
 struct CutSheetReport {
   std::uint64_t panels = 0, sheets = 0;
   std::uint64_t outlines = 0, holes = 0, openings = 0;  // closed cut paths, of each kind
-  std::uint64_t frames_whole = 0;  // frames that would vanish or cross themselves: no opening
-  std::uint64_t narrow = 0;        // frames or openings narrower than the minimum feature
+  std::uint64_t frames_whole = 0;                       // frames that would vanish or cross themselves: no opening
+  std::uint64_t narrow = 0;                             // frames or openings narrower than the minimum feature
 };
 std::vector<std::string> cut_sheet_warnings(const CutSheetReport& report, const CutSheetSettings& sheet);
 

@@ -27,10 +27,10 @@ std::string cut_sheet_settings_problem(const CutSheetSettings& s) {
 std::vector<std::string> cut_sheet_warnings(const CutSheetReport& r, const CutSheetSettings& s) {
   std::vector<std::string> warnings;
   if (r.frames_whole)
-    warnings.push_back(fmt::format(
-        "{} faces have no opening: the frame ({} {}) is as wide as the face, or the face's centroid lies "
-        "outside one of its edges",
-        r.frames_whole, *s.frame, units_name(s.units)));
+    warnings.push_back(
+        fmt::format("{} faces have no opening: the frame ({} {}) is as wide as the face, or the face's centroid lies "
+                    "outside one of its edges",
+                    r.frames_whole, *s.frame, units_name(s.units)));
   if (r.narrow)
     warnings.push_back(
         fmt::format("{} of {} frames or openings are narrower than the minimum feature, {} mm: scale up (--scale) or "

@@ -46,7 +46,7 @@ struct Writer::State {
   std::unique_ptr<DxfSink> dxf;
 #endif
   std::unique_ptr<SceneSink> scene;
-  std::vector<std::string> sheet_labels;  // a cut sheet's, by panel
+  std::vector<std::string> sheet_labels;    // a cut sheet's, by panel
   std::optional<CutSheetReport> cut_sheet;  // once written
   Sink* sink = nullptr;
 };
@@ -180,9 +180,10 @@ std::string Writer::summary() const {
   if (s.cut_sheet) {
     const CutSheetReport& r = *s.cut_sheet;
     const CutSheetSettings& c = *s.settings.cut_sheet;
-    return fmt::format("wrote {}: {} panel{} on {} sheet{} of {:g} x {:g} mm, cut paths: {} outlines, {} holes, {} openings",
-                       s.path, r.panels, r.panels == 1 ? "" : "s", r.sheets, r.sheets == 1 ? "" : "s", c.width_mm,
-                       c.height_mm, r.outlines, r.holes, r.openings);
+    return fmt::format(
+        "wrote {}: {} panel{} on {} sheet{} of {:g} x {:g} mm, cut paths: {} outlines, {} holes, {} openings", s.path,
+        r.panels, r.panels == 1 ? "" : "s", r.sheets, r.sheets == 1 ? "" : "s", c.width_mm, c.height_mm, r.outlines,
+        r.holes, r.openings);
   }
   if (s.solid) {
     const SolidReport& r = s.solid->report();

@@ -85,15 +85,17 @@ void declare_solid_options(CLI::App& app, RawOptions& raw) {
                  "(in the file's units, after --scale)");
   app.add_option("--base", raw.base,
                  "STL and 3MF: each face a shell down to the plane z = Z (a relief plate's flat back)");
-  app.add_option("--frame-width", raw.frame_width,
-                 "STL, 3MF and --cut-sheet: each face a frame at least this wide around an opening (faces a `keep` carried stay "
-                 "whole)");
+  app.add_option(
+      "--frame-width", raw.frame_width,
+      "STL, 3MF and --cut-sheet: each face a frame at least this wide around an opening (faces a `keep` carried stay "
+      "whole)");
   app.add_option("--units", raw.units, "STL, 3MF and --cut-sheet: the unit of the file's lengths, mm, cm or m")
       ->check(CLI::IsMember({"mm", "cm", "m"}))
       ->capture_default_str();
   app.add_option("--scale", raw.scale, "STL, 3MF and --cut-sheet: every coordinate times this")->capture_default_str();
-  app.add_option("--min-feature", raw.min_feature,
-                 "STL, 3MF and --cut-sheet: warn of walls, frames and faces narrower than this many millimetres (a nozzle)")
+  app.add_option(
+         "--min-feature", raw.min_feature,
+         "STL, 3MF and --cut-sheet: warn of walls, frames and faces narrower than this many millimetres (a nozzle)")
       ->capture_default_str();
   app.add_flag("--ascii-stl", raw.ascii_stl, "STL as text rather than binary");
 }

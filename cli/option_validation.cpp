@@ -212,7 +212,8 @@ void read_choices(const RawOptions& raw, Options& o) {
 }  // namespace
 
 std::optional<std::string> validate_options(const RawOptions& raw, Options& options) {
-  for (const auto check : {check_parameters, check_pictures, check_frame, check_part, check_html, check_solid, check_cut_sheet})
+  for (const auto check :
+       {check_parameters, check_pictures, check_frame, check_part, check_html, check_solid, check_cut_sheet})
     if (Refusal refusal = check(raw, options)) return refusal;
   if (Refusal refusal = check_format(raw, options)) return refusal;
   read_choices(raw, options);

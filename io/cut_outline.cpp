@@ -37,7 +37,9 @@ double cross(const Point2& o, const Point2& a, const Point2& b) {
   return (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0]);
 }
 
-double distance(const Point2& a, const Point2& b) { return std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1])); }
+double distance(const Point2& a, const Point2& b) {
+  return std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]));
+}
 
 // Corners closer than the tolerance made one, the first of them standing for all.
 struct Welded {
@@ -129,7 +131,8 @@ std::vector<std::array<std::uint32_t, 2>> split_edges(const Welded& w, const std
 // The edge out of `at` that keeps the material on the left: the first one clockwise from the way
 // back along the edge that came in (where loops touch at a corner, each stays a loop of its own).
 std::size_t next_edge(const std::vector<Point2>& points, const Point2& in, std::uint32_t at,
-                      const std::vector<std::size_t>& candidates, const std::vector<std::array<std::uint32_t, 2>>& edges) {
+                      const std::vector<std::size_t>& candidates,
+                      const std::vector<std::array<std::uint32_t, 2>>& edges) {
   const Point2& p = points[at];
   const double back = std::atan2(in[1] - p[1], in[0] - p[0]);
   std::size_t best = candidates.front();
@@ -213,7 +216,8 @@ std::vector<Loop> union_outline(const std::vector<Point2>& corners, const std::v
       e = next_edge(w.points, w.points[from], to, candidates, boundary);
     }
     loop = straightened(std::move(loop), tolerance);
-    if (loop.size() >= 3 && std::fabs(twice_signed_area(loop)) > tolerance * tolerance) loops.push_back(std::move(loop));
+    if (loop.size() >= 3 && std::fabs(twice_signed_area(loop)) > tolerance * tolerance)
+      loops.push_back(std::move(loop));
   }
   return loops;
 }

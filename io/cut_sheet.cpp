@@ -12,8 +12,8 @@
 namespace anygeo {
 namespace {
 
-constexpr double kMargin = 10;    // mm from the sheet's edge: where clamps hold it and many beds stop
-constexpr double kGap = 5;        // mm between panels: the kerf and a strip that holds together
+constexpr double kMargin = 10;     // mm from the sheet's edge: where clamps hold it and many beds stop
+constexpr double kGap = 5;         // mm between panels: the kerf and a strip that holds together
 constexpr double kLabelGap = 1.5;  // mm between a panel and its label below
 // A sans-serif letter's advance, by its height: enough to keep labels from running into each other.
 constexpr double kAdvancePerHeight = 0.6;

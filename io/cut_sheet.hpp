@@ -26,8 +26,8 @@ struct CutSheet {
   std::size_t sheets = 0;
   std::vector<CutPanel> panels;
   CutSheetReport report;
-  static constexpr double kSheetGap = 20;     // between the sheets in the drawing
-  static constexpr double kLabelHeight = 3;   // mm: legible engraved, small beside a panel
+  static constexpr double kSheetGap = 20;    // between the sheets in the drawing
+  static constexpr double kLabelHeight = 3;  // mm: legible engraved, small beside a panel
   double sheet_x(std::size_t sheet) const { return static_cast<double>(sheet) * (width + kSheetGap); }
 };
 

@@ -51,13 +51,13 @@ void DxfSink::write_layers(DL_Dxf& dxf, DL_WriterA& dw) {
   dxf.writeLayer(dw, DL_LayerData(layer(kStartShape), 0), DL_Attributes("", 8, 100, "CONTINUOUS", 1.0));
   for (std::uint32_t r = 0; r < rule_names_.size(); ++r)
     dxf.writeLayer(dw, DL_LayerData(layer(r), 0),
-                     DL_Attributes("", 1 + static_cast<int>(r % 6), 100, "CONTINUOUS", 1.0));
+                   DL_Attributes("", 1 + static_cast<int>(r % 6), 100, "CONTINUOUS", 1.0));
   for (std::uint32_t m : material_layers) {
     const Rgb c = material_color(m);
     const auto byte = [](float v) { return static_cast<int>(std::lround(v * 255)); };
     const int rgb = byte(c.r) << 16 | byte(c.g) << 8 | byte(c.b);
     dxf.writeLayer(dw, DL_LayerData(layer(0, m), 0),
-                     DL_Attributes("", 1 + static_cast<int>((m - 1) % 6), rgb, 100, "CONTINUOUS", 1.0));
+                   DL_Attributes("", 1 + static_cast<int>((m - 1) % 6), rgb, 100, "CONTINUOUS", 1.0));
   }
   dw.tableEnd();
 }
@@ -91,7 +91,7 @@ void DxfSink::join(Sink& sink) {
     for (std::uint32_t k = 1; k + 1 < size; ++k) {
       const auto &a = p[0], &b = p[k], &c = p[k + 1];
       dxf.write3dFace(dw, DL_3dFaceData(a[0], a[1], a[2], b[0], b[1], b[2], c[0], c[1], c[2], c[0], c[1], c[2], 0.0),
-                        attributes);
+                      attributes);
       ++faces_;
     }
     if (outlines_)

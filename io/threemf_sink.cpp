@@ -34,7 +34,6 @@ constexpr const char* kRelationships =
 // The base materials' resource id; objects are numbered after it.
 constexpr std::uint32_t kMaterialsId = 1;
 
-
 const char* model_unit(Units units) {
   switch (units) {
     case Units::mm: return "millimeter";

@@ -167,7 +167,8 @@ TEST_F(CutSheets, PanelsGoOnAsManySheetsAsTheyNeedAndOneLargerThanASheetIsRefuse
   EXPECT_THROW(write("big.svg", small), std::runtime_error);
   EXPECT_FALSE(fs::exists(path("big.svg")));
   std::string output;
-  const std::string command = std::string(ANYGEO_RUN) + " " + test::source_path("examples/crown-hall/prototype-1.facade") +
+  const std::string command = std::string(ANYGEO_RUN) + " " +
+                              test::source_path("examples/crown-hall/prototype-1.facade") +
                               " --scale 20 --frame-width 0.6 --sheet-size 300x200 --cut-sheet " + path("crown.svg");
   ASSERT_EQ(test::run_command(command, output), 0) << output;
   EXPECT_NE(output.find("wrote " + path("crown.svg") + ": 44 panels on 7 sheets of 300 x 200 mm"), std::string::npos)

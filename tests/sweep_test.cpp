@@ -4,8 +4,8 @@
 #include <fmt/format.h>
 #include <cstdlib>
 #include <filesystem>
-#include <regex>
 #include <nlohmann/json.hpp>
+#include <regex>
 
 #include "cli/sweep.hpp"
 #include "tests/support.hpp"
@@ -154,9 +154,8 @@ TEST_F(SweepCli, WithoutOutputEachVariantGetsASummaryLineInOrder) {
 
 TEST_F(SweepCli, EachVariantsSolidsWarnAsTheSingleRunsDo) {
   int status;
-  const std::string out = run(subdivision43() + " -g 3 --solid 0.01 --frame-width 5 --sweep w1=0.5:0.66:2 -o " +
-                                  path("s{w1}.stl"),
-                              status);
+  const std::string out =
+      run(subdivision43() + " -g 3 --solid 0.01 --frame-width 5 --sweep w1=0.5:0.66:2 -o " + path("s{w1}.stl"), status);
   ASSERT_EQ(status, 0) << out;
   const std::regex warning("warning: 172 of 172 shells were written whole, not framed");
   EXPECT_EQ(std::distance(std::sregex_iterator(out.begin(), out.end(), warning), std::sregex_iterator()), 2) << out;
