@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <map>
 #include <unordered_map>
 
 namespace anygeo {
@@ -70,16 +69,16 @@ Welded weld(const std::vector<Point2>& corners, double tolerance) {
 std::vector<std::array<std::uint32_t, 2>> split_edges(const Welded& w, const std::vector<std::uint32_t>& starts,
                                                       double tolerance) {
   std::vector<std::array<std::uint32_t, 2>> edges;
-  double total = 0;
-  std::size_t count = 0;
+  std::vector<double> lengths;
   for (std::size_t p = 0; p + 1 < starts.size(); ++p)
     for (std::uint32_t c = starts[p]; c < starts[p + 1]; ++c) {
       const std::uint32_t next = c + 1 == starts[p + 1] ? starts[p] : c + 1;
-      total += distance(w.points[w.of_corner[c]], w.points[w.of_corner[next]]);
-      ++count;
+      lengths.push_back(distance(w.points[w.of_corner[c]], w.points[w.of_corner[next]]));
     }
-  // Cells about an edge long: an edge's walk then visits few of them.
-  Grid grid(std::max(count ? total / static_cast<double>(count) : 1.0, 4 * tolerance));
+  // Cells about as long as the median edge: the seed's faces span orders of magnitude in size, and
+  // cells as long as the mean edge would each hold hundreds of the smallest faces' corners.
+  std::nth_element(lengths.begin(), lengths.begin() + static_cast<std::ptrdiff_t>(lengths.size() / 2), lengths.end());
+  Grid grid(std::max(lengths.empty() ? 1.0 : lengths[lengths.size() / 2], 4 * tolerance));
   for (std::uint32_t id = 0; id < w.points.size(); ++id) grid.add(w.points[id], id);
   std::vector<std::uint32_t> seen(w.points.size(), UINT32_MAX);
   std::vector<std::pair<double, std::uint32_t>> on_edge;
@@ -183,17 +182,20 @@ std::vector<Loop> union_outline(const std::vector<Point2>& corners, const std::v
                                 double tolerance) {
   const Welded w = weld(corners, tolerance);
   // An edge two faces share runs once each way: the two cancel, and what is left bounds the union.
-  std::map<std::array<std::uint32_t, 2>, int> net;
-  for (const auto& [a, b] : split_edges(w, starts, tolerance)) {
-    if (a == b) continue;
-    if (a < b)
-      ++net[{a, b}];
-    else
-      --net[{b, a}];
-  }
+  // Each edge as (lower corner, higher corner, its direction), sorted so that an edge's runs meet.
+  std::vector<std::array<std::uint32_t, 3>> runs;
+  for (const auto& [a, b] : split_edges(w, starts, tolerance))
+    if (a != b) runs.push_back({std::min(a, b), std::max(a, b), a < b ? 1u : 0u});
+  std::sort(runs.begin(), runs.end());
   std::vector<std::array<std::uint32_t, 2>> boundary;
-  for (const auto& [edge, count] : net)
-    if (count != 0) boundary.push_back(count > 0 ? edge : std::array<std::uint32_t, 2>{edge[1], edge[0]});
+  for (std::size_t i = 0; i < runs.size();) {
+    int net = 0;
+    const std::size_t first = i;
+    for (; i < runs.size() && runs[i][0] == runs[first][0] && runs[i][1] == runs[first][1]; ++i)
+      net += runs[i][2] ? 1 : -1;
+    if (net > 0) boundary.push_back({runs[first][0], runs[first][1]});
+    if (net < 0) boundary.push_back({runs[first][1], runs[first][0]});
+  }
   std::sort(boundary.begin(), boundary.end());
   std::vector<std::vector<std::size_t>> leaving(w.points.size());
   for (std::size_t e = 0; e < boundary.size(); ++e) leaving[boundary[e][0]].push_back(e);
