@@ -33,4 +33,4 @@ export async function open(design) {
 }
 
 export const run = (request) => worker.run(request);
-export const exportFile = (request, format, colorBy, solid) => worker.exportFile(request, format, colorBy, solid);
+export const exportFile = (request, format, colorBy, shape) => worker.exportFile(request, format, colorBy, shape);

@@ -137,4 +137,4 @@ document.getElementById('configurator')?.addEventListener('click', () => {
 
 export const run = (request) => worker.run(request);
 
-export const exportFile = (request, format, colorBy, solid) => worker.exportFile(request, format, colorBy, solid);
+export const exportFile = (request, format, colorBy, shape) => worker.exportFile(request, format, colorBy, shape);

@@ -109,8 +109,8 @@ export class WorkerClient {
   }
 
   // As the studio's export: {blob, filename, command}; an OBJ with materials is a zip of it and its .mtl.
-  async exportFile(request, format, colorBy, solid) {
-    const body = JSON.stringify({ ...request, format, color_by: colorBy, solid });
+  async exportFile(request, format, colorBy, shape) {
+    const body = JSON.stringify({ ...request, format, color_by: colorBy, ...shape });
     const result = answered(await this.ask('export', { body }));
     return {
       blob: new Blob([result.files[result.filename]], { type: result.content_type }),

@@ -41,8 +41,25 @@ ExportName export_name(const RunRequest& request) {
   std::string stem = std::filesystem::path(request.path).stem().string();
   for (char& c : stem)
     if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_' && c != '-' && c != '.') c = '_';
-  out.filename = is_facade_file(request.path) ? fmt::format("{}.{}", stem, request.format)
-                                              : fmt::format("{}.g{}.{}", stem, request.generation, request.format);
+  const std::string kind = request.cut_sheet ? ".cut" : "";
+  out.filename = is_facade_file(request.path)
+                     ? fmt::format("{}{}.{}", stem, kind, request.format)
+                     : fmt::format("{}.g{}{}.{}", stem, request.generation, kind, request.format);
+  if (request.cut_sheet) {
+    if (out.format != Format::svg && out.format != Format::dxf)
+      throw Refusal(400, fmt::format("format '{}': a cut sheet is an svg or a dxf", request.format));
+    if (request.solid) throw Refusal(400, "a cut sheet holds no solid: give the request one of them");
+    const CutSheetSettings& c = *request.cut_sheet;
+    std::string options = "--cut-sheet " + out.filename;
+    if (c.frame) options += fmt::format(" --frame-width {}", *c.frame);
+    if (c.units != Units::mm) options += fmt::format(" --units {}", units_name(c.units));
+    if (c.scale != 1) options += fmt::format(" --scale {}", c.scale);
+    if (c.width_mm != CutSheetSettings().width_mm || c.height_mm != CutSheetSettings().height_mm)
+      options += fmt::format(" --sheet-size {}x{}", c.width_mm, c.height_mm);
+    out.command = equivalent_command(request, options);
+    out.content_type = content_type(out.format);
+    return out;
+  }
   const bool solid = out.format == Format::stl || out.format == Format::threemf;
   if (solid != request.solid.has_value())
     throw Refusal(400, solid ? fmt::format("format '{}' holds solids: give the request a solid, "
@@ -78,6 +95,7 @@ bool write_export(const RunRequest& request, const Workspace& workspace, std::ui
   WriterSettings written = output_settings(plan);
   written.color_by = parse_color_by(request.color_by.value_or("size"));
   written.solid = request.solid;
+  written.cut_sheet = request.cut_sheet;
   Writer writer(path, plan, std::move(written));
   if (execute(plan, {&writer.sink()}).cancelled) return false;
   writer.commit();

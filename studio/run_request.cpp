@@ -10,19 +10,35 @@ namespace anygeo::studio {
 
 namespace {
 
-SolidSettings solid_settings_of(const Json& j) {
-  SolidSettings s;
-  s.thickness = j.value("thickness", 0.0f);
-  if (j.contains("base") && !j.at("base").is_null()) s.base = j.at("base").get<float>();
+// What solids and cut sheets share: the frame, the units and the scale; `what` names the object.
+template <typename Settings>
+void read_shape(const Json& j, const char* what, Settings& s) {
   if (j.contains("frame") && !j.at("frame").is_null()) s.frame = j.at("frame").get<float>();
   const std::string units = j.value("units", std::string("mm"));
   if (const auto named = units_named(units)) {
     s.units = *named;
   } else {
-    throw Refusal(400, fmt::format("solid: units '{}': expected mm, cm or m", units));
+    throw Refusal(400, fmt::format("{}: units '{}': expected mm, cm or m", what, units));
   }
   s.scale = j.value("scale", 1.0f);
+}
+
+SolidSettings solid_settings_of(const Json& j) {
+  SolidSettings s;
+  s.thickness = j.value("thickness", 0.0f);
+  if (j.contains("base") && !j.at("base").is_null()) s.base = j.at("base").get<float>();
+  read_shape(j, "solid", s);
   if (const std::string problem = solid_settings_problem(s); !problem.empty()) throw Refusal(400, "solid: " + problem);
+  return s;
+}
+
+CutSheetSettings cut_sheet_settings_of(const Json& j) {
+  CutSheetSettings s;
+  read_shape(j, "cut_sheet", s);
+  s.width_mm = j.value("width", s.width_mm);
+  s.height_mm = j.value("height", s.height_mm);
+  if (const std::string problem = cut_sheet_settings_problem(s); !problem.empty())
+    throw Refusal(400, "cut_sheet: " + problem);
   return s;
 }
 
@@ -44,6 +60,8 @@ RunRequest parse_run_request(const std::string& body, const Workspace& workspace
     r.format = j.value("format", std::string());
     if (j.contains("color_by") && !j.at("color_by").is_null()) r.color_by = j.at("color_by").get<std::string>();
     if (j.contains("solid") && !j.at("solid").is_null()) r.solid = solid_settings_of(j.at("solid"));
+    if (j.contains("cut_sheet") && !j.at("cut_sheet").is_null())
+      r.cut_sheet = cut_sheet_settings_of(j.at("cut_sheet"));
   } catch (const Json::exception& e) {
     throw Refusal(400, fmt::format("the request is not a run: {}", e.what()));
   }

@@ -26,6 +26,9 @@ struct RunRequest {
   // STL and 3MF exports: {"thickness": T} or {"base": Z}, and "frame", "units", "scale" as
   // anygeo-run's --solid, --base, --frame-width, --units and --scale.
   std::optional<SolidSettings> solid;
+  // SVG and DXF exports as a laser's cut sheets: "frame", "units", "scale" and the sheet's
+  // "width" and "height" in mm, as --frame-width, --units, --scale and --sheet-size.
+  std::optional<CutSheetSettings> cut_sheet;
 };
 
 // Throws Refusal (400) for a body that is not such a request, or (403) for a path outside.

@@ -654,6 +654,27 @@ TEST_F(Studio, EachFormatAndAFacadeExportAsTheirCommandsFilesAndAnUnknownFormatO
     EXPECT_EQ(thin->status, 400);
     EXPECT_NE(thin->body.find("the thickness must be a number more than 0"), std::string::npos) << thin->body;
   }
+  for (const char* format : {"svg", "dxf"}) {
+    json sheet = run_body(kSub43, rules_text(kSub43), 3);
+    sheet["format"] = format;
+    sheet["cut_sheet"] = {{"frame", 0.5}, {"scale", 93.5}, {"width", 300}, {"height", 200}};
+    const auto made = client().Post("/api/export", sheet.dump(), "application/json");
+    ASSERT_EQ(made->status, 200) << made->body;
+    const std::string file = fmt::format("q12_t9_p2_o10.g3.cut.{}", format);
+    EXPECT_EQ(made->get_header_value("Content-Disposition"), "attachment; filename=\"" + file + "\"");
+    const std::string command = made->get_header_value("X-Anygeo-Command");
+    EXPECT_NE(command.find("--cut-sheet " + file + " --frame-width 0.5 --scale 93.5 --sheet-size 300x200"),
+              std::string::npos)
+        << command;
+    int status = 0;
+    cli(command.substr(std::strlen("anygeo-run ")), status);
+    ASSERT_EQ(status, 0);
+    EXPECT_EQ(made->body, test::read_text((dir_ / file).string())) << format;
+    sheet["format"] = "obj";
+    const auto drawing = client().Post("/api/export", sheet.dump(), "application/json");
+    EXPECT_EQ(drawing->status, 400);
+    EXPECT_NE(drawing->body.find("a cut sheet is an svg or a dxf"), std::string::npos) << drawing->body;
+  }
   json bad = run_body(kSub43, rules_text(kSub43), 3);
   bad["format"] = "stl";
   auto refused = client().Post("/api/export", bad.dump(), "application/json");

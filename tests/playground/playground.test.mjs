@@ -1,8 +1,8 @@
 // The static playground (scripts/site) in Debian's Chromium, twice: served by a plain static
 // server on 127.0.0.1, and opened from file://. Each time: the page loads to its first picture,
 // a link opens a file of the catalog, keys run generations (a newer run stops the one in
-// progress), an error shows its message in the status line, an export's bytes are anygeo-run's,
-// and a saved file survives a reload.
+// progress), an error shows its message in the status line, an export's and a cut sheet's bytes
+// are anygeo-run's, and a saved file survives a reload.
 //   ANYGEO_SITE=build-site ANYGEO_RUN=build/anygeo-run node --test tests/playground/playground.test.mjs
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
@@ -125,6 +125,27 @@ for (const [where, base] of [
       execFileSync(RUN, [...args, '--no-sync'], { cwd: SOURCE, stdio: 'pipe' });
       assert.ok(fs.readFileSync(saved).equals(fs.readFileSync(cli)), `${format}: the page's file is anygeo-run's`);
     }
+  });
+
+  test(`${where}: a cut sheet's bytes are anygeo-run's`, async () => {
+    const { page } = browser;
+    await page.fill('#exports input[name="frame"]', '0.5');
+    const [download] = await Promise.all([
+      page.waitForEvent('download'),
+      page.click('#exports button[data-format="cut-svg"]'),
+    ]);
+    assert.equal(download.suggestedFilename(), 'q12_t9_p2_o10.g5.cut.svg');
+    const saved = path.join(scratch, 'page.cut.svg');
+    await download.saveAs(saved);
+    const [program, ...args] = (await page.textContent('#command')).split(' ');
+    assert.equal(program, 'anygeo-run');
+    const at = args.indexOf('--cut-sheet') + 1;
+    assert.equal(args[at], 'q12_t9_p2_o10.g5.cut.svg');
+    const cli = path.join(scratch, args[at]);
+    args[at] = cli;
+    execFileSync(RUN, [...args, '--no-sync'], { cwd: SOURCE, stdio: 'pipe' });
+    assert.ok(fs.readFileSync(saved).equals(fs.readFileSync(cli)), "the page's cut sheet is anygeo-run's");
+    await page.fill('#exports input[name="frame"]', '');
   });
 
   test(`${where}: a saved file survives a reload`, async () => {

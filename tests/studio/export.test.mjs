@@ -62,6 +62,24 @@ test('STL and 3MF download as solids of the thickness, frame and scale in their 
   await page.waitForFunction(() => /thickness must be a number more than 0/.test(document.getElementById('command').textContent));
 });
 
+test('a cut sheet downloads as the laser SVG of the frame, scale and sheet in the fields, with the command', async () => {
+  await page.focus('#view canvas');
+  await page.keyboard.press('3');
+  await waitForFaces(page, '172');
+  await page.fill('#exports input[name="scale"]', '93.5');
+  await page.fill('#exports input[name="frame"]', '0.5');
+  await page.fill('#exports input[name="sheet"]', '300x200');
+  const [download] = await Promise.all([page.waitForEvent('download'), page.click('#exports button[data-format="cut-svg"]')]);
+  assert.match(download.suggestedFilename(), /\.g3\.cut\.svg$/);
+  const command = await page.textContent('#command');
+  assert.match(command, /--cut-sheet \S+\.g3\.cut\.svg --frame-width 0\.5 --scale 93\.5 --sheet-size 300x200$/);
+  const saved = path.join(dir, 'export.cut.svg');
+  await download.saveAs(saved);
+  const svg = fs.readFileSync(saved, 'utf8');
+  assert.match(svg, /<g id="cut"/);
+  assert.match(svg, /width="300\.000mm" height="200\.000mm"/);
+});
+
 test('above the face budget nothing is drawn: the page says how many faces, and offers the exports and the command', async () => {
   await page.fill('#budget', '10000');
   await page.press('#budget', 'Enter');

@@ -104,12 +104,13 @@ export async function run(request) {
 }
 
 // A file of the shown generation made by the CLI's writers: {blob, filename, command}. An OBJ with
-// materials comes as a zip of it and its .mtl, one download.
-export async function exportFile(request, format, colorBy, solid) {
+// materials comes as a zip of it and its .mtl, one download. `shape`: {solid} for STL and 3MF, or
+// {cut_sheet} for a laser's SVG or DXF.
+export async function exportFile(request, format, colorBy, shape) {
   const response = await fetch('/api/export', {
     method: 'POST',
     headers: { 'Content-Type': 'application/json' },
-    body: JSON.stringify({ ...request, channel: `${channel}-export`, format, color_by: colorBy, solid }),
+    body: JSON.stringify({ ...request, channel: `${channel}-export`, format, color_by: colorBy, ...shape }),
   });
   if (!response.ok) throw await failure(response);
   const disposition = response.headers.get('Content-Disposition') || '';

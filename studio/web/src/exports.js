@@ -12,9 +12,15 @@ const FORMATS = [
   ['PNG', 'png'],
   ['STL', 'stl'],
   ['3MF', '3mf'],
+  ['cut SVG', 'cut-svg'],
+  ['cut DXF', 'cut-dxf'],
 ];
-// Formats of solids, made with the fields beside the buttons (docs/fabrication.md).
+// Formats of solids and of a laser's cut sheets, made with the fields beside the buttons
+// (docs/fabrication.md).
 const SOLIDS = ['stl', '3mf'];
+const CUT_SHEETS = ['cut-svg', 'cut-dxf'];
+// The file format a button writes: a cut sheet's is its drawing's.
+const fileFormat = (format) => format.replace(/^cut-/, '');
 
 // Offers `blob` as a file named `filename`, as a link with `download` does.
 export function download(blob, filename) {
@@ -28,11 +34,15 @@ export function download(blob, filename) {
 
 // Makes `format` of what is shown (`request()`, coloured by `colorBy()` where the format has colours)
 // and downloads it; the command that makes the same file goes to `commandBox`.
-export async function exportAndDownload({ request, colorBy, commandBox, solid }, format) {
+export async function exportAndDownload({ request, colorBy, commandBox, solid, cutSheet }, format) {
   commandBox.textContent = `making ${format.toUpperCase()}…`;
   try {
-    const made = SOLIDS.includes(format) ? solid() : undefined;
-    const { blob, filename, command } = await exportFile(request(), format, colorBy(), made);
+    const shape = SOLIDS.includes(format)
+      ? { solid: solid() }
+      : CUT_SHEETS.includes(format)
+        ? { cut_sheet: cutSheet() }
+        : {};
+    const { blob, filename, command } = await exportFile(request(), fileFormat(format), colorBy(), shape);
     commandBox.textContent = command;
     download(blob, filename);
   } catch (error) {
@@ -47,26 +57,32 @@ function numberField(name, label, value, title) {
   return [input, element('label', { className: 'solid-field', title }, `${label} `, input)];
 }
 
-// What STL and 3MF are made with: the scale, a thickness in millimetres, and a frame width (empty:
-// whole faces), as --scale, --solid and --frame-width say.
+// What STL, 3MF and cut sheets are made with: the scale, a thickness in millimetres, a frame width
+// (empty: whole faces) and a cut sheet's size, as --scale, --solid, --frame-width and --sheet-size say.
 function solidFields() {
   const [scale, scaleLabel] = numberField('scale', 'scale ×', '100', 'every coordinate times this, in millimetres');
   const [thickness, thicknessLabel] = numberField('thickness', 'thick', '1', 'each shell this many millimetres thick');
   const [frame, frameLabel] = numberField('frame', 'frame', '', 'each face a frame this wide around an opening');
-  const read = () => ({
-    scale: Number(scale.value) || 1,
-    thickness: Number(thickness.value),
-    frame: frame.value === '' ? null : Number(frame.value),
-  });
-  return { read, fields: element('div', { className: 'solid-fields' }, scaleLabel, thicknessLabel, frameLabel) };
+  const sheet = element('input', { type: 'text', value: '600x400', size: 7, title: 'a cut sheet, W x H mm' });
+  sheet.name = 'sheet';
+  const sheetLabel = element('label', { className: 'solid-field', title: sheet.title }, 'sheet ', sheet);
+  const frameWidth = () => (frame.value === '' ? null : Number(frame.value));
+  const read = () => ({ scale: Number(scale.value) || 1, thickness: Number(thickness.value), frame: frameWidth() });
+  const readSheet = () => {
+    const [width, height] = sheet.value.split('x').map(Number);
+    return { scale: Number(scale.value) || 1, frame: frameWidth(), width, height };
+  };
+  const fields = element('div', { className: 'solid-fields' }, scaleLabel, thicknessLabel, frameLabel, sheetLabel);
+  return { read, readSheet, fields };
 }
 
 // A button per format (or per format of `only`, where a build writes fewer), for exportAndDownload;
 // with solids, their fields.
 export function exportButtons(shown, only) {
   const formats = FORMATS.filter(([, format]) => !only || only.includes(format));
-  const solid = formats.some(([, format]) => SOLIDS.includes(format)) ? solidFields() : null;
-  const exporting = { ...shown, solid: () => solid.read() };
+  const shaped = [...SOLIDS, ...CUT_SHEETS];
+  const solid = formats.some(([, format]) => shaped.includes(format)) ? solidFields() : null;
+  const exporting = { ...shown, solid: () => solid.read(), cutSheet: () => solid.readSheet() };
   return element(
     'div',
     { className: 'buttons' },
