@@ -62,7 +62,7 @@ std::string solid_settings_problem(const SolidSettings& s) {
 }
 
 std::string cut_sheet_settings_problem(const CutSheetSettings& s) {
-  if (const std::string problem = shape_problem(s.frame, s.scale, s.min_feature_mm); !problem.empty()) return problem;
+  if (std::string problem = shape_problem(s.frame, s.scale, s.min_feature_mm); !problem.empty()) return problem;
   if (!(s.width_mm > kLeastSheetMm && s.height_mm > kLeastSheetMm && std::isfinite(s.width_mm) &&
         std::isfinite(s.height_mm)))
     return fmt::format("a sheet must be more than {} mm each way (it keeps 10 mm margins), got {} x {} mm",

@@ -60,8 +60,7 @@ RunRequest parse_run_request(const std::string& body, const Workspace& workspace
     r.format = j.value("format", std::string());
     if (j.contains("color_by") && !j.at("color_by").is_null()) r.color_by = j.at("color_by").get<std::string>();
     if (j.contains("solid") && !j.at("solid").is_null()) r.solid = solid_settings_of(j.at("solid"));
-    if (j.contains("cut_sheet") && !j.at("cut_sheet").is_null())
-      r.cut_sheet = cut_sheet_settings_of(j.at("cut_sheet"));
+    if (j.contains("cut_sheet") && !j.at("cut_sheet").is_null()) r.cut_sheet = cut_sheet_settings_of(j.at("cut_sheet"));
   } catch (const Json::exception& e) {
     throw Refusal(400, fmt::format("the request is not a run: {}", e.what()));
   }
