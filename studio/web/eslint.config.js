@@ -15,7 +15,7 @@ export default [
     languageOptions: { ecmaVersion: 2022, sourceType: 'module', globals: globals.browser },
   },
   {
-    files: ['tests/studio/**/*.mjs', 'tests/editors/**/*.mjs', 'tests/playground/**/*.mjs', 'tests/configurator/**/*.mjs'],
+    files: ['tests/studio/**/*.mjs', 'tests/editors/**/*.mjs', 'tests/playground/**/*.mjs', 'tests/configurator/**/*.mjs', 'tests/fabrication/**/*.mjs'],
     languageOptions: { ecmaVersion: 2024, sourceType: 'module', globals: { ...globals.node, ...globals.browser } },
   },
   {

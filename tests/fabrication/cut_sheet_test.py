@@ -15,8 +15,9 @@ import unittest
 import ezdxf
 from ezdxf import recover
 
-ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-RUN = None
+import anygeo_run
+from anygeo_run import ROOT, run
+
 SUBDIVISION_43 = os.path.join(ROOT, "rules", "q12_t9_p2_o10.rules")
 WEATHERED = os.path.join(ROOT, "examples", "choices", "weathered.rules")
 PROTOTYPE_1 = os.path.join(ROOT, "examples", "crown-hall", "prototype-1.facade")
@@ -27,13 +28,6 @@ CASES = {
     "weathered": [WEATHERED, "-g", "4", "--scale", "93.5"],
     "crown": [PROTOTYPE_1, "--scale", "20", "--frame-width", "0.6", "--sheet-size", "300x200"],
 }
-
-
-def run(*arguments):
-    done = subprocess.run([RUN, *arguments], capture_output=True, text=True)
-    if done.returncode != 0:
-        raise AssertionError(f"anygeo-run {' '.join(arguments)}: {done.stderr}")
-    return done.stdout + done.stderr
 
 
 def sheet_summary(output):
@@ -131,5 +125,5 @@ class CutSheets(unittest.TestCase):
 
 
 if __name__ == "__main__":
-    RUN = sys.argv.pop(1)
+    anygeo_run.EXECUTABLE = sys.argv.pop(1)
     unittest.main()

@@ -13,8 +13,9 @@ import tempfile
 import unittest
 import zipfile
 
-ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-RUN = None
+import anygeo_run
+from anygeo_run import ROOT, run
+
 SUBDIVISION_43 = os.path.join(ROOT, "rules", "q12_t9_p2_o10.rules")
 PROTOTYPE_1 = os.path.join(ROOT, "examples", "crown-hall", "prototype-1.facade")
 # One bay of prototype 1's lower band (metres): what a fabricator prints of it to try a panel.
@@ -26,13 +27,6 @@ panel all use "{rules}" generation 4
 SCALE_43, SCALE_BAY = "93.5", "32.8"
 # Coarse layers: the slices are what is checked, not their finish.
 COARSE = ["--layer-height", "0.3", "--first-layer-height", "0.3"]
-
-
-def run(*arguments):
-    done = subprocess.run([RUN, *arguments], capture_output=True, text=True)
-    if done.returncode != 0:
-        raise AssertionError(f"anygeo-run {' '.join(arguments)}: {done.stderr}")
-    return done.stdout + done.stderr
 
 
 def volume_written(output):
@@ -150,5 +144,5 @@ class Fabrication(unittest.TestCase):
 
 
 if __name__ == "__main__":
-    RUN = sys.argv.pop(1)
+    anygeo_run.EXECUTABLE = sys.argv.pop(1)
     unittest.main(verbosity=2)
