@@ -650,7 +650,8 @@ struct CutSheetSettings {
   double min_feature_mm = 0.4;             // frames and openings narrower than this are counted
   double width_mm = 600, height_mm = 400;  // one sheet of the material
 };
-// What is wrong with the settings ("the sheet must be wider than 10 mm, got 5"), or empty.
+// What is wrong with the settings ("a sheet must be more than 20 mm each way (it keeps 10 mm
+// margins), got 10 x 400 mm"), or empty.
 std::string cut_sheet_settings_problem(const CutSheetSettings& sheet);
 
 struct CutSheetReport {

@@ -135,7 +135,7 @@ class ThreemfSink final : public SolidSink {
     }
     const std::string painted = paint == unit.paint ? "" : fmt::format(" p1=\"{}\"", paint);
     for (const auto& [a, b, c] : shell.triangles)
-      triangles_ += fmt::format("<triangle v1=\"{}\" v2=\"{}\" v3=\"{}\"{}/>\n", unit_vertices_ + a, unit_vertices_ + b,
+      fmt::format_to(std::back_inserter(triangles_), "<triangle v1=\"{}\" v2=\"{}\" v3=\"{}\"{}/>\n", unit_vertices_ + a, unit_vertices_ + b,
                                 unit_vertices_ + c, painted);
     unit_vertices_ += shell.vertices.size();
   }

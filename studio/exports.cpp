@@ -58,7 +58,10 @@ std::string ScratchFile::bytes() const {
 ExportedFile export_file(const RunRequest& request, const Workspace& workspace, std::uint64_t face_limit,
                          const std::atomic<bool>& cancel) {
   const ExportName name = export_name(request);
-  ExportedFile out{.filename = name.filename, .content_type = name.content_type, .command = name.command};
+  ExportedFile out{.file = nullptr,
+                   .filename = name.filename,
+                   .content_type = name.content_type,
+                   .command = name.command};
   auto scratch = std::make_shared<ScratchFile>(out.filename);
   if (!write_export(request, workspace, face_limit, cancel, scratch->path()))
     throw Refusal(kClientClosedRequest, "the client closed its connection");

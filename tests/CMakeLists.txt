@@ -38,6 +38,8 @@ add_executable(anygeo_tests
   zip_archive_test.cpp
   solids_test.cpp
   cut_sheet_test.cpp
+  fabrication_settings_test.cpp
+  source_test.cpp
   studio_server_test.cpp
 )
 target_link_libraries(anygeo_tests PRIVATE anygeo_cli anygeo_studio anygeo_lsp anygeo_hand_kernel anygeo_fuzz_targets GTest::gtest_main

@@ -67,9 +67,11 @@ TEST(Shells, ANonConvexFaceIsTriangulatedWithinItsOutline) {
   ASSERT_EQ(maker.make(arrow, 4, false, shell), ShellMade::solid);
   EXPECT_TRUE(closed_and_oriented(triangles_of(shell)));
   EXPECT_DOUBLE_EQ(shell_volume(shell), 6.0);
-  for (const auto& t : triangles_of(shell))
-    if (t[0][2] == 0 && t[1][2] == 0 && t[2][2] == 0)  // the front: every triangle counter-clockwise
+  for (const auto& t : triangles_of(shell)) {
+    if (t[0][2] == 0 && t[1][2] == 0 && t[2][2] == 0) {  // the front: every triangle counter-clockwise
       EXPECT_GT(triangle_normal(t[0], t[1], t[2])[2], 0);
+    }
+  }
 }
 
 TEST(Shells, AFrameIsARingAtLeastItsWidthAroundAnOpeningThrough) {
