@@ -10,6 +10,8 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <tuple>
+#include <vector>
 
 #include "io/mesh_reader.hpp"
 #include "program/source.hpp"
@@ -235,6 +237,76 @@ TEST_F(MeshReader, DamagedObjAndPlyFilesAreErrorsNamingTheLineOrItem) {
             path("element.ply") + ":3: expected 'element NAME COUNT'");
   EXPECT_EQ(error_of(write("type.ply", ply_header("ascii", "half", 3, 1))),
             path("type.ply") + ":4: unknown property type 'half'");
+}
+
+// Each way an OBJ or a PLY can be wrong, as a designer exporting from another tool might meet it:
+// the file and, where there is one, the line, then what is wrong in the file's own terms.
+TEST_F(MeshReader, EveryWayAMeshFileCanBeWrongIsOneErrorNamingTheFileAndTheLine) {
+  const std::string obj = "v 0 0 0\nv 1 0 0\nv 0 1 0\n";
+  const std::string header = "ply\nformat ascii 1.0\nelement vertex 3\n";
+  const std::string xyz = "property float x\nproperty float y\nproperty float z\n";
+  const std::string face = "element face 1\nproperty list uchar int vertex_indices\n";
+  std::filesystem::create_directories(path("folder.obj"));
+  const std::vector<std::tuple<std::string, std::string, std::string>> cases = {
+      {"index.obj", obj + "f 1 2 x\n", ":4: 'x' is not a vertex index"},
+      {"zero.obj", obj + "f 0 1 2\n", ":4: a face refers to vertex 0, but there are 3 before it"},
+      {"one.obj", "v 0 0 0\nf 1 2 3\n", ":2: a face refers to vertex 2, but there is 1 before it"},
+      {"behind.obj", obj + "f -4 1 2\n", ":4: a face refers to vertex -4, but there are 3 before it"},
+      {"ahead.obj", obj + "f 1 2 4\nv 1 1 0\n", ":4: a face refers to vertex 4, but there are 3 before it"},
+      {"huge.obj", "v 1e39 0 0\n", ":1: a vertex coordinate is not a finite float32 number"},
+      {"nan.obj", "v 0 nan 0\n", ":1: a vertex coordinate is not a finite float32 number"},
+      {"word.obj", "v 0 zero 0\n", ":1: a vertex needs three coordinates: v X Y Z"},
+      {"none.obj", "# only a comment\nv 0 0 0\n", ": the mesh has no faces"},
+      {"mesh.stl", obj, ": cannot read this mesh: give an .obj or .ply file"},
+      {"obj", obj, ": cannot read this mesh: give an .obj or .ply file"},
+      {"first.ply", "plx\n", ":1: not a PLY file: the first line must be 'ply'"},
+      {"early.ply", "ply\nformat ascii 1.0\nproperty float x\nend_header\n", ":3: a property before any element"},
+      {"open.ply", header + xyz, ": the PLY header has no format or no end_header"},
+      {"unformatted.ply", "ply\nelement vertex 0\nend_header\n", ": the PLY header has no format or no end_header"},
+      {"flat.ply", header + "property float x\nproperty float y\nend_header\n0 0\n1 0\n0 1\n",
+       ": the vertices lack an x, y or z property"},
+      {"count.ply", "ply\nformat ascii 1.0\nelement vertex many\nend_header\n", ":3: expected 'element NAME COUNT'"},
+      {"fraction.ply",
+       header + xyz +
+           "element face 1\nproperty list uchar double vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n"
+           "3 0 1 1.5\n",
+       ": face 1 of 1 refers to vertex 1.5, but there are 3"},
+      {"long.ply", header + xyz + face + "end_header\n0 0 0\n1 0 0\n0 1 0\n2000000 0 1 2\n",
+       ": face 1 of 1 has a list of 2000000 items"},
+      {"short.ply", header + xyz + face + "end_header\n0 0 0\n1 0 0\n0 1\n", ": the body ends before vertex 3 of 3"},
+      {"word.ply", header + xyz + face + "end_header\n0 0 0\n1 0 0\n0 1 z\n3 0 1 2\n",
+       ": the body ends before vertex 3 of 3"},
+      {"infinite.ply", header + xyz + face + "end_header\n0 0 0\n1 inf 0\n0 1 0\n3 0 1 2\n",
+       ": a vertex coordinate is not a finite float32 number"},
+  };
+  for (const auto& [name, text, error] : cases) EXPECT_EQ(error_of(write(name, text)), path(name) + error) << name;
+  EXPECT_EQ(error_of(path("folder.obj")), path("folder.obj") + ": cannot read: it is a directory");
+  EXPECT_EQ(error_of(path("missing.ply")), path("missing.ply") + ": cannot open: No such file or directory");
+}
+
+// What other tools write besides positions and corners, read past or read under its other names.
+TEST_F(MeshReader, PlyTypesUnderEitherNameOtherElementsAndPropertiesAndObjsOtherSpellingsAreReadAsTheirFaces) {
+  const std::string ply =
+      "ply\nformat ascii 1.0\ncomment from another tool\nelement vertex 3\nproperty float32 x\nproperty float64 y\n"
+      "property int32 z\nproperty uint8 red\nproperty list uint8 int16 neighbours\n"
+      "element face 1\nproperty uint16 flags\nproperty list uchar uint32 vertex_index\n"
+      "element edge 1\nproperty int8 a\nproperty uint32 b\nproperty int c\nproperty uint d\nproperty char e\n"
+      "property ushort f\nproperty short g\nproperty double h\nproperty list uint int32 k\n"
+      "element material 4\nend_header\n"
+      "0 0 0 255 2 1 2\n1 0 0 255 0\n0 1 0 255 1 0\n"
+      "7 3 0 1 2\n"
+      "-1 1 -2 2 1 -3 4 0.5 2 8 9\n";
+  EXPECT_EQ(read_mesh(write("tool.ply", ply)), kTriangle);
+  // A leading '+', tabs and Windows' line ends, relative indices, texture and normal indices, an
+  // extension in capitals.
+  const std::string obj = "v\t+0 0 0\r\nv 1\t0 0\r\nv 0 +1e0 0\r\nvn 0 0 1\r\nf -3/1/1 -2//1 -1\r\n";
+  EXPECT_EQ(read_mesh(write("WINDOWS.OBJ", obj)), kTriangle);
+  EXPECT_EQ(read_mesh(write("SHOUTING.PLY",
+                            "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\n"
+                            "property float y\nproperty float z\nelement face 1\n"
+                            "property list uchar int vertex_indices\nend_header\n"
+                            "0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n")),
+            kTriangle);
 }
 
 }  // namespace
