@@ -415,6 +415,97 @@ TEST_F(SplitCli, ADamagedOrForeignPartOrManifestIsOneErrorNamingItAndNothingIsWr
   refused(merged + " " + parts[0] + " " + other, "are parts of different runs (the number of parts differs)");
 }
 
+// Each format's part files edited after they were written, and manifests that disagree: one error
+// each, naming the part, and no merged file.
+TEST_F(SplitCli, EachFormatsPartsAreCheckedRecordByRecordAndTheirManifestsAgainstEachOther) {
+  const auto parts_of = [&](const std::string& ext) {
+    std::vector<std::string> parts;
+    for (int k = 1; k <= 2; ++k) {
+      parts.push_back(path(fmt::format("{}{}.{}", ext, k, ext)));
+      EXPECT_EQ(run(fmt::format("{} -g 2 --part {}/2 -o {}", crown_hall(), k, parts.back())), 0) << out;
+    }
+    return parts;
+  };
+  const auto refused = [&](const std::vector<std::string>& parts, const std::string& message) {
+    SCOPED_TRACE(message);
+    const std::string merged = path("merged." + parts[0].substr(parts[0].rfind('.') + 1));
+    EXPECT_NE(merge(merged + " " + parts[0] + " " + parts[1]), 0) << message;
+    EXPECT_NE(out.find(message), std::string::npos) << out;
+    EXPECT_FALSE(fs::exists(merged)) << message;
+  };
+  // Part 2 with `from` (its first after the first `after`) replaced by `to`, refused with
+  // `message`; then restored.
+  const auto edited = [&](const std::vector<std::string>& parts, const std::string& after, const std::string& from,
+                          const std::string& to, const std::string& message) {
+    const std::string kept = test::read_text(parts[1]);
+    std::string text = kept;
+    const std::size_t at = text.find(from, after.empty() ? 0 : text.find(after) + after.size());
+    ASSERT_NE(at, std::string::npos) << from;
+    std::ofstream(parts[1], std::ios::binary) << text.replace(at, from.size(), to);
+    refused(parts, message);
+    std::ofstream(parts[1], std::ios::binary) << kept;
+  };
+  const std::vector<std::string> obj = parts_of("obj");
+  edited(obj, "", "anygeo", "anyge0", "obj2.obj: it does not open with the run's comment; is it the file");
+  edited(obj, "\nf ", "\nf ", "\nf x", "obj2.obj: a face line is not 'f' and vertex numbers");
+  edited(obj, "\nf ", "\n", " \n", "obj2.obj: a face line is not 'f' and vertex numbers");
+  edited(obj, "\nf ", "\nf ", "\nf 123456789012345678901 ", "obj2.obj: a face line is not 'f' and vertex numbers");
+  std::string many = "\nf";
+  for (int i = 0; i < 3000; ++i) many += " 1";
+  edited(obj, "\nf ", "\nf", many, "obj2.obj: a face line is too long");
+  edited(obj, "\nf ", "\nf ", "\nv 0 0 0\nf ", "obj2.obj: it has");
+  ASSERT_EQ(merge(path("merged.obj") + " " + obj[0] + " " + obj[1]), 0) << out;  // restored, they merge
+  fs::remove(path("merged.obj"));
+
+  const std::vector<std::string> ply = parts_of("ply");
+  edited(ply, "", "element face", "element fact", "ply2.ply: its header is not the run's");
+  const std::string whole = test::read_text(ply[1]);
+  fs::resize_file(ply[1], whole.find("end_header") + 20);
+  refused(ply, "ply2.ply: it ends early");
+  std::ofstream(ply[1], std::ios::binary) << whole.substr(0, whole.size() - 3);
+  refused(ply, "ply2.ply: its last record is cut off");
+  std::ofstream(ply[1], std::ios::binary) << whole;
+
+  const std::vector<std::string> dxf = parts_of("dxf");
+  edited(dxf, "ENTITIES", "\n  0\n", "\n  O\n", "dxf2.dxf: a DXF group code is not a number");
+  edited(dxf, "", "ENTITIES", "ENTITIEZ", "dxf2.dxf: it has no whole ENTITIES section");
+  const std::string drawing = test::read_text(dxf[1]);
+  std::ofstream(dxf[1], std::ios::binary) << drawing << "  0\n";
+  refused(dxf, "dxf2.dxf: its last group has no value");
+  std::ofstream(dxf[1], std::ios::binary) << drawing;
+  ASSERT_EQ(merge(path("merged.dxf") + " " + dxf[0] + " " + dxf[1]), 0) << out;
+  fs::remove(path("merged.dxf"));
+
+  // Manifests edited: what each part says of the run must be what the others say.
+  const auto with_manifest = [&](const std::string& part, const auto& change, const std::string& message) {
+    PartManifest m = read_manifest(part);
+    const PartManifest kept = m;
+    change(m);
+    write_manifest(part, m);
+    refused(ply, message);
+    write_manifest(part, kept);
+  };
+  with_manifest(
+      ply[1], [](PartManifest& m) { m.measured = !m.measured; }, "(--stats differs)");
+  with_manifest(
+      ply[1], [](PartManifest& m) { m.outlines = !m.outlines; }, "(the output's format or settings differs)");
+  with_manifest(
+      ply[1], [](PartManifest& m) { m.materials = {"glass"}; }, "(the rules, their parameters");
+  with_manifest(
+      ply[1], [](PartManifest& m) { m.first_unit += 1; }, "their units of work do not follow on");
+  with_manifest(
+      ply[1], [](PartManifest& m) { m.vertices = 1u << 31; },
+      "vertices are more than a PLY file's int32 indices can number");
+  with_manifest(
+      ply[0], [](PartManifest& m) { m.index = 0; }, "ply1.ply: part 0/2 is no part of 2");
+  PartManifest global = read_manifest(ply[0]);
+  global.weld = Weld::global;
+  write_manifest(ply[0], global);
+  with_manifest(
+      ply[1], [](PartManifest& m) { m.weld = Weld::global; },
+      "parts weld per unit or not at all: these were welded globally");
+}
+
 TEST_F(SplitCli, PartIsRefusedWhereItCannotMerge) {
   EXPECT_EQ(run(sub43() + " -g 3 --part 1/2 -o " + path("a.png")), 2);
   EXPECT_NE(out.find("parts of pictures, glTF scenes and solids do not merge"), std::string::npos) << out;
