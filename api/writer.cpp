@@ -68,12 +68,10 @@ Writer::Writer(const std::string& path, std::vector<std::string> rule_names, int
     s.scene = std::make_unique<SceneSink>(generation, false, false, s.settings.predicted);
     s.sink = &s.scene->sink();
   } else if (s.format == Format::stl || s.format == Format::threemf) {
-    const char* name = format_name(s.format);
     if (!s.settings.solid)
       throw std::runtime_error(
-          fmt::format("{}: an {} holds solids: give them a thickness (--solid T, or a base "
-                      "plane, --base Z)",
-                      path, name));
+          fmt::format("{}: {} holds solids: give them a thickness (--solid T, or a base plane, --base Z)", path,
+                      s.format == Format::stl ? "an STL" : "a 3MF"));
     if (const std::string problem = solid_settings_problem(*s.settings.solid); !problem.empty())
       throw std::runtime_error(path + ": " + problem);
     SolidInfo info{MeshInfo{generation, Weld::none, s.settings.comment, s.rule_names, std::nullopt,

@@ -374,5 +374,42 @@ TEST(Api, ExpectationsAreVerifiedAsData) {
   EXPECT_EQ(report.failed(), 1u);
 }
 
+// A writer refuses what its file cannot hold before it makes a face, and leaves nothing behind.
+TEST(Api, AWriterRefusesSettingsItsFileCannotHoldAndLeavesTheFolderAsItWas) {
+  const test::TempDir dir("writer-refusals");
+  const auto refusal = [&](const std::string& name, const WriterSettings& settings) {
+    try {
+      Writer(dir.path(name), {"T9"}, 1, settings);
+    } catch (const std::runtime_error& e) {
+      return std::string(e.what()).substr(dir.path("").size());
+    }
+    return std::string("no error");
+  };
+  WriterSettings cut;
+  cut.cut_sheet = CutSheetSettings{};
+  EXPECT_EQ(refusal("sheet.png", cut), "sheet.png: a cut sheet is an .svg or a .dxf");
+  EXPECT_EQ(refusal("sheet.obj", cut), "sheet.obj: a cut sheet is an .svg or a .dxf");
+  cut.cut_sheet->width_mm = 10;
+  EXPECT_EQ(refusal("sheet.svg", cut),
+            "sheet.svg: a sheet must be more than 20 mm each way (it keeps 10 mm margins), got 10 x 400 mm");
+  WriterSettings solid;
+  EXPECT_EQ(refusal("print.stl", solid),
+            "print.stl: an STL holds solids: give them a thickness (--solid T, or a base plane, --base Z)");
+  EXPECT_EQ(refusal("print.3mf", solid),
+            "print.3mf: a 3MF holds solids: give them a thickness (--solid T, or a base plane, --base Z)");
+  solid.solid = SolidSettings{};
+  solid.solid->thickness = -1;
+  EXPECT_EQ(refusal("print.3mf", solid), "print.3mf: the thickness must be a number more than 0, got -1");
+  std::vector<Plan> plans;
+  plans.push_back(plan(compiled(kSub43), RunSettings{}));
+  try {
+    write_contact_sheet(plans, {"s43"}, dir.path("sheet.obj"), {});
+    ADD_FAILURE() << "a contact sheet written as an OBJ";
+  } catch (const std::runtime_error& e) {
+    EXPECT_EQ(std::string(e.what()), "a contact sheet is a PNG: " + dir.path("sheet.obj"));
+  }
+  EXPECT_TRUE(dir.empty());
+}
+
 }  // namespace
 }  // namespace anygeo
