@@ -127,6 +127,26 @@ TEST_F(Check, ChildrenThatOverlapOrRunClockwiseDoNotTile) {
       << out;
 }
 
+// Counts that hold do not make a rule right whose points overflow float32: each such rule and
+// generation fails at its expectation.
+TEST_F(Check, ARuleOrGenerationWhoseFacesHaveInfiniteCoordinatesFailsThoughItsCountsHold) {
+  const std::string file = write("overflow.rules",
+                                 "start { face (0, 0, 0) (1, 0, 0) (0, 1, 0) }\n"
+                                 "rule T <A B C> { node m = mid(B, C) + 3e38  node n = mid(m, m) + 3e38"
+                                 "  face n A B  face n C A }\n"
+                                 "expect rule T { 2 triangles, 5 nodes }\n"
+                                 "expect generation 1 { 2 triangles, 8 nodes }\n");
+  int status;
+  const std::string out = check(file, status);
+  EXPECT_EQ(status, 1) << out;
+  EXPECT_NE(out.find(":3:1: error: rule T makes 2 faces with NaN or infinite coordinates on a regular triangle"),
+            std::string::npos)
+      << out;
+  EXPECT_NE(out.find(":4:1: error: generation 1 has 2 faces with NaN or infinite coordinates"), std::string::npos)
+      << out;
+  EXPECT_NE(out.find(file + ": 2 expectations, 0 passed, 2 failed"), std::string::npos) << out;
+}
+
 TEST_F(Check, ChildrenThatLeaveGapsDoNotTile) {
   const std::string file = write("gap.rules",
                                  "rule T <A B C> { node a = mid(A, B)  node b = mid(B, C)  node c = mid(C, A)"
