@@ -19,6 +19,7 @@
 #include "io/colors.hpp"
 #include "io/float_text.hpp"
 #include "io/mesh_sink.hpp"
+#include "io/xml_text.hpp"
 #include "program/parse_number.hpp"
 #include "runtime/vm.hpp"
 #include "tests/support.hpp"
@@ -150,6 +151,15 @@ class Writers : public testing::Test {
   std::string path(const std::string& name) const { return dir_.path(name); }
   test::TempDir dir_{"writers"};
 };
+
+// Names from files and materials go into SVG and 3MF attributes: "R&D <west>.rules" must not end
+// the attribute or start an element, and an attribute holds no line break.
+TEST(XmlText, MarkupCharactersBecomeEntitiesAndLineBreaksSpaces) {
+  EXPECT_EQ(xml_escaped("R&D <west> \"2\".rules"), "R&amp;D &lt;west&gt; &quot;2&quot;.rules");
+  EXPECT_EQ(xml_escaped("glass\r\nsteel\n"), "glass  steel ");
+  EXPECT_EQ(xml_escaped("it's plain"), "it's plain");  // attributes are quoted with ", not '
+  EXPECT_EQ(xml_escaped(""), "");
+}
 
 TEST_F(Writers, AnObjFileReadsBackToTheSameFacesBitForBit) {
   const Subdivision s = test::compile_file("rules/q12_t9_p2_o10.rules");
