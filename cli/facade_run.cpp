@@ -34,8 +34,7 @@ int run_facade(const Options& o) {
   if (o.cut_sheet)
     sheet = std::make_unique<Writer>(o.cut_sheet_path, plan, cut_sheet_settings(o, output_settings(plan)));
   const RunReport report = execute(plan, {writer ? &writer->sink() : nullptr, sheet ? &sheet->sink() : nullptr});
-  if (writer) writer->commit();
-  if (sheet) sheet->commit();
+  commit_all({writer.get(), sheet.get()}, o);
   fmt::print("facade: {} panels of {} subdivisions, {} faces ({}), in {:.3f} s\n", facade.panel_count(),
              facade.subdivision_count(), report.faces, faces_by_size(report.faces_by_size), report.seconds);
   for (const Writer* w : {writer.get(), sheet.get()})

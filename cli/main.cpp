@@ -209,8 +209,7 @@ int run_rule_file(const Options& o) {
     sheet = std::make_unique<Writer>(o.cut_sheet_path, plan, cut_sheet_settings(o, output_settings(plan)));
   const RunReport report = execute(plan, {writer ? &writer->sink() : nullptr, sheet ? &sheet->sink() : nullptr});
   progress->finish();
-  if (writer) writer->commit();
-  if (sheet) sheet->commit();
+  commit_all({writer.get(), sheet.get()}, o);
   std::optional<PartManifest> part;
   if (o.part) {
     part = part_manifest(plan, report, writer.get(), o.rule_file, run_description(o));

@@ -72,6 +72,18 @@ void print_warnings(const std::vector<std::string>& warnings) {
   for (const std::string& warning : warnings) fmt::print(stderr, "anygeo-run: warning: {}\n", warning);
 }
 
+void commit_all(std::initializer_list<Writer*> writers, const Options& o) {
+  for (Writer* w : writers) {
+    if (!w) continue;
+    try {
+      w->commit();
+    } catch (...) {
+      print_warnings(writer_warnings(*w, o));
+      throw;
+    }
+  }
+}
+
 void print_error_count(std::size_t errors, const std::string& file) {
   fmt::print(stderr, "{} error{} in {}\n", errors, errors == 1 ? "" : "s", file);
 }

@@ -5,6 +5,7 @@
 #include <array>
 #include <cstdint>
 #include <cstdio>
+#include <initializer_list>
 #include <string>
 #include <vector>
 
@@ -52,6 +53,10 @@ std::string non_finite_warnings(const std::vector<GenerationStats>& stats, const
 std::vector<std::string> writer_warnings(const Writer& writer, const Options& o);
 // Them on stderr ("anygeo-run: warning: ..."): after the summary on stdout, which it flushes first.
 void print_warnings(const std::vector<std::string>& warnings);
+// Commits each writer given (null: none) in turn. One whose commit fails prints its warnings
+// before the error goes on: a solid of no shell fails as it closes, and the faces its warnings
+// count as left out are why.
+void commit_all(std::initializer_list<Writer*> writers, const Options& o);
 
 // "3 errors in file.rules", after the diagnostics themselves.
 void print_error_count(std::size_t errors, const std::string& file);

@@ -1,6 +1,7 @@
 #include "io/solid_sink.hpp"
 
 #include <algorithm>
+#include <stdexcept>
 
 namespace anygeo {
 
@@ -29,6 +30,11 @@ void SolidSink::encode() {
     unit_volumes_.push_back(volume);
     end_unit();
   }
+}
+
+void SolidSink::refuse_without_shells(const std::string& target) const {
+  if (report_.shells == 0)
+    throw std::runtime_error(target + ": no face of the output makes a shell, so there is nothing to print");
 }
 
 void SolidSink::write(MeshSink& sink) {

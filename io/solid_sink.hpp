@@ -38,6 +38,8 @@ class SolidSink : public MeshSink {
   // Writes a part's encoded shells to the file, and forgets them.
   virtual void write_solids(SolidSink& part) = 0;
   const SolidInfo& info() const { return info_; }
+  // At close, for both formats: a file of no solid is nothing a printer or a slicer can take.
+  void refuse_without_shells(const std::string& target) const;
 
  private:
   void encode() final;

@@ -54,6 +54,7 @@ class StlSink final : public SolidSink {
   }
 
   void close() override {
+    refuse_without_shells(file_->target());
     if (info().solid.ascii_stl) {
       file_->write("endsolid " + one_line(info().mesh.comment, 200) + "\n");
       return;

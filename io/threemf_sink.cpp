@@ -78,8 +78,7 @@ class ThreemfSink final : public SolidSink {
   }
 
   void close() override {
-    if (report().shells == 0)
-      throw std::runtime_error(file_->target() + ": no face of the output makes a shell, so there is nothing to print");
+    refuse_without_shells(file_->target());
     // The panels in the order their first unit came, each an object of its units' objects.
     std::string tail;
     std::uint32_t id = next_id_;
@@ -135,8 +134,8 @@ class ThreemfSink final : public SolidSink {
     }
     const std::string painted = paint == unit.paint ? "" : fmt::format(" p1=\"{}\"", paint);
     for (const auto& [a, b, c] : shell.triangles)
-      fmt::format_to(std::back_inserter(triangles_), "<triangle v1=\"{}\" v2=\"{}\" v3=\"{}\"{}/>\n", unit_vertices_ + a, unit_vertices_ + b,
-                                unit_vertices_ + c, painted);
+      fmt::format_to(std::back_inserter(triangles_), "<triangle v1=\"{}\" v2=\"{}\" v3=\"{}\"{}/>\n",
+                     unit_vertices_ + a, unit_vertices_ + b, unit_vertices_ + c, painted);
     unit_vertices_ += shell.vertices.size();
   }
 

@@ -2,13 +2,16 @@
 // met once by its reverse), its volume the face's area times the thickness, frames, bases and
 // degenerate faces; STL and 3MF the same bytes for every thread count and task size; the
 // command line's refusals.
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <map>
 #include <regex>
+#include <set>
 #include <sstream>
 
 #include "io/solid_shell.hpp"
@@ -285,6 +288,65 @@ TEST_F(SolidFiles, BadSolidSettingsAreRefusedBeforeAnyFileIsWritten) {
     EXPECT_NE(output.find(message), std::string::npos) << arguments << "\n" << output;
     EXPECT_TRUE(fs::is_empty(dir_.path(""))) << arguments;
   }
+}
+
+// A face that is a line makes no shell: no file at all is better than one a slicer refuses.
+TEST_F(SolidFiles, AnOutputOfNoShellIsOneErrorAndNoFileInEitherFormat) {
+  const std::string rules = path("line.rules");
+  std::ofstream(rules) << "start { face (0, 0, 0) (1, 0, 0) (2, 0, 0) }\nrule T <A B C> { face A B C }\n";
+  for (const std::string target : {"line.stl", "line.3mf", "line.stl --ascii-stl"}) {
+    std::string output;
+    EXPECT_EQ(test::run_command(fmt::format("{} {} -g 1 --solid 0.1 -o {}", ANYGEO_RUN, rules, path(target)), output),
+              1)
+        << target;
+    EXPECT_NE(output.find(path(target.substr(0, 8)) + ": no face of the output makes a shell, so there is nothing to "
+                                                      "print"),
+              std::string::npos)
+        << output;
+    EXPECT_NE(output.find("warning: 1 faces were left out"), std::string::npos) << output;
+    EXPECT_FALSE(fs::exists(path(target.substr(0, 8)))) << target;
+  }
+}
+
+// With materials, a 3MF's base materials are the program's, and a shell of another material than
+// its object's first is painted with its own.
+TEST_F(SolidFiles, A3mfOfAProgramWithMaterialsPaintsEachShellWithItsMaterial) {
+  std::string output;
+  ASSERT_EQ(test::run_command(fmt::format("{} {} -g 3 --solid 0.02 -o {}", ANYGEO_RUN,
+                                          test::source_path("examples/choices/framed_centre.rules"), path("m.3mf")),
+                              output),
+            0)
+      << output;
+  std::string model;
+  ASSERT_EQ(test::run_command("unzip -p " + path("m.3mf") + " 3D/3dmodel.model", model), 0);
+  EXPECT_NE(model.find("<basematerials id=\"1\">\n<base name=\"no material\" displaycolor=\"#BAB0ACFF\"/>\n"
+                       "<base name=\"bronze\" displaycolor=\"#4E79A7FF\"/>\n"
+                       "<base name=\"glass\" displaycolor=\"#F28E2BFF\"/>\n</basematerials>"),
+            std::string::npos)
+      << model.substr(0, 800);
+  EXPECT_EQ(model.find("<base name=\"Q"), std::string::npos);  // no rule's name: the materials colour it
+  const std::regex painted("<triangle v1=\"\\d+\" v2=\"\\d+\" v3=\"\\d+\" p1=\"(\\d)\"/>");
+  std::set<std::string> paints;
+  for (auto m = std::sregex_iterator(model.begin(), model.end(), painted); m != std::sregex_iterator(); ++m)
+    paints.insert((*m)[1]);
+  EXPECT_EQ(paints, (std::set<std::string>{"2"})) << "glass shells in objects that start in bronze";
+}
+
+// A binary STL whose header began "solid" would be read as ASCII by many readers.
+TEST_F(SolidFiles, ABinaryStlsHeaderNeverBeginsWithSolid) {
+  const Compilation<Program> compiled = compile_file(test::source_path("rules/q12_t9_p2_o10.rules"));
+  RunSettings settings;
+  settings.generations = 2;
+  Plan plan = anygeo::plan(*compiled.value, settings);
+  WriterSettings writer_settings = output_settings(plan);
+  writer_settings.comment = "solid ground\nfloor";
+  writer_settings.solid = thick(0.01f);
+  Writer writer(path("s.stl"), plan, writer_settings);
+  execute(plan, {&writer.sink()});
+  writer.commit();
+  const std::string bytes = test::read_text(path("s.stl"));
+  EXPECT_EQ(bytes.substr(0, 20), "# solid ground floor");
+  EXPECT_EQ(bytes.substr(20, 60), std::string(60, ' '));
 }
 
 TEST_F(SolidFiles, AFrameWiderThanEveryFaceAndATinyScaleAreCountedWarnings) {
