@@ -309,16 +309,17 @@ TEST_F(SolidFiles, AnOutputOfNoShellIsOneErrorAndNoFileInEitherFormat) {
 }
 
 // With materials, a 3MF's base materials are the program's, and a shell of another material than
-// its object's first is painted with its own.
+// its object's first is painted with its own; in metres, as a building's model is drawn.
 TEST_F(SolidFiles, A3mfOfAProgramWithMaterialsPaintsEachShellWithItsMaterial) {
   std::string output;
-  ASSERT_EQ(test::run_command(fmt::format("{} {} -g 3 --solid 0.02 -o {}", ANYGEO_RUN,
+  ASSERT_EQ(test::run_command(fmt::format("{} {} -g 3 --solid 0.02 --units m -o {}", ANYGEO_RUN,
                                           test::source_path("examples/choices/framed_centre.rules"), path("m.3mf")),
                               output),
             0)
       << output;
   std::string model;
   ASSERT_EQ(test::run_command("unzip -p " + path("m.3mf") + " 3D/3dmodel.model", model), 0);
+  EXPECT_NE(model.find("<model unit=\"meter\""), std::string::npos);
   EXPECT_NE(model.find("<basematerials id=\"1\">\n<base name=\"no material\" displaycolor=\"#BAB0ACFF\"/>\n"
                        "<base name=\"bronze\" displaycolor=\"#4E79A7FF\"/>\n"
                        "<base name=\"glass\" displaycolor=\"#F28E2BFF\"/>\n</basematerials>"),
