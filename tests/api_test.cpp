@@ -1,9 +1,13 @@
 // The public API as a front end uses it: compiling into structured diagnostics, planning a run
 // and executing it into a caller's sinks with progress, cancellation and a face limit, executing
 // a plan again, checking.
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <map>
+#include <stdexcept>
+#include <vector>
 
 #include "api/anygeo.hpp"
 #include "tests/support.hpp"
@@ -409,6 +413,73 @@ TEST(Api, AWriterRefusesSettingsItsFileCannotHoldAndLeavesTheFolderAsItWas) {
     EXPECT_EQ(std::string(e.what()), "a contact sheet is a PNG: " + dir.path("sheet.obj"));
   }
   EXPECT_TRUE(dir.empty());
+}
+
+// Arrays from numpy or typed arrays: each wrong one named by its face, none run.
+TEST(Api, StartArraysBecomeFacesOrOneErrorNamingTheFaceThatIsWrong) {
+  const std::vector<float> square = {0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0};
+  const auto faces = [&](std::vector<std::int64_t> sizes, std::vector<std::int64_t> corners) {
+    try {
+      const std::vector<Face> made =
+          faces_of_arrays(square.data(), 4, sizes.data(), sizes.size(), corners.data(), corners.size());
+      return fmt::format("{} faces, the first of {} corners", made.size(), made.empty() ? 0 : made[0].size());
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+  };
+  EXPECT_EQ(faces({4}, {0, 1, 2, 3}), "1 faces, the first of 4 corners");
+  EXPECT_EQ(faces({3, 3}, {0, 1, 2, 0, 2, 3}), "2 faces, the first of 3 corners");
+  EXPECT_EQ(faces({}, {}), "0 faces, the first of 0 corners");
+  EXPECT_EQ(faces({3, 2}, {0, 1, 2, 0, 2}), "start: face 1 has 2 corners; faces have 3 to 64");
+  EXPECT_EQ(faces({65}, {0}), "start: face 0 has 65 corners; faces have 3 to 64");
+  EXPECT_EQ(faces({-3}, {}), "start: face 0 has -3 corners; faces have 3 to 64");
+  EXPECT_EQ(faces({3, 3}, {0, 1, 2, 0}), "start: face 1 needs corners 3 to 5, but face_corners has 4");
+  EXPECT_EQ(faces({3}, {0, 1, 4}), "start: face 0 refers to vertex 4, but there are 4");
+  EXPECT_EQ(faces({3}, {0, -1, 2}), "start: face 0 refers to vertex -1, but there are 4");
+  EXPECT_EQ(faces({3}, {0, 1, 2, 3}), "start: the faces use 3 corners, but face_corners has 4");
+}
+
+// Python's mesh.solid: the writers' shells in memory, faces left whole where a keep carried them.
+TEST(Api, SolidsInMemoryAreTheWritersShellsFramedWhereNotWholeAndDegenerateFacesLeftOut) {
+  const Face square = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}};
+  const Face line = {{0, 0, 0}, {1, 0, 0}, {2, 0, 0}};
+  SolidSettings settings;
+  settings.thickness = 0.1f;
+  settings.frame = 0.2f;
+  const Solids solids = make_solids({square, line, square}, {true, false, false}, settings);
+  EXPECT_EQ(solids.report.shells, 2u);
+  EXPECT_EQ(solids.report.degenerate, 1u);
+  std::map<std::uint64_t, std::size_t> triangles_of_face;
+  for (const std::uint64_t f : solids.face) ++triangles_of_face[f];
+  // The whole square: front and back of 2 triangles each and 4 walls of 2; the frame: the ring's
+  // 8 on each side, 4 walls outside and 4 inside.
+  EXPECT_EQ(triangles_of_face, (std::map<std::uint64_t, std::size_t>{{0, 12}, {2, 32}}));
+  EXPECT_NEAR(solids.report.volume, 0.1 + 0.1 * (1 - 0.6 * 0.6), 1e-6);
+  for (const auto& t : solids.triangles)
+    for (const std::uint32_t v : t) EXPECT_LT(v, solids.positions.size());
+  settings.thickness = 0;
+  try {
+    make_solids({square}, {}, settings);
+    ADD_FAILURE() << "a solid of no thickness";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "the thickness must be a number more than 0, got 0");
+  }
+}
+
+TEST(Api, ARunWithoutStatisticsOrASinkIsRefusedAsMakingNothing) {
+  RunSettings settings;
+  settings.generations = 2;
+  settings.statistics = false;
+  Plan p = plan(compiled(kSub43), settings);
+  try {
+    execute(p, {});
+    ADD_FAILURE() << "a run that keeps nothing";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "a run without statistics needs a sink");
+  }
+  test::CollectSink sink;
+  execute(p, {&sink});  // with a sink it runs, counting nothing
+  EXPECT_EQ(sink.faces.size(), 38u);
 }
 
 }  // namespace
