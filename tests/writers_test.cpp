@@ -472,5 +472,74 @@ TEST(Coloring, ByGenerationEachFaceHasTheColourOfItsOwnAndTheLegendThoseThatOccu
   EXPECT_NE(coloring.legend().entries[0].second.r, coloring.legend().entries[1].second.r);
 }
 
+// A scene of triangles with these areas (and jaggedness the same), materials as given.
+Scene triangles_with(const std::vector<float>& areas, const std::vector<std::uint32_t>& materials = {}) {
+  Scene scene;
+  for (const float area : areas) {
+    scene.faces.positions.insert(scene.faces.positions.end(), {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}});
+    scene.starts.push_back(static_cast<std::uint32_t>(scene.faces.positions.size()));
+    scene.faces.rule.push_back(kStartShape);
+    scene.faces.root.push_back(0);
+    scene.faces.area.push_back(area);
+    scene.faces.jaggedness.push_back(area);
+  }
+  scene.faces.material.assign(materials.begin(), materials.end());
+  return scene;
+}
+
+bool same(const Rgb& a, const Rgb& b) { return a.r == b.r && a.g == b.g && a.b == b.b; }
+
+// Areas span orders of magnitude: the ramp runs over the positive finite ones on a log scale, a
+// face of no area at its low end, one that overflowed at its high end.
+TEST(Coloring, ByAreaTheLogRampSpansThePositiveFiniteValuesAndPinsTheRestToItsEnds) {
+  const Scene scene = triangles_with({1, 100, 10, 0, INFINITY, NAN, -5});
+  for (const ColorBy by : {ColorBy::area, ColorBy::jaggedness}) {
+    const Coloring coloring(by, scene, {});
+    EXPECT_TRUE(coloring.legend().ramp);
+    ASSERT_EQ(coloring.legend().entries.size(), 2u);
+    EXPECT_EQ(coloring.legend().entries[0].first, "1");
+    EXPECT_EQ(coloring.legend().entries[1].first, "100");
+    EXPECT_TRUE(same(coloring.of(0), Coloring::ramp(0)));
+    EXPECT_TRUE(same(coloring.of(1), Coloring::ramp(1)));
+    EXPECT_TRUE(same(coloring.of(2), Coloring::ramp(0.5f)));
+    EXPECT_TRUE(same(coloring.of(3), Coloring::ramp(0)));  // no area
+    EXPECT_TRUE(same(coloring.of(4), Coloring::ramp(1)));  // overflowed
+    EXPECT_TRUE(same(coloring.of(5), Coloring::ramp(0)));  // NaN
+    EXPECT_TRUE(same(coloring.of(6), Coloring::ramp(0)));
+  }
+  EXPECT_EQ(Coloring(ColorBy::area, scene, {}).legend().title, "area (log scale)");
+  // One value, or none that is positive: the ramp's middle, its ends both that value (or 1).
+  const Scene flat = triangles_with({4, 4});
+  EXPECT_TRUE(same(Coloring(ColorBy::area, flat, {}).of(1), Coloring::ramp(0.5f)));
+  EXPECT_EQ(Coloring(ColorBy::area, triangles_with({0, -1}), {}).legend().entries[1].first, "1");
+}
+
+TEST(Coloring, ByMaterialAProgramWithoutMaterialsIsOneColourNamedNoMaterial) {
+  const Scene scene = triangles_with({1, 1});
+  const Coloring coloring(ColorBy::material, scene, {});
+  ASSERT_EQ(coloring.legend().entries.size(), 1u);
+  EXPECT_EQ(coloring.legend().entries[0].first, "no material");
+  EXPECT_TRUE(same(coloring.of(1), material_color(0)));
+  // A material index past the names (a mesh of another run) falls back to none.
+  const Scene stray = triangles_with({1, 1}, {1, 7});
+  const Coloring named(ColorBy::material, stray, {}, {"", "bronze"});
+  EXPECT_TRUE(same(named.of(1), material_color(0)));
+  EXPECT_TRUE(same(named.of(0), material_color(1)));
+}
+
+TEST(Coloring, EachChoiceIsReadByItsNameAndAnotherIsAnErrorListingThem) {
+  EXPECT_EQ(parse_color_by("size"), ColorBy::size);
+  EXPECT_EQ(parse_color_by("generation"), ColorBy::generation);
+  EXPECT_EQ(parse_color_by("rule"), ColorBy::rule);
+  EXPECT_EQ(parse_color_by("area"), ColorBy::area);
+  EXPECT_EQ(parse_color_by("jaggedness"), ColorBy::jaggedness);
+  try {
+    parse_color_by("colour");
+    ADD_FAILURE() << "a choice that is not one";
+  } catch (const std::runtime_error& e) {
+    EXPECT_STREQ(e.what(), "--color-by colour: the choices are size, generation, rule, material, area, jaggedness");
+  }
+}
+
 }  // namespace
 }  // namespace anygeo
