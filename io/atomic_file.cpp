@@ -192,12 +192,15 @@ AtomicFile::~AtomicFile() {
   release_slot(slot_);
 }
 
-void AtomicFile::fail(const char* what) {
-  const int error = errno;
-  close(fd_);
+void AtomicFile::fail(const char* what) { fail(what, std::strerror(errno)); }
+
+// Ends the write: the temporary removed, the target as it was.
+void AtomicFile::fail(const char* what, const char* reason) {
+  const std::string message = target_ + ": " + what + ": " + reason;
+  if (fd_ >= 0) close(fd_);
   unlink(temporary_.c_str());
   fd_ = -1;
-  throw std::runtime_error(target_ + ": " + what + ": " + std::strerror(error));
+  throw std::runtime_error(message);
 }
 
 void AtomicFile::write(const void* data, std::size_t size) {
@@ -248,11 +251,13 @@ void AtomicFile::copy_from(int fd, std::size_t offset, std::size_t size) {
   const auto end = static_cast<loff_t>(offset + size);
   std::vector<char> buffer;
   while (from < end) {
-    ssize_t n = copy_in_kernel(fd, &from, fd_, static_cast<std::size_t>(end - from));
+    const auto wanted = static_cast<std::size_t>(end - from);
+    ssize_t n = copy_in_kernel(fd, &from, fd_, wanted);
     if (n < 0 && (errno == EXDEV || errno == ENOSYS || errno == EINVAL)) {
       // No in-kernel copy between these files: read and write through a buffer.
       buffer.resize(1 << 20);
-      n = ::pread(fd, buffer.data(), std::min<std::size_t>(buffer.size(), static_cast<std::size_t>(end - from)), from);
+      n = ::pread(fd, buffer.data(), std::min(buffer.size(), wanted), from);
+      if (n < 0 && errno != EINTR) fail("cannot copy");
       if (n > 0) {
         write(buffer.data(), static_cast<std::size_t>(n));
         from += n;
@@ -263,7 +268,7 @@ void AtomicFile::copy_from(int fd, std::size_t offset, std::size_t size) {
       if (errno == EINTR) continue;
       fail("cannot write");
     }
-    if (n == 0) fail("cannot copy: source ended early");
+    if (n == 0) fail("cannot copy", "source ended early");
     size_ += static_cast<std::size_t>(n);
   }
 }
@@ -272,18 +277,11 @@ void AtomicFile::copy_from(int fd, std::size_t offset, std::size_t size) {
 // cut may leave the new name on an empty file), the rename on disk before commit returns.
 void AtomicFile::commit() {
   if (synced_ && fsync(fd_) != 0) fail("cannot write it to disk");
-  if (close(fd_) != 0) {
-    const int error = errno;
-    unlink(temporary_.c_str());
-    fd_ = -1;
-    throw std::runtime_error(target_ + ": cannot write: " + std::strerror(error));
-  }
+  // The descriptor is gone even when close fails (Linux), and must not be closed again.
+  const int closed = close(fd_);
   fd_ = -1;
-  if (std::rename(temporary_.c_str(), destination_.c_str()) != 0) {
-    const int error = errno;
-    unlink(temporary_.c_str());
-    throw std::runtime_error(target_ + ": cannot rename the finished file into place: " + std::strerror(error));
-  }
+  if (closed != 0) fail("cannot write");
+  if (std::rename(temporary_.c_str(), destination_.c_str()) != 0) fail("cannot rename the finished file into place");
   if (synced_) sync_folder(folder_, target_);
 }
 

@@ -48,7 +48,8 @@ class AtomicFile {
 
  private:
   void create_temporary();
-  [[noreturn]] void fail(const char* what);
+  [[noreturn]] void fail(const char* what);  // for the reason errno gives
+  [[noreturn]] void fail(const char* what, const char* reason);
   void copy_from(int fd, std::size_t offset, std::size_t size);
   std::string target_;       // as given, for messages
   std::string destination_;  // what it names once symbolic links are followed: the file replaced

@@ -47,22 +47,13 @@ using Operands = const std::uint32_t*;
 #endif
 
 // The store loops are inlined into each instruction, where the compiler sees the value's lambda and
-// vectorises the two together. A coverage build (scripts/coverage defines ANYGEO_COVERAGE) leaves
-// them functions: gcov adds the branches of every inlined copy to the loop's one line, each
-// instruction's beside every other's, where an instantiation's are reported apart, so that a loop
-// can be told run or not by its instantiations together.
-#ifdef ANYGEO_COVERAGE
-#define ANYGEO_STORE_LOOP inline
-#else
-#define ANYGEO_STORE_LOOP [[gnu::always_inline]] inline
-#endif
-
+// vectorises the two together.
 // A register with more homes than this has the rest copied from its first after the pass, while
 // that is in L1. None of the catalog's has more than T9's centroid, a corner of all six children.
 constexpr std::size_t kStoredAtOnce = 6;
 
 template <std::size_t Planes, typename Value>
-ANYGEO_STORE_LOOP void store(float* const* to, std::size_t n, Value value) {
+[[gnu::always_inline]] inline void store(float* const* to, std::size_t n, Value value) {
   static_assert(Planes >= 1 && Planes <= kStoredAtOnce);
   float* d0 = to[0];
   [[maybe_unused]] float* d1 = Planes > 1 ? to[1] : nullptr;
@@ -85,7 +76,7 @@ ANYGEO_STORE_LOOP void store(float* const* to, std::size_t n, Value value) {
 
 // value(i), lane by lane, into each of `to`.
 template <typename Value>
-ANYGEO_STORE_LOOP void store_all(const Frame& f, std::span<float* const> to, Value value) {
+[[gnu::always_inline]] inline void store_all(const Frame& f, std::span<float* const> to, Value value) {
   switch (std::min(to.size(), kStoredAtOnce)) {
     case 1: return store<1>(to.data(), f.n, value);
     case 2: return store<2>(to.data(), f.n, value);
@@ -99,7 +90,7 @@ ANYGEO_STORE_LOOP void store_all(const Frame& f, std::span<float* const> to, Val
 
 // Register `reg` = value(i), into its homes, or in place where it has none.
 template <typename Value>
-ANYGEO_STORE_LOOP void produce(const Frame& f, std::uint32_t reg, Value value) {
+[[gnu::always_inline]] inline void produce(const Frame& f, std::uint32_t reg, Value value) {
   const std::span<float* const> homes = f.homes.of(reg);
   if (homes.empty()) return store<1>(f.r + reg, f.n, value);
   store_all(f, homes, value);
@@ -111,7 +102,8 @@ ANYGEO_STORE_LOOP void produce(const Frame& f, std::uint32_t reg, Value value) {
 using Xyz = std::array<float, 3>;
 
 template <std::size_t Planes, typename Value>
-ANYGEO_STORE_LOOP void store_xyz(float* const* x, float* const* y, float* const* z, std::size_t n, Value value) {
+[[gnu::always_inline]] inline void store_xyz(float* const* x, float* const* y, float* const* z, std::size_t n,
+                                             Value value) {
   float *x0 = x[0], *y0 = y[0], *z0 = z[0];
   [[maybe_unused]] float *x1 = Planes > 1 ? x[1] : nullptr, *y1 = Planes > 1 ? y[1] : nullptr,
                          *z1 = Planes > 1 ? z[1] : nullptr;
@@ -131,7 +123,7 @@ ANYGEO_STORE_LOOP void store_xyz(float* const* x, float* const* y, float* const*
 }
 
 template <typename Value>
-ANYGEO_STORE_LOOP void produce_node(const Frame& f, std::uint32_t reg, Value value) {
+[[gnu::always_inline]] inline void produce_node(const Frame& f, std::uint32_t reg, Value value) {
   const std::span<float*const> x = f.homes.of(reg), y = f.homes.of(reg + 1), z = f.homes.of(reg + 2);
   switch (x.size()) {
     case 0: return store_xyz<1>(f.r + reg, f.r + reg + 1, f.r + reg + 2, f.n, value);
@@ -145,7 +137,7 @@ ANYGEO_STORE_LOOP void produce_node(const Frame& f, std::uint32_t reg, Value val
 // Two registers computed in one pass, value(i) giving both, each into its homes: one or two
 // each (an edge point's), from one loop; more, from one loop each.
 template <std::size_t P, std::size_t Q, typename Value>
-ANYGEO_STORE_LOOP void store_pair(float* const* p, float* const* q, std::size_t n, Value value) {
+[[gnu::always_inline]] inline void store_pair(float* const* p, float* const* q, std::size_t n, Value value) {
   float *p0 = p[0], *q0 = q[0];
   [[maybe_unused]] float *p1 = P > 1 ? p[1] : nullptr, *q1 = Q > 1 ? q[1] : nullptr;
   ANYGEO_LANES_INDEPENDENT
@@ -160,7 +152,7 @@ ANYGEO_STORE_LOOP void store_pair(float* const* p, float* const* q, std::size_t 
 }
 
 template <typename Value>
-ANYGEO_STORE_LOOP void produce_pair(const Frame& f, std::uint32_t p, std::uint32_t q, Value value) {
+[[gnu::always_inline]] inline void produce_pair(const Frame& f, std::uint32_t p, std::uint32_t q, Value value) {
   std::span<float*const> to_p = f.homes.of(p), to_q = f.homes.of(q);
   if (to_p.empty()) to_p = {f.r + p, 1};
   if (to_q.empty()) to_q = {f.r + q, 1};

@@ -52,6 +52,13 @@ target_compile_definitions(anygeo_tests PRIVATE
 add_dependencies(anygeo_tests anygeo-run anygeo-merge anygeo-fmt)
 gtest_discover_tests(anygeo_tests DISCOVERY_TIMEOUT 60)
 
+# Output files against system calls that fail: an executable of its own, since it defines the C
+# library's write, fsync, rename and the rest for the whole process (atomic_file_faults_test.cpp).
+add_executable(anygeo_fault_tests atomic_file_faults_test.cpp support.cpp)
+target_link_libraries(anygeo_fault_tests PRIVATE anygeo_api GTest::gtest_main ${CMAKE_DL_LIBS})
+target_compile_definitions(anygeo_fault_tests PRIVATE ANYGEO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(anygeo_fault_tests DISCOVERY_TIMEOUT 60)
+
 # Every rule file carries its own expectations: each is a test of its own, run by anygeo-run.
 file(GLOB_RECURSE rule_files CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/rules/*.rules" "${PROJECT_SOURCE_DIR}/examples/*.rules")
 foreach(rule_file ${rule_files})

@@ -211,9 +211,11 @@ INSTANTIATE_TEST_SUITE_P(Golden, GoldenOutput, testing::ValuesIn(kGoldens),
                          });
 
 TEST(GoldenOutputs, TheManifestNamesOnlyOutputsThisTestMakes) {
-  for (const auto& [name, line] : parse_manifest(test::read_text(test::source_path(kManifest))))
+  for (const auto& entry : parse_manifest(test::read_text(test::source_path(kManifest)))) {
+    const std::string& name = entry.first;
     EXPECT_TRUE(std::any_of(kGoldens.begin(), kGoldens.end(), [&](const Golden& g) { return g.name == name; }))
         << kManifest << " has a line for " << name << ", which no golden makes";
+  }
 }
 
 TEST(GoldenOutputs, TheTimingColumnAndTheSummarysTimesAreAllThatIsLeftOut) {

@@ -506,6 +506,72 @@ TEST_F(SplitCli, EachFormatsPartsAreCheckedRecordByRecordAndTheirManifestsAgains
       "parts weld per unit or not at all: these were welded globally");
 }
 
+// What a part holds is counted as it is copied, and must be what its manifest says; the manifests
+// must agree on the run, and the output be a file of the parts' format.
+TEST_F(SplitCli, APartsFileMustHoldWhatItsManifestCountsAndTheOutputBeOfThePartsFormat) {
+  const auto parts_of = [&](const std::string& ext) {
+    std::vector<std::string> parts;
+    for (int k = 1; k <= 2; ++k) {
+      parts.push_back(path(fmt::format("{}{}.{}", ext, k, ext)));
+      EXPECT_EQ(run(fmt::format("{} -g 2 --part {}/2 -o {}", crown_hall(), k, parts.back())), 0) << out;
+    }
+    return parts;
+  };
+  const auto refused = [&](const std::string& merged, const std::vector<std::string>& parts,
+                           const std::string& message) {
+    SCOPED_TRACE(message);
+    EXPECT_NE(merge(merged + " " + parts[0] + " " + parts[1]), 0);
+    EXPECT_NE(out.find(message), std::string::npos) << out;
+    EXPECT_FALSE(fs::exists(merged));
+  };
+  const auto with_manifest = [&](const std::vector<std::string>& parts, const std::string& merged, const auto& change,
+                                 const std::string& message) {
+    PartManifest m = read_manifest(parts[1]);
+    const PartManifest kept = m;
+    change(m);
+    write_manifest(parts[1], m);
+    refused(merged, parts, message);
+    write_manifest(parts[1], kept);
+  };
+  const std::vector<std::string> ply = parts_of("ply"), dxf = parts_of("dxf");
+  {  // the header and the manifest both say one face more than the records hold
+    const std::string kept = test::read_text(ply[1]);
+    const PartManifest second = read_manifest(ply[1]);
+    const std::string element = fmt::format("element face {}\n", second.faces);
+    std::string text = kept;
+    ASSERT_NE(text.find(element), std::string::npos);
+    std::ofstream(ply[1], std::ios::binary)
+        << text.replace(text.find(element), element.size(), fmt::format("element face {}\n", second.faces + 1));
+    with_manifest(
+        ply, path("m.ply"), [](PartManifest& m) { m.faces += 1; },
+        fmt::format("ply2.ply: it has {} faces, its manifest {}", second.faces, second.faces + 1));
+    std::ofstream(ply[1], std::ios::binary) << kept;
+  }
+  const PartManifest drawing = read_manifest(dxf[1]);
+  with_manifest(
+      dxf, path("m.dxf"), [](PartManifest& m) { m.faces += 1; },
+      fmt::format("dxf2.dxf: it has {} entities, its manifest {}", drawing.faces + drawing.lines,
+                  drawing.faces + drawing.lines + 1));
+  with_manifest(
+      ply, path("m.ply"), [](PartManifest& m) { m.count = 3; }, "(the number of parts differs)");
+  with_manifest(
+      ply, path("m.ply"), [](PartManifest& m) { m.generation += 1; }, "(the rules, their parameters");
+  with_manifest(
+      ply, path("m.ply"), [](PartManifest& m) { m.comment += " again"; }, "(the output's format or settings differs)");
+  with_manifest(
+      ply, path("m.ply"), [](PartManifest& m) { m.index = 1; }, "ply1.ply and " + ply[1] + " are both part 1/2");
+
+  refused(path("merged"), ply, "merged: parts merge into .obj, .ply or .dxf");
+  refused(path("a.d/merged"), ply, "a.d/merged: parts merge into .obj, .ply or .dxf");
+  refused(path("merged.obj"), ply, "ply1.ply is a .ply, not the .obj of " + path("merged.obj"));
+
+  const std::string kept = test::read_text(ply[1]);
+  fs::remove(ply[1]);
+  refused(path("m.ply"), ply, "ply2.ply: cannot read it: No such file or directory");
+  std::ofstream(ply[1], std::ios::binary) << kept;
+  EXPECT_EQ(merge(path("m.ply") + " " + ply[0] + " " + ply[1]), 0) << out;  // restored, they merge
+}
+
 TEST_F(SplitCli, PartIsRefusedWhereItCannotMerge) {
   EXPECT_EQ(run(sub43() + " -g 3 --part 1/2 -o " + path("a.png")), 2);
   EXPECT_NE(out.find("parts of pictures, glTF scenes and solids do not merge"), std::string::npos) << out;

@@ -135,6 +135,60 @@ TEST(Shells, DegenerateFacesMakeNoShell) {
   EXPECT_EQ(hair.make(far, 3, true, shell), ShellMade::degenerate);
 }
 
+// A corner on another edge, or an edge along another: either end of either edge, as the outline
+// runs either way round. A triangulation of such an outline has triangles of no area.
+TEST(Shells, AnOutlineThatTouchesItselfMakesNoShell) {
+  ShellMaker maker(thick(1));
+  Shell shell;
+  const Corner corner_on_a_later_edge[] = {{0, 0, 0}, {4, 0, 0}, {4, 4, 0}, {2, 0, 0}, {0, 4, 0}};
+  const Corner corner_on_an_earlier_edge[] = {{0, 4, 0}, {2, 0, 0}, {4, 4, 0}, {4, 0, 0}, {0, 0, 0}};
+  const Corner first_corner_on_an_edge[] = {{2, 0, 0}, {4, 4, 0}, {4, 0, 0}, {0, 0, 0}, {0, 4, 0}};
+  const Corner edges_along_each_other[] = {{0, 0, 0}, {4, 0, 0}, {4, 2, 0}, {3, 0, 0}, {1, 0, 0}, {0, 2, 0}};
+  for (const auto& [outline, size] : {std::pair{corner_on_a_later_edge, 5}, std::pair{corner_on_an_earlier_edge, 5},
+                                      std::pair{first_corner_on_an_edge, 5}, std::pair{edges_along_each_other, 6}}) {
+    EXPECT_EQ(maker.make(outline, size, true, shell), ShellMade::degenerate) << "the outline of " << size << " corners";
+    std::vector<Corner> reversed(outline, outline + size);
+    std::reverse(reversed.begin(), reversed.end());
+    EXPECT_EQ(maker.make(reversed.data(), size, true, shell), ShellMade::degenerate) << "reversed";
+  }
+  // A corner on another edge's line but beyond its end, (6, 0) past (4, 0): a face like any other.
+  const Corner beside[] = {{0, 0, 0}, {4, 0, 0}, {4, 4, 0}, {6, 0, 0}, {6, 5, 0}, {0, 5, 0}};
+  EXPECT_EQ(maker.make(beside, 6, true, shell), ShellMade::solid);
+  EXPECT_TRUE(closed_and_oriented(triangles_of(shell)));
+}
+
+// Below the base, the shell reaches up to it, its top facing down; the face's winding seen from
+// above is reversed for it, whichever way it ran.
+TEST(Shells, UnderABaseEachShellReachesStraightUpToThePlaneItsTopFacingDown) {
+  SolidSettings s;
+  s.base = 1.0f;
+  ShellMaker maker(s);
+  Shell shell;
+  const Corner counter_clockwise[] = {{0, 0, 0}, {2, 0, 0}, {2, 2, 0}, {0, 2, 0}};
+  const Corner clockwise[] = {{0, 0, 0}, {0, 2, 0}, {2, 2, 0}, {2, 0, 0}};
+  for (const Corner* square : {counter_clockwise, clockwise}) {
+    ASSERT_EQ(maker.make(square, 4, true, shell), ShellMade::solid);
+    EXPECT_TRUE(closed_and_oriented(triangles_of(shell)));
+    EXPECT_DOUBLE_EQ(shell_volume(shell), 4.0);
+    for (const auto& t : triangles_of(shell))
+      if (t[0][2] == 0 && t[1][2] == 0 && t[2][2] == 0) EXPECT_LT(triangle_normal(t[0], t[1], t[2])[2], 0);
+  }
+}
+
+// Far from the origin a float32 has no room for a narrow frame: its opening would round onto the
+// outline, and the face is written whole instead.
+TEST(Shells, AFrameThatRoundsAwayInFloat32IsWrittenWhole) {
+  SolidSettings s = thick(1);
+  s.frame = 0.001f;
+  ShellMaker maker(s);
+  Shell shell;
+  const float x = 1e7f, y = 1e7f;  // float32's step is 1 there
+  const Corner far[] = {{x, y, 0}, {x + 8, y, 0}, {x + 8, y + 8, 0}, {x, y + 8, 0}};
+  EXPECT_EQ(maker.make(far, 4, true, shell), ShellMade::frame_whole);
+  EXPECT_TRUE(closed_and_oriented(triangles_of(shell)));
+  EXPECT_EQ(shell_volume(Shell{}), 0.0);
+}
+
 TEST(Shells, AFaceTwistedOutOfItsPlaneIsTriangulatedInPlan) {
   // Generation 4 of Subdivision 43: a quad whose shift crosses it over seen along its normal.
   const Corner twisted[] = {{-0.234052032f, -0.5f, 0.154476553f},
