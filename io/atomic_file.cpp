@@ -11,6 +11,7 @@
 #include <csignal>
 #include <cstdio>
 #include <cstring>
+#include <memory>
 #include <mutex>
 #include <optional>
 #include <set>
@@ -203,8 +204,31 @@ void AtomicFile::fail(const char* what, const char* reason) {
   throw std::runtime_error(message);
 }
 
+// Large writes go through a buffer that stays in cache, copied there by the process's memcpy. On
+// the machines anygeo is measured on (KVM guests), the kernel copies into the page cache from a
+// buffer that is not in cache at a tenth of its rate from one that is (103 MB, 2026-12-25: 0.20 to
+// 0.35 s written straight from an encoded part, 0.03 s through 256 KiB); dd is fast for the same
+// reason, its one buffer always in cache. Elsewhere the copy costs a memcpy, a few percent.
+constexpr std::size_t kThroughCache = 256 << 10;
+
+char* cache_sized_buffer() {
+  thread_local const std::unique_ptr<char[]> buffer(new char[kThroughCache]);
+  return buffer.get();
+}
+
 void AtomicFile::write(const void* data, std::size_t size) {
   const char* p = static_cast<const char*>(data);
+  if (size <= kThroughCache) return write_from(p, size);
+  char* const through = cache_sized_buffer();
+  for (std::size_t done = 0; done < size;) {
+    const std::size_t n = std::min(kThroughCache, size - done);
+    std::memcpy(through, p + done, n);
+    write_from(through, n);
+    done += n;
+  }
+}
+
+void AtomicFile::write_from(const char* p, std::size_t size) {
   while (size > 0) {
     const ssize_t n = ::write(fd_, p, size);
     if (n < 0) {
@@ -219,8 +243,11 @@ void AtomicFile::write(const void* data, std::size_t size) {
 
 void AtomicFile::write_at(std::size_t offset, const void* data, std::size_t size) {
   const char* p = static_cast<const char*>(data);
+  char* const through = size > kThroughCache ? cache_sized_buffer() : nullptr;
   for (std::size_t done = 0; done < size;) {
-    const ssize_t n = ::pwrite(fd_, p + done, size - done, static_cast<off_t>(offset + done));
+    const std::size_t most = through ? std::min(kThroughCache, size - done) : size - done;
+    if (through) std::memcpy(through, p + done, most);
+    const ssize_t n = ::pwrite(fd_, through ? through : p + done, most, static_cast<off_t>(offset + done));
     if (n < 0) {
       if (errno == EINTR) continue;
       // Not fail(): other threads may be writing through the descriptor; the destructor removes the file.

@@ -48,6 +48,7 @@ class AtomicFile {
 
  private:
   void create_temporary();
+  void write_from(const char* p, std::size_t size);
   [[noreturn]] void fail(const char* what);  // for the reason errno gives
   [[noreturn]] void fail(const char* what, const char* reason);
   void copy_from(int fd, std::size_t offset, std::size_t size);

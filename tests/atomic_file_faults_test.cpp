@@ -337,6 +337,26 @@ TEST_F(FailingSystemCalls, InterruptedAndShortWritesAreCarriedOnUntilTheFileIsWh
   EXPECT_EQ(test::read_text(target), new_text() + "the end\n");
 }
 
+// A part's encoded bytes, megabytes, go to the kernel in pieces through a buffer in cache
+// (io/atomic_file.cpp says why): each piece may itself be written short or interrupted.
+TEST_F(FailingSystemCalls, ALargeWriteGoesThroughInPiecesAndComesOutWholeAtTheEndOrAtAnOffset) {
+  std::string large(3 * (1 << 20) + 7, '\0');
+  for (std::size_t i = 0; i < large.size(); ++i) large[i] = static_cast<char>('a' + i * 7919 % 26);
+  const std::string target = old_target();
+  {
+    AtomicFile file(target);
+    const ShortWrites short_by_a_pipe(100'000);
+    const Fault signals(Call::write, EINTR, 4, 3);
+    file.write(large);
+    const Fault pwrite_signals(Call::pwrite, EINTR, 2, 1);
+    file.write_at(1 << 20, std::string_view(large).substr(0, 300'000));
+    file.commit();
+  }
+  std::string expected = large;
+  expected.replace(1 << 20, 300'000, large.substr(0, 300'000));
+  EXPECT_TRUE(test::read_text(target) == expected) << "the file differs from what was written";
+}
+
 // write_at: a header patched at the end, a part's block at its place.
 TEST_F(FailingSystemCalls, AWriteAtAnOffsetIsRetriedWhenInterruptedAndReportedWhenItFails) {
   const std::string target = old_target();
