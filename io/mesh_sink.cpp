@@ -133,7 +133,7 @@ void MeshSink::join(Sink& sink) {
   part.columns_.jaggedness.clear();
   part.columns_.face_corners.clear();
   part.unit_ends_.clear();
-  part.bytes_.size = 0;
+  part.bytes_.clear();
   part.unit_vertices_.clear();
 }
 

@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "api/anygeo.hpp"
+#include "io/encoded_bytes.hpp"
 #include "io/vertex_welder.hpp"
 #include "runtime/sink.hpp"
 
@@ -73,19 +74,8 @@ class MeshSink : public Sink {
   };
   std::vector<UnitEnd> unit_ends_;
   std::uint64_t index_offset_ = 0;
-  // The part encoded for the file, `size` bytes. Grown as needed but never zeroed or shrunk:
-  // parts are reused from task to task, and zeroing or fresh pages cost about as much as encoding.
-  struct Bytes {
-    std::unique_ptr<char[]> data;
-    std::size_t size = 0, capacity = 0;
-    char* room(std::size_t n) {
-      if (n > capacity) {
-        capacity = n + n / 4;
-        data.reset(new char[capacity]);
-      }
-      return data.get();
-    }
-  } bytes_;
+  // The part encoded for the file.
+  EncodedBytes bytes_;
 
   virtual std::unique_ptr<MeshSink> make_part() const = 0;
   // Encodes columns_.positions, columns_.face_sizes and columns_.face_corners (+ index_offset_) into bytes_.

@@ -30,9 +30,10 @@ class ObjSink final : public MeshSink {
     std::size_t longest_group = 0;
     for (const std::string& g : groups_) longest_group = std::max(longest_group, g.size());
     for (const std::string& u : uses_) longest_group = std::max(longest_group, u.size());
-    char* const start =
-        bytes_.room(columns_.positions.size() * 51 + columns_.face_sizes.size() * (2 + 2 * longest_group) +
-                    columns_.face_corners.size() * 21);
+    const std::size_t most = columns_.positions.size() * 51 + columns_.face_sizes.size() * (2 + 2 * longest_group) +
+                             columns_.face_corners.size() * 21;
+    bytes_.clear();
+    char* const start = bytes_.extend(most);
     char* out = start;
     std::size_t vertex = 0, face = 0, at = 0;
     for (const UnitEnd& unit : unit_ends_) {
@@ -67,12 +68,12 @@ class ObjSink final : public MeshSink {
         *out++ = '\n';
       }
     }
-    bytes_.size = static_cast<std::size_t>(out - start);
+    bytes_.drop(most - static_cast<std::size_t>(out - start));
   }
 
   void write(MeshSink& part) override {
-    const Bytes& bytes = static_cast<ObjSink&>(part).bytes_;
-    file_->write(bytes.data.get(), bytes.size);
+    const EncodedBytes& bytes = static_cast<ObjSink&>(part).bytes_;
+    file_->write(bytes.data(), bytes.size());
   }
 
  private:

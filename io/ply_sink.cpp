@@ -119,7 +119,7 @@ class PlySink final : public MeshSink {
     if (!in_place_) return;
     auto& part = static_cast<PlySink&>(sink);
     file_->write_at(part.vertex_at_, part.columns_.positions.data(), part.columns_.positions.size() * 12);
-    file_->write_at(part.face_at_, part.bytes_.data.get(), part.bytes_.size);
+    file_->write_at(part.face_at_, part.bytes_.data(), part.bytes_.size());
   }
 
  protected:
@@ -131,8 +131,9 @@ class PlySink final : public MeshSink {
   // split_ marks where.
   void encode() override {
     const std::size_t vertex_bytes = in_place_ ? 0 : columns_.positions.size() * 12;
-    bytes_.size = vertex_bytes + columns_.face_sizes.size() * record_ + columns_.face_corners.size() * 4;
-    char* const start = bytes_.room(bytes_.size);
+    bytes_.clear();
+    char* const start =
+        bytes_.extend(vertex_bytes + columns_.face_sizes.size() * record_ + columns_.face_corners.size() * 4);
     if (vertex_bytes) std::memcpy(start, columns_.positions.data(), vertex_bytes);
     char* out = start + vertex_bytes;
     std::size_t at = 0;
@@ -160,8 +161,8 @@ class PlySink final : public MeshSink {
   void write(MeshSink& sink) override {
     if (in_place_) return;  // written when finished
     auto& part = static_cast<PlySink&>(sink);
-    file_->write(part.bytes_.data.get(), part.split_);
-    faces_->write(part.bytes_.data.get() + part.split_, part.bytes_.size - part.split_);
+    file_->write(part.bytes_.data(), part.split_);
+    faces_->write(part.bytes_.data() + part.split_, part.bytes_.size() - part.split_);
   }
 
  private:

@@ -9,6 +9,7 @@
 #include <string_view>
 
 #include "io/atomic_file.hpp"
+#include "io/encoded_bytes.hpp"
 #include "io/float_text.hpp"
 #include "io/solid_sink.hpp"
 
@@ -103,34 +104,16 @@ class StlSink final : public SolidSink {
         out += kFacetBytes;
       }
     }
-    facets_.used -= room - static_cast<std::size_t>(out - start);
+    facets_.drop(room - static_cast<std::size_t>(out - start));
   }
 
   void write_solids(SolidSink& part) override {
-    Encoded& bytes = static_cast<StlSink&>(part).facets_;
-    file_->write(bytes.data.get(), bytes.used);
-    bytes.used = 0;
+    EncodedBytes& facets = static_cast<StlSink&>(part).facets_;
+    file_->write(facets.data(), facets.size());
+    facets.clear();
   }
 
  private:
-  // A part's facets, encoded. Kept from task to task and grown by copying, never zeroed: fresh
-  // pages and zeroing cost as much as the encoding.
-  struct Encoded {
-    std::unique_ptr<char[]> data;
-    std::size_t used = 0, capacity = 0;
-    void reserve(std::size_t n) {
-      if (n <= capacity) return;
-      capacity = n;
-      std::unique_ptr<char[]> grown(new char[capacity]);         // not zeroed
-      if (used > 0) std::memcpy(grown.get(), data.get(), used);  // data is null before the first
-      data = std::move(grown);
-    }
-    char* extend(std::size_t n) {
-      if (used + n > capacity) reserve((used + n) + (used + n) / 2);
-      used += n;
-      return data.get() + used - n;
-    }
-  };
   static char* text(char* out, std::string_view words) { return std::copy(words.begin(), words.end(), out); }
   static char* numbers(const std::array<float, 3>& v, char* out) {
     for (const float c : v) {
@@ -140,7 +123,7 @@ class StlSink final : public SolidSink {
     return out;
   }
   AtomicFile* file_;
-  Encoded facets_;
+  EncodedBytes facets_;  // a part's
 };
 
 }  // namespace

@@ -17,6 +17,7 @@
 
 #include "io/atomic_file.hpp"
 #include "io/colors.hpp"
+#include "io/encoded_bytes.hpp"
 #include "io/float_text.hpp"
 #include "io/mesh_sink.hpp"
 #include "io/xml_text.hpp"
@@ -327,6 +328,26 @@ TEST_F(Writers, FilesAreByteIdenticalForEveryThreadCountAndTaskSize) {
               << "threads " << threads << ", units per task " << units;
         }
     }
+}
+
+// A part's bytes grow from kilobytes past the 2 MiB where they move to huge pages, and keep what
+// was written each time.
+TEST(EncodedBytes, GrowingKeepsWhatWasWrittenAndDropGivesBackWhatWasNot) {
+  EncodedBytes bytes;
+  std::string expected;
+  for (std::size_t piece = 1000; expected.size() < (5u << 20); piece *= 2) {
+    char* at = bytes.extend(piece + 10);
+    for (std::size_t i = 0; i < piece; ++i) at[i] = static_cast<char>('a' + (expected.size() + i) % 23);
+    bytes.drop(10);
+    for (std::size_t i = 0; i < piece; ++i) expected += static_cast<char>('a' + expected.size() % 23);
+    ASSERT_EQ(bytes.size(), expected.size());
+    ASSERT_TRUE(std::string_view(bytes.data(), bytes.size()) == expected) << "after " << expected.size() << " bytes";
+  }
+  bytes.clear();
+  EXPECT_EQ(bytes.size(), 0u);
+  bytes.reserve(1);  // never shrinks
+  std::memcpy(bytes.extend(3), "end", 3);
+  EXPECT_EQ(std::string_view(bytes.data(), bytes.size()), "end");
 }
 
 TEST_F(Writers, AFileThatIsNotCommittedLeavesNothingBehind) {
