@@ -219,6 +219,12 @@ class FailingSystemCalls : public testing::Test {
     }
   }
 
+  // What a failed write leaves: the old file as it was, and no temporary beside it.
+  void expect_old_file_alone(const std::string& target) const {
+    EXPECT_EQ(test::read_text(target), "the old file\n");
+    EXPECT_EQ(names(), std::vector<std::string>{"out.obj"});
+  }
+
   // A target holding "the old file".
   std::string old_target() const {
     const std::string target = path("out.obj");
@@ -237,8 +243,7 @@ TEST_F(FailingSystemCalls, AFullDiskInTheMiddleOfAWriteKeepsTheOldFileAndLeavesN
     message = write_in_pieces(target, new_text());
   }
   EXPECT_EQ(message, target + ": cannot write: No space left on device");
-  EXPECT_EQ(test::read_text(target), "the old file\n");
-  EXPECT_EQ(names(), std::vector<std::string>{"out.obj"});
+  expect_old_file_alone(target);
 }
 
 TEST_F(FailingSystemCalls, ADiskThatCannotSyncTheFileFailsTheWriteBeforeTheRename) {
@@ -249,8 +254,7 @@ TEST_F(FailingSystemCalls, ADiskThatCannotSyncTheFileFailsTheWriteBeforeTheRenam
     message = write_in_pieces(target, new_text());
   }
   EXPECT_EQ(message, target + ": cannot write it to disk: Input/output error");
-  EXPECT_EQ(test::read_text(target), "the old file\n");
-  EXPECT_EQ(names(), std::vector<std::string>{"out.obj"});
+  expect_old_file_alone(target);
 }
 
 TEST_F(FailingSystemCalls, AScratchOutputIsNeverSynced) {
@@ -273,8 +277,7 @@ TEST_F(FailingSystemCalls, AnErrorReportedOnlyAtCloseFailsTheWrite) {
     message = write_in_pieces(target, new_text());
   }
   EXPECT_EQ(message, target + ": cannot write: Disk quota exceeded");
-  EXPECT_EQ(test::read_text(target), "the old file\n");
-  EXPECT_EQ(names(), std::vector<std::string>{"out.obj"});
+  expect_old_file_alone(target);
 }
 
 TEST_F(FailingSystemCalls, ARefusedRenameKeepsTheOldFileAndRemovesTheFinishedOne) {
@@ -285,8 +288,7 @@ TEST_F(FailingSystemCalls, ARefusedRenameKeepsTheOldFileAndRemovesTheFinishedOne
     message = write_in_pieces(target, new_text());
   }
   EXPECT_EQ(message, target + ": cannot rename the finished file into place: Device or resource busy");
-  EXPECT_EQ(test::read_text(target), "the old file\n");
-  EXPECT_EQ(names(), std::vector<std::string>{"out.obj"});
+  expect_old_file_alone(target);
 }
 
 // After the rename the new file is in place; what fails is the promise that it survives a power
@@ -438,8 +440,7 @@ TEST_F(FailingSystemCalls, ACopyThatFailsOrRunsOutOfSourceIsAnErrorNamingTheTarg
     const Fault failing(Call::pread, EIO);
     EXPECT_EQ(message(0), target + ": cannot copy: Input/output error");
   }
-  EXPECT_EQ(test::read_text(target), "the old file\n");
-  EXPECT_EQ(names(), std::vector<std::string>{"out.obj"});
+  expect_old_file_alone(target);
 }
 
 // The signal handler's table holds 16 paths (it may not allocate): files past it are written as

@@ -232,6 +232,15 @@ class SplitCli : public testing::Test {
     ASSERT_TRUE(fs::exists(path(a)) && fs::exists(path(b)));
     EXPECT_EQ(test::read_text(path(a)), test::read_text(path(b))) << a << " and " << b << " differ";
   }
+  // Crown Hall's generation 2 in two parts, EXT1.EXT and EXT2.EXT.
+  std::vector<std::string> crown_hall_parts(const std::string& ext) {
+    std::vector<std::string> parts;
+    for (int k = 1; k <= 2; ++k) {
+      parts.push_back(path(fmt::format("{}{}.{}", ext, k, ext)));
+      EXPECT_EQ(run(fmt::format("{} -g 2 --part {}/2 -o {}", crown_hall(), k, parts.back())), 0) << out;
+    }
+    return parts;
+  }
   std::string sub43() const { return test::source_path(kSub43); }
   std::string crown_hall() const {
     return test::source_path(kSub43) + " --start " + test::source_path("examples/crown-hall/building.obj");
@@ -418,14 +427,6 @@ TEST_F(SplitCli, ADamagedOrForeignPartOrManifestIsOneErrorNamingItAndNothingIsWr
 // Each format's part files edited after they were written, and manifests that disagree: one error
 // each, naming the part, and no merged file.
 TEST_F(SplitCli, EachFormatsPartsAreCheckedRecordByRecordAndTheirManifestsAgainstEachOther) {
-  const auto parts_of = [&](const std::string& ext) {
-    std::vector<std::string> parts;
-    for (int k = 1; k <= 2; ++k) {
-      parts.push_back(path(fmt::format("{}{}.{}", ext, k, ext)));
-      EXPECT_EQ(run(fmt::format("{} -g 2 --part {}/2 -o {}", crown_hall(), k, parts.back())), 0) << out;
-    }
-    return parts;
-  };
   const auto refused = [&](const std::vector<std::string>& parts, const std::string& message) {
     SCOPED_TRACE(message);
     const std::string merged = path("merged." + parts[0].substr(parts[0].rfind('.') + 1));
@@ -445,7 +446,7 @@ TEST_F(SplitCli, EachFormatsPartsAreCheckedRecordByRecordAndTheirManifestsAgains
     refused(parts, message);
     std::ofstream(parts[1], std::ios::binary) << kept;
   };
-  const std::vector<std::string> obj = parts_of("obj");
+  const std::vector<std::string> obj = crown_hall_parts("obj");
   edited(obj, "", "anygeo", "anyge0", "obj2.obj: it does not open with the run's comment; is it the file");
   edited(obj, "\nf ", "\nf ", "\nf x", "obj2.obj: a face line is not 'f' and vertex numbers");
   edited(obj, "\nf ", "\n", " \n", "obj2.obj: a face line is not 'f' and vertex numbers");
@@ -457,7 +458,7 @@ TEST_F(SplitCli, EachFormatsPartsAreCheckedRecordByRecordAndTheirManifestsAgains
   ASSERT_EQ(merge(path("merged.obj") + " " + obj[0] + " " + obj[1]), 0) << out;  // restored, they merge
   fs::remove(path("merged.obj"));
 
-  const std::vector<std::string> ply = parts_of("ply");
+  const std::vector<std::string> ply = crown_hall_parts("ply");
   edited(ply, "", "element face", "element fact", "ply2.ply: its header is not the run's");
   const std::string whole = test::read_text(ply[1]);
   fs::resize_file(ply[1], whole.find("end_header") + 20);
@@ -466,7 +467,7 @@ TEST_F(SplitCli, EachFormatsPartsAreCheckedRecordByRecordAndTheirManifestsAgains
   refused(ply, "ply2.ply: its last record is cut off");
   std::ofstream(ply[1], std::ios::binary) << whole;
 
-  const std::vector<std::string> dxf = parts_of("dxf");
+  const std::vector<std::string> dxf = crown_hall_parts("dxf");
   edited(dxf, "ENTITIES", "\n  0\n", "\n  O\n", "dxf2.dxf: a DXF group code is not a number");
   edited(dxf, "", "ENTITIES", "ENTITIEZ", "dxf2.dxf: it has no whole ENTITIES section");
   const std::string drawing = test::read_text(dxf[1]);
@@ -509,14 +510,6 @@ TEST_F(SplitCli, EachFormatsPartsAreCheckedRecordByRecordAndTheirManifestsAgains
 // What a part holds is counted as it is copied, and must be what its manifest says; the manifests
 // must agree on the run, and the output be a file of the parts' format.
 TEST_F(SplitCli, APartsFileMustHoldWhatItsManifestCountsAndTheOutputBeOfThePartsFormat) {
-  const auto parts_of = [&](const std::string& ext) {
-    std::vector<std::string> parts;
-    for (int k = 1; k <= 2; ++k) {
-      parts.push_back(path(fmt::format("{}{}.{}", ext, k, ext)));
-      EXPECT_EQ(run(fmt::format("{} -g 2 --part {}/2 -o {}", crown_hall(), k, parts.back())), 0) << out;
-    }
-    return parts;
-  };
   const auto refused = [&](const std::string& merged, const std::vector<std::string>& parts,
                            const std::string& message) {
     SCOPED_TRACE(message);
@@ -533,7 +526,7 @@ TEST_F(SplitCli, APartsFileMustHoldWhatItsManifestCountsAndTheOutputBeOfTheParts
     refused(merged, parts, message);
     write_manifest(parts[1], kept);
   };
-  const std::vector<std::string> ply = parts_of("ply"), dxf = parts_of("dxf");
+  const std::vector<std::string> ply = crown_hall_parts("ply"), dxf = crown_hall_parts("dxf");
   {  // the header and the manifest both say one face more than the records hold
     const std::string kept = test::read_text(ply[1]);
     const PartManifest second = read_manifest(ply[1]);
