@@ -216,16 +216,22 @@ char* cache_sized_buffer() {
   return buffer.get();
 }
 
-void AtomicFile::write(const void* data, std::size_t size) {
+// Hands `put` the bytes in pieces of at most kThroughCache, each with its offset in them: the bytes
+// themselves if they fit, else each piece copied into the buffer in cache.
+template <typename Put>
+void through_cache(const void* data, std::size_t size, Put put) {
   const char* p = static_cast<const char*>(data);
-  if (size <= kThroughCache) return write_from(p, size);
+  if (size <= kThroughCache) return put(p, size, 0);
   char* const through = cache_sized_buffer();
-  for (std::size_t done = 0; done < size;) {
+  for (std::size_t done = 0; done < size; done += kThroughCache) {
     const std::size_t n = std::min(kThroughCache, size - done);
     std::memcpy(through, p + done, n);
-    write_from(through, n);
-    done += n;
+    put(through, n, done);
   }
+}
+
+void AtomicFile::write(const void* data, std::size_t size) {
+  through_cache(data, size, [this](const char* p, std::size_t n, std::size_t) { write_from(p, n); });
 }
 
 void AtomicFile::write_from(const char* p, std::size_t size) {
@@ -242,19 +248,17 @@ void AtomicFile::write_from(const char* p, std::size_t size) {
 }
 
 void AtomicFile::write_at(std::size_t offset, const void* data, std::size_t size) {
-  const char* p = static_cast<const char*>(data);
-  char* const through = size > kThroughCache ? cache_sized_buffer() : nullptr;
-  for (std::size_t done = 0; done < size;) {
-    const std::size_t most = through ? std::min(kThroughCache, size - done) : size - done;
-    if (through) std::memcpy(through, p + done, most);
-    const ssize_t n = ::pwrite(fd_, through ? through : p + done, most, static_cast<off_t>(offset + done));
-    if (n < 0) {
-      if (errno == EINTR) continue;
-      // Not fail(): other threads may be writing through the descriptor; the destructor removes the file.
-      throw std::runtime_error(target_ + ": cannot write: " + std::strerror(errno));
+  through_cache(data, size, [&](const char* p, std::size_t n, std::size_t at) {
+    for (std::size_t done = 0; done < n;) {
+      const ssize_t written = ::pwrite(fd_, p + done, n - done, static_cast<off_t>(offset + at + done));
+      if (written < 0) {
+        if (errno == EINTR) continue;
+        // Not fail(): other threads may be writing through the descriptor; the destructor removes the file.
+        throw std::runtime_error(target_ + ": cannot write: " + std::strerror(errno));
+      }
+      done += static_cast<std::size_t>(written);
     }
-    done += static_cast<std::size_t>(n);
-  }
+  });
 }
 
 void AtomicFile::append_contents_of(AtomicFile& other) { copy_from(other.fd_, 0, other.size_); }
@@ -276,17 +280,16 @@ static ssize_t copy_in_kernel([[maybe_unused]] int from_fd, [[maybe_unused]] lof
 void AtomicFile::copy_from(int fd, std::size_t offset, std::size_t size) {
   auto from = static_cast<loff_t>(offset);
   const auto end = static_cast<loff_t>(offset + size);
-  std::vector<char> buffer;
   while (from < end) {
     const auto wanted = static_cast<std::size_t>(end - from);
     ssize_t n = copy_in_kernel(fd, &from, fd_, wanted);
     if (n < 0 && (errno == EXDEV || errno == ENOSYS || errno == EINVAL)) {
-      // No in-kernel copy between these files: read and write through a buffer.
-      buffer.resize(1 << 20);
-      n = ::pread(fd, buffer.data(), std::min(buffer.size(), wanted), from);
+      // No in-kernel copy between these files: read and write through the buffer in cache.
+      char* const through = cache_sized_buffer();
+      n = ::pread(fd, through, std::min(kThroughCache, wanted), from);
       if (n < 0 && errno != EINTR) fail("cannot copy");
       if (n > 0) {
-        write(buffer.data(), static_cast<std::size_t>(n));
+        write(through, static_cast<std::size_t>(n));
         from += n;
         continue;
       }
