@@ -1,6 +1,7 @@
 // Every kind of output anygeo-run makes, byte for byte as it is: Subdivision 43, a Crown Hall
-// prototype and a --start mesh in each format, and the text of --stats and --dump. A change that
-// is meant to keep the outputs (a restructuring, a faster writer) must pass this unchanged.
+// prototype and a --start mesh in each format, solids and frames as STL and 3MF, and the text of
+// --stats and --dump. A change that is meant to keep the outputs (a restructuring, a faster
+// writer) must pass this unchanged.
 //
 // Text printed on stdout is kept whole in tests/golden/NAME. Files written with -o are too large
 // for the repository (up to 6 MB each), so tests/golden/outputs.manifest keeps one line per file:
@@ -62,6 +63,12 @@ const std::vector<Golden> kGoldens = {
     {"building_frame_face_g3.obj", kBuilding + " --frame face -g 3 -j 2", Kept::hashed},
     {"building_frame_face_g3.ply", kBuilding + " --frame face -g 3 -j 2", Kept::hashed},
     {"building_frame_world_g2.ply", kBuilding + " --frame world -g 2 -j 2", Kept::hashed},
+    {"sub43_g6.stl", kSub43 + " -g 6 --solid 0.02 -j 2", Kept::hashed},
+    {"sub43_g5_frames.stl", kSub43 + " -g 5 --solid 0.02 --frame-width 0.002 -j 2", Kept::hashed},
+    {"sub43_g4_ascii.stl", kSub43 + " -g 4 --solid 0.02 --ascii-stl -j 2", Kept::hashed},
+    {"sub43_g5_frames.3mf", kSub43 + " -g 5 --solid 0.02 --frame-width 0.002 -j 2", Kept::hashed},
+    {"crown_hall_prototype_1_frames.stl", kPrototype + " --solid 0.05 --frame-width 0.01 -j 2", Kept::hashed},
+    {"crown_hall_prototype_1.3mf", kPrototype + " --base -0.2 -j 2", Kept::hashed},
 };
 
 const std::string kManifest = "tests/golden/outputs.manifest";
