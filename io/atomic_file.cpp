@@ -204,27 +204,20 @@ void AtomicFile::fail(const char* what, const char* reason) {
   throw std::runtime_error(message);
 }
 
-// Large writes go through a buffer that stays in cache, copied there by the process's memcpy. On
-// the machines anygeo is measured on (KVM guests), the kernel copies into the page cache from a
-// buffer that is not in cache at a tenth of its rate from one that is (103 MB, 2026-12-25: 0.20 to
-// 0.35 s written straight from an encoded part, 0.03 s through 256 KiB); dd is fast for the same
-// reason, its one buffer always in cache. Elsewhere the copy costs a memcpy, a few percent.
-constexpr std::size_t kThroughCache = 256 << 10;
-
 char* cache_sized_buffer() {
-  thread_local const std::unique_ptr<char[]> buffer(new char[kThroughCache]);
+  thread_local const std::unique_ptr<char[]> buffer(new char[AtomicFile::kThroughCache]);
   return buffer.get();
 }
 
-// Hands `put` the bytes in pieces of at most kThroughCache, each with its offset in them: the bytes
+// Hands `put` the bytes in pieces of at most AtomicFile::kThroughCache, each with its offset in them: the bytes
 // themselves if they fit, else each piece copied into the buffer in cache.
 template <typename Put>
 void through_cache(const void* data, std::size_t size, Put put) {
   const char* p = static_cast<const char*>(data);
-  if (size <= kThroughCache) return put(p, size, 0);
+  if (size <= AtomicFile::kThroughCache) return put(p, size, 0);
   char* const through = cache_sized_buffer();
-  for (std::size_t done = 0; done < size; done += kThroughCache) {
-    const std::size_t n = std::min(kThroughCache, size - done);
+  for (std::size_t done = 0; done < size; done += AtomicFile::kThroughCache) {
+    const std::size_t n = std::min(AtomicFile::kThroughCache, size - done);
     std::memcpy(through, p + done, n);
     put(through, n, done);
   }
@@ -286,7 +279,7 @@ void AtomicFile::copy_from(int fd, std::size_t offset, std::size_t size) {
     if (n < 0 && (errno == EXDEV || errno == ENOSYS || errno == EINVAL)) {
       // No in-kernel copy between these files: read and write through the buffer in cache.
       char* const through = cache_sized_buffer();
-      n = ::pread(fd, through, std::min(kThroughCache, wanted), from);
+      n = ::pread(fd, through, std::min(AtomicFile::kThroughCache, wanted), from);
       if (n < 0 && errno != EINTR) fail("cannot copy");
       if (n > 0) {
         write(through, static_cast<std::size_t>(n));

@@ -28,6 +28,13 @@ class AtomicFile {
   AtomicFile(const AtomicFile&) = delete;
   AtomicFile& operator=(const AtomicFile&) = delete;
 
+  // Large writes go through a buffer that stays in cache, copied there by the process's memcpy, in
+  // pieces of kThroughCache bytes; smaller ones go to the system as they are. On the machines
+  // anygeo is measured on (KVM guests), the kernel copies into the page cache from a buffer that is
+  // not in cache at a tenth of its rate from one that is (103 MB, 2026-12-25: 0.20 to 0.35 s
+  // written straight from an encoded part, 0.03 s through 256 KiB); dd is fast for the same reason,
+  // its one buffer always in cache. Elsewhere the copy costs a memcpy, a few percent.
+  static constexpr std::size_t kThroughCache = 256 << 10;
   void write(const void* data, std::size_t size);
   void write(std::string_view text) { write(text.data(), text.size()); }
   // Writes at an offset: over bytes already written (a header whose counts are known only at the

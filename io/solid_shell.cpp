@@ -284,14 +284,6 @@ double record_shell(SolidReport& report, ShellMade made, const ShellMaker& maker
   return shell_volume(shell);
 }
 
-std::array<double, 3> triangle_normal(const Corner& a, const Corner& b, const Corner& c) {
-  const double ux = static_cast<double>(b[0]) - a[0], uy = static_cast<double>(b[1]) - a[1],
-               uz = static_cast<double>(b[2]) - a[2];
-  const double vx = static_cast<double>(c[0]) - a[0], vy = static_cast<double>(c[1]) - a[1],
-               vz = static_cast<double>(c[2]) - a[2];
-  return {uy * vz - uz * vy, uz * vx - ux * vz, ux * vy - uy * vx};
-}
-
 // The tetrahedra reach from the shell's first vertex, not the origin: a panel far from the origin
 // then loses no digits to cancellation.
 double shell_volume(const Shell& shell) {

@@ -73,8 +73,6 @@ SolidReport empty_solid_report();
 double record_shell(SolidReport& report, ShellMade made, const ShellMaker& maker, const Shell& shell,
                     const SolidSettings& settings);
 
-// Twice the triangle's area vector: its direction the facet normal STL records.
-std::array<double, 3> triangle_normal(const Corner& a, const Corner& b, const Corner& c);
 // The volume a closed shell's triangles enclose (the divergence theorem: the signed tetrahedra
 // from the origin), in double.
 double shell_volume(const Shell& shell);

@@ -22,6 +22,15 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// Twice the triangle's area vector, along its normal.
+std::array<double, 3> triangle_normal(const Corner& a, const Corner& b, const Corner& c) {
+  const double ux = static_cast<double>(b[0]) - a[0], uy = static_cast<double>(b[1]) - a[1],
+               uz = static_cast<double>(b[2]) - a[2];
+  const double vx = static_cast<double>(c[0]) - a[0], vy = static_cast<double>(c[1]) - a[1],
+               vz = static_cast<double>(c[2]) - a[2];
+  return {uy * vz - uz * vy, uz * vx - ux * vz, ux * vy - uy * vx};
+}
+
 // Every directed edge of a closed, consistently oriented surface is met exactly once by its
 // reverse; edges are compared by their corners' coordinates, as STL readers compare them.
 bool closed_and_oriented(const std::vector<std::array<Corner, 3>>& triangles) {
@@ -170,8 +179,11 @@ TEST(Shells, UnderABaseEachShellReachesStraightUpToThePlaneItsTopFacingDown) {
     ASSERT_EQ(maker.make(square, 4, true, shell), ShellMade::solid);
     EXPECT_TRUE(closed_and_oriented(triangles_of(shell)));
     EXPECT_DOUBLE_EQ(shell_volume(shell), 4.0);
-    for (const auto& t : triangles_of(shell))
-      if (t[0][2] == 0 && t[1][2] == 0 && t[2][2] == 0) EXPECT_LT(triangle_normal(t[0], t[1], t[2])[2], 0);
+    for (const auto& t : triangles_of(shell)) {
+      if (t[0][2] == 0 && t[1][2] == 0 && t[2][2] == 0) {
+        EXPECT_LT(triangle_normal(t[0], t[1], t[2])[2], 0);
+      }
+    }
   }
 }
 
