@@ -236,8 +236,23 @@ void AtomicFile::write_from(const char* p, std::size_t size) {
     }
     p += n;
     size -= static_cast<std::size_t>(n);
-    size_ += static_cast<std::size_t>(n);
+    grown(static_cast<std::size_t>(n));
   }
+}
+
+// A synced file's pages start for the disk every few megabytes, while the run goes on making the
+// rest, so that commit's fsync waits for the last few only: a generation-7 STL (103 MB) spent 64
+// ms in fsync after its run, where dd, the same bytes, writes and syncs in 104 ms in all. The
+// request does not wait for the disk; an error it meets, fsync reports.
+void AtomicFile::grown(std::size_t bytes) {
+  size_ += bytes;
+#ifdef SYNC_FILE_RANGE_WRITE
+  constexpr std::size_t kWritebackBytes = std::size_t{8} << 20;
+  if (!synced_ || size_ - written_back_ < kWritebackBytes) return;
+  sync_file_range(fd_, static_cast<off_t>(written_back_), static_cast<off_t>(size_ - written_back_),
+                  SYNC_FILE_RANGE_WRITE);
+  written_back_ = size_;
+#endif
 }
 
 void AtomicFile::write_at(std::size_t offset, const void* data, std::size_t size) {
@@ -292,7 +307,7 @@ void AtomicFile::copy_from(int fd, std::size_t offset, std::size_t size) {
       fail("cannot write");
     }
     if (n == 0) fail("cannot copy", "source ended early");
-    size_ += static_cast<std::size_t>(n);
+    grown(static_cast<std::size_t>(n));
   }
 }
 

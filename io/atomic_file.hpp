@@ -56,6 +56,7 @@ class AtomicFile {
  private:
   void create_temporary();
   void write_from(const char* p, std::size_t size);
+  void grown(std::size_t bytes);             // by write() or a copy
   [[noreturn]] void fail(const char* what);  // for the reason errno gives
   [[noreturn]] void fail(const char* what, const char* reason);
   void copy_from(int fd, std::size_t offset, std::size_t size);
@@ -67,6 +68,7 @@ class AtomicFile {
   int slot_ = -1;  // in the table the signal handler reads
   int fd_ = -1;
   std::size_t size_ = 0;
+  std::size_t written_back_ = 0;  // the bytes already on their way to the disk
 };
 
 }  // namespace anygeo

@@ -27,6 +27,7 @@
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -36,7 +37,21 @@
 
 namespace {
 
-enum class Call { write, pwrite, pread, copy_file_range, fsync, close, rename, open, opendir, kill, unlink, count };
+enum class Call {
+  write,
+  pwrite,
+  pread,
+  copy_file_range,
+  sync_file_range,
+  fsync,
+  close,
+  rename,
+  open,
+  opendir,
+  kill,
+  unlink,
+  count
+};
 
 // A fault armed for one function: its calls pass `skip` times, then fail `times` times with `error`.
 struct Armed {
@@ -48,6 +63,8 @@ struct Armed {
 Armed armed[static_cast<int>(Call::count)];
 // Writes of at most this many bytes (as a pipe or a signal makes them), 0: as many as asked.
 std::atomic<std::size_t> most_bytes_per_write{0};
+// The ranges asked to start for the disk, [from, to), failed or not.
+std::vector<std::pair<off_t, off_t>> writeback_asked;
 
 // Whether this call of `call` is to fail; errno is set if so.
 bool fails(Call call) {
@@ -118,6 +135,13 @@ ssize_t copy_file_range(int in, off_t* in_offset, int out, off_t* out_offset, si
   static auto* next = next_definition<ssize_t(int, off_t*, int, off_t*, size_t, unsigned)>("copy_file_range");
   if (fails(Call::copy_file_range)) return -1;
   return next(in, in_offset, out, out_offset, size, flags);
+}
+
+int sync_file_range(int fd, off_t from, off_t bytes, unsigned int flags) {
+  static auto* next = next_definition<int(int, off_t, off_t, unsigned int)>("sync_file_range");
+  writeback_asked.emplace_back(from, from + bytes);
+  if (fails(Call::sync_file_range)) return -1;
+  return next(fd, from, bytes, flags);
 }
 
 int fsync(int fd) {
@@ -320,6 +344,28 @@ TEST_F(FailingSystemCalls, AFileSystemThatCannotSyncFoldersStillTakesTheWrite) {
   }
   EXPECT_EQ(message, "");
   EXPECT_EQ(test::read_text(target), new_text());
+}
+
+// A synced file asks the disk to take its pages every 8 MiB as it grows, so that commit's fsync has
+// only the last to wait for; the request is advice, and one that fails leaves the sync to fsync.
+TEST_F(FailingSystemCalls, ASyncedFileStartsItsPagesForTheDiskAsItGrowsAndAFailedRequestLeavesThemToFsync) {
+  const std::string target = old_target();
+  const std::string text(20 << 20, 'x');
+  writeback_asked.clear();
+  EXPECT_EQ(write_in_pieces(target, text), "");
+  // After the first of write_in_pieces' 1000-byte writes that reaches 8 MiB, and again 8 MiB on.
+  const off_t first = ((8 << 20) + 999) / 1000 * 1000, second = first + ((8 << 20) + 999) / 1000 * 1000;
+  EXPECT_EQ(writeback_asked, (std::vector<std::pair<off_t, off_t>>{{0, first}, {first, second}}));
+  writeback_asked.clear();
+  EXPECT_EQ(write_in_pieces(target, text, false), "");
+  EXPECT_TRUE(writeback_asked.empty()) << "a scratch output is never synced";
+  std::string message;
+  {
+    const Fault failing(Call::sync_file_range, EIO);
+    message = write_in_pieces(target, text + "y");
+  }
+  EXPECT_EQ(message, "");
+  EXPECT_EQ(test::read_text(target), text + "y");
 }
 
 TEST_F(FailingSystemCalls, InterruptedAndShortWritesAreCarriedOnUntilTheFileIsWhole) {
