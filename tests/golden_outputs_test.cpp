@@ -1,7 +1,7 @@
 // Every kind of output anygeo-run makes, byte for byte as it is: Subdivision 43, a Crown Hall
-// prototype and a --start mesh in each format, solids and frames as STL and 3MF, and the text of
-// --stats and --dump. A change that is meant to keep the outputs (a restructuring, a faster
-// writer) must pass this unchanged.
+// prototype and a --start mesh in each format, solids and frames as STL and 3MF, cut sheets, and
+// the text of --stats and --dump. A change that is meant to keep the outputs (a restructuring, a
+// faster writer) must pass this unchanged.
 //
 // Text printed on stdout is kept whole in tests/golden/NAME. Files written with -o are too large
 // for the repository (up to 6 MB each), so tests/golden/outputs.manifest keeps one line per file:
@@ -36,6 +36,7 @@ struct Golden {
   std::string name;       // the golden file's or the manifest line's name; a hashed one's extension picks the format
   std::string arguments;  // anygeo-run's, from the repository root
   Kept kept;
+  std::string output = "-o";  // the flag that names a hashed one's file
 };
 
 const std::string kSub43 = "rules/q12_t9_p2_o10.rules";
@@ -69,6 +70,11 @@ const std::vector<Golden> kGoldens = {
     {"sub43_g5_frames.3mf", kSub43 + " -g 5 --solid 0.02 --frame-width 0.002 -j 2", Kept::hashed},
     {"crown_hall_prototype_1_frames.stl", kPrototype + " --solid 0.05 --frame-width 0.01 -j 2", Kept::hashed},
     {"crown_hall_prototype_1.3mf", kPrototype + " --base -0.2 -j 2", Kept::hashed},
+    {"sub43_g5_cut_sheet.svg", kSub43 + " -g 5 --frame-width 0.002 --sheet-size 600x400", Kept::hashed, "--cut-sheet"},
+    {"crown_hall_prototype_1_cut_sheet.svg", kPrototype + " --frame-width 0.01 --sheet-size 600x400", Kept::hashed,
+     "--cut-sheet"},
+    {"crown_hall_prototype_1_cut_sheet.dxf", kPrototype + " --frame-width 0.01 --sheet-size 600x400", Kept::hashed,
+     "--cut-sheet"},
 };
 
 const std::string kManifest = "tests/golden/outputs.manifest";
@@ -182,7 +188,7 @@ TEST_P(GoldenOutput, IsByteForByteTheSameAsBefore) {
   const Golden& golden = GetParam();
   test::TempDir dir("golden");
   std::string arguments = golden.arguments;
-  if (golden.kept == Kept::hashed) arguments += " -o " + dir.path(golden.name);
+  if (golden.kept == Kept::hashed) arguments += " " + golden.output + " " + dir.path(golden.name);
   const std::string rerun = "cd " + std::string(ANYGEO_SOURCE_DIR) + " && " + ANYGEO_RUN + " " + arguments;
   std::string stdout_text;
   const int status = test::run_command("(" + rerun + " 2>" + dir.path("stderr") + ")", stdout_text);
