@@ -1,6 +1,7 @@
 #include "io/cut_outline.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <unordered_map>
 
@@ -10,26 +11,68 @@ namespace {
 // A uniform grid of corners, for the corners near a point or along an edge.
 class Grid {
  public:
-  explicit Grid(double cell) : cell_(cell) {}
-  void add(const Point2& p, std::uint32_t id) { cells_[key(cell_of(p[0]), cell_of(p[1]))].push_back(id); }
+  // For corners numbered from 0 to `corners`, added in that order.
+  Grid(double cell, std::size_t corners) : cell_(cell) {
+    cells_.reserve(corners);
+    next_.reserve(corners);
+  }
+  void add(const Point2& p, std::uint32_t id) {
+    next_.resize(std::max<std::size_t>(next_.size(), id + 1), kNone);
+    const auto [cell, fresh] = cells_.try_emplace(key(cell_of(p[0]), cell_of(p[1])), Chain{id, id});
+    if (fresh) return;
+    next_[cell->second.last] = id;
+    cell->second.last = id;
+  }
   // Calls visit(id) for every corner in the 3 x 3 cells around p.
   template <class Visit>
   void around(const Point2& p, Visit&& visit) const {
     const std::int64_t x = cell_of(p[0]), y = cell_of(p[1]);
     for (std::int64_t dx = -1; dx <= 1; ++dx)
-      for (std::int64_t dy = -1; dy <= 1; ++dy)
-        if (const auto found = cells_.find(key(x + dx, y + dy)); found != cells_.end())
-          for (const std::uint32_t id : found->second) visit(id);
+      for (std::int64_t dy = -1; dy <= 1; ++dy) visit_cell(x + dx, y + dy, visit);
+  }
+  // Calls visit(id) for every corner within `margin` of the segment from a to b (and some more
+  // beyond it), each once: the segment in pieces of at most a cell, the cells of each piece's
+  // box grown by the margin, those a piece shares with the one before visited once.
+  template <class Visit>
+  void along(const Point2& a, const Point2& b, double margin, Visit&& visit) const {
+    const int pieces =
+        std::max(1, static_cast<int>(std::ceil(std::max(std::fabs(b[0] - a[0]), std::fabs(b[1] - a[1])) / cell_)));
+    std::array<std::int64_t, 4> before{1, 0, 1, 0};  // x0, x1, y0, y1 of the piece before: none
+    for (int k = 0; k < pieces; ++k) {
+      const double t0 = static_cast<double>(k) / pieces, t1 = static_cast<double>(k + 1) / pieces;
+      const Point2 p{a[0] + t0 * (b[0] - a[0]), a[1] + t0 * (b[1] - a[1])};
+      const Point2 q = k + 1 == pieces ? b : Point2{a[0] + t1 * (b[0] - a[0]), a[1] + t1 * (b[1] - a[1])};
+      const std::array<std::int64_t, 4> box{cell_of(std::min(p[0], q[0]) - margin),
+                                            cell_of(std::max(p[0], q[0]) + margin),
+                                            cell_of(std::min(p[1], q[1]) - margin),
+                                            cell_of(std::max(p[1], q[1]) + margin)};
+      for (std::int64_t x = box[0]; x <= box[1]; ++x)
+        for (std::int64_t y = box[2]; y <= box[3]; ++y)
+          if (x < before[0] || x > before[1] || y < before[2] || y > before[3]) visit_cell(x, y, visit);
+      before = box;
+    }
   }
   double cell() const { return cell_; }
 
  private:
+  template <class Visit>
+  void visit_cell(std::int64_t x, std::int64_t y, Visit& visit) const {
+    if (const auto found = cells_.find(key(x, y)); found != cells_.end())
+      for (std::uint32_t id = found->second.first; id != kNone; id = next_[id]) visit(id);
+  }
   std::int64_t cell_of(double v) const { return static_cast<std::int64_t>(std::floor(v / cell_)); }
   static std::uint64_t key(std::int64_t x, std::int64_t y) {
     return static_cast<std::uint64_t>(x) * 0x9E3779B97F4A7C15ULL ^ static_cast<std::uint64_t>(y);
   }
+  // A cell's corners in the order they were added, chained through next_: no allocation per cell,
+  // where the weld's cells (the tolerance wide) hold one corner each.
+  struct Chain {
+    std::uint32_t first, last;
+  };
+  static constexpr std::uint32_t kNone = UINT32_MAX;
   double cell_;
-  std::unordered_map<std::uint64_t, std::vector<std::uint32_t>> cells_;
+  std::unordered_map<std::uint64_t, Chain> cells_;
+  std::vector<std::uint32_t> next_;  // by corner: the next in its cell
 };
 
 double cross(const Point2& o, const Point2& a, const Point2& b) {
@@ -48,7 +91,7 @@ struct Welded {
 
 Welded weld(const std::vector<Point2>& corners, double tolerance) {
   Welded w;
-  Grid grid(tolerance);
+  Grid grid(tolerance, corners.size());
   w.of_corner.reserve(corners.size());
   for (const Point2& p : corners) {
     std::uint32_t same = UINT32_MAX;
@@ -78,11 +121,9 @@ std::vector<std::array<std::uint32_t, 2>> split_edges(const Welded& w, const std
   // Cells about as long as the median edge: the seed's faces span orders of magnitude in size, and
   // cells as long as the mean edge would each hold hundreds of the smallest faces' corners.
   std::nth_element(lengths.begin(), lengths.begin() + static_cast<std::ptrdiff_t>(lengths.size() / 2), lengths.end());
-  Grid grid(std::max(lengths.empty() ? 1.0 : lengths[lengths.size() / 2], 4 * tolerance));
+  Grid grid(std::max(lengths.empty() ? 1.0 : lengths[lengths.size() / 2], 4 * tolerance), w.points.size());
   for (std::uint32_t id = 0; id < w.points.size(); ++id) grid.add(w.points[id], id);
-  std::vector<std::uint32_t> seen(w.points.size(), UINT32_MAX);
   std::vector<std::pair<double, std::uint32_t>> on_edge;
-  std::uint32_t edge_number = 0;
   std::vector<std::uint32_t> polygon;
   for (std::size_t p = 0; p + 1 < starts.size(); ++p) {
     polygon.clear();
@@ -98,23 +139,15 @@ std::vector<std::array<std::uint32_t, 2>> split_edges(const Welded& w, const std
       const std::uint32_t a = polygon[i], b = polygon[(i + 1) % polygon.size()];
       const Point2 &pa = w.points[a], &pb = w.points[b];
       const double length = distance(pa, pb);
-      ++edge_number;
       on_edge.clear();
-      // Along the edge in steps of half a cell, the 3 x 3 cells about each step: every corner
-      // within a cell of the edge, so every one within the tolerance of it.
-      const int steps = static_cast<int>(std::ceil(2 * length / grid.cell())) + 1;
-      for (int s = 0; s <= steps; ++s) {
-        const double t = static_cast<double>(s) / steps;
-        grid.around({pa[0] + t * (pb[0] - pa[0]), pa[1] + t * (pb[1] - pa[1])}, [&](std::uint32_t id) {
-          if (id == a || id == b || seen[id] == edge_number) return;
-          seen[id] = edge_number;
-          const Point2& q = w.points[id];
-          const double along = ((q[0] - pa[0]) * (pb[0] - pa[0]) + (q[1] - pa[1]) * (pb[1] - pa[1])) / length;
-          if (along <= tolerance || along >= length - tolerance) return;
-          if (std::fabs(cross(pa, pb, q)) / length > tolerance) return;
-          on_edge.emplace_back(along, id);
-        });
-      }
+      grid.along(pa, pb, tolerance, [&](std::uint32_t id) {
+        if (id == a || id == b) return;
+        const Point2& q = w.points[id];
+        const double along = ((q[0] - pa[0]) * (pb[0] - pa[0]) + (q[1] - pa[1]) * (pb[1] - pa[1])) / length;
+        if (along <= tolerance || along >= length - tolerance) return;
+        if (std::fabs(cross(pa, pb, q)) / length > tolerance) return;
+        on_edge.emplace_back(along, id);
+      });
       std::sort(on_edge.begin(), on_edge.end());
       std::uint32_t from = a;
       for (const auto& [along, id] : on_edge) {
