@@ -659,6 +659,7 @@ struct CutSheetReport {
   std::uint64_t outlines = 0, holes = 0, openings = 0;  // closed cut paths, of each kind
   std::uint64_t frames_whole = 0;                       // frames that would vanish or cross themselves: no opening
   std::uint64_t narrow = 0;                             // frames or openings narrower than the minimum feature
+  std::uint64_t turned = 0;                             // panels turned a quarter, as only that fits them
 };
 std::vector<std::string> cut_sheet_warnings(const CutSheetReport& report, const CutSheetSettings& sheet);
 

@@ -178,10 +178,12 @@ std::string Writer::summary() const {
   if (s.cut_sheet) {
     const CutSheetReport& r = *s.cut_sheet;
     const CutSheetSettings& c = *s.settings.cut_sheet;
+    std::string turned;
+    if (r.turned) turned = fmt::format(" ({} turned a quarter to fit)", r.turned);
     return fmt::format(
-        "wrote {}: {} panel{} on {} sheet{} of {:g} x {:g} mm, cut paths: {} outlines, {} holes, {} openings", s.path,
-        r.panels, r.panels == 1 ? "" : "s", r.sheets, r.sheets == 1 ? "" : "s", c.width_mm, c.height_mm, r.outlines,
-        r.holes, r.openings);
+        "wrote {}: {} panel{} on {} sheet{} of {:g} x {:g} mm{}, cut paths: {} outlines, {} holes, {} openings", s.path,
+        r.panels, r.panels == 1 ? "" : "s", r.sheets, r.sheets == 1 ? "" : "s", c.width_mm, c.height_mm, turned,
+        r.outlines, r.holes, r.openings);
   }
   if (s.solid) {
     const SolidReport& r = s.solid->report();

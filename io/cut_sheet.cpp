@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -31,6 +32,28 @@ struct PanelFaces {
 Loop clockwise(Loop loop) {
   if (twice_signed_area(loop) > 0) std::reverse(loop.begin(), loop.end());
   return loop;
+}
+
+// A quarter turn counter-clockwise about the origin, which keeps every loop's winding.
+void turn_quarter(std::vector<Loop>& loops) {
+  for (Loop& loop : loops)
+    for (Point2& q : loop) q = {-q[1], q[0]};
+}
+
+struct Box {
+  Point2 low{std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()};
+  Point2 high{-std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()};
+};
+
+Box box_of(const std::vector<Loop>& loops) {
+  Box box;
+  for (const Loop& loop : loops)
+    for (const Point2& q : loop)
+      for (int k = 0; k < 2; ++k) {
+        box.low[k] = std::min(box.low[k], q[k]);
+        box.high[k] = std::max(box.high[k], q[k]);
+      }
+  return box;
 }
 
 }  // namespace
@@ -84,26 +107,33 @@ CutSheet lay_out_cut_sheet(const Scene& scene, const std::vector<std::string>& l
     if (outline.empty()) continue;
     CutPanel panel;
     panel.label = p < labels.size() ? labels[p] : std::string();
-    Point2 low{std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()};
-    Point2 high{-low[0], -low[1]};
-    for (const Loop& loop : outline) {
-      (twice_signed_area(loop) > 0 ? sheet.report.outlines : sheet.report.holes) += 1;
-      for (const Point2& q : loop)
-        for (int k = 0; k < 2; ++k) {
-          low[k] = std::min(low[k], q[k]);
-          high[k] = std::max(high[k], q[k]);
-        }
-    }
+    for (const Loop& loop : outline) (twice_signed_area(loop) > 0 ? sheet.report.outlines : sheet.report.holes) += 1;
     sheet.report.openings += faces_of.openings.size();
+    // A panel and its label below it, as it lies or turned a quarter: turned only where that alone
+    // fits it on a sheet, so that panels keep the facade's way up wherever they can.
     const double label_width = kAdvancePerHeight * CutSheet::kLabelHeight * static_cast<double>(panel.label.size());
-    const double width = std::max(high[0] - low[0], label_width);
-    const double height = high[1] - low[1] + kLabelGap + CutSheet::kLabelHeight;
-    if (width > sheet.width - 2 * kMargin || height > sheet.height - 2 * kMargin)
-      throw std::runtime_error(fmt::format(
-          "{} is {:.1f} x {:.1f} mm with its label, more than a {} x {} mm sheet holds within its {} mm margins: "
-          "give a larger sheet (--sheet-size) or a smaller scale",
-          panel.label.empty() ? std::string("the panel") : panel.label, width, height, sheet.width, sheet.height,
-          kMargin));
+    const auto size_of = [&](const Box& b) {
+      return std::array<double, 2>{std::max(b.high[0] - b.low[0], label_width),
+                                   b.high[1] - b.low[1] + kLabelGap + CutSheet::kLabelHeight};
+    };
+    const auto fits = [&](const std::array<double, 2>& size) {
+      return size[0] <= sheet.width - 2 * kMargin && size[1] <= sheet.height - 2 * kMargin;
+    };
+    Box box = box_of(outline);
+    if (const auto as_it_lies = size_of(box); !fits(as_it_lies)) {
+      turn_quarter(outline);
+      turn_quarter(faces_of.openings);
+      box = box_of(outline);
+      if (const auto turned = size_of(box); !fits(turned))
+        throw std::runtime_error(fmt::format(
+            "{} is {:.1f} x {:.1f} mm with its label ({:.1f} x {:.1f} turned a quarter), more than a {} x {} mm sheet "
+            "holds within its {} mm margins either way: give a larger sheet (--sheet-size) or a smaller scale",
+            panel.label.empty() ? std::string("the panel") : panel.label, as_it_lies[0], as_it_lies[1], turned[0],
+            turned[1], sheet.width, sheet.height, kMargin));
+      ++sheet.report.turned;
+    }
+    const Point2 low = box.low, high = box.high;
+    const auto [width, height] = size_of(box);
     if (x + width > sheet.width - kMargin) {
       x = kMargin;
       row_top -= row_height + kGap;

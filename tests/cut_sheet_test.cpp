@@ -4,6 +4,8 @@
 // thread count; the command line's refusals.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
 #include <filesystem>
 #include <regex>
 
@@ -177,6 +179,57 @@ TEST_F(CutSheets, PanelsGoOnAsManySheetsAsTheyNeedAndOneLargerThanASheetIsRefuse
   EXPECT_EQ(count(svg, "<rect "), 7);
   EXPECT_EQ(count(svg, "<text "), 44);
   EXPECT_NE(svg.find(">prototype-1.facade, panel 44: q5_t4.rules</text>"), std::string::npos);
+}
+
+// The extent of every cut path's corners in an SVG sheet: width and height, in mm.
+std::array<double, 2> extent_of_cuts(const std::string& svg) {
+  const std::regex path("<path d=\"([^\"]*)\""), number(R"(-?[0-9]+\.[0-9]+)");
+  std::array<double, 2> low{1e30, 1e30}, high{-1e30, -1e30};
+  for (auto p = std::sregex_iterator(svg.begin(), svg.end(), path); p != std::sregex_iterator(); ++p) {
+    const std::string d = (*p)[1];
+    int axis = 0;
+    for (auto n = std::sregex_iterator(d.begin(), d.end(), number); n != std::sregex_iterator(); ++n, axis ^= 1) {
+      low[axis] = std::min(low[axis], std::stod(n->str()));
+      high[axis] = std::max(high[axis], std::stod(n->str()));
+    }
+  }
+  return {high[0] - low[0], high[1] - low[1]};
+}
+
+// A start face three times as tall as it is wide, 40 x 120 mm at scale 40: on a sheet 200 wide and
+// 100 tall it fits only lying on its side, and on one 100 x 100 mm not at all.
+TEST_F(CutSheets, APanelThatFitsOnlyTurnedAQuarterIsTurnedAndOneThatFitsNeitherWayIsRefused) {
+  write_file(path("tall.obj"), "v 0 0 0\nv 1 0 0\nv 1 3 0\nv 0 3 0\nf 1 2 3 4\n");
+  const auto run = [&](const std::string& sheet_size, const std::string& name, std::string& output) {
+    // From the repository, so that the label names the rules as "rules/q12_t9_p2_o10.rules" wherever it is.
+    return test::run_command("cd " + test::source_path("") + " && " + ANYGEO_RUN +
+                                 " rules/q12_t9_p2_o10.rules --start " + path("tall.obj") +
+                                 " -g 2 --scale 40 --frame-width 0.05 --sheet-size " + sheet_size + " --cut-sheet " +
+                                 path(name) + " 2>&1",
+                             output);
+  };
+  std::string upright, turned, refused;
+  ASSERT_EQ(run("100x200", "upright.svg", upright), 0) << upright;
+  ASSERT_EQ(run("200x100", "turned.svg", turned), 0) << turned;
+  EXPECT_EQ(upright.find("turned"), std::string::npos) << upright;
+  EXPECT_NE(turned.find("1 panel on 1 sheet of 200 x 100 mm (1 turned a quarter to fit), cut paths: 1 outlines, 0 "
+                        "holes, 32 openings"),
+            std::string::npos)
+      << turned;
+  const std::string upright_svg = test::read_text(path("upright.svg")),
+                    turned_svg = test::read_text(path("turned.svg"));
+  EXPECT_EQ(count(turned_svg, "<path "), count(upright_svg, "<path "));
+  const auto standing = extent_of_cuts(upright_svg), lying = extent_of_cuts(turned_svg);
+  EXPECT_NEAR(standing[0], 40, 1e-3);
+  EXPECT_NEAR(standing[1], 120, 1e-3);
+  EXPECT_NEAR(lying[0], 120, 1e-3);
+  EXPECT_NEAR(lying[1], 40, 1e-3);
+  EXPECT_NE(run("100x100", "neither.svg", refused), 0);
+  EXPECT_NE(refused.find("is 70.2 x 124.5 mm with its label (120.0 x 44.5 turned a quarter), more than a 100 x 100 mm "
+                         "sheet holds within its 10 mm margins either way"),
+            std::string::npos)
+      << refused;
+  EXPECT_FALSE(fs::exists(path("neither.svg")));
 }
 
 TEST_F(CutSheets, BadCutSheetsAreRefusedBeforeAnyFileIsWritten) {
