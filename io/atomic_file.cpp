@@ -246,7 +246,7 @@ void AtomicFile::write_from(const char* p, std::size_t size) {
 // request does not wait for the disk; an error it meets, fsync reports.
 void AtomicFile::grown(std::size_t bytes) {
   size_ += bytes;
-#ifdef SYNC_FILE_RANGE_WRITE
+#ifdef __linux__  // Emscripten declares sync_file_range, and has none
   constexpr std::size_t kWritebackBytes = std::size_t{8} << 20;
   if (!synced_ || size_ - written_back_ < kWritebackBytes) return;
   sync_file_range(fd_, static_cast<off_t>(written_back_), static_cast<off_t>(size_ - written_back_),

@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
 # The WebAssembly build against the native one, as a user of each would run them: the same command
-# line, the same file bytes (OBJ, PLY, glTF, SVG) and the same statistics, for Subdivision 43, a
-# chance file with --seed, a guarded file, a <P...> rule, a facade and a mesh start. float32 in
-# wasm is IEEE arithmetic, and the build without threads runs the same pipeline, so nothing may
-# differ. Also: the formats the wasm build leaves out are refused with a message that says so.
+# line, the same file bytes (OBJ, PLY, glTF, SVG, STL, 3MF, a cut sheet) and the same statistics,
+# for Subdivision 43, a chance file with --seed, a guarded file, a <P...> rule, a facade and a mesh
+# start. float32 in wasm is IEEE arithmetic, and the build without threads runs the same
+# pipeline, so nothing may differ. Also: the formats the wasm build leaves out are refused with a
+# message that says so.
 #   wasm_same_bytes.sh NATIVE_ANYGEO_RUN WASM_ANYGEO_RUN_JS SOURCE_DIR WORK_DIR
 set -uo pipefail
 native=$1 wasm_js=$2 source=$3 work=$4
@@ -46,6 +47,12 @@ same any-polygon obj "$source/examples/choices/any_polygon.rules" -g 4
 same facade glb "$source/examples/crown-hall/prototype-1.facade"
 same mesh-start obj "$sub43" --start "$source/examples/crown-hall/building.obj" -g 2
 same welded obj "$sub43" -g 5 --weld global
+# Solids, frames and cut sheets: the shells' geometry in double, the facets' normals in vectors.
+same shells stl "$sub43" -g 5 --solid 0.02
+same frames stl "$sub43" -g 5 --solid 0.02 --frame-width 0.002
+same ascii stl "$sub43" -g 4 --solid 0.02 --ascii-stl
+same facade-frames 3mf "$source/examples/crown-hall/prototype-1.facade" --base -0.2 --frame-width 0.01
+same cut-sheet obj "$sub43" -g 5 --frame-width 0.002 --cut-sheet cut.svg
 
 # What the wasm build has no library for is refused before any work, and says why.
 wasm "$sub43" -g 3 -o picture.png > png.txt 2>&1 && fail "the wasm build wrote a PNG"
