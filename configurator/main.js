@@ -11,8 +11,9 @@ import { exportButtons } from '../studio/web/src/exports.js';
 import { element } from '../studio/web/src/dom.js';
 
 const $ = (id) => document.getElementById(id);
-// Formats the WebAssembly build writes (DXF and PNG need system libraries it has not).
-const FORMATS = ['obj', 'ply', 'glb', 'svg'];
+// Formats the WebAssembly build writes (DXF and PNG need system libraries it has not): meshes,
+// solids to print and a laser's cut sheet, as the playground's.
+const FORMATS = ['obj', 'ply', 'glb', 'svg', 'stl', '3mf', 'cut-svg'];
 const SLIDER_DELAY_MS = 60;
 
 function setStatus(text, kind) {

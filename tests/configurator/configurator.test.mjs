@@ -77,7 +77,7 @@ async function exportedAndCommandLine(format, folder) {
   await download.saveAs(saved);
   const [program, ...args] = (await page.textContent('#command')).split(' ');
   assert.equal(program, 'anygeo-run');
-  const at = args.indexOf('-o');
+  const at = args.indexOf(format.startsWith('cut-') ? '--cut-sheet' : '-o');
   const cli = path.join(scratch, args[at + 1]);
   args[at + 1] = cli;
   execFileSync(RUN, [...args, '--no-sync'], { cwd: folder, stdio: 'pipe' });
@@ -110,17 +110,26 @@ test('Subdivision 43 opens from disk offline at its generation, its slider and k
   // finished after an export would put its own, without -o, in the box the export reads).
   await browser.page.waitForFunction(() => /-g 4 -D w1=0\.5/.test(document.getElementById('command').textContent));
   await readyWith(/^generation 4: /);
-  for (const format of ['obj', 'ply', 'glb', 'svg']) {
+  // STL and 3MF with the fields' defaults (--solid 1 --scale 100), a cut sheet with a frame.
+  for (const format of ['obj', 'ply', 'glb', 'svg', 'stl', '3mf']) {
     const made = await exportedAndCommandLine(format, path.join(SOURCE, 'rules'));
     assert.equal(made.name, `q12_t9_p2_o10.g4.${format}`);
     assert.match(await browser.page.textContent('#command'), /-g 4 -D w1=0\.5 -o /);
     assert.ok(made.page.equals(made.cli), `${format}: the configurator's file is anygeo-run's`);
   }
+  await browser.page.fill('#exports input[name="frame"]', '0.5');
+  const sheet = await exportedAndCommandLine('cut-svg', path.join(SOURCE, 'rules'));
+  assert.equal(sheet.name, 'q12_t9_p2_o10.g4.cut.svg');
+  assert.match(await browser.page.textContent('#command'), /-g 4 -D w1=0\.5 --cut-sheet \S+ --frame-width 0\.5 /);
+  assert.ok(sheet.page.equals(sheet.cli), "the configurator's cut sheet is anygeo-run's");
   assert.deepEqual(await browser.page.$$eval('#exports button', (b) => b.map((x) => x.dataset.format)), [
     'obj',
     'ply',
     'glb',
     'svg',
+    'stl',
+    '3mf',
+    'cut-svg',
   ]);
   assert.deepEqual(asked, [], 'the page asked for nothing beyond itself');
   assert.deepEqual(browser.errors, []);
