@@ -622,6 +622,8 @@ struct SolidReport {
 };
 // The warnings a designer reads of it: "3 faces of no area were left out", one line each.
 std::vector<std::string> solid_warnings(const SolidReport& report, const SolidSettings& solid);
+// What a run or a merge says it wrote: "wrote g.stl: 1028 shells, 11152 triangles, 0.031 mm^3".
+std::string solid_summary(const std::string& path, const SolidReport& report, const SolidSettings& solid);
 
 // The shells an STL or a 3MF holds of these faces, in memory, made as the writers make them: what a
 // front end with arrays of its own shows or hands on (Python's mesh.solid). `whole`, by face
@@ -778,16 +780,21 @@ struct PartManifest {
   std::vector<std::string> rule_names;
   std::vector<std::string> materials;  // by index, 0 ""; empty where the program has none
   // The part's file; the format is empty when the part wrote none (statistics only).
-  std::string format;  // "obj", "ply", "dxf"
+  std::string format;  // "obj", "ply", "dxf", "stl"
   std::string comment;
   Weld weld = Weld::unit;
   bool outlines = true;
   std::uint64_t vertices = 0, faces = 0;  // OBJ and PLY; DXF: faces are its 3DFACE entities
   std::uint64_t lines = 0;                // DXF: LINE entities
   std::uint64_t first_handle = 0;         // DXF: the first entity's handle
-  bool measured = false;                  // the extremes were gathered (--stats)
-  std::vector<GenerationStats> stats;     // of the part's faces, generation by generation
-  double seconds = 0;                     // the part's wall clock
+  // STL: what the shells were made with, what the part's file holds of them, and each of its
+  // units' volume in the file's order (the whole run's volume adds them all in that order).
+  std::optional<SolidSettings> solid;
+  SolidReport solid_report;
+  std::vector<double> unit_volumes;
+  bool measured = false;               // the extremes were gathered (--stats)
+  std::vector<GenerationStats> stats;  // of the part's faces, generation by generation
+  double seconds = 0;                  // the part's wall clock
 };
 
 // "K/N", as --part takes it; throws std::invalid_argument saying what is wrong.

@@ -70,6 +70,11 @@ std::string cut_sheet_settings_problem(const CutSheetSettings& s) {
   return "";
 }
 
+std::string solid_summary(const std::string& path, const SolidReport& r, const SolidSettings& s) {
+  return fmt::format("wrote {}: {} shells, {} triangles, {:.7g} {}^3", path, r.shells, r.triangles, r.volume,
+                     units_name(s.units));
+}
+
 std::vector<std::string> solid_warnings(const SolidReport& r, const SolidSettings& s) {
   std::vector<std::string> warnings;
   if (r.degenerate)

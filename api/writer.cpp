@@ -185,11 +185,7 @@ std::string Writer::summary() const {
         r.panels, r.panels == 1 ? "" : "s", r.sheets, r.sheets == 1 ? "" : "s", c.width_mm, c.height_mm, turned,
         r.outlines, r.holes, r.openings);
   }
-  if (s.solid) {
-    const SolidReport& r = s.solid->report();
-    return fmt::format("wrote {}: {} shells, {} triangles, {:.7g} {}^3", s.path, r.shells, r.triangles, r.volume,
-                       units_name(s.settings.solid->units));
-  }
+  if (s.solid) return solid_summary(s.path, s.solid->report(), *s.settings.solid);
   if (s.mesh)
     return fmt::format("wrote {}: {} faces, {} vertices", s.path, s.mesh->face_count(), s.mesh->vertex_count());
 #if ANYGEO_SYSTEM_WRITERS
@@ -219,6 +215,11 @@ void Writer::describe(PartManifest& manifest) const {
   if (s.mesh) {
     manifest.vertices = s.mesh->vertex_count();
     manifest.faces = s.mesh->face_count();
+  }
+  if (s.solid) {
+    manifest.solid = s.settings.solid;
+    manifest.solid_report = s.solid->report();
+    manifest.unit_volumes = s.solid->unit_volumes();
   }
 #if ANYGEO_SYSTEM_WRITERS
   if (s.dxf) {

@@ -145,11 +145,12 @@ void summary(const Program& program, const Options& o, const RunReport& report, 
 // With --part: the part's file is one that merges (no picture), or there is none and --stats says
 // what the part is for.
 bool part_output_problem(const Options& o, Format format) {
-  if (format == Format::obj || format == Format::ply || format == Format::dxf || (format == Format::none && o.stats))
+  if (format == Format::obj || format == Format::ply || format == Format::dxf || format == Format::stl ||
+      (format == Format::none && o.stats))
     return false;
-  fmt::print(stderr, "anygeo-run: --part {}/{} writes a part's .obj, .ply or .dxf (-o) or its --stats; {}\n",
+  fmt::print(stderr, "anygeo-run: --part {}/{} writes a part's .obj, .ply, .dxf or .stl (-o) or its --stats; {}\n",
              o.part->index, o.part->count,
-             format == Format::none ? "give one" : "parts of pictures, glTF scenes and solids do not merge");
+             format == Format::none ? "give one" : "parts of pictures, glTF scenes and 3MF packages do not merge");
   return true;
 }
 

@@ -14,6 +14,7 @@ namespace anygeo::cli {
 namespace {
 
 std::string wrote(const std::string& out, const PartManifest& whole) {
+  if (whole.solid) return solid_summary(out, whole.solid_report, *whole.solid);
   if (whole.format == "dxf")
     return fmt::format("wrote {}: {} 3DFACE and {} LINE entities", out, whole.faces, whole.lines);
   return fmt::format("wrote {}: {} faces, {} vertices", out, whole.faces, whole.vertices);
@@ -23,6 +24,13 @@ int merge(const std::string& out, const std::vector<std::string>& parts, bool st
   const bool document = out.size() > 5 && out.ends_with(".json");
   const PartManifest whole = merge_parts(document ? std::string() : out, parts);
   const std::optional<std::string> line = document ? std::nullopt : std::optional(wrote(out, whole));
+  // After the line that says what was written, as the run prints them: what it would have warned
+  // of its shells.
+  const auto warn = [&] {
+    if (whole.solid)
+      for (const std::string& warning : solid_warnings(whole.solid_report, *whole.solid))
+        fmt::print(stderr, "anygeo-merge: warning: {}\n", warning);
+  };
   if ((document || stats) && !whole.measured) {
     fmt::print(stderr,
                "anygeo-merge: the parts ran without --stats, so their areas, perimeters and jaggedness "
@@ -39,6 +47,7 @@ int merge(const std::string& out, const std::vector<std::string>& parts, bool st
   }
   if (!stats) {
     fmt::print("{}\n", *line);
+    warn();
     return 0;
   }
   if (format == "json") {
@@ -47,6 +56,7 @@ int merge(const std::string& out, const std::vector<std::string>& parts, bool st
   }
   std::fputs((format == "csv" ? stats_csv(whole.stats) : format_stats(whole.stats)).c_str(), stdout);
   fmt::print(format == "csv" ? stderr : stdout, "{}\n", *line);
+  warn();
   return 0;
 }
 
@@ -60,8 +70,9 @@ int main(int argc, char** argv) {
   bool stats = false;
   CLI::App app{
       "anygeo-merge: joins the parts of a run split with anygeo-run --part K/N into the file the whole run "
-      "writes, byte for byte (OBJ, PLY, DXF), and its statistics"};
-  app.add_option("OUT", out, "the whole run's file (.obj .ply .dxf), or its --stats --format json document (.json)")
+      "writes, byte for byte (OBJ, PLY, DXF, STL), and its statistics"};
+  app.add_option("OUT", out,
+                 "the whole run's file (.obj .ply .dxf .stl), or its --stats --format json document (.json)")
       ->required();
   app.add_option("PART", parts,
                  "every part, in any order: its file (with its manifest, FILE.part, beside it) or, for a .json OUT, "

@@ -59,6 +59,59 @@ GenerationStats stats_of(const json& j) {
   return s;
 }
 
+// Floats and doubles as their bits, absent optionals as null.
+json float_bits(float v) { return bit_cast<std::uint32_t>(v); }
+float float_of(const json& j) { return bit_cast<float>(j.get<std::uint32_t>()); }
+json optional_bits(const std::optional<float>& v) { return v ? float_bits(*v) : json(nullptr); }
+std::optional<float> optional_of(const json& j) { return j.is_null() ? std::nullopt : std::optional(float_of(j)); }
+json triple_bits(const std::array<float, 3>& v) {
+  return json::array({float_bits(v[0]), float_bits(v[1]), float_bits(v[2])});
+}
+std::array<float, 3> triple_of(const json& j) { return {float_of(j.at(0)), float_of(j.at(1)), float_of(j.at(2))}; }
+
+json solid_json(const PartManifest& m) {
+  const SolidSettings& s = *m.solid;
+  const SolidReport& r = m.solid_report;
+  json volumes = json::array();
+  for (const double v : m.unit_volumes) volumes.push_back(bit_cast<std::uint64_t>(v));
+  return {{"report",
+           {{"degenerate", r.degenerate},
+            {"frames_whole", r.frames_whole},
+            {"high", triple_bits(r.high)},
+            {"low", triple_bits(r.low)},
+            {"narrow", r.narrow},
+            {"shells", r.shells},
+            {"triangles", r.triangles}}},
+          {"settings", solid_settings_json(s)},
+          {"unit_volumes", volumes}};
+}
+
+void read_solid(const json& j, PartManifest& m) {
+  const json& settings = j.at("settings");
+  SolidSettings s;
+  s.thickness = float_of(settings.at("thickness"));
+  s.base = optional_of(settings.at("base"));
+  s.frame = optional_of(settings.at("frame"));
+  s.scale = float_of(settings.at("scale"));
+  const std::optional<Units> units = units_named(settings.at("units").get<std::string>());
+  if (!units) throw std::out_of_range("the solids' units");
+  s.units = *units;
+  s.min_feature_mm = bit_cast<double>(settings.at("min_feature_mm").get<std::uint64_t>());
+  s.ascii_stl = settings.at("ascii_stl").get<bool>();
+  m.solid = s;
+  const json& r = j.at("report");
+  m.solid_report.shells = r.at("shells").get<std::uint64_t>();
+  m.solid_report.triangles = r.at("triangles").get<std::uint64_t>();
+  m.solid_report.degenerate = r.at("degenerate").get<std::uint64_t>();
+  m.solid_report.frames_whole = r.at("frames_whole").get<std::uint64_t>();
+  m.solid_report.narrow = r.at("narrow").get<std::uint64_t>();
+  m.solid_report.low = triple_of(r.at("low"));
+  m.solid_report.high = triple_of(r.at("high"));
+  for (const json& v : j.at("unit_volumes")) m.unit_volumes.push_back(bit_cast<double>(v.get<std::uint64_t>()));
+  m.solid_report.volume = 0;
+  for (const double v : m.unit_volumes) m.solid_report.volume += v;
+}
+
 std::string read_text(const std::string& path, const std::string& missing) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw std::runtime_error(missing);
@@ -68,6 +121,13 @@ std::string read_text(const std::string& path, const std::string& missing) {
 }
 
 }  // namespace
+
+Json solid_settings_json(const SolidSettings& s) {
+  return {{"ascii_stl", s.ascii_stl},        {"base", optional_bits(s.base)},
+          {"frame", optional_bits(s.frame)}, {"min_feature_mm", bit_cast<std::uint64_t>(s.min_feature_mm)},
+          {"scale", float_bits(s.scale)},    {"thickness", float_bits(s.thickness)},
+          {"units", units_name(s.units)}};
+}
 
 Json manifest_json(const PartManifest& m) {
   json stats = json::array();
@@ -94,6 +154,7 @@ Json manifest_json(const PartManifest& m) {
                 {"units", {m.first_unit, m.end_unit, m.units}},
                 {"vertices", m.vertices},
                 {"weld", weld_name(m.weld)}});
+  if (m.solid) j["solid"] = solid_json(m);  // manifests without solids are as they were
   return j;
 }
 
@@ -144,6 +205,7 @@ PartManifest manifest_of(const Json& value, const std::string& name) {
     m.faces = value.at("faces").get<std::uint64_t>();
     m.lines = value.at("lines").get<std::uint64_t>();
     m.first_handle = value.at("first_handle").get<std::uint64_t>();
+    if (value.contains("solid")) read_solid(value.at("solid"), m);
     m.measured = value.at("measured").get<bool>();
     m.seconds = value.at("seconds").get<double>();
     std::vector<GenerationStats> raw;

@@ -15,6 +15,8 @@ namespace anygeo {
 
 // As one JSON object; floats as their bits, so that they read back exactly.
 Json manifest_json(const PartManifest& manifest);
+// The settings solids were made with, as a manifest holds them: parts merge only where they agree.
+Json solid_settings_json(const SolidSettings& solid);
 std::string manifest_text(const PartManifest& manifest);  // its one-line text, as FILE.part holds it
 // Throws std::runtime_error naming `name` for a value or text that is no manifest.
 PartManifest manifest_of(const Json& value, const std::string& name);

@@ -21,6 +21,8 @@
 #include "io/material_library.hpp"
 #include "io/mesh_sink.hpp"
 #include "io/part_manifest.hpp"
+#include "io/solid_shell.hpp"
+#include "io/solid_sink.hpp"
 #include "runtime/stats.hpp"
 
 namespace anygeo {
@@ -358,6 +360,36 @@ void merge_dxf(const std::vector<Part>& parts, std::uint64_t entities, std::vect
   out.flush();
 }
 
+// ---- STL ----
+
+// Facets are copied as they are, by the kernel: a shell is the same bytes in whichever file holds
+// it; only the head (a binary STL's triangle count, or the `solid` line) is the whole run's.
+void merge_stl(const std::vector<Part>& parts, const PartManifest& whole, std::vector<char>& buffer, AtomicFile& file) {
+  const bool ascii = whole.solid->ascii_stl;
+  if (!ascii && whole.solid_report.triangles > 0xFFFFFFFFull)
+    throw std::runtime_error(
+        fmt::format("{} triangles are more than a binary STL counts (2^32 - 1)", whole.solid_report.triangles));
+  const std::string head =
+      ascii ? ascii_stl_line("solid", whole.comment)
+            : binary_stl_header(whole.comment, static_cast<std::uint32_t>(whole.solid_report.triangles));
+  const std::string tail = ascii ? ascii_stl_line("endsolid", whole.comment) : std::string();
+  file.write(head);
+  for (const Part& part : parts) {
+    PartFile in(part.path, buffer);
+    const PartManifest& m = part.manifest;
+    const std::string own_head =
+        ascii ? head : binary_stl_header(m.comment, static_cast<std::uint32_t>(m.solid_report.triangles));
+    const std::uint64_t facets = ascii ? in.size() - std::min<std::uint64_t>(in.size(), head.size() + tail.size())
+                                       : m.solid_report.triangles * 50;
+    if (in.size() != own_head.size() + facets + tail.size() || in.read(0, own_head.size()) != own_head ||
+        (ascii && in.read(in.size() - tail.size(), in.size()) != tail))
+      damaged(part.path,
+              ascii ? "its first or last line is not the run's" : "its header or size is not its manifest's");
+    file.append_range_of(in.fd(), own_head.size(), facets);
+  }
+  file.write(tail);
+}
+
 // ---- The parts ----
 
 std::string extension(const std::string& path) {
@@ -366,6 +398,25 @@ std::string extension(const std::string& path) {
   std::string e = path.substr(dot + 1);
   for (char& c : e) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   return e;
+}
+
+// A part's shells into the whole run's report: counts added, boxes joined, and its units' volumes
+// added in the file's order, as the single run adds them.
+void add_solids(PartManifest& whole, const PartManifest& part) {
+  if (!part.solid) return;
+  SolidReport& w = whole.solid_report;
+  const SolidReport& p = part.solid_report;
+  w.shells += p.shells;
+  w.triangles += p.triangles;
+  w.degenerate += p.degenerate;
+  w.frames_whole += p.frames_whole;
+  w.narrow += p.narrow;
+  for (int k = 0; k < 3; ++k) {
+    w.low[k] = std::min(w.low[k], p.low[k]);
+    w.high[k] = std::max(w.high[k], p.high[k]);
+  }
+  for (const double v : part.unit_volumes) w.volume += v;
+  whole.unit_volumes.insert(whole.unit_volumes.end(), part.unit_volumes.begin(), part.unit_volumes.end());
 }
 
 // Sorted by index, each of 1..N once, all of one run; or std::runtime_error saying which is not.
@@ -384,7 +435,9 @@ std::vector<Part> checked(std::vector<Part> parts) {
         m.materials != first.materials)
       differs("the rules, their parameters, the start faces or the generation");
     if (m.count != first.count) differs("the number of parts");
-    if (m.format != first.format || m.comment != first.comment || m.weld != first.weld || m.outlines != first.outlines)
+    if (m.format != first.format || m.comment != first.comment || m.weld != first.weld ||
+        m.outlines != first.outlines || m.solid.has_value() != first.solid.has_value() ||
+        (m.solid && solid_settings_json(*m.solid) != solid_settings_json(*first.solid)))
       differs("the output's format or settings");
     if (m.measured != first.measured) differs("--stats");
   }
@@ -425,6 +478,8 @@ PartManifest merge_parts(const std::string& out, const std::vector<std::string>&
   whole.end_unit = whole.units;
   whole.vertices = whole.faces = whole.lines = 0;
   whole.seconds = 0;
+  whole.solid_report = empty_solid_report();
+  whole.unit_volumes.clear();
   whole.stats.assign(whole.stats.size(), GenerationStats{});
   for (const Part& p : parts) {
     whole.vertices += p.manifest.vertices;
@@ -432,11 +487,12 @@ PartManifest merge_parts(const std::string& out, const std::vector<std::string>&
     whole.lines += p.manifest.lines;
     whole.seconds = std::max(whole.seconds, p.manifest.seconds);
     append_stats(whole.stats, p.manifest.stats);
+    add_solids(whole, p.manifest);
   }
   if (out.empty()) return whole;
   const std::string format = extension(out);
-  if (format != "obj" && format != "ply" && format != "dxf")
-    throw std::runtime_error(out + ": parts merge into .obj, .ply or .dxf");
+  if (format != "obj" && format != "ply" && format != "dxf" && format != "stl")
+    throw std::runtime_error(out + ": parts merge into .obj, .ply, .dxf or .stl");
   for (const Part& p : parts)
     if (p.manifest.format != format)
       throw std::runtime_error(
@@ -457,6 +513,7 @@ PartManifest merge_parts(const std::string& out, const std::vector<std::string>&
   if (format == "obj") merge_obj(parts, buffer, file);
   if (format == "ply") merge_ply(parts, whole.vertices, whole.faces, buffer, file);
   if (format == "dxf") merge_dxf(parts, whole.faces + whole.lines, buffer, file);
+  if (format == "stl") merge_stl(parts, whole, buffer, file);
   if (library) library->commit();
   file.commit();
   return whole;

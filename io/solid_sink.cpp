@@ -47,6 +47,7 @@ void SolidSink::write(MeshSink& sink) {
   file.frames_whole += made.frames_whole;
   file.narrow += made.narrow;
   for (const double v : part.unit_volumes_) file.volume += v;
+  file_unit_volumes_.insert(file_unit_volumes_.end(), part.unit_volumes_.begin(), part.unit_volumes_.end());
   for (int k = 0; k < 3; ++k) {
     file.low[k] = std::min(file.low[k], made.low[k]);
     file.high[k] = std::max(file.high[k], made.high[k]);

@@ -4,6 +4,7 @@
 // size. STL and 3MF share this; each face is its own shell.
 #pragma once
 
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
@@ -25,6 +26,9 @@ class SolidSink : public MeshSink {
   explicit SolidSink(const SolidInfo& info);
   // What the file holds; once joined, the whole run's.
   const SolidReport& report() const { return report_; }
+  // Each unit's volume in the file's order, as the report's volume adds them: what a split run's
+  // part tells its merge, whose volume is then bit for bit the whole run's.
+  const std::vector<double>& unit_volumes() const { return file_unit_volumes_; }
 
  protected:
   // Before a part's shells: its faces have `corners` corners, and each face of n corners makes at
@@ -51,9 +55,15 @@ class SolidSink : public MeshSink {
   // Each unit's volume, added into the report's in the file's order: the sum is then the same for
   // every grouping of units into parts.
   std::vector<double> unit_volumes_;
+  std::vector<double> file_unit_volumes_;
 };
 
 std::unique_ptr<SolidSink> make_stl_sink(class AtomicFile& file, const SolidInfo& info);
+// A binary STL's 84 bytes before its facets: the comment (never beginning "solid", which readers
+// take for ASCII) and the triangle count.
+std::string binary_stl_header(const std::string& comment, std::uint32_t triangles);
+// An ASCII STL's first line, "solid COMMENT", and its last, "endsolid COMMENT".
+std::string ascii_stl_line(const char* word, const std::string& comment);
 // The 3MF core specification's package: the model (streamed to a scratch file beside the output,
 // then zipped with its content types and relationship at close), an object per unit of work,
 // gathered into an object of components per panel, each panel a build item; base materials from

@@ -76,8 +76,7 @@ class FacetBlock {
   std::size_t size_ = 0;
 };
 
-// What the header and `solid` line say: the comment on one line. A binary header must not begin
-// "solid", which readers take for ASCII; the comment begins "anygeo".
+// What the header and `solid` line say: the comment on one line.
 std::string one_line(const std::string& text, std::size_t most) {
   std::string line = text.substr(0, most);
   for (char& c : line)
@@ -100,11 +99,7 @@ class BinaryStlSink final : public SolidSink {
  public:
   BinaryStlSink(AtomicFile* file, const SolidInfo& info) : SolidSink(info), file_(file) {
     if (!file_) return;
-    std::string header = one_line(info.mesh.comment, kHeaderBytes);
-    if (header.starts_with("solid")) header.insert(0, "# ");
-    header.resize(kHeaderBytes, ' ');
-    file_->write(header);
-    file_->write(std::string(kCountBytes, '\0'));  // counted at close
+    file_->write(binary_stl_header(info.mesh.comment, 0));  // counted at close
     facets_ = std::make_unique<char[]>(kFacetsAtOnce * kFacetBytes);
   }
 
@@ -199,12 +194,12 @@ class BinaryStlSink final : public SolidSink {
 class AsciiStlSink final : public SolidSink {
  public:
   AsciiStlSink(AtomicFile* file, const SolidInfo& info) : SolidSink(info), file_(file) {
-    if (file_) file_->write("solid " + one_line(info.mesh.comment, 200) + "\n");
+    if (file_) file_->write(ascii_stl_line("solid", info.mesh.comment));
   }
 
   void close() override {
     refuse_without_shells(file_->target());
-    file_->write("endsolid " + one_line(info().mesh.comment, 200) + "\n");
+    file_->write(ascii_stl_line("endsolid", info().mesh.comment));
   }
 
  protected:
@@ -262,6 +257,18 @@ class AsciiStlSink final : public SolidSink {
 };
 
 }  // namespace
+
+std::string binary_stl_header(const std::string& comment, std::uint32_t triangles) {
+  std::string header = one_line(comment, kHeaderBytes);
+  if (header.starts_with("solid")) header.insert(0, "# ");
+  header.resize(kHeaderBytes, ' ');
+  header.append(reinterpret_cast<const char*>(&triangles), kCountBytes);
+  return header;
+}
+
+std::string ascii_stl_line(const char* word, const std::string& comment) {
+  return std::string(word) + " " + one_line(comment, 200) + "\n";
+}
 
 std::unique_ptr<SolidSink> make_stl_sink(AtomicFile& file, const SolidInfo& info) {
   if (info.solid.ascii_stl) return std::make_unique<AsciiStlSink>(&file, info);

@@ -263,6 +263,53 @@ TEST_F(SplitCli, FourMergedPartsAreTheSingleRunsObjPlyAndDxfByteForByte) {
   expect_same("whole.ply", "merged.ply");
 }
 
+// Shells and frames, binary and ASCII: each part's facets are the single run's, in its order, and
+// the merge says what the run says (its summary line and its warnings, the volume to the last bit).
+TEST_F(SplitCli, StlPartsMergeIntoTheSingleRunsBytesAndReport) {
+  const auto relabelled = [](std::string text, const std::string& file) {
+    for (std::size_t at; (at = text.find(file)) != std::string::npos;) text.replace(at, file.size(), "X");
+    return text;
+  };
+  const auto line_with = [](const std::string& text, const std::string& words) {
+    const std::size_t at = text.find(words);
+    return at == std::string::npos ? std::string() : text.substr(at, text.find('\n', at) - at);
+  };
+  for (const std::string& shape : {" --solid 0.05 --frame-width 0.01 --ascii-stl", " --solid 0.02"}) {
+    SCOPED_TRACE(shape);
+    const std::string arguments = crown_hall() + " -g 2" + shape;
+    split(arguments, "stl", 3);
+    expect_same("whole.stl", "merged.stl");
+    ASSERT_EQ(merge(path("merged.stl") + " " + path("part1.stl") + " " + path("part2.stl") + " " + path("part3.stl") +
+                    " 2>&1"),
+              0);
+    const std::string merged = relabelled(out, path("merged.stl"));
+    ASSERT_EQ(run(arguments + " -o " + path("said.stl") + " 2>&1"), 0) << out;
+    const std::string whole = relabelled(out, path("said.stl"));
+    for (const std::string words : {"wrote X: ", "shells have a wall"}) {
+      EXPECT_NE(line_with(whole, words), "") << whole;
+      EXPECT_EQ(line_with(merged, words), line_with(whole, words));
+    }
+    // The volume to the last bit, where the summary prints seven digits: the units' volumes added
+    // in the file's order, as one part of the whole run adds them.
+    ASSERT_EQ(run(arguments + " --part 1/1 -o " + path("single.stl")), 0) << out;
+    const SolidReport one = merge_parts("", {path("single.stl")}).solid_report;
+    const SolidReport three = merge_parts("", {path("part2.stl"), path("part3.stl"), path("part1.stl")}).solid_report;
+    EXPECT_EQ(three.volume, one.volume);
+    EXPECT_EQ(three.shells, one.shells);
+    EXPECT_EQ(three.low, one.low);
+    EXPECT_EQ(three.high, one.high);
+  }
+  // Shells of another thickness are another run's; a part cut short is damaged.
+  const std::string other = path("other.stl");
+  ASSERT_EQ(run(crown_hall() + " -g 2 --solid 0.03 --part 2/3 -o " + other), 0) << out;
+  EXPECT_EQ(merge(path("m.stl") + " " + path("part1.stl") + " " + other + " " + path("part3.stl")), 1);
+  EXPECT_NE(out.find("(the output's format or settings differs)"), std::string::npos) << out;
+  fs::resize_file(path("part2.stl"), fs::file_size(path("part2.stl")) - 50);
+  EXPECT_EQ(merge(path("m.stl") + " " + path("part1.stl") + " " + path("part2.stl") + " " + path("part3.stl")), 1);
+  EXPECT_NE(out.find("part2.stl: its header or size is not its manifest's"), std::string::npos) << out;
+  EXPECT_FALSE(fs::exists(path("m.stl")));
+}
+
 // Parts on one file system (a node's local /dev/shm) merged into a file on another: the kernel's
 // copy between the two falls back to reading and writing, and the bytes are the same.
 TEST_F(SplitCli, PartsOnAnotherFileSystemMergeToTheSingleRunsPlyByteForByte) {
@@ -399,7 +446,7 @@ TEST_F(SplitCli, ADamagedOrForeignPartOrManifestIsOneErrorNamingItAndNothingIsWr
     EXPECT_EQ(std::count(out.begin(), out.end(), '\n'), 1) << out;
     EXPECT_FALSE(fs::exists(merged));
   };
-  refused(path("m.glb") + all, "m.glb: parts merge into .obj, .ply or .dxf");
+  refused(path("m.glb") + all, "m.glb: parts merge into .obj, .ply, .dxf or .stl");
   refused("--format json " + merged + all, "--format json is for --stats");
   const auto edited = [&](int k, const std::string& from, const std::string& to) {
     const std::string manifest = parts[k - 1] + ".part";
@@ -554,8 +601,8 @@ TEST_F(SplitCli, APartsFileMustHoldWhatItsManifestCountsAndTheOutputBeOfTheParts
   with_manifest(
       ply, path("m.ply"), [](PartManifest& m) { m.index = 1; }, "ply1.ply and " + ply[1] + " are both part 1/2");
 
-  refused(path("merged"), ply, "merged: parts merge into .obj, .ply or .dxf");
-  refused(path("a.d/merged"), ply, "a.d/merged: parts merge into .obj, .ply or .dxf");
+  refused(path("merged"), ply, "merged: parts merge into .obj, .ply, .dxf or .stl");
+  refused(path("a.d/merged"), ply, "a.d/merged: parts merge into .obj, .ply, .dxf or .stl");
   refused(path("merged.obj"), ply, "ply1.ply is a .ply, not the .obj of " + path("merged.obj"));
 
   const std::string kept = test::read_text(ply[1]);
@@ -567,7 +614,9 @@ TEST_F(SplitCli, APartsFileMustHoldWhatItsManifestCountsAndTheOutputBeOfTheParts
 
 TEST_F(SplitCli, PartIsRefusedWhereItCannotMerge) {
   EXPECT_EQ(run(sub43() + " -g 3 --part 1/2 -o " + path("a.png")), 2);
-  EXPECT_NE(out.find("parts of pictures, glTF scenes and solids do not merge"), std::string::npos) << out;
+  EXPECT_NE(out.find("parts of pictures, glTF scenes and 3MF packages do not merge"), std::string::npos) << out;
+  EXPECT_EQ(run(sub43() + " -g 3 --part 1/2 --solid 1 -o " + path("a.3mf")), 2);
+  EXPECT_FALSE(fs::exists(path("a.3mf")));
   EXPECT_EQ(run(sub43() + " -g 3 --part 1/2"), 2);
   EXPECT_EQ(run(sub43() + " -g 3 --part 1/2 --weld global -o " + path("a.obj")), 2);
   EXPECT_EQ(run(sub43() + " -g 3 --part 3/2 -o " + path("a.obj")), 2);
