@@ -404,18 +404,7 @@ std::string extension(const std::string& path) {
 // added in the file's order, as the single run adds them.
 void add_solids(PartManifest& whole, const PartManifest& part) {
   if (!part.solid) return;
-  SolidReport& w = whole.solid_report;
-  const SolidReport& p = part.solid_report;
-  w.shells += p.shells;
-  w.triangles += p.triangles;
-  w.degenerate += p.degenerate;
-  w.frames_whole += p.frames_whole;
-  w.narrow += p.narrow;
-  for (int k = 0; k < 3; ++k) {
-    w.low[k] = std::min(w.low[k], p.low[k]);
-    w.high[k] = std::max(w.high[k], p.high[k]);
-  }
-  for (const double v : part.unit_volumes) w.volume += v;
+  add_solid_report(whole.solid_report, part.solid_report, part.unit_volumes);
   whole.unit_volumes.insert(whole.unit_volumes.end(), part.unit_volumes.begin(), part.unit_volumes.end());
 }
 

@@ -258,6 +258,19 @@ ShellMade ShellMaker::make(const Corner* corners, int size, bool framed, Shell& 
   return ShellMade::solid;
 }
 
+void add_solid_report(SolidReport& file, const SolidReport& part, const std::vector<double>& unit_volumes) {
+  file.shells += part.shells;
+  file.triangles += part.triangles;
+  file.degenerate += part.degenerate;
+  file.frames_whole += part.frames_whole;
+  file.narrow += part.narrow;
+  for (const double v : unit_volumes) file.volume += v;
+  for (int k = 0; k < 3; ++k) {
+    file.low[k] = std::min(file.low[k], part.low[k]);
+    file.high[k] = std::max(file.high[k], part.high[k]);
+  }
+}
+
 SolidReport empty_solid_report() {
   constexpr float kFar = std::numeric_limits<float>::infinity();
   SolidReport report;

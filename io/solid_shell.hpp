@@ -67,6 +67,9 @@ class ShellMaker {
 
 // A report of nothing yet: no shells, an empty bounding box.
 SolidReport empty_solid_report();
+// A later part of the file into `file`: counts added, boxes joined, and the part's units' volumes
+// added one by one in the file's order, so that the sum is the same for any grouping of units.
+void add_solid_report(SolidReport& file, const SolidReport& part, const std::vector<double>& unit_volumes);
 // Counts a shell made (or a face left out, or framed whole) into `report`, all but its volume,
 // which it returns: the writers add volumes unit by unit, so that the sum is the same for any
 // grouping of units.

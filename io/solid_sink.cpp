@@ -1,6 +1,5 @@
 #include "io/solid_sink.hpp"
 
-#include <algorithm>
 #include <stdexcept>
 
 namespace anygeo {
@@ -39,19 +38,8 @@ void SolidSink::refuse_without_shells(const std::string& target) const {
 
 void SolidSink::write(MeshSink& sink) {
   auto& part = static_cast<SolidSink&>(sink);
-  SolidReport& file = report_;
-  const SolidReport& made = part.report_;
-  file.shells += made.shells;
-  file.triangles += made.triangles;
-  file.degenerate += made.degenerate;
-  file.frames_whole += made.frames_whole;
-  file.narrow += made.narrow;
-  for (const double v : part.unit_volumes_) file.volume += v;
+  add_solid_report(report_, part.report_, part.unit_volumes_);
   file_unit_volumes_.insert(file_unit_volumes_.end(), part.unit_volumes_.begin(), part.unit_volumes_.end());
-  for (int k = 0; k < 3; ++k) {
-    file.low[k] = std::min(file.low[k], made.low[k]);
-    file.high[k] = std::max(file.high[k], made.high[k]);
-  }
   write_solids(part);
   part.unit_volumes_.clear();
   part.report_ = empty_solid_report();
