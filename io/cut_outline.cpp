@@ -52,7 +52,6 @@ class Grid {
       before = box;
     }
   }
-  double cell() const { return cell_; }
 
  private:
   template <class Visit>

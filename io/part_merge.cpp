@@ -379,10 +379,12 @@ void merge_stl(const std::vector<Part>& parts, const PartManifest& whole, std::v
     const PartManifest& m = part.manifest;
     const std::string own_head =
         ascii ? head : binary_stl_header(m.comment, static_cast<std::uint32_t>(m.solid_report.triangles));
-    const std::uint64_t facets = ascii ? in.size() - std::min<std::uint64_t>(in.size(), head.size() + tail.size())
-                                       : m.solid_report.triangles * 50;
-    if (in.size() != own_head.size() + facets + tail.size() || in.read(0, own_head.size()) != own_head ||
-        (ascii && in.read(in.size() - tail.size(), in.size()) != tail))
+    constexpr std::uint64_t kFacetBytes = 50;  // a binary STL's
+    const std::uint64_t size = in.size();
+    const std::uint64_t facets = ascii ? size - std::min<std::uint64_t>(size, head.size() + tail.size())
+                                       : m.solid_report.triangles * kFacetBytes;
+    if (size != own_head.size() + facets + tail.size() || in.read(0, own_head.size()) != own_head ||
+        (ascii && in.read(size - tail.size(), size) != tail))
       damaged(part.path,
               ascii ? "its first or last line is not the run's" : "its header or size is not its manifest's");
     file.append_range_of(in.fd(), own_head.size(), facets);
