@@ -37,7 +37,7 @@ static std::string instructions(const RuleProgram& p, const std::vector<std::uin
       if (f == 'k') add(fmt::format("k{}", v), fmt::format("{}", p.constants[v]));
       if (f == 'i') add(fmt::format("{}", v), fmt::format("{}", v));
     }
-    out += fmt::format("  {:>4}  [{}]  {:<12} {:<24} ; {}\n", index + 1, lines[index], info(op).name, raw, names);
+    out += fmt::format("  {:>4}  [{}]  {:<14} {:<24} ; {}\n", index + 1, lines[index], info(op).name, raw, names);
     pc += instruction_length(op, operands);
   }
   return out;

@@ -192,8 +192,11 @@ class RuleLowering {
   // a + k and k + a are the same float (IEEE addition and multiplication commute exactly), so
   // constants on the left use the K forms too; - and / keep their operand order.
   Value binary(const ast::Expr& e) {
+    const auto first_new = static_cast<std::uint32_t>(p_.register_count);
     Value a = value(*e.operands[0]);
     Value b = value(*e.operands[1]);
+    if (e.op == '/' && b.is_constant && !a.is_constant && a.reg >= first_new && divides_length_xy(a.reg, b.constant))
+      return a;
     std::uint32_t r = temporary();
     if (!a.is_constant && !b.is_constant) {
       const Op ops[] = {Op::ADD, Op::SUB, Op::MUL, Op::DIV};
@@ -207,6 +210,15 @@ class RuleLowering {
       emit(e.op == '-' ? Op::KSUB : Op::KDIV, {r, constant(a.constant), b.reg}, e.pos);
     }
     return {false, 0, r};
+  }
+  // `length_xy(A) / k`, the seed's shift in every rule, in one pass: the length just computed, into
+  // a register of this expression's own, becomes the quotient (the same two float operations).
+  bool divides_length_xy(std::uint32_t reg, float k) {
+    std::vector<std::uint32_t>& code = *code_;
+    if (last_ >= code.size() || static_cast<Op>(code[last_]) != Op::LENGTH_XY || code[last_ + 1] != reg) return false;
+    code[last_] = static_cast<std::uint32_t>(Op::LENGTH_XY_DIVK);
+    code.push_back(constant(k));
+    return true;
   }
   static int op_index(char op) { return op == '+' ? 0 : op == '-' ? 1 : op == '*' ? 2 : 3; }
 

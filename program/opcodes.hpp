@@ -35,6 +35,7 @@ namespace anygeo {
   X(KDIV, "rkr", "r = k / a")                                                        \
   X(LENGTH, "rn", "r = sqrt(N.x*N.x + N.y*N.y + N.z*N.z)")                           \
   X(LENGTH_XY, "rn", "r = sqrt(N.x*N.x + N.y*N.y)")                                  \
+  X(LENGTH_XY_DIVK, "rnk", "LENGTH_XY, then r = r / k, in one pass")                 \
   X(DISTANCE, "rnn", "r = sqrt((M.x-N.x)^2 + (M.y-N.y)^2 + (M.z-N.z)^2)")            \
   X(DISTANCE_XY, "rnn", "r = sqrt((M.x-N.x)^2 + (M.y-N.y)^2)")                       \
   X(COPY, "nn", "N = M")                                                             \

@@ -29,6 +29,7 @@ struct Frame {
   mutable const Child* child;                                     // what the next EMIT makes
   const Draws* draws;                                             // what `random` reads, where not the faces' paths
   Vm::Homes homes;                                                // where each register is stored
+  mutable const Vm::Carried* carried;                             // by the instruction being run
   mutable std::array<std::uint32_t, kMaxFaceSize + 1> emitted{};  // children of each size so far
 };
 
@@ -52,8 +53,43 @@ using Operands = const std::uint32_t*;
 // that is in L1. None of the catalog's has more than T9's centroid, a corner of all six children.
 constexpr std::size_t kStoredAtOnce = 6;
 
-template <std::size_t Planes, typename Value>
-[[gnu::always_inline]] inline void store(float* const* to, std::size_t n, Value value) {
+// The corners a pass carries (Vm::Carried), resolved to planes for the slice being run.
+struct Copies {
+  std::size_t count = 0;
+  std::array<const float*, Vm::kCarriedAtOnce> from{};
+  std::array<float*, Vm::kCarriedAtOnce> to{};
+};
+
+Copies carried(const Frame& f, std::uint32_t axis) {
+  Copies c;
+  c.count = f.carried->count[axis];
+  for (std::size_t k = 0; k < c.count; ++k) {
+    const Vm::Carried::Copy& copy = f.carried->by_axis[axis][k];
+    c.from[k] = f.r[copy.reg];
+    c.to[k] = f.homes.planes[copy.home];
+  }
+  return c;
+}
+
+// Copies<Carried> hoisted out of a pass, one lane at a time inside it.
+template <std::size_t Carried>
+struct CarryLanes {
+  static_assert(Carried <= Vm::kCarriedAtOnce);
+  [[maybe_unused]] const float *from0, *from1;
+  [[maybe_unused]] float *to0, *to1;
+  explicit CarryLanes(const Copies& c)
+      : from0(c.from[0]),
+        from1(c.from[1]),
+        to0(Carried > 0 ? c.to[0] : nullptr),
+        to1(Carried > 1 ? c.to[1] : nullptr) {}
+  [[gnu::always_inline]] void lane(std::size_t i) const {
+    if constexpr (Carried > 0) to0[i] = from0[i];
+    if constexpr (Carried > 1) to1[i] = from1[i];
+  }
+};
+
+template <std::size_t Planes, std::size_t Carried, typename Value>
+[[gnu::always_inline]] inline void store(float* const* to, std::size_t n, const Copies& copies, Value value) {
   static_assert(Planes >= 1 && Planes <= kStoredAtOnce);
   float* d0 = to[0];
   [[maybe_unused]] float* d1 = Planes > 1 ? to[1] : nullptr;
@@ -61,6 +97,7 @@ template <std::size_t Planes, typename Value>
   [[maybe_unused]] float* d3 = Planes > 3 ? to[3] : nullptr;
   [[maybe_unused]] float* d4 = Planes > 4 ? to[4] : nullptr;
   [[maybe_unused]] float* d5 = Planes > 5 ? to[5] : nullptr;
+  const CarryLanes<Carried> carry(copies);
   ANYGEO_LANES_INDEPENDENT
 #pragma GCC unroll 2
   for (std::size_t i = 0; i < n; ++i) {
@@ -71,29 +108,52 @@ template <std::size_t Planes, typename Value>
     if constexpr (Planes > 3) d3[i] = v;
     if constexpr (Planes > 4) d4[i] = v;
     if constexpr (Planes > 5) d5[i] = v;
+    carry.lane(i);
   }
 }
 
-// value(i), lane by lane, into each of `to`.
+template <std::size_t Carried, typename Value>
+[[gnu::always_inline]] inline void store_homes(const Frame& f, std::span<float* const> to, const Copies& copies,
+                                               Value value) {
+  switch (std::min(to.size(), kStoredAtOnce)) {
+    case 1: return store<1, Carried>(to.data(), f.n, copies, value);
+    case 2: return store<2, Carried>(to.data(), f.n, copies, value);
+    case 3: return store<3, Carried>(to.data(), f.n, copies, value);
+    case 4: return store<4, Carried>(to.data(), f.n, copies, value);
+    case 5: return store<5, Carried>(to.data(), f.n, copies, value);
+  }
+  store<kStoredAtOnce, Carried>(to.data(), f.n, copies, value);
+  for (std::size_t k = kStoredAtOnce; k < to.size(); ++k) std::memcpy(to[k], to[0], f.n * sizeof(float));
+}
+
+// value(i), lane by lane, into each of `to`; with `copies`, the corners they carry in the same pass.
 template <typename Value>
 [[gnu::always_inline]] inline void store_all(const Frame& f, std::span<float* const> to, Value value) {
-  switch (std::min(to.size(), kStoredAtOnce)) {
-    case 1: return store<1>(to.data(), f.n, value);
-    case 2: return store<2>(to.data(), f.n, value);
-    case 3: return store<3>(to.data(), f.n, value);
-    case 4: return store<4>(to.data(), f.n, value);
-    case 5: return store<5>(to.data(), f.n, value);
+  store_homes<0>(f, to, Copies{}, value);
+}
+
+template <typename Value>
+[[gnu::always_inline]] inline void store_all(const Frame& f, std::span<float* const> to, const Copies& copies,
+                                             Value value) {
+  switch (copies.count) {
+    case 0: return store_homes<0>(f, to, copies, value);
+    case 1: return store_homes<1>(f, to, copies, value);
   }
-  store<kStoredAtOnce>(to.data(), f.n, value);
-  for (std::size_t k = kStoredAtOnce; k < to.size(); ++k) std::memcpy(to[k], to[0], f.n * sizeof(float));
+  store_homes<2>(f, to, copies, value);
 }
 
 // Register `reg` = value(i), into its homes, or in place where it has none.
 template <typename Value>
 [[gnu::always_inline]] inline void produce(const Frame& f, std::uint32_t reg, Value value) {
   const std::span<float* const> homes = f.homes.of(reg);
-  if (homes.empty()) return store<1>(f.r + reg, f.n, value);
+  if (homes.empty()) return store<1, 0>(f.r + reg, f.n, Copies{}, value);
   store_all(f, homes, value);
+}
+
+template <typename Value>
+[[gnu::always_inline]] inline void produce(const Frame& f, std::uint32_t reg, const Copies& copies, Value value) {
+  const std::span<float* const> homes = f.homes.of(reg);
+  store_all(f, homes.empty() ? std::span<float* const>{f.r + reg, 1} : homes, copies, value);
 }
 
 // A node's three coordinates in one pass: value(i) gives x, y and z. Its registers have as many
@@ -129,17 +189,19 @@ template <typename Value>
     case 0: return store_xyz<1>(f.r + reg, f.r + reg + 1, f.r + reg + 2, f.n, value);
     case 1: return store_xyz<1>(x.data(), y.data(), z.data(), f.n, value);
   }
-  store_all(f, x, [&value](std::size_t i) { return value(i)[0]; });
-  store_all(f, y, [&value](std::size_t i) { return value(i)[1]; });
-  store_all(f, z, [&value](std::size_t i) { return value(i)[2]; });
+  store_all(f, x, carried(f, 0), [&value](std::size_t i) { return value(i)[0]; });
+  store_all(f, y, carried(f, 1), [&value](std::size_t i) { return value(i)[1]; });
+  store_all(f, z, carried(f, 2), [&value](std::size_t i) { return value(i)[2]; });
 }
 
 // Two registers computed in one pass, value(i) giving both, each into its homes: one or two
 // each (an edge point's), from one loop; more, from one loop each.
-template <std::size_t P, std::size_t Q, typename Value>
-[[gnu::always_inline]] inline void store_pair(float* const* p, float* const* q, std::size_t n, Value value) {
+template <std::size_t P, std::size_t Q, std::size_t Carried, typename Value>
+[[gnu::always_inline]] inline void store_pair(float* const* p, float* const* q, std::size_t n, const Copies& copies,
+                                              Value value) {
   float *p0 = p[0], *q0 = q[0];
   [[maybe_unused]] float *p1 = P > 1 ? p[1] : nullptr, *q1 = Q > 1 ? q[1] : nullptr;
+  const CarryLanes<Carried> carry(copies);
   ANYGEO_LANES_INDEPENDENT
 #pragma GCC unroll 2
   for (std::size_t i = 0; i < n; ++i) {
@@ -148,31 +210,43 @@ template <std::size_t P, std::size_t Q, typename Value>
     if constexpr (P > 1) p1[i] = v[0];
     q0[i] = v[1];
     if constexpr (Q > 1) q1[i] = v[1];
+    carry.lane(i);
   }
 }
 
-template <typename Value>
-[[gnu::always_inline]] inline void produce_pair(const Frame& f, std::uint32_t p, std::uint32_t q, Value value) {
-  std::span<float*const> to_p = f.homes.of(p), to_q = f.homes.of(q);
-  if (to_p.empty()) to_p = {f.r + p, 1};
-  if (to_q.empty()) to_q = {f.r + q, 1};
+template <std::size_t Carried, typename Value>
+[[gnu::always_inline]] inline void store_pair_homes(const Frame& f, std::span<float* const> to_p,
+                                                    std::span<float* const> to_q, const Copies& copies, Value value) {
   switch (to_p.size() * 4 + to_q.size()) {
-    case 1 * 4 + 1: return store_pair<1, 1>(to_p.data(), to_q.data(), f.n, value);
-    case 1 * 4 + 2: return store_pair<1, 2>(to_p.data(), to_q.data(), f.n, value);
-    case 2 * 4 + 1: return store_pair<2, 1>(to_p.data(), to_q.data(), f.n, value);
-    case 2 * 4 + 2: return store_pair<2, 2>(to_p.data(), to_q.data(), f.n, value);
+    case 1 * 4 + 1: return store_pair<1, 1, Carried>(to_p.data(), to_q.data(), f.n, copies, value);
+    case 1 * 4 + 2: return store_pair<1, 2, Carried>(to_p.data(), to_q.data(), f.n, copies, value);
+    case 2 * 4 + 1: return store_pair<2, 1, Carried>(to_p.data(), to_q.data(), f.n, copies, value);
+    case 2 * 4 + 2: return store_pair<2, 2, Carried>(to_p.data(), to_q.data(), f.n, copies, value);
   }
-  store_all(f, to_p, [&value](std::size_t i) { return value(i)[0]; });
+  store_all(f, to_p, copies, [&value](std::size_t i) { return value(i)[0]; });
   store_all(f, to_q, [&value](std::size_t i) { return value(i)[1]; });
 }
 
-// The parent's corners into the children's slots that are theirs.
-void copy_corners(const Frame& f) {
-  for (std::uint32_t reg = 0; reg < static_cast<std::uint32_t>(3 * f.in.size()); reg += 3)
-    if (!f.homes.of(reg).empty()) {
-      const float *x = f.r[reg], *y = f.r[reg + 1], *z = f.r[reg + 2];
-      produce_node(f, reg, [=](std::size_t i) { return Xyz{x[i], y[i], z[i]}; });
-    }
+// One axis of two nodes: `copies` are that axis's carried corners.
+template <typename Value>
+[[gnu::always_inline]] inline void produce_pair(const Frame& f, std::uint32_t p, std::uint32_t q, const Copies& copies,
+                                                Value value) {
+  std::span<float*const> to_p = f.homes.of(p), to_q = f.homes.of(q);
+  if (to_p.empty()) to_p = {f.r + p, 1};
+  if (to_q.empty()) to_q = {f.r + q, 1};
+  switch (copies.count) {
+    case 0: return store_pair_homes<0>(f, to_p, to_q, copies, value);
+    case 1: return store_pair_homes<1>(f, to_p, to_q, copies, value);
+  }
+  store_pair_homes<2>(f, to_p, to_q, copies, value);
+}
+
+// The parent's corners that no instruction carries into the children's slots that are theirs.
+void copy_corners(const Frame& f, std::span<const std::uint32_t> corners) {
+  for (std::uint32_t reg : corners) {
+    const float *x = f.r[reg], *y = f.r[reg + 1], *z = f.r[reg + 2];
+    produce_node(f, reg, [=](std::size_t i) { return Xyz{x[i], y[i], z[i]}; });
+  }
 }
 
 void exec_LOADK(const Frame& f, Operands o) {
@@ -239,6 +313,12 @@ void exec_LENGTH_XY(const Frame& f, Operands o) {
   produce(f, o[0], [x, y](std::size_t i) { return std::sqrt(x[i] * x[i] + y[i] * y[i]); });
 }
 
+void exec_LENGTH_XY_DIVK(const Frame& f, Operands o) {
+  const float *x = f.r[o[1]], *y = f.r[o[1] + 1];
+  const float k = f.k[o[2]];
+  produce(f, o[0], [x, y, k](std::size_t i) { return std::sqrt(x[i] * x[i] + y[i] * y[i]) / k; });
+}
+
 // Processing's dist(a, b) squares b - a; the square of a - b is the same float.
 void exec_DISTANCE(const Frame& f, Operands o) {
   const float *ax = f.r[o[1]], *ay = f.r[o[1] + 1], *az = f.r[o[1] + 2];
@@ -288,12 +368,12 @@ void exec_EDGEKS2(const Frame& f, Operands o) {
   const float* s = f.r[o[6]];
   for (std::uint32_t axis = 0; axis < 2; ++axis) {
     const float *a = f.r[o[2] + axis], *b = f.r[o[3] + axis];
-    produce_pair(f, o[0] + axis, o[1] + axis, [=](std::size_t i) {
+    produce_pair(f, o[0] + axis, o[1] + axis, carried(f, axis), [=](std::size_t i) {
       return std::array<float, 2>{wn * a[i] + vn * b[i], wm * a[i] + vm * b[i]};
     });
   }
   const float *a = f.r[o[2] + 2], *b = f.r[o[3] + 2];
-  produce_pair(f, o[0] + 2, o[1] + 2, [=](std::size_t i) {
+  produce_pair(f, o[0] + 2, o[1] + 2, carried(f, 2), [=](std::size_t i) {
     return std::array<float, 2>{wn * a[i] + vn * b[i] + s[i], wm * a[i] + vm * b[i] + s[i]};
   });
 }
@@ -312,7 +392,7 @@ void exec_EDGE(const Frame& f, Operands o) {
 // Counts up to 8 (the seed's are 2, 3, 5 and 8) get one pass each, per axis; larger ones
 // accumulate pass by pass into the register, which the last pass divides.
 template <int Count>
-void centroid_fixed(const Frame& f, std::uint32_t dst, const float* const* src, const float* s) {
+void centroid_fixed(const Frame& f, std::uint32_t dst, const float* const* src, const float* s, const Copies& copies) {
   const float divisor = Count;
   std::array<const float*, Count> p;
   std::copy_n(src, Count, p.begin());
@@ -322,21 +402,22 @@ void centroid_fixed(const Frame& f, std::uint32_t dst, const float* const* src, 
     return total;
   };
   if (s)
-    produce(f, dst, [=](std::size_t i) { return sum(i) / divisor + s[i]; });
+    produce(f, dst, copies, [=](std::size_t i) { return sum(i) / divisor + s[i]; });
   else
-    produce(f, dst, [=](std::size_t i) { return sum(i) / divisor; });
+    produce(f, dst, copies, [=](std::size_t i) { return sum(i) / divisor; });
 }
 
-void centroid(const Frame& f, std::uint32_t dst, const float* const* src, std::uint32_t count, const float* s) {
+void centroid(const Frame& f, std::uint32_t dst, const float* const* src, std::uint32_t count, const float* s,
+              const Copies& copies) {
   switch (count) {
-    case 1: return centroid_fixed<1>(f, dst, src, s);
-    case 2: return centroid_fixed<2>(f, dst, src, s);
-    case 3: return centroid_fixed<3>(f, dst, src, s);
-    case 4: return centroid_fixed<4>(f, dst, src, s);
-    case 5: return centroid_fixed<5>(f, dst, src, s);
-    case 6: return centroid_fixed<6>(f, dst, src, s);
-    case 7: return centroid_fixed<7>(f, dst, src, s);
-    case 8: return centroid_fixed<8>(f, dst, src, s);
+    case 1: return centroid_fixed<1>(f, dst, src, s, copies);
+    case 2: return centroid_fixed<2>(f, dst, src, s, copies);
+    case 3: return centroid_fixed<3>(f, dst, src, s, copies);
+    case 4: return centroid_fixed<4>(f, dst, src, s, copies);
+    case 5: return centroid_fixed<5>(f, dst, src, s, copies);
+    case 6: return centroid_fixed<6>(f, dst, src, s, copies);
+    case 7: return centroid_fixed<7>(f, dst, src, s, copies);
+    case 8: return centroid_fixed<8>(f, dst, src, s, copies);
   }
   const float divisor = static_cast<float>(count);
   float* d = f.r[dst];
@@ -344,9 +425,9 @@ void centroid(const Frame& f, std::uint32_t dst, const float* const* src, std::u
   for (std::uint32_t j = 2; j < count; ++j)
     for (std::size_t i = 0; i < f.n; ++i) d[i] += src[j][i];
   if (s)
-    produce(f, dst, [=](std::size_t i) { return d[i] / divisor + s[i]; });
+    produce(f, dst, copies, [=](std::size_t i) { return d[i] / divisor + s[i]; });
   else
-    produce(f, dst, [=](std::size_t i) { return d[i] / divisor; });
+    produce(f, dst, copies, [=](std::size_t i) { return d[i] / divisor; });
 }
 
 // Operands: destination, [shift], count, nodes.
@@ -355,7 +436,7 @@ void centroid_op(const Frame& f, std::uint32_t dst, const float* shift, Operands
   const float* src[kMaxFaceSize];
   for (std::uint32_t axis = 0; axis < 3; ++axis) {
     for (std::uint32_t j = 0; j < count; ++j) src[j] = f.r[list[1 + j] + axis];
-    centroid(f, dst + axis, src, count, axis == 2 ? shift : nullptr);
+    centroid(f, dst + axis, src, count, axis == 2 ? shift : nullptr, carried(f, axis));
   }
 }
 
@@ -441,10 +522,10 @@ void exec_RANDOM(const Frame& f, Operands o) {
 
 // The attributes a child has beyond its corners, written only where some rule reads them: `at`
 // is where the first lane's child goes.
+bool any(const FaceAttributes& a) { return a.targets || a.materials || a.indices || a.paths || a.generations; }
+
 void emit_attributes(const Frame& f, FaceBatch& batch, std::size_t at) {
-  if (!f.attributes.targets && !f.attributes.materials && !f.attributes.indices && !f.attributes.paths &&
-      !f.attributes.generations)
-    return;
+  if (!any(f.attributes)) return;
   const Child& child = *f.child++;
   const std::size_t n = f.n, from = f.begin;
   if (f.attributes.targets) std::fill_n(batch.target() + at, n, child.target);
@@ -465,12 +546,32 @@ void emit_attributes(const Frame& f, FaceBatch& batch, std::size_t at) {
 }
 
 // The child's corners are in its slots already (their homes), and Vm::expand gives every child
-// its rule and root: EMIT writes the attributes only some rules read.
+// its rule and root: EMIT writes the attributes only some rules read. Where none is written, the
+// EMITs that end a rule's code are not run at all (Layout::before_emits).
 void exec_EMIT(const Frame& f, Operands o) {
   const std::uint32_t size = o[0];
   FaceBatch& batch = (*f.out)[static_cast<int>(size)];
   emit_attributes(f, batch, batch.count() + f.emitted[size]++ * f.n);
 }
+
+// The nodes an instruction reads in passes of one axis each, where it can carry their homes: not
+// where it makes one pass of all three axes (an edge point with one home or none).
+std::vector<std::uint32_t> read_axis_by_axis(Op op, Operands o, const std::vector<std::uint32_t>& first) {
+  const auto nodes = [](Operands list) { return std::vector<std::uint32_t>(list + 1, list + 1 + list[0]); };
+  switch (op) {
+    case Op::EDGEKS2: return {o[2], o[3]};
+    case Op::EDGE:
+    case Op::EDGEK:
+    case Op::EDGEKS:
+      if (first[o[0] + 1] - first[o[0]] < 2) return {};
+      return {o[1], o[2]};
+    case Op::CENTROID: return nodes(o + 1);
+    case Op::CENTROIDS: return nodes(o + 2);
+    default: return {};
+  }
+}
+
+const Vm::Carried kNothingCarried{};
 
 }  // namespace
 
@@ -508,7 +609,38 @@ Vm::Vm(const Subdivision& subdivision) : flags_(kVectorLanes) {
     }
     for (int size = kMinFaceSize; size <= kMaxFaceSize; ++size)
       if (rule.children_by_size[size]) layout.children.emplace_back(size, rule.children_by_size[size]);
+    plan_carrying(rule, layout);
+    layout.before_emits = rule.code.size();
+    for (std::size_t at = 0; at < rule.code.size();) {
+      const auto op = static_cast<Op>(rule.code[at]);
+      const std::size_t next = at + instruction_length(op, rule.code.data() + at + 1);
+      if (op != Op::EMIT) layout.before_emits = next;
+      at = next;
+    }
   }
+}
+
+// Each corner with homes goes with the first instruction that reads it axis by axis and has room in
+// its passes for all its homes; the rest are copied before the first instruction.
+void Vm::plan_carrying(const RuleProgram& rule, Layout& layout) {
+  const auto corners = static_cast<std::uint32_t>(3 * rule.size);
+  std::vector<bool> placed(rule.size);
+  for (std::size_t at = 0; at < rule.code.size();) {
+    const auto op = static_cast<Op>(rule.code[at]);
+    const std::uint32_t* operands = rule.code.data() + at + 1;
+    Carried& carried = layout.carried.emplace_back();
+    for (std::uint32_t node : read_axis_by_axis(op, operands, layout.first)) {
+      const std::uint32_t homes = layout.first[node + 1] - layout.first[node];
+      if (node >= corners || homes == 0 || placed[node / 3] || carried.count[0] + homes > kCarriedAtOnce) continue;
+      placed[node / 3] = true;
+      for (std::uint32_t axis = 0; axis < 3; ++axis)
+        for (std::uint32_t home = 0; home < homes; ++home)
+          carried.by_axis[axis][carried.count[axis]++] = {node + axis, layout.first[node + axis] + home};
+    }
+    at += instruction_length(op, operands);
+  }
+  for (std::uint32_t reg = 0; reg < corners; reg += 3)
+    if (!placed[reg / 3] && layout.first[reg + 1] > layout.first[reg]) layout.copied.push_back(reg);
 }
 
 float* Vm::scratch(std::size_t reg, std::size_t corners) const {
@@ -539,19 +671,23 @@ void Vm::bind(const RuleProgram& rule, const FaceBatch& in, std::size_t begin, s
     for (std::uint32_t axis = 0; axis < 3; ++axis) layout.registers[reg + axis] = planes_[layout.first[reg + axis]];
 }
 
-void Vm::execute(const RuleProgram& rule, const std::vector<std::uint32_t>& code, const FaceBatch& in,
-                 std::size_t begin, std::size_t count, int generation, const FaceAttributes& written, Level* out,
-                 const Draws* draws) {
+void Vm::execute(const RuleProgram& rule, std::span<const std::uint32_t> code, const FaceBatch& in, std::size_t begin,
+                 std::size_t count, int generation, const FaceAttributes& written, Level* out, const Draws* draws) {
   const Layout& layout = layouts_[rule.id];
   // A guard's registers are never homed: it stores nothing into children.
   const Homes homes{out ? layout.first.data() : no_homes_.data(), planes_.data()};
   const Frame frame{
-      layout.registers.data(), rule.constants.data(), count, out,  rule.id, in, begin, generation, written,
-      flags_.data(),           rule.children.data(),  draws, homes};
-  if (out) copy_corners(frame);
+      layout.registers.data(), rule.constants.data(), count, out,   rule.id,         in, begin, generation, written,
+      flags_.data(),           rule.children.data(),  draws, homes, &kNothingCarried};
+  const Carried* carried = nullptr;  // a guard's code stores nothing into children, so carries nothing
+  if (out) {
+    copy_corners(frame, layout.copied);
+    carried = layout.carried.data();
+  }
   const std::uint32_t* pc = code.data();
-  const std::uint32_t* end = pc + code.size();
+  const std::uint32_t* const end = pc + code.size();
   while (pc < end) {
+    if (carried) frame.carried = carried++;
     const Op op = static_cast<Op>(*pc);
     const std::uint32_t* operands = pc + 1;
     switch (op) {
@@ -567,7 +703,9 @@ void Vm::execute(const RuleProgram& rule, const std::vector<std::uint32_t>& code
 void Vm::expand(const RuleProgram& rule, const FaceBatch& in, std::size_t begin, std::size_t count, int generation,
                 const FaceAttributes& written, Level& out) {
   bind(rule, in, begin, count, &out);
-  execute(rule, rule.code, in, begin, count, generation, written, &out);
+  const std::span<const std::uint32_t> code(rule.code);
+  execute(rule, any(written) ? code : code.first(layouts_[rule.id].before_emits), in, begin, count, generation, written,
+          &out);
   // Each size's children at once: the rule over all of them, the parent's root into each.
   const std::uint32_t* root = in.root() + begin;
   for (const auto& [size, children] : layouts_[rule.id].children) {

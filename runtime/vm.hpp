@@ -2,6 +2,7 @@
 // of lanes, so dispatch is paid once per slice and every instruction is a vectorisable loop.
 #pragma once
 
+#include <array>
 #include <span>
 #include <vector>
 
@@ -29,6 +30,17 @@ class Vm final : public Expander {
     float* const* planes;
     std::span<float* const> of(std::uint32_t reg) const { return {planes + first[reg], planes + first[reg + 1]}; }
   };
+  // Corners an instruction stores into their homes in the passes it makes anyway, one per axis, that
+  // read them: so that a corner is read once from L2 rather than once to be copied and again to be
+  // used. Per axis, `count` pairs of a corner's register and the index in Homes::planes of a home.
+  static constexpr std::size_t kCarriedAtOnce = 2;
+  struct Carried {
+    struct Copy {
+      std::uint32_t reg, home;
+    };
+    std::array<std::uint8_t, 3> count{};
+    std::array<std::array<Copy, kCarriedAtOnce>, 3> by_axis{};
+  };
   explicit Vm(const Subdivision& subdivision);
   void expand(const RuleProgram& rule, const FaceBatch& in, std::size_t begin, std::size_t count, int generation,
               const FaceAttributes& written, Level& out) override;
@@ -49,11 +61,15 @@ class Vm final : public Expander {
     std::vector<std::uint32_t> first;                   // as Homes::first
     std::vector<Home> homes;                            // one per corner of a child
     std::vector<std::uint32_t> homed;                   // nodes (not corners) that have homes
+    std::vector<Carried> carried;                       // by instruction, in the code's order
+    std::vector<std::uint32_t> copied;                  // corners with homes that no instruction carries
+    std::size_t before_emits = 0;                       // where the EMITs that end the code begin
     std::vector<std::pair<int, std::size_t>> children;  // how many of each size the rule makes
   };
+  static void plan_carrying(const RuleProgram& rule, Layout& layout);
   float* scratch(std::size_t reg, std::size_t corners) const;
   void bind(const RuleProgram& rule, const FaceBatch& in, std::size_t begin, std::size_t count, Level* out);
-  void execute(const RuleProgram& rule, const std::vector<std::uint32_t>& code, const FaceBatch& in, std::size_t begin,
+  void execute(const RuleProgram& rule, std::span<const std::uint32_t> code, const FaceBatch& in, std::size_t begin,
                std::size_t count, int generation, const FaceAttributes& written, Level* out,
                const Draws* draws = nullptr);
 

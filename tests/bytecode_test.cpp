@@ -27,10 +27,30 @@ TEST(Bytecode, AnEdgePointWithAConstantWeightAndShiftIsOneEdgeAndOneShift) {
   EXPECT_EQ(only_rule(s).constants, (std::vector<float>{0.25f, 0.5f}));
 }
 
-TEST(Bytecode, TheSeedsShiftIsALengthThenADivisionAndFusesIntoTheCentroid) {
+TEST(Bytecode, TheSeedsShiftIsOneLengthDividedInstructionAndFusesIntoTheCentroid) {
   auto s =
       test::compile_text("rule T <A B C> { let s = length_xy(A) / 10  node c = centroid(A, B, C) + s  face A B c }");
-  EXPECT_EQ(opcodes(only_rule(s)), (std::vector<Op>{Op::LENGTH_XY, Op::DIVK, Op::CENTROIDS, Op::EMIT}));
+  const RuleProgram& rule = only_rule(s);
+  EXPECT_EQ(opcodes(rule), (std::vector<Op>{Op::LENGTH_XY_DIVK, Op::CENTROIDS, Op::EMIT}));
+  EXPECT_EQ(rule.constants, (std::vector<float>{10.0f}));
+  EXPECT_EQ(rule.code[1], rule.code[6]);  // the quotient's register is the shift the centroid adds
+  EXPECT_EQ(rule.register_names[rule.code[1]], "s");
+  EXPECT_EQ(rule.instruction_lines.size(), 3u);
+}
+
+TEST(Bytecode, ALengthThatIsNamedOrDividedByARegisterStaysItsOwnInstruction) {
+  auto named = test::compile_text(
+      "rule T <A B C> { let t = length_xy(A)  let s = t / 10  let u = t * 2\n"
+      "  node c = centroid(A, B, C) + s  node d = centroid(A, B) + u  face A c d }");
+  EXPECT_EQ(opcodes(only_rule(named)),
+            (std::vector<Op>{Op::LENGTH_XY, Op::DIVK, Op::MULK, Op::CENTROIDS, Op::CENTROIDS, Op::EMIT}));
+  auto by_register = test::compile_text(
+      "rule T <A B C> { let s = length_xy(A) / length(B)  node c = centroid(A, B, C) + s  face A B c }");
+  EXPECT_EQ(opcodes(only_rule(by_register)),
+            (std::vector<Op>{Op::LENGTH_XY, Op::LENGTH, Op::DIV, Op::CENTROIDS, Op::EMIT}));
+  auto multiplied =
+      test::compile_text("rule T <A B C> { let s = length_xy(A) * 10  node c = centroid(A, B, C) + s  face A B c }");
+  EXPECT_EQ(opcodes(only_rule(multiplied)), (std::vector<Op>{Op::LENGTH_XY, Op::MULK, Op::CENTROIDS, Op::EMIT}));
 }
 
 TEST(Bytecode, ParameterArithmeticIsFoldedInFloat32AndEmitsNoCode) {
@@ -78,11 +98,11 @@ TEST(Bytecode, TwoShiftedPointsOnOneEdgeAreOneInstructionAndOthersStayApart) {
       "  node bc1 = edge(B, C, 0.66) + s  node ca1 = edge(C, A, 0.66) + s\n"
       "  face ab1 ab2 C  face bc1 ca1 A }");
   EXPECT_EQ(opcodes(only_rule(s)),
-            (std::vector<Op>{Op::LENGTH_XY, Op::DIVK, Op::EDGEKS2, Op::EDGEKS, Op::EDGEKS, Op::EMIT, Op::EMIT}));
+            (std::vector<Op>{Op::LENGTH_XY_DIVK, Op::EDGEKS2, Op::EDGEKS, Op::EDGEKS, Op::EMIT, Op::EMIT}));
   const RuleProgram& rule = only_rule(s);
-  EXPECT_EQ(rule.instruction_lines.size(), 7u);
-  EXPECT_EQ(rule.instruction_lines[2], 2u);  // the pair keeps the first's line
-  EXPECT_EQ(rule.instruction_lines[3], 3u);
+  EXPECT_EQ(rule.instruction_lines.size(), 6u);
+  EXPECT_EQ(rule.instruction_lines[1], 2u);  // the pair keeps the first's line
+  EXPECT_EQ(rule.instruction_lines[2], 3u);
 }
 
 TEST(Bytecode, MidpointsAndCopiesAreCentroidAndCopy) {
@@ -103,8 +123,9 @@ TEST(Bytecode, TheDisassemblyNamesEveryOperand) {
       test::compile_text("rule T <A B C> { let s = length_xy(A) / 10  node ab = edge(A, B, 0.66) + s  face A ab C }");
   const std::string text = disassemble(s);
   EXPECT_NE(text.find("rule T (3 corners)"), std::string::npos) << text;
-  EXPECT_NE(text.find("EDGEKS       n11 n0 n3 k1 r10         ; ab A B 0.66 s"), std::string::npos) << text;
-  EXPECT_NE(text.find("EMIT         #3 n0 n11 n6             ; #3 A ab C"), std::string::npos) << text;
+  EXPECT_NE(text.find("LENGTH_XY_DIVK r9 n0 k0                 ; s A 10"), std::string::npos) << text;
+  EXPECT_NE(text.find("EDGEKS         n10 n0 n3 k1 r9          ; ab A B 0.66 s"), std::string::npos) << text;
+  EXPECT_NE(text.find("EMIT           #3 n0 n10 n6             ; #3 A ab C"), std::string::npos) << text;
 }
 
 // Rules that choose: guards, per-face values, labels, materials and the chains of rules by size.
