@@ -68,7 +68,9 @@ class AtomicFile {
   int slot_ = -1;  // in the table the signal handler reads
   int fd_ = -1;
   std::size_t size_ = 0;
+#ifdef __linux__                  // as AtomicFile::grown asks the kernel for writeback there only
   std::size_t written_back_ = 0;  // the bytes already on their way to the disk
+#endif
 };
 
 }  // namespace anygeo
