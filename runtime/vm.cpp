@@ -604,11 +604,24 @@ Vm::Vm(const Subdivision& subdivision) : flags_(kVectorLanes) {
     layout.first.assign(layout.registers.size() + 1, 0);
     for (std::size_t r = 0; r < layout.registers.size(); ++r) layout.first[r + 1] = layout.first[r] + homes_of[r];
     for (const NodeHome& h : rule.homes) {
-      layout.homes.push_back({layout.first[h.reg] + placed[h.reg]++, homes_of[h.reg], h.size, 3 * h.corner, h.child});
+      const std::uint32_t x = layout.first[h.reg] + placed[h.reg]++, spacing = homes_of[h.reg];
+      layout.homes.push_back({x, x + spacing, x + 2 * spacing, h.size, h.child, 3 * h.corner});
       if (h.reg >= corners && placed[h.reg] == 1) layout.homed.push_back(h.reg);
     }
+    for (std::uint32_t reg : layout.homed)
+      for (std::uint32_t axis = 0; axis < 3; ++axis)
+        layout.homed_planes.emplace_back(reg + axis, layout.first[reg + axis]);
+    // Bound a size at a time, that size's batch looked up once.
+    std::stable_sort(layout.homes.begin(), layout.homes.end(),
+                     [](const Home& a, const Home& b) { return a.size < b.size; });
     for (int size = kMinFaceSize; size <= kMaxFaceSize; ++size)
-      if (rule.children_by_size[size]) layout.children.emplace_back(size, rule.children_by_size[size]);
+      if (rule.children_by_size[size]) {
+        layout.children.emplace_back(size, rule.children_by_size[size]);
+        layout.homes_end.push_back(static_cast<std::size_t>(
+            std::upper_bound(layout.homes.begin(), layout.homes.end(), static_cast<std::uint32_t>(size),
+                             [](std::uint32_t s, const Home& h) { return s < h.size; }) -
+            layout.homes.begin()));
+      }
     plan_carrying(rule, layout);
     layout.before_emits = rule.code.size();
     for (std::size_t at = 0; at < rule.code.size();) {
@@ -659,16 +672,19 @@ void Vm::bind(const RuleProgram& rule, const FaceBatch& in, std::size_t begin, s
       for (std::uint32_t axis = 0; axis < 3; ++axis) layout.registers[reg + axis] = scratch(reg + axis, corners);
     return;
   }
-  for (const Home& h : layout.homes) {
-    FaceBatch& child = (*out)[static_cast<int>(h.size)];
-    float* x = child.plane(static_cast<int>(h.plane)) + child.count() + h.child * count;
-    const std::size_t stride = child.plane_stride();
-    planes_[h.plane_at] = x;
-    planes_[h.plane_at + h.spacing] = x + stride;
-    planes_[h.plane_at + 2 * h.spacing] = x + 2 * stride;
+  const Home* home = layout.homes.data();
+  for (std::size_t k = 0; k < layout.children.size(); ++k) {
+    FaceBatch& batch = (*out)[layout.children[k].first];
+    float* const lanes = batch.plane(0) + batch.count();
+    const std::size_t stride = batch.plane_stride();
+    for (const Home* end = layout.homes.data() + layout.homes_end[k]; home < end; ++home) {
+      float* const x = lanes + home->plane * stride + home->child * count;
+      planes_[home->x] = x;
+      planes_[home->y] = x + stride;
+      planes_[home->z] = x + 2 * stride;
+    }
   }
-  for (std::uint32_t reg : layout.homed)
-    for (std::uint32_t axis = 0; axis < 3; ++axis) layout.registers[reg + axis] = planes_[layout.first[reg + axis]];
+  for (const auto& [reg, plane] : layout.homed_planes) layout.registers[reg] = planes_[plane];
 }
 
 void Vm::execute(const RuleProgram& rule, std::span<const std::uint32_t> code, const FaceBatch& in, std::size_t begin,

@@ -50,18 +50,21 @@ class Vm final : public Expander {
                       int generation, std::uint8_t* taken, const Draws* draws = nullptr);
 
  private:
-  // A node's home in a child, for binding: the child's size, which of its children, the plane of
-  // the corner's x; and where in planes_ the x plane goes, y's and z's `spacing` further on.
+  // A node's home in a child, for binding: where in planes_ its x, y and z planes go; the child's
+  // size, which of its children of that size, and the plane of the corner's x.
   struct Home {
-    std::uint32_t plane_at, spacing, size, plane, child;
+    std::uint32_t x, y, z;
+    std::uint32_t size, child, plane;
   };
   // What is fixed of a rule's registers: scratch planes, and the homes of each.
   struct Layout {
-    std::vector<float*> registers;                      // corners and homed nodes bound per slice
-    std::vector<std::uint32_t> first;                   // as Homes::first
-    std::vector<Home> homes;                            // one per corner of a child
-    std::vector<std::uint32_t> homed;                   // nodes (not corners) that have homes
-    std::vector<Carried> carried;                       // by instruction, in the code's order
+    std::vector<float*> registers;       // corners and homed nodes bound per slice
+    std::vector<std::uint32_t> first;    // as Homes::first
+    std::vector<Home> homes;             // one per corner of a child, by the child's size
+    std::vector<std::size_t> homes_end;  // by `children`: where the homes of that size end
+    std::vector<std::uint32_t> homed;    // nodes (not corners) that have homes
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> homed_planes;  // their registers, and planes_ of each
+    std::vector<Carried> carried;                                       // by instruction, in the code's order
     std::vector<std::uint32_t> copied;                  // corners with homes that no instruction carries
     std::size_t before_emits = 0;                       // where the EMITs that end the code begin
     std::vector<std::pair<int, std::size_t>> children;  // how many of each size the rule makes
