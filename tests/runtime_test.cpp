@@ -1,6 +1,7 @@
 // The scheduler and VM on small rules: unmatched faces, per-face weights, slices of every length.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <bit>
 #include <cmath>
 
@@ -254,6 +255,56 @@ rule Nine <A B C D E F G H I> {
     EXPECT_EQ(g1[0][4 + axis], std::bit_cast<std::uint32_t>(c9)) << axis;
     EXPECT_EQ(g1[0][7 + axis], std::bit_cast<std::uint32_t>(corners[0][axis])) << axis;
   }
+}
+
+// A parent's corners reach its children through the VM's passes: stored by the first instruction
+// that reads them axis by axis (an edge with a weight per face, a constant edge, a centroid), or
+// copied where no pass has room (A, a corner of three children). 37 faces: two vectors' worth of
+// tails. Every child is checked against the seed's float32 arithmetic, bit for bit.
+TEST(Runtime, EveryChildHoldsItsParentsCornersAndNodesBitForBitWhicheverPassStoresThem) {
+  using P = std::array<float, 3>;
+  std::vector<std::array<P, 4>> quads;
+  std::string start = "start {";
+  for (int k = 0; k < 37; ++k) {
+    const float t = 0.37f * static_cast<float>(k);
+    quads.push_back({P{0.1f + t, 0.2f, 0.3f * t}, P{1.7f + t, 0.3f - t, 0.05f}, P{2.9f, 1.1f + t, 0.7f - t},
+                     P{-0.3f * t, 2.6f, 0.11f}});
+    start += " face";
+    for (const P& c : quads.back()) start += fmt::format(" ({}, {}, {})", c[0], c[1], c[2]);
+  }
+  const Subdivision s = test::compile_text(start + " }\n" + R"(
+rule Q <A B C D> {
+  let w = A.x / 8 + 0.25
+  node p = edge(A, B, w)
+  node q = edge(C, D, 0.3)
+  node c = centroid(A, B, C, D)
+  face A p c
+  face p B c q
+  face q D A c
+  face A c q B C
+}
+)");
+  std::vector<test::FaceRecord> expected;
+  const auto record = [&expected](std::initializer_list<P> corners) {
+    test::FaceRecord r{static_cast<std::uint32_t>(corners.size())};
+    for (const P& c : corners)
+      for (float v : c) r.push_back(std::bit_cast<std::uint32_t>(v));
+    expected.push_back(r);
+  };
+  for (const auto& [A, B, C, D] : quads) {
+    const float w = A[0] / 8 + 0.25f, v = 1 - w, k = 0.3f, l = 1 - k;
+    P p, q, c;
+    for (int axis = 0; axis < 3; ++axis) {
+      p[axis] = w * A[axis] + v * B[axis];
+      q[axis] = k * C[axis] + l * D[axis];
+      c[axis] = (A[axis] + B[axis] + C[axis] + D[axis]) / 4;
+    }
+    record({A, p, c});
+    record({p, B, c, q});
+    record({q, D, A, c});
+    record({A, c, q, B, C});
+  }
+  EXPECT_EQ(test::sorted(test::run_generation(s, 1)), test::sorted(expected));
 }
 
 }  // namespace
