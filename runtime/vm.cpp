@@ -520,10 +520,10 @@ void exec_RANDOM(const Frame& f, Operands o) {
   produce(f, o[0], [path, stream](std::size_t i) { return uniform(path[i], stream); });
 }
 
-// The attributes a child has beyond its corners, written only where some rule reads them: `at`
-// is where the first lane's child goes.
 bool any(const FaceAttributes& a) { return a.targets || a.materials || a.indices || a.paths || a.generations; }
 
+// The attributes a child has beyond its corners, written only where some rule reads them: `at`
+// is where the first lane's child goes.
 void emit_attributes(const Frame& f, FaceBatch& batch, std::size_t at) {
   if (!any(f.attributes)) return;
   const Child& child = *f.child++;
