@@ -4,8 +4,10 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include "program/bit_cast.hpp"
+#include "runtime/seed_fold.hpp"
 
 namespace anygeo {
 namespace {
@@ -65,6 +67,34 @@ bool any_non_finite(const float* base, std::ptrdiff_t stride, int corners, std::
   return all >= kInfinityBits;
 }
 
+// A face's area and perimeter, in the seed's order of operations.
+struct AreaPerimeter {
+  float area, perimeter;
+};
+template <int Size>
+inline AreaPerimeter area_perimeter(const float* face, std::ptrdiff_t stride, int corners) {
+  auto at = [&](int c, int axis) { return face[(c * 3 + axis) * stride]; };
+  float a = 0;
+#pragma GCC unroll 8
+  for (int k = 0; k + 2 < corners; ++k) {
+    const auto [p, q, r] = triangle(corners, k);
+    const float dxy = determinant(at(p, 0), at(q, 0), at(r, 0), at(p, 1), at(q, 1), at(r, 1));
+    const float dyz = determinant(at(p, 1), at(q, 1), at(r, 1), at(p, 2), at(q, 2), at(r, 2));
+    const float dzx = determinant(at(p, 2), at(q, 2), at(r, 2), at(p, 0), at(q, 0), at(r, 0));
+    const float t = .5f * std::sqrt(dxy * dxy + dyz * dyz + dzx * dzx);
+    a = k == 0 ? t : a + t;
+  }
+  float length = 0;
+#pragma GCC unroll 8
+  for (int c = 0; c < corners; ++c) {
+    const int d = c + 1 == corners ? 0 : c + 1;
+    const float dx = at(d, 0) - at(c, 0), dy = at(d, 1) - at(c, 1), dz = at(d, 2) - at(c, 2);
+    const float e = std::sqrt(dx * dx + dy * dy + dz * dz);
+    length = c == 0 ? e : length + e;
+  }
+  return {a, length};
+}
+
 // The loop over faces writes floats only: a byte written per face (the non-finite flag) would
 // make the compiler take 64 faces a step, four vectors of every plane at once, which spill and are
 // read again from memory (twice the time). A non-finite coordinate makes both edges through its
@@ -86,29 +116,10 @@ std::size_t measure(const float* __restrict base, std::ptrdiff_t stride, int siz
     return count;
   }
   for (std::size_t i = 0; i < n; ++i) {
-    const float* face = base + i;
-    auto at = [&](int c, int axis) { return face[(c * 3 + axis) * stride]; };
-    float a = 0;
-#pragma GCC unroll 8
-    for (int k = 0; k + 2 < corners; ++k) {
-      const auto [p, q, r] = triangle(corners, k);
-      const float dxy = determinant(at(p, 0), at(q, 0), at(r, 0), at(p, 1), at(q, 1), at(r, 1));
-      const float dyz = determinant(at(p, 1), at(q, 1), at(r, 1), at(p, 2), at(q, 2), at(r, 2));
-      const float dzx = determinant(at(p, 2), at(q, 2), at(r, 2), at(p, 0), at(q, 0), at(r, 0));
-      const float t = .5f * std::sqrt(dxy * dxy + dyz * dyz + dzx * dzx);
-      a = k == 0 ? t : a + t;
-    }
-    float length = 0;
-#pragma GCC unroll 8
-    for (int c = 0; c < corners; ++c) {
-      const int d = c + 1 == corners ? 0 : c + 1;
-      const float dx = at(d, 0) - at(c, 0), dy = at(d, 1) - at(c, 1), dz = at(d, 2) - at(c, 2);
-      const float e = std::sqrt(dx * dx + dy * dy + dz * dz);
-      length = c == 0 ? e : length + e;
-    }
-    area[i] = a;
-    perimeter[i] = length;
-    jaggedness[i] = length / a;
+    const AreaPerimeter m = area_perimeter<Size>(base + i, stride, corners);
+    area[i] = m.area;
+    perimeter[i] = m.perimeter;
+    jaggedness[i] = m.perimeter / m.area;
   }
   // On the bits, so that the loop is vectorised (a comparison of floats into a flag is not).
   std::uint32_t unsure = 0;
@@ -126,13 +137,51 @@ std::size_t measure(const float* __restrict base, std::ptrdiff_t stride, int siz
   return count;
 }
 
-template <bool Geometry>
-std::size_t measure_any(const FaceBatch& batch, std::size_t begin, std::size_t n, const FaceMeasures& o) {
-  const float* base = batch.plane(0) + begin;
-  const std::ptrdiff_t stride = batch.size() > 1 ? batch.plane(1) - batch.plane(0) : 0;
-  const auto run = [&]<int Size>() {
-    return measure<Size, Geometry>(base, stride, batch.size(), n, o.area, o.perimeter, o.jaggedness, o.non_finite);
-  };
+// The extremes of faces [0, n), n a multiple of 16, folded lane by lane as they are measured, so
+// that no measure is stored and read again: sixteen faces a step, each lane loop one vector
+// operation (as in extremes()). nullopt where a perimeter is not finite or a jaggedness is NaN:
+// the faces the seed's fold takes in order.
+template <int Size>
+std::optional<Extremes<3>> fold_measures(const float* __restrict base, std::ptrdiff_t stride, int size, std::size_t n) {
+  constexpr std::size_t kLanes = 16;
+  constexpr float kInf = std::numeric_limits<float>::infinity();
+  const int corners = Size > 0 ? Size : size;
+  float lo[3][kLanes], hi[3][kLanes];
+  std::uint32_t unsure[kLanes];
+  for (std::size_t j = 0; j < kLanes; ++j) {
+    for (int m = 0; m < 3; ++m) {
+      lo[m][j] = kInf;
+      hi[m][j] = -kInf;
+    }
+    unsure[j] = 0;
+  }
+  for (std::size_t i = 0; i < n; i += kLanes)
+#pragma GCC unroll 1
+    for (std::size_t j = 0; j < kLanes; ++j) {
+      const AreaPerimeter m = area_perimeter<Size>(base + i + j, stride, corners);
+      const float measures[3] = {m.area, m.perimeter, m.perimeter / m.area};
+      for (int k = 0; k < 3; ++k) {
+        lo[k][j] = seed_min(lo[k][j], measures[k]);
+        hi[k][j] = seed_max(hi[k][j], measures[k]);
+      }
+      unsure[j] |= (magnitude_bits(m.perimeter) >= kInfinityBits) | (measures[2] != measures[2]);
+    }
+  Extremes<3> e;
+  for (int m = 0; m < 3; ++m) {
+    e.min[m] = kInf;
+    e.max[m] = -kInf;
+    for (std::size_t j = 0; j < kLanes; ++j) {
+      e.min[m] = seed_min(e.min[m], lo[m][j]);
+      e.max[m] = seed_max(e.max[m], hi[m][j]);
+    }
+  }
+  for (std::size_t j = 0; j < kLanes; ++j)
+    if (unsure[j]) return std::nullopt;
+  return e;
+}
+
+template <typename Run>
+auto by_size(const FaceBatch& batch, Run run) {
   switch (batch.size()) {
     case 3: return run.template operator()<3>();
     case 4: return run.template operator()<4>();
@@ -144,11 +193,27 @@ std::size_t measure_any(const FaceBatch& batch, std::size_t begin, std::size_t n
   }
 }
 
+std::ptrdiff_t stride_of(const FaceBatch& batch) { return batch.size() > 1 ? batch.plane(1) - batch.plane(0) : 0; }
+
+template <bool Geometry>
+std::size_t measure_any(const FaceBatch& batch, std::size_t begin, std::size_t n, const FaceMeasures& o) {
+  return by_size(batch, [&]<int Size>() {
+    return measure<Size, Geometry>(batch.plane(0) + begin, stride_of(batch), batch.size(), n, o.area, o.perimeter,
+                                   o.jaggedness, o.non_finite);
+  });
+}
+
 }  // namespace
 
 std::size_t measure_faces(const FaceBatch& batch, std::size_t begin, std::size_t count, const FaceMeasures& out,
                           bool geometry) {
   return geometry ? measure_any<true>(batch, begin, count, out) : measure_any<false>(batch, begin, count, out);
+}
+
+std::optional<Extremes<3>> fold_face_measures(const FaceBatch& batch, std::size_t begin, std::size_t count) {
+  return by_size(batch, [&]<int Size>() {
+    return fold_measures<Size>(batch.plane(0) + begin, stride_of(batch), batch.size(), count);
+  });
 }
 
 }  // namespace anygeo

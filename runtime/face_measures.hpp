@@ -9,8 +9,10 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 
 #include "runtime/batch.hpp"
+#include "runtime/seed_fold.hpp"
 
 namespace anygeo {
 
@@ -27,5 +29,12 @@ struct FaceMeasures {
 // and only where some face is: a return of 0 leaves it as it was.
 std::size_t measure_faces(const FaceBatch& batch, std::size_t begin, std::size_t count, const FaceMeasures& out,
                           bool geometry = true);
+
+// The smallest and largest area, perimeter and jaggedness (in that order) of faces
+// [begin, begin+count), count a multiple of 16 and at most kVectorLanes, as measure_faces measures
+// them, without storing them: what the seed's running fold makes of faces in any order, where no
+// perimeter is infinite and no jaggedness NaN. nullopt otherwise (where the order matters, or a
+// coordinate is not finite): measure_faces tells.
+std::optional<Extremes<3>> fold_face_measures(const FaceBatch& batch, std::size_t begin, std::size_t count);
 
 }  // namespace anygeo

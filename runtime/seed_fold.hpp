@@ -84,6 +84,9 @@ class SeedFold;
 template <std::size_t M>
 void add(const std::array<SeedFold<false>*, M>& min, const std::array<SeedFold<true>*, M>& max,
          const std::array<const float*, M>& v, std::size_t n, std::size_t nan_witness);
+// Folds the extremes of values with no NaN among them (their order cannot matter).
+template <std::size_t M>
+void add(const std::array<SeedFold<false>*, M>& min, const std::array<SeedFold<true>*, M>& max, const Extremes<M>& e);
 inline void add(SeedFold<false>& min, SeedFold<true>& max, const float* v, std::size_t n) {
   add<1>({&min}, {&max}, {v}, n, 0);
 }
@@ -143,18 +146,26 @@ class SeedFold {
   template <std::size_t M>
   friend void add(const std::array<SeedFold<false>*, M>&, const std::array<SeedFold<true>*, M>&,
                   const std::array<const float*, M>&, std::size_t, std::size_t);
+  template <std::size_t M>
+  friend void add(const std::array<SeedFold<false>*, M>&, const std::array<SeedFold<true>*, M>&, const Extremes<M>&);
 };
+
+template <std::size_t M>
+void add(const std::array<SeedFold<false>*, M>& min, const std::array<SeedFold<true>*, M>& max, const Extremes<M>& e) {
+  for (std::size_t m = 0; m < M; ++m) {
+    min[m]->then(e.min[m]);
+    max[m]->then(e.max[m]);
+  }
+}
 
 template <std::size_t M>
 void add(const std::array<SeedFold<false>*, M>& min, const std::array<SeedFold<true>*, M>& max,
          const std::array<const float*, M>& v, std::size_t n, std::size_t nan_witness) {
   if (n == 0) return;
   const Extremes<M> e = extremes(v, n, nan_witness);
+  if (!e.nan) return add(min, max, e);
   for (std::size_t m = 0; m < M; ++m) {
-    if (!e.nan) {
-      min[m]->then(e.min[m]);
-      max[m]->then(e.max[m]);
-    } else if (M > 1) {
+    if (M > 1) {
       add(*min[m], *max[m], v[m], n);
     } else {
       min[m]->after_nan(v[m], n);

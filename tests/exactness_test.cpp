@@ -3,7 +3,11 @@
 #include <gtest/gtest.h>
 
 #include <bit>
+#include <cmath>
 #include <cstring>
+#include <limits>
+
+#include <fmt/format.h>
 
 #include "runtime/stats.hpp"
 #include "runtime/vm.hpp"
@@ -60,34 +64,88 @@ TEST(Exactness, GenerationsOneToSevenEqualTheScalarTranscriptionOfTheSeedBitForB
   }
 }
 
+// The seed's getMinMaxValues over faces in its order: m = min(m, x) with Processing's min, from
+// 100000 and -100000.
+struct SeedMinMax {
+  float min_area = 100000, min_perimeter = 100000, min_jaggedness = 100000;
+  float max_area = -100000, max_perimeter = -100000, max_jaggedness = -100000;
+  void add(const seed::Face& f) {
+    auto min = [](float a, float b) { return (a < b) ? a : b; };
+    auto max = [](float a, float b) { return (a > b) ? a : b; };
+    const float area = seed::area(f), perimeter = seed::perimeter(f), jaggedness = seed::perimeter(f) / seed::area(f);
+    min_area = min(min_area, area);
+    max_area = max(max_area, area);
+    min_perimeter = min(min_perimeter, perimeter);
+    max_perimeter = max(max_perimeter, perimeter);
+    min_jaggedness = min(min_jaggedness, jaggedness);
+    max_jaggedness = max(max_jaggedness, jaggedness);
+  }
+  // Bit for bit; a NaN is any NaN (Java's floatToIntBits makes every NaN one).
+  void expect_bits_of(const GenerationStats& g) const {
+    auto same = [](float got, float expected) {
+      return std::isnan(got) ? std::isnan(expected)
+                             : std::bit_cast<std::uint32_t>(got) == std::bit_cast<std::uint32_t>(expected);
+    };
+    EXPECT_PRED2(same, g.min_area, min_area);
+    EXPECT_PRED2(same, g.max_area, max_area);
+    EXPECT_PRED2(same, g.min_perimeter, min_perimeter);
+    EXPECT_PRED2(same, g.max_perimeter, max_perimeter);
+    EXPECT_PRED2(same, g.min_jaggedness, min_jaggedness);
+    EXPECT_PRED2(same, g.max_jaggedness, max_jaggedness);
+  }
+};
+
 TEST(Exactness, StatsEqualTheSeedsGetMinMaxValuesAtGenerationsZeroToSix) {
   const Subdivision sub = test::compile_file("rules/q12_t9_p2_o10.rules");
   const auto gens = test::run_stats(sub, 6);
   seed::Subdivision43 seed;
   for (int g = 0; g <= 6; ++g) {
     if (g > 0) seed.subdivide(g - 1);
-    float minArea = 100000, minPerimeter = 100000, minJaggedness = 100000;
-    float maxArea = -100000, maxPerimeter = -100000, maxJaggedness = -100000;
-    auto min = [](float a, float b) { return (a < b) ? a : b; };
-    auto max = [](float a, float b) { return (a > b) ? a : b; };
-    for (const seed::Face& f : seed.faces()) {
-      if (f.g != g) continue;
-      const float area = seed::area(f), perimeter = seed::perimeter(f), jaggedness = seed::perimeter(f) / seed::area(f);
-      minArea = min(minArea, area);
-      maxArea = max(maxArea, area);
-      minPerimeter = min(minPerimeter, perimeter);
-      maxPerimeter = max(maxPerimeter, perimeter);
-      minJaggedness = min(minJaggedness, jaggedness);
-      maxJaggedness = max(maxJaggedness, jaggedness);
-    }
+    SeedMinMax fold;
+    for (const seed::Face& f : seed.faces())
+      if (f.g == g) fold.add(f);
     SCOPED_TRACE("generation " + std::to_string(g));
-    EXPECT_EQ(std::bit_cast<std::uint32_t>(gens[g].min_area), std::bit_cast<std::uint32_t>(minArea));
-    EXPECT_EQ(std::bit_cast<std::uint32_t>(gens[g].max_area), std::bit_cast<std::uint32_t>(maxArea));
-    EXPECT_EQ(std::bit_cast<std::uint32_t>(gens[g].min_perimeter), std::bit_cast<std::uint32_t>(minPerimeter));
-    EXPECT_EQ(std::bit_cast<std::uint32_t>(gens[g].max_perimeter), std::bit_cast<std::uint32_t>(maxPerimeter));
-    EXPECT_EQ(std::bit_cast<std::uint32_t>(gens[g].min_jaggedness), std::bit_cast<std::uint32_t>(minJaggedness));
-    EXPECT_EQ(std::bit_cast<std::uint32_t>(gens[g].max_jaggedness), std::bit_cast<std::uint32_t>(maxJaggedness));
+    fold.expect_bits_of(gens[g]);
   }
+}
+
+// Most faces are folded sixteen at a time as they are measured, in any order; a NaN (a face that
+// is a point: 0 / 0) makes the order matter, and an overflowing edge an infinite perimeter. Either
+// one, in the first or last of a slice's groups of sixteen or in its few last faces, still gives
+// the seed's sequential fold.
+TEST(Exactness, StatsFoldNaNsAndInfinitiesInTheSeedsOrderWhereverInASliceTheyFall) {
+  const Subdivision sub = test::compile_text("rule T <A B C> { face A B C }\n");
+  constexpr int kFaces = 40;  // two groups of sixteen, then eight
+  for (const int odd_one : {-1, 0, 15, 16, 31, 32, 39})
+    for (const bool point : {true, false}) {
+      std::vector<std::unique_ptr<seed::Node>> nodes;
+      auto node = [&](float x, float y, float z) { return nodes.emplace_back(new seed::Node{x, y, z, 0}).get(); };
+      FaceBatch batch(3);
+      SeedMinMax fold;
+      for (int i = 0; i < kFaces; ++i) {
+        // Faces 1 and 2, the largest and the smallest, hold all six extremes, which an odd one
+        // after them takes out of the seed's fold (it starts again after a NaN).
+        const float s = i == 1 ? 9.0f : i == 2 ? 0.01f : 0.1f + 0.037f * static_cast<float>(i * 7 % kFaces);
+        seed::Face f{{node(s, 0.3f * s, 0.01f * s), node(1.7f * s, s, 0.2f * s), node(0.4f * s, 2.9f * s, s)}, 0};
+        if (i == odd_one)
+          f.nodes = point ? std::vector<const seed::Node*>(3, node(s, s, s))
+                          : std::vector<const seed::Node*>{node(0, 0, 0), node(3e38f, 0, 0), node(0, 3e38f, 0)};
+        LooseFace face;
+        for (const seed::Node* n : f.nodes) face.corners.push_back({n->x, n->y, n->z});
+        batch.append(face);
+        fold.add(f);
+      }
+      StatsSink stats(sub, 0);
+      stats.consume(0, batch, 0, kFaces);
+      stats.level_done(0);
+      SCOPED_TRACE(fmt::format("{} at face {}", point ? "a point" : "an overflowing edge", odd_one));
+      const std::vector<GenerationStats> result = stats.results({});
+      fold.expect_bits_of(result[0]);
+      EXPECT_EQ(result[0].non_finite, 0u);
+      // The odd ones are what they are meant to be: a NaN last leaves the fold NaN.
+      if (point && odd_one == kFaces - 1) EXPECT_TRUE(std::isnan(result[0].min_jaggedness));
+      if (!point && odd_one >= 0) EXPECT_EQ(result[0].max_perimeter, std::numeric_limits<float>::infinity());
+    }
 }
 
 TEST(Exactness, TheTranscriptionItselfMatchesTheReferenceAndTheSeedsNodeCount) {
