@@ -1,7 +1,6 @@
 #include "runtime/dispatch.hpp"
 
 #include <algorithm>
-#include <array>
 #include <numeric>
 
 namespace anygeo {
@@ -104,30 +103,30 @@ void Dispatcher::offer(const std::uint32_t* chain, std::size_t length, const Fac
 void Dispatcher::expand(const RuleProgram& rule, const FaceBatch& in, std::size_t begin, std::size_t count,
                         int generation, Level& next) {
   const std::vector<int>& sizes = child_sizes_[rule.id];
-  for (int size : sizes) next[size].reserve(next[size].count() + count * rule.children_by_size[size]);
-  std::array<std::size_t, kMaxFaceSize + 1> before{};
+  // Faces made are handed on slice by slice, or kept.
+  const std::size_t kept = made_ ? std::min(count, kVectorLanes) : count;
+  for (int size : sizes) next[size].reserve(next[size].count() + kept * rule.children_by_size[size]);
   by_slices(begin, count, [&](std::size_t at, std::size_t n) {
-    if (made_)
-      for (int size : sizes) before[size] = next[size].count();
     expander_.expand(rule, in, at, n, generation, *written_, next);
     if (made_)
-      for (int size : sizes) hand_on(size, before[size], next);
+      for (int size : sizes) hand_on(next[size]);
   });
   nodes_ += static_cast<std::uint64_t>(rule.nodes_per_application) * count;
 }
 
 // A carried face is copied into the next generation, corners and all, as the seed copies corners.
 void Dispatcher::carry(const FaceBatch& in, std::size_t begin, std::size_t count, Level& next) {
-  const std::size_t before = next[in.size()].count();
   next[in.size()].append(in, begin, count);
-  if (made_) hand_on(in.size(), before, next);
+  if (made_) hand_on(next[in.size()]);
   nodes_ += static_cast<std::uint64_t>(in.size()) * count;
 }
 
-// The faces of `size` made since `from`, to the sink taking the generation as it is made.
-void Dispatcher::hand_on(int size, std::size_t from, const Level& next) {
-  const FaceBatch& batch = next[size];
-  if (batch.count() > from) made_->consume(made_generation_, batch, from, batch.count() - from);
+// The faces made into `batch`, to the sink taking the generation as it is made.
+void Dispatcher::hand_on(FaceBatch& batch) {
+  if (batch.count() == 0) return;
+  made_->consume(made_generation_, batch, 0, batch.count());
+  handed_on_ += batch.count();
+  batch.clear();
 }
 
 }  // namespace anygeo

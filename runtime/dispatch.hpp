@@ -27,12 +27,16 @@ class Dispatcher {
   // Makes the next generation of faces [begin, begin+count) of `batch` in `next`, slice by slice:
   // a rule's children, rule after rule, each rule's in the order of the faces it took. Where it
   // is the run's last, no rule runs on it again: its faces get no labels and no paths. With
-  // `made`, which takes sizes interleaved, each slice's new faces go to it as they are made.
+  // `made`, which takes sizes interleaved, each slice's new faces go to it as they are made, and
+  // are then dropped from `next`: the next slice's are written over them, on lines still in cache
+  // (a level of 30,000 faces and more outgrows the core's L2).
   void advance(const FaceBatch& batch, std::size_t begin, std::size_t count, int generation, bool last, Level& next,
                Sink* made = nullptr);
   // The seed's allNodes gained by the faces advanced since the last call: each rule's nodes per
   // application for the faces it took, a carried face's corners.
   std::uint64_t take_nodes() { return std::exchange(nodes_, 0); }
+  // The faces handed to `made` since the last call.
+  std::uint64_t take_made() { return std::exchange(handed_on_, 0); }
 
  private:
   void route(std::uint32_t target, const FaceBatch& in, std::size_t begin, std::size_t count, int generation,
@@ -42,7 +46,7 @@ class Dispatcher {
   void expand(const RuleProgram& rule, const FaceBatch& in, std::size_t begin, std::size_t count, int generation,
               Level& next);
   void carry(const FaceBatch& in, std::size_t begin, std::size_t count, Level& next);
-  void hand_on(int size, std::size_t from, const Level& next);
+  void hand_on(FaceBatch& batch);
 
   const Subdivision& subdivision_;
   Expander& expander_;
@@ -55,6 +59,7 @@ class Dispatcher {
   std::vector<std::vector<int>> child_sizes_;  // by rule: the sizes of its children
   std::unique_ptr<Vm> guards_;                 // guards are bytecode even where the expander is a hand kernel
   std::uint64_t nodes_ = 0;
+  std::uint64_t handed_on_ = 0;
   // Reused, as fresh pages are slow: a target's faces gathered, and a guard's partition of the
   // faces on offer (those its rule takes, then the rest, which the chain's next rule is offered:
   // two, since the rest may be partitioned again).

@@ -329,9 +329,9 @@ class Scheduler::Pipeline {
     task->last_generation_faces = 0;
     for (const LooseFace& unit : task->units) {
       if (cancelled()) break;
-      worker.run(unit, scheduler_.unit_generation_, scheduler_.options_.generations, *task->part, true);
+      task->last_generation_faces +=
+          worker.run(unit, scheduler_.unit_generation_, scheduler_.options_.generations, *task->part, true);
       task->part->unit_done();
-      task->last_generation_faces += worker.last().face_count();
     }
     return task;
   }

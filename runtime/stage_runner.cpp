@@ -21,7 +21,7 @@ void consume_level(int generation, const Level& level, Sink& sink) {
   sink.level_done(generation);
 }
 
-void StageRunner::run(const LooseFace& root, int from, int to, Sink& sink, bool consume_last) {
+std::uint64_t StageRunner::run(const LooseFace& root, int from, int to, Sink& sink, bool consume_last) {
   Level* current = &a_;
   Level* next = &b_;
   current->clear();
@@ -43,6 +43,7 @@ void StageRunner::run(const LooseFace& root, int from, int to, Sink& sink, bool 
   }
   if (consume_last && (!consume_as_made || from == to)) consume_level(to, *current, sink);
   current_ = current;
+  return current->face_count() + dispatcher_.take_made();
 }
 
 }  // namespace anygeo

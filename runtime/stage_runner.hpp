@@ -23,9 +23,10 @@ class StageRunner {
 
   // Puts `root` (a face of generation `from`) through generations from+1 .. to. Passes generations
   // from .. to-1 to the sink, and generation `to` too when `consume_last`; leaves generation `to`
-  // in last(). Within a generation, faces come in batch order: by size, then as made (rule by
-  // rule, where faces choose among rules).
-  void run(const LooseFace& root, int from, int to, Sink& sink, bool consume_last);
+  // in last(), except where the sink took it as made (Sink::takes_sizes_interleaved), which
+  // leaves last() empty. Within a generation, faces come in batch order: by size, then as made
+  // (rule by rule, where faces choose among rules). Returns how many faces generation `to` has.
+  std::uint64_t run(const LooseFace& root, int from, int to, Sink& sink, bool consume_last);
   const Level& last() const { return *current_; }
   // Seconds spent making each generation, summed over every run of this runner.
   const std::vector<double>& seconds() const { return seconds_; }
