@@ -137,9 +137,9 @@ std::size_t measure(const float* __restrict base, std::ptrdiff_t stride, int siz
   return count;
 }
 
-// The extremes of faces [0, n), n a multiple of 16, folded lane by lane as they are measured, so
-// that no measure is stored and read again: sixteen faces a step, each lane loop one vector
-// operation (as in extremes()). nullopt where a perimeter is not finite or a jaggedness is NaN:
+// The extremes of faces [0, n), folded lane by lane as they are measured, so that no measure is
+// stored and read again: sixteen faces a step, each lane loop one vector operation (as in
+// extremes()), then the few left. nullopt where a perimeter is not finite or a jaggedness is NaN:
 // the faces the seed's fold takes in order.
 template <int Size>
 std::optional<Extremes<3>> fold_measures(const float* __restrict base, std::ptrdiff_t stride, int size, std::size_t n) {
@@ -155,17 +155,21 @@ std::optional<Extremes<3>> fold_measures(const float* __restrict base, std::ptrd
     }
     unsure[j] = 0;
   }
-  for (std::size_t i = 0; i < n; i += kLanes)
-#pragma GCC unroll 1
-    for (std::size_t j = 0; j < kLanes; ++j) {
-      const AreaPerimeter m = area_perimeter<Size>(base + i + j, stride, corners);
-      const float measures[3] = {m.area, m.perimeter, m.perimeter / m.area};
-      for (int k = 0; k < 3; ++k) {
-        lo[k][j] = seed_min(lo[k][j], measures[k]);
-        hi[k][j] = seed_max(hi[k][j], measures[k]);
-      }
-      unsure[j] |= (magnitude_bits(m.perimeter) >= kInfinityBits) | (measures[2] != measures[2]);
+  // Face i + j into lane j.
+  const auto fold = [&](std::size_t i, std::size_t j) {
+    const AreaPerimeter m = area_perimeter<Size>(base + i + j, stride, corners);
+    const float measures[3] = {m.area, m.perimeter, m.perimeter / m.area};
+    for (int k = 0; k < 3; ++k) {
+      lo[k][j] = seed_min(lo[k][j], measures[k]);
+      hi[k][j] = seed_max(hi[k][j], measures[k]);
     }
+    unsure[j] |= (magnitude_bits(m.perimeter) >= kInfinityBits) | (measures[2] != measures[2]);
+  };
+  std::size_t i = 0;
+  for (; i + kLanes <= n; i += kLanes)
+#pragma GCC unroll 1
+    for (std::size_t j = 0; j < kLanes; ++j) fold(i, j);
+  for (std::size_t j = 0; i + j < n; ++j) fold(i, j);
   Extremes<3> e;
   for (int m = 0; m < 3; ++m) {
     e.min[m] = kInf;

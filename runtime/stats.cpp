@@ -96,18 +96,15 @@ void StatsSink::consume(int generation, const FaceBatch& batch, std::size_t begi
   const FaceMeasures out{area_.data(), perimeter_.data(), jaggedness_.data(), bad_.data()};
   const std::array<SeedFold<false>*, 3> minima{&folds.min_area, &folds.min_perimeter, &folds.min_jaggedness};
   const std::array<SeedFold<true>*, 3> maxima{&folds.max_area, &folds.max_perimeter, &folds.max_jaggedness};
-  for (std::size_t at = begin; at < begin + count;) {
-    std::size_t n = std::min(kVectorLanes, begin + count - at);
-    // Most faces are folded as they are measured; the rest (a slice's last few, and slices with
-    // a face whose measures are not finite) measured into arrays first.
-    if (const std::size_t whole = n / 16 * 16; measure_geometry_ && whole > 0) {
-      if (const std::optional<Extremes<3>> e = fold_face_measures(batch, at, whole)) {
+  for (std::size_t at = begin; at < begin + count; at += kVectorLanes) {
+    const std::size_t n = std::min(kVectorLanes, begin + count - at);
+    // Most slices are folded as they are measured; those with a face whose measures are not
+    // finite are measured into arrays first.
+    if (measure_geometry_)
+      if (const std::optional<Extremes<3>> e = fold_face_measures(batch, at, n)) {
         add(minima, maxima, *e);
-        at += whole;
-        n -= whole;
-        if (n == 0) continue;
+        continue;
       }
-    }
     if (measure_faces(batch, at, n, out, measure_geometry_))
       for (std::size_t i = 0; i < n; ++i)
         if (bad_[i]) {
@@ -115,7 +112,6 @@ void StatsSink::consume(int generation, const FaceBatch& batch, std::size_t begi
           ++r.non_finite_by_rule[rule == kStartShape ? r.non_finite_by_rule.size() - 1 : rule];
         }
     if (measure_geometry_) add<3>(minima, maxima, {area_.data(), perimeter_.data(), jaggedness_.data()}, n, 2);
-    at += n;
   }
 }
 
