@@ -81,7 +81,8 @@ void StatsSink::append_open_level(SeedFolds& folds) const {
 void StatsSink::close_level() {
   if (open_generation_ < 0) return;
   append_open_level(generations_[open_generation_].folds);
-  open_.fill(SeedFolds());
+  for (int size = kMinFaceSize; size <= kMaxFaceSize; ++size)
+    if (open_sizes_[size]) open_[size] = SeedFolds();
   open_sizes_.reset();
   open_generation_ = -1;
 }
@@ -92,6 +93,7 @@ void StatsSink::consume(int generation, const FaceBatch& batch, std::size_t begi
   open_sizes_.set(static_cast<std::size_t>(batch.size()));
   SeedFolds& folds = open_[batch.size()];
   Reduction& r = generations_[generation];
+  r.touched = true;
   r.faces_by_size[batch.size()] += count;
   const FaceMeasures out{area_.data(), perimeter_.data(), jaggedness_.data(), bad_.data()};
   const std::array<SeedFold<false>*, 3> minima{&folds.min_area, &folds.min_perimeter, &folds.min_jaggedness};
@@ -126,6 +128,8 @@ void StatsSink::join(Sink& sink) {
   for (std::size_t g = 0; g < generations_.size(); ++g) {
     Reduction& r = generations_[g];
     Reduction& p = part.generations_[g];
+    if (!p.touched) continue;
+    r.touched = true;
     for (int size = 0; size <= kMaxFaceSize; ++size) r.faces_by_size[size] += p.faces_by_size[size];
     for (std::size_t m = 0; m < r.non_finite_by_rule.size(); ++m) r.non_finite_by_rule[m] += p.non_finite_by_rule[m];
     r.folds.append(p.folds);

@@ -36,7 +36,10 @@ class StatsSink final : public Sink {
  public:
   StatsSink(const Subdivision& subdivision, int generations, bool measure_geometry = true);
   void consume(int generation, const FaceBatch& batch, std::size_t begin, std::size_t count) override;
-  void replaced(int generation, std::uint64_t nodes) override { generations_[generation].nodes_made += nodes; }
+  void replaced(int generation, std::uint64_t nodes) override {
+    generations_[generation].nodes_made += nodes;
+    generations_[generation].touched = true;
+  }
   void level_done(int) override { close_level(); }
   bool takes_sizes_interleaved() const override { return true; }
   void unit_done() override { close_level(); }
@@ -52,6 +55,7 @@ class StatsSink final : public Sink {
     SeedFolds folds;
     std::vector<std::uint64_t> non_finite_by_rule;
     std::uint64_t nodes_made = 0;  // by replacing this generation's faces
+    bool touched = false;          // by any face or node: a part has faces of a few generations
   };
   const Subdivision& subdivision_;
   bool measure_geometry_;
