@@ -67,12 +67,14 @@ bool any_non_finite(const float* base, std::ptrdiff_t stride, int corners, std::
   return all >= kInfinityBits;
 }
 
-// A face's area and perimeter, in the seed's order of operations.
 struct AreaPerimeter {
   float area, perimeter;
 };
+// A face's area and perimeter, in the seed's order of operations. Always inlined: the loops that
+// call it are vectorised across faces only with its body in them (Clang, for WebAssembly, kept
+// it a call for four corners and more once three loops called it).
 template <int Size>
-inline AreaPerimeter area_perimeter(const float* face, std::ptrdiff_t stride, int corners) {
+[[gnu::always_inline]] inline AreaPerimeter area_perimeter(const float* face, std::ptrdiff_t stride, int corners) {
   auto at = [&](int c, int axis) { return face[(c * 3 + axis) * stride]; };
   float a = 0;
 #pragma GCC unroll 8
@@ -155,8 +157,8 @@ std::optional<Extremes<3>> fold_measures(const float* __restrict base, std::ptrd
     }
     unsure[j] = 0;
   }
-  // Face i + j into lane j.
-  const auto fold = [&](std::size_t i, std::size_t j) {
+  // Face i + j into lane j (inlined, as area_perimeter is).
+  const auto fold = [&](std::size_t i, std::size_t j) __attribute__((always_inline)) {
     const AreaPerimeter m = area_perimeter<Size>(base + i + j, stride, corners);
     const float measures[3] = {m.area, m.perimeter, m.perimeter / m.area};
     for (int k = 0; k < 3; ++k) {
