@@ -31,7 +31,7 @@ std::size_t measure_faces(const FaceBatch& batch, std::size_t begin, std::size_t
                           bool geometry = true);
 
 // The smallest and largest area, perimeter and jaggedness (in that order) of faces
-// [begin, begin+count), count at most kVectorLanes, as measure_faces measures
+// [begin, begin+count), count from 1 to kVectorLanes, as measure_faces measures
 // them, without storing them: what the seed's running fold makes of faces in any order, where no
 // perimeter is infinite and no jaggedness NaN. nullopt otherwise (where the order matters, or a
 // coordinate is not finite): measure_faces tells.
