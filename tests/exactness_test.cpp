@@ -143,8 +143,12 @@ TEST(Exactness, StatsFoldNaNsAndInfinitiesInTheSeedsOrderWhereverInASliceTheyFal
       fold.expect_bits_of(result[0]);
       EXPECT_EQ(result[0].non_finite, 0u);
       // The odd ones are what they are meant to be: a NaN last leaves the fold NaN.
-      if (point && odd_one == kFaces - 1) EXPECT_TRUE(std::isnan(result[0].min_jaggedness));
-      if (!point && odd_one >= 0) EXPECT_EQ(result[0].max_perimeter, std::numeric_limits<float>::infinity());
+      if (point && odd_one == kFaces - 1) {
+        EXPECT_TRUE(std::isnan(result[0].min_jaggedness));
+      }
+      if (!point && odd_one >= 0) {
+        EXPECT_EQ(result[0].max_perimeter, std::numeric_limits<float>::infinity());
+      }
     }
 }
 
