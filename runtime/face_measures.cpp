@@ -145,45 +145,27 @@ std::size_t measure(const float* __restrict base, std::ptrdiff_t stride, int siz
 // the faces the seed's fold takes in order.
 template <int Size>
 std::optional<Extremes<3>> fold_measures(const float* __restrict base, std::ptrdiff_t stride, int size, std::size_t n) {
-  constexpr std::size_t kLanes = 16;
-  constexpr float kInf = std::numeric_limits<float>::infinity();
+  constexpr std::size_t kLanes = LaneExtremes<3>::kLanes;
   const int corners = Size > 0 ? Size : size;
-  float lo[3][kLanes], hi[3][kLanes];
-  std::uint32_t unsure[kLanes];
-  for (std::size_t j = 0; j < kLanes; ++j) {
-    for (int m = 0; m < 3; ++m) {
-      lo[m][j] = kInf;
-      hi[m][j] = -kInf;
-    }
-    unsure[j] = 0;
-  }
+  LaneExtremes<3> lanes;
+  std::uint32_t unsure[kLanes] = {};
   // Face i + j into lane j (inlined, as area_perimeter is).
   const auto fold = [&](std::size_t i, std::size_t j) __attribute__((always_inline)) {
     const AreaPerimeter m = area_perimeter<Size>(base + i + j, stride, corners);
-    const float measures[3] = {m.area, m.perimeter, m.perimeter / m.area};
-    for (int k = 0; k < 3; ++k) {
-      lo[k][j] = seed_min(lo[k][j], measures[k]);
-      hi[k][j] = seed_max(hi[k][j], measures[k]);
-    }
-    unsure[j] |= (magnitude_bits(m.perimeter) >= kInfinityBits) | (measures[2] != measures[2]);
+    const float jaggedness = m.perimeter / m.area;
+    lanes.take(0, j, m.area);
+    lanes.take(1, j, m.perimeter);
+    lanes.take(2, j, jaggedness);
+    unsure[j] |= (magnitude_bits(m.perimeter) >= kInfinityBits) | (jaggedness != jaggedness);
   };
   std::size_t i = 0;
   for (; i + kLanes <= n; i += kLanes)
 #pragma GCC unroll 1
     for (std::size_t j = 0; j < kLanes; ++j) fold(i, j);
   for (std::size_t j = 0; i + j < n; ++j) fold(i, j);
-  Extremes<3> e;
-  for (int m = 0; m < 3; ++m) {
-    e.min[m] = kInf;
-    e.max[m] = -kInf;
-    for (std::size_t j = 0; j < kLanes; ++j) {
-      e.min[m] = seed_min(e.min[m], lo[m][j]);
-      e.max[m] = seed_max(e.max[m], hi[m][j]);
-    }
-  }
   for (std::size_t j = 0; j < kLanes; ++j)
     if (unsure[j]) return std::nullopt;
-  return e;
+  return lanes.reduced();
 }
 
 template <typename Run>

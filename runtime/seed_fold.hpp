@@ -29,47 +29,61 @@ struct Extremes {
   bool nan = false;
 };
 
+// Running minima and maxima of M measures in 16 parallel lanes, from +inf and -inf (which no
+// NaN-free fold can tell from no value at all: seed_min(+inf, x) is x). Not unrolled, a loop over
+// the lanes of take() is one vector instruction; unrolled, it stays 16 scalar ones.
+template <std::size_t M>
+struct LaneExtremes {
+  static constexpr std::size_t kLanes = 16;
+  float lo[M][kLanes], hi[M][kLanes];
+  LaneExtremes() {
+    for (std::size_t m = 0; m < M; ++m)
+      for (std::size_t j = 0; j < kLanes; ++j) {
+        lo[m][j] = std::numeric_limits<float>::infinity();
+        hi[m][j] = -std::numeric_limits<float>::infinity();
+      }
+  }
+  void take(std::size_t m, std::size_t j, float x) {
+    lo[m][j] = seed_min(lo[m][j], x);
+    hi[m][j] = seed_max(hi[m][j], x);
+  }
+  // Across the lanes.
+  Extremes<M> reduced() const {
+    Extremes<M> e;
+    for (std::size_t m = 0; m < M; ++m) {
+      e.min[m] = std::numeric_limits<float>::infinity();
+      e.max[m] = -std::numeric_limits<float>::infinity();
+      for (std::size_t j = 0; j < kLanes; ++j) {
+        e.min[m] = seed_min(e.min[m], lo[m][j]);
+        e.max[m] = seed_max(e.max[m], hi[m][j]);
+      }
+    }
+    return e;
+  }
+};
+
 template <std::size_t M>
 Extremes<M> extremes(const std::array<const float*, M>& v, std::size_t n, std::size_t nan_witness) {
-  constexpr std::size_t kLanes = 16;
-  constexpr float kInf = std::numeric_limits<float>::infinity();
-  float lo[M][kLanes], hi[M][kLanes];
-  std::uint32_t nan[kLanes];
-  for (std::size_t j = 0; j < kLanes; ++j) {
-    for (std::size_t m = 0; m < M; ++m) {
-      lo[m][j] = kInf;
-      hi[m][j] = -kInf;
-    }
-    nan[j] = 0;
-  }
+  constexpr std::size_t kLanes = LaneExtremes<M>::kLanes;
+  LaneExtremes<M> lanes;
+  std::uint32_t nan[kLanes] = {};
   std::size_t i = 0;
-  // Not unrolled, each lane loop is one vector instruction; unrolled, it stays 16 scalar ones.
   for (; i + kLanes <= n; i += kLanes) {
     for (std::size_t m = 0; m < M; ++m) {
       const float* x = v[m] + i;
 #pragma GCC unroll 1
-      for (std::size_t j = 0; j < kLanes; ++j) {
-        lo[m][j] = seed_min(lo[m][j], x[j]);
-        hi[m][j] = seed_max(hi[m][j], x[j]);
-      }
+      for (std::size_t j = 0; j < kLanes; ++j) lanes.take(m, j, x[j]);
     }
     const float* x = v[nan_witness] + i;
 #pragma GCC unroll 1
     for (std::size_t j = 0; j < kLanes; ++j) nan[j] |= x[j] != x[j];
   }
-  Extremes<M> e;
-  for (std::size_t m = 0; m < M; ++m) {
-    e.min[m] = kInf;
-    e.max[m] = -kInf;
-    for (std::size_t j = 0; j < kLanes; ++j) {
-      e.min[m] = seed_min(e.min[m], lo[m][j]);
-      e.max[m] = seed_max(e.max[m], hi[m][j]);
-    }
+  Extremes<M> e = lanes.reduced();
+  for (std::size_t m = 0; m < M; ++m)
     for (std::size_t k = i; k < n; ++k) {
       e.min[m] = seed_min(e.min[m], v[m][k]);
       e.max[m] = seed_max(e.max[m], v[m][k]);
     }
-  }
   for (std::size_t j = 0; j < kLanes; ++j) e.nan |= nan[j] != 0;
   for (std::size_t k = i; k < n; ++k) e.nan |= v[nan_witness][k] != v[nan_witness][k];
   return e;
