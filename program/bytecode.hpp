@@ -83,8 +83,8 @@ struct Parameter {
   SourcePos pos;
 };
 
-// What the faces of a run carry beyond their corners, rule and root: only what some rule reads
-// or writes is kept up to date, so that a file written for the seed's model runs at its old speed.
+// What the faces of a run carry beyond their corners: only what some rule or the sink reads is
+// kept up to date, so that a file written for the seed's model runs at its old speed.
 struct FaceAttributes {
   bool targets = false;    // some child is labelled (a rule, `keep`): guards alone leave faces going by size
   bool indices = false;    // `index`: each face's position among its parent's children
@@ -94,6 +94,11 @@ struct FaceAttributes {
   // for good, or taken by no rule, and carried): set per run by the scheduler (PredictedCounts::carried), as
   // it depends on the start faces, which a run may bring (a mesh).
   bool generations = false;
+  // Which rule made each face, in its batch's rule plane, and which start face it descends from:
+  // read by no rule, and by every sink but one that takes a generation as it is made
+  // (Sink::takes_sizes_interleaved); for such a generation a batch records the one rule that
+  // made its faces (FaceBatch::rule_of) and no roots, and the faces go to that sink alone.
+  bool origins = true;
 };
 
 struct Subdivision {

@@ -4,6 +4,7 @@
 #include <array>
 #include <cstring>
 #include <type_traits>
+#include <utility>
 
 namespace anygeo {
 
@@ -34,7 +35,26 @@ void FaceBatch::reserve(std::size_t faces) {
   stride_ = stride;
 }
 
+void FaceBatch::spell_out_rule() {
+  if (made_by_) std::fill_n(rule(), count_, *std::exchange(made_by_, std::nullopt));
+}
+
+void FaceBatch::grow_children(std::size_t children, std::size_t parents, std::uint32_t rule,
+                              const std::uint32_t* roots) {
+  if (!roots && (count_ == 0 || made_by_ == rule)) {
+    made_by_ = rule;
+  } else {
+    spell_out_rule();
+    std::fill_n(this->rule() + count_, children * parents, rule);
+    if (roots)
+      for (std::size_t k = 0; k < children; ++k)
+        std::memcpy(root() + count_ + k * parents, roots, parents * sizeof(std::uint32_t));
+  }
+  count_ += children * parents;
+}
+
 void FaceBatch::append(const LooseFace& face) {
+  spell_out_rule();
   reserve(count_ + 1);
   for (int c = 0; c < size_; ++c)
     for (int axis = 0; axis < 3; ++axis) plane(c * 3 + axis)[count_] = face.corners[c][axis];
@@ -49,6 +69,7 @@ void FaceBatch::append(const LooseFace& face) {
 }
 
 void FaceBatch::append(const FaceBatch& from, std::size_t begin, std::size_t count) {
+  spell_out_rule();
   reserve(count_ + count);
   for (int p = 0; p < planes(); ++p) std::memcpy(plane(p) + count_, from.plane(p) + begin, count * sizeof(float));
   for (int a = 0; a < kAttributes; ++a)
@@ -74,6 +95,7 @@ void FaceBatch::each_kept_plane(const FaceBatch& from, const FaceAttributes& kep
 
 void FaceBatch::gather(const FaceBatch& from, std::size_t begin, const std::uint32_t* lanes, std::size_t count,
                        const FaceAttributes& kept) {
+  spell_out_rule();
   reserve(count_ + count);
   each_kept_plane(from, kept,
                   [&](auto* to, const auto* source) { gather_plane(to + count_, source + begin, lanes, count); });
@@ -82,6 +104,7 @@ void FaceBatch::gather(const FaceBatch& from, std::size_t begin, const std::uint
 
 void FaceBatch::partition(const FaceBatch& from, std::size_t begin, const LaneSplit& split,
                           const FaceAttributes& kept) {
+  spell_out_rule();
   reserve(count_ + split.count());
   // Every 32-bit plane at once, so the split reads its plan once a group; the paths on their own.
   std::array<LaneSplit::Plane, kMaxFaceSize * 3 + kAttributes> planes;

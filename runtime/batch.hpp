@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <memory>
 #include <new>
+#include <optional>
 
 #include "api/anygeo.hpp"
 #include "program/bytecode.hpp"
@@ -54,9 +55,11 @@ class FaceBatch {
   std::size_t plane_stride() const { return stride_; }  // plane(p + 1) - plane(p)
 
   // Per face: which rule made it (an index into Subdivision::rules, or kStartShape), and which
-  // face of the start shape it descends from.
+  // face of the start shape it descends from. Neither plane is written where the faces were made
+  // without origins (FaceAttributes::origins): rule_of() then tells each face's rule.
   std::uint32_t* rule() { return attribute(kRule); }
   const std::uint32_t* rule() const { return attribute(kRule); }
+  std::uint32_t rule_of(std::size_t lane) const { return made_by_ ? *made_by_ : rule()[lane]; }
   std::uint32_t* root() { return attribute(kRoot); }
   const std::uint32_t* root() const { return attribute(kRoot); }
   // Kept up to date only where Subdivision::attributes says a rule uses them: where the face goes
@@ -98,8 +101,19 @@ class FaceBatch {
   // on offer, in one pass over each plane.
   void partition(const FaceBatch& from, std::size_t begin, const LaneSplit& split, const FaceAttributes& kept);
   // Marks `count` more lanes as filled, after a writer put them at count()..count()+count-1.
-  void grow(std::size_t count) { count_ += count; }
-  void clear() { count_ = 0; }
+  void grow(std::size_t count) {
+    spell_out_rule();
+    count_ += count;
+  }
+  // Marks as filled the children a rule made of `parents` faces, `children` of them each, which
+  // a writer put child by child (child k of parent i at lane count() + k*parents + i), and gives
+  // each the rule and its parent's root from `roots`. Without `roots` (FaceAttributes::origins)
+  // the batch records `rule` once, where all its faces are of that one rule.
+  void grow_children(std::size_t children, std::size_t parents, std::uint32_t rule, const std::uint32_t* roots);
+  void clear() {
+    count_ = 0;
+    made_by_.reset();
+  }
 
  private:
   int size_;
@@ -108,6 +122,9 @@ class FaceBatch {
   std::size_t stride_ = 0;  // floats from one plane to the next
   AlignedArray<float> data_;
   bool keeps_generations_ = false;
+  std::optional<std::uint32_t> made_by_;  // the rule of every face, where the rule plane is not written
+  // Writes the recorded rule into the plane, before faces of other rules join the batch.
+  void spell_out_rule();
   enum Attribute { kRule, kRoot, kTarget, kMaterial, kIndex, kGenerationMade, kAttributes };
   std::uint32_t* attribute(Attribute a) { return attributes_.get() + a * stride_; }
   const std::uint32_t* attribute(Attribute a) const { return attributes_.get() + a * stride_; }

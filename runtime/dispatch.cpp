@@ -23,6 +23,7 @@ Dispatcher::Dispatcher(const Subdivision& subdivision, const FaceAttributes& att
       unmatched_(unmatched),
       gathered_(attributes),
       of_last_{.materials = attributes.materials, .generations = attributes.generations},
+      of_made_{.origins = false},
       guards_(any_guarded(subdivision) ? std::make_unique<Vm>(subdivision) : nullptr),
       holds_(kVectorLanes) {
   for (const RuleProgram& rule : subdivision.rules) {
@@ -34,7 +35,7 @@ Dispatcher::Dispatcher(const Subdivision& subdivision, const FaceAttributes& att
 
 void Dispatcher::advance(const FaceBatch& batch, std::size_t begin, std::size_t count, int generation, bool last,
                          Level& next, Sink* made) {
-  written_ = last ? &of_last_ : &gathered_;
+  written_ = made ? &of_made_ : last ? &of_last_ : &gathered_;
   made_ = made;
   made_generation_ = generation + 1;
   // Without labels or keep the target plane is not kept up to date: every face goes by size.

@@ -53,6 +53,7 @@ class Dispatcher {
   Unmatched unmatched_;
   FaceAttributes gathered_;                  // the attribute planes kept up to date, which a gather copies
   FaceAttributes of_last_;                   // those a sink reads: the materials, the generations of making
+  FaceAttributes of_made_;                   // those a sink taking faces as made reads: none
   const FaceAttributes* written_ = nullptr;  // those the generation being made needs
   Sink* made_ = nullptr;                     // where the generation being made goes as it is made
   int made_generation_ = 0;

@@ -27,7 +27,9 @@ class Sink {
   // Whether the run may give this sink a level's faces as each rule makes them, while they are
   // still in cache: each size's in the order made, but the sizes interleaved (a rule makes
   // children of several sizes at once), the level closed by level_done(). True where what the
-  // sink computes of each size combines afterwards in the sizes' order (statistics).
+  // sink computes of each size combines afterwards in the sizes' order (statistics), and where
+  // it reads of those faces only their corners and their rule, through FaceBatch::rule_of: the
+  // run writes no other attribute of them (FaceAttributes::origins).
   virtual bool takes_sizes_interleaved() const { return false; }
   // The faces consumed since the last call all descend from one face: the run's unit of work.
   virtual void unit_done() {}

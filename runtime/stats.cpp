@@ -110,7 +110,7 @@ void StatsSink::consume(int generation, const FaceBatch& batch, std::size_t begi
     if (measure_faces(batch, at, n, out, measure_geometry_))
       for (std::size_t i = 0; i < n; ++i)
         if (bad_[i]) {
-          const std::uint32_t rule = batch.rule()[at + i];
+          const std::uint32_t rule = batch.rule_of(at + i);
           ++r.non_finite_by_rule[rule == kStartShape ? r.non_finite_by_rule.size() - 1 : rule];
         }
     if (measure_geometry_) add<3>(minima, maxima, {area_.data(), perimeter_.data(), jaggedness_.data()}, n, 2);

@@ -722,15 +722,9 @@ void Vm::expand(const RuleProgram& rule, const FaceBatch& in, std::size_t begin,
   const std::span<const std::uint32_t> code(rule.code);
   execute(rule, any(written) ? code : code.first(layouts_[rule.id].before_emits), in, begin, count, generation, written,
           &out);
-  // Each size's children at once: the rule over all of them, the parent's root into each.
-  const std::uint32_t* root = in.root() + begin;
-  for (const auto& [size, children] : layouts_[rule.id].children) {
-    FaceBatch& batch = out[size];
-    std::fill_n(batch.rule() + batch.count(), children * count, rule.id);
-    for (std::size_t k = 0; k < children; ++k)
-      std::memcpy(batch.root() + batch.count() + k * count, root, count * sizeof(std::uint32_t));
-    batch.grow(children * count);
-  }
+  const std::uint32_t* roots = written.origins ? in.root() + begin : nullptr;
+  for (const auto& [size, children] : layouts_[rule.id].children)
+    out[size].grow_children(children, count, rule.id, roots);
 }
 
 void Vm::evaluate_guard(const RuleProgram& rule, const FaceBatch& in, std::size_t begin, std::size_t count,

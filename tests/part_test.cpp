@@ -274,7 +274,7 @@ TEST_F(SplitCli, StlPartsMergeIntoTheSingleRunsBytesAndReport) {
     const std::size_t at = text.find(words);
     return at == std::string::npos ? std::string() : text.substr(at, text.find('\n', at) - at);
   };
-  for (const std::string& shape : {" --solid 0.05 --frame-width 0.01 --ascii-stl", " --solid 0.02"}) {
+  for (const char* shape : {" --solid 0.05 --frame-width 0.01 --ascii-stl", " --solid 0.02"}) {
     SCOPED_TRACE(shape);
     const std::string arguments = crown_hall() + " -g 2" + shape;
     split(arguments, "stl", 3);

@@ -4,6 +4,7 @@
 #include <array>
 #include <bit>
 #include <cmath>
+#include <vector>
 
 #include <fmt/format.h>
 
@@ -341,9 +342,34 @@ TEST(Runtime, StatisticsTakenAsTheLastGenerationIsMadeAreTheWholeLevelsWhereverT
   const RunReport whole = run(make_program(s), settings, &collect);
   const GenerationStats& last = as_made.generations[2];
   EXPECT_EQ(last.non_finite, 1u);
-  EXPECT_EQ(last.min_area, 5.0f);  // T's quad; Q's is 72.5
+  EXPECT_EQ(last.non_finite_by_rule[2], 1u);  // Q's, though its batch was made without a rule plane
+  EXPECT_EQ(last.min_area, 5.0f);             // T's quad; Q's is 72.5
   EXPECT_EQ(extremes(as_made.generations), extremes(whole.generations));
   EXPECT_EQ(last.non_finite_by_rule, whole.generations[2].non_finite_by_rule);
+}
+
+TEST(Runtime, ABatchMadeWithoutOriginsRecordsItsOneRuleAndWritesItIntoThePlaneWhenOtherFacesJoin) {
+  FaceBatch batch(3);
+  batch.reserve(8);
+  const std::array<std::uint32_t, 2> roots{7, 9};
+  batch.rule()[0] = batch.rule()[1] = 99;  // stale lanes, which a recorded rule must not show
+  batch.grow_children(1, 2, 4, nullptr);
+  batch.grow_children(1, 2, 4, nullptr);
+  EXPECT_EQ(batch.count(), 4u);
+  for (std::size_t lane = 0; lane < 4; ++lane) EXPECT_EQ(batch.rule_of(lane), 4u);
+  // Another rule's children, with roots: the recorded rule goes into the plane first, then theirs.
+  batch.grow_children(2, 2, 5, roots.data());
+  const std::array<std::uint32_t, 8> rules{4, 4, 4, 4, 5, 5, 5, 5};
+  for (std::size_t lane = 0; lane < 8; ++lane) {
+    EXPECT_EQ(batch.rule()[lane], rules[lane]) << lane;
+    EXPECT_EQ(batch.rule_of(lane), rules[lane]) << lane;
+  }
+  EXPECT_EQ(std::vector<std::uint32_t>(batch.root() + 4, batch.root() + 8), (std::vector<std::uint32_t>{7, 9, 7, 9}));
+  // Cleared, it records again; a face appended spells the recorded rule out the same way.
+  batch.clear();
+  batch.grow_children(3, 1, 2, nullptr);
+  batch.append(LooseFace{.corners = Face(3), .rule = 6});
+  EXPECT_EQ(std::vector<std::uint32_t>(batch.rule(), batch.rule() + 4), (std::vector<std::uint32_t>{2, 2, 2, 6}));
 }
 
 }  // namespace

@@ -1,8 +1,6 @@
 #include "bench/plugins/hand_kernel.hpp"
 
-#include <algorithm>
 #include <cmath>
-#include <cstring>
 
 namespace anygeo::bench {
 namespace {
@@ -44,15 +42,11 @@ struct Out {
   Target t[Children][Size];
   Out(FaceBatch& batch, std::size_t n, const FaceBatch& in, std::size_t begin, std::uint32_t rule) {
     const std::size_t at = batch.count();
-    for (int child = 0; child < Children; ++child) {
-      std::fill_n(batch.rule() + at + child * n, n, rule);
-      std::memcpy(batch.root() + at + child * n, in.root() + begin, n * sizeof(std::uint32_t));
-    }
     for (int child = 0; child < Children; ++child)
       for (int c = 0; c < Size; ++c)
         t[child][c] = {batch.plane(c * 3) + at + child * n, batch.plane(c * 3 + 1) + at + child * n,
                        batch.plane(c * 3 + 2) + at + child * n};
-    batch.grow(Children * n);
+    batch.grow_children(Children, n, rule, in.root() + begin);
   }
   // Always inlined: GCC's identical-code folding otherwise merges put<0> of Out<3, 3> and of
   // Out<3, 4>, inlines the merged one into t9 and warns that Out<3, 4> overruns t9's Out<3, 3>.
