@@ -35,26 +35,44 @@ void FaceBatch::reserve(std::size_t faces) {
   stride_ = stride;
 }
 
-void FaceBatch::spell_out_rule() {
-  if (made_by_) std::fill_n(rule(), count_, *std::exchange(made_by_, std::nullopt));
+void FaceBatch::spell_out(Attribute a) {
+  if (same_[a]) std::fill_n(attribute(a), count_, *std::exchange(same_[a], std::nullopt));
 }
 
-void FaceBatch::grow_children(std::size_t children, std::size_t parents, std::uint32_t rule,
-                              const std::uint32_t* roots) {
-  if (!roots && (count_ == 0 || made_by_ == rule)) {
-    made_by_ = rule;
-  } else {
-    spell_out_rule();
-    std::fill_n(this->rule() + count_, children * parents, rule);
-    if (roots)
-      for (std::size_t k = 0; k < children; ++k)
-        std::memcpy(root() + count_ + k * parents, roots, parents * sizeof(std::uint32_t));
+void FaceBatch::give(Attribute a, std::uint32_t v, std::size_t count) {
+  if (count_ == 0 || same_[a] == v) {
+    same_[a] = v;
+    return;
   }
-  count_ += children * parents;
+  spell_out(a);
+  std::fill_n(attribute(a) + count_, count, v);
+}
+
+void FaceBatch::take_recorded(const FaceBatch& from, std::size_t count) {
+  for (Attribute a : kRecordable)
+    if (from.same_[a])
+      give(a, *from.same_[a], count);
+    else
+      spell_out(a);
+}
+
+void FaceBatch::grow_children(std::size_t children, std::size_t parents, std::uint32_t rule, const std::uint32_t* roots,
+                              std::uint32_t made_in) {
+  const std::size_t count = children * parents;
+  if (roots) {  // read from the plane by the sinks that read roots
+    spell_out(kRule);
+    std::fill_n(this->rule() + count_, count, rule);
+    for (std::size_t k = 0; k < children; ++k)
+      std::memcpy(root() + count_ + k * parents, roots, parents * sizeof(std::uint32_t));
+  } else {
+    give(kRule, rule, count);
+  }
+  if (keeps_generations_) give(kGenerationMade, made_in, count);
+  count_ += count;
 }
 
 void FaceBatch::append(const LooseFace& face) {
-  spell_out_rule();
+  for (Attribute a : kRecordable) spell_out(a);
   reserve(count_ + 1);
   for (int c = 0; c < size_; ++c)
     for (int axis = 0; axis < 3; ++axis) plane(c * 3 + axis)[count_] = face.corners[c][axis];
@@ -69,21 +87,26 @@ void FaceBatch::append(const LooseFace& face) {
 }
 
 void FaceBatch::append(const FaceBatch& from, std::size_t begin, std::size_t count) {
-  spell_out_rule();
   reserve(count_ + count);
+  take_recorded(from, count);
   for (int p = 0; p < planes(); ++p) std::memcpy(plane(p) + count_, from.plane(p) + begin, count * sizeof(float));
   for (int a = 0; a < kAttributes; ++a)
-    std::memcpy(attribute(Attribute(a)) + count_, from.attribute(Attribute(a)) + begin, count * sizeof(std::uint32_t));
+    if (!from.same_[a])
+      std::memcpy(attribute(Attribute(a)) + count_, from.attribute(Attribute(a)) + begin,
+                  count * sizeof(std::uint32_t));
   std::memcpy(path() + count_, from.path() + begin, count * sizeof(std::uint64_t));
   count_ += count;
 }
 
 // Every corner plane, the rule and root, and the attribute planes `kept` names, as (this batch's
-// plane, `from`'s), for the copies that move faces with only what is kept up to date.
+// plane, `from`'s), for the copies that move faces with only what is kept up to date; not the
+// attributes `from` records once (take_recorded).
 template <typename Fn>
 void FaceBatch::each_kept_plane(const FaceBatch& from, const FaceAttributes& kept, Fn fn) {
   for (int p = 0; p < planes(); ++p) fn(plane(p), from.plane(p));
-  const auto attribute_plane = [&](Attribute a) { fn(attribute(a), from.attribute(a)); };
+  const auto attribute_plane = [&](Attribute a) {
+    if (!from.same_[a]) fn(attribute(a), from.attribute(a));
+  };
   attribute_plane(kRule);
   attribute_plane(kRoot);
   if (kept.targets) attribute_plane(kTarget);
@@ -95,8 +118,8 @@ void FaceBatch::each_kept_plane(const FaceBatch& from, const FaceAttributes& kep
 
 void FaceBatch::gather(const FaceBatch& from, std::size_t begin, const std::uint32_t* lanes, std::size_t count,
                        const FaceAttributes& kept) {
-  spell_out_rule();
   reserve(count_ + count);
+  take_recorded(from, count);
   each_kept_plane(from, kept,
                   [&](auto* to, const auto* source) { gather_plane(to + count_, source + begin, lanes, count); });
   count_ += count;
@@ -104,8 +127,8 @@ void FaceBatch::gather(const FaceBatch& from, std::size_t begin, const std::uint
 
 void FaceBatch::partition(const FaceBatch& from, std::size_t begin, const LaneSplit& split,
                           const FaceAttributes& kept) {
-  spell_out_rule();
   reserve(count_ + split.count());
+  take_recorded(from, split.count());
   // Every 32-bit plane at once, so the split reads its plan once a group; the paths on their own.
   std::array<LaneSplit::Plane, kMaxFaceSize * 3 + kAttributes> planes;
   std::size_t plane_count = 0;

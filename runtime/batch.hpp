@@ -59,7 +59,7 @@ class FaceBatch {
   // without origins (FaceAttributes::origins): rule_of() then tells each face's rule.
   std::uint32_t* rule() { return attribute(kRule); }
   const std::uint32_t* rule() const { return attribute(kRule); }
-  std::uint32_t rule_of(std::size_t lane) const { return made_by_ ? *made_by_ : rule()[lane]; }
+  std::uint32_t rule_of(std::size_t lane) const { return value_of(kRule, lane); }
   std::uint32_t* root() { return attribute(kRoot); }
   const std::uint32_t* root() const { return attribute(kRoot); }
   // Kept up to date only where Subdivision::attributes says a rule uses them: where the face goes
@@ -76,13 +76,16 @@ class FaceBatch {
   const std::uint64_t* path() const { return paths_.get(); }
   // The generation each face was made in (0: the start shape), kept up to date where a face may
   // outlive its generation (FaceAttributes::generations, and a facade's placed panels). Where
-  // keeps_generations() is false, every face is of the generation of the level it is in.
+  // keeps_generations() is false, every face is of the generation of the level it is in. Where
+  // every face was made in one generation, as most of a level's are, the batch records it once
+  // and writes the plane only when a face of another joins (generation_of).
   std::uint32_t* generation_made() { return attribute(kGenerationMade); }
   const std::uint32_t* generation_made() const { return attribute(kGenerationMade); }
+  std::uint32_t generation_of(std::size_t lane) const { return value_of(kGenerationMade, lane); }
   bool keeps_generations() const { return keeps_generations_; }
   // The generation face `lane` was made in, where this batch is of `generation`.
   std::uint32_t generation_made_in(std::size_t lane, int generation) const {
-    return keeps_generations_ ? generation_made()[lane] : static_cast<std::uint32_t>(generation);
+    return keeps_generations_ ? generation_of(lane) : static_cast<std::uint32_t>(generation);
   }
   void keep_generations(bool kept) { keeps_generations_ = kept; }
 
@@ -100,19 +103,22 @@ class FaceBatch {
   // `split` takes and then the rest, each in the faces' order: a guard's partition of the faces
   // on offer, in one pass over each plane.
   void partition(const FaceBatch& from, std::size_t begin, const LaneSplit& split, const FaceAttributes& kept);
-  // Marks `count` more lanes as filled, after a writer put them at count()..count()+count-1.
+  // Marks `count` more lanes as filled, after a writer put them at count()..count()+count-1,
+  // every attribute plane included.
   void grow(std::size_t count) {
-    spell_out_rule();
+    for (Attribute a : kRecordable) spell_out(a);
     count_ += count;
   }
-  // Marks as filled the children a rule made of `parents` faces, `children` of them each, which
-  // a writer put child by child (child k of parent i at lane count() + k*parents + i), and gives
-  // each the rule and its parent's root from `roots`. Without `roots` (FaceAttributes::origins)
-  // the batch records `rule` once, where all its faces are of that one rule.
-  void grow_children(std::size_t children, std::size_t parents, std::uint32_t rule, const std::uint32_t* roots);
+  // Marks as filled the children a rule made of `parents` faces in generation `made_in`,
+  // `children` of them each, which a writer put child by child (child k of parent i at lane
+  // count() + k*parents + i), and gives each the rule and its parent's root from `roots`. Without
+  // `roots` (FaceAttributes::origins) the batch records `rule` once, where all its faces are of
+  // that one rule.
+  void grow_children(std::size_t children, std::size_t parents, std::uint32_t rule, const std::uint32_t* roots,
+                     std::uint32_t made_in);
   void clear() {
     count_ = 0;
-    made_by_.reset();
+    same_ = {};
   }
 
  private:
@@ -122,12 +128,20 @@ class FaceBatch {
   std::size_t stride_ = 0;  // floats from one plane to the next
   AlignedArray<float> data_;
   bool keeps_generations_ = false;
-  std::optional<std::uint32_t> made_by_;  // the rule of every face, where the rule plane is not written
-  // Writes the recorded rule into the plane, before faces of other rules join the batch.
-  void spell_out_rule();
   enum Attribute { kRule, kRoot, kTarget, kMaterial, kIndex, kGenerationMade, kAttributes };
   std::uint32_t* attribute(Attribute a) { return attributes_.get() + a * stride_; }
   const std::uint32_t* attribute(Attribute a) const { return attributes_.get() + a * stride_; }
+  // The attributes a batch may hold as one value for all its faces rather than plane by lane.
+  static constexpr std::array<Attribute, 2> kRecordable{kRule, kGenerationMade};
+  std::array<std::optional<std::uint32_t>, kAttributes> same_;  // by attribute: every face's, where recorded
+  std::uint32_t value_of(Attribute a, std::size_t lane) const { return same_[a] ? *same_[a] : attribute(a)[lane]; }
+  // Writes a recorded value into the plane's lanes, before faces with other values join.
+  void spell_out(Attribute a);
+  // Gives the `count` lanes after count() the value `v` of `a`: recorded, where every face has it.
+  void give(Attribute a, std::uint32_t v, std::size_t count);
+  // Before `count` faces of `from` are copied onto the end: its recorded values given to them,
+  // the others spelled out here, so the copy need only move the planes `from` writes.
+  void take_recorded(const FaceBatch& from, std::size_t count);
   AlignedArray<std::uint32_t> attributes_;  // kAttributes planes, stride_ apart
   template <typename Fn>
   void each_kept_plane(const FaceBatch& from, const FaceAttributes& kept, Fn fn);

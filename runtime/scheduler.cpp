@@ -151,8 +151,8 @@ int Scheduler::next_boundary(int generation) const {
 }
 
 static LooseFace face_at(const FaceBatch& batch, std::size_t lane) {
-  LooseFace face{Face(batch.size()),     batch.rule()[lane],  batch.root()[lane], batch.target()[lane],
-                 batch.material()[lane], batch.index()[lane], batch.path()[lane], batch.generation_made()[lane]};
+  LooseFace face{Face(batch.size()),     batch.rule_of(lane), batch.root()[lane], batch.target()[lane],
+                 batch.material()[lane], batch.index()[lane], batch.path()[lane], batch.generation_of(lane)};
   for (int c = 0; c < batch.size(); ++c) face.corners[c] = corner_of(batch, lane, c);
   return face;
 }

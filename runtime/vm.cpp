@@ -520,7 +520,9 @@ void exec_RANDOM(const Frame& f, Operands o) {
   produce(f, o[0], [path, stream](std::size_t i) { return uniform(path[i], stream); });
 }
 
-bool any(const FaceAttributes& a) { return a.targets || a.materials || a.indices || a.paths || a.generations; }
+// Of the attributes a child may have beyond its corners, those EMIT writes; its rule, root and
+// generation of making are the batch's to give (FaceBatch::grow_children).
+bool any(const FaceAttributes& a) { return a.targets || a.materials || a.indices || a.paths; }
 
 // The attributes a child has beyond its corners, written only where some rule reads them: `at`
 // is where the first lane's child goes.
@@ -536,8 +538,6 @@ void emit_attributes(const Frame& f, FaceBatch& batch, std::size_t at) {
       std::fill_n(batch.material() + at, n, child.material);
   }
   if (f.attributes.indices) std::fill_n(batch.index() + at, n, child.index);
-  if (f.attributes.generations)
-    std::fill_n(batch.generation_made() + at, n, static_cast<std::uint32_t>(f.generation + 1));
   if (f.attributes.paths) {
     std::uint64_t* __restrict to = batch.path() + at;
     const std::uint64_t* __restrict parent = f.in.path() + from;
@@ -546,7 +546,7 @@ void emit_attributes(const Frame& f, FaceBatch& batch, std::size_t at) {
 }
 
 // The child's corners are in its slots already (their homes), and Vm::expand gives every child
-// its rule and root: EMIT writes the attributes only some rules read. Where none is written, the
+// its rule, root and generation of making: EMIT writes the attributes only some rules read. Where none is written, the
 // EMITs that end a rule's code are not run at all (Layout::before_emits).
 void exec_EMIT(const Frame& f, Operands o) {
   const std::uint32_t size = o[0];
@@ -724,7 +724,7 @@ void Vm::expand(const RuleProgram& rule, const FaceBatch& in, std::size_t begin,
           &out);
   const std::uint32_t* roots = written.origins ? in.root() + begin : nullptr;
   for (const auto& [size, children] : layouts_[rule.id].children)
-    out[size].grow_children(children, count, rule.id, roots);
+    out[size].grow_children(children, count, rule.id, roots, static_cast<std::uint32_t>(generation + 1));
 }
 
 void Vm::evaluate_guard(const RuleProgram& rule, const FaceBatch& in, std::size_t begin, std::size_t count,

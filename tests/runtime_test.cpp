@@ -348,28 +348,48 @@ TEST(Runtime, StatisticsTakenAsTheLastGenerationIsMadeAreTheWholeLevelsWhereverT
   EXPECT_EQ(last.non_finite_by_rule, whole.generations[2].non_finite_by_rule);
 }
 
-TEST(Runtime, ABatchMadeWithoutOriginsRecordsItsOneRuleAndWritesItIntoThePlaneWhenOtherFacesJoin) {
+TEST(Runtime, ABatchRecordsTheRuleAndGenerationItsFacesShareAndWritesThemIntoThePlanesWhenOtherFacesJoin) {
+  using Lanes = std::vector<std::uint32_t>;
   FaceBatch batch(3);
+  batch.keep_generations(true);
   batch.reserve(8);
   const std::array<std::uint32_t, 2> roots{7, 9};
-  batch.rule()[0] = batch.rule()[1] = 99;  // stale lanes, which a recorded rule must not show
-  batch.grow_children(1, 2, 4, nullptr);
-  batch.grow_children(1, 2, 4, nullptr);
+  batch.rule()[0] = batch.rule()[1] = 99;  // stale lanes, which a recorded value must not show
+  batch.generation_made()[0] = 99;
+  // Made without origins: the rule is recorded, as is the generation.
+  batch.grow_children(1, 2, 4, nullptr, 3);
+  batch.grow_children(1, 2, 4, nullptr, 3);
   EXPECT_EQ(batch.count(), 4u);
-  for (std::size_t lane = 0; lane < 4; ++lane) EXPECT_EQ(batch.rule_of(lane), 4u);
-  // Another rule's children, with roots: the recorded rule goes into the plane first, then theirs.
-  batch.grow_children(2, 2, 5, roots.data());
-  const std::array<std::uint32_t, 8> rules{4, 4, 4, 4, 5, 5, 5, 5};
-  for (std::size_t lane = 0; lane < 8; ++lane) {
-    EXPECT_EQ(batch.rule()[lane], rules[lane]) << lane;
-    EXPECT_EQ(batch.rule_of(lane), rules[lane]) << lane;
+  for (std::size_t lane = 0; lane < 4; ++lane) {
+    EXPECT_EQ(batch.rule_of(lane), 4u);
+    EXPECT_EQ(batch.generation_made_in(lane, 3), 3u);
   }
-  EXPECT_EQ(std::vector<std::uint32_t>(batch.root() + 4, batch.root() + 8), (std::vector<std::uint32_t>{7, 9, 7, 9}));
-  // Cleared, it records again; a face appended spells the recorded rule out the same way.
+  // Another rule's children, with roots: the recorded rule goes into the plane first, then theirs;
+  // the generation, the same, stays recorded.
+  batch.grow_children(2, 2, 5, roots.data(), 3);
+  const Lanes rules{4, 4, 4, 4, 5, 5, 5, 5};
+  EXPECT_EQ(Lanes(batch.rule(), batch.rule() + 8), rules);
+  for (std::size_t lane = 0; lane < 8; ++lane) EXPECT_EQ(batch.rule_of(lane), rules[lane]) << lane;
+  EXPECT_EQ(Lanes(batch.root() + 4, batch.root() + 8), (Lanes{7, 9, 7, 9}));
+  // Copied into an empty batch, the faces keep their recorded values; a face of an older
+  // generation joining them (a carried one) spells the generation out.
+  FaceBatch copy(3);
+  copy.keep_generations(true);
+  copy.append(batch, 2, 4);
+  EXPECT_EQ(copy.generation_of(3), 3u);
+  copy.append(LooseFace{.corners = Face(3), .rule = 6, .generation_made = 1});
+  EXPECT_EQ(Lanes(copy.generation_made(), copy.generation_made() + 5), (Lanes{3, 3, 3, 3, 1}));
+  EXPECT_EQ(Lanes(copy.rule(), copy.rule() + 5), (Lanes{4, 4, 5, 5, 6}));
+  // Children of a later generation after it go into the plane too.
+  copy.grow_children(1, 1, 2, nullptr, 4);
+  EXPECT_EQ(copy.generation_of(5), 4u);
+  EXPECT_EQ(copy.generation_made()[5], 4u);
+  // Cleared, a batch records again; a face appended spells the recorded rule out the same way.
   batch.clear();
-  batch.grow_children(3, 1, 2, nullptr);
-  batch.append(LooseFace{.corners = Face(3), .rule = 6});
-  EXPECT_EQ(std::vector<std::uint32_t>(batch.rule(), batch.rule() + 4), (std::vector<std::uint32_t>{2, 2, 2, 6}));
+  batch.grow_children(3, 1, 2, nullptr, 1);
+  batch.append(LooseFace{.corners = Face(3), .rule = 6, .generation_made = 1});
+  EXPECT_EQ(Lanes(batch.rule(), batch.rule() + 4), (Lanes{2, 2, 2, 6}));
+  EXPECT_EQ(Lanes(batch.generation_made(), batch.generation_made() + 4), (Lanes{1, 1, 1, 1}));
 }
 
 }  // namespace

@@ -36,17 +36,22 @@ inline P edge(P a, P b, float w, float s) {
 }
 inline float shift(P a) { return std::sqrt(a.x * a.x + a.y * a.y) / 10; }
 
+// The rule that makes the children, and the generation they are made in.
+struct Made {
+  std::uint32_t rule, generation;
+};
+
 // Child `child` of lane i goes to lane at + child*n + i of its batch, as the VM's EMIT puts it.
 template <int Size, int Children>
 struct Out {
   Target t[Children][Size];
-  Out(FaceBatch& batch, std::size_t n, const FaceBatch& in, std::size_t begin, std::uint32_t rule) {
+  Out(FaceBatch& batch, std::size_t n, const FaceBatch& in, std::size_t begin, Made made) {
     const std::size_t at = batch.count();
     for (int child = 0; child < Children; ++child)
       for (int c = 0; c < Size; ++c)
         t[child][c] = {batch.plane(c * 3) + at + child * n, batch.plane(c * 3 + 1) + at + child * n,
                        batch.plane(c * 3 + 2) + at + child * n};
-    batch.grow_children(Children, n, rule, in.root() + begin);
+    batch.grow_children(Children, n, made.rule, in.root() + begin, made.generation);
   }
   // Always inlined: GCC's identical-code folding otherwise merges put<0> of Out<3, 3> and of
   // Out<3, 4>, inlines the merged one into t9 and warns that Out<3, 4> overruns t9's Out<3, 3>.
@@ -58,9 +63,9 @@ struct Out {
   }
 };
 
-void q12(const FaceBatch& in, std::size_t begin, std::size_t n, Level& out, std::uint32_t rule) {
-  const Out<3, 4> tri(out[3], n, in, begin, rule);
-  const Out<8, 1> oct(out[8], n, in, begin, rule);
+void q12(const FaceBatch& in, std::size_t begin, std::size_t n, Level& out, Made made) {
+  const Out<3, 4> tri(out[3], n, in, begin, made);
+  const Out<8, 1> oct(out[8], n, in, begin, made);
   const Planes pa = corner(in, 0, begin), pb = corner(in, 1, begin), pc = corner(in, 2, begin),
                pd = corner(in, 3, begin);
   const float w1 = 0.66f, w2 = 0.33f;
@@ -78,10 +83,10 @@ void q12(const FaceBatch& in, std::size_t begin, std::size_t n, Level& out, std:
   }
 }
 
-void t9(const FaceBatch& in, std::size_t begin, std::size_t n, Level& out, std::uint32_t rule) {
+void t9(const FaceBatch& in, std::size_t begin, std::size_t n, Level& out, Made made) {
   // The VM emits in statement order: three quads, then three triangles.
-  const Out<4, 3> quad(out[4], n, in, begin, rule);
-  const Out<3, 3> tri(out[3], n, in, begin, rule);
+  const Out<4, 3> quad(out[4], n, in, begin, made);
+  const Out<3, 3> tri(out[3], n, in, begin, made);
   const Planes pa = corner(in, 0, begin), pb = corner(in, 1, begin), pc = corner(in, 2, begin);
   const float w1 = 0.66f, w2 = 0.33f;
 #pragma GCC ivdep
@@ -100,8 +105,8 @@ void t9(const FaceBatch& in, std::size_t begin, std::size_t n, Level& out, std::
   }
 }
 
-void p2(const FaceBatch& in, std::size_t begin, std::size_t n, Level& out, std::uint32_t rule) {
-  const Out<3, 5> tri(out[3], n, in, begin, rule);
+void p2(const FaceBatch& in, std::size_t begin, std::size_t n, Level& out, Made made) {
+  const Out<3, 5> tri(out[3], n, in, begin, made);
   Planes p[5];
   for (int k = 0; k < 5; ++k) p[k] = corner(in, k, begin);
 #pragma GCC ivdep
@@ -118,10 +123,10 @@ void p2(const FaceBatch& in, std::size_t begin, std::size_t n, Level& out, std::
   }
 }
 
-void o10(const FaceBatch& in, std::size_t begin, std::size_t n, Level& out, std::uint32_t rule) {
+void o10(const FaceBatch& in, std::size_t begin, std::size_t n, Level& out, Made made) {
   // Statement order: pentagon, quad, pentagon, quad, ...; each size keeps its own child index.
-  const Out<5, 4> pent(out[5], n, in, begin, rule);
-  const Out<4, 4> quad(out[4], n, in, begin, rule);
+  const Out<5, 4> pent(out[5], n, in, begin, made);
+  const Out<4, 4> quad(out[4], n, in, begin, made);
   Planes p[8];
   for (int k = 0; k < 8; ++k) p[k] = corner(in, k, begin);
   const float h = .5f;
@@ -154,13 +159,14 @@ HandKernel::HandKernel(const Subdivision& subdivision) {
   for (int size : {3, 4, 5, 8}) rules_[size] = subdivision.rule(size)->id;
 }
 
-void HandKernel::expand(const RuleProgram&, const FaceBatch& in, std::size_t begin, std::size_t count, int,
+void HandKernel::expand(const RuleProgram&, const FaceBatch& in, std::size_t begin, std::size_t count, int generation,
                         const FaceAttributes&, Level& out) {
+  const auto made = [&](int size) { return Made{rules_[size], static_cast<std::uint32_t>(generation + 1)}; };
   switch (in.size()) {
-    case 3: t9(in, begin, count, out, rules_[3]); break;
-    case 4: q12(in, begin, count, out, rules_[4]); break;
-    case 5: p2(in, begin, count, out, rules_[5]); break;
-    case 8: o10(in, begin, count, out, rules_[8]); break;
+    case 3: t9(in, begin, count, out, made(3)); break;
+    case 4: q12(in, begin, count, out, made(4)); break;
+    case 5: p2(in, begin, count, out, made(5)); break;
+    case 8: o10(in, begin, count, out, made(8)); break;
   }
 }
 
