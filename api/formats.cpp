@@ -31,7 +31,10 @@ constexpr FormatInfo kFormats[] = {
 std::string formats_here() {
   std::string list;
   for (const FormatInfo& f : kFormats)
-    if (!f.left_out) list += (list.empty() ? "" : " ") + std::string(f.extension);
+    if (!f.left_out) {
+      if (!list.empty()) list += ' ';
+      list += f.extension;
+    }
   return list;
 }
 }  // namespace
