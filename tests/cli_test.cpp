@@ -212,7 +212,7 @@ TEST_F(Cli, OnATerminalAProgressBarFollowsTheRunAndEndsAtItsCount) {
   const std::string end = shown.substr(shown.rfind("\r["));
   std::string counted = faces;
   for (int at = static_cast<int>(counted.size()) - 3; at > 0; at -= 3)
-    counted.insert(static_cast<std::size_t>(at), ",");
+    counted.insert(static_cast<std::size_t>(at), 1, ',');
   EXPECT_NE(end.find("100.0%  " + counted + " / " + counted + " faces"), std::string::npos) << end << "\n" << faces;
 }
 

@@ -267,7 +267,7 @@ TEST_F(SplitCli, FourMergedPartsAreTheSingleRunsObjPlyAndDxfByteForByte) {
 // the merge says what the run says (its summary line and its warnings, the volume to the last bit).
 TEST_F(SplitCli, StlPartsMergeIntoTheSingleRunsBytesAndReport) {
   const auto relabelled = [](std::string text, const std::string& file) {
-    for (std::size_t at; (at = text.find(file)) != std::string::npos;) text.replace(at, file.size(), "X");
+    for (std::size_t at; (at = text.find(file)) != std::string::npos;) text.replace(at, file.size(), 1, 'X');
     return text;
   };
   const auto line_with = [](const std::string& text, const std::string& words) {
