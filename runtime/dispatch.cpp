@@ -1,7 +1,6 @@
 #include "runtime/dispatch.hpp"
 
 #include <algorithm>
-#include <numeric>
 
 namespace anygeo {
 // Slices of at most kVectorLanes lanes, which is what an expander and a guard run over.
@@ -83,10 +82,10 @@ void Dispatcher::offer(const std::uint32_t* chain, std::size_t length, const Fac
     if (!rule.guarded()) return expand(rule, *in, begin, count, generation, next);
     if (holds_.size() < count) holds_.resize(count);
     std::uint8_t* holds = holds_.data();
+    std::size_t taken = 0;
     by_slices(begin, count, [&](std::size_t at, std::size_t n) {
-      guards_->evaluate_guard(rule, *in, at, n, generation, holds + (at - begin));
+      taken += guards_->evaluate_guard(rule, *in, at, n, generation, holds + (at - begin));
     });
-    const std::size_t taken = std::accumulate(holds, holds + count, std::size_t{0});
     if (taken == count) return expand(rule, *in, begin, count, generation, next);
     if (taken == 0) continue;
     split_.plan(holds, count);

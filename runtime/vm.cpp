@@ -727,12 +727,18 @@ void Vm::expand(const RuleProgram& rule, const FaceBatch& in, std::size_t begin,
     out[size].grow_children(children, count, rule.id, roots, static_cast<std::uint32_t>(generation + 1));
 }
 
-void Vm::evaluate_guard(const RuleProgram& rule, const FaceBatch& in, std::size_t begin, std::size_t count,
-                        int generation, std::uint8_t* taken, const Draws* draws) {
+std::size_t Vm::evaluate_guard(const RuleProgram& rule, const FaceBatch& in, std::size_t begin, std::size_t count,
+                               int generation, std::uint8_t* taken, const Draws* draws) {
   bind(rule, in, begin, count, nullptr);
   execute(rule, rule.guard_code, in, begin, count, generation, FaceAttributes{}, nullptr, draws);
   const float* __restrict result = layouts_[rule.id].registers[rule.guard_result];
-  for (std::size_t i = 0; i < count; ++i) taken[i] = result[i] != 0;
+  std::uint8_t* __restrict holds = taken;
+  std::size_t held = 0;
+  for (std::size_t i = 0; i < count; ++i) {
+    holds[i] = result[i] != 0;
+    held += holds[i];
+  }
+  return held;
 }
 
 }  // namespace anygeo

@@ -45,9 +45,9 @@ class Vm final : public Expander {
   void expand(const RuleProgram& rule, const FaceBatch& in, std::size_t begin, std::size_t count, int generation,
               const FaceAttributes& written, Level& out) override;
   // Runs a guarded rule's guard over faces [begin, begin+count): taken[i] is 1 where it holds.
-  // With `draws`, `random(k)` reads them rather than the faces' paths.
-  void evaluate_guard(const RuleProgram& rule, const FaceBatch& in, std::size_t begin, std::size_t count,
-                      int generation, std::uint8_t* taken, const Draws* draws = nullptr);
+  // With `draws`, `random(k)` reads them rather than the faces' paths. Returns how many it takes.
+  std::size_t evaluate_guard(const RuleProgram& rule, const FaceBatch& in, std::size_t begin, std::size_t count,
+                             int generation, std::uint8_t* taken, const Draws* draws = nullptr);
 
  private:
   // A node's home in a child, for binding: where in planes_ its x, y and z planes go; the child's
