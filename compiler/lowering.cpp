@@ -134,13 +134,24 @@ class RuleLowering {
     using Kind = ast::Expr::Kind;
     std::uint32_t r = 0;
     if (e.kind == Kind::compare) {
-      const std::uint32_t a = in_register(value(*e.operands[0]), e.pos);
-      const std::uint32_t b = in_register(value(*e.operands[1]), e.pos);
+      const Value a = value(*e.operands[0]);
+      const Value b = value(*e.operands[1]);
       r = temporary();
-      const std::string_view ops[] = {"<", "<=", ">", ">=", "==", "!="};
-      const Op codes[] = {Op::LT, Op::LE, Op::GT, Op::GE, Op::EQ, Op::NE};
-      for (int i = 0; i < 6; ++i)
-        if (e.text == ops[i]) emit(codes[i], {r, a, b}, e.pos);
+      // A constant on either side is the instruction's own (a condition is never two of them:
+      // that folds): on the left, the comparison mirrored, which is the same for every float,
+      // NaN included (k < a is a > k).
+      constexpr std::string_view ops[] = {"<", "<=", ">", ">=", "==", "!="};
+      constexpr Op codes[] = {Op::LT, Op::LE, Op::GT, Op::GE, Op::EQ, Op::NE};
+      constexpr int mirrored[] = {2, 3, 0, 1, 4, 5};
+      for (int i = 0; i < 6; ++i) {
+        if (e.text != ops[i]) continue;
+        if (b.is_constant)
+          emit(compared_with_constant(codes[i]), {r, a.reg, constant(b.constant)}, e.pos);
+        else if (a.is_constant)
+          emit(compared_with_constant(codes[mirrored[i]]), {r, b.reg, constant(a.constant)}, e.pos);
+        else
+          emit(codes[i], {r, a.reg, b.reg}, e.pos);
+      }
     } else if (e.kind == Kind::logical) {
       // An operand known here is the neutral one (true for and, false for or): else all is known.
       const Value a = condition(*e.operands[0]);

@@ -53,6 +53,12 @@ namespace anygeo {
   X(GE, "rrr", "r = a >= b ? 1 : 0")                                                 \
   X(EQ, "rrr", "r = a == b ? 1 : 0")                                                 \
   X(NE, "rrr", "r = a != b ? 1 : 0")                                                 \
+  X(LTK, "rrk", "r = a < k ? 1 : 0")                                                 \
+  X(LEK, "rrk", "r = a <= k ? 1 : 0")                                                \
+  X(GTK, "rrk", "r = a > k ? 1 : 0")                                                 \
+  X(GEK, "rrk", "r = a >= k ? 1 : 0")                                                \
+  X(EQK, "rrk", "r = a == k ? 1 : 0")                                                \
+  X(NEK, "rrk", "r = a != k ? 1 : 0")                                                \
   X(AND, "rrr", "r = a and b (conditions: 1 or 0)")                                  \
   X(OR, "rrr", "r = a or b (conditions: 1 or 0)")                                    \
   X(NOT, "rr", "r = not a (a condition: 1 or 0)")                                    \
@@ -81,6 +87,13 @@ inline constexpr OpInfo kOpInfo[] = {
 };
 
 inline constexpr const OpInfo& info(Op op) { return kOpInfo[static_cast<int>(op)]; }
+
+// A comparison of two registers (LT .. NE) as the same comparison of a register with a constant
+// (LTK .. NEK), which the table declares in the same order.
+inline constexpr Op compared_with_constant(Op comparison) {
+  return static_cast<Op>(static_cast<int>(comparison) - static_cast<int>(Op::LT) + static_cast<int>(Op::LTK));
+}
+static_assert(compared_with_constant(Op::NE) == Op::NEK && compared_with_constant(Op::GT) == Op::GTK);
 
 // An opcode's fixed operands, and whether a count and that many operands follow, from its format:
 // computed once at compile time, since the interpreter steps by it after every instruction.

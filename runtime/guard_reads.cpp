@@ -32,6 +32,12 @@ GuardReads guard_reads(const RuleProgram& rule) {
       case Op::GE:
       case Op::EQ:
       case Op::NE:
+      case Op::LTK:
+      case Op::LEK:
+      case Op::GTK:
+      case Op::GEK:
+      case Op::EQK:
+      case Op::NEK:
       case Op::AND:
       case Op::OR:
       case Op::NOT:

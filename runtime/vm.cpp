@@ -459,25 +459,32 @@ void condition(const Frame& f, Operands o, Fn fn) {
   const float *a = f.r[o[1]], *b = f.r[o[2]];
   produce(f, o[0], [a, b, fn](std::size_t i) { return fn(a[i], b[i]) ? 1.0f : 0.0f; });
 }
+template <typename Fn>
+void condition_k(const Frame& f, Operands o, Fn fn) {
+  const float* a = f.r[o[1]];
+  const float k = f.k[o[2]];
+  produce(f, o[0], [a, k, fn](std::size_t i) { return fn(a[i], k) ? 1.0f : 0.0f; });
+}
 
-void exec_LT(const Frame& f, Operands o) {
-  condition(f, o, [](float a, float b) { return a < b; });
-}
-void exec_LE(const Frame& f, Operands o) {
-  condition(f, o, [](float a, float b) { return a <= b; });
-}
-void exec_GT(const Frame& f, Operands o) {
-  condition(f, o, [](float a, float b) { return a > b; });
-}
-void exec_GE(const Frame& f, Operands o) {
-  condition(f, o, [](float a, float b) { return a >= b; });
-}
-void exec_EQ(const Frame& f, Operands o) {
-  condition(f, o, [](float a, float b) { return a == b; });
-}
-void exec_NE(const Frame& f, Operands o) {
-  condition(f, o, [](float a, float b) { return a != b; });
-}
+constexpr auto less = [](float a, float b) { return a < b; };
+constexpr auto less_equal = [](float a, float b) { return a <= b; };
+constexpr auto greater = [](float a, float b) { return a > b; };
+constexpr auto greater_equal = [](float a, float b) { return a >= b; };
+constexpr auto equal = [](float a, float b) { return a == b; };
+constexpr auto not_equal = [](float a, float b) { return a != b; };
+
+void exec_LT(const Frame& f, Operands o) { condition(f, o, less); }
+void exec_LE(const Frame& f, Operands o) { condition(f, o, less_equal); }
+void exec_GT(const Frame& f, Operands o) { condition(f, o, greater); }
+void exec_GE(const Frame& f, Operands o) { condition(f, o, greater_equal); }
+void exec_EQ(const Frame& f, Operands o) { condition(f, o, equal); }
+void exec_NE(const Frame& f, Operands o) { condition(f, o, not_equal); }
+void exec_LTK(const Frame& f, Operands o) { condition_k(f, o, less); }
+void exec_LEK(const Frame& f, Operands o) { condition_k(f, o, less_equal); }
+void exec_GTK(const Frame& f, Operands o) { condition_k(f, o, greater); }
+void exec_GEK(const Frame& f, Operands o) { condition_k(f, o, greater_equal); }
+void exec_EQK(const Frame& f, Operands o) { condition_k(f, o, equal); }
+void exec_NEK(const Frame& f, Operands o) { condition_k(f, o, not_equal); }
 void exec_AND(const Frame& f, Operands o) {
   condition(f, o, [](float a, float b) { return a != 0 && b != 0; });
 }

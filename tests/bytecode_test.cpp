@@ -134,9 +134,8 @@ TEST(Bytecode, AGuardIsCodeOfItsOwnOverTheRulesRegistersLeavingOneOrZero) {
   auto s = test::compile_text("rule Q <A B C D> when area > 0.001 and not (generation >= 6) { face A B C D }");
   const RuleProgram& q = only_rule(s);
   ASSERT_TRUE(q.guarded());
-  EXPECT_EQ(opcodes(q.guard_code),
-            (std::vector<Op>{Op::MEASURE, Op::LOADK, Op::GT, Op::GENERATION, Op::LOADK, Op::GE, Op::NOT, Op::AND}));
-  EXPECT_EQ(q.guard_lines.size(), 8u);
+  EXPECT_EQ(opcodes(q.guard_code), (std::vector<Op>{Op::MEASURE, Op::GTK, Op::GENERATION, Op::GEK, Op::NOT, Op::AND}));
+  EXPECT_EQ(q.guard_lines.size(), 6u);
   EXPECT_EQ(opcodes(q), (std::vector<Op>{Op::EMIT}));
   EXPECT_EQ(q.guard_result, static_cast<std::uint32_t>(q.register_count - 1));
   EXPECT_EQ(q.constants, (std::vector<float>{0.001f, 6.0f}));
@@ -146,8 +145,25 @@ TEST(Bytecode, AGuardIsCodeOfItsOwnOverTheRulesRegistersLeavingOneOrZero) {
 
 TEST(Bytecode, AParenthesisOpensAnExpressionWhereAnOperatorFollowsItAndAConditionElsewhere) {
   auto s = test::compile_text("rule T <A B C> when (A.x + A.y) * 2 < 1 or (A.x < 0) { face A B C }");
-  EXPECT_EQ(opcodes(only_rule(s).guard_code),
-            (std::vector<Op>{Op::ADD, Op::MULK, Op::LOADK, Op::LT, Op::LOADK, Op::LT, Op::OR}));
+  EXPECT_EQ(opcodes(only_rule(s).guard_code), (std::vector<Op>{Op::ADD, Op::MULK, Op::LTK, Op::LTK, Op::OR}));
+}
+
+TEST(Bytecode, AComparisonWithAConstantIsOneInstructionAndAConstantOnTheLeftMirrorsIt) {
+  auto s = test::compile_text("rule T <A B C> when 0.5 > A.x and 2 <= A.y and 1 != A.z { face A B C }");
+  const RuleProgram& t = only_rule(s);
+  EXPECT_EQ(opcodes(t.guard_code), (std::vector<Op>{Op::LTK, Op::GEK, Op::AND, Op::NEK, Op::AND}));
+  EXPECT_EQ(t.guard_code[2], 0u);  // A.x, with 0.5 as the instruction's constant
+  EXPECT_EQ(t.constants.at(t.guard_code[3]), 0.5f);
+  // Run, it takes the faces the comparison as written takes: A.x below 0.5, A.y at least 2.
+  const Subdivision run = test::compile_text(
+      "start { face (0, 2, 0) (1, 0, 0) (0, 1, 0)  face (1, 2, 0) (2, 0, 0) (1, 1, 0)"
+      "  face (0, 1.5, 0) (1, 0, 0) (0, 1, 0)  face (0, 2, 1) (1, 0, 0) (0, 1, 0) }\n"
+      "rule T <A B C> when 0.5 > A.x and 2 <= A.y and 1 != A.z { face A B C }\n");
+  test::CollectSink sink(1);
+  test::run_vm(run, RunOptions{1, Unmatched::keep, 1}, sink);
+  std::vector<std::uint32_t> rules;
+  for (const auto& f : sink.faces) rules.push_back(f.rule);
+  EXPECT_EQ(rules, (std::vector<std::uint32_t>{0, kStartShape, kStartShape, kStartShape}));
 }
 
 TEST(Bytecode, MeasureRunsOncePerCodeStreamAndItsThreeRegistersServeArePerimeterAndJaggedness) {
@@ -249,8 +265,8 @@ TEST(Bytecode, AGuardOfARuleForAnyPolygonIsCompiledForEachSizeAsTheGuardWrittenF
   const RuleProgram* four = nullptr;
   for (const RuleProgram& p : any.rules) {
     ASSERT_TRUE(p.guarded()) << p.size;
-    EXPECT_EQ(opcodes(p.guard_code), (std::vector<Op>{Op::MEASURE, Op::LOADK, Op::GT, Op::GE, Op::AND})) << p.size;
-    EXPECT_EQ(p.constants.at(p.guard_code[6]), 0.01f * static_cast<float>(p.size)) << p.size;
+    EXPECT_EQ(opcodes(p.guard_code), (std::vector<Op>{Op::MEASURE, Op::GTK, Op::GE, Op::AND})) << p.size;
+    EXPECT_EQ(p.constants.at(p.guard_code[7]), 0.01f * static_cast<float>(p.size)) << p.size;
     if (p.size == 4) four = &p;
   }
   ASSERT_NE(four, nullptr);
@@ -259,7 +275,7 @@ TEST(Bytecode, AGuardOfARuleForAnyPolygonIsCompiledForEachSizeAsTheGuardWrittenF
   EXPECT_EQ(four->constants, only_rule(written).constants);
   EXPECT_NE(disassemble(any).find("rule Fan (4 corners, from <P...>) at test.rules:2: "), std::string::npos)
       << disassemble(any);
-  EXPECT_NE(disassemble(any).find("  when: 5 instructions"), std::string::npos);
+  EXPECT_NE(disassemble(any).find("  when: 4 instructions"), std::string::npos);
 }
 
 }  // namespace

@@ -10,7 +10,6 @@ static std::uint32_t add_register(RuleProgram& rule, const std::string& name) {
 void set_guard(Subdivision& subdivision, std::uint32_t index, GuardInput left, Op comparison, float right) {
   RuleProgram& rule = subdivision.rules[index];
   const std::uint32_t value = add_register(rule, "guard.left");
-  const std::uint32_t bound = add_register(rule, "guard.right");
   const std::uint32_t result = add_register(rule, "guard");
   std::vector<std::uint32_t>& code = rule.guard_code;
   code.clear();
@@ -28,9 +27,9 @@ void set_guard(Subdivision& subdivision, std::uint32_t index, GuardInput left, O
   }
   rule.constants.push_back(right);
   const auto k = static_cast<std::uint32_t>(rule.constants.size() - 1);
-  code.insert(code.end(), {static_cast<std::uint32_t>(Op::LOADK), bound, k});
+  // As the compiler writes a comparison with a constant: one instruction.
   if (left == GuardInput::constant) code.insert(code.end(), {static_cast<std::uint32_t>(Op::LOADK), value, k});
-  code.insert(code.end(), {static_cast<std::uint32_t>(comparison), result, value, bound});
+  code.insert(code.end(), {static_cast<std::uint32_t>(compared_with_constant(comparison)), result, value, k});
   rule.guard_lines.assign(code.size(), rule.pos.line);
   rule.guard_result = result;
   if (left == GuardInput::index) subdivision.attributes.indices = true;
