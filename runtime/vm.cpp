@@ -454,42 +454,36 @@ void exec_SHIFTZK(const Frame& f, Operands o) {
   produce(f, o[0] + 2, [z, s](std::size_t i) { return z[i] + s; });
 }
 
+// A comparison or connective as the 1 or 0 its register holds, for binary_rr and binary_rk.
 template <typename Fn>
-void condition(const Frame& f, Operands o, Fn fn) {
-  const float *a = f.r[o[1]], *b = f.r[o[2]];
-  produce(f, o[0], [a, b, fn](std::size_t i) { return fn(a[i], b[i]) ? 1.0f : 0.0f; });
-}
-template <typename Fn>
-void condition_k(const Frame& f, Operands o, Fn fn) {
-  const float* a = f.r[o[1]];
-  const float k = f.k[o[2]];
-  produce(f, o[0], [a, k, fn](std::size_t i) { return fn(a[i], k) ? 1.0f : 0.0f; });
+constexpr auto condition(Fn holds) {
+  return [holds](float a, float b) { return holds(a, b) ? 1.0f : 0.0f; };
 }
 
-constexpr auto less = [](float a, float b) { return a < b; };
-constexpr auto less_equal = [](float a, float b) { return a <= b; };
-constexpr auto greater = [](float a, float b) { return a > b; };
-constexpr auto greater_equal = [](float a, float b) { return a >= b; };
-constexpr auto equal = [](float a, float b) { return a == b; };
-constexpr auto not_equal = [](float a, float b) { return a != b; };
+constexpr auto less = condition([](float a, float b) { return a < b; });
+constexpr auto less_equal = condition([](float a, float b) { return a <= b; });
+constexpr auto greater = condition([](float a, float b) { return a > b; });
+constexpr auto greater_equal = condition([](float a, float b) { return a >= b; });
+constexpr auto equal = condition([](float a, float b) { return a == b; });
+constexpr auto not_equal = condition([](float a, float b) { return a != b; });
 
-void exec_LT(const Frame& f, Operands o) { condition(f, o, less); }
-void exec_LE(const Frame& f, Operands o) { condition(f, o, less_equal); }
-void exec_GT(const Frame& f, Operands o) { condition(f, o, greater); }
-void exec_GE(const Frame& f, Operands o) { condition(f, o, greater_equal); }
-void exec_EQ(const Frame& f, Operands o) { condition(f, o, equal); }
-void exec_NE(const Frame& f, Operands o) { condition(f, o, not_equal); }
-void exec_LTK(const Frame& f, Operands o) { condition_k(f, o, less); }
-void exec_LEK(const Frame& f, Operands o) { condition_k(f, o, less_equal); }
-void exec_GTK(const Frame& f, Operands o) { condition_k(f, o, greater); }
-void exec_GEK(const Frame& f, Operands o) { condition_k(f, o, greater_equal); }
-void exec_EQK(const Frame& f, Operands o) { condition_k(f, o, equal); }
-void exec_NEK(const Frame& f, Operands o) { condition_k(f, o, not_equal); }
+void exec_LT(const Frame& f, Operands o) { binary_rr(f, o, less); }
+void exec_LE(const Frame& f, Operands o) { binary_rr(f, o, less_equal); }
+void exec_GT(const Frame& f, Operands o) { binary_rr(f, o, greater); }
+void exec_GE(const Frame& f, Operands o) { binary_rr(f, o, greater_equal); }
+void exec_EQ(const Frame& f, Operands o) { binary_rr(f, o, equal); }
+void exec_NE(const Frame& f, Operands o) { binary_rr(f, o, not_equal); }
+void exec_LTK(const Frame& f, Operands o) { binary_rk(f, o, less); }
+void exec_LEK(const Frame& f, Operands o) { binary_rk(f, o, less_equal); }
+void exec_GTK(const Frame& f, Operands o) { binary_rk(f, o, greater); }
+void exec_GEK(const Frame& f, Operands o) { binary_rk(f, o, greater_equal); }
+void exec_EQK(const Frame& f, Operands o) { binary_rk(f, o, equal); }
+void exec_NEK(const Frame& f, Operands o) { binary_rk(f, o, not_equal); }
 void exec_AND(const Frame& f, Operands o) {
-  condition(f, o, [](float a, float b) { return a != 0 && b != 0; });
+  binary_rr(f, o, condition([](float a, float b) { return a != 0 && b != 0; }));
 }
 void exec_OR(const Frame& f, Operands o) {
-  condition(f, o, [](float a, float b) { return a != 0 || b != 0; });
+  binary_rr(f, o, condition([](float a, float b) { return a != 0 || b != 0; }));
 }
 
 void exec_NOT(const Frame& f, Operands o) {
