@@ -98,17 +98,19 @@ void FaceBatch::append(const FaceBatch& from, std::size_t begin, std::size_t cou
   count_ += count;
 }
 
-// Every corner plane, the rule and root, and the attribute planes `kept` names, as (this batch's
-// plane, `from`'s), for the copies that move faces with only what is kept up to date; not the
-// attributes `from` records once (take_recorded).
+// Every corner plane and the attribute planes `kept` names (FaceAttributes::origins: the rule and
+// root), as (this batch's plane, `from`'s), for the copies that move faces with only what is read
+// of them; not the attributes `from` records once (take_recorded).
 template <typename Fn>
 void FaceBatch::each_kept_plane(const FaceBatch& from, const FaceAttributes& kept, Fn fn) {
   for (int p = 0; p < planes(); ++p) fn(plane(p), from.plane(p));
   const auto attribute_plane = [&](Attribute a) {
     if (!from.same_[a]) fn(attribute(a), from.attribute(a));
   };
-  attribute_plane(kRule);
-  attribute_plane(kRoot);
+  if (kept.origins) {
+    attribute_plane(kRule);
+    attribute_plane(kRoot);
+  }
   if (kept.targets) attribute_plane(kTarget);
   if (kept.materials) attribute_plane(kMaterial);
   if (kept.indices) attribute_plane(kIndex);

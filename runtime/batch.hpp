@@ -94,14 +94,15 @@ class FaceBatch {
   void append(const LooseFace& face);
   // Copies faces [begin, begin+count) of another batch of the same size onto the end.
   void append(const FaceBatch& from, std::size_t begin, std::size_t count);
-  // Copies faces begin+lanes[0], begin+lanes[1], ... (count of them) onto the end, with their
-  // rule, root and the attributes `kept` names: a slice's faces that one rule takes, gathered so
-  // that the rule runs over contiguous lanes.
+  // Copies faces begin+lanes[0], begin+lanes[1], ... (count of them) onto the end, with the
+  // attributes `kept` names (FaceAttributes::origins: their rule and root): a slice's faces that
+  // one rule takes, gathered so that the rule runs over contiguous lanes. The planes of the others
+  // are left unwritten for those faces.
   void gather(const FaceBatch& from, std::size_t begin, const std::uint32_t* lanes, std::size_t count,
               const FaceAttributes& kept);
   // Copies faces [begin, begin+split.count()) of another batch onto the end in two runs, those
-  // `split` takes and then the rest, each in the faces' order: a guard's partition of the faces
-  // on offer, in one pass over each plane.
+  // `split` takes and then the rest, each in the faces' order, with the attributes `kept` names,
+  // as gather() does: a guard's partition of the faces on offer, in one pass over each plane.
   void partition(const FaceBatch& from, std::size_t begin, const LaneSplit& split, const FaceAttributes& kept);
   // Marks `count` more lanes as filled, after a writer put them at count()..count()+count-1,
   // every attribute plane included.

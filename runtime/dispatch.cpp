@@ -10,6 +10,19 @@ static void by_slices(std::size_t begin, std::size_t count, Fn fn) {
     fn(at, std::min(kVectorLanes, begin + count - at));
 }
 
+// What code reads of the faces it runs on beyond their corners: `random` their paths, `index`
+// their indices.
+static FaceAttributes read_of_faces(const std::vector<std::uint32_t>& code) {
+  FaceAttributes reads{.origins = false};
+  for (const std::uint32_t* pc = code.data(); pc < code.data() + code.size();) {
+    const Op op = static_cast<Op>(*pc);
+    reads.paths |= op == Op::RANDOM;
+    reads.indices |= op == Op::INDEX;
+    pc += instruction_length(op, pc + 1);
+  }
+  return reads;
+}
+
 static bool any_guarded(const Subdivision& subdivision) {
   return std::any_of(subdivision.rules.begin(), subdivision.rules.end(),
                      [](const RuleProgram& r) { return r.guarded(); });
@@ -29,6 +42,7 @@ Dispatcher::Dispatcher(const Subdivision& subdivision, const FaceAttributes& att
     std::vector<int>& sizes = child_sizes_.emplace_back();
     for (int size = kMinFaceSize; size <= kMaxFaceSize; ++size)
       if (rule.children_by_size[size]) sizes.push_back(size);
+    reads_.push_back({read_of_faces(rule.code), read_of_faces(rule.guard_code)});
   }
 }
 
@@ -60,16 +74,23 @@ void Dispatcher::advance(const FaceBatch& batch, std::size_t begin, std::size_t 
     const std::vector<std::uint32_t>& lanes = group_lanes_[t];
     FaceBatch& group = group_[batch.size()];
     group.clear();
-    group.gather(batch, begin, lanes.data(), lanes.size(), gathered_);
+    const std::span<const std::uint32_t> chain = chain_for(targets_[t], batch.size());
+    group.gather(batch, begin, lanes.data(), lanes.size(),
+                 targets_[t] == kKept ? gathered_ : moved(chain.data(), chain.size(), false));
     route(targets_[t], group, 0, lanes.size(), generation, next);
   }
+}
+
+std::span<const std::uint32_t> Dispatcher::chain_for(const std::uint32_t& target, int size) const {
+  if (target == kKept) return {};
+  if (target != kBySize) return {&target, 1};
+  return subdivision_.rules_for_size[size];
 }
 
 void Dispatcher::route(std::uint32_t target, const FaceBatch& in, std::size_t begin, std::size_t count, int generation,
                        Level& next) {
   if (target == kKept) return carry(in, begin, count, next);
-  if (target != kBySize) return offer(&target, 1, &in, begin, count, generation, next);
-  const std::vector<std::uint32_t>& chain = subdivision_.rules_for_size[in.size()];
+  const std::span<const std::uint32_t> chain = chain_for(target, in.size());
   offer(chain.data(), chain.size(), &in, begin, count, generation, next);
 }
 
@@ -91,13 +112,30 @@ void Dispatcher::offer(const std::uint32_t* chain, std::size_t length, const Fac
     split_.plan(holds, count);
     FaceBatch& parted = in == &parts_[0][in->size()] ? parts_[1][in->size()] : parts_[0][in->size()];
     parted.clear();
-    parted.partition(*in, begin, split_, gathered_);
+    parted.partition(*in, begin, split_, moved(chain + k, length - k, true));
     expand(rule, parted, 0, taken, generation, next);
     in = &parted;
     begin = taken;
     count -= taken;
   }
   if (count > 0 && unmatched_ == Unmatched::keep) carry(*in, begin, count, next);
+}
+
+// Of the planes kept up to date, those that faces offered `chain` are read for (after the first
+// rule's guard, where `first_guard_run`): the rules' code and guards, what their children inherit
+// of them, and, where they may be carried (no rule of the chain takes every face), all. So the
+// last generation's faces, whose children take no attribute, move with their corners alone.
+FaceAttributes Dispatcher::moved(const std::uint32_t* chain, std::size_t length, bool first_guard_run) const {
+  FaceAttributes read{.paths = written_->paths, .materials = written_->materials, .origins = written_->origins};
+  for (std::size_t k = 0; k < length; ++k) {
+    const RuleProgram& rule = subdivision_.rules[chain[k]];
+    const Reads& reads = reads_[rule.id];
+    const bool guard_read = k > 0 || !first_guard_run;
+    read.paths |= reads.code.paths || (guard_read && reads.guard.paths);
+    read.indices |= reads.code.indices || (guard_read && reads.guard.indices);
+    if (!rule.guarded()) return read;
+  }
+  return unmatched_ == Unmatched::keep ? gathered_ : read;
 }
 
 void Dispatcher::expand(const RuleProgram& rule, const FaceBatch& in, std::size_t begin, std::size_t count,

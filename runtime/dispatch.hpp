@@ -8,6 +8,7 @@
 #include <array>
 #include <cstdint>
 #include <memory>
+#include <span>
 #include <utility>
 #include <vector>
 
@@ -47,6 +48,9 @@ class Dispatcher {
               Level& next);
   void carry(const FaceBatch& in, std::size_t begin, std::size_t count, Level& next);
   void hand_on(FaceBatch& batch);
+  // The rules a face going to `target` is offered, in order: none for kKept, which is carried.
+  std::span<const std::uint32_t> chain_for(const std::uint32_t& target, int size) const;
+  FaceAttributes moved(const std::uint32_t* chain, std::size_t length, bool first_guard_run) const;
 
   const Subdivision& subdivision_;
   Expander& expander_;
@@ -58,7 +62,11 @@ class Dispatcher {
   Sink* made_ = nullptr;                     // where the generation being made goes as it is made
   int made_generation_ = 0;
   std::vector<std::vector<int>> child_sizes_;  // by rule: the sizes of its children
-  std::unique_ptr<Vm> guards_;                 // guards are bytecode even where the expander is a hand kernel
+  struct Reads {
+    FaceAttributes code, guard;  // of the faces beyond their corners
+  };
+  std::vector<Reads> reads_;    // by rule
+  std::unique_ptr<Vm> guards_;  // guards are bytecode even where the expander is a hand kernel
   std::uint64_t nodes_ = 0;
   std::uint64_t handed_on_ = 0;
   // Reused, as fresh pages are slow: a target's faces gathered, and a guard's partition of the

@@ -348,6 +348,36 @@ TEST(Runtime, StatisticsTakenAsTheLastGenerationIsMadeAreTheWholeLevelsWhereverT
   EXPECT_EQ(last.non_finite_by_rule, whole.generations[2].non_finite_by_rule);
 }
 
+TEST(Runtime, FacesAGuardLeavesToTheRulesAfterItKeepWhatThoseReadWhereTheLastGenerationIsMadeForTheStatistics) {
+  // Quads open by chance (Opening), or else go to Cell, whose lift reads `random` and `index`;
+  // Opening's triangles go to Tri by chance, or else are carried. In the last generation, which
+  // the statistics take as it is made, a guard's split moves the corners and what the rules after
+  // it read, and, where faces may be carried, everything; taken whole, beside a sink that takes
+  // levels whole, the same generation is made from splits that move every plane.
+  const Subdivision s = test::compile_text(
+      "start { face (0, 0, 0) (8, 0, 0) (8, 8, 0) (0, 8, 0) }\n"
+      "rule Opening <A B C D> when random < 0.3 {\n"
+      "  node m = centroid(A, B, C, D)  face A B m  face B C m  face C D m  face D A m }\n"
+      "rule Cell <A B C D> { let s = random(1) * distance(A, C) / 4 + index / 8\n"
+      "  node ab = mid(A, B)  node bc = mid(B, C)  node cd = mid(C, D)  node da = mid(D, A)\n"
+      "  node m = centroid(A, B, C, D) + s\n"
+      "  face A ab m da  face ab B bc m  face m bc C cd  face da m cd D }\n"
+      "rule Tri <A B C> when random < 0.5 { node m = mid(A, B) + 0.25  face A m C  face m B C }\n");
+  for (int generations : {3, 5}) {
+    RunSettings settings;
+    settings.generations = generations;
+    settings.seed = 3;
+    const RunReport as_made = run(make_program(s), settings);
+    test::CollectSink collect;
+    const RunReport whole = run(make_program(s), settings, &collect);
+    const GenerationStats& last = as_made.generations[generations];
+    EXPECT_GT(last.faces_by_size[3], 0u) << generations;
+    EXPECT_GT(last.faces_by_size[4], 0u) << generations;
+    EXPECT_EQ(last.faces_by_size, whole.generations[generations].faces_by_size) << generations;
+    EXPECT_EQ(extremes(as_made.generations), extremes(whole.generations)) << generations;
+  }
+}
+
 TEST(Runtime, ABatchRecordsTheRuleAndGenerationItsFacesShareAndWritesThemIntoThePlanesWhenOtherFacesJoin) {
   using Lanes = std::vector<std::uint32_t>;
   FaceBatch batch(3);

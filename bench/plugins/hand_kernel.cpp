@@ -36,9 +36,11 @@ inline P edge(P a, P b, float w, float s) {
 }
 inline float shift(P a) { return std::sqrt(a.x * a.x + a.y * a.y) / 10; }
 
-// The rule that makes the children, and the generation they are made in.
+// The rule that makes the children, the generation they are made in, and whether they take their
+// parents' roots (FaceAttributes::origins), as the VM's children do.
 struct Made {
   std::uint32_t rule, generation;
+  bool origins;
 };
 
 // Child `child` of lane i goes to lane at + child*n + i of its batch, as the VM's EMIT puts it.
@@ -51,7 +53,7 @@ struct Out {
       for (int c = 0; c < Size; ++c)
         t[child][c] = {batch.plane(c * 3) + at + child * n, batch.plane(c * 3 + 1) + at + child * n,
                        batch.plane(c * 3 + 2) + at + child * n};
-    batch.grow_children(Children, n, made.rule, in.root() + begin, made.generation);
+    batch.grow_children(Children, n, made.rule, made.origins ? in.root() + begin : nullptr, made.generation);
   }
   // Always inlined: GCC's identical-code folding otherwise merges put<0> of Out<3, 3> and of
   // Out<3, 4>, inlines the merged one into t9 and warns that Out<3, 4> overruns t9's Out<3, 3>.
@@ -160,8 +162,10 @@ HandKernel::HandKernel(const Subdivision& subdivision) {
 }
 
 void HandKernel::expand(const RuleProgram&, const FaceBatch& in, std::size_t begin, std::size_t count, int generation,
-                        const FaceAttributes&, Level& out) {
-  const auto made = [&](int size) { return Made{rules_[size], static_cast<std::uint32_t>(generation + 1)}; };
+                        const FaceAttributes& written, Level& out) {
+  const auto made = [&](int size) {
+    return Made{rules_[size], static_cast<std::uint32_t>(generation + 1), written.origins};
+  };
   switch (in.size()) {
     case 3: t9(in, begin, count, out, made(3)); break;
     case 4: q12(in, begin, count, out, made(4)); break;
