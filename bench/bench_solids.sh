@@ -27,5 +27,5 @@ printf 'generation %s: OBJ %.3f s; STL of shells %.3f s (%.2fx OBJ), of frames %
   "$generation" "$obj" "$stl" "$(echo "$stl / $obj" | bc -l)" "$frames" "$(echo "$frames / $obj" | bc -l)"
 printf 'STL %.0f MB: %.0f MB/s; dd %.0f MB/s; STL at %.2fx dd'"'"'s rate\n' "$megabytes" \
   "$(echo "$megabytes / $stl" | bc -l)" "$(echo "$megabytes / $dd" | bc -l)" "$(echo "$dd / $stl" | bc -l)"
-/usr/bin/time -f 'generation 10 as STL: peak memory %M kB, %e s' \
+[ -n "${SKIP_G10:-}" ] || /usr/bin/time -f 'generation 10 as STL: peak memory %M kB, %e s' \
   build/anygeo-run "$rules" -g 10 --max-faces 40000000 --solid 0.001 -o "$work/g10.stl" > /dev/null
