@@ -5,6 +5,7 @@
 # of the whole command (the file committed, synced), medians; then the peak memory of generation 10
 # as STL, which streams as the other writers do.
 #   bench/bench_solids.sh [repetitions] [generation]
+#   SKIP_G10=1 bench/bench_solids.sh ...   (the rates alone, without generation 10's half minute)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 repetitions=${1:-5} generation=${2:-7}
