@@ -48,7 +48,8 @@ class Dispatcher {
               Level& next);
   void carry(const FaceBatch& in, std::size_t begin, std::size_t count, Level& next);
   void hand_on(FaceBatch& batch);
-  // The rules a face going to `target` is offered, in order: none for kKept, which is carried.
+  // The rules a face going to `target` is offered, in order: none for kKept, which is carried;
+  // `target` itself for a rule, so the span lives as long as it does.
   std::span<const std::uint32_t> chain_for(const std::uint32_t& target, int size) const;
   FaceAttributes moved(const std::uint32_t* chain, std::size_t length, bool first_guard_run) const;
 
