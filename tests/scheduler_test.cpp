@@ -4,11 +4,13 @@
 
 #include <fcntl.h>
 #include <spawn.h>
-#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cstdio>
 #include <filesystem>
+#include <string>
+#include <string_view>
 
 #include "runtime/face_counts.hpp"
 #include "runtime/stats.hpp"
@@ -103,8 +105,21 @@ TEST(Scheduler, CountsPastSixtyFourBitsAreExactAndPastOneHundredTwentyEightAreFl
   EXPECT_EQ(to_string(counts[12].faces, true), "1,193,728,904");
 }
 
-// Runs this test again in a process of its own, with `ANYGEO_IN_CHILD=1` set, and returns its peak
-// resident memory in MB, or -1 if the child failed; `output` gets what it printed.
+// The peak resident memory of this process since it began, in kB: its VmHWM, which is of its own
+// address space. (The rusage of a spawned child is not: posix_spawn's child borrows its parent's
+// address space until exec, and its ru_maxrss counts the parent's peak, whatever tests the parent
+// ran before.)
+constexpr std::string_view kPeakPrefix = "peak resident kB: ";
+
+long own_peak_memory_kb() {
+  const std::string status = test::read_text("/proc/self/status");
+  const std::size_t at = status.find("VmHWM:");
+  return at == std::string::npos ? -1 : std::stol(status.substr(at + 6));
+}
+
+// Runs this test again in a process of its own, with `ANYGEO_IN_CHILD=1` set, and returns the
+// peak resident memory it reports (own_peak_memory_kb) in MB, or -1 if the child failed;
+// `output` gets what it printed.
 long child_peak_memory_mb(std::string& output) {
   const testing::TestInfo& self = *testing::UnitTest::GetInstance()->current_test_info();
   const std::string filter = std::string("--gtest_filter=") + self.test_suite_name() + "." + self.name();
@@ -125,10 +140,11 @@ long child_peak_memory_mb(std::string& output) {
   posix_spawn_file_actions_destroy(&actions);
   if (spawned != 0) return -1;
   int status;
-  rusage usage{};
-  const bool waited = ::wait4(pid, &status, 0, &usage) == pid;
+  const bool waited = ::waitpid(pid, &status, 0) == pid;
   output = test::read_text(log);
-  return waited && WIFEXITED(status) && WEXITSTATUS(status) == 0 ? usage.ru_maxrss / 1024 : -1;
+  const std::size_t at = output.find(kPeakPrefix);
+  if (!waited || !WIFEXITED(status) || WEXITSTATUS(status) != 0 || at == std::string::npos) return -1;
+  return std::stol(output.substr(at + kPeakPrefix.size())) / 1024;
 }
 
 TEST(Scheduler, ADeepRunKeepsOnlyAFewStagesOfFacesInMemory) {
@@ -138,6 +154,7 @@ TEST(Scheduler, ADeepRunKeepsOnlyAFewStagesOfFacesInMemory) {
   if (std::getenv("ANYGEO_IN_CHILD")) {
     const Subdivision s = test::compile_file("rules/q12_t9_p2_o10.rules");
     EXPECT_EQ(test::run_stats(s, 11, false, 2)[11].faces, 207745048u);
+    std::printf("%s%ld\n", kPeakPrefix.data(), own_peak_memory_kb());
     return;
   }
   std::string output;
