@@ -8,12 +8,6 @@
 namespace anygeo {
 namespace {
 
-bool uses(const std::vector<std::uint32_t>& code, Op wanted) {
-  for (std::size_t pc = 0; pc < code.size(); pc += instruction_length(static_cast<Op>(code[pc]), &code[pc + 1]))
-    if (static_cast<Op>(code[pc]) == wanted) return true;
-  return false;
-}
-
 // Which attributes of a face some rule reads or writes, so that the runtime keeps only those.
 FaceAttributes attributes_of(const Subdivision& s) {
   FaceAttributes a;
@@ -23,8 +17,9 @@ FaceAttributes attributes_of(const Subdivision& s) {
       a.materials |= c.material != kInheritMaterial;
     }
     for (const auto* code : {&p.code, &p.guard_code}) {
-      a.indices |= uses(*code, Op::INDEX);
-      a.paths |= uses(*code, Op::RANDOM);
+      const FaceAttributes read = attributes_read(*code);
+      a.indices |= read.indices;
+      a.paths |= read.paths;
     }
   }
   return a;

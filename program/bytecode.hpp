@@ -101,6 +101,19 @@ struct FaceAttributes {
   bool origins = true;
 };
 
+// What code reads of the faces it runs on beyond their corners: `index` their indices, `random`
+// their paths. (Neither their rule nor their root: no code reads those.)
+inline FaceAttributes attributes_read(const std::vector<std::uint32_t>& code) {
+  FaceAttributes reads{.origins = false};
+  for (const std::uint32_t* pc = code.data(); pc < code.data() + code.size();) {
+    const Op op = static_cast<Op>(*pc);
+    reads.indices |= op == Op::INDEX;
+    reads.paths |= op == Op::RANDOM;
+    pc += instruction_length(op, pc + 1);
+  }
+  return reads;
+}
+
 struct Subdivision {
   std::string source_name;
   std::vector<Parameter> params;  // in declaration order

@@ -10,19 +10,6 @@ static void by_slices(std::size_t begin, std::size_t count, Fn fn) {
     fn(at, std::min(kVectorLanes, begin + count - at));
 }
 
-// What code reads of the faces it runs on beyond their corners: `random` their paths, `index`
-// their indices.
-static FaceAttributes read_of_faces(const std::vector<std::uint32_t>& code) {
-  FaceAttributes reads{.origins = false};
-  for (const std::uint32_t* pc = code.data(); pc < code.data() + code.size();) {
-    const Op op = static_cast<Op>(*pc);
-    reads.paths |= op == Op::RANDOM;
-    reads.indices |= op == Op::INDEX;
-    pc += instruction_length(op, pc + 1);
-  }
-  return reads;
-}
-
 static bool any_guarded(const Subdivision& subdivision) {
   return std::any_of(subdivision.rules.begin(), subdivision.rules.end(),
                      [](const RuleProgram& r) { return r.guarded(); });
@@ -42,7 +29,7 @@ Dispatcher::Dispatcher(const Subdivision& subdivision, const FaceAttributes& att
     std::vector<int>& sizes = child_sizes_.emplace_back();
     for (int size = kMinFaceSize; size <= kMaxFaceSize; ++size)
       if (rule.children_by_size[size]) sizes.push_back(size);
-    reads_.push_back({read_of_faces(rule.code), read_of_faces(rule.guard_code)});
+    reads_.push_back({attributes_read(rule.code), attributes_read(rule.guard_code)});
   }
 }
 

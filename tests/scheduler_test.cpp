@@ -105,12 +105,13 @@ TEST(Scheduler, CountsPastSixtyFourBitsAreExactAndPastOneHundredTwentyEightAreFl
   EXPECT_EQ(to_string(counts[12].faces, true), "1,193,728,904");
 }
 
+// What the child prints before its peak memory.
+constexpr std::string_view kPeakPrefix = "peak resident kB: ";
+
 // The peak resident memory of this process since it began, in kB: its VmHWM, which is of its own
 // address space. (The rusage of a spawned child is not: posix_spawn's child borrows its parent's
 // address space until exec, and its ru_maxrss counts the parent's peak, whatever tests the parent
 // ran before.)
-constexpr std::string_view kPeakPrefix = "peak resident kB: ";
-
 long own_peak_memory_kb() {
   const std::string status = test::read_text("/proc/self/status");
   const std::size_t at = status.find("VmHWM:");
